@@ -1,0 +1,530 @@
+//! The evaluation graph: canonical polynomials turned into a shared graph of arithmetic
+//! operations, ready to be emitted as straight-line code.
+//!
+//! Each polynomial is written in nested (Horner) form over its state-dependent atoms, so its
+//! coefficients are polynomials in the parameters alone; those are hoisted into the
+//! derived-parameter struct and computed once per parameter set. The graph is hash-consed, so
+//! a sub-expression that occurs in several places (or several outputs) is one node: that is the
+//! common-subexpression elimination.
+
+use std::collections::{BTreeMap, HashMap};
+
+use crate::expression::{Arena, Function, Id, Node, Number, SymbolId, SymbolKind};
+
+/// Handle of an operation in a [`Graph`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct OpId(pub usize);
+
+/// One operation; children always come before parents.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Op {
+    Number(Number),
+    Symbol(SymbolId),
+    /// `Σ ±term`, the flag set for a subtracted term.
+    Sum(Vec<(OpId, bool)>),
+    Product(Vec<OpId>),
+    /// A number (never ±1) times an operation.
+    Scale(Number, OpId),
+    Divide(OpId, OpId),
+    /// An integer power (never 0 or 1).
+    Power(OpId, i32),
+    Call(Function, OpId),
+    Atan2(OpId, OpId),
+}
+
+/// Operation counts of a piece of code.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OperationCount {
+    pub adds: u64,
+    pub muls: u64,
+    pub divs: u64,
+    pub calls: u64,
+}
+
+impl OperationCount {
+    pub fn total(&self) -> u64 {
+        self.adds + self.muls + self.divs + self.calls
+    }
+
+    fn add(&mut self, other: &OperationCount) {
+        self.adds += other.adds;
+        self.muls += other.muls;
+        self.divs += other.divs;
+        self.calls += other.calls;
+    }
+}
+
+/// A hash-consed graph of operations shared by all functions of one model.
+pub struct Graph<'a> {
+    arena: &'a Arena,
+    ops: Vec<Op>,
+    /// The op depends on parameters and numbers only.
+    constant: Vec<bool>,
+    index: HashMap<Op, OpId>,
+    converted: HashMap<Id, OpId>,
+}
+
+/// A monomial split into its numeric coefficient, state atoms and parameter atoms.
+type Factors = Vec<(Id, i32)>;
+
+impl<'a> Graph<'a> {
+    pub fn new(arena: &'a Arena) -> Graph<'a> {
+        Graph { arena, ops: Vec::new(), constant: Vec::new(), index: HashMap::new(), converted: HashMap::new() }
+    }
+
+    pub fn arena(&self) -> &'a Arena {
+        self.arena
+    }
+
+    pub fn op(&self, id: OpId) -> &Op {
+        &self.ops[id.0]
+    }
+
+    pub fn len(&self) -> usize {
+        self.ops.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.ops.is_empty()
+    }
+
+    /// Whether the op depends on parameters and numbers only.
+    pub fn is_constant(&self, id: OpId) -> bool {
+        self.constant[id.0]
+    }
+
+    pub fn children(&self, id: OpId) -> Vec<OpId> {
+        match self.op(id) {
+            Op::Number(_) | Op::Symbol(_) => Vec::new(),
+            Op::Sum(terms) => terms.iter().map(|(t, _)| *t).collect(),
+            Op::Product(factors) => factors.clone(),
+            Op::Scale(_, a) | Op::Power(a, _) | Op::Call(_, a) => vec![*a],
+            Op::Divide(a, b) | Op::Atan2(a, b) => vec![*a, *b],
+        }
+    }
+
+    fn intern(&mut self, op: Op) -> OpId {
+        if let Some(&id) = self.index.get(&op) {
+            return id;
+        }
+        let id = OpId(self.ops.len());
+        let constant = match &op {
+            Op::Number(_) => true,
+            Op::Symbol(s) => matches!(self.arena.symbol(*s).kind, SymbolKind::Parameter { .. }),
+            _ => {
+                let children = match &op {
+                    Op::Sum(terms) => terms.iter().map(|(t, _)| *t).collect(),
+                    Op::Product(factors) => factors.clone(),
+                    Op::Scale(_, a) | Op::Power(a, _) | Op::Call(_, a) => vec![*a],
+                    Op::Divide(a, b) | Op::Atan2(a, b) => vec![*a, *b],
+                    _ => Vec::new(),
+                };
+                debug_assert!(children.iter().all(|c| *c < id), "children come before parents");
+                children.iter().all(|c| self.constant[c.0])
+            }
+        };
+        self.ops.push(op.clone());
+        self.constant.push(constant);
+        self.index.insert(op, id);
+        id
+    }
+
+    fn number(&mut self, value: f64) -> OpId {
+        self.intern(Op::Number(Number::new(value).expect("canonical numbers are finite")))
+    }
+
+    fn sum(&mut self, terms: Vec<(OpId, bool)>) -> OpId {
+        let mut flat = Vec::with_capacity(terms.len());
+        for (t, negative) in terms {
+            match self.op(t).clone() {
+                Op::Sum(inner) => flat.extend(inner.into_iter().map(|(u, n)| (u, n != negative))),
+                _ => flat.push((t, negative)),
+            }
+        }
+        match flat.as_slice() {
+            [] => self.number(0.0),
+            [(t, false)] => *t,
+            _ => self.intern(Op::Sum(flat)),
+        }
+    }
+
+    fn product(&mut self, factors: Vec<OpId>) -> OpId {
+        // A constant factor stays one operation (hoistable) inside a state-dependent product.
+        let all_constant = factors.iter().all(|f| self.is_constant(*f));
+        let mut flat = Vec::with_capacity(factors.len());
+        let mut scale = 1.0;
+        for f in factors {
+            let mergeable = all_constant || !self.is_constant(f);
+            match self.op(f).clone() {
+                Op::Number(n) => scale *= n.value(),
+                Op::Product(inner) if mergeable => flat.extend(inner),
+                Op::Scale(n, inner) if mergeable => {
+                    scale *= n.value();
+                    match self.op(inner).clone() {
+                        Op::Product(more) => flat.extend(more),
+                        _ => flat.push(inner),
+                    }
+                }
+                _ => flat.push(f),
+            }
+        }
+        let body = match flat.len() {
+            0 => return self.number(scale),
+            1 => flat[0],
+            _ => self.intern(Op::Product(flat)),
+        };
+        self.scaled(scale, body)
+    }
+
+    fn scaled(&mut self, factor: f64, body: OpId) -> OpId {
+        if factor == 1.0 {
+            body
+        } else if factor == -1.0 {
+            self.sum(vec![(body, true)])
+        } else {
+            let n = Number::new(factor).expect("canonical numbers are finite");
+            self.intern(Op::Scale(n, body))
+        }
+    }
+
+    /// The operation computing arena expression `id`.
+    pub fn convert(&mut self, id: Id) -> OpId {
+        if let Some(&done) = self.converted.get(&id) {
+            return done;
+        }
+        let result = match self.arena.node(id).clone() {
+            Node::Number(n) => self.intern(Op::Number(n)),
+            Node::Symbol(s) => self.intern(Op::Symbol(s)),
+            Node::Call(function, u) => {
+                let u = self.convert(u);
+                self.intern(Op::Call(function, u))
+            }
+            Node::Atan2(y, x) => {
+                let y = self.convert(y);
+                let x = self.convert(x);
+                self.intern(Op::Atan2(y, x))
+            }
+            Node::Sum { constant, terms } => {
+                let mut monomials: Vec<(f64, Factors)> =
+                    terms.iter().map(|(t, c)| (c.value(), self.factors(*t))).collect();
+                if constant.value() != 0.0 {
+                    monomials.push((constant.value(), Vec::new()));
+                }
+                self.polynomial(monomials)
+            }
+            Node::Product(_) => {
+                let factors = self.factors(id);
+                self.polynomial(vec![(1.0, factors)])
+            }
+        };
+        self.converted.insert(id, result);
+        result
+    }
+
+    fn factors(&self, monomial: Id) -> Factors {
+        match self.arena.node(monomial) {
+            Node::Product(factors) => factors.to_vec(),
+            _ => vec![(monomial, 1)],
+        }
+    }
+
+    fn is_state(&self, atom: Id) -> bool {
+        self.arena.dependencies(atom).iter().any(|s| !matches!(self.arena.symbol(s).kind, SymbolKind::Parameter { .. }))
+    }
+
+    /// A rate, acceleration or input symbol: the outer variables of the nested form.
+    fn is_rate(&self, atom: Id) -> bool {
+        matches!(
+            self.arena.node(atom),
+            Node::Symbol(s) if matches!(
+                self.arena.symbol(*s).kind,
+                SymbolKind::Velocity { .. } | SymbolKind::Acceleration { .. } | SymbolKind::Input { .. }
+            )
+        )
+    }
+
+    /// A polynomial `Σ c·Π atom^e`, nested in three levels: over rates, accelerations and inputs
+    /// outside, then over configuration atoms (functions of the positions), with coefficients
+    /// polynomial in the parameters alone, each one hoistable operation. Coefficients that recur
+    /// (a mass-matrix entry multiplying an acceleration, say) are one shared operation.
+    fn polynomial(&mut self, monomials: Vec<(f64, Factors)>) -> OpId {
+        let mut by_rates: BTreeMap<Factors, Vec<(f64, Factors)>> = BTreeMap::new();
+        for (c, factors) in monomials {
+            let (rates, rest): (Factors, Factors) = factors.into_iter().partition(|(a, _)| self.is_rate(*a));
+            by_rates.entry(rates).or_default().push((c, rest));
+        }
+        let groups: Vec<(Factors, OpId)> = by_rates
+            .into_iter()
+            .map(|(rates, coefficient)| {
+                let coefficient = self.configuration_polynomial(coefficient);
+                (rates, coefficient)
+            })
+            .collect();
+        self.nest(groups)
+    }
+
+    fn configuration_polynomial(&mut self, monomials: Vec<(f64, Factors)>) -> OpId {
+        let mut groups: BTreeMap<Factors, Vec<(f64, Factors)>> = BTreeMap::new();
+        for (c, factors) in monomials {
+            let (state, parameters): (Factors, Factors) = factors.into_iter().partition(|(a, _)| self.is_state(*a));
+            groups.entry(state).or_default().push((c, parameters));
+        }
+        let groups: Vec<(Factors, OpId)> = groups
+            .into_iter()
+            .map(|(state, coefficient)| {
+                let coefficient = self.horner(coefficient);
+                (state, coefficient)
+            })
+            .collect();
+        self.nest(groups)
+    }
+
+    /// Nested form over shared state atoms: `Σ s_k·C_k = a·(Σ s_k/a·C_k) + rest`.
+    fn nest(&mut self, groups: Vec<(Factors, OpId)>) -> OpId {
+        if groups.len() == 1 {
+            let (state, coefficient) = groups.into_iter().next().expect("one group");
+            return self.monomial(&state, coefficient);
+        }
+        match most_shared(groups.iter().map(|(s, _)| s)) {
+            Some(key) => {
+                let (inner, outer): (Vec<_>, Vec<_>) = groups.into_iter().partition(|(s, _)| contains(s, key));
+                let inner: Vec<(Factors, OpId)> = inner.into_iter().map(|(s, c)| (divide(&s, key), c)).collect();
+                let inner = self.nest(inner);
+                let factor = self.atom_power(key.0, key.1);
+                let nested = self.product(vec![factor, inner]);
+                if outer.is_empty() {
+                    nested
+                } else {
+                    let rest = self.nest(outer);
+                    self.sum(vec![(nested, false), (rest, false)])
+                }
+            }
+            None => {
+                let terms = groups.into_iter().map(|(s, c)| (self.monomial(&s, c), false)).collect();
+                self.sum(terms)
+            }
+        }
+    }
+
+    /// Nested form of a polynomial in parameters alone, with a shared numeric factor pulled out.
+    fn horner(&mut self, monomials: Vec<(f64, Factors)>) -> OpId {
+        if let [(c, factors)] = monomials.as_slice() {
+            let one = self.number(1.0);
+            let body = self.monomial(factors, one);
+            let coefficient = self.number(*c);
+            return self.product(vec![coefficient, body]);
+        }
+        let magnitude = monomials[0].0.abs();
+        if magnitude != 1.0 && monomials.iter().all(|(c, _)| c.abs() == magnitude) {
+            let unit = monomials.into_iter().map(|(c, f)| (c / magnitude, f)).collect();
+            let body = self.horner(unit);
+            return self.scaled(magnitude, body);
+        }
+        match most_shared(monomials.iter().map(|(_, f)| f)) {
+            Some(key) => {
+                let (inner, outer): (Vec<_>, Vec<_>) = monomials.into_iter().partition(|(_, f)| contains(f, key));
+                let inner = inner.into_iter().map(|(c, f)| (c, divide(&f, key))).collect();
+                let inner = self.horner(inner);
+                let factor = self.atom_power(key.0, key.1);
+                let nested = self.product(vec![factor, inner]);
+                if outer.is_empty() {
+                    nested
+                } else {
+                    let rest = self.horner(outer);
+                    self.sum(vec![(nested, false), (rest, false)])
+                }
+            }
+            None => {
+                let mut terms = Vec::new();
+                for (c, f) in monomials {
+                    let one = self.number(1.0);
+                    let body = self.monomial(&f, one);
+                    let negative = c < 0.0;
+                    let magnitude = self.number(c.abs());
+                    let term = self.product(vec![magnitude, body]);
+                    terms.push((term, negative));
+                }
+                self.sum(terms)
+            }
+        }
+    }
+
+    /// `coefficient · Π atom^e`, with negative powers gathered into one division.
+    fn monomial(&mut self, factors: &Factors, coefficient: OpId) -> OpId {
+        let mut numerator = vec![coefficient];
+        let mut denominator = Vec::new();
+        for &(atom, e) in factors {
+            let power = self.atom_power(atom, e.abs());
+            if e > 0 {
+                numerator.push(power);
+            } else {
+                denominator.push(power);
+            }
+        }
+        // A subtracted coefficient stays a subtraction at the top.
+        let negative = matches!(self.op(coefficient), Op::Sum(t) if t.len() == 1 && t[0].1);
+        if negative {
+            let Op::Sum(t) = self.op(coefficient).clone() else { unreachable!("checked above") };
+            numerator[0] = t[0].0;
+        }
+        let numerator = self.product(numerator);
+        let value = if denominator.is_empty() {
+            numerator
+        } else {
+            let denominator = self.product(denominator);
+            self.intern(Op::Divide(numerator, denominator))
+        };
+        if negative {
+            self.sum(vec![(value, true)])
+        } else {
+            value
+        }
+    }
+
+    fn atom_power(&mut self, atom: Id, exponent: i32) -> OpId {
+        let base = self.convert(atom);
+        match exponent {
+            1 => base,
+            -1 => {
+                let one = self.number(1.0);
+                self.intern(Op::Divide(one, base))
+            }
+            e if e < 0 => {
+                let power = self.intern(Op::Power(base, -e));
+                let one = self.number(1.0);
+                self.intern(Op::Divide(one, power))
+            }
+            e => self.intern(Op::Power(base, e)),
+        }
+    }
+
+    /// The operations of `outputs` counted once each (after elimination), with constant
+    /// operations stopping the walk when `hoisted` (they are computed per parameter set).
+    pub fn count(&self, outputs: &[OpId], hoisted: bool) -> OperationCount {
+        let mut seen = vec![false; self.ops.len()];
+        let mut stack: Vec<OpId> = outputs.to_vec();
+        let mut count = OperationCount::default();
+        let mut sines = Vec::new();
+        let mut cosines = Vec::new();
+        while let Some(id) = stack.pop() {
+            if seen[id.0] || (hoisted && self.is_constant(id)) {
+                continue;
+            }
+            seen[id.0] = true;
+            count.add(&self.own_cost(id));
+            match self.op(id) {
+                Op::Call(Function::Sin, a) => sines.push(*a),
+                Op::Call(Function::Cos, a) => cosines.push(*a),
+                _ => {}
+            }
+            stack.extend(self.children(id));
+        }
+        // sin and cos of one argument come from one `sin_cos` call.
+        count.calls -= sines.iter().filter(|a| cosines.contains(a)).count() as u64;
+        count
+    }
+
+    /// The cost of one operation, without its children.
+    pub fn own_cost(&self, id: OpId) -> OperationCount {
+        let mut count = OperationCount::default();
+        match self.op(id) {
+            Op::Number(_) | Op::Symbol(_) => {}
+            Op::Sum(terms) => count.adds = terms.len() as u64 - 1 + u64::from(terms[0].1),
+            Op::Product(factors) => count.muls = factors.len() as u64 - 1,
+            Op::Scale(..) => count.muls = 1,
+            Op::Divide(..) => count.divs = 1,
+            Op::Power(_, 2) => count.muls = 1,
+            Op::Power(_, 3) => count.muls = 2,
+            Op::Power(..) | Op::Call(..) | Op::Atan2(..) => count.calls = 1,
+        }
+        count
+    }
+}
+
+/// The atom power (atom, ±1) that occurs in the most monomials, if in two or more.
+fn most_shared<'f>(monomials: impl Iterator<Item = &'f Factors>) -> Option<(Id, i32)> {
+    let mut counts: BTreeMap<(Id, i32), usize> = BTreeMap::new();
+    for factors in monomials {
+        for &(atom, e) in factors {
+            *counts.entry((atom, e.signum())).or_insert(0) += 1;
+        }
+    }
+    let best = counts.iter().filter(|(_, n)| **n >= 2).max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)));
+    best.map(|(key, _)| *key)
+}
+
+fn contains(factors: &Factors, key: (Id, i32)) -> bool {
+    factors.iter().any(|&(a, e)| a == key.0 && e.signum() == key.1)
+}
+
+/// `factors / atom^key.1`.
+fn divide(factors: &Factors, key: (Id, i32)) -> Factors {
+    factors
+        .iter()
+        .filter_map(|&(a, e)| {
+            if a == key.0 {
+                let rest = e - key.1;
+                (rest != 0).then_some((a, rest))
+            } else {
+                Some((a, e))
+            }
+        })
+        .collect()
+}
+
+/// The size of an expression written out as a tree, every shared sub-expression counted at
+/// each of its uses: the "naively expanded" form the statistics compare against.
+pub fn expanded_count(arena: &Arena, outputs: &[Id]) -> OperationCount {
+    let mut memo: HashMap<Id, OperationCount> = HashMap::new();
+    let mut total = OperationCount::default();
+    for &id in outputs {
+        total.add(&tree_count(arena, id, &mut memo));
+    }
+    total
+}
+
+fn tree_count(arena: &Arena, id: Id, memo: &mut HashMap<Id, OperationCount>) -> OperationCount {
+    if let Some(c) = memo.get(&id) {
+        return *c;
+    }
+    let mut count = OperationCount::default();
+    match arena.node(id) {
+        Node::Number(_) | Node::Symbol(_) => {}
+        Node::Sum { constant, terms } => {
+            count.adds = terms.len() as u64 - 1 + u64::from(constant.value() != 0.0);
+            for (t, c) in terms.iter() {
+                if c.value().abs() != 1.0 {
+                    count.muls += 1;
+                }
+                count.add(&tree_count(arena, *t, memo));
+            }
+        }
+        Node::Product(factors) => {
+            let mut positive = 0u64;
+            for (a, e) in factors.iter() {
+                let atom = tree_count(arena, *a, memo);
+                for _ in 0..e.unsigned_abs() {
+                    count.add(&atom);
+                }
+                positive += u64::from(e.unsigned_abs());
+                if *e < 0 {
+                    count.divs += 1;
+                    positive -= u64::from(e.unsigned_abs());
+                    count.muls += u64::from(e.unsigned_abs()) - 1;
+                }
+            }
+            count.muls += positive.saturating_sub(1);
+        }
+        Node::Call(_, u) => {
+            count.calls = 1;
+            count.add(&tree_count(arena, *u, memo));
+        }
+        Node::Atan2(y, x) => {
+            count.calls = 1;
+            count.add(&tree_count(arena, *y, memo));
+            count.add(&tree_count(arena, *x, memo));
+        }
+    }
+    memo.insert(id, count);
+    count
+}

@@ -1,0 +1,75 @@
+//! `gangway-codegen`: regenerate `generated/`, check it, or print the generator's statistics.
+//!
+//! ```text
+//! cargo run -p gangway-codegen -- stats      # operation counts per generated function
+//! cargo run -p gangway-codegen -- generate   # write generated/ (what `cargo build` does)
+//! cargo run -p gangway-codegen -- check      # fail when generated/ is stale
+//! ```
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+fn main() -> ExitCode {
+    let command = std::env::args().nth(1).unwrap_or_else(|| "stats".to_owned());
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let root = root.canonicalize().unwrap_or(root);
+    let started = Instant::now();
+    let modules = match gangway_codegen::generate_all(&root, &root.join("models")) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let elapsed = started.elapsed();
+    let files = gangway_codegen::generated_files(&modules);
+    match command.as_str() {
+        "stats" => {
+            println!("Generated {} modules in {:.3} s.\n", modules.len(), elapsed.as_secs_f64());
+            println!("| module | function | adds | muls | divs | calls | total | expanded | ratio |");
+            println!("|---|---|---:|---:|---:|---:|---:|---:|---:|");
+            for m in &modules {
+                for f in &m.statistics {
+                    let (e, x) = (f.emitted, f.expanded);
+                    println!(
+                        "| {} | {} | {} | {} | {} | {} | {} | {} | {:.1}× |",
+                        m.module,
+                        f.name,
+                        e.adds,
+                        e.muls,
+                        e.divs,
+                        e.calls,
+                        e.total(),
+                        x.total(),
+                        x.total() as f64 / e.total().max(1) as f64
+                    );
+                }
+                let p = m.per_parameter_set;
+                println!("| {} | *per parameter set* | {} | {} | {} | {} | {} | | |", m.module, p.adds, p.muls, p.divs, p.calls, p.total());
+            }
+            ExitCode::SUCCESS
+        }
+        "generate" => match gangway_codegen::write_if_changed(&root.join("generated"), &files) {
+            Ok(changed) => {
+                println!("{} file(s) changed: {}", changed.len(), changed.join(", "));
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        },
+        "check" => match gangway_codegen::check_fresh(&root.join("generated"), &files) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        },
+        other => {
+            eprintln!("error: unknown command `{other}`: use stats, generate or check");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,251 @@
+//! The model file schema (TOML) and its validation.
+//!
+//! A model file is the single source of truth of a mechanism: its coordinates, parameters,
+//! per-evaluation inputs, named definitions and bodies. Expressions are strings in Rust
+//! expression syntax, parsed by [`crate::parse`].
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::ops::Range;
+use std::path::Path;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::error::{Location, ModelError};
+
+/// A whole model file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelFile {
+    /// Module name of the generated code (snake case).
+    pub name: String,
+    /// One paragraph on what the mechanism is; becomes the generated module's documentation.
+    pub description: String,
+    /// Gravity vector in the base frame (m/s²): three expressions.
+    pub gravity: [Spanned<String>; 3],
+    /// When true, the base frame moves in the world: six local base coordinates (translation
+    /// along and rotation about the base axes at the current instant) are added and evaluated at
+    /// zero, and a fixed-base variant without them is emitted beside the moving-base module.
+    #[serde(default)]
+    pub moving_base: bool,
+    pub coordinates: Vec<CoordinateSpec>,
+    #[serde(default)]
+    pub parameters: Vec<ParameterSpec>,
+    #[serde(default)]
+    pub inputs: Vec<InputSpec>,
+    #[serde(default)]
+    pub definitions: BTreeMap<String, Spanned<String>>,
+    pub bodies: Vec<BodySpec>,
+}
+
+/// Whether a coordinate is driven by an actuator or prescribed by the operation; both are
+/// Lagrangian coordinates and both have a generalized force in the output.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum CoordinateKind {
+    Actuated,
+    Prescribed,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoordinateSpec {
+    pub name: Spanned<String>,
+    pub kind: CoordinateKind,
+    /// Unit of the coordinate (`rad` or `m`).
+    pub unit: String,
+    pub description: String,
+}
+
+/// A parameter's default value: a scalar or a vector of three.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum ParameterValue {
+    Scalar(f64),
+    Vector([f64; 3]),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterSpec {
+    pub name: Spanned<String>,
+    pub value: Spanned<ParameterValue>,
+    pub unit: String,
+    pub description: String,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputSpec {
+    pub name: Spanned<String>,
+    pub unit: String,
+    pub description: String,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    pub name: Spanned<String>,
+    /// Mass (kg); required.
+    pub mass: Option<Spanned<String>>,
+    /// Centre of mass in the base frame (m).
+    pub position: [Spanned<String>; 3],
+    /// Orientation relative to the base frame, a product of elementary rotations such as
+    /// `rz(gamma) * ry(-alpha)`; the identity when absent.
+    pub rotation: Option<Spanned<String>>,
+    /// Central inertia of a full body, diagonal in its own frame (kg·m²).
+    pub inertia_diagonal: Option<[Spanned<String>; 3]>,
+    /// Transverse central inertia of a slender body about its axis (kg·m²); needs `axis`.
+    pub slender_inertia: Option<Spanned<String>>,
+    /// Unit axis direction of a slender body in the base frame.
+    pub axis: Option<[Spanned<String>; 3]>,
+}
+
+/// How a body's rotational kinetic energy is formed.
+#[derive(Debug)]
+pub enum Inertia<'a> {
+    Point,
+    Full(&'a [Spanned<String>; 3]),
+    Slender { transverse: &'a Spanned<String>, axis: &'a [Spanned<String>; 3] },
+}
+
+impl BodySpec {
+    pub fn inertia(&self, model: &LoadedModel) -> Result<Inertia<'_>, ModelError> {
+        match (&self.inertia_diagonal, &self.slender_inertia, &self.axis) {
+            (None, None, None) => Ok(Inertia::Point),
+            (Some(diagonal), None, None) => Ok(Inertia::Full(diagonal)),
+            (None, Some(transverse), Some(axis)) => Ok(Inertia::Slender { transverse, axis }),
+            (None, Some(transverse), None) => Err(model.error_at(
+                transverse.span(),
+                format!("body `{}`", self.name.get_ref()),
+                "a slender body needs `axis`, its unit direction in the base frame",
+            )),
+            (None, None, Some(axis)) => Err(model.error_at(
+                axis[0].span(),
+                format!("body `{}`", self.name.get_ref()),
+                "`axis` belongs to a slender body: give `slender_inertia` too",
+            )),
+            (Some(diagonal), _, _) => Err(model.error_at(
+                diagonal[0].span(),
+                format!("body `{}`", self.name.get_ref()),
+                "a body is either full (`inertia_diagonal`) or slender (`slender_inertia`), not both",
+            )),
+        }
+    }
+}
+
+/// A model file with its source text, for error locations.
+pub struct LoadedModel {
+    pub path: String,
+    pub source: String,
+    pub file: ModelFile,
+}
+
+impl LoadedModel {
+    /// Reads and checks a model file: schema, unique names, masses present, finite values.
+    pub fn load(path: &Path) -> Result<LoadedModel, ModelError> {
+        let display = path.display().to_string();
+        let source = std::fs::read_to_string(path).map_err(|e| ModelError::io(&display, &e))?;
+        LoadedModel::from_source(&display, source)
+    }
+
+    /// Like [`LoadedModel::load`] for a file already in memory; `path` names it in errors.
+    pub fn from_source(path: &str, source: String) -> Result<LoadedModel, ModelError> {
+        let file: ModelFile = toml::from_str(&source).map_err(|e| {
+            let location = e.span().map(|span| Location::from_offset(&source, span.start));
+            ModelError::schema(path, location, e.message())
+        })?;
+        let model = LoadedModel { path: path.to_owned(), source, file };
+        model.validate()?;
+        Ok(model)
+    }
+
+    pub fn error_at(&self, span: Range<usize>, context: String, message: impl Into<String>) -> ModelError {
+        ModelError {
+            file: self.path.clone(),
+            location: Some(Location::from_offset(&self.source, span.start)),
+            context,
+            expression: None,
+            message: message.into(),
+        }
+    }
+
+    fn validate(&self) -> Result<(), ModelError> {
+        let file = &self.file;
+        let is_identifier = |s: &str| {
+            let mut chars = s.chars();
+            chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+        };
+        if !is_identifier(&file.name) || file.name.chars().any(|c| c.is_ascii_uppercase()) {
+            return Err(ModelError::schema(&self.path, None, format!("model name `{}` is not a snake-case identifier", file.name)));
+        }
+        let mut seen: BTreeMap<String, &'static str> = BTreeMap::new();
+        let mut declare = |n: &String, span: Range<usize>, what: &'static str| -> Result<(), ModelError> {
+            if !is_identifier(n) {
+                return Err(self.error_at(span, format!("{what} `{n}`"), "not an identifier"));
+            }
+            if let Some(previous) = seen.insert(n.clone(), what) {
+                return Err(self.error_at(
+                    span,
+                    format!("{what} `{n}`"),
+                    format!("duplicate name: `{n}` is already declared as a {previous}"),
+                ));
+            }
+            Ok(())
+        };
+        if file.coordinates.is_empty() {
+            return Err(ModelError::schema(&self.path, None, "a model needs at least one coordinate"));
+        }
+        for c in &file.coordinates {
+            declare(c.name.get_ref(), c.name.span(), "coordinate")?;
+        }
+        for p in &file.parameters {
+            declare(p.name.get_ref(), p.name.span(), "parameter")?;
+            let values: Vec<f64> = match p.value.get_ref() {
+                ParameterValue::Scalar(x) => vec![*x],
+                ParameterValue::Vector(v) => v.to_vec(),
+            };
+            if let Some(bad) = values.iter().find(|x| !x.is_finite()) {
+                return Err(self.error_at(
+                    p.value.span(),
+                    format!("parameter `{}`", p.name.get_ref()),
+                    format!("non-finite value {bad}"),
+                ));
+            }
+        }
+        for i in &file.inputs {
+            declare(i.name.get_ref(), i.name.span(), "input")?;
+        }
+        let coordinate_names: BTreeSet<&str> = file.coordinates.iter().map(|c| c.name.get_ref().as_str()).collect();
+        for name in file.definitions.keys() {
+            let derived = name.strip_suffix("_dd").or_else(|| name.strip_suffix("_d"));
+            if derived.is_some_and(|base| coordinate_names.contains(base)) {
+                return Err(ModelError::schema(
+                    &self.path,
+                    None,
+                    format!("definition `{name}` would shadow the rate of a coordinate"),
+                ));
+            }
+            declare(name, file.definitions[name].span(), "definition")?;
+        }
+        if file.bodies.is_empty() {
+            return Err(ModelError::schema(&self.path, None, "a model needs at least one body"));
+        }
+        let mut body_names = BTreeSet::new();
+        for b in &file.bodies {
+            if !body_names.insert(b.name.get_ref().clone()) {
+                return Err(self.error_at(b.name.span(), format!("body `{}`", b.name.get_ref()), "duplicate body name"));
+            }
+            if b.mass.is_none() {
+                return Err(self.error_at(
+                    b.name.span(),
+                    format!("body `{}`", b.name.get_ref()),
+                    "the body has no mass: give `mass`",
+                ));
+            }
+            b.inertia(self)?;
+        }
+        Ok(())
+    }
+}
