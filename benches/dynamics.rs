@@ -3,7 +3,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use gangway::generated::{gangway, gangway_fixed_base};
+use ::gangway::generated::{gangway, gangway_fixed_base};
 use nalgebra::SVector;
 
 fn moving_base(c: &mut Criterion) {

@@ -195,6 +195,22 @@ impl<'a> Graph<'a> {
         let result = match self.arena.node(id).clone() {
             Node::Number(n) => self.intern(Op::Number(n)),
             Node::Symbol(s) => self.intern(Op::Symbol(s)),
+            Node::Call(function @ (Function::Sin | Function::Cos), u) if self.shifted_angle(u).is_some() => {
+                // sin(x + c) = sin x·cos c + cos x·sin c, cos(x + c) = cos x·cos c − sin x·sin c:
+                // sin c and cos c are computed once per parameter set, sin x and cos x are shared.
+                let (x, c) = self.shifted_angle(u).expect("checked by the guard");
+                let x = self.convert(x);
+                let c = self.polynomial(c);
+                let (sin_x, cos_x) = (self.intern(Op::Call(Function::Sin, x)), self.intern(Op::Call(Function::Cos, x)));
+                let (sin_c, cos_c) = (self.intern(Op::Call(Function::Sin, c)), self.intern(Op::Call(Function::Cos, c)));
+                let (a, b) = match function {
+                    Function::Sin => ((sin_x, cos_c), (cos_x, sin_c)),
+                    _ => ((cos_x, cos_c), (sin_x, sin_c)),
+                };
+                let first = self.product(vec![a.0, a.1]);
+                let second = self.product(vec![b.0, b.1]);
+                self.sum(vec![(first, false), (second, function == Function::Cos)])
+            }
             Node::Call(function, u) => {
                 let u = self.convert(u);
                 self.intern(Op::Call(function, u))
@@ -219,6 +235,23 @@ impl<'a> Graph<'a> {
         };
         self.converted.insert(id, result);
         result
+    }
+
+    /// An angle `x + c` with `x` a single state atom and `c` a nonzero polynomial in the
+    /// parameters: the state atom and the monomials of `c`.
+    fn shifted_angle(&self, angle: Id) -> Option<(Id, Vec<(f64, Factors)>)> {
+        let Node::Sum { constant, terms } = self.arena.node(angle) else { return None };
+        let (state, parameters): (Vec<_>, Vec<_>) = terms.iter().partition(|(t, _)| self.is_state(*t));
+        match state.as_slice() {
+            [(x, coefficient)] if coefficient.value() == 1.0 && !matches!(self.arena.node(*x), Node::Product(_)) => {
+                let mut c: Vec<(f64, Factors)> = parameters.iter().map(|(t, k)| (k.value(), self.factors(*t))).collect();
+                if constant.value() != 0.0 {
+                    c.push((constant.value(), Vec::new()));
+                }
+                (!c.is_empty()).then_some((*x, c))
+            }
+            _ => None,
+        }
     }
 
     fn factors(&self, monomial: Id) -> Factors {
@@ -263,7 +296,19 @@ impl<'a> Graph<'a> {
         self.nest(groups)
     }
 
+    /// A polynomial in configuration atoms, written as `k·P` with `P`'s first coefficient 1, so
+    /// coefficients that differ by a constant factor (as Christoffel terms often do) share `P`.
     fn configuration_polynomial(&mut self, monomials: Vec<(f64, Factors)>) -> OpId {
+        let leading = monomials[0].0;
+        if leading != 1.0 && monomials.len() > 1 {
+            let normalised = monomials.into_iter().map(|(c, f)| (c / leading, f)).collect();
+            let body = self.configuration_polynomial_unscaled(normalised);
+            return self.scaled(leading, body);
+        }
+        self.configuration_polynomial_unscaled(monomials)
+    }
+
+    fn configuration_polynomial_unscaled(&mut self, monomials: Vec<(f64, Factors)>) -> OpId {
         let mut groups: BTreeMap<Factors, Vec<(f64, Factors)>> = BTreeMap::new();
         for (c, factors) in monomials {
             let (state, parameters): (Factors, Factors) = factors.into_iter().partition(|(a, _)| self.is_state(*a));
@@ -349,31 +394,19 @@ impl<'a> Graph<'a> {
         }
     }
 
-    /// `coefficient · Π atom^e`, with negative powers gathered into one division.
+    /// `coefficient · Π atom^e`; a negative power multiplies by a shared reciprocal.
     fn monomial(&mut self, factors: &Factors, coefficient: OpId) -> OpId {
-        let mut numerator = vec![coefficient];
-        let mut denominator = Vec::new();
-        for &(atom, e) in factors {
-            let power = self.atom_power(atom, e.abs());
-            if e > 0 {
-                numerator.push(power);
-            } else {
-                denominator.push(power);
-            }
-        }
+        let mut product = vec![coefficient];
         // A subtracted coefficient stays a subtraction at the top.
         let negative = matches!(self.op(coefficient), Op::Sum(t) if t.len() == 1 && t[0].1);
         if negative {
             let Op::Sum(t) = self.op(coefficient).clone() else { unreachable!("checked above") };
-            numerator[0] = t[0].0;
+            product[0] = t[0].0;
         }
-        let numerator = self.product(numerator);
-        let value = if denominator.is_empty() {
-            numerator
-        } else {
-            let denominator = self.product(denominator);
-            self.intern(Op::Divide(numerator, denominator))
-        };
+        for &(atom, e) in factors {
+            product.push(self.atom_power(atom, e));
+        }
+        let value = self.product(product);
         if negative {
             self.sum(vec![(value, true)])
         } else {
@@ -381,19 +414,15 @@ impl<'a> Graph<'a> {
         }
     }
 
+    /// `atom^exponent`; negative powers are powers of the one reciprocal `1/atom`.
     fn atom_power(&mut self, atom: Id, exponent: i32) -> OpId {
-        let base = self.convert(atom);
-        match exponent {
+        let mut base = self.convert(atom);
+        if exponent < 0 {
+            let one = self.number(1.0);
+            base = self.intern(Op::Divide(one, base));
+        }
+        match exponent.abs() {
             1 => base,
-            -1 => {
-                let one = self.number(1.0);
-                self.intern(Op::Divide(one, base))
-            }
-            e if e < 0 => {
-                let power = self.intern(Op::Power(base, -e));
-                let one = self.number(1.0);
-                self.intern(Op::Divide(one, power))
-            }
             e => self.intern(Op::Power(base, e)),
         }
     }
