@@ -9,7 +9,6 @@ use std::path::Path;
 fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let models = root.join("models");
-    let generated = root.join("generated");
     println!("cargo:rerun-if-changed=models");
     println!("cargo:rerun-if-changed=generated");
     println!("cargo:rerun-if-changed=build.rs");
@@ -20,18 +19,10 @@ fn main() {
         return;
     }
     println!("cargo:rerun-if-changed=codegen/src");
-    let modules = match gangway_codegen::generate_all(root, &models) {
-        Ok(modules) => modules,
-        Err(error) => {
-            // One error, naming the file, place and expression; nothing in generated/ changes.
-            eprintln!("error: {error}");
-            println!("cargo:warning={}", error.to_string().lines().next().unwrap_or_default());
-            std::process::exit(1);
-        }
-    };
-    let files = gangway_codegen::generated_files(&modules);
-    if let Err(error) = gangway_codegen::write_if_changed(&generated, &files) {
+    if let Err(error) = gangway_codegen::regenerate(root) {
+        // One error naming the file, the place and the expression; nothing in generated/ changed.
         eprintln!("error: {error}");
+        println!("cargo:warning={}", error.to_string().lines().next().unwrap_or_default());
         std::process::exit(1);
     }
 }

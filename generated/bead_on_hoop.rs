@@ -69,8 +69,6 @@ pub struct DerivedParameters<S> {
     pub k2: S,
     /// `0.5*m*r^2`
     pub k3: S,
-    /// `-0.5*m*r^2`
-    pub k4: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
@@ -83,7 +81,6 @@ impl<S: RealField + Copy> DerivedParameters<S> {
             k1: d.g * d.m * d.r,
             k2: nalgebra::convert::<f64, S>(2.0) * t0,
             k3: nalgebra::convert::<f64, S>(0.5) * t0,
-            k4: nalgebra::convert::<f64, S>(-0.5) * t0,
         }
     }
 }
@@ -170,7 +167,8 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let phi_d = qd[1];
     let cos_theta = theta.cos();
     d.k3 * (theta_d * theta_d)
-        + (d.k3 + d.k4 * (cos_theta * cos_theta)) * (phi_d * phi_d)
+        + nalgebra::convert::<f64, S>(0.5)
+            * ((d.k0 - d.k0 * (cos_theta * cos_theta)) * (phi_d * phi_d))
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]

@@ -83,8 +83,6 @@ pub struct DerivedParameters<S> {
     pub k5: S,
     /// `0.5*m2*l2^2`
     pub k6: S,
-    /// `g*l1*(-m1 - m2)`
-    pub k7: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
@@ -100,7 +98,6 @@ impl<S: RealField + Copy> DerivedParameters<S> {
             k4: d.g * d.m2 * d.l2,
             k5: nalgebra::convert::<f64, S>(0.5) * (d.l1 * d.l1 * t0),
             k6: nalgebra::convert::<f64, S>(0.5) * (d.m2 * (d.l2 * d.l2)),
-            k7: d.g * d.l1 * (-d.m1 - d.m2),
         }
     }
 }
@@ -216,5 +213,5 @@ pub fn potential_energy<S: RealField + Copy>(
     let theta2 = q[1];
     let cos_theta1 = theta1.cos();
     let cos_theta2 = theta2.cos();
-    d.k7 * cos_theta1 - d.k4 * cos_theta2
+    -(d.k3 * cos_theta1) - d.k4 * cos_theta2
 }

@@ -199,524 +199,386 @@ pub struct DerivedParameters<S> {
     pub k12: S,
     /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k13: S,
-    /// `l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k14: S,
     /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k15: S,
+    pub k14: S,
     /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k16: S,
-    /// `l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k17: S,
+    pub k15: S,
     /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k18: S,
+    pub k16: S,
     /// `-2*l_b1*l_b2`
-    pub k19: S,
+    pub k17: S,
     /// `sin(sigma)`
-    pub k20: S,
+    pub k18: S,
     /// `cos(sigma)`
-    pub k21: S,
+    pub k19: S,
     /// `sin((sigma + psi_c))`
-    pub k22: S,
+    pub k20: S,
     /// `cos((sigma + psi_c))`
-    pub k23: S,
+    pub k21: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k24: S,
+    pub k22: S,
     /// `m_main*l_m1`
-    pub k25: S,
+    pub k23: S,
     /// `l_b2*m_cyl_rod`
-    pub k26: S,
-    /// `l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k27: S,
-    /// `l_b1*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k28: S,
+    pub k24: S,
     /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k29: S,
+    pub k25: S,
     /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k30: S,
+    pub k26: S,
     /// `h_b*m_tele`
-    pub k31: S,
-    /// `2*m_tele*l_m2`
-    pub k32: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)*(-h_b - l_b1*sin(psi_c))`
-    pub k33: S,
-    /// `h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k34: S,
-    /// `(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k35: S,
-    /// `h_b*l_b2*m_cyl_rod`
-    pub k36: S,
-    /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k37: S,
-    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k38: S,
-    /// `l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k39: S,
-    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k40: S,
-    /// `l_b1*l_b1*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k41: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k42: S,
-    /// `l_b1*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + 2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k43: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k44: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k45: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k46: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k47: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k48: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k49: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k50: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k51: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k52: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k53: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k54: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k55: S,
-    /// `l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k56: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k57: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k58: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k59: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k60: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k61: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k62: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k63: S,
-    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k64: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k65: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k66: S,
-    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k67: S,
-    /// `l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k68: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k69: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k70: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k71: S,
-    /// `h_b*l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k72: S,
-    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k73: S,
-    /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k74: S,
-    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k75: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k76: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k77: S,
-    /// `h_b*l_b1*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k78: S,
-    /// `(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k79: S,
-    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k80: S,
-    /// `m_slew*z_slew`
-    pub k81: S,
-    /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k82: S,
-    /// `h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod)`
-    pub k83: S,
-    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k84: S,
-    /// `m_slew*z_slew^2`
-    pub k85: S,
-    /// `l_b1^2*m_cyl_barrel`
-    pub k86: S,
-    /// `2*h_b*m_tele`
-    pub k87: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k88: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k89: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k90: S,
-    /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k91: S,
-    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k92: S,
-    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k93: S,
-    /// `l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel)`
-    pub k94: S,
-    /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k95: S,
-    /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k96: S,
-    /// `2*h_b*l_b2*m_cyl_rod`
-    pub k97: S,
-    /// `h_b^2`
-    pub k98: S,
-    /// `2*h_b`
-    pub k99: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
-    pub k100: S,
-    /// `(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k101: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k102: S,
-    /// `4*m_tele*l_m2`
-    pub k103: S,
-    /// `-2*m_tele`
-    pub k104: S,
-    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k105: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k106: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k107: S,
-    /// `2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k108: S,
-    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k109: S,
-    /// `-2*l_b2^2*m_cyl_rod`
-    pub k110: S,
-    /// `l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k111: S,
-    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k112: S,
-    /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k113: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k114: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k115: S,
-    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k116: S,
-    /// `2*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k117: S,
-    /// `2*m_tele`
-    pub k118: S,
-    /// `l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k119: S,
-    /// `2*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k120: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k121: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k122: S,
-    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k123: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k124: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k125: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
-    pub k126: S,
-    /// `-2*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)*sin(psi_c)`
-    pub k127: S,
-    /// `2*(-I_slew[2] + I_main[0] + I_tele[0] + I_pp[0] - I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2])`
-    pub k128: S,
-    /// `4*(-I_main[0] - I_tele[0] - I_pp[0])`
-    pub k129: S,
-    /// `2*(I_main[0] + I_tele[0] + I_pp[0])`
-    pub k130: S,
-    /// `2*(-I_main[0] - I_tele[0] - I_pp[0])`
-    pub k131: S,
-    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k132: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k133: S,
-    /// `-4*m_tele*l_m2`
-    pub k134: S,
-    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k135: S,
-    /// `2*l_b2^2*m_cyl_rod`
-    pub k136: S,
-    /// `2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k137: S,
-    /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k138: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k139: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k140: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
-    pub k141: S,
-    /// `2*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)*sin(psi_c)`
-    pub k142: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k143: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k144: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k145: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k146: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k147: S,
-    /// `-2*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k148: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k149: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k150: S,
-    /// `-3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k151: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k152: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k153: S,
-    /// `3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k154: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k155: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k156: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k157: S,
-    /// `3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k158: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k159: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k160: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k161: S,
-    /// `-3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k162: S,
-    /// `(-I_main[1] - I_tele[1] - I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k163: S,
-    /// `2*(-I_main[1] - I_tele[1] - I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k164: S,
-    /// `(I_main[1] + I_tele[1] + I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k165: S,
-    /// `2*(I_main[1] + I_tele[1] + I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k166: S,
-    /// `(-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod)`
-    pub k167: S,
-    /// `2*(m_main*l_m1 - m_tele*l_m2)`
-    pub k168: S,
-    /// `2*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k169: S,
-    /// `2*l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k170: S,
-    /// `2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k171: S,
-    /// `2*l_b2*m_cyl_rod`
-    pub k172: S,
-    /// `-2*l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k173: S,
-    /// `2*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k174: S,
-    /// `-2*l_b2*m_cyl_rod`
-    pub k175: S,
-    /// `2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k176: S,
-    /// `2*l_b1*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k177: S,
-    /// `2*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k178: S,
-    /// `2*l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k179: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k180: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k181: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k182: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k183: S,
-    /// `2*l_b1*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k184: S,
-    /// `2*l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k185: S,
-    /// `2*l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k186: S,
-    /// `2*l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k187: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k188: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k189: S,
-    /// `-2*h_b`
-    pub k190: S,
-    /// `2*m_main*l_m1^2`
-    pub k191: S,
-    /// `2*m_tele*l_m2^2`
-    pub k192: S,
-    /// `2*l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k193: S,
-    /// `2*l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k194: S,
-    /// `-2*h_b*m_tele`
-    pub k195: S,
-    /// `2*(l_b1^2*m_cyl_barrel*cos(psi_c)^2 - I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2])`
-    pub k196: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k197: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k198: S,
-    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k199: S,
-    /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k200: S,
-    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k201: S,
-    /// `2*(-l_b1^2*m_cyl_barrel*cos(psi_c)^2 + I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2])`
-    pub k202: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k203: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k204: S,
-    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k205: S,
-    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k206: S,
-    /// `2*(-I_main[0] - I_tele[0] - I_pp[0] + m_main*l_m1^2 + I_main[2] + m_tele*l_m2^2 + I_tele[2] + I_pp[2])`
-    pub k207: S,
+    pub k27: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
-    pub k208: S,
-    /// `2*l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
-    pub k209: S,
+    pub k28: S,
+    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
+    pub k29: S,
+    /// `h_b*l_b2*m_cyl_rod`
+    pub k30: S,
+    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k31: S,
+    /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k32: S,
     /// `l_b1*l_b1*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k210: S,
-    /// `2*l_b1*l_b1*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k211: S,
-    /// `l_b1*cos(psi_c)*(2*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -4*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k212: S,
+    pub k33: S,
     /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k213: S,
-    /// `2*(m_main*l_m1^2 + m_tele*l_m2^2 - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k214: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k215: S,
-    /// `2*l_b1*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k216: S,
-    /// `2*l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k217: S,
-    /// `2*l_b1*l_b2*(l_b1*(h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k218: S,
-    /// `2*(-m_main*l_m1^2 - m_tele*l_m2^2 + I_main[0] + I_tele[0] + I_pp[0] - I_main[2] - I_tele[2] - I_pp[2])`
-    pub k219: S,
+    pub k34: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k35: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k36: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k37: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k38: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k39: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k40: S,
+    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k41: S,
+    /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k42: S,
+    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k43: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k44: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k45: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k46: S,
+    /// `l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k47: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k48: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k49: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k50: S,
+    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k51: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k52: S,
+    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k53: S,
+    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k54: S,
+    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k55: S,
+    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k56: S,
+    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k57: S,
+    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k58: S,
+    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k59: S,
+    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k60: S,
+    /// `h_b*l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k61: S,
+    /// `(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k62: S,
+    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k63: S,
+    /// `m_slew*z_slew`
+    pub k64: S,
+    /// `l_b1*m_cyl_barrel*sin(psi_c)`
+    pub k65: S,
+    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k66: S,
+    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k67: S,
+    /// `m_slew*z_slew^2`
+    pub k68: S,
+    /// `l_b1^2*m_cyl_barrel`
+    pub k69: S,
+    /// `2*m_tele*l_m2`
+    pub k70: S,
+    /// `2*h_b*m_tele`
+    pub k71: S,
+    /// `(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k72: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k73: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k74: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k75: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k76: S,
+    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k77: S,
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k78: S,
+    /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k79: S,
+    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
+    pub k80: S,
+    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k81: S,
+    /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k82: S,
+    /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k83: S,
+    /// `2*h_b*l_b2*m_cyl_rod`
+    pub k84: S,
+    /// `h_b^2`
+    pub k85: S,
+    /// `2*h_b`
+    pub k86: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
+    pub k87: S,
+    /// `(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k88: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k89: S,
+    /// `-2*h_b`
+    pub k90: S,
+    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k91: S,
+    /// `l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k92: S,
+    /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k93: S,
+    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k94: S,
+    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k95: S,
+    /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
+    pub k96: S,
+    /// `l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k97: S,
+    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k98: S,
+    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k99: S,
+    /// `l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
+    pub k100: S,
+    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)*sin(psi_c)`
+    pub k101: S,
+    /// `0.5*(I_main[0] + I_tele[0] + I_pp[0] - I_slew[2] - I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2])`
+    pub k102: S,
+    /// `(I_main[0] + I_tele[0] + I_pp[0])`
+    pub k103: S,
+    /// `2*(I_main[0] + I_tele[0] + I_pp[0])`
+    pub k104: S,
+    /// `(-I_main[0] - I_tele[0] - I_pp[0])`
+    pub k105: S,
+    /// `0.5*(-I_main[1] - I_tele[1] - I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    pub k106: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k107: S,
+    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k108: S,
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k109: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k110: S,
+    /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k111: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k112: S,
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k113: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k114: S,
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k115: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k116: S,
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k117: S,
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k118: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k119: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k120: S,
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k121: S,
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k122: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k123: S,
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k124: S,
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k125: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k126: S,
+    /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k127: S,
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k128: S,
+    /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k129: S,
+    /// `(I_main[1] + I_tele[1] + I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    pub k130: S,
+    /// `(-I_main[1] - I_tele[1] - I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k131: S,
+    /// `2*(-I_main[1] - I_tele[1] - I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k132: S,
+    /// `(-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod)`
+    pub k133: S,
+    /// `-2*m_tele`
+    pub k134: S,
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k135: S,
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k136: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k137: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k138: S,
+    /// `2*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k139: S,
+    /// `2*m_tele`
+    pub k140: S,
+    /// `2*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k141: S,
+    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k142: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k143: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k144: S,
+    /// `0.5*I_main[1]`
+    pub k145: S,
+    /// `0.5*I_tele[1]`
+    pub k146: S,
+    /// `0.5*I_pp[1]`
+    pub k147: S,
+    /// `0.5*I_main[0]`
+    pub k148: S,
+    /// `0.5*I_main[2]`
+    pub k149: S,
+    /// `0.5*I_tele[0]`
+    pub k150: S,
+    /// `0.5*I_tele[2]`
+    pub k151: S,
+    /// `0.5*I_pp[0]`
+    pub k152: S,
+    /// `0.5*I_pp[2]`
+    pub k153: S,
+    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k154: S,
+    /// `l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k155: S,
+    /// `0.5*I_slew[0]`
+    pub k156: S,
+    /// `0.5*I_slew[1]`
+    pub k157: S,
+    /// `0.5*I_slew[2]`
+    pub k158: S,
+    /// `(I_main[0] + I_tele[0] + I_pp[0] - m_main*l_m1^2 - I_main[2] - m_tele*l_m2^2 - I_tele[2] - I_pp[2])`
+    pub k159: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)*(-h_b - l_b1*sin(psi_c))`
+    pub k160: S,
+    /// `h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub k161: S,
+    /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k162: S,
+    /// `l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k163: S,
+    /// `l_b1*l_b1*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k164: S,
+    /// `l_b1*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + 2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k165: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k166: S,
+    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k167: S,
+    /// `l_b1*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k168: S,
+    /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k169: S,
+    /// `l_b1*l_b2*(l_b1*(h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k170: S,
+    /// `(m_main*l_m1^2 + m_tele*l_m2^2 - I_main[0] - I_tele[0] - I_pp[0] + I_main[2] + I_tele[2] + I_pp[2])`
+    pub k171: S,
+    /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k172: S,
+    /// `l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k173: S,
     /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k220: S,
+    pub k174: S,
     /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k221: S,
+    pub k175: S,
+    /// `-2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
+    pub k176: S,
     /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k222: S,
+    pub k177: S,
     /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k223: S,
+    pub k178: S,
     /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k224: S,
+    pub k179: S,
     /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k225: S,
+    pub k180: S,
+    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k181: S,
     /// `2*l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k226: S,
-    /// `2*(-I_main[2] - I_tele[2] - I_pp[2] - I_main[1] - I_tele[1] - I_pp[1])`
-    pub k227: S,
-    /// `(I_main[0] + I_main[1] + I_main[2] + I_tele[0] + I_tele[1] + I_tele[2] + I_pp[0] + I_pp[1] + I_pp[2])`
-    pub k228: S,
-    /// `2*(I_main[0] + I_main[1] + I_main[2] + I_tele[0] + I_tele[1] + I_tele[2] + I_pp[0] + I_pp[1] + I_pp[2])`
-    pub k229: S,
-    /// `2*(I_slew[1] - I_main[2] - I_tele[2] - I_pp[2])`
-    pub k230: S,
-    /// `2*(I_main[1] + I_main[2] + I_tele[1] + I_tele[2] + I_pp[1] + I_pp[2])`
-    pub k231: S,
+    pub k182: S,
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k183: S,
     /// `(-I_main[0] - I_main[1] - I_main[2] - I_tele[0] - I_tele[1] - I_tele[2] - I_pp[0] - I_pp[1] - I_pp[2])`
-    pub k232: S,
+    pub k184: S,
+    /// `(I_main[1] + I_main[2] + I_tele[1] + I_tele[2] + I_pp[1] + I_pp[2])`
+    pub k185: S,
+    /// `(I_main[0] + I_main[1] + I_main[2] + I_tele[0] + I_tele[1] + I_tele[2] + I_pp[0] + I_pp[1] + I_pp[2])`
+    pub k186: S,
     /// `2*(-I_slew[1] + I_main[2] + I_tele[2] + I_pp[2])`
-    pub k233: S,
+    pub k187: S,
     /// `2*(-I_main[1] - I_main[2] - I_tele[1] - I_tele[2] - I_pp[1] - I_pp[2])`
-    pub k234: S,
+    pub k188: S,
     /// `(I_main[2] + I_tele[2] + I_pp[2] + I_main[1] + I_tele[1] + I_pp[1] - I_main[0] - I_tele[0] - I_pp[0])`
-    pub k235: S,
+    pub k189: S,
     /// `2*(I_main[2] + I_tele[2] + I_pp[2] + I_main[1] + I_tele[1] + I_pp[1] - I_main[0] - I_tele[0] - I_pp[0])`
-    pub k236: S,
-    /// `(-I_main[2] - I_tele[2] - I_pp[2] - I_main[1] - I_tele[1] - I_pp[1] + I_main[0] + I_tele[0] + I_pp[0])`
-    pub k237: S,
-    /// `2*l_b1*m_cyl_barrel*cos(psi_c)*(-h_b - l_b1*sin(psi_c))`
-    pub k238: S,
-    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k239: S,
-    /// `2*(I_main[0] + I_tele[0] + I_pp[0] - m_main*l_m1^2 - I_main[2] - m_tele*l_m2^2 - I_tele[2] - I_pp[2])`
-    pub k240: S,
-    /// `-2*h_b*l_b2*m_cyl_rod`
-    pub k241: S,
-    /// `2*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k242: S,
-    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k243: S,
-    /// `2*l_b1*l_b1*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k244: S,
-    /// `l_b1*cos(psi_c)*(2*h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + 4*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k245: S,
-    /// `2*(-m_main*l_m1^2 - m_tele*l_m2^2 + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k246: S,
-    /// `2*l_b1*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k247: S,
-    /// `2*l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(1 - cos(psi_c)^2) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k248: S,
-    /// `0.5*h_b^2`
-    pub k249: S,
-    /// `0.5*(I_slew[2] + I_main[0] + I_tele[0] + I_pp[0] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k250: S,
+    pub k190: S,
+    /// `0.5*(-I_main[1] - I_tele[1] - I_pp[1] - I_slew[1] + I_slew[0] + I_main[2] + I_tele[2] + I_pp[2] + I_main[0] + I_tele[0] + I_pp[0] + I_slew[2])`
+    pub k191: S,
+    /// `(-m_main*l_m1^2 - m_tele*l_m2^2 + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k192: S,
+    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k193: S,
+    /// `l_b1*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k194: S,
+    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(1 - cos(psi_c)^2) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k195: S,
+    /// `2*(I_slew[1] - I_main[2] - I_tele[2] - I_pp[2])`
+    pub k196: S,
+    /// `2*(I_main[1] + I_main[2] + I_tele[1] + I_tele[2] + I_pp[1] + I_pp[2])`
+    pub k197: S,
+    /// `2*(-I_main[0] - I_tele[0] - I_pp[0])`
+    pub k198: S,
+    /// `0.5*(-I_main[0] - I_main[1] - I_main[2] - I_tele[0] - I_tele[1] - I_tele[2] - I_pp[0] - I_pp[1] - I_pp[2])`
+    pub k199: S,
     /// `0.5*m_tele`
-    pub k251: S,
-    /// `0.5*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k252: S,
-    /// `0.5*l_b2^2*m_cyl_rod`
-    pub k253: S,
-    /// `0.5*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k254: S,
-    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k255: S,
-    /// `0.5*(m_main*l_m1^2 + I_main[1] + m_tele*l_m2^2 + I_tele[1] + I_pp[1] + l_b2^2*m_cyl_rod)`
-    pub k256: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k257: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k258: S,
+    pub k200: S,
     /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k259: S,
-    /// `h_b*(0.5*h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k260: S,
-    /// `0.5*(m_slew*z_slew^2 + I_slew[1] + m_main*l_m1^2 + I_main[1] + m_tele*l_m2^2 + I_tele[1] + I_pp[1] + l_b1^2*m_cyl_barrel + l_b2^2*m_cyl_rod)`
-    pub k261: S,
-    /// `-0.5*m_tele`
-    pub k262: S,
-    /// `0.5*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k263: S,
-    /// `0.5*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k264: S,
-    /// `-0.5*l_b2^2*m_cyl_rod`
-    pub k265: S,
-    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k266: S,
-    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k267: S,
-    /// `0.5*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k268: S,
-    /// `0.5*(l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2) + m_slew*z_slew^2 + I_slew[0] + m_main*l_m1^2 + I_main[2] + m_tele*l_m2^2 + I_tele[2] + I_pp[2] + l_b2^2*m_cyl_rod)`
-    pub k269: S,
-    /// `0.5*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k270: S,
-    /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k271: S,
-    /// `(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k272: S,
+    pub k201: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    pub k202: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k203: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
@@ -725,477 +587,346 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let t0 = d.l_b1 * d.l_b1;
         let (sin_t1, cos_t1) = d.psi_c.sin_cos();
         let t2 = cos_t1 * cos_t1;
-        let t3 = t0 * d.m_cyl_barrel * t2;
-        let t4 = d.m_tele * d.l_m2;
-        let t5 = d.m_main * (d.l_m1 * d.l_m1);
-        let t6 = d.m_tele * (d.l_m2 * d.l_m2);
-        let t7 = t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
-            - d.I_pp[0] + d.I_pp[2];
-        let t8 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t9 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t10 = -t8 - d.I_cyl_barrel - t9 - d.I_cyl_rod;
-        let t11 = d.l_b1 * d.l_b2 * cos_t1 * t10;
-        let t12 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t13 = d.m_cyl_rod * d.d_cyl_rod;
-        let t14 = t12 + t13;
-        let t15 = d.l_b1 * d.l_b2 * cos_t1 * t14;
-        let t16 = d.l_b2 * d.l_b2;
-        let t17 = t16 * d.m_cyl_rod;
-        let t18 = t8 + d.I_cyl_barrel + t9 + d.I_cyl_rod;
-        let t19 = d.l_b2 * d.l_b2 * t18;
-        let t20 = t16 * d.m_cyl_rod * d.d_cyl_rod;
-        let t21 = d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t18;
-        let t22 = t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
-        let (sin_t23, cos_t23) = d.sigma.sin_cos();
-        let t24 = d.sigma + d.psi_c;
-        let (sin_t25, cos_t25) = t24.sin_cos();
-        let t26 = d.l_b1 * d.m_cyl_barrel * cos_t1;
-        let t27 = d.m_main * d.l_m1;
-        let t28 = -t27 + t4;
-        let t29 = d.l_b2 * d.m_cyl_rod;
-        let t30 = -t12 + t13;
-        let t31 = t12 - t13;
-        let t32 = t27 - t4;
-        let t33 = d.h_b * d.m_tele;
-        let t34 = d.l_b1 * sin_t1;
-        let t35 = -t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
-            + d.I_pp[0] - d.I_pp[2];
-        let t36 = d.h_b * d.l_b2 * d.m_cyl_rod;
-        let t37 = d.l_b2 * d.l_b2 * t10;
-        let t38 = d.h_b * t30;
-        let t39 = -t12 - t13;
-        let t40 = t38 + d.l_b1 * sin_t1 * t39;
-        let t41 = d.l_b1 * d.l_b2 * cos_t1 * t18;
-        let t42 = d.h_b * t31;
-        let t43 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1;
-        let t44 = d.l_b1 * d.l_b2 * cos_t1 * t39;
-        let t45 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t18;
-        let t46 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t10;
-        let t47 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t18;
-        let t48 = t0 * t16 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t49 = d.l_b1 * d.l_b1 * t10 + t37;
-        let t50 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t18;
-        let t51 = d.l_b1 * d.l_b1 * t18 + t19;
-        let t52 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10;
-        let t53 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t10;
-        let t54 = t42 + d.l_b1 * sin_t1 * t31;
-        let t55 = t38 + d.l_b1 * sin_t1 * t30;
-        let t56 = d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod);
-        let t57 = d.l_b1 * d.m_cyl_barrel * sin_t1;
-        let t58 = d.m_slew * (d.z_slew * d.z_slew);
-        let t59 = d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t10;
-        let t60 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel;
-        let t61 = d.h_b * sin_t1;
-        let t62 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t63 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t18;
-        let t64 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t65 = d.l_b1 * t64 * d.m_cyl_rod * d.d_cyl_rod;
-        let t66 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t67 = t66 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
-        let t68 = t0 * t16 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1;
-        let t69 = t66 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1 * sin_t1;
-        let t70 = -d.I_main[0] - d.I_tele[0] - d.I_pp[0];
-        let t71 = t66 * t64 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t72 = t66 * t64 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t73 = t38 - t43;
-        let t74 = nalgebra::convert::<f64, S>(1.0) - t2;
+        let t3 = d.m_tele * d.l_m2;
+        let t4 = d.m_main * (d.l_m1 * d.l_m1);
+        let t5 = d.m_tele * (d.l_m2 * d.l_m2);
+        let t6 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let t7 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
+        let t8 = -t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod;
+        let t9 = d.m_cyl_barrel * d.d_cyl_barrel;
+        let t10 = d.m_cyl_rod * d.d_cyl_rod;
+        let t11 = t9 + t10;
+        let t12 = d.l_b2 * d.l_b2;
+        let t13 = t6 + d.I_cyl_barrel + t7 + d.I_cyl_rod;
+        let t14 = d.l_b2 * d.l_b2 * t13;
+        let t15 = t12 * d.m_cyl_rod * d.d_cyl_rod;
+        let t16 = t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
+        let (sin_t17, cos_t17) = d.sigma.sin_cos();
+        let t18 = d.sigma + d.psi_c;
+        let (sin_t19, cos_t19) = t18.sin_cos();
+        let t20 = d.m_main * d.l_m1;
+        let t21 = t9 - t10;
+        let t22 = -t9 + t10;
+        let t23 = d.l_b1 * sin_t1;
+        let t24 = d.h_b * t21;
+        let t25 = d.h_b * t22;
+        let t26 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1;
+        let t27 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t8;
+        let t28 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t13;
+        let t29 = t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t30 = d.l_b2 * d.l_b2 * t8;
+        let t31 = d.l_b1 * d.l_b1 * t8 + t30;
+        let t32 = d.l_b1 * d.l_b1 * t13 + t14;
+        let t33 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t8;
+        let t34 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t8;
+        let t35 = t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t36 = t24 + d.l_b1 * sin_t1 * t21;
+        let t37 = -t9 - t10;
+        let t38 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel;
+        let t39 = d.h_b * sin_t1;
+        let t40 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t41 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t42 = d.l_b1 * t41 * d.m_cyl_rod * d.d_cyl_rod;
+        let t43 = d.l_b1 * d.l_b1 * d.l_b1;
+        let t44 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t8;
+        let t45 = t43 * t41 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t46 = t43 * t41 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t47 = t24 + t26;
+        let t48 = t25 - t26;
+        let t49 = t25 + d.l_b1 * sin_t1 * t37;
+        let t50 = nalgebra::convert::<f64, S>(1.0) - t2;
         DerivedParameters {
             parameters: *parameters,
             k0: t0,
-            k1: t3,
-            k2: t4,
-            k3: nalgebra::convert::<f64, S>(-2.0) * t4,
-            k4: t5,
-            k5: t6,
-            k6: t7,
-            k7: t11,
-            k8: nalgebra::convert::<f64, S>(2.0) * t11,
-            k9: t15,
-            k10: nalgebra::convert::<f64, S>(2.0) * t15,
-            k11: t16,
-            k12: t17,
-            k13: t19,
-            k14: t20,
-            k15: nalgebra::convert::<f64, S>(-2.0) * t20,
-            k16: t21,
-            k17: t22,
-            k18: nalgebra::convert::<f64, S>(-2.0) * t22,
-            k19: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
-            k20: sin_t23,
-            k21: cos_t23,
-            k22: sin_t25,
-            k23: cos_t25,
-            k24: t26,
-            k25: t27,
-            k26: t29,
-            k27: d.l_b2 * t30,
-            k28: d.l_b1 * cos_t1 * t31,
-            k29: d.l_b2 * t31,
-            k30: d.l_b1 * cos_t1 * t30,
-            k31: t33,
-            k32: nalgebra::convert::<f64, S>(2.0) * t4,
-            k33: d.l_b1 * d.m_cyl_barrel * cos_t1 * (-d.h_b - t34),
-            k34: d.h_b * t28,
-            k35: t35,
-            k36: t36,
-            k37: d.l_b1 * d.l_b2 * sin_t1 * t18,
-            k38: t37,
-            k39: d.l_b2 * t40,
-            k40: nalgebra::convert::<f64, S>(2.0) * t20,
-            k41: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t10,
-            k42: t41,
-            k43: d.l_b1 * cos_t1 * (t42 + nalgebra::convert::<f64, S>(2.0) * t43),
-            k44: t44,
-            k45: t45,
-            k46: nalgebra::convert::<f64, S>(2.0) * t45,
-            k47: t46,
-            k48: nalgebra::convert::<f64, S>(2.0) * t46,
-            k49: t47,
-            k50: nalgebra::convert::<f64, S>(2.0) * t47,
-            k51: t48,
-            k52: nalgebra::convert::<f64, S>(-2.0) * t48,
-            k53: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t49,
-            k54: t50,
-            k55: nalgebra::convert::<f64, S>(2.0) * t50,
-            k56: d.l_b1 * d.l_b1 * t18,
-            k57: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t51,
-            k58: t52,
-            k59: nalgebra::convert::<f64, S>(2.0) * t52,
-            k60: t53,
-            k61: nalgebra::convert::<f64, S>(2.0) * t53,
-            k62: t0 * t16 * d.m_cyl_rod * d.d_cyl_rod * cos_t1,
-            k63: nalgebra::convert::<f64, S>(2.0)
-                * (t0 * t16 * d.m_cyl_rod * d.d_cyl_rod * cos_t1),
-            k64: d.l_b1 * d.l_b2 * d.l_b2 * t30,
-            k65: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t31,
-            k66: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t31,
-            k67: d.h_b * t32,
-            k68: d.l_b1 * sin_t1 * t31,
-            k69: d.l_b1 * d.l_b2 * d.l_b2 * t54,
-            k70: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t30,
-            k71: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t30,
-            k72: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t30,
-            k73: d.l_b1 * d.l_b2 * sin_t1 * t10,
-            k74: d.l_b2 * (t42 + d.l_b1 * sin_t1 * t14),
-            k75: d.l_b1 * sin_t1 * t30,
-            k76: d.l_b1 * d.l_b2 * d.l_b2 * t55,
-            k77: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t31,
-            k78: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t31,
-            k79: d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod,
-            k80: t56,
-            k81: d.m_slew * d.z_slew,
-            k82: t57,
-            k83: d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod),
-            k84: d.h_b * (t56 + nalgebra::convert::<f64, S>(2.0) * t57),
-            k85: t58,
-            k86: t0 * d.m_cyl_barrel,
-            k87: nalgebra::convert::<f64, S>(2.0) * t33,
-            k88: nalgebra::convert::<f64, S>(2.0) * t41,
-            k89: nalgebra::convert::<f64, S>(2.0) * t44,
-            k90: t59,
-            k91: nalgebra::convert::<f64, S>(2.0) * t22,
-            k92: nalgebra::convert::<f64, S>(2.0) * (d.h_b * t32),
-            k93: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t10),
-            k94: d.l_b1 * (d.h_b * sin_t1 * t30 - t60),
-            k95: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * (d.h_b * sin_t1 * t30 - t60) - t20),
-            k96: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b2 * (t42 + d.l_b1 * sin_t1 * t14)),
-            k97: nalgebra::convert::<f64, S>(2.0) * t36,
-            k98: d.h_b * d.h_b,
-            k99: nalgebra::convert::<f64, S>(2.0) * d.h_b,
-            k100: d.l_b1 * d.l_b1 * d.m_cyl_barrel
+            k1: t0 * d.m_cyl_barrel * t2,
+            k2: t3,
+            k3: nalgebra::convert::<f64, S>(-2.0) * t3,
+            k4: t4,
+            k5: t5,
+            k6: t4 - d.I_main[0] + d.I_main[2] + t5 - d.I_tele[0] + d.I_tele[2]
+                - d.I_pp[0] + d.I_pp[2],
+            k7: d.l_b1 * d.l_b2 * cos_t1 * t8,
+            k8: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t8),
+            k9: d.l_b1 * d.l_b2 * cos_t1 * t11,
+            k10: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t11),
+            k11: t12,
+            k12: t12 * d.m_cyl_rod,
+            k13: t14,
+            k14: nalgebra::convert::<f64, S>(-2.0) * t15,
+            k15: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t13,
+            k16: nalgebra::convert::<f64, S>(-2.0) * t16,
+            k17: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
+            k18: sin_t17,
+            k19: cos_t17,
+            k20: sin_t19,
+            k21: cos_t19,
+            k22: d.l_b1 * d.m_cyl_barrel * cos_t1,
+            k23: t20,
+            k24: d.l_b2 * d.m_cyl_rod,
+            k25: d.l_b2 * t21,
+            k26: d.l_b1 * cos_t1 * t22,
+            k27: d.h_b * d.m_tele,
+            k28: d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + t23),
+            k29: d.h_b * (t20 - t3),
+            k30: d.h_b * d.l_b2 * d.m_cyl_rod,
+            k31: d.l_b1 * d.l_b2 * sin_t1 * t8,
+            k32: d.l_b2 * (t24 + d.l_b1 * sin_t1 * t11),
+            k33: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t13,
+            k34: d.l_b1 * cos_t1 * (t25 + nalgebra::convert::<f64, S>(-2.0) * t26),
+            k35: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13,
+            k36: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13),
+            k37: t27,
+            k38: nalgebra::convert::<f64, S>(2.0) * t27,
+            k39: t28,
+            k40: nalgebra::convert::<f64, S>(2.0) * t28,
+            k41: t29,
+            k42: nalgebra::convert::<f64, S>(-2.0) * t29,
+            k43: t30,
+            k44: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t31,
+            k45: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t13,
+            k46: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t13),
+            k47: d.l_b1 * d.l_b1 * t13,
+            k48: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t32,
+            k49: t33,
+            k50: nalgebra::convert::<f64, S>(2.0) * t33,
+            k51: t34,
+            k52: nalgebra::convert::<f64, S>(2.0) * t34,
+            k53: t35,
+            k54: nalgebra::convert::<f64, S>(2.0) * t35,
+            k55: d.l_b1 * d.l_b2 * d.l_b2 * t21,
+            k56: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t22,
+            k57: d.l_b1 * d.l_b2 * d.l_b2 * t22,
+            k58: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t21,
+            k59: d.l_b1 * d.l_b2 * d.l_b2 * t36,
+            k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t22,
+            k61: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t22,
+            k62: d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod,
+            k63: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k64: d.m_slew * d.z_slew,
+            k65: d.l_b1 * d.m_cyl_barrel * sin_t1,
+            k66: d.l_b1 * sin_t1 * t22,
+            k67: d.h_b
+                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (d.l_b1 * d.m_cyl_barrel * sin_t1)),
+            k68: d.m_slew * (d.z_slew * d.z_slew),
+            k69: t0 * d.m_cyl_barrel,
+            k70: nalgebra::convert::<f64, S>(2.0) * t3,
+            k71: nalgebra::convert::<f64, S>(2.0) * (d.h_b * d.m_tele),
+            k72: -t4 + d.I_main[0] - d.I_main[2] - t5 + d.I_tele[0] - d.I_tele[2]
+                + d.I_pp[0] - d.I_pp[2],
+            k73: d.l_b1 * d.l_b2 * cos_t1 * t13,
+            k74: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t13),
+            k75: d.l_b1 * d.l_b2 * cos_t1 * t37,
+            k76: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t37),
+            k77: nalgebra::convert::<f64, S>(2.0) * t15,
+            k78: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t8,
+            k79: nalgebra::convert::<f64, S>(2.0) * t16,
+            k80: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t20 - t3)),
+            k81: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t8),
+            k82: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * (d.h_b * sin_t1 * t22 - t38) - t15),
+            k83: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b2 * (t24 + d.l_b1 * sin_t1 * t11)),
+            k84: nalgebra::convert::<f64, S>(2.0) * (d.h_b * d.l_b2 * d.m_cyl_rod),
+            k85: d.h_b * d.h_b,
+            k86: nalgebra::convert::<f64, S>(2.0) * d.h_b,
+            k87: d.l_b1 * d.l_b1 * d.m_cyl_barrel
                 * (-t2 + nalgebra::convert::<f64, S>(1.0)),
-            k101: d.l_b1 * d.l_b1
-                * (cos_t1 * cos_t1 * t10 + t8 + d.I_cyl_barrel + t9 + d.I_cyl_rod) + t19,
-            k102: nalgebra::convert::<f64, S>(2.0)
+            k88: d.l_b1 * d.l_b1
+                * (cos_t1 * cos_t1 * t8 + t6 + d.I_cyl_barrel + t7 + d.I_cyl_rod) + t14,
+            k89: nalgebra::convert::<f64, S>(2.0)
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (d.l_b1 * (t2 - nalgebra::convert::<f64, S>(1.0)) - t61) + t62)
-                    - t20),
-            k103: nalgebra::convert::<f64, S>(4.0) * t4,
-            k104: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
-            k105: nalgebra::convert::<f64, S>(2.0) * t35,
-            k106: nalgebra::convert::<f64, S>(4.0) * t63,
-            k107: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t39),
-            k108: nalgebra::convert::<f64, S>(2.0) * t37,
-            k109: nalgebra::convert::<f64, S>(4.0) * t20,
-            k110: nalgebra::convert::<f64, S>(-2.0) * t17,
-            k111: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t10,
-            k112: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t10),
-            k113: t65,
-            k114: nalgebra::convert::<f64, S>(2.0) * t65,
-            k115: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t10),
-            k116: t67,
-            k117: nalgebra::convert::<f64, S>(2.0) * t67,
-            k118: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
-            k119: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t18,
-            k120: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t18),
-            k121: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t10,
-            k122: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t10),
-            k123: nalgebra::convert::<f64, S>(-2.0) * t65,
-            k124: nalgebra::convert::<f64, S>(2.0) * t48,
-            k125: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t18),
-            k126: nalgebra::convert::<f64, S>(2.0) * t68,
-            k127: nalgebra::convert::<f64, S>(-2.0) * t69,
-            k128: nalgebra::convert::<f64, S>(2.0)
-                * (-d.I_slew[2] + d.I_main[0] + d.I_tele[0] + d.I_pp[0] - d.I_slew[0]
+                        * (d.l_b1 * (t2 - nalgebra::convert::<f64, S>(1.0)) - t39) + t40)
+                    - t15),
+            k90: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
+            k91: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t11,
+            k92: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t13,
+            k93: t42,
+            k94: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t13,
+            k95: t43 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
+            k96: nalgebra::convert::<f64, S>(0.5)
+                * (d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
+                    - d.I_pp[2] + d.I_main[1] + d.I_tele[1] + d.I_pp[1]),
+            k97: t44,
+            k98: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t13,
+            k99: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t8,
+            k100: t0 * t12 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1,
+            k101: t43 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1 * sin_t1,
+            k102: nalgebra::convert::<f64, S>(0.5)
+                * (d.I_main[0] + d.I_tele[0] + d.I_pp[0] - d.I_slew[2] - d.I_slew[0]
                     + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1] - d.I_tele[2]
                     + d.I_pp[1] - d.I_pp[2]),
-            k129: nalgebra::convert::<f64, S>(4.0) * t70,
-            k130: nalgebra::convert::<f64, S>(2.0)
+            k103: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            k104: nalgebra::convert::<f64, S>(2.0)
                 * (d.I_main[0] + d.I_tele[0] + d.I_pp[0]),
-            k131: nalgebra::convert::<f64, S>(2.0) * t70,
-            k132: d.l_b1 * d.l_b2 * d.l_b2 * t31,
-            k133: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t30,
-            k134: nalgebra::convert::<f64, S>(-4.0) * t4,
-            k135: nalgebra::convert::<f64, S>(2.0) * t7,
-            k136: nalgebra::convert::<f64, S>(2.0) * t17,
-            k137: nalgebra::convert::<f64, S>(2.0) * t19,
-            k138: nalgebra::convert::<f64, S>(-4.0) * t20,
-            k139: nalgebra::convert::<f64, S>(2.0) * t63,
-            k140: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t10),
-            k141: nalgebra::convert::<f64, S>(-2.0) * t68,
-            k142: nalgebra::convert::<f64, S>(2.0) * t69,
-            k143: nalgebra::convert::<f64, S>(4.0) * t53,
-            k144: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t14,
-            k145: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t14),
-            k146: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t18,
-            k147: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t18),
-            k148: nalgebra::convert::<f64, S>(-2.0) * t67,
-            k149: nalgebra::convert::<f64, S>(6.0)
+            k105: -d.I_main[0] - d.I_tele[0] - d.I_pp[0],
+            k106: nalgebra::convert::<f64, S>(0.5)
+                * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] - d.I_main[0] + d.I_main[2]
+                    - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2]),
+            k107: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t8,
+            k108: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t13,
+            k109: nalgebra::convert::<f64, S>(0.4) * t27,
+            k110: nalgebra::convert::<f64, S>(0.2) * t28,
+            k111: nalgebra::convert::<f64, S>(-0.2) * t29,
+            k112: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t10),
-            k150: nalgebra::convert::<f64, S>(5.0) * t50,
-            k151: nalgebra::convert::<f64, S>(-3.0) * t71,
-            k152: nalgebra::convert::<f64, S>(6.0)
+                    * cos_t1 * t8),
+            k113: nalgebra::convert::<f64, S>(-0.6) * t45,
+            k114: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t18),
-            k153: nalgebra::convert::<f64, S>(5.0) * t52,
-            k154: nalgebra::convert::<f64, S>(3.0) * t71,
-            k155: nalgebra::convert::<f64, S>(6.0)
+                    * cos_t1 * t13),
+            k115: nalgebra::convert::<f64, S>(0.6) * t45,
+            k116: nalgebra::convert::<f64, S>(0.2) * t34,
+            k117: nalgebra::convert::<f64, S>(0.2) * t35,
+            k118: nalgebra::convert::<f64, S>(0.4) * t33,
+            k119: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t32),
+            k120: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t10),
-            k156: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t51),
-            k157: nalgebra::convert::<f64, S>(5.0) * t46,
-            k158: nalgebra::convert::<f64, S>(3.0) * t72,
-            k159: nalgebra::convert::<f64, S>(6.0)
+                    * sin_t1 * t8),
+            k121: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t32),
+            k122: nalgebra::convert::<f64, S>(0.6) * t46,
+            k123: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t18),
-            k160: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t49),
-            k161: nalgebra::convert::<f64, S>(5.0) * t45,
-            k162: nalgebra::convert::<f64, S>(-3.0) * t72,
-            k163: -d.I_main[1] - d.I_tele[1] - d.I_pp[1] + d.I_main[0] - d.I_main[2]
+                    * sin_t1 * t13),
+            k124: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t31),
+            k125: nalgebra::convert::<f64, S>(-0.6) * t46,
+            k126: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t8),
+            k127: nalgebra::convert::<f64, S>(0.2) * t44,
+            k128: nalgebra::convert::<f64, S>(0.2) * t29,
+            k129: nalgebra::convert::<f64, S>(0.2) * t42,
+            k130: d.I_main[1] + d.I_tele[1] + d.I_pp[1] - d.I_main[0] + d.I_main[2]
+                - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2],
+            k131: -d.I_main[1] - d.I_tele[1] - d.I_pp[1] + d.I_main[0] - d.I_main[2]
                 + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2],
-            k164: nalgebra::convert::<f64, S>(2.0)
+            k132: nalgebra::convert::<f64, S>(2.0)
                 * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] + d.I_main[0] - d.I_main[2]
                     + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2]),
-            k165: d.I_main[1] + d.I_tele[1] + d.I_pp[1] - d.I_main[0] + d.I_main[2]
-                - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2],
+            k133: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
+            k134: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
+            k135: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t21),
+            k136: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t22),
+            k137: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t22),
+            k138: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t21),
+            k139: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t22),
+            k140: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
+            k141: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t21),
+            k142: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t22,
+            k143: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t22),
+            k144: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t21),
+            k145: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
+            k146: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
+            k147: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
+            k148: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
+            k149: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
+            k150: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
+            k151: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
+            k152: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
+            k153: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
+            k154: d.l_b1 * d.l_b2 * d.l_b2 * t47,
+            k155: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t48,
+            k156: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
+            k157: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
+            k158: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
+            k159: d.I_main[0] + d.I_tele[0] + d.I_pp[0] - t4 - d.I_main[2] - t5
+                - d.I_tele[2] - d.I_pp[2],
+            k160: d.l_b1 * d.m_cyl_barrel * cos_t1 * (-d.h_b - t23),
+            k161: d.h_b * (-t20 + t3),
+            k162: d.l_b1 * d.l_b2 * sin_t1 * t13,
+            k163: d.l_b2 * t49,
+            k164: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t8,
+            k165: d.l_b1 * cos_t1 * (t24 + nalgebra::convert::<f64, S>(2.0) * t26),
             k166: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_main[1] + d.I_tele[1] + d.I_pp[1] - d.I_main[0] + d.I_main[2]
-                    - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2]),
-            k167: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
-            k168: nalgebra::convert::<f64, S>(2.0) * t32,
-            k169: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t31),
-            k170: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t30),
-            k171: nalgebra::convert::<f64, S>(2.0) * (d.l_b2 * t31),
-            k172: nalgebra::convert::<f64, S>(2.0) * t29,
-            k173: nalgebra::convert::<f64, S>(-2.0) * t26,
-            k174: nalgebra::convert::<f64, S>(2.0) * t28,
-            k175: nalgebra::convert::<f64, S>(-2.0) * t29,
-            k176: nalgebra::convert::<f64, S>(2.0) * (d.l_b2 * t30),
-            k177: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * cos_t1 * t31),
-            k178: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t30),
-            k179: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t31),
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t13),
+            k167: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t37,
+            k168: d.l_b1 * d.l_b2 * t31,
+            k169: d.l_b1 * d.l_b2 * d.l_b2 * t49,
+            k170: d.l_b1 * d.l_b2 * (d.l_b1 * (d.h_b * sin_t1 * t21 + t38) + t15),
+            k171: t4 + t5 - d.I_main[0] - d.I_tele[0] - d.I_pp[0] + d.I_main[2]
+                + d.I_tele[2] + d.I_pp[2],
+            k172: d.l_b1 * d.l_b2 * d.l_b2 * t48,
+            k173: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t47,
+            k174: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t36),
+            k175: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                    * (t25 + d.l_b1 * sin_t1 * t22)),
+            k176: nalgebra::convert::<f64, S>(-2.0)
+                * (t0 * t12 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1),
+            k177: nalgebra::convert::<f64, S>(3.0)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t22),
+            k178: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t22),
+            k179: nalgebra::convert::<f64, S>(3.0)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t21),
             k180: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t30),
-            k181: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t31),
-            k182: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t31),
-            k183: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t30),
-            k184: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t31),
-            k185: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t30),
-            k186: nalgebra::convert::<f64, S>(2.0) * t26,
-            k187: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * cos_t1 * t30),
-            k188: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t31),
-            k189: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t30),
-            k190: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
-            k191: nalgebra::convert::<f64, S>(2.0) * t5,
-            k192: nalgebra::convert::<f64, S>(2.0) * t6,
-            k193: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * (t42 + t43)),
-            k194: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t73),
-            k195: nalgebra::convert::<f64, S>(-2.0) * t33,
-            k196: nalgebra::convert::<f64, S>(2.0)
-                * (t3 - d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2]
-                    + d.I_tele[1] - d.I_tele[2] + d.I_pp[1] - d.I_pp[2]),
-            k197: nalgebra::convert::<f64, S>(4.0) * t11,
-            k198: nalgebra::convert::<f64, S>(4.0) * t15,
-            k199: nalgebra::convert::<f64, S>(2.0) * t21,
-            k200: nalgebra::convert::<f64, S>(-4.0) * t22,
-            k201: nalgebra::convert::<f64, S>(2.0) * t3,
-            k202: nalgebra::convert::<f64, S>(2.0)
-                * (-t3 + d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2]
-                    - d.I_tele[1] + d.I_tele[2] - d.I_pp[1] + d.I_pp[2]),
-            k203: nalgebra::convert::<f64, S>(4.0) * t41,
-            k204: nalgebra::convert::<f64, S>(4.0) * t44,
-            k205: nalgebra::convert::<f64, S>(2.0) * t59,
-            k206: nalgebra::convert::<f64, S>(4.0) * t22,
-            k207: nalgebra::convert::<f64, S>(2.0)
-                * (-d.I_main[0] - d.I_tele[0] - d.I_pp[0] + t5 + d.I_main[2] + t6
-                    + d.I_tele[2] + d.I_pp[2]),
-            k208: d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + t34),
-            k209: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + t34)),
-            k210: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t18,
-            k211: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t18),
-            k212: d.l_b1 * cos_t1
-                * (nalgebra::convert::<f64, S>(2.0) * t38
-                    + nalgebra::convert::<f64, S>(-4.0) * t43),
-            k213: d.l_b1 * cos_t1 * (t38 + nalgebra::convert::<f64, S>(-2.0) * t43),
-            k214: nalgebra::convert::<f64, S>(2.0)
-                * (t5 + t6 - d.I_main[0] + d.I_main[2] - d.I_tele[0] + d.I_tele[2]
-                    - d.I_pp[0] + d.I_pp[2]),
-            k215: nalgebra::convert::<f64, S>(4.0) * t47,
-            k216: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * t49),
-            k217: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t40),
-            k218: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b2 * (d.l_b1 * (d.h_b * sin_t1 * t31 + t60) + t20)),
-            k219: nalgebra::convert::<f64, S>(2.0)
-                * (-t5 - t6 + d.I_main[0] + d.I_tele[0] + d.I_pp[0] - d.I_main[2]
-                    - d.I_tele[2] - d.I_pp[2]),
-            k220: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t54),
-            k221: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t55),
-            k222: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t30),
-            k223: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t30),
-            k224: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t31),
-            k225: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t31),
-            k226: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t73),
-            k227: nalgebra::convert::<f64, S>(2.0)
-                * (-d.I_main[2] - d.I_tele[2] - d.I_pp[2] - d.I_main[1] - d.I_tele[1]
-                    - d.I_pp[1]),
-            k228: d.I_main[0] + d.I_main[1] + d.I_main[2] + d.I_tele[0] + d.I_tele[1]
-                + d.I_tele[2] + d.I_pp[0] + d.I_pp[1] + d.I_pp[2],
-            k229: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_main[0] + d.I_main[1] + d.I_main[2] + d.I_tele[0] + d.I_tele[1]
-                    + d.I_tele[2] + d.I_pp[0] + d.I_pp[1] + d.I_pp[2]),
-            k230: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_slew[1] - d.I_main[2] - d.I_tele[2] - d.I_pp[2]),
-            k231: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_main[1] + d.I_main[2] + d.I_tele[1] + d.I_tele[2] + d.I_pp[1]
-                    + d.I_pp[2]),
-            k232: -d.I_main[0] - d.I_main[1] - d.I_main[2] - d.I_tele[0] - d.I_tele[1]
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t21),
+            k181: nalgebra::convert::<f64, S>(2.0) * t44,
+            k182: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t48),
+            k183: nalgebra::convert::<f64, S>(2.0) * t42,
+            k184: -d.I_main[0] - d.I_main[1] - d.I_main[2] - d.I_tele[0] - d.I_tele[1]
                 - d.I_tele[2] - d.I_pp[0] - d.I_pp[1] - d.I_pp[2],
-            k233: nalgebra::convert::<f64, S>(2.0)
+            k185: d.I_main[1] + d.I_main[2] + d.I_tele[1] + d.I_tele[2] + d.I_pp[1]
+                + d.I_pp[2],
+            k186: d.I_main[0] + d.I_main[1] + d.I_main[2] + d.I_tele[0] + d.I_tele[1]
+                + d.I_tele[2] + d.I_pp[0] + d.I_pp[1] + d.I_pp[2],
+            k187: nalgebra::convert::<f64, S>(2.0)
                 * (-d.I_slew[1] + d.I_main[2] + d.I_tele[2] + d.I_pp[2]),
-            k234: nalgebra::convert::<f64, S>(2.0)
+            k188: nalgebra::convert::<f64, S>(2.0)
                 * (-d.I_main[1] - d.I_main[2] - d.I_tele[1] - d.I_tele[2] - d.I_pp[1]
                     - d.I_pp[2]),
-            k235: d.I_main[2] + d.I_tele[2] + d.I_pp[2] + d.I_main[1] + d.I_tele[1]
+            k189: d.I_main[2] + d.I_tele[2] + d.I_pp[2] + d.I_main[1] + d.I_tele[1]
                 + d.I_pp[1] - d.I_main[0] - d.I_tele[0] - d.I_pp[0],
-            k236: nalgebra::convert::<f64, S>(2.0)
+            k190: nalgebra::convert::<f64, S>(2.0)
                 * (d.I_main[2] + d.I_tele[2] + d.I_pp[2] + d.I_main[1] + d.I_tele[1]
                     + d.I_pp[1] - d.I_main[0] - d.I_tele[0] - d.I_pp[0]),
-            k237: -d.I_main[2] - d.I_tele[2] - d.I_pp[2] - d.I_main[1] - d.I_tele[1]
-                - d.I_pp[1] + d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            k238: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.m_cyl_barrel * cos_t1 * (-d.h_b - t34)),
-            k239: nalgebra::convert::<f64, S>(2.0) * (d.h_b * t28),
-            k240: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_main[0] + d.I_tele[0] + d.I_pp[0] - t5 - d.I_main[2] - t6
-                    - d.I_tele[2] - d.I_pp[2]),
-            k241: nalgebra::convert::<f64, S>(-2.0) * t36,
-            k242: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t18),
-            k243: nalgebra::convert::<f64, S>(2.0) * (d.l_b2 * t40),
-            k244: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t10),
-            k245: d.l_b1 * cos_t1
-                * (nalgebra::convert::<f64, S>(2.0) * t42
-                    + nalgebra::convert::<f64, S>(4.0) * t43),
-            k246: nalgebra::convert::<f64, S>(2.0)
-                * (-t5 - t6 + d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2]
-                    + d.I_pp[0] - d.I_pp[2]),
-            k247: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b2
-                    * (d.l_b1 * d.l_b1
-                        * (cos_t1 * cos_t1 * t18 - t8 - d.I_cyl_barrel - t9
-                            - d.I_cyl_rod) + t37)),
-            k248: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b2
-                    * (d.l_b1
-                        * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t74 + t61) - t62)
-                        + t20)),
-            k249: nalgebra::convert::<f64, S>(0.5) * (d.h_b * d.h_b),
-            k250: nalgebra::convert::<f64, S>(0.5)
-                * (d.I_slew[2] + d.I_main[0] + d.I_tele[0] + d.I_pp[0] + t3),
-            k251: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k252: nalgebra::convert::<f64, S>(0.5) * t7,
-            k253: nalgebra::convert::<f64, S>(0.5) * t17,
-            k254: nalgebra::convert::<f64, S>(0.5) * t19,
-            k255: nalgebra::convert::<f64, S>(0.5) * t21,
-            k256: nalgebra::convert::<f64, S>(0.5)
-                * (t5 + d.I_main[1] + t6 + d.I_tele[1] + d.I_pp[1] + t17),
-            k257: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t49),
-            k258: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t51),
-            k259: nalgebra::convert::<f64, S>(0.5)
-                * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k260: d.h_b * (nalgebra::convert::<f64, S>(0.5) * t56 + t57),
-            k261: nalgebra::convert::<f64, S>(0.5)
-                * (t58 + d.I_slew[1] + t5 + d.I_main[1] + t6 + d.I_tele[1] + d.I_pp[1]
-                    + t0 * d.m_cyl_barrel + t17),
-            k262: nalgebra::convert::<f64, S>(-0.5) * d.m_tele,
-            k263: nalgebra::convert::<f64, S>(0.5)
-                * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t3),
-            k264: nalgebra::convert::<f64, S>(0.5) * t35,
-            k265: nalgebra::convert::<f64, S>(-0.5) * t17,
-            k266: nalgebra::convert::<f64, S>(0.5) * t37,
-            k267: nalgebra::convert::<f64, S>(0.5) * t59,
-            k268: nalgebra::convert::<f64, S>(0.5) * t51,
-            k269: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t74 + t58 + d.I_slew[0] + t5
-                    + d.I_main[2] + t6 + d.I_tele[2] + d.I_pp[2] + t17),
-            k270: nalgebra::convert::<f64, S>(0.5)
-                * (-d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1]
-                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t3),
-            k271: nalgebra::convert::<f64, S>(0.5)
+            k191: nalgebra::convert::<f64, S>(0.5)
+                * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] - d.I_slew[1] + d.I_slew[0]
+                    + d.I_main[2] + d.I_tele[2] + d.I_pp[2] + d.I_main[0] + d.I_tele[0]
+                    + d.I_pp[0] + d.I_slew[2]),
+            k192: -t4 - t5 + d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2]
+                + d.I_pp[0] - d.I_pp[2],
+            k193: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t8,
+            k194: d.l_b1 * d.l_b2
                 * (d.l_b1 * d.l_b1
-                    * (cos_t1 * cos_t1 * t10 + t8 + d.I_cyl_barrel + t9 + d.I_cyl_rod)
-                    + t19),
-            k272: d.l_b1
-                * (d.m_cyl_barrel * d.d_cyl_barrel
-                    * (d.l_b1 * (-nalgebra::convert::<f64, S>(1.0) + t2) - t61) + t62)
-                - t20,
+                    * (cos_t1 * cos_t1 * t13 - t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod)
+                    + t30),
+            k195: d.l_b1 * d.l_b2
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t50 + t39) - t40)
+                    + t15),
+            k196: nalgebra::convert::<f64, S>(2.0)
+                * (d.I_slew[1] - d.I_main[2] - d.I_tele[2] - d.I_pp[2]),
+            k197: nalgebra::convert::<f64, S>(2.0)
+                * (d.I_main[1] + d.I_main[2] + d.I_tele[1] + d.I_tele[2] + d.I_pp[1]
+                    + d.I_pp[2]),
+            k198: nalgebra::convert::<f64, S>(2.0)
+                * (-d.I_main[0] - d.I_tele[0] - d.I_pp[0]),
+            k199: nalgebra::convert::<f64, S>(0.5)
+                * (-d.I_main[0] - d.I_main[1] - d.I_main[2] - d.I_tele[0] - d.I_tele[1]
+                    - d.I_tele[2] - d.I_pp[0] - d.I_pp[1] - d.I_pp[2]),
+            k200: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k201: nalgebra::convert::<f64, S>(0.5)
+                * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k202: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t50,
+            k203: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel
+                        * (d.l_b1 * (-nalgebra::convert::<f64, S>(1.0) + t2) - t39)
+                        + t40) - t15),
         }
     }
 }
@@ -1212,111 +943,98 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t6 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t7 = d.k0 + d.k11 + d.k19 * t6;
+    let t6 = cos_alpha * d.k19 - sin_alpha * d.k18;
+    let t7 = d.k0 + d.k11 + d.k17 * t6;
     let t8 = nalgebra::convert::<f64, S>(1.0) / t7;
-    let t9 = nalgebra::convert::<f64, S>(1.0) / t7.sqrt();
-    let t10 = d.k15 * t9;
-    let t11 = cos_alpha * d.k23 - sin_alpha * d.k22;
-    let t12 = t11 * (t11 * (d.k12 + d.k13 * t8 + t10) + d.k8 * t8 + d.k10 * t9);
-    let t13 = d.parameters.m_tele * l5;
-    let t14 = l5 * (d.k3 + t13);
-    let t15 = cos_alpha * cos_alpha
-        * (t14 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+    let t9 = d.k13 * t8;
+    let t10 = nalgebra::convert::<f64, S>(1.0) / t7.sqrt();
+    let t11 = d.k14 * t10;
+    let t12 = cos_alpha * d.k21 - sin_alpha * d.k20;
+    let t13 = t12 * (t12 * (d.k12 + t9 + t11) + d.k8 * t8 + d.k10 * t10);
+    let t14 = d.parameters.m_tele * l5;
+    let t15 = d.k3 + t14;
+    let t16 = l5 * t15;
+    let t17 = cos_alpha * cos_alpha
+        * (t16 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
             - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
             + d.parameters.I_pp[2]);
-    let t16 = d.k16 * t8;
-    let t17 = d.k18 * t9;
-    let t18 = l_pp * l_pp;
-    let t19 = cos_alpha * cos_alpha;
-    let t20 = -t13 - d.k25 + d.k2;
-    let t21 = cos_alpha * t20 + t11 * (-d.k26 + d.k27 * t9) - d.k24 + d.k28 * t9;
+    let t18 = d.k15 * t8;
+    let t19 = d.k16 * t10;
+    let t20 = l_pp * l_pp;
+    let t21 = cos_alpha * cos_alpha;
+    let t22 = t14 + d.k23 - d.k2;
+    let t23 = cos_alpha * t22;
+    let t24 = t23 + t12 * (d.k24 + d.k25 * t10) + d.k22 + d.k26 * t10;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t23 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t24 = t13 + d.k25 - d.k2;
-    let t25 = cos_alpha * t24;
-    let t26 = t25 + t11 * (d.k26 + d.k29 * t9) + d.k24 + d.k30 * t9;
-    let t27 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let t28 = d.k38 * t8;
-    let t29 = d.k40 * t9;
-    let t30 = sin_alpha * d.k23 + cos_alpha * d.k22;
-    let t31 = d.k32 - t13;
-    let t32 = t11 * (t30 * (t28 + t29 - d.k12) - d.k36 + d.k37 * t8 + d.k39 * t9)
-        + cos_alpha * (l5 * (sin_alpha * t31 - d.k31) + d.k34 + d.k35 * sin_alpha)
-        + t8 * (d.k41 + d.k42 * t30) + t9 * (d.k43 + d.k44 * t30) + d.k33;
-    let t33 = l_pp * sin_alpha;
-    let t34 = -d.parameters.h_b - t33;
-    let t35 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t36 = d.k27 * t30;
-    let t37 = sin_alpha * t20;
-    let t38 = d.k26 * t30;
-    let t39 = t9 * (t8 * t35 * (d.k64 * t11 + d.k65) + t36) + t37 - t38;
-    let t40 = d.k31 * sin_alpha;
-    let t41 = d.k36 * t30;
-    let t42 = d.parameters.h_b * sin_alpha;
-    let t43 = -d.k12 + t28 + t29;
-    let t44 = t11 * (t11 * t43 + d.k88 * t8 + d.k89 * t9)
-        + cos_alpha * cos_alpha
-            * (l5 * t31 - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2] - d.k5
-                + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-                - d.parameters.I_pp[2]) - d.k1 + d.parameters.I_slew[0]
-        - d.parameters.I_slew[1] - d.parameters.I_main[1] + d.parameters.I_main[2]
-        - d.parameters.I_tele[1] + d.parameters.I_tele[2] - d.parameters.I_pp[1]
-        + d.parameters.I_pp[2] + d.k90 * t8 + d.k91 * t9;
-    let t45 = d.k87 * sin_alpha;
-    let t46 = d.k92 * sin_alpha;
-    let t47 = cos_gamma * cos_gamma;
-    let t48 = d.k99 * sin_alpha;
-    let m_0_0 = t12 + t15 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t16 + t17
-        + t18 * t19 * m_pp;
+    let t26 = sin_gamma * t24;
+    let t27 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let t28 = cos_gamma * t24;
+    let t29 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let t30 = sin_alpha * d.k21 + cos_alpha * d.k20;
+    let t31 = t12 * (t30 * (t9 + t11 + d.k12) + d.k30 + d.k31 * t8 + d.k32 * t10)
+        + cos_alpha * (l5 * (sin_alpha * t15 + d.k27) + d.k29 + d.k6 * sin_alpha)
+        + t8 * (d.k33 + d.k7 * t30) + t10 * (d.k34 + d.k9 * t30) + d.k28;
+    let t32 = l_pp * sin_alpha;
+    let t33 = d.parameters.h_b + t32;
+    let t34 = sin_alpha * d.k19 + cos_alpha * d.k18;
+    let t35 = d.k25 * t30;
+    let t36 = sin_alpha * t22;
+    let t37 = d.k24 * t30;
+    let t38 = t10 * (t8 * t34 * (d.k55 * t12 + d.k56) + t35) + t36 + t37;
+    let t39 = t8
+        * (t10 * t34 * (d.k59 * t12 + d.k60 * t30 + d.k61) + d.k7 * t12 + d.k13
+            + d.k31 * t30) + l5 * (d.k3 + d.k27 * sin_alpha + t14)
+        + t10 * (d.k9 * t12 + d.k14 + d.k32 * t30) + d.k4 + d.parameters.I_main[1] + d.k5
+        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k12 + d.k29 * sin_alpha
+        + d.k30 * t30;
+    let t40 = d.parameters.h_b * sin_alpha + l_pp;
+    let t41 = t10 * (d.k66 + t35);
+    let t42 = -d.k12 + d.k43 * t8 + d.k77 * t10;
+    let t43 = d.k71 * sin_alpha;
+    let t44 = d.k80 * sin_alpha;
+    let t45 = cos_gamma * cos_gamma;
+    let t46 = t13 + t17 + d.k1 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+        + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
+        - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + t18
+        + t19;
+    let m_0_0 = t13 + t17 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t18 + t19
+        + t20 * t21 * m_pp;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
     let m_0_2 = nalgebra::convert::<f64, S>(0.0);
     let m_0_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_4 = sin_gamma * t21 - t23;
-    let m_0_5 = cos_gamma * t26 + t27;
+    let m_0_4 = -t26 - t27;
+    let m_0_5 = t28 + t29;
     let m_0_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_7 = cos_gamma * t32 + l_pp * cos_gamma * cos_alpha * t34 * m_pp;
-    let m_0_8 = sin_gamma * t32 + l_pp * sin_gamma * cos_alpha * t34 * m_pp;
-    let m_0_9 = t12 + t15 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t16 + t17
-        + t18 * t19 * m_pp;
+    let m_0_7 = -(cos_gamma * t31) - l_pp * cos_gamma * cos_alpha * t33 * m_pp;
+    let m_0_8 = -(sin_gamma * t31) - l_pp * sin_gamma * cos_alpha * t33 * m_pp;
+    let m_0_9 = t13 + t17 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t18 + t19
+        + t20 * t21 * m_pp;
     let m_1_1 = t8
         * (t8
             * (t8
-                * (t6 * t6 * (d.k46 * t11 + d.k53 + d.k55 * t30) + d.k48 * t11 + d.k57
-                    + d.k59 * t30) + t35 * (d.k50 * t11 + d.k61 * t30))
-            + t9 * t35 * (d.k52 * t11 + d.k63 * t30) + d.k13) + t14
+                * (t6 * t6 * (d.k36 * t12 + d.k44 + d.k46 * t30) + d.k38 * t12 + d.k48
+                    + d.k50 * t30) + t34 * (d.k40 * t12 + d.k52 * t30))
+            + t10 * t34 * (d.k42 * t12 + d.k54 * t30) + d.k13) + t16
         + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4
-        + d.k5 + d.k12 + t10 + t18 * m_pp;
+        + d.k5 + d.k12 + t11 + t20 * m_pp;
     let m_1_2 = nalgebra::convert::<f64, S>(0.0);
     let m_1_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_4 = cos_gamma * t39 - l_pp * cos_gamma * sin_alpha * m_pp;
-    let m_1_5 = sin_gamma * t39 - l_pp * sin_gamma * sin_alpha * m_pp;
-    let m_1_6 = t9 * (t8 * t35 * (d.k64 * t30 + d.k66) + d.k29 * t11) + t25 + d.k26 * t11
-        + l_pp * cos_alpha * m_pp;
-    let m_1_7 = sin_gamma
-        * (t8
-            * (t9 * t35 * (d.k69 * t11 + d.k70 * t30 + d.k72) + d.k7 * t11 + d.k13
-                + d.k73 * t30) + l5 * (d.k3 + t40 + t13)
-            + t9 * (d.k9 * t11 + d.k15 + d.k74 * t30) + d.k4 + d.parameters.I_main[1]
-            + d.k5 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k12
-            + d.k67 * sin_alpha + t41) + l_pp * sin_gamma * (t42 + l_pp) * m_pp;
-    let m_1_8 = cos_gamma
-        * (t8
-            * (t9 * t35 * (d.k76 * t11 + d.k77 * t30 + d.k78) + d.k42 * t11 + d.k38
-                + d.k37 * t30) + l5 * (d.k32 - t40 - t13)
-            + t9 * (d.k44 * t11 + d.k40 + d.k39 * t30) - d.k4 - d.parameters.I_main[1]
-            - d.k5 - d.parameters.I_tele[1] - d.parameters.I_pp[1] - d.k12
-            + d.k34 * sin_alpha - t41) + l_pp * cos_gamma * (-t42 - l_pp) * m_pp;
+    let m_1_4 = -(cos_gamma * t38) - l_pp * cos_gamma * sin_alpha * m_pp;
+    let m_1_5 = -(sin_gamma * t38) - l_pp * sin_gamma * sin_alpha * m_pp;
+    let m_1_6 = t10 * (t8 * t34 * (d.k57 * t30 + d.k58) + d.k25 * t12) + t23
+        + d.k24 * t12 + l_pp * cos_alpha * m_pp;
+    let m_1_7 = sin_gamma * t39 + l_pp * sin_gamma * t40 * m_pp;
+    let m_1_8 = -(cos_gamma * t39) - l_pp * cos_gamma * t40 * m_pp;
     let m_1_9 = nalgebra::convert::<f64, S>(0.0);
     let m_2_2 = d.parameters.m_tele;
     let m_2_3 = nalgebra::convert::<f64, S>(0.0);
     let m_2_4 = d.parameters.m_tele * cos_gamma * cos_alpha;
     let m_2_5 = d.parameters.m_tele * sin_gamma * cos_alpha;
     let m_2_6 = d.parameters.m_tele * sin_alpha;
-    let m_2_7 = -(d.k31 * sin_gamma * cos_alpha);
-    let m_2_8 = d.k31 * cos_gamma * cos_alpha;
+    let m_2_7 = -(d.k27 * sin_gamma * cos_alpha);
+    let m_2_8 = d.k27 * cos_gamma * cos_alpha;
     let m_2_9 = nalgebra::convert::<f64, S>(0.0);
     let m_3_3 = m_pp;
     let m_3_4 = cos_gamma * cos_alpha * m_pp;
@@ -1330,49 +1048,57 @@ pub fn mass_matrix<S: RealField + Copy>(
     let m_4_5 = nalgebra::convert::<f64, S>(0.0);
     let m_4_6 = nalgebra::convert::<f64, S>(0.0);
     let m_4_7 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_8 = sin_alpha * t24 + t9 * (d.k75 + d.k29 * t30) + d.k80 + d.k81 + d.k82
-        + t38 + (d.parameters.h_b + t33) * m_pp;
-    let m_4_9 = sin_gamma * t21 - t23;
+    let m_4_8 = t36 + t41 + d.k63 + d.k64 + d.k65 + t37 + t33 * m_pp;
+    let m_4_9 = -t26 - t27;
     let m_5_5 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
     let m_5_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_7 = t37 + t9 * (d.k68 + t36) + d.k83 - d.k81 - d.k82 - t38 + t34 * m_pp;
+    let m_5_7 = -t36 - t41 - d.k63 - d.k64 - d.k65 - t37
+        + (-d.parameters.h_b - t32) * m_pp;
     let m_5_8 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_9 = cos_gamma * t26 + t27;
+    let m_5_9 = t28 + t29;
     let m_6_6 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
-    let m_6_7 = sin_gamma * t26 + t23;
-    let m_6_8 = cos_gamma * t21 - t27;
+    let m_6_7 = t26 + t27;
+    let m_6_8 = -t28 - t29;
     let m_6_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_7_7 = cos_gamma * cos_gamma * t44 + l5 * (d.k3 + t45 + t13)
-        + t8 * (d.k8 * t11 + d.k56 + d.k13 + d.k93 * t30)
-        + t9 * (d.k10 * t11 + d.k95 + d.k96 * t30) + d.k84 + d.parameters.I_slew[1]
+    let m_7_7 = cos_gamma * cos_gamma
+        * (t12 * (t12 * t42 + d.k74 * t8 + d.k76 * t10)
+            + cos_alpha * cos_alpha
+                * (l5 * (d.k70 - t14) - d.k4 + d.parameters.I_main[0]
+                    - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
+                    - d.parameters.I_tele[2] + d.parameters.I_pp[0]
+                    - d.parameters.I_pp[2]) - d.k1 + d.parameters.I_slew[0]
+            - d.parameters.I_slew[1] - d.parameters.I_main[1] + d.parameters.I_main[2]
+            - d.parameters.I_tele[1] + d.parameters.I_tele[2] - d.parameters.I_pp[1]
+            + d.parameters.I_pp[2] + d.k78 * t8 + d.k79 * t10) + l5 * (d.k3 + t43 + t14)
+        + t8 * (d.k8 * t12 + d.k47 + d.k13 + d.k81 * t30)
+        + t10 * (d.k10 * t12 + d.k82 + d.k83 * t30) + d.k67 + d.parameters.I_slew[1]
         + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4
-        + d.k5 + d.k12 + d.k85 + d.k86 + t46 + d.k97 * t30
-        + (l_pp * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t47 * t19) + t48) + d.k98)
-            * m_pp;
-    let m_7_8 = cos_gamma * sin_gamma * t44 - t18 * cos_gamma * sin_gamma * t19 * m_pp;
-    let m_7_9 = cos_gamma * t32 + l_pp * cos_gamma * cos_alpha * t34 * m_pp;
-    let m_8_8 = cos_gamma * cos_gamma
-        * (t12 + t15 + d.k1 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-            + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
-            - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + t16
-            + t17)
-        + l5
-            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t19) + d.k3
-                + d.k32 * t19 + t45) + t11 * t11 * t43
-        + t30 * (d.k93 * t8 + d.k96 * t9 + d.k97) + d.k84 + d.k100
-        + d.parameters.I_slew[0] + d.parameters.I_main[2] + d.parameters.I_tele[2]
-        + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12 + d.k85 + d.k35 * t19 + t46
-        + d.k101 * t8 + d.k102 * t9
+        + d.k5 + d.k12 + d.k68 + d.k69 + t44 + d.k84 * t30
         + (l_pp
+            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t45 * t21) + d.k86 * sin_alpha)
+            + d.k85) * m_pp;
+    let m_7_8 = -(cos_gamma * sin_gamma * t46)
+        - t20 * cos_gamma * sin_gamma * t21 * m_pp;
+    let m_7_9 = -(cos_gamma * t31) - l_pp * cos_gamma * cos_alpha * t33 * m_pp;
+    let m_8_8 = cos_gamma * cos_gamma * t46
+        + l5
+            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t21) + d.k3
+                + d.k70 * t21 + t43) + t12 * t12 * t42
+        + t30 * (d.k81 * t8 + d.k83 * t10 + d.k84) + d.k67 + d.k87
+        + d.parameters.I_slew[0] + d.parameters.I_main[2] + d.parameters.I_tele[2]
+        + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12 + d.k68 + d.k72 * t21 + t44
+        + d.k88 * t8 + d.k89 * t10
+        + (-(l_pp
             * (l_pp
-                * (cos_alpha * cos_alpha * (t47 + nalgebra::convert::<f64, S>(-1.0))
-                    + nalgebra::convert::<f64, S>(1.0)) + t48) + d.k98) * m_pp;
-    let m_8_9 = sin_gamma * t32 + l_pp * sin_gamma * cos_alpha * t34 * m_pp;
-    let m_9_9 = t12 + t15 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t16 + t17
-        + t18 * t19 * m_pp;
+                * (cos_alpha * cos_alpha * (-t45 + nalgebra::convert::<f64, S>(1.0))
+                    + nalgebra::convert::<f64, S>(-1.0)) + d.k90 * sin_alpha)) + d.k85)
+            * m_pp;
+    let m_8_9 = -(sin_gamma * t31) - l_pp * sin_gamma * cos_alpha * t33 * m_pp;
+    let m_9_9 = t13 + t17 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t18 + t19
+        + t20 * t21 * m_pp;
     nalgebra::SMatrix::<
         S,
         10,
@@ -1414,302 +1140,287 @@ pub fn bias<S: RealField + Copy>(
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t17 = d.k0 + d.k11 + d.k19 * t16;
+    let t16 = cos_alpha * d.k19 - sin_alpha * d.k18;
+    let t17 = d.k0 + d.k11 + d.k17 * t16;
     let t18 = nalgebra::convert::<f64, S>(1.0) / t17;
-    let t19 = nalgebra::convert::<f64, S>(1.0) / t17.sqrt();
-    let t20 = d.k15 * t19;
-    let t21 = cos_alpha * d.k23 - sin_alpha * d.k22;
-    let t22 = d.k10 * t19;
+    let t19 = d.k13 * t18;
+    let t20 = nalgebra::convert::<f64, S>(1.0) / t17.sqrt();
+    let t21 = d.k14 * t20;
+    let t22 = cos_alpha * d.k21 - sin_alpha * d.k20;
     let t23 = d.parameters.m_tele * l5;
     let t24 = d.k3 + t23;
-    let t25 = l_pp * l_pp;
-    let t26 = cos_alpha * cos_alpha;
-    let t27 = -t23 - d.k25 + d.k2;
-    let t28 = cos_alpha * t27;
-    let t29 = t28 + t21 * (-d.k26 + d.k27 * t19) - d.k24 + d.k28 * t19;
+    let t25 = l5 * t24;
+    let t26 = t25 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+        - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+        + d.parameters.I_pp[2];
+    let t27 = cos_alpha * cos_alpha * t26;
+    let t28 = l_pp * l_pp;
+    let t29 = cos_alpha * cos_alpha;
+    let t30 = t23 + d.k23 - d.k2;
+    let t31 = cos_alpha * t30;
+    let t32 = t31 + t22 * (d.k24 + d.k25 * t20) + d.k22 + d.k26 * t20;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t31 = t23 + d.k25 - d.k2;
-    let t32 = cos_alpha * t31 + t21 * (d.k26 + d.k29 * t19) + d.k24 + d.k30 * t19;
-    let t33 = sin_alpha * d.k23 + cos_alpha * d.k22;
-    let t34 = d.k39 * t19;
-    let t35 = d.k42 * t33;
-    let t36 = l_pp * sin_alpha;
-    let t37 = -d.parameters.h_b - t36;
-    let t38 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t39 = d.k27 * t33;
-    let t40 = sin_alpha * t27;
-    let t41 = d.k26 * t33;
-    let t42 = d.k26 * t21;
-    let t43 = sin_alpha * t31;
-    let t44 = d.k29 * t33;
-    let t45 = d.parameters.h_b + t36;
-    let t46 = d.k89 * t19;
-    let t47 = d.k87 * sin_alpha;
-    let t48 = d.k92 * sin_alpha;
-    let t49 = d.k97 * t33;
-    let t50 = cos_gamma * cos_gamma;
-    let t51 = d.k99 * sin_alpha;
-    let t52 = d.k96 * t19;
-    let t53 = t21 * (t21 * (d.k112 * t18 + d.k114 * t19) + d.k106 * t18 + d.k107 * t19)
-        + d.k115 * t18 + d.k117 * t19;
-    let t54 = d.k108 * t21;
-    let t55 = d.k104 * l5;
-    let t56 = d.k103 + t55;
-    let t57 = l5 * t56 + d.k105;
-    let t58 = d.k109 * t19;
-    let t59 = t58 + d.k110;
-    let t60 = d.k118 * l5;
-    let t61 = t60 + d.k3;
-    let t62 = t18 * (d.k120 * t33 + d.k122);
-    let t63 = d.k123 * t33;
-    let t64 = t18 * (d.k61 * t33 + d.k125);
-    let t65 = cos_alpha * cos_alpha * t57;
-    let t66 = t18
-        * (t38
-            * (t21 * (t62 + t19 * (t63 + d.k124)) + t64 + t19 * (d.k126 * t33 + d.k127))
-            + t21 * (d.k88 + t54)) + t65 + t21 * (t21 * (d.k110 + t58) + t46)
+    let t34 = sin_alpha * d.k21 + cos_alpha * d.k20;
+    let t35 = d.k32 * t20;
+    let t36 = t22 * (t34 * (t19 + t21 + d.k12) + d.k30 + d.k31 * t18 + t35)
+        + cos_alpha * (l5 * (sin_alpha * t24 + d.k27) + d.k29 + d.k6 * sin_alpha)
+        + t18 * (d.k33 + d.k7 * t34) + t20 * (d.k34 + d.k9 * t34) + d.k28;
+    let t37 = l_pp * sin_alpha;
+    let t38 = d.parameters.h_b + t37;
+    let t39 = sin_alpha * d.k19 + cos_alpha * d.k18;
+    let t40 = d.k25 * t34;
+    let t41 = sin_alpha * t30;
+    let t42 = d.k24 * t34;
+    let t43 = t20 * (t18 * t39 * (d.k55 * t22 + d.k56) + t40) + t41 + t42;
+    let t44 = d.k25 * t22;
+    let t45 = t20 * (t18 * t39 * (d.k57 * t34 + d.k58) + t44);
+    let t46 = d.k24 * t22;
+    let t47 = t45 + t31 + t46;
+    let t48 = d.k27 * sin_alpha;
+    let t49 = d.k30 * t34;
+    let t50 = d.parameters.h_b * sin_alpha;
+    let t51 = t20 * (d.k66 + t40);
+    let t52 = d.k43 * t18;
+    let t53 = d.k77 * t20;
+    let t54 = d.k70 - t23;
+    let t55 = l5 * t54;
+    let t56 = cos_gamma * cos_gamma;
+    let t57 = t22 * (t22 * (d.k12 + t19 + t21) + d.k8 * t18 + d.k10 * t20) + t27 + d.k1
+        - d.parameters.I_slew[0] + d.parameters.I_slew[1] + d.parameters.I_main[1]
+        - d.parameters.I_main[2] + d.parameters.I_tele[1] - d.parameters.I_tele[2]
+        + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k15 * t18 + d.k16 * t20;
+    let t58 = cos_gamma * cos_gamma * t57;
+    let t59 = d.parameters.m_tele * t29;
+    let t60 = d.k93 * t20;
+    let t61 = d.k95 * t20;
+    let t62 = t22 * (t22 * (d.k92 * t18 - t60) + d.k52 * t18 + d.k91 * t20) + d.k94 * t18
+        - t61;
+    let t63 = d.k13 * t22;
+    let t64 = t63 + d.k7;
+    let t65 = t18 * (t39 * t62 + t34 * t64);
+    let t66 = d.k9 * t20;
+    let t67 = t34 * (t22 * (t21 + d.k12) + t66);
+    let t68 = t65 + cos_alpha * sin_alpha * t26 + t67;
+    let t69 = -t23 + d.k2;
+    let t70 = t18 * (d.k97 * t34 + d.k39);
+    let t71 = d.k93 * t34;
+    let t72 = t18 * (d.k98 * t34 + d.k99);
+    let t73 = d.k100 * t34;
+    let t74 = t18
+        * (t39 * (t22 * (t70 + t20 * (t71 - d.k41)) + t72 + t20 * (-t73 + d.k101))
+            + t22 * (d.k7 + t63)) + t27 + t22 * (t22 * (d.k12 + t21) + t66) + d.k96;
+    let t75 = d.parameters.I_slew[2] - d.parameters.I_main[0] - d.parameters.I_tele[0]
+        - d.parameters.I_pp[0] + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+        - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
+        + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
+        + d.k104 * t29;
+    let t76 = t28 * cos_alpha * sin_alpha * gamma_d;
+    let t77 = t28 * cos_gamma * t29 * base_rotation_x_d;
+    let t78 = t28 * sin_gamma * t29 * base_rotation_y_d;
+    let t79 = t28 * cos_alpha * sin_alpha * base_rotation_z_d;
+    let t80 = l_pp * t29 * gamma_d;
+    let t81 = l_pp * cos_gamma * cos_alpha * sin_alpha * base_rotation_x_d;
+    let t82 = l_pp * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
+    let t83 = l_pp * t29 * base_rotation_z_d;
+    let t84 = nalgebra::convert::<f64, S>(-2.0) * (t68 * alpha_d)
+        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t69 * l5_d);
+    let t85 = t18 * (d.k92 * t34 + d.k107);
+    let t86 = t18 * (d.k51 * t34 + d.k108);
+    let t87 = t18
+        * (t39 * (t22 * (t85 + t20 * (-t71 + d.k41)) + t86 + t20 * (t73 - d.k101))
+            + t22 * (d.k73 + d.k43 * t22))
+        + cos_alpha * cos_alpha
+            * (t55 - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2] - d.k5
+                + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
+                - d.parameters.I_pp[2]) + t22 * (t22 * (-d.k12 + t53) + d.k75 * t20)
+        + d.k106;
+    let t88 = d.k2 - t23;
+    let t89 = t16 * t16;
+    let t90 = d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
         - d.parameters.I_main[0] + d.parameters.I_main[2] - d.parameters.I_tele[0]
         + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]
-        - d.parameters.I_main[1] - d.parameters.I_tele[1] - d.parameters.I_pp[1];
-    let t67 = t55 + d.k32;
-    let t68 = d.k130 * t26;
-    let t69 = t25 * cos_alpha * sin_alpha * gamma_d;
-    let t70 = t25 * cos_gamma * t26 * base_rotation_x_d;
-    let t71 = t25 * sin_gamma * t26 * base_rotation_y_d;
-    let t72 = t25 * cos_alpha * sin_alpha * base_rotation_z_d;
-    let t73 = l_pp * t26 * gamma_d;
-    let t74 = l_pp * cos_gamma * cos_alpha * sin_alpha * base_rotation_x_d;
-    let t75 = l_pp * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t76 = l_pp * t26 * base_rotation_z_d;
-    let t77 = (t18 * (t38 * t53 + t33 * (t54 + d.k88)) + cos_alpha * sin_alpha * t57
-        + t33 * (t21 * t59 + t46)) * alpha_d + cos_alpha * cos_alpha * t61 * l5_d;
-    let t78 = t19 * (t18 * t38 * (d.k132 * t21 + d.k71) + t44) + t43 + t41;
-    let t79 = d.k27 * t21;
-    let t80 = d.k137 * t21;
-    let t81 = d.k134 + t60;
-    let t82 = l5 * t81;
-    let t83 = t82 + d.k135;
-    let t84 = cos_alpha * cos_alpha * t83;
-    let t85 = d.k138 * t19;
-    let t86 = t18
-        * (t38
-            * (t21 * (t18 * (d.k112 * t33 + d.k50) + t19 * (d.k114 * t33 + d.k52))
-                + t18 * (d.k139 * t33 + d.k140) + t19 * (d.k141 * t33 + d.k142))
-            + t21 * (d.k8 + t80)) + t84 + t21 * (t21 * (d.k136 + t85) + t22)
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-        + d.parameters.I_main[0] - d.parameters.I_main[2] + d.parameters.I_tele[0]
-        - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2];
-    let t87 = t21 * (t21 * (d.k120 * t18 + d.k123 * t19) + d.k143 * t18 + d.k145 * t19)
-        + d.k147 * t18 + d.k148 * t19;
-    let t88 = t80 + d.k8;
-    let t89 = t18 * (t38 * t87 + t33 * t88);
-    let t90 = t33 * (t21 * (t85 + d.k136) + t22);
-    let t91 = t16 * t16;
-    let t92 = -d.parameters.I_main[1] - d.parameters.I_tele[1] - d.parameters.I_pp[1]
-        + d.parameters.I_main[0] - d.parameters.I_main[2] + d.parameters.I_tele[0]
-        - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2]
-        + d.k166 * t26;
-    let t93 = l_pp * alpha_d;
-    let t94 = l_pp * sin_gamma * base_rotation_x_d;
-    let t95 = l_pp * cos_gamma * base_rotation_y_d;
-    let t96 = t60 + d.k168;
-    let t97 = t19 * (t18 * t38 * (d.k169 * t21 + d.k170) + d.k171 * t33)
-        + sin_alpha * t96 + d.k172 * t33;
-    let t98 = t55 + d.k174;
-    let t99 = cos_alpha * t98;
-    let t100 = t99 + t21 * (d.k175 + d.k176 * t19) + d.k173 + d.k177 * t19;
-    let t101 = cos_alpha * t96;
-    let t102 = t19
+        + d.k132 * t29;
+    let t91 = l_pp * alpha_d;
+    let t92 = l_pp * sin_gamma * base_rotation_x_d;
+    let t93 = l_pp * cos_gamma * base_rotation_y_d;
+    let t94 = t20
         * (t18
-            * (t16 * (t21 * (d.k64 + d.k180 * t16 * t18) + d.k65 + d.k182 * t16 * t18)
-                + t18 * (d.k181 * t21 + d.k183) + d.k169 * t33 * t38) + t79) + t28 - t42;
-    let t103 = t19 * (t18 * t38 * (d.k178 * t21 + d.k184) + d.k176 * t33)
-        + sin_alpha * t98 + d.k175 * t33;
-    let t104 = t101 + t21 * (d.k172 + d.k171 * t19) + d.k186 + d.k187 * t19;
-    let t105 = l_pp
-        * (nalgebra::convert::<f64, S>(2.0) + nalgebra::convert::<f64, S>(-2.0) * t26)
-        + t51;
-    let t106 = nalgebra::convert::<f64, S>(-2.0) * t36;
-    let t107 = t106 + d.k190;
-    let t108 = nalgebra::convert::<f64, S>(-2.0) * t50
-        + nalgebra::convert::<f64, S>(2.0);
-    let t109 = t21 * t21;
-    let t110 = t18
-        * (t38
-            * (t21 * (t62 + t19 * (t63 + d.k193)) + t64 + t19 * (d.k63 * t33 + d.k194))
-            + d.k108 * t109 + d.k137 + d.k93 * t33);
-    let t111 = l5 * (l5 * (d.k118 + d.k104 * t26) + d.k134 + d.k103 * t26 + t47);
-    let t112 = t19 * (d.k109 * t109 + d.k138 + d.k96 * t33);
-    let t113 = d.k110 * t109;
-    let t114 = t110 + t111 + t112 + d.k191 + d.parameters.I_main[1] + d.k192
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k136 - d.parameters.I_main[0]
-        + d.parameters.I_main[2] - d.parameters.I_tele[0] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[0] + d.parameters.I_pp[2] + d.k105 * t26 + t48 + t113 + t49;
-    let t115 = sin_alpha * t67 + d.k195;
-    let t116 = d.k137 * t18;
-    let t117 = t21 * (t21 * (d.k136 + t116 + t85) + d.k197 * t18 + d.k198 * t19);
-    let t118 = d.k199 * t18;
-    let t119 = d.k200 * t19;
-    let t120 = d.k108 * t18;
-    let t121 = t21 * (t21 * (d.k110 + t120 + t58) + d.k203 * t18 + d.k204 * t19) + t65
-        + d.k202 + d.k205 * t18 + d.k206 * t19;
-    let t122 = cos_gamma * cos_gamma * t121;
-    let t123 = d.k74 * t19;
-    let t124 = d.k7 * t33;
-    let t125 = d.k215 * t33;
-    let t126 = d.k217 * t33;
-    let t127 = cos_alpha * sin_alpha * (t82 + d.k214);
-    let t128 = d.k87 * l5;
-    let t129 = t89 + t127 + t90;
-    let t130 = t110 + t111 + t112 - d.parameters.I_main[0] - d.parameters.I_tele[0]
-        - d.parameters.I_pp[0] + d.k191 + d.parameters.I_main[2] + d.k192
-        + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k136 + d.parameters.I_main[1]
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k219 * t26 + t48 + t113
-        + t49;
-    let t131 = d.k220 * t21 + d.k222 + d.k223 * t33;
-    let t132 = d.k221 * t21 + d.k224 + d.k225 * t33;
-    let t133 = d.k31 * l5;
-    let t134 = d.k229 * t50;
-    let t135 = d.k233 + d.k234 * t26;
-    let t136 = cos_gamma * cos_gamma * t135;
-    let t137 = d.k228 * t50;
-    let t138 = cos_gamma * cos_alpha * t115 * l5_d;
-    let t139 = cos_gamma * sin_gamma * cos_alpha * cos_alpha * t67 * l5_d;
-    let t140 = sin_gamma * cos_alpha * t115 * l5_d;
+            * (t16 * (t22 * (d.k55 + d.k135 * t16 * t18) + d.k56 + d.k137 * t16 * t18)
+                + t18 * (d.k136 * t22 + d.k138) + d.k139 * t34 * t39) + t44) + t31 + t46;
+    let t95 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t29) + t50;
+    let t96 = t37 + d.parameters.h_b;
+    let t97 = t56 + nalgebra::convert::<f64, S>(-1.0);
+    let t98 = l_pp + t50;
+    let t99 = l_pp * (nalgebra::convert::<f64, S>(-1.0) + t29) - t50;
+    let t100 = d.k53 * t34;
+    let t101 = t22 * t22;
+    let t102 = d.k12 * t101;
+    let t103 = t18
+        * (t39 * (t22 * (t85 + t20 * (-t71 + d.k154)) + t86 + t20 * (t100 + d.k155))
+            + d.k43 * t101 + d.k13 + d.k31 * t34)
+        + l5 * (l5 * (d.parameters.m_tele - t59) + d.k3 + d.k70 * t29 + t48)
+        + t20 * (d.k77 * t101 + d.k14 + d.k32 * t34) + d.k4 + d.k145 + d.k5 + d.k146
+        + d.k147 + d.k12 - d.k148 + d.k149 - d.k150 + d.k151 - d.k152 + d.k153
+        + d.k72 * t29 + d.k29 * sin_alpha - t102 + t49;
+    let t104 = sin_alpha * (t23 - d.k2) + d.k27;
+    let t105 = d.k73 * t34;
+    let t106 = t22 * (t34 * (t52 + t53 - d.k12) - d.k30 + d.k162 * t18 + d.k163 * t20)
+        + cos_alpha * (l5 * (sin_alpha * t54 - d.k27) + d.k161 + d.k159 * sin_alpha)
+        + t18 * (d.k164 + t105) + t20 * (d.k165 + d.k75 * t34) + d.k160;
+    let t107 = t23 - d.k2 + t48;
+    let t108 = d.k166 * t22;
+    let t109 = d.k40 * t34;
+    let t110 = d.k169 * t34;
+    let t111 = d.k31 * t22;
+    let t112 = cos_alpha * sin_alpha
+        * (t25 + d.k4 + d.k5 - d.parameters.I_main[0] + d.parameters.I_main[2]
+            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+            + d.parameters.I_pp[2]);
+    let t113 = d.k27 * l5;
+    let t114 = cos_alpha * (t113 + d.k29);
+    let t115 = t22 * (d.k30 + t35);
+    let t116 = d.k75 * t20 * t34;
+    let t117 = t65 + t112 + t67;
+    let t118 = t18
+        * (t39 * (t22 * (t70 + t20 * (t71 + d.k172)) + t72 + t20 * (-t100 + d.k173))
+            + d.k13 * t101 + d.k43 + d.k162 * t34)
+        + l5 * (l5 * (-d.parameters.m_tele + t59) + d.k70 + d.k3 * t29 - t48)
+        + t20 * (d.k14 * t101 + d.k77 + d.k163 * t34) + d.k148 + d.k150 + d.k152 - d.k4
+        - d.k149 - d.k5 - d.k151 - d.k153 - d.k12 - d.k145 - d.k146 - d.k147
+        + d.k171 * t29 + d.k161 * sin_alpha + t102 - t49;
+    let t119 = t18
+        * (t20
+            * (t16
+                * (t16 * t18 * (d.k174 * t22 + d.k177 + d.k178 * t34) + d.k59 * t22
+                    + d.k61 + d.k60 * t34) + t18 * (d.k175 * t22 + d.k179 + d.k180 * t34)
+                + t39 * (d.k176 * t22 + d.k182 * t34 + d.k183))
+            + t18 * t39 * (t108 + t109 + d.k181) + t111 + t105) + t114 + t115 + t116;
+    let t120 = sin_alpha * t69 - d.k27;
+    let t121 = d.k184 * t56;
+    let t122 = cos_gamma * sin_gamma
+        * (d.parameters.I_slew[1] - d.parameters.I_main[2] - d.parameters.I_tele[2]
+            - d.parameters.I_pp[2] + d.k185 * t29) * base_rotation_z_d;
+    let t123 = nalgebra::convert::<f64, S>(2.0)
+        * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t69 * l5_d);
+    let t124 = d.parameters.m_tele * t56;
     nalgebra::SVector::<
         S,
         10,
     >::from([
         m_pp
             * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t69
-                    + nalgebra::convert::<f64, S>(-2.0) * t70
-                    + nalgebra::convert::<f64, S>(-2.0) * t71
-                    + nalgebra::convert::<f64, S>(-2.0) * t72)
+                * (nalgebra::convert::<f64, S>(-2.0) * t76
+                    + nalgebra::convert::<f64, S>(-2.0) * t77
+                    + nalgebra::convert::<f64, S>(-2.0) * t78
+                    + nalgebra::convert::<f64, S>(-2.0) * t79)
                 + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t73
-                        + nalgebra::convert::<f64, S>(-2.0) * t74
-                        + nalgebra::convert::<f64, S>(-2.0) * t75
-                        + nalgebra::convert::<f64, S>(2.0) * t76)
+                    * (nalgebra::convert::<f64, S>(2.0) * t80
+                        + nalgebra::convert::<f64, S>(-2.0) * t81
+                        + nalgebra::convert::<f64, S>(-2.0) * t82
+                        + nalgebra::convert::<f64, S>(2.0) * t83)
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (cos_gamma * t66 * alpha_d
-                    + cos_gamma * cos_alpha * sin_alpha * t67 * l5_d
-                    + (cos_gamma * cos_gamma * (d.k128 + d.k129 * t26)
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] + d.parameters.I_slew[2]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t68)
-                        * base_rotation_y_d
-                    + d.k130 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (d.parameters.I_slew[2] - d.parameters.I_main[0]
-                            - d.parameters.I_tele[0] - d.parameters.I_pp[0]
-                            + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                            - d.parameters.I_main[1] + d.parameters.I_main[2]
-                            - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                            - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t68)
-                        * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t74 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha * t69 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((cos_gamma * cos_gamma * t75 + d.k102 + d.k105 * t29)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    + cos_gamma * sin_gamma * t75 * base_rotation_x_d)
             + base_rotation_y_d
-                * (sin_gamma * t66 * alpha_d
-                    + sin_gamma * cos_alpha * sin_alpha * t67 * l5_d
-                    + d.k131 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (-d.parameters.I_slew[2] + d.parameters.I_main[0]
-                            + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                            - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-                            + d.parameters.I_main[1] - d.parameters.I_main[2]
-                            + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k131 * t26)
-                        * base_rotation_y_d) + gamma_d * t77 + base_rotation_z_d * t77
-            + sin_gamma * t32 * gravity_x + cos_gamma * t29 * gravity_y,
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t74 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * cos_alpha * sin_alpha * t69 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    - cos_gamma * sin_gamma * t75 * base_rotation_y_d) + gamma_d * t84
+            + base_rotation_z_d * t84 + sin_gamma * t32 * gravity_x
+            - cos_gamma * t32 * gravity_y,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t70
-                    + nalgebra::convert::<f64, S>(2.0) * t71
-                    + nalgebra::convert::<f64, S>(2.0) * t72 + t69)
+                * (nalgebra::convert::<f64, S>(2.0) * t77
+                    + nalgebra::convert::<f64, S>(2.0) * t78
+                    + nalgebra::convert::<f64, S>(2.0) * t79 + t76)
                 + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t93
-                        + nalgebra::convert::<f64, S>(2.0) * t94
-                        + nalgebra::convert::<f64, S>(-2.0) * t95)
+                    * (nalgebra::convert::<f64, S>(2.0) * t91
+                        + nalgebra::convert::<f64, S>(2.0) * t92
+                        + nalgebra::convert::<f64, S>(-2.0) * t93)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
                 - l_pp * cos_alpha * gravity_z)
             + base_rotation_x_d
-                * (cos_gamma * t86 * gamma_d + sin_gamma * t61 * l5_d
-                    + d.k164 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                        * base_rotation_y_d + cos_gamma * t92 * base_rotation_z_d
-                    + d.k163 * t50 * cos_alpha * sin_alpha * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t87 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t69 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (d.k130 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * base_rotation_y_d) - cos_gamma * t90 * base_rotation_z_d
+                    - d.k130 * t56 * cos_alpha * sin_alpha * base_rotation_x_d)
             + base_rotation_y_d
-                * (sin_gamma * t86 * gamma_d + cos_gamma * t67 * l5_d
-                    + sin_gamma * t92 * base_rotation_z_d
-                    + cos_alpha * sin_alpha
-                        * (d.k165 * t50 - d.parameters.I_main[1] - d.parameters.I_tele[1]
-                            - d.parameters.I_pp[1] + d.parameters.I_main[0]
-                            - d.parameters.I_main[2] + d.parameters.I_tele[0]
-                            - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-                            - d.parameters.I_pp[2]) * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t87 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t69 * l5_d)
+                    - sin_gamma * t90 * base_rotation_z_d
+                    - cos_alpha * sin_alpha
+                        * (d.k131 * t56 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                            + d.parameters.I_pp[1] - d.parameters.I_main[0]
+                            + d.parameters.I_main[2] - d.parameters.I_tele[0]
+                            + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                            + d.parameters.I_pp[2]) * base_rotation_y_d)
             + gamma_d
-                * ((t89 + cos_alpha * sin_alpha * t83 + t90) * base_rotation_z_d
-                    + (t18
-                        * (t38
-                            * (t21
-                                * (t21 * (d.k119 * t18 - d.k113 * t19) + d.k61 * t18
-                                    + d.k144 * t19) + d.k146 * t18 - d.k116 * t19)
-                            + t33 * (d.k13 * t21 + d.k7))
-                        + cos_alpha * sin_alpha
-                            * (l5 * t24 + d.k4 - d.parameters.I_main[0]
-                                + d.parameters.I_main[2] + d.k5 - d.parameters.I_tele[0]
-                                + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                                + d.parameters.I_pp[2])
-                        + t33 * (t21 * (t20 + d.k12) + d.k9 * t19)) * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t68 * base_rotation_z_d)
+                    + t68 * gamma_d)
             + alpha_d
-                * ((d.k3 + t60) * l5_d
-                    + t18
+                * (nalgebra::convert::<f64, S>(-2.0) * (t88 * l5_d)
+                    + nalgebra::convert::<f64, S>(5.0)
                         * (t18
                             * (t18
-                                * (t38
-                                    * (t16
-                                        * (t16 * t18 * (d.k149 * t21 + d.k155 * t33 + d.k156)
-                                            + d.k48 * t21 + d.k59 * t33 + d.k57)
-                                        + t18 * (d.k152 * t21 + d.k159 * t33 + d.k160))
-                                    + t21 * (d.k150 * t91 + d.k153)
-                                    + t33 * (d.k157 * t91 + d.k161))
-                                + t21
-                                    * (t16 * (d.k49 + d.k151 * t16 * t19) + d.k154 * t19
-                                        + d.k60 * t38)
-                                + t33
-                                    * (t16 * (d.k60 + d.k158 * t16 * t19) + d.k162 * t19
-                                        + d.k121 * t38) + d.k111 * t38)
-                            + t19
-                                * (t38 * (d.k62 * t21 + d.k51 * t33 + d.k113)
-                                    + t16 * (-(d.k51 * t21) + d.k62 * t33))) * alpha_d)
-            + cos_gamma * t78 * gravity_x + sin_gamma * t78 * gravity_y
-            + (t19 * (t18 * t38 * (d.k132 * t33 + d.k133) + t79) + t28 - t42) * gravity_z
-            + d.k165 * cos_alpha * sin_alpha * (base_rotation_z_d * base_rotation_z_d),
+                                * (t18
+                                    * (t39
+                                        * (t16
+                                            * (t16 * t18 * (d.k112 * t22 + d.k120 * t34 + d.k121)
+                                                + d.k109 * t22 + d.k118 * t34 + d.k119)
+                                            + t18 * (d.k114 * t22 + d.k123 * t34 + d.k124))
+                                        + t22 * (d.k45 * t89 + d.k49) + t34 * (d.k37 * t89 + d.k35))
+                                    + t22
+                                        * (t16 * (d.k110 + d.k113 * t16 * t20) + d.k115 * t20
+                                            + d.k116 * t39)
+                                    + t34
+                                        * (t16 * (d.k116 + d.k122 * t16 * t20) + d.k125 * t20
+                                            + d.k126 * t39) + d.k127 * t39)
+                                + t20
+                                    * (t39 * (d.k117 * t22 + d.k128 * t34 + d.k129)
+                                        + t16 * (d.k111 * t22 + d.k117 * t34))) * alpha_d))
+            + cos_gamma * t43 * gravity_x + sin_gamma * t43 * gravity_y
+            + (-t45 - t31 - t46) * gravity_z
+            + d.k130 * cos_alpha * sin_alpha * (base_rotation_z_d * base_rotation_z_d),
         gamma_d
-            * (cos_gamma * cos_alpha * sin_alpha * t61 * base_rotation_x_d
-                + sin_gamma * cos_alpha * sin_alpha * t61 * base_rotation_y_d
-                + cos_alpha * cos_alpha * t67 * base_rotation_z_d
-                + cos_alpha * cos_alpha * (-t23 + d.k2) * gamma_d)
+            * (nalgebra::convert::<f64, S>(-2.0)
+                * (cos_gamma * cos_alpha * sin_alpha * t69 * base_rotation_x_d)
+                + nalgebra::convert::<f64, S>(-2.0)
+                    * (sin_gamma * cos_alpha * sin_alpha * t69 * base_rotation_y_d)
+                + nalgebra::convert::<f64, S>(2.0)
+                    * (cos_alpha * cos_alpha * t69 * base_rotation_z_d)
+                + cos_alpha * cos_alpha * t69 * gamma_d)
             + alpha_d
-                * (sin_gamma * t67 * base_rotation_x_d
-                    + cos_gamma * t61 * base_rotation_y_d + (d.k2 - t23) * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (sin_gamma * t69 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t69 * base_rotation_y_d) + t88 * alpha_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t74
-                    + nalgebra::convert::<f64, S>(2.0) * t75
-                    + nalgebra::convert::<f64, S>(-2.0) * t76 - t73)
+                * (nalgebra::convert::<f64, S>(2.0) * t81
+                    + nalgebra::convert::<f64, S>(2.0) * t82
+                    + nalgebra::convert::<f64, S>(-2.0) * t83 - t80)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t94
-                        + nalgebra::convert::<f64, S>(2.0) * t95 - t93)
+                    * (nalgebra::convert::<f64, S>(-2.0) * t92
+                        + nalgebra::convert::<f64, S>(2.0) * t93 - t91)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
                 - sin_alpha * gravity_z),
         m_pp
@@ -1734,17 +1445,21 @@ pub fn bias<S: RealField + Copy>(
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (sin_gamma * cos_alpha * base_rotation_z_d)) - gravity_x)
             + alpha_d
-                * (sin_gamma * t97 * gamma_d + d.k104 * cos_gamma * sin_alpha * l5_d
-                    + (t19 * (t18 * t38 * (d.k178 * t33 + d.k179) + d.k171 * t21) + t101
-                        + d.k172 * t21) * base_rotation_y_d
-                    + sin_gamma * t97 * base_rotation_z_d + cos_gamma * t102 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t43 * gamma_d)
+                    + d.k134 * cos_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(2.0) * (t47 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * t43 * base_rotation_z_d)
+                    - cos_gamma * t94 * alpha_d)
             + gamma_d
-                * (d.k104 * sin_gamma * cos_alpha * l5_d
-                    + cos_gamma * t100 * base_rotation_z_d + cos_gamma * t29 * gamma_d)
+                * (d.k134 * sin_gamma * cos_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t32 * base_rotation_z_d)
+                    - cos_gamma * t32 * gamma_d)
             + l5_d
-                * (d.k118 * sin_alpha * base_rotation_y_d
-                    + d.k104 * sin_gamma * cos_alpha * base_rotation_z_d)
-            + d.k167 * gravity_x,
+                * (d.k140 * sin_alpha * base_rotation_y_d
+                    + d.k134 * sin_gamma * cos_alpha * base_rotation_z_d)
+            + d.k133 * gravity_x,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0)
@@ -1768,17 +1483,21 @@ pub fn bias<S: RealField + Copy>(
                         + nalgebra::convert::<f64, S>(2.0)
                             * (cos_gamma * cos_alpha * base_rotation_z_d)) - gravity_y)
             + alpha_d
-                * (cos_gamma * t103 * gamma_d + d.k104 * sin_gamma * sin_alpha * l5_d
-                    + (t19 * (t18 * t38 * (d.k169 * t33 + d.k185) + d.k176 * t21) + t99
-                        + d.k175 * t21) * base_rotation_x_d
-                    + cos_gamma * t103 * base_rotation_z_d + sin_gamma * t102 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t43 * gamma_d)
+                    + d.k134 * sin_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0) * (t47 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t43 * base_rotation_z_d)
+                    - sin_gamma * t94 * alpha_d)
             + gamma_d
-                * (d.k118 * cos_gamma * cos_alpha * l5_d
-                    + sin_gamma * t100 * base_rotation_z_d + sin_gamma * t29 * gamma_d)
+                * (d.k140 * cos_gamma * cos_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t32 * base_rotation_z_d)
+                    - sin_gamma * t32 * gamma_d)
             + l5_d
-                * (d.k104 * sin_alpha * base_rotation_x_d
-                    + d.k118 * cos_gamma * cos_alpha * base_rotation_z_d)
-            + d.k167 * gravity_y,
+                * (d.k134 * sin_alpha * base_rotation_x_d
+                    + d.k140 * cos_gamma * cos_alpha * base_rotation_z_d)
+            + d.k133 * gravity_y,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
@@ -1798,288 +1517,277 @@ pub fn bias<S: RealField + Copy>(
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (cos_gamma * cos_alpha * base_rotation_y_d)) - gravity_z)
             + alpha_d
-                * (d.k118 * cos_alpha * l5_d + sin_gamma * t103 * base_rotation_x_d
-                    + cos_gamma * t97 * base_rotation_y_d
-                    + (t19
+                * (d.k140 * cos_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t43 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * t43 * base_rotation_y_d)
+                    + (-(t20
                         * (t18
                             * (t16
-                                * (t16 * t18 * (d.k188 + d.k180 * t33) + d.k66
-                                    + d.k64 * t33) + t18 * (d.k189 + d.k181 * t33)
-                                + d.k178 * t21 * t38) + t39) + t40 - t41) * alpha_d)
+                                * (t16 * t18 * (d.k143 + d.k135 * t34) + d.k142
+                                    + d.k55 * t34) + t18 * (d.k144 + d.k136 * t34)
+                                + d.k141 * t22 * t39) + t40)) - t41 - t42) * alpha_d)
             + gamma_d
-                * (cos_gamma * t104 * base_rotation_x_d
-                    + sin_gamma * t104 * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (cos_gamma * t32 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * t32 * base_rotation_y_d))
             + l5_d
-                * (d.k118 * sin_gamma * cos_alpha * base_rotation_x_d
-                    + d.k104 * cos_gamma * cos_alpha * base_rotation_y_d)
-            + d.k167 * gravity_z,
+                * (d.k140 * sin_gamma * cos_alpha * base_rotation_x_d
+                    + d.k134 * cos_gamma * cos_alpha * base_rotation_y_d)
+            + d.k133 * gravity_z,
         m_pp
             * (gamma_d
-                * (l_pp * cos_gamma * t105 * alpha_d
-                    + cos_gamma * cos_alpha * t107 * l_pp_d
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t95 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * t96 * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t25 * cos_gamma * sin_gamma * t26 * base_rotation_x_d)
-                    + l_pp * l_pp * cos_alpha * cos_alpha * t108 * base_rotation_y_d
-                    + l_pp * sin_gamma * cos_alpha
-                        * (d.k99 + nalgebra::convert::<f64, S>(2.0) * t36)
-                        * base_rotation_z_d
-                    + l_pp * sin_gamma * cos_alpha * t45 * gamma_d)
+                        * (t28 * cos_gamma * sin_gamma * t29 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * l_pp * cos_alpha * cos_alpha * t97 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (l_pp * sin_gamma * cos_alpha * t38 * base_rotation_z_d)
+                    + l_pp * sin_gamma * cos_alpha * t38 * gamma_d)
                 + alpha_d
-                    * (sin_gamma * (nalgebra::convert::<f64, S>(2.0) * l_pp + t51)
-                        * l_pp_d
-                        + l_pp * cos_alpha
-                            * (d.k99
-                                + nalgebra::convert::<f64, S>(2.0)
-                                    * (l_pp * t50 * sin_alpha)) * base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t98 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t25 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (l_pp * cos_alpha
+                                * (d.parameters.h_b + l_pp * t56 * sin_alpha)
+                                * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(2.0)
+                            * (t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_y_d)
-                        + l_pp * cos_gamma * t105 * base_rotation_z_d
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * cos_gamma * t99 * base_rotation_z_d)
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
                 + l_pp_d
-                    * ((l_pp
-                        * (nalgebra::convert::<f64, S>(2.0)
-                            + nalgebra::convert::<f64, S>(-2.0) * (t50 * t26)) + t51)
-                        * base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * ((l_pp * (nalgebra::convert::<f64, S>(1.0) - t56 * t29) + t50)
+                            * base_rotation_x_d)
                         + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * sin_gamma * t26 * base_rotation_y_d)
-                        + cos_gamma * cos_alpha * t107 * base_rotation_z_d)
-                + t45 * gravity_y - l_pp * sin_gamma * cos_alpha * gravity_z)
+                            * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (cos_gamma * cos_alpha * t96 * base_rotation_z_d))
+                + t38 * gravity_y - l_pp * sin_gamma * cos_alpha * gravity_z)
             + gamma_d
-                * (cos_gamma * t114 * alpha_d + t138
-                    + cos_gamma * sin_gamma * (t117 + t84 + d.k196 + t118 + t119)
-                        * base_rotation_x_d
-                    + (t122 + t117 + cos_alpha * cos_alpha * (t82 + d.k207)
-                        + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.k201 - d.parameters.I_slew[0]
-                        + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t118 + t119)
-                        * base_rotation_y_d
-                    + sin_gamma
-                        * (t21
-                            * (t33 * (t116 + t85 + d.k136) + d.k97 + d.k93 * t18 + t52)
-                            + cos_alpha
-                                * (l5 * (sin_alpha * t81 + d.k87) + d.k92
-                                    + d.k207 * sin_alpha) + t18 * (d.k211 + d.k8 * t33)
-                            + t19 * (d.k212 + d.k10 * t33) + d.k209) * base_rotation_z_d
-                    + sin_gamma
-                        * (t21
-                            * (t33 * (d.k13 * t18 + t20 + d.k12) + d.k36 + d.k73 * t18
-                                + t123)
-                            + cos_alpha
-                                * (l5 * (sin_alpha * t24 + d.k31) + d.k67
-                                    + d.k6 * sin_alpha) + t18 * (d.k210 + t124)
-                            + t19 * (d.k213 + d.k9 * t33) + d.k208) * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t103 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * t104 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * sin_gamma * t57 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((t58
+                            + t22
+                                * (t22 * (-d.k12 + t52 + t53) + d.k74 * t18 + d.k76 * t20)
+                            + cos_alpha * cos_alpha
+                                * (t55 + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                                    + d.parameters.I_pp[0] - d.k4 - d.parameters.I_main[2]
+                                    - d.k5 - d.parameters.I_tele[2] - d.parameters.I_pp[2])
+                            - d.k145 - d.k146 - d.k147 - d.k1 + d.k156 - d.k157 + d.k149
+                            + d.k151 + d.k153 - d.k158 - d.k148 - d.k150 - d.k152
+                            + d.k78 * t18 + d.k79 * t20) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t106 * base_rotation_z_d)
+                    + sin_gamma * t36 * gamma_d)
             + alpha_d
-                * (sin_gamma * (t60 + d.k3 + t47) * l5_d
-                    + (t18
-                        * (t38
-                            * (cos_gamma * cos_gamma * t87
-                                + t18 * (d.k106 * t21 + t125 + d.k216)
-                                + t19 * (d.k107 * t21 + t126 + d.k218))
-                            + t33 * (cos_gamma * cos_gamma * t88 + d.k88) + d.k93 * t21)
-                        + cos_gamma * cos_gamma * (t127 + t90)
-                        + cos_alpha * (t128 + d.k92) + t21 * (d.k97 + t52)
-                        + d.k89 * t19 * t33) * base_rotation_x_d
-                    + cos_gamma * sin_gamma * t129 * base_rotation_y_d
-                    + cos_gamma * t130 * base_rotation_z_d
-                    + sin_gamma
-                        * (t18
-                            * (t19
-                                * (t16
-                                    * (t16 * t18 * t131 + d.k69 * t21 + d.k72 + d.k70 * t33)
-                                    + t18 * t132 + t38 * (d.k141 * t21 + d.k226 * t33 + d.k114))
-                                + t18 * t38 * (d.k139 * t21 + d.k50 * t33 + d.k112)
-                                + d.k73 * t21 + t35) + cos_alpha * (t133 + d.k67)
-                            + t21 * (d.k36 + t123) + d.k44 * t19 * t33) * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t107 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * ((t18
+                            * (t39
+                                * (cos_gamma * cos_gamma * t62
+                                    + t18 * (t108 + t109 + d.k168)
+                                    + t20 * (d.k167 * t22 + t110 + d.k170))
+                                + t34 * (cos_gamma * cos_gamma * t64 + d.k73) + t111)
+                            + cos_gamma * cos_gamma * (t112 + t67) + t114 + t115 + t116)
+                            * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * sin_gamma * t117 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t118 * base_rotation_z_d)
+                    + sin_gamma * t119 * alpha_d)
             + base_rotation_x_d
-                * ((l5 * (d.k118 + d.k104 * t50 * t26) + d.k3 + d.k32 * t50 * t26 + t47)
-                    * l5_d
-                    + cos_gamma * cos_alpha * sin_alpha * (d.k227 + t134)
-                        * base_rotation_y_d
-                    + cos_gamma * sin_gamma * (d.k230 + d.k231 * t26) * base_rotation_z_d
-                    + d.k232 * t50 * sin_gamma * cos_alpha * sin_alpha
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * ((l5 * (d.parameters.m_tele - d.parameters.m_tele * t56 * t29)
+                        - d.k2 + d.k2 * t56 * t29 + t48) * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha
+                            * (d.parameters.I_main[2] + d.parameters.I_tele[2]
+                                + d.parameters.I_pp[2] + d.parameters.I_main[1]
+                                + d.parameters.I_tele[1] + d.parameters.I_pp[1] + t121)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t122
+                    - d.k186 * t56 * sin_gamma * cos_alpha * sin_alpha
                         * base_rotation_x_d)
             + base_rotation_y_d
-                * (t139
-                    + (t136 + d.parameters.I_slew[2] - d.parameters.I_main[1]
+                * (t123
+                    + (cos_gamma * cos_gamma * (d.k187 + d.k188 * t29)
+                        + d.parameters.I_slew[2] - d.parameters.I_main[1]
                         - d.parameters.I_tele[1] - d.parameters.I_pp[1]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
                         - d.parameters.I_slew[0] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k236 * t26)
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k190 * t29)
                         * base_rotation_z_d
-                    + sin_gamma * cos_alpha * sin_alpha
-                        * (t137 - d.parameters.I_main[2] - d.parameters.I_tele[2]
-                            - d.parameters.I_pp[2] - d.parameters.I_main[1]
-                            - d.parameters.I_tele[1] - d.parameters.I_pp[1]
-                            + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                            + d.parameters.I_pp[0]) * base_rotation_y_d)
+                    - sin_gamma * cos_alpha * sin_alpha
+                        * (t121 + d.parameters.I_main[2] + d.parameters.I_tele[2]
+                            + d.parameters.I_pp[2] + d.parameters.I_main[1]
+                            + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+                            - d.parameters.I_main[0] - d.parameters.I_tele[0]
+                            - d.parameters.I_pp[0]) * base_rotation_y_d)
             + base_rotation_z_d
-                * (t138 + d.k235 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + (t43 + t19 * (d.k75 + t44) + d.k80 + d.k81 + d.k82 + t41) * gravity_y
-            + sin_gamma * t29 * gravity_z,
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (cos_gamma * cos_alpha * t120 * l5_d)
+                    + d.k189 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
+            + (t41 + t51 + d.k63 + d.k64 + d.k65 + t42) * gravity_y
+            - sin_gamma * t32 * gravity_z,
         m_pp
             * (gamma_d
-                * (l_pp * sin_gamma * t105 * alpha_d
-                    + sin_gamma * cos_alpha * t107 * l_pp_d
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t95 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t25 * t50 * t26 * base_rotation_x_d)
+                        * (sin_gamma * cos_alpha * t96 * l_pp_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t25 * cos_gamma * sin_gamma * t26 * base_rotation_y_d)
-                    + l_pp * cos_gamma * cos_alpha * (d.k190 + t106) * base_rotation_z_d
-                    + l_pp * cos_gamma * cos_alpha * t37 * gamma_d)
+                        * (t28 * t56 * t29 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (t28 * cos_gamma * sin_gamma * t29 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * cos_alpha * t38 * base_rotation_z_d)
+                    - l_pp * cos_gamma * cos_alpha * t38 * gamma_d)
                 + alpha_d
-                    * (cos_gamma
-                        * (nalgebra::convert::<f64, S>(-2.0) * l_pp + d.k190 * sin_alpha)
-                        * l_pp_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t98 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t25 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_x_d)
-                        + l_pp * cos_alpha * (l_pp * sin_alpha * t108 + d.k99)
-                            * base_rotation_y_d
-                        + l_pp * sin_gamma * t105 * base_rotation_z_d
+                        + nalgebra::convert::<f64, S>(2.0)
+                            * (l_pp * cos_alpha
+                                * (l_pp * sin_alpha
+                                    * (-t56 + nalgebra::convert::<f64, S>(1.0))
+                                    + d.parameters.h_b) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * sin_gamma * t99 * base_rotation_z_d)
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t26 * base_rotation_x_d)
-                        + (l_pp
-                            * (cos_alpha * cos_alpha
-                                * (nalgebra::convert::<f64, S>(2.0) * t50
-                                    + nalgebra::convert::<f64, S>(-2.0))
-                                + nalgebra::convert::<f64, S>(2.0)) + t51)
-                            * base_rotation_y_d
-                        + sin_gamma * cos_alpha * t107 * base_rotation_z_d)
-                + t37 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z)
+                        * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(2.0)
+                            * ((l_pp
+                                * (cos_alpha * cos_alpha * t97
+                                    + nalgebra::convert::<f64, S>(1.0)) + t50)
+                                * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (sin_gamma * cos_alpha * t96 * base_rotation_z_d))
+                + (-d.parameters.h_b - t37) * gravity_x
+                + l_pp * cos_gamma * cos_alpha * gravity_z)
             + gamma_d
-                * (sin_gamma * t114 * alpha_d + t140
-                    + (t122 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.parameters.I_slew[1]
-                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] - d.parameters.I_slew[2])
-                        * base_rotation_x_d
-                    + cos_gamma * sin_gamma * t121 * base_rotation_y_d
-                    + cos_gamma
-                        * (t21
-                            * (t33 * (t120 + t58 + d.k110) + d.k241 + d.k242 * t18
-                                + d.k243 * t19)
-                            + cos_alpha
-                                * (l5 * (sin_alpha * t56 + d.k195) + d.k239
-                                    + d.k240 * sin_alpha) + t18 * (d.k244 + d.k88 * t33)
-                            + t19 * (d.k245 + d.k89 * t33) + d.k238) * base_rotation_z_d
-                    + cos_gamma
-                        * (t21
-                            * (t33 * (d.k38 * t18 + d.k40 * t19 - d.k12) - d.k36
-                                + d.k37 * t18 + t34)
-                            + cos_alpha
-                                * (l5 * (sin_alpha * (d.k32 - t23) - d.k31) + d.k34
-                                    + d.k35 * sin_alpha) + t18 * (d.k41 + t35)
-                            + t19 * (d.k43 + d.k44 * t33) + d.k33) * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t103 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * cos_alpha * t104 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((t58 + d.k191) * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * sin_gamma * t57 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * t106 * base_rotation_z_d)
+                    - cos_gamma * t36 * gamma_d)
             + alpha_d
-                * (cos_gamma * (t55 + d.k32 + d.k195 * sin_alpha) * l5_d
-                    + cos_gamma * sin_gamma * t129 * base_rotation_x_d
-                    + (t18
-                        * (t38
-                            * (cos_gamma * cos_gamma * t53
-                                + t18 * (d.k120 * t109 + t125 + d.k247)
-                                + t19 * (d.k123 * t109 + t126 + d.k248))
-                            + t21 * (t33 * (d.k108 * t50 + d.k137) + d.k93)
-                            + d.k88 * t50 * t33)
-                        + cos_alpha
-                            * (sin_alpha
-                                * (l5
-                                    * (l5 * (d.k104 * t50 + d.k118) + d.k103 * t50 + d.k134)
-                                    + d.k246 * t50 + d.k135) + t128 + d.k92)
-                        + t21
-                            * (t33 * (cos_gamma * cos_gamma * t59 + t85 + d.k136) + d.k97
-                                + t52) + d.k89 * t50 * t19 * t33) * base_rotation_y_d
-                    + sin_gamma * t130 * base_rotation_z_d
-                    + cos_gamma
-                        * (t18
-                            * (t19
-                                * (t16
-                                    * (t16 * t18 * t132 + d.k76 * t21 + d.k78 + d.k77 * t33)
-                                    + t18 * t131 + t38 * (d.k126 * t21 + d.k193 * t33 + d.k123))
-                                + t18 * t38 * (d.k61 * t21 + d.k122 * t33 + d.k120)
-                                + d.k37 * t21 + t124) + cos_alpha * (-t133 + d.k34)
-                            + t21 * (-d.k36 + t34) + d.k9 * t19 * t33) * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t107 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * sin_gamma * t117 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * ((t18
+                            * (t39
+                                * (cos_gamma * cos_gamma
+                                    * (t22
+                                        * (t22 * (d.k97 * t18 + t60) + d.k166 * t18 + d.k167 * t20)
+                                        + d.k193 * t18 + t61) + t18 * (d.k92 * t101 + t109 + d.k194)
+                                    + t20 * (-(d.k93 * t101) + t110 + d.k195))
+                                + t22 * (t34 * (d.k43 * t56 + d.k13) + d.k31)
+                                + d.k73 * t56 * t34)
+                            + cos_alpha
+                                * (sin_alpha
+                                    * (l5
+                                        * (l5 * (-t124 + d.parameters.m_tele) + d.k70 * t56 + d.k3)
+                                        + d.k192 * t56 + d.k4 - d.parameters.I_main[0]
+                                        + d.parameters.I_main[2] + d.k5 - d.parameters.I_tele[0]
+                                        + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                                        + d.parameters.I_pp[2]) + t113 + d.k29)
+                            + t22
+                                * (t34
+                                    * (cos_gamma * cos_gamma * (t53 - d.k12) + t21 + d.k12)
+                                    + d.k30 + t35) + d.k75 * t56 * t20 * t34)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t118 * base_rotation_z_d)
+                    - cos_gamma * t119 * alpha_d)
             + base_rotation_x_d
-                * (t139
-                    + sin_gamma * cos_alpha * sin_alpha * (t134 + d.k131)
-                        * base_rotation_y_d
-                    + (t136 - d.parameters.I_main[0] - d.parameters.I_tele[0]
+                * (t123
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * cos_alpha * sin_alpha
+                            * (t121 + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                                + d.parameters.I_pp[0]) * base_rotation_y_d)
+                    + (-(cos_gamma * cos_gamma * (d.k196 + d.k197 * t29))
+                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
                         - d.parameters.I_pp[0] + d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
                         - d.parameters.I_slew[2] + d.parameters.I_main[1]
-                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + t68)
+                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] - d.k198 * t29)
                         * base_rotation_z_d
-                    + cos_gamma * cos_alpha * sin_alpha * (d.k131 + t137)
-                        * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha
+                            * (d.parameters.I_main[0] + d.parameters.I_tele[0]
+                                + d.parameters.I_pp[0] + d.k199 * t56) * base_rotation_x_d))
             + base_rotation_y_d
-                * ((cos_alpha * cos_alpha
-                    * (l5 * (d.k118 * t50 + d.k104) + d.k3 * t50 + d.k32) + d.k3 + t60
-                    + t47) * l5_d + cos_gamma * sin_gamma * t135 * base_rotation_z_d
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * ((cos_alpha * cos_alpha
+                        * (l5 * (t124 - d.parameters.m_tele) - d.k2 * t56 + d.k2) - d.k2
+                        + t23 + t48) * l5_d) + nalgebra::convert::<f64, S>(-2.0) * t122
                     + cos_gamma * cos_alpha * sin_alpha
                         * (d.parameters.I_main[0] + d.parameters.I_main[2]
                             + d.parameters.I_tele[0] + d.parameters.I_tele[2]
                             + d.parameters.I_pp[0] + d.parameters.I_pp[2]
                             + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                            + d.parameters.I_pp[1] + d.k232 * t50) * base_rotation_y_d)
+                            + d.parameters.I_pp[1] + t121) * base_rotation_y_d)
             + base_rotation_z_d
-                * (t140 + d.k237 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + (t40 + t19 * (d.k68 + t39) + d.k83 - d.k81 - d.k82 - t41) * gravity_x
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (sin_gamma * cos_alpha * t120 * l5_d)
+                    - d.k189 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
+            + (-t41 - t51 - d.k63 - d.k64 - d.k65 - t42) * gravity_x
             + cos_gamma * t32 * gravity_z,
         m_pp
             * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t69
-                    + nalgebra::convert::<f64, S>(-2.0) * t70
-                    + nalgebra::convert::<f64, S>(-2.0) * t71
-                    + nalgebra::convert::<f64, S>(-2.0) * t72)
+                * (nalgebra::convert::<f64, S>(-2.0) * t76
+                    + nalgebra::convert::<f64, S>(-2.0) * t77
+                    + nalgebra::convert::<f64, S>(-2.0) * t78
+                    + nalgebra::convert::<f64, S>(-2.0) * t79)
                 + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t73
-                        + nalgebra::convert::<f64, S>(-2.0) * t74
-                        + nalgebra::convert::<f64, S>(-2.0) * t75
-                        + nalgebra::convert::<f64, S>(2.0) * t76)
+                    * (nalgebra::convert::<f64, S>(2.0) * t80
+                        + nalgebra::convert::<f64, S>(-2.0) * t81
+                        + nalgebra::convert::<f64, S>(-2.0) * t82
+                        + nalgebra::convert::<f64, S>(2.0) * t83)
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (cos_gamma * t66 * alpha_d
-                    + cos_gamma * cos_alpha * sin_alpha * t67 * l5_d
-                    + (cos_gamma * cos_gamma * (d.k128 + d.k129 * t26)
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] + d.parameters.I_slew[2]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t68)
-                        * base_rotation_y_d
-                    + d.k130 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (d.parameters.I_slew[2] - d.parameters.I_main[0]
-                            - d.parameters.I_tele[0] - d.parameters.I_pp[0]
-                            + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                            - d.parameters.I_main[1] + d.parameters.I_main[2]
-                            - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                            - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t68)
-                        * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t74 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha * t69 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((cos_gamma * cos_gamma * t75 + d.k102 + d.k105 * t29)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    + cos_gamma * sin_gamma * t75 * base_rotation_x_d)
             + base_rotation_y_d
-                * (sin_gamma * t66 * alpha_d
-                    + sin_gamma * cos_alpha * sin_alpha * t67 * l5_d
-                    + d.k131 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (-d.parameters.I_slew[2] + d.parameters.I_main[0]
-                            + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                            - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-                            + d.parameters.I_main[1] - d.parameters.I_main[2]
-                            + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k131 * t26)
-                        * base_rotation_y_d) + gamma_d * t77 + base_rotation_z_d * t77
-            + sin_gamma * t32 * gravity_x + cos_gamma * t29 * gravity_y,
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t74 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * cos_alpha * sin_alpha * t69 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    - cos_gamma * sin_gamma * t75 * base_rotation_y_d) + gamma_d * t84
+            + base_rotation_z_d * t84 + sin_gamma * t32 * gravity_x
+            - cos_gamma * t32 * gravity_y,
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -2098,40 +1806,40 @@ pub fn gravity<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = d.k0 + d.k11 + d.k19 * (cos_alpha * d.k21 - sin_alpha * d.k20);
+    let t9 = d.k0 + d.k11 + d.k17 * (cos_alpha * d.k19 - sin_alpha * d.k18);
     let t10 = nalgebra::convert::<f64, S>(1.0) / t9;
     let t11 = nalgebra::convert::<f64, S>(1.0) / t9.sqrt();
-    let t12 = cos_alpha * d.k23 - sin_alpha * d.k22;
-    let t13 = d.parameters.m_tele * l5;
-    let t14 = -t13 - d.k25 + d.k2;
-    let t15 = cos_alpha * t14;
-    let t16 = t15 + t12 * (-d.k26 + d.k27 * t11) - d.k24 + d.k28 * t11;
+    let t12 = cos_alpha * d.k21 - sin_alpha * d.k20;
+    let t13 = d.parameters.m_tele * l5 + d.k23 - d.k2;
+    let t14 = cos_alpha * t13;
+    let t15 = t14 + t12 * (d.k24 + d.k25 * t11) + d.k22 + d.k26 * t11;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t17 = sin_gamma * t15;
     let t18 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t19 = t13 + d.k25 - d.k2;
-    let t20 = cos_alpha * t19 + t12 * (d.k26 + d.k29 * t11) + d.k24 + d.k30 * t11;
-    let t21 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let t22 = sin_alpha * d.k23 + cos_alpha * d.k22;
-    let t23 = l_pp * sin_alpha;
-    let t24 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t25 = d.k26 * t22;
-    let t26 = sin_alpha * t19;
-    let t27 = d.k29 * t22;
-    let t28 = t11 * (t10 * t24 * (d.k132 * t12 + d.k71) + t27) + t26 + t25;
+    let t19 = cos_gamma * t15;
+    let t20 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let t21 = sin_alpha * d.k21 + cos_alpha * d.k20;
+    let t22 = l_pp * sin_alpha;
+    let t23 = sin_alpha * d.k19 + cos_alpha * d.k18;
+    let t24 = d.k25 * t21;
+    let t25 = sin_alpha * t13;
+    let t26 = d.k24 * t21;
+    let t27 = t11 * (t10 * t23 * (d.k55 * t12 + d.k56) + t24) + t25 + t26;
+    let t28 = t11 * (d.k66 + t24);
     let t29 = -d.parameters.m_slew - d.parameters.m_main - d.parameters.m_tele
         - d.parameters.m_cyl_barrel - d.parameters.m_cyl_rod - m_pp;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        gravity_x * (sin_gamma * t20 + t18) + gravity_y * (cos_gamma * t16 - t21),
+        gravity_x * (t17 + t18) + gravity_y * (-t19 - t20),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
-                - l_pp * cos_alpha * gravity_z) + cos_gamma * t28 * gravity_x
-            + sin_gamma * t28 * gravity_y
-            + (t11 * (t10 * t24 * (d.k132 * t22 + d.k133) + d.k27 * t12) + t15
-                - d.k26 * t12) * gravity_z,
+                - l_pp * cos_alpha * gravity_z) + cos_gamma * t27 * gravity_x
+            + sin_gamma * t27 * gravity_y
+            + (-(t11 * (t10 * t23 * (d.k57 * t21 + d.k58) + d.k25 * t12)) - t14
+                - d.k24 * t12) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -2142,13 +1850,12 @@ pub fn gravity<S: RealField + Copy>(
         gravity_y * t29,
         gravity_z * t29,
         gravity_y
-            * (t26 + t11 * (d.k75 + t27) + d.k80 + d.k81 + d.k82 + t25
-                + (d.parameters.h_b + t23) * m_pp) + gravity_z * (sin_gamma * t16 - t18),
+            * (t25 + t28 + d.k63 + d.k64 + d.k65 + t26 + (d.parameters.h_b + t22) * m_pp)
+            + gravity_z * (-t17 - t18),
         gravity_x
-            * (sin_alpha * t14 + t11 * (d.k68 + d.k27 * t22) + d.k83 - d.k81 - d.k82
-                - t25 + (-d.parameters.h_b - t23) * m_pp)
-            + gravity_z * (cos_gamma * t20 + t21),
-        gravity_x * (sin_gamma * t20 + t18) + gravity_y * (cos_gamma * t16 - t21),
+            * (-t25 - t28 - d.k63 - d.k64 - d.k65 - t26
+                + (-d.parameters.h_b - t22) * m_pp) + gravity_z * (t19 + t20),
+        gravity_x * (t17 + t18) + gravity_y * (-t19 - t20),
     ])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
@@ -2186,382 +1893,341 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let base_rotation_z_d = qd[9];
     let base_rotation_z_dd = qdd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t26 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t27 = d.k0 + d.k11 + d.k19 * t26;
+    let t26 = cos_alpha * d.k19 - sin_alpha * d.k18;
+    let t27 = d.k0 + d.k11 + d.k17 * t26;
     let t28 = nalgebra::convert::<f64, S>(1.0) / t27;
     let t29 = d.k13 * t28;
     let t30 = nalgebra::convert::<f64, S>(1.0) / t27.sqrt();
-    let t31 = d.k15 * t30;
-    let t32 = cos_alpha * d.k23 - sin_alpha * d.k22;
-    let t33 = d.k10 * t30;
-    let t34 = t32 * (t32 * (d.k12 + t29 + t31) + d.k8 * t28 + t33);
-    let t35 = d.parameters.m_tele * l5;
-    let t36 = d.k3 + t35;
-    let t37 = l5 * t36;
-    let t38 = t37 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+    let t31 = d.k14 * t30;
+    let t32 = cos_alpha * d.k21 - sin_alpha * d.k20;
+    let t33 = t32 * (t32 * (d.k12 + t29 + t31) + d.k8 * t28 + d.k10 * t30);
+    let t34 = d.parameters.m_tele * l5;
+    let t35 = d.k3 + t34;
+    let t36 = l5 * t35;
+    let t37 = t36 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let t39 = cos_alpha * cos_alpha * t38;
-    let t40 = d.k16 * t28;
-    let t41 = d.k18 * t30;
-    let t42 = t34 + t39 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t40 + t41;
-    let t43 = l_pp * l_pp;
-    let t44 = cos_alpha * cos_alpha;
-    let t45 = -t35 - d.k25 + d.k2;
-    let t46 = cos_alpha * t45;
-    let t47 = t46 + t32 * (-d.k26 + d.k27 * t30) - d.k24 + d.k28 * t30;
+    let t38 = cos_alpha * cos_alpha * t37;
+    let t39 = d.k15 * t28;
+    let t40 = d.k16 * t30;
+    let t41 = t33 + t38 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t39 + t40;
+    let t42 = l_pp * l_pp;
+    let t43 = cos_alpha * cos_alpha;
+    let t44 = t34 + d.k23 - d.k2;
+    let t45 = cos_alpha * t44;
+    let t46 = t45 + t32 * (d.k24 + d.k25 * t30) + d.k22 + d.k26 * t30;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t49 = t35 + d.k25 - d.k2;
-    let t50 = cos_alpha * t49;
-    let t51 = t50 + t32 * (d.k26 + d.k29 * t30) + d.k24 + d.k30 * t30;
-    let t52 = d.k38 * t28;
-    let t53 = d.k40 * t30;
-    let t54 = sin_alpha * d.k23 + cos_alpha * d.k22;
-    let t55 = d.k39 * t30;
-    let t56 = d.k32 - t35;
-    let t57 = d.k42 * t54;
-    let t58 = t32 * (t54 * (t52 + t53 - d.k12) - d.k36 + d.k37 * t28 + t55)
-        + cos_alpha * (l5 * (sin_alpha * t56 - d.k31) + d.k34 + d.k35 * sin_alpha)
-        + t28 * (d.k41 + t57) + t30 * (d.k43 + d.k44 * t54) + d.k33;
-    let t59 = l_pp * sin_alpha;
-    let t60 = -d.parameters.h_b - t59;
-    let t61 = d.k48 * t32;
-    let t62 = d.k59 * t54;
-    let t63 = d.k61 * t54;
-    let t64 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t65 = d.k63 * t54;
-    let t66 = d.k27 * t54;
-    let t67 = sin_alpha * t45;
-    let t68 = d.k26 * t54;
-    let t69 = t30 * (t28 * t64 * (d.k64 * t32 + d.k65) + t66) + t67 - t68;
-    let t70 = d.k64 * t54;
-    let t71 = d.k26 * t32;
-    let t72 = t30 * (t28 * t64 * (t70 + d.k66) + d.k29 * t32) + t50 + t71;
-    let t73 = d.k69 * t32;
-    let t74 = d.k70 * t54;
-    let t75 = d.k31 * sin_alpha;
-    let t76 = d.k36 * t54;
-    let t77 = t28 * (t30 * t64 * (t73 + t74 + d.k72) + d.k7 * t32 + d.k13 + d.k73 * t54)
-        + l5 * (d.k3 + t75 + t35) + t30 * (d.k9 * t32 + d.k15 + d.k74 * t54) + d.k4
+    let t48 = sin_alpha * d.k21 + cos_alpha * d.k20;
+    let t49 = d.k32 * t30;
+    let t50 = t32 * (t48 * (t29 + t31 + d.k12) + d.k30 + d.k31 * t28 + t49)
+        + cos_alpha * (l5 * (sin_alpha * t35 + d.k27) + d.k29 + d.k6 * sin_alpha)
+        + t28 * (d.k33 + d.k7 * t48) + t30 * (d.k34 + d.k9 * t48) + d.k28;
+    let t51 = l_pp * sin_alpha;
+    let t52 = d.parameters.h_b + t51;
+    let t53 = sin_alpha * d.k19 + cos_alpha * d.k18;
+    let t54 = d.k25 * t48;
+    let t55 = sin_alpha * t44;
+    let t56 = d.k24 * t48;
+    let t57 = t30 * (t28 * t53 * (d.k55 * t32 + d.k56) + t54) + t55 + t56;
+    let t58 = d.k25 * t32;
+    let t59 = t30 * (t28 * t53 * (d.k57 * t48 + d.k58) + t58);
+    let t60 = d.k24 * t32;
+    let t61 = t59 + t45 + t60;
+    let t62 = d.k59 * t32;
+    let t63 = d.k60 * t48;
+    let t64 = d.k31 * t48;
+    let t65 = d.k27 * sin_alpha;
+    let t66 = d.k32 * t48;
+    let t67 = d.k29 * sin_alpha;
+    let t68 = d.k30 * t48;
+    let t69 = t28 * (t30 * t53 * (t62 + t63 + d.k61) + d.k7 * t32 + d.k13 + t64)
+        + l5 * (d.k3 + t65 + t34) + t30 * (d.k9 * t32 + d.k14 + t66) + d.k4
         + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-        + d.k12 + d.k67 * sin_alpha + t76;
-    let t78 = d.parameters.h_b * sin_alpha;
-    let t79 = t78 + l_pp;
-    let t80 = d.k76 * t32;
-    let t81 = d.k77 * t54;
-    let t82 = t28 * (t30 * t64 * (t80 + t81 + d.k78) + d.k42 * t32 + d.k38 + d.k37 * t54)
-        + l5 * (d.k32 - t75 - t35) + t30 * (d.k44 * t32 + d.k40 + d.k39 * t54) - d.k4
-        - d.parameters.I_main[1] - d.k5 - d.parameters.I_tele[1] - d.parameters.I_pp[1]
-        - d.k12 + d.k34 * sin_alpha - t76;
-    let t83 = -t78 - l_pp;
-    let t84 = sin_alpha * t49;
-    let t85 = d.k29 * t54;
-    let t86 = t84 + t30 * (d.k75 + t85) + d.k80 + d.k81 + d.k82 + t68;
-    let t87 = d.parameters.h_b + t59;
-    let t88 = t67 + t30 * (d.k68 + t66) + d.k83 - d.k81 - d.k82 - t68;
-    let t89 = -d.k12 + t52 + t53;
-    let t90 = d.k89 * t30;
-    let t91 = t32 * (t32 * t89 + d.k88 * t28 + t90)
-        + cos_alpha * cos_alpha
-            * (l5 * t56 - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2] - d.k5
-                + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-                - d.parameters.I_pp[2]) - d.k1 + d.parameters.I_slew[0]
-        - d.parameters.I_slew[1] - d.parameters.I_main[1] + d.parameters.I_main[2]
-        - d.parameters.I_tele[1] + d.parameters.I_tele[2] - d.parameters.I_pp[1]
-        + d.parameters.I_pp[2] + d.k90 * t28 + d.k91 * t30;
-    let t92 = d.k87 * sin_alpha;
-    let t93 = d.k93 * t54;
-    let t94 = d.k96 * t54;
-    let t95 = d.k92 * sin_alpha;
-    let t96 = d.k97 * t54;
-    let t97 = cos_gamma * cos_gamma;
-    let t98 = t97 * t44;
-    let t99 = d.k99 * sin_alpha;
-    let t100 = d.k93 * t28;
-    let t101 = d.k96 * t30;
-    let t102 = t32 * (t32 * (d.k112 * t28 + d.k114 * t30) + d.k106 * t28 + d.k107 * t30)
-        + d.k115 * t28 + d.k117 * t30;
-    let t103 = d.k108 * t32;
-    let t104 = d.k104 * l5;
-    let t105 = d.k103 + t104;
-    let t106 = l5 * t105 + d.k105;
-    let t107 = d.k109 * t30;
-    let t108 = t107 + d.k110;
-    let t109 = d.k118 * l5;
-    let t110 = t109 + d.k3;
-    let t111 = t28 * (d.k120 * t54 + d.k122);
-    let t112 = d.k123 * t54;
-    let t113 = t28 * (t63 + d.k125);
-    let t114 = cos_alpha * cos_alpha * t106;
-    let t115 = t28
-        * (t64
-            * (t32 * (t111 + t30 * (t112 + d.k124)) + t113
-                + t30 * (d.k126 * t54 + d.k127)) + t32 * (d.k88 + t103)) + t114
-        + t32 * (t32 * (d.k110 + t107) + t90) - d.parameters.I_main[0]
-        + d.parameters.I_main[2] - d.parameters.I_tele[0] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[0] + d.parameters.I_pp[2] - d.parameters.I_main[1]
-        - d.parameters.I_tele[1] - d.parameters.I_pp[1];
-    let t116 = t104 + d.k32;
-    let t117 = d.k130 * t44;
-    let t118 = t43 * cos_alpha * sin_alpha * gamma_d;
-    let t119 = t43 * cos_gamma * t44 * base_rotation_x_d;
-    let t120 = t43 * sin_gamma * t44 * base_rotation_y_d;
-    let t121 = t43 * cos_alpha * sin_alpha * base_rotation_z_d;
-    let t122 = l_pp * t44 * gamma_d;
-    let t123 = l_pp * cos_gamma * cos_alpha * sin_alpha * base_rotation_x_d;
-    let t124 = l_pp * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t125 = l_pp * t44 * base_rotation_z_d;
-    let t126 = (t28 * (t64 * t102 + t54 * (t103 + d.k88)) + cos_alpha * sin_alpha * t106
-        + t54 * (t32 * t108 + t90)) * alpha_d + cos_alpha * cos_alpha * t110 * l5_d;
-    let t127 = t30 * (t28 * t64 * (d.k132 * t32 + d.k71) + t85) + t84 + t68;
-    let t128 = d.k27 * t32;
-    let t129 = d.k137 * t32;
-    let t130 = d.k134 + t109;
-    let t131 = l5 * t130;
-    let t132 = t131 + d.k135;
-    let t133 = cos_alpha * cos_alpha * t132;
-    let t134 = d.k138 * t30;
-    let t135 = t28
-        * (t64
-            * (t32 * (t28 * (d.k112 * t54 + d.k50) + t30 * (d.k114 * t54 + d.k52))
-                + t28 * (d.k139 * t54 + d.k140) + t30 * (d.k141 * t54 + d.k142))
-            + t32 * (d.k8 + t129)) + t133 + t32 * (t32 * (d.k136 + t134) + t33)
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-        + d.parameters.I_main[0] - d.parameters.I_main[2] + d.parameters.I_tele[0]
-        - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2];
-    let t136 = t32 * (t32 * (d.k120 * t28 + d.k123 * t30) + d.k143 * t28 + d.k145 * t30)
-        + d.k147 * t28 + d.k148 * t30;
-    let t137 = t129 + d.k8;
-    let t138 = t28 * (t64 * t136 + t54 * t137);
-    let t139 = t54 * (t32 * (t134 + d.k136) + t33);
-    let t140 = t26 * t26;
-    let t141 = -d.parameters.I_main[1] - d.parameters.I_tele[1] - d.parameters.I_pp[1]
-        + d.parameters.I_main[0] - d.parameters.I_main[2] + d.parameters.I_tele[0]
-        - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2]
-        + d.k166 * t44;
-    let t142 = l_pp * alpha_d;
-    let t143 = l_pp * sin_gamma * base_rotation_x_d;
-    let t144 = l_pp * cos_gamma * base_rotation_y_d;
-    let t145 = t109 + d.k168;
-    let t146 = t30 * (t28 * t64 * (d.k169 * t32 + d.k170) + d.k171 * t54)
-        + sin_alpha * t145 + d.k172 * t54;
-    let t147 = t104 + d.k174;
-    let t148 = cos_alpha * t147;
-    let t149 = t148 + t32 * (d.k175 + d.k176 * t30) + d.k173 + d.k177 * t30;
-    let t150 = cos_alpha * t145;
-    let t151 = t30
+        + d.k12 + t67 + t68;
+    let t70 = d.parameters.h_b * sin_alpha;
+    let t71 = t70 + l_pp;
+    let t72 = t30 * (d.k66 + t54);
+    let t73 = t55 + t72 + d.k63 + d.k64 + d.k65 + t56;
+    let t74 = -t55 - t72 - d.k63 - d.k64 - d.k65 - t56;
+    let t75 = -d.parameters.h_b - t51;
+    let t76 = d.k43 * t28;
+    let t77 = d.k77 * t30;
+    let t78 = -d.k12 + t76 + t77;
+    let t79 = t32 * (t32 * t78 + d.k74 * t28 + d.k76 * t30);
+    let t80 = d.k70 - t34;
+    let t81 = l5 * t80;
+    let t82 = cos_alpha * cos_alpha
+        * (t81 - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2] - d.k5
+            + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
+            - d.parameters.I_pp[2]);
+    let t83 = d.k78 * t28;
+    let t84 = d.k79 * t30;
+    let t85 = d.k71 * sin_alpha;
+    let t86 = d.k80 * sin_alpha;
+    let t87 = cos_gamma * cos_gamma;
+    let t88 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t87 * t43);
+    let t89 = t33 + t38 + d.k1 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+        + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
+        - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + t39
+        + t40;
+    let t90 = cos_gamma * cos_gamma * t89;
+    let t91 = d.parameters.m_tele * t43;
+    let t92 = l5 * (d.parameters.m_tele - t91);
+    let t93 = d.k70 * t43;
+    let t94 = d.k72 * t43;
+    let t95 = -t87 + nalgebra::convert::<f64, S>(1.0);
+    let t96 = d.k93 * t30;
+    let t97 = d.k95 * t30;
+    let t98 = t32 * (t32 * (d.k92 * t28 - t96) + d.k52 * t28 + d.k91 * t30) + d.k94 * t28
+        - t97;
+    let t99 = d.k13 * t32;
+    let t100 = t99 + d.k7;
+    let t101 = t28 * (t53 * t98 + t48 * t100);
+    let t102 = d.k9 * t30;
+    let t103 = t48 * (t32 * (t31 + d.k12) + t102);
+    let t104 = t101 + cos_alpha * sin_alpha * t37 + t103;
+    let t105 = -t34 + d.k2;
+    let t106 = t28 * (d.k97 * t48 + d.k39);
+    let t107 = d.k93 * t48;
+    let t108 = t28 * (d.k98 * t48 + d.k99);
+    let t109 = d.k100 * t48;
+    let t110 = t28
+        * (t53 * (t32 * (t106 + t30 * (t107 - d.k41)) + t108 + t30 * (-t109 + d.k101))
+            + t32 * (d.k7 + t99)) + t38 + t32 * (t32 * (d.k12 + t31) + t102) + d.k96;
+    let t111 = d.parameters.I_slew[2] - d.parameters.I_main[0] - d.parameters.I_tele[0]
+        - d.parameters.I_pp[0] + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+        - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
+        + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
+        + d.k104 * t43;
+    let t112 = t42 * cos_alpha * sin_alpha * gamma_d;
+    let t113 = t42 * cos_gamma * t43 * base_rotation_x_d;
+    let t114 = t42 * sin_gamma * t43 * base_rotation_y_d;
+    let t115 = t42 * cos_alpha * sin_alpha * base_rotation_z_d;
+    let t116 = l_pp * t43 * gamma_d;
+    let t117 = l_pp * cos_gamma * cos_alpha * sin_alpha * base_rotation_x_d;
+    let t118 = l_pp * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
+    let t119 = l_pp * t43 * base_rotation_z_d;
+    let t120 = nalgebra::convert::<f64, S>(-2.0) * (t104 * alpha_d)
+        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t105 * l5_d);
+    let t121 = t28 * (d.k92 * t48 + d.k107);
+    let t122 = t28 * (d.k51 * t48 + d.k108);
+    let t123 = t28
+        * (t53 * (t32 * (t121 + t30 * (-t107 + d.k41)) + t122 + t30 * (t109 - d.k101))
+            + t32 * (d.k73 + d.k43 * t32)) + t82
+        + t32 * (t32 * (-d.k12 + t77) + d.k75 * t30) + d.k106;
+    let t124 = d.k2 - t34;
+    let t125 = t26 * t26;
+    let t126 = d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+        - d.parameters.I_main[0] + d.parameters.I_main[2] - d.parameters.I_tele[0]
+        + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]
+        + d.k132 * t43;
+    let t127 = l_pp * alpha_d;
+    let t128 = l_pp * sin_gamma * base_rotation_x_d;
+    let t129 = l_pp * cos_gamma * base_rotation_y_d;
+    let t130 = t30
         * (t28
-            * (t26 * (t32 * (d.k64 + d.k180 * t26 * t28) + d.k65 + d.k182 * t26 * t28)
-                + t28 * (d.k181 * t32 + d.k183) + d.k169 * t54 * t64) + t128) + t46
-        - t71;
-    let t152 = t30 * (t28 * t64 * (d.k178 * t32 + d.k184) + d.k176 * t54)
-        + sin_alpha * t147 + d.k175 * t54;
-    let t153 = t150 + t32 * (d.k172 + d.k171 * t30) + d.k186 + d.k187 * t30;
-    let t154 = l_pp
-        * (nalgebra::convert::<f64, S>(2.0) + nalgebra::convert::<f64, S>(-2.0) * t44)
-        + t99;
-    let t155 = nalgebra::convert::<f64, S>(-2.0) * t59;
-    let t156 = t155 + d.k190;
-    let t157 = nalgebra::convert::<f64, S>(-2.0) * t97
-        + nalgebra::convert::<f64, S>(2.0);
-    let t158 = t32 * t32;
-    let t159 = t28
-        * (t64 * (t32 * (t111 + t30 * (t112 + d.k193)) + t113 + t30 * (t65 + d.k194))
-            + d.k108 * t158 + d.k137 + t93);
-    let t160 = l5 * (l5 * (d.k118 + d.k104 * t44) + d.k134 + d.k103 * t44 + t92);
-    let t161 = t30 * (d.k109 * t158 + d.k138 + t94);
-    let t162 = d.k110 * t158;
-    let t163 = t159 + t160 + t161 + d.k191 + d.parameters.I_main[1] + d.k192
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k136 - d.parameters.I_main[0]
-        + d.parameters.I_main[2] - d.parameters.I_tele[0] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[0] + d.parameters.I_pp[2] + d.k105 * t44 + t95 + t162 + t96;
-    let t164 = sin_alpha * t116 + d.k195;
-    let t165 = d.k137 * t28;
-    let t166 = t32 * (t32 * (d.k136 + t165 + t134) + d.k197 * t28 + d.k198 * t30);
-    let t167 = d.k199 * t28;
-    let t168 = d.k200 * t30;
-    let t169 = d.k108 * t28;
-    let t170 = t32 * (t32 * (d.k110 + t169 + t107) + d.k203 * t28 + d.k204 * t30) + t114
-        + d.k202 + d.k205 * t28 + d.k206 * t30;
-    let t171 = cos_gamma * cos_gamma * t170;
-    let t172 = d.k74 * t30;
-    let t173 = d.k7 * t54;
-    let t174 = d.k215 * t54;
-    let t175 = d.k217 * t54;
-    let t176 = cos_alpha * sin_alpha * (t131 + d.k214);
-    let t177 = d.k87 * l5;
-    let t178 = t138 + t176 + t139;
-    let t179 = t159 + t160 + t161 - d.parameters.I_main[0] - d.parameters.I_tele[0]
-        - d.parameters.I_pp[0] + d.k191 + d.parameters.I_main[2] + d.k192
-        + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k136 + d.parameters.I_main[1]
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k219 * t44 + t95 + t162
-        + t96;
-    let t180 = d.k220 * t32 + d.k222 + d.k223 * t54;
-    let t181 = d.k221 * t32 + d.k224 + d.k225 * t54;
-    let t182 = d.k31 * l5;
-    let t183 = d.k229 * t97;
-    let t184 = d.k233 + d.k234 * t44;
-    let t185 = cos_gamma * cos_gamma * t184;
-    let t186 = d.k228 * t97;
-    let t187 = cos_gamma * cos_alpha * t164 * l5_d;
-    let t188 = cos_gamma * sin_gamma * cos_alpha * cos_alpha * t116 * l5_d;
-    let t189 = sin_gamma * cos_alpha * t164 * l5_d;
+            * (t26 * (t32 * (d.k55 + d.k135 * t26 * t28) + d.k56 + d.k137 * t26 * t28)
+                + t28 * (d.k136 * t32 + d.k138) + d.k139 * t48 * t53) + t58) + t45 + t60;
+    let t131 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t43) + t70;
+    let t132 = t51 + d.parameters.h_b;
+    let t133 = t87 + nalgebra::convert::<f64, S>(-1.0);
+    let t134 = l_pp + t70;
+    let t135 = l_pp * (nalgebra::convert::<f64, S>(-1.0) + t43) - t70;
+    let t136 = d.k53 * t48;
+    let t137 = t32 * t32;
+    let t138 = d.k12 * t137;
+    let t139 = t28
+        * (t53 * (t32 * (t121 + t30 * (-t107 + d.k154)) + t122 + t30 * (t136 + d.k155))
+            + d.k43 * t137 + d.k13 + t64) + l5 * (t92 + d.k3 + t93 + t65)
+        + t30 * (d.k77 * t137 + d.k14 + t66) + d.k4 + d.k145 + d.k5 + d.k146 + d.k147
+        + d.k12 - d.k148 + d.k149 - d.k150 + d.k151 - d.k152 + d.k153 + t94 + t67 - t138
+        + t68;
+    let t140 = sin_alpha * (t34 - d.k2) + d.k27;
+    let t141 = d.k73 * t48;
+    let t142 = t32 * (t48 * (t76 + t77 - d.k12) - d.k30 + d.k162 * t28 + d.k163 * t30)
+        + cos_alpha * (l5 * (sin_alpha * t80 - d.k27) + d.k161 + d.k159 * sin_alpha)
+        + t28 * (d.k164 + t141) + t30 * (d.k165 + d.k75 * t48) + d.k160;
+    let t143 = t34 - d.k2 + t65;
+    let t144 = d.k166 * t32;
+    let t145 = d.k40 * t48;
+    let t146 = d.k169 * t48;
+    let t147 = d.k31 * t32;
+    let t148 = cos_alpha * sin_alpha
+        * (t36 + d.k4 + d.k5 - d.parameters.I_main[0] + d.parameters.I_main[2]
+            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+            + d.parameters.I_pp[2]);
+    let t149 = d.k27 * l5;
+    let t150 = cos_alpha * (t149 + d.k29);
+    let t151 = t32 * (d.k30 + t49);
+    let t152 = d.k75 * t30 * t48;
+    let t153 = t101 + t148 + t103;
+    let t154 = t28
+        * (t53 * (t32 * (t106 + t30 * (t107 + d.k172)) + t108 + t30 * (-t136 + d.k173))
+            + d.k13 * t137 + d.k43 + d.k162 * t48)
+        + l5 * (l5 * (-d.parameters.m_tele + t91) + d.k70 + d.k3 * t43 - t65)
+        + t30 * (d.k14 * t137 + d.k77 + d.k163 * t48) + d.k148 + d.k150 + d.k152 - d.k4
+        - d.k149 - d.k5 - d.k151 - d.k153 - d.k12 - d.k145 - d.k146 - d.k147
+        + d.k171 * t43 + d.k161 * sin_alpha + t138 - t68;
+    let t155 = t28
+        * (t30
+            * (t26
+                * (t26 * t28 * (d.k174 * t32 + d.k177 + d.k178 * t48) + t62 + d.k61
+                    + t63) + t28 * (d.k175 * t32 + d.k179 + d.k180 * t48)
+                + t53 * (d.k176 * t32 + d.k182 * t48 + d.k183))
+            + t28 * t53 * (t144 + t145 + d.k181) + t147 + t141) + t150 + t151 + t152;
+    let t156 = sin_alpha * t105 - d.k27;
+    let t157 = d.k184 * t87;
+    let t158 = cos_gamma * sin_gamma
+        * (d.parameters.I_slew[1] - d.parameters.I_main[2] - d.parameters.I_tele[2]
+            - d.parameters.I_pp[2] + d.k185 * t43) * base_rotation_z_d;
+    let t159 = nalgebra::convert::<f64, S>(2.0)
+        * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t105 * l5_d);
+    let t160 = d.parameters.m_tele * t87;
     nalgebra::SVector::<
         S,
         10,
     >::from([
         m_pp
             * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t118
-                    + nalgebra::convert::<f64, S>(-2.0) * t119
-                    + nalgebra::convert::<f64, S>(-2.0) * t120
-                    + nalgebra::convert::<f64, S>(-2.0) * t121)
+                * (nalgebra::convert::<f64, S>(-2.0) * t112
+                    + nalgebra::convert::<f64, S>(-2.0) * t113
+                    + nalgebra::convert::<f64, S>(-2.0) * t114
+                    + nalgebra::convert::<f64, S>(-2.0) * t115)
                 + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t122
-                        + nalgebra::convert::<f64, S>(-2.0) * t123
-                        + nalgebra::convert::<f64, S>(-2.0) * t124
-                        + nalgebra::convert::<f64, S>(2.0) * t125)
+                    * (nalgebra::convert::<f64, S>(2.0) * t116
+                        + nalgebra::convert::<f64, S>(-2.0) * t117
+                        + nalgebra::convert::<f64, S>(-2.0) * t118
+                        + nalgebra::convert::<f64, S>(2.0) * t119)
                 + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y + t43 * t44 * gamma_dd
+                - l_pp * cos_gamma * cos_alpha * gravity_y + t42 * t43 * gamma_dd
                 - l_pp * sin_gamma * cos_alpha * base_x_dd
                 + l_pp * cos_gamma * cos_alpha * base_y_dd
-                + l_pp * cos_gamma * cos_alpha * t60 * base_rotation_x_dd
-                + l_pp * sin_gamma * cos_alpha * t60 * base_rotation_y_dd
-                + t43 * t44 * base_rotation_z_dd)
+                - l_pp * cos_gamma * cos_alpha * t52 * base_rotation_x_dd
+                - l_pp * sin_gamma * cos_alpha * t52 * base_rotation_y_dd
+                + t42 * t43 * base_rotation_z_dd)
             + base_rotation_x_d
-                * (cos_gamma * t115 * alpha_d
-                    + cos_gamma * cos_alpha * sin_alpha * t116 * l5_d
-                    + (cos_gamma * cos_gamma * (d.k128 + d.k129 * t44)
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] + d.parameters.I_slew[2]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t117)
-                        * base_rotation_y_d
-                    + d.k130 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (d.parameters.I_slew[2] - d.parameters.I_main[0]
-                            - d.parameters.I_tele[0] - d.parameters.I_pp[0]
-                            + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                            - d.parameters.I_main[1] + d.parameters.I_main[2]
-                            - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                            - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t117)
-                        * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t110 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha * t105 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((cos_gamma * cos_gamma * t111 + d.k102 + d.k105 * t43)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    + cos_gamma * sin_gamma * t111 * base_rotation_x_d)
             + base_rotation_y_d
-                * (sin_gamma * t115 * alpha_d
-                    + sin_gamma * cos_alpha * sin_alpha * t116 * l5_d
-                    + d.k131 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (-d.parameters.I_slew[2] + d.parameters.I_main[0]
-                            + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                            - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-                            + d.parameters.I_main[1] - d.parameters.I_main[2]
-                            + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k131 * t44)
-                        * base_rotation_y_d) + gamma_d * t126 + base_rotation_z_d * t126
-            + sin_gamma * t51 * gravity_x + cos_gamma * t47 * gravity_y + t42 * gamma_dd
-            + sin_gamma * t47 * base_x_dd + cos_gamma * t51 * base_y_dd
-            + cos_gamma * t58 * base_rotation_x_dd + sin_gamma * t58 * base_rotation_y_dd
-            + t42 * base_rotation_z_dd,
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t110 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * cos_alpha * sin_alpha * t105 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    - cos_gamma * sin_gamma * t111 * base_rotation_y_d) + gamma_d * t120
+            + base_rotation_z_d * t120 + sin_gamma * t46 * gravity_x
+            - cos_gamma * t46 * gravity_y + t41 * gamma_dd - sin_gamma * t46 * base_x_dd
+            + cos_gamma * t46 * base_y_dd - cos_gamma * t50 * base_rotation_x_dd
+            - sin_gamma * t50 * base_rotation_y_dd + t41 * base_rotation_z_dd,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t119
-                    + nalgebra::convert::<f64, S>(2.0) * t120
-                    + nalgebra::convert::<f64, S>(2.0) * t121 + t118)
+                * (nalgebra::convert::<f64, S>(2.0) * t113
+                    + nalgebra::convert::<f64, S>(2.0) * t114
+                    + nalgebra::convert::<f64, S>(2.0) * t115 + t112)
                 + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t142
-                        + nalgebra::convert::<f64, S>(2.0) * t143
-                        + nalgebra::convert::<f64, S>(-2.0) * t144)
+                    * (nalgebra::convert::<f64, S>(2.0) * t127
+                        + nalgebra::convert::<f64, S>(2.0) * t128
+                        + nalgebra::convert::<f64, S>(-2.0) * t129)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t43 * alpha_dd - l_pp * cos_gamma * sin_alpha * base_x_dd
+                + t42 * alpha_dd - l_pp * cos_gamma * sin_alpha * base_x_dd
                 - l_pp * sin_gamma * sin_alpha * base_y_dd + l_pp * cos_alpha * base_z_dd
-                + l_pp * sin_gamma * t79 * base_rotation_x_dd
-                + l_pp * cos_gamma * t83 * base_rotation_y_dd)
+                + l_pp * sin_gamma * t71 * base_rotation_x_dd
+                - l_pp * cos_gamma * t71 * base_rotation_y_dd)
             + base_rotation_x_d
-                * (cos_gamma * t135 * gamma_d + sin_gamma * t110 * l5_d
-                    + d.k164 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                        * base_rotation_y_d + cos_gamma * t141 * base_rotation_z_d
-                    + d.k163 * t97 * cos_alpha * sin_alpha * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t123 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t105 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (d.k130 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * base_rotation_y_d) - cos_gamma * t126 * base_rotation_z_d
+                    - d.k130 * t87 * cos_alpha * sin_alpha * base_rotation_x_d)
             + base_rotation_y_d
-                * (sin_gamma * t135 * gamma_d + cos_gamma * t116 * l5_d
-                    + sin_gamma * t141 * base_rotation_z_d
-                    + cos_alpha * sin_alpha
-                        * (d.k165 * t97 - d.parameters.I_main[1] - d.parameters.I_tele[1]
-                            - d.parameters.I_pp[1] + d.parameters.I_main[0]
-                            - d.parameters.I_main[2] + d.parameters.I_tele[0]
-                            - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-                            - d.parameters.I_pp[2]) * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t123 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t105 * l5_d)
+                    - sin_gamma * t126 * base_rotation_z_d
+                    - cos_alpha * sin_alpha
+                        * (d.k131 * t87 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                            + d.parameters.I_pp[1] - d.parameters.I_main[0]
+                            + d.parameters.I_main[2] - d.parameters.I_tele[0]
+                            + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                            + d.parameters.I_pp[2]) * base_rotation_y_d)
             + gamma_d
-                * ((t138 + cos_alpha * sin_alpha * t132 + t139) * base_rotation_z_d
-                    + (t28
-                        * (t64
-                            * (t32
-                                * (t32 * (d.k119 * t28 - d.k113 * t30) + d.k61 * t28
-                                    + d.k144 * t30) + d.k146 * t28 - d.k116 * t30)
-                            + t54 * (d.k13 * t32 + d.k7)) + cos_alpha * sin_alpha * t38
-                        + t54 * (t32 * (t31 + d.k12) + d.k9 * t30)) * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t104 * base_rotation_z_d)
+                    + t104 * gamma_d)
             + alpha_d
-                * ((d.k3 + t109) * l5_d
-                    + t28
+                * (nalgebra::convert::<f64, S>(-2.0) * (t124 * l5_d)
+                    + nalgebra::convert::<f64, S>(5.0)
                         * (t28
                             * (t28
-                                * (t64
-                                    * (t26
-                                        * (t26 * t28 * (d.k149 * t32 + d.k155 * t54 + d.k156) + t61
-                                            + t62 + d.k57)
-                                        + t28 * (d.k152 * t32 + d.k159 * t54 + d.k160))
-                                    + t32 * (d.k150 * t140 + d.k153)
-                                    + t54 * (d.k157 * t140 + d.k161))
-                                + t32
-                                    * (t26 * (d.k49 + d.k151 * t26 * t30) + d.k154 * t30
-                                        + d.k60 * t64)
-                                + t54
-                                    * (t26 * (d.k60 + d.k158 * t26 * t30) + d.k162 * t30
-                                        + d.k121 * t64) + d.k111 * t64)
-                            + t30
-                                * (t64 * (d.k62 * t32 + d.k51 * t54 + d.k113)
-                                    + t26 * (-(d.k51 * t32) + d.k62 * t54))) * alpha_d)
-            + cos_gamma * t127 * gravity_x + sin_gamma * t127 * gravity_y
-            + (t30 * (t28 * t64 * (d.k132 * t54 + d.k133) + t128) + t46 - t71)
-                * gravity_z
+                                * (t28
+                                    * (t53
+                                        * (t26
+                                            * (t26 * t28 * (d.k112 * t32 + d.k120 * t48 + d.k121)
+                                                + d.k109 * t32 + d.k118 * t48 + d.k119)
+                                            + t28 * (d.k114 * t32 + d.k123 * t48 + d.k124))
+                                        + t32 * (d.k45 * t125 + d.k49)
+                                        + t48 * (d.k37 * t125 + d.k35))
+                                    + t32
+                                        * (t26 * (d.k110 + d.k113 * t26 * t30) + d.k115 * t30
+                                            + d.k116 * t53)
+                                    + t48
+                                        * (t26 * (d.k116 + d.k122 * t26 * t30) + d.k125 * t30
+                                            + d.k126 * t53) + d.k127 * t53)
+                                + t30
+                                    * (t53 * (d.k117 * t32 + d.k128 * t48 + d.k129)
+                                        + t26 * (d.k111 * t32 + d.k117 * t48))) * alpha_d))
+            + cos_gamma * t57 * gravity_x + sin_gamma * t57 * gravity_y
+            + (-t59 - t45 - t60) * gravity_z
             + (t28
                 * (t28
                     * (t28
-                        * (t26 * t26 * (d.k46 * t32 + d.k53 + d.k55 * t54) + t61 + d.k57
-                            + t62) + t64 * (d.k50 * t32 + t63))
-                    + t30 * t64 * (d.k52 * t32 + t65) + d.k13) + t37
+                        * (t26 * t26 * (d.k36 * t32 + d.k44 + d.k46 * t48) + d.k38 * t32
+                            + d.k48 + d.k50 * t48) + t53 * (d.k40 * t32 + d.k52 * t48))
+                    + t30 * t53 * (d.k42 * t32 + d.k54 * t48) + d.k13) + t36
                 + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                + d.k4 + d.k5 + d.k12 + t31) * alpha_dd + cos_gamma * t69 * base_x_dd
-            + sin_gamma * t69 * base_y_dd + t72 * base_z_dd
-            + sin_gamma * t77 * base_rotation_x_dd + cos_gamma * t82 * base_rotation_y_dd
-            + d.k165 * cos_alpha * sin_alpha * (base_rotation_z_d * base_rotation_z_d),
+                + d.k4 + d.k5 + d.k12 + t31) * alpha_dd - cos_gamma * t57 * base_x_dd
+            - sin_gamma * t57 * base_y_dd + t61 * base_z_dd
+            + sin_gamma * t69 * base_rotation_x_dd - cos_gamma * t69 * base_rotation_y_dd
+            + d.k130 * cos_alpha * sin_alpha * (base_rotation_z_d * base_rotation_z_d),
         gamma_d
-            * (cos_gamma * cos_alpha * sin_alpha * t110 * base_rotation_x_d
-                + sin_gamma * cos_alpha * sin_alpha * t110 * base_rotation_y_d
-                + cos_alpha * cos_alpha * t116 * base_rotation_z_d
-                + cos_alpha * cos_alpha * (-t35 + d.k2) * gamma_d)
+            * (nalgebra::convert::<f64, S>(-2.0)
+                * (cos_gamma * cos_alpha * sin_alpha * t105 * base_rotation_x_d)
+                + nalgebra::convert::<f64, S>(-2.0)
+                    * (sin_gamma * cos_alpha * sin_alpha * t105 * base_rotation_y_d)
+                + nalgebra::convert::<f64, S>(2.0)
+                    * (cos_alpha * cos_alpha * t105 * base_rotation_z_d)
+                + cos_alpha * cos_alpha * t105 * gamma_d)
             + alpha_d
-                * (sin_gamma * t116 * base_rotation_x_d
-                    + cos_gamma * t110 * base_rotation_y_d + (d.k2 - t35) * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (sin_gamma * t105 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t105 * base_rotation_y_d) + t124 * alpha_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z + d.parameters.m_tele * l5_dd
             + d.parameters.m_tele * cos_gamma * cos_alpha * base_x_dd
             + d.parameters.m_tele * sin_gamma * cos_alpha * base_y_dd
             + d.parameters.m_tele * sin_alpha * base_z_dd
-            - d.k31 * sin_gamma * cos_alpha * base_rotation_x_dd
-            + d.k31 * cos_gamma * cos_alpha * base_rotation_y_dd,
+            - d.k27 * sin_gamma * cos_alpha * base_rotation_x_dd
+            + d.k27 * cos_gamma * cos_alpha * base_rotation_y_dd,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t123
-                    + nalgebra::convert::<f64, S>(2.0) * t124
-                    + nalgebra::convert::<f64, S>(-2.0) * t125 - t122)
+                * (nalgebra::convert::<f64, S>(2.0) * t117
+                    + nalgebra::convert::<f64, S>(2.0) * t118
+                    + nalgebra::convert::<f64, S>(-2.0) * t119 - t116)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t143
-                        + nalgebra::convert::<f64, S>(2.0) * t144 - t142)
+                    * (nalgebra::convert::<f64, S>(-2.0) * t128
+                        + nalgebra::convert::<f64, S>(2.0) * t129 - t127)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
                 - sin_alpha * gravity_z + l_pp_dd + cos_gamma * cos_alpha * base_x_dd
                 + sin_gamma * cos_alpha * base_y_dd + sin_alpha * base_z_dd
@@ -2590,23 +2256,27 @@ pub fn inverse_dynamics<S: RealField + Copy>(
                             * (sin_gamma * cos_alpha * base_rotation_z_d)) - gravity_x
                 - l_pp * sin_gamma * cos_alpha * gamma_dd
                 - l_pp * cos_gamma * sin_alpha * alpha_dd
-                + cos_gamma * cos_alpha * l_pp_dd + base_x_dd + t87 * base_rotation_y_dd
+                + cos_gamma * cos_alpha * l_pp_dd + base_x_dd + t52 * base_rotation_y_dd
                 - l_pp * sin_gamma * cos_alpha * base_rotation_z_dd)
             + alpha_d
-                * (sin_gamma * t146 * gamma_d + d.k104 * cos_gamma * sin_alpha * l5_d
-                    + (t30 * (t28 * t64 * (d.k178 * t54 + d.k179) + d.k171 * t32) + t150
-                        + d.k172 * t32) * base_rotation_y_d
-                    + sin_gamma * t146 * base_rotation_z_d + cos_gamma * t151 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t57 * gamma_d)
+                    + d.k134 * cos_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(2.0) * (t61 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * t57 * base_rotation_z_d)
+                    - cos_gamma * t130 * alpha_d)
             + gamma_d
-                * (d.k104 * sin_gamma * cos_alpha * l5_d
-                    + cos_gamma * t149 * base_rotation_z_d + cos_gamma * t47 * gamma_d)
+                * (d.k134 * sin_gamma * cos_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t46 * base_rotation_z_d)
+                    - cos_gamma * t46 * gamma_d)
             + l5_d
-                * (d.k118 * sin_alpha * base_rotation_y_d
-                    + d.k104 * sin_gamma * cos_alpha * base_rotation_z_d)
-            + d.k167 * gravity_x + sin_gamma * t47 * gamma_dd
-            + cos_gamma * t69 * alpha_dd
-            + d.parameters.m_tele * cos_gamma * cos_alpha * l5_dd + d.k79 * base_x_dd
-            + t86 * base_rotation_y_dd + sin_gamma * t47 * base_rotation_z_dd,
+                * (d.k140 * sin_alpha * base_rotation_y_d
+                    + d.k134 * sin_gamma * cos_alpha * base_rotation_z_d)
+            + d.k133 * gravity_x - sin_gamma * t46 * gamma_dd
+            - cos_gamma * t57 * alpha_dd
+            + d.parameters.m_tele * cos_gamma * cos_alpha * l5_dd + d.k62 * base_x_dd
+            + t73 * base_rotation_y_dd - sin_gamma * t46 * base_rotation_z_dd,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0)
@@ -2631,23 +2301,27 @@ pub fn inverse_dynamics<S: RealField + Copy>(
                             * (cos_gamma * cos_alpha * base_rotation_z_d)) - gravity_y
                 + l_pp * cos_gamma * cos_alpha * gamma_dd
                 - l_pp * sin_gamma * sin_alpha * alpha_dd
-                + sin_gamma * cos_alpha * l_pp_dd + base_y_dd + t60 * base_rotation_x_dd
+                + sin_gamma * cos_alpha * l_pp_dd + base_y_dd + t75 * base_rotation_x_dd
                 + l_pp * cos_gamma * cos_alpha * base_rotation_z_dd)
             + alpha_d
-                * (cos_gamma * t152 * gamma_d + d.k104 * sin_gamma * sin_alpha * l5_d
-                    + (t30 * (t28 * t64 * (d.k169 * t54 + d.k185) + d.k176 * t32) + t148
-                        + d.k175 * t32) * base_rotation_x_d
-                    + cos_gamma * t152 * base_rotation_z_d + sin_gamma * t151 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t57 * gamma_d)
+                    + d.k134 * sin_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0) * (t61 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t57 * base_rotation_z_d)
+                    - sin_gamma * t130 * alpha_d)
             + gamma_d
-                * (d.k118 * cos_gamma * cos_alpha * l5_d
-                    + sin_gamma * t149 * base_rotation_z_d + sin_gamma * t47 * gamma_d)
+                * (d.k140 * cos_gamma * cos_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t46 * base_rotation_z_d)
+                    - sin_gamma * t46 * gamma_d)
             + l5_d
-                * (d.k104 * sin_alpha * base_rotation_x_d
-                    + d.k118 * cos_gamma * cos_alpha * base_rotation_z_d)
-            + d.k167 * gravity_y + cos_gamma * t51 * gamma_dd
-            + sin_gamma * t69 * alpha_dd
-            + d.parameters.m_tele * sin_gamma * cos_alpha * l5_dd + d.k79 * base_y_dd
-            + t88 * base_rotation_x_dd + cos_gamma * t51 * base_rotation_z_dd,
+                * (d.k134 * sin_alpha * base_rotation_x_d
+                    + d.k140 * cos_gamma * cos_alpha * base_rotation_z_d)
+            + d.k133 * gravity_y + cos_gamma * t46 * gamma_dd
+            - sin_gamma * t57 * alpha_dd
+            + d.parameters.m_tele * sin_gamma * cos_alpha * l5_dd + d.k62 * base_y_dd
+            + t74 * base_rotation_x_dd + cos_gamma * t46 * base_rotation_z_dd,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
@@ -2670,329 +2344,323 @@ pub fn inverse_dynamics<S: RealField + Copy>(
                 + l_pp * sin_gamma * cos_alpha * base_rotation_x_dd
                 - l_pp * cos_gamma * cos_alpha * base_rotation_y_dd)
             + alpha_d
-                * (d.k118 * cos_alpha * l5_d + sin_gamma * t152 * base_rotation_x_d
-                    + cos_gamma * t146 * base_rotation_y_d
-                    + (t30
+                * (d.k140 * cos_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t57 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * t57 * base_rotation_y_d)
+                    + (-(t30
                         * (t28
-                            * (t26 * (t26 * t28 * (d.k188 + d.k180 * t54) + d.k66 + t70)
-                                + t28 * (d.k189 + d.k181 * t54) + d.k178 * t32 * t64) + t66)
-                        + t67 - t68) * alpha_d)
+                            * (t26
+                                * (t26 * t28 * (d.k143 + d.k135 * t48) + d.k142
+                                    + d.k55 * t48) + t28 * (d.k144 + d.k136 * t48)
+                                + d.k141 * t32 * t53) + t54)) - t55 - t56) * alpha_d)
             + gamma_d
-                * (cos_gamma * t153 * base_rotation_x_d
-                    + sin_gamma * t153 * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (cos_gamma * t46 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * t46 * base_rotation_y_d))
             + l5_d
-                * (d.k118 * sin_gamma * cos_alpha * base_rotation_x_d
-                    + d.k104 * cos_gamma * cos_alpha * base_rotation_y_d)
-            + d.k167 * gravity_z + t72 * alpha_dd
-            + d.parameters.m_tele * sin_alpha * l5_dd + d.k79 * base_z_dd
-            + sin_gamma * t51 * base_rotation_x_dd
-            + cos_gamma * t47 * base_rotation_y_dd,
+                * (d.k140 * sin_gamma * cos_alpha * base_rotation_x_d
+                    + d.k134 * cos_gamma * cos_alpha * base_rotation_y_d)
+            + d.k133 * gravity_z + t61 * alpha_dd
+            + d.parameters.m_tele * sin_alpha * l5_dd + d.k62 * base_z_dd
+            + sin_gamma * t46 * base_rotation_x_dd
+            - cos_gamma * t46 * base_rotation_y_dd,
         m_pp
             * (gamma_d
-                * (l_pp * cos_gamma * t154 * alpha_d
-                    + cos_gamma * cos_alpha * t156 * l_pp_d
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t131 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * t132 * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t43 * cos_gamma * sin_gamma * t44 * base_rotation_x_d)
-                    + l_pp * l_pp * cos_alpha * cos_alpha * t157 * base_rotation_y_d
-                    + l_pp * sin_gamma * cos_alpha
-                        * (d.k99 + nalgebra::convert::<f64, S>(2.0) * t59)
-                        * base_rotation_z_d
-                    + l_pp * sin_gamma * cos_alpha * t87 * gamma_d)
+                        * (t42 * cos_gamma * sin_gamma * t43 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * l_pp * cos_alpha * cos_alpha * t133
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (l_pp * sin_gamma * cos_alpha * t52 * base_rotation_z_d)
+                    + l_pp * sin_gamma * cos_alpha * t52 * gamma_d)
                 + alpha_d
-                    * (sin_gamma * (nalgebra::convert::<f64, S>(2.0) * l_pp + t99)
-                        * l_pp_d
-                        + l_pp * cos_alpha
-                            * (d.k99
-                                + nalgebra::convert::<f64, S>(2.0)
-                                    * (l_pp * t97 * sin_alpha)) * base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t134 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t43 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (l_pp * cos_alpha
+                                * (d.parameters.h_b + l_pp * t87 * sin_alpha)
+                                * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(2.0)
+                            * (t42 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_y_d)
-                        + l_pp * cos_gamma * t154 * base_rotation_z_d
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * cos_gamma * t135 * base_rotation_z_d)
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
                 + l_pp_d
-                    * ((l_pp
-                        * (nalgebra::convert::<f64, S>(2.0)
-                            + nalgebra::convert::<f64, S>(-2.0) * t98) + t99)
-                        * base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * ((t88 + t70) * base_rotation_x_d)
                         + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * sin_gamma * t44 * base_rotation_y_d)
-                        + cos_gamma * cos_alpha * t156 * base_rotation_z_d)
-                + t87 * gravity_y - l_pp * sin_gamma * cos_alpha * gravity_z
-                + l_pp * cos_gamma * cos_alpha * t60 * gamma_dd
-                + l_pp * sin_gamma * t79 * alpha_dd
-                - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_dd + t60 * base_y_dd
+                            * (l_pp * cos_gamma * sin_gamma * t43 * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (cos_gamma * cos_alpha * t132 * base_rotation_z_d))
+                + t52 * gravity_y - l_pp * sin_gamma * cos_alpha * gravity_z
+                - l_pp * cos_gamma * cos_alpha * t52 * gamma_dd
+                + l_pp * sin_gamma * t71 * alpha_dd
+                - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_dd + t75 * base_y_dd
                 + l_pp * sin_gamma * cos_alpha * base_z_dd
-                + (l_pp * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t98) + t99)
-                    + d.k98) * base_rotation_x_dd
-                - t43 * cos_gamma * sin_gamma * t44 * base_rotation_y_dd
-                + l_pp * cos_gamma * cos_alpha * t60 * base_rotation_z_dd)
+                + (l_pp * (t88 + d.k86 * sin_alpha) + d.k85) * base_rotation_x_dd
+                - t42 * cos_gamma * sin_gamma * t43 * base_rotation_y_dd
+                - l_pp * cos_gamma * cos_alpha * t52 * base_rotation_z_dd)
             + gamma_d
-                * (cos_gamma * t163 * alpha_d + t187
-                    + cos_gamma * sin_gamma * (t166 + t133 + d.k196 + t167 + t168)
-                        * base_rotation_x_d
-                    + (t171 + t166 + cos_alpha * cos_alpha * (t131 + d.k207)
-                        + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.k201 - d.parameters.I_slew[0]
-                        + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t167 + t168)
-                        * base_rotation_y_d
-                    + sin_gamma
-                        * (t32 * (t54 * (t165 + t134 + d.k136) + d.k97 + t100 + t101)
-                            + cos_alpha
-                                * (l5 * (sin_alpha * t130 + d.k87) + d.k92
-                                    + d.k207 * sin_alpha) + t28 * (d.k211 + d.k8 * t54)
-                            + t30 * (d.k212 + d.k10 * t54) + d.k209) * base_rotation_z_d
-                    + sin_gamma
-                        * (t32 * (t54 * (t29 + t31 + d.k12) + d.k36 + d.k73 * t28 + t172)
-                            + cos_alpha
-                                * (l5 * (sin_alpha * t36 + d.k31) + d.k67
-                                    + d.k6 * sin_alpha) + t28 * (d.k210 + t173)
-                            + t30 * (d.k213 + d.k9 * t54) + d.k208) * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t139 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * t140 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * sin_gamma * t89 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((t90 + t79
+                            + cos_alpha * cos_alpha
+                                * (t81 + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                                    + d.parameters.I_pp[0] - d.k4 - d.parameters.I_main[2]
+                                    - d.k5 - d.parameters.I_tele[2] - d.parameters.I_pp[2])
+                            - d.k145 - d.k146 - d.k147 - d.k1 + d.k156 - d.k157 + d.k149
+                            + d.k151 + d.k153 - d.k158 - d.k148 - d.k150 - d.k152 + t83
+                            + t84) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t142 * base_rotation_z_d)
+                    + sin_gamma * t50 * gamma_d)
             + alpha_d
-                * (sin_gamma * (t109 + d.k3 + t92) * l5_d
-                    + (t28
-                        * (t64
-                            * (cos_gamma * cos_gamma * t136
-                                + t28 * (d.k106 * t32 + t174 + d.k216)
-                                + t30 * (d.k107 * t32 + t175 + d.k218))
-                            + t54 * (cos_gamma * cos_gamma * t137 + d.k88) + d.k93 * t32)
-                        + cos_gamma * cos_gamma * (t176 + t139)
-                        + cos_alpha * (t177 + d.k92) + t32 * (d.k97 + t101)
-                        + d.k89 * t30 * t54) * base_rotation_x_d
-                    + cos_gamma * sin_gamma * t178 * base_rotation_y_d
-                    + cos_gamma * t179 * base_rotation_z_d
-                    + sin_gamma
-                        * (t28
-                            * (t30
-                                * (t26 * (t26 * t28 * t180 + t73 + d.k72 + t74) + t28 * t181
-                                    + t64 * (d.k141 * t32 + d.k226 * t54 + d.k114))
-                                + t28 * t64 * (d.k139 * t32 + d.k50 * t54 + d.k112)
-                                + d.k73 * t32 + t57) + cos_alpha * (t182 + d.k67)
-                            + t32 * (d.k36 + t172) + d.k44 * t30 * t54) * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t143 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * ((t28
+                            * (t53
+                                * (cos_gamma * cos_gamma * t98
+                                    + t28 * (t144 + t145 + d.k168)
+                                    + t30 * (d.k167 * t32 + t146 + d.k170))
+                                + t48 * (cos_gamma * cos_gamma * t100 + d.k73) + t147)
+                            + cos_gamma * cos_gamma * (t148 + t103) + t150 + t151 + t152)
+                            * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * sin_gamma * t153 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * t154 * base_rotation_z_d)
+                    + sin_gamma * t155 * alpha_d)
             + base_rotation_x_d
-                * ((l5 * (d.k118 + d.k104 * t97 * t44) + d.k3 + d.k32 * t97 * t44 + t92)
-                    * l5_d
-                    + cos_gamma * cos_alpha * sin_alpha * (d.k227 + t183)
-                        * base_rotation_y_d
-                    + cos_gamma * sin_gamma * (d.k230 + d.k231 * t44) * base_rotation_z_d
-                    + d.k232 * t97 * sin_gamma * cos_alpha * sin_alpha
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * ((l5 * (d.parameters.m_tele - d.parameters.m_tele * t87 * t43)
+                        - d.k2 + d.k2 * t87 * t43 + t65) * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha
+                            * (d.parameters.I_main[2] + d.parameters.I_tele[2]
+                                + d.parameters.I_pp[2] + d.parameters.I_main[1]
+                                + d.parameters.I_tele[1] + d.parameters.I_pp[1] + t157)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t158
+                    - d.k186 * t87 * sin_gamma * cos_alpha * sin_alpha
                         * base_rotation_x_d)
             + base_rotation_y_d
-                * (t188
-                    + (t185 + d.parameters.I_slew[2] - d.parameters.I_main[1]
+                * (t159
+                    + (cos_gamma * cos_gamma * (d.k187 + d.k188 * t43)
+                        + d.parameters.I_slew[2] - d.parameters.I_main[1]
                         - d.parameters.I_tele[1] - d.parameters.I_pp[1]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
                         - d.parameters.I_slew[0] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k236 * t44)
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k190 * t43)
                         * base_rotation_z_d
-                    + sin_gamma * cos_alpha * sin_alpha
-                        * (t186 - d.parameters.I_main[2] - d.parameters.I_tele[2]
-                            - d.parameters.I_pp[2] - d.parameters.I_main[1]
-                            - d.parameters.I_tele[1] - d.parameters.I_pp[1]
-                            + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                            + d.parameters.I_pp[0]) * base_rotation_y_d)
+                    - sin_gamma * cos_alpha * sin_alpha
+                        * (t157 + d.parameters.I_main[2] + d.parameters.I_tele[2]
+                            + d.parameters.I_pp[2] + d.parameters.I_main[1]
+                            + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+                            - d.parameters.I_main[0] - d.parameters.I_tele[0]
+                            - d.parameters.I_pp[0]) * base_rotation_y_d)
             + base_rotation_z_d
-                * (t187 + d.k235 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + t86 * gravity_y + sin_gamma * t47 * gravity_z + cos_gamma * t58 * gamma_dd
-            + sin_gamma * t77 * alpha_dd - d.k31 * sin_gamma * cos_alpha * l5_dd
-            + t88 * base_y_dd + sin_gamma * t51 * base_z_dd
-            + (cos_gamma * cos_gamma * t91 + l5 * (d.k3 + t92 + t35)
-                + t28 * (d.k8 * t32 + d.k56 + d.k13 + t93)
-                + t30 * (d.k10 * t32 + d.k95 + t94) + d.k84 + d.parameters.I_slew[1]
-                + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                + d.k4 + d.k5 + d.k12 + d.k85 + d.k86 + t95 + t96) * base_rotation_x_dd
-            + cos_gamma * sin_gamma * t91 * base_rotation_y_dd
-            + cos_gamma * t58 * base_rotation_z_dd,
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (cos_gamma * cos_alpha * t156 * l5_d)
+                    + d.k189 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
+            + t73 * gravity_y - sin_gamma * t46 * gravity_z - cos_gamma * t50 * gamma_dd
+            + sin_gamma * t69 * alpha_dd - d.k27 * sin_gamma * cos_alpha * l5_dd
+            + t74 * base_y_dd + sin_gamma * t46 * base_z_dd
+            + (cos_gamma * cos_gamma
+                * (t79 + t82 - d.k1 + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+                    - d.parameters.I_main[1] + d.parameters.I_main[2]
+                    - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+                    - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t83 + t84)
+                + l5 * (d.k3 + t85 + t34)
+                + t28 * (d.k8 * t32 + d.k47 + d.k13 + d.k81 * t48)
+                + t30 * (d.k10 * t32 + d.k82 + d.k83 * t48) + d.k67
+                + d.parameters.I_slew[1] + d.parameters.I_main[1]
+                + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4 + d.k5 + d.k12
+                + d.k68 + d.k69 + t86 + d.k84 * t48) * base_rotation_x_dd
+            - cos_gamma * sin_gamma * t89 * base_rotation_y_dd
+            - cos_gamma * t50 * base_rotation_z_dd,
         m_pp
             * (gamma_d
-                * (l_pp * sin_gamma * t154 * alpha_d
-                    + sin_gamma * cos_alpha * t156 * l_pp_d
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t131 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t43 * t97 * t44 * base_rotation_x_d)
+                        * (sin_gamma * cos_alpha * t132 * l_pp_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t43 * cos_gamma * sin_gamma * t44 * base_rotation_y_d)
-                    + l_pp * cos_gamma * cos_alpha * (d.k190 + t155) * base_rotation_z_d
-                    + l_pp * cos_gamma * cos_alpha * t60 * gamma_d)
+                        * (t42 * t87 * t43 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (t42 * cos_gamma * sin_gamma * t43 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * cos_alpha * t52 * base_rotation_z_d)
+                    - l_pp * cos_gamma * cos_alpha * t52 * gamma_d)
                 + alpha_d
-                    * (cos_gamma
-                        * (nalgebra::convert::<f64, S>(-2.0) * l_pp + d.k190 * sin_alpha)
-                        * l_pp_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t134 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t43 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (t42 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_x_d)
-                        + l_pp * cos_alpha * (l_pp * sin_alpha * t157 + d.k99)
-                            * base_rotation_y_d
-                        + l_pp * sin_gamma * t154 * base_rotation_z_d
+                        + nalgebra::convert::<f64, S>(2.0)
+                            * (l_pp * cos_alpha
+                                * (l_pp * sin_alpha * t95 + d.parameters.h_b)
+                                * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * sin_gamma * t135 * base_rotation_z_d)
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t44 * base_rotation_x_d)
-                        + (l_pp
-                            * (cos_alpha * cos_alpha
-                                * (nalgebra::convert::<f64, S>(2.0) * t97
-                                    + nalgebra::convert::<f64, S>(-2.0))
-                                + nalgebra::convert::<f64, S>(2.0)) + t99)
-                            * base_rotation_y_d
-                        + sin_gamma * cos_alpha * t156 * base_rotation_z_d)
-                + t60 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
-                + l_pp * sin_gamma * cos_alpha * t60 * gamma_dd
-                + l_pp * cos_gamma * t83 * alpha_dd
-                + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_dd + t87 * base_x_dd
+                        * (l_pp * cos_gamma * sin_gamma * t43 * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(2.0)
+                            * ((l_pp
+                                * (cos_alpha * cos_alpha * t133
+                                    + nalgebra::convert::<f64, S>(1.0)) + t70)
+                                * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (sin_gamma * cos_alpha * t132 * base_rotation_z_d))
+                + t75 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
+                - l_pp * sin_gamma * cos_alpha * t52 * gamma_dd
+                - l_pp * cos_gamma * t71 * alpha_dd
+                + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_dd + t52 * base_x_dd
                 - l_pp * cos_gamma * cos_alpha * base_z_dd
-                - t43 * cos_gamma * sin_gamma * t44 * base_rotation_x_dd
-                + (l_pp
+                - t42 * cos_gamma * sin_gamma * t43 * base_rotation_x_dd
+                + (-(l_pp
                     * (l_pp
-                        * (cos_alpha * cos_alpha
-                            * (t97 + nalgebra::convert::<f64, S>(-1.0))
-                            + nalgebra::convert::<f64, S>(1.0)) + t99) + d.k98)
-                    * base_rotation_y_dd
-                + l_pp * sin_gamma * cos_alpha * t60 * base_rotation_z_dd)
+                        * (cos_alpha * cos_alpha * t95
+                            + nalgebra::convert::<f64, S>(-1.0)) + d.k90 * sin_alpha))
+                    + d.k85) * base_rotation_y_dd
+                - l_pp * sin_gamma * cos_alpha * t52 * base_rotation_z_dd)
             + gamma_d
-                * (sin_gamma * t163 * alpha_d + t189
-                    + (t171 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.parameters.I_slew[1]
-                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] - d.parameters.I_slew[2])
-                        * base_rotation_x_d
-                    + cos_gamma * sin_gamma * t170 * base_rotation_y_d
-                    + cos_gamma
-                        * (t32
-                            * (t54 * (t169 + t107 + d.k110) + d.k241 + d.k242 * t28
-                                + d.k243 * t30)
-                            + cos_alpha
-                                * (l5 * (sin_alpha * t105 + d.k195) + d.k239
-                                    + d.k240 * sin_alpha) + t28 * (d.k244 + d.k88 * t54)
-                            + t30 * (d.k245 + d.k89 * t54) + d.k238) * base_rotation_z_d
-                    + cos_gamma * t58 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t139 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * cos_alpha * t140 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((t90 + d.k191) * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * sin_gamma * t89 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * t142 * base_rotation_z_d)
+                    - cos_gamma * t50 * gamma_d)
             + alpha_d
-                * (cos_gamma * (t104 + d.k32 + d.k195 * sin_alpha) * l5_d
-                    + cos_gamma * sin_gamma * t178 * base_rotation_x_d
-                    + (t28
-                        * (t64
-                            * (cos_gamma * cos_gamma * t102
-                                + t28 * (d.k120 * t158 + t174 + d.k247)
-                                + t30 * (d.k123 * t158 + t175 + d.k248))
-                            + t32 * (t54 * (d.k108 * t97 + d.k137) + d.k93)
-                            + d.k88 * t97 * t54)
-                        + cos_alpha
-                            * (sin_alpha
-                                * (l5
-                                    * (l5 * (d.k104 * t97 + d.k118) + d.k103 * t97 + d.k134)
-                                    + d.k246 * t97 + d.k135) + t177 + d.k92)
-                        + t32
-                            * (t54 * (cos_gamma * cos_gamma * t108 + t134 + d.k136)
-                                + d.k97 + t101) + d.k89 * t97 * t30 * t54)
-                        * base_rotation_y_d + sin_gamma * t179 * base_rotation_z_d
-                    + cos_gamma
-                        * (t28
-                            * (t30
-                                * (t26 * (t26 * t28 * t181 + t80 + d.k78 + t81) + t28 * t180
-                                    + t64 * (d.k126 * t32 + d.k193 * t54 + d.k123))
-                                + t28 * t64 * (d.k61 * t32 + d.k122 * t54 + d.k120)
-                                + d.k37 * t32 + t173) + cos_alpha * (-t182 + d.k34)
-                            + t32 * (-d.k36 + t55) + d.k9 * t30 * t54) * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t143 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * sin_gamma * t153 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * ((t28
+                            * (t53
+                                * (cos_gamma * cos_gamma
+                                    * (t32
+                                        * (t32 * (d.k97 * t28 + t96) + d.k166 * t28 + d.k167 * t30)
+                                        + d.k193 * t28 + t97) + t28 * (d.k92 * t137 + t145 + d.k194)
+                                    + t30 * (-(d.k93 * t137) + t146 + d.k195))
+                                + t32 * (t48 * (d.k43 * t87 + d.k13) + d.k31)
+                                + d.k73 * t87 * t48)
+                            + cos_alpha
+                                * (sin_alpha
+                                    * (l5
+                                        * (l5 * (-t160 + d.parameters.m_tele) + d.k70 * t87 + d.k3)
+                                        + d.k192 * t87 + d.k4 - d.parameters.I_main[0]
+                                        + d.parameters.I_main[2] + d.k5 - d.parameters.I_tele[0]
+                                        + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                                        + d.parameters.I_pp[2]) + t149 + d.k29)
+                            + t32
+                                * (t48
+                                    * (cos_gamma * cos_gamma * (t77 - d.k12) + t31 + d.k12)
+                                    + d.k30 + t49) + d.k75 * t87 * t30 * t48)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t154 * base_rotation_z_d)
+                    - cos_gamma * t155 * alpha_d)
             + base_rotation_x_d
-                * (t188
-                    + sin_gamma * cos_alpha * sin_alpha * (t183 + d.k131)
-                        * base_rotation_y_d
-                    + (t185 - d.parameters.I_main[0] - d.parameters.I_tele[0]
+                * (t159
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * cos_alpha * sin_alpha
+                            * (t157 + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                                + d.parameters.I_pp[0]) * base_rotation_y_d)
+                    + (-(cos_gamma * cos_gamma * (d.k196 + d.k197 * t43))
+                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
                         - d.parameters.I_pp[0] + d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
                         - d.parameters.I_slew[2] + d.parameters.I_main[1]
-                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + t117)
+                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] - d.k198 * t43)
                         * base_rotation_z_d
-                    + cos_gamma * cos_alpha * sin_alpha * (d.k131 + t186)
-                        * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha
+                            * (d.parameters.I_main[0] + d.parameters.I_tele[0]
+                                + d.parameters.I_pp[0] + d.k199 * t87) * base_rotation_x_d))
             + base_rotation_y_d
-                * ((cos_alpha * cos_alpha
-                    * (l5 * (d.k118 * t97 + d.k104) + d.k3 * t97 + d.k32) + d.k3 + t109
-                    + t92) * l5_d + cos_gamma * sin_gamma * t184 * base_rotation_z_d
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * ((cos_alpha * cos_alpha
+                        * (l5 * (t160 - d.parameters.m_tele) - d.k2 * t87 + d.k2) - d.k2
+                        + t34 + t65) * l5_d) + nalgebra::convert::<f64, S>(-2.0) * t158
                     + cos_gamma * cos_alpha * sin_alpha
                         * (d.parameters.I_main[0] + d.parameters.I_main[2]
                             + d.parameters.I_tele[0] + d.parameters.I_tele[2]
                             + d.parameters.I_pp[0] + d.parameters.I_pp[2]
                             + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                            + d.parameters.I_pp[1] + d.k232 * t97) * base_rotation_y_d)
+                            + d.parameters.I_pp[1] + t157) * base_rotation_y_d)
             + base_rotation_z_d
-                * (t189 + d.k237 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + t88 * gravity_x + cos_gamma * t51 * gravity_z + sin_gamma * t58 * gamma_dd
-            + cos_gamma * t82 * alpha_dd + d.k31 * cos_gamma * cos_alpha * l5_dd
-            + t86 * base_x_dd + cos_gamma * t47 * base_z_dd
-            + cos_gamma * sin_gamma * t91 * base_rotation_x_dd
-            + (cos_gamma * cos_gamma
-                * (t34 + t39 + d.k1 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-                    + d.parameters.I_main[1] - d.parameters.I_main[2]
-                    + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                    + d.parameters.I_pp[1] - d.parameters.I_pp[2] + t40 + t41)
-                + l5
-                    * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t44) + d.k3
-                        + d.k32 * t44 + t92) + t32 * t32 * t89
-                + t54 * (t100 + t101 + d.k97) + d.k84 + d.k100 + d.parameters.I_slew[0]
-                + d.parameters.I_main[2] + d.parameters.I_tele[2] + d.parameters.I_pp[2]
-                + d.k4 + d.k5 + d.k12 + d.k85 + d.k35 * t44 + t95 + d.k101 * t28
-                + d.k102 * t30) * base_rotation_y_dd
-            + sin_gamma * t58 * base_rotation_z_dd,
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (sin_gamma * cos_alpha * t156 * l5_d)
+                    - d.k189 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
+            + t74 * gravity_x + cos_gamma * t46 * gravity_z - sin_gamma * t50 * gamma_dd
+            - cos_gamma * t69 * alpha_dd + d.k27 * cos_gamma * cos_alpha * l5_dd
+            + t73 * base_x_dd - cos_gamma * t46 * base_z_dd
+            - cos_gamma * sin_gamma * t89 * base_rotation_x_dd
+            + (t90 + l5 * (t92 + d.k3 + t93 + t85) + t32 * t32 * t78
+                + t48 * (d.k81 * t28 + d.k83 * t30 + d.k84) + d.k67 + d.k87
+                + d.parameters.I_slew[0] + d.parameters.I_main[2]
+                + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12
+                + d.k68 + t94 + t86 + d.k88 * t28 + d.k89 * t30) * base_rotation_y_dd
+            - sin_gamma * t50 * base_rotation_z_dd,
         m_pp
             * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t118
-                    + nalgebra::convert::<f64, S>(-2.0) * t119
-                    + nalgebra::convert::<f64, S>(-2.0) * t120
-                    + nalgebra::convert::<f64, S>(-2.0) * t121)
+                * (nalgebra::convert::<f64, S>(-2.0) * t112
+                    + nalgebra::convert::<f64, S>(-2.0) * t113
+                    + nalgebra::convert::<f64, S>(-2.0) * t114
+                    + nalgebra::convert::<f64, S>(-2.0) * t115)
                 + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t122
-                        + nalgebra::convert::<f64, S>(-2.0) * t123
-                        + nalgebra::convert::<f64, S>(-2.0) * t124
-                        + nalgebra::convert::<f64, S>(2.0) * t125)
+                    * (nalgebra::convert::<f64, S>(2.0) * t116
+                        + nalgebra::convert::<f64, S>(-2.0) * t117
+                        + nalgebra::convert::<f64, S>(-2.0) * t118
+                        + nalgebra::convert::<f64, S>(2.0) * t119)
                 + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y + t43 * t44 * gamma_dd
+                - l_pp * cos_gamma * cos_alpha * gravity_y + t42 * t43 * gamma_dd
                 - l_pp * sin_gamma * cos_alpha * base_x_dd
                 + l_pp * cos_gamma * cos_alpha * base_y_dd
-                + l_pp * cos_gamma * cos_alpha * t60 * base_rotation_x_dd
-                + l_pp * sin_gamma * cos_alpha * t60 * base_rotation_y_dd
-                + t43 * t44 * base_rotation_z_dd)
+                - l_pp * cos_gamma * cos_alpha * t52 * base_rotation_x_dd
+                - l_pp * sin_gamma * cos_alpha * t52 * base_rotation_y_dd
+                + t42 * t43 * base_rotation_z_dd)
             + base_rotation_x_d
-                * (cos_gamma * t115 * alpha_d
-                    + cos_gamma * cos_alpha * sin_alpha * t116 * l5_d
-                    + (cos_gamma * cos_gamma * (d.k128 + d.k129 * t44)
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] + d.parameters.I_slew[2]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t117)
-                        * base_rotation_y_d
-                    + d.k130 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (d.parameters.I_slew[2] - d.parameters.I_main[0]
-                            - d.parameters.I_tele[0] - d.parameters.I_pp[0]
-                            + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                            - d.parameters.I_main[1] + d.parameters.I_main[2]
-                            - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                            - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t117)
-                        * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t110 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * cos_alpha * sin_alpha * t105 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * ((cos_gamma * cos_gamma * t111 + d.k102 + d.k105 * t43)
+                            * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    + cos_gamma * sin_gamma * t111 * base_rotation_x_d)
             + base_rotation_y_d
-                * (sin_gamma * t115 * alpha_d
-                    + sin_gamma * cos_alpha * sin_alpha * t116 * l5_d
-                    + d.k131 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d
-                    + cos_gamma * sin_gamma
-                        * (-d.parameters.I_slew[2] + d.parameters.I_main[0]
-                            + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                            - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-                            + d.parameters.I_main[1] - d.parameters.I_main[2]
-                            + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k131 * t44)
-                        * base_rotation_y_d) + gamma_d * t126 + base_rotation_z_d * t126
-            + sin_gamma * t51 * gravity_x + cos_gamma * t47 * gravity_y + t42 * gamma_dd
-            + sin_gamma * t47 * base_x_dd + cos_gamma * t51 * base_y_dd
-            + cos_gamma * t58 * base_rotation_x_dd + sin_gamma * t58 * base_rotation_y_dd
-            + t42 * base_rotation_z_dd,
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t110 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * cos_alpha * sin_alpha * t105 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
+                            * base_rotation_z_d)
+                    - cos_gamma * sin_gamma * t111 * base_rotation_y_d) + gamma_d * t120
+            + base_rotation_z_d * t120 + sin_gamma * t46 * gravity_x
+            - cos_gamma * t46 * gravity_y + t41 * gamma_dd - sin_gamma * t46 * base_x_dd
+            + cos_gamma * t46 * base_y_dd - cos_gamma * t50 * base_rotation_x_dd
+            - sin_gamma * t50 * base_rotation_y_dd + t41 * base_rotation_z_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -3019,81 +2687,91 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t17 = d.k0 + d.k11 + d.k19 * t16;
+    let t16 = cos_alpha * d.k19 - sin_alpha * d.k18;
+    let t17 = d.k0 + d.k11 + d.k17 * t16;
     let t18 = nalgebra::convert::<f64, S>(1.0) / t17;
-    let t19 = nalgebra::convert::<f64, S>(1.0) / t17.sqrt();
-    let t20 = cos_alpha * d.k23 - sin_alpha * d.k22;
-    let t21 = d.parameters.m_tele * l5;
-    let t22 = l_pp * l_pp;
-    let t23 = cos_alpha * cos_alpha;
-    let t24 = -t21 - d.k25 + d.k2;
-    let t25 = cos_alpha * t24 + t20 * (-d.k26 + d.k27 * t19) - d.k24 + d.k28 * t19;
+    let t19 = d.k13 * t18;
+    let t20 = nalgebra::convert::<f64, S>(1.0) / t17.sqrt();
+    let t21 = d.k14 * t20;
+    let t22 = cos_alpha * d.k21 - sin_alpha * d.k20;
+    let t23 = t22 * (t22 * (d.k12 + t19 + t21) + d.k8 * t18 + d.k10 * t20);
+    let t24 = d.parameters.m_tele * l5;
+    let t25 = d.k3 + t24;
+    let t26 = l5 * t25;
+    let t27 = cos_alpha * cos_alpha
+        * (t26 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+            + d.parameters.I_pp[2]);
+    let t28 = d.k15 * t18;
+    let t29 = d.k16 * t20;
+    let t30 = t23 + t27 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t28 + t29;
+    let t31 = l_pp * l_pp;
+    let t32 = cos_alpha * cos_alpha;
+    let t33 = t24 + d.k23 - d.k2;
+    let t34 = cos_alpha * t33;
+    let t35 = t34 + t22 * (d.k24 + d.k25 * t20) + d.k22 + d.k26 * t20;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t27 = t21 + d.k25 - d.k2;
-    let t28 = cos_alpha * t27;
-    let t29 = t28 + t20 * (d.k26 + d.k29 * t19) + d.k24 + d.k30 * t19;
-    let t30 = d.k38 * t18;
-    let t31 = d.k40 * t19;
-    let t32 = sin_alpha * d.k23 + cos_alpha * d.k22;
-    let t33 = d.k32 - t21;
-    let t34 = t20 * (t32 * (t30 + t31 - d.k12) - d.k36 + d.k37 * t18 + d.k39 * t19)
-        + cos_alpha * (l5 * (sin_alpha * t33 - d.k31) + d.k34 + d.k35 * sin_alpha)
-        + t18 * (d.k41 + d.k42 * t32) + t19 * (d.k43 + d.k44 * t32) + d.k33;
-    let t35 = l_pp * sin_alpha;
-    let t36 = -d.parameters.h_b - t35;
     let t37 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t38 = d.k27 * t32;
-    let t39 = sin_alpha * t24;
-    let t40 = d.k26 * t32;
-    let t41 = t19 * (t18 * t37 * (d.k64 * t20 + d.k65) + t38) + t39 - t40;
-    let t42 = d.k7 * t20;
-    let t43 = d.k73 * t32;
-    let t44 = d.k31 * sin_alpha;
-    let t45 = d.k9 * t20;
-    let t46 = d.k74 * t32;
-    let t47 = d.k67 * sin_alpha;
-    let t48 = d.k36 * t32;
-    let t49 = d.parameters.h_b * sin_alpha;
-    let t50 = cos_gamma * cos_gamma;
-    let t51 = base_rotation_z_d * base_rotation_z_d;
-    let t52 = d.k14 * t19;
-    let t53 = t20 * (t20 * (d.k253 + d.k254 * t18 - t52) + d.k7 * t18 + d.k9 * t19);
-    let t54 = d.k251 * l5;
-    let t55 = l5 * (-d.k2 + t54);
-    let t56 = cos_alpha * cos_alpha * (t55 + d.k252);
-    let t57 = d.k255 * t18;
-    let t58 = d.k17 * t19;
-    let t59 = t53 + t56 + d.k250 + t57 - t58;
-    let t60 = d.k265 + d.k266 * t18 + t52;
-    let t61 = alpha_d * alpha_d;
+    let t38 = t22 * (t37 * (t19 + t21 + d.k12) + d.k30 + d.k31 * t18 + d.k32 * t20)
+        + cos_alpha * (l5 * (sin_alpha * t25 + d.k27) + d.k29 + d.k6 * sin_alpha)
+        + t18 * (d.k33 + d.k7 * t37) + t20 * (d.k34 + d.k9 * t37) + d.k28;
+    let t39 = l_pp * sin_alpha;
+    let t40 = d.parameters.h_b + t39;
+    let t41 = sin_alpha * d.k19 + cos_alpha * d.k18;
+    let t42 = d.k25 * t37;
+    let t43 = sin_alpha * t33;
+    let t44 = d.k24 * t37;
+    let t45 = t20 * (t18 * t41 * (d.k55 * t22 + d.k56) + t42) + t43 + t44;
+    let t46 = t18
+        * (t20 * t41 * (d.k59 * t22 + d.k60 * t37 + d.k61) + d.k7 * t22 + d.k13
+            + d.k31 * t37) + l5 * (d.k3 + d.k27 * sin_alpha + t24)
+        + t20 * (d.k9 * t22 + d.k14 + d.k32 * t37) + d.k4 + d.parameters.I_main[1] + d.k5
+        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k12 + d.k29 * sin_alpha
+        + d.k30 * t37;
+    let t47 = d.parameters.h_b * sin_alpha + l_pp;
+    let t48 = t20 * (d.k66 + t42);
+    let t49 = -d.k12 + d.k43 * t18 + d.k77 * t20;
+    let t50 = d.k71 * sin_alpha;
+    let t51 = d.k80 * sin_alpha;
+    let t52 = cos_gamma * cos_gamma;
+    let t53 = d.k86 * sin_alpha;
+    let t54 = base_rotation_z_d * base_rotation_z_d;
+    let t55 = t22 * (t22 * t49 + d.k74 * t18 + d.k76 * t20)
+        + cos_alpha * cos_alpha
+            * (l5 * (d.k70 - t24) - d.k4 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
+                - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
+        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
+        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t18 + d.k79 * t20;
+    let t56 = alpha_d * alpha_d;
     m_pp
         * (base_rotation_x_d
-            * (l_pp * cos_gamma * cos_alpha * t36 * gamma_d
-                + l_pp * sin_gamma * (t49 + l_pp) * alpha_d
-                - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_d + t36 * base_y_d
+            * (-(l_pp * cos_gamma * cos_alpha * t40 * gamma_d)
+                + l_pp * sin_gamma * t47 * alpha_d
+                - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_d
+                + (-d.parameters.h_b - t39) * base_y_d
                 + l_pp * sin_gamma * cos_alpha * base_z_d
-                - t22 * cos_gamma * sin_gamma * t23 * base_rotation_y_d
-                + l_pp * cos_gamma * cos_alpha * t36 * base_rotation_z_d
-                + (l_pp
-                    * (l_pp
-                        * (nalgebra::convert::<f64, S>(0.5)
-                            + nalgebra::convert::<f64, S>(-0.5) * (t50 * t23)) + t49)
-                    + d.k249) * base_rotation_x_d)
+                - t31 * cos_gamma * sin_gamma * t32 * base_rotation_y_d
+                - l_pp * cos_gamma * cos_alpha * t40 * base_rotation_z_d
+                + nalgebra::convert::<f64, S>(0.5)
+                    * ((l_pp
+                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t52 * t32) + t53)
+                        + d.k85) * base_rotation_x_d))
             + base_rotation_y_d
-                * (l_pp * sin_gamma * cos_alpha * t36 * gamma_d
-                    + l_pp * cos_gamma * (-t49 - l_pp) * alpha_d
-                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d
-                    + (d.parameters.h_b + t35) * base_x_d
+                * (-(l_pp * sin_gamma * cos_alpha * t40 * gamma_d)
+                    - l_pp * cos_gamma * t47 * alpha_d
+                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t40 * base_x_d
                     - l_pp * cos_gamma * cos_alpha * base_z_d
-                    + l_pp * sin_gamma * cos_alpha * t36 * base_rotation_z_d
-                    + (l_pp
-                        * (l_pp
-                            * (cos_alpha * cos_alpha
-                                * (nalgebra::convert::<f64, S>(0.5) * t50
-                                    + nalgebra::convert::<f64, S>(-0.5))
-                                + nalgebra::convert::<f64, S>(0.5)) + t49) + d.k249)
-                        * base_rotation_y_d)
+                    - l_pp * sin_gamma * cos_alpha * t40 * base_rotation_z_d
+                    + nalgebra::convert::<f64, S>(0.5)
+                        * ((l_pp
+                            * (l_pp
+                                * (cos_alpha * cos_alpha
+                                    * (t52 + nalgebra::convert::<f64, S>(-1.0))
+                                    + nalgebra::convert::<f64, S>(1.0)) + t53) + d.k85)
+                            * base_rotation_y_d))
             + base_x_d
                 * (-(l_pp * sin_gamma * cos_alpha * gamma_d)
                     - l_pp * cos_gamma * sin_alpha * alpha_d
@@ -3110,87 +2788,70 @@ pub fn kinetic_energy<S: RealField + Copy>(
                 * (l_pp * cos_alpha * alpha_d + sin_alpha * l_pp_d
                     + nalgebra::convert::<f64, S>(0.5) * base_z_d)
             + gamma_d
-                * (t22 * t23 * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5) * (t22 * t23 * gamma_d))
-            + nalgebra::convert::<f64, S>(0.5) * (t22 * t61)
+                * (t31 * t32 * base_rotation_z_d
+                    + nalgebra::convert::<f64, S>(0.5) * (t31 * t32 * gamma_d))
+            + nalgebra::convert::<f64, S>(0.5) * (t31 * t56)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d)
-            + nalgebra::convert::<f64, S>(0.5) * (t22 * t23 * t51))
+            + nalgebra::convert::<f64, S>(0.5) * (t31 * t32 * t54))
         + base_rotation_x_d
-            * (cos_gamma * t34 * gamma_d
-                + sin_gamma
-                    * (t18
-                        * (t19 * t37 * (d.k69 * t20 + d.k70 * t32 + d.k72) + t42 + d.k13
-                            + t43) + l5 * (d.k3 + t44 + t21) + t19 * (t45 + d.k15 + t46)
-                        + d.k4 + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.k12 + t47 + t48) * alpha_d
-                - d.k31 * sin_gamma * cos_alpha * l5_d
-                + (t39 + t19 * (d.k68 + t38) + d.k83 - d.k81 - d.k82 - t40) * base_y_d
-                + sin_gamma * t29 * base_z_d
-                + cos_gamma * sin_gamma
-                    * (t20 * (t20 * (-d.k12 + t30 + t31) + d.k88 * t18 + d.k89 * t19)
-                        + cos_alpha * cos_alpha
-                            * (l5 * t33 - d.k4 + d.parameters.I_main[0]
-                                - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
-                                - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-                                - d.parameters.I_pp[2]) + d.parameters.I_slew[0]
-                        - d.parameters.I_slew[1] - d.parameters.I_main[1]
-                        + d.parameters.I_main[2] - d.parameters.I_tele[1]
-                        + d.parameters.I_tele[2] - d.parameters.I_pp[1]
-                        + d.parameters.I_pp[2] - d.k1 + d.k90 * t18 + d.k91 * t19)
-                    * base_rotation_y_d + cos_gamma * t34 * base_rotation_z_d
-                + (cos_gamma * cos_gamma
-                    * (t20 * (t20 * t60 + d.k42 * t18 + d.k44 * t19)
-                        + cos_alpha * cos_alpha * (l5 * (d.k2 + d.k262 * l5) + d.k264)
-                        + d.k263 + d.k267 * t18 + t58) + l5 * (-d.k2 + t44 + t54)
-                    + t18 * (t42 + d.k268 + t43) + t19 * (t45 + d.k94 - d.k14 + t46)
-                    + d.k260 + d.k261 + t47 + t48) * base_rotation_x_d)
+            * (-(cos_gamma * t38 * gamma_d) + sin_gamma * t46 * alpha_d
+                - d.k27 * sin_gamma * cos_alpha * l5_d
+                + (-t43 - t48 - d.k63 - d.k64 - d.k65 - t44) * base_y_d
+                + sin_gamma * t35 * base_z_d
+                + cos_gamma * sin_gamma * t55 * base_rotation_y_d
+                - cos_gamma * t38 * base_rotation_z_d
+                + nalgebra::convert::<f64, S>(0.5)
+                    * ((cos_gamma * cos_gamma * t55 + l5 * (d.k3 + t50 + t24)
+                        + t18 * (d.k8 * t22 + d.k47 + d.k13 + d.k81 * t37)
+                        + t20 * (d.k10 * t22 + d.k82 + d.k83 * t37) + d.k67 + d.k68
+                        + d.parameters.I_slew[1] + d.k4 + d.parameters.I_main[1] + d.k5
+                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k69 + d.k12
+                        + t51 + d.k84 * t37) * base_rotation_x_d))
         + base_rotation_y_d
-            * (sin_gamma * t34 * gamma_d
-                + cos_gamma
-                    * (t18
-                        * (t19 * t37 * (d.k76 * t20 + d.k77 * t32 + d.k78) + d.k42 * t20
-                            + d.k38 + d.k37 * t32) + l5 * (d.k32 - t44 - t21)
-                        + t19 * (d.k44 * t20 + d.k40 + d.k39 * t32) - d.k4
-                        - d.parameters.I_main[1] - d.k5 - d.parameters.I_tele[1]
-                        - d.parameters.I_pp[1] - d.k12 + d.k34 * sin_alpha - t48)
-                    * alpha_d + d.k31 * cos_gamma * cos_alpha * l5_d
-                + (sin_alpha * t27 + t19 * (d.k75 + d.k29 * t32) + d.k80 + d.k81 + d.k82
-                    + t40) * base_x_d + cos_gamma * t25 * base_z_d
-                + sin_gamma * t34 * base_rotation_z_d
-                + (cos_gamma * cos_gamma * (t53 + t56 + d.k270 + t57 - t58)
-                    + l5 * (l5 * (d.k251 + d.k262 * t23) - d.k2 + d.k2 * t23 + t44)
-                    + t20 * t20 * t60 + t32 * (d.k73 * t18 + d.k74 * t19 + d.k36)
-                    + d.k260 + d.k269 + d.k264 * t23 + t47 + d.k271 * t18 + d.k272 * t19)
-                    * base_rotation_y_d)
+            * (-(sin_gamma * t38 * gamma_d) - cos_gamma * t46 * alpha_d
+                + d.k27 * cos_gamma * cos_alpha * l5_d
+                + (t43 + t48 + d.k63 + d.k64 + d.k65 + t44) * base_x_d
+                - cos_gamma * t35 * base_z_d - sin_gamma * t38 * base_rotation_z_d
+                + nalgebra::convert::<f64, S>(0.5)
+                    * ((cos_gamma * cos_gamma
+                        * (t23 + t27 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+                            + d.parameters.I_main[1] - d.parameters.I_main[2]
+                            + d.parameters.I_tele[1] - d.parameters.I_tele[2]
+                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k1 + t28
+                            + t29)
+                        + l5
+                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t32)
+                                + d.k3 + d.k70 * t32 + t50) + t22 * t22 * t49
+                        + t37 * (d.k81 * t18 + d.k83 * t20 + d.k84) + d.k67 + d.k202
+                        + d.k68 + d.parameters.I_slew[0] + d.k4 + d.parameters.I_main[2]
+                        + d.k5 + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k12
+                        + d.k72 * t32 + t51 + d.k88 * t18 + d.k203 * t20)
+                        * base_rotation_y_d))
         + base_x_d
-            * (sin_gamma * t25 * gamma_d + cos_gamma * t41 * alpha_d
+            * (-(sin_gamma * t35 * gamma_d) - cos_gamma * t45 * alpha_d
                 + d.parameters.m_tele * cos_gamma * cos_alpha * l5_d
-                + sin_gamma * t25 * base_rotation_z_d + d.k259 * base_x_d)
+                - sin_gamma * t35 * base_rotation_z_d + d.k201 * base_x_d)
         + base_y_d
-            * (cos_gamma * t29 * gamma_d + sin_gamma * t41 * alpha_d
+            * (cos_gamma * t35 * gamma_d - sin_gamma * t45 * alpha_d
                 + d.parameters.m_tele * sin_gamma * cos_alpha * l5_d
-                + cos_gamma * t29 * base_rotation_z_d + d.k259 * base_y_d)
+                + cos_gamma * t35 * base_rotation_z_d + d.k201 * base_y_d)
         + base_z_d
-            * ((t19 * (t18 * t37 * (d.k64 * t32 + d.k66) + d.k29 * t20) + t28
-                + d.k26 * t20) * alpha_d + d.parameters.m_tele * sin_alpha * l5_d
-                + d.k259 * base_z_d)
+            * ((t20 * (t18 * t41 * (d.k57 * t37 + d.k58) + d.k25 * t22) + t34
+                + d.k24 * t22) * alpha_d + d.parameters.m_tele * sin_alpha * l5_d
+                + d.k201 * base_z_d)
         + gamma_d
-            * ((t20
-                * (t20 * (d.k12 + d.k13 * t18 + d.k15 * t19) + d.k8 * t18 + d.k10 * t19)
-                + cos_alpha * cos_alpha
-                    * (l5 * (d.k3 + t21) + d.k4 - d.parameters.I_main[0]
-                        + d.parameters.I_main[2] + d.k5 - d.parameters.I_tele[0]
-                        + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                        + d.parameters.I_pp[2]) + d.parameters.I_slew[2]
-                + d.parameters.I_main[0] + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                + d.k1 + d.k16 * t18 + d.k18 * t19) * base_rotation_z_d + t59 * gamma_d)
-        + (t18
-            * (t18
+            * (t30 * base_rotation_z_d
+                + nalgebra::convert::<f64, S>(0.5) * (t30 * gamma_d))
+        + nalgebra::convert::<f64, S>(0.5)
+            * ((t18
                 * (t18
-                    * (t16 * t16 * (d.k45 * t20 + d.k257 + d.k54 * t32) + d.k47 * t20
-                        + d.k258 + d.k58 * t32) + t37 * (d.k49 * t20 + d.k60 * t32))
-                + t19 * t37 * (-(d.k51 * t20) + d.k62 * t32) + d.k254) + t55 + d.k256
-            - t52) * t61 + d.k251 * (l5_d * l5_d) + t59 * t51
+                    * (t18
+                        * (t16 * t16 * (d.k36 * t22 + d.k44 + d.k46 * t37) + d.k38 * t22
+                            + d.k48 + d.k50 * t37) + t41 * (d.k40 * t22 + d.k52 * t37))
+                    + t20 * t41 * (d.k42 * t22 + d.k54 * t37) + d.k13) + t26 + d.k4
+                + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.k12 + t21) * t56) + d.k200 * (l5_d * l5_d)
+        + nalgebra::convert::<f64, S>(0.5) * (t30 * t54)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -3209,18 +2870,18 @@ pub fn potential_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t9 = nalgebra::convert::<f64, S>(1.0)
-        / (d.k0 + d.k11 + d.k19 * (cos_alpha * d.k21 - sin_alpha * d.k20)).sqrt();
-    let t10 = -(d.parameters.m_tele * l5) - d.k25 + d.k2;
+        / (d.k0 + d.k11 + d.k17 * (cos_alpha * d.k19 - sin_alpha * d.k18)).sqrt();
+    let t10 = d.parameters.m_tele * l5 + d.k23 - d.k2;
     let t11 = cos_alpha * t10
-        + (cos_alpha * d.k23 - sin_alpha * d.k22) * (-d.k26 + d.k27 * t9) - d.k24
-        + d.k28 * t9;
+        + (cos_alpha * d.k21 - sin_alpha * d.k20) * (d.k24 + d.k25 * t9) + d.k22
+        + d.k26 * t9;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t13 = sin_alpha * d.k23 + cos_alpha * d.k22;
+    let t13 = sin_alpha * d.k21 + cos_alpha * d.k20;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        + cos_gamma * t11 * gravity_x + sin_gamma * t11 * gravity_y
-        + (sin_alpha * t10 + t9 * (d.k68 + d.k27 * t13) + d.k83 - d.k81 - d.k82
-            - d.k26 * t13) * gravity_z
+        - cos_gamma * t11 * gravity_x - sin_gamma * t11 * gravity_y
+        + (-(sin_alpha * t10) - t9 * (d.k66 + d.k25 * t13) - d.k63 - d.k64 - d.k65
+            - d.k24 * t13) * gravity_z
 }

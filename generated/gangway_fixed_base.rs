@@ -174,180 +174,130 @@ pub struct DerivedParameters<S> {
     pub k11: S,
     /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k12: S,
-    /// `l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k13: S,
     /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k14: S,
+    pub k13: S,
     /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k15: S,
-    /// `l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k16: S,
+    pub k14: S,
     /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k17: S,
+    pub k15: S,
     /// `-2*l_b1*l_b2`
-    pub k18: S,
+    pub k16: S,
     /// `sin(sigma)`
-    pub k19: S,
+    pub k17: S,
     /// `cos(sigma)`
-    pub k20: S,
+    pub k18: S,
     /// `sin((sigma + psi_c))`
-    pub k21: S,
+    pub k19: S,
     /// `cos((sigma + psi_c))`
-    pub k22: S,
+    pub k20: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k23: S,
+    pub k21: S,
     /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k24: S,
+    pub k22: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k25: S,
+    pub k23: S,
     /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k26: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k27: S,
+    pub k24: S,
     /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k28: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k29: S,
+    pub k25: S,
     /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k30: S,
+    pub k26: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k31: S,
+    pub k27: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k32: S,
+    pub k28: S,
     /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k33: S,
+    pub k29: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k34: S,
+    pub k30: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k35: S,
+    pub k31: S,
     /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k36: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k37: S,
+    pub k32: S,
     /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k38: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k39: S,
+    pub k33: S,
     /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k40: S,
+    pub k34: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k41: S,
+    pub k35: S,
     /// `m_main*l_m1`
-    pub k42: S,
+    pub k36: S,
     /// `l_b2*m_cyl_rod`
-    pub k43: S,
+    pub k37: S,
     /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k44: S,
+    pub k38: S,
     /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k45: S,
-    /// `l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k46: S,
-    /// `l_b1*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k47: S,
-    /// `4*m_tele*l_m2`
-    pub k48: S,
-    /// `-2*m_tele`
-    pub k49: S,
-    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k50: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k51: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k52: S,
-    /// `2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k53: S,
-    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k54: S,
-    /// `-2*l_b2^2*m_cyl_rod`
-    pub k55: S,
-    /// `l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k56: S,
-    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k57: S,
-    /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k58: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k59: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k60: S,
-    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k61: S,
-    /// `2*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k62: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k63: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k64: S,
-    /// `2*m_tele`
-    pub k65: S,
-    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k66: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k67: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k68: S,
+    pub k39: S,
     /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k69: S,
+    pub k40: S,
     /// `l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k70: S,
+    pub k41: S,
+    /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k42: S,
     /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k71: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k72: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k73: S,
-    /// `-3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k74: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k75: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k76: S,
-    /// `3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k77: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k78: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k79: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k80: S,
-    /// `3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k81: S,
-    /// `6*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k82: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k83: S,
-    /// `5*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k84: S,
-    /// `-3*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k85: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k86: S,
-    /// `0.5*(I_slew[2] + I_main[0] + I_tele[0] + I_pp[0] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k87: S,
+    pub k43: S,
+    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k44: S,
+    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k45: S,
+    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k46: S,
+    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k47: S,
+    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k48: S,
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k49: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k50: S,
+    /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k51: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k52: S,
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k53: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k54: S,
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k55: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k56: S,
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k57: S,
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k58: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k59: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k60: S,
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k61: S,
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k62: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k63: S,
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k64: S,
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k65: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k66: S,
+    /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k67: S,
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k68: S,
+    /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k69: S,
     /// `0.5*m_tele`
-    pub k88: S,
-    /// `0.5*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k89: S,
-    /// `0.5*l_b2^2*m_cyl_rod`
-    pub k90: S,
-    /// `0.5*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k91: S,
-    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k92: S,
-    /// `0.5*(m_main*l_m1^2 + I_main[1] + m_tele*l_m2^2 + I_tele[1] + I_pp[1] + l_b2^2*m_cyl_rod)`
-    pub k93: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k94: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k95: S,
-    /// `h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod)`
-    pub k96: S,
+    pub k70: S,
+    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k71: S,
     /// `m_slew*z_slew`
-    pub k97: S,
+    pub k72: S,
     /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k98: S,
-    /// `l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k99: S,
+    pub k73: S,
+    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k74: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
@@ -356,170 +306,125 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let t0 = d.l_b1 * d.l_b1;
         let (sin_t1, cos_t1) = d.psi_c.sin_cos();
         let t2 = cos_t1 * cos_t1;
-        let t3 = d.m_tele * d.l_m2;
-        let t4 = d.m_main * (d.l_m1 * d.l_m1);
-        let t5 = d.m_tele * (d.l_m2 * d.l_m2);
-        let t6 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t7 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t8 = -t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod;
-        let t9 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t10 = d.m_cyl_rod * d.d_cyl_rod;
-        let t11 = t9 + t10;
-        let t12 = d.l_b2 * d.l_b2;
-        let t13 = t12 * d.m_cyl_rod;
-        let t14 = t6 + d.I_cyl_barrel + t7 + d.I_cyl_rod;
-        let t15 = d.l_b2 * d.l_b2 * t14;
-        let t16 = t12 * d.m_cyl_rod * d.d_cyl_rod;
-        let (sin_t17, cos_t17) = d.sigma.sin_cos();
-        let t18 = d.sigma + d.psi_c;
-        let (sin_t19, cos_t19) = t18.sin_cos();
-        let t20 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t14;
-        let t21 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t8;
-        let t22 = d.l_b2 * d.l_b2 * t8;
-        let t23 = d.l_b1 * d.l_b1 * t8 + t22;
-        let t24 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t14;
-        let t25 = d.l_b1 * d.l_b1 * t14 + t15;
-        let t26 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t8;
-        let t27 = t9 - t10;
-        let t28 = -t9 + t10;
-        let t29 = -t9 - t10;
-        let t30 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t31 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t32 = t31 * t30 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t33 = t31 * t30 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t3 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let t4 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
+        let t5 = -t3 - d.I_cyl_barrel - t4 - d.I_cyl_rod;
+        let t6 = d.m_cyl_barrel * d.d_cyl_barrel;
+        let t7 = d.m_cyl_rod * d.d_cyl_rod;
+        let t8 = t6 + t7;
+        let t9 = d.l_b2 * d.l_b2;
+        let t10 = t3 + d.I_cyl_barrel + t4 + d.I_cyl_rod;
+        let (sin_t11, cos_t11) = d.sigma.sin_cos();
+        let t12 = d.sigma + d.psi_c;
+        let (sin_t13, cos_t13) = t12.sin_cos();
+        let t14 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t5;
+        let t15 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t10;
+        let t16 = t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t17 = d.l_b1 * d.l_b1 * t5 + d.l_b2 * d.l_b2 * t5;
+        let t18 = d.l_b1 * d.l_b1 * t10 + d.l_b2 * d.l_b2 * t10;
+        let t19 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t5;
+        let t20 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t5;
+        let t21 = t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t22 = t6 - t7;
+        let t23 = -t6 + t7;
+        let t24 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t25 = d.l_b1 * d.l_b1 * d.l_b1;
+        let t26 = t25 * t24 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t27 = t25 * t24 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
         DerivedParameters {
             parameters: *parameters,
             k0: t0,
             k1: t0 * d.m_cyl_barrel * t2,
-            k2: t3,
-            k3: nalgebra::convert::<f64, S>(-2.0) * t3,
-            k4: t4,
-            k5: t5,
-            k6: d.l_b1 * d.l_b2 * cos_t1 * t8,
-            k7: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t8),
-            k8: d.l_b1 * d.l_b2 * cos_t1 * t11,
-            k9: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t11),
-            k10: t12,
-            k11: t13,
-            k12: t15,
-            k13: t16,
-            k14: nalgebra::convert::<f64, S>(-2.0) * t16,
-            k15: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t14,
-            k16: t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
-            k17: nalgebra::convert::<f64, S>(-2.0)
+            k2: d.m_tele * d.l_m2,
+            k3: nalgebra::convert::<f64, S>(-2.0) * (d.m_tele * d.l_m2),
+            k4: d.m_main * (d.l_m1 * d.l_m1),
+            k5: d.m_tele * (d.l_m2 * d.l_m2),
+            k6: d.l_b1 * d.l_b2 * cos_t1 * t5,
+            k7: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t5),
+            k8: d.l_b1 * d.l_b2 * cos_t1 * t8,
+            k9: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t8),
+            k10: t9,
+            k11: t9 * d.m_cyl_rod,
+            k12: d.l_b2 * d.l_b2 * t10,
+            k13: nalgebra::convert::<f64, S>(-2.0) * (t9 * d.m_cyl_rod * d.d_cyl_rod),
+            k14: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t10,
+            k15: nalgebra::convert::<f64, S>(-2.0)
                 * (t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2),
-            k18: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
-            k19: sin_t17,
-            k20: cos_t17,
-            k21: sin_t19,
-            k22: cos_t19,
-            k23: t20,
-            k24: nalgebra::convert::<f64, S>(2.0) * t20,
-            k25: t21,
-            k26: nalgebra::convert::<f64, S>(2.0) * t21,
-            k27: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t14,
-            k28: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t14),
-            k29: t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * sin_t1,
-            k30: nalgebra::convert::<f64, S>(-2.0)
-                * (t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * sin_t1),
-            k31: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t23,
-            k32: t24,
-            k33: nalgebra::convert::<f64, S>(2.0) * t24,
-            k34: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t25,
-            k35: t26,
-            k36: nalgebra::convert::<f64, S>(2.0) * t26,
-            k37: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t8,
-            k38: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t8),
-            k39: t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * cos_t1,
-            k40: nalgebra::convert::<f64, S>(2.0)
-                * (t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * cos_t1),
-            k41: d.l_b1 * d.m_cyl_barrel * cos_t1,
-            k42: d.m_main * d.l_m1,
-            k43: d.l_b2 * d.m_cyl_rod,
-            k44: d.l_b2 * t27,
-            k45: d.l_b1 * cos_t1 * t28,
-            k46: d.l_b2 * t28,
-            k47: d.l_b1 * cos_t1 * t27,
-            k48: nalgebra::convert::<f64, S>(4.0) * t3,
-            k49: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
-            k50: nalgebra::convert::<f64, S>(2.0)
-                * (-t4 + d.I_main[0] - d.I_main[2] - t5 + d.I_tele[0] - d.I_tele[2]
-                    + d.I_pp[0] - d.I_pp[2]),
-            k51: nalgebra::convert::<f64, S>(4.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t14),
-            k52: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t29),
-            k53: nalgebra::convert::<f64, S>(2.0) * t22,
-            k54: nalgebra::convert::<f64, S>(4.0) * t16,
-            k55: nalgebra::convert::<f64, S>(-2.0) * t13,
-            k56: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t8,
-            k57: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t8),
-            k58: d.l_b1 * t30 * d.m_cyl_rod * d.d_cyl_rod,
-            k59: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * t30 * d.m_cyl_rod * d.d_cyl_rod),
-            k60: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t8),
-            k61: t31 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
-            k62: nalgebra::convert::<f64, S>(2.0)
-                * (t31 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2),
-            k63: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t14),
-            k64: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t29),
-            k65: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
-            k66: d.l_b1 * d.l_b2 * d.l_b2 * t27,
-            k67: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t28,
-            k68: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t28,
-            k69: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t11,
-            k70: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t14,
-            k71: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t14,
-            k72: nalgebra::convert::<f64, S>(6.0)
+            k16: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
+            k17: sin_t11,
+            k18: cos_t11,
+            k19: sin_t13,
+            k20: cos_t13,
+            k21: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t10,
+            k22: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t10),
+            k23: t14,
+            k24: nalgebra::convert::<f64, S>(2.0) * t14,
+            k25: nalgebra::convert::<f64, S>(2.0) * t15,
+            k26: nalgebra::convert::<f64, S>(-2.0) * t16,
+            k27: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t17,
+            k28: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10,
+            k29: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10),
+            k30: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t18,
+            k31: t19,
+            k32: nalgebra::convert::<f64, S>(2.0) * t19,
+            k33: nalgebra::convert::<f64, S>(2.0) * t20,
+            k34: nalgebra::convert::<f64, S>(2.0) * t21,
+            k35: d.l_b1 * d.m_cyl_barrel * cos_t1,
+            k36: d.m_main * d.l_m1,
+            k37: d.l_b2 * d.m_cyl_rod,
+            k38: d.l_b2 * t22,
+            k39: d.l_b1 * cos_t1 * t23,
+            k40: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t8,
+            k41: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t10,
+            k42: d.l_b1 * t24 * d.m_cyl_rod * d.d_cyl_rod,
+            k43: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t10,
+            k44: t25 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
+            k45: d.l_b1 * d.l_b2 * d.l_b2 * t22,
+            k46: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t23,
+            k47: d.l_b1 * d.l_b2 * d.l_b2 * t23,
+            k48: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t22,
+            k49: nalgebra::convert::<f64, S>(0.4) * t14,
+            k50: nalgebra::convert::<f64, S>(0.2) * t15,
+            k51: nalgebra::convert::<f64, S>(-0.2) * t16,
+            k52: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t8),
-            k73: nalgebra::convert::<f64, S>(5.0) * t24,
-            k74: nalgebra::convert::<f64, S>(-3.0) * t32,
-            k75: nalgebra::convert::<f64, S>(6.0)
+                    * cos_t1 * t5),
+            k53: nalgebra::convert::<f64, S>(-0.6) * t26,
+            k54: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t14),
-            k76: nalgebra::convert::<f64, S>(5.0) * t26,
-            k77: nalgebra::convert::<f64, S>(3.0) * t32,
-            k78: nalgebra::convert::<f64, S>(6.0)
+                    * cos_t1 * t10),
+            k55: nalgebra::convert::<f64, S>(0.6) * t26,
+            k56: nalgebra::convert::<f64, S>(0.2) * t20,
+            k57: nalgebra::convert::<f64, S>(0.2) * t21,
+            k58: nalgebra::convert::<f64, S>(0.4) * t19,
+            k59: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t18),
+            k60: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t8),
-            k79: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t25),
-            k80: nalgebra::convert::<f64, S>(5.0) * t21,
-            k81: nalgebra::convert::<f64, S>(3.0) * t33,
-            k82: nalgebra::convert::<f64, S>(6.0)
+                    * sin_t1 * t5),
+            k61: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t18),
+            k62: nalgebra::convert::<f64, S>(0.6) * t27,
+            k63: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t14),
-            k83: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t23),
-            k84: nalgebra::convert::<f64, S>(5.0) * t20,
-            k85: nalgebra::convert::<f64, S>(-3.0) * t33,
-            k86: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t8,
-            k87: nalgebra::convert::<f64, S>(0.5)
-                * (d.I_slew[2] + d.I_main[0] + d.I_tele[0] + d.I_pp[0]
-                    + t0 * d.m_cyl_barrel * t2),
-            k88: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k89: nalgebra::convert::<f64, S>(0.5)
-                * (t4 - d.I_main[0] + d.I_main[2] + t5 - d.I_tele[0] + d.I_tele[2]
-                    - d.I_pp[0] + d.I_pp[2]),
-            k90: nalgebra::convert::<f64, S>(0.5) * t13,
-            k91: nalgebra::convert::<f64, S>(0.5) * t15,
-            k92: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t14),
-            k93: nalgebra::convert::<f64, S>(0.5)
-                * (t4 + d.I_main[1] + t5 + d.I_tele[1] + d.I_pp[1] + t13),
-            k94: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t23),
-            k95: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t25),
-            k96: d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod),
-            k97: d.m_slew * d.z_slew,
-            k98: d.l_b1 * d.m_cyl_barrel * sin_t1,
-            k99: d.l_b1 * sin_t1 * t27,
+                    * sin_t1 * t10),
+            k64: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t17),
+            k65: nalgebra::convert::<f64, S>(-0.6) * t27,
+            k66: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t5),
+            k67: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t5),
+            k68: nalgebra::convert::<f64, S>(0.2) * t16,
+            k69: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * t24 * d.m_cyl_rod * d.d_cyl_rod),
+            k70: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k71: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k72: d.m_slew * d.z_slew,
+            k73: d.l_b1 * d.m_cyl_barrel * sin_t1,
+            k74: d.l_b1 * sin_t1 * t23,
         }
     }
 }
@@ -535,22 +440,22 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t5 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t6 = d.k0 + d.k10 + d.k18 * t5;
+    let t5 = cos_alpha * d.k18 - sin_alpha * d.k17;
+    let t6 = d.k0 + d.k10 + d.k16 * t5;
     let t7 = nalgebra::convert::<f64, S>(1.0) / t6;
     let t8 = nalgebra::convert::<f64, S>(1.0) / t6.sqrt();
-    let t9 = d.k14 * t8;
-    let t10 = cos_alpha * d.k22 - sin_alpha * d.k21;
+    let t9 = d.k13 * t8;
+    let t10 = cos_alpha * d.k20 - sin_alpha * d.k19;
     let t11 = l5 * (d.k3 + d.parameters.m_tele * l5);
     let t12 = l_pp * l_pp;
-    let t13 = sin_alpha * d.k22 + cos_alpha * d.k21;
-    let t14 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t13 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t14 = sin_alpha * d.k18 + cos_alpha * d.k17;
     let m_0_0 = t10 * (t10 * (d.k11 + d.k12 * t7 + t9) + d.k7 * t7 + d.k9 * t8)
         + cos_alpha * cos_alpha
             * (t11 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
                 + d.parameters.I_pp[2]) + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + d.k15 * t7 + d.k17 * t8
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + d.k14 * t7 + d.k15 * t8
         + t12 * (cos_alpha * cos_alpha) * m_pp;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
     let m_0_2 = nalgebra::convert::<f64, S>(0.0);
@@ -558,9 +463,9 @@ pub fn mass_matrix<S: RealField + Copy>(
     let m_1_1 = t7
         * (t7
             * (t7
-                * (t5 * t5 * (d.k24 * t10 + d.k31 + d.k33 * t13) + d.k26 * t10 + d.k34
-                    + d.k36 * t13) + t14 * (d.k28 * t10 + d.k38 * t13))
-            + t8 * t14 * (d.k30 * t10 + d.k40 * t13) + d.k12) + t11
+                * (t5 * t5 * (d.k22 * t10 + d.k27 + d.k29 * t13) + d.k24 * t10 + d.k30
+                    + d.k32 * t13) + t14 * (d.k25 * t10 + d.k33 * t13))
+            + t8 * t14 * (d.k26 * t10 + d.k34 * t13) + d.k12) + t11
         + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4
         + d.k5 + d.k11 + t9 + t12 * m_pp;
     let m_1_2 = nalgebra::convert::<f64, S>(0.0);
@@ -600,25 +505,36 @@ pub fn bias<S: RealField + Copy>(
     let l_pp = q[3];
     let l_pp_d = qd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t13 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t14 = d.k0 + d.k10 + d.k18 * t13;
+    let t13 = cos_alpha * d.k18 - sin_alpha * d.k17;
+    let t14 = d.k0 + d.k10 + d.k16 * t13;
     let t15 = nalgebra::convert::<f64, S>(1.0) / t14;
     let t16 = nalgebra::convert::<f64, S>(1.0) / t14.sqrt();
-    let t17 = cos_alpha * d.k22 - sin_alpha * d.k21;
+    let t17 = cos_alpha * d.k20 - sin_alpha * d.k19;
     let t18 = d.parameters.m_tele * l5;
     let t19 = l_pp * l_pp;
     let t20 = cos_alpha * cos_alpha;
-    let t21 = sin_alpha * d.k22 + cos_alpha * d.k21;
-    let t22 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t23 = t18 + d.k42 - d.k2;
+    let t21 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t22 = sin_alpha * d.k18 + cos_alpha * d.k17;
+    let t23 = t18 + d.k36 - d.k2;
+    let t24 = cos_alpha * t23;
+    let t25 = t24 + t17 * (d.k37 + d.k38 * t16) + d.k35 + d.k39 * t16;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t25 = cos_alpha * (-t18 - d.k42 + d.k2);
-    let t26 = d.k65 * l5;
-    let t27 = t16 * (t15 * t22 * (d.k66 * t17 + d.k67) + d.k44 * t21) + sin_alpha * t23
-        + d.k43 * t21;
-    let t28 = t13 * t13;
-    let t29 = gamma_d * gamma_d;
-    let t30 = alpha_d * alpha_d;
+    let t27 = t15
+        * (t22
+            * (t17 * (t17 * (d.k41 * t15 - d.k42 * t16) + d.k33 * t15 + d.k40 * t16)
+                + d.k43 * t15 - d.k44 * t16) + t21 * (d.k12 * t17 + d.k6))
+        + cos_alpha * sin_alpha
+            * (l5 * (d.k3 + t18) + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2]
+                + d.k5 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
+                - d.parameters.I_pp[0] + d.parameters.I_pp[2])
+        + t21 * (t17 * (d.k13 * t16 + d.k11) + d.k8 * t16);
+    let t28 = -t18 + d.k2;
+    let t29 = t16 * (t15 * t22 * (d.k45 * t17 + d.k46) + d.k38 * t21) + sin_alpha * t23
+        + d.k37 * t21;
+    let t30 = d.k2 - t18;
+    let t31 = t13 * t13;
+    let t32 = gamma_d * gamma_d;
+    let t33 = alpha_d * alpha_d;
     nalgebra::SVector::<
         S,
         4,
@@ -631,66 +547,46 @@ pub fn bias<S: RealField + Copy>(
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + gamma_d
-                * ((t15
-                    * (t22
-                        * (t17
-                            * (t17 * (d.k57 * t15 + d.k59 * t16) + d.k51 * t15
-                                + d.k52 * t16) + d.k60 * t15 + d.k62 * t16)
-                        + t21 * (d.k53 * t17 + d.k63))
-                    + cos_alpha * sin_alpha * (l5 * (d.k48 + d.k49 * l5) + d.k50)
-                    + t21 * (t17 * (d.k54 * t16 + d.k55) + d.k64 * t16)) * alpha_d
-                    + cos_alpha * cos_alpha * (t26 + d.k3) * l5_d)
-            + sin_gamma
-                * (cos_alpha * t23 + t17 * (d.k43 + d.k44 * t16) + d.k41 + d.k45 * t16)
-                * gravity_x
-            + cos_gamma * (t25 + t17 * (-d.k43 + d.k46 * t16) - d.k41 + d.k47 * t16)
-                * gravity_y,
+                * (nalgebra::convert::<f64, S>(-2.0) * (t27 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_alpha * cos_alpha * t28 * l5_d))
+            + sin_gamma * t25 * gravity_x - cos_gamma * t25 * gravity_y,
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t19 * cos_alpha * sin_alpha * t29
+                + t19 * cos_alpha * sin_alpha * t32
                 + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d))
             + alpha_d
-                * ((d.k3 + t26) * l5_d
-                    + t15
+                * (nalgebra::convert::<f64, S>(-2.0) * (t30 * l5_d)
+                    + nalgebra::convert::<f64, S>(5.0)
                         * (t15
                             * (t15
-                                * (t22
-                                    * (t13
-                                        * (t13 * t15 * (d.k72 * t17 + d.k78 * t21 + d.k79)
-                                            + d.k26 * t17 + d.k36 * t21 + d.k34)
-                                        + t15 * (d.k75 * t17 + d.k82 * t21 + d.k83))
-                                    + t17 * (d.k73 * t28 + d.k76) + t21 * (d.k80 * t28 + d.k84))
-                                + t17
-                                    * (t13 * (d.k27 + d.k74 * t13 * t16) + d.k77 * t16
-                                        + d.k37 * t22)
-                                + t21
-                                    * (t13 * (d.k37 + d.k81 * t13 * t16) + d.k85 * t16
-                                        + d.k86 * t22) + d.k56 * t22)
-                            + t16
-                                * (t22 * (d.k39 * t17 + d.k29 * t21 + d.k58)
-                                    + t13 * (-(d.k29 * t17) + d.k39 * t21))) * alpha_d)
-            + cos_gamma * t27 * gravity_x + sin_gamma * t27 * gravity_y
-            + (t16 * (t15 * t22 * (d.k66 * t21 + d.k68) + d.k46 * t17) + t25
-                - d.k43 * t17) * gravity_z
-            + (t15
-                * (t22
-                    * (t17
-                        * (t17 * (d.k70 * t15 - d.k58 * t16) + d.k38 * t15 + d.k69 * t16)
-                        + d.k71 * t15 - d.k61 * t16) + t21 * (d.k12 * t17 + d.k6))
-                + cos_alpha * sin_alpha
-                    * (l5 * (d.k3 + t18) + d.k4 - d.parameters.I_main[0]
-                        + d.parameters.I_main[2] + d.k5 - d.parameters.I_tele[0]
-                        + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                        + d.parameters.I_pp[2])
-                + t21 * (t17 * (d.k14 * t16 + d.k11) + d.k8 * t16)) * t29,
+                                * (t15
+                                    * (t22
+                                        * (t13
+                                            * (t13 * t15 * (d.k52 * t17 + d.k60 * t21 + d.k61)
+                                                + d.k49 * t17 + d.k58 * t21 + d.k59)
+                                            + t15 * (d.k54 * t17 + d.k63 * t21 + d.k64))
+                                        + t17 * (d.k28 * t31 + d.k31) + t21 * (d.k23 * t31 + d.k21))
+                                    + t17
+                                        * (t13 * (d.k50 + d.k53 * t13 * t16) + d.k55 * t16
+                                            + d.k56 * t22)
+                                    + t21
+                                        * (t13 * (d.k56 + d.k62 * t13 * t16) + d.k65 * t16
+                                            + d.k66 * t22) + d.k67 * t22)
+                                + t16
+                                    * (t22 * (d.k57 * t17 + d.k68 * t21 + d.k69)
+                                        + t13 * (d.k51 * t17 + d.k57 * t21))) * alpha_d))
+            + cos_gamma * t29 * gravity_x + sin_gamma * t29 * gravity_y
+            + (-(t16 * (t15 * t22 * (d.k47 * t21 + d.k48) + d.k38 * t17)) - t24
+                - d.k37 * t17) * gravity_z + t27 * t32,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z
-            + cos_alpha * cos_alpha * (-t18 + d.k2) * t29 + (d.k2 - t18) * t30,
+            + cos_alpha * cos_alpha * t28 * t32 + t30 * t33,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t20 * t29 - l_pp * t30),
+                - sin_alpha * gravity_z - l_pp * t20 * t32 - l_pp * t33),
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -709,36 +605,31 @@ pub fn gravity<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = d.k0 + d.k10 + d.k18 * (cos_alpha * d.k20 - sin_alpha * d.k19);
+    let t9 = d.k0 + d.k10 + d.k16 * (cos_alpha * d.k18 - sin_alpha * d.k17);
     let t10 = nalgebra::convert::<f64, S>(1.0) / t9;
     let t11 = nalgebra::convert::<f64, S>(1.0) / t9.sqrt();
-    let t12 = cos_alpha * d.k22 - sin_alpha * d.k21;
-    let t13 = d.parameters.m_tele * l5;
-    let t14 = sin_alpha * d.k22 + cos_alpha * d.k21;
-    let t15 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t16 = t13 + d.k42 - d.k2;
+    let t12 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let t13 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t14 = sin_alpha * d.k18 + cos_alpha * d.k17;
+    let t15 = d.parameters.m_tele * l5 + d.k36 - d.k2;
+    let t16 = cos_alpha * t15;
+    let t17 = t16 + t12 * (d.k37 + d.k38 * t11) + d.k35 + d.k39 * t11;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t18 = cos_alpha * (-t13 - d.k42 + d.k2);
-    let t19 = t11 * (t10 * t15 * (d.k66 * t12 + d.k67) + d.k44 * t14) + sin_alpha * t16
-        + d.k43 * t14;
+    let t19 = t11 * (t10 * t14 * (d.k45 * t12 + d.k46) + d.k38 * t13) + sin_alpha * t15
+        + d.k37 * t13;
     nalgebra::SVector::<
         S,
         4,
     >::from([
-        gravity_x
-            * (sin_gamma
-                * (cos_alpha * t16 + t12 * (d.k43 + d.k44 * t11) + d.k41 + d.k45 * t11)
-                + l_pp * sin_gamma * cos_alpha * m_pp)
-            + gravity_y
-                * (cos_gamma * (t18 + t12 * (-d.k43 + d.k46 * t11) - d.k41 + d.k47 * t11)
-                    - l_pp * cos_gamma * cos_alpha * m_pp),
+        gravity_x * (sin_gamma * t17 + l_pp * sin_gamma * cos_alpha * m_pp)
+            + gravity_y * (-(cos_gamma * t17) - l_pp * cos_gamma * cos_alpha * m_pp),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
                 - l_pp * cos_alpha * gravity_z) + cos_gamma * t19 * gravity_x
             + sin_gamma * t19 * gravity_y
-            + (t11 * (t10 * t15 * (d.k66 * t14 + d.k68) + d.k46 * t12) + t18
-                - d.k43 * t12) * gravity_z,
+            + (-(t11 * (t10 * t14 * (d.k47 * t13 + d.k48) + d.k38 * t12)) - t16
+                - d.k37 * t12) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -773,12 +664,12 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let l_pp_d = qd[3];
     let l_pp_dd = qdd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t17 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t18 = d.k0 + d.k10 + d.k18 * t17;
+    let t17 = cos_alpha * d.k18 - sin_alpha * d.k17;
+    let t18 = d.k0 + d.k10 + d.k16 * t17;
     let t19 = nalgebra::convert::<f64, S>(1.0) / t18;
     let t20 = nalgebra::convert::<f64, S>(1.0) / t18.sqrt();
-    let t21 = d.k14 * t20;
-    let t22 = cos_alpha * d.k22 - sin_alpha * d.k21;
+    let t21 = d.k13 * t20;
+    let t22 = cos_alpha * d.k20 - sin_alpha * d.k19;
     let t23 = d.parameters.m_tele * l5;
     let t24 = l5 * (d.k3 + t23);
     let t25 = t24 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
@@ -786,19 +677,24 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         + d.parameters.I_pp[2];
     let t26 = l_pp * l_pp;
     let t27 = cos_alpha * cos_alpha;
-    let t28 = sin_alpha * d.k22 + cos_alpha * d.k21;
-    let t29 = d.k26 * t22;
-    let t30 = d.k36 * t28;
-    let t31 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t32 = t23 + d.k42 - d.k2;
+    let t28 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t29 = sin_alpha * d.k18 + cos_alpha * d.k17;
+    let t30 = t23 + d.k36 - d.k2;
+    let t31 = cos_alpha * t30;
+    let t32 = t31 + t22 * (d.k37 + d.k38 * t20) + d.k35 + d.k39 * t20;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t34 = cos_alpha * (-t23 - d.k42 + d.k2);
-    let t35 = d.k65 * l5;
-    let t36 = t20 * (t19 * t31 * (d.k66 * t22 + d.k67) + d.k44 * t28) + sin_alpha * t32
-        + d.k43 * t28;
-    let t37 = t17 * t17;
-    let t38 = gamma_d * gamma_d;
-    let t39 = alpha_d * alpha_d;
+    let t34 = t19
+        * (t29
+            * (t22 * (t22 * (d.k41 * t19 - d.k42 * t20) + d.k33 * t19 + d.k40 * t20)
+                + d.k43 * t19 - d.k44 * t20) + t28 * (d.k12 * t22 + d.k6))
+        + cos_alpha * sin_alpha * t25 + t28 * (t22 * (t21 + d.k11) + d.k8 * t20);
+    let t35 = -t23 + d.k2;
+    let t36 = t20 * (t19 * t29 * (d.k45 * t22 + d.k46) + d.k38 * t28) + sin_alpha * t30
+        + d.k37 * t28;
+    let t37 = d.k2 - t23;
+    let t38 = t17 * t17;
+    let t39 = gamma_d * gamma_d;
+    let t40 = alpha_d * alpha_d;
     nalgebra::SVector::<
         S,
         4,
@@ -811,75 +707,60 @@ pub fn inverse_dynamics<S: RealField + Copy>(
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y + t26 * t27 * gamma_dd)
             + gamma_d
-                * ((t19
-                    * (t31
-                        * (t22
-                            * (t22 * (d.k57 * t19 + d.k59 * t20) + d.k51 * t19
-                                + d.k52 * t20) + d.k60 * t19 + d.k62 * t20)
-                        + t28 * (d.k53 * t22 + d.k63))
-                    + cos_alpha * sin_alpha * (l5 * (d.k48 + d.k49 * l5) + d.k50)
-                    + t28 * (t22 * (d.k54 * t20 + d.k55) + d.k64 * t20)) * alpha_d
-                    + cos_alpha * cos_alpha * (t35 + d.k3) * l5_d)
-            + sin_gamma
-                * (cos_alpha * t32 + t22 * (d.k43 + d.k44 * t20) + d.k41 + d.k45 * t20)
-                * gravity_x
-            + cos_gamma * (t34 + t22 * (-d.k43 + d.k46 * t20) - d.k41 + d.k47 * t20)
-                * gravity_y
+                * (nalgebra::convert::<f64, S>(-2.0) * (t34 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (cos_alpha * cos_alpha * t35 * l5_d))
+            + sin_gamma * t32 * gravity_x - cos_gamma * t32 * gravity_y
             + (t22 * (t22 * (d.k11 + d.k12 * t19 + t21) + d.k7 * t19 + d.k9 * t20)
                 + cos_alpha * cos_alpha * t25 + d.parameters.I_slew[2]
                 + d.parameters.I_main[0] + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                + d.k1 + d.k15 * t19 + d.k17 * t20) * gamma_dd,
+                + d.k1 + d.k14 * t19 + d.k15 * t20) * gamma_dd,
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t26 * cos_alpha * sin_alpha * t38
+                + t26 * cos_alpha * sin_alpha * t39
                 + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
                 + t26 * alpha_dd)
             + alpha_d
-                * ((d.k3 + t35) * l5_d
-                    + t19
+                * (nalgebra::convert::<f64, S>(-2.0) * (t37 * l5_d)
+                    + nalgebra::convert::<f64, S>(5.0)
                         * (t19
                             * (t19
-                                * (t31
-                                    * (t17
-                                        * (t17 * t19 * (d.k72 * t22 + d.k78 * t28 + d.k79) + t29
-                                            + t30 + d.k34) + t19 * (d.k75 * t22 + d.k82 * t28 + d.k83))
-                                    + t22 * (d.k73 * t37 + d.k76) + t28 * (d.k80 * t37 + d.k84))
-                                + t22
-                                    * (t17 * (d.k27 + d.k74 * t17 * t20) + d.k77 * t20
-                                        + d.k37 * t31)
-                                + t28
-                                    * (t17 * (d.k37 + d.k81 * t17 * t20) + d.k85 * t20
-                                        + d.k86 * t31) + d.k56 * t31)
-                            + t20
-                                * (t31 * (d.k39 * t22 + d.k29 * t28 + d.k58)
-                                    + t17 * (-(d.k29 * t22) + d.k39 * t28))) * alpha_d)
+                                * (t19
+                                    * (t29
+                                        * (t17
+                                            * (t17 * t19 * (d.k52 * t22 + d.k60 * t28 + d.k61)
+                                                + d.k49 * t22 + d.k58 * t28 + d.k59)
+                                            + t19 * (d.k54 * t22 + d.k63 * t28 + d.k64))
+                                        + t22 * (d.k28 * t38 + d.k31) + t28 * (d.k23 * t38 + d.k21))
+                                    + t22
+                                        * (t17 * (d.k50 + d.k53 * t17 * t20) + d.k55 * t20
+                                            + d.k56 * t29)
+                                    + t28
+                                        * (t17 * (d.k56 + d.k62 * t17 * t20) + d.k65 * t20
+                                            + d.k66 * t29) + d.k67 * t29)
+                                + t20
+                                    * (t29 * (d.k57 * t22 + d.k68 * t28 + d.k69)
+                                        + t17 * (d.k51 * t22 + d.k57 * t28))) * alpha_d))
             + cos_gamma * t36 * gravity_x + sin_gamma * t36 * gravity_y
-            + (t20 * (t19 * t31 * (d.k66 * t28 + d.k68) + d.k46 * t22) + t34
-                - d.k43 * t22) * gravity_z
-            + (t19
-                * (t31
-                    * (t22
-                        * (t22 * (d.k70 * t19 - d.k58 * t20) + d.k38 * t19 + d.k69 * t20)
-                        + d.k71 * t19 - d.k61 * t20) + t28 * (d.k12 * t22 + d.k6))
-                + cos_alpha * sin_alpha * t25 + t28 * (t22 * (t21 + d.k11) + d.k8 * t20))
-                * t38
+            + (-(t20 * (t19 * t29 * (d.k47 * t28 + d.k48) + d.k38 * t22)) - t31
+                - d.k37 * t22) * gravity_z + t34 * t39
             + (t19
                 * (t19
                     * (t19
-                        * (t17 * t17 * (d.k24 * t22 + d.k31 + d.k33 * t28) + t29 + d.k34
-                            + t30) + t31 * (d.k28 * t22 + d.k38 * t28))
-                    + t20 * t31 * (d.k30 * t22 + d.k40 * t28) + d.k12) + t24
+                        * (t17 * t17 * (d.k22 * t22 + d.k27 + d.k29 * t28) + d.k24 * t22
+                            + d.k30 + d.k32 * t28) + t29 * (d.k25 * t22 + d.k33 * t28))
+                    + t20 * t29 * (d.k26 * t22 + d.k34 * t28) + d.k12) + t24
                 + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
                 + d.k4 + d.k5 + d.k11 + t21) * alpha_dd,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z
-            + cos_alpha * cos_alpha * (-t23 + d.k2) * t38 + (d.k2 - t23) * t39
+            + cos_alpha * cos_alpha * t35 * t39 + t37 * t40
             + d.parameters.m_tele * l5_dd,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t27 * t38 - l_pp * t39 + l_pp_dd),
+                - sin_alpha * gravity_z - l_pp * t27 * t39 - l_pp * t40 + l_pp_dd),
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -899,32 +780,40 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let l_pp_d = qd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t10 = d.k0 + d.k10 + d.k18 * t9;
+    let t9 = cos_alpha * d.k18 - sin_alpha * d.k17;
+    let t10 = d.k0 + d.k10 + d.k16 * t9;
     let t11 = nalgebra::convert::<f64, S>(1.0) / t10;
     let t12 = nalgebra::convert::<f64, S>(1.0) / t10.sqrt();
-    let t13 = cos_alpha * d.k22 - sin_alpha * d.k21;
-    let t14 = l_pp * l_pp;
-    let t15 = sin_alpha * d.k22 + cos_alpha * d.k21;
-    let t16 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t17 = gamma_d * gamma_d;
-    let t18 = alpha_d * alpha_d;
-    let t19 = d.k13 * t12;
-    let t20 = l5 * (-d.k2 + d.k88 * l5);
+    let t13 = d.k13 * t12;
+    let t14 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let t15 = l5 * (d.k3 + d.parameters.m_tele * l5);
+    let t16 = l_pp * l_pp;
+    let t17 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t18 = sin_alpha * d.k18 + cos_alpha * d.k17;
+    let t19 = gamma_d * gamma_d;
+    let t20 = alpha_d * alpha_d;
     m_pp
-        * (nalgebra::convert::<f64, S>(0.5) * (t14 * (cos_alpha * cos_alpha) * t17)
-            + nalgebra::convert::<f64, S>(0.5) * (t14 * t18)
+        * (nalgebra::convert::<f64, S>(0.5) * (t16 * (cos_alpha * cos_alpha) * t19)
+            + nalgebra::convert::<f64, S>(0.5) * (t16 * t20)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d))
-        + (t13 * (t13 * (d.k90 + d.k91 * t11 - t19) + d.k6 * t11 + d.k8 * t12)
-            + cos_alpha * cos_alpha * (t20 + d.k89) + d.k87 + d.k92 * t11 - d.k16 * t12)
-            * t17
-        + (t11
-            * (t11
+        + nalgebra::convert::<f64, S>(0.5)
+            * ((t14 * (t14 * (d.k11 + d.k12 * t11 + t13) + d.k7 * t11 + d.k9 * t12)
+                + cos_alpha * cos_alpha
+                    * (t15 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2]
+                        + d.k5 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
+                        - d.parameters.I_pp[0] + d.parameters.I_pp[2])
+                + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + d.k14 * t11
+                + d.k15 * t12) * t19)
+        + nalgebra::convert::<f64, S>(0.5)
+            * ((t11
                 * (t11
-                    * (t9 * t9 * (d.k23 * t13 + d.k94 + d.k32 * t15) + d.k25 * t13
-                        + d.k95 + d.k35 * t15) + t16 * (d.k27 * t13 + d.k37 * t15))
-                + t12 * t16 * (-(d.k29 * t13) + d.k39 * t15) + d.k91) + t20 + d.k93
-            - t19) * t18 + d.k88 * (l5_d * l5_d)
+                    * (t11
+                        * (t9 * t9 * (d.k22 * t14 + d.k27 + d.k29 * t17) + d.k24 * t14
+                            + d.k30 + d.k32 * t17) + t18 * (d.k25 * t14 + d.k33 * t17))
+                    + t12 * t18 * (d.k26 * t14 + d.k34 * t17) + d.k12) + t15 + d.k4
+                + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.k11 + t13) * t20) + d.k70 * (l5_d * l5_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -943,18 +832,18 @@ pub fn potential_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t9 = nalgebra::convert::<f64, S>(1.0)
-        / (d.k0 + d.k10 + d.k18 * (cos_alpha * d.k20 - sin_alpha * d.k19)).sqrt();
-    let t10 = sin_alpha * d.k22 + cos_alpha * d.k21;
+        / (d.k0 + d.k10 + d.k16 * (cos_alpha * d.k18 - sin_alpha * d.k17)).sqrt();
+    let t10 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t11 = d.parameters.m_tele * l5 + d.k36 - d.k2;
+    let t12 = cos_alpha * t11
+        + (cos_alpha * d.k20 - sin_alpha * d.k19) * (d.k37 + d.k38 * t9) + d.k35
+        + d.k39 * t9;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t12 = -(d.parameters.m_tele * l5) - d.k42 + d.k2;
-    let t13 = cos_alpha * t12
-        + (cos_alpha * d.k22 - sin_alpha * d.k21) * (-d.k43 + d.k46 * t9) - d.k41
-        + d.k47 * t9;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        + cos_gamma * t13 * gravity_x + sin_gamma * t13 * gravity_y
-        + (sin_alpha * t12 + t9 * (d.k99 + d.k46 * t10) + d.k96 - d.k97 - d.k98
-            - d.k43 * t10) * gravity_z
+        - cos_gamma * t12 * gravity_x - sin_gamma * t12 * gravity_y
+        + (-(sin_alpha * t11) - t9 * (d.k74 + d.k38 * t10) - d.k71 - d.k72 - d.k73
+            - d.k37 * t10) * gravity_z
 }

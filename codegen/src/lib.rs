@@ -99,6 +99,13 @@ pub fn generate(equations: &Equations) -> Result<GeneratedModule, GenerateError>
     })
 }
 
+/// What `cargo build` does: generates every model of `root/models` and writes the files of
+/// `root/generated` that change. A bad model stops it before anything is written.
+pub fn regenerate(root: &Path) -> Result<Vec<String>, GenerateError> {
+    let modules = generate_all(root, &root.join("models"))?;
+    write_if_changed(&root.join("generated"), &generated_files(&modules))
+}
+
 /// The files of `generated/`: every module and the `mod.rs` that declares them.
 pub fn generated_files(modules: &[GeneratedModule]) -> Vec<(String, String)> {
     let mut files: Vec<(String, String)> = modules.iter().map(|m| (format!("{}.rs", m.module), m.code.clone())).collect();

@@ -5,14 +5,27 @@
 //! cargo run -p gangway-codegen -- generate   # write generated/ (what `cargo build` does)
 //! cargo run -p gangway-codegen -- check      # fail when generated/ is stale
 //! ```
+//!
+//! `--root DIR` runs on another project tree (its `models/` and `generated/`).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
 fn main() -> ExitCode {
-    let command = std::env::args().nth(1).unwrap_or_else(|| "stats".to_owned());
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let arguments: Vec<String> = std::env::args().skip(1).collect();
+    let command = arguments.first().cloned().unwrap_or_else(|| "stats".to_owned());
+    // `--root DIR` points at another project tree (its models/ and generated/).
+    let root = match arguments.iter().position(|a| a == "--root") {
+        Some(k) => match arguments.get(k + 1) {
+            Some(dir) => PathBuf::from(dir),
+            None => {
+                eprintln!("error: --root needs a directory");
+                return ExitCode::FAILURE;
+            }
+        },
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".."),
+    };
     let root = root.canonicalize().unwrap_or(root);
     let started = Instant::now();
     let modules = match gangway_codegen::generate_all(&root, &root.join("models")) {

@@ -1,0 +1,48 @@
+//! Shared helpers of the integration tests: a small deterministic random source and
+//! relative-error comparisons.
+#![allow(dead_code)]
+
+/// SplitMix64: deterministic, seedable, no dependency.
+pub struct Random(u64);
+
+impl Random {
+    pub fn new(seed: u64) -> Random {
+        Random(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [low, high).
+    pub fn uniform(&mut self, low: f64, high: f64) -> f64 {
+        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        low + (high - low) * unit
+    }
+
+    pub fn vector<const N: usize>(&mut self, low: f64, high: f64) -> nalgebra::SVector<f64, N> {
+        nalgebra::SVector::<f64, N>::from_fn(|_, _| self.uniform(low, high))
+    }
+}
+
+/// `|a − b| / |b|` over all components (norm-wise relative error).
+pub fn relative_error<const R: usize, const C: usize>(
+    a: &nalgebra::SMatrix<f64, R, C>,
+    b: &nalgebra::SMatrix<f64, R, C>,
+) -> f64 {
+    (a - b).norm() / b.norm().max(f64::MIN_POSITIVE)
+}
+
+pub fn assert_close<const R: usize, const C: usize>(
+    what: &str,
+    a: &nalgebra::SMatrix<f64, R, C>,
+    b: &nalgebra::SMatrix<f64, R, C>,
+    tolerance: f64,
+) {
+    let error = relative_error(a, b);
+    assert!(error < tolerance, "{what}: relative error {error:e} ≥ {tolerance:e}\n  got      {a}\n  expected {b}");
+}
