@@ -375,210 +375,236 @@ pub struct DerivedParameters<S> {
     pub k100: S,
     /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)*sin(psi_c)`
     pub k101: S,
-    /// `0.5*(I_main[0] + I_tele[0] + I_pp[0] - I_slew[2] - I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2])`
+    /// `-4*m_tele*l_m2`
     pub k102: S,
-    /// `(I_main[0] + I_tele[0] + I_pp[0])`
-    pub k103: S,
-    /// `2*(I_main[0] + I_tele[0] + I_pp[0])`
-    pub k104: S,
-    /// `(-I_main[0] - I_tele[0] - I_pp[0])`
-    pub k105: S,
-    /// `0.5*(-I_main[1] - I_tele[1] - I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k106: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k107: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k108: S,
-    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k109: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k110: S,
-    /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k111: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k112: S,
-    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k113: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k114: S,
-    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k115: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k116: S,
-    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k117: S,
-    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k118: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k119: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k120: S,
-    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k121: S,
-    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k122: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k123: S,
-    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k124: S,
-    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k125: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k126: S,
-    /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k127: S,
-    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k128: S,
-    /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k129: S,
-    /// `(I_main[1] + I_tele[1] + I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k130: S,
-    /// `(-I_main[1] - I_tele[1] - I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k131: S,
-    /// `2*(-I_main[1] - I_tele[1] - I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k132: S,
-    /// `(-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod)`
-    pub k133: S,
-    /// `-2*m_tele`
-    pub k134: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k135: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k136: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k137: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k138: S,
-    /// `2*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k139: S,
     /// `2*m_tele`
-    pub k140: S,
-    /// `2*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k141: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k142: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k143: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k144: S,
+    pub k103: S,
+    /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub k104: S,
+    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    pub k105: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k106: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k107: S,
+    /// `2*l_b2^2*m_cyl_rod`
+    pub k108: S,
+    /// `2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k109: S,
+    /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k110: S,
+    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k111: S,
+    /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k112: S,
+    /// `0.5*(-I_main[1] - I_tele[1] - I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    pub k113: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k114: S,
+    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k115: S,
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k116: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k117: S,
+    /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k118: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k119: S,
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k120: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k121: S,
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k122: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k123: S,
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k124: S,
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k125: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k126: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k127: S,
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k128: S,
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k129: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k130: S,
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k131: S,
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k132: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k133: S,
+    /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k134: S,
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k135: S,
+    /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k136: S,
     /// `0.5*I_main[1]`
-    pub k145: S,
+    pub k137: S,
     /// `0.5*I_tele[1]`
-    pub k146: S,
+    pub k138: S,
     /// `0.5*I_pp[1]`
-    pub k147: S,
+    pub k139: S,
     /// `0.5*I_main[0]`
-    pub k148: S,
+    pub k140: S,
     /// `0.5*I_main[2]`
-    pub k149: S,
+    pub k141: S,
     /// `0.5*I_tele[0]`
-    pub k150: S,
+    pub k142: S,
     /// `0.5*I_tele[2]`
-    pub k151: S,
+    pub k143: S,
     /// `0.5*I_pp[0]`
-    pub k152: S,
+    pub k144: S,
     /// `0.5*I_pp[2]`
-    pub k153: S,
+    pub k145: S,
     /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k154: S,
+    pub k146: S,
     /// `l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k155: S,
-    /// `0.5*I_slew[0]`
-    pub k156: S,
-    /// `0.5*I_slew[1]`
-    pub k157: S,
-    /// `0.5*I_slew[2]`
-    pub k158: S,
-    /// `(I_main[0] + I_tele[0] + I_pp[0] - m_main*l_m1^2 - I_main[2] - m_tele*l_m2^2 - I_tele[2] - I_pp[2])`
-    pub k159: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)*(-h_b - l_b1*sin(psi_c))`
-    pub k160: S,
-    /// `h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k161: S,
-    /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k162: S,
-    /// `l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k163: S,
-    /// `l_b1*l_b1*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k164: S,
-    /// `l_b1*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + 2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k165: S,
+    pub k147: S,
     /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k166: S,
+    pub k148: S,
     /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k167: S,
+    pub k149: S,
     /// `l_b1*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k168: S,
+    pub k150: S,
     /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k169: S,
+    pub k151: S,
     /// `l_b1*l_b2*(l_b1*(h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k170: S,
-    /// `(m_main*l_m1^2 + m_tele*l_m2^2 - I_main[0] - I_tele[0] - I_pp[0] + I_main[2] + I_tele[2] + I_pp[2])`
-    pub k171: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k172: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k173: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k174: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k175: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
-    pub k176: S,
-    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k177: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k178: S,
-    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k179: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k180: S,
-    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k181: S,
-    /// `2*l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k182: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k183: S,
-    /// `(-I_main[0] - I_main[1] - I_main[2] - I_tele[0] - I_tele[1] - I_tele[2] - I_pp[0] - I_pp[1] - I_pp[2])`
-    pub k184: S,
-    /// `(I_main[1] + I_main[2] + I_tele[1] + I_tele[2] + I_pp[1] + I_pp[2])`
-    pub k185: S,
-    /// `(I_main[0] + I_main[1] + I_main[2] + I_tele[0] + I_tele[1] + I_tele[2] + I_pp[0] + I_pp[1] + I_pp[2])`
-    pub k186: S,
-    /// `2*(-I_slew[1] + I_main[2] + I_tele[2] + I_pp[2])`
-    pub k187: S,
-    /// `2*(-I_main[1] - I_main[2] - I_tele[1] - I_tele[2] - I_pp[1] - I_pp[2])`
-    pub k188: S,
-    /// `(I_main[2] + I_tele[2] + I_pp[2] + I_main[1] + I_tele[1] + I_pp[1] - I_main[0] - I_tele[0] - I_pp[0])`
-    pub k189: S,
-    /// `2*(I_main[2] + I_tele[2] + I_pp[2] + I_main[1] + I_tele[1] + I_pp[1] - I_main[0] - I_tele[0] - I_pp[0])`
-    pub k190: S,
-    /// `0.5*(-I_main[1] - I_tele[1] - I_pp[1] - I_slew[1] + I_slew[0] + I_main[2] + I_tele[2] + I_pp[2] + I_main[0] + I_tele[0] + I_pp[0] + I_slew[2])`
-    pub k191: S,
-    /// `(-m_main*l_m1^2 - m_tele*l_m2^2 + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k192: S,
+    pub k152: S,
     /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k193: S,
+    pub k153: S,
+    /// `(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k154: S,
     /// `l_b1*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k194: S,
+    pub k155: S,
     /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(1 - cos(psi_c)^2) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k156: S,
+    /// `(-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod)`
+    pub k157: S,
+    /// `-2*m_tele`
+    pub k158: S,
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k159: S,
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k160: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k161: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k162: S,
+    /// `2*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k163: S,
+    /// `2*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k164: S,
+    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k165: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k166: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k167: S,
+    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub k168: S,
+    /// `4*m_tele*l_m2`
+    pub k169: S,
+    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub k170: S,
+    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k171: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k172: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k173: S,
+    /// `-2*l_b2^2*m_cyl_rod`
+    pub k174: S,
+    /// `2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k175: S,
+    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k176: S,
+    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k177: S,
+    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k178: S,
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k179: S,
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k180: S,
+    /// `-2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
+    pub k181: S,
+    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k182: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k183: S,
+    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k184: S,
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k185: S,
+    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k186: S,
+    /// `2*l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k187: S,
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k188: S,
+    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k189: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub k190: S,
+    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub k191: S,
+    /// `2*m_main*l_m1^2`
+    pub k192: S,
+    /// `2*m_tele*l_m2^2`
+    pub k193: S,
+    /// `2*m_slew*z_slew^2`
+    pub k194: S,
+    /// `-4*h_b*m_tele`
     pub k195: S,
-    /// `2*(I_slew[1] - I_main[2] - I_tele[2] - I_pp[2])`
+    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
     pub k196: S,
-    /// `2*(I_main[1] + I_main[2] + I_tele[1] + I_tele[2] + I_pp[1] + I_pp[2])`
+    /// `2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k197: S,
-    /// `2*(-I_main[0] - I_tele[0] - I_pp[0])`
+    /// `4*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k198: S,
-    /// `0.5*(-I_main[0] - I_main[1] - I_main[2] - I_tele[0] - I_tele[1] - I_tele[2] - I_pp[0] - I_pp[1] - I_pp[2])`
+    /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k199: S,
-    /// `0.5*m_tele`
+    /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
     pub k200: S,
-    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    /// `-4*h_b*l_b2*m_cyl_rod`
     pub k201: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k202: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
     pub k203: S,
+    /// `0.5*I_slew[0]`
+    pub k204: S,
+    /// `0.5*I_slew[1]`
+    pub k205: S,
+    /// `0.5*I_slew[2]`
+    pub k206: S,
+    /// `-2*h_b*m_tele`
+    pub k207: S,
+    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub k208: S,
+    /// `2*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k209: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k210: S,
+    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k211: S,
+    /// `-2*h_b*l_b2*m_cyl_rod`
+    pub k212: S,
+    /// `0.5*m_tele`
+    pub k213: S,
+    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k214: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    pub k215: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k216: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
@@ -587,346 +613,354 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let t0 = d.l_b1 * d.l_b1;
         let (sin_t1, cos_t1) = d.psi_c.sin_cos();
         let t2 = cos_t1 * cos_t1;
-        let t3 = d.m_tele * d.l_m2;
-        let t4 = d.m_main * (d.l_m1 * d.l_m1);
-        let t5 = d.m_tele * (d.l_m2 * d.l_m2);
-        let t6 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t7 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t8 = -t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod;
-        let t9 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t10 = d.m_cyl_rod * d.d_cyl_rod;
-        let t11 = t9 + t10;
-        let t12 = d.l_b2 * d.l_b2;
-        let t13 = t6 + d.I_cyl_barrel + t7 + d.I_cyl_rod;
-        let t14 = d.l_b2 * d.l_b2 * t13;
-        let t15 = t12 * d.m_cyl_rod * d.d_cyl_rod;
-        let t16 = t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
-        let (sin_t17, cos_t17) = d.sigma.sin_cos();
-        let t18 = d.sigma + d.psi_c;
-        let (sin_t19, cos_t19) = t18.sin_cos();
-        let t20 = d.m_main * d.l_m1;
-        let t21 = t9 - t10;
-        let t22 = -t9 + t10;
-        let t23 = d.l_b1 * sin_t1;
-        let t24 = d.h_b * t21;
-        let t25 = d.h_b * t22;
-        let t26 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1;
-        let t27 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t8;
-        let t28 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t13;
-        let t29 = t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t30 = d.l_b2 * d.l_b2 * t8;
-        let t31 = d.l_b1 * d.l_b1 * t8 + t30;
-        let t32 = d.l_b1 * d.l_b1 * t13 + t14;
-        let t33 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t8;
-        let t34 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t8;
-        let t35 = t0 * t12 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t36 = t24 + d.l_b1 * sin_t1 * t21;
-        let t37 = -t9 - t10;
-        let t38 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel;
-        let t39 = d.h_b * sin_t1;
-        let t40 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t41 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t42 = d.l_b1 * t41 * d.m_cyl_rod * d.d_cyl_rod;
-        let t43 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t44 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t8;
-        let t45 = t43 * t41 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t46 = t43 * t41 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t47 = t24 + t26;
-        let t48 = t25 - t26;
-        let t49 = t25 + d.l_b1 * sin_t1 * t37;
-        let t50 = nalgebra::convert::<f64, S>(1.0) - t2;
+        let t3 = t0 * d.m_cyl_barrel * t2;
+        let t4 = d.m_tele * d.l_m2;
+        let t5 = d.m_main * (d.l_m1 * d.l_m1);
+        let t6 = d.m_tele * (d.l_m2 * d.l_m2);
+        let t7 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let t8 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
+        let t9 = -t7 - d.I_cyl_barrel - t8 - d.I_cyl_rod;
+        let t10 = d.l_b1 * d.l_b2 * cos_t1 * t9;
+        let t11 = d.m_cyl_barrel * d.d_cyl_barrel;
+        let t12 = d.m_cyl_rod * d.d_cyl_rod;
+        let t13 = t11 + t12;
+        let t14 = d.l_b1 * d.l_b2 * cos_t1 * t13;
+        let t15 = d.l_b2 * d.l_b2;
+        let t16 = t15 * d.m_cyl_rod;
+        let t17 = t7 + d.I_cyl_barrel + t8 + d.I_cyl_rod;
+        let t18 = d.l_b2 * d.l_b2 * t17;
+        let t19 = t15 * d.m_cyl_rod * d.d_cyl_rod;
+        let t20 = t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
+        let (sin_t21, cos_t21) = d.sigma.sin_cos();
+        let t22 = d.sigma + d.psi_c;
+        let (sin_t23, cos_t23) = t22.sin_cos();
+        let t24 = d.m_main * d.l_m1;
+        let t25 = t11 - t12;
+        let t26 = -t11 + t12;
+        let t27 = d.h_b * d.m_tele;
+        let t28 = d.h_b * d.l_b2 * d.m_cyl_rod;
+        let t29 = d.h_b * t25;
+        let t30 = d.h_b * t26;
+        let t31 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1;
+        let t32 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t9;
+        let t33 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t17;
+        let t34 = t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t35 = d.l_b2 * d.l_b2 * t9;
+        let t36 = d.l_b1 * d.l_b1 * t9 + t35;
+        let t37 = d.l_b1 * d.l_b1 * t17 + t18;
+        let t38 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t9;
+        let t39 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t9;
+        let t40 = t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t41 = t29 + d.l_b1 * sin_t1 * t25;
+        let t42 = d.l_b1 * d.m_cyl_barrel * sin_t1;
+        let t43 = d.l_b1 * d.l_b2 * cos_t1 * t17;
+        let t44 = -t11 - t12;
+        let t45 = d.l_b1 * d.l_b2 * cos_t1 * t44;
+        let t46 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel;
+        let t47 = -t2 + nalgebra::convert::<f64, S>(1.0);
+        let t48 = t2 - nalgebra::convert::<f64, S>(1.0);
+        let t49 = d.h_b * sin_t1;
+        let t50 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t51 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t52 = d.l_b1 * t51 * d.m_cyl_rod * d.d_cyl_rod;
+        let t53 = d.l_b1 * d.l_b1 * d.l_b1;
+        let t54 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t9;
+        let t55 = t53 * t51 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t56 = t53 * t51 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t57 = t30 - t31;
+        let t58 = t30 + d.l_b1 * sin_t1 * t44;
+        let t59 = d.l_b2 * t58;
+        let t60 = d.l_b1 * d.l_b1
+            * (cos_t1 * cos_t1 * t17 - t7 - d.I_cyl_barrel - t8 - d.I_cyl_rod) + t35;
+        let t61 = nalgebra::convert::<f64, S>(1.0) - t2;
+        let t62 = d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
+        let t63 = d.h_b * (-t24 + t4);
+        let t64 = d.l_b1 * d.l_b2 * sin_t1 * t17;
+        let t65 = d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t47 + t49) - t50)
+            + t19;
         DerivedParameters {
             parameters: *parameters,
             k0: t0,
-            k1: t0 * d.m_cyl_barrel * t2,
-            k2: t3,
-            k3: nalgebra::convert::<f64, S>(-2.0) * t3,
-            k4: t4,
-            k5: t5,
-            k6: t4 - d.I_main[0] + d.I_main[2] + t5 - d.I_tele[0] + d.I_tele[2]
+            k1: t3,
+            k2: t4,
+            k3: nalgebra::convert::<f64, S>(-2.0) * t4,
+            k4: t5,
+            k5: t6,
+            k6: t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
                 - d.I_pp[0] + d.I_pp[2],
-            k7: d.l_b1 * d.l_b2 * cos_t1 * t8,
-            k8: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t8),
-            k9: d.l_b1 * d.l_b2 * cos_t1 * t11,
-            k10: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t11),
-            k11: t12,
-            k12: t12 * d.m_cyl_rod,
-            k13: t14,
-            k14: nalgebra::convert::<f64, S>(-2.0) * t15,
-            k15: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t13,
-            k16: nalgebra::convert::<f64, S>(-2.0) * t16,
+            k7: t10,
+            k8: nalgebra::convert::<f64, S>(2.0) * t10,
+            k9: t14,
+            k10: nalgebra::convert::<f64, S>(2.0) * t14,
+            k11: t15,
+            k12: t16,
+            k13: t18,
+            k14: nalgebra::convert::<f64, S>(-2.0) * t19,
+            k15: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t17,
+            k16: nalgebra::convert::<f64, S>(-2.0) * t20,
             k17: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
-            k18: sin_t17,
-            k19: cos_t17,
-            k20: sin_t19,
-            k21: cos_t19,
+            k18: sin_t21,
+            k19: cos_t21,
+            k20: sin_t23,
+            k21: cos_t23,
             k22: d.l_b1 * d.m_cyl_barrel * cos_t1,
-            k23: t20,
+            k23: t24,
             k24: d.l_b2 * d.m_cyl_rod,
-            k25: d.l_b2 * t21,
-            k26: d.l_b1 * cos_t1 * t22,
-            k27: d.h_b * d.m_tele,
-            k28: d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + t23),
-            k29: d.h_b * (t20 - t3),
-            k30: d.h_b * d.l_b2 * d.m_cyl_rod,
-            k31: d.l_b1 * d.l_b2 * sin_t1 * t8,
-            k32: d.l_b2 * (t24 + d.l_b1 * sin_t1 * t11),
-            k33: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t13,
-            k34: d.l_b1 * cos_t1 * (t25 + nalgebra::convert::<f64, S>(-2.0) * t26),
-            k35: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13,
+            k25: d.l_b2 * t25,
+            k26: d.l_b1 * cos_t1 * t26,
+            k27: t27,
+            k28: d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + d.l_b1 * sin_t1),
+            k29: d.h_b * (t24 - t4),
+            k30: t28,
+            k31: d.l_b1 * d.l_b2 * sin_t1 * t9,
+            k32: d.l_b2 * (t29 + d.l_b1 * sin_t1 * t13),
+            k33: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t17,
+            k34: d.l_b1 * cos_t1 * (t30 + nalgebra::convert::<f64, S>(-2.0) * t31),
+            k35: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t17,
             k36: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13),
-            k37: t27,
-            k38: nalgebra::convert::<f64, S>(2.0) * t27,
-            k39: t28,
-            k40: nalgebra::convert::<f64, S>(2.0) * t28,
-            k41: t29,
-            k42: nalgebra::convert::<f64, S>(-2.0) * t29,
-            k43: t30,
-            k44: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t31,
-            k45: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t13,
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t17),
+            k37: t32,
+            k38: nalgebra::convert::<f64, S>(2.0) * t32,
+            k39: t33,
+            k40: nalgebra::convert::<f64, S>(2.0) * t33,
+            k41: t34,
+            k42: nalgebra::convert::<f64, S>(-2.0) * t34,
+            k43: t35,
+            k44: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t36,
+            k45: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t17,
             k46: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t13),
-            k47: d.l_b1 * d.l_b1 * t13,
-            k48: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t32,
-            k49: t33,
-            k50: nalgebra::convert::<f64, S>(2.0) * t33,
-            k51: t34,
-            k52: nalgebra::convert::<f64, S>(2.0) * t34,
-            k53: t35,
-            k54: nalgebra::convert::<f64, S>(2.0) * t35,
-            k55: d.l_b1 * d.l_b2 * d.l_b2 * t21,
-            k56: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t22,
-            k57: d.l_b1 * d.l_b2 * d.l_b2 * t22,
-            k58: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t21,
-            k59: d.l_b1 * d.l_b2 * d.l_b2 * t36,
-            k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t22,
-            k61: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t22,
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t17),
+            k47: d.l_b1 * d.l_b1 * t17,
+            k48: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t37,
+            k49: t38,
+            k50: nalgebra::convert::<f64, S>(2.0) * t38,
+            k51: t39,
+            k52: nalgebra::convert::<f64, S>(2.0) * t39,
+            k53: t40,
+            k54: nalgebra::convert::<f64, S>(2.0) * t40,
+            k55: d.l_b1 * d.l_b2 * d.l_b2 * t25,
+            k56: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t26,
+            k57: d.l_b1 * d.l_b2 * d.l_b2 * t26,
+            k58: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t25,
+            k59: d.l_b1 * d.l_b2 * d.l_b2 * t41,
+            k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26,
+            k61: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t26,
             k62: d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod,
             k63: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
             k64: d.m_slew * d.z_slew,
-            k65: d.l_b1 * d.m_cyl_barrel * sin_t1,
-            k66: d.l_b1 * sin_t1 * t22,
+            k65: t42,
+            k66: d.l_b1 * sin_t1 * t26,
             k67: d.h_b
                 * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (d.l_b1 * d.m_cyl_barrel * sin_t1)),
+                    + nalgebra::convert::<f64, S>(2.0) * t42),
             k68: d.m_slew * (d.z_slew * d.z_slew),
             k69: t0 * d.m_cyl_barrel,
-            k70: nalgebra::convert::<f64, S>(2.0) * t3,
-            k71: nalgebra::convert::<f64, S>(2.0) * (d.h_b * d.m_tele),
-            k72: -t4 + d.I_main[0] - d.I_main[2] - t5 + d.I_tele[0] - d.I_tele[2]
+            k70: nalgebra::convert::<f64, S>(2.0) * t4,
+            k71: nalgebra::convert::<f64, S>(2.0) * t27,
+            k72: -t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
                 + d.I_pp[0] - d.I_pp[2],
-            k73: d.l_b1 * d.l_b2 * cos_t1 * t13,
-            k74: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t13),
-            k75: d.l_b1 * d.l_b2 * cos_t1 * t37,
-            k76: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t37),
-            k77: nalgebra::convert::<f64, S>(2.0) * t15,
-            k78: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t8,
-            k79: nalgebra::convert::<f64, S>(2.0) * t16,
-            k80: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t20 - t3)),
-            k81: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t8),
+            k73: t43,
+            k74: nalgebra::convert::<f64, S>(2.0) * t43,
+            k75: t45,
+            k76: nalgebra::convert::<f64, S>(2.0) * t45,
+            k77: nalgebra::convert::<f64, S>(2.0) * t19,
+            k78: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t9,
+            k79: nalgebra::convert::<f64, S>(2.0) * t20,
+            k80: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t24 - t4)),
+            k81: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t9),
             k82: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * (d.h_b * sin_t1 * t22 - t38) - t15),
+                * (d.l_b1 * (d.h_b * sin_t1 * t26 - t46) - t19),
             k83: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b2 * (t24 + d.l_b1 * sin_t1 * t11)),
-            k84: nalgebra::convert::<f64, S>(2.0) * (d.h_b * d.l_b2 * d.m_cyl_rod),
+                * (d.l_b2 * (t29 + d.l_b1 * sin_t1 * t13)),
+            k84: nalgebra::convert::<f64, S>(2.0) * t28,
             k85: d.h_b * d.h_b,
             k86: nalgebra::convert::<f64, S>(2.0) * d.h_b,
-            k87: d.l_b1 * d.l_b1 * d.m_cyl_barrel
-                * (-t2 + nalgebra::convert::<f64, S>(1.0)),
+            k87: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t47,
             k88: d.l_b1 * d.l_b1
-                * (cos_t1 * cos_t1 * t8 + t6 + d.I_cyl_barrel + t7 + d.I_cyl_rod) + t14,
+                * (cos_t1 * cos_t1 * t9 + t7 + d.I_cyl_barrel + t8 + d.I_cyl_rod) + t18,
             k89: nalgebra::convert::<f64, S>(2.0)
                 * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (d.l_b1 * (t2 - nalgebra::convert::<f64, S>(1.0)) - t39) + t40)
-                    - t15),
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t48 - t49) + t50)
+                    - t19),
             k90: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
-            k91: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t11,
-            k92: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t13,
-            k93: t42,
-            k94: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t13,
-            k95: t43 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
+            k91: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t13,
+            k92: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t17,
+            k93: t52,
+            k94: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t17,
+            k95: t53 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
             k96: nalgebra::convert::<f64, S>(0.5)
                 * (d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
                     - d.I_pp[2] + d.I_main[1] + d.I_tele[1] + d.I_pp[1]),
-            k97: t44,
-            k98: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t13,
-            k99: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t8,
-            k100: t0 * t12 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1,
-            k101: t43 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1 * sin_t1,
-            k102: nalgebra::convert::<f64, S>(0.5)
-                * (d.I_main[0] + d.I_tele[0] + d.I_pp[0] - d.I_slew[2] - d.I_slew[0]
-                    + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1] - d.I_tele[2]
-                    + d.I_pp[1] - d.I_pp[2]),
-            k103: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            k97: t54,
+            k98: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t17,
+            k99: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t9,
+            k100: t0 * t15 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1,
+            k101: t53 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1 * sin_t1,
+            k102: nalgebra::convert::<f64, S>(-4.0) * t4,
+            k103: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
             k104: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_main[0] + d.I_tele[0] + d.I_pp[0]),
-            k105: -d.I_main[0] - d.I_tele[0] - d.I_pp[0],
-            k106: nalgebra::convert::<f64, S>(0.5)
+                * (-d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1]
+                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t3),
+            k105: nalgebra::convert::<f64, S>(2.0)
+                * (t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
+                    - d.I_pp[0] + d.I_pp[2]),
+            k106: nalgebra::convert::<f64, S>(4.0) * t10,
+            k107: nalgebra::convert::<f64, S>(4.0) * t14,
+            k108: nalgebra::convert::<f64, S>(2.0) * t16,
+            k109: nalgebra::convert::<f64, S>(2.0) * t18,
+            k110: nalgebra::convert::<f64, S>(-4.0) * t19,
+            k111: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t17),
+            k112: nalgebra::convert::<f64, S>(-4.0) * t20,
+            k113: nalgebra::convert::<f64, S>(0.5)
                 * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] - d.I_main[0] + d.I_main[2]
                     - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2]),
-            k107: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t8,
-            k108: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t13,
-            k109: nalgebra::convert::<f64, S>(0.4) * t27,
-            k110: nalgebra::convert::<f64, S>(0.2) * t28,
-            k111: nalgebra::convert::<f64, S>(-0.2) * t29,
-            k112: nalgebra::convert::<f64, S>(1.2)
+            k114: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t9,
+            k115: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t17,
+            k116: nalgebra::convert::<f64, S>(0.4) * t32,
+            k117: nalgebra::convert::<f64, S>(0.2) * t33,
+            k118: nalgebra::convert::<f64, S>(-0.2) * t34,
+            k119: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t8),
-            k113: nalgebra::convert::<f64, S>(-0.6) * t45,
-            k114: nalgebra::convert::<f64, S>(1.2)
+                    * cos_t1 * t9),
+            k120: nalgebra::convert::<f64, S>(-0.6) * t55,
+            k121: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t13),
-            k115: nalgebra::convert::<f64, S>(0.6) * t45,
-            k116: nalgebra::convert::<f64, S>(0.2) * t34,
-            k117: nalgebra::convert::<f64, S>(0.2) * t35,
-            k118: nalgebra::convert::<f64, S>(0.4) * t33,
-            k119: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t32),
-            k120: nalgebra::convert::<f64, S>(1.2)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t8),
-            k121: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t32),
-            k122: nalgebra::convert::<f64, S>(0.6) * t46,
-            k123: nalgebra::convert::<f64, S>(1.2)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t13),
-            k124: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t31),
-            k125: nalgebra::convert::<f64, S>(-0.6) * t46,
+                    * cos_t1 * t17),
+            k122: nalgebra::convert::<f64, S>(0.6) * t55,
+            k123: nalgebra::convert::<f64, S>(0.2) * t39,
+            k124: nalgebra::convert::<f64, S>(0.2) * t40,
+            k125: nalgebra::convert::<f64, S>(0.4) * t38,
             k126: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t8),
-            k127: nalgebra::convert::<f64, S>(0.2) * t44,
-            k128: nalgebra::convert::<f64, S>(0.2) * t29,
-            k129: nalgebra::convert::<f64, S>(0.2) * t42,
-            k130: d.I_main[1] + d.I_tele[1] + d.I_pp[1] - d.I_main[0] + d.I_main[2]
-                - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2],
-            k131: -d.I_main[1] - d.I_tele[1] - d.I_pp[1] + d.I_main[0] - d.I_main[2]
-                + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2],
-            k132: nalgebra::convert::<f64, S>(2.0)
-                * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] + d.I_main[0] - d.I_main[2]
-                    + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2]),
-            k133: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
-            k134: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
-            k135: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t21),
-            k136: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t22),
-            k137: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t22),
-            k138: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t21),
-            k139: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t22),
-            k140: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
-            k141: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t21),
-            k142: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t22,
-            k143: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t22),
-            k144: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t21),
-            k145: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
-            k146: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
-            k147: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
-            k148: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
-            k149: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
-            k150: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
-            k151: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
-            k152: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
-            k153: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
-            k154: d.l_b1 * d.l_b2 * d.l_b2 * t47,
-            k155: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t48,
-            k156: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
-            k157: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
-            k158: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
-            k159: d.I_main[0] + d.I_tele[0] + d.I_pp[0] - t4 - d.I_main[2] - t5
-                - d.I_tele[2] - d.I_pp[2],
-            k160: d.l_b1 * d.m_cyl_barrel * cos_t1 * (-d.h_b - t23),
-            k161: d.h_b * (-t20 + t3),
-            k162: d.l_b1 * d.l_b2 * sin_t1 * t13,
-            k163: d.l_b2 * t49,
-            k164: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t8,
-            k165: d.l_b1 * cos_t1 * (t24 + nalgebra::convert::<f64, S>(2.0) * t26),
-            k166: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t13),
-            k167: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t37,
-            k168: d.l_b1 * d.l_b2 * t31,
-            k169: d.l_b1 * d.l_b2 * d.l_b2 * t49,
-            k170: d.l_b1 * d.l_b2 * (d.l_b1 * (d.h_b * sin_t1 * t21 + t38) + t15),
-            k171: t4 + t5 - d.I_main[0] - d.I_tele[0] - d.I_pp[0] + d.I_main[2]
-                + d.I_tele[2] + d.I_pp[2],
-            k172: d.l_b1 * d.l_b2 * d.l_b2 * t48,
-            k173: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t47,
-            k174: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t36),
-            k175: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                    * (t25 + d.l_b1 * sin_t1 * t22)),
-            k176: nalgebra::convert::<f64, S>(-2.0)
-                * (t0 * t12 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1),
-            k177: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t22),
-            k178: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t22),
-            k179: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t21),
-            k180: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t21),
-            k181: nalgebra::convert::<f64, S>(2.0) * t44,
-            k182: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t48),
-            k183: nalgebra::convert::<f64, S>(2.0) * t42,
-            k184: -d.I_main[0] - d.I_main[1] - d.I_main[2] - d.I_tele[0] - d.I_tele[1]
-                - d.I_tele[2] - d.I_pp[0] - d.I_pp[1] - d.I_pp[2],
-            k185: d.I_main[1] + d.I_main[2] + d.I_tele[1] + d.I_tele[2] + d.I_pp[1]
-                + d.I_pp[2],
-            k186: d.I_main[0] + d.I_main[1] + d.I_main[2] + d.I_tele[0] + d.I_tele[1]
-                + d.I_tele[2] + d.I_pp[0] + d.I_pp[1] + d.I_pp[2],
-            k187: nalgebra::convert::<f64, S>(2.0)
-                * (-d.I_slew[1] + d.I_main[2] + d.I_tele[2] + d.I_pp[2]),
-            k188: nalgebra::convert::<f64, S>(2.0)
-                * (-d.I_main[1] - d.I_main[2] - d.I_tele[1] - d.I_tele[2] - d.I_pp[1]
-                    - d.I_pp[2]),
-            k189: d.I_main[2] + d.I_tele[2] + d.I_pp[2] + d.I_main[1] + d.I_tele[1]
-                + d.I_pp[1] - d.I_main[0] - d.I_tele[0] - d.I_pp[0],
-            k190: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_main[2] + d.I_tele[2] + d.I_pp[2] + d.I_main[1] + d.I_tele[1]
-                    + d.I_pp[1] - d.I_main[0] - d.I_tele[0] - d.I_pp[0]),
-            k191: nalgebra::convert::<f64, S>(0.5)
-                * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] - d.I_slew[1] + d.I_slew[0]
-                    + d.I_main[2] + d.I_tele[2] + d.I_pp[2] + d.I_main[0] + d.I_tele[0]
-                    + d.I_pp[0] + d.I_slew[2]),
-            k192: -t4 - t5 + d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2]
-                + d.I_pp[0] - d.I_pp[2],
-            k193: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t8,
-            k194: d.l_b1 * d.l_b2
-                * (d.l_b1 * d.l_b1
-                    * (cos_t1 * cos_t1 * t13 - t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod)
-                    + t30),
-            k195: d.l_b1 * d.l_b2
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t37),
+            k127: nalgebra::convert::<f64, S>(1.2)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                    * sin_t1 * t9),
+            k128: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t37),
+            k129: nalgebra::convert::<f64, S>(0.6) * t56,
+            k130: nalgebra::convert::<f64, S>(1.2)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                    * sin_t1 * t17),
+            k131: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t36),
+            k132: nalgebra::convert::<f64, S>(-0.6) * t56,
+            k133: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t9),
+            k134: nalgebra::convert::<f64, S>(0.2) * t54,
+            k135: nalgebra::convert::<f64, S>(0.2) * t34,
+            k136: nalgebra::convert::<f64, S>(0.2) * t52,
+            k137: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
+            k138: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
+            k139: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
+            k140: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
+            k141: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
+            k142: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
+            k143: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
+            k144: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
+            k145: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
+            k146: d.l_b1 * d.l_b2 * d.l_b2 * (t29 + t31),
+            k147: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t57,
+            k148: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t17),
+            k149: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t44,
+            k150: d.l_b1 * d.l_b2 * t36,
+            k151: d.l_b1 * d.l_b2 * d.l_b2 * t58,
+            k152: d.l_b1 * d.l_b2 * (d.l_b1 * (d.h_b * sin_t1 * t25 + t46) + t19),
+            k153: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t9,
+            k154: t60,
+            k155: d.l_b1 * d.l_b2 * t60,
+            k156: d.l_b1 * d.l_b2
                 * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t50 + t39) - t40)
-                    + t15),
-            k196: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_slew[1] - d.I_main[2] - d.I_tele[2] - d.I_pp[2]),
-            k197: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_main[1] + d.I_main[2] + d.I_tele[1] + d.I_tele[2] + d.I_pp[1]
-                    + d.I_pp[2]),
-            k198: nalgebra::convert::<f64, S>(2.0)
-                * (-d.I_main[0] - d.I_tele[0] - d.I_pp[0]),
-            k199: nalgebra::convert::<f64, S>(0.5)
-                * (-d.I_main[0] - d.I_main[1] - d.I_main[2] - d.I_tele[0] - d.I_tele[1]
-                    - d.I_tele[2] - d.I_pp[0] - d.I_pp[1] - d.I_pp[2]),
-            k200: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k201: nalgebra::convert::<f64, S>(0.5)
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t61 + t49) - t50)
+                    + t19),
+            k157: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
+            k158: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
+            k159: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t25),
+            k160: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t26),
+            k161: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26),
+            k162: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
+            k163: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t26),
+            k164: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t25),
+            k165: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t26,
+            k166: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t26),
+            k167: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t25),
+            k168: nalgebra::convert::<f64, S>(2.0) * t3,
+            k169: nalgebra::convert::<f64, S>(4.0) * t4,
+            k170: nalgebra::convert::<f64, S>(2.0)
+                * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
+                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t3),
+            k171: nalgebra::convert::<f64, S>(2.0)
+                * (-t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
+                    + d.I_pp[0] - d.I_pp[2]),
+            k172: nalgebra::convert::<f64, S>(4.0) * t43,
+            k173: nalgebra::convert::<f64, S>(4.0) * t45,
+            k174: nalgebra::convert::<f64, S>(-2.0) * t16,
+            k175: nalgebra::convert::<f64, S>(2.0) * t35,
+            k176: nalgebra::convert::<f64, S>(4.0) * t19,
+            k177: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t9),
+            k178: nalgebra::convert::<f64, S>(4.0) * t20,
+            k179: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t41),
+            k180: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                    * (t30 + d.l_b1 * sin_t1 * t26)),
+            k181: nalgebra::convert::<f64, S>(-2.0)
+                * (t0 * t15 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1),
+            k182: nalgebra::convert::<f64, S>(3.0)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26),
+            k183: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t26),
+            k184: nalgebra::convert::<f64, S>(3.0)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
+            k185: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t25),
+            k186: nalgebra::convert::<f64, S>(2.0) * t54,
+            k187: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t57),
+            k188: nalgebra::convert::<f64, S>(2.0) * t52,
+            k189: d.h_b
+                * (nalgebra::convert::<f64, S>(2.0) * t62
+                    + nalgebra::convert::<f64, S>(-4.0) * t42),
+            k190: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t48,
+            k191: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t48),
+            k192: nalgebra::convert::<f64, S>(2.0) * t5,
+            k193: nalgebra::convert::<f64, S>(2.0) * t6,
+            k194: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
+            k195: nalgebra::convert::<f64, S>(-4.0) * t27,
+            k196: nalgebra::convert::<f64, S>(4.0) * t63,
+            k197: nalgebra::convert::<f64, S>(2.0) * t60,
+            k198: nalgebra::convert::<f64, S>(4.0) * t64,
+            k199: nalgebra::convert::<f64, S>(4.0) * t65,
+            k200: nalgebra::convert::<f64, S>(4.0) * t59,
+            k201: nalgebra::convert::<f64, S>(-4.0) * t28,
+            k202: d.l_b1 * d.l_b2 * t65,
+            k203: d.h_b * (t62 + nalgebra::convert::<f64, S>(-2.0) * t42),
+            k204: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
+            k205: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
+            k206: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
+            k207: nalgebra::convert::<f64, S>(-2.0) * t27,
+            k208: nalgebra::convert::<f64, S>(2.0) * t63,
+            k209: nalgebra::convert::<f64, S>(2.0) * t64,
+            k210: nalgebra::convert::<f64, S>(2.0) * t65,
+            k211: nalgebra::convert::<f64, S>(2.0) * t59,
+            k212: nalgebra::convert::<f64, S>(-2.0) * t28,
+            k213: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k214: nalgebra::convert::<f64, S>(0.5)
                 * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k202: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t50,
-            k203: nalgebra::convert::<f64, S>(2.0)
+            k215: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t61,
+            k216: nalgebra::convert::<f64, S>(2.0)
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (d.l_b1 * (-nalgebra::convert::<f64, S>(1.0) + t2) - t39)
-                        + t40) - t15),
+                        * (d.l_b1 * (-nalgebra::convert::<f64, S>(1.0) + t2) - t49)
+                        + t50) - t19),
         }
     }
 }
@@ -990,13 +1024,17 @@ pub fn mass_matrix<S: RealField + Copy>(
     let t40 = d.parameters.h_b * sin_alpha + l_pp;
     let t41 = t10 * (d.k66 + t35);
     let t42 = -d.k12 + d.k43 * t8 + d.k77 * t10;
-    let t43 = d.k71 * sin_alpha;
-    let t44 = d.k80 * sin_alpha;
-    let t45 = cos_gamma * cos_gamma;
-    let t46 = t13 + t17 + d.k1 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-        + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
-        - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + t18
-        + t19;
+    let t43 = t12 * (t12 * t42 + d.k74 * t8 + d.k76 * t10)
+        + cos_alpha * cos_alpha
+            * (l5 * (d.k70 - t14) - d.k4 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
+                - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
+        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
+        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t8 + d.k79 * t10;
+    let t44 = d.k71 * sin_alpha;
+    let t45 = d.k80 * sin_alpha;
+    let t46 = cos_gamma * cos_gamma;
     let m_0_0 = t13 + t17 + d.parameters.I_slew[2] + d.parameters.I_main[0]
         + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t18 + t19
         + t20 * t21 * m_pp;
@@ -1062,37 +1100,31 @@ pub fn mass_matrix<S: RealField + Copy>(
     let m_6_7 = t26 + t27;
     let m_6_8 = -t28 - t29;
     let m_6_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_7_7 = cos_gamma * cos_gamma
-        * (t12 * (t12 * t42 + d.k74 * t8 + d.k76 * t10)
-            + cos_alpha * cos_alpha
-                * (l5 * (d.k70 - t14) - d.k4 + d.parameters.I_main[0]
-                    - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
-                    - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-                    - d.parameters.I_pp[2]) - d.k1 + d.parameters.I_slew[0]
-            - d.parameters.I_slew[1] - d.parameters.I_main[1] + d.parameters.I_main[2]
-            - d.parameters.I_tele[1] + d.parameters.I_tele[2] - d.parameters.I_pp[1]
-            + d.parameters.I_pp[2] + d.k78 * t8 + d.k79 * t10) + l5 * (d.k3 + t43 + t14)
+    let m_7_7 = cos_gamma * cos_gamma * t43 + l5 * (d.k3 + t44 + t14)
         + t8 * (d.k8 * t12 + d.k47 + d.k13 + d.k81 * t30)
         + t10 * (d.k10 * t12 + d.k82 + d.k83 * t30) + d.k67 + d.parameters.I_slew[1]
         + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4
-        + d.k5 + d.k12 + d.k68 + d.k69 + t44 + d.k84 * t30
+        + d.k5 + d.k12 + d.k68 + d.k69 + t45 + d.k84 * t30
         + (l_pp
-            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t45 * t21) + d.k86 * sin_alpha)
+            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t46 * t21) + d.k86 * sin_alpha)
             + d.k85) * m_pp;
-    let m_7_8 = -(cos_gamma * sin_gamma * t46)
-        - t20 * cos_gamma * sin_gamma * t21 * m_pp;
+    let m_7_8 = cos_gamma * sin_gamma * t43 - t20 * cos_gamma * sin_gamma * t21 * m_pp;
     let m_7_9 = -(cos_gamma * t31) - l_pp * cos_gamma * cos_alpha * t33 * m_pp;
-    let m_8_8 = cos_gamma * cos_gamma * t46
+    let m_8_8 = cos_gamma * cos_gamma
+        * (t13 + t17 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+            + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
+            - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k1
+            + t18 + t19)
         + l5
             * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t21) + d.k3
-                + d.k70 * t21 + t43) + t12 * t12 * t42
+                + d.k70 * t21 + t44) + t12 * t12 * t42
         + t30 * (d.k81 * t8 + d.k83 * t10 + d.k84) + d.k67 + d.k87
         + d.parameters.I_slew[0] + d.parameters.I_main[2] + d.parameters.I_tele[2]
-        + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12 + d.k68 + d.k72 * t21 + t44
+        + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12 + d.k68 + d.k72 * t21 + t45
         + d.k88 * t8 + d.k89 * t10
         + (-(l_pp
             * (l_pp
-                * (cos_alpha * cos_alpha * (-t45 + nalgebra::convert::<f64, S>(1.0))
+                * (cos_alpha * cos_alpha * (-t46 + nalgebra::convert::<f64, S>(1.0))
                     + nalgebra::convert::<f64, S>(-1.0)) + d.k90 * sin_alpha)) + d.k85)
             * m_pp;
     let m_8_9 = -(sin_gamma * t31) - l_pp * sin_gamma * cos_alpha * t33 * m_pp;
@@ -1149,280 +1181,347 @@ pub fn bias<S: RealField + Copy>(
     let t22 = cos_alpha * d.k21 - sin_alpha * d.k20;
     let t23 = d.parameters.m_tele * l5;
     let t24 = d.k3 + t23;
-    let t25 = l5 * t24;
-    let t26 = t25 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+    let t25 = l5 * t24 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let t27 = cos_alpha * cos_alpha * t26;
-    let t28 = l_pp * l_pp;
-    let t29 = cos_alpha * cos_alpha;
-    let t30 = t23 + d.k23 - d.k2;
-    let t31 = cos_alpha * t30;
-    let t32 = t31 + t22 * (d.k24 + d.k25 * t20) + d.k22 + d.k26 * t20;
+    let t26 = l_pp * l_pp;
+    let t27 = cos_alpha * cos_alpha;
+    let t28 = t23 + d.k23 - d.k2;
+    let t29 = cos_alpha * t28;
+    let t30 = t29 + t22 * (d.k24 + d.k25 * t20) + d.k22 + d.k26 * t20;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t34 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t35 = d.k32 * t20;
-    let t36 = t22 * (t34 * (t19 + t21 + d.k12) + d.k30 + d.k31 * t18 + t35)
+    let t32 = sin_alpha * d.k21 + cos_alpha * d.k20;
+    let t33 = d.k32 * t20;
+    let t34 = t22 * (t32 * (t19 + t21 + d.k12) + d.k30 + d.k31 * t18 + t33)
         + cos_alpha * (l5 * (sin_alpha * t24 + d.k27) + d.k29 + d.k6 * sin_alpha)
-        + t18 * (d.k33 + d.k7 * t34) + t20 * (d.k34 + d.k9 * t34) + d.k28;
-    let t37 = l_pp * sin_alpha;
-    let t38 = d.parameters.h_b + t37;
-    let t39 = sin_alpha * d.k19 + cos_alpha * d.k18;
-    let t40 = d.k25 * t34;
-    let t41 = sin_alpha * t30;
-    let t42 = d.k24 * t34;
-    let t43 = t20 * (t18 * t39 * (d.k55 * t22 + d.k56) + t40) + t41 + t42;
-    let t44 = d.k25 * t22;
-    let t45 = t20 * (t18 * t39 * (d.k57 * t34 + d.k58) + t44);
-    let t46 = d.k24 * t22;
-    let t47 = t45 + t31 + t46;
-    let t48 = d.k27 * sin_alpha;
-    let t49 = d.k30 * t34;
-    let t50 = d.parameters.h_b * sin_alpha;
-    let t51 = t20 * (d.k66 + t40);
-    let t52 = d.k43 * t18;
-    let t53 = d.k77 * t20;
-    let t54 = d.k70 - t23;
-    let t55 = l5 * t54;
-    let t56 = cos_gamma * cos_gamma;
-    let t57 = t22 * (t22 * (d.k12 + t19 + t21) + d.k8 * t18 + d.k10 * t20) + t27 + d.k1
-        - d.parameters.I_slew[0] + d.parameters.I_slew[1] + d.parameters.I_main[1]
-        - d.parameters.I_main[2] + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-        + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k15 * t18 + d.k16 * t20;
-    let t58 = cos_gamma * cos_gamma * t57;
-    let t59 = d.parameters.m_tele * t29;
-    let t60 = d.k93 * t20;
-    let t61 = d.k95 * t20;
-    let t62 = t22 * (t22 * (d.k92 * t18 - t60) + d.k52 * t18 + d.k91 * t20) + d.k94 * t18
-        - t61;
-    let t63 = d.k13 * t22;
-    let t64 = t63 + d.k7;
-    let t65 = t18 * (t39 * t62 + t34 * t64);
-    let t66 = d.k9 * t20;
-    let t67 = t34 * (t22 * (t21 + d.k12) + t66);
-    let t68 = t65 + cos_alpha * sin_alpha * t26 + t67;
-    let t69 = -t23 + d.k2;
-    let t70 = t18 * (d.k97 * t34 + d.k39);
-    let t71 = d.k93 * t34;
-    let t72 = t18 * (d.k98 * t34 + d.k99);
-    let t73 = d.k100 * t34;
+        + t18 * (d.k33 + d.k7 * t32) + t20 * (d.k34 + d.k9 * t32) + d.k28;
+    let t35 = l_pp * sin_alpha;
+    let t36 = d.parameters.h_b + t35;
+    let t37 = sin_alpha * d.k19 + cos_alpha * d.k18;
+    let t38 = d.k25 * t32;
+    let t39 = sin_alpha * t28;
+    let t40 = d.k24 * t32;
+    let t41 = t20 * (t18 * t37 * (d.k55 * t22 + d.k56) + t38) + t39 + t40;
+    let t42 = d.k25 * t22;
+    let t43 = t20 * (t18 * t37 * (d.k57 * t32 + d.k58) + t42);
+    let t44 = d.k24 * t22;
+    let t45 = t43 + t29 + t44;
+    let t46 = d.k27 * sin_alpha;
+    let t47 = d.k29 * sin_alpha;
+    let t48 = d.k30 * t32;
+    let t49 = d.parameters.h_b * sin_alpha;
+    let t50 = t20 * (d.k66 + t38);
+    let t51 = t39 + t50 + d.k63 + d.k64 + d.k65 + t40;
+    let t52 = -t39 - t50 - d.k63 - d.k64 - d.k65 - t40;
+    let t53 = -d.parameters.h_b - t35;
+    let t54 = d.k77 * t20;
+    let t55 = cos_alpha * cos_alpha
+        * (l5 * (d.k70 - t23) - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2]
+            - d.k5 + d.parameters.I_tele[0] - d.parameters.I_tele[2]
+            + d.parameters.I_pp[0] - d.parameters.I_pp[2]);
+    let t56 = t22 * (t22 * (-d.k12 + d.k43 * t18 + t54) + d.k74 * t18 + d.k76 * t20)
+        + t55 + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
+        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t18 + d.k79 * t20;
+    let t57 = cos_gamma * cos_gamma;
+    let t58 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t57 * t27);
+    let t59 = d.parameters.m_tele * t27;
+    let t60 = d.k72 * t27;
+    let t61 = -t57 + nalgebra::convert::<f64, S>(1.0);
+    let t62 = d.k93 * t20;
+    let t63 = d.k95 * t20;
+    let t64 = t22 * (t22 * (d.k92 * t18 - t62) + d.k52 * t18 + d.k91 * t20) + d.k94 * t18
+        - t63;
+    let t65 = d.k13 * t22;
+    let t66 = t65 + d.k7;
+    let t67 = cos_alpha * sin_alpha * t25;
+    let t68 = d.k9 * t20;
+    let t69 = t32 * (t22 * (t21 + d.k12) + t68);
+    let t70 = t18 * (t37 * t64 + t32 * t66) + t67 + t69;
+    let t71 = -t23 + d.k2;
+    let t72 = d.k93 * t32;
+    let t73 = d.k100 * t32;
     let t74 = t18
-        * (t39 * (t22 * (t70 + t20 * (t71 - d.k41)) + t72 + t20 * (-t73 + d.k101))
-            + t22 * (d.k7 + t63)) + t27 + t22 * (t22 * (d.k12 + t21) + t66) + d.k96;
-    let t75 = d.parameters.I_slew[2] - d.parameters.I_main[0] - d.parameters.I_tele[0]
-        - d.parameters.I_pp[0] + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-        - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
-        + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
-        + d.k104 * t29;
-    let t76 = t28 * cos_alpha * sin_alpha * gamma_d;
-    let t77 = t28 * cos_gamma * t29 * base_rotation_x_d;
-    let t78 = t28 * sin_gamma * t29 * base_rotation_y_d;
-    let t79 = t28 * cos_alpha * sin_alpha * base_rotation_z_d;
-    let t80 = l_pp * t29 * gamma_d;
-    let t81 = l_pp * cos_gamma * cos_alpha * sin_alpha * base_rotation_x_d;
-    let t82 = l_pp * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t83 = l_pp * t29 * base_rotation_z_d;
-    let t84 = nalgebra::convert::<f64, S>(-2.0) * (t68 * alpha_d)
-        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t69 * l5_d);
-    let t85 = t18 * (d.k92 * t34 + d.k107);
-    let t86 = t18 * (d.k51 * t34 + d.k108);
-    let t87 = t18
-        * (t39 * (t22 * (t85 + t20 * (-t71 + d.k41)) + t86 + t20 * (t73 - d.k101))
-            + t22 * (d.k73 + d.k43 * t22))
-        + cos_alpha * cos_alpha
-            * (t55 - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2] - d.k5
-                + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-                - d.parameters.I_pp[2]) + t22 * (t22 * (-d.k12 + t53) + d.k75 * t20)
-        + d.k106;
-    let t88 = d.k2 - t23;
-    let t89 = t16 * t16;
-    let t90 = d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-        - d.parameters.I_main[0] + d.parameters.I_main[2] - d.parameters.I_tele[0]
-        + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]
-        + d.k132 * t29;
-    let t91 = l_pp * alpha_d;
-    let t92 = l_pp * sin_gamma * base_rotation_x_d;
-    let t93 = l_pp * cos_gamma * base_rotation_y_d;
-    let t94 = t20
+        * (t37
+            * (t22 * (t18 * (d.k97 * t32 + d.k39) + t20 * (t72 - d.k41))
+                + t18 * (d.k98 * t32 + d.k99) + t20 * (-t73 + d.k101))
+            + t22 * (d.k7 + t65)) + cos_alpha * cos_alpha * t25
+        + t22 * (t22 * (d.k12 + t21) + t68) + d.k96;
+    let t75 = d.k108 + d.k109 * t18 + d.k110 * t20;
+    let t76 = t22 * (t22 * t75 + d.k106 * t18 + d.k107 * t20);
+    let t77 = cos_alpha * cos_alpha * (l5 * (d.k102 + d.k103 * l5) + d.k105);
+    let t78 = d.k111 * t18;
+    let t79 = d.k112 * t20;
+    let t80 = l_pp * sin_gamma * cos_alpha * t36 * base_rotation_z_d;
+    let t81 = t26 * cos_gamma * sin_gamma * t27 * base_rotation_x_d;
+    let t82 = l_pp * cos_gamma * cos_alpha * t36 * base_rotation_z_d;
+    let t83 = t26 * cos_gamma * sin_gamma * t27 * base_rotation_y_d;
+    let t84 = nalgebra::convert::<f64, S>(-2.0) * (t26 * cos_alpha * sin_alpha * alpha_d)
+        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t27 * l_pp_d);
+    let t85 = sin_gamma * t34 * base_rotation_z_d;
+    let t86 = cos_gamma * sin_gamma * t56 * base_rotation_x_d;
+    let t87 = cos_gamma * t34 * base_rotation_z_d;
+    let t88 = cos_gamma * sin_gamma * t56 * base_rotation_y_d;
+    let t89 = nalgebra::convert::<f64, S>(-2.0) * (t70 * alpha_d)
+        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t71 * l5_d);
+    let t90 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t27) + t49;
+    let t91 = t18 * (d.k92 * t32 + d.k114);
+    let t92 = t18 * (d.k51 * t32 + d.k115);
+    let t93 = t18
+        * (t37 * (t22 * (t91 + t20 * (-t72 + d.k41)) + t92 + t20 * (t73 - d.k101))
+            + t22 * (d.k73 + d.k43 * t22)) + t55
+        + t22 * (t22 * (-d.k12 + t54) + d.k75 * t20) + d.k113;
+    let t94 = d.k2 - t23;
+    let t95 = t16 * t16;
+    let t96 = t22 * t22;
+    let t97 = t18
+        * (t37
+            * (t22 * (t91 + t20 * (-t72 + d.k146)) + t92 + t20 * (d.k53 * t32 + d.k147))
+            + d.k43 * t96 + d.k13 + d.k31 * t32);
+    let t98 = l5 * (l5 * (d.parameters.m_tele - t59) + d.k3 + d.k70 * t27 + t46);
+    let t99 = t20 * (d.k77 * t96 + d.k14 + d.k32 * t32);
+    let t100 = d.k12 * t96;
+    let t101 = t97 + t98 + t99 + d.k4 + d.k137 + d.k5 + d.k138 + d.k139 + d.k12 - d.k140
+        + d.k141 - d.k142 + d.k143 - d.k144 + d.k145 + t60 + t47 - t100 + t48;
+    let t102 = d.k148 * t22;
+    let t103 = d.k40 * t32;
+    let t104 = d.k151 * t32;
+    let t105 = d.k31 * t22;
+    let t106 = t18
+        * (t37
+            * (cos_gamma * cos_gamma * t64 + t18 * (t102 + t103 + d.k150)
+                + t20 * (d.k149 * t22 + t104 + d.k152))
+            + t32 * (cos_gamma * cos_gamma * t66 + d.k73) + t105);
+    let t107 = cos_gamma * cos_gamma * (t67 + t69);
+    let t108 = d.k27 * l5;
+    let t109 = cos_alpha * (t108 + d.k29);
+    let t110 = t22 * (d.k30 + t33);
+    let t111 = d.k75 * t20 * t32;
+    let t112 = cos_gamma * cos_gamma
+        * (t22 * (t22 * (d.k97 * t18 + t62) + d.k148 * t18 + d.k149 * t20) + d.k153 * t18
+            + t63);
+    let t113 = t18 * (d.k92 * t96 + t103 + d.k155);
+    let t114 = d.k93 * t96;
+    let t115 = t22 * (t32 * (d.k43 * t57 + d.k13) + d.k31);
+    let t116 = d.k73 * t57 * t32;
+    let t117 = d.parameters.m_tele * t57;
+    let t118 = l5 * (-t117 + d.parameters.m_tele);
+    let t119 = cos_alpha
+        * (sin_alpha
+            * (l5 * (t118 + d.k70 * t57 + d.k3) + d.k72 * t57 + d.k4
+                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                + d.parameters.I_pp[2]) + t108 + d.k29);
+    let t120 = t22
+        * (t32 * (cos_gamma * cos_gamma * (t54 - d.k12) + t21 + d.k12) + d.k30 + t33);
+    let t121 = d.k75 * t57 * t20 * t32;
+    let t122 = t26 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
+    let t123 = l_pp * cos_gamma * t90 * base_rotation_z_d;
+    let t124 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t57 * sin_alpha)
+        * base_rotation_x_d;
+    let t125 = l_pp * sin_gamma * t90 * base_rotation_z_d;
+    let t126 = l_pp * cos_alpha * (l_pp * sin_alpha * t61 + d.parameters.h_b)
+        * base_rotation_y_d;
+    let t127 = base_rotation_z_d * base_rotation_z_d;
+    let t128 = cos_gamma * sin_gamma * t70 * base_rotation_y_d;
+    let t129 = sin_alpha * (t23 - d.k2) + d.k27;
+    let t130 = d.parameters.m_tele * t57 * t27;
+    let t131 = d.k2 * t57 * t27;
+    let t132 = d.k2 * t57;
+    let t133 = cos_gamma * cos_alpha * t129 * base_rotation_z_d;
+    let t134 = sin_gamma * cos_alpha * t129 * base_rotation_z_d;
+    let t135 = alpha_d * alpha_d;
+    let t136 = t35 + d.parameters.h_b;
+    let t137 = l_pp
+        * (cos_alpha * cos_alpha * (t57 + nalgebra::convert::<f64, S>(-1.0))
+            + nalgebra::convert::<f64, S>(1.0));
+    let t138 = cos_gamma * cos_alpha * t136 * base_rotation_z_d;
+    let t139 = sin_gamma * cos_alpha * t136 * base_rotation_z_d;
+    let t140 = t20
         * (t18
-            * (t16 * (t22 * (d.k55 + d.k135 * t16 * t18) + d.k56 + d.k137 * t16 * t18)
-                + t18 * (d.k136 * t22 + d.k138) + d.k139 * t34 * t39) + t44) + t31 + t46;
-    let t95 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t29) + t50;
-    let t96 = t37 + d.parameters.h_b;
-    let t97 = t56 + nalgebra::convert::<f64, S>(-1.0);
-    let t98 = l_pp + t50;
-    let t99 = l_pp * (nalgebra::convert::<f64, S>(-1.0) + t29) - t50;
-    let t100 = d.k53 * t34;
-    let t101 = t22 * t22;
-    let t102 = d.k12 * t101;
-    let t103 = t18
-        * (t39 * (t22 * (t85 + t20 * (-t71 + d.k154)) + t86 + t20 * (t100 + d.k155))
-            + d.k43 * t101 + d.k13 + d.k31 * t34)
-        + l5 * (l5 * (d.parameters.m_tele - t59) + d.k3 + d.k70 * t29 + t48)
-        + t20 * (d.k77 * t101 + d.k14 + d.k32 * t34) + d.k4 + d.k145 + d.k5 + d.k146
-        + d.k147 + d.k12 - d.k148 + d.k149 - d.k150 + d.k151 - d.k152 + d.k153
-        + d.k72 * t29 + d.k29 * sin_alpha - t102 + t49;
-    let t104 = sin_alpha * (t23 - d.k2) + d.k27;
-    let t105 = d.k73 * t34;
-    let t106 = t22 * (t34 * (t52 + t53 - d.k12) - d.k30 + d.k162 * t18 + d.k163 * t20)
-        + cos_alpha * (l5 * (sin_alpha * t54 - d.k27) + d.k161 + d.k159 * sin_alpha)
-        + t18 * (d.k164 + t105) + t20 * (d.k165 + d.k75 * t34) + d.k160;
-    let t107 = t23 - d.k2 + t48;
-    let t108 = d.k166 * t22;
-    let t109 = d.k40 * t34;
-    let t110 = d.k169 * t34;
-    let t111 = d.k31 * t22;
-    let t112 = cos_alpha * sin_alpha
-        * (t25 + d.k4 + d.k5 - d.parameters.I_main[0] + d.parameters.I_main[2]
-            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-            + d.parameters.I_pp[2]);
-    let t113 = d.k27 * l5;
-    let t114 = cos_alpha * (t113 + d.k29);
-    let t115 = t22 * (d.k30 + t35);
-    let t116 = d.k75 * t20 * t34;
-    let t117 = t65 + t112 + t67;
-    let t118 = t18
-        * (t39 * (t22 * (t70 + t20 * (t71 + d.k172)) + t72 + t20 * (-t100 + d.k173))
-            + d.k13 * t101 + d.k43 + d.k162 * t34)
-        + l5 * (l5 * (-d.parameters.m_tele + t59) + d.k70 + d.k3 * t29 - t48)
-        + t20 * (d.k14 * t101 + d.k77 + d.k163 * t34) + d.k148 + d.k150 + d.k152 - d.k4
-        - d.k149 - d.k5 - d.k151 - d.k153 - d.k12 - d.k145 - d.k146 - d.k147
-        + d.k171 * t29 + d.k161 * sin_alpha + t102 - t49;
-    let t119 = t18
+            * (t16 * (t22 * (d.k55 + d.k159 * t16 * t18) + d.k56 + d.k161 * t16 * t18)
+                + t18 * (d.k160 * t22 + d.k162) + d.k163 * t32 * t37) + t42) + t29 + t44;
+    let t141 = l_pp * cos_gamma * cos_alpha * gamma_d;
+    let t142 = sin_gamma * cos_alpha * l_pp_d;
+    let t143 = nalgebra::convert::<f64, S>(-2.0) * t142;
+    let t144 = sin_alpha * l_pp_d;
+    let t145 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
+    let t146 = cos_gamma * t30 * gamma_d;
+    let t147 = d.k158 * sin_gamma * cos_alpha * l5_d;
+    let t148 = cos_gamma * t30 * base_rotation_y_d;
+    let t149 = l_pp * sin_gamma * cos_alpha * gamma_d;
+    let t150 = cos_gamma * cos_alpha * l_pp_d;
+    let t151 = nalgebra::convert::<f64, S>(2.0) * t150;
+    let t152 = sin_gamma * t30 * gamma_d;
+    let t153 = d.k103 * cos_gamma * cos_alpha * l5_d;
+    let t154 = l_pp + t49;
+    let t155 = cos_gamma * cos_gamma
+        * (t22
+            * (t22 * (d.k174 + d.k175 * t18 + d.k176 * t20) + d.k172 * t18
+                + d.k173 * t20)
+            + cos_alpha * cos_alpha * (l5 * (d.k169 + d.k158 * l5) + d.k171) + d.k170
+            + d.k177 * t18 + d.k178 * t20);
+    let t156 = t23 - d.k2 + t46;
+    let t157 = t97 + t98 + t99 + d.k4 + d.k5 + d.k12 - d.k140 + d.k141 - d.k142 + d.k143
+        - d.k144 + d.k145 + d.k137 + d.k138 + d.k139 + t60 + t47 - t100 + t48;
+    let t158 = t18
         * (t20
             * (t16
-                * (t16 * t18 * (d.k174 * t22 + d.k177 + d.k178 * t34) + d.k59 * t22
-                    + d.k61 + d.k60 * t34) + t18 * (d.k175 * t22 + d.k179 + d.k180 * t34)
-                + t39 * (d.k176 * t22 + d.k182 * t34 + d.k183))
-            + t18 * t39 * (t108 + t109 + d.k181) + t111 + t105) + t114 + t115 + t116;
-    let t120 = sin_alpha * t69 - d.k27;
-    let t121 = d.k184 * t56;
-    let t122 = cos_gamma * sin_gamma
-        * (d.parameters.I_slew[1] - d.parameters.I_main[2] - d.parameters.I_tele[2]
-            - d.parameters.I_pp[2] + d.k185 * t29) * base_rotation_z_d;
-    let t123 = nalgebra::convert::<f64, S>(2.0)
-        * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t69 * l5_d);
-    let t124 = d.parameters.m_tele * t56;
+                * (t16 * t18 * (d.k179 * t22 + d.k182 + d.k183 * t32) + d.k59 * t22
+                    + d.k61 + d.k60 * t32) + t18 * (d.k180 * t22 + d.k184 + d.k185 * t32)
+                + t37 * (d.k181 * t22 + d.k187 * t32 + d.k188))
+            + t18 * t37 * (t102 + t103 + d.k186) + t105 + d.k73 * t32) + t109 + t110
+        + t111;
+    let t159 = l_pp * cos_gamma * cos_alpha * t36 * base_rotation_x_d;
+    let t160 = (l_pp
+        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t27) + d.k90 * sin_alpha) - d.k85)
+        * base_rotation_z_d;
+    let t161 = cos_gamma * t34 * base_rotation_x_d;
     nalgebra::SVector::<
         S,
         10,
     >::from([
         m_pp
-            * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t76
-                    + nalgebra::convert::<f64, S>(-2.0) * t77
-                    + nalgebra::convert::<f64, S>(-2.0) * t78
-                    + nalgebra::convert::<f64, S>(-2.0) * t79)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t80
-                        + nalgebra::convert::<f64, S>(-2.0) * t81
-                        + nalgebra::convert::<f64, S>(-2.0) * t82
-                        + nalgebra::convert::<f64, S>(2.0) * t83)
-                + l_pp * sin_gamma * cos_alpha * gravity_x
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(-2.0) * (t26 * cos_gamma * t27 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (t26 * t57 * t27 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t80 - t81)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (t26 * sin_gamma * t27 * alpha_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t82 + t83) + gamma_d * t84
+                + base_rotation_z_d * t84 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t74 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t69 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_gamma * cos_gamma * t75 + d.k102 + d.k105 * t29)
-                            * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    + cos_gamma * sin_gamma * t75 * base_rotation_x_d)
+                        * (cos_gamma * cos_alpha * sin_alpha * t71 * l5_d)
+                    + (cos_gamma * cos_gamma * (t76 + t77 + d.k104 + t78 + t79)
+                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
+                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+                        - d.parameters.I_main[1] + d.parameters.I_main[2]
+                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t85
+                    + t86)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t74 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t69 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    - cos_gamma * sin_gamma * t75 * base_rotation_y_d) + gamma_d * t84
-            + base_rotation_z_d * t84 + sin_gamma * t32 * gravity_x
-            - cos_gamma * t32 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t71 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t87 - t88) + gamma_d * t89
+            + base_rotation_z_d * t89 + sin_gamma * t30 * gravity_x
+            - cos_gamma * t30 * gravity_y,
         m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t77
-                    + nalgebra::convert::<f64, S>(2.0) * t78
-                    + nalgebra::convert::<f64, S>(2.0) * t79 + t76)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t91
-                        + nalgebra::convert::<f64, S>(2.0) * t92
-                        + nalgebra::convert::<f64, S>(-2.0) * t93)
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(2.0) * (t26 * cos_gamma * t27 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * l_pp_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t122
+                    + nalgebra::convert::<f64, S>(-2.0) * t123 - t124)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * (t26 * sin_gamma * t27 * gamma_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * (l_pp * cos_gamma * l_pp_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t125 - t126)
+                + gamma_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * (t26 * cos_alpha * sin_alpha * base_rotation_z_d)
+                        + t26 * cos_alpha * sin_alpha * gamma_d)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
-                + l_pp * sin_gamma * sin_alpha * gravity_y
-                - l_pp * cos_alpha * gravity_z)
+                + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
+                + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
+                + t26 * cos_alpha * sin_alpha * t127)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t87 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t69 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t93 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t71 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t128
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (d.k130 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                            * base_rotation_y_d) - cos_gamma * t90 * base_rotation_z_d
-                    - d.k130 * t56 * cos_alpha * sin_alpha * base_rotation_x_d)
+                        * (cos_gamma * t101 * base_rotation_z_d)
+                    + (-t106 - t107 - t109 - t110 - t111) * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t87 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t69 * l5_d)
-                    - sin_gamma * t90 * base_rotation_z_d
-                    - cos_alpha * sin_alpha
-                        * (d.k131 * t56 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                            + d.parameters.I_pp[1] - d.parameters.I_main[0]
-                            + d.parameters.I_main[2] - d.parameters.I_tele[0]
-                            + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                            + d.parameters.I_pp[2]) * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t93 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t71 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t101 * base_rotation_z_d)
+                    + (-(t18
+                        * (t37 * (t112 + t113 + t20 * (-t114 + t104 + d.k156)) + t115
+                            + t116)) - t119 - t120 - t121) * base_rotation_y_d)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t68 * base_rotation_z_d)
-                    + t68 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t70 * base_rotation_z_d)
+                    + t70 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t88 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t94 * l5_d)
                     + nalgebra::convert::<f64, S>(5.0)
                         * (t18
                             * (t18
                                 * (t18
-                                    * (t39
+                                    * (t37
                                         * (t16
-                                            * (t16 * t18 * (d.k112 * t22 + d.k120 * t34 + d.k121)
-                                                + d.k109 * t22 + d.k118 * t34 + d.k119)
-                                            + t18 * (d.k114 * t22 + d.k123 * t34 + d.k124))
-                                        + t22 * (d.k45 * t89 + d.k49) + t34 * (d.k37 * t89 + d.k35))
+                                            * (t16 * t18 * (d.k119 * t22 + d.k127 * t32 + d.k128)
+                                                + d.k116 * t22 + d.k125 * t32 + d.k126)
+                                            + t18 * (d.k121 * t22 + d.k130 * t32 + d.k131))
+                                        + t22 * (d.k45 * t95 + d.k49) + t32 * (d.k37 * t95 + d.k35))
                                     + t22
-                                        * (t16 * (d.k110 + d.k113 * t16 * t20) + d.k115 * t20
-                                            + d.k116 * t39)
-                                    + t34
-                                        * (t16 * (d.k116 + d.k122 * t16 * t20) + d.k125 * t20
-                                            + d.k126 * t39) + d.k127 * t39)
+                                        * (t16 * (d.k117 + d.k120 * t16 * t20) + d.k122 * t20
+                                            + d.k123 * t37)
+                                    + t32
+                                        * (t16 * (d.k123 + d.k129 * t16 * t20) + d.k132 * t20
+                                            + d.k133 * t37) + d.k134 * t37)
                                 + t20
-                                    * (t39 * (d.k117 * t22 + d.k128 * t34 + d.k129)
-                                        + t16 * (d.k111 * t22 + d.k117 * t34))) * alpha_d))
-            + cos_gamma * t43 * gravity_x + sin_gamma * t43 * gravity_y
-            + (-t45 - t31 - t46) * gravity_z
-            + d.k130 * cos_alpha * sin_alpha * (base_rotation_z_d * base_rotation_z_d),
-        gamma_d
+                                    * (t37 * (d.k124 * t22 + d.k135 * t32 + d.k136)
+                                        + t16 * (d.k118 * t22 + d.k124 * t32))) * alpha_d))
+            + cos_gamma * t41 * gravity_x + sin_gamma * t41 * gravity_y
+            + (-t43 - t29 - t44) * gravity_z + t70 * t127,
+        base_rotation_x_d
             * (nalgebra::convert::<f64, S>(-2.0)
-                * (cos_gamma * cos_alpha * sin_alpha * t69 * base_rotation_x_d)
+                * (cos_gamma * cos_alpha * sin_alpha * t71 * gamma_d)
+                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t71 * alpha_d)
                 + nalgebra::convert::<f64, S>(-2.0)
-                    * (sin_gamma * cos_alpha * sin_alpha * t69 * base_rotation_y_d)
-                + nalgebra::convert::<f64, S>(2.0)
-                    * (cos_alpha * cos_alpha * t69 * base_rotation_z_d)
-                + cos_alpha * cos_alpha * t69 * gamma_d)
-            + alpha_d
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t71
+                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t133
+                + (-(l5 * (d.parameters.m_tele - t130)) + d.k2 - t131 - t46)
+                    * base_rotation_x_d)
+            + base_rotation_y_d
+                * (nalgebra::convert::<f64, S>(-2.0)
+                    * (sin_gamma * cos_alpha * sin_alpha * t71 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t71 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t134
+                    + (-(cos_alpha * cos_alpha
+                        * (l5 * (t117 - d.parameters.m_tele) - t132 + d.k2)) + d.k2 - t23
+                        - t46) * base_rotation_y_d)
+            + gamma_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (sin_gamma * t69 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t69 * base_rotation_y_d) + t88 * alpha_d)
+                    * (cos_alpha * cos_alpha * t71 * base_rotation_z_d)
+                    + cos_alpha * cos_alpha * t71 * gamma_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z,
+            - d.parameters.m_tele * sin_alpha * gravity_z + t94 * t135
+            + cos_alpha * cos_alpha * t71 * t127,
         m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t81
-                    + nalgebra::convert::<f64, S>(2.0) * t82
-                    + nalgebra::convert::<f64, S>(-2.0) * t83 - t80)
-                + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t92
-                        + nalgebra::convert::<f64, S>(2.0) * t93 - t91)
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (l_pp * sin_gamma * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (l_pp * cos_gamma * sin_gamma * t27 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t138
+                    + (-t58 - t49) * base_rotation_x_d)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
+                        + nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * alpha_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t139
+                        + (-t137 - t49) * base_rotation_y_d)
+                + gamma_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * t27 * base_rotation_z_d) - l_pp * t27 * gamma_d)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z),
+                - sin_alpha * gravity_z - l_pp * t135 - l_pp * t27 * t127),
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0)
@@ -1434,32 +1533,26 @@ pub fn bias<S: RealField + Copy>(
                     + nalgebra::convert::<f64, S>(2.0)
                         * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * cos_gamma * cos_alpha * alpha_d)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                        - l_pp * cos_gamma * cos_alpha * gamma_d)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * (sin_alpha * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (sin_gamma * cos_alpha * base_rotation_z_d)) - gravity_x)
+                + base_rotation_z_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * t141 + t143
+                        + nalgebra::convert::<f64, S>(2.0) * (t36 * base_rotation_x_d)
+                        - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
+                + gamma_d * (t143 - t141)
+                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t144 - t145)
+                - gravity_x)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t43 * gamma_d)
-                    + d.k134 * cos_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(2.0) * (t47 * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t41 * gamma_d)
+                    + d.k158 * cos_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(2.0) * (t45 * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t43 * base_rotation_z_d)
-                    - cos_gamma * t94 * alpha_d)
-            + gamma_d
-                * (d.k134 * sin_gamma * cos_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t32 * base_rotation_z_d)
-                    - cos_gamma * t32 * gamma_d)
-            + l5_d
-                * (d.k140 * sin_alpha * base_rotation_y_d
-                    + d.k134 * sin_gamma * cos_alpha * base_rotation_z_d)
-            + d.k133 * gravity_x,
+                        * (sin_gamma * t41 * base_rotation_z_d)
+                    - cos_gamma * t140 * alpha_d)
+            + base_rotation_z_d
+                * (nalgebra::convert::<f64, S>(-2.0) * t146 + t147
+                    + nalgebra::convert::<f64, S>(2.0) * (t51 * base_rotation_x_d)
+                    - cos_gamma * t30 * base_rotation_z_d) + gamma_d * (t147 - t146)
+            + base_rotation_y_d * (d.k103 * sin_alpha * l5_d - t148)
+            + d.k157 * gravity_x,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0)
@@ -1471,33 +1564,30 @@ pub fn bias<S: RealField + Copy>(
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * sin_gamma * cos_alpha * alpha_d)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
-                        - l_pp * sin_gamma * cos_alpha * gamma_d)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_alpha * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (cos_gamma * cos_alpha * base_rotation_z_d)) - gravity_y)
+                + base_rotation_z_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * t149 + t151
+                        + nalgebra::convert::<f64, S>(2.0) * (t36 * base_rotation_y_d)
+                        - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
+                + base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * t144
+                        + nalgebra::convert::<f64, S>(2.0) * t145
+                        - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
+                + gamma_d * (t151 - t149) - gravity_y)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t43 * gamma_d)
-                    + d.k134 * sin_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0) * (t47 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t41 * gamma_d)
+                    + d.k158 * sin_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0) * (t45 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t43 * base_rotation_z_d)
-                    - sin_gamma * t94 * alpha_d)
-            + gamma_d
-                * (d.k140 * cos_gamma * cos_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t32 * base_rotation_z_d)
-                    - sin_gamma * t32 * gamma_d)
-            + l5_d
-                * (d.k134 * sin_alpha * base_rotation_x_d
-                    + d.k140 * cos_gamma * cos_alpha * base_rotation_z_d)
-            + d.k133 * gravity_y,
+                        * (cos_gamma * t41 * base_rotation_z_d)
+                    - sin_gamma * t140 * alpha_d)
+            + base_rotation_z_d
+                * (nalgebra::convert::<f64, S>(-2.0) * t152 + t153
+                    + nalgebra::convert::<f64, S>(2.0) * (t51 * base_rotation_y_d)
+                    - sin_gamma * t30 * base_rotation_z_d)
+            + base_rotation_x_d
+                * (d.k158 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t148
+                    - sin_gamma * t30 * base_rotation_x_d) + gamma_d * (t153 - t152)
+            + d.k157 * gravity_y,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
@@ -1506,288 +1596,209 @@ pub fn bias<S: RealField + Copy>(
                     + nalgebra::convert::<f64, S>(2.0)
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
                     - l_pp * sin_alpha * alpha_d)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * cos_alpha * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (l_pp * sin_gamma * cos_alpha * base_rotation_y_d))
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (cos_gamma * cos_alpha * base_rotation_y_d)) - gravity_z)
+                + base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(2.0) * t141
+                        + nalgebra::convert::<f64, S>(2.0) * t142
+                        + t53 * base_rotation_x_d)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(2.0) * t149
+                        + nalgebra::convert::<f64, S>(-2.0) * t150
+                        + t53 * base_rotation_y_d) - gravity_z)
             + alpha_d
-                * (d.k140 * cos_alpha * l5_d
+                * (d.k103 * cos_alpha * l5_d
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t43 * base_rotation_x_d)
+                        * (sin_gamma * t41 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t43 * base_rotation_y_d)
+                        * (cos_gamma * t41 * base_rotation_y_d)
                     + (-(t20
                         * (t18
                             * (t16
-                                * (t16 * t18 * (d.k143 + d.k135 * t34) + d.k142
-                                    + d.k55 * t34) + t18 * (d.k144 + d.k136 * t34)
-                                + d.k141 * t22 * t39) + t40)) - t41 - t42) * alpha_d)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * t32 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t32 * base_rotation_y_d))
-            + l5_d
-                * (d.k140 * sin_gamma * cos_alpha * base_rotation_x_d
-                    + d.k134 * cos_gamma * cos_alpha * base_rotation_y_d)
-            + d.k133 * gravity_z,
+                                * (t16 * t18 * (d.k166 + d.k159 * t32) + d.k165
+                                    + d.k55 * t32) + t18 * (d.k167 + d.k160 * t32)
+                                + d.k164 * t22 * t37) + t38)) - t39 - t40) * alpha_d)
+            + base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(2.0) * t146
+                    + d.k103 * sin_gamma * cos_alpha * l5_d + t52 * base_rotation_x_d)
+            + base_rotation_y_d
+                * (nalgebra::convert::<f64, S>(2.0) * t152
+                    + d.k158 * cos_gamma * cos_alpha * l5_d + t52 * base_rotation_y_d)
+            + d.k157 * gravity_z,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t95 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t90 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t96 * l_pp_d)
+                        * (cos_gamma * cos_alpha * t136 * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t81
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t28 * cos_gamma * sin_gamma * t29 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * l_pp * cos_alpha * cos_alpha * t97 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * sin_gamma * cos_alpha * t38 * base_rotation_z_d)
-                    + l_pp * sin_gamma * cos_alpha * t38 * gamma_d)
+                        * (l_pp * l_pp * cos_alpha * cos_alpha * t61 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t80
+                    + l_pp * sin_gamma * cos_alpha * t36 * gamma_d)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t98 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (l_pp * cos_alpha
-                                * (d.parameters.h_b + l_pp * t56 * sin_alpha)
-                                * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                                * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * t99 * base_rotation_z_d)
+                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t154 * l_pp_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t124
+                        + nalgebra::convert::<f64, S>(2.0) * t122
+                        + nalgebra::convert::<f64, S>(2.0) * t123
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * sin_gamma * t27 * l_pp_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t159
+                        + nalgebra::convert::<f64, S>(2.0) * t160
+                        - l_pp * sin_gamma * cos_alpha * t36 * base_rotation_y_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * ((l_pp * (nalgebra::convert::<f64, S>(1.0) - t56 * t29) + t50)
-                            * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (cos_gamma * cos_alpha * t96 * base_rotation_z_d))
-                + t38 * gravity_y - l_pp * sin_gamma * cos_alpha * gravity_z)
+                        * ((t58 + t49) * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t138) + t36 * gravity_y
+                - l_pp * sin_gamma * cos_alpha * gravity_z
+                + l_pp * sin_gamma * cos_alpha * t36 * t127)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t103 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t101 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t104 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t57 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((t58
-                            + t22
-                                * (t22 * (-d.k12 + t52 + t53) + d.k74 * t18 + d.k76 * t20)
-                            + cos_alpha * cos_alpha
-                                * (t55 + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                                    + d.parameters.I_pp[0] - d.k4 - d.parameters.I_main[2]
-                                    - d.k5 - d.parameters.I_tele[2] - d.parameters.I_pp[2])
-                            - d.k145 - d.k146 - d.k147 - d.k1 + d.k156 - d.k157 + d.k149
-                            + d.k151 + d.k153 - d.k158 - d.k148 - d.k150 - d.k152
-                            + d.k78 * t18 + d.k79 * t20) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t106 * base_rotation_z_d)
-                    + sin_gamma * t36 * gamma_d)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t107 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * ((t18
-                            * (t39
-                                * (cos_gamma * cos_gamma * t62
-                                    + t18 * (t108 + t109 + d.k168)
-                                    + t20 * (d.k167 * t22 + t110 + d.k170))
-                                + t34 * (cos_gamma * cos_gamma * t64 + d.k73) + t111)
-                            + cos_gamma * cos_gamma * (t112 + t67) + t114 + t115 + t116)
-                            * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t117 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t118 * base_rotation_z_d)
-                    + sin_gamma * t119 * alpha_d)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * ((l5 * (d.parameters.m_tele - d.parameters.m_tele * t56 * t29)
-                        - d.k2 + d.k2 * t56 * t29 + t48) * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha
-                            * (d.parameters.I_main[2] + d.parameters.I_tele[2]
-                                + d.parameters.I_pp[2] + d.parameters.I_main[1]
-                                + d.parameters.I_tele[1] + d.parameters.I_pp[1] + t121)
-                            * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t122
-                    - d.k186 * t56 * sin_gamma * cos_alpha * sin_alpha
-                        * base_rotation_x_d)
-            + base_rotation_y_d
-                * (t123
-                    + (cos_gamma * cos_gamma * (d.k187 + d.k188 * t29)
-                        + d.parameters.I_slew[2] - d.parameters.I_main[1]
-                        - d.parameters.I_tele[1] - d.parameters.I_pp[1]
+                        * (cos_gamma * cos_alpha * t129 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t86
+                    + (t155 + t76 + t77 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                        + d.parameters.I_pp[1] - d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_slew[0] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k190 * t29)
-                        * base_rotation_z_d
-                    - sin_gamma * cos_alpha * sin_alpha
-                        * (t121 + d.parameters.I_main[2] + d.parameters.I_tele[2]
-                            + d.parameters.I_pp[2] + d.parameters.I_main[1]
-                            + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                            - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                            - d.parameters.I_pp[0]) * base_rotation_y_d)
-            + base_rotation_z_d
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k168
+                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t78 + t79)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t85
+                    + sin_gamma * t34 * gamma_d)
+            + alpha_d
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t156 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * ((t106 + t107 + t109 + t110 + t111) * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t128
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (cos_gamma * t157 * base_rotation_z_d)
+                    + sin_gamma * t158 * alpha_d)
+            + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * cos_alpha * t120 * l5_d)
-                    + d.k189 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + (t41 + t51 + d.k63 + d.k64 + d.k65 + t42) * gravity_y
-            - sin_gamma * t32 * gravity_z,
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t71 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t161
+                    + (l5
+                        * (l5 * (d.k158 + d.k103 * t27) + d.k169 + d.k102 * t27
+                            + d.k195 * sin_alpha) + t22 * t22 * t75
+                        + t32 * (d.k198 * t18 + d.k200 * t20 + d.k201) + d.k189 + d.k191
+                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] - d.k192
+                        - d.parameters.I_main[1] - d.k193 - d.parameters.I_tele[1]
+                        - d.parameters.I_pp[1] - d.k108 - d.k194 - d.parameters.I_slew[1]
+                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k105 * t27
+                        + d.k196 * sin_alpha + d.k197 * t18 + d.k199 * t20)
+                        * base_rotation_z_d - sin_gamma * t34 * base_rotation_y_d)
+            + l5_d
+                * (nalgebra::convert::<f64, S>(-2.0)
+                    * ((l5 * (-d.parameters.m_tele + t130) + d.k2 - t131 - t46)
+                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t133)
+            + t51 * gravity_y - sin_gamma * t30 * gravity_z + sin_gamma * t34 * t127,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t95 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t90 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t96 * l_pp_d)
+                        * (sin_gamma * cos_alpha * t136 * l_pp_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t28 * t56 * t29 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (t28 * cos_gamma * sin_gamma * t29 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * cos_alpha * t38 * base_rotation_z_d)
-                    - l_pp * cos_gamma * cos_alpha * t38 * gamma_d)
+                        * (t26 * t57 * t27 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t83
+                    + nalgebra::convert::<f64, S>(-2.0) * t82
+                    - l_pp * cos_gamma * cos_alpha * t36 * gamma_d)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t98 * l_pp_d)
+                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t154 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (t26 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (l_pp * cos_alpha
-                                * (l_pp * sin_alpha
-                                    * (-t56 + nalgebra::convert::<f64, S>(1.0))
-                                    + d.parameters.h_b) * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * t99 * base_rotation_z_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t126
+                        + nalgebra::convert::<f64, S>(2.0) * t125
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t27 * base_rotation_x_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * ((l_pp
-                                * (cos_alpha * cos_alpha * t97
-                                    + nalgebra::convert::<f64, S>(1.0)) + t50)
-                                * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (sin_gamma * cos_alpha * t96 * base_rotation_z_d))
-                + (-d.parameters.h_b - t37) * gravity_x
-                + l_pp * cos_gamma * cos_alpha * gravity_z)
+                            * ((t137 + t49) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t139)
+                + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t160 + t159)
+                + t53 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
+                - l_pp * cos_gamma * cos_alpha * t36 * t127)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t103 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t101 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t104 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((t58 + d.k191) * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * sin_gamma * t57 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t106 * base_rotation_z_d)
-                    - cos_gamma * t36 * gamma_d)
+                        * (sin_gamma * cos_alpha * t129 * l5_d)
+                    + (t155 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                        + d.parameters.I_pp[1] + d.parameters.I_slew[1]
+                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
+                        - d.parameters.I_slew[2] - d.parameters.I_main[0]
+                        - d.parameters.I_tele[0] - d.parameters.I_pp[0])
+                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t88
+                    + nalgebra::convert::<f64, S>(-2.0) * t87
+                    - cos_gamma * t34 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t107 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t156 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t117 * base_rotation_x_d)
+                        * (cos_gamma * sin_gamma * t70 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
                         * ((t18
-                            * (t39
-                                * (cos_gamma * cos_gamma
-                                    * (t22
-                                        * (t22 * (d.k97 * t18 + t60) + d.k166 * t18 + d.k167 * t20)
-                                        + d.k193 * t18 + t61) + t18 * (d.k92 * t101 + t109 + d.k194)
-                                    + t20 * (-(d.k93 * t101) + t110 + d.k195))
-                                + t22 * (t34 * (d.k43 * t56 + d.k13) + d.k31)
-                                + d.k73 * t56 * t34)
-                            + cos_alpha
-                                * (sin_alpha
-                                    * (l5
-                                        * (l5 * (-t124 + d.parameters.m_tele) + d.k70 * t56 + d.k3)
-                                        + d.k192 * t56 + d.k4 - d.parameters.I_main[0]
-                                        + d.parameters.I_main[2] + d.k5 - d.parameters.I_tele[0]
-                                        + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                                        + d.parameters.I_pp[2]) + t113 + d.k29)
-                            + t22
-                                * (t34
-                                    * (cos_gamma * cos_gamma * (t53 - d.k12) + t21 + d.k12)
-                                    + d.k30 + t35) + d.k75 * t56 * t20 * t34)
-                            * base_rotation_y_d)
+                            * (t37 * (t112 + t113 + t20 * (-t114 + t104 + d.k202)) + t115
+                                + t116) + t119 + t120 + t121) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * t157 * base_rotation_z_d)
+                    - cos_gamma * t158 * alpha_d)
+            + l5_d
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t71
+                        * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t118 * base_rotation_z_d)
-                    - cos_gamma * t119 * alpha_d)
+                        * ((cos_alpha * cos_alpha * (t118 + t132 - d.k2) + d.k2 - t23
+                            - t46) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t134)
             + base_rotation_x_d
-                * (t123
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha
-                            * (t121 + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                                + d.parameters.I_pp[0]) * base_rotation_y_d)
-                    + (-(cos_gamma * cos_gamma * (d.k196 + d.k197 * t29))
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] + d.parameters.I_slew[0]
-                        + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_slew[2] + d.parameters.I_main[1]
-                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] - d.k198 * t29)
-                        * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha
-                            * (d.parameters.I_main[0] + d.parameters.I_tele[0]
-                                + d.parameters.I_pp[0] + d.k199 * t56) * base_rotation_x_d))
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * ((cos_alpha * cos_alpha
-                        * (l5 * (t124 - d.parameters.m_tele) - d.k2 * t56 + d.k2) - d.k2
-                        + t23 + t48) * l5_d) + nalgebra::convert::<f64, S>(-2.0) * t122
-                    + cos_gamma * cos_alpha * sin_alpha
-                        * (d.parameters.I_main[0] + d.parameters.I_main[2]
-                            + d.parameters.I_tele[0] + d.parameters.I_tele[2]
-                            + d.parameters.I_pp[0] + d.parameters.I_pp[2]
-                            + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                            + d.parameters.I_pp[1] + t121) * base_rotation_y_d)
-            + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (sin_gamma * cos_alpha * t120 * l5_d)
-                    - d.k189 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + (-t41 - t51 - d.k63 - d.k64 - d.k65 - t42) * gravity_x
-            + cos_gamma * t32 * gravity_z,
+                * (nalgebra::convert::<f64, S>(-2.0)
+                    * ((l5
+                        * (l5 * (-d.parameters.m_tele + t59) + d.k70 + d.k3 * t27
+                            + d.k207 * sin_alpha) + t22 * t22 * (d.k12 + t19 + t21)
+                        + t32 * (d.k209 * t18 + d.k211 * t20 + d.k212) + d.k203 + d.k190
+                        - d.k4 - d.k5 - d.k12 - d.k68 - d.k204 - d.k141 - d.k143 - d.k145
+                        - d.k205 + d.k206 + d.k140 - d.k137 + d.k142 - d.k138 + d.k144
+                        - d.k139 + d.k6 * t27 + d.k208 * sin_alpha + d.k154 * t18
+                        + d.k210 * t20) * base_rotation_z_d) + t161) + t52 * gravity_x
+            + cos_gamma * t30 * gravity_z - cos_gamma * t34 * t127,
         m_pp
-            * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t76
-                    + nalgebra::convert::<f64, S>(-2.0) * t77
-                    + nalgebra::convert::<f64, S>(-2.0) * t78
-                    + nalgebra::convert::<f64, S>(-2.0) * t79)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t80
-                        + nalgebra::convert::<f64, S>(-2.0) * t81
-                        + nalgebra::convert::<f64, S>(-2.0) * t82
-                        + nalgebra::convert::<f64, S>(2.0) * t83)
-                + l_pp * sin_gamma * cos_alpha * gravity_x
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(-2.0) * (t26 * cos_gamma * t27 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (t26 * t57 * t27 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t80 - t81)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (t26 * sin_gamma * t27 * alpha_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t82 + t83) + gamma_d * t84
+                + base_rotation_z_d * t84 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t74 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t69 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_gamma * cos_gamma * t75 + d.k102 + d.k105 * t29)
-                            * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    + cos_gamma * sin_gamma * t75 * base_rotation_x_d)
+                        * (cos_gamma * cos_alpha * sin_alpha * t71 * l5_d)
+                    + (cos_gamma * cos_gamma * (t76 + t77 + d.k104 + t78 + t79)
+                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
+                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+                        - d.parameters.I_main[1] + d.parameters.I_main[2]
+                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t85
+                    + t86)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t74 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t69 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    - cos_gamma * sin_gamma * t75 * base_rotation_y_d) + gamma_d * t84
-            + base_rotation_z_d * t84 + sin_gamma * t32 * gravity_x
-            - cos_gamma * t32 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t71 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t87 - t88) + gamma_d * t89
+            + base_rotation_z_d * t89 + sin_gamma * t30 * gravity_x
+            - cos_gamma * t30 * gravity_y,
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -1899,340 +1910,407 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let t29 = d.k13 * t28;
     let t30 = nalgebra::convert::<f64, S>(1.0) / t27.sqrt();
     let t31 = d.k14 * t30;
-    let t32 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t33 = t32 * (t32 * (d.k12 + t29 + t31) + d.k8 * t28 + d.k10 * t30);
-    let t34 = d.parameters.m_tele * l5;
-    let t35 = d.k3 + t34;
-    let t36 = l5 * t35;
-    let t37 = t36 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+    let t32 = d.k12 + t29 + t31;
+    let t33 = cos_alpha * d.k21 - sin_alpha * d.k20;
+    let t34 = t33 * (t33 * t32 + d.k8 * t28 + d.k10 * t30);
+    let t35 = d.parameters.m_tele * l5;
+    let t36 = d.k3 + t35;
+    let t37 = l5 * t36;
+    let t38 = t37 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let t38 = cos_alpha * cos_alpha * t37;
-    let t39 = d.k15 * t28;
-    let t40 = d.k16 * t30;
-    let t41 = t33 + t38 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t39 + t40;
-    let t42 = l_pp * l_pp;
-    let t43 = cos_alpha * cos_alpha;
-    let t44 = t34 + d.k23 - d.k2;
-    let t45 = cos_alpha * t44;
-    let t46 = t45 + t32 * (d.k24 + d.k25 * t30) + d.k22 + d.k26 * t30;
+    let t39 = cos_alpha * cos_alpha * t38;
+    let t40 = d.k15 * t28;
+    let t41 = d.k16 * t30;
+    let t42 = t34 + t39 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t40 + t41;
+    let t43 = l_pp * l_pp;
+    let t44 = cos_alpha * cos_alpha;
+    let t45 = t35 + d.k23 - d.k2;
+    let t46 = cos_alpha * t45;
+    let t47 = t46 + t33 * (d.k24 + d.k25 * t30) + d.k22 + d.k26 * t30;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t48 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t49 = d.k32 * t30;
-    let t50 = t32 * (t48 * (t29 + t31 + d.k12) + d.k30 + d.k31 * t28 + t49)
-        + cos_alpha * (l5 * (sin_alpha * t35 + d.k27) + d.k29 + d.k6 * sin_alpha)
-        + t28 * (d.k33 + d.k7 * t48) + t30 * (d.k34 + d.k9 * t48) + d.k28;
-    let t51 = l_pp * sin_alpha;
-    let t52 = d.parameters.h_b + t51;
-    let t53 = sin_alpha * d.k19 + cos_alpha * d.k18;
-    let t54 = d.k25 * t48;
-    let t55 = sin_alpha * t44;
-    let t56 = d.k24 * t48;
-    let t57 = t30 * (t28 * t53 * (d.k55 * t32 + d.k56) + t54) + t55 + t56;
-    let t58 = d.k25 * t32;
-    let t59 = t30 * (t28 * t53 * (d.k57 * t48 + d.k58) + t58);
-    let t60 = d.k24 * t32;
-    let t61 = t59 + t45 + t60;
-    let t62 = d.k59 * t32;
-    let t63 = d.k60 * t48;
-    let t64 = d.k31 * t48;
-    let t65 = d.k27 * sin_alpha;
-    let t66 = d.k32 * t48;
-    let t67 = d.k29 * sin_alpha;
-    let t68 = d.k30 * t48;
-    let t69 = t28 * (t30 * t53 * (t62 + t63 + d.k61) + d.k7 * t32 + d.k13 + t64)
-        + l5 * (d.k3 + t65 + t34) + t30 * (d.k9 * t32 + d.k14 + t66) + d.k4
+    let t49 = sin_alpha * d.k21 + cos_alpha * d.k20;
+    let t50 = d.k32 * t30;
+    let t51 = t33 * (t49 * (t29 + t31 + d.k12) + d.k30 + d.k31 * t28 + t50)
+        + cos_alpha * (l5 * (sin_alpha * t36 + d.k27) + d.k29 + d.k6 * sin_alpha)
+        + t28 * (d.k33 + d.k7 * t49) + t30 * (d.k34 + d.k9 * t49) + d.k28;
+    let t52 = l_pp * sin_alpha;
+    let t53 = d.parameters.h_b + t52;
+    let t54 = sin_alpha * d.k19 + cos_alpha * d.k18;
+    let t55 = d.k25 * t49;
+    let t56 = sin_alpha * t45;
+    let t57 = d.k24 * t49;
+    let t58 = t30 * (t28 * t54 * (d.k55 * t33 + d.k56) + t55) + t56 + t57;
+    let t59 = d.k25 * t33;
+    let t60 = t30 * (t28 * t54 * (d.k57 * t49 + d.k58) + t59);
+    let t61 = d.k24 * t33;
+    let t62 = t60 + t46 + t61;
+    let t63 = d.k59 * t33;
+    let t64 = d.k60 * t49;
+    let t65 = d.k31 * t49;
+    let t66 = d.k27 * sin_alpha;
+    let t67 = d.k32 * t49;
+    let t68 = d.k29 * sin_alpha;
+    let t69 = d.k30 * t49;
+    let t70 = t28 * (t30 * t54 * (t63 + t64 + d.k61) + d.k7 * t33 + d.k13 + t65)
+        + l5 * (d.k3 + t66 + t35) + t30 * (d.k9 * t33 + d.k14 + t67) + d.k4
         + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-        + d.k12 + t67 + t68;
-    let t70 = d.parameters.h_b * sin_alpha;
-    let t71 = t70 + l_pp;
-    let t72 = t30 * (d.k66 + t54);
-    let t73 = t55 + t72 + d.k63 + d.k64 + d.k65 + t56;
-    let t74 = -t55 - t72 - d.k63 - d.k64 - d.k65 - t56;
-    let t75 = -d.parameters.h_b - t51;
-    let t76 = d.k43 * t28;
+        + d.k12 + t68 + t69;
+    let t71 = d.parameters.h_b * sin_alpha;
+    let t72 = t71 + l_pp;
+    let t73 = t30 * (d.k66 + t55);
+    let t74 = t56 + t73 + d.k63 + d.k64 + d.k65 + t57;
+    let t75 = -t56 - t73 - d.k63 - d.k64 - d.k65 - t57;
+    let t76 = -d.parameters.h_b - t52;
     let t77 = d.k77 * t30;
-    let t78 = -d.k12 + t76 + t77;
-    let t79 = t32 * (t32 * t78 + d.k74 * t28 + d.k76 * t30);
-    let t80 = d.k70 - t34;
-    let t81 = l5 * t80;
-    let t82 = cos_alpha * cos_alpha
-        * (t81 - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2] - d.k5
-            + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
-            - d.parameters.I_pp[2]);
-    let t83 = d.k78 * t28;
-    let t84 = d.k79 * t30;
-    let t85 = d.k71 * sin_alpha;
-    let t86 = d.k80 * sin_alpha;
-    let t87 = cos_gamma * cos_gamma;
-    let t88 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t87 * t43);
-    let t89 = t33 + t38 + d.k1 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-        + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
-        - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + t39
-        + t40;
-    let t90 = cos_gamma * cos_gamma * t89;
-    let t91 = d.parameters.m_tele * t43;
-    let t92 = l5 * (d.parameters.m_tele - t91);
-    let t93 = d.k70 * t43;
-    let t94 = d.k72 * t43;
-    let t95 = -t87 + nalgebra::convert::<f64, S>(1.0);
-    let t96 = d.k93 * t30;
-    let t97 = d.k95 * t30;
-    let t98 = t32 * (t32 * (d.k92 * t28 - t96) + d.k52 * t28 + d.k91 * t30) + d.k94 * t28
-        - t97;
-    let t99 = d.k13 * t32;
-    let t100 = t99 + d.k7;
-    let t101 = t28 * (t53 * t98 + t48 * t100);
-    let t102 = d.k9 * t30;
-    let t103 = t48 * (t32 * (t31 + d.k12) + t102);
-    let t104 = t101 + cos_alpha * sin_alpha * t37 + t103;
-    let t105 = -t34 + d.k2;
-    let t106 = t28 * (d.k97 * t48 + d.k39);
-    let t107 = d.k93 * t48;
-    let t108 = t28 * (d.k98 * t48 + d.k99);
-    let t109 = d.k100 * t48;
-    let t110 = t28
-        * (t53 * (t32 * (t106 + t30 * (t107 - d.k41)) + t108 + t30 * (-t109 + d.k101))
-            + t32 * (d.k7 + t99)) + t38 + t32 * (t32 * (d.k12 + t31) + t102) + d.k96;
-    let t111 = d.parameters.I_slew[2] - d.parameters.I_main[0] - d.parameters.I_tele[0]
-        - d.parameters.I_pp[0] + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-        - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
-        + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
-        + d.k104 * t43;
-    let t112 = t42 * cos_alpha * sin_alpha * gamma_d;
-    let t113 = t42 * cos_gamma * t43 * base_rotation_x_d;
-    let t114 = t42 * sin_gamma * t43 * base_rotation_y_d;
-    let t115 = t42 * cos_alpha * sin_alpha * base_rotation_z_d;
-    let t116 = l_pp * t43 * gamma_d;
-    let t117 = l_pp * cos_gamma * cos_alpha * sin_alpha * base_rotation_x_d;
-    let t118 = l_pp * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t119 = l_pp * t43 * base_rotation_z_d;
-    let t120 = nalgebra::convert::<f64, S>(-2.0) * (t104 * alpha_d)
-        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t105 * l5_d);
-    let t121 = t28 * (d.k92 * t48 + d.k107);
-    let t122 = t28 * (d.k51 * t48 + d.k108);
-    let t123 = t28
-        * (t53 * (t32 * (t121 + t30 * (-t107 + d.k41)) + t122 + t30 * (t109 - d.k101))
-            + t32 * (d.k73 + d.k43 * t32)) + t82
-        + t32 * (t32 * (-d.k12 + t77) + d.k75 * t30) + d.k106;
-    let t124 = d.k2 - t34;
-    let t125 = t26 * t26;
-    let t126 = d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-        - d.parameters.I_main[0] + d.parameters.I_main[2] - d.parameters.I_tele[0]
-        + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]
-        + d.k132 * t43;
-    let t127 = l_pp * alpha_d;
-    let t128 = l_pp * sin_gamma * base_rotation_x_d;
-    let t129 = l_pp * cos_gamma * base_rotation_y_d;
-    let t130 = t30
+    let t78 = -d.k12 + d.k43 * t28 + t77;
+    let t79 = cos_alpha * cos_alpha
+        * (l5 * (d.k70 - t35) - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2]
+            - d.k5 + d.parameters.I_tele[0] - d.parameters.I_tele[2]
+            + d.parameters.I_pp[0] - d.parameters.I_pp[2]);
+    let t80 = t33 * (t33 * t78 + d.k74 * t28 + d.k76 * t30) + t79
+        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
+        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t28 + d.k79 * t30;
+    let t81 = d.k71 * sin_alpha;
+    let t82 = d.k80 * sin_alpha;
+    let t83 = cos_gamma * cos_gamma;
+    let t84 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t83 * t44);
+    let t85 = d.parameters.m_tele * t44;
+    let t86 = l5 * (d.parameters.m_tele - t85);
+    let t87 = d.k70 * t44;
+    let t88 = d.k72 * t44;
+    let t89 = -t83 + nalgebra::convert::<f64, S>(1.0);
+    let t90 = d.k90 * sin_alpha;
+    let t91 = d.k93 * t30;
+    let t92 = d.k95 * t30;
+    let t93 = t33 * (t33 * (d.k92 * t28 - t91) + d.k52 * t28 + d.k91 * t30) + d.k94 * t28
+        - t92;
+    let t94 = d.k13 * t33;
+    let t95 = t94 + d.k7;
+    let t96 = cos_alpha * sin_alpha * t38;
+    let t97 = d.k9 * t30;
+    let t98 = t49 * (t33 * (t31 + d.k12) + t97);
+    let t99 = t28 * (t54 * t93 + t49 * t95) + t96 + t98;
+    let t100 = -t35 + d.k2;
+    let t101 = d.k93 * t49;
+    let t102 = d.k100 * t49;
+    let t103 = t28
+        * (t54
+            * (t33 * (t28 * (d.k97 * t49 + d.k39) + t30 * (t101 - d.k41))
+                + t28 * (d.k98 * t49 + d.k99) + t30 * (-t102 + d.k101))
+            + t33 * (d.k7 + t94)) + t39 + t33 * (t33 * (d.k12 + t31) + t97) + d.k96;
+    let t104 = d.k108 + d.k109 * t28 + d.k110 * t30;
+    let t105 = t33 * (t33 * t104 + d.k106 * t28 + d.k107 * t30);
+    let t106 = cos_alpha * cos_alpha * (l5 * (d.k102 + d.k103 * l5) + d.k105);
+    let t107 = d.k111 * t28;
+    let t108 = d.k112 * t30;
+    let t109 = l_pp * sin_gamma * cos_alpha * t53 * base_rotation_z_d;
+    let t110 = t43 * cos_gamma * sin_gamma * t44 * base_rotation_x_d;
+    let t111 = l_pp * cos_gamma * cos_alpha * t53 * base_rotation_z_d;
+    let t112 = t43 * cos_gamma * sin_gamma * t44 * base_rotation_y_d;
+    let t113 = nalgebra::convert::<f64, S>(-2.0)
+        * (t43 * cos_alpha * sin_alpha * alpha_d)
+        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t44 * l_pp_d);
+    let t114 = sin_gamma * t51 * base_rotation_z_d;
+    let t115 = cos_gamma * sin_gamma * t80 * base_rotation_x_d;
+    let t116 = cos_gamma * t51 * base_rotation_z_d;
+    let t117 = cos_gamma * sin_gamma * t80 * base_rotation_y_d;
+    let t118 = nalgebra::convert::<f64, S>(-2.0) * (t99 * alpha_d)
+        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t100 * l5_d);
+    let t119 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t44) + t71;
+    let t120 = t28 * (d.k92 * t49 + d.k114);
+    let t121 = t28 * (d.k51 * t49 + d.k115);
+    let t122 = t28
+        * (t54 * (t33 * (t120 + t30 * (-t101 + d.k41)) + t121 + t30 * (t102 - d.k101))
+            + t33 * (d.k73 + d.k43 * t33)) + t79
+        + t33 * (t33 * (-d.k12 + t77) + d.k75 * t30) + d.k113;
+    let t123 = d.k2 - t35;
+    let t124 = t26 * t26;
+    let t125 = t33 * t33;
+    let t126 = t28
+        * (t54
+            * (t33 * (t120 + t30 * (-t101 + d.k146)) + t121
+                + t30 * (d.k53 * t49 + d.k147)) + d.k43 * t125 + d.k13 + t65);
+    let t127 = l5 * (t86 + d.k3 + t87 + t66);
+    let t128 = t30 * (d.k77 * t125 + d.k14 + t67);
+    let t129 = d.k12 * t125;
+    let t130 = t126 + t127 + t128 + d.k4 + d.k137 + d.k5 + d.k138 + d.k139 + d.k12
+        - d.k140 + d.k141 - d.k142 + d.k143 - d.k144 + d.k145 + t88 + t68 - t129 + t69;
+    let t131 = d.k148 * t33;
+    let t132 = d.k40 * t49;
+    let t133 = d.k151 * t49;
+    let t134 = d.k31 * t33;
+    let t135 = t28
+        * (t54
+            * (cos_gamma * cos_gamma * t93 + t28 * (t131 + t132 + d.k150)
+                + t30 * (d.k149 * t33 + t133 + d.k152))
+            + t49 * (cos_gamma * cos_gamma * t95 + d.k73) + t134);
+    let t136 = cos_gamma * cos_gamma * (t96 + t98);
+    let t137 = d.k27 * l5;
+    let t138 = cos_alpha * (t137 + d.k29);
+    let t139 = t33 * (d.k30 + t50);
+    let t140 = d.k75 * t30 * t49;
+    let t141 = cos_gamma * cos_gamma
+        * (t33 * (t33 * (d.k97 * t28 + t91) + d.k148 * t28 + d.k149 * t30) + d.k153 * t28
+            + t92);
+    let t142 = t28 * (d.k92 * t125 + t132 + d.k155);
+    let t143 = d.k93 * t125;
+    let t144 = t33 * (t49 * (d.k43 * t83 + d.k13) + d.k31);
+    let t145 = d.k73 * t83 * t49;
+    let t146 = d.parameters.m_tele * t83;
+    let t147 = l5 * (-t146 + d.parameters.m_tele);
+    let t148 = cos_alpha
+        * (sin_alpha
+            * (l5 * (t147 + d.k70 * t83 + d.k3) + d.k72 * t83 + d.k4
+                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                + d.parameters.I_pp[2]) + t137 + d.k29);
+    let t149 = t33
+        * (t49 * (cos_gamma * cos_gamma * (t77 - d.k12) + t31 + d.k12) + d.k30 + t50);
+    let t150 = d.k75 * t83 * t30 * t49;
+    let t151 = t43 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
+    let t152 = l_pp * cos_gamma * t119 * base_rotation_z_d;
+    let t153 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t83 * sin_alpha)
+        * base_rotation_x_d;
+    let t154 = l_pp * sin_gamma * t119 * base_rotation_z_d;
+    let t155 = l_pp * cos_alpha * (l_pp * sin_alpha * t89 + d.parameters.h_b)
+        * base_rotation_y_d;
+    let t156 = base_rotation_z_d * base_rotation_z_d;
+    let t157 = cos_gamma * sin_gamma * t99 * base_rotation_y_d;
+    let t158 = sin_alpha * (t35 - d.k2) + d.k27;
+    let t159 = d.parameters.m_tele * t83 * t44;
+    let t160 = d.k2 * t83 * t44;
+    let t161 = d.k2 * t83;
+    let t162 = cos_gamma * cos_alpha * t158 * base_rotation_z_d;
+    let t163 = sin_gamma * cos_alpha * t158 * base_rotation_z_d;
+    let t164 = alpha_d * alpha_d;
+    let t165 = t52 + d.parameters.h_b;
+    let t166 = l_pp
+        * (cos_alpha * cos_alpha * (t83 + nalgebra::convert::<f64, S>(-1.0))
+            + nalgebra::convert::<f64, S>(1.0));
+    let t167 = cos_gamma * cos_alpha * t165 * base_rotation_z_d;
+    let t168 = sin_gamma * cos_alpha * t165 * base_rotation_z_d;
+    let t169 = t30
         * (t28
-            * (t26 * (t32 * (d.k55 + d.k135 * t26 * t28) + d.k56 + d.k137 * t26 * t28)
-                + t28 * (d.k136 * t32 + d.k138) + d.k139 * t48 * t53) + t58) + t45 + t60;
-    let t131 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t43) + t70;
-    let t132 = t51 + d.parameters.h_b;
-    let t133 = t87 + nalgebra::convert::<f64, S>(-1.0);
-    let t134 = l_pp + t70;
-    let t135 = l_pp * (nalgebra::convert::<f64, S>(-1.0) + t43) - t70;
-    let t136 = d.k53 * t48;
-    let t137 = t32 * t32;
-    let t138 = d.k12 * t137;
-    let t139 = t28
-        * (t53 * (t32 * (t121 + t30 * (-t107 + d.k154)) + t122 + t30 * (t136 + d.k155))
-            + d.k43 * t137 + d.k13 + t64) + l5 * (t92 + d.k3 + t93 + t65)
-        + t30 * (d.k77 * t137 + d.k14 + t66) + d.k4 + d.k145 + d.k5 + d.k146 + d.k147
-        + d.k12 - d.k148 + d.k149 - d.k150 + d.k151 - d.k152 + d.k153 + t94 + t67 - t138
-        + t68;
-    let t140 = sin_alpha * (t34 - d.k2) + d.k27;
-    let t141 = d.k73 * t48;
-    let t142 = t32 * (t48 * (t76 + t77 - d.k12) - d.k30 + d.k162 * t28 + d.k163 * t30)
-        + cos_alpha * (l5 * (sin_alpha * t80 - d.k27) + d.k161 + d.k159 * sin_alpha)
-        + t28 * (d.k164 + t141) + t30 * (d.k165 + d.k75 * t48) + d.k160;
-    let t143 = t34 - d.k2 + t65;
-    let t144 = d.k166 * t32;
-    let t145 = d.k40 * t48;
-    let t146 = d.k169 * t48;
-    let t147 = d.k31 * t32;
-    let t148 = cos_alpha * sin_alpha
-        * (t36 + d.k4 + d.k5 - d.parameters.I_main[0] + d.parameters.I_main[2]
-            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-            + d.parameters.I_pp[2]);
-    let t149 = d.k27 * l5;
-    let t150 = cos_alpha * (t149 + d.k29);
-    let t151 = t32 * (d.k30 + t49);
-    let t152 = d.k75 * t30 * t48;
-    let t153 = t101 + t148 + t103;
-    let t154 = t28
-        * (t53 * (t32 * (t106 + t30 * (t107 + d.k172)) + t108 + t30 * (-t136 + d.k173))
-            + d.k13 * t137 + d.k43 + d.k162 * t48)
-        + l5 * (l5 * (-d.parameters.m_tele + t91) + d.k70 + d.k3 * t43 - t65)
-        + t30 * (d.k14 * t137 + d.k77 + d.k163 * t48) + d.k148 + d.k150 + d.k152 - d.k4
-        - d.k149 - d.k5 - d.k151 - d.k153 - d.k12 - d.k145 - d.k146 - d.k147
-        + d.k171 * t43 + d.k161 * sin_alpha + t138 - t68;
-    let t155 = t28
+            * (t26 * (t33 * (d.k55 + d.k159 * t26 * t28) + d.k56 + d.k161 * t26 * t28)
+                + t28 * (d.k160 * t33 + d.k162) + d.k163 * t49 * t54) + t59) + t46 + t61;
+    let t170 = l_pp * cos_gamma * cos_alpha * gamma_d;
+    let t171 = sin_gamma * cos_alpha * l_pp_d;
+    let t172 = nalgebra::convert::<f64, S>(-2.0) * t171;
+    let t173 = sin_alpha * l_pp_d;
+    let t174 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
+    let t175 = cos_gamma * t47 * gamma_d;
+    let t176 = d.k158 * sin_gamma * cos_alpha * l5_d;
+    let t177 = cos_gamma * t47 * base_rotation_y_d;
+    let t178 = l_pp * sin_gamma * cos_alpha * gamma_d;
+    let t179 = cos_gamma * cos_alpha * l_pp_d;
+    let t180 = nalgebra::convert::<f64, S>(2.0) * t179;
+    let t181 = sin_gamma * t47 * gamma_d;
+    let t182 = d.k103 * cos_gamma * cos_alpha * l5_d;
+    let t183 = l_pp + t71;
+    let t184 = cos_gamma * cos_gamma
+        * (t33
+            * (t33 * (d.k174 + d.k175 * t28 + d.k176 * t30) + d.k172 * t28
+                + d.k173 * t30)
+            + cos_alpha * cos_alpha * (l5 * (d.k169 + d.k158 * l5) + d.k171) + d.k170
+            + d.k177 * t28 + d.k178 * t30);
+    let t185 = t35 - d.k2 + t66;
+    let t186 = t126 + t127 + t128 + d.k4 + d.k5 + d.k12 - d.k140 + d.k141 - d.k142
+        + d.k143 - d.k144 + d.k145 + d.k137 + d.k138 + d.k139 + t88 + t68 - t129 + t69;
+    let t187 = t28
         * (t30
             * (t26
-                * (t26 * t28 * (d.k174 * t32 + d.k177 + d.k178 * t48) + t62 + d.k61
-                    + t63) + t28 * (d.k175 * t32 + d.k179 + d.k180 * t48)
-                + t53 * (d.k176 * t32 + d.k182 * t48 + d.k183))
-            + t28 * t53 * (t144 + t145 + d.k181) + t147 + t141) + t150 + t151 + t152;
-    let t156 = sin_alpha * t105 - d.k27;
-    let t157 = d.k184 * t87;
-    let t158 = cos_gamma * sin_gamma
-        * (d.parameters.I_slew[1] - d.parameters.I_main[2] - d.parameters.I_tele[2]
-            - d.parameters.I_pp[2] + d.k185 * t43) * base_rotation_z_d;
-    let t159 = nalgebra::convert::<f64, S>(2.0)
-        * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t105 * l5_d);
-    let t160 = d.parameters.m_tele * t87;
+                * (t26 * t28 * (d.k179 * t33 + d.k182 + d.k183 * t49) + t63 + d.k61
+                    + t64) + t28 * (d.k180 * t33 + d.k184 + d.k185 * t49)
+                + t54 * (d.k181 * t33 + d.k187 * t49 + d.k188))
+            + t28 * t54 * (t131 + t132 + d.k186) + t134 + d.k73 * t49) + t138 + t139
+        + t140;
+    let t188 = l_pp * cos_gamma * cos_alpha * t53 * base_rotation_x_d;
+    let t189 = (l_pp * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t44) + t90) - d.k85)
+        * base_rotation_z_d;
+    let t190 = cos_gamma * t51 * base_rotation_x_d;
     nalgebra::SVector::<
         S,
         10,
     >::from([
         m_pp
-            * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t112
-                    + nalgebra::convert::<f64, S>(-2.0) * t113
-                    + nalgebra::convert::<f64, S>(-2.0) * t114
-                    + nalgebra::convert::<f64, S>(-2.0) * t115)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t116
-                        + nalgebra::convert::<f64, S>(-2.0) * t117
-                        + nalgebra::convert::<f64, S>(-2.0) * t118
-                        + nalgebra::convert::<f64, S>(2.0) * t119)
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(-2.0) * (t43 * cos_gamma * t44 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (t43 * t83 * t44 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t109 - t110)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (t43 * sin_gamma * t44 * alpha_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t111 + t112)
+                + gamma_d * t113 + base_rotation_z_d * t113
                 + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y + t42 * t43 * gamma_dd
+                - l_pp * cos_gamma * cos_alpha * gravity_y + t43 * t44 * gamma_dd
                 - l_pp * sin_gamma * cos_alpha * base_x_dd
                 + l_pp * cos_gamma * cos_alpha * base_y_dd
-                - l_pp * cos_gamma * cos_alpha * t52 * base_rotation_x_dd
-                - l_pp * sin_gamma * cos_alpha * t52 * base_rotation_y_dd
-                + t42 * t43 * base_rotation_z_dd)
+                - l_pp * cos_gamma * cos_alpha * t53 * base_rotation_x_dd
+                - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_y_dd
+                + t43 * t44 * base_rotation_z_dd)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t110 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t103 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t105 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_gamma * cos_gamma * t111 + d.k102 + d.k105 * t43)
-                            * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    + cos_gamma * sin_gamma * t111 * base_rotation_x_d)
+                        * (cos_gamma * cos_alpha * sin_alpha * t100 * l5_d)
+                    + (cos_gamma * cos_gamma * (t105 + t106 + d.k104 + t107 + t108)
+                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
+                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+                        - d.parameters.I_main[1] + d.parameters.I_main[2]
+                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t114
+                    + t115)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t110 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t103 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t105 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    - cos_gamma * sin_gamma * t111 * base_rotation_y_d) + gamma_d * t120
-            + base_rotation_z_d * t120 + sin_gamma * t46 * gravity_x
-            - cos_gamma * t46 * gravity_y + t41 * gamma_dd - sin_gamma * t46 * base_x_dd
-            + cos_gamma * t46 * base_y_dd - cos_gamma * t50 * base_rotation_x_dd
-            - sin_gamma * t50 * base_rotation_y_dd + t41 * base_rotation_z_dd,
+                        * (sin_gamma * cos_alpha * sin_alpha * t100 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t116 - t117) + gamma_d * t118
+            + base_rotation_z_d * t118 + sin_gamma * t47 * gravity_x
+            - cos_gamma * t47 * gravity_y + t42 * gamma_dd - sin_gamma * t47 * base_x_dd
+            + cos_gamma * t47 * base_y_dd - cos_gamma * t51 * base_rotation_x_dd
+            - sin_gamma * t51 * base_rotation_y_dd + t42 * base_rotation_z_dd,
         m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t113
-                    + nalgebra::convert::<f64, S>(2.0) * t114
-                    + nalgebra::convert::<f64, S>(2.0) * t115 + t112)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t127
-                        + nalgebra::convert::<f64, S>(2.0) * t128
-                        + nalgebra::convert::<f64, S>(-2.0) * t129)
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(2.0) * (t43 * cos_gamma * t44 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * l_pp_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t151
+                    + nalgebra::convert::<f64, S>(-2.0) * t152 - t153)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * (t43 * sin_gamma * t44 * gamma_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * (l_pp * cos_gamma * l_pp_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t154 - t155)
+                + gamma_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * (t43 * cos_alpha * sin_alpha * base_rotation_z_d)
+                        + t43 * cos_alpha * sin_alpha * gamma_d)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t42 * alpha_dd - l_pp * cos_gamma * sin_alpha * base_x_dd
+                + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
+                + t43 * alpha_dd - l_pp * cos_gamma * sin_alpha * base_x_dd
                 - l_pp * sin_gamma * sin_alpha * base_y_dd + l_pp * cos_alpha * base_z_dd
-                + l_pp * sin_gamma * t71 * base_rotation_x_dd
-                - l_pp * cos_gamma * t71 * base_rotation_y_dd)
+                + l_pp * sin_gamma * t72 * base_rotation_x_dd
+                - l_pp * cos_gamma * t72 * base_rotation_y_dd
+                + t43 * cos_alpha * sin_alpha * t156)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t123 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t105 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t122 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t100 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t157
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (d.k130 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                            * base_rotation_y_d) - cos_gamma * t126 * base_rotation_z_d
-                    - d.k130 * t87 * cos_alpha * sin_alpha * base_rotation_x_d)
+                        * (cos_gamma * t130 * base_rotation_z_d)
+                    + (-t135 - t136 - t138 - t139 - t140) * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t123 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t105 * l5_d)
-                    - sin_gamma * t126 * base_rotation_z_d
-                    - cos_alpha * sin_alpha
-                        * (d.k131 * t87 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                            + d.parameters.I_pp[1] - d.parameters.I_main[0]
-                            + d.parameters.I_main[2] - d.parameters.I_tele[0]
-                            + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                            + d.parameters.I_pp[2]) * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t122 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t100 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (sin_gamma * t130 * base_rotation_z_d)
+                    + (-(t28
+                        * (t54 * (t141 + t142 + t30 * (-t143 + t133 + d.k156)) + t144
+                            + t145)) - t148 - t149 - t150) * base_rotation_y_d)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t104 * base_rotation_z_d)
-                    + t104 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t99 * base_rotation_z_d)
+                    + t99 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t124 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t123 * l5_d)
                     + nalgebra::convert::<f64, S>(5.0)
                         * (t28
                             * (t28
                                 * (t28
-                                    * (t53
+                                    * (t54
                                         * (t26
-                                            * (t26 * t28 * (d.k112 * t32 + d.k120 * t48 + d.k121)
-                                                + d.k109 * t32 + d.k118 * t48 + d.k119)
-                                            + t28 * (d.k114 * t32 + d.k123 * t48 + d.k124))
-                                        + t32 * (d.k45 * t125 + d.k49)
-                                        + t48 * (d.k37 * t125 + d.k35))
-                                    + t32
-                                        * (t26 * (d.k110 + d.k113 * t26 * t30) + d.k115 * t30
-                                            + d.k116 * t53)
-                                    + t48
-                                        * (t26 * (d.k116 + d.k122 * t26 * t30) + d.k125 * t30
-                                            + d.k126 * t53) + d.k127 * t53)
+                                            * (t26 * t28 * (d.k119 * t33 + d.k127 * t49 + d.k128)
+                                                + d.k116 * t33 + d.k125 * t49 + d.k126)
+                                            + t28 * (d.k121 * t33 + d.k130 * t49 + d.k131))
+                                        + t33 * (d.k45 * t124 + d.k49)
+                                        + t49 * (d.k37 * t124 + d.k35))
+                                    + t33
+                                        * (t26 * (d.k117 + d.k120 * t26 * t30) + d.k122 * t30
+                                            + d.k123 * t54)
+                                    + t49
+                                        * (t26 * (d.k123 + d.k129 * t26 * t30) + d.k132 * t30
+                                            + d.k133 * t54) + d.k134 * t54)
                                 + t30
-                                    * (t53 * (d.k117 * t32 + d.k128 * t48 + d.k129)
-                                        + t26 * (d.k111 * t32 + d.k117 * t48))) * alpha_d))
-            + cos_gamma * t57 * gravity_x + sin_gamma * t57 * gravity_y
-            + (-t59 - t45 - t60) * gravity_z
+                                    * (t54 * (d.k124 * t33 + d.k135 * t49 + d.k136)
+                                        + t26 * (d.k118 * t33 + d.k124 * t49))) * alpha_d))
+            + cos_gamma * t58 * gravity_x + sin_gamma * t58 * gravity_y
+            + (-t60 - t46 - t61) * gravity_z
             + (t28
                 * (t28
                     * (t28
-                        * (t26 * t26 * (d.k36 * t32 + d.k44 + d.k46 * t48) + d.k38 * t32
-                            + d.k48 + d.k50 * t48) + t53 * (d.k40 * t32 + d.k52 * t48))
-                    + t30 * t53 * (d.k42 * t32 + d.k54 * t48) + d.k13) + t36
+                        * (t26 * t26 * (d.k36 * t33 + d.k44 + d.k46 * t49) + d.k38 * t33
+                            + d.k48 + d.k50 * t49) + t54 * (d.k40 * t33 + d.k52 * t49))
+                    + t30 * t54 * (d.k42 * t33 + d.k54 * t49) + d.k13) + t37
                 + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                + d.k4 + d.k5 + d.k12 + t31) * alpha_dd - cos_gamma * t57 * base_x_dd
-            - sin_gamma * t57 * base_y_dd + t61 * base_z_dd
-            + sin_gamma * t69 * base_rotation_x_dd - cos_gamma * t69 * base_rotation_y_dd
-            + d.k130 * cos_alpha * sin_alpha * (base_rotation_z_d * base_rotation_z_d),
-        gamma_d
+                + d.k4 + d.k5 + d.k12 + t31) * alpha_dd - cos_gamma * t58 * base_x_dd
+            - sin_gamma * t58 * base_y_dd + t62 * base_z_dd
+            + sin_gamma * t70 * base_rotation_x_dd - cos_gamma * t70 * base_rotation_y_dd
+            + t99 * t156,
+        base_rotation_x_d
             * (nalgebra::convert::<f64, S>(-2.0)
-                * (cos_gamma * cos_alpha * sin_alpha * t105 * base_rotation_x_d)
+                * (cos_gamma * cos_alpha * sin_alpha * t100 * gamma_d)
+                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t100 * alpha_d)
                 + nalgebra::convert::<f64, S>(-2.0)
-                    * (sin_gamma * cos_alpha * sin_alpha * t105 * base_rotation_y_d)
-                + nalgebra::convert::<f64, S>(2.0)
-                    * (cos_alpha * cos_alpha * t105 * base_rotation_z_d)
-                + cos_alpha * cos_alpha * t105 * gamma_d)
-            + alpha_d
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t100
+                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t162
+                + (-(l5 * (d.parameters.m_tele - t159)) + d.k2 - t160 - t66)
+                    * base_rotation_x_d)
+            + base_rotation_y_d
+                * (nalgebra::convert::<f64, S>(-2.0)
+                    * (sin_gamma * cos_alpha * sin_alpha * t100 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t100 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t163
+                    + (-(cos_alpha * cos_alpha
+                        * (l5 * (t146 - d.parameters.m_tele) - t161 + d.k2)) + d.k2 - t35
+                        - t66) * base_rotation_y_d)
+            + gamma_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (sin_gamma * t105 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t105 * base_rotation_y_d) + t124 * alpha_d)
+                    * (cos_alpha * cos_alpha * t100 * base_rotation_z_d)
+                    + cos_alpha * cos_alpha * t100 * gamma_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z + d.parameters.m_tele * l5_dd
+            - d.parameters.m_tele * sin_alpha * gravity_z + t123 * t164
+            + d.parameters.m_tele * l5_dd
             + d.parameters.m_tele * cos_gamma * cos_alpha * base_x_dd
             + d.parameters.m_tele * sin_gamma * cos_alpha * base_y_dd
             + d.parameters.m_tele * sin_alpha * base_z_dd
             - d.k27 * sin_gamma * cos_alpha * base_rotation_x_dd
-            + d.k27 * cos_gamma * cos_alpha * base_rotation_y_dd,
+            + d.k27 * cos_gamma * cos_alpha * base_rotation_y_dd
+            + cos_alpha * cos_alpha * t100 * t156,
         m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * t117
-                    + nalgebra::convert::<f64, S>(2.0) * t118
-                    + nalgebra::convert::<f64, S>(-2.0) * t119 - t116)
-                + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t128
-                        + nalgebra::convert::<f64, S>(2.0) * t129 - t127)
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (l_pp * sin_gamma * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (l_pp * cos_gamma * sin_gamma * t44 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t167
+                    + (-t84 - t71) * base_rotation_x_d)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(2.0)
+                        * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
+                        + nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * alpha_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t168
+                        + (-t166 - t71) * base_rotation_y_d)
+                + gamma_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * t44 * base_rotation_z_d) - l_pp * t44 * gamma_d)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z + l_pp_dd + cos_gamma * cos_alpha * base_x_dd
-                + sin_gamma * cos_alpha * base_y_dd + sin_alpha * base_z_dd
+                - sin_alpha * gravity_z - l_pp * t164 + l_pp_dd
+                + cos_gamma * cos_alpha * base_x_dd + sin_gamma * cos_alpha * base_y_dd
+                + sin_alpha * base_z_dd
                 - d.parameters.h_b * sin_gamma * cos_alpha * base_rotation_x_dd
-                + d.parameters.h_b * cos_gamma * cos_alpha * base_rotation_y_dd),
+                + d.parameters.h_b * cos_gamma * cos_alpha * base_rotation_y_dd
+                - l_pp * t44 * t156),
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0)
@@ -2244,39 +2322,31 @@ pub fn inverse_dynamics<S: RealField + Copy>(
                     + nalgebra::convert::<f64, S>(2.0)
                         * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * cos_gamma * cos_alpha * alpha_d)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                        - l_pp * cos_gamma * cos_alpha * gamma_d)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * (sin_alpha * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (sin_gamma * cos_alpha * base_rotation_z_d)) - gravity_x
-                - l_pp * sin_gamma * cos_alpha * gamma_dd
+                + base_rotation_z_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * t170 + t172
+                        + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_x_d)
+                        - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
+                + gamma_d * (t172 - t170)
+                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t173 - t174)
+                - gravity_x - l_pp * sin_gamma * cos_alpha * gamma_dd
                 - l_pp * cos_gamma * sin_alpha * alpha_dd
-                + cos_gamma * cos_alpha * l_pp_dd + base_x_dd + t52 * base_rotation_y_dd
+                + cos_gamma * cos_alpha * l_pp_dd + base_x_dd + t53 * base_rotation_y_dd
                 - l_pp * sin_gamma * cos_alpha * base_rotation_z_dd)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t57 * gamma_d)
-                    + d.k134 * cos_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(2.0) * (t61 * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t58 * gamma_d)
+                    + d.k158 * cos_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(2.0) * (t62 * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t57 * base_rotation_z_d)
-                    - cos_gamma * t130 * alpha_d)
-            + gamma_d
-                * (d.k134 * sin_gamma * cos_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t46 * base_rotation_z_d)
-                    - cos_gamma * t46 * gamma_d)
-            + l5_d
-                * (d.k140 * sin_alpha * base_rotation_y_d
-                    + d.k134 * sin_gamma * cos_alpha * base_rotation_z_d)
-            + d.k133 * gravity_x - sin_gamma * t46 * gamma_dd
-            - cos_gamma * t57 * alpha_dd
+                        * (sin_gamma * t58 * base_rotation_z_d)
+                    - cos_gamma * t169 * alpha_d)
+            + base_rotation_z_d
+                * (nalgebra::convert::<f64, S>(-2.0) * t175 + t176
+                    + nalgebra::convert::<f64, S>(2.0) * (t74 * base_rotation_x_d)
+                    - cos_gamma * t47 * base_rotation_z_d) + gamma_d * (t176 - t175)
+            + base_rotation_y_d * (d.k103 * sin_alpha * l5_d - t177) + d.k157 * gravity_x
+            - sin_gamma * t47 * gamma_dd - cos_gamma * t58 * alpha_dd
             + d.parameters.m_tele * cos_gamma * cos_alpha * l5_dd + d.k62 * base_x_dd
-            + t73 * base_rotation_y_dd - sin_gamma * t46 * base_rotation_z_dd,
+            + t74 * base_rotation_y_dd - sin_gamma * t47 * base_rotation_z_dd,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0)
@@ -2288,40 +2358,37 @@ pub fn inverse_dynamics<S: RealField + Copy>(
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * sin_gamma * cos_alpha * alpha_d)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
-                        - l_pp * sin_gamma * cos_alpha * gamma_d)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_alpha * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (cos_gamma * cos_alpha * base_rotation_z_d)) - gravity_y
+                + base_rotation_z_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * t178 + t180
+                        + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_y_d)
+                        - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
+                + base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(-2.0) * t173
+                        + nalgebra::convert::<f64, S>(2.0) * t174
+                        - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
+                + gamma_d * (t180 - t178) - gravity_y
                 + l_pp * cos_gamma * cos_alpha * gamma_dd
                 - l_pp * sin_gamma * sin_alpha * alpha_dd
-                + sin_gamma * cos_alpha * l_pp_dd + base_y_dd + t75 * base_rotation_x_dd
+                + sin_gamma * cos_alpha * l_pp_dd + base_y_dd + t76 * base_rotation_x_dd
                 + l_pp * cos_gamma * cos_alpha * base_rotation_z_dd)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t57 * gamma_d)
-                    + d.k134 * sin_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0) * (t61 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t58 * gamma_d)
+                    + d.k158 * sin_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0) * (t62 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t57 * base_rotation_z_d)
-                    - sin_gamma * t130 * alpha_d)
-            + gamma_d
-                * (d.k140 * cos_gamma * cos_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t46 * base_rotation_z_d)
-                    - sin_gamma * t46 * gamma_d)
-            + l5_d
-                * (d.k134 * sin_alpha * base_rotation_x_d
-                    + d.k140 * cos_gamma * cos_alpha * base_rotation_z_d)
-            + d.k133 * gravity_y + cos_gamma * t46 * gamma_dd
-            - sin_gamma * t57 * alpha_dd
+                        * (cos_gamma * t58 * base_rotation_z_d)
+                    - sin_gamma * t169 * alpha_d)
+            + base_rotation_z_d
+                * (nalgebra::convert::<f64, S>(-2.0) * t181 + t182
+                    + nalgebra::convert::<f64, S>(2.0) * (t74 * base_rotation_y_d)
+                    - sin_gamma * t47 * base_rotation_z_d)
+            + base_rotation_x_d
+                * (d.k158 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t177
+                    - sin_gamma * t47 * base_rotation_x_d) + gamma_d * (t182 - t181)
+            + d.k157 * gravity_y + cos_gamma * t47 * gamma_dd
+            - sin_gamma * t58 * alpha_dd
             + d.parameters.m_tele * sin_gamma * cos_alpha * l5_dd + d.k62 * base_y_dd
-            + t74 * base_rotation_x_dd + cos_gamma * t46 * base_rotation_z_dd,
+            + t75 * base_rotation_x_dd + cos_gamma * t47 * base_rotation_z_dd,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
@@ -2330,337 +2397,265 @@ pub fn inverse_dynamics<S: RealField + Copy>(
                     + nalgebra::convert::<f64, S>(2.0)
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
                     - l_pp * sin_alpha * alpha_d)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * cos_alpha * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (l_pp * sin_gamma * cos_alpha * base_rotation_y_d))
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (cos_gamma * cos_alpha * base_rotation_y_d)) - gravity_z
+                + base_rotation_x_d
+                    * (nalgebra::convert::<f64, S>(2.0) * t170
+                        + nalgebra::convert::<f64, S>(2.0) * t171
+                        + t76 * base_rotation_x_d)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(2.0) * t178
+                        + nalgebra::convert::<f64, S>(-2.0) * t179
+                        + t76 * base_rotation_y_d) - gravity_z
                 + l_pp * cos_alpha * alpha_dd + sin_alpha * l_pp_dd + base_z_dd
                 + l_pp * sin_gamma * cos_alpha * base_rotation_x_dd
                 - l_pp * cos_gamma * cos_alpha * base_rotation_y_dd)
             + alpha_d
-                * (d.k140 * cos_alpha * l5_d
+                * (d.k103 * cos_alpha * l5_d
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t57 * base_rotation_x_d)
+                        * (sin_gamma * t58 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t57 * base_rotation_y_d)
+                        * (cos_gamma * t58 * base_rotation_y_d)
                     + (-(t30
                         * (t28
                             * (t26
-                                * (t26 * t28 * (d.k143 + d.k135 * t48) + d.k142
-                                    + d.k55 * t48) + t28 * (d.k144 + d.k136 * t48)
-                                + d.k141 * t32 * t53) + t54)) - t55 - t56) * alpha_d)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * t46 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t46 * base_rotation_y_d))
-            + l5_d
-                * (d.k140 * sin_gamma * cos_alpha * base_rotation_x_d
-                    + d.k134 * cos_gamma * cos_alpha * base_rotation_y_d)
-            + d.k133 * gravity_z + t61 * alpha_dd
+                                * (t26 * t28 * (d.k166 + d.k159 * t49) + d.k165
+                                    + d.k55 * t49) + t28 * (d.k167 + d.k160 * t49)
+                                + d.k164 * t33 * t54) + t55)) - t56 - t57) * alpha_d)
+            + base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(2.0) * t175
+                    + d.k103 * sin_gamma * cos_alpha * l5_d + t75 * base_rotation_x_d)
+            + base_rotation_y_d
+                * (nalgebra::convert::<f64, S>(2.0) * t181
+                    + d.k158 * cos_gamma * cos_alpha * l5_d + t75 * base_rotation_y_d)
+            + d.k157 * gravity_z + t62 * alpha_dd
             + d.parameters.m_tele * sin_alpha * l5_dd + d.k62 * base_z_dd
-            + sin_gamma * t46 * base_rotation_x_dd
-            - cos_gamma * t46 * base_rotation_y_dd,
+            + sin_gamma * t47 * base_rotation_x_dd
+            - cos_gamma * t47 * base_rotation_y_dd,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t131 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t119 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t132 * l_pp_d)
+                        * (cos_gamma * cos_alpha * t165 * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t110
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t42 * cos_gamma * sin_gamma * t43 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * l_pp * cos_alpha * cos_alpha * t133
-                            * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * sin_gamma * cos_alpha * t52 * base_rotation_z_d)
-                    + l_pp * sin_gamma * cos_alpha * t52 * gamma_d)
+                        * (l_pp * l_pp * cos_alpha * cos_alpha * t89 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t109
+                    + l_pp * sin_gamma * cos_alpha * t53 * gamma_d)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t134 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (l_pp * cos_alpha
-                                * (d.parameters.h_b + l_pp * t87 * sin_alpha)
-                                * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (t42 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                                * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * t135 * base_rotation_z_d)
+                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t183 * l_pp_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t153
+                        + nalgebra::convert::<f64, S>(2.0) * t151
+                        + nalgebra::convert::<f64, S>(2.0) * t152
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * sin_gamma * t44 * l_pp_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t188
+                        + nalgebra::convert::<f64, S>(2.0) * t189
+                        - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_y_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * ((t88 + t70) * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * cos_gamma * sin_gamma * t43 * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (cos_gamma * cos_alpha * t132 * base_rotation_z_d))
-                + t52 * gravity_y - l_pp * sin_gamma * cos_alpha * gravity_z
-                - l_pp * cos_gamma * cos_alpha * t52 * gamma_dd
-                + l_pp * sin_gamma * t71 * alpha_dd
-                - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_dd + t75 * base_y_dd
+                        * ((t84 + t71) * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t167) + t53 * gravity_y
+                - l_pp * sin_gamma * cos_alpha * gravity_z
+                - l_pp * cos_gamma * cos_alpha * t53 * gamma_dd
+                + l_pp * sin_gamma * t72 * alpha_dd
+                - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_dd + t76 * base_y_dd
                 + l_pp * sin_gamma * cos_alpha * base_z_dd
-                + (l_pp * (t88 + d.k86 * sin_alpha) + d.k85) * base_rotation_x_dd
-                - t42 * cos_gamma * sin_gamma * t43 * base_rotation_y_dd
-                - l_pp * cos_gamma * cos_alpha * t52 * base_rotation_z_dd)
+                + (l_pp * (t84 + d.k86 * sin_alpha) + d.k85) * base_rotation_x_dd
+                - t43 * cos_gamma * sin_gamma * t44 * base_rotation_y_dd
+                + l_pp * sin_gamma * cos_alpha * t53 * t156
+                - l_pp * cos_gamma * cos_alpha * t53 * base_rotation_z_dd)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t139 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t130 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t140 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t89 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((t90 + t79
-                            + cos_alpha * cos_alpha
-                                * (t81 + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                                    + d.parameters.I_pp[0] - d.k4 - d.parameters.I_main[2]
-                                    - d.k5 - d.parameters.I_tele[2] - d.parameters.I_pp[2])
-                            - d.k145 - d.k146 - d.k147 - d.k1 + d.k156 - d.k157 + d.k149
-                            + d.k151 + d.k153 - d.k158 - d.k148 - d.k150 - d.k152 + t83
-                            + t84) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t142 * base_rotation_z_d)
-                    + sin_gamma * t50 * gamma_d)
+                        * (cos_gamma * cos_alpha * t158 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t115
+                    + (t184 + t105 + t106 + d.parameters.I_main[1]
+                        + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+                        - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+                        - d.parameters.I_main[2] - d.parameters.I_tele[2]
+                        - d.parameters.I_pp[2] + d.k168 + d.parameters.I_slew[2]
+                        + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                        + d.parameters.I_pp[0] + t107 + t108) * base_rotation_y_d
+                    + nalgebra::convert::<f64, S>(2.0) * t114
+                    + sin_gamma * t51 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t143 * l5_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t185 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * ((t28
-                            * (t53
-                                * (cos_gamma * cos_gamma * t98
-                                    + t28 * (t144 + t145 + d.k168)
-                                    + t30 * (d.k167 * t32 + t146 + d.k170))
-                                + t48 * (cos_gamma * cos_gamma * t100 + d.k73) + t147)
-                            + cos_gamma * cos_gamma * (t148 + t103) + t150 + t151 + t152)
-                            * base_rotation_x_d)
+                        * ((t135 + t136 + t138 + t139 + t140) * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t157
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t153 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t154 * base_rotation_z_d)
-                    + sin_gamma * t155 * alpha_d)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * ((l5 * (d.parameters.m_tele - d.parameters.m_tele * t87 * t43)
-                        - d.k2 + d.k2 * t87 * t43 + t65) * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha
-                            * (d.parameters.I_main[2] + d.parameters.I_tele[2]
-                                + d.parameters.I_pp[2] + d.parameters.I_main[1]
-                                + d.parameters.I_tele[1] + d.parameters.I_pp[1] + t157)
-                            * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t158
-                    - d.k186 * t87 * sin_gamma * cos_alpha * sin_alpha
-                        * base_rotation_x_d)
+                        * (cos_gamma * t186 * base_rotation_z_d)
+                    + sin_gamma * t187 * alpha_d)
             + base_rotation_y_d
-                * (t159
-                    + (cos_gamma * cos_gamma * (d.k187 + d.k188 * t43)
-                        + d.parameters.I_slew[2] - d.parameters.I_main[1]
-                        - d.parameters.I_tele[1] - d.parameters.I_pp[1]
-                        + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_slew[0] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k190 * t43)
-                        * base_rotation_z_d
-                    - sin_gamma * cos_alpha * sin_alpha
-                        * (t157 + d.parameters.I_main[2] + d.parameters.I_tele[2]
-                            + d.parameters.I_pp[2] + d.parameters.I_main[1]
-                            + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                            - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                            - d.parameters.I_pp[0]) * base_rotation_y_d)
-            + base_rotation_z_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * cos_alpha * t156 * l5_d)
-                    + d.k189 * sin_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + t73 * gravity_y - sin_gamma * t46 * gravity_z - cos_gamma * t50 * gamma_dd
-            + sin_gamma * t69 * alpha_dd - d.k27 * sin_gamma * cos_alpha * l5_dd
-            + t74 * base_y_dd + sin_gamma * t46 * base_z_dd
-            + (cos_gamma * cos_gamma
-                * (t79 + t82 - d.k1 + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                    - d.parameters.I_main[1] + d.parameters.I_main[2]
-                    - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                    - d.parameters.I_pp[1] + d.parameters.I_pp[2] + t83 + t84)
-                + l5 * (d.k3 + t85 + t34)
-                + t28 * (d.k8 * t32 + d.k47 + d.k13 + d.k81 * t48)
-                + t30 * (d.k10 * t32 + d.k82 + d.k83 * t48) + d.k67
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t100 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t190
+                    + (l5
+                        * (l5 * (d.k158 + d.k103 * t44) + d.k169 + d.k102 * t44
+                            + d.k195 * sin_alpha) + t33 * t33 * t104
+                        + t49 * (d.k198 * t28 + d.k200 * t30 + d.k201) + d.k189 + d.k191
+                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] - d.k192
+                        - d.parameters.I_main[1] - d.k193 - d.parameters.I_tele[1]
+                        - d.parameters.I_pp[1] - d.k108 - d.k194 - d.parameters.I_slew[1]
+                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k105 * t44
+                        + d.k196 * sin_alpha + d.k197 * t28 + d.k199 * t30)
+                        * base_rotation_z_d - sin_gamma * t51 * base_rotation_y_d)
+            + l5_d
+                * (nalgebra::convert::<f64, S>(-2.0)
+                    * ((l5 * (-d.parameters.m_tele + t159) + d.k2 - t160 - t66)
+                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t162)
+            + t74 * gravity_y - sin_gamma * t47 * gravity_z - cos_gamma * t51 * gamma_dd
+            + sin_gamma * t70 * alpha_dd - d.k27 * sin_gamma * cos_alpha * l5_dd
+            + t75 * base_y_dd + sin_gamma * t47 * base_z_dd
+            + (cos_gamma * cos_gamma * t80 + l5 * (d.k3 + t81 + t35)
+                + t28 * (d.k8 * t33 + d.k47 + d.k13 + d.k81 * t49)
+                + t30 * (d.k10 * t33 + d.k82 + d.k83 * t49) + d.k67
                 + d.parameters.I_slew[1] + d.parameters.I_main[1]
                 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4 + d.k5 + d.k12
-                + d.k68 + d.k69 + t86 + d.k84 * t48) * base_rotation_x_dd
-            - cos_gamma * sin_gamma * t89 * base_rotation_y_dd
-            - cos_gamma * t50 * base_rotation_z_dd,
+                + d.k68 + d.k69 + t82 + d.k84 * t49) * base_rotation_x_dd
+            + cos_gamma * sin_gamma * t80 * base_rotation_y_dd + sin_gamma * t51 * t156
+            - cos_gamma * t51 * base_rotation_z_dd,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t131 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t119 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t132 * l_pp_d)
+                        * (sin_gamma * cos_alpha * t165 * l_pp_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t42 * t87 * t43 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (t42 * cos_gamma * sin_gamma * t43 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * cos_alpha * t52 * base_rotation_z_d)
-                    - l_pp * cos_gamma * cos_alpha * t52 * gamma_d)
+                        * (t43 * t83 * t44 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t112
+                    + nalgebra::convert::<f64, S>(-2.0) * t111
+                    - l_pp * cos_gamma * cos_alpha * t53 * gamma_d)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t134 * l_pp_d)
+                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t183 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t42 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (t43 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (l_pp * cos_alpha
-                                * (l_pp * sin_alpha * t95 + d.parameters.h_b)
-                                * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * t135 * base_rotation_z_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t155
+                        + nalgebra::convert::<f64, S>(2.0) * t154
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t43 * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t44 * base_rotation_x_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * ((l_pp
-                                * (cos_alpha * cos_alpha * t133
-                                    + nalgebra::convert::<f64, S>(1.0)) + t70)
-                                * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (sin_gamma * cos_alpha * t132 * base_rotation_z_d))
-                + t75 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
-                - l_pp * sin_gamma * cos_alpha * t52 * gamma_dd
-                - l_pp * cos_gamma * t71 * alpha_dd
-                + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_dd + t52 * base_x_dd
+                            * ((t166 + t71) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t168)
+                + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t189 + t188)
+                + t76 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
+                - l_pp * sin_gamma * cos_alpha * t53 * gamma_dd
+                - l_pp * cos_gamma * t72 * alpha_dd
+                + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_dd + t53 * base_x_dd
                 - l_pp * cos_gamma * cos_alpha * base_z_dd
-                - t42 * cos_gamma * sin_gamma * t43 * base_rotation_x_dd
+                - t43 * cos_gamma * sin_gamma * t44 * base_rotation_x_dd
                 + (-(l_pp
                     * (l_pp
-                        * (cos_alpha * cos_alpha * t95
-                            + nalgebra::convert::<f64, S>(-1.0)) + d.k90 * sin_alpha))
-                    + d.k85) * base_rotation_y_dd
-                - l_pp * sin_gamma * cos_alpha * t52 * base_rotation_z_dd)
+                        * (cos_alpha * cos_alpha * t89
+                            + nalgebra::convert::<f64, S>(-1.0)) + t90)) + d.k85)
+                    * base_rotation_y_dd - l_pp * cos_gamma * cos_alpha * t53 * t156
+                - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_z_dd)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t139 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t130 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t140 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((t90 + d.k191) * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * sin_gamma * t89 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t142 * base_rotation_z_d)
-                    - cos_gamma * t50 * gamma_d)
+                        * (sin_gamma * cos_alpha * t158 * l5_d)
+                    + (t184 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                        + d.parameters.I_pp[1] + d.parameters.I_slew[1]
+                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
+                        - d.parameters.I_slew[2] - d.parameters.I_main[0]
+                        - d.parameters.I_tele[0] - d.parameters.I_pp[0])
+                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t117
+                    + nalgebra::convert::<f64, S>(-2.0) * t116
+                    - cos_gamma * t51 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t143 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t185 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t153 * base_rotation_x_d)
+                        * (cos_gamma * sin_gamma * t99 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
                         * ((t28
-                            * (t53
-                                * (cos_gamma * cos_gamma
-                                    * (t32
-                                        * (t32 * (d.k97 * t28 + t96) + d.k166 * t28 + d.k167 * t30)
-                                        + d.k193 * t28 + t97) + t28 * (d.k92 * t137 + t145 + d.k194)
-                                    + t30 * (-(d.k93 * t137) + t146 + d.k195))
-                                + t32 * (t48 * (d.k43 * t87 + d.k13) + d.k31)
-                                + d.k73 * t87 * t48)
-                            + cos_alpha
-                                * (sin_alpha
-                                    * (l5
-                                        * (l5 * (-t160 + d.parameters.m_tele) + d.k70 * t87 + d.k3)
-                                        + d.k192 * t87 + d.k4 - d.parameters.I_main[0]
-                                        + d.parameters.I_main[2] + d.k5 - d.parameters.I_tele[0]
-                                        + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                                        + d.parameters.I_pp[2]) + t149 + d.k29)
-                            + t32
-                                * (t48
-                                    * (cos_gamma * cos_gamma * (t77 - d.k12) + t31 + d.k12)
-                                    + d.k30 + t49) + d.k75 * t87 * t30 * t48)
-                            * base_rotation_y_d)
+                            * (t54 * (t141 + t142 + t30 * (-t143 + t133 + d.k202)) + t144
+                                + t145) + t148 + t149 + t150) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (sin_gamma * t186 * base_rotation_z_d)
+                    - cos_gamma * t187 * alpha_d)
+            + l5_d
+                * (nalgebra::convert::<f64, S>(2.0)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t100
+                        * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t154 * base_rotation_z_d)
-                    - cos_gamma * t155 * alpha_d)
+                        * ((cos_alpha * cos_alpha * (t147 + t161 - d.k2) + d.k2 - t35
+                            - t66) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t163)
             + base_rotation_x_d
-                * (t159
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha
-                            * (t157 + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                                + d.parameters.I_pp[0]) * base_rotation_y_d)
-                    + (-(cos_gamma * cos_gamma * (d.k196 + d.k197 * t43))
-                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
-                        - d.parameters.I_pp[0] + d.parameters.I_slew[0]
-                        + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_slew[2] + d.parameters.I_main[1]
-                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] - d.k198 * t43)
-                        * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha
-                            * (d.parameters.I_main[0] + d.parameters.I_tele[0]
-                                + d.parameters.I_pp[0] + d.k199 * t87) * base_rotation_x_d))
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * ((cos_alpha * cos_alpha
-                        * (l5 * (t160 - d.parameters.m_tele) - d.k2 * t87 + d.k2) - d.k2
-                        + t34 + t65) * l5_d) + nalgebra::convert::<f64, S>(-2.0) * t158
-                    + cos_gamma * cos_alpha * sin_alpha
-                        * (d.parameters.I_main[0] + d.parameters.I_main[2]
-                            + d.parameters.I_tele[0] + d.parameters.I_tele[2]
-                            + d.parameters.I_pp[0] + d.parameters.I_pp[2]
-                            + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                            + d.parameters.I_pp[1] + t157) * base_rotation_y_d)
-            + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (sin_gamma * cos_alpha * t156 * l5_d)
-                    - d.k189 * cos_gamma * cos_alpha * sin_alpha * base_rotation_z_d)
-            + t74 * gravity_x + cos_gamma * t46 * gravity_z - sin_gamma * t50 * gamma_dd
-            - cos_gamma * t69 * alpha_dd + d.k27 * cos_gamma * cos_alpha * l5_dd
-            + t73 * base_x_dd - cos_gamma * t46 * base_z_dd
-            - cos_gamma * sin_gamma * t89 * base_rotation_x_dd
-            + (t90 + l5 * (t92 + d.k3 + t93 + t85) + t32 * t32 * t78
-                + t48 * (d.k81 * t28 + d.k83 * t30 + d.k84) + d.k67 + d.k87
+                * (nalgebra::convert::<f64, S>(-2.0)
+                    * ((l5
+                        * (l5 * (-d.parameters.m_tele + t85) + d.k70 + d.k3 * t44
+                            + d.k207 * sin_alpha) + t33 * t33 * t32
+                        + t49 * (d.k209 * t28 + d.k211 * t30 + d.k212) + d.k203 + d.k190
+                        - d.k4 - d.k5 - d.k12 - d.k68 - d.k204 - d.k141 - d.k143 - d.k145
+                        - d.k205 + d.k206 + d.k140 - d.k137 + d.k142 - d.k138 + d.k144
+                        - d.k139 + d.k6 * t44 + d.k208 * sin_alpha + d.k154 * t28
+                        + d.k210 * t30) * base_rotation_z_d) + t190) + t75 * gravity_x
+            + cos_gamma * t47 * gravity_z - sin_gamma * t51 * gamma_dd
+            - cos_gamma * t70 * alpha_dd + d.k27 * cos_gamma * cos_alpha * l5_dd
+            + t74 * base_x_dd - cos_gamma * t47 * base_z_dd
+            + cos_gamma * sin_gamma * t80 * base_rotation_x_dd
+            + (cos_gamma * cos_gamma
+                * (t34 + t39 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+                    + d.parameters.I_main[1] - d.parameters.I_main[2]
+                    + d.parameters.I_tele[1] - d.parameters.I_tele[2]
+                    + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k1 + t40 + t41)
+                + l5 * (t86 + d.k3 + t87 + t81) + t33 * t33 * t78
+                + t49 * (d.k81 * t28 + d.k83 * t30 + d.k84) + d.k67 + d.k87
                 + d.parameters.I_slew[0] + d.parameters.I_main[2]
                 + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12
-                + d.k68 + t94 + t86 + d.k88 * t28 + d.k89 * t30) * base_rotation_y_dd
-            - sin_gamma * t50 * base_rotation_z_dd,
+                + d.k68 + t88 + t82 + d.k88 * t28 + d.k89 * t30) * base_rotation_y_dd
+            - cos_gamma * t51 * t156 - sin_gamma * t51 * base_rotation_z_dd,
         m_pp
-            * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t112
-                    + nalgebra::convert::<f64, S>(-2.0) * t113
-                    + nalgebra::convert::<f64, S>(-2.0) * t114
-                    + nalgebra::convert::<f64, S>(-2.0) * t115)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t116
-                        + nalgebra::convert::<f64, S>(-2.0) * t117
-                        + nalgebra::convert::<f64, S>(-2.0) * t118
-                        + nalgebra::convert::<f64, S>(2.0) * t119)
+            * (base_rotation_x_d
+                * (nalgebra::convert::<f64, S>(-2.0) * (t43 * cos_gamma * t44 * alpha_d)
+                    + nalgebra::convert::<f64, S>(-2.0)
+                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0)
+                        * (t43 * t83 * t44 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t109 - t110)
+                + base_rotation_y_d
+                    * (nalgebra::convert::<f64, S>(-2.0)
+                        * (t43 * sin_gamma * t44 * alpha_d)
+                        + nalgebra::convert::<f64, S>(-2.0)
+                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t111 + t112)
+                + gamma_d * t113 + base_rotation_z_d * t113
                 + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y + t42 * t43 * gamma_dd
+                - l_pp * cos_gamma * cos_alpha * gravity_y + t43 * t44 * gamma_dd
                 - l_pp * sin_gamma * cos_alpha * base_x_dd
                 + l_pp * cos_gamma * cos_alpha * base_y_dd
-                - l_pp * cos_gamma * cos_alpha * t52 * base_rotation_x_dd
-                - l_pp * sin_gamma * cos_alpha * t52 * base_rotation_y_dd
-                + t42 * t43 * base_rotation_z_dd)
+                - l_pp * cos_gamma * cos_alpha * t53 * base_rotation_x_dd
+                - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_y_dd
+                + t43 * t44 * base_rotation_z_dd)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t110 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t103 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t105 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_gamma * cos_gamma * t111 + d.k102 + d.k105 * t43)
-                            * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (d.k103 * sin_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    + cos_gamma * sin_gamma * t111 * base_rotation_x_d)
+                        * (cos_gamma * cos_alpha * sin_alpha * t100 * l5_d)
+                    + (cos_gamma * cos_gamma * (t105 + t106 + d.k104 + t107 + t108)
+                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
+                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+                        - d.parameters.I_main[1] + d.parameters.I_main[2]
+                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t114
+                    + t115)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t110 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t103 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t105 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (d.k103 * cos_gamma * cos_alpha * sin_alpha
-                            * base_rotation_z_d)
-                    - cos_gamma * sin_gamma * t111 * base_rotation_y_d) + gamma_d * t120
-            + base_rotation_z_d * t120 + sin_gamma * t46 * gravity_x
-            - cos_gamma * t46 * gravity_y + t41 * gamma_dd - sin_gamma * t46 * base_x_dd
-            + cos_gamma * t46 * base_y_dd - cos_gamma * t50 * base_rotation_x_dd
-            - sin_gamma * t50 * base_rotation_y_dd + t41 * base_rotation_z_dd,
+                        * (sin_gamma * cos_alpha * sin_alpha * t100 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t116 - t117) + gamma_d * t118
+            + base_rotation_z_d * t118 + sin_gamma * t47 * gravity_x
+            - cos_gamma * t47 * gravity_y + t42 * gamma_dd - sin_gamma * t47 * base_x_dd
+            + cos_gamma * t47 * base_y_dd - cos_gamma * t51 * base_rotation_x_dd
+            - sin_gamma * t51 * base_rotation_y_dd + t42 * base_rotation_z_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -2732,12 +2727,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let t47 = d.parameters.h_b * sin_alpha + l_pp;
     let t48 = t20 * (d.k66 + t42);
     let t49 = -d.k12 + d.k43 * t18 + d.k77 * t20;
-    let t50 = d.k71 * sin_alpha;
-    let t51 = d.k80 * sin_alpha;
-    let t52 = cos_gamma * cos_gamma;
-    let t53 = d.k86 * sin_alpha;
-    let t54 = base_rotation_z_d * base_rotation_z_d;
-    let t55 = t22 * (t22 * t49 + d.k74 * t18 + d.k76 * t20)
+    let t50 = t22 * (t22 * t49 + d.k74 * t18 + d.k76 * t20)
         + cos_alpha * cos_alpha
             * (l5 * (d.k70 - t24) - d.k4 + d.parameters.I_main[0]
                 - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
@@ -2745,6 +2735,11 @@ pub fn kinetic_energy<S: RealField + Copy>(
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
         - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t18 + d.k79 * t20;
+    let t51 = d.k71 * sin_alpha;
+    let t52 = d.k80 * sin_alpha;
+    let t53 = cos_gamma * cos_gamma;
+    let t54 = d.k86 * sin_alpha;
+    let t55 = base_rotation_z_d * base_rotation_z_d;
     let t56 = alpha_d * alpha_d;
     m_pp
         * (base_rotation_x_d
@@ -2757,7 +2752,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
                 - l_pp * cos_gamma * cos_alpha * t40 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
                     * ((l_pp
-                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t52 * t32) + t53)
+                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t53 * t32) + t54)
                         + d.k85) * base_rotation_x_d))
             + base_rotation_y_d
                 * (-(l_pp * sin_gamma * cos_alpha * t40 * gamma_d)
@@ -2769,8 +2764,8 @@ pub fn kinetic_energy<S: RealField + Copy>(
                         * ((l_pp
                             * (l_pp
                                 * (cos_alpha * cos_alpha
-                                    * (t52 + nalgebra::convert::<f64, S>(-1.0))
-                                    + nalgebra::convert::<f64, S>(1.0)) + t53) + d.k85)
+                                    * (t53 + nalgebra::convert::<f64, S>(-1.0))
+                                    + nalgebra::convert::<f64, S>(1.0)) + t54) + d.k85)
                             * base_rotation_y_d))
             + base_x_d
                 * (-(l_pp * sin_gamma * cos_alpha * gamma_d)
@@ -2792,21 +2787,21 @@ pub fn kinetic_energy<S: RealField + Copy>(
                     + nalgebra::convert::<f64, S>(0.5) * (t31 * t32 * gamma_d))
             + nalgebra::convert::<f64, S>(0.5) * (t31 * t56)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d)
-            + nalgebra::convert::<f64, S>(0.5) * (t31 * t32 * t54))
+            + nalgebra::convert::<f64, S>(0.5) * (t31 * t32 * t55))
         + base_rotation_x_d
             * (-(cos_gamma * t38 * gamma_d) + sin_gamma * t46 * alpha_d
                 - d.k27 * sin_gamma * cos_alpha * l5_d
                 + (-t43 - t48 - d.k63 - d.k64 - d.k65 - t44) * base_y_d
                 + sin_gamma * t35 * base_z_d
-                + cos_gamma * sin_gamma * t55 * base_rotation_y_d
+                + cos_gamma * sin_gamma * t50 * base_rotation_y_d
                 - cos_gamma * t38 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
-                    * ((cos_gamma * cos_gamma * t55 + l5 * (d.k3 + t50 + t24)
+                    * ((cos_gamma * cos_gamma * t50 + l5 * (d.k3 + t51 + t24)
                         + t18 * (d.k8 * t22 + d.k47 + d.k13 + d.k81 * t37)
                         + t20 * (d.k10 * t22 + d.k82 + d.k83 * t37) + d.k67 + d.k68
                         + d.parameters.I_slew[1] + d.k4 + d.parameters.I_main[1] + d.k5
                         + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k69 + d.k12
-                        + t51 + d.k84 * t37) * base_rotation_x_d))
+                        + t52 + d.k84 * t37) * base_rotation_x_d))
         + base_rotation_y_d
             * (-(sin_gamma * t38 * gamma_d) - cos_gamma * t46 * alpha_d
                 + d.k27 * cos_gamma * cos_alpha * l5_d
@@ -2821,24 +2816,24 @@ pub fn kinetic_energy<S: RealField + Copy>(
                             + t29)
                         + l5
                             * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t32)
-                                + d.k3 + d.k70 * t32 + t50) + t22 * t22 * t49
-                        + t37 * (d.k81 * t18 + d.k83 * t20 + d.k84) + d.k67 + d.k202
+                                + d.k3 + d.k70 * t32 + t51) + t22 * t22 * t49
+                        + t37 * (d.k81 * t18 + d.k83 * t20 + d.k84) + d.k67 + d.k215
                         + d.k68 + d.parameters.I_slew[0] + d.k4 + d.parameters.I_main[2]
                         + d.k5 + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k12
-                        + d.k72 * t32 + t51 + d.k88 * t18 + d.k203 * t20)
+                        + d.k72 * t32 + t52 + d.k88 * t18 + d.k216 * t20)
                         * base_rotation_y_d))
         + base_x_d
             * (-(sin_gamma * t35 * gamma_d) - cos_gamma * t45 * alpha_d
                 + d.parameters.m_tele * cos_gamma * cos_alpha * l5_d
-                - sin_gamma * t35 * base_rotation_z_d + d.k201 * base_x_d)
+                - sin_gamma * t35 * base_rotation_z_d + d.k214 * base_x_d)
         + base_y_d
             * (cos_gamma * t35 * gamma_d - sin_gamma * t45 * alpha_d
                 + d.parameters.m_tele * sin_gamma * cos_alpha * l5_d
-                + cos_gamma * t35 * base_rotation_z_d + d.k201 * base_y_d)
+                + cos_gamma * t35 * base_rotation_z_d + d.k214 * base_y_d)
         + base_z_d
             * ((t20 * (t18 * t41 * (d.k57 * t37 + d.k58) + d.k25 * t22) + t34
                 + d.k24 * t22) * alpha_d + d.parameters.m_tele * sin_alpha * l5_d
-                + d.k201 * base_z_d)
+                + d.k214 * base_z_d)
         + gamma_d
             * (t30 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5) * (t30 * gamma_d))
@@ -2850,8 +2845,8 @@ pub fn kinetic_energy<S: RealField + Copy>(
                             + d.k48 + d.k50 * t37) + t41 * (d.k40 * t22 + d.k52 * t37))
                     + t20 * t41 * (d.k42 * t22 + d.k54 * t37) + d.k13) + t26 + d.k4
                 + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k12 + t21) * t56) + d.k200 * (l5_d * l5_d)
-        + nalgebra::convert::<f64, S>(0.5) * (t30 * t54)
+                + d.parameters.I_pp[1] + d.k12 + t21) * t56) + d.k213 * (l5_d * l5_d)
+        + nalgebra::convert::<f64, S>(0.5) * (t30 * t55)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]

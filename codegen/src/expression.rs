@@ -17,9 +17,10 @@
 //!   even ones drop it.
 //!
 //! Symbols marked *instantaneous* (the local base coordinates of a moving base, evaluated at zero)
-//! are truncated to first order: a product of two of them vanishes, `sin δ → δ`, `cos δ → 1`.
-//! That is exact for Lagrange's equations evaluated at δ = 0, which need no more than the first
-//! derivative with respect to δ.
+//! are truncated to second order: a product of three of them vanishes, `sin δ → δ`,
+//! `cos δ → 1 − δ²/2`. Lagrange's equations at δ = 0 need the kinetic energy to first order in
+//! δ, and a velocity is the time derivative of a position, which turns the position's δ² terms
+//! into δ·δ̇ terms of first order: positions are therefore kept to second order.
 
 use std::collections::{BTreeMap, HashMap};
 use std::fmt;
@@ -467,7 +468,7 @@ impl Arena {
                 _ => plain.push((atom, e)),
             }
         }
-        if instantaneous_degree >= 2 {
+        if instantaneous_degree >= 3 {
             return Ok(self.zero());
         }
         let monomial = match plain.len() {
@@ -539,14 +540,20 @@ impl Arena {
             return if odd { self.neg(value) } else { Ok(value) };
         }
         if self.dependencies(argument).intersects(&self.instantaneous) {
-            // First order in δ: sin(k·δ) = tan(k·δ) = k·δ and cos(k·δ) = 1 for a linear argument.
+            // Second order in δ: sin(k·δ) = tan(k·δ) = k·δ and cos(k·δ) = 1 − (k·δ)²/2 for a
+            // linear argument.
             let linear = self.as_polynomial(argument).0 == 0.0
                 && self.as_polynomial(argument).1.iter().all(|(t, _)| {
                     matches!(self.node(*t), Node::Symbol(s) if self.instantaneous.contains(*s))
                 });
             return match function {
                 Function::Sin | Function::Tan if linear => Ok(argument),
-                Function::Cos if linear => Ok(self.one()),
+                Function::Cos if linear => {
+                    let square = self.powi(argument, 2)?;
+                    let half = self.scale(square, -0.5)?;
+                    let one = self.one();
+                    self.add(one, half)
+                }
                 _ => Err(self.instantaneous_error(argument, function.name())),
             };
         }

@@ -10,7 +10,7 @@
 //! A moving base adds six local coordinates of the base frame: a translation `(δx, δy, δz)`
 //! along its axes and a rotation `Rz(δψ)·Rx(δφ)·Ry(δθ)` after it, so a point `r` of the base is at
 //! `δx + R(δ)·r` in a frame fixed at the base's current pose. Their positions are zero at the
-//! instant of evaluation (first-order truncation in the arena), their rates are the base's twist.
+//! instant of evaluation (second-order truncation in the arena), their rates are the base's twist.
 
 use std::collections::BTreeMap;
 

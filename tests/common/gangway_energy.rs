@@ -1,0 +1,110 @@
+//! An independent evaluation of the gangway's energies, written from MODEL.md alone (it shares
+//! no code or model file with the generator): the six bodies on a moving base whose pose is
+//! `δx + Rz(δψ)·Rx(δφ)·Ry(δθ)·r`, with velocities and angular velocities obtained by
+//! differentiating positions and rotation matrices with dual numbers.
+#![allow(dead_code)]
+
+use ::gangway::generated::gangway::Parameters;
+use nalgebra::{Matrix3, Vector3};
+use num_dual::{Dual, DualNum};
+
+fn c<S: DualNum<Primitive = f64> + Copy>(x: f64) -> S {
+    S::from(x)
+}
+
+fn rx<S: DualNum<Primitive = f64> + Copy>(a: S) -> Matrix3<S> {
+    let (s, co) = (a.sin(), a.cos());
+    let (o, l) = (c::<S>(0.0), c::<S>(1.0));
+    Matrix3::new(l, o, o, o, co, -s, o, s, co)
+}
+
+fn ry<S: DualNum<Primitive = f64> + Copy>(a: S) -> Matrix3<S> {
+    let (s, co) = (a.sin(), a.cos());
+    let (o, l) = (c::<S>(0.0), c::<S>(1.0));
+    Matrix3::new(co, o, s, o, l, o, -s, o, co)
+}
+
+fn rz<S: DualNum<Primitive = f64> + Copy>(a: S) -> Matrix3<S> {
+    let (s, co) = (a.sin(), a.cos());
+    let (o, l) = (c::<S>(0.0), c::<S>(1.0));
+    Matrix3::new(co, -s, o, s, co, o, o, o, l)
+}
+
+/// Pose of every body in the instantaneous world frame, for coordinates
+/// `[γ, α, l5, l_pp, δx, δy, δz, δφ, δθ, δψ]`.
+pub struct Bodies<S: nalgebra::Scalar> {
+    /// Centres of mass: slewing base, main arm, telescopic arm, person, barrel, rod (m).
+    pub centres: [Vector3<S>; 6],
+    /// Orientations of the slewing base, main arm, telescopic arm and person.
+    pub rotations: [Matrix3<S>; 4],
+    /// Axis of the luffing cylinder (unit).
+    pub cylinder_axis: Vector3<S>,
+}
+
+pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, q: &[S; 10]) -> Bodies<S> {
+    let (gamma, alpha, l5, l_pp) = (q[0], q[1], q[2], q[3]);
+    let base_rotation = rz(q[9]) * rx(q[7]) * ry(q[8]);
+    let base_translation = Vector3::new(q[4], q[5], q[6]);
+    let place = |r: Vector3<S>| base_translation + base_rotation * r;
+    let e = Vector3::new(alpha.cos() * gamma.cos(), alpha.cos() * gamma.sin(), alpha.sin());
+    let pitch_axis = Vector3::new(c(0.0), c(0.0), c(p.h_b));
+    let horizontal = Vector3::new(gamma.cos(), gamma.sin(), c(0.0));
+    let up = Vector3::new(c(0.0), c(0.0), c(1.0));
+    let direction = |angle: S| horizontal * angle.cos() + up * angle.sin();
+    let c0 = pitch_axis + direction(c(p.psi_c)) * c::<S>(p.l_b1);
+    let c1 = pitch_axis + direction(alpha + p.psi_c + p.sigma) * c::<S>(p.l_b2);
+    let span = c1 - c0;
+    // The cylinder length as the norm of C1 − C0 (MODEL.md gives the law-of-cosines form).
+    let length = (span.dot(&span)).sqrt();
+    let axis = span / length;
+    let arm_rotation = rz(gamma) * ry(-alpha);
+    Bodies {
+        centres: [
+            place(Vector3::new(c(0.0), c(0.0), c(p.z_slew))),
+            place(pitch_axis + e * c::<S>(p.l_m1)),
+            place(pitch_axis + e * (l5 - p.l_m2)),
+            place(pitch_axis + e * l_pp),
+            place(c0 + axis * c::<S>(p.d_cyl_barrel)),
+            place(c1 - axis * c::<S>(p.d_cyl_rod)),
+        ],
+        rotations: [base_rotation * rz(gamma), base_rotation * arm_rotation, base_rotation * arm_rotation, base_rotation * arm_rotation],
+        cylinder_axis: base_rotation * axis,
+    }
+}
+
+/// Kinetic energy (J) at positions `q` and rates `qd`, for the person's mass `m_pp` (kg).
+pub fn kinetic_energy<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, m_pp: f64, q: &[S; 10], qd: &[S; 10]) -> S {
+    // Positions moving along the rates: the ε part of every pose is its time derivative.
+    let moving: [Dual<S>; 10] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
+    let b = bodies(p, &moving);
+    let masses = [p.m_slew, p.m_main, p.m_tele, m_pp, p.m_cyl_barrel, p.m_cyl_rod];
+    let inertias = [p.I_slew, p.I_main, p.I_tele, p.I_pp];
+    let mut energy = c::<S>(0.0);
+    for (centre, mass) in b.centres.iter().zip(masses) {
+        let velocity = centre.map(|x| x.eps);
+        energy += velocity.dot(&velocity) * (0.5 * mass);
+    }
+    for (rotation, inertia) in b.rotations.iter().zip(inertias) {
+        let (r, r_dot) = (rotation.map(|x| x.re), rotation.map(|x| x.eps));
+        let omega_hat = r.transpose() * r_dot;
+        let omega = Vector3::new(omega_hat[(2, 1)], omega_hat[(0, 2)], omega_hat[(1, 0)]);
+        for k in 0..3 {
+            energy += omega[k] * omega[k] * (0.5 * inertia[k]);
+        }
+    }
+    let axis_rate = b.cylinder_axis.map(|x| x.eps);
+    energy += axis_rate.dot(&axis_rate) * (0.5 * (p.I_cyl_barrel + p.I_cyl_rod));
+    energy
+}
+
+/// Potential energy (J) of gravity `gravity` (m/s², in the base frame at the instant).
+pub fn potential_energy<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, m_pp: f64, gravity: [f64; 3], q: &[S; 10]) -> S {
+    let b = bodies(p, q);
+    let masses = [p.m_slew, p.m_main, p.m_tele, m_pp, p.m_cyl_barrel, p.m_cyl_rod];
+    let g = Vector3::new(c::<S>(gravity[0]), c(gravity[1]), c(gravity[2]));
+    let mut energy = c::<S>(0.0);
+    for (centre, mass) in b.centres.iter().zip(masses) {
+        energy -= g.dot(centre) * mass;
+    }
+    energy
+}

@@ -1,0 +1,268 @@
+//! The generated gangway dynamics against formulations that share no code with the generator:
+//! Lagrange's equations evaluated numerically by automatic differentiation (hyper-dual numbers)
+//! of the generated energies and of an independent energy written from MODEL.md, the structure
+//! of the mass matrix, and the power balance along a trajectory.
+
+mod common;
+
+use common::{assert_close, Random};
+use ::gangway::generated::{gangway, gangway_fixed_base};
+use nalgebra::SVector;
+use num_dual::{Dual64, HyperDual64};
+
+#[path = "common/gangway_energy.rs"]
+mod independent;
+
+/// Parameters around the defaults (±20 %), with a person of nonzero inertia.
+fn random_parameters(random: &mut Random) -> gangway::Parameters<f64> {
+    let mut p = gangway::Parameters::default().map(|x| x * random.uniform(0.8, 1.2));
+    p.I_pp = [random.uniform(0.5, 2.0), random.uniform(5.0, 15.0), random.uniform(5.0, 15.0)];
+    p.sigma = random.uniform(1.2, 1.9);
+    p.psi_c = random.uniform(2.8, 3.5);
+    p
+}
+
+fn random_inputs(random: &mut Random) -> gangway::Inputs<f64> {
+    // Gravity of 9.81 m/s² in a platform tilted by up to about 0.3 rad.
+    let (tilt_x, tilt_y) = (random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3));
+    let g = 9.81;
+    gangway::Inputs {
+        gravity_x: g * tilt_y.sin(),
+        gravity_y: -g * tilt_y.cos() * tilt_x.sin(),
+        gravity_z: -g * tilt_y.cos() * tilt_x.cos(),
+        m_pp: random.uniform(0.0, 120.0),
+    }
+}
+
+/// A gangway state: γ, α, l5, l_pp and the base coordinates (positions zero at the instant).
+fn random_state(random: &mut Random) -> (SVector<f64, 10>, SVector<f64, 10>, SVector<f64, 10>) {
+    let l5 = random.uniform(1.6, 2.8);
+    let mut q = SVector::<f64, 10>::zeros();
+    q[0] = random.uniform(-3.1, 3.1);
+    q[1] = random.uniform(-0.6, 0.6);
+    q[2] = l5;
+    q[3] = random.uniform(0.0, l5);
+    (q, random.vector::<10>(-1.0, 1.0), random.vector::<10>(-2.0, 2.0))
+}
+
+fn fixed_base_parameters(p: &gangway::Parameters<f64>) -> gangway_fixed_base::Parameters<f64> {
+    // Both variants come from one model file and share the parameter names.
+    toml::from_str(&toml::to_string(p).expect("parameters serialise")).expect("same fields")
+}
+
+/// Lagrange's equations `d/dt ∂T/∂q̇ − ∂T/∂q + ∂V/∂q` by hyper-dual differentiation of energy
+/// functions `kinetic(q, q̇)` and `potential(q)`.
+fn lagrange<const N: usize>(
+    kinetic: impl Fn(&[HyperDual64; N], &[HyperDual64; N]) -> HyperDual64,
+    potential: impl Fn(&[HyperDual64; N]) -> HyperDual64,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    qdd: &SVector<f64, N>,
+) -> SVector<f64, N> {
+    SVector::<f64, N>::from_fn(|j, _| {
+        // d/dt ∂T/∂q̇_j: ε1 along q̇_j, ε2 along the motion (q̇, q̈).
+        let position: [HyperDual64; N] = std::array::from_fn(|i| HyperDual64::new(q[i], 0.0, qd[i], 0.0));
+        let rate: [HyperDual64; N] =
+            std::array::from_fn(|i| HyperDual64::new(qd[i], if i == j { 1.0 } else { 0.0 }, qdd[i], 0.0));
+        let momentum_rate = kinetic(&position, &rate).eps1eps2;
+        // ∂T/∂q_j and ∂V/∂q_j: ε1 along q_j.
+        let position: [HyperDual64; N] =
+            std::array::from_fn(|i| HyperDual64::new(q[i], if i == j { 1.0 } else { 0.0 }, 0.0, 0.0));
+        let rate: [HyperDual64; N] = std::array::from_fn(|i| HyperDual64::new(qd[i], 0.0, 0.0, 0.0));
+        momentum_rate - kinetic(&position, &rate).eps1 + potential(&position).eps1
+    })
+}
+
+#[test]
+fn moving_base_inverse_dynamics_matches_lagrange_of_an_independent_energy() {
+    // Every coordinate (four joints, six base coordinates) at random states with the base
+    // moving: the generated Q against Lagrange's equations of the energy written from MODEL.md.
+    let mut random = Random::new(11);
+    for _ in 0..100 {
+        let p = random_parameters(&mut random);
+        let inputs = random_inputs(&mut random);
+        let (q, qd, qdd) = random_state(&mut random);
+        let d = gangway::DerivedParameters::new(&p);
+        let generated = gangway::inverse_dynamics(&d, &inputs, &q, &qd, &qdd);
+        let gravity = [inputs.gravity_x, inputs.gravity_y, inputs.gravity_z];
+        let expected = lagrange(
+            |q, qd| independent::kinetic_energy(&p, inputs.m_pp, q, qd),
+            |q| independent::potential_energy(&p, inputs.m_pp, gravity, q),
+            &q,
+            &qd,
+            &qdd,
+        );
+        assert_close("Q (moving base)", &generated, &expected, 1e-10);
+    }
+}
+
+#[test]
+fn moving_base_energies_match_the_independent_energies_at_the_instant() {
+    let mut random = Random::new(12);
+    for _ in 0..100 {
+        let p = random_parameters(&mut random);
+        let inputs = random_inputs(&mut random);
+        let (q, qd, _) = random_state(&mut random);
+        let d = gangway::DerivedParameters::new(&p);
+        let as_dual = |v: &SVector<f64, 10>| -> [Dual64; 10] { std::array::from_fn(|i| Dual64::from(v[i])) };
+        let kinetic = independent::kinetic_energy(&p, inputs.m_pp, &as_dual(&q), &as_dual(&qd)).re;
+        let gravity = [inputs.gravity_x, inputs.gravity_y, inputs.gravity_z];
+        let potential = independent::potential_energy(&p, inputs.m_pp, gravity, &as_dual(&q)).re;
+        let t = gangway::kinetic_energy(&d, &inputs, &q, &qd);
+        let v = gangway::potential_energy(&d, &inputs, &q);
+        assert!((t - kinetic).abs() <= 1e-12 * kinetic.abs().max(1.0), "T {t} vs {kinetic}");
+        assert!((v - potential).abs() <= 1e-12 * potential.abs().max(1.0), "V {v} vs {potential}");
+    }
+}
+
+#[test]
+fn fixed_base_inverse_dynamics_matches_lagrange_of_the_generated_energies() {
+    // The generated energies differentiated numerically (hyper-dual numbers) against the
+    // generated Q: relative error far below 1e-7 for every coordinate.
+    let mut random = Random::new(13);
+    for _ in 0..200 {
+        let p = fixed_base_parameters(&random_parameters(&mut random));
+        let i = random_inputs(&mut random);
+        let inputs = gangway_fixed_base::Inputs { gravity_x: i.gravity_x, gravity_y: i.gravity_y, gravity_z: i.gravity_z, m_pp: i.m_pp };
+        let (q10, qd10, qdd10) = random_state(&mut random);
+        let (q, qd, qdd) = (q10.fixed_rows::<4>(0).into_owned(), qd10.fixed_rows::<4>(0).into_owned(), qdd10.fixed_rows::<4>(0).into_owned());
+        let d = gangway_fixed_base::DerivedParameters::new(&p);
+        let dual_d = gangway_fixed_base::DerivedParameters::new(&p.map(HyperDual64::from));
+        let dual_inputs = inputs.map(HyperDual64::from);
+        let generated = gangway_fixed_base::inverse_dynamics(&d, &inputs, &q, &qd, &qdd);
+        let expected = lagrange(
+            |q, qd| gangway_fixed_base::kinetic_energy(&dual_d, &dual_inputs, &SVector::from(*q), &SVector::from(*qd)),
+            |q| gangway_fixed_base::potential_energy(&dual_d, &dual_inputs, &SVector::from(*q)),
+            &q,
+            &qd,
+            &qdd,
+        );
+        assert_close("Q (fixed base)", &generated, &expected, 1e-10);
+    }
+}
+
+#[test]
+fn fixed_base_equals_the_moving_base_at_rest() {
+    // With the base still, the moving-base joint forces are the fixed-base ones.
+    let mut random = Random::new(14);
+    for _ in 0..100 {
+        let p = random_parameters(&mut random);
+        let inputs = random_inputs(&mut random);
+        let (q, mut qd, mut qdd) = random_state(&mut random);
+        for k in 4..10 {
+            qd[k] = 0.0;
+            qdd[k] = 0.0;
+        }
+        let moving = gangway::inverse_dynamics(&gangway::DerivedParameters::new(&p), &inputs, &q, &qd, &qdd);
+        let fp = fixed_base_parameters(&p);
+        let fi = gangway_fixed_base::Inputs { gravity_x: inputs.gravity_x, gravity_y: inputs.gravity_y, gravity_z: inputs.gravity_z, m_pp: inputs.m_pp };
+        let first = |v: &SVector<f64, 10>| v.fixed_rows::<4>(0).into_owned();
+        let fixed = gangway_fixed_base::inverse_dynamics(&gangway_fixed_base::DerivedParameters::new(&fp), &fi, &first(&q), &first(&qd), &first(&qdd));
+        assert_close("joint forces", &first(&moving), &fixed, 1e-12);
+    }
+}
+
+#[test]
+fn mass_matrix_columns_are_unit_accelerations_and_the_fixed_base_matrix_is_positive_definite() {
+    // M = ∂Q/∂q̈: column k equals Q at q̈ = e_k minus the bias; T = ½·q̇ᵀ·M·q̇. The fixed-base M
+    // is symmetric positive definite. On the moving base it is positive semidefinite with one
+    // null direction: slewing by +1 while the base yaws by −1 moves no body at all.
+    let mut random = Random::new(15);
+    for _ in 0..100 {
+        let p = random_parameters(&mut random);
+        let inputs = random_inputs(&mut random);
+        let (q, qd, _) = random_state(&mut random);
+        let d = gangway::DerivedParameters::new(&p);
+        let mass = gangway::mass_matrix(&d, &inputs, &q);
+        assert_eq!(mass, mass.transpose());
+        let bias = gangway::bias(&d, &inputs, &q, &qd);
+        for k in 0..10 {
+            let unit = SVector::<f64, 10>::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
+            let column = gangway::inverse_dynamics(&d, &inputs, &q, &qd, &unit) - bias;
+            assert_close("M column", &column, &mass.column(k).into_owned(), 1e-12);
+        }
+        let zero = SVector::<f64, 10>::zeros();
+        assert_close("g = h(q̇ = 0)", &gangway::gravity(&d, &inputs, &q), &gangway::bias(&d, &inputs, &q, &zero), 1e-12);
+        let kinetic = gangway::kinetic_energy(&d, &inputs, &q, &qd);
+        let quadratic = 0.5 * (qd.transpose() * mass * qd)[0];
+        assert!((kinetic - quadratic).abs() <= 1e-12 * kinetic.abs(), "T {kinetic} vs ½q̇ᵀMq̇ {quadratic}");
+
+        let mut null = SVector::<f64, 10>::zeros();
+        null[gangway::GAMMA] = 1.0;
+        null[gangway::BASE_ROTATION_Z] = -1.0;
+        assert!((mass * null).norm() <= 1e-12 * mass.norm(), "slew against base yaw is not a null direction");
+        let smallest = mass.symmetric_eigenvalues().min();
+        assert!(smallest >= -1e-12 * mass.norm(), "M has a negative eigenvalue {smallest}");
+
+        let fp = fixed_base_parameters(&p);
+        let fi = gangway_fixed_base::Inputs { gravity_x: inputs.gravity_x, gravity_y: inputs.gravity_y, gravity_z: inputs.gravity_z, m_pp: inputs.m_pp.max(1.0) };
+        let q4 = q.fixed_rows::<4>(0).into_owned();
+        let fixed = gangway_fixed_base::mass_matrix(&gangway_fixed_base::DerivedParameters::new(&fp), &fi, &q4);
+        assert_eq!(fixed, fixed.transpose());
+        assert!(fixed.cholesky().is_some(), "the fixed-base M is not positive definite at q = {q4}");
+    }
+}
+
+#[test]
+fn power_balance_holds_on_a_still_deck() {
+    // Σ Q_j·q̇_j = d(T + V)/dt along a smooth trajectory of the four joints with the base still;
+    // d/dt by dual numbers, so the agreement is to round-off.
+    let mut random = Random::new(16);
+    let p = random_parameters(&mut random);
+    let inputs = random_inputs(&mut random);
+    let d = gangway::DerivedParameters::new(&p);
+    let dual_d = gangway::DerivedParameters::new(&p.map(Dual64::from));
+    let dual_inputs = inputs.map(Dual64::from);
+    let centre = [0.4, 0.1, 2.2, 1.0];
+    let amplitude = [0.8, 0.3, 0.5, 0.9];
+    let frequency = [0.7, 1.3, 0.9, 0.5];
+    for step in 0..200 {
+        let t = 0.05 * step as f64;
+        let mut q = SVector::<f64, 10>::zeros();
+        let mut qd = SVector::<f64, 10>::zeros();
+        let mut qdd = SVector::<f64, 10>::zeros();
+        for k in 0..4 {
+            let (s, c) = (frequency[k] * t).sin_cos();
+            q[k] = centre[k] + amplitude[k] * s;
+            qd[k] = amplitude[k] * frequency[k] * c;
+            qdd[k] = -amplitude[k] * frequency[k] * frequency[k] * s;
+        }
+        let power = gangway::inverse_dynamics(&d, &inputs, &q, &qd, &qdd).dot(&qd);
+        let moving_q = SVector::<Dual64, 10>::from_fn(|i, _| Dual64::new(q[i], qd[i]));
+        let moving_qd = SVector::<Dual64, 10>::from_fn(|i, _| Dual64::new(qd[i], qdd[i]));
+        let energy_rate = gangway::kinetic_energy(&dual_d, &dual_inputs, &moving_q, &moving_qd).eps
+            + gangway::potential_energy(&dual_d, &dual_inputs, &moving_q).eps;
+        let scale = power.abs().max(1.0);
+        assert!((power - energy_rate).abs() <= 1e-11 * scale, "t = {t}: power {power} vs dE/dt {energy_rate}");
+    }
+}
+
+#[test]
+fn the_base_wrench_of_a_still_gangway_is_its_weight() {
+    // At rest the base carries the total weight: force −m_total·g (the base pushes up) and the
+    // moment of the weight about the base origin, independently of the joints.
+    let mut random = Random::new(17);
+    for _ in 0..50 {
+        let p = random_parameters(&mut random);
+        let inputs = random_inputs(&mut random);
+        let (q, _, _) = random_state(&mut random);
+        let zero = SVector::<f64, 10>::zeros();
+        let wrench = gangway::inverse_dynamics(&gangway::DerivedParameters::new(&p), &inputs, &q, &zero, &zero);
+        let total = p.m_slew + p.m_main + p.m_tele + inputs.m_pp + p.m_cyl_barrel + p.m_cyl_rod;
+        let g = nalgebra::Vector3::new(inputs.gravity_x, inputs.gravity_y, inputs.gravity_z);
+        let force = nalgebra::Vector3::new(wrench[4], wrench[5], wrench[6]);
+        assert_close("base force", &force, &(-total * g), 1e-12);
+        // The moment: −Σ r_k × m_k·g, with the centres from the independent kinematics.
+        let position: [Dual64; 10] = std::array::from_fn(|i| Dual64::from(q[i]));
+        let bodies = independent::bodies(&p, &position);
+        let masses = [p.m_slew, p.m_main, p.m_tele, inputs.m_pp, p.m_cyl_barrel, p.m_cyl_rod];
+        let mut moment = nalgebra::Vector3::zeros();
+        for (centre, m) in bodies.centres.iter().zip(masses) {
+            let r = centre.map(|x| x.re);
+            moment -= r.cross(&(m * g));
+        }
+        let generated = nalgebra::Vector3::new(wrench[7], wrench[8], wrench[9]);
+        assert_close("base moment", &generated, &moment, 1e-12);
+    }
+}
+
