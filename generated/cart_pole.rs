@@ -65,7 +65,7 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `(m_cart + m_pole)`
+    /// `m_cart + m_pole`
     pub k0: S,
     /// `m_pole*l`
     pub k1: S,

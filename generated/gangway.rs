@@ -183,7 +183,7 @@ pub struct DerivedParameters<S> {
     pub k4: S,
     /// `m_tele*l_m2^2`
     pub k5: S,
-    /// `(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
     pub k6: S,
     /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k7: S,
@@ -211,9 +211,9 @@ pub struct DerivedParameters<S> {
     pub k18: S,
     /// `cos(sigma)`
     pub k19: S,
-    /// `sin((sigma + psi_c))`
+    /// `sin(sigma + psi_c)`
     pub k20: S,
-    /// `cos((sigma + psi_c))`
+    /// `cos(sigma + psi_c)`
     pub k21: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)`
     pub k22: S,
@@ -295,7 +295,7 @@ pub struct DerivedParameters<S> {
     pub k60: S,
     /// `h_b*l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k61: S,
-    /// `(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    /// `m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod`
     pub k62: S,
     /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
     pub k63: S,
@@ -315,7 +315,7 @@ pub struct DerivedParameters<S> {
     pub k70: S,
     /// `2*h_b*m_tele`
     pub k71: S,
-    /// `(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
     pub k72: S,
     /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k73: S,
@@ -347,7 +347,7 @@ pub struct DerivedParameters<S> {
     pub k86: S,
     /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
     pub k87: S,
-    /// `(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k88: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k89: S,
@@ -479,13 +479,13 @@ pub struct DerivedParameters<S> {
     pub k152: S,
     /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k153: S,
-    /// `(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k154: S,
     /// `l_b1*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k155: S,
     /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(1 - cos(psi_c)^2) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k156: S,
-    /// `(-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod)`
+    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
     pub k157: S,
     /// `-2*m_tele`
     pub k158: S,

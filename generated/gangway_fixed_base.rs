@@ -186,9 +186,9 @@ pub struct DerivedParameters<S> {
     pub k17: S,
     /// `cos(sigma)`
     pub k18: S,
-    /// `sin((sigma + psi_c))`
+    /// `sin(sigma + psi_c)`
     pub k19: S,
-    /// `cos((sigma + psi_c))`
+    /// `cos(sigma + psi_c)`
     pub k20: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k21: S,

@@ -7,7 +7,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::evaluation::{Graph, Op, OpId, OperationCount};
-use crate::expression::{format_number, Function, SymbolKind};
+use crate::expression::{Function, SymbolKind};
 use crate::mechanics::Equations;
 use crate::model::{CoordinateKind, ParameterValue};
 
@@ -679,30 +679,8 @@ fn float_literal(value: f64) -> TokenStream {
 }
 
 /// A readable rendering of a graph operation (for documentation of derived parameters).
-fn render_math(graph: &Graph, equations: &Equations, id: OpId) -> String {
-    match graph.op(id) {
-        Op::Number(n) => format_number(n.value()),
-        Op::Symbol(s) => equations.arena.symbol(*s).name.clone(),
-        Op::Sum(terms) => {
-            let mut out = String::from("(");
-            for (k, (t, negative)) in terms.iter().enumerate() {
-                if *negative {
-                    out.push_str(if k == 0 { "-" } else { " - " });
-                } else if k > 0 {
-                    out.push_str(" + ");
-                }
-                out.push_str(&render_math(graph, equations, *t));
-            }
-            out.push(')');
-            out
-        }
-        Op::Product(factors) => factors.iter().map(|f| render_math(graph, equations, *f)).collect::<Vec<_>>().join("*"),
-        Op::Scale(n, a) => format!("{}*{}", format_number(n.value()), render_math(graph, equations, *a)),
-        Op::Divide(a, b) => format!("{}/({})", render_math(graph, equations, *a), render_math(graph, equations, *b)),
-        Op::Power(a, e) => format!("{}^{e}", render_math(graph, equations, *a)),
-        Op::Call(f, a) => format!("{}({})", f.name(), render_math(graph, equations, *a)),
-        Op::Atan2(y, x) => format!("atan2({}, {})", render_math(graph, equations, *y), render_math(graph, equations, *x)),
-    }
+fn render_math(graph: &Graph, _equations: &Equations, id: OpId) -> String {
+    graph.render(id, &HashMap::new())
 }
 
 /// `///text` → `/// text`: doc attributes written without their leading space.

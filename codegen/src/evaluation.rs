@@ -9,7 +9,7 @@
 
 use std::collections::{BTreeMap, HashMap};
 
-use crate::expression::{Arena, Function, Id, Node, Number, SymbolId, SymbolKind};
+use crate::expression::{format_number, Arena, Function, Id, Node, Number, SymbolId, SymbolKind};
 
 /// Handle of an operation in a [`Graph`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -425,6 +425,80 @@ impl<'a> Graph<'a> {
             1 => base,
             e => self.intern(Op::Power(base, e)),
         }
+    }
+
+    /// Math text of an operation; operations in `names` are written by their name.
+    pub fn render(&self, id: OpId, names: &HashMap<OpId, String>) -> String {
+        if let Some(name) = names.get(&id) {
+            return name.clone();
+        }
+        let child = |c: OpId| self.render(c, names);
+        let wrapped = |c: OpId| {
+            let text = self.render(c, names);
+            match self.op(c) {
+                Op::Sum(_) | Op::Divide(..) if !names.contains_key(&c) => format!("({text})"),
+                Op::Number(n) if n.value() < 0.0 => format!("({text})"),
+                _ => text,
+            }
+        };
+        match self.op(id) {
+            Op::Number(n) => format_number(n.value()),
+            Op::Symbol(s) => self.arena.symbol(*s).name.clone(),
+            Op::Sum(terms) => {
+                let mut out = String::new();
+                for (k, (t, negative)) in terms.iter().enumerate() {
+                    let text = match self.op(*t) {
+                        Op::Sum(_) if !names.contains_key(t) => format!("({})", child(*t)),
+                        _ => child(*t),
+                    };
+                    match (k, negative) {
+                        (0, false) => {}
+                        (0, true) => out.push('-'),
+                        (_, false) => out.push_str(" + "),
+                        (_, true) => out.push_str(" - "),
+                    }
+                    out.push_str(&text);
+                }
+                out
+            }
+            Op::Product(factors) => factors.iter().map(|f| wrapped(*f)).collect::<Vec<_>>().join("*"),
+            Op::Scale(n, a) => format!("{}*{}", format_number(n.value()), wrapped(*a)),
+            Op::Divide(a, b) => format!("{}/{}", wrapped(*a), wrapped(*b)),
+            Op::Power(a, e) => format!("{}^{e}", wrapped(*a)),
+            Op::Call(f, a) => format!("{}({})", f.name(), child(*a)),
+            Op::Atan2(y, x) => format!("atan2({}, {})", child(*y), child(*x)),
+        }
+    }
+
+    /// The outputs as a straight-line program in math notation: every operation used more
+    /// than once gets a temporary `t<k>`, numbered in evaluation order.
+    pub fn program(&self, outputs: &[(String, OpId)]) -> String {
+        let mut uses: HashMap<OpId, usize> = HashMap::new();
+        let mut seen = std::collections::BTreeSet::new();
+        let mut stack: Vec<OpId> = outputs.iter().map(|(_, o)| *o).collect();
+        while let Some(id) = stack.pop() {
+            if !seen.insert(id) {
+                continue;
+            }
+            for c in self.children(id) {
+                *uses.entry(c).or_insert(0) += 1;
+                stack.push(c);
+            }
+        }
+        let mut names = HashMap::new();
+        let mut out = String::new();
+        for &id in &seen {
+            let compound = !matches!(self.op(id), Op::Number(_) | Op::Symbol(_));
+            if compound && uses.get(&id).copied().unwrap_or(0) >= 2 {
+                let name = format!("t{}", names.len());
+                out.push_str(&format!("{name} = {}\n", self.render(id, &names)));
+                names.insert(id, name);
+            }
+        }
+        for (label, id) in outputs {
+            out.push_str(&format!("{label} = {}\n", self.render(*id, &names)));
+        }
+        out
     }
 
     /// The operations of `outputs` counted once each (after elimination), with constant

@@ -514,6 +514,39 @@ impl Arena {
                 let power = self.powi(term, exponent)?;
                 self.scale(power, scale)
             }
+            Node::Sum { constant, terms } => {
+                // Pull the common monomial and the leading coefficient out of the sum, so
+                // 1/(2·x·a + 2·x·b) = 0.5·x⁻¹·(a + b)⁻¹.
+                let mut common: Option<BTreeMap<Id, i32>> = None;
+                if constant.value() == 0.0 {
+                    for (term, _) in terms.iter() {
+                        let factors: BTreeMap<Id, i32> = self.factors(*term).into_iter().filter(|(_, e)| *e > 0).collect();
+                        common = Some(match common {
+                            None => factors,
+                            Some(c) => c
+                                .into_iter()
+                                .filter_map(|(a, e)| factors.get(&a).map(|f| (a, e.min(*f))))
+                                .collect(),
+                        });
+                    }
+                }
+                let common = common.unwrap_or_default();
+                let leading = terms[0].1.value();
+                if common.is_empty() && leading == 1.0 {
+                    return self.build_product(BTreeMap::from([(base, exponent)]));
+                }
+                let divisor = self.build_product(common.into_iter().map(|(a, e)| (a, -e)).collect())?;
+                let reduced = self.mul(base, divisor)?;
+                let reduced = self.scale(reduced, 1.0 / leading)?;
+                let reduced_power = if reduced == base {
+                    self.build_product(BTreeMap::from([(base, exponent)]))?
+                } else {
+                    self.powi(reduced, exponent)?
+                };
+                let content = self.powi(divisor, -exponent)?;
+                let content = self.mul(content, reduced_power)?;
+                self.scale(content, leading.powi(exponent))
+            }
             _ => self.build_product(BTreeMap::from([(base, exponent)])),
         }
     }

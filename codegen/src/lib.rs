@@ -170,28 +170,82 @@ pub fn check_fresh(directory: &Path, files: &[(String, String)]) -> Result<(), S
     }
 }
 
+/// Largest expanded rendering written out in full; larger equations are shown as the
+/// eliminated straight-line program instead.
+const EXPANDED_TEXT_LIMIT: usize = 100_000;
+
 /// The equations in readable math form: mass matrix (upper triangle), bias, gravity, energies.
+/// Small models are shown fully expanded; large ones as the program after elimination.
 pub fn equations_text(equations: &Equations) -> String {
     let arena = &equations.arena;
     let names: Vec<&str> = equations.coordinates.iter().map(|c| c.name.as_str()).collect();
-    let mut out = format!("# {} (from {})\ncoordinates: {}\n\n", equations.module, equations.source, names.join(", "));
+    let mut outputs: Vec<(String, expression::Id)> = Vec::new();
     for (j, row) in equations.mass_matrix.iter().enumerate() {
         for (k, &entry) in row.iter().enumerate().skip(j) {
             if arena.as_number(entry) != Some(0.0) {
-                out.push_str(&format!("M[{}][{}] = {}\n", names[j], names[k], arena.display(entry)));
+                outputs.push((format!("M[{}][{}]", names[j], names[k]), entry));
             }
         }
     }
-    out.push('\n');
-    for (j, &h) in equations.bias.iter().enumerate() {
-        out.push_str(&format!("h[{}] = {}\n", names[j], arena.display(h)));
+    outputs.extend(equations.bias.iter().enumerate().map(|(j, &h)| (format!("h[{}]", names[j]), h)));
+    outputs.extend(equations.gravity.iter().enumerate().map(|(j, &g)| (format!("g[{}]", names[j]), g)));
+    outputs.push(("T".to_owned(), equations.kinetic_energy));
+    outputs.push(("V".to_owned(), equations.potential_energy));
+    let header = format!("# {} (from {})\ncoordinates: {}\n", equations.module, equations.source, names.join(", "));
+    let mut expanded = header.clone();
+    expanded.push_str("form: expanded\n\n");
+    for (label, id) in &outputs {
+        expanded.push_str(&format!("{label} = {}\n", arena.display(*id)));
     }
-    out.push('\n');
-    for (j, &g) in equations.gravity.iter().enumerate() {
-        out.push_str(&format!("g[{}] = {}\n", names[j], arena.display(g)));
+    if expanded.len() <= EXPANDED_TEXT_LIMIT {
+        return expanded;
     }
-    out.push('\n');
-    out.push_str(&format!("T = {}\n", arena.display(equations.kinetic_energy)));
-    out.push_str(&format!("V = {}\n", arena.display(equations.potential_energy)));
-    out
+    let mut graph = evaluation::Graph::new(arena);
+    let program: Vec<(String, evaluation::OpId)> = outputs.iter().map(|(l, id)| (l.clone(), graph.convert(*id))).collect();
+    format!("{header}form: after elimination (the expanded form is {} bytes)\n\n{}", expanded.len(), graph.program(&program))
+}
+
+/// One expression parsed on its own, for exploring and testing the simplifier.
+pub struct Scratch {
+    pub arena: expression::Arena,
+    pub expression: expression::Id,
+    /// The free symbols, by name.
+    pub symbols: std::collections::BTreeMap<String, expression::SymbolId>,
+}
+
+impl Scratch {
+    /// Parses `text` with free scalar symbols `symbols`; names in `instantaneous` are local base
+    /// coordinates (truncated to second order).
+    pub fn parse(text: &str, symbols: &[&str], instantaneous: &[&str]) -> Result<Scratch, ModelError> {
+        let mut source = String::from("name = \"scratch\"\ndescription = \"\"\ngravity = [\"0\", \"0\", \"0\"]\n");
+        source.push_str("[[coordinates]]\nname = \"scratch_coordinate\"\nkind = \"actuated\"\nunit = \"\"\ndescription = \"\"\n");
+        source.push_str("[[bodies]]\nname = \"scratch_body\"\nmass = \"1\"\nposition = [\"0\", \"0\", \"0\"]\n");
+        let model = model::LoadedModel::from_source("<expression>", source)?;
+        let mut arena = expression::Arena::new();
+        let mut scope = parse::Scope::new(&model);
+        let mut table = std::collections::BTreeMap::new();
+        for &name in symbols.iter().chain(instantaneous) {
+            let kind = expression::SymbolKind::Parameter { name: name.to_owned(), component: None };
+            let (symbol, node) = arena
+                .add_symbol(name, kind, instantaneous.contains(&name))
+                .map_err(|e| ModelError::schema("<expression>", None, e.to_string()))?;
+            scope.bind_scalar(name, node);
+            table.insert(name.to_owned(), symbol);
+        }
+        // The span of a TOML string starts at its opening quote: start one before the text.
+        let spanned = toml::Spanned::new(0..text.len() + 2, text.to_owned());
+        let expression = scope.expression(&mut arena, &spanned, "expression")?;
+        Ok(Scratch { arena, expression, symbols: table })
+    }
+
+    /// The canonical form as text.
+    pub fn text(&self) -> String {
+        self.arena.display(self.expression)
+    }
+
+    /// The canonical form of ∂expression/∂`symbol`.
+    pub fn derivative(&mut self, symbol: &str) -> String {
+        let d = self.arena.derivative(self.expression, self.symbols[symbol]).expect("derivative exists");
+        self.arena.display(d)
+    }
 }

@@ -62,8 +62,17 @@ impl<'m> Scope<'m> {
     }
 
     fn parse(&self, source: &Source) -> Result<Expr, ModelError> {
-        syn::parse_str::<Expr>(source.text.get_ref())
-            .map_err(|e| self.error(source, e.span(), format!("syntax error: {e}")))
+        syn::parse_str::<Expr>(source.text.get_ref()).map_err(|e| {
+            let mut error = self.error(source, e.span(), format!("syntax error: {e}"));
+            if e.to_string().contains("end of input") {
+                // Blame the end of the expression, where something is missing.
+                let end = source.text.get_ref().chars().count();
+                if let Some(blamed) = error.expression.as_mut() {
+                    blamed.columns = end..end + 1;
+                }
+            }
+            error
+        })
     }
 
     fn error(&self, source: &Source, span: Span, message: impl Into<String>) -> ModelError {

@@ -1,0 +1,145 @@
+//! Bad models fail generation with an error that names the file, the place (line and
+//! column), the body and the expression with the offending span; nothing in `generated/` changes.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const GOOD: &str = r#"
+name = "pendulum"
+description = "A point mass on a rod."
+gravity = ["0.0", "0.0", "-g"]
+
+[[coordinates]]
+name = "theta"
+kind = "actuated"
+unit = "rad"
+description = "angle from the downward vertical"
+
+[[parameters]]
+name = "g"
+value = 9.81
+unit = "m/s²"
+description = "gravity"
+
+[[parameters]]
+name = "m"
+value = 1.0
+unit = "kg"
+description = "mass"
+
+[[parameters]]
+name = "l"
+value = 1.0
+unit = "m"
+description = "length"
+
+[[bodies]]
+name = "bob"
+mass = "m"
+position = ["l * theta.sin()", "0.0", "-l * theta.cos()"]
+"#;
+
+/// A project tree in a fresh temporary directory: `models/` with the good model and `bad`,
+/// `generated/` holding what the good model alone generates.
+fn project(case: &str, bad: &str) -> PathBuf {
+    let root = std::env::temp_dir().join(format!("gangway-bad-model-{}-{case}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    std::fs::create_dir_all(root.join("models")).unwrap();
+    std::fs::write(root.join("models/good.toml"), GOOD).unwrap();
+    gangway_codegen::regenerate(&root).expect("the good model generates");
+    std::fs::write(root.join("models/bad.toml"), bad).unwrap();
+    root
+}
+
+fn snapshot_of(directory: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(directory)
+        .unwrap()
+        .flatten()
+        .map(|e| (e.file_name().to_string_lossy().into_owned(), std::fs::read(e.path()).unwrap()))
+        .collect();
+    files.sort();
+    files
+}
+
+/// Runs generation on the tree with the bad model; returns the error text after checking that
+/// generated/ did not change, both through the library and through the command line.
+fn failure(case: &str, bad: &str) -> String {
+    let root = project(case, bad);
+    let before = snapshot_of(&root.join("generated"));
+    let error = match gangway_codegen::regenerate(&root) {
+        Ok(_) => panic!("the bad model `{case}` generated"),
+        Err(e) => e.to_string(),
+    };
+    let output = Command::new(env!("CARGO_BIN_EXE_gangway-codegen"))
+        .args(["generate", "--root"])
+        .arg(&root)
+        .output()
+        .expect("the generator runs");
+    assert!(!output.status.success(), "the command line accepted the bad model `{case}`");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("models/bad.toml"), "stderr names the file: {stderr}");
+    assert_eq!(before, snapshot_of(&root.join("generated")), "generated/ changed");
+    std::fs::remove_dir_all(&root).unwrap();
+    error
+}
+
+fn with(replace: &str, by: &str) -> String {
+    assert!(GOOD.contains(replace));
+    GOOD.replacen(replace, by, 1).replace("name = \"pendulum\"", "name = \"bad\"")
+}
+
+#[test]
+fn an_unknown_symbol_is_named_with_its_body_and_span() {
+    let error = failure("unknown-symbol", &with("-l * theta.cos()", "-l_rod * theta.cos()"));
+    assert!(error.starts_with("models/bad.toml:33:41:"), "{error}");
+    assert!(error.contains("body `bob`, position[2]"), "{error}");
+    assert!(error.contains("unknown symbol `l_rod`"), "{error}");
+    assert!(error.contains("-l_rod * theta.cos()\n     ^^^^^"), "the span points at the symbol: {error}");
+}
+
+#[test]
+fn a_syntax_error_is_named_with_its_body_and_expression() {
+    let error = failure("syntax", &with("mass = \"m\"", "mass = \"m *\""));
+    assert!(error.starts_with("models/bad.toml:32:"), "{error}");
+    assert!(error.contains("body `bob`, mass"), "{error}");
+    assert!(error.contains("syntax error"), "{error}");
+    assert!(error.contains("m *\n       ^"), "the span points past the end: {error}");
+}
+
+#[test]
+fn a_duplicate_coordinate_is_refused() {
+    let duplicate = "[[coordinates]]\nname = \"theta\"\nkind = \"prescribed\"\nunit = \"rad\"\ndescription = \"again\"\n\n[[parameters]]";
+    let error = failure("duplicate-coordinate", &with("[[parameters]]", duplicate));
+    assert!(error.contains("coordinate `theta`: duplicate name: `theta` is already declared as a coordinate"), "{error}");
+    assert!(error.starts_with("models/bad.toml:13:8:"), "{error}");
+}
+
+#[test]
+fn a_duplicate_parameter_is_refused() {
+    let duplicate = "[[parameters]]\nname = \"m\"\nvalue = 2.0\nunit = \"kg\"\ndescription = \"again\"\n\n[[bodies]]";
+    let error = failure("duplicate-parameter", &with("[[bodies]]", duplicate));
+    assert!(error.contains("parameter `m`: duplicate name: `m` is already declared as a parameter"), "{error}");
+}
+
+#[test]
+fn a_body_with_no_mass_is_refused() {
+    let error = failure("no-mass", &with("mass = \"m\"\n", ""));
+    assert!(error.contains("body `bob`: the body has no mass"), "{error}");
+    let zero = failure("zero-mass", &with("mass = \"m\"", "mass = \"0.0 * m\""));
+    assert!(zero.contains("body `bob`, mass: the body has no mass"), "{zero}");
+}
+
+#[test]
+fn a_non_finite_literal_is_refused() {
+    let error = failure("non-finite", &with("l * theta.sin()", "1e999 * theta.sin()"));
+    assert!(error.contains("body `bob`, position[0]"), "{error}");
+    assert!(error.contains("non-finite literal `1e999`"), "{error}");
+    assert!(error.contains("1e999 * theta.sin()\n    ^^^^^"), "{error}");
+}
+
+#[test]
+fn an_unknown_key_is_refused_with_its_line() {
+    let error = failure("unknown-key", &with("mass = \"m\"", "mass = \"m\"\ncolour = \"red\""));
+    assert!(error.starts_with("models/bad.toml:33:1:"), "{error}");
+    assert!(error.contains("unknown field `colour`"), "{error}");
+}
