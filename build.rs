@@ -1,8 +1,9 @@
 //! Regenerates `generated/` from the model files whenever a model or the generator changes.
 //!
-//! The files are written only when their contents change (so a build on a fresh checkout
-//! touches nothing), and never when the crate is built from its published package (no
-//! `codegen/` beside it), where the packaged `generated/` is compiled as it is.
+//! The files are written only when their contents change, so a build on a fresh checkout touches
+//! nothing. With `CI` set (or `GANGWAY_GENERATED=check`) nothing is written: a stale `generated/`
+//! fails the build with the one-line fix instead. Built from its published package (no
+//! `codegen/` beside it), the crate compiles the packaged `generated/` as it is.
 
 use std::path::Path;
 
@@ -12,6 +13,8 @@ fn main() {
     println!("cargo:rerun-if-changed=models");
     println!("cargo:rerun-if-changed=generated");
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-env-changed=CI");
+    println!("cargo:rerun-if-env-changed=GANGWAY_GENERATED");
     for entry in gangway_codegen::model_files(&models).unwrap_or_default() {
         println!("cargo:rerun-if-changed={}", entry.display());
     }
@@ -19,10 +22,19 @@ fn main() {
         return;
     }
     println!("cargo:rerun-if-changed=codegen/src");
-    if let Err(error) = gangway_codegen::regenerate(root) {
+    let check_only = std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false")
+        || std::env::var("GANGWAY_GENERATED").is_ok_and(|v| v == "check");
+    let result = if check_only {
+        gangway_codegen::generate_all(root, &models).map_err(|e| e.to_string()).and_then(|modules| {
+            gangway_codegen::check_fresh(&root.join("generated"), &gangway_codegen::generated_files(&modules))
+        })
+    } else {
+        gangway_codegen::regenerate(root).map(|_| ()).map_err(|e| e.to_string())
+    };
+    if let Err(error) = result {
         // One error naming the file, the place and the expression; nothing in generated/ changed.
         eprintln!("error: {error}");
-        println!("cargo:warning={}", error.to_string().lines().next().unwrap_or_default());
+        println!("cargo:warning={}", error.lines().next().unwrap_or_default());
         std::process::exit(1);
     }
 }

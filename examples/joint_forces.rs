@@ -79,7 +79,13 @@ fn main() -> ExitCode {
         angular_acceleration: Vector3::from(p.angular_acceleration),
     };
     let dynamics = GangwayDynamics::new(Parameters::default());
-    let f = dynamics.forces(&state, &base, &Vector3::from(p.gravity));
+    let f = match dynamics.forces(&state, &base, &Vector3::from(p.gravity)) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("error: {path}: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
     println!("state: {path}");
     println!("T1   slewing torque        {:>12.3} N·m", f.slewing_torque);
     println!("T2   luffing torque        {:>12.3} N·m", f.luffing_torque);

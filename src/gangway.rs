@@ -6,6 +6,7 @@
 //! and the gangway's wrench on the platform come out.
 
 use nalgebra::{SVector, Vector3};
+use thiserror::Error;
 
 use crate::generated::gangway as model;
 use crate::moving_base::BaseMotion;
@@ -46,6 +47,18 @@ pub struct GangwayForces {
     pub load_moment: Vector3<f64>,
 }
 
+/// A gangway state whose forces are not defined.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum GangwayError {
+    /// The luffing cylinder is in line with its lever (∂l4/∂α = 0): it cannot hold the luffing
+    /// torque, and its force is unbounded.
+    #[error("the luffing cylinder is at its dead point at α = {alpha} rad (∂l4/∂α = {lever:e} m/rad)")]
+    CylinderDeadPoint { alpha: f64, lever: f64 },
+    /// A state value is NaN or infinite.
+    #[error("the gangway state holds a non-finite value")]
+    NonFinite,
+}
+
 /// The gangway's generated dynamics with one parameter set.
 pub struct GangwayDynamics {
     parameters: Parameters<f64>,
@@ -71,7 +84,7 @@ impl GangwayDynamics {
 
     /// Joint forces and platform load for `state` on a base moving as `base`, with gravity
     /// `gravity` expressed in T (m/s²; (0, 0, −g) on a level platform).
-    pub fn forces(&self, state: &GangwayState, base: &BaseMotion, gravity: &Vector3<f64>) -> GangwayForces {
+    pub fn forces(&self, state: &GangwayState, base: &BaseMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {
         let (base_rates, base_accelerations) = base.coordinate_rates();
         let joints = [state.gamma, state.alpha, state.l5, state.l_pp];
         let q = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i][0] } else { 0.0 });
@@ -79,8 +92,15 @@ impl GangwayDynamics {
         let qdd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i][2] } else { base_accelerations[i - 4] });
         let inputs = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: state.m_pp };
         let generalized = model::inverse_dynamics(&self.derived, &inputs, &q, &qd, &qdd);
-        let (_, lever) = self.cylinder_length(state.alpha[0]);
-        GangwayForces {
+        if !generalized.iter().all(|x| x.is_finite()) {
+            return Err(GangwayError::NonFinite);
+        }
+        let (length, lever) = self.cylinder_length(state.alpha[0]);
+        // A lever below a millionth of the cylinder length is a dead point in practice.
+        if lever.abs() <= 1e-6 * length {
+            return Err(GangwayError::CylinderDeadPoint { alpha: state.alpha[0], lever });
+        }
+        Ok(GangwayForces {
             slewing_torque: generalized[model::GAMMA],
             luffing_torque: generalized[model::ALPHA],
             cylinder_force: generalized[model::ALPHA] / lever,
@@ -93,6 +113,6 @@ impl GangwayDynamics {
                 generalized[model::BASE_ROTATION_Y],
                 generalized[model::BASE_ROTATION_Z],
             ),
-        }
+        })
     }
 }

@@ -13,13 +13,14 @@
 //! let dynamics = GangwayDynamics::new(Parameters::default());
 //! // Gangway level and straight ahead, 2.2 m out, an 80 kg person standing 1 m from the pitch axis.
 //! let state = GangwayState { l5: [2.2, 0.0, 0.0], l_pp: [1.0, 0.0, 0.0], m_pp: 80.0, ..Default::default() };
-//! let forces = dynamics.forces(&state, &BaseMotion::still(), &Vector3::new(0.0, 0.0, -9.81));
+//! let forces = dynamics.forces(&state, &BaseMotion::still(), &Vector3::new(0.0, 0.0, -9.81))?;
 //! // The platform carries the whole weight of the gangway and the person.
 //! let p = dynamics.parameters();
 //! let total = p.m_slew + p.m_main + p.m_tele + 80.0 + p.m_cyl_barrel + p.m_cyl_rod;
 //! assert!((forces.load_force.z + total * 9.81).abs() < 1e-9);
 //! // Holding the arm level takes a positive luffing torque (it raises the tip).
 //! assert!(forces.luffing_torque > 0.0);
+//! # Ok::<(), gangway::gangway::GangwayError>(())
 //! ```
 
 #[path = "../generated/mod.rs"]

@@ -5,10 +5,22 @@
 
 mod common;
 
-use common::{assert_close, Random};
+use common::{assert_close, assert_each_close, Random};
 use ::gangway::generated::{gangway, gangway_fixed_base};
 use nalgebra::SVector;
 use num_dual::{Dual64, HyperDual64};
+
+/// The runtime's base motion from the platform's twist and acceleration, all in T.
+mod gangway_runtime {
+    pub fn moving_base_motion(
+        velocity: nalgebra::Vector3<f64>,
+        angular_velocity: nalgebra::Vector3<f64>,
+        acceleration: nalgebra::Vector3<f64>,
+        angular_acceleration: nalgebra::Vector3<f64>,
+    ) -> ::gangway::moving_base::BaseMotion {
+        ::gangway::moving_base::BaseMotion { velocity, angular_velocity, acceleration, angular_acceleration }
+    }
+}
 
 #[path = "common/gangway_energy.rs"]
 mod independent;
@@ -73,11 +85,18 @@ fn lagrange<const N: usize>(
     })
 }
 
+/// `v` with a time coordinate τ appended: position `tau`, rate `tau_rate`, acceleration 0.
+fn with_time(v: &SVector<f64, 10>, tau: f64) -> SVector<f64, 11> {
+    SVector::<f64, 11>::from_fn(|i, _| if i < 10 { v[i] } else { tau })
+}
+
 #[test]
 fn moving_base_inverse_dynamics_matches_lagrange_of_an_independent_energy() {
     // Every coordinate (four joints, six base coordinates) at random states with the base
-    // moving: the generated Q against Lagrange's equations of the energy written from MODEL.md.
+    // moving: the generated Q against Lagrange's equations of the energy written from MODEL.md,
+    // coordinate by coordinate.
     let mut random = Random::new(11);
+    let still = independent::BaseTrajectory::still();
     for _ in 0..100 {
         let p = random_parameters(&mut random);
         let inputs = random_inputs(&mut random);
@@ -86,13 +105,90 @@ fn moving_base_inverse_dynamics_matches_lagrange_of_an_independent_energy() {
         let generated = gangway::inverse_dynamics(&d, &inputs, &q, &qd, &qdd);
         let gravity = [inputs.gravity_x, inputs.gravity_y, inputs.gravity_z];
         let expected = lagrange(
-            |q, qd| independent::kinetic_energy(&p, inputs.m_pp, q, qd),
-            |q| independent::potential_energy(&p, inputs.m_pp, gravity, q),
-            &q,
-            &qd,
-            &qdd,
+            |q, qd| independent::kinetic_energy(&p, &still, inputs.m_pp, q, qd),
+            |q| independent::potential_energy(&p, &still, inputs.m_pp, gravity, q),
+            &with_time(&q, 0.0),
+            &with_time(&qd, 0.0),
+            &with_time(&qdd, 0.0),
         );
-        assert_close("Q (moving base)", &generated, &expected, 1e-10);
+        assert_each_close("Q (moving base)", &generated, &expected.fixed_rows::<10>(0).into_owned(), 1e-10, 1e-3);
+    }
+}
+
+#[test]
+fn joint_forces_and_platform_load_on_a_rolling_heaving_platform_match_an_inertial_formulation() {
+    // End to end through the runtime: the platform moves in the world along a prescribed
+    // trajectory (all six degrees of freedom); its twist and acceleration in T, gravity in T and
+    // GangwayDynamics::forces give the joint forces and the load. The reference is Lagrange's
+    // equations in the world frame with the platform motion as an explicit function of time,
+    // and the load the generalized forces of six virtual platform displacements.
+    let mut random = Random::new(18);
+    for _ in 0..50 {
+        let p = random_parameters(&mut random);
+        let trajectory = independent::BaseTrajectory {
+            amplitude: [1.5, 0.8, 2.0, 0.15, 0.08, 0.1],
+            frequency: std::array::from_fn(|_| random.uniform(0.3, 1.2)),
+            phase: std::array::from_fn(|_| random.uniform(0.0, 6.3)),
+        };
+        let tau = random.uniform(0.0, 30.0);
+        let (q, qd, qdd) = random_state(&mut random);
+        let m_pp = random.uniform(10.0, 120.0);
+        let g = 9.81;
+
+        // The platform's motion at τ, differentiated in time with hyper-dual numbers.
+        let (position, rotation) = trajectory.pose(HyperDual64::new(tau, 1.0, 1.0, 0.0));
+        let r0 = rotation.map(|x| x.re);
+        let (r0_dot, r0_ddot) = (rotation.map(|x| x.eps1), rotation.map(|x| x.eps1eps2));
+        let vee = |m: nalgebra::Matrix3<f64>| nalgebra::Vector3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)]);
+        let base = gangway_runtime::moving_base_motion(
+            r0.transpose() * position.map(|x| x.eps1),
+            vee(r0.transpose() * r0_dot),
+            r0.transpose() * position.map(|x| x.eps1eps2),
+            vee(r0_dot.transpose() * r0_dot + r0.transpose() * r0_ddot),
+        );
+        let gravity_in_t = r0.transpose() * nalgebra::Vector3::new(0.0, 0.0, -g);
+
+        let dynamics = ::gangway::gangway::GangwayDynamics::new(p);
+        let state = ::gangway::gangway::GangwayState {
+            gamma: [q[0], qd[0], qdd[0]],
+            alpha: [q[1], qd[1], qdd[1]],
+            l5: [q[2], qd[2], qdd[2]],
+            l_pp: [q[3], qd[3], qdd[3]],
+            m_pp,
+        };
+        let forces = dynamics.forces(&state, &base, &gravity_in_t).expect("the state is regular");
+        let got = SVector::<f64, 10>::from([
+            forces.slewing_torque,
+            forces.luffing_torque,
+            forces.telescoping_force,
+            forces.person_force,
+            -forces.load_force.x,
+            -forces.load_force.y,
+            -forces.load_force.z,
+            -forces.load_moment.x,
+            -forces.load_moment.y,
+            -forces.load_moment.z,
+        ]);
+        // Reference: the virtual platform displacements at zero with zero rates, time moving.
+        let mut q11 = with_time(&q, tau);
+        let mut qd11 = with_time(&qd, 1.0);
+        let mut qdd11 = with_time(&qdd, 0.0);
+        for k in 4..10 {
+            q11[k] = 0.0;
+            qd11[k] = 0.0;
+            qdd11[k] = 0.0;
+        }
+        let expected = lagrange(
+            |q, qd| independent::kinetic_energy(&p, &trajectory, m_pp, q, qd),
+            |q| independent::potential_energy(&p, &trajectory, m_pp, [0.0, 0.0, -g], q),
+            &q11,
+            &qd11,
+            &qdd11,
+        );
+        assert_each_close("joint forces and load", &got, &expected.fixed_rows::<10>(0).into_owned(), 1e-9, 1e-3);
+        // F4 is the luffing torque over the cylinder's lever ∂l4/∂α.
+        let (_, lever) = dynamics.cylinder_length(q[1]);
+        assert!((forces.cylinder_force * lever - forces.luffing_torque).abs() <= 1e-9 * forces.luffing_torque.abs().max(1.0));
     }
 }
 
@@ -104,10 +200,11 @@ fn moving_base_energies_match_the_independent_energies_at_the_instant() {
         let inputs = random_inputs(&mut random);
         let (q, qd, _) = random_state(&mut random);
         let d = gangway::DerivedParameters::new(&p);
-        let as_dual = |v: &SVector<f64, 10>| -> [Dual64; 10] { std::array::from_fn(|i| Dual64::from(v[i])) };
-        let kinetic = independent::kinetic_energy(&p, inputs.m_pp, &as_dual(&q), &as_dual(&qd)).re;
+        let as_dual = |v: &SVector<f64, 11>| -> [Dual64; 11] { std::array::from_fn(|i| Dual64::from(v[i])) };
+        let still = independent::BaseTrajectory::still();
+        let kinetic = independent::kinetic_energy(&p, &still, inputs.m_pp, &as_dual(&with_time(&q, 0.0)), &as_dual(&with_time(&qd, 0.0))).re;
         let gravity = [inputs.gravity_x, inputs.gravity_y, inputs.gravity_z];
-        let potential = independent::potential_energy(&p, inputs.m_pp, gravity, &as_dual(&q)).re;
+        let potential = independent::potential_energy(&p, &still, inputs.m_pp, gravity, &as_dual(&with_time(&q, 0.0))).re;
         let t = gangway::kinetic_energy(&d, &inputs, &q, &qd);
         let v = gangway::potential_energy(&d, &inputs, &q);
         assert!((t - kinetic).abs() <= 1e-12 * kinetic.abs().max(1.0), "T {t} vs {kinetic}");
@@ -137,7 +234,7 @@ fn fixed_base_inverse_dynamics_matches_lagrange_of_the_generated_energies() {
             &qd,
             &qdd,
         );
-        assert_close("Q (fixed base)", &generated, &expected, 1e-10);
+        assert_each_close("Q (fixed base)", &generated, &expected, 1e-10, 1e-3);
     }
 }
 
@@ -253,8 +350,8 @@ fn the_base_wrench_of_a_still_gangway_is_its_weight() {
         let force = nalgebra::Vector3::new(wrench[4], wrench[5], wrench[6]);
         assert_close("base force", &force, &(-total * g), 1e-12);
         // The moment: −Σ r_k × m_k·g, with the centres from the independent kinematics.
-        let position: [Dual64; 10] = std::array::from_fn(|i| Dual64::from(q[i]));
-        let bodies = independent::bodies(&p, &position);
+        let position: [Dual64; 11] = std::array::from_fn(|i| Dual64::from(with_time(&q, 0.0)[i]));
+        let bodies = independent::bodies(&p, &independent::BaseTrajectory::still(), &position);
         let masses = [p.m_slew, p.m_main, p.m_tele, inputs.m_pp, p.m_cyl_barrel, p.m_cyl_rod];
         let mut moment = nalgebra::Vector3::zeros();
         for (centre, m) in bodies.centres.iter().zip(masses) {

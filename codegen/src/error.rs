@@ -12,7 +12,11 @@ pub struct Location {
 impl Location {
     /// The line and column of byte `offset` in `source`.
     pub fn from_offset(source: &str, offset: usize) -> Location {
-        let before = &source[..offset.min(source.len())];
+        let mut end = offset.min(source.len());
+        while !source.is_char_boundary(end) {
+            end -= 1;
+        }
+        let before = &source[..end];
         let line = before.matches('\n').count() + 1;
         let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
         Location { line, column }

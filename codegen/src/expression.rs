@@ -138,7 +138,7 @@ pub enum SymbolKind {
 pub struct Symbol {
     pub name: String,
     pub kind: SymbolKind,
-    /// Truncated to first order (a local base coordinate evaluated at zero).
+    /// Truncated to second order (a local base coordinate evaluated at zero).
     pub instantaneous: bool,
 }
 
@@ -149,7 +149,7 @@ pub enum AlgebraError {
     DivisionByZero,
     #[error("the constant result of `{0}` is not finite")]
     NonFinite(String),
-    #[error("the instantaneous coordinate `{0}` appears inside `{1}`, which the first-order truncation does not support")]
+    #[error("the instantaneous coordinate `{0}` appears inside `{1}`, which the second-order truncation does not support")]
     InstantaneousInFunction(String, &'static str),
     #[error("more than {MAX_SYMBOLS} symbols in one model")]
     TooManySymbols,
@@ -535,20 +535,30 @@ impl Arena {
                 if common.is_empty() && leading == 1.0 {
                     return self.build_product(BTreeMap::from([(base, exponent)]));
                 }
-                let divisor = self.build_product(common.into_iter().map(|(a, e)| (a, -e)).collect())?;
-                let reduced = self.mul(base, divisor)?;
-                let reduced = self.scale(reduced, 1.0 / leading)?;
-                let reduced_power = if reduced == base {
-                    self.build_product(BTreeMap::from([(base, exponent)]))?
+                // reduced = base / (leading · common), its first coefficient exactly 1.
+                let divisor = self.build_product(common.iter().map(|(a, e)| (*a, -e)).collect())?;
+                let mut pieces = vec![self.number(constant.value() / leading)?];
+                for (k, (term, coefficient)) in terms.iter().enumerate() {
+                    let divided = self.multiply_monomials(*term, divisor)?;
+                    let c = if k == 0 { 1.0 } else { coefficient.value() / leading };
+                    pieces.push(self.scale(divided, c)?);
+                }
+                let reduced = self.add_all(&pieces)?;
+                let reduced_power = if self.is_sum(reduced) {
+                    self.build_product(BTreeMap::from([(reduced, exponent)]))?
                 } else {
                     self.powi(reduced, exponent)?
                 };
-                let content = self.powi(divisor, -exponent)?;
+                let content = self.build_product(common.into_iter().map(|(a, e)| (a, e * exponent)).collect())?;
                 let content = self.mul(content, reduced_power)?;
                 self.scale(content, leading.powi(exponent))
             }
             _ => self.build_product(BTreeMap::from([(base, exponent)])),
         }
+    }
+
+    fn is_sum(&self, id: Id) -> bool {
+        matches!(self.node(id), Node::Sum { .. })
     }
 
     /// The sign of the leading coefficient, used to pull minus signs out of function arguments.

@@ -5,6 +5,7 @@
 //! expression syntax, parsed by [`crate::parse`].
 
 use std::collections::{BTreeMap, BTreeSet};
+
 use std::ops::Range;
 use std::path::Path;
 
@@ -185,6 +186,9 @@ impl LoadedModel {
             if !is_identifier(n) {
                 return Err(self.error_at(span, format!("{what} `{n}`"), "not an identifier"));
             }
+            if let Some(reason) = reserved(n) {
+                return Err(self.error_at(span, format!("{what} `{n}`"), format!("`{n}` is reserved: {reason}")));
+            }
             if let Some(previous) = seen.insert(n.clone(), what) {
                 return Err(self.error_at(
                     span,
@@ -199,6 +203,22 @@ impl LoadedModel {
         }
         for c in &file.coordinates {
             declare(c.name.get_ref(), c.name.span(), "coordinate")?;
+        }
+        // Rates are named after their coordinate; the moving base adds its own coordinates.
+        let base: Vec<String> = if file.moving_base {
+            crate::mechanics::BASE_COORDINATES.iter().map(|(name, _, _)| (*name).to_owned()).collect()
+        } else {
+            Vec::new()
+        };
+        for name in &base {
+            declare(name, 0..0, "base coordinate of the moving base")?;
+        }
+        for name in file.coordinates.iter().map(|c| c.name.get_ref()).chain(&base) {
+            for suffix in ["_d", "_dd"] {
+                let rate = format!("{name}{suffix}");
+                let span = file.coordinates.iter().find(|c| c.name.get_ref() == name).map_or(0..0, |c| c.name.span());
+                declare(&rate, span, "rate of a coordinate")?;
+            }
         }
         for p in &file.parameters {
             declare(p.name.get_ref(), p.name.span(), "parameter")?;
@@ -217,16 +237,7 @@ impl LoadedModel {
         for i in &file.inputs {
             declare(i.name.get_ref(), i.name.span(), "input")?;
         }
-        let coordinate_names: BTreeSet<&str> = file.coordinates.iter().map(|c| c.name.get_ref().as_str()).collect();
         for name in file.definitions.keys() {
-            let derived = name.strip_suffix("_dd").or_else(|| name.strip_suffix("_d"));
-            if derived.is_some_and(|base| coordinate_names.contains(base)) {
-                return Err(ModelError::schema(
-                    &self.path,
-                    None,
-                    format!("definition `{name}` would shadow the rate of a coordinate"),
-                ));
-            }
             declare(name, file.definitions[name].span(), "definition")?;
         }
         if file.bodies.is_empty() {
@@ -247,5 +258,31 @@ impl LoadedModel {
             b.inertia(self)?;
         }
         Ok(())
+    }
+}
+
+/// Why a name cannot be used in a model: a Rust keyword, or a name the emitted code uses itself.
+fn reserved(name: &str) -> Option<&'static str> {
+    const KEYWORDS: [&str; 51] = [
+        "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
+        "for", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self", "Self",
+        "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where", "while", "abstract", "become",
+        "box", "do", "final", "gen", "macro", "override", "priv", "try", "typeof", "unsized", "virtual",
+    ];
+    const ARGUMENTS: [&str; 8] = ["d", "q", "qd", "qdd", "inputs", "parameters", "S", "f"];
+    let numbered = |prefix: &str| name.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()));
+    let matrix_entry = name.strip_prefix("m_").is_some_and(|rest| {
+        let mut parts = rest.split('_');
+        let digits = |p: Option<&str>| p.is_some_and(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()));
+        digits(parts.next()) && digits(parts.next()) && parts.next().is_none()
+    });
+    if KEYWORDS.contains(&name) || name.starts_with("r#") {
+        Some("a Rust keyword")
+    } else if ARGUMENTS.contains(&name) {
+        Some("an argument name of the generated functions")
+    } else if numbered("t") || numbered("k") || matrix_entry || name.starts_with("sin_") || name.starts_with("cos_") {
+        Some("the generated code names its temporaries t<n>, k<n>, m_<i>_<j>, sin_… and cos_…")
+    } else {
+        None
     }
 }

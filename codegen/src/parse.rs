@@ -85,8 +85,12 @@ impl<'m> Scope<'m> {
             0..text.chars().count()
         };
         let byte_offset: usize = text.chars().take(columns.start).map(char::len_utf8).sum();
-        // The span of a TOML string starts at its opening quote.
-        let offset = source.text.span().start + 1 + byte_offset;
+        // The span of a TOML string starts at its opening quote; the column inside it is exact
+        // for a one-line string written without escapes, else the string's start is blamed.
+        let span = source.text.span();
+        let raw = self.model.source.get(span.clone()).unwrap_or_default();
+        let verbatim = raw.len() == text.len() + 2 && raw.get(1..raw.len() - 1) == Some(text.as_str());
+        let offset = if verbatim { span.start + 1 + byte_offset } else { span.start };
         ModelError {
             file: self.model.path.clone(),
             location: Some(Location::from_offset(&self.model.source, offset)),

@@ -143,3 +143,15 @@ fn an_unknown_key_is_refused_with_its_line() {
     assert!(error.starts_with("models/bad.toml:33:1:"), "{error}");
     assert!(error.contains("unknown field `colour`"), "{error}");
 }
+
+#[test]
+fn names_that_would_collide_in_the_generated_code_are_refused() {
+    // An input named like a coordinate's rate, a Rust keyword, a temporary's name.
+    let rate = "[[inputs]]\nname = \"theta_d\"\nunit = \"rad/s\"\ndescription = \"clash\"\n\n[[bodies]]";
+    let error = failure("rate-clash", &with("[[bodies]]", rate));
+    assert!(error.contains("input `theta_d`: duplicate name: `theta_d` is already declared as a rate of a coordinate"), "{error}");
+    let keyword = failure("keyword", &with("name = \"l\"", "name = \"type\"").replace("l * theta", "type * theta"));
+    assert!(keyword.contains("parameter `type`: `type` is reserved: a Rust keyword"), "{keyword}");
+    let temporary = failure("temporary", &with("name = \"l\"", "name = \"t3\"").replace("l * theta", "t3 * theta"));
+    assert!(temporary.contains("parameter `t3`: `t3` is reserved"), "{temporary}");
+}

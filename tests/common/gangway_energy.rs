@@ -1,7 +1,9 @@
 //! An independent evaluation of the gangway's energies, written from MODEL.md alone (it shares
-//! no code or model file with the generator): the six bodies on a moving base whose pose is
-//! `δx + Rz(δψ)·Rx(δφ)·Ry(δθ)·r`, with velocities and angular velocities obtained by
-//! differentiating positions and rotation matrices with dual numbers.
+//! no code or model file with the generator): the six bodies on a top platform whose pose in the
+//! world is `p0(τ) + R0(τ)·(δx + Rz(δψ)·Rx(δφ)·Ry(δθ)·r)`, a prescribed motion in time τ followed
+//! by six local coordinates, with velocities and angular velocities obtained by differentiating
+//! positions and rotation matrices with dual numbers. Coordinates are
+//! `[γ, α, l5, l_pp, δx, δy, δz, δφ, δθ, δψ, τ]`.
 #![allow(dead_code)]
 
 use ::gangway::generated::gangway::Parameters;
@@ -30,8 +32,29 @@ fn rz<S: DualNum<Primitive = f64> + Copy>(a: S) -> Matrix3<S> {
     Matrix3::new(co, -s, o, s, co, o, o, o, l)
 }
 
-/// Pose of every body in the instantaneous world frame, for coordinates
-/// `[γ, α, l5, l_pp, δx, δy, δz, δφ, δθ, δψ]`.
+/// A prescribed motion of the top platform in the world: each of surge, sway, heave (m) and
+/// roll, pitch, yaw (rad, R0 = Rz(yaw)·Ry(pitch)·Rx(roll)) is `amplitude·sin(frequency·τ + phase)`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BaseTrajectory {
+    pub amplitude: [f64; 6],
+    pub frequency: [f64; 6],
+    pub phase: [f64; 6],
+}
+
+impl BaseTrajectory {
+    pub fn still() -> BaseTrajectory {
+        BaseTrajectory::default()
+    }
+
+    /// Position p0 (m) and orientation R0 of the platform at time `tau`.
+    pub fn pose<S: DualNum<Primitive = f64> + Copy>(&self, tau: S) -> (Vector3<S>, Matrix3<S>) {
+        let value = |k: usize| (tau * self.frequency[k] + self.phase[k]).sin() * self.amplitude[k];
+        let position = Vector3::new(value(0), value(1), value(2));
+        (position, rz(value(5)) * ry(value(4)) * rx(value(3)))
+    }
+}
+
+/// Pose of every body in the world at coordinates `q` (see the module documentation).
 pub struct Bodies<S: nalgebra::Scalar> {
     /// Centres of mass: slewing base, main arm, telescopic arm, person, barrel, rod (m).
     pub centres: [Vector3<S>; 6],
@@ -41,10 +64,11 @@ pub struct Bodies<S: nalgebra::Scalar> {
     pub cylinder_axis: Vector3<S>,
 }
 
-pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, q: &[S; 10]) -> Bodies<S> {
+pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, base: &BaseTrajectory, q: &[S; 11]) -> Bodies<S> {
     let (gamma, alpha, l5, l_pp) = (q[0], q[1], q[2], q[3]);
-    let base_rotation = rz(q[9]) * rx(q[7]) * ry(q[8]);
-    let base_translation = Vector3::new(q[4], q[5], q[6]);
+    let (platform_position, platform_rotation) = base.pose(q[10]);
+    let base_rotation = platform_rotation * rz(q[9]) * rx(q[7]) * ry(q[8]);
+    let base_translation = platform_position + platform_rotation * Vector3::new(q[4], q[5], q[6]);
     let place = |r: Vector3<S>| base_translation + base_rotation * r;
     let e = Vector3::new(alpha.cos() * gamma.cos(), alpha.cos() * gamma.sin(), alpha.sin());
     let pitch_axis = Vector3::new(c(0.0), c(0.0), c(p.h_b));
@@ -73,10 +97,16 @@ pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, q: &[S; 1
 }
 
 /// Kinetic energy (J) at positions `q` and rates `qd`, for the person's mass `m_pp` (kg).
-pub fn kinetic_energy<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, m_pp: f64, q: &[S; 10], qd: &[S; 10]) -> S {
+pub fn kinetic_energy<S: DualNum<Primitive = f64> + Copy>(
+    p: &Parameters<f64>,
+    base: &BaseTrajectory,
+    m_pp: f64,
+    q: &[S; 11],
+    qd: &[S; 11],
+) -> S {
     // Positions moving along the rates: the ε part of every pose is its time derivative.
-    let moving: [Dual<S>; 10] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
-    let b = bodies(p, &moving);
+    let moving: [Dual<S>; 11] = std::array::from_fn(|i| Dual::new(q[i], qd[i]));
+    let b = bodies(p, base, &moving);
     let masses = [p.m_slew, p.m_main, p.m_tele, m_pp, p.m_cyl_barrel, p.m_cyl_rod];
     let inertias = [p.I_slew, p.I_main, p.I_tele, p.I_pp];
     let mut energy = c::<S>(0.0);
@@ -97,9 +127,15 @@ pub fn kinetic_energy<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, m
     energy
 }
 
-/// Potential energy (J) of gravity `gravity` (m/s², in the base frame at the instant).
-pub fn potential_energy<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, m_pp: f64, gravity: [f64; 3], q: &[S; 10]) -> S {
-    let b = bodies(p, q);
+/// Potential energy (J) of gravity `gravity` (m/s², in the world frame).
+pub fn potential_energy<S: DualNum<Primitive = f64> + Copy>(
+    p: &Parameters<f64>,
+    base: &BaseTrajectory,
+    m_pp: f64,
+    gravity: [f64; 3],
+    q: &[S; 11],
+) -> S {
+    let b = bodies(p, base, q);
     let masses = [p.m_slew, p.m_main, p.m_tele, m_pp, p.m_cyl_barrel, p.m_cyl_rod];
     let g = Vector3::new(c::<S>(gravity[0]), c(gravity[1]), c(gravity[2]));
     let mut energy = c::<S>(0.0);

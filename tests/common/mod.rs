@@ -46,3 +46,23 @@ pub fn assert_close<const R: usize, const C: usize>(
     let error = relative_error(a, b);
     assert!(error < tolerance, "{what}: relative error {error:e} ≥ {tolerance:e}\n  got      {a}\n  expected {b}");
 }
+
+/// Every component within `tolerance` relative to itself, with a floor of `tolerance·floor`
+/// for components near zero: `|a_i − b_i| ≤ tolerance·(|b_i| + floor)`.
+pub fn assert_each_close<const N: usize>(
+    what: &str,
+    a: &nalgebra::SVector<f64, N>,
+    b: &nalgebra::SVector<f64, N>,
+    tolerance: f64,
+    floor: f64,
+) {
+    for i in 0..N {
+        let error = (a[i] - b[i]).abs();
+        assert!(
+            error <= tolerance * (b[i].abs() + floor),
+            "{what}[{i}]: {} vs {} (difference {error:e})\n  got      {a}\n  expected {b}",
+            a[i],
+            b[i]
+        );
+    }
+}
