@@ -82,6 +82,26 @@ impl GangwayDynamics {
         (length, p.l_b1 * p.l_b2 * angle.sin() / length)
     }
 
+    /// Total mass of the gangway's bodies and the person (kg).
+    pub fn total_mass(&self, m_pp: f64) -> f64 {
+        let p = &self.parameters;
+        p.m_slew + p.m_main + p.m_tele + m_pp + p.m_cyl_barrel + p.m_cyl_rod
+    }
+
+    /// The weight of the gangway and the person at their combined centre of gravity in the
+    /// current configuration, as a wrench on the top platform (in T, about the T origin): the
+    /// generated gravity terms of the base coordinates, which are exactly `−(W, r_cog × W)`.
+    pub fn weight_load(&self, state: &GangwayState, gravity: &Vector3<f64>) -> crate::platform::Wrench {
+        let joints = [state.gamma, state.alpha, state.l5, state.l_pp];
+        let q = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i][0] } else { 0.0 });
+        let inputs = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: state.m_pp };
+        let g = model::gravity(&self.derived, &inputs, &q);
+        crate::platform::Wrench {
+            force: -Vector3::new(g[model::BASE_X], g[model::BASE_Y], g[model::BASE_Z]),
+            moment: -Vector3::new(g[model::BASE_ROTATION_X], g[model::BASE_ROTATION_Y], g[model::BASE_ROTATION_Z]),
+        }
+    }
+
     /// Joint forces and platform load for `state` on a base moving as `base`, with gravity
     /// `gravity` expressed in T (m/s²; (0, 0, −g) on a level platform).
     pub fn forces(&self, state: &GangwayState, base: &BaseMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {

@@ -26,5 +26,14 @@
 #[path = "../generated/mod.rs"]
 pub mod generated;
 
+pub mod deck;
 pub mod gangway;
+pub mod levelling;
+pub mod motion;
 pub mod moving_base;
+pub mod parameters;
+pub mod platform;
+pub mod solver;
+
+pub use parameters::Parameters;
+pub use solver::{Forces, Gangway, LoadModel, PlatformCommand, SolveError, State};

@@ -1,0 +1,39 @@
+//! The ship's deck S in the world W: six degrees of freedom with their rates and accelerations.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::motion::{jet, rx, ry, rz, Jet};
+
+/// The pose of the deck frame S in the world and its time derivatives. Angles are the MODEL.md
+/// sequence `R_S = Rz(yaw)·Ry(pitch)·Rx(roll)`; rates are time derivatives of these numbers, not
+/// body angular velocities.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DeckMotion {
+    /// `[surge, sway, heave]` (m) and `[roll, pitch, yaw]` (rad) of S in W.
+    pub pose: [f64; 6],
+    /// Their first time derivatives (m/s, rad/s).
+    pub rate: [f64; 6],
+    /// Their second time derivatives (m/s², rad/s²).
+    pub acceleration: [f64; 6],
+}
+
+impl DeckMotion {
+    /// A deck at rest, level, at the world origin.
+    pub fn still() -> DeckMotion {
+        DeckMotion::default()
+    }
+
+    fn coordinate(&self, k: usize) -> Jet {
+        jet(self.pose[k], self.rate[k], self.acceleration[k])
+    }
+
+    /// Position of the deck origin in W, as time jets (m).
+    pub fn position(&self) -> Vector3<Jet> {
+        Vector3::new(self.coordinate(0), self.coordinate(1), self.coordinate(2))
+    }
+
+    /// Orientation `R_S` of the deck (S → W), as time jets.
+    pub fn rotation(&self) -> Matrix3<Jet> {
+        rz(self.coordinate(5)) * ry(self.coordinate(4)) * rx(self.coordinate(3))
+    }
+}

@@ -1,0 +1,80 @@
+//! Time carried as a hyper-dual number: a quantity with its first and second time derivatives.
+//!
+//! A scalar `x(t)` with rate `ẋ` and acceleration `ẍ` is the hyper-dual number
+//! `x + ẋ·ε1 + ẋ·ε2 + ẍ·ε1ε2` (the Taylor expansion at `t + ε1 + ε2`). Any smooth function of such
+//! numbers carries its own exact first derivative in `ε1` and second derivative in `ε1ε2`, so
+//! levelling, rotations and positions come with their rates and accelerations for free.
+
+use nalgebra::{Matrix3, Vector3};
+use num_dual::{DualNum, HyperDual64};
+
+/// A scalar with its first and second time derivatives.
+pub type Jet = HyperDual64;
+
+/// `value` moving at `rate` with `acceleration`.
+pub fn jet(value: f64, rate: f64, acceleration: f64) -> Jet {
+    HyperDual64::new(value, rate, rate, acceleration)
+}
+
+/// A constant.
+pub fn constant(value: f64) -> Jet {
+    HyperDual64::from(value)
+}
+
+/// Value, first and second time derivative.
+pub fn parts(x: Jet) -> [f64; 3] {
+    [x.re, x.eps1, x.eps1eps2]
+}
+
+pub fn value_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
+    m.map(|x| x.re)
+}
+
+pub fn rate_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
+    m.map(|x| x.eps1)
+}
+
+pub fn acceleration_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
+    m.map(|x| x.eps1eps2)
+}
+
+/// Elementary rotation about x by `angle`.
+pub fn rx<S: DualNum<Primitive = f64> + Copy>(angle: S) -> Matrix3<S> {
+    let (s, c) = angle.sin_cos();
+    let (o, l) = (S::from(0.0), S::from(1.0));
+    Matrix3::new(l, o, o, o, c, -s, o, s, c)
+}
+
+/// Elementary rotation about y by `angle`.
+pub fn ry<S: DualNum<Primitive = f64> + Copy>(angle: S) -> Matrix3<S> {
+    let (s, c) = angle.sin_cos();
+    let (o, l) = (S::from(0.0), S::from(1.0));
+    Matrix3::new(c, o, s, o, l, o, -s, o, c)
+}
+
+/// Elementary rotation about z by `angle`.
+pub fn rz<S: DualNum<Primitive = f64> + Copy>(angle: S) -> Matrix3<S> {
+    let (s, c) = angle.sin_cos();
+    let (o, l) = (S::from(0.0), S::from(1.0));
+    Matrix3::new(c, -s, o, s, c, o, o, o, l)
+}
+
+/// The vector of a skew-symmetric matrix: `vee([w]×) = w`.
+pub fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)])
+}
+
+/// A moving frame's twist from its orientation jet `rotation` (frame → world) and its origin's
+/// position jet `origin` (in the world): velocity, angular velocity, acceleration and angular
+/// acceleration, all expressed in the moving frame itself.
+pub fn twist_in_own_frame(origin: &Vector3<Jet>, rotation: &Matrix3<Jet>) -> crate::moving_base::BaseMotion {
+    let r = value_of(rotation);
+    let (r_dot, r_ddot) = (rate_of(rotation), acceleration_of(rotation));
+    crate::moving_base::BaseMotion {
+        velocity: r.transpose() * rate_of(origin),
+        angular_velocity: vee(&(r.transpose() * r_dot)),
+        acceleration: r.transpose() * acceleration_of(origin),
+        // d/dt (Rᵀ·Ṙ) = Ṙᵀ·Ṙ + Rᵀ·R̈, whose vector is the angular acceleration in the frame.
+        angular_acceleration: vee(&(r_dot.transpose() * r_dot + r.transpose() * r_ddot)),
+    }
+}

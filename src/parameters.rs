@@ -1,0 +1,231 @@
+//! The machine's parameters: the stabilising platform's and the gangway's, with MODEL.md's
+//! names and defaults, loaded from TOML files that override any subset of them.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::generated::gangway as gangway_model;
+
+/// Every parameter of the machine. Field names are MODEL.md's parameter names; SI units, radians
+/// except `leg_angles_deg`.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Parameters {
+    /// Gravitational acceleration (m/s²).
+    pub g: f64,
+    /// Radius of the base-joint circle on the deck (m).
+    pub r_base: f64,
+    /// Radius of the top-joint circle on the top platform (m).
+    pub r_top: f64,
+    /// Angles of legs 1, 2, 3 around both circles, from x (degrees).
+    pub leg_angles_deg: [f64; 3],
+    /// Height of the top platform above the deck when not commanded (m).
+    pub h0: f64,
+    /// Shortest leg, joint to joint (m).
+    pub leg_min: f64,
+    /// Longest leg, joint to joint (m).
+    pub leg_max: f64,
+    /// Mass of the top platform (kg).
+    pub m_top: f64,
+    /// Height of the top platform's centre of mass above the T origin, along z_T (m).
+    pub top_cg_z: f64,
+    /// Central inertia of the top platform, diagonal in T (kg·m²).
+    pub I_top: [f64; 3],
+    /// Mass of each leg's lower part (kg).
+    pub m_leg_lower: f64,
+    /// Distance of the lower part's centre of mass from the base joint (m).
+    pub d_leg_lower: f64,
+    /// Transverse central inertia of the lower part (kg·m²).
+    pub I_leg_lower: f64,
+    /// Mass of each leg's upper part (kg).
+    pub m_leg_upper: f64,
+    /// Distance of the upper part's centre of mass from the top joint (m).
+    pub d_leg_upper: f64,
+    /// Transverse central inertia of the upper part (kg·m²).
+    pub I_leg_upper: f64,
+    /// Shortest telescoping length (m).
+    pub l5_min: f64,
+    /// Longest telescoping length (m).
+    pub l5_max: f64,
+    /// The gangway's parameters (names as in `models/gangway.toml`).
+    #[serde(flatten)]
+    pub gangway: gangway_model::Parameters<f64>,
+}
+
+impl Default for Parameters {
+    /// MODEL.md's defaults.
+    fn default() -> Self {
+        Parameters {
+            g: 9.81,
+            r_base: 0.50,
+            r_top: 0.40,
+            leg_angles_deg: [-150.0, -30.0, 90.0],
+            h0: 0.65,
+            leg_min: 0.55,
+            leg_max: 0.80,
+            m_top: 23.34,
+            top_cg_z: 0.0,
+            I_top: [1.2, 1.2, 2.3],
+            m_leg_lower: 6.81,
+            d_leg_lower: 0.20,
+            I_leg_lower: 0.12,
+            m_leg_upper: 1.47,
+            d_leg_upper: 0.15,
+            I_leg_upper: 0.015,
+            l5_min: 1.6,
+            l5_max: 2.8,
+            gangway: gangway_model::Parameters::default(),
+        }
+    }
+}
+
+/// A parameter file that cannot be used.
+#[derive(Debug, Error, PartialEq)]
+pub enum ParameterError {
+    #[error("{file}: {message}")]
+    Unreadable { file: String, message: String },
+    #[error("{file}:{line}: unknown parameter `{key}`")]
+    UnknownKey { file: String, line: usize, key: String },
+    #[error("{file}:{line}: parameter `{key}`: {message}")]
+    Invalid { file: String, line: usize, key: String, message: String },
+}
+
+/// What a parameter's value must be.
+#[derive(Clone, Copy)]
+enum Kind {
+    /// Finite, any sign: angles, heights.
+    Any,
+    /// Strictly positive: lengths, g.
+    Positive,
+    /// Zero or positive: masses, inertias, distances.
+    NonNegative,
+}
+
+fn kind_of(key: &str) -> Kind {
+    match key {
+        "g" | "r_base" | "r_top" | "h0" | "leg_min" | "leg_max" | "l5_min" | "l5_max" | "l_b1" | "l_b2" => Kind::Positive,
+        _ if key.starts_with("m_") || key.starts_with("I_") || key.starts_with("d_") => Kind::NonNegative,
+        "l_m1" | "l_m2" | "h_b" => Kind::NonNegative,
+        _ => Kind::Any,
+    }
+}
+
+impl Parameters {
+    /// The defaults overridden by the keys of the TOML text `source`; `file` names it in errors.
+    pub fn from_toml(file: &str, source: &str) -> Result<Parameters, ParameterError> {
+        let line_of = |key: &str| {
+            source
+                .lines()
+                .position(|l| l.trim_start().strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=')))
+                .map_or(0, |k| k + 1)
+        };
+        let overrides: toml::Table = toml::from_str(source).map_err(|e| {
+            let line = e.span().map_or(0, |s| source[..s.start.min(source.len())].matches('\n').count() + 1);
+            ParameterError::Unreadable { file: file.to_owned(), message: format!("line {line}: {}", e.message()) }
+        })?;
+        let mut merged = toml::Table::try_from(Parameters::default()).expect("the defaults serialise");
+        for (key, value) in overrides {
+            let line = line_of(&key);
+            let Some(default) = merged.get(&key) else {
+                return Err(ParameterError::UnknownKey { file: file.to_owned(), line, key });
+            };
+            let invalid = |message: String| ParameterError::Invalid { file: file.to_owned(), line, key: key.clone(), message };
+            let number = |v: &toml::Value| match v {
+                toml::Value::Float(x) => Some(*x),
+                toml::Value::Integer(i) => Some(*i as f64),
+                _ => None,
+            };
+            let values: Vec<f64> = match (default, &value) {
+                (toml::Value::Array(d), toml::Value::Array(v)) => {
+                    if v.len() != d.len() {
+                        return Err(invalid(format!("expected {} numbers, found {}", d.len(), v.len())));
+                    }
+                    v.iter().map(|x| number(x).ok_or_else(|| invalid(format!("`{x}` is not a number")))).collect::<Result<_, _>>()?
+                }
+                (toml::Value::Array(d), _) => return Err(invalid(format!("expected an array of {} numbers", d.len()))),
+                (_, v) => vec![number(v).ok_or_else(|| invalid(format!("`{v}` is not a number")))?],
+            };
+            for x in &values {
+                let bad = match kind_of(&key) {
+                    _ if !x.is_finite() => Some("must be finite"),
+                    Kind::Positive if *x <= 0.0 => Some("must be positive"),
+                    Kind::NonNegative if *x < 0.0 => Some("must not be negative"),
+                    _ => None,
+                };
+                if let Some(bad) = bad {
+                    return Err(invalid(format!("{bad}, found {x}")));
+                }
+            }
+            let value = if values.len() == 1 && !matches!(default, toml::Value::Array(_)) {
+                toml::Value::Float(values[0])
+            } else {
+                toml::Value::Array(values.into_iter().map(toml::Value::Float).collect())
+            };
+            merged.insert(key, value);
+        }
+        let parameters: Parameters = merged
+            .try_into()
+            .map_err(|e: toml::de::Error| ParameterError::Unreadable { file: file.to_owned(), message: e.message().to_owned() })?;
+        let pair = |low: &str, high: &str, l: f64, h: f64| {
+            if l < h {
+                Ok(())
+            } else {
+                Err(ParameterError::Invalid {
+                    file: file.to_owned(),
+                    line: line_of(low).max(line_of(high)),
+                    key: low.to_owned(),
+                    message: format!("{low} = {l} is not below {high} = {h}"),
+                })
+            }
+        };
+        pair("leg_min", "leg_max", parameters.leg_min, parameters.leg_max)?;
+        pair("l5_min", "l5_max", parameters.l5_min, parameters.l5_max)?;
+        Ok(parameters)
+    }
+
+    /// Reads a parameter file (see [`Parameters::from_toml`]).
+    pub fn load(path: &std::path::Path) -> Result<Parameters, ParameterError> {
+        let file = path.display().to_string();
+        let source = std::fs::read_to_string(path)
+            .map_err(|e| ParameterError::Unreadable { file: file.clone(), message: e.to_string() })?;
+        Parameters::from_toml(&file, &source)
+    }
+
+    /// The resolved parameters by name, for reports.
+    pub fn to_map(&self) -> BTreeMap<String, serde_json::Value> {
+        match serde_json::to_value(self) {
+            Ok(serde_json::Value::Object(map)) => map.into_iter().collect(),
+            _ => BTreeMap::new(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_empty_file_gives_the_defaults() {
+        assert_eq!(Parameters::from_toml("p.toml", "").unwrap(), Parameters::default());
+    }
+
+    #[test]
+    fn keys_override_defaults_of_both_platform_and_gangway() {
+        let p = Parameters::from_toml("p.toml", "h0 = 0.7\nm_main = 30\nI_top = [1, 2, 3]\n").unwrap();
+        assert_eq!((p.h0, p.gangway.m_main, p.I_top), (0.7, 30.0, [1.0, 2.0, 3.0]));
+    }
+
+    #[test]
+    fn bad_files_are_refused_with_the_key_named() {
+        let error = |text: &str| Parameters::from_toml("p.toml", text).unwrap_err().to_string();
+        assert_eq!(error("h0 = 0.7\nlength = 3\n"), "p.toml:2: unknown parameter `length`");
+        assert_eq!(error("m_top = -1\n"), "p.toml:1: parameter `m_top`: must not be negative, found -1");
+        assert_eq!(error("r_top = 0\n"), "p.toml:1: parameter `r_top`: must be positive, found 0");
+        assert_eq!(error("leg_min = 0.9\n"), "p.toml:1: parameter `leg_min`: leg_min = 0.9 is not below leg_max = 0.8");
+        assert_eq!(error("I_top = [1, 2]\n"), "p.toml:1: parameter `I_top`: expected 3 numbers, found 2");
+        assert_eq!(error("g = \"fast\"\n"), "p.toml:1: parameter `g`: `\"fast\"` is not a number");
+        assert!(error("g = \n").starts_with("p.toml: line 1:"));
+    }
+}

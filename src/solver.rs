@@ -1,0 +1,214 @@
+//! One state of the whole machine in, every actuator force out: levelling, the top platform's
+//! absolute motion, the gangway's dynamics on it, its load, and the platform's leg forces.
+
+use std::str::FromStr;
+
+use nalgebra::Vector3;
+use thiserror::Error;
+
+use crate::deck::DeckMotion;
+use crate::gangway::{GangwayDynamics, GangwayError, GangwayState};
+use crate::levelling::levelling_angles;
+use crate::motion::{jet, twist_in_own_frame, value_of, Jet};
+use crate::parameters::Parameters;
+use crate::platform::{PlatformError, PlatformGeometry, Wrench};
+
+/// How the gangway's load on the top platform is modelled (MODEL.md).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LoadModel {
+    /// Gangway and person lumped into one point mass at the T origin: weight and inertial force
+    /// with the platform, no moment.
+    Static,
+    /// Total weight at the combined centre of gravity in the current configuration, gravity
+    /// only: the paper's equivalent-centre-of-gravity load.
+    EquivalentCog,
+    /// The exact wrench: gravity and every inertial force of the gangway and the person.
+    #[default]
+    Full,
+}
+
+impl FromStr for LoadModel {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<LoadModel, String> {
+        match s {
+            "static" => Ok(LoadModel::Static),
+            "equivalent-cog" => Ok(LoadModel::EquivalentCog),
+            "full" => Ok(LoadModel::Full),
+            other => Err(format!("unknown load model `{other}`: use full, equivalent-cog or static")),
+        }
+    }
+}
+
+impl LoadModel {
+    pub fn name(self) -> &'static str {
+        match self {
+            LoadModel::Static => "static",
+            LoadModel::EquivalentCog => "equivalent-cog",
+            LoadModel::Full => "full",
+        }
+    }
+}
+
+/// The platform's coordinates: commanded, or levelled from the deck attitude.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PlatformCommand {
+    /// Level the top platform; its height h with rate and acceleration (m, m/s, m/s²).
+    Level { h: [f64; 3] },
+    /// Commanded h (m), a and b (rad), each with rate and acceleration.
+    Commanded { h: [f64; 3], a: [f64; 3], b: [f64; 3] },
+}
+
+/// One state of the machine.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    /// Time (s); carried to the output.
+    pub t: f64,
+    pub deck: DeckMotion,
+    pub platform: PlatformCommand,
+    pub gangway: GangwayState,
+}
+
+/// Every actuator force of one state.
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Forces {
+    pub t: f64,
+    /// Slewing torque (N·m).
+    pub T1: f64,
+    /// Luffing torque (N·m).
+    pub T2: f64,
+    /// Luffing-cylinder force, positive pushing (N).
+    pub F4: f64,
+    /// Telescoping force (N).
+    pub F5: f64,
+    /// Force on the person along +e_arm (N).
+    pub F_pp: f64,
+    /// Leg forces F1, F2, F3, positive pushing the platforms apart (N).
+    pub legs: [f64; 3],
+    /// Leg lengths l1, l2, l3, joint to joint (m).
+    pub leg_lengths: [f64; 3],
+    /// The selected load model's wrench of the gangway on the top platform, in T, about the T origin.
+    pub load: Wrench,
+    /// The platform angles a, b used (rad).
+    pub platform_angles: [f64; 2],
+}
+
+/// A state that cannot be solved.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum SolveError {
+    #[error("leg {leg} is {length:.6} m long, outside its stroke [{min}, {max}] m")]
+    LegOutOfStroke { leg: usize, length: f64, min: f64, max: f64 },
+    #[error("l5 = {l5} m is outside [{min}, {max}] m")]
+    TelescopeOutOfRange { l5: f64, min: f64, max: f64 },
+    #[error("l_pp = {l_pp} m is outside [0, l5 = {l5}] m: the person is off the gangway")]
+    PersonOffGangway { l_pp: f64, l5: f64 },
+    #[error("m_pp = {m_pp} kg is negative")]
+    NegativePersonMass { m_pp: f64 },
+    #[error("the deck is tilted by 90° or more: the platform cannot level")]
+    DeckInverted,
+    #[error("a value of the state is not finite")]
+    NonFinite,
+    #[error(transparent)]
+    Gangway(#[from] GangwayError),
+    #[error(transparent)]
+    Platform(#[from] PlatformError),
+}
+
+/// The machine with one parameter set.
+pub struct Gangway {
+    parameters: Parameters,
+    geometry: PlatformGeometry,
+    dynamics: GangwayDynamics,
+}
+
+impl Gangway {
+    pub fn new(parameters: Parameters) -> Gangway {
+        Gangway { geometry: PlatformGeometry::new(&parameters), dynamics: GangwayDynamics::new(parameters.gangway), parameters }
+    }
+
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
+    }
+
+    pub fn geometry(&self) -> &PlatformGeometry {
+        &self.geometry
+    }
+
+    pub fn dynamics(&self) -> &GangwayDynamics {
+        &self.dynamics
+    }
+
+    /// The platform coordinates (h, a, b) as time jets for `state`.
+    pub fn platform_coordinates(&self, state: &State) -> Result<[Jet; 3], SolveError> {
+        match state.platform {
+            PlatformCommand::Level { h } => {
+                let (a, b) = levelling_angles(&state.deck.rotation()).ok_or(SolveError::DeckInverted)?;
+                Ok([jet(h[0], h[1], h[2]), a, b])
+            }
+            PlatformCommand::Commanded { h, a, b } => Ok([jet(h[0], h[1], h[2]), jet(a[0], a[1], a[2]), jet(b[0], b[1], b[2])]),
+        }
+    }
+
+    /// Solves one state with load model `load`.
+    pub fn solve(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
+        let p = &self.parameters;
+        let g = &state.gangway;
+        let joints = [g.gamma, g.alpha, g.l5, g.l_pp];
+        let finite = joints.iter().flatten().chain([&g.m_pp, &state.t]).all(|x| x.is_finite())
+            && state.deck.pose.iter().chain(&state.deck.rate).chain(&state.deck.acceleration).all(|x| x.is_finite());
+        if !finite {
+            return Err(SolveError::NonFinite);
+        }
+        if !(p.l5_min..=p.l5_max).contains(&g.l5[0]) {
+            return Err(SolveError::TelescopeOutOfRange { l5: g.l5[0], min: p.l5_min, max: p.l5_max });
+        }
+        if !(0.0..=g.l5[0]).contains(&g.l_pp[0]) {
+            return Err(SolveError::PersonOffGangway { l_pp: g.l_pp[0], l5: g.l5[0] });
+        }
+        if g.m_pp < 0.0 {
+            return Err(SolveError::NegativePersonMass { m_pp: g.m_pp });
+        }
+        let x = self.platform_coordinates(state)?;
+        if !x.iter().all(|j| [j.re, j.eps1, j.eps1eps2].iter().all(|v| v.is_finite())) {
+            return Err(SolveError::NonFinite);
+        }
+        let legs = self.geometry.legs(p, x.map(|j| j.re));
+        for (i, &length) in legs.lengths.iter().enumerate() {
+            if !(p.leg_min..=p.leg_max).contains(&length) {
+                return Err(SolveError::LegOutOfStroke { leg: i + 1, length, min: p.leg_min, max: p.leg_max });
+            }
+        }
+
+        // The top platform T in the world, and gravity in T.
+        let deck_rotation = state.deck.rotation();
+        let r_st = crate::motion::rx(x[1]) * crate::motion::ry(x[2]);
+        let top_rotation = deck_rotation * r_st;
+        let top_origin = state.deck.position() + deck_rotation * Vector3::new(Jet::from(0.0), Jet::from(0.0), x[0]);
+        let base = twist_in_own_frame(&top_origin, &top_rotation);
+        let gravity = value_of(&top_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+
+        let forces = self.dynamics.forces(g, &base, &gravity)?;
+        let wrench = match load {
+            LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
+            LoadModel::EquivalentCog => self.dynamics.weight_load(g, &gravity),
+            LoadModel::Static => {
+                let mass = self.dynamics.total_mass(g.m_pp);
+                Wrench { force: mass * (gravity - base.acceleration), moment: Vector3::zeros() }
+            }
+        };
+        let (legs_forces, legs) = self.geometry.leg_forces(p, &state.deck, x, &wrench)?;
+        Ok(Forces {
+            t: state.t,
+            T1: forces.slewing_torque,
+            T2: forces.luffing_torque,
+            F4: forces.cylinder_force,
+            F5: forces.telescoping_force,
+            F_pp: forces.person_force,
+            legs: legs_forces,
+            leg_lengths: legs.lengths,
+            load: wrench,
+            platform_angles: [x[1].re, x[2].re],
+        })
+    }
+}

@@ -1,0 +1,212 @@
+//! The platform's virtual-work leg forces against a Newton–Euler solution of the same mechanism
+//! written separately from MODEL.md (tests/common/newton_euler.rs), and against statics.
+
+mod common;
+
+#[path = "common/newton_euler.rs"]
+mod newton_euler;
+
+use common::Random;
+use gangway::deck::DeckMotion;
+use gangway::gangway::GangwayState;
+use gangway::motion::jet;
+use gangway::platform::Wrench;
+use gangway::{Gangway, LoadModel, Parameters, PlatformCommand, State};
+use nalgebra::Vector3;
+
+fn geometry(p: &Parameters) -> newton_euler::Geometry {
+    newton_euler::Geometry {
+        g: p.g,
+        r_base: p.r_base,
+        r_top: p.r_top,
+        leg_angles_deg: p.leg_angles_deg,
+        m_top: p.m_top,
+        top_cg_z: p.top_cg_z,
+        i_top: p.I_top,
+        m_leg_lower: p.m_leg_lower,
+        d_leg_lower: p.d_leg_lower,
+        i_leg_lower: p.I_leg_lower,
+        m_leg_upper: p.m_leg_upper,
+        d_leg_upper: p.d_leg_upper,
+        i_leg_upper: p.I_leg_upper,
+    }
+}
+
+fn random_deck(random: &mut Random) -> DeckMotion {
+    let pose = [
+        random.uniform(-2.0, 2.0),
+        random.uniform(-2.0, 2.0),
+        random.uniform(-1.5, 1.5),
+        random.uniform(-0.15, 0.15),
+        random.uniform(-0.1, 0.1),
+        random.uniform(-3.0, 3.0),
+    ];
+    let rate = std::array::from_fn(|k| if k < 3 { random.uniform(-1.5, 1.5) } else { random.uniform(-0.2, 0.2) });
+    let acceleration = std::array::from_fn(|k| if k < 3 { random.uniform(-2.0, 2.0) } else { random.uniform(-0.3, 0.3) });
+    DeckMotion { pose, rate, acceleration }
+}
+
+fn random_parameters(random: &mut Random) -> Parameters {
+    let mut p = Parameters::default();
+    p.top_cg_z = random.uniform(-0.05, 0.1);
+    p.I_top = [random.uniform(0.8, 1.5), random.uniform(0.8, 1.5), random.uniform(1.5, 3.0)];
+    p.m_leg_lower *= random.uniform(0.7, 1.3);
+    p.m_leg_upper *= random.uniform(0.7, 1.3);
+    p
+}
+
+fn random_gangway(random: &mut Random) -> GangwayState {
+    let l5 = random.uniform(1.7, 2.7);
+    GangwayState {
+        gamma: [random.uniform(-3.0, 3.0), random.uniform(-0.3, 0.3), random.uniform(-0.5, 0.5)],
+        alpha: [random.uniform(-0.3, 0.3), random.uniform(-0.2, 0.2), random.uniform(-0.4, 0.4)],
+        l5: [l5, random.uniform(-0.2, 0.2), random.uniform(-0.3, 0.3)],
+        l_pp: [random.uniform(0.0, l5), random.uniform(-1.0, 1.0), random.uniform(-0.5, 0.5)],
+        m_pp: random.uniform(0.0, 110.0),
+    }
+}
+
+#[test]
+fn virtual_work_leg_forces_match_newton_euler_with_the_deck_moving() {
+    // Random deck motion in six degrees of freedom, a commanded platform motion and a random
+    // gangway load: the two formulations agree to round-off.
+    let mut random = Random::new(31);
+    for _ in 0..200 {
+        let p = random_parameters(&mut random);
+        let machine = Gangway::new(p);
+        let deck = random_deck(&mut random);
+        let x = [random.uniform(0.6, 0.7), random.uniform(-0.12, 0.12), random.uniform(-0.12, 0.12)];
+        let x_d = [random.uniform(-0.2, 0.2), random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3)];
+        let x_dd = [random.uniform(-1.0, 1.0), random.uniform(-1.0, 1.0), random.uniform(-1.0, 1.0)];
+        let load = Wrench {
+            force: Vector3::new(random.uniform(-500.0, 500.0), random.uniform(-500.0, 500.0), random.uniform(-3000.0, 0.0)),
+            moment: Vector3::new(random.uniform(-2000.0, 2000.0), random.uniform(-4000.0, 4000.0), random.uniform(-300.0, 300.0)),
+        };
+        let jets = std::array::from_fn(|k| jet(x[k], x_d[k], x_dd[k]));
+        let (virtual_work, _) = machine.geometry().leg_forces(&p, &deck, jets, &load).expect("regular pose");
+        let reference = newton_euler::leg_forces(
+            &geometry(&p),
+            &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },
+            x,
+            x_d,
+            x_dd,
+            load.force.into(),
+            load.moment.into(),
+        );
+        let scale = reference.iter().map(|f| f.abs()).fold(0.0, f64::max);
+        for i in 0..3 {
+            assert!(
+                (virtual_work[i] - reference[i]).abs() <= 1e-9 * scale,
+                "F{}: virtual work {} vs Newton–Euler {}",
+                i + 1,
+                virtual_work[i],
+                reference[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn the_full_solve_matches_newton_euler_with_the_levelled_platform_on_a_moving_deck() {
+    // Through Gangway::solve: levelling from the deck attitude, the full gangway load, then the
+    // leg forces, checked with Newton–Euler given the same platform motion and load.
+    let mut random = Random::new(32);
+    for _ in 0..100 {
+        let p = random_parameters(&mut random);
+        let machine = Gangway::new(p);
+        let deck = random_deck(&mut random);
+        let h = [random.uniform(0.62, 0.68), random.uniform(-0.1, 0.1), random.uniform(-0.5, 0.5)];
+        let state = State { t: 0.0, deck, platform: PlatformCommand::Level { h }, gangway: random_gangway(&mut random) };
+        let forces = machine.solve(&state, LoadModel::Full).expect("solvable");
+        let x = machine.platform_coordinates(&state).unwrap();
+        let reference = newton_euler::leg_forces(
+            &geometry(&p),
+            &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },
+            x.map(|j| j.re),
+            x.map(|j| j.eps1),
+            x.map(|j| j.eps1eps2),
+            forces.load.force.into(),
+            forces.load.moment.into(),
+        );
+        let scale = reference.iter().map(|f| f.abs()).fold(0.0, f64::max);
+        for i in 0..3 {
+            assert!((forces.legs[i] - reference[i]).abs() <= 1e-9 * scale, "F{}: {} vs {}", i + 1, forces.legs[i], reference[i]);
+        }
+    }
+}
+
+fn at_rest(h: f64, gangway: GangwayState) -> State {
+    State { t: 0.0, deck: DeckMotion::still(), platform: PlatformCommand::Level { h: [h, 0.0, 0.0] }, gangway }
+}
+
+fn still_gangway(m_pp: f64) -> GangwayState {
+    GangwayState { gamma: [0.4, 0.0, 0.0], alpha: [0.1, 0.0, 0.0], l5: [2.2, 0.0, 0.0], l_pp: [1.2, 0.0, 0.0], m_pp }
+}
+
+#[test]
+fn at_rest_massless_legs_carry_the_weight_of_platform_gangway_and_person_vertically() {
+    // Level deck, nothing moving, legs without mass: the joint forces are axial, so the legs'
+    // vertical components carry the top platform, the gangway and the person.
+    let mut p = Parameters::default();
+    p.m_leg_lower = 0.0;
+    p.m_leg_upper = 0.0;
+    let machine = Gangway::new(p);
+    for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
+        let forces = machine.solve(&at_rest(p.h0, still_gangway(80.0)), load).unwrap();
+        let legs = machine.geometry().legs(&p, [p.h0, 0.0, 0.0]);
+        let vertical: f64 = (0..3).map(|i| forces.legs[i] * legs.axes[i].z).sum();
+        let weight = (p.m_top + machine.dynamics().total_mass(80.0)) * p.g;
+        assert!((vertical - weight).abs() <= 1e-9 * weight, "{}: legs carry {vertical} N of {weight} N", load.name());
+    }
+}
+
+#[test]
+fn without_a_gangway_the_three_legs_carry_equal_loads() {
+    // Symmetry: legs at 120° and the platform's centre of mass on the axis.
+    let mut p = Parameters::default();
+    let g = &mut p.gangway;
+    (g.m_slew, g.m_main, g.m_tele, g.m_cyl_barrel, g.m_cyl_rod) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    g.I_slew = [0.0; 3];
+    g.I_main = [0.0; 3];
+    g.I_tele = [0.0; 3];
+    g.I_cyl_barrel = 0.0;
+    g.I_cyl_rod = 0.0;
+    let machine = Gangway::new(p);
+    for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
+        let f = machine.solve(&at_rest(p.h0, still_gangway(0.0)), load).unwrap().legs;
+        assert!(f[0] > 0.0, "the legs push");
+        assert!((f[0] - f[1]).abs() <= 1e-12 * f[0] && (f[1] - f[2]).abs() <= 1e-12 * f[0], "{}: {f:?}", load.name());
+    }
+}
+
+#[test]
+fn static_and_full_loads_agree_when_nothing_moves_and_the_gangway_weight_is_on_the_axis() {
+    // Only the slewing base has mass: its centre of gravity is on z_T, so the point mass at the
+    // T origin and the exact wrench are the same load.
+    let mut p = Parameters::default();
+    let g = &mut p.gangway;
+    (g.m_main, g.m_tele, g.m_cyl_barrel, g.m_cyl_rod) = (0.0, 0.0, 0.0, 0.0);
+    let machine = Gangway::new(p);
+    let state = at_rest(p.h0, still_gangway(0.0));
+    let full = machine.solve(&state, LoadModel::Full).unwrap();
+    let point = machine.solve(&state, LoadModel::Static).unwrap();
+    let cog = machine.solve(&state, LoadModel::EquivalentCog).unwrap();
+    for i in 0..3 {
+        assert!((full.legs[i] - point.legs[i]).abs() <= 1e-12 * full.legs[i].abs(), "{:?} vs {:?}", full.legs, point.legs);
+        assert!((full.legs[i] - cog.legs[i]).abs() <= 1e-12 * full.legs[i].abs());
+    }
+    assert!((full.load.force - point.load.force).norm() <= 1e-12 * full.load.force.norm());
+    assert!(full.load.moment.norm() <= 1e-12 * full.load.force.norm());
+}
+
+#[test]
+fn equivalent_cog_equals_full_when_nothing_moves() {
+    // At rest the exact wrench is the weight at the combined centre of gravity.
+    let p = Parameters::default();
+    let machine = Gangway::new(p);
+    let state = at_rest(p.h0, still_gangway(80.0));
+    let full = machine.solve(&state, LoadModel::Full).unwrap();
+    let cog = machine.solve(&state, LoadModel::EquivalentCog).unwrap();
+    assert!((full.load.force - cog.load.force).norm() <= 1e-12 * full.load.force.norm());
+    assert!((full.load.moment - cog.load.moment).norm() <= 1e-12 * full.load.moment.norm());
+}
