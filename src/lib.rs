@@ -34,6 +34,7 @@ pub mod moving_base;
 pub mod parameters;
 pub mod platform;
 pub mod solver;
+pub mod state_table;
 
 pub use parameters::Parameters;
 pub use solver::{Forces, Gangway, LoadModel, PlatformCommand, SolveError, State};

@@ -1,1 +1,82 @@
-fn main() {}
+//! The `gangway` command line (MODEL.md's contract):
+//!
+//! ```text
+//! gangway params [--params FILE]
+//! gangway solve [--params FILE] [--load full|equivalent-cog|static] --states IN.csv --out OUT.csv
+//! ```
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use gangway::state_table::solve_file;
+use gangway::{Gangway, LoadModel, Parameters};
+
+#[derive(Parser)]
+#[command(name = "gangway", version, about = "Actuator forces of a motion-compensated offshore gangway")]
+struct Command {
+    #[command(subcommand)]
+    action: Action,
+}
+
+#[derive(Subcommand)]
+enum Action {
+    /// Print the resolved parameter set as JSON.
+    Params {
+        /// TOML file of parameters overriding the defaults.
+        #[arg(long, value_name = "FILE")]
+        params: Option<PathBuf>,
+    },
+    /// Solve one state per CSV row into one row of forces.
+    Solve {
+        /// TOML file of parameters overriding the defaults.
+        #[arg(long, value_name = "FILE")]
+        params: Option<PathBuf>,
+        /// Load model of the gangway on the top platform.
+        #[arg(long, default_value = "full", value_parser = ["full", "equivalent-cog", "static"])]
+        load: String,
+        /// Input states (CSV with a header).
+        #[arg(long, value_name = "IN.csv")]
+        states: PathBuf,
+        /// Output forces (CSV); written only when every row is solved.
+        #[arg(long, value_name = "OUT.csv")]
+        out: PathBuf,
+    },
+}
+
+fn parameters(file: &Option<PathBuf>) -> Result<Parameters, String> {
+    match file {
+        Some(path) => Parameters::load(path).map_err(|e| e.to_string()),
+        None => Ok(Parameters::default()),
+    }
+}
+
+fn run(command: Command) -> Result<(), String> {
+    match command.action {
+        Action::Params { params } => {
+            let p = parameters(&params)?;
+            let json = serde_json::to_string_pretty(&p).map_err(|e| e.to_string())?;
+            // A closed pipe (`gangway params | head`) is not an error of ours.
+            match writeln!(std::io::stdout(), "{json}") {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.to_string()),
+                _ => Ok(()),
+            }
+        }
+        Action::Solve { params, load, states, out } => {
+            let machine = Gangway::new(parameters(&params)?);
+            let load: LoadModel = load.parse()?;
+            solve_file(&machine, load, &states, &out).map(|_| ()).map_err(|e| e.to_string())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Command::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
