@@ -210,3 +210,110 @@ fn equivalent_cog_equals_full_when_nothing_moves() {
     assert!((full.load.force - cog.load.force).norm() <= 1e-12 * full.load.force.norm());
     assert!((full.load.moment - cog.load.moment).norm() <= 1e-12 * full.load.moment.norm());
 }
+
+/// The trajectory of the power-balance test: platform and gangway coordinates as
+/// `centre + amplitude·sin(frequency·t + phase)`, each with its two derivatives.
+fn sinusoid(centre: f64, amplitude: f64, frequency: f64, phase: f64, t: f64) -> [f64; 3] {
+    let (s, c) = (frequency * t + phase).sin_cos();
+    [centre + amplitude * s, amplitude * frequency * c, -amplitude * frequency * frequency * s]
+}
+
+struct Trajectory {
+    x: [[f64; 4]; 3],
+    joints: [[f64; 4]; 4],
+    m_pp: f64,
+}
+
+impl Trajectory {
+    fn state(&self, t: f64) -> State {
+        let x: [[f64; 3]; 3] = std::array::from_fn(|k| sinusoid(self.x[k][0], self.x[k][1], self.x[k][2], self.x[k][3], t));
+        let j: [[f64; 3]; 4] = std::array::from_fn(|k| {
+            sinusoid(self.joints[k][0], self.joints[k][1], self.joints[k][2], self.joints[k][3], t)
+        });
+        State {
+            t,
+            deck: DeckMotion::still(),
+            platform: PlatformCommand::Commanded { h: x[0], a: x[1], b: x[2] },
+            gangway: GangwayState { gamma: j[0], alpha: j[1], l5: j[2], l_pp: j[3], m_pp: self.m_pp },
+        }
+    }
+}
+
+/// Total energy (J) of the machine at state `s` on a still deck: top platform and leg parts
+/// written here from MODEL.md, the gangway from its generated energies on the moving platform.
+fn total_energy(machine: &Gangway, s: &State) -> f64 {
+    use gangway::generated::gangway as model;
+    use gangway::motion::{rate_of, rx, ry, twist_in_own_frame, value_of, Jet};
+    let p = machine.parameters();
+    let PlatformCommand::Commanded { h, a, b } = s.platform else { unreachable!("commanded trajectory") };
+    let (h, a, b) = (jet(h[0], h[1], h[2]), jet(a[0], a[1], a[2]), jet(b[0], b[1], b[2]));
+    let rotation = rx(a) * ry(b);
+    let origin = Vector3::new(Jet::from(0.0), Jet::from(0.0), h);
+    let lift = |v: Vector3<f64>| v.map(Jet::from);
+    let translational = |m: f64, c: &Vector3<Jet>| 0.5 * m * rate_of(c).norm_squared() + m * p.g * c.z.re;
+    // Top platform.
+    let centre = origin + rotation * lift(Vector3::new(0.0, 0.0, p.top_cg_z));
+    let omega_hat = value_of(&rotation).transpose() * rate_of(&rotation);
+    let omega = Vector3::new(omega_hat[(2, 1)], omega_hat[(0, 2)], omega_hat[(1, 0)]);
+    let mut energy = translational(p.m_top, &centre) + 0.5 * (0..3).map(|k| p.I_top[k] * omega[k] * omega[k]).sum::<f64>();
+    // Legs: two slender parts each.
+    let geometry = machine.geometry();
+    for i in 0..3 {
+        let base = lift(geometry.base_joints[i]);
+        let leg = origin + rotation * lift(geometry.top_joints[i]) - base;
+        let length = num_dual::DualNum::sqrt(&leg.dot(&leg));
+        let axis = leg / length;
+        let axis_rate = rate_of(&axis).norm_squared();
+        energy += translational(p.m_leg_lower, &(base + axis * Jet::from(p.d_leg_lower))) + 0.5 * p.I_leg_lower * axis_rate;
+        energy += translational(p.m_leg_upper, &(base + leg - axis * Jet::from(p.d_leg_upper))) + 0.5 * p.I_leg_upper * axis_rate;
+    }
+    // The gangway on the moving top platform.
+    let twist = twist_in_own_frame(&origin, &rotation);
+    let (rates, _) = twist.coordinate_rates();
+    let g = &s.gangway;
+    let joints = [g.gamma, g.alpha, g.l5, g.l_pp];
+    let q = nalgebra::SVector::<f64, 10>::from_fn(|k, _| if k < 4 { joints[k][0] } else { 0.0 });
+    let qd = nalgebra::SVector::<f64, 10>::from_fn(|k, _| if k < 4 { joints[k][1] } else { rates[k - 4] });
+    let gravity = value_of(&rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+    let inputs = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: g.m_pp };
+    let d = model::DerivedParameters::new(&p.gangway);
+    energy += model::kinetic_energy(&d, &inputs, &q, &qd) + model::potential_energy(&d, &inputs, &q);
+    // The generated potential is relative to the T origin; the origin itself is at height h.
+    energy + machine.dynamics().total_mass(g.m_pp) * p.g * h.re
+}
+
+#[test]
+fn power_balance_of_the_whole_mechanism_holds_on_a_still_deck() {
+    // Σ F_i·l̇_i + T1·γ̇ + T2·α̇ + F5·l̇5 + F_pp·l̇_pp = d(T + V)/dt along a smooth trajectory of
+    // the platform and the gangway; d/dt by a five-point central difference (error ~ h⁴).
+    let machine = Gangway::new(Parameters::default());
+    let trajectory = Trajectory {
+        x: [[0.65, 0.03, 0.9, 0.0], [0.0, 0.06, 1.1, 0.3], [0.0, 0.05, 0.7, 1.0]],
+        joints: [[0.3, 0.5, 0.5, 0.0], [0.1, 0.15, 0.8, 0.2], [2.2, 0.3, 0.6, 0.0], [1.0, 0.6, 0.4, 0.5]],
+        m_pp: 75.0,
+    };
+    for step in 0..40 {
+        let t = 0.37 * step as f64;
+        let state = trajectory.state(t);
+        let f = machine.solve(&state, LoadModel::Full).expect("the trajectory stays in range");
+        let PlatformCommand::Commanded { h, a, b } = state.platform else { unreachable!() };
+        let legs = machine.geometry().legs(machine.parameters(), [h[0], a[0], b[0]]);
+        let leg_rates = legs.jacobian * Vector3::new(h[1], a[1], b[1]);
+        let g = &state.gangway;
+        let terms = [
+            f.legs[0] * leg_rates[0],
+            f.legs[1] * leg_rates[1],
+            f.legs[2] * leg_rates[2],
+            f.T1 * g.gamma[1],
+            f.T2 * g.alpha[1],
+            f.F5 * g.l5[1],
+            f.F_pp * g.l_pp[1],
+        ];
+        let power: f64 = terms.iter().sum();
+        let dt = 1e-3;
+        let e = |k: f64| total_energy(&machine, &trajectory.state(t + k * dt));
+        let energy_rate = (e(-2.0) - 8.0 * e(-1.0) + 8.0 * e(1.0) - e(2.0)) / (12.0 * dt);
+        let scale = terms.iter().map(|x| x.abs()).fold(1.0, f64::max);
+        assert!((power - energy_rate).abs() <= 1e-10 * scale, "t = {t}: power {power} W vs dE/dt {energy_rate} W (terms {terms:?})");
+    }
+}
