@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::motion::{jet, rx, ry, rz, Jet};
+use crate::motion::{jet, rotation_zyx, Jet};
 
 /// The pose of the deck frame S in the world and its time derivatives. Angles are the MODEL.md
 /// sequence `R_S = Rz(yaw)·Ry(pitch)·Rx(roll)`; rates are time derivatives of these numbers, not
@@ -34,6 +34,6 @@ impl DeckMotion {
 
     /// Orientation `R_S` of the deck (S → W), as time jets.
     pub fn rotation(&self) -> Matrix3<Jet> {
-        rz(self.coordinate(5)) * ry(self.coordinate(4)) * rx(self.coordinate(3))
+        rotation_zyx(self.coordinate(5), self.coordinate(4), self.coordinate(3))
     }
 }

@@ -78,3 +78,39 @@ pub fn twist_in_own_frame(origin: &Vector3<Jet>, rotation: &Matrix3<Jet>) -> cra
         angular_acceleration: vee(&(r_dot.transpose() * r_dot + r.transpose() * r_ddot)),
     }
 }
+
+/// `Rz(yaw)·Ry(pitch)·Rx(roll)` written out (fewer products than three matrix multiplications).
+pub fn rotation_zyx<S: DualNum<Primitive = f64> + Copy>(yaw: S, pitch: S, roll: S) -> Matrix3<S> {
+    let ((sz, cz), (sy, cy), (sx, cx)) = (yaw.sin_cos(), pitch.sin_cos(), roll.sin_cos());
+    let (sy_sx, sy_cx) = (sy * sx, sy * cx);
+    Matrix3::new(
+        cz * cy,
+        cz * sy_sx - sz * cx,
+        cz * sy_cx + sz * sx,
+        sz * cy,
+        sz * sy_sx + cz * cx,
+        sz * sy_cx - cz * sx,
+        -sy,
+        cy * sx,
+        cy * cx,
+    )
+}
+
+/// `Rx(a)·Ry(b)` written out.
+pub fn rotation_xy<S: DualNum<Primitive = f64> + Copy>(a: S, b: S) -> Matrix3<S> {
+    let ((sa, ca), (sb, cb)) = (a.sin_cos(), b.sin_cos());
+    Matrix3::new(cb, S::from(0.0), sb, sa * sb, ca, -sa * cb, -ca * sb, sa, ca * cb)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn written_out_rotations_equal_the_products_of_elementary_rotations() {
+        let (yaw, pitch, roll, a, b) = (0.7, -0.3, 0.2, 0.15, -0.4);
+        let product = rz(yaw) * ry(pitch) * rx(roll);
+        assert!((rotation_zyx(yaw, pitch, roll) - product).norm() < 1e-15);
+        assert!((rotation_xy(a, b) - rx(a) * ry(b)).norm() < 1e-15);
+    }
+}

@@ -10,11 +10,11 @@
 //! deck's motion is in them) and `J_k` its Jacobian with respect to X at a fixed deck.
 
 use nalgebra::{Matrix3, Vector3};
-use num_dual::{Dual64, DualNum};
+use num_dual::DualNum;
 use thiserror::Error;
 
-use crate::deck::DeckMotion;
-use crate::motion::{acceleration_of, rate_of, rx, ry, value_of, vee, Jet};
+use crate::moving_base::BaseMotion;
+use crate::motion::{acceleration_of, rate_of, rotation_xy, value_of, vee, Jet};
 use crate::parameters::Parameters;
 
 /// Largest accepted condition number of the actuator Jacobian.
@@ -59,12 +59,36 @@ pub enum PlatformError {
     SingularJacobian { condition: f64 },
 }
 
+/// Turns and lifts of the top platform (in S) for unit changes of h, a and b.
+fn virtual_motions(rotation: &Matrix3<f64>) -> ([Vector3<f64>; 3], [Vector3<f64>; 3]) {
+    ([Vector3::zeros(), Vector3::x(), rotation * Vector3::y()], [Vector3::z(), Vector3::zeros(), Vector3::zeros()])
+}
+
+/// Fails when the condition number of `jacobian` (2-norm) exceeds [`MAX_CONDITION`]. The
+/// Frobenius-norm estimate `‖J‖·‖J⁻¹‖` bounds it from above within a factor of 3 and is cheap;
+/// the singular values are computed only when the estimate comes near the limit.
+pub fn check_condition(jacobian: &Matrix3<f64>) -> Result<(), PlatformError> {
+    let estimate = match jacobian.try_inverse() {
+        Some(inverse) => jacobian.norm() * inverse.norm(),
+        None => f64::INFINITY,
+    };
+    if estimate.is_finite() && estimate <= MAX_CONDITION {
+        return Ok(());
+    }
+    let singular = jacobian.singular_values();
+    let condition = singular.max() / singular.min();
+    if condition <= MAX_CONDITION {
+        Ok(())
+    } else {
+        Err(PlatformError::SingularJacobian { condition })
+    }
+}
+
 /// Where a pose puts every body of the platform, in S; generic so it can be evaluated on time
 /// jets (absolute accelerations) and on dual numbers in X (virtual displacements).
 struct Poses<S: nalgebra::Scalar> {
     rotation: Matrix3<S>,
     top_centre: Vector3<S>,
-    top_origin: Vector3<S>,
     axes: [Vector3<S>; 3],
     lengths: [S; 3],
     lower_centres: [Vector3<S>; 3],
@@ -85,110 +109,164 @@ impl PlatformGeometry {
 
     fn poses<S: DualNum<Primitive = f64> + Copy>(&self, p: &Parameters, x: [S; 3]) -> Poses<S> {
         let [h, a, b] = x;
-        let lift = |v: &Vector3<f64>| v.map(S::from);
-        let rotation = rx(a) * ry(b);
-        let top_origin = Vector3::new(S::from(0.0), S::from(0.0), h);
-        let top_centre = top_origin + rotation * Vector3::new(S::from(0.0), S::from(0.0), S::from(p.top_cg_z));
-        let vectors: [Vector3<S>; 3] = std::array::from_fn(|i| top_origin + rotation * lift(&self.top_joints[i]) - lift(&self.base_joints[i]));
+        let rotation = rotation_xy(a, b);
+        // `R·v` for a constant v, as scalar multiples of R's columns (cheaper on dual numbers).
+        let rotate = |v: &Vector3<f64>| -> Vector3<S> {
+            Vector3::from_fn(|r, _| rotation[(r, 0)] * v.x + rotation[(r, 1)] * v.y + rotation[(r, 2)] * v.z)
+        };
+        let scaled = |v: &Vector3<S>, k: f64| v.map(|c| c * k);
+        let base = |i: usize| self.base_joints[i].map(S::from);
+        let mut top_centre = rotation.column(2).map(|c| c * p.top_cg_z);
+        top_centre.z += h;
+        let vectors: [Vector3<S>; 3] = std::array::from_fn(|i| {
+            let mut v = rotate(&self.top_joints[i]) - base(i);
+            v.z += h;
+            v
+        });
         let lengths: [S; 3] = std::array::from_fn(|i| vectors[i].dot(&vectors[i]).sqrt());
-        let axes: [Vector3<S>; 3] = std::array::from_fn(|i| vectors[i] / lengths[i]);
+        let axes: [Vector3<S>; 3] = std::array::from_fn(|i| {
+            let inverse = lengths[i].recip();
+            vectors[i].map(|c| c * inverse)
+        });
         Poses {
             rotation,
             top_centre,
-            top_origin,
             axes,
             lengths,
-            lower_centres: std::array::from_fn(|i| lift(&self.base_joints[i]) + axes[i] * S::from(p.d_leg_lower)),
-            upper_centres: std::array::from_fn(|i| lift(&self.base_joints[i]) + vectors[i] - axes[i] * S::from(p.d_leg_upper)),
+            lower_centres: std::array::from_fn(|i| base(i) + scaled(&axes[i], p.d_leg_lower)),
+            upper_centres: std::array::from_fn(|i| base(i) + vectors[i] - scaled(&axes[i], p.d_leg_upper)),
         }
     }
 
     /// Legs and the actuator Jacobian at `x = (h, a, b)` (m, rad).
     pub fn legs(&self, p: &Parameters, x: [f64; 3]) -> Legs {
         let at = self.poses(p, x);
-        let mut jacobian = Matrix3::zeros();
-        for k in 0..3 {
-            let seeded: [Dual64; 3] = std::array::from_fn(|j| Dual64::new(x[j], if j == k { 1.0 } else { 0.0 }));
-            let moved = self.poses(p, seeded);
-            for i in 0..3 {
-                jacobian[(i, k)] = moved.lengths[i].eps;
-            }
-        }
-        Legs {
-            vectors: std::array::from_fn(|i| at.axes[i] * at.lengths[i]),
-            lengths: at.lengths,
-            axes: at.axes,
-            jacobian,
-        }
+        let changes = self.virtual_leg_changes(&at.rotation);
+        let jacobian = Matrix3::from_fn(|i, k| at.axes[i].dot(&changes[k][i]));
+        Legs { vectors: std::array::from_fn(|i| at.axes[i] * at.lengths[i]), lengths: at.lengths, axes: at.axes, jacobian }
     }
 
-    /// Leg forces F_i (N, positive pushing the platforms apart) for platform coordinates `x`
-    /// (h, a, b as time jets relative to the deck), the deck's motion, and the gangway's load
-    /// on the top platform, by virtual work.
-    pub fn leg_forces(&self, p: &Parameters, deck: &DeckMotion, x: [Jet; 3], load: &Wrench) -> Result<([f64; 3], Legs), PlatformError> {
-        let x_value = x.map(|j| j.re);
-        let legs = self.legs(p, x_value);
-        let singular = legs.jacobian.singular_values();
-        let condition = singular.max() / singular.min();
-        if !(condition <= MAX_CONDITION) {
-            return Err(PlatformError::SingularJacobian { condition });
-        }
+    /// The virtual displacements of X with the deck fixed, in closed form: δh lifts T along z_S,
+    /// δa turns it about x_S, δb about y_T (the universal joint's axes). Returns, per coordinate,
+    /// the lift and the turn of T, and the change of every leg vector `∂L_i/∂X_k` (in S).
+    fn virtual_leg_changes(&self, rotation: &Matrix3<f64>) -> [[Vector3<f64>; 3]; 3] {
+        let (turns, lifts) = virtual_motions(rotation);
+        std::array::from_fn(|k| std::array::from_fn(|i| lifts[k] + turns[k].cross(&(rotation * self.top_joints[i]))))
+    }
 
-        // Absolute motion: every pose in W, from the deck's motion and the platform's.
-        let deck_rotation = deck.rotation();
-        let deck_position = deck.position();
-        let r_s = value_of(&deck_rotation);
+    /// Joint-to-joint leg lengths (m) at `x = (h, a, b)`.
+    pub fn leg_lengths(&self, p: &Parameters, x: [f64; 3]) -> [f64; 3] {
+        self.poses(p, x).lengths
+    }
+
+    /// Leg forces F_i (N, positive pushing the platforms apart) by virtual work, for platform
+    /// coordinates `x` (h, a, b as time jets relative to the deck), the deck's own motion `deck`
+    /// (its twist and acceleration in S), gravity in S (m/s²), and the gangway's load on the
+    /// top platform.
+    pub fn leg_forces(
+        &self,
+        p: &Parameters,
+        deck: &BaseMotion,
+        gravity: &Vector3<f64>,
+        x: [Jet; 3],
+        load: &Wrench,
+    ) -> Result<([f64; 3], Legs), PlatformError> {
         let moving = self.poses(p, x);
-        let absolute_acceleration = |c: &Vector3<Jet>| r_s.transpose() * acceleration_of(&(deck_position + deck_rotation * c));
-        let gravity = r_s.transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
+        // Absolute acceleration (in S) of a point moving relative to the deck.
+        let absolute = |c: &Vector3<Jet>| {
+            let (r, v, a) = (value_of(c), rate_of(c), acceleration_of(c));
+            deck.acceleration + dw.cross(&r) + w.cross(&w.cross(&r)) + 2.0 * w.cross(&v) + a
+        };
 
-        // Applied-plus-inertial wrench of every body, in S: (force, moment about the centre, centre).
-        let mut forces: Vec<(Vector3<f64>, Vector3<f64>)> = Vec::with_capacity(7);
-        let top_rotation = deck_rotation * moving.rotation;
-        let (r, r_dot, r_ddot) = (value_of(&top_rotation), rate_of(&top_rotation), acceleration_of(&top_rotation));
-        let omega = vee(&(r_dot * r.transpose()));
-        let alpha = vee(&(r_ddot * r.transpose() + r_dot * r_dot.transpose()));
+        // The top platform: absolute angular velocity and acceleration in S.
+        let (r, r_dot, r_ddot) = (value_of(&moving.rotation), rate_of(&moving.rotation), acceleration_of(&moving.rotation));
+        let relative_omega = vee(&(r_dot * r.transpose()));
+        let relative_alpha = vee(&(r_ddot * r.transpose() + r_dot * r_dot.transpose()));
+        let omega = w + relative_omega;
+        let alpha = dw + relative_alpha + w.cross(&relative_omega);
         let inertia = r * Matrix3::from_diagonal(&Vector3::from(p.I_top)) * r.transpose();
-        let top_moment = -(inertia * alpha + omega.cross(&(inertia * omega)));
-        forces.push((p.m_top * (gravity - absolute_acceleration(&moving.top_centre)), r_s.transpose() * top_moment));
+        // Applied-plus-inertial wrench of every body in S: force, and moment about its centre.
+        let top = (p.m_top * (gravity - absolute(&moving.top_centre)), -(inertia * alpha + omega.cross(&(inertia * omega))));
+        let mut legs_wrenches = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
         for i in 0..3 {
-            let axis_world = deck_rotation * moving.axes[i];
-            let (s, s_ddot) = (value_of(&axis_world), acceleration_of(&axis_world));
-            for (centre, mass, transverse) in [
+            let axis = &moving.axes[i];
+            let (s, s_dot, s_ddot) = (value_of(axis), rate_of(axis), acceleration_of(axis));
+            let s_ddot_absolute = s_ddot + 2.0 * w.cross(&s_dot) + dw.cross(&s) + w.cross(&w.cross(&s));
+            for (part, (centre, mass, transverse)) in [
                 (&moving.lower_centres[i], p.m_leg_lower, p.I_leg_lower),
                 (&moving.upper_centres[i], p.m_leg_upper, p.I_leg_upper),
-            ] {
+            ]
+            .into_iter()
+            .enumerate()
+            {
                 // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
-                let moment = -transverse * s.cross(&s_ddot);
-                forces.push((mass * (gravity - absolute_acceleration(centre)), r_s.transpose() * moment));
+                legs_wrenches[i][part] = (mass * (gravity - absolute(centre)), -transverse * s.cross(&s_ddot_absolute));
             }
         }
-        let r_st = value_of(&moving.rotation);
-        let load_force = r_st * load.force;
-        let load_moment = r_st * load.moment;
+        let load_force = r * load.force;
+        let load_moment = r * load.moment;
 
-        // Generalized forces of the bodies for each virtual displacement of X, deck fixed.
+        // Virtual displacements of X with the deck fixed.
+        let (turns, lifts) = virtual_motions(&r);
+        let changes = self.virtual_leg_changes(&r);
+        let top_offset = r * Vector3::new(0.0, 0.0, p.top_cg_z);
+        let lengths = moving.lengths.map(|l| l.re);
+        let axes: [Vector3<f64>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
+        let mut jacobian = Matrix3::zeros();
         let mut generalized = Vector3::zeros();
         for k in 0..3 {
-            let seeded: [Dual64; 3] = std::array::from_fn(|j| Dual64::new(x_value[j], if j == k { 1.0 } else { 0.0 }));
-            let virtual_pose = self.poses(p, seeded);
-            let rotation_value = virtual_pose.rotation.map(|v| v.re);
-            let top_turn = vee(&(virtual_pose.rotation.map(|v| v.eps) * rotation_value.transpose()));
-            let displacement = |c: &Vector3<Dual64>| c.map(|v| v.eps);
-            let mut work = forces[0].0.dot(&displacement(&virtual_pose.top_centre)) + forces[0].1.dot(&top_turn);
+            let (turn, lift) = (turns[k], lifts[k]);
+            let mut work = top.0.dot(&(lift + turn.cross(&top_offset))) + top.1.dot(&turn);
             for i in 0..3 {
-                let s = virtual_pose.axes[i].map(|v| v.re);
-                let turn = s.cross(&virtual_pose.axes[i].map(|v| v.eps));
-                let (lower, upper) = (&forces[1 + 2 * i], &forces[2 + 2 * i]);
-                work += lower.0.dot(&displacement(&virtual_pose.lower_centres[i])) + lower.1.dot(&turn);
-                work += upper.0.dot(&displacement(&virtual_pose.upper_centres[i])) + upper.1.dot(&turn);
+                let s = axes[i];
+                let leg_change = changes[k][i];
+                jacobian[(i, k)] = s.dot(&leg_change);
+                let axis_change = (leg_change - s * s.dot(&leg_change)) / lengths[i];
+                let leg_turn = s.cross(&axis_change);
+                let [lower, upper] = legs_wrenches[i];
+                work += lower.0.dot(&(axis_change * p.d_leg_lower)) + lower.1.dot(&leg_turn);
+                work += upper.0.dot(&(leg_change - axis_change * p.d_leg_upper)) + upper.1.dot(&leg_turn);
             }
-            work += load_force.dot(&displacement(&virtual_pose.top_origin)) + load_moment.dot(&top_turn);
+            work += load_force.dot(&lift) + load_moment.dot(&turn);
             generalized[k] = work;
         }
+        check_condition(&jacobian)?;
+        let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
+
         // J_qᵀ·F = −Σ J_kᵀ·W_k.
         let transpose = legs.jacobian.transpose();
         let solution = transpose.lu().solve(&(-generalized)).ok_or(PlatformError::SingularJacobian { condition: f64::INFINITY })?;
         Ok(([solution[0], solution[1], solution[2]], legs))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_dual::Dual64;
+
+    #[test]
+    fn closed_form_jacobian_matches_dual_number_differentiation_of_the_leg_lengths() {
+        let p = Parameters::default();
+        let geometry = PlatformGeometry::new(&p);
+        for x in [[0.65, 0.0, 0.0], [0.7, 0.1, -0.08], [0.6, -0.12, 0.15]] {
+            let legs = geometry.legs(&p, x);
+            for k in 0..3 {
+                let seeded: [Dual64; 3] = std::array::from_fn(|j| Dual64::new(x[j], if j == k { 1.0 } else { 0.0 }));
+                let lengths = geometry.poses(&p, seeded).lengths;
+                for i in 0..3 {
+                    assert!((legs.jacobian[(i, k)] - lengths[i].eps).abs() < 1e-14, "J[{i}][{k}]");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_level_platform_has_legs_of_equal_length() {
+        let p = Parameters::default();
+        let legs = PlatformGeometry::new(&p).legs(&p, [p.h0, 0.0, 0.0]);
+        let expected = (p.h0 * p.h0 + (p.r_base - p.r_top).powi(2)).sqrt();
+        assert!(legs.lengths.iter().all(|l| (l - expected).abs() < 1e-15), "{:?}", legs.lengths);
     }
 }

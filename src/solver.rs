@@ -3,13 +3,14 @@
 
 use std::str::FromStr;
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
 use crate::deck::DeckMotion;
 use crate::gangway::{GangwayDynamics, GangwayError, GangwayState};
 use crate::levelling::levelling_angles;
-use crate::motion::{jet, twist_in_own_frame, value_of, Jet};
+use crate::motion::{acceleration_of, jet, rate_of, rotation_xy, twist_in_own_frame, value_of, vee, Jet};
+use crate::moving_base::BaseMotion;
 use crate::parameters::Parameters;
 use crate::platform::{PlatformError, PlatformGeometry, Wrench};
 
@@ -141,9 +142,13 @@ impl Gangway {
 
     /// The platform coordinates (h, a, b) as time jets for `state`.
     pub fn platform_coordinates(&self, state: &State) -> Result<[Jet; 3], SolveError> {
+        self.coordinates(state, &state.deck.rotation())
+    }
+
+    fn coordinates(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<[Jet; 3], SolveError> {
         match state.platform {
             PlatformCommand::Level { h } => {
-                let (a, b) = levelling_angles(&state.deck.rotation()).ok_or(SolveError::DeckInverted)?;
+                let (a, b) = levelling_angles(deck_rotation).ok_or(SolveError::DeckInverted)?;
                 Ok([jet(h[0], h[1], h[2]), a, b])
             }
             PlatformCommand::Commanded { h, a, b } => Ok([jet(h[0], h[1], h[2]), jet(a[0], a[1], a[2]), jet(b[0], b[1], b[2])]),
@@ -169,25 +174,24 @@ impl Gangway {
         if g.m_pp < 0.0 {
             return Err(SolveError::NegativePersonMass { m_pp: g.m_pp });
         }
-        let x = self.platform_coordinates(state)?;
+        let deck_rotation = state.deck.rotation();
+        let x = self.coordinates(state, &deck_rotation)?;
         if !x.iter().all(|j| [j.re, j.eps1, j.eps1eps2].iter().all(|v| v.is_finite())) {
             return Err(SolveError::NonFinite);
         }
-        let legs = self.geometry.legs(p, x.map(|j| j.re));
-        for (i, &length) in legs.lengths.iter().enumerate() {
+        let lengths = self.geometry.leg_lengths(p, x.map(|j| j.re));
+        for (i, &length) in lengths.iter().enumerate() {
             if !(p.leg_min..=p.leg_max).contains(&length) {
                 return Err(SolveError::LegOutOfStroke { leg: i + 1, length, min: p.leg_min, max: p.leg_max });
             }
         }
 
-        // The top platform T in the world, and gravity in T.
-        let deck_rotation = state.deck.rotation();
-        let r_st = crate::motion::rx(x[1]) * crate::motion::ry(x[2]);
-        let top_rotation = deck_rotation * r_st;
-        let top_origin = state.deck.position() + deck_rotation * Vector3::new(Jet::from(0.0), Jet::from(0.0), x[0]);
-        let base = twist_in_own_frame(&top_origin, &top_rotation);
-        let gravity = value_of(&top_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
-
+        // The deck's own motion and gravity in S; the top platform's in T.
+        let deck = twist_in_own_frame(&state.deck.position(), &deck_rotation);
+        let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let r_st = rotation_xy(x[1], x[2]);
+        let base = top_platform_motion(&deck, &r_st, &x[0]);
+        let gravity = value_of(&r_st).transpose() * gravity_in_deck;
         let forces = self.dynamics.forces(g, &base, &gravity)?;
         let wrench = match load {
             LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
@@ -197,7 +201,7 @@ impl Gangway {
                 Wrench { force: mass * (gravity - base.acceleration), moment: Vector3::zeros() }
             }
         };
-        let (legs_forces, legs) = self.geometry.leg_forces(p, &state.deck, x, &wrench)?;
+        let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, x, &wrench)?;
         Ok(Forces {
             t: state.t,
             T1: forces.slewing_torque,
@@ -210,5 +214,26 @@ impl Gangway {
             load: wrench,
             platform_angles: [x[1].re, x[2].re],
         })
+    }
+}
+
+/// The top platform's twist and acceleration in T, from the deck's in S (`deck`), the
+/// platform's orientation `R_ST` and height `h` relative to the deck (time jets).
+pub fn top_platform_motion(deck: &BaseMotion, rotation: &Matrix3<Jet>, height: &Jet) -> BaseMotion {
+    let (r, r_dot, r_ddot) = (value_of(rotation), rate_of(rotation), acceleration_of(rotation));
+    let relative_omega = vee(&(r_dot * r.transpose()));
+    let relative_alpha = vee(&(r_ddot * r.transpose() + r_dot * r_dot.transpose()));
+    let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
+    let origin = Vector3::new(0.0, 0.0, height.re);
+    let origin_rate = Vector3::new(0.0, 0.0, height.eps1);
+    let origin_acceleration = Vector3::new(0.0, 0.0, height.eps1eps2);
+    let velocity = deck.velocity + w.cross(&origin) + origin_rate;
+    let acceleration =
+        deck.acceleration + dw.cross(&origin) + w.cross(&w.cross(&origin)) + 2.0 * w.cross(&origin_rate) + origin_acceleration;
+    BaseMotion {
+        velocity: r.transpose() * velocity,
+        angular_velocity: r.transpose() * (w + relative_omega),
+        acceleration: r.transpose() * acceleration,
+        angular_acceleration: r.transpose() * (dw + relative_alpha + w.cross(&relative_omega)),
     }
 }

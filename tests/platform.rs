@@ -83,7 +83,10 @@ fn virtual_work_leg_forces_match_newton_euler_with_the_deck_moving() {
             moment: Vector3::new(random.uniform(-2000.0, 2000.0), random.uniform(-4000.0, 4000.0), random.uniform(-300.0, 300.0)),
         };
         let jets = std::array::from_fn(|k| jet(x[k], x_d[k], x_dd[k]));
-        let (virtual_work, _) = machine.geometry().leg_forces(&p, &deck, jets, &load).expect("regular pose");
+        let deck_rotation = deck.rotation();
+        let deck_motion = gangway::motion::twist_in_own_frame(&deck.position(), &deck_rotation);
+        let gravity = gangway::motion::value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let (virtual_work, _) = machine.geometry().leg_forces(&p, &deck_motion, &gravity, jets, &load).expect("regular pose");
         let reference = newton_euler::leg_forces(
             &geometry(&p),
             &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },

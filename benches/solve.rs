@@ -1,0 +1,63 @@
+//! One full state solved (levelling, platform motion, gangway dynamics, load, leg forces), and
+//! the streaming CSV solve per row.
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use gangway::deck::DeckMotion;
+use gangway::gangway::GangwayState;
+use gangway::{Gangway, LoadModel, Parameters, PlatformCommand, State};
+
+fn state() -> State {
+    State {
+        t: 0.0,
+        deck: DeckMotion {
+            pose: [0.3, -0.2, 0.8, 0.06, -0.03, 0.2],
+            rate: [0.2, 0.1, 0.5, 0.05, 0.04, 0.01],
+            acceleration: [0.1, -0.2, 0.9, -0.1, 0.05, 0.0],
+        },
+        platform: PlatformCommand::Level { h: [0.65, 0.0, 0.0] },
+        gangway: GangwayState {
+            gamma: [0.3, 0.05, -0.02],
+            alpha: [0.1, -0.03, 0.04],
+            l5: [2.2, 0.1, -0.05],
+            l_pp: [1.1, 0.8, 0.0],
+            m_pp: 80.0,
+        },
+    }
+}
+
+fn solve(c: &mut Criterion) {
+    let machine = Gangway::new(Parameters::default());
+    let s = state();
+    for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
+        c.bench_function(&format!("solve one state ({})", load.name()), |b| {
+            b.iter(|| machine.solve(black_box(&s), load).expect("solvable"))
+        });
+    }
+    // The CSV path in memory: parsing, solving and formatting per row.
+    let mut input = String::from("t,surge,sway,heave,roll,pitch,yaw,roll_d,pitch_d,heave_d,heave_dd,gamma,gamma_d,alpha,alpha_d,l5,l_pp,l_pp_d,m_pp\n");
+    let rows = 10_000;
+    for k in 0..rows {
+        let t = k as f64 * 0.01;
+        input.push_str(&format!(
+            "{t},{},{},{},{},{},{},{},{},{},{},{},{},{},{},2.2,{},0.8,80\n",
+            0.3 * t.sin(), 0.1 * t.cos(), 0.8 * (0.5 * t).sin(), 0.05 * (0.7 * t).sin(), 0.03 * (0.9 * t).cos(), 0.2,
+            0.035 * (0.7 * t).cos(), -0.027 * (0.9 * t).sin(), 0.4 * (0.5 * t).cos(), -0.2 * (0.5 * t).sin(),
+            0.3 + 0.1 * t.sin(), 0.1 * t.cos(), 0.1, 0.0, 1.0 + 0.5 * (0.3 * t).sin()
+        ));
+    }
+    let mut group = c.benchmark_group("csv");
+    group.throughput(Throughput::Elements(rows));
+    group.sample_size(20);
+    group.bench_function("solve 10k rows in memory", |b| {
+        b.iter(|| {
+            let mut out = Vec::with_capacity(2 << 20);
+            gangway::state_table::solve_stream(&machine, LoadModel::Full, "bench", input.as_bytes(), &mut out).expect("solvable")
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, solve);
+criterion_main!(benches);
