@@ -5,7 +5,6 @@
 //! platform levels); the gangway `gamma alpha l5` with `_d _dd` (`gamma alpha l5` required); the
 //! person `l_pp l_pp_d l_pp_dd m_pp`. A missing column counts as 0, or `h0` for `h`.
 
-use std::collections::BTreeMap;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
@@ -51,84 +50,97 @@ pub enum TableError {
     Output { file: String, message: String },
 }
 
-/// Where each input column is in a row.
+/// Where each input column is in a row, in the order of [`input_columns`].
 struct Layout {
-    index: BTreeMap<String, usize>,
-    header: Vec<String>,
+    /// Position in the row of every known column, when present.
+    positions: Vec<Option<usize>>,
+    names: Vec<String>,
+    commanded: bool,
+    width: usize,
+}
+
+/// Index of `name` in [`input_columns`].
+fn slot(name: &str) -> usize {
+    input_columns().iter().position(|n| n == name).expect("a known column")
 }
 
 impl Layout {
-    fn new(file: &str, header: &csv::StringRecord) -> Result<Layout, TableError> {
-        let known = input_columns();
-        let mut index = BTreeMap::new();
+    fn new(file: &str, header: &csv::ByteRecord) -> Result<Layout, TableError> {
+        let names = input_columns();
+        let mut positions = vec![None; names.len()];
         let error = |message: String| TableError::Header { file: file.to_owned(), message };
         for (k, name) in header.iter().enumerate() {
+            let name = String::from_utf8_lossy(name);
             let name = name.trim();
-            if !known.iter().any(|n| n == name) {
+            let Some(slot) = names.iter().position(|n| n == name) else {
                 return Err(error(format!("unknown column `{name}` (column {})", k + 1)));
-            }
-            if index.insert(name.to_owned(), k).is_some() {
+            };
+            if positions[slot].replace(k).is_some() {
                 return Err(error(format!("duplicate column `{name}`")));
             }
         }
+        let present = |name: &str| positions[slot(name)].is_some();
         for required in REQUIRED {
-            if !index.contains_key(required) {
+            if !present(required) {
                 return Err(error(format!("missing required column `{required}`")));
             }
         }
-        if !index.contains_key("a") {
-            if let Some(orphan) = ["a_d", "a_dd", "b", "b_d", "b_dd"].iter().find(|c| index.contains_key(**c)) {
+        let commanded = present("a");
+        if !commanded {
+            if let Some(orphan) = ["a_d", "a_dd", "b", "b_d", "b_dd"].iter().find(|c| present(c)) {
                 return Err(error(format!("column `{orphan}` without `a`: give `a` to command the platform, or drop `{orphan}` to level it")));
             }
         }
-        Ok(Layout { index, header: header.iter().map(|s| s.trim().to_owned()).collect() })
+        Ok(Layout { positions, names, commanded, width: header.len() })
     }
 
-    fn state(&self, file: &str, record: &csv::StringRecord, h0: f64, row: u64) -> Result<State, TableError> {
+    fn state(&self, file: &str, record: &csv::ByteRecord, h0: f64, row: u64) -> Result<State, TableError> {
         let line = record.position().map_or(0, |p| p.line());
-        let value = |name: &str, default: f64| -> Result<f64, TableError> {
-            let Some(&k) = self.index.get(name) else { return Ok(default) };
-            let field = record.get(k).unwrap_or("").trim();
-            let bad = |message: String| TableError::Value { file: file.to_owned(), line, row, column: name.to_owned(), message };
-            let x: f64 = field.parse().map_err(|_| bad(format!("malformed number `{field}`")))?;
-            if x.is_finite() {
-                Ok(x)
-            } else {
-                Err(bad(format!("non-finite value `{field}`")))
+        let bad = |slot: usize, message: String| TableError::Value { file: file.to_owned(), line, row, column: self.names[slot].clone(), message };
+        if record.len() != self.width {
+            let message = format!("{} fields where the header has {}", record.len(), self.width);
+            return Err(TableError::Value { file: file.to_owned(), line, row, column: "*".to_owned(), message });
+        }
+        // Every known column's value in the order of input_columns(); missing ones are 0 (h0 for h).
+        let mut values = [0.0; INPUT_COUNT];
+        values[H] = h0;
+        for (slot, position) in self.positions.iter().enumerate() {
+            if let Some(k) = position {
+                let bytes = record.get(*k).unwrap_or(b"");
+                let field = std::str::from_utf8(bytes).map(str::trim).map_err(|_| bad(slot, "not UTF-8 text".to_owned()))?;
+                let x: f64 = field.parse().map_err(|_| bad(slot, format!("malformed number `{field}`")))?;
+                if !x.is_finite() {
+                    return Err(bad(slot, format!("non-finite value `{field}`")));
+                }
+                values[slot] = x;
             }
-        };
-        let triple = |name: &str, default: f64| -> Result<[f64; 3], TableError> {
-            Ok([value(name, default)?, value(&format!("{name}_d"), 0.0)?, value(&format!("{name}_dd"), 0.0)?])
-        };
+        }
+        let triple = |first: usize| [values[first], values[first + 1], values[first + 2]];
         let mut deck = DeckMotion::still();
-        for (k, name) in SHIP.iter().enumerate() {
-            [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(name, 0.0)?;
+        for k in 0..6 {
+            [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(SHIP_FIRST + 3 * k);
         }
-        let h = triple("h", h0)?;
-        let platform = if self.index.contains_key("a") {
-            PlatformCommand::Commanded { h, a: triple("a", 0.0)?, b: triple("b", 0.0)? }
-        } else {
-            PlatformCommand::Level { h }
-        };
+        let h = triple(H);
+        let platform =
+            if self.commanded { PlatformCommand::Commanded { h, a: triple(H + 3), b: triple(H + 6) } } else { PlatformCommand::Level { h } };
         let gangway = GangwayState {
-            gamma: triple("gamma", 0.0)?,
-            alpha: triple("alpha", 0.0)?,
-            l5: triple("l5", 0.0)?,
-            l_pp: triple("l_pp", 0.0)?,
-            m_pp: value("m_pp", 0.0)?,
+            gamma: triple(H + 9),
+            alpha: triple(H + 12),
+            l5: triple(H + 15),
+            l_pp: triple(H + 18),
+            m_pp: values[M_PP],
         };
-        if record.len() != self.header.len() {
-            return Err(TableError::Value {
-                file: file.to_owned(),
-                line,
-                row,
-                column: self.header.last().cloned().unwrap_or_default(),
-                message: format!("{} fields where the header has {}", record.len(), self.header.len()),
-            });
-        }
-        Ok(State { t: value("t", 0.0)?, deck, platform, gangway })
+        Ok(State { t: values[T], deck, platform, gangway })
     }
 }
+
+/// Positions in [`input_columns`]: `t`, `m_pp`, then the ship's six coordinates and `h a b gamma
+/// alpha l5 l_pp`, each with `_d` and `_dd`.
+const T: usize = 0;
+const M_PP: usize = 1;
+const SHIP_FIRST: usize = 2;
+const H: usize = SHIP_FIRST + 18;
+const INPUT_COUNT: usize = H + 21;
 
 fn write_forces(out: &mut impl Write, f: &Forces, buffer: &mut ryu::Buffer) -> std::io::Result<()> {
     let values = [
@@ -145,38 +157,86 @@ fn write_forces(out: &mut impl Write, f: &Forces, buffer: &mut ryu::Buffer) -> s
     out.write_all(b"\n")
 }
 
+/// Rows parsed per batch handed from the reading thread to the solving one.
+const BATCH_ROWS: usize = 1024;
+/// Batches in flight between the two threads: memory stays flat in the row count.
+const BATCHES_IN_FLIGHT: usize = 4;
+
+/// What the reading thread hands over: parsed states with their line and row, or the error
+/// that stopped it.
+enum Batch {
+    States(Vec<(State, u64, u64)>),
+    Failed(TableError),
+}
+
 /// Solves every row of `input` into `output`, streaming; returns the number of rows.
+///
+/// Parsing runs on its own thread, a few batches ahead of solving and writing, so a long file
+/// costs the larger of the two rather than their sum; rows are solved and written in order, and
+/// the first failing row, whether it fails to parse or to solve, stops the run.
 pub fn solve_stream(
     machine: &Gangway,
     load: LoadModel,
     file: &str,
-    input: impl Read,
+    input: impl Read + Send,
     output: &mut impl Write,
 ) -> Result<u64, TableError> {
     let mut reader = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(input);
-    let header = reader.headers().map_err(|e| TableError::Unreadable { file: file.to_owned(), message: e.to_string() })?.clone();
+    let header = reader.byte_headers().map_err(|e| TableError::Unreadable { file: file.to_owned(), message: e.to_string() })?.clone();
     let layout = Layout::new(file, &header)?;
     let io = |e: std::io::Error| TableError::Output { file: file.to_owned(), message: e.to_string() };
     output.write_all(OUTPUT_COLUMNS.join(",").as_bytes()).map_err(io)?;
     output.write_all(b"\n").map_err(io)?;
-    let mut record = csv::StringRecord::new();
-    let mut buffer = ryu::Buffer::new();
-    let mut rows = 0;
     let h0 = machine.parameters().h0;
-    loop {
-        match reader.read_record(&mut record) {
-            Ok(false) => break,
-            Ok(true) => {}
-            Err(e) => return Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
+    std::thread::scope(|scope| {
+        let (sender, receiver) = std::sync::mpsc::sync_channel::<Batch>(BATCHES_IN_FLIGHT);
+        scope.spawn(move || {
+            let mut record = csv::ByteRecord::new();
+            let mut rows = 0;
+            let mut batch = Vec::with_capacity(BATCH_ROWS);
+            loop {
+                let parsed = match reader.read_byte_record(&mut record) {
+                    Ok(false) => break,
+                    Ok(true) => {
+                        rows += 1;
+                        let line = record.position().map_or(0, |p| p.line());
+                        layout.state(file, &record, h0, rows).map(|state| (state, line, rows))
+                    }
+                    Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
+                };
+                match parsed {
+                    Ok(item) => batch.push(item),
+                    Err(error) => {
+                        // The rows before the bad one are solved first, so an earlier failure wins.
+                        let _ = sender.send(Batch::States(std::mem::take(&mut batch)));
+                        let _ = sender.send(Batch::Failed(error));
+                        return;
+                    }
+                }
+                if batch.len() == BATCH_ROWS && sender.send(Batch::States(std::mem::replace(&mut batch, Vec::with_capacity(BATCH_ROWS)))).is_err() {
+                    return; // the solving side stopped
+                }
+            }
+            let _ = sender.send(Batch::States(batch));
+        });
+        let mut buffer = ryu::Buffer::new();
+        let mut solved = 0;
+        for batch in receiver {
+            match batch {
+                Batch::States(states) => {
+                    for (state, line, row) in states {
+                        let forces = machine
+                            .solve(&state, load)
+                            .map_err(|source| TableError::Unsolvable { file: file.to_owned(), line, row, source })?;
+                        write_forces(output, &forces, &mut buffer).map_err(io)?;
+                        solved = row;
+                    }
+                }
+                Batch::Failed(error) => return Err(error),
+            }
         }
-        rows += 1;
-        let state = layout.state(file, &record, h0, rows)?;
-        let line = record.position().map_or(0, |p| p.line());
-        let forces =
-            machine.solve(&state, load).map_err(|source| TableError::Unsolvable { file: file.to_owned(), line, row: rows, source })?;
-        write_forces(output, &forces, &mut buffer).map_err(io)?;
-    }
-    Ok(rows)
+        Ok(solved)
+    })
 }
 
 /// Solves the CSV file `states` into `out`: written to a temporary file beside `out` and
@@ -192,7 +252,7 @@ pub fn solve_file(machine: &Gangway, load: LoadModel, states: &Path, out: &Path)
     let mut writer = std::io::BufWriter::with_capacity(1 << 16, created);
     let result = solve_stream(machine, load, &file, std::io::BufReader::with_capacity(1 << 16, input), &mut writer).and_then(|rows| {
         let file = writer.into_inner().map_err(|e| TableError::Output { file: out_name.clone(), message: e.error().to_string() })?;
-        file.sync_all().map_err(|e| TableError::Output { file: out_name.clone(), message: e.to_string() })?;
+        file.sync_data().map_err(|e| TableError::Output { file: out_name.clone(), message: e.to_string() })?;
         std::fs::rename(&partial, out).map_err(|e| TableError::Output { file: out_name.clone(), message: e.to_string() })?;
         Ok(rows)
     });
@@ -200,4 +260,20 @@ pub fn solve_file(machine: &Gangway, load: LoadModel, states: &Path, out: &Path)
         let _ = std::fs::remove_file(&partial);
     }
     result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn column_slots_follow_the_order_of_input_columns() {
+        let names = input_columns();
+        assert_eq!(names.len(), INPUT_COUNT);
+        assert_eq!((names[T].as_str(), names[M_PP].as_str()), ("t", "m_pp"));
+        assert_eq!((names[SHIP_FIRST].as_str(), names[SHIP_FIRST + 17].as_str()), ("surge", "yaw_dd"));
+        assert_eq!((names[H].as_str(), names[H + 3].as_str(), names[H + 6].as_str()), ("h", "a", "b"));
+        assert_eq!((names[H + 9].as_str(), names[H + 12].as_str(), names[H + 15].as_str()), ("gamma", "alpha", "l5"));
+        assert_eq!((names[H + 18].as_str(), names[H + 20].as_str()), ("l_pp", "l_pp_dd"));
+    }
 }
