@@ -1,29 +1,39 @@
 //! Time carried as a hyper-dual number: a quantity with its first and second time derivatives.
 //!
-//! A scalar `x(t)` with rate `ẋ` and acceleration `ẍ` is the hyper-dual number
-//! `x + ẋ·ε1 + ẋ·ε2 + ẍ·ε1ε2` (the Taylor expansion at `t + ε1 + ε2`). Any smooth function of such
-//! numbers carries its own exact first derivative in `ε1` and second derivative in `ε1ε2`, so
+//! A scalar `x(t)` with rate `ẋ` and acceleration `ẍ` is the second-order dual number
+//! `(x, ẋ, ẍ)` (num-dual's `Dual2`): its arithmetic is the chain rule to second order, so any
+//! smooth function of such numbers carries its own exact first and second time derivatives, and
 //! levelling, rotations and positions come with their rates and accelerations for free.
 
 use nalgebra::{Matrix3, Vector3};
-use num_dual::{DualNum, HyperDual64};
+use num_dual::{Dual2_64, DualNum};
 
 /// A scalar with its first and second time derivatives.
-pub type Jet = HyperDual64;
+pub type Jet = Dual2_64;
 
 /// `value` moving at `rate` with `acceleration`.
 pub fn jet(value: f64, rate: f64, acceleration: f64) -> Jet {
-    HyperDual64::new(value, rate, rate, acceleration)
+    Dual2_64::new(value, rate, acceleration)
 }
 
 /// A constant.
 pub fn constant(value: f64) -> Jet {
-    HyperDual64::from(value)
+    Dual2_64::from(value)
+}
+
+/// First time derivative.
+pub fn rate(x: Jet) -> f64 {
+    x.v1
+}
+
+/// Second time derivative.
+pub fn acceleration(x: Jet) -> f64 {
+    x.v2
 }
 
 /// Value, first and second time derivative.
 pub fn parts(x: Jet) -> [f64; 3] {
-    [x.re, x.eps1, x.eps1eps2]
+    [x.re, x.v1, x.v2]
 }
 
 pub fn value_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
@@ -31,11 +41,11 @@ pub fn value_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>
 }
 
 pub fn rate_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
-    m.map(|x| x.eps1)
+    m.map(|x| x.v1)
 }
 
 pub fn acceleration_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
-    m.map(|x| x.eps1eps2)
+    m.map(|x| x.v2)
 }
 
 /// Elementary rotation about x by `angle`.

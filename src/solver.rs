@@ -176,7 +176,7 @@ impl Gangway {
         }
         let deck_rotation = state.deck.rotation();
         let x = self.coordinates(state, &deck_rotation)?;
-        if !x.iter().all(|j| [j.re, j.eps1, j.eps1eps2].iter().all(|v| v.is_finite())) {
+        if !x.iter().all(|j| crate::motion::parts(*j).iter().all(|v| v.is_finite())) {
             return Err(SolveError::NonFinite);
         }
         let lengths = self.geometry.leg_lengths(p, x.map(|j| j.re));
@@ -225,8 +225,8 @@ pub fn top_platform_motion(deck: &BaseMotion, rotation: &Matrix3<Jet>, height: &
     let relative_alpha = vee(&(r_ddot * r.transpose() + r_dot * r_dot.transpose()));
     let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
     let origin = Vector3::new(0.0, 0.0, height.re);
-    let origin_rate = Vector3::new(0.0, 0.0, height.eps1);
-    let origin_acceleration = Vector3::new(0.0, 0.0, height.eps1eps2);
+    let origin_rate = Vector3::new(0.0, 0.0, crate::motion::rate(*height));
+    let origin_acceleration = Vector3::new(0.0, 0.0, crate::motion::acceleration(*height));
     let velocity = deck.velocity + w.cross(&origin) + origin_rate;
     let acceleration =
         deck.acceleration + dw.cross(&origin) + w.cross(&w.cross(&origin)) + 2.0 * w.cross(&origin_rate) + origin_acceleration;

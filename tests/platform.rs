@@ -126,8 +126,8 @@ fn the_full_solve_matches_newton_euler_with_the_levelled_platform_on_a_moving_de
             &geometry(&p),
             &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },
             x.map(|j| j.re),
-            x.map(|j| j.eps1),
-            x.map(|j| j.eps1eps2),
+            x.map(gangway::motion::rate),
+            x.map(gangway::motion::acceleration),
             forces.load.force.into(),
             forces.load.moment.into(),
         );
