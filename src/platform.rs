@@ -42,6 +42,36 @@ pub struct Legs {
     pub jacobian: Matrix3<f64>,
 }
 
+/// A vector and its first and second time derivatives relative to the deck, in S.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Moving {
+    /// Value (m, or unit for a direction).
+    pub value: Vector3<f64>,
+    /// First time derivative (per s).
+    pub rate: Vector3<f64>,
+    /// Second time derivative (per s²).
+    pub acceleration: Vector3<f64>,
+}
+
+impl Moving {
+    fn of(v: &Vector3<Jet>) -> Moving {
+        Moving { value: value_of(v), rate: rate_of(v), acceleration: acceleration_of(v) }
+    }
+}
+
+/// The motion of one leg's parts relative to the deck.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegMotion {
+    /// Unit axis `s_i` from base joint to top joint.
+    pub axis: Moving,
+    /// Joint-to-joint length l_i (m), rate (m/s), acceleration (m/s²).
+    pub length: [f64; 3],
+    /// Centre of mass of the lower part (m).
+    pub lower_centre: Moving,
+    /// Centre of mass of the upper part (m).
+    pub upper_centre: Moving,
+}
+
 /// The gangway's wrench on the top platform: force, and moment about the T origin, in T.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Wrench {
@@ -154,6 +184,18 @@ impl PlatformGeometry {
         std::array::from_fn(|k| std::array::from_fn(|i| lifts[k] + turns[k].cross(&(rotation * self.top_joints[i]))))
     }
 
+    /// Every leg's axis, length and part centres with their time derivatives relative to the
+    /// deck, for platform coordinates `x` (h, a, b) as time jets.
+    pub fn leg_motion(&self, p: &Parameters, x: [Jet; 3]) -> [LegMotion; 3] {
+        let moving = self.poses(p, x);
+        std::array::from_fn(|i| LegMotion {
+            axis: Moving::of(&moving.axes[i]),
+            length: crate::motion::parts(moving.lengths[i]),
+            lower_centre: Moving::of(&moving.lower_centres[i]),
+            upper_centre: Moving::of(&moving.upper_centres[i]),
+        })
+    }
+
     /// Joint-to-joint leg lengths (m) at `x = (h, a, b)`.
     pub fn leg_lengths(&self, p: &Parameters, x: [f64; 3]) -> [f64; 3] {
         self.poses(p, x).lengths
@@ -259,6 +301,22 @@ mod tests {
                     assert!((legs.jacobian[(i, k)] - lengths[i].eps).abs() < 1e-14, "J[{i}][{k}]");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn leg_rates_are_the_jacobian_times_the_platform_rates_and_axes_stay_unit() {
+        // l̇ = J_q·Ẋ, and a unit axis moves perpendicular to itself (s·ṡ = 0).
+        let p = Parameters::default();
+        let geometry = PlatformGeometry::new(&p);
+        let (x, x_d) = ([0.66, 0.07, -0.05], [0.1, -0.2, 0.3]);
+        let jets = std::array::from_fn(|k| crate::motion::jet(x[k], x_d[k], 0.0));
+        let legs = geometry.legs(&p, x);
+        let rates = legs.jacobian * Vector3::from(x_d);
+        for (i, leg) in geometry.leg_motion(&p, jets).iter().enumerate() {
+            assert!((leg.length[1] - rates[i]).abs() < 1e-14);
+            assert!((leg.axis.value.norm() - 1.0).abs() < 1e-15 && leg.axis.value.dot(&leg.axis.rate).abs() < 1e-15);
+            assert!((leg.upper_centre.value - leg.lower_centre.value).norm() > 0.0);
         }
     }
 

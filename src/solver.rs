@@ -70,6 +70,14 @@ pub struct State {
     pub gangway: GangwayState,
 }
 
+impl State {
+    /// A still, level deck with the platform levelled at height `h` (m) and the gangway in
+    /// `gangway`.
+    pub fn still(h: f64, gangway: GangwayState) -> State {
+        State { t: 0.0, deck: DeckMotion::still(), platform: PlatformCommand::Level { h: [h, 0.0, 0.0] }, gangway }
+    }
+}
+
 /// Every actuator force of one state.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,6 +125,19 @@ pub enum SolveError {
 }
 
 /// The machine with one parameter set.
+///
+/// ```
+/// use gangway::gangway::GangwayState;
+/// use gangway::{Gangway, LoadModel, Parameters, State};
+///
+/// let machine = Gangway::new(Parameters::default());
+/// // The gangway straight ahead and level, 2.2 m out, an 80 kg person 1 m from the pitch axis.
+/// let gangway = GangwayState { l5: [2.2, 0.0, 0.0], l_pp: [1.0, 0.0, 0.0], m_pp: 80.0, ..Default::default() };
+/// let forces = machine.solve(&State::still(0.65, gangway), LoadModel::Full)?;
+/// // The gangway's weight ahead of the platform loads leg 2 (forward) and lifts leg 1 (aft).
+/// assert!(forces.legs[1] > 0.0 && forces.legs[0] < 0.0);
+/// # Ok::<(), gangway::SolveError>(())
+/// ```
 pub struct Gangway {
     parameters: Parameters,
     geometry: PlatformGeometry,
