@@ -86,10 +86,19 @@ impl Default for Parameters {
 pub enum ParameterError {
     #[error("{file}: {message}")]
     Unreadable { file: String, message: String },
-    #[error("{file}:{line}: unknown parameter `{key}`")]
+    #[error("{file}{}: unknown parameter `{key}`", line_suffix(*line))]
     UnknownKey { file: String, line: usize, key: String },
-    #[error("{file}:{line}: parameter `{key}`: {message}")]
+    #[error("{file}{}: parameter `{key}`: {message}", line_suffix(*line))]
     Invalid { file: String, line: usize, key: String, message: String },
+}
+
+/// `:<line>`, or nothing when the line is unknown (0).
+fn line_suffix(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(":{line}")
+    }
 }
 
 /// What a parameter's value must be.

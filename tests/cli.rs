@@ -168,3 +168,57 @@ fn the_person_off_the_gangway_and_a_negative_mass_are_refused() {
     refused("person", "gamma,alpha,l5,l_pp\n0,0,2.2,2.5\n", None, &["row 1", "l_pp = 2.5 m is outside [0, l5 = 2.2]"]);
     refused("mass", "gamma,alpha,l5,m_pp\n0,0,2.2,-3\n", None, &["row 1", "m_pp = -3 kg is negative"]);
 }
+
+fn solve_csv(case: &str, states: &str, extra: &[&str]) -> Vec<Vec<f64>> {
+    let dir = scratch(case);
+    let (input, output) = (dir.join("in.csv"), dir.join("out.csv"));
+    std::fs::write(&input, states).unwrap();
+    let mut args = vec!["solve", "--states", path(&input), "--out", path(&output)];
+    args.extend_from_slice(extra);
+    let run = gangway(&args);
+    assert!(run.status.success(), "{case}: {}", String::from_utf8_lossy(&run.stderr));
+    let text = std::fs::read_to_string(&output).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect()
+}
+
+#[test]
+fn a_commanded_platform_without_b_or_h_uses_b_zero_and_h0() {
+    // `a` present with `b` absent means b = 0; a missing `h` is h0.
+    let rows = solve_csv("commanded", "gamma,alpha,l5,a,a_d,roll\n0.2,0.05,2.2,0.03,0.01,0.04\n", &[]);
+    let machine = Gangway::new(Parameters::default());
+    let state = State {
+        t: 0.0,
+        deck: DeckMotion { pose: [0.0, 0.0, 0.0, 0.04, 0.0, 0.0], rate: [0.0; 6], acceleration: [0.0; 6] },
+        platform: PlatformCommand::Commanded { h: [0.65, 0.0, 0.0], a: [0.03, 0.01, 0.0], b: [0.0; 3] },
+        gangway: GangwayState { gamma: [0.2, 0.0, 0.0], alpha: [0.05, 0.0, 0.0], l5: [2.2, 0.0, 0.0], ..Default::default() },
+    };
+    let f = machine.solve(&state, LoadModel::Full).unwrap();
+    assert_eq!(rows[0][6..9], f.legs.map(|x| x + 0.0));
+}
+
+#[test]
+fn stroke_and_range_limits_are_inclusive() {
+    let rows = solve_csv("limits", "gamma,alpha,l5,l_pp\n0,0,2.8,2.8\n0,0,1.6,0\n", &[]);
+    assert_eq!(rows.len(), 2);
+}
+
+#[test]
+fn the_load_model_is_selectable() {
+    // On a heaving, rolling deck the three load models give three different loads; the static
+    // one has no moment.
+    let states = "gamma,alpha,l5,l_pp,m_pp,heave_dd,roll,roll_dd\n0.3,0.1,2.2,1.2,80,1.5,0.05,0.3\n";
+    let full = solve_csv("load-full", states, &["--load", "full"]);
+    let cog = solve_csv("load-cog", states, &["--load", "equivalent-cog"]);
+    let point = solve_csv("load-static", states, &["--load", "static"]);
+    assert_eq!(full[0][1..6], cog[0][1..6], "the gangway's own forces do not depend on the load model");
+    assert_ne!(full[0][12..18], cog[0][12..18]);
+    assert_ne!(full[0][12..18], point[0][12..18]);
+    assert_eq!(point[0][15..18], [0.0, 0.0, 0.0]);
+}
+
+#[test]
+fn a_malformed_parameter_file_and_a_short_row_are_refused() {
+    refused("params-syntax", "gamma,alpha,l5\n0,0,2.2\n", Some("h0 = = 1\n"), &["p.toml", "line 1"]);
+    refused("short-row", "gamma,alpha,l5\n0,0,2.2\n0,0\n", None, &["line 3 (row 2)", "2 fields where the header has 3"]);
+}

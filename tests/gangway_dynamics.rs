@@ -129,6 +129,7 @@ fn joint_forces_and_platform_load_on_a_rolling_heaving_platform_match_an_inertia
             amplitude: [1.5, 0.8, 2.0, 0.15, 0.08, 0.1],
             frequency: std::array::from_fn(|_| random.uniform(0.3, 1.2)),
             phase: std::array::from_fn(|_| random.uniform(0.0, 6.3)),
+            ..Default::default()
         };
         let tau = random.uniform(0.0, 30.0);
         let (q, qd, qdd) = random_state(&mut random);
@@ -363,3 +364,88 @@ fn the_base_wrench_of_a_still_gangway_is_its_weight() {
     }
 }
 
+
+#[test]
+fn gangway_forces_through_the_solver_match_an_inertial_formulation_on_a_moving_deck() {
+    // End to end through Gangway::solve: the deck moves in six degrees of freedom, the platform
+    // is levelled from the deck attitude (or commanded), the solver composes the top platform's
+    // motion and gravity in T and evaluates the gangway. Reference: Lagrange's equations in the
+    // world with the deck and platform motion as explicit functions of time.
+    let mut random = Random::new(19);
+    let mut checked = 0;
+    for case in 0..60 {
+        let p = random_parameters(&mut random);
+        let levelled = case % 2 == 0;
+        let trajectory = independent::BaseTrajectory {
+            amplitude: [1.2, 0.7, 1.8, 0.12, 0.07, 0.4],
+            frequency: std::array::from_fn(|_| random.uniform(0.3, 1.2)),
+            phase: std::array::from_fn(|_| random.uniform(0.0, 6.3)),
+            platform: [[0.65, 0.02, 0.8, 0.3], [0.0, 0.05, 0.6, 1.1], [0.0, 0.04, 0.9, 2.0]],
+            levelled,
+        };
+        let tau = random.uniform(0.0, 30.0);
+        let (q, qd, qdd) = random_state(&mut random);
+        let m_pp = random.uniform(10.0, 120.0);
+        let deck = trajectory.deck(tau);
+        let stage = trajectory.stage(tau);
+        let mut parameters = ::gangway::Parameters::default();
+        parameters.gangway = p;
+        let machine = ::gangway::Gangway::new(parameters);
+        let state = ::gangway::State {
+            t: tau,
+            deck: ::gangway::deck::DeckMotion {
+                pose: deck.map(|d| d[0]),
+                rate: deck.map(|d| d[1]),
+                acceleration: deck.map(|d| d[2]),
+            },
+            platform: if levelled {
+                ::gangway::PlatformCommand::Level { h: stage[0] }
+            } else {
+                ::gangway::PlatformCommand::Commanded { h: stage[0], a: stage[1], b: stage[2] }
+            },
+            gangway: ::gangway::gangway::GangwayState {
+                gamma: [q[0], qd[0], qdd[0]],
+                alpha: [q[1], qd[1], qdd[1]],
+                l5: [q[2], qd[2], qdd[2]],
+                l_pp: [q[3], qd[3], qdd[3]],
+                m_pp,
+            },
+        };
+        let forces = match machine.solve(&state, ::gangway::LoadModel::Full) {
+            Ok(f) => f,
+            // A sampled pose may put a leg outside its stroke: that is the solver's business.
+            Err(::gangway::SolveError::LegOutOfStroke { .. }) => continue,
+            Err(e) => panic!("{e}"),
+        };
+        let got = SVector::<f64, 10>::from([
+            forces.T1,
+            forces.T2,
+            forces.F5,
+            forces.F_pp,
+            -forces.load.force.x,
+            -forces.load.force.y,
+            -forces.load.force.z,
+            -forces.load.moment.x,
+            -forces.load.moment.y,
+            -forces.load.moment.z,
+        ]);
+        let mut q11 = with_time(&q, tau);
+        let mut qd11 = with_time(&qd, 1.0);
+        let mut qdd11 = with_time(&qdd, 0.0);
+        for k in 4..10 {
+            q11[k] = 0.0;
+            qd11[k] = 0.0;
+            qdd11[k] = 0.0;
+        }
+        let expected = lagrange(
+            |q, qd| independent::kinetic_energy(&p, &trajectory, m_pp, q, qd),
+            |q| independent::potential_energy(&p, &trajectory, m_pp, [0.0, 0.0, -9.81], q),
+            &q11,
+            &qd11,
+            &qdd11,
+        );
+        assert_each_close("gangway forces and load", &got, &expected.fixed_rows::<10>(0).into_owned(), 1e-9, 1e-3);
+        checked += 1;
+    }
+    assert!(checked >= 40, "only {checked} of 60 sampled states were within the strokes");
+}

@@ -32,13 +32,20 @@ fn rz<S: DualNum<Primitive = f64> + Copy>(a: S) -> Matrix3<S> {
     Matrix3::new(co, -s, o, s, co, o, o, o, l)
 }
 
-/// A prescribed motion of the top platform in the world: each of surge, sway, heave (m) and
-/// roll, pitch, yaw (rad, R0 = Rz(yaw)·Ry(pitch)·Rx(roll)) is `amplitude·sin(frequency·τ + phase)`.
+/// A prescribed motion of the top platform in the world: a deck whose surge, sway, heave (m) and
+/// roll, pitch, yaw (rad, R_S = Rz(yaw)·Ry(pitch)·Rx(roll)) are each
+/// `amplitude·sin(frequency·τ + phase)`, and on it the platform at `(0, 0, h)` with
+/// `R_ST = Rx(a)·Ry(b)`, where h, a, b are `centre + amplitude·sin(frequency·τ + phase)`, or a and
+/// b level the platform (MODEL.md: b = asin(v_x), a = atan2(−v_y, v_z), v = R_Sᵀ·z). With the
+/// platform terms zero, T is the deck itself.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct BaseTrajectory {
     pub amplitude: [f64; 6],
     pub frequency: [f64; 6],
     pub phase: [f64; 6],
+    /// `[h, a, b]`: centre, amplitude, frequency, phase.
+    pub platform: [[f64; 4]; 3],
+    pub levelled: bool,
 }
 
 impl BaseTrajectory {
@@ -46,11 +53,40 @@ impl BaseTrajectory {
         BaseTrajectory::default()
     }
 
-    /// Position p0 (m) and orientation R0 of the platform at time `tau`.
+    /// Position p0 (m) and orientation R0 of the top platform in the world at time `tau`.
     pub fn pose<S: DualNum<Primitive = f64> + Copy>(&self, tau: S) -> (Vector3<S>, Matrix3<S>) {
         let value = |k: usize| (tau * self.frequency[k] + self.phase[k]).sin() * self.amplitude[k];
-        let position = Vector3::new(value(0), value(1), value(2));
-        (position, rz(value(5)) * ry(value(4)) * rx(value(3)))
+        let deck_position = Vector3::new(value(0), value(1), value(2));
+        let deck_rotation = rz(value(5)) * ry(value(4)) * rx(value(3));
+        let stage = |k: usize| {
+            let [centre, amplitude, frequency, phase] = self.platform[k];
+            (tau * frequency + phase).sin() * amplitude + centre
+        };
+        let (a, b) = if self.levelled {
+            let v = deck_rotation.transpose() * Vector3::new(c(0.0), c(0.0), c(1.0));
+            ((-v.y).atan2(v.z), v.x.asin())
+        } else {
+            (stage(1), stage(2))
+        };
+        let position = deck_position + deck_rotation * Vector3::new(c(0.0), c(0.0), stage(0));
+        (position, deck_rotation * rx(a) * ry(b))
+    }
+
+    /// The deck's six coordinates with their first and second derivatives at time `tau`.
+    pub fn deck(&self, tau: f64) -> [[f64; 3]; 6] {
+        std::array::from_fn(|k| {
+            let (a, w, (s, co)) = (self.amplitude[k], self.frequency[k], (self.frequency[k] * tau + self.phase[k]).sin_cos());
+            [a * s, a * w * co, -a * w * w * s]
+        })
+    }
+
+    /// h, a, b of the platform stage with their derivatives at time `tau` (a, b unused when levelled).
+    pub fn stage(&self, tau: f64) -> [[f64; 3]; 3] {
+        std::array::from_fn(|k| {
+            let [centre, a, w, phase] = self.platform[k];
+            let (s, co) = (w * tau + phase).sin_cos();
+            [centre + a * s, a * w * co, -a * w * w * s]
+        })
     }
 }
 
