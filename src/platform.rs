@@ -114,16 +114,25 @@ pub fn check_condition(jacobian: &Matrix3<f64>) -> Result<(), PlatformError> {
     }
 }
 
-/// Where a pose puts every body of the platform, in S; generic so it can be evaluated on time
-/// jets (absolute accelerations) and on dual numbers in X (virtual displacements).
-struct Poses<S: nalgebra::Scalar> {
-    rotation: Matrix3<S>,
-    top_centre: Vector3<S>,
-    axes: [Vector3<S>; 3],
-    lengths: [S; 3],
-    lower_centres: [Vector3<S>; 3],
-    upper_centres: [Vector3<S>; 3],
+/// Where a pose puts every body of the platform, in S, relative to the deck; on time jets it
+/// carries their rates and accelerations.
+pub struct Poses<S: nalgebra::Scalar> {
+    /// `R_ST`.
+    pub rotation: Matrix3<S>,
+    /// The top platform's centre of mass (m).
+    pub top_centre: Vector3<S>,
+    /// Leg axes `s_i`.
+    pub axes: [Vector3<S>; 3],
+    /// Leg lengths `l_i` (m).
+    pub lengths: [S; 3],
+    /// Centres of mass of the lower parts (m).
+    pub lower_centres: [Vector3<S>; 3],
+    /// Centres of mass of the upper parts (m).
+    pub upper_centres: [Vector3<S>; 3],
 }
+
+/// The platform's pose on time jets.
+pub type PlatformPose = Poses<Jet>;
 
 impl PlatformGeometry {
     pub fn new(p: &Parameters) -> PlatformGeometry {
@@ -137,7 +146,9 @@ impl PlatformGeometry {
         }
     }
 
-    fn poses<S: DualNum<Primitive = f64> + Copy>(&self, p: &Parameters, x: [S; 3]) -> Poses<S> {
+    /// Every body's place at platform coordinates `x = (h, a, b)`: plain numbers, or time jets
+    /// for their rates and accelerations.
+    pub fn poses<S: DualNum<Primitive = f64> + Copy>(&self, p: &Parameters, x: [S; 3]) -> Poses<S> {
         let [h, a, b] = x;
         let rotation = rotation_xy(a, b);
         // `R·v` for a constant v, as scalar multiples of R's columns (cheaper on dual numbers).
@@ -196,24 +207,18 @@ impl PlatformGeometry {
         })
     }
 
-    /// Joint-to-joint leg lengths (m) at `x = (h, a, b)`.
-    pub fn leg_lengths(&self, p: &Parameters, x: [f64; 3]) -> [f64; 3] {
-        self.poses(p, x).lengths
-    }
-
-    /// Leg forces F_i (N, positive pushing the platforms apart) by virtual work, for platform
-    /// coordinates `x` (h, a, b as time jets relative to the deck), the deck's own motion `deck`
-    /// (its twist and acceleration in S), gravity in S (m/s²), and the gangway's load on the
-    /// top platform.
+    /// Leg forces F_i (N, positive pushing the platforms apart) by virtual work, for the
+    /// platform's pose `moving` (from [`PlatformGeometry::poses`] on time jets relative to the
+    /// deck), the deck's own motion `deck` (its twist and acceleration in S), gravity in S
+    /// (m/s²), and the gangway's load on the top platform.
     pub fn leg_forces(
         &self,
         p: &Parameters,
         deck: &BaseMotion,
         gravity: &Vector3<f64>,
-        x: [Jet; 3],
+        moving: &PlatformPose,
         load: &Wrench,
     ) -> Result<([f64; 3], Legs), PlatformError> {
-        let moving = self.poses(p, x);
         let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
         // Absolute acceleration (in S) of a point moving relative to the deck.
         let absolute = |c: &Vector3<Jet>| {

@@ -9,7 +9,7 @@ use thiserror::Error;
 use crate::deck::DeckMotion;
 use crate::gangway::{GangwayDynamics, GangwayError, GangwayState};
 use crate::levelling::levelling_angles;
-use crate::motion::{acceleration_of, jet, rate_of, rotation_xy, twist_in_own_frame, value_of, vee, Jet};
+use crate::motion::{acceleration_of, jet, rate_of, twist_in_own_frame, value_of, vee, Jet};
 use crate::moving_base::BaseMotion;
 use crate::parameters::Parameters;
 use crate::platform::{PlatformError, PlatformGeometry, Wrench};
@@ -200,8 +200,8 @@ impl Gangway {
         if !x.iter().all(|j| crate::motion::parts(*j).iter().all(|v| v.is_finite())) {
             return Err(SolveError::NonFinite);
         }
-        let lengths = self.geometry.leg_lengths(p, x.map(|j| j.re));
-        for (i, &length) in lengths.iter().enumerate() {
+        let pose = self.geometry.poses(p, x);
+        for (i, length) in pose.lengths.iter().map(|l| l.re).enumerate() {
             if !(p.leg_min..=p.leg_max).contains(&length) {
                 return Err(SolveError::LegOutOfStroke { leg: i + 1, length, min: p.leg_min, max: p.leg_max });
             }
@@ -210,9 +210,8 @@ impl Gangway {
         // The deck's own motion and gravity in S; the top platform's in T.
         let deck = twist_in_own_frame(&state.deck.position(), &deck_rotation);
         let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
-        let r_st = rotation_xy(x[1], x[2]);
-        let base = top_platform_motion(&deck, &r_st, &x[0]);
-        let gravity = value_of(&r_st).transpose() * gravity_in_deck;
+        let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
+        let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
         let forces = self.dynamics.forces(g, &base, &gravity)?;
         let wrench = match load {
             LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
@@ -222,7 +221,7 @@ impl Gangway {
                 Wrench { force: mass * (gravity - base.acceleration), moment: Vector3::zeros() }
             }
         };
-        let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, x, &wrench)?;
+        let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, &pose, &wrench)?;
         Ok(Forces {
             t: state.t,
             T1: forces.slewing_torque,

@@ -86,7 +86,8 @@ fn virtual_work_leg_forces_match_newton_euler_with_the_deck_moving() {
         let deck_rotation = deck.rotation();
         let deck_motion = gangway::motion::twist_in_own_frame(&deck.position(), &deck_rotation);
         let gravity = gangway::motion::value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
-        let (virtual_work, _) = machine.geometry().leg_forces(&p, &deck_motion, &gravity, jets, &load).expect("regular pose");
+        let pose = machine.geometry().poses(&p, jets);
+        let (virtual_work, _) = machine.geometry().leg_forces(&p, &deck_motion, &gravity, &pose, &load).expect("regular pose");
         let reference = newton_euler::leg_forces(
             &geometry(&p),
             &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },
