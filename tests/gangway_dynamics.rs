@@ -115,6 +115,41 @@ fn moving_base_inverse_dynamics_matches_lagrange_of_an_independent_energy() {
     }
 }
 
+/// Joint forces and the base wrench (the negative of the load on the platform) in the order of
+/// the generated model's coordinates.
+fn as_generalized_forces(joints: [f64; 4], load_force: &nalgebra::Vector3<f64>, load_moment: &nalgebra::Vector3<f64>) -> SVector<f64, 10> {
+    SVector::<f64, 10>::from_fn(|k, _| match k {
+        0..=3 => joints[k],
+        4..=6 => -load_force[k - 4],
+        _ => -load_moment[k - 7],
+    })
+}
+
+/// The reference: Lagrange's equations in the world with the platform moving along `trajectory`
+/// (time τ a coordinate with rate 1) and six virtual platform displacements at zero with zero
+/// rates, whose generalized forces are the wrench the platform applies to the gangway.
+fn world_frame_forces(
+    p: &gangway::Parameters<f64>,
+    trajectory: &independent::BaseTrajectory,
+    m_pp: f64,
+    tau: f64,
+    (q, qd, qdd): (&SVector<f64, 10>, &SVector<f64, 10>, &SVector<f64, 10>),
+) -> SVector<f64, 10> {
+    let frozen = |v: &SVector<f64, 10>, time: f64| SVector::<f64, 11>::from_fn(|k, _| match k {
+        0..=3 => v[k],
+        10 => time,
+        _ => 0.0,
+    });
+    let expected = lagrange(
+        |q, qd| independent::kinetic_energy(p, trajectory, m_pp, q, qd),
+        |q| independent::potential_energy(p, trajectory, m_pp, [0.0, 0.0, -9.81], q),
+        &frozen(q, tau),
+        &frozen(qd, 1.0),
+        &frozen(qdd, 0.0),
+    );
+    expected.fixed_rows::<10>(0).into_owned()
+}
+
 #[test]
 fn joint_forces_and_platform_load_on_a_rolling_heaving_platform_match_an_inertial_formulation() {
     // End to end through the runtime: the platform moves in the world along a prescribed
@@ -158,35 +193,13 @@ fn joint_forces_and_platform_load_on_a_rolling_heaving_platform_match_an_inertia
             m_pp,
         };
         let forces = dynamics.forces(&state, &base, &gravity_in_t).expect("the state is regular");
-        let got = SVector::<f64, 10>::from([
-            forces.slewing_torque,
-            forces.luffing_torque,
-            forces.telescoping_force,
-            forces.person_force,
-            -forces.load_force.x,
-            -forces.load_force.y,
-            -forces.load_force.z,
-            -forces.load_moment.x,
-            -forces.load_moment.y,
-            -forces.load_moment.z,
-        ]);
-        // Reference: the virtual platform displacements at zero with zero rates, time moving.
-        let mut q11 = with_time(&q, tau);
-        let mut qd11 = with_time(&qd, 1.0);
-        let mut qdd11 = with_time(&qdd, 0.0);
-        for k in 4..10 {
-            q11[k] = 0.0;
-            qd11[k] = 0.0;
-            qdd11[k] = 0.0;
-        }
-        let expected = lagrange(
-            |q, qd| independent::kinetic_energy(&p, &trajectory, m_pp, q, qd),
-            |q| independent::potential_energy(&p, &trajectory, m_pp, [0.0, 0.0, -g], q),
-            &q11,
-            &qd11,
-            &qdd11,
+        let got = as_generalized_forces(
+            [forces.slewing_torque, forces.luffing_torque, forces.telescoping_force, forces.person_force],
+            &forces.load_force,
+            &forces.load_moment,
         );
-        assert_each_close("joint forces and load", &got, &expected.fixed_rows::<10>(0).into_owned(), 1e-9, 1e-3);
+        let expected = world_frame_forces(&p, &trajectory, m_pp, tau, (&q, &qd, &qdd));
+        assert_each_close("joint forces and load", &got, &expected, 1e-9, 1e-3);
         // F4 is the luffing torque over the cylinder's lever ∂l4/∂α.
         let (_, lever) = dynamics.cylinder_length(q[1]);
         assert!((forces.cylinder_force * lever - forces.luffing_torque).abs() <= 1e-9 * forces.luffing_torque.abs().max(1.0));
@@ -417,34 +430,9 @@ fn gangway_forces_through_the_solver_match_an_inertial_formulation_on_a_moving_d
             Err(::gangway::SolveError::LegOutOfStroke { .. }) => continue,
             Err(e) => panic!("{e}"),
         };
-        let got = SVector::<f64, 10>::from([
-            forces.T1,
-            forces.T2,
-            forces.F5,
-            forces.F_pp,
-            -forces.load.force.x,
-            -forces.load.force.y,
-            -forces.load.force.z,
-            -forces.load.moment.x,
-            -forces.load.moment.y,
-            -forces.load.moment.z,
-        ]);
-        let mut q11 = with_time(&q, tau);
-        let mut qd11 = with_time(&qd, 1.0);
-        let mut qdd11 = with_time(&qdd, 0.0);
-        for k in 4..10 {
-            q11[k] = 0.0;
-            qd11[k] = 0.0;
-            qdd11[k] = 0.0;
-        }
-        let expected = lagrange(
-            |q, qd| independent::kinetic_energy(&p, &trajectory, m_pp, q, qd),
-            |q| independent::potential_energy(&p, &trajectory, m_pp, [0.0, 0.0, -9.81], q),
-            &q11,
-            &qd11,
-            &qdd11,
-        );
-        assert_each_close("gangway forces and load", &got, &expected.fixed_rows::<10>(0).into_owned(), 1e-9, 1e-3);
+        let got = as_generalized_forces([forces.T1, forces.T2, forces.F5, forces.F_pp], &forces.load.force, &forces.load.moment);
+        let expected = world_frame_forces(&p, &trajectory, m_pp, tau, (&q, &qd, &qdd));
+        assert_each_close("gangway forces and load", &got, &expected, 1e-9, 1e-3);
         checked += 1;
     }
     assert!(checked >= 40, "only {checked} of 60 sampled states were within the strokes");
