@@ -28,6 +28,7 @@ pub mod generated;
 
 pub mod deck;
 pub mod gangway;
+pub mod inverse_kinematics;
 pub mod levelling;
 pub mod motion;
 pub mod moving_base;
