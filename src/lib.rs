@@ -34,6 +34,7 @@ pub mod motion;
 pub mod moving_base;
 pub mod parameters;
 pub mod platform;
+pub mod scenario;
 pub mod solver;
 pub mod state_table;
 

@@ -1,0 +1,457 @@
+//! Scenario files: an operation described in TOML (`models/scenarios/`), checked with errors that
+//! name the key and its line.
+//!
+//! ```toml
+//! description = "A person crossing in a moderate sea"
+//! duration = 60.0            # s
+//! time_step = 0.01           # s
+//! load = "full"              # full | equivalent-cog | static
+//! platform = "level"         # level | locked
+//! gangway = "track"          # track | frozen
+//!
+//! [ship]                     # sums of sinusoids at the deck origin, per degree of freedom
+//! heave = [{ amplitude = 0.8, period = 9.0, phase = 0.0 }]
+//! roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]
+//!
+//! [landing]                  # the point the gangway's tip must stay on
+//! frame = "world"            # world (fixed in W) | ship (moving relative to the deck, the paper's P_e)
+//! position = [2.3, 0.3, 1.0] # m, in W or S
+//! x = [{ amplitude = 0.1, period = 6.0 }]   # optional sinusoids added per axis (ship frame only)
+//!
+//! [person]
+//! mass = 80.0                # kg
+//! start_time = 5.0           # s
+//! start = 0.2                # m from the pitch axis
+//! end = 2.0                  # m
+//! speed = 0.5                # m/s
+//!
+//! [parameters]               # overrides of MODEL.md's parameters
+//! m_main = 30.0
+//!
+//! [sweep]                    # optional: one run per value
+//! m_pp = [10, 40, 70, 100]
+//! ```
+//!
+//! Angles are in radians except in keys ending `_deg`.
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+
+use serde::Deserialize;
+use thiserror::Error;
+use toml::Spanned;
+
+use crate::motion::{jet, Jet};
+use crate::parameters::Parameters;
+use crate::solver::LoadModel;
+
+/// One sinusoid `amplitude·sin(2π·t/period + phase)` as written in a file.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct SinusoidSpec {
+    amplitude: Option<f64>,
+    amplitude_deg: Option<f64>,
+    period: f64,
+    phase: Option<f64>,
+    phase_deg: Option<f64>,
+}
+
+/// One sinusoid in SI units: `amplitude·sin(2π·t/period + phase)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sinusoid {
+    /// Amplitude (m or rad).
+    pub amplitude: f64,
+    /// Period (s).
+    pub period: f64,
+    /// Phase (rad).
+    pub phase: f64,
+}
+
+/// A sum of sinusoids, evaluated with its exact first and second time derivatives.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Motion(pub Vec<Sinusoid>);
+
+impl Motion {
+    /// Value, rate and acceleration at time `t` (s) as a time jet.
+    pub fn at(&self, t: f64) -> Jet {
+        let (mut value, mut rate, mut acceleration) = (0.0, 0.0, 0.0);
+        for s in &self.0 {
+            let w = 2.0 * std::f64::consts::PI / s.period;
+            let (sin, cos) = (w * t + s.phase).sin_cos();
+            value += s.amplitude * sin;
+            rate += s.amplitude * w * cos;
+            acceleration -= s.amplitude * w * w * sin;
+        }
+        jet(value, rate, acceleration)
+    }
+}
+
+fn no_motion() -> Spanned<Vec<SinusoidSpec>> {
+    Spanned::new(0..0, Vec::new())
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShipSpec {
+    #[serde(default = "no_motion")]
+    surge: Spanned<Vec<SinusoidSpec>>,
+    #[serde(default = "no_motion")]
+    sway: Spanned<Vec<SinusoidSpec>>,
+    #[serde(default = "no_motion")]
+    heave: Spanned<Vec<SinusoidSpec>>,
+    #[serde(default = "no_motion")]
+    roll: Spanned<Vec<SinusoidSpec>>,
+    #[serde(default = "no_motion")]
+    pitch: Spanned<Vec<SinusoidSpec>>,
+    #[serde(default = "no_motion")]
+    yaw: Spanned<Vec<SinusoidSpec>>,
+}
+
+/// Where the landing point is given.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum LandingFrame {
+    /// Fixed in the world W.
+    World,
+    /// Moving with the ship: a position in the deck frame S plus sinusoids (the paper's P_e).
+    Ship,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LandingSpec {
+    frame: LandingFrame,
+    position: Spanned<[f64; 3]>,
+    #[serde(default = "no_motion")]
+    x: Spanned<Vec<SinusoidSpec>>,
+    #[serde(default = "no_motion")]
+    y: Spanned<Vec<SinusoidSpec>>,
+    #[serde(default = "no_motion")]
+    z: Spanned<Vec<SinusoidSpec>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PersonSpec {
+    mass: Spanned<f64>,
+    start_time: Spanned<f64>,
+    start: Spanned<f64>,
+    end: Spanned<f64>,
+    speed: Spanned<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlatformMode {
+    /// The platform levels against the deck's roll and pitch.
+    Level,
+    /// The platform stays at h0, parallel to the deck.
+    Locked,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum GangwayMode {
+    /// The gangway keeps its tip on the landing point.
+    Track,
+    /// The gangway keeps its initial joints.
+    Frozen,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioSpec {
+    description: String,
+    duration: Spanned<f64>,
+    time_step: Spanned<f64>,
+    #[serde(default)]
+    load: Option<Spanned<String>>,
+    platform: PlatformMode,
+    gangway: GangwayMode,
+    #[serde(default)]
+    ship: Option<ShipSpec>,
+    landing: LandingSpec,
+    person: PersonSpec,
+    #[serde(default)]
+    parameters: Option<Spanned<toml::Table>>,
+    #[serde(default)]
+    sweep: Option<Spanned<BTreeMap<String, Vec<f64>>>>,
+}
+
+/// The person walking the gangway: at rest at `start` until `start_time`, then at `speed`
+/// towards `end`, where they stay.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Person {
+    /// Mass (kg).
+    pub mass: f64,
+    /// Time the walk begins (s).
+    pub start_time: f64,
+    /// Distance from the pitch axis at the start (m).
+    pub start: f64,
+    /// Distance from the pitch axis at the end (m).
+    pub end: f64,
+    /// Walking speed (m/s).
+    pub speed: f64,
+}
+
+impl Person {
+    /// The person's distance from the pitch axis with its rate and acceleration at time `t`.
+    pub fn distance(&self, t: f64) -> [f64; 3] {
+        let direction = (self.end - self.start).signum();
+        let walked = (t - self.start_time).max(0.0) * self.speed;
+        let span = (self.end - self.start).abs();
+        if t < self.start_time || walked >= span {
+            [if walked >= span { self.end } else { self.start }, 0.0, 0.0]
+        } else {
+            [self.start + direction * walked, direction * self.speed, 0.0]
+        }
+    }
+}
+
+/// A checked scenario in SI units.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    pub description: String,
+    /// Duration (s) and time step (s); `steps` samples after t = 0.
+    pub duration: f64,
+    pub time_step: f64,
+    pub steps: u64,
+    pub load: LoadModel,
+    pub platform: PlatformMode,
+    pub gangway: GangwayMode,
+    /// Surge, sway, heave (m) and roll, pitch, yaw (rad) of the deck.
+    pub ship: [Motion; 6],
+    pub landing_frame: LandingFrame,
+    /// Landing point (m) in W or S, and the sinusoids added to each axis (ship frame).
+    pub landing_position: [f64; 3],
+    pub landing_motion: [Motion; 3],
+    pub person: Person,
+    pub parameters: Parameters,
+    /// The swept parameter (a MODEL.md name or `m_pp`) and its values.
+    pub sweep: Option<(String, Vec<f64>)>,
+}
+
+/// A scenario file that cannot be used.
+#[derive(Debug, Error, PartialEq)]
+#[error("{file}:{line}: {message}")]
+pub struct ScenarioError {
+    pub file: String,
+    pub line: usize,
+    pub message: String,
+}
+
+impl Scenario {
+    /// Parses and checks the scenario in `source`; `file` names it in errors.
+    pub fn from_toml(file: &str, source: &str) -> Result<Scenario, ScenarioError> {
+        let line_at = |offset: usize| source[..offset.min(source.len())].matches('\n').count() + 1;
+        let error = |span: Range<usize>, message: String| ScenarioError { file: file.to_owned(), line: line_at(span.start), message };
+        let spec: ScenarioSpec = toml::from_str(source).map_err(|e| error(e.span().unwrap_or(0..0), e.message().to_owned()))?;
+        let positive = |value: &Spanned<f64>, key: &str| {
+            if value.get_ref().is_finite() && *value.get_ref() > 0.0 {
+                Ok(*value.get_ref())
+            } else {
+                Err(error(value.span(), format!("`{key}` must be positive, found {}", value.get_ref())))
+            }
+        };
+        let duration = positive(&spec.duration, "duration")?;
+        let time_step = positive(&spec.time_step, "time_step")?;
+        let ratio = duration / time_step;
+        let steps = ratio.round();
+        if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
+            return Err(error(
+                spec.time_step.span(),
+                format!("`time_step` = {time_step} s does not divide `duration` = {duration} s ({ratio} steps)"),
+            ));
+        }
+        let load = match &spec.load {
+            Some(name) => name.get_ref().parse().map_err(|e: String| error(name.span(), e))?,
+            None => LoadModel::Full,
+        };
+        let motion = |sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, angular: bool| -> Result<Motion, ScenarioError> {
+            let mut out = Vec::new();
+            for s in sinusoids.get_ref() {
+                let bad = |message: String| error(sinusoids.span(), format!("`{key}`: {message}"));
+                if !angular && (s.amplitude_deg.is_some() || s.phase_deg.is_some()) {
+                    return Err(bad("`amplitude_deg` is for angles only: give `amplitude` in m".to_owned()));
+                }
+                let amplitude = match (s.amplitude, s.amplitude_deg) {
+                    (Some(a), None) => a,
+                    (None, Some(d)) => d.to_radians(),
+                    _ => return Err(bad("give exactly one of `amplitude` and `amplitude_deg`".to_owned())),
+                };
+                let phase = match (s.phase, s.phase_deg) {
+                    (Some(p), None) => p,
+                    (None, Some(d)) => d.to_radians(),
+                    (None, None) => 0.0,
+                    _ => return Err(bad("give at most one of `phase` and `phase_deg`".to_owned())),
+                };
+                if !(s.period.is_finite() && s.period > 0.0) || !amplitude.is_finite() || !phase.is_finite() {
+                    return Err(bad(format!("a sinusoid needs a positive period and finite values, found period {}", s.period)));
+                }
+                out.push(Sinusoid { amplitude, period: s.period, phase });
+            }
+            Ok(Motion(out))
+        };
+        let ship = match &spec.ship {
+            Some(ship) => [
+                motion(&ship.surge, "ship.surge", false)?,
+                motion(&ship.sway, "ship.sway", false)?,
+                motion(&ship.heave, "ship.heave", false)?,
+                motion(&ship.roll, "ship.roll", true)?,
+                motion(&ship.pitch, "ship.pitch", true)?,
+                motion(&ship.yaw, "ship.yaw", true)?,
+            ],
+            None => Default::default(),
+        };
+        let landing = &spec.landing;
+        let landing_motion =
+            [motion(&landing.x, "landing.x", false)?, motion(&landing.y, "landing.y", false)?, motion(&landing.z, "landing.z", false)?];
+        if landing.frame == LandingFrame::World && landing_motion.iter().any(|m| !m.0.is_empty()) {
+            return Err(error(landing.position.span(), "a landing point fixed in the world has no motion: use frame = \"ship\"".to_owned()));
+        }
+        let person_spec = &spec.person;
+        let non_negative = |value: &Spanned<f64>, key: &str| {
+            if value.get_ref().is_finite() && *value.get_ref() >= 0.0 {
+                Ok(*value.get_ref())
+            } else {
+                Err(error(value.span(), format!("`{key}` must not be negative, found {}", value.get_ref())))
+            }
+        };
+        let person = Person {
+            mass: non_negative(&person_spec.mass, "person.mass")?,
+            start_time: non_negative(&person_spec.start_time, "person.start_time")?,
+            start: non_negative(&person_spec.start, "person.start")?,
+            end: non_negative(&person_spec.end, "person.end")?,
+            speed: positive(&person_spec.speed, "person.speed")?,
+        };
+        let parameters = match &spec.parameters {
+            Some(table) => {
+                let text = toml::to_string(table.get_ref()).map_err(|e| error(table.span(), e.to_string()))?;
+                Parameters::from_toml(file, &text).map_err(|e| error(table.span(), format!("[parameters]: {e}")))?
+            }
+            None => Parameters::default(),
+        };
+        let sweep = match &spec.sweep {
+            Some(table) => {
+                let entries: Vec<(&String, &Vec<f64>)> = table.get_ref().iter().collect();
+                let [(name, values)] = entries.as_slice() else {
+                    return Err(error(table.span(), format!("a sweep varies exactly one value, found {}", entries.len())));
+                };
+                let known = parameters.to_map();
+                if name.as_str() != "m_pp" && !known.contains_key(name.as_str()) {
+                    return Err(error(table.span(), format!("sweep over unknown name `{name}`: use a parameter name or `m_pp`")));
+                }
+                if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
+                    return Err(error(table.span(), format!("sweep `{name}` needs one or more finite values")));
+                }
+                Some(((*name).clone(), (*values).clone()))
+            }
+            None => None,
+        };
+        Ok(Scenario {
+            description: spec.description,
+            duration,
+            time_step,
+            steps: steps as u64,
+            load,
+            platform: spec.platform,
+            gangway: spec.gangway,
+            ship,
+            landing_frame: landing.frame,
+            landing_position: *landing.position.get_ref(),
+            landing_motion,
+            person,
+            parameters,
+            sweep,
+        })
+    }
+
+    /// Reads a scenario file (see [`Scenario::from_toml`]).
+    pub fn load(path: &std::path::Path) -> Result<Scenario, ScenarioError> {
+        let file = path.display().to_string();
+        let source = std::fs::read_to_string(path).map_err(|e| ScenarioError { file: file.clone(), line: 0, message: e.to_string() })?;
+        Scenario::from_toml(&file, &source)
+    }
+
+    /// The deck's motion at time `t` (s).
+    pub fn deck(&self, t: f64) -> crate::deck::DeckMotion {
+        let jets: [Jet; 6] = std::array::from_fn(|k| self.ship[k].at(t));
+        crate::deck::DeckMotion {
+            pose: jets.map(|j| j.re),
+            rate: jets.map(crate::motion::rate),
+            acceleration: jets.map(crate::motion::acceleration),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+description = "test"
+duration = 10.0
+time_step = 0.01
+platform = "level"
+gangway = "track"
+
+[ship]
+heave = [{ amplitude = 0.8, period = 9.0 }]
+roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 90.0 }]
+
+[landing]
+frame = "world"
+position = [2.3, 0.3, 1.0]
+
+[person]
+mass = 80.0
+start_time = 2.0
+start = 0.2
+end = 2.0
+speed = 0.5
+
+[sweep]
+m_pp = [10, 40, 70, 100]
+"#;
+
+    fn error(text: &str) -> String {
+        Scenario::from_toml("s.toml", text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_good_scenario_parses_with_degrees_converted() {
+        let s = Scenario::from_toml("s.toml", GOOD).unwrap();
+        assert_eq!(s.steps, 1000);
+        assert_eq!(s.ship[3].0[0], Sinusoid { amplitude: 3f64.to_radians(), period: 8.0, phase: std::f64::consts::FRAC_PI_2 });
+        assert_eq!(s.sweep, Some(("m_pp".to_owned(), vec![10.0, 40.0, 70.0, 100.0])));
+        assert_eq!(s.load, LoadModel::Full);
+    }
+
+    #[test]
+    fn sinusoid_derivatives_are_exact() {
+        let m = Motion(vec![Sinusoid { amplitude: 0.5, period: 4.0, phase: 0.3 }]);
+        let w = 2.0 * std::f64::consts::PI / 4.0;
+        let j = m.at(1.7);
+        assert!((j.re - 0.5 * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
+        assert!((crate::motion::rate(j) - 0.5 * w * (w * 1.7 + 0.3).cos()).abs() < 1e-15);
+        assert!((crate::motion::acceleration(j) + 0.5 * w * w * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_person_walks_at_speed_between_start_and_end() {
+        let p = Person { mass: 80.0, start_time: 2.0, start: 0.2, end: 2.0, speed: 0.5 };
+        assert_eq!(p.distance(1.0), [0.2, 0.0, 0.0]);
+        assert_eq!(p.distance(3.0), [0.7, 0.5, 0.0]);
+        assert_eq!(p.distance(20.0), [2.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn bad_scenarios_name_the_key_and_its_line() {
+        assert!(error(&GOOD.replace("speed = 0.5", "speed = 0.5\ncolour = 1")).starts_with("s.toml:22: unknown field `colour`"));
+        assert_eq!(error(&GOOD.replace("duration = 10.0", "duration = -1.0")), "s.toml:3: `duration` must be positive, found -1");
+        assert!(error(&GOOD.replace("time_step = 0.01", "time_step = 0.03")).starts_with("s.toml:4: `time_step` = 0.03 s does not divide"));
+        assert!(error(&GOOD.replace("m_pp = [", "m_people = [")).contains("sweep over unknown name `m_people`"));
+        assert!(error(&GOOD.replace("amplitude = 0.8", "amplitude_deg = 0.8")).contains("`ship.heave`: `amplitude_deg` is for angles only"));
+        assert!(error(&GOOD.replace("load", "x").replace("gangway = \"track\"", "gangway = \"track\"\nload = \"heavy\"")).contains("unknown load model `heavy`"));
+    }
+}
