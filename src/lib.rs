@@ -34,7 +34,9 @@ pub mod motion;
 pub mod moving_base;
 pub mod parameters;
 pub mod platform;
+pub mod report;
 pub mod scenario;
+pub mod simulation;
 pub mod solver;
 pub mod state_table;
 

@@ -28,6 +28,14 @@ enum Action {
         #[arg(long, value_name = "FILE")]
         params: Option<PathBuf>,
     },
+    /// Run a scenario file: time series, summary and compensation of every scheme.
+    Run {
+        /// The scenario (TOML).
+        scenario: PathBuf,
+        /// Output directory: timeseries.csv and summary.json (one subfolder per value of a sweep).
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
     /// Solve one state per CSV row into one row of forces.
     Solve {
         /// TOML file of parameters overriding the defaults.
@@ -62,6 +70,10 @@ fn run(command: Command) -> Result<(), String> {
                 Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.to_string()),
                 _ => Ok(()),
             }
+        }
+        Action::Run { scenario, out } => {
+            let scenario = gangway::scenario::Scenario::load(&scenario).map_err(|e| e.to_string())?;
+            gangway::report::run_scenario(&scenario, &out)
         }
         Action::Solve { params, load, states, out } => {
             let machine = Gangway::new(parameters(&params)?);

@@ -271,7 +271,7 @@ impl Scenario {
             let mut out = Vec::new();
             for s in sinusoids.get_ref() {
                 let bad = |message: String| error(sinusoids.span(), format!("`{key}`: {message}"));
-                if !angular && (s.amplitude_deg.is_some() || s.phase_deg.is_some()) {
+                if !angular && s.amplitude_deg.is_some() {
                     return Err(bad("`amplitude_deg` is for angles only: give `amplitude` in m".to_owned()));
                 }
                 let amplitude = match (s.amplitude, s.amplitude_deg) {

@@ -1,0 +1,200 @@
+//! Running a scenario: the ship moves, the platform levels (or not), the gangway tracks the
+//! landing point (or not), the person walks; every actuator force and the tip's error at each
+//! time step, and the compensation achieved by each scheme on the same ship motion.
+
+use nalgebra::{Matrix3, Vector3};
+use thiserror::Error;
+
+use crate::gangway::GangwayState;
+use crate::inverse_kinematics::{gangway_joints, tip_position, ReachError};
+use crate::levelling::levelling_angles;
+use crate::motion::{jet, parts, rotation_xy, value_of, Jet};
+use crate::scenario::{GangwayMode, LandingFrame, PlatformMode, Scenario};
+use crate::solver::{Forces, Gangway, PlatformCommand, SolveError, State};
+
+/// How the ship's motion is compensated (MODEL.md's schemes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Scheme {
+    /// Platform locked, gangway frozen at its initial joints.
+    None,
+    /// The platform levels; the gangway is frozen.
+    PlatformOnly,
+    /// The platform is locked; the gangway tracks the landing point.
+    GangwayOnly,
+    /// The platform levels; the gangway compensates the landing point's displacement relative to
+    /// the ship as if the deck were level (the paper's scheme).
+    Paper,
+    /// The platform levels; the gangway tracks the landing point in the real top-platform frame.
+    Full,
+}
+
+impl Scheme {
+    pub const ALL: [Scheme; 5] = [Scheme::None, Scheme::PlatformOnly, Scheme::GangwayOnly, Scheme::Paper, Scheme::Full];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::None => "none",
+            Scheme::PlatformOnly => "platform-only",
+            Scheme::GangwayOnly => "gangway-only",
+            Scheme::Paper => "paper",
+            Scheme::Full => "full",
+        }
+    }
+
+    fn levels(self) -> bool {
+        matches!(self, Scheme::PlatformOnly | Scheme::Paper | Scheme::Full)
+    }
+
+    /// The scheme a scenario's own platform and gangway modes describe.
+    pub fn of(scenario: &Scenario) -> Scheme {
+        match (scenario.platform, scenario.gangway) {
+            (PlatformMode::Locked, GangwayMode::Frozen) => Scheme::None,
+            (PlatformMode::Level, GangwayMode::Frozen) => Scheme::PlatformOnly,
+            (PlatformMode::Locked, GangwayMode::Track) => Scheme::GangwayOnly,
+            (PlatformMode::Level, GangwayMode::Track) => Scheme::Full,
+        }
+    }
+}
+
+/// A scenario that cannot be run.
+#[derive(Debug, Error, PartialEq)]
+pub enum RunError {
+    #[error("at t = {t} s: the landing point is out of reach: {reason}")]
+    OutOfReach { t: f64, reason: String },
+    #[error("at t = {t} s: {source}")]
+    Unsolvable { t: f64, source: SolveError },
+}
+
+/// A command that had to be limited at one sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Limit {
+    /// l5 held at l5_min.
+    TelescopeShortest,
+    /// l5 held at l5_max.
+    TelescopeLongest,
+    /// The person held at the tip (l_pp = l5).
+    PersonAtTip,
+    /// The levelling reduced to keep every leg in its stroke.
+    LegStroke,
+}
+
+impl Limit {
+    pub fn name(self) -> &'static str {
+        match self {
+            Limit::TelescopeShortest => "l5 at l5_min",
+            Limit::TelescopeLongest => "l5 at l5_max",
+            Limit::PersonAtTip => "person held at the tip (l_pp = l5)",
+            Limit::LegStroke => "levelling reduced to keep the legs in their strokes",
+        }
+    }
+}
+
+/// One time step of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    pub state: State,
+    pub forces: Forces,
+    /// Tip position minus landing point, in W (m).
+    pub tip_error: Vector3<f64>,
+    /// The limits applied at this sample.
+    pub limits: [bool; 4],
+}
+
+/// The landing point in the world with its derivatives, at time `t`.
+fn landing_point(scenario: &Scenario, deck_position: &Vector3<Jet>, deck_rotation: &Matrix3<Jet>, t: f64) -> Vector3<Jet> {
+    let position = Vector3::from_fn(|k, _| jet(scenario.landing_position[k], 0.0, 0.0));
+    match scenario.landing_frame {
+        LandingFrame::World => position,
+        LandingFrame::Ship => {
+            let relative = position + Vector3::from_fn(|k, _| scenario.landing_motion[k].at(t));
+            deck_position + deck_rotation * relative
+        }
+    }
+}
+
+/// Runs `scheme` over the scenario, calling `sample` at every time step in order.
+pub fn run(scenario: &Scenario, machine: &Gangway, scheme: Scheme, mut sample: impl FnMut(&Sample)) -> Result<(), RunError> {
+    let p = machine.parameters();
+    let h_b = p.gangway.h_b;
+    let mut frozen: Option<[f64; 3]> = None;
+    for step in 0..=scenario.steps {
+        let t = step as f64 * scenario.time_step;
+        let deck = scenario.deck(t);
+        let (deck_position, deck_rotation) = (deck.position(), deck.rotation());
+        let mut limits = [false; 4];
+        // The platform: levelled from the deck attitude, or locked parallel to the deck.
+        let h = jet(p.h0, 0.0, 0.0);
+        let (mut a, mut b) = if scheme.levels() {
+            levelling_angles(&deck_rotation).ok_or(RunError::Unsolvable { t, source: SolveError::DeckInverted })?
+        } else {
+            (jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0))
+        };
+        // Keep the legs in their strokes by scaling the levelling back (bisection on the scale).
+        let in_stroke = |a: Jet, b: Jet| {
+            machine.geometry().poses(p, [p.h0, a.re, b.re]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
+        };
+        if !in_stroke(a, b) {
+            let (mut low, mut high) = (0.0, 1.0);
+            for _ in 0..40 {
+                let middle = 0.5 * (low + high);
+                if in_stroke(a * middle, b * middle) {
+                    low = middle;
+                } else {
+                    high = middle;
+                }
+            }
+            (a, b) = (a * low, b * low);
+            limits[3] = true;
+        }
+        let top_rotation = deck_rotation * rotation_xy(a, b);
+        let top_origin = deck_position + deck_rotation * Vector3::new(jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0), h);
+        let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
+        // The point the gangway aims at, in T (or, for the paper's scheme, in S as if T were S).
+        let target = match scheme {
+            Scheme::Paper => deck_rotation.transpose() * (landing - deck_position) - Vector3::new(Jet::from(0.0), Jet::from(0.0), h),
+            _ => top_rotation.transpose() * (landing - top_origin),
+        };
+        let tracking = matches!(scheme, Scheme::GangwayOnly | Scheme::Paper | Scheme::Full);
+        let reach = |e: ReachError| RunError::OutOfReach { t, reason: e.to_string() };
+        let mut joints: [[f64; 3]; 3] = if tracking || frozen.is_none() {
+            gangway_joints(h_b, &target).map_err(reach)?.map(parts)
+        } else {
+            frozen.expect("checked").map(|x| [x, 0.0, 0.0])
+        };
+        if step == 0 {
+            if !(p.l5_min..=p.l5_max).contains(&joints[2][0]) {
+                return Err(RunError::OutOfReach {
+                    t,
+                    reason: format!("it needs l5 = {:.3} m, outside [{}, {}] m", joints[2][0], p.l5_min, p.l5_max),
+                });
+            }
+            frozen = Some(joints.map(|j| j[0]));
+            if !tracking {
+                joints = joints.map(|j| [j[0], 0.0, 0.0]);
+            }
+        }
+        if joints[2][0] < p.l5_min {
+            joints[2] = [p.l5_min, 0.0, 0.0];
+            limits[0] = true;
+        } else if joints[2][0] > p.l5_max {
+            joints[2] = [p.l5_max, 0.0, 0.0];
+            limits[1] = true;
+        }
+        let mut l_pp = scenario.person.distance(t);
+        if l_pp[0] > joints[2][0] {
+            l_pp = [joints[2][0], 0.0, 0.0];
+            limits[2] = true;
+        }
+        let state = State {
+            t,
+            deck,
+            platform: PlatformCommand::Commanded { h: parts(h), a: parts(a), b: parts(b) },
+            gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
+        };
+        let forces = machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, source })?;
+        let tip_in_t = tip_position(h_b, joints[0][0], joints[1][0], joints[2][0]);
+        let tip = value_of(&top_origin) + value_of(&top_rotation) * tip_in_t;
+        sample(&Sample { state, forces, tip_error: tip - value_of(&landing), limits });
+    }
+    Ok(())
+}
