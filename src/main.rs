@@ -73,7 +73,7 @@ fn run(command: Command) -> Result<(), String> {
         }
         Action::Run { scenario, out } => {
             let scenario = gangway::scenario::Scenario::load(&scenario).map_err(|e| e.to_string())?;
-            gangway::report::run_scenario(&scenario, &out)
+            gangway::report::run_scenario(&scenario, &out, true)
         }
         Action::Solve { params, load, states, out } => {
             let machine = Gangway::new(parameters(&params)?);

@@ -56,9 +56,8 @@ impl Statistics {
 }
 
 /// Every value of a sample in the order of the time series' columns.
-pub fn row(sample: &Sample) -> Vec<f64> {
+pub fn row(sample: &Sample, f: &crate::solver::Forces) -> Vec<f64> {
     let s = &sample.state;
-    let f = &sample.forces;
     let (h, a, b) = match s.platform {
         PlatformCommand::Commanded { h, a, b } => (h, a, b),
         PlatformCommand::Level { h } => (h, [f.platform_angles[0], 0.0, 0.0], [f.platform_angles[1], 0.0, 0.0]),
@@ -108,18 +107,27 @@ impl Spans {
     }
 }
 
-/// Runs the scenario with `machine` and writes `timeseries.csv` and `summary.json` into
-/// `directory` (which must exist and be empty, or hold only an earlier run's files).
-fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path) -> Result<(), String> {
+/// The series a run plots: time, each force of [`FORCES`], and the tip error norm per scheme.
+#[derive(Clone, Debug, Default)]
+pub struct Series {
+    pub time: Vec<f64>,
+    pub forces: BTreeMap<&'static str, Vec<f64>>,
+    pub tip_errors: BTreeMap<Scheme, Vec<f64>>,
+}
+
+/// Runs the scenario with `machine` and writes `timeseries.csv`, `summary.json` and the plots
+/// into `directory`; returns the series for overlays.
+fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress: &Progress) -> Result<Series, String> {
     let main = Scheme::of(scenario);
     let file = std::fs::File::create(directory.join("timeseries.csv")).map_err(|e| e.to_string())?;
-    let mut out = std::io::BufWriter::new(file);
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, file);
     writeln!(out, "{}", header().join(",")).map_err(|e| e.to_string())?;
     let names = header();
     let index: BTreeMap<&str, usize> = names.iter().enumerate().map(|(k, n)| (n.as_str(), k)).collect();
     let mut forces: BTreeMap<&str, Statistics> = FORCES.iter().map(|f| (*f, Statistics::default())).collect();
     let mut saturations: BTreeMap<Limit, Spans> = BTreeMap::new();
     let mut tip_errors: BTreeMap<Scheme, TipError> = BTreeMap::new();
+    let mut series = Series::default();
     let mut buffer = ryu::Buffer::new();
     let mut io_error = None;
     let record_tip = |errors: &mut TipError, sample: &Sample| {
@@ -130,8 +138,10 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path) -> Result
     };
     let failure = |e: RunError| e.to_string();
     let mut main_errors = TipError::default();
-    run(scenario, machine, main, |sample| {
-        let values = row(sample);
+    let mut main_tip = Vec::new();
+    run(scenario, machine, main, true, |sample| {
+        let Some(f) = &sample.forces else { return };
+        let values = row(sample, f);
         let written = values.iter().enumerate().try_for_each(|(k, v)| {
             if k > 0 {
                 out.write_all(b",")?;
@@ -141,8 +151,10 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path) -> Result
         if let Err(e) = written.and_then(|()| out.write_all(b"\n")) {
             io_error.get_or_insert(e.to_string());
         }
+        series.time.push(sample.state.t);
         for (name, statistics) in forces.iter_mut() {
             statistics.add(sample.state.t, values[index[name]]);
+            series.forces.entry(name).or_default().push(values[index[name]]);
         }
         let limits = [Limit::TelescopeShortest, Limit::TelescopeLongest, Limit::PersonAtTip, Limit::LegStroke];
         for (k, limit) in limits.iter().enumerate() {
@@ -151,6 +163,8 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path) -> Result
             }
         }
         record_tip(&mut main_errors, sample);
+        main_tip.push(sample.tip_error.norm());
+        progress.tick();
     })
     .map_err(failure)?;
     if let Some(e) = io_error {
@@ -158,11 +172,19 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path) -> Result
     }
     out.flush().map_err(|e| e.to_string())?;
     tip_errors.insert(main, main_errors);
+    series.tip_errors.insert(main, main_tip);
     for scheme in Scheme::ALL {
         if scheme != main {
             let mut errors = TipError::default();
-            run(scenario, machine, scheme, |sample| record_tip(&mut errors, sample)).map_err(failure)?;
+            let mut tip = Vec::with_capacity(series.time.len());
+            run(scenario, machine, scheme, false, |sample| {
+                record_tip(&mut errors, sample);
+                tip.push(sample.tip_error.norm());
+                progress.tick();
+            })
+            .map_err(failure)?;
             tip_errors.insert(scheme, errors);
+            series.tip_errors.insert(scheme, tip);
         }
     }
     let none = tip_errors[&Scheme::None];
@@ -202,48 +224,165 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path) -> Result
         "duration": scenario.duration,
         "time_step": scenario.time_step,
         "samples": scenario.steps + 1,
+        "person_mass": scenario.person.mass,
         "forces": forces.iter().map(|(name, s)| ((*name).to_owned(), s.json())).collect::<serde_json::Map<_, _>>(),
         "compensation": compensation,
         "saturations": saturations,
         "parameters": machine.parameters().to_map(),
     });
     let text = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
-    std::fs::write(directory.join("summary.json"), text + "\n").map_err(|e| e.to_string())
+    std::fs::write(directory.join("summary.json"), text + "\n").map_err(|e| e.to_string())?;
+    let pick = |names: &[&'static str]| -> Vec<(String, &[f64])> {
+        names.iter().map(|n| ((*n).to_owned(), series.forces[n].as_slice())).collect()
+    };
+    plot(&directory.join("leg_forces.svg"), "Leg forces", "force (N)", &series.time, &pick(&["F1", "F2", "F3"]))?;
+    plot(&directory.join("gangway_forces.svg"), "Gangway forces", "force (N)", &series.time, &pick(&["F4", "F5", "F_pp"]))?;
+    plot(&directory.join("gangway_torques.svg"), "Gangway torques", "torque (N·m)", &series.time, &pick(&["T1", "T2"]))?;
+    let tips: Vec<(String, &[f64])> = series.tip_errors.iter().map(|(s, v)| (s.name().to_owned(), v.as_slice())).collect();
+    plot(&directory.join("tip_error.svg"), "Tip error per compensation scheme", "|tip − landing point| (m)", &series.time, &tips)?;
+    Ok(series)
+}
+
+/// At most this many points per plotted line: longer series keep each bucket's extremes.
+const PLOT_POINTS: usize = 4000;
+
+/// The points of one line, reduced to the minimum and maximum of each bucket when long.
+fn decimated(time: &[f64], values: &[f64]) -> Vec<(f64, f64)> {
+    if values.len() <= PLOT_POINTS {
+        return time.iter().copied().zip(values.iter().copied()).collect();
+    }
+    let bucket = values.len().div_ceil(PLOT_POINTS / 2);
+    let mut points = Vec::with_capacity(PLOT_POINTS + 2);
+    for (times, chunk) in time.chunks(bucket).zip(values.chunks(bucket)) {
+        let (low, high) = chunk.iter().enumerate().fold((0, 0), |(lo, hi), (k, v)| {
+            (if *v < chunk[lo] { k } else { lo }, if *v > chunk[hi] { k } else { hi })
+        });
+        for k in if low <= high { [low, high] } else { [high, low] } {
+            points.push((times[k], chunk[k]));
+        }
+    }
+    points
+}
+
+/// One SVG line plot of `lines` against `time` (s).
+pub fn plot(path: &Path, title: &str, y_label: &str, time: &[f64], lines: &[(String, &[f64])]) -> Result<(), String> {
+    use plotters::prelude::*;
+    let error = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let (t0, t1) = (time.first().copied().unwrap_or(0.0), time.last().copied().unwrap_or(1.0).max(1e-9));
+    let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (_, values) in lines {
+        for v in values.iter() {
+            (low, high) = (low.min(*v), high.max(*v));
+        }
+    }
+    if !(low.is_finite() && high.is_finite()) {
+        (low, high) = (0.0, 1.0);
+    }
+    let margin = ((high - low) * 0.05).max(1e-9 * high.abs().max(1.0));
+    let root = SVGBackend::new(path, (900, 420)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| error(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(70)
+        .build_cartesian_2d(t0..t1, (low - margin)..(high + margin))
+        .map_err(|e| error(&e))?;
+    chart.configure_mesh().x_desc("time (s)").y_desc(y_label).draw().map_err(|e| error(&e))?;
+    for (k, (name, values)) in lines.iter().enumerate() {
+        let colour = Palette99::pick(k).to_rgba();
+        chart
+            .draw_series(LineSeries::new(decimated(time, values), colour.stroke_width(1)))
+            .map_err(|e| error(&e))?
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour));
+    }
+    chart.configure_series_labels().background_style(WHITE.mix(0.85)).border_style(BLACK).draw().map_err(|e| error(&e))?;
+    root.present().map_err(|e| error(&e))
+}
+
+/// A progress bar on stderr, shown only once a run has taken a second and only on a terminal.
+pub struct Progress {
+    bar: indicatif::ProgressBar,
+    started: std::time::Instant,
+    shown: std::sync::atomic::AtomicBool,
+    ticks: std::sync::atomic::AtomicU64,
+}
+
+impl Progress {
+    /// A bar for `total` samples.
+    pub fn new(total: u64) -> Progress {
+        let bar = indicatif::ProgressBar::with_draw_target(Some(total), indicatif::ProgressDrawTarget::hidden());
+        bar.set_style(
+            indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {percent:>3}% {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        Progress { bar, started: std::time::Instant::now(), shown: false.into(), ticks: 0.into() }
+    }
+
+    fn tick(&self) {
+        use std::sync::atomic::Ordering;
+        let ticks = self.ticks.fetch_add(1, Ordering::Relaxed) + 1;
+        if ticks % 4096 == 0 {
+            if !self.shown.load(Ordering::Relaxed) && self.started.elapsed().as_secs_f64() > 1.0 {
+                self.shown.store(true, Ordering::Relaxed);
+                self.bar.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            }
+            self.bar.set_position(ticks);
+        }
+    }
+
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
 }
 
 /// Runs `scenario` (and each value of its sweep) into `out`: everything is written into a
-/// temporary directory beside `out` and moved into `out` only when every run succeeded.
-pub fn run_scenario(scenario: &Scenario, out: &Path) -> Result<(), String> {
+/// temporary directory beside `out` and moved into `out` only when every run succeeded. Sweep
+/// cases run in parallel when `parallel`; each case's files are the same either way.
+pub fn run_scenario(scenario: &Scenario, out: &Path, parallel: bool) -> Result<(), String> {
+    use rayon::prelude::*;
     let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "run".to_owned());
     let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&partial);
     std::fs::create_dir_all(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
-    let result = (|| -> Result<(), String> {
-        match &scenario.sweep {
-            None => write_run(scenario, &Gangway::new(scenario.parameters), &partial),
-            Some((parameter, values)) => {
-                for value in values {
-                    let mut case = scenario.clone();
-                    if parameter == "m_pp" {
-                        case.person.mass = *value;
-                    } else {
-                        let text = format!("{parameter} = {value}\n");
-                        let overridden = crate::Parameters::from_toml("sweep", &text).map_err(|e| e.to_string())?;
-                        let mut merged = serde_json::to_value(case.parameters).map_err(|e| e.to_string())?;
-                        merged[parameter.as_str()] = serde_json::to_value(overridden).map_err(|e| e.to_string())?[parameter.as_str()].clone();
-                        case.parameters = serde_json::from_value(merged).map_err(|e| e.to_string())?;
-                    }
-                    let directory = partial.join(format!("{parameter}={value}"));
-                    std::fs::create_dir_all(&directory).map_err(|e| e.to_string())?;
-                    write_run(&case, &Gangway::new(case.parameters), &directory)
-                        .map_err(|e| format!("sweep {parameter} = {value}: {e}"))?;
-                }
-                Ok(())
+    let cases: Vec<(Option<String>, Scenario)> = match &scenario.sweep {
+        None => vec![(None, scenario.clone())],
+        Some((parameter, values)) => values
+            .iter()
+            .map(|value| sweep_case(scenario, parameter, *value).map(|case| (Some(format!("{parameter}={value}")), case)))
+            .collect::<Result<_, _>>()?,
+    };
+    let samples_per_case = 5 * (scenario.steps + 1);
+    let progress = Progress::new(samples_per_case * cases.len() as u64);
+    let one = |(label, case): &(Option<String>, Scenario)| -> Result<(String, Series), String> {
+        let directory = match label {
+            Some(label) => partial.join(label),
+            None => partial.clone(),
+        };
+        std::fs::create_dir_all(&directory).map_err(|e| e.to_string())?;
+        let series = write_run(case, &Gangway::new(case.parameters), &directory, &progress)
+            .map_err(|e| match label {
+                Some(label) => format!("sweep {label}: {e}"),
+                None => e,
+            })?;
+        Ok((label.clone().unwrap_or_default(), series))
+    };
+    let results: Vec<Result<(String, Series), String>> =
+        if parallel { cases.par_iter().map(one).collect() } else { cases.iter().map(one).collect() };
+    progress.finish();
+    let outcome = results.into_iter().collect::<Result<Vec<_>, String>>().and_then(|runs| {
+        if scenario.sweep.is_some() {
+            for force in ["F1", "F2", "F3", "T1", "T2", "F4", "F5", "F_pp"] {
+                let time = &runs[0].1.time;
+                let lines: Vec<(String, &[f64])> = runs.iter().map(|(label, s)| (label.clone(), s.forces[force].as_slice())).collect();
+                plot(&partial.join(format!("sweep_{force}.svg")), &format!("{force} over the sweep"), "force (N) or torque (N·m)", time, &lines)?;
             }
         }
-    })();
-    if let Err(e) = result {
+        Ok(())
+    });
+    if let Err(e) = outcome {
         let _ = std::fs::remove_dir_all(&partial);
         return Err(e);
     }
@@ -256,4 +395,22 @@ pub fn run_scenario(scenario: &Scenario, out: &Path) -> Result<(), String> {
         std::fs::rename(entry.path(), &target).map_err(|e| format!("{}: {e}", target.display()))?;
     }
     std::fs::remove_dir_all(&partial).map_err(|e| e.to_string())
+}
+
+/// The scenario with one swept value set: the person's mass `m_pp` or a parameter.
+fn sweep_case(scenario: &Scenario, parameter: &str, value: f64) -> Result<Scenario, String> {
+    let mut case = scenario.clone();
+    case.sweep = None;
+    if parameter == "m_pp" {
+        case.person.mass = value;
+        return Ok(case);
+    }
+    // Through the parameter file's checks, so a swept value is validated like a written one.
+    let mut text = toml::to_string(&case.parameters).map_err(|e| e.to_string())?;
+    let table: toml::Table = toml::from_str(&text).map_err(|e| e.to_string())?;
+    let mut table = table;
+    table.insert(parameter.to_owned(), toml::Value::Float(value));
+    text = toml::to_string(&table).map_err(|e| e.to_string())?;
+    case.parameters = crate::Parameters::from_toml(&format!("sweep {parameter} = {value}"), &text).map_err(|e| e.to_string())?;
+    Ok(case)
 }

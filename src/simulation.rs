@@ -93,7 +93,9 @@ impl Limit {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample {
     pub state: State,
-    pub forces: Forces,
+    /// Every actuator force, when the run computes them (the compensation schemes other than
+    /// the scenario's own need only the tip).
+    pub forces: Option<Forces>,
     /// Tip position minus landing point, in W (m).
     pub tip_error: Vector3<f64>,
     /// The limits applied at this sample.
@@ -112,8 +114,15 @@ fn landing_point(scenario: &Scenario, deck_position: &Vector3<Jet>, deck_rotatio
     }
 }
 
-/// Runs `scheme` over the scenario, calling `sample` at every time step in order.
-pub fn run(scenario: &Scenario, machine: &Gangway, scheme: Scheme, mut sample: impl FnMut(&Sample)) -> Result<(), RunError> {
+/// Runs `scheme` over the scenario, calling `sample` at every time step in order; with
+/// `with_forces` every state is also solved for its forces.
+pub fn run(
+    scenario: &Scenario,
+    machine: &Gangway,
+    scheme: Scheme,
+    with_forces: bool,
+    mut sample: impl FnMut(&Sample),
+) -> Result<(), RunError> {
     let p = machine.parameters();
     let h_b = p.gangway.h_b;
     let mut frozen: Option<[f64; 3]> = None;
@@ -191,7 +200,11 @@ pub fn run(scenario: &Scenario, machine: &Gangway, scheme: Scheme, mut sample: i
             platform: PlatformCommand::Commanded { h: parts(h), a: parts(a), b: parts(b) },
             gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
         };
-        let forces = machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, source })?;
+        let forces = if with_forces {
+            Some(machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, source })?)
+        } else {
+            None
+        };
         let tip_in_t = tip_position(h_b, joints[0][0], joints[1][0], joints[2][0]);
         let tip = value_of(&top_origin) + value_of(&top_rotation) * tip_in_t;
         sample(&Sample { state, forces, tip_error: tip - value_of(&landing), limits });
