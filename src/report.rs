@@ -139,53 +139,62 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
     let failure = |e: RunError| e.to_string();
     let mut main_errors = TipError::default();
     let mut main_tip = Vec::new();
-    run(scenario, machine, main, true, |sample| {
-        let Some(f) = &sample.forces else { return };
-        let values = row(sample, f);
-        let written = values.iter().enumerate().try_for_each(|(k, v)| {
-            if k > 0 {
-                out.write_all(b",")?;
+    // The comparison schemes need only the tip: they run on a second thread beside the main run.
+    let (main_result, others) = std::thread::scope(|scope| {
+        let others = scope.spawn(|| -> Result<Vec<(Scheme, TipError, Vec<f64>)>, String> {
+            let mut results = Vec::new();
+            for scheme in Scheme::ALL.into_iter().filter(|s| *s != main) {
+                let mut errors = TipError::default();
+                let mut tip = Vec::with_capacity(scenario.steps as usize + 1);
+                run(scenario, machine, scheme, false, |sample| {
+                    record_tip(&mut errors, sample);
+                    tip.push(sample.tip_error.norm());
+                    progress.tick();
+                })
+                .map_err(failure)?;
+                results.push((scheme, errors, tip));
             }
-            out.write_all(buffer.format(v + 0.0).as_bytes())
+            Ok(results)
         });
-        if let Err(e) = written.and_then(|()| out.write_all(b"\n")) {
-            io_error.get_or_insert(e.to_string());
-        }
-        series.time.push(sample.state.t);
-        for (name, statistics) in forces.iter_mut() {
-            statistics.add(sample.state.t, values[index[name]]);
-            series.forces.entry(name).or_default().push(values[index[name]]);
-        }
-        let limits = [Limit::TelescopeShortest, Limit::TelescopeLongest, Limit::PersonAtTip, Limit::LegStroke];
-        for (k, limit) in limits.iter().enumerate() {
-            if sample.limits[k] {
-                saturations.entry(*limit).or_default().add(sample.state.t, scenario.time_step);
+        let main_result = run(scenario, machine, main, true, |sample| {
+            let Some(f) = &sample.forces else { return };
+            let values = row(sample, f);
+            let written = values.iter().enumerate().try_for_each(|(k, v)| {
+                if k > 0 {
+                    out.write_all(b",")?;
+                }
+                out.write_all(buffer.format(v + 0.0).as_bytes())
+            });
+            if let Err(e) = written.and_then(|()| out.write_all(b"\n")) {
+                io_error.get_or_insert(e.to_string());
             }
-        }
-        record_tip(&mut main_errors, sample);
-        main_tip.push(sample.tip_error.norm());
-        progress.tick();
-    })
-    .map_err(failure)?;
+            series.time.push(sample.state.t);
+            for (name, statistics) in forces.iter_mut() {
+                statistics.add(sample.state.t, values[index[name]]);
+                series.forces.entry(name).or_default().push(values[index[name]]);
+            }
+            let limits = [Limit::TelescopeShortest, Limit::TelescopeLongest, Limit::PersonAtTip, Limit::LegStroke];
+            for (k, limit) in limits.iter().enumerate() {
+                if sample.limits[k] {
+                    saturations.entry(*limit).or_default().add(sample.state.t, scenario.time_step);
+                }
+            }
+            record_tip(&mut main_errors, sample);
+            main_tip.push(sample.tip_error.norm());
+            progress.tick();
+        });
+        (main_result, others.join())
+    });
+    main_result.map_err(failure)?;
     if let Some(e) = io_error {
         return Err(e);
     }
     out.flush().map_err(|e| e.to_string())?;
     tip_errors.insert(main, main_errors);
     series.tip_errors.insert(main, main_tip);
-    for scheme in Scheme::ALL {
-        if scheme != main {
-            let mut errors = TipError::default();
-            let mut tip = Vec::with_capacity(series.time.len());
-            run(scenario, machine, scheme, false, |sample| {
-                record_tip(&mut errors, sample);
-                tip.push(sample.tip_error.norm());
-                progress.tick();
-            })
-            .map_err(failure)?;
-            tip_errors.insert(scheme, errors);
-            series.tip_errors.insert(scheme, tip);
-        }
+    for (scheme, errors, tip) in others.map_err(|_| "a comparison run panicked".to_owned())?? {
+        tip_errors.insert(scheme, errors);
+        series.tip_errors.insert(scheme, tip);
     }
     let none = tip_errors[&Scheme::None];
     let ratio = |scheme: &Statistics, reference: &Statistics| {

@@ -164,3 +164,41 @@ fn a_sweep_writes_one_folder_per_value() {
     assert!(t2("m_pp=70") > t2("m_pp=10"), "a heavier person needs more luffing torque");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn sweep_cases_in_parallel_write_the_same_files_as_in_sequence() {
+    let dir = scratch("parallel");
+    let scenario = gangway::scenario::Scenario::from_toml("s.toml", &format!("{SCENARIO}\n[sweep]\nm_pp = [10, 40, 100]\n")).unwrap();
+    let (parallel, sequential) = (dir.join("parallel"), dir.join("sequential"));
+    gangway::report::run_scenario(&scenario, &parallel, true).unwrap();
+    gangway::report::run_scenario(&scenario, &sequential, false).unwrap();
+    for case in ["m_pp=10", "m_pp=40", "m_pp=100"] {
+        for file in ["timeseries.csv", "summary.json", "leg_forces.svg"] {
+            let a = std::fs::read(parallel.join(case).join(file)).unwrap();
+            let b = std::fs::read(sequential.join(case).join(file)).unwrap();
+            assert!(a == b, "{case}/{file} differs");
+        }
+    }
+    assert!(parallel.join("sweep_F1.svg").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_command_beyond_its_range_is_saturated_and_reported_with_its_time_span() {
+    // The landing point sits just inside the telescope's reach and heaves out of it: l5 is held
+    // at l5_max while the point is too far, and the summary says when.
+    let far = SCENARIO.replace("position = [2.3, 0.3, 1.0]", "position = [2.75, 0.3, 1.0]").replace("start_time = 1.0", "start_time = 100.0");
+    let (dir, out) = run_scenario("saturation", &far);
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let spans = summary["saturations"].as_array().unwrap();
+    assert!(!spans.is_empty(), "{summary}");
+    let (header, rows) = read_csv(&out.join("timeseries.csv"));
+    let l5 = header.iter().position(|h| h == "l5").unwrap();
+    let held = rows.iter().filter(|r| r[l5] == 2.8).count() as u64;
+    let reported: u64 = spans.iter().filter(|s| s["limit"] == "l5 at l5_max").map(|s| s["samples"].as_u64().unwrap()).sum();
+    assert_eq!(held, reported, "every sample held at l5_max is counted");
+    for span in spans {
+        assert!(span["start"].as_f64().unwrap() <= span["end"].as_f64().unwrap());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
