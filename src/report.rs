@@ -141,18 +141,20 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
     let mut main_tip = Vec::new();
     // The comparison schemes need only the tip: they run on a second thread beside the main run.
     let (main_result, others) = std::thread::scope(|scope| {
-        let others = scope.spawn(|| -> Result<Vec<(Scheme, TipError, Vec<f64>)>, String> {
+        let others = scope.spawn(|| -> Result<Vec<(Scheme, TipError, Vec<f64>, BTreeMap<Limit, Spans>)>, String> {
             let mut results = Vec::new();
             for scheme in Scheme::ALL.into_iter().filter(|s| *s != main) {
                 let mut errors = TipError::default();
                 let mut tip = Vec::with_capacity(scenario.steps as usize + 1);
+                let mut limits = BTreeMap::new();
                 run(scenario, machine, scheme, false, |sample| {
                     record_tip(&mut errors, sample);
+                    record_limits(&mut limits, sample, scenario.time_step);
                     tip.push(sample.tip_error.norm());
                     progress.tick();
                 })
-                .map_err(failure)?;
-                results.push((scheme, errors, tip));
+                .map_err(|e| format!("scheme {}: {}", scheme.name(), failure(e)))?;
+                results.push((scheme, errors, tip, limits));
             }
             Ok(results)
         });
@@ -173,12 +175,7 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
                 statistics.add(sample.state.t, values[index[name]]);
                 series.forces.entry(name).or_default().push(values[index[name]]);
             }
-            let limits = [Limit::TelescopeShortest, Limit::TelescopeLongest, Limit::PersonAtTip, Limit::LegStroke];
-            for (k, limit) in limits.iter().enumerate() {
-                if sample.limits[k] {
-                    saturations.entry(*limit).or_default().add(sample.state.t, scenario.time_step);
-                }
-            }
+            record_limits(&mut saturations, sample, scenario.time_step);
             record_tip(&mut main_errors, sample);
             main_tip.push(sample.tip_error.norm());
             progress.tick();
@@ -192,16 +189,20 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
     out.flush().map_err(|e| e.to_string())?;
     tip_errors.insert(main, main_errors);
     series.tip_errors.insert(main, main_tip);
-    for (scheme, errors, tip) in others.map_err(|_| "a comparison run panicked".to_owned())?? {
+    let mut scheme_saturations: BTreeMap<Scheme, BTreeMap<Limit, Spans>> = BTreeMap::new();
+    for (scheme, errors, tip, limits) in others.map_err(|_| "a comparison run panicked".to_owned())?? {
         tip_errors.insert(scheme, errors);
         series.tip_errors.insert(scheme, tip);
+        scheme_saturations.insert(scheme, limits);
     }
+    scheme_saturations.insert(main, saturations.clone());
     let none = tip_errors[&Scheme::None];
+    // Without any error to compensate the ratio is undefined: null in the summary.
     let ratio = |scheme: &Statistics, reference: &Statistics| {
         if reference.rms() > 0.0 {
-            1.0 - scheme.rms() / reference.rms()
+            json!(1.0 - scheme.rms() / reference.rms())
         } else {
-            0.0
+            Value::Null
         }
     };
     let compensation: serde_json::Map<String, Value> = tip_errors
@@ -216,16 +217,12 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
                     "ratio_x": ratio(&e.axes[0], &none.axes[0]),
                     "ratio_y": ratio(&e.axes[1], &none.axes[1]),
                     "ratio_z": ratio(&e.axes[2], &none.axes[2]),
+                    "saturations": spans_json(&scheme_saturations[scheme]),
                 }),
             )
         })
         .collect();
-    let saturations: Vec<Value> = saturations
-        .iter()
-        .flat_map(|(limit, spans)| {
-            spans.0.iter().map(move |(start, end, samples)| json!({ "limit": limit.name(), "start": start, "end": end, "samples": samples }))
-        })
-        .collect();
+    let saturations = spans_json(&saturations);
     let summary = json!({
         "description": scenario.description,
         "scheme": main.name(),
@@ -250,6 +247,27 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
     let tips: Vec<(String, &[f64])> = series.tip_errors.iter().map(|(s, v)| (s.name().to_owned(), v.as_slice())).collect();
     plot(&directory.join("tip_error.svg"), "Tip error per compensation scheme", "|tip − landing point| (m)", &series.time, &tips)?;
     Ok(series)
+}
+
+fn record_limits(spans: &mut BTreeMap<Limit, Spans>, sample: &Sample, time_step: f64) {
+    let limits = [Limit::TelescopeShortest, Limit::TelescopeLongest, Limit::PersonAtTip, Limit::LegStroke];
+    for (k, limit) in limits.iter().enumerate() {
+        if sample.limits[k] {
+            spans.entry(*limit).or_default().add(sample.state.t, time_step);
+        }
+    }
+}
+
+/// Every span of every limit: what was limited, from when to when, and in how many samples.
+fn spans_json(spans: &BTreeMap<Limit, Spans>) -> Value {
+    Value::Array(
+        spans
+            .iter()
+            .flat_map(|(limit, spans)| {
+                spans.0.iter().map(move |(start, end, samples)| json!({ "limit": limit.name(), "start": start, "end": end, "samples": samples }))
+            })
+            .collect(),
+    )
 }
 
 /// At most this many points per plotted line: longer series keep each bucket's extremes.
@@ -353,9 +371,6 @@ pub fn run_scenario(scenario: &Scenario, out: &Path, parallel: bool) -> Result<(
     use rayon::prelude::*;
     let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "run".to_owned());
-    let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&partial);
-    std::fs::create_dir_all(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
     let cases: Vec<(Option<String>, Scenario)> = match &scenario.sweep {
         None => vec![(None, scenario.clone())],
         Some((parameter, values)) => values
@@ -363,6 +378,9 @@ pub fn run_scenario(scenario: &Scenario, out: &Path, parallel: bool) -> Result<(
             .map(|value| sweep_case(scenario, parameter, *value).map(|case| (Some(format!("{parameter}={value}")), case)))
             .collect::<Result<_, _>>()?,
     };
+    let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&partial);
+    std::fs::create_dir_all(&partial).map_err(|e| format!("{}: {e}", partial.display()))?;
     let samples_per_case = 5 * (scenario.steps + 1);
     let progress = Progress::new(samples_per_case * cases.len() as u64);
     let one = |(label, case): &(Option<String>, Scenario)| -> Result<(String, Series), String> {

@@ -45,6 +45,9 @@ use crate::motion::{jet, Jet};
 use crate::parameters::Parameters;
 use crate::solver::LoadModel;
 
+/// Most time steps one scenario runs (ten hours at 100 Hz).
+pub const MAX_STEPS: u64 = 3_600_000;
+
 /// One sinusoid `amplitude·sin(2π·t/period + phase)` as written in a file.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -257,6 +260,9 @@ impl Scenario {
         let time_step = positive(&spec.time_step, "time_step")?;
         let ratio = duration / time_step;
         let steps = ratio.round();
+        if steps > MAX_STEPS as f64 {
+            return Err(error(spec.duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
+        }
         if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
             return Err(error(
                 spec.time_step.span(),
@@ -343,6 +349,25 @@ impl Scenario {
                 }
                 if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
                     return Err(error(table.span(), format!("sweep `{name}` needs one or more finite values")));
+                }
+                let mut sorted = (*values).clone();
+                sorted.sort_by(f64::total_cmp);
+                if sorted.windows(2).any(|w| w[0] == w[1]) {
+                    return Err(error(table.span(), format!("sweep `{name}` repeats a value")));
+                }
+                // Each value goes through the parameter checks now, not half way through a run.
+                for value in values.iter() {
+                    if name.as_str() == "m_pp" {
+                        if *value < 0.0 {
+                            return Err(error(table.span(), format!("sweep `m_pp`: a mass must not be negative, found {value}")));
+                        }
+                    } else {
+                        let mut overrides = toml::Table::try_from(parameters).map_err(|e| error(table.span(), e.to_string()))?;
+                        overrides.insert((*name).clone(), toml::Value::Float(*value));
+                        let text = toml::to_string(&overrides).map_err(|e| error(table.span(), e.to_string()))?;
+                        Parameters::from_toml(file, &text)
+                            .map_err(|e| error(table.span(), format!("sweep `{name}` = {value}: {}", e.to_string().split(": ").skip(1).collect::<Vec<_>>().join(": "))))?;
+                    }
                 }
                 Some(((*name).clone(), (*values).clone()))
             }
@@ -452,6 +477,11 @@ m_pp = [10, 40, 70, 100]
         assert!(error(&GOOD.replace("time_step = 0.01", "time_step = 0.03")).starts_with("s.toml:4: `time_step` = 0.03 s does not divide"));
         assert!(error(&GOOD.replace("m_pp = [", "m_people = [")).contains("sweep over unknown name `m_people`"));
         assert!(error(&GOOD.replace("amplitude = 0.8", "amplitude_deg = 0.8")).contains("`ship.heave`: `amplitude_deg` is for angles only"));
-        assert!(error(&GOOD.replace("load", "x").replace("gangway = \"track\"", "gangway = \"track\"\nload = \"heavy\"")).contains("unknown load model `heavy`"));
+        assert!(error(&GOOD.replace("gangway = \"track\"", "gangway = \"track\"\nload = \"heavy\"")).contains("unknown load model `heavy`"));
+        assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_pp = [10, 40, 10]")).contains("sweep `m_pp` repeats a value"));
+        assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_pp = [10, -4]")).contains("must not be negative"));
+        assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "I_top = [1, 2]")).contains("sweep `I_top`"));
+        assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_top = [10, -2]")).contains("sweep `m_top` = -2"));
+        assert!(error(&GOOD.replace("duration = 10.0", "duration = 1e9")).contains("at most 3600000"));
     }
 }

@@ -139,6 +139,9 @@ pub fn run(
             (jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0))
         };
         // Keep the legs in their strokes by scaling the levelling back (bisection on the scale).
+        // The scale is taken as constant over the sample, so a saturated sample's platform rates
+        // and accelerations are those of the scaled levelling, without the scale's own rate:
+        // an approximation, counted and reported as a saturation.
         let in_stroke = |a: Jet, b: Jet| {
             machine.geometry().poses(p, [p.h0, a.re, b.re]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
         };
@@ -191,7 +194,8 @@ pub fn run(
         }
         let mut l_pp = scenario.person.distance(t);
         if l_pp[0] > joints[2][0] {
-            l_pp = [joints[2][0], 0.0, 0.0];
+            // Held at the tip, the person moves with it.
+            l_pp = joints[2];
             limits[2] = true;
         }
         let state = State {

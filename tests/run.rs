@@ -66,7 +66,8 @@ fn full_tracking_holds_the_tip_on_the_landing_point_to_round_off() {
     assert!((full["ratio"].as_f64().unwrap() - 1.0).abs() < 1e-12);
     let none = &summary["compensation"]["none"];
     assert!(none["tip_error"]["norm"]["max"].as_f64().unwrap() > 0.3, "without compensation the tip moves with the ship");
-    assert_eq!(none["ratio"].as_f64().unwrap(), 0.0);
+    let paper = summary["compensation"]["paper"]["ratio"].as_f64().unwrap();
+    assert!(paper > 0.5 && paper < 1.0 - 1e-6, "the paper's scheme compensates most but not all: {paper}");
     assert_eq!(summary["saturations"].as_array().unwrap().len(), 0);
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -90,9 +91,17 @@ fn the_summary_matches_the_time_series_it_was_computed_from() {
         let peak = values.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).unwrap();
         assert!(close(s["time_of_peak"].as_f64().unwrap(), rows[peak.0][0]), "{force} time of peak");
     }
-    // The tip error columns hold the full scheme's error: zero to round-off.
-    let tip = header.iter().position(|h| h == "tip_error_z").unwrap();
-    assert!(rows.iter().all(|r| r[tip].abs() < 1e-12));
+    // The tip error columns hold the scenario's own scheme (full): their statistics are the
+    // summary's, and zero to round-off.
+    for (axis, column) in [("x", "tip_error_x"), ("y", "tip_error_y"), ("z", "tip_error_z")] {
+        let k = header.iter().position(|h| h == column).unwrap();
+        let rms = (rows.iter().map(|r| r[k] * r[k]).sum::<f64>() / rows.len() as f64).sqrt();
+        let max = rows.iter().map(|r| r[k].abs()).fold(0.0, f64::max);
+        let summary_axis = &summary["compensation"]["full"]["tip_error"][axis];
+        assert!((summary_axis["rms"].as_f64().unwrap() - rms).abs() <= 1e-9 * rms.max(1e-15) + 1e-18, "{axis} rms");
+        assert_eq!(summary_axis["max"].as_f64().unwrap(), max, "{axis} max");
+        assert!(max < 1e-12);
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -196,7 +205,12 @@ fn a_command_beyond_its_range_is_saturated_and_reported_with_its_time_span() {
     let l5 = header.iter().position(|h| h == "l5").unwrap();
     let held = rows.iter().filter(|r| r[l5] == 2.8).count() as u64;
     let reported: u64 = spans.iter().filter(|s| s["limit"] == "l5 at l5_max").map(|s| s["samples"].as_u64().unwrap()).sum();
+    assert!(held > 0, "the telescope reached its limit");
     assert_eq!(held, reported, "every sample held at l5_max is counted");
+    // The spans cover exactly the held samples' times.
+    let t_held: Vec<f64> = rows.iter().filter(|r| r[l5] == 2.8).map(|r| r[0]).collect();
+    let inside = |t: f64| spans.iter().any(|s| s["limit"] == "l5 at l5_max" && s["start"].as_f64().unwrap() <= t && t <= s["end"].as_f64().unwrap());
+    assert!(t_held.iter().all(|t| inside(*t)));
     for span in spans {
         assert!(span["start"].as_f64().unwrap() <= span["end"].as_f64().unwrap());
     }
