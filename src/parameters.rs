@@ -49,6 +49,16 @@ pub struct Parameters {
     pub l5_min: f64,
     /// Longest telescoping length (m).
     pub l5_max: f64,
+    /// Optional slew range (rad): scenarios hold γ within it; absent means no limit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma_min: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma_max: Option<f64>,
+    /// Optional luff range (rad): scenarios hold α within it; absent means no limit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_min: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_max: Option<f64>,
     /// The gangway's parameters (names as in `models/gangway.toml`).
     #[serde(flatten)]
     pub gangway: gangway_model::Parameters<f64>,
@@ -76,6 +86,10 @@ impl Default for Parameters {
             I_leg_upper: 0.015,
             l5_min: 1.6,
             l5_max: 2.8,
+            gamma_min: None,
+            gamma_max: None,
+            alpha_min: None,
+            alpha_max: None,
             gangway: gangway_model::Parameters::default(),
         }
     }
@@ -100,6 +114,9 @@ fn line_suffix(line: usize) -> String {
         format!(":{line}")
     }
 }
+
+/// Parameters without a default: absent means no limit.
+const OPTIONAL: [&str; 4] = ["gamma_min", "gamma_max", "alpha_min", "alpha_max"];
 
 /// What a parameter's value must be.
 #[derive(Clone, Copy)]
@@ -137,8 +154,11 @@ impl Parameters {
         let mut merged = toml::Table::try_from(Parameters::default()).expect("the defaults serialise");
         for (key, value) in overrides {
             let line = line_of(&key);
-            let Some(default) = merged.get(&key) else {
-                return Err(ParameterError::UnknownKey { file: file.to_owned(), line, key });
+            let optional = toml::Value::Float(0.0);
+            let default = match merged.get(&key) {
+                Some(default) => default,
+                None if OPTIONAL.contains(&key.as_str()) => &optional,
+                None => return Err(ParameterError::UnknownKey { file: file.to_owned(), line, key }),
             };
             let invalid = |message: String| ParameterError::Invalid { file: file.to_owned(), line, key: key.clone(), message };
             let number = |v: &toml::Value| match v {
@@ -191,6 +211,12 @@ impl Parameters {
         };
         pair("leg_min", "leg_max", parameters.leg_min, parameters.leg_max)?;
         pair("l5_min", "l5_max", parameters.l5_min, parameters.l5_max)?;
+        if let (Some(low), Some(high)) = (parameters.gamma_min, parameters.gamma_max) {
+            pair("gamma_min", "gamma_max", low, high)?;
+        }
+        if let (Some(low), Some(high)) = (parameters.alpha_min, parameters.alpha_max) {
+            pair("alpha_min", "alpha_max", low, high)?;
+        }
         Ok(parameters)
     }
 
@@ -224,6 +250,14 @@ mod tests {
     fn keys_override_defaults_of_both_platform_and_gangway() {
         let p = Parameters::from_toml("p.toml", "h0 = 0.7\nm_main = 30\nI_top = [1, 2, 3]\n").unwrap();
         assert_eq!((p.h0, p.gangway.m_main, p.I_top), (0.7, 30.0, [1.0, 2.0, 3.0]));
+    }
+
+    #[test]
+    fn slew_and_luff_ranges_are_optional() {
+        let p = Parameters::from_toml("p.toml", "alpha_min = -0.3\nalpha_max = 0.4\n").unwrap();
+        assert_eq!((p.alpha_min, p.alpha_max, p.gamma_min), (Some(-0.3), Some(0.4), None));
+        let error = Parameters::from_toml("p.toml", "gamma_min = 1\ngamma_max = -1\n").unwrap_err().to_string();
+        assert!(error.contains("gamma_min = 1 is not below gamma_max = -1"), "{error}");
     }
 
     #[test]

@@ -250,8 +250,7 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
 }
 
 fn record_limits(spans: &mut BTreeMap<Limit, Spans>, sample: &Sample, time_step: f64) {
-    let limits = [Limit::TelescopeShortest, Limit::TelescopeLongest, Limit::PersonAtTip, Limit::LegStroke];
-    for (k, limit) in limits.iter().enumerate() {
+    for (k, limit) in Limit::ALL.iter().enumerate() {
         if sample.limits[k] {
             spans.entry(*limit).or_default().add(sample.state.t, time_step);
         }

@@ -76,15 +76,39 @@ pub enum Limit {
     PersonAtTip,
     /// The levelling reduced to keep every leg in its stroke.
     LegStroke,
+    /// γ held at gamma_min.
+    SlewLowest,
+    /// γ held at gamma_max.
+    SlewHighest,
+    /// α held at alpha_min.
+    LuffLowest,
+    /// α held at alpha_max.
+    LuffHighest,
 }
 
 impl Limit {
+    /// Every limit, in the order of [`Sample::limits`].
+    pub const ALL: [Limit; 8] = [
+        Limit::TelescopeShortest,
+        Limit::TelescopeLongest,
+        Limit::PersonAtTip,
+        Limit::LegStroke,
+        Limit::SlewLowest,
+        Limit::SlewHighest,
+        Limit::LuffLowest,
+        Limit::LuffHighest,
+    ];
+
     pub fn name(self) -> &'static str {
         match self {
             Limit::TelescopeShortest => "l5 at l5_min",
             Limit::TelescopeLongest => "l5 at l5_max",
             Limit::PersonAtTip => "person held at the tip (l_pp = l5)",
             Limit::LegStroke => "levelling reduced to keep the legs in their strokes",
+            Limit::SlewLowest => "gamma at gamma_min",
+            Limit::SlewHighest => "gamma at gamma_max",
+            Limit::LuffLowest => "alpha at alpha_min",
+            Limit::LuffHighest => "alpha at alpha_max",
         }
     }
 }
@@ -98,8 +122,8 @@ pub struct Sample {
     pub forces: Option<Forces>,
     /// Tip position minus landing point, in W (m).
     pub tip_error: Vector3<f64>,
-    /// The limits applied at this sample.
-    pub limits: [bool; 4],
+    /// The limits applied at this sample, in the order of [`Limit::ALL`].
+    pub limits: [bool; 8],
 }
 
 /// The landing point in the world with its derivatives, at time `t`.
@@ -126,11 +150,12 @@ pub fn run(
     let p = machine.parameters();
     let h_b = p.gangway.h_b;
     let mut frozen: Option<[f64; 3]> = None;
+    let mut previous_gamma: Option<f64> = None;
     for step in 0..=scenario.steps {
         let t = step as f64 * scenario.time_step;
         let deck = scenario.deck(t);
         let (deck_position, deck_rotation) = (deck.position(), deck.rotation());
-        let mut limits = [false; 4];
+        let mut limits = [false; 8];
         // The platform: levelled from the deck attitude, or locked parallel to the deck.
         let h = jet(p.h0, 0.0, 0.0);
         let (mut a, mut b) = if scheme.levels() {
@@ -183,6 +208,23 @@ pub fn run(
             frozen = Some(joints.map(|j| j[0]));
             if !tracking {
                 joints = joints.map(|j| [j[0], 0.0, 0.0]);
+            }
+        }
+        // The slew angle continues across ±π instead of jumping by a turn.
+        if let Some(previous) = previous_gamma {
+            let turns = ((previous - joints[0][0]) / std::f64::consts::TAU).round();
+            joints[0][0] += turns * std::f64::consts::TAU;
+        }
+        previous_gamma = Some(joints[0][0]);
+        // Optional slew and luff ranges.
+        for (k, range, low, high) in [(0, (p.gamma_min, p.gamma_max), 4, 5), (1, (p.alpha_min, p.alpha_max), 6, 7)] {
+            if let Some(min) = range.0.filter(|min| joints[k][0] < *min) {
+                joints[k] = [min, 0.0, 0.0];
+                limits[low] = true;
+            }
+            if let Some(max) = range.1.filter(|max| joints[k][0] > *max) {
+                joints[k] = [max, 0.0, 0.0];
+                limits[high] = true;
             }
         }
         if joints[2][0] < p.l5_min {

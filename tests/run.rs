@@ -216,3 +216,18 @@ fn a_command_beyond_its_range_is_saturated_and_reported_with_its_time_span() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn optional_luff_and_slew_ranges_hold_the_joints_and_are_reported() {
+    // The heave asks the luff to swing about ±0.3 rad; a 0.05 rad upper limit holds it.
+    let limited = format!("{SCENARIO}\n[parameters]\nalpha_max = 0.05\ngamma_min = -1.0\n");
+    let (dir, out) = run_scenario("luff-range", &limited);
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let spans = summary["saturations"].as_array().unwrap();
+    assert!(spans.iter().any(|s| s["limit"] == "alpha at alpha_max"), "{spans:?}");
+    let (header, rows) = read_csv(&out.join("timeseries.csv"));
+    let alpha = header.iter().position(|h| h == "alpha").unwrap();
+    assert!(rows.iter().all(|r| r[alpha] <= 0.05));
+    assert_eq!(summary["parameters"]["alpha_max"], 0.05);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
