@@ -57,13 +57,21 @@ impl Statistics {
 
 /// Every value of a sample in the order of the time series' columns.
 pub fn row(sample: &Sample, f: &crate::solver::Forces) -> Vec<f64> {
+    let mut values = Vec::with_capacity(64);
+    fill_row(sample, f, &mut values);
+    values
+}
+
+/// [`row`] into a reused buffer.
+fn fill_row(sample: &Sample, f: &crate::solver::Forces, values: &mut Vec<f64>) {
+    values.clear();
     let s = &sample.state;
     let (h, a, b) = match s.platform {
         PlatformCommand::Commanded { h, a, b } => (h, a, b),
         PlatformCommand::Level { h } => (h, [f.platform_angles[0], 0.0, 0.0], [f.platform_angles[1], 0.0, 0.0]),
     };
     let g = &s.gangway;
-    let mut values = vec![s.t, g.m_pp];
+    values.extend([s.t, g.m_pp]);
     for k in 0..6 {
         values.extend([s.deck.pose[k], s.deck.rate[k], s.deck.acceleration[k]]);
     }
@@ -73,7 +81,6 @@ pub fn row(sample: &Sample, f: &crate::solver::Forces) -> Vec<f64> {
     values.extend([f.T1, f.T2, f.F4, f.F5, f.F_pp, f.legs[0], f.legs[1], f.legs[2], f.leg_lengths[0], f.leg_lengths[1], f.leg_lengths[2]]);
     values.extend([f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z]);
     values.extend([sample.tip_error.x, sample.tip_error.y, sample.tip_error.z]);
-    values
 }
 
 /// The time series' header, matching [`row`].
@@ -158,9 +165,12 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
             }
             Ok(results)
         });
+        let columns: Vec<usize> = forces.keys().map(|name| index[name]).collect();
+        let mut values = Vec::with_capacity(64);
+        let mut force_series: Vec<Vec<f64>> = vec![Vec::with_capacity(scenario.steps as usize + 1); columns.len()];
         let main_result = run(scenario, machine, main, true, |sample| {
             let Some(f) = &sample.forces else { return };
-            let values = row(sample, f);
+            fill_row(sample, f, &mut values);
             let written = values.iter().enumerate().try_for_each(|(k, v)| {
                 if k > 0 {
                     out.write_all(b",")?;
@@ -171,15 +181,16 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
                 io_error.get_or_insert(e.to_string());
             }
             series.time.push(sample.state.t);
-            for (name, statistics) in forces.iter_mut() {
-                statistics.add(sample.state.t, values[index[name]]);
-                series.forces.entry(name).or_default().push(values[index[name]]);
+            for ((statistics, column), line) in forces.values_mut().zip(&columns).zip(force_series.iter_mut()) {
+                statistics.add(sample.state.t, values[*column]);
+                line.push(values[*column]);
             }
             record_limits(&mut saturations, sample, scenario.time_step);
             record_tip(&mut main_errors, sample);
             main_tip.push(sample.tip_error.norm());
             progress.tick();
         });
+        series.forces = forces.keys().copied().zip(force_series).collect();
         (main_result, others.join())
     });
     main_result.map_err(failure)?;
