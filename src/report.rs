@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use serde_json::{json, Value};
 
 use crate::scenario::Scenario;
-use crate::simulation::{run, Limit, RunError, Sample, Scheme};
+use crate::simulation::{run, run_schemes, Limit, RunError, Sample, Scheme};
 use crate::solver::{Gangway, PlatformCommand};
 use crate::state_table::{input_columns, OUTPUT_COLUMNS};
 
@@ -149,20 +149,19 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
     // The comparison schemes need only the tip: they run on a second thread beside the main run.
     let (main_result, others) = std::thread::scope(|scope| {
         let others = scope.spawn(|| -> Result<Vec<(Scheme, TipError, Vec<f64>, BTreeMap<Limit, Spans>)>, String> {
-            let mut results = Vec::new();
-            for scheme in Scheme::ALL.into_iter().filter(|s| *s != main) {
-                let mut errors = TipError::default();
-                let mut tip = Vec::with_capacity(scenario.steps as usize + 1);
-                let mut limits = BTreeMap::new();
-                run(scenario, machine, scheme, false, |sample| {
-                    record_tip(&mut errors, sample);
-                    record_limits(&mut limits, sample, scenario.time_step);
-                    tip.push(sample.tip_error.norm());
-                    progress.tick();
-                })
-                .map_err(|e| format!("scheme {}: {}", scheme.name(), failure(e)))?;
-                results.push((scheme, errors, tip, limits));
-            }
+            let schemes: Vec<Scheme> = Scheme::ALL.into_iter().filter(|s| *s != main).collect();
+            let mut results: Vec<(Scheme, TipError, Vec<f64>, BTreeMap<Limit, Spans>)> = schemes
+                .iter()
+                .map(|s| (*s, TipError::default(), Vec::with_capacity(scenario.steps as usize + 1), BTreeMap::new()))
+                .collect();
+            run_schemes(scenario, machine, &schemes, false, |index, sample| {
+                let (_, errors, tip, limits) = &mut results[index];
+                record_tip(errors, sample);
+                record_limits(limits, sample, scenario.time_step);
+                tip.push(sample.tip_error.norm());
+                progress.tick();
+            })
+            .map_err(|e| format!("comparison schemes: {}", failure(e)))?;
             Ok(results)
         });
         let columns: Vec<usize> = forces.keys().map(|name| index[name]).collect();

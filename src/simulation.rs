@@ -147,113 +147,137 @@ pub fn run(
     with_forces: bool,
     mut sample: impl FnMut(&Sample),
 ) -> Result<(), RunError> {
+    run_schemes(scenario, machine, &[scheme], with_forces, |_, s| sample(s))
+}
+
+/// Runs several schemes over the scenario in one pass through time (the ship's and the landing
+/// point's motion computed once per step), calling `sample` with each scheme's index in
+/// `schemes` at every step.
+pub fn run_schemes(
+    scenario: &Scenario,
+    machine: &Gangway,
+    schemes: &[Scheme],
+    with_forces: bool,
+    mut sample: impl FnMut(usize, &Sample),
+) -> Result<(), RunError> {
     let p = machine.parameters();
     let h_b = p.gangway.h_b;
-    let mut frozen: Option<[f64; 3]> = None;
-    let mut previous_gamma: Option<f64> = None;
+    let mut frozen: Vec<Option<[f64; 3]>> = vec![None; schemes.len()];
+    let mut previous_gamma: Vec<Option<f64>> = vec![None; schemes.len()];
     for step in 0..=scenario.steps {
         let t = step as f64 * scenario.time_step;
         let deck = scenario.deck(t);
         let (deck_position, deck_rotation) = (deck.position(), deck.rotation());
-        let mut limits = [false; 8];
-        // The platform: levelled from the deck attitude, or locked parallel to the deck.
-        let h = jet(p.h0, 0.0, 0.0);
-        let (mut a, mut b) = if scheme.levels() {
-            levelling_angles(&deck_rotation).ok_or(RunError::Unsolvable { t, source: SolveError::DeckInverted })?
-        } else {
-            (jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0))
-        };
-        // Keep the legs in their strokes by scaling the levelling back (bisection on the scale).
-        // The scale is taken as constant over the sample, so a saturated sample's platform rates
-        // and accelerations are those of the scaled levelling, without the scale's own rate:
-        // an approximation, counted and reported as a saturation.
-        let in_stroke = |a: Jet, b: Jet| {
-            machine.geometry().poses(p, [p.h0, a.re, b.re]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
-        };
-        if !in_stroke(a, b) {
-            let (mut low, mut high) = (0.0, 1.0);
-            for _ in 0..40 {
-                let middle = 0.5 * (low + high);
-                if in_stroke(a * middle, b * middle) {
-                    low = middle;
-                } else {
-                    high = middle;
+        let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
+        let mut levelled = None;
+        for (index, &scheme) in schemes.iter().enumerate() {
+            let (frozen, previous_gamma) = (&mut frozen[index], &mut previous_gamma[index]);
+            let mut limits = [false; 8];
+            // The platform: levelled from the deck attitude, or locked parallel to the deck.
+            let h = jet(p.h0, 0.0, 0.0);
+            let (mut a, mut b) = if scheme.levels() {
+                match levelled {
+                    Some(angles) => angles,
+                    None => {
+                        let angles = levelling_angles(&deck_rotation).ok_or(RunError::Unsolvable { t, source: SolveError::DeckInverted })?;
+                        levelled = Some(angles);
+                        angles
+                    }
+                }
+            } else {
+                (jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0))
+            };
+            // Keep the legs in their strokes by scaling the levelling back (bisection on the scale).
+            // The scale is taken as constant over the sample, so a saturated sample's platform rates
+            // and accelerations are those of the scaled levelling, without the scale's own rate:
+            // an approximation, counted and reported as a saturation.
+            let in_stroke = |a: Jet, b: Jet| {
+                machine.geometry().poses(p, [p.h0, a.re, b.re]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
+            };
+            if !in_stroke(a, b) {
+                let (mut low, mut high) = (0.0, 1.0);
+                for _ in 0..40 {
+                    let middle = 0.5 * (low + high);
+                    if in_stroke(a * middle, b * middle) {
+                        low = middle;
+                    } else {
+                        high = middle;
+                    }
+                }
+                (a, b) = (a * low, b * low);
+                limits[3] = true;
+            }
+            let top_rotation = deck_rotation * rotation_xy(a, b);
+            let top_origin = deck_position + deck_rotation * Vector3::new(jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0), h);
+            // The point the gangway aims at, in T (or, for the paper's scheme, in S as if T were S).
+            let target = match scheme {
+                Scheme::Paper => deck_rotation.transpose() * (landing - deck_position) - Vector3::new(Jet::from(0.0), Jet::from(0.0), h),
+                _ => top_rotation.transpose() * (landing - top_origin),
+            };
+            let tracking = matches!(scheme, Scheme::GangwayOnly | Scheme::Paper | Scheme::Full);
+            let reach = |e: ReachError| RunError::OutOfReach { t, reason: e.to_string() };
+            let mut joints: [[f64; 3]; 3] = if tracking || frozen.is_none() {
+                gangway_joints(h_b, &target).map_err(reach)?.map(parts)
+            } else {
+                frozen.expect("checked").map(|x| [x, 0.0, 0.0])
+            };
+            if step == 0 {
+                if !(p.l5_min..=p.l5_max).contains(&joints[2][0]) {
+                    return Err(RunError::OutOfReach {
+                        t,
+                        reason: format!("it needs l5 = {:.3} m, outside [{}, {}] m", joints[2][0], p.l5_min, p.l5_max),
+                    });
+                }
+                *frozen = Some(joints.map(|j| j[0]));
+                if !tracking {
+                    joints = joints.map(|j| [j[0], 0.0, 0.0]);
                 }
             }
-            (a, b) = (a * low, b * low);
-            limits[3] = true;
-        }
-        let top_rotation = deck_rotation * rotation_xy(a, b);
-        let top_origin = deck_position + deck_rotation * Vector3::new(jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0), h);
-        let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
-        // The point the gangway aims at, in T (or, for the paper's scheme, in S as if T were S).
-        let target = match scheme {
-            Scheme::Paper => deck_rotation.transpose() * (landing - deck_position) - Vector3::new(Jet::from(0.0), Jet::from(0.0), h),
-            _ => top_rotation.transpose() * (landing - top_origin),
-        };
-        let tracking = matches!(scheme, Scheme::GangwayOnly | Scheme::Paper | Scheme::Full);
-        let reach = |e: ReachError| RunError::OutOfReach { t, reason: e.to_string() };
-        let mut joints: [[f64; 3]; 3] = if tracking || frozen.is_none() {
-            gangway_joints(h_b, &target).map_err(reach)?.map(parts)
-        } else {
-            frozen.expect("checked").map(|x| [x, 0.0, 0.0])
-        };
-        if step == 0 {
-            if !(p.l5_min..=p.l5_max).contains(&joints[2][0]) {
-                return Err(RunError::OutOfReach {
-                    t,
-                    reason: format!("it needs l5 = {:.3} m, outside [{}, {}] m", joints[2][0], p.l5_min, p.l5_max),
-                });
+            // The slew angle continues across ±π instead of jumping by a turn.
+            if let Some(previous) = *previous_gamma {
+                let turns = ((previous - joints[0][0]) / std::f64::consts::TAU).round();
+                joints[0][0] += turns * std::f64::consts::TAU;
             }
-            frozen = Some(joints.map(|j| j[0]));
-            if !tracking {
-                joints = joints.map(|j| [j[0], 0.0, 0.0]);
+            *previous_gamma = Some(joints[0][0]);
+            // Optional slew and luff ranges.
+            for (k, range, low, high) in [(0, (p.gamma_min, p.gamma_max), 4, 5), (1, (p.alpha_min, p.alpha_max), 6, 7)] {
+                if let Some(min) = range.0.filter(|min| joints[k][0] < *min) {
+                    joints[k] = [min, 0.0, 0.0];
+                    limits[low] = true;
+                }
+                if let Some(max) = range.1.filter(|max| joints[k][0] > *max) {
+                    joints[k] = [max, 0.0, 0.0];
+                    limits[high] = true;
+                }
             }
-        }
-        // The slew angle continues across ±π instead of jumping by a turn.
-        if let Some(previous) = previous_gamma {
-            let turns = ((previous - joints[0][0]) / std::f64::consts::TAU).round();
-            joints[0][0] += turns * std::f64::consts::TAU;
-        }
-        previous_gamma = Some(joints[0][0]);
-        // Optional slew and luff ranges.
-        for (k, range, low, high) in [(0, (p.gamma_min, p.gamma_max), 4, 5), (1, (p.alpha_min, p.alpha_max), 6, 7)] {
-            if let Some(min) = range.0.filter(|min| joints[k][0] < *min) {
-                joints[k] = [min, 0.0, 0.0];
-                limits[low] = true;
+            if joints[2][0] < p.l5_min {
+                joints[2] = [p.l5_min, 0.0, 0.0];
+                limits[0] = true;
+            } else if joints[2][0] > p.l5_max {
+                joints[2] = [p.l5_max, 0.0, 0.0];
+                limits[1] = true;
             }
-            if let Some(max) = range.1.filter(|max| joints[k][0] > *max) {
-                joints[k] = [max, 0.0, 0.0];
-                limits[high] = true;
+            let mut l_pp = scenario.person.distance(t);
+            if l_pp[0] > joints[2][0] {
+                // Held at the tip, the person moves with it.
+                l_pp = joints[2];
+                limits[2] = true;
             }
+            let state = State {
+                t,
+                deck,
+                platform: PlatformCommand::Commanded { h: parts(h), a: parts(a), b: parts(b) },
+                gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
+            };
+            let forces = if with_forces {
+                Some(machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, source })?)
+            } else {
+                None
+            };
+            let tip_in_t = tip_position(h_b, joints[0][0], joints[1][0], joints[2][0]);
+            let tip = value_of(&top_origin) + value_of(&top_rotation) * tip_in_t;
+            sample(index, &Sample { state, forces, tip_error: tip - value_of(&landing), limits });
         }
-        if joints[2][0] < p.l5_min {
-            joints[2] = [p.l5_min, 0.0, 0.0];
-            limits[0] = true;
-        } else if joints[2][0] > p.l5_max {
-            joints[2] = [p.l5_max, 0.0, 0.0];
-            limits[1] = true;
-        }
-        let mut l_pp = scenario.person.distance(t);
-        if l_pp[0] > joints[2][0] {
-            // Held at the tip, the person moves with it.
-            l_pp = joints[2];
-            limits[2] = true;
-        }
-        let state = State {
-            t,
-            deck,
-            platform: PlatformCommand::Commanded { h: parts(h), a: parts(a), b: parts(b) },
-            gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
-        };
-        let forces = if with_forces {
-            Some(machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, source })?)
-        } else {
-            None
-        };
-        let tip_in_t = tip_position(h_b, joints[0][0], joints[1][0], joints[2][0]);
-        let tip = value_of(&top_origin) + value_of(&top_rotation) * tip_in_t;
-        sample(&Sample { state, forces, tip_error: tip - value_of(&landing), limits });
     }
     Ok(())
 }
