@@ -11,7 +11,7 @@
 //!
 //! [ship]                     # sums of sinusoids at the deck origin, per degree of freedom
 //! heave = [{ amplitude = 0.8, period = 9.0, phase = 0.0 }]
-//! roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]
+//! roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }, { constant_deg = 1.0 }]
 //!
 //! [landing]                  # the point the gangway's tip must stay on
 //! frame = "world"            # world (fixed in W) | ship (moving relative to the deck, the paper's P_e)
@@ -32,7 +32,8 @@
 //! m_pp = [10, 40, 70, 100]
 //! ```
 //!
-//! Angles are in radians except in keys ending `_deg`.
+//! Angles are in radians except in keys ending `_deg`. An entry `{ constant = … }` (or
+//! `constant_deg` for an angle) adds a constant term, such as a list of the ship.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -54,9 +55,12 @@ pub const MAX_STEPS: u64 = 3_600_000;
 struct SinusoidSpec {
     amplitude: Option<f64>,
     amplitude_deg: Option<f64>,
-    period: f64,
+    period: Option<f64>,
     phase: Option<f64>,
     phase_deg: Option<f64>,
+    /// A constant term instead of a sinusoid (m or rad).
+    constant: Option<f64>,
+    constant_deg: Option<f64>,
 }
 
 /// One sinusoid in SI units: `amplitude·sin(2π·t/period + phase)`.
@@ -70,15 +74,19 @@ pub struct Sinusoid {
     pub phase: f64,
 }
 
-/// A sum of sinusoids, evaluated with its exact first and second time derivatives.
+/// A constant plus a sum of sinusoids, evaluated with exact first and second time derivatives.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Motion(pub Vec<Sinusoid>);
+pub struct Motion {
+    /// Constant term (m or rad).
+    pub constant: f64,
+    pub sinusoids: Vec<Sinusoid>,
+}
 
 impl Motion {
     /// Value, rate and acceleration at time `t` (s) as a time jet.
     pub fn at(&self, t: f64) -> Jet {
-        let (mut value, mut rate, mut acceleration) = (0.0, 0.0, 0.0);
-        for s in &self.0 {
+        let (mut value, mut rate, mut acceleration) = (self.constant, 0.0, 0.0);
+        for s in &self.sinusoids {
             let w = 2.0 * std::f64::consts::PI / s.period;
             let (sin, cos) = (w * t + s.phase).sin_cos();
             value += s.amplitude * sin;
@@ -274,11 +282,25 @@ impl Scenario {
             None => LoadModel::Full,
         };
         let motion = |sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, angular: bool| -> Result<Motion, ScenarioError> {
-            let mut out = Vec::new();
+            let mut out = Motion::default();
             for s in sinusoids.get_ref() {
                 let bad = |message: String| error(sinusoids.span(), format!("`{key}`: {message}"));
-                if !angular && s.amplitude_deg.is_some() {
-                    return Err(bad("`amplitude_deg` is for angles only: give `amplitude` in m".to_owned()));
+                if !angular && (s.amplitude_deg.is_some() || s.constant_deg.is_some()) {
+                    return Err(bad("`amplitude_deg` and `constant_deg` are for angles only: give `amplitude` or `constant` in m".to_owned()));
+                }
+                let constant = match (s.constant, s.constant_deg) {
+                    (Some(c), None) => Some(c),
+                    (None, Some(d)) => Some(d.to_radians()),
+                    (None, None) => None,
+                    _ => return Err(bad("give at most one of `constant` and `constant_deg`".to_owned())),
+                };
+                if let Some(c) = constant {
+                    let sinusoid = s.amplitude.is_some() || s.amplitude_deg.is_some() || s.period.is_some() || s.phase.is_some() || s.phase_deg.is_some();
+                    if sinusoid || !c.is_finite() {
+                        return Err(bad("a constant term is `{ constant = … }` alone, and finite".to_owned()));
+                    }
+                    out.constant += c;
+                    continue;
                 }
                 let amplitude = match (s.amplitude, s.amplitude_deg) {
                     (Some(a), None) => a,
@@ -291,12 +313,13 @@ impl Scenario {
                     (None, None) => 0.0,
                     _ => return Err(bad("give at most one of `phase` and `phase_deg`".to_owned())),
                 };
-                if !(s.period.is_finite() && s.period > 0.0) || !amplitude.is_finite() || !phase.is_finite() {
-                    return Err(bad(format!("a sinusoid needs a positive period and finite values, found period {}", s.period)));
+                let period = s.period.unwrap_or(f64::NAN);
+                if !(period.is_finite() && period > 0.0) || !amplitude.is_finite() || !phase.is_finite() {
+                    return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {period}")));
                 }
-                out.push(Sinusoid { amplitude, period: s.period, phase });
+                out.sinusoids.push(Sinusoid { amplitude, period, phase });
             }
-            Ok(Motion(out))
+            Ok(out)
         };
         let ship = match &spec.ship {
             Some(ship) => [
@@ -312,7 +335,7 @@ impl Scenario {
         let landing = &spec.landing;
         let landing_motion =
             [motion(&landing.x, "landing.x", false)?, motion(&landing.y, "landing.y", false)?, motion(&landing.z, "landing.z", false)?];
-        if landing.frame == LandingFrame::World && landing_motion.iter().any(|m| !m.0.is_empty()) {
+        if landing.frame == LandingFrame::World && landing_motion.iter().any(|m| *m != Motion::default()) {
             return Err(error(landing.position.span(), "a landing point fixed in the world has no motion: use frame = \"ship\"".to_owned()));
         }
         let person_spec = &spec.person;
@@ -447,14 +470,14 @@ m_pp = [10, 40, 70, 100]
     fn a_good_scenario_parses_with_degrees_converted() {
         let s = Scenario::from_toml("s.toml", GOOD).unwrap();
         assert_eq!(s.steps, 1000);
-        assert_eq!(s.ship[3].0[0], Sinusoid { amplitude: 3f64.to_radians(), period: 8.0, phase: std::f64::consts::FRAC_PI_2 });
+        assert_eq!(s.ship[3].sinusoids[0], Sinusoid { amplitude: 3f64.to_radians(), period: 8.0, phase: std::f64::consts::FRAC_PI_2 });
         assert_eq!(s.sweep, Some(("m_pp".to_owned(), vec![10.0, 40.0, 70.0, 100.0])));
         assert_eq!(s.load, LoadModel::Full);
     }
 
     #[test]
     fn sinusoid_derivatives_are_exact() {
-        let m = Motion(vec![Sinusoid { amplitude: 0.5, period: 4.0, phase: 0.3 }]);
+        let m = Motion { constant: 0.0, sinusoids: vec![Sinusoid { amplitude: 0.5, period: 4.0, phase: 0.3 }] };
         let w = 2.0 * std::f64::consts::PI / 4.0;
         let j = m.at(1.7);
         assert!((j.re - 0.5 * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
@@ -476,7 +499,7 @@ m_pp = [10, 40, 70, 100]
         assert_eq!(error(&GOOD.replace("duration = 10.0", "duration = -1.0")), "s.toml:3: `duration` must be positive, found -1");
         assert!(error(&GOOD.replace("time_step = 0.01", "time_step = 0.03")).starts_with("s.toml:4: `time_step` = 0.03 s does not divide"));
         assert!(error(&GOOD.replace("m_pp = [", "m_people = [")).contains("sweep over unknown name `m_people`"));
-        assert!(error(&GOOD.replace("amplitude = 0.8", "amplitude_deg = 0.8")).contains("`ship.heave`: `amplitude_deg` is for angles only"));
+        assert!(error(&GOOD.replace("amplitude = 0.8", "amplitude_deg = 0.8")).contains("`ship.heave`: `amplitude_deg` and `constant_deg` are for angles only"));
         assert!(error(&GOOD.replace("gangway = \"track\"", "gangway = \"track\"\nload = \"heavy\"")).contains("unknown load model `heavy`"));
         assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_pp = [10, 40, 10]")).contains("sweep `m_pp` repeats a value"));
         assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_pp = [10, -4]")).contains("must not be negative"));

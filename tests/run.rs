@@ -106,12 +106,14 @@ fn the_summary_matches_the_time_series_it_was_computed_from() {
 }
 
 #[test]
-fn a_still_ship_reproduces_gangway_solve_on_the_same_states() {
-    // The time series' state columns fed to `gangway solve` give its output columns exactly.
-    let still = SCENARIO.replace("[ship]\n", "[ship]\nsurge = []\n").replace(
+fn a_constant_ship_state_reproduces_gangway_solve_on_the_same_states() {
+    // A ship standing still at a list, a trim and a heave offset, the platform levelling: the
+    // time series' state columns fed to `gangway solve` give its output columns exactly.
+    let still = SCENARIO.replace(
         "heave = [{ amplitude = 0.6, period = 9.0 }]\nsway = [{ amplitude = 0.2, period = 11.0, phase_deg = 70.0 }]\nroll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]\npitch = [{ amplitude_deg = 1.5, period = 7.0 }]\n",
-        "",
+        "heave = [{ constant = 0.4 }]\nroll = [{ constant_deg = 4.0 }]\npitch = [{ constant_deg = -2.0 }]\n",
     );
+    assert_ne!(still, SCENARIO);
     let (dir, out) = run_scenario("still", &still);
     let (header, rows) = read_csv(&out.join("timeseries.csv"));
     let states = header.iter().position(|h| h == "T1").unwrap();
