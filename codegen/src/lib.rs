@@ -9,6 +9,10 @@
 //! [`mechanics`] (energies, Lagrange's equations) → [`evaluation`] (nested form, hoisting,
 //! elimination) → [`emit`] (Rust through `quote!` and `prettyplease`).
 
+// Errors carry the file, place, context and expression text; they are built once, when a model is
+// refused, so their size on the stack does not matter.
+#![allow(clippy::result_large_err)]
+
 pub mod emit;
 pub mod error;
 pub mod evaluation;
