@@ -16,11 +16,6 @@ pub fn jet(value: f64, rate: f64, acceleration: f64) -> Jet {
     Dual2_64::new(value, rate, acceleration)
 }
 
-/// A constant.
-pub fn constant(value: f64) -> Jet {
-    Dual2_64::from(value)
-}
-
 /// First time derivative.
 pub fn rate(x: Jet) -> f64 {
     x.v1

@@ -228,6 +228,18 @@ impl Parameters {
         Parameters::from_toml(&file, &source)
     }
 
+    /// These parameters with `key` set to `value`, through the same checks as a parameter file;
+    /// the error says what is wrong with the value.
+    pub fn with(&self, key: &str, value: f64) -> Result<Parameters, String> {
+        let mut table = toml::Table::try_from(self).map_err(|e| e.to_string())?;
+        table.insert(key.to_owned(), toml::Value::Float(value));
+        let text = toml::to_string(&table).map_err(|e| e.to_string())?;
+        Parameters::from_toml("", &text).map_err(|e| match e {
+            ParameterError::Invalid { message, .. } | ParameterError::Unreadable { message, .. } => message,
+            ParameterError::UnknownKey { key, .. } => format!("unknown parameter `{key}`"),
+        })
+    }
+
     /// The resolved parameters by name, for reports.
     pub fn to_map(&self) -> BTreeMap<String, serde_json::Value> {
         match serde_json::to_value(self) {

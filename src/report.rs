@@ -56,13 +56,6 @@ impl Statistics {
 }
 
 /// Every value of a sample in the order of the time series' columns.
-pub fn row(sample: &Sample, f: &crate::solver::Forces) -> Vec<f64> {
-    let mut values = Vec::with_capacity(64);
-    fill_row(sample, f, &mut values);
-    values
-}
-
-/// [`row`] into a reused buffer.
 fn fill_row(sample: &Sample, f: &crate::solver::Forces, values: &mut Vec<f64>) {
     values.clear();
     let s = &sample.state;
@@ -83,7 +76,7 @@ fn fill_row(sample: &Sample, f: &crate::solver::Forces, values: &mut Vec<f64>) {
     values.extend([sample.tip_error.x, sample.tip_error.y, sample.tip_error.z]);
 }
 
-/// The time series' header, matching [`row`].
+/// The time series' header, matching [`fill_row`].
 pub fn header() -> Vec<String> {
     let mut names = input_columns();
     names.extend(OUTPUT_COLUMNS.iter().skip(1).map(|s| (*s).to_owned()));
@@ -384,7 +377,7 @@ pub fn run_scenario(scenario: &Scenario, out: &Path, parallel: bool) -> Result<(
         None => vec![(None, scenario.clone())],
         Some((parameter, values)) => values
             .iter()
-            .map(|value| sweep_case(scenario, parameter, *value).map(|case| (Some(format!("{parameter}={value}")), case)))
+            .map(|value| scenario.with_value(parameter, *value).map(|case| (Some(format!("{parameter}={value}")), case)))
             .collect::<Result<_, _>>()?,
     };
     let partial = parent.join(format!(".{name}.partial-{}", std::process::id()));
@@ -431,22 +424,4 @@ pub fn run_scenario(scenario: &Scenario, out: &Path, parallel: bool) -> Result<(
         std::fs::rename(entry.path(), &target).map_err(|e| format!("{}: {e}", target.display()))?;
     }
     std::fs::remove_dir_all(&partial).map_err(|e| e.to_string())
-}
-
-/// The scenario with one swept value set: the person's mass `m_pp` or a parameter.
-fn sweep_case(scenario: &Scenario, parameter: &str, value: f64) -> Result<Scenario, String> {
-    let mut case = scenario.clone();
-    case.sweep = None;
-    if parameter == "m_pp" {
-        case.person.mass = value;
-        return Ok(case);
-    }
-    // Through the parameter file's checks, so a swept value is validated like a written one.
-    let mut text = toml::to_string(&case.parameters).map_err(|e| e.to_string())?;
-    let table: toml::Table = toml::from_str(&text).map_err(|e| e.to_string())?;
-    let mut table = table;
-    table.insert(parameter.to_owned(), toml::Value::Float(value));
-    text = toml::to_string(&table).map_err(|e| e.to_string())?;
-    case.parameters = crate::Parameters::from_toml(&format!("sweep {parameter} = {value}"), &text).map_err(|e| e.to_string())?;
-    Ok(case)
 }

@@ -378,25 +378,12 @@ impl Scenario {
                 if sorted.windows(2).any(|w| w[0] == w[1]) {
                     return Err(error(table.span(), format!("sweep `{name}` repeats a value")));
                 }
-                // Each value goes through the parameter checks now, not half way through a run.
-                for value in values.iter() {
-                    if name.as_str() == "m_pp" {
-                        if *value < 0.0 {
-                            return Err(error(table.span(), format!("sweep `m_pp`: a mass must not be negative, found {value}")));
-                        }
-                    } else {
-                        let mut overrides = toml::Table::try_from(parameters).map_err(|e| error(table.span(), e.to_string()))?;
-                        overrides.insert((*name).clone(), toml::Value::Float(*value));
-                        let text = toml::to_string(&overrides).map_err(|e| error(table.span(), e.to_string()))?;
-                        Parameters::from_toml(file, &text)
-                            .map_err(|e| error(table.span(), format!("sweep `{name}` = {value}: {}", e.to_string().split(": ").skip(1).collect::<Vec<_>>().join(": "))))?;
-                    }
-                }
                 Some(((*name).clone(), (*values).clone()))
             }
             None => None,
         };
-        Ok(Scenario {
+        let sweep_span = spec.sweep.as_ref().map_or(0..0, |table| table.span());
+        let scenario = Scenario {
             description: spec.description,
             duration,
             time_step,
@@ -411,7 +398,30 @@ impl Scenario {
             person,
             parameters,
             sweep,
-        })
+        };
+        // Each swept value goes through the checks now, not half way through a run.
+        if let Some((name, values)) = &scenario.sweep {
+            for value in values {
+                scenario.with_value(name, *value).map_err(|e| error(sweep_span.clone(), format!("sweep `{name}` = {value}: {e}")))?;
+            }
+        }
+        Ok(scenario)
+    }
+
+    /// This scenario, without its sweep, with the swept `name` (a parameter or `m_pp`) set to
+    /// `value`.
+    pub fn with_value(&self, name: &str, value: f64) -> Result<Scenario, String> {
+        let mut case = self.clone();
+        case.sweep = None;
+        if name == "m_pp" {
+            if !(value >= 0.0) {
+                return Err(format!("a mass must not be negative, found {value}"));
+            }
+            case.person.mass = value;
+        } else {
+            case.parameters = self.parameters.with(name, value)?;
+        }
+        Ok(case)
     }
 
     /// Reads a scenario file (see [`Scenario::from_toml`]).
@@ -504,7 +514,7 @@ m_pp = [10, 40, 70, 100]
         assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_pp = [10, 40, 10]")).contains("sweep `m_pp` repeats a value"));
         assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_pp = [10, -4]")).contains("must not be negative"));
         assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "I_top = [1, 2]")).contains("sweep `I_top`"));
-        assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_top = [10, -2]")).contains("sweep `m_top` = -2"));
+        assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_top = [10, -2]")).contains("sweep `m_top` = -2: must not be negative"));
         assert!(error(&GOOD.replace("duration = 10.0", "duration = 1e9")).contains("at most 3600000"));
     }
 }

@@ -10,17 +10,6 @@ use ::gangway::generated::{gangway, gangway_fixed_base};
 use nalgebra::SVector;
 use num_dual::{Dual64, HyperDual64};
 
-/// The runtime's base motion from the platform's twist and acceleration, all in T.
-mod gangway_runtime {
-    pub fn moving_base_motion(
-        velocity: nalgebra::Vector3<f64>,
-        angular_velocity: nalgebra::Vector3<f64>,
-        acceleration: nalgebra::Vector3<f64>,
-        angular_acceleration: nalgebra::Vector3<f64>,
-    ) -> ::gangway::moving_base::BaseMotion {
-        ::gangway::moving_base::BaseMotion { velocity, angular_velocity, acceleration, angular_acceleration }
-    }
-}
 
 #[path = "common/gangway_energy.rs"]
 mod independent;
@@ -176,12 +165,12 @@ fn joint_forces_and_platform_load_on_a_rolling_heaving_platform_match_an_inertia
         let r0 = rotation.map(|x| x.re);
         let (r0_dot, r0_ddot) = (rotation.map(|x| x.eps1), rotation.map(|x| x.eps1eps2));
         let vee = |m: nalgebra::Matrix3<f64>| nalgebra::Vector3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)]);
-        let base = gangway_runtime::moving_base_motion(
-            r0.transpose() * position.map(|x| x.eps1),
-            vee(r0.transpose() * r0_dot),
-            r0.transpose() * position.map(|x| x.eps1eps2),
-            vee(r0_dot.transpose() * r0_dot + r0.transpose() * r0_ddot),
-        );
+        let base = ::gangway::moving_base::BaseMotion {
+            velocity: r0.transpose() * position.map(|x| x.eps1),
+            angular_velocity: vee(r0.transpose() * r0_dot),
+            acceleration: r0.transpose() * position.map(|x| x.eps1eps2),
+            angular_acceleration: vee(r0_dot.transpose() * r0_dot + r0.transpose() * r0_ddot),
+        };
         let gravity_in_t = r0.transpose() * nalgebra::Vector3::new(0.0, 0.0, -g);
 
         let dynamics = ::gangway::gangway::GangwayDynamics::new(p);
