@@ -171,796 +171,871 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `l_b1^2`
+    /// `l_b1*cos(psi_c)`
     pub k0: S,
-    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k1: S,
-    /// `m_tele*l_m2`
-    pub k2: S,
-    /// `-2*m_tele*l_m2`
-    pub k3: S,
-    /// `m_main*l_m1^2`
-    pub k4: S,
-    /// `m_tele*l_m2^2`
-    pub k5: S,
-    /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
-    pub k6: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k7: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k8: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k9: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k10: S,
-    /// `l_b2^2`
-    pub k11: S,
-    /// `l_b2^2*m_cyl_rod`
-    pub k12: S,
-    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k13: S,
-    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k14: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k15: S,
-    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k16: S,
-    /// `-2*l_b1*l_b2`
-    pub k17: S,
-    /// `sin(sigma)`
-    pub k18: S,
-    /// `cos(sigma)`
-    pub k19: S,
     /// `sin(sigma + psi_c)`
-    pub k20: S,
+    pub k1: S,
     /// `cos(sigma + psi_c)`
+    pub k2: S,
+    /// `l_b1^2`
+    pub k3: S,
+    /// `l_b2^2`
+    pub k4: S,
+    /// `l_b1*l_b2`
+    pub k5: S,
+    /// `-2*l_b1*l_b2`
+    pub k6: S,
+    /// `sin(sigma)`
+    pub k7: S,
+    /// `cos(sigma)`
+    pub k8: S,
+    /// `l_b1*sin(psi_c)`
+    pub k9: S,
+    /// `I_cyl_barrel + I_cyl_rod`
+    pub k10: S,
+    /// `-I_slew[0] + I_slew[1]`
+    pub k11: S,
+    /// `I_main[0] + I_tele[0] + I_pp[0]`
+    pub k12: S,
+    /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
+    pub k13: S,
+    /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
+    pub k14: S,
+    /// `I_main[2] + I_tele[2] + I_pp[2]`
+    pub k15: S,
+    /// `l_b1*l_b2*d_cyl_barrel`
+    pub k16: S,
+    /// `l_b1^2*l_b2*d_cyl_barrel*cos(psi_c)`
+    pub k17: S,
+    /// `l_b2*d_cyl_barrel`
+    pub k18: S,
+    /// `l_b1*l_b2*d_cyl_barrel*(h_b + l_b1*sin(psi_c))`
+    pub k19: S,
+    /// `l_b1*l_b2*d_cyl_rod`
+    pub k20: S,
+    /// `l_b1^2*l_b2*d_cyl_rod*cos(psi_c)`
     pub k21: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)`
+    /// `l_b2*d_cyl_rod`
     pub k22: S,
-    /// `m_main*l_m1`
+    /// `l_b1*l_b2*d_cyl_rod*(-h_b - l_b1*sin(psi_c))`
     pub k23: S,
-    /// `l_b2*m_cyl_rod`
+    /// `l_b1^2*l_b2*cos(psi_c)`
     pub k24: S,
-    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*(h_b + l_b1*sin(psi_c))`
     pub k25: S,
-    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `l_b1^2*l_b2^2`
     pub k26: S,
-    /// `h_b*m_tele`
+    /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
     pub k27: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
+    /// `I_main[1] + I_tele[1] + I_pp[1]`
     pub k28: S,
-    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
+    /// `-I_slew[1] + I_slew[2]`
     pub k29: S,
-    /// `h_b*l_b2*m_cyl_rod`
+    /// `I_slew[0] - I_slew[2]`
     pub k30: S,
-    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*m_cyl_barrel*cos(psi_c)`
     pub k31: S,
-    /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    /// `m_main*l_m1`
     pub k32: S,
-    /// `l_b1*l_b1*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `m_tele*l_m2`
     pub k33: S,
-    /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    /// `l_b2*m_cyl_rod`
     pub k34: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k35: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k36: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `-2*m_tele*l_m2`
     pub k37: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `m_main*l_m1^2`
     pub k38: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `m_tele*l_m2^2`
     pub k39: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
     pub k40: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k41: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k42: S,
-    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k43: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k44: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k45: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k46: S,
-    /// `l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k47: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k48: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k49: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k50: S,
     /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k51: S,
+    pub k41: S,
     /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k52: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k53: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k54: S,
-    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k55: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k56: S,
-    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k57: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k58: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k59: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k60: S,
-    /// `h_b*l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k61: S,
-    /// `m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod`
-    pub k62: S,
-    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k63: S,
-    /// `m_slew*z_slew`
-    pub k64: S,
-    /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k65: S,
-    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k66: S,
-    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k67: S,
-    /// `m_slew*z_slew^2`
-    pub k68: S,
-    /// `l_b1^2*m_cyl_barrel`
-    pub k69: S,
-    /// `2*m_tele*l_m2`
-    pub k70: S,
-    /// `2*h_b*m_tele`
-    pub k71: S,
-    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k72: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k73: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k74: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k75: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k76: S,
-    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k77: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k78: S,
-    /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k79: S,
-    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k80: S,
-    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k81: S,
-    /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k82: S,
-    /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k83: S,
-    /// `2*h_b*l_b2*m_cyl_rod`
-    pub k84: S,
-    /// `h_b^2`
-    pub k85: S,
-    /// `2*h_b`
-    pub k86: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
-    pub k87: S,
-    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k88: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k89: S,
-    /// `-2*h_b`
-    pub k90: S,
+    pub k42: S,
     /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k91: S,
+    pub k43: S,
+    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k44: S,
+    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k45: S,
+    /// `l_b2^2*m_cyl_rod`
+    pub k46: S,
     /// `l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k92: S,
+    pub k47: S,
     /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k93: S,
+    pub k48: S,
     /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k94: S,
+    pub k49: S,
     /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k95: S,
+    pub k50: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k51: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k52: S,
+    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub k53: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k54: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k55: S,
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k56: S,
+    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k57: S,
     /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
-    pub k96: S,
+    pub k58: S,
+    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k59: S,
     /// `l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k97: S,
+    pub k60: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k61: S,
+    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k62: S,
     /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k98: S,
+    pub k63: S,
     /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k99: S,
+    pub k64: S,
     /// `l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
-    pub k100: S,
+    pub k65: S,
     /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)*sin(psi_c)`
-    pub k101: S,
+    pub k66: S,
     /// `-4*m_tele*l_m2`
-    pub k102: S,
+    pub k67: S,
     /// `2*m_tele`
-    pub k103: S,
+    pub k68: S,
     /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k104: S,
+    pub k69: S,
     /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k105: S,
+    pub k70: S,
     /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k106: S,
+    pub k71: S,
     /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k107: S,
+    pub k72: S,
     /// `2*l_b2^2*m_cyl_rod`
-    pub k108: S,
+    pub k73: S,
     /// `2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k109: S,
+    pub k74: S,
     /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k110: S,
+    pub k75: S,
     /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k111: S,
+    pub k76: S,
     /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k112: S,
+    pub k77: S,
+    /// `h_b*m_tele`
+    pub k78: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
+    pub k79: S,
+    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
+    pub k80: S,
+    /// `h_b*l_b2*m_cyl_rod`
+    pub k81: S,
+    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k82: S,
+    /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k83: S,
+    /// `l_b1*l_b1*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k84: S,
+    /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k85: S,
+    /// `2*m_tele*l_m2`
+    pub k86: S,
+    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
+    pub k87: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k88: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k89: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k90: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k91: S,
+    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k92: S,
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k93: S,
+    /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k94: S,
+    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k95: S,
+    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k96: S,
+    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k97: S,
+    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k98: S,
     /// `0.5*(-I_main[1] - I_tele[1] - I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k113: S,
+    pub k99: S,
     /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k114: S,
+    pub k100: S,
     /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k115: S,
+    pub k101: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k102: S,
     /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k116: S,
+    pub k103: S,
     /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k117: S,
+    pub k104: S,
     /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k118: S,
+    pub k105: S,
     /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k119: S,
+    pub k106: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k107: S,
     /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k120: S,
+    pub k108: S,
     /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k121: S,
+    pub k109: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k110: S,
     /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k122: S,
+    pub k111: S,
     /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k123: S,
+    pub k112: S,
+    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k113: S,
     /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k124: S,
+    pub k114: S,
     /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k125: S,
+    pub k115: S,
+    /// `l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k116: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k117: S,
     /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k126: S,
+    pub k118: S,
     /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k127: S,
+    pub k119: S,
     /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k128: S,
+    pub k120: S,
     /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k129: S,
+    pub k121: S,
     /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k130: S,
+    pub k122: S,
     /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k131: S,
+    pub k123: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k124: S,
     /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k132: S,
+    pub k125: S,
     /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k133: S,
+    pub k126: S,
     /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k134: S,
+    pub k127: S,
     /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k135: S,
+    pub k128: S,
     /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k129: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k130: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k131: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k132: S,
+    /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k133: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k134: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k135: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k136: S,
-    /// `0.5*I_main[1]`
+    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
     pub k137: S,
-    /// `0.5*I_tele[1]`
+    /// `0.5*I_main[1]`
     pub k138: S,
-    /// `0.5*I_pp[1]`
+    /// `0.5*I_tele[1]`
     pub k139: S,
-    /// `0.5*I_main[0]`
+    /// `0.5*I_pp[1]`
     pub k140: S,
-    /// `0.5*I_main[2]`
+    /// `0.5*I_main[0]`
     pub k141: S,
-    /// `0.5*I_tele[0]`
+    /// `0.5*I_main[2]`
     pub k142: S,
-    /// `0.5*I_tele[2]`
+    /// `0.5*I_tele[0]`
     pub k143: S,
-    /// `0.5*I_pp[0]`
+    /// `0.5*I_tele[2]`
     pub k144: S,
-    /// `0.5*I_pp[2]`
+    /// `0.5*I_pp[0]`
     pub k145: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    /// `0.5*I_pp[2]`
     pub k146: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
     pub k147: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
     pub k148: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k149: S,
-    /// `l_b1*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k150: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    /// `l_b1*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k151: S,
-    /// `l_b1*l_b2*(l_b1*(h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
     pub k152: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b2*(l_b1*(h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel) + l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k153: S,
-    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
     pub k154: S,
-    /// `l_b1*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k155: S,
-    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(1 - cos(psi_c)^2) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `h_b*l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k156: S,
-    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
+    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k157: S,
-    /// `-2*m_tele`
+    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k158: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k159: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(1 - cos(psi_c)^2) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k160: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
     pub k161: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `-2*m_tele`
     pub k162: S,
-    /// `2*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k163: S,
-    /// `2*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k164: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k165: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k166: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `2*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k167: S,
-    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
     pub k168: S,
-    /// `4*m_tele*l_m2`
+    /// `m_slew*z_slew`
     pub k169: S,
-    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    /// `l_b1*m_cyl_barrel*sin(psi_c)`
     pub k170: S,
-    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k171: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `2*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k172: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k173: S,
-    /// `-2*l_b2^2*m_cyl_rod`
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k174: S,
-    /// `2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k175: S,
-    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    /// `h_b^2`
     pub k176: S,
-    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `2*h_b`
     pub k177: S,
-    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    /// `-2*h_b`
     pub k178: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
     pub k179: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    /// `4*m_tele*l_m2`
     pub k180: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
+    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
     pub k181: S,
-    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
     pub k182: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k183: S,
-    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k184: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `-2*l_b2^2*m_cyl_rod`
     pub k185: S,
-    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k186: S,
-    /// `2*l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
     pub k187: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k188: S,
-    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
+    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
     pub k189: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
     pub k190: S,
-    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
     pub k191: S,
-    /// `2*m_main*l_m1^2`
+    /// `-2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
     pub k192: S,
-    /// `2*m_tele*l_m2^2`
+    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k193: S,
-    /// `2*m_slew*z_slew^2`
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k194: S,
-    /// `-4*h_b*m_tele`
+    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k195: S,
-    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k196: S,
-    /// `2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k197: S,
-    /// `4*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `2*l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
     pub k198: S,
-    /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
     pub k199: S,
-    /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
     pub k200: S,
-    /// `-4*h_b*l_b2*m_cyl_rod`
+    /// `m_slew*z_slew^2`
     pub k201: S,
-    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `l_b1^2*m_cyl_barrel`
     pub k202: S,
-    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
+    /// `2*h_b*m_tele`
     pub k203: S,
-    /// `0.5*I_slew[0]`
+    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
     pub k204: S,
-    /// `0.5*I_slew[1]`
+    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k205: S,
-    /// `0.5*I_slew[2]`
+    /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k206: S,
-    /// `-2*h_b*m_tele`
+    /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
     pub k207: S,
-    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    /// `2*h_b*l_b2*m_cyl_rod`
     pub k208: S,
-    /// `2*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
     pub k209: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
     pub k210: S,
-    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
     pub k211: S,
-    /// `-2*h_b*l_b2*m_cyl_rod`
+    /// `2*m_main*l_m1^2`
     pub k212: S,
-    /// `0.5*m_tele`
+    /// `2*m_tele*l_m2^2`
     pub k213: S,
-    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    /// `2*m_slew*z_slew^2`
     pub k214: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    /// `-4*h_b*m_tele`
     pub k215: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
     pub k216: S,
+    /// `2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k217: S,
+    /// `4*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k218: S,
+    /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k219: S,
+    /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k220: S,
+    /// `-4*h_b*l_b2*m_cyl_rod`
+    pub k221: S,
+    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k222: S,
+    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k223: S,
+    /// `0.5*I_slew[0]`
+    pub k224: S,
+    /// `0.5*I_slew[1]`
+    pub k225: S,
+    /// `0.5*I_slew[2]`
+    pub k226: S,
+    /// `-2*h_b*m_tele`
+    pub k227: S,
+    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub k228: S,
+    /// `2*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k229: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k230: S,
+    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k231: S,
+    /// `-2*h_b*l_b2*m_cyl_rod`
+    pub k232: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
+    pub k233: S,
+    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k234: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k235: S,
+    /// `0.5*m_tele`
+    pub k236: S,
+    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k237: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    pub k238: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k239: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let t0 = d.l_b1 * d.l_b1;
-        let (sin_t1, cos_t1) = d.psi_c.sin_cos();
-        let t2 = cos_t1 * cos_t1;
-        let t3 = t0 * d.m_cyl_barrel * t2;
-        let t4 = d.m_tele * d.l_m2;
-        let t5 = d.m_main * (d.l_m1 * d.l_m1);
-        let t6 = d.m_tele * (d.l_m2 * d.l_m2);
-        let t7 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t8 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t9 = -t7 - d.I_cyl_barrel - t8 - d.I_cyl_rod;
-        let t10 = d.l_b1 * d.l_b2 * cos_t1 * t9;
-        let t11 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t12 = d.m_cyl_rod * d.d_cyl_rod;
-        let t13 = t11 + t12;
-        let t14 = d.l_b1 * d.l_b2 * cos_t1 * t13;
-        let t15 = d.l_b2 * d.l_b2;
-        let t16 = t15 * d.m_cyl_rod;
-        let t17 = t7 + d.I_cyl_barrel + t8 + d.I_cyl_rod;
-        let t18 = d.l_b2 * d.l_b2 * t17;
-        let t19 = t15 * d.m_cyl_rod * d.d_cyl_rod;
-        let t20 = t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
-        let (sin_t21, cos_t21) = d.sigma.sin_cos();
-        let t22 = d.sigma + d.psi_c;
-        let (sin_t23, cos_t23) = t22.sin_cos();
-        let t24 = d.m_main * d.l_m1;
-        let t25 = t11 - t12;
-        let t26 = -t11 + t12;
-        let t27 = d.h_b * d.m_tele;
-        let t28 = d.h_b * d.l_b2 * d.m_cyl_rod;
-        let t29 = d.h_b * t25;
-        let t30 = d.h_b * t26;
-        let t31 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1;
-        let t32 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t9;
-        let t33 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t17;
-        let t34 = t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t35 = d.l_b2 * d.l_b2 * t9;
-        let t36 = d.l_b1 * d.l_b1 * t9 + t35;
-        let t37 = d.l_b1 * d.l_b1 * t17 + t18;
-        let t38 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t9;
-        let t39 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t9;
-        let t40 = t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t41 = t29 + d.l_b1 * sin_t1 * t25;
-        let t42 = d.l_b1 * d.m_cyl_barrel * sin_t1;
-        let t43 = d.l_b1 * d.l_b2 * cos_t1 * t17;
-        let t44 = -t11 - t12;
-        let t45 = d.l_b1 * d.l_b2 * cos_t1 * t44;
-        let t46 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel;
-        let t47 = -t2 + nalgebra::convert::<f64, S>(1.0);
-        let t48 = t2 - nalgebra::convert::<f64, S>(1.0);
-        let t49 = d.h_b * sin_t1;
-        let t50 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t51 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t52 = d.l_b1 * t51 * d.m_cyl_rod * d.d_cyl_rod;
-        let t53 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t54 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t9;
-        let t55 = t53 * t51 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t56 = t53 * t51 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t57 = t30 - t31;
-        let t58 = t30 + d.l_b1 * sin_t1 * t44;
-        let t59 = d.l_b2 * t58;
-        let t60 = d.l_b1 * d.l_b1
-            * (cos_t1 * cos_t1 * t17 - t7 - d.I_cyl_barrel - t8 - d.I_cyl_rod) + t35;
-        let t61 = nalgebra::convert::<f64, S>(1.0) - t2;
+        let (sin_t0, cos_t0) = d.psi_c.sin_cos();
+        let t1 = d.sigma + d.psi_c;
+        let (sin_t2, cos_t2) = t1.sin_cos();
+        let t3 = d.l_b1 * d.l_b1;
+        let t4 = d.l_b2 * d.l_b2;
+        let (sin_t5, cos_t5) = d.sigma.sin_cos();
+        let t6 = d.l_b1 * sin_t0;
+        let t7 = d.h_b + t6;
+        let t8 = d.m_main * d.l_m1;
+        let t9 = d.m_tele * d.l_m2;
+        let t10 = d.m_cyl_barrel * d.d_cyl_barrel;
+        let t11 = d.m_cyl_rod * d.d_cyl_rod;
+        let t12 = t10 - t11;
+        let t13 = -t10 + t11;
+        let t14 = d.m_main * (d.l_m1 * d.l_m1);
+        let t15 = d.m_tele * (d.l_m2 * d.l_m2);
+        let t16 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let t17 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
+        let t18 = -t16 - d.I_cyl_barrel - t17 - d.I_cyl_rod;
+        let t19 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t18;
+        let t20 = t10 + t11;
+        let t21 = t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod;
+        let t22 = d.l_b2 * d.l_b2 * t21;
+        let t23 = t4 * d.m_cyl_rod * d.d_cyl_rod;
+        let t24 = t4 * d.m_cyl_rod;
+        let t25 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t26 = d.l_b1 * t25 * d.m_cyl_rod * d.d_cyl_rod;
+        let t27 = d.l_b1 * d.l_b1 * d.l_b1;
+        let t28 = cos_t0 * cos_t0;
+        let t29 = d.l_b1 * d.l_b2 * cos_t0 * t18;
+        let t30 = d.l_b1 * d.l_b2 * cos_t0 * t20;
+        let t31 = t3 * d.m_cyl_barrel * t28;
+        let t32 = t3 * d.m_cyl_barrel * d.d_cyl_barrel * t28;
+        let t33 = d.l_b2 * d.l_b2 * t18;
+        let t34 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t18;
+        let t35 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t21;
+        let t36 = t3 * t4 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t37 = d.h_b * d.m_tele;
+        let t38 = d.h_b * d.l_b2 * d.m_cyl_rod;
+        let t39 = d.h_b * t12;
+        let t40 = d.h_b * t13;
+        let t41 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0;
+        let t42 = d.l_b1 * d.l_b2 * cos_t0 * t21;
+        let t43 = -t10 - t11;
+        let t44 = d.l_b1 * d.l_b2 * cos_t0 * t43;
+        let t45 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t18;
+        let t46 = t27 * t25 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t47 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t18;
+        let t48 = t3 * t4 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
+        let t49 = d.l_b1 * d.l_b1 * t21 + t22;
+        let t50 = t27 * t25 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
+        let t51 = d.l_b1 * d.l_b1 * t18 + t33;
+        let t52 = t40 - t41;
+        let t53 = t40 + d.l_b1 * sin_t0 * t43;
+        let t54 = d.l_b2 * t53;
+        let t55 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel;
+        let t56 = t39 + d.l_b1 * sin_t0 * t12;
+        let t57 = d.l_b1 * d.l_b1
+            * (cos_t0 * cos_t0 * t21 - t16 - d.I_cyl_barrel - t17 - d.I_cyl_rod) + t33;
+        let t58 = nalgebra::convert::<f64, S>(1.0) - t28;
+        let t59 = d.h_b * sin_t0;
+        let t60 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t61 = d.l_b1 * d.m_cyl_barrel * sin_t0;
         let t62 = d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
-        let t63 = d.h_b * (-t24 + t4);
-        let t64 = d.l_b1 * d.l_b2 * sin_t1 * t17;
-        let t65 = d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t47 + t49) - t50)
-            + t19;
+        let t63 = t28 - nalgebra::convert::<f64, S>(1.0);
+        let t64 = d.h_b * (-t8 + t9);
+        let t65 = d.l_b1 * d.l_b2 * sin_t0 * t21;
+        let t66 = -t28 + nalgebra::convert::<f64, S>(1.0);
+        let t67 = d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t66 + t59) - t60)
+            + t23;
         DerivedParameters {
             parameters: *parameters,
-            k0: t0,
-            k1: t3,
-            k2: t4,
-            k3: nalgebra::convert::<f64, S>(-2.0) * t4,
-            k4: t5,
-            k5: t6,
-            k6: t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
+            k0: d.l_b1 * cos_t0,
+            k1: sin_t2,
+            k2: cos_t2,
+            k3: t3,
+            k4: t4,
+            k5: d.l_b1 * d.l_b2,
+            k6: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
+            k7: sin_t5,
+            k8: cos_t5,
+            k9: t6,
+            k10: d.I_cyl_barrel + d.I_cyl_rod,
+            k11: -d.I_slew[0] + d.I_slew[1],
+            k12: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            k13: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
+                + d.I_pp[2],
+            k14: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
+                + d.I_pp[1],
+            k15: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            k16: d.l_b1 * d.l_b2 * d.d_cyl_barrel,
+            k17: t3 * d.l_b2 * d.d_cyl_barrel * cos_t0,
+            k18: d.l_b2 * d.d_cyl_barrel,
+            k19: d.l_b1 * d.l_b2 * d.d_cyl_barrel * t7,
+            k20: d.l_b1 * d.l_b2 * d.d_cyl_rod,
+            k21: t3 * d.l_b2 * d.d_cyl_rod * cos_t0,
+            k22: d.l_b2 * d.d_cyl_rod,
+            k23: d.l_b1 * d.l_b2 * d.d_cyl_rod * (-d.h_b - t6),
+            k24: t3 * d.l_b2 * cos_t0,
+            k25: d.l_b1 * d.l_b2 * t7,
+            k26: t3 * t4,
+            k27: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
+                - d.I_pp[2],
+            k28: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            k29: -d.I_slew[1] + d.I_slew[2],
+            k30: d.I_slew[0] - d.I_slew[2],
+            k31: d.l_b1 * d.m_cyl_barrel * cos_t0,
+            k32: t8,
+            k33: t9,
+            k34: d.l_b2 * d.m_cyl_rod,
+            k35: d.l_b2 * t12,
+            k36: d.l_b1 * cos_t0 * t13,
+            k37: nalgebra::convert::<f64, S>(-2.0) * t9,
+            k38: t14,
+            k39: t15,
+            k40: t14 - d.I_main[0] + d.I_main[2] + t15 - d.I_tele[0] + d.I_tele[2]
                 - d.I_pp[0] + d.I_pp[2],
-            k7: t10,
-            k8: nalgebra::convert::<f64, S>(2.0) * t10,
-            k9: t14,
-            k10: nalgebra::convert::<f64, S>(2.0) * t14,
-            k11: t15,
-            k12: t16,
-            k13: t18,
-            k14: nalgebra::convert::<f64, S>(-2.0) * t19,
-            k15: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t17,
-            k16: nalgebra::convert::<f64, S>(-2.0) * t20,
-            k17: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
-            k18: sin_t21,
-            k19: cos_t21,
-            k20: sin_t23,
-            k21: cos_t23,
-            k22: d.l_b1 * d.m_cyl_barrel * cos_t1,
-            k23: t24,
-            k24: d.l_b2 * d.m_cyl_rod,
-            k25: d.l_b2 * t25,
-            k26: d.l_b1 * cos_t1 * t26,
-            k27: t27,
-            k28: d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + d.l_b1 * sin_t1),
-            k29: d.h_b * (t24 - t4),
-            k30: t28,
-            k31: d.l_b1 * d.l_b2 * sin_t1 * t9,
-            k32: d.l_b2 * (t29 + d.l_b1 * sin_t1 * t13),
-            k33: d.l_b1 * d.l_b1 * cos_t1 * sin_t1 * t17,
-            k34: d.l_b1 * cos_t1 * (t30 + nalgebra::convert::<f64, S>(-2.0) * t31),
-            k35: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t17,
-            k36: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t17),
-            k37: t32,
-            k38: nalgebra::convert::<f64, S>(2.0) * t32,
-            k39: t33,
-            k40: nalgebra::convert::<f64, S>(2.0) * t33,
-            k41: t34,
-            k42: nalgebra::convert::<f64, S>(-2.0) * t34,
-            k43: t35,
-            k44: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t36,
-            k45: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t17,
-            k46: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t17),
-            k47: d.l_b1 * d.l_b1 * t17,
-            k48: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t37,
-            k49: t38,
-            k50: nalgebra::convert::<f64, S>(2.0) * t38,
-            k51: t39,
-            k52: nalgebra::convert::<f64, S>(2.0) * t39,
-            k53: t40,
-            k54: nalgebra::convert::<f64, S>(2.0) * t40,
-            k55: d.l_b1 * d.l_b2 * d.l_b2 * t25,
-            k56: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t26,
-            k57: d.l_b1 * d.l_b2 * d.l_b2 * t26,
-            k58: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t25,
-            k59: d.l_b1 * d.l_b2 * d.l_b2 * t41,
-            k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26,
-            k61: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t26,
-            k62: d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod,
-            k63: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k64: d.m_slew * d.z_slew,
-            k65: t42,
-            k66: d.l_b1 * sin_t1 * t26,
-            k67: d.h_b
-                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
-                    + nalgebra::convert::<f64, S>(2.0) * t42),
-            k68: d.m_slew * (d.z_slew * d.z_slew),
-            k69: t0 * d.m_cyl_barrel,
-            k70: nalgebra::convert::<f64, S>(2.0) * t4,
-            k71: nalgebra::convert::<f64, S>(2.0) * t27,
-            k72: -t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
-                + d.I_pp[0] - d.I_pp[2],
-            k73: t43,
-            k74: nalgebra::convert::<f64, S>(2.0) * t43,
-            k75: t45,
-            k76: nalgebra::convert::<f64, S>(2.0) * t45,
-            k77: nalgebra::convert::<f64, S>(2.0) * t19,
-            k78: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t9,
-            k79: nalgebra::convert::<f64, S>(2.0) * t20,
-            k80: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t24 - t4)),
-            k81: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t9),
-            k82: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * (d.h_b * sin_t1 * t26 - t46) - t19),
-            k83: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b2 * (t29 + d.l_b1 * sin_t1 * t13)),
-            k84: nalgebra::convert::<f64, S>(2.0) * t28,
-            k85: d.h_b * d.h_b,
-            k86: nalgebra::convert::<f64, S>(2.0) * d.h_b,
-            k87: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t47,
-            k88: d.l_b1 * d.l_b1
-                * (cos_t1 * cos_t1 * t9 + t7 + d.I_cyl_barrel + t8 + d.I_cyl_rod) + t18,
-            k89: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t48 - t49) + t50)
-                    - t19),
-            k90: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
-            k91: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t13,
-            k92: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t17,
-            k93: t52,
-            k94: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t17,
-            k95: t53 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
-            k96: nalgebra::convert::<f64, S>(0.5)
+            k41: t19,
+            k42: nalgebra::convert::<f64, S>(2.0) * t19,
+            k43: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t20,
+            k44: t22,
+            k45: nalgebra::convert::<f64, S>(-2.0) * t23,
+            k46: t24,
+            k47: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t21,
+            k48: t26,
+            k49: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t21,
+            k50: t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t28,
+            k51: t29,
+            k52: t30,
+            k53: t31,
+            k54: nalgebra::convert::<f64, S>(2.0) * t29,
+            k55: nalgebra::convert::<f64, S>(2.0) * t30,
+            k56: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t21,
+            k57: nalgebra::convert::<f64, S>(-2.0) * t32,
+            k58: nalgebra::convert::<f64, S>(0.5)
                 * (d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
                     - d.I_pp[2] + d.I_main[1] + d.I_tele[1] + d.I_pp[1]),
-            k97: t54,
-            k98: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t17,
-            k99: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t9,
-            k100: t0 * t15 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1,
-            k101: t53 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1 * sin_t1,
-            k102: nalgebra::convert::<f64, S>(-4.0) * t4,
-            k103: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
-            k104: nalgebra::convert::<f64, S>(2.0)
+            k59: t33,
+            k60: t34,
+            k61: t35,
+            k62: t36,
+            k63: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t21,
+            k64: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * sin_t0 * t18,
+            k65: t3 * t4 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t0,
+            k66: t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t0 * sin_t0,
+            k67: nalgebra::convert::<f64, S>(-4.0) * t9,
+            k68: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
+            k69: nalgebra::convert::<f64, S>(2.0)
                 * (-d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1]
-                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t3),
-            k105: nalgebra::convert::<f64, S>(2.0)
-                * (t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
+                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t31),
+            k70: nalgebra::convert::<f64, S>(2.0)
+                * (t14 - d.I_main[0] + d.I_main[2] + t15 - d.I_tele[0] + d.I_tele[2]
                     - d.I_pp[0] + d.I_pp[2]),
-            k106: nalgebra::convert::<f64, S>(4.0) * t10,
-            k107: nalgebra::convert::<f64, S>(4.0) * t14,
-            k108: nalgebra::convert::<f64, S>(2.0) * t16,
-            k109: nalgebra::convert::<f64, S>(2.0) * t18,
-            k110: nalgebra::convert::<f64, S>(-4.0) * t19,
-            k111: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t17),
-            k112: nalgebra::convert::<f64, S>(-4.0) * t20,
-            k113: nalgebra::convert::<f64, S>(0.5)
+            k71: nalgebra::convert::<f64, S>(4.0) * t29,
+            k72: nalgebra::convert::<f64, S>(4.0) * t30,
+            k73: nalgebra::convert::<f64, S>(2.0) * t24,
+            k74: nalgebra::convert::<f64, S>(2.0) * t22,
+            k75: nalgebra::convert::<f64, S>(-4.0) * t23,
+            k76: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t21),
+            k77: nalgebra::convert::<f64, S>(-4.0) * t32,
+            k78: t37,
+            k79: d.l_b1 * d.m_cyl_barrel * cos_t0 * t7,
+            k80: d.h_b * (t8 - t9),
+            k81: t38,
+            k82: d.l_b1 * d.l_b2 * sin_t0 * t18,
+            k83: d.l_b2 * (t39 + d.l_b1 * sin_t0 * t20),
+            k84: d.l_b1 * d.l_b1 * cos_t0 * sin_t0 * t21,
+            k85: d.l_b1 * cos_t0 * (t40 + nalgebra::convert::<f64, S>(-2.0) * t41),
+            k86: nalgebra::convert::<f64, S>(2.0) * t9,
+            k87: -t14 + d.I_main[0] - d.I_main[2] - t15 + d.I_tele[0] - d.I_tele[2]
+                + d.I_pp[0] - d.I_pp[2],
+            k88: t42,
+            k89: nalgebra::convert::<f64, S>(2.0) * t42,
+            k90: t44,
+            k91: nalgebra::convert::<f64, S>(2.0) * t44,
+            k92: nalgebra::convert::<f64, S>(2.0) * t23,
+            k93: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18,
+            k94: nalgebra::convert::<f64, S>(2.0) * t32,
+            k95: d.l_b1 * d.l_b2 * d.l_b2 * t12,
+            k96: d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * t13,
+            k97: d.l_b1 * d.l_b2 * d.l_b2 * t13,
+            k98: d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * t12,
+            k99: nalgebra::convert::<f64, S>(0.5)
                 * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] - d.I_main[0] + d.I_main[2]
                     - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2]),
-            k114: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t9,
-            k115: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * sin_t1 * t17,
-            k116: nalgebra::convert::<f64, S>(0.4) * t32,
-            k117: nalgebra::convert::<f64, S>(0.2) * t33,
-            k118: nalgebra::convert::<f64, S>(-0.2) * t34,
+            k100: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t18,
+            k101: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * sin_t0 * t21,
+            k102: t45,
+            k103: nalgebra::convert::<f64, S>(0.4) * t45,
+            k104: nalgebra::convert::<f64, S>(0.2) * t35,
+            k105: nalgebra::convert::<f64, S>(-0.2) * t36,
+            k106: nalgebra::convert::<f64, S>(1.2)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                    * cos_t0 * t18),
+            k107: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t21,
+            k108: nalgebra::convert::<f64, S>(-0.6) * t46,
+            k109: nalgebra::convert::<f64, S>(1.2)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                    * cos_t0 * t21),
+            k110: t47,
+            k111: nalgebra::convert::<f64, S>(0.6) * t46,
+            k112: nalgebra::convert::<f64, S>(0.2) * t19,
+            k113: t48,
+            k114: nalgebra::convert::<f64, S>(0.2) * t48,
+            k115: nalgebra::convert::<f64, S>(0.4) * t47,
+            k116: d.l_b1 * d.l_b1 * t21,
+            k117: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t49,
+            k118: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t49),
             k119: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t9),
-            k120: nalgebra::convert::<f64, S>(-0.6) * t55,
-            k121: nalgebra::convert::<f64, S>(1.2)
+                    * sin_t0 * t18),
+            k120: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t49),
+            k121: nalgebra::convert::<f64, S>(0.6) * t50,
+            k122: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t17),
-            k122: nalgebra::convert::<f64, S>(0.6) * t55,
-            k123: nalgebra::convert::<f64, S>(0.2) * t39,
-            k124: nalgebra::convert::<f64, S>(0.2) * t40,
-            k125: nalgebra::convert::<f64, S>(0.4) * t38,
+                    * sin_t0 * t21),
+            k123: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t51),
+            k124: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t21,
+            k125: nalgebra::convert::<f64, S>(-0.6) * t50,
             k126: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t37),
-            k127: nalgebra::convert::<f64, S>(1.2)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t9),
-            k128: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t37),
-            k129: nalgebra::convert::<f64, S>(0.6) * t56,
-            k130: nalgebra::convert::<f64, S>(1.2)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t17),
-            k131: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t36),
-            k132: nalgebra::convert::<f64, S>(-0.6) * t56,
-            k133: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t9),
-            k134: nalgebra::convert::<f64, S>(0.2) * t54,
-            k135: nalgebra::convert::<f64, S>(0.2) * t34,
-            k136: nalgebra::convert::<f64, S>(0.2) * t52,
-            k137: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
-            k138: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
-            k139: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
-            k140: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
-            k141: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
-            k142: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
-            k143: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
-            k144: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
-            k145: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
-            k146: d.l_b1 * d.l_b2 * d.l_b2 * (t29 + t31),
-            k147: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t57,
-            k148: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t17),
-            k149: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t44,
-            k150: d.l_b1 * d.l_b2 * t36,
-            k151: d.l_b1 * d.l_b2 * d.l_b2 * t58,
-            k152: d.l_b1 * d.l_b2 * (d.l_b1 * (d.h_b * sin_t1 * t25 + t46) + t19),
-            k153: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t9,
-            k154: t60,
-            k155: d.l_b1 * d.l_b2 * t60,
-            k156: d.l_b1 * d.l_b2
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t18),
+            k127: nalgebra::convert::<f64, S>(0.2) * t34,
+            k128: nalgebra::convert::<f64, S>(0.2) * t36,
+            k129: nalgebra::convert::<f64, S>(0.2) * t26,
+            k130: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t21),
+            k131: nalgebra::convert::<f64, S>(2.0) * t45,
+            k132: nalgebra::convert::<f64, S>(2.0) * t35,
+            k133: nalgebra::convert::<f64, S>(-2.0) * t36,
+            k134: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t51,
+            k135: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t21),
+            k136: nalgebra::convert::<f64, S>(2.0) * t47,
+            k137: nalgebra::convert::<f64, S>(2.0) * t48,
+            k138: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
+            k139: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
+            k140: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
+            k141: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
+            k142: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
+            k143: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
+            k144: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
+            k145: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
+            k146: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
+            k147: d.l_b1 * d.l_b2 * d.l_b2 * (t39 + t41),
+            k148: d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * t52,
+            k149: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t21),
+            k150: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t43,
+            k151: d.l_b1 * d.l_b2 * t51,
+            k152: d.l_b1 * d.l_b2 * d.l_b2 * t53,
+            k153: d.l_b1 * d.l_b2 * (d.l_b1 * (d.h_b * sin_t0 * t12 + t55) + t23),
+            k154: d.l_b1 * d.l_b2 * d.l_b2 * t56,
+            k155: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t13,
+            k156: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * t13,
+            k157: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t18,
+            k158: t57,
+            k159: d.l_b1 * d.l_b2 * t57,
+            k160: d.l_b1 * d.l_b2
                 * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t61 + t49) - t50)
-                    + t19),
-            k157: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
-            k158: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
-            k159: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t25),
-            k160: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t26),
-            k161: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26),
-            k162: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
-            k163: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t26),
-            k164: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t25),
-            k165: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t26,
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t58 + t59) - t60)
+                    + t23),
+            k161: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
+            k162: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
+            k163: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t12),
+            k164: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t13),
+            k165: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t13),
             k166: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t26),
-            k167: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t25),
-            k168: nalgebra::convert::<f64, S>(2.0) * t3,
-            k169: nalgebra::convert::<f64, S>(4.0) * t4,
-            k170: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t12),
+            k167: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t13),
+            k168: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k169: d.m_slew * d.z_slew,
+            k170: t61,
+            k171: d.l_b1 * sin_t0 * t13,
+            k172: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t12),
+            k173: d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * t13,
+            k174: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t13),
+            k175: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t12),
+            k176: d.h_b * d.h_b,
+            k177: nalgebra::convert::<f64, S>(2.0) * d.h_b,
+            k178: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
+            k179: nalgebra::convert::<f64, S>(2.0) * t31,
+            k180: nalgebra::convert::<f64, S>(4.0) * t9,
+            k181: nalgebra::convert::<f64, S>(2.0)
                 * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t3),
-            k171: nalgebra::convert::<f64, S>(2.0)
-                * (-t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
+                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t31),
+            k182: nalgebra::convert::<f64, S>(2.0)
+                * (-t14 + d.I_main[0] - d.I_main[2] - t15 + d.I_tele[0] - d.I_tele[2]
                     + d.I_pp[0] - d.I_pp[2]),
-            k172: nalgebra::convert::<f64, S>(4.0) * t43,
-            k173: nalgebra::convert::<f64, S>(4.0) * t45,
-            k174: nalgebra::convert::<f64, S>(-2.0) * t16,
-            k175: nalgebra::convert::<f64, S>(2.0) * t35,
-            k176: nalgebra::convert::<f64, S>(4.0) * t19,
-            k177: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t9),
-            k178: nalgebra::convert::<f64, S>(4.0) * t20,
-            k179: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t41),
-            k180: nalgebra::convert::<f64, S>(3.0)
+            k183: nalgebra::convert::<f64, S>(4.0) * t42,
+            k184: nalgebra::convert::<f64, S>(4.0) * t44,
+            k185: nalgebra::convert::<f64, S>(-2.0) * t24,
+            k186: nalgebra::convert::<f64, S>(2.0) * t33,
+            k187: nalgebra::convert::<f64, S>(4.0) * t23,
+            k188: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18),
+            k189: nalgebra::convert::<f64, S>(4.0) * t32,
+            k190: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t56),
+            k191: nalgebra::convert::<f64, S>(3.0)
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                    * (t30 + d.l_b1 * sin_t1 * t26)),
-            k181: nalgebra::convert::<f64, S>(-2.0)
-                * (t0 * t15 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t1),
-            k182: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26),
-            k183: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t26),
-            k184: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
-            k185: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t25),
-            k186: nalgebra::convert::<f64, S>(2.0) * t54,
-            k187: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t57),
-            k188: nalgebra::convert::<f64, S>(2.0) * t52,
-            k189: d.h_b
+                    * (t40 + d.l_b1 * sin_t0 * t13)),
+            k192: nalgebra::convert::<f64, S>(-2.0)
+                * (t3 * t4 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t0),
+            k193: nalgebra::convert::<f64, S>(3.0)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t13),
+            k194: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t13),
+            k195: nalgebra::convert::<f64, S>(3.0)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t12),
+            k196: nalgebra::convert::<f64, S>(3.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t12),
+            k197: nalgebra::convert::<f64, S>(2.0) * t34,
+            k198: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t52),
+            k199: nalgebra::convert::<f64, S>(2.0) * t26,
+            k200: d.h_b
+                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
+                    + nalgebra::convert::<f64, S>(2.0) * t61),
+            k201: d.m_slew * (d.z_slew * d.z_slew),
+            k202: t3 * d.m_cyl_barrel,
+            k203: nalgebra::convert::<f64, S>(2.0) * t37,
+            k204: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t8 - t9)),
+            k205: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t0 * t18),
+            k206: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * (d.h_b * sin_t0 * t13 - t55) - t23),
+            k207: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b2 * (t39 + d.l_b1 * sin_t0 * t20)),
+            k208: nalgebra::convert::<f64, S>(2.0) * t38,
+            k209: d.h_b
                 * (nalgebra::convert::<f64, S>(2.0) * t62
-                    + nalgebra::convert::<f64, S>(-4.0) * t42),
-            k190: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t48,
-            k191: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t48),
-            k192: nalgebra::convert::<f64, S>(2.0) * t5,
-            k193: nalgebra::convert::<f64, S>(2.0) * t6,
-            k194: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
-            k195: nalgebra::convert::<f64, S>(-4.0) * t27,
-            k196: nalgebra::convert::<f64, S>(4.0) * t63,
-            k197: nalgebra::convert::<f64, S>(2.0) * t60,
-            k198: nalgebra::convert::<f64, S>(4.0) * t64,
-            k199: nalgebra::convert::<f64, S>(4.0) * t65,
-            k200: nalgebra::convert::<f64, S>(4.0) * t59,
-            k201: nalgebra::convert::<f64, S>(-4.0) * t28,
-            k202: d.l_b1 * d.l_b2 * t65,
-            k203: d.h_b * (t62 + nalgebra::convert::<f64, S>(-2.0) * t42),
-            k204: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
-            k205: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
-            k206: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
-            k207: nalgebra::convert::<f64, S>(-2.0) * t27,
-            k208: nalgebra::convert::<f64, S>(2.0) * t63,
-            k209: nalgebra::convert::<f64, S>(2.0) * t64,
-            k210: nalgebra::convert::<f64, S>(2.0) * t65,
-            k211: nalgebra::convert::<f64, S>(2.0) * t59,
-            k212: nalgebra::convert::<f64, S>(-2.0) * t28,
-            k213: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k214: nalgebra::convert::<f64, S>(0.5)
+                    + nalgebra::convert::<f64, S>(-4.0) * t61),
+            k210: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t63,
+            k211: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t63),
+            k212: nalgebra::convert::<f64, S>(2.0) * t14,
+            k213: nalgebra::convert::<f64, S>(2.0) * t15,
+            k214: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
+            k215: nalgebra::convert::<f64, S>(-4.0) * t37,
+            k216: nalgebra::convert::<f64, S>(4.0) * t64,
+            k217: nalgebra::convert::<f64, S>(2.0) * t57,
+            k218: nalgebra::convert::<f64, S>(4.0) * t65,
+            k219: nalgebra::convert::<f64, S>(4.0) * t67,
+            k220: nalgebra::convert::<f64, S>(4.0) * t54,
+            k221: nalgebra::convert::<f64, S>(-4.0) * t38,
+            k222: d.l_b1 * d.l_b2 * t67,
+            k223: d.h_b * (t62 + nalgebra::convert::<f64, S>(-2.0) * t61),
+            k224: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
+            k225: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
+            k226: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
+            k227: nalgebra::convert::<f64, S>(-2.0) * t37,
+            k228: nalgebra::convert::<f64, S>(2.0) * t64,
+            k229: nalgebra::convert::<f64, S>(2.0) * t65,
+            k230: nalgebra::convert::<f64, S>(2.0) * t67,
+            k231: nalgebra::convert::<f64, S>(2.0) * t54,
+            k232: nalgebra::convert::<f64, S>(-2.0) * t38,
+            k233: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t66,
+            k234: d.l_b1 * d.l_b1
+                * (cos_t0 * cos_t0 * t18 + t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod)
+                + t22,
+            k235: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t63 - t59) + t60)
+                    - t23),
+            k236: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k237: nalgebra::convert::<f64, S>(0.5)
                 * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k215: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t61,
-            k216: nalgebra::convert::<f64, S>(2.0)
+            k238: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t58,
+            k239: nalgebra::convert::<f64, S>(2.0)
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (d.l_b1 * (-nalgebra::convert::<f64, S>(1.0) + t2) - t49)
-                        + t50) - t19),
+                        * (d.l_b1 * (-nalgebra::convert::<f64, S>(1.0) + t28) - t59)
+                        + t60) - t23),
         }
     }
 }
@@ -977,102 +1052,102 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t6 = cos_alpha * d.k19 - sin_alpha * d.k18;
-    let t7 = d.k0 + d.k11 + d.k17 * t6;
-    let t8 = nalgebra::convert::<f64, S>(1.0) / t7;
-    let t9 = d.k13 * t8;
-    let t10 = nalgebra::convert::<f64, S>(1.0) / t7.sqrt();
-    let t11 = d.k14 * t10;
-    let t12 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t13 = t12 * (t12 * (d.k12 + t9 + t11) + d.k8 * t8 + d.k10 * t10);
+    let t6 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t7 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t8 = d.k3 + d.k4 + d.k6 * t7;
+    let t9 = nalgebra::convert::<f64, S>(1.0) / t8.sqrt();
+    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t12 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t13 = nalgebra::convert::<f64, S>(1.0) / t8;
     let t14 = d.parameters.m_tele * l5;
-    let t15 = d.k3 + t14;
-    let t16 = l5 * t15;
-    let t17 = cos_alpha * cos_alpha
-        * (t16 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
-            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-            + d.parameters.I_pp[2]);
-    let t18 = d.k15 * t8;
-    let t19 = d.k16 * t10;
+    let t15 = t14 + d.k32 - d.k33;
+    let t16 = cos_alpha * t15;
+    let t17 = t16 + t6 * (d.k34 + d.k35 * t9) + d.k31 + d.k36 * t9;
+    let t18 = sin_gamma * t17;
+    let t19 = cos_gamma * t17;
     let t20 = l_pp * l_pp;
     let t21 = cos_alpha * cos_alpha;
-    let t22 = t14 + d.k23 - d.k2;
-    let t23 = cos_alpha * t22;
-    let t24 = t23 + t12 * (d.k24 + d.k25 * t10) + d.k22 + d.k26 * t10;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t26 = sin_gamma * t24;
-    let t27 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t28 = cos_gamma * t24;
-    let t29 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let t30 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t31 = t12 * (t30 * (t9 + t11 + d.k12) + d.k30 + d.k31 * t8 + d.k32 * t10)
-        + cos_alpha * (l5 * (sin_alpha * t15 + d.k27) + d.k29 + d.k6 * sin_alpha)
-        + t8 * (d.k33 + d.k7 * t30) + t10 * (d.k34 + d.k9 * t30) + d.k28;
-    let t32 = l_pp * sin_alpha;
-    let t33 = d.parameters.h_b + t32;
-    let t34 = sin_alpha * d.k19 + cos_alpha * d.k18;
-    let t35 = d.k25 * t30;
-    let t36 = sin_alpha * t22;
-    let t37 = d.k24 * t30;
-    let t38 = t10 * (t8 * t34 * (d.k55 * t12 + d.k56) + t35) + t36 + t37;
-    let t39 = t8
-        * (t10 * t34 * (d.k59 * t12 + d.k60 * t30 + d.k61) + d.k7 * t12 + d.k13
-            + d.k31 * t30) + l5 * (d.k3 + d.k27 * sin_alpha + t14)
-        + t10 * (d.k9 * t12 + d.k14 + d.k32 * t30) + d.k4 + d.parameters.I_main[1] + d.k5
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k12 + d.k29 * sin_alpha
-        + d.k30 * t30;
-    let t40 = d.parameters.h_b * sin_alpha + l_pp;
-    let t41 = t10 * (d.k66 + t35);
-    let t42 = -d.k12 + d.k43 * t8 + d.k77 * t10;
-    let t43 = t12 * (t12 * t42 + d.k74 * t8 + d.k76 * t10)
+    let t22 = cos_gamma * cos_gamma;
+    let t23 = l_pp * sin_alpha;
+    let t24 = d.parameters.h_b + t23;
+    let t25 = d.k37 + t14;
+    let t26 = l5 * t25;
+    let t27 = d.k45 * t9;
+    let t28 = d.k44 * t13;
+    let t29 = t6 * (t6 * (d.k46 + t28 + t27) + d.k54 * t13 + d.k55 * t9);
+    let t30 = cos_alpha * cos_alpha
+        * (t26 + d.k38 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
+            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+            + d.parameters.I_pp[2]);
+    let t31 = d.k56 * t13;
+    let t32 = d.k57 * t9;
+    let t33 = t6 * (t10 * (t28 + t27 + d.k46) + d.k81 + d.k82 * t13 + d.k83 * t9)
+        + cos_alpha * (l5 * (sin_alpha * t25 + d.k78) + d.k80 + d.k40 * sin_alpha)
+        + t13 * (d.k84 + d.k51 * t10) + t9 * (d.k85 + d.k52 * t10) + d.k79;
+    let t34 = -d.k46 + d.k59 * t13 + d.k92 * t9;
+    let t35 = t6 * (t6 * t34 + d.k89 * t13 + d.k91 * t9)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k70 - t14) - d.k4 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
+            * (l5 * (d.k86 - t14) - d.k38 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k39 + d.parameters.I_tele[0]
                 - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t8 + d.k79 * t10;
-    let t44 = d.k71 * sin_alpha;
-    let t45 = d.k80 * sin_alpha;
-    let t46 = cos_gamma * cos_gamma;
-    let m_0_0 = t13 + t17 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t18 + t19
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k53 + d.k93 * t13 + d.k94 * t9;
+    let t36 = d.k35 * t10;
+    let t37 = sin_alpha * t15;
+    let t38 = d.k34 * t10;
+    let t39 = t9 * (t13 * t12 * (d.k95 * t6 + d.k96) + t36) + t37 + t38;
+    let t40 = d.parameters.h_b * sin_alpha + l_pp;
+    let t41 = t13
+        * (t9 * t12 * (d.k154 * t6 + d.k155 * t10 + d.k156) + d.k51 * t6 + d.k44
+            + d.k82 * t10) + l5 * (d.k37 + d.k78 * sin_alpha + t14)
+        + t9 * (d.k52 * t6 + d.k45 + d.k83 * t10) + d.k38 + d.parameters.I_main[1]
+        + d.k39 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k46
+        + d.k80 * sin_alpha + d.k81 * t10;
+    let t42 = t9 * (d.k171 + t36);
+    let t43 = d.k203 * sin_alpha;
+    let t44 = d.k204 * sin_alpha;
+    let t45 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let t46 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let m_0_0 = t29 + t30 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t31 + t32
         + t20 * t21 * m_pp;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
     let m_0_2 = nalgebra::convert::<f64, S>(0.0);
     let m_0_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_4 = -t26 - t27;
-    let m_0_5 = t28 + t29;
+    let m_0_4 = -t18 - t45;
+    let m_0_5 = t19 + t46;
     let m_0_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_7 = -(cos_gamma * t31) - l_pp * cos_gamma * cos_alpha * t33 * m_pp;
-    let m_0_8 = -(sin_gamma * t31) - l_pp * sin_gamma * cos_alpha * t33 * m_pp;
-    let m_0_9 = t13 + t17 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t18 + t19
+    let m_0_7 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t24 * m_pp;
+    let m_0_8 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t24 * m_pp;
+    let m_0_9 = t29 + t30 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t31 + t32
         + t20 * t21 * m_pp;
-    let m_1_1 = t8
-        * (t8
-            * (t8
-                * (t6 * t6 * (d.k36 * t12 + d.k44 + d.k46 * t30) + d.k38 * t12 + d.k48
-                    + d.k50 * t30) + t34 * (d.k40 * t12 + d.k52 * t30))
-            + t10 * t34 * (d.k42 * t12 + d.k54 * t30) + d.k13) + t16
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4
-        + d.k5 + d.k12 + t11 + t20 * m_pp;
+    let m_1_1 = t13
+        * (t13
+            * (t13
+                * (t7 * t7 * (d.k130 * t6 + d.k134 + d.k135 * t10) + d.k131 * t6 + d.k117
+                    + d.k136 * t10) + t12 * (d.k132 * t6 + d.k42 * t10))
+            + t9 * t12 * (d.k133 * t6 + d.k137 * t10) + d.k44) + t26
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k38
+        + d.k39 + d.k46 + t27 + t20 * m_pp;
     let m_1_2 = nalgebra::convert::<f64, S>(0.0);
     let m_1_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_4 = -(cos_gamma * t38) - l_pp * cos_gamma * sin_alpha * m_pp;
-    let m_1_5 = -(sin_gamma * t38) - l_pp * sin_gamma * sin_alpha * m_pp;
-    let m_1_6 = t10 * (t8 * t34 * (d.k57 * t30 + d.k58) + d.k25 * t12) + t23
-        + d.k24 * t12 + l_pp * cos_alpha * m_pp;
-    let m_1_7 = sin_gamma * t39 + l_pp * sin_gamma * t40 * m_pp;
-    let m_1_8 = -(cos_gamma * t39) - l_pp * cos_gamma * t40 * m_pp;
+    let m_1_4 = -(cos_gamma * t39) - l_pp * cos_gamma * sin_alpha * m_pp;
+    let m_1_5 = -(sin_gamma * t39) - l_pp * sin_gamma * sin_alpha * m_pp;
+    let m_1_6 = t9 * (t13 * t12 * (d.k97 * t10 + d.k98) + d.k35 * t6) + t16 + d.k34 * t6
+        + l_pp * cos_alpha * m_pp;
+    let m_1_7 = sin_gamma * t41 + l_pp * sin_gamma * t40 * m_pp;
+    let m_1_8 = -(cos_gamma * t41) - l_pp * cos_gamma * t40 * m_pp;
     let m_1_9 = nalgebra::convert::<f64, S>(0.0);
     let m_2_2 = d.parameters.m_tele;
     let m_2_3 = nalgebra::convert::<f64, S>(0.0);
     let m_2_4 = d.parameters.m_tele * cos_gamma * cos_alpha;
     let m_2_5 = d.parameters.m_tele * sin_gamma * cos_alpha;
     let m_2_6 = d.parameters.m_tele * sin_alpha;
-    let m_2_7 = -(d.k27 * sin_gamma * cos_alpha);
-    let m_2_8 = d.k27 * cos_gamma * cos_alpha;
+    let m_2_7 = -(d.k78 * sin_gamma * cos_alpha);
+    let m_2_8 = d.k78 * cos_gamma * cos_alpha;
     let m_2_9 = nalgebra::convert::<f64, S>(0.0);
     let m_3_3 = m_pp;
     let m_3_4 = cos_gamma * cos_alpha * m_pp;
@@ -1086,50 +1161,50 @@ pub fn mass_matrix<S: RealField + Copy>(
     let m_4_5 = nalgebra::convert::<f64, S>(0.0);
     let m_4_6 = nalgebra::convert::<f64, S>(0.0);
     let m_4_7 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_8 = t36 + t41 + d.k63 + d.k64 + d.k65 + t37 + t33 * m_pp;
-    let m_4_9 = -t26 - t27;
+    let m_4_8 = t37 + t42 + d.k168 + d.k169 + d.k170 + t38 + t24 * m_pp;
+    let m_4_9 = -t18 - t45;
     let m_5_5 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
     let m_5_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_7 = -t36 - t41 - d.k63 - d.k64 - d.k65 - t37
-        + (-d.parameters.h_b - t32) * m_pp;
+    let m_5_7 = -t37 - t42 - d.k168 - d.k169 - d.k170 - t38
+        + (-d.parameters.h_b - t23) * m_pp;
     let m_5_8 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_9 = t28 + t29;
+    let m_5_9 = t19 + t46;
     let m_6_6 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
-    let m_6_7 = t26 + t27;
-    let m_6_8 = -t28 - t29;
+    let m_6_7 = t18 + t45;
+    let m_6_8 = -t19 - t46;
     let m_6_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_7_7 = cos_gamma * cos_gamma * t43 + l5 * (d.k3 + t44 + t14)
-        + t8 * (d.k8 * t12 + d.k47 + d.k13 + d.k81 * t30)
-        + t10 * (d.k10 * t12 + d.k82 + d.k83 * t30) + d.k67 + d.parameters.I_slew[1]
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4
-        + d.k5 + d.k12 + d.k68 + d.k69 + t45 + d.k84 * t30
+    let m_7_7 = cos_gamma * cos_gamma * t35 + l5 * (d.k37 + t43 + t14)
+        + t13 * (d.k54 * t6 + d.k116 + d.k44 + d.k205 * t10)
+        + t9 * (d.k55 * t6 + d.k206 + d.k207 * t10) + d.k200 + d.parameters.I_slew[1]
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k38
+        + d.k39 + d.k46 + d.k201 + d.k202 + t44 + d.k208 * t10
         + (l_pp
-            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t46 * t21) + d.k86 * sin_alpha)
-            + d.k85) * m_pp;
-    let m_7_8 = cos_gamma * sin_gamma * t43 - t20 * cos_gamma * sin_gamma * t21 * m_pp;
-    let m_7_9 = -(cos_gamma * t31) - l_pp * cos_gamma * cos_alpha * t33 * m_pp;
+            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t22 * t21)
+                + d.k177 * sin_alpha) + d.k176) * m_pp;
+    let m_7_8 = cos_gamma * sin_gamma * t35 - t20 * cos_gamma * sin_gamma * t21 * m_pp;
+    let m_7_9 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t24 * m_pp;
     let m_8_8 = cos_gamma * cos_gamma
-        * (t13 + t17 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+        * (t29 + t30 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
             + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
-            - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k1
-            + t18 + t19)
+            - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2]
+            + d.k53 + t31 + t32)
         + l5
-            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t21) + d.k3
-                + d.k70 * t21 + t44) + t12 * t12 * t42
-        + t30 * (d.k81 * t8 + d.k83 * t10 + d.k84) + d.k67 + d.k87
+            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t21) + d.k37
+                + d.k86 * t21 + t43) + t6 * t6 * t34
+        + t10 * (d.k205 * t13 + d.k207 * t9 + d.k208) + d.k200 + d.k233
         + d.parameters.I_slew[0] + d.parameters.I_main[2] + d.parameters.I_tele[2]
-        + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12 + d.k68 + d.k72 * t21 + t45
-        + d.k88 * t8 + d.k89 * t10
+        + d.parameters.I_pp[2] + d.k38 + d.k39 + d.k46 + d.k201 + d.k87 * t21 + t44
+        + d.k234 * t13 + d.k235 * t9
         + (-(l_pp
             * (l_pp
-                * (cos_alpha * cos_alpha * (-t46 + nalgebra::convert::<f64, S>(1.0))
-                    + nalgebra::convert::<f64, S>(-1.0)) + d.k90 * sin_alpha)) + d.k85)
+                * (cos_alpha * cos_alpha * (-t22 + nalgebra::convert::<f64, S>(1.0))
+                    + nalgebra::convert::<f64, S>(-1.0)) + d.k178 * sin_alpha)) + d.k176)
             * m_pp;
-    let m_8_9 = -(sin_gamma * t31) - l_pp * sin_gamma * cos_alpha * t33 * m_pp;
-    let m_9_9 = t13 + t17 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t18 + t19
+    let m_8_9 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t24 * m_pp;
+    let m_9_9 = t29 + t30 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t31 + t32
         + t20 * t21 * m_pp;
     nalgebra::SMatrix::<
         S,
@@ -1172,356 +1247,359 @@ pub fn bias<S: RealField + Copy>(
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = cos_alpha * d.k19 - sin_alpha * d.k18;
-    let t17 = d.k0 + d.k11 + d.k17 * t16;
-    let t18 = nalgebra::convert::<f64, S>(1.0) / t17;
-    let t19 = d.k13 * t18;
-    let t20 = nalgebra::convert::<f64, S>(1.0) / t17.sqrt();
-    let t21 = d.k14 * t20;
-    let t22 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t23 = d.parameters.m_tele * l5;
-    let t24 = d.k3 + t23;
-    let t25 = l5 * t24 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+    let t16 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t17 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t18 = d.k3 + d.k4 + d.k6 * t17;
+    let t19 = nalgebra::convert::<f64, S>(1.0) / t18.sqrt();
+    let t20 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t22 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t23 = alpha_d * alpha_d;
+    let t24 = nalgebra::convert::<f64, S>(1.0) / t18;
+    let t25 = d.parameters.h_b * sin_alpha;
+    let t26 = d.parameters.m_tele * l5;
+    let t27 = t26 + d.k32 - d.k33;
+    let t28 = cos_alpha * t27;
+    let t29 = t28 + t16 * (d.k34 + d.k35 * t19) + d.k31 + d.k36 * t19;
+    let t30 = l_pp * l_pp;
+    let t31 = cos_alpha * cos_alpha;
+    let t32 = cos_gamma * cos_gamma;
+    let t33 = l_pp * sin_alpha;
+    let t34 = d.parameters.h_b + t33;
+    let t35 = d.k48 * t19;
+    let t36 = d.k50 * t19;
+    let t37 = t16 * (t16 * (d.k47 * t24 - t35) + d.k42 * t24 + d.k43 * t19) + d.k49 * t24
+        - t36;
+    let t38 = d.k44 * t16;
+    let t39 = t38 + d.k51;
+    let t40 = d.k37 + t26;
+    let t41 = l5 * t40 + d.k38 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let t26 = l_pp * l_pp;
-    let t27 = cos_alpha * cos_alpha;
-    let t28 = t23 + d.k23 - d.k2;
-    let t29 = cos_alpha * t28;
-    let t30 = t29 + t22 * (d.k24 + d.k25 * t20) + d.k22 + d.k26 * t20;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t32 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t33 = d.k32 * t20;
-    let t34 = t22 * (t32 * (t19 + t21 + d.k12) + d.k30 + d.k31 * t18 + t33)
-        + cos_alpha * (l5 * (sin_alpha * t24 + d.k27) + d.k29 + d.k6 * sin_alpha)
-        + t18 * (d.k33 + d.k7 * t32) + t20 * (d.k34 + d.k9 * t32) + d.k28;
-    let t35 = l_pp * sin_alpha;
-    let t36 = d.parameters.h_b + t35;
-    let t37 = sin_alpha * d.k19 + cos_alpha * d.k18;
-    let t38 = d.k25 * t32;
-    let t39 = sin_alpha * t28;
-    let t40 = d.k24 * t32;
-    let t41 = t20 * (t18 * t37 * (d.k55 * t22 + d.k56) + t38) + t39 + t40;
-    let t42 = d.k25 * t22;
-    let t43 = t20 * (t18 * t37 * (d.k57 * t32 + d.k58) + t42);
-    let t44 = d.k24 * t22;
-    let t45 = t43 + t29 + t44;
-    let t46 = d.k27 * sin_alpha;
-    let t47 = d.k29 * sin_alpha;
-    let t48 = d.k30 * t32;
-    let t49 = d.parameters.h_b * sin_alpha;
-    let t50 = t20 * (d.k66 + t38);
-    let t51 = t39 + t50 + d.k63 + d.k64 + d.k65 + t40;
-    let t52 = -t39 - t50 - d.k63 - d.k64 - d.k65 - t40;
-    let t53 = -d.parameters.h_b - t35;
-    let t54 = d.k77 * t20;
-    let t55 = cos_alpha * cos_alpha
-        * (l5 * (d.k70 - t23) - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2]
-            - d.k5 + d.parameters.I_tele[0] - d.parameters.I_tele[2]
+    let t42 = cos_alpha * sin_alpha * t41;
+    let t43 = d.k45 * t19;
+    let t44 = d.k52 * t19;
+    let t45 = t20 * (t16 * (t43 + d.k46) + t44);
+    let t46 = t24 * (t22 * t37 + t20 * t39) + t42 + t45;
+    let t47 = -t26 + d.k33;
+    let t48 = d.k44 * t24;
+    let t49 = d.k48 * t20;
+    let t50 = d.k65 * t20;
+    let t51 = t24
+        * (t22
+            * (t16 * (t24 * (d.k60 * t20 + d.k61) + t19 * (t49 - d.k62))
+                + t24 * (d.k63 * t20 + d.k64) + t19 * (-t50 + d.k66))
+            + t16 * (d.k51 + t38)) + cos_alpha * cos_alpha * t41
+        + t16 * (t16 * (d.k46 + t43) + t44) + d.k58;
+    let t52 = d.k73 + d.k74 * t24 + d.k75 * t19;
+    let t53 = t16 * (t16 * t52 + d.k71 * t24 + d.k72 * t19);
+    let t54 = cos_alpha * cos_alpha * (l5 * (d.k67 + d.k68 * l5) + d.k70);
+    let t55 = d.k76 * t24;
+    let t56 = d.k77 * t19;
+    let t57 = d.k83 * t19;
+    let t58 = t16 * (t20 * (t48 + t43 + d.k46) + d.k81 + d.k82 * t24 + t57)
+        + cos_alpha * (l5 * (sin_alpha * t40 + d.k78) + d.k80 + d.k40 * sin_alpha)
+        + t24 * (d.k84 + d.k51 * t20) + t19 * (d.k85 + d.k52 * t20) + d.k79;
+    let t59 = d.k92 * t19;
+    let t60 = cos_alpha * cos_alpha
+        * (l5 * (d.k86 - t26) - d.k38 + d.parameters.I_main[0] - d.parameters.I_main[2]
+            - d.k39 + d.parameters.I_tele[0] - d.parameters.I_tele[2]
             + d.parameters.I_pp[0] - d.parameters.I_pp[2]);
-    let t56 = t22 * (t22 * (-d.k12 + d.k43 * t18 + t54) + d.k74 * t18 + d.k76 * t20)
-        + t55 + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
+    let t61 = t16 * (t16 * (-d.k46 + d.k59 * t24 + t59) + d.k89 * t24 + d.k91 * t19)
+        + t60 + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t18 + d.k79 * t20;
-    let t57 = cos_gamma * cos_gamma;
-    let t58 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t57 * t27);
-    let t59 = d.parameters.m_tele * t27;
-    let t60 = d.k72 * t27;
-    let t61 = -t57 + nalgebra::convert::<f64, S>(1.0);
-    let t62 = d.k93 * t20;
-    let t63 = d.k95 * t20;
-    let t64 = t22 * (t22 * (d.k92 * t18 - t62) + d.k52 * t18 + d.k91 * t20) + d.k94 * t18
-        - t63;
-    let t65 = d.k13 * t22;
-    let t66 = t65 + d.k7;
-    let t67 = cos_alpha * sin_alpha * t25;
-    let t68 = d.k9 * t20;
-    let t69 = t32 * (t22 * (t21 + d.k12) + t68);
-    let t70 = t18 * (t37 * t64 + t32 * t66) + t67 + t69;
-    let t71 = -t23 + d.k2;
-    let t72 = d.k93 * t32;
-    let t73 = d.k100 * t32;
-    let t74 = t18
-        * (t37
-            * (t22 * (t18 * (d.k97 * t32 + d.k39) + t20 * (t72 - d.k41))
-                + t18 * (d.k98 * t32 + d.k99) + t20 * (-t73 + d.k101))
-            + t22 * (d.k7 + t65)) + cos_alpha * cos_alpha * t25
-        + t22 * (t22 * (d.k12 + t21) + t68) + d.k96;
-    let t75 = d.k108 + d.k109 * t18 + d.k110 * t20;
-    let t76 = t22 * (t22 * t75 + d.k106 * t18 + d.k107 * t20);
-    let t77 = cos_alpha * cos_alpha * (l5 * (d.k102 + d.k103 * l5) + d.k105);
-    let t78 = d.k111 * t18;
-    let t79 = d.k112 * t20;
-    let t80 = l_pp * sin_gamma * cos_alpha * t36 * base_rotation_z_d;
-    let t81 = t26 * cos_gamma * sin_gamma * t27 * base_rotation_x_d;
-    let t82 = l_pp * cos_gamma * cos_alpha * t36 * base_rotation_z_d;
-    let t83 = t26 * cos_gamma * sin_gamma * t27 * base_rotation_y_d;
-    let t84 = nalgebra::convert::<f64, S>(-2.0) * (t26 * cos_alpha * sin_alpha * alpha_d)
-        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t27 * l_pp_d);
-    let t85 = sin_gamma * t34 * base_rotation_z_d;
-    let t86 = cos_gamma * sin_gamma * t56 * base_rotation_x_d;
-    let t87 = cos_gamma * t34 * base_rotation_z_d;
-    let t88 = cos_gamma * sin_gamma * t56 * base_rotation_y_d;
-    let t89 = nalgebra::convert::<f64, S>(-2.0) * (t70 * alpha_d)
-        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t71 * l5_d);
-    let t90 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t27) + t49;
-    let t91 = t18 * (d.k92 * t32 + d.k114);
-    let t92 = t18 * (d.k51 * t32 + d.k115);
-    let t93 = t18
-        * (t37 * (t22 * (t91 + t20 * (-t72 + d.k41)) + t92 + t20 * (t73 - d.k101))
-            + t22 * (d.k73 + d.k43 * t22)) + t55
-        + t22 * (t22 * (-d.k12 + t54) + d.k75 * t20) + d.k113;
-    let t94 = d.k2 - t23;
-    let t95 = t16 * t16;
-    let t96 = t22 * t22;
-    let t97 = t18
-        * (t37
-            * (t22 * (t91 + t20 * (-t72 + d.k146)) + t92 + t20 * (d.k53 * t32 + d.k147))
-            + d.k43 * t96 + d.k13 + d.k31 * t32);
-    let t98 = l5 * (l5 * (d.parameters.m_tele - t59) + d.k3 + d.k70 * t27 + t46);
-    let t99 = t20 * (d.k77 * t96 + d.k14 + d.k32 * t32);
-    let t100 = d.k12 * t96;
-    let t101 = t97 + t98 + t99 + d.k4 + d.k137 + d.k5 + d.k138 + d.k139 + d.k12 - d.k140
-        + d.k141 - d.k142 + d.k143 - d.k144 + d.k145 + t60 + t47 - t100 + t48;
-    let t102 = d.k148 * t22;
-    let t103 = d.k40 * t32;
-    let t104 = d.k151 * t32;
-    let t105 = d.k31 * t22;
-    let t106 = t18
-        * (t37
-            * (cos_gamma * cos_gamma * t64 + t18 * (t102 + t103 + d.k150)
-                + t20 * (d.k149 * t22 + t104 + d.k152))
-            + t32 * (cos_gamma * cos_gamma * t66 + d.k73) + t105);
-    let t107 = cos_gamma * cos_gamma * (t67 + t69);
-    let t108 = d.k27 * l5;
-    let t109 = cos_alpha * (t108 + d.k29);
-    let t110 = t22 * (d.k30 + t33);
-    let t111 = d.k75 * t20 * t32;
-    let t112 = cos_gamma * cos_gamma
-        * (t22 * (t22 * (d.k97 * t18 + t62) + d.k148 * t18 + d.k149 * t20) + d.k153 * t18
-            + t63);
-    let t113 = t18 * (d.k92 * t96 + t103 + d.k155);
-    let t114 = d.k93 * t96;
-    let t115 = t22 * (t32 * (d.k43 * t57 + d.k13) + d.k31);
-    let t116 = d.k73 * t57 * t32;
-    let t117 = d.parameters.m_tele * t57;
-    let t118 = l5 * (-t117 + d.parameters.m_tele);
-    let t119 = cos_alpha
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k53 + d.k93 * t24
+        + d.k94 * t19;
+    let t62 = l_pp * sin_gamma * cos_alpha * t34 * base_rotation_z_d;
+    let t63 = t30 * cos_gamma * sin_gamma * t31 * base_rotation_x_d;
+    let t64 = l_pp * cos_gamma * cos_alpha * t34 * base_rotation_z_d;
+    let t65 = t30 * cos_gamma * sin_gamma * t31 * base_rotation_y_d;
+    let t66 = nalgebra::convert::<f64, S>(-2.0) * (t30 * cos_alpha * sin_alpha * alpha_d)
+        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t31 * l_pp_d);
+    let t67 = sin_gamma * t58 * base_rotation_z_d;
+    let t68 = cos_gamma * sin_gamma * t61 * base_rotation_x_d;
+    let t69 = cos_gamma * t58 * base_rotation_z_d;
+    let t70 = cos_gamma * sin_gamma * t61 * base_rotation_y_d;
+    let t71 = nalgebra::convert::<f64, S>(-2.0) * (t46 * alpha_d)
+        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t47 * l5_d);
+    let t72 = d.k35 * t20;
+    let t73 = sin_alpha * t27;
+    let t74 = d.k34 * t20;
+    let t75 = t19 * (t24 * t22 * (d.k95 * t16 + d.k96) + t72) + t73 + t74;
+    let t76 = d.k35 * t16;
+    let t77 = t19 * (t24 * t22 * (d.k97 * t20 + d.k98) + t76);
+    let t78 = d.k34 * t16;
+    let t79 = t77 + t28 + t78;
+    let t80 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t31) + t25;
+    let t81 = -t32 + nalgebra::convert::<f64, S>(1.0);
+    let t82 = t24 * (d.k47 * t20 + d.k100);
+    let t83 = t24 * (d.k41 * t20 + d.k101);
+    let t84 = t24
+        * (t22 * (t16 * (t82 + t19 * (-t49 + d.k62)) + t83 + t19 * (t50 - d.k66))
+            + t16 * (d.k88 + d.k59 * t16)) + t60
+        + t16 * (t16 * (-d.k46 + t59) + d.k90 * t19) + d.k99;
+    let t85 = d.k33 - t26;
+    let t86 = t17 * t17;
+    let t87 = t16 * t16;
+    let t88 = t24
+        * (t22
+            * (t16 * (t82 + t19 * (-t49 + d.k147)) + t83 + t19 * (d.k113 * t20 + d.k148))
+            + d.k59 * t87 + d.k44 + d.k82 * t20);
+    let t89 = d.parameters.m_tele * t31;
+    let t90 = d.k78 * sin_alpha;
+    let t91 = l5 * (l5 * (d.parameters.m_tele - t89) + d.k37 + d.k86 * t31 + t90);
+    let t92 = t19 * (d.k92 * t87 + d.k45 + d.k83 * t20);
+    let t93 = d.k87 * t31;
+    let t94 = d.k80 * sin_alpha;
+    let t95 = d.k46 * t87;
+    let t96 = d.k81 * t20;
+    let t97 = t88 + t91 + t92 + d.k38 + d.k138 + d.k39 + d.k139 + d.k140 + d.k46 - d.k141
+        + d.k142 - d.k143 + d.k144 - d.k145 + d.k146 + t93 + t94 - t95 + t96;
+    let t98 = d.k149 * t16;
+    let t99 = d.k132 * t20;
+    let t100 = d.k152 * t20;
+    let t101 = d.k82 * t16;
+    let t102 = t24
+        * (t22
+            * (cos_gamma * cos_gamma * t37 + t24 * (t98 + t99 + d.k151)
+                + t19 * (d.k150 * t16 + t100 + d.k153))
+            + t20 * (cos_gamma * cos_gamma * t39 + d.k88) + t101);
+    let t103 = cos_gamma * cos_gamma * (t42 + t45);
+    let t104 = d.k78 * l5;
+    let t105 = cos_alpha * (t104 + d.k80);
+    let t106 = t16 * (d.k81 + t57);
+    let t107 = d.k90 * t19 * t20;
+    let t108 = cos_gamma * cos_gamma
+        * (t16 * (t16 * (d.k60 * t24 + t35) + d.k149 * t24 + d.k150 * t19) + d.k157 * t24
+            + t36);
+    let t109 = t24 * (d.k47 * t87 + t99 + d.k159);
+    let t110 = d.k48 * t87;
+    let t111 = t16 * (t20 * (d.k59 * t32 + d.k44) + d.k82);
+    let t112 = d.k88 * t32 * t20;
+    let t113 = d.parameters.m_tele * t32;
+    let t114 = l5 * (-t113 + d.parameters.m_tele);
+    let t115 = cos_alpha
         * (sin_alpha
-            * (l5 * (t118 + d.k70 * t57 + d.k3) + d.k72 * t57 + d.k4
-                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+            * (l5 * (t114 + d.k86 * t32 + d.k37) + d.k87 * t32 + d.k38
+                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                + d.parameters.I_pp[2]) + t108 + d.k29);
-    let t120 = t22
-        * (t32 * (cos_gamma * cos_gamma * (t54 - d.k12) + t21 + d.k12) + d.k30 + t33);
-    let t121 = d.k75 * t57 * t20 * t32;
-    let t122 = t26 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t123 = l_pp * cos_gamma * t90 * base_rotation_z_d;
-    let t124 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t57 * sin_alpha)
+                + d.parameters.I_pp[2]) + t104 + d.k80);
+    let t116 = t16
+        * (t20 * (cos_gamma * cos_gamma * (t59 - d.k46) + t43 + d.k46) + d.k81 + t57);
+    let t117 = d.k90 * t32 * t19 * t20;
+    let t118 = t30 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
+    let t119 = l_pp * cos_gamma * t80 * base_rotation_z_d;
+    let t120 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t32 * sin_alpha)
         * base_rotation_x_d;
-    let t125 = l_pp * sin_gamma * t90 * base_rotation_z_d;
-    let t126 = l_pp * cos_alpha * (l_pp * sin_alpha * t61 + d.parameters.h_b)
+    let t121 = l_pp * sin_gamma * t80 * base_rotation_z_d;
+    let t122 = l_pp * cos_alpha * (l_pp * sin_alpha * t81 + d.parameters.h_b)
         * base_rotation_y_d;
-    let t127 = base_rotation_z_d * base_rotation_z_d;
-    let t128 = cos_gamma * sin_gamma * t70 * base_rotation_y_d;
-    let t129 = sin_alpha * (t23 - d.k2) + d.k27;
-    let t130 = d.parameters.m_tele * t57 * t27;
-    let t131 = d.k2 * t57 * t27;
-    let t132 = d.k2 * t57;
-    let t133 = cos_gamma * cos_alpha * t129 * base_rotation_z_d;
-    let t134 = sin_gamma * cos_alpha * t129 * base_rotation_z_d;
-    let t135 = alpha_d * alpha_d;
-    let t136 = t35 + d.parameters.h_b;
-    let t137 = l_pp
-        * (cos_alpha * cos_alpha * (t57 + nalgebra::convert::<f64, S>(-1.0))
+    let t123 = base_rotation_z_d * base_rotation_z_d;
+    let t124 = cos_gamma * sin_gamma * t46 * base_rotation_y_d;
+    let t125 = sin_alpha * (t26 - d.k33) + d.k78;
+    let t126 = d.parameters.m_tele * t32 * t31;
+    let t127 = d.k33 * t32 * t31;
+    let t128 = d.k33 * t32;
+    let t129 = cos_gamma * cos_alpha * t125 * base_rotation_z_d;
+    let t130 = sin_gamma * cos_alpha * t125 * base_rotation_z_d;
+    let t131 = t33 + d.parameters.h_b;
+    let t132 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t32 * t31);
+    let t133 = l_pp
+        * (cos_alpha * cos_alpha * (t32 + nalgebra::convert::<f64, S>(-1.0))
             + nalgebra::convert::<f64, S>(1.0));
-    let t138 = cos_gamma * cos_alpha * t136 * base_rotation_z_d;
-    let t139 = sin_gamma * cos_alpha * t136 * base_rotation_z_d;
-    let t140 = t20
-        * (t18
-            * (t16 * (t22 * (d.k55 + d.k159 * t16 * t18) + d.k56 + d.k161 * t16 * t18)
-                + t18 * (d.k160 * t22 + d.k162) + d.k163 * t32 * t37) + t42) + t29 + t44;
-    let t141 = l_pp * cos_gamma * cos_alpha * gamma_d;
-    let t142 = sin_gamma * cos_alpha * l_pp_d;
-    let t143 = nalgebra::convert::<f64, S>(-2.0) * t142;
-    let t144 = sin_alpha * l_pp_d;
-    let t145 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
-    let t146 = cos_gamma * t30 * gamma_d;
-    let t147 = d.k158 * sin_gamma * cos_alpha * l5_d;
-    let t148 = cos_gamma * t30 * base_rotation_y_d;
+    let t134 = cos_gamma * cos_alpha * t131 * base_rotation_z_d;
+    let t135 = sin_gamma * cos_alpha * t131 * base_rotation_z_d;
+    let t136 = t19
+        * (t24
+            * (t17 * (t16 * (d.k95 + d.k163 * t17 * t24) + d.k96 + d.k165 * t17 * t24)
+                + t24 * (d.k164 * t16 + d.k166) + d.k167 * t20 * t22) + t76) + t28 + t78;
+    let t137 = t19 * (d.k171 + t72);
+    let t138 = t73 + t137 + d.k168 + d.k169 + d.k170 + t74;
+    let t139 = l_pp * cos_gamma * cos_alpha * gamma_d;
+    let t140 = sin_gamma * cos_alpha * l_pp_d;
+    let t141 = nalgebra::convert::<f64, S>(-2.0) * t140;
+    let t142 = sin_alpha * l_pp_d;
+    let t143 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
+    let t144 = cos_gamma * t29 * gamma_d;
+    let t145 = d.k162 * sin_gamma * cos_alpha * l5_d;
+    let t146 = cos_gamma * t29 * base_rotation_y_d;
+    let t147 = -d.parameters.h_b - t33;
+    let t148 = -t73 - t137 - d.k168 - d.k169 - d.k170 - t74;
     let t149 = l_pp * sin_gamma * cos_alpha * gamma_d;
     let t150 = cos_gamma * cos_alpha * l_pp_d;
     let t151 = nalgebra::convert::<f64, S>(2.0) * t150;
-    let t152 = sin_gamma * t30 * gamma_d;
-    let t153 = d.k103 * cos_gamma * cos_alpha * l5_d;
-    let t154 = l_pp + t49;
+    let t152 = sin_gamma * t29 * gamma_d;
+    let t153 = d.k68 * cos_gamma * cos_alpha * l5_d;
+    let t154 = l_pp + t25;
     let t155 = cos_gamma * cos_gamma
-        * (t22
-            * (t22 * (d.k174 + d.k175 * t18 + d.k176 * t20) + d.k172 * t18
-                + d.k173 * t20)
-            + cos_alpha * cos_alpha * (l5 * (d.k169 + d.k158 * l5) + d.k171) + d.k170
-            + d.k177 * t18 + d.k178 * t20);
-    let t156 = t23 - d.k2 + t46;
-    let t157 = t97 + t98 + t99 + d.k4 + d.k5 + d.k12 - d.k140 + d.k141 - d.k142 + d.k143
-        - d.k144 + d.k145 + d.k137 + d.k138 + d.k139 + t60 + t47 - t100 + t48;
-    let t158 = t18
-        * (t20
-            * (t16
-                * (t16 * t18 * (d.k179 * t22 + d.k182 + d.k183 * t32) + d.k59 * t22
-                    + d.k61 + d.k60 * t32) + t18 * (d.k180 * t22 + d.k184 + d.k185 * t32)
-                + t37 * (d.k181 * t22 + d.k187 * t32 + d.k188))
-            + t18 * t37 * (t102 + t103 + d.k186) + t105 + d.k73 * t32) + t109 + t110
-        + t111;
-    let t159 = l_pp * cos_gamma * cos_alpha * t36 * base_rotation_x_d;
+        * (t16
+            * (t16 * (d.k185 + d.k186 * t24 + d.k187 * t19) + d.k183 * t24
+                + d.k184 * t19)
+            + cos_alpha * cos_alpha * (l5 * (d.k180 + d.k162 * l5) + d.k182) + d.k181
+            + d.k188 * t24 + d.k189 * t19);
+    let t156 = t26 - d.k33 + t90;
+    let t157 = t88 + t91 + t92 + d.k38 + d.k39 + d.k46 - d.k141 + d.k142 - d.k143
+        + d.k144 - d.k145 + d.k146 + d.k138 + d.k139 + d.k140 + t93 + t94 - t95 + t96;
+    let t158 = t24
+        * (t19
+            * (t17
+                * (t17 * t24 * (d.k190 * t16 + d.k193 + d.k194 * t20) + d.k154 * t16
+                    + d.k156 + d.k155 * t20)
+                + t24 * (d.k191 * t16 + d.k195 + d.k196 * t20)
+                + t22 * (d.k192 * t16 + d.k198 * t20 + d.k199))
+            + t24 * t22 * (t98 + t99 + d.k197) + t101 + d.k88 * t20) + t105 + t106
+        + t107;
+    let t159 = l_pp * cos_gamma * cos_alpha * t34 * base_rotation_x_d;
     let t160 = (l_pp
-        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t27) + d.k90 * sin_alpha) - d.k85)
-        * base_rotation_z_d;
-    let t161 = cos_gamma * t34 * base_rotation_x_d;
+        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t31) + d.k178 * sin_alpha)
+        - d.k176) * base_rotation_z_d;
+    let t161 = cos_gamma * t58 * base_rotation_x_d;
     nalgebra::SVector::<
         S,
         10,
     >::from([
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t26 * cos_gamma * t27 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t30 * cos_gamma * t31 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t26 * t57 * t27 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t80 - t81)
+                        * (t30 * t32 * t31 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t62 - t63)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t26 * sin_gamma * t27 * alpha_d)
+                        * (t30 * sin_gamma * t31 * alpha_d)
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t82 + t83) + gamma_d * t84
-                + base_rotation_z_d * t84 + l_pp * sin_gamma * cos_alpha * gravity_x
+                        + nalgebra::convert::<f64, S>(2.0) * t64 + t65) + gamma_d * t66
+                + base_rotation_z_d * t66 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t74 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t51 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t71 * l5_d)
-                    + (cos_gamma * cos_gamma * (t76 + t77 + d.k104 + t78 + t79)
+                        * (cos_gamma * cos_alpha * sin_alpha * t47 * l5_d)
+                    + (cos_gamma * cos_gamma * (t53 + t54 + d.k69 + t55 + t56)
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
                         + d.parameters.I_tele[0] + d.parameters.I_pp[0]
                         + d.parameters.I_slew[0] - d.parameters.I_slew[1]
                         - d.parameters.I_main[1] + d.parameters.I_main[2]
                         - d.parameters.I_tele[1] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t85
-                    + t86)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t67
+                    + t68)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t74 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t51 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t71 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t87 - t88) + gamma_d * t89
-            + base_rotation_z_d * t89 + sin_gamma * t30 * gravity_x
-            - cos_gamma * t30 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t47 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t69 - t70) + gamma_d * t71
+            + base_rotation_z_d * t71 + sin_gamma * t29 * gravity_x
+            - cos_gamma * t29 * gravity_y,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t26 * cos_gamma * t27 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t30 * cos_gamma * t31 * gamma_d)
                     + nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t122
-                    + nalgebra::convert::<f64, S>(-2.0) * t123 - t124)
+                    + nalgebra::convert::<f64, S>(-2.0) * t118
+                    + nalgebra::convert::<f64, S>(-2.0) * t119 - t120)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * (t26 * sin_gamma * t27 * gamma_d)
+                        * (t30 * sin_gamma * t31 * gamma_d)
                         + nalgebra::convert::<f64, S>(-2.0) * (l_pp * cos_gamma * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t125 - t126)
+                        + nalgebra::convert::<f64, S>(-2.0) * t121 - t122)
                 + gamma_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * (t26 * cos_alpha * sin_alpha * base_rotation_z_d)
-                        + t26 * cos_alpha * sin_alpha * gamma_d)
+                        * (t30 * cos_alpha * sin_alpha * base_rotation_z_d)
+                        + t30 * cos_alpha * sin_alpha * gamma_d)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
                 + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
-                + t26 * cos_alpha * sin_alpha * t127)
+                + t30 * cos_alpha * sin_alpha * t123)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t93 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t71 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t128
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t84 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t47 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t124
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t101 * base_rotation_z_d)
-                    + (-t106 - t107 - t109 - t110 - t111) * base_rotation_x_d)
+                        * (cos_gamma * t97 * base_rotation_z_d)
+                    + (-t102 - t103 - t105 - t106 - t107) * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t93 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t71 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t84 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t47 * l5_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t101 * base_rotation_z_d)
-                    + (-(t18
-                        * (t37 * (t112 + t113 + t20 * (-t114 + t104 + d.k156)) + t115
-                            + t116)) - t119 - t120 - t121) * base_rotation_y_d)
+                        * (sin_gamma * t97 * base_rotation_z_d)
+                    + (-(t24
+                        * (t22 * (t108 + t109 + t19 * (-t110 + t100 + d.k160)) + t111
+                            + t112)) - t115 - t116 - t117) * base_rotation_y_d)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t70 * base_rotation_z_d)
-                    + t70 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t46 * base_rotation_z_d)
+                    + t46 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t94 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t85 * l5_d)
                     + nalgebra::convert::<f64, S>(5.0)
-                        * (t18
-                            * (t18
-                                * (t18
-                                    * (t37
-                                        * (t16
-                                            * (t16 * t18 * (d.k119 * t22 + d.k127 * t32 + d.k128)
-                                                + d.k116 * t22 + d.k125 * t32 + d.k126)
-                                            + t18 * (d.k121 * t22 + d.k130 * t32 + d.k131))
-                                        + t22 * (d.k45 * t95 + d.k49) + t32 * (d.k37 * t95 + d.k35))
-                                    + t22
-                                        * (t16 * (d.k117 + d.k120 * t16 * t20) + d.k122 * t20
-                                            + d.k123 * t37)
-                                    + t32
-                                        * (t16 * (d.k123 + d.k129 * t16 * t20) + d.k132 * t20
-                                            + d.k133 * t37) + d.k134 * t37)
-                                + t20
-                                    * (t37 * (d.k124 * t22 + d.k135 * t32 + d.k136)
-                                        + t16 * (d.k118 * t22 + d.k124 * t32))) * alpha_d))
-            + cos_gamma * t41 * gravity_x + sin_gamma * t41 * gravity_y
-            + (-t43 - t29 - t44) * gravity_z + t70 * t127,
+                        * (t24
+                            * (t24
+                                * (t24
+                                    * (t22
+                                        * (t17
+                                            * (t17 * t24 * (d.k106 * t16 + d.k119 * t20 + d.k120)
+                                                + d.k103 * t16 + d.k115 * t20 + d.k118)
+                                            + t24 * (d.k109 * t16 + d.k122 * t20 + d.k123))
+                                        + t16 * (d.k107 * t86 + d.k110)
+                                        + t20 * (d.k102 * t86 + d.k124))
+                                    + t16
+                                        * (t17 * (d.k104 + d.k108 * t17 * t19) + d.k111 * t19
+                                            + d.k112 * t22)
+                                    + t20
+                                        * (t17 * (d.k112 + d.k121 * t17 * t19) + d.k125 * t19
+                                            + d.k126 * t22) + d.k127 * t22)
+                                + t19
+                                    * (t22 * (d.k114 * t16 + d.k128 * t20 + d.k129)
+                                        + t17 * (d.k105 * t16 + d.k114 * t20))) * alpha_d))
+            + cos_gamma * t75 * gravity_x + sin_gamma * t75 * gravity_y
+            + (-t77 - t28 - t78) * gravity_z + t46 * t123,
         base_rotation_x_d
             * (nalgebra::convert::<f64, S>(-2.0)
-                * (cos_gamma * cos_alpha * sin_alpha * t71 * gamma_d)
-                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t71 * alpha_d)
+                * (cos_gamma * cos_alpha * sin_alpha * t47 * gamma_d)
+                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t47 * alpha_d)
                 + nalgebra::convert::<f64, S>(-2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t71
-                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t133
-                + (-(l5 * (d.parameters.m_tele - t130)) + d.k2 - t131 - t46)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t47
+                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t129
+                + (-(l5 * (d.parameters.m_tele - t126)) + d.k33 - t127 - t90)
                     * base_rotation_x_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * (sin_gamma * cos_alpha * sin_alpha * t71 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t71 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t134
+                    * (sin_gamma * cos_alpha * sin_alpha * t47 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t47 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t130
                     + (-(cos_alpha * cos_alpha
-                        * (l5 * (t117 - d.parameters.m_tele) - t132 + d.k2)) + d.k2 - t23
-                        - t46) * base_rotation_y_d)
+                        * (l5 * (t113 - d.parameters.m_tele) - t128 + d.k33)) + d.k33
+                        - t26 - t90) * base_rotation_y_d)
             + gamma_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_alpha * cos_alpha * t71 * base_rotation_z_d)
-                    + cos_alpha * cos_alpha * t71 * gamma_d)
+                    * (cos_alpha * cos_alpha * t47 * base_rotation_z_d)
+                    + cos_alpha * cos_alpha * t47 * gamma_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z + t94 * t135
-            + cos_alpha * cos_alpha * t71 * t127,
+            - d.parameters.m_tele * sin_alpha * gravity_z + t85 * t23
+            + cos_alpha * cos_alpha * t47 * t123,
         m_pp
             * (base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(2.0)
                     * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
                     + nalgebra::convert::<f64, S>(-2.0) * (l_pp * sin_gamma * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t27 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t138
-                    + (-t58 - t49) * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t31 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t134
+                    + (-t132 - t25) * base_rotation_x_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0)
                         * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
                         + nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * alpha_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t139
-                        + (-t137 - t49) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t135
+                        + (-t133 - t25) * base_rotation_y_d)
                 + gamma_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * t27 * base_rotation_z_d) - l_pp * t27 * gamma_d)
+                        * (l_pp * t31 * base_rotation_z_d) - l_pp * t31 * gamma_d)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t135 - l_pp * t27 * t127),
+                - sin_alpha * gravity_z - l_pp * t23 - l_pp * t31 * t123),
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0)
@@ -1534,25 +1612,24 @@ pub fn bias<S: RealField + Copy>(
                         * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * cos_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t141 + t143
-                        + nalgebra::convert::<f64, S>(2.0) * (t36 * base_rotation_x_d)
+                    * (nalgebra::convert::<f64, S>(-2.0) * t139 + t141
+                        + nalgebra::convert::<f64, S>(2.0) * (t34 * base_rotation_x_d)
                         - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                + gamma_d * (t143 - t141)
-                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t144 - t145)
+                + gamma_d * (t141 - t139)
+                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t142 - t143)
                 - gravity_x)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t41 * gamma_d)
-                    + d.k158 * cos_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(2.0) * (t45 * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t75 * gamma_d)
+                    + d.k162 * cos_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(2.0) * (t79 * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t41 * base_rotation_z_d)
-                    - cos_gamma * t140 * alpha_d)
+                        * (sin_gamma * t75 * base_rotation_z_d)
+                    - cos_gamma * t136 * alpha_d)
             + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t146 + t147
-                    + nalgebra::convert::<f64, S>(2.0) * (t51 * base_rotation_x_d)
-                    - cos_gamma * t30 * base_rotation_z_d) + gamma_d * (t147 - t146)
-            + base_rotation_y_d * (d.k103 * sin_alpha * l5_d - t148)
-            + d.k157 * gravity_x,
+                * (nalgebra::convert::<f64, S>(-2.0) * t144 + t145
+                    + nalgebra::convert::<f64, S>(2.0) * (t138 * base_rotation_x_d)
+                    - cos_gamma * t29 * base_rotation_z_d) + gamma_d * (t145 - t144)
+            + base_rotation_y_d * (d.k68 * sin_alpha * l5_d - t146) + d.k161 * gravity_x,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0)
@@ -1566,28 +1643,28 @@ pub fn bias<S: RealField + Copy>(
                     - l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
                     * (nalgebra::convert::<f64, S>(-2.0) * t149 + t151
-                        + nalgebra::convert::<f64, S>(2.0) * (t36 * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(2.0) * (t34 * base_rotation_y_d)
                         - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t144
-                        + nalgebra::convert::<f64, S>(2.0) * t145
+                    * (nalgebra::convert::<f64, S>(-2.0) * t142
+                        + nalgebra::convert::<f64, S>(2.0) * t143
                         - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
                 + gamma_d * (t151 - t149) - gravity_y)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t41 * gamma_d)
-                    + d.k158 * sin_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0) * (t45 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t75 * gamma_d)
+                    + d.k162 * sin_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0) * (t79 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t41 * base_rotation_z_d)
-                    - sin_gamma * t140 * alpha_d)
+                        * (cos_gamma * t75 * base_rotation_z_d)
+                    - sin_gamma * t136 * alpha_d)
             + base_rotation_z_d
                 * (nalgebra::convert::<f64, S>(-2.0) * t152 + t153
-                    + nalgebra::convert::<f64, S>(2.0) * (t51 * base_rotation_y_d)
-                    - sin_gamma * t30 * base_rotation_z_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (t138 * base_rotation_y_d)
+                    - sin_gamma * t29 * base_rotation_z_d)
             + base_rotation_x_d
-                * (d.k158 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t148
-                    - sin_gamma * t30 * base_rotation_x_d) + gamma_d * (t153 - t152)
-            + d.k157 * gravity_y,
+                * (d.k162 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t146
+                    - sin_gamma * t29 * base_rotation_x_d) + gamma_d * (t153 - t152)
+            + d.k161 * gravity_y,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
@@ -1597,208 +1674,208 @@ pub fn bias<S: RealField + Copy>(
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
                     - l_pp * sin_alpha * alpha_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t141
-                        + nalgebra::convert::<f64, S>(2.0) * t142
-                        + t53 * base_rotation_x_d)
+                    * (nalgebra::convert::<f64, S>(2.0) * t139
+                        + nalgebra::convert::<f64, S>(2.0) * t140
+                        + t147 * base_rotation_x_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0) * t149
                         + nalgebra::convert::<f64, S>(-2.0) * t150
-                        + t53 * base_rotation_y_d) - gravity_z)
+                        + t147 * base_rotation_y_d) - gravity_z)
             + alpha_d
-                * (d.k103 * cos_alpha * l5_d
+                * (d.k68 * cos_alpha * l5_d
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t41 * base_rotation_x_d)
+                        * (sin_gamma * t75 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t41 * base_rotation_y_d)
-                    + (-(t20
-                        * (t18
-                            * (t16
-                                * (t16 * t18 * (d.k166 + d.k159 * t32) + d.k165
-                                    + d.k55 * t32) + t18 * (d.k167 + d.k160 * t32)
-                                + d.k164 * t22 * t37) + t38)) - t39 - t40) * alpha_d)
+                        * (cos_gamma * t75 * base_rotation_y_d)
+                    + (-(t19
+                        * (t24
+                            * (t17
+                                * (t17 * t24 * (d.k174 + d.k163 * t20) + d.k173
+                                    + d.k95 * t20) + t24 * (d.k175 + d.k164 * t20)
+                                + d.k172 * t16 * t22) + t72)) - t73 - t74) * alpha_d)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * t146
-                    + d.k103 * sin_gamma * cos_alpha * l5_d + t52 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(2.0) * t144
+                    + d.k68 * sin_gamma * cos_alpha * l5_d + t148 * base_rotation_x_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(2.0) * t152
-                    + d.k158 * cos_gamma * cos_alpha * l5_d + t52 * base_rotation_y_d)
-            + d.k157 * gravity_z,
+                    + d.k162 * cos_gamma * cos_alpha * l5_d + t148 * base_rotation_y_d)
+            + d.k161 * gravity_z,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t90 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t80 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t136 * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t81
+                        * (cos_gamma * cos_alpha * t131 * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t63
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * l_pp * cos_alpha * cos_alpha * t61 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t80
-                    + l_pp * sin_gamma * cos_alpha * t36 * gamma_d)
+                        * (l_pp * l_pp * cos_alpha * cos_alpha * t81 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t62
+                    + l_pp * sin_gamma * cos_alpha * t34 * gamma_d)
                 + alpha_d
                     * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t154 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t124
-                        + nalgebra::convert::<f64, S>(2.0) * t122
-                        + nalgebra::convert::<f64, S>(2.0) * t123
+                        + nalgebra::convert::<f64, S>(2.0) * t120
+                        + nalgebra::convert::<f64, S>(2.0) * t118
+                        + nalgebra::convert::<f64, S>(2.0) * t119
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t27 * l_pp_d)
+                        * (l_pp * cos_gamma * sin_gamma * t31 * l_pp_d)
                         + nalgebra::convert::<f64, S>(-2.0) * t159
                         + nalgebra::convert::<f64, S>(2.0) * t160
-                        - l_pp * sin_gamma * cos_alpha * t36 * base_rotation_y_d)
+                        - l_pp * sin_gamma * cos_alpha * t34 * base_rotation_y_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * ((t58 + t49) * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t138) + t36 * gravity_y
+                        * ((t132 + t25) * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t134) + t34 * gravity_y
                 - l_pp * sin_gamma * cos_alpha * gravity_z
-                + l_pp * sin_gamma * cos_alpha * t36 * t127)
+                + l_pp * sin_gamma * cos_alpha * t34 * t123)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t101 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t97 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t129 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t86
-                    + (t155 + t76 + t77 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                        * (cos_gamma * cos_alpha * t125 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t68
+                    + (t155 + t53 + t54 + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] - d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k168
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k179
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t78 + t79)
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t85
-                    + sin_gamma * t34 * gamma_d)
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t55 + t56)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t67
+                    + sin_gamma * t58 * gamma_d)
             + alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t156 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * ((t106 + t107 + t109 + t110 + t111) * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t128
+                        * ((t102 + t103 + t105 + t106 + t107) * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t124
                     + nalgebra::convert::<f64, S>(2.0)
                         * (cos_gamma * t157 * base_rotation_z_d)
                     + sin_gamma * t158 * alpha_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t71 * l5_d)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t47 * l5_d)
                     + nalgebra::convert::<f64, S>(-2.0) * t161
                     + (l5
-                        * (l5 * (d.k158 + d.k103 * t27) + d.k169 + d.k102 * t27
-                            + d.k195 * sin_alpha) + t22 * t22 * t75
-                        + t32 * (d.k198 * t18 + d.k200 * t20 + d.k201) + d.k189 + d.k191
+                        * (l5 * (d.k162 + d.k68 * t31) + d.k180 + d.k67 * t31
+                            + d.k215 * sin_alpha) + t16 * t16 * t52
+                        + t20 * (d.k218 * t24 + d.k220 * t19 + d.k221) + d.k209 + d.k211
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] - d.k192
-                        - d.parameters.I_main[1] - d.k193 - d.parameters.I_tele[1]
-                        - d.parameters.I_pp[1] - d.k108 - d.k194 - d.parameters.I_slew[1]
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] - d.k212
+                        - d.parameters.I_main[1] - d.k213 - d.parameters.I_tele[1]
+                        - d.parameters.I_pp[1] - d.k73 - d.k214 - d.parameters.I_slew[1]
                         - d.parameters.I_slew[0] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k105 * t27
-                        + d.k196 * sin_alpha + d.k197 * t18 + d.k199 * t20)
-                        * base_rotation_z_d - sin_gamma * t34 * base_rotation_y_d)
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k70 * t31
+                        + d.k216 * sin_alpha + d.k217 * t24 + d.k219 * t19)
+                        * base_rotation_z_d - sin_gamma * t58 * base_rotation_y_d)
             + l5_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * ((l5 * (-d.parameters.m_tele + t130) + d.k2 - t131 - t46)
-                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t133)
-            + t51 * gravity_y - sin_gamma * t30 * gravity_z + sin_gamma * t34 * t127,
+                    * ((l5 * (-d.parameters.m_tele + t126) + d.k33 - t127 - t90)
+                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t129)
+            + t138 * gravity_y - sin_gamma * t29 * gravity_z + sin_gamma * t58 * t123,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t90 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t80 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t136 * l_pp_d)
+                        * (sin_gamma * cos_alpha * t131 * l_pp_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t26 * t57 * t27 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t83
-                    + nalgebra::convert::<f64, S>(-2.0) * t82
-                    - l_pp * cos_gamma * cos_alpha * t36 * gamma_d)
+                        * (t30 * t32 * t31 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t65
+                    + nalgebra::convert::<f64, S>(-2.0) * t64
+                    - l_pp * cos_gamma * cos_alpha * t34 * gamma_d)
                 + alpha_d
                     * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t154 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t26 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (t30 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t126
-                        + nalgebra::convert::<f64, S>(2.0) * t125
+                        + nalgebra::convert::<f64, S>(2.0) * t122
+                        + nalgebra::convert::<f64, S>(2.0) * t121
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t27 * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t31 * base_rotation_x_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * ((t137 + t49) * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t139)
+                            * ((t133 + t25) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t135)
                 + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t160 + t159)
-                + t53 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
-                - l_pp * cos_gamma * cos_alpha * t36 * t127)
+                + t147 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
+                - l_pp * cos_gamma * cos_alpha * t34 * t123)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t101 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t97 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t129 * l5_d)
+                        * (sin_gamma * cos_alpha * t125 * l5_d)
                     + (t155 + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] + d.parameters.I_slew[1]
                         - d.parameters.I_slew[0] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
                         - d.parameters.I_slew[2] - d.parameters.I_main[0]
                         - d.parameters.I_tele[0] - d.parameters.I_pp[0])
-                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t88
-                    + nalgebra::convert::<f64, S>(-2.0) * t87
-                    - cos_gamma * t34 * gamma_d)
+                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t70
+                    + nalgebra::convert::<f64, S>(-2.0) * t69
+                    - cos_gamma * t58 * gamma_d)
             + alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t156 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t70 * base_rotation_x_d)
+                        * (cos_gamma * sin_gamma * t46 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * ((t18
-                            * (t37 * (t112 + t113 + t20 * (-t114 + t104 + d.k202)) + t115
-                                + t116) + t119 + t120 + t121) * base_rotation_y_d)
+                        * ((t24
+                            * (t22 * (t108 + t109 + t19 * (-t110 + t100 + d.k222)) + t111
+                                + t112) + t115 + t116 + t117) * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
                         * (sin_gamma * t157 * base_rotation_z_d)
                     - cos_gamma * t158 * alpha_d)
             + l5_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t71
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t47
                         * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_alpha * cos_alpha * (t118 + t132 - d.k2) + d.k2 - t23
-                            - t46) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t134)
+                        * ((cos_alpha * cos_alpha * (t114 + t128 - d.k33) + d.k33 - t26
+                            - t90) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t130)
             + base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(-2.0)
                     * ((l5
-                        * (l5 * (-d.parameters.m_tele + t59) + d.k70 + d.k3 * t27
-                            + d.k207 * sin_alpha) + t22 * t22 * (d.k12 + t19 + t21)
-                        + t32 * (d.k209 * t18 + d.k211 * t20 + d.k212) + d.k203 + d.k190
-                        - d.k4 - d.k5 - d.k12 - d.k68 - d.k204 - d.k141 - d.k143 - d.k145
-                        - d.k205 + d.k206 + d.k140 - d.k137 + d.k142 - d.k138 + d.k144
-                        - d.k139 + d.k6 * t27 + d.k208 * sin_alpha + d.k154 * t18
-                        + d.k210 * t20) * base_rotation_z_d) + t161) + t52 * gravity_x
-            + cos_gamma * t30 * gravity_z - cos_gamma * t34 * t127,
+                        * (l5 * (-d.parameters.m_tele + t89) + d.k86 + d.k37 * t31
+                            + d.k227 * sin_alpha) + t16 * t16 * (d.k46 + t48 + t43)
+                        + t20 * (d.k229 * t24 + d.k231 * t19 + d.k232) + d.k223 + d.k210
+                        - d.k38 - d.k39 - d.k46 - d.k201 - d.k224 - d.k142 - d.k144
+                        - d.k146 - d.k225 + d.k226 + d.k141 - d.k138 + d.k143 - d.k139
+                        + d.k145 - d.k140 + d.k40 * t31 + d.k228 * sin_alpha
+                        + d.k158 * t24 + d.k230 * t19) * base_rotation_z_d) + t161)
+            + t148 * gravity_x + cos_gamma * t29 * gravity_z - cos_gamma * t58 * t123,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t26 * cos_gamma * t27 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t30 * cos_gamma * t31 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t26 * t57 * t27 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t80 - t81)
+                        * (t30 * t32 * t31 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t62 - t63)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t26 * sin_gamma * t27 * alpha_d)
+                        * (t30 * sin_gamma * t31 * alpha_d)
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t82 + t83) + gamma_d * t84
-                + base_rotation_z_d * t84 + l_pp * sin_gamma * cos_alpha * gravity_x
+                        + nalgebra::convert::<f64, S>(2.0) * t64 + t65) + gamma_d * t66
+                + base_rotation_z_d * t66 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t74 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t51 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t71 * l5_d)
-                    + (cos_gamma * cos_gamma * (t76 + t77 + d.k104 + t78 + t79)
+                        * (cos_gamma * cos_alpha * sin_alpha * t47 * l5_d)
+                    + (cos_gamma * cos_gamma * (t53 + t54 + d.k69 + t55 + t56)
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
                         + d.parameters.I_tele[0] + d.parameters.I_pp[0]
                         + d.parameters.I_slew[0] - d.parameters.I_slew[1]
                         - d.parameters.I_main[1] + d.parameters.I_main[2]
                         - d.parameters.I_tele[1] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t85
-                    + t86)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t67
+                    + t68)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t74 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t51 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t71 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t87 - t88) + gamma_d * t89
-            + base_rotation_z_d * t89 + sin_gamma * t30 * gravity_x
-            - cos_gamma * t30 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t47 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t69 - t70) + gamma_d * t71
+            + base_rotation_z_d * t71 + sin_gamma * t29 * gravity_x
+            - cos_gamma * t29 * gravity_y,
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -1817,40 +1894,40 @@ pub fn gravity<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = d.k0 + d.k11 + d.k17 * (cos_alpha * d.k19 - sin_alpha * d.k18);
-    let t10 = nalgebra::convert::<f64, S>(1.0) / t9;
-    let t11 = nalgebra::convert::<f64, S>(1.0) / t9.sqrt();
-    let t12 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t13 = d.parameters.m_tele * l5 + d.k23 - d.k2;
-    let t14 = cos_alpha * t13;
-    let t15 = t14 + t12 * (d.k24 + d.k25 * t11) + d.k22 + d.k26 * t11;
+    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t10 = d.k3 + d.k4 + d.k6 * (cos_alpha * d.k8 - sin_alpha * d.k7);
+    let t11 = nalgebra::convert::<f64, S>(1.0) / t10.sqrt();
+    let t12 = sin_alpha * d.k2 + cos_alpha * d.k1;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t17 = sin_gamma * t15;
-    let t18 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t19 = cos_gamma * t15;
-    let t20 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let t21 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t22 = l_pp * sin_alpha;
-    let t23 = sin_alpha * d.k19 + cos_alpha * d.k18;
-    let t24 = d.k25 * t21;
-    let t25 = sin_alpha * t13;
-    let t26 = d.k24 * t21;
-    let t27 = t11 * (t10 * t23 * (d.k55 * t12 + d.k56) + t24) + t25 + t26;
-    let t28 = t11 * (d.k66 + t24);
+    let t14 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t15 = nalgebra::convert::<f64, S>(1.0) / t10;
+    let t16 = d.parameters.m_tele * l5 + d.k32 - d.k33;
+    let t17 = cos_alpha * t16;
+    let t18 = t17 + t9 * (d.k34 + d.k35 * t11) + d.k31 + d.k36 * t11;
+    let t19 = sin_gamma * t18;
+    let t20 = cos_gamma * t18;
+    let t21 = l_pp * sin_alpha;
+    let t22 = d.k35 * t12;
+    let t23 = sin_alpha * t16;
+    let t24 = d.k34 * t12;
+    let t25 = t11 * (t15 * t14 * (d.k95 * t9 + d.k96) + t22) + t23 + t24;
+    let t26 = t11 * (d.k171 + t22);
+    let t27 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let t28 = l_pp * cos_gamma * cos_alpha * m_pp;
     let t29 = -d.parameters.m_slew - d.parameters.m_main - d.parameters.m_tele
         - d.parameters.m_cyl_barrel - d.parameters.m_cyl_rod - m_pp;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        gravity_x * (t17 + t18) + gravity_y * (-t19 - t20),
+        gravity_x * (t19 + t27) + gravity_y * (-t20 - t28),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
-                - l_pp * cos_alpha * gravity_z) + cos_gamma * t27 * gravity_x
-            + sin_gamma * t27 * gravity_y
-            + (-(t11 * (t10 * t23 * (d.k57 * t21 + d.k58) + d.k25 * t12)) - t14
-                - d.k24 * t12) * gravity_z,
+                - l_pp * cos_alpha * gravity_z) + cos_gamma * t25 * gravity_x
+            + sin_gamma * t25 * gravity_y
+            + (-(t11 * (t15 * t14 * (d.k97 * t12 + d.k98) + d.k35 * t9)) - t17
+                - d.k34 * t9) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -1861,12 +1938,12 @@ pub fn gravity<S: RealField + Copy>(
         gravity_y * t29,
         gravity_z * t29,
         gravity_y
-            * (t25 + t28 + d.k63 + d.k64 + d.k65 + t26 + (d.parameters.h_b + t22) * m_pp)
-            + gravity_z * (-t17 - t18),
+            * (t23 + t26 + d.k168 + d.k169 + d.k170 + t24
+                + (d.parameters.h_b + t21) * m_pp) + gravity_z * (-t19 - t27),
         gravity_x
-            * (-t25 - t28 - d.k63 - d.k64 - d.k65 - t26
-                + (-d.parameters.h_b - t22) * m_pp) + gravity_z * (t19 + t20),
-        gravity_x * (t17 + t18) + gravity_y * (-t19 - t20),
+            * (-t23 - t26 - d.k168 - d.k169 - d.k170 - t24
+                + (-d.parameters.h_b - t21) * m_pp) + gravity_z * (t20 + t28),
+        gravity_x * (t19 + t27) + gravity_y * (-t20 - t28),
     ])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
@@ -1904,758 +1981,164 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let base_rotation_z_d = qd[9];
     let base_rotation_z_dd = qdd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t26 = cos_alpha * d.k19 - sin_alpha * d.k18;
-    let t27 = d.k0 + d.k11 + d.k17 * t26;
-    let t28 = nalgebra::convert::<f64, S>(1.0) / t27;
-    let t29 = d.k13 * t28;
-    let t30 = nalgebra::convert::<f64, S>(1.0) / t27.sqrt();
-    let t31 = d.k14 * t30;
-    let t32 = d.k12 + t29 + t31;
-    let t33 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t34 = t33 * (t33 * t32 + d.k8 * t28 + d.k10 * t30);
-    let t35 = d.parameters.m_tele * l5;
-    let t36 = d.k3 + t35;
-    let t37 = l5 * t36;
-    let t38 = t37 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
-        - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-        + d.parameters.I_pp[2];
-    let t39 = cos_alpha * cos_alpha * t38;
-    let t40 = d.k15 * t28;
-    let t41 = d.k16 * t30;
-    let t42 = t34 + t39 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t40 + t41;
-    let t43 = l_pp * l_pp;
-    let t44 = cos_alpha * cos_alpha;
-    let t45 = t35 + d.k23 - d.k2;
-    let t46 = cos_alpha * t45;
-    let t47 = t46 + t33 * (d.k24 + d.k25 * t30) + d.k22 + d.k26 * t30;
+    let t26 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t27 = d.parameters.l_b2 * t26;
+    let t28 = -t27 + d.k0;
+    let t29 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t30 = d.k3 + d.k4 + d.k6 * t29;
+    let t31 = nalgebra::convert::<f64, S>(1.0) / t30.sqrt();
+    let t32 = -(t31 * t28);
+    let t33 = d.k0 + d.parameters.d_cyl_barrel * t32;
+    let t34 = t27 - d.parameters.d_cyl_rod * t32;
+    let t35 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t36 = d.parameters.l_b2 * t35;
+    let t37 = d.parameters.h_b + t36;
+    let t38 = d.parameters.h_b + d.k9 - t37;
+    let t39 = -(t31 * t38);
+    let t40 = d.parameters.h_b + d.k9 + d.parameters.d_cyl_barrel * t39;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t49 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t50 = d.k32 * t30;
-    let t51 = t33 * (t49 * (t29 + t31 + d.k12) + d.k30 + d.k31 * t28 + t50)
-        + cos_alpha * (l5 * (sin_alpha * t36 + d.k27) + d.k29 + d.k6 * sin_alpha)
-        + t28 * (d.k33 + d.k7 * t49) + t30 * (d.k34 + d.k9 * t49) + d.k28;
-    let t52 = l_pp * sin_alpha;
-    let t53 = d.parameters.h_b + t52;
-    let t54 = sin_alpha * d.k19 + cos_alpha * d.k18;
-    let t55 = d.k25 * t49;
-    let t56 = sin_alpha * t45;
-    let t57 = d.k24 * t49;
-    let t58 = t30 * (t28 * t54 * (d.k55 * t33 + d.k56) + t55) + t56 + t57;
-    let t59 = d.k25 * t33;
-    let t60 = t30 * (t28 * t54 * (d.k57 * t49 + d.k58) + t59);
-    let t61 = d.k24 * t33;
-    let t62 = t60 + t46 + t61;
-    let t63 = d.k59 * t33;
-    let t64 = d.k60 * t49;
-    let t65 = d.k31 * t49;
-    let t66 = d.k27 * sin_alpha;
-    let t67 = d.k32 * t49;
-    let t68 = d.k29 * sin_alpha;
-    let t69 = d.k30 * t49;
-    let t70 = t28 * (t30 * t54 * (t63 + t64 + d.k61) + d.k7 * t33 + d.k13 + t65)
-        + l5 * (d.k3 + t66 + t35) + t30 * (d.k9 * t33 + d.k14 + t67) + d.k4
-        + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-        + d.k12 + t68 + t69;
-    let t71 = d.parameters.h_b * sin_alpha;
-    let t72 = t71 + l_pp;
-    let t73 = t30 * (d.k66 + t55);
-    let t74 = t56 + t73 + d.k63 + d.k64 + d.k65 + t57;
-    let t75 = -t56 - t73 - d.k63 - d.k64 - d.k65 - t57;
-    let t76 = -d.parameters.h_b - t52;
-    let t77 = d.k77 * t30;
-    let t78 = -d.k12 + d.k43 * t28 + t77;
-    let t79 = cos_alpha * cos_alpha
-        * (l5 * (d.k70 - t35) - d.k4 + d.parameters.I_main[0] - d.parameters.I_main[2]
-            - d.k5 + d.parameters.I_tele[0] - d.parameters.I_tele[2]
-            + d.parameters.I_pp[0] - d.parameters.I_pp[2]);
-    let t80 = t33 * (t33 * t78 + d.k74 * t28 + d.k76 * t30) + t79
-        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
-        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t28 + d.k79 * t30;
-    let t81 = d.k71 * sin_alpha;
-    let t82 = d.k80 * sin_alpha;
-    let t83 = cos_gamma * cos_gamma;
-    let t84 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t83 * t44);
-    let t85 = d.parameters.m_tele * t44;
-    let t86 = l5 * (d.parameters.m_tele - t85);
-    let t87 = d.k70 * t44;
-    let t88 = d.k72 * t44;
-    let t89 = -t83 + nalgebra::convert::<f64, S>(1.0);
-    let t90 = d.k90 * sin_alpha;
-    let t91 = d.k93 * t30;
-    let t92 = d.k95 * t30;
-    let t93 = t33 * (t33 * (d.k92 * t28 - t91) + d.k52 * t28 + d.k91 * t30) + d.k94 * t28
-        - t92;
-    let t94 = d.k13 * t33;
-    let t95 = t94 + d.k7;
-    let t96 = cos_alpha * sin_alpha * t38;
-    let t97 = d.k9 * t30;
-    let t98 = t49 * (t33 * (t31 + d.k12) + t97);
-    let t99 = t28 * (t54 * t93 + t49 * t95) + t96 + t98;
-    let t100 = -t35 + d.k2;
-    let t101 = d.k93 * t49;
-    let t102 = d.k100 * t49;
-    let t103 = t28
-        * (t54
-            * (t33 * (t28 * (d.k97 * t49 + d.k39) + t30 * (t101 - d.k41))
-                + t28 * (d.k98 * t49 + d.k99) + t30 * (-t102 + d.k101))
-            + t33 * (d.k7 + t94)) + t39 + t33 * (t33 * (d.k12 + t31) + t97) + d.k96;
-    let t104 = d.k108 + d.k109 * t28 + d.k110 * t30;
-    let t105 = t33 * (t33 * t104 + d.k106 * t28 + d.k107 * t30);
-    let t106 = cos_alpha * cos_alpha * (l5 * (d.k102 + d.k103 * l5) + d.k105);
-    let t107 = d.k111 * t28;
-    let t108 = d.k112 * t30;
-    let t109 = l_pp * sin_gamma * cos_alpha * t53 * base_rotation_z_d;
-    let t110 = t43 * cos_gamma * sin_gamma * t44 * base_rotation_x_d;
-    let t111 = l_pp * cos_gamma * cos_alpha * t53 * base_rotation_z_d;
-    let t112 = t43 * cos_gamma * sin_gamma * t44 * base_rotation_y_d;
-    let t113 = nalgebra::convert::<f64, S>(-2.0)
-        * (t43 * cos_alpha * sin_alpha * alpha_d)
-        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t44 * l_pp_d);
-    let t114 = sin_gamma * t51 * base_rotation_z_d;
-    let t115 = cos_gamma * sin_gamma * t80 * base_rotation_x_d;
-    let t116 = cos_gamma * t51 * base_rotation_z_d;
-    let t117 = cos_gamma * sin_gamma * t80 * base_rotation_y_d;
-    let t118 = nalgebra::convert::<f64, S>(-2.0) * (t99 * alpha_d)
-        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t100 * l5_d);
-    let t119 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t44) + t71;
-    let t120 = t28 * (d.k92 * t49 + d.k114);
-    let t121 = t28 * (d.k51 * t49 + d.k115);
-    let t122 = t28
-        * (t54 * (t33 * (t120 + t30 * (-t101 + d.k41)) + t121 + t30 * (t102 - d.k101))
-            + t33 * (d.k73 + d.k43 * t33)) + t79
-        + t33 * (t33 * (-d.k12 + t77) + d.k75 * t30) + d.k113;
-    let t123 = d.k2 - t35;
-    let t124 = t26 * t26;
-    let t125 = t33 * t33;
-    let t126 = t28
-        * (t54
-            * (t33 * (t120 + t30 * (-t101 + d.k146)) + t121
-                + t30 * (d.k53 * t49 + d.k147)) + d.k43 * t125 + d.k13 + t65);
-    let t127 = l5 * (t86 + d.k3 + t87 + t66);
-    let t128 = t30 * (d.k77 * t125 + d.k14 + t67);
-    let t129 = d.k12 * t125;
-    let t130 = t126 + t127 + t128 + d.k4 + d.k137 + d.k5 + d.k138 + d.k139 + d.k12
-        - d.k140 + d.k141 - d.k142 + d.k143 - d.k144 + d.k145 + t88 + t68 - t129 + t69;
-    let t131 = d.k148 * t33;
-    let t132 = d.k40 * t49;
-    let t133 = d.k151 * t49;
-    let t134 = d.k31 * t33;
-    let t135 = t28
-        * (t54
-            * (cos_gamma * cos_gamma * t93 + t28 * (t131 + t132 + d.k150)
-                + t30 * (d.k149 * t33 + t133 + d.k152))
-            + t49 * (cos_gamma * cos_gamma * t95 + d.k73) + t134);
-    let t136 = cos_gamma * cos_gamma * (t96 + t98);
-    let t137 = d.k27 * l5;
-    let t138 = cos_alpha * (t137 + d.k29);
-    let t139 = t33 * (d.k30 + t50);
-    let t140 = d.k75 * t30 * t49;
-    let t141 = cos_gamma * cos_gamma
-        * (t33 * (t33 * (d.k97 * t28 + t91) + d.k148 * t28 + d.k149 * t30) + d.k153 * t28
-            + t92);
-    let t142 = t28 * (d.k92 * t125 + t132 + d.k155);
-    let t143 = d.k93 * t125;
-    let t144 = t33 * (t49 * (d.k43 * t83 + d.k13) + d.k31);
-    let t145 = d.k73 * t83 * t49;
-    let t146 = d.parameters.m_tele * t83;
-    let t147 = l5 * (-t146 + d.parameters.m_tele);
-    let t148 = cos_alpha
-        * (sin_alpha
-            * (l5 * (t147 + d.k70 * t83 + d.k3) + d.k72 * t83 + d.k4
-                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
-                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                + d.parameters.I_pp[2]) + t137 + d.k29);
-    let t149 = t33
-        * (t49 * (cos_gamma * cos_gamma * (t77 - d.k12) + t31 + d.k12) + d.k30 + t50);
-    let t150 = d.k75 * t83 * t30 * t49;
-    let t151 = t43 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t152 = l_pp * cos_gamma * t119 * base_rotation_z_d;
-    let t153 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t83 * sin_alpha)
-        * base_rotation_x_d;
-    let t154 = l_pp * sin_gamma * t119 * base_rotation_z_d;
-    let t155 = l_pp * cos_alpha * (l_pp * sin_alpha * t89 + d.parameters.h_b)
-        * base_rotation_y_d;
-    let t156 = base_rotation_z_d * base_rotation_z_d;
-    let t157 = cos_gamma * sin_gamma * t99 * base_rotation_y_d;
-    let t158 = sin_alpha * (t35 - d.k2) + d.k27;
-    let t159 = d.parameters.m_tele * t83 * t44;
-    let t160 = d.k2 * t83 * t44;
-    let t161 = d.k2 * t83;
-    let t162 = cos_gamma * cos_alpha * t158 * base_rotation_z_d;
-    let t163 = sin_gamma * cos_alpha * t158 * base_rotation_z_d;
-    let t164 = alpha_d * alpha_d;
-    let t165 = t52 + d.parameters.h_b;
-    let t166 = l_pp
-        * (cos_alpha * cos_alpha * (t83 + nalgebra::convert::<f64, S>(-1.0))
-            + nalgebra::convert::<f64, S>(1.0));
-    let t167 = cos_gamma * cos_alpha * t165 * base_rotation_z_d;
-    let t168 = sin_gamma * cos_alpha * t165 * base_rotation_z_d;
-    let t169 = t30
-        * (t28
-            * (t26 * (t33 * (d.k55 + d.k159 * t26 * t28) + d.k56 + d.k161 * t26 * t28)
-                + t28 * (d.k160 * t33 + d.k162) + d.k163 * t49 * t54) + t59) + t46 + t61;
-    let t170 = l_pp * cos_gamma * cos_alpha * gamma_d;
-    let t171 = sin_gamma * cos_alpha * l_pp_d;
-    let t172 = nalgebra::convert::<f64, S>(-2.0) * t171;
-    let t173 = sin_alpha * l_pp_d;
-    let t174 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
-    let t175 = cos_gamma * t47 * gamma_d;
-    let t176 = d.k158 * sin_gamma * cos_alpha * l5_d;
-    let t177 = cos_gamma * t47 * base_rotation_y_d;
-    let t178 = l_pp * sin_gamma * cos_alpha * gamma_d;
-    let t179 = cos_gamma * cos_alpha * l_pp_d;
-    let t180 = nalgebra::convert::<f64, S>(2.0) * t179;
-    let t181 = sin_gamma * t47 * gamma_d;
-    let t182 = d.k103 * cos_gamma * cos_alpha * l5_d;
-    let t183 = l_pp + t71;
-    let t184 = cos_gamma * cos_gamma
-        * (t33
-            * (t33 * (d.k174 + d.k175 * t28 + d.k176 * t30) + d.k172 * t28
-                + d.k173 * t30)
-            + cos_alpha * cos_alpha * (l5 * (d.k169 + d.k158 * l5) + d.k171) + d.k170
-            + d.k177 * t28 + d.k178 * t30);
-    let t185 = t35 - d.k2 + t66;
-    let t186 = t126 + t127 + t128 + d.k4 + d.k5 + d.k12 - d.k140 + d.k141 - d.k142
-        + d.k143 - d.k144 + d.k145 + d.k137 + d.k138 + d.k139 + t88 + t68 - t129 + t69;
-    let t187 = t28
-        * (t30
-            * (t26
-                * (t26 * t28 * (d.k179 * t33 + d.k182 + d.k183 * t49) + t63 + d.k61
-                    + t64) + t28 * (d.k180 * t33 + d.k184 + d.k185 * t49)
-                + t54 * (d.k181 * t33 + d.k187 * t49 + d.k188))
-            + t28 * t54 * (t131 + t132 + d.k186) + t134 + d.k73 * t49) + t138 + t139
-        + t140;
-    let t188 = l_pp * cos_gamma * cos_alpha * t53 * base_rotation_x_d;
-    let t189 = (l_pp * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t44) + t90) - d.k85)
-        * base_rotation_z_d;
-    let t190 = cos_gamma * t51 * base_rotation_x_d;
+    let t42 = -gravity_x + base_x_dd;
+    let t43 = -gravity_y + base_y_dd;
+    let t44 = -(sin_gamma * t42) + cos_gamma * t43;
+    let t45 = cos_gamma * base_rotation_x_d;
+    let t46 = sin_gamma * base_rotation_y_d;
+    let t47 = t45 + t46;
+    let t48 = -(sin_gamma * base_rotation_x_d) + cos_gamma * base_rotation_y_d;
+    let t49 = gamma_dd + (base_rotation_x_d * base_rotation_y_d + base_rotation_z_dd);
+    let t50 = t47 * t48 + t49;
+    let t51 = gamma_d + base_rotation_z_d;
+    let t52 = nalgebra::convert::<f64, S>(2.0) * t51;
+    let t53 = -(d.parameters.l_b2 * t35 * alpha_d);
+    let t54 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t55 = d.k5 * t31 * t54 * alpha_d;
+    let t56 = t31 * t53 + t31 * t31 * t28 * t55;
+    let t57 = d.parameters.d_cyl_barrel * t56;
+    let t58 = base_rotation_x_dd - base_rotation_y_d * base_rotation_z_d;
+    let t59 = base_rotation_x_d * base_rotation_z_d + base_rotation_y_dd;
+    let t60 = gamma_d * t48 + cos_gamma * t58 + sin_gamma * t59;
+    let t61 = -t60 + t48 * t51;
+    let t62 = nalgebra::convert::<f64, S>(-2.0) * t47;
+    let t63 = t27 * alpha_d;
+    let t64 = t31 * t31 * t38 * t55 + t31 * t63;
+    let t65 = d.parameters.d_cyl_barrel * t64;
+    let t66 = d.parameters.m_cyl_barrel
+        * (t44 + t33 * t50 + t52 * t57 + t40 * t61 + t62 * t65);
+    let t67 = t37 - d.parameters.d_cyl_rod * t39;
+    let t68 = t53 - d.parameters.d_cyl_rod * t56;
+    let t69 = t63 - d.parameters.d_cyl_rod * t64;
+    let t70 = d.parameters.m_cyl_rod
+        * (t44 + t34 * t50 + t52 * t68 + t67 * t61 + t62 * t69);
+    let t71 = d.k10 * (-(t31 * t28 * t50) + t52 * t56 - t31 * t38 * t61 + t62 * t64);
+    let t72 = -(sin_alpha * t47) + cos_alpha * t51;
+    let t73 = -alpha_d + t48;
+    let t74 = d.k12 * (alpha_d * t72 + cos_alpha * t60 + sin_alpha * t49)
+        + d.k13 * t73 * t72;
+    let t75 = -d.parameters.l_m2 + l5;
+    let t76 = t44 + d.parameters.h_b * t61;
+    let t77 = cos_alpha * t47;
+    let t78 = sin_alpha * t51;
+    let t79 = t77 + t78;
+    let t80 = alpha_d * (-t77 - t78) - sin_alpha * t60 + cos_alpha * t49;
+    let t81 = t79 * t73 + t80;
+    let t82 = d.parameters.m_main * (t76 + d.parameters.l_m1 * t81);
+    let t83 = nalgebra::convert::<f64, S>(2.0) * t72;
+    let t84 = d.parameters.m_tele * (l5_d * t83 + t76 + t75 * t81);
+    let t85 = m_pp * (l_pp_d * t83 + t76 + l_pp * t81);
+    let t86 = d.parameters.l_m1 * t82 + t75 * t84 + l_pp * t85
+        + (d.k14 * t79 * t73 + d.k15 * t80);
+    let t87 = cos_gamma * t42 + sin_gamma * t43;
+    let t88 = t48 * t48;
+    let t89 = -t88 - t51 * t51;
+    let t90 = t47 * t51;
+    let t91 = gamma_d * (-t45 - t46) - sin_gamma * t58 + cos_gamma * t59;
+    let t92 = t90 + t91;
+    let t93 = nalgebra::convert::<f64, S>(2.0) * t48;
+    let t94 = t31 * t31;
+    let t95 = alpha_d * alpha_d;
+    let t96 = -(t27 * t95) - d.parameters.l_b2 * t35 * alpha_dd;
+    let t97 = nalgebra::convert::<f64, S>(1.0) / t30;
+    let t98 = -(t31 * (t29 * (-d.k5 - d.k26 * t29 * t97) + d.k26 * t97) * t95)
+        + d.k5 * t31 * t54 * alpha_dd;
+    let t99 = t55
+        * (nalgebra::convert::<f64, S>(-2.0) * (t94 * t53)
+            + nalgebra::convert::<f64, S>(-2.0) * (t31 * t31 * t31 * t28 * t55))
+        + t31 * t96 + t31 * t31 * t28 * t98;
+    let t100 = d.parameters.m_cyl_barrel
+        * (t87 + t33 * t89 + t40 * t92 + t93 * t65 + d.parameters.d_cyl_barrel * t99);
+    let t101 = -gravity_z + base_z_dd;
+    let t102 = t90 - t91;
+    let t103 = nalgebra::convert::<f64, S>(-2.0) * t48;
+    let t104 = -(t47 * t47) - t88;
+    let t105 = -(d.parameters.l_b2 * t35 * t95) + t27 * alpha_dd;
+    let t106 = t55
+        * (nalgebra::convert::<f64, S>(-2.0) * (t94 * t63)
+            + nalgebra::convert::<f64, S>(-2.0) * (t31 * t31 * t31 * t38 * t55))
+        + t31 * t31 * t38 * t98 + t31 * t105;
+    let t107 = d.parameters.m_cyl_barrel
+        * (t101 + t33 * t102 + t103 * t57 + t40 * t104
+            + d.parameters.d_cyl_barrel * t106);
+    let t108 = d.parameters.m_cyl_rod
+        * (t87 + t34 * t89 + t67 * t92 + t93 * t69 + t96 - d.parameters.d_cyl_rod * t99);
+    let t109 = d.parameters.m_cyl_rod
+        * (t101 + t34 * t102 + t103 * t68 + t67 * t104 + t105
+            - d.parameters.d_cyl_rod * t106);
+    let t110 = d.k10 * (-(t31 * t28 * t89) - t31 * t38 * t92 + t93 * t64 + t99);
+    let t111 = d.k10 * (-(t31 * t28 * t102) + t103 * t56 - t31 * t38 * t104 + t106);
+    let t112 = cos_alpha * t101 - sin_alpha * t87 - d.parameters.h_b * sin_alpha * t92
+        + d.parameters.h_b * cos_alpha * t104;
+    let t113 = -alpha_dd + t91;
+    let t114 = t79 * t72 - t113;
+    let t115 = d.parameters.m_main * (t112 + d.parameters.l_m1 * t114);
+    let t116 = nalgebra::convert::<f64, S>(-2.0) * t73;
+    let t117 = d.parameters.m_tele * (l5_d * t116 + t112 + t75 * t114);
+    let t118 = m_pp * (l_pp_d * t116 + t112 + l_pp * t114);
+    let t119 = -(d.parameters.l_m1 * t115) - t75 * t117 - l_pp * t118
+        + (d.k27 * t79 * t72 + d.k28 * t113);
+    let t120 = sin_alpha * t101 + cos_alpha * t87 + d.parameters.h_b * cos_alpha * t92
+        + d.parameters.h_b * sin_alpha * t104;
+    let t121 = -(t73 * t73) - t72 * t72;
+    let t122 = d.parameters.m_slew * (t87 + d.parameters.z_slew * t92);
+    let t123 = d.parameters.m_main * (t120 + d.parameters.l_m1 * t121)
+        + d.parameters.m_tele * (l5_dd + t120 + t75 * t121)
+        + m_pp * (l_pp_dd + t120 + l_pp * t121);
+    let t124 = t115 + t117 + t118;
+    let t125 = cos_alpha * t123 - sin_alpha * t124;
+    let t126 = t122 + t100 + t108 + t125;
+    let t127 = d.parameters.m_slew * (t44 + d.parameters.z_slew * t61);
+    let t128 = t82 + t84 + t85;
+    let t129 = t127 + t66 + t70 + t128;
+    let t130 = -(d.parameters.z_slew * t127) - t40 * t66 - t67 * t70 - t39 * t71
+        + (d.parameters.I_slew[0] * t60 + d.k29 * t48 * t51) + cos_alpha * t74
+        - d.parameters.h_b * t128 - sin_alpha * t86;
+    let t131 = d.parameters.z_slew * t122 + t40 * t100 - t33 * t107 + t67 * t108
+        - t34 * t109 - t31 * t38 * t110 - t32 * t111
+        + (d.k30 * t47 * t51 + d.parameters.I_slew[1] * t91) + t119
+        + d.parameters.h_b * t125;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        m_pp
-            * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t43 * cos_gamma * t44 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (t43 * t83 * t44 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t109 - t110)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t43 * sin_gamma * t44 * alpha_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t111 + t112)
-                + gamma_d * t113 + base_rotation_z_d * t113
-                + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y + t43 * t44 * gamma_dd
-                - l_pp * sin_gamma * cos_alpha * base_x_dd
-                + l_pp * cos_gamma * cos_alpha * base_y_dd
-                - l_pp * cos_gamma * cos_alpha * t53 * base_rotation_x_dd
-                - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_y_dd
-                + t43 * t44 * base_rotation_z_dd)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t103 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t100 * l5_d)
-                    + (cos_gamma * cos_gamma * (t105 + t106 + d.k104 + t107 + t108)
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t114
-                    + t115)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t103 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t100 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t116 - t117) + gamma_d * t118
-            + base_rotation_z_d * t118 + sin_gamma * t47 * gravity_x
-            - cos_gamma * t47 * gravity_y + t42 * gamma_dd - sin_gamma * t47 * base_x_dd
-            + cos_gamma * t47 * base_y_dd - cos_gamma * t51 * base_rotation_x_dd
-            - sin_gamma * t51 * base_rotation_y_dd + t42 * base_rotation_z_dd,
-        m_pp
-            * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t43 * cos_gamma * t44 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t151
-                    + nalgebra::convert::<f64, S>(-2.0) * t152 - t153)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (t43 * sin_gamma * t44 * gamma_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * (l_pp * cos_gamma * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t154 - t155)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (t43 * cos_alpha * sin_alpha * base_rotation_z_d)
-                        + t43 * cos_alpha * sin_alpha * gamma_d)
-                + l_pp * cos_gamma * sin_alpha * gravity_x
-                + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
-                + t43 * alpha_dd - l_pp * cos_gamma * sin_alpha * base_x_dd
-                - l_pp * sin_gamma * sin_alpha * base_y_dd + l_pp * cos_alpha * base_z_dd
-                + l_pp * sin_gamma * t72 * base_rotation_x_dd
-                - l_pp * cos_gamma * t72 * base_rotation_y_dd
-                + t43 * cos_alpha * sin_alpha * t156)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t122 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t100 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t157
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t130 * base_rotation_z_d)
-                    + (-t135 - t136 - t138 - t139 - t140) * base_rotation_x_d)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t122 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t100 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t130 * base_rotation_z_d)
-                    + (-(t28
-                        * (t54 * (t141 + t142 + t30 * (-t143 + t133 + d.k156)) + t144
-                            + t145)) - t148 - t149 - t150) * base_rotation_y_d)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t99 * base_rotation_z_d)
-                    + t99 * gamma_d)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t123 * l5_d)
-                    + nalgebra::convert::<f64, S>(5.0)
-                        * (t28
-                            * (t28
-                                * (t28
-                                    * (t54
-                                        * (t26
-                                            * (t26 * t28 * (d.k119 * t33 + d.k127 * t49 + d.k128)
-                                                + d.k116 * t33 + d.k125 * t49 + d.k126)
-                                            + t28 * (d.k121 * t33 + d.k130 * t49 + d.k131))
-                                        + t33 * (d.k45 * t124 + d.k49)
-                                        + t49 * (d.k37 * t124 + d.k35))
-                                    + t33
-                                        * (t26 * (d.k117 + d.k120 * t26 * t30) + d.k122 * t30
-                                            + d.k123 * t54)
-                                    + t49
-                                        * (t26 * (d.k123 + d.k129 * t26 * t30) + d.k132 * t30
-                                            + d.k133 * t54) + d.k134 * t54)
-                                + t30
-                                    * (t54 * (d.k124 * t33 + d.k135 * t49 + d.k136)
-                                        + t26 * (d.k118 * t33 + d.k124 * t49))) * alpha_d))
-            + cos_gamma * t58 * gravity_x + sin_gamma * t58 * gravity_y
-            + (-t60 - t46 - t61) * gravity_z
-            + (t28
-                * (t28
-                    * (t28
-                        * (t26 * t26 * (d.k36 * t33 + d.k44 + d.k46 * t49) + d.k38 * t33
-                            + d.k48 + d.k50 * t49) + t54 * (d.k40 * t33 + d.k52 * t49))
-                    + t30 * t54 * (d.k42 * t33 + d.k54 * t49) + d.k13) + t37
-                + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                + d.k4 + d.k5 + d.k12 + t31) * alpha_dd - cos_gamma * t58 * base_x_dd
-            - sin_gamma * t58 * base_y_dd + t62 * base_z_dd
-            + sin_gamma * t70 * base_rotation_x_dd - cos_gamma * t70 * base_rotation_y_dd
-            + t99 * t156,
-        base_rotation_x_d
-            * (nalgebra::convert::<f64, S>(-2.0)
-                * (cos_gamma * cos_alpha * sin_alpha * t100 * gamma_d)
-                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t100 * alpha_d)
-                + nalgebra::convert::<f64, S>(-2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t100
-                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t162
-                + (-(l5 * (d.parameters.m_tele - t159)) + d.k2 - t160 - t66)
-                    * base_rotation_x_d)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * (sin_gamma * cos_alpha * sin_alpha * t100 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t100 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t163
-                    + (-(cos_alpha * cos_alpha
-                        * (l5 * (t146 - d.parameters.m_tele) - t161 + d.k2)) + d.k2 - t35
-                        - t66) * base_rotation_y_d)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_alpha * cos_alpha * t100 * base_rotation_z_d)
-                    + cos_alpha * cos_alpha * t100 * gamma_d)
-            - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
-            - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z + t123 * t164
-            + d.parameters.m_tele * l5_dd
-            + d.parameters.m_tele * cos_gamma * cos_alpha * base_x_dd
-            + d.parameters.m_tele * sin_gamma * cos_alpha * base_y_dd
-            + d.parameters.m_tele * sin_alpha * base_z_dd
-            - d.k27 * sin_gamma * cos_alpha * base_rotation_x_dd
-            + d.k27 * cos_gamma * cos_alpha * base_rotation_y_dd
-            + cos_alpha * cos_alpha * t100 * t156,
-        m_pp
-            * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (l_pp * sin_gamma * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t44 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t167
-                    + (-t84 - t71) * base_rotation_x_d)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
-                        + nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * alpha_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t168
-                        + (-t166 - t71) * base_rotation_y_d)
-                + gamma_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * t44 * base_rotation_z_d) - l_pp * t44 * gamma_d)
-                - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t164 + l_pp_dd
-                + cos_gamma * cos_alpha * base_x_dd + sin_gamma * cos_alpha * base_y_dd
-                + sin_alpha * base_z_dd
-                - d.parameters.h_b * sin_gamma * cos_alpha * base_rotation_x_dd
-                + d.parameters.h_b * cos_gamma * cos_alpha * base_rotation_y_dd
-                - l_pp * t44 * t156),
-        m_pp
-            * (alpha_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (l_pp * sin_gamma * sin_alpha * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_alpha * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
-                    - l_pp * cos_gamma * cos_alpha * alpha_d)
-                + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t170 + t172
-                        + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_x_d)
-                        - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                + gamma_d * (t172 - t170)
-                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t173 - t174)
-                - gravity_x - l_pp * sin_gamma * cos_alpha * gamma_dd
-                - l_pp * cos_gamma * sin_alpha * alpha_dd
-                + cos_gamma * cos_alpha * l_pp_dd + base_x_dd + t53 * base_rotation_y_dd
-                - l_pp * sin_gamma * cos_alpha * base_rotation_z_dd)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t58 * gamma_d)
-                    + d.k158 * cos_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(2.0) * (t62 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t58 * base_rotation_z_d)
-                    - cos_gamma * t169 * alpha_d)
-            + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t175 + t176
-                    + nalgebra::convert::<f64, S>(2.0) * (t74 * base_rotation_x_d)
-                    - cos_gamma * t47 * base_rotation_z_d) + gamma_d * (t176 - t175)
-            + base_rotation_y_d * (d.k103 * sin_alpha * l5_d - t177) + d.k157 * gravity_x
-            - sin_gamma * t47 * gamma_dd - cos_gamma * t58 * alpha_dd
-            + d.parameters.m_tele * cos_gamma * cos_alpha * l5_dd + d.k62 * base_x_dd
-            + t74 * base_rotation_y_dd - sin_gamma * t47 * base_rotation_z_dd,
-        m_pp
-            * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * (l_pp * cos_gamma * sin_alpha * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_alpha * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_alpha * base_rotation_z_d)
-                    - l_pp * sin_gamma * cos_alpha * alpha_d)
-                + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t178 + t180
-                        + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_y_d)
-                        - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
-                + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t173
-                        + nalgebra::convert::<f64, S>(2.0) * t174
-                        - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
-                + gamma_d * (t180 - t178) - gravity_y
-                + l_pp * cos_gamma * cos_alpha * gamma_dd
-                - l_pp * sin_gamma * sin_alpha * alpha_dd
-                + sin_gamma * cos_alpha * l_pp_dd + base_y_dd + t76 * base_rotation_x_dd
-                + l_pp * cos_gamma * cos_alpha * base_rotation_z_dd)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t58 * gamma_d)
-                    + d.k158 * sin_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0) * (t62 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t58 * base_rotation_z_d)
-                    - sin_gamma * t169 * alpha_d)
-            + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t181 + t182
-                    + nalgebra::convert::<f64, S>(2.0) * (t74 * base_rotation_y_d)
-                    - sin_gamma * t47 * base_rotation_z_d)
-            + base_rotation_x_d
-                * (d.k158 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t177
-                    - sin_gamma * t47 * base_rotation_x_d) + gamma_d * (t182 - t181)
-            + d.k157 * gravity_y + cos_gamma * t47 * gamma_dd
-            - sin_gamma * t58 * alpha_dd
-            + d.parameters.m_tele * sin_gamma * cos_alpha * l5_dd + d.k62 * base_y_dd
-            + t75 * base_rotation_x_dd + cos_gamma * t47 * base_rotation_z_dd,
-        m_pp
-            * (alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * sin_gamma * sin_alpha * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
-                    - l_pp * sin_alpha * alpha_d)
-                + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t170
-                        + nalgebra::convert::<f64, S>(2.0) * t171
-                        + t76 * base_rotation_x_d)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t178
-                        + nalgebra::convert::<f64, S>(-2.0) * t179
-                        + t76 * base_rotation_y_d) - gravity_z
-                + l_pp * cos_alpha * alpha_dd + sin_alpha * l_pp_dd + base_z_dd
-                + l_pp * sin_gamma * cos_alpha * base_rotation_x_dd
-                - l_pp * cos_gamma * cos_alpha * base_rotation_y_dd)
-            + alpha_d
-                * (d.k103 * cos_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t58 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t58 * base_rotation_y_d)
-                    + (-(t30
-                        * (t28
-                            * (t26
-                                * (t26 * t28 * (d.k166 + d.k159 * t49) + d.k165
-                                    + d.k55 * t49) + t28 * (d.k167 + d.k160 * t49)
-                                + d.k164 * t33 * t54) + t55)) - t56 - t57) * alpha_d)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * t175
-                    + d.k103 * sin_gamma * cos_alpha * l5_d + t75 * base_rotation_x_d)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0) * t181
-                    + d.k158 * cos_gamma * cos_alpha * l5_d + t75 * base_rotation_y_d)
-            + d.k157 * gravity_z + t62 * alpha_dd
-            + d.parameters.m_tele * sin_alpha * l5_dd + d.k62 * base_z_dd
-            + sin_gamma * t47 * base_rotation_x_dd
-            - cos_gamma * t47 * base_rotation_y_dd,
-        m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t119 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t165 * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t110
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * l_pp * cos_alpha * cos_alpha * t89 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t109
-                    + l_pp * sin_gamma * cos_alpha * t53 * gamma_d)
-                + alpha_d
-                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t183 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t153
-                        + nalgebra::convert::<f64, S>(2.0) * t151
-                        + nalgebra::convert::<f64, S>(2.0) * t152
-                        + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t44 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t188
-                        + nalgebra::convert::<f64, S>(2.0) * t189
-                        - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_y_d)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * ((t84 + t71) * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t167) + t53 * gravity_y
-                - l_pp * sin_gamma * cos_alpha * gravity_z
-                - l_pp * cos_gamma * cos_alpha * t53 * gamma_dd
-                + l_pp * sin_gamma * t72 * alpha_dd
-                - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_dd + t76 * base_y_dd
-                + l_pp * sin_gamma * cos_alpha * base_z_dd
-                + (l_pp * (t84 + d.k86 * sin_alpha) + d.k85) * base_rotation_x_dd
-                - t43 * cos_gamma * sin_gamma * t44 * base_rotation_y_dd
-                + l_pp * sin_gamma * cos_alpha * t53 * t156
-                - l_pp * cos_gamma * cos_alpha * t53 * base_rotation_z_dd)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t130 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t158 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t115
-                    + (t184 + t105 + t106 + d.parameters.I_main[1]
-                        + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                        - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-                        - d.parameters.I_main[2] - d.parameters.I_tele[2]
-                        - d.parameters.I_pp[2] + d.k168 + d.parameters.I_slew[2]
-                        + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                        + d.parameters.I_pp[0] + t107 + t108) * base_rotation_y_d
-                    + nalgebra::convert::<f64, S>(2.0) * t114
-                    + sin_gamma * t51 * gamma_d)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t185 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * ((t135 + t136 + t138 + t139 + t140) * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t157
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t186 * base_rotation_z_d)
-                    + sin_gamma * t187 * alpha_d)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t100 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t190
-                    + (l5
-                        * (l5 * (d.k158 + d.k103 * t44) + d.k169 + d.k102 * t44
-                            + d.k195 * sin_alpha) + t33 * t33 * t104
-                        + t49 * (d.k198 * t28 + d.k200 * t30 + d.k201) + d.k189 + d.k191
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] - d.k192
-                        - d.parameters.I_main[1] - d.k193 - d.parameters.I_tele[1]
-                        - d.parameters.I_pp[1] - d.k108 - d.k194 - d.parameters.I_slew[1]
-                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k105 * t44
-                        + d.k196 * sin_alpha + d.k197 * t28 + d.k199 * t30)
-                        * base_rotation_z_d - sin_gamma * t51 * base_rotation_y_d)
-            + l5_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * ((l5 * (-d.parameters.m_tele + t159) + d.k2 - t160 - t66)
-                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t162)
-            + t74 * gravity_y - sin_gamma * t47 * gravity_z - cos_gamma * t51 * gamma_dd
-            + sin_gamma * t70 * alpha_dd - d.k27 * sin_gamma * cos_alpha * l5_dd
-            + t75 * base_y_dd + sin_gamma * t47 * base_z_dd
-            + (cos_gamma * cos_gamma * t80 + l5 * (d.k3 + t81 + t35)
-                + t28 * (d.k8 * t33 + d.k47 + d.k13 + d.k81 * t49)
-                + t30 * (d.k10 * t33 + d.k82 + d.k83 * t49) + d.k67
-                + d.parameters.I_slew[1] + d.parameters.I_main[1]
-                + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4 + d.k5 + d.k12
-                + d.k68 + d.k69 + t82 + d.k84 * t49) * base_rotation_x_dd
-            + cos_gamma * sin_gamma * t80 * base_rotation_y_dd + sin_gamma * t51 * t156
-            - cos_gamma * t51 * base_rotation_z_dd,
-        m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t119 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t165 * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (t43 * t83 * t44 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t112
-                    + nalgebra::convert::<f64, S>(-2.0) * t111
-                    - l_pp * cos_gamma * cos_alpha * t53 * gamma_d)
-                + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t183 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (t43 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                                * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t155
-                        + nalgebra::convert::<f64, S>(2.0) * t154
-                        - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t44 * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * ((t166 + t71) * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t168)
-                + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t189 + t188)
-                + t76 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
-                - l_pp * sin_gamma * cos_alpha * t53 * gamma_dd
-                - l_pp * cos_gamma * t72 * alpha_dd
-                + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_dd + t53 * base_x_dd
-                - l_pp * cos_gamma * cos_alpha * base_z_dd
-                - t43 * cos_gamma * sin_gamma * t44 * base_rotation_x_dd
-                + (-(l_pp
-                    * (l_pp
-                        * (cos_alpha * cos_alpha * t89
-                            + nalgebra::convert::<f64, S>(-1.0)) + t90)) + d.k85)
-                    * base_rotation_y_dd - l_pp * cos_gamma * cos_alpha * t53 * t156
-                - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_z_dd)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t130 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t158 * l5_d)
-                    + (t184 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.parameters.I_slew[1]
-                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_slew[2] - d.parameters.I_main[0]
-                        - d.parameters.I_tele[0] - d.parameters.I_pp[0])
-                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t117
-                    + nalgebra::convert::<f64, S>(-2.0) * t116
-                    - cos_gamma * t51 * gamma_d)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t185 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t99 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * ((t28
-                            * (t54 * (t141 + t142 + t30 * (-t143 + t133 + d.k202)) + t144
-                                + t145) + t148 + t149 + t150) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t186 * base_rotation_z_d)
-                    - cos_gamma * t187 * alpha_d)
-            + l5_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t100
-                        * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_alpha * cos_alpha * (t147 + t161 - d.k2) + d.k2 - t35
-                            - t66) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t163)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * ((l5
-                        * (l5 * (-d.parameters.m_tele + t85) + d.k70 + d.k3 * t44
-                            + d.k207 * sin_alpha) + t33 * t33 * t32
-                        + t49 * (d.k209 * t28 + d.k211 * t30 + d.k212) + d.k203 + d.k190
-                        - d.k4 - d.k5 - d.k12 - d.k68 - d.k204 - d.k141 - d.k143 - d.k145
-                        - d.k205 + d.k206 + d.k140 - d.k137 + d.k142 - d.k138 + d.k144
-                        - d.k139 + d.k6 * t44 + d.k208 * sin_alpha + d.k154 * t28
-                        + d.k210 * t30) * base_rotation_z_d) + t190) + t75 * gravity_x
-            + cos_gamma * t47 * gravity_z - sin_gamma * t51 * gamma_dd
-            - cos_gamma * t70 * alpha_dd + d.k27 * cos_gamma * cos_alpha * l5_dd
-            + t74 * base_x_dd - cos_gamma * t47 * base_z_dd
-            + cos_gamma * sin_gamma * t80 * base_rotation_x_dd
-            + (cos_gamma * cos_gamma
-                * (t34 + t39 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-                    + d.parameters.I_main[1] - d.parameters.I_main[2]
-                    + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                    + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k1 + t40 + t41)
-                + l5 * (t86 + d.k3 + t87 + t81) + t33 * t33 * t78
-                + t49 * (d.k81 * t28 + d.k83 * t30 + d.k84) + d.k67 + d.k87
-                + d.parameters.I_slew[0] + d.parameters.I_main[2]
-                + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k4 + d.k5 + d.k12
-                + d.k68 + t88 + t82 + d.k88 * t28 + d.k89 * t30) * base_rotation_y_dd
-            - cos_gamma * t51 * t156 - sin_gamma * t51 * base_rotation_z_dd,
-        m_pp
-            * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t43 * cos_gamma * t44 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (t43 * t83 * t44 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t109 - t110)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t43 * sin_gamma * t44 * alpha_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t111 + t112)
-                + gamma_d * t113 + base_rotation_z_d * t113
-                + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y + t43 * t44 * gamma_dd
-                - l_pp * sin_gamma * cos_alpha * base_x_dd
-                + l_pp * cos_gamma * cos_alpha * base_y_dd
-                - l_pp * cos_gamma * cos_alpha * t53 * base_rotation_x_dd
-                - l_pp * sin_gamma * cos_alpha * t53 * base_rotation_y_dd
-                + t43 * t44 * base_rotation_z_dd)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t103 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t100 * l5_d)
-                    + (cos_gamma * cos_gamma * (t105 + t106 + d.k104 + t107 + t108)
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t114
-                    + t115)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t103 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t100 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t116 - t117) + gamma_d * t118
-            + base_rotation_z_d * t118 + sin_gamma * t47 * gravity_x
-            - cos_gamma * t47 * gravity_y + t42 * gamma_dd - sin_gamma * t47 * base_x_dd
-            + cos_gamma * t47 * base_y_dd - cos_gamma * t51 * base_rotation_x_dd
-            - sin_gamma * t51 * base_rotation_y_dd + t42 * base_rotation_z_dd,
+        t33 * t66 + t34 * t70 - t31 * t28 * t71
+            + (d.k11 * t47 * t48 + d.parameters.I_slew[2] * t49) + sin_alpha * t74
+            + cos_alpha * t86,
+        -(t31 * (t31 * t54 * t31 * (d.k16 * t27 - d.k17) + d.k18 * t35) * t100)
+            + t31 * (t31 * t54 * t31 * (d.k19 - d.k16 * t37) + d.k18 * t26) * t107
+            + (-(t31 * (t31 * t54 * t31 * (-(d.k20 * t27) + d.k21) - d.k22 * t35)) - t36)
+                * t108
+            + (t31 * (t31 * t54 * t31 * (d.k23 + d.k20 * t37) - d.k22 * t26) + t27)
+                * t109 - t31 * (t31 * t54 * t31 * (d.k5 * t27 - d.k24) + t36) * t110
+            + t31 * (t31 * t54 * t31 * (d.k25 - d.k5 * t37) + t27) * t111 - t119,
+        d.parameters.m_tele * (l5_dd + t120 + t75 * t121),
+        m_pp * (l_pp_dd + t120 + l_pp * t121),
+        cos_gamma * t126 - sin_gamma * t129,
+        sin_gamma * t126 + cos_gamma * t129,
+        d.parameters.m_slew * (t101 + d.parameters.z_slew * t104) + t107 + t109
+            + (sin_alpha * t123 + cos_alpha * t124),
+        cos_gamma * t130 - sin_gamma * t131,
+        sin_gamma * t130 + cos_gamma * t131,
+        t33 * t66 + t34 * t70 - t31 * t28 * t71
+            + (d.k11 * t47 * t48 + d.parameters.I_slew[2] * t49) + sin_alpha * t74
+            + cos_alpha * t86,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -2682,90 +2165,91 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = cos_alpha * d.k19 - sin_alpha * d.k18;
-    let t17 = d.k0 + d.k11 + d.k17 * t16;
-    let t18 = nalgebra::convert::<f64, S>(1.0) / t17;
-    let t19 = d.k13 * t18;
-    let t20 = nalgebra::convert::<f64, S>(1.0) / t17.sqrt();
-    let t21 = d.k14 * t20;
-    let t22 = cos_alpha * d.k21 - sin_alpha * d.k20;
-    let t23 = t22 * (t22 * (d.k12 + t19 + t21) + d.k8 * t18 + d.k10 * t20);
-    let t24 = d.parameters.m_tele * l5;
-    let t25 = d.k3 + t24;
-    let t26 = l5 * t25;
-    let t27 = cos_alpha * cos_alpha
-        * (t26 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+    let t16 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t17 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t18 = d.k3 + d.k4 + d.k6 * t17;
+    let t19 = nalgebra::convert::<f64, S>(1.0) / t18.sqrt();
+    let t20 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t22 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t23 = alpha_d * alpha_d;
+    let t24 = nalgebra::convert::<f64, S>(1.0) / t18;
+    let t25 = d.parameters.m_tele * l5;
+    let t26 = t25 + d.k32 - d.k33;
+    let t27 = cos_alpha * t26;
+    let t28 = t27 + t16 * (d.k34 + d.k35 * t19) + d.k31 + d.k36 * t19;
+    let t29 = l_pp * l_pp;
+    let t30 = cos_alpha * cos_alpha;
+    let t31 = cos_gamma * cos_gamma;
+    let t32 = l_pp * sin_alpha;
+    let t33 = d.parameters.h_b + t32;
+    let t34 = d.k37 + t25;
+    let t35 = l5 * t34;
+    let t36 = d.k45 * t19;
+    let t37 = d.k44 * t24;
+    let t38 = t16 * (t16 * (d.k46 + t37 + t36) + d.k54 * t24 + d.k55 * t19);
+    let t39 = cos_alpha * cos_alpha
+        * (t35 + d.k38 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
             - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
             + d.parameters.I_pp[2]);
-    let t28 = d.k15 * t18;
-    let t29 = d.k16 * t20;
-    let t30 = t23 + t27 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + t28 + t29;
-    let t31 = l_pp * l_pp;
-    let t32 = cos_alpha * cos_alpha;
-    let t33 = t24 + d.k23 - d.k2;
-    let t34 = cos_alpha * t33;
-    let t35 = t34 + t22 * (d.k24 + d.k25 * t20) + d.k22 + d.k26 * t20;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t37 = sin_alpha * d.k21 + cos_alpha * d.k20;
-    let t38 = t22 * (t37 * (t19 + t21 + d.k12) + d.k30 + d.k31 * t18 + d.k32 * t20)
-        + cos_alpha * (l5 * (sin_alpha * t25 + d.k27) + d.k29 + d.k6 * sin_alpha)
-        + t18 * (d.k33 + d.k7 * t37) + t20 * (d.k34 + d.k9 * t37) + d.k28;
-    let t39 = l_pp * sin_alpha;
-    let t40 = d.parameters.h_b + t39;
-    let t41 = sin_alpha * d.k19 + cos_alpha * d.k18;
-    let t42 = d.k25 * t37;
-    let t43 = sin_alpha * t33;
-    let t44 = d.k24 * t37;
-    let t45 = t20 * (t18 * t41 * (d.k55 * t22 + d.k56) + t42) + t43 + t44;
-    let t46 = t18
-        * (t20 * t41 * (d.k59 * t22 + d.k60 * t37 + d.k61) + d.k7 * t22 + d.k13
-            + d.k31 * t37) + l5 * (d.k3 + d.k27 * sin_alpha + t24)
-        + t20 * (d.k9 * t22 + d.k14 + d.k32 * t37) + d.k4 + d.parameters.I_main[1] + d.k5
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k12 + d.k29 * sin_alpha
-        + d.k30 * t37;
-    let t47 = d.parameters.h_b * sin_alpha + l_pp;
-    let t48 = t20 * (d.k66 + t42);
-    let t49 = -d.k12 + d.k43 * t18 + d.k77 * t20;
-    let t50 = t22 * (t22 * t49 + d.k74 * t18 + d.k76 * t20)
+    let t40 = d.k56 * t24;
+    let t41 = d.k57 * t19;
+    let t42 = t38 + t39 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t40 + t41;
+    let t43 = t16 * (t20 * (t37 + t36 + d.k46) + d.k81 + d.k82 * t24 + d.k83 * t19)
+        + cos_alpha * (l5 * (sin_alpha * t34 + d.k78) + d.k80 + d.k40 * sin_alpha)
+        + t24 * (d.k84 + d.k51 * t20) + t19 * (d.k85 + d.k52 * t20) + d.k79;
+    let t44 = -d.k46 + d.k59 * t24 + d.k92 * t19;
+    let t45 = t16 * (t16 * t44 + d.k89 * t24 + d.k91 * t19)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k70 - t24) - d.k4 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k5 + d.parameters.I_tele[0]
+            * (l5 * (d.k86 - t25) - d.k38 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k39 + d.parameters.I_tele[0]
                 - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k1 + d.k78 * t18 + d.k79 * t20;
-    let t51 = d.k71 * sin_alpha;
-    let t52 = d.k80 * sin_alpha;
-    let t53 = cos_gamma * cos_gamma;
-    let t54 = d.k86 * sin_alpha;
-    let t55 = base_rotation_z_d * base_rotation_z_d;
-    let t56 = alpha_d * alpha_d;
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k53 + d.k93 * t24
+        + d.k94 * t19;
+    let t46 = d.k35 * t20;
+    let t47 = sin_alpha * t26;
+    let t48 = d.k34 * t20;
+    let t49 = t19 * (t24 * t22 * (d.k95 * t16 + d.k96) + t46) + t47 + t48;
+    let t50 = d.parameters.h_b * sin_alpha + l_pp;
+    let t51 = t24
+        * (t19 * t22 * (d.k154 * t16 + d.k155 * t20 + d.k156) + d.k51 * t16 + d.k44
+            + d.k82 * t20) + l5 * (d.k37 + d.k78 * sin_alpha + t25)
+        + t19 * (d.k52 * t16 + d.k45 + d.k83 * t20) + d.k38 + d.parameters.I_main[1]
+        + d.k39 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k46
+        + d.k80 * sin_alpha + d.k81 * t20;
+    let t52 = base_rotation_z_d * base_rotation_z_d;
+    let t53 = t19 * (d.k171 + t46);
+    let t54 = d.k177 * sin_alpha;
+    let t55 = d.k203 * sin_alpha;
+    let t56 = d.k204 * sin_alpha;
     m_pp
         * (base_rotation_x_d
-            * (-(l_pp * cos_gamma * cos_alpha * t40 * gamma_d)
-                + l_pp * sin_gamma * t47 * alpha_d
+            * (-(l_pp * cos_gamma * cos_alpha * t33 * gamma_d)
+                + l_pp * sin_gamma * t50 * alpha_d
                 - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_d
-                + (-d.parameters.h_b - t39) * base_y_d
+                + (-d.parameters.h_b - t32) * base_y_d
                 + l_pp * sin_gamma * cos_alpha * base_z_d
-                - t31 * cos_gamma * sin_gamma * t32 * base_rotation_y_d
-                - l_pp * cos_gamma * cos_alpha * t40 * base_rotation_z_d
+                - t29 * cos_gamma * sin_gamma * t30 * base_rotation_y_d
+                - l_pp * cos_gamma * cos_alpha * t33 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
                     * ((l_pp
-                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t53 * t32) + t54)
-                        + d.k85) * base_rotation_x_d))
+                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t31 * t30) + t54)
+                        + d.k176) * base_rotation_x_d))
             + base_rotation_y_d
-                * (-(l_pp * sin_gamma * cos_alpha * t40 * gamma_d)
-                    - l_pp * cos_gamma * t47 * alpha_d
-                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t40 * base_x_d
+                * (-(l_pp * sin_gamma * cos_alpha * t33 * gamma_d)
+                    - l_pp * cos_gamma * t50 * alpha_d
+                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t33 * base_x_d
                     - l_pp * cos_gamma * cos_alpha * base_z_d
-                    - l_pp * sin_gamma * cos_alpha * t40 * base_rotation_z_d
+                    - l_pp * sin_gamma * cos_alpha * t33 * base_rotation_z_d
                     + nalgebra::convert::<f64, S>(0.5)
                         * ((l_pp
                             * (l_pp
                                 * (cos_alpha * cos_alpha
-                                    * (t53 + nalgebra::convert::<f64, S>(-1.0))
-                                    + nalgebra::convert::<f64, S>(1.0)) + t54) + d.k85)
+                                    * (t31 + nalgebra::convert::<f64, S>(-1.0))
+                                    + nalgebra::convert::<f64, S>(1.0)) + t54) + d.k176)
                             * base_rotation_y_d))
             + base_x_d
                 * (-(l_pp * sin_gamma * cos_alpha * gamma_d)
@@ -2783,70 +2267,71 @@ pub fn kinetic_energy<S: RealField + Copy>(
                 * (l_pp * cos_alpha * alpha_d + sin_alpha * l_pp_d
                     + nalgebra::convert::<f64, S>(0.5) * base_z_d)
             + gamma_d
-                * (t31 * t32 * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5) * (t31 * t32 * gamma_d))
-            + nalgebra::convert::<f64, S>(0.5) * (t31 * t56)
+                * (t29 * t30 * base_rotation_z_d
+                    + nalgebra::convert::<f64, S>(0.5) * (t29 * t30 * gamma_d))
+            + nalgebra::convert::<f64, S>(0.5) * (t29 * t23)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d)
-            + nalgebra::convert::<f64, S>(0.5) * (t31 * t32 * t55))
+            + nalgebra::convert::<f64, S>(0.5) * (t29 * t30 * t52))
         + base_rotation_x_d
-            * (-(cos_gamma * t38 * gamma_d) + sin_gamma * t46 * alpha_d
-                - d.k27 * sin_gamma * cos_alpha * l5_d
-                + (-t43 - t48 - d.k63 - d.k64 - d.k65 - t44) * base_y_d
-                + sin_gamma * t35 * base_z_d
-                + cos_gamma * sin_gamma * t50 * base_rotation_y_d
-                - cos_gamma * t38 * base_rotation_z_d
+            * (-(cos_gamma * t43 * gamma_d) + sin_gamma * t51 * alpha_d
+                - d.k78 * sin_gamma * cos_alpha * l5_d
+                + (-t47 - t53 - d.k168 - d.k169 - d.k170 - t48) * base_y_d
+                + sin_gamma * t28 * base_z_d
+                + cos_gamma * sin_gamma * t45 * base_rotation_y_d
+                - cos_gamma * t43 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
-                    * ((cos_gamma * cos_gamma * t50 + l5 * (d.k3 + t51 + t24)
-                        + t18 * (d.k8 * t22 + d.k47 + d.k13 + d.k81 * t37)
-                        + t20 * (d.k10 * t22 + d.k82 + d.k83 * t37) + d.k67 + d.k68
-                        + d.parameters.I_slew[1] + d.k4 + d.parameters.I_main[1] + d.k5
-                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k69 + d.k12
-                        + t52 + d.k84 * t37) * base_rotation_x_d))
+                    * ((cos_gamma * cos_gamma * t45 + l5 * (d.k37 + t55 + t25)
+                        + t24 * (d.k54 * t16 + d.k116 + d.k44 + d.k205 * t20)
+                        + t19 * (d.k55 * t16 + d.k206 + d.k207 * t20) + d.k200 + d.k201
+                        + d.parameters.I_slew[1] + d.k38 + d.parameters.I_main[1] + d.k39
+                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k202 + d.k46
+                        + t56 + d.k208 * t20) * base_rotation_x_d))
         + base_rotation_y_d
-            * (-(sin_gamma * t38 * gamma_d) - cos_gamma * t46 * alpha_d
-                + d.k27 * cos_gamma * cos_alpha * l5_d
-                + (t43 + t48 + d.k63 + d.k64 + d.k65 + t44) * base_x_d
-                - cos_gamma * t35 * base_z_d - sin_gamma * t38 * base_rotation_z_d
+            * (-(sin_gamma * t43 * gamma_d) - cos_gamma * t51 * alpha_d
+                + d.k78 * cos_gamma * cos_alpha * l5_d
+                + (t47 + t53 + d.k168 + d.k169 + d.k170 + t48) * base_x_d
+                - cos_gamma * t28 * base_z_d - sin_gamma * t43 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
                     * ((cos_gamma * cos_gamma
-                        * (t23 + t27 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+                        * (t38 + t39 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
                             + d.parameters.I_main[1] - d.parameters.I_main[2]
                             + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k1 + t28
-                            + t29)
+                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k53 + t40
+                            + t41)
                         + l5
-                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t32)
-                                + d.k3 + d.k70 * t32 + t51) + t22 * t22 * t49
-                        + t37 * (d.k81 * t18 + d.k83 * t20 + d.k84) + d.k67 + d.k215
-                        + d.k68 + d.parameters.I_slew[0] + d.k4 + d.parameters.I_main[2]
-                        + d.k5 + d.parameters.I_tele[2] + d.parameters.I_pp[2] + d.k12
-                        + d.k72 * t32 + t52 + d.k88 * t18 + d.k216 * t20)
-                        * base_rotation_y_d))
+                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t30)
+                                + d.k37 + d.k86 * t30 + t55) + t16 * t16 * t44
+                        + t20 * (d.k205 * t24 + d.k207 * t19 + d.k208) + d.k200 + d.k238
+                        + d.k201 + d.parameters.I_slew[0] + d.k38
+                        + d.parameters.I_main[2] + d.k39 + d.parameters.I_tele[2]
+                        + d.parameters.I_pp[2] + d.k46 + d.k87 * t30 + t56 + d.k234 * t24
+                        + d.k239 * t19) * base_rotation_y_d))
         + base_x_d
-            * (-(sin_gamma * t35 * gamma_d) - cos_gamma * t45 * alpha_d
+            * (-(sin_gamma * t28 * gamma_d) - cos_gamma * t49 * alpha_d
                 + d.parameters.m_tele * cos_gamma * cos_alpha * l5_d
-                - sin_gamma * t35 * base_rotation_z_d + d.k214 * base_x_d)
+                - sin_gamma * t28 * base_rotation_z_d + d.k237 * base_x_d)
         + base_y_d
-            * (cos_gamma * t35 * gamma_d - sin_gamma * t45 * alpha_d
+            * (cos_gamma * t28 * gamma_d - sin_gamma * t49 * alpha_d
                 + d.parameters.m_tele * sin_gamma * cos_alpha * l5_d
-                + cos_gamma * t35 * base_rotation_z_d + d.k214 * base_y_d)
+                + cos_gamma * t28 * base_rotation_z_d + d.k237 * base_y_d)
         + base_z_d
-            * ((t20 * (t18 * t41 * (d.k57 * t37 + d.k58) + d.k25 * t22) + t34
-                + d.k24 * t22) * alpha_d + d.parameters.m_tele * sin_alpha * l5_d
-                + d.k214 * base_z_d)
+            * ((t19 * (t24 * t22 * (d.k97 * t20 + d.k98) + d.k35 * t16) + t27
+                + d.k34 * t16) * alpha_d + d.parameters.m_tele * sin_alpha * l5_d
+                + d.k237 * base_z_d)
         + gamma_d
-            * (t30 * base_rotation_z_d
-                + nalgebra::convert::<f64, S>(0.5) * (t30 * gamma_d))
+            * (t42 * base_rotation_z_d
+                + nalgebra::convert::<f64, S>(0.5) * (t42 * gamma_d))
         + nalgebra::convert::<f64, S>(0.5)
-            * ((t18
-                * (t18
-                    * (t18
-                        * (t16 * t16 * (d.k36 * t22 + d.k44 + d.k46 * t37) + d.k38 * t22
-                            + d.k48 + d.k50 * t37) + t41 * (d.k40 * t22 + d.k52 * t37))
-                    + t20 * t41 * (d.k42 * t22 + d.k54 * t37) + d.k13) + t26 + d.k4
-                + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k12 + t21) * t56) + d.k213 * (l5_d * l5_d)
-        + nalgebra::convert::<f64, S>(0.5) * (t30 * t55)
+            * ((t24
+                * (t24
+                    * (t24
+                        * (t17 * t17 * (d.k130 * t16 + d.k134 + d.k135 * t20)
+                            + d.k131 * t16 + d.k117 + d.k136 * t20)
+                        + t22 * (d.k132 * t16 + d.k42 * t20))
+                    + t19 * t22 * (d.k133 * t16 + d.k137 * t20) + d.k44) + t35 + d.k38
+                + d.parameters.I_main[1] + d.k39 + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.k46 + t36) * t23) + d.k236 * (l5_d * l5_d)
+        + nalgebra::convert::<f64, S>(0.5) * (t42 * t52)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -2865,18 +2350,18 @@ pub fn potential_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t9 = nalgebra::convert::<f64, S>(1.0)
-        / (d.k0 + d.k11 + d.k17 * (cos_alpha * d.k19 - sin_alpha * d.k18)).sqrt();
-    let t10 = d.parameters.m_tele * l5 + d.k23 - d.k2;
-    let t11 = cos_alpha * t10
-        + (cos_alpha * d.k21 - sin_alpha * d.k20) * (d.k24 + d.k25 * t9) + d.k22
-        + d.k26 * t9;
+        / (d.k3 + d.k4 + d.k6 * (cos_alpha * d.k8 - sin_alpha * d.k7)).sqrt();
+    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t13 = sin_alpha * d.k21 + cos_alpha * d.k20;
+    let t12 = d.parameters.m_tele * l5 + d.k32 - d.k33;
+    let t13 = cos_alpha * t12
+        + (cos_alpha * d.k2 - sin_alpha * d.k1) * (d.k34 + d.k35 * t9) + d.k31
+        + d.k36 * t9;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * t11 * gravity_x - sin_gamma * t11 * gravity_y
-        + (-(sin_alpha * t10) - t9 * (d.k66 + d.k25 * t13) - d.k63 - d.k64 - d.k65
-            - d.k24 * t13) * gravity_z
+        - cos_gamma * t13 * gravity_x - sin_gamma * t13 * gravity_y
+        + (-(sin_alpha * t12) - t9 * (d.k171 + d.k35 * t10) - d.k168 - d.k169 - d.k170
+            - d.k34 * t10) * gravity_z
 }

@@ -148,283 +148,351 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `l_b1^2`
+    /// `l_b1*cos(psi_c)`
     pub k0: S,
-    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k1: S,
-    /// `m_tele*l_m2`
-    pub k2: S,
-    /// `-2*m_tele*l_m2`
-    pub k3: S,
-    /// `m_main*l_m1^2`
-    pub k4: S,
-    /// `m_tele*l_m2^2`
-    pub k5: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k6: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k7: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k8: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k9: S,
-    /// `l_b2^2`
-    pub k10: S,
-    /// `l_b2^2*m_cyl_rod`
-    pub k11: S,
-    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k12: S,
-    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k13: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k14: S,
-    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k15: S,
-    /// `-2*l_b1*l_b2`
-    pub k16: S,
-    /// `sin(sigma)`
-    pub k17: S,
-    /// `cos(sigma)`
-    pub k18: S,
     /// `sin(sigma + psi_c)`
-    pub k19: S,
+    pub k1: S,
     /// `cos(sigma + psi_c)`
+    pub k2: S,
+    /// `l_b1^2`
+    pub k3: S,
+    /// `l_b2^2`
+    pub k4: S,
+    /// `l_b1*l_b2`
+    pub k5: S,
+    /// `-2*l_b1*l_b2`
+    pub k6: S,
+    /// `sin(sigma)`
+    pub k7: S,
+    /// `cos(sigma)`
+    pub k8: S,
+    /// `I_cyl_barrel + I_cyl_rod`
+    pub k9: S,
+    /// `I_main[0] + I_tele[0] + I_pp[0]`
+    pub k10: S,
+    /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
+    pub k11: S,
+    /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
+    pub k12: S,
+    /// `I_main[2] + I_tele[2] + I_pp[2]`
+    pub k13: S,
+    /// `l_b1*l_b2*d_cyl_barrel`
+    pub k14: S,
+    /// `l_b1^2*l_b2*d_cyl_barrel*cos(psi_c)`
+    pub k15: S,
+    /// `l_b2*d_cyl_barrel`
+    pub k16: S,
+    /// `l_b1*sin(psi_c)`
+    pub k17: S,
+    /// `l_b1*l_b2*d_cyl_barrel*(h_b + l_b1*sin(psi_c))`
+    pub k18: S,
+    /// `l_b1*l_b2*d_cyl_rod`
+    pub k19: S,
+    /// `l_b1^2*l_b2*d_cyl_rod*cos(psi_c)`
     pub k20: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b2*d_cyl_rod`
     pub k21: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b2*d_cyl_rod*(-h_b - l_b1*sin(psi_c))`
     pub k22: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1^2*l_b2*cos(psi_c)`
     pub k23: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b2*(h_b + l_b1*sin(psi_c))`
     pub k24: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1^2*l_b2^2`
     pub k25: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
     pub k26: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `I_main[1] + I_tele[1] + I_pp[1]`
     pub k27: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k28: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k29: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k30: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k31: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k32: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k33: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k34: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k35: S,
+    pub k28: S,
     /// `m_main*l_m1`
-    pub k36: S,
+    pub k29: S,
+    /// `m_tele*l_m2`
+    pub k30: S,
     /// `l_b2*m_cyl_rod`
-    pub k37: S,
+    pub k31: S,
     /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k38: S,
+    pub k32: S,
     /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k39: S,
+    pub k33: S,
+    /// `-2*m_tele*l_m2`
+    pub k34: S,
+    /// `m_main*l_m1^2`
+    pub k35: S,
+    /// `m_tele*l_m2^2`
+    pub k36: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k37: S,
     /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k38: S,
+    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k39: S,
+    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
     pub k40: S,
-    /// `l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b2^2*m_cyl_rod`
     pub k41: S,
-    /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    /// `l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k42: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
     pub k43: S,
-    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k44: S,
-    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
     pub k45: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k46: S,
-    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k47: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
     pub k48: S,
-    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k49: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k50: S,
-    /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k51: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
     pub k52: S,
-    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k53: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k54: S,
-    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k55: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k56: S,
-    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k57: S,
-    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k58: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k59: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
     pub k60: S,
-    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k61: S,
-    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k62: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
     pub k63: S,
-    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k64: S,
-    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k65: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
     pub k66: S,
-    /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k67: S,
-    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
     pub k68: S,
-    /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k69: S,
-    /// `0.5*m_tele`
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k70: S,
-    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k71: S,
-    /// `m_slew*z_slew`
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k72: S,
-    /// `l_b1*m_cyl_barrel*sin(psi_c)`
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k73: S,
-    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
     pub k74: S,
+    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k75: S,
+    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k76: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k77: S,
+    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k78: S,
+    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k79: S,
+    /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k80: S,
+    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k81: S,
+    /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    pub k82: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k83: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k84: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k85: S,
+    /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k86: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k87: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k88: S,
+    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k89: S,
+    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k90: S,
+    /// `0.5*m_tele`
+    pub k91: S,
+    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k92: S,
+    /// `m_slew*z_slew`
+    pub k93: S,
+    /// `l_b1*m_cyl_barrel*sin(psi_c)`
+    pub k94: S,
+    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k95: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let t0 = d.l_b1 * d.l_b1;
-        let (sin_t1, cos_t1) = d.psi_c.sin_cos();
-        let t2 = cos_t1 * cos_t1;
-        let t3 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t4 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t5 = -t3 - d.I_cyl_barrel - t4 - d.I_cyl_rod;
-        let t6 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t7 = d.m_cyl_rod * d.d_cyl_rod;
-        let t8 = t6 + t7;
-        let t9 = d.l_b2 * d.l_b2;
-        let t10 = t3 + d.I_cyl_barrel + t4 + d.I_cyl_rod;
-        let (sin_t11, cos_t11) = d.sigma.sin_cos();
-        let t12 = d.sigma + d.psi_c;
-        let (sin_t13, cos_t13) = t12.sin_cos();
-        let t14 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t5;
-        let t15 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t10;
-        let t16 = t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t17 = d.l_b1 * d.l_b1 * t5 + d.l_b2 * d.l_b2 * t5;
-        let t18 = d.l_b1 * d.l_b1 * t10 + d.l_b2 * d.l_b2 * t10;
-        let t19 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t5;
-        let t20 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t5;
-        let t21 = t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t22 = t6 - t7;
-        let t23 = -t6 + t7;
-        let t24 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t25 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t26 = t25 * t24 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t27 = t25 * t24 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let (sin_t0, cos_t0) = d.psi_c.sin_cos();
+        let t1 = d.sigma + d.psi_c;
+        let (sin_t2, cos_t2) = t1.sin_cos();
+        let t3 = d.l_b1 * d.l_b1;
+        let t4 = d.l_b2 * d.l_b2;
+        let (sin_t5, cos_t5) = d.sigma.sin_cos();
+        let t6 = d.l_b1 * sin_t0;
+        let t7 = d.h_b + t6;
+        let t8 = d.m_cyl_barrel * d.d_cyl_barrel;
+        let t9 = d.m_cyl_rod * d.d_cyl_rod;
+        let t10 = t8 - t9;
+        let t11 = -t8 + t9;
+        let t12 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let t13 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
+        let t14 = -t12 - d.I_cyl_barrel - t13 - d.I_cyl_rod;
+        let t15 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t14;
+        let t16 = t8 + t9;
+        let t17 = t12 + d.I_cyl_barrel + t13 + d.I_cyl_rod;
+        let t18 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t19 = d.l_b1 * d.l_b1 * d.l_b1;
+        let t20 = cos_t0 * cos_t0;
+        let t21 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t14;
+        let t22 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t17;
+        let t23 = t3 * t4 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t24 = t19 * t18 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t25 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t14;
+        let t26 = t3 * t4 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
+        let t27 = d.l_b1 * d.l_b1 * t17 + d.l_b2 * d.l_b2 * t17;
+        let t28 = t19 * t18 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
+        let t29 = d.l_b1 * d.l_b1 * t14 + d.l_b2 * d.l_b2 * t14;
         DerivedParameters {
             parameters: *parameters,
-            k0: t0,
-            k1: t0 * d.m_cyl_barrel * t2,
-            k2: d.m_tele * d.l_m2,
-            k3: nalgebra::convert::<f64, S>(-2.0) * (d.m_tele * d.l_m2),
-            k4: d.m_main * (d.l_m1 * d.l_m1),
-            k5: d.m_tele * (d.l_m2 * d.l_m2),
-            k6: d.l_b1 * d.l_b2 * cos_t1 * t5,
-            k7: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t5),
-            k8: d.l_b1 * d.l_b2 * cos_t1 * t8,
-            k9: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t8),
-            k10: t9,
-            k11: t9 * d.m_cyl_rod,
-            k12: d.l_b2 * d.l_b2 * t10,
-            k13: nalgebra::convert::<f64, S>(-2.0) * (t9 * d.m_cyl_rod * d.d_cyl_rod),
-            k14: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t10,
-            k15: nalgebra::convert::<f64, S>(-2.0)
-                * (t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2),
-            k16: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
-            k17: sin_t11,
-            k18: cos_t11,
-            k19: sin_t13,
-            k20: cos_t13,
-            k21: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t10,
-            k22: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t10),
-            k23: t14,
-            k24: nalgebra::convert::<f64, S>(2.0) * t14,
-            k25: nalgebra::convert::<f64, S>(2.0) * t15,
-            k26: nalgebra::convert::<f64, S>(-2.0) * t16,
-            k27: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t17,
-            k28: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10,
-            k29: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10),
-            k30: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t18,
-            k31: t19,
-            k32: nalgebra::convert::<f64, S>(2.0) * t19,
-            k33: nalgebra::convert::<f64, S>(2.0) * t20,
-            k34: nalgebra::convert::<f64, S>(2.0) * t21,
-            k35: d.l_b1 * d.m_cyl_barrel * cos_t1,
-            k36: d.m_main * d.l_m1,
-            k37: d.l_b2 * d.m_cyl_rod,
-            k38: d.l_b2 * t22,
-            k39: d.l_b1 * cos_t1 * t23,
-            k40: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t8,
-            k41: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t10,
-            k42: d.l_b1 * t24 * d.m_cyl_rod * d.d_cyl_rod,
-            k43: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t10,
-            k44: t25 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t2,
-            k45: d.l_b1 * d.l_b2 * d.l_b2 * t22,
-            k46: d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * t23,
-            k47: d.l_b1 * d.l_b2 * d.l_b2 * t23,
-            k48: d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * t22,
-            k49: nalgebra::convert::<f64, S>(0.4) * t14,
-            k50: nalgebra::convert::<f64, S>(0.2) * t15,
-            k51: nalgebra::convert::<f64, S>(-0.2) * t16,
-            k52: nalgebra::convert::<f64, S>(1.2)
+            k0: d.l_b1 * cos_t0,
+            k1: sin_t2,
+            k2: cos_t2,
+            k3: t3,
+            k4: t4,
+            k5: d.l_b1 * d.l_b2,
+            k6: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
+            k7: sin_t5,
+            k8: cos_t5,
+            k9: d.I_cyl_barrel + d.I_cyl_rod,
+            k10: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            k11: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
+                + d.I_pp[2],
+            k12: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
+                + d.I_pp[1],
+            k13: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            k14: d.l_b1 * d.l_b2 * d.d_cyl_barrel,
+            k15: t3 * d.l_b2 * d.d_cyl_barrel * cos_t0,
+            k16: d.l_b2 * d.d_cyl_barrel,
+            k17: t6,
+            k18: d.l_b1 * d.l_b2 * d.d_cyl_barrel * t7,
+            k19: d.l_b1 * d.l_b2 * d.d_cyl_rod,
+            k20: t3 * d.l_b2 * d.d_cyl_rod * cos_t0,
+            k21: d.l_b2 * d.d_cyl_rod,
+            k22: d.l_b1 * d.l_b2 * d.d_cyl_rod * (-d.h_b - t6),
+            k23: t3 * d.l_b2 * cos_t0,
+            k24: d.l_b1 * d.l_b2 * t7,
+            k25: t3 * t4,
+            k26: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
+                - d.I_pp[2],
+            k27: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            k28: d.l_b1 * d.m_cyl_barrel * cos_t0,
+            k29: d.m_main * d.l_m1,
+            k30: d.m_tele * d.l_m2,
+            k31: d.l_b2 * d.m_cyl_rod,
+            k32: d.l_b2 * t10,
+            k33: d.l_b1 * cos_t0 * t11,
+            k34: nalgebra::convert::<f64, S>(-2.0) * (d.m_tele * d.l_m2),
+            k35: d.m_main * (d.l_m1 * d.l_m1),
+            k36: d.m_tele * (d.l_m2 * d.l_m2),
+            k37: nalgebra::convert::<f64, S>(2.0) * t15,
+            k38: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t16,
+            k39: d.l_b2 * d.l_b2 * t17,
+            k40: nalgebra::convert::<f64, S>(-2.0) * (t4 * d.m_cyl_rod * d.d_cyl_rod),
+            k41: t4 * d.m_cyl_rod,
+            k42: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t17,
+            k43: d.l_b1 * t18 * d.m_cyl_rod * d.d_cyl_rod,
+            k44: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t17,
+            k45: t19 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t20,
+            k46: d.l_b1 * d.l_b2 * cos_t0 * t14,
+            k47: d.l_b1 * d.l_b2 * cos_t0 * t16,
+            k48: t3 * d.m_cyl_barrel * t20,
+            k49: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t0 * t14),
+            k50: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t0 * t16),
+            k51: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t17,
+            k52: nalgebra::convert::<f64, S>(-2.0)
+                * (t3 * d.m_cyl_barrel * d.d_cyl_barrel * t20),
+            k53: d.l_b1 * d.l_b2 * d.l_b2 * t10,
+            k54: d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * t11,
+            k55: d.l_b1 * d.l_b2 * d.l_b2 * t11,
+            k56: d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * t10,
+            k57: t21,
+            k58: nalgebra::convert::<f64, S>(0.4) * t21,
+            k59: nalgebra::convert::<f64, S>(0.2) * t22,
+            k60: nalgebra::convert::<f64, S>(-0.2) * t23,
+            k61: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t5),
-            k53: nalgebra::convert::<f64, S>(-0.6) * t26,
-            k54: nalgebra::convert::<f64, S>(1.2)
+                    * cos_t0 * t14),
+            k62: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t17,
+            k63: nalgebra::convert::<f64, S>(-0.6) * t24,
+            k64: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t1 * t10),
-            k55: nalgebra::convert::<f64, S>(0.6) * t26,
-            k56: nalgebra::convert::<f64, S>(0.2) * t20,
-            k57: nalgebra::convert::<f64, S>(0.2) * t21,
-            k58: nalgebra::convert::<f64, S>(0.4) * t19,
-            k59: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t18),
-            k60: nalgebra::convert::<f64, S>(1.2)
+                    * cos_t0 * t17),
+            k65: t25,
+            k66: nalgebra::convert::<f64, S>(0.6) * t24,
+            k67: nalgebra::convert::<f64, S>(0.2) * t15,
+            k68: nalgebra::convert::<f64, S>(0.2) * t26,
+            k69: nalgebra::convert::<f64, S>(0.4) * t25,
+            k70: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t27,
+            k71: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t27),
+            k72: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t5),
-            k61: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t18),
-            k62: nalgebra::convert::<f64, S>(0.6) * t27,
-            k63: nalgebra::convert::<f64, S>(1.2)
+                    * sin_t0 * t14),
+            k73: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t27),
+            k74: nalgebra::convert::<f64, S>(0.6) * t28,
+            k75: nalgebra::convert::<f64, S>(1.2)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * t10),
-            k64: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t17),
-            k65: nalgebra::convert::<f64, S>(-0.6) * t27,
-            k66: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t5),
-            k67: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t5),
-            k68: nalgebra::convert::<f64, S>(0.2) * t16,
-            k69: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * t24 * d.m_cyl_rod * d.d_cyl_rod),
-            k70: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k71: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k72: d.m_slew * d.z_slew,
-            k73: d.l_b1 * d.m_cyl_barrel * sin_t1,
-            k74: d.l_b1 * sin_t1 * t23,
+                    * sin_t0 * t17),
+            k76: nalgebra::convert::<f64, S>(0.6)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t29),
+            k77: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t17,
+            k78: nalgebra::convert::<f64, S>(-0.6) * t28,
+            k79: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t14),
+            k80: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t14),
+            k81: nalgebra::convert::<f64, S>(0.2) * t23,
+            k82: nalgebra::convert::<f64, S>(0.2)
+                * (d.l_b1 * t18 * d.m_cyl_rod * d.d_cyl_rod),
+            k83: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t17),
+            k84: nalgebra::convert::<f64, S>(2.0) * t21,
+            k85: nalgebra::convert::<f64, S>(2.0) * t22,
+            k86: nalgebra::convert::<f64, S>(-2.0) * t23,
+            k87: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t29,
+            k88: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t17),
+            k89: nalgebra::convert::<f64, S>(2.0) * t25,
+            k90: nalgebra::convert::<f64, S>(2.0) * t26,
+            k91: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k92: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k93: d.m_slew * d.z_slew,
+            k94: d.l_b1 * d.m_cyl_barrel * sin_t0,
+            k95: d.l_b1 * sin_t0 * t11,
         }
     }
 }
@@ -440,34 +508,34 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t5 = cos_alpha * d.k18 - sin_alpha * d.k17;
-    let t6 = d.k0 + d.k10 + d.k16 * t5;
-    let t7 = nalgebra::convert::<f64, S>(1.0) / t6;
-    let t8 = nalgebra::convert::<f64, S>(1.0) / t6.sqrt();
-    let t9 = d.k13 * t8;
-    let t10 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t11 = l5 * (d.k3 + d.parameters.m_tele * l5);
+    let t5 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t6 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t7 = d.k3 + d.k4 + d.k6 * t6;
+    let t8 = nalgebra::convert::<f64, S>(1.0) / t7.sqrt();
+    let t9 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t10 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t11 = nalgebra::convert::<f64, S>(1.0) / t7;
     let t12 = l_pp * l_pp;
-    let t13 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t14 = sin_alpha * d.k18 + cos_alpha * d.k17;
-    let m_0_0 = t10 * (t10 * (d.k11 + d.k12 * t7 + t9) + d.k7 * t7 + d.k9 * t8)
+    let t13 = l5 * (d.k34 + d.parameters.m_tele * l5);
+    let t14 = d.k40 * t8;
+    let m_0_0 = t5 * (t5 * (d.k41 + d.k39 * t11 + t14) + d.k49 * t11 + d.k50 * t8)
         + cos_alpha * cos_alpha
-            * (t11 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
+            * (t13 + d.k35 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k36
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
                 + d.parameters.I_pp[2]) + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + d.k14 * t7 + d.k15 * t8
-        + t12 * (cos_alpha * cos_alpha) * m_pp;
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k48 + d.k51 * t11
+        + d.k52 * t8 + t12 * (cos_alpha * cos_alpha) * m_pp;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
     let m_0_2 = nalgebra::convert::<f64, S>(0.0);
     let m_0_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_1 = t7
-        * (t7
-            * (t7
-                * (t5 * t5 * (d.k22 * t10 + d.k27 + d.k29 * t13) + d.k24 * t10 + d.k30
-                    + d.k32 * t13) + t14 * (d.k25 * t10 + d.k33 * t13))
-            + t8 * t14 * (d.k26 * t10 + d.k34 * t13) + d.k12) + t11
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k4
-        + d.k5 + d.k11 + t9 + t12 * m_pp;
+    let m_1_1 = t11
+        * (t11
+            * (t11
+                * (t6 * t6 * (d.k83 * t5 + d.k87 + d.k88 * t9) + d.k84 * t5 + d.k70
+                    + d.k89 * t9) + t10 * (d.k85 * t5 + d.k37 * t9))
+            + t8 * t10 * (d.k86 * t5 + d.k90 * t9) + d.k39) + t13
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k35
+        + d.k36 + d.k41 + t14 + t12 * m_pp;
     let m_1_2 = nalgebra::convert::<f64, S>(0.0);
     let m_1_3 = nalgebra::convert::<f64, S>(0.0);
     let m_2_2 = d.parameters.m_tele;
@@ -505,36 +573,36 @@ pub fn bias<S: RealField + Copy>(
     let l_pp = q[3];
     let l_pp_d = qd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t13 = cos_alpha * d.k18 - sin_alpha * d.k17;
-    let t14 = d.k0 + d.k10 + d.k16 * t13;
-    let t15 = nalgebra::convert::<f64, S>(1.0) / t14;
-    let t16 = nalgebra::convert::<f64, S>(1.0) / t14.sqrt();
-    let t17 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t18 = d.parameters.m_tele * l5;
-    let t19 = l_pp * l_pp;
-    let t20 = cos_alpha * cos_alpha;
-    let t21 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t22 = sin_alpha * d.k18 + cos_alpha * d.k17;
-    let t23 = t18 + d.k36 - d.k2;
-    let t24 = cos_alpha * t23;
-    let t25 = t24 + t17 * (d.k37 + d.k38 * t16) + d.k35 + d.k39 * t16;
+    let t13 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t14 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t15 = d.k3 + d.k4 + d.k6 * t14;
+    let t16 = nalgebra::convert::<f64, S>(1.0) / t15.sqrt();
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t27 = t15
-        * (t22
-            * (t17 * (t17 * (d.k41 * t15 - d.k42 * t16) + d.k33 * t15 + d.k40 * t16)
-                + d.k43 * t15 - d.k44 * t16) + t21 * (d.k12 * t17 + d.k6))
+    let t18 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t19 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t20 = gamma_d * gamma_d;
+    let t21 = alpha_d * alpha_d;
+    let t22 = nalgebra::convert::<f64, S>(1.0) / t15;
+    let t23 = d.parameters.m_tele * l5;
+    let t24 = t23 + d.k29 - d.k30;
+    let t25 = cos_alpha * t24;
+    let t26 = t25 + t13 * (d.k31 + d.k32 * t16) + d.k28 + d.k33 * t16;
+    let t27 = l_pp * l_pp;
+    let t28 = cos_alpha * cos_alpha;
+    let t29 = t22
+        * (t19
+            * (t13 * (t13 * (d.k42 * t22 - d.k43 * t16) + d.k37 * t22 + d.k38 * t16)
+                + d.k44 * t22 - d.k45 * t16) + t18 * (d.k39 * t13 + d.k46))
         + cos_alpha * sin_alpha
-            * (l5 * (d.k3 + t18) + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2]
-                + d.k5 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
-                - d.parameters.I_pp[0] + d.parameters.I_pp[2])
-        + t21 * (t17 * (d.k13 * t16 + d.k11) + d.k8 * t16);
-    let t28 = -t18 + d.k2;
-    let t29 = t16 * (t15 * t22 * (d.k45 * t17 + d.k46) + d.k38 * t21) + sin_alpha * t23
-        + d.k37 * t21;
-    let t30 = d.k2 - t18;
-    let t31 = t13 * t13;
-    let t32 = gamma_d * gamma_d;
-    let t33 = alpha_d * alpha_d;
+            * (l5 * (d.k34 + t23) + d.k35 - d.parameters.I_main[0]
+                + d.parameters.I_main[2] + d.k36 - d.parameters.I_tele[0]
+                + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2])
+        + t18 * (t13 * (d.k40 * t16 + d.k41) + d.k47 * t16);
+    let t30 = -t23 + d.k30;
+    let t31 = t16 * (t22 * t19 * (d.k53 * t13 + d.k54) + d.k32 * t18) + sin_alpha * t24
+        + d.k31 * t18;
+    let t32 = d.k30 - t23;
+    let t33 = t14 * t14;
     nalgebra::SVector::<
         S,
         4,
@@ -542,51 +610,51 @@ pub fn bias<S: RealField + Copy>(
         m_pp
             * (gamma_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * (t19 * cos_alpha * sin_alpha * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * t20 * l_pp_d))
+                    * (t27 * cos_alpha * sin_alpha * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * t28 * l_pp_d))
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t27 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t29 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_alpha * cos_alpha * t28 * l5_d))
-            + sin_gamma * t25 * gravity_x - cos_gamma * t25 * gravity_y,
+                        * (cos_alpha * cos_alpha * t30 * l5_d))
+            + sin_gamma * t26 * gravity_x - cos_gamma * t26 * gravity_y,
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t19 * cos_alpha * sin_alpha * t32
+                + t27 * cos_alpha * sin_alpha * t20
                 + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d))
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t30 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t32 * l5_d)
                     + nalgebra::convert::<f64, S>(5.0)
-                        * (t15
-                            * (t15
-                                * (t15
-                                    * (t22
-                                        * (t13
-                                            * (t13 * t15 * (d.k52 * t17 + d.k60 * t21 + d.k61)
-                                                + d.k49 * t17 + d.k58 * t21 + d.k59)
-                                            + t15 * (d.k54 * t17 + d.k63 * t21 + d.k64))
-                                        + t17 * (d.k28 * t31 + d.k31) + t21 * (d.k23 * t31 + d.k21))
-                                    + t17
-                                        * (t13 * (d.k50 + d.k53 * t13 * t16) + d.k55 * t16
-                                            + d.k56 * t22)
-                                    + t21
-                                        * (t13 * (d.k56 + d.k62 * t13 * t16) + d.k65 * t16
-                                            + d.k66 * t22) + d.k67 * t22)
+                        * (t22
+                            * (t22
+                                * (t22
+                                    * (t19
+                                        * (t14
+                                            * (t14 * t22 * (d.k61 * t13 + d.k72 * t18 + d.k73)
+                                                + d.k58 * t13 + d.k69 * t18 + d.k71)
+                                            + t22 * (d.k64 * t13 + d.k75 * t18 + d.k76))
+                                        + t13 * (d.k62 * t33 + d.k65) + t18 * (d.k57 * t33 + d.k77))
+                                    + t13
+                                        * (t14 * (d.k59 + d.k63 * t14 * t16) + d.k66 * t16
+                                            + d.k67 * t19)
+                                    + t18
+                                        * (t14 * (d.k67 + d.k74 * t14 * t16) + d.k78 * t16
+                                            + d.k79 * t19) + d.k80 * t19)
                                 + t16
-                                    * (t22 * (d.k57 * t17 + d.k68 * t21 + d.k69)
-                                        + t13 * (d.k51 * t17 + d.k57 * t21))) * alpha_d))
-            + cos_gamma * t29 * gravity_x + sin_gamma * t29 * gravity_y
-            + (-(t16 * (t15 * t22 * (d.k47 * t21 + d.k48) + d.k38 * t17)) - t24
-                - d.k37 * t17) * gravity_z + t27 * t32,
+                                    * (t19 * (d.k68 * t13 + d.k81 * t18 + d.k82)
+                                        + t14 * (d.k60 * t13 + d.k68 * t18))) * alpha_d))
+            + cos_gamma * t31 * gravity_x + sin_gamma * t31 * gravity_y
+            + (-(t16 * (t22 * t19 * (d.k55 * t18 + d.k56) + d.k32 * t13)) - t25
+                - d.k31 * t13) * gravity_z + t29 * t20,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z
-            + cos_alpha * cos_alpha * t28 * t32 + t30 * t33,
+            + cos_alpha * cos_alpha * t30 * t20 + t32 * t21,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t20 * t32 - l_pp * t33),
+                - sin_alpha * gravity_z - l_pp * t28 * t20 - l_pp * t21),
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -605,31 +673,31 @@ pub fn gravity<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = d.k0 + d.k10 + d.k16 * (cos_alpha * d.k18 - sin_alpha * d.k17);
-    let t10 = nalgebra::convert::<f64, S>(1.0) / t9;
-    let t11 = nalgebra::convert::<f64, S>(1.0) / t9.sqrt();
-    let t12 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t13 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t14 = sin_alpha * d.k18 + cos_alpha * d.k17;
-    let t15 = d.parameters.m_tele * l5 + d.k36 - d.k2;
-    let t16 = cos_alpha * t15;
-    let t17 = t16 + t12 * (d.k37 + d.k38 * t11) + d.k35 + d.k39 * t11;
+    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t10 = d.k3 + d.k4 + d.k6 * (cos_alpha * d.k8 - sin_alpha * d.k7);
+    let t11 = nalgebra::convert::<f64, S>(1.0) / t10.sqrt();
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t19 = t11 * (t10 * t14 * (d.k45 * t12 + d.k46) + d.k38 * t13) + sin_alpha * t15
-        + d.k37 * t13;
+    let t13 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t14 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t15 = nalgebra::convert::<f64, S>(1.0) / t10;
+    let t16 = d.parameters.m_tele * l5 + d.k29 - d.k30;
+    let t17 = cos_alpha * t16;
+    let t18 = t17 + t9 * (d.k31 + d.k32 * t11) + d.k28 + d.k33 * t11;
+    let t19 = t11 * (t15 * t14 * (d.k53 * t9 + d.k54) + d.k32 * t13) + sin_alpha * t16
+        + d.k31 * t13;
     nalgebra::SVector::<
         S,
         4,
     >::from([
-        gravity_x * (sin_gamma * t17 + l_pp * sin_gamma * cos_alpha * m_pp)
-            + gravity_y * (-(cos_gamma * t17) - l_pp * cos_gamma * cos_alpha * m_pp),
+        gravity_x * (sin_gamma * t18 + l_pp * sin_gamma * cos_alpha * m_pp)
+            + gravity_y * (-(cos_gamma * t18) - l_pp * cos_gamma * cos_alpha * m_pp),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
                 - l_pp * cos_alpha * gravity_z) + cos_gamma * t19 * gravity_x
             + sin_gamma * t19 * gravity_y
-            + (-(t11 * (t10 * t14 * (d.k47 * t13 + d.k48) + d.k38 * t12)) - t16
-                - d.k37 * t12) * gravity_z,
+            + (-(t11 * (t15 * t14 * (d.k55 * t13 + d.k56) + d.k32 * t9)) - t17
+                - d.k31 * t9) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -664,103 +732,99 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let l_pp_d = qd[3];
     let l_pp_dd = qdd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t17 = cos_alpha * d.k18 - sin_alpha * d.k17;
-    let t18 = d.k0 + d.k10 + d.k16 * t17;
-    let t19 = nalgebra::convert::<f64, S>(1.0) / t18;
-    let t20 = nalgebra::convert::<f64, S>(1.0) / t18.sqrt();
-    let t21 = d.k13 * t20;
-    let t22 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t23 = d.parameters.m_tele * l5;
-    let t24 = l5 * (d.k3 + t23);
-    let t25 = t24 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k5
-        - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-        + d.parameters.I_pp[2];
-    let t26 = l_pp * l_pp;
-    let t27 = cos_alpha * cos_alpha;
-    let t28 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t29 = sin_alpha * d.k18 + cos_alpha * d.k17;
-    let t30 = t23 + d.k36 - d.k2;
-    let t31 = cos_alpha * t30;
-    let t32 = t31 + t22 * (d.k37 + d.k38 * t20) + d.k35 + d.k39 * t20;
+    let t17 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t18 = d.parameters.l_b2 * t17;
+    let t19 = -t18 + d.k0;
+    let t20 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t21 = d.k3 + d.k4 + d.k6 * t20;
+    let t22 = nalgebra::convert::<f64, S>(1.0) / t21.sqrt();
+    let t23 = -(t22 * t19);
+    let t24 = d.k0 + d.parameters.d_cyl_barrel * t23;
+    let t25 = t18 - d.parameters.d_cyl_rod * t23;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t34 = t19
-        * (t29
-            * (t22 * (t22 * (d.k41 * t19 - d.k42 * t20) + d.k33 * t19 + d.k40 * t20)
-                + d.k43 * t19 - d.k44 * t20) + t28 * (d.k12 * t22 + d.k6))
-        + cos_alpha * sin_alpha * t25 + t28 * (t22 * (t21 + d.k11) + d.k8 * t20);
-    let t35 = -t23 + d.k2;
-    let t36 = t20 * (t19 * t29 * (d.k45 * t22 + d.k46) + d.k38 * t28) + sin_alpha * t30
-        + d.k37 * t28;
-    let t37 = d.k2 - t23;
-    let t38 = t17 * t17;
-    let t39 = gamma_d * gamma_d;
-    let t40 = alpha_d * alpha_d;
+    let t27 = sin_gamma * gravity_x - cos_gamma * gravity_y;
+    let t28 = nalgebra::convert::<f64, S>(2.0) * gamma_d;
+    let t29 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t30 = d.parameters.l_b2 * t29;
+    let t31 = -(d.parameters.l_b2 * t29 * alpha_d);
+    let t32 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t33 = d.k5 * t22 * t32 * alpha_d;
+    let t34 = t22 * t31 + t22 * t22 * t19 * t33;
+    let t35 = -alpha_d;
+    let t36 = cos_alpha * gamma_d;
+    let t37 = -d.parameters.l_m2 + l5;
+    let t38 = sin_alpha * gamma_d;
+    let t39 = -(sin_alpha * gamma_d * alpha_d) + cos_alpha * gamma_dd;
+    let t40 = t38 * t35 + t39;
+    let t41 = nalgebra::convert::<f64, S>(2.0) * t36;
+    let t42 = d.parameters.h_b + t30;
+    let t43 = -(cos_gamma * gravity_x) - sin_gamma * gravity_y;
+    let t44 = -(gamma_d * gamma_d);
+    let t45 = t22 * t22;
+    let t46 = alpha_d * alpha_d;
+    let t47 = -(t18 * t46) - d.parameters.l_b2 * t29 * alpha_dd;
+    let t48 = nalgebra::convert::<f64, S>(1.0) / t21;
+    let t49 = -(t22 * (t20 * (-d.k5 - d.k25 * t20 * t48) + d.k25 * t48) * t46)
+        + d.k5 * t22 * t32 * alpha_dd;
+    let t50 = t33
+        * (nalgebra::convert::<f64, S>(-2.0) * (t45 * t31)
+            + nalgebra::convert::<f64, S>(-2.0) * (t22 * t22 * t22 * t19 * t33))
+        + t22 * t47 + t22 * t22 * t19 * t49;
+    let t51 = -gravity_z;
+    let t52 = d.parameters.h_b + d.k17 - t42;
+    let t53 = -(d.parameters.l_b2 * t29 * t46) + t18 * alpha_dd;
+    let t54 = t33
+        * (nalgebra::convert::<f64, S>(-2.0) * (t45 * (t18 * alpha_d))
+            + nalgebra::convert::<f64, S>(-2.0) * (t22 * t22 * t22 * t52 * t33))
+        + t22 * t22 * t52 * t49 + t22 * t53;
+    let t55 = cos_alpha * t51 - sin_alpha * t43;
+    let t56 = -alpha_dd;
+    let t57 = t38 * t36 - t56;
+    let t58 = nalgebra::convert::<f64, S>(-2.0) * t35;
+    let t59 = cos_alpha * t43 + sin_alpha * t51;
+    let t60 = -(t35 * t35) - t36 * t36;
     nalgebra::SVector::<
         S,
         4,
     >::from([
-        m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * (t26 * cos_alpha * sin_alpha * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * t27 * l_pp_d))
-                + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y + t26 * t27 * gamma_dd)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t34 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_alpha * cos_alpha * t35 * l5_d))
-            + sin_gamma * t32 * gravity_x - cos_gamma * t32 * gravity_y
-            + (t22 * (t22 * (d.k11 + d.k12 * t19 + t21) + d.k7 * t19 + d.k9 * t20)
-                + cos_alpha * cos_alpha * t25 + d.parameters.I_slew[2]
-                + d.parameters.I_main[0] + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                + d.k1 + d.k14 * t19 + d.k15 * t20) * gamma_dd,
-        m_pp
-            * (l_pp * cos_gamma * sin_alpha * gravity_x
-                + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t26 * cos_alpha * sin_alpha * t39
-                + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
-                + t26 * alpha_dd)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t37 * l5_d)
-                    + nalgebra::convert::<f64, S>(5.0)
-                        * (t19
-                            * (t19
-                                * (t19
-                                    * (t29
-                                        * (t17
-                                            * (t17 * t19 * (d.k52 * t22 + d.k60 * t28 + d.k61)
-                                                + d.k49 * t22 + d.k58 * t28 + d.k59)
-                                            + t19 * (d.k54 * t22 + d.k63 * t28 + d.k64))
-                                        + t22 * (d.k28 * t38 + d.k31) + t28 * (d.k23 * t38 + d.k21))
-                                    + t22
-                                        * (t17 * (d.k50 + d.k53 * t17 * t20) + d.k55 * t20
-                                            + d.k56 * t29)
-                                    + t28
-                                        * (t17 * (d.k56 + d.k62 * t17 * t20) + d.k65 * t20
-                                            + d.k66 * t29) + d.k67 * t29)
-                                + t20
-                                    * (t29 * (d.k57 * t22 + d.k68 * t28 + d.k69)
-                                        + t17 * (d.k51 * t22 + d.k57 * t28))) * alpha_d))
-            + cos_gamma * t36 * gravity_x + sin_gamma * t36 * gravity_y
-            + (-(t20 * (t19 * t29 * (d.k47 * t28 + d.k48) + d.k38 * t22)) - t31
-                - d.k37 * t22) * gravity_z + t34 * t39
-            + (t19
-                * (t19
-                    * (t19
-                        * (t17 * t17 * (d.k22 * t22 + d.k27 + d.k29 * t28) + d.k24 * t22
-                            + d.k30 + d.k32 * t28) + t29 * (d.k25 * t22 + d.k33 * t28))
-                    + t20 * t29 * (d.k26 * t22 + d.k34 * t28) + d.k12) + t24
-                + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                + d.k4 + d.k5 + d.k11 + t21) * alpha_dd,
-        -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
-            - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z
-            + cos_alpha * cos_alpha * t35 * t39 + t37 * t40
-            + d.parameters.m_tele * l5_dd,
-        m_pp
-            * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t27 * t39 - l_pp * t40 + l_pp_dd),
+        t24
+            * (d.parameters.m_cyl_barrel
+                * (t27 + t24 * gamma_dd + t28 * (d.parameters.d_cyl_barrel * t34)))
+            + t25
+                * (d.parameters.m_cyl_rod
+                    * (t27 + t25 * gamma_dd
+                        + t28 * (t31 - d.parameters.d_cyl_rod * t34)))
+            - t22 * t19 * (d.k9 * (-(t22 * t19 * gamma_dd) + t28 * t34))
+            + d.parameters.I_slew[2] * gamma_dd
+            + sin_alpha
+                * (d.k10 * (cos_alpha * gamma_d * alpha_d + sin_alpha * gamma_dd)
+                    + d.k11 * t35 * t36)
+            + cos_alpha
+                * (d.parameters.l_m1
+                    * (d.parameters.m_main * (t27 + d.parameters.l_m1 * t40))
+                    + t37 * (d.parameters.m_tele * (t27 + l5_d * t41 + t37 * t40))
+                    + l_pp * (m_pp * (t27 + l_pp_d * t41 + l_pp * t40))
+                    + (d.k12 * t38 * t35 + d.k13 * t39)),
+        -(t22 * (t22 * t32 * t22 * (d.k14 * t18 - d.k15) + d.k16 * t29)
+            * (d.parameters.m_cyl_barrel
+                * (t43 + t24 * t44 + d.parameters.d_cyl_barrel * t50)))
+            + t22 * (t22 * t32 * t22 * (d.k18 - d.k14 * t42) + d.k16 * t17)
+                * (d.parameters.m_cyl_barrel * (t51 + d.parameters.d_cyl_barrel * t54))
+            + (-(t22 * (t22 * t32 * t22 * (-(d.k19 * t18) + d.k20) - d.k21 * t29)) - t30)
+                * (d.parameters.m_cyl_rod
+                    * (t43 + t25 * t44 + t47 - d.parameters.d_cyl_rod * t50))
+            + (t22 * (t22 * t32 * t22 * (d.k22 + d.k19 * t42) - d.k21 * t17) + t18)
+                * (d.parameters.m_cyl_rod * (t51 + t53 - d.parameters.d_cyl_rod * t54))
+            - t22 * (t22 * t32 * t22 * (d.k5 * t18 - d.k23) + t30)
+                * (d.k9 * (-(t22 * t19 * t44) + t50))
+            + t22 * (t22 * t32 * t22 * (d.k24 - d.k5 * t42) + t18) * (d.k9 * t54)
+            - (-(d.parameters.l_m1
+                * (d.parameters.m_main * (t55 + d.parameters.l_m1 * t57)))
+                - t37 * (d.parameters.m_tele * (t55 + l5_d * t58 + t37 * t57))
+                - l_pp * (m_pp * (t55 + l_pp_d * t58 + l_pp * t57))
+                + (d.k26 * t38 * t36 + d.k27 * t56)),
+        d.parameters.m_tele * (t59 + l5_dd + t37 * t60),
+        m_pp * (t59 + l_pp_dd + l_pp * t60),
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -780,40 +844,40 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let l_pp_d = qd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = cos_alpha * d.k18 - sin_alpha * d.k17;
-    let t10 = d.k0 + d.k10 + d.k16 * t9;
-    let t11 = nalgebra::convert::<f64, S>(1.0) / t10;
-    let t12 = nalgebra::convert::<f64, S>(1.0) / t10.sqrt();
-    let t13 = d.k13 * t12;
-    let t14 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t15 = l5 * (d.k3 + d.parameters.m_tele * l5);
-    let t16 = l_pp * l_pp;
-    let t17 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t18 = sin_alpha * d.k18 + cos_alpha * d.k17;
-    let t19 = gamma_d * gamma_d;
-    let t20 = alpha_d * alpha_d;
+    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
+    let t10 = cos_alpha * d.k8 - sin_alpha * d.k7;
+    let t11 = d.k3 + d.k4 + d.k6 * t10;
+    let t12 = nalgebra::convert::<f64, S>(1.0) / t11.sqrt();
+    let t13 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t14 = sin_alpha * d.k8 + cos_alpha * d.k7;
+    let t15 = gamma_d * gamma_d;
+    let t16 = alpha_d * alpha_d;
+    let t17 = nalgebra::convert::<f64, S>(1.0) / t11;
+    let t18 = l_pp * l_pp;
+    let t19 = l5 * (d.k34 + d.parameters.m_tele * l5);
+    let t20 = d.k40 * t12;
     m_pp
-        * (nalgebra::convert::<f64, S>(0.5) * (t16 * (cos_alpha * cos_alpha) * t19)
-            + nalgebra::convert::<f64, S>(0.5) * (t16 * t20)
+        * (nalgebra::convert::<f64, S>(0.5) * (t18 * (cos_alpha * cos_alpha) * t15)
+            + nalgebra::convert::<f64, S>(0.5) * (t18 * t16)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d))
         + nalgebra::convert::<f64, S>(0.5)
-            * ((t14 * (t14 * (d.k11 + d.k12 * t11 + t13) + d.k7 * t11 + d.k9 * t12)
+            * ((t9 * (t9 * (d.k41 + d.k39 * t17 + t20) + d.k49 * t17 + d.k50 * t12)
                 + cos_alpha * cos_alpha
-                    * (t15 + d.k4 - d.parameters.I_main[0] + d.parameters.I_main[2]
-                        + d.k5 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
+                    * (t19 + d.k35 - d.parameters.I_main[0] + d.parameters.I_main[2]
+                        + d.k36 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[0] + d.parameters.I_pp[2])
                 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k1 + d.k14 * t11
-                + d.k15 * t12) * t19)
+                + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k48 + d.k51 * t17
+                + d.k52 * t12) * t15)
         + nalgebra::convert::<f64, S>(0.5)
-            * ((t11
-                * (t11
-                    * (t11
-                        * (t9 * t9 * (d.k22 * t14 + d.k27 + d.k29 * t17) + d.k24 * t14
-                            + d.k30 + d.k32 * t17) + t18 * (d.k25 * t14 + d.k33 * t17))
-                    + t12 * t18 * (d.k26 * t14 + d.k34 * t17) + d.k12) + t15 + d.k4
-                + d.parameters.I_main[1] + d.k5 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k11 + t13) * t20) + d.k70 * (l5_d * l5_d)
+            * ((t17
+                * (t17
+                    * (t17
+                        * (t10 * t10 * (d.k83 * t9 + d.k87 + d.k88 * t13) + d.k84 * t9
+                            + d.k70 + d.k89 * t13) + t14 * (d.k85 * t9 + d.k37 * t13))
+                    + t12 * t14 * (d.k86 * t9 + d.k90 * t13) + d.k39) + t19 + d.k35
+                + d.parameters.I_main[1] + d.k36 + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.k41 + t20) * t16) + d.k91 * (l5_d * l5_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -832,18 +896,18 @@ pub fn potential_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t9 = nalgebra::convert::<f64, S>(1.0)
-        / (d.k0 + d.k10 + d.k16 * (cos_alpha * d.k18 - sin_alpha * d.k17)).sqrt();
-    let t10 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t11 = d.parameters.m_tele * l5 + d.k36 - d.k2;
-    let t12 = cos_alpha * t11
-        + (cos_alpha * d.k20 - sin_alpha * d.k19) * (d.k37 + d.k38 * t9) + d.k35
-        + d.k39 * t9;
+        / (d.k3 + d.k4 + d.k6 * (cos_alpha * d.k8 - sin_alpha * d.k7)).sqrt();
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t11 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t12 = d.parameters.m_tele * l5 + d.k29 - d.k30;
+    let t13 = cos_alpha * t12
+        + (cos_alpha * d.k2 - sin_alpha * d.k1) * (d.k31 + d.k32 * t9) + d.k28
+        + d.k33 * t9;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * t12 * gravity_x - sin_gamma * t12 * gravity_y
-        + (-(sin_alpha * t11) - t9 * (d.k74 + d.k38 * t10) - d.k71 - d.k72 - d.k73
-            - d.k37 * t10) * gravity_z
+        - cos_gamma * t13 * gravity_x - sin_gamma * t13 * gravity_y
+        + (-(sin_alpha * t12) - t9 * (d.k95 + d.k32 * t11) - d.k92 - d.k93 - d.k94
+            - d.k31 * t11) * gravity_z
 }

@@ -77,6 +77,13 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
     let convert_all = |graph: &mut Graph, ids: &[crate::expression::Id]| ids.iter().map(|&i| graph.convert(i)).collect::<Vec<_>>();
     let upper: Vec<crate::expression::Id> =
         (0..n).flat_map(|j| (j..n).map(move |k| (j, k))).map(|(j, k)| equations.mass_matrix[j][k]).collect();
+    // `inverse_dynamics` from Kane's structured form or Lagrange's expanded one, whichever
+    // evaluates in fewer operations (the structured form wins for chains of bodies, the
+    // expanded one for the smallest models, where its cancellations matter more).
+    let structured = convert_all(&mut graph, &equations.structured_generalized_forces);
+    let expanded_form = convert_all(&mut graph, &equations.generalized_forces);
+    let inverse_dynamics =
+        if graph.count(&structured, true).total() <= graph.count(&expanded_form, true).total() { structured } else { expanded_form };
     let functions = vec![
         GeneratedFunction {
             name: "mass_matrix",
@@ -104,7 +111,7 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
             doc: "The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).".into(),
             order: Order::Accelerations,
             shape: Shape::Vector,
-            outputs: convert_all(&mut graph, &equations.generalized_forces),
+            outputs: inverse_dynamics,
         },
         GeneratedFunction {
             name: "kinetic_energy",
@@ -403,6 +410,7 @@ fn emit_function(
                 quote! { qdd[#i] }
             }
             SymbolKind::Parameter { .. } => unreachable!("parameters are constant"),
+            SymbolKind::Intermediate { .. } => unreachable!("intermediates are replaced by their definitions"),
         };
         body.statements.push(quote! { let #name = #read; });
         let op = graph_symbol(graph, s);

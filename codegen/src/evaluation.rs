@@ -62,6 +62,9 @@ pub struct Graph<'a> {
     constant: Vec<bool>,
     index: HashMap<Op, OpId>,
     converted: HashMap<Id, OpId>,
+    /// Values of intermediate symbols: a product among them stays one shared factor instead of
+    /// being merged into the products that use it.
+    opaque: std::collections::HashSet<OpId>,
 }
 
 /// A monomial split into its numeric coefficient, state atoms and parameter atoms.
@@ -69,7 +72,14 @@ type Factors = Vec<(Id, i32)>;
 
 impl<'a> Graph<'a> {
     pub fn new(arena: &'a Arena) -> Graph<'a> {
-        Graph { arena, ops: Vec::new(), constant: Vec::new(), index: HashMap::new(), converted: HashMap::new() }
+        Graph {
+            arena,
+            ops: Vec::new(),
+            constant: Vec::new(),
+            index: HashMap::new(),
+            converted: HashMap::new(),
+            opaque: std::collections::HashSet::new(),
+        }
     }
 
     pub fn arena(&self) -> &'a Arena {
@@ -137,7 +147,9 @@ impl<'a> Graph<'a> {
         let mut flat = Vec::with_capacity(terms.len());
         for (t, negative) in terms {
             match self.op(t).clone() {
-                Op::Sum(inner) => flat.extend(inner.into_iter().map(|(u, n)| (u, n != negative))),
+                Op::Sum(inner) if !self.opaque.contains(&t) => {
+                    flat.extend(inner.into_iter().map(|(u, n)| (u, n != negative)))
+                }
                 _ => flat.push((t, negative)),
             }
         }
@@ -154,7 +166,7 @@ impl<'a> Graph<'a> {
         let mut flat = Vec::with_capacity(factors.len());
         let mut scale = 1.0;
         for f in factors {
-            let mergeable = all_constant || !self.is_constant(f);
+            let mergeable = (all_constant || !self.is_constant(f)) && !self.opaque.contains(&f);
             match self.op(f).clone() {
                 Op::Number(n) => scale *= n.value(),
                 Op::Product(inner) if mergeable => flat.extend(inner),
@@ -194,7 +206,15 @@ impl<'a> Graph<'a> {
         }
         let result = match self.arena.node(id).clone() {
             Node::Number(n) => self.intern(Op::Number(n)),
-            Node::Symbol(s) => self.intern(Op::Symbol(s)),
+            Node::Symbol(s) => match self.arena.definition(s) {
+                // An intermediate is the (shared) operation computing its definition.
+                Some(definition) => {
+                    let value = self.convert(definition);
+                    self.opaque.insert(value);
+                    value
+                }
+                None => self.intern(Op::Symbol(s)),
+            },
             Node::Call(function @ (Function::Sin | Function::Cos), u) if self.shifted_angle(u).is_some() => {
                 // sin(x + c) = sin x·cos c + cos x·sin c, cos(x + c) = cos x·cos c − sin x·sin c:
                 // sin c and cos c are computed once per parameter set, sin x and cos x are shared.
@@ -271,7 +291,10 @@ impl<'a> Graph<'a> {
             self.arena.node(atom),
             Node::Symbol(s) if matches!(
                 self.arena.symbol(*s).kind,
-                SymbolKind::Velocity { .. } | SymbolKind::Acceleration { .. } | SymbolKind::Input { .. }
+                SymbolKind::Velocity { .. }
+                    | SymbolKind::Acceleration { .. }
+                    | SymbolKind::Input { .. }
+                    | SymbolKind::Intermediate { rate: true }
             )
         )
     }

@@ -131,6 +131,10 @@ pub enum SymbolKind {
     Velocity { coordinate: usize },
     /// Second time derivative of coordinate `coordinate`.
     Acceleration { coordinate: usize },
+    /// A named sub-expression kept as one atom so that the expressions using it stay small (a
+    /// model definition, its time derivatives, a body's acceleration); its value is
+    /// [`Arena::definition`]. `rate` marks one that depends on rates or accelerations.
+    Intermediate { rate: bool },
 }
 
 /// A named symbol.
@@ -203,6 +207,7 @@ pub struct Arena {
     symbols: Vec<Symbol>,
     instantaneous: SymbolSet,
     derivatives: HashMap<(Id, SymbolId), Id>,
+    definitions: HashMap<SymbolId, Id>,
 }
 
 impl Default for Arena {
@@ -220,6 +225,36 @@ impl Arena {
             symbols: Vec::new(),
             instantaneous: SymbolSet::default(),
             derivatives: HashMap::new(),
+            definitions: HashMap::new(),
+        }
+    }
+
+    /// A new intermediate symbol standing for `expression`, and its node.
+    pub fn define(&mut self, name: &str, rate: bool, expression: Id) -> Result<(SymbolId, Id)> {
+        let (symbol, node) = self.add_symbol(name, SymbolKind::Intermediate { rate }, false)?;
+        self.definitions.insert(symbol, expression);
+        Ok((symbol, node))
+    }
+
+    /// The expression an intermediate symbol stands for.
+    pub fn definition(&self, symbol: SymbolId) -> Option<Id> {
+        self.definitions.get(&symbol).copied()
+    }
+
+    /// `expression` with every intermediate symbol replaced by its definition, recursively: the
+    /// fully expanded canonical form.
+    pub fn expand(&mut self, expression: Id) -> Result<Id> {
+        let mut current = expression;
+        loop {
+            let replacements: BTreeMap<SymbolId, Id> = self
+                .dependencies(current)
+                .iter()
+                .filter_map(|s| self.definition(s).map(|d| (s, d)))
+                .collect();
+            if replacements.is_empty() {
+                return Ok(current);
+            }
+            current = self.substitute(current, &replacements)?;
         }
     }
 

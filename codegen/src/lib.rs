@@ -17,6 +17,7 @@ pub mod emit;
 pub mod error;
 pub mod evaluation;
 pub mod expression;
+pub mod kane;
 pub mod mechanics;
 pub mod model;
 pub mod parse;

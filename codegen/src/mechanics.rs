@@ -83,6 +83,9 @@ pub struct Equations {
     /// The same quantities before the local base coordinates are set to zero, kept for the
     /// expanded-size statistics.
     pub unevaluated_generalized_forces: Vec<Id>,
+    /// `Q_j` in Kane's form over intermediate symbols ([`crate::kane`]): the same forces, the
+    /// structure of each body's motion kept; `inverse_dynamics` is emitted from these.
+    pub structured_generalized_forces: Vec<Id>,
 }
 
 /// The names, units and meaning of the six local base coordinates.
@@ -173,9 +176,11 @@ pub fn derive(model: &LoadedModel, variant: Variant) -> Result<Equations, ModelE
         None
     };
 
+    let frames = frame_placements(model, &mut scope, &mut arena)?;
     let mut kinetic = Vec::new();
     let mut potential = Vec::new();
     for body in &file.bodies {
+        let frame = body.frame.as_ref().map(|f| &frames[f.get_ref()]);
         let name = body.name.get_ref();
         let at = |what: &str| format!("body `{name}`, {what}");
         let fail = |e: AlgebraError| model.error_at(body.name.span(), format!("body `{name}`"), e.to_string());
@@ -188,6 +193,16 @@ pub fn derive(model: &LoadedModel, variant: Variant) -> Result<Equations, ModelE
             return Err(model.error_at(mass_text.span(), at("mass"), "the body has no mass: it must be positive"));
         }
         let local = expressions(&mut scope, &mut arena, &body.position, &at("position"))?;
+        let local = match frame {
+            Some((origin, rotation)) => {
+                let mut placed = matrix_vector(&mut arena, rotation, &local).map_err(fail)?;
+                for k in 0..3 {
+                    placed[k] = arena.add(origin[k], placed[k]).map_err(fail)?;
+                }
+                placed
+            }
+            None => local,
+        };
         let position = match &base {
             Some((translation, rotation)) => {
                 let rotated = matrix_vector(&mut arena, rotation, &local).map_err(fail)?;
@@ -214,10 +229,13 @@ pub fn derive(model: &LoadedModel, variant: Variant) -> Result<Equations, ModelE
             Inertia::Point => {}
             Inertia::Full(diagonal) => {
                 let inertia = expressions(&mut scope, &mut arena, diagonal, &at("inertia_diagonal"))?;
-                let local = match &body.rotation {
+                let mut local = match &body.rotation {
                     Some(text) => scope.rotation(&mut arena, text, &at("rotation"))?,
                     None => identity(&mut arena),
                 };
+                if let Some((_, rotation)) = frame {
+                    local = matrix_product(&mut arena, rotation, &local).map_err(fail)?;
+                }
                 let rotation = match &base {
                     Some((_, base_rotation)) => matrix_product(&mut arena, base_rotation, &local).map_err(fail)?,
                     None => local,
@@ -238,7 +256,10 @@ pub fn derive(model: &LoadedModel, variant: Variant) -> Result<Equations, ModelE
                     ));
                 }
                 let inertia = scope.expression(&mut arena, transverse, &at("slender_inertia"))?;
-                let local = expressions(&mut scope, &mut arena, axis, &at("axis"))?;
+                let mut local = expressions(&mut scope, &mut arena, axis, &at("axis"))?;
+                if let Some((_, rotation)) = frame {
+                    local = matrix_vector(&mut arena, rotation, &local).map_err(fail)?;
+                }
                 let direction = match &base {
                     Some((_, base_rotation)) => matrix_vector(&mut arena, base_rotation, &local).map_err(fail)?,
                     None => local,
@@ -274,6 +295,8 @@ pub fn derive(model: &LoadedModel, variant: Variant) -> Result<Equations, ModelE
     let evaluate = |arena: &mut Arena, id: Id| arena.substitute(id, &at_instant).map_err(algebra);
     let generalized_forces: Vec<Id> =
         generalized_forces.iter().map(|&q| evaluate(&mut arena, q)).collect::<Result<_, _>>()?;
+    let structured_generalized_forces =
+        crate::kane::generalized_forces(model, &scope, &mut arena, &coordinates, &gravity, base.as_ref())?;
     let kinetic_energy = evaluate(&mut arena, kinetic)?;
     let potential_energy = evaluate(&mut arena, potential)?;
 
@@ -328,7 +351,39 @@ pub fn derive(model: &LoadedModel, variant: Variant) -> Result<Equations, ModelE
         kinetic_energy,
         potential_energy,
         unevaluated_generalized_forces,
+        structured_generalized_forces,
     })
+}
+
+/// Origin and rotation of every declared frame in the base frame.
+fn frame_placements(
+    model: &LoadedModel,
+    scope: &mut Scope,
+    arena: &mut Arena,
+) -> Result<BTreeMap<String, ([Id; 3], Rotation)>, ModelError> {
+    let mut placements: BTreeMap<String, ([Id; 3], Rotation)> = BTreeMap::new();
+    for frame in &model.file.frames {
+        let name = frame.name.get_ref();
+        let context = |what: &str| format!("frame `{name}`, {what}");
+        let fail = |e: AlgebraError| model.error_at(frame.name.span(), format!("frame `{name}`"), e.to_string());
+        let rotation = scope.rotation(arena, &frame.rotation, &context("rotation"))?;
+        let origin = match &frame.origin {
+            Some(origin) => expressions(scope, arena, origin, &context("origin"))?,
+            None => [arena.zero(); 3],
+        };
+        let placement = match frame.parent.as_ref().map(|p| &placements[p.get_ref()]) {
+            Some((parent_origin, parent_rotation)) => {
+                let mut placed = matrix_vector(arena, parent_rotation, &origin).map_err(fail)?;
+                for k in 0..3 {
+                    placed[k] = arena.add(parent_origin[k], placed[k]).map_err(fail)?;
+                }
+                (placed, matrix_product(arena, parent_rotation, &rotation).map_err(fail)?)
+            }
+            None => (origin, rotation),
+        };
+        placements.insert(name.clone(), placement);
+    }
+    Ok(placements)
 }
 
 fn add_coordinate(
@@ -357,7 +412,7 @@ fn add_coordinate(
     Ok(node)
 }
 
-fn expressions(
+pub(crate) fn expressions(
     scope: &mut Scope,
     arena: &mut Arena,
     texts: &[toml::Spanned<String>; 3],
@@ -375,7 +430,7 @@ fn is_moving(arena: &Arena, coordinates: &[Coordinate], id: Id) -> bool {
     coordinates.iter().any(|c| dependencies.contains(c.position))
 }
 
-fn identity(arena: &mut Arena) -> Rotation {
+pub(crate) fn identity(arena: &mut Arena) -> Rotation {
     let (zero, one) = (arena.zero(), arena.one());
     [[one, zero, zero], [zero, one, zero], [zero, zero, one]]
 }

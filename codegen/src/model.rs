@@ -36,7 +36,25 @@ pub struct ModelFile {
     pub inputs: Vec<InputSpec>,
     #[serde(default)]
     pub definitions: BTreeMap<String, Spanned<String>>,
+    /// Frames carried by the mechanism, in which bodies may be described.
+    #[serde(default)]
+    pub frames: Vec<FrameSpec>,
     pub bodies: Vec<BodySpec>,
+}
+
+/// A frame of reference carried by the mechanism (the slewing base's frame, say). A body
+/// described in it gives its position, rotation and axis in this frame; the generator then forms
+/// the body's motion from the frame's, as a Newton–Euler evaluation would.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrameSpec {
+    pub name: Spanned<String>,
+    /// The frame this one is placed in, declared before it; the base frame when absent.
+    pub parent: Option<Spanned<String>>,
+    /// Origin in the parent frame (m); the parent's origin when absent.
+    pub origin: Option<[Spanned<String>; 3]>,
+    /// Orientation relative to the parent frame, a product of elementary rotations.
+    pub rotation: Spanned<String>,
 }
 
 /// Whether a coordinate is driven by an actuator or prescribed by the operation; both are
@@ -87,18 +105,21 @@ pub struct InputSpec {
 #[serde(deny_unknown_fields)]
 pub struct BodySpec {
     pub name: Spanned<String>,
+    /// The frame (of `frames`) the body's position, rotation and axis are given in; the base
+    /// frame when absent.
+    pub frame: Option<Spanned<String>>,
     /// Mass (kg); required.
     pub mass: Option<Spanned<String>>,
-    /// Centre of mass in the base frame (m).
+    /// Centre of mass in the body's `frame` (m).
     pub position: [Spanned<String>; 3],
-    /// Orientation relative to the base frame, a product of elementary rotations such as
+    /// Orientation relative to the body's `frame`, a product of elementary rotations such as
     /// `rz(gamma) * ry(-alpha)`; the identity when absent.
     pub rotation: Option<Spanned<String>>,
     /// Central inertia of a full body, diagonal in its own frame (kg·m²).
     pub inertia_diagonal: Option<[Spanned<String>; 3]>,
     /// Transverse central inertia of a slender body about its axis (kg·m²); needs `axis`.
     pub slender_inertia: Option<Spanned<String>>,
-    /// Unit axis direction of a slender body in the base frame.
+    /// Unit axis direction of a slender body in the body's `frame`.
     pub axis: Option<[Spanned<String>; 3]>,
 }
 
@@ -243,8 +264,36 @@ impl LoadedModel {
         if file.bodies.is_empty() {
             return Err(ModelError::schema(&self.path, None, "a model needs at least one body"));
         }
+        let mut frame_names = BTreeSet::new();
+        for f in &file.frames {
+            let name = f.name.get_ref();
+            if !is_identifier(name) || name == "base" {
+                return Err(self.error_at(f.name.span(), format!("frame `{name}`"), "not an identifier other than `base`"));
+            }
+            if let Some(parent) = &f.parent {
+                if !frame_names.contains(parent.get_ref()) {
+                    return Err(self.error_at(
+                        parent.span(),
+                        format!("frame `{name}`"),
+                        format!("unknown parent frame `{}`: a parent is declared before its children", parent.get_ref()),
+                    ));
+                }
+            }
+            if !frame_names.insert(name.clone()) {
+                return Err(self.error_at(f.name.span(), format!("frame `{name}`"), "duplicate frame name"));
+            }
+        }
         let mut body_names = BTreeSet::new();
         for b in &file.bodies {
+            if let Some(frame) = &b.frame {
+                if !frame_names.contains(frame.get_ref()) {
+                    return Err(self.error_at(
+                        frame.span(),
+                        format!("body `{}`", b.name.get_ref()),
+                        format!("unknown frame `{}`", frame.get_ref()),
+                    ));
+                }
+            }
             if !body_names.insert(b.name.get_ref().clone()) {
                 return Err(self.error_at(b.name.span(), format!("body `{}`", b.name.get_ref()), "duplicate body name"));
             }

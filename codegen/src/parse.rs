@@ -13,7 +13,7 @@ use syn::{BinOp, Expr, Lit, UnOp};
 use toml::Spanned;
 
 use crate::error::{Blamed, Location, ModelError};
-use crate::expression::{AlgebraError, Arena, Function, Id};
+use crate::expression::{AlgebraError, Arena, Function, Id, Node, SymbolKind};
 use crate::model::LoadedModel;
 
 /// A 3×3 rotation matrix of expressions, row-major.
@@ -26,6 +26,9 @@ pub struct Scope<'m> {
     vectors: HashMap<String, [Id; 3]>,
     definitions: HashMap<String, Id>,
     resolving: Vec<String>,
+    /// Definitions that depend on the state become intermediate symbols instead of being
+    /// written out where they are used.
+    keep_definitions: bool,
 }
 
 /// Where an expression comes from, for errors.
@@ -36,7 +39,26 @@ struct Source<'a> {
 
 impl<'m> Scope<'m> {
     pub fn new(model: &'m LoadedModel) -> Scope<'m> {
-        Scope { model, scalars: HashMap::new(), vectors: HashMap::new(), definitions: HashMap::new(), resolving: Vec::new() }
+        Scope {
+            model,
+            scalars: HashMap::new(),
+            vectors: HashMap::new(),
+            definitions: HashMap::new(),
+            resolving: Vec::new(),
+            keep_definitions: false,
+        }
+    }
+
+    /// The same names, with every state-dependent definition kept as one intermediate symbol.
+    pub fn keeping_definitions(&self) -> Scope<'m> {
+        Scope {
+            model: self.model,
+            scalars: self.scalars.clone(),
+            vectors: self.vectors.clone(),
+            definitions: HashMap::new(),
+            resolving: Vec::new(),
+            keep_definitions: true,
+        }
     }
 
     pub fn bind_scalar(&mut self, name: &str, id: Id) {
@@ -223,7 +245,12 @@ impl<'m> Scope<'m> {
         let context = format!("definition `{name}`");
         let result = self.expression(arena, definition, &context);
         self.resolving.pop();
-        let id = result?;
+        let mut id = result?;
+        let state_dependent =
+            arena.dependencies(id).iter().any(|s| !matches!(arena.symbol(s).kind, SymbolKind::Parameter { .. }));
+        if self.keep_definitions && state_dependent && !matches!(arena.node(id), Node::Symbol(_)) {
+            id = self.algebra(source, span, arena.define(name, false, id).map(|(_, node)| node))?;
+        }
         self.definitions.insert(name.to_owned(), id);
         Ok(id)
     }

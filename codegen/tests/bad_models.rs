@@ -155,3 +155,27 @@ fn names_that_would_collide_in_the_generated_code_are_refused() {
     let temporary = failure("temporary", &with("name = \"l\"", "name = \"t3\"").replace("l * theta", "t3 * theta"));
     assert!(temporary.contains("parameter `t3`: `t3` is reserved"), "{temporary}");
 }
+
+#[test]
+fn an_unknown_frame_is_refused_with_its_body() {
+    let error = failure("unknown-frame", &with("name = \"bob\"", "name = \"bob\"\nframe = \"arm\""));
+    assert!(error.starts_with("models/bad.toml:32:9:"), "{error}");
+    assert!(error.contains("body `bob`: unknown frame `arm`"), "{error}");
+}
+
+#[test]
+fn a_frame_whose_parent_comes_later_is_refused() {
+    let frames = "[[frames]]\nname = \"lower\"\nparent = \"upper\"\nrotation = \"rz(theta)\"\n\n\
+                  [[frames]]\nname = \"upper\"\nrotation = \"rx(theta)\"\n\n[[bodies]]";
+    let error = failure("late-parent", &with("[[bodies]]", frames));
+    assert!(error.starts_with("models/bad.toml:32:10:"), "{error}");
+    assert!(error.contains("frame `lower`: unknown parent frame `upper`"), "{error}");
+}
+
+#[test]
+fn a_frame_rotation_with_an_unknown_symbol_is_named() {
+    let frames = "[[frames]]\nname = \"swing\"\nrotation = \"rz(phi)\"\n\n[[bodies]]";
+    let error = failure("frame-symbol", &with("[[bodies]]", frames));
+    assert!(error.contains("frame `swing`, rotation"), "{error}");
+    assert!(error.contains("unknown symbol `phi`"), "{error}");
+}

@@ -1,0 +1,630 @@
+//! Kane's form of the generalized forces: the structured route to `inverse_dynamics`.
+//!
+//! Lagrange's equations written out as expanded polynomials (see [`crate::mechanics`]) lose the
+//! vector structure of each body's motion: a body's acceleration appears multiplied out in every
+//! equation. Kane's equations give the same forces as projections of each body's inertial and
+//! gravity load on its partial velocities,
+//!
+//! ```text
+//! Q_j = Σ_b  m_b·(∂p_b/∂q_j)·(p̈_b − g)                      (translation; ∂ṗ/∂q̇_j = ∂p/∂q_j)
+//!          + (∂ω_b/∂q̇_j)·(I_b·ω̇_b + ω_b × I_b·ω_b)          (rotation, ω in the body frame)
+//!          + I_b·(∂s_b/∂q_j)·s̈_b                             (a slender body's axis s)
+//! ```
+//!
+//! evaluated the way Newton–Euler evaluates a chain of frames (the model's `frames`, each placed
+//! in its parent by an origin and a rotation):
+//! - forward: each frame's angular velocity and acceleration and its origin's acceleration, in
+//!   its own components, from its parent's; a point `r` fixed in frame F then accelerates by
+//!   `a_F + ([ω̇]× + [ω]×²)·r + 2·[ω]×·ṙ + r̈`;
+//! - per body: its load `m·(p̈ − g)` (and Euler moment `I·ω̇ + ω × I·ω`) in its frame's
+//!   components, projected on its *own* partial velocity `∂r/∂q_j` within the frame;
+//! - backward: each frame's loads summed into one force and one moment about its origin,
+//!   handed to the parent (rotated, the moment transported), and projected once on the frame's
+//!   joint: `(∂o/∂q_j)·F + (∂ω_rel/∂q̇_j)·N`; the base frame's force and moment project on the
+//!   base coordinates.
+//!
+//! Every such vector component, every state-dependent model definition and each of its time
+//! derivatives is one *intermediate* symbol ([`crate::expression::SymbolKind::Intermediate`]):
+//! computed once, then used as an atom. Full bodies that turn together share one Euler moment
+//! with their inertias added, slender bodies on one axis one axis acceleration. The result equals
+//! Lagrange's `Q` exactly once the intermediates are expanded (tested for every shipped model).
+
+use std::collections::{BTreeMap, HashMap};
+
+use crate::error::ModelError;
+use crate::expression::{AlgebraError, Arena, Id, Node, SymbolId};
+use crate::mechanics::{expressions, identity, Coordinate};
+use crate::model::{Inertia, LoadedModel};
+use crate::parse::{matrix_vector, Rotation, Scope};
+
+/// The local base placement of a moving base: translation and rotation in the instantaneous frame.
+pub type BasePlacement = ([Id; 3], Rotation);
+
+/// Time derivatives and partial derivatives that see through intermediate symbols.
+struct Kinematics<'c> {
+    coordinates: &'c [Coordinate],
+    /// The intermediate standing for the time derivative of an intermediate.
+    rates: HashMap<SymbolId, Id>,
+    /// Local base coordinates set to zero: the instant of evaluation.
+    at_instant: BTreeMap<SymbolId, Id>,
+}
+
+impl Kinematics<'_> {
+    /// The total time derivative, with `d/dt` of an intermediate its own rate intermediate.
+    fn time_derivative(&mut self, arena: &mut Arena, f: Id) -> Result<Id, AlgebraError> {
+        let mut terms = vec![crate::mechanics::time_derivative(arena, self.coordinates, f)?];
+        let intermediates: Vec<SymbolId> =
+            arena.dependencies(f).iter().filter(|s| arena.definition(*s).is_some()).collect();
+        for s in intermediates {
+            let partial = arena.derivative(f, s)?;
+            let rate = self.rate_of(arena, s)?;
+            terms.push(arena.mul(partial, rate)?);
+        }
+        arena.add_all(&terms)
+    }
+
+    fn rate_of(&mut self, arena: &mut Arena, s: SymbolId) -> Result<Id, AlgebraError> {
+        if let Some(&rate) = self.rates.get(&s) {
+            return Ok(rate);
+        }
+        let definition = arena.definition(s).expect("only intermediates have rates");
+        let derivative = self.time_derivative(arena, definition)?;
+        let name = format!("{}_d", arena.symbol(s).name);
+        let rate = intermediate(arena, &name, derivative)?;
+        self.rates.insert(s, rate);
+        Ok(rate)
+    }
+
+    /// `∂f/∂x` through the intermediates `f` depends on (chain rule).
+    fn partial(&mut self, arena: &mut Arena, f: Id, x: SymbolId) -> Result<Id, AlgebraError> {
+        let mut terms = vec![arena.derivative(f, x)?];
+        let intermediates: Vec<SymbolId> =
+            arena.dependencies(f).iter().filter(|s| arena.definition(*s).is_some()).collect();
+        for s in intermediates {
+            let definition = arena.definition(s).expect("filtered");
+            let inner = self.partial(arena, definition, x)?;
+            if arena.as_number(inner) != Some(0.0) {
+                let outer = arena.derivative(f, s)?;
+                terms.push(arena.mul(outer, inner)?);
+            }
+        }
+        arena.add_all(&terms)
+    }
+
+    /// Body-frame angular velocity from `ω̂ = Rᵀ·Ṙ`: `(ω̂[2][1], ω̂[0][2], ω̂[1][0])`.
+    fn angular_velocity(&mut self, arena: &mut Arena, rotation: &Rotation) -> Result<[Id; 3], AlgebraError> {
+        let mut rate = [[arena.zero(); 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                rate[i][j] = self.time_derivative(arena, rotation[i][j])?;
+            }
+        }
+        let mut omega = [arena.zero(); 3];
+        for (k, (i, j)) in [(2, 1), (0, 2), (1, 0)].into_iter().enumerate() {
+            let terms: Vec<Id> = (0..3).map(|m| arena.mul(rotation[m][i], rate[m][j])).collect::<Result<_, _>>()?;
+            omega[k] = arena.add_all(&terms)?;
+        }
+        Ok(omega)
+    }
+
+    fn at_instant(&self, arena: &mut Arena, f: Id) -> Result<Id, AlgebraError> {
+        arena.substitute(f, &self.at_instant)
+    }
+}
+
+/// `expression` itself when it is a number or an atom, else a new intermediate standing for it.
+fn intermediate(arena: &mut Arena, name: &str, expression: Id) -> Result<Id, AlgebraError> {
+    if arena.as_number(expression).is_some() || matches!(arena.node(expression), Node::Symbol(_)) {
+        return Ok(expression);
+    }
+    let rate = arena.dependencies(expression).iter().any(|s| {
+        use crate::expression::SymbolKind::*;
+        matches!(arena.symbol(s).kind, Velocity { .. } | Acceleration { .. } | Intermediate { rate: true })
+    });
+    Ok(arena.define(name, rate, expression)?.1)
+}
+
+/// Full bodies that share one frame and rotation: their Euler moment is one, with the inertias
+/// added.
+struct RotatingGroup {
+    frame: usize,
+    rotation: Rotation,
+    inertia: [Id; 3],
+    name: String,
+}
+
+/// Slender bodies that share one frame and axis: one axis acceleration, the inertias added.
+struct AxisGroup {
+    frame: usize,
+    axis: [Id; 3],
+    inertia: Id,
+    name: String,
+}
+
+/// How a frame is placed in its parent.
+struct Joint {
+    parent: usize,
+    /// Origin in the parent frame.
+    origin: [Id; 3],
+    /// Rotation parent ← frame.
+    rotation: Rotation,
+    /// Angular velocity relative to the parent, in the frame's components.
+    relative_spin: [Id; 3],
+}
+
+/// A frame's motion at the instant, in the frame's own components: a point `r` fixed in the
+/// frame accelerates by `load + K·r + C·ṙ + r̈` (less gravity), with `K = [ω̇]× + [ω]×²` and
+/// `C = 2·[ω]×`.
+struct FrameMotion {
+    /// Acceleration of the origin less gravity.
+    load: [Id; 3],
+    /// Angular velocity, each component an intermediate whose rate is the angular acceleration.
+    spin: [Id; 3],
+    rotation_acceleration: Rotation,
+    coriolis: Rotation,
+    /// `None` for the base frame.
+    joint: Option<Joint>,
+}
+
+impl FrameMotion {
+    /// The base frame: still, or moving with the local base coordinates.
+    fn base(
+        arena: &mut Arena,
+        kinematics: &mut Kinematics,
+        gravity: &[Id; 3],
+        placement: Option<&BasePlacement>,
+    ) -> Result<FrameMotion, AlgebraError> {
+        let zero = arena.zero();
+        let mut load = [zero; 3];
+        let mut spin = [zero; 3];
+        let mut spin_rate = [zero; 3];
+        if let Some((translation, rotation)) = placement {
+            let omega = kinematics.angular_velocity(arena, rotation)?;
+            for k in 0..3 {
+                let rate = kinematics.time_derivative(arena, translation[k])?;
+                let second = kinematics.time_derivative(arena, rate)?;
+                let acceleration = kinematics.at_instant(arena, second)?;
+                let relative = arena.sub(acceleration, gravity[k])?;
+                load[k] = intermediate(arena, &format!("base_load_{k}"), relative)?;
+                // The angular acceleration is the derivative of ω(δ, δ̇) before δ = 0: the
+                // intermediate's rate is set here, not derived from its value at the instant.
+                let now = kinematics.at_instant(arena, omega[k])?;
+                let (symbol, node) = arena.define(&format!("base_angular_velocity_{k}"), true, now)?;
+                let derivative = kinematics.time_derivative(arena, omega[k])?;
+                let derivative = kinematics.at_instant(arena, derivative)?;
+                spin_rate[k] = intermediate(arena, &format!("base_angular_acceleration_{k}"), derivative)?;
+                kinematics.rates.insert(symbol, spin_rate[k]);
+                spin[k] = node;
+            }
+        } else {
+            for k in 0..3 {
+                load[k] = arena.neg(gravity[k])?;
+            }
+        }
+        FrameMotion::complete(arena, load, spin, spin_rate, None, "base")
+    }
+
+    /// Frame `index`'s child placed at `origin` with `rotation` (parent ← child).
+    fn child(
+        frames: &[FrameMotion],
+        index: usize,
+        arena: &mut Arena,
+        kinematics: &mut Kinematics,
+        origin: [Id; 3],
+        rotation: Rotation,
+        name: &str,
+    ) -> Result<FrameMotion, AlgebraError> {
+        let parent = &frames[index];
+        let zero = arena.zero();
+        let relative_spin = kinematics.angular_velocity(arena, &rotation)?;
+        let transposed = transpose(&rotation);
+        let carried = matrix_vector(arena, &transposed, &parent.spin)?;
+        let origin_load = parent.point_load(arena, kinematics, &origin, true, &format!("origin_{name}"))?;
+        let origin_load = matrix_vector(arena, &transposed, &origin_load)?;
+        let mut load = [zero; 3];
+        let mut spin = [zero; 3];
+        let mut spin_rate = [zero; 3];
+        for k in 0..3 {
+            load[k] = intermediate(arena, &format!("load_{name}_{k}"), origin_load[k])?;
+            let omega = arena.add(carried[k], relative_spin[k])?;
+            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{k}"), omega)?;
+            spin_rate[k] = kinematics.time_derivative(arena, spin[k])?;
+        }
+        let joint = Joint { parent: index, origin, rotation, relative_spin };
+        FrameMotion::complete(arena, load, spin, spin_rate, Some(joint), name)
+    }
+
+    fn complete(
+        arena: &mut Arena,
+        load: [Id; 3],
+        spin: [Id; 3],
+        spin_rate: [Id; 3],
+        joint: Option<Joint>,
+        name: &str,
+    ) -> Result<FrameMotion, AlgebraError> {
+        let zero = arena.zero();
+        let mut rotation_acceleration = [[zero; 3]; 3];
+        let mut coriolis = [[zero; 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                let mut terms = vec![skew(arena, &spin_rate, i, j)?, arena.mul(spin[i], spin[j])?];
+                if i == j {
+                    let squares = (0..3).map(|m| arena.powi(spin[m], 2)).collect::<Result<Vec<_>, _>>()?;
+                    let total = arena.add_all(&squares)?;
+                    terms.push(arena.neg(total)?);
+                }
+                let entry = arena.add_all(&terms)?;
+                rotation_acceleration[i][j] = intermediate(arena, &format!("rotation_acceleration_{name}_{i}{j}"), entry)?;
+                let entry = skew(arena, &spin, i, j)?;
+                let twice = arena.scale(entry, 2.0)?;
+                coriolis[i][j] = intermediate(arena, &format!("coriolis_{name}_{i}{j}"), twice)?;
+            }
+        }
+        Ok(FrameMotion { load, spin, rotation_acceleration, coriolis, joint })
+    }
+
+    /// The acceleration of a point (less gravity) or the second derivative of a direction given
+    /// in this frame, in this frame.
+    fn point_load(
+        &self,
+        arena: &mut Arena,
+        kinematics: &mut Kinematics,
+        local: &[Id; 3],
+        point: bool,
+        name: &str,
+    ) -> Result<[Id; 3], AlgebraError> {
+        let zero = arena.zero();
+        let mut position = [zero; 3];
+        let mut rate = [zero; 3];
+        let mut acceleration = [zero; 3];
+        for k in 0..3 {
+            position[k] = intermediate(arena, &format!("position_{name}_{k}"), local[k])?;
+            let derivative = kinematics.time_derivative(arena, local[k])?;
+            rate[k] = intermediate(arena, &format!("velocity_{name}_{k}"), derivative)?;
+            acceleration[k] = kinematics.time_derivative(arena, derivative)?;
+        }
+        let mut load = [zero; 3];
+        for k in 0..3 {
+            let mut terms = vec![acceleration[k]];
+            if point {
+                terms.push(self.load[k]);
+            }
+            for m in 0..3 {
+                terms.push(arena.mul(self.rotation_acceleration[k][m], position[m])?);
+                terms.push(arena.mul(self.coriolis[k][m], rate[m])?);
+            }
+            load[k] = arena.add_all(&terms)?;
+        }
+        Ok(load)
+    }
+}
+
+/// Entry `(i, j)` of `[v]× = [[0, −v_z, v_y], [v_z, 0, −v_x], [−v_y, v_x, 0]]`.
+fn skew(arena: &mut Arena, v: &[Id; 3], i: usize, j: usize) -> Result<Id, AlgebraError> {
+    Ok(match (i, j) {
+        _ if i == j => arena.zero(),
+        (0, 1) | (1, 2) | (2, 0) => arena.neg(v[3 - i - j])?,
+        _ => v[3 - i - j],
+    })
+}
+
+fn transpose(m: &Rotation) -> Rotation {
+    let mut t = *m;
+    for i in 0..3 {
+        for j in 0..3 {
+            t[i][j] = m[j][i];
+        }
+    }
+    t
+}
+
+fn cross(arena: &mut Arena, a: &[Id; 3], b: &[Id; 3]) -> Result<[Id; 3], AlgebraError> {
+    let mut out = [arena.zero(); 3];
+    for k in 0..3 {
+        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let first = arena.mul(a[i], b[j])?;
+        let second = arena.mul(a[j], b[i])?;
+        out[k] = arena.sub(first, second)?;
+    }
+    Ok(out)
+}
+
+/// The loads a frame carries, summed: force and moment about its origin, its components.
+#[derive(Default)]
+struct Wrench {
+    force: [Vec<Id>; 3],
+    moment: [Vec<Id>; 3],
+}
+
+impl Wrench {
+    /// Adds a force acting at `point` (or, without a point, through the origin).
+    fn add_force(&mut self, arena: &mut Arena, force: &[Id; 3], point: Option<&[Id; 3]>) -> Result<(), AlgebraError> {
+        for k in 0..3 {
+            self.force[k].push(force[k]);
+        }
+        if let Some(point) = point {
+            let moment = cross(arena, point, force)?;
+            for k in 0..3 {
+                self.moment[k].push(moment[k]);
+            }
+        }
+        Ok(())
+    }
+
+    fn add_moment(&mut self, moment: &[Id; 3]) {
+        for k in 0..3 {
+            self.moment[k].push(moment[k]);
+        }
+    }
+
+    /// The summed force and moment, each component one intermediate.
+    fn total(&self, arena: &mut Arena, name: &str) -> Result<([Id; 3], [Id; 3]), AlgebraError> {
+        let zero = arena.zero();
+        let (mut force, mut moment) = ([zero; 3], [zero; 3]);
+        for k in 0..3 {
+            let sum = arena.add_all(&self.force[k])?;
+            force[k] = intermediate(arena, &format!("force_{name}_{k}"), sum)?;
+            let sum = arena.add_all(&self.moment[k])?;
+            moment[k] = intermediate(arena, &format!("moment_{name}_{k}"), sum)?;
+        }
+        Ok((force, moment))
+    }
+}
+
+/// Kane's generalized forces of every coordinate, at the instant (local base coordinates zero).
+pub fn generalized_forces(
+    model: &LoadedModel,
+    scope: &Scope,
+    arena: &mut Arena,
+    coordinates: &[Coordinate],
+    gravity: &[Id; 3],
+    base: Option<&BasePlacement>,
+) -> Result<Vec<Id>, ModelError> {
+    let file = &model.file;
+    let algebra = |e: AlgebraError| ModelError::schema(&model.path, None, e.to_string());
+    let mut scope = scope.keeping_definitions();
+    let zero = arena.zero();
+    let one = arena.one();
+    let at_instant = coordinates.iter().filter(|c| c.instantaneous).map(|c| (c.position, zero)).collect();
+    let mut kinematics = Kinematics { coordinates, rates: HashMap::new(), at_instant };
+
+    // Forward: every frame's motion from its parent's.
+    let mut frames = vec![FrameMotion::base(arena, &mut kinematics, gravity, base).map_err(algebra)?];
+    let mut frame_index: HashMap<&str, usize> = HashMap::new();
+    for frame in &file.frames {
+        let name = frame.name.get_ref();
+        let context = |what: &str| format!("frame `{name}`, {what}");
+        let fail = |e: AlgebraError| model.error_at(frame.name.span(), format!("frame `{name}`"), e.to_string());
+        let rotation = scope.rotation(arena, &frame.rotation, &context("rotation"))?;
+        let origin = match &frame.origin {
+            Some(origin) => expressions(&mut scope, arena, origin, &context("origin"))?,
+            None => [zero; 3],
+        };
+        let parent = frame.parent.as_ref().map_or(0, |p| frame_index[p.get_ref().as_str()]);
+        let motion = FrameMotion::child(&frames, parent, arena, &mut kinematics, origin, rotation, name).map_err(fail)?;
+        frame_index.insert(name, frames.len());
+        frames.push(motion);
+    }
+
+    // Per body: its load, projected on its own partial velocity within its frame.
+    let mut forces: Vec<Vec<Id>> = vec![Vec::new(); coordinates.len()];
+    let mut wrenches: Vec<Wrench> = frames.iter().map(|_| Wrench::default()).collect();
+    let mut rotating: Vec<RotatingGroup> = Vec::new();
+    let mut slender: Vec<AxisGroup> = Vec::new();
+    for body in &file.bodies {
+        let name = body.name.get_ref();
+        let at = |what: &str| format!("body `{name}`, {what}");
+        let fail = |e: AlgebraError| model.error_at(body.name.span(), format!("body `{name}`"), e.to_string());
+        let frame = body.frame.as_ref().map_or(0, |f| frame_index[f.get_ref().as_str()]);
+        let mass_text = body.mass.as_ref().expect("validated: every body has a mass");
+        let mass = scope.expression(arena, mass_text, &at("mass"))?;
+        let local = expressions(&mut scope, arena, &body.position, &at("position"))?;
+        // Translation: m·(p̈ − g).
+        let acceleration = frames[frame].point_load(arena, &mut kinematics, &local, true, name).map_err(fail)?;
+        let load = inertial_load(arena, &acceleration, mass, &format!("load_{name}")).map_err(fail)?;
+        own_projection(arena, &mut kinematics, &mut forces, &local, &load).map_err(fail)?;
+        let position = positions(arena, &local, name).map_err(fail)?;
+        wrenches[frame].add_force(arena, &load, Some(&position)).map_err(fail)?;
+
+        match body.inertia(model)? {
+            Inertia::Point => {}
+            Inertia::Full(diagonal) => {
+                let inertia = expressions(&mut scope, arena, diagonal, &at("inertia_diagonal"))?;
+                let rotation = match &body.rotation {
+                    Some(text) => scope.rotation(arena, text, &at("rotation"))?,
+                    None => identity(arena),
+                };
+                match rotating.iter_mut().find(|g| g.frame == frame && g.rotation == rotation) {
+                    Some(group) => {
+                        for k in 0..3 {
+                            group.inertia[k] = arena.add(group.inertia[k], inertia[k]).map_err(fail)?;
+                        }
+                    }
+                    None => rotating.push(RotatingGroup { frame, rotation, inertia, name: name.clone() }),
+                }
+            }
+            Inertia::Slender { transverse, axis } => {
+                let inertia = scope.expression(arena, transverse, &at("slender_inertia"))?;
+                let axis = expressions(&mut scope, arena, axis, &at("axis"))?;
+                match slender.iter_mut().find(|g| g.frame == frame && g.axis == axis) {
+                    Some(group) => group.inertia = arena.add(group.inertia, inertia).map_err(fail)?,
+                    None => slender.push(AxisGroup { frame, axis, inertia, name: name.clone() }),
+                }
+            }
+        }
+    }
+
+    // ½·I·|ṡ|² of a slender body is a point of mass I at the tip of its axis s, seen from the
+    // frame's origin: it loads the frame with a moment only.
+    for group in &slender {
+        let name = format!("axis_{}", group.name);
+        let frame = group.frame;
+        let acceleration = frames[frame].point_load(arena, &mut kinematics, &group.axis, false, &name).map_err(algebra)?;
+        let load = inertial_load(arena, &acceleration, group.inertia, &format!("load_{name}")).map_err(algebra)?;
+        own_projection(arena, &mut kinematics, &mut forces, &group.axis, &load).map_err(algebra)?;
+        let tip = positions(arena, &group.axis, &name).map_err(algebra)?;
+        let moment = cross(arena, &tip, &load).map_err(algebra)?;
+        wrenches[frame].add_moment(&moment);
+    }
+
+    // Rotation: the Euler moment I·ω̇ + ω × I·ω (body frame) of each rotating group, projected on
+    // the group's angular velocity relative to its frame.
+    for group in &rotating {
+        let name = &group.name;
+        let frame = &frames[group.frame];
+        let relative = kinematics.angular_velocity(arena, &group.rotation).map_err(algebra)?;
+        let carried = matrix_vector(arena, &transpose(&group.rotation), &frame.spin).map_err(algebra)?;
+        let mut spin = [zero; 3];
+        let mut spin_rate = [zero; 3];
+        for k in 0..3 {
+            let omega = arena.add(carried[k], relative[k]).map_err(algebra)?;
+            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{k}"), omega).map_err(algebra)?;
+            spin_rate[k] = kinematics.time_derivative(arena, spin[k]).map_err(algebra)?;
+        }
+        let mut moment = [zero; 3];
+        for k in 0..3 {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            // (ω × I·ω)_k = (I_j − I_i)·ω_i·ω_j with (k, i, j) cyclic.
+            let difference = arena.sub(group.inertia[j], group.inertia[i]).map_err(algebra)?;
+            let gyroscopic = arena.mul_all(&[difference, spin[i], spin[j]]).map_err(algebra)?;
+            let angular = arena.mul(group.inertia[k], spin_rate[k]).map_err(algebra)?;
+            let total = arena.add(angular, gyroscopic).map_err(algebra)?;
+            moment[k] = intermediate(arena, &format!("euler_moment_{name}_{k}"), total).map_err(algebra)?;
+        }
+        joint_projection(arena, &mut kinematics, &mut forces, None, &relative, one, &moment).map_err(algebra)?;
+        let in_frame = matrix_vector(arena, &group.rotation, &moment).map_err(algebra)?;
+        wrenches[group.frame].add_moment(&in_frame);
+    }
+
+    // Backward: each frame's wrench projected on its joint and handed to its parent.
+    for index in (0..frames.len()).rev() {
+        let name = format!("frame_{index}");
+        let (force, moment) = wrenches[index].total(arena, &name).map_err(algebra)?;
+        match &frames[index].joint {
+            Some(joint) => {
+                let mut in_parent = matrix_vector(arena, &joint.rotation, &force).map_err(algebra)?;
+                for k in 0..3 {
+                    in_parent[k] = intermediate(arena, &format!("force_in_parent_{name}_{k}"), in_parent[k]).map_err(algebra)?;
+                }
+                let moment_in_parent = matrix_vector(arena, &joint.rotation, &moment).map_err(algebra)?;
+                joint_projection(
+                    arena,
+                    &mut kinematics,
+                    &mut forces,
+                    Some((&joint.origin, &in_parent)),
+                    &joint.relative_spin,
+                    one,
+                    &moment,
+                )
+                .map_err(algebra)?;
+                let parent = joint.parent;
+                wrenches[parent].add_force(arena, &in_parent, Some(&joint.origin)).map_err(algebra)?;
+                wrenches[parent].add_moment(&moment_in_parent);
+            }
+            None => {
+                // The base frame: its coordinates move it as a whole (translation, rotation).
+                let spin = frames[0].spin;
+                let translation = base.map(|(translation, _)| *translation);
+                project_base(arena, &mut kinematics, &mut forces, translation.as_ref(), &spin, &force, &moment)
+                    .map_err(algebra)?;
+            }
+        }
+    }
+    forces.iter().map(|terms| arena.add_all(terms).map_err(algebra)).collect()
+}
+
+/// `weight·acceleration`, each component one intermediate.
+fn inertial_load(arena: &mut Arena, acceleration: &[Id; 3], weight: Id, name: &str) -> Result<[Id; 3], AlgebraError> {
+    let mut load = [arena.zero(); 3];
+    for k in 0..3 {
+        let acceleration = intermediate(arena, &format!("acceleration_{name}_{k}"), acceleration[k])?;
+        let value = arena.mul(weight, acceleration)?;
+        load[k] = intermediate(arena, &format!("{name}_{k}"), value)?;
+    }
+    Ok(load)
+}
+
+/// The components of a position in its frame, each one intermediate.
+fn positions(arena: &mut Arena, local: &[Id; 3], name: &str) -> Result<[Id; 3], AlgebraError> {
+    let mut position = [arena.zero(); 3];
+    for k in 0..3 {
+        position[k] = intermediate(arena, &format!("position_{name}_{k}"), local[k])?;
+    }
+    Ok(position)
+}
+
+/// Adds `(∂r/∂q_j)·load` for a point `r` given in its frame: its motion within the frame.
+fn own_projection(
+    arena: &mut Arena,
+    kinematics: &mut Kinematics,
+    forces: &mut [Vec<Id>],
+    local: &[Id; 3],
+    load: &[Id; 3],
+) -> Result<(), AlgebraError> {
+    for (j, c) in kinematics.coordinates.iter().enumerate() {
+        for k in 0..3 {
+            let partial = kinematics.partial(arena, local[k], c.position)?;
+            if arena.as_number(partial) != Some(0.0) {
+                forces[j].push(arena.mul(partial, load[k])?);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Adds a joint's share: `(∂o/∂q_j)·F` for a force `F` at origin `o`, and
+/// `weight·(∂ω/∂q̇_j)·N` for the moment `N` with the relative angular velocity `ω`.
+fn joint_projection(
+    arena: &mut Arena,
+    kinematics: &mut Kinematics,
+    forces: &mut [Vec<Id>],
+    force: Option<(&[Id; 3], &[Id; 3])>,
+    spin: &[Id; 3],
+    weight: Id,
+    moment: &[Id; 3],
+) -> Result<(), AlgebraError> {
+    for (j, c) in kinematics.coordinates.iter().enumerate() {
+        for k in 0..3 {
+            if let Some((origin, force)) = force {
+                let partial = kinematics.partial(arena, origin[k], c.position)?;
+                if arena.as_number(partial) != Some(0.0) {
+                    forces[j].push(arena.mul(partial, force[k])?);
+                }
+            }
+            let partial = kinematics.partial(arena, spin[k], c.velocity)?;
+            if arena.as_number(partial) != Some(0.0) {
+                forces[j].push(arena.mul_all(&[weight, partial, moment[k]])?);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The base frame's share: its force on the base translation coordinates and its moment about
+/// the origin on the base rotation coordinates, through their partial velocities at the instant.
+fn project_base(
+    arena: &mut Arena,
+    kinematics: &mut Kinematics,
+    forces: &mut [Vec<Id>],
+    translation: Option<&[Id; 3]>,
+    spin: &[Id; 3],
+    force: &[Id; 3],
+    moment: &[Id; 3],
+) -> Result<(), AlgebraError> {
+    for (j, c) in kinematics.coordinates.iter().enumerate() {
+        for k in 0..3 {
+            if let Some(translation) = translation {
+                let partial = arena.derivative(translation[k], c.position)?;
+                let partial = kinematics.at_instant(arena, partial)?;
+                if arena.as_number(partial) != Some(0.0) {
+                    forces[j].push(arena.mul(partial, force[k])?);
+                }
+            }
+            let partial = kinematics.partial(arena, spin[k], c.velocity)?;
+            if arena.as_number(partial) != Some(0.0) {
+                forces[j].push(arena.mul(partial, moment[k])?);
+            }
+        }
+    }
+    Ok(())
+}
