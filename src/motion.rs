@@ -69,6 +69,27 @@ pub fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
     Vector3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)])
 }
 
+/// `vee(A·Bᵀ)`, forming only the three entries it reads.
+pub fn vee_of_product_transposed(a: &Matrix3<f64>, b: &Matrix3<f64>) -> Vector3<f64> {
+    let entry = |i: usize, j: usize| a.row(i).dot(&b.row(j));
+    Vector3::new(entry(2, 1), entry(0, 2), entry(1, 0))
+}
+
+/// `vee(Aᵀ·B)`, forming only the three entries it reads.
+pub fn vee_of_transposed_product(a: &Matrix3<f64>, b: &Matrix3<f64>) -> Vector3<f64> {
+    let entry = |i: usize, j: usize| a.column(i).dot(&b.column(j));
+    Vector3::new(entry(2, 1), entry(0, 2), entry(1, 0))
+}
+
+/// The angular velocity and acceleration (rad/s, rad/s², in the fixed frame) of a rotation jet
+/// `R(t)` (moving → fixed): `vee(Ṙ·Rᵀ)` and `vee(R̈·Rᵀ + Ṙ·Ṙᵀ)`.
+pub fn spin_in_fixed_frame(rotation: &Matrix3<Jet>) -> (Vector3<f64>, Vector3<f64>) {
+    let (r, r_dot, r_ddot) = (value_of(rotation), rate_of(rotation), acceleration_of(rotation));
+    let omega = vee_of_product_transposed(&r_dot, &r);
+    let alpha = vee_of_product_transposed(&r_ddot, &r) + vee_of_product_transposed(&r_dot, &r_dot);
+    (omega, alpha)
+}
+
 /// A moving frame's twist from its orientation jet `rotation` (frame → world) and its origin's
 /// position jet `origin` (in the world): velocity, angular velocity, acceleration and angular
 /// acceleration, all expressed in the moving frame itself.
@@ -77,10 +98,10 @@ pub fn twist_in_own_frame(origin: &Vector3<Jet>, rotation: &Matrix3<Jet>) -> cra
     let (r_dot, r_ddot) = (rate_of(rotation), acceleration_of(rotation));
     crate::moving_base::BaseMotion {
         velocity: r.transpose() * rate_of(origin),
-        angular_velocity: vee(&(r.transpose() * r_dot)),
+        angular_velocity: vee_of_transposed_product(&r, &r_dot),
         acceleration: r.transpose() * acceleration_of(origin),
         // d/dt (Rᵀ·Ṙ) = Ṙᵀ·Ṙ + Rᵀ·R̈, whose vector is the angular acceleration in the frame.
-        angular_acceleration: vee(&(r_dot.transpose() * r_dot + r.transpose() * r_ddot)),
+        angular_acceleration: vee_of_transposed_product(&r_dot, &r_dot) + vee_of_transposed_product(&r, &r_ddot),
     }
 }
 
@@ -117,5 +138,13 @@ mod tests {
         let product = rz(yaw) * ry(pitch) * rx(roll);
         assert!((rotation_zyx(yaw, pitch, roll) - product).norm() < 1e-15);
         assert!((rotation_xy(a, b) - rx(a) * ry(b)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn vee_of_products_reads_the_full_products() {
+        let a = rotation_zyx(0.7, -0.3, 0.2) * 1.3;
+        let b = rotation_xy(0.15, -0.4) + Matrix3::from_fn(|i, j| (i * 3 + j) as f64 * 0.1);
+        assert!((vee_of_product_transposed(&a, &b) - vee(&(a * b.transpose()))).norm() < 1e-15);
+        assert!((vee_of_transposed_product(&a, &b) - vee(&(a.transpose() * b))).norm() < 1e-15);
     }
 }

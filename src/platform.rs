@@ -14,7 +14,7 @@ use num_dual::DualNum;
 use thiserror::Error;
 
 use crate::moving_base::BaseMotion;
-use crate::motion::{acceleration_of, rate_of, rotation_xy, value_of, vee, Jet};
+use crate::motion::{acceleration_of, rate_of, rotation_xy, spin_in_fixed_frame, value_of, Jet};
 use crate::parameters::Parameters;
 
 /// Largest accepted condition number of the actuator Jacobian.
@@ -94,24 +94,27 @@ fn virtual_motions(rotation: &Matrix3<f64>) -> ([Vector3<f64>; 3], [Vector3<f64>
     ([Vector3::zeros(), Vector3::x(), rotation * Vector3::y()], [Vector3::z(), Vector3::zeros(), Vector3::zeros()])
 }
 
-/// Fails when the condition number of `jacobian` (2-norm) exceeds [`MAX_CONDITION`]. The
-/// Frobenius-norm estimate `‖J‖·‖J⁻¹‖` bounds it from above within a factor of 3 and is cheap;
-/// the singular values are computed only when the estimate comes near the limit.
-pub fn check_condition(jacobian: &Matrix3<f64>) -> Result<(), PlatformError> {
-    let estimate = match jacobian.try_inverse() {
-        Some(inverse) => jacobian.norm() * inverse.norm(),
-        None => f64::INFINITY,
-    };
-    if estimate.is_finite() && estimate <= MAX_CONDITION {
-        return Ok(());
+/// The inverse of `jacobian`, or an error when its condition number (2-norm) exceeds
+/// [`MAX_CONDITION`]. The Frobenius-norm estimate `‖J‖·‖J⁻¹‖` bounds it from above within a
+/// factor of 3 and is cheap; the singular values are computed only when the estimate comes near
+/// the limit.
+pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, PlatformError> {
+    let inverse = jacobian.try_inverse();
+    let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
+    if let Some(inverse) = inverse.filter(|_| estimate.is_finite() && estimate <= MAX_CONDITION) {
+        return Ok(inverse);
     }
     let singular = jacobian.singular_values();
     let condition = singular.max() / singular.min();
-    if condition <= MAX_CONDITION {
-        Ok(())
-    } else {
-        Err(PlatformError::SingularJacobian { condition })
+    match inverse {
+        Some(inverse) if condition <= MAX_CONDITION => Ok(inverse),
+        _ => Err(PlatformError::SingularJacobian { condition }),
     }
+}
+
+/// Fails when the condition number of `jacobian` (2-norm) exceeds [`MAX_CONDITION`].
+pub fn check_condition(jacobian: &Matrix3<f64>) -> Result<(), PlatformError> {
+    checked_inverse(jacobian).map(|_| ())
 }
 
 /// Where a pose puts every body of the platform, in S, relative to the deck; on time jets it
@@ -220,36 +223,40 @@ impl PlatformGeometry {
         load: &Wrench,
     ) -> Result<([f64; 3], Legs), PlatformError> {
         let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
-        // Absolute acceleration (in S) of a point moving relative to the deck.
-        let absolute = |c: &Vector3<Jet>| {
-            let (r, v, a) = (value_of(c), rate_of(c), acceleration_of(c));
-            deck.acceleration + dw.cross(&r) + w.cross(&w.cross(&r)) + 2.0 * w.cross(&v) + a
-        };
+        // Absolute acceleration (in S) of a point fixed on the deck at `r`.
+        let on_deck = |r: &Vector3<f64>| deck.acceleration + dw.cross(r) + w.cross(&w.cross(r));
 
         // The top platform: absolute angular velocity and acceleration in S.
-        let (r, r_dot, r_ddot) = (value_of(&moving.rotation), rate_of(&moving.rotation), acceleration_of(&moving.rotation));
-        let relative_omega = vee(&(r_dot * r.transpose()));
-        let relative_alpha = vee(&(r_ddot * r.transpose() + r_dot * r_dot.transpose()));
+        let r = value_of(&moving.rotation);
+        let (relative_omega, relative_alpha) = spin_in_fixed_frame(&moving.rotation);
         let omega = w + relative_omega;
         let alpha = dw + relative_alpha + w.cross(&relative_omega);
         let inertia = r * Matrix3::from_diagonal(&Vector3::from(p.I_top)) * r.transpose();
         // Applied-plus-inertial wrench of every body in S: force, and moment about its centre.
-        let top = (p.m_top * (gravity - absolute(&moving.top_centre)), -(inertia * alpha + omega.cross(&(inertia * omega))));
+        let centre = &moving.top_centre;
+        let (c, c_dot, c_ddot) = (value_of(centre), rate_of(centre), acceleration_of(centre));
+        let top_acceleration = on_deck(&c) + 2.0 * w.cross(&c_dot) + c_ddot;
+        let top = (p.m_top * (gravity - top_acceleration), -(inertia * alpha + omega.cross(&(inertia * omega))));
         let mut legs_wrenches = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
         for i in 0..3 {
+            // Both parts lie on the leg's axis: a part's centre is B_i + d·s_i with d = d_leg_lower
+            // or l_i − d_leg_upper, so its absolute acceleration follows from the base joint's and
+            // the axis' absolute derivatives ṡ_a = ṡ + ω × s, s̈_a = s̈ + 2·ω × ṡ + ω̇ × s + ω × (ω × s).
             let axis = &moving.axes[i];
             let (s, s_dot, s_ddot) = (value_of(axis), rate_of(axis), acceleration_of(axis));
+            let s_dot_absolute = s_dot + w.cross(&s);
             let s_ddot_absolute = s_ddot + 2.0 * w.cross(&s_dot) + dw.cross(&s) + w.cross(&w.cross(&s));
-            for (part, (centre, mass, transverse)) in [
-                (&moving.lower_centres[i], p.m_leg_lower, p.I_leg_lower),
-                (&moving.upper_centres[i], p.m_leg_upper, p.I_leg_upper),
-            ]
-            .into_iter()
-            .enumerate()
-            {
-                // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
-                legs_wrenches[i][part] = (mass * (gravity - absolute(centre)), -transverse * s.cross(&s_ddot_absolute));
-            }
+            let base = on_deck(&self.base_joints[i]);
+            let [l, l_dot, l_ddot] = crate::motion::parts(moving.lengths[i]);
+            let upper = l - p.d_leg_upper;
+            let lower_acceleration = base + s_ddot_absolute * p.d_leg_lower;
+            let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (2.0 * l_dot) + s * l_ddot;
+            // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
+            let turning = s.cross(&s_ddot_absolute);
+            legs_wrenches[i] = [
+                (p.m_leg_lower * (gravity - lower_acceleration), -p.I_leg_lower * turning),
+                (p.m_leg_upper * (gravity - upper_acceleration), -p.I_leg_upper * turning),
+            ];
         }
         let load_force = r * load.force;
         let load_moment = r * load.moment;
@@ -278,12 +285,15 @@ impl PlatformGeometry {
             work += load_force.dot(&lift) + load_moment.dot(&turn);
             generalized[k] = work;
         }
-        check_condition(&jacobian)?;
+        let inverse = checked_inverse(&jacobian)?;
         let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
 
-        // J_qᵀ·F = −Σ J_kᵀ·W_k.
-        let transpose = legs.jacobian.transpose();
-        let solution = transpose.lu().solve(&(-generalized)).ok_or(PlatformError::SingularJacobian { condition: f64::INFINITY })?;
+        // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
+        // iterative refinement (the residual's correction) for the accuracy of a factorisation.
+        let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
+        let right = -generalized;
+        let mut solution = inverse_transpose * right;
+        solution += inverse_transpose * (right - transpose * solution);
         Ok(([solution[0], solution[1], solution[2]], legs))
     }
 }

@@ -9,7 +9,7 @@ use thiserror::Error;
 use crate::deck::DeckMotion;
 use crate::gangway::{GangwayDynamics, GangwayError, GangwayState};
 use crate::levelling::levelling_angles;
-use crate::motion::{acceleration_of, jet, rate_of, twist_in_own_frame, value_of, vee, Jet};
+use crate::motion::{jet, spin_in_fixed_frame, twist_in_own_frame, value_of, Jet};
 use crate::moving_base::BaseMotion;
 use crate::parameters::Parameters;
 use crate::platform::{PlatformError, PlatformGeometry, Wrench};
@@ -240,9 +240,8 @@ impl Gangway {
 /// The top platform's twist and acceleration in T, from the deck's in S (`deck`), the
 /// platform's orientation `R_ST` and height `h` relative to the deck (time jets).
 pub fn top_platform_motion(deck: &BaseMotion, rotation: &Matrix3<Jet>, height: &Jet) -> BaseMotion {
-    let (r, r_dot, r_ddot) = (value_of(rotation), rate_of(rotation), acceleration_of(rotation));
-    let relative_omega = vee(&(r_dot * r.transpose()));
-    let relative_alpha = vee(&(r_ddot * r.transpose() + r_dot * r_dot.transpose()));
+    let r = value_of(rotation);
+    let (relative_omega, relative_alpha) = spin_in_fixed_frame(rotation);
     let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
     let origin = Vector3::new(0.0, 0.0, height.re);
     let origin_rate = Vector3::new(0.0, 0.0, crate::motion::rate(*height));
