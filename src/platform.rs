@@ -128,10 +128,19 @@ pub struct Poses<S: nalgebra::Scalar> {
     pub axes: [Vector3<S>; 3],
     /// Leg lengths `l_i` (m).
     pub lengths: [S; 3],
-    /// Centres of mass of the lower parts (m).
-    pub lower_centres: [Vector3<S>; 3],
-    /// Centres of mass of the upper parts (m).
-    pub upper_centres: [Vector3<S>; 3],
+}
+
+impl<S: DualNum<Primitive = f64> + Copy> Poses<S> {
+    /// Centre of mass of leg `i`'s lower part, `B_i + d_leg_lower·s_i` (m).
+    pub fn lower_centre(&self, geometry: &PlatformGeometry, p: &Parameters, i: usize) -> Vector3<S> {
+        geometry.base_joints[i].map(S::from) + self.axes[i].map(|c| c * p.d_leg_lower)
+    }
+
+    /// Centre of mass of leg `i`'s upper part, `B_i + (l_i − d_leg_upper)·s_i` (m).
+    pub fn upper_centre(&self, geometry: &PlatformGeometry, p: &Parameters, i: usize) -> Vector3<S> {
+        let along = self.lengths[i] - p.d_leg_upper;
+        geometry.base_joints[i].map(S::from) + self.axes[i].map(|c| c * along)
+    }
 }
 
 /// The platform's pose on time jets.
@@ -158,7 +167,6 @@ impl PlatformGeometry {
         let rotate = |v: &Vector3<f64>| -> Vector3<S> {
             Vector3::from_fn(|r, _| rotation[(r, 0)] * v.x + rotation[(r, 1)] * v.y + rotation[(r, 2)] * v.z)
         };
-        let scaled = |v: &Vector3<S>, k: f64| v.map(|c| c * k);
         let base = |i: usize| self.base_joints[i].map(S::from);
         let mut top_centre = rotation.column(2).map(|c| c * p.top_cg_z);
         top_centre.z += h;
@@ -172,14 +180,7 @@ impl PlatformGeometry {
             let inverse = lengths[i].recip();
             vectors[i].map(|c| c * inverse)
         });
-        Poses {
-            rotation,
-            top_centre,
-            axes,
-            lengths,
-            lower_centres: std::array::from_fn(|i| base(i) + scaled(&axes[i], p.d_leg_lower)),
-            upper_centres: std::array::from_fn(|i| base(i) + vectors[i] - scaled(&axes[i], p.d_leg_upper)),
-        }
+        Poses { rotation, top_centre, axes, lengths }
     }
 
     /// Legs and the actuator Jacobian at `x = (h, a, b)` (m, rad).
@@ -195,7 +196,8 @@ impl PlatformGeometry {
     /// the lift and the turn of T, and the change of every leg vector `∂L_i/∂X_k` (in S).
     fn virtual_leg_changes(&self, rotation: &Matrix3<f64>) -> [[Vector3<f64>; 3]; 3] {
         let (turns, lifts) = virtual_motions(rotation);
-        std::array::from_fn(|k| std::array::from_fn(|i| lifts[k] + turns[k].cross(&(rotation * self.top_joints[i]))))
+        let top_joints = self.top_joints.map(|joint| rotation * joint);
+        std::array::from_fn(|k| std::array::from_fn(|i| lifts[k] + turns[k].cross(&top_joints[i])))
     }
 
     /// Every leg's axis, length and part centres with their time derivatives relative to the
@@ -205,8 +207,8 @@ impl PlatformGeometry {
         std::array::from_fn(|i| LegMotion {
             axis: Moving::of(&moving.axes[i]),
             length: crate::motion::parts(moving.lengths[i]),
-            lower_centre: Moving::of(&moving.lower_centres[i]),
-            upper_centre: Moving::of(&moving.upper_centres[i]),
+            lower_centre: Moving::of(&moving.lower_centre(self, p, i)),
+            upper_centre: Moving::of(&moving.upper_centre(self, p, i)),
         })
     }
 
@@ -231,12 +233,15 @@ impl PlatformGeometry {
         let (relative_omega, relative_alpha) = spin_in_fixed_frame(&moving.rotation);
         let omega = w + relative_omega;
         let alpha = dw + relative_alpha + w.cross(&relative_omega);
-        let inertia = r * Matrix3::from_diagonal(&Vector3::from(p.I_top)) * r.transpose();
+        // Euler's equations in T, where the inertia is diagonal, turned back into S.
+        let inertia = Vector3::from(p.I_top);
+        let (omega_top, alpha_top) = (r.transpose() * omega, r.transpose() * alpha);
+        let euler = inertia.component_mul(&alpha_top) + omega_top.cross(&inertia.component_mul(&omega_top));
         // Applied-plus-inertial wrench of every body in S: force, and moment about its centre.
         let centre = &moving.top_centre;
         let (c, c_dot, c_ddot) = (value_of(centre), rate_of(centre), acceleration_of(centre));
         let top_acceleration = on_deck(&c) + 2.0 * w.cross(&c_dot) + c_ddot;
-        let top = (p.m_top * (gravity - top_acceleration), -(inertia * alpha + omega.cross(&(inertia * omega))));
+        let top = (p.m_top * (gravity - top_acceleration), -(r * euler));
         let mut legs_wrenches = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
         for i in 0..3 {
             // Both parts lie on the leg's axis: a part's centre is B_i + d·s_i with d = d_leg_lower
@@ -266,6 +271,7 @@ impl PlatformGeometry {
         let changes = self.virtual_leg_changes(&r);
         let top_offset = r * Vector3::new(0.0, 0.0, p.top_cg_z);
         let lengths = moving.lengths.map(|l| l.re);
+        let reciprocal_lengths = lengths.map(f64::recip);
         let axes: [Vector3<f64>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
         let mut jacobian = Matrix3::zeros();
         let mut generalized = Vector3::zeros();
@@ -276,7 +282,7 @@ impl PlatformGeometry {
                 let s = axes[i];
                 let leg_change = changes[k][i];
                 jacobian[(i, k)] = s.dot(&leg_change);
-                let axis_change = (leg_change - s * s.dot(&leg_change)) / lengths[i];
+                let axis_change = (leg_change - s * s.dot(&leg_change)) * reciprocal_lengths[i];
                 let leg_turn = s.cross(&axis_change);
                 let [lower, upper] = legs_wrenches[i];
                 work += lower.0.dot(&(axis_change * p.d_leg_lower)) + lower.1.dot(&leg_turn);
