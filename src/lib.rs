@@ -32,6 +32,7 @@ pub mod inverse_kinematics;
 pub mod levelling;
 pub mod motion;
 pub mod moving_base;
+pub mod number_rows;
 pub mod parameters;
 pub mod platform;
 pub mod report;

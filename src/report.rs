@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use serde_json::{json, Value};
 
+use crate::number_rows::NumberRows;
 use crate::scenario::Scenario;
 use crate::simulation::{run, run_schemes, Limit, RunError, Sample, Scheme};
 use crate::solver::{Gangway, PlatformCommand};
@@ -128,7 +129,7 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
     let mut saturations: BTreeMap<Limit, Spans> = BTreeMap::new();
     let mut tip_errors: BTreeMap<Scheme, TipError> = BTreeMap::new();
     let mut series = Series::default();
-    let mut buffer = ryu::Buffer::new();
+    let mut rows = NumberRows::new(names.len());
     let mut io_error = None;
     let record_tip = |errors: &mut TipError, sample: &Sample| {
         for k in 0..3 {
@@ -163,13 +164,7 @@ fn write_run(scenario: &Scenario, machine: &Gangway, directory: &Path, progress:
         let main_result = run(scenario, machine, main, true, |sample| {
             let Some(f) = &sample.forces else { return };
             fill_row(sample, f, &mut values);
-            let written = values.iter().enumerate().try_for_each(|(k, v)| {
-                if k > 0 {
-                    out.write_all(b",")?;
-                }
-                out.write_all(buffer.format(v + 0.0).as_bytes())
-            });
-            if let Err(e) = written.and_then(|()| out.write_all(b"\n")) {
+            if let Err(e) = rows.write(&mut out, &values) {
                 io_error.get_or_insert(e.to_string());
             }
             series.time.push(sample.state.t);

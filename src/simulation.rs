@@ -169,12 +169,15 @@ pub fn run_schemes(
         let deck = scenario.deck(t);
         let (deck_position, deck_rotation) = (deck.position(), deck.rotation());
         let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
+        let h = jet(p.h0, 0.0, 0.0);
+        let top_origin = deck_position + deck_rotation * Vector3::new(jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0), h);
         let mut levelled = None;
+        // Schemes with the same platform angles share the top platform's orientation.
+        let mut orientations: Vec<([f64; 6], Matrix3<Jet>)> = Vec::with_capacity(2);
         for (index, &scheme) in schemes.iter().enumerate() {
             let (frozen, previous_gamma) = (&mut frozen[index], &mut previous_gamma[index]);
             let mut limits = [false; 8];
             // The platform: levelled from the deck attitude, or locked parallel to the deck.
-            let h = jet(p.h0, 0.0, 0.0);
             let (mut a, mut b) = if scheme.levels() {
                 match levelled {
                     Some(angles) => angles,
@@ -207,8 +210,16 @@ pub fn run_schemes(
                 (a, b) = (a * low, b * low);
                 limits[3] = true;
             }
-            let top_rotation = deck_rotation * rotation_xy(a, b);
-            let top_origin = deck_position + deck_rotation * Vector3::new(jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0), h);
+            let angles = [a.re, a.v1, a.v2, b.re, b.v1, b.v2];
+            let top_rotation = match orientations.iter().find(|(key, _)| *key == angles) {
+                Some((_, rotation)) => *rotation,
+                None => {
+                    // A platform parallel to the deck (a = b = 0, still) has the deck's orientation.
+                    let rotation = if angles == [0.0; 6] { deck_rotation } else { deck_rotation * rotation_xy(a, b) };
+                    orientations.push((angles, rotation));
+                    rotation
+                }
+            };
             // The point the gangway aims at, in T (or, for the paper's scheme, in S as if T were S).
             let target = match scheme {
                 Scheme::Paper => deck_rotation.transpose() * (landing - deck_position) - Vector3::new(Jet::from(0.0), Jet::from(0.0), h),

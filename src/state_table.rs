@@ -12,6 +12,7 @@ use thiserror::Error;
 
 use crate::deck::DeckMotion;
 use crate::gangway::GangwayState;
+use crate::number_rows::NumberRows;
 use crate::solver::{Forces, Gangway, LoadModel, PlatformCommand, SolveError, State};
 
 /// Output columns, in order.
@@ -142,19 +143,12 @@ const SHIP_FIRST: usize = 2;
 const H: usize = SHIP_FIRST + 18;
 const INPUT_COUNT: usize = H + 21;
 
-fn write_forces(out: &mut impl Write, f: &Forces, buffer: &mut ryu::Buffer) -> std::io::Result<()> {
+fn write_forces(out: &mut impl Write, f: &Forces, rows: &mut NumberRows) -> std::io::Result<()> {
     let values = [
         f.t, f.T1, f.T2, f.F4, f.F5, f.F_pp, f.legs[0], f.legs[1], f.legs[2], f.leg_lengths[0], f.leg_lengths[1], f.leg_lengths[2],
         f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z,
     ];
-    for (k, v) in values.iter().enumerate() {
-        if k > 0 {
-            out.write_all(b",")?;
-        }
-        // `+ 0.0` writes −0 as 0.
-        out.write_all(buffer.format(*v + 0.0).as_bytes())?;
-    }
-    out.write_all(b"\n")
+    rows.write(out, &values)
 }
 
 /// Rows parsed per batch handed from the reading thread to the solving one.
@@ -219,7 +213,7 @@ pub fn solve_stream(
             }
             let _ = sender.send(Batch::States(batch));
         });
-        let mut buffer = ryu::Buffer::new();
+        let mut rows = NumberRows::new(OUTPUT_COLUMNS.len());
         let mut solved = 0;
         for batch in receiver {
             match batch {
@@ -228,7 +222,7 @@ pub fn solve_stream(
                         let forces = machine
                             .solve(&state, load)
                             .map_err(|source| TableError::Unsolvable { file: file.to_owned(), line, row, source })?;
-                        write_forces(output, &forces, &mut buffer).map_err(io)?;
+                        write_forces(output, &forces, &mut rows).map_err(io)?;
                         solved = row;
                     }
                 }
