@@ -1,5 +1,5 @@
 //! Rows of numbers written as CSV text: the shortest decimal that reads back to the same `f64`
-//! (ryu), −0 written as 0, and a column whose value repeats from the row before reusing its
+//! (zmij, which finds it about twice as fast as ryu), −0 written as 0, and a column whose value repeats from the row before reusing its
 //! text (constant parameters and held states cost a copy, not a conversion). Each row reaches
 //! the writer in one call.
 
@@ -7,7 +7,7 @@ use std::io::Write;
 
 /// Formats rows of a fixed number of columns.
 pub struct NumberRows {
-    buffer: ryu::Buffer,
+    buffer: zmij::Buffer,
     row: Vec<u8>,
     /// The row written before, whose text a repeated value copies.
     previous: Vec<u8>,
@@ -18,7 +18,7 @@ pub struct NumberRows {
 impl NumberRows {
     pub fn new(columns: usize) -> NumberRows {
         NumberRows {
-            buffer: ryu::Buffer::new(),
+            buffer: zmij::Buffer::new(),
             row: Vec::with_capacity(columns * 24),
             previous: Vec::with_capacity(columns * 24),
             last: vec![None; columns],
@@ -63,7 +63,7 @@ mod tests {
             rows.write(&mut out, values).unwrap();
         }
         let text = String::from_utf8(out).unwrap();
-        assert_eq!(text.lines().next(), Some("0.1,0.0,1e-300,1.7976931348623157e308"));
+        assert_eq!(text.lines().next(), Some("0.1,0.0,1e-300,1.7976931348623157e+308"));
         for (line, values) in text.lines().zip(&samples) {
             let read: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
             assert_eq!(read, values.map(|v| v + 0.0));
