@@ -177,480 +177,562 @@ pub struct DerivedParameters<S> {
     pub k1: S,
     /// `cos(sigma + psi_c)`
     pub k2: S,
-    /// `l_b1^2`
-    pub k3: S,
-    /// `l_b2^2`
-    pub k4: S,
-    /// `l_b1*l_b2`
-    pub k5: S,
-    /// `-2*l_b1*l_b2`
-    pub k6: S,
-    /// `sin(sigma)`
-    pub k7: S,
-    /// `cos(sigma)`
-    pub k8: S,
     /// `l_b1*sin(psi_c)`
-    pub k9: S,
-    /// `I_cyl_barrel + I_cyl_rod`
-    pub k10: S,
+    pub k3: S,
     /// `-I_slew[0] + I_slew[1]`
-    pub k11: S,
+    pub k4: S,
     /// `I_main[0] + I_tele[0] + I_pp[0]`
-    pub k12: S,
+    pub k5: S,
     /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
-    pub k13: S,
+    pub k6: S,
+    /// `h_b + l_b1*sin(psi_c)`
+    pub k7: S,
+    /// `I_cyl_barrel + I_cyl_rod`
+    pub k8: S,
     /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
-    pub k14: S,
+    pub k9: S,
     /// `I_main[2] + I_tele[2] + I_pp[2]`
-    pub k15: S,
-    /// `l_b1*l_b2*d_cyl_barrel`
-    pub k16: S,
-    /// `l_b1^2*l_b2*d_cyl_barrel*cos(psi_c)`
-    pub k17: S,
-    /// `l_b2*d_cyl_barrel`
-    pub k18: S,
-    /// `l_b1*l_b2*d_cyl_barrel*(h_b + l_b1*sin(psi_c))`
-    pub k19: S,
-    /// `l_b1*l_b2*d_cyl_rod`
-    pub k20: S,
-    /// `l_b1^2*l_b2*d_cyl_rod*cos(psi_c)`
-    pub k21: S,
-    /// `l_b2*d_cyl_rod`
-    pub k22: S,
-    /// `l_b1*l_b2*d_cyl_rod*(-h_b - l_b1*sin(psi_c))`
-    pub k23: S,
-    /// `l_b1^2*l_b2*cos(psi_c)`
-    pub k24: S,
-    /// `l_b1*l_b2*(h_b + l_b1*sin(psi_c))`
-    pub k25: S,
-    /// `l_b1^2*l_b2^2`
-    pub k26: S,
+    pub k10: S,
     /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k27: S,
+    pub k11: S,
     /// `I_main[1] + I_tele[1] + I_pp[1]`
-    pub k28: S,
+    pub k12: S,
     /// `-I_slew[1] + I_slew[2]`
-    pub k29: S,
+    pub k13: S,
     /// `I_slew[0] - I_slew[2]`
-    pub k30: S,
+    pub k14: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k31: S,
+    pub k15: S,
     /// `m_main*l_m1`
-    pub k32: S,
+    pub k16: S,
     /// `m_tele*l_m2`
-    pub k33: S,
+    pub k17: S,
     /// `l_b2*m_cyl_rod`
-    pub k34: S,
+    pub k18: S,
     /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k35: S,
+    pub k19: S,
     /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k36: S,
+    pub k20: S,
+    /// `0.5*(-l_b2^2 - l_b1^2)`
+    pub k21: S,
+    /// `l_b1*l_b2*sin(psi_c)`
+    pub k22: S,
+    /// `l_b1*l_b2*cos(psi_c)`
+    pub k23: S,
     /// `-2*m_tele*l_m2`
-    pub k37: S,
+    pub k24: S,
     /// `m_main*l_m1^2`
-    pub k38: S,
+    pub k25: S,
     /// `m_tele*l_m2^2`
-    pub k39: S,
+    pub k26: S,
     /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
-    pub k40: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k41: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k42: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k43: S,
-    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k44: S,
-    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k45: S,
+    pub k27: S,
     /// `l_b2^2*m_cyl_rod`
-    pub k46: S,
-    /// `l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k47: S,
-    /// `l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k48: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k49: S,
-    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k50: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k51: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k52: S,
-    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k53: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k54: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k55: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k56: S,
-    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k57: S,
-    /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
-    pub k58: S,
+    pub k28: S,
+    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k29: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k30: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k31: S,
     /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k59: S,
-    /// `l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k60: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k61: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k62: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k63: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k64: S,
-    /// `l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
-    pub k65: S,
-    /// `l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)*sin(psi_c)`
-    pub k66: S,
-    /// `-4*m_tele*l_m2`
-    pub k67: S,
-    /// `2*m_tele`
-    pub k68: S,
-    /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k69: S,
-    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k70: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k71: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k72: S,
-    /// `2*l_b2^2*m_cyl_rod`
-    pub k73: S,
-    /// `2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k74: S,
-    /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k75: S,
-    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k76: S,
-    /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k77: S,
-    /// `h_b*m_tele`
-    pub k78: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
-    pub k79: S,
-    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k80: S,
-    /// `h_b*l_b2*m_cyl_rod`
-    pub k81: S,
-    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k82: S,
-    /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k83: S,
-    /// `l_b1*l_b1*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k84: S,
-    /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k85: S,
-    /// `2*m_tele*l_m2`
-    pub k86: S,
-    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k87: S,
+    pub k32: S,
+    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k33: S,
+    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k34: S,
+    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k35: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k36: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k37: S,
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
+    pub k38: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k39: S,
     /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k88: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k89: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k90: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k91: S,
-    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k92: S,
+    pub k40: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k41: S,
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
+    pub k42: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k43: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k44: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k45: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k46: S,
+    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k47: S,
+    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k48: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k49: S,
+    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub k50: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k51: S,
+    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k52: S,
     /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k93: S,
+    pub k53: S,
+    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k54: S,
+    /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
+    pub k55: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k56: S,
+    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k57: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k58: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k59: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k60: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*(m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2) - m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2)`
+    pub k61: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k62: S,
+    /// `0.5*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k63: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k64: S,
+    /// `-4*m_tele*l_m2`
+    pub k65: S,
+    /// `2*m_tele`
+    pub k66: S,
+    /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub k67: S,
+    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    pub k68: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k69: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k70: S,
+    /// `2*l_b2^2*m_cyl_rod`
+    pub k71: S,
+    /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k72: S,
+    /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k73: S,
+    /// `h_b*m_tele`
+    pub k74: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
+    pub k75: S,
+    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
+    pub k76: S,
+    /// `h_b*l_b2*m_cyl_rod`
+    pub k77: S,
+    /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k78: S,
+    /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k79: S,
+    /// `0.5*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k80: S,
+    /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k81: S,
+    /// `0.5*l_b1*l_b1*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k82: S,
+    /// `2*m_tele*l_m2`
+    pub k83: S,
+    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
+    pub k84: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k85: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k86: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k87: S,
+    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k88: S,
+    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k89: S,
+    /// `0.5*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k90: S,
     /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k91: S,
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k92: S,
+    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k93: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k94: S,
-    /// `l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k95: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k96: S,
-    /// `l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k97: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k98: S,
-    /// `0.5*(-I_main[1] - I_tele[1] - I_pp[1] - I_main[0] + I_main[2] - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
     pub k99: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k100: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k101: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `0.5*(I_main[1] + I_tele[1] + I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
     pub k102: S,
-    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
     pub k103: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k104: S,
-    /// `-0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
     pub k105: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k106: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
     pub k107: S,
-    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
     pub k108: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k109: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k110: S,
-    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
     pub k111: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
     pub k112: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k113: S,
-    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k114: S,
-    /// `0.4*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
     pub k115: S,
-    /// `l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
     pub k116: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k117: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k118: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
     pub k119: S,
-    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k120: S,
-    /// `0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k121: S,
-    /// `1.2*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k122: S,
-    /// `0.6*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k123: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
     pub k124: S,
-    /// `-0.6*l_b1^3*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
     pub k125: S,
-    /// `0.2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k126: S,
-    /// `0.2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k127: S,
-    /// `0.2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
     pub k128: S,
-    /// `0.2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
+    /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k129: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k130: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k131: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
     pub k132: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k133: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k134: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k135: S,
-    /// `2*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k136: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
     pub k137: S,
-    /// `0.5*I_main[1]`
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
     pub k138: S,
-    /// `0.5*I_tele[1]`
+    /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k139: S,
-    /// `0.5*I_pp[1]`
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.75*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
     pub k140: S,
-    /// `0.5*I_main[0]`
+    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
     pub k141: S,
-    /// `0.5*I_main[2]`
+    /// `0.125*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k142: S,
-    /// `0.5*I_tele[0]`
+    /// `0.5*I_main[1]`
     pub k143: S,
-    /// `0.5*I_tele[2]`
+    /// `0.5*I_tele[1]`
     pub k144: S,
-    /// `0.5*I_pp[0]`
+    /// `0.5*I_pp[1]`
     pub k145: S,
-    /// `0.5*I_pp[2]`
+    /// `0.5*I_main[0]`
     pub k146: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    /// `0.5*I_main[2]`
     pub k147: S,
-    /// `l_b1*l_b1*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    /// `0.5*I_tele[0]`
     pub k148: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `0.5*I_tele[2]`
     pub k149: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `0.5*I_pp[0]`
     pub k150: S,
-    /// `l_b1*l_b2*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    /// `0.5*I_pp[2]`
     pub k151: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k152: S,
-    /// `l_b1*l_b2*(l_b1*(h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k153: S,
-    /// `l_b1*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k154: S,
-    /// `l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k155: S,
-    /// `h_b*l_b1*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k156: S,
-    /// `l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k157: S,
-    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k158: S,
-    /// `l_b1*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k159: S,
-    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(1 - cos(psi_c)^2) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k160: S,
-    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
-    pub k161: S,
-    /// `-2*m_tele`
-    pub k162: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k163: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k164: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k165: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k166: S,
-    /// `2*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k167: S,
-    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k168: S,
-    /// `m_slew*z_slew`
-    pub k169: S,
-    /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k170: S,
     /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k152: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k153: S,
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k154: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k155: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k156: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k157: S,
+    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k158: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k159: S,
+    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k160: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k161: S,
+    /// `-0.5*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
+    pub k162: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k163: S,
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-0.5 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-0.5 + cos(psi_c)^2)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k164: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k165: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k166: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k167: S,
+    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub k168: S,
+    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k169: S,
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k170: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
     pub k171: S,
-    /// `2*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
     pub k172: S,
-    /// `l_b1*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `0.5*h_b*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k173: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    /// `0.5*h_b*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k174: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(0.5 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
     pub k175: S,
-    /// `h_b^2`
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k176: S,
-    /// `2*h_b`
+    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
     pub k177: S,
-    /// `-2*h_b`
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub k178: S,
-    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k179: S,
-    /// `4*m_tele*l_m2`
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
     pub k180: S,
-    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k181: S,
-    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
     pub k182: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
     pub k183: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k184: S,
-    /// `-2*l_b2^2*m_cyl_rod`
+    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
     pub k185: S,
-    /// `2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
     pub k186: S,
-    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
     pub k187: S,
-    /// `2*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
     pub k188: S,
-    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(1 - cos(psi_c)^2)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
     pub k189: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k190: S,
-    /// `3*l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k191: S,
-    /// `-2*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)`
-    pub k192: S,
-    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k193: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k194: S,
-    /// `3*h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k195: S,
-    /// `3*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k196: S,
-    /// `2*l_b1*l_b2*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k197: S,
-    /// `2*l_b1*l_b2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k198: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod`
-    pub k199: S,
-    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k200: S,
-    /// `m_slew*z_slew^2`
-    pub k201: S,
-    /// `l_b1^2*m_cyl_barrel`
-    pub k202: S,
-    /// `2*h_b*m_tele`
-    pub k203: S,
-    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k204: S,
-    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k205: S,
-    /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k206: S,
-    /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k207: S,
-    /// `2*h_b*l_b2*m_cyl_rod`
-    pub k208: S,
-    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k209: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub k210: S,
-    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub k211: S,
-    /// `2*m_main*l_m1^2`
-    pub k212: S,
-    /// `2*m_tele*l_m2^2`
-    pub k213: S,
-    /// `2*m_slew*z_slew^2`
-    pub k214: S,
-    /// `-4*h_b*m_tele`
-    pub k215: S,
-    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k216: S,
-    /// `2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k217: S,
-    /// `4*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k218: S,
-    /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k219: S,
-    /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k220: S,
-    /// `-4*h_b*l_b2*m_cyl_rod`
-    pub k221: S,
-    /// `l_b1*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k222: S,
-    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k223: S,
-    /// `0.5*I_slew[0]`
-    pub k224: S,
-    /// `0.5*I_slew[1]`
-    pub k225: S,
-    /// `0.5*I_slew[2]`
-    pub k226: S,
-    /// `-2*h_b*m_tele`
-    pub k227: S,
-    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k228: S,
-    /// `2*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k229: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k230: S,
-    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k231: S,
-    /// `-2*h_b*l_b2*m_cyl_rod`
-    pub k232: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
-    pub k233: S,
     /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k190: S,
+    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k191: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k192: S,
+    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
+    pub k193: S,
+    /// `-2*m_tele`
+    pub k194: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub k195: S,
+    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k196: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1))`
+    pub k197: S,
+    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k198: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5))`
+    pub k199: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
+    pub k200: S,
+    /// `1.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k201: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25))`
+    pub k202: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub k203: S,
+    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k204: S,
+    /// `m_slew*z_slew`
+    pub k205: S,
+    /// `l_b1*m_cyl_barrel*sin(psi_c)`
+    pub k206: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2 + 0.5*(-1 + cos(psi_c)^2)) + m_cyl_rod*d_cyl_rod*(1 - cos(psi_c)^2 + 0.5*(1 - cos(psi_c)^2)))`
+    pub k207: S,
+    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 1))`
+    pub k208: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
+    pub k209: S,
+    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k210: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub k211: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub k212: S,
+    /// `h_b^2`
+    pub k213: S,
+    /// `2*h_b`
+    pub k214: S,
+    /// `-2*h_b`
+    pub k215: S,
+    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub k216: S,
+    /// `4*m_tele*l_m2`
+    pub k217: S,
+    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub k218: S,
+    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k219: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k220: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k221: S,
+    /// `-2*l_b2^2*m_cyl_rod`
+    pub k222: S,
+    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k223: S,
+    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k224: S,
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k225: S,
+    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub k226: S,
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1.5 + 3*cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(0.5 - cos(psi_c)^2)) + 1.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k227: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1.5 - 2*cos(psi_c)^2 + 0.75 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1.5 + cos(psi_c)^2 - 0.75)) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1)))`
+    pub k228: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub k229: S,
+    /// `l_b1*l_b2*cos(psi_c)*(0.5*h_b*l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k230: S,
+    /// `0.5*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k231: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.75 - 1.5) + m_cyl_rod*d_cyl_rod*(0.75 + 1.5)))`
+    pub k232: S,
+    /// `l_b1*l_b2*(0.5*h_b*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub k233: S,
+    /// `0.5*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
     pub k234: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
     pub k235: S,
-    /// `0.5*m_tele`
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(1.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-3*m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
     pub k236: S,
-    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(2*cos(psi_c)^2 - 0.5 + cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-2*cos(psi_c)^2 + 0.5 - cos(psi_c)^2 + 0.25)))`
     pub k237: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
     pub k238: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(1.5*m_cyl_barrel*d_cyl_barrel - 0.5*m_cyl_rod*d_cyl_rod))`
     pub k239: S,
+    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k240: S,
+    /// `m_slew*z_slew^2`
+    pub k241: S,
+    /// `l_b1^2*m_cyl_barrel`
+    pub k242: S,
+    /// `2*h_b*m_tele`
+    pub k243: S,
+    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
+    pub k244: S,
+    /// `2*h_b*l_b2*m_cyl_rod`
+    pub k245: S,
+    /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k246: S,
+    /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k247: S,
+    /// `0.5*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k248: S,
+    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k249: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub k250: S,
+    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub k251: S,
+    /// `2*m_main*l_m1^2`
+    pub k252: S,
+    /// `2*m_tele*l_m2^2`
+    pub k253: S,
+    /// `2*m_slew*z_slew^2`
+    pub k254: S,
+    /// `-4*h_b*m_tele`
+    pub k255: S,
+    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub k256: S,
+    /// `-4*h_b*l_b2*m_cyl_rod`
+    pub k257: S,
+    /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k258: S,
+    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k259: S,
+    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k260: S,
+    /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k261: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k262: S,
+    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(-cos(psi_c)^2 + 1)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub k263: S,
+    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k264: S,
+    /// `0.5*I_slew[0]`
+    pub k265: S,
+    /// `0.5*I_slew[1]`
+    pub k266: S,
+    /// `0.5*I_slew[2]`
+    pub k267: S,
+    /// `-2*h_b*m_tele`
+    pub k268: S,
+    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub k269: S,
+    /// `-2*h_b*l_b2*m_cyl_rod`
+    pub k270: S,
+    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k271: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k272: S,
+    /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k273: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
+    pub k274: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k275: S,
+    /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k276: S,
+    /// `0.5*m_tele`
+    pub k277: S,
+    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub k278: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    pub k279: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k280: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
@@ -659,383 +741,596 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let (sin_t0, cos_t0) = d.psi_c.sin_cos();
         let t1 = d.sigma + d.psi_c;
         let (sin_t2, cos_t2) = t1.sin_cos();
-        let t3 = d.l_b1 * d.l_b1;
-        let t4 = d.l_b2 * d.l_b2;
-        let (sin_t5, cos_t5) = d.sigma.sin_cos();
-        let t6 = d.l_b1 * sin_t0;
-        let t7 = d.h_b + t6;
-        let t8 = d.m_main * d.l_m1;
-        let t9 = d.m_tele * d.l_m2;
-        let t10 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t11 = d.m_cyl_rod * d.d_cyl_rod;
-        let t12 = t10 - t11;
-        let t13 = -t10 + t11;
-        let t14 = d.m_main * (d.l_m1 * d.l_m1);
-        let t15 = d.m_tele * (d.l_m2 * d.l_m2);
+        let t3 = d.m_main * d.l_m1;
+        let t4 = d.m_tele * d.l_m2;
+        let t5 = d.m_cyl_barrel * d.d_cyl_barrel;
+        let t6 = d.m_cyl_rod * d.d_cyl_rod;
+        let t7 = t5 - t6;
+        let t8 = -t5 + t6;
+        let t9 = d.l_b2 * d.l_b2;
+        let t10 = d.l_b1 * d.l_b1;
+        let t11 = d.m_main * (d.l_m1 * d.l_m1);
+        let t12 = d.m_tele * (d.l_m2 * d.l_m2);
+        let t13 = t9 * d.m_cyl_rod;
+        let t14 = t9 * d.m_cyl_rod * d.d_cyl_rod;
+        let t15 = -t5 - t6;
         let t16 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
         let t17 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
         let t18 = -t16 - d.I_cyl_barrel - t17 - d.I_cyl_rod;
-        let t19 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t18;
-        let t20 = t10 + t11;
-        let t21 = t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod;
-        let t22 = d.l_b2 * d.l_b2 * t21;
-        let t23 = t4 * d.m_cyl_rod * d.d_cyl_rod;
-        let t24 = t4 * d.m_cyl_rod;
-        let t25 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t26 = d.l_b1 * t25 * d.m_cyl_rod * d.d_cyl_rod;
+        let t19 = cos_t0 * cos_t0 * t18;
+        let t20 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t18;
+        let t21 = d.l_b2 * d.l_b2 * t18;
+        let t22 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t23 = d.l_b1 * t22 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
+        let t24 = t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod;
+        let t25 = t5 + t6;
+        let t26 = d.l_b1 * d.l_b2 * cos_t0 * t25;
         let t27 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t28 = cos_t0 * cos_t0;
-        let t29 = d.l_b1 * d.l_b2 * cos_t0 * t18;
-        let t30 = d.l_b1 * d.l_b2 * cos_t0 * t20;
-        let t31 = t3 * d.m_cyl_barrel * t28;
-        let t32 = t3 * d.m_cyl_barrel * d.d_cyl_barrel * t28;
-        let t33 = d.l_b2 * d.l_b2 * t18;
-        let t34 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t18;
-        let t35 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t21;
-        let t36 = t3 * t4 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
-        let t37 = d.h_b * d.m_tele;
-        let t38 = d.h_b * d.l_b2 * d.m_cyl_rod;
-        let t39 = d.h_b * t12;
-        let t40 = d.h_b * t13;
-        let t41 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0;
-        let t42 = d.l_b1 * d.l_b2 * cos_t0 * t21;
-        let t43 = -t10 - t11;
-        let t44 = d.l_b1 * d.l_b2 * cos_t0 * t43;
-        let t45 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t18;
-        let t46 = t27 * t25 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
-        let t47 = d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t18;
-        let t48 = t3 * t4 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
-        let t49 = d.l_b1 * d.l_b1 * t21 + t22;
-        let t50 = t27 * t25 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
-        let t51 = d.l_b1 * d.l_b1 * t18 + t33;
-        let t52 = t40 - t41;
-        let t53 = t40 + d.l_b1 * sin_t0 * t43;
-        let t54 = d.l_b2 * t53;
-        let t55 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel;
-        let t56 = t39 + d.l_b1 * sin_t0 * t12;
-        let t57 = d.l_b1 * d.l_b1
-            * (cos_t0 * cos_t0 * t21 - t16 - d.I_cyl_barrel - t17 - d.I_cyl_rod) + t33;
-        let t58 = nalgebra::convert::<f64, S>(1.0) - t28;
-        let t59 = d.h_b * sin_t0;
-        let t60 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
-        let t61 = d.l_b1 * d.m_cyl_barrel * sin_t0;
-        let t62 = d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
-        let t63 = t28 - nalgebra::convert::<f64, S>(1.0);
-        let t64 = d.h_b * (-t8 + t9);
-        let t65 = d.l_b1 * d.l_b2 * sin_t0 * t21;
-        let t66 = -t28 + nalgebra::convert::<f64, S>(1.0);
-        let t67 = d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t66 + t59) - t60)
-            + t23;
+        let t28 = t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
+            * (cos_t0 * cos_t0 * cos_t0);
+        let t29 = cos_t0 * cos_t0 * t24;
+        let t30 = d.l_b1 * d.l_b2 * cos_t0 * t24;
+        let t31 = cos_t0 * cos_t0;
+        let t32 = t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0 * t31;
+        let t33 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t24;
+        let t34 = d.l_b1 * t22 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t35 = t10 * d.m_cyl_barrel * t31;
+        let t36 = t10 * d.m_cyl_barrel * d.d_cyl_barrel * t31;
+        let t37 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t24;
+        let t38 = nalgebra::convert::<f64, S>(1.0) - t31;
+        let t39 = d.m_cyl_barrel * d.d_cyl_barrel * t38;
+        let t40 = d.l_b1 * d.l_b1 * (t19 + t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod);
+        let t41 = -nalgebra::convert::<f64, S>(1.0) + t31;
+        let t42 = d.m_cyl_rod * d.d_cyl_rod * t41;
+        let t43 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t24;
+        let t44 = d.h_b * d.m_tele;
+        let t45 = d.h_b * d.l_b2 * d.m_cyl_rod;
+        let t46 = d.h_b * t7;
+        let t47 = t46 + d.l_b1 * sin_t0 * t25;
+        let t48 = d.h_b * t8;
+        let t49 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0;
+        let t50 = d.l_b1 * d.l_b2 * cos_t0 * t15;
+        let t51 = d.l_b1 * d.l_b2 * cos_t0 * t18;
+        let t52 = d.l_b2 * d.l_b2 * t24;
+        let t53 = d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t8;
+        let t54 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t7;
+        let t55 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t8;
+        let t56 = t39 + t42;
+        let t57 = nalgebra::convert::<f64, S>(8.0) * t31;
+        let t58 = nalgebra::convert::<f64, S>(6.0) * t19;
+        let t59 = nalgebra::convert::<f64, S>(4.5) * t24;
+        let t60 = nalgebra::convert::<f64, S>(0.5) * t18;
+        let t61 = t29 + t60;
+        let t62 = nalgebra::convert::<f64, S>(2.0) * t18;
+        let t63 = nalgebra::convert::<f64, S>(4.0) * t31;
+        let t64 = nalgebra::convert::<f64, S>(3.0) * t19
+            + nalgebra::convert::<f64, S>(2.25) * t24;
+        let t65 = nalgebra::convert::<f64, S>(6.0) * t24;
+        let t66 = t29 - t16 - d.I_cyl_barrel - t17 - d.I_cyl_rod;
+        let t67 = nalgebra::convert::<f64, S>(1.5) * t24;
+        let t68 = d.l_b1 * d.l_b1 * t24 + t52;
+        let t69 = d.l_b1 * d.l_b1 * t18 + t21;
+        let t70 = nalgebra::convert::<f64, S>(4.5) * t18;
+        let t71 = t10 * t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t0 * cos_t0;
+        let t72 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t18;
+        let t73 = nalgebra::convert::<f64, S>(3.0) * t29
+            + nalgebra::convert::<f64, S>(0.75) * t18;
+        let t74 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t68;
+        let t75 = nalgebra::convert::<f64, S>(2.0) * t31;
+        let t76 = nalgebra::convert::<f64, S>(0.25) * t29
+            + nalgebra::convert::<f64, S>(0.125) * t18;
+        let t77 = d.l_b1 * sin_t0 * t8;
+        let t78 = d.h_b * sin_t0;
+        let t79 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t80 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t41 - t78) + t79);
+        let t81 = d.l_b1 * d.l_b1 * t66;
+        let t82 = d.m_cyl_rod * d.d_cyl_rod * t31;
+        let t83 = d.h_b * sin_t0 * t7;
+        let t84 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t18;
+        let t85 = -nalgebra::convert::<f64, S>(0.5) + t31;
+        let t86 = d.h_b * sin_t0 * t8;
+        let t87 = nalgebra::convert::<f64, S>(0.5) * t86;
+        let t88 = d.l_b1 * (t86 - d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel) - t14;
+        let t89 = d.h_b * t56;
+        let t90 = t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
+        let t91 = nalgebra::convert::<f64, S>(0.5) * t48;
+        let t92 = d.l_b1 * sin_t0 * t15;
+        let t93 = nalgebra::convert::<f64, S>(0.5) - t31;
+        let t94 = t31 - nalgebra::convert::<f64, S>(0.5);
+        let t95 = d.m_cyl_rod * d.d_cyl_rod * t94;
+        let t96 = -t31 + nalgebra::convert::<f64, S>(1.0);
+        let t97 = d.m_cyl_barrel * d.d_cyl_barrel * t96;
+        let t98 = t80 - t14;
+        let t99 = t81 + t21;
+        let t100 = t40 + t52;
+        let t101 = t48 + t92;
+        let t102 = -nalgebra::convert::<f64, S>(0.5) - nalgebra::convert::<f64, S>(1.0);
+        let t103 = nalgebra::convert::<f64, S>(0.5) + nalgebra::convert::<f64, S>(1.0);
+        let t104 = d.m_cyl_barrel * d.d_cyl_barrel * t102
+            + d.m_cyl_rod * d.d_cyl_rod * t103;
+        let t105 = d.m_cyl_barrel * d.d_cyl_barrel * t103
+            + d.m_cyl_rod * d.d_cyl_rod * t102;
+        let t106 = -nalgebra::convert::<f64, S>(0.25) - nalgebra::convert::<f64, S>(0.5);
+        let t107 = nalgebra::convert::<f64, S>(0.25) + nalgebra::convert::<f64, S>(0.5);
+        let t108 = d.m_cyl_barrel * d.d_cyl_barrel * t106
+            + d.m_cyl_rod * d.d_cyl_rod * t107;
+        let t109 = nalgebra::convert::<f64, S>(0.5) * t31;
+        let t110 = -t31 + nalgebra::convert::<f64, S>(0.5) - t109
+            + nalgebra::convert::<f64, S>(0.25);
+        let t111 = t31 - nalgebra::convert::<f64, S>(0.5) + t109
+            - nalgebra::convert::<f64, S>(0.25);
+        let t112 = d.m_cyl_barrel * d.d_cyl_barrel * t110
+            + d.m_cyl_rod * d.d_cyl_rod * t111;
+        let t113 = d.m_cyl_barrel * d.d_cyl_barrel * t111
+            + d.m_cyl_rod * d.d_cyl_rod * t110;
+        let t114 = d.m_cyl_barrel * d.d_cyl_barrel * t107
+            + d.m_cyl_rod * d.d_cyl_rod * t106;
+        let t115 = d.l_b1 * d.m_cyl_barrel * sin_t0;
+        let t116 = t31 - nalgebra::convert::<f64, S>(1.0);
+        let t117 = d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
+        let t118 = d.h_b * (-t3 + t4);
+        let t119 = d.l_b2 * t101;
+        let t120 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t96 + t78) - t79) + t14;
+        let t121 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t116 - t78) + t79) - t14;
         DerivedParameters {
             parameters: *parameters,
             k0: d.l_b1 * cos_t0,
             k1: sin_t2,
             k2: cos_t2,
-            k3: t3,
-            k4: t4,
-            k5: d.l_b1 * d.l_b2,
-            k6: nalgebra::convert::<f64, S>(-2.0) * (d.l_b1 * d.l_b2),
-            k7: sin_t5,
-            k8: cos_t5,
-            k9: t6,
-            k10: d.I_cyl_barrel + d.I_cyl_rod,
-            k11: -d.I_slew[0] + d.I_slew[1],
-            k12: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            k13: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
+            k3: d.l_b1 * sin_t0,
+            k4: -d.I_slew[0] + d.I_slew[1],
+            k5: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            k6: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
                 + d.I_pp[2],
-            k14: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
+            k7: d.h_b + d.l_b1 * sin_t0,
+            k8: d.I_cyl_barrel + d.I_cyl_rod,
+            k9: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
                 + d.I_pp[1],
-            k15: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
-            k16: d.l_b1 * d.l_b2 * d.d_cyl_barrel,
-            k17: t3 * d.l_b2 * d.d_cyl_barrel * cos_t0,
-            k18: d.l_b2 * d.d_cyl_barrel,
-            k19: d.l_b1 * d.l_b2 * d.d_cyl_barrel * t7,
-            k20: d.l_b1 * d.l_b2 * d.d_cyl_rod,
-            k21: t3 * d.l_b2 * d.d_cyl_rod * cos_t0,
-            k22: d.l_b2 * d.d_cyl_rod,
-            k23: d.l_b1 * d.l_b2 * d.d_cyl_rod * (-d.h_b - t6),
-            k24: t3 * d.l_b2 * cos_t0,
-            k25: d.l_b1 * d.l_b2 * t7,
-            k26: t3 * t4,
-            k27: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
+            k10: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            k11: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
                 - d.I_pp[2],
-            k28: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
-            k29: -d.I_slew[1] + d.I_slew[2],
-            k30: d.I_slew[0] - d.I_slew[2],
-            k31: d.l_b1 * d.m_cyl_barrel * cos_t0,
-            k32: t8,
-            k33: t9,
-            k34: d.l_b2 * d.m_cyl_rod,
-            k35: d.l_b2 * t12,
-            k36: d.l_b1 * cos_t0 * t13,
-            k37: nalgebra::convert::<f64, S>(-2.0) * t9,
-            k38: t14,
-            k39: t15,
-            k40: t14 - d.I_main[0] + d.I_main[2] + t15 - d.I_tele[0] + d.I_tele[2]
+            k12: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            k13: -d.I_slew[1] + d.I_slew[2],
+            k14: d.I_slew[0] - d.I_slew[2],
+            k15: d.l_b1 * d.m_cyl_barrel * cos_t0,
+            k16: t3,
+            k17: t4,
+            k18: d.l_b2 * d.m_cyl_rod,
+            k19: d.l_b2 * t7,
+            k20: d.l_b1 * cos_t0 * t8,
+            k21: nalgebra::convert::<f64, S>(0.5) * (-t9 - t10),
+            k22: d.l_b1 * d.l_b2 * sin_t0,
+            k23: d.l_b1 * d.l_b2 * cos_t0,
+            k24: nalgebra::convert::<f64, S>(-2.0) * t4,
+            k25: t11,
+            k26: t12,
+            k27: t11 - d.I_main[0] + d.I_main[2] + t12 - d.I_tele[0] + d.I_tele[2]
                 - d.I_pp[0] + d.I_pp[2],
-            k41: t19,
-            k42: nalgebra::convert::<f64, S>(2.0) * t19,
-            k43: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t20,
-            k44: t22,
-            k45: nalgebra::convert::<f64, S>(-2.0) * t23,
-            k46: t24,
-            k47: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t21,
-            k48: t26,
-            k49: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t21,
-            k50: t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * t28,
-            k51: t29,
-            k52: t30,
-            k53: t31,
-            k54: nalgebra::convert::<f64, S>(2.0) * t29,
-            k55: nalgebra::convert::<f64, S>(2.0) * t30,
-            k56: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t21,
-            k57: nalgebra::convert::<f64, S>(-2.0) * t32,
-            k58: nalgebra::convert::<f64, S>(0.5)
+            k28: t13,
+            k29: nalgebra::convert::<f64, S>(-2.0) * t14,
+            k30: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t15),
+            k31: nalgebra::convert::<f64, S>(0.5) * t20,
+            k32: t21,
+            k33: nalgebra::convert::<f64, S>(0.5) * t21,
+            k34: nalgebra::convert::<f64, S>(0.5) * t23,
+            k35: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t24,
+            k36: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t24),
+            k37: t26,
+            k38: nalgebra::convert::<f64, S>(0.5) * t28,
+            k39: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * cos_t0 * t24),
+            k40: t30,
+            k41: nalgebra::convert::<f64, S>(0.5) * t30,
+            k42: nalgebra::convert::<f64, S>(-0.5) * t32,
+            k43: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * cos_t0 * t18),
+            k44: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t25),
+            k45: t33,
+            k46: nalgebra::convert::<f64, S>(0.5) * t33,
+            k47: nalgebra::convert::<f64, S>(-0.5) * t34,
+            k48: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t18,
+            k49: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t18),
+            k50: t35,
+            k51: nalgebra::convert::<f64, S>(2.0) * t26,
+            k52: nalgebra::convert::<f64, S>(-2.0) * t36,
+            k53: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18,
+            k54: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18),
+            k55: nalgebra::convert::<f64, S>(0.5)
                 * (d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
                     - d.I_pp[2] + d.I_main[1] + d.I_tele[1] + d.I_pp[1]),
-            k59: t33,
-            k60: t34,
-            k61: t35,
-            k62: t36,
-            k63: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t21,
-            k64: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * sin_t0 * t18,
-            k65: t3 * t4 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t0,
-            k66: t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t0 * sin_t0,
-            k67: nalgebra::convert::<f64, S>(-4.0) * t9,
-            k68: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
-            k69: nalgebra::convert::<f64, S>(2.0)
+            k56: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t8),
+            k57: nalgebra::convert::<f64, S>(0.5) * t34,
+            k58: nalgebra::convert::<f64, S>(0.25) * t37,
+            k59: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * cos_t0
+                    * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * t38 - t14)),
+            k60: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * cos_t0 * (t40 + t21)),
+            k61: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                    * (t42 - d.m_cyl_barrel * d.d_cyl_barrel * t31)),
+            k62: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t18),
+            k63: nalgebra::convert::<f64, S>(0.5)
+                * (t10 * t9 * d.m_cyl_barrel * d.d_cyl_barrel * t31),
+            k64: nalgebra::convert::<f64, S>(0.25) * t43,
+            k65: nalgebra::convert::<f64, S>(-4.0) * t4,
+            k66: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
+            k67: nalgebra::convert::<f64, S>(2.0)
                 * (-d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1]
-                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t31),
-            k70: nalgebra::convert::<f64, S>(2.0)
-                * (t14 - d.I_main[0] + d.I_main[2] + t15 - d.I_tele[0] + d.I_tele[2]
+                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t35),
+            k68: nalgebra::convert::<f64, S>(2.0)
+                * (t11 - d.I_main[0] + d.I_main[2] + t12 - d.I_tele[0] + d.I_tele[2]
                     - d.I_pp[0] + d.I_pp[2]),
-            k71: nalgebra::convert::<f64, S>(4.0) * t29,
-            k72: nalgebra::convert::<f64, S>(4.0) * t30,
-            k73: nalgebra::convert::<f64, S>(2.0) * t24,
-            k74: nalgebra::convert::<f64, S>(2.0) * t22,
-            k75: nalgebra::convert::<f64, S>(-4.0) * t23,
-            k76: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t21),
-            k77: nalgebra::convert::<f64, S>(-4.0) * t32,
-            k78: t37,
-            k79: d.l_b1 * d.m_cyl_barrel * cos_t0 * t7,
-            k80: d.h_b * (t8 - t9),
-            k81: t38,
-            k82: d.l_b1 * d.l_b2 * sin_t0 * t18,
-            k83: d.l_b2 * (t39 + d.l_b1 * sin_t0 * t20),
-            k84: d.l_b1 * d.l_b1 * cos_t0 * sin_t0 * t21,
-            k85: d.l_b1 * cos_t0 * (t40 + nalgebra::convert::<f64, S>(-2.0) * t41),
-            k86: nalgebra::convert::<f64, S>(2.0) * t9,
-            k87: -t14 + d.I_main[0] - d.I_main[2] - t15 + d.I_tele[0] - d.I_tele[2]
+            k69: nalgebra::convert::<f64, S>(4.0) * t26,
+            k70: nalgebra::convert::<f64, S>(2.0) * t30,
+            k71: nalgebra::convert::<f64, S>(2.0) * t13,
+            k72: nalgebra::convert::<f64, S>(-4.0) * t14,
+            k73: nalgebra::convert::<f64, S>(-4.0) * t36,
+            k74: t44,
+            k75: d.l_b1 * d.m_cyl_barrel * cos_t0 * (d.h_b + d.l_b1 * sin_t0),
+            k76: d.h_b * (t3 - t4),
+            k77: t45,
+            k78: d.l_b2 * t47,
+            k79: d.l_b1 * d.l_b2 * sin_t0 * t24,
+            k80: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * sin_t0 * t24),
+            k81: d.l_b1 * cos_t0 * (t48 + nalgebra::convert::<f64, S>(-2.0) * t49),
+            k82: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * sin_t0 * cos_t0 * t18),
+            k83: nalgebra::convert::<f64, S>(2.0) * t4,
+            k84: -t11 + d.I_main[0] - d.I_main[2] - t12 + d.I_tele[0] - d.I_tele[2]
                 + d.I_pp[0] - d.I_pp[2],
-            k88: t42,
-            k89: nalgebra::convert::<f64, S>(2.0) * t42,
-            k90: t44,
-            k91: nalgebra::convert::<f64, S>(2.0) * t44,
-            k92: nalgebra::convert::<f64, S>(2.0) * t23,
-            k93: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18,
-            k94: nalgebra::convert::<f64, S>(2.0) * t32,
-            k95: d.l_b1 * d.l_b2 * d.l_b2 * t12,
-            k96: d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * t13,
-            k97: d.l_b1 * d.l_b2 * d.l_b2 * t13,
-            k98: d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * t12,
-            k99: nalgebra::convert::<f64, S>(0.5)
-                * (-d.I_main[1] - d.I_tele[1] - d.I_pp[1] - d.I_main[0] + d.I_main[2]
-                    - d.I_tele[0] + d.I_tele[2] - d.I_pp[0] + d.I_pp[2]),
-            k100: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t18,
-            k101: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * sin_t0 * t21,
-            k102: t45,
-            k103: nalgebra::convert::<f64, S>(0.4) * t45,
-            k104: nalgebra::convert::<f64, S>(0.2) * t35,
-            k105: nalgebra::convert::<f64, S>(-0.2) * t36,
-            k106: nalgebra::convert::<f64, S>(1.2)
+            k85: t50,
+            k86: nalgebra::convert::<f64, S>(2.0) * t50,
+            k87: t51,
+            k88: nalgebra::convert::<f64, S>(2.0) * t14,
+            k89: t52,
+            k90: nalgebra::convert::<f64, S>(0.5) * t52,
+            k91: nalgebra::convert::<f64, S>(2.0) * t36,
+            k92: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t24,
+            k93: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t24),
+            k94: nalgebra::convert::<f64, S>(0.5) * t53,
+            k95: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t7),
+            k96: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * t8),
+            k97: nalgebra::convert::<f64, S>(0.5) * t54,
+            k98: nalgebra::convert::<f64, S>(0.5) * t55,
+            k99: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b1 * d.l_b2 * t56),
+            k100: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t7,
+            k101: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t7),
+            k102: nalgebra::convert::<f64, S>(0.5)
+                * (d.I_main[1] + d.I_tele[1] + d.I_pp[1] + d.I_main[0] - d.I_main[2]
+                    + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2]),
+            k103: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (t57 - nalgebra::convert::<f64, S>(4.0)),
+            k104: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_t0 * cos_t0 * (t58 + t59),
+            k105: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * t61 + d.l_b2 * d.l_b2 * t61),
+            k106: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (nalgebra::convert::<f64, S>(4.0) * t29 + t62),
+            k107: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * cos_t0
+                * (-t57 + nalgebra::convert::<f64, S>(6.0) - t63
+                    + nalgebra::convert::<f64, S>(3.0)),
+            k108: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
+                * (d.l_b1 * d.l_b1 * t64 + d.l_b2 * d.l_b2 * t64),
+            k109: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
+                * (nalgebra::convert::<f64, S>(8.0) * t19 + t65 + t58 + t59),
+            k110: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * (nalgebra::convert::<f64, S>(12.0) * (cos_t0 * cos_t0 * t66) + t67),
+            k111: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * cos_t0 * cos_t0 * cos_t0
+                * (nalgebra::convert::<f64, S>(1.0) + nalgebra::convert::<f64, S>(2.0)),
+            k112: nalgebra::convert::<f64, S>(2.0) * t23,
+            k113: nalgebra::convert::<f64, S>(0.75)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
+                    * cos_t0 * t68),
+            k114: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
+                * (cos_t0 * cos_t0 * (nalgebra::convert::<f64, S>(2.0) * t24 + t67) - t16
+                    - d.I_cyl_barrel - t17 - d.I_cyl_rod),
+            k115: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * sin_t0 * cos_t0 * cos_t0
+                * (-nalgebra::convert::<f64, S>(3.0) - nalgebra::convert::<f64, S>(6.0)),
+            k116: nalgebra::convert::<f64, S>(-2.0) * t34,
+            k117: nalgebra::convert::<f64, S>(2.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
+                    * cos_t0 * t69),
+            k118: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
+                * (cos_t0 * cos_t0 * (nalgebra::convert::<f64, S>(6.0) * t18 + t70) + t16
+                    + d.I_cyl_barrel + t17 + d.I_cyl_rod),
+            k119: nalgebra::convert::<f64, S>(-8.0) * t71,
+            k120: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_t0 * cos_t0 * (nalgebra::convert::<f64, S>(12.0) * t29 + t70),
+            k121: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t69,
+            k122: t72,
+            k123: nalgebra::convert::<f64, S>(4.0) * t72,
+            k124: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * sin_t0
+                * (t57 - nalgebra::convert::<f64, S>(2.0) + t63
+                    - nalgebra::convert::<f64, S>(1.0)),
+            k125: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
+                * (d.l_b1 * d.l_b1 * t73 + d.l_b2 * d.l_b2 * t73),
+            k126: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
+                * (nalgebra::convert::<f64, S>(8.0) * t29 + t62
+                    + nalgebra::convert::<f64, S>(6.0) * t29
+                    + nalgebra::convert::<f64, S>(1.5) * t18),
+            k127: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_t0 * cos_t0 * (nalgebra::convert::<f64, S>(12.0) * t19 + t65),
+            k128: nalgebra::convert::<f64, S>(4.0) * t71,
+            k129: nalgebra::convert::<f64, S>(1.5)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t0 * t18),
-            k107: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t21,
-            k108: nalgebra::convert::<f64, S>(-0.6) * t46,
-            k109: nalgebra::convert::<f64, S>(1.2)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * cos_t0 * t21),
-            k110: t47,
-            k111: nalgebra::convert::<f64, S>(0.6) * t46,
-            k112: nalgebra::convert::<f64, S>(0.2) * t19,
-            k113: t48,
-            k114: nalgebra::convert::<f64, S>(0.2) * t48,
-            k115: nalgebra::convert::<f64, S>(0.4) * t47,
-            k116: d.l_b1 * d.l_b1 * t21,
-            k117: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t49,
-            k118: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t49),
-            k119: nalgebra::convert::<f64, S>(1.2)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t0 * t18),
-            k120: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t49),
-            k121: nalgebra::convert::<f64, S>(0.6) * t50,
-            k122: nalgebra::convert::<f64, S>(1.2)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t0 * t21),
-            k123: nalgebra::convert::<f64, S>(0.6)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t51),
-            k124: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t21,
-            k125: nalgebra::convert::<f64, S>(-0.6) * t50,
-            k126: nalgebra::convert::<f64, S>(0.2)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t18),
-            k127: nalgebra::convert::<f64, S>(0.2) * t34,
-            k128: nalgebra::convert::<f64, S>(0.2) * t36,
-            k129: nalgebra::convert::<f64, S>(0.2) * t26,
-            k130: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t21),
-            k131: nalgebra::convert::<f64, S>(2.0) * t45,
-            k132: nalgebra::convert::<f64, S>(2.0) * t35,
-            k133: nalgebra::convert::<f64, S>(-2.0) * t36,
-            k134: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t51,
-            k135: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t21),
-            k136: nalgebra::convert::<f64, S>(2.0) * t47,
-            k137: nalgebra::convert::<f64, S>(2.0) * t48,
-            k138: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
-            k139: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
-            k140: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
-            k141: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
-            k142: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
-            k143: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
-            k144: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
-            k145: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
-            k146: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
-            k147: d.l_b1 * d.l_b2 * d.l_b2 * (t39 + t41),
-            k148: d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * t52,
-            k149: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t21),
-            k150: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t43,
-            k151: d.l_b1 * d.l_b2 * t51,
-            k152: d.l_b1 * d.l_b2 * d.l_b2 * t53,
-            k153: d.l_b1 * d.l_b2 * (d.l_b1 * (d.h_b * sin_t0 * t12 + t55) + t23),
-            k154: d.l_b1 * d.l_b2 * d.l_b2 * t56,
-            k155: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t13,
-            k156: d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * t13,
-            k157: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t18,
-            k158: t57,
-            k159: d.l_b1 * d.l_b2 * t57,
-            k160: d.l_b1 * d.l_b2
+                    * sin_t0 * cos_t0 * cos_t0 * cos_t0 * t18),
+            k130: nalgebra::convert::<f64, S>(0.5) * t74,
+            k131: nalgebra::convert::<f64, S>(2.0) * t33,
+            k132: nalgebra::convert::<f64, S>(2.0) * t71,
+            k133: nalgebra::convert::<f64, S>(0.25) * t74,
+            k134: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
+                * (t19 + nalgebra::convert::<f64, S>(0.25) * t24),
+            k135: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
+                    * cos_t0 * t24),
+            k136: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
+                * (nalgebra::convert::<f64, S>(0.75) * t29 + t60),
+            k137: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (t75 - nalgebra::convert::<f64, S>(1.0)),
+            k138: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * t76 + d.l_b2 * d.l_b2 * t76),
+            k139: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t61,
+            k140: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
+                * (t19 + nalgebra::convert::<f64, S>(0.75) * t24),
+            k141: t10 * t9 * d.m_cyl_rod * d.d_cyl_rod * t31,
+            k142: nalgebra::convert::<f64, S>(0.125)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t69),
+            k143: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
+            k144: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
+            k145: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
+            k146: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
+            k147: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
+            k148: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
+            k149: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
+            k150: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
+            k151: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
+            k152: t77,
+            k153: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * (t48 + t77)),
+            k154: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * (t46 + t49)),
+            k155: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * cos_t0 * t24),
+            k156: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * cos_t0 * (t80 + t14)),
+            k157: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * cos_t0 * (t81 + t52)),
+            k158: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t39 + t82) + t83)),
+            k159: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t24),
+            k160: nalgebra::convert::<f64, S>(-0.5) * t23,
+            k161: nalgebra::convert::<f64, S>(0.25) * t84,
+            k162: nalgebra::convert::<f64, S>(-0.5)
+                * (t10 * t9 * d.m_cyl_rod * d.d_cyl_rod * t31),
+            k163: nalgebra::convert::<f64, S>(0.25) * t20,
+            k164: d.l_b1 * d.l_b2 * d.l_b2
                 * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t58 + t59) - t60)
-                    + t23),
-            k161: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
-            k162: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
-            k163: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t12),
-            k164: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t13),
-            k165: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t13),
-            k166: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t12),
-            k167: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t13),
-            k168: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k169: d.m_slew * d.z_slew,
-            k170: t61,
-            k171: d.l_b1 * sin_t0 * t13,
-            k172: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t12),
-            k173: d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * t13,
-            k174: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t13),
-            k175: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t12),
-            k176: d.h_b * d.h_b,
-            k177: nalgebra::convert::<f64, S>(2.0) * d.h_b,
-            k178: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
-            k179: nalgebra::convert::<f64, S>(2.0) * t31,
-            k180: nalgebra::convert::<f64, S>(4.0) * t9,
-            k181: nalgebra::convert::<f64, S>(2.0)
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * t85
+                        + d.m_cyl_rod * d.d_cyl_rod * t85) + t87),
+            k165: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t0 * t88),
+            k166: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t0 * t69),
+            k167: nalgebra::convert::<f64, S>(0.5) * t51,
+            k168: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * (d.l_b1 * (t89 + t49) + t90)),
+            k169: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t0 * t68),
+            k170: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * (t91 + t92),
+            k171: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t47),
+            k172: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * (t91 + t77),
+            k173: nalgebra::convert::<f64, S>(0.5)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t7),
+            k174: nalgebra::convert::<f64, S>(0.5)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * t8),
+            k175: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t93 + t95)
+                    + nalgebra::convert::<f64, S>(0.5) * t83),
+            k176: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t7),
+            k177: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t97 + t82) + t83)),
+            k178: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t25),
+            k179: nalgebra::convert::<f64, S>(0.5) * t43,
+            k180: nalgebra::convert::<f64, S>(-0.5) * t28,
+            k181: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * cos_t0 * t18),
+            k182: nalgebra::convert::<f64, S>(0.5) * t32,
+            k183: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t15),
+            k184: nalgebra::convert::<f64, S>(0.5) * t72,
+            k185: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2
+                    * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t41 + t42) + t86)),
+            k186: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t66),
+            k187: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t0 * t98),
+            k188: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t0 * t99),
+            k189: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2
+                    * (d.l_b1
+                        * (t89 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0 * t38)
+                        + t90)),
+            k190: t100,
+            k191: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t0 * t100),
+            k192: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t101),
+            k193: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
+            k194: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
+            k195: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * cos_t0
+                * t104,
+            k196: nalgebra::convert::<f64, S>(1.5) * t55,
+            k197: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t105,
+            k198: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * t7),
+            k199: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t108,
+            k200: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t112,
+            k201: nalgebra::convert::<f64, S>(1.5) * t53,
+            k202: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t113,
+            k203: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * cos_t0
+                * t114,
+            k204: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k205: d.m_slew * d.z_slew,
+            k206: t115,
+            k207: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0
+                * (d.m_cyl_barrel * d.d_cyl_barrel
+                    * (-nalgebra::convert::<f64, S>(1.0) + t31
+                        + nalgebra::convert::<f64, S>(0.5) * t41)
+                    + d.m_cyl_rod * d.d_cyl_rod
+                        * (nalgebra::convert::<f64, S>(1.0) - t31
+                            + nalgebra::convert::<f64, S>(0.5) * t38)),
+            k208: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * (t97 + d.m_cyl_rod * d.d_cyl_rod * t116)),
+            k209: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t112,
+            k210: nalgebra::convert::<f64, S>(1.5) * t54,
+            k211: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t104,
+            k212: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * cos_t0
+                * t114,
+            k213: d.h_b * d.h_b,
+            k214: nalgebra::convert::<f64, S>(2.0) * d.h_b,
+            k215: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
+            k216: nalgebra::convert::<f64, S>(2.0) * t35,
+            k217: nalgebra::convert::<f64, S>(4.0) * t4,
+            k218: nalgebra::convert::<f64, S>(2.0)
                 * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t31),
-            k182: nalgebra::convert::<f64, S>(2.0)
-                * (-t14 + d.I_main[0] - d.I_main[2] - t15 + d.I_tele[0] - d.I_tele[2]
+                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t35),
+            k219: nalgebra::convert::<f64, S>(2.0)
+                * (-t11 + d.I_main[0] - d.I_main[2] - t12 + d.I_tele[0] - d.I_tele[2]
                     + d.I_pp[0] - d.I_pp[2]),
-            k183: nalgebra::convert::<f64, S>(4.0) * t42,
-            k184: nalgebra::convert::<f64, S>(4.0) * t44,
-            k185: nalgebra::convert::<f64, S>(-2.0) * t24,
-            k186: nalgebra::convert::<f64, S>(2.0) * t33,
-            k187: nalgebra::convert::<f64, S>(4.0) * t23,
-            k188: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18),
-            k189: nalgebra::convert::<f64, S>(4.0) * t32,
-            k190: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t56),
-            k191: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                    * (t40 + d.l_b1 * sin_t0 * t13)),
-            k192: nalgebra::convert::<f64, S>(-2.0)
-                * (t3 * t4 * d.m_cyl_barrel * d.d_cyl_barrel * cos_t0),
-            k193: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t13),
-            k194: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t13),
-            k195: nalgebra::convert::<f64, S>(3.0)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t12),
-            k196: nalgebra::convert::<f64, S>(3.0)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t12),
-            k197: nalgebra::convert::<f64, S>(2.0) * t34,
-            k198: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * d.l_b2 * t52),
-            k199: nalgebra::convert::<f64, S>(2.0) * t26,
-            k200: d.h_b
-                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
-                    + nalgebra::convert::<f64, S>(2.0) * t61),
-            k201: d.m_slew * (d.z_slew * d.z_slew),
-            k202: t3 * d.m_cyl_barrel,
-            k203: nalgebra::convert::<f64, S>(2.0) * t37,
-            k204: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t8 - t9)),
-            k205: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t0 * t18),
-            k206: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * (d.h_b * sin_t0 * t13 - t55) - t23),
-            k207: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b2 * (t39 + d.l_b1 * sin_t0 * t20)),
-            k208: nalgebra::convert::<f64, S>(2.0) * t38,
-            k209: d.h_b
-                * (nalgebra::convert::<f64, S>(2.0) * t62
-                    + nalgebra::convert::<f64, S>(-4.0) * t61),
-            k210: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t63,
-            k211: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t63),
-            k212: nalgebra::convert::<f64, S>(2.0) * t14,
-            k213: nalgebra::convert::<f64, S>(2.0) * t15,
-            k214: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
-            k215: nalgebra::convert::<f64, S>(-4.0) * t37,
-            k216: nalgebra::convert::<f64, S>(4.0) * t64,
-            k217: nalgebra::convert::<f64, S>(2.0) * t57,
-            k218: nalgebra::convert::<f64, S>(4.0) * t65,
-            k219: nalgebra::convert::<f64, S>(4.0) * t67,
-            k220: nalgebra::convert::<f64, S>(4.0) * t54,
-            k221: nalgebra::convert::<f64, S>(-4.0) * t38,
-            k222: d.l_b1 * d.l_b2 * t67,
-            k223: d.h_b * (t62 + nalgebra::convert::<f64, S>(-2.0) * t61),
-            k224: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
-            k225: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
-            k226: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
-            k227: nalgebra::convert::<f64, S>(-2.0) * t37,
-            k228: nalgebra::convert::<f64, S>(2.0) * t64,
-            k229: nalgebra::convert::<f64, S>(2.0) * t65,
-            k230: nalgebra::convert::<f64, S>(2.0) * t67,
-            k231: nalgebra::convert::<f64, S>(2.0) * t54,
-            k232: nalgebra::convert::<f64, S>(-2.0) * t38,
-            k233: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t66,
-            k234: d.l_b1 * d.l_b1
-                * (cos_t0 * cos_t0 * t18 + t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod)
-                + t22,
-            k235: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t63 - t59) + t60)
-                    - t23),
-            k236: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k237: nalgebra::convert::<f64, S>(0.5)
-                * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k238: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t58,
-            k239: nalgebra::convert::<f64, S>(2.0)
+            k220: nalgebra::convert::<f64, S>(4.0) * t50,
+            k221: nalgebra::convert::<f64, S>(2.0) * t51,
+            k222: nalgebra::convert::<f64, S>(-2.0) * t13,
+            k223: nalgebra::convert::<f64, S>(4.0) * t14,
+            k224: nalgebra::convert::<f64, S>(4.0) * t36,
+            k225: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t94 + t95) + t87),
+            k226: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
+                * cos_t0 * t104,
+            k227: d.l_b1 * d.l_b2 * d.l_b2
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (d.l_b1 * (-nalgebra::convert::<f64, S>(1.0) + t28) - t59)
-                        + t60) - t23),
+                        * (-nalgebra::convert::<f64, S>(1.5)
+                            + nalgebra::convert::<f64, S>(3.0) * t31)
+                        + d.m_cyl_rod * d.d_cyl_rod * t93)
+                    + nalgebra::convert::<f64, S>(1.5) * t86),
+            k228: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel
+                        * (nalgebra::convert::<f64, S>(1.5) - t75
+                            + nalgebra::convert::<f64, S>(0.75) - t31)
+                        + d.m_cyl_rod * d.d_cyl_rod
+                            * (t75 - nalgebra::convert::<f64, S>(1.5) + t31
+                                - nalgebra::convert::<f64, S>(0.75)))
+                    + d.h_b * sin_t0 * t105),
+            k229: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
+                * cos_t0 * t114,
+            k230: d.l_b1 * d.l_b2 * cos_t0
+                * (nalgebra::convert::<f64, S>(0.5) * (d.h_b * d.l_b1 * sin_t0 * t7)
+                    - t14),
+            k231: nalgebra::convert::<f64, S>(0.5) * t84,
+            k232: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
+                * (d.h_b * t108
+                    + d.l_b1 * sin_t0
+                        * (d.m_cyl_barrel * d.d_cyl_barrel
+                            * (-nalgebra::convert::<f64, S>(0.75)
+                                - nalgebra::convert::<f64, S>(1.5))
+                            + d.m_cyl_rod * d.d_cyl_rod
+                                * (nalgebra::convert::<f64, S>(0.75)
+                                    + nalgebra::convert::<f64, S>(1.5)))),
+            k233: d.l_b1 * d.l_b2
+                * (nalgebra::convert::<f64, S>(0.5)
+                    * (d.h_b * d.l_b1 * cos_t0 * cos_t0 * t7) + t90),
+            k234: nalgebra::convert::<f64, S>(0.5) * t37,
+            k235: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t112,
+            k236: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0
+                * (nalgebra::convert::<f64, S>(1.5) * t48
+                    + d.l_b1 * sin_t0 * (-(nalgebra::convert::<f64, S>(3.0) * t5) + t6)),
+            k237: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (d.h_b * t113
+                    + d.l_b1 * sin_t0
+                        * (d.m_cyl_barrel * d.d_cyl_barrel
+                            * (t75 - nalgebra::convert::<f64, S>(0.5) + t31
+                                - nalgebra::convert::<f64, S>(0.25))
+                            + d.m_cyl_rod * d.d_cyl_rod
+                                * (-t75 + nalgebra::convert::<f64, S>(0.5) - t31
+                                    + nalgebra::convert::<f64, S>(0.25)))),
+            k238: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
+                * cos_t0 * t114,
+            k239: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0
+                * (t46
+                    + d.l_b1 * sin_t0
+                        * (nalgebra::convert::<f64, S>(1.5) * t5
+                            - nalgebra::convert::<f64, S>(0.5) * t6)),
+            k240: d.h_b
+                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
+                    + nalgebra::convert::<f64, S>(2.0) * t115),
+            k241: d.m_slew * (d.z_slew * d.z_slew),
+            k242: t10 * d.m_cyl_barrel,
+            k243: nalgebra::convert::<f64, S>(2.0) * t44,
+            k244: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t3 - t4)),
+            k245: nalgebra::convert::<f64, S>(2.0) * t45,
+            k246: nalgebra::convert::<f64, S>(2.0) * (d.l_b2 * t47),
+            k247: nalgebra::convert::<f64, S>(2.0) * t88,
+            k248: nalgebra::convert::<f64, S>(0.5) * t69,
+            k249: d.h_b
+                * (nalgebra::convert::<f64, S>(2.0) * t117
+                    + nalgebra::convert::<f64, S>(-4.0) * t115),
+            k250: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t116,
+            k251: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t116),
+            k252: nalgebra::convert::<f64, S>(2.0) * t11,
+            k253: nalgebra::convert::<f64, S>(2.0) * t12,
+            k254: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
+            k255: nalgebra::convert::<f64, S>(-4.0) * t44,
+            k256: nalgebra::convert::<f64, S>(4.0) * t118,
+            k257: nalgebra::convert::<f64, S>(-4.0) * t45,
+            k258: nalgebra::convert::<f64, S>(4.0) * t119,
+            k259: d.l_b1 * d.l_b2 * sin_t0 * t18,
+            k260: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t0 * t18),
+            k261: nalgebra::convert::<f64, S>(4.0) * t120,
+            k262: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t0 * t121),
+            k263: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2
+                    * (d.l_b1
+                        * (t89 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0 * t96)
+                        + t90)),
+            k264: d.h_b * (t117 + nalgebra::convert::<f64, S>(-2.0) * t115),
+            k265: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
+            k266: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
+            k267: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
+            k268: nalgebra::convert::<f64, S>(-2.0) * t44,
+            k269: nalgebra::convert::<f64, S>(2.0) * t118,
+            k270: nalgebra::convert::<f64, S>(-2.0) * t45,
+            k271: nalgebra::convert::<f64, S>(2.0) * t119,
+            k272: nalgebra::convert::<f64, S>(2.0) * t120,
+            k273: nalgebra::convert::<f64, S>(0.5) * t100,
+            k274: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t96,
+            k275: nalgebra::convert::<f64, S>(2.0) * t121,
+            k276: nalgebra::convert::<f64, S>(0.5) * t99,
+            k277: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k278: nalgebra::convert::<f64, S>(0.5)
+                * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k279: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t38,
+            k280: nalgebra::convert::<f64, S>(2.0) * t98,
         }
     }
 }
@@ -1053,101 +1348,108 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t6 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t7 = cos_alpha * d.k8 - sin_alpha * d.k7;
-    let t8 = d.k3 + d.k4 + d.k6 * t7;
-    let t9 = nalgebra::convert::<f64, S>(1.0) / t8.sqrt();
-    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t7 = sin_alpha * d.k2 + cos_alpha * d.k1;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t12 = sin_alpha * d.k8 + cos_alpha * d.k7;
-    let t13 = nalgebra::convert::<f64, S>(1.0) / t8;
-    let t14 = d.parameters.m_tele * l5;
-    let t15 = t14 + d.k32 - d.k33;
-    let t16 = cos_alpha * t15;
-    let t17 = t16 + t6 * (d.k34 + d.k35 * t9) + d.k31 + d.k36 * t9;
-    let t18 = sin_gamma * t17;
-    let t19 = cos_gamma * t17;
-    let t20 = l_pp * l_pp;
-    let t21 = cos_alpha * cos_alpha;
-    let t22 = cos_gamma * cos_gamma;
-    let t23 = l_pp * sin_alpha;
-    let t24 = d.parameters.h_b + t23;
-    let t25 = d.k37 + t14;
-    let t26 = l5 * t25;
-    let t27 = d.k45 * t9;
-    let t28 = d.k44 * t13;
-    let t29 = t6 * (t6 * (d.k46 + t28 + t27) + d.k54 * t13 + d.k55 * t9);
-    let t30 = cos_alpha * cos_alpha
-        * (t26 + d.k38 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
+    let t9 = d.parameters.m_tele * l5;
+    let t10 = t9 + d.k16 - d.k17;
+    let t11 = cos_alpha * t10;
+    let t12 = d.k21 + d.k22 * t7 + d.k23 * t6;
+    let t13 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t12).sqrt();
+    let t14 = d.k18 + d.k19 * t13;
+    let t15 = t11 + t6 * t14 + d.k15 + d.k20 * t13;
+    let t16 = sin_gamma * t15;
+    let t17 = cos_gamma * t15;
+    let t18 = l_pp * l_pp;
+    let t19 = cos_alpha * cos_alpha;
+    let t20 = cos_gamma * cos_gamma;
+    let t21 = l_pp * sin_alpha;
+    let t22 = d.parameters.h_b + t21;
+    let t23 = nalgebra::convert::<f64, S>(1.0) / t12;
+    let t24 = d.k24 + t9;
+    let t25 = l5 * t24;
+    let t26 = d.k29 * t13;
+    let t27 = d.k28 + t26 + d.k33 * t23;
+    let t28 = d.k51 * t13;
+    let t29 = d.k40 * t23;
+    let t30 = t6 * (t6 * t27 + t28 + t29);
+    let t31 = cos_alpha * cos_alpha
+        * (t25 + d.k25 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
             - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
             + d.parameters.I_pp[2]);
-    let t31 = d.k56 * t13;
-    let t32 = d.k57 * t9;
-    let t33 = t6 * (t10 * (t28 + t27 + d.k46) + d.k81 + d.k82 * t13 + d.k83 * t9)
-        + cos_alpha * (l5 * (sin_alpha * t25 + d.k78) + d.k80 + d.k40 * sin_alpha)
-        + t13 * (d.k84 + d.k51 * t10) + t9 * (d.k85 + d.k52 * t10) + d.k79;
-    let t34 = -d.k46 + d.k59 * t13 + d.k92 * t9;
-    let t35 = t6 * (t6 * t34 + d.k89 * t13 + d.k91 * t9)
+    let t32 = d.k52 * t13;
+    let t33 = d.k54 * t23;
+    let t34 = t6 * (t7 * t27 + d.k77 + d.k78 * t13 + d.k80 * t23)
+        + cos_alpha * (l5 * (sin_alpha * t24 + d.k74) + d.k76 + d.k27 * sin_alpha)
+        + t7 * (d.k37 * t13 + d.k41 * t23) + d.k75 + d.k81 * t13 + d.k82 * t23;
+    let t35 = -d.k28 + d.k88 * t13 + d.k90 * t23;
+    let t36 = t6 * (t6 * t35 + d.k86 * t13 + d.k87 * t23)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k86 - t14) - d.k38 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k39 + d.parameters.I_tele[0]
+            * (l5 * (d.k83 - t9) - d.k25 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k26 + d.parameters.I_tele[0]
                 - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k53 + d.k93 * t13 + d.k94 * t9;
-    let t36 = d.k35 * t10;
-    let t37 = sin_alpha * t15;
-    let t38 = d.k34 * t10;
-    let t39 = t9 * (t13 * t12 * (d.k95 * t6 + d.k96) + t36) + t37 + t38;
-    let t40 = d.parameters.h_b * sin_alpha + l_pp;
-    let t41 = t13
-        * (t9 * t12 * (d.k154 * t6 + d.k155 * t10 + d.k156) + d.k51 * t6 + d.k44
-            + d.k82 * t10) + l5 * (d.k37 + d.k78 * sin_alpha + t14)
-        + t9 * (d.k52 * t6 + d.k45 + d.k83 * t10) + d.k38 + d.parameters.I_main[1]
-        + d.k39 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k46
-        + d.k80 * sin_alpha + d.k81 * t10;
-    let t42 = t9 * (d.k171 + t36);
-    let t43 = d.k203 * sin_alpha;
-    let t44 = d.k204 * sin_alpha;
-    let t45 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t46 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let m_0_0 = t29 + t30 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t31 + t32
-        + t20 * t21 * m_pp;
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k50 + d.k91 * t13
+        + d.k93 * t23;
+    let t37 = sin_alpha * t10;
+    let t38 = t13
+        * (t23 * (t6 * (d.k94 * t7 + d.k96 + d.k97 * t6) + d.k95 * t7) + d.k19 * t7)
+        + t37 + d.k18 * t7;
+    let t39 = d.parameters.h_b * sin_alpha + l_pp;
+    let t40 = t13
+        * (t23 * (t6 * (d.k172 * t7 + d.k174 + d.k175 * t6) + d.k173 * t7 + d.k176)
+            + d.k78 * t7 + d.k37 * t6 + d.k29) + l5 * (d.k24 + d.k74 * sin_alpha + t9)
+        + t23 * (d.k80 * t7 + d.k41 * t6 + d.k33) + d.k25 + d.parameters.I_main[1]
+        + d.k26 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k28
+        + d.k76 * sin_alpha + d.k77 * t7;
+    let t41 = t7 * t14;
+    let t42 = d.k152 * t13;
+    let t43 = d.k243 * sin_alpha;
+    let t44 = t7 * (d.k245 + d.k246 * t13 + d.k79 * t23);
+    let t45 = d.k244 * sin_alpha;
+    let t46 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let t47 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let m_0_0 = t30 + t31 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t32 + t33
+        + t18 * t19 * m_pp;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
     let m_0_2 = nalgebra::convert::<f64, S>(0.0);
     let m_0_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_4 = -t18 - t45;
-    let m_0_5 = t19 + t46;
+    let m_0_4 = -t16 - t46;
+    let m_0_5 = t17 + t47;
     let m_0_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_7 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t24 * m_pp;
-    let m_0_8 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t24 * m_pp;
-    let m_0_9 = t29 + t30 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t31 + t32
-        + t20 * t21 * m_pp;
-    let m_1_1 = t13
-        * (t13
-            * (t13
-                * (t7 * t7 * (d.k130 * t6 + d.k134 + d.k135 * t10) + d.k131 * t6 + d.k117
-                    + d.k136 * t10) + t12 * (d.k132 * t6 + d.k42 * t10))
-            + t9 * t12 * (d.k133 * t6 + d.k137 * t10) + d.k44) + t26
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k38
-        + d.k39 + d.k46 + t27 + t20 * m_pp;
+    let m_0_7 = -(cos_gamma * t34) - l_pp * cos_gamma * cos_alpha * t22 * m_pp;
+    let m_0_8 = -(sin_gamma * t34) - l_pp * sin_gamma * cos_alpha * t22 * m_pp;
+    let m_0_9 = t30 + t31 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t32 + t33
+        + t18 * t19 * m_pp;
+    let m_1_1 = t23
+        * (t23
+            * (t6
+                * (t23
+                    * (t6 * (d.k134 * t7 + d.k138 + d.k140 * t6) + d.k133 * t7 + d.k136)
+                    + d.k45 * t7 + d.k139 * t6) + t23 * (d.k135 * t7 + d.k142) + d.k31)
+            + t13 * (t6 * (d.k132 * t7 + d.k137 * t6) - d.k141) + d.k33) + t25
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k25
+        + d.k26 + d.k28 + t26 + t18 * m_pp;
     let m_1_2 = nalgebra::convert::<f64, S>(0.0);
     let m_1_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_4 = -(cos_gamma * t39) - l_pp * cos_gamma * sin_alpha * m_pp;
-    let m_1_5 = -(sin_gamma * t39) - l_pp * sin_gamma * sin_alpha * m_pp;
-    let m_1_6 = t9 * (t13 * t12 * (d.k97 * t10 + d.k98) + d.k35 * t6) + t16 + d.k34 * t6
-        + l_pp * cos_alpha * m_pp;
-    let m_1_7 = sin_gamma * t41 + l_pp * sin_gamma * t40 * m_pp;
-    let m_1_8 = -(cos_gamma * t41) - l_pp * cos_gamma * t40 * m_pp;
+    let m_1_4 = -(cos_gamma * t38) - l_pp * cos_gamma * sin_alpha * m_pp;
+    let m_1_5 = -(sin_gamma * t38) - l_pp * sin_gamma * sin_alpha * m_pp;
+    let m_1_6 = t13
+        * (t23 * (t6 * (d.k98 * t7 + d.k99 + d.k94 * t6) + d.k96 * t7 + d.k101)
+            + d.k19 * t6) + t11 + d.k18 * t6 + l_pp * cos_alpha * m_pp;
+    let m_1_7 = sin_gamma * t40 + l_pp * sin_gamma * t39 * m_pp;
+    let m_1_8 = -(cos_gamma * t40) - l_pp * cos_gamma * t39 * m_pp;
     let m_1_9 = nalgebra::convert::<f64, S>(0.0);
     let m_2_2 = d.parameters.m_tele;
     let m_2_3 = nalgebra::convert::<f64, S>(0.0);
     let m_2_4 = d.parameters.m_tele * cos_gamma * cos_alpha;
     let m_2_5 = d.parameters.m_tele * sin_gamma * cos_alpha;
     let m_2_6 = d.parameters.m_tele * sin_alpha;
-    let m_2_7 = -(d.k78 * sin_gamma * cos_alpha);
-    let m_2_8 = d.k78 * cos_gamma * cos_alpha;
+    let m_2_7 = -(d.k74 * sin_gamma * cos_alpha);
+    let m_2_8 = d.k74 * cos_gamma * cos_alpha;
     let m_2_9 = nalgebra::convert::<f64, S>(0.0);
     let m_3_3 = m_pp;
     let m_3_4 = cos_gamma * cos_alpha * m_pp;
@@ -1161,51 +1463,49 @@ pub fn mass_matrix<S: RealField + Copy>(
     let m_4_5 = nalgebra::convert::<f64, S>(0.0);
     let m_4_6 = nalgebra::convert::<f64, S>(0.0);
     let m_4_7 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_8 = t37 + t42 + d.k168 + d.k169 + d.k170 + t38 + t24 * m_pp;
-    let m_4_9 = -t18 - t45;
+    let m_4_8 = t37 + t41 + d.k204 + d.k205 + d.k206 + t42 + t22 * m_pp;
+    let m_4_9 = -t16 - t46;
     let m_5_5 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
     let m_5_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_7 = -t37 - t42 - d.k168 - d.k169 - d.k170 - t38
-        + (-d.parameters.h_b - t23) * m_pp;
+    let m_5_7 = -t37 - t41 - d.k204 - d.k205 - d.k206 - t42
+        + (-d.parameters.h_b - t21) * m_pp;
     let m_5_8 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_9 = t19 + t46;
+    let m_5_9 = t17 + t47;
     let m_6_6 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
-    let m_6_7 = t18 + t45;
-    let m_6_8 = -t19 - t46;
+    let m_6_7 = t16 + t46;
+    let m_6_8 = -t17 - t47;
     let m_6_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_7_7 = cos_gamma * cos_gamma * t35 + l5 * (d.k37 + t43 + t14)
-        + t13 * (d.k54 * t6 + d.k116 + d.k44 + d.k205 * t10)
-        + t9 * (d.k55 * t6 + d.k206 + d.k207 * t10) + d.k200 + d.parameters.I_slew[1]
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k38
-        + d.k39 + d.k46 + d.k201 + d.k202 + t44 + d.k208 * t10
+    let m_7_7 = cos_gamma * cos_gamma * t36 + l5 * (d.k24 + t43 + t9) + t44
+        + t6 * (t28 + t29) + d.k240 + d.parameters.I_slew[1] + d.parameters.I_main[1]
+        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k25 + d.k26 + d.k28 + d.k241
+        + d.k242 + t45 + d.k247 * t13 + d.k248 * t23
         + (l_pp
-            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t22 * t21)
-                + d.k177 * sin_alpha) + d.k176) * m_pp;
-    let m_7_8 = cos_gamma * sin_gamma * t35 - t20 * cos_gamma * sin_gamma * t21 * m_pp;
-    let m_7_9 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t24 * m_pp;
+            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t20 * t19)
+                + d.k214 * sin_alpha) + d.k213) * m_pp;
+    let m_7_8 = cos_gamma * sin_gamma * t36 - t18 * cos_gamma * sin_gamma * t19 * m_pp;
+    let m_7_9 = -(cos_gamma * t34) - l_pp * cos_gamma * cos_alpha * t22 * m_pp;
     let m_8_8 = cos_gamma * cos_gamma
-        * (t29 + t30 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+        * (t30 + t31 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
             + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
             - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2]
-            + d.k53 + t31 + t32)
+            + d.k50 + t32 + t33)
         + l5
-            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t21) + d.k37
-                + d.k86 * t21 + t43) + t6 * t6 * t34
-        + t10 * (d.k205 * t13 + d.k207 * t9 + d.k208) + d.k200 + d.k233
+            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t19) + d.k24
+                + d.k83 * t19 + t43) + t44 + t6 * t6 * t35 + d.k240 + d.k274
         + d.parameters.I_slew[0] + d.parameters.I_main[2] + d.parameters.I_tele[2]
-        + d.parameters.I_pp[2] + d.k38 + d.k39 + d.k46 + d.k201 + d.k87 * t21 + t44
-        + d.k234 * t13 + d.k235 * t9
+        + d.parameters.I_pp[2] + d.k25 + d.k26 + d.k28 + d.k241 + d.k84 * t19 + t45
+        + d.k275 * t13 + d.k276 * t23
         + (-(l_pp
             * (l_pp
-                * (cos_alpha * cos_alpha * (-t22 + nalgebra::convert::<f64, S>(1.0))
-                    + nalgebra::convert::<f64, S>(-1.0)) + d.k178 * sin_alpha)) + d.k176)
+                * (cos_alpha * cos_alpha * (-t20 + nalgebra::convert::<f64, S>(1.0))
+                    + nalgebra::convert::<f64, S>(-1.0)) + d.k215 * sin_alpha)) + d.k213)
             * m_pp;
-    let m_8_9 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t24 * m_pp;
-    let m_9_9 = t29 + t30 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t31 + t32
-        + t20 * t21 * m_pp;
+    let m_8_9 = -(sin_gamma * t34) - l_pp * sin_gamma * cos_alpha * t22 * m_pp;
+    let m_9_9 = t30 + t31 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t32 + t33
+        + t18 * t19 * m_pp;
     nalgebra::SMatrix::<
         S,
         10,
@@ -1248,358 +1548,391 @@ pub fn bias<S: RealField + Copy>(
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t16 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t17 = cos_alpha * d.k8 - sin_alpha * d.k7;
-    let t18 = d.k3 + d.k4 + d.k6 * t17;
-    let t19 = nalgebra::convert::<f64, S>(1.0) / t18.sqrt();
-    let t20 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t17 = sin_alpha * d.k2 + cos_alpha * d.k1;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t22 = sin_alpha * d.k8 + cos_alpha * d.k7;
-    let t23 = alpha_d * alpha_d;
-    let t24 = nalgebra::convert::<f64, S>(1.0) / t18;
-    let t25 = d.parameters.h_b * sin_alpha;
-    let t26 = d.parameters.m_tele * l5;
-    let t27 = t26 + d.k32 - d.k33;
-    let t28 = cos_alpha * t27;
-    let t29 = t28 + t16 * (d.k34 + d.k35 * t19) + d.k31 + d.k36 * t19;
-    let t30 = l_pp * l_pp;
-    let t31 = cos_alpha * cos_alpha;
-    let t32 = cos_gamma * cos_gamma;
-    let t33 = l_pp * sin_alpha;
-    let t34 = d.parameters.h_b + t33;
-    let t35 = d.k48 * t19;
-    let t36 = d.k50 * t19;
-    let t37 = t16 * (t16 * (d.k47 * t24 - t35) + d.k42 * t24 + d.k43 * t19) + d.k49 * t24
-        - t36;
-    let t38 = d.k44 * t16;
-    let t39 = t38 + d.k51;
-    let t40 = d.k37 + t26;
-    let t41 = l5 * t40 + d.k38 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
+    let t19 = alpha_d * alpha_d;
+    let t20 = d.parameters.h_b * sin_alpha;
+    let t21 = d.parameters.m_tele * l5;
+    let t22 = t21 + d.k16 - d.k17;
+    let t23 = cos_alpha * t22;
+    let t24 = d.k21 + d.k22 * t17 + d.k23 * t16;
+    let t25 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t24).sqrt();
+    let t26 = d.k18 + d.k19 * t25;
+    let t27 = t23 + t16 * t26 + d.k15 + d.k20 * t25;
+    let t28 = l_pp * l_pp;
+    let t29 = cos_alpha * cos_alpha;
+    let t30 = cos_gamma * cos_gamma;
+    let t31 = l_pp * sin_alpha;
+    let t32 = d.parameters.h_b + t31;
+    let t33 = d.k34 * t17;
+    let t34 = d.k47 * t16;
+    let t35 = d.k36 * t17;
+    let t36 = d.k49 * t16;
+    let t37 = nalgebra::convert::<f64, S>(1.0) / t24;
+    let t38 = d.k42 * t25;
+    let t39 = d.k43 * t37;
+    let t40 = t16 * (t25 * (t33 + d.k44 + t34) + t37 * (t35 + d.k46 + t36))
+        + t17 * (d.k30 * t25 + d.k31 * t37 + d.k33) + t38 + t39;
+    let t41 = d.k38 * t25 + d.k39 * t37 + d.k41;
+    let t42 = d.k24 + t21;
+    let t43 = l5 * t42 + d.k25 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let t42 = cos_alpha * sin_alpha * t41;
-    let t43 = d.k45 * t19;
-    let t44 = d.k52 * t19;
-    let t45 = t20 * (t16 * (t43 + d.k46) + t44);
-    let t46 = t24 * (t22 * t37 + t20 * t39) + t42 + t45;
-    let t47 = -t26 + d.k33;
-    let t48 = d.k44 * t24;
-    let t49 = d.k48 * t20;
-    let t50 = d.k65 * t20;
-    let t51 = t24
-        * (t22
-            * (t16 * (t24 * (d.k60 * t20 + d.k61) + t19 * (t49 - d.k62))
-                + t24 * (d.k63 * t20 + d.k64) + t19 * (-t50 + d.k66))
-            + t16 * (d.k51 + t38)) + cos_alpha * cos_alpha * t41
-        + t16 * (t16 * (d.k46 + t43) + t44) + d.k58;
-    let t52 = d.k73 + d.k74 * t24 + d.k75 * t19;
-    let t53 = t16 * (t16 * t52 + d.k71 * t24 + d.k72 * t19);
-    let t54 = cos_alpha * cos_alpha * (l5 * (d.k67 + d.k68 * l5) + d.k70);
-    let t55 = d.k76 * t24;
-    let t56 = d.k77 * t19;
-    let t57 = d.k83 * t19;
-    let t58 = t16 * (t20 * (t48 + t43 + d.k46) + d.k81 + d.k82 * t24 + t57)
-        + cos_alpha * (l5 * (sin_alpha * t40 + d.k78) + d.k80 + d.k40 * sin_alpha)
-        + t24 * (d.k84 + d.k51 * t20) + t19 * (d.k85 + d.k52 * t20) + d.k79;
-    let t59 = d.k92 * t19;
-    let t60 = cos_alpha * cos_alpha
-        * (l5 * (d.k86 - t26) - d.k38 + d.parameters.I_main[0] - d.parameters.I_main[2]
-            - d.k39 + d.parameters.I_tele[0] - d.parameters.I_tele[2]
-            + d.parameters.I_pp[0] - d.parameters.I_pp[2]);
-    let t61 = t16 * (t16 * (-d.k46 + d.k59 * t24 + t59) + d.k89 * t24 + d.k91 * t19)
-        + t60 + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
-        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k53 + d.k93 * t24
-        + d.k94 * t19;
-    let t62 = l_pp * sin_gamma * cos_alpha * t34 * base_rotation_z_d;
-    let t63 = t30 * cos_gamma * sin_gamma * t31 * base_rotation_x_d;
-    let t64 = l_pp * cos_gamma * cos_alpha * t34 * base_rotation_z_d;
-    let t65 = t30 * cos_gamma * sin_gamma * t31 * base_rotation_y_d;
-    let t66 = nalgebra::convert::<f64, S>(-2.0) * (t30 * cos_alpha * sin_alpha * alpha_d)
-        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t31 * l_pp_d);
-    let t67 = sin_gamma * t58 * base_rotation_z_d;
-    let t68 = cos_gamma * sin_gamma * t61 * base_rotation_x_d;
-    let t69 = cos_gamma * t58 * base_rotation_z_d;
-    let t70 = cos_gamma * sin_gamma * t61 * base_rotation_y_d;
-    let t71 = nalgebra::convert::<f64, S>(-2.0) * (t46 * alpha_d)
-        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t47 * l5_d);
-    let t72 = d.k35 * t20;
-    let t73 = sin_alpha * t27;
-    let t74 = d.k34 * t20;
-    let t75 = t19 * (t24 * t22 * (d.k95 * t16 + d.k96) + t72) + t73 + t74;
-    let t76 = d.k35 * t16;
-    let t77 = t19 * (t24 * t22 * (d.k97 * t20 + d.k98) + t76);
-    let t78 = d.k34 * t16;
-    let t79 = t77 + t28 + t78;
-    let t80 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t31) + t25;
-    let t81 = -t32 + nalgebra::convert::<f64, S>(1.0);
-    let t82 = t24 * (d.k47 * t20 + d.k100);
-    let t83 = t24 * (d.k41 * t20 + d.k101);
-    let t84 = t24
-        * (t22 * (t16 * (t82 + t19 * (-t49 + d.k62)) + t83 + t19 * (t50 - d.k66))
-            + t16 * (d.k88 + d.k59 * t16)) + t60
-        + t16 * (t16 * (-d.k46 + t59) + d.k90 * t19) + d.k99;
-    let t85 = d.k33 - t26;
-    let t86 = t17 * t17;
-    let t87 = t16 * t16;
-    let t88 = t24
-        * (t22
-            * (t16 * (t82 + t19 * (-t49 + d.k147)) + t83 + t19 * (d.k113 * t20 + d.k148))
-            + d.k59 * t87 + d.k44 + d.k82 * t20);
-    let t89 = d.parameters.m_tele * t31;
-    let t90 = d.k78 * sin_alpha;
-    let t91 = l5 * (l5 * (d.parameters.m_tele - t89) + d.k37 + d.k86 * t31 + t90);
-    let t92 = t19 * (d.k92 * t87 + d.k45 + d.k83 * t20);
-    let t93 = d.k87 * t31;
-    let t94 = d.k80 * sin_alpha;
-    let t95 = d.k46 * t87;
-    let t96 = d.k81 * t20;
-    let t97 = t88 + t91 + t92 + d.k38 + d.k138 + d.k39 + d.k139 + d.k140 + d.k46 - d.k141
-        + d.k142 - d.k143 + d.k144 - d.k145 + d.k146 + t93 + t94 - t95 + t96;
-    let t98 = d.k149 * t16;
-    let t99 = d.k132 * t20;
-    let t100 = d.k152 * t20;
-    let t101 = d.k82 * t16;
-    let t102 = t24
-        * (t22
-            * (cos_gamma * cos_gamma * t37 + t24 * (t98 + t99 + d.k151)
-                + t19 * (d.k150 * t16 + t100 + d.k153))
-            + t20 * (cos_gamma * cos_gamma * t39 + d.k88) + t101);
-    let t103 = cos_gamma * cos_gamma * (t42 + t45);
-    let t104 = d.k78 * l5;
-    let t105 = cos_alpha * (t104 + d.k80);
-    let t106 = t16 * (d.k81 + t57);
-    let t107 = d.k90 * t19 * t20;
-    let t108 = cos_gamma * cos_gamma
-        * (t16 * (t16 * (d.k60 * t24 + t35) + d.k149 * t24 + d.k150 * t19) + d.k157 * t24
-            + t36);
-    let t109 = t24 * (d.k47 * t87 + t99 + d.k159);
-    let t110 = d.k48 * t87;
-    let t111 = t16 * (t20 * (d.k59 * t32 + d.k44) + d.k82);
-    let t112 = d.k88 * t32 * t20;
-    let t113 = d.parameters.m_tele * t32;
-    let t114 = l5 * (-t113 + d.parameters.m_tele);
-    let t115 = cos_alpha
-        * (sin_alpha
-            * (l5 * (t114 + d.k86 * t32 + d.k37) + d.k87 * t32 + d.k38
-                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
-                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                + d.parameters.I_pp[2]) + t104 + d.k80);
-    let t116 = t16
-        * (t20 * (cos_gamma * cos_gamma * (t59 - d.k46) + t43 + d.k46) + d.k81 + t57);
-    let t117 = d.k90 * t32 * t19 * t20;
-    let t118 = t30 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t119 = l_pp * cos_gamma * t80 * base_rotation_z_d;
-    let t120 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t32 * sin_alpha)
-        * base_rotation_x_d;
-    let t121 = l_pp * sin_gamma * t80 * base_rotation_z_d;
-    let t122 = l_pp * cos_alpha * (l_pp * sin_alpha * t81 + d.parameters.h_b)
-        * base_rotation_y_d;
-    let t123 = base_rotation_z_d * base_rotation_z_d;
-    let t124 = cos_gamma * sin_gamma * t46 * base_rotation_y_d;
-    let t125 = sin_alpha * (t26 - d.k33) + d.k78;
-    let t126 = d.parameters.m_tele * t32 * t31;
-    let t127 = d.k33 * t32 * t31;
-    let t128 = d.k33 * t32;
-    let t129 = cos_gamma * cos_alpha * t125 * base_rotation_z_d;
-    let t130 = sin_gamma * cos_alpha * t125 * base_rotation_z_d;
-    let t131 = t33 + d.parameters.h_b;
-    let t132 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t32 * t31);
-    let t133 = l_pp
-        * (cos_alpha * cos_alpha * (t32 + nalgebra::convert::<f64, S>(-1.0))
-            + nalgebra::convert::<f64, S>(1.0));
-    let t134 = cos_gamma * cos_alpha * t131 * base_rotation_z_d;
-    let t135 = sin_gamma * cos_alpha * t131 * base_rotation_z_d;
-    let t136 = t19
-        * (t24
-            * (t17 * (t16 * (d.k95 + d.k163 * t17 * t24) + d.k96 + d.k165 * t17 * t24)
-                + t24 * (d.k164 * t16 + d.k166) + d.k167 * t20 * t22) + t76) + t28 + t78;
-    let t137 = t19 * (d.k171 + t72);
-    let t138 = t73 + t137 + d.k168 + d.k169 + d.k170 + t74;
-    let t139 = l_pp * cos_gamma * cos_alpha * gamma_d;
-    let t140 = sin_gamma * cos_alpha * l_pp_d;
-    let t141 = nalgebra::convert::<f64, S>(-2.0) * t140;
-    let t142 = sin_alpha * l_pp_d;
-    let t143 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
-    let t144 = cos_gamma * t29 * gamma_d;
-    let t145 = d.k162 * sin_gamma * cos_alpha * l5_d;
-    let t146 = cos_gamma * t29 * base_rotation_y_d;
-    let t147 = -d.parameters.h_b - t33;
-    let t148 = -t73 - t137 - d.k168 - d.k169 - d.k170 - t74;
-    let t149 = l_pp * sin_gamma * cos_alpha * gamma_d;
-    let t150 = cos_gamma * cos_alpha * l_pp_d;
-    let t151 = nalgebra::convert::<f64, S>(2.0) * t150;
-    let t152 = sin_gamma * t29 * gamma_d;
-    let t153 = d.k68 * cos_gamma * cos_alpha * l5_d;
-    let t154 = l_pp + t25;
-    let t155 = cos_gamma * cos_gamma
+    let t44 = cos_alpha * sin_alpha * t43;
+    let t45 = d.k29 * t25;
+    let t46 = d.k37 * t25;
+    let t47 = t16 * (d.k28 + t45) + t46;
+    let t48 = t17 * t47;
+    let t49 = t37 * (t16 * t40 + t17 * t41) + t44 + t48;
+    let t50 = -t21 + d.k17;
+    let t51 = d.k28 + t45 + d.k33 * t37;
+    let t52 = cos_alpha * cos_alpha * t43;
+    let t53 = t37
         * (t16
-            * (t16 * (d.k185 + d.k186 * t24 + d.k187 * t19) + d.k183 * t24
-                + d.k184 * t19)
-            + cos_alpha * cos_alpha * (l5 * (d.k180 + d.k162 * l5) + d.k182) + d.k181
-            + d.k188 * t24 + d.k189 * t19);
-    let t156 = t26 - d.k33 + t90;
-    let t157 = t88 + t91 + t92 + d.k38 + d.k39 + d.k46 - d.k141 + d.k142 - d.k143
-        + d.k144 - d.k145 + d.k146 + d.k138 + d.k139 + d.k140 + t93 + t94 - t95 + t96;
-    let t158 = t24
-        * (t19
-            * (t17
-                * (t17 * t24 * (d.k190 * t16 + d.k193 + d.k194 * t20) + d.k154 * t16
-                    + d.k156 + d.k155 * t20)
-                + t24 * (d.k191 * t16 + d.k195 + d.k196 * t20)
-                + t22 * (d.k192 * t16 + d.k198 * t20 + d.k199))
-            + t24 * t22 * (t98 + t99 + d.k197) + t101 + d.k88 * t20) + t105 + t106
-        + t107;
-    let t159 = l_pp * cos_gamma * cos_alpha * t34 * base_rotation_x_d;
-    let t160 = (l_pp
-        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t31) + d.k178 * sin_alpha)
-        - d.k176) * base_rotation_z_d;
-    let t161 = cos_gamma * t58 * base_rotation_x_d;
+            * (t16
+                * (t25 * (d.k57 * t17 + d.k61 + d.k34 * t16)
+                    + t37 * (d.k58 * t17 + d.k62 + d.k36 * t16) + d.k33)
+                + t25 * (d.k56 * t17 + d.k59) + d.k60 * t37 + d.k41) + t17 * (t38 + t39)
+            + d.k63 * t25 + d.k64 * t37);
+    let t54 = t16 * t47;
+    let t55 = t53 + t52 + t54 + d.k55;
+    let t56 = d.k71 + d.k72 * t25 + d.k32 * t37;
+    let t57 = t16 * (t16 * t56 + d.k69 * t25 + d.k70 * t37);
+    let t58 = cos_alpha * cos_alpha * (l5 * (d.k65 + d.k66 * l5) + d.k68);
+    let t59 = d.k73 * t25;
+    let t60 = d.k53 * t37;
+    let t61 = d.k78 * t25;
+    let t62 = t16 * (t17 * t51 + d.k77 + t61 + d.k80 * t37)
+        + cos_alpha * (l5 * (sin_alpha * t42 + d.k74) + d.k76 + d.k27 * sin_alpha)
+        + t17 * (t46 + d.k41 * t37) + d.k75 + d.k81 * t25 + d.k82 * t37;
+    let t63 = d.k88 * t25;
+    let t64 = t16 * (t16 * (-d.k28 + t63 + d.k90 * t37) + d.k86 * t25 + d.k87 * t37)
+        + cos_alpha * cos_alpha
+            * (l5 * (d.k83 - t21) - d.k25 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k26 + d.parameters.I_tele[0]
+                - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
+        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
+        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k50 + d.k91 * t25
+        + d.k93 * t37;
+    let t65 = l_pp * sin_gamma * cos_alpha * t32 * base_rotation_z_d;
+    let t66 = t28 * cos_gamma * sin_gamma * t29 * base_rotation_x_d;
+    let t67 = l_pp * cos_gamma * cos_alpha * t32 * base_rotation_z_d;
+    let t68 = t28 * cos_gamma * sin_gamma * t29 * base_rotation_y_d;
+    let t69 = nalgebra::convert::<f64, S>(-2.0) * (t28 * cos_alpha * sin_alpha * alpha_d)
+        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t29 * l_pp_d);
+    let t70 = sin_gamma * t62 * base_rotation_z_d;
+    let t71 = cos_gamma * sin_gamma * t64 * base_rotation_x_d;
+    let t72 = cos_gamma * t62 * base_rotation_z_d;
+    let t73 = cos_gamma * sin_gamma * t64 * base_rotation_y_d;
+    let t74 = nalgebra::convert::<f64, S>(-2.0) * (t49 * alpha_d)
+        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t50 * l5_d);
+    let t75 = d.k19 * t17;
+    let t76 = sin_alpha * t22;
+    let t77 = d.k18 * t17;
+    let t78 = t25
+        * (t37 * (t16 * (d.k94 * t17 + d.k96 + d.k97 * t16) + d.k95 * t17) + t75) + t76
+        + t77;
+    let t79 = d.k19 * t16;
+    let t80 = t25
+        * (t37 * (t16 * (d.k98 * t17 + d.k99 + d.k94 * t16) + d.k96 * t17 + d.k101)
+            + t79);
+    let t81 = d.k18 * t16;
+    let t82 = t80 + t23 + t81;
+    let t83 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t29) + t20;
+    let t84 = -t30 + nalgebra::convert::<f64, S>(1.0);
+    let t85 = t53 + t52 + t54 + d.k102;
+    let t86 = d.k17 - t21;
+    let t87 = d.k47 * t17;
+    let t88 = d.k160 * t16;
+    let t89 = t37 * (d.k49 * t17 + d.k159 + d.k161 * t16);
+    let t90 = t25 * (d.k153 * t17 + d.k156);
+    let t91 = d.k157 * t37;
+    let t92 = d.k155 * t37;
+    let t93 = t17 * (d.k154 * t25 + t92 + d.k80);
+    let t94 = d.k162 * t25;
+    let t95 = d.k163 * t37;
+    let t96 = t37
+        * (t16 * (t16 * (t25 * (t87 + d.k158 + t88) + t89 + d.k90) + t90 + t91) + t93
+            + t94 + t95 + d.k33);
+    let t97 = d.parameters.m_tele * t29;
+    let t98 = d.k74 * sin_alpha;
+    let t99 = l5 * (l5 * (d.parameters.m_tele - t97) + d.k24 + d.k83 * t29 + t98);
+    let t100 = t16 * t16;
+    let t101 = t25 * (d.k78 * t17 + d.k88 * t100 + d.k29);
+    let t102 = d.k84 * t29;
+    let t103 = d.k76 * sin_alpha;
+    let t104 = d.k77 * t17;
+    let t105 = d.k28 * t100;
+    let t106 = t96 + t99 + t101 + d.k25 + d.k143 + d.k26 + d.k144 + d.k145 + d.k28
+        - d.k146 + d.k147 - d.k148 + d.k149 - d.k150 + d.k151 + t102 + t103 + t104
+        - t105;
+    let t107 = cos_gamma * cos_gamma * t40;
+    let t108 = d.k170 * t16;
+    let t109 = d.k139 * t17;
+    let t110 = d.k122 * t16;
+    let t111 = t37 * (t109 + d.k169 + t110);
+    let t112 = t17
+        * (cos_gamma * cos_gamma * t41 + d.k165 * t25 + d.k166 * t37 + d.k167);
+    let t113 = d.k171 * t25;
+    let t114 = d.k46 * t37;
+    let t115 = cos_gamma * cos_gamma * (t44 + t48);
+    let t116 = d.k74 * l5;
+    let t117 = cos_alpha * (t116 + d.k76);
+    let t118 = t16 * (d.k77 + t61);
+    let t119 = d.k85 * t17 * t25;
+    let t120 = t16
+        * (cos_gamma * cos_gamma
+            * (t25 * (d.k160 * t17 + d.k183 + d.k57 * t16)
+                + t37 * (d.k161 * t17 + d.k184 + d.k58 * t16))
+            + t25 * (t33 + d.k192 + t34) + t37 * (t35 + d.k184 + t36));
+    let t121 = t17
+        * (cos_gamma * cos_gamma * (d.k178 * t25 + d.k179 * t37 + d.k90) + d.k185 * t25
+            + d.k186 * t37 + d.k33);
+    let t122 = cos_gamma * cos_gamma * (d.k182 * t25 + t92);
+    let t123 = d.k191 * t37;
+    let t124 = cos_gamma * cos_gamma * (d.k180 * t25 + d.k181 * t37 + d.k167);
+    let t125 = d.k188 * t37;
+    let t126 = d.parameters.m_tele * t30;
+    let t127 = l5 * (-t126 + d.parameters.m_tele);
+    let t128 = cos_alpha
+        * (sin_alpha
+            * (l5 * (t127 + d.k83 * t30 + d.k24) + d.k84 * t30 + d.k25
+                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
+                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                + d.parameters.I_pp[2]) + t116 + d.k76);
+    let t129 = t16
+        * (t17 * (cos_gamma * cos_gamma * (-d.k28 + t63) + d.k28 + t45) + d.k77 + t61);
+    let t130 = d.k85 * t30 * t17 * t25;
+    let t131 = t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
+    let t132 = l_pp * cos_gamma * t83 * base_rotation_z_d;
+    let t133 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t30 * sin_alpha)
+        * base_rotation_x_d;
+    let t134 = l_pp * sin_gamma * t83 * base_rotation_z_d;
+    let t135 = l_pp * cos_alpha * (l_pp * sin_alpha * t84 + d.parameters.h_b)
+        * base_rotation_y_d;
+    let t136 = base_rotation_z_d * base_rotation_z_d;
+    let t137 = cos_gamma * sin_gamma * t49 * base_rotation_y_d;
+    let t138 = sin_alpha * (t21 - d.k17) + d.k74;
+    let t139 = d.parameters.m_tele * t30 * t29;
+    let t140 = d.k17 * t30 * t29;
+    let t141 = d.k17 * t30;
+    let t142 = cos_gamma * cos_alpha * t138 * base_rotation_z_d;
+    let t143 = sin_gamma * cos_alpha * t138 * base_rotation_z_d;
+    let t144 = t31 + d.parameters.h_b;
+    let t145 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t30 * t29);
+    let t146 = l_pp
+        * (cos_alpha * cos_alpha * (t30 + nalgebra::convert::<f64, S>(-1.0))
+            + nalgebra::convert::<f64, S>(1.0));
+    let t147 = cos_gamma * cos_alpha * t144 * base_rotation_z_d;
+    let t148 = sin_gamma * cos_alpha * t144 * base_rotation_z_d;
+    let t149 = t25
+        * (t37
+            * (t16
+                * (t37
+                    * (t16 * (d.k197 * t17 + d.k200 + d.k202 * t16) + d.k195 * t17
+                        + d.k199) + d.k196 * t17 + d.k95 + d.k201 * t16) + d.k198 * t17
+                + d.k203 * t37 + d.k100) + t79) + t23 + t81;
+    let t150 = t17 * t26;
+    let t151 = d.k152 * t25;
+    let t152 = t76 + t150 + d.k204 + d.k205 + d.k206 + t151;
+    let t153 = l_pp * cos_gamma * cos_alpha * gamma_d;
+    let t154 = sin_gamma * cos_alpha * l_pp_d;
+    let t155 = nalgebra::convert::<f64, S>(-2.0) * t154;
+    let t156 = sin_alpha * l_pp_d;
+    let t157 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
+    let t158 = cos_gamma * t27 * gamma_d;
+    let t159 = d.k194 * sin_gamma * cos_alpha * l5_d;
+    let t160 = cos_gamma * t27 * base_rotation_y_d;
+    let t161 = -d.parameters.h_b - t31;
+    let t162 = -t76 - t150 - d.k204 - d.k205 - d.k206 - t151;
+    let t163 = l_pp * sin_gamma * cos_alpha * gamma_d;
+    let t164 = cos_gamma * cos_alpha * l_pp_d;
+    let t165 = nalgebra::convert::<f64, S>(2.0) * t164;
+    let t166 = sin_gamma * t27 * gamma_d;
+    let t167 = d.k66 * cos_gamma * cos_alpha * l5_d;
+    let t168 = l_pp + t20;
+    let t169 = cos_gamma * cos_gamma
+        * (t16
+            * (t16 * (d.k222 + d.k223 * t25 + d.k89 * t37) + d.k220 * t25 + d.k221 * t37)
+            + cos_alpha * cos_alpha * (l5 * (d.k217 + d.k194 * l5) + d.k219) + d.k218
+            + d.k224 * t25 + d.k92 * t37);
+    let t170 = t21 - d.k17 + t98;
+    let t171 = t96 + t99 + t101 + d.k25 + d.k26 + d.k28 - d.k146 + d.k147 - d.k148
+        + d.k149 - d.k150 + d.k151 + d.k143 + d.k144 + d.k145 + t102 + t103 + t104
+        - t105;
+    let t172 = t37
+        * (t16
+            * (t25
+                * (t37
+                    * (t16 * (d.k228 * t17 + d.k235 + d.k237 * t16) + d.k226 * t17
+                        + d.k232) + d.k227 * t17 + d.k233 + d.k236 * t16)
+                + t37 * (t109 + d.k234 + t110) + d.k80)
+            + t17 * (t25 * (d.k229 * t37 + d.k230) + d.k231 * t37 + d.k167)
+            + t25 * (d.k238 * t37 + d.k239) + t114) + t117 + t118 + t119;
+    let t173 = l_pp * cos_gamma * cos_alpha * t32 * base_rotation_x_d;
+    let t174 = (l_pp
+        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t29) + d.k215 * sin_alpha)
+        - d.k213) * base_rotation_z_d;
+    let t175 = cos_gamma * t62 * base_rotation_x_d;
     nalgebra::SVector::<
         S,
         10,
     >::from([
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t30 * cos_gamma * t31 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t28 * cos_gamma * t29 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t30 * t32 * t31 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t62 - t63)
+                        * (t28 * t30 * t29 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t65 - t66)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t30 * sin_gamma * t31 * alpha_d)
+                        * (t28 * sin_gamma * t29 * alpha_d)
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t64 + t65) + gamma_d * t66
-                + base_rotation_z_d * t66 + l_pp * sin_gamma * cos_alpha * gravity_x
+                        + nalgebra::convert::<f64, S>(2.0) * t67 + t68) + gamma_d * t69
+                + base_rotation_z_d * t69 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t51 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t55 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t47 * l5_d)
-                    + (cos_gamma * cos_gamma * (t53 + t54 + d.k69 + t55 + t56)
+                        * (cos_gamma * cos_alpha * sin_alpha * t50 * l5_d)
+                    + (cos_gamma * cos_gamma * (t57 + t58 + d.k67 + t59 + t60)
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
                         + d.parameters.I_tele[0] + d.parameters.I_pp[0]
                         + d.parameters.I_slew[0] - d.parameters.I_slew[1]
                         - d.parameters.I_main[1] + d.parameters.I_main[2]
                         - d.parameters.I_tele[1] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t67
-                    + t68)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t70
+                    + t71)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t51 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t55 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t47 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t69 - t70) + gamma_d * t71
-            + base_rotation_z_d * t71 + sin_gamma * t29 * gravity_x
-            - cos_gamma * t29 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t50 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t72 - t73) + gamma_d * t74
+            + base_rotation_z_d * t74 + sin_gamma * t27 * gravity_x
+            - cos_gamma * t27 * gravity_y,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t30 * cos_gamma * t31 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t28 * cos_gamma * t29 * gamma_d)
                     + nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t118
-                    + nalgebra::convert::<f64, S>(-2.0) * t119 - t120)
+                    + nalgebra::convert::<f64, S>(-2.0) * t131
+                    + nalgebra::convert::<f64, S>(-2.0) * t132 - t133)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * (t30 * sin_gamma * t31 * gamma_d)
+                        * (t28 * sin_gamma * t29 * gamma_d)
                         + nalgebra::convert::<f64, S>(-2.0) * (l_pp * cos_gamma * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t121 - t122)
+                        + nalgebra::convert::<f64, S>(-2.0) * t134 - t135)
                 + gamma_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * (t30 * cos_alpha * sin_alpha * base_rotation_z_d)
-                        + t30 * cos_alpha * sin_alpha * gamma_d)
+                        * (t28 * cos_alpha * sin_alpha * base_rotation_z_d)
+                        + t28 * cos_alpha * sin_alpha * gamma_d)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
                 + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
-                + t30 * cos_alpha * sin_alpha * t123)
+                + t28 * cos_alpha * sin_alpha * t136)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t84 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t47 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t124
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t85 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t50 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t137
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t97 * base_rotation_z_d)
-                    + (-t102 - t103 - t105 - t106 - t107) * base_rotation_x_d)
+                        * (cos_gamma * t106 * base_rotation_z_d)
+                    + (-(t37
+                        * (t16
+                            * (t107 + t25 * (d.k164 * t17 + d.k168 + t108) + t111
+                                + d.k80) + t112 + t113 + t114)) - t115 - t117 - t118 - t119)
+                        * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t84 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t47 * l5_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t85 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t50 * l5_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t97 * base_rotation_z_d)
-                    + (-(t24
-                        * (t22 * (t108 + t109 + t19 * (-t110 + t100 + d.k160)) + t111
-                            + t112)) - t115 - t116 - t117) * base_rotation_y_d)
+                        * (sin_gamma
+                            * (t37
+                                * (t16
+                                    * (t16 * (t25 * (t87 + d.k177 + t88) + t89 + d.k90) + t90
+                                        + t91) + t93 + t94 + t95 + d.k33) + t99 + t101 + d.k25
+                                + d.k143 + d.k26 + d.k144 + d.k145 + d.k28 - d.k146 + d.k147
+                                - d.k148 + d.k149 - d.k150 + d.k151 + t102 + t103 + t104
+                                - t105) * base_rotation_z_d)
+                    + (-(t37
+                        * (t16 * (t120 + t121 + t122 + d.k189 * t25 + t123 + d.k80)
+                            + t17 * (t124 + d.k187 * t25 + t125) + t113 + t114)) - t128
+                        - t129 - t130) * base_rotation_y_d)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t46 * base_rotation_z_d)
-                    + t46 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t49 * base_rotation_z_d)
+                    + t49 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t85 * l5_d)
-                    + nalgebra::convert::<f64, S>(5.0)
-                        * (t24
-                            * (t24
-                                * (t24
-                                    * (t22
-                                        * (t17
-                                            * (t17 * t24 * (d.k106 * t16 + d.k119 * t20 + d.k120)
-                                                + d.k103 * t16 + d.k115 * t20 + d.k118)
-                                            + t24 * (d.k109 * t16 + d.k122 * t20 + d.k123))
-                                        + t16 * (d.k107 * t86 + d.k110)
-                                        + t20 * (d.k102 * t86 + d.k124))
-                                    + t16
-                                        * (t17 * (d.k104 + d.k108 * t17 * t19) + d.k111 * t19
-                                            + d.k112 * t22)
-                                    + t20
-                                        * (t17 * (d.k112 + d.k121 * t17 * t19) + d.k125 * t19
-                                            + d.k126 * t22) + d.k127 * t22)
-                                + t19
-                                    * (t22 * (d.k114 * t16 + d.k128 * t20 + d.k129)
-                                        + t17 * (d.k105 * t16 + d.k114 * t20))) * alpha_d))
-            + cos_gamma * t75 * gravity_x + sin_gamma * t75 * gravity_y
-            + (-t77 - t28 - t78) * gravity_z + t46 * t123,
+                * (nalgebra::convert::<f64, S>(-2.0) * (t86 * l5_d)
+                    + nalgebra::convert::<f64, S>(-0.25)
+                        * (t37
+                            * (t37
+                                * (t16
+                                    * (t37
+                                        * (t16
+                                            * (t37
+                                                * (t16 * (d.k110 * t17 + d.k125 + d.k127 * t16)
+                                                    + d.k108 * t17 + d.k120) + d.k109 * t17 + d.k121
+                                                + d.k126 * t16) + t17 * (d.k104 * t37 + d.k105)
+                                            + d.k117 * t37 + d.k118)
+                                        + t16 * (t25 * (d.k107 * t17 + d.k124 * t16) + d.k123)
+                                        + d.k106 * t17 + d.k115 * t25 + d.k48)
+                                    + t17
+                                        * (t37 * (d.k113 * t37 + d.k114) + d.k111 * t25 + d.k35)
+                                    + t37 * (d.k129 * t37 + d.k130) + d.k131)
+                                + t25
+                                    * (t16 * (d.k103 * t17 + d.k116 + d.k119 * t16)
+                                        + d.k112 * t17 + d.k128)) * alpha_d))
+            + cos_gamma * t78 * gravity_x + sin_gamma * t78 * gravity_y
+            + (-t80 - t23 - t81) * gravity_z + t49 * t136,
         base_rotation_x_d
             * (nalgebra::convert::<f64, S>(-2.0)
-                * (cos_gamma * cos_alpha * sin_alpha * t47 * gamma_d)
-                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t47 * alpha_d)
+                * (cos_gamma * cos_alpha * sin_alpha * t50 * gamma_d)
+                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t50 * alpha_d)
                 + nalgebra::convert::<f64, S>(-2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t47
-                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t129
-                + (-(l5 * (d.parameters.m_tele - t126)) + d.k33 - t127 - t90)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t50
+                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t142
+                + (-(l5 * (d.parameters.m_tele - t139)) + d.k17 - t140 - t98)
                     * base_rotation_x_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * (sin_gamma * cos_alpha * sin_alpha * t47 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t47 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t130
+                    * (sin_gamma * cos_alpha * sin_alpha * t50 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t50 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t143
                     + (-(cos_alpha * cos_alpha
-                        * (l5 * (t113 - d.parameters.m_tele) - t128 + d.k33)) + d.k33
-                        - t26 - t90) * base_rotation_y_d)
+                        * (l5 * (t126 - d.parameters.m_tele) - t141 + d.k17)) + d.k17
+                        - t21 - t98) * base_rotation_y_d)
             + gamma_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_alpha * cos_alpha * t47 * base_rotation_z_d)
-                    + cos_alpha * cos_alpha * t47 * gamma_d)
+                    * (cos_alpha * cos_alpha * t50 * base_rotation_z_d)
+                    + cos_alpha * cos_alpha * t50 * gamma_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z + t85 * t23
-            + cos_alpha * cos_alpha * t47 * t123,
+            - d.parameters.m_tele * sin_alpha * gravity_z + t86 * t19
+            + cos_alpha * cos_alpha * t50 * t136,
         m_pp
             * (base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(2.0)
                     * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
                     + nalgebra::convert::<f64, S>(-2.0) * (l_pp * sin_gamma * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t31 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t134
-                    + (-t132 - t25) * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t147
+                    + (-t145 - t20) * base_rotation_x_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0)
                         * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
                         + nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * alpha_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t135
-                        + (-t133 - t25) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t148
+                        + (-t146 - t20) * base_rotation_y_d)
                 + gamma_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * t31 * base_rotation_z_d) - l_pp * t31 * gamma_d)
+                        * (l_pp * t29 * base_rotation_z_d) - l_pp * t29 * gamma_d)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t23 - l_pp * t31 * t123),
+                - sin_alpha * gravity_z - l_pp * t19 - l_pp * t29 * t136),
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0)
@@ -1612,24 +1945,24 @@ pub fn bias<S: RealField + Copy>(
                         * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * cos_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t139 + t141
-                        + nalgebra::convert::<f64, S>(2.0) * (t34 * base_rotation_x_d)
+                    * (nalgebra::convert::<f64, S>(-2.0) * t153 + t155
+                        + nalgebra::convert::<f64, S>(2.0) * (t32 * base_rotation_x_d)
                         - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                + gamma_d * (t141 - t139)
-                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t142 - t143)
+                + gamma_d * (t155 - t153)
+                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t156 - t157)
                 - gravity_x)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t75 * gamma_d)
-                    + d.k162 * cos_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(2.0) * (t79 * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t78 * gamma_d)
+                    + d.k194 * cos_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(2.0) * (t82 * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t75 * base_rotation_z_d)
-                    - cos_gamma * t136 * alpha_d)
+                        * (sin_gamma * t78 * base_rotation_z_d)
+                    - cos_gamma * t149 * alpha_d)
             + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t144 + t145
-                    + nalgebra::convert::<f64, S>(2.0) * (t138 * base_rotation_x_d)
-                    - cos_gamma * t29 * base_rotation_z_d) + gamma_d * (t145 - t144)
-            + base_rotation_y_d * (d.k68 * sin_alpha * l5_d - t146) + d.k161 * gravity_x,
+                * (nalgebra::convert::<f64, S>(-2.0) * t158 + t159
+                    + nalgebra::convert::<f64, S>(2.0) * (t152 * base_rotation_x_d)
+                    - cos_gamma * t27 * base_rotation_z_d) + gamma_d * (t159 - t158)
+            + base_rotation_y_d * (d.k66 * sin_alpha * l5_d - t160) + d.k193 * gravity_x,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0)
@@ -1642,29 +1975,29 @@ pub fn bias<S: RealField + Copy>(
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t149 + t151
-                        + nalgebra::convert::<f64, S>(2.0) * (t34 * base_rotation_y_d)
+                    * (nalgebra::convert::<f64, S>(-2.0) * t163 + t165
+                        + nalgebra::convert::<f64, S>(2.0) * (t32 * base_rotation_y_d)
                         - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t142
-                        + nalgebra::convert::<f64, S>(2.0) * t143
+                    * (nalgebra::convert::<f64, S>(-2.0) * t156
+                        + nalgebra::convert::<f64, S>(2.0) * t157
                         - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
-                + gamma_d * (t151 - t149) - gravity_y)
+                + gamma_d * (t165 - t163) - gravity_y)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t75 * gamma_d)
-                    + d.k162 * sin_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0) * (t79 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t78 * gamma_d)
+                    + d.k194 * sin_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0) * (t82 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t75 * base_rotation_z_d)
-                    - sin_gamma * t136 * alpha_d)
+                        * (cos_gamma * t78 * base_rotation_z_d)
+                    - sin_gamma * t149 * alpha_d)
             + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t152 + t153
-                    + nalgebra::convert::<f64, S>(2.0) * (t138 * base_rotation_y_d)
-                    - sin_gamma * t29 * base_rotation_z_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * t166 + t167
+                    + nalgebra::convert::<f64, S>(2.0) * (t152 * base_rotation_y_d)
+                    - sin_gamma * t27 * base_rotation_z_d)
             + base_rotation_x_d
-                * (d.k162 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t146
-                    - sin_gamma * t29 * base_rotation_x_d) + gamma_d * (t153 - t152)
-            + d.k161 * gravity_y,
+                * (d.k194 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t160
+                    - sin_gamma * t27 * base_rotation_x_d) + gamma_d * (t167 - t166)
+            + d.k193 * gravity_y,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
@@ -1674,208 +2007,217 @@ pub fn bias<S: RealField + Copy>(
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
                     - l_pp * sin_alpha * alpha_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t139
-                        + nalgebra::convert::<f64, S>(2.0) * t140
-                        + t147 * base_rotation_x_d)
+                    * (nalgebra::convert::<f64, S>(2.0) * t153
+                        + nalgebra::convert::<f64, S>(2.0) * t154
+                        + t161 * base_rotation_x_d)
                 + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t149
-                        + nalgebra::convert::<f64, S>(-2.0) * t150
-                        + t147 * base_rotation_y_d) - gravity_z)
+                    * (nalgebra::convert::<f64, S>(2.0) * t163
+                        + nalgebra::convert::<f64, S>(-2.0) * t164
+                        + t161 * base_rotation_y_d) - gravity_z)
             + alpha_d
-                * (d.k68 * cos_alpha * l5_d
+                * (d.k66 * cos_alpha * l5_d
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t75 * base_rotation_x_d)
+                        * (sin_gamma * t78 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t75 * base_rotation_y_d)
-                    + (-(t19
-                        * (t24
-                            * (t17
-                                * (t17 * t24 * (d.k174 + d.k163 * t20) + d.k173
-                                    + d.k95 * t20) + t24 * (d.k175 + d.k164 * t20)
-                                + d.k172 * t16 * t22) + t72)) - t73 - t74) * alpha_d)
+                        * (cos_gamma * t78 * base_rotation_y_d)
+                    + (-(t25
+                        * (t37
+                            * (t16
+                                * (t37
+                                    * (t16 * (d.k202 * t17 + d.k209 + d.k211 * t16)
+                                        + d.k207 * t17 + d.k197) + d.k201 * t17 + d.k198
+                                    + d.k210 * t16) + t17 * (d.k199 * t37 + d.k208)
+                                + d.k212 * t37 + d.k98) + t75)) - t76 - t77) * alpha_d)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * t144
-                    + d.k68 * sin_gamma * cos_alpha * l5_d + t148 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(2.0) * t158
+                    + d.k66 * sin_gamma * cos_alpha * l5_d + t162 * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0) * t152
-                    + d.k162 * cos_gamma * cos_alpha * l5_d + t148 * base_rotation_y_d)
-            + d.k161 * gravity_z,
+                * (nalgebra::convert::<f64, S>(2.0) * t166
+                    + d.k194 * cos_gamma * cos_alpha * l5_d + t162 * base_rotation_y_d)
+            + d.k193 * gravity_z,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t80 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t83 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t131 * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t63
+                        * (cos_gamma * cos_alpha * t144 * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t66
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * l_pp * cos_alpha * cos_alpha * t81 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t62
-                    + l_pp * sin_gamma * cos_alpha * t34 * gamma_d)
+                        * (l_pp * l_pp * cos_alpha * cos_alpha * t84 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t65
+                    + l_pp * sin_gamma * cos_alpha * t32 * gamma_d)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t154 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t120
-                        + nalgebra::convert::<f64, S>(2.0) * t118
-                        + nalgebra::convert::<f64, S>(2.0) * t119
+                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t168 * l_pp_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t133
+                        + nalgebra::convert::<f64, S>(2.0) * t131
+                        + nalgebra::convert::<f64, S>(2.0) * t132
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t31 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t159
-                        + nalgebra::convert::<f64, S>(2.0) * t160
-                        - l_pp * sin_gamma * cos_alpha * t34 * base_rotation_y_d)
+                        * (l_pp * cos_gamma * sin_gamma * t29 * l_pp_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t173
+                        + nalgebra::convert::<f64, S>(2.0) * t174
+                        - l_pp * sin_gamma * cos_alpha * t32 * base_rotation_y_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * ((t132 + t25) * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t134) + t34 * gravity_y
+                        * ((t145 + t20) * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t147) + t32 * gravity_y
                 - l_pp * sin_gamma * cos_alpha * gravity_z
-                + l_pp * sin_gamma * cos_alpha * t34 * t123)
+                + l_pp * sin_gamma * cos_alpha * t32 * t136)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t97 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t106 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t125 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t68
-                    + (t155 + t53 + t54 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                        * (cos_gamma * cos_alpha * t138 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t71
+                    + (t169 + t57 + t58 + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] - d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k179
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k216
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t55 + t56)
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t67
-                    + sin_gamma * t58 * gamma_d)
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t59 + t60)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t70
+                    + sin_gamma * t62 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t156 * l5_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t170 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * ((t102 + t103 + t105 + t106 + t107) * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t124
+                        * ((t37
+                            * (t16
+                                * (t107 + t25 * (d.k225 * t17 + d.k168 + t108) + t111
+                                    + d.k80) + t112 + t113 + t114) + t115 + t117 + t118 + t119)
+                            * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t137
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t157 * base_rotation_z_d)
-                    + sin_gamma * t158 * alpha_d)
+                        * (cos_gamma * t171 * base_rotation_z_d)
+                    + sin_gamma * t172 * alpha_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t47 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t161
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t50 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t175
                     + (l5
-                        * (l5 * (d.k162 + d.k68 * t31) + d.k180 + d.k67 * t31
-                            + d.k215 * sin_alpha) + t16 * t16 * t52
-                        + t20 * (d.k218 * t24 + d.k220 * t19 + d.k221) + d.k209 + d.k211
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] - d.k212
-                        - d.parameters.I_main[1] - d.k213 - d.parameters.I_tele[1]
-                        - d.parameters.I_pp[1] - d.k73 - d.k214 - d.parameters.I_slew[1]
-                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k70 * t31
-                        + d.k216 * sin_alpha + d.k217 * t24 + d.k219 * t19)
-                        * base_rotation_z_d - sin_gamma * t58 * base_rotation_y_d)
+                        * (l5 * (d.k194 + d.k66 * t29) + d.k217 + d.k65 * t29
+                            + d.k255 * sin_alpha)
+                        + t17 * (d.k257 + d.k258 * t25 + d.k260 * t37) + t16 * t16 * t56
+                        + d.k249 + d.k251 + d.parameters.I_slew[2]
+                        + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                        + d.parameters.I_pp[0] - d.k252 - d.parameters.I_main[1] - d.k253
+                        - d.parameters.I_tele[1] - d.parameters.I_pp[1] - d.k71 - d.k254
+                        - d.parameters.I_slew[1] - d.parameters.I_slew[0]
+                        - d.parameters.I_main[2] - d.parameters.I_tele[2]
+                        - d.parameters.I_pp[2] + d.k68 * t29 + d.k256 * sin_alpha
+                        + d.k261 * t25 + d.k190 * t37) * base_rotation_z_d
+                    - sin_gamma * t62 * base_rotation_y_d)
             + l5_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * ((l5 * (-d.parameters.m_tele + t126) + d.k33 - t127 - t90)
-                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t129)
-            + t138 * gravity_y - sin_gamma * t29 * gravity_z + sin_gamma * t58 * t123,
+                    * ((l5 * (-d.parameters.m_tele + t139) + d.k17 - t140 - t98)
+                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t142)
+            + t152 * gravity_y - sin_gamma * t27 * gravity_z + sin_gamma * t62 * t136,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t80 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t83 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t131 * l_pp_d)
+                        * (sin_gamma * cos_alpha * t144 * l_pp_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t30 * t32 * t31 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t65
-                    + nalgebra::convert::<f64, S>(-2.0) * t64
-                    - l_pp * cos_gamma * cos_alpha * t34 * gamma_d)
+                        * (t28 * t30 * t29 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t68
+                    + nalgebra::convert::<f64, S>(-2.0) * t67
+                    - l_pp * cos_gamma * cos_alpha * t32 * gamma_d)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t154 * l_pp_d)
+                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t168 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t30 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t122
-                        + nalgebra::convert::<f64, S>(2.0) * t121
+                        + nalgebra::convert::<f64, S>(2.0) * t135
+                        + nalgebra::convert::<f64, S>(2.0) * t134
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t31 * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_x_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * ((t133 + t25) * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t135)
-                + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t160 + t159)
-                + t147 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
-                - l_pp * cos_gamma * cos_alpha * t34 * t123)
+                            * ((t146 + t20) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t148)
+                + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t174 + t173)
+                + t161 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
+                - l_pp * cos_gamma * cos_alpha * t32 * t136)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t97 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t106 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t125 * l5_d)
-                    + (t155 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                        * (sin_gamma * cos_alpha * t138 * l5_d)
+                    + (t169 + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] + d.parameters.I_slew[1]
                         - d.parameters.I_slew[0] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
                         - d.parameters.I_slew[2] - d.parameters.I_main[0]
                         - d.parameters.I_tele[0] - d.parameters.I_pp[0])
-                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t70
-                    + nalgebra::convert::<f64, S>(-2.0) * t69
-                    - cos_gamma * t58 * gamma_d)
+                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t73
+                    + nalgebra::convert::<f64, S>(-2.0) * t72
+                    - cos_gamma * t62 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t156 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t170 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t46 * base_rotation_x_d)
+                        * (cos_gamma * sin_gamma * t49 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * ((t24
-                            * (t22 * (t108 + t109 + t19 * (-t110 + t100 + d.k222)) + t111
-                                + t112) + t115 + t116 + t117) * base_rotation_y_d)
+                        * ((t37
+                            * (t16 * (t120 + t121 + t122 + d.k263 * t25 + t123 + d.k80)
+                                + t17 * (t124 + d.k262 * t25 + t125) + t113 + t114) + t128
+                            + t129 + t130) * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t157 * base_rotation_z_d)
-                    - cos_gamma * t158 * alpha_d)
+                        * (sin_gamma * t171 * base_rotation_z_d)
+                    - cos_gamma * t172 * alpha_d)
             + l5_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t47
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t50
                         * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_alpha * cos_alpha * (t114 + t128 - d.k33) + d.k33 - t26
-                            - t90) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t130)
+                        * ((cos_alpha * cos_alpha * (t127 + t141 - d.k17) + d.k17 - t21
+                            - t98) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t143)
             + base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(-2.0)
                     * ((l5
-                        * (l5 * (-d.parameters.m_tele + t89) + d.k86 + d.k37 * t31
-                            + d.k227 * sin_alpha) + t16 * t16 * (d.k46 + t48 + t43)
-                        + t20 * (d.k229 * t24 + d.k231 * t19 + d.k232) + d.k223 + d.k210
-                        - d.k38 - d.k39 - d.k46 - d.k201 - d.k224 - d.k142 - d.k144
-                        - d.k146 - d.k225 + d.k226 + d.k141 - d.k138 + d.k143 - d.k139
-                        + d.k145 - d.k140 + d.k40 * t31 + d.k228 * sin_alpha
-                        + d.k158 * t24 + d.k230 * t19) * base_rotation_z_d) + t161)
-            + t148 * gravity_x + cos_gamma * t29 * gravity_z - cos_gamma * t58 * t123,
+                        * (l5 * (-d.parameters.m_tele + t97) + d.k83 + d.k24 * t29
+                            + d.k268 * sin_alpha)
+                        + t17 * (d.k270 + d.k271 * t25 + d.k259 * t37) + t16 * t16 * t51
+                        + d.k264 + d.k250 - d.k25 - d.k26 - d.k28 - d.k241 - d.k265
+                        - d.k147 - d.k149 - d.k151 - d.k266 + d.k267 + d.k146 - d.k143
+                        + d.k148 - d.k144 + d.k150 - d.k145 + d.k27 * t29
+                        + d.k269 * sin_alpha + d.k272 * t25 + d.k273 * t37)
+                        * base_rotation_z_d) + t175) + t162 * gravity_x
+            + cos_gamma * t27 * gravity_z - cos_gamma * t62 * t136,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t30 * cos_gamma * t31 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t28 * cos_gamma * t29 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t30 * t32 * t31 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t62 - t63)
+                        * (t28 * t30 * t29 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t65 - t66)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t30 * sin_gamma * t31 * alpha_d)
+                        * (t28 * sin_gamma * t29 * alpha_d)
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t64 + t65) + gamma_d * t66
-                + base_rotation_z_d * t66 + l_pp * sin_gamma * cos_alpha * gravity_x
+                        + nalgebra::convert::<f64, S>(2.0) * t67 + t68) + gamma_d * t69
+                + base_rotation_z_d * t69 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t51 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t55 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t47 * l5_d)
-                    + (cos_gamma * cos_gamma * (t53 + t54 + d.k69 + t55 + t56)
+                        * (cos_gamma * cos_alpha * sin_alpha * t50 * l5_d)
+                    + (cos_gamma * cos_gamma * (t57 + t58 + d.k67 + t59 + t60)
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
                         + d.parameters.I_tele[0] + d.parameters.I_pp[0]
                         + d.parameters.I_slew[0] - d.parameters.I_slew[1]
                         - d.parameters.I_main[1] + d.parameters.I_main[2]
                         - d.parameters.I_tele[1] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t67
-                    + t68)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t70
+                    + t71)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t51 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t55 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t47 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t69 - t70) + gamma_d * t71
-            + base_rotation_z_d * t71 + sin_gamma * t29 * gravity_x
-            - cos_gamma * t29 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t50 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t72 - t73) + gamma_d * t74
+            + base_rotation_z_d * t74 + sin_gamma * t27 * gravity_x
+            - cos_gamma * t27 * gravity_y,
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -1895,55 +2237,58 @@ pub fn gravity<S: RealField + Copy>(
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t10 = d.k3 + d.k4 + d.k6 * (cos_alpha * d.k8 - sin_alpha * d.k7);
-    let t11 = nalgebra::convert::<f64, S>(1.0) / t10.sqrt();
-    let t12 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t14 = sin_alpha * d.k8 + cos_alpha * d.k7;
-    let t15 = nalgebra::convert::<f64, S>(1.0) / t10;
-    let t16 = d.parameters.m_tele * l5 + d.k32 - d.k33;
-    let t17 = cos_alpha * t16;
-    let t18 = t17 + t9 * (d.k34 + d.k35 * t11) + d.k31 + d.k36 * t11;
-    let t19 = sin_gamma * t18;
-    let t20 = cos_gamma * t18;
-    let t21 = l_pp * sin_alpha;
-    let t22 = d.k35 * t12;
-    let t23 = sin_alpha * t16;
-    let t24 = d.k34 * t12;
-    let t25 = t11 * (t15 * t14 * (d.k95 * t9 + d.k96) + t22) + t23 + t24;
-    let t26 = t11 * (d.k171 + t22);
-    let t27 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t28 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let t29 = -d.parameters.m_slew - d.parameters.m_main - d.parameters.m_tele
+    let t12 = d.parameters.m_tele * l5 + d.k16 - d.k17;
+    let t13 = cos_alpha * t12;
+    let t14 = d.k21 + d.k22 * t10 + d.k23 * t9;
+    let t15 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t14).sqrt();
+    let t16 = d.k18 + d.k19 * t15;
+    let t17 = t13 + t9 * t16 + d.k15 + d.k20 * t15;
+    let t18 = sin_gamma * t17;
+    let t19 = cos_gamma * t17;
+    let t20 = l_pp * sin_alpha;
+    let t21 = nalgebra::convert::<f64, S>(1.0) / t14;
+    let t22 = sin_alpha * t12;
+    let t23 = t15
+        * (t21 * (t9 * (d.k94 * t10 + d.k96 + d.k97 * t9) + d.k95 * t10) + d.k19 * t10)
+        + t22 + d.k18 * t10;
+    let t24 = t10 * t16;
+    let t25 = d.k152 * t15;
+    let t26 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let t27 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let t28 = -d.parameters.m_slew - d.parameters.m_main - d.parameters.m_tele
         - d.parameters.m_cyl_barrel - d.parameters.m_cyl_rod - m_pp;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        gravity_x * (t19 + t27) + gravity_y * (-t20 - t28),
+        gravity_x * (t18 + t26) + gravity_y * (-t19 - t27),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
-                - l_pp * cos_alpha * gravity_z) + cos_gamma * t25 * gravity_x
-            + sin_gamma * t25 * gravity_y
-            + (-(t11 * (t15 * t14 * (d.k97 * t12 + d.k98) + d.k35 * t9)) - t17
-                - d.k34 * t9) * gravity_z,
+                - l_pp * cos_alpha * gravity_z) + cos_gamma * t23 * gravity_x
+            + sin_gamma * t23 * gravity_y
+            + (-(t15
+                * (t21 * (t9 * (d.k98 * t10 + d.k99 + d.k94 * t9) + d.k96 * t10 + d.k101)
+                    + d.k19 * t9)) - t13 - d.k18 * t9) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
                 - sin_alpha * gravity_z),
-        gravity_x * t29,
-        gravity_y * t29,
-        gravity_z * t29,
+        gravity_x * t28,
+        gravity_y * t28,
+        gravity_z * t28,
         gravity_y
-            * (t23 + t26 + d.k168 + d.k169 + d.k170 + t24
-                + (d.parameters.h_b + t21) * m_pp) + gravity_z * (-t19 - t27),
+            * (t22 + t24 + d.k204 + d.k205 + d.k206 + t25
+                + (d.parameters.h_b + t20) * m_pp) + gravity_z * (-t18 - t26),
         gravity_x
-            * (-t23 - t26 - d.k168 - d.k169 - d.k170 - t24
-                + (-d.parameters.h_b - t21) * m_pp) + gravity_z * (t20 + t28),
-        gravity_x * (t19 + t27) + gravity_y * (-t20 - t28),
+            * (-t22 - t24 - d.k204 - d.k205 - d.k206 - t25
+                + (-d.parameters.h_b - t20) * m_pp) + gravity_z * (t19 + t27),
+        gravity_x * (t18 + t26) + gravity_y * (-t19 - t27),
     ])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
@@ -1982,163 +2327,154 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let base_rotation_z_dd = qdd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t26 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t27 = d.parameters.l_b2 * t26;
-    let t28 = -t27 + d.k0;
-    let t29 = cos_alpha * d.k8 - sin_alpha * d.k7;
-    let t30 = d.k3 + d.k4 + d.k6 * t29;
-    let t31 = nalgebra::convert::<f64, S>(1.0) / t30.sqrt();
-    let t32 = -(t31 * t28);
-    let t33 = d.k0 + d.parameters.d_cyl_barrel * t32;
-    let t34 = t27 - d.parameters.d_cyl_rod * t32;
-    let t35 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let t36 = d.parameters.l_b2 * t35;
-    let t37 = d.parameters.h_b + t36;
-    let t38 = d.parameters.h_b + d.k9 - t37;
-    let t39 = -(t31 * t38);
-    let t40 = d.parameters.h_b + d.k9 + d.parameters.d_cyl_barrel * t39;
+    let t27 = -d.k0 + d.parameters.l_b2 * t26;
+    let t28 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t29 = -d.k3 + d.parameters.l_b2 * t28;
+    let t30 = t29 * t29;
+    let t31 = t27 * t27;
+    let t32 = t30 + t31;
+    let t33 = t32.sqrt();
+    let t34 = nalgebra::convert::<f64, S>(1.0) / t33;
+    let t35 = t27 * t34;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t42 = -gravity_x + base_x_dd;
-    let t43 = -gravity_y + base_y_dd;
-    let t44 = -(sin_gamma * t42) + cos_gamma * t43;
-    let t45 = cos_gamma * base_rotation_x_d;
-    let t46 = sin_gamma * base_rotation_y_d;
-    let t47 = t45 + t46;
-    let t48 = -(sin_gamma * base_rotation_x_d) + cos_gamma * base_rotation_y_d;
-    let t49 = gamma_dd + (base_rotation_x_d * base_rotation_y_d + base_rotation_z_dd);
-    let t50 = t47 * t48 + t49;
-    let t51 = gamma_d + base_rotation_z_d;
-    let t52 = nalgebra::convert::<f64, S>(2.0) * t51;
-    let t53 = -(d.parameters.l_b2 * t35 * alpha_d);
-    let t54 = sin_alpha * d.k8 + cos_alpha * d.k7;
-    let t55 = d.k5 * t31 * t54 * alpha_d;
-    let t56 = t31 * t53 + t31 * t31 * t28 * t55;
-    let t57 = d.parameters.d_cyl_barrel * t56;
-    let t58 = base_rotation_x_dd - base_rotation_y_d * base_rotation_z_d;
-    let t59 = base_rotation_x_d * base_rotation_z_d + base_rotation_y_dd;
-    let t60 = gamma_d * t48 + cos_gamma * t58 + sin_gamma * t59;
-    let t61 = -t60 + t48 * t51;
-    let t62 = nalgebra::convert::<f64, S>(-2.0) * t47;
-    let t63 = t27 * alpha_d;
-    let t64 = t31 * t31 * t38 * t55 + t31 * t63;
-    let t65 = d.parameters.d_cyl_barrel * t64;
-    let t66 = d.parameters.m_cyl_barrel
-        * (t44 + t33 * t50 + t52 * t57 + t40 * t61 + t62 * t65);
-    let t67 = t37 - d.parameters.d_cyl_rod * t39;
-    let t68 = t53 - d.parameters.d_cyl_rod * t56;
-    let t69 = t63 - d.parameters.d_cyl_rod * t64;
-    let t70 = d.parameters.m_cyl_rod
-        * (t44 + t34 * t50 + t52 * t68 + t67 * t61 + t62 * t69);
-    let t71 = d.k10 * (-(t31 * t28 * t50) + t52 * t56 - t31 * t38 * t61 + t62 * t64);
-    let t72 = -(sin_alpha * t47) + cos_alpha * t51;
-    let t73 = -alpha_d + t48;
-    let t74 = d.k12 * (alpha_d * t72 + cos_alpha * t60 + sin_alpha * t49)
-        + d.k13 * t73 * t72;
-    let t75 = -d.parameters.l_m2 + l5;
-    let t76 = t44 + d.parameters.h_b * t61;
-    let t77 = cos_alpha * t47;
-    let t78 = sin_alpha * t51;
-    let t79 = t77 + t78;
-    let t80 = alpha_d * (-t77 - t78) - sin_alpha * t60 + cos_alpha * t49;
-    let t81 = t79 * t73 + t80;
-    let t82 = d.parameters.m_main * (t76 + d.parameters.l_m1 * t81);
-    let t83 = nalgebra::convert::<f64, S>(2.0) * t72;
-    let t84 = d.parameters.m_tele * (l5_d * t83 + t76 + t75 * t81);
-    let t85 = m_pp * (l_pp_d * t83 + t76 + l_pp * t81);
-    let t86 = d.parameters.l_m1 * t82 + t75 * t84 + l_pp * t85
-        + (d.k14 * t79 * t73 + d.k15 * t80);
-    let t87 = cos_gamma * t42 + sin_gamma * t43;
-    let t88 = t48 * t48;
-    let t89 = -t88 - t51 * t51;
-    let t90 = t47 * t51;
-    let t91 = gamma_d * (-t45 - t46) - sin_gamma * t58 + cos_gamma * t59;
-    let t92 = t90 + t91;
-    let t93 = nalgebra::convert::<f64, S>(2.0) * t48;
-    let t94 = t31 * t31;
+    let t37 = cos_gamma * base_rotation_x_d;
+    let t38 = sin_gamma * base_rotation_y_d;
+    let t39 = t37 + t38;
+    let t40 = -(sin_gamma * base_rotation_x_d) + cos_gamma * base_rotation_y_d;
+    let t41 = gamma_dd + (base_rotation_x_d * base_rotation_y_d + base_rotation_z_dd);
+    let t42 = gamma_d + base_rotation_z_d;
+    let t43 = -(sin_alpha * t39) + cos_alpha * t42;
+    let t44 = base_rotation_x_dd - base_rotation_y_d * base_rotation_z_d;
+    let t45 = base_rotation_x_d * base_rotation_z_d + base_rotation_y_dd;
+    let t46 = gamma_d * t40 + cos_gamma * t44 + sin_gamma * t45;
+    let t47 = -alpha_d + t40;
+    let t48 = d.k5 * (alpha_d * t43 + cos_alpha * t46 + sin_alpha * t41)
+        + d.k6 * t47 * t43;
+    let t49 = -gravity_x + base_x_dd;
+    let t50 = -gravity_y + base_y_dd;
+    let t51 = -(sin_gamma * t49) + cos_gamma * t50;
+    let t52 = -t46 + t40 * t42;
+    let t53 = t51 + d.k0 * (t39 * t40 + t41) + d.k7 * t52;
+    let t54 = t29 * t34;
+    let t55 = t35 * t39;
+    let t56 = t54 * t42;
+    let t57 = t55 + t56;
+    let t58 = nalgebra::convert::<f64, S>(1.0) / t32;
+    let t59 = d.parameters.l_b2 * t26 * alpha_d;
+    let t60 = -(d.parameters.l_b2 * t28 * alpha_d);
+    let t61 = t27 * t58 * t59 - t29 * t58 * t60;
+    let t62 = t40 - t61;
+    let t63 = t57 * t62 + (t61 * (-t55 - t56) - t54 * t46 + t35 * t41);
+    let t64 = d.parameters.m_cyl_barrel * (t53 + d.parameters.d_cyl_barrel * t63);
+    let t65 = -d.parameters.d_cyl_rod + t33;
+    let t66 = -(t54 * t39) + t35 * t42;
+    let t67 = t54 * t59 + t35 * t60;
+    let t68 = d.parameters.m_cyl_rod
+        * (t53 + t65 * t63 + (nalgebra::convert::<f64, S>(2.0) * t66) * t67);
+    let t69 = t64 + t68;
+    let t70 = d.parameters.d_cyl_barrel * t64 + t65 * t68 + d.k8 * t63;
+    let t71 = -d.parameters.l_m2 + l5;
+    let t72 = t51 + d.parameters.h_b * t52;
+    let t73 = cos_alpha * t39;
+    let t74 = sin_alpha * t42;
+    let t75 = t73 + t74;
+    let t76 = alpha_d * (-t73 - t74) - sin_alpha * t46 + cos_alpha * t41;
+    let t77 = t75 * t47 + t76;
+    let t78 = d.parameters.m_main * (t72 + d.parameters.l_m1 * t77);
+    let t79 = nalgebra::convert::<f64, S>(2.0) * t43;
+    let t80 = d.parameters.m_tele * (l5_d * t79 + t72 + t71 * t77);
+    let t81 = m_pp * (l_pp_d * t79 + t72 + l_pp * t77);
+    let t82 = d.parameters.l_m1 * t78 + t71 * t80 + l_pp * t81
+        + (d.k9 * t75 * t47 + d.k10 * t76);
+    let t83 = -gravity_z + base_z_dd;
+    let t84 = cos_gamma * t49 + sin_gamma * t50;
+    let t85 = t40 * t40;
+    let t86 = -t85 - t42 * t42;
+    let t87 = t39 * t42;
+    let t88 = gamma_d * (-t37 - t38) - sin_gamma * t44 + cos_gamma * t45;
+    let t89 = t87 + t88;
+    let t90 = t87 - t88;
+    let t91 = -(t39 * t39) - t85;
+    let t92 = t54 * t83 + t35 * t84 + t35 * d.k0 * t86 + t35 * d.k7 * t89
+        + t54 * d.k0 * t90 + t54 * d.k7 * t91;
+    let t93 = -(t62 * t62) - t66 * t66;
+    let t94 = t60 * t60;
     let t95 = alpha_d * alpha_d;
-    let t96 = -(t27 * t95) - d.parameters.l_b2 * t35 * alpha_dd;
-    let t97 = nalgebra::convert::<f64, S>(1.0) / t30;
-    let t98 = -(t31 * (t29 * (-d.k5 - d.k26 * t29 * t97) + d.k26 * t97) * t95)
-        + d.k5 * t31 * t54 * alpha_dd;
-    let t99 = t55
-        * (nalgebra::convert::<f64, S>(-2.0) * (t94 * t53)
-            + nalgebra::convert::<f64, S>(-2.0) * (t31 * t31 * t31 * t28 * t55))
-        + t31 * t96 + t31 * t31 * t28 * t98;
-    let t100 = d.parameters.m_cyl_barrel
-        * (t87 + t33 * t89 + t40 * t92 + t93 * t65 + d.parameters.d_cyl_barrel * t99);
-    let t101 = -gravity_z + base_z_dd;
-    let t102 = t90 - t91;
-    let t103 = nalgebra::convert::<f64, S>(-2.0) * t48;
-    let t104 = -(t47 * t47) - t88;
-    let t105 = -(d.parameters.l_b2 * t35 * t95) + t27 * alpha_dd;
-    let t106 = t55
-        * (nalgebra::convert::<f64, S>(-2.0) * (t94 * t63)
-            + nalgebra::convert::<f64, S>(-2.0) * (t31 * t31 * t31 * t38 * t55))
-        + t31 * t31 * t38 * t98 + t31 * t105;
-    let t107 = d.parameters.m_cyl_barrel
-        * (t101 + t33 * t102 + t103 * t57 + t40 * t104
-            + d.parameters.d_cyl_barrel * t106);
-    let t108 = d.parameters.m_cyl_rod
-        * (t87 + t34 * t89 + t67 * t92 + t93 * t69 + t96 - d.parameters.d_cyl_rod * t99);
-    let t109 = d.parameters.m_cyl_rod
-        * (t101 + t34 * t102 + t103 * t68 + t67 * t104 + t105
-            - d.parameters.d_cyl_rod * t106);
-    let t110 = d.k10 * (-(t31 * t28 * t89) - t31 * t38 * t92 + t93 * t64 + t99);
-    let t111 = d.k10 * (-(t31 * t28 * t102) + t103 * t56 - t31 * t38 * t104 + t106);
-    let t112 = cos_alpha * t101 - sin_alpha * t87 - d.parameters.h_b * sin_alpha * t92
-        + d.parameters.h_b * cos_alpha * t104;
-    let t113 = -alpha_dd + t91;
-    let t114 = t79 * t72 - t113;
-    let t115 = d.parameters.m_main * (t112 + d.parameters.l_m1 * t114);
-    let t116 = nalgebra::convert::<f64, S>(-2.0) * t73;
-    let t117 = d.parameters.m_tele * (l5_d * t116 + t112 + t75 * t114);
-    let t118 = m_pp * (l_pp_d * t116 + t112 + l_pp * t114);
-    let t119 = -(d.parameters.l_m1 * t115) - t75 * t117 - l_pp * t118
-        + (d.k27 * t79 * t72 + d.k28 * t113);
-    let t120 = sin_alpha * t101 + cos_alpha * t87 + d.parameters.h_b * cos_alpha * t92
-        + d.parameters.h_b * sin_alpha * t104;
-    let t121 = -(t73 * t73) - t72 * t72;
-    let t122 = d.parameters.m_slew * (t87 + d.parameters.z_slew * t92);
-    let t123 = d.parameters.m_main * (t120 + d.parameters.l_m1 * t121)
-        + d.parameters.m_tele * (l5_dd + t120 + t75 * t121)
-        + m_pp * (l_pp_dd + t120 + l_pp * t121);
-    let t124 = t115 + t117 + t118;
-    let t125 = cos_alpha * t123 - sin_alpha * t124;
-    let t126 = t122 + t100 + t108 + t125;
-    let t127 = d.parameters.m_slew * (t44 + d.parameters.z_slew * t61);
-    let t128 = t82 + t84 + t85;
-    let t129 = t127 + t66 + t70 + t128;
-    let t130 = -(d.parameters.z_slew * t127) - t40 * t66 - t67 * t70 - t39 * t71
-        + (d.parameters.I_slew[0] * t60 + d.k29 * t48 * t51) + cos_alpha * t74
-        - d.parameters.h_b * t128 - sin_alpha * t86;
-    let t131 = d.parameters.z_slew * t122 + t40 * t100 - t33 * t107 + t67 * t108
-        - t34 * t109 - t31 * t38 * t110 - t32 * t111
-        + (d.k30 * t47 * t51 + d.parameters.I_slew[1] * t91) + t119
-        + d.parameters.h_b * t125;
+    let t96 = -(d.parameters.l_b2 * t28 * t95) + d.parameters.l_b2 * t26 * alpha_dd;
+    let t97 = -(d.parameters.l_b2 * t26 * t95) - d.parameters.l_b2 * t28 * alpha_dd;
+    let t98 = d.parameters.m_cyl_rod
+        * (t92 + t65 * t93
+            + (t59
+                * (nalgebra::convert::<f64, S>(-2.0) * (t29 * t27 * t58 * t34 * t60)
+                    + t34 * (-(t30 * t58) + nalgebra::convert::<f64, S>(1.0)) * t59)
+                + t34 * (-(t31 * t58) + nalgebra::convert::<f64, S>(1.0)) * t94
+                + t54 * t96 + t35 * t97));
+    let t99 = t35 * t83 - t54 * t84 - t54 * d.k0 * t86 - t54 * d.k7 * t89
+        + t35 * d.k0 * t90 + t35 * d.k7 * t91;
+    let t100 = t58 * t58;
+    let t101 = t57 * t66
+        - (t88
+            - (t59
+                * (nalgebra::convert::<f64, S>(2.0) * (t58 * t58 * (t30 - t31) * t60)
+                    + nalgebra::convert::<f64, S>(-2.0) * (t29 * t27 * t100 * t59))
+                + nalgebra::convert::<f64, S>(2.0) * (t29 * t27 * t100 * t94)
+                + t27 * t58 * t96 - t29 * t58 * t97));
+    let t102 = d.parameters.m_cyl_barrel * (t99 + d.parameters.d_cyl_barrel * t101);
+    let t103 = d.parameters.m_cyl_rod
+        * (t99 + t65 * t101 + (nalgebra::convert::<f64, S>(-2.0) * t62) * t67);
+    let t104 = -(d.parameters.d_cyl_barrel * t102) - t65 * t103 - d.k8 * t101;
+    let t105 = cos_alpha * t83 - sin_alpha * t84 - d.parameters.h_b * sin_alpha * t89
+        + d.parameters.h_b * cos_alpha * t91;
+    let t106 = -alpha_dd + t88;
+    let t107 = t75 * t43 - t106;
+    let t108 = d.parameters.m_main * (t105 + d.parameters.l_m1 * t107);
+    let t109 = nalgebra::convert::<f64, S>(-2.0) * t47;
+    let t110 = d.parameters.m_tele * (l5_d * t109 + t105 + t71 * t107);
+    let t111 = m_pp * (l_pp_d * t109 + t105 + l_pp * t107);
+    let t112 = -(d.parameters.l_m1 * t108) - t71 * t110 - l_pp * t111
+        + (d.k11 * t75 * t43 + d.k12 * t106);
+    let t113 = sin_alpha * t83 + cos_alpha * t84 + d.parameters.h_b * cos_alpha * t89
+        + d.parameters.h_b * sin_alpha * t91;
+    let t114 = -(t47 * t47) - t43 * t43;
+    let t115 = d.parameters.m_slew * (t84 + d.parameters.z_slew * t89);
+    let t116 = d.parameters.m_cyl_barrel * (t92 + d.parameters.d_cyl_barrel * t93) + t98;
+    let t117 = t102 + t103;
+    let t118 = t35 * t116 - t54 * t117;
+    let t119 = d.parameters.m_main * (t113 + d.parameters.l_m1 * t114)
+        + d.parameters.m_tele * (l5_dd + t113 + t71 * t114)
+        + m_pp * (l_pp_dd + t113 + l_pp * t114);
+    let t120 = t108 + t110 + t111;
+    let t121 = cos_alpha * t119 - sin_alpha * t120;
+    let t122 = t115 + t118 + t121;
+    let t123 = d.parameters.m_slew * (t51 + d.parameters.z_slew * t52);
+    let t124 = t78 + t80 + t81;
+    let t125 = t123 + t69 + t124;
+    let t126 = t54 * t116 + t35 * t117;
+    let t127 = -(d.parameters.z_slew * t123)
+        + (d.parameters.I_slew[0] * t46 + d.k13 * t40 * t42) + cos_alpha * t48
+        - d.k7 * t69 - t54 * t70 - d.parameters.h_b * t124 - sin_alpha * t82;
+    let t128 = d.parameters.z_slew * t115
+        + (d.k14 * t39 * t42 + d.parameters.I_slew[1] * t88) + t104 + d.k7 * t118
+        - d.k0 * t126 + t112 + d.parameters.h_b * t121;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        t33 * t66 + t34 * t70 - t31 * t28 * t71
-            + (d.k11 * t47 * t48 + d.parameters.I_slew[2] * t49) + sin_alpha * t74
-            + cos_alpha * t86,
-        -(t31 * (t31 * t54 * t31 * (d.k16 * t27 - d.k17) + d.k18 * t35) * t100)
-            + t31 * (t31 * t54 * t31 * (d.k19 - d.k16 * t37) + d.k18 * t26) * t107
-            + (-(t31 * (t31 * t54 * t31 * (-(d.k20 * t27) + d.k21) - d.k22 * t35)) - t36)
-                * t108
-            + (t31 * (t31 * t54 * t31 * (d.k23 + d.k20 * t37) - d.k22 * t26) + t27)
-                * t109 - t31 * (t31 * t54 * t31 * (d.k5 * t27 - d.k24) + t36) * t110
-            + t31 * (t31 * t54 * t31 * (d.k25 - d.k5 * t37) + t27) * t111 - t119,
-        d.parameters.m_tele * (l5_dd + t120 + t75 * t121),
-        m_pp * (l_pp_dd + t120 + l_pp * t121),
-        cos_gamma * t126 - sin_gamma * t129,
-        sin_gamma * t126 + cos_gamma * t129,
-        d.parameters.m_slew * (t101 + d.parameters.z_slew * t104) + t107 + t109
-            + (sin_alpha * t123 + cos_alpha * t124),
-        cos_gamma * t130 - sin_gamma * t131,
-        sin_gamma * t130 + cos_gamma * t131,
-        t33 * t66 + t34 * t70 - t31 * t28 * t71
-            + (d.k11 * t47 * t48 + d.parameters.I_slew[2] * t49) + sin_alpha * t74
-            + cos_alpha * t86,
+        (d.k4 * t39 * t40 + d.parameters.I_slew[2] * t41) + sin_alpha * t48 + d.k0 * t69
+            + t35 * t70 + cos_alpha * t82,
+        t34 * (-(d.parameters.l_b2 * t28 * t27) + d.parameters.l_b2 * t26 * t29) * t98
+            - t58 * (d.parameters.l_b2 * t28 * t29 + d.parameters.l_b2 * t26 * t27)
+                * t104 - t112,
+        d.parameters.m_tele * (l5_dd + t113 + t71 * t114),
+        m_pp * (l_pp_dd + t113 + l_pp * t114),
+        cos_gamma * t122 - sin_gamma * t125,
+        sin_gamma * t122 + cos_gamma * t125,
+        d.parameters.m_slew * (t83 + d.parameters.z_slew * t91) + t126
+            + (sin_alpha * t119 + cos_alpha * t120),
+        cos_gamma * t127 - sin_gamma * t128,
+        sin_gamma * t127 + cos_gamma * t128,
+        (d.k4 * t39 * t40 + d.parameters.I_slew[2] * t41) + sin_alpha * t48 + d.k0 * t69
+            + t35 * t70 + cos_alpha * t82,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -2166,90 +2502,94 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let t16 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t17 = cos_alpha * d.k8 - sin_alpha * d.k7;
-    let t18 = d.k3 + d.k4 + d.k6 * t17;
-    let t19 = nalgebra::convert::<f64, S>(1.0) / t18.sqrt();
-    let t20 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t17 = sin_alpha * d.k2 + cos_alpha * d.k1;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t22 = sin_alpha * d.k8 + cos_alpha * d.k7;
-    let t23 = alpha_d * alpha_d;
-    let t24 = nalgebra::convert::<f64, S>(1.0) / t18;
-    let t25 = d.parameters.m_tele * l5;
-    let t26 = t25 + d.k32 - d.k33;
-    let t27 = cos_alpha * t26;
-    let t28 = t27 + t16 * (d.k34 + d.k35 * t19) + d.k31 + d.k36 * t19;
-    let t29 = l_pp * l_pp;
-    let t30 = cos_alpha * cos_alpha;
-    let t31 = cos_gamma * cos_gamma;
-    let t32 = l_pp * sin_alpha;
-    let t33 = d.parameters.h_b + t32;
-    let t34 = d.k37 + t25;
-    let t35 = l5 * t34;
-    let t36 = d.k45 * t19;
-    let t37 = d.k44 * t24;
-    let t38 = t16 * (t16 * (d.k46 + t37 + t36) + d.k54 * t24 + d.k55 * t19);
-    let t39 = cos_alpha * cos_alpha
-        * (t35 + d.k38 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k39
+    let t19 = alpha_d * alpha_d;
+    let t20 = d.parameters.m_tele * l5;
+    let t21 = t20 + d.k16 - d.k17;
+    let t22 = cos_alpha * t21;
+    let t23 = d.k21 + d.k22 * t17 + d.k23 * t16;
+    let t24 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t23).sqrt();
+    let t25 = d.k18 + d.k19 * t24;
+    let t26 = t22 + t16 * t25 + d.k15 + d.k20 * t24;
+    let t27 = l_pp * l_pp;
+    let t28 = cos_alpha * cos_alpha;
+    let t29 = cos_gamma * cos_gamma;
+    let t30 = l_pp * sin_alpha;
+    let t31 = d.parameters.h_b + t30;
+    let t32 = nalgebra::convert::<f64, S>(1.0) / t23;
+    let t33 = d.k24 + t20;
+    let t34 = l5 * t33;
+    let t35 = d.k29 * t24;
+    let t36 = d.k28 + t35 + d.k33 * t32;
+    let t37 = d.k51 * t24;
+    let t38 = d.k40 * t32;
+    let t39 = t16 * (t16 * t36 + t37 + t38);
+    let t40 = cos_alpha * cos_alpha
+        * (t34 + d.k25 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
             - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
             + d.parameters.I_pp[2]);
-    let t40 = d.k56 * t24;
-    let t41 = d.k57 * t19;
-    let t42 = t38 + t39 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k53 + t40 + t41;
-    let t43 = t16 * (t20 * (t37 + t36 + d.k46) + d.k81 + d.k82 * t24 + d.k83 * t19)
-        + cos_alpha * (l5 * (sin_alpha * t34 + d.k78) + d.k80 + d.k40 * sin_alpha)
-        + t24 * (d.k84 + d.k51 * t20) + t19 * (d.k85 + d.k52 * t20) + d.k79;
-    let t44 = -d.k46 + d.k59 * t24 + d.k92 * t19;
-    let t45 = t16 * (t16 * t44 + d.k89 * t24 + d.k91 * t19)
+    let t41 = d.k52 * t24;
+    let t42 = d.k54 * t32;
+    let t43 = t39 + t40 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t41 + t42;
+    let t44 = t16 * (t17 * t36 + d.k77 + d.k78 * t24 + d.k80 * t32)
+        + cos_alpha * (l5 * (sin_alpha * t33 + d.k74) + d.k76 + d.k27 * sin_alpha)
+        + t17 * (d.k37 * t24 + d.k41 * t32) + d.k75 + d.k81 * t24 + d.k82 * t32;
+    let t45 = -d.k28 + d.k88 * t24 + d.k90 * t32;
+    let t46 = t16 * (t16 * t45 + d.k86 * t24 + d.k87 * t32)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k86 - t25) - d.k38 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k39 + d.parameters.I_tele[0]
+            * (l5 * (d.k83 - t20) - d.k25 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k26 + d.parameters.I_tele[0]
                 - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k53 + d.k93 * t24
-        + d.k94 * t19;
-    let t46 = d.k35 * t20;
-    let t47 = sin_alpha * t26;
-    let t48 = d.k34 * t20;
-    let t49 = t19 * (t24 * t22 * (d.k95 * t16 + d.k96) + t46) + t47 + t48;
-    let t50 = d.parameters.h_b * sin_alpha + l_pp;
-    let t51 = t24
-        * (t19 * t22 * (d.k154 * t16 + d.k155 * t20 + d.k156) + d.k51 * t16 + d.k44
-            + d.k82 * t20) + l5 * (d.k37 + d.k78 * sin_alpha + t25)
-        + t19 * (d.k52 * t16 + d.k45 + d.k83 * t20) + d.k38 + d.parameters.I_main[1]
-        + d.k39 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k46
-        + d.k80 * sin_alpha + d.k81 * t20;
-    let t52 = base_rotation_z_d * base_rotation_z_d;
-    let t53 = t19 * (d.k171 + t46);
-    let t54 = d.k177 * sin_alpha;
-    let t55 = d.k203 * sin_alpha;
-    let t56 = d.k204 * sin_alpha;
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k50 + d.k91 * t24
+        + d.k93 * t32;
+    let t47 = sin_alpha * t21;
+    let t48 = t24
+        * (t32 * (t16 * (d.k94 * t17 + d.k96 + d.k97 * t16) + d.k95 * t17) + d.k19 * t17)
+        + t47 + d.k18 * t17;
+    let t49 = d.parameters.h_b * sin_alpha + l_pp;
+    let t50 = t24
+        * (t32 * (t16 * (d.k172 * t17 + d.k174 + d.k175 * t16) + d.k173 * t17 + d.k176)
+            + d.k78 * t17 + d.k37 * t16 + d.k29) + l5 * (d.k24 + d.k74 * sin_alpha + t20)
+        + t32 * (d.k80 * t17 + d.k41 * t16 + d.k33) + d.k25 + d.parameters.I_main[1]
+        + d.k26 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k28
+        + d.k76 * sin_alpha + d.k77 * t17;
+    let t51 = base_rotation_z_d * base_rotation_z_d;
+    let t52 = t17 * t25;
+    let t53 = d.k152 * t24;
+    let t54 = d.k214 * sin_alpha;
+    let t55 = d.k243 * sin_alpha;
+    let t56 = t17 * (d.k245 + d.k246 * t24 + d.k79 * t32);
+    let t57 = d.k244 * sin_alpha;
     m_pp
         * (base_rotation_x_d
-            * (-(l_pp * cos_gamma * cos_alpha * t33 * gamma_d)
-                + l_pp * sin_gamma * t50 * alpha_d
+            * (-(l_pp * cos_gamma * cos_alpha * t31 * gamma_d)
+                + l_pp * sin_gamma * t49 * alpha_d
                 - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_d
-                + (-d.parameters.h_b - t32) * base_y_d
+                + (-d.parameters.h_b - t30) * base_y_d
                 + l_pp * sin_gamma * cos_alpha * base_z_d
-                - t29 * cos_gamma * sin_gamma * t30 * base_rotation_y_d
-                - l_pp * cos_gamma * cos_alpha * t33 * base_rotation_z_d
+                - t27 * cos_gamma * sin_gamma * t28 * base_rotation_y_d
+                - l_pp * cos_gamma * cos_alpha * t31 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
                     * ((l_pp
-                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t31 * t30) + t54)
-                        + d.k176) * base_rotation_x_d))
+                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t29 * t28) + t54)
+                        + d.k213) * base_rotation_x_d))
             + base_rotation_y_d
-                * (-(l_pp * sin_gamma * cos_alpha * t33 * gamma_d)
-                    - l_pp * cos_gamma * t50 * alpha_d
-                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t33 * base_x_d
+                * (-(l_pp * sin_gamma * cos_alpha * t31 * gamma_d)
+                    - l_pp * cos_gamma * t49 * alpha_d
+                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t31 * base_x_d
                     - l_pp * cos_gamma * cos_alpha * base_z_d
-                    - l_pp * sin_gamma * cos_alpha * t33 * base_rotation_z_d
+                    - l_pp * sin_gamma * cos_alpha * t31 * base_rotation_z_d
                     + nalgebra::convert::<f64, S>(0.5)
                         * ((l_pp
                             * (l_pp
                                 * (cos_alpha * cos_alpha
-                                    * (t31 + nalgebra::convert::<f64, S>(-1.0))
-                                    + nalgebra::convert::<f64, S>(1.0)) + t54) + d.k176)
+                                    * (t29 + nalgebra::convert::<f64, S>(-1.0))
+                                    + nalgebra::convert::<f64, S>(1.0)) + t54) + d.k213)
                             * base_rotation_y_d))
             + base_x_d
                 * (-(l_pp * sin_gamma * cos_alpha * gamma_d)
@@ -2267,71 +2607,72 @@ pub fn kinetic_energy<S: RealField + Copy>(
                 * (l_pp * cos_alpha * alpha_d + sin_alpha * l_pp_d
                     + nalgebra::convert::<f64, S>(0.5) * base_z_d)
             + gamma_d
-                * (t29 * t30 * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5) * (t29 * t30 * gamma_d))
-            + nalgebra::convert::<f64, S>(0.5) * (t29 * t23)
+                * (t27 * t28 * base_rotation_z_d
+                    + nalgebra::convert::<f64, S>(0.5) * (t27 * t28 * gamma_d))
+            + nalgebra::convert::<f64, S>(0.5) * (t27 * t19)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d)
-            + nalgebra::convert::<f64, S>(0.5) * (t29 * t30 * t52))
+            + nalgebra::convert::<f64, S>(0.5) * (t27 * t28 * t51))
         + base_rotation_x_d
-            * (-(cos_gamma * t43 * gamma_d) + sin_gamma * t51 * alpha_d
-                - d.k78 * sin_gamma * cos_alpha * l5_d
-                + (-t47 - t53 - d.k168 - d.k169 - d.k170 - t48) * base_y_d
-                + sin_gamma * t28 * base_z_d
-                + cos_gamma * sin_gamma * t45 * base_rotation_y_d
-                - cos_gamma * t43 * base_rotation_z_d
+            * (-(cos_gamma * t44 * gamma_d) + sin_gamma * t50 * alpha_d
+                - d.k74 * sin_gamma * cos_alpha * l5_d
+                + (-t47 - t52 - d.k204 - d.k205 - d.k206 - t53) * base_y_d
+                + sin_gamma * t26 * base_z_d
+                + cos_gamma * sin_gamma * t46 * base_rotation_y_d
+                - cos_gamma * t44 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
-                    * ((cos_gamma * cos_gamma * t45 + l5 * (d.k37 + t55 + t25)
-                        + t24 * (d.k54 * t16 + d.k116 + d.k44 + d.k205 * t20)
-                        + t19 * (d.k55 * t16 + d.k206 + d.k207 * t20) + d.k200 + d.k201
-                        + d.parameters.I_slew[1] + d.k38 + d.parameters.I_main[1] + d.k39
-                        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k202 + d.k46
-                        + t56 + d.k208 * t20) * base_rotation_x_d))
+                    * ((cos_gamma * cos_gamma * t46 + l5 * (d.k24 + t55 + t20) + t56
+                        + t16 * (t37 + t38) + d.k240 + d.k241 + d.parameters.I_slew[1]
+                        + d.k25 + d.parameters.I_main[1] + d.k26 + d.parameters.I_tele[1]
+                        + d.parameters.I_pp[1] + d.k242 + d.k28 + t57 + d.k247 * t24
+                        + d.k248 * t32) * base_rotation_x_d))
         + base_rotation_y_d
-            * (-(sin_gamma * t43 * gamma_d) - cos_gamma * t51 * alpha_d
-                + d.k78 * cos_gamma * cos_alpha * l5_d
-                + (t47 + t53 + d.k168 + d.k169 + d.k170 + t48) * base_x_d
-                - cos_gamma * t28 * base_z_d - sin_gamma * t43 * base_rotation_z_d
+            * (-(sin_gamma * t44 * gamma_d) - cos_gamma * t50 * alpha_d
+                + d.k74 * cos_gamma * cos_alpha * l5_d
+                + (t47 + t52 + d.k204 + d.k205 + d.k206 + t53) * base_x_d
+                - cos_gamma * t26 * base_z_d - sin_gamma * t44 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
                     * ((cos_gamma * cos_gamma
-                        * (t38 + t39 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+                        * (t39 + t40 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
                             + d.parameters.I_main[1] - d.parameters.I_main[2]
                             + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k53 + t40
-                            + t41)
+                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k50 + t41
+                            + t42)
                         + l5
-                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t30)
-                                + d.k37 + d.k86 * t30 + t55) + t16 * t16 * t44
-                        + t20 * (d.k205 * t24 + d.k207 * t19 + d.k208) + d.k200 + d.k238
-                        + d.k201 + d.parameters.I_slew[0] + d.k38
-                        + d.parameters.I_main[2] + d.k39 + d.parameters.I_tele[2]
-                        + d.parameters.I_pp[2] + d.k46 + d.k87 * t30 + t56 + d.k234 * t24
-                        + d.k239 * t19) * base_rotation_y_d))
+                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t28)
+                                + d.k24 + d.k83 * t28 + t55) + t56 + t16 * t16 * t45
+                        + d.k240 + d.k279 + d.k241 + d.parameters.I_slew[0] + d.k25
+                        + d.parameters.I_main[2] + d.k26 + d.parameters.I_tele[2]
+                        + d.parameters.I_pp[2] + d.k28 + d.k84 * t28 + t57 + d.k280 * t24
+                        + d.k276 * t32) * base_rotation_y_d))
         + base_x_d
-            * (-(sin_gamma * t28 * gamma_d) - cos_gamma * t49 * alpha_d
+            * (-(sin_gamma * t26 * gamma_d) - cos_gamma * t48 * alpha_d
                 + d.parameters.m_tele * cos_gamma * cos_alpha * l5_d
-                - sin_gamma * t28 * base_rotation_z_d + d.k237 * base_x_d)
+                - sin_gamma * t26 * base_rotation_z_d + d.k278 * base_x_d)
         + base_y_d
-            * (cos_gamma * t28 * gamma_d - sin_gamma * t49 * alpha_d
+            * (cos_gamma * t26 * gamma_d - sin_gamma * t48 * alpha_d
                 + d.parameters.m_tele * sin_gamma * cos_alpha * l5_d
-                + cos_gamma * t28 * base_rotation_z_d + d.k237 * base_y_d)
+                + cos_gamma * t26 * base_rotation_z_d + d.k278 * base_y_d)
         + base_z_d
-            * ((t19 * (t24 * t22 * (d.k97 * t20 + d.k98) + d.k35 * t16) + t27
-                + d.k34 * t16) * alpha_d + d.parameters.m_tele * sin_alpha * l5_d
-                + d.k237 * base_z_d)
-        + gamma_d
-            * (t42 * base_rotation_z_d
-                + nalgebra::convert::<f64, S>(0.5) * (t42 * gamma_d))
-        + nalgebra::convert::<f64, S>(0.5)
             * ((t24
-                * (t24
-                    * (t24
-                        * (t17 * t17 * (d.k130 * t16 + d.k134 + d.k135 * t20)
-                            + d.k131 * t16 + d.k117 + d.k136 * t20)
-                        + t22 * (d.k132 * t16 + d.k42 * t20))
-                    + t19 * t22 * (d.k133 * t16 + d.k137 * t20) + d.k44) + t35 + d.k38
-                + d.parameters.I_main[1] + d.k39 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k46 + t36) * t23) + d.k236 * (l5_d * l5_d)
-        + nalgebra::convert::<f64, S>(0.5) * (t42 * t52)
+                * (t32
+                    * (t16 * (d.k98 * t17 + d.k99 + d.k94 * t16) + d.k96 * t17 + d.k101)
+                    + d.k19 * t16) + t22 + d.k18 * t16) * alpha_d
+                + d.parameters.m_tele * sin_alpha * l5_d + d.k278 * base_z_d)
+        + gamma_d
+            * (t43 * base_rotation_z_d
+                + nalgebra::convert::<f64, S>(0.5) * (t43 * gamma_d))
+        + nalgebra::convert::<f64, S>(0.5)
+            * ((t32
+                * (t32
+                    * (t16
+                        * (t32
+                            * (t16 * (d.k134 * t17 + d.k138 + d.k140 * t16)
+                                + d.k133 * t17 + d.k136) + d.k45 * t17 + d.k139 * t16)
+                        + t32 * (d.k135 * t17 + d.k142) + d.k31)
+                    + t24 * (t16 * (d.k132 * t17 + d.k137 * t16) - d.k141) + d.k33) + t34
+                + d.k25 + d.parameters.I_main[1] + d.k26 + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.k28 + t35) * t19) + d.k277 * (l5_d * l5_d)
+        + nalgebra::convert::<f64, S>(0.5) * (t43 * t51)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -2349,19 +2690,20 @@ pub fn potential_energy<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = nalgebra::convert::<f64, S>(1.0)
-        / (d.k3 + d.k4 + d.k6 * (cos_alpha * d.k8 - sin_alpha * d.k7)).sqrt();
+    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
     let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t12 = d.parameters.m_tele * l5 + d.k32 - d.k33;
-    let t13 = cos_alpha * t12
-        + (cos_alpha * d.k2 - sin_alpha * d.k1) * (d.k34 + d.k35 * t9) + d.k31
-        + d.k36 * t9;
+    let t12 = d.parameters.m_tele * l5 + d.k16 - d.k17;
+    let t13 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * (d.k21 + d.k22 * t10 + d.k23 * t9))
+            .sqrt();
+    let t14 = d.k18 + d.k19 * t13;
+    let t15 = cos_alpha * t12 + t9 * t14 + d.k15 + d.k20 * t13;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * t13 * gravity_x - sin_gamma * t13 * gravity_y
-        + (-(sin_alpha * t12) - t9 * (d.k171 + d.k35 * t10) - d.k168 - d.k169 - d.k170
-            - d.k34 * t10) * gravity_z
+        - cos_gamma * t15 * gravity_x - sin_gamma * t15 * gravity_y
+        + (-(sin_alpha * t12) - t10 * t14 - d.k204 - d.k205 - d.k206 - d.k152 * t13)
+            * gravity_z
 }

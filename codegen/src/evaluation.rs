@@ -231,10 +231,18 @@ impl<'a> Graph<'a> {
                 let second = self.product(vec![b.0, b.1]);
                 self.sum(vec![(first, false), (second, function == Function::Cos)])
             }
-            Node::Call(function, u) => {
-                let u = self.convert(u);
-                self.intern(Op::Call(function, u))
-            }
+            Node::Call(function, u) => match self.arena.node(u) {
+                Node::Symbol(angle) if self.arena.trigonometry_of(function, *angle).is_some() => {
+                    let value = self.arena.trigonometry_of(function, *angle).expect("checked by the guard");
+                    let value = self.convert(value);
+                    self.opaque.insert(value);
+                    value
+                }
+                _ => {
+                    let u = self.convert(u);
+                    self.intern(Op::Call(function, u))
+                }
+            },
             Node::Atan2(y, x) => {
                 let y = self.convert(y);
                 let x = self.convert(x);

@@ -92,7 +92,8 @@ impl Function {
         }
     }
 
-    fn evaluate(self, x: f64) -> f64 {
+    /// The function's value at `x`.
+    pub fn evaluate(self, x: f64) -> f64 {
         match self {
             Function::Sin => x.sin(),
             Function::Cos => x.cos(),
@@ -208,6 +209,9 @@ pub struct Arena {
     instantaneous: SymbolSet,
     derivatives: HashMap<(Id, SymbolId), Id>,
     definitions: HashMap<SymbolId, Id>,
+    /// The value of `sin θ` or `cos θ` for an intermediate angle θ defined by `atan2`: a ratio
+    /// of its components, with no trigonometry.
+    trigonometry: HashMap<(Function, SymbolId), Id>,
 }
 
 impl Default for Arena {
@@ -226,7 +230,40 @@ impl Arena {
             instantaneous: SymbolSet::default(),
             derivatives: HashMap::new(),
             definitions: HashMap::new(),
+            trigonometry: HashMap::new(),
         }
+    }
+
+    /// The numeric value of `expression` with every symbol replaced by `value(symbol)`
+    /// (intermediate symbols included: expand them first to evaluate through them).
+    pub fn evaluate(&self, expression: Id, value: &dyn Fn(SymbolId) -> f64) -> f64 {
+        let mut memo: HashMap<Id, f64> = HashMap::new();
+        self.evaluate_memo(expression, value, &mut memo)
+    }
+
+    fn evaluate_memo(&self, id: Id, value: &dyn Fn(SymbolId) -> f64, memo: &mut HashMap<Id, f64>) -> f64 {
+        if let Some(&v) = memo.get(&id) {
+            return v;
+        }
+        let result = match self.node(id) {
+            Node::Number(n) => n.value(),
+            Node::Symbol(s) => value(*s),
+            Node::Sum { constant, terms } => {
+                terms.iter().fold(constant.value(), |sum, (t, c)| sum + c.value() * self.evaluate_memo(*t, value, memo))
+            }
+            Node::Product(factors) => {
+                factors.iter().fold(1.0, |product, (a, e)| product * self.evaluate_memo(*a, value, memo).powi(*e))
+            }
+            Node::Call(function, u) => function.evaluate(self.evaluate_memo(*u, value, memo)),
+            Node::Atan2(y, x) => self.evaluate_memo(*y, value, memo).atan2(self.evaluate_memo(*x, value, memo)),
+        };
+        memo.insert(id, result);
+        result
+    }
+
+    /// The value of `function(θ)` for an intermediate angle θ defined by `atan2`.
+    pub fn trigonometry_of(&self, function: Function, angle: SymbolId) -> Option<Id> {
+        self.trigonometry.get(&(function, angle)).copied()
     }
 
     /// A new intermediate symbol standing for `expression`, and its node.
@@ -616,6 +653,23 @@ impl Arena {
             let positive = self.neg(argument)?;
             let value = self.call(function, positive)?;
             return if odd { self.neg(value) } else { Ok(value) };
+        }
+        if let (Function::Sin | Function::Cos, Node::Symbol(angle)) = (function, self.node(argument).clone()) {
+            // An intermediate angle defined by atan2 stays one atom (its derivatives are its
+            // rates), and its sine and cosine are evaluated as ratios.
+            if let Some(definition) = self.definition(angle).filter(|d| matches!(self.node(*d), Node::Atan2(..))) {
+                let value = self.call(function, definition)?;
+                self.trigonometry.insert((function, angle), value);
+            }
+        }
+        if let (Function::Sin | Function::Cos, Node::Atan2(y, x)) = (function, self.node(argument).clone()) {
+            // sin atan2(y, x) = y/√(x² + y²) and cos atan2(y, x) = x/√(x² + y²): the sine and
+            // cosine of an angle given by its components need no trigonometry.
+            let (x2, y2) = (self.powi(x, 2)?, self.powi(y, 2)?);
+            let radius2 = self.add(x2, y2)?;
+            let radius = self.call(Function::Sqrt, radius2)?;
+            let side = if function == Function::Sin { y } else { x };
+            return self.div(side, radius);
         }
         if self.dependencies(argument).intersects(&self.instantaneous) {
             // Second order in δ: sin(k·δ) = tan(k·δ) = k·δ and cos(k·δ) = 1 − (k·δ)²/2 for a

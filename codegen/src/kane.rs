@@ -33,7 +33,7 @@ use std::collections::{BTreeMap, HashMap};
 
 use crate::error::ModelError;
 use crate::expression::{AlgebraError, Arena, Id, Node, SymbolId};
-use crate::mechanics::{expressions, identity, Coordinate};
+use crate::mechanics::{angular_velocity_by, expressions, identity, Coordinate};
 use crate::model::{Inertia, LoadedModel};
 use crate::parse::{matrix_vector, Rotation, Scope};
 
@@ -91,20 +91,9 @@ impl Kinematics<'_> {
         arena.add_all(&terms)
     }
 
-    /// Body-frame angular velocity from `ω̂ = Rᵀ·Ṙ`: `(ω̂[2][1], ω̂[0][2], ω̂[1][0])`.
+    /// Body-frame angular velocity of `rotation`, seeing through intermediates.
     fn angular_velocity(&mut self, arena: &mut Arena, rotation: &Rotation) -> Result<[Id; 3], AlgebraError> {
-        let mut rate = [[arena.zero(); 3]; 3];
-        for i in 0..3 {
-            for j in 0..3 {
-                rate[i][j] = self.time_derivative(arena, rotation[i][j])?;
-            }
-        }
-        let mut omega = [arena.zero(); 3];
-        for (k, (i, j)) in [(2, 1), (0, 2), (1, 0)].into_iter().enumerate() {
-            let terms: Vec<Id> = (0..3).map(|m| arena.mul(rotation[m][i], rate[m][j])).collect::<Result<_, _>>()?;
-            omega[k] = arena.add_all(&terms)?;
-        }
-        Ok(omega)
+        angular_velocity_by(arena, rotation, |arena, f| self.time_derivative(arena, f))
     }
 
     fn at_instant(&self, arena: &mut Arena, f: Id) -> Result<Id, AlgebraError> {

@@ -462,10 +462,20 @@ pub fn time_derivative(arena: &mut Arena, coordinates: &[Coordinate], f: Id) -> 
 
 /// Body-frame angular velocity from `ω̂ = Rᵀ·Ṙ`: `(ω̂[2][1], ω̂[0][2], ω̂[1][0])`.
 fn angular_velocity(arena: &mut Arena, coordinates: &[Coordinate], rotation: &Rotation) -> Result<[Id; 3], AlgebraError> {
+    angular_velocity_by(arena, rotation, |arena, f| time_derivative(arena, coordinates, f))
+}
+
+/// [`angular_velocity`] with the time derivative `derivative` (one that sees through
+/// intermediate symbols, say).
+pub(crate) fn angular_velocity_by(
+    arena: &mut Arena,
+    rotation: &Rotation,
+    mut derivative: impl FnMut(&mut Arena, Id) -> Result<Id, AlgebraError>,
+) -> Result<[Id; 3], AlgebraError> {
     let mut rate = [[arena.zero(); 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
-            rate[i][j] = time_derivative(arena, coordinates, rotation[i][j])?;
+            rate[i][j] = derivative(arena, rotation[i][j])?;
         }
     }
     let entry = |arena: &mut Arena, i: usize, j: usize| -> Result<Id, AlgebraError> {
