@@ -1,7 +1,9 @@
 //! Rust emission: the evaluation graph written out as straight-line generic Rust through
 //! `quote!`, checked by `syn` and formatted by `prettyplease`.
 
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet};
+
+use rustc_hash::FxHashMap as HashMap;
 
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -250,7 +252,7 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
         .collect();
 
     // The derived parameters: computed once per parameter set.
-    let mut body = Body { graph: &graph, derived: None, bound: HashMap::new(), statements: Vec::new() };
+    let mut body = Body { graph: &graph, derived: None, bound: HashMap::default(), statements: Vec::new() };
     body.bind_shared(&boundary_ops);
     let derived_values: Vec<TokenStream> = boundary_ops.iter().map(|&id| body.expression(id, Precedence::Additive).0).collect();
     let derived_statements = std::mem::take(&mut body.statements);
@@ -365,7 +367,7 @@ fn emit_function(
     n: usize,
 ) -> TokenStream {
     let count = Literal::usize_unsuffixed(n);
-    let mut body = Body { graph, derived: Some(derived), bound: HashMap::new(), statements: Vec::new() };
+    let mut body = Body { graph, derived: Some(derived), bound: HashMap::default(), statements: Vec::new() };
     // Read the symbols the function uses into named locals.
     let mut used = BTreeSet::new();
     let mut seen = BTreeSet::new();
@@ -441,7 +443,7 @@ fn emit_function(
             (quote! { nalgebra::SVector<S, #count> }, quote! { nalgebra::SVector::<S, #count>::from([#(#values),*]) })
         }
         Shape::SymmetricMatrix => {
-            let mut entries = HashMap::new();
+            let mut entries = HashMap::default();
             let mut k = 0;
             for j in 0..n {
                 for i in j..n {
@@ -688,7 +690,7 @@ fn float_literal(value: f64) -> TokenStream {
 
 /// A readable rendering of a graph operation (for documentation of derived parameters).
 fn render_math(graph: &Graph, _equations: &Equations, id: OpId) -> String {
-    graph.render(id, &HashMap::new())
+    graph.render(id, &HashMap::default())
 }
 
 /// `///text` → `/// text`: doc attributes written without their leading space.

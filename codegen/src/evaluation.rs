@@ -7,7 +7,9 @@
 //! a sub-expression that occurs in several places (or several outputs) is one node: that is the
 //! common-subexpression elimination.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
+
+use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
 use crate::expression::{format_number, Arena, Function, Id, Node, Number, SymbolId, SymbolKind};
 
@@ -64,7 +66,7 @@ pub struct Graph<'a> {
     converted: HashMap<Id, OpId>,
     /// Values of intermediate symbols: a product among them stays one shared factor instead of
     /// being merged into the products that use it.
-    opaque: std::collections::HashSet<OpId>,
+    opaque: HashSet<OpId>,
 }
 
 /// A monomial split into its numeric coefficient, state atoms and parameter atoms.
@@ -76,9 +78,9 @@ impl<'a> Graph<'a> {
             arena,
             ops: Vec::new(),
             constant: Vec::new(),
-            index: HashMap::new(),
-            converted: HashMap::new(),
-            opaque: std::collections::HashSet::new(),
+            index: HashMap::default(),
+            converted: HashMap::default(),
+            opaque: HashSet::default(),
         }
     }
 
@@ -504,7 +506,7 @@ impl<'a> Graph<'a> {
     /// The outputs as a straight-line program in math notation: every operation used more
     /// than once gets a temporary `t<k>`, numbered in evaluation order.
     pub fn program(&self, outputs: &[(String, OpId)]) -> String {
-        let mut uses: HashMap<OpId, usize> = HashMap::new();
+        let mut uses: HashMap<OpId, usize> = HashMap::default();
         let mut seen = std::collections::BTreeSet::new();
         let mut stack: Vec<OpId> = outputs.iter().map(|(_, o)| *o).collect();
         while let Some(id) = stack.pop() {
@@ -516,7 +518,7 @@ impl<'a> Graph<'a> {
                 stack.push(c);
             }
         }
-        let mut names = HashMap::new();
+        let mut names = HashMap::default();
         let mut out = String::new();
         for &id in &seen {
             let compound = !matches!(self.op(id), Op::Number(_) | Op::Symbol(_));
@@ -609,7 +611,7 @@ fn divide(factors: &Factors, key: (Id, i32)) -> Factors {
 /// The size of an expression written out as a tree, every shared sub-expression counted at
 /// each of its uses: the "naively expanded" form the statistics compare against.
 pub fn expanded_count(arena: &Arena, outputs: &[Id]) -> OperationCount {
-    let mut memo: HashMap<Id, OperationCount> = HashMap::new();
+    let mut memo: HashMap<Id, OperationCount> = HashMap::default();
     let mut total = OperationCount::default();
     for &id in outputs {
         total.add(&tree_count(arena, id, &mut memo));

@@ -22,7 +22,9 @@
 //! δ, and a velocity is the time derivative of a position, which turns the position's δ² terms
 //! into δ·δ̇ terms of first order: positions are therefore kept to second order.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
+
+use rustc_hash::FxHashMap as HashMap;
 use std::fmt;
 use std::num::NonZeroU32;
 
@@ -225,19 +227,19 @@ impl Arena {
         Arena {
             nodes: Vec::new(),
             dependencies: Vec::new(),
-            index: HashMap::new(),
+            index: HashMap::default(),
             symbols: Vec::new(),
             instantaneous: SymbolSet::default(),
-            derivatives: HashMap::new(),
-            definitions: HashMap::new(),
-            trigonometry: HashMap::new(),
+            derivatives: HashMap::default(),
+            definitions: HashMap::default(),
+            trigonometry: HashMap::default(),
         }
     }
 
     /// The numeric value of `expression` with every symbol replaced by `value(symbol)`
     /// (intermediate symbols included: expand them first to evaluate through them).
     pub fn evaluate(&self, expression: Id, value: &dyn Fn(SymbolId) -> f64) -> f64 {
-        let mut memo: HashMap<Id, f64> = HashMap::new();
+        let mut memo: HashMap<Id, f64> = HashMap::default();
         self.evaluate_memo(expression, value, &mut memo)
     }
 
@@ -804,7 +806,7 @@ impl Arena {
 
     /// Replaces symbols by expressions everywhere in `expression`.
     pub fn substitute(&mut self, expression: Id, replacements: &BTreeMap<SymbolId, Id>) -> Result<Id> {
-        let mut memo = HashMap::new();
+        let mut memo = HashMap::default();
         let mut targets = SymbolSet::default();
         replacements.keys().for_each(|s| targets.insert(*s));
         self.substitute_memo(expression, replacements, &targets, &mut memo)

@@ -29,7 +29,9 @@
 //! with their inertias added, slender bodies on one axis one axis acceleration. The result equals
 //! Lagrange's `Q` exactly once the intermediates are expanded (tested for every shipped model).
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
+
+use rustc_hash::FxHashMap as HashMap;
 
 use crate::error::ModelError;
 use crate::expression::{AlgebraError, Arena, Id, Node, SymbolId};
@@ -375,11 +377,11 @@ pub fn generalized_forces(
     let zero = arena.zero();
     let one = arena.one();
     let at_instant = coordinates.iter().filter(|c| c.instantaneous).map(|c| (c.position, zero)).collect();
-    let mut kinematics = Kinematics { coordinates, rates: HashMap::new(), at_instant };
+    let mut kinematics = Kinematics { coordinates, rates: HashMap::default(), at_instant };
 
     // Forward: every frame's motion from its parent's.
     let mut frames = vec![FrameMotion::base(arena, &mut kinematics, gravity, base).map_err(algebra)?];
-    let mut frame_index: HashMap<&str, usize> = HashMap::new();
+    let mut frame_index: HashMap<&str, usize> = HashMap::default();
     for frame in &file.frames {
         let name = frame.name.get_ref();
         let context = |what: &str| format!("frame `{name}`, {what}");
