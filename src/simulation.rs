@@ -174,6 +174,7 @@ pub fn run_schemes(
         let mut levelled = None;
         // Schemes with the same platform angles share the top platform's orientation.
         let mut orientations: Vec<([f64; 6], Matrix3<Jet>)> = Vec::with_capacity(2);
+        let mut strokes: Vec<([f64; 2], bool)> = Vec::with_capacity(2);
         for (index, &scheme) in schemes.iter().enumerate() {
             let (frozen, previous_gamma) = (&mut frozen[index], &mut previous_gamma[index]);
             let mut limits = [false; 8];
@@ -197,7 +198,17 @@ pub fn run_schemes(
             let in_stroke = |a: Jet, b: Jet| {
                 machine.geometry().poses(p, [p.h0, a.re, b.re]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
             };
-            if !in_stroke(a, b) {
+            // Schemes with the same platform angles share the check.
+            let start = [a.re, b.re];
+            let fits = match strokes.iter().find(|(key, _)| *key == start) {
+                Some((_, fits)) => *fits,
+                None => {
+                    let fits = in_stroke(a, b);
+                    strokes.push((start, fits));
+                    fits
+                }
+            };
+            if !fits {
                 let (mut low, mut high) = (0.0, 1.0);
                 for _ in 0..40 {
                     let middle = 0.5 * (low + high);
