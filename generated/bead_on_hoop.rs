@@ -61,9 +61,9 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `g*m*r`
-    pub k0: S,
     /// `m*r^2`
+    pub k0: S,
+    /// `g*m*r`
     pub k1: S,
     /// `2*m*r^2`
     pub k2: S,
@@ -77,8 +77,8 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let t0 = d.m * (d.r * d.r);
         DerivedParameters {
             parameters: *parameters,
-            k0: d.g * d.m * d.r,
-            k1: t0,
+            k0: t0,
+            k1: d.g * d.m * d.r,
             k2: nalgebra::convert::<f64, S>(2.0) * t0,
             k3: nalgebra::convert::<f64, S>(0.5) * t0,
         }
@@ -93,9 +93,9 @@ pub fn mass_matrix<S: RealField + Copy>(
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta = q[0];
     let cos_theta = theta.cos();
-    let m_0_0 = d.k1;
+    let m_0_0 = d.k0;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_1 = d.k1 - d.k1 * (cos_theta * cos_theta);
+    let m_1_1 = d.k0 - d.k0 * (cos_theta * cos_theta);
     nalgebra::SMatrix::<S, 2, 2>::from([[m_0_0, m_0_1], [m_0_1, m_1_1]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
@@ -114,7 +114,7 @@ pub fn bias<S: RealField + Copy>(
         S,
         2,
     >::from([
-        d.k0 * sin_theta - d.k1 * sin_theta * cos_theta * (phi_d * phi_d),
+        d.k1 * sin_theta - d.k0 * sin_theta * cos_theta * (phi_d * phi_d),
         d.k2 * sin_theta * cos_theta * theta_d * phi_d,
     ])
 }
@@ -127,7 +127,7 @@ pub fn gravity<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[0];
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 2>::from([d.k0 * sin_theta, nalgebra::convert::<f64, S>(0.0)])
+    nalgebra::SVector::<S, 2>::from([d.k1 * sin_theta, nalgebra::convert::<f64, S>(0.0)])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -148,10 +148,10 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         S,
         2,
     >::from([
-        d.k0 * sin_theta + d.k1 * theta_dd
-            - d.k1 * sin_theta * cos_theta * (phi_d * phi_d),
+        d.k1 * sin_theta + d.k0 * theta_dd
+            - d.k0 * sin_theta * cos_theta * (phi_d * phi_d),
         d.k2 * sin_theta * cos_theta * theta_d * phi_d
-            + (d.k1 - d.k1 * (cos_theta * cos_theta)) * phi_dd,
+            + (d.k0 - d.k0 * (cos_theta * cos_theta)) * phi_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -168,7 +168,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let cos_theta = theta.cos();
     d.k3 * (theta_d * theta_d)
         + nalgebra::convert::<f64, S>(0.5)
-            * ((d.k1 - d.k1 * (cos_theta * cos_theta)) * (phi_d * phi_d))
+            * ((d.k0 - d.k0 * (cos_theta * cos_theta)) * (phi_d * phi_d))
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -179,5 +179,5 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta = q[0];
     let cos_theta = theta.cos();
-    -(d.k0 * cos_theta)
+    -(d.k1 * cos_theta)
 }

@@ -69,9 +69,9 @@ pub struct DerivedParameters<S> {
     pub k0: S,
     /// `m_pole*l`
     pub k1: S,
-    /// `g*m_pole*l`
-    pub k2: S,
     /// `m_pole*l^2`
+    pub k2: S,
+    /// `g*m_pole*l`
     pub k3: S,
     /// `0.5*(m_cart + m_pole)`
     pub k4: S,
@@ -86,8 +86,8 @@ impl<S: RealField + Copy> DerivedParameters<S> {
             parameters: *parameters,
             k0: d.m_cart + d.m_pole,
             k1: d.m_pole * d.l,
-            k2: d.g * d.m_pole * d.l,
-            k3: d.m_pole * (d.l * d.l),
+            k2: d.m_pole * (d.l * d.l),
+            k3: d.g * d.m_pole * d.l,
             k4: nalgebra::convert::<f64, S>(0.5) * (d.m_cart + d.m_pole),
             k5: nalgebra::convert::<f64, S>(0.5) * (d.m_pole * (d.l * d.l)),
         }
@@ -104,7 +104,7 @@ pub fn mass_matrix<S: RealField + Copy>(
     let cos_theta = theta.cos();
     let m_0_0 = d.k0;
     let m_0_1 = d.k1 * cos_theta;
-    let m_1_1 = d.k3;
+    let m_1_1 = d.k2;
     nalgebra::SMatrix::<S, 2, 2>::from([[m_0_0, m_0_1], [m_0_1, m_1_1]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
@@ -121,7 +121,7 @@ pub fn bias<S: RealField + Copy>(
     nalgebra::SVector::<
         S,
         2,
-    >::from([-(d.k1 * sin_theta * (theta_d * theta_d)), -(d.k2 * sin_theta)])
+    >::from([-(d.k1 * sin_theta * (theta_d * theta_d)), -(d.k3 * sin_theta)])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
@@ -135,7 +135,7 @@ pub fn gravity<S: RealField + Copy>(
     nalgebra::SVector::<
         S,
         2,
-    >::from([nalgebra::convert::<f64, S>(0.0), -(d.k2 * sin_theta)])
+    >::from([nalgebra::convert::<f64, S>(0.0), -(d.k3 * sin_theta)])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -157,7 +157,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     >::from([
         d.k0 * x_dd - d.k1 * sin_theta * (theta_d * theta_d)
             + d.k1 * cos_theta * theta_dd,
-        -(d.k2 * sin_theta) + d.k1 * cos_theta * x_dd + d.k3 * theta_dd,
+        -(d.k3 * sin_theta) + d.k1 * cos_theta * x_dd + d.k2 * theta_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -183,5 +183,5 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta = q[1];
     let cos_theta = theta.cos();
-    d.k2 * cos_theta
+    d.k3 * cos_theta
 }

@@ -69,15 +69,15 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `g*l1*(m1 + m2)`
-    pub k0: S,
     /// `l1*l1*(m1 + m2)`
-    pub k1: S,
+    pub k0: S,
     /// `m2*l1*l2`
-    pub k2: S,
-    /// `g*m2*l2`
-    pub k3: S,
+    pub k1: S,
     /// `m2*l2^2`
+    pub k2: S,
+    /// `g*l1*(m1 + m2)`
+    pub k3: S,
+    /// `g*m2*l2`
     pub k4: S,
     /// `0.5*l1*l1*(m1 + m2)`
     pub k5: S,
@@ -91,11 +91,11 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let t0 = d.m1 + d.m2;
         DerivedParameters {
             parameters: *parameters,
-            k0: d.g * d.l1 * t0,
-            k1: d.l1 * d.l1 * t0,
-            k2: d.m2 * d.l1 * d.l2,
-            k3: d.g * d.m2 * d.l2,
-            k4: d.m2 * (d.l2 * d.l2),
+            k0: d.l1 * d.l1 * t0,
+            k1: d.m2 * d.l1 * d.l2,
+            k2: d.m2 * (d.l2 * d.l2),
+            k3: d.g * d.l1 * t0,
+            k4: d.g * d.m2 * d.l2,
             k5: nalgebra::convert::<f64, S>(0.5) * (d.l1 * d.l1 * t0),
             k6: nalgebra::convert::<f64, S>(0.5) * (d.m2 * (d.l2 * d.l2)),
         }
@@ -112,9 +112,9 @@ pub fn mass_matrix<S: RealField + Copy>(
     let theta2 = q[1];
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
     let (sin_theta2, cos_theta2) = theta2.sin_cos();
-    let m_0_0 = d.k1;
-    let m_0_1 = d.k2 * sin_theta1 * sin_theta2 + d.k2 * cos_theta1 * cos_theta2;
-    let m_1_1 = d.k4;
+    let m_0_0 = d.k0;
+    let m_0_1 = d.k1 * sin_theta1 * sin_theta2 + d.k1 * cos_theta1 * cos_theta2;
+    let m_1_1 = d.k2;
     nalgebra::SMatrix::<S, 2, 2>::from([[m_0_0, m_0_1], [m_0_1, m_1_1]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
@@ -131,14 +131,14 @@ pub fn bias<S: RealField + Copy>(
     let theta2_d = qd[1];
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
     let (sin_theta2, cos_theta2) = theta2.sin_cos();
-    let t6 = d.k2 * sin_theta1 * cos_theta2;
-    let t7 = d.k2 * cos_theta1 * sin_theta2;
+    let t6 = d.k1 * sin_theta1 * cos_theta2;
+    let t7 = d.k1 * cos_theta1 * sin_theta2;
     nalgebra::SVector::<
         S,
         2,
     >::from([
-        d.k0 * sin_theta1 + (t6 - t7) * (theta2_d * theta2_d),
-        d.k3 * sin_theta2 + (-t6 + t7) * (theta1_d * theta1_d),
+        d.k3 * sin_theta1 + (t6 - t7) * (theta2_d * theta2_d),
+        d.k4 * sin_theta2 + (-t6 + t7) * (theta1_d * theta1_d),
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -152,7 +152,7 @@ pub fn gravity<S: RealField + Copy>(
     let theta2 = q[1];
     let sin_theta1 = theta1.sin();
     let sin_theta2 = theta2.sin();
-    nalgebra::SVector::<S, 2>::from([d.k0 * sin_theta1, d.k3 * sin_theta2])
+    nalgebra::SVector::<S, 2>::from([d.k3 * sin_theta1, d.k4 * sin_theta2])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -171,17 +171,17 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta2_dd = qdd[1];
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
     let (sin_theta2, cos_theta2) = theta2.sin_cos();
-    let t8 = d.k2 * sin_theta1 * cos_theta2;
-    let t9 = d.k2 * cos_theta1 * sin_theta2;
-    let t10 = d.k2 * sin_theta1 * sin_theta2 + d.k2 * cos_theta1 * cos_theta2;
+    let t8 = d.k1 * sin_theta1 * sin_theta2 + d.k1 * cos_theta1 * cos_theta2;
+    let t9 = d.k1 * sin_theta1 * cos_theta2;
+    let t10 = d.k1 * cos_theta1 * sin_theta2;
     nalgebra::SVector::<
         S,
         2,
     >::from([
-        d.k0 * sin_theta1 + d.k1 * theta1_dd + (t8 - t9) * (theta2_d * theta2_d)
-            + t10 * theta2_dd,
-        d.k3 * sin_theta2 + (-t8 + t9) * (theta1_d * theta1_d) + t10 * theta1_dd
-            + d.k4 * theta2_dd,
+        d.k3 * sin_theta1 + d.k0 * theta1_dd + (t9 - t10) * (theta2_d * theta2_d)
+            + t8 * theta2_dd,
+        d.k4 * sin_theta2 + (-t9 + t10) * (theta1_d * theta1_d) + t8 * theta1_dd
+            + d.k2 * theta2_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -199,7 +199,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
     let (sin_theta2, cos_theta2) = theta2.sin_cos();
     theta1_d
-        * ((d.k2 * sin_theta1 * sin_theta2 + d.k2 * cos_theta1 * cos_theta2) * theta2_d
+        * ((d.k1 * sin_theta1 * sin_theta2 + d.k1 * cos_theta1 * cos_theta2) * theta2_d
             + d.k5 * theta1_d) + d.k6 * (theta2_d * theta2_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
@@ -213,5 +213,5 @@ pub fn potential_energy<S: RealField + Copy>(
     let theta2 = q[1];
     let cos_theta1 = theta1.cos();
     let cos_theta2 = theta2.cos();
-    -(d.k0 * cos_theta1) - d.k3 * cos_theta2
+    -(d.k3 * cos_theta1) - d.k4 * cos_theta2
 }

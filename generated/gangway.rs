@@ -171,1166 +171,1170 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `l_b1*cos(psi_c)`
-    pub k0: S,
-    /// `sin(sigma + psi_c)`
-    pub k1: S,
-    /// `cos(sigma + psi_c)`
-    pub k2: S,
-    /// `l_b1*sin(psi_c)`
-    pub k3: S,
-    /// `-I_slew[0] + I_slew[1]`
-    pub k4: S,
-    /// `I_main[0] + I_tele[0] + I_pp[0]`
-    pub k5: S,
-    /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
-    pub k6: S,
-    /// `h_b + l_b1*sin(psi_c)`
-    pub k7: S,
-    /// `I_cyl_barrel + I_cyl_rod`
-    pub k8: S,
-    /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
-    pub k9: S,
-    /// `I_main[2] + I_tele[2] + I_pp[2]`
-    pub k10: S,
-    /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k11: S,
-    /// `I_main[1] + I_tele[1] + I_pp[1]`
-    pub k12: S,
-    /// `-I_slew[1] + I_slew[2]`
-    pub k13: S,
-    /// `I_slew[0] - I_slew[2]`
-    pub k14: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k15: S,
-    /// `m_main*l_m1`
-    pub k16: S,
-    /// `m_tele*l_m2`
-    pub k17: S,
-    /// `l_b2*m_cyl_rod`
-    pub k18: S,
-    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k19: S,
-    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k20: S,
-    /// `0.5*(-l_b2^2 - l_b1^2)`
-    pub k21: S,
-    /// `l_b1*l_b2*sin(psi_c)`
-    pub k22: S,
-    /// `l_b1*l_b2*cos(psi_c)`
-    pub k23: S,
-    /// `-2*m_tele*l_m2`
-    pub k24: S,
-    /// `m_main*l_m1^2`
-    pub k25: S,
-    /// `m_tele*l_m2^2`
-    pub k26: S,
-    /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
-    pub k27: S,
-    /// `l_b2^2*m_cyl_rod`
-    pub k28: S,
-    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k29: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k30: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k31: S,
-    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k32: S,
-    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k33: S,
-    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k34: S,
-    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k35: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k36: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k37: S,
-    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub k38: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k39: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k40: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k41: S,
-    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub k42: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k43: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k44: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k45: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k46: S,
-    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k47: S,
-    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k48: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k49: S,
     /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k50: S,
+    pub k0: S,
+    /// `m_tele*l_m2`
+    pub k1: S,
+    /// `-2*m_tele*l_m2`
+    pub k2: S,
+    /// `m_main*l_m1^2`
+    pub k3: S,
+    /// `m_tele*l_m2^2`
+    pub k4: S,
+    /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
+    pub k5: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k6: S,
     /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k51: S,
+    pub k7: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k8: S,
+    /// `l_b2^2*m_cyl_rod`
+    pub k9: S,
+    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k10: S,
+    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k11: S,
+    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k12: S,
     /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k52: S,
+    pub k13: S,
     /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k53: S,
+    pub k14: S,
     /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k54: S,
-    /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
-    pub k55: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k56: S,
-    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k57: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k58: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k59: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k60: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*(m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2) - m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2)`
-    pub k61: S,
-    /// `0.25*l_b1*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k62: S,
-    /// `0.5*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k63: S,
-    /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k64: S,
-    /// `-4*m_tele*l_m2`
-    pub k65: S,
-    /// `2*m_tele`
-    pub k66: S,
-    /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k67: S,
-    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k68: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k69: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k70: S,
-    /// `2*l_b2^2*m_cyl_rod`
-    pub k71: S,
-    /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k72: S,
-    /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k73: S,
+    pub k15: S,
+    /// `0.5*(-l_b2^2 - l_b1^2)`
+    pub k16: S,
+    /// `l_b1*l_b2*sin(psi_c)`
+    pub k17: S,
+    /// `l_b1*l_b2*cos(psi_c)`
+    pub k18: S,
+    /// `sin(sigma + psi_c)`
+    pub k19: S,
+    /// `cos(sigma + psi_c)`
+    pub k20: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)`
+    pub k21: S,
+    /// `m_main*l_m1`
+    pub k22: S,
+    /// `l_b2*m_cyl_rod`
+    pub k23: S,
+    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k24: S,
+    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k25: S,
     /// `h_b*m_tele`
-    pub k74: S,
+    pub k26: S,
+    /// `l_b1*sin(psi_c)`
+    pub k27: S,
+    /// `h_b + l_b1*sin(psi_c)`
+    pub k28: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
-    pub k75: S,
+    pub k29: S,
     /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k76: S,
+    pub k30: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k31: S,
     /// `h_b*l_b2*m_cyl_rod`
-    pub k77: S,
+    pub k32: S,
     /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k78: S,
+    pub k33: S,
     /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k79: S,
+    pub k34: S,
     /// `0.5*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k80: S,
+    pub k35: S,
     /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k81: S,
+    pub k36: S,
     /// `0.5*l_b1*l_b1*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k82: S,
-    /// `2*m_tele*l_m2`
-    pub k83: S,
-    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k84: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k85: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k86: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k87: S,
-    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k88: S,
-    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k89: S,
-    /// `0.5*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k90: S,
-    /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k91: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k92: S,
-    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k93: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k94: S,
-    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k95: S,
-    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k96: S,
-    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k97: S,
-    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k98: S,
-    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
-    pub k99: S,
-    /// `l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k100: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k101: S,
-    /// `0.5*(I_main[1] + I_tele[1] + I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k102: S,
-    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
-    pub k103: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k104: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k105: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k106: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
-    pub k107: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
-    pub k108: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k109: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k110: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
-    pub k111: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k112: S,
-    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k113: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k114: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
-    pub k115: S,
-    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k116: S,
-    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k117: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k118: S,
-    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k119: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k120: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k121: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k122: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k123: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
-    pub k124: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k125: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k126: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k127: S,
-    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k128: S,
-    /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k129: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k130: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k131: S,
+    pub k37: S,
     /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k132: S,
+    pub k38: S,
+    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k39: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k133: S,
+    pub k40: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k41: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k134: S,
+    pub k42: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k135: S,
+    pub k43: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k136: S,
+    pub k44: S,
     /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
-    pub k137: S,
+    pub k45: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k138: S,
+    pub k46: S,
     /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k139: S,
+    pub k47: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.75*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k140: S,
+    pub k48: S,
     /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub k141: S,
+    pub k49: S,
     /// `0.125*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k142: S,
-    /// `0.5*I_main[1]`
-    pub k143: S,
-    /// `0.5*I_tele[1]`
-    pub k144: S,
-    /// `0.5*I_pp[1]`
-    pub k145: S,
-    /// `0.5*I_main[0]`
-    pub k146: S,
-    /// `0.5*I_main[2]`
-    pub k147: S,
-    /// `0.5*I_tele[0]`
-    pub k148: S,
-    /// `0.5*I_tele[2]`
-    pub k149: S,
-    /// `0.5*I_pp[0]`
-    pub k150: S,
-    /// `0.5*I_pp[2]`
-    pub k151: S,
+    pub k50: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k51: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k52: S,
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k53: S,
+    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k54: S,
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k55: S,
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k56: S,
+    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
+    pub k57: S,
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k58: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k59: S,
     /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k152: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k153: S,
-    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k154: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k155: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k156: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k157: S,
-    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k158: S,
-    /// `0.25*l_b1*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k159: S,
-    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k160: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k161: S,
-    /// `-0.5*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub k162: S,
-    /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k163: S,
-    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-0.5 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-0.5 + cos(psi_c)^2)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k164: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k165: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k166: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k167: S,
-    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k168: S,
-    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k169: S,
-    /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k170: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k171: S,
+    pub k60: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k172: S,
+    pub k61: S,
     /// `0.5*h_b*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k173: S,
+    pub k62: S,
     /// `0.5*h_b*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k174: S,
+    pub k63: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(0.5 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k175: S,
+    pub k64: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k176: S,
-    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k177: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k178: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k179: S,
-    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub k180: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k181: S,
-    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub k182: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k183: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k184: S,
-    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k185: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k186: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k187: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k188: S,
-    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(1 - cos(psi_c)^2)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k189: S,
-    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k190: S,
-    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k191: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k192: S,
-    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
-    pub k193: S,
-    /// `-2*m_tele`
-    pub k194: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub k195: S,
-    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k196: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1))`
-    pub k197: S,
-    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k198: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5))`
-    pub k199: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub k200: S,
-    /// `1.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k201: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25))`
-    pub k202: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k203: S,
+    pub k65: S,
     /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k204: S,
+    pub k66: S,
     /// `m_slew*z_slew`
-    pub k205: S,
+    pub k67: S,
     /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k206: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2 + 0.5*(-1 + cos(psi_c)^2)) + m_cyl_rod*d_cyl_rod*(1 - cos(psi_c)^2 + 0.5*(1 - cos(psi_c)^2)))`
-    pub k207: S,
-    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 1))`
-    pub k208: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub k209: S,
-    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k210: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub k211: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k212: S,
-    /// `h_b^2`
-    pub k213: S,
-    /// `2*h_b`
-    pub k214: S,
-    /// `-2*h_b`
-    pub k215: S,
-    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k216: S,
-    /// `4*m_tele*l_m2`
-    pub k217: S,
-    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k218: S,
-    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k219: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k220: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k221: S,
-    /// `-2*l_b2^2*m_cyl_rod`
-    pub k222: S,
-    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k223: S,
-    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k224: S,
-    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k225: S,
-    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub k226: S,
-    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1.5 + 3*cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(0.5 - cos(psi_c)^2)) + 1.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k227: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1.5 - 2*cos(psi_c)^2 + 0.75 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1.5 + cos(psi_c)^2 - 0.75)) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1)))`
-    pub k228: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k229: S,
-    /// `l_b1*l_b2*cos(psi_c)*(0.5*h_b*l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k230: S,
-    /// `0.5*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k231: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.75 - 1.5) + m_cyl_rod*d_cyl_rod*(0.75 + 1.5)))`
-    pub k232: S,
-    /// `l_b1*l_b2*(0.5*h_b*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k233: S,
-    /// `0.5*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k234: S,
-    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub k235: S,
-    /// `l_b1*l_b2*l_b2*cos(psi_c)*(1.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-3*m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k236: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(2*cos(psi_c)^2 - 0.5 + cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-2*cos(psi_c)^2 + 0.5 - cos(psi_c)^2 + 0.25)))`
-    pub k237: S,
-    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k238: S,
-    /// `l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(1.5*m_cyl_barrel*d_cyl_barrel - 0.5*m_cyl_rod*d_cyl_rod))`
-    pub k239: S,
+    pub k68: S,
     /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k240: S,
+    pub k69: S,
     /// `m_slew*z_slew^2`
-    pub k241: S,
+    pub k70: S,
     /// `l_b1^2*m_cyl_barrel`
-    pub k242: S,
+    pub k71: S,
+    /// `2*m_tele*l_m2`
+    pub k72: S,
     /// `2*h_b*m_tele`
-    pub k243: S,
+    pub k73: S,
+    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
+    pub k74: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k75: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k76: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k77: S,
+    /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k78: S,
+    /// `0.5*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k79: S,
+    /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k80: S,
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k81: S,
+    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k82: S,
     /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k244: S,
+    pub k83: S,
     /// `2*h_b*l_b2*m_cyl_rod`
-    pub k245: S,
+    pub k84: S,
     /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k246: S,
+    pub k85: S,
     /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k247: S,
+    pub k86: S,
     /// `0.5*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k248: S,
-    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k249: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub k250: S,
-    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub k251: S,
-    /// `2*m_main*l_m1^2`
-    pub k252: S,
-    /// `2*m_tele*l_m2^2`
-    pub k253: S,
-    /// `2*m_slew*z_slew^2`
-    pub k254: S,
-    /// `-4*h_b*m_tele`
-    pub k255: S,
-    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k256: S,
-    /// `-4*h_b*l_b2*m_cyl_rod`
-    pub k257: S,
-    /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k258: S,
-    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k259: S,
-    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k260: S,
-    /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k261: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k262: S,
-    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(-cos(psi_c)^2 + 1)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k263: S,
-    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k264: S,
-    /// `0.5*I_slew[0]`
-    pub k265: S,
-    /// `0.5*I_slew[1]`
-    pub k266: S,
-    /// `0.5*I_slew[2]`
-    pub k267: S,
-    /// `-2*h_b*m_tele`
-    pub k268: S,
-    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k269: S,
-    /// `-2*h_b*l_b2*m_cyl_rod`
-    pub k270: S,
-    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k271: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k272: S,
-    /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k273: S,
+    pub k87: S,
+    /// `h_b^2`
+    pub k88: S,
+    /// `2*h_b`
+    pub k89: S,
     /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
-    pub k274: S,
+    pub k90: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k275: S,
+    pub k91: S,
     /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k276: S,
+    pub k92: S,
+    /// `-2*h_b`
+    pub k93: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k94: S,
+    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k95: S,
+    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k96: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k97: S,
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
+    pub k98: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k99: S,
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
+    pub k100: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k101: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k102: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k103: S,
+    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k104: S,
+    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k105: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k106: S,
+    /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
+    pub k107: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k108: S,
+    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k109: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k110: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k111: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k112: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*(m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2) - m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2)`
+    pub k113: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k114: S,
+    /// `0.5*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k115: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k116: S,
+    /// `-4*m_tele*l_m2`
+    pub k117: S,
+    /// `2*m_tele`
+    pub k118: S,
+    /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub k119: S,
+    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    pub k120: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k121: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k122: S,
+    /// `2*l_b2^2*m_cyl_rod`
+    pub k123: S,
+    /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k124: S,
+    /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k125: S,
+    /// `0.5*(I_main[1] + I_tele[1] + I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k126: S,
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
+    pub k127: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k128: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
+    pub k129: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k130: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
+    pub k131: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
+    pub k132: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k133: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k134: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
+    pub k135: S,
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k136: S,
+    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k137: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k138: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
+    pub k139: S,
+    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k140: S,
+    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k141: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k142: S,
+    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub k143: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k144: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k145: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k146: S,
+    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k147: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
+    pub k148: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
+    pub k149: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k150: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k151: S,
+    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub k152: S,
+    /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k153: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k154: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k155: S,
+    /// `0.5*I_main[1]`
+    pub k156: S,
+    /// `0.5*I_tele[1]`
+    pub k157: S,
+    /// `0.5*I_pp[1]`
+    pub k158: S,
+    /// `0.5*I_main[0]`
+    pub k159: S,
+    /// `0.5*I_main[2]`
+    pub k160: S,
+    /// `0.5*I_tele[0]`
+    pub k161: S,
+    /// `0.5*I_tele[2]`
+    pub k162: S,
+    /// `0.5*I_pp[0]`
+    pub k163: S,
+    /// `0.5*I_pp[2]`
+    pub k164: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k165: S,
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub k166: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k167: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k168: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k169: S,
+    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k170: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k171: S,
+    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k172: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k173: S,
+    /// `-0.5*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
+    pub k174: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k175: S,
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-0.5 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-0.5 + cos(psi_c)^2)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k176: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k177: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k178: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k179: S,
+    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub k180: S,
+    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k181: S,
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k182: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k183: S,
+    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k184: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k185: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k186: S,
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
+    pub k187: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k188: S,
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
+    pub k189: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k190: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k191: S,
+    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k192: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k193: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k194: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k195: S,
+    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(1 - cos(psi_c)^2)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub k196: S,
+    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k197: S,
+    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k198: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k199: S,
+    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
+    pub k200: S,
+    /// `-2*m_tele`
+    pub k201: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub k202: S,
+    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k203: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1))`
+    pub k204: S,
+    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k205: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5))`
+    pub k206: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
+    pub k207: S,
+    /// `1.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k208: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25))`
+    pub k209: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub k210: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2 + 0.5*(-1 + cos(psi_c)^2)) + m_cyl_rod*d_cyl_rod*(1 - cos(psi_c)^2 + 0.5*(1 - cos(psi_c)^2)))`
+    pub k211: S,
+    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 1))`
+    pub k212: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
+    pub k213: S,
+    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k214: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub k215: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub k216: S,
+    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub k217: S,
+    /// `4*m_tele*l_m2`
+    pub k218: S,
+    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub k219: S,
+    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub k220: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k221: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k222: S,
+    /// `-2*l_b2^2*m_cyl_rod`
+    pub k223: S,
+    /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k224: S,
+    /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub k225: S,
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k226: S,
+    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub k227: S,
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1.5 + 3*cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(0.5 - cos(psi_c)^2)) + 1.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k228: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1.5 - 2*cos(psi_c)^2 + 0.75 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1.5 + cos(psi_c)^2 - 0.75)) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1)))`
+    pub k229: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub k230: S,
+    /// `l_b1*l_b2*cos(psi_c)*(0.5*h_b*l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k231: S,
+    /// `0.5*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k232: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.75 - 1.5) + m_cyl_rod*d_cyl_rod*(0.75 + 1.5)))`
+    pub k233: S,
+    /// `l_b1*l_b2*(0.5*h_b*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub k234: S,
+    /// `0.5*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k235: S,
+    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
+    pub k236: S,
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(1.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-3*m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub k237: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(2*cos(psi_c)^2 - 0.5 + cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-2*cos(psi_c)^2 + 0.5 - cos(psi_c)^2 + 0.25)))`
+    pub k238: S,
+    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub k239: S,
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(1.5*m_cyl_barrel*d_cyl_barrel - 0.5*m_cyl_rod*d_cyl_rod))`
+    pub k240: S,
+    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k241: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub k242: S,
+    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub k243: S,
+    /// `2*m_main*l_m1^2`
+    pub k244: S,
+    /// `2*m_tele*l_m2^2`
+    pub k245: S,
+    /// `2*m_slew*z_slew^2`
+    pub k246: S,
+    /// `-4*h_b*m_tele`
+    pub k247: S,
+    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub k248: S,
+    /// `-4*h_b*l_b2*m_cyl_rod`
+    pub k249: S,
+    /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k250: S,
+    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k251: S,
+    /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k252: S,
+    /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k253: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k254: S,
+    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(-cos(psi_c)^2 + 1)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub k255: S,
+    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub k256: S,
+    /// `0.5*I_slew[0]`
+    pub k257: S,
+    /// `0.5*I_slew[1]`
+    pub k258: S,
+    /// `0.5*I_slew[2]`
+    pub k259: S,
+    /// `-2*h_b*m_tele`
+    pub k260: S,
+    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub k261: S,
+    /// `-2*h_b*l_b2*m_cyl_rod`
+    pub k262: S,
+    /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
+    pub k263: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k264: S,
+    /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k265: S,
     /// `0.5*m_tele`
-    pub k277: S,
+    pub k266: S,
     /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k278: S,
+    pub k267: S,
     /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
-    pub k279: S,
+    pub k268: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub k269: S,
+    /// `l_b1*cos(psi_c)`
+    pub k270: S,
+    /// `-I_slew[0] + I_slew[1]`
+    pub k271: S,
+    /// `I_main[0] + I_tele[0] + I_pp[0]`
+    pub k272: S,
+    /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
+    pub k273: S,
+    /// `I_cyl_barrel + I_cyl_rod`
+    pub k274: S,
+    /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
+    pub k275: S,
+    /// `I_main[2] + I_tele[2] + I_pp[2]`
+    pub k276: S,
+    /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
+    pub k277: S,
+    /// `I_main[1] + I_tele[1] + I_pp[1]`
+    pub k278: S,
+    /// `-h_b - l_b1*sin(psi_c)`
+    pub k279: S,
+    /// `-I_slew[1] + I_slew[2]`
     pub k280: S,
+    /// `I_slew[0] - I_slew[2]`
+    pub k281: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let (sin_t0, cos_t0) = d.psi_c.sin_cos();
-        let t1 = d.sigma + d.psi_c;
-        let (sin_t2, cos_t2) = t1.sin_cos();
-        let t3 = d.m_main * d.l_m1;
+        let t0 = d.l_b1 * d.l_b1;
+        let (sin_t1, cos_t1) = d.psi_c.sin_cos();
+        let t2 = cos_t1 * cos_t1;
+        let t3 = t0 * d.m_cyl_barrel * t2;
         let t4 = d.m_tele * d.l_m2;
-        let t5 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t6 = d.m_cyl_rod * d.d_cyl_rod;
-        let t7 = t5 - t6;
-        let t8 = -t5 + t6;
-        let t9 = d.l_b2 * d.l_b2;
-        let t10 = d.l_b1 * d.l_b1;
-        let t11 = d.m_main * (d.l_m1 * d.l_m1);
-        let t12 = d.m_tele * (d.l_m2 * d.l_m2);
-        let t13 = t9 * d.m_cyl_rod;
-        let t14 = t9 * d.m_cyl_rod * d.d_cyl_rod;
-        let t15 = -t5 - t6;
-        let t16 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t17 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t18 = -t16 - d.I_cyl_barrel - t17 - d.I_cyl_rod;
-        let t19 = cos_t0 * cos_t0 * t18;
-        let t20 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t18;
-        let t21 = d.l_b2 * d.l_b2 * t18;
-        let t22 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t23 = d.l_b1 * t22 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
-        let t24 = t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod;
-        let t25 = t5 + t6;
-        let t26 = d.l_b1 * d.l_b2 * cos_t0 * t25;
-        let t27 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t28 = t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
-            * (cos_t0 * cos_t0 * cos_t0);
-        let t29 = cos_t0 * cos_t0 * t24;
-        let t30 = d.l_b1 * d.l_b2 * cos_t0 * t24;
-        let t31 = cos_t0 * cos_t0;
-        let t32 = t27 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0 * t31;
-        let t33 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t24;
-        let t34 = d.l_b1 * t22 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
-        let t35 = t10 * d.m_cyl_barrel * t31;
-        let t36 = t10 * d.m_cyl_barrel * d.d_cyl_barrel * t31;
-        let t37 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t24;
-        let t38 = nalgebra::convert::<f64, S>(1.0) - t31;
-        let t39 = d.m_cyl_barrel * d.d_cyl_barrel * t38;
-        let t40 = d.l_b1 * d.l_b1 * (t19 + t16 + d.I_cyl_barrel + t17 + d.I_cyl_rod);
-        let t41 = -nalgebra::convert::<f64, S>(1.0) + t31;
-        let t42 = d.m_cyl_rod * d.d_cyl_rod * t41;
-        let t43 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t24;
-        let t44 = d.h_b * d.m_tele;
-        let t45 = d.h_b * d.l_b2 * d.m_cyl_rod;
-        let t46 = d.h_b * t7;
-        let t47 = t46 + d.l_b1 * sin_t0 * t25;
-        let t48 = d.h_b * t8;
-        let t49 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0;
-        let t50 = d.l_b1 * d.l_b2 * cos_t0 * t15;
-        let t51 = d.l_b1 * d.l_b2 * cos_t0 * t18;
-        let t52 = d.l_b2 * d.l_b2 * t24;
-        let t53 = d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t8;
-        let t54 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t7;
-        let t55 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t8;
-        let t56 = t39 + t42;
-        let t57 = nalgebra::convert::<f64, S>(8.0) * t31;
-        let t58 = nalgebra::convert::<f64, S>(6.0) * t19;
-        let t59 = nalgebra::convert::<f64, S>(4.5) * t24;
-        let t60 = nalgebra::convert::<f64, S>(0.5) * t18;
-        let t61 = t29 + t60;
-        let t62 = nalgebra::convert::<f64, S>(2.0) * t18;
-        let t63 = nalgebra::convert::<f64, S>(4.0) * t31;
-        let t64 = nalgebra::convert::<f64, S>(3.0) * t19
-            + nalgebra::convert::<f64, S>(2.25) * t24;
-        let t65 = nalgebra::convert::<f64, S>(6.0) * t24;
-        let t66 = t29 - t16 - d.I_cyl_barrel - t17 - d.I_cyl_rod;
-        let t67 = nalgebra::convert::<f64, S>(1.5) * t24;
-        let t68 = d.l_b1 * d.l_b1 * t24 + t52;
-        let t69 = d.l_b1 * d.l_b1 * t18 + t21;
-        let t70 = nalgebra::convert::<f64, S>(4.5) * t18;
-        let t71 = t10 * t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t0 * cos_t0;
-        let t72 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t18;
-        let t73 = nalgebra::convert::<f64, S>(3.0) * t29
-            + nalgebra::convert::<f64, S>(0.75) * t18;
-        let t74 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t68;
-        let t75 = nalgebra::convert::<f64, S>(2.0) * t31;
-        let t76 = nalgebra::convert::<f64, S>(0.25) * t29
+        let t5 = d.m_main * (d.l_m1 * d.l_m1);
+        let t6 = d.m_tele * (d.l_m2 * d.l_m2);
+        let t7 = d.m_cyl_barrel * d.d_cyl_barrel;
+        let t8 = d.m_cyl_rod * d.d_cyl_rod;
+        let t9 = t7 + t8;
+        let t10 = d.l_b1 * d.l_b2 * cos_t1 * t9;
+        let t11 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let t12 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
+        let t13 = t11 + d.I_cyl_barrel + t12 + d.I_cyl_rod;
+        let t14 = d.l_b1 * d.l_b2 * cos_t1 * t13;
+        let t15 = d.l_b2 * d.l_b2;
+        let t16 = t15 * d.m_cyl_rod;
+        let t17 = t15 * d.m_cyl_rod * d.d_cyl_rod;
+        let t18 = -t11 - d.I_cyl_barrel - t12 - d.I_cyl_rod;
+        let t19 = d.l_b2 * d.l_b2 * t18;
+        let t20 = t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
+        let t21 = cos_t1 * cos_t1 * t18;
+        let t22 = d.sigma + d.psi_c;
+        let (sin_t23, cos_t23) = t22.sin_cos();
+        let t24 = d.m_main * d.l_m1;
+        let t25 = t7 - t8;
+        let t26 = -t7 + t8;
+        let t27 = d.h_b * d.m_tele;
+        let t28 = d.l_b1 * sin_t1;
+        let t29 = d.h_b * d.l_b2 * d.m_cyl_rod;
+        let t30 = d.h_b * t25;
+        let t31 = t30 + d.l_b1 * sin_t1 * t9;
+        let t32 = d.h_b * t26;
+        let t33 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1;
+        let t34 = t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * sin_t1 * cos_t1;
+        let t35 = d.l_b2 * d.l_b2 * t13;
+        let t36 = d.l_b1 * d.l_b1 * t13 + t35;
+        let t37 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t36;
+        let t38 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t13;
+        let t39 = cos_t1 * cos_t1 * t13;
+        let t40 = nalgebra::convert::<f64, S>(0.5) * t18;
+        let t41 = nalgebra::convert::<f64, S>(2.0) * t2;
+        let t42 = nalgebra::convert::<f64, S>(0.25) * t39
             + nalgebra::convert::<f64, S>(0.125) * t18;
-        let t77 = d.l_b1 * sin_t0 * t8;
-        let t78 = d.h_b * sin_t0;
-        let t79 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
-        let t80 = d.l_b1
-            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t41 - t78) + t79);
-        let t81 = d.l_b1 * d.l_b1 * t66;
-        let t82 = d.m_cyl_rod * d.d_cyl_rod * t31;
-        let t83 = d.h_b * sin_t0 * t7;
-        let t84 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t18;
-        let t85 = -nalgebra::convert::<f64, S>(0.5) + t31;
-        let t86 = d.h_b * sin_t0 * t8;
-        let t87 = nalgebra::convert::<f64, S>(0.5) * t86;
-        let t88 = d.l_b1 * (t86 - d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel) - t14;
-        let t89 = d.h_b * t56;
-        let t90 = t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
-        let t91 = nalgebra::convert::<f64, S>(0.5) * t48;
-        let t92 = d.l_b1 * sin_t0 * t15;
-        let t93 = nalgebra::convert::<f64, S>(0.5) - t31;
-        let t94 = t31 - nalgebra::convert::<f64, S>(0.5);
-        let t95 = d.m_cyl_rod * d.d_cyl_rod * t94;
-        let t96 = -t31 + nalgebra::convert::<f64, S>(1.0);
-        let t97 = d.m_cyl_barrel * d.d_cyl_barrel * t96;
-        let t98 = t80 - t14;
-        let t99 = t81 + t21;
-        let t100 = t40 + t52;
-        let t101 = t48 + t92;
-        let t102 = -nalgebra::convert::<f64, S>(0.5) - nalgebra::convert::<f64, S>(1.0);
-        let t103 = nalgebra::convert::<f64, S>(0.5) + nalgebra::convert::<f64, S>(1.0);
-        let t104 = d.m_cyl_barrel * d.d_cyl_barrel * t102
-            + d.m_cyl_rod * d.d_cyl_rod * t103;
-        let t105 = d.m_cyl_barrel * d.d_cyl_barrel * t103
-            + d.m_cyl_rod * d.d_cyl_rod * t102;
-        let t106 = -nalgebra::convert::<f64, S>(0.25) - nalgebra::convert::<f64, S>(0.5);
-        let t107 = nalgebra::convert::<f64, S>(0.25) + nalgebra::convert::<f64, S>(0.5);
+        let t43 = t39 + t40;
+        let t44 = d.l_b1 * d.l_b1 * t18 + t19;
+        let t45 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t18;
+        let t46 = d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26;
+        let t47 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t25;
+        let t48 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t26;
+        let t49 = nalgebra::convert::<f64, S>(1.0) - t2;
+        let t50 = d.m_cyl_barrel * d.d_cyl_barrel * t49;
+        let t51 = -nalgebra::convert::<f64, S>(1.0) + t2;
+        let t52 = d.m_cyl_rod * d.d_cyl_rod * t51;
+        let t53 = t50 + t52;
+        let t54 = nalgebra::convert::<f64, S>(0.5) * t32;
+        let t55 = d.l_b1 * sin_t1 * t26;
+        let t56 = nalgebra::convert::<f64, S>(0.5) - t2;
+        let t57 = t2 - nalgebra::convert::<f64, S>(0.5);
+        let t58 = d.m_cyl_rod * d.d_cyl_rod * t57;
+        let t59 = d.h_b * sin_t1 * t25;
+        let t60 = d.l_b1 * d.m_cyl_barrel * sin_t1;
+        let t61 = -t7 - t8;
+        let t62 = d.l_b1 * d.l_b2 * cos_t1 * t61;
+        let t63 = d.l_b1 * d.l_b2 * cos_t1 * t18;
+        let t64 = d.h_b * sin_t1 * t26;
+        let t65 = d.l_b1 * (t64 - d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel) - t17;
+        let t66 = -t2 + nalgebra::convert::<f64, S>(1.0);
+        let t67 = t2 - nalgebra::convert::<f64, S>(1.0);
+        let t68 = d.h_b * sin_t1;
+        let t69 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t70 = d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t67 - t68) + t69)
+            - t17;
+        let t71 = t39 - t11 - d.I_cyl_barrel - t12 - d.I_cyl_rod;
+        let t72 = d.l_b1 * d.l_b1 * t71;
+        let t73 = t72 + t19;
+        let t74 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t75 = d.l_b1 * t74 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t76 = d.l_b1 * d.l_b1 * d.l_b1;
+        let t77 = t76 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
+            * (cos_t1 * cos_t1 * cos_t1);
+        let t78 = t76 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t2;
+        let t79 = d.l_b1 * t74 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t80 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t13;
+        let t81 = d.l_b1 * d.l_b1 * (t21 + t11 + d.I_cyl_barrel + t12 + d.I_cyl_rod);
+        let t82 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t13;
+        let t83 = nalgebra::convert::<f64, S>(8.0) * t2;
+        let t84 = nalgebra::convert::<f64, S>(6.0) * t21;
+        let t85 = nalgebra::convert::<f64, S>(4.5) * t13;
+        let t86 = nalgebra::convert::<f64, S>(2.0) * t18;
+        let t87 = nalgebra::convert::<f64, S>(4.0) * t2;
+        let t88 = nalgebra::convert::<f64, S>(3.0) * t21
+            + nalgebra::convert::<f64, S>(2.25) * t13;
+        let t89 = nalgebra::convert::<f64, S>(6.0) * t13;
+        let t90 = nalgebra::convert::<f64, S>(1.5) * t13;
+        let t91 = nalgebra::convert::<f64, S>(4.5) * t18;
+        let t92 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t18;
+        let t93 = nalgebra::convert::<f64, S>(3.0) * t39
+            + nalgebra::convert::<f64, S>(0.75) * t18;
+        let t94 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t51 - t68) + t69);
+        let t95 = d.m_cyl_rod * d.d_cyl_rod * t2;
+        let t96 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t18;
+        let t97 = -nalgebra::convert::<f64, S>(0.5) + t2;
+        let t98 = nalgebra::convert::<f64, S>(0.5) * t64;
+        let t99 = d.h_b * t53;
+        let t100 = t15 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t101 = d.l_b1 * sin_t1 * t61;
+        let t102 = d.m_cyl_barrel * d.d_cyl_barrel * t66;
+        let t103 = t94 - t17;
+        let t104 = t81 + t35;
+        let t105 = t32 + t101;
+        let t106 = -nalgebra::convert::<f64, S>(0.5) - nalgebra::convert::<f64, S>(1.0);
+        let t107 = nalgebra::convert::<f64, S>(0.5) + nalgebra::convert::<f64, S>(1.0);
         let t108 = d.m_cyl_barrel * d.d_cyl_barrel * t106
             + d.m_cyl_rod * d.d_cyl_rod * t107;
-        let t109 = nalgebra::convert::<f64, S>(0.5) * t31;
-        let t110 = -t31 + nalgebra::convert::<f64, S>(0.5) - t109
-            + nalgebra::convert::<f64, S>(0.25);
-        let t111 = t31 - nalgebra::convert::<f64, S>(0.5) + t109
-            - nalgebra::convert::<f64, S>(0.25);
+        let t109 = d.m_cyl_barrel * d.d_cyl_barrel * t107
+            + d.m_cyl_rod * d.d_cyl_rod * t106;
+        let t110 = -nalgebra::convert::<f64, S>(0.25) - nalgebra::convert::<f64, S>(0.5);
+        let t111 = nalgebra::convert::<f64, S>(0.25) + nalgebra::convert::<f64, S>(0.5);
         let t112 = d.m_cyl_barrel * d.d_cyl_barrel * t110
             + d.m_cyl_rod * d.d_cyl_rod * t111;
-        let t113 = d.m_cyl_barrel * d.d_cyl_barrel * t111
+        let t113 = nalgebra::convert::<f64, S>(0.5) * t2;
+        let t114 = -t2 + nalgebra::convert::<f64, S>(0.5) - t113
+            + nalgebra::convert::<f64, S>(0.25);
+        let t115 = t2 - nalgebra::convert::<f64, S>(0.5) + t113
+            - nalgebra::convert::<f64, S>(0.25);
+        let t116 = d.m_cyl_barrel * d.d_cyl_barrel * t114
+            + d.m_cyl_rod * d.d_cyl_rod * t115;
+        let t117 = d.m_cyl_barrel * d.d_cyl_barrel * t115
+            + d.m_cyl_rod * d.d_cyl_rod * t114;
+        let t118 = d.m_cyl_barrel * d.d_cyl_barrel * t111
             + d.m_cyl_rod * d.d_cyl_rod * t110;
-        let t114 = d.m_cyl_barrel * d.d_cyl_barrel * t107
-            + d.m_cyl_rod * d.d_cyl_rod * t106;
-        let t115 = d.l_b1 * d.m_cyl_barrel * sin_t0;
-        let t116 = t31 - nalgebra::convert::<f64, S>(1.0);
-        let t117 = d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
-        let t118 = d.h_b * (-t3 + t4);
-        let t119 = d.l_b2 * t101;
-        let t120 = d.l_b1
-            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t96 + t78) - t79) + t14;
-        let t121 = d.l_b1
-            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t116 - t78) + t79) - t14;
+        let t119 = d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
+        let t120 = d.h_b * (-t24 + t4);
+        let t121 = d.l_b2 * t105;
+        let t122 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t66 + t68) - t69) + t17;
         DerivedParameters {
             parameters: *parameters,
-            k0: d.l_b1 * cos_t0,
-            k1: sin_t2,
-            k2: cos_t2,
-            k3: d.l_b1 * sin_t0,
-            k4: -d.I_slew[0] + d.I_slew[1],
-            k5: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            k6: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
-                + d.I_pp[2],
-            k7: d.h_b + d.l_b1 * sin_t0,
-            k8: d.I_cyl_barrel + d.I_cyl_rod,
-            k9: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
-                + d.I_pp[1],
-            k10: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
-            k11: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
-                - d.I_pp[2],
-            k12: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
-            k13: -d.I_slew[1] + d.I_slew[2],
-            k14: d.I_slew[0] - d.I_slew[2],
-            k15: d.l_b1 * d.m_cyl_barrel * cos_t0,
-            k16: t3,
-            k17: t4,
-            k18: d.l_b2 * d.m_cyl_rod,
-            k19: d.l_b2 * t7,
-            k20: d.l_b1 * cos_t0 * t8,
-            k21: nalgebra::convert::<f64, S>(0.5) * (-t9 - t10),
-            k22: d.l_b1 * d.l_b2 * sin_t0,
-            k23: d.l_b1 * d.l_b2 * cos_t0,
-            k24: nalgebra::convert::<f64, S>(-2.0) * t4,
-            k25: t11,
-            k26: t12,
-            k27: t11 - d.I_main[0] + d.I_main[2] + t12 - d.I_tele[0] + d.I_tele[2]
+            k0: t3,
+            k1: t4,
+            k2: nalgebra::convert::<f64, S>(-2.0) * t4,
+            k3: t5,
+            k4: t6,
+            k5: t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
                 - d.I_pp[0] + d.I_pp[2],
-            k28: t13,
-            k29: nalgebra::convert::<f64, S>(-2.0) * t14,
-            k30: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t15),
-            k31: nalgebra::convert::<f64, S>(0.5) * t20,
-            k32: t21,
-            k33: nalgebra::convert::<f64, S>(0.5) * t21,
-            k34: nalgebra::convert::<f64, S>(0.5) * t23,
-            k35: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t24,
-            k36: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t24),
-            k37: t26,
-            k38: nalgebra::convert::<f64, S>(0.5) * t28,
-            k39: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * cos_t0 * t24),
-            k40: t30,
-            k41: nalgebra::convert::<f64, S>(0.5) * t30,
-            k42: nalgebra::convert::<f64, S>(-0.5) * t32,
+            k6: t10,
+            k7: nalgebra::convert::<f64, S>(2.0) * t10,
+            k8: t14,
+            k9: t16,
+            k10: nalgebra::convert::<f64, S>(-2.0) * t17,
+            k11: t19,
+            k12: nalgebra::convert::<f64, S>(0.5) * t19,
+            k13: nalgebra::convert::<f64, S>(-2.0) * t20,
+            k14: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t18,
+            k15: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t18),
+            k16: nalgebra::convert::<f64, S>(0.5) * (-t15 - t0),
+            k17: d.l_b1 * d.l_b2 * sin_t1,
+            k18: d.l_b1 * d.l_b2 * cos_t1,
+            k19: sin_t23,
+            k20: cos_t23,
+            k21: d.l_b1 * d.m_cyl_barrel * cos_t1,
+            k22: t24,
+            k23: d.l_b2 * d.m_cyl_rod,
+            k24: d.l_b2 * t25,
+            k25: d.l_b1 * cos_t1 * t26,
+            k26: t27,
+            k27: t28,
+            k28: d.h_b + t28,
+            k29: d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + t28),
+            k30: d.h_b * (t24 - t4),
+            k31: nalgebra::convert::<f64, S>(0.5) * t14,
+            k32: t29,
+            k33: d.l_b2 * t31,
+            k34: d.l_b1 * d.l_b2 * sin_t1 * t13,
+            k35: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * sin_t1 * t13),
+            k36: d.l_b1 * cos_t1 * (t32 + nalgebra::convert::<f64, S>(-2.0) * t33),
+            k37: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * sin_t1 * cos_t1 * t18),
+            k38: nalgebra::convert::<f64, S>(2.0) * t34,
+            k39: t35,
+            k40: nalgebra::convert::<f64, S>(0.25) * t37,
+            k41: t38,
+            k42: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
+                * (t21 + nalgebra::convert::<f64, S>(0.25) * t13),
             k43: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * cos_t0 * t18),
-            k44: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t25),
-            k45: t33,
-            k46: nalgebra::convert::<f64, S>(0.5) * t33,
-            k47: nalgebra::convert::<f64, S>(-0.5) * t34,
-            k48: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t18,
-            k49: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t18),
-            k50: t35,
-            k51: nalgebra::convert::<f64, S>(2.0) * t26,
-            k52: nalgebra::convert::<f64, S>(-2.0) * t36,
-            k53: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18,
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
+                    * cos_t1 * t13),
+            k44: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (nalgebra::convert::<f64, S>(0.75) * t39 + t40),
+            k45: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (t41 - nalgebra::convert::<f64, S>(1.0)),
+            k46: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * t42 + d.l_b2 * d.l_b2 * t42),
+            k47: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t43,
+            k48: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (t21 + nalgebra::convert::<f64, S>(0.75) * t13),
+            k49: t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * t2,
+            k50: nalgebra::convert::<f64, S>(0.125)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t44),
+            k51: nalgebra::convert::<f64, S>(0.5) * t45,
+            k52: nalgebra::convert::<f64, S>(0.5) * t46,
+            k53: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t25),
             k54: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t18),
-            k55: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t26),
+            k55: nalgebra::convert::<f64, S>(0.5) * t47,
+            k56: nalgebra::convert::<f64, S>(0.5) * t48,
+            k57: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b1 * d.l_b2 * t53),
+            k58: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25,
+            k59: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
+            k60: t55,
+            k61: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * (t54 + t55),
+            k62: nalgebra::convert::<f64, S>(0.5)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t25),
+            k63: nalgebra::convert::<f64, S>(0.5)
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t26),
+            k64: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t56 + t58)
+                    + nalgebra::convert::<f64, S>(0.5) * t59),
+            k65: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t25),
+            k66: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k67: d.m_slew * d.z_slew,
+            k68: t60,
+            k69: d.h_b
+                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
+                    + nalgebra::convert::<f64, S>(2.0) * t60),
+            k70: d.m_slew * (d.z_slew * d.z_slew),
+            k71: t0 * d.m_cyl_barrel,
+            k72: nalgebra::convert::<f64, S>(2.0) * t4,
+            k73: nalgebra::convert::<f64, S>(2.0) * t27,
+            k74: -t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
+                + d.I_pp[0] - d.I_pp[2],
+            k75: t62,
+            k76: nalgebra::convert::<f64, S>(2.0) * t62,
+            k77: t63,
+            k78: nalgebra::convert::<f64, S>(2.0) * t17,
+            k79: nalgebra::convert::<f64, S>(0.5) * t35,
+            k80: nalgebra::convert::<f64, S>(2.0) * t20,
+            k81: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t13,
+            k82: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t13),
+            k83: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t24 - t4)),
+            k84: nalgebra::convert::<f64, S>(2.0) * t29,
+            k85: nalgebra::convert::<f64, S>(2.0) * (d.l_b2 * t31),
+            k86: nalgebra::convert::<f64, S>(2.0) * t65,
+            k87: nalgebra::convert::<f64, S>(0.5) * t44,
+            k88: d.h_b * d.h_b,
+            k89: nalgebra::convert::<f64, S>(2.0) * d.h_b,
+            k90: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t66,
+            k91: nalgebra::convert::<f64, S>(2.0) * t70,
+            k92: nalgebra::convert::<f64, S>(0.5) * t73,
+            k93: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
+            k94: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t61),
+            k95: nalgebra::convert::<f64, S>(0.5) * t75,
+            k96: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13,
+            k97: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13),
+            k98: nalgebra::convert::<f64, S>(0.5) * t77,
+            k99: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * cos_t1 * t13),
+            k100: nalgebra::convert::<f64, S>(-0.5) * t78,
+            k101: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * cos_t1 * t18),
+            k102: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t9),
+            k103: nalgebra::convert::<f64, S>(0.5) * t38,
+            k104: nalgebra::convert::<f64, S>(-0.5) * t79,
+            k105: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t18,
+            k106: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t18),
+            k107: nalgebra::convert::<f64, S>(0.5)
                 * (d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
                     - d.I_pp[2] + d.I_main[1] + d.I_tele[1] + d.I_pp[1]),
-            k56: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t8),
-            k57: nalgebra::convert::<f64, S>(0.5) * t34,
-            k58: nalgebra::convert::<f64, S>(0.25) * t37,
-            k59: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * cos_t0
-                    * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * t38 - t14)),
-            k60: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * cos_t0 * (t40 + t21)),
-            k61: nalgebra::convert::<f64, S>(0.5)
+            k108: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t26),
+            k109: nalgebra::convert::<f64, S>(0.5) * t79,
+            k110: nalgebra::convert::<f64, S>(0.25) * t80,
+            k111: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * cos_t1
+                    * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * t49 - t17)),
+            k112: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * cos_t1 * (t81 + t19)),
+            k113: nalgebra::convert::<f64, S>(0.5)
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                    * (t42 - d.m_cyl_barrel * d.d_cyl_barrel * t31)),
-            k62: nalgebra::convert::<f64, S>(0.25)
+                    * (t52 - d.m_cyl_barrel * d.d_cyl_barrel * t2)),
+            k114: nalgebra::convert::<f64, S>(0.25)
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t18),
-            k63: nalgebra::convert::<f64, S>(0.5)
-                * (t10 * t9 * d.m_cyl_barrel * d.d_cyl_barrel * t31),
-            k64: nalgebra::convert::<f64, S>(0.25) * t43,
-            k65: nalgebra::convert::<f64, S>(-4.0) * t4,
-            k66: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
-            k67: nalgebra::convert::<f64, S>(2.0)
+            k115: nalgebra::convert::<f64, S>(0.5)
+                * (t0 * t15 * d.m_cyl_barrel * d.d_cyl_barrel * t2),
+            k116: nalgebra::convert::<f64, S>(0.25) * t82,
+            k117: nalgebra::convert::<f64, S>(-4.0) * t4,
+            k118: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
+            k119: nalgebra::convert::<f64, S>(2.0)
                 * (-d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1]
-                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t35),
-            k68: nalgebra::convert::<f64, S>(2.0)
-                * (t11 - d.I_main[0] + d.I_main[2] + t12 - d.I_tele[0] + d.I_tele[2]
+                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t3),
+            k120: nalgebra::convert::<f64, S>(2.0)
+                * (t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
                     - d.I_pp[0] + d.I_pp[2]),
-            k69: nalgebra::convert::<f64, S>(4.0) * t26,
-            k70: nalgebra::convert::<f64, S>(2.0) * t30,
-            k71: nalgebra::convert::<f64, S>(2.0) * t13,
-            k72: nalgebra::convert::<f64, S>(-4.0) * t14,
-            k73: nalgebra::convert::<f64, S>(-4.0) * t36,
-            k74: t44,
-            k75: d.l_b1 * d.m_cyl_barrel * cos_t0 * (d.h_b + d.l_b1 * sin_t0),
-            k76: d.h_b * (t3 - t4),
-            k77: t45,
-            k78: d.l_b2 * t47,
-            k79: d.l_b1 * d.l_b2 * sin_t0 * t24,
-            k80: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * sin_t0 * t24),
-            k81: d.l_b1 * cos_t0 * (t48 + nalgebra::convert::<f64, S>(-2.0) * t49),
-            k82: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * sin_t0 * cos_t0 * t18),
-            k83: nalgebra::convert::<f64, S>(2.0) * t4,
-            k84: -t11 + d.I_main[0] - d.I_main[2] - t12 + d.I_tele[0] - d.I_tele[2]
-                + d.I_pp[0] - d.I_pp[2],
-            k85: t50,
-            k86: nalgebra::convert::<f64, S>(2.0) * t50,
-            k87: t51,
-            k88: nalgebra::convert::<f64, S>(2.0) * t14,
-            k89: t52,
-            k90: nalgebra::convert::<f64, S>(0.5) * t52,
-            k91: nalgebra::convert::<f64, S>(2.0) * t36,
-            k92: d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t24,
-            k93: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t24),
-            k94: nalgebra::convert::<f64, S>(0.5) * t53,
-            k95: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t7),
-            k96: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * t8),
-            k97: nalgebra::convert::<f64, S>(0.5) * t54,
-            k98: nalgebra::convert::<f64, S>(0.5) * t55,
-            k99: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b1 * d.l_b2 * t56),
-            k100: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t7,
-            k101: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t7),
-            k102: nalgebra::convert::<f64, S>(0.5)
+            k121: nalgebra::convert::<f64, S>(4.0) * t10,
+            k122: nalgebra::convert::<f64, S>(2.0) * t14,
+            k123: nalgebra::convert::<f64, S>(2.0) * t16,
+            k124: nalgebra::convert::<f64, S>(-4.0) * t17,
+            k125: nalgebra::convert::<f64, S>(-4.0) * t20,
+            k126: nalgebra::convert::<f64, S>(0.5)
                 * (d.I_main[1] + d.I_tele[1] + d.I_pp[1] + d.I_main[0] - d.I_main[2]
                     + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2]),
-            k103: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (t57 - nalgebra::convert::<f64, S>(4.0)),
-            k104: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_t0 * cos_t0 * (t58 + t59),
-            k105: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * t61 + d.l_b2 * d.l_b2 * t61),
-            k106: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (nalgebra::convert::<f64, S>(4.0) * t29 + t62),
-            k107: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t0
-                * (-t57 + nalgebra::convert::<f64, S>(6.0) - t63
+            k127: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (t83 - nalgebra::convert::<f64, S>(4.0)),
+            k128: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_t1 * cos_t1 * (t84 + t85),
+            k129: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * t43 + d.l_b2 * d.l_b2 * t43),
+            k130: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (nalgebra::convert::<f64, S>(4.0) * t39 + t86),
+            k131: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * cos_t1
+                * (-t83 + nalgebra::convert::<f64, S>(6.0) - t87
                     + nalgebra::convert::<f64, S>(3.0)),
-            k108: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (d.l_b1 * d.l_b1 * t64 + d.l_b2 * d.l_b2 * t64),
-            k109: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (nalgebra::convert::<f64, S>(8.0) * t19 + t65 + t58 + t59),
-            k110: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * (nalgebra::convert::<f64, S>(12.0) * (cos_t0 * cos_t0 * t66) + t67),
-            k111: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t0 * cos_t0 * cos_t0
+            k132: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (d.l_b1 * d.l_b1 * t88 + d.l_b2 * d.l_b2 * t88),
+            k133: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (nalgebra::convert::<f64, S>(8.0) * t21 + t89 + t84 + t85),
+            k134: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * (nalgebra::convert::<f64, S>(12.0) * (cos_t1 * cos_t1 * t71) + t90),
+            k135: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * cos_t1 * cos_t1 * cos_t1
                 * (nalgebra::convert::<f64, S>(1.0) + nalgebra::convert::<f64, S>(2.0)),
-            k112: nalgebra::convert::<f64, S>(2.0) * t23,
-            k113: nalgebra::convert::<f64, S>(0.75)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
-                    * cos_t0 * t68),
-            k114: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (cos_t0 * cos_t0 * (nalgebra::convert::<f64, S>(2.0) * t24 + t67) - t16
-                    - d.I_cyl_barrel - t17 - d.I_cyl_rod),
-            k115: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t0 * cos_t0 * cos_t0
+            k136: nalgebra::convert::<f64, S>(2.0) * t75,
+            k137: nalgebra::convert::<f64, S>(0.75)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
+                    * cos_t1 * t36),
+            k138: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(2.0) * t13 + t90) - t11
+                    - d.I_cyl_barrel - t12 - d.I_cyl_rod),
+            k139: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * sin_t1 * cos_t1 * cos_t1
                 * (-nalgebra::convert::<f64, S>(3.0) - nalgebra::convert::<f64, S>(6.0)),
-            k116: nalgebra::convert::<f64, S>(-2.0) * t34,
-            k117: nalgebra::convert::<f64, S>(2.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
-                    * cos_t0 * t69),
-            k118: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (cos_t0 * cos_t0 * (nalgebra::convert::<f64, S>(6.0) * t18 + t70) + t16
-                    + d.I_cyl_barrel + t17 + d.I_cyl_rod),
-            k119: nalgebra::convert::<f64, S>(-8.0) * t71,
-            k120: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t0 * cos_t0 * (nalgebra::convert::<f64, S>(12.0) * t29 + t70),
-            k121: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t69,
-            k122: t72,
-            k123: nalgebra::convert::<f64, S>(4.0) * t72,
-            k124: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t0
-                * (t57 - nalgebra::convert::<f64, S>(2.0) + t63
+            k140: nalgebra::convert::<f64, S>(-2.0) * t79,
+            k141: nalgebra::convert::<f64, S>(2.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
+                    * cos_t1 * t44),
+            k142: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
+                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(6.0) * t18 + t91) + t11
+                    + d.I_cyl_barrel + t12 + d.I_cyl_rod),
+            k143: nalgebra::convert::<f64, S>(-8.0) * t34,
+            k144: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t39 + t91),
+            k145: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t44,
+            k146: t92,
+            k147: nalgebra::convert::<f64, S>(4.0) * t92,
+            k148: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * sin_t1
+                * (t83 - nalgebra::convert::<f64, S>(2.0) + t87
                     - nalgebra::convert::<f64, S>(1.0)),
-            k125: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (d.l_b1 * d.l_b1 * t73 + d.l_b2 * d.l_b2 * t73),
-            k126: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (nalgebra::convert::<f64, S>(8.0) * t29 + t62
-                    + nalgebra::convert::<f64, S>(6.0) * t29
+            k149: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
+                * (d.l_b1 * d.l_b1 * t93 + d.l_b2 * d.l_b2 * t93),
+            k150: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
+                * (nalgebra::convert::<f64, S>(8.0) * t39 + t86
+                    + nalgebra::convert::<f64, S>(6.0) * t39
                     + nalgebra::convert::<f64, S>(1.5) * t18),
-            k127: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t0 * cos_t0 * (nalgebra::convert::<f64, S>(12.0) * t19 + t65),
-            k128: nalgebra::convert::<f64, S>(4.0) * t71,
-            k129: nalgebra::convert::<f64, S>(1.5)
+            k151: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t21 + t89),
+            k152: nalgebra::convert::<f64, S>(4.0) * t34,
+            k153: nalgebra::convert::<f64, S>(1.5)
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t0 * cos_t0 * cos_t0 * cos_t0 * t18),
-            k130: nalgebra::convert::<f64, S>(0.5) * t74,
-            k131: nalgebra::convert::<f64, S>(2.0) * t33,
-            k132: nalgebra::convert::<f64, S>(2.0) * t71,
-            k133: nalgebra::convert::<f64, S>(0.25) * t74,
-            k134: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (t19 + nalgebra::convert::<f64, S>(0.25) * t24),
-            k135: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
-                    * cos_t0 * t24),
-            k136: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (nalgebra::convert::<f64, S>(0.75) * t29 + t60),
-            k137: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (t75 - nalgebra::convert::<f64, S>(1.0)),
-            k138: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * t76 + d.l_b2 * d.l_b2 * t76),
-            k139: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t61,
-            k140: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (t19 + nalgebra::convert::<f64, S>(0.75) * t24),
-            k141: t10 * t9 * d.m_cyl_rod * d.d_cyl_rod * t31,
-            k142: nalgebra::convert::<f64, S>(0.125)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t69),
-            k143: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
-            k144: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
-            k145: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
-            k146: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
-            k147: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
-            k148: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
-            k149: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
-            k150: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
-            k151: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
-            k152: t77,
-            k153: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * (t48 + t77)),
-            k154: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * (t46 + t49)),
-            k155: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * cos_t0 * t24),
-            k156: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * cos_t0 * (t80 + t14)),
-            k157: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * cos_t0 * (t81 + t52)),
-            k158: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t39 + t82) + t83)),
-            k159: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t24),
-            k160: nalgebra::convert::<f64, S>(-0.5) * t23,
-            k161: nalgebra::convert::<f64, S>(0.25) * t84,
-            k162: nalgebra::convert::<f64, S>(-0.5)
-                * (t10 * t9 * d.m_cyl_rod * d.d_cyl_rod * t31),
-            k163: nalgebra::convert::<f64, S>(0.25) * t20,
-            k164: d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel * t85
-                        + d.m_cyl_rod * d.d_cyl_rod * t85) + t87),
-            k165: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t0 * t88),
-            k166: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t0 * t69),
-            k167: nalgebra::convert::<f64, S>(0.5) * t51,
+                    * sin_t1 * cos_t1 * cos_t1 * cos_t1 * t18),
+            k154: nalgebra::convert::<f64, S>(0.5) * t37,
+            k155: nalgebra::convert::<f64, S>(2.0) * t38,
+            k156: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
+            k157: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
+            k158: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
+            k159: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
+            k160: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
+            k161: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
+            k162: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
+            k163: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
+            k164: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
+            k165: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * (t32 + t55)),
+            k166: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * (t30 + t33)),
+            k167: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * cos_t1 * t13),
             k168: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * (d.l_b1 * (t89 + t49) + t90)),
-            k169: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t0 * t68),
-            k170: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * (t91 + t92),
-            k171: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t47),
-            k172: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * (t91 + t77),
-            k173: nalgebra::convert::<f64, S>(0.5)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t7),
-            k174: nalgebra::convert::<f64, S>(0.5)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * t8),
-            k175: d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t93 + t95)
-                    + nalgebra::convert::<f64, S>(0.5) * t83),
-            k176: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t7),
-            k177: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t97 + t82) + t83)),
-            k178: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t25),
-            k179: nalgebra::convert::<f64, S>(0.5) * t43,
-            k180: nalgebra::convert::<f64, S>(-0.5) * t28,
-            k181: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * cos_t0 * t18),
-            k182: nalgebra::convert::<f64, S>(0.5) * t32,
+                * (d.l_b1 * d.l_b2 * cos_t1 * (t94 + t17)),
+            k169: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * cos_t1 * (t72 + t35)),
+            k170: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t50 + t95) + t59)),
+            k171: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t13),
+            k172: nalgebra::convert::<f64, S>(-0.5) * t75,
+            k173: nalgebra::convert::<f64, S>(0.25) * t96,
+            k174: nalgebra::convert::<f64, S>(-0.5)
+                * (t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * t2),
+            k175: nalgebra::convert::<f64, S>(0.25) * t45,
+            k176: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * t97
+                        + d.m_cyl_rod * d.d_cyl_rod * t97) + t98),
+            k177: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t65),
+            k178: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t1 * t44),
+            k179: nalgebra::convert::<f64, S>(0.5) * t63,
+            k180: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * (d.l_b1 * (t99 + t33) + t100)),
+            k181: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t1 * t36),
+            k182: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * (t54 + t101),
             k183: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t15),
-            k184: nalgebra::convert::<f64, S>(0.5) * t72,
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t31),
+            k184: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t102 + t95) + t59)),
             k185: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t9),
+            k186: nalgebra::convert::<f64, S>(0.5) * t82,
+            k187: nalgebra::convert::<f64, S>(-0.5) * t77,
+            k188: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * cos_t1 * t18),
+            k189: nalgebra::convert::<f64, S>(0.5) * t78,
+            k190: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t61),
+            k191: nalgebra::convert::<f64, S>(0.5) * t92,
+            k192: nalgebra::convert::<f64, S>(0.5)
                 * (d.l_b1 * d.l_b2 * d.l_b2
-                    * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t41 + t42) + t86)),
-            k186: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t66),
-            k187: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t0 * t98),
-            k188: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t0 * t99),
-            k189: nalgebra::convert::<f64, S>(0.5)
+                    * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t51 + t52) + t64)),
+            k193: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t71),
+            k194: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t103),
+            k195: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t1 * t73),
+            k196: nalgebra::convert::<f64, S>(0.5)
                 * (d.l_b1 * d.l_b2
                     * (d.l_b1
-                        * (t89 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0 * t38)
-                        + t90)),
-            k190: t100,
-            k191: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t0 * t100),
-            k192: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t101),
-            k193: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
-            k194: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
-            k195: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * cos_t0
-                * t104,
-            k196: nalgebra::convert::<f64, S>(1.5) * t55,
-            k197: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t105,
-            k198: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * t7),
-            k199: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t108,
-            k200: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t112,
-            k201: nalgebra::convert::<f64, S>(1.5) * t53,
-            k202: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t113,
-            k203: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * cos_t0
-                * t114,
-            k204: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k205: d.m_slew * d.z_slew,
-            k206: t115,
-            k207: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0
+                        * (t99 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t49)
+                        + t100)),
+            k197: t104,
+            k198: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t1 * t104),
+            k199: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t105),
+            k200: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
+            k201: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
+            k202: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * cos_t1
+                * t108,
+            k203: nalgebra::convert::<f64, S>(1.5) * t48,
+            k204: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t109,
+            k205: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t25),
+            k206: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t112,
+            k207: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t116,
+            k208: nalgebra::convert::<f64, S>(1.5) * t46,
+            k209: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t117,
+            k210: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * cos_t1
+                * t118,
+            k211: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1
                 * (d.m_cyl_barrel * d.d_cyl_barrel
-                    * (-nalgebra::convert::<f64, S>(1.0) + t31
-                        + nalgebra::convert::<f64, S>(0.5) * t41)
+                    * (-nalgebra::convert::<f64, S>(1.0) + t2
+                        + nalgebra::convert::<f64, S>(0.5) * t51)
                     + d.m_cyl_rod * d.d_cyl_rod
-                        * (nalgebra::convert::<f64, S>(1.0) - t31
-                            + nalgebra::convert::<f64, S>(0.5) * t38)),
-            k208: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * (t97 + d.m_cyl_rod * d.d_cyl_rod * t116)),
-            k209: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t112,
-            k210: nalgebra::convert::<f64, S>(1.5) * t54,
-            k211: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t104,
-            k212: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * cos_t0
-                * t114,
-            k213: d.h_b * d.h_b,
-            k214: nalgebra::convert::<f64, S>(2.0) * d.h_b,
-            k215: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
-            k216: nalgebra::convert::<f64, S>(2.0) * t35,
-            k217: nalgebra::convert::<f64, S>(4.0) * t4,
-            k218: nalgebra::convert::<f64, S>(2.0)
-                * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t35),
+                        * (nalgebra::convert::<f64, S>(1.0) - t2
+                            + nalgebra::convert::<f64, S>(0.5) * t49)),
+            k212: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * (t102 + d.m_cyl_rod * d.d_cyl_rod * t67)),
+            k213: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t116,
+            k214: nalgebra::convert::<f64, S>(1.5) * t47,
+            k215: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t108,
+            k216: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * cos_t1
+                * t118,
+            k217: nalgebra::convert::<f64, S>(2.0) * t3,
+            k218: nalgebra::convert::<f64, S>(4.0) * t4,
             k219: nalgebra::convert::<f64, S>(2.0)
-                * (-t11 + d.I_main[0] - d.I_main[2] - t12 + d.I_tele[0] - d.I_tele[2]
+                * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
+                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t3),
+            k220: nalgebra::convert::<f64, S>(2.0)
+                * (-t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
                     + d.I_pp[0] - d.I_pp[2]),
-            k220: nalgebra::convert::<f64, S>(4.0) * t50,
-            k221: nalgebra::convert::<f64, S>(2.0) * t51,
-            k222: nalgebra::convert::<f64, S>(-2.0) * t13,
-            k223: nalgebra::convert::<f64, S>(4.0) * t14,
-            k224: nalgebra::convert::<f64, S>(4.0) * t36,
-            k225: d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t94 + t95) + t87),
-            k226: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
-                * cos_t0 * t104,
-            k227: d.l_b1 * d.l_b2 * d.l_b2
+            k221: nalgebra::convert::<f64, S>(4.0) * t62,
+            k222: nalgebra::convert::<f64, S>(2.0) * t63,
+            k223: nalgebra::convert::<f64, S>(-2.0) * t16,
+            k224: nalgebra::convert::<f64, S>(4.0) * t17,
+            k225: nalgebra::convert::<f64, S>(4.0) * t20,
+            k226: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t57 + t58) + t98),
+            k227: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
+                * cos_t1 * t108,
+            k228: d.l_b1 * d.l_b2 * d.l_b2
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
                         * (-nalgebra::convert::<f64, S>(1.5)
-                            + nalgebra::convert::<f64, S>(3.0) * t31)
-                        + d.m_cyl_rod * d.d_cyl_rod * t93)
-                    + nalgebra::convert::<f64, S>(1.5) * t86),
-            k228: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
+                            + nalgebra::convert::<f64, S>(3.0) * t2)
+                        + d.m_cyl_rod * d.d_cyl_rod * t56)
+                    + nalgebra::convert::<f64, S>(1.5) * t64),
+            k229: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (nalgebra::convert::<f64, S>(1.5) - t75
-                            + nalgebra::convert::<f64, S>(0.75) - t31)
+                        * (nalgebra::convert::<f64, S>(1.5) - t41
+                            + nalgebra::convert::<f64, S>(0.75) - t2)
                         + d.m_cyl_rod * d.d_cyl_rod
-                            * (t75 - nalgebra::convert::<f64, S>(1.5) + t31
+                            * (t41 - nalgebra::convert::<f64, S>(1.5) + t2
                                 - nalgebra::convert::<f64, S>(0.75)))
-                    + d.h_b * sin_t0 * t105),
-            k229: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
-                * cos_t0 * t114,
-            k230: d.l_b1 * d.l_b2 * cos_t0
-                * (nalgebra::convert::<f64, S>(0.5) * (d.h_b * d.l_b1 * sin_t0 * t7)
-                    - t14),
-            k231: nalgebra::convert::<f64, S>(0.5) * t84,
-            k232: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
-                * (d.h_b * t108
-                    + d.l_b1 * sin_t0
+                    + d.h_b * sin_t1 * t109),
+            k230: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
+                * cos_t1 * t118,
+            k231: d.l_b1 * d.l_b2 * cos_t1
+                * (nalgebra::convert::<f64, S>(0.5) * (d.h_b * d.l_b1 * sin_t1 * t25)
+                    - t17),
+            k232: nalgebra::convert::<f64, S>(0.5) * t96,
+            k233: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
+                * (d.h_b * t112
+                    + d.l_b1 * sin_t1
                         * (d.m_cyl_barrel * d.d_cyl_barrel
                             * (-nalgebra::convert::<f64, S>(0.75)
                                 - nalgebra::convert::<f64, S>(1.5))
                             + d.m_cyl_rod * d.d_cyl_rod
                                 * (nalgebra::convert::<f64, S>(0.75)
                                     + nalgebra::convert::<f64, S>(1.5)))),
-            k233: d.l_b1 * d.l_b2
+            k234: d.l_b1 * d.l_b2
                 * (nalgebra::convert::<f64, S>(0.5)
-                    * (d.h_b * d.l_b1 * cos_t0 * cos_t0 * t7) + t90),
-            k234: nalgebra::convert::<f64, S>(0.5) * t37,
-            k235: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t112,
-            k236: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0
-                * (nalgebra::convert::<f64, S>(1.5) * t48
-                    + d.l_b1 * sin_t0 * (-(nalgebra::convert::<f64, S>(3.0) * t5) + t6)),
-            k237: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * (d.h_b * t113
-                    + d.l_b1 * sin_t0
+                    * (d.h_b * d.l_b1 * cos_t1 * cos_t1 * t25) + t100),
+            k235: nalgebra::convert::<f64, S>(0.5) * t80,
+            k236: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t116,
+            k237: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1
+                * (nalgebra::convert::<f64, S>(1.5) * t32
+                    + d.l_b1 * sin_t1 * (-(nalgebra::convert::<f64, S>(3.0) * t7) + t8)),
+            k238: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (d.h_b * t117
+                    + d.l_b1 * sin_t1
                         * (d.m_cyl_barrel * d.d_cyl_barrel
-                            * (t75 - nalgebra::convert::<f64, S>(0.5) + t31
+                            * (t41 - nalgebra::convert::<f64, S>(0.5) + t2
                                 - nalgebra::convert::<f64, S>(0.25))
                             + d.m_cyl_rod * d.d_cyl_rod
-                                * (-t75 + nalgebra::convert::<f64, S>(0.5) - t31
+                                * (-t41 + nalgebra::convert::<f64, S>(0.5) - t2
                                     + nalgebra::convert::<f64, S>(0.25)))),
-            k238: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
-                * cos_t0 * t114,
-            k239: d.l_b1 * d.l_b2 * d.l_b2 * cos_t0
-                * (t46
-                    + d.l_b1 * sin_t0
-                        * (nalgebra::convert::<f64, S>(1.5) * t5
-                            - nalgebra::convert::<f64, S>(0.5) * t6)),
-            k240: d.h_b
-                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
-                    + nalgebra::convert::<f64, S>(2.0) * t115),
-            k241: d.m_slew * (d.z_slew * d.z_slew),
-            k242: t10 * d.m_cyl_barrel,
-            k243: nalgebra::convert::<f64, S>(2.0) * t44,
-            k244: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t3 - t4)),
-            k245: nalgebra::convert::<f64, S>(2.0) * t45,
-            k246: nalgebra::convert::<f64, S>(2.0) * (d.l_b2 * t47),
-            k247: nalgebra::convert::<f64, S>(2.0) * t88,
-            k248: nalgebra::convert::<f64, S>(0.5) * t69,
-            k249: d.h_b
-                * (nalgebra::convert::<f64, S>(2.0) * t117
-                    + nalgebra::convert::<f64, S>(-4.0) * t115),
-            k250: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t116,
-            k251: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t116),
-            k252: nalgebra::convert::<f64, S>(2.0) * t11,
-            k253: nalgebra::convert::<f64, S>(2.0) * t12,
-            k254: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
-            k255: nalgebra::convert::<f64, S>(-4.0) * t44,
-            k256: nalgebra::convert::<f64, S>(4.0) * t118,
-            k257: nalgebra::convert::<f64, S>(-4.0) * t45,
-            k258: nalgebra::convert::<f64, S>(4.0) * t119,
-            k259: d.l_b1 * d.l_b2 * sin_t0 * t18,
-            k260: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t0 * t18),
-            k261: nalgebra::convert::<f64, S>(4.0) * t120,
-            k262: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t0 * t121),
-            k263: nalgebra::convert::<f64, S>(0.5)
+            k239: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
+                * cos_t1 * t118,
+            k240: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1
+                * (t30
+                    + d.l_b1 * sin_t1
+                        * (nalgebra::convert::<f64, S>(1.5) * t7
+                            - nalgebra::convert::<f64, S>(0.5) * t8)),
+            k241: d.h_b
+                * (nalgebra::convert::<f64, S>(2.0) * t119
+                    + nalgebra::convert::<f64, S>(-4.0) * t60),
+            k242: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t67,
+            k243: nalgebra::convert::<f64, S>(2.0)
+                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t67),
+            k244: nalgebra::convert::<f64, S>(2.0) * t5,
+            k245: nalgebra::convert::<f64, S>(2.0) * t6,
+            k246: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
+            k247: nalgebra::convert::<f64, S>(-4.0) * t27,
+            k248: nalgebra::convert::<f64, S>(4.0) * t120,
+            k249: nalgebra::convert::<f64, S>(-4.0) * t29,
+            k250: nalgebra::convert::<f64, S>(4.0) * t121,
+            k251: d.l_b1 * d.l_b2 * sin_t1 * t18,
+            k252: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t18),
+            k253: nalgebra::convert::<f64, S>(4.0) * t122,
+            k254: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t70),
+            k255: nalgebra::convert::<f64, S>(0.5)
                 * (d.l_b1 * d.l_b2
                     * (d.l_b1
-                        * (t89 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0 * t96)
-                        + t90)),
-            k264: d.h_b * (t117 + nalgebra::convert::<f64, S>(-2.0) * t115),
-            k265: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
-            k266: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
-            k267: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
-            k268: nalgebra::convert::<f64, S>(-2.0) * t44,
-            k269: nalgebra::convert::<f64, S>(2.0) * t118,
-            k270: nalgebra::convert::<f64, S>(-2.0) * t45,
-            k271: nalgebra::convert::<f64, S>(2.0) * t119,
-            k272: nalgebra::convert::<f64, S>(2.0) * t120,
-            k273: nalgebra::convert::<f64, S>(0.5) * t100,
-            k274: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t96,
-            k275: nalgebra::convert::<f64, S>(2.0) * t121,
-            k276: nalgebra::convert::<f64, S>(0.5) * t99,
-            k277: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k278: nalgebra::convert::<f64, S>(0.5)
+                        * (t99 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t66)
+                        + t100)),
+            k256: d.h_b * (t119 + nalgebra::convert::<f64, S>(-2.0) * t60),
+            k257: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
+            k258: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
+            k259: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
+            k260: nalgebra::convert::<f64, S>(-2.0) * t27,
+            k261: nalgebra::convert::<f64, S>(2.0) * t120,
+            k262: nalgebra::convert::<f64, S>(-2.0) * t29,
+            k263: nalgebra::convert::<f64, S>(2.0) * t121,
+            k264: nalgebra::convert::<f64, S>(2.0) * t122,
+            k265: nalgebra::convert::<f64, S>(0.5) * t104,
+            k266: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k267: nalgebra::convert::<f64, S>(0.5)
                 * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k279: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t38,
-            k280: nalgebra::convert::<f64, S>(2.0) * t98,
+            k268: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t49,
+            k269: nalgebra::convert::<f64, S>(2.0) * t103,
+            k270: d.l_b1 * cos_t1,
+            k271: -d.I_slew[0] + d.I_slew[1],
+            k272: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            k273: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
+                + d.I_pp[2],
+            k274: d.I_cyl_barrel + d.I_cyl_rod,
+            k275: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
+                + d.I_pp[1],
+            k276: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            k277: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
+                - d.I_pp[2],
+            k278: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            k279: -d.h_b - t28,
+            k280: -d.I_slew[1] + d.I_slew[2],
+            k281: d.I_slew[0] - d.I_slew[2],
         }
     }
 }
@@ -1347,109 +1351,107 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t6 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t7 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t9 = d.parameters.m_tele * l5;
-    let t10 = t9 + d.k16 - d.k17;
-    let t11 = cos_alpha * t10;
-    let t12 = d.k21 + d.k22 * t7 + d.k23 * t6;
-    let t13 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t12).sqrt();
-    let t14 = d.k18 + d.k19 * t13;
-    let t15 = t11 + t6 * t14 + d.k15 + d.k20 * t13;
-    let t16 = sin_gamma * t15;
-    let t17 = cos_gamma * t15;
-    let t18 = l_pp * l_pp;
-    let t19 = cos_alpha * cos_alpha;
-    let t20 = cos_gamma * cos_gamma;
-    let t21 = l_pp * sin_alpha;
-    let t22 = d.parameters.h_b + t21;
-    let t23 = nalgebra::convert::<f64, S>(1.0) / t12;
-    let t24 = d.k24 + t9;
-    let t25 = l5 * t24;
-    let t26 = d.k29 * t13;
-    let t27 = d.k28 + t26 + d.k33 * t23;
-    let t28 = d.k51 * t13;
-    let t29 = d.k40 * t23;
-    let t30 = t6 * (t6 * t27 + t28 + t29);
-    let t31 = cos_alpha * cos_alpha
-        * (t25 + d.k25 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
+    let t6 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t7 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let t8 = d.k16 + d.k17 * t6 + d.k18 * t7;
+    let t9 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t8).sqrt();
+    let t10 = d.k10 * t9;
+    let t11 = nalgebra::convert::<f64, S>(1.0) / t8;
+    let t12 = d.k9 + t10 + d.k12 * t11;
+    let t13 = d.k7 * t9;
+    let t14 = d.k8 * t11;
+    let t15 = t7 * (t7 * t12 + t13 + t14);
+    let t16 = d.parameters.m_tele * l5;
+    let t17 = d.k2 + t16;
+    let t18 = l5 * t17;
+    let t19 = cos_alpha * cos_alpha
+        * (t18 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
             - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
             + d.parameters.I_pp[2]);
-    let t32 = d.k52 * t13;
-    let t33 = d.k54 * t23;
-    let t34 = t6 * (t7 * t27 + d.k77 + d.k78 * t13 + d.k80 * t23)
-        + cos_alpha * (l5 * (sin_alpha * t24 + d.k74) + d.k76 + d.k27 * sin_alpha)
-        + t7 * (d.k37 * t13 + d.k41 * t23) + d.k75 + d.k81 * t13 + d.k82 * t23;
-    let t35 = -d.k28 + d.k88 * t13 + d.k90 * t23;
-    let t36 = t6 * (t6 * t35 + d.k86 * t13 + d.k87 * t23)
+    let t20 = d.k13 * t9;
+    let t21 = d.k15 * t11;
+    let t22 = l_pp * l_pp;
+    let t23 = cos_alpha * cos_alpha;
+    let t24 = t16 + d.k22 - d.k1;
+    let t25 = cos_alpha * t24;
+    let t26 = d.k23 + d.k24 * t9;
+    let t27 = t25 + t7 * t26 + d.k21 + d.k25 * t9;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t29 = sin_gamma * t27;
+    let t30 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let t31 = cos_gamma * t27;
+    let t32 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let t33 = t7 * (t6 * t12 + d.k32 + d.k33 * t9 + d.k35 * t11)
+        + cos_alpha * (l5 * (sin_alpha * t17 + d.k26) + d.k30 + d.k5 * sin_alpha)
+        + t6 * (d.k6 * t9 + d.k31 * t11) + d.k29 + d.k36 * t9 + d.k37 * t11;
+    let t34 = l_pp * sin_alpha;
+    let t35 = d.parameters.h_b + t34;
+    let t36 = sin_alpha * t24;
+    let t37 = t9
+        * (t11 * (t7 * (d.k52 * t6 + d.k54 + d.k55 * t7) + d.k53 * t6) + d.k24 * t6)
+        + t36 + d.k23 * t6;
+    let t38 = t9
+        * (t11 * (t7 * (d.k61 * t6 + d.k63 + d.k64 * t7) + d.k62 * t6 + d.k65)
+            + d.k33 * t6 + d.k6 * t7 + d.k10) + l5 * (d.k2 + d.k26 * sin_alpha + t16)
+        + t11 * (d.k35 * t6 + d.k31 * t7 + d.k12) + d.k3 + d.parameters.I_main[1] + d.k4
+        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k9 + d.k30 * sin_alpha
+        + d.k32 * t6;
+    let t39 = d.parameters.h_b * sin_alpha + l_pp;
+    let t40 = t6 * t26;
+    let t41 = d.k60 * t9;
+    let t42 = -d.k9 + d.k78 * t9 + d.k79 * t11;
+    let t43 = t7 * (t7 * t42 + d.k76 * t9 + d.k77 * t11)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k83 - t9) - d.k25 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k26 + d.parameters.I_tele[0]
+            * (l5 * (d.k72 - t16) - d.k3 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k4 + d.parameters.I_tele[0]
                 - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k50 + d.k91 * t13
-        + d.k93 * t23;
-    let t37 = sin_alpha * t10;
-    let t38 = t13
-        * (t23 * (t6 * (d.k94 * t7 + d.k96 + d.k97 * t6) + d.k95 * t7) + d.k19 * t7)
-        + t37 + d.k18 * t7;
-    let t39 = d.parameters.h_b * sin_alpha + l_pp;
-    let t40 = t13
-        * (t23 * (t6 * (d.k172 * t7 + d.k174 + d.k175 * t6) + d.k173 * t7 + d.k176)
-            + d.k78 * t7 + d.k37 * t6 + d.k29) + l5 * (d.k24 + d.k74 * sin_alpha + t9)
-        + t23 * (d.k80 * t7 + d.k41 * t6 + d.k33) + d.k25 + d.parameters.I_main[1]
-        + d.k26 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k28
-        + d.k76 * sin_alpha + d.k77 * t7;
-    let t41 = t7 * t14;
-    let t42 = d.k152 * t13;
-    let t43 = d.k243 * sin_alpha;
-    let t44 = t7 * (d.k245 + d.k246 * t13 + d.k79 * t23);
-    let t45 = d.k244 * sin_alpha;
-    let t46 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t47 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let m_0_0 = t30 + t31 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t32 + t33
-        + t18 * t19 * m_pp;
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k0 + d.k80 * t9 + d.k82 * t11;
+    let t44 = d.k73 * sin_alpha;
+    let t45 = t6 * (d.k84 + d.k85 * t9 + d.k34 * t11);
+    let t46 = d.k83 * sin_alpha;
+    let t47 = cos_gamma * cos_gamma;
+    let m_0_0 = t15 + t19 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t20 + t21
+        + t22 * t23 * m_pp;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
     let m_0_2 = nalgebra::convert::<f64, S>(0.0);
     let m_0_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_4 = -t16 - t46;
-    let m_0_5 = t17 + t47;
+    let m_0_4 = -t29 - t30;
+    let m_0_5 = t31 + t32;
     let m_0_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_7 = -(cos_gamma * t34) - l_pp * cos_gamma * cos_alpha * t22 * m_pp;
-    let m_0_8 = -(sin_gamma * t34) - l_pp * sin_gamma * cos_alpha * t22 * m_pp;
-    let m_0_9 = t30 + t31 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t32 + t33
-        + t18 * t19 * m_pp;
-    let m_1_1 = t23
-        * (t23
-            * (t6
-                * (t23
-                    * (t6 * (d.k134 * t7 + d.k138 + d.k140 * t6) + d.k133 * t7 + d.k136)
-                    + d.k45 * t7 + d.k139 * t6) + t23 * (d.k135 * t7 + d.k142) + d.k31)
-            + t13 * (t6 * (d.k132 * t7 + d.k137 * t6) - d.k141) + d.k33) + t25
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k25
-        + d.k26 + d.k28 + t26 + t18 * m_pp;
+    let m_0_7 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t35 * m_pp;
+    let m_0_8 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t35 * m_pp;
+    let m_0_9 = t15 + t19 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t20 + t21
+        + t22 * t23 * m_pp;
+    let m_1_1 = t11
+        * (t11
+            * (t7
+                * (t11 * (t7 * (d.k42 * t6 + d.k46 + d.k48 * t7) + d.k40 * t6 + d.k44)
+                    + d.k41 * t6 + d.k47 * t7) + t11 * (d.k43 * t6 + d.k50) + d.k51)
+            + t9 * (t7 * (d.k38 * t6 + d.k45 * t7) - d.k49) + d.k12) + t18
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k3
+        + d.k4 + d.k9 + t10 + t22 * m_pp;
     let m_1_2 = nalgebra::convert::<f64, S>(0.0);
     let m_1_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_4 = -(cos_gamma * t38) - l_pp * cos_gamma * sin_alpha * m_pp;
-    let m_1_5 = -(sin_gamma * t38) - l_pp * sin_gamma * sin_alpha * m_pp;
-    let m_1_6 = t13
-        * (t23 * (t6 * (d.k98 * t7 + d.k99 + d.k94 * t6) + d.k96 * t7 + d.k101)
-            + d.k19 * t6) + t11 + d.k18 * t6 + l_pp * cos_alpha * m_pp;
-    let m_1_7 = sin_gamma * t40 + l_pp * sin_gamma * t39 * m_pp;
-    let m_1_8 = -(cos_gamma * t40) - l_pp * cos_gamma * t39 * m_pp;
+    let m_1_4 = -(cos_gamma * t37) - l_pp * cos_gamma * sin_alpha * m_pp;
+    let m_1_5 = -(sin_gamma * t37) - l_pp * sin_gamma * sin_alpha * m_pp;
+    let m_1_6 = t9
+        * (t11 * (t7 * (d.k56 * t6 + d.k57 + d.k52 * t7) + d.k54 * t6 + d.k59)
+            + d.k24 * t7) + t25 + d.k23 * t7 + l_pp * cos_alpha * m_pp;
+    let m_1_7 = sin_gamma * t38 + l_pp * sin_gamma * t39 * m_pp;
+    let m_1_8 = -(cos_gamma * t38) - l_pp * cos_gamma * t39 * m_pp;
     let m_1_9 = nalgebra::convert::<f64, S>(0.0);
     let m_2_2 = d.parameters.m_tele;
     let m_2_3 = nalgebra::convert::<f64, S>(0.0);
     let m_2_4 = d.parameters.m_tele * cos_gamma * cos_alpha;
     let m_2_5 = d.parameters.m_tele * sin_gamma * cos_alpha;
     let m_2_6 = d.parameters.m_tele * sin_alpha;
-    let m_2_7 = -(d.k74 * sin_gamma * cos_alpha);
-    let m_2_8 = d.k74 * cos_gamma * cos_alpha;
+    let m_2_7 = -(d.k26 * sin_gamma * cos_alpha);
+    let m_2_8 = d.k26 * cos_gamma * cos_alpha;
     let m_2_9 = nalgebra::convert::<f64, S>(0.0);
     let m_3_3 = m_pp;
     let m_3_4 = cos_gamma * cos_alpha * m_pp;
@@ -1463,49 +1465,49 @@ pub fn mass_matrix<S: RealField + Copy>(
     let m_4_5 = nalgebra::convert::<f64, S>(0.0);
     let m_4_6 = nalgebra::convert::<f64, S>(0.0);
     let m_4_7 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_8 = t37 + t41 + d.k204 + d.k205 + d.k206 + t42 + t22 * m_pp;
-    let m_4_9 = -t16 - t46;
+    let m_4_8 = t36 + t40 + d.k66 + d.k67 + d.k68 + t41 + t35 * m_pp;
+    let m_4_9 = -t29 - t30;
     let m_5_5 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
     let m_5_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_7 = -t37 - t41 - d.k204 - d.k205 - d.k206 - t42
-        + (-d.parameters.h_b - t21) * m_pp;
+    let m_5_7 = -t36 - t40 - d.k66 - d.k67 - d.k68 - t41
+        + (-d.parameters.h_b - t34) * m_pp;
     let m_5_8 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_9 = t17 + t47;
+    let m_5_9 = t31 + t32;
     let m_6_6 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
         + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
-    let m_6_7 = t16 + t46;
-    let m_6_8 = -t17 - t47;
+    let m_6_7 = t29 + t30;
+    let m_6_8 = -t31 - t32;
     let m_6_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_7_7 = cos_gamma * cos_gamma * t36 + l5 * (d.k24 + t43 + t9) + t44
-        + t6 * (t28 + t29) + d.k240 + d.parameters.I_slew[1] + d.parameters.I_main[1]
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k25 + d.k26 + d.k28 + d.k241
-        + d.k242 + t45 + d.k247 * t13 + d.k248 * t23
+    let m_7_7 = cos_gamma * cos_gamma * t43 + l5 * (d.k2 + t44 + t16) + t45
+        + t7 * (t13 + t14) + d.k69 + d.parameters.I_slew[1] + d.parameters.I_main[1]
+        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k3 + d.k4 + d.k9 + d.k70
+        + d.k71 + t46 + d.k86 * t9 + d.k87 * t11
         + (l_pp
-            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t20 * t19)
-                + d.k214 * sin_alpha) + d.k213) * m_pp;
-    let m_7_8 = cos_gamma * sin_gamma * t36 - t18 * cos_gamma * sin_gamma * t19 * m_pp;
-    let m_7_9 = -(cos_gamma * t34) - l_pp * cos_gamma * cos_alpha * t22 * m_pp;
+            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t47 * t23) + d.k89 * sin_alpha)
+            + d.k88) * m_pp;
+    let m_7_8 = cos_gamma * sin_gamma * t43 - t22 * cos_gamma * sin_gamma * t23 * m_pp;
+    let m_7_9 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t35 * m_pp;
     let m_8_8 = cos_gamma * cos_gamma
-        * (t30 + t31 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+        * (t15 + t19 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
             + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
-            - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2]
-            + d.k50 + t32 + t33)
+            - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k0
+            + t20 + t21)
         + l5
-            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t19) + d.k24
-                + d.k83 * t19 + t43) + t44 + t6 * t6 * t35 + d.k240 + d.k274
+            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t23) + d.k2
+                + d.k72 * t23 + t44) + t45 + t7 * t7 * t42 + d.k69 + d.k90
         + d.parameters.I_slew[0] + d.parameters.I_main[2] + d.parameters.I_tele[2]
-        + d.parameters.I_pp[2] + d.k25 + d.k26 + d.k28 + d.k241 + d.k84 * t19 + t45
-        + d.k275 * t13 + d.k276 * t23
+        + d.parameters.I_pp[2] + d.k3 + d.k4 + d.k9 + d.k70 + d.k74 * t23 + t46
+        + d.k91 * t9 + d.k92 * t11
         + (-(l_pp
             * (l_pp
-                * (cos_alpha * cos_alpha * (-t20 + nalgebra::convert::<f64, S>(1.0))
-                    + nalgebra::convert::<f64, S>(-1.0)) + d.k215 * sin_alpha)) + d.k213)
+                * (cos_alpha * cos_alpha * (-t47 + nalgebra::convert::<f64, S>(1.0))
+                    + nalgebra::convert::<f64, S>(-1.0)) + d.k93 * sin_alpha)) + d.k88)
             * m_pp;
-    let m_8_9 = -(sin_gamma * t34) - l_pp * sin_gamma * cos_alpha * t22 * m_pp;
-    let m_9_9 = t30 + t31 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t32 + t33
-        + t18 * t19 * m_pp;
+    let m_8_9 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t35 * m_pp;
+    let m_9_9 = t15 + t19 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t20 + t21
+        + t22 * t23 * m_pp;
     nalgebra::SMatrix::<
         S,
         10,
@@ -1547,392 +1549,389 @@ pub fn bias<S: RealField + Copy>(
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t17 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t19 = alpha_d * alpha_d;
-    let t20 = d.parameters.h_b * sin_alpha;
-    let t21 = d.parameters.m_tele * l5;
-    let t22 = t21 + d.k16 - d.k17;
-    let t23 = cos_alpha * t22;
-    let t24 = d.k21 + d.k22 * t17 + d.k23 * t16;
-    let t25 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t24).sqrt();
-    let t26 = d.k18 + d.k19 * t25;
-    let t27 = t23 + t16 * t26 + d.k15 + d.k20 * t25;
-    let t28 = l_pp * l_pp;
-    let t29 = cos_alpha * cos_alpha;
-    let t30 = cos_gamma * cos_gamma;
-    let t31 = l_pp * sin_alpha;
-    let t32 = d.parameters.h_b + t31;
-    let t33 = d.k34 * t17;
-    let t34 = d.k47 * t16;
-    let t35 = d.k36 * t17;
-    let t36 = d.k49 * t16;
-    let t37 = nalgebra::convert::<f64, S>(1.0) / t24;
-    let t38 = d.k42 * t25;
-    let t39 = d.k43 * t37;
-    let t40 = t16 * (t25 * (t33 + d.k44 + t34) + t37 * (t35 + d.k46 + t36))
-        + t17 * (d.k30 * t25 + d.k31 * t37 + d.k33) + t38 + t39;
-    let t41 = d.k38 * t25 + d.k39 * t37 + d.k41;
-    let t42 = d.k24 + t21;
-    let t43 = l5 * t42 + d.k25 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
+    let t16 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t17 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let t18 = d.k16 + d.k17 * t16 + d.k18 * t17;
+    let t19 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t18).sqrt();
+    let t20 = d.k10 * t19;
+    let t21 = nalgebra::convert::<f64, S>(1.0) / t18;
+    let t22 = d.k9 + t20 + d.k12 * t21;
+    let t23 = d.parameters.m_tele * l5;
+    let t24 = d.k2 + t23;
+    let t25 = l5 * t24 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let t44 = cos_alpha * sin_alpha * t43;
-    let t45 = d.k29 * t25;
-    let t46 = d.k37 * t25;
-    let t47 = t16 * (d.k28 + t45) + t46;
-    let t48 = t17 * t47;
-    let t49 = t37 * (t16 * t40 + t17 * t41) + t44 + t48;
-    let t50 = -t21 + d.k17;
-    let t51 = d.k28 + t45 + d.k33 * t37;
-    let t52 = cos_alpha * cos_alpha * t43;
-    let t53 = t37
-        * (t16
-            * (t16
-                * (t25 * (d.k57 * t17 + d.k61 + d.k34 * t16)
-                    + t37 * (d.k58 * t17 + d.k62 + d.k36 * t16) + d.k33)
-                + t25 * (d.k56 * t17 + d.k59) + d.k60 * t37 + d.k41) + t17 * (t38 + t39)
-            + d.k63 * t25 + d.k64 * t37);
-    let t54 = t16 * t47;
-    let t55 = t53 + t52 + t54 + d.k55;
-    let t56 = d.k71 + d.k72 * t25 + d.k32 * t37;
-    let t57 = t16 * (t16 * t56 + d.k69 * t25 + d.k70 * t37);
-    let t58 = cos_alpha * cos_alpha * (l5 * (d.k65 + d.k66 * l5) + d.k68);
-    let t59 = d.k73 * t25;
-    let t60 = d.k53 * t37;
-    let t61 = d.k78 * t25;
-    let t62 = t16 * (t17 * t51 + d.k77 + t61 + d.k80 * t37)
-        + cos_alpha * (l5 * (sin_alpha * t42 + d.k74) + d.k76 + d.k27 * sin_alpha)
-        + t17 * (t46 + d.k41 * t37) + d.k75 + d.k81 * t25 + d.k82 * t37;
-    let t63 = d.k88 * t25;
-    let t64 = t16 * (t16 * (-d.k28 + t63 + d.k90 * t37) + d.k86 * t25 + d.k87 * t37)
+    let t26 = cos_alpha * cos_alpha * t25;
+    let t27 = l_pp * l_pp;
+    let t28 = cos_alpha * cos_alpha;
+    let t29 = t23 + d.k22 - d.k1;
+    let t30 = cos_alpha * t29;
+    let t31 = d.k23 + d.k24 * t19;
+    let t32 = t30 + t17 * t31 + d.k21 + d.k25 * t19;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t34 = d.k33 * t19;
+    let t35 = d.k6 * t19;
+    let t36 = t17 * (t16 * t22 + d.k32 + t34 + d.k35 * t21)
+        + cos_alpha * (l5 * (sin_alpha * t24 + d.k26) + d.k30 + d.k5 * sin_alpha)
+        + t16 * (t35 + d.k31 * t21) + d.k29 + d.k36 * t19 + d.k37 * t21;
+    let t37 = l_pp * sin_alpha;
+    let t38 = d.parameters.h_b + t37;
+    let t39 = d.k24 * t16;
+    let t40 = sin_alpha * t29;
+    let t41 = d.k23 * t16;
+    let t42 = t19
+        * (t21 * (t17 * (d.k52 * t16 + d.k54 + d.k55 * t17) + d.k53 * t16) + t39) + t40
+        + t41;
+    let t43 = d.k24 * t17;
+    let t44 = t19
+        * (t21 * (t17 * (d.k56 * t16 + d.k57 + d.k52 * t17) + d.k54 * t16 + d.k59)
+            + t43);
+    let t45 = d.k23 * t17;
+    let t46 = t44 + t30 + t45;
+    let t47 = d.k26 * sin_alpha;
+    let t48 = d.k30 * sin_alpha;
+    let t49 = d.k32 * t16;
+    let t50 = d.parameters.h_b * sin_alpha;
+    let t51 = t16 * t31;
+    let t52 = d.k60 * t19;
+    let t53 = t40 + t51 + d.k66 + d.k67 + d.k68 + t52;
+    let t54 = -t40 - t51 - d.k66 - d.k67 - d.k68 - t52;
+    let t55 = -d.parameters.h_b - t37;
+    let t56 = d.k78 * t19;
+    let t57 = t17 * (t17 * (-d.k9 + t56 + d.k79 * t21) + d.k76 * t19 + d.k77 * t21)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k83 - t21) - d.k25 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k26 + d.parameters.I_tele[0]
+            * (l5 * (d.k72 - t23) - d.k3 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k4 + d.parameters.I_tele[0]
                 - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k50 + d.k91 * t25
-        + d.k93 * t37;
-    let t65 = l_pp * sin_gamma * cos_alpha * t32 * base_rotation_z_d;
-    let t66 = t28 * cos_gamma * sin_gamma * t29 * base_rotation_x_d;
-    let t67 = l_pp * cos_gamma * cos_alpha * t32 * base_rotation_z_d;
-    let t68 = t28 * cos_gamma * sin_gamma * t29 * base_rotation_y_d;
-    let t69 = nalgebra::convert::<f64, S>(-2.0) * (t28 * cos_alpha * sin_alpha * alpha_d)
-        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t29 * l_pp_d);
-    let t70 = sin_gamma * t62 * base_rotation_z_d;
-    let t71 = cos_gamma * sin_gamma * t64 * base_rotation_x_d;
-    let t72 = cos_gamma * t62 * base_rotation_z_d;
-    let t73 = cos_gamma * sin_gamma * t64 * base_rotation_y_d;
-    let t74 = nalgebra::convert::<f64, S>(-2.0) * (t49 * alpha_d)
-        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t50 * l5_d);
-    let t75 = d.k19 * t17;
-    let t76 = sin_alpha * t22;
-    let t77 = d.k18 * t17;
-    let t78 = t25
-        * (t37 * (t16 * (d.k94 * t17 + d.k96 + d.k97 * t16) + d.k95 * t17) + t75) + t76
-        + t77;
-    let t79 = d.k19 * t16;
-    let t80 = t25
-        * (t37 * (t16 * (d.k98 * t17 + d.k99 + d.k94 * t16) + d.k96 * t17 + d.k101)
-            + t79);
-    let t81 = d.k18 * t16;
-    let t82 = t80 + t23 + t81;
-    let t83 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t29) + t20;
-    let t84 = -t30 + nalgebra::convert::<f64, S>(1.0);
-    let t85 = t53 + t52 + t54 + d.k102;
-    let t86 = d.k17 - t21;
-    let t87 = d.k47 * t17;
-    let t88 = d.k160 * t16;
-    let t89 = t37 * (d.k49 * t17 + d.k159 + d.k161 * t16);
-    let t90 = t25 * (d.k153 * t17 + d.k156);
-    let t91 = d.k157 * t37;
-    let t92 = d.k155 * t37;
-    let t93 = t17 * (d.k154 * t25 + t92 + d.k80);
-    let t94 = d.k162 * t25;
-    let t95 = d.k163 * t37;
-    let t96 = t37
-        * (t16 * (t16 * (t25 * (t87 + d.k158 + t88) + t89 + d.k90) + t90 + t91) + t93
-            + t94 + t95 + d.k33);
-    let t97 = d.parameters.m_tele * t29;
-    let t98 = d.k74 * sin_alpha;
-    let t99 = l5 * (l5 * (d.parameters.m_tele - t97) + d.k24 + d.k83 * t29 + t98);
-    let t100 = t16 * t16;
-    let t101 = t25 * (d.k78 * t17 + d.k88 * t100 + d.k29);
-    let t102 = d.k84 * t29;
-    let t103 = d.k76 * sin_alpha;
-    let t104 = d.k77 * t17;
-    let t105 = d.k28 * t100;
-    let t106 = t96 + t99 + t101 + d.k25 + d.k143 + d.k26 + d.k144 + d.k145 + d.k28
-        - d.k146 + d.k147 - d.k148 + d.k149 - d.k150 + d.k151 + t102 + t103 + t104
-        - t105;
-    let t107 = cos_gamma * cos_gamma * t40;
-    let t108 = d.k170 * t16;
-    let t109 = d.k139 * t17;
-    let t110 = d.k122 * t16;
-    let t111 = t37 * (t109 + d.k169 + t110);
-    let t112 = t17
-        * (cos_gamma * cos_gamma * t41 + d.k165 * t25 + d.k166 * t37 + d.k167);
-    let t113 = d.k171 * t25;
-    let t114 = d.k46 * t37;
-    let t115 = cos_gamma * cos_gamma * (t44 + t48);
-    let t116 = d.k74 * l5;
-    let t117 = cos_alpha * (t116 + d.k76);
-    let t118 = t16 * (d.k77 + t61);
-    let t119 = d.k85 * t17 * t25;
-    let t120 = t16
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k0 + d.k80 * t19 + d.k82 * t21;
+    let t58 = cos_gamma * cos_gamma;
+    let t59 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t58 * t28);
+    let t60 = d.parameters.m_tele * t28;
+    let t61 = d.k74 * t28;
+    let t62 = -t58 + nalgebra::convert::<f64, S>(1.0);
+    let t63 = d.k95 * t16;
+    let t64 = d.k104 * t17;
+    let t65 = d.k97 * t16;
+    let t66 = d.k106 * t17;
+    let t67 = d.k100 * t19;
+    let t68 = d.k101 * t21;
+    let t69 = t17 * (t19 * (t63 + d.k102 + t64) + t21 * (t65 + d.k103 + t66))
+        + t16 * (d.k94 * t19 + d.k51 * t21 + d.k12) + t67 + t68;
+    let t70 = d.k98 * t19 + d.k99 * t21 + d.k31;
+    let t71 = cos_alpha * sin_alpha * t25;
+    let t72 = t17 * (d.k9 + t20) + t35;
+    let t73 = t16 * t72;
+    let t74 = t21 * (t17 * t69 + t16 * t70) + t71 + t73;
+    let t75 = -t23 + d.k1;
+    let t76 = t21
+        * (t17
+            * (t17
+                * (t19 * (d.k109 * t16 + d.k113 + d.k95 * t17)
+                    + t21 * (d.k110 * t16 + d.k114 + d.k97 * t17) + d.k12)
+                + t19 * (d.k108 * t16 + d.k111) + d.k112 * t21 + d.k31)
+            + t16 * (t67 + t68) + d.k115 * t19 + d.k116 * t21);
+    let t77 = t17 * t72;
+    let t78 = t76 + t26 + t77 + d.k107;
+    let t79 = d.k123 + d.k124 * t19 + d.k11 * t21;
+    let t80 = t17 * (t17 * t79 + d.k121 * t19 + d.k122 * t21);
+    let t81 = cos_alpha * cos_alpha * (l5 * (d.k117 + d.k118 * l5) + d.k120);
+    let t82 = d.k125 * t19;
+    let t83 = d.k14 * t21;
+    let t84 = l_pp * sin_gamma * cos_alpha * t38 * base_rotation_z_d;
+    let t85 = t27 * cos_gamma * sin_gamma * t28 * base_rotation_x_d;
+    let t86 = l_pp * cos_gamma * cos_alpha * t38 * base_rotation_z_d;
+    let t87 = t27 * cos_gamma * sin_gamma * t28 * base_rotation_y_d;
+    let t88 = nalgebra::convert::<f64, S>(-2.0) * (t27 * cos_alpha * sin_alpha * alpha_d)
+        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t28 * l_pp_d);
+    let t89 = sin_gamma * t36 * base_rotation_z_d;
+    let t90 = cos_gamma * sin_gamma * t57 * base_rotation_x_d;
+    let t91 = cos_gamma * t36 * base_rotation_z_d;
+    let t92 = cos_gamma * sin_gamma * t57 * base_rotation_y_d;
+    let t93 = nalgebra::convert::<f64, S>(-2.0) * (t74 * alpha_d)
+        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t75 * l5_d);
+    let t94 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t28) + t50;
+    let t95 = t76 + t26 + t77 + d.k126;
+    let t96 = d.k1 - t23;
+    let t97 = d.k104 * t16;
+    let t98 = d.k172 * t17;
+    let t99 = t21 * (d.k106 * t16 + d.k171 + d.k173 * t17);
+    let t100 = t19 * (d.k165 * t16 + d.k168);
+    let t101 = d.k169 * t21;
+    let t102 = d.k167 * t21;
+    let t103 = t16 * (d.k166 * t19 + t102 + d.k35);
+    let t104 = d.k174 * t19;
+    let t105 = d.k175 * t21;
+    let t106 = t21
+        * (t17 * (t17 * (t19 * (t97 + d.k170 + t98) + t99 + d.k79) + t100 + t101) + t103
+            + t104 + t105 + d.k12);
+    let t107 = l5 * (l5 * (d.parameters.m_tele - t60) + d.k2 + d.k72 * t28 + t47);
+    let t108 = t17 * t17;
+    let t109 = t19 * (d.k33 * t16 + d.k78 * t108 + d.k10);
+    let t110 = d.k9 * t108;
+    let t111 = t106 + t107 + t109 + d.k3 + d.k156 + d.k4 + d.k157 + d.k158 + d.k9
+        - d.k159 + d.k160 - d.k161 + d.k162 - d.k163 + d.k164 + t61 + t48 + t49 - t110;
+    let t112 = cos_gamma * cos_gamma * t69;
+    let t113 = d.k182 * t17;
+    let t114 = d.k47 * t16;
+    let t115 = d.k146 * t17;
+    let t116 = t21 * (t114 + d.k181 + t115);
+    let t117 = t16
+        * (cos_gamma * cos_gamma * t70 + d.k177 * t19 + d.k178 * t21 + d.k179);
+    let t118 = d.k183 * t19;
+    let t119 = d.k103 * t21;
+    let t120 = cos_gamma * cos_gamma * (t71 + t73);
+    let t121 = d.k26 * l5;
+    let t122 = cos_alpha * (t121 + d.k30);
+    let t123 = t17 * (d.k32 + t34);
+    let t124 = d.k75 * t16 * t19;
+    let t125 = t17
         * (cos_gamma * cos_gamma
-            * (t25 * (d.k160 * t17 + d.k183 + d.k57 * t16)
-                + t37 * (d.k161 * t17 + d.k184 + d.k58 * t16))
-            + t25 * (t33 + d.k192 + t34) + t37 * (t35 + d.k184 + t36));
-    let t121 = t17
-        * (cos_gamma * cos_gamma * (d.k178 * t25 + d.k179 * t37 + d.k90) + d.k185 * t25
-            + d.k186 * t37 + d.k33);
-    let t122 = cos_gamma * cos_gamma * (d.k182 * t25 + t92);
-    let t123 = d.k191 * t37;
-    let t124 = cos_gamma * cos_gamma * (d.k180 * t25 + d.k181 * t37 + d.k167);
-    let t125 = d.k188 * t37;
-    let t126 = d.parameters.m_tele * t30;
-    let t127 = l5 * (-t126 + d.parameters.m_tele);
-    let t128 = cos_alpha
+            * (t19 * (d.k172 * t16 + d.k190 + d.k109 * t17)
+                + t21 * (d.k173 * t16 + d.k191 + d.k110 * t17))
+            + t19 * (t63 + d.k199 + t64) + t21 * (t65 + d.k191 + t66));
+    let t126 = t16
+        * (cos_gamma * cos_gamma * (d.k185 * t19 + d.k186 * t21 + d.k79) + d.k192 * t19
+            + d.k193 * t21 + d.k12);
+    let t127 = cos_gamma * cos_gamma * (d.k189 * t19 + t102);
+    let t128 = d.k198 * t21;
+    let t129 = cos_gamma * cos_gamma * (d.k187 * t19 + d.k188 * t21 + d.k179);
+    let t130 = d.k195 * t21;
+    let t131 = d.parameters.m_tele * t58;
+    let t132 = l5 * (-t131 + d.parameters.m_tele);
+    let t133 = cos_alpha
         * (sin_alpha
-            * (l5 * (t127 + d.k83 * t30 + d.k24) + d.k84 * t30 + d.k25
-                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
+            * (l5 * (t132 + d.k72 * t58 + d.k2) + d.k74 * t58 + d.k3
+                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                + d.parameters.I_pp[2]) + t116 + d.k76);
-    let t129 = t16
-        * (t17 * (cos_gamma * cos_gamma * (-d.k28 + t63) + d.k28 + t45) + d.k77 + t61);
-    let t130 = d.k85 * t30 * t17 * t25;
-    let t131 = t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t132 = l_pp * cos_gamma * t83 * base_rotation_z_d;
-    let t133 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t30 * sin_alpha)
+                + d.parameters.I_pp[2]) + t121 + d.k30);
+    let t134 = t17
+        * (t16 * (cos_gamma * cos_gamma * (-d.k9 + t56) + d.k9 + t20) + d.k32 + t34);
+    let t135 = d.k75 * t58 * t16 * t19;
+    let t136 = t27 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
+    let t137 = l_pp * cos_gamma * t94 * base_rotation_z_d;
+    let t138 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t58 * sin_alpha)
         * base_rotation_x_d;
-    let t134 = l_pp * sin_gamma * t83 * base_rotation_z_d;
-    let t135 = l_pp * cos_alpha * (l_pp * sin_alpha * t84 + d.parameters.h_b)
+    let t139 = l_pp * sin_gamma * t94 * base_rotation_z_d;
+    let t140 = l_pp * cos_alpha * (l_pp * sin_alpha * t62 + d.parameters.h_b)
         * base_rotation_y_d;
-    let t136 = base_rotation_z_d * base_rotation_z_d;
-    let t137 = cos_gamma * sin_gamma * t49 * base_rotation_y_d;
-    let t138 = sin_alpha * (t21 - d.k17) + d.k74;
-    let t139 = d.parameters.m_tele * t30 * t29;
-    let t140 = d.k17 * t30 * t29;
-    let t141 = d.k17 * t30;
-    let t142 = cos_gamma * cos_alpha * t138 * base_rotation_z_d;
-    let t143 = sin_gamma * cos_alpha * t138 * base_rotation_z_d;
-    let t144 = t31 + d.parameters.h_b;
-    let t145 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t30 * t29);
-    let t146 = l_pp
-        * (cos_alpha * cos_alpha * (t30 + nalgebra::convert::<f64, S>(-1.0))
+    let t141 = base_rotation_z_d * base_rotation_z_d;
+    let t142 = cos_gamma * sin_gamma * t74 * base_rotation_y_d;
+    let t143 = sin_alpha * (t23 - d.k1) + d.k26;
+    let t144 = d.parameters.m_tele * t58 * t28;
+    let t145 = d.k1 * t58 * t28;
+    let t146 = d.k1 * t58;
+    let t147 = cos_gamma * cos_alpha * t143 * base_rotation_z_d;
+    let t148 = sin_gamma * cos_alpha * t143 * base_rotation_z_d;
+    let t149 = alpha_d * alpha_d;
+    let t150 = t37 + d.parameters.h_b;
+    let t151 = l_pp
+        * (cos_alpha * cos_alpha * (t58 + nalgebra::convert::<f64, S>(-1.0))
             + nalgebra::convert::<f64, S>(1.0));
-    let t147 = cos_gamma * cos_alpha * t144 * base_rotation_z_d;
-    let t148 = sin_gamma * cos_alpha * t144 * base_rotation_z_d;
-    let t149 = t25
-        * (t37
-            * (t16
-                * (t37
-                    * (t16 * (d.k197 * t17 + d.k200 + d.k202 * t16) + d.k195 * t17
-                        + d.k199) + d.k196 * t17 + d.k95 + d.k201 * t16) + d.k198 * t17
-                + d.k203 * t37 + d.k100) + t79) + t23 + t81;
-    let t150 = t17 * t26;
-    let t151 = d.k152 * t25;
-    let t152 = t76 + t150 + d.k204 + d.k205 + d.k206 + t151;
-    let t153 = l_pp * cos_gamma * cos_alpha * gamma_d;
-    let t154 = sin_gamma * cos_alpha * l_pp_d;
-    let t155 = nalgebra::convert::<f64, S>(-2.0) * t154;
-    let t156 = sin_alpha * l_pp_d;
-    let t157 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
-    let t158 = cos_gamma * t27 * gamma_d;
-    let t159 = d.k194 * sin_gamma * cos_alpha * l5_d;
-    let t160 = cos_gamma * t27 * base_rotation_y_d;
-    let t161 = -d.parameters.h_b - t31;
-    let t162 = -t76 - t150 - d.k204 - d.k205 - d.k206 - t151;
+    let t152 = cos_gamma * cos_alpha * t150 * base_rotation_z_d;
+    let t153 = sin_gamma * cos_alpha * t150 * base_rotation_z_d;
+    let t154 = t19
+        * (t21
+            * (t17
+                * (t21
+                    * (t17 * (d.k204 * t16 + d.k207 + d.k209 * t17) + d.k202 * t16
+                        + d.k206) + d.k203 * t16 + d.k53 + d.k208 * t17) + d.k205 * t16
+                + d.k210 * t21 + d.k58) + t43) + t30 + t45;
+    let t155 = l_pp * cos_gamma * cos_alpha * gamma_d;
+    let t156 = sin_gamma * cos_alpha * l_pp_d;
+    let t157 = nalgebra::convert::<f64, S>(-2.0) * t156;
+    let t158 = sin_alpha * l_pp_d;
+    let t159 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
+    let t160 = cos_gamma * t32 * gamma_d;
+    let t161 = d.k201 * sin_gamma * cos_alpha * l5_d;
+    let t162 = cos_gamma * t32 * base_rotation_y_d;
     let t163 = l_pp * sin_gamma * cos_alpha * gamma_d;
     let t164 = cos_gamma * cos_alpha * l_pp_d;
     let t165 = nalgebra::convert::<f64, S>(2.0) * t164;
-    let t166 = sin_gamma * t27 * gamma_d;
-    let t167 = d.k66 * cos_gamma * cos_alpha * l5_d;
-    let t168 = l_pp + t20;
+    let t166 = sin_gamma * t32 * gamma_d;
+    let t167 = d.k118 * cos_gamma * cos_alpha * l5_d;
+    let t168 = l_pp + t50;
     let t169 = cos_gamma * cos_gamma
-        * (t16
-            * (t16 * (d.k222 + d.k223 * t25 + d.k89 * t37) + d.k220 * t25 + d.k221 * t37)
-            + cos_alpha * cos_alpha * (l5 * (d.k217 + d.k194 * l5) + d.k219) + d.k218
-            + d.k224 * t25 + d.k92 * t37);
-    let t170 = t21 - d.k17 + t98;
-    let t171 = t96 + t99 + t101 + d.k25 + d.k26 + d.k28 - d.k146 + d.k147 - d.k148
-        + d.k149 - d.k150 + d.k151 + d.k143 + d.k144 + d.k145 + t102 + t103 + t104
-        - t105;
-    let t172 = t37
-        * (t16
-            * (t25
-                * (t37
-                    * (t16 * (d.k228 * t17 + d.k235 + d.k237 * t16) + d.k226 * t17
-                        + d.k232) + d.k227 * t17 + d.k233 + d.k236 * t16)
-                + t37 * (t109 + d.k234 + t110) + d.k80)
-            + t17 * (t25 * (d.k229 * t37 + d.k230) + d.k231 * t37 + d.k167)
-            + t25 * (d.k238 * t37 + d.k239) + t114) + t117 + t118 + t119;
-    let t173 = l_pp * cos_gamma * cos_alpha * t32 * base_rotation_x_d;
+        * (t17
+            * (t17 * (d.k223 + d.k224 * t19 + d.k39 * t21) + d.k221 * t19 + d.k222 * t21)
+            + cos_alpha * cos_alpha * (l5 * (d.k218 + d.k201 * l5) + d.k220) + d.k219
+            + d.k225 * t19 + d.k81 * t21);
+    let t170 = t23 - d.k1 + t47;
+    let t171 = t106 + t107 + t109 + d.k3 + d.k4 + d.k9 - d.k159 + d.k160 - d.k161
+        + d.k162 - d.k163 + d.k164 + d.k156 + d.k157 + d.k158 + t61 + t48 + t49 - t110;
+    let t172 = t21
+        * (t17
+            * (t19
+                * (t21
+                    * (t17 * (d.k229 * t16 + d.k236 + d.k238 * t17) + d.k227 * t16
+                        + d.k233) + d.k228 * t16 + d.k234 + d.k237 * t17)
+                + t21 * (t114 + d.k235 + t115) + d.k35)
+            + t16 * (t19 * (d.k230 * t21 + d.k231) + d.k232 * t21 + d.k179)
+            + t19 * (d.k239 * t21 + d.k240) + t119) + t122 + t123 + t124;
+    let t173 = l_pp * cos_gamma * cos_alpha * t38 * base_rotation_x_d;
     let t174 = (l_pp
-        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t29) + d.k215 * sin_alpha)
-        - d.k213) * base_rotation_z_d;
-    let t175 = cos_gamma * t62 * base_rotation_x_d;
+        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t28) + d.k93 * sin_alpha) - d.k88)
+        * base_rotation_z_d;
+    let t175 = cos_gamma * t36 * base_rotation_x_d;
     nalgebra::SVector::<
         S,
         10,
     >::from([
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t28 * cos_gamma * t29 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t27 * cos_gamma * t28 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t28 * t30 * t29 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t65 - t66)
+                        * (t27 * t58 * t28 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t84 - t85)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t28 * sin_gamma * t29 * alpha_d)
+                        * (t27 * sin_gamma * t28 * alpha_d)
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t67 + t68) + gamma_d * t69
-                + base_rotation_z_d * t69 + l_pp * sin_gamma * cos_alpha * gravity_x
+                        + nalgebra::convert::<f64, S>(2.0) * t86 + t87) + gamma_d * t88
+                + base_rotation_z_d * t88 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t55 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t78 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t50 * l5_d)
-                    + (cos_gamma * cos_gamma * (t57 + t58 + d.k67 + t59 + t60)
+                        * (cos_gamma * cos_alpha * sin_alpha * t75 * l5_d)
+                    + (cos_gamma * cos_gamma * (t80 + t81 + d.k119 + t82 + t83)
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
                         + d.parameters.I_tele[0] + d.parameters.I_pp[0]
                         + d.parameters.I_slew[0] - d.parameters.I_slew[1]
                         - d.parameters.I_main[1] + d.parameters.I_main[2]
                         - d.parameters.I_tele[1] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t70
-                    + t71)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t89
+                    + t90)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t55 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t78 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t50 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t72 - t73) + gamma_d * t74
-            + base_rotation_z_d * t74 + sin_gamma * t27 * gravity_x
-            - cos_gamma * t27 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t75 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t91 - t92) + gamma_d * t93
+            + base_rotation_z_d * t93 + sin_gamma * t32 * gravity_x
+            - cos_gamma * t32 * gravity_y,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t28 * cos_gamma * t29 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t27 * cos_gamma * t28 * gamma_d)
                     + nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t131
-                    + nalgebra::convert::<f64, S>(-2.0) * t132 - t133)
+                    + nalgebra::convert::<f64, S>(-2.0) * t136
+                    + nalgebra::convert::<f64, S>(-2.0) * t137 - t138)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * (t28 * sin_gamma * t29 * gamma_d)
+                        * (t27 * sin_gamma * t28 * gamma_d)
                         + nalgebra::convert::<f64, S>(-2.0) * (l_pp * cos_gamma * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t134 - t135)
+                        + nalgebra::convert::<f64, S>(-2.0) * t139 - t140)
                 + gamma_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * (t28 * cos_alpha * sin_alpha * base_rotation_z_d)
-                        + t28 * cos_alpha * sin_alpha * gamma_d)
+                        * (t27 * cos_alpha * sin_alpha * base_rotation_z_d)
+                        + t27 * cos_alpha * sin_alpha * gamma_d)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
                 + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
-                + t28 * cos_alpha * sin_alpha * t136)
+                + t27 * cos_alpha * sin_alpha * t141)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t85 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t50 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t137
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t95 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t75 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t142
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t106 * base_rotation_z_d)
-                    + (-(t37
-                        * (t16
-                            * (t107 + t25 * (d.k164 * t17 + d.k168 + t108) + t111
-                                + d.k80) + t112 + t113 + t114)) - t115 - t117 - t118 - t119)
+                        * (cos_gamma * t111 * base_rotation_z_d)
+                    + (-(t21
+                        * (t17
+                            * (t112 + t19 * (d.k176 * t16 + d.k180 + t113) + t116
+                                + d.k35) + t117 + t118 + t119)) - t120 - t122 - t123 - t124)
                         * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t85 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t50 * l5_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t95 * gamma_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t75 * l5_d)
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (sin_gamma
-                            * (t37
-                                * (t16
-                                    * (t16 * (t25 * (t87 + d.k177 + t88) + t89 + d.k90) + t90
-                                        + t91) + t93 + t94 + t95 + d.k33) + t99 + t101 + d.k25
-                                + d.k143 + d.k26 + d.k144 + d.k145 + d.k28 - d.k146 + d.k147
-                                - d.k148 + d.k149 - d.k150 + d.k151 + t102 + t103 + t104
-                                - t105) * base_rotation_z_d)
-                    + (-(t37
-                        * (t16 * (t120 + t121 + t122 + d.k189 * t25 + t123 + d.k80)
-                            + t17 * (t124 + d.k187 * t25 + t125) + t113 + t114)) - t128
-                        - t129 - t130) * base_rotation_y_d)
+                            * (t21
+                                * (t17
+                                    * (t17 * (t19 * (t97 + d.k184 + t98) + t99 + d.k79) + t100
+                                        + t101) + t103 + t104 + t105 + d.k12) + t107 + t109 + d.k3
+                                + d.k156 + d.k4 + d.k157 + d.k158 + d.k9 - d.k159 + d.k160
+                                - d.k161 + d.k162 - d.k163 + d.k164 + t61 + t48 + t49
+                                - t110) * base_rotation_z_d)
+                    + (-(t21
+                        * (t17 * (t125 + t126 + t127 + d.k196 * t19 + t128 + d.k35)
+                            + t16 * (t129 + d.k194 * t19 + t130) + t118 + t119)) - t133
+                        - t134 - t135) * base_rotation_y_d)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t49 * base_rotation_z_d)
-                    + t49 * gamma_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (t74 * base_rotation_z_d)
+                    + t74 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t86 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t96 * l5_d)
                     + nalgebra::convert::<f64, S>(-0.25)
-                        * (t37
-                            * (t37
-                                * (t16
-                                    * (t37
-                                        * (t16
-                                            * (t37
-                                                * (t16 * (d.k110 * t17 + d.k125 + d.k127 * t16)
-                                                    + d.k108 * t17 + d.k120) + d.k109 * t17 + d.k121
-                                                + d.k126 * t16) + t17 * (d.k104 * t37 + d.k105)
-                                            + d.k117 * t37 + d.k118)
-                                        + t16 * (t25 * (d.k107 * t17 + d.k124 * t16) + d.k123)
-                                        + d.k106 * t17 + d.k115 * t25 + d.k48)
-                                    + t17
-                                        * (t37 * (d.k113 * t37 + d.k114) + d.k111 * t25 + d.k35)
-                                    + t37 * (d.k129 * t37 + d.k130) + d.k131)
-                                + t25
-                                    * (t16 * (d.k103 * t17 + d.k116 + d.k119 * t16)
-                                        + d.k112 * t17 + d.k128)) * alpha_d))
-            + cos_gamma * t78 * gravity_x + sin_gamma * t78 * gravity_y
-            + (-t80 - t23 - t81) * gravity_z + t49 * t136,
+                        * (t21
+                            * (t21
+                                * (t17
+                                    * (t21
+                                        * (t17
+                                            * (t21
+                                                * (t17 * (d.k134 * t16 + d.k149 + d.k151 * t17)
+                                                    + d.k132 * t16 + d.k144) + d.k133 * t16 + d.k145
+                                                + d.k150 * t17) + t16 * (d.k128 * t21 + d.k129)
+                                            + d.k141 * t21 + d.k142)
+                                        + t17 * (t19 * (d.k131 * t16 + d.k148 * t17) + d.k147)
+                                        + d.k130 * t16 + d.k139 * t19 + d.k105)
+                                    + t16
+                                        * (t21 * (d.k137 * t21 + d.k138) + d.k135 * t19 + d.k96)
+                                    + t21 * (d.k153 * t21 + d.k154) + d.k155)
+                                + t19
+                                    * (t17 * (d.k127 * t16 + d.k140 + d.k143 * t17)
+                                        + d.k136 * t16 + d.k152)) * alpha_d))
+            + cos_gamma * t42 * gravity_x + sin_gamma * t42 * gravity_y
+            + (-t44 - t30 - t45) * gravity_z + t74 * t141,
         base_rotation_x_d
             * (nalgebra::convert::<f64, S>(-2.0)
-                * (cos_gamma * cos_alpha * sin_alpha * t50 * gamma_d)
-                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t50 * alpha_d)
+                * (cos_gamma * cos_alpha * sin_alpha * t75 * gamma_d)
+                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t75 * alpha_d)
                 + nalgebra::convert::<f64, S>(-2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t50
-                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t142
-                + (-(l5 * (d.parameters.m_tele - t139)) + d.k17 - t140 - t98)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t75
+                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t147
+                + (-(l5 * (d.parameters.m_tele - t144)) + d.k1 - t145 - t47)
                     * base_rotation_x_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * (sin_gamma * cos_alpha * sin_alpha * t50 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t50 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t143
+                    * (sin_gamma * cos_alpha * sin_alpha * t75 * gamma_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t75 * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t148
                     + (-(cos_alpha * cos_alpha
-                        * (l5 * (t126 - d.parameters.m_tele) - t141 + d.k17)) + d.k17
-                        - t21 - t98) * base_rotation_y_d)
+                        * (l5 * (t131 - d.parameters.m_tele) - t146 + d.k1)) + d.k1 - t23
+                        - t47) * base_rotation_y_d)
             + gamma_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_alpha * cos_alpha * t50 * base_rotation_z_d)
-                    + cos_alpha * cos_alpha * t50 * gamma_d)
+                    * (cos_alpha * cos_alpha * t75 * base_rotation_z_d)
+                    + cos_alpha * cos_alpha * t75 * gamma_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z + t86 * t19
-            + cos_alpha * cos_alpha * t50 * t136,
+            - d.parameters.m_tele * sin_alpha * gravity_z + t96 * t149
+            + cos_alpha * cos_alpha * t75 * t141,
         m_pp
             * (base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(2.0)
                     * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
                     + nalgebra::convert::<f64, S>(-2.0) * (l_pp * sin_gamma * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t147
-                    + (-t145 - t20) * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t28 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t152
+                    + (-t59 - t50) * base_rotation_x_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0)
                         * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
                         + nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * alpha_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t148
-                        + (-t146 - t20) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(2.0) * t153
+                        + (-t151 - t50) * base_rotation_y_d)
                 + gamma_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * t29 * base_rotation_z_d) - l_pp * t29 * gamma_d)
+                        * (l_pp * t28 * base_rotation_z_d) - l_pp * t28 * gamma_d)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t19 - l_pp * t29 * t136),
+                - sin_alpha * gravity_z - l_pp * t149 - l_pp * t28 * t141),
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0)
@@ -1945,24 +1944,25 @@ pub fn bias<S: RealField + Copy>(
                         * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * cos_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t153 + t155
-                        + nalgebra::convert::<f64, S>(2.0) * (t32 * base_rotation_x_d)
+                    * (nalgebra::convert::<f64, S>(-2.0) * t155 + t157
+                        + nalgebra::convert::<f64, S>(2.0) * (t38 * base_rotation_x_d)
                         - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                + gamma_d * (t155 - t153)
-                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t156 - t157)
+                + gamma_d * (t157 - t155)
+                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t158 - t159)
                 - gravity_x)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t78 * gamma_d)
-                    + d.k194 * cos_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(2.0) * (t82 * base_rotation_y_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t42 * gamma_d)
+                    + d.k201 * cos_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(2.0) * (t46 * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t78 * base_rotation_z_d)
-                    - cos_gamma * t149 * alpha_d)
+                        * (sin_gamma * t42 * base_rotation_z_d)
+                    - cos_gamma * t154 * alpha_d)
             + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t158 + t159
-                    + nalgebra::convert::<f64, S>(2.0) * (t152 * base_rotation_x_d)
-                    - cos_gamma * t27 * base_rotation_z_d) + gamma_d * (t159 - t158)
-            + base_rotation_y_d * (d.k66 * sin_alpha * l5_d - t160) + d.k193 * gravity_x,
+                * (nalgebra::convert::<f64, S>(-2.0) * t160 + t161
+                    + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_x_d)
+                    - cos_gamma * t32 * base_rotation_z_d) + gamma_d * (t161 - t160)
+            + base_rotation_y_d * (d.k118 * sin_alpha * l5_d - t162)
+            + d.k200 * gravity_x,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0)
@@ -1976,28 +1976,28 @@ pub fn bias<S: RealField + Copy>(
                     - l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
                     * (nalgebra::convert::<f64, S>(-2.0) * t163 + t165
-                        + nalgebra::convert::<f64, S>(2.0) * (t32 * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(2.0) * (t38 * base_rotation_y_d)
                         - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t156
-                        + nalgebra::convert::<f64, S>(2.0) * t157
+                    * (nalgebra::convert::<f64, S>(-2.0) * t158
+                        + nalgebra::convert::<f64, S>(2.0) * t159
                         - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
                 + gamma_d * (t165 - t163) - gravity_y)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t78 * gamma_d)
-                    + d.k194 * sin_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0) * (t82 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t42 * gamma_d)
+                    + d.k201 * sin_gamma * sin_alpha * l5_d
+                    + nalgebra::convert::<f64, S>(-2.0) * (t46 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t78 * base_rotation_z_d)
-                    - sin_gamma * t149 * alpha_d)
+                        * (cos_gamma * t42 * base_rotation_z_d)
+                    - sin_gamma * t154 * alpha_d)
             + base_rotation_z_d
                 * (nalgebra::convert::<f64, S>(-2.0) * t166 + t167
-                    + nalgebra::convert::<f64, S>(2.0) * (t152 * base_rotation_y_d)
-                    - sin_gamma * t27 * base_rotation_z_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_y_d)
+                    - sin_gamma * t32 * base_rotation_z_d)
             + base_rotation_x_d
-                * (d.k194 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t160
-                    - sin_gamma * t27 * base_rotation_x_d) + gamma_d * (t167 - t166)
-            + d.k193 * gravity_y,
+                * (d.k201 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t162
+                    - sin_gamma * t32 * base_rotation_x_d) + gamma_d * (t167 - t166)
+            + d.k200 * gravity_y,
         m_pp
             * (alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
@@ -2007,217 +2007,216 @@ pub fn bias<S: RealField + Copy>(
                         * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
                     - l_pp * sin_alpha * alpha_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t153
-                        + nalgebra::convert::<f64, S>(2.0) * t154
-                        + t161 * base_rotation_x_d)
+                    * (nalgebra::convert::<f64, S>(2.0) * t155
+                        + nalgebra::convert::<f64, S>(2.0) * t156
+                        + t55 * base_rotation_x_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(2.0) * t163
                         + nalgebra::convert::<f64, S>(-2.0) * t164
-                        + t161 * base_rotation_y_d) - gravity_z)
+                        + t55 * base_rotation_y_d) - gravity_z)
             + alpha_d
-                * (d.k66 * cos_alpha * l5_d
+                * (d.k118 * cos_alpha * l5_d
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t78 * base_rotation_x_d)
+                        * (sin_gamma * t42 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t78 * base_rotation_y_d)
-                    + (-(t25
-                        * (t37
-                            * (t16
-                                * (t37
-                                    * (t16 * (d.k202 * t17 + d.k209 + d.k211 * t16)
-                                        + d.k207 * t17 + d.k197) + d.k201 * t17 + d.k198
-                                    + d.k210 * t16) + t17 * (d.k199 * t37 + d.k208)
-                                + d.k212 * t37 + d.k98) + t75)) - t76 - t77) * alpha_d)
+                        * (cos_gamma * t42 * base_rotation_y_d)
+                    + (-(t19
+                        * (t21
+                            * (t17
+                                * (t21
+                                    * (t17 * (d.k209 * t16 + d.k213 + d.k215 * t17)
+                                        + d.k211 * t16 + d.k204) + d.k208 * t16 + d.k205
+                                    + d.k214 * t17) + t16 * (d.k206 * t21 + d.k212)
+                                + d.k216 * t21 + d.k56) + t39)) - t40 - t41) * alpha_d)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * t158
-                    + d.k66 * sin_gamma * cos_alpha * l5_d + t162 * base_rotation_x_d)
+                * (nalgebra::convert::<f64, S>(2.0) * t160
+                    + d.k118 * sin_gamma * cos_alpha * l5_d + t54 * base_rotation_x_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(2.0) * t166
-                    + d.k194 * cos_gamma * cos_alpha * l5_d + t162 * base_rotation_y_d)
-            + d.k193 * gravity_z,
+                    + d.k201 * cos_gamma * cos_alpha * l5_d + t54 * base_rotation_y_d)
+            + d.k200 * gravity_z,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t83 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t94 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t144 * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t66
+                        * (cos_gamma * cos_alpha * t150 * l_pp_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t85
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * l_pp * cos_alpha * cos_alpha * t84 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t65
-                    + l_pp * sin_gamma * cos_alpha * t32 * gamma_d)
+                        * (l_pp * l_pp * cos_alpha * cos_alpha * t62 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t84
+                    + l_pp * sin_gamma * cos_alpha * t38 * gamma_d)
                 + alpha_d
                     * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t168 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t133
-                        + nalgebra::convert::<f64, S>(2.0) * t131
-                        + nalgebra::convert::<f64, S>(2.0) * t132
+                        + nalgebra::convert::<f64, S>(2.0) * t138
+                        + nalgebra::convert::<f64, S>(2.0) * t136
+                        + nalgebra::convert::<f64, S>(2.0) * t137
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t29 * l_pp_d)
+                        * (l_pp * cos_gamma * sin_gamma * t28 * l_pp_d)
                         + nalgebra::convert::<f64, S>(-2.0) * t173
                         + nalgebra::convert::<f64, S>(2.0) * t174
-                        - l_pp * sin_gamma * cos_alpha * t32 * base_rotation_y_d)
+                        - l_pp * sin_gamma * cos_alpha * t38 * base_rotation_y_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(2.0)
-                        * ((t145 + t20) * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t147) + t32 * gravity_y
+                        * ((t59 + t50) * base_rotation_x_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t152) + t38 * gravity_y
                 - l_pp * sin_gamma * cos_alpha * gravity_z
-                + l_pp * sin_gamma * cos_alpha * t32 * t136)
+                + l_pp * sin_gamma * cos_alpha * t38 * t141)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t106 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t111 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t138 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t71
-                    + (t169 + t57 + t58 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                        * (cos_gamma * cos_alpha * t143 * l5_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t90
+                    + (t169 + t80 + t81 + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] - d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k216
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k217
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t59 + t60)
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t70
-                    + sin_gamma * t62 * gamma_d)
+                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t82 + t83)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t89
+                    + sin_gamma * t36 * gamma_d)
             + alpha_d
                 * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t170 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * ((t37
-                            * (t16
-                                * (t107 + t25 * (d.k225 * t17 + d.k168 + t108) + t111
-                                    + d.k80) + t112 + t113 + t114) + t115 + t117 + t118 + t119)
+                        * ((t21
+                            * (t17
+                                * (t112 + t19 * (d.k226 * t16 + d.k180 + t113) + t116
+                                    + d.k35) + t117 + t118 + t119) + t120 + t122 + t123 + t124)
                             * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t137
+                    + nalgebra::convert::<f64, S>(2.0) * t142
                     + nalgebra::convert::<f64, S>(2.0)
                         * (cos_gamma * t171 * base_rotation_z_d)
                     + sin_gamma * t172 * alpha_d)
             + base_rotation_y_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t50 * l5_d)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t75 * l5_d)
                     + nalgebra::convert::<f64, S>(-2.0) * t175
                     + (l5
-                        * (l5 * (d.k194 + d.k66 * t29) + d.k217 + d.k65 * t29
-                            + d.k255 * sin_alpha)
-                        + t17 * (d.k257 + d.k258 * t25 + d.k260 * t37) + t16 * t16 * t56
-                        + d.k249 + d.k251 + d.parameters.I_slew[2]
+                        * (l5 * (d.k201 + d.k118 * t28) + d.k218 + d.k117 * t28
+                            + d.k247 * sin_alpha)
+                        + t16 * (d.k249 + d.k250 * t19 + d.k252 * t21) + t17 * t17 * t79
+                        + d.k241 + d.k243 + d.parameters.I_slew[2]
                         + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                        + d.parameters.I_pp[0] - d.k252 - d.parameters.I_main[1] - d.k253
-                        - d.parameters.I_tele[1] - d.parameters.I_pp[1] - d.k71 - d.k254
+                        + d.parameters.I_pp[0] - d.k244 - d.parameters.I_main[1] - d.k245
+                        - d.parameters.I_tele[1] - d.parameters.I_pp[1] - d.k123 - d.k246
                         - d.parameters.I_slew[1] - d.parameters.I_slew[0]
                         - d.parameters.I_main[2] - d.parameters.I_tele[2]
-                        - d.parameters.I_pp[2] + d.k68 * t29 + d.k256 * sin_alpha
-                        + d.k261 * t25 + d.k190 * t37) * base_rotation_z_d
-                    - sin_gamma * t62 * base_rotation_y_d)
+                        - d.parameters.I_pp[2] + d.k120 * t28 + d.k248 * sin_alpha
+                        + d.k253 * t19 + d.k197 * t21) * base_rotation_z_d
+                    - sin_gamma * t36 * base_rotation_y_d)
             + l5_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * ((l5 * (-d.parameters.m_tele + t139) + d.k17 - t140 - t98)
-                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t142)
-            + t152 * gravity_y - sin_gamma * t27 * gravity_z + sin_gamma * t62 * t136,
+                    * ((l5 * (-d.parameters.m_tele + t144) + d.k1 - t145 - t47)
+                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t147)
+            + t53 * gravity_y - sin_gamma * t32 * gravity_z + sin_gamma * t36 * t141,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t83 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t94 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t144 * l_pp_d)
+                        * (sin_gamma * cos_alpha * t150 * l_pp_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (t28 * t30 * t29 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t68
-                    + nalgebra::convert::<f64, S>(-2.0) * t67
-                    - l_pp * cos_gamma * cos_alpha * t32 * gamma_d)
+                        * (t27 * t58 * t28 * base_rotation_x_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t87
+                    + nalgebra::convert::<f64, S>(-2.0) * t86
+                    - l_pp * cos_gamma * cos_alpha * t38 * gamma_d)
                 + alpha_d
                     * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t168 * l_pp_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * (t28 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+                            * (t27 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
                                 * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t135
-                        + nalgebra::convert::<f64, S>(2.0) * t134
+                        + nalgebra::convert::<f64, S>(2.0) * t140
+                        + nalgebra::convert::<f64, S>(2.0) * t139
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t29 * base_rotation_x_d)
+                        * (l_pp * cos_gamma * sin_gamma * t28 * base_rotation_x_d)
                         + nalgebra::convert::<f64, S>(2.0)
-                            * ((t146 + t20) * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t148)
+                            * ((t151 + t50) * base_rotation_y_d)
+                        + nalgebra::convert::<f64, S>(-2.0) * t153)
                 + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t174 + t173)
-                + t161 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
-                - l_pp * cos_gamma * cos_alpha * t32 * t136)
+                + t55 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
+                - l_pp * cos_gamma * cos_alpha * t38 * t141)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t106 * alpha_d)
+                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t111 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t138 * l5_d)
+                        * (sin_gamma * cos_alpha * t143 * l5_d)
                     + (t169 + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] + d.parameters.I_slew[1]
                         - d.parameters.I_slew[0] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
                         - d.parameters.I_slew[2] - d.parameters.I_main[0]
                         - d.parameters.I_tele[0] - d.parameters.I_pp[0])
-                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t73
-                    + nalgebra::convert::<f64, S>(-2.0) * t72
-                    - cos_gamma * t62 * gamma_d)
+                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t92
+                    + nalgebra::convert::<f64, S>(-2.0) * t91
+                    - cos_gamma * t36 * gamma_d)
             + alpha_d
                 * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t170 * l5_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t49 * base_rotation_x_d)
+                        * (cos_gamma * sin_gamma * t74 * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * ((t37
-                            * (t16 * (t120 + t121 + t122 + d.k263 * t25 + t123 + d.k80)
-                                + t17 * (t124 + d.k262 * t25 + t125) + t113 + t114) + t128
-                            + t129 + t130) * base_rotation_y_d)
+                        * ((t21
+                            * (t17 * (t125 + t126 + t127 + d.k255 * t19 + t128 + d.k35)
+                                + t16 * (t129 + d.k254 * t19 + t130) + t118 + t119) + t133
+                            + t134 + t135) * base_rotation_y_d)
                     + nalgebra::convert::<f64, S>(2.0)
                         * (sin_gamma * t171 * base_rotation_z_d)
                     - cos_gamma * t172 * alpha_d)
             + l5_d
                 * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t50
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t75
                         * base_rotation_x_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_alpha * cos_alpha * (t127 + t141 - d.k17) + d.k17 - t21
-                            - t98) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t143)
+                        * ((cos_alpha * cos_alpha * (t132 + t146 - d.k1) + d.k1 - t23
+                            - t47) * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t148)
             + base_rotation_x_d
                 * (nalgebra::convert::<f64, S>(-2.0)
                     * ((l5
-                        * (l5 * (-d.parameters.m_tele + t97) + d.k83 + d.k24 * t29
-                            + d.k268 * sin_alpha)
-                        + t17 * (d.k270 + d.k271 * t25 + d.k259 * t37) + t16 * t16 * t51
-                        + d.k264 + d.k250 - d.k25 - d.k26 - d.k28 - d.k241 - d.k265
-                        - d.k147 - d.k149 - d.k151 - d.k266 + d.k267 + d.k146 - d.k143
-                        + d.k148 - d.k144 + d.k150 - d.k145 + d.k27 * t29
-                        + d.k269 * sin_alpha + d.k272 * t25 + d.k273 * t37)
-                        * base_rotation_z_d) + t175) + t162 * gravity_x
-            + cos_gamma * t27 * gravity_z - cos_gamma * t62 * t136,
+                        * (l5 * (-d.parameters.m_tele + t60) + d.k72 + d.k2 * t28
+                            + d.k260 * sin_alpha)
+                        + t16 * (d.k262 + d.k263 * t19 + d.k251 * t21) + t17 * t17 * t22
+                        + d.k256 + d.k242 - d.k3 - d.k4 - d.k9 - d.k70 - d.k257 - d.k160
+                        - d.k162 - d.k164 - d.k258 + d.k259 + d.k159 - d.k156 + d.k161
+                        - d.k157 + d.k163 - d.k158 + d.k5 * t28 + d.k261 * sin_alpha
+                        + d.k264 * t19 + d.k265 * t21) * base_rotation_z_d) + t175)
+            + t54 * gravity_x + cos_gamma * t32 * gravity_z - cos_gamma * t36 * t141,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t28 * cos_gamma * t29 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t27 * cos_gamma * t28 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
                         * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (t28 * t30 * t29 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t65 - t66)
+                        * (t27 * t58 * t28 * base_rotation_y_d)
+                    + nalgebra::convert::<f64, S>(-2.0) * t84 - t85)
                 + base_rotation_y_d
                     * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t28 * sin_gamma * t29 * alpha_d)
+                        * (t27 * sin_gamma * t28 * alpha_d)
                         + nalgebra::convert::<f64, S>(-2.0)
                             * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t67 + t68) + gamma_d * t69
-                + base_rotation_z_d * t69 + l_pp * sin_gamma * cos_alpha * gravity_x
+                        + nalgebra::convert::<f64, S>(2.0) * t86 + t87) + gamma_d * t88
+                + base_rotation_z_d * t88 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t55 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t78 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t50 * l5_d)
-                    + (cos_gamma * cos_gamma * (t57 + t58 + d.k67 + t59 + t60)
+                        * (cos_gamma * cos_alpha * sin_alpha * t75 * l5_d)
+                    + (cos_gamma * cos_gamma * (t80 + t81 + d.k119 + t82 + t83)
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
                         + d.parameters.I_tele[0] + d.parameters.I_pp[0]
                         + d.parameters.I_slew[0] - d.parameters.I_slew[1]
                         - d.parameters.I_main[1] + d.parameters.I_main[2]
                         - d.parameters.I_tele[1] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t70
-                    + t71)
+                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t89
+                    + t90)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t55 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t78 * alpha_d)
                     + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t50 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t72 - t73) + gamma_d * t74
-            + base_rotation_z_d * t74 + sin_gamma * t27 * gravity_x
-            - cos_gamma * t27 * gravity_y,
+                        * (sin_gamma * cos_alpha * sin_alpha * t75 * l5_d)
+                    + nalgebra::convert::<f64, S>(2.0) * t91 - t92) + gamma_d * t93
+            + base_rotation_z_d * t93 + sin_gamma * t32 * gravity_x
+            - cos_gamma * t32 * gravity_y,
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -2236,43 +2235,43 @@ pub fn gravity<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t9 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t10 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let t11 = d.k16 + d.k17 * t9 + d.k18 * t10;
+    let t12 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t11).sqrt();
+    let t13 = nalgebra::convert::<f64, S>(1.0) / t11;
+    let t14 = d.parameters.m_tele * l5 + d.k22 - d.k1;
+    let t15 = cos_alpha * t14;
+    let t16 = d.k23 + d.k24 * t12;
+    let t17 = t15 + t10 * t16 + d.k21 + d.k25 * t12;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t12 = d.parameters.m_tele * l5 + d.k16 - d.k17;
-    let t13 = cos_alpha * t12;
-    let t14 = d.k21 + d.k22 * t10 + d.k23 * t9;
-    let t15 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t14).sqrt();
-    let t16 = d.k18 + d.k19 * t15;
-    let t17 = t13 + t9 * t16 + d.k15 + d.k20 * t15;
-    let t18 = sin_gamma * t17;
-    let t19 = cos_gamma * t17;
-    let t20 = l_pp * sin_alpha;
-    let t21 = nalgebra::convert::<f64, S>(1.0) / t14;
-    let t22 = sin_alpha * t12;
-    let t23 = t15
-        * (t21 * (t9 * (d.k94 * t10 + d.k96 + d.k97 * t9) + d.k95 * t10) + d.k19 * t10)
-        + t22 + d.k18 * t10;
-    let t24 = t10 * t16;
-    let t25 = d.k152 * t15;
-    let t26 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t27 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let t19 = sin_gamma * t17;
+    let t20 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let t21 = cos_gamma * t17;
+    let t22 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let t23 = l_pp * sin_alpha;
+    let t24 = sin_alpha * t14;
+    let t25 = t12
+        * (t13 * (t10 * (d.k52 * t9 + d.k54 + d.k55 * t10) + d.k53 * t9) + d.k24 * t9)
+        + t24 + d.k23 * t9;
+    let t26 = t9 * t16;
+    let t27 = d.k60 * t12;
     let t28 = -d.parameters.m_slew - d.parameters.m_main - d.parameters.m_tele
         - d.parameters.m_cyl_barrel - d.parameters.m_cyl_rod - m_pp;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        gravity_x * (t18 + t26) + gravity_y * (-t19 - t27),
+        gravity_x * (t19 + t20) + gravity_y * (-t21 - t22),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
-                - l_pp * cos_alpha * gravity_z) + cos_gamma * t23 * gravity_x
-            + sin_gamma * t23 * gravity_y
-            + (-(t15
-                * (t21 * (t9 * (d.k98 * t10 + d.k99 + d.k94 * t9) + d.k96 * t10 + d.k101)
-                    + d.k19 * t9)) - t13 - d.k18 * t9) * gravity_z,
+                - l_pp * cos_alpha * gravity_z) + cos_gamma * t25 * gravity_x
+            + sin_gamma * t25 * gravity_y
+            + (-(t12
+                * (t13 * (t10 * (d.k56 * t9 + d.k57 + d.k52 * t10) + d.k54 * t9 + d.k59)
+                    + d.k24 * t10)) - t15 - d.k23 * t10) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -2283,12 +2282,12 @@ pub fn gravity<S: RealField + Copy>(
         gravity_y * t28,
         gravity_z * t28,
         gravity_y
-            * (t22 + t24 + d.k204 + d.k205 + d.k206 + t25
-                + (d.parameters.h_b + t20) * m_pp) + gravity_z * (-t18 - t26),
+            * (t24 + t26 + d.k66 + d.k67 + d.k68 + t27 + (d.parameters.h_b + t23) * m_pp)
+            + gravity_z * (-t19 - t20),
         gravity_x
-            * (-t22 - t24 - d.k204 - d.k205 - d.k206 - t25
-                + (-d.parameters.h_b - t20) * m_pp) + gravity_z * (t19 + t27),
-        gravity_x * (t18 + t26) + gravity_y * (-t19 - t27),
+            * (-t24 - t26 - d.k66 - d.k67 - d.k68 - t27
+                + (-d.parameters.h_b - t23) * m_pp) + gravity_z * (t21 + t22),
+        gravity_x * (t19 + t20) + gravity_y * (-t21 - t22),
     ])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
@@ -2326,155 +2325,155 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let base_rotation_z_d = qd[9];
     let base_rotation_z_dd = qdd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t26 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t27 = -d.k0 + d.parameters.l_b2 * t26;
-    let t28 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let t29 = -d.k3 + d.parameters.l_b2 * t28;
-    let t30 = t29 * t29;
-    let t31 = t27 * t27;
-    let t32 = t30 + t31;
-    let t33 = t32.sqrt();
-    let t34 = nalgebra::convert::<f64, S>(1.0) / t33;
-    let t35 = t27 * t34;
+    let t26 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t27 = cos_alpha * d.k20 - sin_alpha * d.k19;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t37 = cos_gamma * base_rotation_x_d;
-    let t38 = sin_gamma * base_rotation_y_d;
-    let t39 = t37 + t38;
-    let t40 = -(sin_gamma * base_rotation_x_d) + cos_gamma * base_rotation_y_d;
-    let t41 = gamma_dd + (base_rotation_x_d * base_rotation_y_d + base_rotation_z_dd);
-    let t42 = gamma_d + base_rotation_z_d;
-    let t43 = -(sin_alpha * t39) + cos_alpha * t42;
-    let t44 = base_rotation_x_dd - base_rotation_y_d * base_rotation_z_d;
-    let t45 = base_rotation_x_d * base_rotation_z_d + base_rotation_y_dd;
-    let t46 = gamma_d * t40 + cos_gamma * t44 + sin_gamma * t45;
-    let t47 = -alpha_d + t40;
-    let t48 = d.k5 * (alpha_d * t43 + cos_alpha * t46 + sin_alpha * t41)
-        + d.k6 * t47 * t43;
-    let t49 = -gravity_x + base_x_dd;
-    let t50 = -gravity_y + base_y_dd;
-    let t51 = -(sin_gamma * t49) + cos_gamma * t50;
-    let t52 = -t46 + t40 * t42;
-    let t53 = t51 + d.k0 * (t39 * t40 + t41) + d.k7 * t52;
-    let t54 = t29 * t34;
-    let t55 = t35 * t39;
-    let t56 = t54 * t42;
-    let t57 = t55 + t56;
-    let t58 = nalgebra::convert::<f64, S>(1.0) / t32;
-    let t59 = d.parameters.l_b2 * t26 * alpha_d;
-    let t60 = -(d.parameters.l_b2 * t28 * alpha_d);
-    let t61 = t27 * t58 * t59 - t29 * t58 * t60;
-    let t62 = t40 - t61;
-    let t63 = t57 * t62 + (t61 * (-t55 - t56) - t54 * t46 + t35 * t41);
-    let t64 = d.parameters.m_cyl_barrel * (t53 + d.parameters.d_cyl_barrel * t63);
-    let t65 = -d.parameters.d_cyl_rod + t33;
-    let t66 = -(t54 * t39) + t35 * t42;
-    let t67 = t54 * t59 + t35 * t60;
-    let t68 = d.parameters.m_cyl_rod
-        * (t53 + t65 * t63 + (nalgebra::convert::<f64, S>(2.0) * t66) * t67);
-    let t69 = t64 + t68;
-    let t70 = d.parameters.d_cyl_barrel * t64 + t65 * t68 + d.k8 * t63;
-    let t71 = -d.parameters.l_m2 + l5;
-    let t72 = t51 + d.parameters.h_b * t52;
-    let t73 = cos_alpha * t39;
-    let t74 = sin_alpha * t42;
-    let t75 = t73 + t74;
-    let t76 = alpha_d * (-t73 - t74) - sin_alpha * t46 + cos_alpha * t41;
-    let t77 = t75 * t47 + t76;
-    let t78 = d.parameters.m_main * (t72 + d.parameters.l_m1 * t77);
-    let t79 = nalgebra::convert::<f64, S>(2.0) * t43;
-    let t80 = d.parameters.m_tele * (l5_d * t79 + t72 + t71 * t77);
-    let t81 = m_pp * (l_pp_d * t79 + t72 + l_pp * t77);
-    let t82 = d.parameters.l_m1 * t78 + t71 * t80 + l_pp * t81
-        + (d.k9 * t75 * t47 + d.k10 * t76);
-    let t83 = -gravity_z + base_z_dd;
-    let t84 = cos_gamma * t49 + sin_gamma * t50;
-    let t85 = t40 * t40;
-    let t86 = -t85 - t42 * t42;
-    let t87 = t39 * t42;
-    let t88 = gamma_d * (-t37 - t38) - sin_gamma * t44 + cos_gamma * t45;
-    let t89 = t87 + t88;
-    let t90 = t87 - t88;
-    let t91 = -(t39 * t39) - t85;
-    let t92 = t54 * t83 + t35 * t84 + t35 * d.k0 * t86 + t35 * d.k7 * t89
-        + t54 * d.k0 * t90 + t54 * d.k7 * t91;
-    let t93 = -(t62 * t62) - t66 * t66;
-    let t94 = t60 * t60;
-    let t95 = alpha_d * alpha_d;
-    let t96 = -(d.parameters.l_b2 * t28 * t95) + d.parameters.l_b2 * t26 * alpha_dd;
-    let t97 = -(d.parameters.l_b2 * t26 * t95) - d.parameters.l_b2 * t28 * alpha_dd;
+    let t29 = alpha_d * alpha_d;
+    let t30 = -d.k270 + d.parameters.l_b2 * t27;
+    let t31 = -d.k27 + d.parameters.l_b2 * t26;
+    let t32 = t31 * t31;
+    let t33 = t30 * t30;
+    let t34 = t32 + t33;
+    let t35 = t34.sqrt();
+    let t36 = nalgebra::convert::<f64, S>(1.0) / t35;
+    let t37 = t30 * t36;
+    let t38 = cos_gamma * base_rotation_x_d;
+    let t39 = sin_gamma * base_rotation_y_d;
+    let t40 = t38 + t39;
+    let t41 = -(sin_gamma * base_rotation_x_d) + cos_gamma * base_rotation_y_d;
+    let t42 = gamma_dd + (base_rotation_x_d * base_rotation_y_d + base_rotation_z_dd);
+    let t43 = gamma_d + base_rotation_z_d;
+    let t44 = -(sin_alpha * t40) + cos_alpha * t43;
+    let t45 = base_rotation_x_dd - base_rotation_y_d * base_rotation_z_d;
+    let t46 = base_rotation_x_d * base_rotation_z_d + base_rotation_y_dd;
+    let t47 = gamma_d * t41 + cos_gamma * t45 + sin_gamma * t46;
+    let t48 = -alpha_d + t41;
+    let t49 = d.k272 * (alpha_d * t44 + cos_alpha * t47 + sin_alpha * t42)
+        + d.k273 * t48 * t44;
+    let t50 = -gravity_x + base_x_dd;
+    let t51 = -gravity_y + base_y_dd;
+    let t52 = -(sin_gamma * t50) + cos_gamma * t51;
+    let t53 = -t47 + t41 * t43;
+    let t54 = t52 + d.k270 * (t40 * t41 + t42) + d.k28 * t53;
+    let t55 = t31 * t36;
+    let t56 = t37 * t40;
+    let t57 = t55 * t43;
+    let t58 = t56 + t57;
+    let t59 = nalgebra::convert::<f64, S>(1.0) / t34;
+    let t60 = d.parameters.l_b2 * t27 * alpha_d;
+    let t61 = -(d.parameters.l_b2 * t26 * alpha_d);
+    let t62 = t30 * t59 * t60 - t31 * t59 * t61;
+    let t63 = t41 - t62;
+    let t64 = t58 * t63 + (t62 * (-t56 - t57) - t55 * t47 + t37 * t42);
+    let t65 = d.parameters.m_cyl_barrel * (t54 + d.parameters.d_cyl_barrel * t64);
+    let t66 = -d.parameters.d_cyl_rod + t35;
+    let t67 = -(t55 * t40) + t37 * t43;
+    let t68 = t55 * t60 + t37 * t61;
+    let t69 = d.parameters.m_cyl_rod
+        * (t54 + t66 * t64 + (nalgebra::convert::<f64, S>(2.0) * t67) * t68);
+    let t70 = t65 + t69;
+    let t71 = d.parameters.d_cyl_barrel * t65 + t66 * t69 + d.k274 * t64;
+    let t72 = -d.parameters.l_m2 + l5;
+    let t73 = t52 + d.parameters.h_b * t53;
+    let t74 = cos_alpha * t40;
+    let t75 = sin_alpha * t43;
+    let t76 = t74 + t75;
+    let t77 = alpha_d * (-t74 - t75) - sin_alpha * t47 + cos_alpha * t42;
+    let t78 = t76 * t48 + t77;
+    let t79 = d.parameters.m_main * (t73 + d.parameters.l_m1 * t78);
+    let t80 = nalgebra::convert::<f64, S>(2.0) * t44;
+    let t81 = d.parameters.m_tele * (l5_d * t80 + t73 + t72 * t78);
+    let t82 = m_pp * (l_pp_d * t80 + t73 + l_pp * t78);
+    let t83 = d.parameters.l_m1 * t79 + t72 * t81 + l_pp * t82
+        + (d.k275 * t76 * t48 + d.k276 * t77);
+    let t84 = -gravity_z + base_z_dd;
+    let t85 = cos_gamma * t50 + sin_gamma * t51;
+    let t86 = t41 * t41;
+    let t87 = -t86 - t43 * t43;
+    let t88 = t40 * t43;
+    let t89 = gamma_d * (-t38 - t39) - sin_gamma * t45 + cos_gamma * t46;
+    let t90 = t88 + t89;
+    let t91 = t88 - t89;
+    let t92 = -(t40 * t40) - t86;
+    let t93 = t55 * t84 + t37 * t85 + d.k270 * t37 * t87 + d.k28 * t37 * t90
+        + d.k270 * t55 * t91 + d.k28 * t55 * t92;
+    let t94 = -(t63 * t63) - t67 * t67;
+    let t95 = t61 * t61;
+    let t96 = -(d.parameters.l_b2 * t26 * t29) + d.parameters.l_b2 * t27 * alpha_dd;
+    let t97 = -(d.parameters.l_b2 * t27 * t29) - d.parameters.l_b2 * t26 * alpha_dd;
     let t98 = d.parameters.m_cyl_rod
-        * (t92 + t65 * t93
-            + (t59
-                * (nalgebra::convert::<f64, S>(-2.0) * (t29 * t27 * t58 * t34 * t60)
-                    + t34 * (-(t30 * t58) + nalgebra::convert::<f64, S>(1.0)) * t59)
-                + t34 * (-(t31 * t58) + nalgebra::convert::<f64, S>(1.0)) * t94
-                + t54 * t96 + t35 * t97));
-    let t99 = t35 * t83 - t54 * t84 - t54 * d.k0 * t86 - t54 * d.k7 * t89
-        + t35 * d.k0 * t90 + t35 * d.k7 * t91;
-    let t100 = t58 * t58;
-    let t101 = t57 * t66
-        - (t88
-            - (t59
-                * (nalgebra::convert::<f64, S>(2.0) * (t58 * t58 * (t30 - t31) * t60)
-                    + nalgebra::convert::<f64, S>(-2.0) * (t29 * t27 * t100 * t59))
-                + nalgebra::convert::<f64, S>(2.0) * (t29 * t27 * t100 * t94)
-                + t27 * t58 * t96 - t29 * t58 * t97));
+        * (t93 + t66 * t94
+            + (t60
+                * (nalgebra::convert::<f64, S>(-2.0) * (t31 * t30 * t59 * t36 * t61)
+                    + t36 * (-(t32 * t59) + nalgebra::convert::<f64, S>(1.0)) * t60)
+                + t36 * (-(t33 * t59) + nalgebra::convert::<f64, S>(1.0)) * t95
+                + t55 * t96 + t37 * t97));
+    let t99 = t37 * t84 - t55 * t85 - d.k270 * t55 * t87 - d.k28 * t55 * t90
+        + d.k270 * t37 * t91 + d.k28 * t37 * t92;
+    let t100 = t59 * t59;
+    let t101 = t58 * t67
+        - (t89
+            - (t60
+                * (nalgebra::convert::<f64, S>(2.0) * (t59 * t59 * (t32 - t33) * t61)
+                    + nalgebra::convert::<f64, S>(-2.0) * (t31 * t30 * t100 * t60))
+                + nalgebra::convert::<f64, S>(2.0) * (t31 * t30 * t100 * t95)
+                + t30 * t59 * t96 - t31 * t59 * t97));
     let t102 = d.parameters.m_cyl_barrel * (t99 + d.parameters.d_cyl_barrel * t101);
     let t103 = d.parameters.m_cyl_rod
-        * (t99 + t65 * t101 + (nalgebra::convert::<f64, S>(-2.0) * t62) * t67);
-    let t104 = -(d.parameters.d_cyl_barrel * t102) - t65 * t103 - d.k8 * t101;
-    let t105 = cos_alpha * t83 - sin_alpha * t84 - d.parameters.h_b * sin_alpha * t89
-        + d.parameters.h_b * cos_alpha * t91;
-    let t106 = -alpha_dd + t88;
-    let t107 = t75 * t43 - t106;
+        * (t99 + t66 * t101 + (nalgebra::convert::<f64, S>(-2.0) * t63) * t68);
+    let t104 = -(d.parameters.d_cyl_barrel * t102) - t66 * t103 - d.k274 * t101;
+    let t105 = cos_alpha * t84 - sin_alpha * t85 - d.parameters.h_b * sin_alpha * t90
+        + d.parameters.h_b * cos_alpha * t92;
+    let t106 = -alpha_dd + t89;
+    let t107 = t76 * t44 - t106;
     let t108 = d.parameters.m_main * (t105 + d.parameters.l_m1 * t107);
-    let t109 = nalgebra::convert::<f64, S>(-2.0) * t47;
-    let t110 = d.parameters.m_tele * (l5_d * t109 + t105 + t71 * t107);
+    let t109 = nalgebra::convert::<f64, S>(-2.0) * t48;
+    let t110 = d.parameters.m_tele * (l5_d * t109 + t105 + t72 * t107);
     let t111 = m_pp * (l_pp_d * t109 + t105 + l_pp * t107);
-    let t112 = -(d.parameters.l_m1 * t108) - t71 * t110 - l_pp * t111
-        + (d.k11 * t75 * t43 + d.k12 * t106);
-    let t113 = sin_alpha * t83 + cos_alpha * t84 + d.parameters.h_b * cos_alpha * t89
-        + d.parameters.h_b * sin_alpha * t91;
-    let t114 = -(t47 * t47) - t43 * t43;
-    let t115 = d.parameters.m_slew * (t84 + d.parameters.z_slew * t89);
-    let t116 = d.parameters.m_cyl_barrel * (t92 + d.parameters.d_cyl_barrel * t93) + t98;
+    let t112 = -(d.parameters.l_m1 * t108) - t72 * t110 - l_pp * t111
+        + (d.k277 * t76 * t44 + d.k278 * t106);
+    let t113 = sin_alpha * t84 + cos_alpha * t85 + d.parameters.h_b * cos_alpha * t90
+        + d.parameters.h_b * sin_alpha * t92;
+    let t114 = -(t48 * t48) - t44 * t44;
+    let t115 = d.parameters.m_slew * (t85 + d.parameters.z_slew * t90);
+    let t116 = d.parameters.m_cyl_barrel * (t93 + d.parameters.d_cyl_barrel * t94) + t98;
     let t117 = t102 + t103;
-    let t118 = t35 * t116 - t54 * t117;
+    let t118 = t37 * t116 - t55 * t117;
     let t119 = d.parameters.m_main * (t113 + d.parameters.l_m1 * t114)
-        + d.parameters.m_tele * (l5_dd + t113 + t71 * t114)
+        + d.parameters.m_tele * (l5_dd + t113 + t72 * t114)
         + m_pp * (l_pp_dd + t113 + l_pp * t114);
     let t120 = t108 + t110 + t111;
     let t121 = cos_alpha * t119 - sin_alpha * t120;
     let t122 = t115 + t118 + t121;
-    let t123 = d.parameters.m_slew * (t51 + d.parameters.z_slew * t52);
-    let t124 = t78 + t80 + t81;
-    let t125 = t123 + t69 + t124;
-    let t126 = t54 * t116 + t35 * t117;
+    let t123 = d.parameters.m_slew * (t52 + d.parameters.z_slew * t53);
+    let t124 = t79 + t81 + t82;
+    let t125 = t123 + t70 + t124;
+    let t126 = t55 * t116 + t37 * t117;
     let t127 = -(d.parameters.z_slew * t123)
-        + (d.parameters.I_slew[0] * t46 + d.k13 * t40 * t42) + cos_alpha * t48
-        - d.k7 * t69 - t54 * t70 - d.parameters.h_b * t124 - sin_alpha * t82;
+        + (d.parameters.I_slew[0] * t47 + d.k280 * t41 * t43) + cos_alpha * t49
+        + d.k279 * t70 - t55 * t71 - d.parameters.h_b * t124 - sin_alpha * t83;
     let t128 = d.parameters.z_slew * t115
-        + (d.k14 * t39 * t42 + d.parameters.I_slew[1] * t88) + t104 + d.k7 * t118
-        - d.k0 * t126 + t112 + d.parameters.h_b * t121;
+        + (d.k281 * t40 * t43 + d.parameters.I_slew[1] * t89) + t104 + d.k28 * t118
+        - d.k270 * t126 + t112 + d.parameters.h_b * t121;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        (d.k4 * t39 * t40 + d.parameters.I_slew[2] * t41) + sin_alpha * t48 + d.k0 * t69
-            + t35 * t70 + cos_alpha * t82,
-        t34 * (-(d.parameters.l_b2 * t28 * t27) + d.parameters.l_b2 * t26 * t29) * t98
-            - t58 * (d.parameters.l_b2 * t28 * t29 + d.parameters.l_b2 * t26 * t27)
+        (d.k271 * t40 * t41 + d.parameters.I_slew[2] * t42) + sin_alpha * t49
+            + d.k270 * t70 + t37 * t71 + cos_alpha * t83,
+        t36 * (-(d.parameters.l_b2 * t26 * t30) + d.parameters.l_b2 * t27 * t31) * t98
+            - t59 * (d.parameters.l_b2 * t26 * t31 + d.parameters.l_b2 * t27 * t30)
                 * t104 - t112,
-        d.parameters.m_tele * (l5_dd + t113 + t71 * t114),
+        d.parameters.m_tele * (l5_dd + t113 + t72 * t114),
         m_pp * (l_pp_dd + t113 + l_pp * t114),
         cos_gamma * t122 - sin_gamma * t125,
         sin_gamma * t122 + cos_gamma * t125,
-        d.parameters.m_slew * (t83 + d.parameters.z_slew * t91) + t126
+        d.parameters.m_slew * (t84 + d.parameters.z_slew * t92) + t126
             + (sin_alpha * t119 + cos_alpha * t120),
         cos_gamma * t127 - sin_gamma * t128,
         sin_gamma * t127 + cos_gamma * t128,
-        (d.k4 * t39 * t40 + d.parameters.I_slew[2] * t41) + sin_alpha * t48 + d.k0 * t69
-            + t35 * t70 + cos_alpha * t82,
+        (d.k271 * t40 * t41 + d.parameters.I_slew[2] * t42) + sin_alpha * t49
+            + d.k270 * t70 + t37 * t71 + cos_alpha * t83,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -2501,95 +2500,94 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t17 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t19 = alpha_d * alpha_d;
-    let t20 = d.parameters.m_tele * l5;
-    let t21 = t20 + d.k16 - d.k17;
-    let t22 = cos_alpha * t21;
-    let t23 = d.k21 + d.k22 * t17 + d.k23 * t16;
-    let t24 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t23).sqrt();
-    let t25 = d.k18 + d.k19 * t24;
-    let t26 = t22 + t16 * t25 + d.k15 + d.k20 * t24;
-    let t27 = l_pp * l_pp;
-    let t28 = cos_alpha * cos_alpha;
-    let t29 = cos_gamma * cos_gamma;
-    let t30 = l_pp * sin_alpha;
-    let t31 = d.parameters.h_b + t30;
-    let t32 = nalgebra::convert::<f64, S>(1.0) / t23;
-    let t33 = d.k24 + t20;
-    let t34 = l5 * t33;
-    let t35 = d.k29 * t24;
-    let t36 = d.k28 + t35 + d.k33 * t32;
-    let t37 = d.k51 * t24;
-    let t38 = d.k40 * t32;
-    let t39 = t16 * (t16 * t36 + t37 + t38);
-    let t40 = cos_alpha * cos_alpha
-        * (t34 + d.k25 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k26
+    let t16 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t17 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let t18 = d.k16 + d.k17 * t16 + d.k18 * t17;
+    let t19 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t18).sqrt();
+    let t20 = d.k10 * t19;
+    let t21 = nalgebra::convert::<f64, S>(1.0) / t18;
+    let t22 = d.k9 + t20 + d.k12 * t21;
+    let t23 = d.k7 * t19;
+    let t24 = d.k8 * t21;
+    let t25 = t17 * (t17 * t22 + t23 + t24);
+    let t26 = d.parameters.m_tele * l5;
+    let t27 = d.k2 + t26;
+    let t28 = l5 * t27;
+    let t29 = cos_alpha * cos_alpha
+        * (t28 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
             - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
             + d.parameters.I_pp[2]);
-    let t41 = d.k52 * t24;
-    let t42 = d.k54 * t32;
-    let t43 = t39 + t40 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k50 + t41 + t42;
-    let t44 = t16 * (t17 * t36 + d.k77 + d.k78 * t24 + d.k80 * t32)
-        + cos_alpha * (l5 * (sin_alpha * t33 + d.k74) + d.k76 + d.k27 * sin_alpha)
-        + t17 * (d.k37 * t24 + d.k41 * t32) + d.k75 + d.k81 * t24 + d.k82 * t32;
-    let t45 = -d.k28 + d.k88 * t24 + d.k90 * t32;
-    let t46 = t16 * (t16 * t45 + d.k86 * t24 + d.k87 * t32)
+    let t30 = d.k13 * t19;
+    let t31 = d.k15 * t21;
+    let t32 = t25 + t29 + d.parameters.I_slew[2] + d.parameters.I_main[0]
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t30 + t31;
+    let t33 = l_pp * l_pp;
+    let t34 = cos_alpha * cos_alpha;
+    let t35 = t26 + d.k22 - d.k1;
+    let t36 = cos_alpha * t35;
+    let t37 = d.k23 + d.k24 * t19;
+    let t38 = t36 + t17 * t37 + d.k21 + d.k25 * t19;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t40 = t17 * (t16 * t22 + d.k32 + d.k33 * t19 + d.k35 * t21)
+        + cos_alpha * (l5 * (sin_alpha * t27 + d.k26) + d.k30 + d.k5 * sin_alpha)
+        + t16 * (d.k6 * t19 + d.k31 * t21) + d.k29 + d.k36 * t19 + d.k37 * t21;
+    let t41 = l_pp * sin_alpha;
+    let t42 = d.parameters.h_b + t41;
+    let t43 = sin_alpha * t35;
+    let t44 = t19
+        * (t21 * (t17 * (d.k52 * t16 + d.k54 + d.k55 * t17) + d.k53 * t16) + d.k24 * t16)
+        + t43 + d.k23 * t16;
+    let t45 = t19
+        * (t21 * (t17 * (d.k61 * t16 + d.k63 + d.k64 * t17) + d.k62 * t16 + d.k65)
+            + d.k33 * t16 + d.k6 * t17 + d.k10) + l5 * (d.k2 + d.k26 * sin_alpha + t26)
+        + t21 * (d.k35 * t16 + d.k31 * t17 + d.k12) + d.k3 + d.parameters.I_main[1]
+        + d.k4 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k9 + d.k30 * sin_alpha
+        + d.k32 * t16;
+    let t46 = d.parameters.h_b * sin_alpha + l_pp;
+    let t47 = t16 * t37;
+    let t48 = d.k60 * t19;
+    let t49 = -d.k9 + d.k78 * t19 + d.k79 * t21;
+    let t50 = t17 * (t17 * t49 + d.k76 * t19 + d.k77 * t21)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k83 - t20) - d.k25 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k26 + d.parameters.I_tele[0]
+            * (l5 * (d.k72 - t26) - d.k3 + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.k4 + d.parameters.I_tele[0]
                 - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
         + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
         + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k50 + d.k91 * t24
-        + d.k93 * t32;
-    let t47 = sin_alpha * t21;
-    let t48 = t24
-        * (t32 * (t16 * (d.k94 * t17 + d.k96 + d.k97 * t16) + d.k95 * t17) + d.k19 * t17)
-        + t47 + d.k18 * t17;
-    let t49 = d.parameters.h_b * sin_alpha + l_pp;
-    let t50 = t24
-        * (t32 * (t16 * (d.k172 * t17 + d.k174 + d.k175 * t16) + d.k173 * t17 + d.k176)
-            + d.k78 * t17 + d.k37 * t16 + d.k29) + l5 * (d.k24 + d.k74 * sin_alpha + t20)
-        + t32 * (d.k80 * t17 + d.k41 * t16 + d.k33) + d.k25 + d.parameters.I_main[1]
-        + d.k26 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k28
-        + d.k76 * sin_alpha + d.k77 * t17;
-    let t51 = base_rotation_z_d * base_rotation_z_d;
-    let t52 = t17 * t25;
-    let t53 = d.k152 * t24;
-    let t54 = d.k214 * sin_alpha;
-    let t55 = d.k243 * sin_alpha;
-    let t56 = t17 * (d.k245 + d.k246 * t24 + d.k79 * t32);
-    let t57 = d.k244 * sin_alpha;
+        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k0 + d.k80 * t19 + d.k82 * t21;
+    let t51 = d.k73 * sin_alpha;
+    let t52 = t16 * (d.k84 + d.k85 * t19 + d.k34 * t21);
+    let t53 = d.k83 * sin_alpha;
+    let t54 = cos_gamma * cos_gamma;
+    let t55 = d.k89 * sin_alpha;
+    let t56 = base_rotation_z_d * base_rotation_z_d;
+    let t57 = alpha_d * alpha_d;
     m_pp
         * (base_rotation_x_d
-            * (-(l_pp * cos_gamma * cos_alpha * t31 * gamma_d)
-                + l_pp * sin_gamma * t49 * alpha_d
+            * (-(l_pp * cos_gamma * cos_alpha * t42 * gamma_d)
+                + l_pp * sin_gamma * t46 * alpha_d
                 - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_d
-                + (-d.parameters.h_b - t30) * base_y_d
+                + (-d.parameters.h_b - t41) * base_y_d
                 + l_pp * sin_gamma * cos_alpha * base_z_d
-                - t27 * cos_gamma * sin_gamma * t28 * base_rotation_y_d
-                - l_pp * cos_gamma * cos_alpha * t31 * base_rotation_z_d
+                - t33 * cos_gamma * sin_gamma * t34 * base_rotation_y_d
+                - l_pp * cos_gamma * cos_alpha * t42 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
                     * ((l_pp
-                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t29 * t28) + t54)
-                        + d.k213) * base_rotation_x_d))
+                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t54 * t34) + t55)
+                        + d.k88) * base_rotation_x_d))
             + base_rotation_y_d
-                * (-(l_pp * sin_gamma * cos_alpha * t31 * gamma_d)
-                    - l_pp * cos_gamma * t49 * alpha_d
-                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t31 * base_x_d
+                * (-(l_pp * sin_gamma * cos_alpha * t42 * gamma_d)
+                    - l_pp * cos_gamma * t46 * alpha_d
+                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t42 * base_x_d
                     - l_pp * cos_gamma * cos_alpha * base_z_d
-                    - l_pp * sin_gamma * cos_alpha * t31 * base_rotation_z_d
+                    - l_pp * sin_gamma * cos_alpha * t42 * base_rotation_z_d
                     + nalgebra::convert::<f64, S>(0.5)
                         * ((l_pp
                             * (l_pp
                                 * (cos_alpha * cos_alpha
-                                    * (t29 + nalgebra::convert::<f64, S>(-1.0))
-                                    + nalgebra::convert::<f64, S>(1.0)) + t54) + d.k213)
+                                    * (t54 + nalgebra::convert::<f64, S>(-1.0))
+                                    + nalgebra::convert::<f64, S>(1.0)) + t55) + d.k88)
                             * base_rotation_y_d))
             + base_x_d
                 * (-(l_pp * sin_gamma * cos_alpha * gamma_d)
@@ -2607,72 +2605,72 @@ pub fn kinetic_energy<S: RealField + Copy>(
                 * (l_pp * cos_alpha * alpha_d + sin_alpha * l_pp_d
                     + nalgebra::convert::<f64, S>(0.5) * base_z_d)
             + gamma_d
-                * (t27 * t28 * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5) * (t27 * t28 * gamma_d))
-            + nalgebra::convert::<f64, S>(0.5) * (t27 * t19)
+                * (t33 * t34 * base_rotation_z_d
+                    + nalgebra::convert::<f64, S>(0.5) * (t33 * t34 * gamma_d))
+            + nalgebra::convert::<f64, S>(0.5) * (t33 * t57)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d)
-            + nalgebra::convert::<f64, S>(0.5) * (t27 * t28 * t51))
+            + nalgebra::convert::<f64, S>(0.5) * (t33 * t34 * t56))
         + base_rotation_x_d
-            * (-(cos_gamma * t44 * gamma_d) + sin_gamma * t50 * alpha_d
-                - d.k74 * sin_gamma * cos_alpha * l5_d
-                + (-t47 - t52 - d.k204 - d.k205 - d.k206 - t53) * base_y_d
-                + sin_gamma * t26 * base_z_d
-                + cos_gamma * sin_gamma * t46 * base_rotation_y_d
-                - cos_gamma * t44 * base_rotation_z_d
+            * (-(cos_gamma * t40 * gamma_d) + sin_gamma * t45 * alpha_d
+                - d.k26 * sin_gamma * cos_alpha * l5_d
+                + (-t43 - t47 - d.k66 - d.k67 - d.k68 - t48) * base_y_d
+                + sin_gamma * t38 * base_z_d
+                + cos_gamma * sin_gamma * t50 * base_rotation_y_d
+                - cos_gamma * t40 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
-                    * ((cos_gamma * cos_gamma * t46 + l5 * (d.k24 + t55 + t20) + t56
-                        + t16 * (t37 + t38) + d.k240 + d.k241 + d.parameters.I_slew[1]
-                        + d.k25 + d.parameters.I_main[1] + d.k26 + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.k242 + d.k28 + t57 + d.k247 * t24
-                        + d.k248 * t32) * base_rotation_x_d))
+                    * ((cos_gamma * cos_gamma * t50 + l5 * (d.k2 + t51 + t26) + t52
+                        + t17 * (t23 + t24) + d.k69 + d.k70 + d.parameters.I_slew[1]
+                        + d.k3 + d.parameters.I_main[1] + d.k4 + d.parameters.I_tele[1]
+                        + d.parameters.I_pp[1] + d.k71 + d.k9 + t53 + d.k86 * t19
+                        + d.k87 * t21) * base_rotation_x_d))
         + base_rotation_y_d
-            * (-(sin_gamma * t44 * gamma_d) - cos_gamma * t50 * alpha_d
-                + d.k74 * cos_gamma * cos_alpha * l5_d
-                + (t47 + t52 + d.k204 + d.k205 + d.k206 + t53) * base_x_d
-                - cos_gamma * t26 * base_z_d - sin_gamma * t44 * base_rotation_z_d
+            * (-(sin_gamma * t40 * gamma_d) - cos_gamma * t45 * alpha_d
+                + d.k26 * cos_gamma * cos_alpha * l5_d
+                + (t43 + t47 + d.k66 + d.k67 + d.k68 + t48) * base_x_d
+                - cos_gamma * t38 * base_z_d - sin_gamma * t40 * base_rotation_z_d
                 + nalgebra::convert::<f64, S>(0.5)
                     * ((cos_gamma * cos_gamma
-                        * (t39 + t40 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+                        * (t25 + t29 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
                             + d.parameters.I_main[1] - d.parameters.I_main[2]
                             + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k50 + t41
-                            + t42)
+                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k0 + t30
+                            + t31)
                         + l5
-                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t28)
-                                + d.k24 + d.k83 * t28 + t55) + t56 + t16 * t16 * t45
-                        + d.k240 + d.k279 + d.k241 + d.parameters.I_slew[0] + d.k25
-                        + d.parameters.I_main[2] + d.k26 + d.parameters.I_tele[2]
-                        + d.parameters.I_pp[2] + d.k28 + d.k84 * t28 + t57 + d.k280 * t24
-                        + d.k276 * t32) * base_rotation_y_d))
+                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t34)
+                                + d.k2 + d.k72 * t34 + t51) + t52 + t17 * t17 * t49 + d.k69
+                        + d.k268 + d.k70 + d.parameters.I_slew[0] + d.k3
+                        + d.parameters.I_main[2] + d.k4 + d.parameters.I_tele[2]
+                        + d.parameters.I_pp[2] + d.k9 + d.k74 * t34 + t53 + d.k269 * t19
+                        + d.k92 * t21) * base_rotation_y_d))
         + base_x_d
-            * (-(sin_gamma * t26 * gamma_d) - cos_gamma * t48 * alpha_d
+            * (-(sin_gamma * t38 * gamma_d) - cos_gamma * t44 * alpha_d
                 + d.parameters.m_tele * cos_gamma * cos_alpha * l5_d
-                - sin_gamma * t26 * base_rotation_z_d + d.k278 * base_x_d)
+                - sin_gamma * t38 * base_rotation_z_d + d.k267 * base_x_d)
         + base_y_d
-            * (cos_gamma * t26 * gamma_d - sin_gamma * t48 * alpha_d
+            * (cos_gamma * t38 * gamma_d - sin_gamma * t44 * alpha_d
                 + d.parameters.m_tele * sin_gamma * cos_alpha * l5_d
-                + cos_gamma * t26 * base_rotation_z_d + d.k278 * base_y_d)
+                + cos_gamma * t38 * base_rotation_z_d + d.k267 * base_y_d)
         + base_z_d
-            * ((t24
-                * (t32
-                    * (t16 * (d.k98 * t17 + d.k99 + d.k94 * t16) + d.k96 * t17 + d.k101)
-                    + d.k19 * t16) + t22 + d.k18 * t16) * alpha_d
-                + d.parameters.m_tele * sin_alpha * l5_d + d.k278 * base_z_d)
+            * ((t19
+                * (t21
+                    * (t17 * (d.k56 * t16 + d.k57 + d.k52 * t17) + d.k54 * t16 + d.k59)
+                    + d.k24 * t17) + t36 + d.k23 * t17) * alpha_d
+                + d.parameters.m_tele * sin_alpha * l5_d + d.k267 * base_z_d)
         + gamma_d
-            * (t43 * base_rotation_z_d
-                + nalgebra::convert::<f64, S>(0.5) * (t43 * gamma_d))
+            * (t32 * base_rotation_z_d
+                + nalgebra::convert::<f64, S>(0.5) * (t32 * gamma_d))
         + nalgebra::convert::<f64, S>(0.5)
-            * ((t32
-                * (t32
-                    * (t16
-                        * (t32
-                            * (t16 * (d.k134 * t17 + d.k138 + d.k140 * t16)
-                                + d.k133 * t17 + d.k136) + d.k45 * t17 + d.k139 * t16)
-                        + t32 * (d.k135 * t17 + d.k142) + d.k31)
-                    + t24 * (t16 * (d.k132 * t17 + d.k137 * t16) - d.k141) + d.k33) + t34
-                + d.k25 + d.parameters.I_main[1] + d.k26 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k28 + t35) * t19) + d.k277 * (l5_d * l5_d)
-        + nalgebra::convert::<f64, S>(0.5) * (t43 * t51)
+            * ((t21
+                * (t21
+                    * (t17
+                        * (t21
+                            * (t17 * (d.k42 * t16 + d.k46 + d.k48 * t17) + d.k40 * t16
+                                + d.k44) + d.k41 * t16 + d.k47 * t17)
+                        + t21 * (d.k43 * t16 + d.k50) + d.k51)
+                    + t19 * (t17 * (d.k38 * t16 + d.k45 * t17) - d.k49) + d.k12) + t28
+                + d.k3 + d.parameters.I_main[1] + d.k4 + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.k9 + t20) * t57) + d.k266 * (l5_d * l5_d)
+        + nalgebra::convert::<f64, S>(0.5) * (t32 * t56)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -2690,20 +2688,20 @@ pub fn potential_energy<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t12 = d.parameters.m_tele * l5 + d.k16 - d.k17;
-    let t13 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * (d.k21 + d.k22 * t10 + d.k23 * t9))
+    let t9 = sin_alpha * d.k20 + cos_alpha * d.k19;
+    let t10 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let t11 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * (d.k16 + d.k17 * t9 + d.k18 * t10))
             .sqrt();
-    let t14 = d.k18 + d.k19 * t13;
-    let t15 = cos_alpha * t12 + t9 * t14 + d.k15 + d.k20 * t13;
+    let t12 = d.parameters.m_tele * l5 + d.k22 - d.k1;
+    let t13 = d.k23 + d.k24 * t11;
+    let t14 = cos_alpha * t12 + t10 * t13 + d.k21 + d.k25 * t11;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * t15 * gravity_x - sin_gamma * t15 * gravity_y
-        + (-(sin_alpha * t12) - t10 * t14 - d.k204 - d.k205 - d.k206 - d.k152 * t13)
+        - cos_gamma * t14 * gravity_x - sin_gamma * t14 * gravity_y
+        + (-(sin_alpha * t12) - t9 * t13 - d.k66 - d.k67 - d.k68 - d.k60 * t11)
             * gravity_z
 }

@@ -148,424 +148,424 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `l_b1*cos(psi_c)`
-    pub k0: S,
-    /// `sin(sigma + psi_c)`
-    pub k1: S,
-    /// `cos(sigma + psi_c)`
-    pub k2: S,
-    /// `l_b1*sin(psi_c)`
-    pub k3: S,
-    /// `I_main[0] + I_tele[0] + I_pp[0]`
-    pub k4: S,
-    /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
-    pub k5: S,
-    /// `I_cyl_barrel + I_cyl_rod`
-    pub k6: S,
-    /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
-    pub k7: S,
-    /// `I_main[2] + I_tele[2] + I_pp[2]`
-    pub k8: S,
-    /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k9: S,
-    /// `I_main[1] + I_tele[1] + I_pp[1]`
-    pub k10: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k11: S,
-    /// `m_main*l_m1`
-    pub k12: S,
-    /// `m_tele*l_m2`
-    pub k13: S,
-    /// `l_b2*m_cyl_rod`
-    pub k14: S,
-    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k15: S,
-    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k16: S,
-    /// `0.5*(-l_b2^2 - l_b1^2)`
-    pub k17: S,
-    /// `l_b1*l_b2*sin(psi_c)`
-    pub k18: S,
-    /// `l_b1*l_b2*cos(psi_c)`
-    pub k19: S,
-    /// `-2*m_tele*l_m2`
-    pub k20: S,
-    /// `m_main*l_m1^2`
-    pub k21: S,
-    /// `m_tele*l_m2^2`
-    pub k22: S,
-    /// `l_b2^2*m_cyl_rod`
-    pub k23: S,
-    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k24: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k25: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k26: S,
-    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k27: S,
-    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k28: S,
-    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k29: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k30: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k31: S,
-    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub k32: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k33: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k34: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k35: S,
-    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub k36: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k37: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k38: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k39: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k40: S,
-    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k41: S,
-    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k42: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k43: S,
     /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k44: S,
+    pub k0: S,
+    /// `m_tele*l_m2`
+    pub k1: S,
+    /// `-2*m_tele*l_m2`
+    pub k2: S,
+    /// `m_main*l_m1^2`
+    pub k3: S,
+    /// `m_tele*l_m2^2`
+    pub k4: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k5: S,
     /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k45: S,
+    pub k6: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k7: S,
+    /// `l_b2^2*m_cyl_rod`
+    pub k8: S,
+    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub k9: S,
+    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k10: S,
     /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k46: S,
+    pub k11: S,
     /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k47: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k48: S,
-    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k49: S,
-    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k50: S,
-    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k51: S,
-    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k52: S,
-    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
-    pub k53: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k54: S,
-    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
-    pub k55: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k56: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k57: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k58: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
-    pub k59: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
-    pub k60: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k61: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k62: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
-    pub k63: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k64: S,
-    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k65: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k66: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
-    pub k67: S,
-    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k68: S,
-    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k69: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k70: S,
-    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k71: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k72: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k73: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k74: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
-    pub k75: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k76: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k77: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k78: S,
-    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k79: S,
-    /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k80: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k81: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k82: S,
+    pub k12: S,
+    /// `0.5*(-l_b2^2 - l_b1^2)`
+    pub k13: S,
+    /// `l_b1*l_b2*sin(psi_c)`
+    pub k14: S,
+    /// `l_b1*l_b2*cos(psi_c)`
+    pub k15: S,
+    /// `sin(sigma + psi_c)`
+    pub k16: S,
+    /// `cos(sigma + psi_c)`
+    pub k17: S,
     /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k83: S,
+    pub k18: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k84: S,
+    pub k19: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k20: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k85: S,
+    pub k21: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k86: S,
+    pub k22: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k87: S,
+    pub k23: S,
     /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
-    pub k88: S,
+    pub k24: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k89: S,
+    pub k25: S,
     /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k90: S,
+    pub k26: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.75*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k91: S,
+    pub k27: S,
     /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub k92: S,
+    pub k28: S,
     /// `0.125*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k93: S,
+    pub k29: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k30: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)`
+    pub k31: S,
+    /// `m_main*l_m1`
+    pub k32: S,
+    /// `l_b2*m_cyl_rod`
+    pub k33: S,
+    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k34: S,
+    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k35: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k36: S,
+    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k37: S,
+    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k38: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k39: S,
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
+    pub k40: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k41: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k42: S,
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
+    pub k43: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k44: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k45: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k46: S,
+    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k47: S,
+    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k48: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k49: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k50: S,
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k51: S,
+    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k52: S,
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k53: S,
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k54: S,
+    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
+    pub k55: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub k56: S,
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
+    pub k57: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k58: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
+    pub k59: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k60: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
+    pub k61: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
+    pub k62: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k63: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k64: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
+    pub k65: S,
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub k66: S,
+    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k67: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k68: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
+    pub k69: S,
+    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub k70: S,
+    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k71: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k72: S,
+    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub k73: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k74: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k75: S,
+    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k76: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
+    pub k77: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
+    pub k78: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub k79: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k80: S,
+    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub k81: S,
+    /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub k82: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub k83: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub k84: S,
     /// `0.5*m_tele`
-    pub k94: S,
+    pub k85: S,
     /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k95: S,
+    pub k86: S,
     /// `m_slew*z_slew`
-    pub k96: S,
+    pub k87: S,
     /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k97: S,
+    pub k88: S,
     /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub k89: S,
+    /// `l_b1*cos(psi_c)`
+    pub k90: S,
+    /// `l_b1*sin(psi_c)`
+    pub k91: S,
+    /// `I_main[0] + I_tele[0] + I_pp[0]`
+    pub k92: S,
+    /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
+    pub k93: S,
+    /// `I_cyl_barrel + I_cyl_rod`
+    pub k94: S,
+    /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
+    pub k95: S,
+    /// `I_main[2] + I_tele[2] + I_pp[2]`
+    pub k96: S,
+    /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
+    pub k97: S,
+    /// `I_main[1] + I_tele[1] + I_pp[1]`
     pub k98: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let (sin_t0, cos_t0) = d.psi_c.sin_cos();
-        let t1 = d.sigma + d.psi_c;
-        let (sin_t2, cos_t2) = t1.sin_cos();
+        let t0 = d.l_b1 * d.l_b1;
+        let (sin_t1, cos_t1) = d.psi_c.sin_cos();
+        let t2 = cos_t1 * cos_t1;
         let t3 = d.m_cyl_barrel * d.d_cyl_barrel;
         let t4 = d.m_cyl_rod * d.d_cyl_rod;
-        let t5 = t3 - t4;
-        let t6 = -t3 + t4;
-        let t7 = d.l_b2 * d.l_b2;
-        let t8 = d.l_b1 * d.l_b1;
-        let t9 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t10 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t11 = -t9 - d.I_cyl_barrel - t10 - d.I_cyl_rod;
-        let t12 = cos_t0 * cos_t0 * t11;
-        let t13 = d.l_b2 * d.l_b2 * t11;
-        let t14 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t15 = d.l_b1 * t14 * d.m_cyl_rod * d.d_cyl_rod * cos_t0;
-        let t16 = t9 + d.I_cyl_barrel + t10 + d.I_cyl_rod;
-        let t17 = t3 + t4;
-        let t18 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t19 = cos_t0 * cos_t0 * t16;
-        let t20 = cos_t0 * cos_t0;
-        let t21 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t16;
-        let t22 = d.l_b1 * t14 * d.m_cyl_rod * d.d_cyl_rod * sin_t0;
-        let t23 = nalgebra::convert::<f64, S>(8.0) * t20;
-        let t24 = nalgebra::convert::<f64, S>(6.0) * t12;
-        let t25 = nalgebra::convert::<f64, S>(4.5) * t16;
-        let t26 = nalgebra::convert::<f64, S>(0.5) * t11;
-        let t27 = t19 + t26;
-        let t28 = nalgebra::convert::<f64, S>(2.0) * t11;
-        let t29 = nalgebra::convert::<f64, S>(4.0) * t20;
-        let t30 = nalgebra::convert::<f64, S>(3.0) * t12
-            + nalgebra::convert::<f64, S>(2.25) * t16;
-        let t31 = nalgebra::convert::<f64, S>(6.0) * t16;
-        let t32 = nalgebra::convert::<f64, S>(1.5) * t16;
-        let t33 = d.l_b1 * d.l_b1 * t16 + d.l_b2 * d.l_b2 * t16;
-        let t34 = d.l_b1 * d.l_b1 * t11 + t13;
-        let t35 = nalgebra::convert::<f64, S>(4.5) * t11;
-        let t36 = t8 * t7 * d.m_cyl_rod * d.d_cyl_rod * sin_t0 * cos_t0;
-        let t37 = nalgebra::convert::<f64, S>(3.0) * t19
-            + nalgebra::convert::<f64, S>(0.75) * t11;
-        let t38 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t33;
-        let t39 = nalgebra::convert::<f64, S>(0.25) * t19
-            + nalgebra::convert::<f64, S>(0.125) * t11;
+        let t5 = t3 + t4;
+        let t6 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let t7 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
+        let t8 = t6 + d.I_cyl_barrel + t7 + d.I_cyl_rod;
+        let t9 = d.l_b2 * d.l_b2;
+        let t10 = -t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod;
+        let t11 = d.l_b2 * d.l_b2 * t10;
+        let t12 = cos_t1 * cos_t1 * t10;
+        let t13 = d.sigma + d.psi_c;
+        let (sin_t14, cos_t14) = t13.sin_cos();
+        let t15 = t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t1 * cos_t1;
+        let t16 = d.l_b1 * d.l_b1 * t8 + d.l_b2 * d.l_b2 * t8;
+        let t17 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t16;
+        let t18 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t8;
+        let t19 = cos_t1 * cos_t1 * t8;
+        let t20 = nalgebra::convert::<f64, S>(0.5) * t10;
+        let t21 = nalgebra::convert::<f64, S>(0.25) * t19
+            + nalgebra::convert::<f64, S>(0.125) * t10;
+        let t22 = t19 + t20;
+        let t23 = d.l_b1 * d.l_b1 * t10 + t11;
+        let t24 = t3 - t4;
+        let t25 = -t3 + t4;
+        let t26 = d.l_b2 * d.l_b2 * d.l_b2;
+        let t27 = d.l_b1 * t26 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
+        let t28 = d.l_b1 * d.l_b1 * d.l_b1;
+        let t29 = d.l_b1 * t26 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
+        let t30 = nalgebra::convert::<f64, S>(8.0) * t2;
+        let t31 = nalgebra::convert::<f64, S>(6.0) * t12;
+        let t32 = nalgebra::convert::<f64, S>(4.5) * t8;
+        let t33 = nalgebra::convert::<f64, S>(2.0) * t10;
+        let t34 = nalgebra::convert::<f64, S>(4.0) * t2;
+        let t35 = nalgebra::convert::<f64, S>(3.0) * t12
+            + nalgebra::convert::<f64, S>(2.25) * t8;
+        let t36 = nalgebra::convert::<f64, S>(6.0) * t8;
+        let t37 = nalgebra::convert::<f64, S>(1.5) * t8;
+        let t38 = nalgebra::convert::<f64, S>(4.5) * t10;
+        let t39 = nalgebra::convert::<f64, S>(3.0) * t19
+            + nalgebra::convert::<f64, S>(0.75) * t10;
         DerivedParameters {
             parameters: *parameters,
-            k0: d.l_b1 * cos_t0,
-            k1: sin_t2,
-            k2: cos_t2,
-            k3: d.l_b1 * sin_t0,
-            k4: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            k5: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
-                + d.I_pp[2],
-            k6: d.I_cyl_barrel + d.I_cyl_rod,
-            k7: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
-                + d.I_pp[1],
-            k8: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
-            k9: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
-                - d.I_pp[2],
-            k10: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
-            k11: d.l_b1 * d.m_cyl_barrel * cos_t0,
-            k12: d.m_main * d.l_m1,
-            k13: d.m_tele * d.l_m2,
-            k14: d.l_b2 * d.m_cyl_rod,
-            k15: d.l_b2 * t5,
-            k16: d.l_b1 * cos_t0 * t6,
-            k17: nalgebra::convert::<f64, S>(0.5) * (-t7 - t8),
-            k18: d.l_b1 * d.l_b2 * sin_t0,
-            k19: d.l_b1 * d.l_b2 * cos_t0,
-            k20: nalgebra::convert::<f64, S>(-2.0) * (d.m_tele * d.l_m2),
-            k21: d.m_main * (d.l_m1 * d.l_m1),
-            k22: d.m_tele * (d.l_m2 * d.l_m2),
-            k23: t7 * d.m_cyl_rod,
-            k24: nalgebra::convert::<f64, S>(-2.0) * (t7 * d.m_cyl_rod * d.d_cyl_rod),
-            k25: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * (-t3 - t4)),
-            k26: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t11),
-            k27: nalgebra::convert::<f64, S>(0.5) * t13,
-            k28: nalgebra::convert::<f64, S>(0.5) * t15,
-            k29: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t16,
-            k30: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * t16),
-            k31: d.l_b1 * d.l_b2 * cos_t0 * t17,
-            k32: nalgebra::convert::<f64, S>(0.5)
-                * (t18 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
-                    * (cos_t0 * cos_t0 * cos_t0)),
-            k33: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * cos_t0 * t16),
-            k34: d.l_b1 * d.l_b2 * cos_t0 * t16,
-            k35: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t0 * t16),
-            k36: nalgebra::convert::<f64, S>(-0.5)
-                * (t18 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t0 * t20),
-            k37: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * cos_t0 * t11),
-            k38: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t17),
-            k39: t21,
-            k40: nalgebra::convert::<f64, S>(0.5) * t21,
-            k41: nalgebra::convert::<f64, S>(-0.5) * t22,
-            k42: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t11,
-            k43: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * t11),
-            k44: t8 * d.m_cyl_barrel * t20,
-            k45: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t0 * t17),
-            k46: nalgebra::convert::<f64, S>(-2.0)
-                * (t8 * d.m_cyl_barrel * d.d_cyl_barrel * t20),
-            k47: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * cos_t0 * cos_t0 * t11),
-            k48: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t6),
-            k49: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t0 * cos_t0 * t5),
+            k0: t0 * d.m_cyl_barrel * t2,
+            k1: d.m_tele * d.l_m2,
+            k2: nalgebra::convert::<f64, S>(-2.0) * (d.m_tele * d.l_m2),
+            k3: d.m_main * (d.l_m1 * d.l_m1),
+            k4: d.m_tele * (d.l_m2 * d.l_m2),
+            k5: d.l_b1 * d.l_b2 * cos_t1 * t5,
+            k6: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t5),
+            k7: d.l_b1 * d.l_b2 * cos_t1 * t8,
+            k8: t9 * d.m_cyl_rod,
+            k9: nalgebra::convert::<f64, S>(-2.0) * (t9 * d.m_cyl_rod * d.d_cyl_rod),
+            k10: nalgebra::convert::<f64, S>(0.5) * t11,
+            k11: nalgebra::convert::<f64, S>(-2.0)
+                * (t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2),
+            k12: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t10),
+            k13: nalgebra::convert::<f64, S>(0.5) * (-t9 - t0),
+            k14: d.l_b1 * d.l_b2 * sin_t1,
+            k15: d.l_b1 * d.l_b2 * cos_t1,
+            k16: sin_t14,
+            k17: cos_t14,
+            k18: nalgebra::convert::<f64, S>(2.0) * t15,
+            k19: nalgebra::convert::<f64, S>(0.25) * t17,
+            k20: t18,
+            k21: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
+                * (t12 + nalgebra::convert::<f64, S>(0.25) * t8),
+            k22: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
+                    * cos_t1 * t8),
+            k23: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (nalgebra::convert::<f64, S>(0.75) * t19 + t20),
+            k24: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (nalgebra::convert::<f64, S>(2.0) * t2
+                    - nalgebra::convert::<f64, S>(1.0)),
+            k25: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * t21 + d.l_b2 * d.l_b2 * t21),
+            k26: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t22,
+            k27: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (t12 + nalgebra::convert::<f64, S>(0.75) * t8),
+            k28: t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * t2,
+            k29: nalgebra::convert::<f64, S>(0.125)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t23),
+            k30: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t10),
+            k31: d.l_b1 * d.m_cyl_barrel * cos_t1,
+            k32: d.m_main * d.l_m1,
+            k33: d.l_b2 * d.m_cyl_rod,
+            k34: d.l_b2 * t24,
+            k35: d.l_b1 * cos_t1 * t25,
+            k36: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * (-t3 - t4)),
+            k37: nalgebra::convert::<f64, S>(0.5) * t27,
+            k38: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t8,
+            k39: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t8),
+            k40: nalgebra::convert::<f64, S>(0.5)
+                * (t28 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
+                    * (cos_t1 * cos_t1 * cos_t1)),
+            k41: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * cos_t1 * t8),
+            k42: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t8),
+            k43: nalgebra::convert::<f64, S>(-0.5)
+                * (t28 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t2),
+            k44: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * cos_t1 * t10),
+            k45: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t5),
+            k46: nalgebra::convert::<f64, S>(0.5) * t18,
+            k47: nalgebra::convert::<f64, S>(-0.5) * t29,
+            k48: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10,
+            k49: nalgebra::convert::<f64, S>(0.25)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10),
             k50: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t0 * cos_t0 * t6),
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
             k51: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t5),
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t24),
             k52: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * t6),
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t25),
             k53: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t24),
+            k54: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t25),
+            k55: nalgebra::convert::<f64, S>(0.5)
                 * (d.l_b1 * d.l_b1 * d.l_b2
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (nalgebra::convert::<f64, S>(1.0) - t20)
+                        * (nalgebra::convert::<f64, S>(1.0) - t2)
                         + d.m_cyl_rod * d.d_cyl_rod
-                            * (-nalgebra::convert::<f64, S>(1.0) + t20))),
-            k54: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * t5),
-            k55: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (t23 - nalgebra::convert::<f64, S>(4.0)),
-            k56: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_t0 * cos_t0 * (t24 + t25),
-            k57: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * t27 + d.l_b2 * d.l_b2 * t27),
-            k58: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (nalgebra::convert::<f64, S>(4.0) * t19 + t28),
-            k59: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t0
-                * (-t23 + nalgebra::convert::<f64, S>(6.0) - t29
+                            * (-nalgebra::convert::<f64, S>(1.0) + t2))),
+            k56: nalgebra::convert::<f64, S>(0.5)
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t24),
+            k57: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (t30 - nalgebra::convert::<f64, S>(4.0)),
+            k58: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_t1 * cos_t1 * (t31 + t32),
+            k59: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * t22 + d.l_b2 * d.l_b2 * t22),
+            k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (nalgebra::convert::<f64, S>(4.0) * t19 + t33),
+            k61: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * cos_t1
+                * (-t30 + nalgebra::convert::<f64, S>(6.0) - t34
                     + nalgebra::convert::<f64, S>(3.0)),
-            k60: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (d.l_b1 * d.l_b1 * t30 + d.l_b2 * d.l_b2 * t30),
-            k61: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (nalgebra::convert::<f64, S>(8.0) * t12 + t31 + t24 + t25),
-            k62: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+            k62: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (d.l_b1 * d.l_b1 * t35 + d.l_b2 * d.l_b2 * t35),
+            k63: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (nalgebra::convert::<f64, S>(8.0) * t12 + t36 + t31 + t32),
+            k64: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
                 * (nalgebra::convert::<f64, S>(12.0)
-                    * (cos_t0 * cos_t0 * (t19 - t9 - d.I_cyl_barrel - t10 - d.I_cyl_rod))
-                    + t32),
-            k63: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t0 * cos_t0 * cos_t0
+                    * (cos_t1 * cos_t1 * (t19 - t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod))
+                    + t37),
+            k65: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * cos_t1 * cos_t1 * cos_t1
                 * (nalgebra::convert::<f64, S>(1.0) + nalgebra::convert::<f64, S>(2.0)),
-            k64: nalgebra::convert::<f64, S>(2.0) * t15,
-            k65: nalgebra::convert::<f64, S>(0.75)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0
-                    * cos_t0 * t33),
-            k66: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (cos_t0 * cos_t0 * (nalgebra::convert::<f64, S>(2.0) * t16 + t32) - t9
-                    - d.I_cyl_barrel - t10 - d.I_cyl_rod),
-            k67: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t0 * cos_t0 * cos_t0
+            k66: nalgebra::convert::<f64, S>(2.0) * t27,
+            k67: nalgebra::convert::<f64, S>(0.75)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
+                    * cos_t1 * t16),
+            k68: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
+                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(2.0) * t8 + t37) - t6
+                    - d.I_cyl_barrel - t7 - d.I_cyl_rod),
+            k69: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * sin_t1 * cos_t1 * cos_t1
                 * (-nalgebra::convert::<f64, S>(3.0) - nalgebra::convert::<f64, S>(6.0)),
-            k68: nalgebra::convert::<f64, S>(-2.0) * t22,
-            k69: nalgebra::convert::<f64, S>(2.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
-                    * cos_t0 * t34),
-            k70: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (cos_t0 * cos_t0 * (nalgebra::convert::<f64, S>(6.0) * t11 + t35) + t9
-                    + d.I_cyl_barrel + t10 + d.I_cyl_rod),
-            k71: nalgebra::convert::<f64, S>(-8.0) * t36,
-            k72: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t0 * cos_t0 * (nalgebra::convert::<f64, S>(12.0) * t19 + t35),
-            k73: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t34,
-            k74: nalgebra::convert::<f64, S>(4.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0 * t11),
-            k75: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t0
-                * (t23 - nalgebra::convert::<f64, S>(2.0) + t29
+            k70: nalgebra::convert::<f64, S>(-2.0) * t29,
+            k71: nalgebra::convert::<f64, S>(2.25)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
+                    * cos_t1 * t23),
+            k72: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
+                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(6.0) * t10 + t38) + t6
+                    + d.I_cyl_barrel + t7 + d.I_cyl_rod),
+            k73: nalgebra::convert::<f64, S>(-8.0) * t15,
+            k74: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t19 + t38),
+            k75: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t23,
+            k76: nalgebra::convert::<f64, S>(4.0)
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t10),
+            k77: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * sin_t1
+                * (t30 - nalgebra::convert::<f64, S>(2.0) + t34
                     - nalgebra::convert::<f64, S>(1.0)),
-            k76: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (d.l_b1 * d.l_b1 * t37 + d.l_b2 * d.l_b2 * t37),
-            k77: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (nalgebra::convert::<f64, S>(8.0) * t19 + t28
-                    + nalgebra::convert::<f64, S>(6.0) * t19
-                    + nalgebra::convert::<f64, S>(1.5) * t11),
-            k78: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t0 * cos_t0 * (nalgebra::convert::<f64, S>(12.0) * t12 + t31),
-            k79: nalgebra::convert::<f64, S>(4.0) * t36,
-            k80: nalgebra::convert::<f64, S>(1.5)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t0 * cos_t0 * cos_t0 * cos_t0 * t11),
-            k81: nalgebra::convert::<f64, S>(0.5) * t38,
-            k82: nalgebra::convert::<f64, S>(2.0) * t21,
-            k83: nalgebra::convert::<f64, S>(2.0) * t36,
-            k84: nalgebra::convert::<f64, S>(0.25) * t38,
-            k85: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0
-                * (t12 + nalgebra::convert::<f64, S>(0.25) * t16),
-            k86: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t0 * cos_t0
-                    * cos_t0 * t16),
-            k87: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (nalgebra::convert::<f64, S>(0.75) * t19 + t26),
-            k88: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (nalgebra::convert::<f64, S>(2.0) * t20
-                    - nalgebra::convert::<f64, S>(1.0)),
-            k89: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+            k78: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
                 * (d.l_b1 * d.l_b1 * t39 + d.l_b2 * d.l_b2 * t39),
-            k90: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t27,
-            k91: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t0
-                * (t12 + nalgebra::convert::<f64, S>(0.75) * t16),
-            k92: t8 * t7 * d.m_cyl_rod * d.d_cyl_rod * t20,
-            k93: nalgebra::convert::<f64, S>(0.125)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t0 * cos_t0 * t34),
-            k94: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k95: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k96: d.m_slew * d.z_slew,
-            k97: d.l_b1 * d.m_cyl_barrel * sin_t0,
-            k98: d.l_b1 * sin_t0 * t6,
+            k79: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
+                * (nalgebra::convert::<f64, S>(8.0) * t19 + t33
+                    + nalgebra::convert::<f64, S>(6.0) * t19
+                    + nalgebra::convert::<f64, S>(1.5) * t10),
+            k80: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t12 + t36),
+            k81: nalgebra::convert::<f64, S>(4.0) * t15,
+            k82: nalgebra::convert::<f64, S>(1.5)
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                    * sin_t1 * cos_t1 * cos_t1 * cos_t1 * t10),
+            k83: nalgebra::convert::<f64, S>(0.5) * t17,
+            k84: nalgebra::convert::<f64, S>(2.0) * t18,
+            k85: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
+            k86: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            k87: d.m_slew * d.z_slew,
+            k88: d.l_b1 * d.m_cyl_barrel * sin_t1,
+            k89: d.l_b1 * sin_t1 * t25,
+            k90: d.l_b1 * cos_t1,
+            k91: d.l_b1 * sin_t1,
+            k92: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            k93: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
+                + d.I_pp[2],
+            k94: d.I_cyl_barrel + d.I_cyl_rod,
+            k95: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
+                + d.I_pp[1],
+            k96: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            k97: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
+                - d.I_pp[2],
+            k98: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
         }
     }
 }
@@ -581,33 +581,33 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t5 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t6 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let t7 = d.k17 + d.k18 * t6 + d.k19 * t5;
+    let t5 = sin_alpha * d.k17 + cos_alpha * d.k16;
+    let t6 = cos_alpha * d.k17 - sin_alpha * d.k16;
+    let t7 = d.k13 + d.k14 * t5 + d.k15 * t6;
     let t8 = nalgebra::convert::<f64, S>(1.0)
         / (nalgebra::convert::<f64, S>(-2.0) * t7).sqrt();
-    let t9 = l_pp * l_pp;
+    let t9 = d.k9 * t8;
     let t10 = nalgebra::convert::<f64, S>(1.0) / t7;
-    let t11 = l5 * (d.k20 + d.parameters.m_tele * l5);
-    let t12 = d.k24 * t8;
-    let m_0_0 = t5 * (t5 * (d.k23 + t12 + d.k27 * t10) + d.k45 * t8 + d.k34 * t10)
+    let t11 = l5 * (d.k2 + d.parameters.m_tele * l5);
+    let t12 = l_pp * l_pp;
+    let m_0_0 = t6 * (t6 * (d.k8 + t9 + d.k10 * t10) + d.k6 * t8 + d.k7 * t10)
         + cos_alpha * cos_alpha
-            * (t11 + d.k21 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k22
+            * (t11 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
                 + d.parameters.I_pp[2]) + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k44 + d.k46 * t8
-        + d.k47 * t10 + t9 * (cos_alpha * cos_alpha) * m_pp;
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + d.k11 * t8 + d.k12 * t10
+        + t12 * (cos_alpha * cos_alpha) * m_pp;
     let m_0_1 = nalgebra::convert::<f64, S>(0.0);
     let m_0_2 = nalgebra::convert::<f64, S>(0.0);
     let m_0_3 = nalgebra::convert::<f64, S>(0.0);
     let m_1_1 = t10
         * (t10
-            * (t5
-                * (t10 * (t5 * (d.k85 * t6 + d.k89 + d.k91 * t5) + d.k84 * t6 + d.k87)
-                    + d.k39 * t6 + d.k90 * t5) + t10 * (d.k86 * t6 + d.k93) + d.k26)
-            + t8 * (t5 * (d.k83 * t6 + d.k88 * t5) - d.k92) + d.k27) + t11
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k21
-        + d.k22 + d.k23 + t12 + t9 * m_pp;
+            * (t6
+                * (t10 * (t6 * (d.k21 * t5 + d.k25 + d.k27 * t6) + d.k19 * t5 + d.k23)
+                    + d.k20 * t5 + d.k26 * t6) + t10 * (d.k22 * t5 + d.k29) + d.k30)
+            + t8 * (t6 * (d.k18 * t5 + d.k24 * t6) - d.k28) + d.k10) + t11
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k3
+        + d.k4 + d.k8 + t9 + t12 * m_pp;
     let m_1_2 = nalgebra::convert::<f64, S>(0.0);
     let m_1_3 = nalgebra::convert::<f64, S>(0.0);
     let m_2_2 = d.parameters.m_tele;
@@ -645,38 +645,38 @@ pub fn bias<S: RealField + Copy>(
     let l_pp = q[3];
     let l_pp_d = qd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t13 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t14 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t16 = gamma_d * gamma_d;
-    let t17 = alpha_d * alpha_d;
+    let t13 = sin_alpha * d.k17 + cos_alpha * d.k16;
+    let t14 = cos_alpha * d.k17 - sin_alpha * d.k16;
+    let t15 = d.k13 + d.k14 * t13 + d.k15 * t14;
+    let t16 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t15).sqrt();
+    let t17 = nalgebra::convert::<f64, S>(1.0) / t15;
     let t18 = d.parameters.m_tele * l5;
-    let t19 = t18 + d.k12 - d.k13;
-    let t20 = cos_alpha * t19;
-    let t21 = d.k17 + d.k18 * t14 + d.k19 * t13;
-    let t22 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t21).sqrt();
-    let t23 = t20 + t13 * (d.k14 + d.k15 * t22) + d.k11 + d.k16 * t22;
-    let t24 = l_pp * l_pp;
-    let t25 = cos_alpha * cos_alpha;
-    let t26 = nalgebra::convert::<f64, S>(1.0) / t21;
-    let t27 = t26
-        * (t13
-            * (t13
-                * (t22 * (d.k28 * t14 + d.k38 + d.k41 * t13)
-                    + t26 * (d.k30 * t14 + d.k40 + d.k43 * t13))
-                + t14 * (d.k25 * t22 + d.k26 * t26 + d.k27) + d.k36 * t22 + d.k37 * t26)
-            + t14 * (d.k32 * t22 + d.k33 * t26 + d.k35))
+    let t19 = l_pp * l_pp;
+    let t20 = cos_alpha * cos_alpha;
+    let t21 = t18 + d.k32 - d.k1;
+    let t22 = cos_alpha * t21;
+    let t23 = t22 + t14 * (d.k33 + d.k34 * t16) + d.k31 + d.k35 * t16;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let t25 = t17
+        * (t14
+            * (t14
+                * (t16 * (d.k37 * t13 + d.k45 + d.k47 * t14)
+                    + t17 * (d.k39 * t13 + d.k46 + d.k49 * t14))
+                + t13 * (d.k36 * t16 + d.k30 * t17 + d.k10) + d.k43 * t16 + d.k44 * t17)
+            + t13 * (d.k40 * t16 + d.k41 * t17 + d.k42))
         + cos_alpha * sin_alpha
-            * (l5 * (d.k20 + t18) + d.k21 - d.parameters.I_main[0]
-                + d.parameters.I_main[2] + d.k22 - d.parameters.I_tele[0]
-                + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2])
-        + t14 * (t13 * (d.k23 + d.k24 * t22) + d.k31 * t22);
-    let t28 = -t18 + d.k13;
-    let t29 = t22
-        * (t26 * (t13 * (d.k48 * t14 + d.k50 + d.k51 * t13) + d.k49 * t14) + d.k15 * t14)
-        + sin_alpha * t19 + d.k14 * t14;
-    let t30 = d.k13 - t18;
+            * (l5 * (d.k2 + t18) + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2]
+                + d.k4 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
+                - d.parameters.I_pp[0] + d.parameters.I_pp[2])
+        + t13 * (t14 * (d.k8 + d.k9 * t16) + d.k5 * t16);
+    let t26 = -t18 + d.k1;
+    let t27 = t16
+        * (t17 * (t14 * (d.k50 * t13 + d.k52 + d.k53 * t14) + d.k51 * t13) + d.k34 * t13)
+        + sin_alpha * t21 + d.k33 * t13;
+    let t28 = d.k1 - t18;
+    let t29 = gamma_d * gamma_d;
+    let t30 = alpha_d * alpha_d;
     nalgebra::SVector::<
         S,
         4,
@@ -684,51 +684,51 @@ pub fn bias<S: RealField + Copy>(
         m_pp
             * (gamma_d
                 * (nalgebra::convert::<f64, S>(-2.0)
-                    * (t24 * cos_alpha * sin_alpha * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * t25 * l_pp_d))
+                    * (t19 * cos_alpha * sin_alpha * alpha_d)
+                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * t20 * l_pp_d))
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t27 * alpha_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t25 * alpha_d)
                     + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_alpha * cos_alpha * t28 * l5_d))
+                        * (cos_alpha * cos_alpha * t26 * l5_d))
             + sin_gamma * t23 * gravity_x - cos_gamma * t23 * gravity_y,
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t24 * cos_alpha * sin_alpha * t16
+                + t19 * cos_alpha * sin_alpha * t29
                 + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d))
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t30 * l5_d)
+                * (nalgebra::convert::<f64, S>(-2.0) * (t28 * l5_d)
                     + nalgebra::convert::<f64, S>(-0.25)
-                        * (t26
-                            * (t26
-                                * (t13
-                                    * (t26
-                                        * (t13
-                                            * (t26
-                                                * (t13 * (d.k62 * t14 + d.k76 + d.k78 * t13) + d.k60 * t14
-                                                    + d.k72) + d.k61 * t14 + d.k73 + d.k77 * t13)
-                                            + t14 * (d.k56 * t26 + d.k57) + d.k69 * t26 + d.k70)
-                                        + t13 * (t22 * (d.k59 * t14 + d.k75 * t13) + d.k74)
-                                        + d.k58 * t14 + d.k67 * t22 + d.k42)
-                                    + t14 * (t26 * (d.k65 * t26 + d.k66) + d.k63 * t22 + d.k29)
-                                    + t26 * (d.k80 * t26 + d.k81) + d.k82)
-                                + t22
-                                    * (t13 * (d.k55 * t14 + d.k68 + d.k71 * t13) + d.k64 * t14
-                                        + d.k79)) * alpha_d)) + cos_gamma * t29 * gravity_x
-            + sin_gamma * t29 * gravity_y
-            + (-(t22
-                * (t26
-                    * (t13 * (d.k52 * t14 + d.k53 + d.k48 * t13) + d.k50 * t14 + d.k54)
-                    + d.k15 * t13)) - t20 - d.k14 * t13) * gravity_z + t27 * t16,
+                        * (t17
+                            * (t17
+                                * (t14
+                                    * (t17
+                                        * (t14
+                                            * (t17
+                                                * (t14 * (d.k64 * t13 + d.k78 + d.k80 * t14) + d.k62 * t13
+                                                    + d.k74) + d.k63 * t13 + d.k75 + d.k79 * t14)
+                                            + t13 * (d.k58 * t17 + d.k59) + d.k71 * t17 + d.k72)
+                                        + t14 * (t16 * (d.k61 * t13 + d.k77 * t14) + d.k76)
+                                        + d.k60 * t13 + d.k69 * t16 + d.k48)
+                                    + t13 * (t17 * (d.k67 * t17 + d.k68) + d.k65 * t16 + d.k38)
+                                    + t17 * (d.k82 * t17 + d.k83) + d.k84)
+                                + t16
+                                    * (t14 * (d.k57 * t13 + d.k70 + d.k73 * t14) + d.k66 * t13
+                                        + d.k81)) * alpha_d)) + cos_gamma * t27 * gravity_x
+            + sin_gamma * t27 * gravity_y
+            + (-(t16
+                * (t17
+                    * (t14 * (d.k54 * t13 + d.k55 + d.k50 * t14) + d.k52 * t13 + d.k56)
+                    + d.k34 * t14)) - t22 - d.k33 * t14) * gravity_z + t25 * t29,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z
-            + cos_alpha * cos_alpha * t28 * t16 + t30 * t17,
+            + cos_alpha * cos_alpha * t26 * t29 + t28 * t30,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t25 * t16 - l_pp * t17),
+                - sin_alpha * gravity_z - l_pp * t20 * t29 - l_pp * t30),
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -747,19 +747,19 @@ pub fn gravity<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
+    let t9 = sin_alpha * d.k17 + cos_alpha * d.k16;
+    let t10 = cos_alpha * d.k17 - sin_alpha * d.k16;
+    let t11 = d.k13 + d.k14 * t9 + d.k15 * t10;
+    let t12 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t11).sqrt();
+    let t13 = nalgebra::convert::<f64, S>(1.0) / t11;
+    let t14 = d.parameters.m_tele * l5 + d.k32 - d.k1;
+    let t15 = cos_alpha * t14;
+    let t16 = t15 + t10 * (d.k33 + d.k34 * t12) + d.k31 + d.k35 * t12;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t12 = d.parameters.m_tele * l5 + d.k12 - d.k13;
-    let t13 = cos_alpha * t12;
-    let t14 = d.k17 + d.k18 * t10 + d.k19 * t9;
-    let t15 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t14).sqrt();
-    let t16 = t13 + t9 * (d.k14 + d.k15 * t15) + d.k11 + d.k16 * t15;
-    let t17 = nalgebra::convert::<f64, S>(1.0) / t14;
-    let t18 = t15
-        * (t17 * (t9 * (d.k48 * t10 + d.k50 + d.k51 * t9) + d.k49 * t10) + d.k15 * t10)
-        + sin_alpha * t12 + d.k14 * t10;
+    let t18 = t12
+        * (t13 * (t10 * (d.k50 * t9 + d.k52 + d.k53 * t10) + d.k51 * t9) + d.k34 * t9)
+        + sin_alpha * t14 + d.k33 * t9;
     nalgebra::SVector::<
         S,
         4,
@@ -771,9 +771,9 @@ pub fn gravity<S: RealField + Copy>(
                 + l_pp * sin_gamma * sin_alpha * gravity_y
                 - l_pp * cos_alpha * gravity_z) + cos_gamma * t18 * gravity_x
             + sin_gamma * t18 * gravity_y
-            + (-(t15
-                * (t17 * (t9 * (d.k52 * t10 + d.k53 + d.k48 * t9) + d.k50 * t10 + d.k54)
-                    + d.k15 * t9)) - t13 - d.k14 * t9) * gravity_z,
+            + (-(t12
+                * (t13 * (t10 * (d.k54 * t9 + d.k55 + d.k50 * t10) + d.k52 * t9 + d.k56)
+                    + d.k34 * t10)) - t15 - d.k33 * t10) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -808,102 +808,102 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let l_pp_d = qd[3];
     let l_pp_dd = qdd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t17 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t18 = -d.k0 + d.parameters.l_b2 * t17;
-    let t19 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let t20 = -d.k3 + d.parameters.l_b2 * t19;
-    let t21 = t20 * t20;
-    let t22 = t18 * t18;
-    let t23 = t21 + t22;
-    let t24 = t23.sqrt();
-    let t25 = nalgebra::convert::<f64, S>(1.0) / t24;
-    let t26 = t18 * t25;
-    let t27 = -alpha_d;
-    let t28 = cos_alpha * gamma_d;
+    let t17 = sin_alpha * d.k17 + cos_alpha * d.k16;
+    let t18 = cos_alpha * d.k17 - sin_alpha * d.k16;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t30 = sin_gamma * gravity_x - cos_gamma * gravity_y;
-    let t31 = t30 + d.k0 * gamma_dd;
-    let t32 = t20 * t25;
-    let t33 = t32 * gamma_d;
-    let t34 = nalgebra::convert::<f64, S>(1.0) / t23;
-    let t35 = d.parameters.l_b2 * t17 * alpha_d;
-    let t36 = -(d.parameters.l_b2 * t19 * alpha_d);
-    let t37 = t18 * t34 * t35 - t20 * t34 * t36;
-    let t38 = -t37;
-    let t39 = t33 * t38 + (-(t32 * gamma_d * t37) + t26 * gamma_dd);
-    let t40 = d.parameters.m_cyl_barrel * (t31 + d.parameters.d_cyl_barrel * t39);
-    let t41 = -d.parameters.d_cyl_rod + t24;
-    let t42 = t26 * gamma_d;
-    let t43 = t32 * t35 + t26 * t36;
-    let t44 = d.parameters.m_cyl_rod
-        * (t31 + t41 * t39 + (nalgebra::convert::<f64, S>(2.0) * t42) * t43);
-    let t45 = -d.parameters.l_m2 + l5;
-    let t46 = sin_alpha * gamma_d;
-    let t47 = -(sin_alpha * gamma_d * alpha_d) + cos_alpha * gamma_dd;
-    let t48 = t46 * t27 + t47;
-    let t49 = nalgebra::convert::<f64, S>(2.0) * t28;
-    let t50 = -(cos_gamma * gravity_x) - sin_gamma * gravity_y;
-    let t51 = -gravity_z;
-    let t52 = -(gamma_d * gamma_d);
-    let t53 = t36 * t36;
-    let t54 = alpha_d * alpha_d;
-    let t55 = -(d.parameters.l_b2 * t19 * t54) + d.parameters.l_b2 * t17 * alpha_dd;
-    let t56 = -(d.parameters.l_b2 * t17 * t54) - d.parameters.l_b2 * t19 * alpha_dd;
-    let t57 = -(t50 * t32) + t51 * t26 - t32 * d.k0 * t52;
-    let t58 = t34 * t34;
-    let t59 = t33 * t42
-        - (-(t35
-            * (nalgebra::convert::<f64, S>(2.0) * (t34 * t34 * (t21 - t22) * t36)
-                + nalgebra::convert::<f64, S>(-2.0) * (t20 * t18 * t58 * t35))
-            + nalgebra::convert::<f64, S>(2.0) * (t20 * t18 * t58 * t53)
-            + t18 * t34 * t55 - t20 * t34 * t56));
-    let t60 = cos_alpha * t51 - sin_alpha * t50;
+    let t20 = alpha_d * alpha_d;
+    let t21 = -d.k90 + d.parameters.l_b2 * t18;
+    let t22 = -d.k91 + d.parameters.l_b2 * t17;
+    let t23 = t22 * t22;
+    let t24 = t21 * t21;
+    let t25 = t23 + t24;
+    let t26 = t25.sqrt();
+    let t27 = nalgebra::convert::<f64, S>(1.0) / t26;
+    let t28 = t21 * t27;
+    let t29 = -alpha_d;
+    let t30 = cos_alpha * gamma_d;
+    let t31 = sin_gamma * gravity_x - cos_gamma * gravity_y;
+    let t32 = t31 + d.k90 * gamma_dd;
+    let t33 = t22 * t27;
+    let t34 = t33 * gamma_d;
+    let t35 = nalgebra::convert::<f64, S>(1.0) / t25;
+    let t36 = d.parameters.l_b2 * t18 * alpha_d;
+    let t37 = -(d.parameters.l_b2 * t17 * alpha_d);
+    let t38 = t21 * t35 * t36 - t22 * t35 * t37;
+    let t39 = -t38;
+    let t40 = t34 * t39 + (-(t33 * gamma_d * t38) + t28 * gamma_dd);
+    let t41 = d.parameters.m_cyl_barrel * (t32 + d.parameters.d_cyl_barrel * t40);
+    let t42 = -d.parameters.d_cyl_rod + t26;
+    let t43 = t28 * gamma_d;
+    let t44 = t33 * t36 + t28 * t37;
+    let t45 = d.parameters.m_cyl_rod
+        * (t32 + t42 * t40 + (nalgebra::convert::<f64, S>(2.0) * t43) * t44);
+    let t46 = -d.parameters.l_m2 + l5;
+    let t47 = sin_alpha * gamma_d;
+    let t48 = -(sin_alpha * gamma_d * alpha_d) + cos_alpha * gamma_dd;
+    let t49 = t47 * t29 + t48;
+    let t50 = nalgebra::convert::<f64, S>(2.0) * t30;
+    let t51 = -(cos_gamma * gravity_x) - sin_gamma * gravity_y;
+    let t52 = -gravity_z;
+    let t53 = -(gamma_d * gamma_d);
+    let t54 = t37 * t37;
+    let t55 = -(d.parameters.l_b2 * t17 * t20) + d.parameters.l_b2 * t18 * alpha_dd;
+    let t56 = -(d.parameters.l_b2 * t18 * t20) - d.parameters.l_b2 * t17 * alpha_dd;
+    let t57 = t28 * t52 - t33 * t51 - d.k90 * t33 * t53;
+    let t58 = t35 * t35;
+    let t59 = t34 * t43
+        - (-(t36
+            * (nalgebra::convert::<f64, S>(2.0) * (t35 * t35 * (t23 - t24) * t37)
+                + nalgebra::convert::<f64, S>(-2.0) * (t22 * t21 * t58 * t36))
+            + nalgebra::convert::<f64, S>(2.0) * (t22 * t21 * t58 * t54)
+            + t21 * t35 * t55 - t22 * t35 * t56));
+    let t60 = cos_alpha * t52 - sin_alpha * t51;
     let t61 = -alpha_dd;
-    let t62 = t46 * t28 - t61;
-    let t63 = nalgebra::convert::<f64, S>(-2.0) * t27;
-    let t64 = cos_alpha * t50 + sin_alpha * t51;
-    let t65 = -(t27 * t27) - t28 * t28;
+    let t62 = t47 * t30 - t61;
+    let t63 = nalgebra::convert::<f64, S>(-2.0) * t29;
+    let t64 = cos_alpha * t51 + sin_alpha * t52;
+    let t65 = -(t29 * t29) - t30 * t30;
     nalgebra::SVector::<
         S,
         4,
     >::from([
         d.parameters.I_slew[2] * gamma_dd
             + sin_alpha
-                * (d.k4 * (cos_alpha * gamma_d * alpha_d + sin_alpha * gamma_dd)
-                    + d.k5 * t27 * t28) + d.k0 * (t40 + t44)
-            + t26 * (d.parameters.d_cyl_barrel * t40 + t41 * t44 + d.k6 * t39)
+                * (d.k92 * (cos_alpha * gamma_d * alpha_d + sin_alpha * gamma_dd)
+                    + d.k93 * t29 * t30) + d.k90 * (t41 + t45)
+            + t28 * (d.parameters.d_cyl_barrel * t41 + t42 * t45 + d.k94 * t40)
             + cos_alpha
                 * (d.parameters.l_m1
-                    * (d.parameters.m_main * (t30 + d.parameters.l_m1 * t48))
-                    + t45 * (d.parameters.m_tele * (t30 + l5_d * t49 + t45 * t48))
-                    + l_pp * (m_pp * (t30 + l_pp_d * t49 + l_pp * t48))
-                    + (d.k7 * t46 * t27 + d.k8 * t47)),
-        t25 * (-(d.parameters.l_b2 * t19 * t18) + d.parameters.l_b2 * t17 * t20)
+                    * (d.parameters.m_main * (t31 + d.parameters.l_m1 * t49))
+                    + t46 * (d.parameters.m_tele * (t31 + l5_d * t50 + t46 * t49))
+                    + l_pp * (m_pp * (t31 + l_pp_d * t50 + l_pp * t49))
+                    + (d.k95 * t47 * t29 + d.k96 * t48)),
+        t27 * (-(d.parameters.l_b2 * t17 * t21) + d.parameters.l_b2 * t18 * t22)
             * (d.parameters.m_cyl_rod
-                * ((t50 * t26 + t51 * t32 + t26 * d.k0 * t52)
-                    + t41 * (-(t38 * t38) - t42 * t42)
-                    + (t35
+                * ((t28 * t51 + t33 * t52 + d.k90 * t28 * t53)
+                    + t42 * (-(t39 * t39) - t43 * t43)
+                    + (t36
                         * (nalgebra::convert::<f64, S>(-2.0)
-                            * (t20 * t18 * t34 * t25 * t36)
-                            + t25 * (-(t21 * t34) + nalgebra::convert::<f64, S>(1.0))
-                                * t35)
-                        + t25 * (-(t22 * t34) + nalgebra::convert::<f64, S>(1.0)) * t53
-                        + t32 * t55 + t26 * t56)))
-            - t34 * (d.parameters.l_b2 * t19 * t20 + d.parameters.l_b2 * t17 * t18)
+                            * (t22 * t21 * t35 * t27 * t37)
+                            + t27 * (-(t23 * t35) + nalgebra::convert::<f64, S>(1.0))
+                                * t36)
+                        + t27 * (-(t24 * t35) + nalgebra::convert::<f64, S>(1.0)) * t54
+                        + t33 * t55 + t28 * t56)))
+            - t35 * (d.parameters.l_b2 * t17 * t22 + d.parameters.l_b2 * t18 * t21)
                 * (-(d.parameters.d_cyl_barrel
                     * (d.parameters.m_cyl_barrel
                         * (t57 + d.parameters.d_cyl_barrel * t59)))
-                    - t41
+                    - t42
                         * (d.parameters.m_cyl_rod
-                            * (t57 + t41 * t59
-                                + (nalgebra::convert::<f64, S>(-2.0) * t38) * t43))
-                    - d.k6 * t59)
+                            * (t57 + t42 * t59
+                                + (nalgebra::convert::<f64, S>(-2.0) * t39) * t44))
+                    - d.k94 * t59)
             - (-(d.parameters.l_m1
                 * (d.parameters.m_main * (t60 + d.parameters.l_m1 * t62)))
-                - t45 * (d.parameters.m_tele * (t60 + l5_d * t63 + t45 * t62))
+                - t46 * (d.parameters.m_tele * (t60 + l5_d * t63 + t46 * t62))
                 - l_pp * (m_pp * (t60 + l_pp_d * t63 + l_pp * t62))
-                + (d.k9 * t46 * t28 + d.k10 * t61)),
-        d.parameters.m_tele * (t64 + l5_dd + t45 * t65),
+                + (d.k97 * t47 * t30 + d.k98 * t61)),
+        d.parameters.m_tele * (t64 + l5_dd + t46 * t65),
         m_pp * (t64 + l_pp_dd + l_pp * t65),
     ])
 }
@@ -924,41 +924,41 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let l_pp_d = qd[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let t11 = gamma_d * gamma_d;
-    let t12 = alpha_d * alpha_d;
-    let t13 = d.k17 + d.k18 * t10 + d.k19 * t9;
-    let t14 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t13).sqrt();
-    let t15 = l_pp * l_pp;
-    let t16 = nalgebra::convert::<f64, S>(1.0) / t13;
-    let t17 = l5 * (d.k20 + d.parameters.m_tele * l5);
-    let t18 = d.k24 * t14;
+    let t9 = sin_alpha * d.k17 + cos_alpha * d.k16;
+    let t10 = cos_alpha * d.k17 - sin_alpha * d.k16;
+    let t11 = d.k13 + d.k14 * t9 + d.k15 * t10;
+    let t12 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * t11).sqrt();
+    let t13 = d.k9 * t12;
+    let t14 = nalgebra::convert::<f64, S>(1.0) / t11;
+    let t15 = l5 * (d.k2 + d.parameters.m_tele * l5);
+    let t16 = l_pp * l_pp;
+    let t17 = gamma_d * gamma_d;
+    let t18 = alpha_d * alpha_d;
     m_pp
-        * (nalgebra::convert::<f64, S>(0.5) * (t15 * (cos_alpha * cos_alpha) * t11)
-            + nalgebra::convert::<f64, S>(0.5) * (t15 * t12)
+        * (nalgebra::convert::<f64, S>(0.5) * (t16 * (cos_alpha * cos_alpha) * t17)
+            + nalgebra::convert::<f64, S>(0.5) * (t16 * t18)
             + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d))
         + nalgebra::convert::<f64, S>(0.5)
-            * ((t9 * (t9 * (d.k23 + t18 + d.k27 * t16) + d.k45 * t14 + d.k34 * t16)
+            * ((t10 * (t10 * (d.k8 + t13 + d.k10 * t14) + d.k6 * t12 + d.k7 * t14)
                 + cos_alpha * cos_alpha
-                    * (t17 + d.k21 - d.parameters.I_main[0] + d.parameters.I_main[2]
-                        + d.k22 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
+                    * (t15 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2]
+                        + d.k4 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
                         - d.parameters.I_pp[0] + d.parameters.I_pp[2])
                 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k44 + d.k46 * t14
-                + d.k47 * t16) * t11)
+                + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + d.k11 * t12
+                + d.k12 * t14) * t17)
         + nalgebra::convert::<f64, S>(0.5)
-            * ((t16
-                * (t16
-                    * (t9
-                        * (t16
-                            * (t9 * (d.k85 * t10 + d.k89 + d.k91 * t9) + d.k84 * t10
-                                + d.k87) + d.k39 * t10 + d.k90 * t9)
-                        + t16 * (d.k86 * t10 + d.k93) + d.k26)
-                    + t14 * (t9 * (d.k83 * t10 + d.k88 * t9) - d.k92) + d.k27) + t17
-                + d.k21 + d.parameters.I_main[1] + d.k22 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k23 + t18) * t12) + d.k94 * (l5_d * l5_d)
+            * ((t14
+                * (t14
+                    * (t10
+                        * (t14
+                            * (t10 * (d.k21 * t9 + d.k25 + d.k27 * t10) + d.k19 * t9
+                                + d.k23) + d.k20 * t9 + d.k26 * t10)
+                        + t14 * (d.k22 * t9 + d.k29) + d.k30)
+                    + t12 * (t10 * (d.k18 * t9 + d.k24 * t10) - d.k28) + d.k10) + t15
+                + d.k3 + d.parameters.I_main[1] + d.k4 + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.k8 + t13) * t18) + d.k85 * (l5_d * l5_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -976,20 +976,20 @@ pub fn potential_energy<S: RealField + Copy>(
     let l5 = q[2];
     let l_pp = q[3];
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = cos_alpha * d.k2 - sin_alpha * d.k1;
-    let t10 = sin_alpha * d.k2 + cos_alpha * d.k1;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t12 = d.parameters.m_tele * l5 + d.k12 - d.k13;
-    let t13 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * (d.k17 + d.k18 * t10 + d.k19 * t9))
+    let t9 = sin_alpha * d.k17 + cos_alpha * d.k16;
+    let t10 = cos_alpha * d.k17 - sin_alpha * d.k16;
+    let t11 = nalgebra::convert::<f64, S>(1.0)
+        / (nalgebra::convert::<f64, S>(-2.0) * (d.k13 + d.k14 * t9 + d.k15 * t10))
             .sqrt();
-    let t14 = d.k14 + d.k15 * t13;
-    let t15 = cos_alpha * t12 + t9 * t14 + d.k11 + d.k16 * t13;
+    let t12 = d.parameters.m_tele * l5 + d.k32 - d.k1;
+    let t13 = d.k33 + d.k34 * t11;
+    let t14 = cos_alpha * t12 + t10 * t13 + d.k31 + d.k35 * t11;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * t15 * gravity_x - sin_gamma * t15 * gravity_y
-        + (-(sin_alpha * t12) - t10 * t14 - d.k95 - d.k96 - d.k97 - d.k98 * t13)
+        - cos_gamma * t14 * gravity_x - sin_gamma * t14 * gravity_y
+        + (-(sin_alpha * t12) - t9 * t13 - d.k86 - d.k87 - d.k88 - d.k89 * t11)
             * gravity_z
 }

@@ -59,9 +59,9 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `g*m*l`
-    pub k0: S,
     /// `m*l^2`
+    pub k0: S,
+    /// `g*m*l`
     pub k1: S,
     /// `0.5*m*l^2`
     pub k2: S,
@@ -72,8 +72,8 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let d = parameters;
         DerivedParameters {
             parameters: *parameters,
-            k0: d.g * d.m * d.l,
-            k1: d.m * (d.l * d.l),
+            k0: d.m * (d.l * d.l),
+            k1: d.g * d.m * d.l,
             k2: nalgebra::convert::<f64, S>(0.5) * (d.m * (d.l * d.l)),
         }
     }
@@ -85,7 +85,7 @@ pub fn mass_matrix<S: RealField + Copy>(
     _inputs: &Inputs<S>,
     _q: &nalgebra::SVector<S, 1>,
 ) -> nalgebra::SMatrix<S, 1, 1> {
-    let m_0_0 = d.k1;
+    let m_0_0 = d.k0;
     nalgebra::SMatrix::<S, 1, 1>::from([[m_0_0]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
@@ -98,7 +98,7 @@ pub fn bias<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 1> {
     let theta = q[0];
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 1>::from([d.k0 * sin_theta])
+    nalgebra::SVector::<S, 1>::from([d.k1 * sin_theta])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
@@ -109,7 +109,7 @@ pub fn gravity<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 1> {
     let theta = q[0];
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 1>::from([d.k0 * sin_theta])
+    nalgebra::SVector::<S, 1>::from([d.k1 * sin_theta])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -123,7 +123,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta = q[0];
     let theta_dd = qdd[0];
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 1>::from([d.k0 * sin_theta + d.k1 * theta_dd])
+    nalgebra::SVector::<S, 1>::from([d.k1 * sin_theta + d.k0 * theta_dd])
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
@@ -145,5 +145,5 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta = q[0];
     let cos_theta = theta.cos();
-    -(d.k0 * cos_theta)
+    -(d.k1 * cos_theta)
 }

@@ -1,7 +1,8 @@
 //! Rows of numbers written as CSV text: the shortest decimal that reads back to the same `f64`
-//! (zmij, which finds it about twice as fast as ryu), −0 written as 0, and a column whose value repeats from the row before reusing its
-//! text (constant parameters and held states cost a copy, not a conversion). Each row reaches
-//! the writer in one call.
+//! (zmij, which finds it about twice as fast as ryu; exponents are written `1e-7`, `1e+21`),
+//! −0 written as `0.0`, and a column whose value repeats from the row before reusing its text
+//! (constant parameters and held states cost a copy, not a conversion). Each row reaches the
+//! writer in one call.
 
 use std::io::Write;
 
@@ -44,15 +45,43 @@ impl NumberRows {
             *last = Some((value.to_bits(), start, self.row.len() - start));
         }
         self.row.push(b'\n');
-        out.write_all(&self.row)?;
+        // The row just formatted is the one the next row copies from, written or not.
         std::mem::swap(&mut self.row, &mut self.previous);
-        Ok(())
+        out.write_all(&self.previous)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A writer that fails every other call.
+    struct Flaky(usize, Vec<u8>);
+
+    impl Write for Flaky {
+        fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+            self.0 += 1;
+            if self.0 % 2 == 0 {
+                return Err(std::io::Error::other("full"));
+            }
+            self.1.extend_from_slice(bytes);
+            Ok(bytes.len())
+        }
+
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_failed_write_does_not_corrupt_the_next_row() {
+        let mut rows = NumberRows::new(2);
+        let mut out = Flaky(0, Vec::new());
+        rows.write(&mut out, &[1.25, 2.0]).unwrap();
+        assert!(rows.write(&mut out, &[1.25, 3.5]).is_err());
+        rows.write(&mut out, &[1.25, 3.5]).unwrap();
+        assert_eq!(String::from_utf8(out.1).unwrap(), "1.25,2.0\n1.25,3.5\n");
+    }
 
     #[test]
     fn rows_read_back_to_the_same_numbers_and_repeats_reuse_their_text() {

@@ -108,7 +108,8 @@ pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, Platform
     let condition = singular.max() / singular.min();
     match inverse {
         Some(inverse) if condition <= MAX_CONDITION => Ok(inverse),
-        _ => Err(PlatformError::SingularJacobian { condition }),
+        Some(_) => Err(PlatformError::SingularJacobian { condition }),
+        None => Err(PlatformError::SingularJacobian { condition: f64::INFINITY }),
     }
 }
 

@@ -79,11 +79,18 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
     let convert_all = |graph: &mut Graph, ids: &[crate::expression::Id]| ids.iter().map(|&i| graph.convert(i)).collect::<Vec<_>>();
     let upper: Vec<crate::expression::Id> =
         (0..n).flat_map(|j| (j..n).map(move |k| (j, k))).map(|(j, k)| equations.mass_matrix[j][k]).collect();
+    // The expanded forms first: the structured one marks its intermediates' operations as shared
+    // values that later conversions do not merge into larger products.
+    let mass_matrix = convert_all(&mut graph, &upper);
+    let bias = convert_all(&mut graph, &equations.bias);
+    let gravity = convert_all(&mut graph, &equations.gravity);
+    let kinetic_energy = convert_all(&mut graph, &[equations.kinetic_energy]);
+    let potential_energy = convert_all(&mut graph, &[equations.potential_energy]);
     // `inverse_dynamics` from Kane's structured form or Lagrange's expanded one, whichever
     // evaluates in fewer operations (the structured form wins for chains of bodies, the
     // expanded one for the smallest models, where its cancellations matter more).
-    let structured = convert_all(&mut graph, &equations.structured_generalized_forces);
     let expanded_form = convert_all(&mut graph, &equations.generalized_forces);
+    let structured = convert_all(&mut graph, &equations.structured_generalized_forces);
     let inverse_dynamics =
         if graph.count(&structured, true).total() <= graph.count(&expanded_form, true).total() { structured } else { expanded_form };
     let functions = vec![
@@ -92,21 +99,21 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
             doc: "The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).".into(),
             order: Order::Positions,
             shape: Shape::SymmetricMatrix,
-            outputs: convert_all(&mut graph, &upper),
+            outputs: mass_matrix,
         },
         GeneratedFunction {
             name: "bias",
             doc: "The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.".into(),
             order: Order::Velocities,
             shape: Shape::Vector,
-            outputs: convert_all(&mut graph, &equations.bias),
+            outputs: bias,
         },
         GeneratedFunction {
             name: "gravity",
             doc: "The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.".into(),
             order: Order::Positions,
             shape: Shape::Vector,
-            outputs: convert_all(&mut graph, &equations.gravity),
+            outputs: gravity,
         },
         GeneratedFunction {
             name: "inverse_dynamics",
@@ -120,14 +127,14 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
             doc: "The kinetic energy `T(q, q̇)` (J).".into(),
             order: Order::Velocities,
             shape: Shape::Scalar,
-            outputs: convert_all(&mut graph, &[equations.kinetic_energy]),
+            outputs: kinetic_energy,
         },
         GeneratedFunction {
             name: "potential_energy",
             doc: "The potential energy `V(q)` of gravity (J), zero at the base origin.".into(),
             order: Order::Positions,
             shape: Shape::Scalar,
-            outputs: convert_all(&mut graph, &[equations.potential_energy]),
+            outputs: potential_energy,
         },
     ];
     let expanded: Vec<OperationCount> = [

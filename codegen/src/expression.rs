@@ -165,7 +165,7 @@ pub enum AlgebraError {
 pub type Result<T> = std::result::Result<T, AlgebraError>;
 
 /// Most symbols an arena holds (the width of the dependency bit sets).
-pub const MAX_SYMBOLS: usize = 256;
+pub const MAX_SYMBOLS: usize = 512;
 
 /// The set of symbols an expression depends on.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -211,6 +211,8 @@ pub struct Arena {
     instantaneous: SymbolSet,
     derivatives: HashMap<(Id, SymbolId), Id>,
     definitions: HashMap<SymbolId, Id>,
+    /// The intermediate node standing for an expression, so that one value has one symbol.
+    defined: HashMap<Id, Id>,
     /// The value of `sin θ` or `cos θ` for an intermediate angle θ defined by `atan2`: a ratio
     /// of its components, with no trigonometry.
     trigonometry: HashMap<(Function, SymbolId), Id>,
@@ -232,6 +234,7 @@ impl Arena {
             instantaneous: SymbolSet::default(),
             derivatives: HashMap::default(),
             definitions: HashMap::default(),
+            defined: HashMap::default(),
             trigonometry: HashMap::default(),
         }
     }
@@ -272,7 +275,13 @@ impl Arena {
     pub fn define(&mut self, name: &str, rate: bool, expression: Id) -> Result<(SymbolId, Id)> {
         let (symbol, node) = self.add_symbol(name, SymbolKind::Intermediate { rate }, false)?;
         self.definitions.insert(symbol, expression);
+        self.defined.entry(expression).or_insert(node);
         Ok((symbol, node))
+    }
+
+    /// The node of an intermediate already standing for `expression`.
+    pub fn intermediate_for(&self, expression: Id) -> Option<Id> {
+        self.defined.get(&expression).copied()
     }
 
     /// The expression an intermediate symbol stands for.
@@ -666,7 +675,8 @@ impl Arena {
         }
         if let (Function::Sin | Function::Cos, Node::Atan2(y, x)) = (function, self.node(argument).clone()) {
             // sin atan2(y, x) = y/√(x² + y²) and cos atan2(y, x) = x/√(x² + y²): the sine and
-            // cosine of an angle given by its components need no trigonometry.
+            // cosine of an angle given by its components need no trigonometry. (At x = y = 0,
+            // where the angle itself is arbitrary, the ratios are not finite.)
             let (x2, y2) = (self.powi(x, 2)?, self.powi(y, 2)?);
             let radius2 = self.add(x2, y2)?;
             let radius = self.call(Function::Sqrt, radius2)?;

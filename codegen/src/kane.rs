@@ -35,11 +35,12 @@ use rustc_hash::FxHashMap as HashMap;
 
 use crate::error::ModelError;
 use crate::expression::{AlgebraError, Arena, Id, Node, SymbolId};
-use crate::mechanics::{angular_velocity_by, expressions, identity, Coordinate};
+use crate::mechanics::{angular_velocity_by, expressions, frame_declarations, identity, Coordinate};
 use crate::model::{Inertia, LoadedModel};
 use crate::parse::{matrix_vector, Rotation, Scope};
 
-/// The local base placement of a moving base: translation and rotation in the instantaneous frame.
+/// The local base placement of a moving base: translation (m) and rotation of the base in the
+/// frame fixed at its pose of the instant, in the local base coordinates.
 pub type BasePlacement = ([Id; 3], Rotation);
 
 /// Time derivatives and partial derivatives that see through intermediate symbols.
@@ -49,6 +50,8 @@ struct Kinematics<'c> {
     rates: HashMap<SymbolId, Id>,
     /// Local base coordinates set to zero: the instant of evaluation.
     at_instant: BTreeMap<SymbolId, Id>,
+    /// `∂f/∂x` through intermediates, memoised.
+    partials: HashMap<(Id, SymbolId), Id>,
 }
 
 impl Kinematics<'_> {
@@ -79,6 +82,9 @@ impl Kinematics<'_> {
 
     /// `∂f/∂x` through the intermediates `f` depends on (chain rule).
     fn partial(&mut self, arena: &mut Arena, f: Id, x: SymbolId) -> Result<Id, AlgebraError> {
+        if let Some(&done) = self.partials.get(&(f, x)) {
+            return Ok(done);
+        }
         let mut terms = vec![arena.derivative(f, x)?];
         let intermediates: Vec<SymbolId> =
             arena.dependencies(f).iter().filter(|s| arena.definition(*s).is_some()).collect();
@@ -90,7 +96,9 @@ impl Kinematics<'_> {
                 terms.push(arena.mul(outer, inner)?);
             }
         }
-        arena.add_all(&terms)
+        let result = arena.add_all(&terms)?;
+        self.partials.insert((f, x), result);
+        Ok(result)
     }
 
     /// Body-frame angular velocity of `rotation`, seeing through intermediates.
@@ -98,18 +106,30 @@ impl Kinematics<'_> {
         angular_velocity_by(arena, rotation, |arena, f| self.time_derivative(arena, f))
     }
 
+    /// `f` with the local base coordinates at zero; `f` may not hold intermediates, whose
+    /// definitions the substitution would not see (only the base frame's own motion is
+    /// evaluated this way, and it is formed from the coordinates directly).
     fn at_instant(&self, arena: &mut Arena, f: Id) -> Result<Id, AlgebraError> {
+        debug_assert!(
+            arena.dependencies(f).iter().all(|s| arena.definition(s).is_none()),
+            "the instant is taken before intermediates are formed"
+        );
         arena.substitute(f, &self.at_instant)
     }
 }
 
-/// `expression` itself when it is a number or an atom, else a new intermediate standing for it.
+/// `expression` itself when it is a number, an atom or a function of the parameters alone (hoisted
+/// into the derived parameters), else the intermediate standing for it (a new one the first time).
 fn intermediate(arena: &mut Arena, name: &str, expression: Id) -> Result<Id, AlgebraError> {
-    if arena.as_number(expression).is_some() || matches!(arena.node(expression), Node::Symbol(_)) {
+    use crate::expression::SymbolKind::*;
+    let parameters_only = arena.dependencies(expression).iter().all(|s| matches!(arena.symbol(s).kind, Parameter { .. }));
+    if parameters_only || matches!(arena.node(expression), Node::Symbol(_)) {
         return Ok(expression);
     }
+    if let Some(node) = arena.intermediate_for(expression) {
+        return Ok(node);
+    }
     let rate = arena.dependencies(expression).iter().any(|s| {
-        use crate::expression::SymbolKind::*;
         matches!(arena.symbol(s).kind, Velocity { .. } | Acceleration { .. } | Intermediate { rate: true })
     });
     Ok(arena.define(name, rate, expression)?.1)
@@ -121,7 +141,9 @@ struct RotatingGroup {
     frame: usize,
     rotation: Rotation,
     inertia: [Id; 3],
+    /// The first body's name and its span in the model file, for errors.
     name: String,
+    span: std::ops::Range<usize>,
 }
 
 /// Slender bodies that share one frame and axis: one axis acceleration, the inertias added.
@@ -129,27 +151,30 @@ struct AxisGroup {
     frame: usize,
     axis: [Id; 3],
     inertia: Id,
+    /// The first body's name and its span in the model file, for errors.
     name: String,
+    span: std::ops::Range<usize>,
 }
 
 /// How a frame is placed in its parent.
 struct Joint {
     parent: usize,
-    /// Origin in the parent frame.
+    /// Origin in the parent frame (m).
     origin: [Id; 3],
     /// Rotation parent ← frame.
     rotation: Rotation,
-    /// Angular velocity relative to the parent, in the frame's components.
+    /// Angular velocity relative to the parent (rad/s), in the frame's components.
     relative_spin: [Id; 3],
 }
 
-/// A frame's motion at the instant, in the frame's own components: a point `r` fixed in the
-/// frame accelerates by `load + K·r + C·ṙ + r̈` (less gravity), with `K = [ω̇]× + [ω]×²` and
-/// `C = 2·[ω]×`.
+/// A frame's motion at the instant, in the frame's own components: a point at `r` in the frame
+/// (moving within it at `ṙ`, `r̈`) accelerates by `load + K·r + C·ṙ + r̈` less gravity, with
+/// `K = [ω̇]× + [ω]×²` and `C = 2·[ω]×`.
 struct FrameMotion {
-    /// Acceleration of the origin less gravity.
+    /// Acceleration of the origin less gravity (m/s²).
     load: [Id; 3],
-    /// Angular velocity, each component an intermediate whose rate is the angular acceleration.
+    /// Angular velocity (rad/s), each component an intermediate whose rate is the angular
+    /// acceleration (rad/s²).
     spin: [Id; 3],
     rotation_acceleration: Rotation,
     coriolis: Rotation,
@@ -328,16 +353,12 @@ struct Wrench {
 }
 
 impl Wrench {
-    /// Adds a force acting at `point` (or, without a point, through the origin).
-    fn add_force(&mut self, arena: &mut Arena, force: &[Id; 3], point: Option<&[Id; 3]>) -> Result<(), AlgebraError> {
+    /// Adds a force acting at `point` (both in the frame's components).
+    fn add_force(&mut self, arena: &mut Arena, force: &[Id; 3], point: &[Id; 3]) -> Result<(), AlgebraError> {
+        let moment = cross(arena, point, force)?;
         for k in 0..3 {
             self.force[k].push(force[k]);
-        }
-        if let Some(point) = point {
-            let moment = cross(arena, point, force)?;
-            for k in 0..3 {
-                self.moment[k].push(moment[k]);
-            }
+            self.moment[k].push(moment[k]);
         }
         Ok(())
     }
@@ -362,7 +383,8 @@ impl Wrench {
     }
 }
 
-/// Kane's generalized forces of every coordinate, at the instant (local base coordinates zero).
+/// Kane's generalized forces `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for a
+/// length, N·m for an angle), at the instant (local base coordinates zero), over intermediates.
 pub fn generalized_forces(
     model: &LoadedModel,
     scope: &Scope,
@@ -375,27 +397,30 @@ pub fn generalized_forces(
     let algebra = |e: AlgebraError| ModelError::schema(&model.path, None, e.to_string());
     let mut scope = scope.keeping_definitions();
     let zero = arena.zero();
-    let one = arena.one();
     let at_instant = coordinates.iter().filter(|c| c.instantaneous).map(|c| (c.position, zero)).collect();
-    let mut kinematics = Kinematics { coordinates, rates: HashMap::default(), at_instant };
+    let mut kinematics = Kinematics { coordinates, rates: HashMap::default(), at_instant, partials: HashMap::default() };
 
-    // Forward: every frame's motion from its parent's.
+    // Forward: every frame's motion from its parent's (frame 0 is the base frame, declared frame
+    // k is frame k + 1).
     let mut frames = vec![FrameMotion::base(arena, &mut kinematics, gravity, base).map_err(algebra)?];
-    let mut frame_index: HashMap<&str, usize> = HashMap::default();
-    for frame in &file.frames {
+    let declarations = frame_declarations(model, &mut scope, arena)?;
+    for (frame, declaration) in file.frames.iter().zip(declarations) {
         let name = frame.name.get_ref();
-        let context = |what: &str| format!("frame `{name}`, {what}");
         let fail = |e: AlgebraError| model.error_at(frame.name.span(), format!("frame `{name}`"), e.to_string());
-        let rotation = scope.rotation(arena, &frame.rotation, &context("rotation"))?;
-        let origin = match &frame.origin {
-            Some(origin) => expressions(&mut scope, arena, origin, &context("origin"))?,
-            None => [zero; 3],
-        };
-        let parent = frame.parent.as_ref().map_or(0, |p| frame_index[p.get_ref().as_str()]);
-        let motion = FrameMotion::child(&frames, parent, arena, &mut kinematics, origin, rotation, name).map_err(fail)?;
-        frame_index.insert(name, frames.len());
+        let parent = declaration.parent.map_or(0, |p| p + 1);
+        let motion = FrameMotion::child(&frames, parent, arena, &mut kinematics, declaration.origin, declaration.rotation, name)
+            .map_err(fail)?;
         frames.push(motion);
     }
+    let frame_index = |name: &str| file.frames.iter().position(|f| f.name.get_ref() == name).map_or(0, |k| k + 1);
+    // Errors of a frame's backward pass blame the frame's declaration.
+    let frame_error = |index: usize, e: AlgebraError| match index {
+        0 => ModelError::schema(&model.path, None, format!("the base frame: {e}")),
+        k => {
+            let frame = &file.frames[k - 1];
+            model.error_at(frame.name.span(), format!("frame `{}`", frame.name.get_ref()), e.to_string())
+        }
+    };
 
     // Per body: its load, projected on its own partial velocity within its frame.
     let mut forces: Vec<Vec<Id>> = vec![Vec::new(); coordinates.len()];
@@ -406,7 +431,7 @@ pub fn generalized_forces(
         let name = body.name.get_ref();
         let at = |what: &str| format!("body `{name}`, {what}");
         let fail = |e: AlgebraError| model.error_at(body.name.span(), format!("body `{name}`"), e.to_string());
-        let frame = body.frame.as_ref().map_or(0, |f| frame_index[f.get_ref().as_str()]);
+        let frame = body.frame.as_ref().map_or(0, |f| frame_index(f.get_ref()));
         let mass_text = body.mass.as_ref().expect("validated: every body has a mass");
         let mass = scope.expression(arena, mass_text, &at("mass"))?;
         let local = expressions(&mut scope, arena, &body.position, &at("position"))?;
@@ -415,7 +440,7 @@ pub fn generalized_forces(
         let load = inertial_load(arena, &acceleration, mass, &format!("load_{name}")).map_err(fail)?;
         own_projection(arena, &mut kinematics, &mut forces, &local, &load).map_err(fail)?;
         let position = positions(arena, &local, name).map_err(fail)?;
-        wrenches[frame].add_force(arena, &load, Some(&position)).map_err(fail)?;
+        wrenches[frame].add_force(arena, &load, &position).map_err(fail)?;
 
         match body.inertia(model)? {
             Inertia::Point => {}
@@ -431,7 +456,7 @@ pub fn generalized_forces(
                             group.inertia[k] = arena.add(group.inertia[k], inertia[k]).map_err(fail)?;
                         }
                     }
-                    None => rotating.push(RotatingGroup { frame, rotation, inertia, name: name.clone() }),
+                    None => rotating.push(RotatingGroup { frame, rotation, inertia, name: name.clone(), span: body.name.span() }),
                 }
             }
             Inertia::Slender { transverse, axis } => {
@@ -439,7 +464,7 @@ pub fn generalized_forces(
                 let axis = expressions(&mut scope, arena, axis, &at("axis"))?;
                 match slender.iter_mut().find(|g| g.frame == frame && g.axis == axis) {
                     Some(group) => group.inertia = arena.add(group.inertia, inertia).map_err(fail)?,
-                    None => slender.push(AxisGroup { frame, axis, inertia, name: name.clone() }),
+                    None => slender.push(AxisGroup { frame, axis, inertia, name: name.clone(), span: body.name.span() }),
                 }
             }
         }
@@ -448,6 +473,7 @@ pub fn generalized_forces(
     // ½·I·|ṡ|² of a slender body is a point of mass I at the tip of its axis s, seen from the
     // frame's origin: it loads the frame with a moment only.
     for group in &slender {
+        let algebra = |e: AlgebraError| model.error_at(group.span.clone(), format!("body `{}`", group.name), e.to_string());
         let name = format!("axis_{}", group.name);
         let frame = group.frame;
         let acceleration = frames[frame].point_load(arena, &mut kinematics, &group.axis, false, &name).map_err(algebra)?;
@@ -461,6 +487,7 @@ pub fn generalized_forces(
     // Rotation: the Euler moment I·ω̇ + ω × I·ω (body frame) of each rotating group, projected on
     // the group's angular velocity relative to its frame.
     for group in &rotating {
+        let algebra = |e: AlgebraError| model.error_at(group.span.clone(), format!("body `{}`", group.name), e.to_string());
         let name = &group.name;
         let frame = &frames[group.frame];
         let relative = kinematics.angular_velocity(arena, &group.rotation).map_err(algebra)?;
@@ -482,13 +509,14 @@ pub fn generalized_forces(
             let total = arena.add(angular, gyroscopic).map_err(algebra)?;
             moment[k] = intermediate(arena, &format!("euler_moment_{name}_{k}"), total).map_err(algebra)?;
         }
-        joint_projection(arena, &mut kinematics, &mut forces, None, &relative, one, &moment).map_err(algebra)?;
+        joint_projection(arena, &mut kinematics, &mut forces, None, &relative, &moment).map_err(algebra)?;
         let in_frame = matrix_vector(arena, &group.rotation, &moment).map_err(algebra)?;
         wrenches[group.frame].add_moment(&in_frame);
     }
 
     // Backward: each frame's wrench projected on its joint and handed to its parent.
     for index in (0..frames.len()).rev() {
+        let algebra = |e: AlgebraError| frame_error(index, e);
         let name = format!("frame_{index}");
         let (force, moment) = wrenches[index].total(arena, &name).map_err(algebra)?;
         match &frames[index].joint {
@@ -504,12 +532,11 @@ pub fn generalized_forces(
                     &mut forces,
                     Some((&joint.origin, &in_parent)),
                     &joint.relative_spin,
-                    one,
                     &moment,
                 )
                 .map_err(algebra)?;
                 let parent = joint.parent;
-                wrenches[parent].add_force(arena, &in_parent, Some(&joint.origin)).map_err(algebra)?;
+                wrenches[parent].add_force(arena, &in_parent, &joint.origin).map_err(algebra)?;
                 wrenches[parent].add_moment(&moment_in_parent);
             }
             None => {
@@ -563,15 +590,15 @@ fn own_projection(
     Ok(())
 }
 
-/// Adds a joint's share: `(∂o/∂q_j)·F` for a force `F` at origin `o`, and
-/// `weight·(∂ω/∂q̇_j)·N` for the moment `N` with the relative angular velocity `ω`.
+/// Adds a joint's share: `(∂o/∂q_j)·F` for a force `F` at the joint's origin `o` (both in the
+/// parent's components), and `(∂ω/∂q̇_j)·N` for the moment `N` with the angular velocity `ω`
+/// relative to the parent (both in the child's components).
 fn joint_projection(
     arena: &mut Arena,
     kinematics: &mut Kinematics,
     forces: &mut [Vec<Id>],
     force: Option<(&[Id; 3], &[Id; 3])>,
     spin: &[Id; 3],
-    weight: Id,
     moment: &[Id; 3],
 ) -> Result<(), AlgebraError> {
     for (j, c) in kinematics.coordinates.iter().enumerate() {
@@ -584,7 +611,7 @@ fn joint_projection(
             }
             let partial = kinematics.partial(arena, spin[k], c.velocity)?;
             if arena.as_number(partial) != Some(0.0) {
-                forces[j].push(arena.mul_all(&[weight, partial, moment[k]])?);
+                forces[j].push(arena.mul(partial, moment[k])?);
             }
         }
     }

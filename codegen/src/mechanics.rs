@@ -355,35 +355,61 @@ pub fn derive(model: &LoadedModel, variant: Variant) -> Result<Equations, ModelE
     })
 }
 
+/// A declared frame as written: its parent (an index into the declarations, `None` for the base
+/// frame), its origin in the parent (m) and its rotation parent ← frame.
+pub(crate) struct FrameDeclaration {
+    pub parent: Option<usize>,
+    pub origin: [Id; 3],
+    pub rotation: Rotation,
+}
+
+/// Every declared frame of the model, in declaration order (parents before children).
+pub(crate) fn frame_declarations(
+    model: &LoadedModel,
+    scope: &mut Scope,
+    arena: &mut Arena,
+) -> Result<Vec<FrameDeclaration>, ModelError> {
+    let frames = &model.file.frames;
+    let mut declarations = Vec::with_capacity(frames.len());
+    for frame in frames {
+        let name = frame.name.get_ref();
+        let context = |what: &str| format!("frame `{name}`, {what}");
+        let rotation = scope.rotation(arena, &frame.rotation, &context("rotation"))?;
+        let origin = match &frame.origin {
+            Some(origin) => expressions(scope, arena, origin, &context("origin"))?,
+            None => [arena.zero(); 3],
+        };
+        // Validated: a parent is declared before its children.
+        let parent = frame.parent.as_ref().map(|p| frames.iter().position(|f| f.name.get_ref() == p.get_ref()).expect("validated parent"));
+        declarations.push(FrameDeclaration { parent, origin, rotation });
+    }
+    Ok(declarations)
+}
+
 /// Origin and rotation of every declared frame in the base frame.
 fn frame_placements(
     model: &LoadedModel,
     scope: &mut Scope,
     arena: &mut Arena,
 ) -> Result<BTreeMap<String, ([Id; 3], Rotation)>, ModelError> {
-    let mut placements: BTreeMap<String, ([Id; 3], Rotation)> = BTreeMap::new();
-    for frame in &model.file.frames {
+    let declarations = frame_declarations(model, scope, arena)?;
+    let mut placements: Vec<([Id; 3], Rotation)> = Vec::with_capacity(declarations.len());
+    for (frame, declaration) in model.file.frames.iter().zip(&declarations) {
         let name = frame.name.get_ref();
-        let context = |what: &str| format!("frame `{name}`, {what}");
         let fail = |e: AlgebraError| model.error_at(frame.name.span(), format!("frame `{name}`"), e.to_string());
-        let rotation = scope.rotation(arena, &frame.rotation, &context("rotation"))?;
-        let origin = match &frame.origin {
-            Some(origin) => expressions(scope, arena, origin, &context("origin"))?,
-            None => [arena.zero(); 3],
-        };
-        let placement = match frame.parent.as_ref().map(|p| &placements[p.get_ref()]) {
+        let placement = match declaration.parent.map(|p| placements[p]) {
             Some((parent_origin, parent_rotation)) => {
-                let mut placed = matrix_vector(arena, parent_rotation, &origin).map_err(fail)?;
+                let mut placed = matrix_vector(arena, &parent_rotation, &declaration.origin).map_err(fail)?;
                 for k in 0..3 {
                     placed[k] = arena.add(parent_origin[k], placed[k]).map_err(fail)?;
                 }
-                (placed, matrix_product(arena, parent_rotation, &rotation).map_err(fail)?)
+                (placed, matrix_product(arena, &parent_rotation, &declaration.rotation).map_err(fail)?)
             }
-            None => (origin, rotation),
+            None => (declaration.origin, declaration.rotation),
         };
-        placements.insert(name.clone(), placement);
+        placements.push(placement);
     }
-    Ok(placements)
+    Ok(model.file.frames.iter().map(|f| f.name.get_ref().clone()).zip(placements).collect())
 }
 
 fn add_coordinate(

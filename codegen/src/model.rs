@@ -53,7 +53,8 @@ pub struct FrameSpec {
     pub parent: Option<Spanned<String>>,
     /// Origin in the parent frame (m); the parent's origin when absent.
     pub origin: Option<[Spanned<String>; 3]>,
-    /// Orientation relative to the parent frame, a product of elementary rotations.
+    /// Orientation relative to the parent frame (the rotation parent ← frame, whose columns are
+    /// the frame's axes in the parent), a product of elementary rotations such as `ry(-alpha)`.
     pub rotation: Spanned<String>,
 }
 

@@ -26,6 +26,14 @@ fn kane_form_equals_lagrange_form_for_every_shipped_model() {
     let mut exact = 0;
     for file in files {
         for mut equations in gangway_codegen::derive_model(&file, &file.display().to_string()).expect("derives") {
+            // Intermediates take symbol slots: a shipped model keeps room for more bodies.
+            let used = equations.arena.symbols().len();
+            assert!(
+                used <= gangway_codegen::expression::MAX_SYMBOLS / 2,
+                "{} uses {used} of {} symbols",
+                equations.module,
+                gangway_codegen::expression::MAX_SYMBOLS
+            );
             let names: Vec<String> = equations.coordinates.iter().map(|c| c.name.clone()).collect();
             for (j, name) in names.iter().enumerate() {
                 let lagrange = equations.generalized_forces[j];
