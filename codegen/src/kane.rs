@@ -438,7 +438,7 @@ pub fn generalized_forces(
         // Translation: m·(p̈ − g).
         let acceleration = frames[frame].point_load(arena, &mut kinematics, &local, true, name).map_err(fail)?;
         let load = inertial_load(arena, &acceleration, mass, &format!("load_{name}")).map_err(fail)?;
-        own_projection(arena, &mut kinematics, &mut forces, &local, &load).map_err(fail)?;
+        project(arena, &mut kinematics, &mut forces, &local, Along::Position, &load).map_err(fail)?;
         let position = positions(arena, &local, name).map_err(fail)?;
         wrenches[frame].add_force(arena, &load, &position).map_err(fail)?;
 
@@ -478,7 +478,7 @@ pub fn generalized_forces(
         let frame = group.frame;
         let acceleration = frames[frame].point_load(arena, &mut kinematics, &group.axis, false, &name).map_err(algebra)?;
         let load = inertial_load(arena, &acceleration, group.inertia, &format!("load_{name}")).map_err(algebra)?;
-        own_projection(arena, &mut kinematics, &mut forces, &group.axis, &load).map_err(algebra)?;
+        project(arena, &mut kinematics, &mut forces, &group.axis, Along::Position, &load).map_err(algebra)?;
         let tip = positions(arena, &group.axis, &name).map_err(algebra)?;
         let moment = cross(arena, &tip, &load).map_err(algebra)?;
         wrenches[frame].add_moment(&moment);
@@ -509,7 +509,7 @@ pub fn generalized_forces(
             let total = arena.add(angular, gyroscopic).map_err(algebra)?;
             moment[k] = intermediate(arena, &format!("euler_moment_{name}_{k}"), total).map_err(algebra)?;
         }
-        joint_projection(arena, &mut kinematics, &mut forces, None, &relative, &moment).map_err(algebra)?;
+        project(arena, &mut kinematics, &mut forces, &relative, Along::Rate, &moment).map_err(algebra)?;
         let in_frame = matrix_vector(arena, &group.rotation, &moment).map_err(algebra)?;
         wrenches[group.frame].add_moment(&in_frame);
     }
@@ -526,25 +526,21 @@ pub fn generalized_forces(
                     in_parent[k] = intermediate(arena, &format!("force_in_parent_{name}_{k}"), in_parent[k]).map_err(algebra)?;
                 }
                 let moment_in_parent = matrix_vector(arena, &joint.rotation, &moment).map_err(algebra)?;
-                joint_projection(
-                    arena,
-                    &mut kinematics,
-                    &mut forces,
-                    Some((&joint.origin, &in_parent)),
-                    &joint.relative_spin,
-                    &moment,
-                )
-                .map_err(algebra)?;
+                // The joint's share: (∂o/∂q_j)·F in the parent, (∂ω_rel/∂q̇_j)·N in the frame.
+                project(arena, &mut kinematics, &mut forces, &joint.origin, Along::Position, &in_parent).map_err(algebra)?;
+                project(arena, &mut kinematics, &mut forces, &joint.relative_spin, Along::Rate, &moment).map_err(algebra)?;
                 let parent = joint.parent;
                 wrenches[parent].add_force(arena, &in_parent, &joint.origin).map_err(algebra)?;
                 wrenches[parent].add_moment(&moment_in_parent);
             }
             None => {
-                // The base frame: its coordinates move it as a whole (translation, rotation).
+                // The base frame: its coordinates move it as a whole, the force along the
+                // translation, the moment about the origin with the angular velocity.
+                if let Some((translation, _)) = base {
+                    project(arena, &mut kinematics, &mut forces, translation, Along::Position, &force).map_err(algebra)?;
+                }
                 let spin = frames[0].spin;
-                let translation = base.map(|(translation, _)| *translation);
-                project_base(arena, &mut kinematics, &mut forces, translation.as_ref(), &spin, &force, &moment)
-                    .map_err(algebra)?;
+                project(arena, &mut kinematics, &mut forces, &spin, Along::Rate, &moment).map_err(algebra)?;
             }
         }
     }
@@ -571,76 +567,33 @@ fn positions(arena: &mut Arena, local: &[Id; 3], name: &str) -> Result<[Id; 3], 
     Ok(position)
 }
 
-/// Adds `(∂r/∂q_j)·load` for a point `r` given in its frame: its motion within the frame.
-fn own_projection(
+/// What a projection differentiates by: each coordinate's position or its rate.
+#[derive(Clone, Copy)]
+enum Along {
+    Position,
+    Rate,
+}
+
+/// Adds `(∂v/∂x_j)·load` to every coordinate's force, `x_j` the coordinate's position or rate:
+/// a point's own partial velocity (`∂r/∂q_j`), a joint's origin (`∂o/∂q_j`) or angular velocity
+/// (`∂ω/∂q̇_j`), the base frame's translation and angular velocity.
+fn project(
     arena: &mut Arena,
     kinematics: &mut Kinematics,
     forces: &mut [Vec<Id>],
-    local: &[Id; 3],
+    vector: &[Id; 3],
+    along: Along,
     load: &[Id; 3],
 ) -> Result<(), AlgebraError> {
     for (j, c) in kinematics.coordinates.iter().enumerate() {
+        let by = match along {
+            Along::Position => c.position,
+            Along::Rate => c.velocity,
+        };
         for k in 0..3 {
-            let partial = kinematics.partial(arena, local[k], c.position)?;
+            let partial = kinematics.partial(arena, vector[k], by)?;
             if arena.as_number(partial) != Some(0.0) {
                 forces[j].push(arena.mul(partial, load[k])?);
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Adds a joint's share: `(∂o/∂q_j)·F` for a force `F` at the joint's origin `o` (both in the
-/// parent's components), and `(∂ω/∂q̇_j)·N` for the moment `N` with the angular velocity `ω`
-/// relative to the parent (both in the child's components).
-fn joint_projection(
-    arena: &mut Arena,
-    kinematics: &mut Kinematics,
-    forces: &mut [Vec<Id>],
-    force: Option<(&[Id; 3], &[Id; 3])>,
-    spin: &[Id; 3],
-    moment: &[Id; 3],
-) -> Result<(), AlgebraError> {
-    for (j, c) in kinematics.coordinates.iter().enumerate() {
-        for k in 0..3 {
-            if let Some((origin, force)) = force {
-                let partial = kinematics.partial(arena, origin[k], c.position)?;
-                if arena.as_number(partial) != Some(0.0) {
-                    forces[j].push(arena.mul(partial, force[k])?);
-                }
-            }
-            let partial = kinematics.partial(arena, spin[k], c.velocity)?;
-            if arena.as_number(partial) != Some(0.0) {
-                forces[j].push(arena.mul(partial, moment[k])?);
-            }
-        }
-    }
-    Ok(())
-}
-
-/// The base frame's share: its force on the base translation coordinates and its moment about
-/// the origin on the base rotation coordinates, through their partial velocities at the instant.
-fn project_base(
-    arena: &mut Arena,
-    kinematics: &mut Kinematics,
-    forces: &mut [Vec<Id>],
-    translation: Option<&[Id; 3]>,
-    spin: &[Id; 3],
-    force: &[Id; 3],
-    moment: &[Id; 3],
-) -> Result<(), AlgebraError> {
-    for (j, c) in kinematics.coordinates.iter().enumerate() {
-        for k in 0..3 {
-            if let Some(translation) = translation {
-                let partial = arena.derivative(translation[k], c.position)?;
-                let partial = kinematics.at_instant(arena, partial)?;
-                if arena.as_number(partial) != Some(0.0) {
-                    forces[j].push(arena.mul(partial, force[k])?);
-                }
-            }
-            let partial = kinematics.partial(arena, spin[k], c.velocity)?;
-            if arena.as_number(partial) != Some(0.0) {
-                forces[j].push(arena.mul(partial, moment[k])?);
             }
         }
     }
