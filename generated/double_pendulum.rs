@@ -110,10 +110,9 @@ pub fn mass_matrix<S: RealField + Copy>(
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta1 = q[0];
     let theta2 = q[1];
-    let (sin_theta1, cos_theta1) = theta1.sin_cos();
-    let (sin_theta2, cos_theta2) = theta2.sin_cos();
+    let cos_t2 = (theta1 - theta2).cos();
     let m_0_0 = d.k0;
-    let m_0_1 = d.k1 * sin_theta1 * sin_theta2 + d.k1 * cos_theta1 * cos_theta2;
+    let m_0_1 = d.k1 * cos_t2;
     let m_1_1 = d.k2;
     nalgebra::SMatrix::<S, 2, 2>::from([[m_0_0, m_0_1], [m_0_1, m_1_1]])
 }
@@ -129,16 +128,16 @@ pub fn bias<S: RealField + Copy>(
     let theta1_d = qd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
+    let t4 = theta1 - theta2;
+    let (sin_t5, cos_t5) = t4.sin_cos();
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
-    let (sin_theta2, cos_theta2) = theta2.sin_cos();
-    let t6 = d.k1 * sin_theta1 * cos_theta2;
-    let t7 = d.k1 * cos_theta1 * sin_theta2;
     nalgebra::SVector::<
         S,
         2,
     >::from([
-        d.k3 * sin_theta1 + (t6 - t7) * (theta2_d * theta2_d),
-        d.k4 * sin_theta2 + (-t6 + t7) * (theta1_d * theta1_d),
+        d.k3 * sin_theta1 + d.k1 * sin_t5 * (theta2_d * theta2_d),
+        -(d.k4 * cos_theta1 * sin_t5) + d.k4 * sin_theta1 * cos_t5
+            - d.k1 * sin_t5 * (theta1_d * theta1_d),
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -150,9 +149,16 @@ pub fn gravity<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 2> {
     let theta1 = q[0];
     let theta2 = q[1];
-    let sin_theta1 = theta1.sin();
-    let sin_theta2 = theta2.sin();
-    nalgebra::SVector::<S, 2>::from([d.k3 * sin_theta1, d.k4 * sin_theta2])
+    let t2 = theta1 - theta2;
+    let (sin_t3, cos_t3) = t2.sin_cos();
+    let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    nalgebra::SVector::<
+        S,
+        2,
+    >::from([
+        d.k3 * sin_theta1,
+        -(d.k4 * cos_theta1 * sin_t3) + d.k4 * sin_theta1 * cos_t3,
+    ])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -169,18 +175,17 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta2 = q[1];
     let theta2_d = qd[1];
     let theta2_dd = qdd[1];
+    let t6 = theta1 - theta2;
+    let (sin_t7, cos_t7) = t6.sin_cos();
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
-    let (sin_theta2, cos_theta2) = theta2.sin_cos();
-    let t8 = d.k1 * sin_theta1 * sin_theta2 + d.k1 * cos_theta1 * cos_theta2;
-    let t9 = d.k1 * sin_theta1 * cos_theta2;
-    let t10 = d.k1 * cos_theta1 * sin_theta2;
     nalgebra::SVector::<
         S,
         2,
     >::from([
-        d.k3 * sin_theta1 + d.k0 * theta1_dd + (t9 - t10) * (theta2_d * theta2_d)
-            + t8 * theta2_dd,
-        d.k4 * sin_theta2 + (-t9 + t10) * (theta1_d * theta1_d) + t8 * theta1_dd
+        d.k3 * sin_theta1 + d.k0 * theta1_dd + d.k1 * sin_t7 * (theta2_d * theta2_d)
+            + d.k1 * cos_t7 * theta2_dd,
+        -(d.k4 * cos_theta1 * sin_t7) + d.k4 * sin_theta1 * cos_t7
+            - d.k1 * sin_t7 * (theta1_d * theta1_d) + d.k1 * cos_t7 * theta1_dd
             + d.k2 * theta2_dd,
     ])
 }
@@ -196,11 +201,9 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let theta1_d = qd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
-    let (sin_theta1, cos_theta1) = theta1.sin_cos();
-    let (sin_theta2, cos_theta2) = theta2.sin_cos();
-    theta1_d
-        * ((d.k1 * sin_theta1 * sin_theta2 + d.k1 * cos_theta1 * cos_theta2) * theta2_d
-            + d.k5 * theta1_d) + d.k6 * (theta2_d * theta2_d)
+    let cos_t4 = (theta1 - theta2).cos();
+    theta1_d * (d.k1 * cos_t4 * theta2_d + d.k5 * theta1_d)
+        + d.k6 * (theta2_d * theta2_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -211,7 +214,8 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta1 = q[0];
     let theta2 = q[1];
-    let cos_theta1 = theta1.cos();
-    let cos_theta2 = theta2.cos();
-    -(d.k3 * cos_theta1) - d.k4 * cos_theta2
+    let t2 = theta1 - theta2;
+    let (sin_t3, cos_t3) = t2.sin_cos();
+    let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    -(cos_theta1 * (d.k3 + d.k4 * cos_t3)) - d.k4 * sin_theta1 * sin_t3
 }

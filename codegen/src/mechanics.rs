@@ -374,7 +374,10 @@ pub(crate) fn frame_declarations(
     for frame in frames {
         let name = frame.name.get_ref();
         let context = |what: &str| format!("frame `{name}`, {what}");
-        let rotation = scope.rotation(arena, &frame.rotation, &context("rotation"))?;
+        let rotation = match &frame.rotation {
+            Some(text) => scope.rotation(arena, text, &context("rotation"))?,
+            None => identity(arena),
+        };
         let origin = match &frame.origin {
             Some(origin) => expressions(scope, arena, origin, &context("origin"))?,
             None => [arena.zero(); 3],

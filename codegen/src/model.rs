@@ -54,8 +54,9 @@ pub struct FrameSpec {
     /// Origin in the parent frame (m); the parent's origin when absent.
     pub origin: Option<[Spanned<String>; 3]>,
     /// Orientation relative to the parent frame (the rotation parent ← frame, whose columns are
-    /// the frame's axes in the parent), a product of elementary rotations such as `ry(-alpha)`.
-    pub rotation: Spanned<String>,
+    /// the frame's axes in the parent), a product of elementary rotations such as `ry(-alpha)`;
+    /// the parent's orientation when absent.
+    pub rotation: Option<Spanned<String>>,
 }
 
 /// Whether a coordinate is driven by an actuator or prescribed by the operation; both are
