@@ -14,8 +14,8 @@
 //! evaluated the way Newton–Euler evaluates a chain of frames (the model's `frames`, each placed
 //! in its parent by an origin and a rotation):
 //! - forward: each frame's angular velocity and acceleration and its origin's acceleration, in
-//!   its own components, from its parent's; a point `r` fixed in frame F then accelerates by
-//!   `a_F + ([ω̇]× + [ω]×²)·r + 2·[ω]×·ṙ + r̈`;
+//!   its own components, from its parent's; a point at `r` in frame F, moving within it at `ṙ`
+//!   and `r̈`, then accelerates by `a_F + ([ω̇]× + [ω]×²)·r + 2·[ω]×·ṙ + r̈`;
 //! - per body: its load `m·(p̈ − g)` (and Euler moment `I·ω̇ + ω × I·ω`) in its frame's
 //!   components, projected on its *own* partial velocity `∂r/∂q_j` within the frame;
 //! - backward: each frame's loads summed into one force and one moment about its origin,
@@ -26,8 +26,9 @@
 //! Every such vector component, every state-dependent model definition and each of its time
 //! derivatives is one *intermediate* symbol ([`crate::expression::SymbolKind::Intermediate`]):
 //! computed once, then used as an atom. Full bodies that turn together share one Euler moment
-//! with their inertias added, slender bodies on one axis one axis acceleration. The result equals
-//! Lagrange's `Q` exactly once the intermediates are expanded (tested for every shipped model).
+//! with their inertias added, slender bodies on one axis one axis acceleration. Once the
+//! intermediates are expanded the result is Lagrange's `Q` (tested for every shipped model: as the
+//! same canonical expression, or where the simplifier cannot show that, by value).
 
 use std::collections::BTreeMap;
 
