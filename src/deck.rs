@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::motion::{jet, rotation_zyx, Jet};
+use crate::motion::{rotation_zyx, Jet, Timed};
 
 /// The pose of the deck frame S in the world and its time derivatives. Angles are the MODEL.md
 /// sequence `R_S = Rz(yaw)·Ry(pitch)·Rx(roll)`; rates are time derivatives of these numbers, not
@@ -23,17 +23,27 @@ impl DeckMotion {
         DeckMotion::default()
     }
 
-    fn coordinate(&self, k: usize) -> Jet {
-        jet(self.pose[k], self.rate[k], self.acceleration[k])
+    fn coordinate<S: Timed>(&self, k: usize) -> S {
+        S::timed(self.pose[k], self.rate[k], self.acceleration[k])
     }
 
     /// Position of the deck origin in W, as time jets (m).
     pub fn position(&self) -> Vector3<Jet> {
-        Vector3::new(self.coordinate(0), self.coordinate(1), self.coordinate(2))
+        self.position_as()
     }
 
     /// Orientation `R_S` of the deck (S → W), as time jets.
     pub fn rotation(&self) -> Matrix3<Jet> {
+        self.rotation_as()
+    }
+
+    /// Position of the deck origin in W (m), as jets or plain numbers.
+    pub fn position_as<S: Timed>(&self) -> Vector3<S> {
+        Vector3::new(self.coordinate(0), self.coordinate(1), self.coordinate(2))
+    }
+
+    /// Orientation `R_S` of the deck (S → W), as jets or plain numbers.
+    pub fn rotation_as<S: Timed>(&self) -> Matrix3<S> {
         rotation_zyx(self.coordinate(5), self.coordinate(4), self.coordinate(3))
     }
 }

@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use num_dual::DualNum;
 use thiserror::Error;
 
-use crate::motion::Jet;
+use crate::motion::Timed;
 
 /// A point the gangway cannot point at.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
@@ -25,12 +25,12 @@ pub fn tip_position<S: DualNum<Primitive = f64> + Copy>(h_b: f64, gamma: S, alph
     Vector3::new(l5 * ca * cg, l5 * ca * sg, l5 * sa + h_b)
 }
 
-/// `[γ, α, l5]` that put the tip on `target` (in T, as time jets).
-pub fn gangway_joints(h_b: f64, target: &Vector3<Jet>) -> Result<[Jet; 3], ReachError> {
+/// `[γ, α, l5]` that put the tip on `target` (in T, m; as time jets or plain numbers).
+pub fn gangway_joints<S: Timed>(h_b: f64, target: &Vector3<S>) -> Result<[S; 3], ReachError> {
     let (x, y, z) = (target.x, target.y, target.z - h_b);
     let radial = (x * x + y * y).sqrt();
-    if radial.re <= 1e-9 * (1.0 + z.re.abs()) {
-        return Err(ReachError::OnSlewAxis { x: x.re, y: y.re, z: target.z.re });
+    if radial.re() <= 1e-9 * (1.0 + z.re().abs()) {
+        return Err(ReachError::OnSlewAxis { x: x.re(), y: y.re(), z: target.z.re() });
     }
     Ok([y.atan2(x), z.atan2(radial), (x * x + y * y + z * z).sqrt()])
 }

@@ -5,16 +5,15 @@
 //! jets, the angles carry their exact first and second derivatives.
 
 use nalgebra::{Matrix3, Vector3};
-use num_dual::DualNum;
 
-use crate::motion::Jet;
+use crate::motion::Timed;
 
-/// The levelling angles `(a, b)` (rad, with their time derivatives) for deck orientation
+/// The levelling angles `(a, b)` (rad, with their time derivatives on jets) for deck orientation
 /// `rotation` (S → W); `None` when the deck is tilted by a right angle or more.
-pub fn levelling_angles(rotation: &Matrix3<Jet>) -> Option<(Jet, Jet)> {
-    let up = Vector3::new(Jet::from(0.0), Jet::from(0.0), Jet::from(1.0));
+pub fn levelling_angles<S: Timed>(rotation: &Matrix3<S>) -> Option<(S, S)> {
+    let up = Vector3::new(S::from(0.0), S::from(0.0), S::from(1.0));
     let v = rotation.transpose() * up;
-    if v.z.re <= 0.0 {
+    if v.z.re() <= 0.0 {
         return None;
     }
     Some(((-v.y).atan2(v.z), v.x.asin()))

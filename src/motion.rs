@@ -16,6 +16,37 @@ pub fn jet(value: f64, rate: f64, acceleration: f64) -> Jet {
     Dual2_64::new(value, rate, acceleration)
 }
 
+/// A scalar the kinematics can run on: a time jet, or a plain number where only values are
+/// needed (its rate and acceleration are then not formed, and read as zero).
+pub trait Timed:
+    DualNum<Primitive = f64> + Copy + nalgebra::Scalar + nalgebra::ClosedAddAssign + nalgebra::ClosedSubAssign + nalgebra::ClosedMulAssign
+{
+    /// `value` moving at `rate` with `acceleration` (a plain number keeps the value alone).
+    fn timed(value: f64, rate: f64, acceleration: f64) -> Self;
+    /// Value, first and second time derivative (zeros for a plain number's).
+    fn parts(self) -> [f64; 3];
+}
+
+impl Timed for f64 {
+    fn timed(value: f64, _rate: f64, _acceleration: f64) -> f64 {
+        value
+    }
+
+    fn parts(self) -> [f64; 3] {
+        [self, 0.0, 0.0]
+    }
+}
+
+impl Timed for Jet {
+    fn timed(value: f64, rate: f64, acceleration: f64) -> Jet {
+        jet(value, rate, acceleration)
+    }
+
+    fn parts(self) -> [f64; 3] {
+        parts(self)
+    }
+}
+
 /// First time derivative.
 pub fn rate(x: Jet) -> f64 {
     x.v1

@@ -8,7 +8,7 @@ use thiserror::Error;
 use crate::gangway::GangwayState;
 use crate::inverse_kinematics::{gangway_joints, tip_position, ReachError};
 use crate::levelling::levelling_angles;
-use crate::motion::{jet, parts, rotation_xy, value_of, Jet};
+use crate::motion::{parts, rotation_xy, Jet, Timed};
 use crate::scenario::{GangwayMode, LandingFrame, PlatformMode, Scenario};
 use crate::solver::{Forces, Gangway, PlatformCommand, SolveError, State};
 
@@ -126,13 +126,17 @@ pub struct Sample {
     pub limits: [bool; 8],
 }
 
-/// The landing point in the world with its derivatives, at time `t`.
-fn landing_point(scenario: &Scenario, deck_position: &Vector3<Jet>, deck_rotation: &Matrix3<Jet>, t: f64) -> Vector3<Jet> {
-    let position = Vector3::from_fn(|k, _| jet(scenario.landing_position[k], 0.0, 0.0));
+/// The landing point in the world (m) with its derivatives on jets, at time `t` (s).
+fn landing_point<S: Timed>(scenario: &Scenario, deck_position: &Vector3<S>, deck_rotation: &Matrix3<S>, t: f64) -> Vector3<S> {
+    let position = Vector3::from_fn(|k, _| S::from(scenario.landing_position[k]));
     match scenario.landing_frame {
         LandingFrame::World => position,
         LandingFrame::Ship => {
-            let relative = position + Vector3::from_fn(|k, _| scenario.landing_motion[k].at(t));
+            let relative = position
+                + Vector3::from_fn(|k, _| {
+                    let [value, rate, acceleration] = parts(scenario.landing_motion[k].at(t));
+                    S::timed(value, rate, acceleration)
+                });
             deck_position + deck_rotation * relative
         }
     }
@@ -152,8 +156,25 @@ pub fn run(
 
 /// Runs several schemes over the scenario in one pass through time (the ship's and the landing
 /// point's motion computed once per step), calling `sample` with each scheme's index in
-/// `schemes` at every step.
+/// `schemes` at every step. Without forces the kinematics runs on plain numbers: the samples'
+/// tip errors and limits are the same, but their states carry no platform or joint rates
+/// (zeros), which only the forces need.
 pub fn run_schemes(
+    scenario: &Scenario,
+    machine: &Gangway,
+    schemes: &[Scheme],
+    with_forces: bool,
+    sample: impl FnMut(usize, &Sample),
+) -> Result<(), RunError> {
+    if with_forces {
+        pass::<Jet>(scenario, machine, schemes, true, sample)
+    } else {
+        pass::<f64>(scenario, machine, schemes, false, sample)
+    }
+}
+
+/// [`run_schemes`] on jets (`S = Jet`) or plain numbers (`S = f64`).
+fn pass<S: Timed>(
     scenario: &Scenario,
     machine: &Gangway,
     schemes: &[Scheme],
@@ -167,13 +188,13 @@ pub fn run_schemes(
     for step in 0..=scenario.steps {
         let t = step as f64 * scenario.time_step;
         let deck = scenario.deck(t);
-        let (deck_position, deck_rotation) = (deck.position(), deck.rotation());
+        let (deck_position, deck_rotation) = (deck.position_as::<S>(), deck.rotation_as::<S>());
         let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
-        let h = jet(p.h0, 0.0, 0.0);
-        let top_origin = deck_position + deck_rotation * Vector3::new(jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0), h);
+        let h = S::from(p.h0);
+        let top_origin = deck_position + deck_rotation * Vector3::new(S::from(0.0), S::from(0.0), h);
         let mut levelled = None;
         // Schemes with the same platform angles share the top platform's orientation.
-        let mut orientations: Vec<([f64; 6], Matrix3<Jet>)> = Vec::with_capacity(2);
+        let mut orientations: Vec<([f64; 6], Matrix3<S>)> = Vec::with_capacity(2);
         let mut strokes: Vec<([f64; 2], bool)> = Vec::with_capacity(2);
         for (index, &scheme) in schemes.iter().enumerate() {
             let (frozen, previous_gamma) = (&mut frozen[index], &mut previous_gamma[index]);
@@ -189,17 +210,17 @@ pub fn run_schemes(
                     }
                 }
             } else {
-                (jet(0.0, 0.0, 0.0), jet(0.0, 0.0, 0.0))
+                (S::from(0.0), S::from(0.0))
             };
             // Keep the legs in their strokes by scaling the levelling back (bisection on the scale).
             // The scale is taken as constant over the sample, so a saturated sample's platform rates
             // and accelerations are those of the scaled levelling, without the scale's own rate:
             // an approximation, counted and reported as a saturation.
-            let in_stroke = |a: Jet, b: Jet| {
-                machine.geometry().poses(p, [p.h0, a.re, b.re]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
+            let in_stroke = |a: S, b: S| {
+                machine.geometry().poses(p, [p.h0, a.re(), b.re()]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
             };
             // Schemes with the same platform angles share the check.
-            let start = [a.re, b.re];
+            let start = [a.re(), b.re()];
             let fits = match strokes.iter().find(|(key, _)| *key == start) {
                 Some((_, fits)) => *fits,
                 None => {
@@ -221,7 +242,8 @@ pub fn run_schemes(
                 (a, b) = (a * low, b * low);
                 limits[3] = true;
             }
-            let angles = [a.re, a.v1, a.v2, b.re, b.v1, b.v2];
+            let ([a0, a1, a2], [b0, b1, b2]) = (a.parts(), b.parts());
+            let angles = [a0, a1, a2, b0, b1, b2];
             let top_rotation = match orientations.iter().find(|(key, _)| *key == angles) {
                 Some((_, rotation)) => *rotation,
                 None => {
@@ -233,13 +255,13 @@ pub fn run_schemes(
             };
             // The point the gangway aims at, in T (or, for the paper's scheme, in S as if T were S).
             let target = match scheme {
-                Scheme::Paper => deck_rotation.transpose() * (landing - deck_position) - Vector3::new(Jet::from(0.0), Jet::from(0.0), h),
+                Scheme::Paper => deck_rotation.transpose() * (landing - deck_position) - Vector3::new(S::from(0.0), S::from(0.0), h),
                 _ => top_rotation.transpose() * (landing - top_origin),
             };
             let tracking = matches!(scheme, Scheme::GangwayOnly | Scheme::Paper | Scheme::Full);
             let reach = |e: ReachError| RunError::OutOfReach { t, reason: e.to_string() };
             let mut joints: [[f64; 3]; 3] = if tracking || frozen.is_none() {
-                gangway_joints(h_b, &target).map_err(reach)?.map(parts)
+                gangway_joints(h_b, &target).map_err(reach)?.map(S::parts)
             } else {
                 frozen.expect("checked").map(|x| [x, 0.0, 0.0])
             };
@@ -288,7 +310,7 @@ pub fn run_schemes(
             let state = State {
                 t,
                 deck,
-                platform: PlatformCommand::Commanded { h: parts(h), a: parts(a), b: parts(b) },
+                platform: PlatformCommand::Commanded { h: h.parts(), a: a.parts(), b: b.parts() },
                 gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
             };
             let forces = if with_forces {
@@ -297,8 +319,8 @@ pub fn run_schemes(
                 None
             };
             let tip_in_t = tip_position(h_b, joints[0][0], joints[1][0], joints[2][0]);
-            let tip = value_of(&top_origin) + value_of(&top_rotation) * tip_in_t;
-            sample(index, &Sample { state, forces, tip_error: tip - value_of(&landing), limits });
+            let tip = top_origin.map(|x| x.re()) + top_rotation.map(|x| x.re()) * tip_in_t;
+            sample(index, &Sample { state, forces, tip_error: tip - landing.map(|x| x.re()), limits });
         }
     }
     Ok(())

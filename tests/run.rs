@@ -233,3 +233,28 @@ fn optional_luff_and_slew_ranges_hold_the_joints_and_are_reported() {
     assert_eq!(summary["parameters"]["alpha_max"], 0.05);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn comparison_schemes_on_plain_numbers_match_the_jets_sample_for_sample() {
+    // Without forces the kinematics runs on plain numbers; every scheme's tip error and limits
+    // must be those of the run on time jets, to the bit. A steep roll scales the levelling back at
+    // the legs' strokes, and the landing point moves with the ship.
+    let text = SCENARIO
+        .replace("roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]", "roll = [{ amplitude_deg = 25.0, period = 8.0, phase_deg = 30.0 }]")
+        .replace("frame = \"world\"\nposition = [2.3, 0.3, 1.0]", "frame = \"ship\"\nposition = [2.3, 0.3, 1.0]\nz = [{ amplitude = 0.1, period = 5.0 }]");
+    let scenario = gangway::scenario::Scenario::from_toml("s.toml", &text).unwrap();
+    let machine = gangway::Gangway::new(scenario.parameters);
+    let schemes = gangway::simulation::Scheme::ALL;
+    let collect = |with_forces: bool| {
+        let mut samples = Vec::new();
+        gangway::simulation::run_schemes(&scenario, &machine, &schemes, with_forces, |index, s| {
+            samples.push((index, s.state.t, s.tip_error, s.limits));
+        })
+        .unwrap();
+        samples
+    };
+    let (jets, plain) = (collect(true), collect(false));
+    assert_eq!(jets.len(), (scenario.steps as usize + 1) * schemes.len());
+    assert!(jets.iter().any(|(_, _, _, limits)| limits[3]), "the legs' strokes scale the levelling back");
+    assert_eq!(jets, plain);
+}
