@@ -113,11 +113,6 @@ pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, Platform
     }
 }
 
-/// Fails when the condition number of `jacobian` (2-norm) exceeds [`MAX_CONDITION`].
-pub fn check_condition(jacobian: &Matrix3<f64>) -> Result<(), PlatformError> {
-    checked_inverse(jacobian).map(|_| ())
-}
-
 /// Where a pose puts every body of the platform, in S, relative to the deck; on time jets it
 /// carries their rates and accelerations.
 pub struct Poses<S: nalgebra::Scalar> {
