@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use gangway_codegen::expression::SymbolId;
+use gangway_codegen::ir::expression::SymbolId;
 
 /// A reproducible value in [0.5, 1.5) for symbol `s` at sample `k`: positive, so square roots
 /// and masses stay physical.
@@ -29,10 +29,10 @@ fn kane_form_equals_lagrange_form_for_every_shipped_model() {
             // Intermediates take symbol slots: a shipped model keeps room for more bodies.
             let used = equations.arena.symbols().len();
             assert!(
-                used <= gangway_codegen::expression::MAX_SYMBOLS / 2,
+                used <= gangway_codegen::ir::expression::MAX_SYMBOLS / 2,
                 "{} uses {used} of {} symbols",
                 equations.module,
-                gangway_codegen::expression::MAX_SYMBOLS
+                gangway_codegen::ir::expression::MAX_SYMBOLS
             );
             let names: Vec<String> = equations.coordinates.iter().map(|c| c.name.clone()).collect();
             for (j, name) in names.iter().enumerate() {

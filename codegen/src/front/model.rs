@@ -2,7 +2,7 @@
 //!
 //! A model file is the single source of truth of a mechanism: its coordinates, parameters,
 //! per-evaluation inputs, named definitions and bodies. Expressions are strings in Rust
-//! expression syntax, parsed by [`crate::parse`].
+//! expression syntax, parsed by [`crate::front::parse`].
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -13,6 +13,17 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::error::{Location, ModelError};
+
+/// The reserved names of a moving base's six local coordinates (no model may declare them), with
+/// their units and meaning.
+pub const BASE_COORDINATES: [(&str, &str, &str); 6] = [
+    ("base_x", "m", "translation of the base along its own x axis at the current instant"),
+    ("base_y", "m", "translation of the base along its own y axis at the current instant"),
+    ("base_z", "m", "translation of the base along its own z axis at the current instant"),
+    ("base_rotation_x", "rad", "rotation of the base about its own x axis at the current instant"),
+    ("base_rotation_y", "rad", "rotation of the base about its own y axis at the current instant"),
+    ("base_rotation_z", "rad", "rotation of the base about its own z axis at the current instant"),
+];
 
 /// A whole model file.
 #[derive(Debug, Deserialize)]
@@ -229,7 +240,7 @@ impl LoadedModel {
         }
         // Rates are named after their coordinate; the moving base adds its own coordinates.
         let base: Vec<String> = if file.moving_base {
-            crate::mechanics::BASE_COORDINATES.iter().map(|(name, _, _)| (*name).to_owned()).collect()
+            BASE_COORDINATES.iter().map(|(name, _, _)| (*name).to_owned()).collect()
         } else {
             Vec::new()
         };

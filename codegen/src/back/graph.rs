@@ -11,7 +11,7 @@ use std::collections::BTreeMap;
 
 use rustc_hash::{FxHashMap as HashMap, FxHashSet as HashSet};
 
-use crate::expression::{format_number, Arena, Function, Id, Node, Number, SymbolId, SymbolKind};
+use crate::ir::expression::{format_number, Arena, Function, Id, Node, Number, SymbolId, SymbolKind};
 
 /// Handle of an operation in a [`Graph`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]

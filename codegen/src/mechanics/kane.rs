@@ -1,6 +1,6 @@
 //! Kane's form of the generalized forces: the structured route to `inverse_dynamics`.
 //!
-//! Lagrange's equations written out as expanded polynomials (see [`crate::mechanics`]) lose the
+//! Lagrange's equations written out as expanded polynomials (see [`crate::mechanics::lagrange`]) lose the
 //! vector structure of each body's motion: a body's acceleration appears multiplied out in every
 //! equation. Kane's equations give the same forces as projections of each body's inertial and
 //! gravity load on its partial velocities,
@@ -24,7 +24,7 @@
 //!   base coordinates.
 //!
 //! Every such vector component, every state-dependent model definition and each of its time
-//! derivatives is one *intermediate* symbol ([`crate::expression::SymbolKind::Intermediate`]):
+//! derivatives is one *intermediate* symbol ([`crate::ir::expression::SymbolKind::Intermediate`]):
 //! computed once, then used as an atom. Full bodies that turn together share one Euler moment
 //! with their inertias added, slender bodies on one axis one axis acceleration. Once the
 //! intermediates are expanded the result is Lagrange's `Q` (tested for every shipped model: as the
@@ -35,14 +35,12 @@ use std::collections::BTreeMap;
 use rustc_hash::FxHashMap as HashMap;
 
 use crate::error::ModelError;
-use crate::expression::{AlgebraError, Arena, Id, Node, SymbolId};
-use crate::mechanics::{angular_velocity_by, expressions, frame_declarations, identity, Coordinate};
-use crate::model::{Inertia, LoadedModel};
-use crate::parse::{matrix_vector, Rotation, Scope};
-
-/// The local base placement of a moving base: translation (m) and rotation of the base in the
-/// frame fixed at its pose of the instant, in the local base coordinates.
-pub type BasePlacement = ([Id; 3], Rotation);
+use crate::front::model::{Inertia, LoadedModel};
+use crate::front::parse::Scope;
+use crate::ir::expression::{AlgebraError, Arena, Id, Node, SymbolId};
+use crate::ir::vector::{cross, identity, matrix_vector, skew, transpose, Rotation};
+use crate::mechanics::equations::Coordinate;
+use crate::mechanics::kinematics::{angular_velocity_by, expressions, frame_declarations, time_derivative, BasePlacement};
 
 /// Time derivatives and partial derivatives that see through intermediate symbols.
 struct Kinematics<'c> {
@@ -58,7 +56,7 @@ struct Kinematics<'c> {
 impl Kinematics<'_> {
     /// The total time derivative, with `d/dt` of an intermediate its own rate intermediate.
     fn time_derivative(&mut self, arena: &mut Arena, f: Id) -> Result<Id, AlgebraError> {
-        let mut terms = vec![crate::mechanics::time_derivative(arena, self.coordinates, f)?];
+        let mut terms = vec![time_derivative(arena, self.coordinates, f)?];
         let intermediates: Vec<SymbolId> =
             arena.dependencies(f).iter().filter(|s| arena.definition(*s).is_some()).collect();
         for s in intermediates {
@@ -122,7 +120,7 @@ impl Kinematics<'_> {
 /// `expression` itself when it is a number, an atom or a function of the parameters alone (hoisted
 /// into the derived parameters), else the intermediate standing for it (a new one the first time).
 fn intermediate(arena: &mut Arena, name: &str, expression: Id) -> Result<Id, AlgebraError> {
-    use crate::expression::SymbolKind::*;
+    use crate::ir::expression::SymbolKind::*;
     let parameters_only = arena.dependencies(expression).iter().all(|s| matches!(arena.symbol(s).kind, Parameter { .. }));
     if parameters_only || matches!(arena.node(expression), Node::Symbol(_)) {
         return Ok(expression);
@@ -316,35 +314,8 @@ impl FrameMotion {
     }
 }
 
-/// Entry `(i, j)` of `[v]× = [[0, −v_z, v_y], [v_z, 0, −v_x], [−v_y, v_x, 0]]`.
-fn skew(arena: &mut Arena, v: &[Id; 3], i: usize, j: usize) -> Result<Id, AlgebraError> {
-    Ok(match (i, j) {
-        _ if i == j => arena.zero(),
-        (0, 1) | (1, 2) | (2, 0) => arena.neg(v[3 - i - j])?,
-        _ => v[3 - i - j],
-    })
-}
 
-fn transpose(m: &Rotation) -> Rotation {
-    let mut t = *m;
-    for i in 0..3 {
-        for j in 0..3 {
-            t[i][j] = m[j][i];
-        }
-    }
-    t
-}
 
-fn cross(arena: &mut Arena, a: &[Id; 3], b: &[Id; 3]) -> Result<[Id; 3], AlgebraError> {
-    let mut out = [arena.zero(); 3];
-    for k in 0..3 {
-        let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-        let first = arena.mul(a[i], b[j])?;
-        let second = arena.mul(a[j], b[i])?;
-        out[k] = arena.sub(first, second)?;
-    }
-    Ok(out)
-}
 
 /// The loads a frame carries, summed: force and moment about its origin, its components.
 #[derive(Default)]

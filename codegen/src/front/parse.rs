@@ -13,11 +13,9 @@ use syn::{BinOp, Expr, Lit, UnOp};
 use toml::Spanned;
 
 use crate::error::{Blamed, Location, ModelError};
-use crate::expression::{AlgebraError, Arena, Function, Id, Node, SymbolKind};
-use crate::model::LoadedModel;
-
-/// A 3×3 rotation matrix of expressions, row-major.
-pub type Rotation = [[Id; 3]; 3];
+use crate::front::model::LoadedModel;
+use crate::ir::expression::{AlgebraError, Arena, Function, Id, Node, SymbolKind};
+use crate::ir::vector::{elementary_rotation, matrix_product, Rotation};
 
 /// Names visible to a model's expressions.
 pub struct Scope<'m> {
@@ -292,45 +290,4 @@ fn integer_literal(expr: &Expr) -> Option<i32> {
         Expr::Unary(syn::ExprUnary { op: UnOp::Neg(_), expr, .. }) => integer_literal(expr).map(|n| -n),
         _ => None,
     }
-}
-
-/// The rotation by `angle` about axis `axis` (0 = x, 1 = y, 2 = z), right-handed.
-pub fn elementary_rotation(arena: &mut Arena, axis: usize, angle: Id) -> Result<Rotation, AlgebraError> {
-    let c = arena.call(Function::Cos, angle)?;
-    let s = arena.call(Function::Sin, angle)?;
-    let minus_s = arena.neg(s)?;
-    let (zero, one) = (arena.zero(), arena.one());
-    Ok(match axis {
-        0 => [[one, zero, zero], [zero, c, minus_s], [zero, s, c]],
-        1 => [[c, zero, s], [zero, one, zero], [minus_s, zero, c]],
-        _ => [[c, minus_s, zero], [s, c, zero], [zero, zero, one]],
-    })
-}
-
-pub fn matrix_product(arena: &mut Arena, a: &Rotation, b: &Rotation) -> Result<Rotation, AlgebraError> {
-    let zero = arena.zero();
-    let mut out = [[zero; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            let mut terms = Vec::with_capacity(3);
-            for k in 0..3 {
-                terms.push(arena.mul(a[i][k], b[k][j])?);
-            }
-            out[i][j] = arena.add_all(&terms)?;
-        }
-    }
-    Ok(out)
-}
-
-pub fn matrix_vector(arena: &mut Arena, a: &Rotation, v: &[Id; 3]) -> Result<[Id; 3], AlgebraError> {
-    let zero = arena.zero();
-    let mut out = [zero; 3];
-    for i in 0..3 {
-        let mut terms = Vec::with_capacity(3);
-        for k in 0..3 {
-            terms.push(arena.mul(a[i][k], v[k])?);
-        }
-        out[i] = arena.add_all(&terms)?;
-    }
-    Ok(out)
 }

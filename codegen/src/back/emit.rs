@@ -8,10 +8,9 @@ use rustc_hash::FxHashMap as HashMap;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::evaluation::{Graph, Op, OpId, OperationCount};
-use crate::expression::{Function, SymbolKind};
-use crate::mechanics::Equations;
-use crate::model::{CoordinateKind, ParameterValue};
+use crate::back::graph::{Graph, Op, OpId, OperationCount};
+use crate::ir::expression::{Function, SymbolKind};
+use crate::mechanics::{DefaultValue, Equations};
 
 /// What a generated function returns.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -76,8 +75,8 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
     let arena = &equations.arena;
     let n = equations.coordinates.len();
     let mut graph = Graph::new(arena);
-    let convert_all = |graph: &mut Graph, ids: &[crate::expression::Id]| ids.iter().map(|&i| graph.convert(i)).collect::<Vec<_>>();
-    let upper: Vec<crate::expression::Id> =
+    let convert_all = |graph: &mut Graph, ids: &[crate::ir::expression::Id]| ids.iter().map(|&i| graph.convert(i)).collect::<Vec<_>>();
+    let upper: Vec<crate::ir::expression::Id> =
         (0..n).flat_map(|j| (j..n).map(move |k| (j, k))).map(|(j, k)| equations.mass_matrix[j][k]).collect();
     // The expanded forms first: the structured one marks its intermediates' operations as shared
     // values that later conversions do not merge into larger products.
@@ -146,7 +145,7 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
         vec![equations.potential_energy],
     ]
     .iter()
-    .map(|ids| crate::evaluation::expanded_count(arena, ids))
+    .map(|ids| crate::back::graph::expanded_count(arena, ids))
     .collect();
 
     // Constant operations at the boundary to state-dependent ones become derived parameters.
@@ -181,10 +180,7 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
         .enumerate()
         .map(|(k, c)| {
             let ident = format_ident!("{}", c.name.to_uppercase());
-            let kind = match c.kind {
-                CoordinateKind::Actuated => "actuated",
-                CoordinateKind::Prescribed => "prescribed",
-            };
+            let kind = c.actuation.name();
             let extra = if c.instantaneous { " Its position is zero at the instant of evaluation." } else { "" };
             let doc = format!("Index of `{}` ({kind}, {}): {}.{extra}", c.name, c.unit, c.description);
             let k = Literal::usize_unsuffixed(k);
@@ -198,9 +194,9 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
         .map(|p| {
             let ident = format_ident!("{}", p.name);
             let doc = format!("{} ({}).", p.description, p.unit);
-            match p.value {
-                ParameterValue::Scalar(_) => quote! { #[doc = #doc] pub #ident: S, },
-                ParameterValue::Vector(_) => quote! { #[doc = #doc] pub #ident: [S; 3], },
+            match p.default {
+                DefaultValue::Scalar(_) => quote! { #[doc = #doc] pub #ident: S, },
+                DefaultValue::Vector(_) => quote! { #[doc = #doc] pub #ident: [S; 3], },
             }
         })
         .collect();
@@ -209,12 +205,12 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
         .iter()
         .map(|p| {
             let ident = format_ident!("{}", p.name);
-            match &p.value {
-                ParameterValue::Scalar(x) => {
+            match &p.default {
+                DefaultValue::Scalar(x) => {
                     let v = float_literal(*x);
                     quote! { #ident: #v, }
                 }
-                ParameterValue::Vector(v) => {
+                DefaultValue::Vector(v) => {
                     let [a, b, c] = v.map(float_literal);
                     quote! { #ident: [#a, #b, #c], }
                 }
@@ -226,9 +222,9 @@ pub fn emit(equations: &Equations, header: &str) -> Result<Emitted, String> {
         .iter()
         .map(|p| {
             let ident = format_ident!("{}", p.name);
-            match p.value {
-                ParameterValue::Scalar(_) => quote! { #ident: f(self.#ident), },
-                ParameterValue::Vector(_) => quote! { #ident: self.#ident.map(&mut f), },
+            match p.default {
+                DefaultValue::Scalar(_) => quote! { #ident: f(self.#ident), },
+                DefaultValue::Vector(_) => quote! { #ident: self.#ident.map(&mut f), },
             }
         })
         .collect();
@@ -483,7 +479,7 @@ fn emit_function(
     }
 }
 
-fn graph_symbol(graph: &Graph, symbol: crate::expression::SymbolId) -> OpId {
+fn graph_symbol(graph: &Graph, symbol: crate::ir::expression::SymbolId) -> OpId {
     (0..graph.len()).map(OpId).find(|&id| graph.op(id) == &Op::Symbol(symbol)).expect("a used symbol has an op")
 }
 
@@ -652,7 +648,7 @@ impl Body<'_> {
         }
     }
 
-    fn graph_symbol_kind(&self, s: crate::expression::SymbolId) -> TokenStream {
+    fn graph_symbol_kind(&self, s: crate::ir::expression::SymbolId) -> TokenStream {
         let arena_symbol = self.graph_arena().symbol(s);
         match &arena_symbol.kind {
             SymbolKind::Parameter { name, component } => {
@@ -671,7 +667,7 @@ impl Body<'_> {
         }
     }
 
-    fn graph_arena(&self) -> &crate::expression::Arena {
+    fn graph_arena(&self) -> &crate::ir::expression::Arena {
         self.graph.arena()
     }
 }
