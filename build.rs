@@ -25,13 +25,14 @@ fn main() {
     let check_only = std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "false")
         || std::env::var("GANGWAY_GENERATED").is_ok_and(|v| v == "check");
     let result = if check_only {
-        gangway_codegen::generate_all(root, &models).map_err(|e| e.to_string()).and_then(|modules| {
-            gangway_codegen::check_fresh(&root.join("generated"), &gangway_codegen::generated_files(&modules))
+        gangway_codegen::generate_all(root, &models).and_then(|modules| {
+            Ok(gangway_codegen::check_fresh(&root.join("generated"), &gangway_codegen::generated_files(&modules))?)
         })
     } else {
-        gangway_codegen::regenerate(root).map(|_| ()).map_err(|e| e.to_string())
+        gangway_codegen::regenerate(root).map(|_| ())
     };
     if let Err(error) = result {
+        let error = error.to_string();
         // One error naming the file, the place and the expression; nothing in generated/ changed.
         eprintln!("error: {error}");
         println!("cargo:warning={}", error.lines().next().unwrap_or_default());

@@ -62,25 +62,27 @@ impl<S: Copy> Inputs<S> {
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
     /// `m*r^2`
-    pub k0: S,
+    pub m_times_r_squared: S,
     /// `g*m*r`
-    pub k1: S,
+    pub g_times_m_times_r: S,
     /// `2*m*r^2`
-    pub k2: S,
+    pub two_times_m_times_r_squared: S,
     /// `0.5*m*r^2`
-    pub k3: S,
+    pub half_times_m_times_r_squared: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let t0 = d.m * (d.r * d.r);
+        let two: S = nalgebra::convert::<f64, S>(2.0);
+        let half: S = nalgebra::convert::<f64, S>(0.5);
+        let m_times_r_squared = d.m * (d.r * d.r);
         DerivedParameters {
             parameters: *parameters,
-            k0: t0,
-            k1: d.g * d.m * d.r,
-            k2: nalgebra::convert::<f64, S>(2.0) * t0,
-            k3: nalgebra::convert::<f64, S>(0.5) * t0,
+            m_times_r_squared: m_times_r_squared,
+            g_times_m_times_r: d.g * d.m * d.r,
+            two_times_m_times_r_squared: two * m_times_r_squared,
+            half_times_m_times_r_squared: half * m_times_r_squared,
         }
     }
 }
@@ -92,11 +94,12 @@ pub fn mass_matrix<S: RealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta = q[0];
+    let c_0: S = nalgebra::convert::<f64, S>(0.0);
     let cos_theta = theta.cos();
-    let m_0_0 = d.k0;
-    let m_0_1 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_1 = d.k0 - d.k0 * (cos_theta * cos_theta);
-    nalgebra::SMatrix::<S, 2, 2>::from([[m_0_0, m_0_1], [m_0_1, m_1_1]])
+    let mass_theta_theta = d.m_times_r_squared;
+    let mass_phi_phi = d.m_times_r_squared
+        - d.m_times_r_squared * (cos_theta * cos_theta);
+    nalgebra::SMatrix::<S, 2, 2>::from([[mass_theta_theta, c_0], [c_0, mass_phi_phi]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
@@ -114,8 +117,9 @@ pub fn bias<S: RealField + Copy>(
         S,
         2,
     >::from([
-        d.k1 * sin_theta - d.k0 * sin_theta * cos_theta * (phi_d * phi_d),
-        d.k2 * sin_theta * cos_theta * theta_d * phi_d,
+        d.g_times_m_times_r * sin_theta
+            - d.m_times_r_squared * sin_theta * cos_theta * (phi_d * phi_d),
+        d.two_times_m_times_r_squared * sin_theta * cos_theta * theta_d * phi_d,
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -126,8 +130,9 @@ pub fn gravity<S: RealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[0];
+    let c_0: S = nalgebra::convert::<f64, S>(0.0);
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 2>::from([d.k1 * sin_theta, nalgebra::convert::<f64, S>(0.0)])
+    nalgebra::SVector::<S, 2>::from([d.g_times_m_times_r * sin_theta, c_0])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -148,10 +153,11 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         S,
         2,
     >::from([
-        d.k1 * sin_theta + d.k0 * theta_dd
-            - d.k0 * sin_theta * cos_theta * (phi_d * phi_d),
-        d.k2 * sin_theta * cos_theta * theta_d * phi_d
-            + (d.k0 - d.k0 * (cos_theta * cos_theta)) * phi_dd,
+        d.g_times_m_times_r * sin_theta + d.m_times_r_squared * theta_dd
+            - d.m_times_r_squared * sin_theta * cos_theta * (phi_d * phi_d),
+        d.two_times_m_times_r_squared * sin_theta * cos_theta * theta_d * phi_d
+            + (d.m_times_r_squared - d.m_times_r_squared * (cos_theta * cos_theta))
+                * phi_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -165,10 +171,12 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let theta = q[0];
     let theta_d = qd[0];
     let phi_d = qd[1];
+    let half: S = nalgebra::convert::<f64, S>(0.5);
     let cos_theta = theta.cos();
-    d.k3 * (theta_d * theta_d)
-        + nalgebra::convert::<f64, S>(0.5)
-            * ((d.k0 - d.k0 * (cos_theta * cos_theta)) * (phi_d * phi_d))
+    d.half_times_m_times_r_squared * (theta_d * theta_d)
+        + half
+            * ((d.m_times_r_squared - d.m_times_r_squared * (cos_theta * cos_theta))
+                * (phi_d * phi_d))
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -179,5 +187,5 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta = q[0];
     let cos_theta = theta.cos();
-    -(d.k1 * cos_theta)
+    -(d.g_times_m_times_r * cos_theta)
 }

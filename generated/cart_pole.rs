@@ -66,30 +66,33 @@ impl<S: Copy> Inputs<S> {
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
     /// `m_cart + m_pole`
-    pub k0: S,
+    pub m_cart_plus_m_pole: S,
     /// `m_pole*l`
-    pub k1: S,
+    pub m_pole_times_l: S,
     /// `m_pole*l^2`
-    pub k2: S,
+    pub m_pole_times_l_squared: S,
     /// `g*m_pole*l`
-    pub k3: S,
+    pub g_times_m_pole_times_l: S,
     /// `0.5*(m_cart + m_pole)`
-    pub k4: S,
+    pub half_times_m_cart_plus_m_pole: S,
     /// `0.5*m_pole*l^2`
-    pub k5: S,
+    pub half_times_m_pole_times_l_squared: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
+        let half: S = nalgebra::convert::<f64, S>(0.5);
+        let m_cart_plus_m_pole = d.m_cart + d.m_pole;
+        let m_pole_times_l_squared = d.m_pole * (d.l * d.l);
         DerivedParameters {
             parameters: *parameters,
-            k0: d.m_cart + d.m_pole,
-            k1: d.m_pole * d.l,
-            k2: d.m_pole * (d.l * d.l),
-            k3: d.g * d.m_pole * d.l,
-            k4: nalgebra::convert::<f64, S>(0.5) * (d.m_cart + d.m_pole),
-            k5: nalgebra::convert::<f64, S>(0.5) * (d.m_pole * (d.l * d.l)),
+            m_cart_plus_m_pole: m_cart_plus_m_pole,
+            m_pole_times_l: d.m_pole * d.l,
+            m_pole_times_l_squared: m_pole_times_l_squared,
+            g_times_m_pole_times_l: d.g * d.m_pole * d.l,
+            half_times_m_cart_plus_m_pole: half * m_cart_plus_m_pole,
+            half_times_m_pole_times_l_squared: half * m_pole_times_l_squared,
         }
     }
 }
@@ -102,10 +105,14 @@ pub fn mass_matrix<S: RealField + Copy>(
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta = q[1];
     let cos_theta = theta.cos();
-    let m_0_0 = d.k0;
-    let m_0_1 = d.k1 * cos_theta;
-    let m_1_1 = d.k2;
-    nalgebra::SMatrix::<S, 2, 2>::from([[m_0_0, m_0_1], [m_0_1, m_1_1]])
+    let mass_x_x = d.m_cart_plus_m_pole;
+    let mass_x_theta = d.m_pole_times_l * cos_theta;
+    let mass_theta_theta = d.m_pole_times_l_squared;
+    nalgebra::SMatrix::<
+        S,
+        2,
+        2,
+    >::from([[mass_x_x, mass_x_theta], [mass_x_theta, mass_theta_theta]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
@@ -121,7 +128,10 @@ pub fn bias<S: RealField + Copy>(
     nalgebra::SVector::<
         S,
         2,
-    >::from([-(d.k1 * sin_theta * (theta_d * theta_d)), -(d.k3 * sin_theta)])
+    >::from([
+        -(d.m_pole_times_l * sin_theta * (theta_d * theta_d)),
+        -(d.g_times_m_pole_times_l * sin_theta),
+    ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
@@ -131,11 +141,9 @@ pub fn gravity<S: RealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[1];
+    let c_0: S = nalgebra::convert::<f64, S>(0.0);
     let sin_theta = theta.sin();
-    nalgebra::SVector::<
-        S,
-        2,
-    >::from([nalgebra::convert::<f64, S>(0.0), -(d.k3 * sin_theta)])
+    nalgebra::SVector::<S, 2>::from([c_0, -(d.g_times_m_pole_times_l * sin_theta)])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -155,9 +163,10 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         S,
         2,
     >::from([
-        d.k0 * x_dd - d.k1 * sin_theta * (theta_d * theta_d)
-            + d.k1 * cos_theta * theta_dd,
-        -(d.k3 * sin_theta) + d.k1 * cos_theta * x_dd + d.k2 * theta_dd,
+        d.m_cart_plus_m_pole * x_dd - d.m_pole_times_l * sin_theta * (theta_d * theta_d)
+            + d.m_pole_times_l * cos_theta * theta_dd,
+        -(d.g_times_m_pole_times_l * sin_theta) + d.m_pole_times_l * cos_theta * x_dd
+            + d.m_pole_times_l_squared * theta_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -172,7 +181,10 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let theta = q[1];
     let theta_d = qd[1];
     let cos_theta = theta.cos();
-    x_d * (d.k1 * cos_theta * theta_d + d.k4 * x_d) + d.k5 * (theta_d * theta_d)
+    x_d
+        * (d.m_pole_times_l * cos_theta * theta_d
+            + d.half_times_m_cart_plus_m_pole * x_d)
+        + d.half_times_m_pole_times_l_squared * (theta_d * theta_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -183,5 +195,5 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta = q[1];
     let cos_theta = theta.cos();
-    d.k3 * cos_theta
+    d.g_times_m_pole_times_l * cos_theta
 }

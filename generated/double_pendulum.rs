@@ -70,34 +70,37 @@ impl<S: Copy> Inputs<S> {
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
     /// `l1*l1*(m1 + m2)`
-    pub k0: S,
+    pub l1_times_l1_times_m1_plus_m2: S,
     /// `m2*l1*l2`
-    pub k1: S,
+    pub m2_times_l1_times_l2: S,
     /// `m2*l2^2`
-    pub k2: S,
+    pub m2_times_l2_squared: S,
     /// `g*l1*(m1 + m2)`
-    pub k3: S,
+    pub g_times_l1_times_m1_plus_m2: S,
     /// `g*m2*l2`
-    pub k4: S,
+    pub g_times_m2_times_l2: S,
     /// `0.5*l1*l1*(m1 + m2)`
-    pub k5: S,
+    pub kinetic_energy_k1: S,
     /// `0.5*m2*l2^2`
-    pub k6: S,
+    pub half_times_m2_times_l2_squared: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let t0 = d.m1 + d.m2;
+        let half: S = nalgebra::convert::<f64, S>(0.5);
+        let m1_plus_m2 = d.m1 + d.m2;
+        let l1_times_l1_times_m1_plus_m2 = d.l1 * d.l1 * m1_plus_m2;
+        let m2_times_l2_squared = d.m2 * (d.l2 * d.l2);
         DerivedParameters {
             parameters: *parameters,
-            k0: d.l1 * d.l1 * t0,
-            k1: d.m2 * d.l1 * d.l2,
-            k2: d.m2 * (d.l2 * d.l2),
-            k3: d.g * d.l1 * t0,
-            k4: d.g * d.m2 * d.l2,
-            k5: nalgebra::convert::<f64, S>(0.5) * (d.l1 * d.l1 * t0),
-            k6: nalgebra::convert::<f64, S>(0.5) * (d.m2 * (d.l2 * d.l2)),
+            l1_times_l1_times_m1_plus_m2: l1_times_l1_times_m1_plus_m2,
+            m2_times_l1_times_l2: d.m2 * d.l1 * d.l2,
+            m2_times_l2_squared: m2_times_l2_squared,
+            g_times_l1_times_m1_plus_m2: d.g * d.l1 * m1_plus_m2,
+            g_times_m2_times_l2: d.g * d.m2 * d.l2,
+            kinetic_energy_k1: half * l1_times_l1_times_m1_plus_m2,
+            half_times_m2_times_l2_squared: half * m2_times_l2_squared,
         }
     }
 }
@@ -110,11 +113,18 @@ pub fn mass_matrix<S: RealField + Copy>(
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta1 = q[0];
     let theta2 = q[1];
-    let cos_t2 = (theta1 - theta2).cos();
-    let m_0_0 = d.k0;
-    let m_0_1 = d.k1 * cos_t2;
-    let m_1_1 = d.k2;
-    nalgebra::SMatrix::<S, 2, 2>::from([[m_0_0, m_0_1], [m_0_1, m_1_1]])
+    let cos_theta1_minus_theta2 = (theta1 - theta2).cos();
+    let mass_theta1_theta1 = d.l1_times_l1_times_m1_plus_m2;
+    let mass_theta1_theta2 = d.m2_times_l1_times_l2 * cos_theta1_minus_theta2;
+    let mass_theta2_theta2 = d.m2_times_l2_squared;
+    nalgebra::SMatrix::<
+        S,
+        2,
+        2,
+    >::from([
+        [mass_theta1_theta1, mass_theta1_theta2],
+        [mass_theta1_theta2, mass_theta2_theta2],
+    ])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
@@ -128,16 +138,19 @@ pub fn bias<S: RealField + Copy>(
     let theta1_d = qd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
-    let t4 = theta1 - theta2;
-    let (sin_t5, cos_t5) = t4.sin_cos();
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    let theta1_minus_theta2 = theta1 - theta2;
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
+        .sin_cos();
     nalgebra::SVector::<
         S,
         2,
     >::from([
-        d.k3 * sin_theta1 + d.k1 * sin_t5 * (theta2_d * theta2_d),
-        -(d.k4 * cos_theta1 * sin_t5) + d.k4 * sin_theta1 * cos_t5
-            - d.k1 * sin_t5 * (theta1_d * theta1_d),
+        d.g_times_l1_times_m1_plus_m2 * sin_theta1
+            + d.m2_times_l1_times_l2 * sin_theta1_minus_theta2 * (theta2_d * theta2_d),
+        -(d.g_times_m2_times_l2 * cos_theta1 * sin_theta1_minus_theta2)
+            + d.g_times_m2_times_l2 * sin_theta1 * cos_theta1_minus_theta2
+            - d.m2_times_l1_times_l2 * sin_theta1_minus_theta2 * (theta1_d * theta1_d),
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -149,15 +162,17 @@ pub fn gravity<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 2> {
     let theta1 = q[0];
     let theta2 = q[1];
-    let t2 = theta1 - theta2;
-    let (sin_t3, cos_t3) = t2.sin_cos();
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    let theta1_minus_theta2 = theta1 - theta2;
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
+        .sin_cos();
     nalgebra::SVector::<
         S,
         2,
     >::from([
-        d.k3 * sin_theta1,
-        -(d.k4 * cos_theta1 * sin_t3) + d.k4 * sin_theta1 * cos_t3,
+        d.g_times_l1_times_m1_plus_m2 * sin_theta1,
+        -(d.g_times_m2_times_l2 * cos_theta1 * sin_theta1_minus_theta2)
+            + d.g_times_m2_times_l2 * sin_theta1 * cos_theta1_minus_theta2,
     ])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
@@ -175,18 +190,23 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta2 = q[1];
     let theta2_d = qd[1];
     let theta2_dd = qdd[1];
-    let t6 = theta1 - theta2;
-    let (sin_t7, cos_t7) = t6.sin_cos();
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    let theta1_minus_theta2 = theta1 - theta2;
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
+        .sin_cos();
     nalgebra::SVector::<
         S,
         2,
     >::from([
-        d.k3 * sin_theta1 + d.k0 * theta1_dd + d.k1 * sin_t7 * (theta2_d * theta2_d)
-            + d.k1 * cos_t7 * theta2_dd,
-        -(d.k4 * cos_theta1 * sin_t7) + d.k4 * sin_theta1 * cos_t7
-            - d.k1 * sin_t7 * (theta1_d * theta1_d) + d.k1 * cos_t7 * theta1_dd
-            + d.k2 * theta2_dd,
+        d.g_times_l1_times_m1_plus_m2 * sin_theta1
+            + d.l1_times_l1_times_m1_plus_m2 * theta1_dd
+            + d.m2_times_l1_times_l2 * sin_theta1_minus_theta2 * (theta2_d * theta2_d)
+            + d.m2_times_l1_times_l2 * cos_theta1_minus_theta2 * theta2_dd,
+        -(d.g_times_m2_times_l2 * cos_theta1 * sin_theta1_minus_theta2)
+            + d.g_times_m2_times_l2 * sin_theta1 * cos_theta1_minus_theta2
+            - d.m2_times_l1_times_l2 * sin_theta1_minus_theta2 * (theta1_d * theta1_d)
+            + d.m2_times_l1_times_l2 * cos_theta1_minus_theta2 * theta1_dd
+            + d.m2_times_l2_squared * theta2_dd,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -201,9 +221,11 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let theta1_d = qd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
-    let cos_t4 = (theta1 - theta2).cos();
-    theta1_d * (d.k1 * cos_t4 * theta2_d + d.k5 * theta1_d)
-        + d.k6 * (theta2_d * theta2_d)
+    let cos_theta1_minus_theta2 = (theta1 - theta2).cos();
+    theta1_d
+        * (d.m2_times_l1_times_l2 * cos_theta1_minus_theta2 * theta2_d
+            + d.kinetic_energy_k1 * theta1_d)
+        + d.half_times_m2_times_l2_squared * (theta2_d * theta2_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -214,8 +236,12 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta1 = q[0];
     let theta2 = q[1];
-    let t2 = theta1 - theta2;
-    let (sin_t3, cos_t3) = t2.sin_cos();
     let (sin_theta1, cos_theta1) = theta1.sin_cos();
-    -(cos_theta1 * (d.k3 + d.k4 * cos_t3)) - d.k4 * sin_theta1 * sin_t3
+    let theta1_minus_theta2 = theta1 - theta2;
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
+        .sin_cos();
+    -(cos_theta1
+        * (d.g_times_l1_times_m1_plus_m2
+            + d.g_times_m2_times_l2 * cos_theta1_minus_theta2))
+        - d.g_times_m2_times_l2 * sin_theta1 * sin_theta1_minus_theta2
 }

@@ -171,1170 +171,1369 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k0: S,
-    /// `m_tele*l_m2`
-    pub k1: S,
-    /// `-2*m_tele*l_m2`
-    pub k2: S,
-    /// `m_main*l_m1^2`
-    pub k3: S,
-    /// `m_tele*l_m2^2`
-    pub k4: S,
-    /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
-    pub k5: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k6: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k7: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k8: S,
-    /// `l_b2^2*m_cyl_rod`
-    pub k9: S,
-    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k10: S,
-    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k11: S,
-    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k12: S,
-    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k13: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k14: S,
-    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k15: S,
-    /// `0.5*(-l_b2^2 - l_b1^2)`
-    pub k16: S,
-    /// `l_b1*l_b2*sin(psi_c)`
-    pub k17: S,
-    /// `l_b1*l_b2*cos(psi_c)`
-    pub k18: S,
-    /// `sin(sigma + psi_c)`
-    pub k19: S,
     /// `cos(sigma + psi_c)`
-    pub k20: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k21: S,
+    pub cos_sigma_plus_psi_c: S,
+    /// `sin(sigma + psi_c)`
+    pub sin_sigma_plus_psi_c: S,
+    /// `l_b2^2*m_cyl_rod`
+    pub l_b2_squared_times_m_cyl_rod: S,
+    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub mass_gamma_gamma_k1: S,
+    /// `0.5*(-l_b2^2 - l_b1^2)`
+    pub mass_gamma_gamma_k2: S,
+    /// `l_b1*l_b2*sin(psi_c)`
+    pub l_b1_times_l_b2_times_sin_psi_c: S,
+    /// `l_b1*l_b2*cos(psi_c)`
+    pub l_b1_times_l_b2_times_cos_psi_c: S,
+    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub mass_gamma_gamma_k3: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub mass_gamma_gamma_k4: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub mass_gamma_gamma_k5: S,
+    /// `-2*m_tele*l_m2`
+    pub minus_two_times_m_tele_times_l_m2: S,
+    /// `m_main*l_m1^2`
+    pub m_main_times_l_m1_squared: S,
+    /// `m_tele*l_m2^2`
+    pub m_tele_times_l_m2_squared: S,
+    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub mass_gamma_gamma_k6: S,
+    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub mass_gamma_gamma_k7: S,
+    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub mass_gamma_gamma_k8: S,
     /// `m_main*l_m1`
-    pub k22: S,
+    pub m_main_times_l_m1: S,
+    /// `m_tele*l_m2`
+    pub m_tele_times_l_m2: S,
     /// `l_b2*m_cyl_rod`
-    pub k23: S,
+    pub l_b2_times_m_cyl_rod: S,
     /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k24: S,
+    pub mass_gamma_base_x_k1: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)`
+    pub mass_gamma_base_x_k2: S,
     /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k25: S,
-    /// `h_b*m_tele`
-    pub k26: S,
-    /// `l_b1*sin(psi_c)`
-    pub k27: S,
-    /// `h_b + l_b1*sin(psi_c)`
-    pub k28: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
-    pub k29: S,
-    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k30: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k31: S,
+    pub mass_gamma_base_x_k3: S,
     /// `h_b*l_b2*m_cyl_rod`
-    pub k32: S,
+    pub h_b_times_l_b2_times_m_cyl_rod: S,
     /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k33: S,
-    /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k34: S,
+    pub mass_gamma_base_rotation_x_k1: S,
     /// `0.5*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k35: S,
+    pub mass_gamma_base_rotation_x_k2: S,
+    /// `h_b*m_tele`
+    pub h_b_times_m_tele: S,
+    /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
+    pub mass_gamma_base_rotation_x_k3: S,
+    /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
+    pub mass_gamma_base_rotation_x_k4: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub mass_gamma_base_rotation_x_k5: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub half_times_mass_gamma_gamma_k5: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
+    pub mass_gamma_base_rotation_x_k6: S,
     /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k36: S,
+    pub mass_gamma_base_rotation_x_k7: S,
     /// `0.5*l_b1*l_b1*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k37: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k38: S,
-    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k39: S,
-    /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k40: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k41: S,
+    pub mass_gamma_base_rotation_x_k8: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k42: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k43: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k44: S,
-    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
-    pub k45: S,
+    pub mass_alpha_alpha_k1: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k46: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k47: S,
+    pub mass_alpha_alpha_k2: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.75*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k48: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub k49: S,
+    pub mass_alpha_alpha_k3: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub mass_alpha_alpha_k4: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub mass_alpha_alpha_k5: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub mass_alpha_alpha_k6: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub mass_alpha_alpha_k7: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub mass_alpha_alpha_k8: S,
     /// `0.125*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k50: S,
+    pub mass_alpha_alpha_k9: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k51: S,
+    pub mass_alpha_alpha_k10: S,
+    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub mass_alpha_alpha_k11: S,
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
+    pub mass_alpha_alpha_k12: S,
+    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
+    pub mass_alpha_alpha_k13: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k52: S,
-    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k53: S,
+    pub mass_alpha_base_x_k1: S,
     /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k54: S,
+    pub mass_alpha_base_x_k2: S,
     /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k55: S,
+    pub mass_alpha_base_x_k3: S,
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub mass_alpha_base_x_k4: S,
     /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k56: S,
+    pub mass_alpha_base_z_k1: S,
     /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
-    pub k57: S,
-    /// `l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k58: S,
+    pub mass_alpha_base_z_k2: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k59: S,
-    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k60: S,
+    pub mass_alpha_base_z_k3: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k61: S,
-    /// `0.5*h_b*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k62: S,
+    pub mass_alpha_base_rotation_x_k1: S,
     /// `0.5*h_b*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k63: S,
+    pub mass_alpha_base_rotation_x_k2: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(0.5 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k64: S,
+    pub mass_alpha_base_rotation_x_k3: S,
+    /// `0.5*h_b*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub mass_alpha_base_rotation_x_k4: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k65: S,
+    pub mass_alpha_base_rotation_x_k5: S,
     /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k66: S,
+    pub mass_base_x_base_rotation_y_k1: S,
     /// `m_slew*z_slew`
-    pub k67: S,
+    pub m_slew_times_z_slew: S,
     /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k68: S,
-    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k69: S,
-    /// `m_slew*z_slew^2`
-    pub k70: S,
-    /// `l_b1^2*m_cyl_barrel`
-    pub k71: S,
-    /// `2*m_tele*l_m2`
-    pub k72: S,
-    /// `2*h_b*m_tele`
-    pub k73: S,
-    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k74: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k75: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k76: S,
-    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k77: S,
+    pub mass_base_x_base_rotation_y_k2: S,
+    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub mass_base_x_base_rotation_y_k3: S,
     /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k78: S,
+    pub mass_base_rotation_x_base_rotation_x_k1: S,
     /// `0.5*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k79: S,
+    pub mass_base_rotation_x_base_rotation_x_k2: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub mass_base_rotation_x_base_rotation_x_k3: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub mass_base_rotation_x_base_rotation_x_k4: S,
+    /// `2*m_tele*l_m2`
+    pub two_times_m_tele_times_l_m2: S,
     /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k80: S,
-    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k81: S,
+    pub mass_base_rotation_x_base_rotation_x_k5: S,
     /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k82: S,
-    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub k83: S,
+    pub mass_base_rotation_x_base_rotation_x_k6: S,
+    /// `2*h_b*m_tele`
+    pub two_times_h_b_times_m_tele: S,
     /// `2*h_b*l_b2*m_cyl_rod`
-    pub k84: S,
+    pub mass_base_rotation_x_base_rotation_x_k7: S,
     /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k85: S,
+    pub mass_base_rotation_x_base_rotation_x_k8: S,
+    /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub mass_base_rotation_x_base_rotation_x_k9: S,
+    /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub mass_base_rotation_x_base_rotation_x_k10: S,
+    /// `m_slew*z_slew^2`
+    pub m_slew_times_z_slew_squared: S,
+    /// `l_b1^2*m_cyl_barrel`
+    pub l_b1_squared_times_m_cyl_barrel: S,
+    /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
+    pub mass_base_rotation_x_base_rotation_x_k11: S,
     /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k86: S,
+    pub mass_base_rotation_x_base_rotation_x_k12: S,
     /// `0.5*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k87: S,
-    /// `h_b^2`
-    pub k88: S,
+    pub mass_base_rotation_x_base_rotation_x_k13: S,
     /// `2*h_b`
-    pub k89: S,
+    pub two_times_h_b: S,
+    /// `h_b^2`
+    pub h_b_squared: S,
     /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
-    pub k90: S,
+    pub mass_base_rotation_y_base_rotation_y_k1: S,
+    /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
+    pub mass_base_rotation_y_base_rotation_y_k2: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k91: S,
+    pub mass_base_rotation_y_base_rotation_y_k3: S,
     /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k92: S,
+    pub mass_base_rotation_y_base_rotation_y_k4: S,
     /// `-2*h_b`
-    pub k93: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k94: S,
-    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k95: S,
-    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k96: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k97: S,
-    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub k98: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k99: S,
-    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub k100: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k101: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k102: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k103: S,
-    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k104: S,
-    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k105: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k106: S,
-    /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
-    pub k107: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k108: S,
+    pub minus_two_times_h_b: S,
     /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k109: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k110: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k111: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k112: S,
+    pub bias_gamma_k1: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*(m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2) - m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2)`
-    pub k113: S,
+    pub bias_gamma_k2: S,
+    /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub bias_gamma_k3: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_gamma_k4: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k114: S,
+    pub bias_gamma_k5: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_gamma_k6: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k7: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k8: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_gamma_k9: S,
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
+    pub bias_gamma_k10: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_gamma_k11: S,
     /// `0.5*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k115: S,
+    pub bias_gamma_k12: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k116: S,
-    /// `-4*m_tele*l_m2`
-    pub k117: S,
-    /// `2*m_tele`
-    pub k118: S,
-    /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k119: S,
-    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub k120: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k121: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k122: S,
+    pub bias_gamma_k13: S,
+    /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
+    pub bias_gamma_k14: S,
     /// `2*l_b2^2*m_cyl_rod`
-    pub k123: S,
+    pub bias_gamma_k15: S,
     /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k124: S,
+    pub bias_gamma_k16: S,
+    /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_gamma_k17: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k18: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub two_times_mass_gamma_gamma_k5: S,
+    /// `-4*m_tele*l_m2`
+    pub minus_four_times_m_tele_times_l_m2: S,
+    /// `2*m_tele`
+    pub two_times_m_tele: S,
+    /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
+    pub bias_gamma_k19: S,
+    /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub bias_gamma_k20: S,
     /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k125: S,
+    pub bias_gamma_k21: S,
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_gamma_k22: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k23: S,
+    /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub bias_gamma_k24: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub half_times_mass_alpha_alpha_k6: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_gamma_k25: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k26: S,
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
+    pub bias_gamma_k27: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_gamma_k28: S,
     /// `0.5*(I_main[1] + I_tele[1] + I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k126: S,
-    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
-    pub k127: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k128: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k129: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k130: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
-    pub k131: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
-    pub k132: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k133: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k134: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
-    pub k135: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k136: S,
-    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k137: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k138: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
-    pub k139: S,
-    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k140: S,
-    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k141: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k142: S,
-    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k143: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k144: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k145: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k146: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k147: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
-    pub k148: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k149: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k150: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k151: S,
-    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k152: S,
-    /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k153: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k154: S,
-    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k155: S,
-    /// `0.5*I_main[1]`
-    pub k156: S,
-    /// `0.5*I_tele[1]`
-    pub k157: S,
-    /// `0.5*I_pp[1]`
-    pub k158: S,
-    /// `0.5*I_main[0]`
-    pub k159: S,
-    /// `0.5*I_main[2]`
-    pub k160: S,
-    /// `0.5*I_tele[0]`
-    pub k161: S,
-    /// `0.5*I_tele[2]`
-    pub k162: S,
-    /// `0.5*I_pp[0]`
-    pub k163: S,
-    /// `0.5*I_pp[2]`
-    pub k164: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k165: S,
-    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub k166: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k167: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k168: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k169: S,
+    pub bias_alpha_k1: S,
     /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k170: S,
-    /// `0.25*l_b1*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k171: S,
+    pub bias_alpha_k2: S,
     /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k172: S,
+    pub bias_alpha_k3: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_alpha_k4: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k173: S,
+    pub bias_alpha_k5: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub bias_alpha_k6: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k7: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k8: S,
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
+    pub bias_alpha_k9: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_alpha_k10: S,
     /// `-0.5*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub k174: S,
+    pub bias_alpha_k11: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k175: S,
+    pub bias_alpha_k12: S,
+    /// `0.5*I_main[1]`
+    pub half_times_I_main_1: S,
+    /// `0.5*I_tele[1]`
+    pub half_times_I_tele_1: S,
+    /// `0.5*I_pp[1]`
+    pub half_times_I_pp_1: S,
+    /// `0.5*I_main[0]`
+    pub half_times_I_main_0: S,
+    /// `0.5*I_main[2]`
+    pub half_times_I_main_2: S,
+    /// `0.5*I_tele[0]`
+    pub half_times_I_tele_0: S,
+    /// `0.5*I_tele[2]`
+    pub half_times_I_tele_2: S,
+    /// `0.5*I_pp[0]`
+    pub half_times_I_pp_0: S,
+    /// `0.5*I_pp[2]`
+    pub half_times_I_pp_2: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-0.5 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-0.5 + cos(psi_c)^2)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k176: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k177: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k178: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k179: S,
+    pub bias_alpha_k13: S,
     /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k180: S,
-    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k181: S,
+    pub bias_alpha_k14: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k182: S,
+    pub bias_alpha_k15: S,
+    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k16: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k17: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k18: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k19: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k20: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k183: S,
+    pub bias_alpha_k21: S,
+    /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k22: S,
     /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k184: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k185: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k186: S,
-    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub k187: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k188: S,
-    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub k189: S,
+    pub bias_alpha_k23: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k190: S,
+    pub bias_alpha_k24: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k191: S,
-    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k192: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k193: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k194: S,
-    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k195: S,
-    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(1 - cos(psi_c)^2)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k196: S,
-    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k197: S,
-    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k198: S,
+    pub half_times_bias_alpha_k17: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k199: S,
-    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
-    pub k200: S,
+    pub bias_alpha_k25: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k26: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_alpha_k27: S,
+    /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub bias_alpha_k28: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k29: S,
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
+    pub bias_alpha_k30: S,
+    /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(1 - cos(psi_c)^2)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub bias_alpha_k31: S,
+    /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k32: S,
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
+    pub bias_alpha_k33: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k34: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k35: S,
+    /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k36: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k37: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
+    pub bias_alpha_k38: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k39: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
+    pub bias_alpha_k40: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k41: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k42: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k43: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k44: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k45: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
+    pub bias_alpha_k46: S,
+    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k47: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_alpha_k48: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
+    pub bias_alpha_k49: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
+    pub bias_alpha_k50: S,
+    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub four_times_bias_alpha_k17: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k51: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
+    pub bias_alpha_k52: S,
+    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k53: S,
+    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k54: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k55: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
+    pub bias_alpha_k56: S,
+    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_alpha_k57: S,
+    /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k58: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k59: S,
+    /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub two_times_mass_alpha_alpha_k6: S,
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
+    pub bias_alpha_k60: S,
+    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub bias_alpha_k61: S,
+    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub bias_alpha_k62: S,
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub bias_alpha_k63: S,
+    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub bias_alpha_k64: S,
     /// `-2*m_tele`
-    pub k201: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub k202: S,
-    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k203: S,
+    pub minus_two_times_m_tele: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1))`
-    pub k204: S,
-    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k205: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5))`
-    pub k206: S,
+    pub bias_base_x_k1: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub k207: S,
-    /// `1.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k208: S,
+    pub bias_base_x_k2: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25))`
-    pub k209: S,
+    pub bias_base_x_k3: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub bias_base_x_k4: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5))`
+    pub bias_base_x_k5: S,
+    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_base_x_k6: S,
+    /// `1.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_base_x_k7: S,
+    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_base_x_k8: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k210: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2 + 0.5*(-1 + cos(psi_c)^2)) + m_cyl_rod*d_cyl_rod*(1 - cos(psi_c)^2 + 0.5*(1 - cos(psi_c)^2)))`
-    pub k211: S,
-    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 1))`
-    pub k212: S,
+    pub bias_base_x_k9: S,
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_base_x_k10: S,
+    /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
+    pub bias_base_x_k11: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub k213: S,
-    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k214: S,
+    pub bias_base_z_k1: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub k215: S,
+    pub bias_base_z_k2: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2 + 0.5*(-1 + cos(psi_c)^2)) + m_cyl_rod*d_cyl_rod*(1 - cos(psi_c)^2 + 0.5*(1 - cos(psi_c)^2)))`
+    pub bias_base_z_k3: S,
+    /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_base_z_k4: S,
+    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 1))`
+    pub bias_base_z_k5: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k216: S,
-    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k217: S,
-    /// `4*m_tele*l_m2`
-    pub k218: S,
-    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub k219: S,
-    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub k220: S,
-    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k221: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k222: S,
+    pub bias_base_z_k6: S,
     /// `-2*l_b2^2*m_cyl_rod`
-    pub k223: S,
+    pub bias_base_rotation_x_k1: S,
     /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k224: S,
+    pub bias_base_rotation_x_k2: S,
+    /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_base_rotation_x_k3: S,
+    /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub four_times_bias_alpha_k22: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_base_rotation_x_k4: S,
+    /// `4*m_tele*l_m2`
+    pub four_times_m_tele_times_l_m2: S,
+    /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
+    pub bias_base_rotation_x_k5: S,
+    /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
+    pub bias_base_rotation_x_k6: S,
     /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k225: S,
+    pub bias_base_rotation_x_k7: S,
+    /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_base_rotation_x_k8: S,
+    /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub two_times_mass_gamma_gamma_k6: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k226: S,
-    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub k227: S,
-    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1.5 + 3*cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(0.5 - cos(psi_c)^2)) + 1.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k228: S,
+    pub bias_base_rotation_x_k9: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1.5 - 2*cos(psi_c)^2 + 0.75 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1.5 + cos(psi_c)^2 - 0.75)) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1)))`
-    pub k229: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k230: S,
-    /// `l_b1*l_b2*cos(psi_c)*(0.5*h_b*l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k231: S,
-    /// `0.5*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k232: S,
-    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.75 - 1.5) + m_cyl_rod*d_cyl_rod*(0.75 + 1.5)))`
-    pub k233: S,
-    /// `l_b1*l_b2*(0.5*h_b*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k234: S,
-    /// `0.5*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k235: S,
+    pub bias_base_rotation_x_k10: S,
     /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub k236: S,
-    /// `l_b1*l_b2*l_b2*cos(psi_c)*(1.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-3*m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub k237: S,
+    pub bias_base_rotation_x_k11: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(2*cos(psi_c)^2 - 0.5 + cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-2*cos(psi_c)^2 + 0.5 - cos(psi_c)^2 + 0.25)))`
-    pub k238: S,
+    pub bias_base_rotation_x_k12: S,
+    /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
+    pub bias_base_rotation_x_k13: S,
+    /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.75 - 1.5) + m_cyl_rod*d_cyl_rod*(0.75 + 1.5)))`
+    pub bias_base_rotation_x_k14: S,
+    /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1.5 + 3*cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(0.5 - cos(psi_c)^2)) + 1.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub bias_base_rotation_x_k15: S,
+    /// `l_b1*l_b2*(0.5*h_b*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
+    pub bias_base_rotation_x_k16: S,
+    /// `l_b1*l_b2*l_b2*cos(psi_c)*(1.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-3*m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
+    pub bias_base_rotation_x_k17: S,
+    /// `0.5*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_base_rotation_x_k18: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
+    pub bias_base_rotation_x_k19: S,
+    /// `l_b1*l_b2*cos(psi_c)*(0.5*h_b*l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub bias_base_rotation_x_k20: S,
+    /// `0.5*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_base_rotation_x_k21: S,
     /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub k239: S,
+    pub bias_base_rotation_x_k22: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(1.5*m_cyl_barrel*d_cyl_barrel - 0.5*m_cyl_rod*d_cyl_rod))`
-    pub k240: S,
-    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k241: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub k242: S,
-    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub k243: S,
-    /// `2*m_main*l_m1^2`
-    pub k244: S,
-    /// `2*m_tele*l_m2^2`
-    pub k245: S,
-    /// `2*m_slew*z_slew^2`
-    pub k246: S,
+    pub bias_base_rotation_x_k23: S,
     /// `-4*h_b*m_tele`
-    pub k247: S,
-    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k248: S,
+    pub minus_four_times_h_b_times_m_tele: S,
     /// `-4*h_b*l_b2*m_cyl_rod`
-    pub k249: S,
+    pub bias_base_rotation_x_k24: S,
     /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k250: S,
-    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k251: S,
+    pub bias_base_rotation_x_k25: S,
     /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k252: S,
+    pub bias_base_rotation_x_k26: S,
+    /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub bias_base_rotation_x_k27: S,
+    /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub bias_base_rotation_x_k28: S,
+    /// `2*m_main*l_m1^2`
+    pub two_times_m_main_times_l_m1_squared: S,
+    /// `2*m_tele*l_m2^2`
+    pub two_times_m_tele_times_l_m2_squared: S,
+    /// `2*m_slew*z_slew^2`
+    pub bias_base_rotation_x_k29: S,
+    /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub bias_base_rotation_x_k30: S,
     /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k253: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k254: S,
+    pub bias_base_rotation_x_k31: S,
+    /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_base_rotation_x_k32: S,
     /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(-cos(psi_c)^2 + 1)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub k255: S,
-    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub k256: S,
-    /// `0.5*I_slew[0]`
-    pub k257: S,
-    /// `0.5*I_slew[1]`
-    pub k258: S,
-    /// `0.5*I_slew[2]`
-    pub k259: S,
+    pub bias_base_rotation_y_k1: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub bias_base_rotation_y_k2: S,
     /// `-2*h_b*m_tele`
-    pub k260: S,
-    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub k261: S,
+    pub minus_two_times_h_b_times_m_tele: S,
     /// `-2*h_b*l_b2*m_cyl_rod`
-    pub k262: S,
+    pub bias_base_rotation_y_k3: S,
     /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub k263: S,
+    pub bias_base_rotation_y_k4: S,
+    /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_base_rotation_y_k5: S,
+    /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
+    pub bias_base_rotation_y_k6: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
+    pub bias_base_rotation_y_k7: S,
+    /// `0.5*I_slew[0]`
+    pub half_times_I_slew_0: S,
+    /// `0.5*I_slew[1]`
+    pub half_times_I_slew_1: S,
+    /// `0.5*I_slew[2]`
+    pub half_times_I_slew_2: S,
+    /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
+    pub bias_base_rotation_y_k8: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k264: S,
+    pub bias_base_rotation_y_k9: S,
     /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k265: S,
-    /// `0.5*m_tele`
-    pub k266: S,
-    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k267: S,
-    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
-    pub k268: S,
-    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub k269: S,
-    /// `l_b1*cos(psi_c)`
-    pub k270: S,
+    pub half_times_bias_base_rotation_x_k32: S,
     /// `-I_slew[0] + I_slew[1]`
-    pub k271: S,
+    pub minus_I_slew_0_plus_I_slew_1: S,
     /// `I_main[0] + I_tele[0] + I_pp[0]`
-    pub k272: S,
+    pub euler_moment_main_arm_x_k1: S,
     /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
-    pub k273: S,
+    pub euler_moment_main_arm_x_k2: S,
+    /// `l_b1*cos(psi_c)`
+    pub l_b1_times_cos_psi_c: S,
+    /// `h_b + l_b1*sin(psi_c)`
+    pub origin_acceleration_cylinder_y_k1: S,
+    /// `l_b1*sin(psi_c)`
+    pub l_b1_times_sin_psi_c: S,
     /// `I_cyl_barrel + I_cyl_rod`
-    pub k274: S,
+    pub I_cyl_barrel_plus_I_cyl_rod: S,
     /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
-    pub k275: S,
+    pub euler_moment_main_arm_z_k1: S,
     /// `I_main[2] + I_tele[2] + I_pp[2]`
-    pub k276: S,
+    pub euler_moment_main_arm_z_k2: S,
     /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k277: S,
+    pub euler_moment_main_arm_y_k1: S,
     /// `I_main[1] + I_tele[1] + I_pp[1]`
-    pub k278: S,
-    /// `-h_b - l_b1*sin(psi_c)`
-    pub k279: S,
+    pub euler_moment_main_arm_y_k2: S,
     /// `-I_slew[1] + I_slew[2]`
-    pub k280: S,
+    pub minus_I_slew_1_plus_I_slew_2: S,
+    /// `-h_b - l_b1*sin(psi_c)`
+    pub minus_h_b_minus_l_b1_times_sin_psi_c: S,
     /// `I_slew[0] - I_slew[2]`
-    pub k281: S,
+    pub I_slew_0_minus_I_slew_2: S,
+    /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
+    pub kinetic_energy_k1: S,
+    /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
+    pub kinetic_energy_k2: S,
+    /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub kinetic_energy_k3: S,
+    /// `0.5*m_tele`
+    pub half_times_m_tele: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let t0 = d.l_b1 * d.l_b1;
-        let (sin_t1, cos_t1) = d.psi_c.sin_cos();
-        let t2 = cos_t1 * cos_t1;
-        let t3 = t0 * d.m_cyl_barrel * t2;
-        let t4 = d.m_tele * d.l_m2;
-        let t5 = d.m_main * (d.l_m1 * d.l_m1);
-        let t6 = d.m_tele * (d.l_m2 * d.l_m2);
-        let t7 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t8 = d.m_cyl_rod * d.d_cyl_rod;
-        let t9 = t7 + t8;
-        let t10 = d.l_b1 * d.l_b2 * cos_t1 * t9;
-        let t11 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t12 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t13 = t11 + d.I_cyl_barrel + t12 + d.I_cyl_rod;
-        let t14 = d.l_b1 * d.l_b2 * cos_t1 * t13;
-        let t15 = d.l_b2 * d.l_b2;
-        let t16 = t15 * d.m_cyl_rod;
-        let t17 = t15 * d.m_cyl_rod * d.d_cyl_rod;
-        let t18 = -t11 - d.I_cyl_barrel - t12 - d.I_cyl_rod;
-        let t19 = d.l_b2 * d.l_b2 * t18;
-        let t20 = t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2;
-        let t21 = cos_t1 * cos_t1 * t18;
-        let t22 = d.sigma + d.psi_c;
-        let (sin_t23, cos_t23) = t22.sin_cos();
-        let t24 = d.m_main * d.l_m1;
-        let t25 = t7 - t8;
-        let t26 = -t7 + t8;
-        let t27 = d.h_b * d.m_tele;
-        let t28 = d.l_b1 * sin_t1;
-        let t29 = d.h_b * d.l_b2 * d.m_cyl_rod;
-        let t30 = d.h_b * t25;
-        let t31 = t30 + d.l_b1 * sin_t1 * t9;
-        let t32 = d.h_b * t26;
-        let t33 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1;
-        let t34 = t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * sin_t1 * cos_t1;
-        let t35 = d.l_b2 * d.l_b2 * t13;
-        let t36 = d.l_b1 * d.l_b1 * t13 + t35;
-        let t37 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t36;
-        let t38 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t13;
-        let t39 = cos_t1 * cos_t1 * t13;
-        let t40 = nalgebra::convert::<f64, S>(0.5) * t18;
-        let t41 = nalgebra::convert::<f64, S>(2.0) * t2;
-        let t42 = nalgebra::convert::<f64, S>(0.25) * t39
-            + nalgebra::convert::<f64, S>(0.125) * t18;
-        let t43 = t39 + t40;
-        let t44 = d.l_b1 * d.l_b1 * t18 + t19;
-        let t45 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t18;
-        let t46 = d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t26;
-        let t47 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t25;
-        let t48 = d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t26;
-        let t49 = nalgebra::convert::<f64, S>(1.0) - t2;
-        let t50 = d.m_cyl_barrel * d.d_cyl_barrel * t49;
-        let t51 = -nalgebra::convert::<f64, S>(1.0) + t2;
-        let t52 = d.m_cyl_rod * d.d_cyl_rod * t51;
-        let t53 = t50 + t52;
-        let t54 = nalgebra::convert::<f64, S>(0.5) * t32;
-        let t55 = d.l_b1 * sin_t1 * t26;
-        let t56 = nalgebra::convert::<f64, S>(0.5) - t2;
-        let t57 = t2 - nalgebra::convert::<f64, S>(0.5);
-        let t58 = d.m_cyl_rod * d.d_cyl_rod * t57;
-        let t59 = d.h_b * sin_t1 * t25;
-        let t60 = d.l_b1 * d.m_cyl_barrel * sin_t1;
-        let t61 = -t7 - t8;
-        let t62 = d.l_b1 * d.l_b2 * cos_t1 * t61;
-        let t63 = d.l_b1 * d.l_b2 * cos_t1 * t18;
-        let t64 = d.h_b * sin_t1 * t26;
-        let t65 = d.l_b1 * (t64 - d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel) - t17;
-        let t66 = -t2 + nalgebra::convert::<f64, S>(1.0);
-        let t67 = t2 - nalgebra::convert::<f64, S>(1.0);
-        let t68 = d.h_b * sin_t1;
-        let t69 = d.h_b * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t70 = d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t67 - t68) + t69)
-            - t17;
-        let t71 = t39 - t11 - d.I_cyl_barrel - t12 - d.I_cyl_rod;
-        let t72 = d.l_b1 * d.l_b1 * t71;
-        let t73 = t72 + t19;
-        let t74 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t75 = d.l_b1 * t74 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t76 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t77 = t76 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
-            * (cos_t1 * cos_t1 * cos_t1);
-        let t78 = t76 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t2;
-        let t79 = d.l_b1 * t74 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t80 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t13;
-        let t81 = d.l_b1 * d.l_b1 * (t21 + t11 + d.I_cyl_barrel + t12 + d.I_cyl_rod);
-        let t82 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t13;
-        let t83 = nalgebra::convert::<f64, S>(8.0) * t2;
-        let t84 = nalgebra::convert::<f64, S>(6.0) * t21;
-        let t85 = nalgebra::convert::<f64, S>(4.5) * t13;
-        let t86 = nalgebra::convert::<f64, S>(2.0) * t18;
-        let t87 = nalgebra::convert::<f64, S>(4.0) * t2;
-        let t88 = nalgebra::convert::<f64, S>(3.0) * t21
-            + nalgebra::convert::<f64, S>(2.25) * t13;
-        let t89 = nalgebra::convert::<f64, S>(6.0) * t13;
-        let t90 = nalgebra::convert::<f64, S>(1.5) * t13;
-        let t91 = nalgebra::convert::<f64, S>(4.5) * t18;
-        let t92 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t18;
-        let t93 = nalgebra::convert::<f64, S>(3.0) * t39
-            + nalgebra::convert::<f64, S>(0.75) * t18;
-        let t94 = d.l_b1
-            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t51 - t68) + t69);
-        let t95 = d.m_cyl_rod * d.d_cyl_rod * t2;
-        let t96 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t18;
-        let t97 = -nalgebra::convert::<f64, S>(0.5) + t2;
-        let t98 = nalgebra::convert::<f64, S>(0.5) * t64;
-        let t99 = d.h_b * t53;
-        let t100 = t15 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t101 = d.l_b1 * sin_t1 * t61;
-        let t102 = d.m_cyl_barrel * d.d_cyl_barrel * t66;
-        let t103 = t94 - t17;
-        let t104 = t81 + t35;
-        let t105 = t32 + t101;
-        let t106 = -nalgebra::convert::<f64, S>(0.5) - nalgebra::convert::<f64, S>(1.0);
-        let t107 = nalgebra::convert::<f64, S>(0.5) + nalgebra::convert::<f64, S>(1.0);
-        let t108 = d.m_cyl_barrel * d.d_cyl_barrel * t106
-            + d.m_cyl_rod * d.d_cyl_rod * t107;
-        let t109 = d.m_cyl_barrel * d.d_cyl_barrel * t107
-            + d.m_cyl_rod * d.d_cyl_rod * t106;
-        let t110 = -nalgebra::convert::<f64, S>(0.25) - nalgebra::convert::<f64, S>(0.5);
-        let t111 = nalgebra::convert::<f64, S>(0.25) + nalgebra::convert::<f64, S>(0.5);
-        let t112 = d.m_cyl_barrel * d.d_cyl_barrel * t110
-            + d.m_cyl_rod * d.d_cyl_rod * t111;
-        let t113 = nalgebra::convert::<f64, S>(0.5) * t2;
-        let t114 = -t2 + nalgebra::convert::<f64, S>(0.5) - t113
-            + nalgebra::convert::<f64, S>(0.25);
-        let t115 = t2 - nalgebra::convert::<f64, S>(0.5) + t113
-            - nalgebra::convert::<f64, S>(0.25);
-        let t116 = d.m_cyl_barrel * d.d_cyl_barrel * t114
-            + d.m_cyl_rod * d.d_cyl_rod * t115;
-        let t117 = d.m_cyl_barrel * d.d_cyl_barrel * t115
-            + d.m_cyl_rod * d.d_cyl_rod * t114;
-        let t118 = d.m_cyl_barrel * d.d_cyl_barrel * t111
-            + d.m_cyl_rod * d.d_cyl_rod * t110;
-        let t119 = d.h_b * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
-        let t120 = d.h_b * (-t24 + t4);
-        let t121 = d.l_b2 * t105;
-        let t122 = d.l_b1
-            * (d.m_cyl_barrel * d.d_cyl_barrel * (d.l_b1 * t66 + t68) - t69) + t17;
+        let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+        let half: S = nalgebra::convert::<f64, S>(0.5);
+        let two: S = nalgebra::convert::<f64, S>(2.0);
+        let quarter: S = nalgebra::convert::<f64, S>(0.25);
+        let c_0_125: S = nalgebra::convert::<f64, S>(0.125);
+        let c_0_75: S = nalgebra::convert::<f64, S>(0.75);
+        let one: S = nalgebra::convert::<f64, S>(1.0);
+        let minus_half: S = nalgebra::convert::<f64, S>(-0.5);
+        let minus_four: S = nalgebra::convert::<f64, S>(-4.0);
+        let four: S = nalgebra::convert::<f64, S>(4.0);
+        let c_12: S = nalgebra::convert::<f64, S>(12.0);
+        let c_1_5: S = nalgebra::convert::<f64, S>(1.5);
+        let three: S = nalgebra::convert::<f64, S>(3.0);
+        let c_6: S = nalgebra::convert::<f64, S>(6.0);
+        let c_2_25: S = nalgebra::convert::<f64, S>(2.25);
+        let c_4_5: S = nalgebra::convert::<f64, S>(4.5);
+        let c_8: S = nalgebra::convert::<f64, S>(8.0);
+        let minus_c_8: S = nalgebra::convert::<f64, S>(-8.0);
+        let sigma_plus_psi_c = d.sigma + d.psi_c;
+        let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c.sin_cos();
+        let l_b2_squared = d.l_b2 * d.l_b2;
+        let l_b2_squared_times_m_cyl_rod = l_b2_squared * d.m_cyl_rod;
+        let mass_gamma_gamma_k1_t1 = l_b2_squared * d.m_cyl_rod * d.d_cyl_rod;
+        let l_b1_squared = d.l_b1 * d.l_b1;
+        let (sin_psi_c, cos_psi_c) = d.psi_c.sin_cos();
+        let mass_gamma_gamma_k3_t1 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let m_cyl_rod_times_d_cyl_rod_squared = d.m_cyl_rod
+            * (d.d_cyl_rod * d.d_cyl_rod);
+        let mass_gamma_gamma_k3_t2 = -mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
+            - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod;
+        let bias_gamma_k17 = d.l_b2 * d.l_b2 * mass_gamma_gamma_k3_t2;
+        let m_cyl_barrel_times_d_cyl_barrel = d.m_cyl_barrel * d.d_cyl_barrel;
+        let m_cyl_rod_times_d_cyl_rod = d.m_cyl_rod * d.d_cyl_rod;
+        let mass_gamma_gamma_k4_t1 = m_cyl_barrel_times_d_cyl_barrel
+            + m_cyl_rod_times_d_cyl_rod;
+        let mass_gamma_base_rotation_x_k5 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_k4_t1;
+        let mass_gamma_gamma_k5_t1 = mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
+            + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod;
+        let mass_gamma_gamma_k5 = d.l_b1 * d.l_b2 * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let m_tele_times_l_m2 = d.m_tele * d.l_m2;
+        let m_main_times_l_m1_squared = d.m_main * (d.l_m1 * d.l_m1);
+        let m_tele_times_l_m2_squared = d.m_tele * (d.l_m2 * d.l_m2);
+        let cos_psi_c_squared = cos_psi_c * cos_psi_c;
+        let mass_gamma_gamma_k6 = l_b1_squared * d.m_cyl_barrel * cos_psi_c_squared;
+        let mass_gamma_gamma_k7_t1 = l_b1_squared * d.m_cyl_barrel * d.d_cyl_barrel
+            * cos_psi_c_squared;
+        let bias_gamma_k22 = d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_k3_t2;
+        let m_main_times_l_m1 = d.m_main * d.l_m1;
+        let mass_gamma_base_x_k1_t1 = m_cyl_barrel_times_d_cyl_barrel
+            - m_cyl_rod_times_d_cyl_rod;
+        let mass_gamma_base_x_k3_t1 = -m_cyl_barrel_times_d_cyl_barrel
+            + m_cyl_rod_times_d_cyl_rod;
+        let h_b_times_l_b2_times_m_cyl_rod = d.h_b * d.l_b2 * d.m_cyl_rod;
+        let h_b_times_mass_gamma_base_x_k1_t1 = d.h_b * mass_gamma_base_x_k1_t1;
+        let mass_gamma_base_rotation_x_k1_t1 = h_b_times_mass_gamma_base_x_k1_t1
+            + d.l_b1 * sin_psi_c * mass_gamma_gamma_k4_t1;
+        let mass_gamma_base_rotation_x_k1 = d.l_b2 * mass_gamma_base_rotation_x_k1_t1;
+        let mass_base_rotation_x_base_rotation_x_k9 = d.l_b1 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_k5_t1;
+        let h_b_times_m_tele = d.h_b * d.m_tele;
+        let mass_gamma_base_rotation_x_k3 = d.h_b
+            * (m_main_times_l_m1 - m_tele_times_l_m2);
+        let mass_gamma_base_rotation_x_k4 = m_main_times_l_m1_squared - d.I_main[0]
+            + d.I_main[2] + m_tele_times_l_m2_squared - d.I_tele[0] + d.I_tele[2]
+            - d.I_pp[0] + d.I_pp[2];
+        let l_b1_times_sin_psi_c = d.l_b1 * sin_psi_c;
+        let origin_acceleration_cylinder_y_k1 = d.h_b + l_b1_times_sin_psi_c;
+        let h_b_times_mass_gamma_base_x_k3_t1 = d.h_b * mass_gamma_base_x_k3_t1;
+        let mass_gamma_base_rotation_x_k7_t1 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel
+            * sin_psi_c;
+        let mass_alpha_alpha_k1_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k2_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let mass_alpha_alpha_k2_t2 = quarter * mass_alpha_alpha_k2_t1
+            + c_0_125 * mass_gamma_gamma_k3_t2;
+        let bias_base_rotation_x_k3 = d.l_b2 * d.l_b2 * mass_gamma_gamma_k5_t1;
+        let mass_alpha_alpha_k4_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k5_t1
+            + bias_base_rotation_x_k3;
+        let mass_alpha_alpha_k4_t2 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * cos_psi_c * mass_alpha_alpha_k4_t1;
+        let half_times_mass_gamma_gamma_k3_t2 = half * mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k6 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let mass_alpha_alpha_k7_t1 = mass_alpha_alpha_k2_t1
+            + half_times_mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k9_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k3_t2
+            + bias_gamma_k17;
+        let mass_alpha_alpha_k10_t1 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+            * cos_psi_c * mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k11_t1 = l_b1_squared * l_b2_squared * d.m_cyl_rod
+            * d.d_cyl_rod * sin_psi_c * cos_psi_c;
+        let two_times_cos_psi_c_squared = two * cos_psi_c_squared;
+        let mass_alpha_alpha_k13 = l_b1_squared * l_b2_squared * d.m_cyl_rod
+            * d.d_cyl_rod * cos_psi_c_squared;
+        let mass_alpha_base_x_k1_t1 = d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_base_x_k3_t1;
+        let mass_alpha_base_x_k3_t1 = d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_base_x_k1_t1;
+        let mass_alpha_base_z_k1_t1 = d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_base_x_k3_t1;
+        let one_minus_cos_psi_c_squared = one - cos_psi_c_squared;
+        let mass_alpha_base_z_k2_t1 = d.m_cyl_barrel * d.d_cyl_barrel
+            * one_minus_cos_psi_c_squared;
+        let minus_one_plus_cos_psi_c_squared = -one + cos_psi_c_squared;
+        let mass_alpha_base_z_k2_t2 = d.m_cyl_rod * d.d_cyl_rod
+            * minus_one_plus_cos_psi_c_squared;
+        let mass_alpha_base_z_k2_t3 = mass_alpha_base_z_k2_t1 + mass_alpha_base_z_k2_t2;
+        let bias_base_x_k10 = d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_base_x_k1_t1;
+        let mass_alpha_base_rotation_x_k1_t1 = half * h_b_times_mass_gamma_base_x_k3_t1;
+        let mass_base_x_base_rotation_y_k3 = d.l_b1 * sin_psi_c
+            * mass_gamma_base_x_k3_t1;
+        let half_minus_cos_psi_c_squared = half - cos_psi_c_squared;
+        let cos_psi_c_squared_minus_half = cos_psi_c_squared - half;
+        let mass_alpha_base_rotation_x_k3_t1 = d.m_cyl_rod * d.d_cyl_rod
+            * cos_psi_c_squared_minus_half;
+        let mass_alpha_base_rotation_x_k3_t2 = d.h_b * sin_psi_c
+            * mass_gamma_base_x_k1_t1;
+        let mass_base_x_base_rotation_y_k1 = d.h_b
+            * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod);
+        let mass_base_x_base_rotation_y_k2 = d.l_b1 * d.m_cyl_barrel * sin_psi_c;
+        let mass_base_rotation_x_base_rotation_x_k3_t1 = -m_cyl_barrel_times_d_cyl_barrel
+            - m_cyl_rod_times_d_cyl_rod;
+        let bias_alpha_k22 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_base_rotation_x_base_rotation_x_k3_t1;
+        let mass_base_rotation_x_base_rotation_x_k4 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_k3_t2;
+        let bias_base_rotation_x_k8 = d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_k5_t1;
+        let m_slew_times_z_slew_squared = d.m_slew * (d.z_slew * d.z_slew);
+        let mass_base_rotation_x_base_rotation_x_k12_t1 = d.h_b * sin_psi_c
+            * mass_gamma_base_x_k3_t1;
+        let mass_base_rotation_x_base_rotation_x_k12_t2 = d.l_b1
+            * (mass_base_rotation_x_base_rotation_x_k12_t1
+                - d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel) - mass_gamma_gamma_k1_t1;
+        let minus_cos_psi_c_squared_plus_one = -cos_psi_c_squared + one;
+        let mass_base_rotation_y_base_rotation_y_k2 = -m_main_times_l_m1_squared
+            + d.I_main[0] - d.I_main[2] - m_tele_times_l_m2_squared + d.I_tele[0]
+            - d.I_tele[2] + d.I_pp[0] - d.I_pp[2];
+        let cos_psi_c_squared_minus_one = cos_psi_c_squared - one;
+        let h_b_times_sin_psi_c = d.h_b * sin_psi_c;
+        let mass_base_rotation_y_base_rotation_y_k3_t1 = d.h_b * d.m_cyl_rod
+            * d.d_cyl_rod * sin_psi_c;
+        let mass_base_rotation_y_base_rotation_y_k3_t2 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel
+                * (d.l_b1 * cos_psi_c_squared_minus_one - h_b_times_sin_psi_c)
+                + mass_base_rotation_y_base_rotation_y_k3_t1) - mass_gamma_gamma_k1_t1;
+        let mass_base_rotation_y_base_rotation_y_k4_t1 = mass_alpha_alpha_k2_t1
+            - mass_gamma_gamma_k3_t1 - d.I_cyl_barrel - m_cyl_rod_times_d_cyl_rod_squared
+            - d.I_cyl_rod;
+        let mass_base_rotation_y_base_rotation_y_k4_t2 = d.l_b1 * d.l_b1
+            * mass_base_rotation_y_base_rotation_y_k4_t1;
+        let mass_base_rotation_y_base_rotation_y_k4_t3 = mass_base_rotation_y_base_rotation_y_k4_t2
+            + bias_gamma_k17;
+        let l_b2_cubed = d.l_b2 * d.l_b2 * d.l_b2;
+        let bias_gamma_k1_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
+            * sin_psi_c;
+        let bias_gamma_k3_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
+            * cos_psi_c;
+        let bias_gamma_k4_t1 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_k5_t1;
+        let bias_alpha_k57 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_k5_t1;
+        let bias_gamma_k9_t1 = d.l_b1 * d.l_b1
+            * (mass_alpha_alpha_k1_t1 + mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
+                + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod);
+        let l_b1_cubed = d.l_b1 * d.l_b1 * d.l_b1;
+        let bias_gamma_k10_t1 = l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
+            * sin_psi_c * cos_psi_c_squared;
+        let bias_gamma_k13_t1 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_k5_t1;
+        let bias_alpha_k53 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_k3_t2;
+        let bias_gamma_k27_t1 = l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
+            * (cos_psi_c * cos_psi_c * cos_psi_c);
+        let bias_alpha_k2_t1 = d.m_cyl_rod * d.d_cyl_rod * cos_psi_c_squared;
+        let bias_alpha_k5_t1 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_k3_t2;
+        let bias_alpha_k7_t1 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel
+                * (d.l_b1 * minus_one_plus_cos_psi_c_squared - h_b_times_sin_psi_c)
+                + mass_base_rotation_y_base_rotation_y_k3_t1);
+        let minus_half_plus_cos_psi_c_squared = -half + cos_psi_c_squared;
+        let bias_alpha_k13_t1 = half * mass_base_rotation_x_base_rotation_x_k12_t1;
+        let h_b_times_mass_alpha_base_z_k2_t3 = d.h_b * mass_alpha_base_z_k2_t3;
+        let bias_alpha_k14_t1 = l_b2_squared * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c;
+        let bias_alpha_k15_t1 = d.l_b1 * sin_psi_c
+            * mass_base_rotation_x_base_rotation_x_k3_t1;
+        let bias_alpha_k17 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+            * mass_gamma_gamma_k3_t2;
+        let bias_alpha_k23_t1 = d.m_cyl_barrel * d.d_cyl_barrel
+            * minus_cos_psi_c_squared_plus_one;
+        let bias_alpha_k25_t1 = h_b_times_mass_gamma_base_x_k3_t1 + bias_alpha_k15_t1;
+        let bias_base_rotation_x_k32 = bias_gamma_k9_t1 + bias_base_rotation_x_k3;
+        let bias_alpha_k35_t1 = bias_alpha_k7_t1 - mass_gamma_gamma_k1_t1;
+        let c_1_5_times_mass_gamma_gamma_k5_t1 = c_1_5 * mass_gamma_gamma_k5_t1;
+        let bias_alpha_k38_t1 = three * mass_alpha_alpha_k2_t1
+            + c_0_75 * mass_gamma_gamma_k3_t2;
+        let c_6_times_mass_gamma_gamma_k5_t1 = c_6 * mass_gamma_gamma_k5_t1;
+        let bias_alpha_k40_t1 = three * mass_alpha_alpha_k1_t1
+            + c_2_25 * mass_gamma_gamma_k5_t1;
+        let c_4_5_times_mass_gamma_gamma_k3_t2 = c_4_5 * mass_gamma_gamma_k3_t2;
+        let c_6_times_mass_alpha_alpha_k1_t1 = c_6 * mass_alpha_alpha_k1_t1;
+        let c_4_5_times_mass_gamma_gamma_k5_t1 = c_4_5 * mass_gamma_gamma_k5_t1;
+        let two_times_mass_gamma_gamma_k3_t2 = two * mass_gamma_gamma_k3_t2;
+        let c_8_times_cos_psi_c_squared = c_8 * cos_psi_c_squared;
+        let four_times_cos_psi_c_squared = four * cos_psi_c_squared;
+        let half_plus_one = half + one;
+        let minus_half_minus_one = -half - one;
+        let bias_base_x_k1_t1 = d.m_cyl_barrel * d.d_cyl_barrel * half_plus_one
+            + d.m_cyl_rod * d.d_cyl_rod * minus_half_minus_one;
+        let half_times_cos_psi_c_squared = half * cos_psi_c_squared;
+        let bias_base_x_k2_t1 = -cos_psi_c_squared + half - half_times_cos_psi_c_squared
+            + quarter;
+        let bias_base_x_k2_t2 = cos_psi_c_squared - half + half_times_cos_psi_c_squared
+            - quarter;
+        let bias_base_x_k2_t3 = d.m_cyl_barrel * d.d_cyl_barrel * bias_base_x_k2_t1
+            + d.m_cyl_rod * d.d_cyl_rod * bias_base_x_k2_t2;
+        let bias_base_x_k3_t1 = d.m_cyl_barrel * d.d_cyl_barrel * bias_base_x_k2_t2
+            + d.m_cyl_rod * d.d_cyl_rod * bias_base_x_k2_t1;
+        let bias_base_x_k4_t1 = d.m_cyl_barrel * d.d_cyl_barrel * minus_half_minus_one
+            + d.m_cyl_rod * d.d_cyl_rod * half_plus_one;
+        let minus_quarter_minus_half = -quarter - half;
+        let quarter_plus_half = quarter + half;
+        let bias_base_x_k5_t1 = d.m_cyl_barrel * d.d_cyl_barrel
+            * minus_quarter_minus_half + d.m_cyl_rod * d.d_cyl_rod * quarter_plus_half;
+        let bias_base_x_k9_t1 = d.m_cyl_barrel * d.d_cyl_barrel * quarter_plus_half
+            + d.m_cyl_rod * d.d_cyl_rod * minus_quarter_minus_half;
+        let l_b2_times_bias_alpha_k25_t1 = d.l_b2 * bias_alpha_k25_t1;
+        let bias_base_rotation_y_k5 = d.l_b1 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_k3_t2;
+        let bias_base_rotation_x_k27_t1 = d.h_b
+            * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
+        let bias_base_rotation_y_k7 = d.l_b1 * d.l_b1 * d.m_cyl_barrel
+            * cos_psi_c_squared_minus_one;
+        let bias_base_rotation_x_k30_t1 = d.h_b
+            * (-m_main_times_l_m1 + m_tele_times_l_m2);
+        let bias_base_rotation_x_k31_t1 = d.l_b1
+            * (d.m_cyl_barrel * d.d_cyl_barrel
+                * (d.l_b1 * minus_cos_psi_c_squared_plus_one + h_b_times_sin_psi_c)
+                - mass_base_rotation_y_base_rotation_y_k3_t1) + mass_gamma_gamma_k1_t1;
         DerivedParameters {
             parameters: *parameters,
-            k0: t3,
-            k1: t4,
-            k2: nalgebra::convert::<f64, S>(-2.0) * t4,
-            k3: t5,
-            k4: t6,
-            k5: t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
-                - d.I_pp[0] + d.I_pp[2],
-            k6: t10,
-            k7: nalgebra::convert::<f64, S>(2.0) * t10,
-            k8: t14,
-            k9: t16,
-            k10: nalgebra::convert::<f64, S>(-2.0) * t17,
-            k11: t19,
-            k12: nalgebra::convert::<f64, S>(0.5) * t19,
-            k13: nalgebra::convert::<f64, S>(-2.0) * t20,
-            k14: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t18,
-            k15: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t18),
-            k16: nalgebra::convert::<f64, S>(0.5) * (-t15 - t0),
-            k17: d.l_b1 * d.l_b2 * sin_t1,
-            k18: d.l_b1 * d.l_b2 * cos_t1,
-            k19: sin_t23,
-            k20: cos_t23,
-            k21: d.l_b1 * d.m_cyl_barrel * cos_t1,
-            k22: t24,
-            k23: d.l_b2 * d.m_cyl_rod,
-            k24: d.l_b2 * t25,
-            k25: d.l_b1 * cos_t1 * t26,
-            k26: t27,
-            k27: t28,
-            k28: d.h_b + t28,
-            k29: d.l_b1 * d.m_cyl_barrel * cos_t1 * (d.h_b + t28),
-            k30: d.h_b * (t24 - t4),
-            k31: nalgebra::convert::<f64, S>(0.5) * t14,
-            k32: t29,
-            k33: d.l_b2 * t31,
-            k34: d.l_b1 * d.l_b2 * sin_t1 * t13,
-            k35: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * sin_t1 * t13),
-            k36: d.l_b1 * cos_t1 * (t32 + nalgebra::convert::<f64, S>(-2.0) * t33),
-            k37: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * sin_t1 * cos_t1 * t18),
-            k38: nalgebra::convert::<f64, S>(2.0) * t34,
-            k39: t35,
-            k40: nalgebra::convert::<f64, S>(0.25) * t37,
-            k41: t38,
-            k42: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (t21 + nalgebra::convert::<f64, S>(0.25) * t13),
-            k43: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
-                    * cos_t1 * t13),
-            k44: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (nalgebra::convert::<f64, S>(0.75) * t39 + t40),
-            k45: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (t41 - nalgebra::convert::<f64, S>(1.0)),
-            k46: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * t42 + d.l_b2 * d.l_b2 * t42),
-            k47: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t43,
-            k48: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (t21 + nalgebra::convert::<f64, S>(0.75) * t13),
-            k49: t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * t2,
-            k50: nalgebra::convert::<f64, S>(0.125)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t44),
-            k51: nalgebra::convert::<f64, S>(0.5) * t45,
-            k52: nalgebra::convert::<f64, S>(0.5) * t46,
-            k53: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t25),
-            k54: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t26),
-            k55: nalgebra::convert::<f64, S>(0.5) * t47,
-            k56: nalgebra::convert::<f64, S>(0.5) * t48,
-            k57: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b1 * d.l_b2 * t53),
-            k58: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25,
-            k59: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
-            k60: t55,
-            k61: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * (t54 + t55),
-            k62: nalgebra::convert::<f64, S>(0.5)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t25),
-            k63: nalgebra::convert::<f64, S>(0.5)
-                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t26),
-            k64: d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t56 + t58)
-                    + nalgebra::convert::<f64, S>(0.5) * t59),
-            k65: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t25),
-            k66: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k67: d.m_slew * d.z_slew,
-            k68: t60,
-            k69: d.h_b
-                * (d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod)
-                    + nalgebra::convert::<f64, S>(2.0) * t60),
-            k70: d.m_slew * (d.z_slew * d.z_slew),
-            k71: t0 * d.m_cyl_barrel,
-            k72: nalgebra::convert::<f64, S>(2.0) * t4,
-            k73: nalgebra::convert::<f64, S>(2.0) * t27,
-            k74: -t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
-                + d.I_pp[0] - d.I_pp[2],
-            k75: t62,
-            k76: nalgebra::convert::<f64, S>(2.0) * t62,
-            k77: t63,
-            k78: nalgebra::convert::<f64, S>(2.0) * t17,
-            k79: nalgebra::convert::<f64, S>(0.5) * t35,
-            k80: nalgebra::convert::<f64, S>(2.0) * t20,
-            k81: d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t13,
-            k82: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t13),
-            k83: nalgebra::convert::<f64, S>(2.0) * (d.h_b * (t24 - t4)),
-            k84: nalgebra::convert::<f64, S>(2.0) * t29,
-            k85: nalgebra::convert::<f64, S>(2.0) * (d.l_b2 * t31),
-            k86: nalgebra::convert::<f64, S>(2.0) * t65,
-            k87: nalgebra::convert::<f64, S>(0.5) * t44,
-            k88: d.h_b * d.h_b,
-            k89: nalgebra::convert::<f64, S>(2.0) * d.h_b,
-            k90: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t66,
-            k91: nalgebra::convert::<f64, S>(2.0) * t70,
-            k92: nalgebra::convert::<f64, S>(0.5) * t73,
-            k93: nalgebra::convert::<f64, S>(-2.0) * d.h_b,
-            k94: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t61),
-            k95: nalgebra::convert::<f64, S>(0.5) * t75,
-            k96: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13,
-            k97: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t13),
-            k98: nalgebra::convert::<f64, S>(0.5) * t77,
-            k99: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * cos_t1 * t13),
-            k100: nalgebra::convert::<f64, S>(-0.5) * t78,
-            k101: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * cos_t1 * t18),
-            k102: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t9),
-            k103: nalgebra::convert::<f64, S>(0.5) * t38,
-            k104: nalgebra::convert::<f64, S>(-0.5) * t79,
-            k105: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t18,
-            k106: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t18),
-            k107: nalgebra::convert::<f64, S>(0.5)
+            cos_sigma_plus_psi_c: cos_sigma_plus_psi_c,
+            sin_sigma_plus_psi_c: sin_sigma_plus_psi_c,
+            l_b2_squared_times_m_cyl_rod: l_b2_squared_times_m_cyl_rod,
+            mass_gamma_gamma_k1: minus_two * mass_gamma_gamma_k1_t1,
+            mass_gamma_gamma_k2: half * (-l_b2_squared - l_b1_squared),
+            l_b1_times_l_b2_times_sin_psi_c: d.l_b1 * d.l_b2 * sin_psi_c,
+            l_b1_times_l_b2_times_cos_psi_c: d.l_b1 * d.l_b2 * cos_psi_c,
+            mass_gamma_gamma_k3: half * bias_gamma_k17,
+            mass_gamma_gamma_k4: two * mass_gamma_base_rotation_x_k5,
+            mass_gamma_gamma_k5: mass_gamma_gamma_k5,
+            minus_two_times_m_tele_times_l_m2: minus_two * m_tele_times_l_m2,
+            m_main_times_l_m1_squared: m_main_times_l_m1_squared,
+            m_tele_times_l_m2_squared: m_tele_times_l_m2_squared,
+            mass_gamma_gamma_k6: mass_gamma_gamma_k6,
+            mass_gamma_gamma_k7: minus_two * mass_gamma_gamma_k7_t1,
+            mass_gamma_gamma_k8: half * bias_gamma_k22,
+            m_main_times_l_m1: m_main_times_l_m1,
+            m_tele_times_l_m2: m_tele_times_l_m2,
+            l_b2_times_m_cyl_rod: d.l_b2 * d.m_cyl_rod,
+            mass_gamma_base_x_k1: d.l_b2 * mass_gamma_base_x_k1_t1,
+            mass_gamma_base_x_k2: d.l_b1 * d.m_cyl_barrel * cos_psi_c,
+            mass_gamma_base_x_k3: d.l_b1 * cos_psi_c * mass_gamma_base_x_k3_t1,
+            h_b_times_l_b2_times_m_cyl_rod: h_b_times_l_b2_times_m_cyl_rod,
+            mass_gamma_base_rotation_x_k1: mass_gamma_base_rotation_x_k1,
+            mass_gamma_base_rotation_x_k2: half
+                * mass_base_rotation_x_base_rotation_x_k9,
+            h_b_times_m_tele: h_b_times_m_tele,
+            mass_gamma_base_rotation_x_k3: mass_gamma_base_rotation_x_k3,
+            mass_gamma_base_rotation_x_k4: mass_gamma_base_rotation_x_k4,
+            mass_gamma_base_rotation_x_k5: mass_gamma_base_rotation_x_k5,
+            half_times_mass_gamma_gamma_k5: half * mass_gamma_gamma_k5,
+            mass_gamma_base_rotation_x_k6: d.l_b1 * d.m_cyl_barrel * cos_psi_c
+                * origin_acceleration_cylinder_y_k1,
+            mass_gamma_base_rotation_x_k7: d.l_b1 * cos_psi_c
+                * (h_b_times_mass_gamma_base_x_k3_t1
+                    + minus_two * mass_gamma_base_rotation_x_k7_t1),
+            mass_gamma_base_rotation_x_k8: half
+                * (d.l_b1 * d.l_b1 * sin_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2),
+            mass_alpha_alpha_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (mass_alpha_alpha_k1_t1 + quarter * mass_gamma_gamma_k5_t1),
+            mass_alpha_alpha_k2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k2_t2
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k2_t2),
+            mass_alpha_alpha_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c * (mass_alpha_alpha_k1_t1 + c_0_75 * mass_gamma_gamma_k5_t1),
+            mass_alpha_alpha_k4: quarter * mass_alpha_alpha_k4_t2,
+            mass_alpha_alpha_k5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (c_0_75 * mass_alpha_alpha_k2_t1 + half_times_mass_gamma_gamma_k3_t2),
+            mass_alpha_alpha_k6: mass_alpha_alpha_k6,
+            mass_alpha_alpha_k7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * mass_alpha_alpha_k7_t1,
+            mass_alpha_alpha_k8: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+                    * cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1),
+            mass_alpha_alpha_k9: c_0_125
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_alpha_alpha_k9_t1),
+            mass_alpha_alpha_k10: half * mass_alpha_alpha_k10_t1,
+            mass_alpha_alpha_k11: two * mass_alpha_alpha_k11_t1,
+            mass_alpha_alpha_k12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * (two_times_cos_psi_c_squared - one),
+            mass_alpha_alpha_k13: mass_alpha_alpha_k13,
+            mass_alpha_base_x_k1: half * mass_alpha_base_x_k1_t1,
+            mass_alpha_base_x_k2: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_gamma_base_x_k3_t1),
+            mass_alpha_base_x_k3: half * mass_alpha_base_x_k3_t1,
+            mass_alpha_base_x_k4: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_gamma_base_x_k1_t1),
+            mass_alpha_base_z_k1: half * mass_alpha_base_z_k1_t1,
+            mass_alpha_base_z_k2: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * mass_alpha_base_z_k2_t3),
+            mass_alpha_base_z_k3: half * bias_base_x_k10,
+            mass_alpha_base_rotation_x_k1: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (mass_alpha_base_rotation_x_k1_t1 + mass_base_x_base_rotation_y_k3),
+            mass_alpha_base_rotation_x_k2: half
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_gamma_base_x_k3_t1),
+            mass_alpha_base_rotation_x_k3: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * half_minus_cos_psi_c_squared
+                        + mass_alpha_base_rotation_x_k3_t1)
+                    + half * mass_alpha_base_rotation_x_k3_t2),
+            mass_alpha_base_rotation_x_k4: half
+                * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_gamma_base_x_k1_t1),
+            mass_alpha_base_rotation_x_k5: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_gamma_base_x_k1_t1),
+            mass_base_x_base_rotation_y_k1: mass_base_x_base_rotation_y_k1,
+            m_slew_times_z_slew: d.m_slew * d.z_slew,
+            mass_base_x_base_rotation_y_k2: mass_base_x_base_rotation_y_k2,
+            mass_base_x_base_rotation_y_k3: mass_base_x_base_rotation_y_k3,
+            mass_base_rotation_x_base_rotation_x_k1: two * mass_gamma_gamma_k1_t1,
+            mass_base_rotation_x_base_rotation_x_k2: half * bias_base_rotation_x_k3,
+            mass_base_rotation_x_base_rotation_x_k3: two * bias_alpha_k22,
+            mass_base_rotation_x_base_rotation_x_k4: mass_base_rotation_x_base_rotation_x_k4,
+            two_times_m_tele_times_l_m2: two * m_tele_times_l_m2,
+            mass_base_rotation_x_base_rotation_x_k5: two * mass_gamma_gamma_k7_t1,
+            mass_base_rotation_x_base_rotation_x_k6: half * bias_base_rotation_x_k8,
+            two_times_h_b_times_m_tele: two * h_b_times_m_tele,
+            mass_base_rotation_x_base_rotation_x_k7: two
+                * h_b_times_l_b2_times_m_cyl_rod,
+            mass_base_rotation_x_base_rotation_x_k8: two * mass_gamma_base_rotation_x_k1,
+            mass_base_rotation_x_base_rotation_x_k9: mass_base_rotation_x_base_rotation_x_k9,
+            mass_base_rotation_x_base_rotation_x_k10: d.h_b
+                * (mass_base_x_base_rotation_y_k1
+                    + two * mass_base_x_base_rotation_y_k2),
+            m_slew_times_z_slew_squared: m_slew_times_z_slew_squared,
+            l_b1_squared_times_m_cyl_barrel: l_b1_squared * d.m_cyl_barrel,
+            mass_base_rotation_x_base_rotation_x_k11: two
+                * mass_gamma_base_rotation_x_k3,
+            mass_base_rotation_x_base_rotation_x_k12: two
+                * mass_base_rotation_x_base_rotation_x_k12_t2,
+            mass_base_rotation_x_base_rotation_x_k13: half * mass_alpha_alpha_k9_t1,
+            two_times_h_b: two * d.h_b,
+            h_b_squared: d.h_b * d.h_b,
+            mass_base_rotation_y_base_rotation_y_k1: d.l_b1 * d.l_b1 * d.m_cyl_barrel
+                * minus_cos_psi_c_squared_plus_one,
+            mass_base_rotation_y_base_rotation_y_k2: mass_base_rotation_y_base_rotation_y_k2,
+            mass_base_rotation_y_base_rotation_y_k3: two
+                * mass_base_rotation_y_base_rotation_y_k3_t2,
+            mass_base_rotation_y_base_rotation_y_k4: half
+                * mass_base_rotation_y_base_rotation_y_k4_t3,
+            minus_two_times_h_b: minus_two * d.h_b,
+            bias_gamma_k1: half * bias_gamma_k1_t1,
+            bias_gamma_k2: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                    * (mass_alpha_base_z_k2_t2
+                        - d.m_cyl_barrel * d.d_cyl_barrel * cos_psi_c_squared)),
+            bias_gamma_k3: half * bias_gamma_k3_t1,
+            bias_gamma_k4: quarter * bias_gamma_k4_t1,
+            bias_gamma_k5: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * mass_gamma_gamma_k3_t2),
+            bias_gamma_k6: quarter * bias_alpha_k57,
+            bias_gamma_k7: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_gamma_base_x_k3_t1),
+            bias_gamma_k8: half
+                * (d.l_b1 * d.l_b2 * cos_psi_c
+                    * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel
+                        * one_minus_cos_psi_c_squared - mass_gamma_gamma_k1_t1)),
+            bias_gamma_k9: quarter
+                * (d.l_b1 * d.l_b2 * cos_psi_c * (bias_gamma_k9_t1 + bias_gamma_k17)),
+            bias_gamma_k10: minus_half * bias_gamma_k10_t1,
+            bias_gamma_k11: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k3_t2),
+            bias_gamma_k12: half
+                * (l_b1_squared * l_b2_squared * d.m_cyl_barrel * d.d_cyl_barrel
+                    * cos_psi_c_squared),
+            bias_gamma_k13: quarter * bias_gamma_k13_t1,
+            bias_gamma_k14: half
                 * (d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
                     - d.I_pp[2] + d.I_main[1] + d.I_tele[1] + d.I_pp[1]),
-            k108: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t26),
-            k109: nalgebra::convert::<f64, S>(0.5) * t79,
-            k110: nalgebra::convert::<f64, S>(0.25) * t80,
-            k111: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * cos_t1
-                    * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * t49 - t17)),
-            k112: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * cos_t1 * (t81 + t19)),
-            k113: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                    * (t52 - d.m_cyl_barrel * d.d_cyl_barrel * t2)),
-            k114: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t18),
-            k115: nalgebra::convert::<f64, S>(0.5)
-                * (t0 * t15 * d.m_cyl_barrel * d.d_cyl_barrel * t2),
-            k116: nalgebra::convert::<f64, S>(0.25) * t82,
-            k117: nalgebra::convert::<f64, S>(-4.0) * t4,
-            k118: nalgebra::convert::<f64, S>(2.0) * d.m_tele,
-            k119: nalgebra::convert::<f64, S>(2.0)
+            bias_gamma_k15: two * l_b2_squared_times_m_cyl_rod,
+            bias_gamma_k16: minus_four * mass_gamma_gamma_k1_t1,
+            bias_gamma_k17: bias_gamma_k17,
+            bias_gamma_k18: four * mass_gamma_base_rotation_x_k5,
+            two_times_mass_gamma_gamma_k5: two * mass_gamma_gamma_k5,
+            minus_four_times_m_tele_times_l_m2: minus_four * m_tele_times_l_m2,
+            two_times_m_tele: two * d.m_tele,
+            bias_gamma_k19: two * mass_gamma_base_rotation_x_k4,
+            bias_gamma_k20: two
                 * (-d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1]
-                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + t3),
-            k120: nalgebra::convert::<f64, S>(2.0)
-                * (t5 - d.I_main[0] + d.I_main[2] + t6 - d.I_tele[0] + d.I_tele[2]
-                    - d.I_pp[0] + d.I_pp[2]),
-            k121: nalgebra::convert::<f64, S>(4.0) * t10,
-            k122: nalgebra::convert::<f64, S>(2.0) * t14,
-            k123: nalgebra::convert::<f64, S>(2.0) * t16,
-            k124: nalgebra::convert::<f64, S>(-4.0) * t17,
-            k125: nalgebra::convert::<f64, S>(-4.0) * t20,
-            k126: nalgebra::convert::<f64, S>(0.5)
+                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + mass_gamma_gamma_k6),
+            bias_gamma_k21: minus_four * mass_gamma_gamma_k7_t1,
+            bias_gamma_k22: bias_gamma_k22,
+            bias_gamma_k23: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k4_t1),
+            bias_gamma_k24: minus_half * bias_gamma_k1_t1,
+            half_times_mass_alpha_alpha_k6: half * mass_alpha_alpha_k6,
+            bias_gamma_k25: quarter * bias_alpha_k53,
+            bias_gamma_k26: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_base_rotation_x_base_rotation_x_k3_t1),
+            bias_gamma_k27: half * bias_gamma_k27_t1,
+            bias_gamma_k28: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k5_t1),
+            bias_alpha_k1: half
                 * (d.I_main[1] + d.I_tele[1] + d.I_pp[1] + d.I_main[0] - d.I_main[2]
                     + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2]),
-            k127: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (t83 - nalgebra::convert::<f64, S>(4.0)),
-            k128: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_t1 * cos_t1 * (t84 + t85),
-            k129: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * t43 + d.l_b2 * d.l_b2 * t43),
-            k130: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (nalgebra::convert::<f64, S>(4.0) * t39 + t86),
-            k131: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t1
-                * (-t83 + nalgebra::convert::<f64, S>(6.0) - t87
-                    + nalgebra::convert::<f64, S>(3.0)),
-            k132: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (d.l_b1 * d.l_b1 * t88 + d.l_b2 * d.l_b2 * t88),
-            k133: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (nalgebra::convert::<f64, S>(8.0) * t21 + t89 + t84 + t85),
-            k134: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * (nalgebra::convert::<f64, S>(12.0) * (cos_t1 * cos_t1 * t71) + t90),
-            k135: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t1 * cos_t1 * cos_t1
-                * (nalgebra::convert::<f64, S>(1.0) + nalgebra::convert::<f64, S>(2.0)),
-            k136: nalgebra::convert::<f64, S>(2.0) * t75,
-            k137: nalgebra::convert::<f64, S>(0.75)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
-                    * cos_t1 * t36),
-            k138: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(2.0) * t13 + t90) - t11
-                    - d.I_cyl_barrel - t12 - d.I_cyl_rod),
-            k139: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t1 * cos_t1 * cos_t1
-                * (-nalgebra::convert::<f64, S>(3.0) - nalgebra::convert::<f64, S>(6.0)),
-            k140: nalgebra::convert::<f64, S>(-2.0) * t79,
-            k141: nalgebra::convert::<f64, S>(2.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
-                    * cos_t1 * t44),
-            k142: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(6.0) * t18 + t91) + t11
-                    + d.I_cyl_barrel + t12 + d.I_cyl_rod),
-            k143: nalgebra::convert::<f64, S>(-8.0) * t34,
-            k144: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t39 + t91),
-            k145: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t44,
-            k146: t92,
-            k147: nalgebra::convert::<f64, S>(4.0) * t92,
-            k148: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t1
-                * (t83 - nalgebra::convert::<f64, S>(2.0) + t87
-                    - nalgebra::convert::<f64, S>(1.0)),
-            k149: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (d.l_b1 * d.l_b1 * t93 + d.l_b2 * d.l_b2 * t93),
-            k150: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (nalgebra::convert::<f64, S>(8.0) * t39 + t86
-                    + nalgebra::convert::<f64, S>(6.0) * t39
-                    + nalgebra::convert::<f64, S>(1.5) * t18),
-            k151: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t21 + t89),
-            k152: nalgebra::convert::<f64, S>(4.0) * t34,
-            k153: nalgebra::convert::<f64, S>(1.5)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * cos_t1 * cos_t1 * cos_t1 * t18),
-            k154: nalgebra::convert::<f64, S>(0.5) * t37,
-            k155: nalgebra::convert::<f64, S>(2.0) * t38,
-            k156: nalgebra::convert::<f64, S>(0.5) * d.I_main[1],
-            k157: nalgebra::convert::<f64, S>(0.5) * d.I_tele[1],
-            k158: nalgebra::convert::<f64, S>(0.5) * d.I_pp[1],
-            k159: nalgebra::convert::<f64, S>(0.5) * d.I_main[0],
-            k160: nalgebra::convert::<f64, S>(0.5) * d.I_main[2],
-            k161: nalgebra::convert::<f64, S>(0.5) * d.I_tele[0],
-            k162: nalgebra::convert::<f64, S>(0.5) * d.I_tele[2],
-            k163: nalgebra::convert::<f64, S>(0.5) * d.I_pp[0],
-            k164: nalgebra::convert::<f64, S>(0.5) * d.I_pp[2],
-            k165: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * (t32 + t55)),
-            k166: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * (t30 + t33)),
-            k167: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * cos_t1 * t13),
-            k168: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * cos_t1 * (t94 + t17)),
-            k169: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * cos_t1 * (t72 + t35)),
-            k170: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t50 + t95) + t59)),
-            k171: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t13),
-            k172: nalgebra::convert::<f64, S>(-0.5) * t75,
-            k173: nalgebra::convert::<f64, S>(0.25) * t96,
-            k174: nalgebra::convert::<f64, S>(-0.5)
-                * (t0 * t15 * d.m_cyl_rod * d.d_cyl_rod * t2),
-            k175: nalgebra::convert::<f64, S>(0.25) * t45,
-            k176: d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel * t97
-                        + d.m_cyl_rod * d.d_cyl_rod * t97) + t98),
-            k177: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t65),
-            k178: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t1 * t44),
-            k179: nalgebra::convert::<f64, S>(0.5) * t63,
-            k180: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * (d.l_b1 * (t99 + t33) + t100)),
-            k181: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t1 * t36),
-            k182: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * (t54 + t101),
-            k183: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t31),
-            k184: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * (d.l_b1 * (t102 + t95) + t59)),
-            k185: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t9),
-            k186: nalgebra::convert::<f64, S>(0.5) * t82,
-            k187: nalgebra::convert::<f64, S>(-0.5) * t77,
-            k188: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * cos_t1 * t18),
-            k189: nalgebra::convert::<f64, S>(0.5) * t78,
-            k190: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t61),
-            k191: nalgebra::convert::<f64, S>(0.5) * t92,
-            k192: nalgebra::convert::<f64, S>(0.5)
+            bias_alpha_k2: half
                 * (d.l_b1 * d.l_b2 * d.l_b2
-                    * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t51 + t52) + t64)),
-            k193: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t71),
-            k194: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t103),
-            k195: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * cos_t1 * t73),
-            k196: nalgebra::convert::<f64, S>(0.5)
+                    * (d.l_b1 * (mass_alpha_base_z_k2_t1 + bias_alpha_k2_t1)
+                        + mass_alpha_base_rotation_x_k3_t2)),
+            bias_alpha_k3: minus_half * bias_gamma_k3_t1,
+            bias_alpha_k4: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * mass_gamma_gamma_k5_t1),
+            bias_alpha_k5: quarter * bias_alpha_k5_t1,
+            bias_alpha_k6: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                    * (h_b_times_mass_gamma_base_x_k3_t1
+                        + mass_base_x_base_rotation_y_k3)),
+            bias_alpha_k7: half
+                * (d.l_b1 * d.l_b2 * cos_psi_c
+                    * (bias_alpha_k7_t1 + mass_gamma_gamma_k1_t1)),
+            bias_alpha_k8: quarter
+                * (d.l_b1 * d.l_b2 * cos_psi_c
+                    * (mass_base_rotation_y_base_rotation_y_k4_t2
+                        + bias_base_rotation_x_k3)),
+            bias_alpha_k9: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * (h_b_times_mass_gamma_base_x_k1_t1
+                        + mass_gamma_base_rotation_x_k7_t1)),
+            bias_alpha_k10: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k5_t1),
+            bias_alpha_k11: minus_half * mass_alpha_alpha_k13,
+            bias_alpha_k12: quarter * mass_alpha_alpha_k10_t1,
+            half_times_I_main_1: half * d.I_main[1],
+            half_times_I_tele_1: half * d.I_tele[1],
+            half_times_I_pp_1: half * d.I_pp[1],
+            half_times_I_main_0: half * d.I_main[0],
+            half_times_I_main_2: half * d.I_main[2],
+            half_times_I_tele_0: half * d.I_tele[0],
+            half_times_I_tele_2: half * d.I_tele[2],
+            half_times_I_pp_0: half * d.I_pp[0],
+            half_times_I_pp_2: half * d.I_pp[2],
+            bias_alpha_k13: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel
+                        * minus_half_plus_cos_psi_c_squared
+                        + d.m_cyl_rod * d.d_cyl_rod * minus_half_plus_cos_psi_c_squared)
+                    + bias_alpha_k13_t1),
+            bias_alpha_k14: half
                 * (d.l_b1 * d.l_b2
                     * (d.l_b1
-                        * (t99 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t49)
-                        + t100)),
-            k197: t104,
-            k198: nalgebra::convert::<f64, S>(0.25) * (d.l_b1 * d.l_b2 * sin_t1 * t104),
-            k199: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t105),
-            k200: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod,
-            k201: nalgebra::convert::<f64, S>(-2.0) * d.m_tele,
-            k202: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * cos_t1
-                * t108,
-            k203: nalgebra::convert::<f64, S>(1.5) * t48,
-            k204: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t109,
-            k205: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t25),
-            k206: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t112,
-            k207: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t116,
-            k208: nalgebra::convert::<f64, S>(1.5) * t46,
-            k209: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * t117,
-            k210: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * cos_t1
-                * t118,
-            k211: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1
+                        * (h_b_times_mass_alpha_base_z_k2_t3
+                            + mass_gamma_base_rotation_x_k7_t1) + bias_alpha_k14_t1)),
+            bias_alpha_k15: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (mass_alpha_base_rotation_x_k1_t1 + bias_alpha_k15_t1),
+            bias_alpha_k16: quarter
+                * (d.l_b1 * d.l_b2 * sin_psi_c * mass_alpha_alpha_k4_t1),
+            bias_alpha_k17: bias_alpha_k17,
+            bias_alpha_k18: half
+                * (d.l_b1 * d.l_b2 * cos_psi_c
+                    * mass_base_rotation_x_base_rotation_x_k12_t2),
+            bias_alpha_k19: quarter
+                * (d.l_b1 * d.l_b2 * cos_psi_c * mass_alpha_alpha_k9_t1),
+            bias_alpha_k20: half * mass_base_rotation_x_base_rotation_x_k4,
+            bias_alpha_k21: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                    * mass_gamma_base_rotation_x_k1_t1),
+            bias_alpha_k22: bias_alpha_k22,
+            bias_alpha_k23: half
+                * (d.l_b1 * d.l_b2 * d.l_b2
+                    * (d.l_b1 * (bias_alpha_k23_t1 + bias_alpha_k2_t1)
+                        + mass_alpha_base_rotation_x_k3_t2)),
+            bias_alpha_k24: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_base_rotation_x_base_rotation_x_k3_t1),
+            half_times_bias_alpha_k17: half * bias_alpha_k17,
+            bias_alpha_k25: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * bias_alpha_k25_t1),
+            bias_alpha_k26: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k4_t1),
+            bias_alpha_k27: half * bias_gamma_k13_t1,
+            bias_alpha_k28: half
+                * (d.l_b1 * d.l_b2 * d.l_b2
+                    * (d.l_b1
+                        * (d.m_cyl_barrel * d.d_cyl_barrel
+                            * minus_one_plus_cos_psi_c_squared + mass_alpha_base_z_k2_t2)
+                        + mass_base_rotation_x_base_rotation_x_k12_t1)),
+            bias_alpha_k29: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                    * mass_base_rotation_y_base_rotation_y_k4_t1),
+            bias_alpha_k30: half * bias_gamma_k10_t1,
+            bias_alpha_k31: half
+                * (d.l_b1 * d.l_b2
+                    * (d.l_b1
+                        * (h_b_times_mass_alpha_base_z_k2_t3
+                            + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_psi_c
+                                * one_minus_cos_psi_c_squared) + bias_alpha_k14_t1)),
+            bias_alpha_k32: quarter
+                * (d.l_b1 * d.l_b2 * sin_psi_c * bias_base_rotation_x_k32),
+            bias_alpha_k33: minus_half * bias_gamma_k27_t1,
+            bias_alpha_k34: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k3_t2),
+            bias_alpha_k35: half * (d.l_b1 * d.l_b2 * cos_psi_c * bias_alpha_k35_t1),
+            bias_alpha_k36: quarter
+                * (d.l_b1 * d.l_b2 * cos_psi_c
+                    * mass_base_rotation_y_base_rotation_y_k4_t3),
+            bias_alpha_k37: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2
+                * (c_12
+                    * (cos_psi_c * cos_psi_c
+                        * mass_base_rotation_y_base_rotation_y_k4_t1)
+                    + c_1_5_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k38: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (d.l_b1 * d.l_b1 * bias_alpha_k38_t1
+                    + d.l_b2 * d.l_b2 * bias_alpha_k38_t1),
+            bias_alpha_k39: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2 * sin_psi_c * cos_psi_c
+                * (c_12 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k40: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (d.l_b1 * d.l_b1 * bias_alpha_k40_t1
+                    + d.l_b2 * d.l_b2 * bias_alpha_k40_t1),
+            bias_alpha_k41: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2 * sin_psi_c * cos_psi_c
+                * (c_12 * mass_alpha_alpha_k2_t1 + c_4_5_times_mass_gamma_gamma_k3_t2),
+            bias_alpha_k42: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (c_8 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1
+                    + c_6_times_mass_alpha_alpha_k1_t1
+                    + c_4_5_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k43: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                * mass_alpha_alpha_k9_t1,
+            bias_alpha_k44: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (c_8 * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2
+                    + c_6 * mass_alpha_alpha_k2_t1 + c_1_5 * mass_gamma_gamma_k3_t2),
+            bias_alpha_k45: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c * cos_psi_c
+                * (c_6_times_mass_alpha_alpha_k1_t1
+                    + c_4_5_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k46: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k7_t1
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k7_t1),
+            bias_alpha_k47: c_2_25
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k9_t1),
+            bias_alpha_k48: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (cos_psi_c * cos_psi_c
+                    * (c_6 * mass_gamma_gamma_k3_t2 + c_4_5_times_mass_gamma_gamma_k3_t2)
+                    + mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
+                    + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod),
+            bias_alpha_k49: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c
+                * (-c_8_times_cos_psi_c_squared + c_6 - four_times_cos_psi_c_squared
+                    + three),
+            bias_alpha_k50: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c
+                * (c_8_times_cos_psi_c_squared - two + four_times_cos_psi_c_squared
+                    - one),
+            four_times_bias_alpha_k17: four * bias_alpha_k17,
+            bias_alpha_k51: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (four * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2),
+            bias_alpha_k52: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c * cos_psi_c * cos_psi_c
+                * (-three - c_6),
+            bias_alpha_k53: bias_alpha_k53,
+            bias_alpha_k54: c_0_75
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k4_t1),
+            bias_alpha_k55: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (cos_psi_c * cos_psi_c
+                    * (two * mass_gamma_gamma_k5_t1 + c_1_5_times_mass_gamma_gamma_k5_t1)
+                    - mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
+                    - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod),
+            bias_alpha_k56: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c * cos_psi_c * cos_psi_c
+                * (one + two),
+            bias_alpha_k57: bias_alpha_k57,
+            bias_alpha_k58: c_1_5
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
+                    * sin_psi_c * cos_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k3_t2),
+            bias_alpha_k59: half * mass_alpha_alpha_k4_t2,
+            two_times_mass_alpha_alpha_k6: two * mass_alpha_alpha_k6,
+            bias_alpha_k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (c_8_times_cos_psi_c_squared - four),
+            bias_alpha_k61: minus_two * bias_gamma_k1_t1,
+            bias_alpha_k62: minus_c_8 * mass_alpha_alpha_k11_t1,
+            bias_alpha_k63: two * bias_gamma_k3_t1,
+            bias_alpha_k64: four * mass_alpha_alpha_k11_t1,
+            minus_two_times_m_tele: minus_two * d.m_tele,
+            bias_base_x_k1: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+                * cos_psi_c * bias_base_x_k1_t1,
+            bias_base_x_k2: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * bias_base_x_k2_t3,
+            bias_base_x_k3: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * bias_base_x_k3_t1,
+            bias_base_x_k4: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+                * cos_psi_c * cos_psi_c * bias_base_x_k4_t1,
+            bias_base_x_k5: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+                * cos_psi_c * bias_base_x_k5_t1,
+            bias_base_x_k6: c_1_5 * mass_alpha_base_z_k1_t1,
+            bias_base_x_k7: c_1_5 * mass_alpha_base_x_k1_t1,
+            bias_base_x_k8: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_gamma_base_x_k1_t1),
+            bias_base_x_k9: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
+            bias_base_x_k10: bias_base_x_k10,
+            bias_base_x_k11: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel
+                - d.m_cyl_rod,
+            bias_base_z_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+                * bias_base_x_k2_t3,
+            bias_base_z_k2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+                * cos_psi_c * bias_base_x_k4_t1,
+            bias_base_z_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
                 * (d.m_cyl_barrel * d.d_cyl_barrel
-                    * (-nalgebra::convert::<f64, S>(1.0) + t2
-                        + nalgebra::convert::<f64, S>(0.5) * t51)
+                    * (-one + cos_psi_c_squared
+                        + half * minus_one_plus_cos_psi_c_squared)
                     + d.m_cyl_rod * d.d_cyl_rod
-                        * (nalgebra::convert::<f64, S>(1.0) - t2
-                            + nalgebra::convert::<f64, S>(0.5) * t49)),
-            k212: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * (t102 + d.m_cyl_rod * d.d_cyl_rod * t67)),
-            k213: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t116,
-            k214: nalgebra::convert::<f64, S>(1.5) * t47,
-            k215: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t108,
-            k216: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * cos_t1
-                * t118,
-            k217: nalgebra::convert::<f64, S>(2.0) * t3,
-            k218: nalgebra::convert::<f64, S>(4.0) * t4,
-            k219: nalgebra::convert::<f64, S>(2.0)
+                        * (one - cos_psi_c_squared
+                            + half * one_minus_cos_psi_c_squared)),
+            bias_base_z_k4: c_1_5 * mass_alpha_base_x_k3_t1,
+            bias_base_z_k5: half
+                * (d.l_b1 * d.l_b1 * d.l_b2
+                    * (bias_alpha_k23_t1
+                        + d.m_cyl_rod * d.d_cyl_rod * cos_psi_c_squared_minus_one)),
+            bias_base_z_k6: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+                * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
+            bias_base_rotation_x_k1: minus_two * l_b2_squared_times_m_cyl_rod,
+            bias_base_rotation_x_k2: four * mass_gamma_gamma_k1_t1,
+            bias_base_rotation_x_k3: bias_base_rotation_x_k3,
+            four_times_bias_alpha_k22: four * bias_alpha_k22,
+            bias_base_rotation_x_k4: two * mass_base_rotation_x_base_rotation_x_k4,
+            four_times_m_tele_times_l_m2: four * m_tele_times_l_m2,
+            bias_base_rotation_x_k5: two * mass_base_rotation_y_base_rotation_y_k2,
+            bias_base_rotation_x_k6: two
                 * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - t3),
-            k220: nalgebra::convert::<f64, S>(2.0)
-                * (-t5 + d.I_main[0] - d.I_main[2] - t6 + d.I_tele[0] - d.I_tele[2]
-                    + d.I_pp[0] - d.I_pp[2]),
-            k221: nalgebra::convert::<f64, S>(4.0) * t62,
-            k222: nalgebra::convert::<f64, S>(2.0) * t63,
-            k223: nalgebra::convert::<f64, S>(-2.0) * t16,
-            k224: nalgebra::convert::<f64, S>(4.0) * t17,
-            k225: nalgebra::convert::<f64, S>(4.0) * t20,
-            k226: d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * (d.m_cyl_barrel * d.d_cyl_barrel * t57 + t58) + t98),
-            k227: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
-                * cos_t1 * t108,
-            k228: d.l_b1 * d.l_b2 * d.l_b2
+                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - mass_gamma_gamma_k6),
+            bias_base_rotation_x_k7: four * mass_gamma_gamma_k7_t1,
+            bias_base_rotation_x_k8: bias_base_rotation_x_k8,
+            two_times_mass_gamma_gamma_k6: two * mass_gamma_gamma_k6,
+            bias_base_rotation_x_k9: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * cos_psi_c_squared_minus_half
+                        + mass_alpha_base_rotation_x_k3_t1) + bias_alpha_k13_t1),
+            bias_base_rotation_x_k10: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (-nalgebra::convert::<f64, S>(1.5)
-                            + nalgebra::convert::<f64, S>(3.0) * t2)
-                        + d.m_cyl_rod * d.d_cyl_rod * t56)
-                    + nalgebra::convert::<f64, S>(1.5) * t64),
-            k229: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (d.l_b1
-                    * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (nalgebra::convert::<f64, S>(1.5) - t41
-                            + nalgebra::convert::<f64, S>(0.75) - t2)
+                        * (c_1_5 - two_times_cos_psi_c_squared + c_0_75
+                            - cos_psi_c_squared)
                         + d.m_cyl_rod * d.d_cyl_rod
-                            * (t41 - nalgebra::convert::<f64, S>(1.5) + t2
-                                - nalgebra::convert::<f64, S>(0.75)))
-                    + d.h_b * sin_t1 * t109),
-            k230: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
-                * cos_t1 * t118,
-            k231: d.l_b1 * d.l_b2 * cos_t1
-                * (nalgebra::convert::<f64, S>(0.5) * (d.h_b * d.l_b1 * sin_t1 * t25)
-                    - t17),
-            k232: nalgebra::convert::<f64, S>(0.5) * t96,
-            k233: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
-                * (d.h_b * t112
-                    + d.l_b1 * sin_t1
+                            * (two_times_cos_psi_c_squared - c_1_5 + cos_psi_c_squared
+                                - c_0_75)) + d.h_b * sin_psi_c * bias_base_x_k1_t1),
+            bias_base_rotation_x_k11: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * cos_psi_c * bias_base_x_k2_t3,
+            bias_base_rotation_x_k12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (d.h_b * bias_base_x_k3_t1
+                    + d.l_b1 * sin_psi_c
                         * (d.m_cyl_barrel * d.d_cyl_barrel
-                            * (-nalgebra::convert::<f64, S>(0.75)
-                                - nalgebra::convert::<f64, S>(1.5))
+                            * (two_times_cos_psi_c_squared - half + cos_psi_c_squared
+                                - quarter)
                             + d.m_cyl_rod * d.d_cyl_rod
-                                * (nalgebra::convert::<f64, S>(0.75)
-                                    + nalgebra::convert::<f64, S>(1.5)))),
-            k234: d.l_b1 * d.l_b2
-                * (nalgebra::convert::<f64, S>(0.5)
-                    * (d.h_b * d.l_b1 * cos_t1 * cos_t1 * t25) + t100),
-            k235: nalgebra::convert::<f64, S>(0.5) * t80,
-            k236: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t116,
-            k237: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1
-                * (nalgebra::convert::<f64, S>(1.5) * t32
-                    + d.l_b1 * sin_t1 * (-(nalgebra::convert::<f64, S>(3.0) * t7) + t8)),
-            k238: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * (d.h_b * t117
-                    + d.l_b1 * sin_t1
-                        * (d.m_cyl_barrel * d.d_cyl_barrel
-                            * (t41 - nalgebra::convert::<f64, S>(0.5) + t2
-                                - nalgebra::convert::<f64, S>(0.25))
-                            + d.m_cyl_rod * d.d_cyl_rod
-                                * (-t41 + nalgebra::convert::<f64, S>(0.5) - t2
-                                    + nalgebra::convert::<f64, S>(0.25)))),
-            k239: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
-                * cos_t1 * t118,
-            k240: d.l_b1 * d.l_b2 * d.l_b2 * cos_t1
-                * (t30
-                    + d.l_b1 * sin_t1
-                        * (nalgebra::convert::<f64, S>(1.5) * t7
-                            - nalgebra::convert::<f64, S>(0.5) * t8)),
-            k241: d.h_b
-                * (nalgebra::convert::<f64, S>(2.0) * t119
-                    + nalgebra::convert::<f64, S>(-4.0) * t60),
-            k242: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t67,
-            k243: nalgebra::convert::<f64, S>(2.0)
-                * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * t67),
-            k244: nalgebra::convert::<f64, S>(2.0) * t5,
-            k245: nalgebra::convert::<f64, S>(2.0) * t6,
-            k246: nalgebra::convert::<f64, S>(2.0) * (d.m_slew * (d.z_slew * d.z_slew)),
-            k247: nalgebra::convert::<f64, S>(-4.0) * t27,
-            k248: nalgebra::convert::<f64, S>(4.0) * t120,
-            k249: nalgebra::convert::<f64, S>(-4.0) * t29,
-            k250: nalgebra::convert::<f64, S>(4.0) * t121,
-            k251: d.l_b1 * d.l_b2 * sin_t1 * t18,
-            k252: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * sin_t1 * t18),
-            k253: nalgebra::convert::<f64, S>(4.0) * t122,
-            k254: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t70),
-            k255: nalgebra::convert::<f64, S>(0.5)
+                                * (-two_times_cos_psi_c_squared + half - cos_psi_c_squared
+                                    + quarter))),
+            bias_base_rotation_x_k13: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * sin_psi_c * cos_psi_c * cos_psi_c * bias_base_x_k4_t1,
+            bias_base_rotation_x_k14: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c * cos_psi_c
+                * (d.h_b * bias_base_x_k5_t1
+                    + d.l_b1 * sin_psi_c
+                        * (d.m_cyl_barrel * d.d_cyl_barrel * (-c_0_75 - c_1_5)
+                            + d.m_cyl_rod * d.d_cyl_rod * (c_0_75 + c_1_5))),
+            bias_base_rotation_x_k15: d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1
+                    * (d.m_cyl_barrel * d.d_cyl_barrel
+                        * (-c_1_5 + three * cos_psi_c_squared)
+                        + d.m_cyl_rod * d.d_cyl_rod * half_minus_cos_psi_c_squared)
+                    + c_1_5 * mass_base_rotation_x_base_rotation_x_k12_t1),
+            bias_base_rotation_x_k16: d.l_b1 * d.l_b2
+                * (half
+                    * (d.h_b * d.l_b1 * cos_psi_c * cos_psi_c * mass_gamma_base_x_k1_t1)
+                    + bias_alpha_k14_t1),
+            bias_base_rotation_x_k17: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (c_1_5 * h_b_times_mass_gamma_base_x_k3_t1
+                    + d.l_b1 * sin_psi_c
+                        * (-(three * m_cyl_barrel_times_d_cyl_barrel)
+                            + m_cyl_rod_times_d_cyl_rod)),
+            bias_base_rotation_x_k18: half * bias_gamma_k4_t1,
+            bias_base_rotation_x_k19: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
+            bias_base_rotation_x_k20: d.l_b1 * d.l_b2 * cos_psi_c
+                * (half * (d.h_b * d.l_b1 * sin_psi_c * mass_gamma_base_x_k1_t1)
+                    - mass_gamma_gamma_k1_t1),
+            bias_base_rotation_x_k21: half * bias_alpha_k5_t1,
+            bias_base_rotation_x_k22: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * cos_psi_c * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
+            bias_base_rotation_x_k23: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (h_b_times_mass_gamma_base_x_k1_t1
+                    + d.l_b1 * sin_psi_c
+                        * (c_1_5 * m_cyl_barrel_times_d_cyl_barrel
+                            - half * m_cyl_rod_times_d_cyl_rod)),
+            minus_four_times_h_b_times_m_tele: minus_four * h_b_times_m_tele,
+            bias_base_rotation_x_k24: minus_four * h_b_times_l_b2_times_m_cyl_rod,
+            bias_base_rotation_x_k25: four * l_b2_times_bias_alpha_k25_t1,
+            bias_base_rotation_x_k26: two * bias_base_rotation_y_k5,
+            bias_base_rotation_x_k27: d.h_b
+                * (two * bias_base_rotation_x_k27_t1
+                    + minus_four * mass_base_x_base_rotation_y_k2),
+            bias_base_rotation_x_k28: two * bias_base_rotation_y_k7,
+            two_times_m_main_times_l_m1_squared: two * m_main_times_l_m1_squared,
+            two_times_m_tele_times_l_m2_squared: two * m_tele_times_l_m2_squared,
+            bias_base_rotation_x_k29: two * m_slew_times_z_slew_squared,
+            bias_base_rotation_x_k30: four * bias_base_rotation_x_k30_t1,
+            bias_base_rotation_x_k31: four * bias_base_rotation_x_k31_t1,
+            bias_base_rotation_x_k32: bias_base_rotation_x_k32,
+            bias_base_rotation_y_k1: half
                 * (d.l_b1 * d.l_b2
                     * (d.l_b1
-                        * (t99 + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t66)
-                        + t100)),
-            k256: d.h_b * (t119 + nalgebra::convert::<f64, S>(-2.0) * t60),
-            k257: nalgebra::convert::<f64, S>(0.5) * d.I_slew[0],
-            k258: nalgebra::convert::<f64, S>(0.5) * d.I_slew[1],
-            k259: nalgebra::convert::<f64, S>(0.5) * d.I_slew[2],
-            k260: nalgebra::convert::<f64, S>(-2.0) * t27,
-            k261: nalgebra::convert::<f64, S>(2.0) * t120,
-            k262: nalgebra::convert::<f64, S>(-2.0) * t29,
-            k263: nalgebra::convert::<f64, S>(2.0) * t121,
-            k264: nalgebra::convert::<f64, S>(2.0) * t122,
-            k265: nalgebra::convert::<f64, S>(0.5) * t104,
-            k266: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k267: nalgebra::convert::<f64, S>(0.5)
+                        * (h_b_times_mass_alpha_base_z_k2_t3
+                            + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_psi_c
+                                * minus_cos_psi_c_squared_plus_one) + bias_alpha_k14_t1)),
+            bias_base_rotation_y_k2: half
+                * (d.l_b1 * d.l_b2 * cos_psi_c
+                    * mass_base_rotation_y_base_rotation_y_k3_t2),
+            minus_two_times_h_b_times_m_tele: minus_two * h_b_times_m_tele,
+            bias_base_rotation_y_k3: minus_two * h_b_times_l_b2_times_m_cyl_rod,
+            bias_base_rotation_y_k4: two * l_b2_times_bias_alpha_k25_t1,
+            bias_base_rotation_y_k5: bias_base_rotation_y_k5,
+            bias_base_rotation_y_k6: d.h_b
+                * (bias_base_rotation_x_k27_t1
+                    + minus_two * mass_base_x_base_rotation_y_k2),
+            bias_base_rotation_y_k7: bias_base_rotation_y_k7,
+            half_times_I_slew_0: half * d.I_slew[0],
+            half_times_I_slew_1: half * d.I_slew[1],
+            half_times_I_slew_2: half * d.I_slew[2],
+            bias_base_rotation_y_k8: two * bias_base_rotation_x_k30_t1,
+            bias_base_rotation_y_k9: two * bias_base_rotation_x_k31_t1,
+            half_times_bias_base_rotation_x_k32: half * bias_base_rotation_x_k32,
+            minus_I_slew_0_plus_I_slew_1: -d.I_slew[0] + d.I_slew[1],
+            euler_moment_main_arm_x_k1: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            euler_moment_main_arm_x_k2: -d.I_main[1] + d.I_main[2] - d.I_tele[1]
+                + d.I_tele[2] - d.I_pp[1] + d.I_pp[2],
+            l_b1_times_cos_psi_c: d.l_b1 * cos_psi_c,
+            origin_acceleration_cylinder_y_k1: origin_acceleration_cylinder_y_k1,
+            l_b1_times_sin_psi_c: l_b1_times_sin_psi_c,
+            I_cyl_barrel_plus_I_cyl_rod: d.I_cyl_barrel + d.I_cyl_rod,
+            euler_moment_main_arm_z_k1: -d.I_main[0] + d.I_main[1] - d.I_tele[0]
+                + d.I_tele[1] - d.I_pp[0] + d.I_pp[1],
+            euler_moment_main_arm_z_k2: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            euler_moment_main_arm_y_k1: d.I_main[0] - d.I_main[2] + d.I_tele[0]
+                - d.I_tele[2] + d.I_pp[0] - d.I_pp[2],
+            euler_moment_main_arm_y_k2: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            minus_I_slew_1_plus_I_slew_2: -d.I_slew[1] + d.I_slew[2],
+            minus_h_b_minus_l_b1_times_sin_psi_c: -d.h_b - l_b1_times_sin_psi_c,
+            I_slew_0_minus_I_slew_2: d.I_slew[0] - d.I_slew[2],
+            kinetic_energy_k1: d.l_b1 * d.l_b1 * d.m_cyl_barrel
+                * one_minus_cos_psi_c_squared,
+            kinetic_energy_k2: two * bias_alpha_k35_t1,
+            kinetic_energy_k3: half
                 * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k268: d.l_b1 * d.l_b1 * d.m_cyl_barrel * t49,
-            k269: nalgebra::convert::<f64, S>(2.0) * t103,
-            k270: d.l_b1 * cos_t1,
-            k271: -d.I_slew[0] + d.I_slew[1],
-            k272: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            k273: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
-                + d.I_pp[2],
-            k274: d.I_cyl_barrel + d.I_cyl_rod,
-            k275: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
-                + d.I_pp[1],
-            k276: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
-            k277: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
-                - d.I_pp[2],
-            k278: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
-            k279: -d.h_b - t28,
-            k280: -d.I_slew[1] + d.I_slew[2],
-            k281: d.I_slew[0] - d.I_slew[2],
+            half_times_m_tele: half * d.m_tele,
         }
     }
 }
@@ -1350,179 +1549,381 @@ pub fn mass_matrix<S: RealField + Copy>(
     let alpha = q[1];
     let l5 = q[2];
     let l_pp = q[3];
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+    let c_0: S = nalgebra::convert::<f64, S>(0.0);
+    let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t6 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t7 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t8 = d.k16 + d.k17 * t6 + d.k18 * t7;
-    let t9 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t8).sqrt();
-    let t10 = d.k10 * t9;
-    let t11 = nalgebra::convert::<f64, S>(1.0) / t8;
-    let t12 = d.k9 + t10 + d.k12 * t11;
-    let t13 = d.k7 * t9;
-    let t14 = d.k8 * t11;
-    let t15 = t7 * (t7 * t12 + t13 + t14);
-    let t16 = d.parameters.m_tele * l5;
-    let t17 = d.k2 + t16;
-    let t18 = l5 * t17;
-    let t19 = cos_alpha * cos_alpha
-        * (t18 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
-            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-            + d.parameters.I_pp[2]);
-    let t20 = d.k13 * t9;
-    let t21 = d.k15 * t11;
-    let t22 = l_pp * l_pp;
-    let t23 = cos_alpha * cos_alpha;
-    let t24 = t16 + d.k22 - d.k1;
-    let t25 = cos_alpha * t24;
-    let t26 = d.k23 + d.k24 * t9;
-    let t27 = t25 + t7 * t26 + d.k21 + d.k25 * t9;
+    let mass_gamma_gamma_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let mass_gamma_gamma_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let mass_gamma_gamma_t3 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_t2
+        + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_t1;
+    let mass_gamma_gamma_t4 = one / (minus_two * mass_gamma_gamma_t3).sqrt();
+    let mass_gamma_gamma_t5 = d.mass_gamma_gamma_k1 * mass_gamma_gamma_t4;
+    let inverse_mass_gamma_gamma_t3 = one / mass_gamma_gamma_t3;
+    let mass_gamma_gamma_t6 = d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_t5
+        + d.mass_gamma_gamma_k3 * inverse_mass_gamma_gamma_t3;
+    let mass_gamma_gamma_t7 = d.mass_gamma_gamma_k4 * mass_gamma_gamma_t4;
+    let mass_gamma_gamma_t8 = d.mass_gamma_gamma_k5 * inverse_mass_gamma_gamma_t3;
+    let mass_gamma_gamma_t9 = mass_gamma_gamma_t1
+        * (mass_gamma_gamma_t1 * mass_gamma_gamma_t6 + mass_gamma_gamma_t7
+            + mass_gamma_gamma_t8);
+    let m_tele_times_l5 = d.parameters.m_tele * l5;
+    let mass_gamma_gamma_t10 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
+    let l5_times_mass_gamma_gamma_t10 = l5 * mass_gamma_gamma_t10;
+    let mass_gamma_gamma_t11 = cos_alpha * cos_alpha
+        * (l5_times_mass_gamma_gamma_t10 + d.m_main_times_l_m1_squared
+            - d.parameters.I_main[0] + d.parameters.I_main[2]
+            + d.m_tele_times_l_m2_squared - d.parameters.I_tele[0]
+            + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]);
+    let mass_gamma_gamma_t12 = d.mass_gamma_gamma_k7 * mass_gamma_gamma_t4;
+    let mass_gamma_gamma_t13 = d.mass_gamma_gamma_k8 * inverse_mass_gamma_gamma_t3;
+    let l_pp_squared = l_pp * l_pp;
+    let cos_alpha_squared = cos_alpha * cos_alpha;
+    let mass_gamma_gamma = mass_gamma_gamma_t9 + mass_gamma_gamma_t11
+        + d.parameters.I_slew[2] + d.parameters.I_main[0] + d.parameters.I_tele[0]
+        + d.parameters.I_pp[0] + d.mass_gamma_gamma_k6 + mass_gamma_gamma_t12
+        + mass_gamma_gamma_t13 + l_pp_squared * cos_alpha_squared * m_pp;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t29 = sin_gamma * t27;
-    let t30 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t31 = cos_gamma * t27;
-    let t32 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let t33 = t7 * (t6 * t12 + d.k32 + d.k33 * t9 + d.k35 * t11)
-        + cos_alpha * (l5 * (sin_alpha * t17 + d.k26) + d.k30 + d.k5 * sin_alpha)
-        + t6 * (d.k6 * t9 + d.k31 * t11) + d.k29 + d.k36 * t9 + d.k37 * t11;
-    let t34 = l_pp * sin_alpha;
-    let t35 = d.parameters.h_b + t34;
-    let t36 = sin_alpha * t24;
-    let t37 = t9
-        * (t11 * (t7 * (d.k52 * t6 + d.k54 + d.k55 * t7) + d.k53 * t6) + d.k24 * t6)
-        + t36 + d.k23 * t6;
-    let t38 = t9
-        * (t11 * (t7 * (d.k61 * t6 + d.k63 + d.k64 * t7) + d.k62 * t6 + d.k65)
-            + d.k33 * t6 + d.k6 * t7 + d.k10) + l5 * (d.k2 + d.k26 * sin_alpha + t16)
-        + t11 * (d.k35 * t6 + d.k31 * t7 + d.k12) + d.k3 + d.parameters.I_main[1] + d.k4
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k9 + d.k30 * sin_alpha
-        + d.k32 * t6;
-    let t39 = d.parameters.h_b * sin_alpha + l_pp;
-    let t40 = t6 * t26;
-    let t41 = d.k60 * t9;
-    let t42 = -d.k9 + d.k78 * t9 + d.k79 * t11;
-    let t43 = t7 * (t7 * t42 + d.k76 * t9 + d.k77 * t11)
-        + cos_alpha * cos_alpha
-            * (l5 * (d.k72 - t16) - d.k3 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k4 + d.parameters.I_tele[0]
-                - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
-        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
-        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k0 + d.k80 * t9 + d.k82 * t11;
-    let t44 = d.k73 * sin_alpha;
-    let t45 = t6 * (d.k84 + d.k85 * t9 + d.k34 * t11);
-    let t46 = d.k83 * sin_alpha;
-    let t47 = cos_gamma * cos_gamma;
-    let m_0_0 = t15 + t19 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t20 + t21
-        + t22 * t23 * m_pp;
-    let m_0_1 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_2 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_4 = -t29 - t30;
-    let m_0_5 = t31 + t32;
-    let m_0_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_7 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t35 * m_pp;
-    let m_0_8 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t35 * m_pp;
-    let m_0_9 = t15 + t19 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t20 + t21
-        + t22 * t23 * m_pp;
-    let m_1_1 = t11
-        * (t11
-            * (t7
-                * (t11 * (t7 * (d.k42 * t6 + d.k46 + d.k48 * t7) + d.k40 * t6 + d.k44)
-                    + d.k41 * t6 + d.k47 * t7) + t11 * (d.k43 * t6 + d.k50) + d.k51)
-            + t9 * (t7 * (d.k38 * t6 + d.k45 * t7) - d.k49) + d.k12) + t18
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k3
-        + d.k4 + d.k9 + t10 + t22 * m_pp;
-    let m_1_2 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_4 = -(cos_gamma * t37) - l_pp * cos_gamma * sin_alpha * m_pp;
-    let m_1_5 = -(sin_gamma * t37) - l_pp * sin_gamma * sin_alpha * m_pp;
-    let m_1_6 = t9
-        * (t11 * (t7 * (d.k56 * t6 + d.k57 + d.k52 * t7) + d.k54 * t6 + d.k59)
-            + d.k24 * t7) + t25 + d.k23 * t7 + l_pp * cos_alpha * m_pp;
-    let m_1_7 = sin_gamma * t38 + l_pp * sin_gamma * t39 * m_pp;
-    let m_1_8 = -(cos_gamma * t38) - l_pp * cos_gamma * t39 * m_pp;
-    let m_1_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_2_2 = d.parameters.m_tele;
-    let m_2_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_2_4 = d.parameters.m_tele * cos_gamma * cos_alpha;
-    let m_2_5 = d.parameters.m_tele * sin_gamma * cos_alpha;
-    let m_2_6 = d.parameters.m_tele * sin_alpha;
-    let m_2_7 = -(d.k26 * sin_gamma * cos_alpha);
-    let m_2_8 = d.k26 * cos_gamma * cos_alpha;
-    let m_2_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_3_3 = m_pp;
-    let m_3_4 = cos_gamma * cos_alpha * m_pp;
-    let m_3_5 = sin_gamma * cos_alpha * m_pp;
-    let m_3_6 = sin_alpha * m_pp;
-    let m_3_7 = -(d.parameters.h_b * sin_gamma * cos_alpha * m_pp);
-    let m_3_8 = d.parameters.h_b * cos_gamma * cos_alpha * m_pp;
-    let m_3_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_4 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
-        + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
-    let m_4_5 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_7 = nalgebra::convert::<f64, S>(0.0);
-    let m_4_8 = t36 + t40 + d.k66 + d.k67 + d.k68 + t41 + t35 * m_pp;
-    let m_4_9 = -t29 - t30;
-    let m_5_5 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
-        + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
-    let m_5_6 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_7 = -t36 - t40 - d.k66 - d.k67 - d.k68 - t41
-        + (-d.parameters.h_b - t34) * m_pp;
-    let m_5_8 = nalgebra::convert::<f64, S>(0.0);
-    let m_5_9 = t31 + t32;
-    let m_6_6 = d.parameters.m_slew + d.parameters.m_main + d.parameters.m_tele
-        + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod + m_pp;
-    let m_6_7 = t29 + t30;
-    let m_6_8 = -t31 - t32;
-    let m_6_9 = nalgebra::convert::<f64, S>(0.0);
-    let m_7_7 = cos_gamma * cos_gamma * t43 + l5 * (d.k2 + t44 + t16) + t45
-        + t7 * (t13 + t14) + d.k69 + d.parameters.I_slew[1] + d.parameters.I_main[1]
-        + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k3 + d.k4 + d.k9 + d.k70
-        + d.k71 + t46 + d.k86 * t9 + d.k87 * t11
-        + (l_pp
-            * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t47 * t23) + d.k89 * sin_alpha)
-            + d.k88) * m_pp;
-    let m_7_8 = cos_gamma * sin_gamma * t43 - t22 * cos_gamma * sin_gamma * t23 * m_pp;
-    let m_7_9 = -(cos_gamma * t33) - l_pp * cos_gamma * cos_alpha * t35 * m_pp;
-    let m_8_8 = cos_gamma * cos_gamma
-        * (t15 + t19 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
-            + d.parameters.I_main[1] - d.parameters.I_main[2] + d.parameters.I_tele[1]
-            - d.parameters.I_tele[2] + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k0
-            + t20 + t21)
+    let mass_gamma_base_x_t1 = m_tele_times_l5 + d.m_main_times_l_m1
+        - d.m_tele_times_l_m2;
+    let cos_alpha_times_mass_gamma_base_x_t1 = cos_alpha * mass_gamma_base_x_t1;
+    let mass_gamma_base_x_t2 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_k1 * mass_gamma_gamma_t4;
+    let mass_gamma_base_x_t3 = cos_alpha_times_mass_gamma_base_x_t1
+        + mass_gamma_gamma_t1 * mass_gamma_base_x_t2 + d.mass_gamma_base_x_k2
+        + d.mass_gamma_base_x_k3 * mass_gamma_gamma_t4;
+    let sin_gamma_times_mass_gamma_base_x_t3 = sin_gamma * mass_gamma_base_x_t3;
+    let mass_gamma_base_x_t4 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let mass_gamma_base_x = -sin_gamma_times_mass_gamma_base_x_t3 - mass_gamma_base_x_t4;
+    let cos_gamma_times_mass_gamma_base_x_t3 = cos_gamma * mass_gamma_base_x_t3;
+    let mass_gamma_base_y_t1 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let mass_gamma_base_y = cos_gamma_times_mass_gamma_base_x_t3 + mass_gamma_base_y_t1;
+    let mass_gamma_base_rotation_x_t1 = mass_gamma_gamma_t1
+        * (mass_gamma_gamma_t2 * mass_gamma_gamma_t6 + d.h_b_times_l_b2_times_m_cyl_rod
+            + d.mass_gamma_base_rotation_x_k1 * mass_gamma_gamma_t4
+            + d.mass_gamma_base_rotation_x_k2 * inverse_mass_gamma_gamma_t3)
+        + cos_alpha
+            * (l5 * (sin_alpha * mass_gamma_gamma_t10 + d.h_b_times_m_tele)
+                + d.mass_gamma_base_rotation_x_k3
+                + d.mass_gamma_base_rotation_x_k4 * sin_alpha)
+        + mass_gamma_gamma_t2
+            * (d.mass_gamma_base_rotation_x_k5 * mass_gamma_gamma_t4
+                + d.half_times_mass_gamma_gamma_k5 * inverse_mass_gamma_gamma_t3)
+        + d.mass_gamma_base_rotation_x_k6
+        + d.mass_gamma_base_rotation_x_k7 * mass_gamma_gamma_t4
+        + d.mass_gamma_base_rotation_x_k8 * inverse_mass_gamma_gamma_t3;
+    let l_pp_times_sin_alpha = l_pp * sin_alpha;
+    let h_b_plus_l_pp_times_sin_alpha = d.parameters.h_b + l_pp_times_sin_alpha;
+    let mass_gamma_base_rotation_x = -(cos_gamma * mass_gamma_base_rotation_x_t1)
+        - l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha * m_pp;
+    let mass_gamma_base_rotation_y = -(sin_gamma * mass_gamma_base_rotation_x_t1)
+        - l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha * m_pp;
+    let sin_alpha_times_mass_gamma_base_x_t1 = sin_alpha * mass_gamma_base_x_t1;
+    let mass_alpha_base_x_t1 = mass_gamma_gamma_t4
+        * (inverse_mass_gamma_gamma_t3
+            * (mass_gamma_gamma_t1
+                * (d.mass_alpha_base_x_k1 * mass_gamma_gamma_t2 + d.mass_alpha_base_x_k2
+                    + d.mass_alpha_base_x_k3 * mass_gamma_gamma_t1)
+                + d.mass_alpha_base_x_k4 * mass_gamma_gamma_t2)
+            + d.mass_gamma_base_x_k1 * mass_gamma_gamma_t2)
+        + sin_alpha_times_mass_gamma_base_x_t1
+        + d.l_b2_times_m_cyl_rod * mass_gamma_gamma_t2;
+    let mass_alpha_base_rotation_x_t1 = mass_gamma_gamma_t4
+        * (inverse_mass_gamma_gamma_t3
+            * (mass_gamma_gamma_t1
+                * (d.mass_alpha_base_rotation_x_k1 * mass_gamma_gamma_t2
+                    + d.mass_alpha_base_rotation_x_k2
+                    + d.mass_alpha_base_rotation_x_k3 * mass_gamma_gamma_t1)
+                + d.mass_alpha_base_rotation_x_k4 * mass_gamma_gamma_t2
+                + d.mass_alpha_base_rotation_x_k5)
+            + d.mass_gamma_base_rotation_x_k1 * mass_gamma_gamma_t2
+            + d.mass_gamma_base_rotation_x_k5 * mass_gamma_gamma_t1
+            + d.mass_gamma_gamma_k1)
         + l5
-            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t23) + d.k2
-                + d.k72 * t23 + t44) + t45 + t7 * t7 * t42 + d.k69 + d.k90
-        + d.parameters.I_slew[0] + d.parameters.I_main[2] + d.parameters.I_tele[2]
-        + d.parameters.I_pp[2] + d.k3 + d.k4 + d.k9 + d.k70 + d.k74 * t23 + t46
-        + d.k91 * t9 + d.k92 * t11
+            * (d.minus_two_times_m_tele_times_l_m2 + d.h_b_times_m_tele * sin_alpha
+                + m_tele_times_l5)
+        + inverse_mass_gamma_gamma_t3
+            * (d.mass_gamma_base_rotation_x_k2 * mass_gamma_gamma_t2
+                + d.half_times_mass_gamma_gamma_k5 * mass_gamma_gamma_t1
+                + d.mass_gamma_gamma_k3) + d.m_main_times_l_m1_squared
+        + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
+        + d.parameters.I_pp[1] + d.l_b2_squared_times_m_cyl_rod
+        + d.mass_gamma_base_rotation_x_k3 * sin_alpha
+        + d.h_b_times_l_b2_times_m_cyl_rod * mass_gamma_gamma_t2;
+    let h_b_times_sin_alpha_plus_l_pp = d.parameters.h_b * sin_alpha + l_pp;
+    let mass_base_x_base_x = d.parameters.m_slew + d.parameters.m_main
+        + d.parameters.m_tele + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod
+        + m_pp;
+    let mass_base_x_base_rotation_y_t1 = mass_gamma_gamma_t2 * mass_gamma_base_x_t2;
+    let mass_base_x_base_rotation_y_t2 = d.mass_base_x_base_rotation_y_k3
+        * mass_gamma_gamma_t4;
+    let mass_base_rotation_x_base_rotation_x_t1 = -d.l_b2_squared_times_m_cyl_rod
+        + d.mass_base_rotation_x_base_rotation_x_k1 * mass_gamma_gamma_t4
+        + d.mass_base_rotation_x_base_rotation_x_k2 * inverse_mass_gamma_gamma_t3;
+    let mass_base_rotation_x_base_rotation_x_t2 = mass_gamma_gamma_t1
+        * (mass_gamma_gamma_t1 * mass_base_rotation_x_base_rotation_x_t1
+            + d.mass_base_rotation_x_base_rotation_x_k3 * mass_gamma_gamma_t4
+            + d.mass_base_rotation_x_base_rotation_x_k4 * inverse_mass_gamma_gamma_t3)
+        + cos_alpha * cos_alpha
+            * (l5 * (d.two_times_m_tele_times_l_m2 - m_tele_times_l5)
+                - d.m_main_times_l_m1_squared + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.m_tele_times_l_m2_squared
+                + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
+                - d.parameters.I_pp[2]) + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+        - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
+        + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
+        - d.mass_gamma_gamma_k6
+        + d.mass_base_rotation_x_base_rotation_x_k5 * mass_gamma_gamma_t4
+        + d.mass_base_rotation_x_base_rotation_x_k6 * inverse_mass_gamma_gamma_t3;
+    let mass_base_rotation_x_base_rotation_x_t3 = d.two_times_h_b_times_m_tele
+        * sin_alpha;
+    let mass_base_rotation_x_base_rotation_x_t4 = mass_gamma_gamma_t2
+        * (d.mass_base_rotation_x_base_rotation_x_k7
+            + d.mass_base_rotation_x_base_rotation_x_k8 * mass_gamma_gamma_t4
+            + d.mass_base_rotation_x_base_rotation_x_k9 * inverse_mass_gamma_gamma_t3);
+    let mass_base_rotation_x_base_rotation_x_t5 = d
+        .mass_base_rotation_x_base_rotation_x_k11 * sin_alpha;
+    let cos_gamma_squared = cos_gamma * cos_gamma;
+    let mass_alpha_alpha = inverse_mass_gamma_gamma_t3
+        * (inverse_mass_gamma_gamma_t3
+            * (mass_gamma_gamma_t1
+                * (inverse_mass_gamma_gamma_t3
+                    * (mass_gamma_gamma_t1
+                        * (d.mass_alpha_alpha_k1 * mass_gamma_gamma_t2
+                            + d.mass_alpha_alpha_k2
+                            + d.mass_alpha_alpha_k3 * mass_gamma_gamma_t1)
+                        + d.mass_alpha_alpha_k4 * mass_gamma_gamma_t2
+                        + d.mass_alpha_alpha_k5)
+                    + d.mass_alpha_alpha_k6 * mass_gamma_gamma_t2
+                    + d.mass_alpha_alpha_k7 * mass_gamma_gamma_t1)
+                + inverse_mass_gamma_gamma_t3
+                    * (d.mass_alpha_alpha_k8 * mass_gamma_gamma_t2
+                        + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
+            + mass_gamma_gamma_t4
+                * (mass_gamma_gamma_t1
+                    * (d.mass_alpha_alpha_k11 * mass_gamma_gamma_t2
+                        + d.mass_alpha_alpha_k12 * mass_gamma_gamma_t1)
+                    - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
+        + l5_times_mass_gamma_gamma_t10 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+        + d.parameters.I_pp[1] + d.m_main_times_l_m1_squared
+        + d.m_tele_times_l_m2_squared + d.l_b2_squared_times_m_cyl_rod
+        + mass_gamma_gamma_t5 + l_pp_squared * m_pp;
+    let mass_alpha_base_x = -(cos_gamma * mass_alpha_base_x_t1)
+        - l_pp * cos_gamma * sin_alpha * m_pp;
+    let mass_alpha_base_y = -(sin_gamma * mass_alpha_base_x_t1)
+        - l_pp * sin_gamma * sin_alpha * m_pp;
+    let mass_alpha_base_z = mass_gamma_gamma_t4
+        * (inverse_mass_gamma_gamma_t3
+            * (mass_gamma_gamma_t1
+                * (d.mass_alpha_base_z_k1 * mass_gamma_gamma_t2 + d.mass_alpha_base_z_k2
+                    + d.mass_alpha_base_x_k1 * mass_gamma_gamma_t1)
+                + d.mass_alpha_base_x_k2 * mass_gamma_gamma_t2 + d.mass_alpha_base_z_k3)
+            + d.mass_gamma_base_x_k1 * mass_gamma_gamma_t1)
+        + cos_alpha_times_mass_gamma_base_x_t1
+        + d.l_b2_times_m_cyl_rod * mass_gamma_gamma_t1 + l_pp * cos_alpha * m_pp;
+    let mass_alpha_base_rotation_x = sin_gamma * mass_alpha_base_rotation_x_t1
+        + l_pp * sin_gamma * h_b_times_sin_alpha_plus_l_pp * m_pp;
+    let mass_alpha_base_rotation_y = -(cos_gamma * mass_alpha_base_rotation_x_t1)
+        - l_pp * cos_gamma * h_b_times_sin_alpha_plus_l_pp * m_pp;
+    let mass_l5_l5 = d.parameters.m_tele;
+    let mass_l5_base_x = d.parameters.m_tele * cos_gamma * cos_alpha;
+    let mass_l5_base_y = d.parameters.m_tele * sin_gamma * cos_alpha;
+    let mass_l5_base_z = d.parameters.m_tele * sin_alpha;
+    let mass_l5_base_rotation_x = -(d.h_b_times_m_tele * sin_gamma * cos_alpha);
+    let mass_l5_base_rotation_y = d.h_b_times_m_tele * cos_gamma * cos_alpha;
+    let mass_l_pp_base_x = cos_gamma * cos_alpha * m_pp;
+    let mass_l_pp_base_y = sin_gamma * cos_alpha * m_pp;
+    let mass_l_pp_base_z = sin_alpha * m_pp;
+    let mass_l_pp_base_rotation_x = -(d.parameters.h_b * sin_gamma * cos_alpha * m_pp);
+    let mass_l_pp_base_rotation_y = d.parameters.h_b * cos_gamma * cos_alpha * m_pp;
+    let mass_base_x_base_rotation_y = sin_alpha_times_mass_gamma_base_x_t1
+        + mass_base_x_base_rotation_y_t1 + d.mass_base_x_base_rotation_y_k1
+        + d.m_slew_times_z_slew + d.mass_base_x_base_rotation_y_k2
+        + mass_base_x_base_rotation_y_t2 + h_b_plus_l_pp_times_sin_alpha * m_pp;
+    let mass_base_y_base_rotation_x = -sin_alpha_times_mass_gamma_base_x_t1
+        - mass_base_x_base_rotation_y_t1 - d.mass_base_x_base_rotation_y_k1
+        - d.m_slew_times_z_slew - d.mass_base_x_base_rotation_y_k2
+        - mass_base_x_base_rotation_y_t2
+        + (-d.parameters.h_b - l_pp_times_sin_alpha) * m_pp;
+    let mass_base_z_base_rotation_x = sin_gamma_times_mass_gamma_base_x_t3
+        + mass_gamma_base_x_t4;
+    let mass_base_z_base_rotation_y = -cos_gamma_times_mass_gamma_base_x_t3
+        - mass_gamma_base_y_t1;
+    let mass_base_rotation_x_base_rotation_x = cos_gamma * cos_gamma
+        * mass_base_rotation_x_base_rotation_x_t2
+        + l5
+            * (d.minus_two_times_m_tele_times_l_m2
+                + mass_base_rotation_x_base_rotation_x_t3 + m_tele_times_l5)
+        + mass_base_rotation_x_base_rotation_x_t4
+        + mass_gamma_gamma_t1 * (mass_gamma_gamma_t7 + mass_gamma_gamma_t8)
+        + d.mass_base_rotation_x_base_rotation_x_k10 + d.parameters.I_slew[1]
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+        + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
+        + d.l_b2_squared_times_m_cyl_rod + d.m_slew_times_z_slew_squared
+        + d.l_b1_squared_times_m_cyl_barrel + mass_base_rotation_x_base_rotation_x_t5
+        + d.mass_base_rotation_x_base_rotation_x_k12 * mass_gamma_gamma_t4
+        + d.mass_base_rotation_x_base_rotation_x_k13 * inverse_mass_gamma_gamma_t3
+        + (l_pp
+            * (l_pp * (one - cos_gamma_squared * cos_alpha_squared)
+                + d.two_times_h_b * sin_alpha) + d.h_b_squared) * m_pp;
+    let mass_base_rotation_x_base_rotation_y = cos_gamma * sin_gamma
+        * mass_base_rotation_x_base_rotation_x_t2
+        - l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared * m_pp;
+    let mass_base_rotation_y_base_rotation_y = cos_gamma * cos_gamma
+        * (mass_gamma_gamma_t9 + mass_gamma_gamma_t11 - d.parameters.I_slew[0]
+            + d.parameters.I_slew[1] + d.parameters.I_main[1] - d.parameters.I_main[2]
+            + d.parameters.I_tele[1] - d.parameters.I_tele[2] + d.parameters.I_pp[1]
+            - d.parameters.I_pp[2] + d.mass_gamma_gamma_k6 + mass_gamma_gamma_t12
+            + mass_gamma_gamma_t13)
+        + l5
+            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * cos_alpha_squared)
+                + d.minus_two_times_m_tele_times_l_m2
+                + d.two_times_m_tele_times_l_m2 * cos_alpha_squared
+                + mass_base_rotation_x_base_rotation_x_t3)
+        + mass_base_rotation_x_base_rotation_x_t4
+        + mass_gamma_gamma_t1 * mass_gamma_gamma_t1
+            * mass_base_rotation_x_base_rotation_x_t1
+        + d.mass_base_rotation_x_base_rotation_x_k10
+        + d.mass_base_rotation_y_base_rotation_y_k1 + d.parameters.I_slew[0]
+        + d.parameters.I_main[2] + d.parameters.I_tele[2] + d.parameters.I_pp[2]
+        + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
+        + d.l_b2_squared_times_m_cyl_rod + d.m_slew_times_z_slew_squared
+        + d.mass_base_rotation_y_base_rotation_y_k2 * cos_alpha_squared
+        + mass_base_rotation_x_base_rotation_x_t5
+        + d.mass_base_rotation_y_base_rotation_y_k3 * mass_gamma_gamma_t4
+        + d.mass_base_rotation_y_base_rotation_y_k4 * inverse_mass_gamma_gamma_t3
         + (-(l_pp
-            * (l_pp
-                * (cos_alpha * cos_alpha * (-t47 + nalgebra::convert::<f64, S>(1.0))
-                    + nalgebra::convert::<f64, S>(-1.0)) + d.k93 * sin_alpha)) + d.k88)
-            * m_pp;
-    let m_8_9 = -(sin_gamma * t33) - l_pp * sin_gamma * cos_alpha * t35 * m_pp;
-    let m_9_9 = t15 + t19 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t20 + t21
-        + t22 * t23 * m_pp;
+            * (l_pp * (cos_alpha * cos_alpha * (-cos_gamma_squared + one) + minus_one)
+                + d.minus_two_times_h_b * sin_alpha)) + d.h_b_squared) * m_pp;
     nalgebra::SMatrix::<
         S,
         10,
         10,
     >::from([
-        [m_0_0, m_0_1, m_0_2, m_0_3, m_0_4, m_0_5, m_0_6, m_0_7, m_0_8, m_0_9],
-        [m_0_1, m_1_1, m_1_2, m_1_3, m_1_4, m_1_5, m_1_6, m_1_7, m_1_8, m_1_9],
-        [m_0_2, m_1_2, m_2_2, m_2_3, m_2_4, m_2_5, m_2_6, m_2_7, m_2_8, m_2_9],
-        [m_0_3, m_1_3, m_2_3, m_3_3, m_3_4, m_3_5, m_3_6, m_3_7, m_3_8, m_3_9],
-        [m_0_4, m_1_4, m_2_4, m_3_4, m_4_4, m_4_5, m_4_6, m_4_7, m_4_8, m_4_9],
-        [m_0_5, m_1_5, m_2_5, m_3_5, m_4_5, m_5_5, m_5_6, m_5_7, m_5_8, m_5_9],
-        [m_0_6, m_1_6, m_2_6, m_3_6, m_4_6, m_5_6, m_6_6, m_6_7, m_6_8, m_6_9],
-        [m_0_7, m_1_7, m_2_7, m_3_7, m_4_7, m_5_7, m_6_7, m_7_7, m_7_8, m_7_9],
-        [m_0_8, m_1_8, m_2_8, m_3_8, m_4_8, m_5_8, m_6_8, m_7_8, m_8_8, m_8_9],
-        [m_0_9, m_1_9, m_2_9, m_3_9, m_4_9, m_5_9, m_6_9, m_7_9, m_8_9, m_9_9],
+        [
+            mass_gamma_gamma,
+            c_0,
+            c_0,
+            c_0,
+            mass_gamma_base_x,
+            mass_gamma_base_y,
+            c_0,
+            mass_gamma_base_rotation_x,
+            mass_gamma_base_rotation_y,
+            mass_gamma_gamma,
+        ],
+        [
+            c_0,
+            mass_alpha_alpha,
+            c_0,
+            c_0,
+            mass_alpha_base_x,
+            mass_alpha_base_y,
+            mass_alpha_base_z,
+            mass_alpha_base_rotation_x,
+            mass_alpha_base_rotation_y,
+            c_0,
+        ],
+        [
+            c_0,
+            c_0,
+            mass_l5_l5,
+            c_0,
+            mass_l5_base_x,
+            mass_l5_base_y,
+            mass_l5_base_z,
+            mass_l5_base_rotation_x,
+            mass_l5_base_rotation_y,
+            c_0,
+        ],
+        [
+            c_0,
+            c_0,
+            c_0,
+            m_pp,
+            mass_l_pp_base_x,
+            mass_l_pp_base_y,
+            mass_l_pp_base_z,
+            mass_l_pp_base_rotation_x,
+            mass_l_pp_base_rotation_y,
+            c_0,
+        ],
+        [
+            mass_gamma_base_x,
+            mass_alpha_base_x,
+            mass_l5_base_x,
+            mass_l_pp_base_x,
+            mass_base_x_base_x,
+            c_0,
+            c_0,
+            c_0,
+            mass_base_x_base_rotation_y,
+            mass_gamma_base_x,
+        ],
+        [
+            mass_gamma_base_y,
+            mass_alpha_base_y,
+            mass_l5_base_y,
+            mass_l_pp_base_y,
+            c_0,
+            mass_base_x_base_x,
+            c_0,
+            mass_base_y_base_rotation_x,
+            c_0,
+            mass_gamma_base_y,
+        ],
+        [
+            c_0,
+            mass_alpha_base_z,
+            mass_l5_base_z,
+            mass_l_pp_base_z,
+            c_0,
+            c_0,
+            mass_base_x_base_x,
+            mass_base_z_base_rotation_x,
+            mass_base_z_base_rotation_y,
+            c_0,
+        ],
+        [
+            mass_gamma_base_rotation_x,
+            mass_alpha_base_rotation_x,
+            mass_l5_base_rotation_x,
+            mass_l_pp_base_rotation_x,
+            c_0,
+            mass_base_y_base_rotation_x,
+            mass_base_z_base_rotation_x,
+            mass_base_rotation_x_base_rotation_x,
+            mass_base_rotation_x_base_rotation_y,
+            mass_gamma_base_rotation_x,
+        ],
+        [
+            mass_gamma_base_rotation_y,
+            mass_alpha_base_rotation_y,
+            mass_l5_base_rotation_y,
+            mass_l_pp_base_rotation_y,
+            mass_base_x_base_rotation_y,
+            c_0,
+            mass_base_z_base_rotation_y,
+            mass_base_rotation_x_base_rotation_y,
+            mass_base_rotation_y_base_rotation_y,
+            mass_gamma_base_rotation_y,
+        ],
+        [
+            mass_gamma_gamma,
+            c_0,
+            c_0,
+            c_0,
+            mass_gamma_base_x,
+            mass_gamma_base_y,
+            c_0,
+            mass_gamma_base_rotation_x,
+            mass_gamma_base_rotation_y,
+            mass_gamma_gamma,
+        ],
     ])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
@@ -1548,675 +1949,882 @@ pub fn bias<S: RealField + Copy>(
     let base_rotation_x_d = qd[7];
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+    let two: S = nalgebra::convert::<f64, S>(2.0);
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_quarter: S = nalgebra::convert::<f64, S>(-0.25);
+    let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
+    let l_pp_squared = l_pp * l_pp;
+    let (sin_gamma, cos_gamma) = gamma.sin_cos();
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t17 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t18 = d.k16 + d.k17 * t16 + d.k18 * t17;
-    let t19 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t18).sqrt();
-    let t20 = d.k10 * t19;
-    let t21 = nalgebra::convert::<f64, S>(1.0) / t18;
-    let t22 = d.k9 + t20 + d.k12 * t21;
-    let t23 = d.parameters.m_tele * l5;
-    let t24 = d.k2 + t23;
-    let t25 = l5 * t24 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
+    let cos_alpha_squared = cos_alpha * cos_alpha;
+    let cos_gamma_squared = cos_gamma * cos_gamma;
+    let l_pp_times_sin_alpha = l_pp * sin_alpha;
+    let h_b_plus_l_pp_times_sin_alpha = d.parameters.h_b + l_pp_times_sin_alpha;
+    let bias_gamma_t1 = l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+        * base_rotation_z_d;
+    let bias_gamma_t2 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared
+        * base_rotation_x_d;
+    let bias_gamma_t3 = l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+        * base_rotation_z_d;
+    let bias_gamma_t4 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared
+        * base_rotation_y_d;
+    let bias_gamma_t5 = minus_two * (l_pp_squared * cos_alpha * sin_alpha * alpha_d)
+        + two * (l_pp * cos_alpha_squared * l_pp_d);
+    let bias_gamma_t6 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let bias_gamma_t7 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let bias_gamma_t8 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_t6
+        + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_t7;
+    let inverse_bias_gamma_t8 = one / bias_gamma_t8;
+    let bias_gamma_t9 = one / (minus_two * bias_gamma_t8).sqrt();
+    let bias_gamma_t10 = d.bias_gamma_k10 * bias_gamma_t9;
+    let bias_gamma_t11 = d.bias_gamma_k11 * inverse_bias_gamma_t8;
+    let bias_gamma_t12 = inverse_bias_gamma_t8
+        * (bias_gamma_t7
+            * (bias_gamma_t7
+                * (bias_gamma_t9
+                    * (d.bias_gamma_k1 * bias_gamma_t6 + d.bias_gamma_k2
+                        + d.bias_gamma_k3 * bias_gamma_t7)
+                    + inverse_bias_gamma_t8
+                        * (d.bias_gamma_k4 * bias_gamma_t6 + d.bias_gamma_k5
+                            + d.bias_gamma_k6 * bias_gamma_t7) + d.mass_gamma_gamma_k3)
+                + bias_gamma_t9 * (d.bias_gamma_k7 * bias_gamma_t6 + d.bias_gamma_k8)
+                + d.bias_gamma_k9 * inverse_bias_gamma_t8
+                + d.half_times_mass_gamma_gamma_k5)
+            + bias_gamma_t6 * (bias_gamma_t10 + bias_gamma_t11)
+            + d.bias_gamma_k12 * bias_gamma_t9
+            + d.bias_gamma_k13 * inverse_bias_gamma_t8);
+    let m_tele_times_l5 = d.parameters.m_tele * l5;
+    let bias_gamma_t13 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
+    let bias_gamma_t14 = l5 * bias_gamma_t13 + d.m_main_times_l_m1_squared
+        - d.parameters.I_main[0] + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let t26 = cos_alpha * cos_alpha * t25;
-    let t27 = l_pp * l_pp;
-    let t28 = cos_alpha * cos_alpha;
-    let t29 = t23 + d.k22 - d.k1;
-    let t30 = cos_alpha * t29;
-    let t31 = d.k23 + d.k24 * t19;
-    let t32 = t30 + t17 * t31 + d.k21 + d.k25 * t19;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t34 = d.k33 * t19;
-    let t35 = d.k6 * t19;
-    let t36 = t17 * (t16 * t22 + d.k32 + t34 + d.k35 * t21)
-        + cos_alpha * (l5 * (sin_alpha * t24 + d.k26) + d.k30 + d.k5 * sin_alpha)
-        + t16 * (t35 + d.k31 * t21) + d.k29 + d.k36 * t19 + d.k37 * t21;
-    let t37 = l_pp * sin_alpha;
-    let t38 = d.parameters.h_b + t37;
-    let t39 = d.k24 * t16;
-    let t40 = sin_alpha * t29;
-    let t41 = d.k23 * t16;
-    let t42 = t19
-        * (t21 * (t17 * (d.k52 * t16 + d.k54 + d.k55 * t17) + d.k53 * t16) + t39) + t40
-        + t41;
-    let t43 = d.k24 * t17;
-    let t44 = t19
-        * (t21 * (t17 * (d.k56 * t16 + d.k57 + d.k52 * t17) + d.k54 * t16 + d.k59)
-            + t43);
-    let t45 = d.k23 * t17;
-    let t46 = t44 + t30 + t45;
-    let t47 = d.k26 * sin_alpha;
-    let t48 = d.k30 * sin_alpha;
-    let t49 = d.k32 * t16;
-    let t50 = d.parameters.h_b * sin_alpha;
-    let t51 = t16 * t31;
-    let t52 = d.k60 * t19;
-    let t53 = t40 + t51 + d.k66 + d.k67 + d.k68 + t52;
-    let t54 = -t40 - t51 - d.k66 - d.k67 - d.k68 - t52;
-    let t55 = -d.parameters.h_b - t37;
-    let t56 = d.k78 * t19;
-    let t57 = t17 * (t17 * (-d.k9 + t56 + d.k79 * t21) + d.k76 * t19 + d.k77 * t21)
+    let bias_gamma_t15 = cos_alpha * cos_alpha * bias_gamma_t14;
+    let bias_gamma_t16 = d.mass_gamma_gamma_k1 * bias_gamma_t9;
+    let bias_gamma_t17 = d.mass_gamma_base_rotation_x_k5 * bias_gamma_t9;
+    let bias_gamma_t18 = bias_gamma_t7
+        * (d.l_b2_squared_times_m_cyl_rod + bias_gamma_t16) + bias_gamma_t17;
+    let bias_gamma_t7_times_bias_gamma_t18 = bias_gamma_t7 * bias_gamma_t18;
+    let bias_gamma_t19 = bias_gamma_t12 + bias_gamma_t15
+        + bias_gamma_t7_times_bias_gamma_t18 + d.bias_gamma_k14;
+    let bias_gamma_t20 = -m_tele_times_l5 + d.m_tele_times_l_m2;
+    let bias_gamma_t21 = d.bias_gamma_k15 + d.bias_gamma_k16 * bias_gamma_t9
+        + d.bias_gamma_k17 * inverse_bias_gamma_t8;
+    let bias_gamma_t22 = bias_gamma_t7
+        * (bias_gamma_t7 * bias_gamma_t21 + d.bias_gamma_k18 * bias_gamma_t9
+            + d.two_times_mass_gamma_gamma_k5 * inverse_bias_gamma_t8);
+    let bias_gamma_t23 = cos_alpha * cos_alpha
+        * (l5 * (d.minus_four_times_m_tele_times_l_m2 + d.two_times_m_tele * l5)
+            + d.bias_gamma_k19);
+    let bias_gamma_t24 = d.bias_gamma_k21 * bias_gamma_t9;
+    let bias_gamma_t25 = d.bias_gamma_k22 * inverse_bias_gamma_t8;
+    let bias_gamma_t26 = d.l_b2_squared_times_m_cyl_rod + bias_gamma_t16
+        + d.mass_gamma_gamma_k3 * inverse_bias_gamma_t8;
+    let bias_gamma_t27 = d.mass_gamma_base_rotation_x_k1 * bias_gamma_t9;
+    let bias_gamma_t28 = bias_gamma_t7
+        * (bias_gamma_t6 * bias_gamma_t26 + d.h_b_times_l_b2_times_m_cyl_rod
+            + bias_gamma_t27 + d.mass_gamma_base_rotation_x_k2 * inverse_bias_gamma_t8)
+        + cos_alpha
+            * (l5 * (sin_alpha * bias_gamma_t13 + d.h_b_times_m_tele)
+                + d.mass_gamma_base_rotation_x_k3
+                + d.mass_gamma_base_rotation_x_k4 * sin_alpha)
+        + bias_gamma_t6
+            * (bias_gamma_t17 + d.half_times_mass_gamma_gamma_k5 * inverse_bias_gamma_t8)
+        + d.mass_gamma_base_rotation_x_k6
+        + d.mass_gamma_base_rotation_x_k7 * bias_gamma_t9
+        + d.mass_gamma_base_rotation_x_k8 * inverse_bias_gamma_t8;
+    let bias_gamma_t29 = sin_gamma * bias_gamma_t28 * base_rotation_z_d;
+    let bias_gamma_t30 = d.mass_base_rotation_x_base_rotation_x_k1 * bias_gamma_t9;
+    let bias_gamma_t31 = bias_gamma_t7
+        * (bias_gamma_t7
+            * (-d.l_b2_squared_times_m_cyl_rod + bias_gamma_t30
+                + d.mass_base_rotation_x_base_rotation_x_k2 * inverse_bias_gamma_t8)
+            + d.mass_base_rotation_x_base_rotation_x_k3 * bias_gamma_t9
+            + d.mass_base_rotation_x_base_rotation_x_k4 * inverse_bias_gamma_t8)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k72 - t23) - d.k3 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k4 + d.parameters.I_tele[0]
-                - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
-        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
-        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k0 + d.k80 * t19 + d.k82 * t21;
-    let t58 = cos_gamma * cos_gamma;
-    let t59 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t58 * t28);
-    let t60 = d.parameters.m_tele * t28;
-    let t61 = d.k74 * t28;
-    let t62 = -t58 + nalgebra::convert::<f64, S>(1.0);
-    let t63 = d.k95 * t16;
-    let t64 = d.k104 * t17;
-    let t65 = d.k97 * t16;
-    let t66 = d.k106 * t17;
-    let t67 = d.k100 * t19;
-    let t68 = d.k101 * t21;
-    let t69 = t17 * (t19 * (t63 + d.k102 + t64) + t21 * (t65 + d.k103 + t66))
-        + t16 * (d.k94 * t19 + d.k51 * t21 + d.k12) + t67 + t68;
-    let t70 = d.k98 * t19 + d.k99 * t21 + d.k31;
-    let t71 = cos_alpha * sin_alpha * t25;
-    let t72 = t17 * (d.k9 + t20) + t35;
-    let t73 = t16 * t72;
-    let t74 = t21 * (t17 * t69 + t16 * t70) + t71 + t73;
-    let t75 = -t23 + d.k1;
-    let t76 = t21
-        * (t17
-            * (t17
-                * (t19 * (d.k109 * t16 + d.k113 + d.k95 * t17)
-                    + t21 * (d.k110 * t16 + d.k114 + d.k97 * t17) + d.k12)
-                + t19 * (d.k108 * t16 + d.k111) + d.k112 * t21 + d.k31)
-            + t16 * (t67 + t68) + d.k115 * t19 + d.k116 * t21);
-    let t77 = t17 * t72;
-    let t78 = t76 + t26 + t77 + d.k107;
-    let t79 = d.k123 + d.k124 * t19 + d.k11 * t21;
-    let t80 = t17 * (t17 * t79 + d.k121 * t19 + d.k122 * t21);
-    let t81 = cos_alpha * cos_alpha * (l5 * (d.k117 + d.k118 * l5) + d.k120);
-    let t82 = d.k125 * t19;
-    let t83 = d.k14 * t21;
-    let t84 = l_pp * sin_gamma * cos_alpha * t38 * base_rotation_z_d;
-    let t85 = t27 * cos_gamma * sin_gamma * t28 * base_rotation_x_d;
-    let t86 = l_pp * cos_gamma * cos_alpha * t38 * base_rotation_z_d;
-    let t87 = t27 * cos_gamma * sin_gamma * t28 * base_rotation_y_d;
-    let t88 = nalgebra::convert::<f64, S>(-2.0) * (t27 * cos_alpha * sin_alpha * alpha_d)
-        + nalgebra::convert::<f64, S>(2.0) * (l_pp * t28 * l_pp_d);
-    let t89 = sin_gamma * t36 * base_rotation_z_d;
-    let t90 = cos_gamma * sin_gamma * t57 * base_rotation_x_d;
-    let t91 = cos_gamma * t36 * base_rotation_z_d;
-    let t92 = cos_gamma * sin_gamma * t57 * base_rotation_y_d;
-    let t93 = nalgebra::convert::<f64, S>(-2.0) * (t74 * alpha_d)
-        + nalgebra::convert::<f64, S>(-2.0) * (cos_alpha * cos_alpha * t75 * l5_d);
-    let t94 = l_pp * (nalgebra::convert::<f64, S>(1.0) - t28) + t50;
-    let t95 = t76 + t26 + t77 + d.k126;
-    let t96 = d.k1 - t23;
-    let t97 = d.k104 * t16;
-    let t98 = d.k172 * t17;
-    let t99 = t21 * (d.k106 * t16 + d.k171 + d.k173 * t17);
-    let t100 = t19 * (d.k165 * t16 + d.k168);
-    let t101 = d.k169 * t21;
-    let t102 = d.k167 * t21;
-    let t103 = t16 * (d.k166 * t19 + t102 + d.k35);
-    let t104 = d.k174 * t19;
-    let t105 = d.k175 * t21;
-    let t106 = t21
-        * (t17 * (t17 * (t19 * (t97 + d.k170 + t98) + t99 + d.k79) + t100 + t101) + t103
-            + t104 + t105 + d.k12);
-    let t107 = l5 * (l5 * (d.parameters.m_tele - t60) + d.k2 + d.k72 * t28 + t47);
-    let t108 = t17 * t17;
-    let t109 = t19 * (d.k33 * t16 + d.k78 * t108 + d.k10);
-    let t110 = d.k9 * t108;
-    let t111 = t106 + t107 + t109 + d.k3 + d.k156 + d.k4 + d.k157 + d.k158 + d.k9
-        - d.k159 + d.k160 - d.k161 + d.k162 - d.k163 + d.k164 + t61 + t48 + t49 - t110;
-    let t112 = cos_gamma * cos_gamma * t69;
-    let t113 = d.k182 * t17;
-    let t114 = d.k47 * t16;
-    let t115 = d.k146 * t17;
-    let t116 = t21 * (t114 + d.k181 + t115);
-    let t117 = t16
-        * (cos_gamma * cos_gamma * t70 + d.k177 * t19 + d.k178 * t21 + d.k179);
-    let t118 = d.k183 * t19;
-    let t119 = d.k103 * t21;
-    let t120 = cos_gamma * cos_gamma * (t71 + t73);
-    let t121 = d.k26 * l5;
-    let t122 = cos_alpha * (t121 + d.k30);
-    let t123 = t17 * (d.k32 + t34);
-    let t124 = d.k75 * t16 * t19;
-    let t125 = t17
-        * (cos_gamma * cos_gamma
-            * (t19 * (d.k172 * t16 + d.k190 + d.k109 * t17)
-                + t21 * (d.k173 * t16 + d.k191 + d.k110 * t17))
-            + t19 * (t63 + d.k199 + t64) + t21 * (t65 + d.k191 + t66));
-    let t126 = t16
-        * (cos_gamma * cos_gamma * (d.k185 * t19 + d.k186 * t21 + d.k79) + d.k192 * t19
-            + d.k193 * t21 + d.k12);
-    let t127 = cos_gamma * cos_gamma * (d.k189 * t19 + t102);
-    let t128 = d.k198 * t21;
-    let t129 = cos_gamma * cos_gamma * (d.k187 * t19 + d.k188 * t21 + d.k179);
-    let t130 = d.k195 * t21;
-    let t131 = d.parameters.m_tele * t58;
-    let t132 = l5 * (-t131 + d.parameters.m_tele);
-    let t133 = cos_alpha
-        * (sin_alpha
-            * (l5 * (t132 + d.k72 * t58 + d.k2) + d.k74 * t58 + d.k3
-                - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
-                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                + d.parameters.I_pp[2]) + t121 + d.k30);
-    let t134 = t17
-        * (t16 * (cos_gamma * cos_gamma * (-d.k9 + t56) + d.k9 + t20) + d.k32 + t34);
-    let t135 = d.k75 * t58 * t16 * t19;
-    let t136 = t27 * cos_gamma * sin_gamma * cos_alpha * sin_alpha * base_rotation_y_d;
-    let t137 = l_pp * cos_gamma * t94 * base_rotation_z_d;
-    let t138 = l_pp * cos_alpha * (d.parameters.h_b + l_pp * t58 * sin_alpha)
-        * base_rotation_x_d;
-    let t139 = l_pp * sin_gamma * t94 * base_rotation_z_d;
-    let t140 = l_pp * cos_alpha * (l_pp * sin_alpha * t62 + d.parameters.h_b)
+            * (l5 * (d.two_times_m_tele_times_l_m2 - m_tele_times_l5)
+                - d.m_main_times_l_m1_squared + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.m_tele_times_l_m2_squared
+                + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
+                - d.parameters.I_pp[2]) + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+        - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
+        + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
+        - d.mass_gamma_gamma_k6
+        + d.mass_base_rotation_x_base_rotation_x_k5 * bias_gamma_t9
+        + d.mass_base_rotation_x_base_rotation_x_k6 * inverse_bias_gamma_t8;
+    let bias_gamma_t32 = cos_gamma * sin_gamma * bias_gamma_t31 * base_rotation_x_d;
+    let bias_gamma_t33 = cos_gamma * bias_gamma_t28 * base_rotation_z_d;
+    let bias_gamma_t34 = cos_gamma * sin_gamma * bias_gamma_t31 * base_rotation_y_d;
+    let bias_gamma_t35 = d.bias_gamma_k3 * bias_gamma_t6;
+    let bias_gamma_t36 = d.bias_gamma_k24 * bias_gamma_t7;
+    let bias_gamma_t37 = d.bias_gamma_k6 * bias_gamma_t6;
+    let bias_gamma_t38 = d.bias_gamma_k25 * bias_gamma_t7;
+    let bias_gamma_t39 = bias_gamma_t7
+        * (bias_gamma_t9 * (bias_gamma_t35 + d.bias_gamma_k23 + bias_gamma_t36)
+            + inverse_bias_gamma_t8
+                * (bias_gamma_t37 + d.half_times_mass_alpha_alpha_k6 + bias_gamma_t38))
+        + bias_gamma_t6
+            * (d.bias_gamma_k26 * bias_gamma_t9
+                + d.mass_alpha_alpha_k10 * inverse_bias_gamma_t8 + d.mass_gamma_gamma_k3)
+        + bias_gamma_t10 + bias_gamma_t11;
+    let bias_gamma_t40 = d.bias_gamma_k27 * bias_gamma_t9
+        + d.bias_gamma_k28 * inverse_bias_gamma_t8 + d.half_times_mass_gamma_gamma_k5;
+    let bias_gamma_t41 = cos_alpha * sin_alpha * bias_gamma_t14;
+    let bias_gamma_t6_times_bias_gamma_t18 = bias_gamma_t6 * bias_gamma_t18;
+    let bias_gamma_t42 = inverse_bias_gamma_t8
+        * (bias_gamma_t7 * bias_gamma_t39 + bias_gamma_t6 * bias_gamma_t40)
+        + bias_gamma_t41 + bias_gamma_t6_times_bias_gamma_t18;
+    let bias_gamma_t43 = minus_two * (bias_gamma_t42 * alpha_d)
+        + minus_two * (cos_alpha * cos_alpha * bias_gamma_t20 * l5_d);
+    let bias_gamma_t44 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
+    let cos_alpha_times_bias_gamma_t44 = cos_alpha * bias_gamma_t44;
+    let bias_gamma_t45 = d.l_b2_times_m_cyl_rod + d.mass_gamma_base_x_k1 * bias_gamma_t9;
+    let bias_gamma_t46 = cos_alpha_times_bias_gamma_t44 + bias_gamma_t7 * bias_gamma_t45
+        + d.mass_gamma_base_x_k2 + d.mass_gamma_base_x_k3 * bias_gamma_t9;
+    let bias_gamma = m_pp
+        * (base_rotation_x_d
+            * (minus_two * (l_pp_squared * cos_gamma * cos_alpha_squared * alpha_d)
+                + minus_two * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
+                + two
+                    * (l_pp_squared * cos_gamma_squared * cos_alpha_squared
+                        * base_rotation_y_d) + minus_two * bias_gamma_t1 - bias_gamma_t2)
+            + base_rotation_y_d
+                * (minus_two * (l_pp_squared * sin_gamma * cos_alpha_squared * alpha_d)
+                    + minus_two * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
+                    + two * bias_gamma_t3 + bias_gamma_t4) + gamma_d * bias_gamma_t5
+            + base_rotation_z_d * bias_gamma_t5
+            + l_pp * sin_gamma * cos_alpha * gravity_x
+            - l_pp * cos_gamma * cos_alpha * gravity_y)
+        + base_rotation_x_d
+            * (minus_two * (cos_gamma * bias_gamma_t19 * alpha_d)
+                + two * (cos_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * l5_d)
+                + (cos_gamma * cos_gamma
+                    * (bias_gamma_t22 + bias_gamma_t23 + d.bias_gamma_k20
+                        + bias_gamma_t24 + bias_gamma_t25) + d.parameters.I_slew[2]
+                    + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                    + d.parameters.I_pp[0] + d.parameters.I_slew[0]
+                    - d.parameters.I_slew[1] - d.parameters.I_main[1]
+                    + d.parameters.I_main[2] - d.parameters.I_tele[1]
+                    + d.parameters.I_tele[2] - d.parameters.I_pp[1]
+                    + d.parameters.I_pp[2]) * base_rotation_y_d
+                + minus_two * bias_gamma_t29 + bias_gamma_t32)
+        + base_rotation_y_d
+            * (minus_two * (sin_gamma * bias_gamma_t19 * alpha_d)
+                + two * (sin_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * l5_d)
+                + two * bias_gamma_t33 - bias_gamma_t34) + gamma_d * bias_gamma_t43
+        + base_rotation_z_d * bias_gamma_t43 + sin_gamma * bias_gamma_t46 * gravity_x
+        - cos_gamma * bias_gamma_t46 * gravity_y;
+    let bias_alpha_t1 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha * sin_alpha
         * base_rotation_y_d;
-    let t141 = base_rotation_z_d * base_rotation_z_d;
-    let t142 = cos_gamma * sin_gamma * t74 * base_rotation_y_d;
-    let t143 = sin_alpha * (t23 - d.k1) + d.k26;
-    let t144 = d.parameters.m_tele * t58 * t28;
-    let t145 = d.k1 * t58 * t28;
-    let t146 = d.k1 * t58;
-    let t147 = cos_gamma * cos_alpha * t143 * base_rotation_z_d;
-    let t148 = sin_gamma * cos_alpha * t143 * base_rotation_z_d;
-    let t149 = alpha_d * alpha_d;
-    let t150 = t37 + d.parameters.h_b;
-    let t151 = l_pp
-        * (cos_alpha * cos_alpha * (t58 + nalgebra::convert::<f64, S>(-1.0))
-            + nalgebra::convert::<f64, S>(1.0));
-    let t152 = cos_gamma * cos_alpha * t150 * base_rotation_z_d;
-    let t153 = sin_gamma * cos_alpha * t150 * base_rotation_z_d;
-    let t154 = t19
-        * (t21
-            * (t17
-                * (t21
-                    * (t17 * (d.k204 * t16 + d.k207 + d.k209 * t17) + d.k202 * t16
-                        + d.k206) + d.k203 * t16 + d.k53 + d.k208 * t17) + d.k205 * t16
-                + d.k210 * t21 + d.k58) + t43) + t30 + t45;
-    let t155 = l_pp * cos_gamma * cos_alpha * gamma_d;
-    let t156 = sin_gamma * cos_alpha * l_pp_d;
-    let t157 = nalgebra::convert::<f64, S>(-2.0) * t156;
-    let t158 = sin_alpha * l_pp_d;
-    let t159 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
-    let t160 = cos_gamma * t32 * gamma_d;
-    let t161 = d.k201 * sin_gamma * cos_alpha * l5_d;
-    let t162 = cos_gamma * t32 * base_rotation_y_d;
-    let t163 = l_pp * sin_gamma * cos_alpha * gamma_d;
-    let t164 = cos_gamma * cos_alpha * l_pp_d;
-    let t165 = nalgebra::convert::<f64, S>(2.0) * t164;
-    let t166 = sin_gamma * t32 * gamma_d;
-    let t167 = d.k118 * cos_gamma * cos_alpha * l5_d;
-    let t168 = l_pp + t50;
-    let t169 = cos_gamma * cos_gamma
-        * (t17
-            * (t17 * (d.k223 + d.k224 * t19 + d.k39 * t21) + d.k221 * t19 + d.k222 * t21)
-            + cos_alpha * cos_alpha * (l5 * (d.k218 + d.k201 * l5) + d.k220) + d.k219
-            + d.k225 * t19 + d.k81 * t21);
-    let t170 = t23 - d.k1 + t47;
-    let t171 = t106 + t107 + t109 + d.k3 + d.k4 + d.k9 - d.k159 + d.k160 - d.k161
-        + d.k162 - d.k163 + d.k164 + d.k156 + d.k157 + d.k158 + t61 + t48 + t49 - t110;
-    let t172 = t21
-        * (t17
-            * (t19
-                * (t21
-                    * (t17 * (d.k229 * t16 + d.k236 + d.k238 * t17) + d.k227 * t16
-                        + d.k233) + d.k228 * t16 + d.k234 + d.k237 * t17)
-                + t21 * (t114 + d.k235 + t115) + d.k35)
-            + t16 * (t19 * (d.k230 * t21 + d.k231) + d.k232 * t21 + d.k179)
-            + t19 * (d.k239 * t21 + d.k240) + t119) + t122 + t123 + t124;
-    let t173 = l_pp * cos_gamma * cos_alpha * t38 * base_rotation_x_d;
-    let t174 = (l_pp
-        * (l_pp * (nalgebra::convert::<f64, S>(-1.0) + t28) + d.k93 * sin_alpha) - d.k88)
+    let h_b_times_sin_alpha = d.parameters.h_b * sin_alpha;
+    let bias_alpha_t2 = l_pp * (one - cos_alpha_squared) + h_b_times_sin_alpha;
+    let bias_alpha_t3 = l_pp * cos_gamma * bias_alpha_t2 * base_rotation_z_d;
+    let bias_alpha_t4 = l_pp * cos_alpha
+        * (d.parameters.h_b + l_pp * cos_gamma_squared * sin_alpha) * base_rotation_x_d;
+    let bias_alpha_t5 = l_pp * sin_gamma * bias_alpha_t2 * base_rotation_z_d;
+    let minus_cos_gamma_squared_plus_one = -cos_gamma_squared + one;
+    let bias_alpha_t6 = l_pp * cos_alpha
+        * (l_pp * sin_alpha * minus_cos_gamma_squared_plus_one + d.parameters.h_b)
+        * base_rotation_y_d;
+    let base_rotation_z_d_squared = base_rotation_z_d * base_rotation_z_d;
+    let bias_alpha_t7 = bias_gamma_t12 + bias_gamma_t15
+        + bias_gamma_t7_times_bias_gamma_t18 + d.bias_alpha_k1;
+    let bias_alpha_t8 = cos_gamma * sin_gamma * bias_gamma_t42 * base_rotation_y_d;
+    let bias_alpha_t9 = d.bias_gamma_k24 * bias_gamma_t6;
+    let bias_alpha_t10 = d.bias_alpha_k3 * bias_gamma_t7;
+    let bias_alpha_t11 = inverse_bias_gamma_t8
+        * (d.bias_gamma_k25 * bias_gamma_t6 + d.bias_alpha_k4
+            + d.bias_alpha_k5 * bias_gamma_t7);
+    let bias_alpha_t12 = bias_gamma_t9
+        * (d.bias_alpha_k6 * bias_gamma_t6 + d.bias_alpha_k7);
+    let bias_alpha_t13 = d.bias_alpha_k8 * inverse_bias_gamma_t8;
+    let bias_alpha_t14 = d.bias_alpha_k10 * inverse_bias_gamma_t8;
+    let bias_alpha_t15 = bias_gamma_t6
+        * (d.bias_alpha_k9 * bias_gamma_t9 + bias_alpha_t14
+            + d.mass_gamma_base_rotation_x_k2);
+    let bias_alpha_t16 = d.bias_alpha_k11 * bias_gamma_t9;
+    let bias_alpha_t17 = d.bias_alpha_k12 * inverse_bias_gamma_t8;
+    let bias_alpha_t18 = inverse_bias_gamma_t8
+        * (bias_gamma_t7
+            * (bias_gamma_t7
+                * (bias_gamma_t9 * (bias_alpha_t9 + d.bias_alpha_k2 + bias_alpha_t10)
+                    + bias_alpha_t11 + d.mass_base_rotation_x_base_rotation_x_k2)
+                + bias_alpha_t12 + bias_alpha_t13) + bias_alpha_t15 + bias_alpha_t16
+            + bias_alpha_t17 + d.mass_gamma_gamma_k3);
+    let m_tele_times_cos_alpha_squared = d.parameters.m_tele * cos_alpha_squared;
+    let h_b_times_m_tele_times_sin_alpha = d.h_b_times_m_tele * sin_alpha;
+    let bias_alpha_t19 = l5
+        * (l5 * (d.parameters.m_tele - m_tele_times_cos_alpha_squared)
+            + d.minus_two_times_m_tele_times_l_m2
+            + d.two_times_m_tele_times_l_m2 * cos_alpha_squared
+            + h_b_times_m_tele_times_sin_alpha);
+    let bias_gamma_t7_squared = bias_gamma_t7 * bias_gamma_t7;
+    let bias_alpha_t20 = bias_gamma_t9
+        * (d.mass_gamma_base_rotation_x_k1 * bias_gamma_t6
+            + d.mass_base_rotation_x_base_rotation_x_k1 * bias_gamma_t7_squared
+            + d.mass_gamma_gamma_k1);
+    let bias_alpha_t21 = d.mass_base_rotation_y_base_rotation_y_k2 * cos_alpha_squared;
+    let bias_alpha_t22 = d.mass_gamma_base_rotation_x_k3 * sin_alpha;
+    let bias_alpha_t23 = d.h_b_times_l_b2_times_m_cyl_rod * bias_gamma_t6;
+    let bias_alpha_t24 = d.l_b2_squared_times_m_cyl_rod * bias_gamma_t7_squared;
+    let bias_alpha_t25 = bias_alpha_t18 + bias_alpha_t19 + bias_alpha_t20
+        + d.m_main_times_l_m1_squared + d.half_times_I_main_1
+        + d.m_tele_times_l_m2_squared + d.half_times_I_tele_1 + d.half_times_I_pp_1
+        + d.l_b2_squared_times_m_cyl_rod - d.half_times_I_main_0 + d.half_times_I_main_2
+        - d.half_times_I_tele_0 + d.half_times_I_tele_2 - d.half_times_I_pp_0
+        + d.half_times_I_pp_2 + bias_alpha_t21 + bias_alpha_t22 + bias_alpha_t23
+        - bias_alpha_t24;
+    let bias_alpha_t26 = cos_gamma * cos_gamma * bias_gamma_t39;
+    let bias_alpha_t27 = d.bias_alpha_k15 * bias_gamma_t7;
+    let bias_alpha_t28 = d.mass_alpha_alpha_k7 * bias_gamma_t6;
+    let bias_alpha_t29 = d.bias_alpha_k17 * bias_gamma_t7;
+    let bias_alpha_t30 = inverse_bias_gamma_t8
+        * (bias_alpha_t28 + d.bias_alpha_k16 + bias_alpha_t29);
+    let bias_alpha_t31 = bias_gamma_t6
+        * (cos_gamma * cos_gamma * bias_gamma_t40 + d.bias_alpha_k18 * bias_gamma_t9
+            + d.bias_alpha_k19 * inverse_bias_gamma_t8 + d.bias_alpha_k20);
+    let bias_alpha_t32 = d.bias_alpha_k21 * bias_gamma_t9;
+    let bias_alpha_t33 = d.half_times_mass_alpha_alpha_k6 * inverse_bias_gamma_t8;
+    let bias_alpha_t34 = cos_gamma * cos_gamma
+        * (bias_gamma_t41 + bias_gamma_t6_times_bias_gamma_t18);
+    let h_b_times_m_tele_times_l5 = d.h_b_times_m_tele * l5;
+    let bias_alpha_t35 = cos_alpha
+        * (h_b_times_m_tele_times_l5 + d.mass_gamma_base_rotation_x_k3);
+    let bias_alpha_t36 = bias_gamma_t7
+        * (d.h_b_times_l_b2_times_m_cyl_rod + bias_gamma_t27);
+    let bias_alpha_t37 = d.bias_alpha_k22 * bias_gamma_t6 * bias_gamma_t9;
+    let bias_alpha_t38 = bias_gamma_t7
+        * (cos_gamma * cos_gamma
+            * (bias_gamma_t9
+                * (d.bias_alpha_k3 * bias_gamma_t6 + d.bias_alpha_k24
+                    + d.bias_gamma_k1 * bias_gamma_t7)
+                + inverse_bias_gamma_t8
+                    * (d.bias_alpha_k5 * bias_gamma_t6 + d.half_times_bias_alpha_k17
+                        + d.bias_gamma_k4 * bias_gamma_t7))
+            + bias_gamma_t9 * (bias_gamma_t35 + d.bias_alpha_k25 + bias_gamma_t36)
+            + inverse_bias_gamma_t8
+                * (bias_gamma_t37 + d.half_times_bias_alpha_k17 + bias_gamma_t38));
+    let bias_alpha_t39 = bias_gamma_t6
+        * (cos_gamma * cos_gamma
+            * (d.bias_alpha_k26 * bias_gamma_t9
+                + d.bias_alpha_k27 * inverse_bias_gamma_t8
+                + d.mass_base_rotation_x_base_rotation_x_k2)
+            + d.bias_alpha_k28 * bias_gamma_t9 + d.bias_alpha_k29 * inverse_bias_gamma_t8
+            + d.mass_gamma_gamma_k3);
+    let bias_alpha_t40 = cos_gamma * cos_gamma
+        * (d.bias_alpha_k30 * bias_gamma_t9 + bias_alpha_t14);
+    let bias_alpha_t41 = d.bias_alpha_k32 * inverse_bias_gamma_t8;
+    let bias_alpha_t42 = cos_gamma * cos_gamma
+        * (d.bias_alpha_k33 * bias_gamma_t9 + d.bias_alpha_k34 * inverse_bias_gamma_t8
+            + d.bias_alpha_k20);
+    let bias_alpha_t43 = d.bias_alpha_k36 * inverse_bias_gamma_t8;
+    let m_tele_times_cos_gamma_squared = d.parameters.m_tele * cos_gamma_squared;
+    let bias_alpha_t44 = l5 * (-m_tele_times_cos_gamma_squared + d.parameters.m_tele);
+    let bias_alpha_t45 = cos_alpha
+        * (sin_alpha
+            * (l5
+                * (bias_alpha_t44 + d.two_times_m_tele_times_l_m2 * cos_gamma_squared
+                    + d.minus_two_times_m_tele_times_l_m2)
+                + d.mass_base_rotation_y_base_rotation_y_k2 * cos_gamma_squared
+                + d.m_main_times_l_m1_squared - d.parameters.I_main[0]
+                + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
+                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                + d.parameters.I_pp[2]) + h_b_times_m_tele_times_l5
+            + d.mass_gamma_base_rotation_x_k3);
+    let bias_alpha_t46 = bias_gamma_t7
+        * (bias_gamma_t6
+            * (cos_gamma * cos_gamma * (-d.l_b2_squared_times_m_cyl_rod + bias_gamma_t30)
+                + d.l_b2_squared_times_m_cyl_rod + bias_gamma_t16)
+            + d.h_b_times_l_b2_times_m_cyl_rod + bias_gamma_t27);
+    let bias_alpha_t47 = d.bias_alpha_k22 * cos_gamma_squared * bias_gamma_t6
+        * bias_gamma_t9;
+    let bias_alpha_t48 = d.m_tele_times_l_m2 - m_tele_times_l5;
+    let bias_alpha_t49 = d.mass_gamma_base_x_k1 * bias_gamma_t6;
+    let sin_alpha_times_bias_gamma_t44 = sin_alpha * bias_gamma_t44;
+    let bias_alpha_t50 = d.l_b2_times_m_cyl_rod * bias_gamma_t6;
+    let bias_alpha_t51 = bias_gamma_t9
+        * (inverse_bias_gamma_t8
+            * (bias_gamma_t7
+                * (d.mass_alpha_base_x_k1 * bias_gamma_t6 + d.mass_alpha_base_x_k2
+                    + d.mass_alpha_base_x_k3 * bias_gamma_t7)
+                + d.mass_alpha_base_x_k4 * bias_gamma_t6) + bias_alpha_t49)
+        + sin_alpha_times_bias_gamma_t44 + bias_alpha_t50;
+    let bias_alpha_t52 = d.mass_gamma_base_x_k1 * bias_gamma_t7;
+    let bias_alpha_t53 = bias_gamma_t9
+        * (inverse_bias_gamma_t8
+            * (bias_gamma_t7
+                * (d.mass_alpha_base_z_k1 * bias_gamma_t6 + d.mass_alpha_base_z_k2
+                    + d.mass_alpha_base_x_k1 * bias_gamma_t7)
+                + d.mass_alpha_base_x_k2 * bias_gamma_t6 + d.mass_alpha_base_z_k3)
+            + bias_alpha_t52);
+    let bias_alpha_t54 = d.l_b2_times_m_cyl_rod * bias_gamma_t7;
+    let bias_l5_t1 = sin_alpha * (m_tele_times_l5 - d.m_tele_times_l_m2)
+        + d.h_b_times_m_tele;
+    let bias_l5_t2 = cos_gamma * cos_alpha * bias_l5_t1 * base_rotation_z_d;
+    let bias_l5_t3 = d.parameters.m_tele * cos_gamma_squared * cos_alpha_squared;
+    let bias_l5_t4 = d.m_tele_times_l_m2 * cos_gamma_squared * cos_alpha_squared;
+    let bias_l5_t5 = sin_gamma * cos_alpha * bias_l5_t1 * base_rotation_z_d;
+    let bias_l5_t6 = d.m_tele_times_l_m2 * cos_gamma_squared;
+    let alpha_d_squared = alpha_d * alpha_d;
+    let l_pp_times_sin_alpha_plus_h_b = l_pp_times_sin_alpha + d.parameters.h_b;
+    let bias_l_pp_t1 = cos_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
         * base_rotation_z_d;
-    let t175 = cos_gamma * t36 * base_rotation_x_d;
+    let bias_l_pp_t2 = l_pp * (one - cos_gamma_squared * cos_alpha_squared);
+    let bias_l_pp_t3 = sin_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
+        * base_rotation_z_d;
+    let bias_l_pp_t4 = l_pp
+        * (cos_alpha * cos_alpha * (cos_gamma_squared + minus_one) + one);
+    let bias_base_x_t1 = l_pp * cos_gamma * cos_alpha * gamma_d;
+    let bias_base_x_t2 = sin_gamma * cos_alpha * l_pp_d;
+    let minus_two_times_bias_base_x_t2 = minus_two * bias_base_x_t2;
+    let sin_alpha_times_l_pp_d = sin_alpha * l_pp_d;
+    let bias_base_x_t3 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
+    let bias_base_x_t4 = bias_alpha_t53 + cos_alpha_times_bias_gamma_t44
+        + bias_alpha_t54;
+    let bias_base_x_t5 = bias_gamma_t9
+        * (inverse_bias_gamma_t8
+            * (bias_gamma_t7
+                * (inverse_bias_gamma_t8
+                    * (bias_gamma_t7
+                        * (d.bias_base_x_k1 * bias_gamma_t6 + d.bias_base_x_k2
+                            + d.bias_base_x_k3 * bias_gamma_t7)
+                        + d.bias_base_x_k4 * bias_gamma_t6 + d.bias_base_x_k5)
+                    + d.bias_base_x_k6 * bias_gamma_t6 + d.mass_alpha_base_x_k4
+                    + d.bias_base_x_k7 * bias_gamma_t7)
+                + d.bias_base_x_k8 * bias_gamma_t6
+                + d.bias_base_x_k9 * inverse_bias_gamma_t8 + d.bias_base_x_k10)
+            + bias_alpha_t52) + cos_alpha_times_bias_gamma_t44 + bias_alpha_t54;
+    let bias_base_x_t6 = cos_gamma * bias_gamma_t46 * gamma_d;
+    let bias_base_x_t7 = d.minus_two_times_m_tele * sin_gamma * cos_alpha * l5_d;
+    let bias_gamma_t6_times_bias_gamma_t45 = bias_gamma_t6 * bias_gamma_t45;
+    let bias_base_x_t8 = d.mass_base_x_base_rotation_y_k3 * bias_gamma_t9;
+    let bias_base_x_t9 = sin_alpha_times_bias_gamma_t44
+        + bias_gamma_t6_times_bias_gamma_t45 + d.mass_base_x_base_rotation_y_k1
+        + d.m_slew_times_z_slew + d.mass_base_x_base_rotation_y_k2 + bias_base_x_t8;
+    let bias_base_x_t10 = cos_gamma * bias_gamma_t46 * base_rotation_y_d;
+    let bias_base_y_t1 = l_pp * sin_gamma * cos_alpha * gamma_d;
+    let bias_base_y_t2 = cos_gamma * cos_alpha * l_pp_d;
+    let two_times_bias_base_y_t2 = two * bias_base_y_t2;
+    let bias_base_y_t3 = sin_gamma * bias_gamma_t46 * gamma_d;
+    let bias_base_y_t4 = d.two_times_m_tele * cos_gamma * cos_alpha * l5_d;
+    let minus_h_b_minus_l_pp_times_sin_alpha = -d.parameters.h_b - l_pp_times_sin_alpha;
+    let bias_base_z_t1 = -sin_alpha_times_bias_gamma_t44
+        - bias_gamma_t6_times_bias_gamma_t45 - d.mass_base_x_base_rotation_y_k1
+        - d.m_slew_times_z_slew - d.mass_base_x_base_rotation_y_k2 - bias_base_x_t8;
+    let l_pp_plus_h_b_times_sin_alpha = l_pp + h_b_times_sin_alpha;
+    let bias_base_rotation_x_t1 = l_pp * cos_gamma * cos_alpha
+        * h_b_plus_l_pp_times_sin_alpha * base_rotation_x_d;
+    let bias_base_rotation_x_t2 = (l_pp
+        * (l_pp * (minus_one + cos_alpha_squared) + d.minus_two_times_h_b * sin_alpha)
+        - d.h_b_squared) * base_rotation_z_d;
+    let bias_base_rotation_x_t3 = cos_gamma * cos_gamma
+        * (bias_gamma_t7
+            * (bias_gamma_t7
+                * (d.bias_base_rotation_x_k1 + d.bias_base_rotation_x_k2 * bias_gamma_t9
+                    + d.bias_base_rotation_x_k3 * inverse_bias_gamma_t8)
+                + d.four_times_bias_alpha_k22 * bias_gamma_t9
+                + d.bias_base_rotation_x_k4 * inverse_bias_gamma_t8)
+            + cos_alpha * cos_alpha
+                * (l5 * (d.four_times_m_tele_times_l_m2 + d.minus_two_times_m_tele * l5)
+                    + d.bias_base_rotation_x_k5) + d.bias_base_rotation_x_k6
+            + d.bias_base_rotation_x_k7 * bias_gamma_t9
+            + d.bias_base_rotation_x_k8 * inverse_bias_gamma_t8);
+    let bias_base_rotation_x_t4 = m_tele_times_l5 - d.m_tele_times_l_m2
+        + h_b_times_m_tele_times_sin_alpha;
+    let bias_base_rotation_x_t5 = bias_alpha_t18 + bias_alpha_t19 + bias_alpha_t20
+        + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
+        + d.l_b2_squared_times_m_cyl_rod - d.half_times_I_main_0 + d.half_times_I_main_2
+        - d.half_times_I_tele_0 + d.half_times_I_tele_2 - d.half_times_I_pp_0
+        + d.half_times_I_pp_2 + d.half_times_I_main_1 + d.half_times_I_tele_1
+        + d.half_times_I_pp_1 + bias_alpha_t21 + bias_alpha_t22 + bias_alpha_t23
+        - bias_alpha_t24;
+    let bias_base_rotation_x_t6 = inverse_bias_gamma_t8
+        * (bias_gamma_t7
+            * (bias_gamma_t9
+                * (inverse_bias_gamma_t8
+                    * (bias_gamma_t7
+                        * (d.bias_base_rotation_x_k10 * bias_gamma_t6
+                            + d.bias_base_rotation_x_k11
+                            + d.bias_base_rotation_x_k12 * bias_gamma_t7)
+                        + d.bias_base_rotation_x_k13 * bias_gamma_t6
+                        + d.bias_base_rotation_x_k14)
+                    + d.bias_base_rotation_x_k15 * bias_gamma_t6
+                    + d.bias_base_rotation_x_k16
+                    + d.bias_base_rotation_x_k17 * bias_gamma_t7)
+                + inverse_bias_gamma_t8
+                    * (bias_alpha_t28 + d.bias_base_rotation_x_k18 + bias_alpha_t29)
+                + d.mass_gamma_base_rotation_x_k2)
+            + bias_gamma_t6
+                * (bias_gamma_t9
+                    * (d.bias_base_rotation_x_k19 * inverse_bias_gamma_t8
+                        + d.bias_base_rotation_x_k20)
+                    + d.bias_base_rotation_x_k21 * inverse_bias_gamma_t8
+                    + d.bias_alpha_k20)
+            + bias_gamma_t9
+                * (d.bias_base_rotation_x_k22 * inverse_bias_gamma_t8
+                    + d.bias_base_rotation_x_k23) + bias_alpha_t33) + bias_alpha_t35
+        + bias_alpha_t36 + bias_alpha_t37;
+    let bias_base_rotation_x_t7 = cos_gamma * bias_gamma_t28 * base_rotation_x_d;
     nalgebra::SVector::<
         S,
         10,
     >::from([
+        bias_gamma,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t27 * cos_gamma * t28 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (t27 * t58 * t28 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t84 - t85)
+                * (two * (l_pp_squared * cos_gamma * cos_alpha_squared * gamma_d)
+                    + two * (l_pp * sin_gamma * l_pp_d) + minus_two * bias_alpha_t1
+                    + minus_two * bias_alpha_t3 - bias_alpha_t4)
                 + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t27 * sin_gamma * t28 * alpha_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t86 + t87) + gamma_d * t88
-                + base_rotation_z_d * t88 + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t78 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t75 * l5_d)
-                    + (cos_gamma * cos_gamma * (t80 + t81 + d.k119 + t82 + t83)
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t89
-                    + t90)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t78 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t75 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t91 - t92) + gamma_d * t93
-            + base_rotation_z_d * t93 + sin_gamma * t32 * gravity_x
-            - cos_gamma * t32 * gravity_y,
-        m_pp
-            * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t27 * cos_gamma * t28 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t136
-                    + nalgebra::convert::<f64, S>(-2.0) * t137 - t138)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (t27 * sin_gamma * t28 * gamma_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * (l_pp * cos_gamma * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t139 - t140)
+                    * (two * (l_pp_squared * sin_gamma * cos_alpha_squared * gamma_d)
+                        + minus_two * (l_pp * cos_gamma * l_pp_d)
+                        + minus_two * bias_alpha_t5 - bias_alpha_t6)
                 + gamma_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (t27 * cos_alpha * sin_alpha * base_rotation_z_d)
-                        + t27 * cos_alpha * sin_alpha * gamma_d)
+                    * (two * (l_pp_squared * cos_alpha * sin_alpha * base_rotation_z_d)
+                        + l_pp_squared * cos_alpha * sin_alpha * gamma_d)
                 + l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d)
-                + t27 * cos_alpha * sin_alpha * t141)
+                + two * (l_pp * alpha_d * l_pp_d)
+                + l_pp_squared * cos_alpha * sin_alpha * base_rotation_z_d_squared)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t95 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t75 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t142
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t111 * base_rotation_z_d)
-                    + (-(t21
-                        * (t17
-                            * (t112 + t19 * (d.k176 * t16 + d.k180 + t113) + t116
-                                + d.k35) + t117 + t118 + t119)) - t120 - t122 - t123 - t124)
+                * (two * (cos_gamma * bias_alpha_t7 * gamma_d)
+                    + minus_two * (sin_gamma * bias_gamma_t20 * l5_d)
+                    + minus_two * bias_alpha_t8
+                    + minus_two * (cos_gamma * bias_alpha_t25 * base_rotation_z_d)
+                    + (-(inverse_bias_gamma_t8
+                        * (bias_gamma_t7
+                            * (bias_alpha_t26
+                                + bias_gamma_t9
+                                    * (d.bias_alpha_k13 * bias_gamma_t6 + d.bias_alpha_k14
+                                        + bias_alpha_t27) + bias_alpha_t30
+                                + d.mass_gamma_base_rotation_x_k2) + bias_alpha_t31
+                            + bias_alpha_t32 + bias_alpha_t33)) - bias_alpha_t34
+                        - bias_alpha_t35 - bias_alpha_t36 - bias_alpha_t37)
                         * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t95 * gamma_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t75 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
+                * (two * (sin_gamma * bias_alpha_t7 * gamma_d)
+                    + two * (cos_gamma * bias_gamma_t20 * l5_d)
+                    + minus_two
                         * (sin_gamma
-                            * (t21
-                                * (t17
-                                    * (t17 * (t19 * (t97 + d.k184 + t98) + t99 + d.k79) + t100
-                                        + t101) + t103 + t104 + t105 + d.k12) + t107 + t109 + d.k3
-                                + d.k156 + d.k4 + d.k157 + d.k158 + d.k9 - d.k159 + d.k160
-                                - d.k161 + d.k162 - d.k163 + d.k164 + t61 + t48 + t49
-                                - t110) * base_rotation_z_d)
-                    + (-(t21
-                        * (t17 * (t125 + t126 + t127 + d.k196 * t19 + t128 + d.k35)
-                            + t16 * (t129 + d.k194 * t19 + t130) + t118 + t119)) - t133
-                        - t134 - t135) * base_rotation_y_d)
+                            * (inverse_bias_gamma_t8
+                                * (bias_gamma_t7
+                                    * (bias_gamma_t7
+                                        * (bias_gamma_t9
+                                            * (bias_alpha_t9 + d.bias_alpha_k23 + bias_alpha_t10)
+                                            + bias_alpha_t11
+                                            + d.mass_base_rotation_x_base_rotation_x_k2)
+                                        + bias_alpha_t12 + bias_alpha_t13) + bias_alpha_t15
+                                    + bias_alpha_t16 + bias_alpha_t17 + d.mass_gamma_gamma_k3)
+                                + bias_alpha_t19 + bias_alpha_t20
+                                + d.m_main_times_l_m1_squared + d.half_times_I_main_1
+                                + d.m_tele_times_l_m2_squared + d.half_times_I_tele_1
+                                + d.half_times_I_pp_1 + d.l_b2_squared_times_m_cyl_rod
+                                - d.half_times_I_main_0 + d.half_times_I_main_2
+                                - d.half_times_I_tele_0 + d.half_times_I_tele_2
+                                - d.half_times_I_pp_0 + d.half_times_I_pp_2 + bias_alpha_t21
+                                + bias_alpha_t22 + bias_alpha_t23 - bias_alpha_t24)
+                            * base_rotation_z_d)
+                    + (-(inverse_bias_gamma_t8
+                        * (bias_gamma_t7
+                            * (bias_alpha_t38 + bias_alpha_t39 + bias_alpha_t40
+                                + d.bias_alpha_k31 * bias_gamma_t9 + bias_alpha_t41
+                                + d.mass_gamma_base_rotation_x_k2)
+                            + bias_gamma_t6
+                                * (bias_alpha_t42 + d.bias_alpha_k35 * bias_gamma_t9
+                                    + bias_alpha_t43) + bias_alpha_t32 + bias_alpha_t33))
+                        - bias_alpha_t45 - bias_alpha_t46 - bias_alpha_t47)
+                        * base_rotation_y_d)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (t74 * base_rotation_z_d)
-                    + t74 * gamma_d)
+                * (two * (bias_gamma_t42 * base_rotation_z_d) + bias_gamma_t42 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t96 * l5_d)
-                    + nalgebra::convert::<f64, S>(-0.25)
-                        * (t21
-                            * (t21
-                                * (t17
-                                    * (t21
-                                        * (t17
-                                            * (t21
-                                                * (t17 * (d.k134 * t16 + d.k149 + d.k151 * t17)
-                                                    + d.k132 * t16 + d.k144) + d.k133 * t16 + d.k145
-                                                + d.k150 * t17) + t16 * (d.k128 * t21 + d.k129)
-                                            + d.k141 * t21 + d.k142)
-                                        + t17 * (t19 * (d.k131 * t16 + d.k148 * t17) + d.k147)
-                                        + d.k130 * t16 + d.k139 * t19 + d.k105)
-                                    + t16
-                                        * (t21 * (d.k137 * t21 + d.k138) + d.k135 * t19 + d.k96)
-                                    + t21 * (d.k153 * t21 + d.k154) + d.k155)
-                                + t19
-                                    * (t17 * (d.k127 * t16 + d.k140 + d.k143 * t17)
-                                        + d.k136 * t16 + d.k152)) * alpha_d))
-            + cos_gamma * t42 * gravity_x + sin_gamma * t42 * gravity_y
-            + (-t44 - t30 - t45) * gravity_z + t74 * t141,
+                * (minus_two * (bias_alpha_t48 * l5_d)
+                    + minus_quarter
+                        * (inverse_bias_gamma_t8
+                            * (inverse_bias_gamma_t8
+                                * (bias_gamma_t7
+                                    * (inverse_bias_gamma_t8
+                                        * (bias_gamma_t7
+                                            * (inverse_bias_gamma_t8
+                                                * (bias_gamma_t7
+                                                    * (d.bias_alpha_k37 * bias_gamma_t6 + d.bias_alpha_k38
+                                                        + d.bias_alpha_k39 * bias_gamma_t7)
+                                                    + d.bias_alpha_k40 * bias_gamma_t6 + d.bias_alpha_k41)
+                                                + d.bias_alpha_k42 * bias_gamma_t6 + d.bias_alpha_k43
+                                                + d.bias_alpha_k44 * bias_gamma_t7)
+                                            + bias_gamma_t6
+                                                * (d.bias_alpha_k45 * inverse_bias_gamma_t8
+                                                    + d.bias_alpha_k46)
+                                            + d.bias_alpha_k47 * inverse_bias_gamma_t8
+                                            + d.bias_alpha_k48)
+                                        + bias_gamma_t7
+                                            * (bias_gamma_t9
+                                                * (d.bias_alpha_k49 * bias_gamma_t6
+                                                    + d.bias_alpha_k50 * bias_gamma_t7)
+                                                + d.four_times_bias_alpha_k17)
+                                        + d.bias_alpha_k51 * bias_gamma_t6
+                                        + d.bias_alpha_k52 * bias_gamma_t9 + d.bias_alpha_k53)
+                                    + bias_gamma_t6
+                                        * (inverse_bias_gamma_t8
+                                            * (d.bias_alpha_k54 * inverse_bias_gamma_t8
+                                                + d.bias_alpha_k55) + d.bias_alpha_k56 * bias_gamma_t9
+                                            + d.bias_alpha_k57)
+                                    + inverse_bias_gamma_t8
+                                        * (d.bias_alpha_k58 * inverse_bias_gamma_t8
+                                            + d.bias_alpha_k59) + d.two_times_mass_alpha_alpha_k6)
+                                + bias_gamma_t9
+                                    * (bias_gamma_t7
+                                        * (d.bias_alpha_k60 * bias_gamma_t6 + d.bias_alpha_k61
+                                            + d.bias_alpha_k62 * bias_gamma_t7)
+                                        + d.bias_alpha_k63 * bias_gamma_t6 + d.bias_alpha_k64))
+                            * alpha_d)) + cos_gamma * bias_alpha_t51 * gravity_x
+            + sin_gamma * bias_alpha_t51 * gravity_y
+            + (-bias_alpha_t53 - cos_alpha_times_bias_gamma_t44 - bias_alpha_t54)
+                * gravity_z + bias_gamma_t42 * base_rotation_z_d_squared,
         base_rotation_x_d
-            * (nalgebra::convert::<f64, S>(-2.0)
-                * (cos_gamma * cos_alpha * sin_alpha * t75 * gamma_d)
-                + nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t75 * alpha_d)
-                + nalgebra::convert::<f64, S>(-2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t75
-                        * base_rotation_y_d) + nalgebra::convert::<f64, S>(2.0) * t147
-                + (-(l5 * (d.parameters.m_tele - t144)) + d.k1 - t145 - t47)
-                    * base_rotation_x_d)
+            * (minus_two * (cos_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * gamma_d)
+                + two * (sin_gamma * bias_gamma_t20 * alpha_d)
+                + minus_two
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_t20
+                        * base_rotation_y_d) + two * bias_l5_t2
+                + (-(l5 * (d.parameters.m_tele - bias_l5_t3)) + d.m_tele_times_l_m2
+                    - bias_l5_t4 - h_b_times_m_tele_times_sin_alpha) * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * (sin_gamma * cos_alpha * sin_alpha * t75 * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t75 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t148
+                * (minus_two
+                    * (sin_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * gamma_d)
+                    + minus_two * (cos_gamma * bias_gamma_t20 * alpha_d)
+                    + two * bias_l5_t5
                     + (-(cos_alpha * cos_alpha
-                        * (l5 * (t131 - d.parameters.m_tele) - t146 + d.k1)) + d.k1 - t23
-                        - t47) * base_rotation_y_d)
+                        * (l5 * (m_tele_times_cos_gamma_squared - d.parameters.m_tele)
+                            - bias_l5_t6 + d.m_tele_times_l_m2)) + d.m_tele_times_l_m2
+                        - m_tele_times_l5 - h_b_times_m_tele_times_sin_alpha)
+                        * base_rotation_y_d)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_alpha * cos_alpha * t75 * base_rotation_z_d)
-                    + cos_alpha * cos_alpha * t75 * gamma_d)
+                * (two * (cos_alpha * cos_alpha * bias_gamma_t20 * base_rotation_z_d)
+                    + cos_alpha * cos_alpha * bias_gamma_t20 * gamma_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
-            - d.parameters.m_tele * sin_alpha * gravity_z + t96 * t149
-            + cos_alpha * cos_alpha * t75 * t141,
+            - d.parameters.m_tele * sin_alpha * gravity_z
+            + bias_alpha_t48 * alpha_d_squared
+            + cos_alpha * cos_alpha * bias_gamma_t20 * base_rotation_z_d_squared,
         m_pp
             * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * (l_pp * sin_gamma * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t28 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t152
-                    + (-t59 - t50) * base_rotation_x_d)
+                * (two * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
+                    + minus_two * (l_pp * sin_gamma * alpha_d)
+                    + two
+                        * (l_pp * cos_gamma * sin_gamma * cos_alpha_squared
+                            * base_rotation_y_d) + two * bias_l_pp_t1
+                    + (-bias_l_pp_t2 - h_b_times_sin_alpha) * base_rotation_x_d)
                 + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
-                        + nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * alpha_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t153
-                        + (-t151 - t50) * base_rotation_y_d)
+                    * (two * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
+                        + two * (l_pp * cos_gamma * alpha_d) + two * bias_l_pp_t3
+                        + (-bias_l_pp_t4 - h_b_times_sin_alpha) * base_rotation_y_d)
                 + gamma_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * t28 * base_rotation_z_d) - l_pp * t28 * gamma_d)
+                    * (minus_two * (l_pp * cos_alpha_squared * base_rotation_z_d)
+                        - l_pp * cos_alpha_squared * gamma_d)
                 - cos_gamma * cos_alpha * gravity_x - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t149 - l_pp * t28 * t141),
+                - sin_alpha * gravity_z - l_pp * alpha_d_squared
+                - l_pp * cos_alpha_squared * base_rotation_z_d_squared),
         m_pp
             * (alpha_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (l_pp * sin_gamma * sin_alpha * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_alpha * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
+                * (two * (l_pp * sin_gamma * sin_alpha * gamma_d)
+                    + minus_two * (cos_gamma * sin_alpha * l_pp_d)
+                    + two * (l_pp * cos_alpha * base_rotation_y_d)
+                    + two * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * cos_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t155 + t157
-                        + nalgebra::convert::<f64, S>(2.0) * (t38 * base_rotation_x_d)
+                    * (minus_two * bias_base_x_t1 + minus_two_times_bias_base_x_t2
+                        + two * (h_b_plus_l_pp_times_sin_alpha * base_rotation_x_d)
                         - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                + gamma_d * (t157 - t155)
-                + base_rotation_y_d * (nalgebra::convert::<f64, S>(2.0) * t158 - t159)
+                + gamma_d * (minus_two_times_bias_base_x_t2 - bias_base_x_t1)
+                + base_rotation_y_d * (two * sin_alpha_times_l_pp_d - bias_base_x_t3)
                 - gravity_x)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t42 * gamma_d)
-                    + d.k201 * cos_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(2.0) * (t46 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t42 * base_rotation_z_d)
-                    - cos_gamma * t154 * alpha_d)
+                * (two * (sin_gamma * bias_alpha_t51 * gamma_d)
+                    + d.minus_two_times_m_tele * cos_gamma * sin_alpha * l5_d
+                    + two * (bias_base_x_t4 * base_rotation_y_d)
+                    + two * (sin_gamma * bias_alpha_t51 * base_rotation_z_d)
+                    - cos_gamma * bias_base_x_t5 * alpha_d)
             + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t160 + t161
-                    + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_x_d)
-                    - cos_gamma * t32 * base_rotation_z_d) + gamma_d * (t161 - t160)
-            + base_rotation_y_d * (d.k118 * sin_alpha * l5_d - t162)
-            + d.k200 * gravity_x,
+                * (minus_two * bias_base_x_t6 + bias_base_x_t7
+                    + two * (bias_base_x_t9 * base_rotation_x_d)
+                    - cos_gamma * bias_gamma_t46 * base_rotation_z_d)
+            + gamma_d * (bias_base_x_t7 - bias_base_x_t6)
+            + base_rotation_y_d
+                * (d.two_times_m_tele * sin_alpha * l5_d - bias_base_x_t10)
+            + d.bias_base_x_k11 * gravity_x,
         m_pp
             * (alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * (l_pp * cos_gamma * sin_alpha * gamma_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_alpha * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_alpha * base_rotation_z_d)
+                * (minus_two * (l_pp * cos_gamma * sin_alpha * gamma_d)
+                    + minus_two * (sin_gamma * sin_alpha * l_pp_d)
+                    + minus_two * (l_pp * cos_alpha * base_rotation_x_d)
+                    + minus_two * (l_pp * cos_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t163 + t165
-                        + nalgebra::convert::<f64, S>(2.0) * (t38 * base_rotation_y_d)
+                    * (minus_two * bias_base_y_t1 + two_times_bias_base_y_t2
+                        + two * (h_b_plus_l_pp_times_sin_alpha * base_rotation_y_d)
                         - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * t158
-                        + nalgebra::convert::<f64, S>(2.0) * t159
+                    * (minus_two * sin_alpha_times_l_pp_d + two * bias_base_x_t3
                         - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
-                + gamma_d * (t165 - t163) - gravity_y)
+                + gamma_d * (two_times_bias_base_y_t2 - bias_base_y_t1) - gravity_y)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t42 * gamma_d)
-                    + d.k201 * sin_gamma * sin_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0) * (t46 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * t42 * base_rotation_z_d)
-                    - sin_gamma * t154 * alpha_d)
+                * (minus_two * (cos_gamma * bias_alpha_t51 * gamma_d)
+                    + d.minus_two_times_m_tele * sin_gamma * sin_alpha * l5_d
+                    + minus_two * (bias_base_x_t4 * base_rotation_x_d)
+                    + minus_two * (cos_gamma * bias_alpha_t51 * base_rotation_z_d)
+                    - sin_gamma * bias_base_x_t5 * alpha_d)
             + base_rotation_z_d
-                * (nalgebra::convert::<f64, S>(-2.0) * t166 + t167
-                    + nalgebra::convert::<f64, S>(2.0) * (t53 * base_rotation_y_d)
-                    - sin_gamma * t32 * base_rotation_z_d)
+                * (minus_two * bias_base_y_t3 + bias_base_y_t4
+                    + two * (bias_base_x_t9 * base_rotation_y_d)
+                    - sin_gamma * bias_gamma_t46 * base_rotation_z_d)
             + base_rotation_x_d
-                * (d.k201 * sin_alpha * l5_d + nalgebra::convert::<f64, S>(2.0) * t162
-                    - sin_gamma * t32 * base_rotation_x_d) + gamma_d * (t167 - t166)
-            + d.k200 * gravity_y,
+                * (d.minus_two_times_m_tele * sin_alpha * l5_d + two * bias_base_x_t10
+                    - sin_gamma * bias_gamma_t46 * base_rotation_x_d)
+            + gamma_d * (bias_base_y_t4 - bias_base_y_t3)
+            + d.bias_base_x_k11 * gravity_y,
         m_pp
             * (alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * sin_gamma * sin_alpha * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
+                * (two * (cos_alpha * l_pp_d)
+                    + minus_two * (l_pp * sin_gamma * sin_alpha * base_rotation_x_d)
+                    + two * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
                     - l_pp * sin_alpha * alpha_d)
                 + base_rotation_x_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t155
-                        + nalgebra::convert::<f64, S>(2.0) * t156
-                        + t55 * base_rotation_x_d)
+                    * (two * bias_base_x_t1 + two * bias_base_x_t2
+                        + minus_h_b_minus_l_pp_times_sin_alpha * base_rotation_x_d)
                 + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(2.0) * t163
-                        + nalgebra::convert::<f64, S>(-2.0) * t164
-                        + t55 * base_rotation_y_d) - gravity_z)
+                    * (two * bias_base_y_t1 + minus_two * bias_base_y_t2
+                        + minus_h_b_minus_l_pp_times_sin_alpha * base_rotation_y_d)
+                - gravity_z)
             + alpha_d
-                * (d.k118 * cos_alpha * l5_d
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * t42 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t42 * base_rotation_y_d)
-                    + (-(t19
-                        * (t21
-                            * (t17
-                                * (t21
-                                    * (t17 * (d.k209 * t16 + d.k213 + d.k215 * t17)
-                                        + d.k211 * t16 + d.k204) + d.k208 * t16 + d.k205
-                                    + d.k214 * t17) + t16 * (d.k206 * t21 + d.k212)
-                                + d.k216 * t21 + d.k56) + t39)) - t40 - t41) * alpha_d)
+                * (d.two_times_m_tele * cos_alpha * l5_d
+                    + minus_two * (sin_gamma * bias_alpha_t51 * base_rotation_x_d)
+                    + two * (cos_gamma * bias_alpha_t51 * base_rotation_y_d)
+                    + (-(bias_gamma_t9
+                        * (inverse_bias_gamma_t8
+                            * (bias_gamma_t7
+                                * (inverse_bias_gamma_t8
+                                    * (bias_gamma_t7
+                                        * (d.bias_base_x_k3 * bias_gamma_t6 + d.bias_base_z_k1
+                                            + d.bias_base_z_k2 * bias_gamma_t7)
+                                        + d.bias_base_z_k3 * bias_gamma_t6 + d.bias_base_x_k1)
+                                    + d.bias_base_x_k7 * bias_gamma_t6 + d.bias_base_x_k8
+                                    + d.bias_base_z_k4 * bias_gamma_t7)
+                                + bias_gamma_t6
+                                    * (d.bias_base_x_k5 * inverse_bias_gamma_t8
+                                        + d.bias_base_z_k5)
+                                + d.bias_base_z_k6 * inverse_bias_gamma_t8
+                                + d.mass_alpha_base_z_k1) + bias_alpha_t49))
+                        - sin_alpha_times_bias_gamma_t44 - bias_alpha_t50) * alpha_d)
             + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(2.0) * t160
-                    + d.k118 * sin_gamma * cos_alpha * l5_d + t54 * base_rotation_x_d)
+                * (two * bias_base_x_t6
+                    + d.two_times_m_tele * sin_gamma * cos_alpha * l5_d
+                    + bias_base_z_t1 * base_rotation_x_d)
             + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0) * t166
-                    + d.k201 * cos_gamma * cos_alpha * l5_d + t54 * base_rotation_y_d)
-            + d.k200 * gravity_z,
+                * (two * bias_base_y_t3
+                    + d.minus_two_times_m_tele * cos_gamma * cos_alpha * l5_d
+                    + bias_base_z_t1 * base_rotation_y_d)
+            + d.bias_base_x_k11 * gravity_z,
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * cos_gamma * t94 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t150 * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t85
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (l_pp * l_pp * cos_alpha * cos_alpha * t62 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t84
-                    + l_pp * sin_gamma * cos_alpha * t38 * gamma_d)
+                * (two * (l_pp * cos_gamma * bias_alpha_t2 * alpha_d)
+                    + minus_two
+                        * (cos_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
+                            * l_pp_d) + two * bias_gamma_t2
+                    + two
+                        * (l_pp * l_pp * cos_alpha * cos_alpha
+                            * minus_cos_gamma_squared_plus_one * base_rotation_y_d)
+                    + two * bias_gamma_t1
+                    + l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                        * gamma_d)
                 + alpha_d
-                    * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t168 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t138
-                        + nalgebra::convert::<f64, S>(2.0) * t136
-                        + nalgebra::convert::<f64, S>(2.0) * t137
+                    * (two * (sin_gamma * l_pp_plus_h_b_times_sin_alpha * l_pp_d)
+                        + two * bias_alpha_t4 + two * bias_alpha_t1 + two * bias_alpha_t3
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t28 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t173
-                        + nalgebra::convert::<f64, S>(2.0) * t174
-                        - l_pp * sin_gamma * cos_alpha * t38 * base_rotation_y_d)
+                    * (minus_two
+                        * (l_pp * cos_gamma * sin_gamma * cos_alpha_squared * l_pp_d)
+                        + minus_two * bias_base_rotation_x_t1
+                        + two * bias_base_rotation_x_t2
+                        - l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                            * base_rotation_y_d)
                 + l_pp_d
-                    * (nalgebra::convert::<f64, S>(2.0)
-                        * ((t59 + t50) * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t152) + t38 * gravity_y
+                    * (two * ((bias_l_pp_t2 + h_b_times_sin_alpha) * base_rotation_x_d)
+                        + minus_two * bias_l_pp_t1)
+                + h_b_plus_l_pp_times_sin_alpha * gravity_y
                 - l_pp * sin_gamma * cos_alpha * gravity_z
-                + l_pp * sin_gamma * cos_alpha * t38 * t141)
+                + l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                    * base_rotation_z_d_squared)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (cos_gamma * t111 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_gamma * cos_alpha * t143 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t90
-                    + (t169 + t80 + t81 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+                * (two * (cos_gamma * bias_alpha_t25 * alpha_d)
+                    + minus_two * (cos_gamma * cos_alpha * bias_l5_t1 * l5_d)
+                    + minus_two * bias_gamma_t32
+                    + (bias_base_rotation_x_t3 + bias_gamma_t22 + bias_gamma_t23
+                        + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] - d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
-                        - d.parameters.I_tele[2] - d.parameters.I_pp[2] + d.k217
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + t82 + t83)
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(2.0) * t89
-                    + sin_gamma * t36 * gamma_d)
-            + alpha_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t170 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * ((t21
-                            * (t17
-                                * (t112 + t19 * (d.k226 * t16 + d.k180 + t113) + t116
-                                    + d.k35) + t117 + t118 + t119) + t120 + t122 + t123 + t124)
-                            * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t142
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * t171 * base_rotation_z_d)
-                    + sin_gamma * t172 * alpha_d)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t75 * l5_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t175
-                    + (l5
-                        * (l5 * (d.k201 + d.k118 * t28) + d.k218 + d.k117 * t28
-                            + d.k247 * sin_alpha)
-                        + t16 * (d.k249 + d.k250 * t19 + d.k252 * t21) + t17 * t17 * t79
-                        + d.k241 + d.k243 + d.parameters.I_slew[2]
-                        + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                        + d.parameters.I_pp[0] - d.k244 - d.parameters.I_main[1] - d.k245
-                        - d.parameters.I_tele[1] - d.parameters.I_pp[1] - d.k123 - d.k246
-                        - d.parameters.I_slew[1] - d.parameters.I_slew[0]
-                        - d.parameters.I_main[2] - d.parameters.I_tele[2]
-                        - d.parameters.I_pp[2] + d.k120 * t28 + d.k248 * sin_alpha
-                        + d.k253 * t19 + d.k197 * t21) * base_rotation_z_d
-                    - sin_gamma * t36 * base_rotation_y_d)
-            + l5_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * ((l5 * (-d.parameters.m_tele + t144) + d.k1 - t145 - t47)
-                        * base_rotation_x_d) + nalgebra::convert::<f64, S>(-2.0) * t147)
-            + t53 * gravity_y - sin_gamma * t32 * gravity_z + sin_gamma * t36 * t141,
-        m_pp
-            * (gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (l_pp * sin_gamma * t94 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t150 * l_pp_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (t27 * t58 * t28 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t87
-                    + nalgebra::convert::<f64, S>(-2.0) * t86
-                    - l_pp * cos_gamma * cos_alpha * t38 * gamma_d)
-                + alpha_d
-                    * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t168 * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * (t27 * cos_gamma * sin_gamma * cos_alpha * sin_alpha
-                                * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t140
-                        + nalgebra::convert::<f64, S>(2.0) * t139
-                        - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
-                + l_pp_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * sin_gamma * t28 * base_rotation_x_d)
-                        + nalgebra::convert::<f64, S>(2.0)
-                            * ((t151 + t50) * base_rotation_y_d)
-                        + nalgebra::convert::<f64, S>(-2.0) * t153)
-                + base_rotation_x_d * (nalgebra::convert::<f64, S>(-2.0) * t174 + t173)
-                + t55 * gravity_x + l_pp * cos_gamma * cos_alpha * gravity_z
-                - l_pp * cos_gamma * cos_alpha * t38 * t141)
-            + gamma_d
-                * (nalgebra::convert::<f64, S>(2.0) * (sin_gamma * t111 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (sin_gamma * cos_alpha * t143 * l5_d)
-                    + (t169 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.parameters.I_slew[1]
-                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        - d.parameters.I_slew[2] - d.parameters.I_main[0]
-                        - d.parameters.I_tele[0] - d.parameters.I_pp[0])
-                        * base_rotation_x_d + nalgebra::convert::<f64, S>(2.0) * t92
-                    + nalgebra::convert::<f64, S>(-2.0) * t91
-                    - cos_gamma * t36 * gamma_d)
+                        + d.two_times_mass_gamma_gamma_k6 + d.parameters.I_slew[2]
+                        + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                        + d.parameters.I_pp[0] + bias_gamma_t24 + bias_gamma_t25)
+                        * base_rotation_y_d + two * bias_gamma_t29
+                    + sin_gamma * bias_gamma_t28 * gamma_d)
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t170 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * sin_gamma * t74 * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * ((t21
-                            * (t17 * (t125 + t126 + t127 + d.k255 * t19 + t128 + d.k35)
-                                + t16 * (t129 + d.k254 * t19 + t130) + t118 + t119) + t133
-                            + t134 + t135) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * t171 * base_rotation_z_d)
-                    - cos_gamma * t172 * alpha_d)
-            + l5_d
-                * (nalgebra::convert::<f64, S>(2.0)
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * t75
-                        * base_rotation_x_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * ((cos_alpha * cos_alpha * (t132 + t146 - d.k1) + d.k1 - t23
-                            - t47) * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t148)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * ((l5
-                        * (l5 * (-d.parameters.m_tele + t60) + d.k72 + d.k2 * t28
-                            + d.k260 * sin_alpha)
-                        + t16 * (d.k262 + d.k263 * t19 + d.k251 * t21) + t17 * t17 * t22
-                        + d.k256 + d.k242 - d.k3 - d.k4 - d.k9 - d.k70 - d.k257 - d.k160
-                        - d.k162 - d.k164 - d.k258 + d.k259 + d.k159 - d.k156 + d.k161
-                        - d.k157 + d.k163 - d.k158 + d.k5 * t28 + d.k261 * sin_alpha
-                        + d.k264 * t19 + d.k265 * t21) * base_rotation_z_d) + t175)
-            + t54 * gravity_x + cos_gamma * t32 * gravity_z - cos_gamma * t36 * t141,
-        m_pp
-            * (base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t27 * cos_gamma * t28 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (t27 * t58 * t28 * base_rotation_y_d)
-                    + nalgebra::convert::<f64, S>(-2.0) * t84 - t85)
-                + base_rotation_y_d
-                    * (nalgebra::convert::<f64, S>(-2.0)
-                        * (t27 * sin_gamma * t28 * alpha_d)
-                        + nalgebra::convert::<f64, S>(-2.0)
-                            * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                        + nalgebra::convert::<f64, S>(2.0) * t86 + t87) + gamma_d * t88
-                + base_rotation_z_d * t88 + l_pp * sin_gamma * cos_alpha * gravity_x
-                - l_pp * cos_gamma * cos_alpha * gravity_y)
-            + base_rotation_x_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (cos_gamma * t78 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (cos_gamma * cos_alpha * sin_alpha * t75 * l5_d)
-                    + (cos_gamma * cos_gamma * (t80 + t81 + d.k119 + t82 + t83)
+                * (two * (sin_gamma * bias_base_rotation_x_t4 * l5_d)
+                    + two
+                        * ((inverse_bias_gamma_t8
+                            * (bias_gamma_t7
+                                * (bias_alpha_t26
+                                    + bias_gamma_t9
+                                        * (d.bias_base_rotation_x_k9 * bias_gamma_t6
+                                            + d.bias_alpha_k14 + bias_alpha_t27) + bias_alpha_t30
+                                    + d.mass_gamma_base_rotation_x_k2) + bias_alpha_t31
+                                + bias_alpha_t32 + bias_alpha_t33) + bias_alpha_t34
+                            + bias_alpha_t35 + bias_alpha_t36 + bias_alpha_t37)
+                            * base_rotation_x_d) + two * bias_alpha_t8
+                    + two * (cos_gamma * bias_base_rotation_x_t5 * base_rotation_z_d)
+                    + sin_gamma * bias_base_rotation_x_t6 * alpha_d)
+            + base_rotation_y_d
+                * (two
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_t20
+                        * l5_d) + minus_two * bias_base_rotation_x_t7
+                    + (l5
+                        * (l5
+                            * (d.minus_two_times_m_tele
+                                + d.two_times_m_tele * cos_alpha_squared)
+                            + d.four_times_m_tele_times_l_m2
+                            + d.minus_four_times_m_tele_times_l_m2 * cos_alpha_squared
+                            + d.minus_four_times_h_b_times_m_tele * sin_alpha)
+                        + bias_gamma_t6
+                            * (d.bias_base_rotation_x_k24
+                                + d.bias_base_rotation_x_k25 * bias_gamma_t9
+                                + d.bias_base_rotation_x_k26 * inverse_bias_gamma_t8)
+                        + bias_gamma_t7 * bias_gamma_t7 * bias_gamma_t21
+                        + d.bias_base_rotation_x_k27 + d.bias_base_rotation_x_k28
                         + d.parameters.I_slew[2] + d.parameters.I_main[0]
                         + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                        + d.parameters.I_slew[0] - d.parameters.I_slew[1]
-                        - d.parameters.I_main[1] + d.parameters.I_main[2]
-                        - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[1] + d.parameters.I_pp[2])
-                        * base_rotation_y_d + nalgebra::convert::<f64, S>(-2.0) * t89
-                    + t90)
-            + base_rotation_y_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (sin_gamma * t78 * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0)
-                        * (sin_gamma * cos_alpha * sin_alpha * t75 * l5_d)
-                    + nalgebra::convert::<f64, S>(2.0) * t91 - t92) + gamma_d * t93
-            + base_rotation_z_d * t93 + sin_gamma * t32 * gravity_x
-            - cos_gamma * t32 * gravity_y,
+                        - d.two_times_m_main_times_l_m1_squared - d.parameters.I_main[1]
+                        - d.two_times_m_tele_times_l_m2_squared - d.parameters.I_tele[1]
+                        - d.parameters.I_pp[1] - d.bias_gamma_k15
+                        - d.bias_base_rotation_x_k29 - d.parameters.I_slew[1]
+                        - d.parameters.I_slew[0] - d.parameters.I_main[2]
+                        - d.parameters.I_tele[2] - d.parameters.I_pp[2]
+                        + d.bias_gamma_k19 * cos_alpha_squared
+                        + d.bias_base_rotation_x_k30 * sin_alpha
+                        + d.bias_base_rotation_x_k31 * bias_gamma_t9
+                        + d.bias_base_rotation_x_k32 * inverse_bias_gamma_t8)
+                        * base_rotation_z_d
+                    - sin_gamma * bias_gamma_t28 * base_rotation_y_d)
+            + l5_d
+                * (minus_two
+                    * ((l5 * (-d.parameters.m_tele + bias_l5_t3) + d.m_tele_times_l_m2
+                        - bias_l5_t4 - h_b_times_m_tele_times_sin_alpha)
+                        * base_rotation_x_d) + minus_two * bias_l5_t2)
+            + bias_base_x_t9 * gravity_y - sin_gamma * bias_gamma_t46 * gravity_z
+            + sin_gamma * bias_gamma_t28 * base_rotation_z_d_squared,
+        m_pp
+            * (gamma_d
+                * (two * (l_pp * sin_gamma * bias_alpha_t2 * alpha_d)
+                    + minus_two
+                        * (sin_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
+                            * l_pp_d)
+                    + minus_two
+                        * (l_pp_squared * cos_gamma_squared * cos_alpha_squared
+                            * base_rotation_x_d) + minus_two * bias_gamma_t4
+                    + minus_two * bias_gamma_t3
+                    - l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                        * gamma_d)
+                + alpha_d
+                    * (minus_two * (cos_gamma * l_pp_plus_h_b_times_sin_alpha * l_pp_d)
+                        + two
+                            * (l_pp_squared * cos_gamma * sin_gamma * cos_alpha
+                                * sin_alpha * base_rotation_x_d) + two * bias_alpha_t6
+                        + two * bias_alpha_t5
+                        - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
+                + l_pp_d
+                    * (minus_two
+                        * (l_pp * cos_gamma * sin_gamma * cos_alpha_squared
+                            * base_rotation_x_d)
+                        + two
+                            * ((bias_l_pp_t4 + h_b_times_sin_alpha) * base_rotation_y_d)
+                        + minus_two * bias_l_pp_t3)
+                + base_rotation_x_d
+                    * (minus_two * bias_base_rotation_x_t2 + bias_base_rotation_x_t1)
+                + minus_h_b_minus_l_pp_times_sin_alpha * gravity_x
+                + l_pp * cos_gamma * cos_alpha * gravity_z
+                - l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                    * base_rotation_z_d_squared)
+            + gamma_d
+                * (two * (sin_gamma * bias_alpha_t25 * alpha_d)
+                    + minus_two * (sin_gamma * cos_alpha * bias_l5_t1 * l5_d)
+                    + (bias_base_rotation_x_t3 + d.parameters.I_main[1]
+                        + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+                        + d.parameters.I_slew[1] - d.parameters.I_slew[0]
+                        - d.parameters.I_main[2] - d.parameters.I_tele[2]
+                        - d.parameters.I_pp[2] - d.parameters.I_slew[2]
+                        - d.parameters.I_main[0] - d.parameters.I_tele[0]
+                        - d.parameters.I_pp[0]) * base_rotation_x_d
+                    + two * bias_gamma_t34 + minus_two * bias_gamma_t33
+                    - cos_gamma * bias_gamma_t28 * gamma_d)
+            + alpha_d
+                * (minus_two * (cos_gamma * bias_base_rotation_x_t4 * l5_d)
+                    + two * (cos_gamma * sin_gamma * bias_gamma_t42 * base_rotation_x_d)
+                    + two
+                        * ((inverse_bias_gamma_t8
+                            * (bias_gamma_t7
+                                * (bias_alpha_t38 + bias_alpha_t39 + bias_alpha_t40
+                                    + d.bias_base_rotation_y_k1 * bias_gamma_t9 + bias_alpha_t41
+                                    + d.mass_gamma_base_rotation_x_k2)
+                                + bias_gamma_t6
+                                    * (bias_alpha_t42
+                                        + d.bias_base_rotation_y_k2 * bias_gamma_t9
+                                        + bias_alpha_t43) + bias_alpha_t32 + bias_alpha_t33)
+                            + bias_alpha_t45 + bias_alpha_t46 + bias_alpha_t47)
+                            * base_rotation_y_d)
+                    + two * (sin_gamma * bias_base_rotation_x_t5 * base_rotation_z_d)
+                    - cos_gamma * bias_base_rotation_x_t6 * alpha_d)
+            + l5_d
+                * (two
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_t20
+                        * base_rotation_x_d)
+                    + minus_two
+                        * ((cos_alpha * cos_alpha
+                            * (bias_alpha_t44 + bias_l5_t6 - d.m_tele_times_l_m2)
+                            + d.m_tele_times_l_m2 - m_tele_times_l5
+                            - h_b_times_m_tele_times_sin_alpha) * base_rotation_y_d)
+                    + minus_two * bias_l5_t5)
+            + base_rotation_x_d
+                * (minus_two
+                    * ((l5
+                        * (l5 * (-d.parameters.m_tele + m_tele_times_cos_alpha_squared)
+                            + d.two_times_m_tele_times_l_m2
+                            + d.minus_two_times_m_tele_times_l_m2 * cos_alpha_squared
+                            + d.minus_two_times_h_b_times_m_tele * sin_alpha)
+                        + bias_gamma_t6
+                            * (d.bias_base_rotation_y_k3
+                                + d.bias_base_rotation_y_k4 * bias_gamma_t9
+                                + d.bias_base_rotation_y_k5 * inverse_bias_gamma_t8)
+                        + bias_gamma_t7 * bias_gamma_t7 * bias_gamma_t26
+                        + d.bias_base_rotation_y_k6 + d.bias_base_rotation_y_k7
+                        - d.m_main_times_l_m1_squared - d.m_tele_times_l_m2_squared
+                        - d.l_b2_squared_times_m_cyl_rod - d.m_slew_times_z_slew_squared
+                        - d.half_times_I_slew_0 - d.half_times_I_main_2
+                        - d.half_times_I_tele_2 - d.half_times_I_pp_2
+                        - d.half_times_I_slew_1 + d.half_times_I_slew_2
+                        + d.half_times_I_main_0 - d.half_times_I_main_1
+                        + d.half_times_I_tele_0 - d.half_times_I_tele_1
+                        + d.half_times_I_pp_0 - d.half_times_I_pp_1
+                        + d.mass_gamma_base_rotation_x_k4 * cos_alpha_squared
+                        + d.bias_base_rotation_y_k8 * sin_alpha
+                        + d.bias_base_rotation_y_k9 * bias_gamma_t9
+                        + d.half_times_bias_base_rotation_x_k32 * inverse_bias_gamma_t8)
+                        * base_rotation_z_d) + bias_base_rotation_x_t7)
+            + bias_base_z_t1 * gravity_x + cos_gamma * bias_gamma_t46 * gravity_z
+            - cos_gamma * bias_gamma_t28 * base_rotation_z_d_squared,
+        bias_gamma,
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -2234,60 +2842,92 @@ pub fn gravity<S: RealField + Copy>(
     let alpha = q[1];
     let l5 = q[2];
     let l_pp = q[3];
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t10 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t11 = d.k16 + d.k17 * t9 + d.k18 * t10;
-    let t12 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t11).sqrt();
-    let t13 = nalgebra::convert::<f64, S>(1.0) / t11;
-    let t14 = d.parameters.m_tele * l5 + d.k22 - d.k1;
-    let t15 = cos_alpha * t14;
-    let t16 = d.k23 + d.k24 * t12;
-    let t17 = t15 + t10 * t16 + d.k21 + d.k25 * t12;
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t19 = sin_gamma * t17;
-    let t20 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let t21 = cos_gamma * t17;
-    let t22 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let t23 = l_pp * sin_alpha;
-    let t24 = sin_alpha * t14;
-    let t25 = t12
-        * (t13 * (t10 * (d.k52 * t9 + d.k54 + d.k55 * t10) + d.k53 * t9) + d.k24 * t9)
-        + t24 + d.k23 * t9;
-    let t26 = t9 * t16;
-    let t27 = d.k60 * t12;
-    let t28 = -d.parameters.m_slew - d.parameters.m_main - d.parameters.m_tele
-        - d.parameters.m_cyl_barrel - d.parameters.m_cyl_rod - m_pp;
+    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let gravity_gamma_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+        - d.m_tele_times_l_m2;
+    let cos_alpha_times_gravity_gamma_t1 = cos_alpha * gravity_gamma_t1;
+    let gravity_gamma_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let gravity_gamma_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let gravity_gamma_t4 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_t3
+        + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_t2;
+    let gravity_gamma_t5 = one / (minus_two * gravity_gamma_t4).sqrt();
+    let gravity_gamma_t6 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_k1 * gravity_gamma_t5;
+    let gravity_gamma_t7 = cos_alpha_times_gravity_gamma_t1
+        + gravity_gamma_t2 * gravity_gamma_t6 + d.mass_gamma_base_x_k2
+        + d.mass_gamma_base_x_k3 * gravity_gamma_t5;
+    let sin_gamma_times_gravity_gamma_t7 = sin_gamma * gravity_gamma_t7;
+    let gravity_gamma_t8 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let cos_gamma_times_gravity_gamma_t7 = cos_gamma * gravity_gamma_t7;
+    let gravity_gamma_t9 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let gravity_gamma = gravity_x * (sin_gamma_times_gravity_gamma_t7 + gravity_gamma_t8)
+        + gravity_y * (-cos_gamma_times_gravity_gamma_t7 - gravity_gamma_t9);
+    let inverse_gravity_gamma_t4 = one / gravity_gamma_t4;
+    let sin_alpha_times_gravity_gamma_t1 = sin_alpha * gravity_gamma_t1;
+    let gravity_alpha_t1 = gravity_gamma_t5
+        * (inverse_gravity_gamma_t4
+            * (gravity_gamma_t2
+                * (d.mass_alpha_base_x_k1 * gravity_gamma_t3 + d.mass_alpha_base_x_k2
+                    + d.mass_alpha_base_x_k3 * gravity_gamma_t2)
+                + d.mass_alpha_base_x_k4 * gravity_gamma_t3)
+            + d.mass_gamma_base_x_k1 * gravity_gamma_t3)
+        + sin_alpha_times_gravity_gamma_t1 + d.l_b2_times_m_cyl_rod * gravity_gamma_t3;
+    let gravity_base_x_t1 = -d.parameters.m_slew - d.parameters.m_main
+        - d.parameters.m_tele - d.parameters.m_cyl_barrel - d.parameters.m_cyl_rod
+        - m_pp;
+    let gravity_base_rotation_x_t1 = gravity_gamma_t3 * gravity_gamma_t6;
+    let gravity_base_rotation_x_t2 = d.mass_base_x_base_rotation_y_k3 * gravity_gamma_t5;
+    let l_pp_times_sin_alpha = l_pp * sin_alpha;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        gravity_x * (t19 + t20) + gravity_y * (-t21 - t22),
+        gravity_gamma,
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
-                - l_pp * cos_alpha * gravity_z) + cos_gamma * t25 * gravity_x
-            + sin_gamma * t25 * gravity_y
-            + (-(t12
-                * (t13 * (t10 * (d.k56 * t9 + d.k57 + d.k52 * t10) + d.k54 * t9 + d.k59)
-                    + d.k24 * t10)) - t15 - d.k23 * t10) * gravity_z,
+                - l_pp * cos_alpha * gravity_z)
+            + cos_gamma * gravity_alpha_t1 * gravity_x
+            + sin_gamma * gravity_alpha_t1 * gravity_y
+            + (-(gravity_gamma_t5
+                * (inverse_gravity_gamma_t4
+                    * (gravity_gamma_t2
+                        * (d.mass_alpha_base_z_k1 * gravity_gamma_t3
+                            + d.mass_alpha_base_z_k2
+                            + d.mass_alpha_base_x_k1 * gravity_gamma_t2)
+                        + d.mass_alpha_base_x_k2 * gravity_gamma_t3
+                        + d.mass_alpha_base_z_k3)
+                    + d.mass_gamma_base_x_k1 * gravity_gamma_t2))
+                - cos_alpha_times_gravity_gamma_t1
+                - d.l_b2_times_m_cyl_rod * gravity_gamma_t2) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
                 - sin_alpha * gravity_z),
-        gravity_x * t28,
-        gravity_y * t28,
-        gravity_z * t28,
+        gravity_x * gravity_base_x_t1,
+        gravity_y * gravity_base_x_t1,
+        gravity_z * gravity_base_x_t1,
         gravity_y
-            * (t24 + t26 + d.k66 + d.k67 + d.k68 + t27 + (d.parameters.h_b + t23) * m_pp)
-            + gravity_z * (-t19 - t20),
+            * (sin_alpha_times_gravity_gamma_t1 + gravity_base_rotation_x_t1
+                + d.mass_base_x_base_rotation_y_k1 + d.m_slew_times_z_slew
+                + d.mass_base_x_base_rotation_y_k2 + gravity_base_rotation_x_t2
+                + (d.parameters.h_b + l_pp_times_sin_alpha) * m_pp)
+            + gravity_z * (-sin_gamma_times_gravity_gamma_t7 - gravity_gamma_t8),
         gravity_x
-            * (-t24 - t26 - d.k66 - d.k67 - d.k68 - t27
-                + (-d.parameters.h_b - t23) * m_pp) + gravity_z * (t21 + t22),
-        gravity_x * (t19 + t20) + gravity_y * (-t21 - t22),
+            * (-sin_alpha_times_gravity_gamma_t1 - gravity_base_rotation_x_t1
+                - d.mass_base_x_base_rotation_y_k1 - d.m_slew_times_z_slew
+                - d.mass_base_x_base_rotation_y_k2 - gravity_base_rotation_x_t2
+                + (-d.parameters.h_b - l_pp_times_sin_alpha) * m_pp)
+            + gravity_z * (cos_gamma_times_gravity_gamma_t7 + gravity_gamma_t9),
+        gravity_gamma,
     ])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
@@ -2324,156 +2964,350 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let base_rotation_y_dd = qdd[8];
     let base_rotation_z_d = qd[9];
     let base_rotation_z_dd = qdd[9];
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t26 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t27 = cos_alpha * d.k20 - sin_alpha * d.k19;
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let two: S = nalgebra::convert::<f64, S>(2.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t29 = alpha_d * alpha_d;
-    let t30 = -d.k270 + d.parameters.l_b2 * t27;
-    let t31 = -d.k27 + d.parameters.l_b2 * t26;
-    let t32 = t31 * t31;
-    let t33 = t30 * t30;
-    let t34 = t32 + t33;
-    let t35 = t34.sqrt();
-    let t36 = nalgebra::convert::<f64, S>(1.0) / t35;
-    let t37 = t30 * t36;
-    let t38 = cos_gamma * base_rotation_x_d;
-    let t39 = sin_gamma * base_rotation_y_d;
-    let t40 = t38 + t39;
-    let t41 = -(sin_gamma * base_rotation_x_d) + cos_gamma * base_rotation_y_d;
-    let t42 = gamma_dd + (base_rotation_x_d * base_rotation_y_d + base_rotation_z_dd);
-    let t43 = gamma_d + base_rotation_z_d;
-    let t44 = -(sin_alpha * t40) + cos_alpha * t43;
-    let t45 = base_rotation_x_dd - base_rotation_y_d * base_rotation_z_d;
-    let t46 = base_rotation_x_d * base_rotation_z_d + base_rotation_y_dd;
-    let t47 = gamma_d * t41 + cos_gamma * t45 + sin_gamma * t46;
-    let t48 = -alpha_d + t41;
-    let t49 = d.k272 * (alpha_d * t44 + cos_alpha * t47 + sin_alpha * t42)
-        + d.k273 * t48 * t44;
-    let t50 = -gravity_x + base_x_dd;
-    let t51 = -gravity_y + base_y_dd;
-    let t52 = -(sin_gamma * t50) + cos_gamma * t51;
-    let t53 = -t47 + t41 * t43;
-    let t54 = t52 + d.k270 * (t40 * t41 + t42) + d.k28 * t53;
-    let t55 = t31 * t36;
-    let t56 = t37 * t40;
-    let t57 = t55 * t43;
-    let t58 = t56 + t57;
-    let t59 = nalgebra::convert::<f64, S>(1.0) / t34;
-    let t60 = d.parameters.l_b2 * t27 * alpha_d;
-    let t61 = -(d.parameters.l_b2 * t26 * alpha_d);
-    let t62 = t30 * t59 * t60 - t31 * t59 * t61;
-    let t63 = t41 - t62;
-    let t64 = t58 * t63 + (t62 * (-t56 - t57) - t55 * t47 + t37 * t42);
-    let t65 = d.parameters.m_cyl_barrel * (t54 + d.parameters.d_cyl_barrel * t64);
-    let t66 = -d.parameters.d_cyl_rod + t35;
-    let t67 = -(t55 * t40) + t37 * t43;
-    let t68 = t55 * t60 + t37 * t61;
-    let t69 = d.parameters.m_cyl_rod
-        * (t54 + t66 * t64 + (nalgebra::convert::<f64, S>(2.0) * t67) * t68);
-    let t70 = t65 + t69;
-    let t71 = d.parameters.d_cyl_barrel * t65 + t66 * t69 + d.k274 * t64;
-    let t72 = -d.parameters.l_m2 + l5;
-    let t73 = t52 + d.parameters.h_b * t53;
-    let t74 = cos_alpha * t40;
-    let t75 = sin_alpha * t43;
-    let t76 = t74 + t75;
-    let t77 = alpha_d * (-t74 - t75) - sin_alpha * t47 + cos_alpha * t42;
-    let t78 = t76 * t48 + t77;
-    let t79 = d.parameters.m_main * (t73 + d.parameters.l_m1 * t78);
-    let t80 = nalgebra::convert::<f64, S>(2.0) * t44;
-    let t81 = d.parameters.m_tele * (l5_d * t80 + t73 + t72 * t78);
-    let t82 = m_pp * (l_pp_d * t80 + t73 + l_pp * t78);
-    let t83 = d.parameters.l_m1 * t79 + t72 * t81 + l_pp * t82
-        + (d.k275 * t76 * t48 + d.k276 * t77);
-    let t84 = -gravity_z + base_z_dd;
-    let t85 = cos_gamma * t50 + sin_gamma * t51;
-    let t86 = t41 * t41;
-    let t87 = -t86 - t43 * t43;
-    let t88 = t40 * t43;
-    let t89 = gamma_d * (-t38 - t39) - sin_gamma * t45 + cos_gamma * t46;
-    let t90 = t88 + t89;
-    let t91 = t88 - t89;
-    let t92 = -(t40 * t40) - t86;
-    let t93 = t55 * t84 + t37 * t85 + d.k270 * t37 * t87 + d.k28 * t37 * t90
-        + d.k270 * t55 * t91 + d.k28 * t55 * t92;
-    let t94 = -(t63 * t63) - t67 * t67;
-    let t95 = t61 * t61;
-    let t96 = -(d.parameters.l_b2 * t26 * t29) + d.parameters.l_b2 * t27 * alpha_dd;
-    let t97 = -(d.parameters.l_b2 * t27 * t29) - d.parameters.l_b2 * t26 * alpha_dd;
-    let t98 = d.parameters.m_cyl_rod
-        * (t93 + t66 * t94
-            + (t60
-                * (nalgebra::convert::<f64, S>(-2.0) * (t31 * t30 * t59 * t36 * t61)
-                    + t36 * (-(t32 * t59) + nalgebra::convert::<f64, S>(1.0)) * t60)
-                + t36 * (-(t33 * t59) + nalgebra::convert::<f64, S>(1.0)) * t95
-                + t55 * t96 + t37 * t97));
-    let t99 = t37 * t84 - t55 * t85 - d.k270 * t55 * t87 - d.k28 * t55 * t90
-        + d.k270 * t37 * t91 + d.k28 * t37 * t92;
-    let t100 = t59 * t59;
-    let t101 = t58 * t67
-        - (t89
-            - (t60
-                * (nalgebra::convert::<f64, S>(2.0) * (t59 * t59 * (t32 - t33) * t61)
-                    + nalgebra::convert::<f64, S>(-2.0) * (t31 * t30 * t100 * t60))
-                + nalgebra::convert::<f64, S>(2.0) * (t31 * t30 * t100 * t95)
-                + t30 * t59 * t96 - t31 * t59 * t97));
-    let t102 = d.parameters.m_cyl_barrel * (t99 + d.parameters.d_cyl_barrel * t101);
-    let t103 = d.parameters.m_cyl_rod
-        * (t99 + t66 * t101 + (nalgebra::convert::<f64, S>(-2.0) * t63) * t68);
-    let t104 = -(d.parameters.d_cyl_barrel * t102) - t66 * t103 - d.k274 * t101;
-    let t105 = cos_alpha * t84 - sin_alpha * t85 - d.parameters.h_b * sin_alpha * t90
-        + d.parameters.h_b * cos_alpha * t92;
-    let t106 = -alpha_dd + t89;
-    let t107 = t76 * t44 - t106;
-    let t108 = d.parameters.m_main * (t105 + d.parameters.l_m1 * t107);
-    let t109 = nalgebra::convert::<f64, S>(-2.0) * t48;
-    let t110 = d.parameters.m_tele * (l5_d * t109 + t105 + t72 * t107);
-    let t111 = m_pp * (l_pp_d * t109 + t105 + l_pp * t107);
-    let t112 = -(d.parameters.l_m1 * t108) - t72 * t110 - l_pp * t111
-        + (d.k277 * t76 * t44 + d.k278 * t106);
-    let t113 = sin_alpha * t84 + cos_alpha * t85 + d.parameters.h_b * cos_alpha * t90
-        + d.parameters.h_b * sin_alpha * t92;
-    let t114 = -(t48 * t48) - t44 * t44;
-    let t115 = d.parameters.m_slew * (t85 + d.parameters.z_slew * t90);
-    let t116 = d.parameters.m_cyl_barrel * (t93 + d.parameters.d_cyl_barrel * t94) + t98;
-    let t117 = t102 + t103;
-    let t118 = t37 * t116 - t55 * t117;
-    let t119 = d.parameters.m_main * (t113 + d.parameters.l_m1 * t114)
-        + d.parameters.m_tele * (l5_dd + t113 + t72 * t114)
-        + m_pp * (l_pp_dd + t113 + l_pp * t114);
-    let t120 = t108 + t110 + t111;
-    let t121 = cos_alpha * t119 - sin_alpha * t120;
-    let t122 = t115 + t118 + t121;
-    let t123 = d.parameters.m_slew * (t52 + d.parameters.z_slew * t53);
-    let t124 = t79 + t81 + t82;
-    let t125 = t123 + t70 + t124;
-    let t126 = t55 * t116 + t37 * t117;
-    let t127 = -(d.parameters.z_slew * t123)
-        + (d.parameters.I_slew[0] * t47 + d.k280 * t41 * t43) + cos_alpha * t49
-        + d.k279 * t70 - t55 * t71 - d.parameters.h_b * t124 - sin_alpha * t83;
-    let t128 = d.parameters.z_slew * t115
-        + (d.k281 * t40 * t43 + d.parameters.I_slew[1] * t89) + t104 + d.k28 * t118
-        - d.k270 * t126 + t112 + d.parameters.h_b * t121;
+    let cos_gamma_times_base_rotation_x_d = cos_gamma * base_rotation_x_d;
+    let sin_gamma_times_base_rotation_y_d = sin_gamma * base_rotation_y_d;
+    let angular_velocity_slewing_x = cos_gamma_times_base_rotation_x_d
+        + sin_gamma_times_base_rotation_y_d;
+    let angular_velocity_slewing_y = -(sin_gamma * base_rotation_x_d)
+        + cos_gamma * base_rotation_y_d;
+    let angular_acceleration_base_z = base_rotation_x_d * base_rotation_y_d
+        + base_rotation_z_dd;
+    let angular_acceleration_slewing_z = gamma_dd + angular_acceleration_base_z;
+    let euler_moment_slewing_base_z = d.minus_I_slew_0_plus_I_slew_1
+        * angular_velocity_slewing_x * angular_velocity_slewing_y
+        + d.parameters.I_slew[2] * angular_acceleration_slewing_z;
+    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let angular_velocity_slewing_z = gamma_d + base_rotation_z_d;
+    let angular_velocity_arm_z = -(sin_alpha * angular_velocity_slewing_x)
+        + cos_alpha * angular_velocity_slewing_z;
+    let angular_acceleration_base_x = base_rotation_x_dd
+        - base_rotation_y_d * base_rotation_z_d;
+    let angular_acceleration_base_y = base_rotation_x_d * base_rotation_z_d
+        + base_rotation_y_dd;
+    let angular_acceleration_slewing_x = gamma_d * angular_velocity_slewing_y
+        + cos_gamma * angular_acceleration_base_x
+        + sin_gamma * angular_acceleration_base_y;
+    let angular_acceleration_arm_x = alpha_d * angular_velocity_arm_z
+        + cos_alpha * angular_acceleration_slewing_x
+        + sin_alpha * angular_acceleration_slewing_z;
+    let angular_velocity_arm_y = -alpha_d + angular_velocity_slewing_y;
+    let euler_moment_main_arm_x = d.euler_moment_main_arm_x_k1
+        * angular_acceleration_arm_x
+        + d.euler_moment_main_arm_x_k2 * angular_velocity_arm_y * angular_velocity_arm_z;
+    let origin_acceleration_base_x = -gravity_x + base_x_dd;
+    let origin_acceleration_base_y = -gravity_y + base_y_dd;
+    let origin_acceleration_slewing_y = -(sin_gamma * origin_acceleration_base_x)
+        + cos_gamma * origin_acceleration_base_y;
+    let rotational_acceleration_slewing_yx = angular_velocity_slewing_x
+        * angular_velocity_slewing_y + angular_acceleration_slewing_z;
+    let rotational_acceleration_slewing_yz = -angular_acceleration_slewing_x
+        + angular_velocity_slewing_y * angular_velocity_slewing_z;
+    let origin_acceleration_cylinder_y = origin_acceleration_slewing_y
+        + d.l_b1_times_cos_psi_c * rotational_acceleration_slewing_yx
+        + d.origin_acceleration_cylinder_y_k1 * rotational_acceleration_slewing_yz;
+    let d_radial_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let d_radial = -d.l_b1_times_cos_psi_c + d.parameters.l_b2 * d_radial_t1;
+    let d_height_t1 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let d_height = -d.l_b1_times_sin_psi_c + d.parameters.l_b2 * d_height_t1;
+    let d_height_squared = d_height * d_height;
+    let d_radial_squared = d_radial * d_radial;
+    let l4_t1 = d_height_squared + d_radial_squared;
+    let l4 = l4_t1.sqrt();
+    let inverse_l4 = one / l4;
+    let cos_cylinder_elevation = d_radial * inverse_l4;
+    let angular_velocity_cylinder_x_t1 = cos_cylinder_elevation
+        * angular_velocity_slewing_x;
+    let sin_cylinder_elevation = d_height * inverse_l4;
+    let angular_velocity_cylinder_x_t2 = sin_cylinder_elevation
+        * angular_velocity_slewing_z;
+    let angular_velocity_cylinder_x = angular_velocity_cylinder_x_t1
+        + angular_velocity_cylinder_x_t2;
+    let inverse_l4_t1 = one / l4_t1;
+    let d_height_d = d.parameters.l_b2 * d_radial_t1 * alpha_d;
+    let d_radial_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d);
+    let cylinder_elevation_d = d_radial * inverse_l4_t1 * d_height_d
+        - d_height * inverse_l4_t1 * d_radial_d;
+    let angular_velocity_cylinder_y = angular_velocity_slewing_y - cylinder_elevation_d;
+    let angular_acceleration_cylinder_z = cylinder_elevation_d
+        * (-angular_velocity_cylinder_x_t1 - angular_velocity_cylinder_x_t2)
+        - sin_cylinder_elevation * angular_acceleration_slewing_x
+        + cos_cylinder_elevation * angular_acceleration_slewing_z;
+    let rotational_acceleration_cylinder_yx = angular_velocity_cylinder_x
+        * angular_velocity_cylinder_y + angular_acceleration_cylinder_z;
+    let acceleration_less_gravity_cylinder_barrel_y = origin_acceleration_cylinder_y
+        + d.parameters.d_cyl_barrel * rotational_acceleration_cylinder_yx;
+    let inertial_load_cylinder_barrel_y = d.parameters.m_cyl_barrel
+        * acceleration_less_gravity_cylinder_barrel_y;
+    let position_cylinder_rod_x = -d.parameters.d_cyl_rod + l4;
+    let angular_velocity_cylinder_z = -(sin_cylinder_elevation
+        * angular_velocity_slewing_x)
+        + cos_cylinder_elevation * angular_velocity_slewing_z;
+    let coriolis_cylinder_yx = two * angular_velocity_cylinder_z;
+    let l4_d = sin_cylinder_elevation * d_height_d + cos_cylinder_elevation * d_radial_d;
+    let acceleration_less_gravity_cylinder_rod_y = origin_acceleration_cylinder_y
+        + position_cylinder_rod_x * rotational_acceleration_cylinder_yx
+        + coriolis_cylinder_yx * l4_d;
+    let inertial_load_cylinder_rod_y = d.parameters.m_cyl_rod
+        * acceleration_less_gravity_cylinder_rod_y;
+    let force_cylinder_y = inertial_load_cylinder_barrel_y
+        + inertial_load_cylinder_rod_y;
+    let inertial_load_axis_cylinder_barrel_y = d.I_cyl_barrel_plus_I_cyl_rod
+        * rotational_acceleration_cylinder_yx;
+    let moment_cylinder_z = d.parameters.d_cyl_barrel * inertial_load_cylinder_barrel_y
+        + position_cylinder_rod_x * inertial_load_cylinder_rod_y
+        + inertial_load_axis_cylinder_barrel_y;
+    let origin_acceleration_arm_y = origin_acceleration_slewing_y
+        + d.parameters.h_b * rotational_acceleration_slewing_yz;
+    let angular_velocity_arm_x_t1 = cos_alpha * angular_velocity_slewing_x;
+    let angular_velocity_arm_x_t2 = sin_alpha * angular_velocity_slewing_z;
+    let angular_velocity_arm_x = angular_velocity_arm_x_t1 + angular_velocity_arm_x_t2;
+    let angular_acceleration_arm_z = alpha_d
+        * (-angular_velocity_arm_x_t1 - angular_velocity_arm_x_t2)
+        - sin_alpha * angular_acceleration_slewing_x
+        + cos_alpha * angular_acceleration_slewing_z;
+    let rotational_acceleration_arm_yx = angular_velocity_arm_x * angular_velocity_arm_y
+        + angular_acceleration_arm_z;
+    let acceleration_less_gravity_main_arm_y = origin_acceleration_arm_y
+        + d.parameters.l_m1 * rotational_acceleration_arm_yx;
+    let inertial_load_main_arm_y = d.parameters.m_main
+        * acceleration_less_gravity_main_arm_y;
+    let position_telescopic_arm_x = -d.parameters.l_m2 + l5;
+    let coriolis_arm_yx = two * angular_velocity_arm_z;
+    let acceleration_less_gravity_telescopic_arm_y = l5_d * coriolis_arm_yx
+        + origin_acceleration_arm_y
+        + position_telescopic_arm_x * rotational_acceleration_arm_yx;
+    let inertial_load_telescopic_arm_y = d.parameters.m_tele
+        * acceleration_less_gravity_telescopic_arm_y;
+    let acceleration_less_gravity_person_y = l_pp_d * coriolis_arm_yx
+        + origin_acceleration_arm_y + l_pp * rotational_acceleration_arm_yx;
+    let inertial_load_person_y = m_pp * acceleration_less_gravity_person_y;
+    let euler_moment_main_arm_z = d.euler_moment_main_arm_z_k1 * angular_velocity_arm_x
+        * angular_velocity_arm_y
+        + d.euler_moment_main_arm_z_k2 * angular_acceleration_arm_z;
+    let moment_arm_z = d.parameters.l_m1 * inertial_load_main_arm_y
+        + position_telescopic_arm_x * inertial_load_telescopic_arm_y
+        + l_pp * inertial_load_person_y + euler_moment_main_arm_z;
+    let moment_slewing_z = euler_moment_slewing_base_z
+        + sin_alpha * euler_moment_main_arm_x + d.l_b1_times_cos_psi_c * force_cylinder_y
+        + cos_cylinder_elevation * moment_cylinder_z + cos_alpha * moment_arm_z;
+    let origin_acceleration_base_z = -gravity_z + base_z_dd;
+    let origin_acceleration_slewing_x = cos_gamma * origin_acceleration_base_x
+        + sin_gamma * origin_acceleration_base_y;
+    let angular_velocity_slewing_y_squared = angular_velocity_slewing_y
+        * angular_velocity_slewing_y;
+    let rotational_acceleration_slewing_xx = -angular_velocity_slewing_y_squared
+        - angular_velocity_slewing_z * angular_velocity_slewing_z;
+    let rotational_acceleration_slewing_xz_t1 = angular_velocity_slewing_x
+        * angular_velocity_slewing_z;
+    let angular_acceleration_slewing_y = gamma_d
+        * (-cos_gamma_times_base_rotation_x_d - sin_gamma_times_base_rotation_y_d)
+        - sin_gamma * angular_acceleration_base_x
+        + cos_gamma * angular_acceleration_base_y;
+    let rotational_acceleration_slewing_xz = rotational_acceleration_slewing_xz_t1
+        + angular_acceleration_slewing_y;
+    let rotational_acceleration_slewing_zx = rotational_acceleration_slewing_xz_t1
+        - angular_acceleration_slewing_y;
+    let rotational_acceleration_slewing_zz = -(angular_velocity_slewing_x
+        * angular_velocity_slewing_x) - angular_velocity_slewing_y_squared;
+    let origin_acceleration_cylinder_x = sin_cylinder_elevation
+        * origin_acceleration_base_z
+        + cos_cylinder_elevation * origin_acceleration_slewing_x
+        + d.l_b1_times_cos_psi_c * cos_cylinder_elevation
+            * rotational_acceleration_slewing_xx
+        + d.origin_acceleration_cylinder_y_k1 * cos_cylinder_elevation
+            * rotational_acceleration_slewing_xz
+        + d.l_b1_times_cos_psi_c * sin_cylinder_elevation
+            * rotational_acceleration_slewing_zx
+        + d.origin_acceleration_cylinder_y_k1 * sin_cylinder_elevation
+            * rotational_acceleration_slewing_zz;
+    let rotational_acceleration_cylinder_xx = -(angular_velocity_cylinder_y
+        * angular_velocity_cylinder_y)
+        - angular_velocity_cylinder_z * angular_velocity_cylinder_z;
+    let d_radial_d_squared = d_radial_d * d_radial_d;
+    let alpha_d_squared = alpha_d * alpha_d;
+    let d_height_d_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d_squared)
+        + d.parameters.l_b2 * d_radial_t1 * alpha_dd;
+    let d_radial_d_d = -(d.parameters.l_b2 * d_radial_t1 * alpha_d_squared)
+        - d.parameters.l_b2 * d_height_t1 * alpha_dd;
+    let l4_d_d = d_height_d
+        * (minus_two * (d_height * d_radial * inverse_l4_t1 * inverse_l4 * d_radial_d)
+            + inverse_l4 * (-(d_height_squared * inverse_l4_t1) + one) * d_height_d)
+        + inverse_l4 * (-(d_radial_squared * inverse_l4_t1) + one) * d_radial_d_squared
+        + sin_cylinder_elevation * d_height_d_d + cos_cylinder_elevation * d_radial_d_d;
+    let acceleration_less_gravity_cylinder_rod_x = origin_acceleration_cylinder_x
+        + position_cylinder_rod_x * rotational_acceleration_cylinder_xx + l4_d_d;
+    let inertial_load_cylinder_rod_x = d.parameters.m_cyl_rod
+        * acceleration_less_gravity_cylinder_rod_x;
+    let origin_acceleration_cylinder_z = cos_cylinder_elevation
+        * origin_acceleration_base_z
+        - sin_cylinder_elevation * origin_acceleration_slewing_x
+        - d.l_b1_times_cos_psi_c * sin_cylinder_elevation
+            * rotational_acceleration_slewing_xx
+        - d.origin_acceleration_cylinder_y_k1 * sin_cylinder_elevation
+            * rotational_acceleration_slewing_xz
+        + d.l_b1_times_cos_psi_c * cos_cylinder_elevation
+            * rotational_acceleration_slewing_zx
+        + d.origin_acceleration_cylinder_y_k1 * cos_cylinder_elevation
+            * rotational_acceleration_slewing_zz;
+    let inverse_l4_t1_squared = inverse_l4_t1 * inverse_l4_t1;
+    let cylinder_elevation_d_d = d_height_d
+        * (two
+            * (inverse_l4_t1 * inverse_l4_t1 * (d_height_squared - d_radial_squared)
+                * d_radial_d)
+            + minus_two * (d_height * d_radial * inverse_l4_t1_squared * d_height_d))
+        + two * (d_height * d_radial * inverse_l4_t1_squared * d_radial_d_squared)
+        + d_radial * inverse_l4_t1 * d_height_d_d
+        - d_height * inverse_l4_t1 * d_radial_d_d;
+    let angular_acceleration_cylinder_y = angular_acceleration_slewing_y
+        - cylinder_elevation_d_d;
+    let rotational_acceleration_cylinder_zx = angular_velocity_cylinder_x
+        * angular_velocity_cylinder_z - angular_acceleration_cylinder_y;
+    let acceleration_less_gravity_cylinder_barrel_z = origin_acceleration_cylinder_z
+        + d.parameters.d_cyl_barrel * rotational_acceleration_cylinder_zx;
+    let inertial_load_cylinder_barrel_z = d.parameters.m_cyl_barrel
+        * acceleration_less_gravity_cylinder_barrel_z;
+    let coriolis_cylinder_zx = minus_two * angular_velocity_cylinder_y;
+    let acceleration_less_gravity_cylinder_rod_z = origin_acceleration_cylinder_z
+        + position_cylinder_rod_x * rotational_acceleration_cylinder_zx
+        + coriolis_cylinder_zx * l4_d;
+    let inertial_load_cylinder_rod_z = d.parameters.m_cyl_rod
+        * acceleration_less_gravity_cylinder_rod_z;
+    let inertial_load_axis_cylinder_barrel_z = d.I_cyl_barrel_plus_I_cyl_rod
+        * rotational_acceleration_cylinder_zx;
+    let moment_cylinder_y = -(d.parameters.d_cyl_barrel
+        * inertial_load_cylinder_barrel_z)
+        - position_cylinder_rod_x * inertial_load_cylinder_rod_z
+        - inertial_load_axis_cylinder_barrel_z;
+    let origin_acceleration_arm_z = cos_alpha * origin_acceleration_base_z
+        - sin_alpha * origin_acceleration_slewing_x
+        - d.parameters.h_b * sin_alpha * rotational_acceleration_slewing_xz
+        + d.parameters.h_b * cos_alpha * rotational_acceleration_slewing_zz;
+    let angular_acceleration_arm_y = -alpha_dd + angular_acceleration_slewing_y;
+    let rotational_acceleration_arm_zx = angular_velocity_arm_x * angular_velocity_arm_z
+        - angular_acceleration_arm_y;
+    let acceleration_less_gravity_main_arm_z = origin_acceleration_arm_z
+        + d.parameters.l_m1 * rotational_acceleration_arm_zx;
+    let inertial_load_main_arm_z = d.parameters.m_main
+        * acceleration_less_gravity_main_arm_z;
+    let coriolis_arm_zx = minus_two * angular_velocity_arm_y;
+    let acceleration_less_gravity_telescopic_arm_z = l5_d * coriolis_arm_zx
+        + origin_acceleration_arm_z
+        + position_telescopic_arm_x * rotational_acceleration_arm_zx;
+    let inertial_load_telescopic_arm_z = d.parameters.m_tele
+        * acceleration_less_gravity_telescopic_arm_z;
+    let acceleration_less_gravity_person_z = l_pp_d * coriolis_arm_zx
+        + origin_acceleration_arm_z + l_pp * rotational_acceleration_arm_zx;
+    let inertial_load_person_z = m_pp * acceleration_less_gravity_person_z;
+    let euler_moment_main_arm_y = d.euler_moment_main_arm_y_k1 * angular_velocity_arm_x
+        * angular_velocity_arm_z
+        + d.euler_moment_main_arm_y_k2 * angular_acceleration_arm_y;
+    let moment_arm_y = -(d.parameters.l_m1 * inertial_load_main_arm_z)
+        - position_telescopic_arm_x * inertial_load_telescopic_arm_z
+        - l_pp * inertial_load_person_z + euler_moment_main_arm_y;
+    let origin_acceleration_arm_x = sin_alpha * origin_acceleration_base_z
+        + cos_alpha * origin_acceleration_slewing_x
+        + d.parameters.h_b * cos_alpha * rotational_acceleration_slewing_xz
+        + d.parameters.h_b * sin_alpha * rotational_acceleration_slewing_zz;
+    let rotational_acceleration_arm_xx = -(angular_velocity_arm_y
+        * angular_velocity_arm_y) - angular_velocity_arm_z * angular_velocity_arm_z;
+    let acceleration_less_gravity_telescopic_arm_x = l5_dd + origin_acceleration_arm_x
+        + position_telescopic_arm_x * rotational_acceleration_arm_xx;
+    let inertial_load_telescopic_arm_x = d.parameters.m_tele
+        * acceleration_less_gravity_telescopic_arm_x;
+    let acceleration_less_gravity_person_x = l_pp_dd + origin_acceleration_arm_x
+        + l_pp * rotational_acceleration_arm_xx;
+    let inertial_load_person_x = m_pp * acceleration_less_gravity_person_x;
+    let acceleration_less_gravity_slewing_base_x = origin_acceleration_slewing_x
+        + d.parameters.z_slew * rotational_acceleration_slewing_xz;
+    let inertial_load_slewing_base_x = d.parameters.m_slew
+        * acceleration_less_gravity_slewing_base_x;
+    let acceleration_less_gravity_cylinder_barrel_x = origin_acceleration_cylinder_x
+        + d.parameters.d_cyl_barrel * rotational_acceleration_cylinder_xx;
+    let inertial_load_cylinder_barrel_x = d.parameters.m_cyl_barrel
+        * acceleration_less_gravity_cylinder_barrel_x;
+    let force_cylinder_x = inertial_load_cylinder_barrel_x
+        + inertial_load_cylinder_rod_x;
+    let force_cylinder_z = inertial_load_cylinder_barrel_z
+        + inertial_load_cylinder_rod_z;
+    let force_in_parent_cylinder_x = cos_cylinder_elevation * force_cylinder_x
+        - sin_cylinder_elevation * force_cylinder_z;
+    let acceleration_less_gravity_main_arm_x = origin_acceleration_arm_x
+        + d.parameters.l_m1 * rotational_acceleration_arm_xx;
+    let inertial_load_main_arm_x = d.parameters.m_main
+        * acceleration_less_gravity_main_arm_x;
+    let force_arm_x = inertial_load_main_arm_x + inertial_load_telescopic_arm_x
+        + inertial_load_person_x;
+    let force_arm_z = inertial_load_main_arm_z + inertial_load_telescopic_arm_z
+        + inertial_load_person_z;
+    let force_in_parent_arm_x = cos_alpha * force_arm_x - sin_alpha * force_arm_z;
+    let force_slewing_x = inertial_load_slewing_base_x + force_in_parent_cylinder_x
+        + force_in_parent_arm_x;
+    let acceleration_less_gravity_slewing_base_y = origin_acceleration_slewing_y
+        + d.parameters.z_slew * rotational_acceleration_slewing_yz;
+    let inertial_load_slewing_base_y = d.parameters.m_slew
+        * acceleration_less_gravity_slewing_base_y;
+    let force_arm_y = inertial_load_main_arm_y + inertial_load_telescopic_arm_y
+        + inertial_load_person_y;
+    let force_slewing_y = inertial_load_slewing_base_y + force_cylinder_y + force_arm_y;
+    let force_in_parent_slewing_x = cos_gamma * force_slewing_x
+        - sin_gamma * force_slewing_y;
+    let force_in_parent_slewing_y = sin_gamma * force_slewing_x
+        + cos_gamma * force_slewing_y;
+    let acceleration_less_gravity_slewing_base_z = origin_acceleration_base_z
+        + d.parameters.z_slew * rotational_acceleration_slewing_zz;
+    let inertial_load_slewing_base_z = d.parameters.m_slew
+        * acceleration_less_gravity_slewing_base_z;
+    let force_in_parent_cylinder_z = sin_cylinder_elevation * force_cylinder_x
+        + cos_cylinder_elevation * force_cylinder_z;
+    let force_in_parent_arm_z = sin_alpha * force_arm_x + cos_alpha * force_arm_z;
+    let force_slewing_z = inertial_load_slewing_base_z + force_in_parent_cylinder_z
+        + force_in_parent_arm_z;
+    let euler_moment_slewing_base_x = d.parameters.I_slew[0]
+        * angular_acceleration_slewing_x
+        + d.minus_I_slew_1_plus_I_slew_2 * angular_velocity_slewing_y
+            * angular_velocity_slewing_z;
+    let moment_slewing_x = -(d.parameters.z_slew * inertial_load_slewing_base_y)
+        + euler_moment_slewing_base_x + cos_alpha * euler_moment_main_arm_x
+        + d.minus_h_b_minus_l_b1_times_sin_psi_c * force_cylinder_y
+        - sin_cylinder_elevation * moment_cylinder_z - d.parameters.h_b * force_arm_y
+        - sin_alpha * moment_arm_z;
+    let euler_moment_slewing_base_y = d.I_slew_0_minus_I_slew_2
+        * angular_velocity_slewing_x * angular_velocity_slewing_z
+        + d.parameters.I_slew[1] * angular_acceleration_slewing_y;
+    let moment_slewing_y = d.parameters.z_slew * inertial_load_slewing_base_x
+        + euler_moment_slewing_base_y + moment_cylinder_y
+        + d.origin_acceleration_cylinder_y_k1 * force_in_parent_cylinder_x
+        - d.l_b1_times_cos_psi_c * force_in_parent_cylinder_z + moment_arm_y
+        + d.parameters.h_b * force_in_parent_arm_x;
+    let moment_base_x = cos_gamma * moment_slewing_x - sin_gamma * moment_slewing_y;
+    let moment_base_y = sin_gamma * moment_slewing_x + cos_gamma * moment_slewing_y;
     nalgebra::SVector::<
         S,
         10,
     >::from([
-        (d.k271 * t40 * t41 + d.parameters.I_slew[2] * t42) + sin_alpha * t49
-            + d.k270 * t70 + t37 * t71 + cos_alpha * t83,
-        t36 * (-(d.parameters.l_b2 * t26 * t30) + d.parameters.l_b2 * t27 * t31) * t98
-            - t59 * (d.parameters.l_b2 * t26 * t31 + d.parameters.l_b2 * t27 * t30)
-                * t104 - t112,
-        d.parameters.m_tele * (l5_dd + t113 + t72 * t114),
-        m_pp * (l_pp_dd + t113 + l_pp * t114),
-        cos_gamma * t122 - sin_gamma * t125,
-        sin_gamma * t122 + cos_gamma * t125,
-        d.parameters.m_slew * (t84 + d.parameters.z_slew * t92) + t126
-            + (sin_alpha * t119 + cos_alpha * t120),
-        cos_gamma * t127 - sin_gamma * t128,
-        sin_gamma * t127 + cos_gamma * t128,
-        (d.k271 * t40 * t41 + d.parameters.I_slew[2] * t42) + sin_alpha * t49
-            + d.k270 * t70 + t37 * t71 + cos_alpha * t83,
+        moment_slewing_z,
+        inverse_l4
+            * (-(d.parameters.l_b2 * d_height_t1 * d_radial)
+                + d.parameters.l_b2 * d_radial_t1 * d_height)
+            * inertial_load_cylinder_rod_x
+            - inverse_l4_t1
+                * (d.parameters.l_b2 * d_height_t1 * d_height
+                    + d.parameters.l_b2 * d_radial_t1 * d_radial) * moment_cylinder_y
+            - moment_arm_y,
+        inertial_load_telescopic_arm_x,
+        inertial_load_person_x,
+        force_in_parent_slewing_x,
+        force_in_parent_slewing_y,
+        force_slewing_z,
+        moment_base_x,
+        moment_base_y,
+        moment_slewing_z,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -2499,178 +3333,296 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let base_rotation_x_d = qd[7];
     let base_rotation_y_d = qd[8];
     let base_rotation_z_d = qd[9];
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t16 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t17 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t18 = d.k16 + d.k17 * t16 + d.k18 * t17;
-    let t19 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t18).sqrt();
-    let t20 = d.k10 * t19;
-    let t21 = nalgebra::convert::<f64, S>(1.0) / t18;
-    let t22 = d.k9 + t20 + d.k12 * t21;
-    let t23 = d.k7 * t19;
-    let t24 = d.k8 * t21;
-    let t25 = t17 * (t17 * t22 + t23 + t24);
-    let t26 = d.parameters.m_tele * l5;
-    let t27 = d.k2 + t26;
-    let t28 = l5 * t27;
-    let t29 = cos_alpha * cos_alpha
-        * (t28 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
-            - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-            + d.parameters.I_pp[2]);
-    let t30 = d.k13 * t19;
-    let t31 = d.k15 * t21;
-    let t32 = t25 + t29 + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + t30 + t31;
-    let t33 = l_pp * l_pp;
-    let t34 = cos_alpha * cos_alpha;
-    let t35 = t26 + d.k22 - d.k1;
-    let t36 = cos_alpha * t35;
-    let t37 = d.k23 + d.k24 * t19;
-    let t38 = t36 + t17 * t37 + d.k21 + d.k25 * t19;
+    let half: S = nalgebra::convert::<f64, S>(0.5);
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t40 = t17 * (t16 * t22 + d.k32 + d.k33 * t19 + d.k35 * t21)
-        + cos_alpha * (l5 * (sin_alpha * t27 + d.k26) + d.k30 + d.k5 * sin_alpha)
-        + t16 * (d.k6 * t19 + d.k31 * t21) + d.k29 + d.k36 * t19 + d.k37 * t21;
-    let t41 = l_pp * sin_alpha;
-    let t42 = d.parameters.h_b + t41;
-    let t43 = sin_alpha * t35;
-    let t44 = t19
-        * (t21 * (t17 * (d.k52 * t16 + d.k54 + d.k55 * t17) + d.k53 * t16) + d.k24 * t16)
-        + t43 + d.k23 * t16;
-    let t45 = t19
-        * (t21 * (t17 * (d.k61 * t16 + d.k63 + d.k64 * t17) + d.k62 * t16 + d.k65)
-            + d.k33 * t16 + d.k6 * t17 + d.k10) + l5 * (d.k2 + d.k26 * sin_alpha + t26)
-        + t21 * (d.k35 * t16 + d.k31 * t17 + d.k12) + d.k3 + d.parameters.I_main[1]
-        + d.k4 + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k9 + d.k30 * sin_alpha
-        + d.k32 * t16;
-    let t46 = d.parameters.h_b * sin_alpha + l_pp;
-    let t47 = t16 * t37;
-    let t48 = d.k60 * t19;
-    let t49 = -d.k9 + d.k78 * t19 + d.k79 * t21;
-    let t50 = t17 * (t17 * t49 + d.k76 * t19 + d.k77 * t21)
+    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let l_pp_times_sin_alpha = l_pp * sin_alpha;
+    let h_b_plus_l_pp_times_sin_alpha = d.parameters.h_b + l_pp_times_sin_alpha;
+    let h_b_times_sin_alpha_plus_l_pp = d.parameters.h_b * sin_alpha + l_pp;
+    let l_pp_squared = l_pp * l_pp;
+    let cos_alpha_squared = cos_alpha * cos_alpha;
+    let cos_gamma_squared = cos_gamma * cos_gamma;
+    let two_times_h_b_times_sin_alpha = d.two_times_h_b * sin_alpha;
+    let alpha_d_squared = alpha_d * alpha_d;
+    let base_rotation_z_d_squared = base_rotation_z_d * base_rotation_z_d;
+    let kinetic_energy_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let kinetic_energy_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let kinetic_energy_t3 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_t2
+        + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_t1;
+    let kinetic_energy_t4 = one / (minus_two * kinetic_energy_t3).sqrt();
+    let kinetic_energy_t5 = d.mass_gamma_gamma_k1 * kinetic_energy_t4;
+    let inverse_kinetic_energy_t3 = one / kinetic_energy_t3;
+    let kinetic_energy_t6 = d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5
+        + d.mass_gamma_gamma_k3 * inverse_kinetic_energy_t3;
+    let m_tele_times_l5 = d.parameters.m_tele * l5;
+    let kinetic_energy_t7 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
+    let kinetic_energy_t8 = kinetic_energy_t1
+        * (kinetic_energy_t2 * kinetic_energy_t6 + d.h_b_times_l_b2_times_m_cyl_rod
+            + d.mass_gamma_base_rotation_x_k1 * kinetic_energy_t4
+            + d.mass_gamma_base_rotation_x_k2 * inverse_kinetic_energy_t3)
+        + cos_alpha
+            * (l5 * (sin_alpha * kinetic_energy_t7 + d.h_b_times_m_tele)
+                + d.mass_gamma_base_rotation_x_k3
+                + d.mass_gamma_base_rotation_x_k4 * sin_alpha)
+        + kinetic_energy_t2
+            * (d.mass_gamma_base_rotation_x_k5 * kinetic_energy_t4
+                + d.half_times_mass_gamma_gamma_k5 * inverse_kinetic_energy_t3)
+        + d.mass_gamma_base_rotation_x_k6
+        + d.mass_gamma_base_rotation_x_k7 * kinetic_energy_t4
+        + d.mass_gamma_base_rotation_x_k8 * inverse_kinetic_energy_t3;
+    let kinetic_energy_t9 = kinetic_energy_t4
+        * (inverse_kinetic_energy_t3
+            * (kinetic_energy_t1
+                * (d.mass_alpha_base_rotation_x_k1 * kinetic_energy_t2
+                    + d.mass_alpha_base_rotation_x_k2
+                    + d.mass_alpha_base_rotation_x_k3 * kinetic_energy_t1)
+                + d.mass_alpha_base_rotation_x_k4 * kinetic_energy_t2
+                + d.mass_alpha_base_rotation_x_k5)
+            + d.mass_gamma_base_rotation_x_k1 * kinetic_energy_t2
+            + d.mass_gamma_base_rotation_x_k5 * kinetic_energy_t1
+            + d.mass_gamma_gamma_k1)
+        + l5
+            * (d.minus_two_times_m_tele_times_l_m2 + d.h_b_times_m_tele * sin_alpha
+                + m_tele_times_l5)
+        + inverse_kinetic_energy_t3
+            * (d.mass_gamma_base_rotation_x_k2 * kinetic_energy_t2
+                + d.half_times_mass_gamma_gamma_k5 * kinetic_energy_t1
+                + d.mass_gamma_gamma_k3) + d.m_main_times_l_m1_squared
+        + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
+        + d.parameters.I_pp[1] + d.l_b2_squared_times_m_cyl_rod
+        + d.mass_gamma_base_rotation_x_k3 * sin_alpha
+        + d.h_b_times_l_b2_times_m_cyl_rod * kinetic_energy_t2;
+    let kinetic_energy_t10 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
+    let sin_alpha_times_kinetic_energy_t10 = sin_alpha * kinetic_energy_t10;
+    let kinetic_energy_t11 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_k1 * kinetic_energy_t4;
+    let kinetic_energy_t12 = kinetic_energy_t2 * kinetic_energy_t11;
+    let kinetic_energy_t13 = d.mass_base_x_base_rotation_y_k3 * kinetic_energy_t4;
+    let cos_alpha_times_kinetic_energy_t10 = cos_alpha * kinetic_energy_t10;
+    let kinetic_energy_t14 = cos_alpha_times_kinetic_energy_t10
+        + kinetic_energy_t1 * kinetic_energy_t11 + d.mass_gamma_base_x_k2
+        + d.mass_gamma_base_x_k3 * kinetic_energy_t4;
+    let kinetic_energy_t15 = -d.l_b2_squared_times_m_cyl_rod
+        + d.mass_base_rotation_x_base_rotation_x_k1 * kinetic_energy_t4
+        + d.mass_base_rotation_x_base_rotation_x_k2 * inverse_kinetic_energy_t3;
+    let kinetic_energy_t16 = kinetic_energy_t1
+        * (kinetic_energy_t1 * kinetic_energy_t15
+            + d.mass_base_rotation_x_base_rotation_x_k3 * kinetic_energy_t4
+            + d.mass_base_rotation_x_base_rotation_x_k4 * inverse_kinetic_energy_t3)
         + cos_alpha * cos_alpha
-            * (l5 * (d.k72 - t26) - d.k3 + d.parameters.I_main[0]
-                - d.parameters.I_main[2] - d.k4 + d.parameters.I_tele[0]
-                - d.parameters.I_tele[2] + d.parameters.I_pp[0] - d.parameters.I_pp[2])
-        + d.parameters.I_slew[0] - d.parameters.I_slew[1] - d.parameters.I_main[1]
-        + d.parameters.I_main[2] - d.parameters.I_tele[1] + d.parameters.I_tele[2]
-        - d.parameters.I_pp[1] + d.parameters.I_pp[2] - d.k0 + d.k80 * t19 + d.k82 * t21;
-    let t51 = d.k73 * sin_alpha;
-    let t52 = t16 * (d.k84 + d.k85 * t19 + d.k34 * t21);
-    let t53 = d.k83 * sin_alpha;
-    let t54 = cos_gamma * cos_gamma;
-    let t55 = d.k89 * sin_alpha;
-    let t56 = base_rotation_z_d * base_rotation_z_d;
-    let t57 = alpha_d * alpha_d;
+            * (l5 * (d.two_times_m_tele_times_l_m2 - m_tele_times_l5)
+                - d.m_main_times_l_m1_squared + d.parameters.I_main[0]
+                - d.parameters.I_main[2] - d.m_tele_times_l_m2_squared
+                + d.parameters.I_tele[0] - d.parameters.I_tele[2] + d.parameters.I_pp[0]
+                - d.parameters.I_pp[2]) + d.parameters.I_slew[0] - d.parameters.I_slew[1]
+        - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
+        + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
+        - d.mass_gamma_gamma_k6
+        + d.mass_base_rotation_x_base_rotation_x_k5 * kinetic_energy_t4
+        + d.mass_base_rotation_x_base_rotation_x_k6 * inverse_kinetic_energy_t3;
+    let kinetic_energy_t17 = d.two_times_h_b_times_m_tele * sin_alpha;
+    let kinetic_energy_t18 = kinetic_energy_t2
+        * (d.mass_base_rotation_x_base_rotation_x_k7
+            + d.mass_base_rotation_x_base_rotation_x_k8 * kinetic_energy_t4
+            + d.mass_base_rotation_x_base_rotation_x_k9 * inverse_kinetic_energy_t3);
+    let kinetic_energy_t19 = d.mass_gamma_gamma_k4 * kinetic_energy_t4;
+    let kinetic_energy_t20 = d.mass_gamma_gamma_k5 * inverse_kinetic_energy_t3;
+    let kinetic_energy_t21 = d.mass_base_rotation_x_base_rotation_x_k11 * sin_alpha;
+    let kinetic_energy_t22 = kinetic_energy_t1
+        * (kinetic_energy_t1 * kinetic_energy_t6 + kinetic_energy_t19
+            + kinetic_energy_t20);
+    let l5_times_kinetic_energy_t7 = l5 * kinetic_energy_t7;
+    let kinetic_energy_t23 = cos_alpha * cos_alpha
+        * (l5_times_kinetic_energy_t7 + d.m_main_times_l_m1_squared
+            - d.parameters.I_main[0] + d.parameters.I_main[2]
+            + d.m_tele_times_l_m2_squared - d.parameters.I_tele[0]
+            + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]);
+    let kinetic_energy_t24 = d.mass_gamma_gamma_k7 * kinetic_energy_t4;
+    let kinetic_energy_t25 = d.mass_gamma_gamma_k8 * inverse_kinetic_energy_t3;
+    let kinetic_energy_t26 = kinetic_energy_t4
+        * (inverse_kinetic_energy_t3
+            * (kinetic_energy_t1
+                * (d.mass_alpha_base_x_k1 * kinetic_energy_t2 + d.mass_alpha_base_x_k2
+                    + d.mass_alpha_base_x_k3 * kinetic_energy_t1)
+                + d.mass_alpha_base_x_k4 * kinetic_energy_t2)
+            + d.mass_gamma_base_x_k1 * kinetic_energy_t2)
+        + sin_alpha_times_kinetic_energy_t10
+        + d.l_b2_times_m_cyl_rod * kinetic_energy_t2;
+    let kinetic_energy_t27 = kinetic_energy_t22 + kinetic_energy_t23
+        + d.parameters.I_slew[2] + d.parameters.I_main[0] + d.parameters.I_tele[0]
+        + d.parameters.I_pp[0] + d.mass_gamma_gamma_k6 + kinetic_energy_t24
+        + kinetic_energy_t25;
     m_pp
         * (base_rotation_x_d
-            * (-(l_pp * cos_gamma * cos_alpha * t42 * gamma_d)
-                + l_pp * sin_gamma * t46 * alpha_d
+            * (-(l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha * gamma_d)
+                + l_pp * sin_gamma * h_b_times_sin_alpha_plus_l_pp * alpha_d
                 - d.parameters.h_b * sin_gamma * cos_alpha * l_pp_d
-                + (-d.parameters.h_b - t41) * base_y_d
+                + (-d.parameters.h_b - l_pp_times_sin_alpha) * base_y_d
                 + l_pp * sin_gamma * cos_alpha * base_z_d
-                - t33 * cos_gamma * sin_gamma * t34 * base_rotation_y_d
-                - l_pp * cos_gamma * cos_alpha * t42 * base_rotation_z_d
-                + nalgebra::convert::<f64, S>(0.5)
+                - l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared
+                    * base_rotation_y_d
+                - l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                    * base_rotation_z_d
+                + half
                     * ((l_pp
-                        * (l_pp * (nalgebra::convert::<f64, S>(1.0) - t54 * t34) + t55)
-                        + d.k88) * base_rotation_x_d))
+                        * (l_pp * (one - cos_gamma_squared * cos_alpha_squared)
+                            + two_times_h_b_times_sin_alpha) + d.h_b_squared)
+                        * base_rotation_x_d))
             + base_rotation_y_d
-                * (-(l_pp * sin_gamma * cos_alpha * t42 * gamma_d)
-                    - l_pp * cos_gamma * t46 * alpha_d
-                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d + t42 * base_x_d
+                * (-(l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                    * gamma_d)
+                    - l_pp * cos_gamma * h_b_times_sin_alpha_plus_l_pp * alpha_d
+                    + d.parameters.h_b * cos_gamma * cos_alpha * l_pp_d
+                    + h_b_plus_l_pp_times_sin_alpha * base_x_d
                     - l_pp * cos_gamma * cos_alpha * base_z_d
-                    - l_pp * sin_gamma * cos_alpha * t42 * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5)
+                    - l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+                        * base_rotation_z_d
+                    + half
                         * ((l_pp
                             * (l_pp
-                                * (cos_alpha * cos_alpha
-                                    * (t54 + nalgebra::convert::<f64, S>(-1.0))
-                                    + nalgebra::convert::<f64, S>(1.0)) + t55) + d.k88)
+                                * (cos_alpha * cos_alpha * (cos_gamma_squared + minus_one)
+                                    + one) + two_times_h_b_times_sin_alpha) + d.h_b_squared)
                             * base_rotation_y_d))
             + base_x_d
                 * (-(l_pp * sin_gamma * cos_alpha * gamma_d)
                     - l_pp * cos_gamma * sin_alpha * alpha_d
                     + cos_gamma * cos_alpha * l_pp_d
-                    - l_pp * sin_gamma * cos_alpha * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5) * base_x_d)
+                    - l_pp * sin_gamma * cos_alpha * base_rotation_z_d + half * base_x_d)
             + base_y_d
                 * (l_pp * cos_gamma * cos_alpha * gamma_d
                     - l_pp * sin_gamma * sin_alpha * alpha_d
                     + sin_gamma * cos_alpha * l_pp_d
-                    + l_pp * cos_gamma * cos_alpha * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5) * base_y_d)
+                    + l_pp * cos_gamma * cos_alpha * base_rotation_z_d + half * base_y_d)
             + base_z_d
-                * (l_pp * cos_alpha * alpha_d + sin_alpha * l_pp_d
-                    + nalgebra::convert::<f64, S>(0.5) * base_z_d)
+                * (l_pp * cos_alpha * alpha_d + sin_alpha * l_pp_d + half * base_z_d)
             + gamma_d
-                * (t33 * t34 * base_rotation_z_d
-                    + nalgebra::convert::<f64, S>(0.5) * (t33 * t34 * gamma_d))
-            + nalgebra::convert::<f64, S>(0.5) * (t33 * t57)
-            + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d)
-            + nalgebra::convert::<f64, S>(0.5) * (t33 * t34 * t56))
+                * (l_pp_squared * cos_alpha_squared * base_rotation_z_d
+                    + half * (l_pp_squared * cos_alpha_squared * gamma_d))
+            + half * (l_pp_squared * alpha_d_squared) + half * (l_pp_d * l_pp_d)
+            + half * (l_pp_squared * cos_alpha_squared * base_rotation_z_d_squared))
         + base_rotation_x_d
-            * (-(cos_gamma * t40 * gamma_d) + sin_gamma * t45 * alpha_d
-                - d.k26 * sin_gamma * cos_alpha * l5_d
-                + (-t43 - t47 - d.k66 - d.k67 - d.k68 - t48) * base_y_d
-                + sin_gamma * t38 * base_z_d
-                + cos_gamma * sin_gamma * t50 * base_rotation_y_d
-                - cos_gamma * t40 * base_rotation_z_d
-                + nalgebra::convert::<f64, S>(0.5)
-                    * ((cos_gamma * cos_gamma * t50 + l5 * (d.k2 + t51 + t26) + t52
-                        + t17 * (t23 + t24) + d.k69 + d.k70 + d.parameters.I_slew[1]
-                        + d.k3 + d.parameters.I_main[1] + d.k4 + d.parameters.I_tele[1]
-                        + d.parameters.I_pp[1] + d.k71 + d.k9 + t53 + d.k86 * t19
-                        + d.k87 * t21) * base_rotation_x_d))
+            * (-(cos_gamma * kinetic_energy_t8 * gamma_d)
+                + sin_gamma * kinetic_energy_t9 * alpha_d
+                - d.h_b_times_m_tele * sin_gamma * cos_alpha * l5_d
+                + (-sin_alpha_times_kinetic_energy_t10 - kinetic_energy_t12
+                    - d.mass_base_x_base_rotation_y_k1 - d.m_slew_times_z_slew
+                    - d.mass_base_x_base_rotation_y_k2 - kinetic_energy_t13) * base_y_d
+                + sin_gamma * kinetic_energy_t14 * base_z_d
+                + cos_gamma * sin_gamma * kinetic_energy_t16 * base_rotation_y_d
+                - cos_gamma * kinetic_energy_t8 * base_rotation_z_d
+                + half
+                    * ((cos_gamma * cos_gamma * kinetic_energy_t16
+                        + l5
+                            * (d.minus_two_times_m_tele_times_l_m2 + kinetic_energy_t17
+                                + m_tele_times_l5) + kinetic_energy_t18
+                        + kinetic_energy_t1 * (kinetic_energy_t19 + kinetic_energy_t20)
+                        + d.mass_base_rotation_x_base_rotation_x_k10
+                        + d.m_slew_times_z_slew_squared + d.parameters.I_slew[1]
+                        + d.m_main_times_l_m1_squared + d.parameters.I_main[1]
+                        + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
+                        + d.parameters.I_pp[1] + d.l_b1_squared_times_m_cyl_barrel
+                        + d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t21
+                        + d.mass_base_rotation_x_base_rotation_x_k12 * kinetic_energy_t4
+                        + d.mass_base_rotation_x_base_rotation_x_k13
+                            * inverse_kinetic_energy_t3) * base_rotation_x_d))
         + base_rotation_y_d
-            * (-(sin_gamma * t40 * gamma_d) - cos_gamma * t45 * alpha_d
-                + d.k26 * cos_gamma * cos_alpha * l5_d
-                + (t43 + t47 + d.k66 + d.k67 + d.k68 + t48) * base_x_d
-                - cos_gamma * t38 * base_z_d - sin_gamma * t40 * base_rotation_z_d
-                + nalgebra::convert::<f64, S>(0.5)
+            * (-(sin_gamma * kinetic_energy_t8 * gamma_d)
+                - cos_gamma * kinetic_energy_t9 * alpha_d
+                + d.h_b_times_m_tele * cos_gamma * cos_alpha * l5_d
+                + (sin_alpha_times_kinetic_energy_t10 + kinetic_energy_t12
+                    + d.mass_base_x_base_rotation_y_k1 + d.m_slew_times_z_slew
+                    + d.mass_base_x_base_rotation_y_k2 + kinetic_energy_t13) * base_x_d
+                - cos_gamma * kinetic_energy_t14 * base_z_d
+                - sin_gamma * kinetic_energy_t8 * base_rotation_z_d
+                + half
                     * ((cos_gamma * cos_gamma
-                        * (t25 + t29 - d.parameters.I_slew[0] + d.parameters.I_slew[1]
+                        * (kinetic_energy_t22 + kinetic_energy_t23
+                            - d.parameters.I_slew[0] + d.parameters.I_slew[1]
                             + d.parameters.I_main[1] - d.parameters.I_main[2]
                             + d.parameters.I_tele[1] - d.parameters.I_tele[2]
-                            + d.parameters.I_pp[1] - d.parameters.I_pp[2] + d.k0 + t30
-                            + t31)
+                            + d.parameters.I_pp[1] - d.parameters.I_pp[2]
+                            + d.mass_gamma_gamma_k6 + kinetic_energy_t24
+                            + kinetic_energy_t25)
                         + l5
-                            * (l5 * (d.parameters.m_tele - d.parameters.m_tele * t34)
-                                + d.k2 + d.k72 * t34 + t51) + t52 + t17 * t17 * t49 + d.k69
-                        + d.k268 + d.k70 + d.parameters.I_slew[0] + d.k3
-                        + d.parameters.I_main[2] + d.k4 + d.parameters.I_tele[2]
-                        + d.parameters.I_pp[2] + d.k9 + d.k74 * t34 + t53 + d.k269 * t19
-                        + d.k92 * t21) * base_rotation_y_d))
+                            * (l5
+                                * (d.parameters.m_tele
+                                    - d.parameters.m_tele * cos_alpha_squared)
+                                + d.minus_two_times_m_tele_times_l_m2
+                                + d.two_times_m_tele_times_l_m2 * cos_alpha_squared
+                                + kinetic_energy_t17) + kinetic_energy_t18
+                        + kinetic_energy_t1 * kinetic_energy_t1 * kinetic_energy_t15
+                        + d.mass_base_rotation_x_base_rotation_x_k10
+                        + d.kinetic_energy_k1 + d.m_slew_times_z_slew_squared
+                        + d.parameters.I_slew[0] + d.m_main_times_l_m1_squared
+                        + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
+                        + d.parameters.I_tele[2] + d.parameters.I_pp[2]
+                        + d.l_b2_squared_times_m_cyl_rod
+                        + d.mass_base_rotation_y_base_rotation_y_k2 * cos_alpha_squared
+                        + kinetic_energy_t21 + d.kinetic_energy_k2 * kinetic_energy_t4
+                        + d.mass_base_rotation_y_base_rotation_y_k4
+                            * inverse_kinetic_energy_t3) * base_rotation_y_d))
         + base_x_d
-            * (-(sin_gamma * t38 * gamma_d) - cos_gamma * t44 * alpha_d
+            * (-(sin_gamma * kinetic_energy_t14 * gamma_d)
+                - cos_gamma * kinetic_energy_t26 * alpha_d
                 + d.parameters.m_tele * cos_gamma * cos_alpha * l5_d
-                - sin_gamma * t38 * base_rotation_z_d + d.k267 * base_x_d)
+                - sin_gamma * kinetic_energy_t14 * base_rotation_z_d
+                + d.kinetic_energy_k3 * base_x_d)
         + base_y_d
-            * (cos_gamma * t38 * gamma_d - sin_gamma * t44 * alpha_d
+            * (cos_gamma * kinetic_energy_t14 * gamma_d
+                - sin_gamma * kinetic_energy_t26 * alpha_d
                 + d.parameters.m_tele * sin_gamma * cos_alpha * l5_d
-                + cos_gamma * t38 * base_rotation_z_d + d.k267 * base_y_d)
+                + cos_gamma * kinetic_energy_t14 * base_rotation_z_d
+                + d.kinetic_energy_k3 * base_y_d)
         + base_z_d
-            * ((t19
-                * (t21
-                    * (t17 * (d.k56 * t16 + d.k57 + d.k52 * t17) + d.k54 * t16 + d.k59)
-                    + d.k24 * t17) + t36 + d.k23 * t17) * alpha_d
-                + d.parameters.m_tele * sin_alpha * l5_d + d.k267 * base_z_d)
+            * ((kinetic_energy_t4
+                * (inverse_kinetic_energy_t3
+                    * (kinetic_energy_t1
+                        * (d.mass_alpha_base_z_k1 * kinetic_energy_t2
+                            + d.mass_alpha_base_z_k2
+                            + d.mass_alpha_base_x_k1 * kinetic_energy_t1)
+                        + d.mass_alpha_base_x_k2 * kinetic_energy_t2
+                        + d.mass_alpha_base_z_k3)
+                    + d.mass_gamma_base_x_k1 * kinetic_energy_t1)
+                + cos_alpha_times_kinetic_energy_t10
+                + d.l_b2_times_m_cyl_rod * kinetic_energy_t1) * alpha_d
+                + d.parameters.m_tele * sin_alpha * l5_d
+                + d.kinetic_energy_k3 * base_z_d)
         + gamma_d
-            * (t32 * base_rotation_z_d
-                + nalgebra::convert::<f64, S>(0.5) * (t32 * gamma_d))
-        + nalgebra::convert::<f64, S>(0.5)
-            * ((t21
-                * (t21
-                    * (t17
-                        * (t21
-                            * (t17 * (d.k42 * t16 + d.k46 + d.k48 * t17) + d.k40 * t16
-                                + d.k44) + d.k41 * t16 + d.k47 * t17)
-                        + t21 * (d.k43 * t16 + d.k50) + d.k51)
-                    + t19 * (t17 * (d.k38 * t16 + d.k45 * t17) - d.k49) + d.k12) + t28
-                + d.k3 + d.parameters.I_main[1] + d.k4 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k9 + t20) * t57) + d.k266 * (l5_d * l5_d)
-        + nalgebra::convert::<f64, S>(0.5) * (t32 * t56)
+            * (kinetic_energy_t27 * base_rotation_z_d
+                + half * (kinetic_energy_t27 * gamma_d))
+        + half
+            * ((inverse_kinetic_energy_t3
+                * (inverse_kinetic_energy_t3
+                    * (kinetic_energy_t1
+                        * (inverse_kinetic_energy_t3
+                            * (kinetic_energy_t1
+                                * (d.mass_alpha_alpha_k1 * kinetic_energy_t2
+                                    + d.mass_alpha_alpha_k2
+                                    + d.mass_alpha_alpha_k3 * kinetic_energy_t1)
+                                + d.mass_alpha_alpha_k4 * kinetic_energy_t2
+                                + d.mass_alpha_alpha_k5)
+                            + d.mass_alpha_alpha_k6 * kinetic_energy_t2
+                            + d.mass_alpha_alpha_k7 * kinetic_energy_t1)
+                        + inverse_kinetic_energy_t3
+                            * (d.mass_alpha_alpha_k8 * kinetic_energy_t2
+                                + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
+                    + kinetic_energy_t4
+                        * (kinetic_energy_t1
+                            * (d.mass_alpha_alpha_k11 * kinetic_energy_t2
+                                + d.mass_alpha_alpha_k12 * kinetic_energy_t1)
+                            - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
+                + l5_times_kinetic_energy_t7 + d.m_main_times_l_m1_squared
+                + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared
+                + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+                + d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5) * alpha_d_squared)
+        + d.half_times_m_tele * (l5_d * l5_d)
+        + half * (kinetic_energy_t27 * base_rotation_z_d_squared)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -2687,21 +3639,35 @@ pub fn potential_energy<S: RealField + Copy>(
     let alpha = q[1];
     let l5 = q[2];
     let l_pp = q[3];
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = sin_alpha * d.k20 + cos_alpha * d.k19;
-    let t10 = cos_alpha * d.k20 - sin_alpha * d.k19;
-    let t11 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * (d.k16 + d.k17 * t9 + d.k18 * t10))
-            .sqrt();
-    let t12 = d.parameters.m_tele * l5 + d.k22 - d.k1;
-    let t13 = d.k23 + d.k24 * t11;
-    let t14 = cos_alpha * t12 + t10 * t13 + d.k21 + d.k25 * t11;
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let potential_energy_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+        - d.m_tele_times_l_m2;
+    let potential_energy_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let potential_energy_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let potential_energy_t4 = one
+        / (minus_two
+            * (d.mass_gamma_gamma_k2
+                + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_t3
+                + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_t2))
+            .sqrt();
+    let potential_energy_t5 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_k1 * potential_energy_t4;
+    let potential_energy_t6 = cos_alpha * potential_energy_t1
+        + potential_energy_t2 * potential_energy_t5 + d.mass_gamma_base_x_k2
+        + d.mass_gamma_base_x_k3 * potential_energy_t4;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * t14 * gravity_x - sin_gamma * t14 * gravity_y
-        + (-(sin_alpha * t12) - t9 * t13 - d.k66 - d.k67 - d.k68 - d.k60 * t11)
-            * gravity_z
+        - cos_gamma * potential_energy_t6 * gravity_x
+        - sin_gamma * potential_energy_t6 * gravity_y
+        + (-(sin_alpha * potential_energy_t1) - potential_energy_t3 * potential_energy_t5
+            - d.mass_base_x_base_rotation_y_k1 - d.m_slew_times_z_slew
+            - d.mass_base_x_base_rotation_y_k2
+            - d.mass_base_x_base_rotation_y_k3 * potential_energy_t4) * gravity_z
 }

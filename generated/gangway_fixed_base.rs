@@ -148,424 +148,494 @@ impl<S: Copy> Inputs<S> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
-    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub k0: S,
-    /// `m_tele*l_m2`
-    pub k1: S,
-    /// `-2*m_tele*l_m2`
-    pub k2: S,
-    /// `m_main*l_m1^2`
-    pub k3: S,
-    /// `m_tele*l_m2^2`
-    pub k4: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k5: S,
-    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k6: S,
-    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k7: S,
-    /// `l_b2^2*m_cyl_rod`
-    pub k8: S,
-    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub k9: S,
-    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k10: S,
-    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub k11: S,
-    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k12: S,
-    /// `0.5*(-l_b2^2 - l_b1^2)`
-    pub k13: S,
-    /// `l_b1*l_b2*sin(psi_c)`
-    pub k14: S,
-    /// `l_b1*l_b2*cos(psi_c)`
-    pub k15: S,
-    /// `sin(sigma + psi_c)`
-    pub k16: S,
     /// `cos(sigma + psi_c)`
-    pub k17: S,
-    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k18: S,
-    /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k19: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k20: S,
+    pub cos_sigma_plus_psi_c: S,
+    /// `sin(sigma + psi_c)`
+    pub sin_sigma_plus_psi_c: S,
+    /// `l_b2^2*m_cyl_rod`
+    pub l_b2_squared_times_m_cyl_rod: S,
+    /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
+    pub mass_gamma_gamma_k1: S,
+    /// `0.5*(-l_b2^2 - l_b1^2)`
+    pub mass_gamma_gamma_k2: S,
+    /// `l_b1*l_b2*sin(psi_c)`
+    pub l_b1_times_l_b2_times_sin_psi_c: S,
+    /// `l_b1*l_b2*cos(psi_c)`
+    pub l_b1_times_l_b2_times_cos_psi_c: S,
+    /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub mass_gamma_gamma_k3: S,
+    /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub mass_gamma_gamma_k4: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub mass_gamma_gamma_k5: S,
+    /// `-2*m_tele*l_m2`
+    pub minus_two_times_m_tele_times_l_m2: S,
+    /// `m_main*l_m1^2`
+    pub m_main_times_l_m1_squared: S,
+    /// `m_tele*l_m2^2`
+    pub m_tele_times_l_m2_squared: S,
+    /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
+    pub mass_gamma_gamma_k6: S,
+    /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
+    pub mass_gamma_gamma_k7: S,
+    /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub mass_gamma_gamma_k8: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k21: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k22: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k23: S,
-    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
-    pub k24: S,
+    pub mass_alpha_alpha_k1: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k25: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k26: S,
+    pub mass_alpha_alpha_k2: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.75*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k27: S,
-    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub k28: S,
+    pub mass_alpha_alpha_k3: S,
+    /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub mass_alpha_alpha_k4: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub mass_alpha_alpha_k5: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub mass_alpha_alpha_k6: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub mass_alpha_alpha_k7: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub mass_alpha_alpha_k8: S,
     /// `0.125*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k29: S,
+    pub mass_alpha_alpha_k9: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k30: S,
-    /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub k31: S,
-    /// `m_main*l_m1`
-    pub k32: S,
-    /// `l_b2*m_cyl_rod`
-    pub k33: S,
-    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k34: S,
-    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k35: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k36: S,
+    pub mass_alpha_alpha_k10: S,
+    /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub mass_alpha_alpha_k11: S,
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
+    pub mass_alpha_alpha_k12: S,
+    /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
+    pub mass_alpha_alpha_k13: S,
     /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k37: S,
-    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k38: S,
-    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k39: S,
-    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub k40: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k41: S,
-    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k42: S,
-    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub k43: S,
-    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k44: S,
+    pub bias_gamma_k1: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k45: S,
-    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k46: S,
+    pub bias_gamma_k2: S,
     /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k47: S,
-    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k48: S,
+    pub bias_gamma_k3: S,
+    /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_gamma_k4: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub half_times_mass_alpha_alpha_k6: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k49: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k50: S,
-    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k51: S,
-    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k52: S,
-    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k53: S,
-    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k54: S,
-    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
-    pub k55: S,
-    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub k56: S,
-    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
-    pub k57: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k58: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k59: S,
-    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k60: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
-    pub k61: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
-    pub k62: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k63: S,
+    pub bias_gamma_k5: S,
+    /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k6: S,
+    /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
+    pub bias_gamma_k7: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_gamma_k8: S,
+    /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
+    pub bias_gamma_k9: S,
+    /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_gamma_k10: S,
+    /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub half_times_mass_gamma_gamma_k5: S,
+    /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k11: S,
+    /// `m_tele*l_m2`
+    pub m_tele_times_l_m2: S,
+    /// `m_main*l_m1`
+    pub m_main_times_l_m1: S,
+    /// `l_b2*m_cyl_rod`
+    pub l_b2_times_m_cyl_rod: S,
+    /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k12: S,
+    /// `l_b1*m_cyl_barrel*cos(psi_c)`
+    pub bias_gamma_k13: S,
+    /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_gamma_k14: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k64: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
-    pub k65: S,
-    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub k66: S,
-    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k67: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k68: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
-    pub k69: S,
-    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub k70: S,
-    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k71: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k72: S,
-    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k73: S,
-    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k74: S,
-    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k75: S,
-    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k76: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
-    pub k77: S,
+    pub bias_alpha_k1: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub k78: S,
-    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub k79: S,
+    pub bias_alpha_k2: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k80: S,
-    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub k81: S,
+    pub bias_alpha_k3: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
+    pub bias_alpha_k4: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k5: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k6: S,
+    /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k7: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k8: S,
+    /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k9: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
+    pub bias_alpha_k10: S,
+    /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k11: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_alpha_k12: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
+    pub bias_alpha_k13: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
+    pub bias_alpha_k14: S,
+    /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k15: S,
+    /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
+    pub bias_alpha_k16: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
+    pub bias_alpha_k17: S,
+    /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k18: S,
+    /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
+    pub bias_alpha_k19: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
+    pub bias_alpha_k20: S,
+    /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
+    pub bias_alpha_k21: S,
+    /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
+    pub bias_alpha_k22: S,
     /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub k82: S,
+    pub bias_alpha_k23: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub k83: S,
+    pub bias_alpha_k24: S,
     /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub k84: S,
-    /// `0.5*m_tele`
-    pub k85: S,
-    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub k86: S,
-    /// `m_slew*z_slew`
-    pub k87: S,
-    /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub k88: S,
-    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub k89: S,
-    /// `l_b1*cos(psi_c)`
-    pub k90: S,
-    /// `l_b1*sin(psi_c)`
-    pub k91: S,
+    pub two_times_mass_alpha_alpha_k6: S,
+    /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
+    pub bias_alpha_k25: S,
+    /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
+    pub bias_alpha_k26: S,
+    /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub bias_alpha_k27: S,
+    /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
+    pub bias_alpha_k28: S,
+    /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
+    pub bias_alpha_k29: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k30: S,
+    /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k31: S,
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k32: S,
+    /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k33: S,
+    /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k34: S,
+    /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
+    pub bias_alpha_k35: S,
+    /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
+    pub bias_alpha_k36: S,
     /// `I_main[0] + I_tele[0] + I_pp[0]`
-    pub k92: S,
+    pub euler_moment_main_arm_x_k1: S,
     /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
-    pub k93: S,
+    pub euler_moment_main_arm_x_k2: S,
+    /// `l_b1*cos(psi_c)`
+    pub l_b1_times_cos_psi_c: S,
+    /// `l_b1*sin(psi_c)`
+    pub l_b1_times_sin_psi_c: S,
     /// `I_cyl_barrel + I_cyl_rod`
-    pub k94: S,
+    pub I_cyl_barrel_plus_I_cyl_rod: S,
     /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
-    pub k95: S,
+    pub euler_moment_main_arm_z_k1: S,
     /// `I_main[2] + I_tele[2] + I_pp[2]`
-    pub k96: S,
+    pub euler_moment_main_arm_z_k2: S,
     /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub k97: S,
+    pub euler_moment_main_arm_y_k1: S,
     /// `I_main[1] + I_tele[1] + I_pp[1]`
-    pub k98: S,
+    pub euler_moment_main_arm_y_k2: S,
+    /// `0.5*m_tele`
+    pub half_times_m_tele: S,
+    /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
+    pub potential_energy_k1: S,
+    /// `m_slew*z_slew`
+    pub m_slew_times_z_slew: S,
+    /// `l_b1*m_cyl_barrel*sin(psi_c)`
+    pub potential_energy_k2: S,
+    /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
+    pub potential_energy_k3: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
-        let t0 = d.l_b1 * d.l_b1;
-        let (sin_t1, cos_t1) = d.psi_c.sin_cos();
-        let t2 = cos_t1 * cos_t1;
-        let t3 = d.m_cyl_barrel * d.d_cyl_barrel;
-        let t4 = d.m_cyl_rod * d.d_cyl_rod;
-        let t5 = t3 + t4;
-        let t6 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
-        let t7 = d.m_cyl_rod * (d.d_cyl_rod * d.d_cyl_rod);
-        let t8 = t6 + d.I_cyl_barrel + t7 + d.I_cyl_rod;
-        let t9 = d.l_b2 * d.l_b2;
-        let t10 = -t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod;
-        let t11 = d.l_b2 * d.l_b2 * t10;
-        let t12 = cos_t1 * cos_t1 * t10;
-        let t13 = d.sigma + d.psi_c;
-        let (sin_t14, cos_t14) = t13.sin_cos();
-        let t15 = t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * sin_t1 * cos_t1;
-        let t16 = d.l_b1 * d.l_b1 * t8 + d.l_b2 * d.l_b2 * t8;
-        let t17 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t16;
-        let t18 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t8;
-        let t19 = cos_t1 * cos_t1 * t8;
-        let t20 = nalgebra::convert::<f64, S>(0.5) * t10;
-        let t21 = nalgebra::convert::<f64, S>(0.25) * t19
-            + nalgebra::convert::<f64, S>(0.125) * t10;
-        let t22 = t19 + t20;
-        let t23 = d.l_b1 * d.l_b1 * t10 + t11;
-        let t24 = t3 - t4;
-        let t25 = -t3 + t4;
-        let t26 = d.l_b2 * d.l_b2 * d.l_b2;
-        let t27 = d.l_b1 * t26 * d.m_cyl_rod * d.d_cyl_rod * cos_t1;
-        let t28 = d.l_b1 * d.l_b1 * d.l_b1;
-        let t29 = d.l_b1 * t26 * d.m_cyl_rod * d.d_cyl_rod * sin_t1;
-        let t30 = nalgebra::convert::<f64, S>(8.0) * t2;
-        let t31 = nalgebra::convert::<f64, S>(6.0) * t12;
-        let t32 = nalgebra::convert::<f64, S>(4.5) * t8;
-        let t33 = nalgebra::convert::<f64, S>(2.0) * t10;
-        let t34 = nalgebra::convert::<f64, S>(4.0) * t2;
-        let t35 = nalgebra::convert::<f64, S>(3.0) * t12
-            + nalgebra::convert::<f64, S>(2.25) * t8;
-        let t36 = nalgebra::convert::<f64, S>(6.0) * t8;
-        let t37 = nalgebra::convert::<f64, S>(1.5) * t8;
-        let t38 = nalgebra::convert::<f64, S>(4.5) * t10;
-        let t39 = nalgebra::convert::<f64, S>(3.0) * t19
-            + nalgebra::convert::<f64, S>(0.75) * t10;
+        let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+        let half: S = nalgebra::convert::<f64, S>(0.5);
+        let two: S = nalgebra::convert::<f64, S>(2.0);
+        let quarter: S = nalgebra::convert::<f64, S>(0.25);
+        let c_0_125: S = nalgebra::convert::<f64, S>(0.125);
+        let c_0_75: S = nalgebra::convert::<f64, S>(0.75);
+        let one: S = nalgebra::convert::<f64, S>(1.0);
+        let minus_half: S = nalgebra::convert::<f64, S>(-0.5);
+        let c_12: S = nalgebra::convert::<f64, S>(12.0);
+        let c_1_5: S = nalgebra::convert::<f64, S>(1.5);
+        let three: S = nalgebra::convert::<f64, S>(3.0);
+        let c_6: S = nalgebra::convert::<f64, S>(6.0);
+        let c_2_25: S = nalgebra::convert::<f64, S>(2.25);
+        let c_4_5: S = nalgebra::convert::<f64, S>(4.5);
+        let c_8: S = nalgebra::convert::<f64, S>(8.0);
+        let four: S = nalgebra::convert::<f64, S>(4.0);
+        let minus_c_8: S = nalgebra::convert::<f64, S>(-8.0);
+        let sigma_plus_psi_c = d.sigma + d.psi_c;
+        let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c.sin_cos();
+        let l_b2_squared = d.l_b2 * d.l_b2;
+        let l_b1_squared = d.l_b1 * d.l_b1;
+        let (sin_psi_c, cos_psi_c) = d.psi_c.sin_cos();
+        let mass_gamma_gamma_k3_t1 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let m_cyl_rod_times_d_cyl_rod_squared = d.m_cyl_rod
+            * (d.d_cyl_rod * d.d_cyl_rod);
+        let mass_gamma_gamma_k3_t2 = -mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
+            - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod;
+        let mass_gamma_gamma_k3_t3 = d.l_b2 * d.l_b2 * mass_gamma_gamma_k3_t2;
+        let m_cyl_barrel_times_d_cyl_barrel = d.m_cyl_barrel * d.d_cyl_barrel;
+        let m_cyl_rod_times_d_cyl_rod = d.m_cyl_rod * d.d_cyl_rod;
+        let mass_gamma_gamma_k4_t1 = m_cyl_barrel_times_d_cyl_barrel
+            + m_cyl_rod_times_d_cyl_rod;
+        let bias_gamma_k11 = d.l_b1 * d.l_b2 * cos_psi_c * mass_gamma_gamma_k4_t1;
+        let mass_gamma_gamma_k5_t1 = mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
+            + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod;
+        let mass_gamma_gamma_k5 = d.l_b1 * d.l_b2 * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let m_tele_times_l_m2 = d.m_tele * d.l_m2;
+        let cos_psi_c_squared = cos_psi_c * cos_psi_c;
+        let mass_alpha_alpha_k1_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k2_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let mass_alpha_alpha_k2_t2 = quarter * mass_alpha_alpha_k2_t1
+            + c_0_125 * mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k4_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k5_t1
+            + d.l_b2 * d.l_b2 * mass_gamma_gamma_k5_t1;
+        let mass_alpha_alpha_k4_t2 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * cos_psi_c * mass_alpha_alpha_k4_t1;
+        let half_times_mass_gamma_gamma_k3_t2 = half * mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k6 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let mass_alpha_alpha_k7_t1 = mass_alpha_alpha_k2_t1
+            + half_times_mass_gamma_gamma_k3_t2;
+        let mass_alpha_alpha_k9_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k3_t2
+            + mass_gamma_gamma_k3_t3;
+        let mass_alpha_alpha_k11_t1 = l_b1_squared * l_b2_squared * d.m_cyl_rod
+            * d.d_cyl_rod * sin_psi_c * cos_psi_c;
+        let l_b2_cubed = d.l_b2 * d.l_b2 * d.l_b2;
+        let bias_gamma_k1_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
+            * cos_psi_c;
+        let bias_gamma_k3_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
+            * sin_psi_c;
+        let bias_alpha_k22 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_k5_t1;
+        let bias_alpha_k18 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_k3_t2;
+        let l_b1_cubed = d.l_b1 * d.l_b1 * d.l_b1;
+        let bias_gamma_k12_t1 = m_cyl_barrel_times_d_cyl_barrel
+            - m_cyl_rod_times_d_cyl_rod;
+        let bias_gamma_k14_t1 = -m_cyl_barrel_times_d_cyl_barrel
+            + m_cyl_rod_times_d_cyl_rod;
+        let c_1_5_times_mass_gamma_gamma_k5_t1 = c_1_5 * mass_gamma_gamma_k5_t1;
+        let bias_alpha_k2_t1 = three * mass_alpha_alpha_k2_t1
+            + c_0_75 * mass_gamma_gamma_k3_t2;
+        let c_6_times_mass_gamma_gamma_k5_t1 = c_6 * mass_gamma_gamma_k5_t1;
+        let bias_alpha_k4_t1 = three * mass_alpha_alpha_k1_t1
+            + c_2_25 * mass_gamma_gamma_k5_t1;
+        let c_4_5_times_mass_gamma_gamma_k3_t2 = c_4_5 * mass_gamma_gamma_k3_t2;
+        let c_6_times_mass_alpha_alpha_k1_t1 = c_6 * mass_alpha_alpha_k1_t1;
+        let c_4_5_times_mass_gamma_gamma_k5_t1 = c_4_5 * mass_gamma_gamma_k5_t1;
+        let two_times_mass_gamma_gamma_k3_t2 = two * mass_gamma_gamma_k3_t2;
+        let c_8_times_cos_psi_c_squared = c_8 * cos_psi_c_squared;
+        let four_times_cos_psi_c_squared = four * cos_psi_c_squared;
         DerivedParameters {
             parameters: *parameters,
-            k0: t0 * d.m_cyl_barrel * t2,
-            k1: d.m_tele * d.l_m2,
-            k2: nalgebra::convert::<f64, S>(-2.0) * (d.m_tele * d.l_m2),
-            k3: d.m_main * (d.l_m1 * d.l_m1),
-            k4: d.m_tele * (d.l_m2 * d.l_m2),
-            k5: d.l_b1 * d.l_b2 * cos_t1 * t5,
-            k6: nalgebra::convert::<f64, S>(2.0) * (d.l_b1 * d.l_b2 * cos_t1 * t5),
-            k7: d.l_b1 * d.l_b2 * cos_t1 * t8,
-            k8: t9 * d.m_cyl_rod,
-            k9: nalgebra::convert::<f64, S>(-2.0) * (t9 * d.m_cyl_rod * d.d_cyl_rod),
-            k10: nalgebra::convert::<f64, S>(0.5) * t11,
-            k11: nalgebra::convert::<f64, S>(-2.0)
-                * (t0 * d.m_cyl_barrel * d.d_cyl_barrel * t2),
-            k12: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * cos_t1 * cos_t1 * t10),
-            k13: nalgebra::convert::<f64, S>(0.5) * (-t9 - t0),
-            k14: d.l_b1 * d.l_b2 * sin_t1,
-            k15: d.l_b1 * d.l_b2 * cos_t1,
-            k16: sin_t14,
-            k17: cos_t14,
-            k18: nalgebra::convert::<f64, S>(2.0) * t15,
-            k19: nalgebra::convert::<f64, S>(0.25) * t17,
-            k20: t18,
-            k21: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (t12 + nalgebra::convert::<f64, S>(0.25) * t8),
-            k22: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
-                    * cos_t1 * t8),
-            k23: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (nalgebra::convert::<f64, S>(0.75) * t19 + t20),
-            k24: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (nalgebra::convert::<f64, S>(2.0) * t2
-                    - nalgebra::convert::<f64, S>(1.0)),
-            k25: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * t21 + d.l_b2 * d.l_b2 * t21),
-            k26: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * t22,
-            k27: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (t12 + nalgebra::convert::<f64, S>(0.75) * t8),
-            k28: t0 * t9 * d.m_cyl_rod * d.d_cyl_rod * t2,
-            k29: nalgebra::convert::<f64, S>(0.125)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t23),
-            k30: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * t10),
-            k31: d.l_b1 * d.m_cyl_barrel * cos_t1,
-            k32: d.m_main * d.l_m1,
-            k33: d.l_b2 * d.m_cyl_rod,
-            k34: d.l_b2 * t24,
-            k35: d.l_b1 * cos_t1 * t25,
-            k36: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1 * (-t3 - t4)),
-            k37: nalgebra::convert::<f64, S>(0.5) * t27,
-            k38: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t8,
-            k39: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * t8),
-            k40: nalgebra::convert::<f64, S>(0.5)
-                * (t28 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
-                    * (cos_t1 * cos_t1 * cos_t1)),
-            k41: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * cos_t1 * t8),
-            k42: nalgebra::convert::<f64, S>(0.5) * (d.l_b1 * d.l_b2 * cos_t1 * t8),
-            k43: nalgebra::convert::<f64, S>(-0.5)
-                * (t28 * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_t1 * t2),
-            k44: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * cos_t1 * t10),
-            k45: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t5),
-            k46: nalgebra::convert::<f64, S>(0.5) * t18,
-            k47: nalgebra::convert::<f64, S>(-0.5) * t29,
-            k48: d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10,
-            k49: nalgebra::convert::<f64, S>(0.25)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * t10),
-            k50: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t25),
-            k51: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_t1 * cos_t1 * t24),
-            k52: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_t1 * cos_t1 * t25),
-            k53: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t24),
-            k54: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * t25),
-            k55: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b1 * d.l_b2
-                    * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (nalgebra::convert::<f64, S>(1.0) - t2)
-                        + d.m_cyl_rod * d.d_cyl_rod
-                            * (-nalgebra::convert::<f64, S>(1.0) + t2))),
-            k56: nalgebra::convert::<f64, S>(0.5)
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_t1 * t24),
-            k57: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (t30 - nalgebra::convert::<f64, S>(4.0)),
-            k58: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_t1 * cos_t1 * (t31 + t32),
-            k59: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * t22 + d.l_b2 * d.l_b2 * t22),
-            k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (nalgebra::convert::<f64, S>(4.0) * t19 + t33),
-            k61: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t1
-                * (-t30 + nalgebra::convert::<f64, S>(6.0) - t34
-                    + nalgebra::convert::<f64, S>(3.0)),
-            k62: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (d.l_b1 * d.l_b1 * t35 + d.l_b2 * d.l_b2 * t35),
-            k63: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (nalgebra::convert::<f64, S>(8.0) * t12 + t36 + t31 + t32),
-            k64: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * (nalgebra::convert::<f64, S>(12.0)
-                    * (cos_t1 * cos_t1 * (t19 - t6 - d.I_cyl_barrel - t7 - d.I_cyl_rod))
-                    + t37),
-            k65: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * cos_t1 * cos_t1 * cos_t1
-                * (nalgebra::convert::<f64, S>(1.0) + nalgebra::convert::<f64, S>(2.0)),
-            k66: nalgebra::convert::<f64, S>(2.0) * t27,
-            k67: nalgebra::convert::<f64, S>(0.75)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1 * cos_t1
-                    * cos_t1 * t16),
-            k68: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_t1
-                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(2.0) * t8 + t37) - t6
-                    - d.I_cyl_barrel - t7 - d.I_cyl_rod),
-            k69: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t1 * cos_t1 * cos_t1
-                * (-nalgebra::convert::<f64, S>(3.0) - nalgebra::convert::<f64, S>(6.0)),
-            k70: nalgebra::convert::<f64, S>(-2.0) * t29,
-            k71: nalgebra::convert::<f64, S>(2.25)
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1
-                    * cos_t1 * t23),
-            k72: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (cos_t1 * cos_t1 * (nalgebra::convert::<f64, S>(6.0) * t10 + t38) + t6
-                    + d.I_cyl_barrel + t7 + d.I_cyl_rod),
-            k73: nalgebra::convert::<f64, S>(-8.0) * t15,
-            k74: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t19 + t38),
-            k75: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t23,
-            k76: nalgebra::convert::<f64, S>(4.0)
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_t1 * cos_t1 * t10),
-            k77: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * sin_t1
-                * (t30 - nalgebra::convert::<f64, S>(2.0) + t34
-                    - nalgebra::convert::<f64, S>(1.0)),
-            k78: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (d.l_b1 * d.l_b1 * t39 + d.l_b2 * d.l_b2 * t39),
-            k79: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_t1
-                * (nalgebra::convert::<f64, S>(8.0) * t19 + t33
-                    + nalgebra::convert::<f64, S>(6.0) * t19
-                    + nalgebra::convert::<f64, S>(1.5) * t10),
-            k80: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_t1 * cos_t1 * (nalgebra::convert::<f64, S>(12.0) * t12 + t36),
-            k81: nalgebra::convert::<f64, S>(4.0) * t15,
-            k82: nalgebra::convert::<f64, S>(1.5)
+            cos_sigma_plus_psi_c: cos_sigma_plus_psi_c,
+            sin_sigma_plus_psi_c: sin_sigma_plus_psi_c,
+            l_b2_squared_times_m_cyl_rod: l_b2_squared * d.m_cyl_rod,
+            mass_gamma_gamma_k1: minus_two * (l_b2_squared * d.m_cyl_rod * d.d_cyl_rod),
+            mass_gamma_gamma_k2: half * (-l_b2_squared - l_b1_squared),
+            l_b1_times_l_b2_times_sin_psi_c: d.l_b1 * d.l_b2 * sin_psi_c,
+            l_b1_times_l_b2_times_cos_psi_c: d.l_b1 * d.l_b2 * cos_psi_c,
+            mass_gamma_gamma_k3: half * mass_gamma_gamma_k3_t3,
+            mass_gamma_gamma_k4: two * bias_gamma_k11,
+            mass_gamma_gamma_k5: mass_gamma_gamma_k5,
+            minus_two_times_m_tele_times_l_m2: minus_two * m_tele_times_l_m2,
+            m_main_times_l_m1_squared: d.m_main * (d.l_m1 * d.l_m1),
+            m_tele_times_l_m2_squared: d.m_tele * (d.l_m2 * d.l_m2),
+            mass_gamma_gamma_k6: l_b1_squared * d.m_cyl_barrel * cos_psi_c_squared,
+            mass_gamma_gamma_k7: minus_two
+                * (l_b1_squared * d.m_cyl_barrel * d.d_cyl_barrel * cos_psi_c_squared),
+            mass_gamma_gamma_k8: half
+                * (d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2),
+            mass_alpha_alpha_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (mass_alpha_alpha_k1_t1 + quarter * mass_gamma_gamma_k5_t1),
+            mass_alpha_alpha_k2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k2_t2
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k2_t2),
+            mass_alpha_alpha_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c * (mass_alpha_alpha_k1_t1 + c_0_75 * mass_gamma_gamma_k5_t1),
+            mass_alpha_alpha_k4: quarter * mass_alpha_alpha_k4_t2,
+            mass_alpha_alpha_k5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (c_0_75 * mass_alpha_alpha_k2_t1 + half_times_mass_gamma_gamma_k3_t2),
+            mass_alpha_alpha_k6: mass_alpha_alpha_k6,
+            mass_alpha_alpha_k7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * mass_alpha_alpha_k7_t1,
+            mass_alpha_alpha_k8: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+                    * cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1),
+            mass_alpha_alpha_k9: c_0_125
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_alpha_alpha_k9_t1),
+            mass_alpha_alpha_k10: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k3_t2),
+            mass_alpha_alpha_k11: two * mass_alpha_alpha_k11_t1,
+            mass_alpha_alpha_k12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * (two * cos_psi_c_squared - one),
+            mass_alpha_alpha_k13: l_b1_squared * l_b2_squared * d.m_cyl_rod * d.d_cyl_rod
+                * cos_psi_c_squared,
+            bias_gamma_k1: half * bias_gamma_k1_t1,
+            bias_gamma_k2: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k4_t1),
+            bias_gamma_k3: minus_half * bias_gamma_k3_t1,
+            bias_gamma_k4: quarter * bias_alpha_k22,
+            half_times_mass_alpha_alpha_k6: half * mass_alpha_alpha_k6,
+            bias_gamma_k5: quarter * bias_alpha_k18,
+            bias_gamma_k6: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * (-m_cyl_barrel_times_d_cyl_barrel - m_cyl_rod_times_d_cyl_rod)),
+            bias_gamma_k7: minus_half
+                * (l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_psi_c
+                    * cos_psi_c_squared),
+            bias_gamma_k8: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k3_t2),
+            bias_gamma_k9: half
+                * (l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
+                    * (cos_psi_c * cos_psi_c * cos_psi_c)),
+            bias_gamma_k10: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k5_t1),
+            half_times_mass_gamma_gamma_k5: half * mass_gamma_gamma_k5,
+            bias_gamma_k11: bias_gamma_k11,
+            m_tele_times_l_m2: m_tele_times_l_m2,
+            m_main_times_l_m1: d.m_main * d.l_m1,
+            l_b2_times_m_cyl_rod: d.l_b2 * d.m_cyl_rod,
+            bias_gamma_k12: d.l_b2 * bias_gamma_k12_t1,
+            bias_gamma_k13: d.l_b1 * d.m_cyl_barrel * cos_psi_c,
+            bias_gamma_k14: d.l_b1 * cos_psi_c * bias_gamma_k14_t1,
+            bias_alpha_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2
+                * (c_12
+                    * (cos_psi_c * cos_psi_c
+                        * (mass_alpha_alpha_k2_t1 - mass_gamma_gamma_k3_t1
+                            - d.I_cyl_barrel - m_cyl_rod_times_d_cyl_rod_squared
+                            - d.I_cyl_rod)) + c_1_5_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k2: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (d.l_b1 * d.l_b1 * bias_alpha_k2_t1
+                    + d.l_b2 * d.l_b2 * bias_alpha_k2_t1),
+            bias_alpha_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2 * sin_psi_c * cos_psi_c
+                * (c_12 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k4: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (d.l_b1 * d.l_b1 * bias_alpha_k4_t1
+                    + d.l_b2 * d.l_b2 * bias_alpha_k4_t1),
+            bias_alpha_k5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2 * sin_psi_c * cos_psi_c
+                * (c_12 * mass_alpha_alpha_k2_t1 + c_4_5_times_mass_gamma_gamma_k3_t2),
+            bias_alpha_k6: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (c_8 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1
+                    + c_6_times_mass_alpha_alpha_k1_t1
+                    + c_4_5_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                * mass_alpha_alpha_k9_t1,
+            bias_alpha_k8: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (c_8 * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2
+                    + c_6 * mass_alpha_alpha_k2_t1 + c_1_5 * mass_gamma_gamma_k3_t2),
+            bias_alpha_k9: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c * cos_psi_c
+                * (c_6_times_mass_alpha_alpha_k1_t1
+                    + c_4_5_times_mass_gamma_gamma_k5_t1),
+            bias_alpha_k10: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k7_t1
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k7_t1),
+            bias_alpha_k11: c_2_25
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k9_t1),
+            bias_alpha_k12: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c
+                * (cos_psi_c * cos_psi_c
+                    * (c_6 * mass_gamma_gamma_k3_t2 + c_4_5_times_mass_gamma_gamma_k3_t2)
+                    + mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
+                    + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod),
+            bias_alpha_k13: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c
+                * (-c_8_times_cos_psi_c_squared + c_6 - four_times_cos_psi_c_squared
+                    + three),
+            bias_alpha_k14: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c
+                * (c_8_times_cos_psi_c_squared - two + four_times_cos_psi_c_squared
+                    - one),
+            bias_alpha_k15: four
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k3_t2),
+            bias_alpha_k16: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (four * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2),
+            bias_alpha_k17: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c * cos_psi_c * cos_psi_c
+                * (-three - c_6),
+            bias_alpha_k18: bias_alpha_k18,
+            bias_alpha_k19: c_0_75
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k4_t1),
+            bias_alpha_k20: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c
+                * (cos_psi_c * cos_psi_c
+                    * (two * mass_gamma_gamma_k5_t1 + c_1_5_times_mass_gamma_gamma_k5_t1)
+                    - mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
+                    - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod),
+            bias_alpha_k21: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c * cos_psi_c * cos_psi_c
+                * (one + two),
+            bias_alpha_k22: bias_alpha_k22,
+            bias_alpha_k23: c_1_5
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
-                    * sin_t1 * cos_t1 * cos_t1 * cos_t1 * t10),
-            k83: nalgebra::convert::<f64, S>(0.5) * t17,
-            k84: nalgebra::convert::<f64, S>(2.0) * t18,
-            k85: nalgebra::convert::<f64, S>(0.5) * d.m_tele,
-            k86: d.h_b * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
-            k87: d.m_slew * d.z_slew,
-            k88: d.l_b1 * d.m_cyl_barrel * sin_t1,
-            k89: d.l_b1 * sin_t1 * t25,
-            k90: d.l_b1 * cos_t1,
-            k91: d.l_b1 * sin_t1,
-            k92: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            k93: -d.I_main[1] + d.I_main[2] - d.I_tele[1] + d.I_tele[2] - d.I_pp[1]
-                + d.I_pp[2],
-            k94: d.I_cyl_barrel + d.I_cyl_rod,
-            k95: -d.I_main[0] + d.I_main[1] - d.I_tele[0] + d.I_tele[1] - d.I_pp[0]
-                + d.I_pp[1],
-            k96: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
-            k97: d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
-                - d.I_pp[2],
-            k98: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+                    * sin_psi_c * cos_psi_c * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_k3_t2),
+            bias_alpha_k24: half * mass_alpha_alpha_k4_t2,
+            two_times_mass_alpha_alpha_k6: two * mass_alpha_alpha_k6,
+            bias_alpha_k25: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
+                * (c_8_times_cos_psi_c_squared - four),
+            bias_alpha_k26: minus_two * bias_gamma_k3_t1,
+            bias_alpha_k27: minus_c_8 * mass_alpha_alpha_k11_t1,
+            bias_alpha_k28: two * bias_gamma_k1_t1,
+            bias_alpha_k29: four * mass_alpha_alpha_k11_t1,
+            bias_alpha_k30: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * bias_gamma_k14_t1),
+            bias_alpha_k31: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * bias_gamma_k14_t1),
+            bias_alpha_k32: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * bias_gamma_k12_t1),
+            bias_alpha_k33: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * bias_gamma_k12_t1),
+            bias_alpha_k34: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * bias_gamma_k14_t1),
+            bias_alpha_k35: half
+                * (d.l_b1 * d.l_b1 * d.l_b2
+                    * (d.m_cyl_barrel * d.d_cyl_barrel * (one - cos_psi_c_squared)
+                        + d.m_cyl_rod * d.d_cyl_rod * (-one + cos_psi_c_squared))),
+            bias_alpha_k36: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * bias_gamma_k12_t1),
+            euler_moment_main_arm_x_k1: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            euler_moment_main_arm_x_k2: -d.I_main[1] + d.I_main[2] - d.I_tele[1]
+                + d.I_tele[2] - d.I_pp[1] + d.I_pp[2],
+            l_b1_times_cos_psi_c: d.l_b1 * cos_psi_c,
+            l_b1_times_sin_psi_c: d.l_b1 * sin_psi_c,
+            I_cyl_barrel_plus_I_cyl_rod: d.I_cyl_barrel + d.I_cyl_rod,
+            euler_moment_main_arm_z_k1: -d.I_main[0] + d.I_main[1] - d.I_tele[0]
+                + d.I_tele[1] - d.I_pp[0] + d.I_pp[1],
+            euler_moment_main_arm_z_k2: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            euler_moment_main_arm_y_k1: d.I_main[0] - d.I_main[2] + d.I_tele[0]
+                - d.I_tele[2] + d.I_pp[0] - d.I_pp[2],
+            euler_moment_main_arm_y_k2: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            half_times_m_tele: half * d.m_tele,
+            potential_energy_k1: d.h_b
+                * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
+            m_slew_times_z_slew: d.m_slew * d.z_slew,
+            potential_energy_k2: d.l_b1 * d.m_cyl_barrel * sin_psi_c,
+            potential_energy_k3: d.l_b1 * sin_psi_c * bias_gamma_k14_t1,
         }
     }
 }
@@ -580,48 +650,72 @@ pub fn mass_matrix<S: RealField + Copy>(
     let alpha = q[1];
     let l5 = q[2];
     let l_pp = q[3];
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+    let c_0: S = nalgebra::convert::<f64, S>(0.0);
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t5 = sin_alpha * d.k17 + cos_alpha * d.k16;
-    let t6 = cos_alpha * d.k17 - sin_alpha * d.k16;
-    let t7 = d.k13 + d.k14 * t5 + d.k15 * t6;
-    let t8 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t7).sqrt();
-    let t9 = d.k9 * t8;
-    let t10 = nalgebra::convert::<f64, S>(1.0) / t7;
-    let t11 = l5 * (d.k2 + d.parameters.m_tele * l5);
-    let t12 = l_pp * l_pp;
-    let m_0_0 = t6 * (t6 * (d.k8 + t9 + d.k10 * t10) + d.k6 * t8 + d.k7 * t10)
+    let mass_gamma_gamma_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let mass_gamma_gamma_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let mass_gamma_gamma_t3 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_t2
+        + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_t1;
+    let mass_gamma_gamma_t4 = one / (minus_two * mass_gamma_gamma_t3).sqrt();
+    let mass_gamma_gamma_t5 = d.mass_gamma_gamma_k1 * mass_gamma_gamma_t4;
+    let inverse_mass_gamma_gamma_t3 = one / mass_gamma_gamma_t3;
+    let mass_gamma_gamma_t6 = l5
+        * (d.minus_two_times_m_tele_times_l_m2 + d.parameters.m_tele * l5);
+    let l_pp_squared = l_pp * l_pp;
+    let mass_gamma_gamma = mass_gamma_gamma_t1
+        * (mass_gamma_gamma_t1
+            * (d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_t5
+                + d.mass_gamma_gamma_k3 * inverse_mass_gamma_gamma_t3)
+            + d.mass_gamma_gamma_k4 * mass_gamma_gamma_t4
+            + d.mass_gamma_gamma_k5 * inverse_mass_gamma_gamma_t3)
         + cos_alpha * cos_alpha
-            * (t11 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2] + d.k4
+            * (mass_gamma_gamma_t6 + d.m_main_times_l_m1_squared - d.parameters.I_main[0]
+                + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
                 + d.parameters.I_pp[2]) + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + d.k11 * t8 + d.k12 * t10
-        + t12 * (cos_alpha * cos_alpha) * m_pp;
-    let m_0_1 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_2 = nalgebra::convert::<f64, S>(0.0);
-    let m_0_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_1 = t10
-        * (t10
-            * (t6
-                * (t10 * (t6 * (d.k21 * t5 + d.k25 + d.k27 * t6) + d.k19 * t5 + d.k23)
-                    + d.k20 * t5 + d.k26 * t6) + t10 * (d.k22 * t5 + d.k29) + d.k30)
-            + t8 * (t6 * (d.k18 * t5 + d.k24 * t6) - d.k28) + d.k10) + t11
-        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1] + d.k3
-        + d.k4 + d.k8 + t9 + t12 * m_pp;
-    let m_1_2 = nalgebra::convert::<f64, S>(0.0);
-    let m_1_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_2_2 = d.parameters.m_tele;
-    let m_2_3 = nalgebra::convert::<f64, S>(0.0);
-    let m_3_3 = m_pp;
+        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.mass_gamma_gamma_k6
+        + d.mass_gamma_gamma_k7 * mass_gamma_gamma_t4
+        + d.mass_gamma_gamma_k8 * inverse_mass_gamma_gamma_t3
+        + l_pp_squared * (cos_alpha * cos_alpha) * m_pp;
+    let mass_alpha_alpha = inverse_mass_gamma_gamma_t3
+        * (inverse_mass_gamma_gamma_t3
+            * (mass_gamma_gamma_t1
+                * (inverse_mass_gamma_gamma_t3
+                    * (mass_gamma_gamma_t1
+                        * (d.mass_alpha_alpha_k1 * mass_gamma_gamma_t2
+                            + d.mass_alpha_alpha_k2
+                            + d.mass_alpha_alpha_k3 * mass_gamma_gamma_t1)
+                        + d.mass_alpha_alpha_k4 * mass_gamma_gamma_t2
+                        + d.mass_alpha_alpha_k5)
+                    + d.mass_alpha_alpha_k6 * mass_gamma_gamma_t2
+                    + d.mass_alpha_alpha_k7 * mass_gamma_gamma_t1)
+                + inverse_mass_gamma_gamma_t3
+                    * (d.mass_alpha_alpha_k8 * mass_gamma_gamma_t2
+                        + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
+            + mass_gamma_gamma_t4
+                * (mass_gamma_gamma_t1
+                    * (d.mass_alpha_alpha_k11 * mass_gamma_gamma_t2
+                        + d.mass_alpha_alpha_k12 * mass_gamma_gamma_t1)
+                    - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
+        + mass_gamma_gamma_t6 + d.parameters.I_main[1] + d.parameters.I_tele[1]
+        + d.parameters.I_pp[1] + d.m_main_times_l_m1_squared
+        + d.m_tele_times_l_m2_squared + d.l_b2_squared_times_m_cyl_rod
+        + mass_gamma_gamma_t5 + l_pp_squared * m_pp;
+    let mass_l5_l5 = d.parameters.m_tele;
     nalgebra::SMatrix::<
         S,
         4,
         4,
     >::from([
-        [m_0_0, m_0_1, m_0_2, m_0_3],
-        [m_0_1, m_1_1, m_1_2, m_1_3],
-        [m_0_2, m_1_2, m_2_2, m_2_3],
-        [m_0_3, m_1_3, m_2_3, m_3_3],
+        [mass_gamma_gamma, c_0, c_0, c_0],
+        [c_0, mass_alpha_alpha, c_0, c_0],
+        [c_0, c_0, mass_l5_l5, c_0],
+        [c_0, c_0, c_0, m_pp],
     ])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
@@ -644,91 +738,149 @@ pub fn bias<S: RealField + Copy>(
     let l5_d = qd[2];
     let l_pp = q[3];
     let l_pp_d = qd[3];
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+    let two: S = nalgebra::convert::<f64, S>(2.0);
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_quarter: S = nalgebra::convert::<f64, S>(-0.25);
+    let l_pp_squared = l_pp * l_pp;
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t13 = sin_alpha * d.k17 + cos_alpha * d.k16;
-    let t14 = cos_alpha * d.k17 - sin_alpha * d.k16;
-    let t15 = d.k13 + d.k14 * t13 + d.k15 * t14;
-    let t16 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t15).sqrt();
-    let t17 = nalgebra::convert::<f64, S>(1.0) / t15;
-    let t18 = d.parameters.m_tele * l5;
-    let t19 = l_pp * l_pp;
-    let t20 = cos_alpha * cos_alpha;
-    let t21 = t18 + d.k32 - d.k1;
-    let t22 = cos_alpha * t21;
-    let t23 = t22 + t14 * (d.k33 + d.k34 * t16) + d.k31 + d.k35 * t16;
+    let cos_alpha_squared = cos_alpha * cos_alpha;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t25 = t17
-        * (t14
-            * (t14
-                * (t16 * (d.k37 * t13 + d.k45 + d.k47 * t14)
-                    + t17 * (d.k39 * t13 + d.k46 + d.k49 * t14))
-                + t13 * (d.k36 * t16 + d.k30 * t17 + d.k10) + d.k43 * t16 + d.k44 * t17)
-            + t13 * (d.k40 * t16 + d.k41 * t17 + d.k42))
+    let bias_gamma_t1 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let bias_gamma_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let bias_gamma_t3 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_t1
+        + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_t2;
+    let inverse_bias_gamma_t3 = one / bias_gamma_t3;
+    let bias_gamma_t4 = one / (minus_two * bias_gamma_t3).sqrt();
+    let m_tele_times_l5 = d.parameters.m_tele * l5;
+    let bias_gamma_t5 = inverse_bias_gamma_t3
+        * (bias_gamma_t2
+            * (bias_gamma_t2
+                * (bias_gamma_t4
+                    * (d.bias_gamma_k1 * bias_gamma_t1 + d.bias_gamma_k2
+                        + d.bias_gamma_k3 * bias_gamma_t2)
+                    + inverse_bias_gamma_t3
+                        * (d.bias_gamma_k4 * bias_gamma_t1
+                            + d.half_times_mass_alpha_alpha_k6
+                            + d.bias_gamma_k5 * bias_gamma_t2))
+                + bias_gamma_t1
+                    * (d.bias_gamma_k6 * bias_gamma_t4
+                        + d.mass_alpha_alpha_k10 * inverse_bias_gamma_t3
+                        + d.mass_gamma_gamma_k3) + d.bias_gamma_k7 * bias_gamma_t4
+                + d.bias_gamma_k8 * inverse_bias_gamma_t3)
+            + bias_gamma_t1
+                * (d.bias_gamma_k9 * bias_gamma_t4
+                    + d.bias_gamma_k10 * inverse_bias_gamma_t3
+                    + d.half_times_mass_gamma_gamma_k5))
         + cos_alpha * sin_alpha
-            * (l5 * (d.k2 + t18) + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2]
-                + d.k4 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
-                - d.parameters.I_pp[0] + d.parameters.I_pp[2])
-        + t13 * (t14 * (d.k8 + d.k9 * t16) + d.k5 * t16);
-    let t26 = -t18 + d.k1;
-    let t27 = t16
-        * (t17 * (t14 * (d.k50 * t13 + d.k52 + d.k53 * t14) + d.k51 * t13) + d.k34 * t13)
-        + sin_alpha * t21 + d.k33 * t13;
-    let t28 = d.k1 - t18;
-    let t29 = gamma_d * gamma_d;
-    let t30 = alpha_d * alpha_d;
+            * (l5 * (d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5)
+                + d.m_main_times_l_m1_squared - d.parameters.I_main[0]
+                + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
+                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                + d.parameters.I_pp[2])
+        + bias_gamma_t1
+            * (bias_gamma_t2
+                * (d.l_b2_squared_times_m_cyl_rod
+                    + d.mass_gamma_gamma_k1 * bias_gamma_t4)
+                + d.bias_gamma_k11 * bias_gamma_t4);
+    let bias_gamma_t6 = -m_tele_times_l5 + d.m_tele_times_l_m2;
+    let bias_gamma_t7 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
+    let cos_alpha_times_bias_gamma_t7 = cos_alpha * bias_gamma_t7;
+    let bias_gamma_t8 = cos_alpha_times_bias_gamma_t7
+        + bias_gamma_t2 * (d.l_b2_times_m_cyl_rod + d.bias_gamma_k12 * bias_gamma_t4)
+        + d.bias_gamma_k13 + d.bias_gamma_k14 * bias_gamma_t4;
+    let gamma_d_squared = gamma_d * gamma_d;
+    let bias_alpha_t1 = d.m_tele_times_l_m2 - m_tele_times_l5;
+    let bias_alpha_t2 = bias_gamma_t4
+        * (inverse_bias_gamma_t3
+            * (bias_gamma_t2
+                * (d.bias_alpha_k30 * bias_gamma_t1 + d.bias_alpha_k31
+                    + d.bias_alpha_k32 * bias_gamma_t2)
+                + d.bias_alpha_k33 * bias_gamma_t1) + d.bias_gamma_k12 * bias_gamma_t1)
+        + sin_alpha * bias_gamma_t7 + d.l_b2_times_m_cyl_rod * bias_gamma_t1;
+    let alpha_d_squared = alpha_d * alpha_d;
     nalgebra::SVector::<
         S,
         4,
     >::from([
         m_pp
             * (gamma_d
-                * (nalgebra::convert::<f64, S>(-2.0)
-                    * (t19 * cos_alpha * sin_alpha * alpha_d)
-                    + nalgebra::convert::<f64, S>(2.0) * (l_pp * t20 * l_pp_d))
+                * (minus_two * (l_pp_squared * cos_alpha * sin_alpha * alpha_d)
+                    + two * (l_pp * cos_alpha_squared * l_pp_d))
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + gamma_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t25 * alpha_d)
-                    + nalgebra::convert::<f64, S>(-2.0)
-                        * (cos_alpha * cos_alpha * t26 * l5_d))
-            + sin_gamma * t23 * gravity_x - cos_gamma * t23 * gravity_y,
+                * (minus_two * (bias_gamma_t5 * alpha_d)
+                    + minus_two * (cos_alpha * cos_alpha * bias_gamma_t6 * l5_d))
+            + sin_gamma * bias_gamma_t8 * gravity_x
+            - cos_gamma * bias_gamma_t8 * gravity_y,
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
-                + t19 * cos_alpha * sin_alpha * t29
-                + nalgebra::convert::<f64, S>(2.0) * (l_pp * alpha_d * l_pp_d))
+                + l_pp_squared * cos_alpha * sin_alpha * gamma_d_squared
+                + two * (l_pp * alpha_d * l_pp_d))
             + alpha_d
-                * (nalgebra::convert::<f64, S>(-2.0) * (t28 * l5_d)
-                    + nalgebra::convert::<f64, S>(-0.25)
-                        * (t17
-                            * (t17
-                                * (t14
-                                    * (t17
-                                        * (t14
-                                            * (t17
-                                                * (t14 * (d.k64 * t13 + d.k78 + d.k80 * t14) + d.k62 * t13
-                                                    + d.k74) + d.k63 * t13 + d.k75 + d.k79 * t14)
-                                            + t13 * (d.k58 * t17 + d.k59) + d.k71 * t17 + d.k72)
-                                        + t14 * (t16 * (d.k61 * t13 + d.k77 * t14) + d.k76)
-                                        + d.k60 * t13 + d.k69 * t16 + d.k48)
-                                    + t13 * (t17 * (d.k67 * t17 + d.k68) + d.k65 * t16 + d.k38)
-                                    + t17 * (d.k82 * t17 + d.k83) + d.k84)
-                                + t16
-                                    * (t14 * (d.k57 * t13 + d.k70 + d.k73 * t14) + d.k66 * t13
-                                        + d.k81)) * alpha_d)) + cos_gamma * t27 * gravity_x
-            + sin_gamma * t27 * gravity_y
-            + (-(t16
-                * (t17
-                    * (t14 * (d.k54 * t13 + d.k55 + d.k50 * t14) + d.k52 * t13 + d.k56)
-                    + d.k34 * t14)) - t22 - d.k33 * t14) * gravity_z + t25 * t29,
+                * (minus_two * (bias_alpha_t1 * l5_d)
+                    + minus_quarter
+                        * (inverse_bias_gamma_t3
+                            * (inverse_bias_gamma_t3
+                                * (bias_gamma_t2
+                                    * (inverse_bias_gamma_t3
+                                        * (bias_gamma_t2
+                                            * (inverse_bias_gamma_t3
+                                                * (bias_gamma_t2
+                                                    * (d.bias_alpha_k1 * bias_gamma_t1 + d.bias_alpha_k2
+                                                        + d.bias_alpha_k3 * bias_gamma_t2)
+                                                    + d.bias_alpha_k4 * bias_gamma_t1 + d.bias_alpha_k5)
+                                                + d.bias_alpha_k6 * bias_gamma_t1 + d.bias_alpha_k7
+                                                + d.bias_alpha_k8 * bias_gamma_t2)
+                                            + bias_gamma_t1
+                                                * (d.bias_alpha_k9 * inverse_bias_gamma_t3
+                                                    + d.bias_alpha_k10)
+                                            + d.bias_alpha_k11 * inverse_bias_gamma_t3
+                                            + d.bias_alpha_k12)
+                                        + bias_gamma_t2
+                                            * (bias_gamma_t4
+                                                * (d.bias_alpha_k13 * bias_gamma_t1
+                                                    + d.bias_alpha_k14 * bias_gamma_t2) + d.bias_alpha_k15)
+                                        + d.bias_alpha_k16 * bias_gamma_t1
+                                        + d.bias_alpha_k17 * bias_gamma_t4 + d.bias_alpha_k18)
+                                    + bias_gamma_t1
+                                        * (inverse_bias_gamma_t3
+                                            * (d.bias_alpha_k19 * inverse_bias_gamma_t3
+                                                + d.bias_alpha_k20) + d.bias_alpha_k21 * bias_gamma_t4
+                                            + d.bias_alpha_k22)
+                                    + inverse_bias_gamma_t3
+                                        * (d.bias_alpha_k23 * inverse_bias_gamma_t3
+                                            + d.bias_alpha_k24) + d.two_times_mass_alpha_alpha_k6)
+                                + bias_gamma_t4
+                                    * (bias_gamma_t2
+                                        * (d.bias_alpha_k25 * bias_gamma_t1 + d.bias_alpha_k26
+                                            + d.bias_alpha_k27 * bias_gamma_t2)
+                                        + d.bias_alpha_k28 * bias_gamma_t1 + d.bias_alpha_k29))
+                            * alpha_d)) + cos_gamma * bias_alpha_t2 * gravity_x
+            + sin_gamma * bias_alpha_t2 * gravity_y
+            + (-(bias_gamma_t4
+                * (inverse_bias_gamma_t3
+                    * (bias_gamma_t2
+                        * (d.bias_alpha_k34 * bias_gamma_t1 + d.bias_alpha_k35
+                            + d.bias_alpha_k30 * bias_gamma_t2)
+                        + d.bias_alpha_k31 * bias_gamma_t1 + d.bias_alpha_k36)
+                    + d.bias_gamma_k12 * bias_gamma_t2)) - cos_alpha_times_bias_gamma_t7
+                - d.l_b2_times_m_cyl_rod * bias_gamma_t2) * gravity_z
+            + bias_gamma_t5 * gamma_d_squared,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z
-            + cos_alpha * cos_alpha * t26 * t29 + t28 * t30,
+            + cos_alpha * cos_alpha * bias_gamma_t6 * gamma_d_squared
+            + bias_alpha_t1 * alpha_d_squared,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
-                - sin_alpha * gravity_z - l_pp * t20 * t29 - l_pp * t30),
+                - sin_alpha * gravity_z - l_pp * cos_alpha_squared * gamma_d_squared
+                - l_pp * alpha_d_squared),
     ])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
@@ -746,34 +898,57 @@ pub fn gravity<S: RealField + Copy>(
     let alpha = q[1];
     let l5 = q[2];
     let l_pp = q[3];
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = sin_alpha * d.k17 + cos_alpha * d.k16;
-    let t10 = cos_alpha * d.k17 - sin_alpha * d.k16;
-    let t11 = d.k13 + d.k14 * t9 + d.k15 * t10;
-    let t12 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t11).sqrt();
-    let t13 = nalgebra::convert::<f64, S>(1.0) / t11;
-    let t14 = d.parameters.m_tele * l5 + d.k32 - d.k1;
-    let t15 = cos_alpha * t14;
-    let t16 = t15 + t10 * (d.k33 + d.k34 * t12) + d.k31 + d.k35 * t12;
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t18 = t12
-        * (t13 * (t10 * (d.k50 * t9 + d.k52 + d.k53 * t10) + d.k51 * t9) + d.k34 * t9)
-        + sin_alpha * t14 + d.k33 * t9;
+    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let gravity_gamma_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+        - d.m_tele_times_l_m2;
+    let cos_alpha_times_gravity_gamma_t1 = cos_alpha * gravity_gamma_t1;
+    let gravity_gamma_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let gravity_gamma_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let gravity_gamma_t4 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_t3
+        + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_t2;
+    let gravity_gamma_t5 = one / (minus_two * gravity_gamma_t4).sqrt();
+    let gravity_gamma_t6 = cos_alpha_times_gravity_gamma_t1
+        + gravity_gamma_t2
+            * (d.l_b2_times_m_cyl_rod + d.bias_gamma_k12 * gravity_gamma_t5)
+        + d.bias_gamma_k13 + d.bias_gamma_k14 * gravity_gamma_t5;
+    let inverse_gravity_gamma_t4 = one / gravity_gamma_t4;
+    let gravity_alpha_t1 = gravity_gamma_t5
+        * (inverse_gravity_gamma_t4
+            * (gravity_gamma_t2
+                * (d.bias_alpha_k30 * gravity_gamma_t3 + d.bias_alpha_k31
+                    + d.bias_alpha_k32 * gravity_gamma_t2)
+                + d.bias_alpha_k33 * gravity_gamma_t3)
+            + d.bias_gamma_k12 * gravity_gamma_t3) + sin_alpha * gravity_gamma_t1
+        + d.l_b2_times_m_cyl_rod * gravity_gamma_t3;
     nalgebra::SVector::<
         S,
         4,
     >::from([
-        gravity_x * (sin_gamma * t16 + l_pp * sin_gamma * cos_alpha * m_pp)
-            + gravity_y * (-(cos_gamma * t16) - l_pp * cos_gamma * cos_alpha * m_pp),
+        gravity_x * (sin_gamma * gravity_gamma_t6 + l_pp * sin_gamma * cos_alpha * m_pp)
+            + gravity_y
+                * (-(cos_gamma * gravity_gamma_t6)
+                    - l_pp * cos_gamma * cos_alpha * m_pp),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
-                - l_pp * cos_alpha * gravity_z) + cos_gamma * t18 * gravity_x
-            + sin_gamma * t18 * gravity_y
-            + (-(t12
-                * (t13 * (t10 * (d.k54 * t9 + d.k55 + d.k50 * t10) + d.k52 * t9 + d.k56)
-                    + d.k34 * t10)) - t15 - d.k33 * t10) * gravity_z,
+                - l_pp * cos_alpha * gravity_z)
+            + cos_gamma * gravity_alpha_t1 * gravity_x
+            + sin_gamma * gravity_alpha_t1 * gravity_y
+            + (-(gravity_gamma_t5
+                * (inverse_gravity_gamma_t4
+                    * (gravity_gamma_t2
+                        * (d.bias_alpha_k34 * gravity_gamma_t3 + d.bias_alpha_k35
+                            + d.bias_alpha_k30 * gravity_gamma_t2)
+                        + d.bias_alpha_k31 * gravity_gamma_t3 + d.bias_alpha_k36)
+                    + d.bias_gamma_k12 * gravity_gamma_t2))
+                - cos_alpha_times_gravity_gamma_t1
+                - d.l_b2_times_m_cyl_rod * gravity_gamma_t2) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -807,104 +982,203 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let l_pp = q[3];
     let l_pp_d = qd[3];
     let l_pp_dd = qdd[3];
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let two: S = nalgebra::convert::<f64, S>(2.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+    let euler_moment_slewing_base_z = d.parameters.I_slew[2] * gamma_dd;
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t17 = sin_alpha * d.k17 + cos_alpha * d.k16;
-    let t18 = cos_alpha * d.k17 - sin_alpha * d.k16;
+    let angular_acceleration_arm_x = cos_alpha * gamma_d * alpha_d
+        + sin_alpha * gamma_dd;
+    let angular_velocity_arm_y = -alpha_d;
+    let angular_velocity_arm_z = cos_alpha * gamma_d;
+    let euler_moment_main_arm_x = d.euler_moment_main_arm_x_k1
+        * angular_acceleration_arm_x
+        + d.euler_moment_main_arm_x_k2 * angular_velocity_arm_y * angular_velocity_arm_z;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let t20 = alpha_d * alpha_d;
-    let t21 = -d.k90 + d.parameters.l_b2 * t18;
-    let t22 = -d.k91 + d.parameters.l_b2 * t17;
-    let t23 = t22 * t22;
-    let t24 = t21 * t21;
-    let t25 = t23 + t24;
-    let t26 = t25.sqrt();
-    let t27 = nalgebra::convert::<f64, S>(1.0) / t26;
-    let t28 = t21 * t27;
-    let t29 = -alpha_d;
-    let t30 = cos_alpha * gamma_d;
-    let t31 = sin_gamma * gravity_x - cos_gamma * gravity_y;
-    let t32 = t31 + d.k90 * gamma_dd;
-    let t33 = t22 * t27;
-    let t34 = t33 * gamma_d;
-    let t35 = nalgebra::convert::<f64, S>(1.0) / t25;
-    let t36 = d.parameters.l_b2 * t18 * alpha_d;
-    let t37 = -(d.parameters.l_b2 * t17 * alpha_d);
-    let t38 = t21 * t35 * t36 - t22 * t35 * t37;
-    let t39 = -t38;
-    let t40 = t34 * t39 + (-(t33 * gamma_d * t38) + t28 * gamma_dd);
-    let t41 = d.parameters.m_cyl_barrel * (t32 + d.parameters.d_cyl_barrel * t40);
-    let t42 = -d.parameters.d_cyl_rod + t26;
-    let t43 = t28 * gamma_d;
-    let t44 = t33 * t36 + t28 * t37;
-    let t45 = d.parameters.m_cyl_rod
-        * (t32 + t42 * t40 + (nalgebra::convert::<f64, S>(2.0) * t43) * t44);
-    let t46 = -d.parameters.l_m2 + l5;
-    let t47 = sin_alpha * gamma_d;
-    let t48 = -(sin_alpha * gamma_d * alpha_d) + cos_alpha * gamma_dd;
-    let t49 = t47 * t29 + t48;
-    let t50 = nalgebra::convert::<f64, S>(2.0) * t30;
-    let t51 = -(cos_gamma * gravity_x) - sin_gamma * gravity_y;
-    let t52 = -gravity_z;
-    let t53 = -(gamma_d * gamma_d);
-    let t54 = t37 * t37;
-    let t55 = -(d.parameters.l_b2 * t17 * t20) + d.parameters.l_b2 * t18 * alpha_dd;
-    let t56 = -(d.parameters.l_b2 * t18 * t20) - d.parameters.l_b2 * t17 * alpha_dd;
-    let t57 = t28 * t52 - t33 * t51 - d.k90 * t33 * t53;
-    let t58 = t35 * t35;
-    let t59 = t34 * t43
-        - (-(t36
-            * (nalgebra::convert::<f64, S>(2.0) * (t35 * t35 * (t23 - t24) * t37)
-                + nalgebra::convert::<f64, S>(-2.0) * (t22 * t21 * t58 * t36))
-            + nalgebra::convert::<f64, S>(2.0) * (t22 * t21 * t58 * t54)
-            + t21 * t35 * t55 - t22 * t35 * t56));
-    let t60 = cos_alpha * t52 - sin_alpha * t51;
-    let t61 = -alpha_dd;
-    let t62 = t47 * t30 - t61;
-    let t63 = nalgebra::convert::<f64, S>(-2.0) * t29;
-    let t64 = cos_alpha * t51 + sin_alpha * t52;
-    let t65 = -(t29 * t29) - t30 * t30;
+    let origin_acceleration_slewing_y = sin_gamma * gravity_x - cos_gamma * gravity_y;
+    let origin_acceleration_cylinder_y = origin_acceleration_slewing_y
+        + d.l_b1_times_cos_psi_c * gamma_dd;
+    let d_height_t1 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let d_height = -d.l_b1_times_sin_psi_c + d.parameters.l_b2 * d_height_t1;
+    let d_height_squared = d_height * d_height;
+    let d_radial_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let d_radial = -d.l_b1_times_cos_psi_c + d.parameters.l_b2 * d_radial_t1;
+    let d_radial_squared = d_radial * d_radial;
+    let l4_t1 = d_height_squared + d_radial_squared;
+    let l4 = l4_t1.sqrt();
+    let inverse_l4 = one / l4;
+    let sin_cylinder_elevation = d_height * inverse_l4;
+    let angular_velocity_cylinder_x = sin_cylinder_elevation * gamma_d;
+    let inverse_l4_t1 = one / l4_t1;
+    let d_height_d = d.parameters.l_b2 * d_radial_t1 * alpha_d;
+    let d_radial_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d);
+    let cylinder_elevation_d = d_radial * inverse_l4_t1 * d_height_d
+        - d_height * inverse_l4_t1 * d_radial_d;
+    let angular_velocity_cylinder_y = -cylinder_elevation_d;
+    let cos_cylinder_elevation = d_radial * inverse_l4;
+    let angular_acceleration_cylinder_z = -(sin_cylinder_elevation * gamma_d
+        * cylinder_elevation_d) + cos_cylinder_elevation * gamma_dd;
+    let rotational_acceleration_cylinder_yx = angular_velocity_cylinder_x
+        * angular_velocity_cylinder_y + angular_acceleration_cylinder_z;
+    let acceleration_less_gravity_cylinder_barrel_y = origin_acceleration_cylinder_y
+        + d.parameters.d_cyl_barrel * rotational_acceleration_cylinder_yx;
+    let inertial_load_cylinder_barrel_y = d.parameters.m_cyl_barrel
+        * acceleration_less_gravity_cylinder_barrel_y;
+    let position_cylinder_rod_x = -d.parameters.d_cyl_rod + l4;
+    let angular_velocity_cylinder_z = cos_cylinder_elevation * gamma_d;
+    let coriolis_cylinder_yx = two * angular_velocity_cylinder_z;
+    let l4_d = sin_cylinder_elevation * d_height_d + cos_cylinder_elevation * d_radial_d;
+    let acceleration_less_gravity_cylinder_rod_y = origin_acceleration_cylinder_y
+        + position_cylinder_rod_x * rotational_acceleration_cylinder_yx
+        + coriolis_cylinder_yx * l4_d;
+    let inertial_load_cylinder_rod_y = d.parameters.m_cyl_rod
+        * acceleration_less_gravity_cylinder_rod_y;
+    let force_cylinder_y = inertial_load_cylinder_barrel_y
+        + inertial_load_cylinder_rod_y;
+    let inertial_load_axis_cylinder_barrel_y = d.I_cyl_barrel_plus_I_cyl_rod
+        * rotational_acceleration_cylinder_yx;
+    let moment_cylinder_z = d.parameters.d_cyl_barrel * inertial_load_cylinder_barrel_y
+        + position_cylinder_rod_x * inertial_load_cylinder_rod_y
+        + inertial_load_axis_cylinder_barrel_y;
+    let angular_velocity_arm_x = sin_alpha * gamma_d;
+    let angular_acceleration_arm_z = -(sin_alpha * gamma_d * alpha_d)
+        + cos_alpha * gamma_dd;
+    let rotational_acceleration_arm_yx = angular_velocity_arm_x * angular_velocity_arm_y
+        + angular_acceleration_arm_z;
+    let acceleration_less_gravity_main_arm_y = origin_acceleration_slewing_y
+        + d.parameters.l_m1 * rotational_acceleration_arm_yx;
+    let inertial_load_main_arm_y = d.parameters.m_main
+        * acceleration_less_gravity_main_arm_y;
+    let position_telescopic_arm_x = -d.parameters.l_m2 + l5;
+    let coriolis_arm_yx = two * angular_velocity_arm_z;
+    let acceleration_less_gravity_telescopic_arm_y = origin_acceleration_slewing_y
+        + l5_d * coriolis_arm_yx
+        + position_telescopic_arm_x * rotational_acceleration_arm_yx;
+    let inertial_load_telescopic_arm_y = d.parameters.m_tele
+        * acceleration_less_gravity_telescopic_arm_y;
+    let acceleration_less_gravity_person_y = origin_acceleration_slewing_y
+        + l_pp_d * coriolis_arm_yx + l_pp * rotational_acceleration_arm_yx;
+    let inertial_load_person_y = m_pp * acceleration_less_gravity_person_y;
+    let euler_moment_main_arm_z = d.euler_moment_main_arm_z_k1 * angular_velocity_arm_x
+        * angular_velocity_arm_y
+        + d.euler_moment_main_arm_z_k2 * angular_acceleration_arm_z;
+    let moment_arm_z = d.parameters.l_m1 * inertial_load_main_arm_y
+        + position_telescopic_arm_x * inertial_load_telescopic_arm_y
+        + l_pp * inertial_load_person_y + euler_moment_main_arm_z;
+    let moment_slewing_z = euler_moment_slewing_base_z
+        + sin_alpha * euler_moment_main_arm_x + d.l_b1_times_cos_psi_c * force_cylinder_y
+        + cos_cylinder_elevation * moment_cylinder_z + cos_alpha * moment_arm_z;
+    let origin_acceleration_slewing_x = -(cos_gamma * gravity_x) - sin_gamma * gravity_y;
+    let origin_acceleration_slewing_z = -gravity_z;
+    let rotational_acceleration_slewing_xx = -(gamma_d * gamma_d);
+    let origin_acceleration_cylinder_x = cos_cylinder_elevation
+        * origin_acceleration_slewing_x
+        + sin_cylinder_elevation * origin_acceleration_slewing_z
+        + d.l_b1_times_cos_psi_c * cos_cylinder_elevation
+            * rotational_acceleration_slewing_xx;
+    let rotational_acceleration_cylinder_xx = -(angular_velocity_cylinder_y
+        * angular_velocity_cylinder_y)
+        - angular_velocity_cylinder_z * angular_velocity_cylinder_z;
+    let d_radial_d_squared = d_radial_d * d_radial_d;
+    let alpha_d_squared = alpha_d * alpha_d;
+    let d_height_d_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d_squared)
+        + d.parameters.l_b2 * d_radial_t1 * alpha_dd;
+    let d_radial_d_d = -(d.parameters.l_b2 * d_radial_t1 * alpha_d_squared)
+        - d.parameters.l_b2 * d_height_t1 * alpha_dd;
+    let l4_d_d = d_height_d
+        * (minus_two * (d_height * d_radial * inverse_l4_t1 * inverse_l4 * d_radial_d)
+            + inverse_l4 * (-(d_height_squared * inverse_l4_t1) + one) * d_height_d)
+        + inverse_l4 * (-(d_radial_squared * inverse_l4_t1) + one) * d_radial_d_squared
+        + sin_cylinder_elevation * d_height_d_d + cos_cylinder_elevation * d_radial_d_d;
+    let acceleration_less_gravity_cylinder_rod_x = origin_acceleration_cylinder_x
+        + position_cylinder_rod_x * rotational_acceleration_cylinder_xx + l4_d_d;
+    let inertial_load_cylinder_rod_x = d.parameters.m_cyl_rod
+        * acceleration_less_gravity_cylinder_rod_x;
+    let origin_acceleration_cylinder_z = cos_cylinder_elevation
+        * origin_acceleration_slewing_z
+        - sin_cylinder_elevation * origin_acceleration_slewing_x
+        - d.l_b1_times_cos_psi_c * sin_cylinder_elevation
+            * rotational_acceleration_slewing_xx;
+    let inverse_l4_t1_squared = inverse_l4_t1 * inverse_l4_t1;
+    let cylinder_elevation_d_d = d_height_d
+        * (two
+            * (inverse_l4_t1 * inverse_l4_t1 * (d_height_squared - d_radial_squared)
+                * d_radial_d)
+            + minus_two * (d_height * d_radial * inverse_l4_t1_squared * d_height_d))
+        + two * (d_height * d_radial * inverse_l4_t1_squared * d_radial_d_squared)
+        + d_radial * inverse_l4_t1 * d_height_d_d
+        - d_height * inverse_l4_t1 * d_radial_d_d;
+    let angular_acceleration_cylinder_y = -cylinder_elevation_d_d;
+    let rotational_acceleration_cylinder_zx = angular_velocity_cylinder_x
+        * angular_velocity_cylinder_z - angular_acceleration_cylinder_y;
+    let acceleration_less_gravity_cylinder_barrel_z = origin_acceleration_cylinder_z
+        + d.parameters.d_cyl_barrel * rotational_acceleration_cylinder_zx;
+    let inertial_load_cylinder_barrel_z = d.parameters.m_cyl_barrel
+        * acceleration_less_gravity_cylinder_barrel_z;
+    let coriolis_cylinder_zx = minus_two * angular_velocity_cylinder_y;
+    let acceleration_less_gravity_cylinder_rod_z = origin_acceleration_cylinder_z
+        + position_cylinder_rod_x * rotational_acceleration_cylinder_zx
+        + coriolis_cylinder_zx * l4_d;
+    let inertial_load_cylinder_rod_z = d.parameters.m_cyl_rod
+        * acceleration_less_gravity_cylinder_rod_z;
+    let inertial_load_axis_cylinder_barrel_z = d.I_cyl_barrel_plus_I_cyl_rod
+        * rotational_acceleration_cylinder_zx;
+    let moment_cylinder_y = -(d.parameters.d_cyl_barrel
+        * inertial_load_cylinder_barrel_z)
+        - position_cylinder_rod_x * inertial_load_cylinder_rod_z
+        - inertial_load_axis_cylinder_barrel_z;
+    let origin_acceleration_arm_z = cos_alpha * origin_acceleration_slewing_z
+        - sin_alpha * origin_acceleration_slewing_x;
+    let angular_acceleration_arm_y = -alpha_dd;
+    let rotational_acceleration_arm_zx = angular_velocity_arm_x * angular_velocity_arm_z
+        - angular_acceleration_arm_y;
+    let acceleration_less_gravity_main_arm_z = origin_acceleration_arm_z
+        + d.parameters.l_m1 * rotational_acceleration_arm_zx;
+    let inertial_load_main_arm_z = d.parameters.m_main
+        * acceleration_less_gravity_main_arm_z;
+    let coriolis_arm_zx = minus_two * angular_velocity_arm_y;
+    let acceleration_less_gravity_telescopic_arm_z = origin_acceleration_arm_z
+        + l5_d * coriolis_arm_zx
+        + position_telescopic_arm_x * rotational_acceleration_arm_zx;
+    let inertial_load_telescopic_arm_z = d.parameters.m_tele
+        * acceleration_less_gravity_telescopic_arm_z;
+    let acceleration_less_gravity_person_z = origin_acceleration_arm_z
+        + l_pp_d * coriolis_arm_zx + l_pp * rotational_acceleration_arm_zx;
+    let inertial_load_person_z = m_pp * acceleration_less_gravity_person_z;
+    let euler_moment_main_arm_y = d.euler_moment_main_arm_y_k1 * angular_velocity_arm_x
+        * angular_velocity_arm_z
+        + d.euler_moment_main_arm_y_k2 * angular_acceleration_arm_y;
+    let moment_arm_y = -(d.parameters.l_m1 * inertial_load_main_arm_z)
+        - position_telescopic_arm_x * inertial_load_telescopic_arm_z
+        - l_pp * inertial_load_person_z + euler_moment_main_arm_y;
+    let origin_acceleration_arm_x = cos_alpha * origin_acceleration_slewing_x
+        + sin_alpha * origin_acceleration_slewing_z;
+    let rotational_acceleration_arm_xx = -(angular_velocity_arm_y
+        * angular_velocity_arm_y) - angular_velocity_arm_z * angular_velocity_arm_z;
+    let acceleration_less_gravity_telescopic_arm_x = origin_acceleration_arm_x + l5_dd
+        + position_telescopic_arm_x * rotational_acceleration_arm_xx;
+    let inertial_load_telescopic_arm_x = d.parameters.m_tele
+        * acceleration_less_gravity_telescopic_arm_x;
+    let acceleration_less_gravity_person_x = origin_acceleration_arm_x + l_pp_dd
+        + l_pp * rotational_acceleration_arm_xx;
+    let inertial_load_person_x = m_pp * acceleration_less_gravity_person_x;
     nalgebra::SVector::<
         S,
         4,
     >::from([
-        d.parameters.I_slew[2] * gamma_dd
-            + sin_alpha
-                * (d.k92 * (cos_alpha * gamma_d * alpha_d + sin_alpha * gamma_dd)
-                    + d.k93 * t29 * t30) + d.k90 * (t41 + t45)
-            + t28 * (d.parameters.d_cyl_barrel * t41 + t42 * t45 + d.k94 * t40)
-            + cos_alpha
-                * (d.parameters.l_m1
-                    * (d.parameters.m_main * (t31 + d.parameters.l_m1 * t49))
-                    + t46 * (d.parameters.m_tele * (t31 + l5_d * t50 + t46 * t49))
-                    + l_pp * (m_pp * (t31 + l_pp_d * t50 + l_pp * t49))
-                    + (d.k95 * t47 * t29 + d.k96 * t48)),
-        t27 * (-(d.parameters.l_b2 * t17 * t21) + d.parameters.l_b2 * t18 * t22)
-            * (d.parameters.m_cyl_rod
-                * ((t28 * t51 + t33 * t52 + d.k90 * t28 * t53)
-                    + t42 * (-(t39 * t39) - t43 * t43)
-                    + (t36
-                        * (nalgebra::convert::<f64, S>(-2.0)
-                            * (t22 * t21 * t35 * t27 * t37)
-                            + t27 * (-(t23 * t35) + nalgebra::convert::<f64, S>(1.0))
-                                * t36)
-                        + t27 * (-(t24 * t35) + nalgebra::convert::<f64, S>(1.0)) * t54
-                        + t33 * t55 + t28 * t56)))
-            - t35 * (d.parameters.l_b2 * t17 * t22 + d.parameters.l_b2 * t18 * t21)
-                * (-(d.parameters.d_cyl_barrel
-                    * (d.parameters.m_cyl_barrel
-                        * (t57 + d.parameters.d_cyl_barrel * t59)))
-                    - t42
-                        * (d.parameters.m_cyl_rod
-                            * (t57 + t42 * t59
-                                + (nalgebra::convert::<f64, S>(-2.0) * t39) * t44))
-                    - d.k94 * t59)
-            - (-(d.parameters.l_m1
-                * (d.parameters.m_main * (t60 + d.parameters.l_m1 * t62)))
-                - t46 * (d.parameters.m_tele * (t60 + l5_d * t63 + t46 * t62))
-                - l_pp * (m_pp * (t60 + l_pp_d * t63 + l_pp * t62))
-                + (d.k97 * t47 * t30 + d.k98 * t61)),
-        d.parameters.m_tele * (t64 + l5_dd + t46 * t65),
-        m_pp * (t64 + l_pp_dd + l_pp * t65),
+        moment_slewing_z,
+        inverse_l4
+            * (-(d.parameters.l_b2 * d_height_t1 * d_radial)
+                + d.parameters.l_b2 * d_radial_t1 * d_height)
+            * inertial_load_cylinder_rod_x
+            - inverse_l4_t1
+                * (d.parameters.l_b2 * d_height_t1 * d_height
+                    + d.parameters.l_b2 * d_radial_t1 * d_radial) * moment_cylinder_y
+            - moment_arm_y,
+        inertial_load_telescopic_arm_x,
+        inertial_load_person_x,
     ])
 }
 /// The kinetic energy `T(q, q̇)` (J).
@@ -923,42 +1197,70 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let l5_d = qd[2];
     let l_pp = q[3];
     let l_pp_d = qd[3];
+    let half: S = nalgebra::convert::<f64, S>(0.5);
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
+    let l_pp_squared = l_pp * l_pp;
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = sin_alpha * d.k17 + cos_alpha * d.k16;
-    let t10 = cos_alpha * d.k17 - sin_alpha * d.k16;
-    let t11 = d.k13 + d.k14 * t9 + d.k15 * t10;
-    let t12 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * t11).sqrt();
-    let t13 = d.k9 * t12;
-    let t14 = nalgebra::convert::<f64, S>(1.0) / t11;
-    let t15 = l5 * (d.k2 + d.parameters.m_tele * l5);
-    let t16 = l_pp * l_pp;
-    let t17 = gamma_d * gamma_d;
-    let t18 = alpha_d * alpha_d;
+    let gamma_d_squared = gamma_d * gamma_d;
+    let alpha_d_squared = alpha_d * alpha_d;
+    let kinetic_energy_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let kinetic_energy_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let kinetic_energy_t3 = d.mass_gamma_gamma_k2
+        + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_t2
+        + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_t1;
+    let kinetic_energy_t4 = one / (minus_two * kinetic_energy_t3).sqrt();
+    let kinetic_energy_t5 = d.mass_gamma_gamma_k1 * kinetic_energy_t4;
+    let inverse_kinetic_energy_t3 = one / kinetic_energy_t3;
+    let kinetic_energy_t6 = l5
+        * (d.minus_two_times_m_tele_times_l_m2 + d.parameters.m_tele * l5);
     m_pp
-        * (nalgebra::convert::<f64, S>(0.5) * (t16 * (cos_alpha * cos_alpha) * t17)
-            + nalgebra::convert::<f64, S>(0.5) * (t16 * t18)
-            + nalgebra::convert::<f64, S>(0.5) * (l_pp_d * l_pp_d))
-        + nalgebra::convert::<f64, S>(0.5)
-            * ((t10 * (t10 * (d.k8 + t13 + d.k10 * t14) + d.k6 * t12 + d.k7 * t14)
+        * (half * (l_pp_squared * (cos_alpha * cos_alpha) * gamma_d_squared)
+            + half * (l_pp_squared * alpha_d_squared) + half * (l_pp_d * l_pp_d))
+        + half
+            * ((kinetic_energy_t1
+                * (kinetic_energy_t1
+                    * (d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5
+                        + d.mass_gamma_gamma_k3 * inverse_kinetic_energy_t3)
+                    + d.mass_gamma_gamma_k4 * kinetic_energy_t4
+                    + d.mass_gamma_gamma_k5 * inverse_kinetic_energy_t3)
                 + cos_alpha * cos_alpha
-                    * (t15 + d.k3 - d.parameters.I_main[0] + d.parameters.I_main[2]
-                        + d.k4 - d.parameters.I_tele[0] + d.parameters.I_tele[2]
-                        - d.parameters.I_pp[0] + d.parameters.I_pp[2])
-                + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.k0 + d.k11 * t12
-                + d.k12 * t14) * t17)
-        + nalgebra::convert::<f64, S>(0.5)
-            * ((t14
-                * (t14
-                    * (t10
-                        * (t14
-                            * (t10 * (d.k21 * t9 + d.k25 + d.k27 * t10) + d.k19 * t9
-                                + d.k23) + d.k20 * t9 + d.k26 * t10)
-                        + t14 * (d.k22 * t9 + d.k29) + d.k30)
-                    + t12 * (t10 * (d.k18 * t9 + d.k24 * t10) - d.k28) + d.k10) + t15
-                + d.k3 + d.parameters.I_main[1] + d.k4 + d.parameters.I_tele[1]
-                + d.parameters.I_pp[1] + d.k8 + t13) * t18) + d.k85 * (l5_d * l5_d)
+                    * (kinetic_energy_t6 + d.m_main_times_l_m1_squared
+                        - d.parameters.I_main[0] + d.parameters.I_main[2]
+                        + d.m_tele_times_l_m2_squared - d.parameters.I_tele[0]
+                        + d.parameters.I_tele[2] - d.parameters.I_pp[0]
+                        + d.parameters.I_pp[2]) + d.parameters.I_slew[2]
+                + d.parameters.I_main[0] + d.parameters.I_tele[0] + d.parameters.I_pp[0]
+                + d.mass_gamma_gamma_k6 + d.mass_gamma_gamma_k7 * kinetic_energy_t4
+                + d.mass_gamma_gamma_k8 * inverse_kinetic_energy_t3) * gamma_d_squared)
+        + half
+            * ((inverse_kinetic_energy_t3
+                * (inverse_kinetic_energy_t3
+                    * (kinetic_energy_t1
+                        * (inverse_kinetic_energy_t3
+                            * (kinetic_energy_t1
+                                * (d.mass_alpha_alpha_k1 * kinetic_energy_t2
+                                    + d.mass_alpha_alpha_k2
+                                    + d.mass_alpha_alpha_k3 * kinetic_energy_t1)
+                                + d.mass_alpha_alpha_k4 * kinetic_energy_t2
+                                + d.mass_alpha_alpha_k5)
+                            + d.mass_alpha_alpha_k6 * kinetic_energy_t2
+                            + d.mass_alpha_alpha_k7 * kinetic_energy_t1)
+                        + inverse_kinetic_energy_t3
+                            * (d.mass_alpha_alpha_k8 * kinetic_energy_t2
+                                + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
+                    + kinetic_energy_t4
+                        * (kinetic_energy_t1
+                            * (d.mass_alpha_alpha_k11 * kinetic_energy_t2
+                                + d.mass_alpha_alpha_k12 * kinetic_energy_t1)
+                            - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
+                + kinetic_energy_t6 + d.m_main_times_l_m1_squared
+                + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared
+                + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+                + d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5) * alpha_d_squared)
+        + d.half_times_m_tele * (l5_d * l5_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -975,21 +1277,34 @@ pub fn potential_energy<S: RealField + Copy>(
     let alpha = q[1];
     let l5 = q[2];
     let l_pp = q[3];
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let t9 = sin_alpha * d.k17 + cos_alpha * d.k16;
-    let t10 = cos_alpha * d.k17 - sin_alpha * d.k16;
-    let t11 = nalgebra::convert::<f64, S>(1.0)
-        / (nalgebra::convert::<f64, S>(-2.0) * (d.k13 + d.k14 * t9 + d.k15 * t10))
-            .sqrt();
-    let t12 = d.parameters.m_tele * l5 + d.k32 - d.k1;
-    let t13 = d.k33 + d.k34 * t11;
-    let t14 = cos_alpha * t12 + t10 * t13 + d.k31 + d.k35 * t11;
+    let one: S = nalgebra::convert::<f64, S>(1.0);
+    let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let potential_energy_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+        - d.m_tele_times_l_m2;
+    let potential_energy_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+        - sin_alpha * d.sin_sigma_plus_psi_c;
+    let potential_energy_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+        + cos_alpha * d.sin_sigma_plus_psi_c;
+    let potential_energy_t4 = one
+        / (minus_two
+            * (d.mass_gamma_gamma_k2
+                + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_t3
+                + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_t2))
+            .sqrt();
+    let potential_energy_t5 = d.l_b2_times_m_cyl_rod
+        + d.bias_gamma_k12 * potential_energy_t4;
+    let potential_energy_t6 = cos_alpha * potential_energy_t1
+        + potential_energy_t2 * potential_energy_t5 + d.bias_gamma_k13
+        + d.bias_gamma_k14 * potential_energy_t4;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * t14 * gravity_x - sin_gamma * t14 * gravity_y
-        + (-(sin_alpha * t12) - t9 * t13 - d.k86 - d.k87 - d.k88 - d.k89 * t11)
-            * gravity_z
+        - cos_gamma * potential_energy_t6 * gravity_x
+        - sin_gamma * potential_energy_t6 * gravity_y
+        + (-(sin_alpha * potential_energy_t1) - potential_energy_t3 * potential_energy_t5
+            - d.potential_energy_k1 - d.m_slew_times_z_slew - d.potential_energy_k2
+            - d.potential_energy_k3 * potential_energy_t4) * gravity_z
 }

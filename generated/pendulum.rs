@@ -60,21 +60,23 @@ impl<S: Copy> Inputs<S> {
 pub struct DerivedParameters<S> {
     pub parameters: Parameters<S>,
     /// `m*l^2`
-    pub k0: S,
+    pub m_times_l_squared: S,
     /// `g*m*l`
-    pub k1: S,
+    pub g_times_m_times_l: S,
     /// `0.5*m*l^2`
-    pub k2: S,
+    pub half_times_m_times_l_squared: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
+        let half: S = nalgebra::convert::<f64, S>(0.5);
+        let m_times_l_squared = d.m * (d.l * d.l);
         DerivedParameters {
             parameters: *parameters,
-            k0: d.m * (d.l * d.l),
-            k1: d.g * d.m * d.l,
-            k2: nalgebra::convert::<f64, S>(0.5) * (d.m * (d.l * d.l)),
+            m_times_l_squared: m_times_l_squared,
+            g_times_m_times_l: d.g * d.m * d.l,
+            half_times_m_times_l_squared: half * m_times_l_squared,
         }
     }
 }
@@ -85,8 +87,8 @@ pub fn mass_matrix<S: RealField + Copy>(
     _inputs: &Inputs<S>,
     _q: &nalgebra::SVector<S, 1>,
 ) -> nalgebra::SMatrix<S, 1, 1> {
-    let m_0_0 = d.k0;
-    nalgebra::SMatrix::<S, 1, 1>::from([[m_0_0]])
+    let mass_theta_theta = d.m_times_l_squared;
+    nalgebra::SMatrix::<S, 1, 1>::from([[mass_theta_theta]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
@@ -98,7 +100,7 @@ pub fn bias<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 1> {
     let theta = q[0];
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 1>::from([d.k1 * sin_theta])
+    nalgebra::SVector::<S, 1>::from([d.g_times_m_times_l * sin_theta])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
@@ -109,7 +111,7 @@ pub fn gravity<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 1> {
     let theta = q[0];
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 1>::from([d.k1 * sin_theta])
+    nalgebra::SVector::<S, 1>::from([d.g_times_m_times_l * sin_theta])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
@@ -123,7 +125,10 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta = q[0];
     let theta_dd = qdd[0];
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 1>::from([d.k1 * sin_theta + d.k0 * theta_dd])
+    nalgebra::SVector::<
+        S,
+        1,
+    >::from([d.g_times_m_times_l * sin_theta + d.m_times_l_squared * theta_dd])
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
@@ -134,7 +139,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     qd: &nalgebra::SVector<S, 1>,
 ) -> S {
     let theta_d = qd[0];
-    d.k2 * (theta_d * theta_d)
+    d.half_times_m_times_l_squared * (theta_d * theta_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -145,5 +150,5 @@ pub fn potential_energy<S: RealField + Copy>(
 ) -> S {
     let theta = q[0];
     let cos_theta = theta.cos();
-    -(d.k1 * cos_theta)
+    -(d.g_times_m_times_l * cos_theta)
 }

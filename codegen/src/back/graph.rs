@@ -67,6 +67,8 @@ pub struct Graph<'a> {
     /// Values of intermediate symbols: a product among them stays one shared factor instead of
     /// being merged into the products that use it.
     opaque: HashSet<OpId>,
+    /// The name the derivation gave an operation (the first intermediate symbol standing for it).
+    names: HashMap<OpId, String>,
 }
 
 /// A monomial split into its numeric coefficient, state atoms and parameter atoms.
@@ -81,6 +83,7 @@ impl<'a> Graph<'a> {
             index: HashMap::default(),
             converted: HashMap::default(),
             opaque: HashSet::default(),
+            names: HashMap::default(),
         }
     }
 
@@ -98,6 +101,16 @@ impl<'a> Graph<'a> {
 
     pub fn is_empty(&self) -> bool {
         self.ops.is_empty()
+    }
+
+    /// The operation `op`, if the graph has it.
+    pub fn find(&self, op: &Op) -> Option<OpId> {
+        self.index.get(op).copied()
+    }
+
+    /// The name the derivation gave the value of `id` (an intermediate symbol's), if any.
+    pub fn derived_name(&self, id: OpId) -> Option<&str> {
+        self.names.get(&id).map(String::as_str)
     }
 
     /// Whether the op depends on parameters and numbers only.
@@ -213,6 +226,8 @@ impl<'a> Graph<'a> {
                 Some(definition) => {
                     let value = self.convert(definition);
                     self.opaque.insert(value);
+                    let arena = self.arena;
+                    self.name(value, &arena.symbol(s).name);
                     value
                 }
                 None => self.intern(Op::Symbol(s)),
@@ -238,6 +253,8 @@ impl<'a> Graph<'a> {
                     let value = self.arena.trigonometry_of(function, *angle).expect("checked by the guard");
                     let value = self.convert(value);
                     self.opaque.insert(value);
+                    let name = format!("{}_{}", function.name(), self.arena.symbol(*angle).name);
+                    self.name(value, &name);
                     value
                 }
                 _ => {
@@ -265,6 +282,14 @@ impl<'a> Graph<'a> {
         };
         self.converted.insert(id, result);
         result
+    }
+
+    /// Names `id` after a derivation's symbol, unless it has a name already. Numbers and symbols
+    /// keep their own.
+    fn name(&mut self, id: OpId, name: &str) {
+        if !matches!(self.op(id), Op::Number(_) | Op::Symbol(_)) {
+            self.names.entry(id).or_insert_with(|| name.to_owned());
+        }
     }
 
     /// An angle `x + c` with `x` a single state atom and `c` a nonzero polynomial in the
@@ -465,6 +490,12 @@ impl<'a> Graph<'a> {
         if let Some(name) = names.get(&id) {
             return name.clone();
         }
+        self.render_definition(id, names)
+    }
+
+    /// Math text of the operation `id` itself, its children written by their names where
+    /// `names` has them.
+    pub fn render_definition(&self, id: OpId, names: &HashMap<OpId, String>) -> String {
         let child = |c: OpId| self.render(c, names);
         let wrapped = |c: OpId| {
             let text = self.render(c, names);
@@ -501,37 +532,6 @@ impl<'a> Graph<'a> {
             Op::Call(f, a) => format!("{}({})", f.name(), child(*a)),
             Op::Atan2(y, x) => format!("atan2({}, {})", child(*y), child(*x)),
         }
-    }
-
-    /// The outputs as a straight-line program in math notation: every operation used more
-    /// than once gets a temporary `t<k>`, numbered in evaluation order.
-    pub fn program(&self, outputs: &[(String, OpId)]) -> String {
-        let mut uses: HashMap<OpId, usize> = HashMap::default();
-        let mut seen = std::collections::BTreeSet::new();
-        let mut stack: Vec<OpId> = outputs.iter().map(|(_, o)| *o).collect();
-        while let Some(id) = stack.pop() {
-            if !seen.insert(id) {
-                continue;
-            }
-            for c in self.children(id) {
-                *uses.entry(c).or_insert(0) += 1;
-                stack.push(c);
-            }
-        }
-        let mut names = HashMap::default();
-        let mut out = String::new();
-        for &id in &seen {
-            let compound = !matches!(self.op(id), Op::Number(_) | Op::Symbol(_));
-            if compound && uses.get(&id).copied().unwrap_or(0) >= 2 {
-                let name = format!("t{}", names.len());
-                out.push_str(&format!("{name} = {}\n", self.render(id, &names)));
-                names.insert(id, name);
-            }
-        }
-        for (label, id) in outputs {
-            out.push_str(&format!("{label} = {}\n", self.render(*id, &names)));
-        }
-        out
     }
 
     /// The operations of `outputs` counted once each (after elimination), with constant

@@ -73,7 +73,7 @@ impl Kinematics<'_> {
         }
         let definition = arena.definition(s).expect("only intermediates have rates");
         let derivative = self.time_derivative(arena, definition)?;
-        let name = format!("{}_d", arena.symbol(s).name);
+        let name = rate_name(&arena.symbol(s).name);
         let rate = intermediate(arena, &name, derivative)?;
         self.rates.insert(s, rate);
         Ok(rate)
@@ -115,6 +115,21 @@ impl Kinematics<'_> {
         );
         arena.substitute(f, &self.at_instant)
     }
+}
+
+/// The names of a vector's components, in the frame its name says.
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// The name of an intermediate's time derivative: the next quantity of a kinematic chain
+/// (position → velocity → acceleration, angular velocity → angular acceleration), or the name
+/// with `_d` appended.
+fn rate_name(name: &str) -> String {
+    for (quantity, rate) in [("position_", "velocity_"), ("velocity_", "acceleration_"), ("angular_velocity_", "angular_acceleration_")] {
+        if let Some(rest) = name.strip_prefix(quantity) {
+            return format!("{rate}{rest}");
+        }
+    }
+    format!("{name}_d")
 }
 
 /// `expression` itself when it is a number, an atom or a function of the parameters alone (hoisted
@@ -200,14 +215,14 @@ impl FrameMotion {
                 let second = kinematics.time_derivative(arena, rate)?;
                 let acceleration = kinematics.at_instant(arena, second)?;
                 let relative = arena.sub(acceleration, gravity[k])?;
-                load[k] = intermediate(arena, &format!("base_load_{k}"), relative)?;
+                load[k] = intermediate(arena, &format!("origin_acceleration_base_{}", AXES[k]), relative)?;
                 // The angular acceleration is the derivative of ω(δ, δ̇) before δ = 0: the
                 // intermediate's rate is set here, not derived from its value at the instant.
                 let now = kinematics.at_instant(arena, omega[k])?;
-                let (symbol, node) = arena.define(&format!("base_angular_velocity_{k}"), true, now)?;
+                let (symbol, node) = arena.define(&format!("angular_velocity_base_{}", AXES[k]), true, now)?;
                 let derivative = kinematics.time_derivative(arena, omega[k])?;
                 let derivative = kinematics.at_instant(arena, derivative)?;
-                spin_rate[k] = intermediate(arena, &format!("base_angular_acceleration_{k}"), derivative)?;
+                spin_rate[k] = intermediate(arena, &format!("angular_acceleration_base_{}", AXES[k]), derivative)?;
                 kinematics.rates.insert(symbol, spin_rate[k]);
                 spin[k] = node;
             }
@@ -240,9 +255,9 @@ impl FrameMotion {
         let mut spin = [zero; 3];
         let mut spin_rate = [zero; 3];
         for k in 0..3 {
-            load[k] = intermediate(arena, &format!("load_{name}_{k}"), origin_load[k])?;
+            load[k] = intermediate(arena, &format!("origin_acceleration_{name}_{}", AXES[k]), origin_load[k])?;
             let omega = arena.add(carried[k], relative_spin[k])?;
-            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{k}"), omega)?;
+            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{}", AXES[k]), omega)?;
             spin_rate[k] = kinematics.time_derivative(arena, spin[k])?;
         }
         let joint = Joint { parent: index, origin, rotation, relative_spin };
@@ -269,10 +284,10 @@ impl FrameMotion {
                     terms.push(arena.neg(total)?);
                 }
                 let entry = arena.add_all(&terms)?;
-                rotation_acceleration[i][j] = intermediate(arena, &format!("rotation_acceleration_{name}_{i}{j}"), entry)?;
+                rotation_acceleration[i][j] = intermediate(arena, &format!("rotational_acceleration_{name}_{}{}", AXES[i], AXES[j]), entry)?;
                 let entry = skew(arena, &spin, i, j)?;
                 let twice = arena.scale(entry, 2.0)?;
-                coriolis[i][j] = intermediate(arena, &format!("coriolis_{name}_{i}{j}"), twice)?;
+                coriolis[i][j] = intermediate(arena, &format!("coriolis_{name}_{}{}", AXES[i], AXES[j]), twice)?;
             }
         }
         Ok(FrameMotion { load, spin, rotation_acceleration, coriolis, joint })
@@ -293,9 +308,9 @@ impl FrameMotion {
         let mut rate = [zero; 3];
         let mut acceleration = [zero; 3];
         for k in 0..3 {
-            position[k] = intermediate(arena, &format!("position_{name}_{k}"), local[k])?;
+            position[k] = intermediate(arena, &format!("position_{name}_{}", AXES[k]), local[k])?;
             let derivative = kinematics.time_derivative(arena, local[k])?;
-            rate[k] = intermediate(arena, &format!("velocity_{name}_{k}"), derivative)?;
+            rate[k] = intermediate(arena, &format!("velocity_{name}_{}", AXES[k]), derivative)?;
             acceleration[k] = kinematics.time_derivative(arena, derivative)?;
         }
         let mut load = [zero; 3];
@@ -347,9 +362,9 @@ impl Wrench {
         let (mut force, mut moment) = ([zero; 3], [zero; 3]);
         for k in 0..3 {
             let sum = arena.add_all(&self.force[k])?;
-            force[k] = intermediate(arena, &format!("force_{name}_{k}"), sum)?;
+            force[k] = intermediate(arena, &format!("force_{name}_{}", AXES[k]), sum)?;
             let sum = arena.add_all(&self.moment[k])?;
-            moment[k] = intermediate(arena, &format!("moment_{name}_{k}"), sum)?;
+            moment[k] = intermediate(arena, &format!("moment_{name}_{}", AXES[k]), sum)?;
         }
         Ok((force, moment))
     }
@@ -409,7 +424,7 @@ pub fn generalized_forces(
         let local = expressions(&mut scope, arena, &body.position, &at("position"))?;
         // Translation: m·(p̈ − g).
         let acceleration = frames[frame].point_load(arena, &mut kinematics, &local, true, name).map_err(fail)?;
-        let load = inertial_load(arena, &acceleration, mass, &format!("load_{name}")).map_err(fail)?;
+        let load = inertial_load(arena, &acceleration, mass, name).map_err(fail)?;
         project(arena, &mut kinematics, &mut forces, &local, Along::Position, &load).map_err(fail)?;
         let position = positions(arena, &local, name).map_err(fail)?;
         wrenches[frame].add_force(arena, &load, &position).map_err(fail)?;
@@ -449,7 +464,7 @@ pub fn generalized_forces(
         let name = format!("axis_{}", group.name);
         let frame = group.frame;
         let acceleration = frames[frame].point_load(arena, &mut kinematics, &group.axis, false, &name).map_err(algebra)?;
-        let load = inertial_load(arena, &acceleration, group.inertia, &format!("load_{name}")).map_err(algebra)?;
+        let load = inertial_load(arena, &acceleration, group.inertia, &name).map_err(algebra)?;
         project(arena, &mut kinematics, &mut forces, &group.axis, Along::Position, &load).map_err(algebra)?;
         let tip = positions(arena, &group.axis, &name).map_err(algebra)?;
         let moment = cross(arena, &tip, &load).map_err(algebra)?;
@@ -468,7 +483,7 @@ pub fn generalized_forces(
         let mut spin_rate = [zero; 3];
         for k in 0..3 {
             let omega = arena.add(carried[k], relative[k]).map_err(algebra)?;
-            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{k}"), omega).map_err(algebra)?;
+            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{}", AXES[k]), omega).map_err(algebra)?;
             spin_rate[k] = kinematics.time_derivative(arena, spin[k]).map_err(algebra)?;
         }
         let mut moment = [zero; 3];
@@ -479,7 +494,7 @@ pub fn generalized_forces(
             let gyroscopic = arena.mul_all(&[difference, spin[i], spin[j]]).map_err(algebra)?;
             let angular = arena.mul(group.inertia[k], spin_rate[k]).map_err(algebra)?;
             let total = arena.add(angular, gyroscopic).map_err(algebra)?;
-            moment[k] = intermediate(arena, &format!("euler_moment_{name}_{k}"), total).map_err(algebra)?;
+            moment[k] = intermediate(arena, &format!("euler_moment_{name}_{}", AXES[k]), total).map_err(algebra)?;
         }
         project(arena, &mut kinematics, &mut forces, &relative, Along::Rate, &moment).map_err(algebra)?;
         let in_frame = matrix_vector(arena, &group.rotation, &moment).map_err(algebra)?;
@@ -489,13 +504,16 @@ pub fn generalized_forces(
     // Backward: each frame's wrench projected on its joint and handed to its parent.
     for index in (0..frames.len()).rev() {
         let algebra = |e: AlgebraError| frame_error(index, e);
-        let name = format!("frame_{index}");
+        let name = match index {
+            0 => "base".to_owned(),
+            k => file.frames[k - 1].name.get_ref().clone(),
+        };
         let (force, moment) = wrenches[index].total(arena, &name).map_err(algebra)?;
         match &frames[index].joint {
             Some(joint) => {
                 let mut in_parent = matrix_vector(arena, &joint.rotation, &force).map_err(algebra)?;
                 for k in 0..3 {
-                    in_parent[k] = intermediate(arena, &format!("force_in_parent_{name}_{k}"), in_parent[k]).map_err(algebra)?;
+                    in_parent[k] = intermediate(arena, &format!("force_in_parent_{name}_{}", AXES[k]), in_parent[k]).map_err(algebra)?;
                 }
                 let moment_in_parent = matrix_vector(arena, &joint.rotation, &moment).map_err(algebra)?;
                 // The joint's share: (∂o/∂q_j)·F in the parent, (∂ω_rel/∂q̇_j)·N in the frame.
@@ -523,9 +541,9 @@ pub fn generalized_forces(
 fn inertial_load(arena: &mut Arena, acceleration: &[Id; 3], weight: Id, name: &str) -> Result<[Id; 3], AlgebraError> {
     let mut load = [arena.zero(); 3];
     for k in 0..3 {
-        let acceleration = intermediate(arena, &format!("acceleration_{name}_{k}"), acceleration[k])?;
+        let acceleration = intermediate(arena, &format!("acceleration_less_gravity_{name}_{}", AXES[k]), acceleration[k])?;
         let value = arena.mul(weight, acceleration)?;
-        load[k] = intermediate(arena, &format!("{name}_{k}"), value)?;
+        load[k] = intermediate(arena, &format!("inertial_load_{name}_{}", AXES[k]), value)?;
     }
     Ok(load)
 }
@@ -534,7 +552,7 @@ fn inertial_load(arena: &mut Arena, acceleration: &[Id; 3], weight: Id, name: &s
 fn positions(arena: &mut Arena, local: &[Id; 3], name: &str) -> Result<[Id; 3], AlgebraError> {
     let mut position = [arena.zero(); 3];
     for k in 0..3 {
-        position[k] = intermediate(arena, &format!("position_{name}_{k}"), local[k])?;
+        position[k] = intermediate(arena, &format!("position_{name}_{}", AXES[k]), local[k])?;
     }
     Ok(position)
 }
