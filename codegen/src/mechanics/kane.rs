@@ -35,7 +35,7 @@ use std::collections::BTreeMap;
 use rustc_hash::FxHashMap as HashMap;
 
 use crate::error::ModelError;
-use crate::front::model::{Inertia, LoadedModel};
+use crate::front::model::{BodySpec, Inertia, LoadedModel};
 use crate::front::parse::Scope;
 use crate::ir::expression::{AlgebraError, Arena, Id, Node, SymbolId};
 use crate::ir::vector::{cross, identity, matrix_vector, skew, transpose, Rotation};
@@ -170,6 +170,14 @@ struct AxisGroup {
     span: std::ops::Range<usize>,
 }
 
+/// What [`FrameMotion::point_load`] follows: a point, which moves with the frame's origin, or a
+/// direction, which only turns with the frame.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Moving {
+    Point,
+    Direction,
+}
+
 /// How a frame is placed in its parent.
 struct Joint {
     parent: usize,
@@ -249,7 +257,7 @@ impl FrameMotion {
         let relative_spin = kinematics.angular_velocity(arena, &rotation)?;
         let transposed = transpose(&rotation);
         let carried = matrix_vector(arena, &transposed, &parent.spin)?;
-        let origin_load = parent.point_load(arena, kinematics, &origin, true, &format!("origin_{name}"))?;
+        let origin_load = parent.point_load(arena, kinematics, &origin, Moving::Point, &format!("origin_{name}"))?;
         let origin_load = matrix_vector(arena, &transposed, &origin_load)?;
         let mut load = [zero; 3];
         let mut spin = [zero; 3];
@@ -300,7 +308,7 @@ impl FrameMotion {
         arena: &mut Arena,
         kinematics: &mut Kinematics,
         local: &[Id; 3],
-        point: bool,
+        moving: Moving,
         name: &str,
     ) -> Result<[Id; 3], AlgebraError> {
         let zero = arena.zero();
@@ -316,7 +324,7 @@ impl FrameMotion {
         let mut load = [zero; 3];
         for k in 0..3 {
             let mut terms = vec![acceleration[k]];
-            if point {
+            if moving == Moving::Point {
                 terms.push(self.load[k]);
             }
             for m in 0..3 {
@@ -380,161 +388,251 @@ pub fn generalized_forces(
     gravity: &[Id; 3],
     base: Option<&BasePlacement>,
 ) -> Result<Vec<Id>, ModelError> {
-    let file = &model.file;
-    let algebra = |e: AlgebraError| ModelError::schema(&model.path, None, e.to_string());
-    let mut scope = scope.keeping_definitions();
     let zero = arena.zero();
     let at_instant = coordinates.iter().filter(|c| c.instantaneous).map(|c| (c.position, zero)).collect();
-    let mut kinematics = Kinematics { coordinates, rates: HashMap::default(), at_instant, partials: HashMap::default() };
-
-    // Forward: every frame's motion from its parent's (frame 0 is the base frame, declared frame
-    // k is frame k + 1).
-    let mut frames = vec![FrameMotion::base(arena, &mut kinematics, gravity, base).map_err(algebra)?];
-    let declarations = frame_declarations(model, &mut scope, arena)?;
-    for (frame, declaration) in file.frames.iter().zip(declarations) {
-        let name = frame.name.get_ref();
-        let fail = |e: AlgebraError| model.error_at(frame.name.span(), format!("frame `{name}`"), e.to_string());
-        let parent = declaration.parent.map_or(0, |p| p + 1);
-        let motion = FrameMotion::child(&frames, parent, arena, &mut kinematics, declaration.origin, declaration.rotation, name)
-            .map_err(fail)?;
-        frames.push(motion);
-    }
-    let frame_index = |name: &str| file.frames.iter().position(|f| f.name.get_ref() == name).map_or(0, |k| k + 1);
-    // Errors of a frame's backward pass blame the frame's declaration.
-    let frame_error = |index: usize, e: AlgebraError| match index {
-        0 => ModelError::schema(&model.path, None, format!("the base frame: {e}")),
-        k => {
-            let frame = &file.frames[k - 1];
-            model.error_at(frame.name.span(), format!("frame `{}`", frame.name.get_ref()), e.to_string())
-        }
+    let mut pass = Pass {
+        model,
+        scope: scope.keeping_definitions(),
+        kinematics: Kinematics { coordinates, rates: HashMap::default(), at_instant, partials: HashMap::default() },
+        base,
+        frames: Vec::new(),
+        wrenches: Vec::new(),
+        forces: vec![Vec::new(); coordinates.len()],
+        rotating: Vec::new(),
+        slender: Vec::new(),
     };
+    pass.forward(arena, gravity)?;
+    for body in &model.file.bodies {
+        pass.body(arena, body).map_err(|e| pass.blame(e, Blame::Body(body.name.get_ref(), body.name.span())))?;
+    }
+    for k in 0..pass.slender.len() {
+        let (name, span) = (pass.slender[k].name.clone(), pass.slender[k].span.clone());
+        pass.axis_load(arena, k).map_err(|e| pass.blame(e, Blame::Body(&name, span)))?;
+    }
+    for k in 0..pass.rotating.len() {
+        let (name, span) = (pass.rotating[k].name.clone(), pass.rotating[k].span.clone());
+        pass.euler_moment(arena, k).map_err(|e| pass.blame(e, Blame::Body(&name, span)))?;
+    }
+    for index in (0..pass.frames.len()).rev() {
+        pass.backward(arena, index).map_err(|e| pass.blame(e, Blame::Frame(index)))?;
+    }
+    let totals = pass.forces.iter().map(|terms| arena.add_all(terms)).collect::<Result<_, _>>();
+    totals.map_err(|e| pass.blame(e.into(), Blame::Model))
+}
 
-    // Per body: its load, projected on its own partial velocity within its frame.
-    let mut forces: Vec<Vec<Id>> = vec![Vec::new(); coordinates.len()];
-    let mut wrenches: Vec<Wrench> = frames.iter().map(|_| Wrench::default()).collect();
-    let mut rotating: Vec<RotatingGroup> = Vec::new();
-    let mut slender: Vec<AxisGroup> = Vec::new();
-    for body in &file.bodies {
+/// A step's failure: a model text that does not parse, or algebra that fails (an overflow, too
+/// many symbols), which [`Pass::blame`] places in the model.
+enum StepError {
+    Model(ModelError),
+    Algebra(AlgebraError),
+}
+
+impl From<ModelError> for StepError {
+    fn from(e: ModelError) -> StepError {
+        StepError::Model(e)
+    }
+}
+
+impl From<AlgebraError> for StepError {
+    fn from(e: AlgebraError) -> StepError {
+        StepError::Algebra(e)
+    }
+}
+
+/// What a failed step is blamed on.
+enum Blame<'a> {
+    Model,
+    /// A frame by index (0 is the base frame).
+    Frame(usize),
+    /// A body by name and its span in the model file.
+    Body(&'a str, std::ops::Range<usize>),
+}
+
+/// The state of Kane's passes over one model.
+struct Pass<'m, 'c> {
+    model: &'m LoadedModel,
+    scope: Scope<'m>,
+    kinematics: Kinematics<'c>,
+    base: Option<&'c BasePlacement>,
+    /// Frame 0 is the base frame, declared frame k is frame k + 1.
+    frames: Vec<FrameMotion>,
+    /// The loads each frame carries.
+    wrenches: Vec<Wrench>,
+    /// The terms of every coordinate's generalized force.
+    forces: Vec<Vec<Id>>,
+    rotating: Vec<RotatingGroup>,
+    slender: Vec<AxisGroup>,
+}
+
+impl Pass<'_, '_> {
+    /// The one place a step's error becomes a model error naming what failed.
+    fn blame(&self, error: StepError, blame: Blame) -> ModelError {
+        let model = self.model;
+        let e = match error {
+            StepError::Model(e) => return e,
+            StepError::Algebra(e) => e,
+        };
+        match blame {
+            Blame::Model => ModelError::schema(&model.path, None, e.to_string()),
+            Blame::Frame(0) => ModelError::schema(&model.path, None, format!("the base frame: {e}")),
+            Blame::Frame(k) => {
+                let frame = &model.file.frames[k - 1];
+                model.error_at(frame.name.span(), format!("frame `{}`", frame.name.get_ref()), e.to_string())
+            }
+            Blame::Body(name, span) => model.error_at(span, format!("body `{name}`"), e.to_string()),
+        }
+    }
+
+    /// Forward: every frame's motion from its parent's.
+    fn forward(&mut self, arena: &mut Arena, gravity: &[Id; 3]) -> Result<(), ModelError> {
+        let base = FrameMotion::base(arena, &mut self.kinematics, gravity, self.base);
+        let base = base.map_err(|e| self.blame(e.into(), Blame::Frame(0)))?;
+        self.frames.push(base);
+        let declarations = frame_declarations(self.model, &mut self.scope, arena)?;
+        for (k, declaration) in declarations.into_iter().enumerate() {
+            let parent = declaration.parent.map_or(0, |p| p + 1);
+            let motion = FrameMotion::child(
+                &self.frames,
+                parent,
+                arena,
+                &mut self.kinematics,
+                declaration.origin,
+                declaration.rotation,
+                &declaration.name,
+            );
+            let motion = motion.map_err(|e| self.blame(e.into(), Blame::Frame(k + 1)))?;
+            self.frames.push(motion);
+        }
+        self.wrenches = self.frames.iter().map(|_| Wrench::default()).collect();
+        Ok(())
+    }
+
+    /// A body's translational load `m·(p̈ − g)`, projected on its own partial velocity within its
+    /// frame and added to the frame's wrench; its rotation or axis joins its group.
+    fn body(&mut self, arena: &mut Arena, body: &BodySpec) -> Result<(), StepError> {
+        let (model, file) = (self.model, &self.model.file);
         let name = body.name.get_ref();
         let at = |what: &str| format!("body `{name}`, {what}");
-        let fail = |e: AlgebraError| model.error_at(body.name.span(), format!("body `{name}`"), e.to_string());
-        let frame = body.frame.as_ref().map_or(0, |f| frame_index(f.get_ref()));
+        let frame = body.frame.as_ref().map_or(0, |f| file.frames.iter().position(|d| d.name.get_ref() == f.get_ref()).map_or(0, |k| k + 1));
         let mass_text = body.mass.as_ref().expect("validated: every body has a mass");
-        let mass = scope.expression(arena, mass_text, &at("mass"))?;
-        let local = expressions(&mut scope, arena, &body.position, &at("position"))?;
-        // Translation: m·(p̈ − g).
-        let acceleration = frames[frame].point_load(arena, &mut kinematics, &local, true, name).map_err(fail)?;
-        let load = inertial_load(arena, &acceleration, mass, name).map_err(fail)?;
-        project(arena, &mut kinematics, &mut forces, &local, Along::Position, &load).map_err(fail)?;
-        let position = positions(arena, &local, name).map_err(fail)?;
-        wrenches[frame].add_force(arena, &load, &position).map_err(fail)?;
+        let mass = self.scope.expression(arena, mass_text, &at("mass"))?;
+        let local = expressions(&mut self.scope, arena, &body.position, &at("position"))?;
+        let acceleration = self.frames[frame].point_load(arena, &mut self.kinematics, &local, Moving::Point, name)?;
+        let load = inertial_load(arena, &acceleration, mass, name)?;
+        project(arena, &mut self.kinematics, &mut self.forces, &local, Along::Position, &load)?;
+        let position = positions(arena, &local, name)?;
+        self.wrenches[frame].add_force(arena, &load, &position)?;
 
         match body.inertia(model)? {
             Inertia::Point => {}
             Inertia::Full(diagonal) => {
-                let inertia = expressions(&mut scope, arena, diagonal, &at("inertia_diagonal"))?;
+                let inertia = expressions(&mut self.scope, arena, diagonal, &at("inertia_diagonal"))?;
                 let rotation = match &body.rotation {
-                    Some(text) => scope.rotation(arena, text, &at("rotation"))?,
+                    Some(text) => self.scope.rotation(arena, text, &at("rotation"))?,
                     None => identity(arena),
                 };
-                match rotating.iter_mut().find(|g| g.frame == frame && g.rotation == rotation) {
+                match self.rotating.iter_mut().find(|g| g.frame == frame && g.rotation == rotation) {
                     Some(group) => {
                         for k in 0..3 {
-                            group.inertia[k] = arena.add(group.inertia[k], inertia[k]).map_err(fail)?;
+                            group.inertia[k] = arena.add(group.inertia[k], inertia[k])?;
                         }
                     }
-                    None => rotating.push(RotatingGroup { frame, rotation, inertia, name: name.clone(), span: body.name.span() }),
+                    None => self.rotating.push(RotatingGroup { frame, rotation, inertia, name: name.clone(), span: body.name.span() }),
                 }
             }
             Inertia::Slender { transverse, axis } => {
-                let inertia = scope.expression(arena, transverse, &at("slender_inertia"))?;
-                let axis = expressions(&mut scope, arena, axis, &at("axis"))?;
-                match slender.iter_mut().find(|g| g.frame == frame && g.axis == axis) {
-                    Some(group) => group.inertia = arena.add(group.inertia, inertia).map_err(fail)?,
-                    None => slender.push(AxisGroup { frame, axis, inertia, name: name.clone(), span: body.name.span() }),
+                let inertia = self.scope.expression(arena, transverse, &at("slender_inertia"))?;
+                let axis = expressions(&mut self.scope, arena, axis, &at("axis"))?;
+                match self.slender.iter_mut().find(|g| g.frame == frame && g.axis == axis) {
+                    Some(group) => group.inertia = arena.add(group.inertia, inertia)?,
+                    None => self.slender.push(AxisGroup { frame, axis, inertia, name: name.clone(), span: body.name.span() }),
                 }
             }
         }
+        Ok(())
     }
 
-    // ½·I·|ṡ|² of a slender body is a point of mass I at the tip of its axis s, seen from the
-    // frame's origin: it loads the frame with a moment only.
-    for group in &slender {
-        let algebra = |e: AlgebraError| model.error_at(group.span.clone(), format!("body `{}`", group.name), e.to_string());
+    /// `½·I·|ṡ|²` of slender group `k` is a point of mass I at the tip of its axis s, seen from
+    /// the frame's origin: it loads the frame with a moment only.
+    fn axis_load(&mut self, arena: &mut Arena, k: usize) -> Result<(), StepError> {
+        let group = &self.slender[k];
         let name = format!("axis_{}", group.name);
-        let frame = group.frame;
-        let acceleration = frames[frame].point_load(arena, &mut kinematics, &group.axis, false, &name).map_err(algebra)?;
-        let load = inertial_load(arena, &acceleration, group.inertia, &name).map_err(algebra)?;
-        project(arena, &mut kinematics, &mut forces, &group.axis, Along::Position, &load).map_err(algebra)?;
-        let tip = positions(arena, &group.axis, &name).map_err(algebra)?;
-        let moment = cross(arena, &tip, &load).map_err(algebra)?;
-        wrenches[frame].add_moment(&moment);
+        let (frame, axis, inertia) = (group.frame, group.axis, group.inertia);
+        let acceleration = self.frames[frame].point_load(arena, &mut self.kinematics, &axis, Moving::Direction, &name)?;
+        let load = inertial_load(arena, &acceleration, inertia, &name)?;
+        project(arena, &mut self.kinematics, &mut self.forces, &axis, Along::Position, &load)?;
+        let tip = positions(arena, &axis, &name)?;
+        let moment = cross(arena, &tip, &load)?;
+        self.wrenches[frame].add_moment(&moment);
+        Ok(())
     }
 
-    // Rotation: the Euler moment I·ω̇ + ω × I·ω (body frame) of each rotating group, projected on
-    // the group's angular velocity relative to its frame.
-    for group in &rotating {
-        let algebra = |e: AlgebraError| model.error_at(group.span.clone(), format!("body `{}`", group.name), e.to_string());
-        let name = &group.name;
-        let frame = &frames[group.frame];
-        let relative = kinematics.angular_velocity(arena, &group.rotation).map_err(algebra)?;
-        let carried = matrix_vector(arena, &transpose(&group.rotation), &frame.spin).map_err(algebra)?;
+    /// The Euler moment `I·ω̇ + ω × I·ω` (body frame) of rotating group `k`, projected on the
+    /// group's angular velocity relative to its frame.
+    fn euler_moment(&mut self, arena: &mut Arena, k: usize) -> Result<(), StepError> {
+        let group = &self.rotating[k];
+        let (name, rotation, inertia, frame) = (group.name.clone(), group.rotation, group.inertia, group.frame);
+        let zero = arena.zero();
+        let relative = self.kinematics.angular_velocity(arena, &rotation)?;
+        let carried = matrix_vector(arena, &transpose(&rotation), &self.frames[frame].spin)?;
         let mut spin = [zero; 3];
         let mut spin_rate = [zero; 3];
         for k in 0..3 {
-            let omega = arena.add(carried[k], relative[k]).map_err(algebra)?;
-            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{}", AXES[k]), omega).map_err(algebra)?;
-            spin_rate[k] = kinematics.time_derivative(arena, spin[k]).map_err(algebra)?;
+            let omega = arena.add(carried[k], relative[k])?;
+            spin[k] = intermediate(arena, &format!("angular_velocity_{name}_{}", AXES[k]), omega)?;
+            spin_rate[k] = self.kinematics.time_derivative(arena, spin[k])?;
         }
         let mut moment = [zero; 3];
         for k in 0..3 {
             let (i, j) = ((k + 1) % 3, (k + 2) % 3);
             // (ω × I·ω)_k = (I_j − I_i)·ω_i·ω_j with (k, i, j) cyclic.
-            let difference = arena.sub(group.inertia[j], group.inertia[i]).map_err(algebra)?;
-            let gyroscopic = arena.mul_all(&[difference, spin[i], spin[j]]).map_err(algebra)?;
-            let angular = arena.mul(group.inertia[k], spin_rate[k]).map_err(algebra)?;
-            let total = arena.add(angular, gyroscopic).map_err(algebra)?;
-            moment[k] = intermediate(arena, &format!("euler_moment_{name}_{}", AXES[k]), total).map_err(algebra)?;
+            let difference = arena.sub(inertia[j], inertia[i])?;
+            let gyroscopic = arena.mul_all(&[difference, spin[i], spin[j]])?;
+            let angular = arena.mul(inertia[k], spin_rate[k])?;
+            let total = arena.add(angular, gyroscopic)?;
+            moment[k] = intermediate(arena, &format!("euler_moment_{name}_{}", AXES[k]), total)?;
         }
-        project(arena, &mut kinematics, &mut forces, &relative, Along::Rate, &moment).map_err(algebra)?;
-        let in_frame = matrix_vector(arena, &group.rotation, &moment).map_err(algebra)?;
-        wrenches[group.frame].add_moment(&in_frame);
+        project(arena, &mut self.kinematics, &mut self.forces, &relative, Along::Rate, &moment)?;
+        let in_frame = matrix_vector(arena, &rotation, &moment)?;
+        self.wrenches[frame].add_moment(&in_frame);
+        Ok(())
     }
 
-    // Backward: each frame's wrench projected on its joint and handed to its parent.
-    for index in (0..frames.len()).rev() {
-        let algebra = |e: AlgebraError| frame_error(index, e);
+    /// Backward: frame `index`'s wrench projected on its joint and handed to its parent; the
+    /// base frame's on the base coordinates.
+    fn backward(&mut self, arena: &mut Arena, index: usize) -> Result<(), StepError> {
         let name = match index {
             0 => "base".to_owned(),
-            k => file.frames[k - 1].name.get_ref().clone(),
+            k => self.model.file.frames[k - 1].name.get_ref().clone(),
         };
-        let (force, moment) = wrenches[index].total(arena, &name).map_err(algebra)?;
-        match &frames[index].joint {
+        let (force, moment) = self.wrenches[index].total(arena, &name)?;
+        let (kinematics, forces) = (&mut self.kinematics, &mut self.forces);
+        match &self.frames[index].joint {
             Some(joint) => {
-                let mut in_parent = matrix_vector(arena, &joint.rotation, &force).map_err(algebra)?;
+                let mut in_parent = matrix_vector(arena, &joint.rotation, &force)?;
                 for k in 0..3 {
-                    in_parent[k] = intermediate(arena, &format!("force_in_parent_{name}_{}", AXES[k]), in_parent[k]).map_err(algebra)?;
+                    in_parent[k] = intermediate(arena, &format!("force_in_parent_{name}_{}", AXES[k]), in_parent[k])?;
                 }
-                let moment_in_parent = matrix_vector(arena, &joint.rotation, &moment).map_err(algebra)?;
+                let moment_in_parent = matrix_vector(arena, &joint.rotation, &moment)?;
                 // The joint's share: (∂o/∂q_j)·F in the parent, (∂ω_rel/∂q̇_j)·N in the frame.
-                project(arena, &mut kinematics, &mut forces, &joint.origin, Along::Position, &in_parent).map_err(algebra)?;
-                project(arena, &mut kinematics, &mut forces, &joint.relative_spin, Along::Rate, &moment).map_err(algebra)?;
-                let parent = joint.parent;
-                wrenches[parent].add_force(arena, &in_parent, &joint.origin).map_err(algebra)?;
-                wrenches[parent].add_moment(&moment_in_parent);
+                project(arena, kinematics, forces, &joint.origin, Along::Position, &in_parent)?;
+                project(arena, kinematics, forces, &joint.relative_spin, Along::Rate, &moment)?;
+                let (parent, origin) = (joint.parent, joint.origin);
+                self.wrenches[parent].add_force(arena, &in_parent, &origin)?;
+                self.wrenches[parent].add_moment(&moment_in_parent);
             }
             None => {
                 // The base frame: its coordinates move it as a whole, the force along the
                 // translation, the moment about the origin with the angular velocity.
-                if let Some((translation, _)) = base {
-                    project(arena, &mut kinematics, &mut forces, translation, Along::Position, &force).map_err(algebra)?;
+                if let Some((translation, _)) = self.base {
+                    project(arena, kinematics, forces, translation, Along::Position, &force)?;
                 }
-                let spin = frames[0].spin;
-                project(arena, &mut kinematics, &mut forces, &spin, Along::Rate, &moment).map_err(algebra)?;
+                let spin = self.frames[0].spin;
+                project(arena, kinematics, forces, &spin, Along::Rate, &moment)?;
             }
         }
+        Ok(())
     }
-    forces.iter().map(|terms| arena.add_all(terms).map_err(algebra)).collect()
 }
 
 /// `weight·acceleration`, each component one intermediate.
