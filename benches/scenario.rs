@@ -11,7 +11,7 @@ fn scenario(c: &mut Criterion) {
     let mut group = c.benchmark_group("scenario");
     group.sample_size(10);
     group.bench_function("default transfer, 60 s at 100 Hz, all schemes, plots", |b| {
-        b.iter(|| gangway::report::run_scenario(&scenario, &out, true).expect("the default scenario runs"))
+        b.iter(|| gangway::scenario::run_scenario(&scenario, &out).expect("the default scenario runs"))
     });
     group.finish();
     let _ = std::fs::remove_dir_all(&out);

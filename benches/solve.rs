@@ -4,9 +4,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use gangway::deck::DeckMotion;
-use gangway::gangway::GangwayState;
-use gangway::{Gangway, LoadModel, Parameters, PlatformCommand, State};
+use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
 
 fn state() -> State {
     State {
@@ -16,19 +14,19 @@ fn state() -> State {
             rate: [0.2, 0.1, 0.5, 0.05, 0.04, 0.01],
             acceleration: [0.1, -0.2, 0.9, -0.1, 0.05, 0.0],
         },
-        platform: PlatformCommand::Level { h: [0.65, 0.0, 0.0] },
+        platform: PlatformCommand::Level { h: [0.65, 0.0, 0.0].into() },
         gangway: GangwayState {
-            gamma: [0.3, 0.05, -0.02],
-            alpha: [0.1, -0.03, 0.04],
-            l5: [2.2, 0.1, -0.05],
-            l_pp: [1.1, 0.8, 0.0],
+            gamma: [0.3, 0.05, -0.02].into(),
+            alpha: [0.1, -0.03, 0.04].into(),
+            l5: [2.2, 0.1, -0.05].into(),
+            l_pp: [1.1, 0.8, 0.0].into(),
             m_pp: 80.0,
         },
     }
 }
 
 fn solve(c: &mut Criterion) {
-    let machine = Gangway::new(Parameters::default());
+    let machine = Machine::new(Parameters::default());
     let s = state();
     for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
         c.bench_function(&format!("solve one state ({})", load.name()), |b| {
@@ -53,7 +51,7 @@ fn solve(c: &mut Criterion) {
     group.bench_function("solve 10k rows in memory", |b| {
         b.iter(|| {
             let mut out = Vec::with_capacity(2 << 20);
-            gangway::state_table::solve_stream(&machine, LoadModel::Full, "bench", input.as_bytes(), &mut out).expect("solvable")
+            gangway::io::solve_stream(&machine, LoadModel::Full, "bench", input.as_bytes(), &mut out).expect("solvable")
         })
     });
     group.finish();

@@ -7,8 +7,8 @@
 
 use std::process::ExitCode;
 
-use gangway::gangway::{GangwayDynamics, GangwayState, Parameters};
-use gangway::moving_base::BaseMotion;
+use gangway::machine::{GangwayDynamics, GangwayParameters, GangwayState};
+use gangway::math::FrameMotion;
 use nalgebra::Vector3;
 use serde::Deserialize;
 
@@ -65,20 +65,20 @@ fn main() -> ExitCode {
     };
     let j = &file.gangway;
     let state = GangwayState {
-        gamma: [j.gamma, j.gamma_d, j.gamma_dd],
-        alpha: [j.alpha, j.alpha_d, j.alpha_dd],
-        l5: [j.l5, j.l5_d, j.l5_dd],
-        l_pp: [j.l_pp, j.l_pp_d, j.l_pp_dd],
+        gamma: [j.gamma, j.gamma_d, j.gamma_dd].into(),
+        alpha: [j.alpha, j.alpha_d, j.alpha_dd].into(),
+        l5: [j.l5, j.l5_d, j.l5_dd].into(),
+        l_pp: [j.l_pp, j.l_pp_d, j.l_pp_dd].into(),
         m_pp: j.m_pp,
     };
     let p = &file.platform;
-    let base = BaseMotion {
+    let base = FrameMotion {
         velocity: Vector3::from(p.velocity),
         angular_velocity: Vector3::from(p.angular_velocity),
         acceleration: Vector3::from(p.acceleration),
         angular_acceleration: Vector3::from(p.angular_acceleration),
     };
-    let dynamics = GangwayDynamics::new(Parameters::default());
+    let dynamics = GangwayDynamics::new(GangwayParameters::default());
     let f = match dynamics.forces(&state, &base, &Vector3::from(p.gravity)) {
         Ok(f) => f,
         Err(e) => {

@@ -10,8 +10,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use gangway::state_table::solve_file;
-use gangway::{Gangway, LoadModel, Parameters};
+use gangway::io::solve_file;
+use gangway::scenario::{run_scenario, Scenario};
+use gangway::{LoadModel, Machine, Parameters};
 
 #[derive(Parser)]
 #[command(name = "gangway", version, about = "Actuator forces of a motion-compensated offshore gangway")]
@@ -53,32 +54,36 @@ enum Action {
     },
 }
 
-fn parameters(file: &Option<PathBuf>) -> Result<Parameters, String> {
+/// Every error reaches the user as its message, prefixed `error: `.
+type Failure = Box<dyn std::error::Error>;
+
+fn parameters(file: &Option<PathBuf>) -> Result<Parameters, Failure> {
     match file {
-        Some(path) => Parameters::load(path).map_err(|e| e.to_string()),
+        Some(path) => Ok(Parameters::load(path)?),
         None => Ok(Parameters::default()),
     }
 }
 
-fn run(command: Command) -> Result<(), String> {
+fn run(command: Command) -> Result<(), Failure> {
     match command.action {
         Action::Params { params } => {
             let p = parameters(&params)?;
-            let json = serde_json::to_string_pretty(&p).map_err(|e| e.to_string())?;
+            let json = serde_json::to_string_pretty(&p)?;
             // A closed pipe (`gangway params | head`) is not an error of ours.
             match writeln!(std::io::stdout(), "{json}") {
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.to_string()),
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
                 _ => Ok(()),
             }
         }
         Action::Run { scenario, out } => {
-            let scenario = gangway::scenario::Scenario::load(&scenario).map_err(|e| e.to_string())?;
-            gangway::report::run_scenario(&scenario, &out, true)
+            let scenario = Scenario::load(&scenario)?;
+            Ok(run_scenario(&scenario, &out)?)
         }
         Action::Solve { params, load, states, out } => {
-            let machine = Gangway::new(parameters(&params)?);
+            let machine = Machine::new(parameters(&params)?);
             let load: LoadModel = load.parse()?;
-            solve_file(&machine, load, &states, &out).map(|_| ()).map_err(|e| e.to_string())
+            solve_file(&machine, load, &states, &out)?;
+            Ok(())
         }
     }
 }

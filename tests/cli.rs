@@ -4,9 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use gangway::deck::DeckMotion;
-use gangway::gangway::GangwayState;
-use gangway::{Gangway, LoadModel, Parameters, PlatformCommand, State};
+use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
 
 fn scratch(case: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("gangway-cli-{}-{case}", std::process::id()));
@@ -40,7 +38,7 @@ fn solve_round_trip_matches_the_library() {
     let text = std::fs::read_to_string(&output).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("t,T1,T2,F4,F5,F_pp,F1,F2,F3,l1,l2,l3,load_fx,load_fy,load_fz,load_mx,load_my,load_mz"));
-    let machine = Gangway::new(Parameters::default());
+    let machine = Machine::new(Parameters::default());
     let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
     assert_eq!(rows.len(), 3);
     // Row 1 by hand: the same state through the library.
@@ -51,8 +49,14 @@ fn solve_round_trip_matches_the_library() {
             rate: [0.0, 0.0, 0.0, 0.1, 0.02, 0.0],
             acceleration: [0.0, 0.0, 0.5, -0.2, 0.0, 0.0],
         },
-        platform: PlatformCommand::Level { h: [0.65, 0.0, 0.0] },
-        gangway: GangwayState { gamma: [0.3, 0.05, 0.0], alpha: [0.1, 0.0, 0.1], l5: [2.2, 0.0, 0.0], l_pp: [1.0, 0.8, 0.0], m_pp: 80.0 },
+        platform: PlatformCommand::Level { h: [0.65, 0.0, 0.0].into() },
+        gangway: GangwayState {
+            gamma: [0.3, 0.05, 0.0].into(),
+            alpha: [0.1, 0.0, 0.1].into(),
+            l5: [2.2, 0.0, 0.0].into(),
+            l_pp: [1.0, 0.8, 0.0].into(),
+            m_pp: 80.0,
+        },
     };
     let f = machine.solve(&state, LoadModel::Full).unwrap();
     let expected = [
@@ -186,12 +190,12 @@ fn solve_csv(case: &str, states: &str, extra: &[&str]) -> Vec<Vec<f64>> {
 fn a_commanded_platform_without_b_or_h_uses_b_zero_and_h0() {
     // `a` present with `b` absent means b = 0; a missing `h` is h0.
     let rows = solve_csv("commanded", "gamma,alpha,l5,a,a_d,roll\n0.2,0.05,2.2,0.03,0.01,0.04\n", &[]);
-    let machine = Gangway::new(Parameters::default());
+    let machine = Machine::new(Parameters::default());
     let state = State {
         t: 0.0,
         deck: DeckMotion { pose: [0.0, 0.0, 0.0, 0.04, 0.0, 0.0], rate: [0.0; 6], acceleration: [0.0; 6] },
-        platform: PlatformCommand::Commanded { h: [0.65, 0.0, 0.0], a: [0.03, 0.01, 0.0], b: [0.0; 3] },
-        gangway: GangwayState { gamma: [0.2, 0.0, 0.0], alpha: [0.05, 0.0, 0.0], l5: [2.2, 0.0, 0.0], ..Default::default() },
+        platform: PlatformCommand::Commanded { h: [0.65, 0.0, 0.0].into(), a: [0.03, 0.01, 0.0].into(), b: [0.0; 3].into() },
+        gangway: GangwayState { gamma: [0.2, 0.0, 0.0].into(), alpha: [0.05, 0.0, 0.0].into(), l5: [2.2, 0.0, 0.0].into(), ..Default::default() },
     };
     let f = machine.solve(&state, LoadModel::Full).unwrap();
     assert_eq!(rows[0][6..9], f.legs.map(|x| x + 0.0));

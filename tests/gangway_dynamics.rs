@@ -165,7 +165,7 @@ fn joint_forces_and_platform_load_on_a_rolling_heaving_platform_match_an_inertia
         let r0 = rotation.map(|x| x.re);
         let (r0_dot, r0_ddot) = (rotation.map(|x| x.eps1), rotation.map(|x| x.eps1eps2));
         let vee = |m: nalgebra::Matrix3<f64>| nalgebra::Vector3::new(m[(2, 1)], m[(0, 2)], m[(1, 0)]);
-        let base = ::gangway::moving_base::BaseMotion {
+        let base = ::gangway::math::FrameMotion {
             velocity: r0.transpose() * position.map(|x| x.eps1),
             angular_velocity: vee(r0.transpose() * r0_dot),
             acceleration: r0.transpose() * position.map(|x| x.eps1eps2),
@@ -173,12 +173,12 @@ fn joint_forces_and_platform_load_on_a_rolling_heaving_platform_match_an_inertia
         };
         let gravity_in_t = r0.transpose() * nalgebra::Vector3::new(0.0, 0.0, -g);
 
-        let dynamics = ::gangway::gangway::GangwayDynamics::new(p);
-        let state = ::gangway::gangway::GangwayState {
-            gamma: [q[0], qd[0], qdd[0]],
-            alpha: [q[1], qd[1], qdd[1]],
-            l5: [q[2], qd[2], qdd[2]],
-            l_pp: [q[3], qd[3], qdd[3]],
+        let dynamics = ::gangway::machine::GangwayDynamics::new(p);
+        let state = ::gangway::GangwayState {
+            gamma: [q[0], qd[0], qdd[0]].into(),
+            alpha: [q[1], qd[1], qdd[1]].into(),
+            l5: [q[2], qd[2], qdd[2]].into(),
+            l_pp: [q[3], qd[3], qdd[3]].into(),
             m_pp,
         };
         let forces = dynamics.forces(&state, &base, &gravity_in_t).expect("the state is regular");
@@ -392,24 +392,24 @@ fn gangway_forces_through_the_solver_match_an_inertial_formulation_on_a_moving_d
         let stage = trajectory.stage(tau);
         let mut parameters = ::gangway::Parameters::default();
         parameters.gangway = p;
-        let machine = ::gangway::Gangway::new(parameters);
+        let machine = ::gangway::Machine::new(parameters);
         let state = ::gangway::State {
             t: tau,
-            deck: ::gangway::deck::DeckMotion {
+            deck: ::gangway::DeckMotion {
                 pose: deck.map(|d| d[0]),
                 rate: deck.map(|d| d[1]),
                 acceleration: deck.map(|d| d[2]),
             },
             platform: if levelled {
-                ::gangway::PlatformCommand::Level { h: stage[0] }
+                ::gangway::PlatformCommand::Level { h: stage[0].into() }
             } else {
-                ::gangway::PlatformCommand::Commanded { h: stage[0], a: stage[1], b: stage[2] }
+                ::gangway::PlatformCommand::Commanded { h: stage[0].into(), a: stage[1].into(), b: stage[2].into() }
             },
-            gangway: ::gangway::gangway::GangwayState {
-                gamma: [q[0], qd[0], qdd[0]],
-                alpha: [q[1], qd[1], qdd[1]],
-                l5: [q[2], qd[2], qdd[2]],
-                l_pp: [q[3], qd[3], qdd[3]],
+            gangway: ::gangway::GangwayState {
+                gamma: [q[0], qd[0], qdd[0]].into(),
+                alpha: [q[1], qd[1], qdd[1]].into(),
+                l5: [q[2], qd[2], qdd[2]].into(),
+                l_pp: [q[3], qd[3], qdd[3]].into(),
                 m_pp,
             },
         };

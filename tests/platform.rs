@@ -7,11 +7,9 @@ mod common;
 mod newton_euler;
 
 use common::Random;
-use gangway::deck::DeckMotion;
-use gangway::gangway::GangwayState;
-use gangway::motion::jet;
-use gangway::platform::Wrench;
-use gangway::{Gangway, LoadModel, Parameters, PlatformCommand, State};
+use gangway::machine::Wrench;
+use gangway::math::jet;
+use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
 use nalgebra::Vector3;
 
 fn geometry(p: &Parameters) -> newton_euler::Geometry {
@@ -58,10 +56,10 @@ fn random_parameters(random: &mut Random) -> Parameters {
 fn random_gangway(random: &mut Random) -> GangwayState {
     let l5 = random.uniform(1.7, 2.7);
     GangwayState {
-        gamma: [random.uniform(-3.0, 3.0), random.uniform(-0.3, 0.3), random.uniform(-0.5, 0.5)],
-        alpha: [random.uniform(-0.3, 0.3), random.uniform(-0.2, 0.2), random.uniform(-0.4, 0.4)],
-        l5: [l5, random.uniform(-0.2, 0.2), random.uniform(-0.3, 0.3)],
-        l_pp: [random.uniform(0.0, l5), random.uniform(-1.0, 1.0), random.uniform(-0.5, 0.5)],
+        gamma: [random.uniform(-3.0, 3.0), random.uniform(-0.3, 0.3), random.uniform(-0.5, 0.5)].into(),
+        alpha: [random.uniform(-0.3, 0.3), random.uniform(-0.2, 0.2), random.uniform(-0.4, 0.4)].into(),
+        l5: [l5, random.uniform(-0.2, 0.2), random.uniform(-0.3, 0.3)].into(),
+        l_pp: [random.uniform(0.0, l5), random.uniform(-1.0, 1.0), random.uniform(-0.5, 0.5)].into(),
         m_pp: random.uniform(0.0, 110.0),
     }
 }
@@ -73,7 +71,7 @@ fn virtual_work_leg_forces_match_newton_euler_with_the_deck_moving() {
     let mut random = Random::new(31);
     for _ in 0..200 {
         let p = random_parameters(&mut random);
-        let machine = Gangway::new(p);
+        let machine = Machine::new(p);
         let deck = random_deck(&mut random);
         let x = [random.uniform(0.6, 0.7), random.uniform(-0.12, 0.12), random.uniform(-0.12, 0.12)];
         let x_d = [random.uniform(-0.2, 0.2), random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3)];
@@ -84,8 +82,8 @@ fn virtual_work_leg_forces_match_newton_euler_with_the_deck_moving() {
         };
         let jets = std::array::from_fn(|k| jet(x[k], x_d[k], x_dd[k]));
         let deck_rotation = deck.rotation();
-        let deck_motion = gangway::motion::twist_in_own_frame(&deck.position(), &deck_rotation);
-        let gravity = gangway::motion::value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let deck_motion = gangway::math::twist_in_own_frame(&deck.position(), &deck_rotation);
+        let gravity = gangway::math::value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
         let pose = machine.geometry().poses(&p, jets);
         let (virtual_work, _) = machine.geometry().leg_forces(&p, &deck_motion, &gravity, &pose, &load).expect("regular pose");
         let reference = newton_euler::leg_forces(
@@ -117,18 +115,18 @@ fn the_full_solve_matches_newton_euler_with_the_levelled_platform_on_a_moving_de
     let mut random = Random::new(32);
     for _ in 0..100 {
         let p = random_parameters(&mut random);
-        let machine = Gangway::new(p);
+        let machine = Machine::new(p);
         let deck = random_deck(&mut random);
         let h = [random.uniform(0.62, 0.68), random.uniform(-0.1, 0.1), random.uniform(-0.5, 0.5)];
-        let state = State { t: 0.0, deck, platform: PlatformCommand::Level { h }, gangway: random_gangway(&mut random) };
+        let state = State { t: 0.0, deck, platform: PlatformCommand::Level { h: h.into() }, gangway: random_gangway(&mut random) };
         let forces = machine.solve(&state, LoadModel::Full).expect("solvable");
         let x = machine.platform_coordinates(&state).unwrap();
         let reference = newton_euler::leg_forces(
             &geometry(&p),
             &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },
             x.map(|j| j.re),
-            x.map(gangway::motion::rate),
-            x.map(gangway::motion::acceleration),
+            x.map(gangway::math::rate),
+            x.map(gangway::math::acceleration),
             forces.load.force.into(),
             forces.load.moment.into(),
         );
@@ -140,11 +138,11 @@ fn the_full_solve_matches_newton_euler_with_the_levelled_platform_on_a_moving_de
 }
 
 fn at_rest(h: f64, gangway: GangwayState) -> State {
-    State { t: 0.0, deck: DeckMotion::still(), platform: PlatformCommand::Level { h: [h, 0.0, 0.0] }, gangway }
+    State { t: 0.0, deck: DeckMotion::still(), platform: PlatformCommand::Level { h: [h, 0.0, 0.0].into() }, gangway }
 }
 
 fn still_gangway(m_pp: f64) -> GangwayState {
-    GangwayState { gamma: [0.4, 0.0, 0.0], alpha: [0.1, 0.0, 0.0], l5: [2.2, 0.0, 0.0], l_pp: [1.2, 0.0, 0.0], m_pp }
+    GangwayState { gamma: [0.4, 0.0, 0.0].into(), alpha: [0.1, 0.0, 0.0].into(), l5: [2.2, 0.0, 0.0].into(), l_pp: [1.2, 0.0, 0.0].into(), m_pp }
 }
 
 #[test]
@@ -154,7 +152,7 @@ fn at_rest_massless_legs_carry_the_weight_of_platform_gangway_and_person_vertica
     let mut p = Parameters::default();
     p.m_leg_lower = 0.0;
     p.m_leg_upper = 0.0;
-    let machine = Gangway::new(p);
+    let machine = Machine::new(p);
     for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
         let forces = machine.solve(&at_rest(p.h0, still_gangway(80.0)), load).unwrap();
         let legs = machine.geometry().legs(&p, [p.h0, 0.0, 0.0]);
@@ -175,7 +173,7 @@ fn without_a_gangway_the_three_legs_carry_equal_loads() {
     g.I_tele = [0.0; 3];
     g.I_cyl_barrel = 0.0;
     g.I_cyl_rod = 0.0;
-    let machine = Gangway::new(p);
+    let machine = Machine::new(p);
     for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
         let f = machine.solve(&at_rest(p.h0, still_gangway(0.0)), load).unwrap().legs;
         assert!(f[0] > 0.0, "the legs push");
@@ -190,7 +188,7 @@ fn static_and_full_loads_agree_when_nothing_moves_and_the_gangway_weight_is_on_t
     let mut p = Parameters::default();
     let g = &mut p.gangway;
     (g.m_main, g.m_tele, g.m_cyl_barrel, g.m_cyl_rod) = (0.0, 0.0, 0.0, 0.0);
-    let machine = Gangway::new(p);
+    let machine = Machine::new(p);
     let state = at_rest(p.h0, still_gangway(0.0));
     let full = machine.solve(&state, LoadModel::Full).unwrap();
     let point = machine.solve(&state, LoadModel::Static).unwrap();
@@ -207,7 +205,7 @@ fn static_and_full_loads_agree_when_nothing_moves_and_the_gangway_weight_is_on_t
 fn equivalent_cog_equals_full_when_nothing_moves() {
     // At rest the exact wrench is the weight at the combined centre of gravity.
     let p = Parameters::default();
-    let machine = Gangway::new(p);
+    let machine = Machine::new(p);
     let state = at_rest(p.h0, still_gangway(80.0));
     let full = machine.solve(&state, LoadModel::Full).unwrap();
     let cog = machine.solve(&state, LoadModel::EquivalentCog).unwrap();
@@ -237,20 +235,21 @@ impl Trajectory {
         State {
             t,
             deck: DeckMotion::still(),
-            platform: PlatformCommand::Commanded { h: x[0], a: x[1], b: x[2] },
-            gangway: GangwayState { gamma: j[0], alpha: j[1], l5: j[2], l_pp: j[3], m_pp: self.m_pp },
+            platform: PlatformCommand::Commanded { h: x[0].into(), a: x[1].into(), b: x[2].into() },
+            gangway: GangwayState { gamma: j[0].into(), alpha: j[1].into(), l5: j[2].into(), l_pp: j[3].into(), m_pp: self.m_pp },
         }
     }
 }
 
 /// Total energy (J) of the machine at state `s` on a still deck: top platform and leg parts
 /// written here from MODEL.md, the gangway from its generated energies on the moving platform.
-fn total_energy(machine: &Gangway, s: &State) -> f64 {
+fn total_energy(machine: &Machine, s: &State) -> f64 {
     use gangway::generated::gangway as model;
-    use gangway::motion::{rate_of, rx, ry, twist_in_own_frame, value_of, Jet};
+    use gangway::machine::base_coordinate_rates;
+    use gangway::math::{rate_of, rx, ry, twist_in_own_frame, value_of, Jet};
     let p = machine.parameters();
     let PlatformCommand::Commanded { h, a, b } = s.platform else { unreachable!("commanded trajectory") };
-    let (h, a, b) = (jet(h[0], h[1], h[2]), jet(a[0], a[1], a[2]), jet(b[0], b[1], b[2]));
+    let (h, a, b) = (h.jet(), a.jet(), b.jet());
     let rotation = rx(a) * ry(b);
     let origin = Vector3::new(Jet::from(0.0), Jet::from(0.0), h);
     let lift = |v: Vector3<f64>| v.map(Jet::from);
@@ -273,11 +272,11 @@ fn total_energy(machine: &Gangway, s: &State) -> f64 {
     }
     // The gangway on the moving top platform.
     let twist = twist_in_own_frame(&origin, &rotation);
-    let (rates, _) = twist.coordinate_rates();
+    let (rates, _) = base_coordinate_rates(&twist);
     let g = &s.gangway;
     let joints = [g.gamma, g.alpha, g.l5, g.l_pp];
-    let q = nalgebra::SVector::<f64, 10>::from_fn(|k, _| if k < 4 { joints[k][0] } else { 0.0 });
-    let qd = nalgebra::SVector::<f64, 10>::from_fn(|k, _| if k < 4 { joints[k][1] } else { rates[k - 4] });
+    let q = nalgebra::SVector::<f64, 10>::from_fn(|k, _| if k < 4 { joints[k].value } else { 0.0 });
+    let qd = nalgebra::SVector::<f64, 10>::from_fn(|k, _| if k < 4 { joints[k].rate } else { rates[k - 4] });
     let gravity = value_of(&rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
     let inputs = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: g.m_pp };
     let d = model::DerivedParameters::new(&p.gangway);
@@ -290,7 +289,7 @@ fn total_energy(machine: &Gangway, s: &State) -> f64 {
 fn power_balance_of_the_whole_mechanism_holds_on_a_still_deck() {
     // Σ F_i·l̇_i + T1·γ̇ + T2·α̇ + F5·l̇5 + F_pp·l̇_pp = d(T + V)/dt along a smooth trajectory of
     // the platform and the gangway; d/dt by a five-point central difference (error ~ h⁴).
-    let machine = Gangway::new(Parameters::default());
+    let machine = Machine::new(Parameters::default());
     let trajectory = Trajectory {
         x: [[0.65, 0.03, 0.9, 0.0], [0.0, 0.06, 1.1, 0.3], [0.0, 0.05, 0.7, 1.0]],
         joints: [[0.3, 0.5, 0.5, 0.0], [0.1, 0.15, 0.8, 0.2], [2.2, 0.3, 0.6, 0.0], [1.0, 0.6, 0.4, 0.5]],
@@ -301,17 +300,17 @@ fn power_balance_of_the_whole_mechanism_holds_on_a_still_deck() {
         let state = trajectory.state(t);
         let f = machine.solve(&state, LoadModel::Full).expect("the trajectory stays in range");
         let PlatformCommand::Commanded { h, a, b } = state.platform else { unreachable!() };
-        let legs = machine.geometry().legs(machine.parameters(), [h[0], a[0], b[0]]);
-        let leg_rates = legs.jacobian * Vector3::new(h[1], a[1], b[1]);
+        let legs = machine.geometry().legs(machine.parameters(), [h.value, a.value, b.value]);
+        let leg_rates = legs.jacobian * Vector3::new(h.rate, a.rate, b.rate);
         let g = &state.gangway;
         let terms = [
             f.legs[0] * leg_rates[0],
             f.legs[1] * leg_rates[1],
             f.legs[2] * leg_rates[2],
-            f.T1 * g.gamma[1],
-            f.T2 * g.alpha[1],
-            f.F5 * g.l5[1],
-            f.F_pp * g.l_pp[1],
+            f.T1 * g.gamma.rate,
+            f.T2 * g.alpha.rate,
+            f.F5 * g.l5.rate,
+            f.F_pp * g.l_pp.rate,
         ];
         let power: f64 = terms.iter().sum();
         let dt = 1e-3;

@@ -181,8 +181,8 @@ fn sweep_cases_in_parallel_write_the_same_files_as_in_sequence() {
     let dir = scratch("parallel");
     let scenario = gangway::scenario::Scenario::from_toml("s.toml", &format!("{SCENARIO}\n[sweep]\nm_pp = [10, 40, 100]\n")).unwrap();
     let (parallel, sequential) = (dir.join("parallel"), dir.join("sequential"));
-    gangway::report::run_scenario(&scenario, &parallel, true).unwrap();
-    gangway::report::run_scenario(&scenario, &sequential, false).unwrap();
+    gangway::scenario::run_scenario(&scenario, &parallel).unwrap();
+    gangway::scenario::run_scenario_in_sequence(&scenario, &sequential).unwrap();
     for case in ["m_pp=10", "m_pp=40", "m_pp=100"] {
         for file in ["timeseries.csv", "summary.json", "leg_forces.svg"] {
             let a = std::fs::read(parallel.join(case).join(file)).unwrap();
@@ -243,18 +243,13 @@ fn comparison_schemes_on_plain_numbers_match_the_jets_sample_for_sample() {
         .replace("roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]", "roll = [{ amplitude_deg = 25.0, period = 8.0, phase_deg = 30.0 }]")
         .replace("frame = \"world\"\nposition = [2.3, 0.3, 1.0]", "frame = \"ship\"\nposition = [2.3, 0.3, 1.0]\nz = [{ amplitude = 0.1, period = 5.0 }]");
     let scenario = gangway::scenario::Scenario::from_toml("s.toml", &text).unwrap();
-    let machine = gangway::Gangway::new(scenario.parameters);
-    let schemes = gangway::simulation::Scheme::ALL;
-    let collect = |with_forces: bool| {
-        let mut samples = Vec::new();
-        gangway::simulation::run_schemes(&scenario, &machine, &schemes, with_forces, |index, s| {
-            samples.push((index, s.state.t, s.tip_error, s.limits));
-        })
-        .unwrap();
-        samples
-    };
-    let (jets, plain) = (collect(true), collect(false));
+    let machine = gangway::Machine::new(scenario.parameters);
+    let schemes = gangway::scenario::Scheme::ALL;
+    let (mut jets, mut plain) = (Vec::new(), Vec::new());
+    gangway::scenario::run_with_forces(&scenario, &machine, &schemes, |index, s| jets.push((index, s.state.t, s.tip_error, s.limits))).unwrap();
+    gangway::scenario::run_kinematics(&scenario, &machine, &schemes, |index, s| plain.push((index, s.state.t, s.tip_error, s.limits))).unwrap();
     assert_eq!(jets.len(), (scenario.steps as usize + 1) * schemes.len());
-    assert!(jets.iter().any(|(_, _, _, limits)| limits[3]), "the legs' strokes scale the levelling back");
+    let leg_stroke = gangway::scenario::Limit::LegStroke;
+    assert!(jets.iter().any(|(_, _, _, limits)| limits.contains(leg_stroke)), "the legs' strokes scale the levelling back");
     assert_eq!(jets, plain);
 }

@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::motion::Timed;
+use crate::math::Timed;
 
 /// The levelling angles `(a, b)` (rad, with their time derivatives on jets) for deck orientation
 /// `rotation` (S → W); `None` when the deck is tilted by a right angle or more.
@@ -22,8 +22,8 @@ pub fn levelling_angles<S: Timed>(rotation: &Matrix3<S>) -> Option<(S, S)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::deck::DeckMotion;
-    use crate::motion::{parts, rx, ry};
+    use crate::machine::deck::DeckMotion;
+    use crate::math::{rx, ry, Trajectory};
 
     #[test]
     fn levelled_platform_normal_is_vertical() {
@@ -54,7 +54,7 @@ mod tests {
         let (a, b) = levelling_angles(&deck.rotation()).unwrap();
         let h = 1e-4;
         for (k, jet) in [a, b].into_iter().enumerate() {
-            let [value, first, second] = parts(jet);
+            let Trajectory { value, rate: first, acceleration: second } = Trajectory::from(jet);
             let (plus, minus, centre) = (at(h)[k], at(-h)[k], at(0.0)[k]);
             assert!((value - centre).abs() < 1e-15);
             assert!((first - (plus - minus) / (2.0 * h)).abs() < 1e-8, "first derivative {first}");

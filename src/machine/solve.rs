@@ -1,63 +1,25 @@
 //! One state of the whole machine in, every actuator force out: levelling, the top platform's
 //! absolute motion, the gangway's dynamics on it, its load, and the platform's leg forces.
 
-use std::str::FromStr;
-
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
-use crate::deck::DeckMotion;
-use crate::gangway::{GangwayDynamics, GangwayError, GangwayState};
-use crate::levelling::levelling_angles;
-use crate::motion::{jet, spin_in_fixed_frame, twist_in_own_frame, value_of, Jet};
-use crate::moving_base::BaseMotion;
-use crate::parameters::Parameters;
-use crate::platform::{PlatformError, PlatformGeometry, Wrench};
-
-/// How the gangway's load on the top platform is modelled (MODEL.md).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum LoadModel {
-    /// Gangway and person lumped into one point mass at the T origin: weight and inertial force
-    /// with the platform, no moment.
-    Static,
-    /// Total weight at the combined centre of gravity in the current configuration, gravity
-    /// only: the paper's equivalent-centre-of-gravity load.
-    EquivalentCog,
-    /// The exact wrench: gravity and every inertial force of the gangway and the person.
-    #[default]
-    Full,
-}
-
-impl FromStr for LoadModel {
-    type Err = String;
-
-    fn from_str(s: &str) -> Result<LoadModel, String> {
-        match s {
-            "static" => Ok(LoadModel::Static),
-            "equivalent-cog" => Ok(LoadModel::EquivalentCog),
-            "full" => Ok(LoadModel::Full),
-            other => Err(format!("unknown load model `{other}`: use full, equivalent-cog or static")),
-        }
-    }
-}
-
-impl LoadModel {
-    pub fn name(self) -> &'static str {
-        match self {
-            LoadModel::Static => "static",
-            LoadModel::EquivalentCog => "equivalent-cog",
-            LoadModel::Full => "full",
-        }
-    }
-}
+use super::deck::DeckMotion;
+use super::gangway_dynamics::{GangwayDynamics, GangwayError, GangwayState};
+use super::levelling::levelling_angles;
+use super::load_model::LoadModel;
+use super::moving_base::top_platform_motion;
+use super::parameters::Parameters;
+use super::platform::{PlatformError, PlatformGeometry, PlatformPose, Wrench};
+use crate::math::{twist_in_own_frame, value_of, Jet, Trajectory};
 
 /// The platform's coordinates: commanded, or levelled from the deck attitude.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PlatformCommand {
-    /// Level the top platform; its height h with rate and acceleration (m, m/s, m/s²).
-    Level { h: [f64; 3] },
-    /// Commanded h (m), a and b (rad), each with rate and acceleration.
-    Commanded { h: [f64; 3], a: [f64; 3], b: [f64; 3] },
+    /// Level the top platform; its height h above the deck (m, m/s, m/s²).
+    Level { h: Trajectory },
+    /// Commanded height h (m, m/s, m/s²) and angles a and b (rad, rad/s, rad/s²).
+    Commanded { h: Trajectory, a: Trajectory, b: Trajectory },
 }
 
 /// One state of the machine.
@@ -65,8 +27,11 @@ pub enum PlatformCommand {
 pub struct State {
     /// Time (s); carried to the output.
     pub t: f64,
+    /// The deck S in the world W.
     pub deck: DeckMotion,
+    /// The top platform T relative to the deck.
     pub platform: PlatformCommand,
+    /// The gangway's joints and the person on it.
     pub gangway: GangwayState,
 }
 
@@ -74,7 +39,7 @@ impl State {
     /// A still, level deck with the platform levelled at height `h` (m) and the gangway in
     /// `gangway`.
     pub fn still(h: f64, gangway: GangwayState) -> State {
-        State { t: 0.0, deck: DeckMotion::still(), platform: PlatformCommand::Level { h: [h, 0.0, 0.0] }, gangway }
+        State { t: 0.0, deck: DeckMotion::still(), platform: PlatformCommand::Level { h: Trajectory::at_rest(h) }, gangway }
     }
 }
 
@@ -82,6 +47,7 @@ impl State {
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Forces {
+    /// Time (s) of the state.
     pub t: f64,
     /// Slewing torque (N·m).
     pub T1: f64,
@@ -124,29 +90,28 @@ pub enum SolveError {
     Platform(#[from] PlatformError),
 }
 
-/// The machine with one parameter set.
+/// The whole machine with one parameter set: the stabilising platform and the gangway on it.
 ///
 /// ```
-/// use gangway::gangway::GangwayState;
-/// use gangway::{Gangway, LoadModel, Parameters, State};
+/// use gangway::{GangwayState, LoadModel, Machine, Parameters, State, Trajectory};
 ///
-/// let machine = Gangway::new(Parameters::default());
+/// let machine = Machine::new(Parameters::default());
 /// // The gangway straight ahead and level, 2.2 m out, an 80 kg person 1 m from the pitch axis.
-/// let gangway = GangwayState { l5: [2.2, 0.0, 0.0], l_pp: [1.0, 0.0, 0.0], m_pp: 80.0, ..Default::default() };
+/// let gangway = GangwayState { l5: Trajectory::at_rest(2.2), l_pp: Trajectory::at_rest(1.0), m_pp: 80.0, ..Default::default() };
 /// let forces = machine.solve(&State::still(0.65, gangway), LoadModel::Full)?;
 /// // The gangway's weight ahead of the platform loads leg 2 (forward) and lifts leg 1 (aft).
 /// assert!(forces.legs[1] > 0.0 && forces.legs[0] < 0.0);
 /// # Ok::<(), gangway::SolveError>(())
 /// ```
-pub struct Gangway {
+pub struct Machine {
     parameters: Parameters,
     geometry: PlatformGeometry,
     dynamics: GangwayDynamics,
 }
 
-impl Gangway {
-    pub fn new(parameters: Parameters) -> Gangway {
-        Gangway { geometry: PlatformGeometry::new(&parameters), dynamics: GangwayDynamics::new(parameters.gangway), parameters }
+impl Machine {
+    pub fn new(parameters: Parameters) -> Machine {
+        Machine { geometry: PlatformGeometry::new(&parameters), dynamics: GangwayDynamics::new(parameters.gangway), parameters }
     }
 
     pub fn parameters(&self) -> &Parameters {
@@ -170,9 +135,9 @@ impl Gangway {
         match state.platform {
             PlatformCommand::Level { h } => {
                 let (a, b) = levelling_angles(deck_rotation).ok_or(SolveError::DeckInverted)?;
-                Ok([jet(h[0], h[1], h[2]), a, b])
+                Ok([h.jet(), a, b])
             }
-            PlatformCommand::Commanded { h, a, b } => Ok([jet(h[0], h[1], h[2]), jet(a[0], a[1], a[2]), jet(b[0], b[1], b[2])]),
+            PlatformCommand::Commanded { h, a, b } => Ok([h.jet(), a.jet(), b.jet()]),
         }
     }
 
@@ -180,32 +145,9 @@ impl Gangway {
     pub fn solve(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
         let p = &self.parameters;
         let g = &state.gangway;
-        let joints = [g.gamma, g.alpha, g.l5, g.l_pp];
-        let finite = joints.iter().flatten().chain([&g.m_pp, &state.t]).all(|x| x.is_finite())
-            && state.deck.pose.iter().chain(&state.deck.rate).chain(&state.deck.acceleration).all(|x| x.is_finite());
-        if !finite {
-            return Err(SolveError::NonFinite);
-        }
-        if !(p.l5_min..=p.l5_max).contains(&g.l5[0]) {
-            return Err(SolveError::TelescopeOutOfRange { l5: g.l5[0], min: p.l5_min, max: p.l5_max });
-        }
-        if !(0.0..=g.l5[0]).contains(&g.l_pp[0]) {
-            return Err(SolveError::PersonOffGangway { l_pp: g.l_pp[0], l5: g.l5[0] });
-        }
-        if g.m_pp < 0.0 {
-            return Err(SolveError::NegativePersonMass { m_pp: g.m_pp });
-        }
+        self.check_ranges(state)?;
         let deck_rotation = state.deck.rotation();
-        let x = self.coordinates(state, &deck_rotation)?;
-        if !x.iter().all(|j| crate::motion::parts(*j).iter().all(|v| v.is_finite())) {
-            return Err(SolveError::NonFinite);
-        }
-        let pose = self.geometry.poses(p, x);
-        for (i, length) in pose.lengths.iter().map(|l| l.re).enumerate() {
-            if !(p.leg_min..=p.leg_max).contains(&length) {
-                return Err(SolveError::LegOutOfStroke { leg: i + 1, length, min: p.leg_min, max: p.leg_max });
-            }
-        }
+        let (x, pose) = self.pose_in_stroke(state, &deck_rotation)?;
 
         // The deck's own motion and gravity in S; the top platform's in T.
         let deck = twist_in_own_frame(&state.deck.position(), &deck_rotation);
@@ -235,24 +177,45 @@ impl Gangway {
             platform_angles: [x[1].re, x[2].re],
         })
     }
-}
 
-/// The top platform's twist and acceleration in T, from the deck's in S (`deck`), the
-/// platform's orientation `R_ST` and height `h` relative to the deck (time jets).
-pub fn top_platform_motion(deck: &BaseMotion, rotation: &Matrix3<Jet>, height: &Jet) -> BaseMotion {
-    let r = value_of(rotation);
-    let (relative_omega, relative_alpha) = spin_in_fixed_frame(rotation);
-    let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
-    let origin = Vector3::new(0.0, 0.0, height.re);
-    let origin_rate = Vector3::new(0.0, 0.0, crate::motion::rate(*height));
-    let origin_acceleration = Vector3::new(0.0, 0.0, crate::motion::acceleration(*height));
-    let velocity = deck.velocity + w.cross(&origin) + origin_rate;
-    let acceleration =
-        deck.acceleration + dw.cross(&origin) + w.cross(&w.cross(&origin)) + 2.0 * w.cross(&origin_rate) + origin_acceleration;
-    BaseMotion {
-        velocity: r.transpose() * velocity,
-        angular_velocity: r.transpose() * (w + relative_omega),
-        acceleration: r.transpose() * acceleration,
-        angular_acceleration: r.transpose() * (dw + relative_alpha + w.cross(&relative_omega)),
+    /// The state's numbers are finite, the telescope within its range and the person on the
+    /// gangway with a mass that is not negative.
+    fn check_ranges(&self, state: &State) -> Result<(), SolveError> {
+        let p = &self.parameters;
+        let g = &state.gangway;
+        let joints = [g.gamma, g.alpha, g.l5, g.l_pp];
+        let finite = joints.iter().all(|j| j.is_finite())
+            && [g.m_pp, state.t].iter().all(|x| x.is_finite())
+            && state.deck.pose.iter().chain(&state.deck.rate).chain(&state.deck.acceleration).all(|x| x.is_finite());
+        if !finite {
+            return Err(SolveError::NonFinite);
+        }
+        if !(p.l5_min..=p.l5_max).contains(&g.l5.value) {
+            return Err(SolveError::TelescopeOutOfRange { l5: g.l5.value, min: p.l5_min, max: p.l5_max });
+        }
+        if !(0.0..=g.l5.value).contains(&g.l_pp.value) {
+            return Err(SolveError::PersonOffGangway { l_pp: g.l_pp.value, l5: g.l5.value });
+        }
+        if g.m_pp < 0.0 {
+            return Err(SolveError::NegativePersonMass { m_pp: g.m_pp });
+        }
+        Ok(())
+    }
+
+    /// The platform coordinates (h, a, b) as time jets and the pose they give, with every leg
+    /// within its stroke.
+    fn pose_in_stroke(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<([Jet; 3], PlatformPose), SolveError> {
+        let p = &self.parameters;
+        let x = self.coordinates(state, deck_rotation)?;
+        if !x.iter().all(|j| Trajectory::from(*j).is_finite()) {
+            return Err(SolveError::NonFinite);
+        }
+        let pose = self.geometry.poses(p, x);
+        for (i, length) in pose.lengths.iter().map(|l| l.re).enumerate() {
+            if !(p.leg_min..=p.leg_max).contains(&length) {
+                return Err(SolveError::LegOutOfStroke { leg: i + 1, length, min: p.leg_min, max: p.leg_max });
+            }
+        }
+        Ok((x, pose))
     }
 }

@@ -10,10 +10,9 @@ use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
-use crate::deck::DeckMotion;
-use crate::gangway::GangwayState;
-use crate::number_rows::NumberRows;
-use crate::solver::{Forces, Gangway, LoadModel, PlatformCommand, SolveError, State};
+use super::number_rows::NumberRows;
+use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, SolveError, State};
+use crate::math::Trajectory;
 
 /// Output columns, in order.
 pub const OUTPUT_COLUMNS: [&str; 18] = [
@@ -116,10 +115,10 @@ impl Layout {
                 values[slot] = x;
             }
         }
-        let triple = |first: usize| [values[first], values[first + 1], values[first + 2]];
+        let triple = |first: usize| Trajectory::new(values[first], values[first + 1], values[first + 2]);
         let mut deck = DeckMotion::still();
         for k in 0..6 {
-            [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(SHIP_FIRST + 3 * k);
+            [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(SHIP_FIRST + 3 * k).to_array();
         }
         let h = triple(H);
         let platform =
@@ -169,7 +168,7 @@ enum Batch {
 /// costs the larger of the two rather than their sum; rows are solved and written in order, and
 /// the first failing row, whether it fails to parse or to solve, stops the run.
 pub fn solve_stream(
-    machine: &Gangway,
+    machine: &Machine,
     load: LoadModel,
     file: &str,
     input: impl Read + Send,
@@ -235,7 +234,7 @@ pub fn solve_stream(
 
 /// Solves the CSV file `states` into `out`: written to a temporary file beside `out` and
 /// renamed only when every row is solved, so an error leaves no output file behind.
-pub fn solve_file(machine: &Gangway, load: LoadModel, states: &Path, out: &Path) -> Result<u64, TableError> {
+pub fn solve_file(machine: &Machine, load: LoadModel, states: &Path, out: &Path) -> Result<u64, TableError> {
     let file = states.display().to_string();
     let input = std::fs::File::open(states).map_err(|e| TableError::Unreadable { file: file.clone(), message: e.to_string() })?;
     let directory = out.parent().filter(|p| !p.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf);

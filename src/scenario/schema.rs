@@ -42,9 +42,8 @@ use serde::Deserialize;
 use thiserror::Error;
 use toml::Spanned;
 
-use crate::motion::{jet, Jet};
-use crate::parameters::Parameters;
-use crate::solver::LoadModel;
+use crate::machine::{DeckMotion, LoadModel, ParameterValueError, Parameters};
+use crate::math::{acceleration, jet, rate, Jet, Trajectory};
 
 /// Most time steps one scenario runs (ten hours at 100 Hz).
 pub const MAX_STEPS: u64 = 3_600_000;
@@ -206,15 +205,16 @@ pub struct Person {
 }
 
 impl Person {
-    /// The person's distance from the pitch axis with its rate and acceleration at time `t`.
-    pub fn distance(&self, t: f64) -> [f64; 3] {
+    /// The person's distance from the pitch axis (m) with its rate (m/s) and acceleration
+    /// (m/s²) at time `t` (s).
+    pub fn distance(&self, t: f64) -> Trajectory {
         let direction = (self.end - self.start).signum();
         let walked = (t - self.start_time).max(0.0) * self.speed;
         let span = (self.end - self.start).abs();
         if t < self.start_time || walked >= span {
-            [if walked >= span { self.end } else { self.start }, 0.0, 0.0]
+            Trajectory::at_rest(if walked >= span { self.end } else { self.start })
         } else {
-            [self.start + direction * walked, direction * self.speed, 0.0]
+            Trajectory::new(self.start + direction * walked, direction * self.speed, 0.0)
         }
     }
 }
@@ -240,6 +240,22 @@ pub struct Scenario {
     pub parameters: Parameters,
     /// The swept parameter (a MODEL.md name or `m_pp`) and its values.
     pub sweep: Option<(String, Vec<f64>)>,
+}
+
+/// What a motion in a scenario file moves: a length (m) takes no `_deg` keys.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Quantity {
+    Length,
+    Angle,
+}
+
+/// A swept value that cannot be set ([`Scenario::with_value`]).
+#[derive(Debug, Error, PartialEq)]
+pub enum SweepValueError {
+    #[error("a mass must not be negative, found {value}")]
+    NegativeMass { value: f64 },
+    #[error(transparent)]
+    Parameter(#[from] ParameterValueError),
 }
 
 /// A scenario file that cannot be used.
@@ -278,14 +294,14 @@ impl Scenario {
             ));
         }
         let load = match &spec.load {
-            Some(name) => name.get_ref().parse().map_err(|e: String| error(name.span(), e))?,
+            Some(name) => name.get_ref().parse().map_err(|e: crate::machine::UnknownLoadModel| error(name.span(), e.to_string()))?,
             None => LoadModel::Full,
         };
-        let motion = |sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, angular: bool| -> Result<Motion, ScenarioError> {
+        let motion = |sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, quantity: Quantity| -> Result<Motion, ScenarioError> {
             let mut out = Motion::default();
             for s in sinusoids.get_ref() {
                 let bad = |message: String| error(sinusoids.span(), format!("`{key}`: {message}"));
-                if !angular && (s.amplitude_deg.is_some() || s.constant_deg.is_some()) {
+                if quantity == Quantity::Length && (s.amplitude_deg.is_some() || s.constant_deg.is_some()) {
                     return Err(bad("`amplitude_deg` and `constant_deg` are for angles only: give `amplitude` or `constant` in m".to_owned()));
                 }
                 let constant = match (s.constant, s.constant_deg) {
@@ -323,18 +339,18 @@ impl Scenario {
         };
         let ship = match &spec.ship {
             Some(ship) => [
-                motion(&ship.surge, "ship.surge", false)?,
-                motion(&ship.sway, "ship.sway", false)?,
-                motion(&ship.heave, "ship.heave", false)?,
-                motion(&ship.roll, "ship.roll", true)?,
-                motion(&ship.pitch, "ship.pitch", true)?,
-                motion(&ship.yaw, "ship.yaw", true)?,
+                motion(&ship.surge, "ship.surge", Quantity::Length)?,
+                motion(&ship.sway, "ship.sway", Quantity::Length)?,
+                motion(&ship.heave, "ship.heave", Quantity::Length)?,
+                motion(&ship.roll, "ship.roll", Quantity::Angle)?,
+                motion(&ship.pitch, "ship.pitch", Quantity::Angle)?,
+                motion(&ship.yaw, "ship.yaw", Quantity::Angle)?,
             ],
             None => Default::default(),
         };
         let landing = &spec.landing;
         let landing_motion =
-            [motion(&landing.x, "landing.x", false)?, motion(&landing.y, "landing.y", false)?, motion(&landing.z, "landing.z", false)?];
+            [motion(&landing.x, "landing.x", Quantity::Length)?, motion(&landing.y, "landing.y", Quantity::Length)?, motion(&landing.z, "landing.z", Quantity::Length)?];
         if landing.frame == LandingFrame::World && landing_motion.iter().any(|m| *m != Motion::default()) {
             return Err(error(landing.position.span(), "a landing point fixed in the world has no motion: use frame = \"ship\"".to_owned()));
         }
@@ -410,12 +426,12 @@ impl Scenario {
 
     /// This scenario, without its sweep, with the swept `name` (a parameter or `m_pp`) set to
     /// `value`.
-    pub fn with_value(&self, name: &str, value: f64) -> Result<Scenario, String> {
+    pub fn with_value(&self, name: &str, value: f64) -> Result<Scenario, SweepValueError> {
         let mut case = self.clone();
         case.sweep = None;
         if name == "m_pp" {
             if !(value >= 0.0) {
-                return Err(format!("a mass must not be negative, found {value}"));
+                return Err(SweepValueError::NegativeMass { value });
             }
             case.person.mass = value;
         } else {
@@ -432,13 +448,9 @@ impl Scenario {
     }
 
     /// The deck's motion at time `t` (s).
-    pub fn deck(&self, t: f64) -> crate::deck::DeckMotion {
+    pub fn deck(&self, t: f64) -> DeckMotion {
         let jets: [Jet; 6] = std::array::from_fn(|k| self.ship[k].at(t));
-        crate::deck::DeckMotion {
-            pose: jets.map(|j| j.re),
-            rate: jets.map(crate::motion::rate),
-            acceleration: jets.map(crate::motion::acceleration),
-        }
+        DeckMotion { pose: jets.map(|j| j.re), rate: jets.map(rate), acceleration: jets.map(acceleration) }
     }
 }
 
@@ -491,16 +503,16 @@ m_pp = [10, 40, 70, 100]
         let w = 2.0 * std::f64::consts::PI / 4.0;
         let j = m.at(1.7);
         assert!((j.re - 0.5 * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
-        assert!((crate::motion::rate(j) - 0.5 * w * (w * 1.7 + 0.3).cos()).abs() < 1e-15);
-        assert!((crate::motion::acceleration(j) + 0.5 * w * w * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
+        assert!((rate(j) - 0.5 * w * (w * 1.7 + 0.3).cos()).abs() < 1e-15);
+        assert!((acceleration(j) + 0.5 * w * w * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
     }
 
     #[test]
     fn the_person_walks_at_speed_between_start_and_end() {
         let p = Person { mass: 80.0, start_time: 2.0, start: 0.2, end: 2.0, speed: 0.5 };
-        assert_eq!(p.distance(1.0), [0.2, 0.0, 0.0]);
-        assert_eq!(p.distance(3.0), [0.7, 0.5, 0.0]);
-        assert_eq!(p.distance(20.0), [2.0, 0.0, 0.0]);
+        assert_eq!(p.distance(1.0).to_array(), [0.2, 0.0, 0.0]);
+        assert_eq!(p.distance(3.0).to_array(), [0.7, 0.5, 0.0]);
+        assert_eq!(p.distance(20.0).to_array(), [2.0, 0.0, 0.0]);
     }
 
     #[test]

@@ -13,9 +13,8 @@ use nalgebra::{Matrix3, Vector3};
 use num_dual::DualNum;
 use thiserror::Error;
 
-use crate::moving_base::BaseMotion;
-use crate::motion::{acceleration_of, rate_of, rotation_xy, spin_in_fixed_frame, value_of, Jet};
-use crate::parameters::Parameters;
+use crate::math::{acceleration_of, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, Trajectory};
+use super::parameters::Parameters;
 
 /// Largest accepted condition number of the actuator Jacobian.
 pub const MAX_CONDITION: f64 = 1e12;
@@ -65,7 +64,7 @@ pub struct LegMotion {
     /// Unit axis `s_i` from base joint to top joint.
     pub axis: Moving,
     /// Joint-to-joint length l_i (m), rate (m/s), acceleration (m/s²).
-    pub length: [f64; 3],
+    pub length: Trajectory,
     /// Centre of mass of the lower part (m).
     pub lower_centre: Moving,
     /// Centre of mass of the upper part (m).
@@ -202,7 +201,7 @@ impl PlatformGeometry {
         let moving = self.poses(p, x);
         std::array::from_fn(|i| LegMotion {
             axis: Moving::of(&moving.axes[i]),
-            length: crate::motion::parts(moving.lengths[i]),
+            length: Trajectory::from(moving.lengths[i]),
             lower_centre: Moving::of(&moving.lower_centre(self, p, i)),
             upper_centre: Moving::of(&moving.upper_centre(self, p, i)),
         })
@@ -215,7 +214,7 @@ impl PlatformGeometry {
     pub fn leg_forces(
         &self,
         p: &Parameters,
-        deck: &BaseMotion,
+        deck: &FrameMotion,
         gravity: &Vector3<f64>,
         moving: &PlatformPose,
         load: &Wrench,
@@ -248,7 +247,7 @@ impl PlatformGeometry {
             let s_dot_absolute = s_dot + w.cross(&s);
             let s_ddot_absolute = s_ddot + 2.0 * w.cross(&s_dot) + dw.cross(&s) + w.cross(&w.cross(&s));
             let base = on_deck(&self.base_joints[i]);
-            let [l, l_dot, l_ddot] = crate::motion::parts(moving.lengths[i]);
+            let Trajectory { value: l, rate: l_dot, acceleration: l_ddot } = Trajectory::from(moving.lengths[i]);
             let upper = l - p.d_leg_upper;
             let lower_acceleration = base + s_ddot_absolute * p.d_leg_lower;
             let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (2.0 * l_dot) + s * l_ddot;
@@ -327,11 +326,11 @@ mod tests {
         let p = Parameters::default();
         let geometry = PlatformGeometry::new(&p);
         let (x, x_d) = ([0.66, 0.07, -0.05], [0.1, -0.2, 0.3]);
-        let jets = std::array::from_fn(|k| crate::motion::jet(x[k], x_d[k], 0.0));
+        let jets = std::array::from_fn(|k| crate::math::jet(x[k], x_d[k], 0.0));
         let legs = geometry.legs(&p, x);
         let rates = legs.jacobian * Vector3::from(x_d);
         for (i, leg) in geometry.leg_motion(&p, jets).iter().enumerate() {
-            assert!((leg.length[1] - rates[i]).abs() < 1e-14);
+            assert!((leg.length.rate - rates[i]).abs() < 1e-14);
             assert!((leg.axis.value.norm() - 1.0).abs() < 1e-15 && leg.axis.value.dot(&leg.axis.rate).abs() < 1e-15);
             assert!((leg.upper_centre.value - leg.lower_centre.value).norm() > 0.0);
         }

@@ -6,7 +6,9 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::generated::gangway as gangway_model;
+/// The gangway's own parameters, as the generated dynamics take them (names, units and defaults
+/// in `models/gangway.toml`).
+pub type GangwayParameters = crate::generated::gangway::Parameters<f64>;
 
 /// Every parameter of the machine. Field names are MODEL.md's parameter names; SI units, radians
 /// except `leg_angles_deg`.
@@ -61,7 +63,7 @@ pub struct Parameters {
     pub alpha_max: Option<f64>,
     /// The gangway's parameters (names as in `models/gangway.toml`).
     #[serde(flatten)]
-    pub gangway: gangway_model::Parameters<f64>,
+    pub gangway: GangwayParameters,
 }
 
 impl Default for Parameters {
@@ -90,7 +92,7 @@ impl Default for Parameters {
             gamma_max: None,
             alpha_min: None,
             alpha_max: None,
-            gangway: gangway_model::Parameters::default(),
+            gangway: GangwayParameters::default(),
         }
     }
 }
@@ -104,6 +106,25 @@ pub enum ParameterError {
     UnknownKey { file: String, line: usize, key: String },
     #[error("{file}{}: parameter `{key}`: {message}", line_suffix(*line))]
     Invalid { file: String, line: usize, key: String, message: String },
+}
+
+/// One parameter value that cannot be set ([`Parameters::with`]): what is wrong, without a
+/// file's name and line (the caller knows where the value came from).
+#[derive(Debug, Error, PartialEq)]
+pub enum ParameterValueError {
+    #[error("unknown parameter `{key}`")]
+    UnknownKey { key: String },
+    #[error("{message}")]
+    Invalid { key: String, message: String },
+    /// The parameter set could not be written as TOML to be checked again.
+    #[error("{0}")]
+    Unwritable(String),
+}
+
+impl From<toml::ser::Error> for ParameterValueError {
+    fn from(e: toml::ser::Error) -> ParameterValueError {
+        ParameterValueError::Unwritable(e.to_string())
+    }
 }
 
 /// `:<line>`, or nothing when the line is unknown (0).
@@ -230,13 +251,15 @@ impl Parameters {
 
     /// These parameters with `key` set to `value`, through the same checks as a parameter file;
     /// the error says what is wrong with the value.
-    pub fn with(&self, key: &str, value: f64) -> Result<Parameters, String> {
-        let mut table = toml::Table::try_from(self).map_err(|e| e.to_string())?;
+    pub fn with(&self, key: &str, value: f64) -> Result<Parameters, ParameterValueError> {
+        let mut table = toml::Table::try_from(self)?;
         table.insert(key.to_owned(), toml::Value::Float(value));
-        let text = toml::to_string(&table).map_err(|e| e.to_string())?;
+        let text = toml::to_string(&table)?;
         Parameters::from_toml("", &text).map_err(|e| match e {
-            ParameterError::Invalid { message, .. } | ParameterError::Unreadable { message, .. } => message,
-            ParameterError::UnknownKey { key, .. } => format!("unknown parameter `{key}`"),
+            ParameterError::Invalid { message, .. } | ParameterError::Unreadable { message, .. } => {
+                ParameterValueError::Invalid { key: key.to_owned(), message }
+            }
+            ParameterError::UnknownKey { key, .. } => ParameterValueError::UnknownKey { key },
         })
     }
 

@@ -1,5 +1,7 @@
-//! The gangway's joint forces on a moving top platform, from the generated dynamics.
+//! The RRP gangway's joint forces on a moving top platform, from the generated dynamics.
 //!
+//! Named `gangway_dynamics`, not `gangway`, because `gangway` is the crate: this module models
+//! only the slewing, luffing and telescoping gangway, not the whole machine ([`super::Machine`]).
 //! A typed wrapper over `generated::gangway`: the state of the slew, luff and telescope joints
 //! and of the person, the motion of the top platform T, and gravity expressed in T go in; the
 //! slewing and luffing torques, the luffing-cylinder and telescoping forces, the person's force
@@ -8,22 +10,25 @@
 use nalgebra::{SVector, Vector3};
 use thiserror::Error;
 
+use super::parameters::GangwayParameters;
+use super::platform::Wrench;
 use crate::generated::gangway as model;
-use crate::moving_base::BaseMotion;
+use crate::math::{FrameMotion, Trajectory};
 
-pub use model::Parameters;
+use super::moving_base::base_coordinate_rates;
 
 /// Slew, luff, telescope and the person's position, each with its first two time derivatives.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct GangwayState {
     /// Slew angle γ about z_T (rad), its rate (rad/s) and acceleration (rad/s²).
-    pub gamma: [f64; 3],
-    /// Luff angle α, positive raising the tip (rad), rate, acceleration.
-    pub alpha: [f64; 3],
+    pub gamma: Trajectory,
+    /// Luff angle α, positive raising the tip (rad), rate (rad/s), acceleration (rad/s²).
+    pub alpha: Trajectory,
     /// Telescoping length l5 from the pitch axis to the tip (m), rate (m/s), acceleration (m/s²).
-    pub l5: [f64; 3],
-    /// Distance of the person from the pitch axis along the gangway (m), rate, acceleration.
-    pub l_pp: [f64; 3],
+    pub l5: Trajectory,
+    /// Distance l_pp of the person from the pitch axis along the gangway (m), rate (m/s),
+    /// acceleration (m/s²).
+    pub l_pp: Trajectory,
     /// Mass of the person (kg).
     pub m_pp: f64,
 }
@@ -59,18 +64,37 @@ pub enum GangwayError {
     NonFinite,
 }
 
+impl GangwayState {
+    /// The four joints in the generated model's order: γ, α, l5, l_pp.
+    fn joints(&self) -> [Trajectory; 4] {
+        [self.gamma, self.alpha, self.l5, self.l_pp]
+    }
+
+    /// The generated model's ten coordinates: the joints' values, and zero for the six local
+    /// base coordinates (evaluated at the instant).
+    fn coordinates(&self) -> SVector<f64, 10> {
+        let joints = self.joints();
+        SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].value } else { 0.0 })
+    }
+}
+
+/// The generated model's per-evaluation inputs: gravity in T (m/s²) and the person's mass.
+fn inputs(state: &GangwayState, gravity: &Vector3<f64>) -> model::Inputs<f64> {
+    model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: state.m_pp }
+}
+
 /// The gangway's generated dynamics with one parameter set.
 pub struct GangwayDynamics {
-    parameters: Parameters<f64>,
+    parameters: GangwayParameters,
     derived: model::DerivedParameters<f64>,
 }
 
 impl GangwayDynamics {
-    pub fn new(parameters: Parameters<f64>) -> GangwayDynamics {
+    pub fn new(parameters: GangwayParameters) -> GangwayDynamics {
         GangwayDynamics { derived: model::DerivedParameters::new(&parameters), parameters }
     }
 
-    pub fn parameters(&self) -> &Parameters<f64> {
+    pub fn parameters(&self) -> &GangwayParameters {
         &self.parameters
     }
 
@@ -91,12 +115,9 @@ impl GangwayDynamics {
     /// The weight of the gangway and the person at their combined centre of gravity in the
     /// current configuration, as a wrench on the top platform (in T, about the T origin): the
     /// generated gravity terms of the base coordinates, which are exactly `−(W, r_cog × W)`.
-    pub fn weight_load(&self, state: &GangwayState, gravity: &Vector3<f64>) -> crate::platform::Wrench {
-        let joints = [state.gamma, state.alpha, state.l5, state.l_pp];
-        let q = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i][0] } else { 0.0 });
-        let inputs = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: state.m_pp };
-        let g = model::gravity(&self.derived, &inputs, &q);
-        crate::platform::Wrench {
+    pub fn weight_load(&self, state: &GangwayState, gravity: &Vector3<f64>) -> Wrench {
+        let g = model::gravity(&self.derived, &inputs(state, gravity), &state.coordinates());
+        Wrench {
             force: -Vector3::new(g[model::BASE_X], g[model::BASE_Y], g[model::BASE_Z]),
             moment: -Vector3::new(g[model::BASE_ROTATION_X], g[model::BASE_ROTATION_Y], g[model::BASE_ROTATION_Z]),
         }
@@ -104,21 +125,20 @@ impl GangwayDynamics {
 
     /// Joint forces and platform load for `state` on a base moving as `base`, with gravity
     /// `gravity` expressed in T (m/s²; (0, 0, −g) on a level platform).
-    pub fn forces(&self, state: &GangwayState, base: &BaseMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {
-        let (base_rates, base_accelerations) = base.coordinate_rates();
-        let joints = [state.gamma, state.alpha, state.l5, state.l_pp];
-        let q = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i][0] } else { 0.0 });
-        let qd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i][1] } else { base_rates[i - 4] });
-        let qdd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i][2] } else { base_accelerations[i - 4] });
-        let inputs = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: state.m_pp };
-        let generalized = model::inverse_dynamics(&self.derived, &inputs, &q, &qd, &qdd);
+    pub fn forces(&self, state: &GangwayState, base: &FrameMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {
+        let (base_rates, base_accelerations) = base_coordinate_rates(base);
+        let joints = state.joints();
+        let q = state.coordinates();
+        let qd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].rate } else { base_rates[i - 4] });
+        let qdd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].acceleration } else { base_accelerations[i - 4] });
+        let generalized = model::inverse_dynamics(&self.derived, &inputs(state, gravity), &q, &qd, &qdd);
         if !generalized.iter().all(|x| x.is_finite()) {
             return Err(GangwayError::NonFinite);
         }
-        let (length, lever) = self.cylinder_length(state.alpha[0]);
+        let (length, lever) = self.cylinder_length(state.alpha.value);
         // A lever below a millionth of the cylinder length is a dead point in practice.
         if lever.abs() <= 1e-6 * length {
-            return Err(GangwayError::CylinderDeadPoint { alpha: state.alpha[0], lever });
+            return Err(GangwayError::CylinderDeadPoint { alpha: state.alpha.value, lever });
         }
         Ok(GangwayForces {
             slewing_torque: generalized[model::GAMMA],

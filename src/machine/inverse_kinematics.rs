@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use num_dual::DualNum;
 use thiserror::Error;
 
-use crate::motion::Timed;
+use crate::math::Timed;
 
 /// A point the gangway cannot point at.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
@@ -38,7 +38,7 @@ pub fn gangway_joints<S: Timed>(h_b: f64, target: &Vector3<S>) -> Result<[S; 3],
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::motion::{jet, parts};
+    use crate::math::{jet, Trajectory};
 
     #[test]
     fn joints_to_tip_to_joints_is_the_identity() {
@@ -64,7 +64,7 @@ mod tests {
         let joints = gangway_joints(h_b, &target).unwrap();
         let h = 1e-4;
         for k in 0..3 {
-            let [value, rate, acceleration] = parts(joints[k]);
+            let Trajectory { value, rate, acceleration } = Trajectory::from(joints[k]);
             let (plus, minus, centre) = (at(h)[k], at(-h)[k], at(0.0)[k]);
             assert!((value - centre).abs() < 1e-15);
             assert!((rate - (plus - minus) / (2.0 * h)).abs() < 1e-8, "rate of joint {k}");

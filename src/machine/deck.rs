@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::motion::{rotation_zyx, Jet, Timed};
+use crate::math::{rotation_zyx, Jet, Timed};
 
 /// The pose of the deck frame S in the world and its time derivatives. Angles are the MODEL.md
 /// sequence `R_S = Rz(yaw)·Ry(pitch)·Rx(roll)`; rates are time derivatives of these numbers, not

@@ -1,0 +1,47 @@
+//! The machine: the 3UPU/UP stabilising platform on the ship's deck and the RRP gangway on its
+//! top platform (MODEL.md's frames, names and signs).
+//!
+//! [`Machine::solve`] takes one [`State`] (the deck's motion, the platform's command, the
+//! gangway's joints and the person) to every actuator force ([`Forces`]). Inside: the
+//! [`Parameters`] with MODEL.md's names, the deck's six degrees of freedom ([`DeckMotion`]), the
+//! platform's geometry, levelling and virtual-work leg forces ([`PlatformGeometry`]), the
+//! gangway's generated dynamics ([`GangwayDynamics`]) on the top platform as its moving base,
+//! and the gangway's inverse kinematics ([`gangway_joints`]).
+//!
+//! ```
+//! use gangway::machine::{GangwayDynamics, GangwayParameters, GangwayState};
+//! use gangway::math::{FrameMotion, Trajectory};
+//! use nalgebra::Vector3;
+//!
+//! let dynamics = GangwayDynamics::new(GangwayParameters::default());
+//! // Gangway level and straight ahead, 2.2 m out, an 80 kg person standing 1 m from the pitch axis.
+//! let state = GangwayState { l5: Trajectory::at_rest(2.2), l_pp: Trajectory::at_rest(1.0), m_pp: 80.0, ..Default::default() };
+//! let forces = dynamics.forces(&state, &FrameMotion::still(), &Vector3::new(0.0, 0.0, -9.81))?;
+//! // The platform carries the whole weight of the gangway and the person.
+//! let p = dynamics.parameters();
+//! let total = p.m_slew + p.m_main + p.m_tele + 80.0 + p.m_cyl_barrel + p.m_cyl_rod;
+//! assert!((forces.load_force.z + total * 9.81).abs() < 1e-9);
+//! // Holding the arm level takes a positive luffing torque (it raises the tip).
+//! assert!(forces.luffing_torque > 0.0);
+//! # Ok::<(), gangway::machine::GangwayError>(())
+//! ```
+
+mod deck;
+mod gangway_dynamics;
+mod inverse_kinematics;
+mod levelling;
+mod load_model;
+mod moving_base;
+mod parameters;
+mod platform;
+mod solve;
+
+pub use deck::DeckMotion;
+pub use gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState};
+pub use inverse_kinematics::{gangway_joints, tip_position, ReachError};
+pub use levelling::levelling_angles;
+pub use load_model::{LoadModel, UnknownLoadModel};
+pub use moving_base::{base_coordinate_rates, top_platform_motion};
+pub use parameters::{GangwayParameters, ParameterError, ParameterValueError, Parameters};
+pub use platform::{LegMotion, Legs, Moving, PlatformError, PlatformGeometry, PlatformPose, Poses, Wrench, MAX_CONDITION};
+pub use solve::{Forces, Machine, PlatformCommand, SolveError, State};

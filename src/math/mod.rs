@@ -1,0 +1,11 @@
+//! The mathematics the machine is written in: time jets (a scalar with its exact first and
+//! second time derivatives), rotations, and the motion of a moving frame. Depends on nothing
+//! else in the crate.
+
+mod frame_motion;
+mod jet;
+mod rotation;
+
+pub use frame_motion::{spin_in_fixed_frame, twist_in_own_frame, FrameMotion};
+pub use jet::{acceleration, acceleration_of, jet, rate, rate_of, value_of, Jet, Timed, Trajectory};
+pub use rotation::{rotation_xy, rotation_zyx, rx, ry, rz, vee, vee_of_product_transposed, vee_of_transposed_product};

@@ -1,0 +1,328 @@
+//! `gangway run`: a scenario's time series, its summary, and the compensation of every scheme,
+//! written into an output directory only when the whole run succeeds.
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use thiserror::Error;
+
+use super::plot::{write_run_plots, write_sweep_plots, PlotError, Series};
+use super::progress::Progress;
+use super::schema::{Scenario, SweepValueError};
+use super::simulation::{run_kinematics, run_with_forces, RunError, Sample, Scheme};
+use super::summary::{summary_json, SchemeRecord, Statistics, FORCES};
+use crate::io::{input_columns, NumberRows, OUTPUT_COLUMNS};
+use crate::machine::{Forces, Machine, PlatformCommand};
+use crate::math::Trajectory;
+
+/// A run that could not be completed or written; nothing is left in the output directory.
+#[derive(Debug, Error)]
+pub enum ReportError {
+    /// A file or folder of the run could not be written (the system's message, as `gangway run`
+    /// has always printed it; `path` says which).
+    #[error("{source}")]
+    Output { path: PathBuf, source: std::io::Error },
+    /// The output directory, its temporary sibling or an entry moved into it could not be
+    /// written; the message names it.
+    #[error("{}: {source}", path.display())]
+    Directory { path: PathBuf, source: std::io::Error },
+    /// The scenario's own scheme stopped.
+    #[error(transparent)]
+    Run(#[from] RunError),
+    /// A comparison scheme stopped.
+    #[error("comparison schemes: {0}")]
+    Comparison(RunError),
+    #[error("a comparison run panicked")]
+    ComparisonPanicked,
+    #[error(transparent)]
+    Summary(#[from] serde_json::Error),
+    #[error(transparent)]
+    Plot(#[from] PlotError),
+    #[error(transparent)]
+    SweepValue(#[from] SweepValueError),
+    /// One case of a sweep failed.
+    #[error("sweep {label}: {source}")]
+    SweepCase { label: String, source: Box<ReportError> },
+}
+
+fn output(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
+    move |source| ReportError::Output { path: path.to_path_buf(), source }
+}
+
+fn directory_error(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
+    move |source| ReportError::Directory { path: path.to_path_buf(), source }
+}
+
+/// Every value of a sample in the order of the time series' columns.
+fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
+    values.clear();
+    let s = &sample.state;
+    let (h, a, b) = match s.platform {
+        PlatformCommand::Commanded { h, a, b } => (h, a, b),
+        PlatformCommand::Level { h } => (h, Trajectory::at_rest(f.platform_angles[0]), Trajectory::at_rest(f.platform_angles[1])),
+    };
+    let g = &s.gangway;
+    values.extend([s.t, g.m_pp]);
+    for k in 0..6 {
+        values.extend([s.deck.pose[k], s.deck.rate[k], s.deck.acceleration[k]]);
+    }
+    for coordinate in [h, a, b, g.gamma, g.alpha, g.l5, g.l_pp] {
+        values.extend(coordinate.to_array());
+    }
+    values.extend([f.T1, f.T2, f.F4, f.F5, f.F_pp, f.legs[0], f.legs[1], f.legs[2], f.leg_lengths[0], f.leg_lengths[1], f.leg_lengths[2]]);
+    values.extend([f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z]);
+    values.extend([sample.tip_error.x, sample.tip_error.y, sample.tip_error.z]);
+}
+
+/// The time series' header, matching [`fill_row`].
+pub fn header() -> Vec<String> {
+    let mut names = input_columns();
+    names.extend(OUTPUT_COLUMNS.iter().skip(1).map(|s| (*s).to_owned()));
+    names.extend(["tip_error_x", "tip_error_y", "tip_error_z"].map(str::to_owned));
+    names
+}
+
+/// `timeseries.csv` being written: one row per sample of the scenario's own scheme. A failed
+/// write is kept and reported when the file is finished, after the run's own errors.
+struct TimeSeriesFile {
+    path: PathBuf,
+    out: BufWriter<File>,
+    rows: NumberRows,
+    failed: Option<std::io::Error>,
+}
+
+impl TimeSeriesFile {
+    /// Creates the file and writes its header.
+    fn create(path: PathBuf, header: &[String]) -> Result<TimeSeriesFile, ReportError> {
+        let file = File::create(&path).map_err(output(&path))?;
+        let mut out = BufWriter::with_capacity(1 << 16, file);
+        writeln!(out, "{}", header.join(",")).map_err(output(&path))?;
+        Ok(TimeSeriesFile { rows: NumberRows::new(header.len()), path, out, failed: None })
+    }
+
+    fn write(&mut self, values: &[f64]) {
+        if let Err(e) = self.rows.write(&mut self.out, values) {
+            self.failed.get_or_insert(e);
+        }
+    }
+
+    /// The first failed write, or the flush's error.
+    fn finish(mut self) -> Result<(), ReportError> {
+        if let Some(e) = self.failed.take() {
+            return Err(output(&self.path)(e));
+        }
+        self.out.flush().map_err(output(&self.path))
+    }
+}
+
+/// What the scenario's own scheme records: the statistics and the series of every force of
+/// [`FORCES`], the times, and its tip errors and saturations.
+struct MainRecord {
+    forces: BTreeMap<&'static str, Statistics>,
+    /// Each force's column in the time series, in the order of `forces`.
+    columns: Vec<usize>,
+    /// Each force's values, in the order of `forces`.
+    force_series: Vec<Vec<f64>>,
+    time: Vec<f64>,
+    scheme: SchemeRecord,
+}
+
+impl MainRecord {
+    fn new(header: &[String], samples: usize) -> MainRecord {
+        let index: BTreeMap<&str, usize> = header.iter().enumerate().map(|(k, n)| (n.as_str(), k)).collect();
+        let forces: BTreeMap<&'static str, Statistics> = FORCES.iter().map(|f| (*f, Statistics::default())).collect();
+        let columns: Vec<usize> = forces.keys().map(|name| index[name]).collect();
+        MainRecord {
+            force_series: vec![Vec::with_capacity(samples); columns.len()],
+            columns,
+            forces,
+            time: Vec::with_capacity(samples),
+            scheme: SchemeRecord::with_capacity(samples),
+        }
+    }
+
+    /// Records one sample whose time-series row is `values`.
+    fn add(&mut self, sample: &Sample, values: &[f64], time_step: f64) {
+        self.time.push(sample.state.t);
+        for ((statistics, column), line) in self.forces.values_mut().zip(&self.columns).zip(self.force_series.iter_mut()) {
+            statistics.add(sample.state.t, values[*column]);
+            line.push(values[*column]);
+        }
+        self.scheme.add(sample, time_step);
+    }
+}
+
+/// The scenario's own scheme with its forces, each sample written to `table` and recorded.
+fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, table: &mut TimeSeriesFile, header: &[String], progress: &Progress) -> Result<MainRecord, RunError> {
+    let samples = scenario.steps as usize + 1;
+    let mut record = MainRecord::new(header, samples);
+    let mut values = Vec::with_capacity(64);
+    run_with_forces(scenario, machine, &[main], |_, sample| {
+        let Some(f) = &sample.forces else { return };
+        fill_row(sample, f, &mut values);
+        table.write(&values);
+        record.add(sample, &values, scenario.time_step);
+        progress.tick();
+    })?;
+    Ok(record)
+}
+
+/// Every scheme but `main`, kinematics only: their tip errors and saturations.
+fn run_comparisons(scenario: &Scenario, machine: &Machine, main: Scheme, progress: &Progress) -> Result<Vec<(Scheme, SchemeRecord)>, RunError> {
+    let schemes: Vec<Scheme> = Scheme::ALL.into_iter().filter(|s| *s != main).collect();
+    let samples = scenario.steps as usize + 1;
+    let mut records: Vec<(Scheme, SchemeRecord)> = schemes.iter().map(|s| (*s, SchemeRecord::with_capacity(samples))).collect();
+    run_kinematics(scenario, machine, &schemes, |index, sample| {
+        records[index].1.add(sample, scenario.time_step);
+        progress.tick();
+    })?;
+    Ok(records)
+}
+
+/// Runs the scenario with `machine` and writes `timeseries.csv`, `summary.json` and the plots
+/// into `directory`; returns the series for overlays. The comparison schemes need only the tip:
+/// they run on a second thread beside the scenario's own scheme.
+fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress: &Progress) -> Result<Series, ReportError> {
+    let main = Scheme::of(scenario);
+    let header = header();
+    let mut table = TimeSeriesFile::create(directory.join("timeseries.csv"), &header)?;
+    let (main_record, comparisons) = std::thread::scope(|scope| {
+        let comparisons = scope.spawn(|| run_comparisons(scenario, machine, main, progress));
+        let main_record = run_main(scenario, machine, main, &mut table, &header, progress);
+        (main_record, comparisons.join())
+    });
+    let main_record = main_record?;
+    table.finish()?;
+    let comparisons = comparisons.map_err(|_| ReportError::ComparisonPanicked)?.map_err(ReportError::Comparison)?;
+
+    let MainRecord { forces, force_series, time, scheme, .. } = main_record;
+    let mut schemes: BTreeMap<Scheme, SchemeRecord> = comparisons.into_iter().collect();
+    schemes.insert(main, scheme);
+    let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes);
+    let summary_path = directory.join("summary.json");
+    std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
+    let series = Series {
+        time,
+        forces: forces.keys().copied().zip(force_series).collect(),
+        tip_errors: schemes.into_iter().map(|(scheme, record)| (scheme, record.tip_norms)).collect(),
+    };
+    write_run_plots(directory, &series)?;
+    Ok(series)
+}
+
+/// One case of a run: the sweep's label (`name=value`) and the scenario with that value, or
+/// the scenario itself without a sweep.
+type Case = (Option<String>, Scenario);
+
+/// The cases of `scenario`: one per value of its sweep, or itself.
+fn cases(scenario: &Scenario) -> Result<Vec<Case>, SweepValueError> {
+    match &scenario.sweep {
+        None => Ok(vec![(None, scenario.clone())]),
+        Some((parameter, values)) => values
+            .iter()
+            .map(|value| scenario.with_value(parameter, *value).map(|case| (Some(format!("{parameter}={value}")), case)))
+            .collect(),
+    }
+}
+
+/// How the cases of a sweep are run.
+#[derive(Clone, Copy)]
+enum CaseOrder {
+    /// On every core at once.
+    Parallel,
+    /// One after the other.
+    Sequential,
+}
+
+/// A temporary directory beside the output directory, into which a run writes everything
+/// before it is moved into place.
+struct Staging {
+    path: PathBuf,
+}
+
+impl Staging {
+    /// A fresh `.NAME.partial-PID` beside `out`.
+    fn create(out: &Path) -> Result<Staging, ReportError> {
+        let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+        let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "run".to_owned());
+        let path = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&path);
+        std::fs::create_dir_all(&path).map_err(directory_error(&path))?;
+        Ok(Staging { path })
+    }
+
+    /// Removes the staging directory and what is in it.
+    fn discard(self) {
+        let _ = std::fs::remove_dir_all(&self.path);
+    }
+
+    /// Moves every entry into `out` (replacing folders of an earlier run's cases), then removes
+    /// the staging directory.
+    fn move_into(self, out: &Path) -> Result<(), ReportError> {
+        std::fs::create_dir_all(out).map_err(directory_error(out))?;
+        for entry in std::fs::read_dir(&self.path).map_err(output(&self.path))?.flatten() {
+            let target = out.join(entry.file_name());
+            if target.is_dir() {
+                std::fs::remove_dir_all(&target).map_err(output(&target))?;
+            }
+            std::fs::rename(entry.path(), &target).map_err(directory_error(&target))?;
+        }
+        std::fs::remove_dir_all(&self.path).map_err(output(&self.path))
+    }
+}
+
+/// Runs one case into its folder of `staging` (the staging directory itself without a sweep).
+fn run_case((label, case): &Case, staging: &Path, progress: &Progress) -> Result<(String, Series), ReportError> {
+    let directory = match label {
+        Some(label) => staging.join(label),
+        None => staging.to_path_buf(),
+    };
+    std::fs::create_dir_all(&directory).map_err(output(&directory))?;
+    let series = write_run(case, &Machine::new(case.parameters), &directory, progress).map_err(|e| match label {
+        Some(label) => ReportError::SweepCase { label: label.clone(), source: Box::new(e) },
+        None => e,
+    })?;
+    Ok((label.clone().unwrap_or_default(), series))
+}
+
+/// Runs every case in `order` into `staging`, then the sweep's overlay plots.
+fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Path) -> Result<(), ReportError> {
+    use rayon::prelude::*;
+    let samples_per_case = 5 * (scenario.steps + 1);
+    let progress = Progress::new(samples_per_case * cases.len() as u64);
+    let one = |case: &Case| run_case(case, staging, &progress);
+    let results: Vec<Result<(String, Series), ReportError>> = match order {
+        CaseOrder::Parallel => cases.par_iter().map(one).collect(),
+        CaseOrder::Sequential => cases.iter().map(one).collect(),
+    };
+    progress.finish();
+    let runs = results.into_iter().collect::<Result<Vec<_>, ReportError>>()?;
+    if scenario.sweep.is_some() {
+        write_sweep_plots(staging, &runs)?;
+    }
+    Ok(())
+}
+
+fn run_scenario_in(scenario: &Scenario, out: &Path, order: CaseOrder) -> Result<(), ReportError> {
+    let cases = cases(scenario)?;
+    let staging = Staging::create(out)?;
+    if let Err(e) = run_cases(scenario, &cases, order, &staging.path) {
+        staging.discard();
+        return Err(e);
+    }
+    staging.move_into(out)
+}
+
+/// Runs `scenario` (and each value of its sweep) into `out`: everything is written into a
+/// temporary directory beside `out` and moved into `out` only when every run succeeded. Sweep
+/// cases run in parallel; each case's files are those [`run_scenario_in_sequence`] writes.
+pub fn run_scenario(scenario: &Scenario, out: &Path) -> Result<(), ReportError> {
+    run_scenario_in(scenario, out, CaseOrder::Parallel)
+}
+
+/// [`run_scenario`] with the sweep's cases run one after the other.
+pub fn run_scenario_in_sequence(scenario: &Scenario, out: &Path) -> Result<(), ReportError> {
+    run_scenario_in(scenario, out, CaseOrder::Sequential)
+}

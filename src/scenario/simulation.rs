@@ -1,0 +1,477 @@
+//! Running a scenario: the ship moves, the platform levels (or not), the gangway tracks the
+//! landing point (or not), the person walks; every actuator force and the tip's error at each
+//! time step, and the compensation achieved by each scheme on the same ship motion.
+
+use nalgebra::{Matrix3, Vector3};
+use thiserror::Error;
+
+use super::schema::{GangwayMode, LandingFrame, PlatformMode, Scenario};
+use crate::machine::{
+    gangway_joints, levelling_angles, tip_position, DeckMotion, Forces, GangwayState, Machine, Parameters, PlatformCommand, ReachError,
+    SolveError, State,
+};
+use crate::math::{rotation_xy, Jet, Timed, Trajectory};
+
+/// How the ship's motion is compensated (MODEL.md's schemes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Scheme {
+    /// Platform locked, gangway frozen at its initial joints.
+    None,
+    /// The platform levels; the gangway is frozen.
+    PlatformOnly,
+    /// The platform is locked; the gangway tracks the landing point.
+    GangwayOnly,
+    /// The platform levels; the gangway compensates the landing point's displacement relative to
+    /// the ship as if the deck were level (the paper's scheme).
+    Paper,
+    /// The platform levels; the gangway tracks the landing point in the real top-platform frame.
+    Full,
+}
+
+impl Scheme {
+    pub const ALL: [Scheme; 5] = [Scheme::None, Scheme::PlatformOnly, Scheme::GangwayOnly, Scheme::Paper, Scheme::Full];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::None => "none",
+            Scheme::PlatformOnly => "platform-only",
+            Scheme::GangwayOnly => "gangway-only",
+            Scheme::Paper => "paper",
+            Scheme::Full => "full",
+        }
+    }
+
+    /// Whether the platform levels under this scheme (or stays locked parallel to the deck).
+    fn levels(self) -> bool {
+        matches!(self, Scheme::PlatformOnly | Scheme::Paper | Scheme::Full)
+    }
+
+    /// Whether the gangway tracks the landing point under this scheme (or stays frozen).
+    fn tracks(self) -> bool {
+        matches!(self, Scheme::GangwayOnly | Scheme::Paper | Scheme::Full)
+    }
+
+    /// The scheme a scenario's own platform and gangway modes describe.
+    pub fn of(scenario: &Scenario) -> Scheme {
+        match (scenario.platform, scenario.gangway) {
+            (PlatformMode::Locked, GangwayMode::Frozen) => Scheme::None,
+            (PlatformMode::Level, GangwayMode::Frozen) => Scheme::PlatformOnly,
+            (PlatformMode::Locked, GangwayMode::Track) => Scheme::GangwayOnly,
+            (PlatformMode::Level, GangwayMode::Track) => Scheme::Full,
+        }
+    }
+}
+
+/// A scenario that cannot be run.
+#[derive(Debug, Error, PartialEq)]
+pub enum RunError {
+    #[error("at t = {t} s: the landing point is out of reach: {reason}")]
+    OutOfReach { t: f64, reason: String },
+    #[error("at t = {t} s: {source}")]
+    Unsolvable { t: f64, source: SolveError },
+}
+
+/// A command that had to be limited at one sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Limit {
+    /// l5 held at l5_min.
+    TelescopeShortest,
+    /// l5 held at l5_max.
+    TelescopeLongest,
+    /// The person held at the tip (l_pp = l5).
+    PersonAtTip,
+    /// The levelling reduced to keep every leg in its stroke.
+    LegStroke,
+    /// γ held at gamma_min.
+    SlewLowest,
+    /// γ held at gamma_max.
+    SlewHighest,
+    /// α held at alpha_min.
+    LuffLowest,
+    /// α held at alpha_max.
+    LuffHighest,
+}
+
+impl Limit {
+    /// Every limit, in the order [`Limits::iter`] gives them.
+    pub const ALL: [Limit; 8] = [
+        Limit::TelescopeShortest,
+        Limit::TelescopeLongest,
+        Limit::PersonAtTip,
+        Limit::LegStroke,
+        Limit::SlewLowest,
+        Limit::SlewHighest,
+        Limit::LuffLowest,
+        Limit::LuffHighest,
+    ];
+
+    /// How the summary names the limit.
+    pub fn name(self) -> &'static str {
+        match self {
+            Limit::TelescopeShortest => "l5 at l5_min",
+            Limit::TelescopeLongest => "l5 at l5_max",
+            Limit::PersonAtTip => "person held at the tip (l_pp = l5)",
+            Limit::LegStroke => "levelling reduced to keep the legs in their strokes",
+            Limit::SlewLowest => "gamma at gamma_min",
+            Limit::SlewHighest => "gamma at gamma_max",
+            Limit::LuffLowest => "alpha at alpha_min",
+            Limit::LuffHighest => "alpha at alpha_max",
+        }
+    }
+
+    fn bit(self) -> u8 {
+        1 << self as u8
+    }
+}
+
+/// The set of limits applied at one sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Limits(u8);
+
+impl Limits {
+    /// No limit applied.
+    pub const NONE: Limits = Limits(0);
+
+    pub fn insert(&mut self, limit: Limit) {
+        self.0 |= limit.bit();
+    }
+
+    pub fn contains(self, limit: Limit) -> bool {
+        self.0 & limit.bit() != 0
+    }
+
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// The limits in the set, in the order of [`Limit::ALL`].
+    pub fn iter(self) -> impl Iterator<Item = Limit> {
+        Limit::ALL.into_iter().filter(move |limit| self.contains(*limit))
+    }
+}
+
+/// One time step of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    pub state: State,
+    /// Every actuator force, when the run computes them ([`run_with_forces`]; the comparison
+    /// schemes need only the tip).
+    pub forces: Option<Forces>,
+    /// Tip position minus landing point, in W (m).
+    pub tip_error: Vector3<f64>,
+    /// The limits applied at this sample.
+    pub limits: Limits,
+}
+
+/// The landing point in the world (m) with its derivatives on jets, at time `t` (s).
+fn landing_point<S: Timed>(scenario: &Scenario, deck_position: &Vector3<S>, deck_rotation: &Matrix3<S>, t: f64) -> Vector3<S> {
+    let position = Vector3::from_fn(|k, _| S::from(scenario.landing_position[k]));
+    match scenario.landing_frame {
+        LandingFrame::World => position,
+        LandingFrame::Ship => {
+            let relative = position
+                + Vector3::from_fn(|k, _| {
+                    let Trajectory { value, rate, acceleration } = Trajectory::from(scenario.landing_motion[k].at(t));
+                    S::timed(value, rate, acceleration)
+                });
+            deck_position + deck_rotation * relative
+        }
+    }
+}
+
+/// Runs several schemes over the scenario in one pass through time (the ship's and the landing
+/// point's motion computed once per step) on time jets, solving every state for its forces;
+/// calls `sample` with each scheme's index in `schemes` at every step, in time order.
+pub fn run_with_forces(scenario: &Scenario, machine: &Machine, schemes: &[Scheme], sample: impl FnMut(usize, &Sample)) -> Result<(), RunError> {
+    pass::<Jet>(scenario, machine, schemes, Output::ForcesAndTip, sample)
+}
+
+/// Runs several schemes like [`run_with_forces`], but only their kinematics, on plain numbers:
+/// the samples' tip errors and limits are the same, their states carry no platform or joint
+/// rates (zeros), which only the forces need, and they have no forces.
+pub fn run_kinematics(scenario: &Scenario, machine: &Machine, schemes: &[Scheme], sample: impl FnMut(usize, &Sample)) -> Result<(), RunError> {
+    pass::<f64>(scenario, machine, schemes, Output::TipOnly, sample)
+}
+
+/// What a pass computes at each sample.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Output {
+    /// Every force and the tip (on time jets).
+    ForcesAndTip,
+    /// The tip only.
+    TipOnly,
+}
+
+/// What one scheme carries from one time step to the next.
+#[derive(Clone, Copy, Default)]
+struct SchemeMemory {
+    /// The joints γ, α, l5 (rad, rad, m) of the first step, which a frozen gangway keeps.
+    frozen: Option<[f64; 3]>,
+    /// The slew angle of the step before (rad), which γ continues from across ±π.
+    previous_gamma: Option<f64>,
+}
+
+/// The ship and the landing point at one time step, shared by every scheme.
+struct Step<S: Timed> {
+    /// Step number (0 at t = 0).
+    number: u64,
+    /// Time (s).
+    t: f64,
+    deck: DeckMotion,
+    /// Deck origin in W (m).
+    deck_position: Vector3<S>,
+    /// Deck orientation `R_S` (S → W).
+    deck_rotation: Matrix3<S>,
+    /// Landing point in W (m).
+    landing: Vector3<S>,
+    /// Platform height h0 above the deck (m).
+    h: S,
+    /// The top platform's origin in W (m): `h` along z_S, whatever the platform angles.
+    top_origin: Vector3<S>,
+}
+
+impl<S: Timed> Step<S> {
+    fn new(scenario: &Scenario, p: &Parameters, number: u64) -> Step<S> {
+        let t = number as f64 * scenario.time_step;
+        let deck = scenario.deck(t);
+        let (deck_position, deck_rotation) = (deck.position_as::<S>(), deck.rotation_as::<S>());
+        let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
+        let h = S::from(p.h0);
+        let top_origin = deck_position + deck_rotation * Vector3::new(S::from(0.0), S::from(0.0), h);
+        Step { number, t, deck, deck_position, deck_rotation, landing, h, top_origin }
+    }
+}
+
+/// Values computed once per key within one time step (the keys compared exactly: schemes with
+/// the same platform angles share them, others do not). Two schemes' worth of entries at most.
+struct Memo<K, V>(Vec<(K, V)>);
+
+impl<K: PartialEq, V: Copy> Memo<K, V> {
+    fn new() -> Memo<K, V> {
+        Memo(Vec::with_capacity(2))
+    }
+
+    fn get_or_insert_with(&mut self, key: K, value: impl FnOnce() -> V) -> V {
+        if let Some((_, v)) = self.0.iter().find(|(k, _)| *k == key) {
+            return *v;
+        }
+        let v = value();
+        self.0.push((key, v));
+        v
+    }
+}
+
+/// What the schemes of one time step share: the levelling angles, whether a pair of platform
+/// angles keeps the legs in their strokes, and the top platform's orientation per platform
+/// motion.
+struct Shared<S: Timed> {
+    levelled: Option<(S, S)>,
+    /// Keyed by the angles' values (a, b).
+    strokes: Memo<[f64; 2], bool>,
+    /// Keyed by the angles' values, rates and accelerations (a then b).
+    orientations: Memo<[f64; 6], Matrix3<S>>,
+}
+
+impl<S: Timed> Shared<S> {
+    fn new() -> Shared<S> {
+        Shared { levelled: None, strokes: Memo::new(), orientations: Memo::new() }
+    }
+
+    /// The levelling angles (a, b) of the step's deck attitude, computed once.
+    fn levelling(&mut self, step: &Step<S>) -> Result<(S, S), RunError> {
+        if let Some(angles) = self.levelled {
+            return Ok(angles);
+        }
+        let angles = levelling_angles(&step.deck_rotation).ok_or(RunError::Unsolvable { t: step.t, source: SolveError::DeckInverted })?;
+        self.levelled = Some(angles);
+        Ok(angles)
+    }
+}
+
+/// Whether the platform at height h0 and angles (a, b) keeps every leg within its stroke.
+fn in_stroke<S: Timed>(machine: &Machine, a: S, b: S) -> bool {
+    let p = machine.parameters();
+    machine.geometry().poses(p, [p.h0, a.re(), b.re()]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
+}
+
+/// The platform angles (a, b) scaled back by the largest factor (bisection on the scale) that
+/// keeps the legs in their strokes. The scale is taken as constant over the sample, so a
+/// saturated sample's platform rates and accelerations are those of the scaled levelling,
+/// without the scale's own rate: an approximation, counted and reported as a saturation.
+fn scaled_into_strokes<S: Timed>(machine: &Machine, a: S, b: S) -> (S, S) {
+    let (mut low, mut high) = (0.0, 1.0);
+    for _ in 0..40 {
+        let middle = 0.5 * (low + high);
+        if in_stroke(machine, a * middle, b * middle) {
+            low = middle;
+        } else {
+            high = middle;
+        }
+    }
+    (a * low, b * low)
+}
+
+/// The platform angles (a, b) under `scheme`: levelled from the deck attitude, or locked
+/// parallel to the deck; scaled back into the legs' strokes when needed.
+fn platform_angles<S: Timed>(
+    scheme: Scheme,
+    machine: &Machine,
+    step: &Step<S>,
+    shared: &mut Shared<S>,
+    limits: &mut Limits,
+) -> Result<(S, S), RunError> {
+    let (a, b) = if scheme.levels() { shared.levelling(step)? } else { (S::from(0.0), S::from(0.0)) };
+    if shared.strokes.get_or_insert_with([a.re(), b.re()], || in_stroke(machine, a, b)) {
+        return Ok((a, b));
+    }
+    limits.insert(Limit::LegStroke);
+    Ok(scaled_into_strokes(machine, a, b))
+}
+
+/// The top platform's orientation `R_S·R_ST` (T → W) for platform angles (a, b).
+fn top_rotation<S: Timed>(step: &Step<S>, shared: &mut Shared<S>, a: S, b: S) -> Matrix3<S> {
+    let (a_motion, b_motion) = (a.trajectory(), b.trajectory());
+    let angles = [a_motion.value, a_motion.rate, a_motion.acceleration, b_motion.value, b_motion.rate, b_motion.acceleration];
+    shared.orientations.get_or_insert_with(angles, || {
+        // A platform parallel to the deck (a = b = 0, still) has the deck's orientation.
+        if angles == [0.0; 6] {
+            step.deck_rotation
+        } else {
+            step.deck_rotation * rotation_xy(a, b)
+        }
+    })
+}
+
+/// The point the gangway aims at, in T (m); for the paper's scheme in S as if T were S.
+fn aim_point<S: Timed>(scheme: Scheme, step: &Step<S>, top_rotation: &Matrix3<S>) -> Vector3<S> {
+    match scheme {
+        Scheme::Paper => step.deck_rotation.transpose() * (step.landing - step.deck_position) - Vector3::new(S::from(0.0), S::from(0.0), step.h),
+        _ => top_rotation.transpose() * (step.landing - step.top_origin),
+    }
+}
+
+/// The joints γ, α, l5 the scheme commands before any range is applied: the inverse kinematics
+/// of `target` when tracking (and at the first step), else the frozen first step's. At the first
+/// step the landing point must be within the telescope's reach; γ continues across ±π.
+fn commanded_joints<S: Timed>(
+    scheme: Scheme,
+    p: &Parameters,
+    step: &Step<S>,
+    memory: &mut SchemeMemory,
+    target: &Vector3<S>,
+) -> Result<[Trajectory; 3], RunError> {
+    let t = step.t;
+    let reach = |e: ReachError| RunError::OutOfReach { t, reason: e.to_string() };
+    let mut joints = match memory.frozen {
+        Some(frozen) if !scheme.tracks() => frozen.map(Trajectory::at_rest),
+        _ => gangway_joints(p.gangway.h_b, target).map_err(reach)?.map(S::trajectory),
+    };
+    if step.number == 0 {
+        let l5 = joints[2].value;
+        if !(p.l5_min..=p.l5_max).contains(&l5) {
+            return Err(RunError::OutOfReach { t, reason: format!("it needs l5 = {l5:.3} m, outside [{}, {}] m", p.l5_min, p.l5_max) });
+        }
+        memory.frozen = Some(joints.map(|j| j.value));
+        if !scheme.tracks() {
+            joints = joints.map(|j| Trajectory::at_rest(j.value));
+        }
+    }
+    // The slew angle continues across ±π instead of jumping by a turn.
+    if let Some(previous) = memory.previous_gamma {
+        let turns = ((previous - joints[0].value) / std::f64::consts::TAU).round();
+        joints[0].value += turns * std::f64::consts::TAU;
+    }
+    memory.previous_gamma = Some(joints[0].value);
+    Ok(joints)
+}
+
+/// Holds γ and α within their optional ranges and l5 within its stroke, held still at a limit.
+fn hold_within_ranges(p: &Parameters, joints: &mut [Trajectory; 3], limits: &mut Limits) {
+    let ranges = [
+        (0, (p.gamma_min, p.gamma_max), Limit::SlewLowest, Limit::SlewHighest),
+        (1, (p.alpha_min, p.alpha_max), Limit::LuffLowest, Limit::LuffHighest),
+    ];
+    for (k, (min, max), low, high) in ranges {
+        if let Some(min) = min.filter(|min| joints[k].value < *min) {
+            joints[k] = Trajectory::at_rest(min);
+            limits.insert(low);
+        }
+        if let Some(max) = max.filter(|max| joints[k].value > *max) {
+            joints[k] = Trajectory::at_rest(max);
+            limits.insert(high);
+        }
+    }
+    if joints[2].value < p.l5_min {
+        joints[2] = Trajectory::at_rest(p.l5_min);
+        limits.insert(Limit::TelescopeShortest);
+    } else if joints[2].value > p.l5_max {
+        joints[2] = Trajectory::at_rest(p.l5_max);
+        limits.insert(Limit::TelescopeLongest);
+    }
+}
+
+/// The person's distance from the pitch axis at time `t` (s), held at the tip (moving with it)
+/// when their walk would take them beyond it.
+fn person_on_gangway(scenario: &Scenario, t: f64, l5: Trajectory, limits: &mut Limits) -> Trajectory {
+    let l_pp = scenario.person.distance(t);
+    if l_pp.value > l5.value {
+        limits.insert(Limit::PersonAtTip);
+        return l5;
+    }
+    l_pp
+}
+
+/// One scheme at one time step: the platform, the gangway's aim and joints within their ranges,
+/// the person, the state, its forces when asked for, and the tip's error.
+fn scheme_sample<S: Timed>(
+    scenario: &Scenario,
+    machine: &Machine,
+    scheme: Scheme,
+    output: Output,
+    step: &Step<S>,
+    shared: &mut Shared<S>,
+    memory: &mut SchemeMemory,
+) -> Result<Sample, RunError> {
+    let p = machine.parameters();
+    let t = step.t;
+    let mut limits = Limits::NONE;
+    let (a, b) = platform_angles(scheme, machine, step, shared, &mut limits)?;
+    let rotation = top_rotation(step, shared, a, b);
+    let target = aim_point(scheme, step, &rotation);
+    let mut joints = commanded_joints(scheme, p, step, memory, &target)?;
+    hold_within_ranges(p, &mut joints, &mut limits);
+    let l_pp = person_on_gangway(scenario, t, joints[2], &mut limits);
+    let state = State {
+        t,
+        deck: step.deck,
+        platform: PlatformCommand::Commanded { h: step.h.trajectory(), a: a.trajectory(), b: b.trajectory() },
+        gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
+    };
+    let forces = match output {
+        Output::ForcesAndTip => Some(machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, source })?),
+        Output::TipOnly => None,
+    };
+    let tip_in_t = tip_position(p.gangway.h_b, joints[0].value, joints[1].value, joints[2].value);
+    let tip = step.top_origin.map(|x| x.re()) + rotation.map(|x| x.re()) * tip_in_t;
+    Ok(Sample { state, forces, tip_error: tip - step.landing.map(|x| x.re()), limits })
+}
+
+/// [`run_with_forces`] on jets (`S = Jet`) or [`run_kinematics`] on plain numbers (`S = f64`).
+fn pass<S: Timed>(
+    scenario: &Scenario,
+    machine: &Machine,
+    schemes: &[Scheme],
+    output: Output,
+    mut sample: impl FnMut(usize, &Sample),
+) -> Result<(), RunError> {
+    let mut memories = vec![SchemeMemory::default(); schemes.len()];
+    for number in 0..=scenario.steps {
+        let step = Step::<S>::new(scenario, machine.parameters(), number);
+        let mut shared = Shared::new();
+        for (index, (&scheme, memory)) in schemes.iter().zip(memories.iter_mut()).enumerate() {
+            let result = scheme_sample(scenario, machine, scheme, output, &step, &mut shared, memory)?;
+            sample(index, &result);
+        }
+    }
+    Ok(())
+}
