@@ -42,7 +42,7 @@ use serde::Deserialize;
 use thiserror::Error;
 use toml::Spanned;
 
-use crate::machine::{DeckMotion, LoadModel, ParameterValueError, Parameters};
+use crate::machine::{DeckMotion, LoadModel, ParameterValueError, Parameters, UnknownLoadModel};
 use crate::math::{acceleration, jet, rate, Jet, Trajectory};
 
 /// Most time steps one scenario runs (ten hours at 100 Hz).
@@ -267,149 +267,196 @@ pub struct ScenarioError {
     pub message: String,
 }
 
+/// The text of a scenario file being checked: an error at a span names the file and the line.
+struct Source<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Source<'_> {
+    fn error(&self, span: Range<usize>, message: String) -> ScenarioError {
+        let line = self.text[..span.start.min(self.text.len())].matches('\n').count() + 1;
+        ScenarioError { file: self.file.to_owned(), line, message }
+    }
+
+    fn positive(&self, value: &Spanned<f64>, key: &str) -> Result<f64, ScenarioError> {
+        if value.get_ref().is_finite() && *value.get_ref() > 0.0 {
+            Ok(*value.get_ref())
+        } else {
+            Err(self.error(value.span(), format!("`{key}` must be positive, found {}", value.get_ref())))
+        }
+    }
+
+    fn non_negative(&self, value: &Spanned<f64>, key: &str) -> Result<f64, ScenarioError> {
+        if value.get_ref().is_finite() && *value.get_ref() >= 0.0 {
+            Ok(*value.get_ref())
+        } else {
+            Err(self.error(value.span(), format!("`{key}` must not be negative, found {}", value.get_ref())))
+        }
+    }
+
+    /// Duration (s), time step (s) and the number of steps after t = 0: the step must divide
+    /// the duration, and the steps be at most [`MAX_STEPS`].
+    fn steps(&self, duration: &Spanned<f64>, time_step: &Spanned<f64>) -> Result<(f64, f64, u64), ScenarioError> {
+        let (duration_s, time_step_s) = (self.positive(duration, "duration")?, self.positive(time_step, "time_step")?);
+        let ratio = duration_s / time_step_s;
+        let steps = ratio.round();
+        if steps > MAX_STEPS as f64 {
+            return Err(self.error(duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
+        }
+        if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
+            return Err(self.error(
+                time_step.span(),
+                format!("`time_step` = {time_step_s} s does not divide `duration` = {duration_s} s ({ratio} steps)"),
+            ));
+        }
+        Ok((duration_s, time_step_s, steps as u64))
+    }
+
+    /// The load model named in the file, `full` when absent.
+    fn load(&self, name: &Option<Spanned<String>>) -> Result<LoadModel, ScenarioError> {
+        match name {
+            Some(name) => name.get_ref().parse().map_err(|e: UnknownLoadModel| self.error(name.span(), e.to_string())),
+            None => Ok(LoadModel::Full),
+        }
+    }
+
+    /// The motion under `key`: constants and sinusoids in SI units (`_deg` keys for angles only).
+    fn motion(&self, sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, quantity: Quantity) -> Result<Motion, ScenarioError> {
+        let mut out = Motion::default();
+        for s in sinusoids.get_ref() {
+            let bad = |message: String| self.error(sinusoids.span(), format!("`{key}`: {message}"));
+            if quantity == Quantity::Length && (s.amplitude_deg.is_some() || s.constant_deg.is_some()) {
+                return Err(bad("`amplitude_deg` and `constant_deg` are for angles only: give `amplitude` or `constant` in m".to_owned()));
+            }
+            let constant = match (s.constant, s.constant_deg) {
+                (Some(c), None) => Some(c),
+                (None, Some(d)) => Some(d.to_radians()),
+                (None, None) => None,
+                _ => return Err(bad("give at most one of `constant` and `constant_deg`".to_owned())),
+            };
+            if let Some(c) = constant {
+                let sinusoid = s.amplitude.is_some() || s.amplitude_deg.is_some() || s.period.is_some() || s.phase.is_some() || s.phase_deg.is_some();
+                if sinusoid || !c.is_finite() {
+                    return Err(bad("a constant term is `{ constant = … }` alone, and finite".to_owned()));
+                }
+                out.constant += c;
+                continue;
+            }
+            let amplitude = match (s.amplitude, s.amplitude_deg) {
+                (Some(a), None) => a,
+                (None, Some(d)) => d.to_radians(),
+                _ => return Err(bad("give exactly one of `amplitude` and `amplitude_deg`".to_owned())),
+            };
+            let phase = match (s.phase, s.phase_deg) {
+                (Some(p), None) => p,
+                (None, Some(d)) => d.to_radians(),
+                (None, None) => 0.0,
+                _ => return Err(bad("give at most one of `phase` and `phase_deg`".to_owned())),
+            };
+            let period = s.period.unwrap_or(f64::NAN);
+            if !(period.is_finite() && period > 0.0) || !amplitude.is_finite() || !phase.is_finite() {
+                return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {period}")));
+            }
+            out.sinusoids.push(Sinusoid { amplitude, period, phase });
+        }
+        Ok(out)
+    }
+
+    /// Surge, sway, heave (m), roll, pitch, yaw (rad) of the deck; still without a `[ship]`.
+    fn ship(&self, ship: &Option<ShipSpec>) -> Result<[Motion; 6], ScenarioError> {
+        let Some(ship) = ship else { return Ok(Default::default()) };
+        Ok([
+            self.motion(&ship.surge, "ship.surge", Quantity::Length)?,
+            self.motion(&ship.sway, "ship.sway", Quantity::Length)?,
+            self.motion(&ship.heave, "ship.heave", Quantity::Length)?,
+            self.motion(&ship.roll, "ship.roll", Quantity::Angle)?,
+            self.motion(&ship.pitch, "ship.pitch", Quantity::Angle)?,
+            self.motion(&ship.yaw, "ship.yaw", Quantity::Angle)?,
+        ])
+    }
+
+    /// The landing point's motion per axis (m); only a point moving with the ship has one.
+    fn landing_motion(&self, landing: &LandingSpec) -> Result<[Motion; 3], ScenarioError> {
+        let motion = [
+            self.motion(&landing.x, "landing.x", Quantity::Length)?,
+            self.motion(&landing.y, "landing.y", Quantity::Length)?,
+            self.motion(&landing.z, "landing.z", Quantity::Length)?,
+        ];
+        if landing.frame == LandingFrame::World && motion.iter().any(|m| *m != Motion::default()) {
+            return Err(self.error(landing.position.span(), "a landing point fixed in the world has no motion: use frame = \"ship\"".to_owned()));
+        }
+        Ok(motion)
+    }
+
+    fn person(&self, person: &PersonSpec) -> Result<Person, ScenarioError> {
+        Ok(Person {
+            mass: self.non_negative(&person.mass, "person.mass")?,
+            start_time: self.non_negative(&person.start_time, "person.start_time")?,
+            start: self.non_negative(&person.start, "person.start")?,
+            end: self.non_negative(&person.end, "person.end")?,
+            speed: self.positive(&person.speed, "person.speed")?,
+        })
+    }
+
+    /// The defaults overridden by the `[parameters]` table, through a parameter file's checks.
+    fn parameters(&self, table: &Option<Spanned<toml::Table>>) -> Result<Parameters, ScenarioError> {
+        let Some(table) = table else { return Ok(Parameters::default()) };
+        let text = toml::to_string(table.get_ref()).map_err(|e| self.error(table.span(), e.to_string()))?;
+        Parameters::from_toml(self.file, &text).map_err(|e| self.error(table.span(), format!("[parameters]: {e}")))
+    }
+
+    /// The swept name (a parameter or `m_pp`) and its distinct finite values.
+    fn sweep(
+        &self,
+        sweep: &Option<Spanned<BTreeMap<String, Vec<f64>>>>,
+        parameters: &Parameters,
+    ) -> Result<Option<(String, Vec<f64>)>, ScenarioError> {
+        let Some(table) = sweep else { return Ok(None) };
+        let entries: Vec<(&String, &Vec<f64>)> = table.get_ref().iter().collect();
+        let [(name, values)] = entries.as_slice() else {
+            return Err(self.error(table.span(), format!("a sweep varies exactly one value, found {}", entries.len())));
+        };
+        let known = parameters.to_map();
+        if name.as_str() != "m_pp" && !known.contains_key(name.as_str()) {
+            return Err(self.error(table.span(), format!("sweep over unknown name `{name}`: use a parameter name or `m_pp`")));
+        }
+        if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
+            return Err(self.error(table.span(), format!("sweep `{name}` needs one or more finite values")));
+        }
+        let mut sorted = (*values).clone();
+        sorted.sort_by(f64::total_cmp);
+        if sorted.windows(2).any(|w| w[0] == w[1]) {
+            return Err(self.error(table.span(), format!("sweep `{name}` repeats a value")));
+        }
+        Ok(Some(((*name).clone(), (*values).clone())))
+    }
+}
+
 impl Scenario {
     /// Parses and checks the scenario in `source`; `file` names it in errors.
     pub fn from_toml(file: &str, source: &str) -> Result<Scenario, ScenarioError> {
-        let line_at = |offset: usize| source[..offset.min(source.len())].matches('\n').count() + 1;
-        let error = |span: Range<usize>, message: String| ScenarioError { file: file.to_owned(), line: line_at(span.start), message };
-        let spec: ScenarioSpec = toml::from_str(source).map_err(|e| error(e.span().unwrap_or(0..0), e.message().to_owned()))?;
-        let positive = |value: &Spanned<f64>, key: &str| {
-            if value.get_ref().is_finite() && *value.get_ref() > 0.0 {
-                Ok(*value.get_ref())
-            } else {
-                Err(error(value.span(), format!("`{key}` must be positive, found {}", value.get_ref())))
-            }
-        };
-        let duration = positive(&spec.duration, "duration")?;
-        let time_step = positive(&spec.time_step, "time_step")?;
-        let ratio = duration / time_step;
-        let steps = ratio.round();
-        if steps > MAX_STEPS as f64 {
-            return Err(error(spec.duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
-        }
-        if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
-            return Err(error(
-                spec.time_step.span(),
-                format!("`time_step` = {time_step} s does not divide `duration` = {duration} s ({ratio} steps)"),
-            ));
-        }
-        let load = match &spec.load {
-            Some(name) => name.get_ref().parse().map_err(|e: crate::machine::UnknownLoadModel| error(name.span(), e.to_string()))?,
-            None => LoadModel::Full,
-        };
-        let motion = |sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, quantity: Quantity| -> Result<Motion, ScenarioError> {
-            let mut out = Motion::default();
-            for s in sinusoids.get_ref() {
-                let bad = |message: String| error(sinusoids.span(), format!("`{key}`: {message}"));
-                if quantity == Quantity::Length && (s.amplitude_deg.is_some() || s.constant_deg.is_some()) {
-                    return Err(bad("`amplitude_deg` and `constant_deg` are for angles only: give `amplitude` or `constant` in m".to_owned()));
-                }
-                let constant = match (s.constant, s.constant_deg) {
-                    (Some(c), None) => Some(c),
-                    (None, Some(d)) => Some(d.to_radians()),
-                    (None, None) => None,
-                    _ => return Err(bad("give at most one of `constant` and `constant_deg`".to_owned())),
-                };
-                if let Some(c) = constant {
-                    let sinusoid = s.amplitude.is_some() || s.amplitude_deg.is_some() || s.period.is_some() || s.phase.is_some() || s.phase_deg.is_some();
-                    if sinusoid || !c.is_finite() {
-                        return Err(bad("a constant term is `{ constant = … }` alone, and finite".to_owned()));
-                    }
-                    out.constant += c;
-                    continue;
-                }
-                let amplitude = match (s.amplitude, s.amplitude_deg) {
-                    (Some(a), None) => a,
-                    (None, Some(d)) => d.to_radians(),
-                    _ => return Err(bad("give exactly one of `amplitude` and `amplitude_deg`".to_owned())),
-                };
-                let phase = match (s.phase, s.phase_deg) {
-                    (Some(p), None) => p,
-                    (None, Some(d)) => d.to_radians(),
-                    (None, None) => 0.0,
-                    _ => return Err(bad("give at most one of `phase` and `phase_deg`".to_owned())),
-                };
-                let period = s.period.unwrap_or(f64::NAN);
-                if !(period.is_finite() && period > 0.0) || !amplitude.is_finite() || !phase.is_finite() {
-                    return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {period}")));
-                }
-                out.sinusoids.push(Sinusoid { amplitude, period, phase });
-            }
-            Ok(out)
-        };
-        let ship = match &spec.ship {
-            Some(ship) => [
-                motion(&ship.surge, "ship.surge", Quantity::Length)?,
-                motion(&ship.sway, "ship.sway", Quantity::Length)?,
-                motion(&ship.heave, "ship.heave", Quantity::Length)?,
-                motion(&ship.roll, "ship.roll", Quantity::Angle)?,
-                motion(&ship.pitch, "ship.pitch", Quantity::Angle)?,
-                motion(&ship.yaw, "ship.yaw", Quantity::Angle)?,
-            ],
-            None => Default::default(),
-        };
-        let landing = &spec.landing;
-        let landing_motion =
-            [motion(&landing.x, "landing.x", Quantity::Length)?, motion(&landing.y, "landing.y", Quantity::Length)?, motion(&landing.z, "landing.z", Quantity::Length)?];
-        if landing.frame == LandingFrame::World && landing_motion.iter().any(|m| *m != Motion::default()) {
-            return Err(error(landing.position.span(), "a landing point fixed in the world has no motion: use frame = \"ship\"".to_owned()));
-        }
-        let person_spec = &spec.person;
-        let non_negative = |value: &Spanned<f64>, key: &str| {
-            if value.get_ref().is_finite() && *value.get_ref() >= 0.0 {
-                Ok(*value.get_ref())
-            } else {
-                Err(error(value.span(), format!("`{key}` must not be negative, found {}", value.get_ref())))
-            }
-        };
-        let person = Person {
-            mass: non_negative(&person_spec.mass, "person.mass")?,
-            start_time: non_negative(&person_spec.start_time, "person.start_time")?,
-            start: non_negative(&person_spec.start, "person.start")?,
-            end: non_negative(&person_spec.end, "person.end")?,
-            speed: positive(&person_spec.speed, "person.speed")?,
-        };
-        let parameters = match &spec.parameters {
-            Some(table) => {
-                let text = toml::to_string(table.get_ref()).map_err(|e| error(table.span(), e.to_string()))?;
-                Parameters::from_toml(file, &text).map_err(|e| error(table.span(), format!("[parameters]: {e}")))?
-            }
-            None => Parameters::default(),
-        };
-        let sweep = match &spec.sweep {
-            Some(table) => {
-                let entries: Vec<(&String, &Vec<f64>)> = table.get_ref().iter().collect();
-                let [(name, values)] = entries.as_slice() else {
-                    return Err(error(table.span(), format!("a sweep varies exactly one value, found {}", entries.len())));
-                };
-                let known = parameters.to_map();
-                if name.as_str() != "m_pp" && !known.contains_key(name.as_str()) {
-                    return Err(error(table.span(), format!("sweep over unknown name `{name}`: use a parameter name or `m_pp`")));
-                }
-                if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
-                    return Err(error(table.span(), format!("sweep `{name}` needs one or more finite values")));
-                }
-                let mut sorted = (*values).clone();
-                sorted.sort_by(f64::total_cmp);
-                if sorted.windows(2).any(|w| w[0] == w[1]) {
-                    return Err(error(table.span(), format!("sweep `{name}` repeats a value")));
-                }
-                Some(((*name).clone(), (*values).clone()))
-            }
-            None => None,
-        };
+        let text = Source { file, text: source };
+        let spec: ScenarioSpec = toml::from_str(source).map_err(|e| text.error(e.span().unwrap_or(0..0), e.message().to_owned()))?;
+        let (duration, time_step, steps) = text.steps(&spec.duration, &spec.time_step)?;
+        let load = text.load(&spec.load)?;
+        let ship = text.ship(&spec.ship)?;
+        let landing_motion = text.landing_motion(&spec.landing)?;
+        let person = text.person(&spec.person)?;
+        let parameters = text.parameters(&spec.parameters)?;
+        let sweep = text.sweep(&spec.sweep, &parameters)?;
         let sweep_span = spec.sweep.as_ref().map_or(0..0, |table| table.span());
         let scenario = Scenario {
             description: spec.description,
             duration,
             time_step,
-            steps: steps as u64,
+            steps,
             load,
             platform: spec.platform,
             gangway: spec.gangway,
             ship,
-            landing_frame: landing.frame,
-            landing_position: *landing.position.get_ref(),
+            landing_frame: spec.landing.frame,
+            landing_position: *spec.landing.position.get_ref(),
             landing_motion,
             person,
             parameters,
@@ -418,7 +465,7 @@ impl Scenario {
         // Each swept value goes through the checks now, not half way through a run.
         if let Some((name, values)) = &scenario.sweep {
             for value in values {
-                scenario.with_value(name, *value).map_err(|e| error(sweep_span.clone(), format!("sweep `{name}` = {value}: {e}")))?;
+                scenario.with_value(name, *value).map_err(|e| text.error(sweep_span.clone(), format!("sweep `{name}` = {value}: {e}")))?;
             }
         }
         Ok(scenario)
