@@ -355,7 +355,7 @@ impl Source<'_> {
                 _ => return Err(bad("give at most one of `phase` and `phase_deg`".to_owned())),
             };
             let period = s.period.unwrap_or(f64::NAN);
-            if !(period.is_finite() && period > 0.0) || !amplitude.is_finite() || !phase.is_finite() {
+            if !(period.is_finite() && period > 0.0 && amplitude.is_finite() && phase.is_finite()) {
                 return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {period}")));
             }
             out.sinusoids.push(Sinusoid { amplitude, period, phase });
@@ -477,7 +477,8 @@ impl Scenario {
         let mut case = self.clone();
         case.sweep = None;
         if name == "m_pp" {
-            if !(value >= 0.0) {
+            // NaN is refused too.
+            if value.is_nan() || value < 0.0 {
                 return Err(SweepValueError::NegativeMass { value });
             }
             case.person.mass = value;
