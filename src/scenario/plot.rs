@@ -8,7 +8,8 @@ use thiserror::Error;
 
 use super::simulation::Scheme;
 
-/// The series a run plots: time, each force of [`FORCES`], and the tip error norm per scheme.
+/// The series a run plots: time (s), each force of `summary.json` (N or N·m), and the norm of
+/// the tip error per scheme (m).
 #[derive(Clone, Debug, Default)]
 pub struct Series {
     pub time: Vec<f64>,

@@ -76,7 +76,8 @@ fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
     values.extend([sample.tip_error.x, sample.tip_error.y, sample.tip_error.z]);
 }
 
-/// The time series' header, matching [`fill_row`].
+/// The time series' header: the input columns of `gangway solve`, its output columns, and the
+/// tip error (in the order the rows are written).
 pub fn header() -> Vec<String> {
     let mut names = input_columns();
     names.extend(OUTPUT_COLUMNS.iter().skip(1).map(|s| (*s).to_owned()));
