@@ -475,3 +475,24 @@ fn pass<S: Timed>(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_limit_set_holds_each_limit_once_and_lists_them_in_the_order_of_all() {
+        let mut limits = Limits::NONE;
+        assert!(limits.is_empty());
+        for limit in [Limit::LuffHighest, Limit::LegStroke, Limit::LuffHighest, Limit::TelescopeShortest] {
+            limits.insert(limit);
+        }
+        assert!(limits.contains(Limit::LegStroke) && !limits.contains(Limit::PersonAtTip));
+        assert_eq!(limits.iter().collect::<Vec<_>>(), [Limit::TelescopeShortest, Limit::LegStroke, Limit::LuffHighest]);
+        let every = Limit::ALL.into_iter().fold(Limits::NONE, |mut set, limit| {
+            set.insert(limit);
+            set
+        });
+        assert_eq!(every.iter().collect::<Vec<_>>(), Limit::ALL);
+    }
+}
