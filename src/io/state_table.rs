@@ -6,6 +6,7 @@
 //! person `l_pp l_pp_d l_pp_dd m_pp`. A missing column counts as 0, or `h0` for `h`.
 
 use std::io::{Read, Write};
+use std::sync::mpsc::SyncSender;
 use std::path::{Path, PathBuf};
 
 use thiserror::Error;
@@ -162,6 +163,38 @@ enum Batch {
     Failed(TableError),
 }
 
+/// Parses every row of `reader` into states, in batches sent to the solving thread; the first
+/// row that cannot be parsed is sent after the rows before it, and ends the reading.
+fn read_batches(reader: &mut csv::Reader<impl Read>, layout: &Layout, file: &str, h0: f64, sender: &SyncSender<Batch>) {
+    let mut record = csv::ByteRecord::new();
+    let mut rows = 0;
+    let mut batch = Vec::with_capacity(BATCH_ROWS);
+    loop {
+        let parsed = match reader.read_byte_record(&mut record) {
+            Ok(false) => break,
+            Ok(true) => {
+                rows += 1;
+                let line = record.position().map_or(0, |p| p.line());
+                layout.state(file, &record, h0, rows).map(|state| (state, line, rows))
+            }
+            Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
+        };
+        match parsed {
+            Ok(item) => batch.push(item),
+            Err(error) => {
+                // The rows before the bad one are solved first, so an earlier failure wins.
+                let _ = sender.send(Batch::States(std::mem::take(&mut batch)));
+                let _ = sender.send(Batch::Failed(error));
+                return;
+            }
+        }
+        if batch.len() == BATCH_ROWS && sender.send(Batch::States(std::mem::replace(&mut batch, Vec::with_capacity(BATCH_ROWS)))).is_err() {
+            return; // the solving side stopped
+        }
+    }
+    let _ = sender.send(Batch::States(batch));
+}
+
 /// Solves every row of `input` into `output`, streaming; returns the number of rows.
 ///
 /// Parsing runs on its own thread, a few batches ahead of solving and writing, so a long file
@@ -183,35 +216,7 @@ pub fn solve_stream(
     let h0 = machine.parameters().h0;
     std::thread::scope(|scope| {
         let (sender, receiver) = std::sync::mpsc::sync_channel::<Batch>(BATCHES_IN_FLIGHT);
-        scope.spawn(move || {
-            let mut record = csv::ByteRecord::new();
-            let mut rows = 0;
-            let mut batch = Vec::with_capacity(BATCH_ROWS);
-            loop {
-                let parsed = match reader.read_byte_record(&mut record) {
-                    Ok(false) => break,
-                    Ok(true) => {
-                        rows += 1;
-                        let line = record.position().map_or(0, |p| p.line());
-                        layout.state(file, &record, h0, rows).map(|state| (state, line, rows))
-                    }
-                    Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
-                };
-                match parsed {
-                    Ok(item) => batch.push(item),
-                    Err(error) => {
-                        // The rows before the bad one are solved first, so an earlier failure wins.
-                        let _ = sender.send(Batch::States(std::mem::take(&mut batch)));
-                        let _ = sender.send(Batch::Failed(error));
-                        return;
-                    }
-                }
-                if batch.len() == BATCH_ROWS && sender.send(Batch::States(std::mem::replace(&mut batch, Vec::with_capacity(BATCH_ROWS)))).is_err() {
-                    return; // the solving side stopped
-                }
-            }
-            let _ = sender.send(Batch::States(batch));
-        });
+        scope.spawn(move || read_batches(&mut reader, &layout, file, h0, &sender));
         let mut rows = NumberRows::new(OUTPUT_COLUMNS.len());
         let mut solved = 0;
         for batch in receiver {

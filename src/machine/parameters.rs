@@ -159,22 +159,74 @@ fn kind_of(key: &str) -> Kind {
     }
 }
 
+/// The text of a parameter file: the line a key is set on, for errors.
+struct ParameterText<'a> {
+    file: &'a str,
+    source: &'a str,
+}
+
+impl ParameterText<'_> {
+    /// The line `key = …` is on, or 0 when it is not written out.
+    fn line_of(&self, key: &str) -> usize {
+        self.source
+            .lines()
+            .position(|l| l.trim_start().strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=')))
+            .map_or(0, |k| k + 1)
+    }
+}
+
+/// `value` set for `key` in place of `default`, checked: as many numbers as the default holds,
+/// each finite and of the key's sign ([`Kind`]); `invalid` makes the error from its message.
+fn checked_value(
+    key: &str,
+    default: &toml::Value,
+    value: &toml::Value,
+    invalid: impl Fn(String) -> ParameterError,
+) -> Result<toml::Value, ParameterError> {
+    let number = |v: &toml::Value| match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    };
+    let values: Vec<f64> = match (default, value) {
+        (toml::Value::Array(d), toml::Value::Array(v)) => {
+            if v.len() != d.len() {
+                return Err(invalid(format!("expected {} numbers, found {}", d.len(), v.len())));
+            }
+            v.iter().map(|x| number(x).ok_or_else(|| invalid(format!("`{x}` is not a number")))).collect::<Result<_, _>>()?
+        }
+        (toml::Value::Array(d), _) => return Err(invalid(format!("expected an array of {} numbers", d.len()))),
+        (_, v) => vec![number(v).ok_or_else(|| invalid(format!("`{v}` is not a number")))?],
+    };
+    for x in &values {
+        let bad = match kind_of(key) {
+            _ if !x.is_finite() => Some("must be finite"),
+            Kind::Positive if *x <= 0.0 => Some("must be positive"),
+            Kind::NonNegative if *x < 0.0 => Some("must not be negative"),
+            _ => None,
+        };
+        if let Some(bad) = bad {
+            return Err(invalid(format!("{bad}, found {x}")));
+        }
+    }
+    Ok(if values.len() == 1 && !matches!(default, toml::Value::Array(_)) {
+        toml::Value::Float(values[0])
+    } else {
+        toml::Value::Array(values.into_iter().map(toml::Value::Float).collect())
+    })
+}
+
 impl Parameters {
     /// The defaults overridden by the keys of the TOML text `source`; `file` names it in errors.
     pub fn from_toml(file: &str, source: &str) -> Result<Parameters, ParameterError> {
-        let line_of = |key: &str| {
-            source
-                .lines()
-                .position(|l| l.trim_start().strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=')))
-                .map_or(0, |k| k + 1)
-        };
+        let text = ParameterText { file, source };
         let overrides: toml::Table = toml::from_str(source).map_err(|e| {
             let line = e.span().map_or(0, |s| source[..s.start.min(source.len())].matches('\n').count() + 1);
             ParameterError::Unreadable { file: file.to_owned(), message: format!("line {line}: {}", e.message()) }
         })?;
         let mut merged = toml::Table::try_from(Parameters::default()).expect("the defaults serialise");
         for (key, value) in overrides {
-            let line = line_of(&key);
+            let line = text.line_of(&key);
             let optional = toml::Value::Float(0.0);
             let default = match merged.get(&key) {
                 Some(default) => default,
@@ -182,63 +234,40 @@ impl Parameters {
                 None => return Err(ParameterError::UnknownKey { file: file.to_owned(), line, key }),
             };
             let invalid = |message: String| ParameterError::Invalid { file: file.to_owned(), line, key: key.clone(), message };
-            let number = |v: &toml::Value| match v {
-                toml::Value::Float(x) => Some(*x),
-                toml::Value::Integer(i) => Some(*i as f64),
-                _ => None,
-            };
-            let values: Vec<f64> = match (default, &value) {
-                (toml::Value::Array(d), toml::Value::Array(v)) => {
-                    if v.len() != d.len() {
-                        return Err(invalid(format!("expected {} numbers, found {}", d.len(), v.len())));
-                    }
-                    v.iter().map(|x| number(x).ok_or_else(|| invalid(format!("`{x}` is not a number")))).collect::<Result<_, _>>()?
-                }
-                (toml::Value::Array(d), _) => return Err(invalid(format!("expected an array of {} numbers", d.len()))),
-                (_, v) => vec![number(v).ok_or_else(|| invalid(format!("`{v}` is not a number")))?],
-            };
-            for x in &values {
-                let bad = match kind_of(&key) {
-                    _ if !x.is_finite() => Some("must be finite"),
-                    Kind::Positive if *x <= 0.0 => Some("must be positive"),
-                    Kind::NonNegative if *x < 0.0 => Some("must not be negative"),
-                    _ => None,
-                };
-                if let Some(bad) = bad {
-                    return Err(invalid(format!("{bad}, found {x}")));
-                }
-            }
-            let value = if values.len() == 1 && !matches!(default, toml::Value::Array(_)) {
-                toml::Value::Float(values[0])
-            } else {
-                toml::Value::Array(values.into_iter().map(toml::Value::Float).collect())
-            };
+            let value = checked_value(&key, default, &value, invalid)?;
             merged.insert(key, value);
         }
         let parameters: Parameters = merged
             .try_into()
             .map_err(|e: toml::de::Error| ParameterError::Unreadable { file: file.to_owned(), message: e.message().to_owned() })?;
+        parameters.check_ranges(&text)?;
+        Ok(parameters)
+    }
+
+    /// Every lower bound is below its upper bound: the legs' and the telescope's strokes, and the
+    /// optional slew and luff ranges.
+    fn check_ranges(&self, text: &ParameterText) -> Result<(), ParameterError> {
         let pair = |low: &str, high: &str, l: f64, h: f64| {
             if l < h {
                 Ok(())
             } else {
                 Err(ParameterError::Invalid {
-                    file: file.to_owned(),
-                    line: line_of(low).max(line_of(high)),
+                    file: text.file.to_owned(),
+                    line: text.line_of(low).max(text.line_of(high)),
                     key: low.to_owned(),
                     message: format!("{low} = {l} is not below {high} = {h}"),
                 })
             }
         };
-        pair("leg_min", "leg_max", parameters.leg_min, parameters.leg_max)?;
-        pair("l5_min", "l5_max", parameters.l5_min, parameters.l5_max)?;
-        if let (Some(low), Some(high)) = (parameters.gamma_min, parameters.gamma_max) {
+        pair("leg_min", "leg_max", self.leg_min, self.leg_max)?;
+        pair("l5_min", "l5_max", self.l5_min, self.l5_max)?;
+        if let (Some(low), Some(high)) = (self.gamma_min, self.gamma_max) {
             pair("gamma_min", "gamma_max", low, high)?;
         }
-        if let (Some(low), Some(high)) = (parameters.alpha_min, parameters.alpha_max) {
+        if let (Some(low), Some(high)) = (self.alpha_min, self.alpha_max) {
             pair("alpha_min", "alpha_max", low, high)?;
         }
-        Ok(parameters)
+        Ok(())
     }
 
     /// Reads a parameter file (see [`Parameters::from_toml`]).
