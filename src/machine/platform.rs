@@ -219,6 +219,26 @@ impl PlatformGeometry {
         moving: &PlatformPose,
         load: &Wrench,
     ) -> Result<([f64; 3], Legs), PlatformError> {
+        let wrenches = self.body_wrenches(p, deck, gravity, moving);
+        let r = value_of(&moving.rotation);
+        let lengths = moving.lengths.map(|l| l.re);
+        let axes: [Vector3<f64>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
+        let (jacobian, generalized) = self.virtual_work(p, &r, &lengths, &axes, &wrenches, load);
+        let inverse = checked_inverse(&jacobian)?;
+        let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
+
+        // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
+        // iterative refinement (the residual's correction) for the accuracy of a factorisation.
+        let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
+        let right = -generalized;
+        let mut solution = inverse_transpose * right;
+        solution += inverse_transpose * (right - transpose * solution);
+        Ok(([solution[0], solution[1], solution[2]], legs))
+    }
+
+    /// The applied-plus-inertial wrench of the top platform and of every leg part, in S, from
+    /// their absolute accelerations (the deck's motion `deck` included) and gravity in S (m/s²).
+    fn body_wrenches(&self, p: &Parameters, deck: &FrameMotion, gravity: &Vector3<f64>, moving: &PlatformPose) -> BodyWrenches {
         let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
         // Absolute acceleration (in S) of a point fixed on the deck at `r`.
         let on_deck = |r: &Vector3<f64>| deck.acceleration + dw.cross(r) + w.cross(&w.cross(r));
@@ -237,8 +257,8 @@ impl PlatformGeometry {
         let (c, c_dot, c_ddot) = (value_of(centre), rate_of(centre), acceleration_of(centre));
         let top_acceleration = on_deck(&c) + 2.0 * w.cross(&c_dot) + c_ddot;
         let top = (p.m_top * (gravity - top_acceleration), -(r * euler));
-        let mut legs_wrenches = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
-        for i in 0..3 {
+        let mut legs = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
+        for (i, leg) in legs.iter_mut().enumerate() {
             // Both parts lie on the leg's axis: a part's centre is B_i + d·s_i with d = d_leg_lower
             // or l_i − d_leg_upper, so its absolute acceleration follows from the base joint's and
             // the axis' absolute derivatives ṡ_a = ṡ + ω × s, s̈_a = s̈ + 2·ω × ṡ + ω̇ × s + ω × (ω × s).
@@ -253,21 +273,33 @@ impl PlatformGeometry {
             let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (2.0 * l_dot) + s * l_ddot;
             // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
             let turning = s.cross(&s_ddot_absolute);
-            legs_wrenches[i] = [
+            *leg = [
                 (p.m_leg_lower * (gravity - lower_acceleration), -p.I_leg_lower * turning),
                 (p.m_leg_upper * (gravity - upper_acceleration), -p.I_leg_upper * turning),
             ];
         }
+        BodyWrenches { top, legs }
+    }
+
+    /// The actuator Jacobian `J_q` and the generalized forces `Σ_k J_kᵀ·W_k` (N, N·m/rad) of the
+    /// bodies' wrenches and the gangway's load over the virtual displacements of X with the deck
+    /// fixed, at orientation `r` (`R_ST`), leg lengths (m) and unit axes (in S).
+    fn virtual_work(
+        &self,
+        p: &Parameters,
+        r: &Matrix3<f64>,
+        lengths: &[f64; 3],
+        axes: &[Vector3<f64>; 3],
+        wrenches: &BodyWrenches,
+        load: &Wrench,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
         let load_force = r * load.force;
         let load_moment = r * load.moment;
-
-        // Virtual displacements of X with the deck fixed.
-        let (turns, lifts) = virtual_motions(&r);
-        let changes = self.virtual_leg_changes(&r);
+        let top = wrenches.top;
+        let (turns, lifts) = virtual_motions(r);
+        let changes = self.virtual_leg_changes(r);
         let top_offset = r * Vector3::new(0.0, 0.0, p.top_cg_z);
-        let lengths = moving.lengths.map(|l| l.re);
         let reciprocal_lengths = lengths.map(f64::recip);
-        let axes: [Vector3<f64>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
         let mut jacobian = Matrix3::zeros();
         let mut generalized = Vector3::zeros();
         for k in 0..3 {
@@ -279,24 +311,24 @@ impl PlatformGeometry {
                 jacobian[(i, k)] = s.dot(&leg_change);
                 let axis_change = (leg_change - s * s.dot(&leg_change)) * reciprocal_lengths[i];
                 let leg_turn = s.cross(&axis_change);
-                let [lower, upper] = legs_wrenches[i];
+                let [lower, upper] = wrenches.legs[i];
                 work += lower.0.dot(&(axis_change * p.d_leg_lower)) + lower.1.dot(&leg_turn);
                 work += upper.0.dot(&(leg_change - axis_change * p.d_leg_upper)) + upper.1.dot(&leg_turn);
             }
             work += load_force.dot(&lift) + load_moment.dot(&turn);
             generalized[k] = work;
         }
-        let inverse = checked_inverse(&jacobian)?;
-        let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
-
-        // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
-        // iterative refinement (the residual's correction) for the accuracy of a factorisation.
-        let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
-        let right = -generalized;
-        let mut solution = inverse_transpose * right;
-        solution += inverse_transpose * (right - transpose * solution);
-        Ok(([solution[0], solution[1], solution[2]], legs))
+        (jacobian, generalized)
     }
+}
+
+/// The applied-plus-inertial wrench of every platform body, in S: force (N), and moment about
+/// its centre of mass (N·m).
+struct BodyWrenches {
+    /// The top platform.
+    top: (Vector3<f64>, Vector3<f64>),
+    /// Each leg's lower and upper part.
+    legs: [[(Vector3<f64>, Vector3<f64>); 2]; 3],
 }
 
 #[cfg(test)]
