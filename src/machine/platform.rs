@@ -13,9 +13,8 @@ use nalgebra::{Matrix3, Vector3};
 use num_dual::DualNum;
 use thiserror::Error;
 
-use crate::moving_base::BaseMotion;
-use crate::motion::{acceleration_of, rate_of, rotation_xy, spin_in_fixed_frame, value_of, Jet};
-use crate::parameters::Parameters;
+use crate::math::{acceleration_of, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, Trajectory};
+use super::parameters::Parameters;
 
 /// Largest accepted condition number of the actuator Jacobian.
 pub const MAX_CONDITION: f64 = 1e12;
@@ -65,7 +64,7 @@ pub struct LegMotion {
     /// Unit axis `s_i` from base joint to top joint.
     pub axis: Moving,
     /// Joint-to-joint length l_i (m), rate (m/s), acceleration (m/s²).
-    pub length: [f64; 3],
+    pub length: Trajectory,
     /// Centre of mass of the lower part (m).
     pub lower_centre: Moving,
     /// Centre of mass of the upper part (m).
@@ -202,7 +201,7 @@ impl PlatformGeometry {
         let moving = self.poses(p, x);
         std::array::from_fn(|i| LegMotion {
             axis: Moving::of(&moving.axes[i]),
-            length: crate::motion::parts(moving.lengths[i]),
+            length: Trajectory::from(moving.lengths[i]),
             lower_centre: Moving::of(&moving.lower_centre(self, p, i)),
             upper_centre: Moving::of(&moving.upper_centre(self, p, i)),
         })
@@ -215,11 +214,31 @@ impl PlatformGeometry {
     pub fn leg_forces(
         &self,
         p: &Parameters,
-        deck: &BaseMotion,
+        deck: &FrameMotion,
         gravity: &Vector3<f64>,
         moving: &PlatformPose,
         load: &Wrench,
     ) -> Result<([f64; 3], Legs), PlatformError> {
+        let wrenches = self.body_wrenches(p, deck, gravity, moving);
+        let r = value_of(&moving.rotation);
+        let lengths = moving.lengths.map(|l| l.re);
+        let axes: [Vector3<f64>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
+        let (jacobian, generalized) = self.virtual_work(p, &r, &lengths, &axes, &wrenches, load);
+        let inverse = checked_inverse(&jacobian)?;
+        let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
+
+        // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
+        // iterative refinement (the residual's correction) for the accuracy of a factorisation.
+        let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
+        let right = -generalized;
+        let mut solution = inverse_transpose * right;
+        solution += inverse_transpose * (right - transpose * solution);
+        Ok(([solution[0], solution[1], solution[2]], legs))
+    }
+
+    /// The applied-plus-inertial wrench of the top platform and of every leg part, in S, from
+    /// their absolute accelerations (the deck's motion `deck` included) and gravity in S (m/s²).
+    fn body_wrenches(&self, p: &Parameters, deck: &FrameMotion, gravity: &Vector3<f64>, moving: &PlatformPose) -> BodyWrenches {
         let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
         // Absolute acceleration (in S) of a point fixed on the deck at `r`.
         let on_deck = |r: &Vector3<f64>| deck.acceleration + dw.cross(r) + w.cross(&w.cross(r));
@@ -238,8 +257,8 @@ impl PlatformGeometry {
         let (c, c_dot, c_ddot) = (value_of(centre), rate_of(centre), acceleration_of(centre));
         let top_acceleration = on_deck(&c) + 2.0 * w.cross(&c_dot) + c_ddot;
         let top = (p.m_top * (gravity - top_acceleration), -(r * euler));
-        let mut legs_wrenches = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
-        for i in 0..3 {
+        let mut legs = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
+        for (i, leg) in legs.iter_mut().enumerate() {
             // Both parts lie on the leg's axis: a part's centre is B_i + d·s_i with d = d_leg_lower
             // or l_i − d_leg_upper, so its absolute acceleration follows from the base joint's and
             // the axis' absolute derivatives ṡ_a = ṡ + ω × s, s̈_a = s̈ + 2·ω × ṡ + ω̇ × s + ω × (ω × s).
@@ -248,27 +267,39 @@ impl PlatformGeometry {
             let s_dot_absolute = s_dot + w.cross(&s);
             let s_ddot_absolute = s_ddot + 2.0 * w.cross(&s_dot) + dw.cross(&s) + w.cross(&w.cross(&s));
             let base = on_deck(&self.base_joints[i]);
-            let [l, l_dot, l_ddot] = crate::motion::parts(moving.lengths[i]);
+            let Trajectory { value: l, rate: l_dot, acceleration: l_ddot } = Trajectory::from(moving.lengths[i]);
             let upper = l - p.d_leg_upper;
             let lower_acceleration = base + s_ddot_absolute * p.d_leg_lower;
             let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (2.0 * l_dot) + s * l_ddot;
             // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
             let turning = s.cross(&s_ddot_absolute);
-            legs_wrenches[i] = [
+            *leg = [
                 (p.m_leg_lower * (gravity - lower_acceleration), -p.I_leg_lower * turning),
                 (p.m_leg_upper * (gravity - upper_acceleration), -p.I_leg_upper * turning),
             ];
         }
+        BodyWrenches { top, legs }
+    }
+
+    /// The actuator Jacobian `J_q` and the generalized forces `Σ_k J_kᵀ·W_k` (N, N·m/rad) of the
+    /// bodies' wrenches and the gangway's load over the virtual displacements of X with the deck
+    /// fixed, at orientation `r` (`R_ST`), leg lengths (m) and unit axes (in S).
+    fn virtual_work(
+        &self,
+        p: &Parameters,
+        r: &Matrix3<f64>,
+        lengths: &[f64; 3],
+        axes: &[Vector3<f64>; 3],
+        wrenches: &BodyWrenches,
+        load: &Wrench,
+    ) -> (Matrix3<f64>, Vector3<f64>) {
         let load_force = r * load.force;
         let load_moment = r * load.moment;
-
-        // Virtual displacements of X with the deck fixed.
-        let (turns, lifts) = virtual_motions(&r);
-        let changes = self.virtual_leg_changes(&r);
+        let top = wrenches.top;
+        let (turns, lifts) = virtual_motions(r);
+        let changes = self.virtual_leg_changes(r);
         let top_offset = r * Vector3::new(0.0, 0.0, p.top_cg_z);
-        let lengths = moving.lengths.map(|l| l.re);
         let reciprocal_lengths = lengths.map(f64::recip);
-        let axes: [Vector3<f64>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
         let mut jacobian = Matrix3::zeros();
         let mut generalized = Vector3::zeros();
         for k in 0..3 {
@@ -280,24 +311,24 @@ impl PlatformGeometry {
                 jacobian[(i, k)] = s.dot(&leg_change);
                 let axis_change = (leg_change - s * s.dot(&leg_change)) * reciprocal_lengths[i];
                 let leg_turn = s.cross(&axis_change);
-                let [lower, upper] = legs_wrenches[i];
+                let [lower, upper] = wrenches.legs[i];
                 work += lower.0.dot(&(axis_change * p.d_leg_lower)) + lower.1.dot(&leg_turn);
                 work += upper.0.dot(&(leg_change - axis_change * p.d_leg_upper)) + upper.1.dot(&leg_turn);
             }
             work += load_force.dot(&lift) + load_moment.dot(&turn);
             generalized[k] = work;
         }
-        let inverse = checked_inverse(&jacobian)?;
-        let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
-
-        // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
-        // iterative refinement (the residual's correction) for the accuracy of a factorisation.
-        let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
-        let right = -generalized;
-        let mut solution = inverse_transpose * right;
-        solution += inverse_transpose * (right - transpose * solution);
-        Ok(([solution[0], solution[1], solution[2]], legs))
+        (jacobian, generalized)
     }
+}
+
+/// The applied-plus-inertial wrench of every platform body, in S: force (N), and moment about
+/// its centre of mass (N·m).
+struct BodyWrenches {
+    /// The top platform.
+    top: (Vector3<f64>, Vector3<f64>),
+    /// Each leg's lower and upper part.
+    legs: [[(Vector3<f64>, Vector3<f64>); 2]; 3],
 }
 
 #[cfg(test)]
@@ -327,11 +358,11 @@ mod tests {
         let p = Parameters::default();
         let geometry = PlatformGeometry::new(&p);
         let (x, x_d) = ([0.66, 0.07, -0.05], [0.1, -0.2, 0.3]);
-        let jets = std::array::from_fn(|k| crate::motion::jet(x[k], x_d[k], 0.0));
+        let jets = std::array::from_fn(|k| crate::math::jet(x[k], x_d[k], 0.0));
         let legs = geometry.legs(&p, x);
         let rates = legs.jacobian * Vector3::from(x_d);
         for (i, leg) in geometry.leg_motion(&p, jets).iter().enumerate() {
-            assert!((leg.length[1] - rates[i]).abs() < 1e-14);
+            assert!((leg.length.rate - rates[i]).abs() < 1e-14);
             assert!((leg.axis.value.norm() - 1.0).abs() < 1e-15 && leg.axis.value.dot(&leg.axis.rate).abs() < 1e-15);
             assert!((leg.upper_centre.value - leg.lower_centre.value).norm() > 0.0);
         }

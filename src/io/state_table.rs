@@ -6,14 +6,14 @@
 //! person `l_pp l_pp_d l_pp_dd m_pp`. A missing column counts as 0, or `h0` for `h`.
 
 use std::io::{Read, Write};
+use std::sync::mpsc::SyncSender;
 use std::path::{Path, PathBuf};
 
 use thiserror::Error;
 
-use crate::deck::DeckMotion;
-use crate::gangway::GangwayState;
-use crate::number_rows::NumberRows;
-use crate::solver::{Forces, Gangway, LoadModel, PlatformCommand, SolveError, State};
+use super::number_rows::NumberRows;
+use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, SolveError, State};
+use crate::math::Trajectory;
 
 /// Output columns, in order.
 pub const OUTPUT_COLUMNS: [&str; 18] = [
@@ -116,10 +116,10 @@ impl Layout {
                 values[slot] = x;
             }
         }
-        let triple = |first: usize| [values[first], values[first + 1], values[first + 2]];
+        let triple = |first: usize| Trajectory::new(values[first], values[first + 1], values[first + 2]);
         let mut deck = DeckMotion::still();
         for k in 0..6 {
-            [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(SHIP_FIRST + 3 * k);
+            [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(SHIP_FIRST + 3 * k).to_array();
         }
         let h = triple(H);
         let platform =
@@ -163,13 +163,45 @@ enum Batch {
     Failed(TableError),
 }
 
+/// Parses every row of `reader` into states, in batches sent to the solving thread; the first
+/// row that cannot be parsed is sent after the rows before it, and ends the reading.
+fn read_batches(reader: &mut csv::Reader<impl Read>, layout: &Layout, file: &str, h0: f64, sender: &SyncSender<Batch>) {
+    let mut record = csv::ByteRecord::new();
+    let mut rows = 0;
+    let mut batch = Vec::with_capacity(BATCH_ROWS);
+    loop {
+        let parsed = match reader.read_byte_record(&mut record) {
+            Ok(false) => break,
+            Ok(true) => {
+                rows += 1;
+                let line = record.position().map_or(0, |p| p.line());
+                layout.state(file, &record, h0, rows).map(|state| (state, line, rows))
+            }
+            Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
+        };
+        match parsed {
+            Ok(item) => batch.push(item),
+            Err(error) => {
+                // The rows before the bad one are solved first, so an earlier failure wins.
+                let _ = sender.send(Batch::States(std::mem::take(&mut batch)));
+                let _ = sender.send(Batch::Failed(error));
+                return;
+            }
+        }
+        if batch.len() == BATCH_ROWS && sender.send(Batch::States(std::mem::replace(&mut batch, Vec::with_capacity(BATCH_ROWS)))).is_err() {
+            return; // the solving side stopped
+        }
+    }
+    let _ = sender.send(Batch::States(batch));
+}
+
 /// Solves every row of `input` into `output`, streaming; returns the number of rows.
 ///
 /// Parsing runs on its own thread, a few batches ahead of solving and writing, so a long file
 /// costs the larger of the two rather than their sum; rows are solved and written in order, and
 /// the first failing row, whether it fails to parse or to solve, stops the run.
 pub fn solve_stream(
-    machine: &Gangway,
+    machine: &Machine,
     load: LoadModel,
     file: &str,
     input: impl Read + Send,
@@ -184,35 +216,7 @@ pub fn solve_stream(
     let h0 = machine.parameters().h0;
     std::thread::scope(|scope| {
         let (sender, receiver) = std::sync::mpsc::sync_channel::<Batch>(BATCHES_IN_FLIGHT);
-        scope.spawn(move || {
-            let mut record = csv::ByteRecord::new();
-            let mut rows = 0;
-            let mut batch = Vec::with_capacity(BATCH_ROWS);
-            loop {
-                let parsed = match reader.read_byte_record(&mut record) {
-                    Ok(false) => break,
-                    Ok(true) => {
-                        rows += 1;
-                        let line = record.position().map_or(0, |p| p.line());
-                        layout.state(file, &record, h0, rows).map(|state| (state, line, rows))
-                    }
-                    Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
-                };
-                match parsed {
-                    Ok(item) => batch.push(item),
-                    Err(error) => {
-                        // The rows before the bad one are solved first, so an earlier failure wins.
-                        let _ = sender.send(Batch::States(std::mem::take(&mut batch)));
-                        let _ = sender.send(Batch::Failed(error));
-                        return;
-                    }
-                }
-                if batch.len() == BATCH_ROWS && sender.send(Batch::States(std::mem::replace(&mut batch, Vec::with_capacity(BATCH_ROWS)))).is_err() {
-                    return; // the solving side stopped
-                }
-            }
-            let _ = sender.send(Batch::States(batch));
-        });
+        scope.spawn(move || read_batches(&mut reader, &layout, file, h0, &sender));
         let mut rows = NumberRows::new(OUTPUT_COLUMNS.len());
         let mut solved = 0;
         for batch in receiver {
@@ -235,7 +239,7 @@ pub fn solve_stream(
 
 /// Solves the CSV file `states` into `out`: written to a temporary file beside `out` and
 /// renamed only when every row is solved, so an error leaves no output file behind.
-pub fn solve_file(machine: &Gangway, load: LoadModel, states: &Path, out: &Path) -> Result<u64, TableError> {
+pub fn solve_file(machine: &Machine, load: LoadModel, states: &Path, out: &Path) -> Result<u64, TableError> {
     let file = states.display().to_string();
     let input = std::fs::File::open(states).map_err(|e| TableError::Unreadable { file: file.clone(), message: e.to_string() })?;
     let directory = out.parent().filter(|p| !p.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf);

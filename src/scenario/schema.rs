@@ -42,9 +42,8 @@ use serde::Deserialize;
 use thiserror::Error;
 use toml::Spanned;
 
-use crate::motion::{jet, Jet};
-use crate::parameters::Parameters;
-use crate::solver::LoadModel;
+use crate::machine::{DeckMotion, LoadModel, ParameterValueError, Parameters, UnknownLoadModel};
+use crate::math::{acceleration, jet, rate, Jet, Trajectory};
 
 /// Most time steps one scenario runs (ten hours at 100 Hz).
 pub const MAX_STEPS: u64 = 3_600_000;
@@ -206,15 +205,16 @@ pub struct Person {
 }
 
 impl Person {
-    /// The person's distance from the pitch axis with its rate and acceleration at time `t`.
-    pub fn distance(&self, t: f64) -> [f64; 3] {
+    /// The person's distance from the pitch axis (m) with its rate (m/s) and acceleration
+    /// (m/s²) at time `t` (s).
+    pub fn distance(&self, t: f64) -> Trajectory {
         let direction = (self.end - self.start).signum();
         let walked = (t - self.start_time).max(0.0) * self.speed;
         let span = (self.end - self.start).abs();
         if t < self.start_time || walked >= span {
-            [if walked >= span { self.end } else { self.start }, 0.0, 0.0]
+            Trajectory::at_rest(if walked >= span { self.end } else { self.start })
         } else {
-            [self.start + direction * walked, direction * self.speed, 0.0]
+            Trajectory::new(self.start + direction * walked, direction * self.speed, 0.0)
         }
     }
 }
@@ -242,6 +242,22 @@ pub struct Scenario {
     pub sweep: Option<(String, Vec<f64>)>,
 }
 
+/// What a motion in a scenario file moves: a length (m) takes no `_deg` keys.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Quantity {
+    Length,
+    Angle,
+}
+
+/// A swept value that cannot be set ([`Scenario::with_value`]).
+#[derive(Debug, Error, PartialEq)]
+pub enum SweepValueError {
+    #[error("a mass must not be negative, found {value}")]
+    NegativeMass { value: f64 },
+    #[error(transparent)]
+    Parameter(#[from] ParameterValueError),
+}
+
 /// A scenario file that cannot be used.
 #[derive(Debug, Error, PartialEq)]
 #[error("{file}:{line}: {message}")]
@@ -251,149 +267,196 @@ pub struct ScenarioError {
     pub message: String,
 }
 
+/// The text of a scenario file being checked: an error at a span names the file and the line.
+struct Source<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Source<'_> {
+    fn error(&self, span: Range<usize>, message: String) -> ScenarioError {
+        let line = self.text[..span.start.min(self.text.len())].matches('\n').count() + 1;
+        ScenarioError { file: self.file.to_owned(), line, message }
+    }
+
+    fn positive(&self, value: &Spanned<f64>, key: &str) -> Result<f64, ScenarioError> {
+        if value.get_ref().is_finite() && *value.get_ref() > 0.0 {
+            Ok(*value.get_ref())
+        } else {
+            Err(self.error(value.span(), format!("`{key}` must be positive, found {}", value.get_ref())))
+        }
+    }
+
+    fn non_negative(&self, value: &Spanned<f64>, key: &str) -> Result<f64, ScenarioError> {
+        if value.get_ref().is_finite() && *value.get_ref() >= 0.0 {
+            Ok(*value.get_ref())
+        } else {
+            Err(self.error(value.span(), format!("`{key}` must not be negative, found {}", value.get_ref())))
+        }
+    }
+
+    /// Duration (s), time step (s) and the number of steps after t = 0: the step must divide
+    /// the duration, and the steps be at most [`MAX_STEPS`].
+    fn steps(&self, duration: &Spanned<f64>, time_step: &Spanned<f64>) -> Result<(f64, f64, u64), ScenarioError> {
+        let (duration_s, time_step_s) = (self.positive(duration, "duration")?, self.positive(time_step, "time_step")?);
+        let ratio = duration_s / time_step_s;
+        let steps = ratio.round();
+        if steps > MAX_STEPS as f64 {
+            return Err(self.error(duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
+        }
+        if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
+            return Err(self.error(
+                time_step.span(),
+                format!("`time_step` = {time_step_s} s does not divide `duration` = {duration_s} s ({ratio} steps)"),
+            ));
+        }
+        Ok((duration_s, time_step_s, steps as u64))
+    }
+
+    /// The load model named in the file, `full` when absent.
+    fn load(&self, name: &Option<Spanned<String>>) -> Result<LoadModel, ScenarioError> {
+        match name {
+            Some(name) => name.get_ref().parse().map_err(|e: UnknownLoadModel| self.error(name.span(), e.to_string())),
+            None => Ok(LoadModel::Full),
+        }
+    }
+
+    /// The motion under `key`: constants and sinusoids in SI units (`_deg` keys for angles only).
+    fn motion(&self, sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, quantity: Quantity) -> Result<Motion, ScenarioError> {
+        let mut out = Motion::default();
+        for s in sinusoids.get_ref() {
+            let bad = |message: String| self.error(sinusoids.span(), format!("`{key}`: {message}"));
+            if quantity == Quantity::Length && (s.amplitude_deg.is_some() || s.constant_deg.is_some()) {
+                return Err(bad("`amplitude_deg` and `constant_deg` are for angles only: give `amplitude` or `constant` in m".to_owned()));
+            }
+            let constant = match (s.constant, s.constant_deg) {
+                (Some(c), None) => Some(c),
+                (None, Some(d)) => Some(d.to_radians()),
+                (None, None) => None,
+                _ => return Err(bad("give at most one of `constant` and `constant_deg`".to_owned())),
+            };
+            if let Some(c) = constant {
+                let sinusoid = s.amplitude.is_some() || s.amplitude_deg.is_some() || s.period.is_some() || s.phase.is_some() || s.phase_deg.is_some();
+                if sinusoid || !c.is_finite() {
+                    return Err(bad("a constant term is `{ constant = … }` alone, and finite".to_owned()));
+                }
+                out.constant += c;
+                continue;
+            }
+            let amplitude = match (s.amplitude, s.amplitude_deg) {
+                (Some(a), None) => a,
+                (None, Some(d)) => d.to_radians(),
+                _ => return Err(bad("give exactly one of `amplitude` and `amplitude_deg`".to_owned())),
+            };
+            let phase = match (s.phase, s.phase_deg) {
+                (Some(p), None) => p,
+                (None, Some(d)) => d.to_radians(),
+                (None, None) => 0.0,
+                _ => return Err(bad("give at most one of `phase` and `phase_deg`".to_owned())),
+            };
+            let period = s.period.unwrap_or(f64::NAN);
+            if !(period.is_finite() && period > 0.0 && amplitude.is_finite() && phase.is_finite()) {
+                return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {period}")));
+            }
+            out.sinusoids.push(Sinusoid { amplitude, period, phase });
+        }
+        Ok(out)
+    }
+
+    /// Surge, sway, heave (m), roll, pitch, yaw (rad) of the deck; still without a `[ship]`.
+    fn ship(&self, ship: &Option<ShipSpec>) -> Result<[Motion; 6], ScenarioError> {
+        let Some(ship) = ship else { return Ok(Default::default()) };
+        Ok([
+            self.motion(&ship.surge, "ship.surge", Quantity::Length)?,
+            self.motion(&ship.sway, "ship.sway", Quantity::Length)?,
+            self.motion(&ship.heave, "ship.heave", Quantity::Length)?,
+            self.motion(&ship.roll, "ship.roll", Quantity::Angle)?,
+            self.motion(&ship.pitch, "ship.pitch", Quantity::Angle)?,
+            self.motion(&ship.yaw, "ship.yaw", Quantity::Angle)?,
+        ])
+    }
+
+    /// The landing point's motion per axis (m); only a point moving with the ship has one.
+    fn landing_motion(&self, landing: &LandingSpec) -> Result<[Motion; 3], ScenarioError> {
+        let motion = [
+            self.motion(&landing.x, "landing.x", Quantity::Length)?,
+            self.motion(&landing.y, "landing.y", Quantity::Length)?,
+            self.motion(&landing.z, "landing.z", Quantity::Length)?,
+        ];
+        if landing.frame == LandingFrame::World && motion.iter().any(|m| *m != Motion::default()) {
+            return Err(self.error(landing.position.span(), "a landing point fixed in the world has no motion: use frame = \"ship\"".to_owned()));
+        }
+        Ok(motion)
+    }
+
+    fn person(&self, person: &PersonSpec) -> Result<Person, ScenarioError> {
+        Ok(Person {
+            mass: self.non_negative(&person.mass, "person.mass")?,
+            start_time: self.non_negative(&person.start_time, "person.start_time")?,
+            start: self.non_negative(&person.start, "person.start")?,
+            end: self.non_negative(&person.end, "person.end")?,
+            speed: self.positive(&person.speed, "person.speed")?,
+        })
+    }
+
+    /// The defaults overridden by the `[parameters]` table, through a parameter file's checks.
+    fn parameters(&self, table: &Option<Spanned<toml::Table>>) -> Result<Parameters, ScenarioError> {
+        let Some(table) = table else { return Ok(Parameters::default()) };
+        let text = toml::to_string(table.get_ref()).map_err(|e| self.error(table.span(), e.to_string()))?;
+        Parameters::from_toml(self.file, &text).map_err(|e| self.error(table.span(), format!("[parameters]: {e}")))
+    }
+
+    /// The swept name (a parameter or `m_pp`) and its distinct finite values.
+    fn sweep(
+        &self,
+        sweep: &Option<Spanned<BTreeMap<String, Vec<f64>>>>,
+        parameters: &Parameters,
+    ) -> Result<Option<(String, Vec<f64>)>, ScenarioError> {
+        let Some(table) = sweep else { return Ok(None) };
+        let entries: Vec<(&String, &Vec<f64>)> = table.get_ref().iter().collect();
+        let [(name, values)] = entries.as_slice() else {
+            return Err(self.error(table.span(), format!("a sweep varies exactly one value, found {}", entries.len())));
+        };
+        let known = parameters.to_map();
+        if name.as_str() != "m_pp" && !known.contains_key(name.as_str()) {
+            return Err(self.error(table.span(), format!("sweep over unknown name `{name}`: use a parameter name or `m_pp`")));
+        }
+        if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
+            return Err(self.error(table.span(), format!("sweep `{name}` needs one or more finite values")));
+        }
+        let mut sorted = (*values).clone();
+        sorted.sort_by(f64::total_cmp);
+        if sorted.windows(2).any(|w| w[0] == w[1]) {
+            return Err(self.error(table.span(), format!("sweep `{name}` repeats a value")));
+        }
+        Ok(Some(((*name).clone(), (*values).clone())))
+    }
+}
+
 impl Scenario {
     /// Parses and checks the scenario in `source`; `file` names it in errors.
     pub fn from_toml(file: &str, source: &str) -> Result<Scenario, ScenarioError> {
-        let line_at = |offset: usize| source[..offset.min(source.len())].matches('\n').count() + 1;
-        let error = |span: Range<usize>, message: String| ScenarioError { file: file.to_owned(), line: line_at(span.start), message };
-        let spec: ScenarioSpec = toml::from_str(source).map_err(|e| error(e.span().unwrap_or(0..0), e.message().to_owned()))?;
-        let positive = |value: &Spanned<f64>, key: &str| {
-            if value.get_ref().is_finite() && *value.get_ref() > 0.0 {
-                Ok(*value.get_ref())
-            } else {
-                Err(error(value.span(), format!("`{key}` must be positive, found {}", value.get_ref())))
-            }
-        };
-        let duration = positive(&spec.duration, "duration")?;
-        let time_step = positive(&spec.time_step, "time_step")?;
-        let ratio = duration / time_step;
-        let steps = ratio.round();
-        if steps > MAX_STEPS as f64 {
-            return Err(error(spec.duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
-        }
-        if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
-            return Err(error(
-                spec.time_step.span(),
-                format!("`time_step` = {time_step} s does not divide `duration` = {duration} s ({ratio} steps)"),
-            ));
-        }
-        let load = match &spec.load {
-            Some(name) => name.get_ref().parse().map_err(|e: String| error(name.span(), e))?,
-            None => LoadModel::Full,
-        };
-        let motion = |sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, angular: bool| -> Result<Motion, ScenarioError> {
-            let mut out = Motion::default();
-            for s in sinusoids.get_ref() {
-                let bad = |message: String| error(sinusoids.span(), format!("`{key}`: {message}"));
-                if !angular && (s.amplitude_deg.is_some() || s.constant_deg.is_some()) {
-                    return Err(bad("`amplitude_deg` and `constant_deg` are for angles only: give `amplitude` or `constant` in m".to_owned()));
-                }
-                let constant = match (s.constant, s.constant_deg) {
-                    (Some(c), None) => Some(c),
-                    (None, Some(d)) => Some(d.to_radians()),
-                    (None, None) => None,
-                    _ => return Err(bad("give at most one of `constant` and `constant_deg`".to_owned())),
-                };
-                if let Some(c) = constant {
-                    let sinusoid = s.amplitude.is_some() || s.amplitude_deg.is_some() || s.period.is_some() || s.phase.is_some() || s.phase_deg.is_some();
-                    if sinusoid || !c.is_finite() {
-                        return Err(bad("a constant term is `{ constant = … }` alone, and finite".to_owned()));
-                    }
-                    out.constant += c;
-                    continue;
-                }
-                let amplitude = match (s.amplitude, s.amplitude_deg) {
-                    (Some(a), None) => a,
-                    (None, Some(d)) => d.to_radians(),
-                    _ => return Err(bad("give exactly one of `amplitude` and `amplitude_deg`".to_owned())),
-                };
-                let phase = match (s.phase, s.phase_deg) {
-                    (Some(p), None) => p,
-                    (None, Some(d)) => d.to_radians(),
-                    (None, None) => 0.0,
-                    _ => return Err(bad("give at most one of `phase` and `phase_deg`".to_owned())),
-                };
-                let period = s.period.unwrap_or(f64::NAN);
-                if !(period.is_finite() && period > 0.0) || !amplitude.is_finite() || !phase.is_finite() {
-                    return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {period}")));
-                }
-                out.sinusoids.push(Sinusoid { amplitude, period, phase });
-            }
-            Ok(out)
-        };
-        let ship = match &spec.ship {
-            Some(ship) => [
-                motion(&ship.surge, "ship.surge", false)?,
-                motion(&ship.sway, "ship.sway", false)?,
-                motion(&ship.heave, "ship.heave", false)?,
-                motion(&ship.roll, "ship.roll", true)?,
-                motion(&ship.pitch, "ship.pitch", true)?,
-                motion(&ship.yaw, "ship.yaw", true)?,
-            ],
-            None => Default::default(),
-        };
-        let landing = &spec.landing;
-        let landing_motion =
-            [motion(&landing.x, "landing.x", false)?, motion(&landing.y, "landing.y", false)?, motion(&landing.z, "landing.z", false)?];
-        if landing.frame == LandingFrame::World && landing_motion.iter().any(|m| *m != Motion::default()) {
-            return Err(error(landing.position.span(), "a landing point fixed in the world has no motion: use frame = \"ship\"".to_owned()));
-        }
-        let person_spec = &spec.person;
-        let non_negative = |value: &Spanned<f64>, key: &str| {
-            if value.get_ref().is_finite() && *value.get_ref() >= 0.0 {
-                Ok(*value.get_ref())
-            } else {
-                Err(error(value.span(), format!("`{key}` must not be negative, found {}", value.get_ref())))
-            }
-        };
-        let person = Person {
-            mass: non_negative(&person_spec.mass, "person.mass")?,
-            start_time: non_negative(&person_spec.start_time, "person.start_time")?,
-            start: non_negative(&person_spec.start, "person.start")?,
-            end: non_negative(&person_spec.end, "person.end")?,
-            speed: positive(&person_spec.speed, "person.speed")?,
-        };
-        let parameters = match &spec.parameters {
-            Some(table) => {
-                let text = toml::to_string(table.get_ref()).map_err(|e| error(table.span(), e.to_string()))?;
-                Parameters::from_toml(file, &text).map_err(|e| error(table.span(), format!("[parameters]: {e}")))?
-            }
-            None => Parameters::default(),
-        };
-        let sweep = match &spec.sweep {
-            Some(table) => {
-                let entries: Vec<(&String, &Vec<f64>)> = table.get_ref().iter().collect();
-                let [(name, values)] = entries.as_slice() else {
-                    return Err(error(table.span(), format!("a sweep varies exactly one value, found {}", entries.len())));
-                };
-                let known = parameters.to_map();
-                if name.as_str() != "m_pp" && !known.contains_key(name.as_str()) {
-                    return Err(error(table.span(), format!("sweep over unknown name `{name}`: use a parameter name or `m_pp`")));
-                }
-                if values.is_empty() || values.iter().any(|v| !v.is_finite()) {
-                    return Err(error(table.span(), format!("sweep `{name}` needs one or more finite values")));
-                }
-                let mut sorted = (*values).clone();
-                sorted.sort_by(f64::total_cmp);
-                if sorted.windows(2).any(|w| w[0] == w[1]) {
-                    return Err(error(table.span(), format!("sweep `{name}` repeats a value")));
-                }
-                Some(((*name).clone(), (*values).clone()))
-            }
-            None => None,
-        };
+        let text = Source { file, text: source };
+        let spec: ScenarioSpec = toml::from_str(source).map_err(|e| text.error(e.span().unwrap_or(0..0), e.message().to_owned()))?;
+        let (duration, time_step, steps) = text.steps(&spec.duration, &spec.time_step)?;
+        let load = text.load(&spec.load)?;
+        let ship = text.ship(&spec.ship)?;
+        let landing_motion = text.landing_motion(&spec.landing)?;
+        let person = text.person(&spec.person)?;
+        let parameters = text.parameters(&spec.parameters)?;
+        let sweep = text.sweep(&spec.sweep, &parameters)?;
         let sweep_span = spec.sweep.as_ref().map_or(0..0, |table| table.span());
         let scenario = Scenario {
             description: spec.description,
             duration,
             time_step,
-            steps: steps as u64,
+            steps,
             load,
             platform: spec.platform,
             gangway: spec.gangway,
             ship,
-            landing_frame: landing.frame,
-            landing_position: *landing.position.get_ref(),
+            landing_frame: spec.landing.frame,
+            landing_position: *spec.landing.position.get_ref(),
             landing_motion,
             person,
             parameters,
@@ -402,7 +465,7 @@ impl Scenario {
         // Each swept value goes through the checks now, not half way through a run.
         if let Some((name, values)) = &scenario.sweep {
             for value in values {
-                scenario.with_value(name, *value).map_err(|e| error(sweep_span.clone(), format!("sweep `{name}` = {value}: {e}")))?;
+                scenario.with_value(name, *value).map_err(|e| text.error(sweep_span.clone(), format!("sweep `{name}` = {value}: {e}")))?;
             }
         }
         Ok(scenario)
@@ -410,12 +473,13 @@ impl Scenario {
 
     /// This scenario, without its sweep, with the swept `name` (a parameter or `m_pp`) set to
     /// `value`.
-    pub fn with_value(&self, name: &str, value: f64) -> Result<Scenario, String> {
+    pub fn with_value(&self, name: &str, value: f64) -> Result<Scenario, SweepValueError> {
         let mut case = self.clone();
         case.sweep = None;
         if name == "m_pp" {
-            if !(value >= 0.0) {
-                return Err(format!("a mass must not be negative, found {value}"));
+            // NaN is refused too.
+            if value.is_nan() || value < 0.0 {
+                return Err(SweepValueError::NegativeMass { value });
             }
             case.person.mass = value;
         } else {
@@ -432,13 +496,9 @@ impl Scenario {
     }
 
     /// The deck's motion at time `t` (s).
-    pub fn deck(&self, t: f64) -> crate::deck::DeckMotion {
+    pub fn deck(&self, t: f64) -> DeckMotion {
         let jets: [Jet; 6] = std::array::from_fn(|k| self.ship[k].at(t));
-        crate::deck::DeckMotion {
-            pose: jets.map(|j| j.re),
-            rate: jets.map(crate::motion::rate),
-            acceleration: jets.map(crate::motion::acceleration),
-        }
+        DeckMotion { pose: jets.map(|j| j.re), rate: jets.map(rate), acceleration: jets.map(acceleration) }
     }
 }
 
@@ -491,16 +551,16 @@ m_pp = [10, 40, 70, 100]
         let w = 2.0 * std::f64::consts::PI / 4.0;
         let j = m.at(1.7);
         assert!((j.re - 0.5 * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
-        assert!((crate::motion::rate(j) - 0.5 * w * (w * 1.7 + 0.3).cos()).abs() < 1e-15);
-        assert!((crate::motion::acceleration(j) + 0.5 * w * w * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
+        assert!((rate(j) - 0.5 * w * (w * 1.7 + 0.3).cos()).abs() < 1e-15);
+        assert!((acceleration(j) + 0.5 * w * w * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
     }
 
     #[test]
     fn the_person_walks_at_speed_between_start_and_end() {
         let p = Person { mass: 80.0, start_time: 2.0, start: 0.2, end: 2.0, speed: 0.5 };
-        assert_eq!(p.distance(1.0), [0.2, 0.0, 0.0]);
-        assert_eq!(p.distance(3.0), [0.7, 0.5, 0.0]);
-        assert_eq!(p.distance(20.0), [2.0, 0.0, 0.0]);
+        assert_eq!(p.distance(1.0).to_array(), [0.2, 0.0, 0.0]);
+        assert_eq!(p.distance(3.0).to_array(), [0.7, 0.5, 0.0]);
+        assert_eq!(p.distance(20.0).to_array(), [2.0, 0.0, 0.0]);
     }
 
     #[test]
