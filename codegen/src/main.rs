@@ -39,28 +39,7 @@ fn main() -> ExitCode {
     let files = gangway_codegen::generated_files(&modules);
     match command.as_str() {
         "stats" => {
-            println!("Generated {} modules in {:.3} s.\n", modules.len(), elapsed.as_secs_f64());
-            println!("| module | function | adds | muls | divs | calls | total | expanded | ratio |");
-            println!("|---|---|---:|---:|---:|---:|---:|---:|---:|");
-            for m in &modules {
-                for f in &m.statistics {
-                    let (e, x) = (f.emitted, f.expanded);
-                    println!(
-                        "| {} | {} | {} | {} | {} | {} | {} | {} | {:.1}× |",
-                        m.module,
-                        f.name,
-                        e.adds,
-                        e.muls,
-                        e.divs,
-                        e.calls,
-                        e.total(),
-                        x.total(),
-                        x.total() as f64 / e.total().max(1) as f64
-                    );
-                }
-                let p = m.per_parameter_set;
-                println!("| {} | *per parameter set* | {} | {} | {} | {} | {} | | |", m.module, p.adds, p.muls, p.divs, p.calls, p.total());
-            }
+            print_statistics(&modules, elapsed.as_secs_f64());
             ExitCode::SUCCESS
         }
         "generate" => match gangway_codegen::write_if_changed(&root.join("generated"), &files) {
@@ -84,5 +63,21 @@ fn main() -> ExitCode {
             eprintln!("error: unknown command `{other}`: use stats, generate or check");
             ExitCode::FAILURE
         }
+    }
+}
+
+/// The operation counts of every generated function, as the README's Markdown table.
+fn print_statistics(modules: &[gangway_codegen::GeneratedModule], seconds: f64) {
+    println!("Generated {} modules in {seconds:.3} s.\n", modules.len());
+    println!("| module | function | adds | muls | divs | calls | total | expanded | ratio |");
+    println!("|---|---|---:|---:|---:|---:|---:|---:|---:|");
+    for m in modules {
+        for f in &m.statistics {
+            let (e, x) = (f.emitted, f.expanded);
+            let ratio = x.total() as f64 / e.total().max(1) as f64;
+            println!("| {} | {} | {} | {} | {} | {} | {} | {} | {ratio:.1}× |", m.module, f.name, e.adds, e.muls, e.divs, e.calls, e.total(), x.total());
+        }
+        let p = m.per_parameter_set;
+        println!("| {} | *per parameter set* | {} | {} | {} | {} | {} | | |", m.module, p.adds, p.muls, p.divs, p.calls, p.total());
     }
 }

@@ -188,84 +188,17 @@ fn derived_parameters_item(plan: &Plan) -> TokenStream {
 
 /// One generated function: its state reads, constants, bound values and result.
 fn function_item(plan: &Plan, function: &FunctionPlan) -> TokenStream {
-    let n = plan.equations.coordinates.len();
-    let count = Literal::usize_unsuffixed(n);
-    let listing = &function.listing;
-    let writer = Writer { graph: &plan.graph, listing, hoisted: Some(&plan.derived.by_operation) };
-    let mut reads = [false; 4];
-    let read_statements = listing.reads.iter().map(|(symbol, name)| {
-        let name = format_ident!("{}", name);
-        let read = match &plan.graph.arena().symbol(*symbol).kind {
-            SymbolKind::Input { name: field } => {
-                reads[0] = true;
-                let field = format_ident!("{}", field);
-                quote! { inputs.#field }
-            }
-            SymbolKind::Position { coordinate } => {
-                reads[1] = true;
-                let i = Literal::usize_unsuffixed(*coordinate);
-                quote! { q[#i] }
-            }
-            SymbolKind::Velocity { coordinate } => {
-                reads[2] = true;
-                let i = Literal::usize_unsuffixed(*coordinate);
-                quote! { qd[#i] }
-            }
-            SymbolKind::Acceleration { coordinate } => {
-                reads[3] = true;
-                let i = Literal::usize_unsuffixed(*coordinate);
-                quote! { qdd[#i] }
-            }
-            SymbolKind::Parameter { .. } | SymbolKind::Intermediate { .. } => {
-                unreachable!("parameters are given and intermediates are their values")
-            }
-        };
-        quote! { let #name = #read; }
-    });
-    let read_statements: Vec<TokenStream> = read_statements.collect();
+    let count = Literal::usize_unsuffixed(plan.equations.coordinates.len());
+    let writer = Writer { graph: &plan.graph, listing: &function.listing, hoisted: Some(&plan.derived.by_operation) };
+    let (reads, read) = state_reads(plan, &function.listing);
     let statements = writer.statements();
-    let mut result_statements = Vec::new();
-    let (result_type, result) = match function.shape {
-        Shape::Scalar => (quote! { S }, writer.expression(listing.results[0], Precedence::Additive).0),
-        Shape::Vector => {
-            let values = listing.results.iter().map(|&o| writer.expression(o, Precedence::Additive).0);
-            (quote! { nalgebra::SVector<S, #count> }, quote! { nalgebra::SVector::<S, #count>::from([#(#values),*]) })
-        }
-        Shape::SymmetricMatrix => {
-            // Each entry of the upper triangle once, under its label; the lower one reads them.
-            let mut entries: BTreeMap<(usize, usize), TokenStream> = BTreeMap::new();
-            let mut k = 0;
-            for j in 0..n {
-                for i in j..n {
-                    let (value, _) = writer.expression(listing.results[k], Precedence::Additive);
-                    let entry = match listing.names.get(&listing.results[k]) {
-                        Some(name) => {
-                            let name = format_ident!("{}", name);
-                            quote! { #name }
-                        }
-                        None => {
-                            let name = format_ident!("{}", function.labels[k]);
-                            result_statements.push(quote! { let #name = #value; });
-                            quote! { #name }
-                        }
-                    };
-                    entries.insert((j, i), entry);
-                    k += 1;
-                }
-            }
-            let columns = (0..n).map(|c| {
-                let column = (0..n).map(|r| &entries[&(r.min(c), r.max(c))]);
-                quote! { [#(#column),*] }
-            });
-            (quote! { nalgebra::SMatrix<S, #count, #count> }, quote! { nalgebra::SMatrix::<S, #count, #count>::from([#(#columns),*]) })
-        }
-    };
+    let (result_type, result_statements, result) = result(&writer, function, plan.equations.coordinates.len());
     let argument = |name: &str, used: bool| if used { format_ident!("{}", name) } else { format_ident!("_{}", name) };
     let d = argument("d", function.reads_parameters);
-    let inputs = argument("inputs", reads[0]);
-    let q = argument("q", reads[1]);
-    let qd = argument("qd", reads[2]);
-    let qdd = argument("qdd", reads[3]);
+    let inputs = argument("inputs", read.inputs);
+    let q = argument("q", read.positions);
+    let qd = argument("qd", read.velocities);
+    let qdd = argument("qdd", read.accelerations);
     let mut arguments = vec![quote! { #d: &DerivedParameters<S> }, quote! { #inputs: &Inputs<S> }, quote! { #q: &nalgebra::SVector<S, #count> }];
     if function.order >= Order::Velocities {
         arguments.push(quote! { #qd: &nalgebra::SVector<S, #count> });
@@ -279,10 +212,94 @@ fn function_item(plan: &Plan, function: &FunctionPlan) -> TokenStream {
         #[doc = #doc]
         #[inline]
         pub fn #name<S: RealField + Copy>(#(#arguments),*) -> #result_type {
-            #(#read_statements)*
+            #(#reads)*
             #(#statements)*
             #(#result_statements)*
             #result
+        }
+    }
+}
+
+/// Which state arguments a function body reads.
+#[derive(Default)]
+struct StateRead {
+    inputs: bool,
+    positions: bool,
+    velocities: bool,
+    accelerations: bool,
+}
+
+/// `let gamma = q[0];` for every state symbol the listing reads.
+fn state_reads(plan: &Plan, listing: &Listing) -> (Vec<TokenStream>, StateRead) {
+    let mut read = StateRead::default();
+    let mut statements = Vec::new();
+    for (symbol, name) in &listing.reads {
+        let name = format_ident!("{}", name);
+        let index = |i: &usize| Literal::usize_unsuffixed(*i);
+        let value = match &plan.graph.arena().symbol(*symbol).kind {
+            SymbolKind::Input { name: field } => {
+                read.inputs = true;
+                let field = format_ident!("{}", field);
+                quote! { inputs.#field }
+            }
+            SymbolKind::Position { coordinate } => {
+                read.positions = true;
+                let i = index(coordinate);
+                quote! { q[#i] }
+            }
+            SymbolKind::Velocity { coordinate } => {
+                read.velocities = true;
+                let i = index(coordinate);
+                quote! { qd[#i] }
+            }
+            SymbolKind::Acceleration { coordinate } => {
+                read.accelerations = true;
+                let i = index(coordinate);
+                quote! { qdd[#i] }
+            }
+            SymbolKind::Parameter { .. } | SymbolKind::Intermediate { .. } => {
+                unreachable!("parameters are given and intermediates are their values")
+            }
+        };
+        statements.push(quote! { let #name = #value; });
+    }
+    (statements, read)
+}
+
+/// The function's return type, the statements that name matrix entries, and the result.
+fn result(writer: &Writer, function: &FunctionPlan, n: usize) -> (TokenStream, Vec<TokenStream>, TokenStream) {
+    let listing = writer.listing;
+    let count = Literal::usize_unsuffixed(n);
+    let mut statements = Vec::new();
+    match function.shape {
+        Shape::Scalar => (quote! { S }, statements, writer.expression(listing.results[0], Precedence::Additive).0),
+        Shape::Vector => {
+            let values = listing.results.iter().map(|&o| writer.expression(o, Precedence::Additive).0);
+            (quote! { nalgebra::SVector<S, #count> }, statements, quote! { nalgebra::SVector::<S, #count>::from([#(#values),*]) })
+        }
+        Shape::SymmetricMatrix => {
+            // Each entry of the upper triangle once, under its label; the lower one reads them.
+            let mut entries: BTreeMap<(usize, usize), Ident> = BTreeMap::new();
+            let upper = (0..n).flat_map(|j| (j..n).map(move |i| (j, i)));
+            for (k, (j, i)) in upper.enumerate() {
+                let result = listing.results[k];
+                let name = match listing.names.get(&result) {
+                    Some(name) => format_ident!("{}", name),
+                    None => {
+                        let name = format_ident!("{}", function.labels[k]);
+                        let value = writer.expression(result, Precedence::Additive).0;
+                        statements.push(quote! { let #name = #value; });
+                        name
+                    }
+                };
+                entries.insert((j, i), name);
+            }
+            let columns = (0..n).map(|c| {
+                let column = (0..n).map(|r| &entries[&(r.min(c), r.max(c))]);
+                quote! { [#(#column),*] }
+            });
+            let matrix = quote! { nalgebra::SMatrix::<S, #count, #count>::from([#(#columns),*]) };
+            (quote! { nalgebra::SMatrix<S, #count, #count> }, statements, matrix)
         }
     }
 }

@@ -534,9 +534,18 @@ impl<'a> Graph<'a> {
         }
     }
 
-    /// The operations of `outputs` counted once each (after elimination), with constant
-    /// operations stopping the walk when `hoisted` (they are computed per parameter set).
-    pub fn count(&self, outputs: &[OpId], hoisted: bool) -> OperationCount {
+    /// The operations of `outputs` per evaluation, each counted once (after elimination):
+    /// constant operations are hoisted (computed per parameter set) and not counted.
+    pub fn count(&self, outputs: &[OpId]) -> OperationCount {
+        self.count_walk(outputs, true)
+    }
+
+    /// Every operation of `outputs`, constant ones included, each counted once.
+    pub fn count_all(&self, outputs: &[OpId]) -> OperationCount {
+        self.count_walk(outputs, false)
+    }
+
+    fn count_walk(&self, outputs: &[OpId], hoisted: bool) -> OperationCount {
         let mut seen = vec![false; self.ops.len()];
         let mut stack: Vec<OpId> = outputs.to_vec();
         let mut count = OperationCount::default();

@@ -134,7 +134,7 @@ fn outline(graph: &mut Graph, equations: &Equations, settings: Settings) -> (Vec
     let potential_energy = convert(graph, &[equations.potential_energy], vec!["potential_energy".to_owned()]);
     let lagrange = convert(graph, &equations.generalized_forces, per_coordinate("generalized_force"));
     let kane = convert(graph, &equations.structured_generalized_forces, per_coordinate("generalized_force"));
-    let cost = |graph: &Graph, outputs: &[(String, OpId)]| graph.count(&outputs.iter().map(|(_, o)| *o).collect::<Vec<_>>(), true).total();
+    let cost = |graph: &Graph, outputs: &[(String, OpId)]| graph.count(&outputs.iter().map(|(_, o)| *o).collect::<Vec<_>>()).total();
     let form = match settings.inverse_dynamics {
         InverseDynamicsForm::Cheaper if cost(graph, &kane) <= cost(graph, &lagrange) => InverseDynamicsForm::Kane,
         InverseDynamicsForm::Cheaper => InverseDynamicsForm::Lagrange,
@@ -233,7 +233,7 @@ fn hoist(graph: &Graph, outlines: &[Outline]) -> DerivedPlan {
         }
     }
     let boundary: Vec<OpId> = fields.iter().map(|(id, _)| *id).collect();
-    let count = graph.count(&boundary, false);
+    let count = graph.count_all(&boundary);
     let mut namer = Namer::default();
     let listing = Listing::new(graph, &fields.iter().map(|(id, name)| (name.clone(), *id)).collect::<Vec<_>>(), &ParametersOnly, &mut namer);
     DerivedPlan { fields, by_operation, listing, count }
@@ -245,7 +245,7 @@ fn list(graph: &Graph, derived: &DerivedPlan, outline: Outline) -> FunctionPlan 
     let listing = Listing::new(graph, &outline.outputs, &Hoisted(&derived.by_operation), &mut namer);
     let results: Vec<OpId> = outline.outputs.iter().map(|(_, o)| *o).collect();
     let reads_parameters = reaches_constant(graph, &results);
-    let statistics = FunctionStatistics { name: outline.name.to_owned(), emitted: graph.count(&results, true), expanded: outline.expanded };
+    let statistics = FunctionStatistics { name: outline.name.to_owned(), emitted: graph.count(&results), expanded: outline.expanded };
     FunctionPlan {
         name: outline.name,
         doc: outline.doc,

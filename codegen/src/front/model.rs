@@ -207,14 +207,22 @@ impl LoadedModel {
 
     fn validate(&self) -> Result<(), ModelError> {
         let file = &self.file;
-        let is_identifier = |s: &str| {
-            let mut chars = s.chars();
-            chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-                && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
-        };
         if !is_identifier(&file.name) || file.name.chars().any(|c| c.is_ascii_uppercase()) {
             return Err(ModelError::schema(&self.path, None, format!("model name `{}` is not a snake-case identifier", file.name)));
         }
+        self.check_names()?;
+        if file.bodies.is_empty() {
+            return Err(ModelError::schema(&self.path, None, "a model needs at least one body"));
+        }
+        let frames = self.check_frames()?;
+        self.check_bodies(&frames)
+    }
+
+    /// Every name of the model's one namespace (coordinates and their rates, the moving base's
+    /// coordinates, parameters, inputs, definitions) is an identifier, not reserved, declared
+    /// once; parameter values are finite.
+    fn check_names(&self) -> Result<(), ModelError> {
+        let file = &self.file;
         let mut seen: BTreeMap<String, &'static str> = BTreeMap::new();
         let mut declare = |n: &String, span: Range<usize>, what: &'static str| -> Result<(), ModelError> {
             if !is_identifier(n) {
@@ -224,11 +232,7 @@ impl LoadedModel {
                 return Err(self.error_at(span, format!("{what} `{n}`"), format!("`{n}` is reserved: {reason}")));
             }
             if let Some(previous) = seen.insert(n.clone(), what) {
-                return Err(self.error_at(
-                    span,
-                    format!("{what} `{n}`"),
-                    format!("duplicate name: `{n}` is already declared as a {previous}"),
-                ));
+                return Err(self.error_at(span, format!("{what} `{n}`"), format!("duplicate name: `{n}` is already declared as a {previous}")));
             }
             Ok(())
         };
@@ -239,11 +243,8 @@ impl LoadedModel {
             declare(c.name.get_ref(), c.name.span(), "coordinate")?;
         }
         // Rates are named after their coordinate; the moving base adds its own coordinates.
-        let base: Vec<String> = if file.moving_base {
-            BASE_COORDINATES.iter().map(|(name, _, _)| (*name).to_owned()).collect()
-        } else {
-            Vec::new()
-        };
+        let base: Vec<String> =
+            if file.moving_base { BASE_COORDINATES.iter().map(|(name, _, _)| (*name).to_owned()).collect() } else { Vec::new() };
         for name in &base {
             declare(name, 0..0, "base coordinate of the moving base")?;
         }
@@ -261,11 +262,7 @@ impl LoadedModel {
                 ParameterValue::Vector(v) => v.to_vec(),
             };
             if let Some(bad) = values.iter().find(|x| !x.is_finite()) {
-                return Err(self.error_at(
-                    p.value.span(),
-                    format!("parameter `{}`", p.name.get_ref()),
-                    format!("non-finite value {bad}"),
-                ));
+                return Err(self.error_at(p.value.span(), format!("parameter `{}`", p.name.get_ref()), format!("non-finite value {bad}")));
             }
         }
         for i in &file.inputs {
@@ -274,53 +271,57 @@ impl LoadedModel {
         for name in file.definitions.keys() {
             declare(name, file.definitions[name].span(), "definition")?;
         }
-        if file.bodies.is_empty() {
-            return Err(ModelError::schema(&self.path, None, "a model needs at least one body"));
-        }
+        Ok(())
+    }
+
+    /// Frames have identifier names other than `base`, once each, and parents declared before
+    /// them; returns their names.
+    fn check_frames(&self) -> Result<BTreeSet<String>, ModelError> {
         let mut frame_names = BTreeSet::new();
-        for f in &file.frames {
+        for f in &self.file.frames {
             let name = f.name.get_ref();
             if !is_identifier(name) || name == "base" {
                 return Err(self.error_at(f.name.span(), format!("frame `{name}`"), "not an identifier other than `base`"));
             }
             if let Some(parent) = &f.parent {
                 if !frame_names.contains(parent.get_ref()) {
-                    return Err(self.error_at(
-                        parent.span(),
-                        format!("frame `{name}`"),
-                        format!("unknown parent frame `{}`: a parent is declared before its children", parent.get_ref()),
-                    ));
+                    let message = format!("unknown parent frame `{}`: a parent is declared before its children", parent.get_ref());
+                    return Err(self.error_at(parent.span(), format!("frame `{name}`"), message));
                 }
             }
             if !frame_names.insert(name.clone()) {
                 return Err(self.error_at(f.name.span(), format!("frame `{name}`"), "duplicate frame name"));
             }
         }
+        Ok(frame_names)
+    }
+
+    /// Bodies are in declared frames, named once, have a mass and one kind of inertia.
+    fn check_bodies(&self, frames: &BTreeSet<String>) -> Result<(), ModelError> {
         let mut body_names = BTreeSet::new();
-        for b in &file.bodies {
+        for b in &self.file.bodies {
+            let context = || format!("body `{}`", b.name.get_ref());
             if let Some(frame) = &b.frame {
-                if !frame_names.contains(frame.get_ref()) {
-                    return Err(self.error_at(
-                        frame.span(),
-                        format!("body `{}`", b.name.get_ref()),
-                        format!("unknown frame `{}`", frame.get_ref()),
-                    ));
+                if !frames.contains(frame.get_ref()) {
+                    return Err(self.error_at(frame.span(), context(), format!("unknown frame `{}`", frame.get_ref())));
                 }
             }
             if !body_names.insert(b.name.get_ref().clone()) {
-                return Err(self.error_at(b.name.span(), format!("body `{}`", b.name.get_ref()), "duplicate body name"));
+                return Err(self.error_at(b.name.span(), context(), "duplicate body name"));
             }
             if b.mass.is_none() {
-                return Err(self.error_at(
-                    b.name.span(),
-                    format!("body `{}`", b.name.get_ref()),
-                    "the body has no mass: give `mass`",
-                ));
+                return Err(self.error_at(b.name.span(), context(), "the body has no mass: give `mass`"));
             }
             b.inertia(self)?;
         }
         Ok(())
     }
+}
+
+/// Whether `s` is an ASCII identifier.
+fn is_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 /// Why a name cannot be used in a model: a Rust keyword, or a name the emitted code uses itself.

@@ -876,6 +876,73 @@ impl Arena {
         out
     }
 
+    /// `Σ c·term + constant`, terms sorted by their text, parenthesised unless `context` is a sum.
+    fn write_sum(&self, constant: Number, terms: &[(Id, Number)], out: &mut String, context: Precedence) {
+        let mut parts: Vec<(bool, String)> = terms
+            .iter()
+            .map(|(t, c)| {
+                let mut body = String::new();
+                let magnitude = c.value().abs();
+                if magnitude != 1.0 {
+                    body.push_str(&format_number(magnitude));
+                    body.push('*');
+                }
+                self.write(*t, &mut body, Precedence::Product);
+                (c.value() < 0.0, body)
+            })
+            .collect();
+        parts.sort_by(|a, b| a.1.cmp(&b.1).then(a.0.cmp(&b.0)));
+        if constant.value() != 0.0 {
+            parts.push((constant.value() < 0.0, format_number(constant.value().abs())));
+        }
+        let single_scaled = parts.len() == 1;
+        let wrap = context != Precedence::Sum && !(single_scaled && !parts[0].0 && context == Precedence::Product);
+        if wrap {
+            out.push('(');
+        }
+        for (k, (negative, body)) in parts.iter().enumerate() {
+            match (k, negative) {
+                (0, true) => out.push('-'),
+                (0, false) => {}
+                (_, true) => out.push_str(" - "),
+                (_, false) => out.push_str(" + "),
+            }
+            out.push_str(body);
+        }
+        if wrap {
+            out.push(')');
+        }
+    }
+
+    /// `Π atom^e`, factors sorted by their text, parenthesised inside a power.
+    fn write_product(&self, factors: &[(Id, i32)], out: &mut String, context: Precedence) {
+        let mut parts: Vec<String> = factors
+            .iter()
+            .map(|(a, e)| {
+                let mut body = String::new();
+                self.write(*a, &mut body, Precedence::Power);
+                if *e != 1 {
+                    body.push('^');
+                    if *e < 0 {
+                        body.push_str(&format!("({e})"));
+                    } else {
+                        body.push_str(&e.to_string());
+                    }
+                }
+                body
+            })
+            .collect();
+        parts.sort();
+        let wrap = context == Precedence::Power;
+        if wrap {
+            out.push('(');
+        }
+        out.push_str(&parts.join("*"));
+        if wrap {
+            out.push(')');
+        }
+    }
+
     fn write(&self, id: Id, out: &mut String, context: Precedence) {
         match self.node(id) {
             Node::Number(n) => {
@@ -890,69 +957,8 @@ impl Arena {
                 }
             }
             Node::Symbol(s) => out.push_str(&self.symbol(*s).name),
-            Node::Sum { constant, terms } => {
-                let mut parts: Vec<(bool, String)> = terms
-                    .iter()
-                    .map(|(t, c)| {
-                        let mut body = String::new();
-                        let magnitude = c.value().abs();
-                        if magnitude != 1.0 {
-                            body.push_str(&format_number(magnitude));
-                            body.push('*');
-                        }
-                        self.write(*t, &mut body, Precedence::Product);
-                        (c.value() < 0.0, body)
-                    })
-                    .collect();
-                parts.sort_by(|a, b| a.1.cmp(&b.1).then(a.0.cmp(&b.0)));
-                if constant.value() != 0.0 {
-                    parts.push((constant.value() < 0.0, format_number(constant.value().abs())));
-                }
-                let single_scaled = parts.len() == 1;
-                let wrap = context != Precedence::Sum && !(single_scaled && !parts[0].0 && context == Precedence::Product);
-                if wrap {
-                    out.push('(');
-                }
-                for (k, (negative, body)) in parts.iter().enumerate() {
-                    match (k, negative) {
-                        (0, true) => out.push('-'),
-                        (0, false) => {}
-                        (_, true) => out.push_str(" - "),
-                        (_, false) => out.push_str(" + "),
-                    }
-                    out.push_str(body);
-                }
-                if wrap {
-                    out.push(')');
-                }
-            }
-            Node::Product(factors) => {
-                let mut parts: Vec<String> = factors
-                    .iter()
-                    .map(|(a, e)| {
-                        let mut body = String::new();
-                        self.write(*a, &mut body, Precedence::Power);
-                        if *e != 1 {
-                            body.push('^');
-                            if *e < 0 {
-                                body.push_str(&format!("({e})"));
-                            } else {
-                                body.push_str(&e.to_string());
-                            }
-                        }
-                        body
-                    })
-                    .collect();
-                parts.sort();
-                let wrap = context == Precedence::Power;
-                if wrap {
-                    out.push('(');
-                }
-                out.push_str(&parts.join("*"));
-                if wrap {
-                    out.push(')');
-                }
-            }
+            Node::Sum { constant, terms } => self.write_sum(*constant, terms, out, context),
+            Node::Product(factors) => self.write_product(factors, out, context),
             Node::Call(function, u) => {
                 out.push_str(function.name());
                 out.push('(');
