@@ -2,9 +2,11 @@
 //!
 //! The closed-form Lagrangian dynamics of the gangway (and of the textbook models the tests
 //! use) are generated from `models/*.toml` into `generated/` at build time ([`generated`]). The
-//! rest of the crate is four folders, each depending only on those listed before it:
+//! rest of the crate is five folders, each depending only on those listed before it:
 //!
 //! - [`math`]: time jets (exact rates and accelerations), rotations, the motion of a frame;
+//! - [`duty`]: what a history asks of an actuator: rainflow cycles, damage-equivalent loads,
+//!   Miner damage, power and hydraulic flow (it depends on nothing else in the crate);
 //! - [`machine`]: the whole machine ([`Machine`]): parameters, deck, platform, the gangway's
 //!   dynamics and inverse kinematics, one state solved into every actuator force;
 //! - [`io`]: states read from CSV and solved into rows of forces;
@@ -15,6 +17,7 @@
 #[path = "../generated/mod.rs"]
 pub mod generated;
 
+pub mod duty;
 pub mod io;
 pub mod machine;
 pub mod math;

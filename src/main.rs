@@ -3,14 +3,17 @@
 //! ```text
 //! gangway params [--params FILE]
 //! gangway solve [--params FILE] [--load full|equivalent-cog|static] --states IN.csv --out OUT.csv
+//! gangway run SCENARIO.toml --out DIR
+//! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
 //! ```
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use gangway::io::solve_file;
+use gangway::duty::{self, ActuatorSeries, DutySettings};
+use gangway::io::{solve_file, Staging};
 use gangway::scenario::{run_scenario, Scenario};
 use gangway::{LoadModel, Machine, Parameters};
 
@@ -34,6 +37,24 @@ enum Action {
         /// The scenario (TOML).
         scenario: PathBuf,
         /// Output directory: timeseries.csv and summary.json (one subfolder per value of a sweep).
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+    },
+    /// Actuator duty of series from elsewhere: rainflow cycles, damage-equivalent loads, power.
+    ///
+    /// Writes DIR/duty.json and one range histogram DIR/duty_<column>.svg per column, only when
+    /// everything succeeds.
+    Duty {
+        /// The series (CSV with a header and a time column `t` in s, strictly increasing).
+        series: PathBuf,
+        /// A force column (N, or N·m for a torque `T…`), or FORCE:SPEED with its actuator's speed
+        /// column (m/s or rad/s) for power and flow; repeat for more actuators.
+        #[arg(long, value_name = "FORCE[:SPEED]", required = true)]
+        column: Vec<String>,
+        /// Duty settings (TOML): Wöhler slopes, reference cycles, bins, S–N curves, hydraulics.
+        #[arg(long, value_name = "DUTY.toml")]
+        settings: Option<PathBuf>,
+        /// Output directory.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
@@ -79,6 +100,7 @@ fn run(command: Command) -> Result<(), Failure> {
             let scenario = Scenario::load(&scenario)?;
             Ok(run_scenario(&scenario, &out)?)
         }
+        Action::Duty { series, column, settings, out } => Ok(duty_of_series(&series, &column, settings.as_deref(), &out)?),
         Action::Solve { params, load, states, out } => {
             let machine = Machine::new(parameters(&params)?);
             let load: LoadModel = load.parse()?;
@@ -86,6 +108,41 @@ fn run(command: Command) -> Result<(), Failure> {
             Ok(())
         }
     }
+}
+
+/// `gangway duty`: the series' columns read and checked, their duty written into `out` whole.
+fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, out: &Path) -> Result<(), Failure> {
+    let pairs = columns.iter().map(|c| duty::column_argument(c)).collect::<Result<Vec<_>, _>>()?;
+    let forces: Vec<&str> = pairs.iter().map(|(force, _)| force.as_str()).collect();
+    let settings = match settings {
+        Some(path) => duty::load_settings(path, &forces)?,
+        None => DutySettings::default(),
+    };
+    let mut wanted: Vec<String> = Vec::new();
+    for (force, speed) in &pairs {
+        for name in std::iter::once(force).chain(speed) {
+            if !wanted.contains(name) {
+                wanted.push(name.clone());
+            }
+        }
+    }
+    let table = duty::read_series(series, &wanted)?;
+    let actuators: Vec<ActuatorSeries> = pairs
+        .iter()
+        .map(|(force, speed)| ActuatorSeries {
+            name: force,
+            unit: duty::force_unit(force),
+            force: table.column(force),
+            speed: speed.as_deref().map(|s| (s, table.column(s))),
+        })
+        .collect();
+    let result = duty::duty(&table.time, &actuators, &settings);
+    let staging = Staging::create(out)?;
+    if let Err(e) = duty::write_duty(staging.path(), &result) {
+        staging.discard();
+        return Err(e.into());
+    }
+    Ok(staging.move_into(out)?)
 }
 
 fn main() -> ExitCode {

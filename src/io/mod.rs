@@ -1,8 +1,11 @@
 //! Tables in and out: states read from CSV and solved into rows of forces (MODEL.md's
-//! command-line contract), and rows of numbers written as CSV text.
+//! command-line contract), rows of numbers written as CSV text, and output directories that
+//! appear whole or not at all.
 
 mod number_rows;
+mod staging;
 mod state_table;
 
 pub use number_rows::NumberRows;
+pub use staging::{Staging, StagingError};
 pub use state_table::{input_columns, solve_file, solve_stream, TableError, OUTPUT_COLUMNS};

@@ -11,7 +11,7 @@ use super::load_model::LoadModel;
 use super::moving_base::top_platform_motion;
 use super::parameters::Parameters;
 use super::platform::{PlatformError, PlatformGeometry, PlatformPose, Wrench};
-use crate::math::{twist_in_own_frame, value_of, Jet, Trajectory};
+use crate::math::{rate, twist_in_own_frame, value_of, Jet, Trajectory};
 
 /// The platform's coordinates: commanded, or levelled from the deck attitude.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,6 +63,10 @@ pub struct Forces {
     pub legs: [f64; 3],
     /// Leg lengths l1, l2, l3, joint to joint (m).
     pub leg_lengths: [f64; 3],
+    /// The legs' extension rates l̇1, l̇2, l̇3 (m/s): their actuators' speeds.
+    pub leg_rates: [f64; 3],
+    /// The luffing cylinder's extension rate l̇4 = (∂l4/∂α)·α̇ (m/s).
+    pub cylinder_rate: f64,
     /// The selected load model's wrench of the gangway on the top platform, in T, about the T origin.
     pub load: Wrench,
     /// The platform angles a, b used (rad).
@@ -173,6 +177,8 @@ impl Machine {
             F_pp: forces.person_force,
             legs: legs_forces,
             leg_lengths: legs.lengths,
+            leg_rates: pose.lengths.map(rate),
+            cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
             load: wrench,
             platform_angles: [x[1].re, x[2].re],
         })

@@ -10,10 +10,11 @@ use thiserror::Error;
 
 use super::plot::{write_run_plots, write_sweep_plots, PlotError, Series};
 use super::progress::Progress;
-use super::schema::{Scenario, SweepValueError};
+use super::schema::{Scenario, SweepValueError, DUTY_ACTUATORS};
 use super::simulation::{run_kinematics, run_with_forces, RunError, Sample, Scheme};
 use super::summary::{summary_json, SchemeRecord, Statistics, FORCES};
-use crate::io::{input_columns, NumberRows, OUTPUT_COLUMNS};
+use crate::duty::{duty, force_unit, write_histograms, ActuatorSeries, Duty, DutyError};
+use crate::io::{input_columns, NumberRows, Staging, StagingError, OUTPUT_COLUMNS};
 use crate::machine::{Forces, Machine, PlatformCommand};
 use crate::math::Trajectory;
 
@@ -24,10 +25,6 @@ pub enum ReportError {
     /// has always printed it; `path` says which).
     #[error("{source}")]
     Output { path: PathBuf, source: std::io::Error },
-    /// The output directory, its temporary sibling or an entry moved into it could not be
-    /// written; the message names it.
-    #[error("{}: {source}", path.display())]
-    Directory { path: PathBuf, source: std::io::Error },
     /// The scenario's own scheme stopped.
     #[error(transparent)]
     Run(#[from] RunError),
@@ -40,6 +37,12 @@ pub enum ReportError {
     Summary(#[from] serde_json::Error),
     #[error(transparent)]
     Plot(#[from] PlotError),
+    /// The duty histograms could not be drawn.
+    #[error(transparent)]
+    Duty(#[from] DutyError),
+    /// The temporary directory or the output directory could not be written.
+    #[error(transparent)]
+    Staging(#[from] StagingError),
     #[error(transparent)]
     SweepValue(#[from] SweepValueError),
     /// One case of a sweep failed.
@@ -49,10 +52,6 @@ pub enum ReportError {
 
 fn output(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
     move |source| ReportError::Output { path: path.to_path_buf(), source }
-}
-
-fn directory_error(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
-    move |source| ReportError::Directory { path: path.to_path_buf(), source }
 }
 
 /// Every value of a sample in the order of the time series' columns.
@@ -122,6 +121,8 @@ impl TimeSeriesFile {
 /// [`FORCES`], the times, and its tip errors and saturations.
 struct MainRecord {
     forces: BTreeMap<&'static str, Statistics>,
+    /// Each duty actuator's speed (m/s or rad/s), in the order of [`DUTY_ACTUATORS`].
+    speeds: Vec<Vec<f64>>,
     /// Each force's column in the time series, in the order of `forces`.
     columns: Vec<usize>,
     /// Each force's values, in the order of `forces`.
@@ -136,6 +137,7 @@ impl MainRecord {
         let forces: BTreeMap<&'static str, Statistics> = FORCES.iter().map(|f| (*f, Statistics::default())).collect();
         let columns: Vec<usize> = forces.keys().map(|name| index[name]).collect();
         MainRecord {
+            speeds: vec![Vec::with_capacity(samples); DUTY_ACTUATORS.len()],
             force_series: vec![Vec::with_capacity(samples); columns.len()],
             columns,
             forces,
@@ -144,9 +146,16 @@ impl MainRecord {
         }
     }
 
-    /// Records one sample whose time-series row is `values`.
-    fn add(&mut self, sample: &Sample, values: &[f64], time_step: f64) {
+    /// Records one sample whose time-series row is `values` and whose forces are `forces`.
+    fn add(&mut self, sample: &Sample, forces: &Forces, values: &[f64], time_step: f64) {
         self.time.push(sample.state.t);
+        // The speeds of F1, F2, F3, F4, F5, T1: the legs', the luffing cylinder's, the
+        // telescope's extension rates and the slewing rate.
+        let g = &sample.state.gangway;
+        let speeds = [forces.leg_rates[0], forces.leg_rates[1], forces.leg_rates[2], forces.cylinder_rate, g.l5.rate, g.gamma.rate];
+        for (line, speed) in self.speeds.iter_mut().zip(speeds) {
+            line.push(speed);
+        }
         for ((statistics, column), line) in self.forces.values_mut().zip(&self.columns).zip(self.force_series.iter_mut()) {
             statistics.add(sample.state.t, values[*column]);
             line.push(values[*column]);
@@ -164,7 +173,7 @@ fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, table: &mut Ti
         let Some(f) = &sample.forces else { return };
         fill_row(sample, f, &mut values);
         table.write(&values);
-        record.add(sample, &values, scenario.time_step);
+        record.add(sample, f, &values, scenario.time_step);
         progress.tick();
     })?;
     Ok(record)
@@ -198,19 +207,30 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     table.finish()?;
     let comparisons = comparisons.map_err(|_| ReportError::ComparisonPanicked)?.map_err(ReportError::Comparison)?;
 
-    let MainRecord { forces, force_series, time, scheme, .. } = main_record;
+    let MainRecord { forces, force_series, speeds, time, scheme, .. } = main_record;
     let mut schemes: BTreeMap<Scheme, SchemeRecord> = comparisons.into_iter().collect();
     schemes.insert(main, scheme);
-    let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes);
+    let series: BTreeMap<&'static str, Vec<f64>> = forces.keys().copied().zip(force_series).collect();
+    let duty = actuator_duty(scenario, &time, &series, &speeds);
+    let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes, &duty);
     let summary_path = directory.join("summary.json");
     std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
-    let series = Series {
-        time,
-        forces: forces.keys().copied().zip(force_series).collect(),
-        tip_errors: schemes.into_iter().map(|(scheme, record)| (scheme, record.tip_norms)).collect(),
-    };
+    write_histograms(directory, &duty)?;
+    let series = Series { time, forces: series, tip_errors: schemes.into_iter().map(|(scheme, record)| (scheme, record.tip_norms)).collect() };
     write_run_plots(directory, &series)?;
     Ok(series)
+}
+
+/// The duty of the scenario's own scheme: every actuator of [`DUTY_ACTUATORS`] with its speed.
+fn actuator_duty(scenario: &Scenario, time: &[f64], forces: &BTreeMap<&'static str, Vec<f64>>, speeds: &[Vec<f64>]) -> Duty {
+    const SPEEDS: [&str; 6] = ["l1_d", "l2_d", "l3_d", "l4_d", "l5_d", "gamma_d"];
+    let actuators: Vec<ActuatorSeries> = DUTY_ACTUATORS
+        .iter()
+        .zip(SPEEDS)
+        .zip(speeds)
+        .map(|((name, speed_name), speed)| ActuatorSeries { name, unit: force_unit(name), force: &forces[name], speed: Some((speed_name, speed)) })
+        .collect();
+    duty(time, &actuators, &scenario.duty)
 }
 
 /// One case of a run: the sweep's label (`name=value`) and the scenario with that value, or
@@ -235,43 +255,6 @@ enum CaseOrder {
     Parallel,
     /// One after the other.
     Sequential,
-}
-
-/// A temporary directory beside the output directory, into which a run writes everything
-/// before it is moved into place.
-struct Staging {
-    path: PathBuf,
-}
-
-impl Staging {
-    /// A fresh `.NAME.partial-PID` beside `out`.
-    fn create(out: &Path) -> Result<Staging, ReportError> {
-        let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-        let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "run".to_owned());
-        let path = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&path);
-        std::fs::create_dir_all(&path).map_err(directory_error(&path))?;
-        Ok(Staging { path })
-    }
-
-    /// Removes the staging directory and what is in it.
-    fn discard(self) {
-        let _ = std::fs::remove_dir_all(&self.path);
-    }
-
-    /// Moves every entry into `out` (replacing folders of an earlier run's cases), then removes
-    /// the staging directory.
-    fn move_into(self, out: &Path) -> Result<(), ReportError> {
-        std::fs::create_dir_all(out).map_err(directory_error(out))?;
-        for entry in std::fs::read_dir(&self.path).map_err(output(&self.path))?.flatten() {
-            let target = out.join(entry.file_name());
-            if target.is_dir() {
-                std::fs::remove_dir_all(&target).map_err(output(&target))?;
-            }
-            std::fs::rename(entry.path(), &target).map_err(directory_error(&target))?;
-        }
-        std::fs::remove_dir_all(&self.path).map_err(output(&self.path))
-    }
 }
 
 /// Runs one case into its folder of `staging` (the staging directory itself without a sweep).
@@ -309,11 +292,11 @@ fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Pa
 fn run_scenario_in(scenario: &Scenario, out: &Path, order: CaseOrder) -> Result<(), ReportError> {
     let cases = cases(scenario)?;
     let staging = Staging::create(out)?;
-    if let Err(e) = run_cases(scenario, &cases, order, &staging.path) {
+    if let Err(e) = run_cases(scenario, &cases, order, staging.path()) {
         staging.discard();
         return Err(e);
     }
-    staging.move_into(out)
+    Ok(staging.move_into(out)?)
 }
 
 /// Runs `scenario` (and each value of its sweep) into `out`: everything is written into a

@@ -30,6 +30,10 @@
 //!
 //! [sweep]                    # optional: one run per value
 //! m_pp = [10, 40, 70, 100]
+//!
+//! [duty]                     # optional: the actuators' duty analysis (see `crate::duty`)
+//! slopes = [3, 4, 5, 10]     # Wöhler slopes (default)
+//! sn_curves = { F4 = { k = 1e20, m = 3 } }
 //! ```
 //!
 //! Angles are in radians except in keys ending `_deg`. An entry `{ constant = … }` (or
@@ -42,8 +46,16 @@ use serde::Deserialize;
 use thiserror::Error;
 use toml::Spanned;
 
+use crate::duty::{DutySettings, DutySpec};
 use crate::machine::{DeckMotion, LoadModel, ParameterValueError, Parameters, UnknownLoadModel};
 use crate::math::{acceleration, jet, rate, Jet, Trajectory};
+
+/// The actuators whose duty a run reports: the legs' forces, the luffing cylinder's and the
+/// telescope's forces, the slewing torque.
+pub const DUTY_ACTUATORS: [&str; 6] = ["F1", "F2", "F3", "F4", "F5", "T1"];
+
+/// The platform's legs among [`DUTY_ACTUATORS`] (what `legs` stands for in a `[duty]` table).
+const LEGS: [&str; 3] = ["F1", "F2", "F3"];
 
 /// Most time steps one scenario runs (ten hours at 100 Hz).
 pub const MAX_STEPS: u64 = 3_600_000;
@@ -186,6 +198,8 @@ struct ScenarioSpec {
     parameters: Option<Spanned<toml::Table>>,
     #[serde(default)]
     sweep: Option<Spanned<BTreeMap<String, Vec<f64>>>>,
+    #[serde(default)]
+    duty: Option<DutySpec>,
 }
 
 /// The person walking the gangway: at rest at `start` until `start_time`, then at `speed`
@@ -240,6 +254,9 @@ pub struct Scenario {
     pub parameters: Parameters,
     /// The swept parameter (a MODEL.md name or `m_pp`) and its values.
     pub sweep: Option<(String, Vec<f64>)>,
+    /// What the actuators' duty analysis of the scenario's own scheme uses (`[duty]`; the
+    /// defaults without one).
+    pub duty: DutySettings,
 }
 
 /// What a motion in a scenario file moves: a length (m) takes no `_deg` keys.
@@ -406,6 +423,13 @@ impl Source<'_> {
         Parameters::from_toml(self.file, &text).map_err(|e| self.error(table.span(), format!("[parameters]: {e}")))
     }
 
+    /// The `[duty]` table for the platform's legs and the gangway's actuators.
+    fn duty(&self, spec: &Option<DutySpec>) -> Result<DutySettings, ScenarioError> {
+        let Some(spec) = spec else { return Ok(DutySettings::default()) };
+        let place = |span: Range<usize>, message: String| self.error(span, message);
+        DutySettings::check(spec, "duty.", &DUTY_ACTUATORS, &LEGS, &place)
+    }
+
     /// The swept name (a parameter or `m_pp`) and its distinct finite values.
     fn sweep(
         &self,
@@ -446,6 +470,7 @@ impl Scenario {
         let parameters = text.parameters(&spec.parameters)?;
         let sweep = text.sweep(&spec.sweep, &parameters)?;
         let sweep_span = spec.sweep.as_ref().map_or(0..0, |table| table.span());
+        let duty = text.duty(&spec.duty)?;
         let scenario = Scenario {
             description: spec.description,
             duration,
@@ -461,6 +486,7 @@ impl Scenario {
             person,
             parameters,
             sweep,
+            duty,
         };
         // Each swept value goes through the checks now, not half way through a run.
         if let Some((name, values)) = &scenario.sweep {

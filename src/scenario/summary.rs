@@ -7,6 +7,7 @@ use serde_json::{json, Value};
 
 use super::schema::Scenario;
 use super::simulation::{Limit, Sample, Scheme};
+use crate::duty::Duty;
 use crate::machine::Parameters;
 
 /// The forces summarised in `summary.json`, by output column.
@@ -168,13 +169,14 @@ fn compensation_json(schemes: &BTreeMap<Scheme, SchemeRecord>) -> Value {
 }
 
 /// `summary.json` of a run of `scenario` with `parameters`: the statistics of every force of its
-/// own scheme `main`, and every scheme's record.
+/// own scheme `main`, every scheme's record, and the actuators' duty under `main`.
 pub(super) fn summary_json(
     scenario: &Scenario,
     parameters: &Parameters,
     main: Scheme,
     forces: &BTreeMap<&'static str, Statistics>,
     schemes: &BTreeMap<Scheme, SchemeRecord>,
+    duty: &Duty,
 ) -> Value {
     json!({
         "description": scenario.description,
@@ -187,6 +189,7 @@ pub(super) fn summary_json(
         "forces": forces.iter().map(|(name, s)| ((*name).to_owned(), s.json())).collect::<serde_json::Map<_, _>>(),
         "compensation": compensation_json(schemes),
         "saturations": schemes[&main].saturations.json(),
+        "duty": duty.json(),
         "parameters": parameters.to_map(),
     })
 }

@@ -1,0 +1,30 @@
+//! What goes wrong in a duty analysis, with the place it went wrong.
+
+use std::path::PathBuf;
+
+use thiserror::Error;
+
+/// A duty analysis that cannot be made or written.
+#[derive(Debug, Error)]
+pub enum DutyError {
+    /// A settings file that cannot be used: the file, the line and what is wrong.
+    #[error("{file}:{line}: {message}")]
+    Settings { file: String, line: usize, message: String },
+    /// A series file that cannot be read, or a column it lacks.
+    #[error("{file}: {message}")]
+    Series { file: String, message: String },
+    /// A value of a series file that cannot be used.
+    #[error("{file}: line {line} (row {row}): column `{column}`: {message}")]
+    Value { file: String, line: u64, row: u64, column: String, message: String },
+    #[error("{file}: {samples} sample(s): a duty analysis needs at least two")]
+    TooFewSamples { file: String, samples: usize },
+    /// A `--column` argument that is not `FORCE` or `FORCE:SPEED`.
+    #[error("`--column {0}`: give a force column, or FORCE:SPEED with its actuator's speed column")]
+    ColumnArgument(String),
+    #[error("{}: {source}", path.display())]
+    Output { path: PathBuf, source: std::io::Error },
+    #[error("{}: {message}", path.display())]
+    Plot { path: PathBuf, message: String },
+    #[error(transparent)]
+    Json(#[from] serde_json::Error),
+}

@@ -1,0 +1,86 @@
+//! Actuator duty: what a run's whole history asks of each actuator, beyond its peak force.
+//!
+//! Rainflow cycles per ASTM E1049-85 ([`rainflow`]), their range histogram, damage-equivalent
+//! loads and Miner damage ([`fatigue`]), the mechanical power `P = F·v` and a hydraulic
+//! actuator's flow ([`power`]), asked for by [`DutySettings`] and gathered per actuator by
+//! [`duty`]. `gangway run` adds the result to its summary; `gangway duty` computes it for series
+//! from elsewhere ([`read_series`], [`write_duty`]).
+
+mod analysis;
+mod error;
+mod fatigue;
+mod plot;
+mod power;
+mod rainflow;
+mod series_file;
+mod settings;
+
+use std::path::Path;
+
+pub use analysis::{duty, ActuatorDuty, ActuatorSeries, Duty};
+pub use error::DutyError;
+pub use fatigue::{damage_equivalent_load, miner_damage, RangeHistogram, SnCurve};
+pub use power::{FlowStatistics, HydraulicActuator, PowerStatistics};
+pub use rainflow::{rainflow, Cycle, Rainflow};
+pub use series_file::{read_series, SeriesTable};
+pub use settings::{DutySettings, DutySpec, Place, DEFAULT_BINS, DEFAULT_SLOPES};
+
+/// The unit of an actuator's force by its MODEL.md name: torques `T…` in N·m, forces in N;
+/// another tool's column keeps no unit.
+pub fn force_unit(name: &str) -> &'static str {
+    if name.starts_with('T') && name[1..].chars().all(|c| c.is_ascii_digit()) && name.len() > 1 {
+        "N·m"
+    } else if name.starts_with('F') {
+        "N"
+    } else {
+        ""
+    }
+}
+
+/// Writes `duty.json` and one range histogram `duty_<actuator>.svg` per actuator into
+/// `directory`.
+pub fn write_duty(directory: &Path, duty: &Duty) -> Result<(), DutyError> {
+    let path = directory.join("duty.json");
+    let text = serde_json::to_string_pretty(&duty.json())? + "\n";
+    std::fs::write(&path, text).map_err(|source| DutyError::Output { path: path.clone(), source })?;
+    write_histograms(directory, duty)
+}
+
+/// One range histogram `duty_<actuator>.svg` per actuator, into `directory`.
+pub fn write_histograms(directory: &Path, duty: &Duty) -> Result<(), DutyError> {
+    for actuator in &duty.actuators {
+        plot::histogram(&directory.join(format!("duty_{}.svg", file_stem(&actuator.name))), actuator)?;
+    }
+    Ok(())
+}
+
+/// An actuator's name as part of a file name.
+fn file_stem(name: &str) -> String {
+    name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' || c == '-' { c } else { '_' }).collect()
+}
+
+/// Reads a settings file for `gangway duty` for the actuators `actuators`.
+pub fn load_settings(path: &Path, actuators: &[&str]) -> Result<DutySettings, DutyError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| DutyError::Series { file: file.clone(), message: e.to_string() })?;
+    let line_of = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
+    let spec: DutySpec = toml::from_str(&text).map_err(|e| DutyError::Settings {
+        file: file.clone(),
+        line: e.span().map_or(1, |s| line_of(s.start)),
+        message: e.message().to_owned(),
+    })?;
+    let place = |span: std::ops::Range<usize>, message: String| DutyError::Settings { file: file.clone(), line: line_of(span.start), message };
+    DutySettings::check(&spec, "", actuators, &[], &place)
+}
+
+/// A `--column` argument: a force column, or `FORCE:SPEED` with its actuator's speed column.
+pub fn column_argument(argument: &str) -> Result<(String, Option<String>), DutyError> {
+    let bad = || DutyError::ColumnArgument(argument.to_owned());
+    let mut parts = argument.split(':');
+    let force = parts.next().filter(|f| !f.is_empty()).ok_or_else(bad)?;
+    let speed = parts.next();
+    if parts.next().is_some() || speed.is_some_and(str::is_empty) {
+        return Err(bad());
+    }
+    Ok((force.to_owned(), speed.map(str::to_owned)))
+}

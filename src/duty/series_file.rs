@@ -1,0 +1,77 @@
+//! Series from elsewhere for `gangway duty`: a CSV file with a header, a time column `t` and the
+//! columns asked for (a measured log, another tool's output, or a `gangway run` time series).
+
+use std::path::Path;
+
+use super::error::DutyError;
+
+/// The columns read from a series file: time (s) and each asked-for column's values, in the
+/// order asked.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeriesTable {
+    pub time: Vec<f64>,
+    pub columns: Vec<(String, Vec<f64>)>,
+}
+
+impl SeriesTable {
+    /// The values of `name` (asked for when read).
+    pub fn column(&self, name: &str) -> &[f64] {
+        &self.columns.iter().find(|(n, _)| n == name).expect("a column asked for").1
+    }
+}
+
+/// Reads `t` and `columns` from the CSV file at `path`: every value finite, at least two rows,
+/// times strictly increasing; an error names the file, line, row and column.
+pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyError> {
+    let file = path.display().to_string();
+    let unreadable = |message: String| DutyError::Series { file: file.clone(), message };
+    let mut reader =
+        csv::ReaderBuilder::new().has_headers(true).from_path(path).map_err(|e| unreadable(e.to_string()))?;
+    let header = reader.byte_headers().map_err(|e| unreadable(e.to_string()))?.clone();
+    let names: Vec<String> = header.iter().map(|h| String::from_utf8_lossy(h).trim().to_owned()).collect();
+    let position = |name: &str| -> Result<usize, DutyError> {
+        names.iter().position(|n| n == name).ok_or_else(|| {
+            DutyError::Series { file: file.clone(), message: format!("header: no column `{name}` (the header has {})", names.join(", ")) }
+        })
+    };
+    let time_position = position("t")?;
+    let positions: Vec<usize> = columns.iter().map(|c| position(c)).collect::<Result<_, _>>()?;
+    let mut table = SeriesTable { time: Vec::new(), columns: columns.iter().map(|c| (c.clone(), Vec::new())).collect() };
+    let mut record = csv::ByteRecord::new();
+    let mut row = 0u64;
+    loop {
+        match reader.read_byte_record(&mut record) {
+            Ok(false) => break,
+            Ok(true) => {}
+            Err(e) => return Err(unreadable(e.to_string())),
+        }
+        row += 1;
+        let line = record.position().map_or(0, |p| p.line());
+        let value = |k: usize, column: &str| -> Result<f64, DutyError> {
+            let bad = |message: String| DutyError::Value { file: file.clone(), line, row, column: column.to_owned(), message };
+            let bytes = record.get(k).ok_or_else(|| bad("missing field".to_owned()))?;
+            let field = std::str::from_utf8(bytes).map(str::trim).map_err(|_| bad("not UTF-8 text".to_owned()))?;
+            let x: f64 = field.parse().map_err(|_| bad(format!("malformed number `{field}`")))?;
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(bad(format!("non-finite value `{field}`")))
+            }
+        };
+        let t = value(time_position, "t")?;
+        if let Some(previous) = table.time.last() {
+            if t <= *previous {
+                let message = format!("time {t} s does not increase (the row before is at {previous} s)");
+                return Err(DutyError::Value { file: file.clone(), line, row, column: "t".to_owned(), message });
+            }
+        }
+        table.time.push(t);
+        for ((name, values), &k) in table.columns.iter_mut().zip(&positions) {
+            values.push(value(k, name)?);
+        }
+    }
+    if table.time.len() < 2 {
+        return Err(DutyError::TooFewSamples { file, samples: table.time.len() });
+    }
+    Ok(table)
+}
