@@ -94,12 +94,12 @@ pub fn mass_matrix<S: RealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta = q[0];
-    let c_0: S = nalgebra::convert::<f64, S>(0.0);
+    let zero: S = nalgebra::convert::<f64, S>(0.0);
     let cos_theta = theta.cos();
     let mass_theta_theta = d.m_times_r_squared;
     let mass_phi_phi = d.m_times_r_squared
         - d.m_times_r_squared * (cos_theta * cos_theta);
-    nalgebra::SMatrix::<S, 2, 2>::from([[mass_theta_theta, c_0], [c_0, mass_phi_phi]])
+    nalgebra::SMatrix::<S, 2, 2>::from([[mass_theta_theta, zero], [zero, mass_phi_phi]])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
@@ -130,9 +130,9 @@ pub fn gravity<S: RealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[0];
-    let c_0: S = nalgebra::convert::<f64, S>(0.0);
+    let zero: S = nalgebra::convert::<f64, S>(0.0);
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 2>::from([d.g_times_m_times_r * sin_theta, c_0])
+    nalgebra::SVector::<S, 2>::from([d.g_times_m_times_r * sin_theta, zero])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]

@@ -141,9 +141,9 @@ pub fn gravity<S: RealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[1];
-    let c_0: S = nalgebra::convert::<f64, S>(0.0);
+    let zero: S = nalgebra::convert::<f64, S>(0.0);
     let sin_theta = theta.sin();
-    nalgebra::SVector::<S, 2>::from([c_0, -(d.g_times_m_pole_times_l * sin_theta)])
+    nalgebra::SVector::<S, 2>::from([zero, -(d.g_times_m_pole_times_l * sin_theta)])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]

@@ -80,7 +80,7 @@ pub struct DerivedParameters<S> {
     /// `g*m2*l2`
     pub g_times_m2_times_l2: S,
     /// `0.5*l1*l1*(m1 + m2)`
-    pub kinetic_energy_k1: S,
+    pub kinetic_energy_coefficient1: S,
     /// `0.5*m2*l2^2`
     pub half_times_m2_times_l2_squared: S,
 }
@@ -99,7 +99,7 @@ impl<S: RealField + Copy> DerivedParameters<S> {
             m2_times_l2_squared: m2_times_l2_squared,
             g_times_l1_times_m1_plus_m2: d.g * d.l1 * m1_plus_m2,
             g_times_m2_times_l2: d.g * d.m2 * d.l2,
-            kinetic_energy_k1: half * l1_times_l1_times_m1_plus_m2,
+            kinetic_energy_coefficient1: half * l1_times_l1_times_m1_plus_m2,
             half_times_m2_times_l2_squared: half * m2_times_l2_squared,
         }
     }
@@ -224,7 +224,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let cos_theta1_minus_theta2 = (theta1 - theta2).cos();
     theta1_d
         * (d.m2_times_l1_times_l2 * cos_theta1_minus_theta2 * theta2_d
-            + d.kinetic_energy_k1 * theta1_d)
+            + d.kinetic_energy_coefficient1 * theta1_d)
         + d.half_times_m2_times_l2_squared * (theta2_d * theta2_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.

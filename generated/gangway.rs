@@ -178,19 +178,19 @@ pub struct DerivedParameters<S> {
     /// `l_b2^2*m_cyl_rod`
     pub l_b2_squared_times_m_cyl_rod: S,
     /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub mass_gamma_gamma_k1: S,
+    pub mass_gamma_gamma_coefficient1: S,
     /// `0.5*(-l_b2^2 - l_b1^2)`
-    pub mass_gamma_gamma_k2: S,
+    pub mass_gamma_gamma_coefficient2: S,
     /// `l_b1*l_b2*sin(psi_c)`
     pub l_b1_times_l_b2_times_sin_psi_c: S,
     /// `l_b1*l_b2*cos(psi_c)`
     pub l_b1_times_l_b2_times_cos_psi_c: S,
     /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_gamma_gamma_k3: S,
+    pub mass_gamma_gamma_coefficient3: S,
     /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_gamma_gamma_k4: S,
+    pub mass_gamma_gamma_coefficient4: S,
     /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_gamma_gamma_k5: S,
+    pub mass_gamma_gamma_coefficient5: S,
     /// `-2*m_tele*l_m2`
     pub minus_two_times_m_tele_times_l_m2: S,
     /// `m_main*l_m1^2`
@@ -198,11 +198,11 @@ pub struct DerivedParameters<S> {
     /// `m_tele*l_m2^2`
     pub m_tele_times_l_m2_squared: S,
     /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub mass_gamma_gamma_k6: S,
+    pub mass_gamma_gamma_coefficient6: S,
     /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub mass_gamma_gamma_k7: S,
+    pub mass_gamma_gamma_coefficient7: S,
     /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_gamma_gamma_k8: S,
+    pub mass_gamma_gamma_coefficient8: S,
     /// `m_main*l_m1`
     pub m_main_times_l_m1: S,
     /// `m_tele*l_m2`
@@ -210,227 +210,227 @@ pub struct DerivedParameters<S> {
     /// `l_b2*m_cyl_rod`
     pub l_b2_times_m_cyl_rod: S,
     /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub mass_gamma_base_x_k1: S,
+    pub mass_gamma_base_x_coefficient1: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub mass_gamma_base_x_k2: S,
+    pub mass_gamma_base_x_coefficient2: S,
     /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_gamma_base_x_k3: S,
+    pub mass_gamma_base_x_coefficient3: S,
     /// `h_b*l_b2*m_cyl_rod`
     pub h_b_times_l_b2_times_m_cyl_rod: S,
     /// `l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub mass_gamma_base_rotation_x_k1: S,
+    pub mass_gamma_base_rotation_x_coefficient1: S,
     /// `0.5*l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_gamma_base_rotation_x_k2: S,
+    pub mass_gamma_base_rotation_x_coefficient2: S,
     /// `h_b*m_tele`
     pub h_b_times_m_tele: S,
     /// `h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub mass_gamma_base_rotation_x_k3: S,
+    pub mass_gamma_base_rotation_x_coefficient3: S,
     /// `m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2]`
-    pub mass_gamma_base_rotation_x_k4: S,
+    pub mass_gamma_base_rotation_x_coefficient4: S,
     /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_gamma_base_rotation_x_k5: S,
+    pub mass_gamma_base_rotation_x_coefficient5: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub half_times_mass_gamma_gamma_k5: S,
+    pub mass_gamma_base_rotation_x_coefficient6: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)*(h_b + l_b1*sin(psi_c))`
-    pub mass_gamma_base_rotation_x_k6: S,
+    pub mass_gamma_base_rotation_x_coefficient7: S,
     /// `l_b1*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + -2*l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub mass_gamma_base_rotation_x_k7: S,
+    pub mass_gamma_base_rotation_x_coefficient8: S,
     /// `0.5*l_b1*l_b1*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_gamma_base_rotation_x_k8: S,
+    pub mass_gamma_base_rotation_x_coefficient9: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub mass_alpha_alpha_k1: S,
+    pub mass_alpha_alpha_coefficient1: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub mass_alpha_alpha_k2: S,
+    pub mass_alpha_alpha_coefficient2: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.75*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub mass_alpha_alpha_k3: S,
+    pub mass_alpha_alpha_coefficient3: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub mass_alpha_alpha_k4: S,
+    pub mass_alpha_alpha_coefficient4: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_alpha_alpha_k5: S,
+    pub mass_alpha_alpha_coefficient5: S,
     /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_alpha_alpha_k6: S,
+    pub mass_alpha_alpha_coefficient6: S,
     /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_alpha_alpha_k7: S,
+    pub mass_alpha_alpha_coefficient7: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_alpha_alpha_k8: S,
+    pub mass_alpha_alpha_coefficient8: S,
     /// `0.125*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_alpha_alpha_k9: S,
+    pub mass_alpha_alpha_coefficient9: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_alpha_alpha_k10: S,
+    pub mass_alpha_alpha_coefficient10: S,
     /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub mass_alpha_alpha_k11: S,
+    pub mass_alpha_alpha_coefficient11: S,
     /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
-    pub mass_alpha_alpha_k12: S,
+    pub mass_alpha_alpha_coefficient12: S,
     /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub mass_alpha_alpha_k13: S,
+    pub mass_alpha_alpha_coefficient13: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_x_k1: S,
+    pub mass_alpha_base_x_coefficient1: S,
     /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_x_k2: S,
+    pub mass_alpha_base_x_coefficient2: S,
     /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_x_k3: S,
+    pub mass_alpha_base_x_coefficient3: S,
     /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_x_k4: S,
+    pub mass_alpha_base_x_coefficient4: S,
     /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_z_k1: S,
+    pub mass_alpha_base_z_coefficient1: S,
     /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
-    pub mass_alpha_base_z_k2: S,
+    pub mass_alpha_base_z_coefficient2: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_z_k3: S,
+    pub mass_alpha_base_z_coefficient3: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub mass_alpha_base_rotation_x_k1: S,
+    pub mass_alpha_base_rotation_x_coefficient1: S,
     /// `0.5*h_b*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_rotation_x_k2: S,
+    pub mass_alpha_base_rotation_x_coefficient2: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(0.5 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub mass_alpha_base_rotation_x_k3: S,
+    pub mass_alpha_base_rotation_x_coefficient3: S,
     /// `0.5*h_b*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_rotation_x_k4: S,
+    pub mass_alpha_base_rotation_x_coefficient4: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub mass_alpha_base_rotation_x_k5: S,
+    pub mass_alpha_base_rotation_x_coefficient5: S,
     /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub mass_base_x_base_rotation_y_k1: S,
+    pub mass_base_x_base_rotation_y_coefficient1: S,
     /// `m_slew*z_slew`
     pub m_slew_times_z_slew: S,
     /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub mass_base_x_base_rotation_y_k2: S,
+    pub mass_base_x_base_rotation_y_coefficient2: S,
     /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_base_x_base_rotation_y_k3: S,
+    pub mass_base_x_base_rotation_y_coefficient3: S,
     /// `2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub mass_base_rotation_x_base_rotation_x_k1: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient1: S,
     /// `0.5*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_base_rotation_x_base_rotation_x_k2: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient2: S,
     /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub mass_base_rotation_x_base_rotation_x_k3: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient3: S,
     /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_base_rotation_x_base_rotation_x_k4: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient4: S,
     /// `2*m_tele*l_m2`
     pub two_times_m_tele_times_l_m2: S,
     /// `2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub mass_base_rotation_x_base_rotation_x_k5: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient5: S,
     /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_base_rotation_x_base_rotation_x_k6: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient6: S,
     /// `2*h_b*m_tele`
     pub two_times_h_b_times_m_tele: S,
     /// `2*h_b*l_b2*m_cyl_rod`
-    pub mass_base_rotation_x_base_rotation_x_k7: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient7: S,
     /// `2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub mass_base_rotation_x_base_rotation_x_k8: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient8: S,
     /// `l_b1*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_base_rotation_x_base_rotation_x_k9: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient9: S,
     /// `h_b*(h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod) + 2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub mass_base_rotation_x_base_rotation_x_k10: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient10: S,
     /// `m_slew*z_slew^2`
     pub m_slew_times_z_slew_squared: S,
     /// `l_b1^2*m_cyl_barrel`
     pub l_b1_squared_times_m_cyl_barrel: S,
     /// `2*h_b*(m_main*l_m1 - m_tele*l_m2)`
-    pub mass_base_rotation_x_base_rotation_x_k11: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient11: S,
     /// `2*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub mass_base_rotation_x_base_rotation_x_k12: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient12: S,
     /// `0.5*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_base_rotation_x_base_rotation_x_k13: S,
+    pub mass_base_rotation_x_base_rotation_x_coefficient13: S,
     /// `2*h_b`
     pub two_times_h_b: S,
     /// `h_b^2`
     pub h_b_squared: S,
     /// `l_b1*l_b1*m_cyl_barrel*(-cos(psi_c)^2 + 1)`
-    pub mass_base_rotation_y_base_rotation_y_k1: S,
+    pub mass_base_rotation_y_base_rotation_y_coefficient1: S,
     /// `-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub mass_base_rotation_y_base_rotation_y_k2: S,
+    pub mass_base_rotation_y_base_rotation_y_coefficient2: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub mass_base_rotation_y_base_rotation_y_k3: S,
+    pub mass_base_rotation_y_base_rotation_y_coefficient3: S,
     /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_base_rotation_y_base_rotation_y_k4: S,
+    pub mass_base_rotation_y_base_rotation_y_coefficient4: S,
     /// `-2*h_b`
     pub minus_two_times_h_b: S,
     /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub bias_gamma_k1: S,
+    pub bias_gamma_coefficient1: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*(m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2) - m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2)`
-    pub bias_gamma_k2: S,
+    pub bias_gamma_coefficient2: S,
     /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub bias_gamma_k3: S,
+    pub bias_gamma_coefficient3: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_gamma_k4: S,
+    pub bias_gamma_coefficient4: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_gamma_k5: S,
+    pub bias_gamma_coefficient5: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_gamma_k6: S,
+    pub bias_gamma_coefficient6: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k7: S,
+    pub bias_gamma_coefficient7: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k8: S,
+    pub bias_gamma_coefficient8: S,
     /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_gamma_k9: S,
+    pub bias_gamma_coefficient9: S,
     /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub bias_gamma_k10: S,
+    pub bias_gamma_coefficient10: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_gamma_k11: S,
+    pub bias_gamma_coefficient11: S,
     /// `0.5*l_b1^2*l_b2^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub bias_gamma_k12: S,
+    pub bias_gamma_coefficient12: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_gamma_k13: S,
+    pub bias_gamma_coefficient13: S,
     /// `0.5*(I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2] + I_main[1] + I_tele[1] + I_pp[1])`
-    pub bias_gamma_k14: S,
+    pub bias_gamma_coefficient14: S,
     /// `2*l_b2^2*m_cyl_rod`
-    pub bias_gamma_k15: S,
+    pub bias_gamma_coefficient15: S,
     /// `-4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub bias_gamma_k16: S,
+    pub bias_gamma_coefficient16: S,
     /// `l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_gamma_k17: S,
+    pub bias_gamma_coefficient17: S,
     /// `4*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k18: S,
+    pub bias_gamma_coefficient18: S,
     /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub two_times_mass_gamma_gamma_k5: S,
+    pub bias_gamma_coefficient19: S,
     /// `-4*m_tele*l_m2`
     pub minus_four_times_m_tele_times_l_m2: S,
     /// `2*m_tele`
     pub two_times_m_tele: S,
     /// `2*(m_main*l_m1^2 - I_main[0] + I_main[2] + m_tele*l_m2^2 - I_tele[0] + I_tele[2] - I_pp[0] + I_pp[2])`
-    pub bias_gamma_k19: S,
+    pub bias_gamma_coefficient20: S,
     /// `2*(-I_slew[0] + I_slew[1] + I_main[1] - I_main[2] + I_tele[1] - I_tele[2] + I_pp[1] - I_pp[2] + l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub bias_gamma_k20: S,
+    pub bias_gamma_coefficient21: S,
     /// `-4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub bias_gamma_k21: S,
+    pub bias_gamma_coefficient22: S,
     /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_gamma_k22: S,
+    pub bias_gamma_coefficient23: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k23: S,
+    pub bias_gamma_coefficient24: S,
     /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub bias_gamma_k24: S,
+    pub bias_gamma_coefficient25: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub half_times_mass_alpha_alpha_k6: S,
+    pub bias_gamma_coefficient26: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_gamma_k25: S,
+    pub bias_gamma_coefficient27: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k26: S,
+    pub bias_gamma_coefficient28: S,
     /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub bias_gamma_k27: S,
+    pub bias_gamma_coefficient29: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_gamma_k28: S,
+    pub bias_gamma_coefficient30: S,
     /// `0.5*(I_main[1] + I_tele[1] + I_pp[1] + I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub bias_alpha_k1: S,
+    pub bias_alpha_coefficient1: S,
     /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k2: S,
+    pub bias_alpha_coefficient2: S,
     /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub bias_alpha_k3: S,
+    pub bias_alpha_coefficient3: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_alpha_k4: S,
+    pub bias_alpha_coefficient4: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k5: S,
+    pub bias_alpha_coefficient5: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k6: S,
+    pub bias_alpha_coefficient6: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k7: S,
+    pub bias_alpha_coefficient7: S,
     /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k8: S,
+    pub bias_alpha_coefficient8: S,
     /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c))`
-    pub bias_alpha_k9: S,
+    pub bias_alpha_coefficient9: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_alpha_k10: S,
+    pub bias_alpha_coefficient10: S,
     /// `-0.5*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub bias_alpha_k11: S,
+    pub bias_alpha_coefficient11: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k12: S,
+    pub bias_alpha_coefficient12: S,
     /// `0.5*I_main[1]`
     pub half_times_I_main_1: S,
     /// `0.5*I_tele[1]`
@@ -450,243 +450,243 @@ pub struct DerivedParameters<S> {
     /// `0.5*I_pp[2]`
     pub half_times_I_pp_2: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-0.5 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-0.5 + cos(psi_c)^2)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k13: S,
+    pub bias_alpha_coefficient13: S,
     /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub bias_alpha_k14: S,
+    pub bias_alpha_coefficient14: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(0.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k15: S,
+    pub bias_alpha_coefficient15: S,
     /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k16: S,
+    pub bias_alpha_coefficient16: S,
     /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k17: S,
+    pub bias_alpha_coefficient17: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) - l_b1*m_cyl_barrel*d_cyl_barrel) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k18: S,
+    pub bias_alpha_coefficient18: S,
     /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k19: S,
+    pub bias_alpha_coefficient19: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k20: S,
+    pub bias_alpha_coefficient20: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k21: S,
+    pub bias_alpha_coefficient21: S,
     /// `l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k22: S,
+    pub bias_alpha_coefficient22: S,
     /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*cos(psi_c)^2) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k23: S,
+    pub bias_alpha_coefficient23: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k24: S,
+    pub bias_alpha_coefficient24: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub half_times_bias_alpha_k17: S,
+    pub half_times_bias_alpha_coefficient17: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k25: S,
+    pub bias_alpha_coefficient25: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k26: S,
+    pub bias_alpha_coefficient26: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_alpha_k27: S,
+    pub bias_alpha_coefficient27: S,
     /// `0.5*l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub bias_alpha_k28: S,
+    pub bias_alpha_coefficient28: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k29: S,
+    pub bias_alpha_coefficient29: S,
     /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub bias_alpha_k30: S,
+    pub bias_alpha_coefficient30: S,
     /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(1 - cos(psi_c)^2)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub bias_alpha_k31: S,
+    pub bias_alpha_coefficient31: S,
     /// `0.25*l_b1*l_b2*sin(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k32: S,
+    pub bias_alpha_coefficient32: S,
     /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub bias_alpha_k33: S,
+    pub bias_alpha_coefficient33: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k34: S,
+    pub bias_alpha_coefficient34: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k35: S,
+    pub bias_alpha_coefficient35: S,
     /// `0.25*l_b1*l_b2*cos(psi_c)*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k36: S,
+    pub bias_alpha_coefficient36: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k37: S,
+    pub bias_alpha_coefficient37: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub bias_alpha_k38: S,
+    pub bias_alpha_coefficient38: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k39: S,
+    pub bias_alpha_coefficient39: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
-    pub bias_alpha_k40: S,
+    pub bias_alpha_coefficient40: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k41: S,
+    pub bias_alpha_coefficient41: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k42: S,
+    pub bias_alpha_coefficient42: S,
     /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k43: S,
+    pub bias_alpha_coefficient43: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k44: S,
+    pub bias_alpha_coefficient44: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k45: S,
+    pub bias_alpha_coefficient45: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub bias_alpha_k46: S,
+    pub bias_alpha_coefficient46: S,
     /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k47: S,
+    pub bias_alpha_coefficient47: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_alpha_k48: S,
+    pub bias_alpha_coefficient48: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
-    pub bias_alpha_k49: S,
+    pub bias_alpha_coefficient49: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
-    pub bias_alpha_k50: S,
+    pub bias_alpha_coefficient50: S,
     /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub four_times_bias_alpha_k17: S,
+    pub four_times_bias_alpha_coefficient17: S,
     /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k51: S,
+    pub bias_alpha_coefficient51: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
-    pub bias_alpha_k52: S,
+    pub bias_alpha_coefficient52: S,
     /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k53: S,
+    pub bias_alpha_coefficient53: S,
     /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k54: S,
+    pub bias_alpha_coefficient54: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k55: S,
+    pub bias_alpha_coefficient55: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
-    pub bias_alpha_k56: S,
+    pub bias_alpha_coefficient56: S,
     /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_alpha_k57: S,
+    pub bias_alpha_coefficient57: S,
     /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k58: S,
+    pub bias_alpha_coefficient58: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k59: S,
+    pub bias_alpha_coefficient59: S,
     /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub two_times_mass_alpha_alpha_k6: S,
+    pub bias_alpha_coefficient60: S,
     /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
-    pub bias_alpha_k60: S,
+    pub bias_alpha_coefficient61: S,
     /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub bias_alpha_k61: S,
+    pub bias_alpha_coefficient62: S,
     /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub bias_alpha_k62: S,
+    pub bias_alpha_coefficient63: S,
     /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub bias_alpha_k63: S,
+    pub bias_alpha_coefficient64: S,
     /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub bias_alpha_k64: S,
+    pub bias_alpha_coefficient65: S,
     /// `-2*m_tele`
     pub minus_two_times_m_tele: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1))`
-    pub bias_base_x_k1: S,
+    pub bias_base_x_coefficient1: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub bias_base_x_k2: S,
+    pub bias_base_x_coefficient2: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25))`
-    pub bias_base_x_k3: S,
+    pub bias_base_x_coefficient3: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub bias_base_x_k4: S,
+    pub bias_base_x_coefficient4: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5))`
-    pub bias_base_x_k5: S,
+    pub bias_base_x_coefficient5: S,
     /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_base_x_k6: S,
+    pub bias_base_x_coefficient6: S,
     /// `1.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_base_x_k7: S,
+    pub bias_base_x_coefficient7: S,
     /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_base_x_k8: S,
+    pub bias_base_x_coefficient8: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub bias_base_x_k9: S,
+    pub bias_base_x_coefficient9: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_base_x_k10: S,
+    pub bias_base_x_coefficient10: S,
     /// `-m_slew - m_main - m_tele - m_cyl_barrel - m_cyl_rod`
-    pub bias_base_x_k11: S,
+    pub bias_base_x_coefficient11: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub bias_base_z_k1: S,
+    pub bias_base_z_coefficient1: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub bias_base_z_k2: S,
+    pub bias_base_z_coefficient2: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-1 + cos(psi_c)^2 + 0.5*(-1 + cos(psi_c)^2)) + m_cyl_rod*d_cyl_rod*(1 - cos(psi_c)^2 + 0.5*(1 - cos(psi_c)^2)))`
-    pub bias_base_z_k3: S,
+    pub bias_base_z_coefficient3: S,
     /// `1.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_base_z_k4: S,
+    pub bias_base_z_coefficient4: S,
     /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 1) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 1))`
-    pub bias_base_z_k5: S,
+    pub bias_base_z_coefficient5: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub bias_base_z_k6: S,
+    pub bias_base_z_coefficient6: S,
     /// `-2*l_b2^2*m_cyl_rod`
-    pub bias_base_rotation_x_k1: S,
+    pub bias_base_rotation_x_coefficient1: S,
     /// `4*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub bias_base_rotation_x_k2: S,
+    pub bias_base_rotation_x_coefficient2: S,
     /// `l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_base_rotation_x_k3: S,
+    pub bias_base_rotation_x_coefficient3: S,
     /// `4*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub four_times_bias_alpha_k22: S,
+    pub four_times_bias_alpha_coefficient22: S,
     /// `2*l_b1*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_base_rotation_x_k4: S,
+    pub bias_base_rotation_x_coefficient4: S,
     /// `4*m_tele*l_m2`
     pub four_times_m_tele_times_l_m2: S,
     /// `2*(-m_main*l_m1^2 + I_main[0] - I_main[2] - m_tele*l_m2^2 + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2])`
-    pub bias_base_rotation_x_k5: S,
+    pub bias_base_rotation_x_coefficient5: S,
     /// `2*(I_slew[0] - I_slew[1] - I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2] - l_b1^2*m_cyl_barrel*cos(psi_c)^2)`
-    pub bias_base_rotation_x_k6: S,
+    pub bias_base_rotation_x_coefficient6: S,
     /// `4*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub bias_base_rotation_x_k7: S,
+    pub bias_base_rotation_x_coefficient7: S,
     /// `l_b1*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_base_rotation_x_k8: S,
+    pub bias_base_rotation_x_coefficient8: S,
     /// `2*l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub two_times_mass_gamma_gamma_k6: S,
+    pub bias_base_rotation_x_coefficient9: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5)) + 0.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub bias_base_rotation_x_k9: S,
+    pub bias_base_rotation_x_coefficient10: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(1.5 - 2*cos(psi_c)^2 + 0.75 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1.5 + cos(psi_c)^2 - 0.75)) + h_b*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.5 + 1) + m_cyl_rod*d_cyl_rod*(-0.5 - 1)))`
-    pub bias_base_rotation_x_k10: S,
+    pub bias_base_rotation_x_coefficient11: S,
     /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25) + m_cyl_rod*d_cyl_rod*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25))`
-    pub bias_base_rotation_x_k11: S,
+    pub bias_base_rotation_x_coefficient12: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*(h_b*(m_cyl_barrel*d_cyl_barrel*(cos(psi_c)^2 - 0.5 + 0.5*cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-cos(psi_c)^2 + 0.5 - 0.5*cos(psi_c)^2 + 0.25)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(2*cos(psi_c)^2 - 0.5 + cos(psi_c)^2 - 0.25) + m_cyl_rod*d_cyl_rod*(-2*cos(psi_c)^2 + 0.5 - cos(psi_c)^2 + 0.25)))`
-    pub bias_base_rotation_x_k12: S,
+    pub bias_base_rotation_x_coefficient13: S,
     /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.5 - 1) + m_cyl_rod*d_cyl_rod*(0.5 + 1))`
-    pub bias_base_rotation_x_k13: S,
+    pub bias_base_rotation_x_coefficient14: S,
     /// `l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel*(-0.25 - 0.5) + m_cyl_rod*d_cyl_rod*(0.25 + 0.5)) + l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel*(-0.75 - 1.5) + m_cyl_rod*d_cyl_rod*(0.75 + 1.5)))`
-    pub bias_base_rotation_x_k14: S,
+    pub bias_base_rotation_x_coefficient15: S,
     /// `l_b1*l_b2*l_b2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(-1.5 + 3*cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(0.5 - cos(psi_c)^2)) + 1.5*h_b*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub bias_base_rotation_x_k15: S,
+    pub bias_base_rotation_x_coefficient16: S,
     /// `l_b1*l_b2*(0.5*h_b*l_b1*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub bias_base_rotation_x_k16: S,
+    pub bias_base_rotation_x_coefficient17: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(1.5*h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-3*m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod))`
-    pub bias_base_rotation_x_k17: S,
+    pub bias_base_rotation_x_coefficient18: S,
     /// `0.5*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_base_rotation_x_k18: S,
+    pub bias_base_rotation_x_coefficient19: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub bias_base_rotation_x_k19: S,
+    pub bias_base_rotation_x_coefficient20: S,
     /// `l_b1*l_b2*cos(psi_c)*(0.5*h_b*l_b1*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_base_rotation_x_k20: S,
+    pub bias_base_rotation_x_coefficient21: S,
     /// `0.5*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_base_rotation_x_k21: S,
+    pub bias_base_rotation_x_coefficient22: S,
     /// `h_b*l_b1*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel*(0.25 + 0.5) + m_cyl_rod*d_cyl_rod*(-0.25 - 0.5))`
-    pub bias_base_rotation_x_k22: S,
+    pub bias_base_rotation_x_coefficient23: S,
     /// `l_b1*l_b2*l_b2*cos(psi_c)*(h_b*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(1.5*m_cyl_barrel*d_cyl_barrel - 0.5*m_cyl_rod*d_cyl_rod))`
-    pub bias_base_rotation_x_k23: S,
+    pub bias_base_rotation_x_coefficient24: S,
     /// `-4*h_b*m_tele`
     pub minus_four_times_h_b_times_m_tele: S,
     /// `-4*h_b*l_b2*m_cyl_rod`
-    pub bias_base_rotation_x_k24: S,
+    pub bias_base_rotation_x_coefficient25: S,
     /// `4*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub bias_base_rotation_x_k25: S,
+    pub bias_base_rotation_x_coefficient26: S,
     /// `2*l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_base_rotation_x_k26: S,
+    pub bias_base_rotation_x_coefficient27: S,
     /// `h_b*(2*h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -4*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub bias_base_rotation_x_k27: S,
+    pub bias_base_rotation_x_coefficient28: S,
     /// `2*l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub bias_base_rotation_x_k28: S,
+    pub bias_base_rotation_x_coefficient29: S,
     /// `2*m_main*l_m1^2`
     pub two_times_m_main_times_l_m1_squared: S,
     /// `2*m_tele*l_m2^2`
     pub two_times_m_tele_times_l_m2_squared: S,
     /// `2*m_slew*z_slew^2`
-    pub bias_base_rotation_x_k29: S,
+    pub bias_base_rotation_x_coefficient30: S,
     /// `4*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub bias_base_rotation_x_k30: S,
+    pub bias_base_rotation_x_coefficient31: S,
     /// `4*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_base_rotation_x_k31: S,
+    pub bias_base_rotation_x_coefficient32: S,
     /// `l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_base_rotation_x_k32: S,
+    pub bias_base_rotation_x_coefficient33: S,
     /// `0.5*l_b1*l_b2*(l_b1*(h_b*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2)) + l_b1*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*(-cos(psi_c)^2 + 1)) + l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c))`
-    pub bias_base_rotation_y_k1: S,
+    pub bias_base_rotation_y_coefficient1: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(cos(psi_c)^2 - 1) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_base_rotation_y_k2: S,
+    pub bias_base_rotation_y_coefficient2: S,
     /// `-2*h_b*m_tele`
     pub minus_two_times_h_b_times_m_tele: S,
     /// `-2*h_b*l_b2*m_cyl_rod`
-    pub bias_base_rotation_y_k3: S,
+    pub bias_base_rotation_y_coefficient3: S,
     /// `2*l_b2*(h_b*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod) + l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod))`
-    pub bias_base_rotation_y_k4: S,
+    pub bias_base_rotation_y_coefficient4: S,
     /// `l_b1*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_base_rotation_y_k5: S,
+    pub bias_base_rotation_y_coefficient5: S,
     /// `h_b*(h_b*(-m_main - m_tele - m_cyl_barrel - m_cyl_rod) + -2*l_b1*m_cyl_barrel*sin(psi_c))`
-    pub bias_base_rotation_y_k6: S,
+    pub bias_base_rotation_y_coefficient6: S,
     /// `l_b1*l_b1*m_cyl_barrel*(cos(psi_c)^2 - 1)`
-    pub bias_base_rotation_y_k7: S,
+    pub bias_base_rotation_y_coefficient7: S,
     /// `0.5*I_slew[0]`
     pub half_times_I_slew_0: S,
     /// `0.5*I_slew[1]`
@@ -694,33 +694,33 @@ pub struct DerivedParameters<S> {
     /// `0.5*I_slew[2]`
     pub half_times_I_slew_2: S,
     /// `2*h_b*(-m_main*l_m1 + m_tele*l_m2)`
-    pub bias_base_rotation_y_k8: S,
+    pub bias_base_rotation_y_coefficient8: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-cos(psi_c)^2 + 1) + h_b*sin(psi_c)) - h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) + l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub bias_base_rotation_y_k9: S,
+    pub bias_base_rotation_y_coefficient9: S,
     /// `0.5*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub half_times_bias_base_rotation_x_k32: S,
+    pub bias_base_rotation_y_coefficient10: S,
     /// `-I_slew[0] + I_slew[1]`
     pub minus_I_slew_0_plus_I_slew_1: S,
     /// `I_main[0] + I_tele[0] + I_pp[0]`
-    pub euler_moment_main_arm_x_k1: S,
+    pub euler_moment_main_arm_x_coefficient1: S,
     /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
-    pub euler_moment_main_arm_x_k2: S,
+    pub euler_moment_main_arm_x_coefficient2: S,
     /// `l_b1*cos(psi_c)`
     pub l_b1_times_cos_psi_c: S,
     /// `h_b + l_b1*sin(psi_c)`
-    pub origin_acceleration_cylinder_y_k1: S,
+    pub origin_acceleration_cylinder_y_coefficient1: S,
     /// `l_b1*sin(psi_c)`
     pub l_b1_times_sin_psi_c: S,
     /// `I_cyl_barrel + I_cyl_rod`
     pub I_cyl_barrel_plus_I_cyl_rod: S,
     /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
-    pub euler_moment_main_arm_z_k1: S,
+    pub euler_moment_main_arm_z_coefficient1: S,
     /// `I_main[2] + I_tele[2] + I_pp[2]`
-    pub euler_moment_main_arm_z_k2: S,
+    pub euler_moment_main_arm_z_coefficient2: S,
     /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub euler_moment_main_arm_y_k1: S,
+    pub euler_moment_main_arm_y_coefficient1: S,
     /// `I_main[1] + I_tele[1] + I_pp[1]`
-    pub euler_moment_main_arm_y_k2: S,
+    pub euler_moment_main_arm_y_coefficient2: S,
     /// `-I_slew[1] + I_slew[2]`
     pub minus_I_slew_1_plus_I_slew_2: S,
     /// `-h_b - l_b1*sin(psi_c)`
@@ -728,11 +728,11 @@ pub struct DerivedParameters<S> {
     /// `I_slew[0] - I_slew[2]`
     pub I_slew_0_minus_I_slew_2: S,
     /// `l_b1*l_b1*m_cyl_barrel*(1 - cos(psi_c)^2)`
-    pub kinetic_energy_k1: S,
+    pub kinetic_energy_coefficient1: S,
     /// `2*(l_b1*(m_cyl_barrel*d_cyl_barrel*(l_b1*(-1 + cos(psi_c)^2) - h_b*sin(psi_c)) + h_b*m_cyl_rod*d_cyl_rod*sin(psi_c)) - l_b2^2*m_cyl_rod*d_cyl_rod)`
-    pub kinetic_energy_k2: S,
+    pub kinetic_energy_coefficient2: S,
     /// `0.5*(m_slew + m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub kinetic_energy_k3: S,
+    pub kinetic_energy_coefficient3: S,
     /// `0.5*m_tele`
     pub half_times_m_tele: S,
 }
@@ -744,461 +744,521 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let half: S = nalgebra::convert::<f64, S>(0.5);
         let two: S = nalgebra::convert::<f64, S>(2.0);
         let quarter: S = nalgebra::convert::<f64, S>(0.25);
-        let c_0_125: S = nalgebra::convert::<f64, S>(0.125);
-        let c_0_75: S = nalgebra::convert::<f64, S>(0.75);
+        let constant_0_125: S = nalgebra::convert::<f64, S>(0.125);
+        let constant_0_75: S = nalgebra::convert::<f64, S>(0.75);
         let one: S = nalgebra::convert::<f64, S>(1.0);
         let minus_half: S = nalgebra::convert::<f64, S>(-0.5);
         let minus_four: S = nalgebra::convert::<f64, S>(-4.0);
         let four: S = nalgebra::convert::<f64, S>(4.0);
-        let c_12: S = nalgebra::convert::<f64, S>(12.0);
-        let c_1_5: S = nalgebra::convert::<f64, S>(1.5);
+        let constant_12: S = nalgebra::convert::<f64, S>(12.0);
+        let constant_1_5: S = nalgebra::convert::<f64, S>(1.5);
         let three: S = nalgebra::convert::<f64, S>(3.0);
-        let c_6: S = nalgebra::convert::<f64, S>(6.0);
-        let c_2_25: S = nalgebra::convert::<f64, S>(2.25);
-        let c_4_5: S = nalgebra::convert::<f64, S>(4.5);
-        let c_8: S = nalgebra::convert::<f64, S>(8.0);
-        let minus_c_8: S = nalgebra::convert::<f64, S>(-8.0);
+        let constant_6: S = nalgebra::convert::<f64, S>(6.0);
+        let constant_2_25: S = nalgebra::convert::<f64, S>(2.25);
+        let constant_4_5: S = nalgebra::convert::<f64, S>(4.5);
+        let constant_8: S = nalgebra::convert::<f64, S>(8.0);
+        let minus_constant_8: S = nalgebra::convert::<f64, S>(-8.0);
         let sigma_plus_psi_c = d.sigma + d.psi_c;
         let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c.sin_cos();
         let l_b2_squared = d.l_b2 * d.l_b2;
         let l_b2_squared_times_m_cyl_rod = l_b2_squared * d.m_cyl_rod;
-        let mass_gamma_gamma_k1_t1 = l_b2_squared * d.m_cyl_rod * d.d_cyl_rod;
+        let mass_gamma_gamma_coefficient1_term1 = l_b2_squared * d.m_cyl_rod
+            * d.d_cyl_rod;
         let l_b1_squared = d.l_b1 * d.l_b1;
         let (sin_psi_c, cos_psi_c) = d.psi_c.sin_cos();
-        let mass_gamma_gamma_k3_t1 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let mass_gamma_gamma_coefficient3_term1 = d.m_cyl_barrel
+            * (d.d_cyl_barrel * d.d_cyl_barrel);
         let m_cyl_rod_times_d_cyl_rod_squared = d.m_cyl_rod
             * (d.d_cyl_rod * d.d_cyl_rod);
-        let mass_gamma_gamma_k3_t2 = -mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
-            - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod;
-        let bias_gamma_k17 = d.l_b2 * d.l_b2 * mass_gamma_gamma_k3_t2;
+        let mass_gamma_gamma_coefficient3_term2 = -mass_gamma_gamma_coefficient3_term1
+            - d.I_cyl_barrel - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod;
+        let bias_gamma_coefficient17 = d.l_b2 * d.l_b2
+            * mass_gamma_gamma_coefficient3_term2;
         let m_cyl_barrel_times_d_cyl_barrel = d.m_cyl_barrel * d.d_cyl_barrel;
         let m_cyl_rod_times_d_cyl_rod = d.m_cyl_rod * d.d_cyl_rod;
-        let mass_gamma_gamma_k4_t1 = m_cyl_barrel_times_d_cyl_barrel
+        let mass_gamma_gamma_coefficient4_term1 = m_cyl_barrel_times_d_cyl_barrel
             + m_cyl_rod_times_d_cyl_rod;
-        let mass_gamma_base_rotation_x_k5 = d.l_b1 * d.l_b2 * cos_psi_c
-            * mass_gamma_gamma_k4_t1;
-        let mass_gamma_gamma_k5_t1 = mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
-            + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod;
-        let mass_gamma_gamma_k5 = d.l_b1 * d.l_b2 * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let mass_gamma_base_rotation_x_coefficient5 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_coefficient4_term1;
+        let mass_gamma_gamma_coefficient5_term1 = mass_gamma_gamma_coefficient3_term1
+            + d.I_cyl_barrel + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod;
+        let mass_gamma_gamma_coefficient5 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
         let m_tele_times_l_m2 = d.m_tele * d.l_m2;
         let m_main_times_l_m1_squared = d.m_main * (d.l_m1 * d.l_m1);
         let m_tele_times_l_m2_squared = d.m_tele * (d.l_m2 * d.l_m2);
         let cos_psi_c_squared = cos_psi_c * cos_psi_c;
-        let mass_gamma_gamma_k6 = l_b1_squared * d.m_cyl_barrel * cos_psi_c_squared;
-        let mass_gamma_gamma_k7_t1 = l_b1_squared * d.m_cyl_barrel * d.d_cyl_barrel
+        let mass_gamma_gamma_coefficient6 = l_b1_squared * d.m_cyl_barrel
             * cos_psi_c_squared;
-        let bias_gamma_k22 = d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c
-            * mass_gamma_gamma_k3_t2;
+        let mass_gamma_gamma_coefficient7_term1 = l_b1_squared * d.m_cyl_barrel
+            * d.d_cyl_barrel * cos_psi_c_squared;
+        let bias_gamma_coefficient23 = d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_coefficient3_term2;
         let m_main_times_l_m1 = d.m_main * d.l_m1;
-        let mass_gamma_base_x_k1_t1 = m_cyl_barrel_times_d_cyl_barrel
+        let mass_gamma_base_x_coefficient1_term1 = m_cyl_barrel_times_d_cyl_barrel
             - m_cyl_rod_times_d_cyl_rod;
-        let mass_gamma_base_x_k3_t1 = -m_cyl_barrel_times_d_cyl_barrel
+        let mass_gamma_base_x_coefficient3_term1 = -m_cyl_barrel_times_d_cyl_barrel
             + m_cyl_rod_times_d_cyl_rod;
         let h_b_times_l_b2_times_m_cyl_rod = d.h_b * d.l_b2 * d.m_cyl_rod;
-        let h_b_times_mass_gamma_base_x_k1_t1 = d.h_b * mass_gamma_base_x_k1_t1;
-        let mass_gamma_base_rotation_x_k1_t1 = h_b_times_mass_gamma_base_x_k1_t1
-            + d.l_b1 * sin_psi_c * mass_gamma_gamma_k4_t1;
-        let mass_gamma_base_rotation_x_k1 = d.l_b2 * mass_gamma_base_rotation_x_k1_t1;
-        let mass_base_rotation_x_base_rotation_x_k9 = d.l_b1 * d.l_b2 * sin_psi_c
-            * mass_gamma_gamma_k5_t1;
+        let mass_gamma_base_rotation_x_coefficient1_term1 = d.h_b
+            * mass_gamma_base_x_coefficient1_term1;
+        let mass_gamma_base_rotation_x_coefficient1_term2 = mass_gamma_base_rotation_x_coefficient1_term1
+            + d.l_b1 * sin_psi_c * mass_gamma_gamma_coefficient4_term1;
+        let mass_gamma_base_rotation_x_coefficient1 = d.l_b2
+            * mass_gamma_base_rotation_x_coefficient1_term2;
+        let mass_base_rotation_x_base_rotation_x_coefficient9 = d.l_b1 * d.l_b2
+            * sin_psi_c * mass_gamma_gamma_coefficient5_term1;
         let h_b_times_m_tele = d.h_b * d.m_tele;
-        let mass_gamma_base_rotation_x_k3 = d.h_b
+        let mass_gamma_base_rotation_x_coefficient3 = d.h_b
             * (m_main_times_l_m1 - m_tele_times_l_m2);
-        let mass_gamma_base_rotation_x_k4 = m_main_times_l_m1_squared - d.I_main[0]
-            + d.I_main[2] + m_tele_times_l_m2_squared - d.I_tele[0] + d.I_tele[2]
-            - d.I_pp[0] + d.I_pp[2];
+        let mass_gamma_base_rotation_x_coefficient4 = m_main_times_l_m1_squared
+            - d.I_main[0] + d.I_main[2] + m_tele_times_l_m2_squared - d.I_tele[0]
+            + d.I_tele[2] - d.I_pp[0] + d.I_pp[2];
         let l_b1_times_sin_psi_c = d.l_b1 * sin_psi_c;
-        let origin_acceleration_cylinder_y_k1 = d.h_b + l_b1_times_sin_psi_c;
-        let h_b_times_mass_gamma_base_x_k3_t1 = d.h_b * mass_gamma_base_x_k3_t1;
-        let mass_gamma_base_rotation_x_k7_t1 = d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel
-            * sin_psi_c;
-        let mass_alpha_alpha_k1_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k2_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1;
-        let mass_alpha_alpha_k2_t2 = quarter * mass_alpha_alpha_k2_t1
-            + c_0_125 * mass_gamma_gamma_k3_t2;
-        let bias_base_rotation_x_k3 = d.l_b2 * d.l_b2 * mass_gamma_gamma_k5_t1;
-        let mass_alpha_alpha_k4_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k5_t1
-            + bias_base_rotation_x_k3;
-        let mass_alpha_alpha_k4_t2 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-            * cos_psi_c * mass_alpha_alpha_k4_t1;
-        let half_times_mass_gamma_gamma_k3_t2 = half * mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k6 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-            * cos_psi_c * mass_gamma_gamma_k5_t1;
-        let mass_alpha_alpha_k7_t1 = mass_alpha_alpha_k2_t1
-            + half_times_mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k9_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k3_t2
-            + bias_gamma_k17;
-        let mass_alpha_alpha_k10_t1 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-            * cos_psi_c * mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k11_t1 = l_b1_squared * l_b2_squared * d.m_cyl_rod
-            * d.d_cyl_rod * sin_psi_c * cos_psi_c;
+        let origin_acceleration_cylinder_y_coefficient1 = d.h_b + l_b1_times_sin_psi_c;
+        let mass_gamma_base_rotation_x_coefficient8_term1 = d.h_b
+            * mass_gamma_base_x_coefficient3_term1;
+        let mass_gamma_base_rotation_x_coefficient8_term2 = d.l_b1 * d.m_cyl_barrel
+            * d.d_cyl_barrel * sin_psi_c;
+        let mass_alpha_alpha_coefficient1_term1 = cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_coefficient3_term2;
+        let mass_alpha_alpha_coefficient2_term1 = cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
+        let mass_alpha_alpha_coefficient2_term2 = quarter
+            * mass_alpha_alpha_coefficient2_term1
+            + constant_0_125 * mass_gamma_gamma_coefficient3_term2;
+        let bias_base_rotation_x_coefficient3 = d.l_b2 * d.l_b2
+            * mass_gamma_gamma_coefficient5_term1;
+        let mass_alpha_alpha_coefficient4_term1 = d.l_b1 * d.l_b1
+            * mass_gamma_gamma_coefficient5_term1 + bias_base_rotation_x_coefficient3;
+        let mass_alpha_alpha_coefficient4_term2 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+            * sin_psi_c * cos_psi_c * mass_alpha_alpha_coefficient4_term1;
+        let mass_alpha_alpha_coefficient5_term1 = half
+            * mass_gamma_gamma_coefficient3_term2;
+        let mass_alpha_alpha_coefficient6 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * cos_psi_c * mass_gamma_gamma_coefficient5_term1;
+        let mass_alpha_alpha_coefficient7_term1 = mass_alpha_alpha_coefficient2_term1
+            + mass_alpha_alpha_coefficient5_term1;
+        let mass_alpha_alpha_coefficient9_term1 = d.l_b1 * d.l_b1
+            * mass_gamma_gamma_coefficient3_term2 + bias_gamma_coefficient17;
+        let mass_alpha_alpha_coefficient10_term1 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+            * cos_psi_c * cos_psi_c * mass_gamma_gamma_coefficient3_term2;
+        let mass_alpha_alpha_coefficient11_term1 = l_b1_squared * l_b2_squared
+            * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c * cos_psi_c;
         let two_times_cos_psi_c_squared = two * cos_psi_c_squared;
-        let mass_alpha_alpha_k13 = l_b1_squared * l_b2_squared * d.m_cyl_rod
+        let mass_alpha_alpha_coefficient13 = l_b1_squared * l_b2_squared * d.m_cyl_rod
             * d.d_cyl_rod * cos_psi_c_squared;
-        let mass_alpha_base_x_k1_t1 = d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-            * mass_gamma_base_x_k3_t1;
-        let mass_alpha_base_x_k3_t1 = d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-            * mass_gamma_base_x_k1_t1;
-        let mass_alpha_base_z_k1_t1 = d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-            * mass_gamma_base_x_k3_t1;
+        let mass_alpha_base_x_coefficient1_term1 = d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_base_x_coefficient3_term1;
+        let mass_alpha_base_x_coefficient3_term1 = d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_base_x_coefficient1_term1;
+        let mass_alpha_base_z_coefficient1_term1 = d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_base_x_coefficient3_term1;
         let one_minus_cos_psi_c_squared = one - cos_psi_c_squared;
-        let mass_alpha_base_z_k2_t1 = d.m_cyl_barrel * d.d_cyl_barrel
+        let mass_alpha_base_z_coefficient2_term1 = d.m_cyl_barrel * d.d_cyl_barrel
             * one_minus_cos_psi_c_squared;
         let minus_one_plus_cos_psi_c_squared = -one + cos_psi_c_squared;
-        let mass_alpha_base_z_k2_t2 = d.m_cyl_rod * d.d_cyl_rod
+        let mass_alpha_base_z_coefficient2_term2 = d.m_cyl_rod * d.d_cyl_rod
             * minus_one_plus_cos_psi_c_squared;
-        let mass_alpha_base_z_k2_t3 = mass_alpha_base_z_k2_t1 + mass_alpha_base_z_k2_t2;
-        let bias_base_x_k10 = d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-            * mass_gamma_base_x_k1_t1;
-        let mass_alpha_base_rotation_x_k1_t1 = half * h_b_times_mass_gamma_base_x_k3_t1;
-        let mass_base_x_base_rotation_y_k3 = d.l_b1 * sin_psi_c
-            * mass_gamma_base_x_k3_t1;
+        let mass_alpha_base_z_coefficient2_term3 = mass_alpha_base_z_coefficient2_term1
+            + mass_alpha_base_z_coefficient2_term2;
+        let bias_base_x_coefficient10 = d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_base_x_coefficient1_term1;
+        let mass_alpha_base_rotation_x_coefficient1_term1 = half
+            * mass_gamma_base_rotation_x_coefficient8_term1;
+        let mass_base_x_base_rotation_y_coefficient3 = d.l_b1 * sin_psi_c
+            * mass_gamma_base_x_coefficient3_term1;
         let half_minus_cos_psi_c_squared = half - cos_psi_c_squared;
         let cos_psi_c_squared_minus_half = cos_psi_c_squared - half;
-        let mass_alpha_base_rotation_x_k3_t1 = d.m_cyl_rod * d.d_cyl_rod
+        let mass_alpha_base_rotation_x_coefficient3_term1 = d.m_cyl_rod * d.d_cyl_rod
             * cos_psi_c_squared_minus_half;
-        let mass_alpha_base_rotation_x_k3_t2 = d.h_b * sin_psi_c
-            * mass_gamma_base_x_k1_t1;
-        let mass_base_x_base_rotation_y_k1 = d.h_b
+        let mass_alpha_base_rotation_x_coefficient3_term2 = d.h_b * sin_psi_c
+            * mass_gamma_base_x_coefficient1_term1;
+        let mass_base_x_base_rotation_y_coefficient1 = d.h_b
             * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod);
-        let mass_base_x_base_rotation_y_k2 = d.l_b1 * d.m_cyl_barrel * sin_psi_c;
-        let mass_base_rotation_x_base_rotation_x_k3_t1 = -m_cyl_barrel_times_d_cyl_barrel
+        let mass_base_x_base_rotation_y_coefficient2 = d.l_b1 * d.m_cyl_barrel
+            * sin_psi_c;
+        let mass_base_rotation_x_base_rotation_x_coefficient3_term1 = -m_cyl_barrel_times_d_cyl_barrel
             - m_cyl_rod_times_d_cyl_rod;
-        let bias_alpha_k22 = d.l_b1 * d.l_b2 * cos_psi_c
-            * mass_base_rotation_x_base_rotation_x_k3_t1;
-        let mass_base_rotation_x_base_rotation_x_k4 = d.l_b1 * d.l_b2 * cos_psi_c
-            * mass_gamma_gamma_k3_t2;
-        let bias_base_rotation_x_k8 = d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c
-            * mass_gamma_gamma_k5_t1;
+        let bias_alpha_coefficient22 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_base_rotation_x_base_rotation_x_coefficient3_term1;
+        let mass_base_rotation_x_base_rotation_x_coefficient4 = d.l_b1 * d.l_b2
+            * cos_psi_c * mass_gamma_gamma_coefficient3_term2;
+        let bias_base_rotation_x_coefficient8 = d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
         let m_slew_times_z_slew_squared = d.m_slew * (d.z_slew * d.z_slew);
-        let mass_base_rotation_x_base_rotation_x_k12_t1 = d.h_b * sin_psi_c
-            * mass_gamma_base_x_k3_t1;
-        let mass_base_rotation_x_base_rotation_x_k12_t2 = d.l_b1
-            * (mass_base_rotation_x_base_rotation_x_k12_t1
-                - d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel) - mass_gamma_gamma_k1_t1;
+        let mass_base_rotation_x_base_rotation_x_coefficient12_term1 = d.h_b * sin_psi_c
+            * mass_gamma_base_x_coefficient3_term1;
+        let mass_base_rotation_x_base_rotation_x_coefficient12_term2 = d.l_b1
+            * (mass_base_rotation_x_base_rotation_x_coefficient12_term1
+                - d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel)
+            - mass_gamma_gamma_coefficient1_term1;
         let minus_cos_psi_c_squared_plus_one = -cos_psi_c_squared + one;
-        let mass_base_rotation_y_base_rotation_y_k2 = -m_main_times_l_m1_squared
+        let mass_base_rotation_y_base_rotation_y_coefficient2 = -m_main_times_l_m1_squared
             + d.I_main[0] - d.I_main[2] - m_tele_times_l_m2_squared + d.I_tele[0]
             - d.I_tele[2] + d.I_pp[0] - d.I_pp[2];
         let cos_psi_c_squared_minus_one = cos_psi_c_squared - one;
         let h_b_times_sin_psi_c = d.h_b * sin_psi_c;
-        let mass_base_rotation_y_base_rotation_y_k3_t1 = d.h_b * d.m_cyl_rod
+        let mass_base_rotation_y_base_rotation_y_coefficient3_term1 = d.h_b * d.m_cyl_rod
             * d.d_cyl_rod * sin_psi_c;
-        let mass_base_rotation_y_base_rotation_y_k3_t2 = d.l_b1
+        let mass_base_rotation_y_base_rotation_y_coefficient3_term2 = d.l_b1
             * (d.m_cyl_barrel * d.d_cyl_barrel
                 * (d.l_b1 * cos_psi_c_squared_minus_one - h_b_times_sin_psi_c)
-                + mass_base_rotation_y_base_rotation_y_k3_t1) - mass_gamma_gamma_k1_t1;
-        let mass_base_rotation_y_base_rotation_y_k4_t1 = mass_alpha_alpha_k2_t1
-            - mass_gamma_gamma_k3_t1 - d.I_cyl_barrel - m_cyl_rod_times_d_cyl_rod_squared
-            - d.I_cyl_rod;
-        let mass_base_rotation_y_base_rotation_y_k4_t2 = d.l_b1 * d.l_b1
-            * mass_base_rotation_y_base_rotation_y_k4_t1;
-        let mass_base_rotation_y_base_rotation_y_k4_t3 = mass_base_rotation_y_base_rotation_y_k4_t2
-            + bias_gamma_k17;
+                + mass_base_rotation_y_base_rotation_y_coefficient3_term1)
+            - mass_gamma_gamma_coefficient1_term1;
+        let mass_base_rotation_y_base_rotation_y_coefficient4_term1 = mass_alpha_alpha_coefficient2_term1
+            - mass_gamma_gamma_coefficient3_term1 - d.I_cyl_barrel
+            - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod;
+        let mass_base_rotation_y_base_rotation_y_coefficient4_term2 = d.l_b1 * d.l_b1
+            * mass_base_rotation_y_base_rotation_y_coefficient4_term1;
+        let mass_base_rotation_y_base_rotation_y_coefficient4_term3 = mass_base_rotation_y_base_rotation_y_coefficient4_term2
+            + bias_gamma_coefficient17;
         let l_b2_cubed = d.l_b2 * d.l_b2 * d.l_b2;
-        let bias_gamma_k1_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
-            * sin_psi_c;
-        let bias_gamma_k3_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
-            * cos_psi_c;
-        let bias_gamma_k4_t1 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-            * mass_gamma_gamma_k5_t1;
-        let bias_alpha_k57 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
-            * mass_gamma_gamma_k5_t1;
-        let bias_gamma_k9_t1 = d.l_b1 * d.l_b1
-            * (mass_alpha_alpha_k1_t1 + mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
-                + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod);
+        let bias_gamma_coefficient1_term1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod
+            * d.d_cyl_rod * sin_psi_c;
+        let bias_gamma_coefficient3_term1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod
+            * d.d_cyl_rod * cos_psi_c;
+        let bias_gamma_coefficient4_term1 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient57 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_gamma_coefficient9_term1 = d.l_b1 * d.l_b1
+            * (mass_alpha_alpha_coefficient1_term1 + mass_gamma_gamma_coefficient3_term1
+                + d.I_cyl_barrel + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod);
         let l_b1_cubed = d.l_b1 * d.l_b1 * d.l_b1;
-        let bias_gamma_k10_t1 = l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
-            * sin_psi_c * cos_psi_c_squared;
-        let bias_gamma_k13_t1 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
-            * mass_gamma_gamma_k5_t1;
-        let bias_alpha_k53 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-            * mass_gamma_gamma_k3_t2;
-        let bias_gamma_k27_t1 = l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
-            * (cos_psi_c * cos_psi_c * cos_psi_c);
-        let bias_alpha_k2_t1 = d.m_cyl_rod * d.d_cyl_rod * cos_psi_c_squared;
-        let bias_alpha_k5_t1 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
-            * mass_gamma_gamma_k3_t2;
-        let bias_alpha_k7_t1 = d.l_b1
+        let bias_gamma_coefficient10_term1 = l_b1_cubed * d.l_b2 * d.m_cyl_barrel
+            * d.d_cyl_barrel * sin_psi_c * cos_psi_c_squared;
+        let bias_gamma_coefficient13_term1 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+            * cos_psi_c * cos_psi_c * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient53 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_coefficient3_term2;
+        let bias_gamma_coefficient29_term1 = l_b1_cubed * d.l_b2 * d.m_cyl_barrel
+            * d.d_cyl_barrel * (cos_psi_c * cos_psi_c * cos_psi_c);
+        let bias_alpha_coefficient2_term1 = d.m_cyl_rod * d.d_cyl_rod
+            * cos_psi_c_squared;
+        let bias_alpha_coefficient5_term1 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_coefficient3_term2;
+        let bias_alpha_coefficient7_term1 = d.l_b1
             * (d.m_cyl_barrel * d.d_cyl_barrel
                 * (d.l_b1 * minus_one_plus_cos_psi_c_squared - h_b_times_sin_psi_c)
-                + mass_base_rotation_y_base_rotation_y_k3_t1);
+                + mass_base_rotation_y_base_rotation_y_coefficient3_term1);
         let minus_half_plus_cos_psi_c_squared = -half + cos_psi_c_squared;
-        let bias_alpha_k13_t1 = half * mass_base_rotation_x_base_rotation_x_k12_t1;
-        let h_b_times_mass_alpha_base_z_k2_t3 = d.h_b * mass_alpha_base_z_k2_t3;
-        let bias_alpha_k14_t1 = l_b2_squared * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c;
-        let bias_alpha_k15_t1 = d.l_b1 * sin_psi_c
-            * mass_base_rotation_x_base_rotation_x_k3_t1;
-        let bias_alpha_k17 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-            * mass_gamma_gamma_k3_t2;
-        let bias_alpha_k23_t1 = d.m_cyl_barrel * d.d_cyl_barrel
+        let bias_alpha_coefficient13_term1 = half
+            * mass_base_rotation_x_base_rotation_x_coefficient12_term1;
+        let bias_alpha_coefficient14_term1 = d.h_b
+            * mass_alpha_base_z_coefficient2_term3;
+        let bias_alpha_coefficient14_term2 = l_b2_squared * d.m_cyl_rod * d.d_cyl_rod
+            * sin_psi_c;
+        let bias_alpha_coefficient15_term1 = d.l_b1 * sin_psi_c
+            * mass_base_rotation_x_base_rotation_x_coefficient3_term1;
+        let bias_alpha_coefficient17 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * cos_psi_c * mass_gamma_gamma_coefficient3_term2;
+        let bias_alpha_coefficient23_term1 = d.m_cyl_barrel * d.d_cyl_barrel
             * minus_cos_psi_c_squared_plus_one;
-        let bias_alpha_k25_t1 = h_b_times_mass_gamma_base_x_k3_t1 + bias_alpha_k15_t1;
-        let bias_base_rotation_x_k32 = bias_gamma_k9_t1 + bias_base_rotation_x_k3;
-        let bias_alpha_k35_t1 = bias_alpha_k7_t1 - mass_gamma_gamma_k1_t1;
-        let c_1_5_times_mass_gamma_gamma_k5_t1 = c_1_5 * mass_gamma_gamma_k5_t1;
-        let bias_alpha_k38_t1 = three * mass_alpha_alpha_k2_t1
-            + c_0_75 * mass_gamma_gamma_k3_t2;
-        let c_6_times_mass_gamma_gamma_k5_t1 = c_6 * mass_gamma_gamma_k5_t1;
-        let bias_alpha_k40_t1 = three * mass_alpha_alpha_k1_t1
-            + c_2_25 * mass_gamma_gamma_k5_t1;
-        let c_4_5_times_mass_gamma_gamma_k3_t2 = c_4_5 * mass_gamma_gamma_k3_t2;
-        let c_6_times_mass_alpha_alpha_k1_t1 = c_6 * mass_alpha_alpha_k1_t1;
-        let c_4_5_times_mass_gamma_gamma_k5_t1 = c_4_5 * mass_gamma_gamma_k5_t1;
-        let two_times_mass_gamma_gamma_k3_t2 = two * mass_gamma_gamma_k3_t2;
-        let c_8_times_cos_psi_c_squared = c_8 * cos_psi_c_squared;
+        let bias_alpha_coefficient25_term1 = mass_gamma_base_rotation_x_coefficient8_term1
+            + bias_alpha_coefficient15_term1;
+        let bias_base_rotation_x_coefficient33 = bias_gamma_coefficient9_term1
+            + bias_base_rotation_x_coefficient3;
+        let bias_alpha_coefficient35_term1 = bias_alpha_coefficient7_term1
+            - mass_gamma_gamma_coefficient1_term1;
+        let bias_alpha_coefficient37_term1 = constant_1_5
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient38_term1 = three * mass_alpha_alpha_coefficient2_term1
+            + constant_0_75 * mass_gamma_gamma_coefficient3_term2;
+        let bias_alpha_coefficient39_term1 = constant_6
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient40_term1 = three * mass_alpha_alpha_coefficient1_term1
+            + constant_2_25 * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient41_term1 = constant_4_5
+            * mass_gamma_gamma_coefficient3_term2;
+        let bias_alpha_coefficient42_term1 = constant_6
+            * mass_alpha_alpha_coefficient1_term1;
+        let bias_alpha_coefficient42_term2 = constant_4_5
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient44_term1 = two * mass_gamma_gamma_coefficient3_term2;
+        let constant_8_times_cos_psi_c_squared = constant_8 * cos_psi_c_squared;
         let four_times_cos_psi_c_squared = four * cos_psi_c_squared;
         let half_plus_one = half + one;
         let minus_half_minus_one = -half - one;
-        let bias_base_x_k1_t1 = d.m_cyl_barrel * d.d_cyl_barrel * half_plus_one
-            + d.m_cyl_rod * d.d_cyl_rod * minus_half_minus_one;
+        let bias_base_x_coefficient1_term1 = d.m_cyl_barrel * d.d_cyl_barrel
+            * half_plus_one + d.m_cyl_rod * d.d_cyl_rod * minus_half_minus_one;
         let half_times_cos_psi_c_squared = half * cos_psi_c_squared;
-        let bias_base_x_k2_t1 = -cos_psi_c_squared + half - half_times_cos_psi_c_squared
-            + quarter;
-        let bias_base_x_k2_t2 = cos_psi_c_squared - half + half_times_cos_psi_c_squared
-            - quarter;
-        let bias_base_x_k2_t3 = d.m_cyl_barrel * d.d_cyl_barrel * bias_base_x_k2_t1
-            + d.m_cyl_rod * d.d_cyl_rod * bias_base_x_k2_t2;
-        let bias_base_x_k3_t1 = d.m_cyl_barrel * d.d_cyl_barrel * bias_base_x_k2_t2
-            + d.m_cyl_rod * d.d_cyl_rod * bias_base_x_k2_t1;
-        let bias_base_x_k4_t1 = d.m_cyl_barrel * d.d_cyl_barrel * minus_half_minus_one
-            + d.m_cyl_rod * d.d_cyl_rod * half_plus_one;
+        let bias_base_x_coefficient2_term1 = -cos_psi_c_squared + half
+            - half_times_cos_psi_c_squared + quarter;
+        let bias_base_x_coefficient2_term2 = cos_psi_c_squared - half
+            + half_times_cos_psi_c_squared - quarter;
+        let bias_base_x_coefficient2_term3 = d.m_cyl_barrel * d.d_cyl_barrel
+            * bias_base_x_coefficient2_term1
+            + d.m_cyl_rod * d.d_cyl_rod * bias_base_x_coefficient2_term2;
+        let bias_base_x_coefficient3_term1 = d.m_cyl_barrel * d.d_cyl_barrel
+            * bias_base_x_coefficient2_term2
+            + d.m_cyl_rod * d.d_cyl_rod * bias_base_x_coefficient2_term1;
+        let bias_base_x_coefficient4_term1 = d.m_cyl_barrel * d.d_cyl_barrel
+            * minus_half_minus_one + d.m_cyl_rod * d.d_cyl_rod * half_plus_one;
         let minus_quarter_minus_half = -quarter - half;
         let quarter_plus_half = quarter + half;
-        let bias_base_x_k5_t1 = d.m_cyl_barrel * d.d_cyl_barrel
+        let bias_base_x_coefficient5_term1 = d.m_cyl_barrel * d.d_cyl_barrel
             * minus_quarter_minus_half + d.m_cyl_rod * d.d_cyl_rod * quarter_plus_half;
-        let bias_base_x_k9_t1 = d.m_cyl_barrel * d.d_cyl_barrel * quarter_plus_half
-            + d.m_cyl_rod * d.d_cyl_rod * minus_quarter_minus_half;
-        let l_b2_times_bias_alpha_k25_t1 = d.l_b2 * bias_alpha_k25_t1;
-        let bias_base_rotation_y_k5 = d.l_b1 * d.l_b2 * sin_psi_c
-            * mass_gamma_gamma_k3_t2;
-        let bias_base_rotation_x_k27_t1 = d.h_b
+        let bias_base_x_coefficient9_term1 = d.m_cyl_barrel * d.d_cyl_barrel
+            * quarter_plus_half + d.m_cyl_rod * d.d_cyl_rod * minus_quarter_minus_half;
+        let bias_base_rotation_x_coefficient26_term1 = d.l_b2
+            * bias_alpha_coefficient25_term1;
+        let bias_base_rotation_y_coefficient5 = d.l_b1 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_coefficient3_term2;
+        let bias_base_rotation_x_coefficient28_term1 = d.h_b
             * (-d.m_main - d.m_tele - d.m_cyl_barrel - d.m_cyl_rod);
-        let bias_base_rotation_y_k7 = d.l_b1 * d.l_b1 * d.m_cyl_barrel
+        let bias_base_rotation_y_coefficient7 = d.l_b1 * d.l_b1 * d.m_cyl_barrel
             * cos_psi_c_squared_minus_one;
-        let bias_base_rotation_x_k30_t1 = d.h_b
+        let bias_base_rotation_x_coefficient31_term1 = d.h_b
             * (-m_main_times_l_m1 + m_tele_times_l_m2);
-        let bias_base_rotation_x_k31_t1 = d.l_b1
+        let bias_base_rotation_x_coefficient32_term1 = d.l_b1
             * (d.m_cyl_barrel * d.d_cyl_barrel
                 * (d.l_b1 * minus_cos_psi_c_squared_plus_one + h_b_times_sin_psi_c)
-                - mass_base_rotation_y_base_rotation_y_k3_t1) + mass_gamma_gamma_k1_t1;
+                - mass_base_rotation_y_base_rotation_y_coefficient3_term1)
+            + mass_gamma_gamma_coefficient1_term1;
         DerivedParameters {
             parameters: *parameters,
             cos_sigma_plus_psi_c: cos_sigma_plus_psi_c,
             sin_sigma_plus_psi_c: sin_sigma_plus_psi_c,
             l_b2_squared_times_m_cyl_rod: l_b2_squared_times_m_cyl_rod,
-            mass_gamma_gamma_k1: minus_two * mass_gamma_gamma_k1_t1,
-            mass_gamma_gamma_k2: half * (-l_b2_squared - l_b1_squared),
+            mass_gamma_gamma_coefficient1: minus_two
+                * mass_gamma_gamma_coefficient1_term1,
+            mass_gamma_gamma_coefficient2: half * (-l_b2_squared - l_b1_squared),
             l_b1_times_l_b2_times_sin_psi_c: d.l_b1 * d.l_b2 * sin_psi_c,
             l_b1_times_l_b2_times_cos_psi_c: d.l_b1 * d.l_b2 * cos_psi_c,
-            mass_gamma_gamma_k3: half * bias_gamma_k17,
-            mass_gamma_gamma_k4: two * mass_gamma_base_rotation_x_k5,
-            mass_gamma_gamma_k5: mass_gamma_gamma_k5,
+            mass_gamma_gamma_coefficient3: half * bias_gamma_coefficient17,
+            mass_gamma_gamma_coefficient4: two * mass_gamma_base_rotation_x_coefficient5,
+            mass_gamma_gamma_coefficient5: mass_gamma_gamma_coefficient5,
             minus_two_times_m_tele_times_l_m2: minus_two * m_tele_times_l_m2,
             m_main_times_l_m1_squared: m_main_times_l_m1_squared,
             m_tele_times_l_m2_squared: m_tele_times_l_m2_squared,
-            mass_gamma_gamma_k6: mass_gamma_gamma_k6,
-            mass_gamma_gamma_k7: minus_two * mass_gamma_gamma_k7_t1,
-            mass_gamma_gamma_k8: half * bias_gamma_k22,
+            mass_gamma_gamma_coefficient6: mass_gamma_gamma_coefficient6,
+            mass_gamma_gamma_coefficient7: minus_two
+                * mass_gamma_gamma_coefficient7_term1,
+            mass_gamma_gamma_coefficient8: half * bias_gamma_coefficient23,
             m_main_times_l_m1: m_main_times_l_m1,
             m_tele_times_l_m2: m_tele_times_l_m2,
             l_b2_times_m_cyl_rod: d.l_b2 * d.m_cyl_rod,
-            mass_gamma_base_x_k1: d.l_b2 * mass_gamma_base_x_k1_t1,
-            mass_gamma_base_x_k2: d.l_b1 * d.m_cyl_barrel * cos_psi_c,
-            mass_gamma_base_x_k3: d.l_b1 * cos_psi_c * mass_gamma_base_x_k3_t1,
+            mass_gamma_base_x_coefficient1: d.l_b2
+                * mass_gamma_base_x_coefficient1_term1,
+            mass_gamma_base_x_coefficient2: d.l_b1 * d.m_cyl_barrel * cos_psi_c,
+            mass_gamma_base_x_coefficient3: d.l_b1 * cos_psi_c
+                * mass_gamma_base_x_coefficient3_term1,
             h_b_times_l_b2_times_m_cyl_rod: h_b_times_l_b2_times_m_cyl_rod,
-            mass_gamma_base_rotation_x_k1: mass_gamma_base_rotation_x_k1,
-            mass_gamma_base_rotation_x_k2: half
-                * mass_base_rotation_x_base_rotation_x_k9,
+            mass_gamma_base_rotation_x_coefficient1: mass_gamma_base_rotation_x_coefficient1,
+            mass_gamma_base_rotation_x_coefficient2: half
+                * mass_base_rotation_x_base_rotation_x_coefficient9,
             h_b_times_m_tele: h_b_times_m_tele,
-            mass_gamma_base_rotation_x_k3: mass_gamma_base_rotation_x_k3,
-            mass_gamma_base_rotation_x_k4: mass_gamma_base_rotation_x_k4,
-            mass_gamma_base_rotation_x_k5: mass_gamma_base_rotation_x_k5,
-            half_times_mass_gamma_gamma_k5: half * mass_gamma_gamma_k5,
-            mass_gamma_base_rotation_x_k6: d.l_b1 * d.m_cyl_barrel * cos_psi_c
-                * origin_acceleration_cylinder_y_k1,
-            mass_gamma_base_rotation_x_k7: d.l_b1 * cos_psi_c
-                * (h_b_times_mass_gamma_base_x_k3_t1
-                    + minus_two * mass_gamma_base_rotation_x_k7_t1),
-            mass_gamma_base_rotation_x_k8: half
-                * (d.l_b1 * d.l_b1 * sin_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2),
-            mass_alpha_alpha_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_psi_c
-                * (mass_alpha_alpha_k1_t1 + quarter * mass_gamma_gamma_k5_t1),
-            mass_alpha_alpha_k2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k2_t2
-                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k2_t2),
-            mass_alpha_alpha_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_psi_c * (mass_alpha_alpha_k1_t1 + c_0_75 * mass_gamma_gamma_k5_t1),
-            mass_alpha_alpha_k4: quarter * mass_alpha_alpha_k4_t2,
-            mass_alpha_alpha_k5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_psi_c
-                * (c_0_75 * mass_alpha_alpha_k2_t1 + half_times_mass_gamma_gamma_k3_t2),
-            mass_alpha_alpha_k6: mass_alpha_alpha_k6,
-            mass_alpha_alpha_k7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * mass_alpha_alpha_k7_t1,
-            mass_alpha_alpha_k8: quarter
+            mass_gamma_base_rotation_x_coefficient3: mass_gamma_base_rotation_x_coefficient3,
+            mass_gamma_base_rotation_x_coefficient4: mass_gamma_base_rotation_x_coefficient4,
+            mass_gamma_base_rotation_x_coefficient5: mass_gamma_base_rotation_x_coefficient5,
+            mass_gamma_base_rotation_x_coefficient6: half
+                * mass_gamma_gamma_coefficient5,
+            mass_gamma_base_rotation_x_coefficient7: d.l_b1 * d.m_cyl_barrel * cos_psi_c
+                * origin_acceleration_cylinder_y_coefficient1,
+            mass_gamma_base_rotation_x_coefficient8: d.l_b1 * cos_psi_c
+                * (mass_gamma_base_rotation_x_coefficient8_term1
+                    + minus_two * mass_gamma_base_rotation_x_coefficient8_term2),
+            mass_gamma_base_rotation_x_coefficient9: half
+                * (d.l_b1 * d.l_b1 * sin_psi_c * cos_psi_c
+                    * mass_gamma_gamma_coefficient3_term2),
+            mass_alpha_alpha_coefficient1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * sin_psi_c
+                * (mass_alpha_alpha_coefficient1_term1
+                    + quarter * mass_gamma_gamma_coefficient5_term1),
+            mass_alpha_alpha_coefficient2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_coefficient2_term2
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_coefficient2_term2),
+            mass_alpha_alpha_coefficient3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c
+                * (mass_alpha_alpha_coefficient1_term1
+                    + constant_0_75 * mass_gamma_gamma_coefficient5_term1),
+            mass_alpha_alpha_coefficient4: quarter * mass_alpha_alpha_coefficient4_term2,
+            mass_alpha_alpha_coefficient5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c
+                * (constant_0_75 * mass_alpha_alpha_coefficient2_term1
+                    + mass_alpha_alpha_coefficient5_term1),
+            mass_alpha_alpha_coefficient6: mass_alpha_alpha_coefficient6,
+            mass_alpha_alpha_coefficient7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * mass_alpha_alpha_coefficient7_term1,
+            mass_alpha_alpha_coefficient8: quarter
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-                    * cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1),
-            mass_alpha_alpha_k9: c_0_125
+                    * cos_psi_c * cos_psi_c * mass_gamma_gamma_coefficient5_term1),
+            mass_alpha_alpha_coefficient9: constant_0_125
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_alpha_alpha_k9_t1),
-            mass_alpha_alpha_k10: half * mass_alpha_alpha_k10_t1,
-            mass_alpha_alpha_k11: two * mass_alpha_alpha_k11_t1,
-            mass_alpha_alpha_k12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * (two_times_cos_psi_c_squared - one),
-            mass_alpha_alpha_k13: mass_alpha_alpha_k13,
-            mass_alpha_base_x_k1: half * mass_alpha_base_x_k1_t1,
-            mass_alpha_base_x_k2: half
+                    * mass_alpha_alpha_coefficient9_term1),
+            mass_alpha_alpha_coefficient10: half * mass_alpha_alpha_coefficient10_term1,
+            mass_alpha_alpha_coefficient11: two * mass_alpha_alpha_coefficient11_term1,
+            mass_alpha_alpha_coefficient12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * (two_times_cos_psi_c_squared - one),
+            mass_alpha_alpha_coefficient13: mass_alpha_alpha_coefficient13,
+            mass_alpha_base_x_coefficient1: half * mass_alpha_base_x_coefficient1_term1,
+            mass_alpha_base_x_coefficient2: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_gamma_base_x_k3_t1),
-            mass_alpha_base_x_k3: half * mass_alpha_base_x_k3_t1,
-            mass_alpha_base_x_k4: half
+                    * mass_gamma_base_x_coefficient3_term1),
+            mass_alpha_base_x_coefficient3: half * mass_alpha_base_x_coefficient3_term1,
+            mass_alpha_base_x_coefficient4: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_gamma_base_x_k1_t1),
-            mass_alpha_base_z_k1: half * mass_alpha_base_z_k1_t1,
-            mass_alpha_base_z_k2: half
-                * (d.l_b1 * d.l_b1 * d.l_b2 * mass_alpha_base_z_k2_t3),
-            mass_alpha_base_z_k3: half * bias_base_x_k10,
-            mass_alpha_base_rotation_x_k1: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                * (mass_alpha_base_rotation_x_k1_t1 + mass_base_x_base_rotation_y_k3),
-            mass_alpha_base_rotation_x_k2: half
+                    * mass_gamma_base_x_coefficient1_term1),
+            mass_alpha_base_z_coefficient1: half * mass_alpha_base_z_coefficient1_term1,
+            mass_alpha_base_z_coefficient2: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * mass_alpha_base_z_coefficient2_term3),
+            mass_alpha_base_z_coefficient3: half * bias_base_x_coefficient10,
+            mass_alpha_base_rotation_x_coefficient1: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (mass_alpha_base_rotation_x_coefficient1_term1
+                    + mass_base_x_base_rotation_y_coefficient3),
+            mass_alpha_base_rotation_x_coefficient2: half
                 * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_gamma_base_x_k3_t1),
-            mass_alpha_base_rotation_x_k3: d.l_b1 * d.l_b2 * d.l_b2
+                    * mass_gamma_base_x_coefficient3_term1),
+            mass_alpha_base_rotation_x_coefficient3: d.l_b1 * d.l_b2 * d.l_b2
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel * half_minus_cos_psi_c_squared
-                        + mass_alpha_base_rotation_x_k3_t1)
-                    + half * mass_alpha_base_rotation_x_k3_t2),
-            mass_alpha_base_rotation_x_k4: half
+                        + mass_alpha_base_rotation_x_coefficient3_term1)
+                    + half * mass_alpha_base_rotation_x_coefficient3_term2),
+            mass_alpha_base_rotation_x_coefficient4: half
                 * (d.h_b * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_gamma_base_x_k1_t1),
-            mass_alpha_base_rotation_x_k5: half
+                    * mass_gamma_base_x_coefficient1_term1),
+            mass_alpha_base_rotation_x_coefficient5: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_gamma_base_x_k1_t1),
-            mass_base_x_base_rotation_y_k1: mass_base_x_base_rotation_y_k1,
+                    * mass_gamma_base_x_coefficient1_term1),
+            mass_base_x_base_rotation_y_coefficient1: mass_base_x_base_rotation_y_coefficient1,
             m_slew_times_z_slew: d.m_slew * d.z_slew,
-            mass_base_x_base_rotation_y_k2: mass_base_x_base_rotation_y_k2,
-            mass_base_x_base_rotation_y_k3: mass_base_x_base_rotation_y_k3,
-            mass_base_rotation_x_base_rotation_x_k1: two * mass_gamma_gamma_k1_t1,
-            mass_base_rotation_x_base_rotation_x_k2: half * bias_base_rotation_x_k3,
-            mass_base_rotation_x_base_rotation_x_k3: two * bias_alpha_k22,
-            mass_base_rotation_x_base_rotation_x_k4: mass_base_rotation_x_base_rotation_x_k4,
+            mass_base_x_base_rotation_y_coefficient2: mass_base_x_base_rotation_y_coefficient2,
+            mass_base_x_base_rotation_y_coefficient3: mass_base_x_base_rotation_y_coefficient3,
+            mass_base_rotation_x_base_rotation_x_coefficient1: two
+                * mass_gamma_gamma_coefficient1_term1,
+            mass_base_rotation_x_base_rotation_x_coefficient2: half
+                * bias_base_rotation_x_coefficient3,
+            mass_base_rotation_x_base_rotation_x_coefficient3: two
+                * bias_alpha_coefficient22,
+            mass_base_rotation_x_base_rotation_x_coefficient4: mass_base_rotation_x_base_rotation_x_coefficient4,
             two_times_m_tele_times_l_m2: two * m_tele_times_l_m2,
-            mass_base_rotation_x_base_rotation_x_k5: two * mass_gamma_gamma_k7_t1,
-            mass_base_rotation_x_base_rotation_x_k6: half * bias_base_rotation_x_k8,
+            mass_base_rotation_x_base_rotation_x_coefficient5: two
+                * mass_gamma_gamma_coefficient7_term1,
+            mass_base_rotation_x_base_rotation_x_coefficient6: half
+                * bias_base_rotation_x_coefficient8,
             two_times_h_b_times_m_tele: two * h_b_times_m_tele,
-            mass_base_rotation_x_base_rotation_x_k7: two
+            mass_base_rotation_x_base_rotation_x_coefficient7: two
                 * h_b_times_l_b2_times_m_cyl_rod,
-            mass_base_rotation_x_base_rotation_x_k8: two * mass_gamma_base_rotation_x_k1,
-            mass_base_rotation_x_base_rotation_x_k9: mass_base_rotation_x_base_rotation_x_k9,
-            mass_base_rotation_x_base_rotation_x_k10: d.h_b
-                * (mass_base_x_base_rotation_y_k1
-                    + two * mass_base_x_base_rotation_y_k2),
+            mass_base_rotation_x_base_rotation_x_coefficient8: two
+                * mass_gamma_base_rotation_x_coefficient1,
+            mass_base_rotation_x_base_rotation_x_coefficient9: mass_base_rotation_x_base_rotation_x_coefficient9,
+            mass_base_rotation_x_base_rotation_x_coefficient10: d.h_b
+                * (mass_base_x_base_rotation_y_coefficient1
+                    + two * mass_base_x_base_rotation_y_coefficient2),
             m_slew_times_z_slew_squared: m_slew_times_z_slew_squared,
             l_b1_squared_times_m_cyl_barrel: l_b1_squared * d.m_cyl_barrel,
-            mass_base_rotation_x_base_rotation_x_k11: two
-                * mass_gamma_base_rotation_x_k3,
-            mass_base_rotation_x_base_rotation_x_k12: two
-                * mass_base_rotation_x_base_rotation_x_k12_t2,
-            mass_base_rotation_x_base_rotation_x_k13: half * mass_alpha_alpha_k9_t1,
+            mass_base_rotation_x_base_rotation_x_coefficient11: two
+                * mass_gamma_base_rotation_x_coefficient3,
+            mass_base_rotation_x_base_rotation_x_coefficient12: two
+                * mass_base_rotation_x_base_rotation_x_coefficient12_term2,
+            mass_base_rotation_x_base_rotation_x_coefficient13: half
+                * mass_alpha_alpha_coefficient9_term1,
             two_times_h_b: two * d.h_b,
             h_b_squared: d.h_b * d.h_b,
-            mass_base_rotation_y_base_rotation_y_k1: d.l_b1 * d.l_b1 * d.m_cyl_barrel
-                * minus_cos_psi_c_squared_plus_one,
-            mass_base_rotation_y_base_rotation_y_k2: mass_base_rotation_y_base_rotation_y_k2,
-            mass_base_rotation_y_base_rotation_y_k3: two
-                * mass_base_rotation_y_base_rotation_y_k3_t2,
-            mass_base_rotation_y_base_rotation_y_k4: half
-                * mass_base_rotation_y_base_rotation_y_k4_t3,
+            mass_base_rotation_y_base_rotation_y_coefficient1: d.l_b1 * d.l_b1
+                * d.m_cyl_barrel * minus_cos_psi_c_squared_plus_one,
+            mass_base_rotation_y_base_rotation_y_coefficient2: mass_base_rotation_y_base_rotation_y_coefficient2,
+            mass_base_rotation_y_base_rotation_y_coefficient3: two
+                * mass_base_rotation_y_base_rotation_y_coefficient3_term2,
+            mass_base_rotation_y_base_rotation_y_coefficient4: half
+                * mass_base_rotation_y_base_rotation_y_coefficient4_term3,
             minus_two_times_h_b: minus_two * d.h_b,
-            bias_gamma_k1: half * bias_gamma_k1_t1,
-            bias_gamma_k2: half
+            bias_gamma_coefficient1: half * bias_gamma_coefficient1_term1,
+            bias_gamma_coefficient2: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                    * (mass_alpha_base_z_k2_t2
+                    * (mass_alpha_base_z_coefficient2_term2
                         - d.m_cyl_barrel * d.d_cyl_barrel * cos_psi_c_squared)),
-            bias_gamma_k3: half * bias_gamma_k3_t1,
-            bias_gamma_k4: quarter * bias_gamma_k4_t1,
-            bias_gamma_k5: quarter
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * mass_gamma_gamma_k3_t2),
-            bias_gamma_k6: quarter * bias_alpha_k57,
-            bias_gamma_k7: half
+            bias_gamma_coefficient3: half * bias_gamma_coefficient3_term1,
+            bias_gamma_coefficient4: quarter * bias_gamma_coefficient4_term1,
+            bias_gamma_coefficient5: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                    * mass_gamma_gamma_coefficient3_term2),
+            bias_gamma_coefficient6: quarter * bias_alpha_coefficient57,
+            bias_gamma_coefficient7: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_gamma_base_x_k3_t1),
-            bias_gamma_k8: half
+                    * mass_gamma_base_x_coefficient3_term1),
+            bias_gamma_coefficient8: half
                 * (d.l_b1 * d.l_b2 * cos_psi_c
                     * (d.l_b1 * d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel
-                        * one_minus_cos_psi_c_squared - mass_gamma_gamma_k1_t1)),
-            bias_gamma_k9: quarter
-                * (d.l_b1 * d.l_b2 * cos_psi_c * (bias_gamma_k9_t1 + bias_gamma_k17)),
-            bias_gamma_k10: minus_half * bias_gamma_k10_t1,
-            bias_gamma_k11: quarter
+                        * one_minus_cos_psi_c_squared
+                        - mass_gamma_gamma_coefficient1_term1)),
+            bias_gamma_coefficient9: quarter
+                * (d.l_b1 * d.l_b2 * cos_psi_c
+                    * (bias_gamma_coefficient9_term1 + bias_gamma_coefficient17)),
+            bias_gamma_coefficient10: minus_half * bias_gamma_coefficient10_term1,
+            bias_gamma_coefficient11: quarter
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k3_t2),
-            bias_gamma_k12: half
+                    * mass_gamma_gamma_coefficient3_term2),
+            bias_gamma_coefficient12: half
                 * (l_b1_squared * l_b2_squared * d.m_cyl_barrel * d.d_cyl_barrel
                     * cos_psi_c_squared),
-            bias_gamma_k13: quarter * bias_gamma_k13_t1,
-            bias_gamma_k14: half
+            bias_gamma_coefficient13: quarter * bias_gamma_coefficient13_term1,
+            bias_gamma_coefficient14: half
                 * (d.I_main[0] - d.I_main[2] + d.I_tele[0] - d.I_tele[2] + d.I_pp[0]
                     - d.I_pp[2] + d.I_main[1] + d.I_tele[1] + d.I_pp[1]),
-            bias_gamma_k15: two * l_b2_squared_times_m_cyl_rod,
-            bias_gamma_k16: minus_four * mass_gamma_gamma_k1_t1,
-            bias_gamma_k17: bias_gamma_k17,
-            bias_gamma_k18: four * mass_gamma_base_rotation_x_k5,
-            two_times_mass_gamma_gamma_k5: two * mass_gamma_gamma_k5,
+            bias_gamma_coefficient15: two * l_b2_squared_times_m_cyl_rod,
+            bias_gamma_coefficient16: minus_four * mass_gamma_gamma_coefficient1_term1,
+            bias_gamma_coefficient17: bias_gamma_coefficient17,
+            bias_gamma_coefficient18: four * mass_gamma_base_rotation_x_coefficient5,
+            bias_gamma_coefficient19: two * mass_gamma_gamma_coefficient5,
             minus_four_times_m_tele_times_l_m2: minus_four * m_tele_times_l_m2,
             two_times_m_tele: two * d.m_tele,
-            bias_gamma_k19: two * mass_gamma_base_rotation_x_k4,
-            bias_gamma_k20: two
+            bias_gamma_coefficient20: two * mass_gamma_base_rotation_x_coefficient4,
+            bias_gamma_coefficient21: two
                 * (-d.I_slew[0] + d.I_slew[1] + d.I_main[1] - d.I_main[2] + d.I_tele[1]
-                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2] + mass_gamma_gamma_k6),
-            bias_gamma_k21: minus_four * mass_gamma_gamma_k7_t1,
-            bias_gamma_k22: bias_gamma_k22,
-            bias_gamma_k23: half
+                    - d.I_tele[2] + d.I_pp[1] - d.I_pp[2]
+                    + mass_gamma_gamma_coefficient6),
+            bias_gamma_coefficient22: minus_four * mass_gamma_gamma_coefficient7_term1,
+            bias_gamma_coefficient23: bias_gamma_coefficient23,
+            bias_gamma_coefficient24: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k4_t1),
-            bias_gamma_k24: minus_half * bias_gamma_k1_t1,
-            half_times_mass_alpha_alpha_k6: half * mass_alpha_alpha_k6,
-            bias_gamma_k25: quarter * bias_alpha_k53,
-            bias_gamma_k26: half
+                    * mass_gamma_gamma_coefficient4_term1),
+            bias_gamma_coefficient25: minus_half * bias_gamma_coefficient1_term1,
+            bias_gamma_coefficient26: half * mass_alpha_alpha_coefficient6,
+            bias_gamma_coefficient27: quarter * bias_alpha_coefficient53,
+            bias_gamma_coefficient28: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_base_rotation_x_base_rotation_x_k3_t1),
-            bias_gamma_k27: half * bias_gamma_k27_t1,
-            bias_gamma_k28: quarter
+                    * mass_base_rotation_x_base_rotation_x_coefficient3_term1),
+            bias_gamma_coefficient29: half * bias_gamma_coefficient29_term1,
+            bias_gamma_coefficient30: quarter
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k5_t1),
-            bias_alpha_k1: half
+                    * mass_gamma_gamma_coefficient5_term1),
+            bias_alpha_coefficient1: half
                 * (d.I_main[1] + d.I_tele[1] + d.I_pp[1] + d.I_main[0] - d.I_main[2]
                     + d.I_tele[0] - d.I_tele[2] + d.I_pp[0] - d.I_pp[2]),
-            bias_alpha_k2: half
+            bias_alpha_coefficient2: half
                 * (d.l_b1 * d.l_b2 * d.l_b2
-                    * (d.l_b1 * (mass_alpha_base_z_k2_t1 + bias_alpha_k2_t1)
-                        + mass_alpha_base_rotation_x_k3_t2)),
-            bias_alpha_k3: minus_half * bias_gamma_k3_t1,
-            bias_alpha_k4: quarter
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * mass_gamma_gamma_k5_t1),
-            bias_alpha_k5: quarter * bias_alpha_k5_t1,
-            bias_alpha_k6: half
+                    * (d.l_b1
+                        * (mass_alpha_base_z_coefficient2_term1
+                            + bias_alpha_coefficient2_term1)
+                        + mass_alpha_base_rotation_x_coefficient3_term2)),
+            bias_alpha_coefficient3: minus_half * bias_gamma_coefficient3_term1,
+            bias_alpha_coefficient4: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                    * mass_gamma_gamma_coefficient5_term1),
+            bias_alpha_coefficient5: quarter * bias_alpha_coefficient5_term1,
+            bias_alpha_coefficient6: half
                 * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                    * (h_b_times_mass_gamma_base_x_k3_t1
-                        + mass_base_x_base_rotation_y_k3)),
-            bias_alpha_k7: half
+                    * (mass_gamma_base_rotation_x_coefficient8_term1
+                        + mass_base_x_base_rotation_y_coefficient3)),
+            bias_alpha_coefficient7: half
                 * (d.l_b1 * d.l_b2 * cos_psi_c
-                    * (bias_alpha_k7_t1 + mass_gamma_gamma_k1_t1)),
-            bias_alpha_k8: quarter
+                    * (bias_alpha_coefficient7_term1
+                        + mass_gamma_gamma_coefficient1_term1)),
+            bias_alpha_coefficient8: quarter
                 * (d.l_b1 * d.l_b2 * cos_psi_c
-                    * (mass_base_rotation_y_base_rotation_y_k4_t2
-                        + bias_base_rotation_x_k3)),
-            bias_alpha_k9: half
+                    * (mass_base_rotation_y_base_rotation_y_coefficient4_term2
+                        + bias_base_rotation_x_coefficient3)),
+            bias_alpha_coefficient9: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * (h_b_times_mass_gamma_base_x_k1_t1
-                        + mass_gamma_base_rotation_x_k7_t1)),
-            bias_alpha_k10: quarter
+                    * (mass_gamma_base_rotation_x_coefficient1_term1
+                        + mass_gamma_base_rotation_x_coefficient8_term2)),
+            bias_alpha_coefficient10: quarter
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k5_t1),
-            bias_alpha_k11: minus_half * mass_alpha_alpha_k13,
-            bias_alpha_k12: quarter * mass_alpha_alpha_k10_t1,
+                    * mass_gamma_gamma_coefficient5_term1),
+            bias_alpha_coefficient11: minus_half * mass_alpha_alpha_coefficient13,
+            bias_alpha_coefficient12: quarter * mass_alpha_alpha_coefficient10_term1,
             half_times_I_main_1: half * d.I_main[1],
             half_times_I_tele_1: half * d.I_tele[1],
             half_times_I_pp_1: half * d.I_pp[1],
@@ -1208,228 +1268,256 @@ impl<S: RealField + Copy> DerivedParameters<S> {
             half_times_I_tele_2: half * d.I_tele[2],
             half_times_I_pp_0: half * d.I_pp[0],
             half_times_I_pp_2: half * d.I_pp[2],
-            bias_alpha_k13: d.l_b1 * d.l_b2 * d.l_b2
+            bias_alpha_coefficient13: d.l_b1 * d.l_b2 * d.l_b2
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
                         * minus_half_plus_cos_psi_c_squared
                         + d.m_cyl_rod * d.d_cyl_rod * minus_half_plus_cos_psi_c_squared)
-                    + bias_alpha_k13_t1),
-            bias_alpha_k14: half
+                    + bias_alpha_coefficient13_term1),
+            bias_alpha_coefficient14: half
                 * (d.l_b1 * d.l_b2
                     * (d.l_b1
-                        * (h_b_times_mass_alpha_base_z_k2_t3
-                            + mass_gamma_base_rotation_x_k7_t1) + bias_alpha_k14_t1)),
-            bias_alpha_k15: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                * (mass_alpha_base_rotation_x_k1_t1 + bias_alpha_k15_t1),
-            bias_alpha_k16: quarter
-                * (d.l_b1 * d.l_b2 * sin_psi_c * mass_alpha_alpha_k4_t1),
-            bias_alpha_k17: bias_alpha_k17,
-            bias_alpha_k18: half
+                        * (bias_alpha_coefficient14_term1
+                            + mass_gamma_base_rotation_x_coefficient8_term2)
+                        + bias_alpha_coefficient14_term2)),
+            bias_alpha_coefficient15: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (mass_alpha_base_rotation_x_coefficient1_term1
+                    + bias_alpha_coefficient15_term1),
+            bias_alpha_coefficient16: quarter
+                * (d.l_b1 * d.l_b2 * sin_psi_c * mass_alpha_alpha_coefficient4_term1),
+            bias_alpha_coefficient17: bias_alpha_coefficient17,
+            bias_alpha_coefficient18: half
                 * (d.l_b1 * d.l_b2 * cos_psi_c
-                    * mass_base_rotation_x_base_rotation_x_k12_t2),
-            bias_alpha_k19: quarter
-                * (d.l_b1 * d.l_b2 * cos_psi_c * mass_alpha_alpha_k9_t1),
-            bias_alpha_k20: half * mass_base_rotation_x_base_rotation_x_k4,
-            bias_alpha_k21: half
+                    * mass_base_rotation_x_base_rotation_x_coefficient12_term2),
+            bias_alpha_coefficient19: quarter
+                * (d.l_b1 * d.l_b2 * cos_psi_c * mass_alpha_alpha_coefficient9_term1),
+            bias_alpha_coefficient20: half
+                * mass_base_rotation_x_base_rotation_x_coefficient4,
+            bias_alpha_coefficient21: half
                 * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                    * mass_gamma_base_rotation_x_k1_t1),
-            bias_alpha_k22: bias_alpha_k22,
-            bias_alpha_k23: half
+                    * mass_gamma_base_rotation_x_coefficient1_term2),
+            bias_alpha_coefficient22: bias_alpha_coefficient22,
+            bias_alpha_coefficient23: half
                 * (d.l_b1 * d.l_b2 * d.l_b2
-                    * (d.l_b1 * (bias_alpha_k23_t1 + bias_alpha_k2_t1)
-                        + mass_alpha_base_rotation_x_k3_t2)),
-            bias_alpha_k24: half
+                    * (d.l_b1
+                        * (bias_alpha_coefficient23_term1
+                            + bias_alpha_coefficient2_term1)
+                        + mass_alpha_base_rotation_x_coefficient3_term2)),
+            bias_alpha_coefficient24: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_base_rotation_x_base_rotation_x_k3_t1),
-            half_times_bias_alpha_k17: half * bias_alpha_k17,
-            bias_alpha_k25: half
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * bias_alpha_k25_t1),
-            bias_alpha_k26: half
+                    * mass_base_rotation_x_base_rotation_x_coefficient3_term1),
+            half_times_bias_alpha_coefficient17: half * bias_alpha_coefficient17,
+            bias_alpha_coefficient25: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                    * bias_alpha_coefficient25_term1),
+            bias_alpha_coefficient26: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k4_t1),
-            bias_alpha_k27: half * bias_gamma_k13_t1,
-            bias_alpha_k28: half
+                    * mass_gamma_gamma_coefficient4_term1),
+            bias_alpha_coefficient27: half * bias_gamma_coefficient13_term1,
+            bias_alpha_coefficient28: half
                 * (d.l_b1 * d.l_b2 * d.l_b2
                     * (d.l_b1
                         * (d.m_cyl_barrel * d.d_cyl_barrel
-                            * minus_one_plus_cos_psi_c_squared + mass_alpha_base_z_k2_t2)
-                        + mass_base_rotation_x_base_rotation_x_k12_t1)),
-            bias_alpha_k29: half
+                            * minus_one_plus_cos_psi_c_squared
+                            + mass_alpha_base_z_coefficient2_term2)
+                        + mass_base_rotation_x_base_rotation_x_coefficient12_term1)),
+            bias_alpha_coefficient29: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                    * mass_base_rotation_y_base_rotation_y_k4_t1),
-            bias_alpha_k30: half * bias_gamma_k10_t1,
-            bias_alpha_k31: half
+                    * mass_base_rotation_y_base_rotation_y_coefficient4_term1),
+            bias_alpha_coefficient30: half * bias_gamma_coefficient10_term1,
+            bias_alpha_coefficient31: half
                 * (d.l_b1 * d.l_b2
                     * (d.l_b1
-                        * (h_b_times_mass_alpha_base_z_k2_t3
+                        * (bias_alpha_coefficient14_term1
                             + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_psi_c
-                                * one_minus_cos_psi_c_squared) + bias_alpha_k14_t1)),
-            bias_alpha_k32: quarter
-                * (d.l_b1 * d.l_b2 * sin_psi_c * bias_base_rotation_x_k32),
-            bias_alpha_k33: minus_half * bias_gamma_k27_t1,
-            bias_alpha_k34: quarter
+                                * one_minus_cos_psi_c_squared)
+                        + bias_alpha_coefficient14_term2)),
+            bias_alpha_coefficient32: quarter
+                * (d.l_b1 * d.l_b2 * sin_psi_c * bias_base_rotation_x_coefficient33),
+            bias_alpha_coefficient33: minus_half * bias_gamma_coefficient29_term1,
+            bias_alpha_coefficient34: quarter
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k3_t2),
-            bias_alpha_k35: half * (d.l_b1 * d.l_b2 * cos_psi_c * bias_alpha_k35_t1),
-            bias_alpha_k36: quarter
+                    * mass_gamma_gamma_coefficient3_term2),
+            bias_alpha_coefficient35: half
+                * (d.l_b1 * d.l_b2 * cos_psi_c * bias_alpha_coefficient35_term1),
+            bias_alpha_coefficient36: quarter
                 * (d.l_b1 * d.l_b2 * cos_psi_c
-                    * mass_base_rotation_y_base_rotation_y_k4_t3),
-            bias_alpha_k37: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2
-                * (c_12
+                    * mass_base_rotation_y_base_rotation_y_coefficient4_term3),
+            bias_alpha_coefficient37: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2
+                * (constant_12
                     * (cos_psi_c * cos_psi_c
-                        * mass_base_rotation_y_base_rotation_y_k4_t1)
-                    + c_1_5_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k38: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                        * mass_base_rotation_y_base_rotation_y_coefficient4_term1)
+                    + bias_alpha_coefficient37_term1),
+            bias_alpha_coefficient38: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * sin_psi_c
-                * (d.l_b1 * d.l_b1 * bias_alpha_k38_t1
-                    + d.l_b2 * d.l_b2 * bias_alpha_k38_t1),
-            bias_alpha_k39: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2 * sin_psi_c * cos_psi_c
-                * (c_12 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k40: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * bias_alpha_coefficient38_term1
+                    + d.l_b2 * d.l_b2 * bias_alpha_coefficient38_term1),
+            bias_alpha_coefficient39: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                * (constant_12 * mass_alpha_alpha_coefficient1_term1
+                    + bias_alpha_coefficient39_term1),
+            bias_alpha_coefficient40: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * cos_psi_c
-                * (d.l_b1 * d.l_b1 * bias_alpha_k40_t1
-                    + d.l_b2 * d.l_b2 * bias_alpha_k40_t1),
-            bias_alpha_k41: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2 * sin_psi_c * cos_psi_c
-                * (c_12 * mass_alpha_alpha_k2_t1 + c_4_5_times_mass_gamma_gamma_k3_t2),
-            bias_alpha_k42: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * bias_alpha_coefficient40_term1
+                    + d.l_b2 * d.l_b2 * bias_alpha_coefficient40_term1),
+            bias_alpha_coefficient41: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                * (constant_12 * mass_alpha_alpha_coefficient2_term1
+                    + bias_alpha_coefficient41_term1),
+            bias_alpha_coefficient42: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * cos_psi_c
-                * (c_8 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1
-                    + c_6_times_mass_alpha_alpha_k1_t1
-                    + c_4_5_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k43: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-                * mass_alpha_alpha_k9_t1,
-            bias_alpha_k44: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (constant_8 * mass_alpha_alpha_coefficient1_term1
+                    + bias_alpha_coefficient39_term1 + bias_alpha_coefficient42_term1
+                    + bias_alpha_coefficient42_term2),
+            bias_alpha_coefficient43: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+                * cos_psi_c * mass_alpha_alpha_coefficient9_term1,
+            bias_alpha_coefficient44: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * sin_psi_c
-                * (c_8 * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2
-                    + c_6 * mass_alpha_alpha_k2_t1 + c_1_5 * mass_gamma_gamma_k3_t2),
-            bias_alpha_k45: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2 * cos_psi_c * cos_psi_c
-                * (c_6_times_mass_alpha_alpha_k1_t1
-                    + c_4_5_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k46: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k7_t1
-                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k7_t1),
-            bias_alpha_k47: c_2_25
+                * (constant_8 * mass_alpha_alpha_coefficient2_term1
+                    + bias_alpha_coefficient44_term1
+                    + constant_6 * mass_alpha_alpha_coefficient2_term1
+                    + constant_1_5 * mass_gamma_gamma_coefficient3_term2),
+            bias_alpha_coefficient45: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                * (bias_alpha_coefficient42_term1 + bias_alpha_coefficient42_term2),
+            bias_alpha_coefficient46: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_coefficient7_term1
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_coefficient7_term1),
+            bias_alpha_coefficient47: constant_2_25
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k9_t1),
-            bias_alpha_k48: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_coefficient9_term1),
+            bias_alpha_coefficient48: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * sin_psi_c
                 * (cos_psi_c * cos_psi_c
-                    * (c_6 * mass_gamma_gamma_k3_t2 + c_4_5_times_mass_gamma_gamma_k3_t2)
-                    + mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
+                    * (constant_6 * mass_gamma_gamma_coefficient3_term2
+                        + bias_alpha_coefficient41_term1)
+                    + mass_gamma_gamma_coefficient3_term1 + d.I_cyl_barrel
                     + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod),
-            bias_alpha_k49: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+            bias_alpha_coefficient49: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c
-                * (-c_8_times_cos_psi_c_squared + c_6 - four_times_cos_psi_c_squared
-                    + three),
-            bias_alpha_k50: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (-constant_8_times_cos_psi_c_squared + constant_6
+                    - four_times_cos_psi_c_squared + three),
+            bias_alpha_coefficient50: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c
-                * (c_8_times_cos_psi_c_squared - two + four_times_cos_psi_c_squared
-                    - one),
-            four_times_bias_alpha_k17: four * bias_alpha_k17,
-            bias_alpha_k51: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (four * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2),
-            bias_alpha_k52: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (constant_8_times_cos_psi_c_squared - two
+                    + four_times_cos_psi_c_squared - one),
+            four_times_bias_alpha_coefficient17: four * bias_alpha_coefficient17,
+            bias_alpha_coefficient51: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (four * mass_alpha_alpha_coefficient2_term1
+                    + bias_alpha_coefficient44_term1),
+            bias_alpha_coefficient52: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c * cos_psi_c * cos_psi_c
-                * (-three - c_6),
-            bias_alpha_k53: bias_alpha_k53,
-            bias_alpha_k54: c_0_75
+                * (-three - constant_6),
+            bias_alpha_coefficient53: bias_alpha_coefficient53,
+            bias_alpha_coefficient54: constant_0_75
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
-                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k4_t1),
-            bias_alpha_k55: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_coefficient4_term1),
+            bias_alpha_coefficient55: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * cos_psi_c
                 * (cos_psi_c * cos_psi_c
-                    * (two * mass_gamma_gamma_k5_t1 + c_1_5_times_mass_gamma_gamma_k5_t1)
-                    - mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
+                    * (two * mass_gamma_gamma_coefficient5_term1
+                        + bias_alpha_coefficient37_term1)
+                    - mass_gamma_gamma_coefficient3_term1 - d.I_cyl_barrel
                     - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod),
-            bias_alpha_k56: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+            bias_alpha_coefficient56: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c * cos_psi_c * cos_psi_c
                 * (one + two),
-            bias_alpha_k57: bias_alpha_k57,
-            bias_alpha_k58: c_1_5
+            bias_alpha_coefficient57: bias_alpha_coefficient57,
+            bias_alpha_coefficient58: constant_1_5
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
                     * sin_psi_c * cos_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k3_t2),
-            bias_alpha_k59: half * mass_alpha_alpha_k4_t2,
-            two_times_mass_alpha_alpha_k6: two * mass_alpha_alpha_k6,
-            bias_alpha_k60: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (c_8_times_cos_psi_c_squared - four),
-            bias_alpha_k61: minus_two * bias_gamma_k1_t1,
-            bias_alpha_k62: minus_c_8 * mass_alpha_alpha_k11_t1,
-            bias_alpha_k63: two * bias_gamma_k3_t1,
-            bias_alpha_k64: four * mass_alpha_alpha_k11_t1,
+                    * mass_gamma_gamma_coefficient3_term2),
+            bias_alpha_coefficient59: half * mass_alpha_alpha_coefficient4_term2,
+            bias_alpha_coefficient60: two * mass_alpha_alpha_coefficient6,
+            bias_alpha_coefficient61: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * (constant_8_times_cos_psi_c_squared - four),
+            bias_alpha_coefficient62: minus_two * bias_gamma_coefficient1_term1,
+            bias_alpha_coefficient63: minus_constant_8
+                * mass_alpha_alpha_coefficient11_term1,
+            bias_alpha_coefficient64: two * bias_gamma_coefficient3_term1,
+            bias_alpha_coefficient65: four * mass_alpha_alpha_coefficient11_term1,
             minus_two_times_m_tele: minus_two * d.m_tele,
-            bias_base_x_k1: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-                * cos_psi_c * bias_base_x_k1_t1,
-            bias_base_x_k2: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                * bias_base_x_k2_t3,
-            bias_base_x_k3: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * bias_base_x_k3_t1,
-            bias_base_x_k4: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-                * cos_psi_c * cos_psi_c * bias_base_x_k4_t1,
-            bias_base_x_k5: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
-                * cos_psi_c * bias_base_x_k5_t1,
-            bias_base_x_k6: c_1_5 * mass_alpha_base_z_k1_t1,
-            bias_base_x_k7: c_1_5 * mass_alpha_base_x_k1_t1,
-            bias_base_x_k8: half
+            bias_base_x_coefficient1: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c * cos_psi_c * bias_base_x_coefficient1_term1,
+            bias_base_x_coefficient2: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * cos_psi_c * bias_base_x_coefficient2_term3,
+            bias_base_x_coefficient3: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * bias_base_x_coefficient3_term1,
+            bias_base_x_coefficient4: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * sin_psi_c * cos_psi_c * cos_psi_c * bias_base_x_coefficient4_term1,
+            bias_base_x_coefficient5: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * cos_psi_c * cos_psi_c * bias_base_x_coefficient5_term1,
+            bias_base_x_coefficient6: constant_1_5
+                * mass_alpha_base_z_coefficient1_term1,
+            bias_base_x_coefficient7: constant_1_5
+                * mass_alpha_base_x_coefficient1_term1,
+            bias_base_x_coefficient8: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_gamma_base_x_k1_t1),
-            bias_base_x_k9: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
-            bias_base_x_k10: bias_base_x_k10,
-            bias_base_x_k11: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel
+                    * mass_gamma_base_x_coefficient1_term1),
+            bias_base_x_coefficient9: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * cos_psi_c * cos_psi_c * cos_psi_c * bias_base_x_coefficient9_term1,
+            bias_base_x_coefficient10: bias_base_x_coefficient10,
+            bias_base_x_coefficient11: -d.m_slew - d.m_main - d.m_tele - d.m_cyl_barrel
                 - d.m_cyl_rod,
-            bias_base_z_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-                * bias_base_x_k2_t3,
-            bias_base_z_k2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-                * cos_psi_c * bias_base_x_k4_t1,
-            bias_base_z_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+            bias_base_z_coefficient1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * sin_psi_c * bias_base_x_coefficient2_term3,
+            bias_base_z_coefficient2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * sin_psi_c * cos_psi_c * bias_base_x_coefficient4_term1,
+            bias_base_z_coefficient3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * cos_psi_c
                 * (d.m_cyl_barrel * d.d_cyl_barrel
                     * (-one + cos_psi_c_squared
                         + half * minus_one_plus_cos_psi_c_squared)
                     + d.m_cyl_rod * d.d_cyl_rod
                         * (one - cos_psi_c_squared
                             + half * one_minus_cos_psi_c_squared)),
-            bias_base_z_k4: c_1_5 * mass_alpha_base_x_k3_t1,
-            bias_base_z_k5: half
+            bias_base_z_coefficient4: constant_1_5
+                * mass_alpha_base_x_coefficient3_term1,
+            bias_base_z_coefficient5: half
                 * (d.l_b1 * d.l_b1 * d.l_b2
-                    * (bias_alpha_k23_t1
+                    * (bias_alpha_coefficient23_term1
                         + d.m_cyl_rod * d.d_cyl_rod * cos_psi_c_squared_minus_one)),
-            bias_base_z_k6: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-                * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
-            bias_base_rotation_x_k1: minus_two * l_b2_squared_times_m_cyl_rod,
-            bias_base_rotation_x_k2: four * mass_gamma_gamma_k1_t1,
-            bias_base_rotation_x_k3: bias_base_rotation_x_k3,
-            four_times_bias_alpha_k22: four * bias_alpha_k22,
-            bias_base_rotation_x_k4: two * mass_base_rotation_x_base_rotation_x_k4,
+            bias_base_z_coefficient6: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * sin_psi_c * cos_psi_c * cos_psi_c * bias_base_x_coefficient9_term1,
+            bias_base_rotation_x_coefficient1: minus_two * l_b2_squared_times_m_cyl_rod,
+            bias_base_rotation_x_coefficient2: four
+                * mass_gamma_gamma_coefficient1_term1,
+            bias_base_rotation_x_coefficient3: bias_base_rotation_x_coefficient3,
+            four_times_bias_alpha_coefficient22: four * bias_alpha_coefficient22,
+            bias_base_rotation_x_coefficient4: two
+                * mass_base_rotation_x_base_rotation_x_coefficient4,
             four_times_m_tele_times_l_m2: four * m_tele_times_l_m2,
-            bias_base_rotation_x_k5: two * mass_base_rotation_y_base_rotation_y_k2,
-            bias_base_rotation_x_k6: two
+            bias_base_rotation_x_coefficient5: two
+                * mass_base_rotation_y_base_rotation_y_coefficient2,
+            bias_base_rotation_x_coefficient6: two
                 * (d.I_slew[0] - d.I_slew[1] - d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2] - mass_gamma_gamma_k6),
-            bias_base_rotation_x_k7: four * mass_gamma_gamma_k7_t1,
-            bias_base_rotation_x_k8: bias_base_rotation_x_k8,
-            two_times_mass_gamma_gamma_k6: two * mass_gamma_gamma_k6,
-            bias_base_rotation_x_k9: d.l_b1 * d.l_b2 * d.l_b2
+                    + d.I_tele[2] - d.I_pp[1] + d.I_pp[2]
+                    - mass_gamma_gamma_coefficient6),
+            bias_base_rotation_x_coefficient7: four
+                * mass_gamma_gamma_coefficient7_term1,
+            bias_base_rotation_x_coefficient8: bias_base_rotation_x_coefficient8,
+            bias_base_rotation_x_coefficient9: two * mass_gamma_gamma_coefficient6,
+            bias_base_rotation_x_coefficient10: d.l_b1 * d.l_b2 * d.l_b2
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel * cos_psi_c_squared_minus_half
-                        + mass_alpha_base_rotation_x_k3_t1) + bias_alpha_k13_t1),
-            bias_base_rotation_x_k10: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_psi_c
+                        + mass_alpha_base_rotation_x_coefficient3_term1)
+                    + bias_alpha_coefficient13_term1),
+            bias_base_rotation_x_coefficient11: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (c_1_5 - two_times_cos_psi_c_squared + c_0_75
+                        * (constant_1_5 - two_times_cos_psi_c_squared + constant_0_75
                             - cos_psi_c_squared)
                         + d.m_cyl_rod * d.d_cyl_rod
-                            * (two_times_cos_psi_c_squared - c_1_5 + cos_psi_c_squared
-                                - c_0_75)) + d.h_b * sin_psi_c * bias_base_x_k1_t1),
-            bias_base_rotation_x_k11: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * cos_psi_c * bias_base_x_k2_t3,
-            bias_base_rotation_x_k12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * (d.h_b * bias_base_x_k3_t1
+                            * (two_times_cos_psi_c_squared - constant_1_5
+                                + cos_psi_c_squared - constant_0_75))
+                    + d.h_b * sin_psi_c * bias_base_x_coefficient1_term1),
+            bias_base_rotation_x_coefficient12: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2
+                * d.l_b2 * cos_psi_c * bias_base_x_coefficient2_term3,
+            bias_base_rotation_x_coefficient13: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2
+                * (d.h_b * bias_base_x_coefficient3_term1
                     + d.l_b1 * sin_psi_c
                         * (d.m_cyl_barrel * d.d_cyl_barrel
                             * (two_times_cos_psi_c_squared - half + cos_psi_c_squared
@@ -1437,101 +1525,119 @@ impl<S: RealField + Copy> DerivedParameters<S> {
                             + d.m_cyl_rod * d.d_cyl_rod
                                 * (-two_times_cos_psi_c_squared + half - cos_psi_c_squared
                                     + quarter))),
-            bias_base_rotation_x_k13: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * sin_psi_c * cos_psi_c * cos_psi_c * bias_base_x_k4_t1,
-            bias_base_rotation_x_k14: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_psi_c * cos_psi_c
-                * (d.h_b * bias_base_x_k5_t1
+            bias_base_rotation_x_coefficient14: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2
+                * d.l_b2 * sin_psi_c * cos_psi_c * cos_psi_c
+                * bias_base_x_coefficient4_term1,
+            bias_base_rotation_x_coefficient15: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c * cos_psi_c
+                * (d.h_b * bias_base_x_coefficient5_term1
                     + d.l_b1 * sin_psi_c
-                        * (d.m_cyl_barrel * d.d_cyl_barrel * (-c_0_75 - c_1_5)
-                            + d.m_cyl_rod * d.d_cyl_rod * (c_0_75 + c_1_5))),
-            bias_base_rotation_x_k15: d.l_b1 * d.l_b2 * d.l_b2
+                        * (d.m_cyl_barrel * d.d_cyl_barrel
+                            * (-constant_0_75 - constant_1_5)
+                            + d.m_cyl_rod * d.d_cyl_rod
+                                * (constant_0_75 + constant_1_5))),
+            bias_base_rotation_x_coefficient16: d.l_b1 * d.l_b2 * d.l_b2
                 * (d.l_b1
                     * (d.m_cyl_barrel * d.d_cyl_barrel
-                        * (-c_1_5 + three * cos_psi_c_squared)
+                        * (-constant_1_5 + three * cos_psi_c_squared)
                         + d.m_cyl_rod * d.d_cyl_rod * half_minus_cos_psi_c_squared)
-                    + c_1_5 * mass_base_rotation_x_base_rotation_x_k12_t1),
-            bias_base_rotation_x_k16: d.l_b1 * d.l_b2
+                    + constant_1_5
+                        * mass_base_rotation_x_base_rotation_x_coefficient12_term1),
+            bias_base_rotation_x_coefficient17: d.l_b1 * d.l_b2
                 * (half
-                    * (d.h_b * d.l_b1 * cos_psi_c * cos_psi_c * mass_gamma_base_x_k1_t1)
-                    + bias_alpha_k14_t1),
-            bias_base_rotation_x_k17: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                * (c_1_5 * h_b_times_mass_gamma_base_x_k3_t1
+                    * (d.h_b * d.l_b1 * cos_psi_c * cos_psi_c
+                        * mass_gamma_base_x_coefficient1_term1)
+                    + bias_alpha_coefficient14_term2),
+            bias_base_rotation_x_coefficient18: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (constant_1_5 * mass_gamma_base_rotation_x_coefficient8_term1
                     + d.l_b1 * sin_psi_c
                         * (-(three * m_cyl_barrel_times_d_cyl_barrel)
                             + m_cyl_rod_times_d_cyl_rod)),
-            bias_base_rotation_x_k18: half * bias_gamma_k4_t1,
-            bias_base_rotation_x_k19: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_psi_c * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
-            bias_base_rotation_x_k20: d.l_b1 * d.l_b2 * cos_psi_c
-                * (half * (d.h_b * d.l_b1 * sin_psi_c * mass_gamma_base_x_k1_t1)
-                    - mass_gamma_gamma_k1_t1),
-            bias_base_rotation_x_k21: half * bias_alpha_k5_t1,
-            bias_base_rotation_x_k22: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * cos_psi_c * cos_psi_c * cos_psi_c * bias_base_x_k9_t1,
-            bias_base_rotation_x_k23: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
-                * (h_b_times_mass_gamma_base_x_k1_t1
+            bias_base_rotation_x_coefficient19: half * bias_gamma_coefficient4_term1,
+            bias_base_rotation_x_coefficient20: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2
+                * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
+                * bias_base_x_coefficient9_term1,
+            bias_base_rotation_x_coefficient21: d.l_b1 * d.l_b2 * cos_psi_c
+                * (half
+                    * (d.h_b * d.l_b1 * sin_psi_c * mass_gamma_base_x_coefficient1_term1)
+                    - mass_gamma_gamma_coefficient1_term1),
+            bias_base_rotation_x_coefficient22: half * bias_alpha_coefficient5_term1,
+            bias_base_rotation_x_coefficient23: d.h_b * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2
+                * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
+                * bias_base_x_coefficient9_term1,
+            bias_base_rotation_x_coefficient24: d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                * (mass_gamma_base_rotation_x_coefficient1_term1
                     + d.l_b1 * sin_psi_c
-                        * (c_1_5 * m_cyl_barrel_times_d_cyl_barrel
+                        * (constant_1_5 * m_cyl_barrel_times_d_cyl_barrel
                             - half * m_cyl_rod_times_d_cyl_rod)),
             minus_four_times_h_b_times_m_tele: minus_four * h_b_times_m_tele,
-            bias_base_rotation_x_k24: minus_four * h_b_times_l_b2_times_m_cyl_rod,
-            bias_base_rotation_x_k25: four * l_b2_times_bias_alpha_k25_t1,
-            bias_base_rotation_x_k26: two * bias_base_rotation_y_k5,
-            bias_base_rotation_x_k27: d.h_b
-                * (two * bias_base_rotation_x_k27_t1
-                    + minus_four * mass_base_x_base_rotation_y_k2),
-            bias_base_rotation_x_k28: two * bias_base_rotation_y_k7,
+            bias_base_rotation_x_coefficient25: minus_four
+                * h_b_times_l_b2_times_m_cyl_rod,
+            bias_base_rotation_x_coefficient26: four
+                * bias_base_rotation_x_coefficient26_term1,
+            bias_base_rotation_x_coefficient27: two * bias_base_rotation_y_coefficient5,
+            bias_base_rotation_x_coefficient28: d.h_b
+                * (two * bias_base_rotation_x_coefficient28_term1
+                    + minus_four * mass_base_x_base_rotation_y_coefficient2),
+            bias_base_rotation_x_coefficient29: two * bias_base_rotation_y_coefficient7,
             two_times_m_main_times_l_m1_squared: two * m_main_times_l_m1_squared,
             two_times_m_tele_times_l_m2_squared: two * m_tele_times_l_m2_squared,
-            bias_base_rotation_x_k29: two * m_slew_times_z_slew_squared,
-            bias_base_rotation_x_k30: four * bias_base_rotation_x_k30_t1,
-            bias_base_rotation_x_k31: four * bias_base_rotation_x_k31_t1,
-            bias_base_rotation_x_k32: bias_base_rotation_x_k32,
-            bias_base_rotation_y_k1: half
+            bias_base_rotation_x_coefficient30: two * m_slew_times_z_slew_squared,
+            bias_base_rotation_x_coefficient31: four
+                * bias_base_rotation_x_coefficient31_term1,
+            bias_base_rotation_x_coefficient32: four
+                * bias_base_rotation_x_coefficient32_term1,
+            bias_base_rotation_x_coefficient33: bias_base_rotation_x_coefficient33,
+            bias_base_rotation_y_coefficient1: half
                 * (d.l_b1 * d.l_b2
                     * (d.l_b1
-                        * (h_b_times_mass_alpha_base_z_k2_t3
+                        * (bias_alpha_coefficient14_term1
                             + d.l_b1 * d.m_cyl_barrel * d.d_cyl_barrel * sin_psi_c
-                                * minus_cos_psi_c_squared_plus_one) + bias_alpha_k14_t1)),
-            bias_base_rotation_y_k2: half
+                                * minus_cos_psi_c_squared_plus_one)
+                        + bias_alpha_coefficient14_term2)),
+            bias_base_rotation_y_coefficient2: half
                 * (d.l_b1 * d.l_b2 * cos_psi_c
-                    * mass_base_rotation_y_base_rotation_y_k3_t2),
+                    * mass_base_rotation_y_base_rotation_y_coefficient3_term2),
             minus_two_times_h_b_times_m_tele: minus_two * h_b_times_m_tele,
-            bias_base_rotation_y_k3: minus_two * h_b_times_l_b2_times_m_cyl_rod,
-            bias_base_rotation_y_k4: two * l_b2_times_bias_alpha_k25_t1,
-            bias_base_rotation_y_k5: bias_base_rotation_y_k5,
-            bias_base_rotation_y_k6: d.h_b
-                * (bias_base_rotation_x_k27_t1
-                    + minus_two * mass_base_x_base_rotation_y_k2),
-            bias_base_rotation_y_k7: bias_base_rotation_y_k7,
+            bias_base_rotation_y_coefficient3: minus_two
+                * h_b_times_l_b2_times_m_cyl_rod,
+            bias_base_rotation_y_coefficient4: two
+                * bias_base_rotation_x_coefficient26_term1,
+            bias_base_rotation_y_coefficient5: bias_base_rotation_y_coefficient5,
+            bias_base_rotation_y_coefficient6: d.h_b
+                * (bias_base_rotation_x_coefficient28_term1
+                    + minus_two * mass_base_x_base_rotation_y_coefficient2),
+            bias_base_rotation_y_coefficient7: bias_base_rotation_y_coefficient7,
             half_times_I_slew_0: half * d.I_slew[0],
             half_times_I_slew_1: half * d.I_slew[1],
             half_times_I_slew_2: half * d.I_slew[2],
-            bias_base_rotation_y_k8: two * bias_base_rotation_x_k30_t1,
-            bias_base_rotation_y_k9: two * bias_base_rotation_x_k31_t1,
-            half_times_bias_base_rotation_x_k32: half * bias_base_rotation_x_k32,
+            bias_base_rotation_y_coefficient8: two
+                * bias_base_rotation_x_coefficient31_term1,
+            bias_base_rotation_y_coefficient9: two
+                * bias_base_rotation_x_coefficient32_term1,
+            bias_base_rotation_y_coefficient10: half
+                * bias_base_rotation_x_coefficient33,
             minus_I_slew_0_plus_I_slew_1: -d.I_slew[0] + d.I_slew[1],
-            euler_moment_main_arm_x_k1: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            euler_moment_main_arm_x_k2: -d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                + d.I_tele[2] - d.I_pp[1] + d.I_pp[2],
+            euler_moment_main_arm_x_coefficient1: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            euler_moment_main_arm_x_coefficient2: -d.I_main[1] + d.I_main[2]
+                - d.I_tele[1] + d.I_tele[2] - d.I_pp[1] + d.I_pp[2],
             l_b1_times_cos_psi_c: d.l_b1 * cos_psi_c,
-            origin_acceleration_cylinder_y_k1: origin_acceleration_cylinder_y_k1,
+            origin_acceleration_cylinder_y_coefficient1: origin_acceleration_cylinder_y_coefficient1,
             l_b1_times_sin_psi_c: l_b1_times_sin_psi_c,
             I_cyl_barrel_plus_I_cyl_rod: d.I_cyl_barrel + d.I_cyl_rod,
-            euler_moment_main_arm_z_k1: -d.I_main[0] + d.I_main[1] - d.I_tele[0]
-                + d.I_tele[1] - d.I_pp[0] + d.I_pp[1],
-            euler_moment_main_arm_z_k2: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
-            euler_moment_main_arm_y_k1: d.I_main[0] - d.I_main[2] + d.I_tele[0]
+            euler_moment_main_arm_z_coefficient1: -d.I_main[0] + d.I_main[1]
+                - d.I_tele[0] + d.I_tele[1] - d.I_pp[0] + d.I_pp[1],
+            euler_moment_main_arm_z_coefficient2: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            euler_moment_main_arm_y_coefficient1: d.I_main[0] - d.I_main[2] + d.I_tele[0]
                 - d.I_tele[2] + d.I_pp[0] - d.I_pp[2],
-            euler_moment_main_arm_y_k2: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            euler_moment_main_arm_y_coefficient2: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
             minus_I_slew_1_plus_I_slew_2: -d.I_slew[1] + d.I_slew[2],
             minus_h_b_minus_l_b1_times_sin_psi_c: -d.h_b - l_b1_times_sin_psi_c,
             I_slew_0_minus_I_slew_2: d.I_slew[0] - d.I_slew[2],
-            kinetic_energy_k1: d.l_b1 * d.l_b1 * d.m_cyl_barrel
+            kinetic_energy_coefficient1: d.l_b1 * d.l_b1 * d.m_cyl_barrel
                 * one_minus_cos_psi_c_squared,
-            kinetic_energy_k2: two * bias_alpha_k35_t1,
-            kinetic_energy_k3: half
+            kinetic_energy_coefficient2: two * bias_alpha_coefficient35_term1,
+            kinetic_energy_coefficient3: half
                 * (d.m_slew + d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
             half_times_m_tele: half * d.m_tele,
         }
@@ -1551,123 +1657,136 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let c_0: S = nalgebra::convert::<f64, S>(0.0);
+    let zero: S = nalgebra::convert::<f64, S>(0.0);
     let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let mass_gamma_gamma_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+    let mass_gamma_gamma_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let mass_gamma_gamma_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+    let mass_gamma_gamma_term2 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let mass_gamma_gamma_t3 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_t2
-        + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_t1;
-    let mass_gamma_gamma_t4 = one / (minus_two * mass_gamma_gamma_t3).sqrt();
-    let mass_gamma_gamma_t5 = d.mass_gamma_gamma_k1 * mass_gamma_gamma_t4;
-    let inverse_mass_gamma_gamma_t3 = one / mass_gamma_gamma_t3;
-    let mass_gamma_gamma_t6 = d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_t5
-        + d.mass_gamma_gamma_k3 * inverse_mass_gamma_gamma_t3;
-    let mass_gamma_gamma_t7 = d.mass_gamma_gamma_k4 * mass_gamma_gamma_t4;
-    let mass_gamma_gamma_t8 = d.mass_gamma_gamma_k5 * inverse_mass_gamma_gamma_t3;
-    let mass_gamma_gamma_t9 = mass_gamma_gamma_t1
-        * (mass_gamma_gamma_t1 * mass_gamma_gamma_t6 + mass_gamma_gamma_t7
-            + mass_gamma_gamma_t8);
+    let mass_gamma_gamma_term3 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_term2
+        + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_term1;
+    let mass_gamma_gamma_term4 = one / (minus_two * mass_gamma_gamma_term3).sqrt();
+    let mass_gamma_gamma_term5 = d.mass_gamma_gamma_coefficient1
+        * mass_gamma_gamma_term4;
+    let inverse_mass_gamma_gamma_term3 = one / mass_gamma_gamma_term3;
+    let mass_gamma_gamma_term6 = d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_term5
+        + d.mass_gamma_gamma_coefficient3 * inverse_mass_gamma_gamma_term3;
+    let mass_gamma_gamma_term7 = d.mass_gamma_gamma_coefficient4
+        * mass_gamma_gamma_term4;
+    let mass_gamma_gamma_term8 = d.mass_gamma_gamma_coefficient5
+        * inverse_mass_gamma_gamma_term3;
+    let mass_gamma_gamma_term9 = mass_gamma_gamma_term1
+        * (mass_gamma_gamma_term1 * mass_gamma_gamma_term6 + mass_gamma_gamma_term7
+            + mass_gamma_gamma_term8);
     let m_tele_times_l5 = d.parameters.m_tele * l5;
-    let mass_gamma_gamma_t10 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
-    let l5_times_mass_gamma_gamma_t10 = l5 * mass_gamma_gamma_t10;
-    let mass_gamma_gamma_t11 = cos_alpha * cos_alpha
-        * (l5_times_mass_gamma_gamma_t10 + d.m_main_times_l_m1_squared
+    let mass_gamma_gamma_term10 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
+    let l5_times_mass_gamma_gamma_term10 = l5 * mass_gamma_gamma_term10;
+    let mass_gamma_gamma_term11 = cos_alpha * cos_alpha
+        * (l5_times_mass_gamma_gamma_term10 + d.m_main_times_l_m1_squared
             - d.parameters.I_main[0] + d.parameters.I_main[2]
             + d.m_tele_times_l_m2_squared - d.parameters.I_tele[0]
             + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]);
-    let mass_gamma_gamma_t12 = d.mass_gamma_gamma_k7 * mass_gamma_gamma_t4;
-    let mass_gamma_gamma_t13 = d.mass_gamma_gamma_k8 * inverse_mass_gamma_gamma_t3;
+    let mass_gamma_gamma_term12 = d.mass_gamma_gamma_coefficient7
+        * mass_gamma_gamma_term4;
+    let mass_gamma_gamma_term13 = d.mass_gamma_gamma_coefficient8
+        * inverse_mass_gamma_gamma_term3;
     let l_pp_squared = l_pp * l_pp;
     let cos_alpha_squared = cos_alpha * cos_alpha;
-    let mass_gamma_gamma = mass_gamma_gamma_t9 + mass_gamma_gamma_t11
+    let mass_gamma_gamma = mass_gamma_gamma_term9 + mass_gamma_gamma_term11
         + d.parameters.I_slew[2] + d.parameters.I_main[0] + d.parameters.I_tele[0]
-        + d.parameters.I_pp[0] + d.mass_gamma_gamma_k6 + mass_gamma_gamma_t12
-        + mass_gamma_gamma_t13 + l_pp_squared * cos_alpha_squared * m_pp;
+        + d.parameters.I_pp[0] + d.mass_gamma_gamma_coefficient6
+        + mass_gamma_gamma_term12 + mass_gamma_gamma_term13
+        + l_pp_squared * cos_alpha_squared * m_pp;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let mass_gamma_base_x_t1 = m_tele_times_l5 + d.m_main_times_l_m1
+    let mass_gamma_base_x_term1 = m_tele_times_l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
-    let cos_alpha_times_mass_gamma_base_x_t1 = cos_alpha * mass_gamma_base_x_t1;
-    let mass_gamma_base_x_t2 = d.l_b2_times_m_cyl_rod
-        + d.mass_gamma_base_x_k1 * mass_gamma_gamma_t4;
-    let mass_gamma_base_x_t3 = cos_alpha_times_mass_gamma_base_x_t1
-        + mass_gamma_gamma_t1 * mass_gamma_base_x_t2 + d.mass_gamma_base_x_k2
-        + d.mass_gamma_base_x_k3 * mass_gamma_gamma_t4;
-    let sin_gamma_times_mass_gamma_base_x_t3 = sin_gamma * mass_gamma_base_x_t3;
-    let mass_gamma_base_x_t4 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let mass_gamma_base_x = -sin_gamma_times_mass_gamma_base_x_t3 - mass_gamma_base_x_t4;
-    let cos_gamma_times_mass_gamma_base_x_t3 = cos_gamma * mass_gamma_base_x_t3;
-    let mass_gamma_base_y_t1 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let mass_gamma_base_y = cos_gamma_times_mass_gamma_base_x_t3 + mass_gamma_base_y_t1;
-    let mass_gamma_base_rotation_x_t1 = mass_gamma_gamma_t1
-        * (mass_gamma_gamma_t2 * mass_gamma_gamma_t6 + d.h_b_times_l_b2_times_m_cyl_rod
-            + d.mass_gamma_base_rotation_x_k1 * mass_gamma_gamma_t4
-            + d.mass_gamma_base_rotation_x_k2 * inverse_mass_gamma_gamma_t3)
+    let mass_gamma_base_x_term2 = cos_alpha * mass_gamma_base_x_term1;
+    let mass_gamma_base_x_term3 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_coefficient1 * mass_gamma_gamma_term4;
+    let mass_gamma_base_x_term4 = mass_gamma_base_x_term2
+        + mass_gamma_gamma_term1 * mass_gamma_base_x_term3
+        + d.mass_gamma_base_x_coefficient2
+        + d.mass_gamma_base_x_coefficient3 * mass_gamma_gamma_term4;
+    let mass_gamma_base_x_term5 = sin_gamma * mass_gamma_base_x_term4;
+    let mass_gamma_base_x_term6 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let mass_gamma_base_x = -mass_gamma_base_x_term5 - mass_gamma_base_x_term6;
+    let mass_gamma_base_y_term1 = cos_gamma * mass_gamma_base_x_term4;
+    let mass_gamma_base_y_term2 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let mass_gamma_base_y = mass_gamma_base_y_term1 + mass_gamma_base_y_term2;
+    let mass_gamma_base_rotation_x_term1 = mass_gamma_gamma_term1
+        * (mass_gamma_gamma_term2 * mass_gamma_gamma_term6
+            + d.h_b_times_l_b2_times_m_cyl_rod
+            + d.mass_gamma_base_rotation_x_coefficient1 * mass_gamma_gamma_term4
+            + d.mass_gamma_base_rotation_x_coefficient2 * inverse_mass_gamma_gamma_term3)
         + cos_alpha
-            * (l5 * (sin_alpha * mass_gamma_gamma_t10 + d.h_b_times_m_tele)
-                + d.mass_gamma_base_rotation_x_k3
-                + d.mass_gamma_base_rotation_x_k4 * sin_alpha)
-        + mass_gamma_gamma_t2
-            * (d.mass_gamma_base_rotation_x_k5 * mass_gamma_gamma_t4
-                + d.half_times_mass_gamma_gamma_k5 * inverse_mass_gamma_gamma_t3)
-        + d.mass_gamma_base_rotation_x_k6
-        + d.mass_gamma_base_rotation_x_k7 * mass_gamma_gamma_t4
-        + d.mass_gamma_base_rotation_x_k8 * inverse_mass_gamma_gamma_t3;
+            * (l5 * (sin_alpha * mass_gamma_gamma_term10 + d.h_b_times_m_tele)
+                + d.mass_gamma_base_rotation_x_coefficient3
+                + d.mass_gamma_base_rotation_x_coefficient4 * sin_alpha)
+        + mass_gamma_gamma_term2
+            * (d.mass_gamma_base_rotation_x_coefficient5 * mass_gamma_gamma_term4
+                + d.mass_gamma_base_rotation_x_coefficient6
+                    * inverse_mass_gamma_gamma_term3)
+        + d.mass_gamma_base_rotation_x_coefficient7
+        + d.mass_gamma_base_rotation_x_coefficient8 * mass_gamma_gamma_term4
+        + d.mass_gamma_base_rotation_x_coefficient9 * inverse_mass_gamma_gamma_term3;
     let l_pp_times_sin_alpha = l_pp * sin_alpha;
     let h_b_plus_l_pp_times_sin_alpha = d.parameters.h_b + l_pp_times_sin_alpha;
-    let mass_gamma_base_rotation_x = -(cos_gamma * mass_gamma_base_rotation_x_t1)
+    let mass_gamma_base_rotation_x = -(cos_gamma * mass_gamma_base_rotation_x_term1)
         - l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha * m_pp;
-    let mass_gamma_base_rotation_y = -(sin_gamma * mass_gamma_base_rotation_x_t1)
+    let mass_gamma_base_rotation_y = -(sin_gamma * mass_gamma_base_rotation_x_term1)
         - l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha * m_pp;
-    let sin_alpha_times_mass_gamma_base_x_t1 = sin_alpha * mass_gamma_base_x_t1;
-    let mass_alpha_base_x_t1 = mass_gamma_gamma_t4
-        * (inverse_mass_gamma_gamma_t3
-            * (mass_gamma_gamma_t1
-                * (d.mass_alpha_base_x_k1 * mass_gamma_gamma_t2 + d.mass_alpha_base_x_k2
-                    + d.mass_alpha_base_x_k3 * mass_gamma_gamma_t1)
-                + d.mass_alpha_base_x_k4 * mass_gamma_gamma_t2)
-            + d.mass_gamma_base_x_k1 * mass_gamma_gamma_t2)
-        + sin_alpha_times_mass_gamma_base_x_t1
-        + d.l_b2_times_m_cyl_rod * mass_gamma_gamma_t2;
-    let mass_alpha_base_rotation_x_t1 = mass_gamma_gamma_t4
-        * (inverse_mass_gamma_gamma_t3
-            * (mass_gamma_gamma_t1
-                * (d.mass_alpha_base_rotation_x_k1 * mass_gamma_gamma_t2
-                    + d.mass_alpha_base_rotation_x_k2
-                    + d.mass_alpha_base_rotation_x_k3 * mass_gamma_gamma_t1)
-                + d.mass_alpha_base_rotation_x_k4 * mass_gamma_gamma_t2
-                + d.mass_alpha_base_rotation_x_k5)
-            + d.mass_gamma_base_rotation_x_k1 * mass_gamma_gamma_t2
-            + d.mass_gamma_base_rotation_x_k5 * mass_gamma_gamma_t1
-            + d.mass_gamma_gamma_k1)
+    let mass_alpha_base_x_term1 = sin_alpha * mass_gamma_base_x_term1;
+    let mass_alpha_base_x_term2 = mass_gamma_gamma_term4
+        * (inverse_mass_gamma_gamma_term3
+            * (mass_gamma_gamma_term1
+                * (d.mass_alpha_base_x_coefficient1 * mass_gamma_gamma_term2
+                    + d.mass_alpha_base_x_coefficient2
+                    + d.mass_alpha_base_x_coefficient3 * mass_gamma_gamma_term1)
+                + d.mass_alpha_base_x_coefficient4 * mass_gamma_gamma_term2)
+            + d.mass_gamma_base_x_coefficient1 * mass_gamma_gamma_term2)
+        + mass_alpha_base_x_term1 + d.l_b2_times_m_cyl_rod * mass_gamma_gamma_term2;
+    let mass_alpha_base_rotation_x_term1 = mass_gamma_gamma_term4
+        * (inverse_mass_gamma_gamma_term3
+            * (mass_gamma_gamma_term1
+                * (d.mass_alpha_base_rotation_x_coefficient1 * mass_gamma_gamma_term2
+                    + d.mass_alpha_base_rotation_x_coefficient2
+                    + d.mass_alpha_base_rotation_x_coefficient3 * mass_gamma_gamma_term1)
+                + d.mass_alpha_base_rotation_x_coefficient4 * mass_gamma_gamma_term2
+                + d.mass_alpha_base_rotation_x_coefficient5)
+            + d.mass_gamma_base_rotation_x_coefficient1 * mass_gamma_gamma_term2
+            + d.mass_gamma_base_rotation_x_coefficient5 * mass_gamma_gamma_term1
+            + d.mass_gamma_gamma_coefficient1)
         + l5
             * (d.minus_two_times_m_tele_times_l_m2 + d.h_b_times_m_tele * sin_alpha
                 + m_tele_times_l5)
-        + inverse_mass_gamma_gamma_t3
-            * (d.mass_gamma_base_rotation_x_k2 * mass_gamma_gamma_t2
-                + d.half_times_mass_gamma_gamma_k5 * mass_gamma_gamma_t1
-                + d.mass_gamma_gamma_k3) + d.m_main_times_l_m1_squared
+        + inverse_mass_gamma_gamma_term3
+            * (d.mass_gamma_base_rotation_x_coefficient2 * mass_gamma_gamma_term2
+                + d.mass_gamma_base_rotation_x_coefficient6 * mass_gamma_gamma_term1
+                + d.mass_gamma_gamma_coefficient3) + d.m_main_times_l_m1_squared
         + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
         + d.parameters.I_pp[1] + d.l_b2_squared_times_m_cyl_rod
-        + d.mass_gamma_base_rotation_x_k3 * sin_alpha
-        + d.h_b_times_l_b2_times_m_cyl_rod * mass_gamma_gamma_t2;
+        + d.mass_gamma_base_rotation_x_coefficient3 * sin_alpha
+        + d.h_b_times_l_b2_times_m_cyl_rod * mass_gamma_gamma_term2;
     let h_b_times_sin_alpha_plus_l_pp = d.parameters.h_b * sin_alpha + l_pp;
     let mass_base_x_base_x = d.parameters.m_slew + d.parameters.m_main
         + d.parameters.m_tele + d.parameters.m_cyl_barrel + d.parameters.m_cyl_rod
         + m_pp;
-    let mass_base_x_base_rotation_y_t1 = mass_gamma_gamma_t2 * mass_gamma_base_x_t2;
-    let mass_base_x_base_rotation_y_t2 = d.mass_base_x_base_rotation_y_k3
-        * mass_gamma_gamma_t4;
-    let mass_base_rotation_x_base_rotation_x_t1 = -d.l_b2_squared_times_m_cyl_rod
-        + d.mass_base_rotation_x_base_rotation_x_k1 * mass_gamma_gamma_t4
-        + d.mass_base_rotation_x_base_rotation_x_k2 * inverse_mass_gamma_gamma_t3;
-    let mass_base_rotation_x_base_rotation_x_t2 = mass_gamma_gamma_t1
-        * (mass_gamma_gamma_t1 * mass_base_rotation_x_base_rotation_x_t1
-            + d.mass_base_rotation_x_base_rotation_x_k3 * mass_gamma_gamma_t4
-            + d.mass_base_rotation_x_base_rotation_x_k4 * inverse_mass_gamma_gamma_t3)
+    let mass_base_x_base_rotation_y_term1 = mass_gamma_gamma_term2
+        * mass_gamma_base_x_term3;
+    let mass_base_x_base_rotation_y_term2 = d.mass_base_x_base_rotation_y_coefficient3
+        * mass_gamma_gamma_term4;
+    let mass_base_rotation_x_base_rotation_x_term1 = -d.l_b2_squared_times_m_cyl_rod
+        + d.mass_base_rotation_x_base_rotation_x_coefficient1 * mass_gamma_gamma_term4
+        + d.mass_base_rotation_x_base_rotation_x_coefficient2
+            * inverse_mass_gamma_gamma_term3;
+    let mass_base_rotation_x_base_rotation_x_term2 = mass_gamma_gamma_term1
+        * (mass_gamma_gamma_term1 * mass_base_rotation_x_base_rotation_x_term1
+            + d.mass_base_rotation_x_base_rotation_x_coefficient3
+                * mass_gamma_gamma_term4
+            + d.mass_base_rotation_x_base_rotation_x_coefficient4
+                * inverse_mass_gamma_gamma_term3)
         + cos_alpha * cos_alpha
             * (l5 * (d.two_times_m_tele_times_l_m2 - m_tele_times_l5)
                 - d.m_main_times_l_m1_squared + d.parameters.I_main[0]
@@ -1676,58 +1795,64 @@ pub fn mass_matrix<S: RealField + Copy>(
                 - d.parameters.I_pp[2]) + d.parameters.I_slew[0] - d.parameters.I_slew[1]
         - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
         + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
-        - d.mass_gamma_gamma_k6
-        + d.mass_base_rotation_x_base_rotation_x_k5 * mass_gamma_gamma_t4
-        + d.mass_base_rotation_x_base_rotation_x_k6 * inverse_mass_gamma_gamma_t3;
-    let mass_base_rotation_x_base_rotation_x_t3 = d.two_times_h_b_times_m_tele
+        - d.mass_gamma_gamma_coefficient6
+        + d.mass_base_rotation_x_base_rotation_x_coefficient5 * mass_gamma_gamma_term4
+        + d.mass_base_rotation_x_base_rotation_x_coefficient6
+            * inverse_mass_gamma_gamma_term3;
+    let mass_base_rotation_x_base_rotation_x_term3 = d.two_times_h_b_times_m_tele
         * sin_alpha;
-    let mass_base_rotation_x_base_rotation_x_t4 = mass_gamma_gamma_t2
-        * (d.mass_base_rotation_x_base_rotation_x_k7
-            + d.mass_base_rotation_x_base_rotation_x_k8 * mass_gamma_gamma_t4
-            + d.mass_base_rotation_x_base_rotation_x_k9 * inverse_mass_gamma_gamma_t3);
-    let mass_base_rotation_x_base_rotation_x_t5 = d
-        .mass_base_rotation_x_base_rotation_x_k11 * sin_alpha;
+    let mass_base_rotation_x_base_rotation_x_term4 = mass_gamma_gamma_term2
+        * (d.mass_base_rotation_x_base_rotation_x_coefficient7
+            + d.mass_base_rotation_x_base_rotation_x_coefficient8
+                * mass_gamma_gamma_term4
+            + d.mass_base_rotation_x_base_rotation_x_coefficient9
+                * inverse_mass_gamma_gamma_term3);
+    let mass_base_rotation_x_base_rotation_x_term5 = d
+        .mass_base_rotation_x_base_rotation_x_coefficient11 * sin_alpha;
     let cos_gamma_squared = cos_gamma * cos_gamma;
-    let mass_alpha_alpha = inverse_mass_gamma_gamma_t3
-        * (inverse_mass_gamma_gamma_t3
-            * (mass_gamma_gamma_t1
-                * (inverse_mass_gamma_gamma_t3
-                    * (mass_gamma_gamma_t1
-                        * (d.mass_alpha_alpha_k1 * mass_gamma_gamma_t2
-                            + d.mass_alpha_alpha_k2
-                            + d.mass_alpha_alpha_k3 * mass_gamma_gamma_t1)
-                        + d.mass_alpha_alpha_k4 * mass_gamma_gamma_t2
-                        + d.mass_alpha_alpha_k5)
-                    + d.mass_alpha_alpha_k6 * mass_gamma_gamma_t2
-                    + d.mass_alpha_alpha_k7 * mass_gamma_gamma_t1)
-                + inverse_mass_gamma_gamma_t3
-                    * (d.mass_alpha_alpha_k8 * mass_gamma_gamma_t2
-                        + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
-            + mass_gamma_gamma_t4
-                * (mass_gamma_gamma_t1
-                    * (d.mass_alpha_alpha_k11 * mass_gamma_gamma_t2
-                        + d.mass_alpha_alpha_k12 * mass_gamma_gamma_t1)
-                    - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
-        + l5_times_mass_gamma_gamma_t10 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-        + d.parameters.I_pp[1] + d.m_main_times_l_m1_squared
-        + d.m_tele_times_l_m2_squared + d.l_b2_squared_times_m_cyl_rod
-        + mass_gamma_gamma_t5 + l_pp_squared * m_pp;
-    let mass_alpha_base_x = -(cos_gamma * mass_alpha_base_x_t1)
+    let mass_alpha_alpha = inverse_mass_gamma_gamma_term3
+        * (inverse_mass_gamma_gamma_term3
+            * (mass_gamma_gamma_term1
+                * (inverse_mass_gamma_gamma_term3
+                    * (mass_gamma_gamma_term1
+                        * (d.mass_alpha_alpha_coefficient1 * mass_gamma_gamma_term2
+                            + d.mass_alpha_alpha_coefficient2
+                            + d.mass_alpha_alpha_coefficient3 * mass_gamma_gamma_term1)
+                        + d.mass_alpha_alpha_coefficient4 * mass_gamma_gamma_term2
+                        + d.mass_alpha_alpha_coefficient5)
+                    + d.mass_alpha_alpha_coefficient6 * mass_gamma_gamma_term2
+                    + d.mass_alpha_alpha_coefficient7 * mass_gamma_gamma_term1)
+                + inverse_mass_gamma_gamma_term3
+                    * (d.mass_alpha_alpha_coefficient8 * mass_gamma_gamma_term2
+                        + d.mass_alpha_alpha_coefficient9)
+                + d.mass_alpha_alpha_coefficient10)
+            + mass_gamma_gamma_term4
+                * (mass_gamma_gamma_term1
+                    * (d.mass_alpha_alpha_coefficient11 * mass_gamma_gamma_term2
+                        + d.mass_alpha_alpha_coefficient12 * mass_gamma_gamma_term1)
+                    - d.mass_alpha_alpha_coefficient13)
+            + d.mass_gamma_gamma_coefficient3) + l5_times_mass_gamma_gamma_term10
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+        + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
+        + d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_term5 + l_pp_squared * m_pp;
+    let mass_alpha_base_x = -(cos_gamma * mass_alpha_base_x_term2)
         - l_pp * cos_gamma * sin_alpha * m_pp;
-    let mass_alpha_base_y = -(sin_gamma * mass_alpha_base_x_t1)
+    let mass_alpha_base_y = -(sin_gamma * mass_alpha_base_x_term2)
         - l_pp * sin_gamma * sin_alpha * m_pp;
-    let mass_alpha_base_z = mass_gamma_gamma_t4
-        * (inverse_mass_gamma_gamma_t3
-            * (mass_gamma_gamma_t1
-                * (d.mass_alpha_base_z_k1 * mass_gamma_gamma_t2 + d.mass_alpha_base_z_k2
-                    + d.mass_alpha_base_x_k1 * mass_gamma_gamma_t1)
-                + d.mass_alpha_base_x_k2 * mass_gamma_gamma_t2 + d.mass_alpha_base_z_k3)
-            + d.mass_gamma_base_x_k1 * mass_gamma_gamma_t1)
-        + cos_alpha_times_mass_gamma_base_x_t1
-        + d.l_b2_times_m_cyl_rod * mass_gamma_gamma_t1 + l_pp * cos_alpha * m_pp;
-    let mass_alpha_base_rotation_x = sin_gamma * mass_alpha_base_rotation_x_t1
+    let mass_alpha_base_z = mass_gamma_gamma_term4
+        * (inverse_mass_gamma_gamma_term3
+            * (mass_gamma_gamma_term1
+                * (d.mass_alpha_base_z_coefficient1 * mass_gamma_gamma_term2
+                    + d.mass_alpha_base_z_coefficient2
+                    + d.mass_alpha_base_x_coefficient1 * mass_gamma_gamma_term1)
+                + d.mass_alpha_base_x_coefficient2 * mass_gamma_gamma_term2
+                + d.mass_alpha_base_z_coefficient3)
+            + d.mass_gamma_base_x_coefficient1 * mass_gamma_gamma_term1)
+        + mass_gamma_base_x_term2 + d.l_b2_times_m_cyl_rod * mass_gamma_gamma_term1
+        + l_pp * cos_alpha * m_pp;
+    let mass_alpha_base_rotation_x = sin_gamma * mass_alpha_base_rotation_x_term1
         + l_pp * sin_gamma * h_b_times_sin_alpha_plus_l_pp * m_pp;
-    let mass_alpha_base_rotation_y = -(cos_gamma * mass_alpha_base_rotation_x_t1)
+    let mass_alpha_base_rotation_y = -(cos_gamma * mass_alpha_base_rotation_x_term1)
         - l_pp * cos_gamma * h_b_times_sin_alpha_plus_l_pp * m_pp;
     let mass_l5_l5 = d.parameters.m_tele;
     let mass_l5_base_x = d.parameters.m_tele * cos_gamma * cos_alpha;
@@ -1740,62 +1865,62 @@ pub fn mass_matrix<S: RealField + Copy>(
     let mass_l_pp_base_z = sin_alpha * m_pp;
     let mass_l_pp_base_rotation_x = -(d.parameters.h_b * sin_gamma * cos_alpha * m_pp);
     let mass_l_pp_base_rotation_y = d.parameters.h_b * cos_gamma * cos_alpha * m_pp;
-    let mass_base_x_base_rotation_y = sin_alpha_times_mass_gamma_base_x_t1
-        + mass_base_x_base_rotation_y_t1 + d.mass_base_x_base_rotation_y_k1
-        + d.m_slew_times_z_slew + d.mass_base_x_base_rotation_y_k2
-        + mass_base_x_base_rotation_y_t2 + h_b_plus_l_pp_times_sin_alpha * m_pp;
-    let mass_base_y_base_rotation_x = -sin_alpha_times_mass_gamma_base_x_t1
-        - mass_base_x_base_rotation_y_t1 - d.mass_base_x_base_rotation_y_k1
-        - d.m_slew_times_z_slew - d.mass_base_x_base_rotation_y_k2
-        - mass_base_x_base_rotation_y_t2
+    let mass_base_x_base_rotation_y = mass_alpha_base_x_term1
+        + mass_base_x_base_rotation_y_term1 + d.mass_base_x_base_rotation_y_coefficient1
+        + d.m_slew_times_z_slew + d.mass_base_x_base_rotation_y_coefficient2
+        + mass_base_x_base_rotation_y_term2 + h_b_plus_l_pp_times_sin_alpha * m_pp;
+    let mass_base_y_base_rotation_x = -mass_alpha_base_x_term1
+        - mass_base_x_base_rotation_y_term1 - d.mass_base_x_base_rotation_y_coefficient1
+        - d.m_slew_times_z_slew - d.mass_base_x_base_rotation_y_coefficient2
+        - mass_base_x_base_rotation_y_term2
         + (-d.parameters.h_b - l_pp_times_sin_alpha) * m_pp;
-    let mass_base_z_base_rotation_x = sin_gamma_times_mass_gamma_base_x_t3
-        + mass_gamma_base_x_t4;
-    let mass_base_z_base_rotation_y = -cos_gamma_times_mass_gamma_base_x_t3
-        - mass_gamma_base_y_t1;
+    let mass_base_z_base_rotation_x = mass_gamma_base_x_term5 + mass_gamma_base_x_term6;
+    let mass_base_z_base_rotation_y = -mass_gamma_base_y_term1 - mass_gamma_base_y_term2;
     let mass_base_rotation_x_base_rotation_x = cos_gamma * cos_gamma
-        * mass_base_rotation_x_base_rotation_x_t2
+        * mass_base_rotation_x_base_rotation_x_term2
         + l5
             * (d.minus_two_times_m_tele_times_l_m2
-                + mass_base_rotation_x_base_rotation_x_t3 + m_tele_times_l5)
-        + mass_base_rotation_x_base_rotation_x_t4
-        + mass_gamma_gamma_t1 * (mass_gamma_gamma_t7 + mass_gamma_gamma_t8)
-        + d.mass_base_rotation_x_base_rotation_x_k10 + d.parameters.I_slew[1]
+                + mass_base_rotation_x_base_rotation_x_term3 + m_tele_times_l5)
+        + mass_base_rotation_x_base_rotation_x_term4
+        + mass_gamma_gamma_term1 * (mass_gamma_gamma_term7 + mass_gamma_gamma_term8)
+        + d.mass_base_rotation_x_base_rotation_x_coefficient10 + d.parameters.I_slew[1]
         + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
         + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
         + d.l_b2_squared_times_m_cyl_rod + d.m_slew_times_z_slew_squared
-        + d.l_b1_squared_times_m_cyl_barrel + mass_base_rotation_x_base_rotation_x_t5
-        + d.mass_base_rotation_x_base_rotation_x_k12 * mass_gamma_gamma_t4
-        + d.mass_base_rotation_x_base_rotation_x_k13 * inverse_mass_gamma_gamma_t3
+        + d.l_b1_squared_times_m_cyl_barrel + mass_base_rotation_x_base_rotation_x_term5
+        + d.mass_base_rotation_x_base_rotation_x_coefficient12 * mass_gamma_gamma_term4
+        + d.mass_base_rotation_x_base_rotation_x_coefficient13
+            * inverse_mass_gamma_gamma_term3
         + (l_pp
             * (l_pp * (one - cos_gamma_squared * cos_alpha_squared)
                 + d.two_times_h_b * sin_alpha) + d.h_b_squared) * m_pp;
     let mass_base_rotation_x_base_rotation_y = cos_gamma * sin_gamma
-        * mass_base_rotation_x_base_rotation_x_t2
+        * mass_base_rotation_x_base_rotation_x_term2
         - l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared * m_pp;
     let mass_base_rotation_y_base_rotation_y = cos_gamma * cos_gamma
-        * (mass_gamma_gamma_t9 + mass_gamma_gamma_t11 - d.parameters.I_slew[0]
+        * (mass_gamma_gamma_term9 + mass_gamma_gamma_term11 - d.parameters.I_slew[0]
             + d.parameters.I_slew[1] + d.parameters.I_main[1] - d.parameters.I_main[2]
             + d.parameters.I_tele[1] - d.parameters.I_tele[2] + d.parameters.I_pp[1]
-            - d.parameters.I_pp[2] + d.mass_gamma_gamma_k6 + mass_gamma_gamma_t12
-            + mass_gamma_gamma_t13)
+            - d.parameters.I_pp[2] + d.mass_gamma_gamma_coefficient6
+            + mass_gamma_gamma_term12 + mass_gamma_gamma_term13)
         + l5
             * (l5 * (d.parameters.m_tele - d.parameters.m_tele * cos_alpha_squared)
                 + d.minus_two_times_m_tele_times_l_m2
                 + d.two_times_m_tele_times_l_m2 * cos_alpha_squared
-                + mass_base_rotation_x_base_rotation_x_t3)
-        + mass_base_rotation_x_base_rotation_x_t4
-        + mass_gamma_gamma_t1 * mass_gamma_gamma_t1
-            * mass_base_rotation_x_base_rotation_x_t1
-        + d.mass_base_rotation_x_base_rotation_x_k10
-        + d.mass_base_rotation_y_base_rotation_y_k1 + d.parameters.I_slew[0]
+                + mass_base_rotation_x_base_rotation_x_term3)
+        + mass_base_rotation_x_base_rotation_x_term4
+        + mass_gamma_gamma_term1 * mass_gamma_gamma_term1
+            * mass_base_rotation_x_base_rotation_x_term1
+        + d.mass_base_rotation_x_base_rotation_x_coefficient10
+        + d.mass_base_rotation_y_base_rotation_y_coefficient1 + d.parameters.I_slew[0]
         + d.parameters.I_main[2] + d.parameters.I_tele[2] + d.parameters.I_pp[2]
         + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
         + d.l_b2_squared_times_m_cyl_rod + d.m_slew_times_z_slew_squared
-        + d.mass_base_rotation_y_base_rotation_y_k2 * cos_alpha_squared
-        + mass_base_rotation_x_base_rotation_x_t5
-        + d.mass_base_rotation_y_base_rotation_y_k3 * mass_gamma_gamma_t4
-        + d.mass_base_rotation_y_base_rotation_y_k4 * inverse_mass_gamma_gamma_t3
+        + d.mass_base_rotation_y_base_rotation_y_coefficient2 * cos_alpha_squared
+        + mass_base_rotation_x_base_rotation_x_term5
+        + d.mass_base_rotation_y_base_rotation_y_coefficient3 * mass_gamma_gamma_term4
+        + d.mass_base_rotation_y_base_rotation_y_coefficient4
+            * inverse_mass_gamma_gamma_term3
         + (-(l_pp
             * (l_pp * (cos_alpha * cos_alpha * (-cos_gamma_squared + one) + minus_one)
                 + d.minus_two_times_h_b * sin_alpha)) + d.h_b_squared) * m_pp;
@@ -1806,51 +1931,51 @@ pub fn mass_matrix<S: RealField + Copy>(
     >::from([
         [
             mass_gamma_gamma,
-            c_0,
-            c_0,
-            c_0,
+            zero,
+            zero,
+            zero,
             mass_gamma_base_x,
             mass_gamma_base_y,
-            c_0,
+            zero,
             mass_gamma_base_rotation_x,
             mass_gamma_base_rotation_y,
             mass_gamma_gamma,
         ],
         [
-            c_0,
+            zero,
             mass_alpha_alpha,
-            c_0,
-            c_0,
+            zero,
+            zero,
             mass_alpha_base_x,
             mass_alpha_base_y,
             mass_alpha_base_z,
             mass_alpha_base_rotation_x,
             mass_alpha_base_rotation_y,
-            c_0,
+            zero,
         ],
         [
-            c_0,
-            c_0,
+            zero,
+            zero,
             mass_l5_l5,
-            c_0,
+            zero,
             mass_l5_base_x,
             mass_l5_base_y,
             mass_l5_base_z,
             mass_l5_base_rotation_x,
             mass_l5_base_rotation_y,
-            c_0,
+            zero,
         ],
         [
-            c_0,
-            c_0,
-            c_0,
+            zero,
+            zero,
+            zero,
             m_pp,
             mass_l_pp_base_x,
             mass_l_pp_base_y,
             mass_l_pp_base_z,
             mass_l_pp_base_rotation_x,
             mass_l_pp_base_rotation_y,
-            c_0,
+            zero,
         ],
         [
             mass_gamma_base_x,
@@ -1858,9 +1983,9 @@ pub fn mass_matrix<S: RealField + Copy>(
             mass_l5_base_x,
             mass_l_pp_base_x,
             mass_base_x_base_x,
-            c_0,
-            c_0,
-            c_0,
+            zero,
+            zero,
+            zero,
             mass_base_x_base_rotation_y,
             mass_gamma_base_x,
         ],
@@ -1869,31 +1994,31 @@ pub fn mass_matrix<S: RealField + Copy>(
             mass_alpha_base_y,
             mass_l5_base_y,
             mass_l_pp_base_y,
-            c_0,
+            zero,
             mass_base_x_base_x,
-            c_0,
+            zero,
             mass_base_y_base_rotation_x,
-            c_0,
+            zero,
             mass_gamma_base_y,
         ],
         [
-            c_0,
+            zero,
             mass_alpha_base_z,
             mass_l5_base_z,
             mass_l_pp_base_z,
-            c_0,
-            c_0,
+            zero,
+            zero,
             mass_base_x_base_x,
             mass_base_z_base_rotation_x,
             mass_base_z_base_rotation_y,
-            c_0,
+            zero,
         ],
         [
             mass_gamma_base_rotation_x,
             mass_alpha_base_rotation_x,
             mass_l5_base_rotation_x,
             mass_l_pp_base_rotation_x,
-            c_0,
+            zero,
             mass_base_y_base_rotation_x,
             mass_base_z_base_rotation_x,
             mass_base_rotation_x_base_rotation_x,
@@ -1906,7 +2031,7 @@ pub fn mass_matrix<S: RealField + Copy>(
             mass_l5_base_rotation_y,
             mass_l_pp_base_rotation_y,
             mass_base_x_base_rotation_y,
-            c_0,
+            zero,
             mass_base_z_base_rotation_y,
             mass_base_rotation_x_base_rotation_y,
             mass_base_rotation_y_base_rotation_y,
@@ -1914,12 +2039,12 @@ pub fn mass_matrix<S: RealField + Copy>(
         ],
         [
             mass_gamma_gamma,
-            c_0,
-            c_0,
-            c_0,
+            zero,
+            zero,
+            zero,
             mass_gamma_base_x,
             mass_gamma_base_y,
-            c_0,
+            zero,
             mass_gamma_base_rotation_x,
             mass_gamma_base_rotation_y,
             mass_gamma_gamma,
@@ -1961,90 +2086,102 @@ pub fn bias<S: RealField + Copy>(
     let cos_gamma_squared = cos_gamma * cos_gamma;
     let l_pp_times_sin_alpha = l_pp * sin_alpha;
     let h_b_plus_l_pp_times_sin_alpha = d.parameters.h_b + l_pp_times_sin_alpha;
-    let bias_gamma_t1 = l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+    let bias_gamma_term1 = l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
         * base_rotation_z_d;
-    let bias_gamma_t2 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared
+    let bias_gamma_term2 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared
         * base_rotation_x_d;
-    let bias_gamma_t3 = l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
+    let bias_gamma_term3 = l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
         * base_rotation_z_d;
-    let bias_gamma_t4 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared
+    let bias_gamma_term4 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha_squared
         * base_rotation_y_d;
-    let bias_gamma_t5 = minus_two * (l_pp_squared * cos_alpha * sin_alpha * alpha_d)
+    let bias_gamma_term5 = minus_two * (l_pp_squared * cos_alpha * sin_alpha * alpha_d)
         + two * (l_pp * cos_alpha_squared * l_pp_d);
-    let bias_gamma_t6 = sin_alpha * d.cos_sigma_plus_psi_c
+    let bias_gamma_term6 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let bias_gamma_t7 = cos_alpha * d.cos_sigma_plus_psi_c
+    let bias_gamma_term7 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let bias_gamma_t8 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_t6
-        + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_t7;
-    let inverse_bias_gamma_t8 = one / bias_gamma_t8;
-    let bias_gamma_t9 = one / (minus_two * bias_gamma_t8).sqrt();
-    let bias_gamma_t10 = d.bias_gamma_k10 * bias_gamma_t9;
-    let bias_gamma_t11 = d.bias_gamma_k11 * inverse_bias_gamma_t8;
-    let bias_gamma_t12 = inverse_bias_gamma_t8
-        * (bias_gamma_t7
-            * (bias_gamma_t7
-                * (bias_gamma_t9
-                    * (d.bias_gamma_k1 * bias_gamma_t6 + d.bias_gamma_k2
-                        + d.bias_gamma_k3 * bias_gamma_t7)
-                    + inverse_bias_gamma_t8
-                        * (d.bias_gamma_k4 * bias_gamma_t6 + d.bias_gamma_k5
-                            + d.bias_gamma_k6 * bias_gamma_t7) + d.mass_gamma_gamma_k3)
-                + bias_gamma_t9 * (d.bias_gamma_k7 * bias_gamma_t6 + d.bias_gamma_k8)
-                + d.bias_gamma_k9 * inverse_bias_gamma_t8
-                + d.half_times_mass_gamma_gamma_k5)
-            + bias_gamma_t6 * (bias_gamma_t10 + bias_gamma_t11)
-            + d.bias_gamma_k12 * bias_gamma_t9
-            + d.bias_gamma_k13 * inverse_bias_gamma_t8);
+    let bias_gamma_term8 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_term6
+        + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_term7;
+    let inverse_bias_gamma_term8 = one / bias_gamma_term8;
+    let bias_gamma_term9 = one / (minus_two * bias_gamma_term8).sqrt();
+    let bias_gamma_term10 = d.bias_gamma_coefficient10 * bias_gamma_term9;
+    let bias_gamma_term11 = d.bias_gamma_coefficient11 * inverse_bias_gamma_term8;
+    let bias_gamma_term12 = inverse_bias_gamma_term8
+        * (bias_gamma_term7
+            * (bias_gamma_term7
+                * (bias_gamma_term9
+                    * (d.bias_gamma_coefficient1 * bias_gamma_term6
+                        + d.bias_gamma_coefficient2
+                        + d.bias_gamma_coefficient3 * bias_gamma_term7)
+                    + inverse_bias_gamma_term8
+                        * (d.bias_gamma_coefficient4 * bias_gamma_term6
+                            + d.bias_gamma_coefficient5
+                            + d.bias_gamma_coefficient6 * bias_gamma_term7)
+                    + d.mass_gamma_gamma_coefficient3)
+                + bias_gamma_term9
+                    * (d.bias_gamma_coefficient7 * bias_gamma_term6
+                        + d.bias_gamma_coefficient8)
+                + d.bias_gamma_coefficient9 * inverse_bias_gamma_term8
+                + d.mass_gamma_base_rotation_x_coefficient6)
+            + bias_gamma_term6 * (bias_gamma_term10 + bias_gamma_term11)
+            + d.bias_gamma_coefficient12 * bias_gamma_term9
+            + d.bias_gamma_coefficient13 * inverse_bias_gamma_term8);
     let m_tele_times_l5 = d.parameters.m_tele * l5;
-    let bias_gamma_t13 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
-    let bias_gamma_t14 = l5 * bias_gamma_t13 + d.m_main_times_l_m1_squared
+    let bias_gamma_term13 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
+    let bias_gamma_term14 = l5 * bias_gamma_term13 + d.m_main_times_l_m1_squared
         - d.parameters.I_main[0] + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
         - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
         + d.parameters.I_pp[2];
-    let bias_gamma_t15 = cos_alpha * cos_alpha * bias_gamma_t14;
-    let bias_gamma_t16 = d.mass_gamma_gamma_k1 * bias_gamma_t9;
-    let bias_gamma_t17 = d.mass_gamma_base_rotation_x_k5 * bias_gamma_t9;
-    let bias_gamma_t18 = bias_gamma_t7
-        * (d.l_b2_squared_times_m_cyl_rod + bias_gamma_t16) + bias_gamma_t17;
-    let bias_gamma_t7_times_bias_gamma_t18 = bias_gamma_t7 * bias_gamma_t18;
-    let bias_gamma_t19 = bias_gamma_t12 + bias_gamma_t15
-        + bias_gamma_t7_times_bias_gamma_t18 + d.bias_gamma_k14;
-    let bias_gamma_t20 = -m_tele_times_l5 + d.m_tele_times_l_m2;
-    let bias_gamma_t21 = d.bias_gamma_k15 + d.bias_gamma_k16 * bias_gamma_t9
-        + d.bias_gamma_k17 * inverse_bias_gamma_t8;
-    let bias_gamma_t22 = bias_gamma_t7
-        * (bias_gamma_t7 * bias_gamma_t21 + d.bias_gamma_k18 * bias_gamma_t9
-            + d.two_times_mass_gamma_gamma_k5 * inverse_bias_gamma_t8);
-    let bias_gamma_t23 = cos_alpha * cos_alpha
+    let bias_gamma_term15 = cos_alpha * cos_alpha * bias_gamma_term14;
+    let bias_gamma_term16 = d.mass_gamma_gamma_coefficient1 * bias_gamma_term9;
+    let bias_gamma_term17 = d.mass_gamma_base_rotation_x_coefficient5 * bias_gamma_term9;
+    let bias_gamma_term18 = bias_gamma_term7
+        * (d.l_b2_squared_times_m_cyl_rod + bias_gamma_term16) + bias_gamma_term17;
+    let bias_gamma_term19 = bias_gamma_term7 * bias_gamma_term18;
+    let bias_gamma_term20 = bias_gamma_term12 + bias_gamma_term15 + bias_gamma_term19
+        + d.bias_gamma_coefficient14;
+    let bias_gamma_term21 = -m_tele_times_l5 + d.m_tele_times_l_m2;
+    let bias_gamma_term22 = d.bias_gamma_coefficient15
+        + d.bias_gamma_coefficient16 * bias_gamma_term9
+        + d.bias_gamma_coefficient17 * inverse_bias_gamma_term8;
+    let bias_gamma_term23 = bias_gamma_term7
+        * (bias_gamma_term7 * bias_gamma_term22
+            + d.bias_gamma_coefficient18 * bias_gamma_term9
+            + d.bias_gamma_coefficient19 * inverse_bias_gamma_term8);
+    let bias_gamma_term24 = cos_alpha * cos_alpha
         * (l5 * (d.minus_four_times_m_tele_times_l_m2 + d.two_times_m_tele * l5)
-            + d.bias_gamma_k19);
-    let bias_gamma_t24 = d.bias_gamma_k21 * bias_gamma_t9;
-    let bias_gamma_t25 = d.bias_gamma_k22 * inverse_bias_gamma_t8;
-    let bias_gamma_t26 = d.l_b2_squared_times_m_cyl_rod + bias_gamma_t16
-        + d.mass_gamma_gamma_k3 * inverse_bias_gamma_t8;
-    let bias_gamma_t27 = d.mass_gamma_base_rotation_x_k1 * bias_gamma_t9;
-    let bias_gamma_t28 = bias_gamma_t7
-        * (bias_gamma_t6 * bias_gamma_t26 + d.h_b_times_l_b2_times_m_cyl_rod
-            + bias_gamma_t27 + d.mass_gamma_base_rotation_x_k2 * inverse_bias_gamma_t8)
+            + d.bias_gamma_coefficient20);
+    let bias_gamma_term25 = d.bias_gamma_coefficient22 * bias_gamma_term9;
+    let bias_gamma_term26 = d.bias_gamma_coefficient23 * inverse_bias_gamma_term8;
+    let bias_gamma_term27 = d.l_b2_squared_times_m_cyl_rod + bias_gamma_term16
+        + d.mass_gamma_gamma_coefficient3 * inverse_bias_gamma_term8;
+    let bias_gamma_term28 = d.mass_gamma_base_rotation_x_coefficient1 * bias_gamma_term9;
+    let bias_gamma_term29 = bias_gamma_term7
+        * (bias_gamma_term6 * bias_gamma_term27 + d.h_b_times_l_b2_times_m_cyl_rod
+            + bias_gamma_term28
+            + d.mass_gamma_base_rotation_x_coefficient2 * inverse_bias_gamma_term8)
         + cos_alpha
-            * (l5 * (sin_alpha * bias_gamma_t13 + d.h_b_times_m_tele)
-                + d.mass_gamma_base_rotation_x_k3
-                + d.mass_gamma_base_rotation_x_k4 * sin_alpha)
-        + bias_gamma_t6
-            * (bias_gamma_t17 + d.half_times_mass_gamma_gamma_k5 * inverse_bias_gamma_t8)
-        + d.mass_gamma_base_rotation_x_k6
-        + d.mass_gamma_base_rotation_x_k7 * bias_gamma_t9
-        + d.mass_gamma_base_rotation_x_k8 * inverse_bias_gamma_t8;
-    let bias_gamma_t29 = sin_gamma * bias_gamma_t28 * base_rotation_z_d;
-    let bias_gamma_t30 = d.mass_base_rotation_x_base_rotation_x_k1 * bias_gamma_t9;
-    let bias_gamma_t31 = bias_gamma_t7
-        * (bias_gamma_t7
-            * (-d.l_b2_squared_times_m_cyl_rod + bias_gamma_t30
-                + d.mass_base_rotation_x_base_rotation_x_k2 * inverse_bias_gamma_t8)
-            + d.mass_base_rotation_x_base_rotation_x_k3 * bias_gamma_t9
-            + d.mass_base_rotation_x_base_rotation_x_k4 * inverse_bias_gamma_t8)
+            * (l5 * (sin_alpha * bias_gamma_term13 + d.h_b_times_m_tele)
+                + d.mass_gamma_base_rotation_x_coefficient3
+                + d.mass_gamma_base_rotation_x_coefficient4 * sin_alpha)
+        + bias_gamma_term6
+            * (bias_gamma_term17
+                + d.mass_gamma_base_rotation_x_coefficient6 * inverse_bias_gamma_term8)
+        + d.mass_gamma_base_rotation_x_coefficient7
+        + d.mass_gamma_base_rotation_x_coefficient8 * bias_gamma_term9
+        + d.mass_gamma_base_rotation_x_coefficient9 * inverse_bias_gamma_term8;
+    let bias_gamma_term30 = sin_gamma * bias_gamma_term29 * base_rotation_z_d;
+    let bias_gamma_term31 = d.mass_base_rotation_x_base_rotation_x_coefficient1
+        * bias_gamma_term9;
+    let bias_gamma_term32 = bias_gamma_term7
+        * (bias_gamma_term7
+            * (-d.l_b2_squared_times_m_cyl_rod + bias_gamma_term31
+                + d.mass_base_rotation_x_base_rotation_x_coefficient2
+                    * inverse_bias_gamma_term8)
+            + d.mass_base_rotation_x_base_rotation_x_coefficient3 * bias_gamma_term9
+            + d.mass_base_rotation_x_base_rotation_x_coefficient4
+                * inverse_bias_gamma_term8)
         + cos_alpha * cos_alpha
             * (l5 * (d.two_times_m_tele_times_l_m2 - m_tele_times_l5)
                 - d.m_main_times_l_m1_squared + d.parameters.I_main[0]
@@ -2053,322 +2190,353 @@ pub fn bias<S: RealField + Copy>(
                 - d.parameters.I_pp[2]) + d.parameters.I_slew[0] - d.parameters.I_slew[1]
         - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
         + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
-        - d.mass_gamma_gamma_k6
-        + d.mass_base_rotation_x_base_rotation_x_k5 * bias_gamma_t9
-        + d.mass_base_rotation_x_base_rotation_x_k6 * inverse_bias_gamma_t8;
-    let bias_gamma_t32 = cos_gamma * sin_gamma * bias_gamma_t31 * base_rotation_x_d;
-    let bias_gamma_t33 = cos_gamma * bias_gamma_t28 * base_rotation_z_d;
-    let bias_gamma_t34 = cos_gamma * sin_gamma * bias_gamma_t31 * base_rotation_y_d;
-    let bias_gamma_t35 = d.bias_gamma_k3 * bias_gamma_t6;
-    let bias_gamma_t36 = d.bias_gamma_k24 * bias_gamma_t7;
-    let bias_gamma_t37 = d.bias_gamma_k6 * bias_gamma_t6;
-    let bias_gamma_t38 = d.bias_gamma_k25 * bias_gamma_t7;
-    let bias_gamma_t39 = bias_gamma_t7
-        * (bias_gamma_t9 * (bias_gamma_t35 + d.bias_gamma_k23 + bias_gamma_t36)
-            + inverse_bias_gamma_t8
-                * (bias_gamma_t37 + d.half_times_mass_alpha_alpha_k6 + bias_gamma_t38))
-        + bias_gamma_t6
-            * (d.bias_gamma_k26 * bias_gamma_t9
-                + d.mass_alpha_alpha_k10 * inverse_bias_gamma_t8 + d.mass_gamma_gamma_k3)
-        + bias_gamma_t10 + bias_gamma_t11;
-    let bias_gamma_t40 = d.bias_gamma_k27 * bias_gamma_t9
-        + d.bias_gamma_k28 * inverse_bias_gamma_t8 + d.half_times_mass_gamma_gamma_k5;
-    let bias_gamma_t41 = cos_alpha * sin_alpha * bias_gamma_t14;
-    let bias_gamma_t6_times_bias_gamma_t18 = bias_gamma_t6 * bias_gamma_t18;
-    let bias_gamma_t42 = inverse_bias_gamma_t8
-        * (bias_gamma_t7 * bias_gamma_t39 + bias_gamma_t6 * bias_gamma_t40)
-        + bias_gamma_t41 + bias_gamma_t6_times_bias_gamma_t18;
-    let bias_gamma_t43 = minus_two * (bias_gamma_t42 * alpha_d)
-        + minus_two * (cos_alpha * cos_alpha * bias_gamma_t20 * l5_d);
-    let bias_gamma_t44 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
-    let cos_alpha_times_bias_gamma_t44 = cos_alpha * bias_gamma_t44;
-    let bias_gamma_t45 = d.l_b2_times_m_cyl_rod + d.mass_gamma_base_x_k1 * bias_gamma_t9;
-    let bias_gamma_t46 = cos_alpha_times_bias_gamma_t44 + bias_gamma_t7 * bias_gamma_t45
-        + d.mass_gamma_base_x_k2 + d.mass_gamma_base_x_k3 * bias_gamma_t9;
+        - d.mass_gamma_gamma_coefficient6
+        + d.mass_base_rotation_x_base_rotation_x_coefficient5 * bias_gamma_term9
+        + d.mass_base_rotation_x_base_rotation_x_coefficient6 * inverse_bias_gamma_term8;
+    let bias_gamma_term33 = cos_gamma * sin_gamma * bias_gamma_term32
+        * base_rotation_x_d;
+    let bias_gamma_term34 = cos_gamma * bias_gamma_term29 * base_rotation_z_d;
+    let bias_gamma_term35 = cos_gamma * sin_gamma * bias_gamma_term32
+        * base_rotation_y_d;
+    let bias_gamma_term36 = d.bias_gamma_coefficient3 * bias_gamma_term6;
+    let bias_gamma_term37 = d.bias_gamma_coefficient25 * bias_gamma_term7;
+    let bias_gamma_term38 = d.bias_gamma_coefficient6 * bias_gamma_term6;
+    let bias_gamma_term39 = d.bias_gamma_coefficient27 * bias_gamma_term7;
+    let bias_gamma_term40 = bias_gamma_term7
+        * (bias_gamma_term9
+            * (bias_gamma_term36 + d.bias_gamma_coefficient24 + bias_gamma_term37)
+            + inverse_bias_gamma_term8
+                * (bias_gamma_term38 + d.bias_gamma_coefficient26 + bias_gamma_term39))
+        + bias_gamma_term6
+            * (d.bias_gamma_coefficient28 * bias_gamma_term9
+                + d.mass_alpha_alpha_coefficient10 * inverse_bias_gamma_term8
+                + d.mass_gamma_gamma_coefficient3) + bias_gamma_term10
+        + bias_gamma_term11;
+    let bias_gamma_term41 = d.bias_gamma_coefficient29 * bias_gamma_term9
+        + d.bias_gamma_coefficient30 * inverse_bias_gamma_term8
+        + d.mass_gamma_base_rotation_x_coefficient6;
+    let bias_gamma_term42 = cos_alpha * sin_alpha * bias_gamma_term14;
+    let bias_gamma_term43 = bias_gamma_term6 * bias_gamma_term18;
+    let bias_gamma_term44 = inverse_bias_gamma_term8
+        * (bias_gamma_term7 * bias_gamma_term40 + bias_gamma_term6 * bias_gamma_term41)
+        + bias_gamma_term42 + bias_gamma_term43;
+    let bias_gamma_term45 = minus_two * (bias_gamma_term44 * alpha_d)
+        + minus_two * (cos_alpha * cos_alpha * bias_gamma_term21 * l5_d);
+    let bias_gamma_term46 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
+    let cos_alpha_times_bias_gamma_term46 = cos_alpha * bias_gamma_term46;
+    let bias_gamma_term47 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_coefficient1 * bias_gamma_term9;
+    let bias_gamma_term48 = cos_alpha_times_bias_gamma_term46
+        + bias_gamma_term7 * bias_gamma_term47 + d.mass_gamma_base_x_coefficient2
+        + d.mass_gamma_base_x_coefficient3 * bias_gamma_term9;
     let bias_gamma = m_pp
         * (base_rotation_x_d
             * (minus_two * (l_pp_squared * cos_gamma * cos_alpha_squared * alpha_d)
                 + minus_two * (l_pp * cos_gamma * cos_alpha * sin_alpha * l_pp_d)
                 + two
                     * (l_pp_squared * cos_gamma_squared * cos_alpha_squared
-                        * base_rotation_y_d) + minus_two * bias_gamma_t1 - bias_gamma_t2)
+                        * base_rotation_y_d) + minus_two * bias_gamma_term1
+                - bias_gamma_term2)
             + base_rotation_y_d
                 * (minus_two * (l_pp_squared * sin_gamma * cos_alpha_squared * alpha_d)
                     + minus_two * (l_pp * sin_gamma * cos_alpha * sin_alpha * l_pp_d)
-                    + two * bias_gamma_t3 + bias_gamma_t4) + gamma_d * bias_gamma_t5
-            + base_rotation_z_d * bias_gamma_t5
+                    + two * bias_gamma_term3 + bias_gamma_term4)
+            + gamma_d * bias_gamma_term5 + base_rotation_z_d * bias_gamma_term5
             + l_pp * sin_gamma * cos_alpha * gravity_x
             - l_pp * cos_gamma * cos_alpha * gravity_y)
         + base_rotation_x_d
-            * (minus_two * (cos_gamma * bias_gamma_t19 * alpha_d)
-                + two * (cos_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * l5_d)
+            * (minus_two * (cos_gamma * bias_gamma_term20 * alpha_d)
+                + two * (cos_gamma * cos_alpha * sin_alpha * bias_gamma_term21 * l5_d)
                 + (cos_gamma * cos_gamma
-                    * (bias_gamma_t22 + bias_gamma_t23 + d.bias_gamma_k20
-                        + bias_gamma_t24 + bias_gamma_t25) + d.parameters.I_slew[2]
+                    * (bias_gamma_term23 + bias_gamma_term24 + d.bias_gamma_coefficient21
+                        + bias_gamma_term25 + bias_gamma_term26) + d.parameters.I_slew[2]
                     + d.parameters.I_main[0] + d.parameters.I_tele[0]
                     + d.parameters.I_pp[0] + d.parameters.I_slew[0]
                     - d.parameters.I_slew[1] - d.parameters.I_main[1]
                     + d.parameters.I_main[2] - d.parameters.I_tele[1]
                     + d.parameters.I_tele[2] - d.parameters.I_pp[1]
                     + d.parameters.I_pp[2]) * base_rotation_y_d
-                + minus_two * bias_gamma_t29 + bias_gamma_t32)
+                + minus_two * bias_gamma_term30 + bias_gamma_term33)
         + base_rotation_y_d
-            * (minus_two * (sin_gamma * bias_gamma_t19 * alpha_d)
-                + two * (sin_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * l5_d)
-                + two * bias_gamma_t33 - bias_gamma_t34) + gamma_d * bias_gamma_t43
-        + base_rotation_z_d * bias_gamma_t43 + sin_gamma * bias_gamma_t46 * gravity_x
-        - cos_gamma * bias_gamma_t46 * gravity_y;
-    let bias_alpha_t1 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha * sin_alpha
+            * (minus_two * (sin_gamma * bias_gamma_term20 * alpha_d)
+                + two * (sin_gamma * cos_alpha * sin_alpha * bias_gamma_term21 * l5_d)
+                + two * bias_gamma_term34 - bias_gamma_term35)
+        + gamma_d * bias_gamma_term45 + base_rotation_z_d * bias_gamma_term45
+        + sin_gamma * bias_gamma_term48 * gravity_x
+        - cos_gamma * bias_gamma_term48 * gravity_y;
+    let bias_alpha_term1 = l_pp_squared * cos_gamma * sin_gamma * cos_alpha * sin_alpha
         * base_rotation_y_d;
     let h_b_times_sin_alpha = d.parameters.h_b * sin_alpha;
-    let bias_alpha_t2 = l_pp * (one - cos_alpha_squared) + h_b_times_sin_alpha;
-    let bias_alpha_t3 = l_pp * cos_gamma * bias_alpha_t2 * base_rotation_z_d;
-    let bias_alpha_t4 = l_pp * cos_alpha
+    let bias_alpha_term2 = l_pp * (one - cos_alpha_squared) + h_b_times_sin_alpha;
+    let bias_alpha_term3 = l_pp * cos_gamma * bias_alpha_term2 * base_rotation_z_d;
+    let bias_alpha_term4 = l_pp * cos_alpha
         * (d.parameters.h_b + l_pp * cos_gamma_squared * sin_alpha) * base_rotation_x_d;
-    let bias_alpha_t5 = l_pp * sin_gamma * bias_alpha_t2 * base_rotation_z_d;
+    let bias_alpha_term5 = l_pp * sin_gamma * bias_alpha_term2 * base_rotation_z_d;
     let minus_cos_gamma_squared_plus_one = -cos_gamma_squared + one;
-    let bias_alpha_t6 = l_pp * cos_alpha
+    let bias_alpha_term6 = l_pp * cos_alpha
         * (l_pp * sin_alpha * minus_cos_gamma_squared_plus_one + d.parameters.h_b)
         * base_rotation_y_d;
     let base_rotation_z_d_squared = base_rotation_z_d * base_rotation_z_d;
-    let bias_alpha_t7 = bias_gamma_t12 + bias_gamma_t15
-        + bias_gamma_t7_times_bias_gamma_t18 + d.bias_alpha_k1;
-    let bias_alpha_t8 = cos_gamma * sin_gamma * bias_gamma_t42 * base_rotation_y_d;
-    let bias_alpha_t9 = d.bias_gamma_k24 * bias_gamma_t6;
-    let bias_alpha_t10 = d.bias_alpha_k3 * bias_gamma_t7;
-    let bias_alpha_t11 = inverse_bias_gamma_t8
-        * (d.bias_gamma_k25 * bias_gamma_t6 + d.bias_alpha_k4
-            + d.bias_alpha_k5 * bias_gamma_t7);
-    let bias_alpha_t12 = bias_gamma_t9
-        * (d.bias_alpha_k6 * bias_gamma_t6 + d.bias_alpha_k7);
-    let bias_alpha_t13 = d.bias_alpha_k8 * inverse_bias_gamma_t8;
-    let bias_alpha_t14 = d.bias_alpha_k10 * inverse_bias_gamma_t8;
-    let bias_alpha_t15 = bias_gamma_t6
-        * (d.bias_alpha_k9 * bias_gamma_t9 + bias_alpha_t14
-            + d.mass_gamma_base_rotation_x_k2);
-    let bias_alpha_t16 = d.bias_alpha_k11 * bias_gamma_t9;
-    let bias_alpha_t17 = d.bias_alpha_k12 * inverse_bias_gamma_t8;
-    let bias_alpha_t18 = inverse_bias_gamma_t8
-        * (bias_gamma_t7
-            * (bias_gamma_t7
-                * (bias_gamma_t9 * (bias_alpha_t9 + d.bias_alpha_k2 + bias_alpha_t10)
-                    + bias_alpha_t11 + d.mass_base_rotation_x_base_rotation_x_k2)
-                + bias_alpha_t12 + bias_alpha_t13) + bias_alpha_t15 + bias_alpha_t16
-            + bias_alpha_t17 + d.mass_gamma_gamma_k3);
+    let bias_alpha_term7 = bias_gamma_term12 + bias_gamma_term15 + bias_gamma_term19
+        + d.bias_alpha_coefficient1;
+    let bias_alpha_term8 = cos_gamma * sin_gamma * bias_gamma_term44 * base_rotation_y_d;
+    let bias_alpha_term9 = d.bias_gamma_coefficient25 * bias_gamma_term6;
+    let bias_alpha_term10 = d.bias_alpha_coefficient3 * bias_gamma_term7;
+    let bias_alpha_term11 = inverse_bias_gamma_term8
+        * (d.bias_gamma_coefficient27 * bias_gamma_term6 + d.bias_alpha_coefficient4
+            + d.bias_alpha_coefficient5 * bias_gamma_term7);
+    let bias_alpha_term12 = bias_gamma_term9
+        * (d.bias_alpha_coefficient6 * bias_gamma_term6 + d.bias_alpha_coefficient7);
+    let bias_alpha_term13 = d.bias_alpha_coefficient8 * inverse_bias_gamma_term8;
+    let bias_alpha_term14 = d.bias_alpha_coefficient10 * inverse_bias_gamma_term8;
+    let bias_alpha_term15 = bias_gamma_term6
+        * (d.bias_alpha_coefficient9 * bias_gamma_term9 + bias_alpha_term14
+            + d.mass_gamma_base_rotation_x_coefficient2);
+    let bias_alpha_term16 = d.bias_alpha_coefficient11 * bias_gamma_term9;
+    let bias_alpha_term17 = d.bias_alpha_coefficient12 * inverse_bias_gamma_term8;
+    let bias_alpha_term18 = inverse_bias_gamma_term8
+        * (bias_gamma_term7
+            * (bias_gamma_term7
+                * (bias_gamma_term9
+                    * (bias_alpha_term9 + d.bias_alpha_coefficient2 + bias_alpha_term10)
+                    + bias_alpha_term11
+                    + d.mass_base_rotation_x_base_rotation_x_coefficient2)
+                + bias_alpha_term12 + bias_alpha_term13) + bias_alpha_term15
+            + bias_alpha_term16 + bias_alpha_term17 + d.mass_gamma_gamma_coefficient3);
     let m_tele_times_cos_alpha_squared = d.parameters.m_tele * cos_alpha_squared;
     let h_b_times_m_tele_times_sin_alpha = d.h_b_times_m_tele * sin_alpha;
-    let bias_alpha_t19 = l5
+    let bias_alpha_term19 = l5
         * (l5 * (d.parameters.m_tele - m_tele_times_cos_alpha_squared)
             + d.minus_two_times_m_tele_times_l_m2
             + d.two_times_m_tele_times_l_m2 * cos_alpha_squared
             + h_b_times_m_tele_times_sin_alpha);
-    let bias_gamma_t7_squared = bias_gamma_t7 * bias_gamma_t7;
-    let bias_alpha_t20 = bias_gamma_t9
-        * (d.mass_gamma_base_rotation_x_k1 * bias_gamma_t6
-            + d.mass_base_rotation_x_base_rotation_x_k1 * bias_gamma_t7_squared
-            + d.mass_gamma_gamma_k1);
-    let bias_alpha_t21 = d.mass_base_rotation_y_base_rotation_y_k2 * cos_alpha_squared;
-    let bias_alpha_t22 = d.mass_gamma_base_rotation_x_k3 * sin_alpha;
-    let bias_alpha_t23 = d.h_b_times_l_b2_times_m_cyl_rod * bias_gamma_t6;
-    let bias_alpha_t24 = d.l_b2_squared_times_m_cyl_rod * bias_gamma_t7_squared;
-    let bias_alpha_t25 = bias_alpha_t18 + bias_alpha_t19 + bias_alpha_t20
+    let bias_gamma_term7_squared = bias_gamma_term7 * bias_gamma_term7;
+    let bias_alpha_term20 = bias_gamma_term9
+        * (d.mass_gamma_base_rotation_x_coefficient1 * bias_gamma_term6
+            + d.mass_base_rotation_x_base_rotation_x_coefficient1
+                * bias_gamma_term7_squared + d.mass_gamma_gamma_coefficient1);
+    let bias_alpha_term21 = d.mass_base_rotation_y_base_rotation_y_coefficient2
+        * cos_alpha_squared;
+    let bias_alpha_term22 = d.mass_gamma_base_rotation_x_coefficient3 * sin_alpha;
+    let bias_alpha_term23 = d.h_b_times_l_b2_times_m_cyl_rod * bias_gamma_term6;
+    let bias_alpha_term24 = d.l_b2_squared_times_m_cyl_rod * bias_gamma_term7_squared;
+    let bias_alpha_term25 = bias_alpha_term18 + bias_alpha_term19 + bias_alpha_term20
         + d.m_main_times_l_m1_squared + d.half_times_I_main_1
         + d.m_tele_times_l_m2_squared + d.half_times_I_tele_1 + d.half_times_I_pp_1
         + d.l_b2_squared_times_m_cyl_rod - d.half_times_I_main_0 + d.half_times_I_main_2
         - d.half_times_I_tele_0 + d.half_times_I_tele_2 - d.half_times_I_pp_0
-        + d.half_times_I_pp_2 + bias_alpha_t21 + bias_alpha_t22 + bias_alpha_t23
-        - bias_alpha_t24;
-    let bias_alpha_t26 = cos_gamma * cos_gamma * bias_gamma_t39;
-    let bias_alpha_t27 = d.bias_alpha_k15 * bias_gamma_t7;
-    let bias_alpha_t28 = d.mass_alpha_alpha_k7 * bias_gamma_t6;
-    let bias_alpha_t29 = d.bias_alpha_k17 * bias_gamma_t7;
-    let bias_alpha_t30 = inverse_bias_gamma_t8
-        * (bias_alpha_t28 + d.bias_alpha_k16 + bias_alpha_t29);
-    let bias_alpha_t31 = bias_gamma_t6
-        * (cos_gamma * cos_gamma * bias_gamma_t40 + d.bias_alpha_k18 * bias_gamma_t9
-            + d.bias_alpha_k19 * inverse_bias_gamma_t8 + d.bias_alpha_k20);
-    let bias_alpha_t32 = d.bias_alpha_k21 * bias_gamma_t9;
-    let bias_alpha_t33 = d.half_times_mass_alpha_alpha_k6 * inverse_bias_gamma_t8;
-    let bias_alpha_t34 = cos_gamma * cos_gamma
-        * (bias_gamma_t41 + bias_gamma_t6_times_bias_gamma_t18);
+        + d.half_times_I_pp_2 + bias_alpha_term21 + bias_alpha_term22 + bias_alpha_term23
+        - bias_alpha_term24;
+    let bias_alpha_term26 = cos_gamma * cos_gamma * bias_gamma_term40;
+    let bias_alpha_term27 = d.bias_alpha_coefficient15 * bias_gamma_term7;
+    let bias_alpha_term28 = d.mass_alpha_alpha_coefficient7 * bias_gamma_term6;
+    let bias_alpha_term29 = d.bias_alpha_coefficient17 * bias_gamma_term7;
+    let bias_alpha_term30 = inverse_bias_gamma_term8
+        * (bias_alpha_term28 + d.bias_alpha_coefficient16 + bias_alpha_term29);
+    let bias_alpha_term31 = bias_gamma_term6
+        * (cos_gamma * cos_gamma * bias_gamma_term41
+            + d.bias_alpha_coefficient18 * bias_gamma_term9
+            + d.bias_alpha_coefficient19 * inverse_bias_gamma_term8
+            + d.bias_alpha_coefficient20);
+    let bias_alpha_term32 = d.bias_alpha_coefficient21 * bias_gamma_term9;
+    let bias_alpha_term33 = d.bias_gamma_coefficient26 * inverse_bias_gamma_term8;
+    let bias_alpha_term34 = cos_gamma * cos_gamma
+        * (bias_gamma_term42 + bias_gamma_term43);
     let h_b_times_m_tele_times_l5 = d.h_b_times_m_tele * l5;
-    let bias_alpha_t35 = cos_alpha
-        * (h_b_times_m_tele_times_l5 + d.mass_gamma_base_rotation_x_k3);
-    let bias_alpha_t36 = bias_gamma_t7
-        * (d.h_b_times_l_b2_times_m_cyl_rod + bias_gamma_t27);
-    let bias_alpha_t37 = d.bias_alpha_k22 * bias_gamma_t6 * bias_gamma_t9;
-    let bias_alpha_t38 = bias_gamma_t7
+    let bias_alpha_term35 = cos_alpha
+        * (h_b_times_m_tele_times_l5 + d.mass_gamma_base_rotation_x_coefficient3);
+    let bias_alpha_term36 = bias_gamma_term7
+        * (d.h_b_times_l_b2_times_m_cyl_rod + bias_gamma_term28);
+    let bias_alpha_term37 = d.bias_alpha_coefficient22 * bias_gamma_term6
+        * bias_gamma_term9;
+    let bias_alpha_term38 = bias_gamma_term7
         * (cos_gamma * cos_gamma
-            * (bias_gamma_t9
-                * (d.bias_alpha_k3 * bias_gamma_t6 + d.bias_alpha_k24
-                    + d.bias_gamma_k1 * bias_gamma_t7)
-                + inverse_bias_gamma_t8
-                    * (d.bias_alpha_k5 * bias_gamma_t6 + d.half_times_bias_alpha_k17
-                        + d.bias_gamma_k4 * bias_gamma_t7))
-            + bias_gamma_t9 * (bias_gamma_t35 + d.bias_alpha_k25 + bias_gamma_t36)
-            + inverse_bias_gamma_t8
-                * (bias_gamma_t37 + d.half_times_bias_alpha_k17 + bias_gamma_t38));
-    let bias_alpha_t39 = bias_gamma_t6
+            * (bias_gamma_term9
+                * (d.bias_alpha_coefficient3 * bias_gamma_term6
+                    + d.bias_alpha_coefficient24
+                    + d.bias_gamma_coefficient1 * bias_gamma_term7)
+                + inverse_bias_gamma_term8
+                    * (d.bias_alpha_coefficient5 * bias_gamma_term6
+                        + d.half_times_bias_alpha_coefficient17
+                        + d.bias_gamma_coefficient4 * bias_gamma_term7))
+            + bias_gamma_term9
+                * (bias_gamma_term36 + d.bias_alpha_coefficient25 + bias_gamma_term37)
+            + inverse_bias_gamma_term8
+                * (bias_gamma_term38 + d.half_times_bias_alpha_coefficient17
+                    + bias_gamma_term39));
+    let bias_alpha_term39 = bias_gamma_term6
         * (cos_gamma * cos_gamma
-            * (d.bias_alpha_k26 * bias_gamma_t9
-                + d.bias_alpha_k27 * inverse_bias_gamma_t8
-                + d.mass_base_rotation_x_base_rotation_x_k2)
-            + d.bias_alpha_k28 * bias_gamma_t9 + d.bias_alpha_k29 * inverse_bias_gamma_t8
-            + d.mass_gamma_gamma_k3);
-    let bias_alpha_t40 = cos_gamma * cos_gamma
-        * (d.bias_alpha_k30 * bias_gamma_t9 + bias_alpha_t14);
-    let bias_alpha_t41 = d.bias_alpha_k32 * inverse_bias_gamma_t8;
-    let bias_alpha_t42 = cos_gamma * cos_gamma
-        * (d.bias_alpha_k33 * bias_gamma_t9 + d.bias_alpha_k34 * inverse_bias_gamma_t8
-            + d.bias_alpha_k20);
-    let bias_alpha_t43 = d.bias_alpha_k36 * inverse_bias_gamma_t8;
+            * (d.bias_alpha_coefficient26 * bias_gamma_term9
+                + d.bias_alpha_coefficient27 * inverse_bias_gamma_term8
+                + d.mass_base_rotation_x_base_rotation_x_coefficient2)
+            + d.bias_alpha_coefficient28 * bias_gamma_term9
+            + d.bias_alpha_coefficient29 * inverse_bias_gamma_term8
+            + d.mass_gamma_gamma_coefficient3);
+    let bias_alpha_term40 = cos_gamma * cos_gamma
+        * (d.bias_alpha_coefficient30 * bias_gamma_term9 + bias_alpha_term14);
+    let bias_alpha_term41 = d.bias_alpha_coefficient32 * inverse_bias_gamma_term8;
+    let bias_alpha_term42 = cos_gamma * cos_gamma
+        * (d.bias_alpha_coefficient33 * bias_gamma_term9
+            + d.bias_alpha_coefficient34 * inverse_bias_gamma_term8
+            + d.bias_alpha_coefficient20);
+    let bias_alpha_term43 = d.bias_alpha_coefficient36 * inverse_bias_gamma_term8;
     let m_tele_times_cos_gamma_squared = d.parameters.m_tele * cos_gamma_squared;
-    let bias_alpha_t44 = l5 * (-m_tele_times_cos_gamma_squared + d.parameters.m_tele);
-    let bias_alpha_t45 = cos_alpha
+    let bias_alpha_term44 = l5 * (-m_tele_times_cos_gamma_squared + d.parameters.m_tele);
+    let bias_alpha_term45 = cos_alpha
         * (sin_alpha
             * (l5
-                * (bias_alpha_t44 + d.two_times_m_tele_times_l_m2 * cos_gamma_squared
+                * (bias_alpha_term44 + d.two_times_m_tele_times_l_m2 * cos_gamma_squared
                     + d.minus_two_times_m_tele_times_l_m2)
-                + d.mass_base_rotation_y_base_rotation_y_k2 * cos_gamma_squared
+                + d.mass_base_rotation_y_base_rotation_y_coefficient2 * cos_gamma_squared
                 + d.m_main_times_l_m1_squared - d.parameters.I_main[0]
                 + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
                 + d.parameters.I_pp[2]) + h_b_times_m_tele_times_l5
-            + d.mass_gamma_base_rotation_x_k3);
-    let bias_alpha_t46 = bias_gamma_t7
-        * (bias_gamma_t6
-            * (cos_gamma * cos_gamma * (-d.l_b2_squared_times_m_cyl_rod + bias_gamma_t30)
-                + d.l_b2_squared_times_m_cyl_rod + bias_gamma_t16)
-            + d.h_b_times_l_b2_times_m_cyl_rod + bias_gamma_t27);
-    let bias_alpha_t47 = d.bias_alpha_k22 * cos_gamma_squared * bias_gamma_t6
-        * bias_gamma_t9;
-    let bias_alpha_t48 = d.m_tele_times_l_m2 - m_tele_times_l5;
-    let bias_alpha_t49 = d.mass_gamma_base_x_k1 * bias_gamma_t6;
-    let sin_alpha_times_bias_gamma_t44 = sin_alpha * bias_gamma_t44;
-    let bias_alpha_t50 = d.l_b2_times_m_cyl_rod * bias_gamma_t6;
-    let bias_alpha_t51 = bias_gamma_t9
-        * (inverse_bias_gamma_t8
-            * (bias_gamma_t7
-                * (d.mass_alpha_base_x_k1 * bias_gamma_t6 + d.mass_alpha_base_x_k2
-                    + d.mass_alpha_base_x_k3 * bias_gamma_t7)
-                + d.mass_alpha_base_x_k4 * bias_gamma_t6) + bias_alpha_t49)
-        + sin_alpha_times_bias_gamma_t44 + bias_alpha_t50;
-    let bias_alpha_t52 = d.mass_gamma_base_x_k1 * bias_gamma_t7;
-    let bias_alpha_t53 = bias_gamma_t9
-        * (inverse_bias_gamma_t8
-            * (bias_gamma_t7
-                * (d.mass_alpha_base_z_k1 * bias_gamma_t6 + d.mass_alpha_base_z_k2
-                    + d.mass_alpha_base_x_k1 * bias_gamma_t7)
-                + d.mass_alpha_base_x_k2 * bias_gamma_t6 + d.mass_alpha_base_z_k3)
-            + bias_alpha_t52);
-    let bias_alpha_t54 = d.l_b2_times_m_cyl_rod * bias_gamma_t7;
-    let bias_l5_t1 = sin_alpha * (m_tele_times_l5 - d.m_tele_times_l_m2)
+            + d.mass_gamma_base_rotation_x_coefficient3);
+    let bias_alpha_term46 = bias_gamma_term7
+        * (bias_gamma_term6
+            * (cos_gamma * cos_gamma
+                * (-d.l_b2_squared_times_m_cyl_rod + bias_gamma_term31)
+                + d.l_b2_squared_times_m_cyl_rod + bias_gamma_term16)
+            + d.h_b_times_l_b2_times_m_cyl_rod + bias_gamma_term28);
+    let bias_alpha_term47 = d.bias_alpha_coefficient22 * cos_gamma_squared
+        * bias_gamma_term6 * bias_gamma_term9;
+    let bias_alpha_term48 = d.m_tele_times_l_m2 - m_tele_times_l5;
+    let bias_alpha_term49 = d.mass_gamma_base_x_coefficient1 * bias_gamma_term6;
+    let sin_alpha_times_bias_gamma_term46 = sin_alpha * bias_gamma_term46;
+    let bias_alpha_term50 = d.l_b2_times_m_cyl_rod * bias_gamma_term6;
+    let bias_alpha_term51 = bias_gamma_term9
+        * (inverse_bias_gamma_term8
+            * (bias_gamma_term7
+                * (d.mass_alpha_base_x_coefficient1 * bias_gamma_term6
+                    + d.mass_alpha_base_x_coefficient2
+                    + d.mass_alpha_base_x_coefficient3 * bias_gamma_term7)
+                + d.mass_alpha_base_x_coefficient4 * bias_gamma_term6)
+            + bias_alpha_term49) + sin_alpha_times_bias_gamma_term46 + bias_alpha_term50;
+    let bias_alpha_term52 = d.mass_gamma_base_x_coefficient1 * bias_gamma_term7;
+    let bias_alpha_term53 = bias_gamma_term9
+        * (inverse_bias_gamma_term8
+            * (bias_gamma_term7
+                * (d.mass_alpha_base_z_coefficient1 * bias_gamma_term6
+                    + d.mass_alpha_base_z_coefficient2
+                    + d.mass_alpha_base_x_coefficient1 * bias_gamma_term7)
+                + d.mass_alpha_base_x_coefficient2 * bias_gamma_term6
+                + d.mass_alpha_base_z_coefficient3) + bias_alpha_term52);
+    let bias_alpha_term54 = d.l_b2_times_m_cyl_rod * bias_gamma_term7;
+    let bias_l5_term1 = sin_alpha * (m_tele_times_l5 - d.m_tele_times_l_m2)
         + d.h_b_times_m_tele;
-    let bias_l5_t2 = cos_gamma * cos_alpha * bias_l5_t1 * base_rotation_z_d;
-    let bias_l5_t3 = d.parameters.m_tele * cos_gamma_squared * cos_alpha_squared;
-    let bias_l5_t4 = d.m_tele_times_l_m2 * cos_gamma_squared * cos_alpha_squared;
-    let bias_l5_t5 = sin_gamma * cos_alpha * bias_l5_t1 * base_rotation_z_d;
-    let bias_l5_t6 = d.m_tele_times_l_m2 * cos_gamma_squared;
+    let bias_l5_term2 = cos_gamma * cos_alpha * bias_l5_term1 * base_rotation_z_d;
+    let bias_l5_term3 = d.parameters.m_tele * cos_gamma_squared * cos_alpha_squared;
+    let bias_l5_term4 = d.m_tele_times_l_m2 * cos_gamma_squared * cos_alpha_squared;
+    let bias_l5_term5 = sin_gamma * cos_alpha * bias_l5_term1 * base_rotation_z_d;
+    let bias_l5_term6 = d.m_tele_times_l_m2 * cos_gamma_squared;
     let alpha_d_squared = alpha_d * alpha_d;
     let l_pp_times_sin_alpha_plus_h_b = l_pp_times_sin_alpha + d.parameters.h_b;
-    let bias_l_pp_t1 = cos_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
+    let bias_l_pp_term1 = cos_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
         * base_rotation_z_d;
-    let bias_l_pp_t2 = l_pp * (one - cos_gamma_squared * cos_alpha_squared);
-    let bias_l_pp_t3 = sin_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
+    let bias_l_pp_term2 = l_pp * (one - cos_gamma_squared * cos_alpha_squared);
+    let bias_l_pp_term3 = sin_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
         * base_rotation_z_d;
-    let bias_l_pp_t4 = l_pp
+    let bias_l_pp_term4 = l_pp
         * (cos_alpha * cos_alpha * (cos_gamma_squared + minus_one) + one);
-    let bias_base_x_t1 = l_pp * cos_gamma * cos_alpha * gamma_d;
-    let bias_base_x_t2 = sin_gamma * cos_alpha * l_pp_d;
-    let minus_two_times_bias_base_x_t2 = minus_two * bias_base_x_t2;
+    let bias_base_x_term1 = l_pp * cos_gamma * cos_alpha * gamma_d;
+    let bias_base_x_term2 = sin_gamma * cos_alpha * l_pp_d;
+    let minus_two_times_bias_base_x_term2 = minus_two * bias_base_x_term2;
     let sin_alpha_times_l_pp_d = sin_alpha * l_pp_d;
-    let bias_base_x_t3 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
-    let bias_base_x_t4 = bias_alpha_t53 + cos_alpha_times_bias_gamma_t44
-        + bias_alpha_t54;
-    let bias_base_x_t5 = bias_gamma_t9
-        * (inverse_bias_gamma_t8
-            * (bias_gamma_t7
-                * (inverse_bias_gamma_t8
-                    * (bias_gamma_t7
-                        * (d.bias_base_x_k1 * bias_gamma_t6 + d.bias_base_x_k2
-                            + d.bias_base_x_k3 * bias_gamma_t7)
-                        + d.bias_base_x_k4 * bias_gamma_t6 + d.bias_base_x_k5)
-                    + d.bias_base_x_k6 * bias_gamma_t6 + d.mass_alpha_base_x_k4
-                    + d.bias_base_x_k7 * bias_gamma_t7)
-                + d.bias_base_x_k8 * bias_gamma_t6
-                + d.bias_base_x_k9 * inverse_bias_gamma_t8 + d.bias_base_x_k10)
-            + bias_alpha_t52) + cos_alpha_times_bias_gamma_t44 + bias_alpha_t54;
-    let bias_base_x_t6 = cos_gamma * bias_gamma_t46 * gamma_d;
-    let bias_base_x_t7 = d.minus_two_times_m_tele * sin_gamma * cos_alpha * l5_d;
-    let bias_gamma_t6_times_bias_gamma_t45 = bias_gamma_t6 * bias_gamma_t45;
-    let bias_base_x_t8 = d.mass_base_x_base_rotation_y_k3 * bias_gamma_t9;
-    let bias_base_x_t9 = sin_alpha_times_bias_gamma_t44
-        + bias_gamma_t6_times_bias_gamma_t45 + d.mass_base_x_base_rotation_y_k1
-        + d.m_slew_times_z_slew + d.mass_base_x_base_rotation_y_k2 + bias_base_x_t8;
-    let bias_base_x_t10 = cos_gamma * bias_gamma_t46 * base_rotation_y_d;
-    let bias_base_y_t1 = l_pp * sin_gamma * cos_alpha * gamma_d;
-    let bias_base_y_t2 = cos_gamma * cos_alpha * l_pp_d;
-    let two_times_bias_base_y_t2 = two * bias_base_y_t2;
-    let bias_base_y_t3 = sin_gamma * bias_gamma_t46 * gamma_d;
-    let bias_base_y_t4 = d.two_times_m_tele * cos_gamma * cos_alpha * l5_d;
+    let bias_base_x_term3 = l_pp * cos_gamma * cos_alpha * base_rotation_y_d;
+    let bias_base_x_term4 = bias_alpha_term53 + cos_alpha_times_bias_gamma_term46
+        + bias_alpha_term54;
+    let bias_base_x_term5 = bias_gamma_term9
+        * (inverse_bias_gamma_term8
+            * (bias_gamma_term7
+                * (inverse_bias_gamma_term8
+                    * (bias_gamma_term7
+                        * (d.bias_base_x_coefficient1 * bias_gamma_term6
+                            + d.bias_base_x_coefficient2
+                            + d.bias_base_x_coefficient3 * bias_gamma_term7)
+                        + d.bias_base_x_coefficient4 * bias_gamma_term6
+                        + d.bias_base_x_coefficient5)
+                    + d.bias_base_x_coefficient6 * bias_gamma_term6
+                    + d.mass_alpha_base_x_coefficient4
+                    + d.bias_base_x_coefficient7 * bias_gamma_term7)
+                + d.bias_base_x_coefficient8 * bias_gamma_term6
+                + d.bias_base_x_coefficient9 * inverse_bias_gamma_term8
+                + d.bias_base_x_coefficient10) + bias_alpha_term52)
+        + cos_alpha_times_bias_gamma_term46 + bias_alpha_term54;
+    let bias_base_x_term6 = cos_gamma * bias_gamma_term48 * gamma_d;
+    let bias_base_x_term7 = d.minus_two_times_m_tele * sin_gamma * cos_alpha * l5_d;
+    let bias_base_x_term8 = bias_gamma_term6 * bias_gamma_term47;
+    let bias_base_x_term9 = d.mass_base_x_base_rotation_y_coefficient3
+        * bias_gamma_term9;
+    let bias_base_x_term10 = sin_alpha_times_bias_gamma_term46 + bias_base_x_term8
+        + d.mass_base_x_base_rotation_y_coefficient1 + d.m_slew_times_z_slew
+        + d.mass_base_x_base_rotation_y_coefficient2 + bias_base_x_term9;
+    let bias_base_x_term11 = cos_gamma * bias_gamma_term48 * base_rotation_y_d;
+    let bias_base_y_term1 = l_pp * sin_gamma * cos_alpha * gamma_d;
+    let bias_base_y_term2 = cos_gamma * cos_alpha * l_pp_d;
+    let two_times_bias_base_y_term2 = two * bias_base_y_term2;
+    let bias_base_y_term3 = sin_gamma * bias_gamma_term48 * gamma_d;
+    let bias_base_y_term4 = d.two_times_m_tele * cos_gamma * cos_alpha * l5_d;
     let minus_h_b_minus_l_pp_times_sin_alpha = -d.parameters.h_b - l_pp_times_sin_alpha;
-    let bias_base_z_t1 = -sin_alpha_times_bias_gamma_t44
-        - bias_gamma_t6_times_bias_gamma_t45 - d.mass_base_x_base_rotation_y_k1
-        - d.m_slew_times_z_slew - d.mass_base_x_base_rotation_y_k2 - bias_base_x_t8;
+    let bias_base_z_term1 = -sin_alpha_times_bias_gamma_term46 - bias_base_x_term8
+        - d.mass_base_x_base_rotation_y_coefficient1 - d.m_slew_times_z_slew
+        - d.mass_base_x_base_rotation_y_coefficient2 - bias_base_x_term9;
     let l_pp_plus_h_b_times_sin_alpha = l_pp + h_b_times_sin_alpha;
-    let bias_base_rotation_x_t1 = l_pp * cos_gamma * cos_alpha
+    let bias_base_rotation_x_term1 = l_pp * cos_gamma * cos_alpha
         * h_b_plus_l_pp_times_sin_alpha * base_rotation_x_d;
-    let bias_base_rotation_x_t2 = (l_pp
+    let bias_base_rotation_x_term2 = (l_pp
         * (l_pp * (minus_one + cos_alpha_squared) + d.minus_two_times_h_b * sin_alpha)
         - d.h_b_squared) * base_rotation_z_d;
-    let bias_base_rotation_x_t3 = cos_gamma * cos_gamma
-        * (bias_gamma_t7
-            * (bias_gamma_t7
-                * (d.bias_base_rotation_x_k1 + d.bias_base_rotation_x_k2 * bias_gamma_t9
-                    + d.bias_base_rotation_x_k3 * inverse_bias_gamma_t8)
-                + d.four_times_bias_alpha_k22 * bias_gamma_t9
-                + d.bias_base_rotation_x_k4 * inverse_bias_gamma_t8)
+    let bias_base_rotation_x_term3 = cos_gamma * cos_gamma
+        * (bias_gamma_term7
+            * (bias_gamma_term7
+                * (d.bias_base_rotation_x_coefficient1
+                    + d.bias_base_rotation_x_coefficient2 * bias_gamma_term9
+                    + d.bias_base_rotation_x_coefficient3 * inverse_bias_gamma_term8)
+                + d.four_times_bias_alpha_coefficient22 * bias_gamma_term9
+                + d.bias_base_rotation_x_coefficient4 * inverse_bias_gamma_term8)
             + cos_alpha * cos_alpha
                 * (l5 * (d.four_times_m_tele_times_l_m2 + d.minus_two_times_m_tele * l5)
-                    + d.bias_base_rotation_x_k5) + d.bias_base_rotation_x_k6
-            + d.bias_base_rotation_x_k7 * bias_gamma_t9
-            + d.bias_base_rotation_x_k8 * inverse_bias_gamma_t8);
-    let bias_base_rotation_x_t4 = m_tele_times_l5 - d.m_tele_times_l_m2
+                    + d.bias_base_rotation_x_coefficient5)
+            + d.bias_base_rotation_x_coefficient6
+            + d.bias_base_rotation_x_coefficient7 * bias_gamma_term9
+            + d.bias_base_rotation_x_coefficient8 * inverse_bias_gamma_term8);
+    let bias_base_rotation_x_term4 = m_tele_times_l5 - d.m_tele_times_l_m2
         + h_b_times_m_tele_times_sin_alpha;
-    let bias_base_rotation_x_t5 = bias_alpha_t18 + bias_alpha_t19 + bias_alpha_t20
-        + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
+    let bias_base_rotation_x_term5 = bias_alpha_term18 + bias_alpha_term19
+        + bias_alpha_term20 + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
         + d.l_b2_squared_times_m_cyl_rod - d.half_times_I_main_0 + d.half_times_I_main_2
         - d.half_times_I_tele_0 + d.half_times_I_tele_2 - d.half_times_I_pp_0
         + d.half_times_I_pp_2 + d.half_times_I_main_1 + d.half_times_I_tele_1
-        + d.half_times_I_pp_1 + bias_alpha_t21 + bias_alpha_t22 + bias_alpha_t23
-        - bias_alpha_t24;
-    let bias_base_rotation_x_t6 = inverse_bias_gamma_t8
-        * (bias_gamma_t7
-            * (bias_gamma_t9
-                * (inverse_bias_gamma_t8
-                    * (bias_gamma_t7
-                        * (d.bias_base_rotation_x_k10 * bias_gamma_t6
-                            + d.bias_base_rotation_x_k11
-                            + d.bias_base_rotation_x_k12 * bias_gamma_t7)
-                        + d.bias_base_rotation_x_k13 * bias_gamma_t6
-                        + d.bias_base_rotation_x_k14)
-                    + d.bias_base_rotation_x_k15 * bias_gamma_t6
-                    + d.bias_base_rotation_x_k16
-                    + d.bias_base_rotation_x_k17 * bias_gamma_t7)
-                + inverse_bias_gamma_t8
-                    * (bias_alpha_t28 + d.bias_base_rotation_x_k18 + bias_alpha_t29)
-                + d.mass_gamma_base_rotation_x_k2)
-            + bias_gamma_t6
-                * (bias_gamma_t9
-                    * (d.bias_base_rotation_x_k19 * inverse_bias_gamma_t8
-                        + d.bias_base_rotation_x_k20)
-                    + d.bias_base_rotation_x_k21 * inverse_bias_gamma_t8
-                    + d.bias_alpha_k20)
-            + bias_gamma_t9
-                * (d.bias_base_rotation_x_k22 * inverse_bias_gamma_t8
-                    + d.bias_base_rotation_x_k23) + bias_alpha_t33) + bias_alpha_t35
-        + bias_alpha_t36 + bias_alpha_t37;
-    let bias_base_rotation_x_t7 = cos_gamma * bias_gamma_t28 * base_rotation_x_d;
+        + d.half_times_I_pp_1 + bias_alpha_term21 + bias_alpha_term22 + bias_alpha_term23
+        - bias_alpha_term24;
+    let bias_base_rotation_x_term6 = inverse_bias_gamma_term8
+        * (bias_gamma_term7
+            * (bias_gamma_term9
+                * (inverse_bias_gamma_term8
+                    * (bias_gamma_term7
+                        * (d.bias_base_rotation_x_coefficient11 * bias_gamma_term6
+                            + d.bias_base_rotation_x_coefficient12
+                            + d.bias_base_rotation_x_coefficient13 * bias_gamma_term7)
+                        + d.bias_base_rotation_x_coefficient14 * bias_gamma_term6
+                        + d.bias_base_rotation_x_coefficient15)
+                    + d.bias_base_rotation_x_coefficient16 * bias_gamma_term6
+                    + d.bias_base_rotation_x_coefficient17
+                    + d.bias_base_rotation_x_coefficient18 * bias_gamma_term7)
+                + inverse_bias_gamma_term8
+                    * (bias_alpha_term28 + d.bias_base_rotation_x_coefficient19
+                        + bias_alpha_term29) + d.mass_gamma_base_rotation_x_coefficient2)
+            + bias_gamma_term6
+                * (bias_gamma_term9
+                    * (d.bias_base_rotation_x_coefficient20 * inverse_bias_gamma_term8
+                        + d.bias_base_rotation_x_coefficient21)
+                    + d.bias_base_rotation_x_coefficient22 * inverse_bias_gamma_term8
+                    + d.bias_alpha_coefficient20)
+            + bias_gamma_term9
+                * (d.bias_base_rotation_x_coefficient23 * inverse_bias_gamma_term8
+                    + d.bias_base_rotation_x_coefficient24) + bias_alpha_term33)
+        + bias_alpha_term35 + bias_alpha_term36 + bias_alpha_term37;
+    let bias_base_rotation_x_term7 = cos_gamma * bias_gamma_term29 * base_rotation_x_d;
     nalgebra::SVector::<
         S,
         10,
@@ -2377,12 +2545,12 @@ pub fn bias<S: RealField + Copy>(
         m_pp
             * (base_rotation_x_d
                 * (two * (l_pp_squared * cos_gamma * cos_alpha_squared * gamma_d)
-                    + two * (l_pp * sin_gamma * l_pp_d) + minus_two * bias_alpha_t1
-                    + minus_two * bias_alpha_t3 - bias_alpha_t4)
+                    + two * (l_pp * sin_gamma * l_pp_d) + minus_two * bias_alpha_term1
+                    + minus_two * bias_alpha_term3 - bias_alpha_term4)
                 + base_rotation_y_d
                     * (two * (l_pp_squared * sin_gamma * cos_alpha_squared * gamma_d)
                         + minus_two * (l_pp * cos_gamma * l_pp_d)
-                        + minus_two * bias_alpha_t5 - bias_alpha_t6)
+                        + minus_two * bias_alpha_term5 - bias_alpha_term6)
                 + gamma_d
                     * (two * (l_pp_squared * cos_alpha * sin_alpha * base_rotation_z_d)
                         + l_pp_squared * cos_alpha * sin_alpha * gamma_d)
@@ -2391,137 +2559,152 @@ pub fn bias<S: RealField + Copy>(
                 + two * (l_pp * alpha_d * l_pp_d)
                 + l_pp_squared * cos_alpha * sin_alpha * base_rotation_z_d_squared)
             + base_rotation_x_d
-                * (two * (cos_gamma * bias_alpha_t7 * gamma_d)
-                    + minus_two * (sin_gamma * bias_gamma_t20 * l5_d)
-                    + minus_two * bias_alpha_t8
-                    + minus_two * (cos_gamma * bias_alpha_t25 * base_rotation_z_d)
-                    + (-(inverse_bias_gamma_t8
-                        * (bias_gamma_t7
-                            * (bias_alpha_t26
-                                + bias_gamma_t9
-                                    * (d.bias_alpha_k13 * bias_gamma_t6 + d.bias_alpha_k14
-                                        + bias_alpha_t27) + bias_alpha_t30
-                                + d.mass_gamma_base_rotation_x_k2) + bias_alpha_t31
-                            + bias_alpha_t32 + bias_alpha_t33)) - bias_alpha_t34
-                        - bias_alpha_t35 - bias_alpha_t36 - bias_alpha_t37)
-                        * base_rotation_x_d)
+                * (two * (cos_gamma * bias_alpha_term7 * gamma_d)
+                    + minus_two * (sin_gamma * bias_gamma_term21 * l5_d)
+                    + minus_two * bias_alpha_term8
+                    + minus_two * (cos_gamma * bias_alpha_term25 * base_rotation_z_d)
+                    + (-(inverse_bias_gamma_term8
+                        * (bias_gamma_term7
+                            * (bias_alpha_term26
+                                + bias_gamma_term9
+                                    * (d.bias_alpha_coefficient13 * bias_gamma_term6
+                                        + d.bias_alpha_coefficient14 + bias_alpha_term27)
+                                + bias_alpha_term30
+                                + d.mass_gamma_base_rotation_x_coefficient2)
+                            + bias_alpha_term31 + bias_alpha_term32 + bias_alpha_term33))
+                        - bias_alpha_term34 - bias_alpha_term35 - bias_alpha_term36
+                        - bias_alpha_term37) * base_rotation_x_d)
             + base_rotation_y_d
-                * (two * (sin_gamma * bias_alpha_t7 * gamma_d)
-                    + two * (cos_gamma * bias_gamma_t20 * l5_d)
+                * (two * (sin_gamma * bias_alpha_term7 * gamma_d)
+                    + two * (cos_gamma * bias_gamma_term21 * l5_d)
                     + minus_two
                         * (sin_gamma
-                            * (inverse_bias_gamma_t8
-                                * (bias_gamma_t7
-                                    * (bias_gamma_t7
-                                        * (bias_gamma_t9
-                                            * (bias_alpha_t9 + d.bias_alpha_k23 + bias_alpha_t10)
-                                            + bias_alpha_t11
-                                            + d.mass_base_rotation_x_base_rotation_x_k2)
-                                        + bias_alpha_t12 + bias_alpha_t13) + bias_alpha_t15
-                                    + bias_alpha_t16 + bias_alpha_t17 + d.mass_gamma_gamma_k3)
-                                + bias_alpha_t19 + bias_alpha_t20
-                                + d.m_main_times_l_m1_squared + d.half_times_I_main_1
-                                + d.m_tele_times_l_m2_squared + d.half_times_I_tele_1
-                                + d.half_times_I_pp_1 + d.l_b2_squared_times_m_cyl_rod
-                                - d.half_times_I_main_0 + d.half_times_I_main_2
-                                - d.half_times_I_tele_0 + d.half_times_I_tele_2
-                                - d.half_times_I_pp_0 + d.half_times_I_pp_2 + bias_alpha_t21
-                                + bias_alpha_t22 + bias_alpha_t23 - bias_alpha_t24)
+                            * (inverse_bias_gamma_term8
+                                * (bias_gamma_term7
+                                    * (bias_gamma_term7
+                                        * (bias_gamma_term9
+                                            * (bias_alpha_term9 + d.bias_alpha_coefficient23
+                                                + bias_alpha_term10) + bias_alpha_term11
+                                            + d.mass_base_rotation_x_base_rotation_x_coefficient2)
+                                        + bias_alpha_term12 + bias_alpha_term13) + bias_alpha_term15
+                                    + bias_alpha_term16 + bias_alpha_term17
+                                    + d.mass_gamma_gamma_coefficient3) + bias_alpha_term19
+                                + bias_alpha_term20 + d.m_main_times_l_m1_squared
+                                + d.half_times_I_main_1 + d.m_tele_times_l_m2_squared
+                                + d.half_times_I_tele_1 + d.half_times_I_pp_1
+                                + d.l_b2_squared_times_m_cyl_rod - d.half_times_I_main_0
+                                + d.half_times_I_main_2 - d.half_times_I_tele_0
+                                + d.half_times_I_tele_2 - d.half_times_I_pp_0
+                                + d.half_times_I_pp_2 + bias_alpha_term21
+                                + bias_alpha_term22 + bias_alpha_term23 - bias_alpha_term24)
                             * base_rotation_z_d)
-                    + (-(inverse_bias_gamma_t8
-                        * (bias_gamma_t7
-                            * (bias_alpha_t38 + bias_alpha_t39 + bias_alpha_t40
-                                + d.bias_alpha_k31 * bias_gamma_t9 + bias_alpha_t41
-                                + d.mass_gamma_base_rotation_x_k2)
-                            + bias_gamma_t6
-                                * (bias_alpha_t42 + d.bias_alpha_k35 * bias_gamma_t9
-                                    + bias_alpha_t43) + bias_alpha_t32 + bias_alpha_t33))
-                        - bias_alpha_t45 - bias_alpha_t46 - bias_alpha_t47)
-                        * base_rotation_y_d)
+                    + (-(inverse_bias_gamma_term8
+                        * (bias_gamma_term7
+                            * (bias_alpha_term38 + bias_alpha_term39 + bias_alpha_term40
+                                + d.bias_alpha_coefficient31 * bias_gamma_term9
+                                + bias_alpha_term41
+                                + d.mass_gamma_base_rotation_x_coefficient2)
+                            + bias_gamma_term6
+                                * (bias_alpha_term42
+                                    + d.bias_alpha_coefficient35 * bias_gamma_term9
+                                    + bias_alpha_term43) + bias_alpha_term32
+                            + bias_alpha_term33)) - bias_alpha_term45 - bias_alpha_term46
+                        - bias_alpha_term47) * base_rotation_y_d)
             + gamma_d
-                * (two * (bias_gamma_t42 * base_rotation_z_d) + bias_gamma_t42 * gamma_d)
+                * (two * (bias_gamma_term44 * base_rotation_z_d)
+                    + bias_gamma_term44 * gamma_d)
             + alpha_d
-                * (minus_two * (bias_alpha_t48 * l5_d)
+                * (minus_two * (bias_alpha_term48 * l5_d)
                     + minus_quarter
-                        * (inverse_bias_gamma_t8
-                            * (inverse_bias_gamma_t8
-                                * (bias_gamma_t7
-                                    * (inverse_bias_gamma_t8
-                                        * (bias_gamma_t7
-                                            * (inverse_bias_gamma_t8
-                                                * (bias_gamma_t7
-                                                    * (d.bias_alpha_k37 * bias_gamma_t6 + d.bias_alpha_k38
-                                                        + d.bias_alpha_k39 * bias_gamma_t7)
-                                                    + d.bias_alpha_k40 * bias_gamma_t6 + d.bias_alpha_k41)
-                                                + d.bias_alpha_k42 * bias_gamma_t6 + d.bias_alpha_k43
-                                                + d.bias_alpha_k44 * bias_gamma_t7)
-                                            + bias_gamma_t6
-                                                * (d.bias_alpha_k45 * inverse_bias_gamma_t8
-                                                    + d.bias_alpha_k46)
-                                            + d.bias_alpha_k47 * inverse_bias_gamma_t8
-                                            + d.bias_alpha_k48)
-                                        + bias_gamma_t7
-                                            * (bias_gamma_t9
-                                                * (d.bias_alpha_k49 * bias_gamma_t6
-                                                    + d.bias_alpha_k50 * bias_gamma_t7)
-                                                + d.four_times_bias_alpha_k17)
-                                        + d.bias_alpha_k51 * bias_gamma_t6
-                                        + d.bias_alpha_k52 * bias_gamma_t9 + d.bias_alpha_k53)
-                                    + bias_gamma_t6
-                                        * (inverse_bias_gamma_t8
-                                            * (d.bias_alpha_k54 * inverse_bias_gamma_t8
-                                                + d.bias_alpha_k55) + d.bias_alpha_k56 * bias_gamma_t9
-                                            + d.bias_alpha_k57)
-                                    + inverse_bias_gamma_t8
-                                        * (d.bias_alpha_k58 * inverse_bias_gamma_t8
-                                            + d.bias_alpha_k59) + d.two_times_mass_alpha_alpha_k6)
-                                + bias_gamma_t9
-                                    * (bias_gamma_t7
-                                        * (d.bias_alpha_k60 * bias_gamma_t6 + d.bias_alpha_k61
-                                            + d.bias_alpha_k62 * bias_gamma_t7)
-                                        + d.bias_alpha_k63 * bias_gamma_t6 + d.bias_alpha_k64))
-                            * alpha_d)) + cos_gamma * bias_alpha_t51 * gravity_x
-            + sin_gamma * bias_alpha_t51 * gravity_y
-            + (-bias_alpha_t53 - cos_alpha_times_bias_gamma_t44 - bias_alpha_t54)
-                * gravity_z + bias_gamma_t42 * base_rotation_z_d_squared,
+                        * (inverse_bias_gamma_term8
+                            * (inverse_bias_gamma_term8
+                                * (bias_gamma_term7
+                                    * (inverse_bias_gamma_term8
+                                        * (bias_gamma_term7
+                                            * (inverse_bias_gamma_term8
+                                                * (bias_gamma_term7
+                                                    * (d.bias_alpha_coefficient37 * bias_gamma_term6
+                                                        + d.bias_alpha_coefficient38
+                                                        + d.bias_alpha_coefficient39 * bias_gamma_term7)
+                                                    + d.bias_alpha_coefficient40 * bias_gamma_term6
+                                                    + d.bias_alpha_coefficient41)
+                                                + d.bias_alpha_coefficient42 * bias_gamma_term6
+                                                + d.bias_alpha_coefficient43
+                                                + d.bias_alpha_coefficient44 * bias_gamma_term7)
+                                            + bias_gamma_term6
+                                                * (d.bias_alpha_coefficient45 * inverse_bias_gamma_term8
+                                                    + d.bias_alpha_coefficient46)
+                                            + d.bias_alpha_coefficient47 * inverse_bias_gamma_term8
+                                            + d.bias_alpha_coefficient48)
+                                        + bias_gamma_term7
+                                            * (bias_gamma_term9
+                                                * (d.bias_alpha_coefficient49 * bias_gamma_term6
+                                                    + d.bias_alpha_coefficient50 * bias_gamma_term7)
+                                                + d.four_times_bias_alpha_coefficient17)
+                                        + d.bias_alpha_coefficient51 * bias_gamma_term6
+                                        + d.bias_alpha_coefficient52 * bias_gamma_term9
+                                        + d.bias_alpha_coefficient53)
+                                    + bias_gamma_term6
+                                        * (inverse_bias_gamma_term8
+                                            * (d.bias_alpha_coefficient54 * inverse_bias_gamma_term8
+                                                + d.bias_alpha_coefficient55)
+                                            + d.bias_alpha_coefficient56 * bias_gamma_term9
+                                            + d.bias_alpha_coefficient57)
+                                    + inverse_bias_gamma_term8
+                                        * (d.bias_alpha_coefficient58 * inverse_bias_gamma_term8
+                                            + d.bias_alpha_coefficient59) + d.bias_alpha_coefficient60)
+                                + bias_gamma_term9
+                                    * (bias_gamma_term7
+                                        * (d.bias_alpha_coefficient61 * bias_gamma_term6
+                                            + d.bias_alpha_coefficient62
+                                            + d.bias_alpha_coefficient63 * bias_gamma_term7)
+                                        + d.bias_alpha_coefficient64 * bias_gamma_term6
+                                        + d.bias_alpha_coefficient65)) * alpha_d))
+            + cos_gamma * bias_alpha_term51 * gravity_x
+            + sin_gamma * bias_alpha_term51 * gravity_y
+            + (-bias_alpha_term53 - cos_alpha_times_bias_gamma_term46
+                - bias_alpha_term54) * gravity_z
+            + bias_gamma_term44 * base_rotation_z_d_squared,
         base_rotation_x_d
-            * (minus_two * (cos_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * gamma_d)
-                + two * (sin_gamma * bias_gamma_t20 * alpha_d)
+            * (minus_two
+                * (cos_gamma * cos_alpha * sin_alpha * bias_gamma_term21 * gamma_d)
+                + two * (sin_gamma * bias_gamma_term21 * alpha_d)
                 + minus_two
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_t20
-                        * base_rotation_y_d) + two * bias_l5_t2
-                + (-(l5 * (d.parameters.m_tele - bias_l5_t3)) + d.m_tele_times_l_m2
-                    - bias_l5_t4 - h_b_times_m_tele_times_sin_alpha) * base_rotation_x_d)
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_term21
+                        * base_rotation_y_d) + two * bias_l5_term2
+                + (-(l5 * (d.parameters.m_tele - bias_l5_term3)) + d.m_tele_times_l_m2
+                    - bias_l5_term4 - h_b_times_m_tele_times_sin_alpha)
+                    * base_rotation_x_d)
             + base_rotation_y_d
                 * (minus_two
-                    * (sin_gamma * cos_alpha * sin_alpha * bias_gamma_t20 * gamma_d)
-                    + minus_two * (cos_gamma * bias_gamma_t20 * alpha_d)
-                    + two * bias_l5_t5
+                    * (sin_gamma * cos_alpha * sin_alpha * bias_gamma_term21 * gamma_d)
+                    + minus_two * (cos_gamma * bias_gamma_term21 * alpha_d)
+                    + two * bias_l5_term5
                     + (-(cos_alpha * cos_alpha
                         * (l5 * (m_tele_times_cos_gamma_squared - d.parameters.m_tele)
-                            - bias_l5_t6 + d.m_tele_times_l_m2)) + d.m_tele_times_l_m2
+                            - bias_l5_term6 + d.m_tele_times_l_m2)) + d.m_tele_times_l_m2
                         - m_tele_times_l5 - h_b_times_m_tele_times_sin_alpha)
                         * base_rotation_y_d)
             + gamma_d
-                * (two * (cos_alpha * cos_alpha * bias_gamma_t20 * base_rotation_z_d)
-                    + cos_alpha * cos_alpha * bias_gamma_t20 * gamma_d)
+                * (two * (cos_alpha * cos_alpha * bias_gamma_term21 * base_rotation_z_d)
+                    + cos_alpha * cos_alpha * bias_gamma_term21 * gamma_d)
             - d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z
-            + bias_alpha_t48 * alpha_d_squared
-            + cos_alpha * cos_alpha * bias_gamma_t20 * base_rotation_z_d_squared,
+            + bias_alpha_term48 * alpha_d_squared
+            + cos_alpha * cos_alpha * bias_gamma_term21 * base_rotation_z_d_squared,
         m_pp
             * (base_rotation_x_d
                 * (two * (l_pp * cos_gamma * cos_alpha * sin_alpha * gamma_d)
                     + minus_two * (l_pp * sin_gamma * alpha_d)
                     + two
                         * (l_pp * cos_gamma * sin_gamma * cos_alpha_squared
-                            * base_rotation_y_d) + two * bias_l_pp_t1
-                    + (-bias_l_pp_t2 - h_b_times_sin_alpha) * base_rotation_x_d)
+                            * base_rotation_y_d) + two * bias_l_pp_term1
+                    + (-bias_l_pp_term2 - h_b_times_sin_alpha) * base_rotation_x_d)
                 + base_rotation_y_d
                     * (two * (l_pp * sin_gamma * cos_alpha * sin_alpha * gamma_d)
-                        + two * (l_pp * cos_gamma * alpha_d) + two * bias_l_pp_t3
-                        + (-bias_l_pp_t4 - h_b_times_sin_alpha) * base_rotation_y_d)
+                        + two * (l_pp * cos_gamma * alpha_d) + two * bias_l_pp_term3
+                        + (-bias_l_pp_term4 - h_b_times_sin_alpha) * base_rotation_y_d)
                 + gamma_d
                     * (minus_two * (l_pp * cos_alpha_squared * base_rotation_z_d)
                         - l_pp * cos_alpha_squared * gamma_d)
@@ -2536,26 +2719,26 @@ pub fn bias<S: RealField + Copy>(
                     + two * (l_pp * sin_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * cos_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (minus_two * bias_base_x_t1 + minus_two_times_bias_base_x_t2
+                    * (minus_two * bias_base_x_term1 + minus_two_times_bias_base_x_term2
                         + two * (h_b_plus_l_pp_times_sin_alpha * base_rotation_x_d)
                         - l_pp * cos_gamma * cos_alpha * base_rotation_z_d)
-                + gamma_d * (minus_two_times_bias_base_x_t2 - bias_base_x_t1)
-                + base_rotation_y_d * (two * sin_alpha_times_l_pp_d - bias_base_x_t3)
+                + gamma_d * (minus_two_times_bias_base_x_term2 - bias_base_x_term1)
+                + base_rotation_y_d * (two * sin_alpha_times_l_pp_d - bias_base_x_term3)
                 - gravity_x)
             + alpha_d
-                * (two * (sin_gamma * bias_alpha_t51 * gamma_d)
+                * (two * (sin_gamma * bias_alpha_term51 * gamma_d)
                     + d.minus_two_times_m_tele * cos_gamma * sin_alpha * l5_d
-                    + two * (bias_base_x_t4 * base_rotation_y_d)
-                    + two * (sin_gamma * bias_alpha_t51 * base_rotation_z_d)
-                    - cos_gamma * bias_base_x_t5 * alpha_d)
+                    + two * (bias_base_x_term4 * base_rotation_y_d)
+                    + two * (sin_gamma * bias_alpha_term51 * base_rotation_z_d)
+                    - cos_gamma * bias_base_x_term5 * alpha_d)
             + base_rotation_z_d
-                * (minus_two * bias_base_x_t6 + bias_base_x_t7
-                    + two * (bias_base_x_t9 * base_rotation_x_d)
-                    - cos_gamma * bias_gamma_t46 * base_rotation_z_d)
-            + gamma_d * (bias_base_x_t7 - bias_base_x_t6)
+                * (minus_two * bias_base_x_term6 + bias_base_x_term7
+                    + two * (bias_base_x_term10 * base_rotation_x_d)
+                    - cos_gamma * bias_gamma_term48 * base_rotation_z_d)
+            + gamma_d * (bias_base_x_term7 - bias_base_x_term6)
             + base_rotation_y_d
-                * (d.two_times_m_tele * sin_alpha * l5_d - bias_base_x_t10)
-            + d.bias_base_x_k11 * gravity_x,
+                * (d.two_times_m_tele * sin_alpha * l5_d - bias_base_x_term11)
+            + d.bias_base_x_coefficient11 * gravity_x,
         m_pp
             * (alpha_d
                 * (minus_two * (l_pp * cos_gamma * sin_alpha * gamma_d)
@@ -2564,28 +2747,29 @@ pub fn bias<S: RealField + Copy>(
                     + minus_two * (l_pp * cos_gamma * sin_alpha * base_rotation_z_d)
                     - l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_z_d
-                    * (minus_two * bias_base_y_t1 + two_times_bias_base_y_t2
+                    * (minus_two * bias_base_y_term1 + two_times_bias_base_y_term2
                         + two * (h_b_plus_l_pp_times_sin_alpha * base_rotation_y_d)
                         - l_pp * sin_gamma * cos_alpha * base_rotation_z_d)
                 + base_rotation_x_d
-                    * (minus_two * sin_alpha_times_l_pp_d + two * bias_base_x_t3
+                    * (minus_two * sin_alpha_times_l_pp_d + two * bias_base_x_term3
                         - l_pp * sin_gamma * cos_alpha * base_rotation_x_d)
-                + gamma_d * (two_times_bias_base_y_t2 - bias_base_y_t1) - gravity_y)
+                + gamma_d * (two_times_bias_base_y_term2 - bias_base_y_term1)
+                - gravity_y)
             + alpha_d
-                * (minus_two * (cos_gamma * bias_alpha_t51 * gamma_d)
+                * (minus_two * (cos_gamma * bias_alpha_term51 * gamma_d)
                     + d.minus_two_times_m_tele * sin_gamma * sin_alpha * l5_d
-                    + minus_two * (bias_base_x_t4 * base_rotation_x_d)
-                    + minus_two * (cos_gamma * bias_alpha_t51 * base_rotation_z_d)
-                    - sin_gamma * bias_base_x_t5 * alpha_d)
+                    + minus_two * (bias_base_x_term4 * base_rotation_x_d)
+                    + minus_two * (cos_gamma * bias_alpha_term51 * base_rotation_z_d)
+                    - sin_gamma * bias_base_x_term5 * alpha_d)
             + base_rotation_z_d
-                * (minus_two * bias_base_y_t3 + bias_base_y_t4
-                    + two * (bias_base_x_t9 * base_rotation_y_d)
-                    - sin_gamma * bias_gamma_t46 * base_rotation_z_d)
+                * (minus_two * bias_base_y_term3 + bias_base_y_term4
+                    + two * (bias_base_x_term10 * base_rotation_y_d)
+                    - sin_gamma * bias_gamma_term48 * base_rotation_z_d)
             + base_rotation_x_d
-                * (d.minus_two_times_m_tele * sin_alpha * l5_d + two * bias_base_x_t10
-                    - sin_gamma * bias_gamma_t46 * base_rotation_x_d)
-            + gamma_d * (bias_base_y_t4 - bias_base_y_t3)
-            + d.bias_base_x_k11 * gravity_y,
+                * (d.minus_two_times_m_tele * sin_alpha * l5_d + two * bias_base_x_term11
+                    - sin_gamma * bias_gamma_term48 * base_rotation_x_d)
+            + gamma_d * (bias_base_y_term4 - bias_base_y_term3)
+            + d.bias_base_x_coefficient11 * gravity_y,
         m_pp
             * (alpha_d
                 * (two * (cos_alpha * l_pp_d)
@@ -2593,104 +2777,112 @@ pub fn bias<S: RealField + Copy>(
                     + two * (l_pp * cos_gamma * sin_alpha * base_rotation_y_d)
                     - l_pp * sin_alpha * alpha_d)
                 + base_rotation_x_d
-                    * (two * bias_base_x_t1 + two * bias_base_x_t2
+                    * (two * bias_base_x_term1 + two * bias_base_x_term2
                         + minus_h_b_minus_l_pp_times_sin_alpha * base_rotation_x_d)
                 + base_rotation_y_d
-                    * (two * bias_base_y_t1 + minus_two * bias_base_y_t2
+                    * (two * bias_base_y_term1 + minus_two * bias_base_y_term2
                         + minus_h_b_minus_l_pp_times_sin_alpha * base_rotation_y_d)
                 - gravity_z)
             + alpha_d
                 * (d.two_times_m_tele * cos_alpha * l5_d
-                    + minus_two * (sin_gamma * bias_alpha_t51 * base_rotation_x_d)
-                    + two * (cos_gamma * bias_alpha_t51 * base_rotation_y_d)
-                    + (-(bias_gamma_t9
-                        * (inverse_bias_gamma_t8
-                            * (bias_gamma_t7
-                                * (inverse_bias_gamma_t8
-                                    * (bias_gamma_t7
-                                        * (d.bias_base_x_k3 * bias_gamma_t6 + d.bias_base_z_k1
-                                            + d.bias_base_z_k2 * bias_gamma_t7)
-                                        + d.bias_base_z_k3 * bias_gamma_t6 + d.bias_base_x_k1)
-                                    + d.bias_base_x_k7 * bias_gamma_t6 + d.bias_base_x_k8
-                                    + d.bias_base_z_k4 * bias_gamma_t7)
-                                + bias_gamma_t6
-                                    * (d.bias_base_x_k5 * inverse_bias_gamma_t8
-                                        + d.bias_base_z_k5)
-                                + d.bias_base_z_k6 * inverse_bias_gamma_t8
-                                + d.mass_alpha_base_z_k1) + bias_alpha_t49))
-                        - sin_alpha_times_bias_gamma_t44 - bias_alpha_t50) * alpha_d)
+                    + minus_two * (sin_gamma * bias_alpha_term51 * base_rotation_x_d)
+                    + two * (cos_gamma * bias_alpha_term51 * base_rotation_y_d)
+                    + (-(bias_gamma_term9
+                        * (inverse_bias_gamma_term8
+                            * (bias_gamma_term7
+                                * (inverse_bias_gamma_term8
+                                    * (bias_gamma_term7
+                                        * (d.bias_base_x_coefficient3 * bias_gamma_term6
+                                            + d.bias_base_z_coefficient1
+                                            + d.bias_base_z_coefficient2 * bias_gamma_term7)
+                                        + d.bias_base_z_coefficient3 * bias_gamma_term6
+                                        + d.bias_base_x_coefficient1)
+                                    + d.bias_base_x_coefficient7 * bias_gamma_term6
+                                    + d.bias_base_x_coefficient8
+                                    + d.bias_base_z_coefficient4 * bias_gamma_term7)
+                                + bias_gamma_term6
+                                    * (d.bias_base_x_coefficient5 * inverse_bias_gamma_term8
+                                        + d.bias_base_z_coefficient5)
+                                + d.bias_base_z_coefficient6 * inverse_bias_gamma_term8
+                                + d.mass_alpha_base_z_coefficient1) + bias_alpha_term49))
+                        - sin_alpha_times_bias_gamma_term46 - bias_alpha_term50)
+                        * alpha_d)
             + base_rotation_x_d
-                * (two * bias_base_x_t6
+                * (two * bias_base_x_term6
                     + d.two_times_m_tele * sin_gamma * cos_alpha * l5_d
-                    + bias_base_z_t1 * base_rotation_x_d)
+                    + bias_base_z_term1 * base_rotation_x_d)
             + base_rotation_y_d
-                * (two * bias_base_y_t3
+                * (two * bias_base_y_term3
                     + d.minus_two_times_m_tele * cos_gamma * cos_alpha * l5_d
-                    + bias_base_z_t1 * base_rotation_y_d)
-            + d.bias_base_x_k11 * gravity_z,
+                    + bias_base_z_term1 * base_rotation_y_d)
+            + d.bias_base_x_coefficient11 * gravity_z,
         m_pp
             * (gamma_d
-                * (two * (l_pp * cos_gamma * bias_alpha_t2 * alpha_d)
+                * (two * (l_pp * cos_gamma * bias_alpha_term2 * alpha_d)
                     + minus_two
                         * (cos_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
-                            * l_pp_d) + two * bias_gamma_t2
+                            * l_pp_d) + two * bias_gamma_term2
                     + two
                         * (l_pp * l_pp * cos_alpha * cos_alpha
                             * minus_cos_gamma_squared_plus_one * base_rotation_y_d)
-                    + two * bias_gamma_t1
+                    + two * bias_gamma_term1
                     + l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
                         * gamma_d)
                 + alpha_d
                     * (two * (sin_gamma * l_pp_plus_h_b_times_sin_alpha * l_pp_d)
-                        + two * bias_alpha_t4 + two * bias_alpha_t1 + two * bias_alpha_t3
+                        + two * bias_alpha_term4 + two * bias_alpha_term1
+                        + two * bias_alpha_term3
                         + d.parameters.h_b * l_pp * sin_gamma * cos_alpha * alpha_d)
                 + base_rotation_y_d
                     * (minus_two
                         * (l_pp * cos_gamma * sin_gamma * cos_alpha_squared * l_pp_d)
-                        + minus_two * bias_base_rotation_x_t1
-                        + two * bias_base_rotation_x_t2
+                        + minus_two * bias_base_rotation_x_term1
+                        + two * bias_base_rotation_x_term2
                         - l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
                             * base_rotation_y_d)
                 + l_pp_d
-                    * (two * ((bias_l_pp_t2 + h_b_times_sin_alpha) * base_rotation_x_d)
-                        + minus_two * bias_l_pp_t1)
+                    * (two
+                        * ((bias_l_pp_term2 + h_b_times_sin_alpha) * base_rotation_x_d)
+                        + minus_two * bias_l_pp_term1)
                 + h_b_plus_l_pp_times_sin_alpha * gravity_y
                 - l_pp * sin_gamma * cos_alpha * gravity_z
                 + l_pp * sin_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
                     * base_rotation_z_d_squared)
             + gamma_d
-                * (two * (cos_gamma * bias_alpha_t25 * alpha_d)
-                    + minus_two * (cos_gamma * cos_alpha * bias_l5_t1 * l5_d)
-                    + minus_two * bias_gamma_t32
-                    + (bias_base_rotation_x_t3 + bias_gamma_t22 + bias_gamma_t23
+                * (two * (cos_gamma * bias_alpha_term25 * alpha_d)
+                    + minus_two * (cos_gamma * cos_alpha * bias_l5_term1 * l5_d)
+                    + minus_two * bias_gamma_term33
+                    + (bias_base_rotation_x_term3 + bias_gamma_term23 + bias_gamma_term24
                         + d.parameters.I_main[1] + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] - d.parameters.I_slew[0]
                         + d.parameters.I_slew[1] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        + d.two_times_mass_gamma_gamma_k6 + d.parameters.I_slew[2]
+                        + d.bias_base_rotation_x_coefficient9 + d.parameters.I_slew[2]
                         + d.parameters.I_main[0] + d.parameters.I_tele[0]
-                        + d.parameters.I_pp[0] + bias_gamma_t24 + bias_gamma_t25)
-                        * base_rotation_y_d + two * bias_gamma_t29
-                    + sin_gamma * bias_gamma_t28 * gamma_d)
+                        + d.parameters.I_pp[0] + bias_gamma_term25 + bias_gamma_term26)
+                        * base_rotation_y_d + two * bias_gamma_term30
+                    + sin_gamma * bias_gamma_term29 * gamma_d)
             + alpha_d
-                * (two * (sin_gamma * bias_base_rotation_x_t4 * l5_d)
+                * (two * (sin_gamma * bias_base_rotation_x_term4 * l5_d)
                     + two
-                        * ((inverse_bias_gamma_t8
-                            * (bias_gamma_t7
-                                * (bias_alpha_t26
-                                    + bias_gamma_t9
-                                        * (d.bias_base_rotation_x_k9 * bias_gamma_t6
-                                            + d.bias_alpha_k14 + bias_alpha_t27) + bias_alpha_t30
-                                    + d.mass_gamma_base_rotation_x_k2) + bias_alpha_t31
-                                + bias_alpha_t32 + bias_alpha_t33) + bias_alpha_t34
-                            + bias_alpha_t35 + bias_alpha_t36 + bias_alpha_t37)
-                            * base_rotation_x_d) + two * bias_alpha_t8
-                    + two * (cos_gamma * bias_base_rotation_x_t5 * base_rotation_z_d)
-                    + sin_gamma * bias_base_rotation_x_t6 * alpha_d)
+                        * ((inverse_bias_gamma_term8
+                            * (bias_gamma_term7
+                                * (bias_alpha_term26
+                                    + bias_gamma_term9
+                                        * (d.bias_base_rotation_x_coefficient10 * bias_gamma_term6
+                                            + d.bias_alpha_coefficient14 + bias_alpha_term27)
+                                    + bias_alpha_term30
+                                    + d.mass_gamma_base_rotation_x_coefficient2)
+                                + bias_alpha_term31 + bias_alpha_term32 + bias_alpha_term33)
+                            + bias_alpha_term34 + bias_alpha_term35 + bias_alpha_term36
+                            + bias_alpha_term37) * base_rotation_x_d)
+                    + two * bias_alpha_term8
+                    + two * (cos_gamma * bias_base_rotation_x_term5 * base_rotation_z_d)
+                    + sin_gamma * bias_base_rotation_x_term6 * alpha_d)
             + base_rotation_y_d
                 * (two
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_t20
-                        * l5_d) + minus_two * bias_base_rotation_x_t7
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_term21
+                        * l5_d) + minus_two * bias_base_rotation_x_term7
                     + (l5
                         * (l5
                             * (d.minus_two_times_m_tele
@@ -2698,104 +2890,109 @@ pub fn bias<S: RealField + Copy>(
                             + d.four_times_m_tele_times_l_m2
                             + d.minus_four_times_m_tele_times_l_m2 * cos_alpha_squared
                             + d.minus_four_times_h_b_times_m_tele * sin_alpha)
-                        + bias_gamma_t6
-                            * (d.bias_base_rotation_x_k24
-                                + d.bias_base_rotation_x_k25 * bias_gamma_t9
-                                + d.bias_base_rotation_x_k26 * inverse_bias_gamma_t8)
-                        + bias_gamma_t7 * bias_gamma_t7 * bias_gamma_t21
-                        + d.bias_base_rotation_x_k27 + d.bias_base_rotation_x_k28
-                        + d.parameters.I_slew[2] + d.parameters.I_main[0]
-                        + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                        - d.two_times_m_main_times_l_m1_squared - d.parameters.I_main[1]
-                        - d.two_times_m_tele_times_l_m2_squared - d.parameters.I_tele[1]
-                        - d.parameters.I_pp[1] - d.bias_gamma_k15
-                        - d.bias_base_rotation_x_k29 - d.parameters.I_slew[1]
+                        + bias_gamma_term6
+                            * (d.bias_base_rotation_x_coefficient25
+                                + d.bias_base_rotation_x_coefficient26 * bias_gamma_term9
+                                + d.bias_base_rotation_x_coefficient27
+                                    * inverse_bias_gamma_term8)
+                        + bias_gamma_term7 * bias_gamma_term7 * bias_gamma_term22
+                        + d.bias_base_rotation_x_coefficient28
+                        + d.bias_base_rotation_x_coefficient29 + d.parameters.I_slew[2]
+                        + d.parameters.I_main[0] + d.parameters.I_tele[0]
+                        + d.parameters.I_pp[0] - d.two_times_m_main_times_l_m1_squared
+                        - d.parameters.I_main[1] - d.two_times_m_tele_times_l_m2_squared
+                        - d.parameters.I_tele[1] - d.parameters.I_pp[1]
+                        - d.bias_gamma_coefficient15
+                        - d.bias_base_rotation_x_coefficient30 - d.parameters.I_slew[1]
                         - d.parameters.I_slew[0] - d.parameters.I_main[2]
                         - d.parameters.I_tele[2] - d.parameters.I_pp[2]
-                        + d.bias_gamma_k19 * cos_alpha_squared
-                        + d.bias_base_rotation_x_k30 * sin_alpha
-                        + d.bias_base_rotation_x_k31 * bias_gamma_t9
-                        + d.bias_base_rotation_x_k32 * inverse_bias_gamma_t8)
-                        * base_rotation_z_d
-                    - sin_gamma * bias_gamma_t28 * base_rotation_y_d)
+                        + d.bias_gamma_coefficient20 * cos_alpha_squared
+                        + d.bias_base_rotation_x_coefficient31 * sin_alpha
+                        + d.bias_base_rotation_x_coefficient32 * bias_gamma_term9
+                        + d.bias_base_rotation_x_coefficient33
+                            * inverse_bias_gamma_term8) * base_rotation_z_d
+                    - sin_gamma * bias_gamma_term29 * base_rotation_y_d)
             + l5_d
                 * (minus_two
-                    * ((l5 * (-d.parameters.m_tele + bias_l5_t3) + d.m_tele_times_l_m2
-                        - bias_l5_t4 - h_b_times_m_tele_times_sin_alpha)
-                        * base_rotation_x_d) + minus_two * bias_l5_t2)
-            + bias_base_x_t9 * gravity_y - sin_gamma * bias_gamma_t46 * gravity_z
-            + sin_gamma * bias_gamma_t28 * base_rotation_z_d_squared,
+                    * ((l5 * (-d.parameters.m_tele + bias_l5_term3) + d.m_tele_times_l_m2
+                        - bias_l5_term4 - h_b_times_m_tele_times_sin_alpha)
+                        * base_rotation_x_d) + minus_two * bias_l5_term2)
+            + bias_base_x_term10 * gravity_y - sin_gamma * bias_gamma_term48 * gravity_z
+            + sin_gamma * bias_gamma_term29 * base_rotation_z_d_squared,
         m_pp
             * (gamma_d
-                * (two * (l_pp * sin_gamma * bias_alpha_t2 * alpha_d)
+                * (two * (l_pp * sin_gamma * bias_alpha_term2 * alpha_d)
                     + minus_two
                         * (sin_gamma * cos_alpha * l_pp_times_sin_alpha_plus_h_b
                             * l_pp_d)
                     + minus_two
                         * (l_pp_squared * cos_gamma_squared * cos_alpha_squared
-                            * base_rotation_x_d) + minus_two * bias_gamma_t4
-                    + minus_two * bias_gamma_t3
+                            * base_rotation_x_d) + minus_two * bias_gamma_term4
+                    + minus_two * bias_gamma_term3
                     - l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
                         * gamma_d)
                 + alpha_d
                     * (minus_two * (cos_gamma * l_pp_plus_h_b_times_sin_alpha * l_pp_d)
                         + two
                             * (l_pp_squared * cos_gamma * sin_gamma * cos_alpha
-                                * sin_alpha * base_rotation_x_d) + two * bias_alpha_t6
-                        + two * bias_alpha_t5
+                                * sin_alpha * base_rotation_x_d) + two * bias_alpha_term6
+                        + two * bias_alpha_term5
                         - d.parameters.h_b * l_pp * cos_gamma * cos_alpha * alpha_d)
                 + l_pp_d
                     * (minus_two
                         * (l_pp * cos_gamma * sin_gamma * cos_alpha_squared
                             * base_rotation_x_d)
                         + two
-                            * ((bias_l_pp_t4 + h_b_times_sin_alpha) * base_rotation_y_d)
-                        + minus_two * bias_l_pp_t3)
+                            * ((bias_l_pp_term4 + h_b_times_sin_alpha)
+                                * base_rotation_y_d) + minus_two * bias_l_pp_term3)
                 + base_rotation_x_d
-                    * (minus_two * bias_base_rotation_x_t2 + bias_base_rotation_x_t1)
+                    * (minus_two * bias_base_rotation_x_term2
+                        + bias_base_rotation_x_term1)
                 + minus_h_b_minus_l_pp_times_sin_alpha * gravity_x
                 + l_pp * cos_gamma * cos_alpha * gravity_z
                 - l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha
                     * base_rotation_z_d_squared)
             + gamma_d
-                * (two * (sin_gamma * bias_alpha_t25 * alpha_d)
-                    + minus_two * (sin_gamma * cos_alpha * bias_l5_t1 * l5_d)
-                    + (bias_base_rotation_x_t3 + d.parameters.I_main[1]
+                * (two * (sin_gamma * bias_alpha_term25 * alpha_d)
+                    + minus_two * (sin_gamma * cos_alpha * bias_l5_term1 * l5_d)
+                    + (bias_base_rotation_x_term3 + d.parameters.I_main[1]
                         + d.parameters.I_tele[1] + d.parameters.I_pp[1]
                         + d.parameters.I_slew[1] - d.parameters.I_slew[0]
                         - d.parameters.I_main[2] - d.parameters.I_tele[2]
                         - d.parameters.I_pp[2] - d.parameters.I_slew[2]
                         - d.parameters.I_main[0] - d.parameters.I_tele[0]
                         - d.parameters.I_pp[0]) * base_rotation_x_d
-                    + two * bias_gamma_t34 + minus_two * bias_gamma_t33
-                    - cos_gamma * bias_gamma_t28 * gamma_d)
+                    + two * bias_gamma_term35 + minus_two * bias_gamma_term34
+                    - cos_gamma * bias_gamma_term29 * gamma_d)
             + alpha_d
-                * (minus_two * (cos_gamma * bias_base_rotation_x_t4 * l5_d)
-                    + two * (cos_gamma * sin_gamma * bias_gamma_t42 * base_rotation_x_d)
+                * (minus_two * (cos_gamma * bias_base_rotation_x_term4 * l5_d)
                     + two
-                        * ((inverse_bias_gamma_t8
-                            * (bias_gamma_t7
-                                * (bias_alpha_t38 + bias_alpha_t39 + bias_alpha_t40
-                                    + d.bias_base_rotation_y_k1 * bias_gamma_t9 + bias_alpha_t41
-                                    + d.mass_gamma_base_rotation_x_k2)
-                                + bias_gamma_t6
-                                    * (bias_alpha_t42
-                                        + d.bias_base_rotation_y_k2 * bias_gamma_t9
-                                        + bias_alpha_t43) + bias_alpha_t32 + bias_alpha_t33)
-                            + bias_alpha_t45 + bias_alpha_t46 + bias_alpha_t47)
-                            * base_rotation_y_d)
-                    + two * (sin_gamma * bias_base_rotation_x_t5 * base_rotation_z_d)
-                    - cos_gamma * bias_base_rotation_x_t6 * alpha_d)
+                        * (cos_gamma * sin_gamma * bias_gamma_term44 * base_rotation_x_d)
+                    + two
+                        * ((inverse_bias_gamma_term8
+                            * (bias_gamma_term7
+                                * (bias_alpha_term38 + bias_alpha_term39 + bias_alpha_term40
+                                    + d.bias_base_rotation_y_coefficient1 * bias_gamma_term9
+                                    + bias_alpha_term41
+                                    + d.mass_gamma_base_rotation_x_coefficient2)
+                                + bias_gamma_term6
+                                    * (bias_alpha_term42
+                                        + d.bias_base_rotation_y_coefficient2 * bias_gamma_term9
+                                        + bias_alpha_term43) + bias_alpha_term32
+                                + bias_alpha_term33) + bias_alpha_term45 + bias_alpha_term46
+                            + bias_alpha_term47) * base_rotation_y_d)
+                    + two * (sin_gamma * bias_base_rotation_x_term5 * base_rotation_z_d)
+                    - cos_gamma * bias_base_rotation_x_term6 * alpha_d)
             + l5_d
                 * (two
-                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_t20
+                    * (cos_gamma * sin_gamma * cos_alpha * cos_alpha * bias_gamma_term21
                         * base_rotation_x_d)
                     + minus_two
                         * ((cos_alpha * cos_alpha
-                            * (bias_alpha_t44 + bias_l5_t6 - d.m_tele_times_l_m2)
+                            * (bias_alpha_term44 + bias_l5_term6 - d.m_tele_times_l_m2)
                             + d.m_tele_times_l_m2 - m_tele_times_l5
                             - h_b_times_m_tele_times_sin_alpha) * base_rotation_y_d)
-                    + minus_two * bias_l5_t5)
+                    + minus_two * bias_l5_term5)
             + base_rotation_x_d
                 * (minus_two
                     * ((l5
@@ -2803,12 +3000,14 @@ pub fn bias<S: RealField + Copy>(
                             + d.two_times_m_tele_times_l_m2
                             + d.minus_two_times_m_tele_times_l_m2 * cos_alpha_squared
                             + d.minus_two_times_h_b_times_m_tele * sin_alpha)
-                        + bias_gamma_t6
-                            * (d.bias_base_rotation_y_k3
-                                + d.bias_base_rotation_y_k4 * bias_gamma_t9
-                                + d.bias_base_rotation_y_k5 * inverse_bias_gamma_t8)
-                        + bias_gamma_t7 * bias_gamma_t7 * bias_gamma_t26
-                        + d.bias_base_rotation_y_k6 + d.bias_base_rotation_y_k7
+                        + bias_gamma_term6
+                            * (d.bias_base_rotation_y_coefficient3
+                                + d.bias_base_rotation_y_coefficient4 * bias_gamma_term9
+                                + d.bias_base_rotation_y_coefficient5
+                                    * inverse_bias_gamma_term8)
+                        + bias_gamma_term7 * bias_gamma_term7 * bias_gamma_term27
+                        + d.bias_base_rotation_y_coefficient6
+                        + d.bias_base_rotation_y_coefficient7
                         - d.m_main_times_l_m1_squared - d.m_tele_times_l_m2_squared
                         - d.l_b2_squared_times_m_cyl_rod - d.m_slew_times_z_slew_squared
                         - d.half_times_I_slew_0 - d.half_times_I_main_2
@@ -2817,13 +3016,14 @@ pub fn bias<S: RealField + Copy>(
                         + d.half_times_I_main_0 - d.half_times_I_main_1
                         + d.half_times_I_tele_0 - d.half_times_I_tele_1
                         + d.half_times_I_pp_0 - d.half_times_I_pp_1
-                        + d.mass_gamma_base_rotation_x_k4 * cos_alpha_squared
-                        + d.bias_base_rotation_y_k8 * sin_alpha
-                        + d.bias_base_rotation_y_k9 * bias_gamma_t9
-                        + d.half_times_bias_base_rotation_x_k32 * inverse_bias_gamma_t8)
-                        * base_rotation_z_d) + bias_base_rotation_x_t7)
-            + bias_base_z_t1 * gravity_x + cos_gamma * bias_gamma_t46 * gravity_z
-            - cos_gamma * bias_gamma_t28 * base_rotation_z_d_squared,
+                        + d.mass_gamma_base_rotation_x_coefficient4 * cos_alpha_squared
+                        + d.bias_base_rotation_y_coefficient8 * sin_alpha
+                        + d.bias_base_rotation_y_coefficient9 * bias_gamma_term9
+                        + d.bias_base_rotation_y_coefficient10
+                            * inverse_bias_gamma_term8) * base_rotation_z_d)
+                    + bias_base_rotation_x_term7) + bias_base_z_term1 * gravity_x
+            + cos_gamma * bias_gamma_term48 * gravity_z
+            - cos_gamma * bias_gamma_term29 * base_rotation_z_d_squared,
         bias_gamma,
     ])
 }
@@ -2846,43 +3046,47 @@ pub fn gravity<S: RealField + Copy>(
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let gravity_gamma_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+    let gravity_gamma_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
-    let cos_alpha_times_gravity_gamma_t1 = cos_alpha * gravity_gamma_t1;
-    let gravity_gamma_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+    let cos_alpha_times_gravity_gamma_term1 = cos_alpha * gravity_gamma_term1;
+    let gravity_gamma_term2 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let gravity_gamma_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+    let gravity_gamma_term3 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let gravity_gamma_t4 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_t3
-        + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_t2;
-    let gravity_gamma_t5 = one / (minus_two * gravity_gamma_t4).sqrt();
-    let gravity_gamma_t6 = d.l_b2_times_m_cyl_rod
-        + d.mass_gamma_base_x_k1 * gravity_gamma_t5;
-    let gravity_gamma_t7 = cos_alpha_times_gravity_gamma_t1
-        + gravity_gamma_t2 * gravity_gamma_t6 + d.mass_gamma_base_x_k2
-        + d.mass_gamma_base_x_k3 * gravity_gamma_t5;
-    let sin_gamma_times_gravity_gamma_t7 = sin_gamma * gravity_gamma_t7;
-    let gravity_gamma_t8 = l_pp * sin_gamma * cos_alpha * m_pp;
-    let cos_gamma_times_gravity_gamma_t7 = cos_gamma * gravity_gamma_t7;
-    let gravity_gamma_t9 = l_pp * cos_gamma * cos_alpha * m_pp;
-    let gravity_gamma = gravity_x * (sin_gamma_times_gravity_gamma_t7 + gravity_gamma_t8)
-        + gravity_y * (-cos_gamma_times_gravity_gamma_t7 - gravity_gamma_t9);
-    let inverse_gravity_gamma_t4 = one / gravity_gamma_t4;
-    let sin_alpha_times_gravity_gamma_t1 = sin_alpha * gravity_gamma_t1;
-    let gravity_alpha_t1 = gravity_gamma_t5
-        * (inverse_gravity_gamma_t4
-            * (gravity_gamma_t2
-                * (d.mass_alpha_base_x_k1 * gravity_gamma_t3 + d.mass_alpha_base_x_k2
-                    + d.mass_alpha_base_x_k3 * gravity_gamma_t2)
-                + d.mass_alpha_base_x_k4 * gravity_gamma_t3)
-            + d.mass_gamma_base_x_k1 * gravity_gamma_t3)
-        + sin_alpha_times_gravity_gamma_t1 + d.l_b2_times_m_cyl_rod * gravity_gamma_t3;
-    let gravity_base_x_t1 = -d.parameters.m_slew - d.parameters.m_main
+    let gravity_gamma_term4 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_term3
+        + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_term2;
+    let gravity_gamma_term5 = one / (minus_two * gravity_gamma_term4).sqrt();
+    let gravity_gamma_term6 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_coefficient1 * gravity_gamma_term5;
+    let gravity_gamma_term7 = cos_alpha_times_gravity_gamma_term1
+        + gravity_gamma_term2 * gravity_gamma_term6 + d.mass_gamma_base_x_coefficient2
+        + d.mass_gamma_base_x_coefficient3 * gravity_gamma_term5;
+    let sin_gamma_times_gravity_gamma_term7 = sin_gamma * gravity_gamma_term7;
+    let gravity_gamma_term8 = l_pp * sin_gamma * cos_alpha * m_pp;
+    let cos_gamma_times_gravity_gamma_term7 = cos_gamma * gravity_gamma_term7;
+    let gravity_gamma_term9 = l_pp * cos_gamma * cos_alpha * m_pp;
+    let gravity_gamma = gravity_x
+        * (sin_gamma_times_gravity_gamma_term7 + gravity_gamma_term8)
+        + gravity_y * (-cos_gamma_times_gravity_gamma_term7 - gravity_gamma_term9);
+    let inverse_gravity_gamma_term4 = one / gravity_gamma_term4;
+    let sin_alpha_times_gravity_gamma_term1 = sin_alpha * gravity_gamma_term1;
+    let gravity_alpha_term1 = gravity_gamma_term5
+        * (inverse_gravity_gamma_term4
+            * (gravity_gamma_term2
+                * (d.mass_alpha_base_x_coefficient1 * gravity_gamma_term3
+                    + d.mass_alpha_base_x_coefficient2
+                    + d.mass_alpha_base_x_coefficient3 * gravity_gamma_term2)
+                + d.mass_alpha_base_x_coefficient4 * gravity_gamma_term3)
+            + d.mass_gamma_base_x_coefficient1 * gravity_gamma_term3)
+        + sin_alpha_times_gravity_gamma_term1
+        + d.l_b2_times_m_cyl_rod * gravity_gamma_term3;
+    let gravity_base_x_term1 = -d.parameters.m_slew - d.parameters.m_main
         - d.parameters.m_tele - d.parameters.m_cyl_barrel - d.parameters.m_cyl_rod
         - m_pp;
-    let gravity_base_rotation_x_t1 = gravity_gamma_t3 * gravity_gamma_t6;
-    let gravity_base_rotation_x_t2 = d.mass_base_x_base_rotation_y_k3 * gravity_gamma_t5;
+    let gravity_base_rotation_x_term1 = gravity_gamma_term3 * gravity_gamma_term6;
+    let gravity_base_rotation_x_term2 = d.mass_base_x_base_rotation_y_coefficient3
+        * gravity_gamma_term5;
     let l_pp_times_sin_alpha = l_pp * sin_alpha;
     nalgebra::SVector::<
         S,
@@ -2893,40 +3097,42 @@ pub fn gravity<S: RealField + Copy>(
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
                 - l_pp * cos_alpha * gravity_z)
-            + cos_gamma * gravity_alpha_t1 * gravity_x
-            + sin_gamma * gravity_alpha_t1 * gravity_y
-            + (-(gravity_gamma_t5
-                * (inverse_gravity_gamma_t4
-                    * (gravity_gamma_t2
-                        * (d.mass_alpha_base_z_k1 * gravity_gamma_t3
-                            + d.mass_alpha_base_z_k2
-                            + d.mass_alpha_base_x_k1 * gravity_gamma_t2)
-                        + d.mass_alpha_base_x_k2 * gravity_gamma_t3
-                        + d.mass_alpha_base_z_k3)
-                    + d.mass_gamma_base_x_k1 * gravity_gamma_t2))
-                - cos_alpha_times_gravity_gamma_t1
-                - d.l_b2_times_m_cyl_rod * gravity_gamma_t2) * gravity_z,
+            + cos_gamma * gravity_alpha_term1 * gravity_x
+            + sin_gamma * gravity_alpha_term1 * gravity_y
+            + (-(gravity_gamma_term5
+                * (inverse_gravity_gamma_term4
+                    * (gravity_gamma_term2
+                        * (d.mass_alpha_base_z_coefficient1 * gravity_gamma_term3
+                            + d.mass_alpha_base_z_coefficient2
+                            + d.mass_alpha_base_x_coefficient1 * gravity_gamma_term2)
+                        + d.mass_alpha_base_x_coefficient2 * gravity_gamma_term3
+                        + d.mass_alpha_base_z_coefficient3)
+                    + d.mass_gamma_base_x_coefficient1 * gravity_gamma_term2))
+                - cos_alpha_times_gravity_gamma_term1
+                - d.l_b2_times_m_cyl_rod * gravity_gamma_term2) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
                 - sin_alpha * gravity_z),
-        gravity_x * gravity_base_x_t1,
-        gravity_y * gravity_base_x_t1,
-        gravity_z * gravity_base_x_t1,
+        gravity_x * gravity_base_x_term1,
+        gravity_y * gravity_base_x_term1,
+        gravity_z * gravity_base_x_term1,
         gravity_y
-            * (sin_alpha_times_gravity_gamma_t1 + gravity_base_rotation_x_t1
-                + d.mass_base_x_base_rotation_y_k1 + d.m_slew_times_z_slew
-                + d.mass_base_x_base_rotation_y_k2 + gravity_base_rotation_x_t2
+            * (sin_alpha_times_gravity_gamma_term1 + gravity_base_rotation_x_term1
+                + d.mass_base_x_base_rotation_y_coefficient1 + d.m_slew_times_z_slew
+                + d.mass_base_x_base_rotation_y_coefficient2
+                + gravity_base_rotation_x_term2
                 + (d.parameters.h_b + l_pp_times_sin_alpha) * m_pp)
-            + gravity_z * (-sin_gamma_times_gravity_gamma_t7 - gravity_gamma_t8),
+            + gravity_z * (-sin_gamma_times_gravity_gamma_term7 - gravity_gamma_term8),
         gravity_x
-            * (-sin_alpha_times_gravity_gamma_t1 - gravity_base_rotation_x_t1
-                - d.mass_base_x_base_rotation_y_k1 - d.m_slew_times_z_slew
-                - d.mass_base_x_base_rotation_y_k2 - gravity_base_rotation_x_t2
+            * (-sin_alpha_times_gravity_gamma_term1 - gravity_base_rotation_x_term1
+                - d.mass_base_x_base_rotation_y_coefficient1 - d.m_slew_times_z_slew
+                - d.mass_base_x_base_rotation_y_coefficient2
+                - gravity_base_rotation_x_term2
                 + (-d.parameters.h_b - l_pp_times_sin_alpha) * m_pp)
-            + gravity_z * (cos_gamma_times_gravity_gamma_t7 + gravity_gamma_t9),
+            + gravity_z * (cos_gamma_times_gravity_gamma_term7 + gravity_gamma_term9),
         gravity_gamma,
     ])
 }
@@ -2995,9 +3201,10 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         + cos_alpha * angular_acceleration_slewing_x
         + sin_alpha * angular_acceleration_slewing_z;
     let angular_velocity_arm_y = -alpha_d + angular_velocity_slewing_y;
-    let euler_moment_main_arm_x = d.euler_moment_main_arm_x_k1
+    let euler_moment_main_arm_x = d.euler_moment_main_arm_x_coefficient1
         * angular_acceleration_arm_x
-        + d.euler_moment_main_arm_x_k2 * angular_velocity_arm_y * angular_velocity_arm_z;
+        + d.euler_moment_main_arm_x_coefficient2 * angular_velocity_arm_y
+            * angular_velocity_arm_z;
     let origin_acceleration_base_x = -gravity_x + base_x_dd;
     let origin_acceleration_base_y = -gravity_y + base_y_dd;
     let origin_acceleration_slewing_y = -(sin_gamma * origin_acceleration_base_x)
@@ -3008,34 +3215,35 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         + angular_velocity_slewing_y * angular_velocity_slewing_z;
     let origin_acceleration_cylinder_y = origin_acceleration_slewing_y
         + d.l_b1_times_cos_psi_c * rotational_acceleration_slewing_yx
-        + d.origin_acceleration_cylinder_y_k1 * rotational_acceleration_slewing_yz;
-    let d_radial_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+        + d.origin_acceleration_cylinder_y_coefficient1
+            * rotational_acceleration_slewing_yz;
+    let d_radial_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let d_radial = -d.l_b1_times_cos_psi_c + d.parameters.l_b2 * d_radial_t1;
-    let d_height_t1 = sin_alpha * d.cos_sigma_plus_psi_c
+    let d_radial = -d.l_b1_times_cos_psi_c + d.parameters.l_b2 * d_radial_term1;
+    let d_height_term1 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let d_height = -d.l_b1_times_sin_psi_c + d.parameters.l_b2 * d_height_t1;
+    let d_height = -d.l_b1_times_sin_psi_c + d.parameters.l_b2 * d_height_term1;
     let d_height_squared = d_height * d_height;
     let d_radial_squared = d_radial * d_radial;
-    let l4_t1 = d_height_squared + d_radial_squared;
-    let l4 = l4_t1.sqrt();
+    let l4_term1 = d_height_squared + d_radial_squared;
+    let l4 = l4_term1.sqrt();
     let inverse_l4 = one / l4;
     let cos_cylinder_elevation = d_radial * inverse_l4;
-    let angular_velocity_cylinder_x_t1 = cos_cylinder_elevation
+    let angular_velocity_cylinder_x_term1 = cos_cylinder_elevation
         * angular_velocity_slewing_x;
     let sin_cylinder_elevation = d_height * inverse_l4;
-    let angular_velocity_cylinder_x_t2 = sin_cylinder_elevation
+    let angular_velocity_cylinder_x_term2 = sin_cylinder_elevation
         * angular_velocity_slewing_z;
-    let angular_velocity_cylinder_x = angular_velocity_cylinder_x_t1
-        + angular_velocity_cylinder_x_t2;
-    let inverse_l4_t1 = one / l4_t1;
-    let d_height_d = d.parameters.l_b2 * d_radial_t1 * alpha_d;
-    let d_radial_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d);
-    let cylinder_elevation_d = d_radial * inverse_l4_t1 * d_height_d
-        - d_height * inverse_l4_t1 * d_radial_d;
+    let angular_velocity_cylinder_x = angular_velocity_cylinder_x_term1
+        + angular_velocity_cylinder_x_term2;
+    let inverse_l4_term1 = one / l4_term1;
+    let d_height_d = d.parameters.l_b2 * d_radial_term1 * alpha_d;
+    let d_radial_d = -(d.parameters.l_b2 * d_height_term1 * alpha_d);
+    let cylinder_elevation_d = d_radial * inverse_l4_term1 * d_height_d
+        - d_height * inverse_l4_term1 * d_radial_d;
     let angular_velocity_cylinder_y = angular_velocity_slewing_y - cylinder_elevation_d;
     let angular_acceleration_cylinder_z = cylinder_elevation_d
-        * (-angular_velocity_cylinder_x_t1 - angular_velocity_cylinder_x_t2)
+        * (-angular_velocity_cylinder_x_term1 - angular_velocity_cylinder_x_term2)
         - sin_cylinder_elevation * angular_acceleration_slewing_x
         + cos_cylinder_elevation * angular_acceleration_slewing_z;
     let rotational_acceleration_cylinder_yx = angular_velocity_cylinder_x
@@ -3064,11 +3272,12 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         + inertial_load_axis_cylinder_barrel_y;
     let origin_acceleration_arm_y = origin_acceleration_slewing_y
         + d.parameters.h_b * rotational_acceleration_slewing_yz;
-    let angular_velocity_arm_x_t1 = cos_alpha * angular_velocity_slewing_x;
-    let angular_velocity_arm_x_t2 = sin_alpha * angular_velocity_slewing_z;
-    let angular_velocity_arm_x = angular_velocity_arm_x_t1 + angular_velocity_arm_x_t2;
+    let angular_velocity_arm_x_term1 = cos_alpha * angular_velocity_slewing_x;
+    let angular_velocity_arm_x_term2 = sin_alpha * angular_velocity_slewing_z;
+    let angular_velocity_arm_x = angular_velocity_arm_x_term1
+        + angular_velocity_arm_x_term2;
     let angular_acceleration_arm_z = alpha_d
-        * (-angular_velocity_arm_x_t1 - angular_velocity_arm_x_t2)
+        * (-angular_velocity_arm_x_term1 - angular_velocity_arm_x_term2)
         - sin_alpha * angular_acceleration_slewing_x
         + cos_alpha * angular_acceleration_slewing_z;
     let rotational_acceleration_arm_yx = angular_velocity_arm_x * angular_velocity_arm_y
@@ -3087,9 +3296,9 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let acceleration_less_gravity_person_y = l_pp_d * coriolis_arm_yx
         + origin_acceleration_arm_y + l_pp * rotational_acceleration_arm_yx;
     let inertial_load_person_y = m_pp * acceleration_less_gravity_person_y;
-    let euler_moment_main_arm_z = d.euler_moment_main_arm_z_k1 * angular_velocity_arm_x
-        * angular_velocity_arm_y
-        + d.euler_moment_main_arm_z_k2 * angular_acceleration_arm_z;
+    let euler_moment_main_arm_z = d.euler_moment_main_arm_z_coefficient1
+        * angular_velocity_arm_x * angular_velocity_arm_y
+        + d.euler_moment_main_arm_z_coefficient2 * angular_acceleration_arm_z;
     let moment_arm_z = d.parameters.l_m1 * inertial_load_main_arm_y
         + position_telescopic_arm_x * inertial_load_telescopic_arm_y
         + l_pp * inertial_load_person_y + euler_moment_main_arm_z;
@@ -3103,15 +3312,15 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         * angular_velocity_slewing_y;
     let rotational_acceleration_slewing_xx = -angular_velocity_slewing_y_squared
         - angular_velocity_slewing_z * angular_velocity_slewing_z;
-    let rotational_acceleration_slewing_xz_t1 = angular_velocity_slewing_x
+    let rotational_acceleration_slewing_xz_term1 = angular_velocity_slewing_x
         * angular_velocity_slewing_z;
     let angular_acceleration_slewing_y = gamma_d
         * (-cos_gamma_times_base_rotation_x_d - sin_gamma_times_base_rotation_y_d)
         - sin_gamma * angular_acceleration_base_x
         + cos_gamma * angular_acceleration_base_y;
-    let rotational_acceleration_slewing_xz = rotational_acceleration_slewing_xz_t1
+    let rotational_acceleration_slewing_xz = rotational_acceleration_slewing_xz_term1
         + angular_acceleration_slewing_y;
-    let rotational_acceleration_slewing_zx = rotational_acceleration_slewing_xz_t1
+    let rotational_acceleration_slewing_zx = rotational_acceleration_slewing_xz_term1
         - angular_acceleration_slewing_y;
     let rotational_acceleration_slewing_zz = -(angular_velocity_slewing_x
         * angular_velocity_slewing_x) - angular_velocity_slewing_y_squared;
@@ -3120,26 +3329,27 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         + cos_cylinder_elevation * origin_acceleration_slewing_x
         + d.l_b1_times_cos_psi_c * cos_cylinder_elevation
             * rotational_acceleration_slewing_xx
-        + d.origin_acceleration_cylinder_y_k1 * cos_cylinder_elevation
+        + d.origin_acceleration_cylinder_y_coefficient1 * cos_cylinder_elevation
             * rotational_acceleration_slewing_xz
         + d.l_b1_times_cos_psi_c * sin_cylinder_elevation
             * rotational_acceleration_slewing_zx
-        + d.origin_acceleration_cylinder_y_k1 * sin_cylinder_elevation
+        + d.origin_acceleration_cylinder_y_coefficient1 * sin_cylinder_elevation
             * rotational_acceleration_slewing_zz;
     let rotational_acceleration_cylinder_xx = -(angular_velocity_cylinder_y
         * angular_velocity_cylinder_y)
         - angular_velocity_cylinder_z * angular_velocity_cylinder_z;
     let d_radial_d_squared = d_radial_d * d_radial_d;
     let alpha_d_squared = alpha_d * alpha_d;
-    let d_height_d_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d_squared)
-        + d.parameters.l_b2 * d_radial_t1 * alpha_dd;
-    let d_radial_d_d = -(d.parameters.l_b2 * d_radial_t1 * alpha_d_squared)
-        - d.parameters.l_b2 * d_height_t1 * alpha_dd;
+    let d_height_d_d = -(d.parameters.l_b2 * d_height_term1 * alpha_d_squared)
+        + d.parameters.l_b2 * d_radial_term1 * alpha_dd;
+    let d_radial_d_d = -(d.parameters.l_b2 * d_radial_term1 * alpha_d_squared)
+        - d.parameters.l_b2 * d_height_term1 * alpha_dd;
     let l4_d_d = d_height_d
-        * (minus_two * (d_height * d_radial * inverse_l4_t1 * inverse_l4 * d_radial_d)
-            + inverse_l4 * (-(d_height_squared * inverse_l4_t1) + one) * d_height_d)
-        + inverse_l4 * (-(d_radial_squared * inverse_l4_t1) + one) * d_radial_d_squared
-        + sin_cylinder_elevation * d_height_d_d + cos_cylinder_elevation * d_radial_d_d;
+        * (minus_two * (d_height * d_radial * inverse_l4_term1 * inverse_l4 * d_radial_d)
+            + inverse_l4 * (-(d_height_squared * inverse_l4_term1) + one) * d_height_d)
+        + inverse_l4 * (-(d_radial_squared * inverse_l4_term1) + one)
+            * d_radial_d_squared + sin_cylinder_elevation * d_height_d_d
+        + cos_cylinder_elevation * d_radial_d_d;
     let acceleration_less_gravity_cylinder_rod_x = origin_acceleration_cylinder_x
         + position_cylinder_rod_x * rotational_acceleration_cylinder_xx + l4_d_d;
     let inertial_load_cylinder_rod_x = d.parameters.m_cyl_rod
@@ -3149,21 +3359,21 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         - sin_cylinder_elevation * origin_acceleration_slewing_x
         - d.l_b1_times_cos_psi_c * sin_cylinder_elevation
             * rotational_acceleration_slewing_xx
-        - d.origin_acceleration_cylinder_y_k1 * sin_cylinder_elevation
+        - d.origin_acceleration_cylinder_y_coefficient1 * sin_cylinder_elevation
             * rotational_acceleration_slewing_xz
         + d.l_b1_times_cos_psi_c * cos_cylinder_elevation
             * rotational_acceleration_slewing_zx
-        + d.origin_acceleration_cylinder_y_k1 * cos_cylinder_elevation
+        + d.origin_acceleration_cylinder_y_coefficient1 * cos_cylinder_elevation
             * rotational_acceleration_slewing_zz;
-    let inverse_l4_t1_squared = inverse_l4_t1 * inverse_l4_t1;
+    let inverse_l4_term1_squared = inverse_l4_term1 * inverse_l4_term1;
     let cylinder_elevation_d_d = d_height_d
         * (two
-            * (inverse_l4_t1 * inverse_l4_t1 * (d_height_squared - d_radial_squared)
-                * d_radial_d)
-            + minus_two * (d_height * d_radial * inverse_l4_t1_squared * d_height_d))
-        + two * (d_height * d_radial * inverse_l4_t1_squared * d_radial_d_squared)
-        + d_radial * inverse_l4_t1 * d_height_d_d
-        - d_height * inverse_l4_t1 * d_radial_d_d;
+            * (inverse_l4_term1 * inverse_l4_term1
+                * (d_height_squared - d_radial_squared) * d_radial_d)
+            + minus_two * (d_height * d_radial * inverse_l4_term1_squared * d_height_d))
+        + two * (d_height * d_radial * inverse_l4_term1_squared * d_radial_d_squared)
+        + d_radial * inverse_l4_term1 * d_height_d_d
+        - d_height * inverse_l4_term1 * d_radial_d_d;
     let angular_acceleration_cylinder_y = angular_acceleration_slewing_y
         - cylinder_elevation_d_d;
     let rotational_acceleration_cylinder_zx = angular_velocity_cylinder_x
@@ -3204,9 +3414,9 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let acceleration_less_gravity_person_z = l_pp_d * coriolis_arm_zx
         + origin_acceleration_arm_z + l_pp * rotational_acceleration_arm_zx;
     let inertial_load_person_z = m_pp * acceleration_less_gravity_person_z;
-    let euler_moment_main_arm_y = d.euler_moment_main_arm_y_k1 * angular_velocity_arm_x
-        * angular_velocity_arm_z
-        + d.euler_moment_main_arm_y_k2 * angular_acceleration_arm_y;
+    let euler_moment_main_arm_y = d.euler_moment_main_arm_y_coefficient1
+        * angular_velocity_arm_x * angular_velocity_arm_z
+        + d.euler_moment_main_arm_y_coefficient2 * angular_acceleration_arm_y;
     let moment_arm_y = -(d.parameters.l_m1 * inertial_load_main_arm_z)
         - position_telescopic_arm_x * inertial_load_telescopic_arm_z
         - l_pp * inertial_load_person_z + euler_moment_main_arm_y;
@@ -3282,7 +3492,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         + d.parameters.I_slew[1] * angular_acceleration_slewing_y;
     let moment_slewing_y = d.parameters.z_slew * inertial_load_slewing_base_x
         + euler_moment_slewing_base_y + moment_cylinder_y
-        + d.origin_acceleration_cylinder_y_k1 * force_in_parent_cylinder_x
+        + d.origin_acceleration_cylinder_y_coefficient1 * force_in_parent_cylinder_x
         - d.l_b1_times_cos_psi_c * force_in_parent_cylinder_z + moment_arm_y
         + d.parameters.h_b * force_in_parent_arm_x;
     let moment_base_x = cos_gamma * moment_slewing_x - sin_gamma * moment_slewing_y;
@@ -3293,12 +3503,12 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     >::from([
         moment_slewing_z,
         inverse_l4
-            * (-(d.parameters.l_b2 * d_height_t1 * d_radial)
-                + d.parameters.l_b2 * d_radial_t1 * d_height)
+            * (-(d.parameters.l_b2 * d_height_term1 * d_radial)
+                + d.parameters.l_b2 * d_radial_term1 * d_height)
             * inertial_load_cylinder_rod_x
-            - inverse_l4_t1
-                * (d.parameters.l_b2 * d_height_t1 * d_height
-                    + d.parameters.l_b2 * d_radial_t1 * d_radial) * moment_cylinder_y
+            - inverse_l4_term1
+                * (d.parameters.l_b2 * d_height_term1 * d_height
+                    + d.parameters.l_b2 * d_radial_term1 * d_radial) * moment_cylinder_y
             - moment_arm_y,
         inertial_load_telescopic_arm_x,
         inertial_load_person_x,
@@ -3348,73 +3558,78 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let two_times_h_b_times_sin_alpha = d.two_times_h_b * sin_alpha;
     let alpha_d_squared = alpha_d * alpha_d;
     let base_rotation_z_d_squared = base_rotation_z_d * base_rotation_z_d;
-    let kinetic_energy_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+    let kinetic_energy_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let kinetic_energy_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+    let kinetic_energy_term2 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let kinetic_energy_t3 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_t2
-        + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_t1;
-    let kinetic_energy_t4 = one / (minus_two * kinetic_energy_t3).sqrt();
-    let kinetic_energy_t5 = d.mass_gamma_gamma_k1 * kinetic_energy_t4;
-    let inverse_kinetic_energy_t3 = one / kinetic_energy_t3;
-    let kinetic_energy_t6 = d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5
-        + d.mass_gamma_gamma_k3 * inverse_kinetic_energy_t3;
+    let kinetic_energy_term3 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_term2
+        + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_term1;
+    let kinetic_energy_term4 = one / (minus_two * kinetic_energy_term3).sqrt();
+    let kinetic_energy_term5 = d.mass_gamma_gamma_coefficient1 * kinetic_energy_term4;
+    let inverse_kinetic_energy_term3 = one / kinetic_energy_term3;
+    let kinetic_energy_term6 = d.l_b2_squared_times_m_cyl_rod + kinetic_energy_term5
+        + d.mass_gamma_gamma_coefficient3 * inverse_kinetic_energy_term3;
     let m_tele_times_l5 = d.parameters.m_tele * l5;
-    let kinetic_energy_t7 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
-    let kinetic_energy_t8 = kinetic_energy_t1
-        * (kinetic_energy_t2 * kinetic_energy_t6 + d.h_b_times_l_b2_times_m_cyl_rod
-            + d.mass_gamma_base_rotation_x_k1 * kinetic_energy_t4
-            + d.mass_gamma_base_rotation_x_k2 * inverse_kinetic_energy_t3)
+    let kinetic_energy_term7 = d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5;
+    let kinetic_energy_term8 = kinetic_energy_term1
+        * (kinetic_energy_term2 * kinetic_energy_term6 + d.h_b_times_l_b2_times_m_cyl_rod
+            + d.mass_gamma_base_rotation_x_coefficient1 * kinetic_energy_term4
+            + d.mass_gamma_base_rotation_x_coefficient2 * inverse_kinetic_energy_term3)
         + cos_alpha
-            * (l5 * (sin_alpha * kinetic_energy_t7 + d.h_b_times_m_tele)
-                + d.mass_gamma_base_rotation_x_k3
-                + d.mass_gamma_base_rotation_x_k4 * sin_alpha)
-        + kinetic_energy_t2
-            * (d.mass_gamma_base_rotation_x_k5 * kinetic_energy_t4
-                + d.half_times_mass_gamma_gamma_k5 * inverse_kinetic_energy_t3)
-        + d.mass_gamma_base_rotation_x_k6
-        + d.mass_gamma_base_rotation_x_k7 * kinetic_energy_t4
-        + d.mass_gamma_base_rotation_x_k8 * inverse_kinetic_energy_t3;
-    let kinetic_energy_t9 = kinetic_energy_t4
-        * (inverse_kinetic_energy_t3
-            * (kinetic_energy_t1
-                * (d.mass_alpha_base_rotation_x_k1 * kinetic_energy_t2
-                    + d.mass_alpha_base_rotation_x_k2
-                    + d.mass_alpha_base_rotation_x_k3 * kinetic_energy_t1)
-                + d.mass_alpha_base_rotation_x_k4 * kinetic_energy_t2
-                + d.mass_alpha_base_rotation_x_k5)
-            + d.mass_gamma_base_rotation_x_k1 * kinetic_energy_t2
-            + d.mass_gamma_base_rotation_x_k5 * kinetic_energy_t1
-            + d.mass_gamma_gamma_k1)
+            * (l5 * (sin_alpha * kinetic_energy_term7 + d.h_b_times_m_tele)
+                + d.mass_gamma_base_rotation_x_coefficient3
+                + d.mass_gamma_base_rotation_x_coefficient4 * sin_alpha)
+        + kinetic_energy_term2
+            * (d.mass_gamma_base_rotation_x_coefficient5 * kinetic_energy_term4
+                + d.mass_gamma_base_rotation_x_coefficient6
+                    * inverse_kinetic_energy_term3)
+        + d.mass_gamma_base_rotation_x_coefficient7
+        + d.mass_gamma_base_rotation_x_coefficient8 * kinetic_energy_term4
+        + d.mass_gamma_base_rotation_x_coefficient9 * inverse_kinetic_energy_term3;
+    let kinetic_energy_term9 = kinetic_energy_term4
+        * (inverse_kinetic_energy_term3
+            * (kinetic_energy_term1
+                * (d.mass_alpha_base_rotation_x_coefficient1 * kinetic_energy_term2
+                    + d.mass_alpha_base_rotation_x_coefficient2
+                    + d.mass_alpha_base_rotation_x_coefficient3 * kinetic_energy_term1)
+                + d.mass_alpha_base_rotation_x_coefficient4 * kinetic_energy_term2
+                + d.mass_alpha_base_rotation_x_coefficient5)
+            + d.mass_gamma_base_rotation_x_coefficient1 * kinetic_energy_term2
+            + d.mass_gamma_base_rotation_x_coefficient5 * kinetic_energy_term1
+            + d.mass_gamma_gamma_coefficient1)
         + l5
             * (d.minus_two_times_m_tele_times_l_m2 + d.h_b_times_m_tele * sin_alpha
                 + m_tele_times_l5)
-        + inverse_kinetic_energy_t3
-            * (d.mass_gamma_base_rotation_x_k2 * kinetic_energy_t2
-                + d.half_times_mass_gamma_gamma_k5 * kinetic_energy_t1
-                + d.mass_gamma_gamma_k3) + d.m_main_times_l_m1_squared
+        + inverse_kinetic_energy_term3
+            * (d.mass_gamma_base_rotation_x_coefficient2 * kinetic_energy_term2
+                + d.mass_gamma_base_rotation_x_coefficient6 * kinetic_energy_term1
+                + d.mass_gamma_gamma_coefficient3) + d.m_main_times_l_m1_squared
         + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
         + d.parameters.I_pp[1] + d.l_b2_squared_times_m_cyl_rod
-        + d.mass_gamma_base_rotation_x_k3 * sin_alpha
-        + d.h_b_times_l_b2_times_m_cyl_rod * kinetic_energy_t2;
-    let kinetic_energy_t10 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
-    let sin_alpha_times_kinetic_energy_t10 = sin_alpha * kinetic_energy_t10;
-    let kinetic_energy_t11 = d.l_b2_times_m_cyl_rod
-        + d.mass_gamma_base_x_k1 * kinetic_energy_t4;
-    let kinetic_energy_t12 = kinetic_energy_t2 * kinetic_energy_t11;
-    let kinetic_energy_t13 = d.mass_base_x_base_rotation_y_k3 * kinetic_energy_t4;
-    let cos_alpha_times_kinetic_energy_t10 = cos_alpha * kinetic_energy_t10;
-    let kinetic_energy_t14 = cos_alpha_times_kinetic_energy_t10
-        + kinetic_energy_t1 * kinetic_energy_t11 + d.mass_gamma_base_x_k2
-        + d.mass_gamma_base_x_k3 * kinetic_energy_t4;
-    let kinetic_energy_t15 = -d.l_b2_squared_times_m_cyl_rod
-        + d.mass_base_rotation_x_base_rotation_x_k1 * kinetic_energy_t4
-        + d.mass_base_rotation_x_base_rotation_x_k2 * inverse_kinetic_energy_t3;
-    let kinetic_energy_t16 = kinetic_energy_t1
-        * (kinetic_energy_t1 * kinetic_energy_t15
-            + d.mass_base_rotation_x_base_rotation_x_k3 * kinetic_energy_t4
-            + d.mass_base_rotation_x_base_rotation_x_k4 * inverse_kinetic_energy_t3)
+        + d.mass_gamma_base_rotation_x_coefficient3 * sin_alpha
+        + d.h_b_times_l_b2_times_m_cyl_rod * kinetic_energy_term2;
+    let kinetic_energy_term10 = m_tele_times_l5 + d.m_main_times_l_m1
+        - d.m_tele_times_l_m2;
+    let kinetic_energy_term11 = sin_alpha * kinetic_energy_term10;
+    let kinetic_energy_term12 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_coefficient1 * kinetic_energy_term4;
+    let kinetic_energy_term13 = kinetic_energy_term2 * kinetic_energy_term12;
+    let kinetic_energy_term14 = d.mass_base_x_base_rotation_y_coefficient3
+        * kinetic_energy_term4;
+    let kinetic_energy_term15 = cos_alpha * kinetic_energy_term10;
+    let kinetic_energy_term16 = kinetic_energy_term15
+        + kinetic_energy_term1 * kinetic_energy_term12 + d.mass_gamma_base_x_coefficient2
+        + d.mass_gamma_base_x_coefficient3 * kinetic_energy_term4;
+    let kinetic_energy_term17 = -d.l_b2_squared_times_m_cyl_rod
+        + d.mass_base_rotation_x_base_rotation_x_coefficient1 * kinetic_energy_term4
+        + d.mass_base_rotation_x_base_rotation_x_coefficient2
+            * inverse_kinetic_energy_term3;
+    let kinetic_energy_term18 = kinetic_energy_term1
+        * (kinetic_energy_term1 * kinetic_energy_term17
+            + d.mass_base_rotation_x_base_rotation_x_coefficient3 * kinetic_energy_term4
+            + d.mass_base_rotation_x_base_rotation_x_coefficient4
+                * inverse_kinetic_energy_term3)
         + cos_alpha * cos_alpha
             * (l5 * (d.two_times_m_tele_times_l_m2 - m_tele_times_l5)
                 - d.m_main_times_l_m1_squared + d.parameters.I_main[0]
@@ -3423,41 +3638,46 @@ pub fn kinetic_energy<S: RealField + Copy>(
                 - d.parameters.I_pp[2]) + d.parameters.I_slew[0] - d.parameters.I_slew[1]
         - d.parameters.I_main[1] + d.parameters.I_main[2] - d.parameters.I_tele[1]
         + d.parameters.I_tele[2] - d.parameters.I_pp[1] + d.parameters.I_pp[2]
-        - d.mass_gamma_gamma_k6
-        + d.mass_base_rotation_x_base_rotation_x_k5 * kinetic_energy_t4
-        + d.mass_base_rotation_x_base_rotation_x_k6 * inverse_kinetic_energy_t3;
-    let kinetic_energy_t17 = d.two_times_h_b_times_m_tele * sin_alpha;
-    let kinetic_energy_t18 = kinetic_energy_t2
-        * (d.mass_base_rotation_x_base_rotation_x_k7
-            + d.mass_base_rotation_x_base_rotation_x_k8 * kinetic_energy_t4
-            + d.mass_base_rotation_x_base_rotation_x_k9 * inverse_kinetic_energy_t3);
-    let kinetic_energy_t19 = d.mass_gamma_gamma_k4 * kinetic_energy_t4;
-    let kinetic_energy_t20 = d.mass_gamma_gamma_k5 * inverse_kinetic_energy_t3;
-    let kinetic_energy_t21 = d.mass_base_rotation_x_base_rotation_x_k11 * sin_alpha;
-    let kinetic_energy_t22 = kinetic_energy_t1
-        * (kinetic_energy_t1 * kinetic_energy_t6 + kinetic_energy_t19
-            + kinetic_energy_t20);
-    let l5_times_kinetic_energy_t7 = l5 * kinetic_energy_t7;
-    let kinetic_energy_t23 = cos_alpha * cos_alpha
-        * (l5_times_kinetic_energy_t7 + d.m_main_times_l_m1_squared
+        - d.mass_gamma_gamma_coefficient6
+        + d.mass_base_rotation_x_base_rotation_x_coefficient5 * kinetic_energy_term4
+        + d.mass_base_rotation_x_base_rotation_x_coefficient6
+            * inverse_kinetic_energy_term3;
+    let kinetic_energy_term19 = d.two_times_h_b_times_m_tele * sin_alpha;
+    let kinetic_energy_term20 = kinetic_energy_term2
+        * (d.mass_base_rotation_x_base_rotation_x_coefficient7
+            + d.mass_base_rotation_x_base_rotation_x_coefficient8 * kinetic_energy_term4
+            + d.mass_base_rotation_x_base_rotation_x_coefficient9
+                * inverse_kinetic_energy_term3);
+    let kinetic_energy_term21 = d.mass_gamma_gamma_coefficient4 * kinetic_energy_term4;
+    let kinetic_energy_term22 = d.mass_gamma_gamma_coefficient5
+        * inverse_kinetic_energy_term3;
+    let kinetic_energy_term23 = d.mass_base_rotation_x_base_rotation_x_coefficient11
+        * sin_alpha;
+    let kinetic_energy_term24 = kinetic_energy_term1
+        * (kinetic_energy_term1 * kinetic_energy_term6 + kinetic_energy_term21
+            + kinetic_energy_term22);
+    let l5_times_kinetic_energy_term7 = l5 * kinetic_energy_term7;
+    let kinetic_energy_term25 = cos_alpha * cos_alpha
+        * (l5_times_kinetic_energy_term7 + d.m_main_times_l_m1_squared
             - d.parameters.I_main[0] + d.parameters.I_main[2]
             + d.m_tele_times_l_m2_squared - d.parameters.I_tele[0]
             + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2]);
-    let kinetic_energy_t24 = d.mass_gamma_gamma_k7 * kinetic_energy_t4;
-    let kinetic_energy_t25 = d.mass_gamma_gamma_k8 * inverse_kinetic_energy_t3;
-    let kinetic_energy_t26 = kinetic_energy_t4
-        * (inverse_kinetic_energy_t3
-            * (kinetic_energy_t1
-                * (d.mass_alpha_base_x_k1 * kinetic_energy_t2 + d.mass_alpha_base_x_k2
-                    + d.mass_alpha_base_x_k3 * kinetic_energy_t1)
-                + d.mass_alpha_base_x_k4 * kinetic_energy_t2)
-            + d.mass_gamma_base_x_k1 * kinetic_energy_t2)
-        + sin_alpha_times_kinetic_energy_t10
-        + d.l_b2_times_m_cyl_rod * kinetic_energy_t2;
-    let kinetic_energy_t27 = kinetic_energy_t22 + kinetic_energy_t23
+    let kinetic_energy_term26 = d.mass_gamma_gamma_coefficient7 * kinetic_energy_term4;
+    let kinetic_energy_term27 = d.mass_gamma_gamma_coefficient8
+        * inverse_kinetic_energy_term3;
+    let kinetic_energy_term28 = kinetic_energy_term4
+        * (inverse_kinetic_energy_term3
+            * (kinetic_energy_term1
+                * (d.mass_alpha_base_x_coefficient1 * kinetic_energy_term2
+                    + d.mass_alpha_base_x_coefficient2
+                    + d.mass_alpha_base_x_coefficient3 * kinetic_energy_term1)
+                + d.mass_alpha_base_x_coefficient4 * kinetic_energy_term2)
+            + d.mass_gamma_base_x_coefficient1 * kinetic_energy_term2)
+        + kinetic_energy_term11 + d.l_b2_times_m_cyl_rod * kinetic_energy_term2;
+    let kinetic_energy_term29 = kinetic_energy_term24 + kinetic_energy_term25
         + d.parameters.I_slew[2] + d.parameters.I_main[0] + d.parameters.I_tele[0]
-        + d.parameters.I_pp[0] + d.mass_gamma_gamma_k6 + kinetic_energy_t24
-        + kinetic_energy_t25;
+        + d.parameters.I_pp[0] + d.mass_gamma_gamma_coefficient6 + kinetic_energy_term26
+        + kinetic_energy_term27;
     m_pp
         * (base_rotation_x_d
             * (-(l_pp * cos_gamma * cos_alpha * h_b_plus_l_pp_times_sin_alpha * gamma_d)
@@ -3507,122 +3727,128 @@ pub fn kinetic_energy<S: RealField + Copy>(
             + half * (l_pp_squared * alpha_d_squared) + half * (l_pp_d * l_pp_d)
             + half * (l_pp_squared * cos_alpha_squared * base_rotation_z_d_squared))
         + base_rotation_x_d
-            * (-(cos_gamma * kinetic_energy_t8 * gamma_d)
-                + sin_gamma * kinetic_energy_t9 * alpha_d
+            * (-(cos_gamma * kinetic_energy_term8 * gamma_d)
+                + sin_gamma * kinetic_energy_term9 * alpha_d
                 - d.h_b_times_m_tele * sin_gamma * cos_alpha * l5_d
-                + (-sin_alpha_times_kinetic_energy_t10 - kinetic_energy_t12
-                    - d.mass_base_x_base_rotation_y_k1 - d.m_slew_times_z_slew
-                    - d.mass_base_x_base_rotation_y_k2 - kinetic_energy_t13) * base_y_d
-                + sin_gamma * kinetic_energy_t14 * base_z_d
-                + cos_gamma * sin_gamma * kinetic_energy_t16 * base_rotation_y_d
-                - cos_gamma * kinetic_energy_t8 * base_rotation_z_d
+                + (-kinetic_energy_term11 - kinetic_energy_term13
+                    - d.mass_base_x_base_rotation_y_coefficient1 - d.m_slew_times_z_slew
+                    - d.mass_base_x_base_rotation_y_coefficient2 - kinetic_energy_term14)
+                    * base_y_d + sin_gamma * kinetic_energy_term16 * base_z_d
+                + cos_gamma * sin_gamma * kinetic_energy_term18 * base_rotation_y_d
+                - cos_gamma * kinetic_energy_term8 * base_rotation_z_d
                 + half
-                    * ((cos_gamma * cos_gamma * kinetic_energy_t16
+                    * ((cos_gamma * cos_gamma * kinetic_energy_term18
                         + l5
-                            * (d.minus_two_times_m_tele_times_l_m2 + kinetic_energy_t17
-                                + m_tele_times_l5) + kinetic_energy_t18
-                        + kinetic_energy_t1 * (kinetic_energy_t19 + kinetic_energy_t20)
-                        + d.mass_base_rotation_x_base_rotation_x_k10
+                            * (d.minus_two_times_m_tele_times_l_m2
+                                + kinetic_energy_term19 + m_tele_times_l5)
+                        + kinetic_energy_term20
+                        + kinetic_energy_term1
+                            * (kinetic_energy_term21 + kinetic_energy_term22)
+                        + d.mass_base_rotation_x_base_rotation_x_coefficient10
                         + d.m_slew_times_z_slew_squared + d.parameters.I_slew[1]
                         + d.m_main_times_l_m1_squared + d.parameters.I_main[1]
                         + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
                         + d.parameters.I_pp[1] + d.l_b1_squared_times_m_cyl_barrel
-                        + d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t21
-                        + d.mass_base_rotation_x_base_rotation_x_k12 * kinetic_energy_t4
-                        + d.mass_base_rotation_x_base_rotation_x_k13
-                            * inverse_kinetic_energy_t3) * base_rotation_x_d))
+                        + d.l_b2_squared_times_m_cyl_rod + kinetic_energy_term23
+                        + d.mass_base_rotation_x_base_rotation_x_coefficient12
+                            * kinetic_energy_term4
+                        + d.mass_base_rotation_x_base_rotation_x_coefficient13
+                            * inverse_kinetic_energy_term3) * base_rotation_x_d))
         + base_rotation_y_d
-            * (-(sin_gamma * kinetic_energy_t8 * gamma_d)
-                - cos_gamma * kinetic_energy_t9 * alpha_d
+            * (-(sin_gamma * kinetic_energy_term8 * gamma_d)
+                - cos_gamma * kinetic_energy_term9 * alpha_d
                 + d.h_b_times_m_tele * cos_gamma * cos_alpha * l5_d
-                + (sin_alpha_times_kinetic_energy_t10 + kinetic_energy_t12
-                    + d.mass_base_x_base_rotation_y_k1 + d.m_slew_times_z_slew
-                    + d.mass_base_x_base_rotation_y_k2 + kinetic_energy_t13) * base_x_d
-                - cos_gamma * kinetic_energy_t14 * base_z_d
-                - sin_gamma * kinetic_energy_t8 * base_rotation_z_d
+                + (kinetic_energy_term11 + kinetic_energy_term13
+                    + d.mass_base_x_base_rotation_y_coefficient1 + d.m_slew_times_z_slew
+                    + d.mass_base_x_base_rotation_y_coefficient2 + kinetic_energy_term14)
+                    * base_x_d - cos_gamma * kinetic_energy_term16 * base_z_d
+                - sin_gamma * kinetic_energy_term8 * base_rotation_z_d
                 + half
                     * ((cos_gamma * cos_gamma
-                        * (kinetic_energy_t22 + kinetic_energy_t23
+                        * (kinetic_energy_term24 + kinetic_energy_term25
                             - d.parameters.I_slew[0] + d.parameters.I_slew[1]
                             + d.parameters.I_main[1] - d.parameters.I_main[2]
                             + d.parameters.I_tele[1] - d.parameters.I_tele[2]
                             + d.parameters.I_pp[1] - d.parameters.I_pp[2]
-                            + d.mass_gamma_gamma_k6 + kinetic_energy_t24
-                            + kinetic_energy_t25)
+                            + d.mass_gamma_gamma_coefficient6 + kinetic_energy_term26
+                            + kinetic_energy_term27)
                         + l5
                             * (l5
                                 * (d.parameters.m_tele
                                     - d.parameters.m_tele * cos_alpha_squared)
                                 + d.minus_two_times_m_tele_times_l_m2
                                 + d.two_times_m_tele_times_l_m2 * cos_alpha_squared
-                                + kinetic_energy_t17) + kinetic_energy_t18
-                        + kinetic_energy_t1 * kinetic_energy_t1 * kinetic_energy_t15
-                        + d.mass_base_rotation_x_base_rotation_x_k10
-                        + d.kinetic_energy_k1 + d.m_slew_times_z_slew_squared
+                                + kinetic_energy_term19) + kinetic_energy_term20
+                        + kinetic_energy_term1 * kinetic_energy_term1
+                            * kinetic_energy_term17
+                        + d.mass_base_rotation_x_base_rotation_x_coefficient10
+                        + d.kinetic_energy_coefficient1 + d.m_slew_times_z_slew_squared
                         + d.parameters.I_slew[0] + d.m_main_times_l_m1_squared
                         + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
                         + d.parameters.I_tele[2] + d.parameters.I_pp[2]
                         + d.l_b2_squared_times_m_cyl_rod
-                        + d.mass_base_rotation_y_base_rotation_y_k2 * cos_alpha_squared
-                        + kinetic_energy_t21 + d.kinetic_energy_k2 * kinetic_energy_t4
-                        + d.mass_base_rotation_y_base_rotation_y_k4
-                            * inverse_kinetic_energy_t3) * base_rotation_y_d))
+                        + d.mass_base_rotation_y_base_rotation_y_coefficient2
+                            * cos_alpha_squared + kinetic_energy_term23
+                        + d.kinetic_energy_coefficient2 * kinetic_energy_term4
+                        + d.mass_base_rotation_y_base_rotation_y_coefficient4
+                            * inverse_kinetic_energy_term3) * base_rotation_y_d))
         + base_x_d
-            * (-(sin_gamma * kinetic_energy_t14 * gamma_d)
-                - cos_gamma * kinetic_energy_t26 * alpha_d
+            * (-(sin_gamma * kinetic_energy_term16 * gamma_d)
+                - cos_gamma * kinetic_energy_term28 * alpha_d
                 + d.parameters.m_tele * cos_gamma * cos_alpha * l5_d
-                - sin_gamma * kinetic_energy_t14 * base_rotation_z_d
-                + d.kinetic_energy_k3 * base_x_d)
+                - sin_gamma * kinetic_energy_term16 * base_rotation_z_d
+                + d.kinetic_energy_coefficient3 * base_x_d)
         + base_y_d
-            * (cos_gamma * kinetic_energy_t14 * gamma_d
-                - sin_gamma * kinetic_energy_t26 * alpha_d
+            * (cos_gamma * kinetic_energy_term16 * gamma_d
+                - sin_gamma * kinetic_energy_term28 * alpha_d
                 + d.parameters.m_tele * sin_gamma * cos_alpha * l5_d
-                + cos_gamma * kinetic_energy_t14 * base_rotation_z_d
-                + d.kinetic_energy_k3 * base_y_d)
+                + cos_gamma * kinetic_energy_term16 * base_rotation_z_d
+                + d.kinetic_energy_coefficient3 * base_y_d)
         + base_z_d
-            * ((kinetic_energy_t4
-                * (inverse_kinetic_energy_t3
-                    * (kinetic_energy_t1
-                        * (d.mass_alpha_base_z_k1 * kinetic_energy_t2
-                            + d.mass_alpha_base_z_k2
-                            + d.mass_alpha_base_x_k1 * kinetic_energy_t1)
-                        + d.mass_alpha_base_x_k2 * kinetic_energy_t2
-                        + d.mass_alpha_base_z_k3)
-                    + d.mass_gamma_base_x_k1 * kinetic_energy_t1)
-                + cos_alpha_times_kinetic_energy_t10
-                + d.l_b2_times_m_cyl_rod * kinetic_energy_t1) * alpha_d
-                + d.parameters.m_tele * sin_alpha * l5_d
-                + d.kinetic_energy_k3 * base_z_d)
+            * ((kinetic_energy_term4
+                * (inverse_kinetic_energy_term3
+                    * (kinetic_energy_term1
+                        * (d.mass_alpha_base_z_coefficient1 * kinetic_energy_term2
+                            + d.mass_alpha_base_z_coefficient2
+                            + d.mass_alpha_base_x_coefficient1 * kinetic_energy_term1)
+                        + d.mass_alpha_base_x_coefficient2 * kinetic_energy_term2
+                        + d.mass_alpha_base_z_coefficient3)
+                    + d.mass_gamma_base_x_coefficient1 * kinetic_energy_term1)
+                + kinetic_energy_term15 + d.l_b2_times_m_cyl_rod * kinetic_energy_term1)
+                * alpha_d + d.parameters.m_tele * sin_alpha * l5_d
+                + d.kinetic_energy_coefficient3 * base_z_d)
         + gamma_d
-            * (kinetic_energy_t27 * base_rotation_z_d
-                + half * (kinetic_energy_t27 * gamma_d))
+            * (kinetic_energy_term29 * base_rotation_z_d
+                + half * (kinetic_energy_term29 * gamma_d))
         + half
-            * ((inverse_kinetic_energy_t3
-                * (inverse_kinetic_energy_t3
-                    * (kinetic_energy_t1
-                        * (inverse_kinetic_energy_t3
-                            * (kinetic_energy_t1
-                                * (d.mass_alpha_alpha_k1 * kinetic_energy_t2
-                                    + d.mass_alpha_alpha_k2
-                                    + d.mass_alpha_alpha_k3 * kinetic_energy_t1)
-                                + d.mass_alpha_alpha_k4 * kinetic_energy_t2
-                                + d.mass_alpha_alpha_k5)
-                            + d.mass_alpha_alpha_k6 * kinetic_energy_t2
-                            + d.mass_alpha_alpha_k7 * kinetic_energy_t1)
-                        + inverse_kinetic_energy_t3
-                            * (d.mass_alpha_alpha_k8 * kinetic_energy_t2
-                                + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
-                    + kinetic_energy_t4
-                        * (kinetic_energy_t1
-                            * (d.mass_alpha_alpha_k11 * kinetic_energy_t2
-                                + d.mass_alpha_alpha_k12 * kinetic_energy_t1)
-                            - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
-                + l5_times_kinetic_energy_t7 + d.m_main_times_l_m1_squared
-                + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared
-                + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                + d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5) * alpha_d_squared)
+            * ((inverse_kinetic_energy_term3
+                * (inverse_kinetic_energy_term3
+                    * (kinetic_energy_term1
+                        * (inverse_kinetic_energy_term3
+                            * (kinetic_energy_term1
+                                * (d.mass_alpha_alpha_coefficient1 * kinetic_energy_term2
+                                    + d.mass_alpha_alpha_coefficient2
+                                    + d.mass_alpha_alpha_coefficient3 * kinetic_energy_term1)
+                                + d.mass_alpha_alpha_coefficient4 * kinetic_energy_term2
+                                + d.mass_alpha_alpha_coefficient5)
+                            + d.mass_alpha_alpha_coefficient6 * kinetic_energy_term2
+                            + d.mass_alpha_alpha_coefficient7 * kinetic_energy_term1)
+                        + inverse_kinetic_energy_term3
+                            * (d.mass_alpha_alpha_coefficient8 * kinetic_energy_term2
+                                + d.mass_alpha_alpha_coefficient9)
+                        + d.mass_alpha_alpha_coefficient10)
+                    + kinetic_energy_term4
+                        * (kinetic_energy_term1
+                            * (d.mass_alpha_alpha_coefficient11 * kinetic_energy_term2
+                                + d.mass_alpha_alpha_coefficient12 * kinetic_energy_term1)
+                            - d.mass_alpha_alpha_coefficient13)
+                    + d.mass_gamma_gamma_coefficient3) + l5_times_kinetic_energy_term7
+                + d.m_main_times_l_m1_squared + d.parameters.I_main[1]
+                + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.l_b2_squared_times_m_cyl_rod
+                + kinetic_energy_term5) * alpha_d_squared)
         + d.half_times_m_tele * (l5_d * l5_d)
-        + half * (kinetic_energy_t27 * base_rotation_z_d_squared)
+        + half * (kinetic_energy_term29 * base_rotation_z_d_squared)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
@@ -3643,31 +3869,34 @@ pub fn potential_energy<S: RealField + Copy>(
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let potential_energy_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+    let potential_energy_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
-    let potential_energy_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+    let potential_energy_term2 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let potential_energy_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+    let potential_energy_term3 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let potential_energy_t4 = one
+    let potential_energy_term4 = one
         / (minus_two
-            * (d.mass_gamma_gamma_k2
-                + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_t3
-                + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_t2))
+            * (d.mass_gamma_gamma_coefficient2
+                + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_term3
+                + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_term2))
             .sqrt();
-    let potential_energy_t5 = d.l_b2_times_m_cyl_rod
-        + d.mass_gamma_base_x_k1 * potential_energy_t4;
-    let potential_energy_t6 = cos_alpha * potential_energy_t1
-        + potential_energy_t2 * potential_energy_t5 + d.mass_gamma_base_x_k2
-        + d.mass_gamma_base_x_k3 * potential_energy_t4;
+    let potential_energy_term5 = d.l_b2_times_m_cyl_rod
+        + d.mass_gamma_base_x_coefficient1 * potential_energy_term4;
+    let potential_energy_term6 = cos_alpha * potential_energy_term1
+        + potential_energy_term2 * potential_energy_term5
+        + d.mass_gamma_base_x_coefficient2
+        + d.mass_gamma_base_x_coefficient3 * potential_energy_term4;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * potential_energy_t6 * gravity_x
-        - sin_gamma * potential_energy_t6 * gravity_y
-        + (-(sin_alpha * potential_energy_t1) - potential_energy_t3 * potential_energy_t5
-            - d.mass_base_x_base_rotation_y_k1 - d.m_slew_times_z_slew
-            - d.mass_base_x_base_rotation_y_k2
-            - d.mass_base_x_base_rotation_y_k3 * potential_energy_t4) * gravity_z
+        - cos_gamma * potential_energy_term6 * gravity_x
+        - sin_gamma * potential_energy_term6 * gravity_y
+        + (-(sin_alpha * potential_energy_term1)
+            - potential_energy_term3 * potential_energy_term5
+            - d.mass_base_x_base_rotation_y_coefficient1 - d.m_slew_times_z_slew
+            - d.mass_base_x_base_rotation_y_coefficient2
+            - d.mass_base_x_base_rotation_y_coefficient3 * potential_energy_term4)
+            * gravity_z
 }

@@ -155,19 +155,19 @@ pub struct DerivedParameters<S> {
     /// `l_b2^2*m_cyl_rod`
     pub l_b2_squared_times_m_cyl_rod: S,
     /// `-2*l_b2^2*m_cyl_rod*d_cyl_rod`
-    pub mass_gamma_gamma_k1: S,
+    pub mass_gamma_gamma_coefficient1: S,
     /// `0.5*(-l_b2^2 - l_b1^2)`
-    pub mass_gamma_gamma_k2: S,
+    pub mass_gamma_gamma_coefficient2: S,
     /// `l_b1*l_b2*sin(psi_c)`
     pub l_b1_times_l_b2_times_sin_psi_c: S,
     /// `l_b1*l_b2*cos(psi_c)`
     pub l_b1_times_l_b2_times_cos_psi_c: S,
     /// `0.5*l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_gamma_gamma_k3: S,
+    pub mass_gamma_gamma_coefficient3: S,
     /// `2*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub mass_gamma_gamma_k4: S,
+    pub mass_gamma_gamma_coefficient4: S,
     /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_gamma_gamma_k5: S,
+    pub mass_gamma_gamma_coefficient5: S,
     /// `-2*m_tele*l_m2`
     pub minus_two_times_m_tele_times_l_m2: S,
     /// `m_main*l_m1^2`
@@ -175,63 +175,63 @@ pub struct DerivedParameters<S> {
     /// `m_tele*l_m2^2`
     pub m_tele_times_l_m2_squared: S,
     /// `l_b1^2*m_cyl_barrel*cos(psi_c)^2`
-    pub mass_gamma_gamma_k6: S,
+    pub mass_gamma_gamma_coefficient6: S,
     /// `-2*l_b1^2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^2`
-    pub mass_gamma_gamma_k7: S,
+    pub mass_gamma_gamma_coefficient7: S,
     /// `0.5*l_b1*l_b1*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_gamma_gamma_k8: S,
+    pub mass_gamma_gamma_coefficient8: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub mass_alpha_alpha_k1: S,
+    pub mass_alpha_alpha_coefficient1: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(0.25*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.125*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub mass_alpha_alpha_k2: S,
+    pub mass_alpha_alpha_coefficient2: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 0.75*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub mass_alpha_alpha_k3: S,
+    pub mass_alpha_alpha_coefficient3: S,
     /// `0.25*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub mass_alpha_alpha_k4: S,
+    pub mass_alpha_alpha_coefficient4: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(0.75*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_alpha_alpha_k5: S,
+    pub mass_alpha_alpha_coefficient5: S,
     /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_alpha_alpha_k6: S,
+    pub mass_alpha_alpha_coefficient6: S,
     /// `l_b1*l_b1*l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_alpha_alpha_k7: S,
+    pub mass_alpha_alpha_coefficient7: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub mass_alpha_alpha_k8: S,
+    pub mass_alpha_alpha_coefficient8: S,
     /// `0.125*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub mass_alpha_alpha_k9: S,
+    pub mass_alpha_alpha_coefficient9: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub mass_alpha_alpha_k10: S,
+    pub mass_alpha_alpha_coefficient10: S,
     /// `2*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub mass_alpha_alpha_k11: S,
+    pub mass_alpha_alpha_coefficient11: S,
     /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(2*cos(psi_c)^2 - 1)`
-    pub mass_alpha_alpha_k12: S,
+    pub mass_alpha_alpha_coefficient12: S,
     /// `l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*cos(psi_c)^2`
-    pub mass_alpha_alpha_k13: S,
+    pub mass_alpha_alpha_coefficient13: S,
     /// `0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub bias_gamma_k1: S,
+    pub bias_gamma_coefficient1: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k2: S,
+    pub bias_gamma_coefficient2: S,
     /// `-0.5*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub bias_gamma_k3: S,
+    pub bias_gamma_coefficient3: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_gamma_k4: S,
+    pub bias_gamma_coefficient4: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub half_times_mass_alpha_alpha_k6: S,
+    pub bias_gamma_coefficient5: S,
     /// `0.25*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_gamma_k5: S,
+    pub bias_gamma_coefficient6: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k6: S,
+    pub bias_gamma_coefficient7: S,
     /// `-0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*sin(psi_c)*cos(psi_c)^2`
-    pub bias_gamma_k7: S,
+    pub bias_gamma_coefficient8: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_gamma_k8: S,
+    pub bias_gamma_coefficient9: S,
     /// `0.5*l_b1^3*l_b2*m_cyl_barrel*d_cyl_barrel*cos(psi_c)^3`
-    pub bias_gamma_k9: S,
+    pub bias_gamma_coefficient10: S,
     /// `0.25*l_b1*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_gamma_k10: S,
+    pub bias_gamma_coefficient11: S,
     /// `0.5*l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub half_times_mass_gamma_gamma_k5: S,
+    pub bias_gamma_coefficient12: S,
     /// `l_b1*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k11: S,
+    pub bias_gamma_coefficient13: S,
     /// `m_tele*l_m2`
     pub m_tele_times_l_m2: S,
     /// `m_main*l_m1`
@@ -239,89 +239,89 @@ pub struct DerivedParameters<S> {
     /// `l_b2*m_cyl_rod`
     pub l_b2_times_m_cyl_rod: S,
     /// `l_b2*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k12: S,
+    pub bias_gamma_coefficient14: S,
     /// `l_b1*m_cyl_barrel*cos(psi_c)`
-    pub bias_gamma_k13: S,
+    pub bias_gamma_coefficient15: S,
     /// `l_b1*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_gamma_k14: S,
+    pub bias_gamma_coefficient16: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*(12*cos(psi_c)*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k1: S,
+    pub bias_alpha_coefficient1: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.75*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub bias_alpha_k2: S,
+    pub bias_alpha_coefficient2: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k3: S,
+    pub bias_alpha_coefficient3: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(l_b1*l_b1*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) + l_b2*l_b2*(3*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 2.25*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)))`
-    pub bias_alpha_k4: S,
+    pub bias_alpha_coefficient4: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(12*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k5: S,
+    pub bias_alpha_coefficient5: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(8*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k6: S,
+    pub bias_alpha_coefficient6: S,
     /// `l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k7: S,
+    pub bias_alpha_coefficient7: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(8*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 6*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k8: S,
+    pub bias_alpha_coefficient8: S,
     /// `l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*(6*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k9: S,
+    pub bias_alpha_coefficient9: S,
     /// `l_b1*l_b1*l_b2*l_b2*(l_b1*l_b1*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + l_b2*l_b2*(cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 0.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)))`
-    pub bias_alpha_k10: S,
+    pub bias_alpha_coefficient10: S,
     /// `2.25*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + l_b2*l_b2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k11: S,
+    pub bias_alpha_coefficient11: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(cos(psi_c)*cos(psi_c)*(6*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod) + 4.5*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)) + m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_alpha_k12: S,
+    pub bias_alpha_coefficient12: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*(-8*cos(psi_c)^2 + 6 - 4*cos(psi_c)^2 + 3)`
-    pub bias_alpha_k13: S,
+    pub bias_alpha_coefficient13: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*(8*cos(psi_c)^2 - 2 + 4*cos(psi_c)^2 - 1)`
-    pub bias_alpha_k14: S,
+    pub bias_alpha_coefficient14: S,
     /// `4*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k15: S,
+    pub bias_alpha_coefficient15: S,
     /// `l_b1*l_b1*l_b2*l_b2*(4*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 2*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod))`
-    pub bias_alpha_k16: S,
+    pub bias_alpha_coefficient16: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)*cos(psi_c)*(-3 - 6)`
-    pub bias_alpha_k17: S,
+    pub bias_alpha_coefficient17: S,
     /// `l_b1*l_b2*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k18: S,
+    pub bias_alpha_coefficient18: S,
     /// `0.75*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*cos(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k19: S,
+    pub bias_alpha_coefficient19: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(cos(psi_c)*cos(psi_c)*(2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + 1.5*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)) - m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k20: S,
+    pub bias_alpha_coefficient20: S,
     /// `l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*m_cyl_rod*d_cyl_rod*cos(psi_c)*cos(psi_c)*cos(psi_c)*(1 + 2)`
-    pub bias_alpha_k21: S,
+    pub bias_alpha_coefficient21: S,
     /// `l_b1*l_b2*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub bias_alpha_k22: S,
+    pub bias_alpha_coefficient22: S,
     /// `1.5*l_b1*l_b1*l_b1*l_b1*l_b2*l_b2*l_b2*l_b2*sin(psi_c)*cos(psi_c)*cos(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel^2 - I_cyl_barrel - m_cyl_rod*d_cyl_rod^2 - I_cyl_rod)`
-    pub bias_alpha_k23: S,
+    pub bias_alpha_coefficient23: S,
     /// `0.5*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(l_b1*l_b1*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod) + l_b2*l_b2*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod))`
-    pub bias_alpha_k24: S,
+    pub bias_alpha_coefficient24: S,
     /// `2*l_b1*l_b1*l_b2*l_b2*sin(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel^2 + I_cyl_barrel + m_cyl_rod*d_cyl_rod^2 + I_cyl_rod)`
-    pub two_times_mass_alpha_alpha_k6: S,
+    pub bias_alpha_coefficient25: S,
     /// `l_b1*l_b1*l_b2*l_b2*m_cyl_rod*d_cyl_rod*(8*cos(psi_c)^2 - 4)`
-    pub bias_alpha_k25: S,
+    pub bias_alpha_coefficient26: S,
     /// `-2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*sin(psi_c)`
-    pub bias_alpha_k26: S,
+    pub bias_alpha_coefficient27: S,
     /// `-8*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub bias_alpha_k27: S,
+    pub bias_alpha_coefficient28: S,
     /// `2*l_b1*l_b2^3*m_cyl_rod*d_cyl_rod*cos(psi_c)`
-    pub bias_alpha_k28: S,
+    pub bias_alpha_coefficient29: S,
     /// `4*l_b1^2*l_b2^2*m_cyl_rod*d_cyl_rod*sin(psi_c)*cos(psi_c)`
-    pub bias_alpha_k29: S,
+    pub bias_alpha_coefficient30: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k30: S,
+    pub bias_alpha_coefficient31: S,
     /// `0.5*l_b1*l_b1*l_b2*sin(psi_c)*cos(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k31: S,
+    pub bias_alpha_coefficient32: S,
     /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k32: S,
+    pub bias_alpha_coefficient33: S,
     /// `0.5*l_b1*l_b1*l_b2*cos(psi_c)*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k33: S,
+    pub bias_alpha_coefficient34: S,
     /// `0.5*l_b1*l_b2*l_b2*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k34: S,
+    pub bias_alpha_coefficient35: S,
     /// `0.5*l_b1*l_b1*l_b2*(m_cyl_barrel*d_cyl_barrel*(1 - cos(psi_c)^2) + m_cyl_rod*d_cyl_rod*(-1 + cos(psi_c)^2))`
-    pub bias_alpha_k35: S,
+    pub bias_alpha_coefficient36: S,
     /// `0.5*l_b1*l_b2*l_b2*cos(psi_c)*(m_cyl_barrel*d_cyl_barrel - m_cyl_rod*d_cyl_rod)`
-    pub bias_alpha_k36: S,
+    pub bias_alpha_coefficient37: S,
     /// `I_main[0] + I_tele[0] + I_pp[0]`
-    pub euler_moment_main_arm_x_k1: S,
+    pub euler_moment_main_arm_x_coefficient1: S,
     /// `-I_main[1] + I_main[2] - I_tele[1] + I_tele[2] - I_pp[1] + I_pp[2]`
-    pub euler_moment_main_arm_x_k2: S,
+    pub euler_moment_main_arm_x_coefficient2: S,
     /// `l_b1*cos(psi_c)`
     pub l_b1_times_cos_psi_c: S,
     /// `l_b1*sin(psi_c)`
@@ -329,23 +329,23 @@ pub struct DerivedParameters<S> {
     /// `I_cyl_barrel + I_cyl_rod`
     pub I_cyl_barrel_plus_I_cyl_rod: S,
     /// `-I_main[0] + I_main[1] - I_tele[0] + I_tele[1] - I_pp[0] + I_pp[1]`
-    pub euler_moment_main_arm_z_k1: S,
+    pub euler_moment_main_arm_z_coefficient1: S,
     /// `I_main[2] + I_tele[2] + I_pp[2]`
-    pub euler_moment_main_arm_z_k2: S,
+    pub euler_moment_main_arm_z_coefficient2: S,
     /// `I_main[0] - I_main[2] + I_tele[0] - I_tele[2] + I_pp[0] - I_pp[2]`
-    pub euler_moment_main_arm_y_k1: S,
+    pub euler_moment_main_arm_y_coefficient1: S,
     /// `I_main[1] + I_tele[1] + I_pp[1]`
-    pub euler_moment_main_arm_y_k2: S,
+    pub euler_moment_main_arm_y_coefficient2: S,
     /// `0.5*m_tele`
     pub half_times_m_tele: S,
     /// `h_b*(m_main + m_tele + m_cyl_barrel + m_cyl_rod)`
-    pub potential_energy_k1: S,
+    pub potential_energy_coefficient1: S,
     /// `m_slew*z_slew`
     pub m_slew_times_z_slew: S,
     /// `l_b1*m_cyl_barrel*sin(psi_c)`
-    pub potential_energy_k2: S,
+    pub potential_energy_coefficient2: S,
     /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
-    pub potential_energy_k3: S,
+    pub potential_energy_coefficient3: S,
 }
 impl<S: RealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
@@ -355,287 +355,324 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let half: S = nalgebra::convert::<f64, S>(0.5);
         let two: S = nalgebra::convert::<f64, S>(2.0);
         let quarter: S = nalgebra::convert::<f64, S>(0.25);
-        let c_0_125: S = nalgebra::convert::<f64, S>(0.125);
-        let c_0_75: S = nalgebra::convert::<f64, S>(0.75);
+        let constant_0_125: S = nalgebra::convert::<f64, S>(0.125);
+        let constant_0_75: S = nalgebra::convert::<f64, S>(0.75);
         let one: S = nalgebra::convert::<f64, S>(1.0);
         let minus_half: S = nalgebra::convert::<f64, S>(-0.5);
-        let c_12: S = nalgebra::convert::<f64, S>(12.0);
-        let c_1_5: S = nalgebra::convert::<f64, S>(1.5);
+        let constant_12: S = nalgebra::convert::<f64, S>(12.0);
+        let constant_1_5: S = nalgebra::convert::<f64, S>(1.5);
         let three: S = nalgebra::convert::<f64, S>(3.0);
-        let c_6: S = nalgebra::convert::<f64, S>(6.0);
-        let c_2_25: S = nalgebra::convert::<f64, S>(2.25);
-        let c_4_5: S = nalgebra::convert::<f64, S>(4.5);
-        let c_8: S = nalgebra::convert::<f64, S>(8.0);
+        let constant_6: S = nalgebra::convert::<f64, S>(6.0);
+        let constant_2_25: S = nalgebra::convert::<f64, S>(2.25);
+        let constant_4_5: S = nalgebra::convert::<f64, S>(4.5);
+        let constant_8: S = nalgebra::convert::<f64, S>(8.0);
         let four: S = nalgebra::convert::<f64, S>(4.0);
-        let minus_c_8: S = nalgebra::convert::<f64, S>(-8.0);
+        let minus_constant_8: S = nalgebra::convert::<f64, S>(-8.0);
         let sigma_plus_psi_c = d.sigma + d.psi_c;
         let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c.sin_cos();
         let l_b2_squared = d.l_b2 * d.l_b2;
         let l_b1_squared = d.l_b1 * d.l_b1;
         let (sin_psi_c, cos_psi_c) = d.psi_c.sin_cos();
-        let mass_gamma_gamma_k3_t1 = d.m_cyl_barrel * (d.d_cyl_barrel * d.d_cyl_barrel);
+        let mass_gamma_gamma_coefficient3_term1 = d.m_cyl_barrel
+            * (d.d_cyl_barrel * d.d_cyl_barrel);
         let m_cyl_rod_times_d_cyl_rod_squared = d.m_cyl_rod
             * (d.d_cyl_rod * d.d_cyl_rod);
-        let mass_gamma_gamma_k3_t2 = -mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
-            - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod;
-        let mass_gamma_gamma_k3_t3 = d.l_b2 * d.l_b2 * mass_gamma_gamma_k3_t2;
+        let mass_gamma_gamma_coefficient3_term2 = -mass_gamma_gamma_coefficient3_term1
+            - d.I_cyl_barrel - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod;
+        let mass_gamma_gamma_coefficient3_term3 = d.l_b2 * d.l_b2
+            * mass_gamma_gamma_coefficient3_term2;
         let m_cyl_barrel_times_d_cyl_barrel = d.m_cyl_barrel * d.d_cyl_barrel;
         let m_cyl_rod_times_d_cyl_rod = d.m_cyl_rod * d.d_cyl_rod;
-        let mass_gamma_gamma_k4_t1 = m_cyl_barrel_times_d_cyl_barrel
+        let mass_gamma_gamma_coefficient4_term1 = m_cyl_barrel_times_d_cyl_barrel
             + m_cyl_rod_times_d_cyl_rod;
-        let bias_gamma_k11 = d.l_b1 * d.l_b2 * cos_psi_c * mass_gamma_gamma_k4_t1;
-        let mass_gamma_gamma_k5_t1 = mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
-            + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod;
-        let mass_gamma_gamma_k5 = d.l_b1 * d.l_b2 * cos_psi_c * mass_gamma_gamma_k5_t1;
+        let bias_gamma_coefficient13 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_coefficient4_term1;
+        let mass_gamma_gamma_coefficient5_term1 = mass_gamma_gamma_coefficient3_term1
+            + d.I_cyl_barrel + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod;
+        let mass_gamma_gamma_coefficient5 = d.l_b1 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
         let m_tele_times_l_m2 = d.m_tele * d.l_m2;
         let cos_psi_c_squared = cos_psi_c * cos_psi_c;
-        let mass_alpha_alpha_k1_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k2_t1 = cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1;
-        let mass_alpha_alpha_k2_t2 = quarter * mass_alpha_alpha_k2_t1
-            + c_0_125 * mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k4_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k5_t1
-            + d.l_b2 * d.l_b2 * mass_gamma_gamma_k5_t1;
-        let mass_alpha_alpha_k4_t2 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-            * cos_psi_c * mass_alpha_alpha_k4_t1;
-        let half_times_mass_gamma_gamma_k3_t2 = half * mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k6 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
-            * cos_psi_c * mass_gamma_gamma_k5_t1;
-        let mass_alpha_alpha_k7_t1 = mass_alpha_alpha_k2_t1
-            + half_times_mass_gamma_gamma_k3_t2;
-        let mass_alpha_alpha_k9_t1 = d.l_b1 * d.l_b1 * mass_gamma_gamma_k3_t2
-            + mass_gamma_gamma_k3_t3;
-        let mass_alpha_alpha_k11_t1 = l_b1_squared * l_b2_squared * d.m_cyl_rod
-            * d.d_cyl_rod * sin_psi_c * cos_psi_c;
+        let mass_alpha_alpha_coefficient1_term1 = cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_coefficient3_term2;
+        let mass_alpha_alpha_coefficient2_term1 = cos_psi_c * cos_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
+        let mass_alpha_alpha_coefficient2_term2 = quarter
+            * mass_alpha_alpha_coefficient2_term1
+            + constant_0_125 * mass_gamma_gamma_coefficient3_term2;
+        let mass_alpha_alpha_coefficient4_term1 = d.l_b1 * d.l_b1
+            * mass_gamma_gamma_coefficient5_term1
+            + d.l_b2 * d.l_b2 * mass_gamma_gamma_coefficient5_term1;
+        let mass_alpha_alpha_coefficient4_term2 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+            * sin_psi_c * cos_psi_c * mass_alpha_alpha_coefficient4_term1;
+        let mass_alpha_alpha_coefficient5_term1 = half
+            * mass_gamma_gamma_coefficient3_term2;
+        let mass_alpha_alpha_coefficient6 = d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+            * cos_psi_c * mass_gamma_gamma_coefficient5_term1;
+        let mass_alpha_alpha_coefficient7_term1 = mass_alpha_alpha_coefficient2_term1
+            + mass_alpha_alpha_coefficient5_term1;
+        let mass_alpha_alpha_coefficient9_term1 = d.l_b1 * d.l_b1
+            * mass_gamma_gamma_coefficient3_term2 + mass_gamma_gamma_coefficient3_term3;
+        let mass_alpha_alpha_coefficient11_term1 = l_b1_squared * l_b2_squared
+            * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c * cos_psi_c;
         let l_b2_cubed = d.l_b2 * d.l_b2 * d.l_b2;
-        let bias_gamma_k1_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
-            * cos_psi_c;
-        let bias_gamma_k3_t1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod * d.d_cyl_rod
-            * sin_psi_c;
-        let bias_alpha_k22 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
-            * mass_gamma_gamma_k5_t1;
-        let bias_alpha_k18 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-            * mass_gamma_gamma_k3_t2;
+        let bias_gamma_coefficient1_term1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod
+            * d.d_cyl_rod * cos_psi_c;
+        let bias_gamma_coefficient3_term1 = d.l_b1 * l_b2_cubed * d.m_cyl_rod
+            * d.d_cyl_rod * sin_psi_c;
+        let bias_alpha_coefficient22 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient18 = d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+            * mass_gamma_gamma_coefficient3_term2;
         let l_b1_cubed = d.l_b1 * d.l_b1 * d.l_b1;
-        let bias_gamma_k12_t1 = m_cyl_barrel_times_d_cyl_barrel
+        let bias_gamma_coefficient14_term1 = m_cyl_barrel_times_d_cyl_barrel
             - m_cyl_rod_times_d_cyl_rod;
-        let bias_gamma_k14_t1 = -m_cyl_barrel_times_d_cyl_barrel
+        let bias_gamma_coefficient16_term1 = -m_cyl_barrel_times_d_cyl_barrel
             + m_cyl_rod_times_d_cyl_rod;
-        let c_1_5_times_mass_gamma_gamma_k5_t1 = c_1_5 * mass_gamma_gamma_k5_t1;
-        let bias_alpha_k2_t1 = three * mass_alpha_alpha_k2_t1
-            + c_0_75 * mass_gamma_gamma_k3_t2;
-        let c_6_times_mass_gamma_gamma_k5_t1 = c_6 * mass_gamma_gamma_k5_t1;
-        let bias_alpha_k4_t1 = three * mass_alpha_alpha_k1_t1
-            + c_2_25 * mass_gamma_gamma_k5_t1;
-        let c_4_5_times_mass_gamma_gamma_k3_t2 = c_4_5 * mass_gamma_gamma_k3_t2;
-        let c_6_times_mass_alpha_alpha_k1_t1 = c_6 * mass_alpha_alpha_k1_t1;
-        let c_4_5_times_mass_gamma_gamma_k5_t1 = c_4_5 * mass_gamma_gamma_k5_t1;
-        let two_times_mass_gamma_gamma_k3_t2 = two * mass_gamma_gamma_k3_t2;
-        let c_8_times_cos_psi_c_squared = c_8 * cos_psi_c_squared;
+        let bias_alpha_coefficient1_term1 = constant_1_5
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient2_term1 = three * mass_alpha_alpha_coefficient2_term1
+            + constant_0_75 * mass_gamma_gamma_coefficient3_term2;
+        let bias_alpha_coefficient3_term1 = constant_6
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient4_term1 = three * mass_alpha_alpha_coefficient1_term1
+            + constant_2_25 * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient5_term1 = constant_4_5
+            * mass_gamma_gamma_coefficient3_term2;
+        let bias_alpha_coefficient6_term1 = constant_6
+            * mass_alpha_alpha_coefficient1_term1;
+        let bias_alpha_coefficient6_term2 = constant_4_5
+            * mass_gamma_gamma_coefficient5_term1;
+        let bias_alpha_coefficient8_term1 = two * mass_gamma_gamma_coefficient3_term2;
+        let constant_8_times_cos_psi_c_squared = constant_8 * cos_psi_c_squared;
         let four_times_cos_psi_c_squared = four * cos_psi_c_squared;
         DerivedParameters {
             parameters: *parameters,
             cos_sigma_plus_psi_c: cos_sigma_plus_psi_c,
             sin_sigma_plus_psi_c: sin_sigma_plus_psi_c,
             l_b2_squared_times_m_cyl_rod: l_b2_squared * d.m_cyl_rod,
-            mass_gamma_gamma_k1: minus_two * (l_b2_squared * d.m_cyl_rod * d.d_cyl_rod),
-            mass_gamma_gamma_k2: half * (-l_b2_squared - l_b1_squared),
+            mass_gamma_gamma_coefficient1: minus_two
+                * (l_b2_squared * d.m_cyl_rod * d.d_cyl_rod),
+            mass_gamma_gamma_coefficient2: half * (-l_b2_squared - l_b1_squared),
             l_b1_times_l_b2_times_sin_psi_c: d.l_b1 * d.l_b2 * sin_psi_c,
             l_b1_times_l_b2_times_cos_psi_c: d.l_b1 * d.l_b2 * cos_psi_c,
-            mass_gamma_gamma_k3: half * mass_gamma_gamma_k3_t3,
-            mass_gamma_gamma_k4: two * bias_gamma_k11,
-            mass_gamma_gamma_k5: mass_gamma_gamma_k5,
+            mass_gamma_gamma_coefficient3: half * mass_gamma_gamma_coefficient3_term3,
+            mass_gamma_gamma_coefficient4: two * bias_gamma_coefficient13,
+            mass_gamma_gamma_coefficient5: mass_gamma_gamma_coefficient5,
             minus_two_times_m_tele_times_l_m2: minus_two * m_tele_times_l_m2,
             m_main_times_l_m1_squared: d.m_main * (d.l_m1 * d.l_m1),
             m_tele_times_l_m2_squared: d.m_tele * (d.l_m2 * d.l_m2),
-            mass_gamma_gamma_k6: l_b1_squared * d.m_cyl_barrel * cos_psi_c_squared,
-            mass_gamma_gamma_k7: minus_two
-                * (l_b1_squared * d.m_cyl_barrel * d.d_cyl_barrel * cos_psi_c_squared),
-            mass_gamma_gamma_k8: half
-                * (d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c * mass_gamma_gamma_k3_t2),
-            mass_alpha_alpha_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * sin_psi_c
-                * (mass_alpha_alpha_k1_t1 + quarter * mass_gamma_gamma_k5_t1),
-            mass_alpha_alpha_k2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k2_t2
-                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k2_t2),
-            mass_alpha_alpha_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_psi_c * (mass_alpha_alpha_k1_t1 + c_0_75 * mass_gamma_gamma_k5_t1),
-            mass_alpha_alpha_k4: quarter * mass_alpha_alpha_k4_t2,
-            mass_alpha_alpha_k5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * cos_psi_c
-                * (c_0_75 * mass_alpha_alpha_k2_t1 + half_times_mass_gamma_gamma_k3_t2),
-            mass_alpha_alpha_k6: mass_alpha_alpha_k6,
-            mass_alpha_alpha_k7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * mass_alpha_alpha_k7_t1,
-            mass_alpha_alpha_k8: quarter
-                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-                    * cos_psi_c * cos_psi_c * mass_gamma_gamma_k5_t1),
-            mass_alpha_alpha_k9: c_0_125
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_alpha_alpha_k9_t1),
-            mass_alpha_alpha_k10: half
-                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k3_t2),
-            mass_alpha_alpha_k11: two * mass_alpha_alpha_k11_t1,
-            mass_alpha_alpha_k12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod
-                * d.d_cyl_rod * (two * cos_psi_c_squared - one),
-            mass_alpha_alpha_k13: l_b1_squared * l_b2_squared * d.m_cyl_rod * d.d_cyl_rod
+            mass_gamma_gamma_coefficient6: l_b1_squared * d.m_cyl_barrel
                 * cos_psi_c_squared,
-            bias_gamma_k1: half * bias_gamma_k1_t1,
-            bias_gamma_k2: half
+            mass_gamma_gamma_coefficient7: minus_two
+                * (l_b1_squared * d.m_cyl_barrel * d.d_cyl_barrel * cos_psi_c_squared),
+            mass_gamma_gamma_coefficient8: half
+                * (d.l_b1 * d.l_b1 * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_coefficient3_term2),
+            mass_alpha_alpha_coefficient1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * sin_psi_c
+                * (mass_alpha_alpha_coefficient1_term1
+                    + quarter * mass_gamma_gamma_coefficient5_term1),
+            mass_alpha_alpha_coefficient2: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_coefficient2_term2
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_coefficient2_term2),
+            mass_alpha_alpha_coefficient3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c
+                * (mass_alpha_alpha_coefficient1_term1
+                    + constant_0_75 * mass_gamma_gamma_coefficient5_term1),
+            mass_alpha_alpha_coefficient4: quarter * mass_alpha_alpha_coefficient4_term2,
+            mass_alpha_alpha_coefficient5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * cos_psi_c
+                * (constant_0_75 * mass_alpha_alpha_coefficient2_term1
+                    + mass_alpha_alpha_coefficient5_term1),
+            mass_alpha_alpha_coefficient6: mass_alpha_alpha_coefficient6,
+            mass_alpha_alpha_coefficient7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * mass_alpha_alpha_coefficient7_term1,
+            mass_alpha_alpha_coefficient8: quarter
+                * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
+                    * cos_psi_c * cos_psi_c * mass_gamma_gamma_coefficient5_term1),
+            mass_alpha_alpha_coefficient9: constant_0_125
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_alpha_alpha_coefficient9_term1),
+            mass_alpha_alpha_coefficient10: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * mass_gamma_gamma_coefficient3_term2),
+            mass_alpha_alpha_coefficient11: two * mass_alpha_alpha_coefficient11_term1,
+            mass_alpha_alpha_coefficient12: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.m_cyl_rod * d.d_cyl_rod * (two * cos_psi_c_squared - one),
+            mass_alpha_alpha_coefficient13: l_b1_squared * l_b2_squared * d.m_cyl_rod
+                * d.d_cyl_rod * cos_psi_c_squared,
+            bias_gamma_coefficient1: half * bias_gamma_coefficient1_term1,
+            bias_gamma_coefficient2: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k4_t1),
-            bias_gamma_k3: minus_half * bias_gamma_k3_t1,
-            bias_gamma_k4: quarter * bias_alpha_k22,
-            half_times_mass_alpha_alpha_k6: half * mass_alpha_alpha_k6,
-            bias_gamma_k5: quarter * bias_alpha_k18,
-            bias_gamma_k6: half
+                    * mass_gamma_gamma_coefficient4_term1),
+            bias_gamma_coefficient3: minus_half * bias_gamma_coefficient3_term1,
+            bias_gamma_coefficient4: quarter * bias_alpha_coefficient22,
+            bias_gamma_coefficient5: half * mass_alpha_alpha_coefficient6,
+            bias_gamma_coefficient6: quarter * bias_alpha_coefficient18,
+            bias_gamma_coefficient7: half
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
                     * (-m_cyl_barrel_times_d_cyl_barrel - m_cyl_rod_times_d_cyl_rod)),
-            bias_gamma_k7: minus_half
+            bias_gamma_coefficient8: minus_half
                 * (l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel * sin_psi_c
                     * cos_psi_c_squared),
-            bias_gamma_k8: quarter
+            bias_gamma_coefficient9: quarter
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k3_t2),
-            bias_gamma_k9: half
+                    * mass_gamma_gamma_coefficient3_term2),
+            bias_gamma_coefficient10: half
                 * (l_b1_cubed * d.l_b2 * d.m_cyl_barrel * d.d_cyl_barrel
                     * (cos_psi_c * cos_psi_c * cos_psi_c)),
-            bias_gamma_k10: quarter
+            bias_gamma_coefficient11: quarter
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k5_t1),
-            half_times_mass_gamma_gamma_k5: half * mass_gamma_gamma_k5,
-            bias_gamma_k11: bias_gamma_k11,
+                    * mass_gamma_gamma_coefficient5_term1),
+            bias_gamma_coefficient12: half * mass_gamma_gamma_coefficient5,
+            bias_gamma_coefficient13: bias_gamma_coefficient13,
             m_tele_times_l_m2: m_tele_times_l_m2,
             m_main_times_l_m1: d.m_main * d.l_m1,
             l_b2_times_m_cyl_rod: d.l_b2 * d.m_cyl_rod,
-            bias_gamma_k12: d.l_b2 * bias_gamma_k12_t1,
-            bias_gamma_k13: d.l_b1 * d.m_cyl_barrel * cos_psi_c,
-            bias_gamma_k14: d.l_b1 * cos_psi_c * bias_gamma_k14_t1,
-            bias_alpha_k1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2
-                * (c_12
+            bias_gamma_coefficient14: d.l_b2 * bias_gamma_coefficient14_term1,
+            bias_gamma_coefficient15: d.l_b1 * d.m_cyl_barrel * cos_psi_c,
+            bias_gamma_coefficient16: d.l_b1 * cos_psi_c
+                * bias_gamma_coefficient16_term1,
+            bias_alpha_coefficient1: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2
+                * (constant_12
                     * (cos_psi_c * cos_psi_c
-                        * (mass_alpha_alpha_k2_t1 - mass_gamma_gamma_k3_t1
-                            - d.I_cyl_barrel - m_cyl_rod_times_d_cyl_rod_squared
-                            - d.I_cyl_rod)) + c_1_5_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k2: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                        * (mass_alpha_alpha_coefficient2_term1
+                            - mass_gamma_gamma_coefficient3_term1 - d.I_cyl_barrel
+                            - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod))
+                    + bias_alpha_coefficient1_term1),
+            bias_alpha_coefficient2: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * sin_psi_c
-                * (d.l_b1 * d.l_b1 * bias_alpha_k2_t1
-                    + d.l_b2 * d.l_b2 * bias_alpha_k2_t1),
-            bias_alpha_k3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2 * sin_psi_c * cos_psi_c
-                * (c_12 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k4: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * bias_alpha_coefficient2_term1
+                    + d.l_b2 * d.l_b2 * bias_alpha_coefficient2_term1),
+            bias_alpha_coefficient3: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                * (constant_12 * mass_alpha_alpha_coefficient1_term1
+                    + bias_alpha_coefficient3_term1),
+            bias_alpha_coefficient4: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * cos_psi_c
-                * (d.l_b1 * d.l_b1 * bias_alpha_k4_t1
-                    + d.l_b2 * d.l_b2 * bias_alpha_k4_t1),
-            bias_alpha_k5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2 * sin_psi_c * cos_psi_c
-                * (c_12 * mass_alpha_alpha_k2_t1 + c_4_5_times_mass_gamma_gamma_k3_t2),
-            bias_alpha_k6: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * bias_alpha_coefficient4_term1
+                    + d.l_b2 * d.l_b2 * bias_alpha_coefficient4_term1),
+            bias_alpha_coefficient5: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
+                * (constant_12 * mass_alpha_alpha_coefficient2_term1
+                    + bias_alpha_coefficient5_term1),
+            bias_alpha_coefficient6: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * cos_psi_c
-                * (c_8 * mass_alpha_alpha_k1_t1 + c_6_times_mass_gamma_gamma_k5_t1
-                    + c_6_times_mass_alpha_alpha_k1_t1
-                    + c_4_5_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-                * mass_alpha_alpha_k9_t1,
-            bias_alpha_k8: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (constant_8 * mass_alpha_alpha_coefficient1_term1
+                    + bias_alpha_coefficient3_term1 + bias_alpha_coefficient6_term1
+                    + bias_alpha_coefficient6_term2),
+            bias_alpha_coefficient7: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+                * cos_psi_c * mass_alpha_alpha_coefficient9_term1,
+            bias_alpha_coefficient8: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * sin_psi_c
-                * (c_8 * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2
-                    + c_6 * mass_alpha_alpha_k2_t1 + c_1_5 * mass_gamma_gamma_k3_t2),
-            bias_alpha_k9: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
-                * d.l_b2 * cos_psi_c * cos_psi_c
-                * (c_6_times_mass_alpha_alpha_k1_t1
-                    + c_4_5_times_mass_gamma_gamma_k5_t1),
-            bias_alpha_k10: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_k7_t1
-                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_k7_t1),
-            bias_alpha_k11: c_2_25
+                * (constant_8 * mass_alpha_alpha_coefficient2_term1
+                    + bias_alpha_coefficient8_term1
+                    + constant_6 * mass_alpha_alpha_coefficient2_term1
+                    + constant_1_5 * mass_gamma_gamma_coefficient3_term2),
+            bias_alpha_coefficient9: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * d.l_b2 * d.l_b2 * cos_psi_c * cos_psi_c
+                * (bias_alpha_coefficient6_term1 + bias_alpha_coefficient6_term2),
+            bias_alpha_coefficient10: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (d.l_b1 * d.l_b1 * mass_alpha_alpha_coefficient7_term1
+                    + d.l_b2 * d.l_b2 * mass_alpha_alpha_coefficient7_term1),
+            bias_alpha_coefficient11: constant_2_25
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * sin_psi_c
-                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k9_t1),
-            bias_alpha_k12: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_coefficient9_term1),
+            bias_alpha_coefficient12: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * sin_psi_c
                 * (cos_psi_c * cos_psi_c
-                    * (c_6 * mass_gamma_gamma_k3_t2 + c_4_5_times_mass_gamma_gamma_k3_t2)
-                    + mass_gamma_gamma_k3_t1 + d.I_cyl_barrel
+                    * (constant_6 * mass_gamma_gamma_coefficient3_term2
+                        + bias_alpha_coefficient5_term1)
+                    + mass_gamma_gamma_coefficient3_term1 + d.I_cyl_barrel
                     + m_cyl_rod_times_d_cyl_rod_squared + d.I_cyl_rod),
-            bias_alpha_k13: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+            bias_alpha_coefficient13: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c
-                * (-c_8_times_cos_psi_c_squared + c_6 - four_times_cos_psi_c_squared
-                    + three),
-            bias_alpha_k14: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                * (-constant_8_times_cos_psi_c_squared + constant_6
+                    - four_times_cos_psi_c_squared + three),
+            bias_alpha_coefficient14: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c
-                * (c_8_times_cos_psi_c_squared - two + four_times_cos_psi_c_squared
-                    - one),
-            bias_alpha_k15: four
+                * (constant_8_times_cos_psi_c_squared - two
+                    + four_times_cos_psi_c_squared - one),
+            bias_alpha_coefficient15: four
                 * (d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k3_t2),
-            bias_alpha_k16: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
-                * (four * mass_alpha_alpha_k2_t1 + two_times_mass_gamma_gamma_k3_t2),
-            bias_alpha_k17: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                    * mass_gamma_gamma_coefficient3_term2),
+            bias_alpha_coefficient16: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2
+                * (four * mass_alpha_alpha_coefficient2_term1
+                    + bias_alpha_coefficient8_term1),
+            bias_alpha_coefficient17: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * sin_psi_c * cos_psi_c * cos_psi_c
-                * (-three - c_6),
-            bias_alpha_k18: bias_alpha_k18,
-            bias_alpha_k19: c_0_75
+                * (-three - constant_6),
+            bias_alpha_coefficient18: bias_alpha_coefficient18,
+            bias_alpha_coefficient19: constant_0_75
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * cos_psi_c
-                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_k4_t1),
-            bias_alpha_k20: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+                    * cos_psi_c * cos_psi_c * mass_alpha_alpha_coefficient4_term1),
+            bias_alpha_coefficient20: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * cos_psi_c
                 * (cos_psi_c * cos_psi_c
-                    * (two * mass_gamma_gamma_k5_t1 + c_1_5_times_mass_gamma_gamma_k5_t1)
-                    - mass_gamma_gamma_k3_t1 - d.I_cyl_barrel
+                    * (two * mass_gamma_gamma_coefficient5_term1
+                        + bias_alpha_coefficient1_term1)
+                    - mass_gamma_gamma_coefficient3_term1 - d.I_cyl_barrel
                     - m_cyl_rod_times_d_cyl_rod_squared - d.I_cyl_rod),
-            bias_alpha_k21: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
+            bias_alpha_coefficient21: d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2
                 * d.m_cyl_rod * d.d_cyl_rod * cos_psi_c * cos_psi_c * cos_psi_c
                 * (one + two),
-            bias_alpha_k22: bias_alpha_k22,
-            bias_alpha_k23: c_1_5
+            bias_alpha_coefficient22: bias_alpha_coefficient22,
+            bias_alpha_coefficient23: constant_1_5
                 * (d.l_b1 * d.l_b1 * d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.l_b2 * d.l_b2
                     * sin_psi_c * cos_psi_c * cos_psi_c * cos_psi_c
-                    * mass_gamma_gamma_k3_t2),
-            bias_alpha_k24: half * mass_alpha_alpha_k4_t2,
-            two_times_mass_alpha_alpha_k6: two * mass_alpha_alpha_k6,
-            bias_alpha_k25: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod * d.d_cyl_rod
-                * (c_8_times_cos_psi_c_squared - four),
-            bias_alpha_k26: minus_two * bias_gamma_k3_t1,
-            bias_alpha_k27: minus_c_8 * mass_alpha_alpha_k11_t1,
-            bias_alpha_k28: two * bias_gamma_k1_t1,
-            bias_alpha_k29: four * mass_alpha_alpha_k11_t1,
-            bias_alpha_k30: half
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * bias_gamma_k14_t1),
-            bias_alpha_k31: half
-                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c * bias_gamma_k14_t1),
-            bias_alpha_k32: half
-                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * bias_gamma_k12_t1),
-            bias_alpha_k33: half
-                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c * bias_gamma_k12_t1),
-            bias_alpha_k34: half
-                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c * bias_gamma_k14_t1),
-            bias_alpha_k35: half
+                    * mass_gamma_gamma_coefficient3_term2),
+            bias_alpha_coefficient24: half * mass_alpha_alpha_coefficient4_term2,
+            bias_alpha_coefficient25: two * mass_alpha_alpha_coefficient6,
+            bias_alpha_coefficient26: d.l_b1 * d.l_b1 * d.l_b2 * d.l_b2 * d.m_cyl_rod
+                * d.d_cyl_rod * (constant_8_times_cos_psi_c_squared - four),
+            bias_alpha_coefficient27: minus_two * bias_gamma_coefficient3_term1,
+            bias_alpha_coefficient28: minus_constant_8
+                * mass_alpha_alpha_coefficient11_term1,
+            bias_alpha_coefficient29: two * bias_gamma_coefficient1_term1,
+            bias_alpha_coefficient30: four * mass_alpha_alpha_coefficient11_term1,
+            bias_alpha_coefficient31: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                    * bias_gamma_coefficient16_term1),
+            bias_alpha_coefficient32: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * sin_psi_c * cos_psi_c
+                    * bias_gamma_coefficient16_term1),
+            bias_alpha_coefficient33: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+                    * bias_gamma_coefficient14_term1),
+            bias_alpha_coefficient34: half
+                * (d.l_b1 * d.l_b1 * d.l_b2 * cos_psi_c * cos_psi_c
+                    * bias_gamma_coefficient14_term1),
+            bias_alpha_coefficient35: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * sin_psi_c
+                    * bias_gamma_coefficient16_term1),
+            bias_alpha_coefficient36: half
                 * (d.l_b1 * d.l_b1 * d.l_b2
                     * (d.m_cyl_barrel * d.d_cyl_barrel * (one - cos_psi_c_squared)
                         + d.m_cyl_rod * d.d_cyl_rod * (-one + cos_psi_c_squared))),
-            bias_alpha_k36: half
-                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c * bias_gamma_k12_t1),
-            euler_moment_main_arm_x_k1: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
-            euler_moment_main_arm_x_k2: -d.I_main[1] + d.I_main[2] - d.I_tele[1]
-                + d.I_tele[2] - d.I_pp[1] + d.I_pp[2],
+            bias_alpha_coefficient37: half
+                * (d.l_b1 * d.l_b2 * d.l_b2 * cos_psi_c
+                    * bias_gamma_coefficient14_term1),
+            euler_moment_main_arm_x_coefficient1: d.I_main[0] + d.I_tele[0] + d.I_pp[0],
+            euler_moment_main_arm_x_coefficient2: -d.I_main[1] + d.I_main[2]
+                - d.I_tele[1] + d.I_tele[2] - d.I_pp[1] + d.I_pp[2],
             l_b1_times_cos_psi_c: d.l_b1 * cos_psi_c,
             l_b1_times_sin_psi_c: d.l_b1 * sin_psi_c,
             I_cyl_barrel_plus_I_cyl_rod: d.I_cyl_barrel + d.I_cyl_rod,
-            euler_moment_main_arm_z_k1: -d.I_main[0] + d.I_main[1] - d.I_tele[0]
-                + d.I_tele[1] - d.I_pp[0] + d.I_pp[1],
-            euler_moment_main_arm_z_k2: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
-            euler_moment_main_arm_y_k1: d.I_main[0] - d.I_main[2] + d.I_tele[0]
+            euler_moment_main_arm_z_coefficient1: -d.I_main[0] + d.I_main[1]
+                - d.I_tele[0] + d.I_tele[1] - d.I_pp[0] + d.I_pp[1],
+            euler_moment_main_arm_z_coefficient2: d.I_main[2] + d.I_tele[2] + d.I_pp[2],
+            euler_moment_main_arm_y_coefficient1: d.I_main[0] - d.I_main[2] + d.I_tele[0]
                 - d.I_tele[2] + d.I_pp[0] - d.I_pp[2],
-            euler_moment_main_arm_y_k2: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
+            euler_moment_main_arm_y_coefficient2: d.I_main[1] + d.I_tele[1] + d.I_pp[1],
             half_times_m_tele: half * d.m_tele,
-            potential_energy_k1: d.h_b
+            potential_energy_coefficient1: d.h_b
                 * (d.m_main + d.m_tele + d.m_cyl_barrel + d.m_cyl_rod),
             m_slew_times_z_slew: d.m_slew * d.z_slew,
-            potential_energy_k2: d.l_b1 * d.m_cyl_barrel * sin_psi_c,
-            potential_energy_k3: d.l_b1 * sin_psi_c * bias_gamma_k14_t1,
+            potential_energy_coefficient2: d.l_b1 * d.m_cyl_barrel * sin_psi_c,
+            potential_energy_coefficient3: d.l_b1 * sin_psi_c
+                * bias_gamma_coefficient16_term1,
         }
     }
 }
@@ -652,70 +689,73 @@ pub fn mass_matrix<S: RealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let c_0: S = nalgebra::convert::<f64, S>(0.0);
+    let zero: S = nalgebra::convert::<f64, S>(0.0);
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let mass_gamma_gamma_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+    let mass_gamma_gamma_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let mass_gamma_gamma_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+    let mass_gamma_gamma_term2 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let mass_gamma_gamma_t3 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_t2
-        + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_t1;
-    let mass_gamma_gamma_t4 = one / (minus_two * mass_gamma_gamma_t3).sqrt();
-    let mass_gamma_gamma_t5 = d.mass_gamma_gamma_k1 * mass_gamma_gamma_t4;
-    let inverse_mass_gamma_gamma_t3 = one / mass_gamma_gamma_t3;
-    let mass_gamma_gamma_t6 = l5
+    let mass_gamma_gamma_term3 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_term2
+        + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_term1;
+    let mass_gamma_gamma_term4 = one / (minus_two * mass_gamma_gamma_term3).sqrt();
+    let mass_gamma_gamma_term5 = d.mass_gamma_gamma_coefficient1
+        * mass_gamma_gamma_term4;
+    let inverse_mass_gamma_gamma_term3 = one / mass_gamma_gamma_term3;
+    let mass_gamma_gamma_term6 = l5
         * (d.minus_two_times_m_tele_times_l_m2 + d.parameters.m_tele * l5);
     let l_pp_squared = l_pp * l_pp;
-    let mass_gamma_gamma = mass_gamma_gamma_t1
-        * (mass_gamma_gamma_t1
-            * (d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_t5
-                + d.mass_gamma_gamma_k3 * inverse_mass_gamma_gamma_t3)
-            + d.mass_gamma_gamma_k4 * mass_gamma_gamma_t4
-            + d.mass_gamma_gamma_k5 * inverse_mass_gamma_gamma_t3)
+    let mass_gamma_gamma = mass_gamma_gamma_term1
+        * (mass_gamma_gamma_term1
+            * (d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_term5
+                + d.mass_gamma_gamma_coefficient3 * inverse_mass_gamma_gamma_term3)
+            + d.mass_gamma_gamma_coefficient4 * mass_gamma_gamma_term4
+            + d.mass_gamma_gamma_coefficient5 * inverse_mass_gamma_gamma_term3)
         + cos_alpha * cos_alpha
-            * (mass_gamma_gamma_t6 + d.m_main_times_l_m1_squared - d.parameters.I_main[0]
-                + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
-                - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
-                + d.parameters.I_pp[2]) + d.parameters.I_slew[2] + d.parameters.I_main[0]
-        + d.parameters.I_tele[0] + d.parameters.I_pp[0] + d.mass_gamma_gamma_k6
-        + d.mass_gamma_gamma_k7 * mass_gamma_gamma_t4
-        + d.mass_gamma_gamma_k8 * inverse_mass_gamma_gamma_t3
+            * (mass_gamma_gamma_term6 + d.m_main_times_l_m1_squared
+                - d.parameters.I_main[0] + d.parameters.I_main[2]
+                + d.m_tele_times_l_m2_squared - d.parameters.I_tele[0]
+                + d.parameters.I_tele[2] - d.parameters.I_pp[0] + d.parameters.I_pp[2])
+        + d.parameters.I_slew[2] + d.parameters.I_main[0] + d.parameters.I_tele[0]
+        + d.parameters.I_pp[0] + d.mass_gamma_gamma_coefficient6
+        + d.mass_gamma_gamma_coefficient7 * mass_gamma_gamma_term4
+        + d.mass_gamma_gamma_coefficient8 * inverse_mass_gamma_gamma_term3
         + l_pp_squared * (cos_alpha * cos_alpha) * m_pp;
-    let mass_alpha_alpha = inverse_mass_gamma_gamma_t3
-        * (inverse_mass_gamma_gamma_t3
-            * (mass_gamma_gamma_t1
-                * (inverse_mass_gamma_gamma_t3
-                    * (mass_gamma_gamma_t1
-                        * (d.mass_alpha_alpha_k1 * mass_gamma_gamma_t2
-                            + d.mass_alpha_alpha_k2
-                            + d.mass_alpha_alpha_k3 * mass_gamma_gamma_t1)
-                        + d.mass_alpha_alpha_k4 * mass_gamma_gamma_t2
-                        + d.mass_alpha_alpha_k5)
-                    + d.mass_alpha_alpha_k6 * mass_gamma_gamma_t2
-                    + d.mass_alpha_alpha_k7 * mass_gamma_gamma_t1)
-                + inverse_mass_gamma_gamma_t3
-                    * (d.mass_alpha_alpha_k8 * mass_gamma_gamma_t2
-                        + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
-            + mass_gamma_gamma_t4
-                * (mass_gamma_gamma_t1
-                    * (d.mass_alpha_alpha_k11 * mass_gamma_gamma_t2
-                        + d.mass_alpha_alpha_k12 * mass_gamma_gamma_t1)
-                    - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
-        + mass_gamma_gamma_t6 + d.parameters.I_main[1] + d.parameters.I_tele[1]
-        + d.parameters.I_pp[1] + d.m_main_times_l_m1_squared
-        + d.m_tele_times_l_m2_squared + d.l_b2_squared_times_m_cyl_rod
-        + mass_gamma_gamma_t5 + l_pp_squared * m_pp;
+    let mass_alpha_alpha = inverse_mass_gamma_gamma_term3
+        * (inverse_mass_gamma_gamma_term3
+            * (mass_gamma_gamma_term1
+                * (inverse_mass_gamma_gamma_term3
+                    * (mass_gamma_gamma_term1
+                        * (d.mass_alpha_alpha_coefficient1 * mass_gamma_gamma_term2
+                            + d.mass_alpha_alpha_coefficient2
+                            + d.mass_alpha_alpha_coefficient3 * mass_gamma_gamma_term1)
+                        + d.mass_alpha_alpha_coefficient4 * mass_gamma_gamma_term2
+                        + d.mass_alpha_alpha_coefficient5)
+                    + d.mass_alpha_alpha_coefficient6 * mass_gamma_gamma_term2
+                    + d.mass_alpha_alpha_coefficient7 * mass_gamma_gamma_term1)
+                + inverse_mass_gamma_gamma_term3
+                    * (d.mass_alpha_alpha_coefficient8 * mass_gamma_gamma_term2
+                        + d.mass_alpha_alpha_coefficient9)
+                + d.mass_alpha_alpha_coefficient10)
+            + mass_gamma_gamma_term4
+                * (mass_gamma_gamma_term1
+                    * (d.mass_alpha_alpha_coefficient11 * mass_gamma_gamma_term2
+                        + d.mass_alpha_alpha_coefficient12 * mass_gamma_gamma_term1)
+                    - d.mass_alpha_alpha_coefficient13)
+            + d.mass_gamma_gamma_coefficient3) + mass_gamma_gamma_term6
+        + d.parameters.I_main[1] + d.parameters.I_tele[1] + d.parameters.I_pp[1]
+        + d.m_main_times_l_m1_squared + d.m_tele_times_l_m2_squared
+        + d.l_b2_squared_times_m_cyl_rod + mass_gamma_gamma_term5 + l_pp_squared * m_pp;
     let mass_l5_l5 = d.parameters.m_tele;
     nalgebra::SMatrix::<
         S,
         4,
         4,
     >::from([
-        [mass_gamma_gamma, c_0, c_0, c_0],
-        [c_0, mass_alpha_alpha, c_0, c_0],
-        [c_0, c_0, mass_l5_l5, c_0],
-        [c_0, c_0, c_0, m_pp],
+        [mass_gamma_gamma, zero, zero, zero],
+        [zero, mass_alpha_alpha, zero, zero],
+        [zero, zero, mass_l5_l5, zero],
+        [zero, zero, zero, m_pp],
     ])
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
@@ -746,61 +786,66 @@ pub fn bias<S: RealField + Copy>(
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let cos_alpha_squared = cos_alpha * cos_alpha;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let bias_gamma_t1 = sin_alpha * d.cos_sigma_plus_psi_c
+    let bias_gamma_term1 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let bias_gamma_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+    let bias_gamma_term2 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let bias_gamma_t3 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_t1
-        + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_t2;
-    let inverse_bias_gamma_t3 = one / bias_gamma_t3;
-    let bias_gamma_t4 = one / (minus_two * bias_gamma_t3).sqrt();
+    let bias_gamma_term3 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_term1
+        + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_term2;
+    let inverse_bias_gamma_term3 = one / bias_gamma_term3;
+    let bias_gamma_term4 = one / (minus_two * bias_gamma_term3).sqrt();
     let m_tele_times_l5 = d.parameters.m_tele * l5;
-    let bias_gamma_t5 = inverse_bias_gamma_t3
-        * (bias_gamma_t2
-            * (bias_gamma_t2
-                * (bias_gamma_t4
-                    * (d.bias_gamma_k1 * bias_gamma_t1 + d.bias_gamma_k2
-                        + d.bias_gamma_k3 * bias_gamma_t2)
-                    + inverse_bias_gamma_t3
-                        * (d.bias_gamma_k4 * bias_gamma_t1
-                            + d.half_times_mass_alpha_alpha_k6
-                            + d.bias_gamma_k5 * bias_gamma_t2))
-                + bias_gamma_t1
-                    * (d.bias_gamma_k6 * bias_gamma_t4
-                        + d.mass_alpha_alpha_k10 * inverse_bias_gamma_t3
-                        + d.mass_gamma_gamma_k3) + d.bias_gamma_k7 * bias_gamma_t4
-                + d.bias_gamma_k8 * inverse_bias_gamma_t3)
-            + bias_gamma_t1
-                * (d.bias_gamma_k9 * bias_gamma_t4
-                    + d.bias_gamma_k10 * inverse_bias_gamma_t3
-                    + d.half_times_mass_gamma_gamma_k5))
+    let bias_gamma_term5 = inverse_bias_gamma_term3
+        * (bias_gamma_term2
+            * (bias_gamma_term2
+                * (bias_gamma_term4
+                    * (d.bias_gamma_coefficient1 * bias_gamma_term1
+                        + d.bias_gamma_coefficient2
+                        + d.bias_gamma_coefficient3 * bias_gamma_term2)
+                    + inverse_bias_gamma_term3
+                        * (d.bias_gamma_coefficient4 * bias_gamma_term1
+                            + d.bias_gamma_coefficient5
+                            + d.bias_gamma_coefficient6 * bias_gamma_term2))
+                + bias_gamma_term1
+                    * (d.bias_gamma_coefficient7 * bias_gamma_term4
+                        + d.mass_alpha_alpha_coefficient10 * inverse_bias_gamma_term3
+                        + d.mass_gamma_gamma_coefficient3)
+                + d.bias_gamma_coefficient8 * bias_gamma_term4
+                + d.bias_gamma_coefficient9 * inverse_bias_gamma_term3)
+            + bias_gamma_term1
+                * (d.bias_gamma_coefficient10 * bias_gamma_term4
+                    + d.bias_gamma_coefficient11 * inverse_bias_gamma_term3
+                    + d.bias_gamma_coefficient12))
         + cos_alpha * sin_alpha
             * (l5 * (d.minus_two_times_m_tele_times_l_m2 + m_tele_times_l5)
                 + d.m_main_times_l_m1_squared - d.parameters.I_main[0]
                 + d.parameters.I_main[2] + d.m_tele_times_l_m2_squared
                 - d.parameters.I_tele[0] + d.parameters.I_tele[2] - d.parameters.I_pp[0]
                 + d.parameters.I_pp[2])
-        + bias_gamma_t1
-            * (bias_gamma_t2
+        + bias_gamma_term1
+            * (bias_gamma_term2
                 * (d.l_b2_squared_times_m_cyl_rod
-                    + d.mass_gamma_gamma_k1 * bias_gamma_t4)
-                + d.bias_gamma_k11 * bias_gamma_t4);
-    let bias_gamma_t6 = -m_tele_times_l5 + d.m_tele_times_l_m2;
-    let bias_gamma_t7 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
-    let cos_alpha_times_bias_gamma_t7 = cos_alpha * bias_gamma_t7;
-    let bias_gamma_t8 = cos_alpha_times_bias_gamma_t7
-        + bias_gamma_t2 * (d.l_b2_times_m_cyl_rod + d.bias_gamma_k12 * bias_gamma_t4)
-        + d.bias_gamma_k13 + d.bias_gamma_k14 * bias_gamma_t4;
+                    + d.mass_gamma_gamma_coefficient1 * bias_gamma_term4)
+                + d.bias_gamma_coefficient13 * bias_gamma_term4);
+    let bias_gamma_term6 = -m_tele_times_l5 + d.m_tele_times_l_m2;
+    let bias_gamma_term7 = m_tele_times_l5 + d.m_main_times_l_m1 - d.m_tele_times_l_m2;
+    let cos_alpha_times_bias_gamma_term7 = cos_alpha * bias_gamma_term7;
+    let bias_gamma_term8 = cos_alpha_times_bias_gamma_term7
+        + bias_gamma_term2
+            * (d.l_b2_times_m_cyl_rod + d.bias_gamma_coefficient14 * bias_gamma_term4)
+        + d.bias_gamma_coefficient15 + d.bias_gamma_coefficient16 * bias_gamma_term4;
     let gamma_d_squared = gamma_d * gamma_d;
-    let bias_alpha_t1 = d.m_tele_times_l_m2 - m_tele_times_l5;
-    let bias_alpha_t2 = bias_gamma_t4
-        * (inverse_bias_gamma_t3
-            * (bias_gamma_t2
-                * (d.bias_alpha_k30 * bias_gamma_t1 + d.bias_alpha_k31
-                    + d.bias_alpha_k32 * bias_gamma_t2)
-                + d.bias_alpha_k33 * bias_gamma_t1) + d.bias_gamma_k12 * bias_gamma_t1)
-        + sin_alpha * bias_gamma_t7 + d.l_b2_times_m_cyl_rod * bias_gamma_t1;
+    let bias_alpha_term1 = d.m_tele_times_l_m2 - m_tele_times_l5;
+    let bias_alpha_term2 = bias_gamma_term4
+        * (inverse_bias_gamma_term3
+            * (bias_gamma_term2
+                * (d.bias_alpha_coefficient31 * bias_gamma_term1
+                    + d.bias_alpha_coefficient32
+                    + d.bias_alpha_coefficient33 * bias_gamma_term2)
+                + d.bias_alpha_coefficient34 * bias_gamma_term1)
+            + d.bias_gamma_coefficient14 * bias_gamma_term1)
+        + sin_alpha * bias_gamma_term7 + d.l_b2_times_m_cyl_rod * bias_gamma_term1;
     let alpha_d_squared = alpha_d * alpha_d;
     nalgebra::SVector::<
         S,
@@ -813,70 +858,81 @@ pub fn bias<S: RealField + Copy>(
                 + l_pp * sin_gamma * cos_alpha * gravity_x
                 - l_pp * cos_gamma * cos_alpha * gravity_y)
             + gamma_d
-                * (minus_two * (bias_gamma_t5 * alpha_d)
-                    + minus_two * (cos_alpha * cos_alpha * bias_gamma_t6 * l5_d))
-            + sin_gamma * bias_gamma_t8 * gravity_x
-            - cos_gamma * bias_gamma_t8 * gravity_y,
+                * (minus_two * (bias_gamma_term5 * alpha_d)
+                    + minus_two * (cos_alpha * cos_alpha * bias_gamma_term6 * l5_d))
+            + sin_gamma * bias_gamma_term8 * gravity_x
+            - cos_gamma * bias_gamma_term8 * gravity_y,
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y - l_pp * cos_alpha * gravity_z
                 + l_pp_squared * cos_alpha * sin_alpha * gamma_d_squared
                 + two * (l_pp * alpha_d * l_pp_d))
             + alpha_d
-                * (minus_two * (bias_alpha_t1 * l5_d)
+                * (minus_two * (bias_alpha_term1 * l5_d)
                     + minus_quarter
-                        * (inverse_bias_gamma_t3
-                            * (inverse_bias_gamma_t3
-                                * (bias_gamma_t2
-                                    * (inverse_bias_gamma_t3
-                                        * (bias_gamma_t2
-                                            * (inverse_bias_gamma_t3
-                                                * (bias_gamma_t2
-                                                    * (d.bias_alpha_k1 * bias_gamma_t1 + d.bias_alpha_k2
-                                                        + d.bias_alpha_k3 * bias_gamma_t2)
-                                                    + d.bias_alpha_k4 * bias_gamma_t1 + d.bias_alpha_k5)
-                                                + d.bias_alpha_k6 * bias_gamma_t1 + d.bias_alpha_k7
-                                                + d.bias_alpha_k8 * bias_gamma_t2)
-                                            + bias_gamma_t1
-                                                * (d.bias_alpha_k9 * inverse_bias_gamma_t3
-                                                    + d.bias_alpha_k10)
-                                            + d.bias_alpha_k11 * inverse_bias_gamma_t3
-                                            + d.bias_alpha_k12)
-                                        + bias_gamma_t2
-                                            * (bias_gamma_t4
-                                                * (d.bias_alpha_k13 * bias_gamma_t1
-                                                    + d.bias_alpha_k14 * bias_gamma_t2) + d.bias_alpha_k15)
-                                        + d.bias_alpha_k16 * bias_gamma_t1
-                                        + d.bias_alpha_k17 * bias_gamma_t4 + d.bias_alpha_k18)
-                                    + bias_gamma_t1
-                                        * (inverse_bias_gamma_t3
-                                            * (d.bias_alpha_k19 * inverse_bias_gamma_t3
-                                                + d.bias_alpha_k20) + d.bias_alpha_k21 * bias_gamma_t4
-                                            + d.bias_alpha_k22)
-                                    + inverse_bias_gamma_t3
-                                        * (d.bias_alpha_k23 * inverse_bias_gamma_t3
-                                            + d.bias_alpha_k24) + d.two_times_mass_alpha_alpha_k6)
-                                + bias_gamma_t4
-                                    * (bias_gamma_t2
-                                        * (d.bias_alpha_k25 * bias_gamma_t1 + d.bias_alpha_k26
-                                            + d.bias_alpha_k27 * bias_gamma_t2)
-                                        + d.bias_alpha_k28 * bias_gamma_t1 + d.bias_alpha_k29))
-                            * alpha_d)) + cos_gamma * bias_alpha_t2 * gravity_x
-            + sin_gamma * bias_alpha_t2 * gravity_y
-            + (-(bias_gamma_t4
-                * (inverse_bias_gamma_t3
-                    * (bias_gamma_t2
-                        * (d.bias_alpha_k34 * bias_gamma_t1 + d.bias_alpha_k35
-                            + d.bias_alpha_k30 * bias_gamma_t2)
-                        + d.bias_alpha_k31 * bias_gamma_t1 + d.bias_alpha_k36)
-                    + d.bias_gamma_k12 * bias_gamma_t2)) - cos_alpha_times_bias_gamma_t7
-                - d.l_b2_times_m_cyl_rod * bias_gamma_t2) * gravity_z
-            + bias_gamma_t5 * gamma_d_squared,
+                        * (inverse_bias_gamma_term3
+                            * (inverse_bias_gamma_term3
+                                * (bias_gamma_term2
+                                    * (inverse_bias_gamma_term3
+                                        * (bias_gamma_term2
+                                            * (inverse_bias_gamma_term3
+                                                * (bias_gamma_term2
+                                                    * (d.bias_alpha_coefficient1 * bias_gamma_term1
+                                                        + d.bias_alpha_coefficient2
+                                                        + d.bias_alpha_coefficient3 * bias_gamma_term2)
+                                                    + d.bias_alpha_coefficient4 * bias_gamma_term1
+                                                    + d.bias_alpha_coefficient5)
+                                                + d.bias_alpha_coefficient6 * bias_gamma_term1
+                                                + d.bias_alpha_coefficient7
+                                                + d.bias_alpha_coefficient8 * bias_gamma_term2)
+                                            + bias_gamma_term1
+                                                * (d.bias_alpha_coefficient9 * inverse_bias_gamma_term3
+                                                    + d.bias_alpha_coefficient10)
+                                            + d.bias_alpha_coefficient11 * inverse_bias_gamma_term3
+                                            + d.bias_alpha_coefficient12)
+                                        + bias_gamma_term2
+                                            * (bias_gamma_term4
+                                                * (d.bias_alpha_coefficient13 * bias_gamma_term1
+                                                    + d.bias_alpha_coefficient14 * bias_gamma_term2)
+                                                + d.bias_alpha_coefficient15)
+                                        + d.bias_alpha_coefficient16 * bias_gamma_term1
+                                        + d.bias_alpha_coefficient17 * bias_gamma_term4
+                                        + d.bias_alpha_coefficient18)
+                                    + bias_gamma_term1
+                                        * (inverse_bias_gamma_term3
+                                            * (d.bias_alpha_coefficient19 * inverse_bias_gamma_term3
+                                                + d.bias_alpha_coefficient20)
+                                            + d.bias_alpha_coefficient21 * bias_gamma_term4
+                                            + d.bias_alpha_coefficient22)
+                                    + inverse_bias_gamma_term3
+                                        * (d.bias_alpha_coefficient23 * inverse_bias_gamma_term3
+                                            + d.bias_alpha_coefficient24) + d.bias_alpha_coefficient25)
+                                + bias_gamma_term4
+                                    * (bias_gamma_term2
+                                        * (d.bias_alpha_coefficient26 * bias_gamma_term1
+                                            + d.bias_alpha_coefficient27
+                                            + d.bias_alpha_coefficient28 * bias_gamma_term2)
+                                        + d.bias_alpha_coefficient29 * bias_gamma_term1
+                                        + d.bias_alpha_coefficient30)) * alpha_d))
+            + cos_gamma * bias_alpha_term2 * gravity_x
+            + sin_gamma * bias_alpha_term2 * gravity_y
+            + (-(bias_gamma_term4
+                * (inverse_bias_gamma_term3
+                    * (bias_gamma_term2
+                        * (d.bias_alpha_coefficient35 * bias_gamma_term1
+                            + d.bias_alpha_coefficient36
+                            + d.bias_alpha_coefficient31 * bias_gamma_term2)
+                        + d.bias_alpha_coefficient32 * bias_gamma_term1
+                        + d.bias_alpha_coefficient37)
+                    + d.bias_gamma_coefficient14 * bias_gamma_term2))
+                - cos_alpha_times_bias_gamma_term7
+                - d.l_b2_times_m_cyl_rod * bias_gamma_term2) * gravity_z
+            + bias_gamma_term5 * gamma_d_squared,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z
-            + cos_alpha * cos_alpha * bias_gamma_t6 * gamma_d_squared
-            + bias_alpha_t1 * alpha_d_squared,
+            + cos_alpha * cos_alpha * bias_gamma_term6 * gamma_d_squared
+            + bias_alpha_term1 * alpha_d_squared,
         m_pp
             * (-(cos_gamma * cos_alpha * gravity_x) - sin_gamma * cos_alpha * gravity_y
                 - sin_alpha * gravity_z - l_pp * cos_alpha_squared * gamma_d_squared
@@ -902,53 +958,57 @@ pub fn gravity<S: RealField + Copy>(
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let gravity_gamma_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+    let gravity_gamma_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
-    let cos_alpha_times_gravity_gamma_t1 = cos_alpha * gravity_gamma_t1;
-    let gravity_gamma_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+    let cos_alpha_times_gravity_gamma_term1 = cos_alpha * gravity_gamma_term1;
+    let gravity_gamma_term2 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let gravity_gamma_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+    let gravity_gamma_term3 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let gravity_gamma_t4 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_t3
-        + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_t2;
-    let gravity_gamma_t5 = one / (minus_two * gravity_gamma_t4).sqrt();
-    let gravity_gamma_t6 = cos_alpha_times_gravity_gamma_t1
-        + gravity_gamma_t2
-            * (d.l_b2_times_m_cyl_rod + d.bias_gamma_k12 * gravity_gamma_t5)
-        + d.bias_gamma_k13 + d.bias_gamma_k14 * gravity_gamma_t5;
-    let inverse_gravity_gamma_t4 = one / gravity_gamma_t4;
-    let gravity_alpha_t1 = gravity_gamma_t5
-        * (inverse_gravity_gamma_t4
-            * (gravity_gamma_t2
-                * (d.bias_alpha_k30 * gravity_gamma_t3 + d.bias_alpha_k31
-                    + d.bias_alpha_k32 * gravity_gamma_t2)
-                + d.bias_alpha_k33 * gravity_gamma_t3)
-            + d.bias_gamma_k12 * gravity_gamma_t3) + sin_alpha * gravity_gamma_t1
-        + d.l_b2_times_m_cyl_rod * gravity_gamma_t3;
+    let gravity_gamma_term4 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_term3
+        + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_term2;
+    let gravity_gamma_term5 = one / (minus_two * gravity_gamma_term4).sqrt();
+    let gravity_gamma_term6 = cos_alpha_times_gravity_gamma_term1
+        + gravity_gamma_term2
+            * (d.l_b2_times_m_cyl_rod + d.bias_gamma_coefficient14 * gravity_gamma_term5)
+        + d.bias_gamma_coefficient15 + d.bias_gamma_coefficient16 * gravity_gamma_term5;
+    let inverse_gravity_gamma_term4 = one / gravity_gamma_term4;
+    let gravity_alpha_term1 = gravity_gamma_term5
+        * (inverse_gravity_gamma_term4
+            * (gravity_gamma_term2
+                * (d.bias_alpha_coefficient31 * gravity_gamma_term3
+                    + d.bias_alpha_coefficient32
+                    + d.bias_alpha_coefficient33 * gravity_gamma_term2)
+                + d.bias_alpha_coefficient34 * gravity_gamma_term3)
+            + d.bias_gamma_coefficient14 * gravity_gamma_term3)
+        + sin_alpha * gravity_gamma_term1 + d.l_b2_times_m_cyl_rod * gravity_gamma_term3;
     nalgebra::SVector::<
         S,
         4,
     >::from([
-        gravity_x * (sin_gamma * gravity_gamma_t6 + l_pp * sin_gamma * cos_alpha * m_pp)
+        gravity_x
+            * (sin_gamma * gravity_gamma_term6 + l_pp * sin_gamma * cos_alpha * m_pp)
             + gravity_y
-                * (-(cos_gamma * gravity_gamma_t6)
+                * (-(cos_gamma * gravity_gamma_term6)
                     - l_pp * cos_gamma * cos_alpha * m_pp),
         m_pp
             * (l_pp * cos_gamma * sin_alpha * gravity_x
                 + l_pp * sin_gamma * sin_alpha * gravity_y
                 - l_pp * cos_alpha * gravity_z)
-            + cos_gamma * gravity_alpha_t1 * gravity_x
-            + sin_gamma * gravity_alpha_t1 * gravity_y
-            + (-(gravity_gamma_t5
-                * (inverse_gravity_gamma_t4
-                    * (gravity_gamma_t2
-                        * (d.bias_alpha_k34 * gravity_gamma_t3 + d.bias_alpha_k35
-                            + d.bias_alpha_k30 * gravity_gamma_t2)
-                        + d.bias_alpha_k31 * gravity_gamma_t3 + d.bias_alpha_k36)
-                    + d.bias_gamma_k12 * gravity_gamma_t2))
-                - cos_alpha_times_gravity_gamma_t1
-                - d.l_b2_times_m_cyl_rod * gravity_gamma_t2) * gravity_z,
+            + cos_gamma * gravity_alpha_term1 * gravity_x
+            + sin_gamma * gravity_alpha_term1 * gravity_y
+            + (-(gravity_gamma_term5
+                * (inverse_gravity_gamma_term4
+                    * (gravity_gamma_term2
+                        * (d.bias_alpha_coefficient35 * gravity_gamma_term3
+                            + d.bias_alpha_coefficient36
+                            + d.bias_alpha_coefficient31 * gravity_gamma_term2)
+                        + d.bias_alpha_coefficient32 * gravity_gamma_term3
+                        + d.bias_alpha_coefficient37)
+                    + d.bias_gamma_coefficient14 * gravity_gamma_term2))
+                - cos_alpha_times_gravity_gamma_term1
+                - d.l_b2_times_m_cyl_rod * gravity_gamma_term2) * gravity_z,
         -(d.parameters.m_tele * cos_gamma * cos_alpha * gravity_x)
             - d.parameters.m_tele * sin_gamma * cos_alpha * gravity_y
             - d.parameters.m_tele * sin_alpha * gravity_z,
@@ -991,31 +1051,32 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         + sin_alpha * gamma_dd;
     let angular_velocity_arm_y = -alpha_d;
     let angular_velocity_arm_z = cos_alpha * gamma_d;
-    let euler_moment_main_arm_x = d.euler_moment_main_arm_x_k1
+    let euler_moment_main_arm_x = d.euler_moment_main_arm_x_coefficient1
         * angular_acceleration_arm_x
-        + d.euler_moment_main_arm_x_k2 * angular_velocity_arm_y * angular_velocity_arm_z;
+        + d.euler_moment_main_arm_x_coefficient2 * angular_velocity_arm_y
+            * angular_velocity_arm_z;
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
     let origin_acceleration_slewing_y = sin_gamma * gravity_x - cos_gamma * gravity_y;
     let origin_acceleration_cylinder_y = origin_acceleration_slewing_y
         + d.l_b1_times_cos_psi_c * gamma_dd;
-    let d_height_t1 = sin_alpha * d.cos_sigma_plus_psi_c
+    let d_height_term1 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let d_height = -d.l_b1_times_sin_psi_c + d.parameters.l_b2 * d_height_t1;
+    let d_height = -d.l_b1_times_sin_psi_c + d.parameters.l_b2 * d_height_term1;
     let d_height_squared = d_height * d_height;
-    let d_radial_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+    let d_radial_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let d_radial = -d.l_b1_times_cos_psi_c + d.parameters.l_b2 * d_radial_t1;
+    let d_radial = -d.l_b1_times_cos_psi_c + d.parameters.l_b2 * d_radial_term1;
     let d_radial_squared = d_radial * d_radial;
-    let l4_t1 = d_height_squared + d_radial_squared;
-    let l4 = l4_t1.sqrt();
+    let l4_term1 = d_height_squared + d_radial_squared;
+    let l4 = l4_term1.sqrt();
     let inverse_l4 = one / l4;
     let sin_cylinder_elevation = d_height * inverse_l4;
     let angular_velocity_cylinder_x = sin_cylinder_elevation * gamma_d;
-    let inverse_l4_t1 = one / l4_t1;
-    let d_height_d = d.parameters.l_b2 * d_radial_t1 * alpha_d;
-    let d_radial_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d);
-    let cylinder_elevation_d = d_radial * inverse_l4_t1 * d_height_d
-        - d_height * inverse_l4_t1 * d_radial_d;
+    let inverse_l4_term1 = one / l4_term1;
+    let d_height_d = d.parameters.l_b2 * d_radial_term1 * alpha_d;
+    let d_radial_d = -(d.parameters.l_b2 * d_height_term1 * alpha_d);
+    let cylinder_elevation_d = d_radial * inverse_l4_term1 * d_height_d
+        - d_height * inverse_l4_term1 * d_radial_d;
     let angular_velocity_cylinder_y = -cylinder_elevation_d;
     let cos_cylinder_elevation = d_radial * inverse_l4;
     let angular_acceleration_cylinder_z = -(sin_cylinder_elevation * gamma_d
@@ -1061,9 +1122,9 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let acceleration_less_gravity_person_y = origin_acceleration_slewing_y
         + l_pp_d * coriolis_arm_yx + l_pp * rotational_acceleration_arm_yx;
     let inertial_load_person_y = m_pp * acceleration_less_gravity_person_y;
-    let euler_moment_main_arm_z = d.euler_moment_main_arm_z_k1 * angular_velocity_arm_x
-        * angular_velocity_arm_y
-        + d.euler_moment_main_arm_z_k2 * angular_acceleration_arm_z;
+    let euler_moment_main_arm_z = d.euler_moment_main_arm_z_coefficient1
+        * angular_velocity_arm_x * angular_velocity_arm_y
+        + d.euler_moment_main_arm_z_coefficient2 * angular_acceleration_arm_z;
     let moment_arm_z = d.parameters.l_m1 * inertial_load_main_arm_y
         + position_telescopic_arm_x * inertial_load_telescopic_arm_y
         + l_pp * inertial_load_person_y + euler_moment_main_arm_z;
@@ -1083,15 +1144,16 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         - angular_velocity_cylinder_z * angular_velocity_cylinder_z;
     let d_radial_d_squared = d_radial_d * d_radial_d;
     let alpha_d_squared = alpha_d * alpha_d;
-    let d_height_d_d = -(d.parameters.l_b2 * d_height_t1 * alpha_d_squared)
-        + d.parameters.l_b2 * d_radial_t1 * alpha_dd;
-    let d_radial_d_d = -(d.parameters.l_b2 * d_radial_t1 * alpha_d_squared)
-        - d.parameters.l_b2 * d_height_t1 * alpha_dd;
+    let d_height_d_d = -(d.parameters.l_b2 * d_height_term1 * alpha_d_squared)
+        + d.parameters.l_b2 * d_radial_term1 * alpha_dd;
+    let d_radial_d_d = -(d.parameters.l_b2 * d_radial_term1 * alpha_d_squared)
+        - d.parameters.l_b2 * d_height_term1 * alpha_dd;
     let l4_d_d = d_height_d
-        * (minus_two * (d_height * d_radial * inverse_l4_t1 * inverse_l4 * d_radial_d)
-            + inverse_l4 * (-(d_height_squared * inverse_l4_t1) + one) * d_height_d)
-        + inverse_l4 * (-(d_radial_squared * inverse_l4_t1) + one) * d_radial_d_squared
-        + sin_cylinder_elevation * d_height_d_d + cos_cylinder_elevation * d_radial_d_d;
+        * (minus_two * (d_height * d_radial * inverse_l4_term1 * inverse_l4 * d_radial_d)
+            + inverse_l4 * (-(d_height_squared * inverse_l4_term1) + one) * d_height_d)
+        + inverse_l4 * (-(d_radial_squared * inverse_l4_term1) + one)
+            * d_radial_d_squared + sin_cylinder_elevation * d_height_d_d
+        + cos_cylinder_elevation * d_radial_d_d;
     let acceleration_less_gravity_cylinder_rod_x = origin_acceleration_cylinder_x
         + position_cylinder_rod_x * rotational_acceleration_cylinder_xx + l4_d_d;
     let inertial_load_cylinder_rod_x = d.parameters.m_cyl_rod
@@ -1101,15 +1163,15 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         - sin_cylinder_elevation * origin_acceleration_slewing_x
         - d.l_b1_times_cos_psi_c * sin_cylinder_elevation
             * rotational_acceleration_slewing_xx;
-    let inverse_l4_t1_squared = inverse_l4_t1 * inverse_l4_t1;
+    let inverse_l4_term1_squared = inverse_l4_term1 * inverse_l4_term1;
     let cylinder_elevation_d_d = d_height_d
         * (two
-            * (inverse_l4_t1 * inverse_l4_t1 * (d_height_squared - d_radial_squared)
-                * d_radial_d)
-            + minus_two * (d_height * d_radial * inverse_l4_t1_squared * d_height_d))
-        + two * (d_height * d_radial * inverse_l4_t1_squared * d_radial_d_squared)
-        + d_radial * inverse_l4_t1 * d_height_d_d
-        - d_height * inverse_l4_t1 * d_radial_d_d;
+            * (inverse_l4_term1 * inverse_l4_term1
+                * (d_height_squared - d_radial_squared) * d_radial_d)
+            + minus_two * (d_height * d_radial * inverse_l4_term1_squared * d_height_d))
+        + two * (d_height * d_radial * inverse_l4_term1_squared * d_radial_d_squared)
+        + d_radial * inverse_l4_term1 * d_height_d_d
+        - d_height * inverse_l4_term1 * d_radial_d_d;
     let angular_acceleration_cylinder_y = -cylinder_elevation_d_d;
     let rotational_acceleration_cylinder_zx = angular_velocity_cylinder_x
         * angular_velocity_cylinder_z - angular_acceleration_cylinder_y;
@@ -1147,9 +1209,9 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let acceleration_less_gravity_person_z = origin_acceleration_arm_z
         + l_pp_d * coriolis_arm_zx + l_pp * rotational_acceleration_arm_zx;
     let inertial_load_person_z = m_pp * acceleration_less_gravity_person_z;
-    let euler_moment_main_arm_y = d.euler_moment_main_arm_y_k1 * angular_velocity_arm_x
-        * angular_velocity_arm_z
-        + d.euler_moment_main_arm_y_k2 * angular_acceleration_arm_y;
+    let euler_moment_main_arm_y = d.euler_moment_main_arm_y_coefficient1
+        * angular_velocity_arm_x * angular_velocity_arm_z
+        + d.euler_moment_main_arm_y_coefficient2 * angular_acceleration_arm_y;
     let moment_arm_y = -(d.parameters.l_m1 * inertial_load_main_arm_z)
         - position_telescopic_arm_x * inertial_load_telescopic_arm_z
         - l_pp * inertial_load_person_z + euler_moment_main_arm_y;
@@ -1170,12 +1232,12 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     >::from([
         moment_slewing_z,
         inverse_l4
-            * (-(d.parameters.l_b2 * d_height_t1 * d_radial)
-                + d.parameters.l_b2 * d_radial_t1 * d_height)
+            * (-(d.parameters.l_b2 * d_height_term1 * d_radial)
+                + d.parameters.l_b2 * d_radial_term1 * d_height)
             * inertial_load_cylinder_rod_x
-            - inverse_l4_t1
-                * (d.parameters.l_b2 * d_height_t1 * d_height
-                    + d.parameters.l_b2 * d_radial_t1 * d_radial) * moment_cylinder_y
+            - inverse_l4_term1
+                * (d.parameters.l_b2 * d_height_term1 * d_height
+                    + d.parameters.l_b2 * d_radial_term1 * d_radial) * moment_cylinder_y
             - moment_arm_y,
         inertial_load_telescopic_arm_x,
         inertial_load_person_x,
@@ -1204,62 +1266,66 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
     let gamma_d_squared = gamma_d * gamma_d;
     let alpha_d_squared = alpha_d * alpha_d;
-    let kinetic_energy_t1 = cos_alpha * d.cos_sigma_plus_psi_c
+    let kinetic_energy_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let kinetic_energy_t2 = sin_alpha * d.cos_sigma_plus_psi_c
+    let kinetic_energy_term2 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let kinetic_energy_t3 = d.mass_gamma_gamma_k2
-        + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_t2
-        + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_t1;
-    let kinetic_energy_t4 = one / (minus_two * kinetic_energy_t3).sqrt();
-    let kinetic_energy_t5 = d.mass_gamma_gamma_k1 * kinetic_energy_t4;
-    let inverse_kinetic_energy_t3 = one / kinetic_energy_t3;
-    let kinetic_energy_t6 = l5
+    let kinetic_energy_term3 = d.mass_gamma_gamma_coefficient2
+        + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_term2
+        + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_term1;
+    let kinetic_energy_term4 = one / (minus_two * kinetic_energy_term3).sqrt();
+    let kinetic_energy_term5 = d.mass_gamma_gamma_coefficient1 * kinetic_energy_term4;
+    let inverse_kinetic_energy_term3 = one / kinetic_energy_term3;
+    let kinetic_energy_term6 = l5
         * (d.minus_two_times_m_tele_times_l_m2 + d.parameters.m_tele * l5);
     m_pp
         * (half * (l_pp_squared * (cos_alpha * cos_alpha) * gamma_d_squared)
             + half * (l_pp_squared * alpha_d_squared) + half * (l_pp_d * l_pp_d))
         + half
-            * ((kinetic_energy_t1
-                * (kinetic_energy_t1
-                    * (d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5
-                        + d.mass_gamma_gamma_k3 * inverse_kinetic_energy_t3)
-                    + d.mass_gamma_gamma_k4 * kinetic_energy_t4
-                    + d.mass_gamma_gamma_k5 * inverse_kinetic_energy_t3)
+            * ((kinetic_energy_term1
+                * (kinetic_energy_term1
+                    * (d.l_b2_squared_times_m_cyl_rod + kinetic_energy_term5
+                        + d.mass_gamma_gamma_coefficient3 * inverse_kinetic_energy_term3)
+                    + d.mass_gamma_gamma_coefficient4 * kinetic_energy_term4
+                    + d.mass_gamma_gamma_coefficient5 * inverse_kinetic_energy_term3)
                 + cos_alpha * cos_alpha
-                    * (kinetic_energy_t6 + d.m_main_times_l_m1_squared
+                    * (kinetic_energy_term6 + d.m_main_times_l_m1_squared
                         - d.parameters.I_main[0] + d.parameters.I_main[2]
                         + d.m_tele_times_l_m2_squared - d.parameters.I_tele[0]
                         + d.parameters.I_tele[2] - d.parameters.I_pp[0]
                         + d.parameters.I_pp[2]) + d.parameters.I_slew[2]
                 + d.parameters.I_main[0] + d.parameters.I_tele[0] + d.parameters.I_pp[0]
-                + d.mass_gamma_gamma_k6 + d.mass_gamma_gamma_k7 * kinetic_energy_t4
-                + d.mass_gamma_gamma_k8 * inverse_kinetic_energy_t3) * gamma_d_squared)
+                + d.mass_gamma_gamma_coefficient6
+                + d.mass_gamma_gamma_coefficient7 * kinetic_energy_term4
+                + d.mass_gamma_gamma_coefficient8 * inverse_kinetic_energy_term3)
+                * gamma_d_squared)
         + half
-            * ((inverse_kinetic_energy_t3
-                * (inverse_kinetic_energy_t3
-                    * (kinetic_energy_t1
-                        * (inverse_kinetic_energy_t3
-                            * (kinetic_energy_t1
-                                * (d.mass_alpha_alpha_k1 * kinetic_energy_t2
-                                    + d.mass_alpha_alpha_k2
-                                    + d.mass_alpha_alpha_k3 * kinetic_energy_t1)
-                                + d.mass_alpha_alpha_k4 * kinetic_energy_t2
-                                + d.mass_alpha_alpha_k5)
-                            + d.mass_alpha_alpha_k6 * kinetic_energy_t2
-                            + d.mass_alpha_alpha_k7 * kinetic_energy_t1)
-                        + inverse_kinetic_energy_t3
-                            * (d.mass_alpha_alpha_k8 * kinetic_energy_t2
-                                + d.mass_alpha_alpha_k9) + d.mass_alpha_alpha_k10)
-                    + kinetic_energy_t4
-                        * (kinetic_energy_t1
-                            * (d.mass_alpha_alpha_k11 * kinetic_energy_t2
-                                + d.mass_alpha_alpha_k12 * kinetic_energy_t1)
-                            - d.mass_alpha_alpha_k13) + d.mass_gamma_gamma_k3)
-                + kinetic_energy_t6 + d.m_main_times_l_m1_squared
-                + d.parameters.I_main[1] + d.m_tele_times_l_m2_squared
-                + d.parameters.I_tele[1] + d.parameters.I_pp[1]
-                + d.l_b2_squared_times_m_cyl_rod + kinetic_energy_t5) * alpha_d_squared)
+            * ((inverse_kinetic_energy_term3
+                * (inverse_kinetic_energy_term3
+                    * (kinetic_energy_term1
+                        * (inverse_kinetic_energy_term3
+                            * (kinetic_energy_term1
+                                * (d.mass_alpha_alpha_coefficient1 * kinetic_energy_term2
+                                    + d.mass_alpha_alpha_coefficient2
+                                    + d.mass_alpha_alpha_coefficient3 * kinetic_energy_term1)
+                                + d.mass_alpha_alpha_coefficient4 * kinetic_energy_term2
+                                + d.mass_alpha_alpha_coefficient5)
+                            + d.mass_alpha_alpha_coefficient6 * kinetic_energy_term2
+                            + d.mass_alpha_alpha_coefficient7 * kinetic_energy_term1)
+                        + inverse_kinetic_energy_term3
+                            * (d.mass_alpha_alpha_coefficient8 * kinetic_energy_term2
+                                + d.mass_alpha_alpha_coefficient9)
+                        + d.mass_alpha_alpha_coefficient10)
+                    + kinetic_energy_term4
+                        * (kinetic_energy_term1
+                            * (d.mass_alpha_alpha_coefficient11 * kinetic_energy_term2
+                                + d.mass_alpha_alpha_coefficient12 * kinetic_energy_term1)
+                            - d.mass_alpha_alpha_coefficient13)
+                    + d.mass_gamma_gamma_coefficient3) + kinetic_energy_term6
+                + d.m_main_times_l_m1_squared + d.parameters.I_main[1]
+                + d.m_tele_times_l_m2_squared + d.parameters.I_tele[1]
+                + d.parameters.I_pp[1] + d.l_b2_squared_times_m_cyl_rod
+                + kinetic_energy_term5) * alpha_d_squared)
         + d.half_times_m_tele * (l5_d * l5_d)
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
@@ -1281,30 +1347,32 @@ pub fn potential_energy<S: RealField + Copy>(
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let (sin_gamma, cos_gamma) = gamma.sin_cos();
     let (sin_alpha, cos_alpha) = alpha.sin_cos();
-    let potential_energy_t1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
+    let potential_energy_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
-    let potential_energy_t2 = cos_alpha * d.cos_sigma_plus_psi_c
+    let potential_energy_term2 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
-    let potential_energy_t3 = sin_alpha * d.cos_sigma_plus_psi_c
+    let potential_energy_term3 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
-    let potential_energy_t4 = one
+    let potential_energy_term4 = one
         / (minus_two
-            * (d.mass_gamma_gamma_k2
-                + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_t3
-                + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_t2))
+            * (d.mass_gamma_gamma_coefficient2
+                + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_term3
+                + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_term2))
             .sqrt();
-    let potential_energy_t5 = d.l_b2_times_m_cyl_rod
-        + d.bias_gamma_k12 * potential_energy_t4;
-    let potential_energy_t6 = cos_alpha * potential_energy_t1
-        + potential_energy_t2 * potential_energy_t5 + d.bias_gamma_k13
-        + d.bias_gamma_k14 * potential_energy_t4;
+    let potential_energy_term5 = d.l_b2_times_m_cyl_rod
+        + d.bias_gamma_coefficient14 * potential_energy_term4;
+    let potential_energy_term6 = cos_alpha * potential_energy_term1
+        + potential_energy_term2 * potential_energy_term5 + d.bias_gamma_coefficient15
+        + d.bias_gamma_coefficient16 * potential_energy_term4;
     m_pp
         * (-(l_pp * cos_gamma * cos_alpha * gravity_x)
             - l_pp * sin_gamma * cos_alpha * gravity_y
             + (-d.parameters.h_b - l_pp * sin_alpha) * gravity_z)
-        - cos_gamma * potential_energy_t6 * gravity_x
-        - sin_gamma * potential_energy_t6 * gravity_y
-        + (-(sin_alpha * potential_energy_t1) - potential_energy_t3 * potential_energy_t5
-            - d.potential_energy_k1 - d.m_slew_times_z_slew - d.potential_energy_k2
-            - d.potential_energy_k3 * potential_energy_t4) * gravity_z
+        - cos_gamma * potential_energy_term6 * gravity_x
+        - sin_gamma * potential_energy_term6 * gravity_y
+        + (-(sin_alpha * potential_energy_term1)
+            - potential_energy_term3 * potential_energy_term5
+            - d.potential_energy_coefficient1 - d.m_slew_times_z_slew
+            - d.potential_energy_coefficient2
+            - d.potential_energy_coefficient3 * potential_energy_term4) * gravity_z
 }

@@ -20,8 +20,13 @@ fn module_files(src: &Path) -> BTreeMap<String, PathBuf> {
                 stack.push(path);
             } else if path.extension().is_some_and(|e| e == "rs") {
                 let relative = path.strip_prefix(src).expect("under src").with_extension("");
+                // A binary's root (`main.rs`) is a crate of its own that reaches the library by
+                // its public paths, not through `crate::`.
+                if relative.as_os_str() == "main" {
+                    continue;
+                }
                 let mut parts: Vec<String> = relative.iter().map(|p| p.to_string_lossy().into_owned()).collect();
-                if matches!(parts.last().map(String::as_str), Some("mod" | "lib" | "main")) {
+                if matches!(parts.last().map(String::as_str), Some("mod" | "lib")) {
                     parts.pop();
                 }
                 files.insert(parts.join("::"), path);
@@ -31,12 +36,13 @@ fn module_files(src: &Path) -> BTreeMap<String, PathBuf> {
     files
 }
 
-/// The text without comments, string and character literals.
+/// The text without comments, string literals (raw ones too) and character literals.
 fn code_only(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     let chars: Vec<char> = text.chars().collect();
     let mut k = 0;
     while k < chars.len() {
+        let word_before = k > 0 && (chars[k - 1].is_alphanumeric() || chars[k - 1] == '_');
         match (chars[k], chars.get(k + 1)) {
             ('/', Some('/')) => {
                 while k < chars.len() && chars[k] != '\n' {
@@ -49,6 +55,26 @@ fn code_only(text: &str) -> String {
                 }
                 k += 2;
             }
+            ('r', Some('"' | '#')) if !word_before => {
+                // r"…", r#"…"#: the string ends at a quote followed by as many hashes.
+                let mut hashes = 0;
+                let mut j = k + 1;
+                while chars.get(j) == Some(&'#') {
+                    hashes += 1;
+                    j += 1;
+                }
+                if chars.get(j) != Some(&'"') {
+                    out.push('r');
+                    k += 1;
+                    continue;
+                }
+                j += 1;
+                while j < chars.len() && !(chars[j] == '"' && (1..=hashes).all(|h| chars.get(j + h) == Some(&'#'))) {
+                    j += 1;
+                }
+                k = j + 1 + hashes;
+                out.push_str("\"\"");
+            }
             ('"', _) => {
                 k += 1;
                 while k < chars.len() && chars[k] != '"' {
@@ -56,6 +82,11 @@ fn code_only(text: &str) -> String {
                 }
                 k += 1;
                 out.push_str("\"\"");
+            }
+            // A character literal ('a', '\'', '"'); a lifetime ('a) has no closing quote.
+            ('\'', Some(_)) if chars.get(k + 2) == Some(&'\'') || (chars[k + 1] == '\\' && chars.get(k + 3) == Some(&'\'')) => {
+                k += if chars[k + 1] == '\\' { 4 } else { 3 };
+                out.push_str("' '");
             }
             (c, _) => {
                 out.push(c);
@@ -323,7 +354,13 @@ fn a_circle_is_found_and_named() {
         "pub struct Thing;\nfn f() { let _ = super::helper(); let _ = \"crate::apart\"; }\nmod tests { use super::Thing; }\n",
     )
         .expect("written");
-    std::fs::write(directory.join("apart.rs"), "use crate::outer::inner::Thing;\nmod tests { use super::*; }\n").expect("written");
+    std::fs::write(
+        directory.join("apart.rs"),
+        "use crate::outer::inner::Thing;\nconst Q: char = '\"'; const R: &str = r#\"crate::outer \"quoted\" \"#;\nmod tests { use super::*; }\n",
+    )
+    .expect("written");
+    // A binary's root uses the library by its public paths: no edge.
+    std::fs::write(directory.join("main.rs"), "use crate::outer::inner::Thing;\n").expect("written");
     let found = circles(&directory);
     std::fs::remove_dir_all(&directory).ok();
     assert_eq!(found.len(), 1, "{found:?}");

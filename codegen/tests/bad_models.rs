@@ -146,14 +146,36 @@ fn an_unknown_key_is_refused_with_its_line() {
 
 #[test]
 fn names_that_would_collide_in_the_generated_code_are_refused() {
-    // An input named like a coordinate's rate, a Rust keyword, a temporary's name.
+    // An input named like a coordinate's rate, Rust keywords, two coordinates whose index
+    // constants would both be `THETA`.
     let rate = "[[inputs]]\nname = \"theta_d\"\nunit = \"rad/s\"\ndescription = \"clash\"\n\n[[bodies]]";
     let error = failure("rate-clash", &with("[[bodies]]", rate));
     assert!(error.contains("input `theta_d`: duplicate name: `theta_d` is already declared as a rate of a coordinate"), "{error}");
     let keyword = failure("keyword", &with("name = \"l\"", "name = \"type\"").replace("l * theta", "type * theta"));
     assert!(keyword.contains("parameter `type`: `type` is reserved: a Rust keyword"), "{keyword}");
-    let temporary = failure("temporary", &with("name = \"l\"", "name = \"t3\"").replace("l * theta", "t3 * theta"));
-    assert!(temporary.contains("parameter `t3`: `t3` is reserved"), "{temporary}");
+    let keyword = failure("yield", &with("name = \"l\"", "name = \"yield\"").replace("l * theta", "yield * theta"));
+    assert!(keyword.contains("parameter `yield`: `yield` is reserved: a Rust keyword"), "{keyword}");
+    let second = "[[coordinates]]\nname = \"Theta\"\nkind = \"prescribed\"\nunit = \"rad\"\ndescription = \"clash\"\n\n[[parameters]]";
+    let upper = failure("upper-case", &GOOD.replacen("[[parameters]]", second, 1));
+    assert!(upper.contains("coordinate `Theta`: its index constant `THETA` is also coordinate `theta`'s"), "{upper}");
+}
+
+#[test]
+fn names_like_the_generated_locals_are_free_to_use() {
+    // The generated code names its locals after the derivation and makes each unique, so a
+    // parameter `t3` or `k2`, or an input `mass_theta_theta` (a matrix entry's label, read into
+    // a local of its own), is the model's to take.
+    let input = "[[inputs]]\nname = \"mass_theta_theta\"\nunit = \"kg\"\ndescription = \"the bob's mass\"\n\n[[bodies]]";
+    let text = GOOD
+        .replace("name = \"l\"", "name = \"t3\"")
+        .replace("l * theta", "t3 * theta")
+        .replace("name = \"m\"", "name = \"k2\"")
+        .replace("[[bodies]]", input)
+        .replace("mass = \"m\"", "mass = \"mass_theta_theta + k2\"");
+    let model = gangway_codegen::front::model::LoadedModel::from_source("models/free.toml", text).expect("the model loads");
+    let equations = gangway_codegen::mechanics::derive(&model, gangway_codegen::mechanics::Variant::FixedBase).expect("it derives");
+    let module = gangway_codegen::generate(&equations).expect("it generates");
+    assert!(module.code.contains("let mass_theta_theta_2 = "), "the matrix entry's local steps aside:\n{}", module.code);
 }
 
 #[test]

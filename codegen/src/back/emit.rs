@@ -192,7 +192,7 @@ fn function_item(plan: &Plan, function: &FunctionPlan) -> TokenStream {
     let writer = Writer { graph: &plan.graph, listing: &function.listing, hoisted: Some(&plan.derived.by_operation) };
     let (reads, read) = state_reads(plan, &function.listing);
     let statements = writer.statements();
-    let (result_type, result_statements, result) = result(&writer, function, plan.equations.coordinates.len());
+    let (result_type, result) = result(&writer, function, plan.equations.coordinates.len());
     let argument = |name: &str, used: bool| if used { format_ident!("{}", name) } else { format_ident!("_{}", name) };
     let d = argument("d", function.reads_parameters);
     let inputs = argument("inputs", read.inputs);
@@ -214,7 +214,6 @@ fn function_item(plan: &Plan, function: &FunctionPlan) -> TokenStream {
         pub fn #name<S: RealField + Copy>(#(#arguments),*) -> #result_type {
             #(#reads)*
             #(#statements)*
-            #(#result_statements)*
             #result
         }
     }
@@ -266,40 +265,30 @@ fn state_reads(plan: &Plan, listing: &Listing) -> (Vec<TokenStream>, StateRead) 
     (statements, read)
 }
 
-/// The function's return type, the statements that name matrix entries, and the result.
-fn result(writer: &Writer, function: &FunctionPlan, n: usize) -> (TokenStream, Vec<TokenStream>, TokenStream) {
+/// The function's return type and its result.
+fn result(writer: &Writer, function: &FunctionPlan, n: usize) -> (TokenStream, TokenStream) {
     let listing = writer.listing;
     let count = Literal::usize_unsuffixed(n);
-    let mut statements = Vec::new();
     match function.shape {
-        Shape::Scalar => (quote! { S }, statements, writer.expression(listing.results[0], Precedence::Additive).0),
+        Shape::Scalar => (quote! { S }, writer.expression(listing.results[0], Precedence::Additive).0),
         Shape::Vector => {
             let values = listing.results.iter().map(|&o| writer.expression(o, Precedence::Additive).0);
-            (quote! { nalgebra::SVector<S, #count> }, statements, quote! { nalgebra::SVector::<S, #count>::from([#(#values),*]) })
+            (quote! { nalgebra::SVector<S, #count> }, quote! { nalgebra::SVector::<S, #count>::from([#(#values),*]) })
         }
         Shape::SymmetricMatrix => {
-            // Each entry of the upper triangle once, under its label; the lower one reads them.
+            // Each entry of the upper triangle is bound once (the plan names it); the lower
+            // triangle reads the same locals.
             let mut entries: BTreeMap<(usize, usize), Ident> = BTreeMap::new();
             let upper = (0..n).flat_map(|j| (j..n).map(move |i| (j, i)));
             for (k, (j, i)) in upper.enumerate() {
-                let result = listing.results[k];
-                let name = match listing.names.get(&result) {
-                    Some(name) => format_ident!("{}", name),
-                    None => {
-                        let name = format_ident!("{}", function.labels[k]);
-                        let value = writer.expression(result, Precedence::Additive).0;
-                        statements.push(quote! { let #name = #value; });
-                        name
-                    }
-                };
-                entries.insert((j, i), name);
+                entries.insert((j, i), format_ident!("{}", listing.result_names[k]));
             }
             let columns = (0..n).map(|c| {
                 let column = (0..n).map(|r| &entries[&(r.min(c), r.max(c))]);
                 quote! { [#(#column),*] }
             });
             let matrix = quote! { nalgebra::SMatrix::<S, #count, #count>::from([#(#columns),*]) };
-            (quote! { nalgebra::SMatrix<S, #count, #count> }, statements, matrix)
+            (quote! { nalgebra::SMatrix<S, #count, #count> }, matrix)
         }
     }
 }
@@ -333,8 +322,13 @@ impl Writer<'_> {
         for statement in &self.listing.statements {
             out.push(match statement {
                 Statement::Value { name, op } => {
+                    // The value's own operation, or the other local it is bound to already (a
+                    // result bound under its label that is a state read, say).
+                    let value = match self.listing.names.get(op) {
+                        Some(other) if other != name => self.expression(*op, Precedence::Additive).0,
+                        _ => self.unwrapped(*op).0,
+                    };
                     let name = format_ident!("{}", name);
-                    let value = self.unwrapped(*op).0;
                     quote! { let #name = #value; }
                 }
                 Statement::SinCos { argument, sine, cosine } => {

@@ -537,15 +537,16 @@ impl<'a> Graph<'a> {
     /// The operations of `outputs` per evaluation, each counted once (after elimination):
     /// constant operations are hoisted (computed per parameter set) and not counted.
     pub fn count(&self, outputs: &[OpId]) -> OperationCount {
-        self.count_walk(outputs, true)
+        self.count_walk(outputs, Constants::Hoisted)
     }
 
     /// Every operation of `outputs`, constant ones included, each counted once.
     pub fn count_all(&self, outputs: &[OpId]) -> OperationCount {
-        self.count_walk(outputs, false)
+        self.count_walk(outputs, Constants::Counted)
     }
 
-    fn count_walk(&self, outputs: &[OpId], hoisted: bool) -> OperationCount {
+    fn count_walk(&self, outputs: &[OpId], constants: Constants) -> OperationCount {
+        let hoisted = constants == Constants::Hoisted;
         let mut seen = vec![false; self.ops.len()];
         let mut stack: Vec<OpId> = outputs.to_vec();
         let mut count = OperationCount::default();
@@ -584,6 +585,14 @@ impl<'a> Graph<'a> {
         }
         count
     }
+}
+
+/// Whether a count stops at constant operations (hoisted into the derived parameters) or counts
+/// them too.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Constants {
+    Hoisted,
+    Counted,
 }
 
 /// The atom power (atom, ±1) that occurs in the most monomials, if in two or more.

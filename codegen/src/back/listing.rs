@@ -36,6 +36,9 @@ pub struct Listing {
     pub statements: Vec<Statement>,
     /// The result operations, in output order.
     pub results: Vec<OpId>,
+    /// The local each result is bound to, in output order, when [`Listing::bind_results`] bound
+    /// them (empty otherwise).
+    pub result_names: Vec<String>,
     /// The local name of every bound operation (reads and statements) and of every constant.
     pub names: HashMap<OpId, String>,
     /// Numeric constants by the bits of their value (scale factors hold a number, not an
@@ -92,12 +95,31 @@ impl Listing {
         builder.listing
     }
 
+    /// Binds every result to a local, after every other statement, those not bound yet under
+    /// their label (`mass_gamma_alpha`): a matrix reads each entry of its upper triangle twice.
+    /// The new locals name the results only; other statements keep their own spelling of the
+    /// same value (a parameter, say).
+    pub fn bind_results(&mut self, labels: &[String], namer: &mut Namer) {
+        for (&result, label) in self.results.iter().zip(labels) {
+            let name = match self.names.get(&result) {
+                Some(name) => name.clone(),
+                None => {
+                    let name = namer.fresh(label);
+                    self.statements.push(Statement::Value { name: name.clone(), op: result });
+                    name
+                }
+            };
+            self.result_names.push(name);
+        }
+    }
+
     fn empty() -> Listing {
         Listing {
             reads: Vec::new(),
             constants: Vec::new(),
             statements: Vec::new(),
             results: Vec::new(),
+            result_names: Vec::new(),
             names: HashMap::default(),
             constant_names: BTreeMap::new(),
         }
@@ -258,9 +280,15 @@ impl Builder<'_, '_> {
     }
 }
 
-/// `{context}_t{k}`, `k` counting within the context.
-fn numbered(context: &str, counters: &mut HashMap<String, usize>) -> String {
-    let counter = counters.entry(context.to_owned()).or_insert(0);
+/// `{context}_term{k}`, `k` counting within the context: the k-th unnamed value the named value
+/// `context` needs.
+pub fn numbered(context: &str, counters: &mut HashMap<String, usize>) -> String {
+    numbered_as(context, "term", counters)
+}
+
+/// `{context}_{what}{k}`, `k` counting within the context and `what`.
+pub fn numbered_as(context: &str, what: &str, counters: &mut HashMap<String, usize>) -> String {
+    let counter = counters.entry(format!("{context}\u{0}{what}")).or_insert(0);
     *counter += 1;
-    format!("{context}_t{counter}")
+    format!("{context}_{what}{counter}")
 }

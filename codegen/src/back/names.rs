@@ -9,17 +9,13 @@ use std::collections::BTreeSet;
 
 use crate::back::graph::{Graph, Op, OpId};
 use crate::ir::expression::{Function, SymbolKind};
+use crate::ir::keywords::is_rust_keyword;
 
 /// The longest name made from an expression's text; longer ones fall back to their context.
 const LONGEST_DESCRIPTION: usize = 36;
 
-/// Words Rust reserves, and the names of the generated functions' own arguments and types.
-const RESERVED: [&str; 44] = [
-    "as", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn", "for", "if", "impl", "in",
-    "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self", "Self", "static", "struct", "super",
-    "trait", "true", "type", "unsafe", "use", "where", "while", "S", "nalgebra", "d", "inputs", "q", "qd", "qdd",
-    "parameters",
-];
+/// Names of the generated functions' own arguments, types and crate, besides Rust's keywords.
+const RESERVED: [&str; 9] = ["S", "nalgebra", "d", "inputs", "q", "qd", "qdd", "parameters", "f"];
 
 /// Hands out names that are valid identifiers and unique in one scope.
 #[derive(Default)]
@@ -38,7 +34,7 @@ impl Namer {
         let base = identifier(wanted);
         let mut name = base.clone();
         let mut k = 2;
-        while self.taken.contains(&name) || RESERVED.contains(&name.as_str()) {
+        while self.taken.contains(&name) || RESERVED.contains(&name.as_str()) || is_rust_keyword(&name) {
             name = format!("{base}_{k}");
             k += 1;
         }
@@ -66,13 +62,14 @@ pub fn identifier(text: &str) -> String {
     }
 }
 
-/// The name of a numeric constant: `one`, `two`, `half`, … or its digits (`c_1_5`, `minus_c_3_2`).
+/// The name of a numeric constant: `zero`, `one`, `two`, `half`, … or its digits
+/// (`constant_1_5`, `minus_constant_3_2`).
 pub fn number_name(value: f64) -> String {
-    let words = [(1.0, "one"), (2.0, "two"), (3.0, "three"), (4.0, "four"), (0.5, "half"), (0.25, "quarter")];
+    let words = [(0.0, "zero"), (1.0, "one"), (2.0, "two"), (3.0, "three"), (4.0, "four"), (0.5, "half"), (0.25, "quarter")];
     let magnitude = value.abs();
     let word = match words.iter().find(|(v, _)| *v == magnitude) {
         Some((_, w)) => (*w).to_owned(),
-        None => format!("c_{}", crate::ir::expression::format_number(magnitude).replace(['.', '-', '+'], "_")),
+        None => format!("constant_{}", crate::ir::expression::format_number(magnitude).replace(['.', '-', '+'], "_")),
     };
     if value < 0.0 {
         format!("minus_{word}")

@@ -10,7 +10,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use rustc_hash::FxHashMap as HashMap;
 
 use crate::back::graph::{expanded_count, Graph, Op, OpId, OperationCount};
-use crate::back::listing::{Hoisted, Listing, ParametersOnly};
+use crate::back::listing::{numbered_as, Hoisted, Listing, ParametersOnly};
 use crate::back::names::{describe, Namer};
 use crate::ir::expression::Id;
 use crate::mechanics::Equations;
@@ -109,8 +109,8 @@ impl<'e> Plan<'e> {
     pub fn new(equations: &'e Equations, settings: Settings) -> Plan<'e> {
         let mut graph = Graph::new(&equations.arena);
         let (outlines, form) = outline(&mut graph, equations, settings);
-        let derived = hoist(&graph, &outlines);
-        let functions = outlines.into_iter().map(|o| list(&graph, &derived, o)).collect();
+        let derived = hoist(&graph, equations, &outlines);
+        let functions = outlines.into_iter().map(|o| list(&graph, equations, &derived, o)).collect();
         Plan { equations, graph, derived, functions, inverse_dynamics: form }
     }
 }
@@ -197,8 +197,8 @@ fn outline(graph: &mut Graph, equations: &Equations, settings: Settings) -> (Vec
 
 /// The parameter-only operations at the boundary to state-dependent ones, in the order the
 /// functions first reach them, each named by what it computes when that is short, else after the
-/// nearest named value that needs it (`generalized_force_gamma_k3`).
-fn hoist(graph: &Graph, outlines: &[Outline]) -> DerivedPlan {
+/// nearest named value that needs it (`generalized_force_gamma_coefficient3`).
+fn hoist(graph: &Graph, equations: &Equations, outlines: &[Outline]) -> DerivedPlan {
     let mut fields: Vec<(OpId, String)> = Vec::new();
     let mut by_operation = BTreeMap::new();
     let mut namer = Namer::new(["parameters"]);
@@ -214,11 +214,8 @@ fn hoist(graph: &Graph, outlines: &[Outline]) -> DerivedPlan {
                 }
                 if graph.is_constant(id) {
                     if !matches!(graph.op(id), Op::Number(_) | Op::Symbol(_)) {
-                        let wanted = describe(graph, id, &|op| by_operation.get(&op).cloned()).unwrap_or_else(|| {
-                            let counter = counters.entry(context.clone()).or_insert(0);
-                            *counter += 1;
-                            format!("{context}_k{counter}")
-                        });
+                        let wanted = describe(graph, id, &|op| by_operation.get(&op).cloned())
+                            .unwrap_or_else(|| numbered_as(&context, "coefficient", &mut counters));
                         let name = namer.fresh(&wanted);
                         by_operation.insert(id, name.clone());
                         fields.push((id, name));
@@ -234,15 +231,30 @@ fn hoist(graph: &Graph, outlines: &[Outline]) -> DerivedPlan {
     }
     let boundary: Vec<OpId> = fields.iter().map(|(id, _)| *id).collect();
     let count = graph.count_all(&boundary);
-    let mut namer = Namer::default();
+    let taken = module_names(equations);
+    let mut namer = Namer::new(taken.iter().map(String::as_str));
     let listing = Listing::new(graph, &fields.iter().map(|(id, name)| (name.clone(), *id)).collect::<Vec<_>>(), &ParametersOnly, &mut namer);
     DerivedPlan { fields, by_operation, listing, count }
 }
 
+/// The names a generated function's locals must not take: the module's constants and types.
+fn module_names(equations: &Equations) -> Vec<String> {
+    let mut names: Vec<String> = ["COORDINATE_COUNT", "COORDINATES", "Parameters", "Inputs", "DerivedParameters", "ComplexField", "RealField"]
+        .map(str::to_owned)
+        .to_vec();
+    names.extend(equations.coordinates.iter().map(|c| c.name.to_uppercase()));
+    names
+}
+
 /// One function's body and statistics.
-fn list(graph: &Graph, derived: &DerivedPlan, outline: Outline) -> FunctionPlan {
-    let mut namer = Namer::default();
-    let listing = Listing::new(graph, &outline.outputs, &Hoisted(&derived.by_operation), &mut namer);
+fn list(graph: &Graph, equations: &Equations, derived: &DerivedPlan, outline: Outline) -> FunctionPlan {
+    let taken = module_names(equations);
+    let mut namer = Namer::new(taken.iter().map(String::as_str));
+    let mut listing = Listing::new(graph, &outline.outputs, &Hoisted(&derived.by_operation), &mut namer);
+    let labels: Vec<String> = outline.outputs.iter().map(|(label, _)| label.clone()).collect();
+    if outline.shape == Shape::SymmetricMatrix {
+        listing.bind_results(&labels, &mut namer);
+    }
     let results: Vec<OpId> = outline.outputs.iter().map(|(_, o)| *o).collect();
     let reads_parameters = reaches_constant(graph, &results);
     let statistics = FunctionStatistics { name: outline.name.to_owned(), emitted: graph.count(&results), expanded: outline.expanded };
@@ -251,7 +263,7 @@ fn list(graph: &Graph, derived: &DerivedPlan, outline: Outline) -> FunctionPlan 
         doc: outline.doc,
         order: outline.order,
         shape: outline.shape,
-        labels: outline.outputs.into_iter().map(|(label, _)| label).collect(),
+        labels,
         listing,
         reads_parameters,
         statistics,

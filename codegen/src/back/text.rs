@@ -24,9 +24,15 @@ pub fn listings(plan: &Plan) -> String {
         out.push_str(&format!("\n## {}\n", function.name));
         let names = names_of(graph, &function.listing, &hoisted);
         write_statements(&mut out, graph, &function.listing, &names);
-        for (label, result) in function.labels.iter().zip(&function.listing.results) {
-            // A result bound to a local of its own is written once, as that local.
-            out.push_str(&format!("{label} = {}\n", graph.render(*result, &names)));
+        for (k, (label, result)) in function.labels.iter().zip(&function.listing.results).enumerate() {
+            // A result bound to a local is written as that local.
+            let value = match function.listing.result_names.get(k) {
+                Some(name) => name.clone(),
+                None => graph.render(*result, &names),
+            };
+            if value != *label {
+                out.push_str(&format!("{label} = {value}\n"));
+            }
         }
     }
     out
@@ -43,7 +49,13 @@ fn write_statements(out: &mut String, graph: &Graph, listing: &Listing, names: &
     for statement in &listing.statements {
         match statement {
             Statement::Value { name, op } => {
-                out.push_str(&format!("{name} = {}\n", graph.render_definition(*op, names)));
+                // The value's own definition, or the other name it has (a result bound under
+                // its label that is a derived parameter, say).
+                let value = match names.get(op) {
+                    Some(other) if other != name => other.clone(),
+                    _ => graph.render_definition(*op, names),
+                };
+                out.push_str(&format!("{name} = {value}\n"));
             }
             Statement::SinCos { argument, sine, cosine } => {
                 out.push_str(&format!("({}, {}) = sin_cos({})\n", sine.1, cosine.1, graph.render(*argument, names)));

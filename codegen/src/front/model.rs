@@ -13,6 +13,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::error::{Location, ModelError};
+use crate::ir::keywords::is_rust_keyword;
 
 /// The reserved names of a moving base's six local coordinates (no model may declare them), with
 /// their units and meaning.
@@ -239,8 +240,17 @@ impl LoadedModel {
         if file.coordinates.is_empty() {
             return Err(ModelError::schema(&self.path, None, "a model needs at least one coordinate"));
         }
+        // Each coordinate's index is a constant named in upper case beside COORDINATES and
+        // COORDINATE_COUNT: those names must differ too.
+        let mut constants: BTreeMap<String, String> =
+            ["COORDINATES", "COORDINATE_COUNT"].iter().map(|n| (n.to_string(), "the generated module's own".to_owned())).collect();
         for c in &file.coordinates {
             declare(c.name.get_ref(), c.name.span(), "coordinate")?;
+            let constant = c.name.get_ref().to_uppercase();
+            if let Some(other) = constants.insert(constant.clone(), format!("coordinate `{}`", c.name.get_ref())) {
+                let message = format!("its index constant `{constant}` is also {other}'s: coordinate names must differ in upper case");
+                return Err(self.error_at(c.name.span(), format!("coordinate `{}`", c.name.get_ref()), message));
+            }
         }
         // Rates are named after their coordinate; the moving base adds its own coordinates.
         let base: Vec<String> =
@@ -326,25 +336,11 @@ fn is_identifier(s: &str) -> bool {
 
 /// Why a name cannot be used in a model: a Rust keyword, or a name the emitted code uses itself.
 fn reserved(name: &str) -> Option<&'static str> {
-    const KEYWORDS: [&str; 51] = [
-        "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern", "false", "fn",
-        "for", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "self", "Self",
-        "static", "struct", "super", "trait", "true", "type", "unsafe", "use", "where", "while", "abstract", "become",
-        "box", "do", "final", "gen", "macro", "override", "priv", "try", "typeof", "unsized", "virtual",
-    ];
     const ARGUMENTS: [&str; 8] = ["d", "q", "qd", "qdd", "inputs", "parameters", "S", "f"];
-    let numbered = |prefix: &str| name.strip_prefix(prefix).is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()));
-    let matrix_entry = name.strip_prefix("m_").is_some_and(|rest| {
-        let mut parts = rest.split('_');
-        let digits = |p: Option<&str>| p.is_some_and(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()));
-        digits(parts.next()) && digits(parts.next()) && parts.next().is_none()
-    });
-    if KEYWORDS.contains(&name) || name.starts_with("r#") {
+    if is_rust_keyword(name) {
         Some("a Rust keyword")
     } else if ARGUMENTS.contains(&name) {
         Some("an argument name of the generated functions")
-    } else if numbered("t") || numbered("k") || matrix_entry || name.starts_with("sin_") || name.starts_with("cos_") {
-        Some("the generated code names its temporaries t<n>, k<n>, m_<i>_<j>, sin_… and cos_…")
     } else {
         None
     }
