@@ -6,6 +6,13 @@ use std::process::{Command, Output};
 
 use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
 
+#[path = "common/forward_kinematics.rs"]
+mod forward_kinematics;
+#[path = "common/gangway_energy.rs"]
+mod independent;
+#[path = "common/load_models.rs"]
+mod load_models;
+
 fn scratch(case: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("gangway-cli-{}-{case}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -77,16 +84,30 @@ fn params_prints_the_resolved_set_as_json() {
     let run = gangway(&["params", "--params", path(&file)]);
     assert!(run.status.success());
     let json: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
-    assert_eq!(json["h0"], 0.7);
-    assert_eq!(json["m_main"], 30.5);
-    assert_eq!(json["r_top"], 0.4);
-    assert_eq!(json["leg_angles_deg"], serde_json::json!([-150.0, -30.0, 90.0]));
+    // Numbers printed and parsed back are compared to a tolerance, not to the bit.
+    let close = |key: &str, expected: f64| {
+        let got = json[key].as_f64().unwrap_or_else(|| panic!("`{key}` is not a number: {json}"));
+        assert!((got - expected).abs() <= 1e-15 * expected.abs(), "`{key}` = {got}, expected {expected}");
+    };
+    close("h0", 0.7);
+    close("m_main", 30.5);
+    close("r_top", 0.4);
+    let angles: Vec<f64> = json["leg_angles_deg"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(angles.len(), 3);
+    for (got, expected) in angles.iter().zip([-150.0, -30.0, 90.0]) {
+        assert!((got - expected).abs() <= 1e-13, "leg_angles_deg {angles:?}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 /// Runs `solve` on `states` (and an optional parameter file) and expects a failure whose
 /// message contains every one of `expected`, with no file left in the directory but the inputs.
 fn refused(case: &str, states: &str, parameters: Option<&str>, expected: &[&str]) {
+    refused_bytes(case, states.as_bytes(), parameters, expected);
+}
+
+/// [`refused`] for input that need not be text.
+fn refused_bytes(case: &str, states: &[u8], parameters: Option<&str>, expected: &[&str]) {
     let dir = scratch(case);
     let (input, output) = (dir.join("in.csv"), dir.join("out.csv"));
     std::fs::write(&input, states).unwrap();
@@ -203,26 +224,142 @@ fn a_commanded_platform_without_b_or_h_uses_b_zero_and_h0() {
 
 #[test]
 fn stroke_and_range_limits_are_inclusive() {
-    let rows = solve_csv("limits", "gamma,alpha,l5,l_pp\n0,0,2.8,2.8\n0,0,1.6,0\n", &[]);
+    // MODEL.md: a leg in [leg_min, leg_max], l5 in [l5_min, l5_max] and l_pp in [0, l5], limits
+    // included. With the base and top circles of one radius and the platform level, every leg is
+    // vertical and exactly h long, so h = leg_max and h = leg_min put all three legs on their
+    // limits to the bit; 1e-9 m beyond either limit is refused with the leg named.
+    let equal_circles = "r_base = 0.4\nr_top = 0.4\n";
+    let dir = scratch("limits");
+    let (input, output, parameters) = (dir.join("in.csv"), dir.join("out.csv"), dir.join("p.toml"));
+    std::fs::write(&parameters, equal_circles).unwrap();
+    std::fs::write(&input, "gamma,alpha,l5,l_pp,h\n0,0,2.8,2.8,0.8\n0,0,1.6,0,0.55\n").unwrap();
+    let run = gangway(&["solve", "--params", path(&parameters), "--states", path(&input), "--out", path(&output)]);
+    assert!(run.status.success(), "limits refused: {}", String::from_utf8_lossy(&run.stderr));
+    let text = std::fs::read_to_string(&output).unwrap();
+    let rows: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
     assert_eq!(rows.len(), 2);
+    for (row, length) in rows.iter().zip([0.8, 0.55]) {
+        for leg in &row[9..12] {
+            assert!((leg - length).abs() <= 1e-15, "legs {:?}, expected {length} m each", &row[9..12]);
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+    let nine = |h: &str| format!("gamma,alpha,l5,h\n0,0,2.2,0.65\n0,0,2.2,{h}\n");
+    refused("leg-max", &nine("0.800000001"), Some(equal_circles), &["line 3 (row 2)", "leg 1 is 0.800000 m long, outside its stroke [0.55, 0.8] m"]);
+    refused("leg-min", &nine("0.549999999"), Some(equal_circles), &["line 3 (row 2)", "leg 1 is 0.550000 m long, outside its stroke [0.55, 0.8] m"]);
+    refused("l5-max", "gamma,alpha,l5\n0,0,2.800000001\n", None, &["row 1", "l5 = 2.800000001 m is outside [1.6, 2.8] m"]);
+    refused("l5-min", "gamma,alpha,l5\n0,0,1.599999999\n", None, &["row 1", "l5 = 1.599999999 m is outside [1.6, 2.8] m"]);
+    refused("l-pp-negative", "gamma,alpha,l5,l_pp\n0,0,2.2,-0.000000001\n", None, &["row 1", "is outside [0, l5 = 2.2] m"]);
 }
 
 #[test]
 fn the_load_model_is_selectable() {
-    // On a heaving, rolling deck the three load models give three different loads; the static
-    // one has no moment.
+    // On a heaving, rolling deck (the platform levelling) each `--load` gives its own load,
+    // checked against MODEL.md's definition written out in tests/common/load_models.rs: static is
+    // m·(g − a_T) at the T origin with no moment (a_T = 1.5 m/s² of heave plus the roll
+    // acceleration's effect at the T origin), equivalent-cog the weight at the combined centre of
+    // gravity, full neither (its moment holds the gangway's inertial forces). The gangway's own
+    // forces do not depend on the load model.
     let states = "gamma,alpha,l5,l_pp,m_pp,heave_dd,roll,roll_dd\n0.3,0.1,2.2,1.2,80,1.5,0.05,0.3\n";
     let full = solve_csv("load-full", states, &["--load", "full"]);
     let cog = solve_csv("load-cog", states, &["--load", "equivalent-cog"]);
     let point = solve_csv("load-static", states, &["--load", "static"]);
+    let p = Parameters::default();
+    let deck = DeckMotion { pose: [0.0, 0.0, 0.0, 0.05, 0.0, 0.0], rate: [0.0; 6], acceleration: [0.0, 0.0, 1.5, 0.3, 0.0, 0.0] };
+    let gangway = GangwayState { gamma: [0.3, 0.0, 0.0].into(), alpha: [0.1, 0.0, 0.0].into(), l5: [2.2, 0.0, 0.0].into(), l_pp: [1.2, 0.0, 0.0].into(), m_pp: 80.0 };
+    let x = load_models::levelled(&deck, [p.h0, 0.0, 0.0]);
+    let wrench = |row: &[f64]| (nalgebra::Vector3::new(row[12], row[13], row[14]), nalgebra::Vector3::new(row[15], row[16], row[17]));
+    let close = |what: &str, (force, moment): (nalgebra::Vector3<f64>, nalgebra::Vector3<f64>), expected: &gangway::machine::Wrench| {
+        let scale = expected.force.norm().max(expected.moment.norm());
+        assert!((force - expected.force).norm() <= 1e-12 * scale, "{what}: force {force} vs {}", expected.force);
+        assert!((moment - expected.moment).norm() <= 1e-12 * scale, "{what}: moment {moment} vs {}", expected.moment);
+    };
+    let expected_static = load_models::static_load(&p, &deck, x, 80.0);
+    close("static", wrench(&point[0]), &expected_static);
+    assert_eq!(point[0][15..18], [0.0, 0.0, 0.0], "the static load has no moment");
+    let heave = load_models::gangway_mass(&p, 80.0) * 1.5;
+    assert!((expected_static.force.z + load_models::gangway_mass(&p, 80.0) * p.g + heave).abs() < 0.01 * heave, "the heave's inertial force is in it");
+    close("equivalent-cog", wrench(&cog[0]), &load_models::equivalent_cog_load(&p, &deck, x, &gangway));
+    let (full_force, full_moment) = wrench(&full[0]);
+    let (cog_force, cog_moment) = wrench(&cog[0]);
+    assert!((full_force - cog_force).norm() > 100.0 && (full_moment - cog_moment).norm() > 10.0, "the full load holds the inertial forces");
+    // The platform levels the roll away, so T only translates and the gangway is still: the
+    // full force is the point mass's too (its moment is not).
+    assert!((full_force - expected_static.force).norm() <= 1e-12 * expected_static.force.norm(), "full force {full_force}");
     assert_eq!(full[0][1..6], cog[0][1..6], "the gangway's own forces do not depend on the load model");
-    assert_ne!(full[0][12..18], cog[0][12..18]);
-    assert_ne!(full[0][12..18], point[0][12..18]);
-    assert_eq!(point[0][15..18], [0.0, 0.0, 0.0]);
+    assert_eq!(full[0][1..6], point[0][1..6], "the gangway's own forces do not depend on the load model");
 }
 
 #[test]
 fn a_malformed_parameter_file_and_a_short_row_are_refused() {
     refused("params-syntax", "gamma,alpha,l5\n0,0,2.2\n", Some("h0 = = 1\n"), &["p.toml", "line 1"]);
     refused("short-row", "gamma,alpha,l5\n0,0,2.2\n0,0\n", None, &["line 3 (row 2)", "2 fields where the header has 3"]);
+}
+
+#[test]
+fn an_inverted_deck_is_refused_with_its_own_reason() {
+    // Rolled by 1.6 rad, beyond a right angle, the deck cannot be levelled: that is the error, not
+    // a leg out of its stroke or a singular Jacobian.
+    refused("inverted", "gamma,alpha,l5,roll\n0,0,2.2,0\n0,0,2.2,1.6\n", None, &["line 3 (row 2)", "the deck is tilted by 90° or more: the platform cannot level"]);
+    refused("inverted-pitch", "gamma,alpha,l5,pitch\n0,0,2.2,-1.6\n", None, &["row 1", "the deck is tilted by 90° or more"]);
+}
+
+#[test]
+fn the_luffing_cylinder_at_its_dead_point_is_refused_and_near_it_carries_the_luffing_torque() {
+    // With σ = π/2 the cylinder is in line with its lever at α = ±π/2 (∂l4/∂α = l_b1·l_b2·sin(α +
+    // σ)/l4 = 0): its force is unbounded, and the row is refused. A milliradian away it is not,
+    // and F4·∂l4/∂α = T2 with the lever written here from MODEL.md's l4.
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    for alpha in [half_pi, -half_pi] {
+        refused("dead-point", &format!("gamma,alpha,l5\n0,{alpha},2.2\n"), None, &["row 1", "the luffing cylinder is at its dead point"]);
+    }
+    let alpha = half_pi - 1e-3;
+    let rows = solve_csv("near-dead-point", &format!("gamma,alpha,l5\n0,{alpha},2.2\n"), &[]);
+    let g = Parameters::default().gangway;
+    let angle = alpha + g.sigma;
+    let l4 = (g.l_b1 * g.l_b1 + g.l_b2 * g.l_b2 - 2.0 * g.l_b1 * g.l_b2 * angle.cos()).sqrt();
+    let lever = g.l_b1 * g.l_b2 * angle.sin() / l4;
+    let (t2, f4) = (rows[0][2], rows[0][3]);
+    assert!((f4 * lever - t2).abs() <= 1e-9 * t2.abs(), "F4 {f4} N over the lever {lever} m/rad vs T2 {t2} N·m");
+    assert!(f4.abs() > 1e4, "near the dead point the cylinder force is large: {f4}");
+}
+
+#[test]
+fn a_platform_rate_without_its_angle_is_refused() {
+    // Without `a` the platform levels: an `a_d`, `a_dd` or `b` column would be ignored silently.
+    for orphan in ["a_d", "a_dd", "b", "b_d"] {
+        refused("orphan", &format!("gamma,alpha,l5,{orphan}\n0,0,2.2,0.1\n"), None, &[&format!("column `{orphan}` without `a`")]);
+    }
+}
+
+#[test]
+fn input_that_is_not_utf8_is_refused_with_the_place_named() {
+    // A value with bytes that are not UTF-8 text names its row and column; a header with them
+    // is an unknown column.
+    refused_bytes("not-utf8", b"gamma,alpha,l5\n0,0\xff\xfe,2.2\n", None, &["line 2 (row 1)", "column `alpha`", "not UTF-8 text"]);
+    refused_bytes("not-utf8-header", b"gamma,alpha,l5,\xffroll\n0,0,2.2,0\n", None, &["unknown column", "(column 4)"]);
+}
+
+#[test]
+fn an_output_that_cannot_be_written_is_an_error_that_leaves_nothing_behind() {
+    // Into a folder that does not exist, and onto a path that is a folder (the results are
+    // written, then cannot take the output's name): an error naming the output, a non-zero exit,
+    // no partial file left, the folder as it was.
+    let dir = scratch("unwritable");
+    let input = dir.join("in.csv");
+    std::fs::write(&input, STATES).unwrap();
+    let missing = dir.join("missing").join("out.csv");
+    let occupied = dir.join("occupied");
+    std::fs::create_dir_all(&occupied).unwrap();
+    for out in [&missing, &occupied] {
+        let run = gangway(&["solve", "--states", path(&input), "--out", path(out)]);
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success(), "{}: written", out.display());
+        assert!(stderr.contains(path(out)), "the error names {}: {stderr}", out.display());
+        let mut left: Vec<String> = std::fs::read_dir(&dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
+        left.sort();
+        assert_eq!(left, ["in.csv", "occupied"], "{}: left behind {left:?}", out.display());
+        assert_eq!(std::fs::read_dir(&occupied).unwrap().count(), 0, "the folder is as it was");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -426,3 +426,46 @@ fn gangway_forces_through_the_solver_match_an_inertial_formulation_on_a_moving_d
     }
     assert!(checked >= 40, "only {checked} of 60 sampled states were within the strokes");
 }
+
+#[test]
+fn mass_matrix_bias_and_gravity_match_an_independent_energy() {
+    // Each generated function on its own against the energy written from MODEL.md
+    // (tests/common/gangway_energy.rs), differentiated with hyper-dual numbers: M_ij = ∂²T/∂q̇_i∂q̇_j,
+    // the bias h(q, q̇) = Lagrange's equations at q̈ = 0 (Coriolis, centrifugal and gravity
+    // terms), gravity g(q) = ∂V/∂q; all ten coordinates, the base's six included.
+    let mut random = Random::new(20);
+    let still = independent::BaseTrajectory::still();
+    let constant = |v: &SVector<f64, 10>| -> [HyperDual64; 11] { std::array::from_fn(|i| HyperDual64::from(with_time(v, 0.0)[i])) };
+    for _ in 0..100 {
+        let p = random_parameters(&mut random);
+        let inputs = random_inputs(&mut random);
+        let (q, qd, _) = random_state(&mut random);
+        let d = gangway::DerivedParameters::new(&p);
+        let gravity = [inputs.gravity_x, inputs.gravity_y, inputs.gravity_z];
+
+        let expected_mass = nalgebra::SMatrix::<f64, 10, 10>::from_fn(|i, j| {
+            let rate: [HyperDual64; 11] = std::array::from_fn(|k| {
+                HyperDual64::new(0.0, if k == i { 1.0 } else { 0.0 }, if k == j { 1.0 } else { 0.0 }, 0.0)
+            });
+            independent::kinetic_energy(&p, &still, inputs.m_pp, &constant(&q), &rate).eps1eps2
+        });
+        assert_close("mass matrix", &gangway::mass_matrix(&d, &inputs, &q), &expected_mass, 1e-12);
+
+        let zero = SVector::<f64, 11>::zeros();
+        let expected_bias = lagrange(
+            |q, qd| independent::kinetic_energy(&p, &still, inputs.m_pp, q, qd),
+            |q| independent::potential_energy(&p, &still, inputs.m_pp, gravity, q),
+            &with_time(&q, 0.0),
+            &with_time(&qd, 0.0),
+            &zero,
+        );
+        assert_each_close("bias", &gangway::bias(&d, &inputs, &q, &qd), &expected_bias.fixed_rows::<10>(0).into_owned(), 1e-10, 1e-3);
+
+        let expected_gravity = SVector::<f64, 10>::from_fn(|j, _| {
+            let position: [HyperDual64; 11] =
+                std::array::from_fn(|i| HyperDual64::new(with_time(&q, 0.0)[i], if i == j { 1.0 } else { 0.0 }, 0.0, 0.0));
+            independent::potential_energy(&p, &still, inputs.m_pp, gravity, &position).eps1
+        });
+        assert_each_close("gravity", &gangway::gravity(&d, &inputs, &q), &expected_gravity, 1e-12, 1e-3);
+    }
+}

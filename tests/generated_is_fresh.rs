@@ -1,14 +1,34 @@
 //! `generated/` holds exactly what the models generate, and generation is deterministic.
 
+/// `git` run in `root` with `args`: its standard output, or `None` when git is missing or fails.
+fn git(root: &std::path::Path, args: &[&str]) -> Option<Vec<u8>> {
+    let output = std::process::Command::new("git").arg("-C").arg(root).args(args).output().ok()?;
+    output.status.success().then_some(output.stdout)
+}
+
 #[test]
 fn generated_directory_is_fresh() {
-    // Fails with the one-line fix when a model or the generator changed without regenerating.
+    // What the models generate now against the copy of generated/ committed at HEAD, not the
+    // working copy (the build script rewrites that before any test runs, so it always matches):
+    // a model or generator change committed without regenerating fails here with the one-line fix.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    if git(root, &["rev-parse", "--is-inside-work-tree"]).is_none() {
+        eprintln!("skipped: {} is not a git checkout (or git is missing), so there is no committed generated/ to compare", root.display());
+        return;
+    }
     let modules = gangway_codegen::generate_all(root, &root.join("models")).expect("the shipped models generate");
     let files = gangway_codegen::generated_files(&modules);
-    if let Err(stale) = gangway_codegen::check_fresh(&root.join("generated"), &files) {
-        panic!("{stale}");
+    let listing = git(root, &["ls-tree", "--name-only", "HEAD", "generated/"]).expect("HEAD lists generated/");
+    let committed: Vec<String> = String::from_utf8(listing).unwrap().lines().map(|l| l.trim_start_matches("generated/").to_owned()).collect();
+    let mut stale = Vec::new();
+    for (name, contents) in &files {
+        let copy = git(root, &["show", &format!("HEAD:generated/{name}")]);
+        if copy.as_deref() != Some(contents.as_bytes()) {
+            stale.push(name.clone());
+        }
     }
+    stale.extend(committed.iter().filter(|name| name.ends_with(".rs") && !files.iter().any(|(n, _)| n == *name)).cloned());
+    assert!(stale.is_empty(), "generated/ at HEAD is stale ({}): run `cargo build` and commit generated/", stale.join(", "));
 }
 
 #[test]

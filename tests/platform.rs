@@ -6,6 +6,17 @@ mod common;
 #[path = "common/newton_euler.rs"]
 mod newton_euler;
 
+#[path = "common/forward_kinematics.rs"]
+mod forward_kinematics;
+
+#[path = "common/gangway_energy.rs"]
+mod independent;
+
+#[path = "common/load_models.rs"]
+mod load_models;
+
+use load_models::{equivalent_cog_load, gangway_mass, gravity_and_acceleration_in_t, levelled, static_load};
+
 use common::Random;
 use gangway::machine::Wrench;
 use gangway::math::jet;
@@ -98,7 +109,7 @@ fn virtual_work_leg_forces_match_newton_euler_with_the_deck_moving() {
         let scale = reference.iter().map(|f| f.abs()).fold(0.0, f64::max);
         for i in 0..3 {
             assert!(
-                (virtual_work[i] - reference[i]).abs() <= 1e-9 * scale,
+                (virtual_work[i] - reference[i]).abs() <= 1e-12 * scale,
                 "F{}: virtual work {} vs Newton–Euler {}",
                 i + 1,
                 virtual_work[i],
@@ -132,7 +143,7 @@ fn the_full_solve_matches_newton_euler_with_the_levelled_platform_on_a_moving_de
         );
         let scale = reference.iter().map(|f| f.abs()).fold(0.0, f64::max);
         for i in 0..3 {
-            assert!((forces.legs[i] - reference[i]).abs() <= 1e-9 * scale, "F{}: {} vs {}", i + 1, forces.legs[i], reference[i]);
+            assert!((forces.legs[i] - reference[i]).abs() <= 1e-12 * scale, "F{}: {} vs {}", i + 1, forces.legs[i], reference[i]);
         }
     }
 }
@@ -319,4 +330,95 @@ fn power_balance_of_the_whole_mechanism_holds_on_a_still_deck() {
         let scale = terms.iter().map(|x| x.abs()).fold(1.0, f64::max);
         assert!((power - energy_rate).abs() <= 1e-10 * scale, "t = {t}: power {power} W vs dE/dt {energy_rate} W (terms {terms:?})");
     }
+}
+
+/// A commanded platform `[h, a, b]`, each `[value, rate, acceleration]`.
+fn commanded(x: [[f64; 3]; 3]) -> PlatformCommand {
+    PlatformCommand::Commanded { h: x[0].into(), a: x[1].into(), b: x[2].into() }
+}
+
+fn assert_wrench_close(what: &str, got: &Wrench, expected: &Wrench, tolerance: f64) {
+    let scale = expected.force.norm().max(expected.moment.norm());
+    assert!((got.force - expected.force).norm() <= tolerance * scale, "{what}: force {} vs {}", got.force, expected.force);
+    assert!((got.moment - expected.moment).norm() <= tolerance * scale, "{what}: moment {} vs {}", got.moment, expected.moment);
+}
+
+#[test]
+fn equivalent_cog_equals_the_full_load_at_rest_on_a_tilted_platform_on_a_rolled_yawed_deck() {
+    // Nothing moves, but the deck is rolled, pitched and yawed and the platform commanded to a
+    // tilt of its own: gravity in T is far from −z_T. At rest the exact wrench is the weight at the
+    // combined centre of gravity along the true gravity direction, so the two loads and the leg
+    // forces they give are the same.
+    let p = Parameters::default();
+    let machine = Machine::new(p);
+    let deck = DeckMotion { pose: [0.4, -0.3, 0.2, 0.15, -0.05, 0.8], rate: [0.0; 6], acceleration: [0.0; 6] };
+    for (a, b) in [(0.1, -0.07), (0.12, 0.09), (0.0, 0.0)] {
+        let state = State { t: 0.0, deck, platform: commanded([[0.66, 0.0, 0.0], [a, 0.0, 0.0], [b, 0.0, 0.0]]), gangway: still_gangway(80.0) };
+        let full = machine.solve(&state, LoadModel::Full).unwrap();
+        let cog = machine.solve(&state, LoadModel::EquivalentCog).unwrap();
+        assert_wrench_close(&format!("a = {a}, b = {b}"), &cog.load, &full.load, 1e-12);
+        let scale = full.legs.iter().map(|f| f.abs()).fold(0.0, f64::max);
+        for i in 0..3 {
+            assert!((full.legs[i] - cog.legs[i]).abs() <= 1e-12 * scale, "F{}: {:?} vs {:?}", i + 1, full.legs, cog.legs);
+        }
+        // Gravity in T is not along −z_T: the check could tell the true direction from −z_T.
+        let (gravity, _) = gravity_and_acceleration_in_t(&p, &deck, [[0.66, 0.0, 0.0], [a, 0.0, 0.0], [b, 0.0, 0.0]]);
+        assert!(gravity.xy().norm() > 0.05 * p.g, "gravity in T {gravity}");
+    }
+}
+
+#[test]
+fn the_static_force_equals_the_full_force_on_a_purely_translating_deck_with_the_gangway_still() {
+    // The deck surges, sways and heaves with accelerations but does not rotate, the platform is
+    // level and still relative to it, the gangway is still: every body has the T origin's
+    // acceleration, so the exact force is the total mass times (g − a), which is the static
+    // load's force.
+    let p = Parameters::default();
+    let machine = Machine::new(p);
+    let deck = DeckMotion { pose: [1.0, -0.5, 0.7, 0.0, 0.0, 0.0], rate: [0.4, -0.3, 0.8, 0.0, 0.0, 0.0], acceleration: [0.8, -0.6, 1.5, 0.0, 0.0, 0.0] };
+    for m_pp in [0.0, 80.0] {
+        let state = State { t: 0.0, deck, platform: PlatformCommand::Level { h: [p.h0, 0.0, 0.0].into() }, gangway: still_gangway(m_pp) };
+        let full = machine.solve(&state, LoadModel::Full).unwrap();
+        let point = machine.solve(&state, LoadModel::Static).unwrap();
+        assert!((point.load.force - full.load.force).norm() <= 1e-12 * full.load.force.norm(), "{} vs {}", point.load.force, full.load.force);
+        // And both are m·(g − a) with a the deck's own acceleration.
+        let expected = gangway_mass(&p, m_pp) * (Vector3::new(0.0, 0.0, -p.g) - Vector3::new(0.8, -0.6, 1.5));
+        assert!((full.load.force - expected).norm() <= 1e-12 * expected.norm(), "{} vs {expected}", full.load.force);
+    }
+}
+
+#[test]
+fn static_and_equivalent_cog_loads_match_their_definitions_on_a_moving_tilted_platform() {
+    // Random deck motion in six degrees of freedom, the platform commanded (moving) or levelled,
+    // the gangway moving: the static load is m·(g − a_T) in T with no moment, a_T the T origin's
+    // acceleration; the equivalent-cog load is the weight along the true gravity in T at every
+    // body's centre of mass. Both written here from MODEL.md's definitions and forward
+    // kinematics, sharing nothing with the solver.
+    let mut random = Random::new(33);
+    let mut checked = 0;
+    for case in 0..100 {
+        let p = random_parameters(&mut random);
+        let machine = Machine::new(p);
+        let deck = random_deck(&mut random);
+        let gangway = random_gangway(&mut random);
+        let h = [random.uniform(0.62, 0.68), random.uniform(-0.1, 0.1), random.uniform(-0.5, 0.5)];
+        let x = if case % 2 == 0 {
+            [h, [random.uniform(-0.12, 0.12), random.uniform(-0.3, 0.3), random.uniform(-1.0, 1.0)], [random.uniform(-0.12, 0.12), random.uniform(-0.3, 0.3), random.uniform(-1.0, 1.0)]]
+        } else {
+            levelled(&deck, h)
+        };
+        let platform = if case % 2 == 0 { commanded(x) } else { PlatformCommand::Level { h: h.into() } };
+        let state = State { t: 0.0, deck, platform, gangway };
+        let (point, cog) = match (machine.solve(&state, LoadModel::Static), machine.solve(&state, LoadModel::EquivalentCog)) {
+            (Ok(point), Ok(cog)) => (point, cog),
+            // A sampled pose may put a leg outside its stroke: that is the solver's business.
+            (Err(gangway::SolveError::LegOutOfStroke { .. }), _) => continue,
+            (Err(e), _) | (_, Err(e)) => panic!("{e}"),
+        };
+        assert_wrench_close("static", &point.load, &static_load(&p, &deck, x, gangway.m_pp), 1e-12);
+        assert_eq!(point.load.moment, Vector3::zeros(), "the static load has no moment");
+        assert_wrench_close("equivalent-cog", &cog.load, &equivalent_cog_load(&p, &deck, x, &gangway), 1e-12);
+        checked += 1;
+    }
+    assert!(checked >= 60, "only {checked} of 100 sampled states were within the strokes");
 }
