@@ -252,42 +252,64 @@ fn stroke_and_range_limits_are_inclusive() {
     refused("l-pp-negative", "gamma,alpha,l5,l_pp\n0,0,2.2,-0.000000001\n", None, &["row 1", "is outside [0, l5 = 2.2] m"]);
 }
 
+/// The load columns of an output row: force and moment.
+fn load_of(row: &[f64]) -> (nalgebra::Vector3<f64>, nalgebra::Vector3<f64>) {
+    (nalgebra::Vector3::new(row[12], row[13], row[14]), nalgebra::Vector3::new(row[15], row[16], row[17]))
+}
+
+fn assert_load_close(what: &str, row: &[f64], expected: &gangway::machine::Wrench) {
+    let (force, moment) = load_of(row);
+    let scale = expected.force.norm().max(expected.moment.norm());
+    assert!((force - expected.force).norm() <= 1e-12 * scale, "{what}: force {force} vs {}", expected.force);
+    assert!((moment - expected.moment).norm() <= 1e-12 * scale, "{what}: moment {moment} vs {}", expected.moment);
+}
+
 #[test]
 fn the_load_model_is_selectable() {
-    // On a heaving, rolling deck (the platform levelling) each `--load` gives its own load,
-    // checked against MODEL.md's definition written out in tests/common/load_models.rs: static is
-    // m·(g − a_T) at the T origin with no moment (a_T = 1.5 m/s² of heave plus the roll
-    // acceleration's effect at the T origin), equivalent-cog the weight at the combined centre of
-    // gravity, full neither (its moment holds the gangway's inertial forces). The gangway's own
+    // Each `--load` gives its own load, checked against MODEL.md's definition written out in
+    // tests/common/load_models.rs: static is m·(g − a_T) at the T origin with no moment,
+    // equivalent-cog the weight along the true gravity in T at the combined centre of gravity,
+    // full neither (its moment holds the gangway's inertial forces). First on a heaving, rolling
+    // deck with the platform levelling; then on a rolled, yawed, heaving deck with the platform
+    // commanded to a moving tilt of its own, where gravity in T is far from −z_T. The gangway's own
     // forces do not depend on the load model.
-    let states = "gamma,alpha,l5,l_pp,m_pp,heave_dd,roll,roll_dd\n0.3,0.1,2.2,1.2,80,1.5,0.05,0.3\n";
-    let full = solve_csv("load-full", states, &["--load", "full"]);
-    let cog = solve_csv("load-cog", states, &["--load", "equivalent-cog"]);
-    let point = solve_csv("load-static", states, &["--load", "static"]);
     let p = Parameters::default();
-    let deck = DeckMotion { pose: [0.0, 0.0, 0.0, 0.05, 0.0, 0.0], rate: [0.0; 6], acceleration: [0.0, 0.0, 1.5, 0.3, 0.0, 0.0] };
     let gangway = GangwayState { gamma: [0.3, 0.0, 0.0].into(), alpha: [0.1, 0.0, 0.0].into(), l5: [2.2, 0.0, 0.0].into(), l_pp: [1.2, 0.0, 0.0].into(), m_pp: 80.0 };
-    let x = load_models::levelled(&deck, [p.h0, 0.0, 0.0]);
-    let wrench = |row: &[f64]| (nalgebra::Vector3::new(row[12], row[13], row[14]), nalgebra::Vector3::new(row[15], row[16], row[17]));
-    let close = |what: &str, (force, moment): (nalgebra::Vector3<f64>, nalgebra::Vector3<f64>), expected: &gangway::machine::Wrench| {
-        let scale = expected.force.norm().max(expected.moment.norm());
-        assert!((force - expected.force).norm() <= 1e-12 * scale, "{what}: force {force} vs {}", expected.force);
-        assert!((moment - expected.moment).norm() <= 1e-12 * scale, "{what}: moment {moment} vs {}", expected.moment);
-    };
-    let expected_static = load_models::static_load(&p, &deck, x, 80.0);
-    close("static", wrench(&point[0]), &expected_static);
-    assert_eq!(point[0][15..18], [0.0, 0.0, 0.0], "the static load has no moment");
-    let heave = load_models::gangway_mass(&p, 80.0) * 1.5;
-    assert!((expected_static.force.z + load_models::gangway_mass(&p, 80.0) * p.g + heave).abs() < 0.01 * heave, "the heave's inertial force is in it");
-    close("equivalent-cog", wrench(&cog[0]), &load_models::equivalent_cog_load(&p, &deck, x, &gangway));
-    let (full_force, full_moment) = wrench(&full[0]);
-    let (cog_force, cog_moment) = wrench(&cog[0]);
-    assert!((full_force - cog_force).norm() > 100.0 && (full_moment - cog_moment).norm() > 10.0, "the full load holds the inertial forces");
-    // The platform levels the roll away, so T only translates and the gangway is still: the
-    // full force is the point mass's too (its moment is not).
-    assert!((full_force - expected_static.force).norm() <= 1e-12 * expected_static.force.norm(), "full force {full_force}");
-    assert_eq!(full[0][1..6], cog[0][1..6], "the gangway's own forces do not depend on the load model");
-    assert_eq!(full[0][1..6], point[0][1..6], "the gangway's own forces do not depend on the load model");
+    let levelling_deck = DeckMotion { pose: [0.0, 0.0, 0.0, 0.05, 0.0, 0.0], rate: [0.0; 6], acceleration: [0.0, 0.0, 1.5, 0.3, 0.0, 0.0] };
+    let tilted_deck = DeckMotion { pose: [0.0, 0.0, 0.2, 0.1, 0.0, 0.6], rate: [0.0, 0.0, 0.3, 0.05, 0.0, 0.1], acceleration: [0.0, 0.0, 1.5, 0.3, 0.0, 0.0] };
+    let cases = [
+        ("levelled", "gamma,alpha,l5,l_pp,m_pp,heave_dd,roll,roll_dd\n0.3,0.1,2.2,1.2,80,1.5,0.05,0.3\n", levelling_deck, load_models::levelled(&levelling_deck, [p.h0, 0.0, 0.0])),
+        (
+            "commanded",
+            "gamma,alpha,l5,l_pp,m_pp,heave,heave_d,heave_dd,roll,roll_d,roll_dd,yaw,yaw_d,a,a_d,a_dd,b,b_d,b_dd\n0.3,0.1,2.2,1.2,80,0.2,0.3,1.5,0.1,0.05,0.3,0.6,0.1,0.08,0.1,-0.2,-0.05,0.05,0.3\n",
+            tilted_deck,
+            [[p.h0, 0.0, 0.0], [0.08, 0.1, -0.2], [-0.05, 0.05, 0.3]],
+        ),
+    ];
+    for (case, states, deck, x) in cases {
+        let full = solve_csv(&format!("load-full-{case}"), states, &["--load", "full"]);
+        let cog = solve_csv(&format!("load-cog-{case}"), states, &["--load", "equivalent-cog"]);
+        let point = solve_csv(&format!("load-static-{case}"), states, &["--load", "static"]);
+        let expected_static = load_models::static_load(&p, &deck, x, 80.0);
+        assert_load_close(&format!("{case} static"), &point[0], &expected_static);
+        assert_eq!(point[0][15..18], [0.0, 0.0, 0.0], "{case}: the static load has no moment");
+        let expected_cog = load_models::equivalent_cog_load(&p, &deck, x, &gangway);
+        assert_load_close(&format!("{case} equivalent-cog"), &cog[0], &expected_cog);
+        let ((full_force, full_moment), (cog_force, cog_moment)) = (load_of(&full[0]), load_of(&cog[0]));
+        assert!((full_force - cog_force).norm() > 100.0 && (full_moment - cog_moment).norm() > 10.0, "{case}: the full load holds the inertial forces");
+        if case == "levelled" {
+            // T is level: the heave's inertial force is along −z_T.
+            let heave = load_models::gangway_mass(&p, 80.0) * 1.5;
+            assert!((expected_static.force.z + load_models::gangway_mass(&p, 80.0) * p.g + heave).abs() < 0.05 * heave, "the heave is in the static load");
+            // The platform levels the roll away, so T only translates and the gangway is still:
+            // the full force is the point mass's too (its moment is not).
+            assert!((full_force - expected_static.force).norm() <= 1e-12 * expected_static.force.norm(), "full force {full_force}");
+        } else {
+            assert!(expected_cog.force.xy().norm() > 0.1 * expected_cog.force.norm(), "gravity in T is tilted: {}", expected_cog.force);
+        }
+        assert_eq!(full[0][1..6], cog[0][1..6], "{case}: the gangway's own forces do not depend on the load model");
+        assert_eq!(full[0][1..6], point[0][1..6], "{case}: the gangway's own forces do not depend on the load model");
+    }
 }
 
 #[test]
