@@ -50,7 +50,9 @@ fn scaled_sum(cycles: &[Cycle], slope: f64) -> (f64, f64) {
     if largest == 0.0 {
         return (0.0, 0.0);
     }
-    (cycles.iter().map(|c| c.count * (c.range / largest).powf(slope)).sum(), largest)
+    // Whole slopes (the usual 3, 4, 5, 10) by repeated multiplication, several times faster.
+    let power = |x: f64| if slope.fract() == 0.0 && slope.abs() <= 64.0 { x.powi(slope as i32) } else { x.powf(slope) };
+    (cycles.iter().map(|c| c.count * power(c.range / largest)).sum(), largest)
 }
 
 /// The damage-equivalent load for Wöhler slope `slope` and `reference_cycles` cycles:
