@@ -335,4 +335,38 @@ mod tests {
         assert_eq!(error("g = \"fast\"\n"), "p.toml:1: parameter `g`: `\"fast\"` is not a number");
         assert!(error("g = \n").starts_with("p.toml: line 1:"));
     }
+
+    /// The project's own model document (`docs/model.md`) lists every parameter with its default,
+    /// and nothing else: a parameter added, renamed or given another default without the
+    /// document fails here.
+    #[test]
+    fn the_model_document_lists_every_parameter_with_its_default() {
+        let document = include_str!("../../docs/model.md");
+        let rows: std::collections::BTreeMap<String, Vec<f64>> = document
+            .lines()
+            .filter_map(|line| {
+                let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+                let name = cells.get(1)?.strip_prefix('`')?.strip_suffix('`')?;
+                let numbers = cells.get(2)?.trim_matches(|c| c == '[' || c == ']');
+                let values: Option<Vec<f64>> = numbers.split(',').map(|x| x.trim().parse().ok()).collect();
+                Some((name.to_owned(), values?))
+            })
+            .collect();
+        let parameters = Parameters::default().to_map();
+        for (name, value) in &parameters {
+            let expected: Vec<f64> = match value {
+                serde_json::Value::Array(items) => items.iter().filter_map(|v| v.as_f64()).collect(),
+                other => other.as_f64().into_iter().collect(),
+            };
+            if expected.is_empty() {
+                // An optional range, absent by default: named in the text.
+                assert!(document.contains(&format!("`{name}`")), "docs/model.md does not name `{name}`");
+                continue;
+            }
+            assert_eq!(rows.get(name), Some(&expected), "docs/model.md's default of `{name}`");
+        }
+        for name in rows.keys() {
+            assert!(parameters.contains_key(name), "docs/model.md lists `{name}`, which is not a parameter");
+        }
+    }
 }
