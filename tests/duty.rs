@@ -2,38 +2,30 @@
 //! `gangway run` reports for the same series, and every bad input refused with its place and no
 //! output left behind.
 
-use std::path::{Path, PathBuf};
+mod common;
+
 use std::process::{Command, Output};
 
+use common::{path, Random};
 use gangway::duty::{rainflow, Rainflow};
 
-fn scratch(case: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gangway-duty-{}-{case}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch(case: &str) -> std::path::PathBuf {
+    common::scratch("duty", case)
 }
 
 fn gangway(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_gangway")).args(args).output().expect("the binary runs")
 }
 
-fn path(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-/// A reproducible series of `n` samples: a random walk with random reversals (64-bit LCG).
+/// A reproducible series of `n` samples: a random walk, rounded now and then so that equal
+/// neighbours (plateaus) occur too.
 fn random_series(seed: u64, n: usize) -> Vec<f64> {
-    let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-    let mut next = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut random = Random::new(seed);
     let mut x = 0.0;
     (0..n)
         .map(|_| {
-            x += 10.0 * (next() - 0.5);
-            if next() < 0.1 {
+            x += random.uniform(-5.0, 5.0);
+            if random.uniform(0.0, 1.0) < 0.1 {
                 x = x.round();
             }
             x

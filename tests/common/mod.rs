@@ -66,3 +66,18 @@ pub fn assert_each_close<const N: usize>(
         );
     }
 }
+
+/// A fresh scratch directory for one test case, `gangway-<suite>-<pid>-<case>` under the system's
+/// temporary directory.
+pub fn scratch(suite: &str, case: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("gangway-{suite}-{}-{case}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a scratch directory");
+    dir
+}
+
+/// The path as text, for a command's arguments.
+pub fn path(p: &std::path::Path) -> &str {
+    p.to_str().expect("a UTF-8 path")
+}
+
