@@ -48,7 +48,7 @@ fn rainflow(c: &mut Criterion) {
     let settings = DutySettings::default();
     let mut group = c.benchmark_group("duty");
     group.sample_size(10);
-    group.bench_function("one hour at 100 Hz, six actuators", |b| b.iter(|| duty(black_box(&time), &actuators, &settings)));
+    group.bench_function("one hour at 100 Hz, six actuators", |b| b.iter(|| duty(black_box(&time), &actuators, &settings).expect("finite series")));
     group.finish();
 }
 

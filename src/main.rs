@@ -114,10 +114,17 @@ fn run(command: Command) -> Result<(), Failure> {
 fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, out: &Path) -> Result<(), Failure> {
     let pairs = columns.iter().map(|c| duty::column_argument(c)).collect::<Result<Vec<_>, _>>()?;
     let forces: Vec<&str> = pairs.iter().map(|(force, _)| force.as_str()).collect();
+    let mut stems = std::collections::BTreeSet::new();
+    if let Some(twice) = forces.iter().find(|f| !stems.insert(duty::file_stem(f))) {
+        return Err(duty::DutyError::DuplicateColumn((*twice).to_owned()).into());
+    }
     let settings = match settings {
         Some(path) => duty::load_settings(path, &forces)?,
         None => DutySettings::default(),
     };
+    if let Some(without) = settings.hydraulics.keys().find(|name| pairs.iter().any(|(f, speed)| f == *name && speed.is_none())) {
+        return Err(duty::DutyError::NoSpeed(without.clone()).into());
+    }
     let mut wanted: Vec<String> = Vec::new();
     for (force, speed) in &pairs {
         for name in std::iter::once(force).chain(speed) {
@@ -136,7 +143,7 @@ fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, ou
             speed: speed.as_deref().map(|s| (s, table.column(s))),
         })
         .collect();
-    let result = duty::duty(&table.time, &actuators, &settings);
+    let result = duty::duty(&table.time, &actuators, &settings)?;
     let staging = Staging::create(out)?;
     if let Err(e) = duty::write_duty(staging.path(), &result) {
         staging.discard();

@@ -64,8 +64,64 @@ fn rainflow_counts_obey_their_invariants_on_random_series() {
             assert_eq!((a.range, a.count), (b.range, b.count), "seed {seed}");
             assert_eq!(a.mean, -b.mean, "seed {seed}");
         }
-        assert_eq!(cycles, rainflow(&series), "seed {seed}: the streaming and the list count agree");
+        let mut reference = astm_rainflow(&series);
+        let mut counted = cycles.clone();
+        let key = |c: &gangway::duty::Cycle| (c.range.to_bits(), c.mean.to_bits(), c.count.to_bits());
+        reference.sort_by_key(key);
+        counted.sort_by_key(key);
+        assert_eq!(counted, reference, "seed {seed}: against a transcription of the standard's steps");
     }
+}
+
+/// ASTM E1049-85 §5.4.4 transcribed step by step over a list, written apart from the library's
+/// streaming counter: the peaks and valleys first, then the standard's steps with its starting
+/// point S kept as an index.
+fn astm_rainflow(series: &[f64]) -> Vec<gangway::duty::Cycle> {
+    // Peaks and valleys: the first and last samples, and every sample where the series turns.
+    let mut distinct: Vec<f64> = Vec::new();
+    for &x in series {
+        if distinct.last() != Some(&x) {
+            distinct.push(x);
+        }
+    }
+    let mut points: Vec<f64> = Vec::new();
+    for (k, &x) in distinct.iter().enumerate() {
+        let turns = k == 0 || k + 1 == distinct.len() || (x - distinct[k - 1]) * (distinct[k + 1] - x) < 0.0;
+        if turns {
+            points.push(x);
+        }
+    }
+    let cycle = |a: f64, b: f64, count: f64| gangway::duty::Cycle { range: (a - b).abs(), mean: (a + b) / 2.0, count };
+    let mut out = Vec::new();
+    let mut stack: Vec<f64> = Vec::new();
+    let mut start = 0; // S: the index in `stack` of the starting point
+    for point in points {
+        // Step 1: read the next peak or valley.
+        stack.push(point);
+        // Steps 2–5.
+        while stack.len() - start >= 3 {
+            let n = stack.len();
+            let x = (stack[n - 1] - stack[n - 2]).abs();
+            let y = (stack[n - 2] - stack[n - 3]).abs();
+            if x < y {
+                break;
+            }
+            if n - 3 == start {
+                // Y contains S: half a cycle; discard S, the next point becomes S.
+                out.push(cycle(stack[n - 3], stack[n - 2], 0.5));
+                start += 1;
+            } else {
+                // One cycle: discard Y's peak and valley.
+                out.push(cycle(stack[n - 3], stack[n - 2], 1.0));
+                stack.drain(n - 3..n - 1);
+            }
+        }
+    }
+    // Step 6: every range not counted is half a cycle.
+    for k in start..stack.len().saturating_sub(1) {
+        out.push(cycle(stack[k], stack[k + 1], 0.5));
+    }
+    out
 }
 
 /// `gangway duty` on a run's own time series reports the duty the run's summary reports for the
@@ -80,22 +136,64 @@ fn duty_of_a_runs_time_series_equals_the_runs_own_duty() {
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let series = dir.join("run/timeseries.csv");
     let out = dir.join("duty");
-    let duty = gangway(&["duty", path(&series), "--column", "F5:l5_d", "--column", "T1:gamma_d", "--column", "F2", "--out", path(&out)]);
+    let columns = ["F1:l1_d", "F2:l2_d", "F3:l3_d", "F4:l4_d", "F5:l5_d", "T1:gamma_d"];
+    let mut args = vec!["duty", path(&series)];
+    for c in &columns {
+        args.extend(["--column", c]);
+    }
+    args.extend(["--out", path(&out)]);
+    let duty = gangway(&args);
     assert!(duty.status.success(), "{}", String::from_utf8_lossy(&duty.stderr));
     let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("run/summary.json")).unwrap()).unwrap();
     let standalone: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("duty.json")).unwrap()).unwrap();
-    for name in ["F5", "T1"] {
+    for name in ["F1", "F2", "F3", "F4", "F5", "T1"] {
         assert_eq!(standalone["actuators"][name], summary["duty"]["actuators"][name], "{name}");
+        assert!(out.join(format!("duty_{name}.svg")).is_file(), "{name}'s histogram");
     }
     // Without its speed a force has cycles and equivalent loads but no power.
-    let f2 = &standalone["actuators"]["F2"];
-    assert_eq!(f2["damage_equivalent_load"], summary["duty"]["actuators"]["F2"]["damage_equivalent_load"]);
-    assert!(f2.get("power").is_none());
-    for plot in ["duty_F5.svg", "duty_T1.svg", "duty_F2.svg"] {
-        assert!(out.join(plot).is_file(), "{plot}");
-    }
+    let only_force = dir.join("only-force");
+    let run = gangway(&["duty", path(&series), "--column", "F2", "--out", path(&only_force)]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let f2: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(only_force.join("duty.json")).unwrap()).unwrap();
+    assert_eq!(f2["actuators"]["F2"]["damage_equivalent_load"], summary["duty"]["actuators"]["F2"]["damage_equivalent_load"]);
+    assert!(f2["actuators"]["F2"].get("power").is_none());
     for key in ["duration", "reference_cycles"] {
         assert_eq!(standalone[key], summary["duty"][key], "{key}");
+    }
+}
+
+/// The actuators' speeds in the time series are the rates of their lengths: the cylinder's power
+/// F4·l̇4 is the luffing torque's T2·α̇ (F4 = T2/(∂l4/∂α), l̇4 = (∂l4/∂α)·α̇), and each leg's rate
+/// agrees with central differences of its length.
+#[test]
+fn the_actuator_speeds_are_the_rates_of_their_lengths() {
+    let dir = scratch("speeds");
+    let scenario = std::fs::read_to_string("models/scenarios/transfer.toml").unwrap().replace("duration = 60.0", "duration = 8.0");
+    let scenario_path = dir.join("short.toml");
+    std::fs::write(&scenario_path, scenario).unwrap();
+    let run = gangway(&["run", path(&scenario_path), "--out", path(&dir.join("run"))]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let text = std::fs::read_to_string(dir.join("run/timeseries.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect();
+    let (f4, l4_d, t2, alpha_d) = (column("F4"), column("l4_d"), column("T2"), column("alpha_d"));
+    for row in &rows {
+        let (cylinder, torque) = (row[f4] * row[l4_d], row[t2] * row[alpha_d]);
+        assert!((cylinder - torque).abs() <= 1e-9 * torque.abs().max(1e-6), "F4·l̇4 = {cylinder} against T2·α̇ = {torque}");
+    }
+    let (t, step) = (column("t"), 0.01);
+    for leg in ["1", "2", "3"] {
+        let (length, rate) = (column(&format!("l{leg}")), column(&format!("l{leg}_d")));
+        let largest = rows.iter().map(|r| r[rate].abs()).fold(0.0, f64::max);
+        assert!(largest > 1e-3, "leg {leg} moves");
+        for k in 1..rows.len() - 1 {
+            assert!((rows[k + 1][t] - rows[k - 1][t] - 2.0 * step).abs() < 1e-9);
+            let difference = (rows[k + 1][length] - rows[k - 1][length]) / (2.0 * step);
+            // Central differences are second order: step² times the length's third derivative.
+            assert!((difference - rows[k][rate]).abs() < 1e-3 * largest, "leg {leg} at {}: {difference} against {}", rows[k][t], rows[k][rate]);
+        }
     }
 }
 
@@ -162,6 +260,8 @@ fn bad_duty_inputs_are_refused_with_their_place_and_leave_nothing() {
         (vec![path(&good).into(), "--column".into(), "G".into()], "no column `G`"),
         (vec![path(&good).into(), "--column".into(), "F:".into()], "`--column F:`"),
         (vec![path(&series("no-time.csv", "time,F\n0,1\n1,2\n")).into(), "--column".into(), "F".into()], "no column `t`"),
+        (vec![path(&good).into(), "--column".into(), "F".into(), "--column".into(), "F:v".into()], "`--column F` is given twice"),
+        (vec![path(&good).into(), "--column".into(), "F".into(), "--settings".into(), path(&dir.join("missing.toml")).into()], "missing.toml"),
     ];
     let settings_cases = [
         ("slopes = [3, 0]\n", "1: `slopes` must be positive and finite, found 0"),
@@ -170,8 +270,13 @@ fn bad_duty_inputs_are_refused_with_their_place_and_leave_nothing() {
         ("sn_curves = { G = { k = 1, m = 3 } }\n", "unknown actuator `G`"),
         ("slope = [3]\n", "unknown field `slope`"),
         ("[hydraulics]\ncylinders = { F = { piston_area = 0.01, rod_side_area = 0.02 } }\n", "2: `hydraulics.cylinders.F`: the rod side's annulus must be smaller"),
+        ("slopes = [3, 4, 3.0]\n", "1: `slopes` repeats a slope"),
+        ("[hydraulics]\nmotors = { F = { displacement = 1e-4 } }\n", "`F` is a force: a linear actuator is a cylinder"),
     ];
     let mut all = cases;
+    let no_speed = dir.join("no-speed.toml");
+    std::fs::write(&no_speed, "[hydraulics]\ncylinders = { F = { piston_area = 0.01, rod_side_area = 0.005 } }\n").unwrap();
+    all.push((vec![path(&good).into(), "--column".into(), "F".into(), "--settings".into(), path(&no_speed).into()], "hydraulics for `F` need its speed"));
     for (k, (text, expected)) in settings_cases.iter().enumerate() {
         let settings = dir.join(format!("settings-{k}.toml"));
         std::fs::write(&settings, text).unwrap();
@@ -200,6 +305,7 @@ fn a_bad_duty_table_in_a_scenario_names_its_key_and_line() {
         ("[duty]\nslopes = [-3]\n", "`duty.slopes` must be positive"),
         ("[duty]\nsn_curves = { F9 = { k = 1e12, m = 3 } }\n", "`duty.sn_curves`: unknown actuator `F9`: use F1, F2, F3, F4, F5, T1, legs"),
         ("[duty]\nreference_cycles = 0\n", "`duty.reference_cycles` must be positive"),
+        ("[duty]\nhydraulics = { cylinders = { T1 = { piston_area = 0.01, rod_side_area = 0.005 } } }\n", "`T1` is a torque: a rotary actuator is a motor"),
     ] {
         let source = format!("{text}\n{table}");
         let line = source.lines().count();

@@ -3,6 +3,7 @@
 
 use serde_json::{json, Map, Value};
 
+use super::error::DutyError;
 use super::fatigue::{damage_equivalent_load, miner_damage, RangeHistogram};
 use super::power::{FlowStatistics, PowerStatistics};
 use super::rainflow::{Cycle, Rainflow};
@@ -46,14 +47,44 @@ pub struct Duty {
     pub actuators: Vec<ActuatorDuty>,
 }
 
-/// The duty of `actuators` sampled at `time` (s, at least two samples, increasing; every series
-/// as long as `time` and finite: the callers check).
-pub fn duty(time: &[f64], actuators: &[ActuatorSeries], settings: &DutySettings) -> Duty {
+/// The duty of `actuators` sampled at `time` (s): at least two samples at increasing times, every
+/// series as long as `time` and finite, or the error says which is not.
+pub fn duty(time: &[f64], actuators: &[ActuatorSeries], settings: &DutySettings) -> Result<Duty, DutyError> {
+    check(time, actuators)?;
     let duration = time[time.len() - 1] - time[0];
     // One cycle per second of the series unless N_ref is given.
     let reference_cycles = settings.reference_cycles.unwrap_or(duration);
     let actuators = actuators.iter().map(|a| actuator_duty(time, a, settings, reference_cycles)).collect();
-    Duty { duration, reference_cycles, actuators }
+    Ok(Duty { duration, reference_cycles, actuators })
+}
+
+/// What [`duty`] needs of its series.
+fn check(time: &[f64], actuators: &[ActuatorSeries]) -> Result<(), DutyError> {
+    let bad = |column: &str, sample: usize, message: String| DutyError::Sample { column: column.to_owned(), sample, message };
+    if time.len() < 2 {
+        return Err(DutyError::TooFewSamples { file: "the series".to_owned(), samples: time.len() });
+    }
+    for (k, pair) in time.windows(2).enumerate() {
+        if !(pair[0].is_finite() && pair[1] > pair[0] && pair[1].is_finite()) {
+            return Err(bad("t", k + 1, format!("time {} s after {} s: times must be finite and increase", pair[1], pair[0])));
+        }
+    }
+    let mut names = std::collections::BTreeSet::new();
+    for a in actuators {
+        if !names.insert(a.name) {
+            return Err(bad(a.name, 0, "the actuator is named twice".to_owned()));
+        }
+        let series = std::iter::once((a.name, a.force)).chain(a.speed);
+        for (column, values) in series {
+            if values.len() != time.len() {
+                return Err(bad(column, values.len(), format!("{} samples for {} times", values.len(), time.len())));
+            }
+            if let Some(k) = values.iter().position(|x| !x.is_finite()) {
+                return Err(bad(column, k, format!("non-finite value {}", values[k])));
+            }
+        }
+    }
+    Ok(())
 }
 
 fn actuator_duty(time: &[f64], series: &ActuatorSeries, settings: &DutySettings, reference_cycles: f64) -> ActuatorDuty {

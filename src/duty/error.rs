@@ -16,6 +16,18 @@ pub enum DutyError {
     /// A value of a series file that cannot be used.
     #[error("{file}: line {line} (row {row}): column `{column}`: {message}")]
     Value { file: String, line: u64, row: u64, column: String, message: String },
+    /// A series handed to the library that cannot be analysed: its column and sample.
+    #[error("column `{column}`, sample {sample}: {message}")]
+    Sample { column: String, sample: usize, message: String },
+    /// A settings file that cannot be read.
+    #[error("{file}: {message}")]
+    Unreadable { file: String, message: String },
+    /// Hydraulics given for an actuator whose speed is not given.
+    #[error("hydraulics for `{0}` need its speed: give --column {0}:SPEED")]
+    NoSpeed(String),
+    /// Two columns named alike: the same force twice, or names whose plots share a file.
+    #[error("`--column {0}` is given twice, or shares its plot's file name with another column")]
+    DuplicateColumn(String),
     #[error("{file}: {samples} sample(s): a duty analysis needs at least two")]
     TooFewSamples { file: String, samples: usize },
     /// A `--column` argument that is not `FORCE` or `FORCE:SPEED`.

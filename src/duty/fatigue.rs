@@ -18,14 +18,18 @@ pub struct RangeHistogram {
 impl RangeHistogram {
     /// `bins` equal bins from 0 to the largest range (one bin of width 1 when every range is 0).
     pub fn equal_bins(cycles: &[Cycle], bins: usize) -> RangeHistogram {
+        assert!(bins >= 1, "a histogram has at least one bin");
         let largest = cycles.iter().map(|c| c.range).fold(0.0, f64::max);
         let top = if largest > 0.0 { largest } else { 1.0 };
-        let edges = (0..=bins).map(|k| top * k as f64 / bins as f64).collect();
+        let mut edges: Vec<f64> = (0..=bins).map(|k| top * k as f64 / bins as f64).collect();
+        // top·bins/bins can round below top: the last edge is the largest range itself.
+        edges[bins] = top;
         RangeHistogram::with_edges(cycles, edges)
     }
 
     /// The cycles sorted into `edges` (increasing, at least two).
     pub fn with_edges(cycles: &[Cycle], edges: Vec<f64>) -> RangeHistogram {
+        assert!(edges.len() >= 2 && edges.windows(2).all(|w| w[0] < w[1]), "bin edges are two or more increasing ranges");
         let bins = edges.len() - 1;
         let mut counts = vec![0.0; bins];
         let mut outside = 0.0;
@@ -126,6 +130,17 @@ mod tests {
         // 10 cycles of (10⁴⁰)¹⁰ = 10⁴⁰⁰ over K = 10³⁰⁰: 10¹⁰¹, though 10⁴⁰⁰ is no f64.
         let damage = miner_damage(&cycles, SnCurve { k: 1e300, m: 10.0 });
         assert!((damage / 1e101 - 1.0).abs() < 1e-9, "{damage}");
+    }
+
+    /// A largest range whose equal bins round (1.7000000000000002·20/20 = 1.7) still lands in the
+    /// last bin.
+    #[test]
+    fn the_largest_range_is_in_the_last_equal_bin() {
+        let cycles = [cycle(1.7000000000000002, 0.5), cycle(0.3, 1.0)];
+        let histogram = RangeHistogram::equal_bins(&cycles, 20);
+        assert_eq!(histogram.outside, 0.0);
+        assert_eq!(histogram.cycles.iter().sum::<f64>(), 1.5);
+        assert_eq!(histogram.cycles[19], 0.5);
     }
 
     #[test]

@@ -55,14 +55,14 @@ pub fn write_histograms(directory: &Path, duty: &Duty) -> Result<(), DutyError> 
 }
 
 /// An actuator's name as part of a file name.
-fn file_stem(name: &str) -> String {
+pub fn file_stem(name: &str) -> String {
     name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' || c == '-' { c } else { '_' }).collect()
 }
 
 /// Reads a settings file for `gangway duty` for the actuators `actuators`.
 pub fn load_settings(path: &Path, actuators: &[&str]) -> Result<DutySettings, DutyError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| DutyError::Series { file: file.clone(), message: e.to_string() })?;
+    let text = std::fs::read_to_string(path).map_err(|e| DutyError::Unreadable { file: file.clone(), message: e.to_string() })?;
     let line_of = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
     let spec: DutySpec = toml::from_str(&text).map_err(|e| DutyError::Settings {
         file: file.clone(),

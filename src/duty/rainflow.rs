@@ -42,7 +42,8 @@ impl Rainflow {
         Rainflow::default()
     }
 
-    /// Adds the next sample of the series, calling `count` for every cycle it closes.
+    /// Adds the next sample of the series (finite: a NaN has no place among turning points),
+    /// calling `count` for every cycle it closes.
     #[inline]
     pub fn push(&mut self, sample: f64, count: &mut impl FnMut(Cycle)) {
         let Some(pending) = self.pending else {
@@ -98,7 +99,8 @@ impl Rainflow {
     }
 }
 
-/// Every cycle of `series`, in the order they are counted (the residual's half cycles last).
+/// Every cycle of `series` (finite samples), in the order they are counted (the residual's half
+/// cycles last).
 pub fn rainflow(series: &[f64]) -> Vec<Cycle> {
     let mut cycles = Vec::new();
     let mut counter = Rainflow::new();

@@ -129,6 +129,11 @@ impl DutySettings {
                 return Err(place(slopes.span(), format!("`{prefix}slopes` needs at least one Wöhler slope")));
             }
             settings.slopes = slopes.get_ref().iter().map(|m| positive(*m, slopes.span(), "slopes")).collect::<Result<_, _>>()?;
+            let mut sorted = settings.slopes.clone();
+            sorted.sort_by(f64::total_cmp);
+            if sorted.windows(2).any(|w| w[0] == w[1]) {
+                return Err(place(slopes.span(), format!("`{prefix}slopes` repeats a slope")));
+            }
         }
         if let Some(n) = &spec.reference_cycles {
             settings.reference_cycles = Some(positive(*n.get_ref(), n.span(), "reference_cycles")?);
@@ -186,6 +191,9 @@ impl DutySettings {
                     return Err(place(cylinder.span(), format!("`{prefix}{key}`: the rod side's annulus must be smaller than the piston")));
                 }
                 for n in names(name, "hydraulics.cylinders")? {
+                    if n.starts_with('T') {
+                        return Err(place(cylinder.span(), format!("`{prefix}{key}`: `{n}` is a torque: a rotary actuator is a motor")));
+                    }
                     settings.hydraulics.insert(n, actuator);
                 }
             }
@@ -193,7 +201,12 @@ impl DutySettings {
                 let key = format!("hydraulics.motors.{}.displacement", name.get_ref());
                 let actuator = HydraulicActuator::Motor { displacement: positive(motor.get_ref().displacement, motor.span(), &key)? };
                 for n in names(name, "hydraulics.motors")? {
-                    settings.hydraulics.insert(n, actuator);
+                    if n.starts_with('F') {
+                        return Err(place(motor.span(), format!("`{prefix}{key}`: `{n}` is a force: a linear actuator is a cylinder")));
+                    }
+                    if settings.hydraulics.insert(n.clone(), actuator).is_some() {
+                        return Err(place(motor.span(), format!("`{prefix}{key}`: `{n}` is a cylinder already")));
+                    }
                 }
             }
         }

@@ -73,14 +73,16 @@ fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
     values.extend([f.T1, f.T2, f.F4, f.F5, f.F_pp, f.legs[0], f.legs[1], f.legs[2], f.leg_lengths[0], f.leg_lengths[1], f.leg_lengths[2]]);
     values.extend([f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z]);
     values.extend([sample.tip_error.x, sample.tip_error.y, sample.tip_error.z]);
+    values.extend([f.leg_rates[0], f.leg_rates[1], f.leg_rates[2], f.cylinder_rate]);
 }
 
-/// The time series' header: the input columns of `gangway solve`, its output columns, and the
-/// tip error (in the order the rows are written).
+/// The time series' header: the input columns of `gangway solve`, its output columns, the tip
+/// error, and the legs' and the luffing cylinder's extension rates (m/s, the speeds of F1–F4),
+/// in the order the rows are written.
 pub fn header() -> Vec<String> {
     let mut names = input_columns();
     names.extend(OUTPUT_COLUMNS.iter().skip(1).map(|s| (*s).to_owned()));
-    names.extend(["tip_error_x", "tip_error_y", "tip_error_z"].map(str::to_owned));
+    names.extend(["tip_error_x", "tip_error_y", "tip_error_z", "l1_d", "l2_d", "l3_d", "l4_d"].map(str::to_owned));
     names
 }
 
@@ -211,7 +213,7 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     let mut schemes: BTreeMap<Scheme, SchemeRecord> = comparisons.into_iter().collect();
     schemes.insert(main, scheme);
     let series: BTreeMap<&'static str, Vec<f64>> = forces.keys().copied().zip(force_series).collect();
-    let duty = actuator_duty(scenario, &time, &series, &speeds);
+    let duty = actuator_duty(scenario, &time, &series, &speeds)?;
     let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes, &duty);
     let summary_path = directory.join("summary.json");
     std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
@@ -222,7 +224,7 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
 }
 
 /// The duty of the scenario's own scheme: every actuator of [`DUTY_ACTUATORS`] with its speed.
-fn actuator_duty(scenario: &Scenario, time: &[f64], forces: &BTreeMap<&'static str, Vec<f64>>, speeds: &[Vec<f64>]) -> Duty {
+fn actuator_duty(scenario: &Scenario, time: &[f64], forces: &BTreeMap<&'static str, Vec<f64>>, speeds: &[Vec<f64>]) -> Result<Duty, DutyError> {
     const SPEEDS: [&str; 6] = ["l1_d", "l2_d", "l3_d", "l4_d", "l5_d", "gamma_d"];
     let actuators: Vec<ActuatorSeries> = DUTY_ACTUATORS
         .iter()

@@ -321,6 +321,9 @@ impl Source<'_> {
         if steps > MAX_STEPS as f64 {
             return Err(self.error(duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
         }
+        if steps < 1.0 {
+            return Err(self.error(time_step.span(), format!("`time_step` = {time_step_s} s is longer than `duration` = {duration_s} s: a run needs at least one step")));
+        }
         if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
             return Err(self.error(
                 time_step.span(),
@@ -602,5 +605,8 @@ m_pp = [10, 40, 70, 100]
         assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "I_top = [1, 2]")).contains("sweep `I_top`"));
         assert!(error(&GOOD.replace("m_pp = [10, 40, 70, 100]", "m_top = [10, -2]")).contains("sweep `m_top` = -2: must not be negative"));
         assert!(error(&GOOD.replace("duration = 10.0", "duration = 1e9")).contains("at most 3600000"));
+        // A step longer than the run leaves one sample: nothing to differentiate or count.
+        let one_sample = error(&GOOD.replace("time_step = 0.01", "time_step = 1e12"));
+        assert!(one_sample.starts_with("s.toml:4: `time_step` = 1000000000000 s is longer than `duration`"), "{one_sample}");
     }
 }
