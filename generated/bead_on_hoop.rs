@@ -2,7 +2,7 @@
 //! A bead sliding on a hoop of radius `r` that turns about the vertical axis at a prescribed angle `phi`; `theta` is the bead's angle from the bottom of the hoop.
 #![allow(non_snake_case, clippy::all, clippy::pedantic, unused_parens)]
 #[allow(unused_imports)]
-use nalgebra::{ComplexField, RealField};
+use nalgebra::{SimdComplexField, SimdRealField};
 /// Number of coordinates (2).
 pub const COORDINATE_COUNT: usize = 2;
 /// Names of the coordinates, in the order of every vector and matrix index.
@@ -70,7 +70,7 @@ pub struct DerivedParameters<S> {
     /// `0.5*m*r^2`
     pub half_times_m_times_r_squared: S,
 }
-impl<S: RealField + Copy> DerivedParameters<S> {
+impl<S: SimdRealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
@@ -88,14 +88,14 @@ impl<S: RealField + Copy> DerivedParameters<S> {
 }
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
-pub fn mass_matrix<S: RealField + Copy>(
+pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta = q[0];
     let zero: S = nalgebra::convert::<f64, S>(0.0);
-    let cos_theta = theta.cos();
+    let cos_theta = theta.simd_cos();
     let mass_theta_theta = d.m_times_r_squared;
     let mass_phi_phi = d.m_times_r_squared
         - d.m_times_r_squared * (cos_theta * cos_theta);
@@ -103,7 +103,7 @@ pub fn mass_matrix<S: RealField + Copy>(
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
-pub fn bias<S: RealField + Copy>(
+pub fn bias<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -112,7 +112,7 @@ pub fn bias<S: RealField + Copy>(
     let theta = q[0];
     let theta_d = qd[0];
     let phi_d = qd[1];
-    let (sin_theta, cos_theta) = theta.sin_cos();
+    let (sin_theta, cos_theta) = theta.simd_sin_cos();
     nalgebra::SVector::<
         S,
         2,
@@ -124,19 +124,19 @@ pub fn bias<S: RealField + Copy>(
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
-pub fn gravity<S: RealField + Copy>(
+pub fn gravity<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[0];
     let zero: S = nalgebra::convert::<f64, S>(0.0);
-    let sin_theta = theta.sin();
+    let sin_theta = theta.simd_sin();
     nalgebra::SVector::<S, 2>::from([d.g_times_m_times_r * sin_theta, zero])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
-pub fn inverse_dynamics<S: RealField + Copy>(
+pub fn inverse_dynamics<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -148,7 +148,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta_dd = qdd[0];
     let phi_d = qd[1];
     let phi_dd = qdd[1];
-    let (sin_theta, cos_theta) = theta.sin_cos();
+    let (sin_theta, cos_theta) = theta.simd_sin_cos();
     nalgebra::SVector::<
         S,
         2,
@@ -162,7 +162,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
-pub fn kinetic_energy<S: RealField + Copy>(
+pub fn kinetic_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -172,7 +172,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let theta_d = qd[0];
     let phi_d = qd[1];
     let half: S = nalgebra::convert::<f64, S>(0.5);
-    let cos_theta = theta.cos();
+    let cos_theta = theta.simd_cos();
     d.half_times_m_times_r_squared * (theta_d * theta_d)
         + half
             * ((d.m_times_r_squared - d.m_times_r_squared * (cos_theta * cos_theta))
@@ -180,12 +180,12 @@ pub fn kinetic_energy<S: RealField + Copy>(
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
-pub fn potential_energy<S: RealField + Copy>(
+pub fn potential_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> S {
     let theta = q[0];
-    let cos_theta = theta.cos();
+    let cos_theta = theta.simd_cos();
     -(d.g_times_m_times_r * cos_theta)
 }

@@ -2,7 +2,7 @@
 //! A cart on a horizontal rail carrying an inverted pendulum (a point mass on a massless pole); `theta` is measured from the upward vertical.
 #![allow(non_snake_case, clippy::all, clippy::pedantic, unused_parens)]
 #[allow(unused_imports)]
-use nalgebra::{ComplexField, RealField};
+use nalgebra::{SimdComplexField, SimdRealField};
 /// Number of coordinates (2).
 pub const COORDINATE_COUNT: usize = 2;
 /// Names of the coordinates, in the order of every vector and matrix index.
@@ -78,7 +78,7 @@ pub struct DerivedParameters<S> {
     /// `0.5*m_pole*l^2`
     pub half_times_m_pole_times_l_squared: S,
 }
-impl<S: RealField + Copy> DerivedParameters<S> {
+impl<S: SimdRealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
@@ -98,13 +98,13 @@ impl<S: RealField + Copy> DerivedParameters<S> {
 }
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
-pub fn mass_matrix<S: RealField + Copy>(
+pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta = q[1];
-    let cos_theta = theta.cos();
+    let cos_theta = theta.simd_cos();
     let mass_x_x = d.m_cart_plus_m_pole;
     let mass_x_theta = d.m_pole_times_l * cos_theta;
     let mass_theta_theta = d.m_pole_times_l_squared;
@@ -116,7 +116,7 @@ pub fn mass_matrix<S: RealField + Copy>(
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
-pub fn bias<S: RealField + Copy>(
+pub fn bias<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -124,7 +124,7 @@ pub fn bias<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[1];
     let theta_d = qd[1];
-    let sin_theta = theta.sin();
+    let sin_theta = theta.simd_sin();
     nalgebra::SVector::<
         S,
         2,
@@ -135,19 +135,19 @@ pub fn bias<S: RealField + Copy>(
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
-pub fn gravity<S: RealField + Copy>(
+pub fn gravity<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
     let theta = q[1];
     let zero: S = nalgebra::convert::<f64, S>(0.0);
-    let sin_theta = theta.sin();
+    let sin_theta = theta.simd_sin();
     nalgebra::SVector::<S, 2>::from([zero, -(d.g_times_m_pole_times_l * sin_theta)])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
-pub fn inverse_dynamics<S: RealField + Copy>(
+pub fn inverse_dynamics<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -158,7 +158,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta = q[1];
     let theta_d = qd[1];
     let theta_dd = qdd[1];
-    let (sin_theta, cos_theta) = theta.sin_cos();
+    let (sin_theta, cos_theta) = theta.simd_sin_cos();
     nalgebra::SVector::<
         S,
         2,
@@ -171,7 +171,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
-pub fn kinetic_energy<S: RealField + Copy>(
+pub fn kinetic_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -180,7 +180,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let x_d = qd[0];
     let theta = q[1];
     let theta_d = qd[1];
-    let cos_theta = theta.cos();
+    let cos_theta = theta.simd_cos();
     x_d
         * (d.m_pole_times_l * cos_theta * theta_d
             + d.half_times_m_cart_plus_m_pole * x_d)
@@ -188,12 +188,12 @@ pub fn kinetic_energy<S: RealField + Copy>(
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
-pub fn potential_energy<S: RealField + Copy>(
+pub fn potential_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> S {
     let theta = q[1];
-    let cos_theta = theta.cos();
+    let cos_theta = theta.simd_cos();
     d.g_times_m_pole_times_l * cos_theta
 }

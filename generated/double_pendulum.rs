@@ -2,7 +2,7 @@
 //! A double pendulum of two point masses on massless rods in the x-z plane; both angles are measured from the downward vertical.
 #![allow(non_snake_case, clippy::all, clippy::pedantic, unused_parens)]
 #[allow(unused_imports)]
-use nalgebra::{ComplexField, RealField};
+use nalgebra::{SimdComplexField, SimdRealField};
 /// Number of coordinates (2).
 pub const COORDINATE_COUNT: usize = 2;
 /// Names of the coordinates, in the order of every vector and matrix index.
@@ -84,7 +84,7 @@ pub struct DerivedParameters<S> {
     /// `0.5*m2*l2^2`
     pub half_times_m2_times_l2_squared: S,
 }
-impl<S: RealField + Copy> DerivedParameters<S> {
+impl<S: SimdRealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
@@ -106,14 +106,14 @@ impl<S: RealField + Copy> DerivedParameters<S> {
 }
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
-pub fn mass_matrix<S: RealField + Copy>(
+pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SMatrix<S, 2, 2> {
     let theta1 = q[0];
     let theta2 = q[1];
-    let cos_theta1_minus_theta2 = (theta1 - theta2).cos();
+    let cos_theta1_minus_theta2 = (theta1 - theta2).simd_cos();
     let mass_theta1_theta1 = d.l1_times_l1_times_m1_plus_m2;
     let mass_theta1_theta2 = d.m2_times_l1_times_l2 * cos_theta1_minus_theta2;
     let mass_theta2_theta2 = d.m2_times_l2_squared;
@@ -128,7 +128,7 @@ pub fn mass_matrix<S: RealField + Copy>(
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
-pub fn bias<S: RealField + Copy>(
+pub fn bias<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -138,10 +138,10 @@ pub fn bias<S: RealField + Copy>(
     let theta1_d = qd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
-    let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
     let theta1_minus_theta2 = theta1 - theta2;
     let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .sin_cos();
+        .simd_sin_cos();
     nalgebra::SVector::<
         S,
         2,
@@ -155,17 +155,17 @@ pub fn bias<S: RealField + Copy>(
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
-pub fn gravity<S: RealField + Copy>(
+pub fn gravity<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
     let theta1 = q[0];
     let theta2 = q[1];
-    let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
     let theta1_minus_theta2 = theta1 - theta2;
     let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .sin_cos();
+        .simd_sin_cos();
     nalgebra::SVector::<
         S,
         2,
@@ -177,7 +177,7 @@ pub fn gravity<S: RealField + Copy>(
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
-pub fn inverse_dynamics<S: RealField + Copy>(
+pub fn inverse_dynamics<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -190,10 +190,10 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let theta2 = q[1];
     let theta2_d = qd[1];
     let theta2_dd = qdd[1];
-    let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
     let theta1_minus_theta2 = theta1 - theta2;
     let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .sin_cos();
+        .simd_sin_cos();
     nalgebra::SVector::<
         S,
         2,
@@ -211,7 +211,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
-pub fn kinetic_energy<S: RealField + Copy>(
+pub fn kinetic_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
@@ -221,7 +221,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let theta1_d = qd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
-    let cos_theta1_minus_theta2 = (theta1 - theta2).cos();
+    let cos_theta1_minus_theta2 = (theta1 - theta2).simd_cos();
     theta1_d
         * (d.m2_times_l1_times_l2 * cos_theta1_minus_theta2 * theta2_d
             + d.kinetic_energy_coefficient1 * theta1_d)
@@ -229,17 +229,17 @@ pub fn kinetic_energy<S: RealField + Copy>(
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
-pub fn potential_energy<S: RealField + Copy>(
+pub fn potential_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> S {
     let theta1 = q[0];
     let theta2 = q[1];
-    let (sin_theta1, cos_theta1) = theta1.sin_cos();
+    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
     let theta1_minus_theta2 = theta1 - theta2;
     let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .sin_cos();
+        .simd_sin_cos();
     -(cos_theta1
         * (d.g_times_l1_times_m1_plus_m2
             + d.g_times_m2_times_l2 * cos_theta1_minus_theta2))

@@ -4,7 +4,7 @@
 Moving-base variant: six local base coordinates follow the gangway's own; their positions are zero at the instant of evaluation, their rates are the base's twist in the base frame, and their generalized forces are the wrench that the base applies to the mechanism (force, then moment about the base origin, in the base frame).*/
 #![allow(non_snake_case, clippy::all, clippy::pedantic, unused_parens)]
 #[allow(unused_imports)]
-use nalgebra::{ComplexField, RealField};
+use nalgebra::{SimdComplexField, SimdRealField};
 /// Number of coordinates (10).
 pub const COORDINATE_COUNT: usize = 10;
 /// Names of the coordinates, in the order of every vector and matrix index.
@@ -736,7 +736,7 @@ pub struct DerivedParameters<S> {
     /// `0.5*m_tele`
     pub half_times_m_tele: S,
 }
-impl<S: RealField + Copy> DerivedParameters<S> {
+impl<S: SimdRealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
@@ -759,13 +759,14 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let constant_8: S = nalgebra::convert::<f64, S>(8.0);
         let minus_constant_8: S = nalgebra::convert::<f64, S>(-8.0);
         let sigma_plus_psi_c = d.sigma + d.psi_c;
-        let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c.sin_cos();
+        let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c
+            .simd_sin_cos();
         let l_b2_squared = d.l_b2 * d.l_b2;
         let l_b2_squared_times_m_cyl_rod = l_b2_squared * d.m_cyl_rod;
         let mass_gamma_gamma_coefficient1_term1 = l_b2_squared * d.m_cyl_rod
             * d.d_cyl_rod;
         let l_b1_squared = d.l_b1 * d.l_b1;
-        let (sin_psi_c, cos_psi_c) = d.psi_c.sin_cos();
+        let (sin_psi_c, cos_psi_c) = d.psi_c.simd_sin_cos();
         let mass_gamma_gamma_coefficient3_term1 = d.m_cyl_barrel
             * (d.d_cyl_barrel * d.d_cyl_barrel);
         let m_cyl_rod_times_d_cyl_rod_squared = d.m_cyl_rod
@@ -1645,7 +1646,7 @@ impl<S: RealField + Copy> DerivedParameters<S> {
 }
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
-pub fn mass_matrix<S: RealField + Copy>(
+pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
@@ -1659,7 +1660,7 @@ pub fn mass_matrix<S: RealField + Copy>(
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let zero: S = nalgebra::convert::<f64, S>(0.0);
     let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let mass_gamma_gamma_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
     let mass_gamma_gamma_term2 = sin_alpha * d.cos_sigma_plus_psi_c
@@ -1667,7 +1668,7 @@ pub fn mass_matrix<S: RealField + Copy>(
     let mass_gamma_gamma_term3 = d.mass_gamma_gamma_coefficient2
         + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_term2
         + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_term1;
-    let mass_gamma_gamma_term4 = one / (minus_two * mass_gamma_gamma_term3).sqrt();
+    let mass_gamma_gamma_term4 = one / (minus_two * mass_gamma_gamma_term3).simd_sqrt();
     let mass_gamma_gamma_term5 = d.mass_gamma_gamma_coefficient1
         * mass_gamma_gamma_term4;
     let inverse_mass_gamma_gamma_term3 = one / mass_gamma_gamma_term3;
@@ -1699,7 +1700,7 @@ pub fn mass_matrix<S: RealField + Copy>(
         + d.parameters.I_pp[0] + d.mass_gamma_gamma_coefficient6
         + mass_gamma_gamma_term12 + mass_gamma_gamma_term13
         + l_pp_squared * cos_alpha_squared * m_pp;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
     let mass_gamma_base_x_term1 = m_tele_times_l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let mass_gamma_base_x_term2 = cos_alpha * mass_gamma_base_x_term1;
@@ -2053,7 +2054,7 @@ pub fn mass_matrix<S: RealField + Copy>(
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
-pub fn bias<S: RealField + Copy>(
+pub fn bias<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
@@ -2080,8 +2081,8 @@ pub fn bias<S: RealField + Copy>(
     let minus_quarter: S = nalgebra::convert::<f64, S>(-0.25);
     let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
     let l_pp_squared = l_pp * l_pp;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let cos_alpha_squared = cos_alpha * cos_alpha;
     let cos_gamma_squared = cos_gamma * cos_gamma;
     let l_pp_times_sin_alpha = l_pp * sin_alpha;
@@ -2104,7 +2105,7 @@ pub fn bias<S: RealField + Copy>(
         + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_term6
         + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_term7;
     let inverse_bias_gamma_term8 = one / bias_gamma_term8;
-    let bias_gamma_term9 = one / (minus_two * bias_gamma_term8).sqrt();
+    let bias_gamma_term9 = one / (minus_two * bias_gamma_term8).simd_sqrt();
     let bias_gamma_term10 = d.bias_gamma_coefficient10 * bias_gamma_term9;
     let bias_gamma_term11 = d.bias_gamma_coefficient11 * inverse_bias_gamma_term8;
     let bias_gamma_term12 = inverse_bias_gamma_term8
@@ -3029,7 +3030,7 @@ pub fn bias<S: RealField + Copy>(
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
-pub fn gravity<S: RealField + Copy>(
+pub fn gravity<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
@@ -3044,8 +3045,8 @@ pub fn gravity<S: RealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let gravity_gamma_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let cos_alpha_times_gravity_gamma_term1 = cos_alpha * gravity_gamma_term1;
@@ -3056,7 +3057,7 @@ pub fn gravity<S: RealField + Copy>(
     let gravity_gamma_term4 = d.mass_gamma_gamma_coefficient2
         + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_term3
         + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_term2;
-    let gravity_gamma_term5 = one / (minus_two * gravity_gamma_term4).sqrt();
+    let gravity_gamma_term5 = one / (minus_two * gravity_gamma_term4).simd_sqrt();
     let gravity_gamma_term6 = d.l_b2_times_m_cyl_rod
         + d.mass_gamma_base_x_coefficient1 * gravity_gamma_term5;
     let gravity_gamma_term7 = cos_alpha_times_gravity_gamma_term1
@@ -3138,7 +3139,7 @@ pub fn gravity<S: RealField + Copy>(
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
-pub fn inverse_dynamics<S: RealField + Copy>(
+pub fn inverse_dynamics<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
@@ -3173,7 +3174,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let two: S = nalgebra::convert::<f64, S>(2.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
     let cos_gamma_times_base_rotation_x_d = cos_gamma * base_rotation_x_d;
     let sin_gamma_times_base_rotation_y_d = sin_gamma * base_rotation_y_d;
     let angular_velocity_slewing_x = cos_gamma_times_base_rotation_x_d
@@ -3186,7 +3187,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let euler_moment_slewing_base_z = d.minus_I_slew_0_plus_I_slew_1
         * angular_velocity_slewing_x * angular_velocity_slewing_y
         + d.parameters.I_slew[2] * angular_acceleration_slewing_z;
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let angular_velocity_slewing_z = gamma_d + base_rotation_z_d;
     let angular_velocity_arm_z = -(sin_alpha * angular_velocity_slewing_x)
         + cos_alpha * angular_velocity_slewing_z;
@@ -3226,7 +3227,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let d_height_squared = d_height * d_height;
     let d_radial_squared = d_radial * d_radial;
     let l4_term1 = d_height_squared + d_radial_squared;
-    let l4 = l4_term1.sqrt();
+    let l4 = l4_term1.simd_sqrt();
     let inverse_l4 = one / l4;
     let cos_cylinder_elevation = d_radial * inverse_l4;
     let angular_velocity_cylinder_x_term1 = cos_cylinder_elevation
@@ -3522,7 +3523,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
-pub fn kinetic_energy<S: RealField + Copy>(
+pub fn kinetic_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
@@ -3547,8 +3548,8 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let l_pp_times_sin_alpha = l_pp * sin_alpha;
     let h_b_plus_l_pp_times_sin_alpha = d.parameters.h_b + l_pp_times_sin_alpha;
     let h_b_times_sin_alpha_plus_l_pp = d.parameters.h_b * sin_alpha + l_pp;
@@ -3565,7 +3566,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let kinetic_energy_term3 = d.mass_gamma_gamma_coefficient2
         + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_term2
         + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_term1;
-    let kinetic_energy_term4 = one / (minus_two * kinetic_energy_term3).sqrt();
+    let kinetic_energy_term4 = one / (minus_two * kinetic_energy_term3).simd_sqrt();
     let kinetic_energy_term5 = d.mass_gamma_gamma_coefficient1 * kinetic_energy_term4;
     let inverse_kinetic_energy_term3 = one / kinetic_energy_term3;
     let kinetic_energy_term6 = d.l_b2_squared_times_m_cyl_rod + kinetic_energy_term5
@@ -3852,7 +3853,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
-pub fn potential_energy<S: RealField + Copy>(
+pub fn potential_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
@@ -3867,8 +3868,8 @@ pub fn potential_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let potential_energy_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let potential_energy_term2 = cos_alpha * d.cos_sigma_plus_psi_c
@@ -3880,7 +3881,7 @@ pub fn potential_energy<S: RealField + Copy>(
             * (d.mass_gamma_gamma_coefficient2
                 + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_term3
                 + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_term2))
-            .sqrt();
+            .simd_sqrt();
     let potential_energy_term5 = d.l_b2_times_m_cyl_rod
         + d.mass_gamma_base_x_coefficient1 * potential_energy_term4;
     let potential_energy_term6 = cos_alpha * potential_energy_term1

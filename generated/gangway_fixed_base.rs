@@ -4,7 +4,7 @@
 Fixed-base variant: the base frame is taken as inertial (no base coordinates).*/
 #![allow(non_snake_case, clippy::all, clippy::pedantic, unused_parens)]
 #[allow(unused_imports)]
-use nalgebra::{ComplexField, RealField};
+use nalgebra::{SimdComplexField, SimdRealField};
 /// Number of coordinates (4).
 pub const COORDINATE_COUNT: usize = 4;
 /// Names of the coordinates, in the order of every vector and matrix index.
@@ -347,7 +347,7 @@ pub struct DerivedParameters<S> {
     /// `l_b1*sin(psi_c)*(-m_cyl_barrel*d_cyl_barrel + m_cyl_rod*d_cyl_rod)`
     pub potential_energy_coefficient3: S,
 }
-impl<S: RealField + Copy> DerivedParameters<S> {
+impl<S: SimdRealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
@@ -369,10 +369,11 @@ impl<S: RealField + Copy> DerivedParameters<S> {
         let four: S = nalgebra::convert::<f64, S>(4.0);
         let minus_constant_8: S = nalgebra::convert::<f64, S>(-8.0);
         let sigma_plus_psi_c = d.sigma + d.psi_c;
-        let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c.sin_cos();
+        let (sin_sigma_plus_psi_c, cos_sigma_plus_psi_c) = sigma_plus_psi_c
+            .simd_sin_cos();
         let l_b2_squared = d.l_b2 * d.l_b2;
         let l_b1_squared = d.l_b1 * d.l_b1;
-        let (sin_psi_c, cos_psi_c) = d.psi_c.sin_cos();
+        let (sin_psi_c, cos_psi_c) = d.psi_c.simd_sin_cos();
         let mass_gamma_gamma_coefficient3_term1 = d.m_cyl_barrel
             * (d.d_cyl_barrel * d.d_cyl_barrel);
         let m_cyl_rod_times_d_cyl_rod_squared = d.m_cyl_rod
@@ -678,7 +679,7 @@ impl<S: RealField + Copy> DerivedParameters<S> {
 }
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
-pub fn mass_matrix<S: RealField + Copy>(
+pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
@@ -690,7 +691,7 @@ pub fn mass_matrix<S: RealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let zero: S = nalgebra::convert::<f64, S>(0.0);
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let mass_gamma_gamma_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
     let mass_gamma_gamma_term2 = sin_alpha * d.cos_sigma_plus_psi_c
@@ -698,7 +699,7 @@ pub fn mass_matrix<S: RealField + Copy>(
     let mass_gamma_gamma_term3 = d.mass_gamma_gamma_coefficient2
         + d.l_b1_times_l_b2_times_sin_psi_c * mass_gamma_gamma_term2
         + d.l_b1_times_l_b2_times_cos_psi_c * mass_gamma_gamma_term1;
-    let mass_gamma_gamma_term4 = one / (minus_two * mass_gamma_gamma_term3).sqrt();
+    let mass_gamma_gamma_term4 = one / (minus_two * mass_gamma_gamma_term3).simd_sqrt();
     let mass_gamma_gamma_term5 = d.mass_gamma_gamma_coefficient1
         * mass_gamma_gamma_term4;
     let inverse_mass_gamma_gamma_term3 = one / mass_gamma_gamma_term3;
@@ -760,7 +761,7 @@ pub fn mass_matrix<S: RealField + Copy>(
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
-pub fn bias<S: RealField + Copy>(
+pub fn bias<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
@@ -783,9 +784,9 @@ pub fn bias<S: RealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_quarter: S = nalgebra::convert::<f64, S>(-0.25);
     let l_pp_squared = l_pp * l_pp;
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let cos_alpha_squared = cos_alpha * cos_alpha;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
     let bias_gamma_term1 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
     let bias_gamma_term2 = cos_alpha * d.cos_sigma_plus_psi_c
@@ -794,7 +795,7 @@ pub fn bias<S: RealField + Copy>(
         + d.l_b1_times_l_b2_times_sin_psi_c * bias_gamma_term1
         + d.l_b1_times_l_b2_times_cos_psi_c * bias_gamma_term2;
     let inverse_bias_gamma_term3 = one / bias_gamma_term3;
-    let bias_gamma_term4 = one / (minus_two * bias_gamma_term3).sqrt();
+    let bias_gamma_term4 = one / (minus_two * bias_gamma_term3).simd_sqrt();
     let m_tele_times_l5 = d.parameters.m_tele * l5;
     let bias_gamma_term5 = inverse_bias_gamma_term3
         * (bias_gamma_term2
@@ -941,7 +942,7 @@ pub fn bias<S: RealField + Copy>(
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
-pub fn gravity<S: RealField + Copy>(
+pub fn gravity<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
@@ -956,8 +957,8 @@ pub fn gravity<S: RealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let gravity_gamma_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let cos_alpha_times_gravity_gamma_term1 = cos_alpha * gravity_gamma_term1;
@@ -968,7 +969,7 @@ pub fn gravity<S: RealField + Copy>(
     let gravity_gamma_term4 = d.mass_gamma_gamma_coefficient2
         + d.l_b1_times_l_b2_times_sin_psi_c * gravity_gamma_term3
         + d.l_b1_times_l_b2_times_cos_psi_c * gravity_gamma_term2;
-    let gravity_gamma_term5 = one / (minus_two * gravity_gamma_term4).sqrt();
+    let gravity_gamma_term5 = one / (minus_two * gravity_gamma_term4).simd_sqrt();
     let gravity_gamma_term6 = cos_alpha_times_gravity_gamma_term1
         + gravity_gamma_term2
             * (d.l_b2_times_m_cyl_rod + d.bias_gamma_coefficient14 * gravity_gamma_term5)
@@ -1019,7 +1020,7 @@ pub fn gravity<S: RealField + Copy>(
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
-pub fn inverse_dynamics<S: RealField + Copy>(
+pub fn inverse_dynamics<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
@@ -1046,7 +1047,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let two: S = nalgebra::convert::<f64, S>(2.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let euler_moment_slewing_base_z = d.parameters.I_slew[2] * gamma_dd;
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let angular_acceleration_arm_x = cos_alpha * gamma_d * alpha_d
         + sin_alpha * gamma_dd;
     let angular_velocity_arm_y = -alpha_d;
@@ -1055,7 +1056,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
         * angular_acceleration_arm_x
         + d.euler_moment_main_arm_x_coefficient2 * angular_velocity_arm_y
             * angular_velocity_arm_z;
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
     let origin_acceleration_slewing_y = sin_gamma * gravity_x - cos_gamma * gravity_y;
     let origin_acceleration_cylinder_y = origin_acceleration_slewing_y
         + d.l_b1_times_cos_psi_c * gamma_dd;
@@ -1068,7 +1069,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
     let d_radial = -d.l_b1_times_cos_psi_c + d.parameters.l_b2 * d_radial_term1;
     let d_radial_squared = d_radial * d_radial;
     let l4_term1 = d_height_squared + d_radial_squared;
-    let l4 = l4_term1.sqrt();
+    let l4 = l4_term1.simd_sqrt();
     let inverse_l4 = one / l4;
     let sin_cylinder_elevation = d_height * inverse_l4;
     let angular_velocity_cylinder_x = sin_cylinder_elevation * gamma_d;
@@ -1245,7 +1246,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
-pub fn kinetic_energy<S: RealField + Copy>(
+pub fn kinetic_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
@@ -1263,7 +1264,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let l_pp_squared = l_pp * l_pp;
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let gamma_d_squared = gamma_d * gamma_d;
     let alpha_d_squared = alpha_d * alpha_d;
     let kinetic_energy_term1 = cos_alpha * d.cos_sigma_plus_psi_c
@@ -1273,7 +1274,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
     let kinetic_energy_term3 = d.mass_gamma_gamma_coefficient2
         + d.l_b1_times_l_b2_times_sin_psi_c * kinetic_energy_term2
         + d.l_b1_times_l_b2_times_cos_psi_c * kinetic_energy_term1;
-    let kinetic_energy_term4 = one / (minus_two * kinetic_energy_term3).sqrt();
+    let kinetic_energy_term4 = one / (minus_two * kinetic_energy_term3).simd_sqrt();
     let kinetic_energy_term5 = d.mass_gamma_gamma_coefficient1 * kinetic_energy_term4;
     let inverse_kinetic_energy_term3 = one / kinetic_energy_term3;
     let kinetic_energy_term6 = l5
@@ -1330,7 +1331,7 @@ pub fn kinetic_energy<S: RealField + Copy>(
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
-pub fn potential_energy<S: RealField + Copy>(
+pub fn potential_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
@@ -1345,8 +1346,8 @@ pub fn potential_energy<S: RealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.sin_cos();
+    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
     let potential_energy_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let potential_energy_term2 = cos_alpha * d.cos_sigma_plus_psi_c
@@ -1358,7 +1359,7 @@ pub fn potential_energy<S: RealField + Copy>(
             * (d.mass_gamma_gamma_coefficient2
                 + d.l_b1_times_l_b2_times_sin_psi_c * potential_energy_term3
                 + d.l_b1_times_l_b2_times_cos_psi_c * potential_energy_term2))
-            .sqrt();
+            .simd_sqrt();
     let potential_energy_term5 = d.l_b2_times_m_cyl_rod
         + d.bias_gamma_coefficient14 * potential_energy_term4;
     let potential_energy_term6 = cos_alpha * potential_energy_term1

@@ -2,7 +2,7 @@
 //! A simple pendulum: a point mass on a massless rod swinging in the x-z plane; `theta` is measured from the downward vertical.
 #![allow(non_snake_case, clippy::all, clippy::pedantic, unused_parens)]
 #[allow(unused_imports)]
-use nalgebra::{ComplexField, RealField};
+use nalgebra::{SimdComplexField, SimdRealField};
 /// Number of coordinates (1).
 pub const COORDINATE_COUNT: usize = 1;
 /// Names of the coordinates, in the order of every vector and matrix index.
@@ -66,7 +66,7 @@ pub struct DerivedParameters<S> {
     /// `0.5*m*l^2`
     pub half_times_m_times_l_squared: S,
 }
-impl<S: RealField + Copy> DerivedParameters<S> {
+impl<S: SimdRealField + Copy> DerivedParameters<S> {
     /// Computes the parameter-only sub-expressions of every function of the model.
     pub fn new(parameters: &Parameters<S>) -> Self {
         let d = parameters;
@@ -82,7 +82,7 @@ impl<S: RealField + Copy> DerivedParameters<S> {
 }
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
-pub fn mass_matrix<S: RealField + Copy>(
+pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     _q: &nalgebra::SVector<S, 1>,
@@ -92,30 +92,30 @@ pub fn mass_matrix<S: RealField + Copy>(
 }
 /// The bias `h(q, q̇) = Q(q, q̇, q̈ = 0)`: velocity-dependent and gravity terms, so that `Q = M·q̈ + h`.
 #[inline]
-pub fn bias<S: RealField + Copy>(
+pub fn bias<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 1>,
     _qd: &nalgebra::SVector<S, 1>,
 ) -> nalgebra::SVector<S, 1> {
     let theta = q[0];
-    let sin_theta = theta.sin();
+    let sin_theta = theta.simd_sin();
     nalgebra::SVector::<S, 1>::from([d.g_times_m_times_l * sin_theta])
 }
 /// The gravity vector `∂V/∂q`: the generalized forces that hold the mechanism still.
 #[inline]
-pub fn gravity<S: RealField + Copy>(
+pub fn gravity<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 1>,
 ) -> nalgebra::SVector<S, 1> {
     let theta = q[0];
-    let sin_theta = theta.sin();
+    let sin_theta = theta.simd_sin();
     nalgebra::SVector::<S, 1>::from([d.g_times_m_times_l * sin_theta])
 }
 /// The generalized force `Q_j = d/dt ∂L/∂q̇_j − ∂L/∂q_j` of every coordinate (N for lengths, N·m for angles).
 #[inline]
-pub fn inverse_dynamics<S: RealField + Copy>(
+pub fn inverse_dynamics<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 1>,
@@ -124,7 +124,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
 ) -> nalgebra::SVector<S, 1> {
     let theta = q[0];
     let theta_dd = qdd[0];
-    let sin_theta = theta.sin();
+    let sin_theta = theta.simd_sin();
     nalgebra::SVector::<
         S,
         1,
@@ -132,7 +132,7 @@ pub fn inverse_dynamics<S: RealField + Copy>(
 }
 /// The kinetic energy `T(q, q̇)` (J).
 #[inline]
-pub fn kinetic_energy<S: RealField + Copy>(
+pub fn kinetic_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     _q: &nalgebra::SVector<S, 1>,
@@ -143,12 +143,12 @@ pub fn kinetic_energy<S: RealField + Copy>(
 }
 /// The potential energy `V(q)` of gravity (J), zero at the base origin.
 #[inline]
-pub fn potential_energy<S: RealField + Copy>(
+pub fn potential_energy<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 1>,
 ) -> S {
     let theta = q[0];
-    let cos_theta = theta.cos();
+    let cos_theta = theta.simd_cos();
     -(d.g_times_m_times_l * cos_theta)
 }

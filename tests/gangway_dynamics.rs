@@ -469,3 +469,41 @@ fn mass_matrix_bias_and_gravity_match_an_independent_energy() {
         assert_each_close("gravity", &gangway::gravity(&d, &inputs, &q), &expected_gravity, 1e-12, 1e-3);
     }
 }
+
+/// Four states on the lanes of one SIMD value (nalgebra's `WideF64x4`) give each lane what the
+/// scalar call gives its state: the generated code is the same straight-line arithmetic, lane by
+/// lane, except that the vectorised `sin_cos` may round its last bit differently. Every output
+/// agrees to a few ulp of the largest generalized force.
+#[test]
+fn four_states_on_simd_lanes_match_four_scalar_calls() {
+    use simba::simd::{SimdValue, WideF64x4};
+    let mut random = Random::new(41);
+    let mut worst: f64 = 0.0;
+    for _ in 0..50 {
+        let p = random_parameters(&mut random);
+        let states: Vec<_> = (0..4).map(|_| (random_inputs(&mut random), random_state(&mut random))).collect();
+        let lanes = |f: &dyn Fn(usize) -> f64| WideF64x4::from([f(0), f(1), f(2), f(3)]);
+        let q = SVector::<WideF64x4, 10>::from_fn(|i, _| lanes(&|k| states[k].1 .0[i]));
+        let qd = SVector::<WideF64x4, 10>::from_fn(|i, _| lanes(&|k| states[k].1 .1[i]));
+        let qdd = SVector::<WideF64x4, 10>::from_fn(|i, _| lanes(&|k| states[k].1 .2[i]));
+        let inputs = gangway::Inputs {
+            gravity_x: lanes(&|k| states[k].0.gravity_x),
+            gravity_y: lanes(&|k| states[k].0.gravity_y),
+            gravity_z: lanes(&|k| states[k].0.gravity_z),
+            m_pp: lanes(&|k| states[k].0.m_pp),
+        };
+        let d = gangway::DerivedParameters::new(&p.map(WideF64x4::splat));
+        let batched = gangway::inverse_dynamics(&d, &inputs, &q, &qd, &qdd);
+        let scalar_d = gangway::DerivedParameters::new(&p);
+        for (k, (inputs, (q, qd, qdd))) in states.iter().enumerate() {
+            let scalar = gangway::inverse_dynamics(&scalar_d, inputs, q, qd, qdd);
+            let scale = scalar.amax();
+            for i in 0..10 {
+                let difference = (batched[i].extract(k) - scalar[i]).abs() / scale;
+                worst = worst.max(difference);
+            }
+        }
+    }
+    assert!(worst <= 8.0 * f64::EPSILON, "lanes differ from the scalar calls by {worst:e} of the largest force");
+    println!("largest lane difference: {:.2} ulp of the largest force", worst / f64::EPSILON);
+}

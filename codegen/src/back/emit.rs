@@ -1,5 +1,7 @@
 //! Rust emission: a [`Plan`] written out as straight-line generic Rust through `quote!`,
-//! checked by `syn` and formatted by `prettyplease`. One function writes each item: the
+//! checked by `syn` and formatted by `prettyplease`. The functions are generic over
+//! `S: SimdRealField`: a plain scalar (f64, f32, a dual number) evaluates one state, a SIMD type
+//! (nalgebra's `simba::simd::WideF64x4`) one state per lane. One function writes each item: the
 //! coordinate indices, `Parameters`, `Inputs`, `DerivedParameters`, and each generated function.
 
 use std::collections::BTreeMap;
@@ -33,7 +35,7 @@ pub fn module(plan: &Plan, header: &str) -> Result<String, EmitError> {
         #![allow(non_snake_case, clippy::all, clippy::pedantic, unused_parens)]
 
         #[allow(unused_imports)]
-        use nalgebra::{ComplexField, RealField};
+        use nalgebra::{SimdComplexField, SimdRealField};
 
         #coordinates
         #parameters
@@ -175,7 +177,7 @@ fn derived_parameters_item(plan: &Plan) -> TokenStream {
             #(#fields)*
         }
 
-        impl<S: RealField + Copy> DerivedParameters<S> {
+        impl<S: SimdRealField + Copy> DerivedParameters<S> {
             /// Computes the parameter-only sub-expressions of every function of the model.
             pub fn new(parameters: &Parameters<S>) -> Self {
                 let d = parameters;
@@ -211,7 +213,7 @@ fn function_item(plan: &Plan, function: &FunctionPlan) -> TokenStream {
     quote! {
         #[doc = #doc]
         #[inline]
-        pub fn #name<S: RealField + Copy>(#(#arguments),*) -> #result_type {
+        pub fn #name<S: SimdRealField + Copy>(#(#arguments),*) -> #result_type {
             #(#reads)*
             #(#statements)*
             #result
@@ -334,7 +336,7 @@ impl Writer<'_> {
                 Statement::SinCos { argument, sine, cosine } => {
                     let (s, c) = (format_ident!("{}", sine.1), format_ident!("{}", cosine.1));
                     let argument = self.expression(*argument, Precedence::Atom).0;
-                    quote! { let (#s, #c) = #argument.sin_cos(); }
+                    quote! { let (#s, #c) = #argument.simd_sin_cos(); }
                 }
             });
         }
@@ -405,18 +407,20 @@ impl Writer<'_> {
                 match e {
                     2 => (quote! { #a * #a }, Precedence::Multiplicative),
                     3 => (quote! { #a * #a * #a }, Precedence::Multiplicative),
-                    _ => (quote! { #a.powi(#e) }, Precedence::Atom),
+                    _ => (quote! { #a.simd_powi(#e) }, Precedence::Atom),
                 }
             }
             Op::Call(function, a) => {
                 let a = self.expression(*a, Precedence::Atom).0;
-                let method = Ident::new(function.name(), Span::call_site());
+                // The SIMD form of the function: the scalar one for a scalar type, lane by lane
+                // (vectorised where the type can) for a SIMD type.
+                let method = Ident::new(&format!("simd_{}", function.name()), Span::call_site());
                 (quote! { #a.#method() }, Precedence::Atom)
             }
             Op::Atan2(y, x) => {
                 let y = self.expression(*y, Precedence::Atom).0;
                 let x = self.expression(*x, Precedence::Additive).0;
-                (quote! { #y.atan2(#x) }, Precedence::Atom)
+                (quote! { #y.simd_atan2(#x) }, Precedence::Atom)
             }
         }
     }
