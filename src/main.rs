@@ -37,7 +37,14 @@ enum Action {
         /// The scenario (TOML).
         scenario: PathBuf,
         /// Output directory: timeseries.csv and summary.json (one subfolder per value of a sweep).
-        #[arg(long, value_name = "DIR")]
+        ///
+        /// DIR is replaced whole and atomically: the run is written into a hidden directory beside
+        /// it, which takes DIR's name by rename only when everything succeeded; the earlier run
+        /// in DIR is then removed, so no file of it survives. DIR must be new, empty, or hold an
+        /// earlier run (a summary.json at its top or in a sweep case's folder); anything else (a
+        /// file, a link, another directory) is refused before the run starts. Interrupted
+        /// (SIGINT, SIGTERM), the run removes what it wrote and exits with 130 or 143.
+        #[arg(long, value_name = "DIR", verbatim_doc_comment)]
         out: PathBuf,
     },
     /// Actuator duty of series from elsewhere: rainflow cycles, damage-equivalent loads, power.
@@ -69,8 +76,13 @@ enum Action {
         /// Input states (CSV with a header).
         #[arg(long, value_name = "IN.csv")]
         states: PathBuf,
-        /// Output forces (CSV); written only when every row is solved.
-        #[arg(long, value_name = "OUT.csv")]
+        /// Output forces (CSV), or `-` for standard output.
+        ///
+        /// Written to a hidden file beside OUT.csv that takes its name only when every row is
+        /// solved; an existing OUT.csv keeps its permissions. Refused: the input itself (by any
+        /// path or link), a symbolic link, a directory, a FIFO or a device. Interrupted (SIGINT,
+        /// SIGTERM), solve removes what it wrote and exits with 130 or 143.
+        #[arg(long, value_name = "OUT.csv", verbatim_doc_comment)]
         out: PathBuf,
     },
 }
@@ -97,6 +109,7 @@ fn run(command: Command) -> Result<(), Failure> {
             }
         }
         Action::Run { scenario, out } => {
+            gangway::io::check_output_directory(&out)?;
             let scenario = Scenario::load(&scenario)?;
             Ok(run_scenario(&scenario, &out)?)
         }
@@ -112,6 +125,7 @@ fn run(command: Command) -> Result<(), Failure> {
 
 /// `gangway duty`: the series' columns read and checked, their duty written into `out` whole.
 fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, out: &Path) -> Result<(), Failure> {
+    gangway::io::check_output_directory(out)?;
     let pairs = columns.iter().map(|c| duty::column_argument(c)).collect::<Result<Vec<_>, _>>()?;
     let forces: Vec<&str> = pairs.iter().map(|(force, _)| force.as_str()).collect();
     let settings = match settings {
@@ -137,6 +151,9 @@ fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, ou
         })
         .collect();
     let result = duty::duty(&table.time, &actuators, &settings);
+    if let Some(quantity) = result.first_non_finite() {
+        return Err(duty::DutyError::NonFinite(quantity).into());
+    }
     let staging = Staging::create(out)?;
     if let Err(e) = duty::write_duty(staging.path(), &result) {
         staging.discard();
@@ -145,11 +162,18 @@ fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, ou
     Ok(staging.move_into(out)?)
 }
 
+/// `text` with its control characters escaped (`\u{1b}`), line breaks and tabs kept: a
+/// message that quotes a binary input must not drive the terminal.
+fn printable(text: &str) -> String {
+    text.chars().map(|c| if c.is_control() && c != '\n' && c != '\t' { c.escape_default().to_string() } else { c.to_string() }).collect()
+}
+
 fn main() -> ExitCode {
+    gangway::io::remove_partials_on_interrupt();
     match run(Command::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            eprintln!("error: {}", printable(&message.to_string()));
             ExitCode::FAILURE
         }
     }

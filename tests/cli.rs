@@ -141,8 +141,14 @@ fn l5_outside_its_range_is_refused() {
 
 #[test]
 fn a_singular_actuator_jacobian_is_refused() {
-    // Two legs at the same angle: two identical rows of J_q.
-    refused("singular", "gamma,alpha,l5\n0,0,2.2\n", Some("leg_angles_deg = [0, 0, 90]\n"), &["row 1", "singular", "above 1e12"]);
+    // Two legs at the same angle: two identical rows of J_q. A parameter file cannot say so any
+    // more (legs closer than 10° are no platform: refused with the key, line and range) ...
+    refused("singular", "gamma,alpha,l5\n0,0,2.2\n", Some("leg_angles_deg = [0, 0, 90]\n"), &["p.toml:1", "leg_angles_deg", "legs 1 and 2 are 0° apart", "[10, 180]"]);
+    // ... and the solve still refuses the singular J_q of parameters built in code.
+    let machine = Machine::new(Parameters { leg_angles_deg: [0.0, 0.0, 90.0], ..Parameters::default() });
+    let gangway = GangwayState { l5: [2.2, 0.0, 0.0].into(), ..Default::default() };
+    let error = machine.solve(&State::still(0.65, gangway), LoadModel::Full).unwrap_err().to_string();
+    assert!(error.contains("singular") && error.contains("above 1e12"), "{error}");
 }
 
 #[test]
@@ -245,8 +251,8 @@ fn stroke_and_range_limits_are_inclusive() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
     let nine = |h: &str| format!("gamma,alpha,l5,h\n0,0,2.2,0.65\n0,0,2.2,{h}\n");
-    refused("leg-max", &nine("0.800000001"), Some(equal_circles), &["line 3 (row 2)", "leg 1 is 0.800000 m long, outside its stroke [0.55, 0.8] m"]);
-    refused("leg-min", &nine("0.549999999"), Some(equal_circles), &["line 3 (row 2)", "leg 1 is 0.550000 m long, outside its stroke [0.55, 0.8] m"]);
+    refused("leg-max", &nine("0.800000001"), Some(equal_circles), &["line 3 (row 2)", "leg 1 is 0.800000001 m long, outside its stroke [0.55, 0.8] m"]);
+    refused("leg-min", &nine("0.549999999"), Some(equal_circles), &["line 3 (row 2)", "leg 1 is 0.549999999 m long, outside its stroke [0.55, 0.8] m"]);
     refused("l5-max", "gamma,alpha,l5\n0,0,2.800000001\n", None, &["row 1", "l5 = 2.800000001 m is outside [1.6, 2.8] m"]);
     refused("l5-min", "gamma,alpha,l5\n0,0,1.599999999\n", None, &["row 1", "l5 = 1.599999999 m is outside [1.6, 2.8] m"]);
     refused("l-pp-negative", "gamma,alpha,l5,l_pp\n0,0,2.2,-0.000000001\n", None, &["row 1", "is outside [0, l5 = 2.2] m"]);

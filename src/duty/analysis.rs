@@ -111,6 +111,40 @@ impl Duty {
     }
 }
 
+impl Duty {
+    /// The first number of the duty that is NaN or infinite, named `actuator.quantity` (a
+    /// power or energy can overflow though its force and speed are finite), or `None`.
+    pub fn first_non_finite(&self) -> Option<String> {
+        for a in &self.actuators {
+            let mut numbers: Vec<(&str, f64)> = vec![("cycles", a.cycles), ("largest_range", a.largest_range), ("histogram.outside", a.histogram.outside)];
+            numbers.extend(a.histogram.edges.iter().map(|e| ("histogram.edges", *e)));
+            numbers.extend(a.histogram.cycles.iter().map(|c| ("histogram.cycles", *c)));
+            numbers.extend(a.damage_equivalent_loads.iter().map(|(_, d)| ("damage_equivalent_load", *d)));
+            numbers.extend(a.damage.map(|d| ("damage", d)));
+            if let Some(p) = &a.power {
+                numbers.extend([
+                    ("power.peak", p.peak),
+                    ("power.mean_positive", p.mean_positive),
+                    ("power.mean_negative", p.mean_negative),
+                    ("power.rms", p.rms),
+                    ("power.energy", p.energy),
+                    ("power.positive_energy", p.positive_energy),
+                    ("power.negative_energy", p.negative_energy),
+                ]);
+            }
+            if let Some(q) = &a.flow {
+                numbers.extend([("hydraulic.peak_flow", q.peak), ("hydraulic.mean_flow", q.mean), ("hydraulic.volume", q.volume)]);
+                numbers.extend(q.peak_supply_power.map(|x| ("hydraulic.peak_supply_power", x)));
+                numbers.extend(q.mean_supply_power.map(|x| ("hydraulic.mean_supply_power", x)));
+            }
+            if let Some((name, _)) = numbers.iter().find(|(_, x)| !x.is_finite()) {
+                return Some(format!("{}.{name}", a.name));
+            }
+        }
+        None
+    }
+}
+
 impl ActuatorDuty {
     fn json(&self) -> Value {
         let del: Map<String, Value> = self.damage_equivalent_loads.iter().map(|(m, d)| (slope_key(*m), json!(d))).collect();

@@ -27,4 +27,8 @@ pub enum DutyError {
     Plot { path: PathBuf, message: String },
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    /// A number of the duty came out NaN or infinite (`F4.power.energy`): the series are too
+    /// large for it, and nothing is written.
+    #[error("duty `{0}` is not finite: the series are too large for a finite result; nothing was written")]
+    NonFinite(String),
 }

@@ -1,11 +1,13 @@
 //! Tables in and out: states read from CSV and solved into rows of forces (MODEL.md's
 //! command-line contract), rows of numbers written as CSV text, and output directories that
-//! appear whole or not at all.
+//! appear whole or not at all, also when the run is interrupted.
 
+mod interrupt;
 mod number_rows;
 mod staging;
 mod state_table;
 
+pub use interrupt::remove_partials_on_interrupt;
 pub use number_rows::NumberRows;
-pub use staging::{Staging, StagingError};
+pub use staging::{check_output_directory, Staging, StagingError};
 pub use state_table::{input_columns, solve_file, solve_stream, TableError, OUTPUT_COLUMNS};

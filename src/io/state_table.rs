@@ -7,7 +7,7 @@
 
 use std::io::{Read, Write};
 use std::sync::mpsc::SyncSender;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use thiserror::Error;
 
@@ -237,25 +237,83 @@ pub fn solve_stream(
     })
 }
 
-/// Solves the CSV file `states` into `out`: written to a temporary file beside `out` and
-/// renamed only when every row is solved, so an error leaves no output file behind.
+/// Refuses an `--out` that `solve` must not replace: the input itself (by any spelling, link
+/// or hard link), a symbolic link, or anything but a regular file (a FIFO, a device, a
+/// directory). Returns the permissions of an existing output, which the new one keeps.
+fn check_output_file(states: &Path, out: &Path, out_name: &str) -> Result<Option<std::fs::Permissions>, TableError> {
+    let refused = |message: &str| TableError::Output { file: out_name.to_owned(), message: format!("{message}: not replaced") };
+    #[cfg(unix)]
+    let same_file = |a: &std::fs::Metadata, b: &std::fs::Metadata| {
+        use std::os::unix::fs::MetadataExt;
+        (a.dev(), a.ino()) == (b.dev(), b.ino())
+    };
+    #[cfg(not(unix))]
+    let same_file = |_: &std::fs::Metadata, _: &std::fs::Metadata| false;
+    let metadata = match std::fs::symlink_metadata(out) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(TableError::Output { file: out_name.to_owned(), message: format!("inspecting the output: {e}") }),
+        Ok(m) => m,
+    };
+    let target = std::fs::metadata(out).ok();
+    let input = std::fs::metadata(states).ok();
+    if let (Some(target), Some(input)) = (&target, &input) {
+        if same_file(target, input) || std::fs::canonicalize(out).ok() == std::fs::canonicalize(states).ok() {
+            return Err(refused("is the input `--states` itself"));
+        }
+    }
+    if metadata.file_type().is_symlink() {
+        return Err(refused("is a symbolic link (give the file it points to)"));
+    }
+    if !metadata.is_file() {
+        let what = if metadata.is_dir() { "a directory" } else { "not a regular file (a FIFO, device or socket; `--out -` writes to standard output)" };
+        return Err(refused(&format!("is {what}")));
+    }
+    Ok(Some(metadata.permissions()))
+}
+
+/// Solves the CSV file `states` into `out`: written to a temporary file `.OUT.partial-PID`
+/// beside `out` and renamed only when every row is solved, so an error or an interrupt leaves
+/// no output file behind. `out` is refused when it is the input, a symbolic link or not a
+/// regular file; an existing output's permissions are kept. `-` writes to standard output
+/// (rows as they are solved: an error stops it part way).
 pub fn solve_file(machine: &Machine, load: LoadModel, states: &Path, out: &Path) -> Result<u64, TableError> {
     let file = states.display().to_string();
-    let input = std::fs::File::open(states).map_err(|e| TableError::Unreadable { file: file.clone(), message: e.to_string() })?;
-    let directory = out.parent().filter(|p| !p.as_os_str().is_empty()).map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let name = out.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "out.csv".to_owned());
-    let partial = directory.join(format!(".{name}.partial-{}", std::process::id()));
     let out_name = out.display().to_string();
-    let created = std::fs::File::create(&partial).map_err(|e| TableError::Output { file: out_name.clone(), message: e.to_string() })?;
-    let mut writer = std::io::BufWriter::with_capacity(1 << 16, created);
-    let result = solve_stream(machine, load, &file, std::io::BufReader::with_capacity(1 << 16, input), &mut writer).and_then(|rows| {
-        let file = writer.into_inner().map_err(|e| TableError::Output { file: out_name.clone(), message: e.error().to_string() })?;
-        file.sync_data().map_err(|e| TableError::Output { file: out_name.clone(), message: e.to_string() })?;
-        std::fs::rename(&partial, out).map_err(|e| TableError::Output { file: out_name.clone(), message: e.to_string() })?;
+    let input = std::fs::File::open(states).map_err(|e| TableError::Unreadable { file: file.clone(), message: format!("opening the states: {e}") })?;
+    let reader = std::io::BufReader::with_capacity(1 << 16, input);
+    let failed = |operation: &str| {
+        let out_name = out_name.clone();
+        let operation = operation.to_owned();
+        move |e: std::io::Error| TableError::Output { file: out_name, message: format!("{operation}: {e}") }
+    };
+    if out == Path::new("-") {
+        let mut writer = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+        let rows = solve_stream(machine, load, &file, reader, &mut writer)?;
+        writer.flush().map_err(failed("writing to standard output"))?;
+        return Ok(rows);
+    }
+    let permissions = check_output_file(states, out, &out_name)?;
+    let (directory, name) = super::staging::place_of(out, "out.csv");
+    super::staging::remove_stale_partials(&directory, &name);
+    let partial = directory.join(format!(".{name}.partial-{}", std::process::id()));
+    super::staging::register(&partial);
+    let result = std::fs::File::create(&partial).map_err(failed("creating the output")).and_then(|created| {
+        if let Some(permissions) = permissions {
+            created.set_permissions(permissions).map_err(failed("keeping the output's permissions"))?;
+        }
+        let mut writer = std::io::BufWriter::with_capacity(1 << 16, created);
+        let rows = solve_stream(machine, load, &file, reader, &mut writer)?;
+        let file = writer.into_inner().map_err(|e| failed("writing the output")(e.into_error()))?;
+        file.sync_data().map_err(failed("writing the output"))?;
+        let mut registry = super::staging::partials();
+        std::fs::rename(&partial, out).map_err(failed("moving the output into place"))?;
+        super::staging::unregister(&mut registry, &partial);
         Ok(rows)
     });
     if result.is_err() {
+        let mut registry = super::staging::partials();
         let _ = std::fs::remove_file(&partial);
+        super::staging::unregister(&mut registry, &partial);
     }
     result
 }

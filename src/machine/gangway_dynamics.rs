@@ -59,9 +59,10 @@ pub enum GangwayError {
     /// torque, and its force is unbounded.
     #[error("the luffing cylinder is at its dead point at α = {alpha} rad (∂l4/∂α = {lever:e} m/rad)")]
     CylinderDeadPoint { alpha: f64, lever: f64 },
-    /// A state value is NaN or infinite.
-    #[error("the gangway state holds a non-finite value")]
-    NonFinite,
+    /// A generalized force came out NaN or infinite (the state's numbers too large): the output
+    /// column it becomes (`T1`, `F5`, `load_fz`, …).
+    #[error("the gangway's `{quantity}` is not finite: the state is too extreme to solve")]
+    NonFinite { quantity: &'static str },
 }
 
 impl GangwayState {
@@ -82,6 +83,10 @@ impl GangwayState {
 fn inputs(state: &GangwayState, gravity: &Vector3<f64>) -> model::Inputs<f64> {
     model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: state.m_pp }
 }
+
+/// The output column each generalized force becomes, in the generated model's coordinate order
+/// (γ, α, l5, l_pp, then the base's three translations and three rotations).
+const FORCE_COLUMNS: [&str; model::COORDINATE_COUNT] = ["T1", "T2", "F5", "F_pp", "load_fx", "load_fy", "load_fz", "load_mx", "load_my", "load_mz"];
 
 /// The gangway's generated dynamics with one parameter set.
 pub struct GangwayDynamics {
@@ -132,8 +137,8 @@ impl GangwayDynamics {
         let qd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].rate } else { base_rates[i - 4] });
         let qdd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].acceleration } else { base_accelerations[i - 4] });
         let generalized = model::inverse_dynamics(&self.derived, &inputs(state, gravity), &q, &qd, &qdd);
-        if !generalized.iter().all(|x| x.is_finite()) {
-            return Err(GangwayError::NonFinite);
+        if let Some(k) = generalized.iter().position(|x| !x.is_finite()) {
+            return Err(GangwayError::NonFinite { quantity: FORCE_COLUMNS[k] });
         }
         let (length, lever) = self.cylinder_length(state.alpha.value);
         // A lever below a millionth of the cylinder length is a dead point in practice.

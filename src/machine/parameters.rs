@@ -159,6 +159,43 @@ fn kind_of(key: &str) -> Kind {
     }
 }
 
+/// The physically plausible range of a parameter, inclusive, and its unit: what a gangway of
+/// this kind (a platform of metres, parts of up to tens of tonnes) can be. Values outside it
+/// are refused rather than solved into numbers that overflow. MODEL.md's defaults and every
+/// shipped file lie well inside.
+pub fn plausible_range(key: &str) -> (f64, f64, &'static str) {
+    const LENGTH: f64 = 10.0; // m: the platform and the gangway's lever parts
+    const MASS: f64 = 1e5; // kg
+    const INERTIA: f64 = 1e6; // kg·m²
+    const TURN: f64 = 2.0 * std::f64::consts::TAU; // rad: two turns either way
+    match key {
+        "g" => (0.1, 100.0, "m/s²"),
+        "leg_angles_deg" => (-720.0, 720.0, "°"),
+        "r_base" | "r_top" | "h0" | "leg_min" | "leg_max" | "l_b1" | "l_b2" => (1e-3, LENGTH, "m"),
+        "l5_min" | "l5_max" => (1e-3, 100.0, "m"),
+        "sigma" | "psi_c" | "gamma_min" | "gamma_max" | "alpha_min" | "alpha_max" => (-TURN, TURN, "rad"),
+        _ if key.starts_with("m_") => (0.0, MASS, "kg"),
+        _ if key.starts_with("I_") => (0.0, INERTIA, "kg·m²"),
+        _ if key.starts_with("d_") || key == "l_m1" || key == "l_m2" || key == "h_b" => (0.0, LENGTH, "m"),
+        _ => (-LENGTH, LENGTH, "m"), // top_cg_z, z_slew: offsets along an axis
+    }
+}
+
+/// `x` as the shortest text that reads back to it: plain digits (`10`, `0.55`) while that is
+/// short, scientific (`1e300`) for very large or small magnitudes.
+pub fn readable_number(x: f64) -> String {
+    let plain = format!("{x}");
+    if plain.len() <= 21 {
+        plain
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// The smallest angle between two legs around the joint circles (degrees): three legs closer
+/// than this do not make a platform that can hold a moment.
+pub const MIN_LEG_SEPARATION_DEG: f64 = 10.0;
+
 /// The text of a parameter file: the line a key is set on, for errors.
 struct ParameterText<'a> {
     file: &'a str,
@@ -166,12 +203,16 @@ struct ParameterText<'a> {
 }
 
 impl ParameterText<'_> {
-    /// The line `key = …` is on, or 0 when it is not written out.
+    /// The line `key = …` (or `key.x = …`, or a table `[key]`) is on, or 0 when it is not
+    /// written out.
     fn line_of(&self, key: &str) -> usize {
-        self.source
-            .lines()
-            .position(|l| l.trim_start().strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=')))
-            .map_or(0, |k| k + 1)
+        let sets = |line: &str| {
+            let line = line.trim_start();
+            let assigned = line.strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=') || rest.starts_with('.'));
+            let table = line.trim_start_matches('[').trim_start().strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with([']', '.']));
+            assigned || (line.starts_with('[') && table)
+        };
+        self.source.lines().position(sets).map_or(0, |k| k + 1)
     }
 }
 
@@ -207,6 +248,11 @@ fn checked_value(
         };
         if let Some(bad) = bad {
             return Err(invalid(format!("{bad}, found {x}")));
+        }
+        let (low, high, unit) = plausible_range(key);
+        if !(low..=high).contains(x) {
+            let (x, low, high) = (readable_number(*x), readable_number(low), readable_number(high));
+            return Err(invalid(format!("{x} {unit} is outside the plausible range [{low}, {high}] {unit}")));
         }
     }
     Ok(if values.len() == 1 && !matches!(default, toml::Value::Array(_)) {
@@ -260,6 +306,23 @@ impl Parameters {
             }
         };
         pair("leg_min", "leg_max", self.leg_min, self.leg_max)?;
+        let angles = self.leg_angles_deg;
+        for (i, j) in [(0, 1), (1, 2), (0, 2)] {
+            let apart = (angles[i] - angles[j]).rem_euclid(360.0);
+            let apart = apart.min(360.0 - apart);
+            if apart < MIN_LEG_SEPARATION_DEG {
+                return Err(ParameterError::Invalid {
+                    file: text.file.to_owned(),
+                    line: text.line_of("leg_angles_deg"),
+                    key: "leg_angles_deg".to_owned(),
+                    message: format!(
+                        "legs {} and {} are {apart}° apart around the circles; the accepted range is [{MIN_LEG_SEPARATION_DEG}, 180]°",
+                        i + 1,
+                        j + 1
+                    ),
+                });
+            }
+        }
         pair("l5_min", "l5_max", self.l5_min, self.l5_max)?;
         if let (Some(low), Some(high)) = (self.gamma_min, self.gamma_max) {
             pair("gamma_min", "gamma_max", low, high)?;

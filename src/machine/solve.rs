@@ -35,7 +35,42 @@ pub struct State {
     pub gangway: GangwayState,
 }
 
+/// The state's inputs by their CSV column names (MODEL.md's command-line contract).
+const SHIP_COLUMNS: [[&str; 6]; 3] = [
+    ["surge", "sway", "heave", "roll", "pitch", "yaw"],
+    ["surge_d", "sway_d", "heave_d", "roll_d", "pitch_d", "yaw_d"],
+    ["surge_dd", "sway_dd", "heave_dd", "roll_dd", "pitch_dd", "yaw_dd"],
+];
+
 impl State {
+    /// Every number of the state with its CSV column's name: `t`, the ship's pose, rates and
+    /// accelerations, the platform's command, the gangway's joints and the person.
+    pub fn inputs(&self) -> impl Iterator<Item = (&'static str, f64)> + '_ {
+        let d = &self.deck;
+        let ship = (0..6).flat_map(move |k| {
+            [(SHIP_COLUMNS[0][k], d.pose[k]), (SHIP_COLUMNS[1][k], d.rate[k]), (SHIP_COLUMNS[2][k], d.acceleration[k])]
+        });
+        let triple = |names: [&'static str; 3], j: Trajectory| names.into_iter().zip(j.to_array());
+        let platform: Vec<(&'static str, f64)> = match self.platform {
+            PlatformCommand::Level { h } => triple(["h", "h_d", "h_dd"], h).collect(),
+            PlatformCommand::Commanded { h, a, b } => triple(["h", "h_d", "h_dd"], h)
+                .chain(triple(["a", "a_d", "a_dd"], a))
+                .chain(triple(["b", "b_d", "b_dd"], b))
+                .collect(),
+        };
+        let g = &self.gangway;
+        let gangway = triple(["gamma", "gamma_d", "gamma_dd"], g.gamma)
+            .chain(triple(["alpha", "alpha_d", "alpha_dd"], g.alpha))
+            .chain(triple(["l5", "l5_d", "l5_dd"], g.l5))
+            .chain(triple(["l_pp", "l_pp_d", "l_pp_dd"], g.l_pp));
+        std::iter::once(("t", self.t)).chain(ship).chain(platform).chain(gangway).chain(std::iter::once(("m_pp", g.m_pp)))
+    }
+
+    /// The input of largest magnitude (time excluded) and its value.
+    fn largest_input(&self) -> (&'static str, f64) {
+        self.inputs().skip(1).fold(("t", 0.0), |best, (name, x)| if x.abs() > best.1.abs() { (name, x) } else { best })
+    }
+
     /// A still, level deck with the platform levelled at height `h` (m) and the gangway in
     /// `gangway`.
     pub fn still(h: f64, gangway: GangwayState) -> State {
@@ -73,10 +108,46 @@ pub struct Forces {
     pub platform_angles: [f64; 2],
 }
 
+impl Forces {
+    /// The output column of the first value that is NaN or infinite, in the order of `gangway
+    /// solve`'s columns, then the actuators' speeds and the platform angles.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        let values = [
+            ("t", self.t),
+            ("T1", self.T1),
+            ("T2", self.T2),
+            ("F4", self.F4),
+            ("F5", self.F5),
+            ("F_pp", self.F_pp),
+            ("F1", self.legs[0]),
+            ("F2", self.legs[1]),
+            ("F3", self.legs[2]),
+            ("l1", self.leg_lengths[0]),
+            ("l2", self.leg_lengths[1]),
+            ("l3", self.leg_lengths[2]),
+            ("load_fx", self.load.force.x),
+            ("load_fy", self.load.force.y),
+            ("load_fz", self.load.force.z),
+            ("load_mx", self.load.moment.x),
+            ("load_my", self.load.moment.y),
+            ("load_mz", self.load.moment.z),
+            ("l1_d", self.leg_rates[0]),
+            ("l2_d", self.leg_rates[1]),
+            ("l3_d", self.leg_rates[2]),
+            ("l4_d", self.cylinder_rate),
+            ("a", self.platform_angles[0]),
+            ("b", self.platform_angles[1]),
+        ];
+        values.into_iter().find(|(_, x)| !x.is_finite()).map(|(name, _)| name)
+    }
+}
+
 /// A state that cannot be solved.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum SolveError {
-    #[error("leg {leg} is {length:.6} m long, outside its stroke [{min}, {max}] m")]
+    /// The length is printed in full (shortest round-trip digits), so a leg one ulp outside its
+    /// stroke reads differently from the limit.
+    #[error("leg {leg} is {length} m long, outside its stroke [{min}, {max}] m")]
     LegOutOfStroke { leg: usize, length: f64, min: f64, max: f64 },
     #[error("l5 = {l5} m is outside [{min}, {max}] m")]
     TelescopeOutOfRange { l5: f64, min: f64, max: f64 },
@@ -86,8 +157,14 @@ pub enum SolveError {
     NegativePersonMass { m_pp: f64 },
     #[error("the deck is tilted by 90° or more: the platform cannot level")]
     DeckInverted,
-    #[error("a value of the state is not finite")]
-    NonFinite,
+    /// An input of the state is NaN or infinite (its CSV column's name).
+    #[error("`{quantity}` of the state is not finite")]
+    NonFinite { quantity: &'static str },
+    /// The state's numbers are finite but too extreme for a finite result: `quantity` (an
+    /// output column's name, or the gangway's generalized coordinate) came out NaN or infinite.
+    /// `largest` names the state's input of largest magnitude, the likely cause.
+    #[error("`{quantity}` is not finite: the state is too extreme to solve (its largest input is `{largest}` = {value:e})")]
+    NonFiniteResult { quantity: &'static str, largest: &'static str, value: f64 },
     #[error(transparent)]
     Gangway(#[from] GangwayError),
     #[error(transparent)]
@@ -158,7 +235,14 @@ impl Machine {
         let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
         let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
-        let forces = self.dynamics.forces(g, &base, &gravity)?;
+        let extreme = |quantity: &'static str| {
+            let (largest, value) = state.largest_input();
+            SolveError::NonFiniteResult { quantity, largest, value }
+        };
+        let forces = self.dynamics.forces(g, &base, &gravity).map_err(|e| match e {
+            GangwayError::NonFinite { quantity } => extreme(quantity),
+            e => SolveError::Gangway(e),
+        })?;
         let wrench = match load {
             LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
             LoadModel::EquivalentCog => self.dynamics.weight_load(g, &gravity),
@@ -168,7 +252,7 @@ impl Machine {
             }
         };
         let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, &pose, &wrench)?;
-        Ok(Forces {
+        let result = Forces {
             t: state.t,
             T1: forces.slewing_torque,
             T2: forces.luffing_torque,
@@ -181,7 +265,11 @@ impl Machine {
             cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
             load: wrench,
             platform_angles: [x[1].re, x[2].re],
-        })
+        };
+        match result.first_non_finite() {
+            Some(quantity) => Err(extreme(quantity)),
+            None => Ok(result),
+        }
     }
 
     /// The state's numbers are finite, the telescope within its range and the person on the
@@ -189,12 +277,8 @@ impl Machine {
     fn check_ranges(&self, state: &State) -> Result<(), SolveError> {
         let p = &self.parameters;
         let g = &state.gangway;
-        let joints = [g.gamma, g.alpha, g.l5, g.l_pp];
-        let finite = joints.iter().all(|j| j.is_finite())
-            && [g.m_pp, state.t].iter().all(|x| x.is_finite())
-            && state.deck.pose.iter().chain(&state.deck.rate).chain(&state.deck.acceleration).all(|x| x.is_finite());
-        if !finite {
-            return Err(SolveError::NonFinite);
+        if let Some((quantity, _)) = state.inputs().find(|(_, x)| !x.is_finite()) {
+            return Err(SolveError::NonFinite { quantity });
         }
         if !(p.l5_min..=p.l5_max).contains(&g.l5.value) {
             return Err(SolveError::TelescopeOutOfRange { l5: g.l5.value, min: p.l5_min, max: p.l5_max });
@@ -213,8 +297,16 @@ impl Machine {
     fn pose_in_stroke(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<([Jet; 3], PlatformPose), SolveError> {
         let p = &self.parameters;
         let x = self.coordinates(state, deck_rotation)?;
-        if !x.iter().all(|j| Trajectory::from(*j).is_finite()) {
-            return Err(SolveError::NonFinite);
+        let names = [["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]];
+        for (coordinate, names) in x.iter().zip(names) {
+            if let Some((name, _)) = names.into_iter().zip(Trajectory::from(*coordinate).to_array()).find(|(_, v)| !v.is_finite()) {
+                let (largest, value) = state.largest_input();
+                return Err(if state.inputs().any(|(n, _)| n == name) {
+                    SolveError::NonFinite { quantity: name }
+                } else {
+                    SolveError::NonFiniteResult { quantity: name, largest, value }
+                });
+            }
         }
         let pose = self.geometry.poses(p, x);
         for (i, length) in pose.lengths.iter().map(|l| l.re).enumerate() {

@@ -15,15 +15,14 @@ use super::simulation::{run_kinematics, run_with_forces, RunError, Sample, Schem
 use super::summary::{summary_json, SchemeRecord, Statistics, FORCES};
 use crate::duty::{duty, force_unit, write_histograms, ActuatorSeries, Duty, DutyError};
 use crate::io::{input_columns, NumberRows, Staging, StagingError, OUTPUT_COLUMNS};
-use crate::machine::{Forces, Machine, PlatformCommand};
+use crate::machine::{readable_number, Forces, Machine, PlatformCommand};
 use crate::math::Trajectory;
 
 /// A run that could not be completed or written; nothing is left in the output directory.
 #[derive(Debug, Error)]
 pub enum ReportError {
-    /// A file or folder of the run could not be written (the system's message, as `gangway run`
-    /// has always printed it; `path` says which).
-    #[error("{source}")]
+    /// A file or folder of the run could not be written: the path and the system's message.
+    #[error("writing {}: {source}", path.display())]
     Output { path: PathBuf, source: std::io::Error },
     /// The scenario's own scheme stopped.
     #[error(transparent)]
@@ -212,6 +211,9 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     schemes.insert(main, scheme);
     let series: BTreeMap<&'static str, Vec<f64>> = forces.keys().copied().zip(force_series).collect();
     let duty = actuator_duty(scenario, &time, &series, &speeds);
+    if let Some(quantity) = duty.first_non_finite() {
+        return Err(DutyError::NonFinite(format!("{quantity}` of scheme `{}", main.name())).into());
+    }
     let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes, &duty);
     let summary_path = directory.join("summary.json");
     std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
@@ -243,7 +245,7 @@ fn cases(scenario: &Scenario) -> Result<Vec<Case>, SweepValueError> {
         None => Ok(vec![(None, scenario.clone())]),
         Some((parameter, values)) => values
             .iter()
-            .map(|value| scenario.with_value(parameter, *value).map(|case| (Some(format!("{parameter}={value}")), case)))
+            .map(|value| scenario.with_value(parameter, *value).map(|case| (Some(format!("{parameter}={}", readable_number(*value))), case)))
             .collect(),
     }
 }
@@ -263,7 +265,11 @@ fn run_case((label, case): &Case, staging: &Path, progress: &Progress) -> Result
         Some(label) => staging.join(label),
         None => staging.to_path_buf(),
     };
-    std::fs::create_dir_all(&directory).map_err(output(&directory))?;
+    if label.is_some() {
+        // Not create_dir_all: an interrupt may have removed the staging directory, which must
+        // not come back.
+        std::fs::create_dir(&directory).map_err(output(&directory))?;
+    }
     let series = write_run(case, &Machine::new(case.parameters), &directory, progress).map_err(|e| match label {
         Some(label) => ReportError::SweepCase { label: label.clone(), source: Box::new(e) },
         None => e,

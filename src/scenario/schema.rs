@@ -47,7 +47,7 @@ use thiserror::Error;
 use toml::Spanned;
 
 use crate::duty::{DutySettings, DutySpec};
-use crate::machine::{DeckMotion, LoadModel, ParameterValueError, Parameters, UnknownLoadModel};
+use crate::machine::{DeckMotion, LoadModel, ParameterError, ParameterValueError, Parameters, UnknownLoadModel};
 use crate::math::{acceleration, jet, rate, Jet, Trajectory};
 
 /// The actuators whose duty a run reports: the legs' forces, the luffing cylinder's and the
@@ -284,6 +284,20 @@ pub struct ScenarioError {
     pub message: String,
 }
 
+/// Where `key = …` (or a table `[key]`) starts in `text`, a TOML table's text.
+fn key_offset(text: &str, key: &str) -> Option<usize> {
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let trimmed = line.trim_start();
+        let sets = trimmed.strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=') || rest.starts_with('.'));
+        if sets {
+            return Some(offset + line.len() - trimmed.len());
+        }
+        offset += line.len();
+    }
+    None
+}
+
 /// The text of a scenario file being checked: an error at a span names the file and the line.
 struct Source<'a> {
     file: &'a str,
@@ -420,7 +434,17 @@ impl Source<'_> {
     fn parameters(&self, table: &Option<Spanned<toml::Table>>) -> Result<Parameters, ScenarioError> {
         let Some(table) = table else { return Ok(Parameters::default()) };
         let text = toml::to_string(table.get_ref()).map_err(|e| self.error(table.span(), e.to_string()))?;
-        Parameters::from_toml(self.file, &text).map_err(|e| self.error(table.span(), format!("[parameters]: {e}")))
+        Parameters::from_toml(self.file, &text).map_err(|e| {
+            // The error names the key; its line is the key's own line in the scenario's table.
+            let (key, message) = match &e {
+                ParameterError::UnknownKey { key, .. } => (Some(key.as_str()), format!("unknown parameter `{key}`")),
+                ParameterError::Invalid { key, message, .. } => (Some(key.as_str()), format!("parameter `{key}`: {message}")),
+                ParameterError::Unreadable { message, .. } => (None, message.clone()),
+            };
+            let span = table.span();
+            let start = key.and_then(|key| key_offset(&self.text[span.clone()], key)).map_or(span.start, |offset| span.start + offset);
+            self.error(start..start, format!("[parameters]: {message}"))
+        })
     }
 
     /// The `[duty]` table for the platform's legs and the gangway's actuators.

@@ -67,8 +67,12 @@ impl Scheme {
 pub enum RunError {
     #[error("at t = {t} s: the landing point is out of reach: {reason}")]
     OutOfReach { t: f64, reason: String },
-    #[error("at t = {t} s: {source}")]
-    Unsolvable { t: f64, source: SolveError },
+    #[error("at t = {t} s, scheme `{scheme}`: {source}")]
+    Unsolvable { t: f64, scheme: &'static str, source: SolveError },
+    /// A value of a sample came out NaN or infinite: the time, the scheme and the quantity (a
+    /// time-series column's name).
+    #[error("at t = {t} s, scheme `{scheme}`: `{quantity}` is not finite: the scenario's motion is too extreme to run")]
+    NonFinite { t: f64, scheme: &'static str, quantity: &'static str },
 }
 
 /// A command that had to be limited at one sample.
@@ -278,11 +282,11 @@ impl<S: Timed> Shared<S> {
     }
 
     /// The levelling angles (a, b) of the step's deck attitude, computed once.
-    fn levelling(&mut self, step: &Step<S>) -> Result<(S, S), RunError> {
+    fn levelling(&mut self, step: &Step<S>, scheme: Scheme) -> Result<(S, S), RunError> {
         if let Some(angles) = self.levelled {
             return Ok(angles);
         }
-        let angles = levelling_angles(&step.deck_rotation).ok_or(RunError::Unsolvable { t: step.t, source: SolveError::DeckInverted })?;
+        let angles = levelling_angles(&step.deck_rotation).ok_or(RunError::Unsolvable { t: step.t, scheme: scheme.name(), source: SolveError::DeckInverted })?;
         self.levelled = Some(angles);
         Ok(angles)
     }
@@ -320,7 +324,7 @@ fn platform_angles<S: Timed>(
     shared: &mut Shared<S>,
     limits: &mut Limits,
 ) -> Result<(S, S), RunError> {
-    let (a, b) = if scheme.levels() { shared.levelling(step)? } else { (S::from(0.0), S::from(0.0)) };
+    let (a, b) = if scheme.levels() { shared.levelling(step, scheme)? } else { (S::from(0.0), S::from(0.0)) };
     if shared.strokes.get_or_insert_with([a.re(), b.re()], || in_stroke(machine, a, b)) {
         return Ok((a, b));
     }
@@ -448,12 +452,18 @@ fn scheme_sample<S: Timed>(
         gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
     };
     let forces = match output {
-        Output::ForcesAndTip => Some(machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, source })?),
+        Output::ForcesAndTip => Some(machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, scheme: scheme.name(), source })?),
         Output::TipOnly => None,
     };
     let tip_in_t = tip_position(p.gangway.h_b, joints[0].value, joints[1].value, joints[2].value);
     let tip = step.top_origin.map(|x| x.re()) + rotation.map(|x| x.re()) * tip_in_t;
-    Ok(Sample { state, forces, tip_error: tip - step.landing.map(|x| x.re()), limits })
+    let tip_error = tip - step.landing.map(|x| x.re());
+    // Every number of the sample is finite (the forces are checked by the solve), or the run stops.
+    let tip_columns = [("tip_error_x", tip_error.x), ("tip_error_y", tip_error.y), ("tip_error_z", tip_error.z)];
+    if let Some((quantity, _)) = state.inputs().chain(tip_columns).find(|(_, x)| !x.is_finite()) {
+        return Err(RunError::NonFinite { t, scheme: scheme.name(), quantity });
+    }
+    Ok(Sample { state, forces, tip_error, limits })
 }
 
 /// [`run_with_forces`] on jets (`S = Jet`) or [`run_kinematics`] on plain numbers (`S = f64`).

@@ -14,13 +14,19 @@ use crate::machine::Parameters;
 pub(super) const FORCES: [&str; 14] = ["T1", "T2", "F4", "F5", "F_pp", "F1", "F2", "F3", "load_fx", "load_fy", "load_fz", "load_mx", "load_my", "load_mz"];
 
 /// Minimum, maximum, mean, RMS and time of the peak (largest magnitude) of one series.
+///
+/// The mean and the mean square accumulate without overflow for any finite series: the mean as
+/// a running mean (each term divided by the count before it is added), the squares scaled by
+/// the largest magnitude so far (`Σx² = scale²·Σ(x/scale)²`, as LAPACK's `dnrm2` does).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Statistics {
     pub count: u64,
     pub min: f64,
     pub max: f64,
-    sum: f64,
-    sum_of_squares: f64,
+    mean: f64,
+    /// The largest magnitude so far, and `Σ(x/scale)²`.
+    scale: f64,
+    scaled_squares: f64,
     pub peak: f64,
     pub peak_time: f64,
 }
@@ -34,19 +40,27 @@ impl Statistics {
         self.count += 1;
         self.min = self.min.min(value);
         self.max = self.max.max(value);
-        self.sum += value;
-        self.sum_of_squares += value * value;
+        let n = self.count as f64;
+        // mean + (x − mean)/n, with each term divided first: no intermediate exceeds the series.
+        self.mean += value / n - self.mean / n;
+        let magnitude = value.abs();
+        if magnitude > self.scale {
+            self.scaled_squares = 1.0 + self.scaled_squares * (self.scale / magnitude).powi(2);
+            self.scale = magnitude;
+        } else if magnitude > 0.0 {
+            self.scaled_squares += (magnitude / self.scale).powi(2);
+        }
         if value.abs() > self.peak.abs() || self.count == 1 {
             (self.peak, self.peak_time) = (value, t);
         }
     }
 
     pub fn mean(&self) -> f64 {
-        self.sum / self.count.max(1) as f64
+        self.mean
     }
 
     pub fn rms(&self) -> f64 {
-        (self.sum_of_squares / self.count.max(1) as f64).sqrt()
+        self.scale * (self.scaled_squares / self.count.max(1) as f64).sqrt()
     }
 
     /// The statistics as `summary.json` holds them.
@@ -134,35 +148,52 @@ impl SchemeRecord {
     }
 }
 
-/// `1 − rms(scheme) / rms(reference)`; without any error to compensate the ratio is undefined:
-/// null in the summary.
-fn compensation_ratio(scheme: &Statistics, reference: &Statistics) -> Value {
-    if reference.rms() > 0.0 {
-        json!(1.0 - scheme.rms() / reference.rms())
+/// The uncompensated tip error below which a compensation ratio means nothing (m): a
+/// billionth of the machine's size (`r_base + h0 + h_b + l5_max`, its reach from the deck).
+/// Below it the error is round-off (a landing point fixed to the ship is met to about 1e-16 m),
+/// and a ratio would be a quotient of round-off.
+pub fn ratio_tolerance(parameters: &Parameters) -> f64 {
+    1e-9 * (parameters.r_base + parameters.h0 + parameters.gangway.h_b + parameters.l5_max)
+}
+
+/// `1 − rms(scheme) / rms(reference)`, or null with the reason when the reference's error is
+/// below `tolerance` (m) and there is nothing to compensate.
+fn compensation_ratio(scheme: &Statistics, reference: &Statistics, tolerance: f64) -> (Value, Option<String>) {
+    if reference.rms() > tolerance {
+        (json!(1.0 - scheme.rms() / reference.rms()), None)
     } else {
-        Value::Null
+        let reason = format!(
+            "the uncompensated tip error (rms {:e} m) is below the tolerance {tolerance:e} m (1e-9 of the machine's size): nothing to compensate",
+            reference.rms()
+        );
+        (Value::Null, Some(reason))
     }
 }
 
-/// The compensation achieved by every scheme against no compensation ([`Scheme::None`]).
-fn compensation_json(schemes: &BTreeMap<Scheme, SchemeRecord>) -> Value {
+/// The compensation achieved by every scheme against no compensation ([`Scheme::None`]); a
+/// ratio that is null has a `…_reason` beside it.
+fn compensation_json(schemes: &BTreeMap<Scheme, SchemeRecord>, tolerance: f64) -> Value {
     let none = schemes[&Scheme::None].tip_error;
     let compensation: serde_json::Map<String, Value> = schemes
         .iter()
         .map(|(scheme, record)| {
             let e = &record.tip_error;
             let axis = |k: usize| json!({ "rms": e.axes[k].rms(), "max": e.axes[k].min.abs().max(e.axes[k].max.abs()) });
-            (
-                scheme.name().to_owned(),
-                json!({
-                    "tip_error": { "x": axis(0), "y": axis(1), "z": axis(2), "norm": { "rms": e.norm.rms(), "max": e.norm.max } },
-                    "ratio": compensation_ratio(&e.norm, &none.norm),
-                    "ratio_x": compensation_ratio(&e.axes[0], &none.axes[0]),
-                    "ratio_y": compensation_ratio(&e.axes[1], &none.axes[1]),
-                    "ratio_z": compensation_ratio(&e.axes[2], &none.axes[2]),
-                    "saturations": record.saturations.json(),
-                }),
-            )
+            let mut entry = json!({
+                "tip_error": { "x": axis(0), "y": axis(1), "z": axis(2), "norm": { "rms": e.norm.rms(), "max": e.norm.max } },
+                "ratio_tolerance": tolerance,
+                "saturations": record.saturations.json(),
+            });
+            let object = entry.as_object_mut().expect("built as an object");
+            let ratios = [("ratio", &e.norm, &none.norm), ("ratio_x", &e.axes[0], &none.axes[0]), ("ratio_y", &e.axes[1], &none.axes[1]), ("ratio_z", &e.axes[2], &none.axes[2])];
+            for (name, statistics, reference) in ratios {
+                let (ratio, reason) = compensation_ratio(statistics, reference, tolerance);
+                object.insert(name.to_owned(), ratio);
+                if let Some(reason) = reason {
+                    object.insert(format!("{name}_reason"), json!(reason));
+                }
+            }
+            (scheme.name().to_owned(), entry)
         })
         .collect();
     Value::Object(compensation)
@@ -187,7 +218,7 @@ pub(super) fn summary_json(
         "samples": scenario.steps + 1,
         "person_mass": scenario.person.mass,
         "forces": forces.iter().map(|(name, s)| ((*name).to_owned(), s.json())).collect::<serde_json::Map<_, _>>(),
-        "compensation": compensation_json(schemes),
+        "compensation": compensation_json(schemes, ratio_tolerance(parameters)),
         "saturations": schemes[&main].saturations.json(),
         "duty": duty.json(),
         "parameters": parameters.to_map(),
