@@ -1,0 +1,540 @@
+//! What a run guarantees (README): every number written is finite or the run is refused with
+//! the place named; the run touches only the output it was asked for; an interrupted run leaves
+//! nothing behind; an output directory holds one run, whole; a ratio without meaning is null with
+//! its reason. Each case runs the `gangway` binary as a user would (signals are sent to it as a
+//! child process).
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+use gangway::scenario::Statistics;
+
+fn scratch(case: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("gangway-guarantees-{}-{case}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn gangway(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gangway")).args(args).stdin(Stdio::null()).output().expect("the binary runs")
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// The names in `dir`, sorted.
+fn names_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    names
+}
+
+/// Every file below `dir`, relative to it, sorted.
+fn tree(dir: &Path) -> Vec<String> {
+    fn walk(root: &Path, dir: &Path, out: &mut Vec<String>) {
+        for entry in std::fs::read_dir(dir).unwrap().flatten() {
+            let p = entry.path();
+            if p.is_dir() {
+                walk(root, &p, out);
+            } else {
+                out.push(p.strip_prefix(root).unwrap().to_string_lossy().into_owned());
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out);
+    out.sort();
+    out
+}
+
+/// A short scenario: one second of heave, roll and sway, the gangway tracking.
+const SCENARIO: &str = r#"
+description = "guarantees"
+duration = 1.0
+time_step = 0.01
+platform = "level"
+gangway = "track"
+
+[ship]
+heave = [{ amplitude = 0.6, period = 9.0 }]
+sway = [{ amplitude = 0.2, period = 11.0, phase_deg = 70.0 }]
+roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]
+
+[landing]
+frame = "world"
+position = [2.3, 0.3, 1.0]
+
+[person]
+mass = 80.0
+start_time = 0.2
+start = 0.2
+end = 1.0
+speed = 0.5
+"#;
+
+/// Runs `solve` on `states` and expects a refusal whose message holds every one of `expected`,
+/// with nothing written beside the input.
+fn solve_refused(case: &str, states: &str, parameters: Option<&str>, expected: &[&str]) {
+    let dir = scratch(case);
+    let (input, output) = (dir.join("in.csv"), dir.join("out.csv"));
+    std::fs::write(&input, states).unwrap();
+    let mut args = vec!["solve", "--states", path(&input), "--out", path(&output)];
+    let file = dir.join("p.toml");
+    if let Some(text) = parameters {
+        std::fs::write(&file, text).unwrap();
+        args.extend(["--params", path(&file)]);
+    }
+    let run = gangway(&args);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success(), "{case}: accepted");
+    for e in expected {
+        assert!(stderr.contains(e), "{case}: `{e}` missing from: {stderr}");
+    }
+    assert!(names_in(&dir).iter().all(|n| n == "in.csv" || n == "p.toml"), "{case}: left {:?}", names_in(&dir));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. Finite or refused
+
+#[test]
+fn extreme_finite_states_are_refused_with_the_row_and_the_first_non_finite_output() {
+    // Finite inputs whose forces overflow: the row, the output that is not finite, and the input
+    // that made it so are named; no file is written.
+    solve_refused("h-d", "gamma,alpha,l5,h_d\n0,0,2.2,0\n0,0,2.2,1e154\n", None, &["line 3 (row 2)", "`F1` is not finite", "`h_d` = 1e154"]);
+    solve_refused("alpha-dd", "gamma,alpha,l5,alpha_dd\n0,0,2.2,1e306\n", None, &["line 2 (row 1)", "`F4` is not finite", "`alpha_dd` = 1e306"]);
+    solve_refused("heave-dd", "gamma,alpha,l5,heave_dd\n0,0,2.2,1e306\n", None, &["line 2 (row 1)", "is not finite", "`heave_dd` = 1e306"]);
+    solve_refused("heave-dd-max", "gamma,alpha,l5,heave_dd\n0,0,2.2,1e308\n", None, &["line 2 (row 1)", "is not finite", "`heave_dd` = 1e308"]);
+}
+
+#[test]
+fn implausible_parameters_are_refused_with_key_line_and_range() {
+    // Not gangways: a 1e308 kg top, a 100 m platform height, three legs at one angle, ψ_c = 1e300.
+    let states = "gamma,alpha,l5\n0,0,2.2\n";
+    solve_refused("m-top", states, Some("h0 = 0.65\nm_top = 1e308\n"), &["p.toml:2", "`m_top`", "1e308 kg is outside the plausible range [0, 100000] kg"]);
+    solve_refused("h0", states, Some("h0 = 100\n"), &["p.toml:1", "`h0`", "100 m is outside the plausible range [0.001, 10] m"]);
+    solve_refused("legs", states, Some("\nleg_angles_deg = [90, 90, 90]\n"), &["p.toml:2", "`leg_angles_deg`", "0° apart", "[10, 180]°"]);
+    solve_refused("psi-c", states, Some("psi_c = 1e300\n"), &["p.toml:1", "`psi_c`", "1e300 rad is outside the plausible range"]);
+    // The same bounds in a scenario's [parameters], on the key's own line.
+    let dir = scratch("scenario-parameters");
+    let file = dir.join("s.toml");
+    let text = format!("{SCENARIO}\n[parameters]\nh0 = 0.65\nm_top = 1e308\n");
+    let line = text.lines().position(|l| l.starts_with("m_top")).unwrap() + 1;
+    std::fs::write(&file, &text).unwrap();
+    let run = gangway(&["run", path(&file), "--out", path(&dir.join("out"))]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success());
+    assert!(stderr.contains(&format!("s.toml:{line}: [parameters]: parameter `m_top`: 1e308 kg is outside")), "{stderr}");
+    assert_eq!(names_in(&dir), ["s.toml"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_defaults_and_every_shipped_file_are_plausible() {
+    // MODEL.md's defaults, written out as a parameter file, and every scenario under models/
+    // pass the plausibility bounds.
+    let defaults = toml::to_string(&gangway::Parameters::default()).unwrap();
+    assert_eq!(gangway::Parameters::from_toml("defaults.toml", &defaults).unwrap(), gangway::Parameters::default());
+    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/scenarios");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&scenarios).unwrap().flatten() {
+        gangway::scenario::Scenario::load(&entry.path()).unwrap_or_else(|e| panic!("{}: {e}", entry.path().display()));
+        count += 1;
+    }
+    assert!(count >= 7, "{count} shipped scenarios");
+}
+
+#[test]
+fn statistics_of_any_finite_series_are_finite() {
+    // Squares of 1e200 overflow an f64, and so does the sum of 1e308 and 1e308: the summary's
+    // accumulators neither overflow nor lose the answer. Closed forms: mean and RMS of ±x.
+    let mut s = Statistics::default();
+    for k in 0..1000 {
+        s.add(k as f64, if k % 2 == 0 { 1e308 } else { -1e308 });
+    }
+    assert!(s.mean().abs() <= 1e293, "mean {}", s.mean());
+    assert!((s.rms() / 1e308 - 1.0).abs() < 1e-12, "rms {}", s.rms());
+    let mut same = Statistics::default();
+    for k in 0..1000 {
+        same.add(k as f64, f64::MAX);
+    }
+    assert!(same.mean().is_finite() && (same.mean() / f64::MAX - 1.0).abs() < 1e-12, "mean {}", same.mean());
+    assert!(same.rms().is_finite() && (same.rms() / f64::MAX - 1.0).abs() < 1e-12, "rms {}", same.rms());
+    // Small values keep their precision beside one large one.
+    let mut mixed = Statistics::default();
+    for (t, x) in [(0.0, 3.0), (1.0, 4.0), (2.0, 0.0), (3.0, 0.0)] {
+        mixed.add(t, x);
+    }
+    assert!((mixed.rms() - 2.5).abs() < 1e-15 && (mixed.mean() - 1.75).abs() < 1e-15);
+}
+
+/// Every null in `value` is a compensation ratio with its reason beside it; every number is
+/// finite (serde_json writes NaN and infinity as null).
+fn assert_no_null_but_explained_ratios(value: &serde_json::Value, place: &str) {
+    match value {
+        serde_json::Value::Object(map) => {
+            for (key, v) in map {
+                if v.is_null() {
+                    assert!(key.starts_with("ratio") && map.contains_key(&format!("{key}_reason")), "{place}.{key} is null without a reason");
+                } else {
+                    assert_no_null_but_explained_ratios(v, &format!("{place}.{key}"));
+                }
+            }
+        }
+        serde_json::Value::Array(items) => {
+            for (k, v) in items.iter().enumerate() {
+                assert!(!v.is_null(), "{place}[{k}] is null");
+                assert_no_null_but_explained_ratios(v, &format!("{place}[{k}]"));
+            }
+        }
+        serde_json::Value::Number(n) => assert!(n.as_f64().is_some_and(f64::is_finite), "{place}: {n}"),
+        _ => {}
+    }
+}
+
+#[test]
+fn a_sweep_over_an_enormous_person_writes_finite_statistics_in_a_short_folder() {
+    // m_pp = 1e154 makes forces of 1e156, whose squares overflow: the RMS is still a number,
+    // every number of the summary and the series is finite, and the case folder is named
+    // m_pp=1e154 (a 1e300 value would otherwise be a 300-digit name, too long for a folder).
+    let dir = scratch("enormous-person");
+    let file = dir.join("s.toml");
+    std::fs::write(&file, format!("{SCENARIO}\n[sweep]\nm_pp = [80, 1e154]\n")).unwrap();
+    let out = dir.join("out");
+    let run = gangway(&["run", path(&file), "--out", path(&out)]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert_eq!(names_in(&out).iter().filter(|n| n.starts_with("m_pp=")).collect::<Vec<_>>(), ["m_pp=1e154", "m_pp=80"]);
+    let case = out.join("m_pp=1e154");
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(case.join("summary.json")).unwrap()).unwrap();
+    assert_no_null_but_explained_ratios(&summary, "summary");
+    let rms = summary["forces"]["F2"]["rms"].as_f64().unwrap();
+    assert!(rms > 1e150 && rms.is_finite(), "F2 rms {rms}");
+    let text = std::fs::read_to_string(case.join("timeseries.csv")).unwrap();
+    for line in text.lines().skip(1) {
+        assert!(line.split(',').all(|v| v.parse::<f64>().is_ok_and(f64::is_finite)), "{line}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_scenario_whose_motion_overflows_stops_with_time_and_scheme() {
+    // A heave of 1e300 m every 1e-300 s: accelerations overflow at the first step.
+    let dir = scratch("overflowing-motion");
+    let file = dir.join("s.toml");
+    std::fs::write(&file, SCENARIO.replace("heave = [{ amplitude = 0.6, period = 9.0 }]", "heave = [{ amplitude = 1e300, period = 1e-300 }]")).unwrap();
+    let run = gangway(&["run", path(&file), "--out", path(&dir.join("out"))]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success(), "ran");
+    assert!(stderr.contains("at t = ") && stderr.contains("scheme `") && stderr.contains("not finite"), "{stderr}");
+    assert_eq!(names_in(&dir), ["s.toml"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Never touch what was not asked for
+
+const STATES: &str = "gamma,alpha,l5,roll\n0,0,2.2,0.02\n0.1,0.05,2.0,0.01\n";
+
+#[test]
+fn solve_never_replaces_its_input_a_link_or_a_special_file() {
+    let dir = scratch("never-replaced");
+    let input = dir.join("in.csv");
+    std::fs::write(&input, STATES).unwrap();
+    std::fs::create_dir(dir.join("sub")).unwrap();
+    std::os::unix::fs::symlink(&input, dir.join("link.csv")).unwrap();
+    std::fs::hard_link(&input, dir.join("hard.csv")).unwrap();
+    let fifo = dir.join("fifo");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let same = [
+        path(&input).to_owned(),
+        format!("{}/./in.csv", path(&dir)),
+        format!("{}/sub/../in.csv", path(&dir)),
+        path(&dir.join("link.csv")).to_owned(),
+        path(&dir.join("hard.csv")).to_owned(),
+    ];
+    for out in &same {
+        let run = gangway(&["solve", "--states", path(&input), "--out", out]);
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success() && stderr.contains("is the input `--states` itself: not replaced"), "{out}: {stderr}");
+    }
+    // A link to another file, a FIFO, a device, a directory: refused, left as they were.
+    let other = dir.join("other.csv");
+    std::fs::write(&other, "keep").unwrap();
+    std::os::unix::fs::symlink(&other, dir.join("other-link.csv")).unwrap();
+    for (out, reason) in [
+        (dir.join("other-link.csv"), "symbolic link"),
+        (fifo.clone(), "not a regular file"),
+        (PathBuf::from("/dev/null"), "not a regular file"),
+        (dir.join("sub"), "a directory"),
+    ] {
+        let run = gangway(&["solve", "--states", path(&input), "--out", path(&out)]);
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success() && stderr.contains(reason) && stderr.contains("not replaced"), "{}: {stderr}", out.display());
+    }
+    assert_eq!(std::fs::read_to_string(&input).unwrap(), STATES, "the input is as it was");
+    assert_eq!(std::fs::read_to_string(&other).unwrap(), "keep");
+    assert!(std::fs::symlink_metadata(dir.join("other-link.csv")).unwrap().file_type().is_symlink());
+    {
+        use std::os::unix::fs::FileTypeExt;
+        assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+        assert!(std::fs::symlink_metadata("/dev/null").unwrap().file_type().is_char_device());
+    }
+    assert_eq!(names_in(&dir), ["fifo", "hard.csv", "in.csv", "link.csv", "other-link.csv", "other.csv", "sub"], "nothing left behind");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn solve_writes_to_standard_output_on_request_and_keeps_an_outputs_permissions() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = scratch("stdout");
+    let (input, output) = (dir.join("in.csv"), dir.join("out.csv"));
+    std::fs::write(&input, STATES).unwrap();
+    let run = gangway(&["solve", "--states", path(&input), "--out", "-"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let printed = String::from_utf8(run.stdout).unwrap();
+    assert_eq!(printed.lines().count(), 3);
+    assert!(printed.starts_with("t,T1,T2,F4"));
+    std::fs::write(&output, "old").unwrap();
+    std::fs::set_permissions(&output, std::fs::Permissions::from_mode(0o640)).unwrap();
+    let run = gangway(&["solve", "--states", path(&input), "--out", path(&output)]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert_eq!(std::fs::read_to_string(&output).unwrap(), printed, "the file holds what standard output did");
+    assert_eq!(std::fs::metadata(&output).unwrap().permissions().mode() & 0o777, 0o640);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Interrupted runs leave nothing behind
+
+/// Waits until `found` holds or `limit` passes.
+fn wait_for(limit: Duration, mut found: impl FnMut() -> bool) -> bool {
+    let start = Instant::now();
+    while start.elapsed() < limit {
+        if found() {
+            return true;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    false
+}
+
+fn send(child: &Child, signal: &str) {
+    assert!(Command::new("kill").args([&format!("-{signal}"), &child.id().to_string()]).status().unwrap().success());
+}
+
+/// A partial output (`.NAME.partial-PID`) in `dir`.
+fn partial_in(dir: &Path) -> bool {
+    names_in(dir).iter().any(|n| n.contains(".partial-"))
+}
+
+/// Waits for `child` to end and returns its status code and standard error.
+fn ended(child: Child) -> (Option<i32>, String) {
+    let output = child.wait_with_output().unwrap();
+    (output.status.code(), String::from_utf8_lossy(&output.stderr).into_owned())
+}
+
+#[test]
+fn an_interrupted_solve_removes_its_partial_output_and_exits_130_or_143() {
+    // The states come through a FIFO that stays open: `solve` has made its partial output and
+    // waits for rows when the signal comes.
+    for (signal, code) in [("INT", 130), ("TERM", 143)] {
+        let dir = scratch(&format!("interrupted-solve-{signal}"));
+        let fifo = dir.join("states.fifo");
+        assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+        let out = dir.join("out.csv");
+        let child = Command::new(env!("CARGO_BIN_EXE_gangway"))
+            .args(["solve", "--states", path(&fifo), "--out", path(&out)])
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut writer = std::fs::OpenOptions::new().write(true).open(&fifo).unwrap();
+        std::io::Write::write_all(&mut writer, b"gamma,alpha,l5\n0,0,2.2\n").unwrap();
+        assert!(wait_for(Duration::from_secs(20), || partial_in(&dir)), "no partial output appeared");
+        send(&child, signal);
+        let (status, stderr) = ended(child);
+        drop(writer);
+        assert_eq!(status, Some(code), "SIGNAL {signal}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.contains(&format!("interrupted by SIG{signal}: nothing was written")), "{stderr}");
+        assert_eq!(names_in(&dir), ["states.fifo"], "SIG{signal} left files behind");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
+
+#[test]
+fn an_interrupted_run_removes_its_partial_directory_and_exits_130_or_143() {
+    // An hour at 10 ms: the run is still writing when the signal comes.
+    for (signal, code) in [("INT", 130), ("TERM", 143)] {
+        let dir = scratch(&format!("interrupted-run-{signal}"));
+        let file = dir.join("s.toml");
+        std::fs::write(&file, SCENARIO.replace("duration = 1.0", "duration = 3600.0")).unwrap();
+        let out = dir.join("out");
+        let child = Command::new(env!("CARGO_BIN_EXE_gangway"))
+            .args(["run", path(&file), "--out", path(&out)])
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let writing = || {
+            names_in(&dir).iter().find(|n| n.contains(".partial-")).is_some_and(|p| dir.join(p).join("timeseries.csv").exists())
+        };
+        assert!(wait_for(Duration::from_secs(60), writing), "no partial time series appeared");
+        std::thread::sleep(Duration::from_millis(200));
+        send(&child, signal);
+        let (status, stderr) = ended(child);
+        assert_eq!(status, Some(code), "SIG{signal}: {stderr}");
+        assert!(stderr.trim_end().lines().last().unwrap_or("").contains(&format!("interrupted by SIG{signal}: nothing was written")), "{stderr}");
+        assert_eq!(names_in(&dir), ["s.toml"], "SIG{signal} left files behind");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
+
+#[test]
+fn stale_partials_of_dead_processes_are_removed_by_the_next_run() {
+    // What a SIGKILL leaves: partials named for a process that is gone (no PID is this large).
+    let dir = scratch("stale");
+    let input = dir.join("in.csv");
+    std::fs::write(&input, STATES).unwrap();
+    std::fs::write(dir.join(".out.csv.partial-4000000000"), "half a file").unwrap();
+    std::fs::create_dir_all(dir.join(".out.partial-4000000001").join("m_pp=10")).unwrap();
+    std::fs::create_dir_all(dir.join(".out.old-4000000002-0")).unwrap();
+    // Another output's partial and a live process's are not ours to remove.
+    std::fs::write(dir.join(".other.csv.partial-4000000000"), "not ours").unwrap();
+    let live = format!(".out.csv.partial-{}", std::process::id());
+    std::fs::write(dir.join(&live), "alive").unwrap();
+    let run = gangway(&["solve", "--states", path(&input), "--out", path(&dir.join("out.csv"))]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let run = gangway(&["run", path(&scenario), "--out", path(&dir.join("out"))]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let mut expected = vec![live.as_str(), ".other.csv.partial-4000000000", "in.csv", "out", "out.csv", "s.toml"];
+    expected.sort();
+    assert_eq!(names_in(&dir), expected);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. Output directories hold one run
+
+#[test]
+fn a_run_replaces_an_earlier_run_whole() {
+    // An earlier sweep (case folders, overlay plots) in DIR, then a run without a sweep: DIR holds
+    // exactly the files a run into a new directory writes, none of the sweep's.
+    let dir = scratch("replaced");
+    let (sweep, plain) = (dir.join("sweep.toml"), dir.join("plain.toml"));
+    std::fs::write(&sweep, format!("{SCENARIO}\n[sweep]\nm_pp = [10, 70]\n")).unwrap();
+    std::fs::write(&plain, SCENARIO).unwrap();
+    let (out, fresh) = (dir.join("out"), dir.join("fresh"));
+    assert!(gangway(&["run", path(&sweep), "--out", path(&out)]).status.success());
+    assert!(names_in(&out).iter().any(|n| n.starts_with("sweep_")));
+    let run = gangway(&["run", path(&plain), "--out", path(&out)]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(gangway(&["run", path(&plain), "--out", path(&fresh)]).status.success());
+    assert_eq!(tree(&out), tree(&fresh), "a file of the earlier run survived");
+    assert_eq!(names_in(&dir), ["fresh", "out", "plain.toml", "sweep.toml"], "nothing beside");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_run_refuses_an_output_that_is_not_a_run_directory_and_leaves_nothing() {
+    // A regular file, a link, a directory of other things: refused before the run, as they were.
+    let dir = scratch("not-a-run-directory");
+    let file = dir.join("s.toml");
+    std::fs::write(&file, SCENARIO).unwrap();
+    std::fs::write(dir.join("file"), "a file").unwrap();
+    std::fs::create_dir(dir.join("documents")).unwrap();
+    std::fs::write(dir.join("documents").join("letter.txt"), "keep").unwrap();
+    std::os::unix::fs::symlink(dir.join("documents"), dir.join("link")).unwrap();
+    for (out, reason) in [("file", "is not a directory"), ("link", "symbolic link"), ("documents", "holds neither an earlier run")] {
+        let run = gangway(&["run", path(&file), "--out", path(&dir.join(out))]);
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success() && stderr.contains(reason) && stderr.contains("not replaced"), "{out}: {stderr}");
+        assert!(stderr.contains(path(&dir.join(out))), "the error names the path: {stderr}");
+    }
+    assert_eq!(names_in(&dir), ["documents", "file", "link", "s.toml"]);
+    assert_eq!(names_in(&dir.join("documents")), ["letter.txt"]);
+    assert_eq!(std::fs::read_to_string(dir.join("file")).unwrap(), "a file");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn two_runs_into_one_directory_at_once_leave_one_whole_run() {
+    // A sweep and a plain run started together into one DIR, 20 times: each ends cleanly (the
+    // later to land replaces the earlier), and DIR holds exactly one of the two runs' files,
+    // nothing beside it.
+    let dir = scratch("concurrent");
+    let (sweep, plain) = (dir.join("sweep.toml"), dir.join("plain.toml"));
+    std::fs::write(&sweep, format!("{SCENARIO}\n[sweep]\nm_pp = [10, 70]\n")).unwrap();
+    std::fs::write(&plain, SCENARIO).unwrap();
+    let (sweep_fresh, plain_fresh) = (dir.join("sweep-fresh"), dir.join("plain-fresh"));
+    assert!(gangway(&["run", path(&sweep), "--out", path(&sweep_fresh)]).status.success());
+    assert!(gangway(&["run", path(&plain), "--out", path(&plain_fresh)]).status.success());
+    let layouts = [tree(&sweep_fresh), tree(&plain_fresh)];
+    let out = dir.join("out");
+    for attempt in 0..20 {
+        let start = |scenario: &Path| {
+            Command::new(env!("CARGO_BIN_EXE_gangway")).args(["run", path(scenario), "--out", path(&out)]).stderr(Stdio::piped()).spawn().unwrap()
+        };
+        let (a, b) = (start(&sweep), start(&plain));
+        let results = [ended(a), ended(b)];
+        for (status, stderr) in &results {
+            assert!(*status == Some(0) || (*status == Some(1) && stderr.starts_with("error: ")), "attempt {attempt}: {status:?} {stderr}");
+        }
+        assert!(results.iter().any(|(status, _)| *status == Some(0)), "attempt {attempt}: neither landed: {results:?}");
+        let landed = tree(&out);
+        assert!(layouts.contains(&landed), "attempt {attempt}: DIR holds a mix: {landed:?}");
+        let summary = std::fs::read_to_string(out.join(if landed == layouts[0] { "m_pp=70/summary.json" } else { "summary.json" })).unwrap();
+        assert!(serde_json::from_str::<serde_json::Value>(&summary).is_ok(), "attempt {attempt}: a summary cut short");
+        assert_eq!(names_in(&dir), ["out", "plain-fresh", "plain.toml", "sweep-fresh", "sweep.toml"], "attempt {attempt}: left behind");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// 5. No number without meaning
+
+#[test]
+fn a_ratio_of_round_off_is_null_with_its_reason_and_the_tip_errors_stay() {
+    // paper-4.1 lands on a point fixed to the ship with the gangway frozen on a levelled
+    // platform: the uncompensated tip error is round-off, so no ratio means anything.
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("models/scenarios/paper-4.1-static-load.toml")).unwrap();
+    let dir = scratch("round-off-ratio");
+    let file = dir.join("s.toml");
+    std::fs::write(&file, text.replace("duration = 30.0", "duration = 2.0")).unwrap();
+    let out = dir.join("out");
+    let run = gangway(&["run", path(&file), "--out", path(&out)]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let none_rms = summary["compensation"]["none"]["tip_error"]["norm"]["rms"].as_f64().unwrap();
+    let tolerance = summary["compensation"]["none"]["ratio_tolerance"].as_f64().unwrap();
+    assert!(none_rms < tolerance, "uncompensated error {none_rms} m, tolerance {tolerance} m");
+    for scheme in ["full", "paper", "none", "platform-only", "gangway-only"] {
+        let entry = &summary["compensation"][scheme];
+        assert!(entry["ratio"].is_null(), "{scheme}: ratio {}", entry["ratio"]);
+        assert!(entry["ratio_reason"].as_str().unwrap().contains("below the tolerance"), "{scheme}");
+        assert!(entry["tip_error"]["norm"]["rms"].as_f64().is_some(), "{scheme}: the tip error is still reported");
+    }
+    assert_no_null_but_explained_ratios(&summary, "summary");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// 6. Messages
+
+#[test]
+fn messages_name_the_line_and_escape_control_bytes() {
+    // An [extra] table in a parameter file: its line.
+    solve_refused("extra-table", "gamma,alpha,l5\n0,0,2.2\n", Some("h0 = 0.65\n\n[extra]\nx = 1\n"), &["p.toml:3: unknown parameter `extra`"]);
+    // Control bytes of a binary input are escaped, never sent raw to the terminal.
+    let dir = scratch("control-bytes");
+    let input = dir.join("in.csv");
+    std::fs::write(&input, b"gamma,alpha,l5\n0,\x1b[31m\x07,2.2\n").unwrap();
+    let run = gangway(&["solve", "--states", path(&input), "--out", path(&dir.join("out.csv"))]);
+    assert!(!run.status.success());
+    assert!(!run.stderr.iter().any(|b| *b == 0x1b || *b == 0x07), "raw control bytes: {:?}", String::from_utf8_lossy(&run.stderr));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("\\u{1b}[31m\\u{7}"), "{}", String::from_utf8_lossy(&run.stderr));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
