@@ -7,12 +7,25 @@
 
 use std::io::Write;
 
-fn main() {
-    let rows: u64 = std::env::args().nth(1).and_then(|n| n.parse().ok()).unwrap_or(1000);
+fn main() -> std::process::ExitCode {
+    // ROWS is a whole number of rows; anything else (`abc`, `-5`) is refused, not ignored.
+    let rows: u64 = match std::env::args().nth(1) {
+        None => 1000,
+        Some(text) => match text.parse() {
+            Ok(rows) => rows,
+            Err(_) => {
+                eprintln!("error: ROWS must be a whole number of rows (0 or more), found `{}`", text.escape_debug());
+                eprintln!("usage: sea_states [ROWS] > states.csv");
+                return std::process::ExitCode::from(2);
+            }
+        },
+    };
     let stdout = std::io::stdout();
     let mut out = std::io::BufWriter::new(stdout.lock());
     let header = "t,heave,heave_d,heave_dd,roll,roll_d,roll_dd,pitch,pitch_d,pitch_dd,gamma,gamma_d,gamma_dd,alpha,alpha_d,alpha_dd,l5,l_pp,l_pp_d,m_pp";
-    writeln!(out, "{header}").unwrap();
+    if writeln!(out, "{header}").is_err() {
+        return std::process::ExitCode::SUCCESS;
+    }
     // Amplitude (m or rad) and angular frequency (rad/s) of each motion.
     let wave = |amplitude: f64, frequency: f64, t: f64| {
         let (s, c) = (frequency * t).sin_cos();
@@ -34,7 +47,8 @@ fn main() {
             0.3 + gamma[0], gamma[1], gamma[2], 0.05 + alpha[0], alpha[1], alpha[2]
         );
         if writeln!(out, "{line}").is_err() {
-            return;
+            return std::process::ExitCode::SUCCESS;
         }
     }
+    std::process::ExitCode::SUCCESS
 }

@@ -538,3 +538,21 @@ fn messages_name_the_line_and_escape_control_bytes() {
     assert!(String::from_utf8_lossy(&run.stderr).contains("\\u{1b}[31m\\u{7}"), "{}", String::from_utf8_lossy(&run.stderr));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_sea_states_example_refuses_a_row_count_that_is_not_one() {
+    // `cargo test` (without `--test`) builds the examples beside the test binaries
+    // (target/…/examples); `cargo test --test guarantees` alone may find an older build.
+    let deps = std::env::current_exe().unwrap();
+    let example = deps.parent().unwrap().parent().unwrap().join("examples").join("sea_states");
+    assert!(example.exists(), "{} not built", example.display());
+    for bad in ["abc", "-5", "1.5"] {
+        let output = Command::new(&example).arg(bad).output().unwrap();
+        assert_eq!(output.status.code(), Some(2), "{bad} accepted");
+        assert!(String::from_utf8_lossy(&output.stderr).contains(&format!("found `{bad}`")), "{bad}");
+        assert!(output.stdout.is_empty(), "{bad}: rows written");
+    }
+    let output = Command::new(&example).arg("3").output().unwrap();
+    assert!(output.status.success());
+    assert_eq!(String::from_utf8_lossy(&output.stdout).lines().count(), 4, "a header and three rows");
+}

@@ -12,8 +12,28 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
+/// What `--help` prints.
+const HELP: &str = "\
+gangway-codegen: the generator of generated/ from models/*.toml
+
+Usage: gangway-codegen [COMMAND] [--root DIR]
+
+Commands:
+  stats      operation counts per generated function (the default)
+  generate   write generated/ (what `cargo build` does)
+  check      fail when generated/ is stale
+
+Options:
+  --root DIR  run on another project tree (its models/ and generated/)
+  -h, --help  print this help
+";
+
 fn main() -> ExitCode {
     let arguments: Vec<String> = std::env::args().skip(1).collect();
+    if arguments.iter().any(|a| a == "--help" || a == "-h" || a == "help") {
+        print!("{HELP}");
+        return ExitCode::SUCCESS;
+    }
     let command = arguments.first().cloned().unwrap_or_else(|| "stats".to_owned());
     // `--root DIR` points at another project tree (its models/ and generated/).
     let root = match arguments.iter().position(|a| a == "--root") {

@@ -201,3 +201,25 @@ fn a_frame_rotation_with_an_unknown_symbol_is_named() {
     assert!(error.contains("frame `swing`, rotation"), "{error}");
     assert!(error.contains("unknown symbol `phi`"), "{error}");
 }
+
+#[test]
+fn a_wrong_typed_parameter_value_says_what_was_expected() {
+    // A parameter's value is a number or three: a string is refused with both said, not with
+    // serde's "did not match any variant of untagged enum".
+    let error = failure("wrong-typed-value", &with("value = 9.81", "value = \"fast\""));
+    assert!(error.contains("expected a number or an array of three numbers, found string `\"fast\"`"), "{error}");
+    assert!(!error.contains("untagged"), "{error}");
+    let error = failure("two-numbers", &with("value = 9.81", "value = [1.0, 2.0]"));
+    assert!(error.contains("found an array of 2 numbers"), "{error}");
+}
+
+#[test]
+fn the_generator_gives_help() {
+    // `--help` prints the commands and succeeds (it used to be taken for an unknown command).
+    for flag in ["--help", "-h"] {
+        let output = Command::new(env!("CARGO_BIN_EXE_gangway-codegen")).arg(flag).output().expect("the generator runs");
+        assert!(output.status.success(), "{flag}: {}", String::from_utf8_lossy(&output.stderr));
+        let text = String::from_utf8_lossy(&output.stdout);
+        assert!(text.contains("Usage: gangway-codegen") && text.contains("check"), "{text}");
+    }
+}

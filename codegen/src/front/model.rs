@@ -92,10 +92,35 @@ pub struct CoordinateSpec {
 
 /// A parameter's default value: a scalar or a vector of three.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
-#[serde(untagged)]
+#[serde(try_from = "RawParameterValue")]
 pub enum ParameterValue {
     Scalar(f64),
     Vector([f64; 3]),
+}
+
+/// A parameter's value as written, before it is checked to be a number or three: anything else
+/// is kept so that the error can say what was expected and what was found.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawParameterValue {
+    Scalar(f64),
+    Numbers(Vec<f64>),
+    Other(toml::Value),
+}
+
+impl TryFrom<RawParameterValue> for ParameterValue {
+    type Error = String;
+
+    fn try_from(raw: RawParameterValue) -> Result<ParameterValue, String> {
+        match raw {
+            RawParameterValue::Scalar(x) => Ok(ParameterValue::Scalar(x)),
+            RawParameterValue::Numbers(v) => match <[f64; 3]>::try_from(v.as_slice()) {
+                Ok(v) => Ok(ParameterValue::Vector(v)),
+                Err(_) => Err(format!("expected a number or an array of three numbers, found an array of {} numbers", v.len())),
+            },
+            RawParameterValue::Other(v) => Err(format!("expected a number or an array of three numbers, found {} `{v}`", v.type_str())),
+        }
+    }
 }
 
 #[derive(Debug, Deserialize)]
