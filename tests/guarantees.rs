@@ -556,3 +556,58 @@ fn the_sea_states_example_refuses_a_row_count_that_is_not_one() {
     assert!(output.status.success());
     assert_eq!(String::from_utf8_lossy(&output.stdout).lines().count(), 4, "a header and three rows");
 }
+
+// ---------------------------------------------------------------------------------------------
+// 7. Bounded memory on hostile input
+
+#[test]
+fn a_line_longer_than_the_cap_is_refused_before_it_is_read_whole() {
+    // An endless line through a FIFO: `solve` stops after the cap (1 MiB), naming it, instead of
+    // reading on; the writer sees the pipe close long before 64 MiB.
+    let dir = scratch("long-line");
+    let fifo = dir.join("states.fifo");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let out = dir.join("out.csv");
+    let child = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(["solve", "--states", path(&fifo), "--out", path(&out)])
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut writer = std::fs::OpenOptions::new().write(true).open(&fifo).unwrap();
+    let chunk = vec![b'x'; 1 << 16];
+    let mut written = 0usize;
+    while written < 64 << 20 {
+        match std::io::Write::write_all(&mut writer, &chunk) {
+            Ok(()) => written += chunk.len(),
+            Err(_) => break,
+        }
+    }
+    drop(writer);
+    let (status, stderr) = ended(child);
+    assert_eq!(status, Some(1), "{stderr}");
+    assert!(stderr.contains("line 1 is longer than 1048576 bytes"), "{stderr}");
+    assert!(written < 16 << 20, "{written} bytes were read before the refusal");
+    assert_eq!(names_in(&dir), ["states.fifo"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_sweep_beyond_the_total_sample_budget_and_an_oversized_file_are_refused() {
+    // 11 one-hour cases at 100 Hz: 3 960 011 samples, beyond the 3 600 001 a run computes.
+    let dir = scratch("budget");
+    let file = dir.join("s.toml");
+    let values: Vec<String> = (0..11).map(|k| (10 * k).to_string()).collect();
+    std::fs::write(&file, format!("{}\n[sweep]\nm_pp = [{}]\n", SCENARIO.replace("duration = 1.0", "duration = 3600.0"), values.join(", "))).unwrap();
+    let run = gangway(&["run", path(&file), "--out", path(&dir.join("out"))]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success());
+    assert!(stderr.contains("11 cases of 360001 samples make 3960011 samples; a run computes at most 3600001 in all"), "{stderr}");
+    // A parameter file of 2 MiB is refused without being read whole.
+    let parameters = dir.join("p.toml");
+    std::fs::write(&parameters, format!("# {}\n", "x".repeat(2 << 20))).unwrap();
+    let run = gangway(&["params", "--params", path(&parameters)]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && stderr.contains("longer than 1048576 bytes"), "{stderr}");
+    assert_eq!(names_in(&dir), ["p.toml", "s.toml"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -48,6 +48,10 @@ fn interrupted(signal: libc::c_int) -> ! {
         super::staging::remove_entirely(partial);
     }
     let name = if signal == libc::SIGINT { "SIGINT" } else { "SIGTERM" };
-    let _ = writeln!(std::io::stderr(), "gangway: interrupted by {name}: nothing was written");
+    if super::staging::LANDED.load(std::sync::atomic::Ordering::SeqCst) {
+        let _ = writeln!(std::io::stderr(), "gangway: interrupted by {name} after the output was written whole");
+    } else {
+        let _ = writeln!(std::io::stderr(), "gangway: interrupted by {name}: nothing was written");
+    }
     std::process::exit(128 + signal)
 }

@@ -45,6 +45,10 @@ pub(crate) fn partials() -> MutexGuard<'static, Vec<PathBuf>> {
     PARTIALS.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
+/// Whether an output of this process has been moved into place (an interrupt after it cannot
+/// say that nothing was written).
+pub(crate) static LANDED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 /// Registers `path` as a partial output, removed on interrupt.
 pub(crate) fn register(path: &Path) {
     partials().push(path.to_path_buf());
@@ -53,6 +57,12 @@ pub(crate) fn register(path: &Path) {
 /// `path` is no partial any more (moved into place or removed); `registry` is [`partials`].
 pub(crate) fn unregister(registry: &mut Vec<PathBuf>, path: &Path) {
     registry.retain(|p| p != path);
+}
+
+/// `path` was moved into place: no partial any more, and an output exists.
+pub(crate) fn landed(registry: &mut Vec<PathBuf>, path: &Path) {
+    LANDED.store(true, std::sync::atomic::Ordering::SeqCst);
+    unregister(registry, path);
 }
 
 /// Removes a file or a directory tree, retrying a few times while other threads of the run may
@@ -191,7 +201,9 @@ impl Staging {
             }
             Err(StagingError::Refused { path: out.to_path_buf(), reason: "other runs kept landing in it".to_owned() })
         })();
-        if result.is_err() {
+        if result.is_ok() {
+            landed(&mut registry, &self.path);
+        } else {
             // The earliest run moved aside goes back when nothing took its place.
             if let Some(first) = set_aside.first() {
                 if !out.exists() && std::fs::rename(first, out).is_ok() {
@@ -201,9 +213,13 @@ impl Staging {
             remove_entirely(&self.path);
         }
         unregister(&mut registry, &self.path);
+        // The earlier runs set aside are removed after the lock is let go (a large one takes a
+        // while); an interrupt meanwhile removes them too.
+        registry.extend(set_aside.iter().cloned());
         drop(registry);
         for old in set_aside {
             remove_entirely(&old);
+            unregister(&mut partials(), &old);
         }
         result
     }

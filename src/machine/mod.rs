@@ -42,6 +42,6 @@ pub use inverse_kinematics::{gangway_joints, tip_position, ReachError};
 pub use levelling::levelling_angles;
 pub use load_model::{LoadModel, UnknownLoadModel};
 pub use moving_base::{base_coordinate_rates, top_platform_motion};
-pub use parameters::{plausible_range, readable_number, GangwayParameters, ParameterError, ParameterValueError, Parameters, MIN_LEG_SEPARATION_DEG};
+pub use parameters::{plausible_range, read_text_file, readable_number, GangwayParameters, ParameterError, ParameterValueError, Parameters, MIN_LEG_SEPARATION_DEG};
 pub use platform::{LegMotion, Legs, Moving, PlatformError, PlatformGeometry, PlatformPose, Poses, Wrench, MAX_CONDITION};
 pub use solve::{Forces, Machine, PlatformCommand, SolveError, State};

@@ -192,6 +192,22 @@ pub fn readable_number(x: f64) -> String {
     }
 }
 
+/// The largest parameter file read (bytes); a whole parameter set takes about one kilobyte.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// The text of the file at `path`, refused without reading it whole when it is longer than
+/// `limit` bytes (memory stays bounded whatever the file); the message says what failed.
+pub fn read_text_file(path: &std::path::Path, limit: u64) -> Result<String, String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| format!("opening: {e}"))?;
+    let mut bytes = Vec::new();
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(|e| format!("reading: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!("longer than {limit} bytes, the most a file of this kind may be"));
+    }
+    String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()))
+}
+
 /// The smallest angle between two legs around the joint circles (degrees): three legs closer
 /// than this do not make a platform that can hold a moment.
 pub const MIN_LEG_SEPARATION_DEG: f64 = 10.0;
@@ -336,8 +352,8 @@ impl Parameters {
     /// Reads a parameter file (see [`Parameters::from_toml`]).
     pub fn load(path: &std::path::Path) -> Result<Parameters, ParameterError> {
         let file = path.display().to_string();
-        let source = std::fs::read_to_string(path)
-            .map_err(|e| ParameterError::Unreadable { file: file.clone(), message: e.to_string() })?;
+        let source =
+            read_text_file(path, MAX_FILE_BYTES).map_err(|message| ParameterError::Unreadable { file: file.clone(), message })?;
         Parameters::from_toml(&file, &source)
     }
 

@@ -60,6 +60,13 @@ const LEGS: [&str; 3] = ["F1", "F2", "F3"];
 /// Most time steps one scenario runs (ten hours at 100 Hz).
 pub const MAX_STEPS: u64 = 3_600_000;
 
+/// Most samples a run computes in all its cases together (a sweep's values times the samples of
+/// each): the memory and the disk a run takes stay those of one longest scenario.
+pub const MAX_SAMPLES: u64 = MAX_STEPS + 1;
+
+/// The largest scenario file read (bytes); every real one is a few kilobytes.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
 /// One sinusoid `amplitude·sin(2π·t/period + phase)` as written in a file.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -333,7 +340,7 @@ impl Source<'_> {
         let ratio = duration_s / time_step_s;
         let steps = ratio.round();
         if steps > MAX_STEPS as f64 {
-            return Err(self.error(duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
+            return Err(self.error(duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a shorter or coarser scenario)")));
         }
         if (ratio - steps).abs() > 1e-6 * ratio.max(1.0) {
             return Err(self.error(
@@ -494,6 +501,17 @@ impl Scenario {
         let parameters = text.parameters(&spec.parameters)?;
         let sweep = text.sweep(&spec.sweep, &parameters)?;
         let sweep_span = spec.sweep.as_ref().map_or(0..0, |table| table.span());
+        if let Some((name, values)) = &sweep {
+            let total = (steps + 1).saturating_mul(values.len() as u64);
+            if total > MAX_SAMPLES {
+                let message = format!(
+                    "sweep `{name}`: {} cases of {} samples make {total} samples; a run computes at most {MAX_SAMPLES} in all (fewer values, or a shorter or coarser scenario)",
+                    values.len(),
+                    steps + 1
+                );
+                return Err(text.error(sweep_span, message));
+            }
+        }
         let duty = text.duty(&spec.duty)?;
         let scenario = Scenario {
             description: spec.description,
@@ -541,7 +559,8 @@ impl Scenario {
     /// Reads a scenario file (see [`Scenario::from_toml`]).
     pub fn load(path: &std::path::Path) -> Result<Scenario, ScenarioError> {
         let file = path.display().to_string();
-        let source = std::fs::read_to_string(path).map_err(|e| ScenarioError { file: file.clone(), line: 0, message: e.to_string() })?;
+        let unreadable = |message: String| ScenarioError { file: file.clone(), line: 0, message };
+        let source = crate::machine::read_text_file(path, MAX_FILE_BYTES).map_err(unreadable)?;
         Scenario::from_toml(&file, &source)
     }
 
