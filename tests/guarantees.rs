@@ -611,3 +611,170 @@ fn a_sweep_beyond_the_total_sample_budget_and_an_oversized_file_are_refused() {
     assert_eq!(names_in(&dir), ["p.toml", "s.toml"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+// ---------------------------------------------------------------------------------------------
+// Hostile inputs: a seeded corpus of mutants of every parser's input, replayed as a test
+// (`cargo fuzz` needs a nightly toolchain; this runs on stable, the same inputs every time).
+
+/// xorshift64*: the same mutants on every machine.
+struct Mutator(u64);
+
+impl Mutator {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+
+    /// A number of `text` (a token starting with a digit) replaced by one of `by`.
+    fn replace_a_number(&mut self, text: &mut Vec<u8>, by: &[&str]) {
+        let starts: Vec<usize> = (0..text.len()).filter(|&k| text[k].is_ascii_digit() && (k == 0 || !text[k - 1].is_ascii_alphanumeric())).collect();
+        if let Some(&start) = starts.get(self.below(starts.len())) {
+            let end = (start..text.len()).find(|&k| !(text[k].is_ascii_alphanumeric() || text[k] == b'.' || text[k] == b'-')).unwrap_or(text.len());
+            let with = by[self.below(by.len())].as_bytes();
+            text.splice(start..end, with.iter().copied());
+        }
+    }
+
+    /// One mutant of `seed`: an extreme or malformed number in place of one, a byte changed, a
+    /// range deleted, a line repeated, or the text cut short; one to three of them.
+    fn mutant(&mut self, seed: &[u8]) -> Vec<u8> {
+        const HOSTILE: [&str; 14] =
+            ["1e308", "-1e308", "1e154", "NaN", "inf", "-inf", "1e-320", "-0", "99999999999999999999999", "1e300", "\"x\"", "[]", "", "0x10"];
+        let mut text = seed.to_vec();
+        for _ in 0..1 + self.below(3) {
+            match self.below(5) {
+                0 => self.replace_a_number(&mut text, &HOSTILE),
+                1 if !text.is_empty() => {
+                    let k = self.below(text.len());
+                    text[k] = self.next() as u8;
+                }
+                2 if !text.is_empty() => {
+                    let start = self.below(text.len());
+                    let end = (start + 1 + self.below(16)).min(text.len());
+                    text.drain(start..end);
+                }
+                3 => {
+                    let lines: Vec<&[u8]> = text.split_inclusive(|b| *b == b'\n').collect();
+                    if !lines.is_empty() {
+                        let line = lines[self.below(lines.len())].to_vec();
+                        let at = self.below(text.len());
+                        text.splice(at..at, line);
+                    }
+                }
+                _ => {
+                    let keep = self.below(text.len() + 1);
+                    text.truncate(keep);
+                }
+            }
+        }
+        text
+    }
+}
+
+/// Runs `check` on `input`; a panic fails the test with the input shown.
+fn survives(what: &str, input: &[u8], check: impl FnOnce() + std::panic::UnwindSafe) {
+    if std::panic::catch_unwind(check).is_err() {
+        panic!("{what} panicked on {:?}", String::from_utf8_lossy(input));
+    }
+}
+
+#[test]
+fn mutated_inputs_of_every_parser_are_refused_or_give_finite_numbers() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let machine = gangway::Machine::new(gangway::Parameters::default());
+    let mut mutator = Mutator(0x9e37_79b9_7f4a_7c15);
+    // CSV states: solved or refused; every number written is finite.
+    let states = b"t,gamma,alpha,l5,l_pp,m_pp,roll,roll_d,roll_dd,heave,heave_dd,h_d,alpha_dd\n0,0.3,0.1,2.2,1.0,80,0.05,0.1,-0.2,0.3,0.5,0.01,0.1\n0.1,0.31,0.1,2.2,1.08,80,0.06,0.09,-0.2,0.32,0.4,0,0\n";
+    for _ in 0..5000 {
+        let input = mutator.mutant(states);
+        let machine = &machine;
+        survives("solve", &input, std::panic::AssertUnwindSafe(|| {
+            let mut out = Vec::new();
+            if gangway::io::solve_stream(machine, gangway::LoadModel::Full, "in.csv", input.as_slice(), &mut out).is_ok() {
+                let text = String::from_utf8(out).unwrap();
+                for line in text.lines().skip(1) {
+                    assert!(line.split(',').all(|v| v.parse::<f64>().is_ok_and(f64::is_finite)), "{line}");
+                }
+            }
+        }));
+    }
+    // Parameter files: refused, or a machine that solves a plain state to finite forces or refuses it.
+    let parameters = toml::to_string(&gangway::Parameters::default()).unwrap();
+    for _ in 0..2000 {
+        let input = mutator.mutant(parameters.as_bytes());
+        survives("parameters", &input, || {
+            if let Ok(p) = gangway::Parameters::from_toml("p.toml", &String::from_utf8_lossy(&input)) {
+                let gangway_state = gangway::GangwayState { l5: [2.2, 0.0, 0.0].into(), l_pp: [1.0, 0.0, 0.0].into(), m_pp: 80.0, ..Default::default() };
+                if let Ok(f) = gangway::Machine::new(p).solve(&gangway::State::still(p.h0, gangway_state), gangway::LoadModel::Full) {
+                    assert_eq!(f.first_non_finite(), None);
+                }
+            }
+        });
+    }
+    // Scenarios: every shipped one mutated is refused or parses.
+    for entry in std::fs::read_dir(root.join("models/scenarios")).unwrap().flatten() {
+        let seed = std::fs::read(entry.path()).unwrap();
+        for _ in 0..150 {
+            let input = mutator.mutant(&seed);
+            survives("scenario", &input, || {
+                let _ = gangway::scenario::Scenario::from_toml("s.toml", &String::from_utf8_lossy(&input));
+            });
+        }
+    }
+    // Model files: refused with an error, or loaded.
+    for name in ["gangway.toml", "pendulum.toml", "cart_pole.toml"] {
+        let seed = std::fs::read(root.join("models").join(name)).unwrap();
+        for _ in 0..150 {
+            let input = mutator.mutant(&seed);
+            survives("model", &input, || {
+                let _ = gangway_codegen::front::model::LoadedModel::from_source("models/m.toml", String::from_utf8_lossy(&input).into_owned());
+            });
+        }
+    }
+}
+
+#[test]
+fn mutated_short_scenarios_run_to_finite_outputs_or_are_refused() {
+    // Runs of the short scenario's mutants: whole output with every number finite, or an error
+    // and nothing written.
+    let dir = scratch("mutated-runs");
+    let mut mutator = Mutator(0x2545_f491_4f6c_dd1d);
+    let (mut ran, mut landed) = (0, 0);
+    for k in 0..60 {
+        // Numbers only, extreme but well formed, so that most mutants parse and run.
+        let mut input = SCENARIO.as_bytes().to_vec();
+        for _ in 0..1 + mutator.below(2) {
+            mutator.replace_a_number(&mut input, &["1e308", "1e154", "1e-300", "0", "1e6", "-1e6", "1e30", "7.5", "0.001"]);
+        }
+        let Ok(scenario) = gangway::scenario::Scenario::from_toml("s.toml", &String::from_utf8_lossy(&input)) else { continue };
+        if scenario.steps > 400 || scenario.sweep.as_ref().is_some_and(|(_, v)| v.len() > 3) {
+            continue;
+        }
+        let out = dir.join(format!("run-{k}"));
+        ran += 1;
+        survives("run", &input, std::panic::AssertUnwindSafe(|| match gangway::scenario::run_scenario(&scenario, &out) {
+            Ok(()) => {
+                landed += 1;
+                for file in tree(&out).iter().filter(|f| f.ends_with(".csv")) {
+                    let text = std::fs::read_to_string(out.join(file)).unwrap();
+                    for line in text.lines().skip(1) {
+                        assert!(line.split(',').all(|v| v.parse::<f64>().is_ok_and(f64::is_finite)), "{file}: {line}");
+                    }
+                }
+                for file in tree(&out).iter().filter(|f| f.ends_with("summary.json")) {
+                    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join(file)).unwrap()).unwrap();
+                    assert_no_null_but_explained_ratios(&summary, file);
+                }
+            }
+            Err(_) => assert!(!out.exists(), "a failed run left {}", out.display()),
+        }));
+    }
+    assert!(ran >= 10 && landed >= 5, "{ran} mutants ran, {landed} landed: the corpus tests little");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -21,7 +21,7 @@ pub enum DutyError {
     /// A `--column` argument that is not `FORCE` or `FORCE:SPEED`.
     #[error("`--column {0}`: give a force column, or FORCE:SPEED with its actuator's speed column")]
     ColumnArgument(String),
-    #[error("{}: {source}", path.display())]
+    #[error("writing {}: {source}", path.display())]
     Output { path: PathBuf, source: std::io::Error },
     #[error("{}: {message}", path.display())]
     Plot { path: PathBuf, message: String },
