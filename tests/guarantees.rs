@@ -778,3 +778,69 @@ fn mutated_short_scenarios_run_to_finite_outputs_or_are_refused() {
     assert!(ran >= 10 && landed >= 5, "{ran} mutants ran, {landed} landed: the corpus tests little");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn random_states_within_the_documented_ranges_solve_to_finite_forces() {
+    // Property: a state inside MODEL.md's ranges (deck attitude within ±0.2 rad, rates and
+    // accelerations of a ship at sea, joints within their strokes, a person of up to 200 kg on
+    // the gangway) is either solved to finite forces or refused for a reason of the machine
+    // (a leg beyond its stroke); never a number that is not finite.
+    let machine = gangway::Machine::new(gangway::Parameters::default());
+    let mut random = Mutator(0x1234_5678_9abc_def1);
+    let mut uniform = |low: f64, high: f64| low + (high - low) * (random.next() >> 11) as f64 / (1u64 << 53) as f64;
+    let mut solved = 0;
+    for _ in 0..3000 {
+        let mut deck = gangway::DeckMotion::still();
+        for k in 0..6 {
+            let angle = k >= 3;
+            deck.pose[k] = if angle { uniform(-0.2, 0.2) } else { uniform(-2.0, 2.0) };
+            deck.rate[k] = if angle { uniform(-0.3, 0.3) } else { uniform(-1.5, 1.5) };
+            deck.acceleration[k] = if angle { uniform(-0.5, 0.5) } else { uniform(-3.0, 3.0) };
+        }
+        let l5 = uniform(1.6, 2.8);
+        let mut joint = |low: f64, high: f64, rate: f64| gangway::Trajectory::new(uniform(low, high), uniform(-rate, rate), uniform(-2.0 * rate, 2.0 * rate));
+        let gangway_state = gangway::GangwayState {
+            gamma: joint(-3.1, 3.1, 0.3),
+            alpha: joint(-0.4, 0.4, 0.2),
+            l5: gangway::Trajectory::new(l5, 0.1, -0.05),
+            l_pp: gangway::Trajectory::new(l5 / 2.0, 0.5, 0.0),
+            m_pp: 150.0,
+        };
+        let state = gangway::State {
+            t: 0.0,
+            deck,
+            platform: gangway::PlatformCommand::Level { h: gangway::Trajectory::new(0.65, 0.0, 0.0) },
+            gangway: gangway_state,
+        };
+        match machine.solve(&state, gangway::LoadModel::Full) {
+            Ok(f) => {
+                assert_eq!(f.first_non_finite(), None, "{state:?}");
+                solved += 1;
+            }
+            Err(e) => assert!(matches!(e, gangway::SolveError::LegOutOfStroke { .. }), "{e} for {state:?}"),
+        }
+    }
+    assert!(solved > 1000, "only {solved} of 3000 states solved");
+}
+
+#[test]
+fn a_duty_whose_power_overflows_is_refused_by_name_and_writes_nothing() {
+    // Forces and speeds of 1e200 are finite; their product is not: `duty` names the quantity
+    // instead of writing null into duty.json.
+    let dir = scratch("duty-overflow");
+    let series = dir.join("series.csv");
+    std::fs::write(&series, "t,F,v\n0,0,0\n0.1,1e200,1e200\n0.2,-1e200,-1e200\n0.3,0,0\n").unwrap();
+    let out = dir.join("out");
+    let run = gangway(&["duty", path(&series), "--column", "F:v", "--out", path(&out)]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success(), "written");
+    assert!(stderr.contains("duty `F.power.") && stderr.contains("is not finite") && stderr.contains("nothing was written"), "{stderr}");
+    assert_eq!(names_in(&dir), ["series.csv"]);
+    // The same series with plain numbers lands, every number finite.
+    std::fs::write(&series, "t,F,v\n0,0,0\n0.1,1e3,0.2\n0.2,-1e3,-0.2\n0.3,0,0\n").unwrap();
+    let run = gangway(&["duty", path(&series), "--column", "F:v", "--out", path(&out)]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let duty: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("duty.json")).unwrap()).unwrap();
+    assert_no_null_but_explained_ratios(&duty, "duty");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
