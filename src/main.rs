@@ -38,19 +38,21 @@ enum Action {
         scenario: PathBuf,
         /// Output directory: timeseries.csv and summary.json (one subfolder per value of a sweep).
         ///
-        /// DIR is replaced whole and atomically: the run is written into a hidden directory beside
-        /// it, which takes DIR's name by rename only when everything succeeded; the earlier run
-        /// in DIR is then removed, so no file of it survives. DIR must be new, empty, or hold an
-        /// earlier run (a summary.json at its top or in a sweep case's folder); anything else (a
-        /// file, a link, another directory) is refused before the run starts. Interrupted
-        /// (SIGINT, SIGTERM), the run removes what it wrote and exits with 130 or 143.
+        /// DIR is replaced whole: the run is written into a hidden directory beside it, which
+        /// takes DIR's name by rename only when everything succeeded; the earlier DIR, with
+        /// everything in it, is moved aside just before and removed just after, so no file of it
+        /// survives and DIR never mixes two runs (it is absent only between the two renames).
+        /// DIR must be new, empty, or hold an earlier run (a summary.json at its top or in a
+        /// sweep case's folder); anything else (a file, a link, another directory) is refused
+        /// before the run starts. Of two runs into one DIR at once, the last to finish is left.
+        /// Interrupted (SIGINT, SIGTERM), the run removes what it wrote and exits with 130 or 143.
         #[arg(long, value_name = "DIR", verbatim_doc_comment)]
         out: PathBuf,
     },
     /// Actuator duty of series from elsewhere: rainflow cycles, damage-equivalent loads, power.
     ///
     /// Writes DIR/duty.json and one range histogram DIR/duty_<column>.svg per column, only when
-    /// everything succeeds.
+    /// everything succeeds; DIR is replaced whole, as by `run`.
     Duty {
         /// The series (CSV with a header and a time column `t` in s, strictly increasing).
         series: PathBuf,

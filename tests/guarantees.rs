@@ -435,6 +435,9 @@ fn a_run_replaces_an_earlier_run_whole() {
     assert!(gangway(&["run", path(&plain), "--out", path(&fresh)]).status.success());
     assert_eq!(tree(&out), tree(&fresh), "a file of the earlier run survived");
     assert_eq!(names_in(&dir), ["fresh", "out", "plain.toml", "sweep.toml"], "nothing beside");
+    // `run --help` says so.
+    let help = String::from_utf8(gangway(&["run", "--help"]).stdout).unwrap();
+    assert!(help.contains("DIR is replaced whole") && help.contains("no file of it") && help.contains("refused"), "{help}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
