@@ -847,3 +847,38 @@ fn a_duty_whose_power_overflows_is_refused_by_name_and_writes_nothing() {
     assert_no_null_but_explained_ratios(&duty, "duty");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_output_that_cannot_be_written_names_the_operation_and_the_path() {
+    // /proc takes no new files or folders: the error says what was being done and where,
+    // not a bare "os error".
+    let dir = scratch("unwritable-place");
+    let input = dir.join("in.csv");
+    std::fs::write(&input, STATES).unwrap();
+    let run = gangway(&["solve", "--states", path(&input), "--out", "/proc/gangway-out.csv"]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && stderr.contains("/proc/gangway-out.csv: creating the output:"), "{stderr}");
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let run = gangway(&["run", path(&scenario), "--out", "/proc/gangway-out"]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && stderr.contains("creating the directory /proc/.gangway-out.partial-"), "{stderr}");
+    let run = gangway(&["solve", "--states", path(&dir.join("missing.csv")), "--out", path(&dir.join("out.csv"))]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && stderr.contains("missing.csv: opening the states:"), "{stderr}");
+    assert_eq!(names_in(&dir), ["in.csv", "s.toml"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_duty_series_line_longer_than_the_cap_is_refused() {
+    // `gangway duty` reads its series under the same 1 MiB line cap as `solve`.
+    let dir = scratch("duty-long-line");
+    let series = dir.join("series.csv");
+    std::fs::write(&series, format!("t,F\n0,{}\n", "1".repeat(2 << 20))).unwrap();
+    let run = gangway(&["duty", path(&series), "--column", "F", "--out", path(&dir.join("out"))]);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && stderr.contains("line 2 is longer than 1048576 bytes"), "{stderr}");
+    assert_eq!(names_in(&dir), ["series.csv"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

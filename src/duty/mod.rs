@@ -62,7 +62,15 @@ pub fn file_stem(name: &str) -> String {
 /// Reads a settings file for `gangway duty` for the actuators `actuators`.
 pub fn load_settings(path: &Path, actuators: &[&str]) -> Result<DutySettings, DutyError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| DutyError::Unreadable { file: file.clone(), message: e.to_string() })?;
+    let unreadable = |message: String| DutyError::Unreadable { file: file.clone(), message };
+    let opened = std::fs::File::open(path).map_err(|e| unreadable(format!("opening: {e}")))?;
+    // A settings file is a few hundred bytes: one above 1 MiB is refused without being read whole.
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut std::io::Read::take(opened, (1 << 20) + 1), &mut bytes).map_err(|e| unreadable(format!("reading: {e}")))?;
+    if bytes.len() > 1 << 20 {
+        return Err(unreadable("longer than 1048576 bytes, the most a settings file may be".to_owned()));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| unreadable(format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to())))?;
     let line_of = |offset: usize| text[..offset.min(text.len())].matches('\n').count() + 1;
     let spec: DutySpec = toml::from_str(&text).map_err(|e| DutyError::Settings {
         file: file.clone(),

@@ -24,8 +24,8 @@ pub enum StagingError {
     /// A file or folder could not be written, moved or removed: what was being done, and where.
     #[error("{operation} {}: {source}", path.display())]
     Output { operation: &'static str, path: PathBuf, source: std::io::Error },
-    /// A directory could not be made, or an entry not moved into it; the message names it.
-    #[error("{}: {source}", path.display())]
+    /// The temporary directory could not be made; the message names it.
+    #[error("creating the directory {}: {source}", path.display())]
     Directory { path: PathBuf, source: std::io::Error },
     /// The output names something that a run must not replace.
     #[error("{}: {reason}: not replaced", path.display())]
