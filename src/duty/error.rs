@@ -33,10 +33,14 @@ pub enum DutyError {
     /// A `--column` argument that is not `FORCE` or `FORCE:SPEED`.
     #[error("`--column {0}`: give a force column, or FORCE:SPEED with its actuator's speed column")]
     ColumnArgument(String),
-    #[error("{}: {source}", path.display())]
+    #[error("writing {}: {source}", path.display())]
     Output { path: PathBuf, source: std::io::Error },
     #[error("{}: {message}", path.display())]
     Plot { path: PathBuf, message: String },
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    /// A number of the duty came out NaN or infinite (`F4.power.energy`): the series are too
+    /// large for it, and nothing is written.
+    #[error("duty `{0}` is not finite: the series are too large for a finite result; nothing was written")]
+    NonFinite(String),
 }

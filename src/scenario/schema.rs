@@ -47,7 +47,7 @@ use thiserror::Error;
 use toml::Spanned;
 
 use crate::duty::{DutySettings, DutySpec};
-use crate::machine::{DeckMotion, LoadModel, ParameterValueError, Parameters, UnknownLoadModel};
+use crate::machine::{DeckMotion, LoadModel, ParameterError, ParameterValueError, Parameters, UnknownLoadModel};
 use crate::math::{acceleration, jet, rate, Jet, Trajectory};
 
 /// The actuators whose duty a run reports: the legs' forces, the luffing cylinder's and the
@@ -59,6 +59,13 @@ const LEGS: [&str; 3] = ["F1", "F2", "F3"];
 
 /// Most time steps one scenario runs (ten hours at 100 Hz).
 pub const MAX_STEPS: u64 = 3_600_000;
+
+/// Most samples a run computes in all its cases together (a sweep's values times the samples of
+/// each): the memory and the disk a run takes stay those of one longest scenario.
+pub const MAX_SAMPLES: u64 = MAX_STEPS + 1;
+
+/// The largest scenario file read (bytes); every real one is a few kilobytes.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
 
 /// One sinusoid `amplitude·sin(2π·t/period + phase)` as written in a file.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
@@ -284,6 +291,20 @@ pub struct ScenarioError {
     pub message: String,
 }
 
+/// Where `key = …` (or a table `[key]`) starts in `text`, a TOML table's text.
+fn key_offset(text: &str, key: &str) -> Option<usize> {
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let trimmed = line.trim_start();
+        let sets = trimmed.strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with('=') || rest.starts_with('.'));
+        if sets {
+            return Some(offset + line.len() - trimmed.len());
+        }
+        offset += line.len();
+    }
+    None
+}
+
 /// The text of a scenario file being checked: an error at a span names the file and the line.
 struct Source<'a> {
     file: &'a str,
@@ -319,7 +340,7 @@ impl Source<'_> {
         let ratio = duration_s / time_step_s;
         let steps = ratio.round();
         if steps > MAX_STEPS as f64 {
-            return Err(self.error(duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a longer or coarser scenario)")));
+            return Err(self.error(duration.span(), format!("{steps} steps: at most {MAX_STEPS} are run (a shorter or coarser scenario)")));
         }
         if steps < 1.0 {
             return Err(self.error(time_step.span(), format!("`time_step` = {time_step_s} s is longer than `duration` = {duration_s} s: a run needs at least one step")));
@@ -423,7 +444,17 @@ impl Source<'_> {
     fn parameters(&self, table: &Option<Spanned<toml::Table>>) -> Result<Parameters, ScenarioError> {
         let Some(table) = table else { return Ok(Parameters::default()) };
         let text = toml::to_string(table.get_ref()).map_err(|e| self.error(table.span(), e.to_string()))?;
-        Parameters::from_toml(self.file, &text).map_err(|e| self.error(table.span(), format!("[parameters]: {e}")))
+        Parameters::from_toml(self.file, &text).map_err(|e| {
+            // The error names the key; its line is the key's own line in the scenario's table.
+            let (key, message) = match &e {
+                ParameterError::UnknownKey { key, .. } => (Some(key.as_str()), format!("unknown parameter `{key}`")),
+                ParameterError::Invalid { key, message, .. } => (Some(key.as_str()), format!("parameter `{key}`: {message}")),
+                ParameterError::Unreadable { message, .. } => (None, message.clone()),
+            };
+            let span = table.span();
+            let start = key.and_then(|key| key_offset(&self.text[span.clone()], key)).map_or(span.start, |offset| span.start + offset);
+            self.error(start..start, format!("[parameters]: {message}"))
+        })
     }
 
     /// The `[duty]` table for the platform's legs and the gangway's actuators.
@@ -473,6 +504,17 @@ impl Scenario {
         let parameters = text.parameters(&spec.parameters)?;
         let sweep = text.sweep(&spec.sweep, &parameters)?;
         let sweep_span = spec.sweep.as_ref().map_or(0..0, |table| table.span());
+        if let Some((name, values)) = &sweep {
+            let total = (steps + 1).saturating_mul(values.len() as u64);
+            if total > MAX_SAMPLES {
+                let message = format!(
+                    "sweep `{name}`: {} cases of {} samples make {total} samples; a run computes at most {MAX_SAMPLES} in all (fewer values, or a shorter or coarser scenario)",
+                    values.len(),
+                    steps + 1
+                );
+                return Err(text.error(sweep_span, message));
+            }
+        }
         let duty = text.duty(&spec.duty)?;
         let scenario = Scenario {
             description: spec.description,
@@ -520,7 +562,8 @@ impl Scenario {
     /// Reads a scenario file (see [`Scenario::from_toml`]).
     pub fn load(path: &std::path::Path) -> Result<Scenario, ScenarioError> {
         let file = path.display().to_string();
-        let source = std::fs::read_to_string(path).map_err(|e| ScenarioError { file: file.clone(), line: 0, message: e.to_string() })?;
+        let unreadable = |message: String| ScenarioError { file: file.clone(), line: 0, message };
+        let source = crate::machine::read_text_file(path, MAX_FILE_BYTES).map_err(unreadable)?;
         Scenario::from_toml(&file, &source)
     }
 
