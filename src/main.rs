@@ -1,4 +1,4 @@
-//! The `gangway` command line (MODEL.md's contract):
+//! The `gangway` command line (docs/model.md's contract):
 //!
 //! ```text
 //! gangway params [--params FILE]

@@ -230,7 +230,7 @@ fn a_commanded_platform_without_b_or_h_uses_b_zero_and_h0() {
 
 #[test]
 fn stroke_and_range_limits_are_inclusive() {
-    // MODEL.md: a leg in [leg_min, leg_max], l5 in [l5_min, l5_max] and l_pp in [0, l5], limits
+    // docs/model.md: a leg in [leg_min, leg_max], l5 in [l5_min, l5_max] and l_pp in [0, l5], limits
     // included. With the base and top circles of one radius and the platform level, every leg is
     // vertical and exactly h long, so h = leg_max and h = leg_min put all three legs on their
     // limits to the bit; 1e-9 m beyond either limit is refused with the leg named.
@@ -272,7 +272,7 @@ fn assert_load_close(what: &str, row: &[f64], expected: &gangway::machine::Wrenc
 
 #[test]
 fn the_load_model_is_selectable() {
-    // Each `--load` gives its own load, checked against MODEL.md's definition written out in
+    // Each `--load` gives its own load, checked against docs/model.md's definition written out in
     // tests/common/load_models.rs: static is m·(g − a_T) at the T origin with no moment,
     // equivalent-cog the weight along the true gravity in T at the combined centre of gravity,
     // full neither (its moment holds the gangway's inertial forces). First on a heaving, rolling
@@ -336,7 +336,7 @@ fn an_inverted_deck_is_refused_with_its_own_reason() {
 fn the_luffing_cylinder_at_its_dead_point_is_refused_and_near_it_carries_the_luffing_torque() {
     // With σ = π/2 the cylinder is in line with its lever at α = ±π/2 (∂l4/∂α = l_b1·l_b2·sin(α +
     // σ)/l4 = 0): its force is unbounded, and the row is refused. A milliradian away it is not,
-    // and F4·∂l4/∂α = T2 with the lever written here from MODEL.md's l4.
+    // and F4·∂l4/∂α = T2 with the lever written here from docs/model.md's l4.
     let half_pi = std::f64::consts::FRAC_PI_2;
     for alpha in [half_pi, -half_pi] {
         refused("dead-point", &format!("gamma,alpha,l5\n0,{alpha},2.2\n"), None, &["row 1", "the luffing cylinder is at its dead point"]);

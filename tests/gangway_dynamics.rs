@@ -1,6 +1,6 @@
 //! The generated gangway dynamics against formulations that share no code with the generator:
 //! Lagrange's equations evaluated numerically by automatic differentiation (hyper-dual numbers)
-//! of the generated energies and of an independent energy written from MODEL.md, the structure
+//! of the generated energies and of an independent energy written from docs/model.md, the structure
 //! of the mass matrix, and the power balance along a trajectory.
 
 mod common;
@@ -82,7 +82,7 @@ fn with_time(v: &SVector<f64, 10>, tau: f64) -> SVector<f64, 11> {
 #[test]
 fn moving_base_inverse_dynamics_matches_lagrange_of_an_independent_energy() {
     // Every coordinate (four joints, six base coordinates) at random states with the base
-    // moving: the generated Q against Lagrange's equations of the energy written from MODEL.md,
+    // moving: the generated Q against Lagrange's equations of the energy written from docs/model.md,
     // coordinate by coordinate.
     let mut random = Random::new(11);
     let still = independent::BaseTrajectory::still();
@@ -429,7 +429,7 @@ fn gangway_forces_through_the_solver_match_an_inertial_formulation_on_a_moving_d
 
 #[test]
 fn mass_matrix_bias_and_gravity_match_an_independent_energy() {
-    // Each generated function on its own against the energy written from MODEL.md
+    // Each generated function on its own against the energy written from docs/model.md
     // (tests/common/gangway_energy.rs), differentiated with hyper-dual numbers: M_ij = ∂²T/∂q̇_i∂q̇_j,
     // the bias h(q, q̇) = Lagrange's equations at q̈ = 0 (Coriolis, centrifugal and gravity
     // terms), gravity g(q) = ∂V/∂q; all ten coordinates, the base's six included.

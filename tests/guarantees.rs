@@ -134,7 +134,7 @@ fn implausible_parameters_are_refused_with_key_line_and_range() {
 
 #[test]
 fn the_defaults_and_every_shipped_file_are_plausible() {
-    // MODEL.md's defaults, written out as a parameter file, and every scenario under models/
+    // docs/model.md's defaults, written out as a parameter file, and every scenario under models/
     // pass the plausibility bounds.
     let defaults = toml::to_string(&gangway::Parameters::default()).unwrap();
     assert_eq!(gangway::Parameters::from_toml("defaults.toml", &defaults).unwrap(), gangway::Parameters::default());
@@ -784,7 +784,7 @@ fn mutated_short_scenarios_run_to_finite_outputs_or_are_refused() {
 
 #[test]
 fn random_states_within_the_documented_ranges_solve_to_finite_forces() {
-    // Property: a state inside MODEL.md's ranges (deck attitude within ±0.2 rad, rates and
+    // Property: a state inside docs/model.md's ranges (deck attitude within ±0.2 rad, rates and
     // accelerations of a ship at sea, joints within their strokes, a person of up to 200 kg on
     // the gangway) is either solved to finite forces or refused for a reason of the machine
     // (a leg beyond its stroke); never a number that is not finite.

@@ -1,5 +1,5 @@
 //! The platform's virtual-work leg forces against a Newton–Euler solution of the same mechanism
-//! written separately from MODEL.md (tests/common/newton_euler.rs), and against statics.
+//! written separately from docs/model.md (tests/common/newton_euler.rs), and against statics.
 
 mod common;
 
@@ -253,7 +253,7 @@ impl Trajectory {
 }
 
 /// Total energy (J) of the machine at state `s` on a still deck: top platform and leg parts
-/// written here from MODEL.md, the gangway from its generated energies on the moving platform.
+/// written here from docs/model.md, the gangway from its generated energies on the moving platform.
 fn total_energy(machine: &Machine, s: &State) -> f64 {
     use gangway::generated::gangway as model;
     use gangway::machine::base_coordinate_rates;
@@ -392,7 +392,7 @@ fn static_and_equivalent_cog_loads_match_their_definitions_on_a_moving_tilted_pl
     // Random deck motion in six degrees of freedom, the platform commanded (moving) or levelled,
     // the gangway moving: the static load is m·(g − a_T) in T with no moment, a_T the T origin's
     // acceleration; the equivalent-cog load is the weight along the true gravity in T at every
-    // body's centre of mass. Both written here from MODEL.md's definitions and forward
+    // body's centre of mass. Both written here from docs/model.md's definitions and forward
     // kinematics, sharing nothing with the solver.
     let mut random = Random::new(33);
     let mut checked = 0;

@@ -273,7 +273,7 @@ fn column<'a>(header: &'a [String], row: &'a [f64]) -> impl Fn(&str) -> f64 + 'a
 }
 
 /// The tip in W rebuilt from one row of a time series alone, by the forward kinematics written
-/// from MODEL.md (tests/common/forward_kinematics.rs).
+/// from docs/model.md (tests/common/forward_kinematics.rs).
 fn tip_from_row(value: &dyn Fn(&str) -> f64, h_b: f64) -> Vector3<f64> {
     let pose = ["surge", "sway", "heave", "roll", "pitch", "yaw"].map(value);
     forward_kinematics::tip_in_world(&pose, ["h", "a", "b"].map(value), h_b, ["gamma", "alpha", "l5"].map(value))
@@ -284,7 +284,7 @@ fn pose_of(state: &gangway::State) -> [f64; 6] {
     state.deck.pose
 }
 
-/// The tip in W of a state, by the forward kinematics written from MODEL.md.
+/// The tip in W of a state, by the forward kinematics written from docs/model.md.
 fn tip_from_state(state: &gangway::State, h_b: f64) -> Vector3<f64> {
     let gangway::PlatformCommand::Commanded { h, a, b } = state.platform else { panic!("a scenario commands its platform") };
     let g = &state.gangway;
@@ -293,7 +293,7 @@ fn tip_from_state(state: &gangway::State, h_b: f64) -> Vector3<f64> {
 
 #[test]
 fn the_tip_rebuilt_from_the_time_series_is_on_the_landing_point_for_every_tracking_scheme() {
-    // Forward kinematics from MODEL.md (deck pose → T origin and R_S·Rx(a)·Ry(b) → pitch axis →
+    // Forward kinematics from docs/model.md (deck pose → T origin and R_S·Rx(a)·Ry(b) → pitch axis →
     // tip), fed only the time series' columns: a scheme that tracks (level + track, locked +
     // track) puts the tip on the fixed landing point to round-off, and the reported tip error is
     // that rebuilt tip minus the landing point. A frame error in the simulation's aim cannot
@@ -324,7 +324,7 @@ fn the_tip_rebuilt_from_the_time_series_is_on_the_landing_point_for_every_tracki
 #[test]
 fn every_schemes_reported_tip_error_is_the_forward_kinematics_of_its_own_states() {
     // All five schemes on a landing point fixed on the ship, on time jets and on plain numbers:
-    // each sample's tip error equals the MODEL.md forward kinematics of that sample's state minus
+    // each sample's tip error equals the docs/model.md forward kinematics of that sample's state minus
     // the landing point p_S + R_S·p (written here), and the two tracking schemes (full and
     // gangway-only) hold it to round-off wherever no limit applies.
     let text = SCENARIO.replace("frame = \"world\"", "frame = \"ship\"").replace("position = [2.3, 0.3, 1.0]", "position = [2.3, 0.3, 0.35]");
@@ -355,7 +355,7 @@ fn every_schemes_reported_tip_error_is_the_forward_kinematics_of_its_own_states(
 fn a_locked_platform_and_a_frozen_gangway_under_the_static_load_run_as_the_scenarios_own_scheme() {
     // platform = "locked", gangway = "frozen", load = "static": T stays parallel to the deck at
     // h0, the joints keep their first values at rest, the tip error columns are that scheme's
-    // (the rebuilt tip moves with the ship), and the load columns are MODEL.md's static load:
+    // (the rebuilt tip moves with the ship), and the load columns are docs/model.md's static load:
     // the total mass at the T origin, m·(g − a_T) in T with a_T the T origin's acceleration
     // (differentiated here from the deck columns), and no moment.
     let text = SCENARIO.replace("platform = \"level\"\ngangway = \"track\"", "platform = \"locked\"\ngangway = \"frozen\"\nload = \"static\"");

@@ -25,7 +25,7 @@ pub use rainflow::{rainflow, Cycle, Rainflow};
 pub use series_file::{read_series, SeriesTable};
 pub use settings::{DutySettings, DutySpec, Place, DEFAULT_BINS, DEFAULT_SLOPES};
 
-/// The unit of an actuator's force by its MODEL.md name: torques `T…` in N·m, forces in N;
+/// The unit of an actuator's force by its docs/model.md name: torques `T…` in N·m, forces in N;
 /// another tool's column keeps no unit.
 pub fn force_unit(name: &str) -> &'static str {
     if name.starts_with('T') && name[1..].chars().all(|c| c.is_ascii_digit()) && name.len() > 1 {

@@ -1,4 +1,4 @@
-//! Tables in and out: states read from CSV and solved into rows of forces (MODEL.md's
+//! Tables in and out: states read from CSV and solved into rows of forces (docs/model.md's
 //! command-line contract), rows of numbers written as CSV text, and output directories that
 //! appear whole or not at all, also when the run is interrupted.
 

@@ -1,4 +1,4 @@
-//! States in and forces out as CSV, one row at a time (MODEL.md's command-line contract).
+//! States in and forces out as CSV, one row at a time (docs/model.md's command-line contract).
 //!
 //! Input columns, in any order: `t`; the ship `surge sway heave roll pitch yaw`, each also with
 //! `_d` and `_dd`; the platform `h h_d h_dd` and optionally `a b` with `_d _dd` (without `a` the

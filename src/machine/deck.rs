@@ -4,7 +4,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::math::{rotation_zyx, Jet, Timed};
 
-/// The pose of the deck frame S in the world and its time derivatives. Angles are the MODEL.md
+/// The pose of the deck frame S in the world and its time derivatives. Angles are the docs/model.md
 /// sequence `R_S = Rz(yaw)·Ry(pitch)·Rx(roll)`; rates are time derivatives of these numbers, not
 /// body angular velocities.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -2,7 +2,7 @@
 //! point, with exact first and second time derivatives (time jets).
 //!
 //! The tip is at `P_b + l5·e_arm` in T with `P_b = (0, 0, h_b)` and
-//! `e_arm = (cos α·cos γ, cos α·sin γ, sin α)` (MODEL.md), so for a point `p` in T:
+//! `e_arm = (cos α·cos γ, cos α·sin γ, sin α)` (docs/model.md), so for a point `p` in T:
 //! `γ = atan2(p_y, p_x)`, `α = atan2(p_z − h_b, ρ)` with `ρ = √(p_x² + p_y²)`, `l5 = |p − P_b|`.
 
 use nalgebra::Vector3;

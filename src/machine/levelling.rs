@@ -1,7 +1,7 @@
 //! Levelling: the platform angles that keep z_T vertical whatever the deck's attitude.
 //!
 //! With `v = R_Sᵀ·(0, 0, 1)` the world's vertical in the deck frame, `b = asin(v_x)` and
-//! `a = atan2(−v_y, v_z)` make `R_S·Rx(a)·Ry(b)·(0, 0, 1)` vertical (MODEL.md). Evaluated on time
+//! `a = atan2(−v_y, v_z)` make `R_S·Rx(a)·Ry(b)·(0, 0, 1)` vertical (docs/model.md). Evaluated on time
 //! jets, the angles carry their exact first and second derivatives.
 
 use nalgebra::{Matrix3, Vector3};

@@ -1,10 +1,10 @@
-//! The three models of the gangway's load on the top platform (MODEL.md).
+//! The three models of the gangway's load on the top platform (docs/model.md).
 
 use std::str::FromStr;
 
 use thiserror::Error;
 
-/// How the gangway's load on the top platform is modelled (MODEL.md).
+/// How the gangway's load on the top platform is modelled (docs/model.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LoadModel {
     /// Gangway and person lumped into one point mass at the T origin: weight and inertial force
@@ -18,7 +18,7 @@ pub enum LoadModel {
     Full,
 }
 
-/// A load model's name that is none of MODEL.md's.
+/// A load model's name that is none of docs/model.md's.
 #[derive(Clone, Debug, PartialEq, Eq, Error)]
 #[error("unknown load model `{name}`: use full, equivalent-cog or static")]
 pub struct UnknownLoadModel {
@@ -28,7 +28,7 @@ pub struct UnknownLoadModel {
 impl FromStr for LoadModel {
     type Err = UnknownLoadModel;
 
-    /// MODEL.md's names: `full`, `equivalent-cog`, `static`.
+    /// docs/model.md's names: `full`, `equivalent-cog`, `static`.
     fn from_str(s: &str) -> Result<LoadModel, UnknownLoadModel> {
         match s {
             "static" => Ok(LoadModel::Static),
@@ -40,7 +40,7 @@ impl FromStr for LoadModel {
 }
 
 impl LoadModel {
-    /// MODEL.md's name, as the command line and scenario files take it.
+    /// docs/model.md's name, as the command line and scenario files take it.
     pub fn name(self) -> &'static str {
         match self {
             LoadModel::Static => "static",

@@ -1,9 +1,9 @@
 //! The machine: the 3UPU/UP stabilising platform on the ship's deck and the RRP gangway on its
-//! top platform (MODEL.md's frames, names and signs).
+//! top platform (docs/model.md's frames, names and signs).
 //!
 //! [`Machine::solve`] takes one [`State`] (the deck's motion, the platform's command, the
 //! gangway's joints and the person) to every actuator force ([`Forces`]). Inside: the
-//! [`Parameters`] with MODEL.md's names, the deck's six degrees of freedom ([`DeckMotion`]), the
+//! [`Parameters`] with docs/model.md's names, the deck's six degrees of freedom ([`DeckMotion`]), the
 //! platform's geometry, levelling and virtual-work leg forces ([`PlatformGeometry`]), the
 //! gangway's generated dynamics ([`GangwayDynamics`]) on the top platform as its moving base,
 //! and the gangway's inverse kinematics ([`gangway_joints`]).

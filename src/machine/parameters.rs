@@ -1,4 +1,4 @@
-//! The machine's parameters: the stabilising platform's and the gangway's, with MODEL.md's
+//! The machine's parameters: the stabilising platform's and the gangway's, with docs/model.md's
 //! names and defaults, loaded from TOML files that override any subset of them.
 
 use std::collections::BTreeMap;
@@ -10,7 +10,7 @@ use thiserror::Error;
 /// in `models/gangway.toml`).
 pub type GangwayParameters = crate::generated::gangway::Parameters<f64>;
 
-/// Every parameter of the machine. Field names are MODEL.md's parameter names; SI units, radians
+/// Every parameter of the machine. Field names are docs/model.md's parameter names; SI units, radians
 /// except `leg_angles_deg`.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -67,7 +67,7 @@ pub struct Parameters {
 }
 
 impl Default for Parameters {
-    /// MODEL.md's defaults.
+    /// docs/model.md's defaults.
     fn default() -> Self {
         Parameters {
             g: 9.81,
@@ -161,7 +161,7 @@ fn kind_of(key: &str) -> Kind {
 
 /// The physically plausible range of a parameter, inclusive, and its unit: what a gangway of
 /// this kind (a platform of metres, parts of up to tens of tonnes) can be. Values outside it
-/// are refused rather than solved into numbers that overflow. MODEL.md's defaults and every
+/// are refused rather than solved into numbers that overflow. docs/model.md's defaults and every
 /// shipped file lie well inside.
 pub fn plausible_range(key: &str) -> (f64, f64, &'static str) {
     const LENGTH: f64 = 10.0; // m: the platform and the gangway's lever parts

@@ -1,7 +1,7 @@
 //! The 3UPU/UP stabilising platform: leg geometry, the actuator Jacobian, and the leg forces by
 //! the principle of virtual work.
 //!
-//! Frames (MODEL.md): the deck S carries the base joints `B_i`; the top platform T sits at
+//! Frames (docs/model.md): the deck S carries the base joints `B_i`; the top platform T sits at
 //! `(0, 0, h)` in S with `R_ST = Rx(a)·Ry(b)` and carries the top joints `T_i`. The platform
 //! coordinates are `X = (h, a, b)`. Leg `i` runs from `B_i` to `T_i`: `L_i = (0, 0, h) + R_ST·T_i − B_i`.
 //! Each leg has a lower and an upper slender part. The leg forces follow from

@@ -35,7 +35,7 @@ pub struct State {
     pub gangway: GangwayState,
 }
 
-/// The state's inputs by their CSV column names (MODEL.md's command-line contract).
+/// The state's inputs by their CSV column names (docs/model.md's command-line contract).
 const SHIP_COLUMNS: [[&str; 6]; 3] = [
     ["surge", "sway", "heave", "roll", "pitch", "yaw"],
     ["surge_d", "sway_d", "heave_d", "roll_d", "pitch_d", "yaw_d"],

@@ -25,7 +25,7 @@
 //! end = 2.0                  # m
 //! speed = 0.5                # m/s
 //!
-//! [parameters]               # overrides of MODEL.md's parameters
+//! [parameters]               # overrides of docs/model.md's parameters
 //! m_main = 30.0
 //!
 //! [sweep]                    # optional: one run per value
@@ -259,7 +259,7 @@ pub struct Scenario {
     pub landing_motion: [Motion; 3],
     pub person: Person,
     pub parameters: Parameters,
-    /// The swept parameter (a MODEL.md name or `m_pp`) and its values.
+    /// The swept parameter (a docs/model.md name or `m_pp`) and its values.
     pub sweep: Option<(String, Vec<f64>)>,
     /// What the actuators' duty analysis of the scenario's own scheme uses (`[duty]`; the
     /// defaults without one).

@@ -12,7 +12,7 @@ use crate::machine::{
 };
 use crate::math::{rotation_xy, Jet, Timed, Trajectory};
 
-/// How the ship's motion is compensated (MODEL.md's schemes).
+/// How the ship's motion is compensated (docs/model.md's schemes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Scheme {
     /// Platform locked, gangway frozen at its initial joints.

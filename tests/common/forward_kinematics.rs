@@ -1,4 +1,4 @@
-//! The machine's forward kinematics written from MODEL.md's definitions alone (it shares no code
+//! The machine's forward kinematics written from docs/model.md's definitions alone (it shares no code
 //! with `src/`): the deck pose in W, the T origin `(0, 0, h)` in S and `R_ST = Rx(a)·Ry(b)`, the
 //! pitch axis `P_b = (0, 0, h_b)` in T and the tip `P_b + l5·e_arm`. Any scalar: plain numbers,
 //! or hyper-dual numbers in time for the T origin's velocity and acceleration.
@@ -31,7 +31,7 @@ pub fn deck_pose<S: DualNum<Primitive = f64> + Copy>(pose: &[S; 6]) -> (Vector3<
     (Vector3::new(pose[0], pose[1], pose[2]), rz(pose[5]) * ry(pose[4]) * rx(pose[3]))
 }
 
-/// The levelling angles of MODEL.md: `v = R_Sᵀ·(0, 0, 1)`, `b = asin(v_x)`, `a = atan2(−v_y, v_z)`.
+/// The levelling angles of docs/model.md: `v = R_Sᵀ·(0, 0, 1)`, `b = asin(v_x)`, `a = atan2(−v_y, v_z)`.
 pub fn levelling<S: DualNum<Primitive = f64> + Copy>(deck_rotation: &Matrix3<S>) -> (S, S) {
     let v = deck_rotation.transpose() * Vector3::new(S::from(0.0), S::from(0.0), S::from(1.0));
     ((-v.y).atan2(v.z), v.x.asin())

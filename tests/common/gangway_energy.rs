@@ -1,4 +1,4 @@
-//! An independent evaluation of the gangway's energies, written from MODEL.md alone (it shares
+//! An independent evaluation of the gangway's energies, written from docs/model.md alone (it shares
 //! no code or model file with the generator): the six bodies on a top platform whose pose in the
 //! world is `p0(τ) + R0(τ)·(δx + Rz(δψ)·Rx(δφ)·Ry(δθ)·r)`, a prescribed motion in time τ followed
 //! by six local coordinates, with velocities and angular velocities obtained by differentiating
@@ -36,7 +36,7 @@ fn rz<S: DualNum<Primitive = f64> + Copy>(a: S) -> Matrix3<S> {
 /// roll, pitch, yaw (rad, R_S = Rz(yaw)·Ry(pitch)·Rx(roll)) are each
 /// `amplitude·sin(frequency·τ + phase)`, and on it the platform at `(0, 0, h)` with
 /// `R_ST = Rx(a)·Ry(b)`, where h, a, b are `centre + amplitude·sin(frequency·τ + phase)`, or a and
-/// b level the platform (MODEL.md: b = asin(v_x), a = atan2(−v_y, v_z), v = R_Sᵀ·z). With the
+/// b level the platform (docs/model.md: b = asin(v_x), a = atan2(−v_y, v_z), v = R_Sᵀ·z). With the
 /// platform terms zero, T is the deck itself.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct BaseTrajectory {
@@ -114,7 +114,7 @@ pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, base: &Ba
     let c0 = pitch_axis + direction(c(p.psi_c)) * c::<S>(p.l_b1);
     let c1 = pitch_axis + direction(alpha + p.psi_c + p.sigma) * c::<S>(p.l_b2);
     let span = c1 - c0;
-    // The cylinder length as the norm of C1 − C0 (MODEL.md gives the law-of-cosines form).
+    // The cylinder length as the norm of C1 − C0 (docs/model.md gives the law-of-cosines form).
     let length = (span.dot(&span)).sqrt();
     let axis = span / length;
     let arm_rotation = rz(gamma) * ry(-alpha);

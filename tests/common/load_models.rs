@@ -1,4 +1,4 @@
-//! MODEL.md's `static` and `equivalent-cog` loads of the gangway on the top platform, written
+//! docs/model.md's `static` and `equivalent-cog` loads of the gangway on the top platform, written
 //! from their definitions with the forward kinematics of tests/common/forward_kinematics.rs and
 //! the body centres of tests/common/gangway_energy.rs (neither shares code with `src/`). A test
 //! crate that uses this module declares those two as `forward_kinematics` and `independent`.
@@ -19,7 +19,7 @@ pub fn gravity_and_acceleration_in_t(p: &Parameters, deck: &DeckMotion, x: [[f64
 }
 
 /// The levelled platform `[h, a, b]` (each `[value, rate, acceleration]`) for the deck motion
-/// `deck` and the height `h`: MODEL.md's levelling formula on hyper-dual time.
+/// `deck` and the height `h`: docs/model.md's levelling formula on hyper-dual time.
 pub fn levelled(deck: &DeckMotion, h: [f64; 3]) -> [[f64; 3]; 3] {
     let pose: [_; 6] = std::array::from_fn(|k| forward_kinematics::moving(deck.pose[k], deck.rate[k], deck.acceleration[k]));
     let (a, b) = forward_kinematics::levelling(&forward_kinematics::deck_pose(&pose).1);

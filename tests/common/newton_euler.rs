@@ -1,6 +1,6 @@
 #![allow(dead_code)]
 //! Independent Newton–Euler solution for the leg forces of the 3UPU/UP stabilising platform,
-//! derived from `MODEL.md` only (cross-check for the virtual-work solver).
+//! derived from `docs/model.md` only (cross-check for the virtual-work solver).
 //!
 //! Conventions: SI units; every vector is expressed in the world frame W (z up, gravity
 //! (0, 0, −g)). Time is carried as a hyper-dual number: a scalar x(t) with derivatives ẋ, ẍ is
@@ -18,7 +18,7 @@ type H = HyperDual64;
 type V = [H; 3];
 type M = [[H; 3]; 3];
 
-/// Platform parameters (SI). Names follow MODEL.md.
+/// Platform parameters (SI). Names follow docs/model.md.
 #[derive(Debug, Clone)]
 pub struct Geometry {
     pub g: f64,
