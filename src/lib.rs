@@ -6,7 +6,7 @@
 //!
 //! - [`math`]: time jets (exact rates and accelerations), rotations, the motion of a frame;
 //! - [`duty`]: what a history asks of an actuator: rainflow cycles, damage-equivalent loads,
-//!   Miner damage, power and hydraulic flow (it depends on nothing else in the crate);
+//!   Miner damage, power and hydraulic flow (it depends only on [`line_cap`]);
 //! - [`machine`]: the whole machine ([`Machine`]): parameters, deck, platform, the gangway's
 //!   dynamics and inverse kinematics, one state solved into every actuator force;
 //! - [`io`]: states read from CSV and solved into rows of forces;
@@ -19,6 +19,7 @@ pub mod generated;
 
 pub mod duty;
 pub mod io;
+pub mod line_cap;
 pub mod machine;
 pub mod math;
 pub mod scenario;

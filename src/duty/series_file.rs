@@ -4,36 +4,8 @@
 use std::path::Path;
 
 use super::error::DutyError;
+use crate::line_cap::LineCap;
 
-/// The longest line a series file may have (bytes): memory stays bounded whatever the input.
-/// (The same cap as `gangway solve`'s states; `duty` depends on nothing else in the crate, so it
-/// keeps its own reader.)
-pub const MAX_LINE_BYTES: usize = 1 << 20;
-
-/// A reader that fails on a line longer than [`MAX_LINE_BYTES`], naming the line.
-struct LineCap<R> {
-    inner: R,
-    length: usize,
-    line: u64,
-}
-
-impl<R: std::io::Read> std::io::Read for LineCap<R> {
-    fn read(&mut self, buffer: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.inner.read(buffer)?;
-        for &byte in &buffer[..n] {
-            if byte == b'\n' {
-                (self.length, self.line) = (0, self.line + 1);
-            } else {
-                self.length += 1;
-                if self.length > MAX_LINE_BYTES {
-                    let message = format!("line {} is longer than {MAX_LINE_BYTES} bytes, the most a row may take", self.line);
-                    return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, message));
-                }
-            }
-        }
-        Ok(n)
-    }
-}
 
 /// The columns read from a series file: time (s) and each asked-for column's values, in the
 /// order asked.
@@ -56,7 +28,7 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
     let file = path.display().to_string();
     let unreadable = |message: String| DutyError::Series { file: file.clone(), message };
     let opened = std::fs::File::open(path).map_err(|e| unreadable(format!("opening the series: {e}")))?;
-    let capped = LineCap { inner: std::io::BufReader::new(opened), length: 0, line: 1 };
+    let capped = LineCap::new(std::io::BufReader::new(opened));
     let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(capped);
     let header = reader.byte_headers().map_err(|e| unreadable(e.to_string()))?.clone();
     let names: Vec<String> = header.iter().map(|h| String::from_utf8_lossy(h).trim().to_owned()).collect();

@@ -10,4 +10,5 @@ mod state_table;
 pub use interrupt::remove_partials_on_interrupt;
 pub use number_rows::NumberRows;
 pub use staging::{check_output_directory, Staging, StagingError};
-pub use state_table::{input_columns, solve_file, solve_stream, TableError, MAX_LINE_BYTES, OUTPUT_COLUMNS};
+pub use crate::line_cap::MAX_LINE_BYTES;
+pub use state_table::{input_columns, solve_file, solve_stream, TableError, OUTPUT_COLUMNS};

@@ -12,6 +12,7 @@ use std::path::Path;
 use thiserror::Error;
 
 use super::number_rows::NumberRows;
+use crate::line_cap::LineCap;
 use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, SolveError, State};
 use crate::math::Trajectory;
 
@@ -151,38 +152,6 @@ fn write_forces(out: &mut impl Write, f: &Forces, rows: &mut NumberRows) -> std:
     rows.write(out, &values)
 }
 
-/// The longest line a states file may have (bytes): a row of every input column takes under
-/// 2 KiB, so a longer line is no row of states, and reading it whole would cost its length in
-/// memory.
-pub const MAX_LINE_BYTES: usize = 1 << 20;
-
-/// A reader that fails on a line longer than [`MAX_LINE_BYTES`], naming the line: memory stays
-/// bounded whatever the input.
-struct LineCap<R> {
-    inner: R,
-    /// Bytes since the last line break, and the current line's number (1 first).
-    length: usize,
-    line: u64,
-}
-
-impl<R: Read> Read for LineCap<R> {
-    fn read(&mut self, buffer: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.inner.read(buffer)?;
-        for &byte in &buffer[..n] {
-            if byte == b'\n' {
-                self.length = 0;
-                self.line += 1;
-            } else {
-                self.length += 1;
-                if self.length > MAX_LINE_BYTES {
-                    let message = format!("line {} is longer than {MAX_LINE_BYTES} bytes, the most a row may take", self.line);
-                    return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, message));
-                }
-            }
-        }
-        Ok(n)
-    }
-}
 
 /// Rows parsed per batch handed from the reading thread to the solving one.
 const BATCH_ROWS: usize = 1024;
@@ -240,7 +209,7 @@ pub fn solve_stream(
     input: impl Read + Send,
     output: &mut impl Write,
 ) -> Result<u64, TableError> {
-    let input = LineCap { inner: input, length: 0, line: 1 };
+    let input = LineCap::new(input);
     let mut reader = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(input);
     let header = reader.byte_headers().map_err(|e| TableError::Unreadable { file: file.to_owned(), message: e.to_string() })?.clone();
     let layout = Layout::new(file, &header)?;
