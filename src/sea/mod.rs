@@ -1,0 +1,18 @@
+//! Irregular seas and the deck motion they cause (docs/vessels.md's conventions): spectra
+//! ([`Spectrum`]), directional spreading ([`Spreading`]), a sea state drawn into components
+//! reproducibly from a seed ([`Components`]), their record over a run at the vessel's reference
+//! point ([`SeaRecord`]), and the exact rigid-body transfer to the deck ([`deck_motion`]).
+
+mod components;
+mod random;
+mod record;
+mod spectrum;
+mod spreading;
+mod transfer;
+
+pub use components::{smooth_length, Amplitudes, Components, ComponentsError, FrequencyComponent, SeaState, SynthesisSettings};
+pub use random::SplitMix64;
+pub use record::{evaluate, Method, SeaRecord, VesselSample};
+pub use spectrum::{dnv_gamma, CumulativeEnergy, Spectrum, SpectrumError, SpectrumKind};
+pub use spreading::{density as spreading_density, normalisation as spreading_normalisation, Spreading};
+pub use transfer::deck_motion;

@@ -1,0 +1,182 @@
+//! A vessel's RAOs over a grid of frequencies and headings, interpolated bilinearly in their real
+//! and imaginary parts (docs/vessels.md says why), wrapping round in heading.
+
+use std::f64::consts::{PI, TAU};
+
+use rustfft::num_complex::Complex64;
+
+/// The six degrees of freedom, in the order of every RAO array: translations of O (m per m of
+/// wave amplitude), then rotations (rad per m).
+pub const DEGREES_OF_FREEDOM: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
+
+/// The sign each RAO takes under the mirror y → −y (port and starboard exchanged): sway, roll and
+/// yaw reverse.
+const MIRROR_SIGNS: [f64; 6] = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+
+/// How a table's headings cover the circle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HeadingSymmetry {
+    /// Headings in [0°, 360°) given as they are.
+    None,
+    /// A hull symmetric about its centre plane: headings in [0°, 180°], the rest by mirror.
+    PortStarboard,
+}
+
+/// Complex RAOs H_k(ω, β) of the six degrees of freedom at O, per unit wave amplitude.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RaoTable {
+    /// Frequencies ω (rad/s), increasing.
+    frequencies: Vec<f64>,
+    /// Headings β (rad) in [0, 2π), increasing, the mirrored ones included.
+    headings: Vec<f64>,
+    /// H at (heading i, frequency j) in `values[i * frequencies.len() + j]`.
+    values: Vec<[Complex64; 6]>,
+}
+
+/// A table that is not a grid.
+#[derive(Debug, PartialEq)]
+pub struct TableError(pub String);
+
+impl RaoTable {
+    /// The table of `values` (heading-major: all frequencies of the first heading, then the next)
+    /// over increasing `frequencies` (rad/s) and increasing `headings_deg` (degrees), completed by
+    /// `symmetry`.
+    pub fn new(frequencies: Vec<f64>, headings_deg: &[f64], values: Vec<[Complex64; 6]>, symmetry: HeadingSymmetry) -> Result<RaoTable, TableError> {
+        let fail = |message: String| Err(TableError(message));
+        if frequencies.len() < 2 {
+            return fail(format!("an RAO table needs at least two frequencies, found {}", frequencies.len()));
+        }
+        if values.len() != frequencies.len() * headings_deg.len() {
+            return fail(format!("{} values for {} frequencies × {} headings", values.len(), frequencies.len(), headings_deg.len()));
+        }
+        let (low, high) = match symmetry {
+            HeadingSymmetry::None => (0.0, 360.0),
+            HeadingSymmetry::PortStarboard => (0.0, 180.0),
+        };
+        let mut headings: Vec<(f64, Vec<[Complex64; 6]>)> = Vec::new();
+        for (i, &heading) in headings_deg.iter().enumerate() {
+            let inside = match symmetry {
+                HeadingSymmetry::None => (low..high).contains(&heading),
+                HeadingSymmetry::PortStarboard => (low..=high).contains(&heading),
+            };
+            if !inside {
+                let bounds = if symmetry == HeadingSymmetry::None { "[0, 360)" } else { "[0, 180] (port–starboard symmetry)" };
+                return fail(format!("heading {heading}° is outside {bounds}"));
+            }
+            let row = values[i * frequencies.len()..(i + 1) * frequencies.len()].to_vec();
+            headings.push((heading.to_radians(), row));
+        }
+        if symmetry == HeadingSymmetry::PortStarboard {
+            let mirrored: Vec<_> = headings
+                .iter()
+                .filter(|(h, _)| *h > 0.0 && *h < PI)
+                .map(|(h, row)| (TAU - h, row.iter().map(|v| std::array::from_fn(|k| v[k] * MIRROR_SIGNS[k])).collect()))
+                .collect();
+            headings.extend(mirrored);
+            headings.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        if headings.len() < 2 {
+            return fail("an RAO table needs at least two headings round the circle".to_owned());
+        }
+        let headings_rad = headings.iter().map(|(h, _)| *h).collect();
+        let values = headings.into_iter().flat_map(|(_, row)| row).collect();
+        Ok(RaoTable { frequencies, headings: headings_rad, values })
+    }
+
+    /// The lowest and highest frequency (rad/s).
+    pub fn frequency_range(&self) -> (f64, f64) {
+        (self.frequencies[0], *self.frequencies.last().unwrap())
+    }
+
+    /// The table's frequencies (rad/s).
+    pub fn frequencies(&self) -> &[f64] {
+        &self.frequencies
+    }
+
+    /// The table's headings (rad, in [0, 2π)), mirrored ones included.
+    pub fn headings(&self) -> &[f64] {
+        &self.headings
+    }
+
+    /// H at a node: heading index `i`, frequency index `j`.
+    pub fn node(&self, i: usize, j: usize) -> [Complex64; 6] {
+        self.values[i * self.frequencies.len() + j]
+    }
+
+    /// H at `omega` (rad/s) and heading `heading` (rad, any turn): bilinear in real and
+    /// imaginary parts; `None` outside the frequency range.
+    pub fn at(&self, omega: f64, heading: f64) -> Option<[Complex64; 6]> {
+        let (low, high) = self.frequency_range();
+        if !(low..=high).contains(&omega) {
+            return None;
+        }
+        // The frequency interval [j, j + 1] and the weight u of its upper node.
+        let j = self.frequencies.partition_point(|&w| w <= omega).saturating_sub(1).min(self.frequencies.len() - 2);
+        let u = (omega - self.frequencies[j]) / (self.frequencies[j + 1] - self.frequencies[j]);
+        // The heading interval [i, next], wrapping from the last heading to the first plus a turn.
+        let beta = heading.rem_euclid(TAU);
+        let n = self.headings.len();
+        let i = match self.headings.partition_point(|&h| h <= beta) {
+            0 => n - 1,
+            p => p - 1,
+        };
+        let next = (i + 1) % n;
+        let (from, mut to) = (self.headings[i], self.headings[next]);
+        if next == 0 {
+            to += TAU;
+        }
+        let position = if beta < from { beta + TAU } else { beta };
+        let v = (position - from) / (to - from);
+        let corner = |i: usize, j: usize, weight: f64| self.node(i, j).map(|h| h * weight);
+        let terms = [corner(i, j, (1.0 - u) * (1.0 - v)), corner(i, j + 1, u * (1.0 - v)), corner(next, j, (1.0 - u) * v), corner(next, j + 1, u * v)];
+        Some(std::array::from_fn(|k| terms.iter().map(|t| t[k]).sum()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A table whose value at (β, ω) is a known function, to read nodes and midpoints.
+    fn table(symmetry: HeadingSymmetry, headings: &[f64]) -> RaoTable {
+        let frequencies = vec![0.2, 0.5, 1.0, 2.0];
+        let values = headings
+            .iter()
+            .flat_map(|h| frequencies.iter().map(move |w| std::array::from_fn(|k| Complex64::new(h + w * 10.0, k as f64 * w))))
+            .collect();
+        RaoTable::new(frequencies, headings, values, symmetry).unwrap()
+    }
+
+    #[test]
+    fn nodes_are_exact_and_midpoints_are_averages() {
+        let t = table(HeadingSymmetry::None, &[0.0, 90.0, 180.0, 270.0]);
+        let at = t.at(0.5, 90f64.to_radians()).unwrap();
+        assert_eq!(at[3], Complex64::new(90.0 + 5.0, 1.5));
+        let middle = t.at(0.75, 135f64.to_radians()).unwrap();
+        assert!((middle[0] - Complex64::new(135.0 + 7.5, 0.0)).norm() < 1e-12);
+        // Wrapping from 270° to 360° = 0°: halfway at 315° (and at −45°).
+        let wrapped = t.at(1.0, 315f64.to_radians()).unwrap();
+        assert!((wrapped[0].re - (0.5 * (270.0 + 0.0) + 10.0)).abs() < 1e-12);
+        assert!((t.at(1.0, (-45f64).to_radians()).unwrap()[0] - wrapped[0]).norm() < 1e-12);
+        assert!(t.at(0.1, 0.0).is_none() && t.at(2.1, 0.0).is_none());
+        assert!(t.at(2.0, 0.0).is_some());
+    }
+
+    #[test]
+    fn port_starboard_symmetry_mirrors_with_signs() {
+        let t = table(HeadingSymmetry::PortStarboard, &[0.0, 45.0, 90.0, 135.0, 180.0]);
+        assert_eq!(t.headings().len(), 8);
+        let (port, starboard) = (t.at(1.0, 60f64.to_radians()).unwrap(), t.at(1.0, 300f64.to_radians()).unwrap());
+        for k in 0..6 {
+            assert!((starboard[k] - port[k] * MIRROR_SIGNS[k]).norm() < 1e-12, "{k}");
+        }
+    }
+
+    #[test]
+    fn headings_outside_the_declared_range_are_refused() {
+        let values = vec![[Complex64::new(0.0, 0.0); 6]; 4];
+        let error = RaoTable::new(vec![0.2, 0.5], &[0.0, 200.0], values.clone(), HeadingSymmetry::PortStarboard).unwrap_err();
+        assert!(error.0.contains("heading 200° is outside [0, 180]"), "{}", error.0);
+        assert!(RaoTable::new(vec![0.2, 0.5], &[0.0, 360.0], values, HeadingSymmetry::None).unwrap_err().0.contains("outside [0, 360)"));
+    }
+}
