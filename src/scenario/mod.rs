@@ -1,4 +1,5 @@
-//! Scenarios: an operation described in a TOML file (the ship's motion, the landing point, the
+//! Scenarios: an operation described in a TOML file (the ship's motion as sinusoids or a sea on
+//! a vessel, the landing point, the
 //! person's walk), simulated under each compensation scheme, and reported (`gangway run`: time
 //! series, summary, plots, sweeps).
 
@@ -6,11 +7,18 @@ mod plot;
 mod progress;
 mod report;
 mod schema;
+mod sea_table;
+mod ship_motion;
 mod simulation;
+mod sinusoids;
+mod source;
 mod summary;
 
 pub use plot::{plot, PlotError, Series};
 pub use report::{header, run_scenario, run_scenario_in_sequence, ReportError};
-pub use schema::{GangwayMode, LandingFrame, Motion, Person, PlatformMode, Scenario, ScenarioError, Sinusoid, SweepValueError, MAX_FILE_BYTES, MAX_SAMPLES, MAX_STEPS};
+pub use schema::{GangwayMode, LandingFrame, Person, PlatformMode, Scenario, ScenarioError, SweepValueError, MAX_FILE_BYTES, MAX_SAMPLES, MAX_STEPS};
+pub use sea_table::{MAX_DIRECTIONS, MAX_FREQUENCIES};
+pub use ship_motion::{SeaMotion, ShipMotion};
+pub use sinusoids::{Motion, Sinusoid};
 pub use simulation::{run_kinematics, run_with_forces, Limit, Limits, RunError, Sample, Scheme};
 pub use summary::Statistics;

@@ -53,8 +53,9 @@ fn output(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
     move |source| ReportError::Output { path: path.to_path_buf(), source }
 }
 
-/// Every value of a sample in the order of the time series' columns.
-fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
+/// Every value of a sample in the order of the time series' columns; `elevation` is the wave
+/// elevation of a sea-state run (m).
+fn fill_row(sample: &Sample, f: &Forces, elevation: Option<f64>, values: &mut Vec<f64>) {
     values.clear();
     let s = &sample.state;
     let (h, a, b) = match s.platform {
@@ -73,15 +74,19 @@ fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
     values.extend([f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z]);
     values.extend([sample.tip_error.x, sample.tip_error.y, sample.tip_error.z]);
     values.extend([f.leg_rates[0], f.leg_rates[1], f.leg_rates[2], f.cylinder_rate]);
+    values.extend(elevation);
 }
 
 /// The time series' header: the input columns of `gangway solve`, its output columns, the tip
-/// error, and the legs' and the luffing cylinder's extension rates (m/s, the speeds of F1–F4),
-/// in the order the rows are written.
-pub fn header() -> Vec<String> {
+/// error, the legs' and the luffing cylinder's extension rates (m/s, the speeds of F1–F4), and
+/// for a sea-state run the wave elevation at O, in the order the rows are written.
+pub fn header(scenario: &Scenario) -> Vec<String> {
     let mut names = input_columns();
     names.extend(OUTPUT_COLUMNS.iter().skip(1).map(|s| (*s).to_owned()));
     names.extend(["tip_error_x", "tip_error_y", "tip_error_z", "l1_d", "l2_d", "l3_d", "l4_d"].map(str::to_owned));
+    if scenario.ship.sea().is_some() {
+        names.push("wave_elevation".to_owned());
+    }
     names
 }
 
@@ -130,6 +135,8 @@ struct MainRecord {
     force_series: Vec<Vec<f64>>,
     time: Vec<f64>,
     scheme: SchemeRecord,
+    /// The deck's six pose coordinates (m, rad).
+    deck: [Statistics; 6],
 }
 
 impl MainRecord {
@@ -144,6 +151,7 @@ impl MainRecord {
             forces,
             time: Vec::with_capacity(samples),
             scheme: SchemeRecord::with_capacity(samples),
+            deck: Default::default(),
         }
     }
 
@@ -162,6 +170,9 @@ impl MainRecord {
             line.push(values[*column]);
         }
         self.scheme.add(sample, time_step);
+        for (statistics, value) in self.deck.iter_mut().zip(sample.state.deck.pose) {
+            statistics.add(sample.state.t, value);
+        }
     }
 }
 
@@ -170,9 +181,11 @@ fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, table: &mut Ti
     let samples = scenario.steps as usize + 1;
     let mut record = MainRecord::new(header, samples);
     let mut values = Vec::with_capacity(64);
+    let sea = scenario.ship.sea();
     run_with_forces(scenario, machine, &[main], |_, sample| {
         let Some(f) = &sample.forces else { return };
-        fill_row(sample, f, &mut values);
+        let elevation = sea.map(|sea| sea.elevation((sample.state.t / scenario.time_step).round() as u64));
+        fill_row(sample, f, elevation, &mut values);
         table.write(&values);
         record.add(sample, f, &values, scenario.time_step);
         progress.tick();
@@ -197,7 +210,7 @@ fn run_comparisons(scenario: &Scenario, machine: &Machine, main: Scheme, progres
 /// they run on a second thread beside the scenario's own scheme.
 fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress: &Progress) -> Result<Series, ReportError> {
     let main = Scheme::of(scenario);
-    let header = header();
+    let header = header(scenario);
     let mut table = TimeSeriesFile::create(directory.join("timeseries.csv"), &header)?;
     let (main_record, comparisons) = std::thread::scope(|scope| {
         let comparisons = scope.spawn(|| run_comparisons(scenario, machine, main, progress));
@@ -208,7 +221,7 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     table.finish()?;
     let comparisons = comparisons.map_err(|_| ReportError::ComparisonPanicked)?.map_err(ReportError::Comparison)?;
 
-    let MainRecord { forces, force_series, speeds, time, scheme, .. } = main_record;
+    let MainRecord { forces, force_series, speeds, time, scheme, deck, .. } = main_record;
     let mut schemes: BTreeMap<Scheme, SchemeRecord> = comparisons.into_iter().collect();
     schemes.insert(main, scheme);
     let series: BTreeMap<&'static str, Vec<f64>> = forces.keys().copied().zip(force_series).collect();
@@ -216,7 +229,7 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     if let Some(quantity) = duty.first_non_finite() {
         return Err(DutyError::NonFinite(format!("{quantity}` of scheme `{}", main.name())).into());
     }
-    let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes, &duty);
+    let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes, &duty, &deck);
     let summary_path = directory.join("summary.json");
     std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
     write_histograms(directory, &duty)?;

@@ -47,8 +47,14 @@ use thiserror::Error;
 use toml::Spanned;
 
 use crate::duty::{DutySettings, DutySpec};
-use crate::machine::{DeckMotion, LoadModel, ParameterError, ParameterValueError, Parameters, UnknownLoadModel};
-use crate::math::{acceleration, jet, rate, Jet, Trajectory};
+use super::sea_table::SeaSpec;
+use super::ship_motion::ShipMotion;
+use super::sinusoids::{Motion, Sinusoid};
+pub use super::source::ScenarioError;
+use super::source::Source;
+use crate::machine::{LoadModel, ParameterError, ParameterValueError, Parameters, UnknownLoadModel};
+use crate::machine::DeckMotion;
+use crate::math::Trajectory;
 
 /// The actuators whose duty a run reports: the legs' forces, the luffing cylinder's and the
 /// telescope's forces, the slewing torque.
@@ -79,40 +85,6 @@ struct SinusoidSpec {
     /// A constant term instead of a sinusoid (m or rad).
     constant: Option<f64>,
     constant_deg: Option<f64>,
-}
-
-/// One sinusoid in SI units: `amplitude·sin(2π·t/period + phase)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sinusoid {
-    /// Amplitude (m or rad).
-    pub amplitude: f64,
-    /// Period (s).
-    pub period: f64,
-    /// Phase (rad).
-    pub phase: f64,
-}
-
-/// A constant plus a sum of sinusoids, evaluated with exact first and second time derivatives.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Motion {
-    /// Constant term (m or rad).
-    pub constant: f64,
-    pub sinusoids: Vec<Sinusoid>,
-}
-
-impl Motion {
-    /// Value, rate and acceleration at time `t` (s) as a time jet.
-    pub fn at(&self, t: f64) -> Jet {
-        let (mut value, mut rate, mut acceleration) = (self.constant, 0.0, 0.0);
-        for s in &self.sinusoids {
-            let w = 2.0 * std::f64::consts::PI / s.period;
-            let (sin, cos) = (w * t + s.phase).sin_cos();
-            value += s.amplitude * sin;
-            rate += s.amplitude * w * cos;
-            acceleration -= s.amplitude * w * w * sin;
-        }
-        jet(value, rate, acceleration)
-    }
 }
 
 fn no_motion() -> Spanned<Vec<SinusoidSpec>> {
@@ -198,7 +170,9 @@ struct ScenarioSpec {
     platform: PlatformMode,
     gangway: GangwayMode,
     #[serde(default)]
-    ship: Option<ShipSpec>,
+    ship: Option<Spanned<ShipSpec>>,
+    #[serde(default)]
+    sea: Option<Spanned<SeaSpec>>,
     landing: LandingSpec,
     person: PersonSpec,
     #[serde(default)]
@@ -251,8 +225,8 @@ pub struct Scenario {
     pub load: LoadModel,
     pub platform: PlatformMode,
     pub gangway: GangwayMode,
-    /// Surge, sway, heave (m) and roll, pitch, yaw (rad) of the deck.
-    pub ship: [Motion; 6],
+    /// What moves the deck: sinusoids (`[ship]`) or a sea on a vessel (`[sea]`).
+    pub ship: ShipMotion,
     pub landing_frame: LandingFrame,
     /// Landing point (m) in W or S, and the sinusoids added to each axis (ship frame).
     pub landing_position: [f64; 3],
@@ -282,15 +256,6 @@ pub enum SweepValueError {
     Parameter(#[from] ParameterValueError),
 }
 
-/// A scenario file that cannot be used.
-#[derive(Debug, Error, PartialEq)]
-#[error("{file}:{line}: {message}")]
-pub struct ScenarioError {
-    pub file: String,
-    pub line: usize,
-    pub message: String,
-}
-
 /// Where `key = …` (or a table `[key]`) starts in `text`, a TOML table's text.
 fn key_offset(text: &str, key: &str) -> Option<usize> {
     let mut offset = 0;
@@ -305,18 +270,7 @@ fn key_offset(text: &str, key: &str) -> Option<usize> {
     None
 }
 
-/// The text of a scenario file being checked: an error at a span names the file and the line.
-struct Source<'a> {
-    file: &'a str,
-    text: &'a str,
-}
-
 impl Source<'_> {
-    fn error(&self, span: Range<usize>, message: String) -> ScenarioError {
-        let line = self.text[..span.start.min(self.text.len())].matches('\n').count() + 1;
-        ScenarioError { file: self.file.to_owned(), line, message }
-    }
-
     fn positive(&self, value: &Spanned<f64>, key: &str) -> Result<f64, ScenarioError> {
         if value.get_ref().is_finite() && *value.get_ref() > 0.0 {
             Ok(*value.get_ref())
@@ -405,8 +359,7 @@ impl Source<'_> {
     }
 
     /// Surge, sway, heave (m), roll, pitch, yaw (rad) of the deck; still without a `[ship]`.
-    fn ship(&self, ship: &Option<ShipSpec>) -> Result<[Motion; 6], ScenarioError> {
-        let Some(ship) = ship else { return Ok(Default::default()) };
+    fn ship(&self, ship: &ShipSpec) -> Result<[Motion; 6], ScenarioError> {
         Ok([
             self.motion(&ship.surge, "ship.surge", Quantity::Length)?,
             self.motion(&ship.sway, "ship.sway", Quantity::Length)?,
@@ -498,7 +451,12 @@ impl Scenario {
         let spec: ScenarioSpec = toml::from_str(source).map_err(|e| text.error(e.span().unwrap_or(0..0), e.message().to_owned()))?;
         let (duration, time_step, steps) = text.steps(&spec.duration, &spec.time_step)?;
         let load = text.load(&spec.load)?;
-        let ship = text.ship(&spec.ship)?;
+        let ship = match (&spec.ship, &spec.sea) {
+            (Some(_), Some(sea)) => return Err(text.error(sea.span(), "give the deck's motion as `[ship]` sinusoids or as a `[sea]`, not both".to_owned())),
+            (Some(ship), None) => ShipMotion::Sinusoids(text.ship(ship.get_ref())?),
+            (None, Some(sea)) => ShipMotion::Sea(text.sea(sea.get_ref(), steps, time_step)?),
+            (None, None) => ShipMotion::default(),
+        };
         let landing_motion = text.landing_motion(&spec.landing)?;
         let person = text.person(&spec.person)?;
         let parameters = text.parameters(&spec.parameters)?;
@@ -567,10 +525,9 @@ impl Scenario {
         Scenario::from_toml(&file, &source)
     }
 
-    /// The deck's motion at time `t` (s).
-    pub fn deck(&self, t: f64) -> DeckMotion {
-        let jets: [Jet; 6] = std::array::from_fn(|k| self.ship[k].at(t));
-        DeckMotion { pose: jets.map(|j| j.re), rate: jets.map(rate), acceleration: jets.map(acceleration) }
+    /// The deck's motion at step `step` (t = step·time_step).
+    pub fn deck(&self, step: u64) -> DeckMotion {
+        self.ship.deck(step, self.time_step)
     }
 }
 
@@ -612,7 +569,8 @@ m_pp = [10, 40, 70, 100]
     fn a_good_scenario_parses_with_degrees_converted() {
         let s = Scenario::from_toml("s.toml", GOOD).unwrap();
         assert_eq!(s.steps, 1000);
-        assert_eq!(s.ship[3].sinusoids[0], Sinusoid { amplitude: 3f64.to_radians(), period: 8.0, phase: std::f64::consts::FRAC_PI_2 });
+        let ShipMotion::Sinusoids(ship) = &s.ship else { panic!("sinusoids") };
+        assert_eq!(ship[3].sinusoids[0], Sinusoid { amplitude: 3f64.to_radians(), period: 8.0, phase: std::f64::consts::FRAC_PI_2 });
         assert_eq!(s.sweep, Some(("m_pp".to_owned(), vec![10.0, 40.0, 70.0, 100.0])));
         assert_eq!(s.load, LoadModel::Full);
     }

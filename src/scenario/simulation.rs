@@ -237,7 +237,7 @@ struct Step<S: Timed> {
 impl<S: Timed> Step<S> {
     fn new(scenario: &Scenario, p: &Parameters, number: u64) -> Step<S> {
         let t = number as f64 * scenario.time_step;
-        let deck = scenario.deck(t);
+        let deck = scenario.deck(number);
         let (deck_position, deck_rotation) = (deck.position_as::<S>(), deck.rotation_as::<S>());
         let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
         let h = S::from(p.h0);

@@ -208,8 +208,9 @@ pub(super) fn summary_json(
     forces: &BTreeMap<&'static str, Statistics>,
     schemes: &BTreeMap<Scheme, SchemeRecord>,
     duty: &Duty,
+    deck: &[Statistics; 6],
 ) -> Value {
-    json!({
+    let mut summary = json!({
         "description": scenario.description,
         "scheme": main.name(),
         "load": scenario.load.name(),
@@ -222,5 +223,22 @@ pub(super) fn summary_json(
         "saturations": schemes[&main].saturations.json(),
         "duty": duty.json(),
         "parameters": parameters.to_map(),
-    })
+    });
+    if let Some(sea) = scenario.ship.sea() {
+        let object = summary.as_object_mut().expect("built as an object");
+        object.insert("sea".to_owned(), sea.summary());
+        object.insert("deck_motion".to_owned(), deck_motion_json(deck));
+    }
+    summary
+}
+
+/// Each deck coordinate's significant value, 4·σ (crest to trough, as Hs is of the elevation),
+/// and its largest magnitude, in m or rad.
+fn deck_motion_json(deck: &[Statistics; 6]) -> Value {
+    const NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
+    let entries = NAMES.iter().zip(deck).map(|(name, s)| {
+        let deviation = (s.rms() * s.rms() - s.mean() * s.mean()).max(0.0).sqrt();
+        ((*name).to_owned(), json!({ "significant": 4.0 * deviation, "max": s.min.abs().max(s.max.abs()), "mean": s.mean() }))
+    });
+    Value::Object(entries.collect())
 }

@@ -1,6 +1,12 @@
 //! A sea state drawn into wave components and their responses: frequencies on a grid that does
 //! not repeat within the run, amplitudes from the spectrum, phases from the seed, and each
-//! frequency's response at the vessel's reference point O by the vessel's RAOs.
+//! component's response at the vessel's reference point O by the vessel's RAOs.
+//!
+//! Every component has a frequency of its own, also in a spread sea: its directions are dealt
+//! out over consecutive frequencies (each block of as many frequencies as directions holds each
+//! direction once, in a seeded order). Components sharing a frequency would add up with random
+//! relative phases into a single one of random amplitude; distinct frequencies keep a record's
+//! variance that of the spectrum for every seed, with deterministic amplitudes.
 
 use std::f64::consts::TAU;
 
@@ -45,7 +51,8 @@ pub struct SeaState {
 pub struct SynthesisSettings {
     /// The random sequence's seed (SplitMix64).
     pub seed: u64,
-    /// How many frequencies (each with one component per direction).
+    /// How many frequencies per direction: every component has a frequency of its own, so a
+    /// spread sea of d directions has d times as many.
     pub frequencies: usize,
     pub amplitudes: Amplitudes,
     /// The largest fraction of the spectrum's energy its two tails may leave out (half each side).
@@ -67,12 +74,14 @@ pub enum ComponentsError {
     OutsideTable { vessel: String, side: &'static str, omega: f64, share: f64, low: f64, high: f64 },
 }
 
-/// One frequency of a drawn sea: the sum over its directions.
+/// One wave component of a drawn sea and the vessel's response to it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FrequencyComponent {
     /// Angular frequency (rad/s), an integer multiple `grid_index` of the record's grid step.
     pub omega: f64,
     pub grid_index: u64,
+    /// Direction the component travels towards (rad, from x towards y of the vessel).
+    pub direction: f64,
     /// Complex amplitudes at O: surge, sway, heave (m), roll, pitch, yaw (rad), then the wave
     /// elevation (m); the motion is Re(c·e^{iωt}).
     pub response: [Complex64; 7],
@@ -85,7 +94,8 @@ pub struct Components {
     /// The frequencies' spacing Δω (rad/s) and their band [low, high] (rad/s).
     pub spacing: f64,
     pub band: (f64, f64),
-    /// How many wave components (frequencies times directions).
+    /// How many wave components (frequencies per direction times directions), each at a
+    /// frequency of its own.
     pub wave_components: usize,
     /// The fraction of the spectrum's m₀ outside the band.
     pub tail_energy: f64,
@@ -116,6 +126,14 @@ pub fn smooth_length(n: usize) -> usize {
     best
 }
 
+/// Puts `items` in a random order (Fisher–Yates).
+fn shuffle(items: &mut [usize], random: &mut SplitMix64) {
+    for i in (1..items.len()).rev() {
+        let j = (random.next_u64() % (i as u64 + 1)) as usize;
+        items.swap(i, j);
+    }
+}
+
 impl Components {
     /// Draws `sea` for a run of `steps` steps of `time_step` (s) on `vessel`.
     pub fn draw(sea: &SeaState, vessel: &Vessel, settings: &SynthesisSettings, steps: u64, time_step: f64) -> Result<Components, ComponentsError> {
@@ -137,43 +155,45 @@ impl Components {
         if high > table_high {
             return Err(outside("up to", high));
         }
-        let count = settings.frequencies;
+        let directions = sea.spreading.weights(sea.direction);
+        // Every component has a frequency of its own: `frequencies` per direction, the
+        // directions dealt out over each block of consecutive frequencies in a seeded order.
+        let count = settings.frequencies * directions.len();
         let spacing = (high - low) / count as f64;
         // The grid at most half the spacing, so that snapped frequencies stay distinct and within
         // the band, and the record at least the run.
         let needed = (2.0 * TAU / (spacing * time_step)).ceil() as usize;
         let grid_size = smooth_length(needed.max(steps as usize + 1));
         let grid_step = TAU / (grid_size as f64 * time_step);
-        let directions = sea.spreading.weights(sea.direction);
         let mut random = SplitMix64::new(settings.seed);
+        let mut order: Vec<usize> = (0..directions.len()).collect();
         let mut frequencies = Vec::with_capacity(count);
-        for j in 0..count {
-            let nominal = low + (j as f64 + 0.5) * spacing;
+        for i in 0..count {
+            let slot = i % directions.len();
+            if slot == 0 {
+                shuffle(&mut order, &mut random);
+            }
+            let (direction, weight) = directions[order[slot]];
+            let nominal = low + (i as f64 + 0.5) * spacing;
             let grid_index = (nominal / grid_step).round() as u64;
             let omega = grid_index as f64 * grid_step;
-            let density = sea.spectrum.density(omega);
-            let mut response = [Complex64::new(0.0, 0.0); 7];
-            for &(direction, weight) in &directions {
-                let rayleigh = match settings.amplitudes {
-                    Amplitudes::Deterministic => 1.0,
-                    Amplitudes::Random => (-random.next_unit().ln()).sqrt(),
-                };
-                let amplitude = (2.0 * density * weight * spacing).sqrt() * rayleigh;
-                let wave = Complex64::from_polar(amplitude, random.next_angle());
-                // Inside the band, which lies inside the table.
-                let rao = vessel.table.at(omega, direction).expect("the band lies within the RAO table");
-                for k in 0..6 {
-                    response[k] += wave * rao[k];
-                }
-                response[6] += wave;
-            }
-            frequencies.push(FrequencyComponent { omega, grid_index, response });
+            let rayleigh = match settings.amplitudes {
+                Amplitudes::Deterministic => 1.0,
+                Amplitudes::Random => (-random.next_unit().ln()).sqrt(),
+            };
+            // The block of `directions` frequencies carries S·D over its width for each direction.
+            let amplitude = (2.0 * sea.spectrum.density(omega) * weight * directions.len() as f64 * spacing).sqrt() * rayleigh;
+            let wave = Complex64::from_polar(amplitude, random.next_angle());
+            // Inside the band, which lies inside the table.
+            let rao = vessel.table.at(omega, direction).expect("the band lies within the RAO table");
+            let response = [wave * rao[0], wave * rao[1], wave * rao[2], wave * rao[3], wave * rao[4], wave * rao[5], wave];
+            frequencies.push(FrequencyComponent { omega, grid_index, direction, response });
         }
         Ok(Components {
             frequencies,
             spacing,
             band: (low, high),
-            wave_components: count * directions.len(),
+            wave_components: count,
             tail_energy: 1.0 - (energy.below(high) - energy.below(low)) / energy.total,
             spectrum_m0: energy.total,
             grid_size,

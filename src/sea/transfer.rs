@@ -14,7 +14,8 @@ pub fn deck_motion(sample: &VesselSample, p_base: &Vector3<f64>) -> DeckMotion {
     let jets: [Jet; 6] = sample.motion.map(|m| m.jet());
     let rotation = rotation_zyx(jets[5], jets[4], jets[3]);
     let base = p_base.map(Jet::from);
-    let displacement = Vector3::new(jets[0], jets[1], jets[2]) + rotation * base - base;
+    // (R_V − I)·p_base: exactly zero while the vessel does not turn.
+    let displacement = Vector3::new(jets[0], jets[1], jets[2]) + (rotation * base - base);
     let pose: [Jet; 6] = [displacement.x, displacement.y, displacement.z, jets[3], jets[4], jets[5]];
     DeckMotion { pose: pose.map(|j| j.re), rate: pose.map(rate), acceleration: pose.map(acceleration) }
 }
