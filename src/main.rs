@@ -5,6 +5,8 @@
 //! gangway solve [--params FILE] [--load full|equivalent-cog|static] --states IN.csv --out OUT.csv
 //! gangway run SCENARIO.toml --out DIR
 //! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
+//! gangway vessel show VESSEL.toml
+//! gangway vessel import-wamit FILE.4 --ulen L --name NAME [--port-starboard-symmetric] --out VESSEL.toml
 //! ```
 
 use std::io::Write;
@@ -67,6 +69,11 @@ enum Action {
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
+    /// Vessel files: show one (its table's ranges and long-wave limits) or import one.
+    Vessel {
+        #[command(subcommand)]
+        action: VesselAction,
+    },
     /// Solve one state per CSV row into one row of forces.
     Solve {
         /// TOML file of parameters overriding the defaults.
@@ -85,6 +92,39 @@ enum Action {
         /// path or link), a symbolic link, a directory, a FIFO or a device. Interrupted (SIGINT,
         /// SIGTERM), solve removes what it wrote and exits with 130 or 143.
         #[arg(long, value_name = "OUT.csv", verbatim_doc_comment)]
+        out: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+enum VesselAction {
+    /// Print a vessel file's description, its RAO table's frequencies and headings, and how its
+    /// RAOs at the lowest frequency compare with the long-wave limits.
+    Show {
+        /// The vessel file (TOML, its RAO table beside it).
+        vessel: PathBuf,
+    },
+    /// Convert a WAMIT motion RAO file (`.4`) into a vessel file (VESSEL.toml and VESSEL.csv).
+    ImportWamit {
+        /// WAMIT's `.4` file.
+        file: PathBuf,
+        /// WAMIT's length scale ULEN (m) of the run: its rotations are divided by it.
+        #[arg(long, value_name = "METRES")]
+        ulen: f64,
+        /// The vessel's name in errors and summaries.
+        #[arg(long)]
+        name: String,
+        /// The hull is symmetric about its centre plane (the file may then give 0° to 180° only).
+        #[arg(long)]
+        port_starboard_symmetric: bool,
+        /// Water depth (m) of the WAMIT run; deep water when absent.
+        #[arg(long, value_name = "METRES")]
+        water_depth: Option<f64>,
+        /// Where the RAO reference point is in the hull's coordinates, `x,y,z` (m).
+        #[arg(long, value_name = "X,Y,Z", default_value = "0,0,0")]
+        reference_point: String,
+        /// The vessel file to write (its RAO table goes beside it, with `.csv`).
+        #[arg(long, value_name = "VESSEL.toml")]
         out: PathBuf,
     },
 }
@@ -115,6 +155,7 @@ fn run(command: Command) -> Result<(), Failure> {
             let scenario = Scenario::load(&scenario)?;
             Ok(run_scenario(&scenario, &out)?)
         }
+        Action::Vessel { action } => vessel_command(action),
         Action::Duty { series, column, settings, out } => Ok(duty_of_series(&series, &column, settings.as_deref(), &out)?),
         Action::Solve { params, load, states, out } => {
             let machine = Machine::new(parameters(&params)?);
@@ -169,6 +210,69 @@ fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, ou
         return Err(e.into());
     }
     Ok(staging.move_into(out)?)
+}
+
+/// `gangway vessel show` and `gangway vessel import-wamit`.
+fn vessel_command(action: VesselAction) -> Result<(), Failure> {
+    use gangway::vessel::{import_wamit, long_wave_checks, Vessel, WamitImport, WaterDepth};
+    match action {
+        VesselAction::Show { vessel } => {
+            let vessel = Vessel::load(&vessel)?;
+            let mut out = String::new();
+            let (low, high) = vessel.table.frequency_range();
+            let headings: Vec<String> = vessel.table.headings().iter().map(|h| format!("{}", (h.to_degrees() * 1e6).round() / 1e6)).collect();
+            out += &format!("vessel {}: {}\nsource: {}\n", vessel.name, vessel.description, vessel.source);
+            out += &format!("reference point (hull coordinates): {:?} m\nwater depth: {:?}\n", vessel.reference_point, vessel.water_depth);
+            out += &format!(
+                "frequencies: {} from {low} to {high} rad/s (periods {:.3} to {:.3} s)\nheadings ({}): {}°\n",
+                vessel.table.frequencies().len(),
+                std::f64::consts::TAU / high,
+                std::f64::consts::TAU / low,
+                if vessel.symmetry == gangway::vessel::HeadingSymmetry::PortStarboard { "port–starboard symmetric, mirrored ones included" } else { "as given" },
+                headings.join(", ")
+            );
+            out += "long-wave limits at the lowest frequency (|H| / limit, phase error):\n";
+            for check in long_wave_checks(&vessel) {
+                out += &format!(
+                    "  {:<6} at {:>5}°: |H| = {:.6} against {:.6} (ratio {:.4}), phase {:+.2}° from the limit's\n",
+                    check.dof,
+                    check.heading_deg,
+                    check.value.norm(),
+                    check.limit.norm(),
+                    check.amplitude_ratio(),
+                    check.phase_error_deg()
+                );
+            }
+            match write!(std::io::stdout(), "{out}") {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+                _ => Ok(()),
+            }
+        }
+        VesselAction::ImportWamit { file, ulen, name, port_starboard_symmetric, water_depth, reference_point, out } => {
+            let point: Vec<f64> = reference_point
+                .split(',')
+                .map(|x| x.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+                .collect::<Option<Vec<f64>>>()
+                .filter(|p| p.len() == 3)
+                .ok_or_else(|| format!("--reference-point `{reference_point}`: give three finite numbers x,y,z (m)"))?;
+            let water_depth = match water_depth {
+                None => WaterDepth::Infinite,
+                Some(d) if d.is_finite() && d > 0.0 => WaterDepth::Finite(d),
+                Some(d) => return Err(format!("--water-depth {d}: a depth is positive (m); leave it out for deep water").into()),
+            };
+            let text = gangway::machine::read_text_file(&file, gangway::vessel::MAX_VESSEL_BYTES)?;
+            let settings = WamitImport { name, ulen, port_starboard_symmetric, reference_point: [point[0], point[1], point[2]], water_depth };
+            let (vessel, left_out) = import_wamit(&file.display().to_string(), &text, &settings)?;
+            vessel.write(&out)?;
+            eprintln!(
+                "wrote {} ({} frequencies, {} headings; {left_out} lines at zero or infinite frequency left out)",
+                out.display(),
+                vessel.table.frequencies().len(),
+                vessel.table.headings().len()
+            );
+            Ok(())
+        }
+    }
 }
 
 /// `text` with its control characters escaped (`\u{1b}`), line breaks and tabs kept: a

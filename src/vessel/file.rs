@@ -121,6 +121,58 @@ impl Vessel {
     }
 }
 
+impl Vessel {
+    /// Writes the vessel as `path` (TOML) and its RAO table beside it (the same name with
+    /// `.csv`), each through a temporary file renamed into place, so that neither is ever left
+    /// half written. A symmetric table is written from 0° to 180°.
+    pub fn write(&self, path: &Path) -> Result<(), VesselError> {
+        let failed = |path: &Path, e: std::io::Error| VesselError { file: path.display().to_string(), line: 0, message: e.to_string() };
+        let table_path = path.with_extension("csv");
+        let table_name = table_path.file_name().and_then(|n| n.to_str()).ok_or_else(|| VesselError {
+            file: path.display().to_string(),
+            line: 0,
+            message: "the vessel file needs a name in UTF-8".to_owned(),
+        })?;
+        let mut csv = format!("omega,heading_deg,{}\n", rao_columns().join(","));
+        let frequencies = self.table.frequencies();
+        for (i, heading) in self.table.headings().iter().enumerate() {
+            if self.symmetry == HeadingSymmetry::PortStarboard && *heading > std::f64::consts::PI + 1e-12 {
+                continue;
+            }
+            for (j, omega) in frequencies.iter().enumerate() {
+                csv.push_str(&format!("{omega:?},{:?}", heading.to_degrees()));
+                for h in self.table.node(i, j) {
+                    csv.push_str(&format!(",{:?},{:?}", h.re, h.im));
+                }
+                csv.push('\n');
+            }
+        }
+        let depth = match self.water_depth {
+            WaterDepth::Infinite => "\"infinite\"".to_owned(),
+            WaterDepth::Finite(d) => format!("{d:?}"),
+        };
+        let symmetry = if self.symmetry == HeadingSymmetry::PortStarboard { "port-starboard" } else { "none" };
+        let quoted = |text: &str| toml::Value::String(text.to_owned()).to_string();
+        let [x, y, z] = self.reference_point;
+        let description = format!(
+            "name = {}\ndescription = {}\nsource = {}\nconventions = \"{CONVENTIONS}\"\nreference_point = [{x:?}, {y:?}, {z:?}]\nwater_depth = {depth}\nheading_symmetry = \"{symmetry}\"\nrao_table = {}\n",
+            quoted(&self.name),
+            quoted(&self.description),
+            quoted(&self.source),
+            quoted(table_name)
+        );
+        for (target, text) in [(&table_path, &csv), (&path.to_path_buf(), &description)] {
+            let temporary = target.with_extension("partial");
+            std::fs::write(&temporary, text).map_err(|e| failed(&temporary, e))?;
+            if let Err(e) = std::fs::rename(&temporary, target) {
+                let _ = std::fs::remove_file(&temporary);
+                return Err(failed(target, e));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Parses an RAO table (docs/vessels.md): a header `omega,heading_deg,<dof>_re,<dof>_im,…`, then
 /// blocks of rows per heading (headings increasing), each with the same increasing frequencies.
 pub fn read_rao_table(file: &str, text: &str, symmetry: HeadingSymmetry) -> Result<RaoTable, VesselError> {

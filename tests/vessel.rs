@@ -1,0 +1,115 @@
+//! Vessel files and their import from WAMIT: the `.4` conversion settled by the long-wave
+//! physics, the table read back at its nodes, and bad imports refused with the line.
+
+#[path = "common/vessels.rs"]
+mod vessels;
+
+use std::f64::consts::TAU;
+use std::path::PathBuf;
+use std::process::Command;
+
+use gangway::vessel::{long_wave_checks, Vessel};
+use vessels::hull_like;
+
+fn scratch(case: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("gangway-vessel-{}-{case}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn gangway(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_gangway")).args(args).output().expect("the binary runs")
+}
+
+/// A WAMIT `.4` text of the closed-form hull: periods decreasing (WAMIT's usual order), headings
+/// 0° to 180°, rotations non-dimensional with `ulen` (ξ·L/A), the two limit periods 0 and −1.
+fn wamit_text(ulen: f64, skip_mode: Option<usize>) -> String {
+    let mut text = String::new();
+    for period in [-1.0, 0.0] {
+        for mode in 1..=6 {
+            text.push_str(&format!("{period:12.5e} {:12.5e} {mode:5} 1.0 0.0 1.0 0.0\n", 0.0));
+        }
+    }
+    let periods: Vec<f64> = (0..40).map(|i| TAU / (0.05 + 0.05 * i as f64)).collect();
+    for period in &periods {
+        for heading in (0..=12).map(|h| h as f64 * 15.0) {
+            for mode in 1..=6 {
+                if Some(mode) == skip_mode && heading == 90.0 {
+                    continue;
+                }
+                let (re, im) = hull_like(TAU / period, heading.to_radians(), mode - 1);
+                let scale = if mode >= 4 { ulen } else { 1.0 };
+                let (re, im) = (re * scale, im * scale);
+                let (modulus, phase) = ((re * re + im * im).sqrt(), im.atan2(re).to_degrees());
+                text.push_str(&format!("{period:?} {heading:?} {mode} {modulus:?} {phase:?} {re:?} {im:?}\n"));
+            }
+        }
+    }
+    text
+}
+
+#[test]
+fn a_wamit_file_with_ulen_other_than_one_imports_into_a_vessel_that_passes_the_long_wave_checks() {
+    let dir = scratch("import");
+    let file = dir.join("hull.4");
+    std::fs::write(&file, wamit_text(30.0, None)).unwrap();
+    let out = dir.join("hull.toml");
+    let import = |ulen: &str| {
+        gangway(&["vessel", "import-wamit", file.to_str().unwrap(), "--ulen", ulen, "--name", "hull", "--port-starboard-symmetric", "--out", out.to_str().unwrap()])
+    };
+    let imported = import("30");
+    assert!(imported.status.success(), "{}", String::from_utf8_lossy(&imported.stderr));
+    assert!(String::from_utf8_lossy(&imported.stderr).contains("12 lines at zero or infinite frequency left out"));
+    let vessel = Vessel::load(&out).unwrap();
+    for check in long_wave_checks(&vessel) {
+        assert!((check.amplitude_ratio() - 1.0).abs() < 0.02, "{check:?}");
+        assert!(check.phase_error_deg().abs() < 2.0, "{check:?}");
+    }
+    // Read back at its nodes, the table is the closed form (rotations in rad/m), and its mirror
+    // side follows the symmetry.
+    for (omega, heading) in [(0.05, 0.0), (0.6, 90.0), (1.2, 135.0), (2.0, 180.0), (0.6, 270.0)] {
+        let h = vessel.table.at(omega, f64::to_radians(heading)).unwrap();
+        for (k, value) in h.iter().enumerate() {
+            let (re, im) = hull_like(omega, f64::to_radians(heading), k);
+            assert!((value.re - re).abs() < 1e-12 && (value.im - im).abs() < 1e-12, "ω {omega}, β {heading}, dof {k}");
+        }
+    }
+    // The same file taken as if its ULEN were 1: pitch comes out 30 times its long-wave limit.
+    assert!(import("1").status.success());
+    let wrong = Vessel::load(&out).unwrap();
+    let pitch = long_wave_checks(&wrong).into_iter().find(|c| c.dof == "pitch").unwrap();
+    assert!((pitch.amplitude_ratio() - 30.0).abs() < 1.0, "{pitch:?}");
+    // `gangway vessel show` prints the ranges and the checks.
+    let shown = gangway(&["vessel", "show", out.to_str().unwrap()]);
+    let text = String::from_utf8_lossy(&shown.stdout);
+    assert!(shown.status.success() && text.contains("frequencies: 40 from 0.05 to 2") && text.contains("pitch  at   180°"), "{text}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_wamit_files_are_refused_with_the_line_and_write_nothing() {
+    let dir = scratch("bad");
+    let file = dir.join("hull.4");
+    let out = dir.join("hull.toml");
+    let refused = |text: String, extra: &[&str]| {
+        std::fs::write(&file, text).unwrap();
+        let mut args = vec!["vessel", "import-wamit", file.to_str().unwrap(), "--ulen", "30", "--name", "hull", "--out", out.to_str().unwrap()];
+        args.extend(extra);
+        let output = gangway(&args);
+        assert!(!output.status.success());
+        assert!(!out.exists() && !dir.join("hull.csv").exists(), "nothing is written");
+        String::from_utf8_lossy(&output.stderr).into_owned()
+    };
+    let symmetric = ["--port-starboard-symmetric"];
+    assert!(refused(wamit_text(30.0, Some(4)), &symmetric).contains("heading 90°, mode 4: the table must be complete"));
+    assert!(refused(wamit_text(30.0, None), &[]).contains("the headings cover only 0° to 180°: declare the hull port–starboard symmetric"));
+    let line = wamit_text(30.0, None).lines().count() + 1;
+    let seventh = wamit_text(30.0, None) + "6.0 0.0 7 1 0 1 0\n";
+    assert!(refused(seventh, &symmetric).contains(&format!("hull.4:{line}: mode I = 7")));
+    let nan = wamit_text(30.0, None).replacen(" 1.0 0.0 1.0 0.0", " 1.0 0.0 NaN 0.0", 1);
+    assert!(refused(nan, &symmetric).contains("hull.4:1: Re `NaN` is not a finite number"));
+    let short = wamit_text(30.0, None) + "6.0 0.0 1\n";
+    assert!(refused(short, &symmetric).contains("3 fields where a motion line has 7"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
