@@ -576,16 +576,6 @@ m_pp = [10, 40, 70, 100]
     }
 
     #[test]
-    fn sinusoid_derivatives_are_exact() {
-        let m = Motion { constant: 0.0, sinusoids: vec![Sinusoid { amplitude: 0.5, period: 4.0, phase: 0.3 }] };
-        let w = 2.0 * std::f64::consts::PI / 4.0;
-        let j = m.at(1.7);
-        assert!((j.re - 0.5 * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
-        assert!((rate(j) - 0.5 * w * (w * 1.7 + 0.3).cos()).abs() < 1e-15);
-        assert!((acceleration(j) + 0.5 * w * w * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
-    }
-
-    #[test]
     fn the_person_walks_at_speed_between_start_and_end() {
         let p = Person { mass: 80.0, start_time: 2.0, start: 0.2, end: 2.0, speed: 0.5 };
         assert_eq!(p.distance(1.0).to_array(), [0.2, 0.0, 0.0]);

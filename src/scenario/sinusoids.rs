@@ -37,3 +37,19 @@ impl Motion {
     }
 }
 
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{acceleration, rate};
+
+    #[test]
+    fn sinusoid_derivatives_are_exact() {
+        let m = Motion { constant: 0.0, sinusoids: vec![Sinusoid { amplitude: 0.5, period: 4.0, phase: 0.3 }] };
+        let w = 2.0 * std::f64::consts::PI / 4.0;
+        let j = m.at(1.7);
+        assert!((j.re - 0.5 * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
+        assert!((rate(j) - 0.5 * w * (w * 1.7 + 0.3).cos()).abs() < 1e-15);
+        assert!((acceleration(j) + 0.5 * w * w * (w * 1.7 + 0.3).sin()).abs() < 1e-15);
+    }
+}
