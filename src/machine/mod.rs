@@ -1,10 +1,12 @@
-//! The machine: the 3UPU/UP stabilising platform on the ship's deck and the RRP gangway on its
-//! top platform (docs/model.md's frames, names and signs).
+//! The machine: the stabilising platform on the ship's deck (the 3UPU/UP, or the six-legged
+//! Stewart platform, by [`PlatformKind`]) and the RRP gangway on its top platform (docs/model.md's
+//! frames, names and signs).
 //!
 //! [`Machine::solve`] takes one [`State`] (the deck's motion, the platform's command, the
 //! gangway's joints and the person) to every actuator force ([`Forces`]). Inside: the
 //! [`Parameters`] with docs/model.md's names, the deck's six degrees of freedom ([`DeckMotion`]), the
-//! platform's geometry, levelling and virtual-work leg forces ([`PlatformGeometry`]), the
+//! platform's geometry, levelling and virtual-work leg forces ([`PlatformGeometry`], and the
+//! hexapod's [`HexapodGeometry`] with its full compensation [`held_coordinates`]), the
 //! gangway's generated dynamics ([`GangwayDynamics`]) on the top platform as its moving base,
 //! and the gangway's inverse kinematics ([`gangway_joints`]).
 //!
@@ -28,20 +30,31 @@
 
 mod deck;
 mod gangway_dynamics;
+mod hexapod;
+mod hexapod_joints;
+mod holding;
 mod inverse_kinematics;
+mod jacobian_condition;
 mod levelling;
 mod load_model;
 mod moving_base;
 mod parameters;
+mod per_leg;
 mod platform;
+mod platform_kind;
 mod solve;
 
 pub use deck::DeckMotion;
 pub use gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState};
 pub use inverse_kinematics::{gangway_joints, tip_position, ReachError};
+pub use hexapod::{HexapodGeometry, HexapodLegs, HexapodPose};
+pub use hexapod_joints::{HexapodJoints, HexapodRestError};
+pub use holding::held_coordinates;
 pub use levelling::levelling_angles;
 pub use load_model::{LoadModel, UnknownLoadModel};
-pub use moving_base::{base_coordinate_rates, top_platform_motion};
+pub use moving_base::{base_coordinate_rates, top_platform_motion, top_platform_motion_at};
 pub use parameters::{plausible_range, read_text_file, readable_number, GangwayParameters, ParameterError, ParameterValueError, Parameters, MIN_LEG_SEPARATION_DEG};
+pub use per_leg::PerLeg;
+pub use platform_kind::{PlatformKind, UnknownPlatformKind};
 pub use platform::{LegMotion, Legs, Moving, PlatformError, PlatformGeometry, PlatformPose, Poses, Wrench, MAX_CONDITION};
 pub use solve::{Forces, Machine, PlatformCommand, SolveError, State};

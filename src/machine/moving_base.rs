@@ -8,7 +8,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::math::{acceleration, rate, spin_in_fixed_frame, value_of, FrameMotion, Jet};
+use crate::math::{acceleration, acceleration_of, rate, rate_of, spin_in_fixed_frame, value_of, FrameMotion, Jet};
 
 /// First and second time derivatives of the generated model's local base coordinates
 /// `(δx, δy, δz, δφ, δθ, δψ)` (m/s, rad/s; m/s², rad/s²) that reproduce the motion `base` of the
@@ -33,6 +33,27 @@ pub fn top_platform_motion(deck: &FrameMotion, rotation: &Matrix3<Jet>, height: 
     let velocity = deck.velocity + w.cross(&origin) + origin_rate;
     let acceleration =
         deck.acceleration + dw.cross(&origin) + w.cross(&w.cross(&origin)) + 2.0 * w.cross(&origin_rate) + origin_acceleration;
+    FrameMotion {
+        velocity: r.transpose() * velocity,
+        angular_velocity: r.transpose() * (w + relative_omega),
+        acceleration: r.transpose() * acceleration,
+        angular_acceleration: r.transpose() * (dw + relative_alpha + w.cross(&relative_omega)),
+    }
+}
+
+/// The top platform T's motion in T, as [`top_platform_motion`], for an origin anywhere relative
+/// to the deck: `origin` is T's origin in S (m, as time jets; the hexapod's (tx, ty, h)).
+pub fn top_platform_motion_at(deck: &FrameMotion, rotation: &Matrix3<Jet>, origin: &Vector3<Jet>) -> FrameMotion {
+    let r = value_of(rotation);
+    let (relative_omega, relative_alpha) = spin_in_fixed_frame(rotation);
+    let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
+    let (position, origin_rate, origin_acceleration) = (value_of(origin), rate_of(origin), acceleration_of(origin));
+    let velocity = deck.velocity + w.cross(&position) + origin_rate;
+    let acceleration = deck.acceleration
+        + dw.cross(&position)
+        + w.cross(&w.cross(&position))
+        + 2.0 * w.cross(&origin_rate)
+        + origin_acceleration;
     FrameMotion {
         velocity: r.transpose() * velocity,
         angular_velocity: r.transpose() * (w + relative_omega),
@@ -82,5 +103,24 @@ mod tests {
         let omega_dot =
             (angular_velocity(&rate, &acceleration, h) - angular_velocity(&rate, &acceleration, -h)) / (2.0 * h);
         assert!((omega_dot - motion.angular_acceleration).norm() < 1e-6, "ω̇ {omega_dot}");
+    }
+
+    #[test]
+    fn an_origin_on_the_centre_line_moves_as_the_3upu_ups_top_platform() {
+        use crate::math::{jet, rotation_xy};
+        let deck = FrameMotion {
+            velocity: Vector3::new(0.3, -0.2, 0.1),
+            angular_velocity: Vector3::new(0.07, -0.04, 0.09),
+            acceleration: Vector3::new(1.0, 2.0, -0.5),
+            angular_acceleration: Vector3::new(-0.3, 0.8, 0.25),
+        };
+        let rotation = rotation_xy(jet(0.1, 0.2, -0.3), jet(-0.05, 0.1, 0.4));
+        let height = jet(0.66, 0.1, -0.2);
+        let zero = jet(0.0, 0.0, 0.0);
+        let general = top_platform_motion_at(&deck, &rotation, &Vector3::new(zero, zero, height));
+        let centre_line = top_platform_motion(&deck, &rotation, &height);
+        assert!((general.velocity - centre_line.velocity).norm() < 1e-15);
+        assert!((general.acceleration - centre_line.acceleration).norm() < 1e-15);
+        assert_eq!(general.angular_acceleration, centre_line.angular_acceleration);
     }
 }

@@ -6,12 +6,16 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use super::hexapod_joints::{HexapodJoints, HexapodRestError};
+use super::platform_kind::PlatformKind;
+
 /// The gangway's own parameters, as the generated dynamics take them (names, units and defaults
 /// in `models/gangway.toml`).
 pub type GangwayParameters = crate::generated::gangway::Parameters<f64>;
 
 /// Every parameter of the machine. Field names are docs/model.md's parameter names; SI units, radians
-/// except `leg_angles_deg`.
+/// except the keys ending `_deg`. Both platform kinds' parameters are in every set; `platform_kind`
+/// says which platform stands on the deck.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Parameters {
@@ -47,6 +51,16 @@ pub struct Parameters {
     pub d_leg_upper: f64,
     /// Transverse central inertia of the upper part (kg·m²).
     pub I_leg_upper: f64,
+    /// The stabilising platform: the 3UPU/UP (`"3upu-up"`) or the hexapod (`"6ups"`).
+    pub platform_kind: PlatformKind,
+    /// The hexapod's base-joint circle radius on the deck (m).
+    pub hex_r_base: f64,
+    /// The hexapod's top-joint circle radius on the top platform (m).
+    pub hex_r_top: f64,
+    /// The angle between the two base joints of a pair, about 0°, 120° and 240° (degrees).
+    pub hex_beta_base_deg: f64,
+    /// The angle between the two top joints of a pair, about 60°, 180° and 300° (degrees).
+    pub hex_beta_top_deg: f64,
     /// Shortest telescoping length (m).
     pub l5_min: f64,
     /// Longest telescoping length (m).
@@ -86,6 +100,11 @@ impl Default for Parameters {
             m_leg_upper: 1.47,
             d_leg_upper: 0.15,
             I_leg_upper: 0.015,
+            platform_kind: PlatformKind::ThreeUpuUp,
+            hex_r_base: 0.50,
+            hex_r_top: 0.40,
+            hex_beta_base_deg: 20.0,
+            hex_beta_top_deg: 20.0,
             l5_min: 1.6,
             l5_max: 2.8,
             gamma_min: None,
@@ -152,7 +171,9 @@ enum Kind {
 
 fn kind_of(key: &str) -> Kind {
     match key {
-        "g" | "r_base" | "r_top" | "h0" | "leg_min" | "leg_max" | "l5_min" | "l5_max" | "l_b1" | "l_b2" => Kind::Positive,
+        "g" | "r_base" | "r_top" | "h0" | "leg_min" | "leg_max" | "l5_min" | "l5_max" | "l_b1" | "l_b2" | "hex_r_base" | "hex_r_top" => {
+            Kind::Positive
+        }
         _ if key.starts_with("m_") || key.starts_with("I_") || key.starts_with("d_") => Kind::NonNegative,
         "l_m1" | "l_m2" | "h_b" => Kind::NonNegative,
         _ => Kind::Any,
@@ -171,7 +192,9 @@ pub fn plausible_range(key: &str) -> (f64, f64, &'static str) {
     match key {
         "g" => (0.1, 100.0, "m/s²"),
         "leg_angles_deg" => (-720.0, 720.0, "°"),
-        "r_base" | "r_top" | "h0" | "leg_min" | "leg_max" | "l_b1" | "l_b2" => (1e-3, LENGTH, "m"),
+        "r_base" | "r_top" | "h0" | "leg_min" | "leg_max" | "l_b1" | "l_b2" | "hex_r_base" | "hex_r_top" => (1e-3, LENGTH, "m"),
+        // The two joints of a pair lie within their 120° sector of the circle.
+        "hex_beta_base_deg" | "hex_beta_top_deg" => (0.0, 120.0, "°"),
         "l5_min" | "l5_max" => (1e-3, 100.0, "m"),
         "sigma" | "psi_c" | "gamma_min" | "gamma_max" | "alpha_min" | "alpha_max" => (-TURN, TURN, "rad"),
         _ if key.starts_with("m_") => (0.0, MASS, "kg"),
@@ -278,6 +301,14 @@ fn checked_value(
     })
 }
 
+/// `value` for `platform_kind`: one of docs/model.md's names, as text.
+fn checked_kind(value: &toml::Value, invalid: impl Fn(String) -> ParameterError) -> Result<toml::Value, ParameterError> {
+    match value {
+        toml::Value::String(name) => name.parse::<PlatformKind>().map(|_| value.clone()).map_err(|e| invalid(e.to_string())),
+        other => Err(invalid(format!("`{other}` is not a platform kind: use \"3upu-up\" or \"6ups\""))),
+    }
+}
+
 impl Parameters {
     /// The defaults overridden by the keys of the TOML text `source`; `file` names it in errors.
     pub fn from_toml(file: &str, source: &str) -> Result<Parameters, ParameterError> {
@@ -296,7 +327,7 @@ impl Parameters {
                 None => return Err(ParameterError::UnknownKey { file: file.to_owned(), line, key }),
             };
             let invalid = |message: String| ParameterError::Invalid { file: file.to_owned(), line, key: key.clone(), message };
-            let value = checked_value(&key, default, &value, invalid)?;
+            let value = if key == "platform_kind" { checked_kind(&value, invalid)? } else { checked_value(&key, default, &value, invalid)? };
             merged.insert(key, value);
         }
         let parameters: Parameters = merged
@@ -346,7 +377,47 @@ impl Parameters {
         if let (Some(low), Some(high)) = (self.alpha_min, self.alpha_max) {
             pair("alpha_min", "alpha_max", low, high)?;
         }
+        if self.platform_kind == PlatformKind::Hexapod {
+            self.check_hexapod_at_rest(text)?;
+        }
         Ok(())
+    }
+
+    /// The hexapod's joints, from `hex_r_base`, `hex_r_top`, `hex_beta_base_deg` and
+    /// `hex_beta_top_deg`.
+    pub fn hexapod_joints(&self) -> HexapodJoints {
+        HexapodJoints::new(self.hex_r_base, self.hex_r_top, self.hex_beta_base_deg, self.hex_beta_top_deg)
+    }
+
+    /// A hexapod that cannot stand at rest is refused with the parameters that make it so:
+    /// coincident joints, a singular pose at rest, or strokes that do not hold the legs at rest.
+    fn check_hexapod_at_rest(&self, text: &ParameterText) -> Result<(), ParameterError> {
+        let invalid = |keys: &[&str], message: String| ParameterError::Invalid {
+            file: text.file.to_owned(),
+            line: keys.iter().map(|k| text.line_of(k)).max().unwrap_or(0),
+            key: keys[0].to_owned(),
+            message,
+        };
+        let rest = self.hexapod_joints().check_at_rest(self.hex_r_base, self.hex_r_top, self.h0, self.leg_min, self.leg_max);
+        match rest {
+            Ok(()) => Ok(()),
+            Err(e @ HexapodRestError::CoincidentJoints { platform, .. }) => {
+                let (angle, radius) = if platform == "base" { ("hex_beta_base_deg", "hex_r_base") } else { ("hex_beta_top_deg", "hex_r_top") };
+                let beta = if platform == "base" { self.hex_beta_base_deg } else { self.hex_beta_top_deg };
+                Err(invalid(&[angle, radius], format!("6ups hexapod: {e} with {angle} = {beta}: the pair's two joints must be apart (0 < {angle} < 120)")))
+            }
+            Err(e @ HexapodRestError::SingularAtRest { .. }) => Err(invalid(
+                &["hex_r_base", "hex_r_top", "hex_beta_base_deg", "hex_beta_top_deg", "h0"],
+                format!(
+                    "6ups hexapod: {e} with hex_r_base = {}, hex_r_top = {}, hex_beta_base_deg = {}, hex_beta_top_deg = {}, h0 = {}",
+                    self.hex_r_base, self.hex_r_top, self.hex_beta_base_deg, self.hex_beta_top_deg, self.h0
+                ),
+            )),
+            Err(e @ HexapodRestError::RestOutsideStroke { .. }) => Err(invalid(
+                &["leg_min", "leg_max", "h0"],
+                format!("6ups hexapod: {e} (leg_min, leg_max) at h0 = {} m: the strokes must hold the pose at rest", self.h0),
+            )),
+        }
     }
 
     /// Reads a parameter file (see [`Parameters::from_toml`]).
@@ -415,6 +486,35 @@ mod tests {
         assert!(error("g = \n").starts_with("p.toml: line 1:"));
     }
 
+    #[test]
+    fn the_platform_kind_is_a_name_and_the_hexapods_dimensions_have_plausible_ranges() {
+        let p = Parameters::from_toml("p.toml", "platform_kind = \"6ups\"\nhex_r_top = 0.35\n").unwrap();
+        assert_eq!((p.platform_kind, p.hex_r_top, p.hex_beta_base_deg), (PlatformKind::Hexapod, 0.35, 20.0));
+        let error = |text: &str| Parameters::from_toml("p.toml", text).unwrap_err().to_string();
+        assert_eq!(error("platform_kind = \"stewart\"\n"), "p.toml:1: parameter `platform_kind`: unknown platform kind `stewart`: use \"3upu-up\" or \"6ups\"");
+        assert!(error("platform_kind = 6\n").contains("`6` is not a platform kind"));
+        assert_eq!(error("hex_beta_top_deg = 130\n"), "p.toml:1: parameter `hex_beta_top_deg`: 130 ° is outside the plausible range [0, 120] °");
+        assert_eq!(error("hex_r_base = 0\n"), "p.toml:1: parameter `hex_r_base`: must be positive, found 0");
+    }
+
+    #[test]
+    fn a_hexapod_that_cannot_stand_at_rest_is_refused_naming_its_parameters() {
+        let error = |text: &str| Parameters::from_toml("p.toml", text).unwrap_err().to_string();
+        let coincident = error("platform_kind = \"6ups\"\nhex_beta_base_deg = 0\n");
+        assert!(coincident.starts_with("p.toml:2: parameter `hex_beta_base_deg`: 6ups hexapod: the base joints of legs 1 and 2 coincide"), "{coincident}");
+        let top = error("platform_kind = \"6ups\"\nhex_beta_top_deg = 120\n");
+        assert!(top.contains("parameter `hex_beta_top_deg`") && top.contains("top joints of legs"), "{top}");
+        let singular = error("platform_kind = \"6ups\"\nhex_r_top = 0.5\nhex_beta_base_deg = 60\nhex_beta_top_deg = 60\n");
+        assert!(singular.starts_with("p.toml:4: parameter `hex_r_base`: 6ups hexapod: the pose at rest is singular"), "{singular}");
+        assert!(singular.contains("hex_r_top = 0.5, hex_beta_base_deg = 60, hex_beta_top_deg = 60, h0 = 0.65"), "{singular}");
+        // Legs of about 0.725 m at rest: a stroke ending at 0.7 m cannot hold them.
+        let stroke = error("platform_kind = \"6ups\"\nleg_max = 0.7\n");
+        assert!(stroke.starts_with("p.toml:2: parameter `leg_min`: 6ups hexapod: the legs at rest are 0.725"), "{stroke}");
+        assert!(stroke.contains("outside the stroke [0.55, 0.7] m (leg_min, leg_max) at h0 = 0.65 m"), "{stroke}");
+        // The same dimensions on the 3UPU/UP are not its geometry, and are accepted.
+        assert!(Parameters::from_toml("p.toml", "hex_beta_base_deg = 0\nleg_max = 0.7\n").is_ok());
+    }
+
     /// The project's own model document (`docs/model.md`) lists every parameter with its default,
     /// and nothing else: a parameter added, renamed or given another default without the
     /// document fails here.
@@ -431,8 +531,21 @@ mod tests {
                 Some((name.to_owned(), values?))
             })
             .collect();
+        let texts: std::collections::BTreeMap<String, String> = document
+            .lines()
+            .filter_map(|line| {
+                let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+                let name = cells.get(1)?.strip_prefix('`')?.strip_suffix('`')?;
+                Some((name.to_owned(), cells.get(2)?.to_string()))
+            })
+            .collect();
         let parameters = Parameters::default().to_map();
         for (name, value) in &parameters {
+            if let serde_json::Value::String(text) = value {
+                // A name, such as the platform kind: written out in quotes.
+                assert_eq!(texts.get(name), Some(&format!("`\"{text}\"`")), "docs/model.md's default of `{name}`");
+                continue;
+            }
             let expected: Vec<f64> = match value {
                 serde_json::Value::Array(items) => items.iter().filter_map(|v| v.as_f64()).collect(),
                 other => other.as_f64().into_iter().collect(),
@@ -444,7 +557,7 @@ mod tests {
             }
             assert_eq!(rows.get(name), Some(&expected), "docs/model.md's default of `{name}`");
         }
-        for name in rows.keys() {
+        for name in rows.keys().chain(texts.keys().filter(|name| texts[*name].starts_with("`\""))) {
             assert!(parameters.contains_key(name), "docs/model.md lists `{name}`, which is not a parameter");
         }
     }

@@ -14,10 +14,9 @@ use num_dual::DualNum;
 use thiserror::Error;
 
 use crate::math::{acceleration_of, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, Trajectory};
+use super::jacobian_condition::checked_inverse;
+pub use super::jacobian_condition::MAX_CONDITION;
 use super::parameters::Parameters;
-
-/// Largest accepted condition number of the actuator Jacobian.
-pub const MAX_CONDITION: f64 = 1e12;
 
 /// The platform's joint positions.
 #[derive(Clone, Copy, Debug)]
@@ -53,7 +52,7 @@ pub struct Moving {
 }
 
 impl Moving {
-    fn of(v: &Vector3<Jet>) -> Moving {
+    pub(super) fn of(v: &Vector3<Jet>) -> Moving {
         Moving { value: value_of(v), rate: rate_of(v), acceleration: acceleration_of(v) }
     }
 }
@@ -93,36 +92,17 @@ fn virtual_motions(rotation: &Matrix3<f64>) -> ([Vector3<f64>; 3], [Vector3<f64>
     ([Vector3::zeros(), Vector3::x(), rotation * Vector3::y()], [Vector3::z(), Vector3::zeros(), Vector3::zeros()])
 }
 
-/// The inverse of `jacobian`, or an error when its condition number (2-norm) exceeds
-/// [`MAX_CONDITION`]. The Frobenius-norm estimate `‖J‖·‖J⁻¹‖` bounds it from above within a
-/// factor of 3 and is cheap; the singular values are computed only when the estimate comes near
-/// the limit.
-pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, PlatformError> {
-    let inverse = jacobian.try_inverse();
-    let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
-    if let Some(inverse) = inverse.filter(|_| estimate.is_finite() && estimate <= MAX_CONDITION) {
-        return Ok(inverse);
-    }
-    let singular = jacobian.singular_values();
-    let condition = singular.max() / singular.min();
-    match inverse {
-        Some(inverse) if condition <= MAX_CONDITION => Ok(inverse),
-        Some(_) => Err(PlatformError::SingularJacobian { condition }),
-        None => Err(PlatformError::SingularJacobian { condition: f64::INFINITY }),
-    }
-}
-
 /// Where a pose puts every body of the platform, in S, relative to the deck; on time jets it
-/// carries their rates and accelerations.
-pub struct Poses<S: nalgebra::Scalar> {
+/// carries their rates and accelerations. `N` legs: three for the 3UPU/UP, six for the hexapod.
+pub struct Poses<S: nalgebra::Scalar, const N: usize = 3> {
     /// `R_ST`.
     pub rotation: Matrix3<S>,
     /// The top platform's centre of mass (m).
     pub top_centre: Vector3<S>,
     /// Leg axes `s_i`.
-    pub axes: [Vector3<S>; 3],
+    pub axes: [Vector3<S>; N],
     /// Leg lengths `l_i` (m).
-    pub lengths: [S; 3],
+    pub lengths: [S; N],
 }
 
 impl<S: DualNum<Primitive = f64> + Copy> Poses<S> {
@@ -219,12 +199,12 @@ impl PlatformGeometry {
         moving: &PlatformPose,
         load: &Wrench,
     ) -> Result<([f64; 3], Legs), PlatformError> {
-        let wrenches = self.body_wrenches(p, deck, gravity, moving);
+        let wrenches = body_wrenches(p, &self.base_joints, deck, gravity, moving);
         let r = value_of(&moving.rotation);
         let lengths = moving.lengths.map(|l| l.re);
         let axes: [Vector3<f64>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
         let (jacobian, generalized) = self.virtual_work(p, &r, &lengths, &axes, &wrenches, load);
-        let inverse = checked_inverse(&jacobian)?;
+        let inverse = checked_inverse(&jacobian).map_err(|condition| PlatformError::SingularJacobian { condition })?;
         let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
 
         // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
@@ -234,51 +214,6 @@ impl PlatformGeometry {
         let mut solution = inverse_transpose * right;
         solution += inverse_transpose * (right - transpose * solution);
         Ok(([solution[0], solution[1], solution[2]], legs))
-    }
-
-    /// The applied-plus-inertial wrench of the top platform and of every leg part, in S, from
-    /// their absolute accelerations (the deck's motion `deck` included) and gravity in S (m/s²).
-    fn body_wrenches(&self, p: &Parameters, deck: &FrameMotion, gravity: &Vector3<f64>, moving: &PlatformPose) -> BodyWrenches {
-        let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
-        // Absolute acceleration (in S) of a point fixed on the deck at `r`.
-        let on_deck = |r: &Vector3<f64>| deck.acceleration + dw.cross(r) + w.cross(&w.cross(r));
-
-        // The top platform: absolute angular velocity and acceleration in S.
-        let r = value_of(&moving.rotation);
-        let (relative_omega, relative_alpha) = spin_in_fixed_frame(&moving.rotation);
-        let omega = w + relative_omega;
-        let alpha = dw + relative_alpha + w.cross(&relative_omega);
-        // Euler's equations in T, where the inertia is diagonal, turned back into S.
-        let inertia = Vector3::from(p.I_top);
-        let (omega_top, alpha_top) = (r.transpose() * omega, r.transpose() * alpha);
-        let euler = inertia.component_mul(&alpha_top) + omega_top.cross(&inertia.component_mul(&omega_top));
-        // Applied-plus-inertial wrench of every body in S: force, and moment about its centre.
-        let centre = &moving.top_centre;
-        let (c, c_dot, c_ddot) = (value_of(centre), rate_of(centre), acceleration_of(centre));
-        let top_acceleration = on_deck(&c) + 2.0 * w.cross(&c_dot) + c_ddot;
-        let top = (p.m_top * (gravity - top_acceleration), -(r * euler));
-        let mut legs = [[(Vector3::zeros(), Vector3::zeros()); 2]; 3];
-        for (i, leg) in legs.iter_mut().enumerate() {
-            // Both parts lie on the leg's axis: a part's centre is B_i + d·s_i with d = d_leg_lower
-            // or l_i − d_leg_upper, so its absolute acceleration follows from the base joint's and
-            // the axis' absolute derivatives ṡ_a = ṡ + ω × s, s̈_a = s̈ + 2·ω × ṡ + ω̇ × s + ω × (ω × s).
-            let axis = &moving.axes[i];
-            let (s, s_dot, s_ddot) = (value_of(axis), rate_of(axis), acceleration_of(axis));
-            let s_dot_absolute = s_dot + w.cross(&s);
-            let s_ddot_absolute = s_ddot + 2.0 * w.cross(&s_dot) + dw.cross(&s) + w.cross(&w.cross(&s));
-            let base = on_deck(&self.base_joints[i]);
-            let Trajectory { value: l, rate: l_dot, acceleration: l_ddot } = Trajectory::from(moving.lengths[i]);
-            let upper = l - p.d_leg_upper;
-            let lower_acceleration = base + s_ddot_absolute * p.d_leg_lower;
-            let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (2.0 * l_dot) + s * l_ddot;
-            // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
-            let turning = s.cross(&s_ddot_absolute);
-            *leg = [
-                (p.m_leg_lower * (gravity - lower_acceleration), -p.I_leg_lower * turning),
-                (p.m_leg_upper * (gravity - upper_acceleration), -p.I_leg_upper * turning),
-            ];
-        }
-        BodyWrenches { top, legs }
     }
 
     /// The actuator Jacobian `J_q` and the generalized forces `Σ_k J_kᵀ·W_k` (N, N·m/rad) of the
@@ -324,12 +259,66 @@ impl PlatformGeometry {
 
 /// The applied-plus-inertial wrench of every platform body, in S: force (N), and moment about
 /// its centre of mass (N·m).
-struct BodyWrenches {
+pub(super) struct BodyWrenches<const N: usize = 3> {
     /// The top platform.
-    top: (Vector3<f64>, Vector3<f64>),
+    pub top: (Vector3<f64>, Vector3<f64>),
     /// Each leg's lower and upper part.
-    legs: [[(Vector3<f64>, Vector3<f64>); 2]; 3],
+    pub legs: [[(Vector3<f64>, Vector3<f64>); 2]; N],
 }
+
+/// The applied-plus-inertial wrench of the top platform and of every leg part, in S, from
+/// their absolute accelerations (the deck's motion `deck` included) and gravity in S (m/s²), for
+/// legs from the base joints `base_joints` (in S, m): the same bodies on either platform kind.
+pub(super) fn body_wrenches<const N: usize>(
+    p: &Parameters,
+    base_joints: &[Vector3<f64>; N],
+    deck: &FrameMotion,
+    gravity: &Vector3<f64>,
+    moving: &Poses<Jet, N>,
+) -> BodyWrenches<N> {
+    let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
+    // Absolute acceleration (in S) of a point fixed on the deck at `r`.
+    let on_deck = |r: &Vector3<f64>| deck.acceleration + dw.cross(r) + w.cross(&w.cross(r));
+
+    // The top platform: absolute angular velocity and acceleration in S.
+    let r = value_of(&moving.rotation);
+    let (relative_omega, relative_alpha) = spin_in_fixed_frame(&moving.rotation);
+    let omega = w + relative_omega;
+    let alpha = dw + relative_alpha + w.cross(&relative_omega);
+    // Euler's equations in T, where the inertia is diagonal, turned back into S.
+    let inertia = Vector3::from(p.I_top);
+    let (omega_top, alpha_top) = (r.transpose() * omega, r.transpose() * alpha);
+    let euler = inertia.component_mul(&alpha_top) + omega_top.cross(&inertia.component_mul(&omega_top));
+    // Applied-plus-inertial wrench of every body in S: force, and moment about its centre.
+    let centre = &moving.top_centre;
+    let (c, c_dot, c_ddot) = (value_of(centre), rate_of(centre), acceleration_of(centre));
+    let top_acceleration = on_deck(&c) + 2.0 * w.cross(&c_dot) + c_ddot;
+    let top = (p.m_top * (gravity - top_acceleration), -(r * euler));
+    let mut legs = [[(Vector3::zeros(), Vector3::zeros()); 2]; N];
+    for (i, leg) in legs.iter_mut().enumerate() {
+        // Both parts lie on the leg's axis: a part's centre is B_i + d·s_i with d = d_leg_lower
+        // or l_i − d_leg_upper, so its absolute acceleration follows from the base joint's and
+        // the axis' absolute derivatives ṡ_a = ṡ + ω × s, s̈_a = s̈ + 2·ω × ṡ + ω̇ × s + ω × (ω × s).
+        let axis = &moving.axes[i];
+        let (s, s_dot, s_ddot) = (value_of(axis), rate_of(axis), acceleration_of(axis));
+        let s_dot_absolute = s_dot + w.cross(&s);
+        let s_ddot_absolute = s_ddot + 2.0 * w.cross(&s_dot) + dw.cross(&s) + w.cross(&w.cross(&s));
+        let base = on_deck(&base_joints[i]);
+        let Trajectory { value: l, rate: l_dot, acceleration: l_ddot } = Trajectory::from(moving.lengths[i]);
+        let upper = l - p.d_leg_upper;
+        let lower_acceleration = base + s_ddot_absolute * p.d_leg_lower;
+        let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (2.0 * l_dot) + s * l_ddot;
+        // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
+        let turning = s.cross(&s_ddot_absolute);
+        *leg = [
+            (p.m_leg_lower * (gravity - lower_acceleration), -p.I_leg_lower * turning),
+            (p.m_leg_upper * (gravity - upper_acceleration), -p.I_leg_upper * turning),
+        ];
+    }
+    BodyWrenches { top, legs }
+}
+
+
 
 #[cfg(test)]
 mod tests {

@@ -5,21 +5,34 @@ use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
 use super::deck::DeckMotion;
-use super::gangway_dynamics::{GangwayDynamics, GangwayError, GangwayState};
+use super::gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState};
+use super::hexapod::{HexapodGeometry, HexapodPose};
+use super::holding::held_coordinates;
 use super::levelling::levelling_angles;
 use super::load_model::LoadModel;
-use super::moving_base::top_platform_motion;
+use super::moving_base::{top_platform_motion, top_platform_motion_at};
 use super::parameters::Parameters;
+use super::per_leg::PerLeg;
 use super::platform::{PlatformError, PlatformGeometry, PlatformPose, Wrench};
-use crate::math::{rate, twist_in_own_frame, value_of, Jet, Trajectory};
+use super::platform_kind::PlatformKind;
+use crate::math::{rate, twist_in_own_frame, value_of, FrameMotion, Jet, Trajectory};
 
-/// The platform's coordinates: commanded, or levelled from the deck attitude.
+/// The platform's coordinates: commanded, levelled from the deck attitude, or (on the hexapod)
+/// held still in the world.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PlatformCommand {
-    /// Level the top platform; its height h above the deck (m, m/s, m/s²).
+    /// Level the top platform; its height h above the deck (m, m/s, m/s²). On the hexapod
+    /// tx = ty = c = 0.
     Level { h: Trajectory },
-    /// Commanded height h (m, m/s, m/s²) and angles a and b (rad, rad/s, rad/s²).
+    /// Commanded height h (m, m/s, m/s²) and angles a and b (rad, rad/s, rad/s²). On the hexapod
+    /// tx = ty = c = 0.
     Commanded { h: Trajectory, a: Trajectory, b: Trajectory },
+    /// The hexapod's six coordinates commanded: T's origin at (tx, ty, h) in S (m, m/s, m/s²) and
+    /// `R_ST = Rz(c)·Rx(a)·Ry(b)` (rad, rad/s, rad/s²). The 3UPU/UP cannot move so.
+    CommandedPose { tx: Trajectory, ty: Trajectory, h: Trajectory, a: Trajectory, b: Trajectory, c: Trajectory },
+    /// The hexapod holds T still in the world at (0, 0, h0) with the world's axes (its full
+    /// compensation; the deck's pose is S's pose in W). The 3UPU/UP cannot move so.
+    Hold,
 }
 
 /// One state of the machine.
@@ -57,6 +70,14 @@ impl State {
                 .chain(triple(["a", "a_d", "a_dd"], a))
                 .chain(triple(["b", "b_d", "b_dd"], b))
                 .collect(),
+            PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => triple(["h", "h_d", "h_dd"], h)
+                .chain(triple(["a", "a_d", "a_dd"], a))
+                .chain(triple(["b", "b_d", "b_dd"], b))
+                .chain(triple(["tx", "tx_d", "tx_dd"], tx))
+                .chain(triple(["ty", "ty_d", "ty_dd"], ty))
+                .chain(triple(["c", "c_d", "c_dd"], c))
+                .collect(),
+            PlatformCommand::Hold => Vec::new(),
         };
         let g = &self.gangway;
         let gangway = triple(["gamma", "gamma_d", "gamma_dd"], g.gamma)
@@ -94,51 +115,54 @@ pub struct Forces {
     pub F5: f64,
     /// Force on the person along +e_arm (N).
     pub F_pp: f64,
-    /// Leg forces F1, F2, F3, positive pushing the platforms apart (N).
-    pub legs: [f64; 3],
-    /// Leg lengths l1, l2, l3, joint to joint (m).
-    pub leg_lengths: [f64; 3],
-    /// The legs' extension rates l̇1, l̇2, l̇3 (m/s): their actuators' speeds.
-    pub leg_rates: [f64; 3],
+    /// Leg forces, positive pushing the platforms apart (N): F1, F2, F3 on the 3UPU/UP, F_leg1 …
+    /// F_leg6 on the hexapod.
+    pub legs: PerLeg,
+    /// Leg lengths, joint to joint (m): l1, l2, l3, or l_leg1 … l_leg6.
+    pub leg_lengths: PerLeg,
+    /// The legs' extension rates (m/s): their actuators' speeds.
+    pub leg_rates: PerLeg,
     /// The luffing cylinder's extension rate l̇4 = (∂l4/∂α)·α̇ (m/s).
     pub cylinder_rate: f64,
     /// The selected load model's wrench of the gangway on the top platform, in T, about the T origin.
     pub load: Wrench,
     /// The platform angles a, b used (rad).
     pub platform_angles: [f64; 2],
+    /// The top platform's coordinates used: tx, ty, h (m), a, b, c (rad); tx = ty = c = 0 on the
+    /// 3UPU/UP.
+    pub platform_pose: [f64; 6],
 }
 
 impl Forces {
     /// The output column of the first value that is NaN or infinite, in the order of `gangway
     /// solve`'s columns, then the actuators' speeds and the platform angles.
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        let values = [
-            ("t", self.t),
-            ("T1", self.T1),
-            ("T2", self.T2),
-            ("F4", self.F4),
-            ("F5", self.F5),
-            ("F_pp", self.F_pp),
-            ("F1", self.legs[0]),
-            ("F2", self.legs[1]),
-            ("F3", self.legs[2]),
-            ("l1", self.leg_lengths[0]),
-            ("l2", self.leg_lengths[1]),
-            ("l3", self.leg_lengths[2]),
-            ("load_fx", self.load.force.x),
-            ("load_fy", self.load.force.y),
-            ("load_fz", self.load.force.z),
-            ("load_mx", self.load.moment.x),
-            ("load_my", self.load.moment.y),
-            ("load_mz", self.load.moment.z),
-            ("l1_d", self.leg_rates[0]),
-            ("l2_d", self.leg_rates[1]),
-            ("l3_d", self.leg_rates[2]),
-            ("l4_d", self.cylinder_rate),
-            ("a", self.platform_angles[0]),
-            ("b", self.platform_angles[1]),
+        let kind = self.kind();
+        let head = [("t", self.t), ("T1", self.T1), ("T2", self.T2), ("F4", self.F4), ("F5", self.F5), ("F_pp", self.F_pp)];
+        let (force, moment) = (self.load.force, self.load.moment);
+        let load = [
+            ("load_fx", force.x),
+            ("load_fy", force.y),
+            ("load_fz", force.z),
+            ("load_mx", moment.x),
+            ("load_my", moment.y),
+            ("load_mz", moment.z),
         ];
-        values.into_iter().find(|(_, x)| !x.is_finite()).map(|(name, _)| name)
+        let tail = [("l4_d", self.cylinder_rate), ("a", self.platform_angles[0]), ("b", self.platform_angles[1])];
+        let per_leg = |names: &'static [&'static str], values: PerLeg| names.iter().copied().zip(values.iter().copied().collect::<Vec<_>>());
+        head.into_iter()
+            .chain(per_leg(kind.leg_force_columns(), self.legs))
+            .chain(per_leg(kind.leg_length_columns(), self.leg_lengths))
+            .chain(load)
+            .chain(per_leg(kind.leg_rate_columns(), self.leg_rates))
+            .chain(tail)
+            .find(|(_, x)| !x.is_finite())
+            .map(|(name, _)| name)
+    }
+
+    /// The platform kind these forces are of, by their number of legs.
+    pub fn kind(&self) -> PlatformKind {
+        PlatformKind::with_legs(self.legs.len())
     }
 }
 
@@ -169,6 +193,9 @@ pub enum SolveError {
     Gangway(#[from] GangwayError),
     #[error(transparent)]
     Platform(#[from] PlatformError),
+    /// A platform motion only the hexapod has (`hold`, or tx, ty, c commanded) asked of the other kind.
+    #[error("{what} is a motion of the 6ups hexapod: the {kind} platform cannot move so")]
+    NotThisPlatform { what: &'static str, kind: PlatformKind },
 }
 
 /// The whole machine with one parameter set: the stabilising platform and the gangway on it.
@@ -187,20 +214,38 @@ pub enum SolveError {
 pub struct Machine {
     parameters: Parameters,
     geometry: PlatformGeometry,
+    hexapod: HexapodGeometry,
     dynamics: GangwayDynamics,
 }
 
 impl Machine {
     pub fn new(parameters: Parameters) -> Machine {
-        Machine { geometry: PlatformGeometry::new(&parameters), dynamics: GangwayDynamics::new(parameters.gangway), parameters }
+        Machine {
+            geometry: PlatformGeometry::new(&parameters),
+            hexapod: HexapodGeometry::new(&parameters),
+            dynamics: GangwayDynamics::new(parameters.gangway),
+            parameters,
+        }
     }
 
     pub fn parameters(&self) -> &Parameters {
         &self.parameters
     }
 
+    /// The platform that stands on the deck (`platform_kind`).
+    pub fn kind(&self) -> PlatformKind {
+        self.parameters.platform_kind
+    }
+
+    /// The 3UPU/UP's geometry (its parameters are in every set; it is the platform solved when
+    /// `platform_kind` is `3upu-up`).
     pub fn geometry(&self) -> &PlatformGeometry {
         &self.geometry
+    }
+
+    /// The hexapod's geometry (the platform solved when `platform_kind` is `6ups`).
+    pub fn hexapod(&self) -> &HexapodGeometry {
+        &self.hexapod
     }
 
     pub fn dynamics(&self) -> &GangwayDynamics {
@@ -219,11 +264,158 @@ impl Machine {
                 Ok([h.jet(), a, b])
             }
             PlatformCommand::Commanded { h, a, b } => Ok([h.jet(), a.jet(), b.jet()]),
+            PlatformCommand::CommandedPose { .. } => Err(SolveError::NotThisPlatform { what: "a commanded tx, ty or c", kind: self.kind() }),
+            PlatformCommand::Hold => Err(SolveError::NotThisPlatform { what: "holding the top platform still in the world (`hold`)", kind: self.kind() }),
         }
     }
 
-    /// Solves one state with load model `load`.
+    /// The hexapod's coordinates (tx, ty, h, a, b, c) as time jets for `state`.
+    pub fn hexapod_coordinates(&self, state: &State) -> Result<[Jet; 6], SolveError> {
+        self.coordinates_of_six(state, &state.deck.rotation())
+    }
+
+    fn coordinates_of_six(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<[Jet; 6], SolveError> {
+        let zero = Jet::from(0.0);
+        match state.platform {
+            PlatformCommand::Level { h } => {
+                let (a, b) = levelling_angles(deck_rotation).ok_or(SolveError::DeckInverted)?;
+                Ok([zero, zero, h.jet(), a, b, zero])
+            }
+            PlatformCommand::Commanded { h, a, b } => Ok([zero, zero, h.jet(), a.jet(), b.jet(), zero]),
+            PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => Ok([tx.jet(), ty.jet(), h.jet(), a.jet(), b.jet(), c.jet()]),
+            PlatformCommand::Hold => Ok(held_coordinates(&state.deck.position(), deck_rotation, self.parameters.h0)),
+        }
+    }
+
+    /// Solves one state with load model `load`, on the platform `platform_kind` names.
     pub fn solve(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
+        match self.parameters.platform_kind {
+            PlatformKind::ThreeUpuUp => self.solve_on_three_legs(state, load),
+            PlatformKind::Hexapod => self.solve_on_hexapod(state, load),
+        }
+    }
+
+    /// The gangway's forces on its moving base `base` (T's motion in T) with gravity in T
+    /// (m/s²), and its load on the top platform under `load`.
+    fn gangway_and_load(
+        &self,
+        state: &State,
+        base: &FrameMotion,
+        gravity: &Vector3<f64>,
+        load: LoadModel,
+    ) -> Result<(GangwayForces, Wrench), SolveError> {
+        let g = &state.gangway;
+        let extreme = |quantity: &'static str| {
+            let (largest, value) = state.largest_input();
+            SolveError::NonFiniteResult { quantity, largest, value }
+        };
+        let forces = self.dynamics.forces(g, base, gravity).map_err(|e| match e {
+            GangwayError::NonFinite { quantity } => extreme(quantity),
+            e => SolveError::Gangway(e),
+        })?;
+        let wrench = match load {
+            LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
+            LoadModel::EquivalentCog => self.dynamics.weight_load(g, gravity),
+            LoadModel::Static => {
+                let mass = self.dynamics.total_mass(g.m_pp);
+                Wrench { force: mass * (gravity - base.acceleration), moment: Vector3::zeros() }
+            }
+        };
+        Ok((forces, wrench))
+    }
+
+    /// `result` when every number in it is finite, else the first that is not, with the state's
+    /// largest input.
+    fn finite(state: &State, result: Forces) -> Result<Forces, SolveError> {
+        match result.first_non_finite() {
+            Some(quantity) => {
+                let (largest, value) = state.largest_input();
+                Err(SolveError::NonFiniteResult { quantity, largest, value })
+            }
+            None => Ok(result),
+        }
+    }
+
+    /// Solves one state on the hexapod.
+    fn solve_on_hexapod(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
+        let p = &self.parameters;
+        let g = &state.gangway;
+        self.check_ranges(state)?;
+        let deck_rotation = state.deck.rotation();
+        let (x, pose) = self.hexapod_pose_in_stroke(state, &deck_rotation)?;
+
+        // The deck's own motion and gravity in S; the top platform's in T.
+        let deck = twist_in_own_frame(&state.deck.position(), &deck_rotation);
+        let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let base = top_platform_motion_at(&deck, &pose.rotation, &Vector3::new(x[0], x[1], x[2]));
+        let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
+        let (forces, wrench) = self.gangway_and_load(state, &base, &gravity, load)?;
+        let (leg_forces, legs) = self.hexapod.leg_forces(p, &deck, &gravity_in_deck, &x, &pose, &wrench)?;
+        let result = Forces {
+            t: state.t,
+            T1: forces.slewing_torque,
+            T2: forces.luffing_torque,
+            F4: forces.cylinder_force,
+            F5: forces.telescoping_force,
+            F_pp: forces.person_force,
+            legs: PerLeg::six(leg_forces),
+            leg_lengths: PerLeg::six(legs.lengths),
+            leg_rates: PerLeg::six(pose.lengths.map(rate)),
+            cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
+            load: wrench,
+            platform_angles: [x[3].re, x[4].re],
+            platform_pose: x.map(|j| j.re),
+        };
+        Self::finite(state, result)
+    }
+
+    /// The hexapod's coordinates as time jets and the pose they give, with every leg within its
+    /// stroke.
+    fn hexapod_pose_in_stroke(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<([Jet; 6], HexapodPose), SolveError> {
+        let p = &self.parameters;
+        let x = self.coordinates_of_six(state, deck_rotation)?;
+        let names = [
+            ["tx", "tx_d", "tx_dd"],
+            ["ty", "ty_d", "ty_dd"],
+            ["h", "h_d", "h_dd"],
+            ["a", "a_d", "a_dd"],
+            ["b", "b_d", "b_dd"],
+            ["c", "c_d", "c_dd"],
+        ];
+        Self::check_coordinates(state, &x, &names)?;
+        let pose = self.hexapod.poses(p, x);
+        Self::check_strokes(p, pose.lengths.iter().map(|l| l.re))?;
+        Ok((x, pose))
+    }
+
+    /// Every coordinate's value, rate and acceleration is finite: a non-finite one is named by
+    /// its column (`names`), as an input when the state has it, else as a result.
+    fn check_coordinates(state: &State, x: &[Jet], names: &[[&'static str; 3]]) -> Result<(), SolveError> {
+        for (coordinate, names) in x.iter().zip(names) {
+            if let Some((name, _)) = names.iter().zip(Trajectory::from(*coordinate).to_array()).find(|(_, v)| !v.is_finite()) {
+                let (largest, value) = state.largest_input();
+                return Err(if state.inputs().any(|(n, _)| n == *name) {
+                    SolveError::NonFinite { quantity: name }
+                } else {
+                    SolveError::NonFiniteResult { quantity: name, largest, value }
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Every leg within [leg_min, leg_max] (both included); the first outside is named.
+    fn check_strokes(p: &Parameters, lengths: impl Iterator<Item = f64>) -> Result<(), SolveError> {
+        for (i, length) in lengths.enumerate() {
+            if !(p.leg_min..=p.leg_max).contains(&length) {
+                return Err(SolveError::LegOutOfStroke { leg: i + 1, length, min: p.leg_min, max: p.leg_max });
+            }
+        }
+        Ok(())
+    }
+
+    /// Solves one state on the 3UPU/UP.
+    fn solve_on_three_legs(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
         let p = &self.parameters;
         let g = &state.gangway;
         self.check_ranges(state)?;
@@ -235,22 +427,7 @@ impl Machine {
         let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
         let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
-        let extreme = |quantity: &'static str| {
-            let (largest, value) = state.largest_input();
-            SolveError::NonFiniteResult { quantity, largest, value }
-        };
-        let forces = self.dynamics.forces(g, &base, &gravity).map_err(|e| match e {
-            GangwayError::NonFinite { quantity } => extreme(quantity),
-            e => SolveError::Gangway(e),
-        })?;
-        let wrench = match load {
-            LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
-            LoadModel::EquivalentCog => self.dynamics.weight_load(g, &gravity),
-            LoadModel::Static => {
-                let mass = self.dynamics.total_mass(g.m_pp);
-                Wrench { force: mass * (gravity - base.acceleration), moment: Vector3::zeros() }
-            }
-        };
+        let (forces, wrench) = self.gangway_and_load(state, &base, &gravity, load)?;
         let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, &pose, &wrench)?;
         let result = Forces {
             t: state.t,
@@ -259,17 +436,15 @@ impl Machine {
             F4: forces.cylinder_force,
             F5: forces.telescoping_force,
             F_pp: forces.person_force,
-            legs: legs_forces,
-            leg_lengths: legs.lengths,
-            leg_rates: pose.lengths.map(rate),
+            legs: PerLeg::three(legs_forces),
+            leg_lengths: PerLeg::three(legs.lengths),
+            leg_rates: PerLeg::three(pose.lengths.map(rate)),
             cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
             load: wrench,
             platform_angles: [x[1].re, x[2].re],
+            platform_pose: [0.0, 0.0, x[0].re, x[1].re, x[2].re, 0.0],
         };
-        match result.first_non_finite() {
-            Some(quantity) => Err(extreme(quantity)),
-            None => Ok(result),
-        }
+        Self::finite(state, result)
     }
 
     /// The state's numbers are finite, the telescope within its range and the person on the
@@ -298,22 +473,9 @@ impl Machine {
         let p = &self.parameters;
         let x = self.coordinates(state, deck_rotation)?;
         let names = [["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]];
-        for (coordinate, names) in x.iter().zip(names) {
-            if let Some((name, _)) = names.into_iter().zip(Trajectory::from(*coordinate).to_array()).find(|(_, v)| !v.is_finite()) {
-                let (largest, value) = state.largest_input();
-                return Err(if state.inputs().any(|(n, _)| n == name) {
-                    SolveError::NonFinite { quantity: name }
-                } else {
-                    SolveError::NonFiniteResult { quantity: name, largest, value }
-                });
-            }
-        }
+        Self::check_coordinates(state, &x, &names)?;
         let pose = self.geometry.poses(p, x);
-        for (i, length) in pose.lengths.iter().map(|l| l.re).enumerate() {
-            if !(p.leg_min..=p.leg_max).contains(&length) {
-                return Err(SolveError::LegOutOfStroke { leg: i + 1, length, min: p.leg_min, max: p.leg_max });
-            }
-        }
+        Self::check_strokes(p, pose.lengths.iter().map(|l| l.re))?;
         Ok((x, pose))
     }
 }

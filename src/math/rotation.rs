@@ -59,6 +59,24 @@ pub fn rotation_zyx<S: DualNum<Primitive = f64> + Copy>(yaw: S, pitch: S, roll: 
     )
 }
 
+/// `Rz(c)·Rx(a)·Ry(b)` written out: the hexapod's top platform in the deck frame (docs/model.md),
+/// which is `Rx(a)·Ry(b)` turned by c about z_S.
+pub fn rotation_zxy<S: DualNum<Primitive = f64> + Copy>(c: S, a: S, b: S) -> Matrix3<S> {
+    let ((sc, cc), (sa, ca), (sb, cb)) = (c.sin_cos(), a.sin_cos(), b.sin_cos());
+    let (sa_sb, sa_cb) = (sa * sb, sa * cb);
+    Matrix3::new(
+        cc * cb - sc * sa_sb,
+        -sc * ca,
+        cc * sb + sc * sa_cb,
+        sc * cb + cc * sa_sb,
+        cc * ca,
+        sc * sb - cc * sa_cb,
+        -ca * sb,
+        sa,
+        ca * cb,
+    )
+}
+
 /// `Rx(a)·Ry(b)` written out.
 pub fn rotation_xy<S: DualNum<Primitive = f64> + Copy>(a: S, b: S) -> Matrix3<S> {
     let ((sa, ca), (sb, cb)) = (a.sin_cos(), b.sin_cos());
@@ -75,6 +93,7 @@ mod tests {
         let product = rz(yaw) * ry(pitch) * rx(roll);
         assert!((rotation_zyx(yaw, pitch, roll) - product).norm() < 1e-15);
         assert!((rotation_xy(a, b) - rx(a) * ry(b)).norm() < 1e-15);
+        assert!((rotation_zxy(yaw, a, b) - rz(yaw) * rx(a) * ry(b)).norm() < 1e-15);
     }
 
     #[test]

@@ -60,6 +60,11 @@ fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
     let (h, a, b) = match s.platform {
         PlatformCommand::Commanded { h, a, b } => (h, a, b),
         PlatformCommand::Level { h } => (h, Trajectory::at_rest(f.platform_angles[0]), Trajectory::at_rest(f.platform_angles[1])),
+        PlatformCommand::CommandedPose { h, a, b, .. } => (h, a, b),
+        PlatformCommand::Hold => {
+            let at_rest = |k: usize| Trajectory::at_rest(f.platform_pose[k]);
+            (at_rest(2), at_rest(3), at_rest(4))
+        }
     };
     let g = &s.gangway;
     values.extend([s.t, g.m_pp]);
