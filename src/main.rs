@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! gangway params [--params FILE]
-//! gangway solve [--params FILE] [--load full|equivalent-cog|static] --states IN.csv --out OUT.csv
+//! gangway solve [--params FILE] [--load full|equivalent-cog|static] [--platform hold] --states IN.csv --out OUT.csv
 //! gangway run SCENARIO.toml --out DIR
 //! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
 //! ```
@@ -13,7 +13,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use gangway::duty::{self, ActuatorSeries, DutySettings};
-use gangway::io::{solve_file, Staging};
+use gangway::io::{solve_file_with, PlatformSource, Staging};
 use gangway::scenario::{run_scenario, Scenario};
 use gangway::{LoadModel, Machine, Parameters};
 
@@ -75,6 +75,11 @@ enum Action {
         /// Load model of the gangway on the top platform.
         #[arg(long, default_value = "full", value_parser = ["full", "equivalent-cog", "static"])]
         load: String,
+        /// `hold`: the hexapod (platform_kind = "6ups") holds its top platform still in the world
+        /// at (0, 0, h0) with the world's axes; no platform column (h a b tx ty c, with _d _dd)
+        /// may then be given. Without it the platform columns command the platform, or it levels.
+        #[arg(long, value_name = "MODE", value_parser = ["hold"])]
+        platform: Option<String>,
         /// Input states (CSV with a header).
         #[arg(long, value_name = "IN.csv")]
         states: PathBuf,
@@ -116,10 +121,11 @@ fn run(command: Command) -> Result<(), Failure> {
             Ok(run_scenario(&scenario, &out)?)
         }
         Action::Duty { series, column, settings, out } => Ok(duty_of_series(&series, &column, settings.as_deref(), &out)?),
-        Action::Solve { params, load, states, out } => {
+        Action::Solve { params, load, platform, states, out } => {
             let machine = Machine::new(parameters(&params)?);
             let load: LoadModel = load.parse()?;
-            solve_file(&machine, load, &states, &out)?;
+            let platform = if platform.is_some() { PlatformSource::Hold } else { PlatformSource::Columns };
+            solve_file_with(&machine, load, platform, &states, &out)?;
             Ok(())
         }
     }

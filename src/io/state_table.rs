@@ -2,8 +2,10 @@
 //!
 //! Input columns, in any order: `t`; the ship `surge sway heave roll pitch yaw`, each also with
 //! `_d` and `_dd`; the platform `h h_d h_dd` and optionally `a b` with `_d _dd` (without `a` the
-//! platform levels); the gangway `gamma alpha l5` with `_d _dd` (`gamma alpha l5` required); the
-//! person `l_pp l_pp_d l_pp_dd m_pp`. A missing column counts as 0, or `h0` for `h`.
+//! platform levels), and on the hexapod `tx ty c` with `_d _dd` (only with `a`); the gangway
+//! `gamma alpha l5` with `_d _dd` (`gamma alpha l5` required); the person `l_pp l_pp_d l_pp_dd
+//! m_pp`. A missing column counts as 0, or `h0` for `h`. With [`PlatformSource::Hold`] (the
+//! hexapod's `--platform hold`) no platform column may be given.
 
 use std::io::{Read, Write};
 use std::sync::mpsc::SyncSender;
@@ -13,20 +15,36 @@ use thiserror::Error;
 
 use super::number_rows::NumberRows;
 use crate::line_cap::LineCap;
-use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, SolveError, State};
+use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, PlatformKind, SolveError, State};
 use crate::math::Trajectory;
 
-/// Output columns, in order.
+/// Output columns of the 3UPU/UP, in order.
 pub const OUTPUT_COLUMNS: [&str; 18] = [
     "t", "T1", "T2", "F4", "F5", "F_pp", "F1", "F2", "F3", "l1", "l2", "l3", "load_fx", "load_fy", "load_fz", "load_mx", "load_my",
     "load_mz",
 ];
 
+/// Output columns of the hexapod, in order.
+pub const HEXAPOD_OUTPUT_COLUMNS: [&str; 24] = [
+    "t", "T1", "T2", "F4", "F5", "F_pp", "F_leg1", "F_leg2", "F_leg3", "F_leg4", "F_leg5", "F_leg6", "l_leg1", "l_leg2", "l_leg3",
+    "l_leg4", "l_leg5", "l_leg6", "load_fx", "load_fy", "load_fz", "load_mx", "load_my", "load_mz",
+];
+
+/// The output columns of `kind`, in order.
+pub fn output_columns(kind: PlatformKind) -> &'static [&'static str] {
+    match kind {
+        PlatformKind::ThreeUpuUp => &OUTPUT_COLUMNS,
+        PlatformKind::Hexapod => &HEXAPOD_OUTPUT_COLUMNS,
+    }
+}
+
 const SHIP: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 const WITH_RATES: [&str; 7] = ["h", "a", "b", "gamma", "alpha", "l5", "l_pp"];
 const REQUIRED: [&str; 3] = ["gamma", "alpha", "l5"];
+/// The hexapod's coordinates beyond the 3UPU/UP's h, a, b.
+const HEXAPOD_ONLY: [&str; 3] = ["tx", "ty", "c"];
 
-/// Every accepted input column.
+/// Every accepted input column of the 3UPU/UP.
 pub fn input_columns() -> Vec<String> {
     let mut names = vec!["t".to_owned(), "m_pp".to_owned()];
     for base in SHIP.iter().chain(&WITH_RATES) {
@@ -35,6 +53,30 @@ pub fn input_columns() -> Vec<String> {
         }
     }
     names
+}
+
+/// Every accepted input column of `kind`: the hexapod's add `tx ty c` with `_d _dd`.
+pub fn input_columns_of(kind: PlatformKind) -> Vec<String> {
+    let mut names = input_columns();
+    if kind == PlatformKind::Hexapod {
+        names.extend(with_rates(&HEXAPOD_ONLY));
+    }
+    names
+}
+
+/// `names` each with its rate and acceleration: `x x_d x_dd`.
+fn with_rates(names: &[&str]) -> Vec<String> {
+    names.iter().flat_map(|base| ["", "_d", "_dd"].map(|suffix| format!("{base}{suffix}"))).collect()
+}
+
+/// Where the platform's motion in `gangway solve` comes from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PlatformSource {
+    /// The platform columns: commanded with `a`, levelled without.
+    #[default]
+    Columns,
+    /// `--platform hold`: the hexapod holds T still in the world; no platform column is given.
+    Hold,
 }
 
 /// A table that cannot be solved, with the place in the file.
@@ -50,6 +92,9 @@ pub enum TableError {
     Unsolvable { file: String, line: u64, row: u64, source: SolveError },
     #[error("{file}: {message}")]
     Output { file: String, message: String },
+    /// `--platform hold` asked of the 3UPU/UP.
+    #[error("--platform hold: holding the top platform still in the world is a motion of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so")]
+    HoldNotThisPlatform { kind: PlatformKind },
 }
 
 /// Where each input column is in a row, in the order of [`input_columns`].
@@ -58,17 +103,21 @@ struct Layout {
     positions: Vec<Option<usize>>,
     names: Vec<String>,
     commanded: bool,
+    /// The platform held still in the world (`--platform hold`).
+    held: bool,
+    /// The hexapod: commanded states take six coordinates.
+    hexapod: bool,
     width: usize,
 }
 
-/// Index of `name` in [`input_columns`].
+/// Index of `name` in the hexapod's [`input_columns_of`], which holds every known column.
 fn slot(name: &str) -> usize {
-    input_columns().iter().position(|n| n == name).expect("a known column")
+    input_columns_of(PlatformKind::Hexapod).iter().position(|n| n == name).expect("a known column")
 }
 
 impl Layout {
-    fn new(file: &str, header: &csv::ByteRecord) -> Result<Layout, TableError> {
-        let names = input_columns();
+    fn new(file: &str, header: &csv::ByteRecord, kind: PlatformKind, platform: PlatformSource) -> Result<Layout, TableError> {
+        let names = input_columns_of(PlatformKind::Hexapod);
         let mut positions = vec![None; names.len()];
         let error = |message: String| TableError::Header { file: file.to_owned(), message };
         for (k, name) in header.iter().enumerate() {
@@ -87,13 +136,29 @@ impl Layout {
                 return Err(error(format!("missing required column `{required}`")));
             }
         }
+        let hexapod_only = with_rates(&HEXAPOD_ONLY);
+        if kind != PlatformKind::Hexapod {
+            if let Some(column) = hexapod_only.iter().find(|c| present(c)) {
+                return Err(error(format!(
+                    "column `{column}` is a coordinate of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so"
+                )));
+            }
+        }
+        let held = platform == PlatformSource::Hold;
+        if held {
+            let platform_columns = with_rates(&["h", "a", "b"]).into_iter().chain(hexapod_only.iter().cloned());
+            if let Some(column) = platform_columns.into_iter().find(|c| present(c)) {
+                return Err(error(format!("column `{column}` with --platform hold: a platform held still in the world takes no platform column")));
+            }
+        }
         let commanded = present("a");
         if !commanded {
-            if let Some(orphan) = ["a_d", "a_dd", "b", "b_d", "b_dd"].iter().find(|c| present(c)) {
+            let orphans = ["a_d", "a_dd", "b", "b_d", "b_dd"].iter().map(|c| c.to_string()).chain(hexapod_only.iter().cloned());
+            if let Some(orphan) = orphans.into_iter().find(|c| present(c)) {
                 return Err(error(format!("column `{orphan}` without `a`: give `a` to command the platform, or drop `{orphan}` to level it")));
             }
         }
-        Ok(Layout { positions, names, commanded, width: header.len() })
+        Ok(Layout { positions, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
     }
 
     fn state(&self, file: &str, record: &csv::ByteRecord, h0: f64, row: u64) -> Result<State, TableError> {
@@ -123,8 +188,19 @@ impl Layout {
             [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(SHIP_FIRST + 3 * k).to_array();
         }
         let h = triple(H);
-        let platform =
-            if self.commanded { PlatformCommand::Commanded { h, a: triple(H + 3), b: triple(H + 6) } } else { PlatformCommand::Level { h } };
+        let platform = match (self.held, self.commanded, self.hexapod) {
+            (true, _, _) => PlatformCommand::Hold,
+            (false, true, true) => PlatformCommand::CommandedPose {
+                tx: triple(TX),
+                ty: triple(TX + 3),
+                h,
+                a: triple(H + 3),
+                b: triple(H + 6),
+                c: triple(TX + 6),
+            },
+            (false, true, false) => PlatformCommand::Commanded { h, a: triple(H + 3), b: triple(H + 6) },
+            (false, false, _) => PlatformCommand::Level { h },
+        };
         let gangway = GangwayState {
             gamma: triple(H + 9),
             alpha: triple(H + 12),
@@ -136,20 +212,25 @@ impl Layout {
     }
 }
 
-/// Positions in [`input_columns`]: `t`, `m_pp`, then the ship's six coordinates and `h a b gamma
-/// alpha l5 l_pp`, each with `_d` and `_dd`.
+/// Positions in the hexapod's [`input_columns_of`]: `t`, `m_pp`, then the ship's six coordinates
+/// and `h a b gamma alpha l5 l_pp`, then `tx ty c`, each with `_d` and `_dd`.
 const T: usize = 0;
 const M_PP: usize = 1;
 const SHIP_FIRST: usize = 2;
 const H: usize = SHIP_FIRST + 18;
-const INPUT_COUNT: usize = H + 21;
+const TX: usize = H + 21;
+const INPUT_COUNT: usize = TX + 9;
 
+/// The output row of `f`: `t T1 T2 F4 F5 F_pp`, each leg's force, each leg's length, the load.
 fn write_forces(out: &mut impl Write, f: &Forces, rows: &mut NumberRows) -> std::io::Result<()> {
-    let values = [
-        f.t, f.T1, f.T2, f.F4, f.F5, f.F_pp, f.legs[0], f.legs[1], f.legs[2], f.leg_lengths[0], f.leg_lengths[1], f.leg_lengths[2],
-        f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z,
-    ];
-    rows.write(out, &values)
+    let mut values = [0.0; HEXAPOD_OUTPUT_COLUMNS.len()];
+    let legs = f.legs.len();
+    values[..6].copy_from_slice(&[f.t, f.T1, f.T2, f.F4, f.F5, f.F_pp]);
+    values[6..6 + legs].copy_from_slice(&f.legs);
+    values[6 + legs..6 + 2 * legs].copy_from_slice(&f.leg_lengths);
+    let load = [f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z];
+    values[6 + 2 * legs..12 + 2 * legs].copy_from_slice(&load);
+    rows.write(out, &values[..12 + 2 * legs])
 }
 
 
@@ -209,18 +290,36 @@ pub fn solve_stream(
     input: impl Read + Send,
     output: &mut impl Write,
 ) -> Result<u64, TableError> {
+    solve_stream_with(machine, load, PlatformSource::Columns, file, input, output)
+}
+
+/// [`solve_stream`] with the platform's motion from `platform`: the columns, or held still in
+/// the world (the hexapod only; refused for the 3UPU/UP before anything is read).
+pub fn solve_stream_with(
+    machine: &Machine,
+    load: LoadModel,
+    platform: PlatformSource,
+    file: &str,
+    input: impl Read + Send,
+    output: &mut impl Write,
+) -> Result<u64, TableError> {
+    let kind = machine.kind();
+    if platform == PlatformSource::Hold && kind != PlatformKind::Hexapod {
+        return Err(TableError::HoldNotThisPlatform { kind });
+    }
     let input = LineCap::new(input);
     let mut reader = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(input);
     let header = reader.byte_headers().map_err(|e| TableError::Unreadable { file: file.to_owned(), message: e.to_string() })?.clone();
-    let layout = Layout::new(file, &header)?;
+    let layout = Layout::new(file, &header, kind, platform)?;
     let io = |e: std::io::Error| TableError::Output { file: file.to_owned(), message: e.to_string() };
-    output.write_all(OUTPUT_COLUMNS.join(",").as_bytes()).map_err(io)?;
+    let columns = output_columns(kind);
+    output.write_all(columns.join(",").as_bytes()).map_err(io)?;
     output.write_all(b"\n").map_err(io)?;
     let h0 = machine.parameters().h0;
     std::thread::scope(|scope| {
         let (sender, receiver) = std::sync::mpsc::sync_channel::<Batch>(BATCHES_IN_FLIGHT);
         scope.spawn(move || read_batches(&mut reader, &layout, file, h0, &sender));
-        let mut rows = NumberRows::new(OUTPUT_COLUMNS.len());
+        let mut rows = NumberRows::new(columns.len());
         let mut solved = 0;
         for batch in receiver {
             match batch {
@@ -280,6 +379,15 @@ fn check_output_file(states: &Path, out: &Path, out_name: &str) -> Result<Option
 /// regular file; an existing output's permissions are kept. `-` writes to standard output
 /// (rows as they are solved: an error stops it part way).
 pub fn solve_file(machine: &Machine, load: LoadModel, states: &Path, out: &Path) -> Result<u64, TableError> {
+    solve_file_with(machine, load, PlatformSource::Columns, states, out)
+}
+
+/// [`solve_file`] with the platform's motion from `platform` ([`solve_stream_with`]).
+pub fn solve_file_with(machine: &Machine, load: LoadModel, platform: PlatformSource, states: &Path, out: &Path) -> Result<u64, TableError> {
+    let kind = machine.kind();
+    if platform == PlatformSource::Hold && kind != PlatformKind::Hexapod {
+        return Err(TableError::HoldNotThisPlatform { kind });
+    }
     let file = states.display().to_string();
     let out_name = out.display().to_string();
     let input = std::fs::File::open(states).map_err(|e| TableError::Unreadable { file: file.clone(), message: format!("opening the states: {e}") })?;
@@ -291,7 +399,7 @@ pub fn solve_file(machine: &Machine, load: LoadModel, states: &Path, out: &Path)
     };
     if out == Path::new("-") {
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
-        let rows = solve_stream(machine, load, &file, reader, &mut writer)?;
+        let rows = solve_stream_with(machine, load, platform, &file, reader, &mut writer)?;
         writer.flush().map_err(failed("writing to standard output"))?;
         return Ok(rows);
     }
@@ -305,7 +413,7 @@ pub fn solve_file(machine: &Machine, load: LoadModel, states: &Path, out: &Path)
             created.set_permissions(permissions).map_err(failed("keeping the output's permissions"))?;
         }
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, created);
-        let rows = solve_stream(machine, load, &file, reader, &mut writer)?;
+        let rows = solve_stream_with(machine, load, platform, &file, reader, &mut writer)?;
         let file = writer.into_inner().map_err(|e| failed("writing the output")(e.into_error()))?;
         file.sync_data().map_err(failed("writing the output"))?;
         let mut registry = super::staging::partials();
@@ -327,7 +435,9 @@ mod tests {
 
     #[test]
     fn column_slots_follow_the_order_of_input_columns() {
-        let names = input_columns();
+        let names = input_columns_of(PlatformKind::Hexapod);
+        assert_eq!(names[..TX], input_columns()[..]);
+        assert_eq!((names[TX].as_str(), names[TX + 3].as_str(), names[TX + 6].as_str(), names[TX + 8].as_str()), ("tx", "ty", "c", "c_dd"));
         assert_eq!(names.len(), INPUT_COUNT);
         assert_eq!((names[T].as_str(), names[M_PP].as_str()), ("t", "m_pp"));
         assert_eq!((names[SHIP_FIRST].as_str(), names[SHIP_FIRST + 17].as_str()), ("surge", "yaw_dd"));
