@@ -1,4 +1,4 @@
-//! The shipped three-hour sea state (`models/scenarios/sea-state.toml`, 100 Hz): synthesising its
+//! The shipped three-hour sea state (`models/scenarios/sea-state.toml`, here at 100 Hz): synthesising its
 //! record (the vessel's motion at O, every step's value, rate and acceleration) against solving
 //! it under the scenario's own scheme with statistics only (no time series file).
 
@@ -9,7 +9,10 @@ use gangway::Machine;
 
 fn sea(c: &mut Criterion) {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/models/scenarios/sea-state.toml");
-    let scenario = Scenario::load(std::path::Path::new(path)).expect("the sea-state scenario loads");
+    // The shipped file's 20 Hz at 100 Hz.
+    let text = std::fs::read_to_string(path).expect("the sea-state scenario is shipped").replace("time_step = 0.05", "time_step = 0.01");
+    let scenario = Scenario::from_toml(path, &text).expect("the sea-state scenario loads");
+    assert_eq!(scenario.steps, 1_080_000);
     let ShipMotion::Sea(sea) = &scenario.ship else { panic!("a sea-state scenario") };
     let mut group = c.benchmark_group("sea state, 3 h at 100 Hz");
     group.sample_size(10);
