@@ -3,7 +3,7 @@
 //! ```text
 //! gangway params [--params FILE]
 //! gangway solve [--params FILE] [--load full|equivalent-cog|static] [--platform hold] --states IN.csv --out OUT.csv
-//! gangway run SCENARIO.toml --out DIR
+//! gangway run SCENARIO.toml --out DIR [--summary-only]
 //! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
 //! gangway vessel show VESSEL.toml
 //! gangway vessel import-wamit FILE.4 --ulen L --name NAME [--port-starboard-symmetric] --out VESSEL.toml
@@ -16,7 +16,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use gangway::duty::{self, ActuatorSeries, DutySettings};
 use gangway::io::{solve_file_with, PlatformSource, Staging};
-use gangway::scenario::{run_scenario, Scenario};
+use gangway::scenario::{run_scenario_with, RunOptions, Scenario};
 use gangway::{LoadModel, Machine, Parameters};
 
 #[derive(Parser)]
@@ -50,6 +50,10 @@ enum Action {
         /// Interrupted (SIGINT, SIGTERM), the run removes what it wrote and exits with 130 or 143.
         #[arg(long, value_name = "DIR", verbatim_doc_comment)]
         out: PathBuf,
+        /// Write only DIR/summary.json, of the scenario's own scheme alone: no time series, no
+        /// comparison schemes (so no compensation ratios), no plots. For long sea states.
+        #[arg(long)]
+        summary_only: bool,
     },
     /// Actuator duty of series from elsewhere: rainflow cycles, damage-equivalent loads, power.
     ///
@@ -155,10 +159,10 @@ fn run(command: Command) -> Result<(), Failure> {
                 _ => Ok(()),
             }
         }
-        Action::Run { scenario, out } => {
+        Action::Run { scenario, out, summary_only } => {
             gangway::io::check_output_directory(&out)?;
             let scenario = Scenario::load(&scenario)?;
-            Ok(run_scenario(&scenario, &out)?)
+            Ok(run_scenario_with(&scenario, &out, RunOptions { summary_only })?)
         }
         Action::Vessel { action } => vessel_command(action),
         Action::Duty { series, column, settings, out } => Ok(duty_of_series(&series, &column, settings.as_deref(), &out)?),

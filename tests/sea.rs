@@ -325,3 +325,35 @@ fn bad_sea_and_vessel_input_is_refused_with_file_key_and_line() {
     assert!(missing.starts_with(&format!("{file}:8: `sea.vessel`:")) && missing.contains("nowhere.toml"), "{missing}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_summary_only_run_writes_the_summary_of_its_own_scheme_alone() {
+    let dir = scratch("summary-only");
+    write_vessel(&dir, "heave", &frequencies(0.05, 8.0, 40), 30.0, heave_only);
+    let file = dir.join("scenario.toml");
+    std::fs::write(&file, sea_scenario("heave.toml", 20.0, 0.01, "p_base = [0.0, 0.0, 0.0]\nspectrum = \"jonswap\"\nhs = 0.4\ntp = 6.0\ndirection_deg = 180.0")).unwrap();
+    let (full, only) = (dir.join("full"), dir.join("only"));
+    for (out, extra) in [(&full, None), (&only, Some("--summary-only"))] {
+        let mut args = vec!["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()];
+        args.extend(extra);
+        let run = gangway(&args);
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    }
+    let files = |dir: &Path| {
+        let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        names.sort();
+        names
+    };
+    assert_eq!(files(&only), ["summary.json"]);
+    assert!(files(&full).len() > 5);
+    let read = |dir: &Path| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap() };
+    let (a, b) = (read(&full), read(&only));
+    // The same forces, duty, sea and deck motion; only the scenario's own scheme is compared.
+    for key in ["forces", "duty", "sea", "deck_motion", "saturations"] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    assert_eq!(b["compensation"].as_object().unwrap().keys().collect::<Vec<_>>(), ["full"]);
+    assert_eq!(a["compensation"]["full"]["tip_error"], b["compensation"]["full"]["tip_error"]);
+    assert!(b["compensation"]["full"].get("ratio").is_none() && a["compensation"]["full"].get("ratio").is_some());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

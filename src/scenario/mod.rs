@@ -15,7 +15,7 @@ mod source;
 mod summary;
 
 pub use plot::{plot, PlotError, Series};
-pub use report::{header, run_scenario, run_scenario_in_sequence, ReportError};
+pub use report::{header, run_scenario, run_scenario_in_sequence, run_scenario_with, ReportError, RunOptions};
 pub use schema::{GangwayMode, LandingFrame, Person, PlatformMode, Scenario, ScenarioError, SweepValueError, MAX_FILE_BYTES, MAX_SAMPLES, MAX_STEPS};
 pub use sea_table::{MAX_DIRECTIONS, MAX_FREQUENCIES};
 pub use ship_motion::{SeaMotion, ShipMotion};

@@ -182,7 +182,7 @@ impl MainRecord {
 }
 
 /// The scenario's own scheme with its forces, each sample written to `table` and recorded.
-fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, table: &mut TimeSeriesFile, header: &[String], progress: &Progress) -> Result<MainRecord, RunError> {
+fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, mut table: Option<&mut TimeSeriesFile>, header: &[String], progress: &Progress) -> Result<MainRecord, RunError> {
     let samples = scenario.steps as usize + 1;
     let mut record = MainRecord::new(header, samples);
     let mut values = Vec::with_capacity(64);
@@ -191,7 +191,9 @@ fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, table: &mut Ti
         let Some(f) = &sample.forces else { return };
         let elevation = sea.map(|sea| sea.elevation((sample.state.t / scenario.time_step).round() as u64));
         fill_row(sample, f, elevation, &mut values);
-        table.write(&values);
+        if let Some(table) = table.as_deref_mut() {
+            table.write(&values);
+        }
         record.add(sample, f, &values, scenario.time_step);
         progress.tick();
     })?;
@@ -210,21 +212,35 @@ fn run_comparisons(scenario: &Scenario, machine: &Machine, main: Scheme, progres
     Ok(records)
 }
 
+/// What a run writes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RunOptions {
+    /// Only `summary.json`, of the scenario's own scheme alone: no time series, no comparison
+    /// schemes (so no compensation ratios), no plots or histograms.
+    pub summary_only: bool,
+}
+
 /// Runs the scenario with `machine` and writes `timeseries.csv`, `summary.json` and the plots
-/// into `directory`; returns the series for overlays. The comparison schemes need only the tip:
-/// they run on a second thread beside the scenario's own scheme.
-fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress: &Progress) -> Result<Series, ReportError> {
+/// into `directory` (only `summary.json` with `options.summary_only`); returns the series for
+/// overlays. The comparison schemes need only the tip: they run on a second thread beside the
+/// scenario's own scheme.
+fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress: &Progress, options: RunOptions) -> Result<Series, ReportError> {
     let main = Scheme::of(scenario);
     let header = header(scenario);
-    let mut table = TimeSeriesFile::create(directory.join("timeseries.csv"), &header)?;
+    let mut table = if options.summary_only { None } else { Some(TimeSeriesFile::create(directory.join("timeseries.csv"), &header)?) };
     let (main_record, comparisons) = std::thread::scope(|scope| {
-        let comparisons = scope.spawn(|| run_comparisons(scenario, machine, main, progress));
-        let main_record = run_main(scenario, machine, main, &mut table, &header, progress);
-        (main_record, comparisons.join())
+        let comparisons = (!options.summary_only).then(|| scope.spawn(|| run_comparisons(scenario, machine, main, progress)));
+        let main_record = run_main(scenario, machine, main, table.as_mut(), &header, progress);
+        (main_record, comparisons.map(|c| c.join()))
     });
     let main_record = main_record?;
-    table.finish()?;
-    let comparisons = comparisons.map_err(|_| ReportError::ComparisonPanicked)?.map_err(ReportError::Comparison)?;
+    if let Some(table) = table {
+        table.finish()?;
+    }
+    let comparisons = match comparisons {
+        Some(joined) => joined.map_err(|_| ReportError::ComparisonPanicked)?.map_err(ReportError::Comparison)?,
+        None => Vec::new(),
+    };
 
     let MainRecord { forces, force_series, speeds, time, scheme, deck, .. } = main_record;
     let mut schemes: BTreeMap<Scheme, SchemeRecord> = comparisons.into_iter().collect();
@@ -237,9 +253,11 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes, &duty, &deck);
     let summary_path = directory.join("summary.json");
     std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
-    write_histograms(directory, &duty)?;
     let series = Series { time, forces: series, tip_errors: schemes.into_iter().map(|(scheme, record)| (scheme, record.tip_norms)).collect() };
-    write_run_plots(directory, &series)?;
+    if !options.summary_only {
+        write_histograms(directory, &duty)?;
+        write_run_plots(directory, &series)?;
+    }
     Ok(series)
 }
 
@@ -280,7 +298,7 @@ enum CaseOrder {
 }
 
 /// Runs one case into its folder of `staging` (the staging directory itself without a sweep).
-fn run_case((label, case): &Case, staging: &Path, progress: &Progress) -> Result<(String, Series), ReportError> {
+fn run_case((label, case): &Case, staging: &Path, progress: &Progress, options: RunOptions) -> Result<(String, Series), ReportError> {
     let directory = match label {
         Some(label) => staging.join(label),
         None => staging.to_path_buf(),
@@ -290,7 +308,7 @@ fn run_case((label, case): &Case, staging: &Path, progress: &Progress) -> Result
         // not come back.
         std::fs::create_dir(&directory).map_err(output(&directory))?;
     }
-    let series = write_run(case, &Machine::new(case.parameters), &directory, progress).map_err(|e| match label {
+    let series = write_run(case, &Machine::new(case.parameters), &directory, progress, options).map_err(|e| match label {
         Some(label) => ReportError::SweepCase { label: label.clone(), source: Box::new(e) },
         None => e,
     })?;
@@ -298,27 +316,28 @@ fn run_case((label, case): &Case, staging: &Path, progress: &Progress) -> Result
 }
 
 /// Runs every case in `order` into `staging`, then the sweep's overlay plots.
-fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Path) -> Result<(), ReportError> {
+fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Path, options: RunOptions) -> Result<(), ReportError> {
     use rayon::prelude::*;
-    let samples_per_case = 5 * (scenario.steps + 1);
+    let schemes = if options.summary_only { 1 } else { 5 };
+    let samples_per_case = schemes * (scenario.steps + 1);
     let progress = Progress::new(samples_per_case * cases.len() as u64);
-    let one = |case: &Case| run_case(case, staging, &progress);
+    let one = |case: &Case| run_case(case, staging, &progress, options);
     let results: Vec<Result<(String, Series), ReportError>> = match order {
         CaseOrder::Parallel => cases.par_iter().map(one).collect(),
         CaseOrder::Sequential => cases.iter().map(one).collect(),
     };
     progress.finish();
     let runs = results.into_iter().collect::<Result<Vec<_>, ReportError>>()?;
-    if scenario.sweep.is_some() {
+    if scenario.sweep.is_some() && !options.summary_only {
         write_sweep_plots(staging, &runs)?;
     }
     Ok(())
 }
 
-fn run_scenario_in(scenario: &Scenario, out: &Path, order: CaseOrder) -> Result<(), ReportError> {
+fn run_scenario_in(scenario: &Scenario, out: &Path, order: CaseOrder, options: RunOptions) -> Result<(), ReportError> {
     let cases = cases(scenario)?;
     let staging = Staging::create(out)?;
-    if let Err(e) = run_cases(scenario, &cases, order, staging.path()) {
+    if let Err(e) = run_cases(scenario, &cases, order, staging.path(), options) {
         staging.discard();
         return Err(e);
     }
@@ -329,10 +348,15 @@ fn run_scenario_in(scenario: &Scenario, out: &Path, order: CaseOrder) -> Result<
 /// temporary directory beside `out` and moved into `out` only when every run succeeded. Sweep
 /// cases run in parallel; each case's files are those [`run_scenario_in_sequence`] writes.
 pub fn run_scenario(scenario: &Scenario, out: &Path) -> Result<(), ReportError> {
-    run_scenario_in(scenario, out, CaseOrder::Parallel)
+    run_scenario_in(scenario, out, CaseOrder::Parallel, RunOptions::default())
+}
+
+/// [`run_scenario`] writing what `options` asks for.
+pub fn run_scenario_with(scenario: &Scenario, out: &Path, options: RunOptions) -> Result<(), ReportError> {
+    run_scenario_in(scenario, out, CaseOrder::Parallel, options)
 }
 
 /// [`run_scenario`] with the sweep's cases run one after the other.
 pub fn run_scenario_in_sequence(scenario: &Scenario, out: &Path) -> Result<(), ReportError> {
-    run_scenario_in(scenario, out, CaseOrder::Sequential)
+    run_scenario_in(scenario, out, CaseOrder::Sequential, RunOptions::default())
 }

@@ -173,7 +173,8 @@ fn compensation_ratio(scheme: &Statistics, reference: &Statistics, tolerance: f6
 /// The compensation achieved by every scheme against no compensation ([`Scheme::None`]); a
 /// ratio that is null has a `…_reason` beside it.
 fn compensation_json(schemes: &BTreeMap<Scheme, SchemeRecord>, tolerance: f64) -> Value {
-    let none = schemes[&Scheme::None].tip_error;
+    // Without the comparison schemes (a summary-only run) there is no reference to compare with.
+    let none = schemes.get(&Scheme::None).map(|record| record.tip_error);
     let compensation: serde_json::Map<String, Value> = schemes
         .iter()
         .map(|(scheme, record)| {
@@ -185,12 +186,14 @@ fn compensation_json(schemes: &BTreeMap<Scheme, SchemeRecord>, tolerance: f64) -
                 "saturations": record.saturations.json(),
             });
             let object = entry.as_object_mut().expect("built as an object");
-            let ratios = [("ratio", &e.norm, &none.norm), ("ratio_x", &e.axes[0], &none.axes[0]), ("ratio_y", &e.axes[1], &none.axes[1]), ("ratio_z", &e.axes[2], &none.axes[2])];
-            for (name, statistics, reference) in ratios {
-                let (ratio, reason) = compensation_ratio(statistics, reference, tolerance);
-                object.insert(name.to_owned(), ratio);
-                if let Some(reason) = reason {
-                    object.insert(format!("{name}_reason"), json!(reason));
+            if let Some(none) = &none {
+                let ratios = [("ratio", &e.norm, &none.norm), ("ratio_x", &e.axes[0], &none.axes[0]), ("ratio_y", &e.axes[1], &none.axes[1]), ("ratio_z", &e.axes[2], &none.axes[2])];
+                for (name, statistics, reference) in ratios {
+                    let (ratio, reason) = compensation_ratio(statistics, reference, tolerance);
+                    object.insert(name.to_owned(), ratio);
+                    if let Some(reason) = reason {
+                        object.insert(format!("{name}_reason"), json!(reason));
+                    }
                 }
             }
             (scheme.name().to_owned(), entry)
