@@ -2,7 +2,7 @@
 //!
 //! The closed-form Lagrangian dynamics of the gangway (and of the textbook models the tests
 //! use) are generated from `models/*.toml` into `generated/` at build time ([`generated`]). The
-//! rest of the crate is seven folders, each depending only on those listed before it:
+//! rest of the crate is eight folders, each depending only on those listed before it:
 //!
 //! - [`math`]: time jets (exact rates and accelerations), rotations, the motion of a frame;
 //! - [`duty`]: what a history asks of an actuator: rainflow cycles, damage-equivalent loads,
@@ -12,7 +12,8 @@
 //! - [`io`]: states read from CSV and solved into rows of forces;
 //! - [`vessel`]: vessel files and their RAOs, interpolated in frequency and heading;
 //! - [`sea`]: wave spectra, sea states drawn into components, the vessel's and the deck's motion;
-//! - [`scenario`]: scenario files, their simulation under each compensation scheme, reports.
+//! - [`scenario`]: scenario files, their simulation under each compensation scheme, reports;
+//! - [`operability`]: operability studies over a scatter table: workability and what binds.
 //!
 //! The types most uses need are re-exported here; see [`Machine`] for an example.
 
@@ -24,6 +25,7 @@ pub mod io;
 pub mod line_cap;
 pub mod machine;
 pub mod math;
+pub mod operability;
 pub mod scenario;
 pub mod sea;
 pub mod vessel;

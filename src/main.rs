@@ -5,6 +5,7 @@
 //! gangway solve [--params FILE] [--load full|equivalent-cog|static] [--platform hold] --states IN.csv --out OUT.csv
 //! gangway run SCENARIO.toml --out DIR [--summary-only]
 //! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
+//! gangway operability STUDY.toml --out DIR [--threads N]
 //! gangway vessel show VESSEL.toml
 //! gangway vessel import-wamit FILE.4 --ulen L --name NAME [--port-starboard-symmetric] --out VESSEL.toml
 //! ```
@@ -72,6 +73,22 @@ enum Action {
         /// Output directory.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
+    },
+    /// An operability study: every cell of a scatter table at every heading simulated, into
+    /// workability, what binds, heat maps.
+    ///
+    /// Writes DIR/operability.csv, DIR/summary.json, DIR/operability_<heading>.svg and
+    /// DIR/workability.svg, only when every cell is done; DIR is replaced whole, as by `run`.
+    Operability {
+        /// The study (TOML).
+        study: PathBuf,
+        /// Output directory.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Threads to simulate cells on (all cores when absent); the results are the same for
+        /// any number.
+        #[arg(long, value_name = "N")]
+        threads: Option<usize>,
     },
     /// Vessel files: show one (its table's ranges and long-wave limits) or import one.
     Vessel {
@@ -165,6 +182,18 @@ fn run(command: Command) -> Result<(), Failure> {
             Ok(run_scenario_with(&scenario, &out, RunOptions { summary_only })?)
         }
         Action::Vessel { action } => vessel_command(action),
+        Action::Operability { study, out, threads } => {
+            gangway::io::check_output_directory(&out)?;
+            if threads == Some(0) {
+                return Err("--threads 0: give at least one thread".into());
+            }
+            let loaded = gangway::operability::Study::load(&study)?;
+            let result = gangway::operability::run_operability(&loaded, &study, &out, threads)?;
+            for heading in &loaded.headings_deg {
+                eprintln!("heading {heading}°: workability {:.1} %", 100.0 * result.workability(*heading));
+            }
+            Ok(())
+        }
         Action::Duty { series, column, settings, out } => Ok(duty_of_series(&series, &column, settings.as_deref(), &out)?),
         Action::Solve { params, load, platform, states, out } => {
             let machine = Machine::new(parameters(&params)?);

@@ -113,3 +113,35 @@ fn bad_wamit_files_are_refused_with_the_line_and_write_nothing() {
     assert!(refused(short, &symmetric).contains("3 fields where a motion line has 7"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The shipped vessel: computed by `scripts/capytaine_vessel.py`, in this project's conventions.
+fn shipped() -> Vessel {
+    Vessel::load(&PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/models/vessels/barge-60m.toml"))).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn the_shipped_vessel_passes_the_long_wave_checks() {
+    let vessel = shipped();
+    let checks = long_wave_checks(&vessel);
+    assert_eq!(checks.len(), 6);
+    for check in checks {
+        // At the table's lowest frequency, 0.1 rad/s (a 6 km wave on a 60 m hull).
+        assert!((check.amplitude_ratio() - 1.0).abs() < 0.01, "{check:?}");
+        assert!(check.phase_error_deg().abs() < 1.0, "{check:?}");
+    }
+}
+
+#[test]
+fn the_shipped_vessel_neither_sways_rolls_nor_yaws_in_head_or_following_seas() {
+    let vessel = shipped();
+    for &omega in vessel.table.frequencies() {
+        for heading in [0.0, 180.0] {
+            let h = vessel.table.at(omega, f64::to_radians(heading)).unwrap();
+            // The symmetric motions' size at this node, and the antisymmetric ones against it.
+            let scale = [h[0], h[2], h[4]].iter().map(|x| x.norm()).fold(0.0, f64::max);
+            for (dof, value) in [("sway", h[1]), ("roll", h[3]), ("yaw", h[5])] {
+                assert!(value.norm() <= 1e-6 * scale, "{dof} at ω = {omega} rad/s, β = {heading}°: {value} against {scale}");
+            }
+        }
+    }
+}

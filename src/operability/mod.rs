@@ -1,0 +1,17 @@
+//! Operability studies (docs/operability.md): in which sea states, from which headings, the
+//! gangway can transfer people, and what limits it in the others. A [`Study`] names a vessel,
+//! the machine, limits and a scatter table; each cell (heading, Hs, Tp) is simulated in the time
+//! domain ([`evaluate`]) into every criterion's utilisation, and the cells add up to workability
+//! per heading ([`run_operability`]).
+
+mod cells;
+mod criteria;
+mod report;
+mod scatter;
+mod study;
+
+pub use cells::{cells, evaluate, evaluate_all, Cell, Outcome};
+pub use criteria::{Criterion, Maxima};
+pub use report::{content_hash, run_operability, run_study, summary, write_results, OperabilityError, StudyResult};
+pub use scatter::{peak_period, zero_crossing_over_peak, Scatter, ScatterPeriods};
+pub use study::{Study, StudyError};

@@ -1,0 +1,349 @@
+//! `gangway operability`: a study's cells simulated and written into an output directory whole:
+//! `operability.csv`, `summary.json`, a heat map per heading and a polar plot of workability.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde_json::{json, Value};
+use thiserror::Error;
+
+use super::cells::{cells, evaluate_all, Cell, Outcome};
+use super::criteria::Criterion;
+use super::scatter::ScatterPeriods;
+use super::study::Study;
+use crate::io::{NumberRows, Staging, StagingError};
+use crate::machine::readable_number;
+use crate::scenario::{GangwayMode, PlatformMode};
+
+/// A study that could not be run or written; nothing is left in the output directory.
+#[derive(Debug, Error)]
+pub enum OperabilityError {
+    #[error("writing {}: {message}", path.display())]
+    Output { path: PathBuf, message: String },
+    #[error(transparent)]
+    Staging(#[from] StagingError),
+    #[error("--threads: {0}")]
+    Threads(String),
+}
+
+/// The study's results: each cell and what it gave, and the bins skipped.
+#[derive(Clone, Debug)]
+pub struct StudyResult {
+    pub cells: Vec<(Cell, Outcome)>,
+    /// Bins of zero occurrence per heading (not simulated).
+    pub skipped_zero: usize,
+}
+
+impl StudyResult {
+    /// Workability of `heading_deg`: the occurrence of its operable cells over the table's.
+    pub fn workability(&self, heading_deg: f64) -> f64 {
+        self.cells.iter().filter(|(c, o)| c.heading_deg == heading_deg && o.operable()).map(|(c, _)| c.probability).sum()
+    }
+}
+
+/// FNV-1a (64 bits) of `bytes`, as hex: names an input's content in the summary (not a
+/// cryptographic hash).
+pub fn content_hash(bytes: &[u8]) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for byte in bytes {
+        hash ^= u64::from(*byte);
+        hash = hash.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{hash:016x}")
+}
+
+/// Simulates every cell of `study` on `threads` threads (all cores when `None`).
+pub fn run_study(study: &Study, threads: Option<usize>, done: &(dyn Fn() + Sync)) -> Result<StudyResult, OperabilityError> {
+    let (cells, skipped_zero) = cells(study);
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        builder = builder.num_threads(n);
+    }
+    let pool = builder.build().map_err(|e| OperabilityError::Threads(e.to_string()))?;
+    let outcomes = pool.install(|| evaluate_all(study, &cells, done));
+    Ok(StudyResult { cells: cells.into_iter().zip(outcomes).collect(), skipped_zero })
+}
+
+fn heading_key(heading_deg: f64) -> String {
+    readable_number(heading_deg)
+}
+
+fn output(path: &Path) -> impl Fn(String) -> OperabilityError + '_ {
+    move |message| OperabilityError::Output { path: path.to_path_buf(), message }
+}
+
+/// `operability.csv`: one row per cell.
+fn write_table(study: &Study, result: &StudyResult, path: &Path) -> Result<(), OperabilityError> {
+    let mut text = String::from("heading_deg,hs,tp,probability,operable,binding");
+    for (criterion, _) in &study.limits {
+        text.push_str(&format!(",utilisation_{}", criterion.name()));
+    }
+    text.push('\n');
+    let mut rows = NumberRows::new(4);
+    for (cell, outcome) in &result.cells {
+        let mut line = Vec::new();
+        rows.write(&mut line, &[cell.heading_deg, cell.hs, cell.tp, cell.probability]).map_err(|e| output(path)(e.to_string()))?;
+        let mut row = String::from_utf8(line).expect("numbers are ASCII").trim_end().to_owned();
+        match outcome {
+            Outcome::Evaluated { utilisations, .. } => {
+                let binding = outcome.binding(study).map_or("", |c| c.name());
+                row.push_str(&format!(",{},{binding}", outcome.operable()));
+                for u in utilisations {
+                    row.push(',');
+                    row.push_str(&readable_number(*u));
+                }
+            }
+            Outcome::NotEvaluated { .. } => {
+                row.push_str(",false,not_evaluated");
+                row.push_str(&",".repeat(study.limits.len()));
+            }
+        }
+        text.push_str(&row);
+        text.push('\n');
+    }
+    std::fs::write(path, text).map_err(|e| output(path)(e.to_string()))
+}
+
+fn file_hash(path: &Path) -> Value {
+    match std::fs::read(path) {
+        Ok(bytes) => json!({ "file": path.display().to_string(), "fnv1a64": content_hash(&bytes) }),
+        Err(e) => json!({ "file": path.display().to_string(), "error": e.to_string() }),
+    }
+}
+
+/// `summary.json`: workability per heading and the best, what binds, the inputs and their hashes.
+pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value {
+    let mut workability = serde_json::Map::new();
+    let mut binding = serde_json::Map::new();
+    let (mut best, mut best_heading) = (f64::NEG_INFINITY, 0.0);
+    for &heading in &study.headings_deg {
+        let w = result.workability(heading);
+        workability.insert(heading_key(heading), json!(w));
+        if w > best {
+            (best, best_heading) = (w, heading);
+        }
+        let mut shares: BTreeMap<String, f64> = BTreeMap::new();
+        let mut failing = 0.0;
+        for (cell, outcome) in result.cells.iter().filter(|(c, o)| c.heading_deg == heading && !o.operable()) {
+            let name = outcome.binding(study).map_or("not_evaluated", Criterion::name);
+            *shares.entry(name.to_owned()).or_default() += cell.probability;
+            failing += cell.probability;
+        }
+        let shares: serde_json::Map<String, Value> = shares.into_iter().map(|(k, v)| (k, json!(if failing > 0.0 { v / failing } else { 0.0 }))).collect();
+        binding.insert(heading_key(heading), Value::Object(shares));
+    }
+    workability.insert("best".to_owned(), json!(best));
+    let not_evaluated: Vec<Value> = result
+        .cells
+        .iter()
+        .filter_map(|(c, o)| match o {
+            Outcome::NotEvaluated { reason } => Some(json!({ "heading_deg": c.heading_deg, "hs": c.hs, "tp": c.tp, "probability": c.probability, "reason": reason })),
+            _ => None,
+        })
+        .collect();
+    let limits: serde_json::Map<String, Value> = study.limits.iter().map(|(c, l)| (c.name().to_owned(), json!({ "limit": l, "unit": c.unit() }))).collect();
+    let platform = match study.platform {
+        PlatformMode::Level => "level",
+        PlatformMode::Locked => "locked",
+    };
+    let gangway = match study.gangway {
+        GangwayMode::Track => "track",
+        GangwayMode::Frozen => "frozen",
+    };
+    json!({
+        "description": study.description,
+        "method": "time-domain",
+        "workability": workability,
+        "best_heading_deg": best_heading,
+        "binding_share_of_non_operable": binding,
+        "cells": {
+            "simulated": result.cells.iter().filter(|(_, o)| matches!(o, Outcome::Evaluated { .. })).count(),
+            "operable": result.cells.iter().filter(|(_, o)| o.operable()).count(),
+            "not_evaluated": not_evaluated,
+            "zero_occurrence_bins_skipped_per_heading": result.skipped_zero,
+        },
+        "inputs": {
+            "study": file_hash(study_file),
+            "vessel": file_hash(&study.vessel_file),
+            "vessel_table": file_hash(&study.vessel_file.with_extension("csv")),
+            "scatter": file_hash(&study.scatter_file),
+            "scatter_source": study.scatter.citation,
+            "scatter_periods": match study.scatter.kind { ScatterPeriods::Peak => "tp", ScatterPeriods::ZeroCrossing => "tz, converted to tp by DNV-RP-C205's Tz/Tp(γ)" },
+            "vessel_name": study.vessel.name,
+            "p_base": [study.p_base.x, study.p_base.y, study.p_base.z],
+            "landing": study.landing,
+            "platform": platform,
+            "gangway": gangway,
+            "load": study.load.name(),
+            "limits": limits,
+            "headings_deg": study.headings_deg,
+            "spectrum": study.spectrum.name(),
+            "gamma": study.gamma,
+            "spreading_exponent": study.spreading.exponent,
+            "directions": study.spreading.directions,
+            "duration": study.duration,
+            "time_step": study.time_step,
+            "seeds": study.seeds,
+            "frequencies_per_direction": study.frequencies,
+            "max_tail_energy": study.max_tail_energy,
+            "parameters": study.parameters.to_map(),
+        },
+    })
+}
+
+/// The colour of a utilisation: green at 0, yellow at 1, red from 2.
+fn utilisation_colour(u: f64) -> plotters::style::RGBColor {
+    let t = (u / 2.0).clamp(0.0, 1.0);
+    if t <= 0.5 {
+        let s = t / 0.5;
+        plotters::style::RGBColor((40.0 + 215.0 * s) as u8, (170.0 + 50.0 * s) as u8, 60)
+    } else {
+        let s = (t - 0.5) / 0.5;
+        plotters::style::RGBColor(255, (220.0 * (1.0 - s)) as u8, 50)
+    }
+}
+
+/// One heat map: Hs against the table's period, each simulated cell coloured by its largest
+/// utilisation and labelled with its binding criterion, thick lines between operable cells and
+/// the rest.
+fn write_heat_map(study: &Study, result: &StudyResult, heading: f64, path: &Path) -> Result<(), OperabilityError> {
+    use plotters::prelude::*;
+    let error = |e: &dyn std::fmt::Display| output(path)(e.to_string());
+    let (hs, periods) = (&study.scatter.hs, &study.scatter.periods);
+    // Bin edges halfway between centres, the outer ones half a gap beyond the end centres.
+    let edges = |c: &[f64]| -> Vec<f64> {
+        let n = c.len();
+        if n == 1 {
+            return vec![c[0] - 0.5, c[0] + 0.5];
+        }
+        let mut e = vec![c[0] - 0.5 * (c[1] - c[0])];
+        e.extend(c.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+        e.push(c[n - 1] + 0.5 * (c[n - 1] - c[n - 2]));
+        e
+    };
+    let (x_edges, y_edges) = (edges(periods), edges(hs));
+    let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| error(&e))?;
+    let period_name = if study.scatter.kind == ScatterPeriods::Peak { "Tp (s)" } else { "Tz (s)" };
+    let title = format!("Operability at heading {}° — {} workability {:.1} %", heading_key(heading), study.vessel.name, 100.0 * result.workability(heading));
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(x_edges[0]..*x_edges.last().unwrap(), y_edges[0]..*y_edges.last().unwrap())
+        .map_err(|e| error(&e))?;
+    chart.configure_mesh().disable_mesh().x_desc(period_name).y_desc("Hs (m)").draw().map_err(|e| error(&e))?;
+    // Operable or not, per bin (None for a bin not simulated).
+    let mut state = vec![vec![None; periods.len()]; hs.len()];
+    for (cell, outcome) in result.cells.iter().filter(|(c, _)| c.heading_deg == heading) {
+        let i = hs.iter().position(|h| *h == cell.hs).expect("a cell's Hs is a bin's");
+        let j = periods.iter().position(|p| *p == cell.period).expect("a cell's period is a bin's");
+        state[i][j] = Some(outcome.operable());
+        let (x0, x1, y0, y1) = (x_edges[j], x_edges[j + 1], y_edges[i], y_edges[i + 1]);
+        let (colour, label) = match outcome {
+            Outcome::Evaluated { utilisations, .. } => {
+                let largest = utilisations.iter().copied().fold(0.0, f64::max);
+                (utilisation_colour(largest), outcome.binding(study).map_or("", Criterion::label))
+            }
+            Outcome::NotEvaluated { .. } => (RGBColor(170, 170, 170), "NE"),
+        };
+        chart.draw_series(std::iter::once(Rectangle::new([(x0, y0), (x1, y1)], colour.filled()))).map_err(|e| error(&e))?;
+        chart
+            .draw_series(std::iter::once(Text::new(label.to_owned(), (0.5 * (x0 + x1) - 0.3 * (x1 - x0), 0.5 * (y0 + y1)), ("sans-serif", 11))))
+            .map_err(|e| error(&e))?;
+    }
+    // The operable boundary: every edge between an operable bin and one that is not.
+    let operable = |i: isize, j: isize| -> bool {
+        i >= 0 && j >= 0 && (i as usize) < hs.len() && (j as usize) < periods.len() && state[i as usize][j as usize] == Some(true)
+    };
+    let mut lines = Vec::new();
+    for i in 0..hs.len() as isize {
+        for j in 0..periods.len() as isize {
+            if !operable(i, j) {
+                continue;
+            }
+            let (x0, x1, y0, y1) = (x_edges[j as usize], x_edges[j as usize + 1], y_edges[i as usize], y_edges[i as usize + 1]);
+            if !operable(i + 1, j) {
+                lines.push([(x0, y1), (x1, y1)]);
+            }
+            if !operable(i - 1, j) {
+                lines.push([(x0, y0), (x1, y0)]);
+            }
+            if !operable(i, j + 1) {
+                lines.push([(x1, y0), (x1, y1)]);
+            }
+            if !operable(i, j - 1) {
+                lines.push([(x0, y0), (x0, y1)]);
+            }
+        }
+    }
+    chart.draw_series(lines.into_iter().map(|l| PathElement::new(l.to_vec(), BLACK.stroke_width(3)))).map_err(|e| error(&e))?;
+    root.present().map_err(|e| error(&e))
+}
+
+/// Workability (0 to 1, radius) against heading (angle from the bow towards port).
+fn write_polar(study: &Study, result: &StudyResult, path: &Path) -> Result<(), OperabilityError> {
+    use plotters::prelude::*;
+    let error = |e: &dyn std::fmt::Display| output(path)(e.to_string());
+    let root = SVGBackend::new(path, (640, 640)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| error(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(format!("Workability against heading — {}", study.vessel.name), ("sans-serif", 20))
+        .margin(20)
+        .build_cartesian_2d(-1.2..1.2, -1.2..1.2)
+        .map_err(|e| error(&e))?;
+    for r in [0.25, 0.5, 0.75, 1.0] {
+        let circle: Vec<(f64, f64)> = (0..=120).map(|k| (k as f64 / 120.0 * std::f64::consts::TAU).sin_cos()).map(|(s, c)| (r * c, r * s)).collect();
+        chart.draw_series(std::iter::once(PathElement::new(circle, RGBColor(200, 200, 200)))).map_err(|e| error(&e))?;
+        chart.draw_series(std::iter::once(Text::new(format!("{:.0} %", 100.0 * r), (0.02, r + 0.02), ("sans-serif", 11)))).map_err(|e| error(&e))?;
+    }
+    let points: Vec<(f64, f64)> = study
+        .headings_deg
+        .iter()
+        .map(|h| {
+            let w = result.workability(*h);
+            let (s, c) = h.to_radians().sin_cos();
+            (w * c, w * s)
+        })
+        .collect();
+    for (h, (x, y)) in study.headings_deg.iter().zip(&points) {
+        let (s, c) = h.to_radians().sin_cos();
+        chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (1.1 * c, 1.1 * s)], RGBColor(220, 220, 220)))).map_err(|e| error(&e))?;
+        chart.draw_series(std::iter::once(Circle::new((*x, *y), 4, BLUE.filled()))).map_err(|e| error(&e))?;
+        chart.draw_series(std::iter::once(Text::new(format!("{}°", heading_key(*h)), (1.12 * c - 0.05, 1.12 * s), ("sans-serif", 12)))).map_err(|e| error(&e))?;
+    }
+    if points.len() > 1 {
+        let mut closed = points.clone();
+        closed.push(points[0]);
+        chart.draw_series(std::iter::once(PathElement::new(closed, BLUE.stroke_width(2)))).map_err(|e| error(&e))?;
+    }
+    root.present().map_err(|e| error(&e))
+}
+
+/// Writes a study's results into `directory`.
+pub fn write_results(study: &Study, study_file: &Path, result: &StudyResult, directory: &Path) -> Result<(), OperabilityError> {
+    write_table(study, result, &directory.join("operability.csv"))?;
+    let summary_path = directory.join("summary.json");
+    let text = serde_json::to_string_pretty(&summary(study, study_file, result)).map_err(|e| output(&summary_path)(e.to_string()))? + "\n";
+    std::fs::write(&summary_path, text).map_err(|e| output(&summary_path)(e.to_string()))?;
+    for &heading in &study.headings_deg {
+        write_heat_map(study, result, heading, &directory.join(format!("operability_{}.svg", heading_key(heading))))?;
+    }
+    write_polar(study, result, &directory.join("workability.svg"))
+}
+
+/// Runs `study` (read from `study_file`) and writes its results into `out`, whole or not at all.
+pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Option<usize>) -> Result<StudyResult, OperabilityError> {
+    let (cells, _) = cells(study);
+    let progress = indicatif::ProgressBar::new(cells.len() as u64);
+    let result = run_study(study, threads, &|| progress.inc(1))?;
+    progress.finish_and_clear();
+    let staging = Staging::create(out)?;
+    if let Err(e) = write_results(study, study_file, &result, staging.path()) {
+        staging.discard();
+        return Err(e);
+    }
+    staging.move_into(out)?;
+    Ok(result)
+}

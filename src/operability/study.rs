@@ -1,0 +1,262 @@
+//! Study files (docs/operability.md): a vessel, the gangway's base position on it, the machine,
+//! a landing point fixed in the world, the compensation, the limits, a scatter table and the
+//! headings, checked with errors that name the file, the key and its line.
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use nalgebra::Vector3;
+use serde::Deserialize;
+use thiserror::Error;
+use toml::Spanned;
+
+use super::criteria::Criterion;
+use super::scatter::{Scatter, ScatterPeriods};
+use crate::machine::{read_text_file, LoadModel, Parameters};
+use crate::scenario::{GangwayMode, Person, PlatformMode, MAX_FREQUENCIES, MAX_STEPS};
+use crate::sea::{Amplitudes, SpectrumKind, Spreading};
+use crate::vessel::Vessel;
+
+/// A study file that cannot be used.
+#[derive(Debug, Error, PartialEq)]
+#[error("{file}:{line}: {message}")]
+pub struct StudyError {
+    pub file: String,
+    pub line: usize,
+    pub message: String,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PersonSpec {
+    mass: f64,
+    start_time: f64,
+    start: f64,
+    end: f64,
+    speed: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StudySpec {
+    description: String,
+    vessel: Spanned<String>,
+    p_base: Spanned<[f64; 3]>,
+    #[serde(default)]
+    parameters: Option<Spanned<toml::Table>>,
+    #[serde(default)]
+    load: Option<Spanned<String>>,
+    platform: PlatformMode,
+    gangway: GangwayMode,
+    landing: Spanned<[f64; 3]>,
+    #[serde(default)]
+    person: Option<Spanned<PersonSpec>>,
+    limits: Spanned<BTreeMap<String, Spanned<f64>>>,
+    scatter: Spanned<String>,
+    scatter_periods: Spanned<String>,
+    headings_deg: Spanned<Vec<f64>>,
+    spectrum: Spanned<String>,
+    #[serde(default)]
+    gamma: Option<Spanned<f64>>,
+    #[serde(default)]
+    spreading: Option<Spanned<f64>>,
+    #[serde(default)]
+    directions: Option<Spanned<i64>>,
+    duration: Spanned<f64>,
+    time_step: Spanned<f64>,
+    seeds: Spanned<Vec<i64>>,
+    #[serde(default)]
+    frequencies: Option<Spanned<i64>>,
+    #[serde(default)]
+    max_tail_energy: Option<Spanned<f64>>,
+}
+
+/// A checked study.
+#[derive(Clone, Debug)]
+pub struct Study {
+    pub description: String,
+    pub vessel: Vessel,
+    pub vessel_file: PathBuf,
+    /// The gangway's base position on the vessel (m, in V).
+    pub p_base: Vector3<f64>,
+    pub parameters: Parameters,
+    pub load: LoadModel,
+    pub platform: PlatformMode,
+    pub gangway: GangwayMode,
+    /// The landing point (m, in W; W's origin is the deck's mean position).
+    pub landing: [f64; 3],
+    pub person: Person,
+    /// The criteria checked and their limits, in [`Criterion::ALL`]'s order.
+    pub limits: Vec<(Criterion, f64)>,
+    pub scatter: Scatter,
+    pub scatter_file: PathBuf,
+    /// Mean wave directions (degrees, towards).
+    pub headings_deg: Vec<f64>,
+    pub spectrum: SpectrumKind,
+    pub gamma: Option<f64>,
+    pub spreading: Spreading,
+    /// Each realisation's duration (s), time step (s) and steps.
+    pub duration: f64,
+    pub time_step: f64,
+    pub steps: u64,
+    pub seeds: Vec<u64>,
+    pub frequencies: usize,
+    pub amplitudes: Amplitudes,
+    pub max_tail_energy: f64,
+}
+
+struct Text<'a> {
+    file: &'a str,
+    text: &'a str,
+}
+
+impl Text<'_> {
+    fn error(&self, span: Range<usize>, message: String) -> StudyError {
+        let line = self.text[..span.start.min(self.text.len())].matches('\n').count() + 1;
+        StudyError { file: self.file.to_owned(), line, message }
+    }
+
+    fn positive(&self, value: &Spanned<f64>, key: &str) -> Result<f64, StudyError> {
+        let v = *value.get_ref();
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(self.error(value.span(), format!("`{key}` must be positive and finite, found {v}")))
+        }
+    }
+}
+
+impl Study {
+    /// Reads and checks the study at `path`, with its vessel and scatter table (relative to it).
+    pub fn load(path: &Path) -> Result<Study, StudyError> {
+        let file = path.display().to_string();
+        let source = read_text_file(path, 1 << 20).map_err(|message| StudyError { file: file.clone(), line: 0, message })?;
+        let text = Text { file: &file, text: &source };
+        let spec: StudySpec = toml::from_str(&source).map_err(|e| text.error(e.span().unwrap_or(0..0), e.message().to_owned()))?;
+        let directory = path.parent().unwrap_or(Path::new(""));
+        let vessel_file = directory.join(spec.vessel.get_ref());
+        let vessel = Vessel::load(&vessel_file).map_err(|e| text.error(spec.vessel.span(), format!("`vessel`: {e}")))?;
+        let p_base = *spec.p_base.get_ref();
+        if p_base.iter().any(|x| !x.is_finite() || x.abs() > 1000.0) {
+            return Err(text.error(spec.p_base.span(), format!("`p_base` must be three finite numbers within 1000 m of the reference point, found {p_base:?}")));
+        }
+        let landing = *spec.landing.get_ref();
+        if landing.iter().any(|x| !x.is_finite() || x.abs() > 1000.0) {
+            return Err(text.error(spec.landing.span(), format!("`landing` must be three finite numbers (m), found {landing:?}")));
+        }
+        let parameters = match &spec.parameters {
+            None => Parameters::default(),
+            Some(table) => {
+                let toml_text = toml::to_string(table.get_ref()).map_err(|e| text.error(table.span(), e.to_string()))?;
+                Parameters::from_toml(&file, &toml_text).map_err(|e| text.error(table.span(), format!("[parameters]: {e}")))?
+            }
+        };
+        let load = match &spec.load {
+            Some(name) => name.get_ref().parse().map_err(|e: crate::machine::UnknownLoadModel| text.error(name.span(), e.to_string()))?,
+            None => LoadModel::Full,
+        };
+        let person = match &spec.person {
+            None => Person { mass: 0.0, start_time: 0.0, start: 0.0, end: 0.0, speed: 1.0 },
+            Some(p) => {
+                let s = p.get_ref();
+                let finite = [s.mass, s.start_time, s.start, s.end].iter().all(|x| x.is_finite() && *x >= 0.0) && s.speed.is_finite() && s.speed > 0.0;
+                if !finite {
+                    return Err(text.error(p.span(), "[person]: mass, start_time, start and end must not be negative, speed must be positive".to_owned()));
+                }
+                Person { mass: s.mass, start_time: s.start_time, start: s.start, end: s.end, speed: s.speed }
+            }
+        };
+        let mut limits = Vec::new();
+        for (name, value) in spec.limits.get_ref() {
+            let criterion: Criterion = name.parse().map_err(|e: String| text.error(value.span(), format!("[limits]: {e}")))?;
+            let limit = text.positive(value, &format!("limits.{name}"))?;
+            limits.push((criterion, limit));
+        }
+        limits.sort_by_key(|(c, _)| *c);
+        if limits.is_empty() {
+            return Err(text.error(spec.limits.span(), "[limits] names no criterion: a study checks at least one".to_owned()));
+        }
+        let kind = match spec.scatter_periods.get_ref().as_str() {
+            "tp" => ScatterPeriods::Peak,
+            "tz" => ScatterPeriods::ZeroCrossing,
+            other => return Err(text.error(spec.scatter_periods.span(), format!("`scatter_periods` = \"{other}\": use \"tp\" (peak) or \"tz\" (zero-crossing)"))),
+        };
+        let scatter_file = directory.join(spec.scatter.get_ref());
+        let scatter = Scatter::load(&scatter_file, kind).map_err(|(line, message)| StudyError { file: scatter_file.display().to_string(), line, message })?;
+        let headings = spec.headings_deg.get_ref().clone();
+        if headings.is_empty() {
+            return Err(text.error(spec.headings_deg.span(), "`headings_deg` needs at least one heading".to_owned()));
+        }
+        if let Some(bad) = headings.iter().find(|h| !(h.is_finite() && (0.0..360.0).contains(*h))) {
+            return Err(text.error(spec.headings_deg.span(), format!("heading {bad}° is outside [0, 360)")));
+        }
+        let mut sorted = headings.clone();
+        sorted.sort_by(f64::total_cmp);
+        if sorted.windows(2).any(|w| w[0] == w[1]) {
+            return Err(text.error(spec.headings_deg.span(), "`headings_deg` repeats a heading".to_owned()));
+        }
+        let spectrum: SpectrumKind = spec.spectrum.get_ref().parse().map_err(|e: String| text.error(spec.spectrum.span(), e))?;
+        let gamma = match &spec.gamma {
+            Some(g) if spectrum == SpectrumKind::PiersonMoskowitz => return Err(text.error(g.span(), "`gamma` is JONSWAP's".to_owned())),
+            Some(g) if !(g.get_ref().is_finite() && *g.get_ref() >= 1.0) => return Err(text.error(g.span(), format!("`gamma` must be at least 1, found {}", g.get_ref()))),
+            g => g.as_ref().map(|g| *g.get_ref()),
+        };
+        let exponent = spec.spreading.as_ref().map_or(0.0, |s| *s.get_ref());
+        if !(exponent.is_finite() && exponent >= 0.0) {
+            return Err(text.error(spec.spreading.as_ref().unwrap().span(), format!("`spreading` must be at least 0, found {exponent}")));
+        }
+        let directions = match &spec.directions {
+            Some(d) if !(1..=360).contains(d.get_ref()) => return Err(text.error(d.span(), format!("`directions` must be from 1 to 360, found {}", d.get_ref()))),
+            Some(d) => *d.get_ref() as usize,
+            None if exponent > 0.0 => 9,
+            None => 1,
+        };
+        let duration = text.positive(&spec.duration, "duration")?;
+        let time_step = text.positive(&spec.time_step, "time_step")?;
+        let ratio = duration / time_step;
+        if (ratio - ratio.round()).abs() > 1e-6 * ratio || ratio.round() < 1.0 || ratio.round() > MAX_STEPS as f64 {
+            return Err(text.error(spec.time_step.span(), format!("`time_step` = {time_step} s must divide `duration` = {duration} s into 1 to {MAX_STEPS} steps")));
+        }
+        let seeds = spec.seeds.get_ref();
+        if seeds.is_empty() || seeds.iter().any(|s| *s < 0) {
+            return Err(text.error(spec.seeds.span(), "`seeds` needs one or more seeds, none negative".to_owned()));
+        }
+        let frequencies = match &spec.frequencies {
+            Some(f) if !(16..=MAX_FREQUENCIES).contains(f.get_ref()) => return Err(text.error(f.span(), format!("`frequencies` must be from 16 to {MAX_FREQUENCIES}"))),
+            Some(f) => *f.get_ref() as usize,
+            None => 256,
+        };
+        let max_tail_energy = match &spec.max_tail_energy {
+            Some(m) if !(*m.get_ref() > 0.0 && *m.get_ref() < 0.5) => return Err(text.error(m.span(), "`max_tail_energy` must be above 0 and below 0.5".to_owned())),
+            Some(m) => *m.get_ref(),
+            None => 0.02,
+        };
+        Ok(Study {
+            description: spec.description,
+            vessel,
+            vessel_file,
+            p_base: Vector3::from(p_base),
+            parameters,
+            load,
+            platform: spec.platform,
+            gangway: spec.gangway,
+            landing,
+            person,
+            limits,
+            scatter,
+            scatter_file,
+            headings_deg: headings,
+            spectrum,
+            gamma,
+            spreading: Spreading { exponent, directions },
+            duration,
+            time_step,
+            steps: ratio.round() as u64,
+            seeds: seeds.iter().map(|s| *s as u64).collect(),
+            frequencies,
+            amplitudes: Amplitudes::Deterministic,
+            max_tail_energy,
+        })
+    }
+}
