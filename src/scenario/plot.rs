@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 use super::simulation::Scheme;
+use crate::machine::PlatformKind;
 
 /// The series a run plots: time (s), each force of `summary.json` (N or N·m), and the norm of
 /// the tip error per scheme (m).
@@ -85,13 +86,17 @@ pub fn plot(path: &Path, title: &str, y_label: &str, time: &[f64], lines: &[(Str
     root.present().map_err(|e| error(&e))
 }
 
-/// The plots of one run: leg forces, the gangway's forces and torques, and the tip error of
-/// every scheme, into `directory`.
-pub fn write_run_plots(directory: &Path, series: &Series) -> Result<(), PlotError> {
+/// The plots of one run on the platform `kind`: leg forces (three or six legs), the gangway's
+/// forces and torques, and the tip error of every scheme, into `directory`.
+pub fn write_run_plots(directory: &Path, kind: PlatformKind, series: &Series) -> Result<(), PlotError> {
     let pick = |names: &[&'static str]| -> Vec<(String, &[f64])> {
         names.iter().map(|n| ((*n).to_owned(), series.forces[n].as_slice())).collect()
     };
-    plot(&directory.join("leg_forces.svg"), "Leg forces", "force (N)", &series.time, &pick(&["F1", "F2", "F3"]))?;
+    let title = match kind {
+        PlatformKind::ThreeUpuUp => "Leg forces",
+        PlatformKind::Hexapod => "Leg forces of the six legs",
+    };
+    plot(&directory.join("leg_forces.svg"), title, "force (N)", &series.time, &pick(kind.leg_force_columns()))?;
     plot(&directory.join("gangway_forces.svg"), "Gangway forces", "force (N)", &series.time, &pick(&["F4", "F5", "F_pp"]))?;
     plot(&directory.join("gangway_torques.svg"), "Gangway torques", "torque (N·m)", &series.time, &pick(&["T1", "T2"]))?;
     let tips: Vec<(String, &[f64])> = series.tip_errors.iter().map(|(s, v)| (s.name().to_owned(), v.as_slice())).collect();
@@ -99,9 +104,9 @@ pub fn write_run_plots(directory: &Path, series: &Series) -> Result<(), PlotErro
 }
 
 /// One plot per actuator force over every case of a sweep (`runs`: each case's label and
-/// series), into `directory`.
-pub fn write_sweep_plots(directory: &Path, runs: &[(String, Series)]) -> Result<(), PlotError> {
-    for force in ["F1", "F2", "F3", "T1", "T2", "F4", "F5", "F_pp"] {
+/// series) on the platform `kind`, into `directory`.
+pub fn write_sweep_plots(directory: &Path, kind: PlatformKind, runs: &[(String, Series)]) -> Result<(), PlotError> {
+    for force in kind.leg_force_columns().iter().chain(&["T1", "T2", "F4", "F5", "F_pp"]) {
         let time = &runs[0].1.time;
         let lines: Vec<(String, &[f64])> = runs.iter().map(|(label, s)| (label.clone(), s.forces[force].as_slice())).collect();
         plot(&directory.join(format!("sweep_{force}.svg")), &format!("{force} over the sweep"), "force (N) or torque (N·m)", time, &lines)?;

@@ -10,12 +10,12 @@ use thiserror::Error;
 
 use super::plot::{write_run_plots, write_sweep_plots, PlotError, Series};
 use super::progress::Progress;
-use super::schema::{Scenario, SweepValueError, DUTY_ACTUATORS};
+use super::schema::{duty_actuators, Scenario, SweepValueError};
 use super::simulation::{run_kinematics, run_with_forces, RunError, Sample, Scheme};
-use super::summary::{summary_json, SchemeRecord, Statistics, FORCES};
+use super::summary::{forces_of, summary_json, SchemeRecord, Statistics};
 use crate::duty::{duty, force_unit, write_histograms, ActuatorSeries, Duty, DutyError};
-use crate::io::{input_columns, NumberRows, Staging, StagingError, OUTPUT_COLUMNS};
-use crate::machine::{readable_number, Forces, Machine, PlatformCommand};
+use crate::io::{input_columns_of, output_columns, NumberRows, Staging, StagingError};
+use crate::machine::{readable_number, Forces, Machine, PlatformCommand, PlatformKind};
 use crate::math::Trajectory;
 
 /// A run that could not be completed or written; nothing is left in the output directory.
@@ -53,18 +53,18 @@ fn output(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
     move |source| ReportError::Output { path: path.to_path_buf(), source }
 }
 
-/// Every value of a sample in the order of the time series' columns.
+/// Every value of a sample in the order of the time series' columns ([`header_of`] its
+/// platform kind's).
 fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
     values.clear();
     let s = &sample.state;
-    let (h, a, b) = match s.platform {
-        PlatformCommand::Commanded { h, a, b } => (h, a, b),
-        PlatformCommand::Level { h } => (h, Trajectory::at_rest(f.platform_angles[0]), Trajectory::at_rest(f.platform_angles[1])),
-        PlatformCommand::CommandedPose { h, a, b, .. } => (h, a, b),
-        PlatformCommand::Hold => {
-            let at_rest = |k: usize| Trajectory::at_rest(f.platform_pose[k]);
-            (at_rest(2), at_rest(3), at_rest(4))
-        }
+    let at_rest = |k: usize| Trajectory::at_rest(f.platform_pose[k]);
+    let zero = Trajectory::at_rest(0.0);
+    let [tx, ty, h, a, b, c] = match s.platform {
+        PlatformCommand::Commanded { h, a, b } => [zero, zero, h, a, b, zero],
+        PlatformCommand::Level { h } => [zero, zero, h, Trajectory::at_rest(f.platform_angles[0]), Trajectory::at_rest(f.platform_angles[1]), zero],
+        PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => [tx, ty, h, a, b, c],
+        PlatformCommand::Hold => std::array::from_fn(at_rest),
     };
     let g = &s.gangway;
     values.extend([s.t, g.m_pp]);
@@ -74,19 +74,34 @@ fn fill_row(sample: &Sample, f: &Forces, values: &mut Vec<f64>) {
     for coordinate in [h, a, b, g.gamma, g.alpha, g.l5, g.l_pp] {
         values.extend(coordinate.to_array());
     }
-    values.extend([f.T1, f.T2, f.F4, f.F5, f.F_pp, f.legs[0], f.legs[1], f.legs[2], f.leg_lengths[0], f.leg_lengths[1], f.leg_lengths[2]]);
+    let hexapod = f.kind() == PlatformKind::Hexapod;
+    if hexapod {
+        for coordinate in [tx, ty, c] {
+            values.extend(coordinate.to_array());
+        }
+    }
+    values.extend([f.T1, f.T2, f.F4, f.F5, f.F_pp]);
+    values.extend(f.legs.iter().chain(f.leg_lengths.iter()));
     values.extend([f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z]);
     values.extend([sample.tip_error.x, sample.tip_error.y, sample.tip_error.z]);
-    values.extend([f.leg_rates[0], f.leg_rates[1], f.leg_rates[2], f.cylinder_rate]);
+    values.extend(f.leg_rates.iter());
+    values.push(f.cylinder_rate);
 }
 
-/// The time series' header: the input columns of `gangway solve`, its output columns, the tip
-/// error, and the legs' and the luffing cylinder's extension rates (m/s, the speeds of F1–F4),
-/// in the order the rows are written.
+/// The 3UPU/UP's time-series header ([`header_of`]).
 pub fn header() -> Vec<String> {
-    let mut names = input_columns();
-    names.extend(OUTPUT_COLUMNS.iter().skip(1).map(|s| (*s).to_owned()));
-    names.extend(["tip_error_x", "tip_error_y", "tip_error_z", "l1_d", "l2_d", "l3_d", "l4_d"].map(str::to_owned));
+    header_of(PlatformKind::ThreeUpuUp)
+}
+
+/// The time series' header on the platform `kind`: the input columns of `gangway solve`, its
+/// output columns, the tip error, and the legs' and the luffing cylinder's extension rates (m/s,
+/// the speeds of the legs' actuators and of F4), in the order the rows are written.
+pub fn header_of(kind: PlatformKind) -> Vec<String> {
+    let mut names = input_columns_of(kind);
+    names.extend(output_columns(kind).iter().skip(1).map(|s| (*s).to_owned()));
+    names.extend(["tip_error_x", "tip_error_y", "tip_error_z"].map(str::to_owned));
+    names.extend(kind.leg_rate_columns().iter().map(|s| (*s).to_owned()));
+    names.push("l4_d".to_owned());
     names
 }
 
@@ -123,11 +138,11 @@ impl TimeSeriesFile {
     }
 }
 
-/// What the scenario's own scheme records: the statistics and the series of every force of
-/// [`FORCES`], the times, and its tip errors and saturations.
+/// What the scenario's own scheme records: the statistics and the series of every force the
+/// summary names ([`forces_of`] its platform kind), the times, and its tip errors and saturations.
 struct MainRecord {
     forces: BTreeMap<&'static str, Statistics>,
-    /// Each duty actuator's speed (m/s or rad/s), in the order of [`DUTY_ACTUATORS`].
+    /// Each duty actuator's speed (m/s or rad/s), in the order of [`duty_actuators`].
     speeds: Vec<Vec<f64>>,
     /// Each force's column in the time series, in the order of `forces`.
     columns: Vec<usize>,
@@ -138,12 +153,12 @@ struct MainRecord {
 }
 
 impl MainRecord {
-    fn new(header: &[String], samples: usize) -> MainRecord {
+    fn new(kind: PlatformKind, header: &[String], samples: usize) -> MainRecord {
         let index: BTreeMap<&str, usize> = header.iter().enumerate().map(|(k, n)| (n.as_str(), k)).collect();
-        let forces: BTreeMap<&'static str, Statistics> = FORCES.iter().map(|f| (*f, Statistics::default())).collect();
+        let forces: BTreeMap<&'static str, Statistics> = forces_of(kind).iter().map(|f| (*f, Statistics::default())).collect();
         let columns: Vec<usize> = forces.keys().map(|name| index[name]).collect();
         MainRecord {
-            speeds: vec![Vec::with_capacity(samples); DUTY_ACTUATORS.len()],
+            speeds: vec![Vec::with_capacity(samples); duty_actuators(kind).len()],
             force_series: vec![Vec::with_capacity(samples); columns.len()],
             columns,
             forces,
@@ -155,10 +170,10 @@ impl MainRecord {
     /// Records one sample whose time-series row is `values` and whose forces are `forces`.
     fn add(&mut self, sample: &Sample, forces: &Forces, values: &[f64], time_step: f64) {
         self.time.push(sample.state.t);
-        // The speeds of F1, F2, F3, F4, F5, T1: the legs', the luffing cylinder's, the
-        // telescope's extension rates and the slewing rate.
+        // The speeds of the legs, F4, F5, T1: the legs', the luffing cylinder's, the telescope's
+        // extension rates and the slewing rate.
         let g = &sample.state.gangway;
-        let speeds = [forces.leg_rates[0], forces.leg_rates[1], forces.leg_rates[2], forces.cylinder_rate, g.l5.rate, g.gamma.rate];
+        let speeds = forces.leg_rates.iter().copied().chain([forces.cylinder_rate, g.l5.rate, g.gamma.rate]);
         for (line, speed) in self.speeds.iter_mut().zip(speeds) {
             line.push(speed);
         }
@@ -173,7 +188,7 @@ impl MainRecord {
 /// The scenario's own scheme with its forces, each sample written to `table` and recorded.
 fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, table: &mut TimeSeriesFile, header: &[String], progress: &Progress) -> Result<MainRecord, RunError> {
     let samples = scenario.steps as usize + 1;
-    let mut record = MainRecord::new(header, samples);
+    let mut record = MainRecord::new(machine.kind(), header, samples);
     let mut values = Vec::with_capacity(64);
     run_with_forces(scenario, machine, &[main], |_, sample| {
         let Some(f) = &sample.forces else { return };
@@ -202,7 +217,7 @@ fn run_comparisons(scenario: &Scenario, machine: &Machine, main: Scheme, progres
 /// they run on a second thread beside the scenario's own scheme.
 fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress: &Progress) -> Result<Series, ReportError> {
     let main = Scheme::of(scenario);
-    let header = header();
+    let header = header_of(machine.kind());
     let mut table = TimeSeriesFile::create(directory.join("timeseries.csv"), &header)?;
     let (main_record, comparisons) = std::thread::scope(|scope| {
         let comparisons = scope.spawn(|| run_comparisons(scenario, machine, main, progress));
@@ -217,7 +232,7 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     let mut schemes: BTreeMap<Scheme, SchemeRecord> = comparisons.into_iter().collect();
     schemes.insert(main, scheme);
     let series: BTreeMap<&'static str, Vec<f64>> = forces.keys().copied().zip(force_series).collect();
-    let duty = actuator_duty(scenario, &time, &series, &speeds)?;
+    let duty = actuator_duty(scenario, machine.kind(), &time, &series, &speeds)?;
     if let Some(quantity) = duty.first_non_finite() {
         return Err(DutyError::NonFinite(format!("{quantity}` of scheme `{}", main.name())).into());
     }
@@ -226,16 +241,22 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
     write_histograms(directory, &duty)?;
     let series = Series { time, forces: series, tip_errors: schemes.into_iter().map(|(scheme, record)| (scheme, record.tip_norms)).collect() };
-    write_run_plots(directory, &series)?;
+    write_run_plots(directory, machine.kind(), &series)?;
     Ok(series)
 }
 
-/// The duty of the scenario's own scheme: every actuator of [`DUTY_ACTUATORS`] with its speed.
-fn actuator_duty(scenario: &Scenario, time: &[f64], forces: &BTreeMap<&'static str, Vec<f64>>, speeds: &[Vec<f64>]) -> Result<Duty, DutyError> {
-    const SPEEDS: [&str; 6] = ["l1_d", "l2_d", "l3_d", "l4_d", "l5_d", "gamma_d"];
-    let actuators: Vec<ActuatorSeries> = DUTY_ACTUATORS
+/// The duty of the scenario's own scheme: every actuator of [`duty_actuators`] with its speed.
+fn actuator_duty(
+    scenario: &Scenario,
+    kind: PlatformKind,
+    time: &[f64],
+    forces: &BTreeMap<&'static str, Vec<f64>>,
+    speeds: &[Vec<f64>],
+) -> Result<Duty, DutyError> {
+    let speed_names = kind.leg_rate_columns().iter().copied().chain(["l4_d", "l5_d", "gamma_d"]);
+    let actuators: Vec<ActuatorSeries> = duty_actuators(kind)
         .iter()
-        .zip(SPEEDS)
+        .zip(speed_names)
         .zip(speeds)
         .map(|((name, speed_name), speed)| ActuatorSeries { name, unit: force_unit(name), force: &forces[name], speed: Some((speed_name, speed)) })
         .collect();
@@ -297,7 +318,7 @@ fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Pa
     progress.finish();
     let runs = results.into_iter().collect::<Result<Vec<_>, ReportError>>()?;
     if scenario.sweep.is_some() {
-        write_sweep_plots(staging, &runs)?;
+        write_sweep_plots(staging, scenario.parameters.platform_kind, &runs)?;
     }
     Ok(())
 }

@@ -6,7 +6,7 @@
 //! duration = 60.0            # s
 //! time_step = 0.01           # s
 //! load = "full"              # full | equivalent-cog | static
-//! platform = "level"         # level | locked
+//! platform = "level"         # level | locked | hold (the hexapod: T still in the world)
 //! gangway = "track"          # track | frozen
 //!
 //! [ship]                     # sums of sinusoids at the deck origin, per degree of freedom
@@ -47,15 +47,24 @@ use thiserror::Error;
 use toml::Spanned;
 
 use crate::duty::{DutySettings, DutySpec};
-use crate::machine::{DeckMotion, LoadModel, ParameterError, ParameterValueError, Parameters, UnknownLoadModel};
+use crate::machine::{DeckMotion, LoadModel, ParameterError, ParameterValueError, Parameters, PlatformKind, UnknownLoadModel};
 use crate::math::{acceleration, jet, rate, Jet, Trajectory};
 
 /// The actuators whose duty a run reports: the legs' forces, the luffing cylinder's and the
 /// telescope's forces, the slewing torque.
 pub const DUTY_ACTUATORS: [&str; 6] = ["F1", "F2", "F3", "F4", "F5", "T1"];
 
-/// The platform's legs among [`DUTY_ACTUATORS`] (what `legs` stands for in a `[duty]` table).
-const LEGS: [&str; 3] = ["F1", "F2", "F3"];
+/// The actuators whose duty a run on the hexapod reports: its six legs' forces, then those of
+/// [`DUTY_ACTUATORS`] beyond the legs.
+pub const HEXAPOD_DUTY_ACTUATORS: [&str; 9] = ["F_leg1", "F_leg2", "F_leg3", "F_leg4", "F_leg5", "F_leg6", "F4", "F5", "T1"];
+
+/// The actuators whose duty a run on `kind` reports, the legs first.
+pub fn duty_actuators(kind: PlatformKind) -> &'static [&'static str] {
+    match kind {
+        PlatformKind::ThreeUpuUp => &DUTY_ACTUATORS,
+        PlatformKind::Hexapod => &HEXAPOD_DUTY_ACTUATORS,
+    }
+}
 
 /// Most time steps one scenario runs (ten hours at 100 Hz).
 pub const MAX_STEPS: u64 = 3_600_000;
@@ -176,6 +185,20 @@ pub enum PlatformMode {
     Level,
     /// The platform stays at h0, parallel to the deck.
     Locked,
+    /// The hexapod holds the top platform still in the world at (0, 0, h0) with the world's
+    /// axes (its full compensation); the 3UPU/UP cannot.
+    Hold,
+}
+
+impl PlatformMode {
+    /// The name scenario files use.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlatformMode::Level => "level",
+            PlatformMode::Locked => "locked",
+            PlatformMode::Hold => "hold",
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -195,7 +218,7 @@ struct ScenarioSpec {
     time_step: Spanned<f64>,
     #[serde(default)]
     load: Option<Spanned<String>>,
-    platform: PlatformMode,
+    platform: Spanned<PlatformMode>,
     gangway: GangwayMode,
     #[serde(default)]
     ship: Option<ShipSpec>,
@@ -457,11 +480,24 @@ impl Source<'_> {
         })
     }
 
-    /// The `[duty]` table for the platform's legs and the gangway's actuators.
-    fn duty(&self, spec: &Option<DutySpec>) -> Result<DutySettings, ScenarioError> {
+    /// The `[duty]` table for the platform's legs and the gangway's actuators (`legs` stands
+    /// for the 3UPU/UP's three or the hexapod's six).
+    fn duty(&self, spec: &Option<DutySpec>, kind: PlatformKind) -> Result<DutySettings, ScenarioError> {
         let Some(spec) = spec else { return Ok(DutySettings::default()) };
         let place = |span: Range<usize>, message: String| self.error(span, message);
-        DutySettings::check(spec, "duty.", &DUTY_ACTUATORS, &LEGS, &place)
+        let actuators = duty_actuators(kind);
+        DutySettings::check(spec, "duty.", actuators, &actuators[..kind.leg_count()], &place)
+    }
+
+    /// The platform mode, which must be one the platform kind can make: `hold` is the hexapod's.
+    fn platform(&self, mode: &Spanned<PlatformMode>, kind: PlatformKind) -> Result<PlatformMode, ScenarioError> {
+        if *mode.get_ref() == PlatformMode::Hold && kind != PlatformKind::Hexapod {
+            let message = format!(
+                "`platform = \"hold\"` holds the top platform still in the world, a motion of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so; use \"level\" or \"locked\", or set platform_kind = \"6ups\" in [parameters]"
+            );
+            return Err(self.error(mode.span(), message));
+        }
+        Ok(*mode.get_ref())
     }
 
     /// The swept name (a parameter or `m_pp`) and its distinct finite values.
@@ -515,14 +551,15 @@ impl Scenario {
                 return Err(text.error(sweep_span, message));
             }
         }
-        let duty = text.duty(&spec.duty)?;
+        let duty = text.duty(&spec.duty, parameters.platform_kind)?;
+        let platform = text.platform(&spec.platform, parameters.platform_kind)?;
         let scenario = Scenario {
             description: spec.description,
             duration,
             time_step,
             steps,
             load,
-            platform: spec.platform,
+            platform,
             gangway: spec.gangway,
             ship,
             landing_frame: spec.landing.frame,

@@ -7,24 +7,27 @@ use thiserror::Error;
 
 use super::schema::{GangwayMode, LandingFrame, PlatformMode, Scenario};
 use crate::machine::{
-    gangway_joints, levelling_angles, tip_position, DeckMotion, Forces, GangwayState, Machine, Parameters, PlatformCommand, ReachError,
-    SolveError, State,
+    gangway_joints, held_coordinates, levelling_angles, tip_position, DeckMotion, Forces, GangwayState, Machine, Parameters, PlatformCommand,
+    PlatformKind, ReachError, SolveError, State,
 };
-use crate::math::{rotation_xy, Jet, Timed, Trajectory};
+use crate::math::{rotation_xy, rotation_zxy, Jet, Timed, Trajectory};
 
-/// How the ship's motion is compensated (docs/model.md's schemes).
+/// How the ship's motion is compensated (docs/model.md's schemes). The platform compensates by
+/// levelling on the 3UPU/UP and by holding its top platform still in the world on the hexapod
+/// ([`Scheme::platform_mode`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Scheme {
     /// Platform locked, gangway frozen at its initial joints.
     None,
-    /// The platform levels; the gangway is frozen.
+    /// The platform compensates (levels; the hexapod holds); the gangway is frozen.
     PlatformOnly,
     /// The platform is locked; the gangway tracks the landing point.
     GangwayOnly,
     /// The platform levels; the gangway compensates the landing point's displacement relative to
     /// the ship as if the deck were level (the paper's scheme).
     Paper,
-    /// The platform levels; the gangway tracks the landing point in the real top-platform frame.
+    /// The platform compensates (levels; the hexapod holds); the gangway tracks the landing point
+    /// in the real top-platform frame.
     Full,
 }
 
@@ -41,9 +44,25 @@ impl Scheme {
         }
     }
 
-    /// Whether the platform levels under this scheme (or stays locked parallel to the deck).
-    fn levels(self) -> bool {
-        matches!(self, Scheme::PlatformOnly | Scheme::Paper | Scheme::Full)
+    /// The platform's mode under this scheme on the platform `kind`: locked, levelled (the
+    /// paper's scheme on either kind, and the 3UPU/UP's compensation), or held still in the world
+    /// (the hexapod's compensation).
+    pub fn platform_mode(self, kind: PlatformKind) -> PlatformMode {
+        match (self, kind) {
+            (Scheme::None | Scheme::GangwayOnly, _) => PlatformMode::Locked,
+            (Scheme::Paper, _) | (Scheme::PlatformOnly | Scheme::Full, PlatformKind::ThreeUpuUp) => PlatformMode::Level,
+            (Scheme::PlatformOnly | Scheme::Full, PlatformKind::Hexapod) => PlatformMode::Hold,
+        }
+    }
+
+    /// The platform's mode under this scheme in `scenario`: the scenario's own for its own
+    /// scheme ([`Scheme::of`]), else [`Scheme::platform_mode`] on the scenario's platform kind.
+    fn platform_mode_in(self, scenario: &Scenario) -> PlatformMode {
+        if self == Scheme::of(scenario) {
+            scenario.platform
+        } else {
+            self.platform_mode(scenario.parameters.platform_kind)
+        }
     }
 
     /// Whether the gangway tracks the landing point under this scheme (or stays frozen).
@@ -55,9 +74,9 @@ impl Scheme {
     pub fn of(scenario: &Scenario) -> Scheme {
         match (scenario.platform, scenario.gangway) {
             (PlatformMode::Locked, GangwayMode::Frozen) => Scheme::None,
-            (PlatformMode::Level, GangwayMode::Frozen) => Scheme::PlatformOnly,
+            (PlatformMode::Level | PlatformMode::Hold, GangwayMode::Frozen) => Scheme::PlatformOnly,
             (PlatformMode::Locked, GangwayMode::Track) => Scheme::GangwayOnly,
-            (PlatformMode::Level, GangwayMode::Track) => Scheme::Full,
+            (PlatformMode::Level | PlatformMode::Hold, GangwayMode::Track) => Scheme::Full,
         }
     }
 }
@@ -94,11 +113,13 @@ pub enum Limit {
     LuffLowest,
     /// α held at alpha_max.
     LuffHighest,
+    /// The hexapod's hold reduced (towards its pose at rest) to keep every leg in its stroke.
+    HoldStroke,
 }
 
 impl Limit {
     /// Every limit, in the order [`Limits::iter`] gives them.
-    pub const ALL: [Limit; 8] = [
+    pub const ALL: [Limit; 9] = [
         Limit::TelescopeShortest,
         Limit::TelescopeLongest,
         Limit::PersonAtTip,
@@ -107,6 +128,7 @@ impl Limit {
         Limit::SlewHighest,
         Limit::LuffLowest,
         Limit::LuffHighest,
+        Limit::HoldStroke,
     ];
 
     /// How the summary names the limit.
@@ -120,17 +142,18 @@ impl Limit {
             Limit::SlewHighest => "gamma at gamma_max",
             Limit::LuffLowest => "alpha at alpha_min",
             Limit::LuffHighest => "alpha at alpha_max",
+            Limit::HoldStroke => "hold reduced to keep the legs in their strokes",
         }
     }
 
-    fn bit(self) -> u8 {
-        1 << self as u8
+    fn bit(self) -> u16 {
+        1 << self as u16
     }
 }
 
 /// The set of limits applied at one sample.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct Limits(u8);
+pub struct Limits(u16);
 
 impl Limits {
     /// No limit applied.
@@ -292,10 +315,81 @@ impl<S: Timed> Shared<S> {
     }
 }
 
-/// Whether the platform at height h0 and angles (a, b) keeps every leg within its stroke.
+/// Whether the platform at height h0 and angles (a, b) keeps every leg within its stroke (on
+/// the hexapod with tx = ty = c = 0).
 fn in_stroke<S: Timed>(machine: &Machine, a: S, b: S) -> bool {
     let p = machine.parameters();
-    machine.geometry().poses(p, [p.h0, a.re(), b.re()]).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
+    let within = |l: &f64| (p.leg_min..=p.leg_max).contains(l);
+    match machine.kind() {
+        PlatformKind::ThreeUpuUp => machine.geometry().poses(p, [p.h0, a.re(), b.re()]).lengths.iter().all(within),
+        PlatformKind::Hexapod => machine.hexapod().poses(p, [0.0, 0.0, p.h0, a.re(), b.re(), 0.0]).lengths.iter().all(within),
+    }
+}
+
+/// Whether the hexapod at coordinates `x` (tx, ty, h, a, b, c) keeps every leg within its stroke.
+fn hexapod_in_stroke<S: Timed>(machine: &Machine, x: &[S; 6]) -> bool {
+    let p = machine.parameters();
+    machine.hexapod().poses(p, x.map(|c| c.re())).lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(l))
+}
+
+/// The hexapod's held coordinates brought back towards its pose at rest (0, 0, h0, 0, 0, 0) by
+/// the largest factor (bisection) that keeps the legs in their strokes; as for the levelling,
+/// the factor's own rate is left out (an approximation, reported as a saturation).
+fn held_into_strokes<S: Timed>(machine: &Machine, x: [S; 6]) -> [S; 6] {
+    let h0 = machine.parameters().h0;
+    let scaled = |factor: f64| {
+        let mut y = x.map(|c| c * factor);
+        y[2] = (x[2] - h0) * factor + h0;
+        y
+    };
+    let (mut low, mut high) = (0.0, 1.0);
+    for _ in 0..40 {
+        let middle = 0.5 * (low + high);
+        if hexapod_in_stroke(machine, &scaled(middle)) {
+            low = middle;
+        } else {
+            high = middle;
+        }
+    }
+    scaled(low)
+}
+
+/// Where one scheme puts the top platform at one time step.
+struct TopPlacement<S: Timed> {
+    /// The platform's command for the solve.
+    command: PlatformCommand,
+    /// T's orientation in the world (T → W).
+    rotation: Matrix3<S>,
+    /// T's origin in W (m).
+    origin: Vector3<S>,
+}
+
+/// The top platform under the platform mode `mode`: levelled or locked (scaled back into the
+/// legs' strokes when needed), or, on the hexapod, held still in the world.
+fn top_placement<S: Timed>(
+    mode: PlatformMode,
+    scheme: Scheme,
+    machine: &Machine,
+    step: &Step<S>,
+    shared: &mut Shared<S>,
+    limits: &mut Limits,
+) -> Result<TopPlacement<S>, RunError> {
+    if mode == PlatformMode::Hold {
+        let mut x = held_coordinates(&step.deck_position, &step.deck_rotation, machine.parameters().h0);
+        if !hexapod_in_stroke(machine, &x) {
+            limits.insert(Limit::HoldStroke);
+            x = held_into_strokes(machine, x);
+        }
+        let [tx, ty, h, a, b, c] = x;
+        let rotation = step.deck_rotation * rotation_zxy(c, a, b);
+        let origin = step.deck_position + step.deck_rotation * Vector3::new(tx, ty, h);
+        let [tx, ty, h, a, b, c] = x.map(S::trajectory);
+        return Ok(TopPlacement { command: PlatformCommand::CommandedPose { tx, ty, h, a, b, c }, rotation, origin });
+    }
+    let (a, b) = platform_angles(mode == PlatformMode::Level, scheme, machine, step, shared, limits)?;
+    let rotation = top_rotation(step, shared, a, b);
+    let command = PlatformCommand::Commanded { h: step.h.trajectory(), a: a.trajectory(), b: b.trajectory() };
+    Ok(TopPlacement { command, rotation, origin: step.top_origin })
 }
 
 /// The platform angles (a, b) scaled back by the largest factor (bisection on the scale) that
@@ -315,16 +409,17 @@ fn scaled_into_strokes<S: Timed>(machine: &Machine, a: S, b: S) -> (S, S) {
     (a * low, b * low)
 }
 
-/// The platform angles (a, b) under `scheme`: levelled from the deck attitude, or locked
-/// parallel to the deck; scaled back into the legs' strokes when needed.
+/// The platform angles (a, b) under `scheme`: levelled from the deck attitude (`levels`), or
+/// locked parallel to the deck; scaled back into the legs' strokes when needed.
 fn platform_angles<S: Timed>(
+    levels: bool,
     scheme: Scheme,
     machine: &Machine,
     step: &Step<S>,
     shared: &mut Shared<S>,
     limits: &mut Limits,
 ) -> Result<(S, S), RunError> {
-    let (a, b) = if scheme.levels() { shared.levelling(step, scheme)? } else { (S::from(0.0), S::from(0.0)) };
+    let (a, b) = if levels { shared.levelling(step, scheme)? } else { (S::from(0.0), S::from(0.0)) };
     if shared.strokes.get_or_insert_with([a.re(), b.re()], || in_stroke(machine, a, b)) {
         return Ok((a, b));
     }
@@ -347,10 +442,10 @@ fn top_rotation<S: Timed>(step: &Step<S>, shared: &mut Shared<S>, a: S, b: S) ->
 }
 
 /// The point the gangway aims at, in T (m); for the paper's scheme in S as if T were S.
-fn aim_point<S: Timed>(scheme: Scheme, step: &Step<S>, top_rotation: &Matrix3<S>) -> Vector3<S> {
+fn aim_point<S: Timed>(scheme: Scheme, step: &Step<S>, top: &TopPlacement<S>) -> Vector3<S> {
     match scheme {
         Scheme::Paper => step.deck_rotation.transpose() * (step.landing - step.deck_position) - Vector3::new(S::from(0.0), S::from(0.0), step.h),
-        _ => top_rotation.transpose() * (step.landing - step.top_origin),
+        _ => top.rotation.transpose() * (step.landing - top.origin),
     }
 }
 
@@ -439,16 +534,15 @@ fn scheme_sample<S: Timed>(
     let p = machine.parameters();
     let t = step.t;
     let mut limits = Limits::NONE;
-    let (a, b) = platform_angles(scheme, machine, step, shared, &mut limits)?;
-    let rotation = top_rotation(step, shared, a, b);
-    let target = aim_point(scheme, step, &rotation);
+    let top = top_placement(scheme.platform_mode_in(scenario), scheme, machine, step, shared, &mut limits)?;
+    let target = aim_point(scheme, step, &top);
     let mut joints = commanded_joints(scheme, p, step, memory, &target)?;
     hold_within_ranges(p, &mut joints, &mut limits);
     let l_pp = person_on_gangway(scenario, t, joints[2], &mut limits);
     let state = State {
         t,
         deck: step.deck,
-        platform: PlatformCommand::Commanded { h: step.h.trajectory(), a: a.trajectory(), b: b.trajectory() },
+        platform: top.command,
         gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
     };
     let forces = match output {
@@ -456,7 +550,7 @@ fn scheme_sample<S: Timed>(
         Output::TipOnly => None,
     };
     let tip_in_t = tip_position(p.gangway.h_b, joints[0].value, joints[1].value, joints[2].value);
-    let tip = step.top_origin.map(|x| x.re()) + rotation.map(|x| x.re()) * tip_in_t;
+    let tip = top.origin.map(|x| x.re()) + top.rotation.map(|x| x.re()) * tip_in_t;
     let tip_error = tip - step.landing.map(|x| x.re());
     // Every number of the sample is finite (the forces are checked by the solve), or the run stops.
     let tip_columns = [("tip_error_x", tip_error.x), ("tip_error_y", tip_error.y), ("tip_error_z", tip_error.z)];

@@ -8,10 +8,24 @@ use serde_json::{json, Value};
 use super::schema::Scenario;
 use super::simulation::{Limit, Sample, Scheme};
 use crate::duty::Duty;
-use crate::machine::Parameters;
+use crate::machine::{Parameters, PlatformKind};
 
-/// The forces summarised in `summary.json`, by output column.
+/// The forces summarised in `summary.json` for the 3UPU/UP, by output column.
 pub(super) const FORCES: [&str; 14] = ["T1", "T2", "F4", "F5", "F_pp", "F1", "F2", "F3", "load_fx", "load_fy", "load_fz", "load_mx", "load_my", "load_mz"];
+
+/// The forces summarised in `summary.json` for the hexapod: its six legs in place of three.
+const HEXAPOD_FORCES: [&str; 17] = [
+    "T1", "T2", "F4", "F5", "F_pp", "F_leg1", "F_leg2", "F_leg3", "F_leg4", "F_leg5", "F_leg6", "load_fx", "load_fy", "load_fz", "load_mx",
+    "load_my", "load_mz",
+];
+
+/// The forces summarised in `summary.json` on the platform `kind`, by output column.
+pub(super) fn forces_of(kind: PlatformKind) -> &'static [&'static str] {
+    match kind {
+        PlatformKind::ThreeUpuUp => &FORCES,
+        PlatformKind::Hexapod => &HEXAPOD_FORCES,
+    }
+}
 
 /// Minimum, maximum, mean, RMS and time of the peak (largest magnitude) of one series.
 ///

@@ -74,3 +74,16 @@ pub fn top_origin_acceleration(
     let (origin, rotation) = top_pose(&deck, h, a, b);
     (origin.map(|x| x.eps1eps2), rotation.map(|x| x.re))
 }
+
+/// The hexapod's top platform T in W: its origin `p_S + R_S·(tx, ty, h)` and orientation
+/// `R_S·Rz(c)·Rx(a)·Ry(b)`, for `x = [tx, ty, h, a, b, c]`.
+pub fn hexapod_top_pose<S: DualNum<Primitive = f64> + Copy>(deck: &[S; 6], x: &[S; 6]) -> (Vector3<S>, Matrix3<S>) {
+    let (position, rotation) = deck_pose(deck);
+    (position + rotation * Vector3::new(x[0], x[1], x[2]), rotation * rz(x[5]) * rx(x[3]) * ry(x[4]))
+}
+
+/// The gangway's tip in W on the hexapod, for the deck `pose`, the platform's `x` and the joints.
+pub fn hexapod_tip_in_world(pose: &[f64; 6], x: &[f64; 6], h_b: f64, [gamma, alpha, l5]: [f64; 3]) -> Vector3<f64> {
+    let (origin, rotation) = hexapod_top_pose(pose, x);
+    origin + rotation * tip_in_top(h_b, gamma, alpha, l5)
+}
