@@ -1,9 +1,11 @@
-//! One full state solved (levelling, platform motion, gangway dynamics, load, leg forces), and
+//! One full state solved (levelling, platform motion, gangway dynamics, load, leg forces) on the
+//! 3UPU/UP and on the hexapod (levelling, and holding its top platform still in the world), and
 //! the streaming CSV solve per row.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use gangway::machine::PlatformKind;
 use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
 
 fn state() -> State {
@@ -32,6 +34,16 @@ fn solve(c: &mut Criterion) {
         c.bench_function(&format!("solve one state ({})", load.name()), |b| {
             b.iter(|| machine.solve(black_box(&s), load).expect("solvable"))
         });
+    }
+    // The hexapod of models/scenarios/transfer-hexapod.toml on the same deck motion.
+    let hexapod = Machine::new(Parameters { platform_kind: PlatformKind::Hexapod, h0: 1.2, leg_min: 0.40, leg_max: 2.05, ..Parameters::default() });
+    for (mode, platform) in [("level", PlatformCommand::Level { h: [1.2, 0.0, 0.0].into() }), ("hold", PlatformCommand::Hold)] {
+        let state = State { platform, ..s };
+        for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
+            c.bench_function(&format!("solve one hexapod state ({mode}, {})", load.name()), |b| {
+                b.iter(|| hexapod.solve(black_box(&state), load).expect("solvable"))
+            });
+        }
     }
     // The CSV path in memory: parsing, solving and formatting per row.
     let mut input = String::from("t,surge,sway,heave,roll,pitch,yaw,roll_d,pitch_d,heave_d,heave_dd,gamma,gamma_d,alpha,alpha_d,l5,l_pp,l_pp_d,m_pp\n");

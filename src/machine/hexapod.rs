@@ -52,10 +52,9 @@ impl HexapodGeometry {
     pub fn poses<S: DualNum<Primitive = f64> + Copy>(&self, p: &Parameters, x: [S; 6]) -> Poses<S, 6> {
         let [tx, ty, h, a, b, c] = x;
         let rotation = rotation_zxy(c, a, b);
-        // `R·v` for a constant v, as scalar multiples of R's columns (cheaper on dual numbers).
-        let rotate = |v: &Vector3<f64>| -> Vector3<S> {
-            Vector3::from_fn(|r, _| rotation[(r, 0)] * v.x + rotation[(r, 1)] * v.y + rotation[(r, 2)] * v.z)
-        };
+        // `R·v` for a top joint v, as scalar multiples of R's columns (cheaper on dual numbers);
+        // the top joints lie in T's plane (v.z = 0).
+        let rotate = |v: &Vector3<f64>| -> Vector3<S> { Vector3::from_fn(|r, _| rotation[(r, 0)] * v.x + rotation[(r, 1)] * v.y) };
         let origin = Vector3::new(tx, ty, h);
         let top_centre = origin + rotation.column(2).map(|c| c * p.top_cg_z);
         let vectors: [Vector3<S>; 6] =
@@ -125,6 +124,16 @@ impl HexapodGeometry {
     /// bodies' wrenches and the gangway's load over the virtual displacements of the six
     /// coordinates with the deck fixed, at orientation `r` (`R_ST`), angle `c` (rad), leg lengths
     /// (m) and unit axes (in S).
+    ///
+    /// A virtual displacement of X moves T by a lift λ and a turn τ, and each top joint by
+    /// `δL_i = λ + τ × r_i` (`r_i = R_ST·T_i`). A leg's parts then move with it: the axis by
+    /// `δs = (I − s·sᵀ)·δL/l`, the lower centre by `d_leg_lower·δs`, the upper by
+    /// `δL − d_leg_upper·δs`, both turning by `s × δs`. So a leg's virtual work is `g_i·δL_i`
+    /// with `g_i = f_upper + (I − s·sᵀ)·w/l` and `w = d_leg_lower·f_lower − d_leg_upper·f_upper +
+    /// (m_lower + m_upper) × s`: a force `g_i` at the top joint, whose work over all six
+    /// coordinates is that of the wrench (Σ g_i, Σ r_i × g_i) over (λ, τ). The same for the
+    /// top platform (its force at its centre) and the load (at T's origin), then one projection
+    /// on each coordinate's lift and turn.
     #[allow(clippy::too_many_arguments)]
     fn virtual_work(
         &self,
@@ -136,33 +145,24 @@ impl HexapodGeometry {
         wrenches: &BodyWrenches<6>,
         load: &Wrench,
     ) -> (Matrix6<f64>, Vector6<f64>) {
-        let load_force = r * load.force;
-        let load_moment = r * load.moment;
-        let top = wrenches.top;
-        let (turns, lifts) = virtual_motions(r, c);
-        let top_joints = self.joints.top_joints.map(|joint| r * joint);
+        let (turns, _) = virtual_motions(r, c);
         let top_offset = r * Vector3::new(0.0, 0.0, p.top_cg_z);
-        let reciprocal_lengths = lengths.map(f64::recip);
-        let mut jacobian = Matrix6::zeros();
-        let mut generalized = Vector6::zeros();
-        for k in 0..6 {
-            let (turn, lift) = (turns[k], lifts[k]);
-            let mut work = top.0.dot(&(lift + turn.cross(&top_offset))) + top.1.dot(&turn);
-            for i in 0..6 {
-                let s = axes[i];
-                // δL_i: the top joint's displacement (the base joint's is nil with the deck fixed).
-                let leg_change = lift + turn.cross(&top_joints[i]);
-                jacobian[(i, k)] = s.dot(&leg_change);
-                let axis_change = (leg_change - s * s.dot(&leg_change)) * reciprocal_lengths[i];
-                let leg_turn = s.cross(&axis_change);
-                let [lower, upper] = wrenches.legs[i];
-                work += lower.0.dot(&(axis_change * p.d_leg_lower)) + lower.1.dot(&leg_turn);
-                work += upper.0.dot(&(leg_change - axis_change * p.d_leg_upper)) + upper.1.dot(&leg_turn);
-            }
-            work += load_force.dot(&lift) + load_moment.dot(&turn);
-            generalized[k] = work;
+        let (top_force, top_moment) = wrenches.top;
+        // The resultant (force, and moment about T's origin, in S) whose work over T's lift and
+        // turn is the virtual work of every body and the load.
+        let mut force = top_force + r * load.force;
+        let mut moment = top_moment + top_offset.cross(&top_force) + r * load.moment;
+        for i in 0..6 {
+            let s = axes[i];
+            let [lower, upper] = wrenches.legs[i];
+            let w = lower.0 * p.d_leg_lower - upper.0 * p.d_leg_upper + (lower.1 + upper.1).cross(&s);
+            let g = upper.0 + (w - s * s.dot(&w)) * lengths[i].recip();
+            force += g;
+            moment += (r * self.joints.top_joints[i]).cross(&g);
         }
-        (jacobian, generalized)
+        // The lifts are S's axes, so the first three are the force's components.
+        let generalized = Vector6::new(force.x, force.y, force.z, moment.dot(&turns[3]), moment.dot(&turns[4]), moment.dot(&turns[5]));
+        (self.joints.jacobian(r, c, axes), generalized)
     }
 }
 

@@ -67,10 +67,20 @@ impl HexapodJoints {
     /// The actuator Jacobian `J_q = ∂l/∂X` in closed form: row i is leg i, columns tx, ty, h (m/m)
     /// and a, b, c (m/rad); `∂l_i/∂X_k = s_i·(lift_k + turn_k × R_ST·T_i)` for the unit axes `axes`
     /// (in S), the orientation `rotation` (`R_ST`) and the angle c (rad).
+    ///
+    /// Since `s·(λ + τ × r) = s·λ + (r × s)·τ` and the lifts are the axes of S, row i is
+    /// `(s_i, (r_i × s_i)·τ_a, (r_i × s_i)·τ_b, (r_i × s_i)·z_S)` with `r_i = R_ST·T_i`.
     pub fn jacobian(&self, rotation: &Matrix3<f64>, c: f64, axes: &[Vector3<f64>; 6]) -> Matrix6<f64> {
-        let (turns, lifts) = virtual_motions(rotation, c);
-        let top_joints = self.top_joints.map(|joint| rotation * joint);
-        Matrix6::from_fn(|i, k| axes[i].dot(&(lifts[k] + turns[k].cross(&top_joints[i]))))
+        let (turns, _) = virtual_motions(rotation, c);
+        let mut jacobian = Matrix6::zeros();
+        for (i, s) in axes.iter().enumerate() {
+            let moment = (rotation * self.top_joints[i]).cross(s);
+            let row = [s.x, s.y, s.z, moment.dot(&turns[3]), moment.dot(&turns[4]), moment.z];
+            for (k, entry) in row.into_iter().enumerate() {
+                jacobian[(i, k)] = entry;
+            }
+        }
+        jacobian
     }
 
     /// The leg vectors `L_i` (in S, m) with T level at (0, 0, h0) above the deck.
@@ -145,6 +155,17 @@ mod tests {
         assert!((length - 0.725).abs() < 5e-3, "{length}");
         assert_eq!(joints.check_at_rest(0.5, 0.4, 0.65, 0.55, 0.80), Ok(()));
         assert!(matches!(joints.check_at_rest(0.5, 0.4, 0.65, 0.55, 0.70), Err(HexapodRestError::RestOutsideStroke { .. })));
+    }
+
+    #[test]
+    fn the_jacobians_rows_are_each_legs_change_over_every_lift_and_turn() {
+        // ∂l_i/∂X_k = s_i·(λ_k + τ_k × R_ST·T_i), formed in full.
+        let joints = defaults();
+        let (c, rotation) = (0.2, nalgebra::Rotation3::from_euler_angles(0.1, -0.05, 0.2).into_inner());
+        let axes: [Vector3<f64>; 6] = std::array::from_fn(|i| Vector3::new(0.1 * i as f64, -0.3, 1.0).normalize());
+        let (turns, lifts) = virtual_motions(&rotation, c);
+        let full = Matrix6::from_fn(|i, k| axes[i].dot(&(lifts[k] + turns[k].cross(&(rotation * joints.top_joints[i])))));
+        assert!((joints.jacobian(&rotation, c, &axes) - full).norm() < 1e-15);
     }
 
     #[test]

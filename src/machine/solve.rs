@@ -149,12 +149,11 @@ impl Forces {
             ("load_mz", moment.z),
         ];
         let tail = [("l4_d", self.cylinder_rate), ("a", self.platform_angles[0]), ("b", self.platform_angles[1])];
-        let per_leg = |names: &'static [&'static str], values: PerLeg| names.iter().copied().zip(values.iter().copied().collect::<Vec<_>>());
         head.into_iter()
-            .chain(per_leg(kind.leg_force_columns(), self.legs))
-            .chain(per_leg(kind.leg_length_columns(), self.leg_lengths))
+            .chain(per_leg(kind.leg_force_columns(), &self.legs))
+            .chain(per_leg(kind.leg_length_columns(), &self.leg_lengths))
             .chain(load)
-            .chain(per_leg(kind.leg_rate_columns(), self.leg_rates))
+            .chain(per_leg(kind.leg_rate_columns(), &self.leg_rates))
             .chain(tail)
             .find(|(_, x)| !x.is_finite())
             .map(|(name, _)| name)
@@ -164,6 +163,11 @@ impl Forces {
     pub fn kind(&self) -> PlatformKind {
         PlatformKind::with_legs(self.legs.len())
     }
+}
+
+/// Each leg's value with its column's name.
+fn per_leg<'a>(names: &'static [&'static str], values: &'a [f64]) -> impl Iterator<Item = (&'static str, f64)> + 'a {
+    names.iter().copied().zip(values.iter().copied())
 }
 
 /// A state that cannot be solved.
