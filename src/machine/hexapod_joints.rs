@@ -107,7 +107,7 @@ impl HexapodJoints {
         let lengths = legs.map(|l| l.norm());
         let axes: [Vector3<f64>; 6] = std::array::from_fn(|i| legs[i] / lengths[i]);
         let condition = condition_of_six(&self.jacobian(&Matrix3::identity(), 0.0, &axes));
-        if !(condition <= MAX_CONDITION) {
+        if condition > MAX_CONDITION {
             return Err(HexapodRestError::SingularAtRest { condition });
         }
         if let Some(length) = lengths.into_iter().find(|l| !(leg_min..=leg_max).contains(l)) {
