@@ -13,7 +13,7 @@ use super::scatter::ScatterPeriods;
 use super::study::Study;
 use crate::io::{NumberRows, Staging, StagingError};
 use crate::machine::readable_number;
-use crate::scenario::{GangwayMode, PlatformMode};
+use crate::scenario::GangwayMode;
 
 /// A study that could not be run or written; nothing is left in the output directory.
 #[derive(Debug, Error)]
@@ -142,10 +142,7 @@ pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value 
         })
         .collect();
     let limits: serde_json::Map<String, Value> = study.limits.iter().map(|(c, l)| (c.name().to_owned(), json!({ "limit": l, "unit": c.unit() }))).collect();
-    let platform = match study.platform {
-        PlatformMode::Level => "level",
-        PlatformMode::Locked => "locked",
-    };
+    let platform = study.platform.name();
     let gangway = match study.gangway {
         GangwayMode::Track => "track",
         GangwayMode::Frozen => "frozen",

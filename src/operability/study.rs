@@ -13,7 +13,7 @@ use toml::Spanned;
 
 use super::criteria::Criterion;
 use super::scatter::{Scatter, ScatterPeriods};
-use crate::machine::{read_text_file, LoadModel, Parameters};
+use crate::machine::{read_text_file, LoadModel, Parameters, PlatformKind};
 use crate::scenario::{GangwayMode, Person, PlatformMode, MAX_FREQUENCIES, MAX_STEPS};
 use crate::sea::{Amplitudes, SpectrumKind, Spreading};
 use crate::vessel::Vessel;
@@ -47,7 +47,7 @@ struct StudySpec {
     parameters: Option<Spanned<toml::Table>>,
     #[serde(default)]
     load: Option<Spanned<String>>,
-    platform: PlatformMode,
+    platform: Spanned<PlatformMode>,
     gangway: GangwayMode,
     landing: Spanned<[f64; 3]>,
     #[serde(default)]
@@ -152,6 +152,10 @@ impl Study {
                 Parameters::from_toml(&file, &toml_text).map_err(|e| text.error(table.span(), format!("[parameters]: {e}")))?
             }
         };
+        if *spec.platform.get_ref() == PlatformMode::Hold && parameters.platform_kind != PlatformKind::Hexapod {
+            let message = format!("`platform = \"hold\"` is the 6ups hexapod's: the {} platform cannot hold its top still in the world", parameters.platform_kind);
+            return Err(text.error(spec.platform.span(), message));
+        }
         let load = match &spec.load {
             Some(name) => name.get_ref().parse().map_err(|e: crate::machine::UnknownLoadModel| text.error(name.span(), e.to_string()))?,
             None => LoadModel::Full,
@@ -239,7 +243,7 @@ impl Study {
             p_base: Vector3::from(p_base),
             parameters,
             load,
-            platform: spec.platform,
+            platform: *spec.platform.get_ref(),
             gangway: spec.gangway,
             landing,
             person,
