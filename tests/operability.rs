@@ -1,0 +1,133 @@
+//! Operability studies: operable far inside the limits and not far outside, utilisation rising
+//! with Hs, a limit removed removing its column, the same results on one and two threads, and
+//! impossible studies refused with the key or the row.
+
+#[path = "common/vessels.rs"]
+mod vessels;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use gangway::operability::{run_study, Criterion, Outcome, Study};
+use vessels::{frequencies, hull_like, write_vessel};
+
+fn scratch(case: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("gangway-operability-{}-{case}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const SCATTER: &str = "# A small test table (occurrences)\nhs,6.0,8.0,10.0\n0.02,5,10,5\n0.1,10,20,10\n0.4,5,10,5\n1.6,1,2,0\n";
+
+const LIMITS: &str = "[limits]\nleg_stroke = 1.0\nleg_force = 3000.0\ntelescope_stroke = 1.0\ntip_error = 0.02\n";
+
+fn study_text(limits: &str) -> String {
+    format!(
+        r#"description = "test study"
+vessel = "hull.toml"
+p_base = [0.0, 0.0, 0.0]
+platform = "level"
+gangway = "track"
+landing = [2.3, 0.3, 1.0]
+scatter = "scatter.csv"
+scatter_periods = "tp"
+headings_deg = [180.0, 210.0]
+spectrum = "jonswap"
+duration = 40.0
+time_step = 0.05
+seeds = [3]
+frequencies = 64
+max_tail_energy = 0.05
+
+{limits}"#
+    )
+}
+
+/// A study directory with the test vessel, the scatter `scatter` and the study `text`.
+fn study_in(dir: &Path, scatter: &str, text: &str) -> PathBuf {
+    write_vessel(dir, "hull", &frequencies(0.05, 6.0, 80), 15.0, hull_like);
+    std::fs::write(dir.join("scatter.csv"), scatter).unwrap();
+    let file = dir.join("study.toml");
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
+fn utilisation(study: &Study, outcome: &Outcome, criterion: Criterion) -> f64 {
+    let Outcome::Evaluated { utilisations, .. } = outcome else { panic!("{outcome:?}") };
+    utilisations[study.limits.iter().position(|(c, _)| *c == criterion).unwrap()]
+}
+
+#[test]
+fn small_seas_are_operable_large_ones_are_not_and_utilisation_rises_with_hs() {
+    let dir = scratch("column");
+    let study = Study::load(&study_in(&dir, SCATTER, &study_text(LIMITS))).unwrap();
+    let result = run_study(&study, Some(2), &|| {}).unwrap();
+    assert_eq!(result.skipped_zero, 1);
+    let at = |heading: f64, hs: f64, tp: f64| &result.cells.iter().find(|(c, _)| c.heading_deg == heading && c.hs == hs && c.tp == tp).unwrap().1;
+    assert!(at(180.0, 0.02, 8.0).operable(), "{:?}", at(180.0, 0.02, 8.0));
+    assert!(!at(210.0, 1.6, 8.0).operable());
+    // Up a column (Tp 8 s, 210°) the utilisations rise with Hs (the tip error of full
+    // compensation stays round-off there).
+    for criterion in [Criterion::LegStroke, Criterion::LegForce, Criterion::TelescopeStroke] {
+        let column: Vec<f64> = [0.02, 0.1, 0.4].iter().map(|hs| utilisation(&study, at(210.0, *hs, 8.0), criterion)).collect();
+        assert!(column.windows(2).all(|w| w[1] > w[0]), "{criterion:?}: {column:?}");
+    }
+    // Workability: the operable cells' occurrence over the table's total (98).
+    let operable: f64 = result.cells.iter().filter(|(c, o)| c.heading_deg == 180.0 && o.operable()).map(|(c, _)| c.probability).sum();
+    assert!((result.workability(180.0) - operable).abs() < 1e-15 && operable > 0.0 && operable < 1.0);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_same_study_gives_the_same_numbers_on_one_and_two_threads() {
+    let dir = scratch("threads");
+    let study = Study::load(&study_in(&dir, SCATTER, &study_text(LIMITS))).unwrap();
+    let (one, two) = (run_study(&study, Some(1), &|| {}).unwrap(), run_study(&study, Some(2), &|| {}).unwrap());
+    assert_eq!(one.cells, two.cells);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_command_writes_its_outputs_and_a_limit_removed_removes_its_column() {
+    let dir = scratch("outputs");
+    let file = study_in(&dir, SCATTER, &study_text(LIMITS));
+    let out = dir.join("out");
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["operability", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    for name in ["operability.csv", "summary.json", "operability_180.svg", "operability_210.svg", "workability.svg"] {
+        assert!(out.join(name).is_file(), "{name}");
+    }
+    let csv = std::fs::read_to_string(out.join("operability.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert_eq!(header, "heading_deg,hs,tp,probability,operable,binding,utilisation_leg_stroke,utilisation_leg_force,utilisation_telescope_stroke,utilisation_tip_error");
+    assert_eq!(csv.lines().count(), 1 + 2 * 11);
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(summary["workability"]["best"].as_f64().unwrap() >= summary["workability"]["210"].as_f64().unwrap());
+    assert_eq!(summary["inputs"]["scatter_source"], "A small test table (occurrences)");
+    // Without leg_force, its column is gone and nothing else changes.
+    std::fs::write(&file, study_text(&LIMITS.replace("leg_force = 3000.0\n", ""))).unwrap();
+    let out2 = dir.join("out2");
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["operability", file.to_str().unwrap(), "--out", out2.to_str().unwrap()]).output().unwrap();
+    assert!(run.status.success());
+    let without = std::fs::read_to_string(out2.join("operability.csv")).unwrap();
+    assert_eq!(without.lines().next().unwrap(), header.replace(",utilisation_leg_force", ""));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn impossible_studies_are_refused_with_the_key_or_the_row() {
+    let dir = scratch("bad");
+    let error = |scatter: &str, text: &str| Study::load(&study_in(&dir, scatter, text)).unwrap_err().to_string();
+    let good = study_text(LIMITS);
+    assert!(error(&SCATTER.replace("0.1,10,20,10", "0.1,10,-20,10"), &good).contains("scatter.csv:4: occurrence -20 at period 8 s is negative"));
+    assert!(error("hs,6.0,8.0\n0.1,0,0\n0.2,0,0\n", &good).contains("the occurrences sum to 0"));
+    assert!(error(&SCATTER.replace("0.4,5,10,5", "0.05,5,10,5"), &good).contains("scatter.csv:5: hs = 0.05 m: the Hs column must be positive and increasing"));
+    assert!(error("hs,8.0,6.0\n0.1,1,1\n", &good).contains("scatter.csv:1: the periods"));
+    assert!(error(SCATTER, &good.replace("[180.0, 210.0]", "[180.0, 360.0]")).contains("study.toml:9: heading 360° is outside [0, 360)"));
+    assert!(error(SCATTER, &good.replace("leg_force = 3000.0", "leg_force = 0.0")).contains("study.toml:19: `limits.leg_force` must be positive"));
+    assert!(error(SCATTER, &good.replace("leg_force = 3000.0", "leg_grip = 3.0")).contains("unknown criterion `leg_grip`"));
+    assert!(error(SCATTER, &good.replace("platform = \"level\"", "platform = \"hold\"")).contains("study.toml:4: `platform = \"hold\"` is the 6ups hexapod's"));
+    assert!(error(SCATTER, &good.replace("seeds = [3]", "seeds = []")).contains("`seeds` needs one or more seeds"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
