@@ -87,6 +87,24 @@ impl State {
         std::iter::once(("t", self.t)).chain(ship).chain(platform).chain(gangway).chain(std::iter::once(("m_pp", g.m_pp)))
     }
 
+    /// Whether every input is finite: [`State::inputs`]' check without forming the list (the
+    /// per-step path of a run; the list names the first that is not).
+    pub fn all_finite(&self) -> bool {
+        let d = &self.deck;
+        let platform = match self.platform {
+            PlatformCommand::Level { h } => h.is_finite(),
+            PlatformCommand::Commanded { h, a, b } => h.is_finite() && a.is_finite() && b.is_finite(),
+            PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => [tx, ty, h, a, b, c].iter().all(|x| x.is_finite()),
+            PlatformCommand::Hold => true,
+        };
+        let g = &self.gangway;
+        self.t.is_finite()
+            && d.pose.iter().chain(&d.rate).chain(&d.acceleration).all(|x| x.is_finite())
+            && platform
+            && [g.gamma, g.alpha, g.l5, g.l_pp].iter().all(|x| x.is_finite())
+            && g.m_pp.is_finite()
+    }
+
     /// The input of largest magnitude (time excluded) and its value.
     fn largest_input(&self) -> (&'static str, f64) {
         self.inputs().skip(1).fold(("t", 0.0), |best, (name, x)| if x.abs() > best.1.abs() { (name, x) } else { best })
@@ -456,7 +474,8 @@ impl Machine {
     fn check_ranges(&self, state: &State) -> Result<(), SolveError> {
         let p = &self.parameters;
         let g = &state.gangway;
-        if let Some((quantity, _)) = state.inputs().find(|(_, x)| !x.is_finite()) {
+        if !state.all_finite() {
+            let quantity = state.inputs().find(|(_, x)| !x.is_finite()).map_or("t", |(q, _)| q);
             return Err(SolveError::NonFinite { quantity });
         }
         if !(p.l5_min..=p.l5_max).contains(&g.l5.value) {
@@ -481,5 +500,40 @@ impl Machine {
         let pose = self.geometry.poses(p, x);
         Self::check_strokes(p, pose.lengths.iter().map(|l| l.re))?;
         Ok((x, pose))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_finite_agrees_with_the_named_check_for_each_kind_of_input() {
+        let good = State::still(0.65, GangwayState { l5: Trajectory::at_rest(2.2), l_pp: Trajectory::at_rest(1.0), m_pp: 80.0, ..Default::default() });
+        assert!(good.all_finite() && good.inputs().all(|(_, x)| x.is_finite()));
+        let mut cases = Vec::new();
+        let mut s = good;
+        s.deck.acceleration[4] = f64::NAN;
+        cases.push(s);
+        let mut s = good;
+        s.gangway.l_pp.rate = f64::INFINITY;
+        cases.push(s);
+        let mut s = good;
+        s.platform = PlatformCommand::CommandedPose {
+            tx: Trajectory::at_rest(0.0),
+            ty: Trajectory::new(0.0, f64::NAN, 0.0),
+            h: Trajectory::at_rest(0.65),
+            a: Trajectory::at_rest(0.0),
+            b: Trajectory::at_rest(0.0),
+            c: Trajectory::at_rest(0.0),
+        };
+        cases.push(s);
+        let mut s = good;
+        s.gangway.m_pp = f64::NEG_INFINITY;
+        cases.push(s);
+        for state in cases {
+            assert!(!state.all_finite());
+            assert!(state.inputs().any(|(_, x)| !x.is_finite()));
+        }
     }
 }

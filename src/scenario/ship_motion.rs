@@ -98,11 +98,13 @@ impl SeaMotion {
     /// The realised peak period (s) and the width (rad/s) of the bands it was found with: where
     /// the record's elevation periodogram, averaged over a sliding band 5 % of the record's mean
     /// frequency m₁/m₀ wide, is largest. A narrower band would find the noise of a flat-topped
-    /// spectrum (Pierson–Moskowitz falls 1 % within 3 % of its peak).
+    /// spectrum (Pierson–Moskowitz falls 1 % within 3 % of its peak). The periodogram takes the
+    /// record's first 2ᵃ·3ᵇ·5ᶜ samples, as many as it has (a run's steps are such a number).
     pub fn realised_tp(&self) -> (f64, f64) {
         let record = self.record();
-        let n = record.len();
-        let mut buffer: Vec<Complex64> = record.elevations().map(|e| Complex64::new(e, 0.0)).collect();
+        // The longest 2ᵃ·3ᵇ·5ᶜ samples of the record, which the FFT transforms fast.
+        let n = largest_smooth_length(record.len());
+        let mut buffer: Vec<Complex64> = record.elevations().take(n).map(|e| Complex64::new(e, 0.0)).collect();
         FftPlanner::new().plan_fft_forward(n).process(&mut buffer);
         let bin = std::f64::consts::TAU / (n as f64 * self.components.time_step);
         let power: Vec<f64> = buffer[..=n / 2].iter().map(|x| x.norm_sqr()).collect();
@@ -158,6 +160,25 @@ impl SeaMotion {
     }
 }
 
+/// The largest 2ᵃ·3ᵇ·5ᶜ at most `n` (n ≥ 1).
+fn largest_smooth_length(n: usize) -> usize {
+    let mut best = 1;
+    let mut p2 = 1usize;
+    while p2 <= n {
+        let mut p3 = p2;
+        while p3 <= n {
+            let mut p5 = p3;
+            while p5 * 5 <= n {
+                p5 *= 5;
+            }
+            best = best.max(p5);
+            p3 *= 3;
+        }
+        p2 *= 2;
+    }
+    best
+}
+
 impl ShipMotion {
     /// The deck's motion at step `step` of `time_step` (s).
     pub fn deck(&self, step: u64, time_step: f64) -> DeckMotion {
@@ -177,5 +198,19 @@ impl ShipMotion {
             ShipMotion::Sinusoids(_) => None,
             ShipMotion::Sea(sea) => Some(sea),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_largest_smooth_length_is_the_largest_product_of_two_three_and_five() {
+        assert_eq!(largest_smooth_length(1), 1);
+        assert_eq!(largest_smooth_length(216_001), 216_000);
+        assert_eq!(largest_smooth_length(1_080_001), 1_080_000);
+        assert_eq!(largest_smooth_length(17), 16);
+        assert_eq!(largest_smooth_length(7), 6);
     }
 }

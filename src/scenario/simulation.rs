@@ -554,7 +554,8 @@ fn scheme_sample<S: Timed>(
     let tip_error = tip - step.landing.map(|x| x.re());
     // Every number of the sample is finite (the forces are checked by the solve), or the run stops.
     let tip_columns = [("tip_error_x", tip_error.x), ("tip_error_y", tip_error.y), ("tip_error_z", tip_error.z)];
-    if let Some((quantity, _)) = state.inputs().chain(tip_columns).find(|(_, x)| !x.is_finite()) {
+    let finite = state.all_finite() && tip_error.iter().all(|x| x.is_finite());
+    if let Some((quantity, _)) = (!finite).then(|| state.inputs().chain(tip_columns).find(|(_, x)| !x.is_finite())).flatten() {
         return Err(RunError::NonFinite { t, scheme: scheme.name(), quantity });
     }
     Ok(Sample { state, forces, tip_error, limits })
