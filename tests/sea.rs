@@ -238,9 +238,11 @@ fn a_vessel_that_heaves_with_the_water_puts_the_deck_on_the_elevation_and_solve_
     let column = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("{name}"));
     let (heave, elevation) = (column("heave"), column("wave_elevation"));
     for row in &rows {
-        assert_eq!(row[heave], row[elevation]);
+        // The same sum, through FFTs that pair it with different series: equal to round-off.
+        assert!((row[heave] - row[elevation]).abs() <= 1e-13, "{} against {}", row[heave], row[elevation]);
+        // Nothing else moves: zero, to the round-off of the FFTs that pair each series with another.
         for other in ["surge", "sway", "roll", "pitch", "yaw", "roll_dd", "surge_d"] {
-            assert_eq!(row[column(other)], 0.0);
+            assert!(row[column(other)].abs() <= 1e-13, "{other}: {}", row[column(other)]);
         }
     }
     // The run's states through `gangway solve` give its forces to round-off.

@@ -160,9 +160,10 @@ impl Components {
         // directions dealt out over each block of consecutive frequencies in a seeded order.
         let count = settings.frequencies * directions.len();
         let spacing = (high - low) / count as f64;
-        // The grid at most half the spacing, so that snapped frequencies stay distinct and within
-        // the band, and the record at least the run.
-        let needed = (2.0 * TAU / (spacing * time_step)).ceil() as usize;
+        // The grid step at most the spacing, so that the nominal frequencies, half a spacing
+        // inside the band and a spacing apart, snap to distinct multiples within the band; and
+        // the record at least the run.
+        let needed = (TAU / (spacing * time_step)).ceil() as usize;
         let grid_size = smooth_length(needed.max(steps as usize + 1));
         let grid_step = TAU / (grid_size as f64 * time_step);
         let mut random = SplitMix64::new(settings.seed);
@@ -175,7 +176,8 @@ impl Components {
             }
             let (direction, weight) = directions[order[slot]];
             let nominal = low + (i as f64 + 0.5) * spacing;
-            let grid_index = (nominal / grid_step).round() as u64;
+            // Distinct even where rounding meets a tie between two neighbours.
+            let grid_index = ((nominal / grid_step).round() as u64).max(frequencies.last().map_or(0, |f: &FrequencyComponent| f.grid_index + 1));
             let omega = grid_index as f64 * grid_step;
             let rayleigh = match settings.amplitudes {
                 Amplitudes::Deterministic => 1.0,
