@@ -117,8 +117,10 @@ fn stroke_share(length: f64, low: f64, high: f64) -> f64 {
 ///
 /// Where the levelling had to be reduced to keep the legs in their strokes, `leg_stroke` is
 /// evaluated geometrically for the full levelling the deck asked for (the legs the platform
-/// would need, beyond the stroke), so that it exceeds 1; the forces are those of the reduced
-/// command the machine can follow.
+/// would need, beyond the stroke), so that it exceeds 1; where the telescope is held at an end
+/// of its stroke, `telescope_stroke` is that of the length it would need (the held length plus
+/// or minus the tip's error, exact while the slew and luff still track). The forces are those
+/// of the commands the machine can follow.
 pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
     let p = machine.parameters();
     let mut maxima = Maxima::default();
@@ -146,7 +148,17 @@ pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
             cell_maxima.add(Criterion::SlewTorque, f.T1);
             cell_maxima.add(Criterion::LuffForce, f.F4);
             cell_maxima.add(Criterion::TelescopeForce, f.F5);
-            cell_maxima.add(Criterion::TelescopeStroke, stroke_share(sample.state.gangway.l5.value, p.l5_min, p.l5_max));
+            // With only l5 held at an end of its stroke (γ and α still tracking), the tip lies on
+            // the line to the landing point: the telescope would need |tip error| more.
+            let l5 = sample.state.gangway.l5.value;
+            let needed = if sample.limits.contains(Limit::TelescopeLongest) {
+                l5 + sample.tip_error.norm()
+            } else if sample.limits.contains(Limit::TelescopeShortest) {
+                l5 - sample.tip_error.norm()
+            } else {
+                l5
+            };
+            cell_maxima.add(Criterion::TelescopeStroke, stroke_share(needed, p.l5_min, p.l5_max));
             cell_maxima.add(Criterion::TipError, sample.tip_error.norm());
         });
         if let Err(e) = run {

@@ -467,7 +467,9 @@ fn commanded_joints<S: Timed>(
     };
     if step.number == 0 {
         let l5 = joints[2].value;
-        if !(p.l5_min..=p.l5_max).contains(&l5) {
+        // A frozen gangway keeps its first joints, which must be reachable; a tracking one starts
+        // as it goes on, its telescope held at the end of its stroke (a saturation).
+        if !scheme.tracks() && !(p.l5_min..=p.l5_max).contains(&l5) {
             return Err(RunError::OutOfReach { t, reason: format!("it needs l5 = {l5:.3} m, outside [{}, {}] m", p.l5_min, p.l5_max) });
         }
         memory.frozen = Some(joints.map(|j| j.value));
