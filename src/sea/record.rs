@@ -26,10 +26,11 @@ pub struct VesselSample {
     pub elevation: f64,
 }
 
-/// Every time step's [`VesselSample`] of a run.
+/// Every time step's [`VesselSample`] of a run, a series per channel (each transform writes its
+/// two channels' memory in order).
 #[derive(Clone, Debug)]
 pub struct SeaRecord {
-    samples: Vec<[f64; CHANNELS]>,
+    channels: Vec<Vec<f64>>,
 }
 
 /// How the record is computed.
@@ -112,21 +113,21 @@ impl SeaRecord {
 
     /// Number of samples.
     pub fn len(&self) -> usize {
-        self.samples.len()
+        self.channels[0].len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.samples.is_empty()
+        self.len() == 0
     }
 
     /// The sample of step `step` (t = step·time_step).
     pub fn sample(&self, step: usize) -> VesselSample {
-        sample_of(&self.samples[step])
+        sample_of(&std::array::from_fn(|channel| self.channels[channel][step]))
     }
 
     /// The wave elevation at O (m) of every sample.
     pub fn elevations(&self) -> impl Iterator<Item = f64> + '_ {
-        self.samples.iter().map(|s| s[ELEVATION])
+        self.channels[ELEVATION].iter().copied()
     }
 }
 
@@ -134,7 +135,7 @@ impl SeaRecord {
 /// part, each a Hermitian spectrum (c/2 at +m, c̄/2 at −m).
 fn fft_record(components: &Components, samples: usize) -> SeaRecord {
     let m = components.grid_size;
-    let mut record = vec![[0.0; CHANNELS]; samples];
+    let mut channels = vec![Vec::new(); CHANNELS];
     let fft = FftPlanner::new().plan_fft_inverse(m);
     let mut buffer = vec![Complex64::new(0.0, 0.0); m];
     let mut scratch = vec![Complex64::new(0.0, 0.0); fft.get_inplace_scratch_len()];
@@ -154,14 +155,12 @@ fn fft_record(components: &Components, samples: usize) -> SeaRecord {
             }
         }
         fft.process_with_scratch(&mut buffer, &mut scratch);
-        for (sample, value) in record.iter_mut().zip(&buffer) {
-            sample[first] = value.re;
-            if let Some(second) = pair[1] {
-                sample[second] = value.im;
-            }
+        channels[first] = buffer[..samples].iter().map(|value| value.re).collect();
+        if let Some(second) = pair[1] {
+            channels[second] = buffer[..samples].iter().map(|value| value.im).collect();
         }
     }
-    SeaRecord { samples: record }
+    SeaRecord { channels }
 }
 
 fn phasor_record(components: &Components, samples: usize) -> SeaRecord {
@@ -170,7 +169,7 @@ fn phasor_record(components: &Components, samples: usize) -> SeaRecord {
         components.frequencies.iter().map(|f| std::array::from_fn(|channel| channel_coefficient(&f.response, f.omega, channel))).collect();
     let steps: Vec<Complex64> = components.frequencies.iter().map(|f| exact_phasor(f.grid_index, 1, m)).collect();
     let mut phasors = vec![Complex64::new(1.0, 0.0); components.frequencies.len()];
-    let mut record = Vec::with_capacity(samples);
+    let mut record = vec![Vec::with_capacity(samples); CHANNELS];
     for n in 0..samples {
         if n % RESYNC_STEPS == 0 {
             for (phasor, f) in phasors.iter_mut().zip(&components.frequencies) {
@@ -183,12 +182,14 @@ fn phasor_record(components: &Components, samples: usize) -> SeaRecord {
                 *value += coefficient.re * z.re - coefficient.im * z.im;
             }
         }
-        record.push(channels);
+        for (series, value) in record.iter_mut().zip(channels) {
+            series.push(value);
+        }
         for (phasor, step) in phasors.iter_mut().zip(&steps) {
             *phasor *= step;
         }
     }
-    SeaRecord { samples: record }
+    SeaRecord { channels: record }
 }
 
 /// e^{2πi·index·n/m}, the phase reduced in integers first (exact for any n).
