@@ -13,7 +13,7 @@ use std::process::Command;
 
 use gangway::math::Trajectory;
 use gangway::scenario::{Scenario, ShipMotion};
-use gangway::sea::{deck_motion, evaluate, spreading_density, Method, SeaRecord, Spectrum, SpectrumKind, VesselSample};
+use gangway::sea::{deck_motion, deck_motion_and_rotation, evaluate, spreading_density, Method, SeaRecord, Spectrum, SpectrumKind, VesselSample};
 use gangway::vessel::Vessel;
 use nalgebra::Vector3;
 use vessels::{frequencies, heave_only, hull_like, sea_scenario, write_vessel};
@@ -209,6 +209,10 @@ fn the_rigid_body_transfer_to_the_deck_is_exact_off_the_reference_point() {
         assert!((deck.rate[k] - expected[1][k]).abs() < 1e-13);
         assert!((deck.acceleration[k] - expected[2][k]).abs() < 1e-13);
     }
+    // The rotation the transfer forms on the way is the deck's own, to the bit.
+    let sample = VesselSample { motion: [0.1, -0.2, 0.3, 0.04, -0.03, 0.02].map(|x| Trajectory::new(x, 0.5 * x, -0.7 * x)), elevation: 0.0 };
+    let (deck, rotation) = deck_motion_and_rotation(&sample, &p_base);
+    assert_eq!(rotation, deck.rotation());
     // Yaw alone turns the base about z.
     let deck = deck_motion(&rotating(5, Trajectory::new(phi, rate, 0.0)), &p_base);
     let (x, y) = (x0 * c - y0 * s, x0 * s + y0 * c);

@@ -83,6 +83,8 @@ pub trait Timed:
     fn timed(value: f64, rate: f64, acceleration: f64) -> Self;
     /// Value, first and second time derivative (zeros for a plain number's).
     fn trajectory(self) -> Trajectory;
+    /// A time jet as this scalar (a plain number keeps its value).
+    fn from_jet(x: Jet) -> Self;
 }
 
 impl Timed for f64 {
@@ -93,6 +95,10 @@ impl Timed for f64 {
     fn trajectory(self) -> Trajectory {
         Trajectory::at_rest(self)
     }
+
+    fn from_jet(x: Jet) -> f64 {
+        x.re
+    }
 }
 
 impl Timed for Jet {
@@ -102,6 +108,10 @@ impl Timed for Jet {
 
     fn trajectory(self) -> Trajectory {
         Trajectory::from(self)
+    }
+
+    fn from_jet(x: Jet) -> Jet {
+        x
     }
 }
 

@@ -4,7 +4,7 @@
 
 use std::sync::{Arc, OnceLock};
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use rustfft::num_complex::Complex64;
 use rustfft::FftPlanner;
 use serde_json::{json, Value};
@@ -12,7 +12,7 @@ use serde_json::{json, Value};
 use super::sinusoids::Motion;
 use crate::machine::DeckMotion;
 use crate::math::{acceleration, rate, Jet};
-use crate::sea::{deck_motion, Components, Method, SeaRecord, SeaState, SynthesisSettings};
+use crate::sea::{deck_motion, deck_motion_and_rotation, Components, Method, SeaRecord, SeaState, SynthesisSettings};
 use crate::vessel::Vessel;
 
 /// The deck's motion in a scenario.
@@ -79,6 +79,11 @@ impl SeaMotion {
     /// The deck's motion at step `step`.
     pub fn deck(&self, step: u64) -> DeckMotion {
         deck_motion(&self.record().sample(step as usize), &self.p_base)
+    }
+
+    /// The deck's motion at step `step` and its orientation R_S on time jets.
+    pub fn deck_and_rotation(&self, step: u64) -> (DeckMotion, Matrix3<Jet>) {
+        deck_motion_and_rotation(&self.record().sample(step as usize), &self.p_base)
     }
 
     /// The wave elevation at O (m) at step `step`.
@@ -189,6 +194,18 @@ impl ShipMotion {
                 DeckMotion { pose: jets.map(|j| j.re), rate: jets.map(rate), acceleration: jets.map(acceleration) }
             }
             ShipMotion::Sea(sea) => sea.deck(step),
+        }
+    }
+
+    /// The deck's motion at step `step` of `time_step` (s), and its orientation R_S on time jets
+    /// when forming the motion formed it too (a sea's transfer does).
+    pub fn deck_and_rotation(&self, step: u64, time_step: f64) -> (DeckMotion, Option<Matrix3<Jet>>) {
+        match self {
+            ShipMotion::Sea(sea) => {
+                let (deck, rotation) = sea.deck_and_rotation(step);
+                (deck, Some(rotation))
+            }
+            _ => (self.deck(step, time_step), None),
         }
     }
 

@@ -260,8 +260,10 @@ struct Step<S: Timed> {
 impl<S: Timed> Step<S> {
     fn new(scenario: &Scenario, p: &Parameters, number: u64) -> Step<S> {
         let t = number as f64 * scenario.time_step;
-        let deck = scenario.deck(number);
-        let (deck_position, deck_rotation) = (deck.position_as::<S>(), deck.rotation_as::<S>());
+        // A sea's transfer forms the deck's rotation on jets already: the same numbers.
+        let (deck, rotation) = scenario.ship.deck_and_rotation(number, scenario.time_step);
+        let deck_position = deck.position_as::<S>();
+        let deck_rotation = rotation.map_or_else(|| deck.rotation_as::<S>(), |r| r.map(S::from_jet));
         let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
         let h = S::from(p.h0);
         let top_origin = deck_position + deck_rotation * Vector3::new(S::from(0.0), S::from(0.0), h);

@@ -56,7 +56,9 @@ impl Statistics {
         self.max = self.max.max(value);
         let n = self.count as f64;
         // mean + (x − mean)/n, with each term divided first: no intermediate exceeds the series.
-        self.mean += value / n - self.mean / n;
+        // One division a value; each term stays within the values' range, so nothing overflows.
+        let inverse = 1.0 / n;
+        self.mean += value * inverse - self.mean * inverse;
         let magnitude = value.abs();
         if magnitude > self.scale {
             self.scaled_squares = 1.0 + self.scaled_squares * (self.scale / magnitude).powi(2);

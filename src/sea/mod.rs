@@ -15,4 +15,4 @@ pub use random::SplitMix64;
 pub use record::{evaluate, Method, SeaRecord, VesselSample};
 pub use spectrum::{dnv_gamma, CumulativeEnergy, Spectrum, SpectrumError, SpectrumKind};
 pub use spreading::{density as spreading_density, normalisation as spreading_normalisation, Spreading};
-pub use transfer::deck_motion;
+pub use transfer::{deck_motion, deck_motion_and_rotation};
