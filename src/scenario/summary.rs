@@ -27,19 +27,27 @@ pub(super) fn forces_of(kind: PlatformKind) -> &'static [&'static str] {
     }
 }
 
+/// 2⁻⁶⁴: the values' scale in their sum.
+const SUM_SCALE: f64 = 1.0 / 18_446_744_073_709_551_616.0;
+
 /// Minimum, maximum, mean, RMS and time of the peak (largest magnitude) of one series.
 ///
-/// The mean and the mean square accumulate without overflow for any finite series: the mean as
-/// a running mean (each term divided by the count before it is added), the squares scaled by
-/// the largest magnitude so far (`Σx² = scale²·Σ(x/scale)²`, as LAPACK's `dnrm2` does).
+/// The mean and the mean square accumulate without overflow for any finite series: the sum of
+/// the values times 2⁻⁶⁴ (an exact scaling, under which even 3.6 million values of f64's largest
+/// magnitude sum to below 1e296), the squares scaled by the largest magnitude so far
+/// (`Σx² = scale²·Σ(x/scale)²`, as LAPACK's `dnrm2` does). Neither divides per value: the
+/// scale's reciprocal is kept, and changes only with the scale.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Statistics {
     pub count: u64,
     pub min: f64,
     pub max: f64,
-    mean: f64,
-    /// The largest magnitude so far, and `Σ(x/scale)²`.
+    /// Σx·2⁻⁶⁴.
+    scaled_sum: f64,
+    /// The largest magnitude so far, its reciprocal (0 before the first non-zero value), and
+    /// `Σ(x/scale)²`.
     scale: f64,
+    inverse_scale: f64,
     scaled_squares: f64,
     pub peak: f64,
     pub peak_time: f64,
@@ -54,17 +62,14 @@ impl Statistics {
         self.count += 1;
         self.min = self.min.min(value);
         self.max = self.max.max(value);
-        let n = self.count as f64;
-        // mean + (x − mean)/n, with each term divided first: no intermediate exceeds the series.
-        // One division a value; each term stays within the values' range, so nothing overflows.
-        let inverse = 1.0 / n;
-        self.mean += value * inverse - self.mean * inverse;
+        self.scaled_sum += value * SUM_SCALE;
         let magnitude = value.abs();
         if magnitude > self.scale {
             self.scaled_squares = 1.0 + self.scaled_squares * (self.scale / magnitude).powi(2);
-            self.scale = magnitude;
-        } else if magnitude > 0.0 {
-            self.scaled_squares += (magnitude / self.scale).powi(2);
+            (self.scale, self.inverse_scale) = (magnitude, 1.0 / magnitude);
+        } else {
+            let ratio = magnitude * self.inverse_scale;
+            self.scaled_squares += ratio * ratio;
         }
         if value.abs() > self.peak.abs() || self.count == 1 {
             (self.peak, self.peak_time) = (value, t);
@@ -72,7 +77,7 @@ impl Statistics {
     }
 
     pub fn mean(&self) -> f64 {
-        self.mean
+        self.scaled_sum / self.count.max(1) as f64 / SUM_SCALE
     }
 
     pub fn rms(&self) -> f64 {
