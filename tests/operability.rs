@@ -53,6 +53,15 @@ fn study_in(dir: &Path, scatter: &str, text: &str) -> PathBuf {
     file
 }
 
+/// A slope as the summary names it (`3`, `4.5`).
+fn readable(m: f64) -> String {
+    if m.fract() == 0.0 {
+        format!("{m:.0}")
+    } else {
+        m.to_string()
+    }
+}
+
 fn utilisation(study: &Study, outcome: &Outcome, criterion: Criterion) -> f64 {
     let Outcome::Evaluated { utilisations, .. } = outcome else { panic!("{outcome:?}") };
     utilisations[study.limits.iter().position(|(c, _)| *c == criterion).unwrap()]
@@ -95,7 +104,7 @@ fn the_command_writes_its_outputs_and_a_limit_removed_removes_its_column() {
     let out = dir.join("out");
     let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["operability", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
-    for name in ["operability.csv", "summary.json", "operability_180.svg", "operability_210.svg", "workability.svg"] {
+    for name in ["operability.csv", "duty_cells.csv", "summary.json", "operability_180.svg", "operability_210.svg", "workability.svg"] {
         assert!(out.join(name).is_file(), "{name}");
     }
     let csv = std::fs::read_to_string(out.join("operability.csv")).unwrap();
@@ -105,6 +114,19 @@ fn the_command_writes_its_outputs_and_a_limit_removed_removes_its_column() {
     let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert!(summary["workability"]["best"].as_f64().unwrap() >= summary["workability"]["210"].as_f64().unwrap());
     assert_eq!(summary["inputs"]["scatter_source"], "A small test table (occurrences)");
+    // A year's DEL is (Σ p·DELᵐ)^(1/m) over the cells, from each cell's own DEL.
+    let duty = std::fs::read_to_string(out.join("duty_cells.csv")).unwrap();
+    let mut lines = duty.lines();
+    let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 22);
+    for (column, key) in [("del_F4_m3", "F4"), ("del_F2_m10", "F2")] {
+        let j = names.iter().position(|n| *n == column).unwrap();
+        let m: f64 = column.rsplit("_m").next().unwrap().parse().unwrap();
+        let sum: f64 = rows.iter().filter(|r| r[0] == 180.0).map(|r| r[3] * r[j].powf(m)).sum();
+        let reported = summary["duty"]["annual"]["180"]["all_sea_states"]["actuators"][key]["damage_equivalent_load"][format!("m{m}")].as_f64().unwrap();
+        assert!((reported / sum.powf(1.0 / m) - 1.0).abs() < 1e-12, "{column}: {reported} against {}", sum.powf(1.0 / m));
+    }
     // Without leg_force, its column is gone and nothing else changes.
     std::fs::write(&file, study_text(&LIMITS.replace("leg_force = 3000.0\n", ""))).unwrap();
     let out2 = dir.join("out2");
@@ -129,5 +151,61 @@ fn impossible_studies_are_refused_with_the_key_or_the_row() {
     assert!(error(SCATTER, &good.replace("leg_force = 3000.0", "leg_grip = 3.0")).contains("unknown criterion `leg_grip`"));
     assert!(error(SCATTER, &good.replace("platform = \"level\"", "platform = \"hold\"")).contains("study.toml:4: `platform = \"hold\"` is the 6ups hexapod's"));
     assert!(error(SCATTER, &good.replace("seeds = [3]", "seeds = []")).contains("`seeds` needs one or more seeds"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_cells_damage_equivalent_loads_are_those_of_the_same_sea_run_as_a_scenario() {
+    let dir = scratch("duty");
+    let one = "# one cell\nhs,8.0\n0.1,1\n";
+    let file = study_in(&dir, one, &study_text(LIMITS).replace("[180.0, 210.0]", "[210.0]"));
+    let study = Study::load(&file).unwrap();
+    let result = run_study(&study, Some(1), &|| {}).unwrap();
+    let Outcome::Evaluated { duty, .. } = &result.cells[0].1 else { panic!("simulated") };
+    // The same sea, machine and landing point as a scenario, run for its summary's duty.
+    let scenario = format!(
+        r#"description = "the study's cell"
+duration = 40.0
+time_step = 0.05
+platform = "level"
+gangway = "track"
+
+[sea]
+vessel = "hull.toml"
+p_base = [0.0, 0.0, 0.0]
+spectrum = "jonswap"
+hs = 0.1
+tp = 8.0
+direction_deg = 210.0
+seed = 3
+frequencies = 64
+max_tail_energy = 0.05
+
+[landing]
+frame = "world"
+position = [2.3, 0.3, 1.0]
+
+[person]
+mass = 0.0
+start_time = 0.0
+start = 0.0
+end = 0.0
+speed = 1.0
+"#
+    );
+    std::fs::write(dir.join("cell.toml"), scenario).unwrap();
+    let out = dir.join("run");
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["run", dir.join("cell.toml").to_str().unwrap(), "--out", out.to_str().unwrap(), "--summary-only"]).output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let slopes = &study.duty.slopes;
+    for (a, name) in ["F1", "F2", "F3", "F4", "F5", "T1"].iter().enumerate() {
+        let actuator = &summary["duty"]["actuators"][*name];
+        for (k, m) in slopes.iter().enumerate() {
+            let from_run = actuator["damage_equivalent_load"][readable(*m)].as_f64().unwrap_or_else(|| panic!("{name} m = {m}: {actuator}"));
+            let from_cell = duty.damage_equivalent_load(a, slopes, k);
+            assert!((from_cell - from_run).abs() <= 1e-9 * from_run.abs().max(1e-12), "{name} m = {m}: {from_cell} against {from_run}");
+        }
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

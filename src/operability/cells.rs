@@ -9,9 +9,9 @@ use rayon::prelude::*;
 use super::criteria::{Criterion, Maxima};
 use super::scatter::{peak_period, ScatterPeriods};
 use super::study::Study;
-use crate::duty::DutySettings;
+use crate::duty::{duty, force_unit, ActuatorSeries, DutySettings};
 use crate::machine::{levelling_angles, Machine, PlatformKind};
-use crate::scenario::{run_with_forces, LandingFrame, Limit, Scenario, Scheme, SeaMotion, ShipMotion};
+use crate::scenario::{duty_actuators, run_with_forces, LandingFrame, Limit, Scenario, Scheme, SeaMotion, ShipMotion};
 use crate::sea::{Components, SeaState, Spectrum, SynthesisSettings};
 
 /// One cell of the study: a mean heading and a bin of the scatter table.
@@ -30,9 +30,9 @@ pub struct Cell {
 /// What a cell gave.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Outcome {
-    /// Simulated: every criterion's largest |value| over the realisations and the checked ones'
-    /// utilisations, in the study's `limits` order.
-    Evaluated { maxima: Maxima, utilisations: Vec<f64> },
+    /// Simulated: every criterion's largest |value| over the realisations, the checked ones'
+    /// utilisations in the study's `limits` order, and the actuators' duty.
+    Evaluated { maxima: Maxima, utilisations: Vec<f64>, duty: CellDuty },
     /// The cell could not be simulated (a sea state outside the vessel's table, a landing point
     /// out of reach, a state that cannot be solved): counted as not operable, with the reason.
     NotEvaluated { reason: String },
@@ -55,6 +55,48 @@ impl Outcome {
         }
         best.map(|(c, _)| c)
     }
+}
+
+/// The actuators' duty over a cell: per actuator (the legs, F4, F5, T1, in the order of
+/// [`duty_actuators`]) and Wöhler slope, Σnᵢ·Sᵢᵐ per second of sea state (the rainflow cycles'
+/// ranges to the slope, averaged over the realisations), and Miner damage per second where the
+/// study gives an S–N curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CellDuty {
+    /// `[actuator][slope]`: Σnᵢ·Sᵢᵐ (unit^m) per second.
+    pub range_sums: Vec<Vec<f64>>,
+    /// Miner damage per second, per actuator (None without an S–N curve).
+    pub damage_rates: Vec<Option<f64>>,
+}
+
+impl CellDuty {
+    /// The damage-equivalent load of actuator `a` at slope index `k` over this sea state, for
+    /// one reference cycle per second (the cell's own DEL).
+    pub fn damage_equivalent_load(&self, a: usize, slopes: &[f64], k: usize) -> f64 {
+        self.range_sums[a][k].powf(1.0 / slopes[k])
+    }
+}
+
+/// The duty of one realisation, `time` (s) and the forces and speeds in [`duty_actuators`]'s
+/// order, as per-second rates.
+fn realisation_duty(study: &Study, kind: PlatformKind, time: &[f64], forces: &[Vec<f64>], speeds: &[Vec<f64>]) -> Result<CellDuty, String> {
+    let names = duty_actuators(kind);
+    let speed_names: Vec<&str> = kind.leg_rate_columns().iter().copied().chain(["l4_d", "l5_d", "gamma_d"]).collect();
+    let actuators: Vec<ActuatorSeries> = names
+        .iter()
+        .zip(&speed_names)
+        .zip(forces.iter().zip(speeds))
+        .map(|((name, speed_name), (force, speed))| ActuatorSeries { name, unit: force_unit(name), force, speed: Some((speed_name, speed)) })
+        .collect();
+    let duty = duty(time, &actuators, &study.duty).map_err(|e| e.to_string())?;
+    let seconds = duty.duration;
+    let range_sums = duty
+        .actuators
+        .iter()
+        .map(|a| a.damage_equivalent_loads.iter().map(|(m, del)| del.powf(*m) * duty.reference_cycles / seconds).collect())
+        .collect();
+    let damage_rates = duty.actuators.iter().map(|a| a.damage.map(|d| d / seconds)).collect();
+    Ok(CellDuty { range_sums, damage_rates })
 }
 
 /// The study's cells with a positive occurrence, heading by heading, Hs by Hs, period by
@@ -124,6 +166,8 @@ fn stroke_share(length: f64, low: f64, high: f64) -> f64 {
 pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
     let p = machine.parameters();
     let mut maxima = Maxima::default();
+    let kind = machine.kind();
+    let mut duty_sum: Option<CellDuty> = None;
     for &seed in &study.seeds {
         let scenario = match realisation(study, cell, seed) {
             Ok(s) => s,
@@ -131,8 +175,21 @@ pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
         };
         let scheme = Scheme::of(&scenario);
         let mut cell_maxima = Maxima::default();
+        let actuators = duty_actuators(kind).len();
+        let samples = study.steps as usize + 1;
+        let mut time = Vec::with_capacity(samples);
+        let mut forces = vec![Vec::with_capacity(samples); actuators];
+        let mut speeds = vec![Vec::with_capacity(samples); actuators];
         let run = run_with_forces(&scenario, machine, &[scheme], |_, sample| {
             let Some(f) = &sample.forces else { return };
+            time.push(sample.state.t);
+            let g = &sample.state.gangway;
+            let values = f.legs.iter().copied().chain([f.F4, f.F5, f.T1]);
+            let rates = f.leg_rates.iter().copied().chain([f.cylinder_rate, g.l5.rate, g.gamma.rate]);
+            for ((force, speed), (value, rate)) in forces.iter_mut().zip(speeds.iter_mut()).zip(values.zip(rates)) {
+                force.push(value);
+                speed.push(rate);
+            }
             let mut stroke = f.leg_lengths.iter().map(|l| stroke_share(*l, p.leg_min, p.leg_max)).fold(0.0, f64::max);
             if sample.limits.contains(Limit::LegStroke) && machine.kind() == PlatformKind::ThreeUpuUp {
                 if let Some((a, b)) = levelling_angles(&sample.state.deck.rotation_as::<f64>()) {
@@ -165,9 +222,28 @@ pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
             return Outcome::NotEvaluated { reason: format!("seed {seed}: {e}") };
         }
         maxima.merge(&cell_maxima);
+        let seed_duty = match realisation_duty(study, kind, &time, &forces, &speeds) {
+            Ok(d) => d,
+            Err(reason) => return Outcome::NotEvaluated { reason: format!("seed {seed}: duty: {reason}") },
+        };
+        // The realisations' mean rates.
+        let share = 1.0 / study.seeds.len() as f64;
+        let sum = duty_sum.get_or_insert_with(|| CellDuty {
+            range_sums: vec![vec![0.0; study.duty.slopes.len()]; actuators],
+            damage_rates: seed_duty.damage_rates.iter().map(|d| d.map(|_| 0.0)).collect(),
+        });
+        for (total, value) in sum.range_sums.iter_mut().flatten().zip(seed_duty.range_sums.iter().flatten()) {
+            *total += share * value;
+        }
+        for (total, value) in sum.damage_rates.iter_mut().zip(&seed_duty.damage_rates) {
+            if let (Some(t), Some(v)) = (total.as_mut(), value) {
+                *t += share * v;
+            }
+        }
     }
     let utilisations = study.limits.iter().map(|(criterion, limit)| maxima.get(*criterion) / limit).collect();
-    Outcome::Evaluated { maxima, utilisations }
+    let duty = duty_sum.expect("a study has at least one seed");
+    Outcome::Evaluated { maxima, utilisations, duty }
 }
 
 /// Every cell of `cells`, in parallel on the current thread pool; the results in the cells'

@@ -10,7 +10,7 @@ mod report;
 mod scatter;
 mod study;
 
-pub use cells::{cells, evaluate, evaluate_all, Cell, Outcome};
+pub use cells::{cells, evaluate, evaluate_all, Cell, CellDuty, Outcome};
 pub use criteria::{Criterion, Maxima};
 pub use report::{content_hash, run_operability, run_study, summary, write_results, OperabilityError, StudyResult};
 pub use scatter::{peak_period, zero_crossing_over_peak, Scatter, ScatterPeriods};

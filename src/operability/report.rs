@@ -13,7 +13,7 @@ use super::scatter::ScatterPeriods;
 use super::study::Study;
 use crate::io::{NumberRows, Staging, StagingError};
 use crate::machine::readable_number;
-use crate::scenario::GangwayMode;
+use crate::scenario::{duty_actuators, GangwayMode};
 
 /// A study that could not be run or written; nothing is left in the output directory.
 #[derive(Debug, Error)]
@@ -111,6 +111,90 @@ fn file_hash(path: &Path) -> Value {
     }
 }
 
+/// The actuators' names and the study's slopes, for the duty's columns and keys.
+fn duty_names(study: &Study) -> (&'static [&'static str], &[f64]) {
+    (duty_actuators(study.parameters.platform_kind), &study.duty.slopes)
+}
+
+/// `duty_cells.csv`: each simulated cell's damage-equivalent load per actuator and slope (one
+/// reference cycle per second of the sea state).
+fn write_duty_cells(study: &Study, result: &StudyResult, path: &Path) -> Result<(), OperabilityError> {
+    let (actuators, slopes) = duty_names(study);
+    let mut text = String::from("heading_deg,hs,tp,probability");
+    for name in actuators {
+        for m in slopes {
+            text.push_str(&format!(",del_{name}_m{}", readable_number(*m)));
+        }
+    }
+    text.push('\n');
+    for (cell, outcome) in &result.cells {
+        let Outcome::Evaluated { duty, .. } = outcome else { continue };
+        let mut values = vec![cell.heading_deg, cell.hs, cell.tp, cell.probability];
+        for a in 0..actuators.len() {
+            for k in 0..slopes.len() {
+                values.push(duty.damage_equivalent_load(a, slopes, k));
+            }
+        }
+        let row: Vec<String> = values.iter().map(|v| readable_number(*v)).collect();
+        text.push_str(&row.join(","));
+        text.push('\n');
+    }
+    std::fs::write(path, text).map_err(|e| output(path)(e.to_string()))
+}
+
+/// A year of the heading's sea states: each cell's duty rates weighted by its probability (the
+/// share of the year it occurs), over the cells `keep` selects. Per actuator and slope the DEL
+/// for one reference cycle per second of the year, and Miner damage per year.
+fn annual_duty(study: &Study, result: &StudyResult, heading: f64, keep: impl Fn(&Outcome) -> bool) -> Value {
+    let (actuators, slopes) = duty_names(study);
+    let year = study.hours_per_year * 3600.0;
+    let mut sums = vec![vec![0.0; slopes.len()]; actuators.len()];
+    let mut damage: Vec<Option<f64>> = vec![None; actuators.len()];
+    let mut probability = 0.0;
+    for (cell, outcome) in result.cells.iter().filter(|(c, o)| c.heading_deg == heading && keep(o)) {
+        let Outcome::Evaluated { duty, .. } = outcome else { continue };
+        probability += cell.probability;
+        for (a, sum) in sums.iter_mut().enumerate() {
+            for (k, s) in sum.iter_mut().enumerate() {
+                *s += cell.probability * duty.range_sums[a][k];
+            }
+            if let Some(rate) = duty.damage_rates[a] {
+                *damage[a].get_or_insert(0.0) += cell.probability * rate * year;
+            }
+        }
+    }
+    let per_actuator: serde_json::Map<String, Value> = actuators
+        .iter()
+        .enumerate()
+        .map(|(a, name)| {
+            let dels: serde_json::Map<String, Value> = slopes.iter().zip(&sums[a]).map(|(m, s)| (format!("m{}", readable_number(*m)), json!(s.powf(1.0 / m)))).collect();
+            ((*name).to_owned(), json!({ "damage_equivalent_load": dels, "damage_per_year": damage[a] }))
+        })
+        .collect();
+    json!({ "probability": probability, "actuators": per_actuator })
+}
+
+/// The duty section of `summary.json`: per heading, a year of all simulated sea states and a year
+/// of the operable ones alone.
+fn duty_summary(study: &Study, result: &StudyResult) -> Value {
+    let headings: serde_json::Map<String, Value> = study
+        .headings_deg
+        .iter()
+        .map(|&h| {
+            let all = annual_duty(study, result, h, |o| matches!(o, Outcome::Evaluated { .. }));
+            let operable = annual_duty(study, result, h, Outcome::operable);
+            (heading_key(h), json!({ "all_sea_states": all, "operable_sea_states": operable }))
+        })
+        .collect();
+    json!({
+        "slopes": study.duty.slopes,
+        "reference": "one cycle per second of the year",
+        "hours_per_year": study.hours_per_year,
+        "weighting": "each cell's per-second Σn·S^m (and Miner damage) weighted by its probability, the share of the year it occurs; cells not simulated are left out, and `probability` says how much of the year each sum covers",
+        "annual": headings,
+    })
+}
+
 /// `summary.json`: workability per heading and the best, what binds, the inputs and their hashes.
 pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value {
     let mut workability = serde_json::Map::new();
@@ -150,6 +234,7 @@ pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value 
     json!({
         "description": study.description,
         "method": "time-domain",
+        "duty": duty_summary(study, result),
         "workability": workability,
         "best_heading_deg": best_heading,
         "binding_share_of_non_operable": binding,
@@ -321,6 +406,7 @@ fn write_polar(study: &Study, result: &StudyResult, path: &Path) -> Result<(), O
 /// Writes a study's results into `directory`.
 pub fn write_results(study: &Study, study_file: &Path, result: &StudyResult, directory: &Path) -> Result<(), OperabilityError> {
     write_table(study, result, &directory.join("operability.csv"))?;
+    write_duty_cells(study, result, &directory.join("duty_cells.csv"))?;
     let summary_path = directory.join("summary.json");
     let text = serde_json::to_string_pretty(&summary(study, study_file, result)).map_err(|e| output(&summary_path)(e.to_string()))? + "\n";
     std::fs::write(&summary_path, text).map_err(|e| output(&summary_path)(e.to_string()))?;

@@ -14,7 +14,8 @@ use toml::Spanned;
 use super::criteria::Criterion;
 use super::scatter::{Scatter, ScatterPeriods};
 use crate::machine::{read_text_file, LoadModel, Parameters, PlatformKind};
-use crate::scenario::{GangwayMode, Person, PlatformMode, MAX_FREQUENCIES, MAX_STEPS};
+use crate::duty::{DutySettings, DutySpec};
+use crate::scenario::{duty_actuators, GangwayMode, Person, PlatformMode, MAX_FREQUENCIES, MAX_STEPS};
 use crate::sea::{Amplitudes, SpectrumKind, Spreading};
 use crate::vessel::Vessel;
 
@@ -70,6 +71,10 @@ struct StudySpec {
     frequencies: Option<Spanned<i64>>,
     #[serde(default)]
     max_tail_energy: Option<Spanned<f64>>,
+    #[serde(default)]
+    duty: Option<DutySpec>,
+    #[serde(default)]
+    hours_per_year: Option<Spanned<f64>>,
 }
 
 /// A checked study.
@@ -104,6 +109,10 @@ pub struct Study {
     pub frequencies: usize,
     pub amplitudes: Amplitudes,
     pub max_tail_energy: f64,
+    /// What each cell's actuator duty uses (`[duty]`, as in scenarios).
+    pub duty: DutySettings,
+    /// The hours a year the table's occurrences share (8766: 365.25 days).
+    pub hours_per_year: f64,
 }
 
 struct Text<'a> {
@@ -236,7 +245,22 @@ impl Study {
             Some(m) => *m.get_ref(),
             None => 0.02,
         };
+        let kind = parameters.platform_kind;
+        let actuators = duty_actuators(kind);
+        let duty = match &spec.duty {
+            None => DutySettings::default(),
+            Some(duty) => {
+                let place = |span: Range<usize>, message: String| text.error(span, message);
+                DutySettings::check(duty, "duty.", actuators, &actuators[..kind.leg_count()], &place)?
+            }
+        };
+        let hours_per_year = match &spec.hours_per_year {
+            Some(h) => text.positive(h, "hours_per_year")?,
+            None => 8766.0,
+        };
         Ok(Study {
+            duty,
+            hours_per_year,
             description: spec.description,
             vessel,
             vessel_file,
