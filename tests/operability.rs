@@ -2,6 +2,7 @@
 //! with Hs, a limit removed removing its column, the same results on one and two threads, and
 //! impossible studies refused with the key or the row.
 
+mod common;
 #[path = "common/vessels.rs"]
 mod vessels;
 
@@ -12,10 +13,7 @@ use gangway::operability::{run_study, Criterion, Outcome, Study};
 use vessels::{frequencies, hull_like, write_vessel};
 
 fn scratch(case: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gangway-operability-{}-{case}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("operability", case)
 }
 
 const SCATTER: &str = "# A small test table (occurrences)\nhs,6.0,8.0,10.0\n0.02,5,10,5\n0.1,10,20,10\n0.4,5,10,5\n1.6,1,2,0\n";

@@ -19,10 +19,7 @@ use nalgebra::Vector3;
 use vessels::{frequencies, heave_only, hull_like, sea_scenario, write_vessel};
 
 fn scratch(case: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gangway-sea-{}-{case}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("sea", case)
 }
 
 fn gangway(args: &[&str]) -> std::process::Output {

@@ -1,6 +1,7 @@
 //! Vessel files and their import from WAMIT: the `.4` conversion settled by the long-wave
 //! physics, the table read back at its nodes, and bad imports refused with the line.
 
+mod common;
 #[path = "common/vessels.rs"]
 mod vessels;
 
@@ -12,10 +13,7 @@ use gangway::vessel::{long_wave_checks, Vessel};
 use vessels::hull_like;
 
 fn scratch(case: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gangway-vessel-{}-{case}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("vessel", case)
 }
 
 fn gangway(args: &[&str]) -> std::process::Output {
