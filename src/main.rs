@@ -5,7 +5,7 @@
 //! gangway solve [--params FILE] [--load full|equivalent-cog|static] [--platform hold] --states IN.csv --out OUT.csv
 //! gangway run SCENARIO.toml --out DIR [--summary-only]
 //! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
-//! gangway operability STUDY.toml --out DIR [--threads N]
+//! gangway operability STUDY.toml --out DIR [--threads N] [--resume]
 //! gangway vessel show VESSEL.toml
 //! gangway vessel import-wamit FILE.4 --ulen L --name NAME [--port-starboard-symmetric] --out VESSEL.toml
 //! ```
@@ -89,6 +89,10 @@ enum Action {
         /// any number.
         #[arg(long, value_name = "N")]
         threads: Option<usize>,
+        /// Keep each finished cell in DIR.cells beside DIR, and take from it the cells an earlier
+        /// run finished with the same inputs (the results are the same to the bit).
+        #[arg(long)]
+        resume: bool,
     },
     /// Vessel files: show one (its table's ranges and long-wave limits) or import one.
     Vessel {
@@ -182,13 +186,16 @@ fn run(command: Command) -> Result<(), Failure> {
             Ok(run_scenario_with(&scenario, &out, RunOptions { summary_only })?)
         }
         Action::Vessel { action } => vessel_command(action),
-        Action::Operability { study, out, threads } => {
+        Action::Operability { study, out, threads, resume } => {
             gangway::io::check_output_directory(&out)?;
             if threads == Some(0) {
                 return Err("--threads 0: give at least one thread".into());
             }
             let loaded = gangway::operability::Study::load(&study)?;
-            let result = gangway::operability::run_operability(&loaded, &study, &out, threads)?;
+            let (result, reused) = gangway::operability::run_operability(&loaded, &study, &out, threads, resume)?;
+            if resume {
+                eprintln!("{reused} of {} cells taken from {}", result.cells.len(), gangway::operability::cache_directory(&out).display());
+            }
             for heading in &loaded.headings_deg {
                 eprintln!("heading {heading}°: workability {:.1} %", 100.0 * result.workability(*heading));
             }

@@ -69,7 +69,7 @@ fn utilisation(study: &Study, outcome: &Outcome, criterion: Criterion) -> f64 {
 fn small_seas_are_operable_large_ones_are_not_and_utilisation_rises_with_hs() {
     let dir = scratch("column");
     let study = Study::load(&study_in(&dir, SCATTER, &study_text(LIMITS))).unwrap();
-    let result = run_study(&study, Some(2), &|| {}).unwrap();
+    let result = run_study(&study, Some(2), None, &|_| {}).unwrap();
     assert_eq!(result.skipped_zero, 1);
     let at = |heading: f64, hs: f64, tp: f64| &result.cells.iter().find(|(c, _)| c.heading_deg == heading && c.hs == hs && c.tp == tp).unwrap().1;
     assert!(at(180.0, 0.02, 8.0).operable(), "{:?}", at(180.0, 0.02, 8.0));
@@ -90,7 +90,7 @@ fn small_seas_are_operable_large_ones_are_not_and_utilisation_rises_with_hs() {
 fn the_same_study_gives_the_same_numbers_on_one_and_two_threads() {
     let dir = scratch("threads");
     let study = Study::load(&study_in(&dir, SCATTER, &study_text(LIMITS))).unwrap();
-    let (one, two) = (run_study(&study, Some(1), &|| {}).unwrap(), run_study(&study, Some(2), &|| {}).unwrap());
+    let (one, two) = (run_study(&study, Some(1), None, &|_| {}).unwrap(), run_study(&study, Some(2), None, &|_| {}).unwrap());
     assert_eq!(one.cells, two.cells);
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -158,7 +158,7 @@ fn a_cells_damage_equivalent_loads_are_those_of_the_same_sea_run_as_a_scenario()
     let one = "# one cell\nhs,8.0\n0.1,1\n";
     let file = study_in(&dir, one, &study_text(LIMITS).replace("[180.0, 210.0]", "[210.0]"));
     let study = Study::load(&file).unwrap();
-    let result = run_study(&study, Some(1), &|| {}).unwrap();
+    let result = run_study(&study, Some(1), None, &|_| {}).unwrap();
     let Outcome::Evaluated { duty, .. } = &result.cells[0].1 else { panic!("simulated") };
     // The same sea, machine and landing point as a scenario, run for its summary's duty.
     let scenario = format!(
@@ -205,5 +205,31 @@ speed = 1.0
             assert!((from_cell - from_run).abs() <= 1e-9 * from_run.abs().max(1e-12), "{name} m = {m}: {from_cell} against {from_run}");
         }
     }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_resumed_study_takes_its_finished_cells_and_gives_the_same_files() {
+    let dir = scratch("resume");
+    let file = study_in(&dir, SCATTER, &study_text(LIMITS));
+    let run = |out: &Path, extra: &[&str]| {
+        let mut args = vec!["operability", file.to_str().unwrap(), "--out", out.to_str().unwrap()];
+        args.extend(extra);
+        let output = Command::new(env!("CARGO_BIN_EXE_gangway")).args(&args).output().unwrap();
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        String::from_utf8_lossy(&output.stderr).into_owned()
+    };
+    let (plain, first, second) = (dir.join("plain"), dir.join("resumed"), dir.join("resumed"));
+    run(&plain, &[]);
+    assert!(!dir.join("plain.cells").exists(), "no cache without --resume");
+    assert!(run(&first, &["--resume"]).contains("0 of 22 cells taken from"));
+    let files = |out: &Path| ["operability.csv", "duty_cells.csv", "summary.json"].map(|f| std::fs::read(out.join(f)).unwrap());
+    let before = files(&first);
+    assert!(run(&second, &["--resume"]).contains("22 of 22 cells taken from"));
+    assert_eq!(files(&second), before);
+    assert_eq!(files(&plain), before);
+    // A changed limit changes every cell's key: nothing is taken.
+    std::fs::write(&file, study_text(&LIMITS.replace("tip_error = 0.02", "tip_error = 0.03"))).unwrap();
+    assert!(run(&second, &["--resume"]).contains("0 of 22 cells taken from"));
     std::fs::remove_dir_all(&dir).unwrap();
 }

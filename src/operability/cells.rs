@@ -4,8 +4,6 @@
 
 use std::sync::Arc;
 
-use rayon::prelude::*;
-
 use super::criteria::{Criterion, Maxima};
 use super::scatter::{peak_period, ScatterPeriods};
 use super::study::Study;
@@ -244,18 +242,4 @@ pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
     let utilisations = study.limits.iter().map(|(criterion, limit)| maxima.get(*criterion) / limit).collect();
     let duty = duty_sum.expect("a study has at least one seed");
     Outcome::Evaluated { maxima, utilisations, duty }
-}
-
-/// Every cell of `cells`, in parallel on the current thread pool; the results in the cells'
-/// order, the same whatever the number of threads. `done` is called after each cell.
-pub fn evaluate_all(study: &Study, cells: &[Cell], done: &(dyn Fn() + Sync)) -> Vec<Outcome> {
-    let machine = Machine::new(study.parameters);
-    cells
-        .par_iter()
-        .map(|cell| {
-            let outcome = evaluate(study, &machine, cell);
-            done();
-            outcome
-        })
-        .collect()
 }

@@ -4,14 +4,18 @@
 //! domain ([`evaluate`]) into every criterion's utilisation, and the cells add up to workability
 //! per heading ([`run_operability`]).
 
+mod cell_cache;
 mod cells;
 mod criteria;
+mod hashing;
 mod report;
 mod scatter;
 mod study;
 
-pub use cells::{cells, evaluate, evaluate_all, Cell, CellDuty, Outcome};
+pub use cell_cache::{cache_directory, CellCache};
+pub use cells::{cells, evaluate, Cell, CellDuty, Outcome};
 pub use criteria::{Criterion, Maxima};
-pub use report::{content_hash, run_operability, run_study, summary, write_results, OperabilityError, StudyResult};
+pub use hashing::content_hash;
+pub use report::{run_operability, run_study, summary, write_results, OperabilityError, StudyResult};
 pub use scatter::{peak_period, zero_crossing_over_peak, Scatter, ScatterPeriods};
 pub use study::{Study, StudyError};

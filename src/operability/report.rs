@@ -4,15 +4,18 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use rayon::prelude::*;
 use serde_json::{json, Value};
 use thiserror::Error;
 
-use super::cells::{cells, evaluate_all, Cell, Outcome};
+use super::cell_cache::{cache_directory, CellCache};
+use super::cells::{cells, evaluate, Cell, Outcome};
 use super::criteria::Criterion;
+use super::hashing::content_hash;
 use super::scatter::ScatterPeriods;
 use super::study::Study;
 use crate::io::{NumberRows, Staging, StagingError};
-use crate::machine::readable_number;
+use crate::machine::{readable_number, Machine};
 use crate::scenario::{duty_actuators, GangwayMode};
 
 /// A study that could not be run or written; nothing is left in the output directory.
@@ -24,6 +27,9 @@ pub enum OperabilityError {
     Staging(#[from] StagingError),
     #[error("--threads: {0}")]
     Threads(String),
+    /// The cache of finished cells (`--resume`) could not be written.
+    #[error("the cache of finished cells: {0}")]
+    Cache(String),
 }
 
 /// The study's results: each cell and what it gave, and the bins skipped.
@@ -41,26 +47,39 @@ impl StudyResult {
     }
 }
 
-/// FNV-1a (64 bits) of `bytes`, as hex: names an input's content in the summary (not a
-/// cryptographic hash).
-pub fn content_hash(bytes: &[u8]) -> String {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for byte in bytes {
-        hash ^= u64::from(*byte);
-        hash = hash.wrapping_mul(0x0100_0000_01b3);
-    }
-    format!("{hash:016x}")
+/// Every cell of `cells`, in parallel on the current thread pool; the results in the cells'
+/// order, the same whatever the number of threads. With a `cache`, a cell finished by an
+/// earlier run with the same inputs is taken from it, and each cell computed is kept in it.
+/// `done` is called after each cell, with whether it came from the cache.
+fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: &(dyn Fn(bool) + Sync)) -> Result<Vec<Outcome>, std::io::Error> {
+    let machine = Machine::new(study.parameters);
+    cells
+        .par_iter()
+        .map(|cell| {
+            if let Some(outcome) = cache.and_then(|c| c.load(cell)) {
+                done(true);
+                return Ok(outcome);
+            }
+            let outcome = evaluate(study, &machine, cell);
+            if let Some(cache) = cache {
+                cache.store(cell, &outcome)?;
+            }
+            done(false);
+            Ok(outcome)
+        })
+        .collect()
 }
 
-/// Simulates every cell of `study` on `threads` threads (all cores when `None`).
-pub fn run_study(study: &Study, threads: Option<usize>, done: &(dyn Fn() + Sync)) -> Result<StudyResult, OperabilityError> {
+/// Simulates every cell of `study` on `threads` threads (all cores when `None`), reusing and
+/// filling `cache` when given.
+pub fn run_study(study: &Study, threads: Option<usize>, cache: Option<&CellCache>, done: &(dyn Fn(bool) + Sync)) -> Result<StudyResult, OperabilityError> {
     let (cells, skipped_zero) = cells(study);
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
         builder = builder.num_threads(n);
     }
     let pool = builder.build().map_err(|e| OperabilityError::Threads(e.to_string()))?;
-    let outcomes = pool.install(|| evaluate_all(study, &cells, done));
+    let outcomes = pool.install(|| evaluate_all(study, &cells, cache, done)).map_err(|e| OperabilityError::Cache(e.to_string()))?;
     Ok(StudyResult { cells: cells.into_iter().zip(outcomes).collect(), skipped_zero })
 }
 
@@ -417,10 +436,23 @@ pub fn write_results(study: &Study, study_file: &Path, result: &StudyResult, dir
 }
 
 /// Runs `study` (read from `study_file`) and writes its results into `out`, whole or not at all.
-pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Option<usize>) -> Result<StudyResult, OperabilityError> {
+/// With `resume`, finished cells are kept in `<out>.cells` beside it as they complete, and a
+/// rerun takes those whose inputs are unchanged instead of simulating them again. Returns the
+/// results and how many cells were reused.
+pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Option<usize>, resume: bool) -> Result<(StudyResult, u64), OperabilityError> {
     let (cells, _) = cells(study);
+    let cache = match resume {
+        true => Some(CellCache::open(cache_directory(out), study).map_err(|e| OperabilityError::Cache(format!("{}: {e}", cache_directory(out).display())))?),
+        false => None,
+    };
     let progress = indicatif::ProgressBar::new(cells.len() as u64);
-    let result = run_study(study, threads, &|| progress.inc(1))?;
+    let reused = std::sync::atomic::AtomicU64::new(0);
+    let result = run_study(study, threads, cache.as_ref(), &|from_cache| {
+        if from_cache {
+            reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
+        progress.inc(1)
+    })?;
     progress.finish_and_clear();
     let staging = Staging::create(out)?;
     if let Err(e) = write_results(study, study_file, &result, staging.path()) {
@@ -428,5 +460,5 @@ pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Op
         return Err(e);
     }
     staging.move_into(out)?;
-    Ok(result)
+    Ok((result, reused.into_inner()))
 }
