@@ -14,16 +14,10 @@ pub const MAX_CONDITION: f64 = 1e12;
 pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, f64> {
     let inverse = jacobian.try_inverse();
     let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
-    if let Some(inverse) = inverse.filter(|_| estimate.is_finite() && estimate <= MAX_CONDITION) {
-        return Ok(inverse);
-    }
-    let singular = jacobian.singular_values();
-    let condition = singular.max() / singular.min();
-    match inverse {
-        Some(inverse) if condition <= MAX_CONDITION => Ok(inverse),
-        Some(_) => Err(condition),
-        None => Err(f64::INFINITY),
-    }
+    accepted(inverse, estimate, || {
+        let singular = jacobian.singular_values();
+        singular.max() / singular.min()
+    })
 }
 
 /// [`checked_inverse`] for the hexapod's 6×6 Jacobian (the Frobenius estimate bounds the
@@ -31,14 +25,23 @@ pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, f64> {
 pub fn checked_inverse_of_six(jacobian: &Matrix6<f64>) -> Result<Matrix6<f64>, f64> {
     let inverse = jacobian.try_inverse();
     let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
-    if let Some(inverse) = inverse.filter(|_| estimate.is_finite() && estimate <= MAX_CONDITION) {
-        return Ok(inverse);
-    }
-    let singular = jacobian.singular_values();
-    let condition = singular.max() / singular.min();
+    accepted(inverse, estimate, || condition_of_six(jacobian))
+}
+
+/// The decision of both sizes: `inverse` when the cheap `estimate` of the condition number is
+/// within [`MAX_CONDITION`], else when the exact `condition` is; otherwise the condition number
+/// (infinite without an inverse).
+fn accepted<M>(inverse: Option<M>, estimate: f64, condition: impl FnOnce() -> f64) -> Result<M, f64> {
     match inverse {
-        Some(inverse) if condition <= MAX_CONDITION => Ok(inverse),
-        Some(_) => Err(condition),
+        Some(inverse) if estimate.is_finite() && estimate <= MAX_CONDITION => Ok(inverse),
+        Some(inverse) => {
+            let condition = condition();
+            if condition <= MAX_CONDITION {
+                Ok(inverse)
+            } else {
+                Err(condition)
+            }
+        }
         None => Err(f64::INFINITY),
     }
 }
