@@ -171,6 +171,35 @@ fn statistics_of_any_finite_series_are_finite() {
     assert!((mixed.rms() - 2.5).abs() < 1e-15 && (mixed.mean() - 1.75).abs() < 1e-15);
 }
 
+#[test]
+fn statistics_of_a_whole_series_equal_those_added_one_by_one() {
+    // The run forms its forces' statistics from their stored series at the end: the minimum,
+    // maximum and peak are those of adding value by value to the bit, the mean and RMS to
+    // round-off; and they stay finite where the squares overflow.
+    let mut random = Mutator(0x5eed_0f_5e41e5);
+    let mut series: Vec<Vec<f64>> = vec![
+        (0..1000).map(|k| if k % 2 == 0 { 1e308 } else { -1e308 }).collect(),
+        vec![f64::MAX; 1000],
+        vec![3.0, 4.0, 0.0, 0.0],
+        vec![0.0; 7],
+        vec![-2.5],
+    ];
+    series.push((0..5000).map(|_| ((random.next() >> 11) as f64 / (1u64 << 53) as f64 - 0.3) * 1e4).collect());
+    for values in &series {
+        let time: Vec<f64> = (0..values.len()).map(|k| 0.01 * k as f64).collect();
+        let mut one_by_one = Statistics::default();
+        for (t, x) in time.iter().zip(values) {
+            one_by_one.add(*t, *x);
+        }
+        let whole = Statistics::of_series(&time, values);
+        assert_eq!((whole.count, whole.min, whole.max, whole.peak, whole.peak_time), (one_by_one.count, one_by_one.min, one_by_one.max, one_by_one.peak, one_by_one.peak_time));
+        let mean_scale = values.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
+        assert!((whole.mean() - one_by_one.mean()).abs() <= 1e-14 * mean_scale, "{} vs {}", whole.mean(), one_by_one.mean());
+        assert!(whole.rms().is_finite() && (whole.rms() - one_by_one.rms()).abs() <= 1e-14 * one_by_one.rms(), "{} vs {}", whole.rms(), one_by_one.rms());
+    }
+    assert_eq!(Statistics::of_series(&[], &[]).count, 0);
+}
+
 /// Every null in `value` is a compensation ratio with its reason beside it; every number is
 /// finite (serde_json writes NaN and infinity as null).
 fn assert_no_null_but_explained_ratios(value: &serde_json::Value, place: &str) {

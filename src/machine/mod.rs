@@ -57,4 +57,4 @@ pub use parameters::{plausible_range, read_text_file, readable_number, GangwayPa
 pub use per_leg::PerLeg;
 pub use platform_kind::{PlatformKind, UnknownPlatformKind};
 pub use platform::{LegMotion, Legs, Moving, PlatformError, PlatformGeometry, PlatformPose, Poses, Wrench, MAX_CONDITION};
-pub use solve::{Forces, Machine, PlatformCommand, SolveError, State};
+pub use solve::{Forces, Formed, Machine, PlatformCommand, SolveError, State};

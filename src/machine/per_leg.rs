@@ -20,6 +20,11 @@ impl PerLeg {
         PerLeg { values, count: 6 }
     }
 
+    /// All of its numbers, the unused places (zeros) of a three-legged platform included.
+    pub fn padded(&self) -> &[f64; 6] {
+        &self.values
+    }
+
     /// `f` applied to every leg's number.
     pub fn map(&self, f: impl Fn(f64) -> f64) -> PerLeg {
         let mut values = self.values;

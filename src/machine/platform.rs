@@ -94,6 +94,7 @@ fn virtual_motions(rotation: &Matrix3<f64>) -> ([Vector3<f64>; 3], [Vector3<f64>
 
 /// Where a pose puts every body of the platform, in S, relative to the deck; on time jets it
 /// carries their rates and accelerations. `N` legs: three for the 3UPU/UP, six for the hexapod.
+#[derive(Clone, Copy, Debug)]
 pub struct Poses<S: nalgebra::Scalar, const N: usize = 3> {
     /// `R_ST`.
     pub rotation: Matrix3<S>,
@@ -103,6 +104,18 @@ pub struct Poses<S: nalgebra::Scalar, const N: usize = 3> {
     pub axes: [Vector3<S>; N],
     /// Leg lengths `l_i` (m).
     pub lengths: [S; N],
+}
+
+impl<S: nalgebra::Scalar + Copy, const N: usize> Poses<S, N> {
+    /// The same pose with every number turned by `f` (to another scalar).
+    pub fn map<T: nalgebra::Scalar>(&self, f: impl Fn(S) -> T) -> Poses<T, N> {
+        Poses {
+            rotation: self.rotation.map(&f),
+            top_centre: self.top_centre.map(&f),
+            axes: self.axes.map(|axis| axis.map(&f)),
+            lengths: self.lengths.map(&f),
+        }
+    }
 }
 
 impl<S: DualNum<Primitive = f64> + Copy> Poses<S> {

@@ -15,7 +15,7 @@ use super::parameters::Parameters;
 use super::per_leg::PerLeg;
 use super::platform::{PlatformError, PlatformGeometry, PlatformPose, Wrench};
 use super::platform_kind::PlatformKind;
-use crate::math::{rate, twist_in_own_frame, value_of, FrameMotion, Jet, Trajectory};
+use crate::math::{all_finite, rate, twist_in_own_frame, value_of, FrameMotion, Jet, Trajectory};
 
 /// The platform's coordinates: commanded, levelled from the deck attitude, or (on the hexapod)
 /// held still in the world.
@@ -93,16 +93,21 @@ impl State {
         let d = &self.deck;
         let platform = match self.platform {
             PlatformCommand::Level { h } => h.is_finite(),
-            PlatformCommand::Commanded { h, a, b } => h.is_finite() && a.is_finite() && b.is_finite(),
+            PlatformCommand::Commanded { h, a, b } => all_finite([h, a, b].map(Trajectory::to_array).as_flattened()),
             PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => [tx, ty, h, a, b, c].iter().all(|x| x.is_finite()),
             PlatformCommand::Hold => true,
         };
         let g = &self.gangway;
-        self.t.is_finite()
-            && d.pose.iter().chain(&d.rate).chain(&d.acceleration).all(|x| x.is_finite())
-            && platform
-            && [g.gamma, g.alpha, g.l5, g.l_pp].iter().all(|x| x.is_finite())
-            && g.m_pp.is_finite()
+        let [gamma, alpha, l5, l_pp] = [g.gamma, g.alpha, g.l5, g.l_pp].map(Trajectory::to_array);
+        let numbers = [
+            [self.t, g.m_pp, 0.0, 0.0, 0.0, 0.0],
+            d.pose,
+            d.rate,
+            d.acceleration,
+            [gamma[0], gamma[1], gamma[2], alpha[0], alpha[1], alpha[2]],
+            [l5[0], l5[1], l5[2], l_pp[0], l_pp[1], l_pp[2]],
+        ];
+        platform && all_finite(numbers.as_flattened())
     }
 
     /// The input of largest magnitude (time excluded) and its value.
@@ -152,9 +157,26 @@ pub struct Forces {
 }
 
 impl Forces {
+    /// Whether every number is finite: [`Forces::first_non_finite`] is `None`.
+    pub fn all_finite(&self) -> bool {
+        let (force, moment) = (self.load.force, self.load.moment);
+        let numbers = [
+            [self.t, self.T1, self.T2, self.F4, self.F5, self.F_pp],
+            [force.x, force.y, force.z, moment.x, moment.y, moment.z],
+            [self.cylinder_rate, self.platform_angles[0], self.platform_angles[1], 0.0, 0.0, 0.0],
+            *self.legs.padded(),
+            *self.leg_lengths.padded(),
+            *self.leg_rates.padded(),
+        ];
+        all_finite(numbers.as_flattened())
+    }
+
     /// The output column of the first value that is NaN or infinite, in the order of `gangway
     /// solve`'s columns, then the actuators' speeds and the platform angles.
     pub fn first_non_finite(&self) -> Option<&'static str> {
+        if self.all_finite() {
+            return None;
+        }
         let kind = self.kind();
         let head = [("t", self.t), ("T1", self.T1), ("T2", self.T2), ("F4", self.F4), ("F5", self.F5), ("F_pp", self.F_pp)];
         let (force, moment) = (self.load.force, self.load.moment);
@@ -218,6 +240,18 @@ pub enum SolveError {
     /// A platform motion only the hexapod has (`hold`, or tx, ty, c commanded) asked of the other kind.
     #[error("{what} is a motion of the 6ups hexapod: the {kind} platform cannot move so")]
     NotThisPlatform { what: &'static str, kind: PlatformKind },
+}
+
+/// What a caller has formed already for one state, handed to [`Machine::solve_formed`] so that
+/// the solve does not form it again.
+#[derive(Clone, Copy)]
+pub struct Formed<'a> {
+    /// The deck's orientation `R_S` (S → W) on time jets: the numbers of `state.deck.rotation()`.
+    pub deck_rotation: &'a Matrix3<Jet>,
+    /// The 3UPU/UP's pose at the state's commanded (h, a, b), as
+    /// `geometry().poses(parameters, [h, a, b])` gives it; used only under
+    /// [`PlatformCommand::Commanded`] (the pose is formed here otherwise), ignored on the hexapod.
+    pub platform_pose: Option<&'a PlatformPose>,
 }
 
 /// The whole machine with one parameter set: the stabilising platform and the gangway on it.
@@ -311,9 +345,16 @@ impl Machine {
 
     /// Solves one state with load model `load`, on the platform `platform_kind` names.
     pub fn solve(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
+        self.solve_formed(state, load, Formed { deck_rotation: &state.deck.rotation(), platform_pose: None })
+    }
+
+    /// [`Machine::solve`] for a caller that has formed the deck's orientation (and perhaps the
+    /// platform's pose) already, as a run's time loop has: the same forces, to the bit, when
+    /// `formed` holds the numbers the solve would form itself.
+    pub fn solve_formed(&self, state: &State, load: LoadModel, formed: Formed) -> Result<Forces, SolveError> {
         match self.parameters.platform_kind {
-            PlatformKind::ThreeUpuUp => self.solve_on_three_legs(state, load),
-            PlatformKind::Hexapod => self.solve_on_hexapod(state, load),
+            PlatformKind::ThreeUpuUp => self.solve_on_three_legs(state, load, formed),
+            PlatformKind::Hexapod => self.solve_on_hexapod(state, load, formed.deck_rotation),
         }
     }
 
@@ -359,16 +400,15 @@ impl Machine {
     }
 
     /// Solves one state on the hexapod.
-    fn solve_on_hexapod(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
+    fn solve_on_hexapod(&self, state: &State, load: LoadModel, deck_rotation: &Matrix3<Jet>) -> Result<Forces, SolveError> {
         let p = &self.parameters;
         let g = &state.gangway;
         self.check_ranges(state)?;
-        let deck_rotation = state.deck.rotation();
-        let (x, pose) = self.hexapod_pose_in_stroke(state, &deck_rotation)?;
+        let (x, pose) = self.hexapod_pose_in_stroke(state, deck_rotation)?;
 
         // The deck's own motion and gravity in S; the top platform's in T.
-        let deck = twist_in_own_frame(&state.deck.position(), &deck_rotation);
-        let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let deck = twist_in_own_frame(&state.deck.position(), deck_rotation);
+        let gravity_in_deck = value_of(deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
         let base = top_platform_motion_at(&deck, &pose.rotation, &Vector3::new(x[0], x[1], x[2]));
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
         let (forces, wrench) = self.gangway_and_load(state, &base, &gravity, load)?;
@@ -437,20 +477,28 @@ impl Machine {
     }
 
     /// Solves one state on the 3UPU/UP.
-    fn solve_on_three_legs(&self, state: &State, load: LoadModel) -> Result<Forces, SolveError> {
+    fn solve_on_three_legs(&self, state: &State, load: LoadModel, formed: Formed) -> Result<Forces, SolveError> {
         let p = &self.parameters;
         let g = &state.gangway;
         self.check_ranges(state)?;
-        let deck_rotation = state.deck.rotation();
-        let (x, pose) = self.pose_in_stroke(state, &deck_rotation)?;
+        let deck_rotation = formed.deck_rotation;
+        let formed_here;
+        let (x, pose) = match formed.platform_pose {
+            Some(pose) if matches!(state.platform, PlatformCommand::Commanded { .. }) => (self.coordinates_in_stroke(state, deck_rotation, pose)?, pose),
+            _ => {
+                let (x, pose) = self.pose_in_stroke(state, deck_rotation)?;
+                formed_here = pose;
+                (x, &formed_here)
+            }
+        };
 
         // The deck's own motion and gravity in S; the top platform's in T.
-        let deck = twist_in_own_frame(&state.deck.position(), &deck_rotation);
-        let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let deck = twist_in_own_frame(&state.deck.position(), deck_rotation);
+        let gravity_in_deck = value_of(deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
         let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
         let (forces, wrench) = self.gangway_and_load(state, &base, &gravity, load)?;
-        let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, &pose, &wrench)?;
+        let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, pose, &wrench)?;
         let result = Forces {
             t: state.t,
             T1: forces.slewing_torque,
@@ -490,15 +538,27 @@ impl Machine {
         Ok(())
     }
 
+    /// The platform coordinates (h, a, b) as time jets, each finite, for a pose formed already
+    /// with every leg within its stroke.
+    fn coordinates_in_stroke(&self, state: &State, deck_rotation: &Matrix3<Jet>, pose: &PlatformPose) -> Result<[Jet; 3], SolveError> {
+        let x = self.checked_coordinates(state, deck_rotation)?;
+        Self::check_strokes(&self.parameters, pose.lengths.iter().map(|l| l.re))?;
+        Ok(x)
+    }
+
+    /// The platform coordinates (h, a, b) as time jets, each finite.
+    fn checked_coordinates(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<[Jet; 3], SolveError> {
+        let x = self.coordinates(state, deck_rotation)?;
+        Self::check_coordinates(state, &x, &[["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]])?;
+        Ok(x)
+    }
+
     /// The platform coordinates (h, a, b) as time jets and the pose they give, with every leg
     /// within its stroke.
     fn pose_in_stroke(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<([Jet; 3], PlatformPose), SolveError> {
-        let p = &self.parameters;
-        let x = self.coordinates(state, deck_rotation)?;
-        let names = [["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]];
-        Self::check_coordinates(state, &x, &names)?;
-        let pose = self.geometry.poses(p, x);
-        Self::check_strokes(p, pose.lengths.iter().map(|l| l.re))?;
+        let x = self.checked_coordinates(state, deck_rotation)?;
+        let pose = self.geometry.poses(&self.parameters, x);
+        Self::check_strokes(&self.parameters, pose.lengths.iter().map(|l| l.re))?;
         Ok((x, pose))
     }
 }

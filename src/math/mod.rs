@@ -2,10 +2,12 @@
 //! second time derivatives), rotations, and the motion of a moving frame. Depends on nothing
 //! else in the crate.
 
+mod finite;
 mod frame_motion;
 mod jet;
 mod rotation;
 
+pub use finite::all_finite;
 pub use frame_motion::{spin_in_fixed_frame, twist_in_own_frame, FrameMotion};
 pub use jet::{acceleration, acceleration_of, jet, rate, rate_of, value_of, Jet, Timed, Trajectory};
 pub use rotation::{rotation_xy, rotation_zxy, rotation_zyx, rx, ry, rz, vee, vee_of_product_transposed, vee_of_transposed_product};

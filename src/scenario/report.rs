@@ -152,12 +152,13 @@ impl TimeSeriesFile {
 /// What the scenario's own scheme records: the statistics and the series of every force the
 /// summary names ([`forces_of`] its platform kind), the times, and its tip errors and saturations.
 struct MainRecord {
-    forces: BTreeMap<&'static str, Statistics>,
+    /// The forces' names, in the order of `force_series`.
+    forces: Vec<&'static str>,
     /// Each duty actuator's speed (m/s or rad/s), in the order of [`duty_actuators`].
     speeds: Vec<Vec<f64>>,
     /// Each force's column in the time series, in the order of `forces`.
     columns: Vec<usize>,
-    /// Each force's values, in the order of `forces`.
+    /// Each force's values, in the order of `forces` (their statistics formed at the end).
     force_series: Vec<Vec<f64>>,
     time: Vec<f64>,
     scheme: SchemeRecord,
@@ -168,8 +169,8 @@ struct MainRecord {
 impl MainRecord {
     fn new(kind: PlatformKind, header: &[String], samples: usize) -> MainRecord {
         let index: BTreeMap<&str, usize> = header.iter().enumerate().map(|(k, n)| (n.as_str(), k)).collect();
-        let forces: BTreeMap<&'static str, Statistics> = forces_of(kind).iter().map(|f| (*f, Statistics::default())).collect();
-        let columns: Vec<usize> = forces.keys().map(|name| index[name]).collect();
+        let forces = forces_of(kind).to_vec();
+        let columns: Vec<usize> = forces.iter().map(|name| index[name]).collect();
         MainRecord {
             speeds: vec![Vec::with_capacity(samples); duty_actuators(kind).len()],
             force_series: vec![Vec::with_capacity(samples); columns.len()],
@@ -191,8 +192,7 @@ impl MainRecord {
         for (line, speed) in self.speeds.iter_mut().zip(speeds) {
             line.push(speed);
         }
-        for ((statistics, column), line) in self.forces.values_mut().zip(&self.columns).zip(self.force_series.iter_mut()) {
-            statistics.add(sample.state.t, values[*column]);
+        for (column, line) in self.columns.iter().zip(self.force_series.iter_mut()) {
             line.push(values[*column]);
         }
         self.scheme.add(sample, time_step);
@@ -266,12 +266,13 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     let MainRecord { forces, force_series, speeds, time, scheme, deck, .. } = main_record;
     let mut schemes: BTreeMap<Scheme, SchemeRecord> = comparisons.into_iter().collect();
     schemes.insert(main, scheme);
-    let series: BTreeMap<&'static str, Vec<f64>> = forces.keys().copied().zip(force_series).collect();
+    let statistics: BTreeMap<&'static str, Statistics> = forces.iter().zip(&force_series).map(|(name, line)| (*name, Statistics::of_series(&time, line))).collect();
+    let series: BTreeMap<&'static str, Vec<f64>> = forces.into_iter().zip(force_series).collect();
     let duty = actuator_duty(scenario, machine.kind(), &time, &series, &speeds)?;
     if let Some(quantity) = duty.first_non_finite() {
         return Err(DutyError::NonFinite(format!("{quantity}` of scheme `{}", main.name())).into());
     }
-    let summary = summary_json(scenario, machine.parameters(), main, &forces, &schemes, &duty, &deck);
+    let summary = summary_json(scenario, machine.parameters(), main, &statistics, &schemes, &duty, &deck);
     let summary_path = directory.join("summary.json");
     std::fs::write(&summary_path, serde_json::to_string_pretty(&summary)? + "\n").map_err(output(&summary_path))?;
     let series = Series { time, forces: series, tip_errors: schemes.into_iter().map(|(scheme, record)| (scheme, record.tip_norms)).collect() };

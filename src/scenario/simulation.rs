@@ -7,8 +7,8 @@ use thiserror::Error;
 
 use super::schema::{GangwayMode, LandingFrame, PlatformMode, Scenario};
 use crate::machine::{
-    gangway_joints, held_coordinates, levelling_angles, tip_position, DeckMotion, Forces, GangwayState, Machine, Parameters, PlatformCommand,
-    PlatformKind, ReachError, SolveError, State,
+    gangway_joints, held_coordinates, levelling_angles, tip_position, DeckMotion, Forces, Formed, GangwayState, Machine, Parameters, PlatformCommand,
+    PlatformKind, Poses, ReachError, SolveError, State,
 };
 use crate::math::{rotation_xy, rotation_zxy, Jet, Timed, Trajectory};
 
@@ -272,31 +272,49 @@ impl<S: Timed> Step<S> {
 }
 
 /// Values computed once per key within one time step (the keys compared exactly: schemes with
-/// the same platform angles share them, others do not). Two schemes' worth of entries at most.
-struct Memo<K, V>(Vec<(K, V)>);
+/// the same platform angles share them, others do not), held in place without allocating.
+/// A step has two keys at most (the levelled angles and the locked ones); a fuller memo gives up
+/// its last entry for the new one, which is then computed again when asked for.
+struct Memo<K, V>([Option<(K, V)>; MEMO_ENTRIES]);
 
-impl<K: PartialEq, V: Copy> Memo<K, V> {
+/// The entries a [`Memo`] holds.
+const MEMO_ENTRIES: usize = 3;
+
+impl<K: PartialEq, V> Memo<K, V> {
     fn new() -> Memo<K, V> {
-        Memo(Vec::with_capacity(2))
+        Memo(std::array::from_fn(|_| None))
     }
 
-    fn get_or_insert_with(&mut self, key: K, value: impl FnOnce() -> V) -> V {
-        if let Some((_, v)) = self.0.iter().find(|(k, _)| *k == key) {
-            return *v;
-        }
-        let v = value();
-        self.0.push((key, v));
-        v
+    fn get(&self, key: &K) -> Option<&V> {
+        self.0.iter().flatten().find(|(k, _)| k == key).map(|(_, v)| v)
+    }
+
+    fn get_or_insert_with(&mut self, key: K, value: impl FnOnce() -> V) -> &V {
+        let index = match self.0.iter().position(|entry| entry.as_ref().is_some_and(|(k, _)| *k == key)) {
+            Some(index) => index,
+            None => {
+                let free = self.0.iter().position(Option::is_none).unwrap_or(MEMO_ENTRIES - 1);
+                self.0[free] = Some((key, value()));
+                free
+            }
+        };
+        &self.0[index].as_ref().expect("an entry just found or stored").1
     }
 }
 
+/// A pair of platform angles (a, b) by their values, rates and accelerations (a then b).
+fn motion_key<S: Timed>(a: S, b: S) -> [f64; 6] {
+    let (a, b) = (a.trajectory(), b.trajectory());
+    [a.value, a.rate, a.acceleration, b.value, b.rate, b.acceleration]
+}
+
 /// What the schemes of one time step share: the levelling angles, whether a pair of platform
-/// angles keeps the legs in their strokes, and the top platform's orientation per platform
-/// motion.
+/// angles keeps the legs in their strokes (with the 3UPU/UP's pose there), and the top
+/// platform's orientation per platform motion.
 struct Shared<S: Timed> {
     levelled: Option<(S, S)>,
-    /// Keyed by the angles' values (a, b).
-    strokes: Memo<[f64; 2], bool>,
+    /// Keyed by the angles' motions ([`motion_key`]).
+    strokes: Memo<[f64; 6], Stroke<S>>,
     /// Keyed by the angles' values, rates and accelerations (a then b).
     orientations: Memo<[f64; 6], Matrix3<S>>,
 }
@@ -325,6 +343,28 @@ fn in_stroke<S: Timed>(machine: &Machine, a: S, b: S) -> bool {
     match machine.kind() {
         PlatformKind::ThreeUpuUp => machine.geometry().poses(p, [p.h0, a.re(), b.re()]).lengths.iter().all(within),
         PlatformKind::Hexapod => machine.hexapod().poses(p, [0.0, 0.0, p.h0, a.re(), b.re(), 0.0]).lengths.iter().all(within),
+    }
+}
+
+/// Whether the platform angles (a, b) at height h0 keep every leg within its stroke, and on the
+/// 3UPU/UP the pose they give (formed once for the stroke check, the top platform's orientation
+/// and the solve).
+struct Stroke<S: Timed> {
+    within: bool,
+    pose: Option<Poses<S>>,
+}
+
+impl<S: Timed> Stroke<S> {
+    fn of(machine: &Machine, step: &Step<S>, a: S, b: S) -> Stroke<S> {
+        let p = machine.parameters();
+        match machine.kind() {
+            PlatformKind::ThreeUpuUp => {
+                let pose = machine.geometry().poses(p, [step.h, a, b]);
+                let within = pose.lengths.iter().all(|l| (p.leg_min..=p.leg_max).contains(&l.re()));
+                Stroke { within, pose: Some(pose) }
+            }
+            PlatformKind::Hexapod => Stroke { within: in_stroke(machine, a, b), pose: None },
+        }
     }
 }
 
@@ -360,6 +400,9 @@ fn held_into_strokes<S: Timed>(machine: &Machine, x: [S; 6]) -> [S; 6] {
 struct TopPlacement<S: Timed> {
     /// The platform's command for the solve.
     command: PlatformCommand,
+    /// The key of the 3UPU/UP's pose under `command` in the step's [`Shared::strokes`], when
+    /// formed there.
+    pose: Option<[f64; 6]>,
     /// T's orientation in the world (T → W).
     rotation: Matrix3<S>,
     /// T's origin in W (m).
@@ -386,12 +429,12 @@ fn top_placement<S: Timed>(
         let rotation = step.deck_rotation * rotation_zxy(c, a, b);
         let origin = step.deck_position + step.deck_rotation * Vector3::new(tx, ty, h);
         let [tx, ty, h, a, b, c] = x.map(S::trajectory);
-        return Ok(TopPlacement { command: PlatformCommand::CommandedPose { tx, ty, h, a, b, c }, rotation, origin });
+        return Ok(TopPlacement { command: PlatformCommand::CommandedPose { tx, ty, h, a, b, c }, pose: None, rotation, origin });
     }
-    let (a, b) = platform_angles(mode == PlatformMode::Level, scheme, machine, step, shared, limits)?;
-    let rotation = top_rotation(step, shared, a, b);
+    let (a, b, pose) = platform_angles(mode == PlatformMode::Level, scheme, machine, step, shared, limits)?;
+    let rotation = top_rotation(step, shared, a, b, pose);
     let command = PlatformCommand::Commanded { h: step.h.trajectory(), a: a.trajectory(), b: b.trajectory() };
-    Ok(TopPlacement { command, rotation, origin: step.top_origin })
+    Ok(TopPlacement { command, pose, rotation, origin: step.top_origin })
 }
 
 /// The platform angles (a, b) scaled back by the largest factor (bisection on the scale) that
@@ -412,7 +455,9 @@ fn scaled_into_strokes<S: Timed>(machine: &Machine, a: S, b: S) -> (S, S) {
 }
 
 /// The platform angles (a, b) under `scheme`: levelled from the deck attitude (`levels`), or
-/// locked parallel to the deck; scaled back into the legs' strokes when needed.
+/// locked parallel to the deck; scaled back into the legs' strokes when needed. With them the
+/// key of the 3UPU/UP's pose in `shared` when it was formed for the stroke check (not for
+/// scaled angles).
 fn platform_angles<S: Timed>(
     levels: bool,
     scheme: Scheme,
@@ -420,25 +465,29 @@ fn platform_angles<S: Timed>(
     step: &Step<S>,
     shared: &mut Shared<S>,
     limits: &mut Limits,
-) -> Result<(S, S), RunError> {
+) -> Result<(S, S, Option<[f64; 6]>), RunError> {
     let (a, b) = if levels { shared.levelling(step, scheme)? } else { (S::from(0.0), S::from(0.0)) };
-    if shared.strokes.get_or_insert_with([a.re(), b.re()], || in_stroke(machine, a, b)) {
-        return Ok((a, b));
+    let key = motion_key(a, b);
+    let stroke = shared.strokes.get_or_insert_with(key, || Stroke::of(machine, step, a, b));
+    if stroke.within {
+        return Ok((a, b, stroke.pose.is_some().then_some(key)));
     }
     limits.insert(Limit::LegStroke);
-    Ok(scaled_into_strokes(machine, a, b))
+    let (a, b) = scaled_into_strokes(machine, a, b);
+    Ok((a, b, None))
 }
 
-/// The top platform's orientation `R_S·R_ST` (T → W) for platform angles (a, b).
-fn top_rotation<S: Timed>(step: &Step<S>, shared: &mut Shared<S>, a: S, b: S) -> Matrix3<S> {
-    let (a_motion, b_motion) = (a.trajectory(), b.trajectory());
-    let angles = [a_motion.value, a_motion.rate, a_motion.acceleration, b_motion.value, b_motion.rate, b_motion.acceleration];
-    shared.orientations.get_or_insert_with(angles, || {
+/// The top platform's orientation `R_S·R_ST` (T → W) for platform angles (a, b), with `R_ST`
+/// from the 3UPU/UP's pose at them when it is formed (`pose`, its key in `shared.strokes`).
+fn top_rotation<S: Timed>(step: &Step<S>, shared: &mut Shared<S>, a: S, b: S, pose: Option<[f64; 6]>) -> Matrix3<S> {
+    let angles = motion_key(a, b);
+    let pose = pose.and_then(|key| shared.strokes.get(&key)).and_then(|stroke| stroke.pose.as_ref());
+    *shared.orientations.get_or_insert_with(angles, || {
         // A platform parallel to the deck (a = b = 0, still) has the deck's orientation.
         if angles == [0.0; 6] {
             step.deck_rotation
         } else {
-            step.deck_rotation * rotation_xy(a, b)
+            step.deck_rotation * pose.map_or_else(|| rotation_xy(a, b), |pose| pose.rotation)
         }
     })
 }
@@ -550,7 +599,14 @@ fn scheme_sample<S: Timed>(
         gangway: GangwayState { gamma: joints[0], alpha: joints[1], l5: joints[2], l_pp, m_pp: scenario.person.mass },
     };
     let forces = match output {
-        Output::ForcesAndTip => Some(machine.solve(&state, scenario.load).map_err(|source| RunError::Unsolvable { t, scheme: scheme.name(), source })?),
+        Output::ForcesAndTip => {
+            // The deck's orientation and the platform's pose as formed here, on time jets.
+            let jet = |x: S| x.trajectory().jet();
+            let pose = top.pose.and_then(|key| shared.strokes.get(&key)).and_then(|stroke| stroke.pose.as_ref()).map(|pose| pose.map(jet));
+            let deck_rotation = step.deck_rotation.map(jet);
+            let formed = Formed { deck_rotation: &deck_rotation, platform_pose: pose.as_ref() };
+            Some(machine.solve_formed(&state, scenario.load, formed).map_err(|source| RunError::Unsolvable { t, scheme: scheme.name(), source })?)
+        }
         Output::TipOnly => None,
     };
     let tip_in_t = tip_position(p.gangway.h_b, joints[0].value, joints[1].value, joints[2].value);

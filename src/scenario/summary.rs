@@ -27,6 +27,9 @@ pub(super) fn forces_of(kind: PlatformKind) -> &'static [&'static str] {
     }
 }
 
+/// The lanes of [`Statistics::of_series`]: four f64, one 256-bit register.
+const LANES: usize = 4;
+
 /// 2⁻⁶⁴: the values' scale in their sum.
 const SUM_SCALE: f64 = 1.0 / 18_446_744_073_709_551_616.0;
 
@@ -73,6 +76,64 @@ impl Statistics {
         }
         if value.abs() > self.peak.abs() || self.count == 1 {
             (self.peak, self.peak_time) = (value, t);
+        }
+    }
+
+    /// The statistics of a whole series `values` at times `time` (s), in passes the compiler
+    /// vectorises (four running minima, maxima, sums and magnitudes, one per lane, then joined):
+    /// the minimum, maximum and peak are exactly those of [`Statistics::add`] one value after
+    /// another, the mean and the RMS (squares scaled once by the series' largest magnitude) are
+    /// within round-off of theirs.
+    pub fn of_series(time: &[f64], values: &[f64]) -> Statistics {
+        assert_eq!(time.len(), values.len(), "a time for every value");
+        let Some(&first) = values.first() else { return Statistics::default() };
+        let (mut min, mut max, mut sum, mut scale) = ([first; LANES], [first; LANES], [0.0; LANES], [0.0; LANES]);
+        let chunks = values.chunks_exact(LANES);
+        let tail = chunks.remainder();
+        for chunk in chunks {
+            for k in 0..LANES {
+                let x = chunk[k];
+                min[k] = if x < min[k] { x } else { min[k] };
+                max[k] = if x > max[k] { x } else { max[k] };
+                sum[k] += x * SUM_SCALE;
+                scale[k] = if x.abs() > scale[k] { x.abs() } else { scale[k] };
+            }
+        }
+        for (k, &x) in tail.iter().enumerate() {
+            min[k] = min[k].min(x);
+            max[k] = max[k].max(x);
+            sum[k] += x * SUM_SCALE;
+            scale[k] = scale[k].max(x.abs());
+        }
+        let min = min.into_iter().fold(first, f64::min);
+        let max = max.into_iter().fold(first, f64::max);
+        let scaled_sum = (sum[0] + sum[1]) + (sum[2] + sum[3]);
+        let scale = scale.into_iter().fold(0.0, f64::max);
+        let inverse_scale = if scale > 0.0 { 1.0 / scale } else { 0.0 };
+        let mut squares = [0.0; LANES];
+        let chunks = values.chunks_exact(LANES);
+        let tail = chunks.remainder();
+        for chunk in chunks {
+            for k in 0..LANES {
+                let ratio = chunk[k] * inverse_scale;
+                squares[k] += ratio * ratio;
+            }
+        }
+        for (k, x) in tail.iter().enumerate() {
+            squares[k] += (x * inverse_scale) * (x * inverse_scale);
+        }
+        // The first value of the largest magnitude, as the one-by-one peak keeps it.
+        let peak_index = values.iter().position(|x| x.abs() == scale).unwrap_or(0);
+        Statistics {
+            count: values.len() as u64,
+            min,
+            max,
+            scaled_sum,
+            scale,
+            inverse_scale,
+            scaled_squares: (squares[0] + squares[1]) + (squares[2] + squares[3]),
+            peak: values[peak_index],
+            peak_time: time[peak_index],
         }
     }
 

@@ -1,0 +1,27 @@
+//! Whether many numbers are all finite, in one branch-free pass: the fast path of the checks
+//! that every input and output of a solve is a number (the slow path names the first that is not).
+
+/// Whether every one of `values` is finite. `x·0` is ±0 for a finite x and NaN for an infinite
+/// or NaN one, so the sum of the products is zero exactly when all are finite; no comparison per
+/// value, and the compiler can vectorise it.
+pub fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(0.0, |sum, x| sum + x * 0.0) == 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_number_that_is_not_finite_anywhere_makes_the_whole_not_finite() {
+        let finite = [0.0, -0.0, 1.0, -f64::MAX, f64::MAX, f64::MIN_POSITIVE, 5e-324];
+        assert!(all_finite(&finite) && all_finite(&[]));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for k in 0..=finite.len() {
+                let mut values = finite.to_vec();
+                values.insert(k, bad);
+                assert!(!all_finite(&values), "{bad} at {k}");
+            }
+        }
+    }
+}
