@@ -33,29 +33,6 @@ fn long_stroke_parameters(random: &mut Random) -> Parameters {
     p
 }
 
-fn reference(p: &Parameters) -> newton_euler::Hexapod {
-    newton_euler::Hexapod {
-        g: p.g,
-        hex_r_base: p.hex_r_base,
-        hex_r_top: p.hex_r_top,
-        hex_beta_base_deg: p.hex_beta_base_deg,
-        hex_beta_top_deg: p.hex_beta_top_deg,
-        m_top: p.m_top,
-        top_cg_z: p.top_cg_z,
-        i_top: p.I_top,
-        m_leg_lower: p.m_leg_lower,
-        d_leg_lower: p.d_leg_lower,
-        i_leg_lower: p.I_leg_lower,
-        m_leg_upper: p.m_leg_upper,
-        d_leg_upper: p.d_leg_upper,
-        i_leg_upper: p.I_leg_upper,
-    }
-}
-
-fn deck_of(deck: &DeckMotion) -> newton_euler::Deck {
-    newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration }
-}
-
 /// A deck moving in six degrees of freedom; `heave` bounds its displacement (m).
 fn random_deck(random: &mut Random, heave: f64) -> DeckMotion {
     let pose = [
@@ -137,7 +114,7 @@ fn virtual_work_leg_forces_match_newton_euler_on_a_moving_deck_for_a_random_load
         let pose = machine.hexapod().poses(&p, jets);
         let (virtual_work, _) = machine.hexapod().leg_forces(&p, &deck_motion, &gravity, &jets, &pose, &load).expect("a regular pose");
         let top = newton_euler::Top::InDeck { x: x.map(|c| c[0]), x_d: x.map(|c| c[1]), x_dd: x.map(|c| c[2]) };
-        let expected = newton_euler::leg_forces(&reference(&p), &deck_of(&deck), &top, load.force.into(), load.moment.into());
+        let expected = newton_euler::leg_forces(&newton_euler::Hexapod::from(&p), &newton_euler::Deck::from(&deck), &top, load.force.into(), load.moment.into());
         assert_forces_close("random load", &virtual_work, &expected, 1e-11);
     }
 }
@@ -171,7 +148,7 @@ fn the_full_solve_matches_newton_euler_under_every_load_model_with_the_platform_
             let x = machine.hexapod_coordinates(&state).unwrap();
             newton_euler::Top::InDeck { x: x.map(|j| j.re), x_d: x.map(gangway::math::rate), x_dd: x.map(gangway::math::acceleration) }
         };
-        let expected = newton_euler::leg_forces(&reference(&p), &deck_of(&deck), &top, forces.load.force.into(), forces.load.moment.into());
+        let expected = newton_euler::leg_forces(&newton_euler::Hexapod::from(&p), &newton_euler::Deck::from(&deck), &top, forces.load.force.into(), forces.load.moment.into());
         assert_eq!(forces.legs.len(), 6);
         assert_forces_close(&format!("case {case}, {}", load.name()), &forces.legs, &expected, 1e-11);
         checked += 1;
@@ -316,7 +293,7 @@ fn total_energy(machine: &Machine, s: &State) -> f64 {
     let omega_hat = value_of(&rotation).transpose() * rate_of(&rotation);
     let omega = Vector3::new(omega_hat[(2, 1)], omega_hat[(0, 2)], omega_hat[(1, 0)]);
     let mut energy = translational(p.m_top, &centre) + 0.5 * (0..3).map(|k| p.I_top[k] * omega[k] * omega[k]).sum::<f64>();
-    let geo = reference(p);
+    let geo = newton_euler::Hexapod::from(p);
     for i in 0..6 {
         let (theta_b, theta_t) = newton_euler::joint_angles(&geo, i);
         let base = lift(Vector3::new(p.hex_r_base * theta_b.cos(), p.hex_r_base * theta_b.sin(), 0.0));

@@ -23,24 +23,6 @@ use gangway::math::jet;
 use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
 use nalgebra::Vector3;
 
-fn geometry(p: &Parameters) -> newton_euler::Geometry {
-    newton_euler::Geometry {
-        g: p.g,
-        r_base: p.r_base,
-        r_top: p.r_top,
-        leg_angles_deg: p.leg_angles_deg,
-        m_top: p.m_top,
-        top_cg_z: p.top_cg_z,
-        i_top: p.I_top,
-        m_leg_lower: p.m_leg_lower,
-        d_leg_lower: p.d_leg_lower,
-        i_leg_lower: p.I_leg_lower,
-        m_leg_upper: p.m_leg_upper,
-        d_leg_upper: p.d_leg_upper,
-        i_leg_upper: p.I_leg_upper,
-    }
-}
-
 fn random_deck(random: &mut Random) -> DeckMotion {
     let pose = [
         random.uniform(-2.0, 2.0),
@@ -98,8 +80,8 @@ fn virtual_work_leg_forces_match_newton_euler_with_the_deck_moving() {
         let pose = machine.geometry().poses(&p, jets);
         let (virtual_work, _) = machine.geometry().leg_forces(&p, &deck_motion, &gravity, &pose, &load).expect("regular pose");
         let reference = newton_euler::leg_forces(
-            &geometry(&p),
-            &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },
+            &newton_euler::Geometry::from(&p),
+            &newton_euler::Deck::from(&deck),
             x,
             x_d,
             x_dd,
@@ -133,8 +115,8 @@ fn the_full_solve_matches_newton_euler_with_the_levelled_platform_on_a_moving_de
         let forces = machine.solve(&state, LoadModel::Full).expect("solvable");
         let x = machine.platform_coordinates(&state).unwrap();
         let reference = newton_euler::leg_forces(
-            &geometry(&p),
-            &newton_euler::Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration },
+            &newton_euler::Geometry::from(&p),
+            &newton_euler::Deck::from(&deck),
             x.map(|j| j.re),
             x.map(gangway::math::rate),
             x.map(gangway::math::acceleration),

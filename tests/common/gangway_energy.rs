@@ -90,6 +90,19 @@ impl BaseTrajectory {
     }
 }
 
+/// A prescribed motion of the top platform T in the world: T's origin (m) and orientation
+/// (T → W) at time `tau` (s), on any scalar, so that dual numbers in τ carry its derivatives.
+/// [`BaseTrajectory`] is one; a test may bring its own (a hexapod's pose, a held platform).
+pub trait TopPlatformMotion {
+    fn pose<S: DualNum<Primitive = f64> + Copy>(&self, tau: S) -> (Vector3<S>, Matrix3<S>);
+}
+
+impl TopPlatformMotion for BaseTrajectory {
+    fn pose<S: DualNum<Primitive = f64> + Copy>(&self, tau: S) -> (Vector3<S>, Matrix3<S>) {
+        BaseTrajectory::pose(self, tau)
+    }
+}
+
 /// Pose of every body in the world at coordinates `q` (see the module documentation).
 pub struct Bodies<S: nalgebra::Scalar> {
     /// Centres of mass: slewing base, main arm, telescopic arm, person, barrel, rod (m).
@@ -100,7 +113,7 @@ pub struct Bodies<S: nalgebra::Scalar> {
     pub cylinder_axis: Vector3<S>,
 }
 
-pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, base: &BaseTrajectory, q: &[S; 11]) -> Bodies<S> {
+pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, base: &impl TopPlatformMotion, q: &[S; 11]) -> Bodies<S> {
     let (gamma, alpha, l5, l_pp) = (q[0], q[1], q[2], q[3]);
     let (platform_position, platform_rotation) = base.pose(q[10]);
     let base_rotation = platform_rotation * rz(q[9]) * rx(q[7]) * ry(q[8]);
@@ -135,7 +148,7 @@ pub fn bodies<S: DualNum<Primitive = f64> + Copy>(p: &Parameters<f64>, base: &Ba
 /// Kinetic energy (J) at positions `q` and rates `qd`, for the person's mass `m_pp` (kg).
 pub fn kinetic_energy<S: DualNum<Primitive = f64> + Copy>(
     p: &Parameters<f64>,
-    base: &BaseTrajectory,
+    base: &impl TopPlatformMotion,
     m_pp: f64,
     q: &[S; 11],
     qd: &[S; 11],
@@ -166,7 +179,7 @@ pub fn kinetic_energy<S: DualNum<Primitive = f64> + Copy>(
 /// Potential energy (J) of gravity `gravity` (m/s², in the world frame).
 pub fn potential_energy<S: DualNum<Primitive = f64> + Copy>(
     p: &Parameters<f64>,
-    base: &BaseTrajectory,
+    base: &impl TopPlatformMotion,
     m_pp: f64,
     gravity: [f64; 3],
     q: &[S; 11],

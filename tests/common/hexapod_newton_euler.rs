@@ -11,6 +11,10 @@
 //! leg i at its top joint T_i, N, in W). Equations: per leg, the whole leg's moment balance about
 //! its base joint B_i across the axis (2) and the upper part's force balance along the axis (1);
 //! then the top platform's force (3) and moment (3) balances with the six end forces.
+//!
+//! From the end forces follows the power the deck delivers to the machine through its six base
+//! joints (the deck's power, W): at each B_i the force of the deck on leg i, Σ m·(a − g) − f_i
+//! over the leg's two parts, times B_i's absolute velocity.
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use num_dual::{DualNum, HyperDual64};
@@ -18,6 +22,18 @@ use num_dual::{DualNum, HyperDual64};
 type H = HyperDual64;
 type V = [H; 3];
 type M = [[H; 3]; 3];
+
+/// What the Newton–Euler balances give besides the leg forces.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    /// Leg forces F1..F6 (N, positive = thrust pushing the platforms apart).
+    pub legs: [f64; 6],
+    /// The legs' extension rates l̇_1..l̇_6 (m/s), from the hyper-dual leg lengths.
+    pub leg_rates: [f64; 6],
+    /// The power the deck delivers to the machine through the six base joints (W), from the
+    /// reactions (see the module documentation).
+    pub deck_power: f64,
+}
 
 /// The hexapod's parameters (SI; angles in degrees where the name says so). Names follow
 /// docs/model.md.
@@ -39,6 +55,28 @@ pub struct Hexapod {
     pub i_leg_upper: f64,
 }
 
+impl From<&gangway::Parameters> for Hexapod {
+    /// The parameters of docs/model.md's table that the hexapod's balances use.
+    fn from(p: &gangway::Parameters) -> Hexapod {
+        Hexapod {
+            g: p.g,
+            hex_r_base: p.hex_r_base,
+            hex_r_top: p.hex_r_top,
+            hex_beta_base_deg: p.hex_beta_base_deg,
+            hex_beta_top_deg: p.hex_beta_top_deg,
+            m_top: p.m_top,
+            top_cg_z: p.top_cg_z,
+            i_top: p.I_top,
+            m_leg_lower: p.m_leg_lower,
+            d_leg_lower: p.d_leg_lower,
+            i_leg_lower: p.I_leg_lower,
+            m_leg_upper: p.m_leg_upper,
+            d_leg_upper: p.d_leg_upper,
+            i_leg_upper: p.I_leg_upper,
+        }
+    }
+}
+
 /// Deck pose in W and its time derivatives: [surge, sway, heave, roll, pitch, yaw] with
 /// R_S = Rz(yaw)·Ry(pitch)·Rx(roll); the rates are time derivatives of these six numbers.
 #[derive(Debug, Clone)]
@@ -46,6 +84,12 @@ pub struct Deck {
     pub pose: [f64; 6],
     pub rate: [f64; 6],
     pub acceleration: [f64; 6],
+}
+
+impl From<&gangway::DeckMotion> for Deck {
+    fn from(deck: &gangway::DeckMotion) -> Deck {
+        Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration }
+    }
 }
 
 /// Where the top platform T is.
@@ -174,6 +218,11 @@ pub fn joint_angles(geo: &Hexapod, i: usize) -> (f64, f64) {
 /// the top platform's pose `top`, and the gangway's load on the top platform: force and moment
 /// about the T origin, both expressed in T.
 pub fn leg_forces(geo: &Hexapod, deck: &Deck, top: &Top, load_force_t: [f64; 3], load_moment_t: [f64; 3]) -> [f64; 6] {
+    solve(geo, deck, top, load_force_t, load_moment_t).legs
+}
+
+/// The Newton–Euler balances of [`leg_forces`] solved, with the legs' rates and the deck's power.
+pub fn solve(geo: &Hexapod, deck: &Deck, top: &Top, load_force_t: [f64; 3], load_moment_t: [f64; 3]) -> Solution {
     let q: Vec<H> = (0..6).map(|k| traj(deck.pose[k], deck.rate[k], deck.acceleration[k])).collect();
     let p_s: V = [q[0], q[1], q[2]];
     let r_s = mat_mul(&mat_mul(&rot_z(q[5]), &rot_y(q[4])), &rot_x(q[3]));
@@ -190,6 +239,11 @@ pub fn leg_forces(geo: &Hexapod, deck: &Deck, top: &Top, load_force_t: [f64; 3],
     let mut lhs = SMatrix::<f64, 24, 24>::zeros();
     let mut rhs = SVector::<f64, 24>::zeros();
     let (m_l, m_u) = (geo.m_leg_lower, geo.m_leg_upper);
+    // Per leg: its rate (m/s), B_i's absolute velocity (m/s, in W) and Σ m·(a − g) over its two
+    // parts (N, in W), for the deck's power once the end forces are known.
+    let mut leg_rates = [0.0; 6];
+    let mut base_velocities = [Vector3::zeros(); 6];
+    let mut leg_inertial_forces = [Vector3::zeros(); 6];
 
     for i in 0..6 {
         let (theta_b, theta_t) = joint_angles(geo, i);
@@ -207,6 +261,9 @@ pub fn leg_forces(geo: &Hexapod, deck: &Deck, top: &Top, load_force_t: [f64; 3],
         let (b0, l0) = (part_v(&b_w, 0), part_v(&l_vec, 0));
         let acc_lower = part_v(&com_lower, 2) - gravity;
         let acc_upper = part_v(&com_upper, 2) - gravity;
+        leg_rates[i] = len.eps1;
+        base_velocities[i] = part_v(&b_w, 1);
+        leg_inertial_forces[i] = acc_lower * m_l + acc_upper * m_u;
         // Whole leg about B_i: L × f_i = Σ (c − B) × m (a − g) + Σ I s × s̈.
         let moment_b = (part_v(&com_lower, 0) - b0).cross(&acc_lower) * m_l
             + (part_v(&com_upper, 0) - b0).cross(&acc_upper) * m_u
@@ -254,5 +311,9 @@ pub fn leg_forces(geo: &Hexapod, deck: &Deck, top: &Top, load_force_t: [f64; 3],
         rhs[21 + j] = moment_rhs[j];
     }
     let z = lhs.lu().solve(&rhs).expect("the Newton–Euler system is singular (a singular pose)");
-    [z[0], z[1], z[2], z[3], z[4], z[5]]
+    // The deck's power: the deck's force on each leg at B_i, Σ m·(a − g) − f_i, times B_i's velocity.
+    let deck_power = (0..6)
+        .map(|i| (leg_inertial_forces[i] - Vector3::new(z[6 + 3 * i], z[7 + 3 * i], z[8 + 3 * i])).dot(&base_velocities[i]))
+        .sum();
+    Solution { legs: [z[0], z[1], z[2], z[3], z[4], z[5]], leg_rates, deck_power }
 }

@@ -10,6 +10,12 @@
 //! Unknowns z (15): F_1..F_3 (actuator thrust, N), f_1..f_3 (force of the top platform on
 //! leg i at T_i, N, in W), u_1, u_2 (UP-chain force on the top platform along x_S and y_S, N)
 //! and μ (UP-chain moment on the top platform along n = x_S × y_T, N·m).
+//!
+//! From these reactions follows the power the deck delivers to the machine through its joints
+//! (the deck's power, W): at each base joint B_i the force of the deck on leg i,
+//! Σ m·(a − g) − f_i over the leg's two parts, times B_i's absolute velocity; through the
+//! massless, passive centre chain the power it passes on to the top platform,
+//! (u_1·x_S + u_2·y_S)·v_T + μ·n·ω_T with v_T and ω_T T's absolute velocity and angular velocity.
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use num_dual::{DualNum, HyperDual64};
@@ -17,6 +23,18 @@ use num_dual::{DualNum, HyperDual64};
 type H = HyperDual64;
 type V = [H; 3];
 type M = [[H; 3]; 3];
+
+/// What the Newton–Euler balances give besides the leg forces.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    /// Leg forces F1..F3 (N, positive = thrust pushing the platforms apart).
+    pub legs: [f64; 3],
+    /// The legs' extension rates l̇_1..l̇_3 (m/s), from the hyper-dual leg lengths.
+    pub leg_rates: [f64; 3],
+    /// The power the deck delivers to the machine through the three base joints and the
+    /// centre chain (W), from the reactions (see the module documentation).
+    pub deck_power: f64,
+}
 
 /// Platform parameters (SI). Names follow docs/model.md.
 #[derive(Debug, Clone)]
@@ -36,6 +54,27 @@ pub struct Geometry {
     pub i_leg_upper: f64,
 }
 
+impl From<&gangway::Parameters> for Geometry {
+    /// The parameters of docs/model.md's table that the platform's balances use.
+    fn from(p: &gangway::Parameters) -> Geometry {
+        Geometry {
+            g: p.g,
+            r_base: p.r_base,
+            r_top: p.r_top,
+            leg_angles_deg: p.leg_angles_deg,
+            m_top: p.m_top,
+            top_cg_z: p.top_cg_z,
+            i_top: p.I_top,
+            m_leg_lower: p.m_leg_lower,
+            d_leg_lower: p.d_leg_lower,
+            i_leg_lower: p.I_leg_lower,
+            m_leg_upper: p.m_leg_upper,
+            d_leg_upper: p.d_leg_upper,
+            i_leg_upper: p.I_leg_upper,
+        }
+    }
+}
+
 /// Deck pose in the world W and its time derivatives: [surge, sway, heave, roll, pitch, yaw],
 /// R_S = Rz(yaw)·Ry(pitch)·Rx(roll); the rates are plain time derivatives of these six numbers.
 #[derive(Debug, Clone)]
@@ -43,6 +82,12 @@ pub struct Deck {
     pub pose: [f64; 6],
     pub rate: [f64; 6],
     pub acceleration: [f64; 6],
+}
+
+impl From<&gangway::DeckMotion> for Deck {
+    fn from(deck: &gangway::DeckMotion) -> Deck {
+        Deck { pose: deck.pose, rate: deck.rate, acceleration: deck.acceleration }
+    }
 }
 
 /// A scalar trajectory x(t) at the current instant as a hyper-dual number (value, ẋ, ẋ, ẍ).
@@ -177,6 +222,19 @@ pub fn leg_forces(
     load_force_t: [f64; 3],
     load_moment_t: [f64; 3],
 ) -> [f64; 3] {
+    solve(geometry, deck, x, x_d, x_dd, load_force_t, load_moment_t).legs
+}
+
+/// The Newton–Euler balances of [`leg_forces`] solved, with the legs' rates and the deck's power.
+pub fn solve(
+    geometry: &Geometry,
+    deck: &Deck,
+    x: [f64; 3],
+    x_d: [f64; 3],
+    x_dd: [f64; 3],
+    load_force_t: [f64; 3],
+    load_moment_t: [f64; 3],
+) -> Solution {
     let geo = geometry;
     let q: Vec<H> = (0..6)
         .map(|k| traj(deck.pose[k], deck.rate[k], deck.acceleration[k]))
@@ -196,6 +254,11 @@ pub fn leg_forces(
     let mut lhs = SMatrix::<f64, 15, 15>::zeros();
     let mut rhs = SVector::<f64, 15>::zeros();
     let (m_l, m_u) = (geo.m_leg_lower, geo.m_leg_upper);
+    // Per leg: its rate (m/s), B_i's absolute velocity (m/s, in W) and Σ m·(a − g) over its two
+    // parts (N, in W), for the deck's power once the end forces are known.
+    let mut leg_rates = [0.0; 3];
+    let mut base_velocities = [Vector3::zeros(); 3];
+    let mut leg_inertial_forces = [Vector3::zeros(); 3];
 
     for i in 0..3 {
         let th = geo.leg_angles_deg[i].to_radians();
@@ -218,6 +281,9 @@ pub fn leg_forces(
         // "Inertial minus gravity" accelerations of the two part centres of mass (m/s²).
         let acc_lower = part_v(&com_lower, 2) - gravity;
         let acc_upper = part_v(&com_upper, 2) - gravity;
+        leg_rates[i] = len.eps1;
+        base_velocities[i] = part_v(&b_w, 1);
+        leg_inertial_forces[i] = acc_lower * m_l + acc_upper * m_u;
         let rel_lower = part_v(&com_lower, 0) - b0;
         let rel_upper = part_v(&com_upper, 0) - b0;
         // Whole leg about B_i: L × f_i = Σ (c − B) × m (a − g) + Σ I s × s̈  (N·m, in W).
@@ -283,5 +349,15 @@ pub fn leg_forces(
         .lu()
         .solve(&rhs)
         .expect("Newton–Euler system is singular (platform at a singular configuration)");
-    [z[0], z[1], z[2]]
+
+    // The deck's power: the deck's force on each leg at B_i, Σ m·(a − g) − f_i, times B_i's
+    // velocity; and what the massless centre chain passes on to T.
+    let mut deck_power = 0.0;
+    for i in 0..3 {
+        let f_i = Vector3::new(z[3 + 3 * i], z[4 + 3 * i], z[5 + 3 * i]);
+        deck_power += (leg_inertial_forces[i] - f_i).dot(&base_velocities[i]);
+    }
+    let chain_force = x_s * z[12] + y_s * z[13];
+    deck_power += chain_force.dot(&part_v(&p_t, 1)) + z[14] * n.dot(&omega);
+    Solution { legs: [z[0], z[1], z[2]], leg_rates, deck_power }
 }
