@@ -5,7 +5,7 @@
 //! gangway solve [--params FILE] [--load full|equivalent-cog|static] [--platform hold] --states IN.csv --out OUT.csv
 //! gangway run SCENARIO.toml --out DIR [--summary-only]
 //! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
-//! gangway operability STUDY.toml --out DIR [--threads N] [--resume]
+//! gangway operability STUDY.toml --out DIR [--method time-domain|spectral] [--threads N] [--resume]
 //! gangway vessel show VESSEL.toml
 //! gangway vessel import-wamit FILE.4 --ulen L --name NAME [--port-starboard-symmetric] --out VESSEL.toml
 //! ```
@@ -90,9 +90,16 @@ enum Action {
         #[arg(long, value_name = "N")]
         threads: Option<usize>,
         /// Keep each finished cell in DIR.cells beside DIR, and take from it the cells an earlier
-        /// run finished with the same inputs (the results are the same to the bit).
+        /// run finished with the same inputs (the results are the same to the bit; the time
+        /// domain's cells only).
         #[arg(long)]
         resume: bool,
+        /// How to evaluate the cells, overriding the study's `method`: `time-domain` simulates
+        /// each cell's realisations; `spectral` screens every cell in seconds from the machine
+        /// linearised about calm water, the RAOs and the spectrum (most probable maxima over the
+        /// same durations; no actuator duty).
+        #[arg(long, value_name = "METHOD")]
+        method: Option<String>,
     },
     /// Vessel files: show one (its table's ranges and long-wave limits) or import one.
     Vessel {
@@ -186,12 +193,16 @@ fn run(command: Command) -> Result<(), Failure> {
             Ok(run_scenario_with(&scenario, &out, RunOptions { summary_only })?)
         }
         Action::Vessel { action } => vessel_command(action),
-        Action::Operability { study, out, threads, resume } => {
+        Action::Operability { study, out, threads, resume, method } => {
             gangway::io::check_output_directory(&out)?;
             if threads == Some(0) {
                 return Err("--threads 0: give at least one thread".into());
             }
-            let loaded = gangway::operability::Study::load(&study)?;
+            let method: Option<gangway::operability::Method> = method.map(|m| m.parse().map_err(|e: String| format!("--method: {e}"))).transpose()?;
+            let mut loaded = gangway::operability::Study::load(&study)?;
+            if let Some(method) = method {
+                loaded.method = method;
+            }
             let (result, reused) = gangway::operability::run_operability(&loaded, &study, &out, threads, resume)?;
             if resume {
                 eprintln!("{reused} of {} cells taken from {}", result.cells.len(), gangway::operability::cache_directory(&out).display());

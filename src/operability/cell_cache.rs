@@ -82,7 +82,7 @@ impl CellCache {
         let utilisations = from_bits(&value["utilisations"])?;
         let range_sums = value["range_sums"].as_array()?.iter().map(from_bits).collect::<Option<Vec<_>>>()?;
         let damage_rates = value["damage_rates"].as_array()?.iter().map(|d| if d.is_null() { Some(None) } else { d.as_u64().map(|b| Some(f64::from_bits(b))) }).collect::<Option<Vec<_>>>()?;
-        Some(Outcome::Evaluated { maxima: Maxima(maxima), utilisations, duty: CellDuty { range_sums, damage_rates } })
+        Some(Outcome::Evaluated { maxima: Maxima(maxima), utilisations, duty: Some(CellDuty { range_sums, damage_rates }) })
     }
 
     /// Keeps `cell`'s outcome, written to a temporary file and renamed so that an interrupted
@@ -90,12 +90,14 @@ impl CellCache {
     pub fn store(&self, cell: &Cell, outcome: &Outcome) -> std::io::Result<()> {
         let value = match outcome {
             Outcome::NotEvaluated { reason } => json!({ "not_evaluated": reason }),
-            Outcome::Evaluated { maxima, utilisations, duty } => json!({
+            // The time domain's cells, which are the ones kept, have their duty.
+            Outcome::Evaluated { maxima, utilisations, duty: Some(duty) } => json!({
                 "maxima": bits(&maxima.0),
                 "utilisations": bits(utilisations),
                 "range_sums": duty.range_sums.iter().map(|r| bits(r)).collect::<Vec<_>>(),
                 "damage_rates": duty.damage_rates.iter().map(|d| d.map_or(Value::Null, |d| json!(d.to_bits()))).collect::<Vec<_>>(),
             }),
+            Outcome::Evaluated { duty: None, .. } => return Ok(()),
         };
         let path = self.path(cell);
         let partial = path.with_extension(format!("partial-{}", std::process::id()));

@@ -7,9 +7,10 @@ use std::sync::Arc;
 use super::criteria::{Criterion, Maxima};
 use super::scatter::{peak_period, ScatterPeriods};
 use super::study::Study;
-use crate::duty::{duty, force_unit, ActuatorSeries, DutySettings};
+use crate::duty::{duty, force_unit, ActuatorSeries};
 use crate::machine::{levelling_angles, Machine, PlatformKind};
-use crate::scenario::{duty_actuators, run_with_forces, LandingFrame, Limit, Scenario, Scheme, SeaMotion, ShipMotion};
+use super::linearisation::study_scenario;
+use crate::scenario::{duty_actuators, run_with_forces, Limit, Scenario, Scheme, SeaMotion, ShipMotion};
 use crate::sea::{Components, SeaState, Spectrum, SynthesisSettings};
 
 /// One cell of the study: a mean heading and a bin of the scatter table.
@@ -28,9 +29,11 @@ pub struct Cell {
 /// What a cell gave.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Outcome {
-    /// Simulated: every criterion's largest |value| over the realisations, the checked ones'
-    /// utilisations in the study's `limits` order, and the actuators' duty.
-    Evaluated { maxima: Maxima, utilisations: Vec<f64>, duty: CellDuty },
+    /// Evaluated: every criterion's largest |value| over the realisations (in the time domain;
+    /// its most probable maximum over their duration in the spectral screening), the checked
+    /// ones' utilisations in the study's `limits` order, and the actuators' duty (time domain
+    /// only).
+    Evaluated { maxima: Maxima, utilisations: Vec<f64>, duty: Option<CellDuty> },
     /// The cell could not be simulated (a sea state outside the vessel's table, a landing point
     /// out of reach, a state that cannot be solved): counted as not operable, with the reason.
     NotEvaluated { reason: String },
@@ -129,27 +132,11 @@ fn realisation(study: &Study, cell: &Cell, seed: u64) -> Result<Scenario, String
     let settings = SynthesisSettings { seed, frequencies: study.frequencies, amplitudes: study.amplitudes, max_tail_energy: study.max_tail_energy };
     let components = Components::draw(&sea, &study.vessel, &settings, study.steps, study.time_step).map_err(|e| e.to_string())?;
     let motion = SeaMotion::new(study.vessel.clone(), study.vessel_file.display().to_string(), study.p_base, sea, settings, study.gamma.is_some(), components, study.steps);
-    Ok(Scenario {
-        description: String::new(),
-        duration: study.duration,
-        time_step: study.time_step,
-        steps: study.steps,
-        load: study.load,
-        platform: study.platform,
-        gangway: study.gangway,
-        ship: ShipMotion::Sea(Arc::new(motion)),
-        landing_frame: LandingFrame::World,
-        landing_position: study.landing,
-        landing_motion: Default::default(),
-        person: study.person,
-        parameters: study.parameters,
-        sweep: None,
-        duty: DutySettings::default(),
-    })
+    Ok(study_scenario(study, ShipMotion::Sea(Arc::new(motion))))
 }
 
 /// How far into its stroke `[low, high]` a length goes from mid-stroke: 1 at either end.
-fn stroke_share(length: f64, low: f64, high: f64) -> f64 {
+pub(super) fn stroke_share(length: f64, low: f64, high: f64) -> f64 {
     (length - 0.5 * (low + high)).abs() / (0.5 * (high - low))
 }
 
@@ -241,5 +228,5 @@ pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
     }
     let utilisations = study.limits.iter().map(|(criterion, limit)| maxima.get(*criterion) / limit).collect();
     let duty = duty_sum.expect("a study has at least one seed");
-    Outcome::Evaluated { maxima, utilisations, duty }
+    Outcome::Evaluated { maxima, utilisations, duty: Some(duty) }
 }

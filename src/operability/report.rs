@@ -13,7 +13,9 @@ use super::cells::{cells, evaluate, Cell, Outcome};
 use super::criteria::Criterion;
 use super::hashing::content_hash;
 use super::scatter::ScatterPeriods;
-use super::study::Study;
+use super::linearisation::Linearisation;
+use super::spectral::SpectralModel;
+use super::study::{Method, Study};
 use crate::io::{NumberRows, Staging, StagingError};
 use crate::machine::{readable_number, Machine};
 use crate::scenario::{duty_actuators, GangwayMode};
@@ -30,6 +32,9 @@ pub enum OperabilityError {
     /// The cache of finished cells (`--resume`) could not be written.
     #[error("the cache of finished cells: {0}")]
     Cache(String),
+    /// The spectral screening could not linearise the machine.
+    #[error("--method spectral: {0}")]
+    Linearisation(String),
 }
 
 /// The study's results: each cell and what it gave, and the bins skipped.
@@ -51,8 +56,21 @@ impl StudyResult {
 /// order, the same whatever the number of threads. With a `cache`, a cell finished by an
 /// earlier run with the same inputs is taken from it, and each cell computed is kept in it.
 /// `done` is called after each cell, with whether it came from the cache.
-fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: &(dyn Fn(bool) + Sync)) -> Result<Vec<Outcome>, std::io::Error> {
+fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: &(dyn Fn(bool) + Sync)) -> Result<Vec<Outcome>, OperabilityError> {
     let machine = Machine::new(study.parameters);
+    if study.method == Method::Spectral {
+        // One linearisation for every cell; each cell takes microseconds, so none is cached.
+        let linearisation = Linearisation::new(study, &machine).map_err(OperabilityError::Linearisation)?;
+        let model = SpectralModel::new(study, linearisation);
+        return Ok(cells
+            .par_iter()
+            .map(|cell| {
+                let outcome = model.evaluate(study, cell);
+                done(false);
+                outcome
+            })
+            .collect());
+    }
     cells
         .par_iter()
         .map(|cell| {
@@ -62,7 +80,7 @@ fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: 
             }
             let outcome = evaluate(study, &machine, cell);
             if let Some(cache) = cache {
-                cache.store(cell, &outcome)?;
+                cache.store(cell, &outcome).map_err(|e| OperabilityError::Cache(e.to_string()))?;
             }
             done(false);
             Ok(outcome)
@@ -79,7 +97,7 @@ pub fn run_study(study: &Study, threads: Option<usize>, cache: Option<&CellCache
         builder = builder.num_threads(n);
     }
     let pool = builder.build().map_err(|e| OperabilityError::Threads(e.to_string()))?;
-    let outcomes = pool.install(|| evaluate_all(study, &cells, cache, done)).map_err(|e| OperabilityError::Cache(e.to_string()))?;
+    let outcomes = pool.install(|| evaluate_all(study, &cells, cache, done))?;
     Ok(StudyResult { cells: cells.into_iter().zip(outcomes).collect(), skipped_zero })
 }
 
@@ -147,7 +165,7 @@ fn write_duty_cells(study: &Study, result: &StudyResult, path: &Path) -> Result<
     }
     text.push('\n');
     for (cell, outcome) in &result.cells {
-        let Outcome::Evaluated { duty, .. } = outcome else { continue };
+        let Outcome::Evaluated { duty: Some(duty), .. } = outcome else { continue };
         let mut values = vec![cell.heading_deg, cell.hs, cell.tp, cell.probability];
         for a in 0..actuators.len() {
             for k in 0..slopes.len() {
@@ -171,7 +189,7 @@ fn annual_duty(study: &Study, result: &StudyResult, heading: f64, keep: impl Fn(
     let mut damage: Vec<Option<f64>> = vec![None; actuators.len()];
     let mut probability = 0.0;
     for (cell, outcome) in result.cells.iter().filter(|(c, o)| c.heading_deg == heading && keep(o)) {
-        let Outcome::Evaluated { duty, .. } = outcome else { continue };
+        let Outcome::Evaluated { duty: Some(duty), .. } = outcome else { continue };
         probability += cell.probability;
         for (a, sum) in sums.iter_mut().enumerate() {
             for (k, s) in sum.iter_mut().enumerate() {
@@ -196,6 +214,9 @@ fn annual_duty(study: &Study, result: &StudyResult, heading: f64, keep: impl Fn(
 /// The duty section of `summary.json`: per heading, a year of all simulated sea states and a year
 /// of the operable ones alone.
 fn duty_summary(study: &Study, result: &StudyResult) -> Value {
+    if study.method == Method::Spectral {
+        return json!({ "not_computed": "the actuators' duty needs the time domain: run the study with --method time-domain" });
+    }
     let headings: serde_json::Map<String, Value> = study
         .headings_deg
         .iter()
@@ -252,7 +273,7 @@ pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value 
     };
     json!({
         "description": study.description,
-        "method": "time-domain",
+        "method": study.method.name(),
         "duty": duty_summary(study, result),
         "workability": workability,
         "best_heading_deg": best_heading,
@@ -425,7 +446,9 @@ fn write_polar(study: &Study, result: &StudyResult, path: &Path) -> Result<(), O
 /// Writes a study's results into `directory`.
 pub fn write_results(study: &Study, study_file: &Path, result: &StudyResult, directory: &Path) -> Result<(), OperabilityError> {
     write_table(study, result, &directory.join("operability.csv"))?;
-    write_duty_cells(study, result, &directory.join("duty_cells.csv"))?;
+    if study.method == Method::TimeDomain {
+        write_duty_cells(study, result, &directory.join("duty_cells.csv"))?;
+    }
     let summary_path = directory.join("summary.json");
     let text = serde_json::to_string_pretty(&summary(study, study_file, result)).map_err(|e| output(&summary_path)(e.to_string()))? + "\n";
     std::fs::write(&summary_path, text).map_err(|e| output(&summary_path)(e.to_string()))?;

@@ -75,6 +75,40 @@ struct StudySpec {
     duty: Option<DutySpec>,
     #[serde(default)]
     hours_per_year: Option<Spanned<f64>>,
+    #[serde(default)]
+    method: Option<Spanned<String>>,
+}
+
+/// How a study evaluates its cells.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Each cell simulated over its realisations (the default).
+    TimeDomain,
+    /// Each cell screened from the machine linearised about its mean working state, the RAOs
+    /// and the spectrum (docs/operability.md, "Spectral screening").
+    Spectral,
+}
+
+impl Method {
+    /// Its name in study files, on the command line and in `summary.json`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::TimeDomain => "time-domain",
+            Method::Spectral => "spectral",
+        }
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = String;
+
+    fn from_str(name: &str) -> Result<Method, String> {
+        match name {
+            "time-domain" => Ok(Method::TimeDomain),
+            "spectral" => Ok(Method::Spectral),
+            other => Err(format!("method `{other}`: use \"time-domain\" or \"spectral\"")),
+        }
+    }
 }
 
 /// A checked study.
@@ -113,6 +147,8 @@ pub struct Study {
     pub duty: DutySettings,
     /// The hours a year the table's occurrences share (8766: 365.25 days).
     pub hours_per_year: f64,
+    /// How the cells are evaluated (`method`; the command line's `--method` overrides it).
+    pub method: Method,
 }
 
 struct Text<'a> {
@@ -258,7 +294,12 @@ impl Study {
             Some(h) => text.positive(h, "hours_per_year")?,
             None => 8766.0,
         };
+        let method = match &spec.method {
+            Some(m) => m.get_ref().parse().map_err(|e: String| text.error(m.span(), e))?,
+            None => Method::TimeDomain,
+        };
         Ok(Study {
+            method,
             duty,
             hours_per_year,
             description: spec.description,

@@ -20,5 +20,5 @@ pub use schema::{duty_actuators, GangwayMode, LandingFrame, Person, PlatformMode
 pub use sea_table::{MAX_DIRECTIONS, MAX_FREQUENCIES};
 pub use ship_motion::{SeaMotion, ShipMotion};
 pub use sinusoids::{Motion, Sinusoid};
-pub use simulation::{run_kinematics, run_with_forces, Limit, Limits, RunError, Sample, Scheme};
+pub use simulation::{run_kinematics, run_with_forces, samples_on_decks, Limit, Limits, RunError, Sample, Scheme};
 pub use summary::Statistics;

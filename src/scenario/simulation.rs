@@ -262,6 +262,12 @@ impl<S: Timed> Step<S> {
         let t = number as f64 * scenario.time_step;
         // A sea's transfer forms the deck's rotation on jets already: the same numbers.
         let (deck, rotation) = scenario.ship.deck_and_rotation(number, scenario.time_step);
+        Step::on(scenario, p, number, t, deck, rotation)
+    }
+
+    /// Step `number` at time `t` (s) on the deck motion `deck`, with its orientation on jets
+    /// when formed already.
+    fn on(scenario: &Scenario, p: &Parameters, number: u64, t: f64, deck: DeckMotion, rotation: Option<Matrix3<Jet>>) -> Step<S> {
         let deck_position = deck.position_as::<S>();
         let deck_rotation = rotation.map_or_else(|| deck.rotation_as::<S>(), |r| r.map(S::from_jet));
         let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
@@ -619,6 +625,30 @@ fn scheme_sample<S: Timed>(
         return Err(RunError::NonFinite { t, scheme: scheme.name(), quantity });
     }
     Ok(Sample { state, forces, tip_error, limits })
+}
+
+/// One scheme's samples, with their forces, on several deck motions at the same time `t` (s),
+/// instead of a run through time: `reference` as a run's first step, each of `others` as a next
+/// step from it (so a frozen gangway keeps the reference's joints and the slew angle continues
+/// from it). What a linearisation about a mean working state evaluates. Each deck comes with its
+/// orientation on jets (`R_S`, S → W), as [`crate::sea::deck_motion_and_rotation`] gives it.
+pub fn samples_on_decks(
+    scenario: &Scenario,
+    machine: &Machine,
+    scheme: Scheme,
+    t: f64,
+    reference: (DeckMotion, Matrix3<Jet>),
+    others: &[(DeckMotion, Matrix3<Jet>)],
+) -> Result<(Sample, Vec<Sample>), RunError> {
+    let p = machine.parameters();
+    let mut memory = SchemeMemory::default();
+    let sample_on = |number: u64, (deck, rotation): (DeckMotion, Matrix3<Jet>), memory: &mut SchemeMemory| {
+        let step = Step::<Jet>::on(scenario, p, number, t, deck, Some(rotation));
+        scheme_sample(scenario, machine, scheme, Output::ForcesAndTip, &step, &mut Shared::new(), memory)
+    };
+    let first = sample_on(0, reference, &mut memory)?;
+    let rest = others.iter().map(|deck| sample_on(1, *deck, &mut memory.clone())).collect::<Result<Vec<_>, _>>()?;
+    Ok((first, rest))
 }
 
 /// [`run_with_forces`] on jets (`S = Jet`) or [`run_kinematics`] on plain numbers (`S = f64`).

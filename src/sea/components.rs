@@ -14,7 +14,7 @@ use rustfft::num_complex::Complex64;
 use thiserror::Error;
 
 use super::random::SplitMix64;
-use super::spectrum::Spectrum;
+use super::spectrum::{CumulativeEnergy, Spectrum};
 use super::spreading::Spreading;
 use crate::vessel::Vessel;
 
@@ -138,23 +138,7 @@ impl Components {
     /// Draws `sea` for a run of `steps` steps of `time_step` (s) on `vessel`.
     pub fn draw(sea: &SeaState, vessel: &Vessel, settings: &SynthesisSettings, steps: u64, time_step: f64) -> Result<Components, ComponentsError> {
         let energy = sea.spectrum.cumulative_energy();
-        let half_tail = 0.5 * settings.max_tail_energy;
-        let (low, high) = (energy.quantile(half_tail), energy.quantile(1.0 - half_tail));
-        let (table_low, table_high) = vessel.table.frequency_range();
-        let outside = |side: &'static str, omega: f64| ComponentsError::OutsideTable {
-            vessel: vessel.name.clone(),
-            side,
-            omega,
-            share: 100.0 * half_tail,
-            low: table_low,
-            high: table_high,
-        };
-        if low < table_low {
-            return Err(outside("down to", low));
-        }
-        if high > table_high {
-            return Err(outside("up to", high));
-        }
+        let (low, high) = Components::band(&energy, vessel, settings.max_tail_energy)?;
         let directions = sea.spreading.weights(sea.direction);
         // Every component has a frequency of its own: `frequencies` per direction, the
         // directions dealt out over each block of consecutive frequencies in a seeded order.
@@ -201,6 +185,30 @@ impl Components {
             grid_size,
             time_step,
         })
+    }
+
+    /// The band [low, high] (rad/s) of a spectrum of cumulative energy `energy` that leaves
+    /// out half of `max_tail_energy` at either end; refused when it reaches beyond the vessel's
+    /// RAO table.
+    pub fn band(energy: &CumulativeEnergy, vessel: &Vessel, max_tail_energy: f64) -> Result<(f64, f64), ComponentsError> {
+        let half_tail = 0.5 * max_tail_energy;
+        let (low, high) = (energy.quantile(half_tail), energy.quantile(1.0 - half_tail));
+        let (table_low, table_high) = vessel.table.frequency_range();
+        let outside = |side: &'static str, omega: f64| ComponentsError::OutsideTable {
+            vessel: vessel.name.clone(),
+            side,
+            omega,
+            share: 100.0 * half_tail,
+            low: table_low,
+            high: table_high,
+        };
+        if low < table_low {
+            return Err(outside("down to", low));
+        }
+        if high > table_high {
+            return Err(outside("up to", high));
+        }
+        Ok((low, high))
     }
 
     /// The record's period (s): it does not repeat within it.
