@@ -145,6 +145,7 @@ fn realisation(study: &Study, cell: &Cell, seed: u64) -> Result<Scenario, String
         parameters: study.parameters,
         sweep: None,
         duty: DutySettings::default(),
+        sensing: study.sensing,
     })
 }
 

@@ -15,7 +15,7 @@ use super::criteria::Criterion;
 use super::scatter::{Scatter, ScatterPeriods};
 use crate::machine::{read_text_file, LoadModel, Parameters, PlatformKind};
 use crate::duty::{DutySettings, DutySpec};
-use crate::scenario::{duty_actuators, GangwayMode, Person, PlatformMode, MAX_FREQUENCIES, MAX_STEPS};
+use crate::scenario::{duty_actuators, GangwayMode, Person, PlatformMode, Sensing, SensingSpec, MAX_FREQUENCIES, MAX_STEPS};
 use crate::sea::{Amplitudes, SpectrumKind, Spreading};
 use crate::vessel::Vessel;
 
@@ -75,6 +75,8 @@ struct StudySpec {
     duty: Option<DutySpec>,
     #[serde(default)]
     hours_per_year: Option<Spanned<f64>>,
+    #[serde(default)]
+    sensing: Option<SensingSpec>,
 }
 
 /// A checked study.
@@ -113,6 +115,9 @@ pub struct Study {
     pub duty: DutySettings,
     /// The hours a year the table's occurrences share (8766: 365.25 days).
     pub hours_per_year: f64,
+    /// The motion reference unit every cell's compensation acts through (`[sensing]`, as in
+    /// scenarios).
+    pub sensing: Sensing,
 }
 
 struct Text<'a> {
@@ -258,7 +263,12 @@ impl Study {
             Some(h) => text.positive(h, "hours_per_year")?,
             None => 8766.0,
         };
+        let sensing = match &spec.sensing {
+            None => Sensing::default(),
+            Some(sensing) => Sensing::check(sensing, "sensing.", time_step, &|span, message| text.error(span, message))?,
+        };
         Ok(Study {
+            sensing,
             duty,
             hours_per_year,
             description: spec.description,

@@ -34,6 +34,11 @@
 //! [duty]                     # optional: the actuators' duty analysis (see `crate::duty`)
 //! slopes = [3, 4, 5, 10]     # Wöhler slopes (default)
 //! sn_curves = { F4 = { k = 1e20, m = 3 } }
+//!
+//! [sensing]                  # optional: the motion reference unit (see `sensing`)
+//! sample_rate = 20.0         # Hz (default: every time step)
+//! latency = 0.05             # s (default 0)
+//! noise_position = 0.01      # m, σ (default 0)
 //! ```
 //!
 //! Angles are in radians except in keys ending `_deg`. An entry `{ constant = … }` (or
@@ -48,6 +53,7 @@ use toml::Spanned;
 
 use crate::duty::{DutySettings, DutySpec};
 use super::sea_table::SeaSpec;
+use super::sensing::{Sensing, SensingSpec};
 use super::ship_motion::ShipMotion;
 use super::sinusoids::{Motion, Sinusoid};
 pub use super::source::ScenarioError;
@@ -203,6 +209,8 @@ struct ScenarioSpec {
     sweep: Option<Spanned<BTreeMap<String, Vec<f64>>>>,
     #[serde(default)]
     duty: Option<DutySpec>,
+    #[serde(default)]
+    sensing: Option<SensingSpec>,
 }
 
 /// The person walking the gangway: at rest at `start` until `start_time`, then at `speed`
@@ -260,6 +268,9 @@ pub struct Scenario {
     /// What the actuators' duty analysis of the scenario's own scheme uses (`[duty]`; the
     /// defaults without one).
     pub duty: DutySettings,
+    /// The motion reference unit the compensation acts through (`[sensing]`; without one, the
+    /// true motion at every step).
+    pub sensing: Sensing,
 }
 
 /// What a motion in a scenario file moves: a length (m) takes no `_deg` keys.
@@ -510,6 +521,10 @@ impl Scenario {
         }
         let duty = text.duty(&spec.duty, parameters.platform_kind)?;
         let platform = text.platform(&spec.platform, parameters.platform_kind)?;
+        let sensing = match &spec.sensing {
+            None => Sensing::default(),
+            Some(sensing) => Sensing::check(sensing, "sensing.", time_step, &|span, message| text.error(span, message))?,
+        };
         let scenario = Scenario {
             description: spec.description,
             duration,
@@ -526,6 +541,7 @@ impl Scenario {
             parameters,
             sweep,
             duty,
+            sensing,
         };
         // Each swept value goes through the checks now, not half way through a run.
         if let Some((name, values)) = &scenario.sweep {

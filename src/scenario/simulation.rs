@@ -1,11 +1,17 @@
 //! Running a scenario: the ship moves, the platform levels (or not), the gangway tracks the
 //! landing point (or not), the person walks; every actuator force and the tip's error at each
 //! time step, and the compensation achieved by each scheme on the same ship motion.
+//!
+//! The compensation acts on the deck's motion as the motion reference unit reports it
+//! ([`super::sensing`]): the platform's levelling or hold and the gangway's aim follow the
+//! reported motion, the forces are solved on the true one with those commands, and the tip's
+//! error is the true tip's.
 
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
 use super::schema::{GangwayMode, LandingFrame, PlatformMode, Scenario};
+use super::sensing::{Report, Sensor};
 use crate::machine::{
     gangway_joints, held_coordinates, levelling_angles, tip_position, DeckMotion, Forces, Formed, GangwayState, Machine, Parameters, PlatformCommand,
     PlatformKind, Poses, ReachError, SolveError, State,
@@ -238,7 +244,22 @@ struct SchemeMemory {
     previous_gamma: Option<f64>,
 }
 
-/// The ship and the landing point at one time step, shared by every scheme.
+/// The deck and the landing point as the controller knows them at one time step, from the
+/// motion reference unit's held report.
+struct Sensed<S: Timed> {
+    /// Deck origin in W (m).
+    deck_position: Vector3<S>,
+    /// Deck orientation `R_S` (S → W).
+    deck_rotation: Matrix3<S>,
+    /// Landing point in W (m): a point fixed in the world where it is; a point moving with the
+    /// ship carried by the reported deck (its motion relative to the ship is known).
+    landing: Vector3<S>,
+    /// The top platform's origin in W (m) at h0 along the reported z_S.
+    top_origin: Vector3<S>,
+}
+
+/// The ship and the landing point at one time step, shared by every scheme: the true motion,
+/// and what the controller knows of it.
 struct Step<S: Timed> {
     /// Step number (0 at t = 0).
     number: u64,
@@ -255,10 +276,14 @@ struct Step<S: Timed> {
     h: S,
     /// The top platform's origin in W (m): `h` along z_S, whatever the platform angles.
     top_origin: Vector3<S>,
+    /// The deck as the motion reference unit reports it, when that is not the true motion.
+    sensed: Option<Sensed<S>>,
 }
 
 impl<S: Timed> Step<S> {
-    fn new(scenario: &Scenario, p: &Parameters, number: u64) -> Step<S> {
+    /// Step `number` of `scenario`, with the motion reference unit's held `report` (None: the
+    /// controller knows the true motion).
+    fn new(scenario: &Scenario, p: &Parameters, number: u64, report: Option<&Report>) -> Step<S> {
         let t = number as f64 * scenario.time_step;
         // A sea's transfer forms the deck's rotation on jets already: the same numbers.
         let (deck, rotation) = scenario.ship.deck_and_rotation(number, scenario.time_step);
@@ -267,7 +292,37 @@ impl<S: Timed> Step<S> {
         let landing = landing_point(scenario, &deck_position, &deck_rotation, t);
         let h = S::from(p.h0);
         let top_origin = deck_position + deck_rotation * Vector3::new(S::from(0.0), S::from(0.0), h);
-        Step { number, t, deck, deck_position, deck_rotation, landing, h, top_origin }
+        let sensed = report.map(|report| {
+            let deck_position = report.deck.position_as::<S>();
+            let deck_rotation = report.rotation.as_ref().map_or_else(|| report.deck.rotation_as::<S>(), |r| r.map(S::from_jet));
+            let landing = match scenario.landing_frame {
+                LandingFrame::World => landing,
+                LandingFrame::Ship => landing_point(scenario, &deck_position, &deck_rotation, t),
+            };
+            let top_origin = deck_position + deck_rotation * Vector3::new(S::from(0.0), S::from(0.0), h);
+            Sensed { deck_position, deck_rotation, landing, top_origin }
+        });
+        Step { number, t, deck, deck_position, deck_rotation, landing, h, top_origin, sensed }
+    }
+
+    /// The deck origin in W (m) as the controller knows it.
+    fn sensed_position(&self) -> &Vector3<S> {
+        self.sensed.as_ref().map_or(&self.deck_position, |s| &s.deck_position)
+    }
+
+    /// The deck orientation `R_S` (S → W) as the controller knows it.
+    fn sensed_rotation(&self) -> &Matrix3<S> {
+        self.sensed.as_ref().map_or(&self.deck_rotation, |s| &s.deck_rotation)
+    }
+
+    /// The landing point in W (m) as the controller knows it.
+    fn sensed_landing(&self) -> &Vector3<S> {
+        self.sensed.as_ref().map_or(&self.landing, |s| &s.landing)
+    }
+
+    /// The top platform's origin in W (m) as the controller knows it.
+    fn sensed_top_origin(&self) -> &Vector3<S> {
+        self.sensed.as_ref().map_or(&self.top_origin, |s| &s.top_origin)
     }
 }
 
@@ -310,26 +365,29 @@ fn motion_key<S: Timed>(a: S, b: S) -> [f64; 6] {
 
 /// What the schemes of one time step share: the levelling angles, whether a pair of platform
 /// angles keeps the legs in their strokes (with the 3UPU/UP's pose there), and the top
-/// platform's orientation per platform motion.
+/// platform's orientation per platform motion, on the true deck and on the reported one.
 struct Shared<S: Timed> {
     levelled: Option<(S, S)>,
     /// Keyed by the angles' motions ([`motion_key`]).
     strokes: Memo<[f64; 6], Stroke<S>>,
-    /// Keyed by the angles' values, rates and accelerations (a then b).
+    /// Keyed by the angles' values, rates and accelerations (a then b): on the true deck.
     orientations: Memo<[f64; 6], Matrix3<S>>,
+    /// The same on the reported deck (used only when it is not the true one).
+    sensed_orientations: Memo<[f64; 6], Matrix3<S>>,
 }
 
 impl<S: Timed> Shared<S> {
     fn new() -> Shared<S> {
-        Shared { levelled: None, strokes: Memo::new(), orientations: Memo::new() }
+        Shared { levelled: None, strokes: Memo::new(), orientations: Memo::new(), sensed_orientations: Memo::new() }
     }
 
-    /// The levelling angles (a, b) of the step's deck attitude, computed once.
+    /// The levelling angles (a, b) of the step's deck attitude as the controller knows it,
+    /// computed once.
     fn levelling(&mut self, step: &Step<S>, scheme: Scheme) -> Result<(S, S), RunError> {
         if let Some(angles) = self.levelled {
             return Ok(angles);
         }
-        let angles = levelling_angles(&step.deck_rotation).ok_or(RunError::Unsolvable { t: step.t, scheme: scheme.name(), source: SolveError::DeckInverted })?;
+        let angles = levelling_angles(step.sensed_rotation()).ok_or(RunError::Unsolvable { t: step.t, scheme: scheme.name(), source: SolveError::DeckInverted })?;
         self.levelled = Some(angles);
         Ok(angles)
     }
@@ -396,7 +454,8 @@ fn held_into_strokes<S: Timed>(machine: &Machine, x: [S; 6]) -> [S; 6] {
     scaled(low)
 }
 
-/// Where one scheme puts the top platform at one time step.
+/// Where one scheme puts the top platform at one time step: truly, and as the controller
+/// believes from the reported deck.
 struct TopPlacement<S: Timed> {
     /// The platform's command for the solve.
     command: PlatformCommand,
@@ -407,10 +466,15 @@ struct TopPlacement<S: Timed> {
     rotation: Matrix3<S>,
     /// T's origin in W (m).
     origin: Vector3<S>,
+    /// T's orientation in the world (T → W) on the reported deck.
+    sensed_rotation: Matrix3<S>,
+    /// T's origin in W (m) on the reported deck.
+    sensed_origin: Vector3<S>,
 }
 
 /// The top platform under the platform mode `mode`: levelled or locked (scaled back into the
-/// legs' strokes when needed), or, on the hexapod, held still in the world.
+/// legs' strokes when needed), or, on the hexapod, held still in the world; the commands from
+/// the reported deck, the placement on the true one and on the reported one.
 fn top_placement<S: Timed>(
     mode: PlatformMode,
     scheme: Scheme,
@@ -420,21 +484,32 @@ fn top_placement<S: Timed>(
     limits: &mut Limits,
 ) -> Result<TopPlacement<S>, RunError> {
     if mode == PlatformMode::Hold {
-        let mut x = held_coordinates(&step.deck_position, &step.deck_rotation, machine.parameters().h0);
+        let mut x = held_coordinates(step.sensed_position(), step.sensed_rotation(), machine.parameters().h0);
         if !hexapod_in_stroke(machine, &x) {
             limits.insert(Limit::HoldStroke);
             x = held_into_strokes(machine, x);
         }
         let [tx, ty, h, a, b, c] = x;
-        let rotation = step.deck_rotation * rotation_zxy(c, a, b);
-        let origin = step.deck_position + step.deck_rotation * Vector3::new(tx, ty, h);
+        let relative_rotation = rotation_zxy(c, a, b);
+        let relative_origin = Vector3::new(tx, ty, h);
+        let rotation = step.deck_rotation * relative_rotation;
+        let origin = step.deck_position + step.deck_rotation * relative_origin;
+        let (sensed_rotation, sensed_origin) = match &step.sensed {
+            None => (rotation, origin),
+            Some(sensed) => (sensed.deck_rotation * relative_rotation, sensed.deck_position + sensed.deck_rotation * relative_origin),
+        };
         let [tx, ty, h, a, b, c] = x.map(S::trajectory);
-        return Ok(TopPlacement { command: PlatformCommand::CommandedPose { tx, ty, h, a, b, c }, pose: None, rotation, origin });
+        let command = PlatformCommand::CommandedPose { tx, ty, h, a, b, c };
+        return Ok(TopPlacement { command, pose: None, rotation, origin, sensed_rotation, sensed_origin });
     }
     let (a, b, pose) = platform_angles(mode == PlatformMode::Level, scheme, machine, step, shared, limits)?;
-    let rotation = top_rotation(step, shared, a, b, pose);
+    let rotation = top_rotation(&step.deck_rotation, &shared.strokes, &mut shared.orientations, a, b, pose);
+    let sensed_rotation = match &step.sensed {
+        None => rotation,
+        Some(sensed) => top_rotation(&sensed.deck_rotation, &shared.strokes, &mut shared.sensed_orientations, a, b, pose),
+    };
     let command = PlatformCommand::Commanded { h: step.h.trajectory(), a: a.trajectory(), b: b.trajectory() };
-    Ok(TopPlacement { command, pose, rotation, origin: step.top_origin })
+    Ok(TopPlacement { command, pose, rotation, origin: step.top_origin, sensed_rotation, sensed_origin: *step.sensed_top_origin() })
 }
 
 /// The platform angles (a, b) scaled back by the largest factor (bisection on the scale) that
@@ -454,7 +529,7 @@ fn scaled_into_strokes<S: Timed>(machine: &Machine, a: S, b: S) -> (S, S) {
     (a * low, b * low)
 }
 
-/// The platform angles (a, b) under `scheme`: levelled from the deck attitude (`levels`), or
+/// The platform angles (a, b) under `scheme`: levelled from the reported deck attitude (`levels`), or
 /// locked parallel to the deck; scaled back into the legs' strokes when needed. With them the
 /// key of the 3UPU/UP's pose in `shared` when it was formed for the stroke check (not for
 /// scaled angles).
@@ -477,26 +552,37 @@ fn platform_angles<S: Timed>(
     Ok((a, b, None))
 }
 
-/// The top platform's orientation `R_S·R_ST` (T → W) for platform angles (a, b), with `R_ST`
-/// from the 3UPU/UP's pose at them when it is formed (`pose`, its key in `shared.strokes`).
-fn top_rotation<S: Timed>(step: &Step<S>, shared: &mut Shared<S>, a: S, b: S, pose: Option<[f64; 6]>) -> Matrix3<S> {
+/// The top platform's orientation `R_S·R_ST` (T → W) for platform angles (a, b) on a deck of
+/// orientation `deck_rotation` (S → W), with `R_ST` from the 3UPU/UP's pose at them when it is
+/// formed (`pose`, its key in `strokes`); kept in `orientations` per angles' motion.
+fn top_rotation<S: Timed>(
+    deck_rotation: &Matrix3<S>,
+    strokes: &Memo<[f64; 6], Stroke<S>>,
+    orientations: &mut Memo<[f64; 6], Matrix3<S>>,
+    a: S,
+    b: S,
+    pose: Option<[f64; 6]>,
+) -> Matrix3<S> {
     let angles = motion_key(a, b);
-    let pose = pose.and_then(|key| shared.strokes.get(&key)).and_then(|stroke| stroke.pose.as_ref());
-    *shared.orientations.get_or_insert_with(angles, || {
+    let pose = pose.and_then(|key| strokes.get(&key)).and_then(|stroke| stroke.pose.as_ref());
+    *orientations.get_or_insert_with(angles, || {
         // A platform parallel to the deck (a = b = 0, still) has the deck's orientation.
         if angles == [0.0; 6] {
-            step.deck_rotation
+            *deck_rotation
         } else {
-            step.deck_rotation * pose.map_or_else(|| rotation_xy(a, b), |pose| pose.rotation)
+            deck_rotation * pose.map_or_else(|| rotation_xy(a, b), |pose| pose.rotation)
         }
     })
 }
 
-/// The point the gangway aims at, in T (m); for the paper's scheme in S as if T were S.
+/// The point the gangway aims at, in T (m); for the paper's scheme in S as if T were S; both
+/// from the deck and the landing point as the controller knows them.
 fn aim_point<S: Timed>(scheme: Scheme, step: &Step<S>, top: &TopPlacement<S>) -> Vector3<S> {
     match scheme {
-        Scheme::Paper => step.deck_rotation.transpose() * (step.landing - step.deck_position) - Vector3::new(S::from(0.0), S::from(0.0), step.h),
-        _ => top.rotation.transpose() * (step.landing - top.origin),
+        Scheme::Paper => {
+            step.sensed_rotation().transpose() * (step.sensed_landing() - step.sensed_position()) - Vector3::new(S::from(0.0), S::from(0.0), step.h)
+        }
+        _ => top.sensed_rotation.transpose() * (step.sensed_landing() - top.sensed_origin),
     }
 }
 
@@ -630,8 +716,10 @@ fn pass<S: Timed>(
     mut sample: impl FnMut(usize, &Sample),
 ) -> Result<(), RunError> {
     let mut memories = vec![SchemeMemory::default(); schemes.len()];
+    let mut sensor = Sensor::new(&scenario.sensing);
     for number in 0..=scenario.steps {
-        let step = Step::<S>::new(scenario, machine.parameters(), number);
+        let report = sensor.report(&scenario.ship, scenario.time_step, number);
+        let step = Step::<S>::new(scenario, machine.parameters(), number, report);
         let mut shared = Shared::new();
         for (index, (&scheme, memory)) in schemes.iter().zip(memories.iter_mut()).enumerate() {
             let result = scheme_sample(scenario, machine, scheme, output, &step, &mut shared, memory)?;

@@ -309,6 +309,9 @@ pub(super) fn summary_json(
         "duty": duty.json(),
         "parameters": parameters.to_map(),
     });
+    if !scenario.sensing.is_perfect() {
+        summary.as_object_mut().expect("built as an object").insert("sensing".to_owned(), scenario.sensing.json());
+    }
     if let Some(sea) = scenario.ship.sea() {
         let object = summary.as_object_mut().expect("built as an object");
         object.insert("sea".to_owned(), sea.summary());
