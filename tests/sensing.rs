@@ -12,7 +12,7 @@ mod vessels;
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};
 
-use gangway::operability::{run_study, Criterion, Outcome, Study};
+use gangway::operability::{run_study, CellCache, Criterion, Outcome, Study};
 use gangway::scenario::{run_kinematics, run_scenario, run_with_forces, LandingFrame, Scenario, Scheme};
 use gangway::Machine;
 use nalgebra::Vector3;
@@ -367,4 +367,27 @@ fn a_studys_latency_raises_its_cells_tip_error_utilisation_monotonically() {
     let message = Study::load(&file).unwrap_err().to_string();
     let line = text.lines().position(|l| l.starts_with("latency")).unwrap() + 1;
     assert!(message.starts_with(&format!("{}:{line}: `sensing.latency` = 0.07 s is not a whole number", file.display())), "{message}");
+}
+
+#[test]
+fn a_resumed_study_with_other_sensing_computes_its_cells_again() {
+    // The cells kept for --resume are keyed by everything they were computed from, the unit too:
+    // a latency added to a study does not take the cells computed without it.
+    let dir = scratch("resume");
+    write_vessel(&dir, "hull", &frequencies(0.05, 6.0, 80), 15.0, hull_like);
+    std::fs::write(dir.join("scatter.csv"), SCATTER).unwrap();
+    let cache_directory = dir.join("out.cells");
+    let tip_error_of = |sensing: &str| {
+        let file = dir.join("study.toml");
+        std::fs::write(&file, study_text(sensing)).unwrap();
+        let study = Study::load(&file).unwrap_or_else(|e| panic!("{e}"));
+        let cache = CellCache::open(cache_directory.clone(), &study).unwrap();
+        let result = run_study(&study, Some(1), Some(&cache), &|_| {}).unwrap();
+        let [(_, Outcome::Evaluated { maxima, .. })] = result.cells.as_slice() else { panic!("{:?}", result.cells) };
+        maxima.get(Criterion::TipError)
+    };
+    let exact = tip_error_of("");
+    let late = tip_error_of("[sensing]\nlatency = 0.2\n");
+    assert!(exact < 1e-9 && late > 1e-3, "{exact} then {late}: the cell was computed again");
+    assert_eq!(tip_error_of("[sensing]\nlatency = 0.2\n"), late, "and is taken from the cache unchanged");
 }

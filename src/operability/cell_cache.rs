@@ -38,7 +38,7 @@ impl CellCache {
         std::fs::create_dir_all(&directory)?;
         let read_hash = |path: &Path| std::fs::read(path).map(|bytes| content_hash(&bytes)).unwrap_or_default();
         let context = format!(
-            "{} {} {} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
+            "{} {} {} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
             env!("CARGO_PKG_VERSION"),
             read_hash(&study.vessel_file),
             read_hash(&study.vessel_file.with_extension("csv")),
@@ -61,6 +61,7 @@ impl CellCache {
             study.max_tail_energy,
             study.duty,
             study.scatter.kind,
+            study.sensing,
         );
         Ok(CellCache { directory, context })
     }
