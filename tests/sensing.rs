@@ -130,6 +130,15 @@ fn a_default_sensing_table_leaves_every_number_of_a_run_bit_identical() {
             assert!(a == b, "{name}: {file} differs with a default [sensing] table");
         }
     }
+    // A unit that is not perfect is in the summary, as checked.
+    let late = dir.join("late");
+    std::fs::create_dir_all(&late).unwrap();
+    let text = scenario_text("level", 2.0, 0.01, "heave = [{ amplitude = 0.6, period = 9.0 }]", "[sensing]\nlatency = 0.05\nnoise_angle_deg = [0.1, 0.0, 0.0]\n");
+    let files = run_files(&late, &text);
+    let summary: serde_json::Value = serde_json::from_slice(&files.iter().find(|(file, _)| file == "summary.json").unwrap().1).unwrap();
+    let sensing = &summary["sensing"];
+    assert_eq!((sensing["sample_rate"].as_f64(), sensing["latency_steps"].as_u64(), sensing["seed"].as_u64()), (Some(100.0), Some(5), Some(1)), "{sensing}");
+    assert!((sensing["noise"]["pose"][3].as_f64().unwrap() - 0.1f64.to_radians()).abs() < 1e-15, "{sensing}");
 }
 
 #[test]

@@ -242,10 +242,11 @@ impl Sensing {
         self.steps_per_sample == 1 && self.latency_steps == 0 && self.noise.is_zero()
     }
 
-    /// What `summary.json` says of the unit.
-    pub fn json(&self) -> Value {
+    /// What `summary.json` says of the unit on a run of time steps `time_step` (s): the sample
+    /// rate the step rate when the table gives none.
+    pub fn json(&self, time_step: f64) -> Value {
         json!({
-            "sample_rate": self.sample_rate,
+            "sample_rate": self.sample_rate.unwrap_or(1.0 / time_step),
             "steps_per_sample": self.steps_per_sample,
             "latency": self.latency,
             "latency_steps": self.latency_steps,

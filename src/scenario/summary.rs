@@ -310,7 +310,7 @@ pub(super) fn summary_json(
         "parameters": parameters.to_map(),
     });
     if !scenario.sensing.is_perfect() {
-        summary.as_object_mut().expect("built as an object").insert("sensing".to_owned(), scenario.sensing.json());
+        summary.as_object_mut().expect("built as an object").insert("sensing".to_owned(), scenario.sensing.json(scenario.time_step));
     }
     if let Some(sea) = scenario.ship.sea() {
         let object = summary.as_object_mut().expect("built as an object");
