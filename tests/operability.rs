@@ -87,6 +87,26 @@ fn small_seas_are_operable_large_ones_are_not_and_utilisation_rises_with_hs() {
 }
 
 #[test]
+fn a_hexapods_hold_beyond_its_strokes_is_its_leg_stroke_utilisation_above_one() {
+    // The hexapod holding its top still in the world: in small seas its legs stay within their
+    // strokes; in large ones the hold is reduced to keep them there, and `leg_stroke` reads the
+    // legs the full hold would need, beyond 1, rising with Hs, while the cell is still evaluated.
+    let dir = scratch("hexapod-hold");
+    let limits = format!("[parameters]\nplatform_kind = \"6ups\"\n\n{LIMITS}");
+    let text = study_text(&limits).replace("platform = \"level\"", "platform = \"hold\"");
+    let scatter = "# seas\nhs,8.0\n0.02,1\n0.4,1\n3.0,1\n6.0,1\n";
+    let study = Study::load(&study_in(&dir, scatter, &text)).unwrap();
+    let result = run_study(&study, Some(2), None, &|_| {}).unwrap();
+    let column: Vec<f64> = [0.02, 0.4, 3.0, 6.0]
+        .iter()
+        .map(|hs| utilisation(&study, &result.cells.iter().find(|(c, _)| c.heading_deg == 210.0 && c.hs == *hs).unwrap().1, Criterion::LegStroke))
+        .collect();
+    assert!(column[0] < 1.0 && column[3] > 1.0, "{column:?}");
+    assert!(column.windows(2).all(|w| w[1] > w[0]), "{column:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn the_same_study_gives_the_same_numbers_on_one_and_two_threads() {
     let dir = scratch("threads");
     let study = Study::load(&study_in(&dir, SCATTER, &study_text(LIMITS))).unwrap();
@@ -159,7 +179,7 @@ fn a_cells_damage_equivalent_loads_are_those_of_the_same_sea_run_as_a_scenario()
     let file = study_in(&dir, one, &study_text(LIMITS).replace("[180.0, 210.0]", "[210.0]"));
     let study = Study::load(&file).unwrap();
     let result = run_study(&study, Some(1), None, &|_| {}).unwrap();
-    let Outcome::Evaluated { duty, .. } = &result.cells[0].1 else { panic!("simulated") };
+    let Outcome::Evaluated { duty: Some(duty), .. } = &result.cells[0].1 else { panic!("simulated, with its duty") };
     // The same sea, machine and landing point as a scenario, run for its summary's duty.
     let scenario = format!(
         r#"description = "the study's cell"

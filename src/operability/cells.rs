@@ -8,7 +8,7 @@ use super::criteria::{Criterion, Maxima};
 use super::scatter::{peak_period, ScatterPeriods};
 use super::study::Study;
 use crate::duty::{duty, force_unit, ActuatorSeries};
-use crate::machine::{levelling_angles, Machine, PlatformKind};
+use crate::machine::{held_coordinates, levelling_angles, Machine, PlatformKind};
 use super::linearisation::study_scenario;
 use crate::scenario::{duty_actuators, run_with_forces, Limit, Scenario, Scheme, SeaMotion, ShipMotion};
 use crate::sea::{Components, SeaState, Spectrum, SynthesisSettings};
@@ -142,9 +142,9 @@ pub(super) fn stroke_share(length: f64, low: f64, high: f64) -> f64 {
 
 /// Simulates every realisation of `cell` and takes each criterion's largest |value|.
 ///
-/// Where the levelling had to be reduced to keep the legs in their strokes, `leg_stroke` is
-/// evaluated geometrically for the full levelling the deck asked for (the legs the platform
-/// would need, beyond the stroke), so that it exceeds 1; where the telescope is held at an end
+/// Where the levelling (or the hexapod's hold) had to be reduced to keep the legs in their
+/// strokes, `leg_stroke` is evaluated geometrically for the full levelling (or hold) the deck
+/// asked for (the legs the platform would need, beyond the stroke), so that it exceeds 1; where the telescope is held at an end
 /// of its stroke, `telescope_stroke` is that of the length it would need (the held length plus
 /// or minus the tip's error, exact while the slew and luff still track). The forces are those
 /// of the commands the machine can follow.
@@ -181,6 +181,13 @@ pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
                     let needed = machine.geometry().poses(p, [p.h0, a, b]).lengths;
                     stroke = needed.iter().map(|l| stroke_share(*l, p.leg_min, p.leg_max)).fold(stroke, f64::max);
                 }
+            }
+            // The hexapod's hold reduced into the strokes: the legs the full hold would need.
+            if sample.limits.contains(Limit::HoldStroke) {
+                let deck = &sample.state.deck;
+                let held = held_coordinates(&deck.position_as::<f64>(), &deck.rotation_as::<f64>(), p.h0);
+                let needed = machine.hexapod().poses(p, held).lengths;
+                stroke = needed.iter().map(|l| stroke_share(*l, p.leg_min, p.leg_max)).fold(stroke, f64::max);
             }
             cell_maxima.add(Criterion::LegStroke, stroke);
             for (force, speed) in f.legs.iter().zip(f.leg_rates.iter()) {

@@ -70,6 +70,7 @@ pub fn study_scenario(study: &Study, ship: ShipMotion) -> Scenario {
         parameters: study.parameters,
         sweep: None,
         duty: Default::default(),
+        sensing: study.sensing,
     }
 }
 
@@ -82,6 +83,9 @@ impl Linearisation {
     /// a limit (a leg or the telescope at an end of its stroke, the person at the tip), or a step
     /// of the differences reaches one: a linearisation across a limit would mean nothing.
     pub fn new(study: &Study, machine: &Machine) -> Result<Linearisation, String> {
+        if !study.sensing.is_perfect() {
+            return Err("the screening linearises the compensation on the exact ship motion: a study with `[sensing]` (latency, sample-and-hold, noise) needs the time domain".to_owned());
+        }
         let scenario = study_scenario(study, ShipMotion::Sinusoids(Default::default()));
         let scheme = Scheme::of(&scenario);
         let deck = |k: usize, order: usize, step: f64| {

@@ -308,6 +308,7 @@ pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value 
             "seeds": study.seeds,
             "frequencies_per_direction": study.frequencies,
             "max_tail_energy": study.max_tail_energy,
+            "sensing": study.sensing.json(study.time_step),
             "parameters": study.parameters.to_map(),
         },
     })

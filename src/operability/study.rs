@@ -15,7 +15,7 @@ use super::criteria::Criterion;
 use super::scatter::{Scatter, ScatterPeriods};
 use crate::machine::{read_text_file, LoadModel, Parameters, PlatformKind};
 use crate::duty::{DutySettings, DutySpec};
-use crate::scenario::{duty_actuators, GangwayMode, Person, PlatformMode, MAX_FREQUENCIES, MAX_STEPS};
+use crate::scenario::{duty_actuators, GangwayMode, Person, PlatformMode, Sensing, SensingSpec, MAX_FREQUENCIES, MAX_STEPS};
 use crate::sea::{Amplitudes, SpectrumKind, Spreading};
 use crate::vessel::Vessel;
 
@@ -77,6 +77,8 @@ struct StudySpec {
     hours_per_year: Option<Spanned<f64>>,
     #[serde(default)]
     method: Option<Spanned<String>>,
+    #[serde(default)]
+    sensing: Option<SensingSpec>,
 }
 
 /// How a study evaluates its cells.
@@ -149,6 +151,9 @@ pub struct Study {
     pub hours_per_year: f64,
     /// How the cells are evaluated (`method`; the command line's `--method` overrides it).
     pub method: Method,
+    /// The motion reference unit every cell's compensation acts through (`[sensing]`, as in
+    /// scenarios).
+    pub sensing: Sensing,
 }
 
 struct Text<'a> {
@@ -298,8 +303,13 @@ impl Study {
             Some(m) => m.get_ref().parse().map_err(|e: String| text.error(m.span(), e))?,
             None => Method::TimeDomain,
         };
+        let sensing = match &spec.sensing {
+            None => Sensing::default(),
+            Some(sensing) => Sensing::check(sensing, "sensing.", time_step, &|span, message| text.error(span, message))?,
+        };
         Ok(Study {
             method,
+            sensing,
             duty,
             hours_per_year,
             description: spec.description,
