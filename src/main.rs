@@ -203,12 +203,16 @@ fn run(command: Command) -> Result<(), Failure> {
             if let Some(method) = method {
                 loaded.method = method;
             }
-            let (result, reused) = gangway::operability::run_operability(&loaded, &study, &out, threads, resume)?;
+            let run = gangway::operability::run_operability(&loaded, &study, &out, threads, resume)?;
             if resume {
-                eprintln!("{reused} of {} cells taken from {}", result.cells.len(), gangway::operability::cache_directory(&out).display());
+                let cells: usize = run.machines.iter().map(|(_, r)| r.cells.len()).sum();
+                eprintln!("{} of {cells} cells taken from {}", run.reused, gangway::operability::cache_directory(&out).display());
             }
-            for heading in &loaded.headings_deg {
-                eprintln!("heading {heading}°: workability {:.1} %", 100.0 * result.workability(*heading));
+            for (machine, result) in &run.machines {
+                let prefix = machine.as_ref().map_or(String::new(), |name| format!("{name}: "));
+                for heading in &loaded.headings_deg {
+                    eprintln!("{prefix}heading {heading}°: workability {:.1} %", 100.0 * result.workability(*heading));
+                }
             }
             Ok(())
         }

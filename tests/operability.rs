@@ -156,6 +156,62 @@ fn the_command_writes_its_outputs_and_a_limit_removed_removes_its_column() {
 }
 
 #[test]
+fn several_machines_are_studied_side_by_side_each_as_its_own_study() {
+    // The 3UPU/UP levelling and the hexapod holding over the same cells: each machine's folder
+    // holds to the byte what a study of that machine alone writes, and the top level compares
+    // their workability.
+    let dir = scratch("machines");
+    std::fs::write(dir.join("three-legs.toml"), "# the default machine\n").unwrap();
+    std::fs::write(dir.join("six-legs.toml"), "platform_kind = \"6ups\"\n").unwrap();
+    let machines = "[[machines]]\nname = \"three-legs\"\nparameters = \"three-legs.toml\"\n\n[[machines]]\nname = \"six-legs\"\nparameters = \"six-legs.toml\"\nplatform = \"hold\"\n\n";
+    let file = study_in(&dir, SCATTER, &study_text(&format!("{machines}{LIMITS}")));
+    let out = dir.join("out");
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["operability", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.contains("three-legs: heading 180°: workability") && stderr.contains("six-legs: heading 210°: workability"), "{stderr}");
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let table = std::fs::read_to_string(out.join("workability.csv")).unwrap();
+    assert_eq!(table.lines().next().unwrap(), "heading_deg,three-legs,six-legs");
+    assert!(out.join("workability.svg").is_file());
+    for (name, parameters, platform) in [("three-legs", "# the default machine\n", "level"), ("six-legs", "platform_kind = \"6ups\"\n", "hold")] {
+        // The same machine alone, as `[parameters]`, with its own platform mode.
+        let alone_dir = scratch(&format!("machines-{name}"));
+        let text = study_text(&format!("[parameters]\n{parameters}\n{LIMITS}")).replace("platform = \"level\"", &format!("platform = \"{platform}\""));
+        let alone = study_in(&alone_dir, SCATTER, &text);
+        let alone_out = alone_dir.join("out");
+        let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["operability", alone.to_str().unwrap(), "--out", alone_out.to_str().unwrap()]).output().unwrap();
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        for output in ["operability.csv", "duty_cells.csv"] {
+            assert_eq!(std::fs::read_to_string(out.join(name).join(output)).unwrap(), std::fs::read_to_string(alone_out.join(output)).unwrap(), "{name}/{output}");
+        }
+        let own: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join(name).join("summary.json")).unwrap()).unwrap();
+        assert_eq!(summary["machines"][name]["workability"], own["workability"]);
+        let w180 = own["workability"]["180"].as_f64().unwrap();
+        let row = table.lines().find(|l| l.starts_with("180")).unwrap();
+        let column = if name == "three-legs" { 1 } else { 2 };
+        assert_eq!(row.split(',').nth(column).unwrap().parse::<f64>().unwrap(), w180);
+        std::fs::remove_dir_all(&alone_dir).unwrap();
+    }
+    assert_eq!(summary["machines"]["six-legs"]["platform_kind"], "6ups");
+    let hexapod_duty = std::fs::read_to_string(out.join("six-legs").join("duty_cells.csv")).unwrap();
+    assert!(hexapod_duty.lines().next().unwrap().contains("del_F_leg6_m3"));
+    // Refused: both ways of naming the machine, a name twice, a name that is not a folder's, a
+    // hold for a machine that cannot hold.
+    let refused = |text: &str| Study::load(&study_in(&dir, SCATTER, text)).unwrap_err().to_string();
+    let both = study_text(&format!("[parameters]\ng = 9.81\n\n{machines}{LIMITS}"));
+    assert!(refused(&both).contains("by `[parameters]` or several by `[[machines]]`, not both"), "{}", refused(&both));
+    let twice = study_text(&format!("{}{LIMITS}", machines.replace("six-legs\"\nparameters", "three-legs\"\nparameters")));
+    assert!(refused(&twice).contains("machine `three-legs` is named twice"), "{}", refused(&twice));
+    let folder = study_text(&format!("{}{LIMITS}", machines.replace("name = \"six-legs\"", "name = \"../six\"")));
+    assert!(refused(&folder).contains("machine name `../six`"), "{}", refused(&folder));
+    let hold = study_text(&format!("{machines}{LIMITS}")).replace("platform = \"level\"", "platform = \"hold\"");
+    assert!(refused(&hold).contains("(machine `three-legs`) cannot hold"), "{}", refused(&hold));
+    assert!(refused(&hold).starts_with(&format!("{}:4:", dir.join("study.toml").display())), "{}", refused(&hold));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn impossible_studies_are_refused_with_the_key_or_the_row() {
     let dir = scratch("bad");
     let error = |scatter: &str, text: &str| Study::load(&study_in(&dir, scatter, text)).unwrap_err().to_string();

@@ -48,7 +48,7 @@ pub struct StudyResult {
 impl StudyResult {
     /// Workability of `heading_deg`: the occurrence of its operable cells over the table's.
     pub fn workability(&self, heading_deg: f64) -> f64 {
-        self.cells.iter().filter(|(c, o)| c.heading_deg == heading_deg && o.operable()).map(|(c, _)| c.probability).sum()
+        self.cells.iter().filter(|(c, o)| c.heading_deg == heading_deg && o.operable()).fold(0.0, |sum, (c, _)| sum + c.probability)
     }
 }
 
@@ -405,8 +405,13 @@ fn write_heat_map(study: &Study, result: &StudyResult, heading: f64, path: &Path
     root.present().map_err(|e| error(&e))
 }
 
-/// Workability (0 to 1, radius) against heading (angle from the bow towards port).
-fn write_polar(study: &Study, result: &StudyResult, path: &Path) -> Result<(), OperabilityError> {
+/// The colours of the machines' lines in a comparison: Okabe and Ito's colour-blind-safe
+/// palette (blue, vermillion, bluish green, reddish purple, orange, sky blue, black).
+const MACHINE_COLOURS: [(u8, u8, u8); 7] = [(0, 114, 178), (213, 94, 0), (0, 158, 115), (204, 121, 167), (230, 159, 0), (86, 180, 233), (0, 0, 0)];
+
+/// Workability (0 to 1, radius) against heading (angle from the bow towards port), a closed line
+/// per entry of `series` (a machine's name and results), labelled when there are several.
+fn write_polar(study: &Study, series: &[(&str, &StudyResult)], path: &Path) -> Result<(), OperabilityError> {
     use plotters::prelude::*;
     let error = |e: &dyn std::fmt::Display| output(path)(e.to_string());
     let root = SVGBackend::new(path, (640, 640)).into_drawing_area();
@@ -421,25 +426,34 @@ fn write_polar(study: &Study, result: &StudyResult, path: &Path) -> Result<(), O
         chart.draw_series(std::iter::once(PathElement::new(circle, RGBColor(200, 200, 200)))).map_err(|e| error(&e))?;
         chart.draw_series(std::iter::once(Text::new(format!("{:.0} %", 100.0 * r), (0.02, r + 0.02), ("sans-serif", 11)))).map_err(|e| error(&e))?;
     }
-    let points: Vec<(f64, f64)> = study
-        .headings_deg
-        .iter()
-        .map(|h| {
-            let w = result.workability(*h);
-            let (s, c) = h.to_radians().sin_cos();
-            (w * c, w * s)
-        })
-        .collect();
-    for (h, (x, y)) in study.headings_deg.iter().zip(&points) {
+    for h in &study.headings_deg {
         let (s, c) = h.to_radians().sin_cos();
         chart.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (1.1 * c, 1.1 * s)], RGBColor(220, 220, 220)))).map_err(|e| error(&e))?;
-        chart.draw_series(std::iter::once(Circle::new((*x, *y), 4, BLUE.filled()))).map_err(|e| error(&e))?;
         chart.draw_series(std::iter::once(Text::new(format!("{}°", heading_key(*h)), (1.12 * c - 0.05, 1.12 * s), ("sans-serif", 12)))).map_err(|e| error(&e))?;
     }
-    if points.len() > 1 {
-        let mut closed = points.clone();
-        closed.push(points[0]);
-        chart.draw_series(std::iter::once(PathElement::new(closed, BLUE.stroke_width(2)))).map_err(|e| error(&e))?;
+    for (index, (name, result)) in series.iter().enumerate() {
+        let (r, g, b) = MACHINE_COLOURS[index % MACHINE_COLOURS.len()];
+        let colour = RGBColor(r, g, b);
+        let points: Vec<(f64, f64)> = study
+            .headings_deg
+            .iter()
+            .map(|h| {
+                let w = result.workability(*h);
+                let (s, c) = h.to_radians().sin_cos();
+                (w * c, w * s)
+            })
+            .collect();
+        chart.draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled()))).map_err(|e| error(&e))?;
+        if points.len() > 1 {
+            let mut closed = points.clone();
+            closed.push(points[0]);
+            chart.draw_series(std::iter::once(PathElement::new(closed, colour.stroke_width(2)))).map_err(|e| error(&e))?;
+        }
+        if series.len() > 1 {
+            let y = 1.15 - 0.07 * index as f64;
+            chart.draw_series(std::iter::once(PathElement::new(vec![(-1.18, y), (-1.08, y)], colour.stroke_width(3)))).map_err(|e| error(&e))?;
+            chart.draw_series(std::iter::once(Text::new(name.to_string(), (-1.05, y + 0.02), ("sans-serif", 13)))).map_err(|e| error(&e))?;
+        }
     }
     root.present().map_err(|e| error(&e))
 }
@@ -456,33 +470,117 @@ pub fn write_results(study: &Study, study_file: &Path, result: &StudyResult, dir
     for &heading in &study.headings_deg {
         write_heat_map(study, result, heading, &directory.join(format!("operability_{}.svg", heading_key(heading))))?;
     }
-    write_polar(study, result, &directory.join("workability.svg"))
+    write_polar(study, &[("", result)], &directory.join("workability.svg"))
 }
 
-/// Runs `study` (read from `study_file`) and writes its results into `out`, whole or not at all.
-/// With `resume`, finished cells are kept in `<out>.cells` beside it as they complete, and a
-/// rerun takes those whose inputs are unchanged instead of simulating them again. Returns the
-/// results and how many cells were reused.
-pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Option<usize>, resume: bool) -> Result<(StudyResult, u64), OperabilityError> {
-    let (cells, _) = cells(study);
-    let cache = match resume {
-        true => Some(CellCache::open(cache_directory(out), study).map_err(|e| OperabilityError::Cache(format!("{}: {e}", cache_directory(out).display())))?),
-        false => None,
+/// What running a study gave: each machine's results (one, unnamed, for a study of one machine)
+/// and how many cells were taken from the cache.
+#[derive(Clone, Debug)]
+pub struct StudyRun {
+    pub machines: Vec<(Option<String>, StudyResult)>,
+    pub reused: u64,
+}
+
+/// `workability.csv` of a comparison: a row per heading, a column per machine, then `best`.
+fn write_comparison_table(study: &Study, results: &[(&str, &StudyResult)], path: &Path) -> Result<(), OperabilityError> {
+    let mut text = String::from("heading_deg");
+    for (name, _) in results {
+        text.push_str(&format!(",{name}"));
+    }
+    text.push('\n');
+    for &heading in &study.headings_deg {
+        let row: Vec<String> = std::iter::once(heading).chain(results.iter().map(|(_, r)| r.workability(heading))).map(readable_number).collect();
+        text.push_str(&row.join(","));
+        text.push('\n');
+    }
+    let best: Vec<String> = results.iter().map(|(_, r)| readable_number(study.headings_deg.iter().map(|h| r.workability(*h)).fold(f64::NEG_INFINITY, f64::max))).collect();
+    text.push_str(&format!("best,{}\n", best.join(",")));
+    std::fs::write(path, text).map_err(|e| output(path)(e.to_string()))
+}
+
+/// `summary.json` of a comparison: each machine's parameter file, platform kind, workability per
+/// heading and best, and where its own outputs are; then the inputs the machines share.
+fn comparison_summary(study: &Study, study_file: &Path, results: &[(&str, &StudyResult)]) -> Value {
+    let machines: serde_json::Map<String, Value> = study
+        .machines
+        .iter()
+        .zip(results)
+        .map(|(machine, (name, result))| {
+            let variant = study.for_machine(machine);
+            let own = summary(&variant, study_file, result);
+            let entry = json!({
+                "parameters": file_hash(&machine.file),
+                "platform_kind": machine.parameters.platform_kind.to_string(),
+                "workability": own["workability"],
+                "best_heading_deg": own["best_heading_deg"],
+                "binding_share_of_non_operable": own["binding_share_of_non_operable"],
+                "outputs": format!("{name}/"),
+            });
+            ((*name).to_owned(), entry)
+        })
+        .collect();
+    let mut shared = summary(study, study_file, results[0].1);
+    let inputs = shared["inputs"].as_object_mut().expect("the summary lists its inputs");
+    inputs.remove("parameters");
+    json!({
+        "description": study.description,
+        "method": study.method.name(),
+        "machines": machines,
+        "inputs": shared["inputs"],
+    })
+}
+
+/// Runs `study` (read from `study_file`) and writes its results into `out`, whole or not at all:
+/// for a study of one machine its outputs; for several (`[[machines]]`) each machine's in a
+/// folder of its name, with `summary.json`, `workability.csv` and `workability.svg` comparing
+/// them. With `resume`, finished cells are kept in `<out>.cells` beside it as they complete, and
+/// a rerun takes those whose inputs are unchanged instead of simulating them again.
+pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Option<usize>, resume: bool) -> Result<StudyRun, OperabilityError> {
+    let variants: Vec<(Option<String>, Study)> = match study.machines.is_empty() {
+        true => vec![(None, study.clone())],
+        false => study.machines.iter().map(|m| (Some(m.name.clone()), study.for_machine(m))).collect(),
     };
-    let progress = indicatif::ProgressBar::new(cells.len() as u64);
+    let total: usize = variants.iter().map(|(_, v)| cells(v).0.len()).sum();
+    let progress = indicatif::ProgressBar::new(total as u64);
     let reused = std::sync::atomic::AtomicU64::new(0);
-    let result = run_study(study, threads, cache.as_ref(), &|from_cache| {
-        if from_cache {
-            reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        }
-        progress.inc(1)
-    })?;
+    let mut machines = Vec::new();
+    for (name, variant) in &variants {
+        let cache = match resume {
+            true => Some(CellCache::open(cache_directory(out), variant).map_err(|e| OperabilityError::Cache(format!("{}: {e}", cache_directory(out).display())))?),
+            false => None,
+        };
+        let result = run_study(variant, threads, cache.as_ref(), &|from_cache| {
+            if from_cache {
+                reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            }
+            progress.inc(1)
+        })?;
+        machines.push((name.clone(), result));
+    }
     progress.finish_and_clear();
     let staging = Staging::create(out)?;
-    if let Err(e) = write_results(study, study_file, &result, staging.path()) {
+    let written = (|| {
+        if study.machines.is_empty() {
+            return write_results(study, study_file, &machines[0].1, staging.path());
+        }
+        let mut named = Vec::new();
+        for ((name, result), (_, variant)) in machines.iter().zip(&variants) {
+            let name = name.as_deref().expect("a compared machine has a name");
+            let folder = staging.path().join(name);
+            std::fs::create_dir(&folder).map_err(|e| output(&folder)(e.to_string()))?;
+            write_results(variant, study_file, result, &folder)?;
+            named.push((name, result));
+        }
+        let summary_path = staging.path().join("summary.json");
+        let text = serde_json::to_string_pretty(&comparison_summary(study, study_file, &named)).map_err(|e| output(&summary_path)(e.to_string()))? + "\n";
+        std::fs::write(&summary_path, text).map_err(|e| output(&summary_path)(e.to_string()))?;
+        write_comparison_table(study, &named, &staging.path().join("workability.csv"))?;
+        write_polar(study, &named, &staging.path().join("workability.svg"))
+    })();
+    if let Err(e) = written {
         staging.discard();
         return Err(e);
     }
     staging.move_into(out)?;
-    Ok((result, reused.into_inner()))
+    Ok(StudyRun { machines, reused: reused.into_inner() })
 }

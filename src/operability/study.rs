@@ -38,6 +38,16 @@ struct PersonSpec {
     speed: f64,
 }
 
+/// One machine of a study that compares several (`[[machines]]`).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MachineSpec {
+    name: Spanned<String>,
+    parameters: Spanned<String>,
+    #[serde(default)]
+    platform: Option<Spanned<PlatformMode>>,
+}
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct StudySpec {
@@ -79,6 +89,22 @@ struct StudySpec {
     method: Option<Spanned<String>>,
     #[serde(default)]
     sensing: Option<SensingSpec>,
+    #[serde(default)]
+    machines: Option<Spanned<Vec<MachineSpec>>>,
+}
+
+/// One of the machines a study compares: its name (a folder of the outputs) and its parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StudyMachine {
+    pub name: String,
+    /// The parameter file it was read from.
+    pub file: PathBuf,
+    pub parameters: Parameters,
+    /// How its platform compensates (the study's `platform` unless the machine names its own:
+    /// a hexapod may hold where a 3UPU/UP levels).
+    pub platform: PlatformMode,
+    /// The study's `[duty]` for this machine's platform kind.
+    pub duty: DutySettings,
 }
 
 /// How a study evaluates its cells.
@@ -151,6 +177,9 @@ pub struct Study {
     pub hours_per_year: f64,
     /// How the cells are evaluated (`method`; the command line's `--method` overrides it).
     pub method: Method,
+    /// The machines compared side by side (`[[machines]]`), each over the same cells; empty
+    /// for a study of one machine (`parameters`). With several, `parameters` is the first's.
+    pub machines: Vec<StudyMachine>,
     /// The motion reference unit every cell's compensation acts through (`[sensing]`, as in
     /// scenarios).
     pub sensing: Sensing,
@@ -178,6 +207,11 @@ impl Text<'_> {
 }
 
 impl Study {
+    /// The study of `machine` alone: this one with its parameters and no other machine.
+    pub fn for_machine(&self, machine: &StudyMachine) -> Study {
+        Study { parameters: machine.parameters, platform: machine.platform, duty: machine.duty.clone(), machines: Vec::new(), ..self.clone() }
+    }
+
     /// Reads and checks the study at `path`, with its vessel and scatter table (relative to it).
     pub fn load(path: &Path) -> Result<Study, StudyError> {
         let file = path.display().to_string();
@@ -202,7 +236,40 @@ impl Study {
                 Parameters::from_toml(&file, &toml_text).map_err(|e| text.error(table.span(), format!("[parameters]: {e}")))?
             }
         };
-        if *spec.platform.get_ref() == PlatformMode::Hold && parameters.platform_kind != PlatformKind::Hexapod {
+        let mut machines = match &spec.machines {
+            None => Vec::new(),
+            Some(list) => {
+                if let Some(table) = &spec.parameters {
+                    return Err(text.error(table.span(), "a study names its one machine by `[parameters]` or several by `[[machines]]`, not both".to_owned()));
+                }
+                if list.get_ref().is_empty() {
+                    return Err(text.error(list.span(), "`[[machines]]` names no machine".to_owned()));
+                }
+                let mut machines: Vec<StudyMachine> = Vec::new();
+                for machine in list.get_ref() {
+                    let name = machine.name.get_ref();
+                    let safe = !name.is_empty() && name.len() <= 64 && name.chars().all(|c| c.is_ascii_alphanumeric() || "._-".contains(c)) && !name.starts_with('.');
+                    if !safe {
+                        return Err(text.error(machine.name.span(), format!("machine name `{}`: use 1 to 64 letters, digits, `.`, `_` or `-` (it names a folder), not starting with `.`", name.escape_debug())));
+                    }
+                    if machines.iter().any(|m| m.name == *name) {
+                        return Err(text.error(machine.name.span(), format!("machine `{name}` is named twice")));
+                    }
+                    let file = directory.join(machine.parameters.get_ref());
+                    let parameters = Parameters::load(&file).map_err(|e| text.error(machine.parameters.span(), format!("machine `{name}`: {e}")))?;
+                    let (platform, span) = machine.platform.as_ref().map_or((*spec.platform.get_ref(), spec.platform.span()), |p| (*p.get_ref(), p.span()));
+                    if platform == PlatformMode::Hold && parameters.platform_kind != PlatformKind::Hexapod {
+                        let message = format!("`platform = \"hold\"` is the 6ups hexapod's: the {} platform (machine `{name}`) cannot hold its top still in the world", parameters.platform_kind);
+                        return Err(text.error(span, message));
+                    }
+                    machines.push(StudyMachine { name: name.clone(), file, parameters, platform, duty: DutySettings::default() });
+                }
+                machines
+            }
+        };
+        let parameters = machines.first().map_or(parameters, |m| m.parameters);
+        let platform = machines.first().map_or(*spec.platform.get_ref(), |m| m.platform);
+        if machines.is_empty() && platform == PlatformMode::Hold && parameters.platform_kind != PlatformKind::Hexapod {
             let message = format!("`platform = \"hold\"` is the 6ups hexapod's: the {} platform cannot hold its top still in the world", parameters.platform_kind);
             return Err(text.error(spec.platform.span(), message));
         }
@@ -286,15 +353,22 @@ impl Study {
             Some(m) => *m.get_ref(),
             None => 0.02,
         };
-        let kind = parameters.platform_kind;
-        let actuators = duty_actuators(kind);
-        let duty = match &spec.duty {
-            None => DutySettings::default(),
-            Some(duty) => {
-                let place = |span: Range<usize>, message: String| text.error(span, message);
-                DutySettings::check(duty, "duty.", actuators, &actuators[..kind.leg_count()], &place)?
+        // The `[duty]` tables name actuators of the platform kind (`legs` its legs): checked, and
+        // its settings formed, for each machine's kind.
+        let duty_for = |kind: PlatformKind| -> Result<DutySettings, StudyError> {
+            match &spec.duty {
+                None => Ok(DutySettings::default()),
+                Some(duty) => {
+                    let actuators = duty_actuators(kind);
+                    let place = |span: Range<usize>, message: String| text.error(span, message);
+                    DutySettings::check(duty, "duty.", actuators, &actuators[..kind.leg_count()], &place)
+                }
             }
         };
+        let duty = duty_for(parameters.platform_kind)?;
+        for machine in &mut machines {
+            machine.duty = duty_for(machine.parameters.platform_kind)?;
+        }
         let hours_per_year = match &spec.hours_per_year {
             Some(h) => text.positive(h, "hours_per_year")?,
             None => 8766.0,
@@ -309,6 +383,7 @@ impl Study {
         };
         Ok(Study {
             method,
+            machines,
             sensing,
             duty,
             hours_per_year,
@@ -318,7 +393,7 @@ impl Study {
             p_base: Vector3::from(p_base),
             parameters,
             load,
-            platform: *spec.platform.get_ref(),
+            platform,
             gangway: spec.gangway,
             landing,
             person,
