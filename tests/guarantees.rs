@@ -145,6 +145,14 @@ fn the_defaults_and_every_shipped_file_are_plausible() {
         count += 1;
     }
     assert!(count >= 7, "{count} shipped scenarios");
+    // Every shipped study, with its machines' parameter files.
+    let studies = Path::new(env!("CARGO_MANIFEST_DIR")).join("models/studies");
+    let mut count = 0;
+    for path in std::fs::read_dir(&studies).unwrap().flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|e| e == "toml")) {
+        gangway::operability::Study::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        count += 1;
+    }
+    assert!(count >= 2, "{count} shipped studies");
 }
 
 #[test]
