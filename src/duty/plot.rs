@@ -25,11 +25,11 @@ pub fn histogram(path: &Path, actuator: &ActuatorDuty) -> Result<(), DutyError> 
     chart
         .configure_mesh()
         .x_desc(format!("range ({})", actuator.unit))
-        .y_desc("cycles")
+        .y_desc("cycles (half cycles count ½)")
         .draw()
         .map_err(|e| text(&e))?;
     let bars = h.edges.windows(2).zip(&h.cycles).filter(|(_, n)| **n > 0.0).map(|(edge, n)| {
-        Rectangle::new([(edge[0], 0.25), (edge[1], *n)], BLUE.mix(0.6).filled())
+        Rectangle::new([(edge[0], 0.25), (edge[1], *n)], RGBColor(0, 114, 178).mix(0.8).filled())
     });
     chart.draw_series(bars).map_err(|e| text(&e))?;
     root.present().map_err(|e| text(&e))

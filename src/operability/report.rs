@@ -18,7 +18,7 @@ use super::spectral::SpectralModel;
 use super::study::{Method, Study};
 use crate::io::{NumberRows, Staging, StagingError};
 use crate::machine::{readable_number, Machine};
-use crate::scenario::{duty_actuators, GangwayMode};
+use crate::scenario::{duty_actuators, line_colour, GangwayMode};
 
 /// A study that could not be run or written; nothing is left in the output directory.
 #[derive(Debug, Error)]
@@ -316,13 +316,25 @@ pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value 
 
 /// The colour of a utilisation: green at 0, yellow at 1, red from 2.
 fn utilisation_colour(u: f64) -> plotters::style::RGBColor {
-    let t = (u / 2.0).clamp(0.0, 1.0);
-    if t <= 0.5 {
-        let s = t / 0.5;
-        plotters::style::RGBColor((40.0 + 215.0 * s) as u8, (170.0 + 50.0 * s) as u8, 60)
+    // Blues up to the limit, oranges beyond it (a diverging scale that reads with every common
+    // colour-vision deficiency), from light to dark; 2 and above at the darkest orange.
+    let mix = |from: (f64, f64, f64), to: (f64, f64, f64), s: f64| {
+        plotters::style::RGBColor((from.0 + (to.0 - from.0) * s) as u8, (from.1 + (to.1 - from.1) * s) as u8, (from.2 + (to.2 - from.2) * s) as u8)
+    };
+    if u <= 1.0 {
+        mix((239.0, 243.0, 255.0), (33.0, 102.0, 172.0), u.max(0.0))
     } else {
-        let s = (t - 0.5) / 0.5;
-        plotters::style::RGBColor(255, (220.0 * (1.0 - s)) as u8, 50)
+        mix((253.0, 208.0, 162.0), (166.0, 54.0, 3.0), (u - 1.0).min(1.0))
+    }
+}
+
+/// Black or white, whichever reads on `fill`.
+fn text_colour(fill: plotters::style::RGBColor) -> plotters::style::RGBColor {
+    let luminance = 0.299 * fill.0 as f64 + 0.587 * fill.1 as f64 + 0.114 * fill.2 as f64;
+    if luminance > 140.0 {
+        plotters::style::BLACK
+    } else {
+        plotters::style::WHITE
     }
 }
 
@@ -345,10 +357,12 @@ fn write_heat_map(study: &Study, result: &StudyResult, heading: f64, path: &Path
         e
     };
     let (x_edges, y_edges) = (edges(periods), edges(hs));
-    let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| error(&e))?;
+    let whole = SVGBackend::new(path, (1080, 700)).into_drawing_area();
+    whole.fill(&WHITE).map_err(|e| error(&e))?;
+    let (root, key) = whole.split_horizontally(880);
     let period_name = if study.scatter.kind == ScatterPeriods::Peak { "Tp (s)" } else { "Tz (s)" };
-    let title = format!("Operability at heading {}° — {} workability {:.1} %", heading_key(heading), study.vessel.name, 100.0 * result.workability(heading));
+    let method = if study.method == Method::Spectral { " (spectral screening)" } else { "" };
+    let title = format!("Operability at heading {}° — {}, workability {:.1} %{method}", heading_key(heading), study.vessel.name, 100.0 * result.workability(heading));
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 20))
         .margin(15)
@@ -372,9 +386,8 @@ fn write_heat_map(study: &Study, result: &StudyResult, heading: f64, path: &Path
             Outcome::NotEvaluated { .. } => (RGBColor(170, 170, 170), "NE"),
         };
         chart.draw_series(std::iter::once(Rectangle::new([(x0, y0), (x1, y1)], colour.filled()))).map_err(|e| error(&e))?;
-        chart
-            .draw_series(std::iter::once(Text::new(label.to_owned(), (0.5 * (x0 + x1) - 0.3 * (x1 - x0), 0.5 * (y0 + y1)), ("sans-serif", 11))))
-            .map_err(|e| error(&e))?;
+        let style = ("sans-serif", 11).into_font().color(&text_colour(colour));
+        chart.draw_series(std::iter::once(Text::new(label.to_owned(), (0.5 * (x0 + x1) - 0.3 * (x1 - x0), 0.5 * (y0 + y1)), style))).map_err(|e| error(&e))?;
     }
     // The operable boundary: every edge between an operable bin and one that is not.
     let operable = |i: isize, j: isize| -> bool {
@@ -402,12 +415,28 @@ fn write_heat_map(study: &Study, result: &StudyResult, heading: f64, path: &Path
         }
     }
     chart.draw_series(lines.into_iter().map(|l| PathElement::new(l.to_vec(), BLACK.stroke_width(3)))).map_err(|e| error(&e))?;
-    root.present().map_err(|e| error(&e))
+    // The key: the colour scale of the largest utilisation, the boundary, the labels.
+    let text = |s: String, x: i32, y: i32| Text::new(s, (x, y), ("sans-serif", 13));
+    key.draw(&text("largest utilisation".to_owned(), 10, 60)).map_err(|e| error(&e))?;
+    let (top, bottom) = (90, 330);
+    for k in 0..(bottom - top) {
+        let u = 2.0 * (1.0 - k as f64 / (bottom - top) as f64);
+        key.draw(&Rectangle::new([(14, top + k), (40, top + k + 1)], utilisation_colour(u).filled())).map_err(|e| error(&e))?;
+    }
+    for (u, label) in [(2.0, "2 and above"), (1.5, "1.5"), (1.0, "1: the limit"), (0.5, "0.5"), (0.0, "0")] {
+        let y = top + ((1.0 - u / 2.0) * (bottom - top) as f64) as i32;
+        key.draw(&PathElement::new(vec![(40, y), (46, y)], BLACK)).map_err(|e| error(&e))?;
+        key.draw(&text(label.to_owned(), 50, y - 7)).map_err(|e| error(&e))?;
+    }
+    key.draw(&PathElement::new(vec![(14, 365), (40, 365)], BLACK.stroke_width(3))).map_err(|e| error(&e))?;
+    key.draw(&text("operable boundary".to_owned(), 50, 358)).map_err(|e| error(&e))?;
+    key.draw(&text("binding criterion:".to_owned(), 10, 400)).map_err(|e| error(&e))?;
+    let labels = study.limits.iter().map(|(c, _)| (c.label(), c.name())).chain(std::iter::once(("NE", "not evaluated")));
+    for (k, (label, name)) in labels.enumerate() {
+        key.draw(&text(format!("{label}  {name}"), 14, 422 + 19 * k as i32)).map_err(|e| error(&e))?;
+    }
+    whole.present().map_err(|e| error(&e))
 }
-
-/// The colours of the machines' lines in a comparison: Okabe and Ito's colour-blind-safe
-/// palette (blue, vermillion, bluish green, reddish purple, orange, sky blue, black).
-const MACHINE_COLOURS: [(u8, u8, u8); 7] = [(0, 114, 178), (213, 94, 0), (0, 158, 115), (204, 121, 167), (230, 159, 0), (86, 180, 233), (0, 0, 0)];
 
 /// Workability (0 to 1, radius) against heading (angle from the bow towards port), a closed line
 /// per entry of `series` (a machine's name and results), labelled when there are several.
@@ -432,8 +461,7 @@ fn write_polar(study: &Study, series: &[(&str, &StudyResult)], path: &Path) -> R
         chart.draw_series(std::iter::once(Text::new(format!("{}°", heading_key(*h)), (1.12 * c - 0.05, 1.12 * s), ("sans-serif", 12)))).map_err(|e| error(&e))?;
     }
     for (index, (name, result)) in series.iter().enumerate() {
-        let (r, g, b) = MACHINE_COLOURS[index % MACHINE_COLOURS.len()];
-        let colour = RGBColor(r, g, b);
+        let colour = line_colour(index);
         let points: Vec<(f64, f64)> = study
             .headings_deg
             .iter()

@@ -15,7 +15,7 @@ mod sinusoids;
 mod source;
 mod summary;
 
-pub use plot::{plot, PlotError, Series};
+pub use plot::{line_colour, plot, Panel, PlotError, Series, PALETTE};
 pub use report::{header, header_of, run_scenario, run_scenario_in_sequence, run_scenario_with, ReportError, RunOptions};
 pub use schema::{duty_actuators, GangwayMode, LandingFrame, Person, PlatformMode, Scenario, ScenarioError, SweepValueError, MAX_FILE_BYTES, MAX_SAMPLES, MAX_STEPS};
 pub use sea_table::{MAX_DIRECTIONS, MAX_FREQUENCIES};

@@ -241,6 +241,17 @@ pub struct RunOptions {
     pub summary_only: bool,
 }
 
+/// What a plot's title says of its run: the scenario's description (its first 70 characters)
+/// and the scheme whose forces it draws.
+fn plot_context(scenario: &Scenario, scheme: Option<Scheme>) -> String {
+    let mut description: String = scenario.description.chars().take(70).collect();
+    if scenario.description.chars().count() > 70 {
+        description.push('…');
+    }
+    let scheme = scheme.map_or(String::new(), |s| format!("{} scheme", s.name()));
+    [description, scheme].into_iter().filter(|s| !s.is_empty()).collect::<Vec<_>>().join(", ")
+}
+
 /// Runs the scenario with `machine` and writes `timeseries.csv`, `summary.json` and the plots
 /// into `directory` (only `summary.json` with `options.summary_only`); returns the series for
 /// overlays. The comparison schemes need only the tip: they run on a second thread beside the
@@ -278,7 +289,7 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     let series = Series { time, forces: series, tip_errors: schemes.into_iter().map(|(scheme, record)| (scheme, record.tip_norms)).collect() };
     if !options.summary_only {
         write_histograms(directory, &duty)?;
-        write_run_plots(directory, machine.kind(), &series)?;
+        write_run_plots(directory, machine.kind(), &plot_context(scenario, Some(main)), &series)?;
     }
     Ok(series)
 }
@@ -357,7 +368,7 @@ fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Pa
     progress.finish();
     let runs = results.into_iter().collect::<Result<Vec<_>, ReportError>>()?;
     if scenario.sweep.is_some() && !options.summary_only {
-        write_sweep_plots(staging, scenario.parameters.platform_kind, &runs)?;
+        write_sweep_plots(staging, scenario.parameters.platform_kind, &plot_context(scenario, None), &runs)?;
     }
     Ok(())
 }
