@@ -184,3 +184,35 @@ pub fn write_sweep_plots(directory: &Path, kind: PlatformKind, context: &str, ru
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_series_that_is_not_finite_is_refused_by_name_and_draws_nothing() {
+        let dir = std::env::temp_dir().join(format!("gangway-plot-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let time = [0.0, 1.0, 2.0];
+        let (good, bad) = ([1.0, 2.0, 3.0], [1.0, f64::NAN, 3.0]);
+        let path = dir.join("bad.svg");
+        let panel = Panel { label: "force (N)".into(), lines: vec![("F1".into(), &good[..]), ("F2".into(), &bad[..])], logarithmic: false };
+        let error = plot(&path, "t", &time, &[panel]).unwrap_err();
+        assert!(error.message.contains("`F2` is not finite at t = 1 s"), "{error}");
+        assert!(!path.exists());
+        // A logarithmic panel draws zeros on its floor.
+        let zeros = [0.0, 1e-15, 0.0];
+        let path = dir.join("log.svg");
+        plot(&path, "t", &time, &[Panel { label: "m".into(), lines: vec![("full".into(), &zeros[..])], logarithmic: true }]).unwrap();
+        assert!(std::fs::read_to_string(&path).unwrap().contains("1e-16"));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_palette_has_no_colour_too_light_to_read_on_white() {
+        for (r, g, b) in PALETTE {
+            let luminance = 0.299 * r as f64 + 0.587 * g as f64 + 0.114 * b as f64;
+            assert!(luminance < 185.0, "({r}, {g}, {b})");
+        }
+    }
+}
