@@ -6,7 +6,9 @@
 //! cargo run -p gangway-codegen -- check      # fail when generated/ is stale
 //! ```
 //!
-//! `--root DIR` runs on another project tree (its `models/` and `generated/`).
+//! `--root DIR` runs on another project tree (its `models/` and `generated/`); `--help` says
+//! the rest. The arguments are read before anything is generated, so a mistyped command fails
+//! at once, with status 2 as clap's usage errors do.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -16,36 +18,78 @@ use std::time::Instant;
 const HELP: &str = "\
 gangway-codegen: the generator of generated/ from models/*.toml
 
+Derives each model's equations of motion (models/*.toml: bodies, coordinates, energies) and
+emits them as Rust into generated/, one file per model plus mod.rs. `cargo build` runs the same
+generation from build.rs; this command is for looking at it and for checking it.
+
 Usage: gangway-codegen [COMMAND] [--root DIR]
 
 Commands:
-  stats      operation counts per generated function (the default)
-  generate   write generated/ (what `cargo build` does)
-  check      fail when generated/ is stale
+  stats      print the operation counts per generated function, as the README's Markdown table
+             (the default); nothing is written
+  generate   write generated/, touching only the files whose contents change; prints how many
+             changed and which
+  check      exit 1, naming the stale files, when generated/ differs from what the models give;
+             nothing is written
 
 Options:
-  --root DIR  run on another project tree (its models/ and generated/)
-  -h, --help  print this help
+  --root DIR     run on another project tree (its models/ and generated/); the default is the
+                 tree this binary was built from
+  -h, --help     print this help
+  -V, --version  print the version
+
+Examples:
+  cargo run -p gangway-codegen -- stats
+  cargo run -p gangway-codegen -- check || cargo run -p gangway-codegen -- generate
+  gangway-codegen --root ../other-checkout check
+
+Exit status: 0 on success, 1 when generation fails or `check` finds generated/ stale, 2 for a
+command line it cannot parse.
 ";
+
+/// The command line: a command and the project tree.
+struct Arguments {
+    command: String,
+    root: Option<PathBuf>,
+}
+
+/// What the command line asks for: arguments to run with, or the text to print and the exit
+/// status (help, version, a usage error).
+fn parse(arguments: &[String]) -> Result<Arguments, (String, u8)> {
+    let usage = |message: String| (format!("error: {message}\n\nUsage: gangway-codegen [stats|generate|check] [--root DIR]\nFor more, try `gangway-codegen --help`.\n"), 2);
+    let (mut command, mut root) = (None, None);
+    let mut rest = arguments.iter();
+    while let Some(argument) = rest.next() {
+        match argument.as_str() {
+            "-h" | "--help" | "help" => return Err((HELP.to_owned(), 0)),
+            "-V" | "--version" => return Err((format!("gangway-codegen {}\n", env!("CARGO_PKG_VERSION")), 0)),
+            "--root" => match rest.next() {
+                Some(dir) => root = Some(PathBuf::from(dir)),
+                None => return Err(usage("--root needs a directory".to_owned())),
+            },
+            other if other.starts_with("--root=") => root = Some(PathBuf::from(&other["--root=".len()..])),
+            "stats" | "generate" | "check" if command.is_none() => command = Some(argument.clone()),
+            other if other.starts_with('-') => return Err(usage(format!("unknown option `{other}`"))),
+            other => return Err(usage(format!("unknown command `{other}`: use stats, generate or check"))),
+        }
+    }
+    Ok(Arguments { command: command.unwrap_or_else(|| "stats".to_owned()), root })
+}
 
 fn main() -> ExitCode {
     let arguments: Vec<String> = std::env::args().skip(1).collect();
-    if arguments.iter().any(|a| a == "--help" || a == "-h" || a == "help") {
-        print!("{HELP}");
-        return ExitCode::SUCCESS;
-    }
-    let command = arguments.first().cloned().unwrap_or_else(|| "stats".to_owned());
-    // `--root DIR` points at another project tree (its models/ and generated/).
-    let root = match arguments.iter().position(|a| a == "--root") {
-        Some(k) => match arguments.get(k + 1) {
-            Some(dir) => PathBuf::from(dir),
-            None => {
-                eprintln!("error: --root needs a directory");
-                return ExitCode::FAILURE;
-            }
-        },
-        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".."),
+    let Arguments { command, root } = match parse(&arguments) {
+        Ok(arguments) => arguments,
+        Err((text, 0)) => {
+            print!("{text}");
+            return ExitCode::SUCCESS;
+        }
+        Err((text, status)) => {
+            eprint!("{text}");
+            return ExitCode::from(status);
+        }
     };
+    let root = root.unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".."));
     let root = root.canonicalize().unwrap_or(root);
     let started = Instant::now();
     let modules = match gangway_codegen::generate_all(&root, &root.join("models")) {
@@ -57,30 +101,20 @@ fn main() -> ExitCode {
     };
     let elapsed = started.elapsed();
     let files = gangway_codegen::generated_files(&modules);
-    match command.as_str() {
-        "stats" => {
+    let outcome = match command.as_str() {
+        "generate" => gangway_codegen::write_if_changed(&root.join("generated"), &files).map(|changed| {
+            println!("{} file(s) changed: {}", changed.len(), changed.join(", "));
+        }).map_err(|e| e.to_string()),
+        "check" => gangway_codegen::check_fresh(&root.join("generated"), &files).map_err(|e| e.to_string()),
+        _ => {
             print_statistics(&modules, elapsed.as_secs_f64());
-            ExitCode::SUCCESS
+            Ok(())
         }
-        "generate" => match gangway_codegen::write_if_changed(&root.join("generated"), &files) {
-            Ok(changed) => {
-                println!("{} file(s) changed: {}", changed.len(), changed.join(", "));
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                eprintln!("error: {e}");
-                ExitCode::FAILURE
-            }
-        },
-        "check" => match gangway_codegen::check_fresh(&root.join("generated"), &files) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                eprintln!("error: {e}");
-                ExitCode::FAILURE
-            }
-        },
-        other => {
-            eprintln!("error: unknown command `{other}`: use stats, generate or check");
+    };
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
             ExitCode::FAILURE
         }
     }
