@@ -391,3 +391,296 @@ fn an_output_that_cannot_be_written_is_an_error_that_leaves_nothing_behind() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+// What a user sees: one line on stderr when a command succeeds, nothing with `--quiet`, standard
+// output kept to what was asked for, and help that lists what the parsers and writers use.
+
+/// The binary's stdout and stderr as text, after checking that it succeeded.
+fn succeeded(args: &[&str]) -> (String, String) {
+    let run = gangway(args);
+    let (stdout, stderr) = (String::from_utf8_lossy(&run.stdout).into_owned(), String::from_utf8_lossy(&run.stderr).into_owned());
+    assert!(run.status.success(), "{args:?}: {stderr}");
+    (stdout, stderr)
+}
+
+/// The one line on stderr, checked to be one line.
+fn one_line(stderr: &str) -> &str {
+    assert_eq!(stderr.lines().count(), 1, "one line on stderr: {stderr:?}");
+    stderr.trim_end()
+}
+
+/// `args` with `--quiet` before the command and after it: each succeeds with nothing on stderr
+/// and nothing on stdout. `fresh` gives each run its own arguments (a new output path).
+fn quiet_in_either_place(fresh: impl Fn(&str) -> Vec<String>) {
+    for (k, place) in ["before", "after"].into_iter().enumerate() {
+        let mut args = fresh(&format!("quiet-{k}"));
+        match place {
+            "before" => args.insert(0, "--quiet".to_owned()),
+            _ => args.push("-q".to_owned()),
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let (stdout, stderr) = succeeded(&args);
+        assert!(stderr.is_empty() && stdout.is_empty(), "{args:?} --quiet {place} the command printed: {stdout:?} {stderr:?}");
+    }
+}
+
+#[test]
+fn solve_reports_its_rows_and_output_in_one_line_and_quiet_silences_it() {
+    let dir = scratch("solve-line");
+    let (input, output) = (dir.join("in.csv"), dir.join("out.csv"));
+    std::fs::write(&input, STATES).unwrap();
+    let (stdout, stderr) = succeeded(&["solve", "--states", path(&input), "--out", path(&output)]);
+    assert!(stdout.is_empty(), "solve --out FILE prints nothing on stdout: {stdout}");
+    let line = one_line(&stderr);
+    assert!(line.starts_with(&format!("wrote {}: 3 rows solved in ", path(&output))) && line.ends_with(" rows/s)"), "{line}");
+    let written = std::fs::read_to_string(&output).unwrap();
+    // To standard output: the CSV alone on stdout, byte for byte the file's, the line on stderr.
+    let (stdout, stderr) = succeeded(&["solve", "--states", path(&input), "--out", "-"]);
+    assert_eq!(stdout, written, "stdout holds the CSV and nothing else");
+    assert!(one_line(&stderr).starts_with("wrote standard output: 3 rows solved in "), "{stderr}");
+    let (stdout, stderr) = succeeded(&["solve", "--quiet", "--states", path(&input), "--out", "-"]);
+    assert_eq!((stdout.as_str(), stderr.as_str()), (written.as_str(), ""), "--quiet leaves the CSV alone on stdout");
+    quiet_in_either_place(|case| ["solve", "--states", path(&input), "--out", path(&dir.join(format!("{case}.csv")))].map(str::to_owned).to_vec());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The default transfer scenario over two seconds: 201 samples.
+fn short_scenario(dir: &Path) -> PathBuf {
+    let text = include_str!("../models/scenarios/transfer.toml");
+    assert!(text.contains("\nduration = 60.0\n"));
+    let file = dir.join("short.toml");
+    std::fs::write(&file, text.replace("\nduration = 60.0\n", "\nduration = 2.0\n")).unwrap();
+    file
+}
+
+/// The number after `label` in `line` (`peak leg force 1678 N` → 1678).
+fn figure_after(line: &str, label: &str) -> f64 {
+    let rest = &line[line.find(label).unwrap_or_else(|| panic!("`{label}` missing from: {line}")) + label.len()..];
+    rest.split_whitespace().next().unwrap().trim_end_matches([',', ';']).parse().unwrap_or_else(|_| panic!("no number after `{label}` in: {line}"))
+}
+
+#[test]
+fn run_reports_its_files_scheme_samples_peak_leg_force_and_tip_error_in_one_line() {
+    // The peak leg force of the line is checked against timeseries.csv, the largest |F1|, |F2|,
+    // |F3| of its rows (not against the summary the line is made from); its tip error against
+    // the time series' tip_error_x/y/z.
+    let dir = scratch("run-line");
+    let scenario = short_scenario(&dir);
+    let out = dir.join("out");
+    let (stdout, stderr) = succeeded(&["run", path(&scenario), "--out", path(&out)]);
+    assert!(stdout.is_empty(), "{stdout}");
+    let line = one_line(&stderr);
+    assert!(line.starts_with(&format!("wrote {}: timeseries.csv, summary.json and 10 SVGs; scheme full, 201 samples in ", path(&out))), "{line}");
+    let table = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let header: Vec<&str> = table.lines().next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|c| *c == name).unwrap_or_else(|| panic!("no column {name}"));
+    let rows: Vec<Vec<f64>> = table.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 201);
+    let peak = rows.iter().flat_map(|r| ["F1", "F2", "F3"].map(|leg| r[column(leg)])).fold(0.0_f64, |m, f| if f.abs() > m.abs() { f } else { m });
+    let reported = figure_after(line, "peak leg force ");
+    assert!((reported - peak).abs() <= 5e-4 * peak.abs(), "the line's peak leg force {reported} N against the time series' {peak} N");
+    let tip = rows.iter().map(|r| (r[column("tip_error_x")].powi(2) + r[column("tip_error_y")].powi(2) + r[column("tip_error_z")].powi(2)).sqrt()).fold(0.0, f64::max);
+    let reported = figure_after(line, "largest tip error ");
+    assert!((reported - tip).abs() <= 1e-2 * tip.max(1e-300) + 1e-16, "the line's tip error {reported} m against the time series' {tip} m");
+    // --summary-only names the one file it wrote.
+    let (_, stderr) = succeeded(&["run", path(&scenario), "--out", path(&dir.join("summary")), "--summary-only"]);
+    assert!(one_line(&stderr).starts_with(&format!("wrote {}; scheme full, 201 samples in ", path(&dir.join("summary").join("summary.json")))), "{stderr}");
+    quiet_in_either_place(|case| ["run", path(&scenario), "--out", path(&dir.join(case))].map(str::to_owned).to_vec());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_sweep_reports_its_case_folders_and_the_case_of_its_peak() {
+    // Two values of the person's mass: the heavier person gives the larger peak leg force.
+    let dir = scratch("sweep-line");
+    let scenario = short_scenario(&dir);
+    let text = std::fs::read_to_string(&scenario).unwrap().replace("start_time = 10.0", "start_time = 0.0") + "\n[sweep]\nm_pp = [0, 200]\n";
+    std::fs::write(&scenario, text).unwrap();
+    let out = dir.join("out");
+    let (_, stderr) = succeeded(&["run", path(&scenario), "--out", path(&out)]);
+    let line = one_line(&stderr);
+    assert!(line.starts_with(&format!("wrote {} (a sweep of m_pp): 2 case folders and ", path(&out))), "{line}");
+    assert!(line.contains("scheme full, 2 × 201 samples in ") && line.contains(", m_pp=200)"), "{line}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn duty_reports_its_files_samples_and_largest_range_in_one_line() {
+    // F = 1000·sin(2πt) over 2 s at 100 Hz: its largest range is 2000 N.
+    let dir = scratch("duty-line");
+    let series = dir.join("series.csv");
+    let mut text = String::from("t,F\n");
+    for k in 0..=200 {
+        let t = k as f64 * 0.01;
+        text.push_str(&format!("{t},{}\n", 1000.0 * (2.0 * std::f64::consts::PI * t + 0.5).sin()));
+    }
+    std::fs::write(&series, text).unwrap();
+    let out = dir.join("out");
+    let (stdout, stderr) = succeeded(&["duty", path(&series), "--column", "F", "--out", path(&out)]);
+    assert!(stdout.is_empty(), "{stdout}");
+    let line = one_line(&stderr);
+    assert!(line.starts_with(&format!("wrote {}: duty.json and 1 SVG; 1 column over 201 samples (2 s) in ", path(&out))), "{line}");
+    let range = figure_after(line, "largest range ");
+    assert!((range - 2000.0).abs() < 1.0 && line.ends_with(" N (F)"), "{line}");
+    quiet_in_either_place(|case| ["duty", path(&series), "--column", "F", "--out", path(&dir.join(case))].map(str::to_owned).to_vec());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn operability_keeps_its_workability_lines_adds_one_closing_line_and_quiet_silences_all() {
+    // The shipped study screened spectrally (seconds): one line per heading, then the closing
+    // line with as many cells as operability.csv has rows.
+    let dir = scratch("operability-line");
+    let study = concat!(env!("CARGO_MANIFEST_DIR"), "/models/studies/north-atlantic.toml");
+    let out = dir.join("out");
+    let (stdout, stderr) = succeeded(&["operability", study, "--out", path(&out), "--method", "spectral"]);
+    assert!(stdout.is_empty(), "{stdout}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    let headings = lines.len() - 1;
+    assert!(headings >= 1 && lines[..headings].iter().all(|l| l.starts_with("heading ") && l.contains("workability")), "{stderr}");
+    let cells = std::fs::read_to_string(out.join("operability.csv")).unwrap().lines().count() - 1;
+    let last = lines[headings];
+    let expected = format!("wrote {}: operability.csv, summary.json and {} SVGs; {cells} cells at {headings} headings (spectral) in ", path(&out), headings + 1);
+    assert!(last.starts_with(&expected), "{last}\nexpected it to start with {expected}");
+    quiet_in_either_place(|case| ["operability", study, "--out", path(&dir.join(case)), "--method", "spectral"].map(str::to_owned).to_vec());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_imported_vessel_names_both_files_in_one_line_and_quiet_silences_it() {
+    // Three periods at 0°, 90° and 180° of a symmetric hull, each mode 0.5∠−90°.
+    let dir = scratch("wamit-line");
+    let mut text = String::new();
+    for period in [-1.0, 0.0] {
+        for mode in 1..=6 {
+            text.push_str(&format!("{period} 0.0 {mode} 1.0 0.0 1.0 0.0\n"));
+        }
+    }
+    for period in [20.0, 10.0, 5.0] {
+        for heading in [0.0, 90.0, 180.0] {
+            for mode in 1..=6 {
+                text.push_str(&format!("{period} {heading} {mode} 0.5 -90.0 0.0 -0.5\n"));
+            }
+        }
+    }
+    let file = dir.join("hull.4");
+    std::fs::write(&file, text).unwrap();
+    let import = |out: &Path| ["vessel", "import-wamit", path(&file), "--ulen", "1", "--name", "hull", "--port-starboard-symmetric", "--out", path(out)].map(str::to_owned).to_vec();
+    let out = dir.join("hull.toml");
+    let args = import(&out);
+    let (stdout, stderr) = succeeded(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(stdout.is_empty(), "{stdout}");
+    let line = one_line(&stderr);
+    let expected = format!("wrote {} and {} (3 frequencies, 4 headings; 12 lines at zero or infinite frequency left out) in ", path(&out), path(&dir.join("hull.csv")));
+    assert!(line.starts_with(&expected), "{line}");
+    quiet_in_either_place(|case| import(&dir.join(format!("{case}.toml"))));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `gangway ARGS --help` (the long help).
+fn help(args: &[&str]) -> String {
+    let mut args = args.to_vec();
+    args.push("--help");
+    let (stdout, stderr) = succeeded(&args);
+    assert!(stderr.is_empty(), "{stderr}");
+    stdout
+}
+
+#[test]
+fn solves_help_lists_every_column_the_parser_and_writer_know_with_its_unit() {
+    use gangway::io::{input_columns_of, HEXAPOD_OUTPUT_COLUMNS, OUTPUT_COLUMNS};
+    use gangway::machine::PlatformKind;
+    let text = help(&["solve"]);
+    let words: Vec<&str> = text.split(|c: char| c.is_whitespace() || c == ',' || c == '.').collect();
+    // Each input column is named, or its base with the `_d _dd` mark on the same line.
+    let columns = input_columns_of(PlatformKind::Hexapod);
+    for column in &columns {
+        let base = column.strip_suffix("_dd").or_else(|| column.strip_suffix("_d")).filter(|b| columns.iter().any(|c| c == b)).unwrap_or(column);
+        let listed = text.lines().any(|l| l.starts_with("  ") && l.split_whitespace().any(|w| w == base) && (base == column || l.contains("_d _dd")));
+        assert!(listed, "input column `{column}` missing from solve --help:\n{text}");
+    }
+    for column in OUTPUT_COLUMNS.iter().chain(&HEXAPOD_OUTPUT_COLUMNS) {
+        assert!(words.contains(column), "output column `{column}` missing from solve --help");
+    }
+    assert!(text.contains(&format!("  3upu-up: {}", OUTPUT_COLUMNS.join(" "))), "the 3UPU/UP's columns in order:\n{text}");
+    for unit in [" m ", " rad ", " kg ", " s ", " N ", " N·m "] {
+        assert!(text.contains(unit), "unit `{unit}` missing from solve --help");
+    }
+    assert!(!text.contains("(not described)") && !text.contains(" ? "), "a column without its unit or meaning:\n{text}");
+    assert!(text.contains("Examples:\n  gangway solve"), "{text}");
+}
+
+#[test]
+fn the_required_columns_in_solves_help_are_the_parsers() {
+    // The help's `Required:` list against the parser: those columns alone solve, and each one
+    // left out is refused as missing.
+    let text = help(&["solve"]);
+    let start = text.find("Required: ").expect("solve --help names the required columns") + "Required: ".len();
+    let required: Vec<&str> = text[start..].split('.').next().unwrap().split_whitespace().collect();
+    assert_eq!(required, ["gamma", "alpha", "l5"]);
+    let values = |names: &[&str]| names.iter().map(|n| if *n == "l5" { "2.2" } else { "0" }).collect::<Vec<_>>().join(",");
+    let rows = solve_csv("required-alone", &format!("{}\n{}\n", required.join(","), values(&required)), &[]);
+    assert_eq!(rows.len(), 1);
+    for left_out in &required {
+        let rest: Vec<&str> = required.iter().copied().filter(|c| c != left_out).collect();
+        refused("required-missing", &format!("{}\n{}\n", rest.join(","), values(&rest)), None, &[&format!("missing required column `{left_out}`")]);
+    }
+}
+
+#[test]
+fn runs_help_names_its_files_and_the_fate_of_an_existing_directory_and_they_are_what_a_run_writes() {
+    let text = help(&["run"]);
+    let plots = ["leg_forces.svg", "gangway_forces.svg", "gangway_torques.svg", "tip_error.svg"];
+    for name in ["timeseries.csv", "summary.json", "duty_<actuator>.svg", "sweep_<force>.svg"].iter().chain(&plots) {
+        assert!(text.contains(name), "`{name}` missing from run --help");
+    }
+    for promise in ["replaced whole", "refused before the run starts", "summary.json or duty.json", "no file of it survives", "130 or 143", "--summary-only"] {
+        assert!(text.contains(promise), "`{promise}` missing from run --help:\n{text}");
+    }
+    // The files the help names are the files a run writes.
+    let dir = scratch("run-help");
+    let out = dir.join("out");
+    succeeded(&["run", "--quiet", path(&short_scenario(&dir)), "--out", path(&out)]);
+    for name in ["timeseries.csv", "summary.json", "duty_F1.svg"].iter().chain(&plots) {
+        assert!(out.join(name).is_file(), "run --help names {name}, which the run did not write");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn every_command_shows_an_example_in_its_help() {
+    // Both the short (-h) and the long (--help) help.
+    for command in [&["params"][..], &["run"], &["duty"], &["operability"], &["vessel"], &["vessel", "show"], &["vessel", "import-wamit"], &["solve"], &["completions"], &["man"], &[]] {
+        for flag in ["-h", "--help"] {
+            let mut args = command.to_vec();
+            args.push(flag);
+            let (stdout, _) = succeeded(&args);
+            let example = format!("  gangway {}", command.first().copied().unwrap_or(""));
+            assert!(stdout.contains("Example") && stdout.contains(&example), "{args:?} shows no example:\n{stdout}");
+        }
+    }
+}
+
+#[test]
+fn completions_and_the_manual_page_come_from_the_command_line_itself() {
+    let commands = ["params", "run", "duty", "operability", "vessel", "solve", "import-wamit", "completions", "man"];
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let (script, stderr) = succeeded(&["completions", shell]);
+        assert!(stderr.is_empty(), "{stderr}");
+        for command in commands {
+            assert!(script.contains(command), "{shell} completions lack `{command}`");
+        }
+        assert!(script.contains("summary-only") && script.contains("quiet"), "{shell} completions lack the options");
+    }
+    let (page, _) = succeeded(&["man"]);
+    assert!(page.contains(".TH gangway 1") && page.contains(".SH SUBCOMMANDS"), "{page}");
+    for command in ["params", "run", "duty", "operability", "vessel", "solve"] {
+        assert!(page.contains(&format!("gangway\\-{command}")) || page.contains(&format!("\\fB{command}\\fR")), "gangway(1) lacks {command}");
+    }
+    let (page, _) = succeeded(&["man", "solve"]);
+    assert!(page.contains(".TH gangway-solve 1") && page.contains("load_mz") && page.contains("gamma"), "gangway-solve(1) lacks its columns");
+    let (page, _) = succeeded(&["man", "vessel", "import-wamit"]);
+    assert!(page.contains(".TH gangway-vessel-import-wamit 1"), "{page}");
+    let unknown = gangway(&["man", "sail"]);
+    assert!(!unknown.status.success() && String::from_utf8_lossy(&unknown.stderr).contains("no command `sail`"));
+}
