@@ -3,7 +3,7 @@
 //! variance against a simulated sea state's, the screened utilisations against the time domain
 //! in the linear range, and the command line.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -2,7 +2,7 @@
 //! `gangway run` reports for the same series, and every bad input refused with its place and no
 //! output left behind.
 
-mod common;
+use crate::common;
 
 use std::process::{Command, Output};
 

@@ -1,7 +1,7 @@
 //! The generated textbook models against their closed-form equations of motion, written here
 //! by hand from the textbook derivations (no code shared with the generator), at random states.
 
-mod common;
+use crate::common;
 
 use common::{assert_close, Random};
 use gangway::generated::{bead_on_hoop, cart_pole, double_pendulum, pendulum};

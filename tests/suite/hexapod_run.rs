@@ -3,10 +3,9 @@
 //! duty and plots name six legs and agree with `gangway solve`; a hold beyond the strokes is
 //! reduced and reported; `platform = "hold"` for the 3UPU/UP is refused naming the kind.
 
-mod common;
+use crate::common;
 
-#[path = "common/forward_kinematics.rs"]
-mod forward_kinematics;
+use crate::forward_kinematics;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

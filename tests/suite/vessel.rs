@@ -1,9 +1,8 @@
 //! Vessel files and their import from WAMIT: the `.4` conversion settled by the long-wave
 //! physics, the table read back at its nodes, and bad imports refused with the line.
 
-mod common;
-#[path = "common/vessels.rs"]
-mod vessels;
+use crate::common;
+use crate::vessels;
 
 use std::f64::consts::TAU;
 use std::path::PathBuf;

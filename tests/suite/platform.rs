@@ -1,19 +1,13 @@
 //! The platform's virtual-work leg forces against a Newton–Euler solution of the same mechanism
 //! written separately from docs/model.md (tests/common/newton_euler.rs), and against statics.
 
-mod common;
+use crate::common;
 
-#[path = "common/newton_euler.rs"]
-mod newton_euler;
+use crate::newton_euler;
 
-#[path = "common/forward_kinematics.rs"]
-mod forward_kinematics;
 
-#[path = "common/gangway_energy.rs"]
-mod independent;
 
-#[path = "common/load_models.rs"]
-mod load_models;
+use crate::load_models;
 
 use load_models::{equivalent_cog_load, gangway_mass, gravity_and_acceleration_in_t, levelled, static_load};
 

@@ -582,7 +582,7 @@ fn messages_name_the_line_and_escape_control_bytes() {
 #[test]
 fn the_sea_states_example_refuses_a_row_count_that_is_not_one() {
     // `cargo test` (without `--test`) builds the examples beside the test binaries
-    // (target/…/examples); `cargo test --test guarantees` alone may find an older build.
+    // (target/…/examples); `cargo test --test suite guarantees::` alone may find an older build.
     let deps = std::env::current_exe().unwrap();
     let example = deps.parent().unwrap().parent().unwrap().join("examples").join("sea_states");
     assert!(example.exists(), "{} not built", example.display());

@@ -3,7 +3,7 @@
 //! of the generated energies and of an independent energy written from docs/model.md, the structure
 //! of the mass matrix, and the power balance along a trajectory.
 
-mod common;
+use crate::common;
 
 use common::{assert_close, assert_each_close, Random};
 use ::gangway::generated::{gangway, gangway_fixed_base};
@@ -11,8 +11,7 @@ use nalgebra::SVector;
 use num_dual::{Dual64, HyperDual64};
 
 
-#[path = "common/gangway_energy.rs"]
-mod independent;
+use crate::independent;
 
 /// Parameters around the defaults (±20 %), with a person of nonzero inertia.
 fn random_parameters(random: &mut Random) -> gangway::Parameters<f64> {

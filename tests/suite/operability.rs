@@ -2,9 +2,8 @@
 //! with Hs, a limit removed removing its column, the same results on one and two threads, and
 //! impossible studies refused with the key or the row.
 
-mod common;
-#[path = "common/vessels.rs"]
-mod vessels;
+use crate::common;
+use crate::vessels;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -5,9 +5,8 @@
 //! the seed's; bad values are refused with the key and its line; a study's latency raises its
 //! cells' tip error.
 
-mod common;
-#[path = "common/vessels.rs"]
-mod vessels;
+use crate::common;
+use crate::vessels;
 
 use std::f64::consts::TAU;
 use std::path::{Path, PathBuf};

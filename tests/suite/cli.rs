@@ -6,12 +6,7 @@ use std::process::{Command, Output};
 
 use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
 
-#[path = "common/forward_kinematics.rs"]
-mod forward_kinematics;
-#[path = "common/gangway_energy.rs"]
-mod independent;
-#[path = "common/load_models.rs"]
-mod load_models;
+use crate::load_models;
 
 fn scratch(case: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("gangway-cli-{}-{case}", std::process::id()));
@@ -446,7 +441,7 @@ fn solve_reports_its_rows_and_output_in_one_line_and_quiet_silences_it() {
 
 /// The default transfer scenario over two seconds: 201 samples.
 fn short_scenario(dir: &Path) -> PathBuf {
-    let text = include_str!("../models/scenarios/transfer.toml");
+    let text = include_str!("../../models/scenarios/transfer.toml");
     assert!(text.contains("\nduration = 60.0\n"));
     let file = dir.join("short.toml");
     std::fs::write(&file, text.replace("\nduration = 60.0\n", "\nduration = 2.0\n")).unwrap();

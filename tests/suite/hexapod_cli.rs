@@ -2,7 +2,7 @@
 //! columns in order against the library, `--platform hold`, and every refusal of a motion one
 //! platform kind cannot make: a clear error naming what and where, a non-zero exit, no output.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::{Command, Output};

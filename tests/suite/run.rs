@@ -4,8 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-#[path = "common/forward_kinematics.rs"]
-mod forward_kinematics;
+use crate::forward_kinematics;
 
 use nalgebra::Vector3;
 

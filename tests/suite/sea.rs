@@ -3,9 +3,8 @@
 //! rigid-body transfers, a vessel that heaves with the water, and `gangway solve` on a sea-state
 //! run's own time series.
 
-mod common;
-#[path = "common/vessels.rs"]
-mod vessels;
+use crate::common;
+use crate::vessels;
 
 use std::f64::consts::{PI, TAU};
 use std::path::{Path, PathBuf};

@@ -11,33 +11,24 @@
 //!
 //! proptest shrinks a failing state to a small counterexample and prints it; its seed is kept in
 //! tests/properties.proptest-regressions and replayed first on the next run (commit that file
-//! when it holds a real failure). `cargo test --test properties`.
+//! when it holds a real failure). `cargo test --test suite properties::`.
 
-mod common;
 
-#[path = "common/newton_euler.rs"]
-mod newton_euler;
+use crate::newton_euler;
 
-#[path = "common/hexapod_newton_euler.rs"]
-mod hexapod_newton_euler;
+use crate::hexapod_newton_euler;
 
-#[path = "common/forward_kinematics.rs"]
-mod forward_kinematics;
+use crate::forward_kinematics;
 
-#[path = "common/gangway_energy.rs"]
-mod independent;
+use crate::independent;
 
-#[path = "common/load_models.rs"]
-mod load_models;
+use crate::load_models;
 
-#[path = "common/machine_trajectory.rs"]
-mod machine_trajectory;
+use crate::machine_trajectory;
 
-#[path = "common/platform_energy.rs"]
-mod platform_energy;
+use crate::platform_energy;
 
-#[path = "common/documented_ranges.rs"]
-mod documented_ranges;
+use crate::documented_ranges;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 

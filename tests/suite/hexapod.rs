@@ -4,10 +4,9 @@
 //! by a closed form; the power balance of the whole mechanism; mirror symmetry; and the motions
 //! the 3UPU/UP cannot make, refused.
 
-mod common;
+use crate::common;
 
-#[path = "common/hexapod_newton_euler.rs"]
-mod newton_euler;
+use crate::hexapod_newton_euler as newton_euler;
 
 use common::Random;
 use gangway::machine::{PlatformKind, Wrench};
