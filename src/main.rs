@@ -26,12 +26,30 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use clap::{CommandFactory, Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use gangway::duty::{self, ActuatorSeries, DutySettings};
 use gangway::io::{solve_file_with, PlatformSource, Staging};
 use gangway::machine::PlatformKind;
 use gangway::scenario::{run_scenario_with, RunOptions, Scenario};
 use gangway::{LoadModel, Machine, Parameters};
+
+/// `gangway operability --method`: how the cells are evaluated.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum MethodArgument {
+    /// Each cell's realisations simulated.
+    TimeDomain,
+    /// Each cell screened from the linearised machine, the RAOs and the spectrum.
+    Spectral,
+}
+
+impl From<MethodArgument> for gangway::operability::Method {
+    fn from(argument: MethodArgument) -> gangway::operability::Method {
+        match argument {
+            MethodArgument::TimeDomain => gangway::operability::Method::TimeDomain,
+            MethodArgument::Spectral => gangway::operability::Method::Spectral,
+        }
+    }
+}
 
 #[derive(Parser)]
 #[command(
@@ -132,7 +150,7 @@ enum Action {
         /// linearised about calm water, the RAOs and the spectrum (most probable maxima over the
         /// same durations; no actuator duty).
         #[arg(long, value_name = "METHOD")]
-        method: Option<String>,
+        method: Option<MethodArgument>,
     },
     /// Vessel files: show one (its table's ranges and long-wave limits) or import one.
     #[command(after_help = VESSEL_EXAMPLES)]
@@ -637,10 +655,12 @@ fn run(command: Command) -> Result<(), Failure> {
             if threads == Some(0) {
                 return Err("--threads 0: give at least one thread".into());
             }
-            let method: Option<gangway::operability::Method> = method.map(|m| m.parse().map_err(|e: String| format!("--method: {e}"))).transpose()?;
             let mut loaded = gangway::operability::Study::load(&study)?;
             if let Some(method) = method {
-                loaded.method = method;
+                loaded.method = method.into();
+            }
+            if resume && loaded.method == gangway::operability::Method::Spectral {
+                return Err("--resume keeps the time domain's simulated cells: the spectral screening has none to keep (it takes seconds), so run it without --resume".into());
             }
             let run = gangway::operability::run_operability(&loaded, &study, &out, threads, resume)?;
             if resume {

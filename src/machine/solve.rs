@@ -484,7 +484,11 @@ impl Machine {
         let deck_rotation = formed.deck_rotation;
         let formed_here;
         let (x, pose) = match formed.platform_pose {
-            Some(pose) if matches!(state.platform, PlatformCommand::Commanded { .. }) => (self.coordinates_in_stroke(state, deck_rotation, pose)?, pose),
+            Some(pose) if matches!(state.platform, PlatformCommand::Commanded { .. }) => {
+                let x = self.coordinates_in_stroke(state, deck_rotation, pose)?;
+                debug_assert!(Self::formed_as_here(&self.geometry.poses(p, x), pose, &state.deck.rotation(), deck_rotation), "a formed pose or deck rotation that is not the state's");
+                (x, pose)
+            }
             _ => {
                 let (x, pose) = self.pose_in_stroke(state, deck_rotation)?;
                 formed_here = pose;
@@ -536,6 +540,15 @@ impl Machine {
             return Err(SolveError::NegativePersonMass { m_pp: g.m_pp });
         }
         Ok(())
+    }
+
+    /// Whether a caller's formed pose and deck rotation are the ones the solve would form (to
+    /// round-off: a sea's transfer forms the rotation its own way): the check of debug builds.
+    fn formed_as_here(pose: &PlatformPose, formed: &PlatformPose, rotation: &Matrix3<Jet>, formed_rotation: &Matrix3<Jet>) -> bool {
+        let close = |a: &Jet, b: &Jet| [a.re - b.re, a.v1 - b.v1, a.v2 - b.v2].iter().all(|d| d.abs() <= 1e-9);
+        pose.lengths.iter().zip(&formed.lengths).all(|(a, b)| close(a, b))
+            && pose.rotation.iter().zip(formed.rotation.iter()).all(|(a, b)| close(a, b))
+            && rotation.iter().zip(formed_rotation.iter()).all(|(a, b)| close(a, b))
     }
 
     /// The platform coordinates (h, a, b) as time jets, each finite, for a pose formed already

@@ -176,9 +176,12 @@ pub fn evaluate(study: &Study, machine: &Machine, cell: &Cell) -> Outcome {
                 speed.push(rate);
             }
             let mut stroke = f.leg_lengths.iter().map(|l| stroke_share(*l, p.leg_min, p.leg_max)).fold(0.0, f64::max);
-            if sample.limits.contains(Limit::LegStroke) && machine.kind() == PlatformKind::ThreeUpuUp {
+            if sample.limits.contains(Limit::LegStroke) {
                 if let Some((a, b)) = levelling_angles(&sample.state.deck.rotation_as::<f64>()) {
-                    let needed = machine.geometry().poses(p, [p.h0, a, b]).lengths;
+                    let needed = match machine.kind() {
+                        PlatformKind::ThreeUpuUp => machine.geometry().poses(p, [p.h0, a, b]).lengths.to_vec(),
+                        PlatformKind::Hexapod => machine.hexapod().poses(p, [0.0, 0.0, p.h0, a, b, 0.0]).lengths.to_vec(),
+                    };
                     stroke = needed.iter().map(|l| stroke_share(*l, p.leg_min, p.leg_max)).fold(stroke, f64::max);
                 }
             }

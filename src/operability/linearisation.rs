@@ -38,7 +38,9 @@ pub struct Linearisation {
     pub legs: usize,
     /// Each channel's value in calm water, in [`Linearisation::channels`]' order.
     pub mean: Vec<f64>,
-    /// Each channel's gradient: `[degree of freedom][0 motion, 1 rate, 2 acceleration]`.
+    /// Each channel's gradient: `[degree of freedom][0 motion, 1 rate, 2 acceleration]`, in the
+    /// channel's unit per m, m/s or m/s² of surge, sway and heave, and per rad, rad/s or rad/s²
+    /// of roll, pitch and yaw.
     pub gradients: Vec<[[f64; 3]; DEGREES_OF_FREEDOM]>,
 }
 
@@ -98,14 +100,17 @@ impl Linearisation {
         let calm = deck(0, 0, 0.0);
         let steps = [STEP, -STEP, 0.5 * STEP, -0.5 * STEP];
         let perturbed: Vec<_> = (0..DEGREES_OF_FREEDOM).flat_map(|k| (0..3).flat_map(move |order| steps.map(|h| (k, order, h)))).map(|(k, order, h)| deck(k, order, h)).collect();
-        // The person where their walk ends.
-        let t = study.duration;
+        // The person where their walk ends, standing: at the end of the cell, or later if the
+        // walk takes longer.
+        let person = &study.person;
+        let walk_end = person.start_time + (person.end - person.start).abs() / person.speed;
+        let t = study.duration.max(walk_end);
         let (reference, others) = samples_on_decks(&scenario, machine, scheme, t, calm, &perturbed).map_err(|e| format!("the mean working state: {e}"))?;
         if let Some(limit) = reference.limits.iter().next() {
             return Err(format!("in calm water the machine is already at a limit ({}): the study cannot be linearised about it", limit.name()));
         }
         if let Some(limit) = others.iter().find_map(|s| s.limits.iter().next()) {
-            return Err(format!("a motion of {STEP} from calm water reaches a limit ({}): the study cannot be linearised about it", limit.name()));
+            return Err(format!("a motion of {STEP} (m or rad, per second for a rate, per second squared for an acceleration) from calm water reaches a limit ({}): the study cannot be linearised about it", limit.name()));
         }
         let mean = channel_values(&reference);
         let values: Vec<Vec<f64>> = others.iter().map(channel_values).collect();

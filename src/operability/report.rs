@@ -539,6 +539,7 @@ fn comparison_summary(study: &Study, study_file: &Path, results: &[(&str, &Study
             let entry = json!({
                 "parameters": file_hash(&machine.file),
                 "platform_kind": machine.parameters.platform_kind.to_string(),
+                "platform": machine.platform.name(),
                 "workability": own["workability"],
                 "best_heading_deg": own["best_heading_deg"],
                 "binding_share_of_non_operable": own["binding_share_of_non_operable"],
@@ -549,7 +550,9 @@ fn comparison_summary(study: &Study, study_file: &Path, results: &[(&str, &Study
         .collect();
     let mut shared = summary(study, study_file, results[0].1);
     let inputs = shared["inputs"].as_object_mut().expect("the summary lists its inputs");
+    // Each machine's own, not shared: under `machines`.
     inputs.remove("parameters");
+    inputs.remove("platform");
     json!({
         "description": study.description,
         "method": study.method.name(),

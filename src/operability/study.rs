@@ -252,6 +252,9 @@ impl Study {
                     if !safe {
                         return Err(text.error(machine.name.span(), format!("machine name `{}`: use 1 to 64 letters, digits, `.`, `_` or `-` (it names a folder), not starting with `.`", name.escape_debug())));
                     }
+                    if ["summary.json", "workability.csv", "workability.svg"].contains(&name.as_str()) {
+                        return Err(text.error(machine.name.span(), format!("machine name `{name}` is the name of a file the comparison writes: choose another")));
+                    }
                     if machines.iter().any(|m| m.name == *name) {
                         return Err(text.error(machine.name.span(), format!("machine `{name}` is named twice")));
                     }

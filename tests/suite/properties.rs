@@ -10,7 +10,7 @@
 //!   every body.
 //!
 //! proptest shrinks a failing state to a small counterexample and prints it; its seed is kept in
-//! tests/properties.proptest-regressions and replayed first on the next run (commit that file
+//! tests/suite/properties.proptest-regressions and replayed first on the next run (commit that file
 //! when it holds a real failure). `cargo test --test suite properties::`.
 
 

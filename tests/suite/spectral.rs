@@ -237,6 +237,28 @@ fn spectral_screening_agrees_with_the_time_domain_in_the_linear_range() {
 }
 
 #[test]
+fn the_hexapod_holding_is_linearised_with_its_six_legs() {
+    // Holding the top still in the world, each leg follows the deck's heave: its length's
+    // gradient with respect to heave is the (negative) vertical share of its axis, the leg
+    // getting shorter as the deck rises, and the jets' exact rates agree with it.
+    let dir = scratch("hexapod");
+    let text = study_text(165.0, 600.0, "[1]", "").replace("platform = \"level\"", "platform = \"hold\"").replace("[person]", "[parameters]\nplatform_kind = \"6ups\"\n\n[person]");
+    let study = Study::load(&study_in(&dir, LINEAR_RANGE, &text)).unwrap();
+    let machine = Machine::new(study.parameters);
+    let linearisation = Linearisation::new(&study, &machine).unwrap();
+    assert_eq!(linearisation.legs, 6);
+    for leg in 0..6 {
+        let heave = linearisation.gradients[linearisation.index(Channel::LegLength(leg))][2][0];
+        assert!(heave < -0.5 && heave > -1.0, "leg {}: ∂l/∂heave = {heave}", leg + 1);
+        let force = linearisation.mean[linearisation.index(Channel::LegForce(leg))];
+        assert!(force.is_finite());
+    }
+    let model = SpectralModel::new(&study, linearisation);
+    let cell = Cell { heading_deg: 165.0, hs: 0.25, period: 8.0, tp: 8.0, probability: 1.0 };
+    assert!(matches!(model.evaluate(&study, &cell), Outcome::Evaluated { .. }));
+}
+
+#[test]
 fn a_machine_at_a_limit_in_calm_water_cannot_be_linearised() {
     // A landing point beyond the telescope's reach holds it at the end of its stroke in calm water.
     let dir = scratch("at-a-limit");
@@ -268,7 +290,16 @@ fn the_command_screens_a_study_into_the_same_files_without_the_duty() {
     // A method the command does not know, and one a study file names, are refused by name.
     let bad = dir.join("bad");
     let run = gangway().args(["operability", common::path(&study), "--out", common::path(&bad), "--method", "fast"]).output().unwrap();
-    assert!(!run.status.success() && String::from_utf8_lossy(&run.stderr).contains("--method: method `fast`"), "{}", String::from_utf8_lossy(&run.stderr));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.code() == Some(2) && stderr.contains("invalid value 'fast' for '--method <METHOD>'") && stderr.contains("time-domain, spectral"), "{stderr}");
+    assert!(!bad.exists());
+    // The screening keeps no cells, so --resume with it is refused, and so is a [sensing] unit.
+    let run = gangway().args(["operability", common::path(&study), "--out", common::path(&bad), "--method", "spectral", "--resume"]).output().unwrap();
+    assert!(!run.status.success() && String::from_utf8_lossy(&run.stderr).contains("--resume keeps the time domain's simulated cells"));
+    assert!(!bad.exists() && !dir.join("bad.cells").exists());
+    let sensing = study_in(&dir, LINEAR_RANGE, &study_text(165.0, 1800.0, "[1]", "method = \"spectral\"\n[sensing]\nlatency = 0.2\n"));
+    let run = gangway().args(["operability", common::path(&sensing), "--out", common::path(&bad)]).output().unwrap();
+    assert!(!run.status.success() && String::from_utf8_lossy(&run.stderr).contains("a study with `[sensing]`"), "{}", String::from_utf8_lossy(&run.stderr));
     assert!(!bad.exists());
     let misnamed = study_in(&dir, LINEAR_RANGE, &study_text(165.0, 1800.0, "[1]", "method = \"quick\"\n"));
     let error = Study::load(&misnamed).unwrap_err();
