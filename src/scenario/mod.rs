@@ -1,10 +1,11 @@
 //! Scenarios: an operation described in a TOML file (the ship's motion as sinusoids or a sea on
 //! a vessel, the landing point, the person's walk, the motion reference unit the compensation
 //! acts through), simulated under each compensation scheme, and reported (`gangway run`: time
-//! series, summary, plots, sweeps).
+//! series, summary, plots, a 3D replay, sweeps).
 
 mod plot;
 mod progress;
+mod replay;
 mod report;
 mod schema;
 mod sea_table;

@@ -10,6 +10,7 @@ use thiserror::Error;
 
 use super::plot::{write_run_plots, write_sweep_plots, PlotError, Series};
 use super::progress::Progress;
+use super::replay::{replay_html, ReplayRecorder};
 use super::schema::{duty_actuators, Scenario, SweepValueError};
 use super::simulation::{run_kinematics, run_with_forces, RunError, Sample, Scheme};
 use super::summary::{forces_of, summary_json, SchemeRecord, Statistics};
@@ -44,6 +45,9 @@ pub enum ReportError {
     Staging(#[from] StagingError),
     #[error(transparent)]
     SweepValue(#[from] SweepValueError),
+    /// The replay's page could not be formed (the vendored three.js is not as expected).
+    #[error("replay.html: the embedded three.js has no export list to bind")]
+    Replay,
     /// One case of a sweep failed.
     #[error("sweep {label}: {source}")]
     SweepCase { label: String, source: Box<ReportError> },
@@ -203,7 +207,16 @@ impl MainRecord {
 }
 
 /// The scenario's own scheme with its forces, each sample written to `table` and recorded.
-fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, mut table: Option<&mut TimeSeriesFile>, header: &[String], progress: &Progress) -> Result<MainRecord, RunError> {
+/// With `replay`, its frames are taken from the samples as well.
+fn run_main(
+    scenario: &Scenario,
+    machine: &Machine,
+    main: Scheme,
+    mut table: Option<&mut TimeSeriesFile>,
+    mut replay: Option<&mut ReplayRecorder>,
+    header: &[String],
+    progress: &Progress,
+) -> Result<MainRecord, RunError> {
     let samples = scenario.steps as usize + 1;
     let mut record = MainRecord::new(machine.kind(), header, samples);
     let mut values = Vec::with_capacity(64);
@@ -216,6 +229,9 @@ fn run_main(scenario: &Scenario, machine: &Machine, main: Scheme, mut table: Opt
             table.write(&values);
         }
         record.add(sample, f, &values, scenario.time_step);
+        if let Some(replay) = replay.as_deref_mut() {
+            replay.add(machine, sample, f, elevation);
+        }
         progress.tick();
     })?;
     Ok(record)
@@ -241,17 +257,18 @@ pub struct RunOptions {
     pub summary_only: bool,
 }
 
-/// Runs the scenario with `machine` and writes `timeseries.csv`, `summary.json` and the plots
-/// into `directory` (only `summary.json` with `options.summary_only`); returns the series for
+/// Runs the scenario with `machine` and writes `timeseries.csv`, `summary.json`, the plots and
+/// `replay.html` into `directory` (only `summary.json` with `options.summary_only`); returns the series for
 /// overlays. The comparison schemes need only the tip: they run on a second thread beside the
 /// scenario's own scheme.
 fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress: &Progress, options: RunOptions) -> Result<Series, ReportError> {
     let main = Scheme::of(scenario);
     let header = header_for(scenario, machine.kind());
     let mut table = if options.summary_only { None } else { Some(TimeSeriesFile::create(directory.join("timeseries.csv"), &header)?) };
+    let mut replay = (!options.summary_only).then(|| ReplayRecorder::new(scenario));
     let (main_record, comparisons) = std::thread::scope(|scope| {
         let comparisons = (!options.summary_only).then(|| scope.spawn(|| run_comparisons(scenario, machine, main, progress)));
-        let main_record = run_main(scenario, machine, main, table.as_mut(), &header, progress);
+        let main_record = run_main(scenario, machine, main, table.as_mut(), replay.as_mut(), &header, progress);
         (main_record, comparisons.map(|c| c.join()))
     });
     let main_record = main_record?;
@@ -279,6 +296,11 @@ fn write_run(scenario: &Scenario, machine: &Machine, directory: &Path, progress:
     if !options.summary_only {
         write_histograms(directory, &duty)?;
         write_run_plots(directory, machine.kind(), &series)?;
+    }
+    if let Some(replay) = replay {
+        let path = directory.join("replay.html");
+        let page = replay_html(scenario, machine, &replay).ok_or(ReportError::Replay)?;
+        std::fs::write(&path, page).map_err(output(&path))?;
     }
     Ok(series)
 }
