@@ -61,7 +61,7 @@ const VIEW_JS: &str = include_str!("replay/view.js");
 const VIEW_CSS: &str = include_str!("replay/view.css");
 
 /// Decimal places kept: positions (m; 0.1 mm), unit quaternions (1e-5, some 0.03 mm over 3 m),
-/// angles (rad), forces (N), time (s).
+/// angles (rad), leg forces (N; T1, F4, F5 to one more), time (s).
 const POSITION_DECIMALS: u32 = 4;
 const QUATERNION_DECIMALS: u32 = 5;
 const ANGLE_DECIMALS: u32 = 5;
@@ -280,7 +280,8 @@ fn replay_json(scenario: &Scenario, machine: &Machine, recorder: &ReplayRecorder
     frames.insert("gangway".into(), Value::Array(f.gangway.iter().enumerate().map(|(k, x)| rounded(*x, gangway_decimals(k))).collect()));
     frames.insert("legs".into(), numbers(&f.legs, FORCE_DECIMALS));
     frames.insert("leg_lengths".into(), numbers(&f.leg_lengths, POSITION_DECIMALS));
-    frames.insert("actuators".into(), numbers(&f.actuators, FORCE_DECIMALS));
+    // T1 is a few N·m on the shipped machine: one more place for the gangway's actuators.
+    frames.insert("actuators".into(), numbers(&f.actuators, FORCE_DECIMALS + 1));
     frames.insert("tip_error".into(), numbers(&f.tip_error, POSITION_DECIMALS));
     frames.insert("landing".into(), numbers(&f.landing, POSITION_DECIMALS));
     frames.insert("elevation".into(), numbers(&f.elevation, POSITION_DECIMALS));
@@ -335,9 +336,12 @@ fn three_as_namespace(module: &str) -> Option<String> {
     Some(format!("{}const THREE={{{}}};", &module[..start], entries.join(",")))
 }
 
-/// Text that may stand inside a `<script>` element: no `</` (which could close it) and no `<!--`.
-fn script_safe(text: &str) -> String {
-    text.replace("</", "<\\/").replace("<!--", "<\\!--")
+/// The page's script as it may stand inside a `<script>` element: no `</script` (which would
+/// close it, in any case) and no `<!--`. The script is ours, so it is refused rather than
+/// rewritten: a rewrite could change what a regular expression or a string means.
+fn script_safe(text: &str) -> Option<&str> {
+    let lower = text.to_ascii_lowercase();
+    (!lower.contains("</script") && !lower.contains("<!--")).then_some(text)
 }
 
 /// Minimal HTML escaping for text in an element.
@@ -345,8 +349,8 @@ fn escape_html(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-/// The whole page. `None` if the vendored three.js no longer ends in one export list (a test
-/// catches that before a release).
+/// The whole page. `None` if the vendored three.js no longer ends in one export list or the
+/// page's script holds `</script` or `<!--` (unit tests catch both before a release).
 pub(super) fn replay_html(scenario: &Scenario, machine: &Machine, recorder: &ReplayRecorder) -> Option<String> {
     let three = three_as_namespace(THREE)?;
     // The page's script goes in a block of its own: its names must not meet the library's
@@ -362,7 +366,7 @@ pub(super) fn replay_html(scenario: &Scenario, machine: &Machine, recorder: &Rep
          <script type=\"application/json\" id=\"replay-data\">{data}</script>\n\
          <!-- three.js r170 (npm three 0.170.0, build/three.module.min.js), embedded under its licence:\n{licence}-->\n\
          <script type=\"module\">\n{three}\n{{\n{view}}}\n</script>\n</body>\n</html>\n",
-        view = script_safe(VIEW_JS),
+        view = script_safe(VIEW_JS)?,
     ))
 }
 
@@ -377,6 +381,13 @@ mod tests {
         assert_eq!(THREE.len(), 691_648, "three.module.min.js changed: see src/scenario/replay/README.md");
         assert!(THREE_LICENSE.starts_with("The MIT License"));
         assert!(!THREE.contains("</script") && !THREE.contains("<!--"), "three.js cannot stand inline");
+    }
+
+    /// The page's own script may stand inline.
+    #[test]
+    fn the_view_script_stands_inline() {
+        assert!(script_safe(VIEW_JS).is_some());
+        assert!(script_safe("x = '</SCRIPT>'").is_none());
     }
 
     /// The export list becomes one object whose keys are the exported names.

@@ -45,8 +45,9 @@ pub enum ReportError {
     Staging(#[from] StagingError),
     #[error(transparent)]
     SweepValue(#[from] SweepValueError),
-    /// The replay's page could not be formed (the vendored three.js is not as expected).
-    #[error("replay.html: the embedded three.js has no export list to bind")]
+    /// The replay's page could not be formed: the vendored three.js has no export list to bind,
+    /// or the page's script cannot stand inline (unit tests of `replay.rs` catch both).
+    #[error("replay.html: the embedded three.js or the page's script cannot be inlined")]
     Replay,
     /// One case of a sweep failed.
     #[error("sweep {label}: {source}")]

@@ -262,8 +262,8 @@ if (person.visible) addLabel(`person ${Math.round(data.person_mass)} kg`, head, 
 addLabel("deck (S)", slab, [-0.25 * deckSize, 0.3 * deckSize, 0]);
 addLabel("bow", bow, [0.75, 0, 0.05]);
 addLabel("top platform (T)", plate, [0, 0, -0.06]);
-addLabel("luffing cylinder", pivot, [0, 0, 0.06]);
-if (sea) addLabel(`sea surface (Hs ${sea.hs} m, Tp ${sea.tp} s)`, water, [-1.5 * towards.x - 2.5 * side0.x, -1.5 * towards.y - 2.5 * side0.y, sea.waterline_z]);
+addLabel("luffing cylinder", luffBarrel, [0, 0, 0.05]);
+if (sea) addLabel(`sea surface (Hs ${sea.hs} m, Tp ${sea.tp} s)`, water, [1.5 * towards.x + 5 * side0.x, 1.5 * towards.y + 5 * side0.y, sea.waterline_z]);
 else addLabel("fixed reference plane (W)", scene, [centre.x - 4, centre.y - 4, referenceZ]);
 for (const leg of legs) labelLayer.appendChild(leg.label);
 const projected = new THREE.Vector3();
@@ -450,27 +450,29 @@ renderer.domElement.addEventListener("wheel", (e) => {
   dirty = true;
 }, { passive: false });
 
-// ---- the panel: controls, readout, legend
+// ---- the panel: controls, readout, legend (names from the run's files go in as text)
 const panel = document.getElementById("panel");
-const kN = (x) => (x / 1000).toFixed(2);
-const legRows = data.leg_force_columns.map((name, i) => `<tr><td><span class="swatch" id="sw${i}"></span>${name}</td><td class="v" id="leg${i}"></td><td class="u">kN</td><td class="v" id="len${i}"></td><td class="u">m</td></tr>`).join("");
+const text = (x) => String(x).replace(/[&]/g, "&amp;").replace(/[<]/g, "&lt;").replace(/[>]/g, "&gt;").replace(/["]/g, "&quot;");
+const fixed = (x, digits) => { const text = x.toFixed(digits); return Number(text) === 0 ? (0).toFixed(digits) : text; };
+const kN = (x) => fixed(x / 1000, 2);
+const legRows = data.leg_force_columns.map((name, i) => `<tr><td><span class="swatch" id="sw${i}"></span>${text(name)}</td><td class="v" id="leg${i}"></td><td class="u">kN</td><td class="v" id="len${i}"></td><td class="u">m</td></tr>`).join("");
 const gradient = RDBU.map((c, i) => `${c} ${(100 * i / (RDBU.length - 1)).toFixed(1)}%`).join(", ");
 const frameNote = `${frameCount} frames, every ${data.frame_stride}${data.frame_stride === 1 ? "" : "th"} step of ${data.time_step} s`;
 const seaNote = !sea ? "" : sea.component_count === sea.all_components
-  ? `; the sea: all ${sea.all_components} wave components, ${sea.vessel}`
-  : `; the sea: the ${sea.component_count} largest of ${sea.all_components} wave components (${(100 * sea.variance_kept).toFixed(1)} % of the elevation's variance), ${sea.vessel}`;
+  ? `; the sea: all ${sea.all_components} wave components, ${text(sea.vessel)}`
+  : `; the sea: the ${sea.component_count} largest of ${sea.all_components} wave components (${(100 * sea.variance_kept).toFixed(1)} % of the elevation's variance), ${text(sea.vessel)}`;
 panel.innerHTML = `
 <h1></h1>
-<div class="sub">${data.platform_kind} platform, scheme “${data.scheme}”</div>
+<div class="sub">${text(data.platform_kind)} platform, scheme “${text(data.scheme)}”</div>
 <div class="controls"><button id="play" type="button">Pause</button>
 <label>speed <select id="speed">${[0.1, 0.25, 0.5, 1, 2, 5, 10, 30, 100].map((s) => `<option value="${s}"${s === 1 ? " selected" : ""}>${s}×</option>`).join("")}</select></label>
 <span class="time" id="time"></span></div>
 <input id="slider" type="range" min="0" max="${duration}" step="any" value="0" aria-label="time">
 <table>
 ${legRows}
-<tr><td>T1 slewing</td><td class="v" id="T1"></td><td class="u">kN·m</td></tr>
+<tr><td>T1 slewing</td><td class="v" id="T1"></td><td class="u">N·m</td></tr>
 <tr><td>F4 luffing</td><td class="v" id="F4"></td><td class="u">kN</td></tr>
-<tr><td>F5 telescope</td><td class="v" id="F5"></td><td class="u">kN</td></tr>
+<tr><td>F5 telescope</td><td class="v" id="F5"></td><td class="u">N</td></tr>
 <tr><td>tip error</td><td class="v" id="tip"></td><td class="u">mm</td></tr>
 ${sea ? '<tr><td>wave at O</td><td class="v" id="wave"></td><td class="u">m</td></tr>' : ""}
 </table>
@@ -498,12 +500,12 @@ function readout(at, time) {
     cells.lengths[i].textContent = value(F.leg_lengths, legCount, i, at).toFixed(3);
     cells.swatches[i].style.background = "#" + forceColour(force, colour).getHexString();
   }
-  cells.T1.textContent = kN(value(F.actuators, 3, 0, at));
+  cells.T1.textContent = fixed(value(F.actuators, 3, 0, at), 1);
   cells.F4.textContent = kN(value(F.actuators, 3, 1, at));
-  cells.F5.textContent = kN(value(F.actuators, 3, 2, at));
+  cells.F5.textContent = fixed(value(F.actuators, 3, 2, at), 0);
   const e = [0, 1, 2].map((k) => value(F.tip_error, 3, k, at));
-  cells.tip.textContent = (1000 * Math.hypot(...e)).toFixed(1);
-  if (sea) document.getElementById("wave").textContent = value(F.elevation, 1, 0, at).toFixed(2);
+  cells.tip.textContent = fixed(1000 * Math.hypot(...e), 1);
+  if (sea) document.getElementById("wave").textContent = fixed(value(F.elevation, 1, 0, at), 2);
 }
 
 // ---- time: playing advances it by the wall clock times the speed, looping; `#t=SECONDS` in
