@@ -94,12 +94,14 @@ enum Action {
     Run {
         /// The scenario (TOML).
         scenario: PathBuf,
-        /// Output directory: timeseries.csv, summary.json and the SVG plots (one folder per
-        /// value of a sweep). Replaced whole: `--help` says how, and which DIR is refused.
+        /// Output directory: timeseries.csv, summary.json, the SVG plots and replay.html (one
+        /// folder per value of a sweep). Replaced whole: `--help` says how, and which DIR is
+        /// refused.
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
         /// Write only DIR/summary.json, of the scenario's own scheme alone: no time series, no
-        /// comparison schemes (so no compensation ratios), no plots. For long sea states.
+        /// comparison schemes (so no compensation ratios), no plots, no replay. For long sea
+        /// states.
         #[arg(long)]
         summary_only: bool,
     },
@@ -510,6 +512,9 @@ What DIR holds after a run:
   leg_forces.svg, gangway_forces.svg, gangway_torques.svg, tip_error.svg
                        the forces, torques and every scheme's tip error against time
   duty_<actuator>.svg  {duties}
+  replay.html          a 3D replay of the scenario's own scheme (deck, platform and legs coloured
+                       by force, gangway, person, landing point, the sea): one self-contained file
+                       to open in a browser from disk; replay.html#t=12.5 opens paused at 12.5 s
 A scenario with a [sweep] writes one folder per value, named NAME=VALUE (m_pp=40), holding the
 files above, and sweep_<force>.svg overlays at DIR's top. With --summary-only DIR holds
 summary.json alone (in each case's folder for a sweep).

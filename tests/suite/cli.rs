@@ -465,7 +465,7 @@ fn run_reports_its_files_scheme_samples_peak_leg_force_and_tip_error_in_one_line
     let (stdout, stderr) = succeeded(&["run", path(&scenario), "--out", path(&out)]);
     assert!(stdout.is_empty(), "{stdout}");
     let line = one_line(&stderr);
-    assert!(line.starts_with(&format!("wrote {}: timeseries.csv, summary.json and 10 SVGs; scheme full, 201 samples in ", path(&out))), "{line}");
+    assert!(line.starts_with(&format!("wrote {}: timeseries.csv, replay.html, summary.json and 10 SVGs; scheme full, 201 samples in ", path(&out))), "{line}");
     let table = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     let header: Vec<&str> = table.lines().next().unwrap().split(',').collect();
     let column = |name: &str| header.iter().position(|c| *c == name).unwrap_or_else(|| panic!("no column {name}"));

@@ -35,6 +35,7 @@ mod hexapod_run;
 mod operability;
 mod platform;
 mod properties;
+mod replay;
 mod run;
 mod sea;
 mod sensing;
