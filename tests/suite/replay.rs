@@ -17,35 +17,15 @@ fn scratch(case: &str) -> PathBuf {
     dir
 }
 
-/// Eight seconds of heave, sway, roll and pitch; the person walks from t = 1 s to t = 4.6 s.
-const SCENARIO: &str = r#"
-description = "replay <test> & check"
-duration = 8.0
-time_step = 0.01
-platform = "level"
-gangway = "track"
-
-[ship]
-heave = [{ amplitude = 0.6, period = 9.0 }]
-sway = [{ amplitude = 0.2, period = 11.0, phase_deg = 70.0 }]
-roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]
-pitch = [{ amplitude_deg = 1.5, period = 7.0 }]
-
-[landing]
-frame = "world"
-position = [2.3, 0.3, 1.0]
-
-[person]
-mass = 80.0
-start_time = 1.0
-start = 0.2
-end = 2.0
-speed = 0.5
-"#;
+/// Eight seconds of heave, sway, roll and pitch; the person walks from t = 1 s to t = 4.6 s:
+/// the run tests' scenario, with a description that needs escaping in HTML.
+fn scenario() -> String {
+    crate::run::SCENARIO.replacen("description = \"test\"", "description = \"replay <test> & check\"", 1)
+}
 
 /// The hexapod holding its top platform still, the landing point moving with the ship.
 fn hexapod_scenario() -> String {
-    SCENARIO.replace("platform = \"level\"", "platform = \"hold\"").replace("frame = \"world\"", "frame = \"ship\"\nz = [{ amplitude = 0.1, period = 5.0 }]")
+    scenario().replace("platform = \"level\"", "platform = \"hold\"").replace("frame = \"world\"", "frame = \"ship\"\nz = [{ amplitude = 0.1, period = 5.0 }]")
         + "\n[parameters]\nplatform_kind = \"6ups\"\nh0 = 1.2\nleg_min = 0.40\nleg_max = 2.05\n"
 }
 
@@ -57,9 +37,10 @@ fn sea_scenario() -> String {
         "[sea]\nvessel = {:?}\np_base = [20.0, -6.0, 4.0]\nspectrum = \"jonswap\"\nhs = 2.5\ntp = 8.0\ndirection_deg = 150.0\nspreading = 4.0\ndirections = 3\nfrequencies = 64\nmax_tail_energy = 0.02\n\n[landing]",
         vessel.to_str().unwrap()
     );
-    let ship_start = SCENARIO.find("[ship]").unwrap();
-    let landing_start = SCENARIO.find("[landing]").unwrap();
-    let text = format!("{}{}{}", &SCENARIO[..ship_start], sea, &SCENARIO[landing_start + "[landing]".len()..]);
+    let base = scenario();
+    let ship_start = base.find("[ship]").unwrap();
+    let landing_start = base.find("[landing]").unwrap();
+    let text = format!("{}{}{}", &base[..ship_start], sea, &base[landing_start + "[landing]".len()..]);
     text.replace("duration = 8.0\ntime_step = 0.01", "duration = 10.0\ntime_step = 0.05")
 }
 
@@ -106,7 +87,7 @@ fn a_run_writes_a_self_contained_replay_of_its_own_samples() {
     // The page loads nothing: no script or stylesheet from a file or the network, no URL but the
     // XHTML namespace inside three.js; it keeps three.js's licence, and stays under 1 MB.
     let dir = scratch("contained");
-    let out = run(&dir, SCENARIO, &[]);
+    let out = run(&dir, &scenario(), &[]);
     let path = out.join("replay.html");
     let html = std::fs::read_to_string(&path).expect("replay.html is written");
     let size = html.len();
@@ -155,7 +136,7 @@ fn a_run_writes_a_self_contained_replay_of_its_own_samples() {
 fn a_summary_only_run_writes_no_replay_and_a_sweep_one_per_case() {
     // `--summary-only` writes summary.json alone; a sweep's cases each replay their own run.
     let dir = scratch("summary-sweep");
-    let short = SCENARIO.replace("duration = 8.0", "duration = 1.0");
+    let short = scenario().replace("duration = 8.0", "duration = 1.0");
     let out = run(&dir, &short, &["--summary-only"]);
     assert!(!out.join("replay.html").exists());
     let sweep = short + "\n[sweep]\nm_pp = [0, 80]\n";
@@ -374,7 +355,7 @@ fn the_replay_renders_the_run_in_a_headless_browser() {
     // 1 mm, the frames' rounding is 0.1 mm); two screenshots (t = 1 s, the person setting off, and
     // t = 6 s, at the far end, the deck heaved) are drawn and differ in the 3D view.
     let dir = scratch("browser");
-    let out = run(&dir, SCENARIO, &[]);
+    let out = run(&dir, &scenario(), &[]);
     let Some(chrome) = browser_or_skip("the_replay_renders_the_run_in_a_headless_browser") else {
         std::fs::remove_dir_all(&dir).unwrap();
         return;

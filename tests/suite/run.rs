@@ -19,7 +19,8 @@ fn gangway(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_gangway")).args(args).output().expect("the binary runs")
 }
 
-const SCENARIO: &str = r#"
+/// Eight seconds of heave, sway, roll and pitch; the person walks from t = 1 s to t = 4.6 s.
+pub(crate) const SCENARIO: &str = r#"
 description = "test"
 duration = 8.0
 time_step = 0.01
