@@ -9,7 +9,6 @@ use super::scatter::{peak_period, ScatterPeriods};
 use super::study::Study;
 use crate::duty::{duty, force_unit, ActuatorSeries};
 use crate::machine::{held_coordinates, levelling_angles, Machine, PlatformKind};
-use super::linearisation::study_scenario;
 use crate::scenario::{duty_actuators, run_with_forces, Limit, Scenario, Scheme, SeaMotion, ShipMotion};
 use crate::sea::{Components, SeaState, Spectrum, SynthesisSettings};
 
@@ -43,6 +42,12 @@ impl Outcome {
     /// Whether every utilisation is at most 1.
     pub fn operable(&self) -> bool {
         matches!(self, Outcome::Evaluated { utilisations, .. } if utilisations.iter().all(|u| *u <= 1.0))
+    }
+
+    /// `criterion`'s utilisation, when the cell was evaluated and the study checks it.
+    pub fn utilisation(&self, study: &Study, criterion: Criterion) -> Option<f64> {
+        let Outcome::Evaluated { utilisations, .. } = self else { return None };
+        study.limits.iter().position(|(c, _)| *c == criterion).map(|k| utilisations[k])
     }
 
     /// The criterion with the largest utilisation (the first of equals).
@@ -132,7 +137,7 @@ fn realisation(study: &Study, cell: &Cell, seed: u64) -> Result<Scenario, String
     let settings = SynthesisSettings { seed, frequencies: study.frequencies, amplitudes: study.amplitudes, max_tail_energy: study.max_tail_energy };
     let components = Components::draw(&sea, &study.vessel, &settings, study.steps, study.time_step).map_err(|e| e.to_string())?;
     let motion = SeaMotion::new(study.vessel.clone(), study.vessel_file.display().to_string(), study.p_base, sea, settings, study.gamma.is_some(), components, study.steps);
-    Ok(study_scenario(study, ShipMotion::Sea(Arc::new(motion))))
+    Ok(study.scenario(ShipMotion::Sea(Arc::new(motion))))
 }
 
 /// How far into its stroke `[low, high]` a length goes from mid-stroke: 1 at either end.

@@ -7,7 +7,7 @@
 use super::study::Study;
 use crate::machine::Machine;
 use crate::math::Trajectory;
-use crate::scenario::{samples_on_decks, LandingFrame, Sample, Scenario, Scheme, ShipMotion};
+use crate::scenario::{samples_on_decks, Sample, Scheme, ShipMotion};
 use crate::sea::{deck_motion_and_rotation, VesselSample};
 
 /// The step of the central differences, in each motion's own unit (m or rad, per second for a
@@ -53,28 +53,6 @@ fn channel_values(sample: &Sample) -> Vec<f64> {
     values
 }
 
-/// The scenario a study's cell runs, without its sea: the same machine, scheme, landing point
-/// and person. `ship` is the motion it is given.
-pub fn study_scenario(study: &Study, ship: ShipMotion) -> Scenario {
-    Scenario {
-        description: String::new(),
-        duration: study.duration,
-        time_step: study.time_step,
-        steps: study.steps,
-        load: study.load,
-        platform: study.platform,
-        gangway: study.gangway,
-        ship,
-        landing_frame: LandingFrame::World,
-        landing_position: study.landing,
-        landing_motion: Default::default(),
-        person: study.person,
-        parameters: study.parameters,
-        sweep: None,
-        duty: Default::default(),
-        sensing: study.sensing,
-    }
-}
 
 impl Linearisation {
     /// Linearises `machine` under `study`'s scheme about calm water, with the person standing
@@ -88,7 +66,7 @@ impl Linearisation {
         if !study.sensing.is_perfect() {
             return Err("the screening linearises the compensation on the exact ship motion: a study with `[sensing]` (latency, sample-and-hold, noise) needs the time domain".to_owned());
         }
-        let scenario = study_scenario(study, ShipMotion::Sinusoids(Default::default()));
+        let scenario = study.scenario(ShipMotion::Sinusoids(Default::default()));
         let scheme = Scheme::of(&scenario);
         let deck = |k: usize, order: usize, step: f64| {
             let mut motion = [Trajectory::at_rest(0.0); DEGREES_OF_FREEDOM];
@@ -141,8 +119,18 @@ impl Linearisation {
             .collect()
     }
 
-    /// The index of `channel` in `mean` and `gradients`.
+    /// The index of `channel` in `mean` and `gradients` (the order of [`Linearisation::channels`]).
     pub fn index(&self, channel: Channel) -> usize {
-        self.channels().iter().position(|c| *c == channel).expect("every channel is linearised")
+        let n = self.legs;
+        match channel {
+            Channel::LegLength(leg) => leg,
+            Channel::LegForce(leg) => n + leg,
+            Channel::LegSpeed(leg) => 2 * n + leg,
+            Channel::SlewTorque => 3 * n,
+            Channel::LuffForce => 3 * n + 1,
+            Channel::TelescopeForce => 3 * n + 2,
+            Channel::TelescopeLength => 3 * n + 3,
+            Channel::TipError(axis) => 3 * n + 4 + axis,
+        }
     }
 }

@@ -15,7 +15,7 @@ use super::criteria::Criterion;
 use super::scatter::{Scatter, ScatterPeriods};
 use crate::machine::{read_text_file, LoadModel, Parameters, PlatformKind};
 use crate::duty::{DutySettings, DutySpec};
-use crate::scenario::{duty_actuators, GangwayMode, Person, PlatformMode, Sensing, SensingSpec, MAX_FREQUENCIES, MAX_STEPS};
+use crate::scenario::{duty_actuators, LandingFrame, Scenario, ShipMotion, GangwayMode, Person, PlatformMode, Sensing, SensingSpec, MAX_FREQUENCIES, MAX_STEPS};
 use crate::sea::{Amplitudes, SpectrumKind, Spreading};
 use crate::vessel::Vessel;
 
@@ -207,6 +207,29 @@ impl Text<'_> {
 }
 
 impl Study {
+    /// The scenario a cell of this study runs, given its ship motion `ship`: the same machine,
+    /// scheme, landing point, person and sensing.
+    pub fn scenario(&self, ship: ShipMotion) -> Scenario {
+        Scenario {
+            description: String::new(),
+            duration: self.duration,
+            time_step: self.time_step,
+            steps: self.steps,
+            load: self.load,
+            platform: self.platform,
+            gangway: self.gangway,
+            ship,
+            landing_frame: LandingFrame::World,
+            landing_position: self.landing,
+            landing_motion: Default::default(),
+            person: self.person,
+            parameters: self.parameters,
+            sweep: None,
+            duty: Default::default(),
+            sensing: self.sensing,
+        }
+    }
+
     /// The study of `machine` alone: this one with its parameters and no other machine.
     pub fn for_machine(&self, machine: &StudyMachine) -> Study {
         Study { parameters: machine.parameters, platform: machine.platform, duty: machine.duty.clone(), machines: Vec::new(), ..self.clone() }

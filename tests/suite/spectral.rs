@@ -172,8 +172,7 @@ speed = 0.5
 }
 
 fn utilisation(study: &Study, outcome: &Outcome, criterion: Criterion) -> f64 {
-    let Outcome::Evaluated { utilisations, .. } = outcome else { panic!("{outcome:?}") };
-    utilisations[study.limits.iter().position(|(c, _)| *c == criterion).unwrap()]
+    outcome.utilisation(study, criterion).unwrap_or_else(|| panic!("{criterion:?} of {outcome:?}"))
 }
 
 #[test]
