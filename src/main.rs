@@ -27,7 +27,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
-use gangway::duty::{self, ActuatorSeries, DutySettings};
+use gangway::duty;
 use gangway::io::{solve_file_with, PlatformSource, Staging};
 use gangway::machine::PlatformKind;
 use gangway::scenario::{run_scenario_with, RunOptions, Scenario};
@@ -656,18 +656,8 @@ fn run(command: Command) -> Result<(), Failure> {
         }
         Action::Vessel { action } => vessel_command(action, &report),
         Action::Operability { study, out, threads, resume, method } => {
-            gangway::io::check_output_directory(&out)?;
-            if threads == Some(0) {
-                return Err("--threads 0: give at least one thread".into());
-            }
-            let mut loaded = gangway::operability::Study::load(&study)?;
-            if let Some(method) = method {
-                loaded.method = method.into();
-            }
-            if resume && loaded.method == gangway::operability::Method::Spectral {
-                return Err("--resume keeps the time domain's simulated cells: the spectral screening has none to keep (it takes seconds), so run it without --resume".into());
-            }
-            let run = gangway::operability::run_operability(&loaded, &study, &out, threads, resume)?;
+            let options = gangway::operability::StudyOptions { threads, resume, method: method.map(Into::into) };
+            let (loaded, run) = gangway::operability::run_study_file(&study, &out, options)?;
             if resume {
                 let cells: usize = run.machines.iter().map(|(_, r)| r.cells.len()).sum();
                 report.line(&format!("{} of {cells} cells taken from {}", run.reused, gangway::operability::cache_directory(&out).display()));
@@ -828,41 +818,7 @@ fn run_line(scenario: &Scenario, out: &Path, summary_only: bool, took: &str) -> 
 /// `gangway duty`: the series' columns read and checked, their duty written into `out` whole.
 fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, out: &Path, report: &Report) -> Result<(), Failure> {
     gangway::io::check_output_directory(out)?;
-    let pairs = columns.iter().map(|c| duty::column_argument(c)).collect::<Result<Vec<_>, _>>()?;
-    let forces: Vec<&str> = pairs.iter().map(|(force, _)| force.as_str()).collect();
-    let mut stems = std::collections::BTreeSet::new();
-    if let Some(twice) = forces.iter().find(|f| !stems.insert(duty::file_stem(f))) {
-        return Err(duty::DutyError::DuplicateColumn((*twice).to_owned()).into());
-    }
-    let settings = match settings {
-        Some(path) => duty::load_settings(path, &forces)?,
-        None => DutySettings::default(),
-    };
-    if let Some(without) = settings.hydraulics.keys().find(|name| pairs.iter().any(|(f, speed)| f == *name && speed.is_none())) {
-        return Err(duty::DutyError::NoSpeed(without.clone()).into());
-    }
-    let mut wanted: Vec<String> = Vec::new();
-    for (force, speed) in &pairs {
-        for name in std::iter::once(force).chain(speed) {
-            if !wanted.contains(name) {
-                wanted.push(name.clone());
-            }
-        }
-    }
-    let table = duty::read_series(series, &wanted)?;
-    let actuators: Vec<ActuatorSeries> = pairs
-        .iter()
-        .map(|(force, speed)| ActuatorSeries {
-            name: force,
-            unit: duty::force_unit(force),
-            force: table.column(force),
-            speed: speed.as_deref().map(|s| (s, table.column(s))),
-        })
-        .collect();
-    let result = duty::duty(&table.time, &actuators, &settings)?;
-    if let Some(quantity) = result.first_non_finite() {
-        return Err(duty::DutyError::NonFinite(quantity).into());
-    }
+    let (result, samples) = duty::duty_of_series_file(series, columns, settings)?;
     let staging = Staging::create(out)?;
     if let Err(e) = duty::write_duty(staging.path(), &result) {
         staging.discard();
@@ -877,7 +833,7 @@ fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, ou
         files_written(out),
         result.actuators.len(),
         if result.actuators.len() == 1 { "" } else { "s" },
-        table.time.len(),
+        samples,
         significant(result.duration, 4),
         report.elapsed()
     ));

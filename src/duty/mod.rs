@@ -92,3 +92,47 @@ pub fn column_argument(argument: &str) -> Result<(String, Option<String>), DutyE
     }
     Ok((force.to_owned(), speed.map(str::to_owned)))
 }
+
+/// `gangway duty`'s work before anything is written: the duty of the columns `columns` of the
+/// series file `series` (each `FORCE` or `FORCE:SPEED`, as the command line takes them), with
+/// the settings file `settings` (the defaults without one). Every argument is checked first: a
+/// force asked twice, hydraulics without a speed, a column the file lacks, a non-finite result
+/// are refused with what and where. Returns the duty and the number of samples read.
+pub fn duty_of_series_file(series: &Path, columns: &[String], settings: Option<&Path>) -> Result<(Duty, usize), DutyError> {
+    let pairs = columns.iter().map(|c| column_argument(c)).collect::<Result<Vec<_>, _>>()?;
+    let forces: Vec<&str> = pairs.iter().map(|(force, _)| force.as_str()).collect();
+    let mut stems = std::collections::BTreeSet::new();
+    if let Some(twice) = forces.iter().find(|f| !stems.insert(file_stem(f))) {
+        return Err(DutyError::DuplicateColumn((*twice).to_owned()));
+    }
+    let settings = match settings {
+        Some(path) => load_settings(path, &forces)?,
+        None => DutySettings::default(),
+    };
+    if let Some(without) = settings.hydraulics.keys().find(|name| pairs.iter().any(|(f, speed)| f == *name && speed.is_none())) {
+        return Err(DutyError::NoSpeed(without.clone()));
+    }
+    let mut wanted: Vec<String> = Vec::new();
+    for (force, speed) in &pairs {
+        for name in std::iter::once(force).chain(speed) {
+            if !wanted.contains(name) {
+                wanted.push(name.clone());
+            }
+        }
+    }
+    let table = read_series(series, &wanted)?;
+    let actuators: Vec<ActuatorSeries> = pairs
+        .iter()
+        .map(|(force, speed)| ActuatorSeries {
+            name: force,
+            unit: force_unit(force),
+            force: table.column(force),
+            speed: speed.as_deref().map(|s| (s, table.column(s))),
+        })
+        .collect();
+    let result = duty(&table.time, &actuators, &settings)?;
+    if let Some(quantity) = result.first_non_finite() {
+        return Err(DutyError::NonFinite(quantity));
+    }
+    Ok((result, table.time.len()))
+}

@@ -117,45 +117,48 @@ fn slot(name: &str) -> usize {
 
 impl Layout {
     fn new(file: &str, header: &csv::ByteRecord, kind: PlatformKind, platform: PlatformSource) -> Result<Layout, TableError> {
+        let names: Vec<String> = header.iter().map(|name| String::from_utf8_lossy(name).trim().to_owned()).collect();
+        Layout::of_names(&names, kind, platform).map_err(|message| TableError::Header { file: file.to_owned(), message })
+    }
+
+    /// The layout of columns named `header` (in their order), checked by the rules of the
+    /// module's header: known, once each, the required ones present, the platform's columns
+    /// consistent with `kind` and `platform`.
+    fn of_names(header: &[String], kind: PlatformKind, platform: PlatformSource) -> Result<Layout, String> {
         let names = input_columns_of(PlatformKind::Hexapod);
         let mut positions = vec![None; names.len()];
-        let error = |message: String| TableError::Header { file: file.to_owned(), message };
         for (k, name) in header.iter().enumerate() {
-            let name = String::from_utf8_lossy(name);
-            let name = name.trim();
             let Some(slot) = names.iter().position(|n| n == name) else {
-                return Err(error(format!("unknown column `{name}` (column {})", k + 1)));
+                return Err(format!("unknown column `{name}` (column {})", k + 1));
             };
             if positions[slot].replace(k).is_some() {
-                return Err(error(format!("duplicate column `{name}`")));
+                return Err(format!("duplicate column `{name}`"));
             }
         }
         let present = |name: &str| positions[slot(name)].is_some();
         for required in REQUIRED {
             if !present(required) {
-                return Err(error(format!("missing required column `{required}`")));
+                return Err(format!("missing required column `{required}`"));
             }
         }
         let hexapod_only = with_rates(&HEXAPOD_ONLY);
         if kind != PlatformKind::Hexapod {
             if let Some(column) = hexapod_only.iter().find(|c| present(c)) {
-                return Err(error(format!(
-                    "column `{column}` is a coordinate of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so"
-                )));
+                return Err(format!("column `{column}` is a coordinate of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so"));
             }
         }
         let held = platform == PlatformSource::Hold;
         if held {
             let platform_columns = with_rates(&["h", "a", "b"]).into_iter().chain(hexapod_only.iter().cloned());
             if let Some(column) = platform_columns.into_iter().find(|c| present(c)) {
-                return Err(error(format!("column `{column}` with --platform hold: a platform held still in the world takes no platform column")));
+                return Err(format!("column `{column}` with --platform hold: a platform held still in the world takes no platform column"));
             }
         }
         let commanded = present("a");
         if !commanded {
             let orphans = ["a_d", "a_dd", "b", "b_d", "b_dd"].iter().map(|c| c.to_string()).chain(hexapod_only.iter().cloned());
             if let Some(orphan) = orphans.into_iter().find(|c| present(c)) {
-                return Err(error(format!("column `{orphan}` without `a`: give `a` to command the platform, or drop `{orphan}` to level it")));
+                return Err(format!("column `{orphan}` without `a`: give `a` to command the platform, or drop `{orphan}` to level it"));
             }
         }
         Ok(Layout { positions, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
@@ -182,6 +185,12 @@ impl Layout {
                 values[slot] = x;
             }
         }
+        Ok(self.state_of(&values))
+    }
+
+    /// The state of one row given every known column's value in the order of
+    /// [`input_columns_of`] (missing ones 0, `h0` for `h`).
+    fn state_of(&self, values: &[f64; INPUT_COUNT]) -> State {
         let triple = |first: usize| Trajectory::new(values[first], values[first + 1], values[first + 2]);
         let mut deck = DeckMotion::still();
         for k in 0..6 {
@@ -208,7 +217,7 @@ impl Layout {
             l_pp: triple(H + 18),
             m_pp: values[M_PP],
         };
-        Ok(State { t: values[T], deck, platform, gangway })
+        State { t: values[T], deck, platform, gangway }
     }
 }
 
@@ -221,8 +230,9 @@ const H: usize = SHIP_FIRST + 18;
 const TX: usize = H + 21;
 const INPUT_COUNT: usize = TX + 9;
 
-/// The output row of `f`: `t T1 T2 F4 F5 F_pp`, each leg's force, each leg's length, the load.
-fn write_forces(out: &mut impl Write, f: &Forces, rows: &mut NumberRows) -> std::io::Result<()> {
+/// The output row of `f` in the order of [`output_columns`]: `t T1 T2 F4 F5 F_pp`, each leg's
+/// force, each leg's length, the load; the row's first `12 + 2·legs` values.
+fn output_row(f: &Forces) -> ([f64; HEXAPOD_OUTPUT_COLUMNS.len()], usize) {
     let mut values = [0.0; HEXAPOD_OUTPUT_COLUMNS.len()];
     let legs = f.legs.len();
     values[..6].copy_from_slice(&[f.t, f.T1, f.T2, f.F4, f.F5, f.F_pp]);
@@ -230,7 +240,74 @@ fn write_forces(out: &mut impl Write, f: &Forces, rows: &mut NumberRows) -> std:
     values[6 + legs..6 + 2 * legs].copy_from_slice(&f.leg_lengths);
     let load = [f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z];
     values[6 + 2 * legs..12 + 2 * legs].copy_from_slice(&load);
-    rows.write(out, &values[..12 + 2 * legs])
+    (values, 12 + 2 * legs)
+}
+
+/// Writes the output row of `f` ([`output_row`]).
+fn write_forces(out: &mut impl Write, f: &Forces, rows: &mut NumberRows) -> std::io::Result<()> {
+    let (values, width) = output_row(f);
+    rows.write(out, &values[..width])
+}
+
+/// States given as columns that cannot be solved: what and where (`row` counts from 1, as the
+/// rows of a file do).
+#[derive(Debug, Error)]
+pub enum ColumnsError {
+    #[error("states: {0}")]
+    Columns(String),
+    #[error("states: row {row}: column `{column}`: {message}")]
+    Value { row: u64, column: String, message: String },
+    #[error("states: row {row}: {source}")]
+    Unsolvable { row: u64, source: SolveError },
+    /// `--platform hold` asked of the 3UPU/UP.
+    #[error("platform hold: holding the top platform still in the world is a motion of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so")]
+    HoldNotThisPlatform { kind: PlatformKind },
+}
+
+/// Solves states given as columns, `names[k]` holding one value per row in `columns[k]`, by the
+/// rules of a states file (the same columns, the same defaults, the same checks): the output
+/// columns of the machine's platform kind ([`output_columns`]), each with one value per row.
+/// The first row that cannot be solved stops it, with its row and reason.
+pub fn solve_columns(
+    machine: &Machine,
+    load: LoadModel,
+    platform: PlatformSource,
+    names: &[String],
+    columns: &[&[f64]],
+) -> Result<Vec<Vec<f64>>, ColumnsError> {
+    let kind = machine.kind();
+    if platform == PlatformSource::Hold && kind != PlatformKind::Hexapod {
+        return Err(ColumnsError::HoldNotThisPlatform { kind });
+    }
+    if names.len() != columns.len() {
+        return Err(ColumnsError::Columns(format!("{} names for {} columns", names.len(), columns.len())));
+    }
+    let layout = Layout::of_names(names, kind, platform).map_err(ColumnsError::Columns)?;
+    let rows = columns.first().map_or(0, |c| c.len());
+    if let Some((name, column)) = names.iter().zip(columns).find(|(_, c)| c.len() != rows) {
+        return Err(ColumnsError::Columns(format!("column `{name}` has {} values where `{}` has {rows}", column.len(), names[0])));
+    }
+    let mut outputs = vec![Vec::with_capacity(rows); output_columns(kind).len()];
+    let mut values = [0.0; INPUT_COUNT];
+    for row in 0..rows {
+        values.fill(0.0);
+        values[H] = machine.parameters().h0;
+        for (slot, position) in layout.positions.iter().enumerate() {
+            if let Some(k) = position {
+                let x = columns[*k][row];
+                if !x.is_finite() {
+                    return Err(ColumnsError::Value { row: row as u64 + 1, column: layout.names[slot].clone(), message: format!("non-finite value `{x}`") });
+                }
+                values[slot] = x;
+            }
+        }
+        let forces = machine.solve(&layout.state_of(&values), load).map_err(|source| ColumnsError::Unsolvable { row: row as u64 + 1, source })?;
+        let (row_values, width) = output_row(&forces);
+        for (output, value) in outputs.iter_mut().zip(&row_values[..width]) {
+            output.push(*value);
+        }
+    }
+    Ok(outputs)
 }
 
 

@@ -41,7 +41,7 @@ impl CellCache {
             "{} {} {} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
             env!("CARGO_PKG_VERSION"),
             read_hash(&study.vessel_file),
-            read_hash(&study.vessel_file.with_extension("csv")),
+            read_hash(&crate::vessel::rao_table_file(&study.vessel_file).unwrap_or_else(|| study.vessel_file.with_extension("csv"))),
             study.p_base,
             study.parameters,
             study.load,
@@ -75,31 +75,17 @@ impl CellCache {
     /// `cell`'s outcome from an earlier run, if one finished with the same inputs.
     pub fn load(&self, cell: &Cell) -> Option<Outcome> {
         let text = std::fs::read_to_string(self.path(cell)).ok()?;
-        let value: Value = serde_json::from_str(&text).ok()?;
-        if let Some(reason) = value.get("not_evaluated") {
-            return Some(Outcome::NotEvaluated { reason: reason.as_str()?.to_owned() });
-        }
-        let maxima: [f64; 8] = from_bits(&value["maxima"])?.try_into().ok()?;
-        let utilisations = from_bits(&value["utilisations"])?;
-        let range_sums = value["range_sums"].as_array()?.iter().map(from_bits).collect::<Option<Vec<_>>>()?;
-        let damage_rates = value["damage_rates"].as_array()?.iter().map(|d| if d.is_null() { Some(None) } else { d.as_u64().map(|b| Some(f64::from_bits(b))) }).collect::<Option<Vec<_>>>()?;
-        Some(Outcome::Evaluated { maxima: Maxima(maxima), utilisations, duty: Some(CellDuty { range_sums, damage_rates }) })
+        outcome_from_record(&serde_json::from_str(&text).ok()?)
     }
 
     /// Keeps `cell`'s outcome, written to a temporary file and renamed so that an interrupted
     /// write leaves nothing a later run would read.
     pub fn store(&self, cell: &Cell, outcome: &Outcome) -> std::io::Result<()> {
-        let value = match outcome {
-            Outcome::NotEvaluated { reason } => json!({ "not_evaluated": reason }),
-            // The time domain's cells, which are the ones kept, have their duty.
-            Outcome::Evaluated { maxima, utilisations, duty: Some(duty) } => json!({
-                "maxima": bits(&maxima.0),
-                "utilisations": bits(utilisations),
-                "range_sums": duty.range_sums.iter().map(|r| bits(r)).collect::<Vec<_>>(),
-                "damage_rates": duty.damage_rates.iter().map(|d| d.map_or(Value::Null, |d| json!(d.to_bits()))).collect::<Vec<_>>(),
-            }),
-            Outcome::Evaluated { duty: None, .. } => return Ok(()),
-        };
+        // The time domain's cells, which are the ones kept, have their duty.
+        if matches!(outcome, Outcome::Evaluated { duty: None, .. }) {
+            return Ok(());
+        }
+        let value = outcome_record(outcome);
         let path = self.path(cell);
         let partial = path.with_extension(format!("partial-{}", std::process::id()));
         std::fs::write(&partial, value.to_string())?;
@@ -107,4 +93,40 @@ impl CellCache {
             let _ = std::fs::remove_file(&partial);
         })
     }
+}
+
+/// `outcome` as JSON with every number as its bits, so that [`outcome_from_record`] gives it
+/// back to the bit: how finished cells are kept, and how they travel from the workers of a
+/// distributed study.
+pub fn outcome_record(outcome: &Outcome) -> Value {
+    match outcome {
+        Outcome::NotEvaluated { reason } => json!({ "not_evaluated": reason }),
+        Outcome::Evaluated { maxima, utilisations, duty } => {
+            let mut value = json!({ "maxima": bits(&maxima.0), "utilisations": bits(utilisations) });
+            if let Some(duty) = duty {
+                value["range_sums"] = duty.range_sums.iter().map(|r| bits(r)).collect();
+                value["damage_rates"] = duty.damage_rates.iter().map(|d| d.map_or(Value::Null, |d| json!(d.to_bits()))).collect();
+            }
+            value
+        }
+    }
+}
+
+/// The outcome [`outcome_record`] wrote; None when `value` is not such a record.
+pub fn outcome_from_record(value: &Value) -> Option<Outcome> {
+    if let Some(reason) = value.get("not_evaluated") {
+        return Some(Outcome::NotEvaluated { reason: reason.as_str()?.to_owned() });
+    }
+    let maxima: [f64; 8] = from_bits(value.get("maxima")?)?.try_into().ok()?;
+    let utilisations = from_bits(value.get("utilisations")?)?;
+    let duty = match value.get("range_sums") {
+        None => None,
+        Some(range_sums) => {
+            let range_sums = range_sums.as_array()?.iter().map(from_bits).collect::<Option<Vec<_>>>()?;
+            let damage_rates = value.get("damage_rates")?.as_array()?;
+            let damage_rates = damage_rates.iter().map(|d| if d.is_null() { Some(None) } else { d.as_u64().map(|b| Some(f64::from_bits(b))) }).collect::<Option<Vec<_>>>()?;
+            Some(CellDuty { range_sums, damage_rates })
+        }
+    };
+    Some(Outcome::Evaluated { maxima: Maxima(maxima), utilisations, duty })
 }

@@ -15,7 +15,7 @@ use super::hashing::content_hash;
 use super::scatter::ScatterPeriods;
 use super::linearisation::Linearisation;
 use super::spectral::SpectralModel;
-use super::study::{Method, Study};
+use super::study::{Method, Study, StudyError};
 use crate::io::{NumberRows, Staging, StagingError};
 use crate::machine::{readable_number, Machine};
 use crate::scenario::{duty_actuators, line_colour, GangwayMode};
@@ -35,6 +35,44 @@ pub enum OperabilityError {
     /// The spectral screening could not linearise the machine.
     #[error("--method spectral: {0}")]
     Linearisation(String),
+    /// The study file, its vessel, scatter table or machines.
+    #[error(transparent)]
+    Study(#[from] StudyError),
+    /// Options that do not go together or cannot be used (`--threads 0`, `--resume` with the
+    /// spectral screening).
+    #[error("{0}")]
+    Options(String),
+}
+
+/// How `gangway operability` runs a study file: its threads (all cores when `None`), whether
+/// finished cells are kept and reused (`--resume`), and the method when it overrides the
+/// study's (`--method`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StudyOptions {
+    pub threads: Option<usize>,
+    pub resume: bool,
+    pub method: Option<Method>,
+}
+
+/// `gangway operability STUDY --out OUT`: the output directory checked, the study read and
+/// checked, the options checked against it, then [`run_operability`]. Returns the study as run
+/// (with the method it ran) and what it gave.
+pub fn run_study_file(study_file: &Path, out: &Path, options: StudyOptions) -> Result<(Study, StudyRun), OperabilityError> {
+    crate::io::check_output_directory(out)?;
+    if options.threads == Some(0) {
+        return Err(OperabilityError::Options("--threads 0: give at least one thread".to_owned()));
+    }
+    let mut study = Study::load(study_file)?;
+    if let Some(method) = options.method {
+        study.method = method;
+    }
+    if options.resume && study.method == Method::Spectral {
+        return Err(OperabilityError::Options(
+            "--resume keeps the time domain's simulated cells: the spectral screening has none to keep (it takes seconds), so run it without --resume".to_owned(),
+        ));
+    }
+    let run = run_operability(&study, study_file, out, options.threads, options.resume)?;
+    Ok((study, run))
 }
 
 /// The study's results: each cell and what it gave, and the bins skipped.
@@ -287,7 +325,7 @@ pub fn summary(study: &Study, study_file: &Path, result: &StudyResult) -> Value 
         "inputs": {
             "study": file_hash(study_file),
             "vessel": file_hash(&study.vessel_file),
-            "vessel_table": file_hash(&study.vessel_file.with_extension("csv")),
+            "vessel_table": file_hash(&crate::vessel::rao_table_file(&study.vessel_file).unwrap_or_else(|| study.vessel_file.with_extension("csv"))),
             "scatter": file_hash(&study.scatter_file),
             "scatter_source": study.scatter.citation,
             "scatter_periods": match study.scatter.kind { ScatterPeriods::Peak => "tp", ScatterPeriods::ZeroCrossing => "tz, converted to tp by DNV-RP-C205's Tz/Tp(γ)" },
@@ -567,10 +605,7 @@ fn comparison_summary(study: &Study, study_file: &Path, results: &[(&str, &Study
 /// them. With `resume`, finished cells are kept in `<out>.cells` beside it as they complete, and
 /// a rerun takes those whose inputs are unchanged instead of simulating them again.
 pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Option<usize>, resume: bool) -> Result<StudyRun, OperabilityError> {
-    let variants: Vec<(Option<String>, Study)> = match study.machines.is_empty() {
-        true => vec![(None, study.clone())],
-        false => study.machines.iter().map(|m| (Some(m.name.clone()), study.for_machine(m))).collect(),
-    };
+    let variants = study.variants();
     let total: usize = variants.iter().map(|(_, v)| cells(v).0.len()).sum();
     let progress = indicatif::ProgressBar::new(total as u64);
     let reused = std::sync::atomic::AtomicU64::new(0);
@@ -589,6 +624,16 @@ pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Op
         machines.push((name.clone(), result));
     }
     progress.finish_and_clear();
+    write_operability(study, study_file, out, &machines)?;
+    Ok(StudyRun { machines, reused: reused.into_inner() })
+}
+
+/// Writes the results of `study` (read from `study_file`) into `out`, whole or not at all:
+/// `machines` holds each of [`Study::variants`]' results in their order, however they were
+/// computed (here, or cell by cell elsewhere: a distributed study's cells gathered back).
+pub fn write_operability(study: &Study, study_file: &Path, out: &Path, machines: &[(Option<String>, StudyResult)]) -> Result<(), OperabilityError> {
+    let variants = study.variants();
+    assert_eq!(machines.len(), variants.len(), "a result for each machine of the study");
     let staging = Staging::create(out)?;
     let written = (|| {
         if study.machines.is_empty() {
@@ -612,6 +657,5 @@ pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Op
         staging.discard();
         return Err(e);
     }
-    staging.move_into(out)?;
-    Ok(StudyRun { machines, reused: reused.into_inner() })
+    Ok(staging.move_into(out)?)
 }

@@ -235,6 +235,27 @@ impl Study {
         Study { parameters: machine.parameters, platform: machine.platform, duty: machine.duty.clone(), machines: Vec::new(), ..self.clone() }
     }
 
+    /// The studies of each machine: for a study of one machine itself (unnamed), otherwise each
+    /// of `[[machines]]` by [`Study::for_machine`], with its name.
+    pub fn variants(&self) -> Vec<(Option<String>, Study)> {
+        match self.machines.is_empty() {
+            true => vec![(None, self.clone())],
+            false => self.machines.iter().map(|m| (Some(m.name.clone()), self.for_machine(m))).collect(),
+        }
+    }
+
+    /// Every file the study at `study_file` was read from: the study itself, the vessel and its
+    /// RAO table, the scatter table and each machine's parameter file; each once.
+    pub fn input_files(&self, study_file: &Path) -> Vec<PathBuf> {
+        let mut files = vec![study_file.to_path_buf(), self.vessel_file.clone()];
+        files.extend(crate::vessel::rao_table_file(&self.vessel_file));
+        files.push(self.scatter_file.clone());
+        files.extend(self.machines.iter().map(|m| m.file.clone()));
+        let mut seen = std::collections::BTreeSet::new();
+        files.retain(|f| seen.insert(f.clone()));
+        files
+    }
+
     /// Reads and checks the study at `path`, with its vessel and scatter table (relative to it).
     pub fn load(path: &Path) -> Result<Study, StudyError> {
         let file = path.display().to_string();

@@ -121,18 +121,20 @@ impl Vessel {
     }
 }
 
+/// The RAO table the vessel file at `path` names (`rao_table`, relative to the file), if the
+/// file can be read and names one.
+pub fn rao_table_file(path: &Path) -> Option<PathBuf> {
+    let text = read_text_file(path, MAX_VESSEL_BYTES).ok()?;
+    let table: toml::Table = toml::from_str(&text).ok()?;
+    let name = table.get("rao_table")?.as_str()?;
+    Some(path.parent().unwrap_or(Path::new(".")).join(name))
+}
+
 impl Vessel {
     /// Writes the vessel as `path` (TOML) and its RAO table beside it (the same name with
     /// `.csv`), each through a temporary file renamed into place, so that neither is ever left
     /// half written. A symmetric table is written from 0° to 180°.
     pub fn write(&self, path: &Path) -> Result<(), VesselError> {
-        let failed = |path: &Path, e: std::io::Error| VesselError { file: path.display().to_string(), line: 0, message: e.to_string() };
-        let table_path = path.with_extension("csv");
-        let table_name = table_path.file_name().and_then(|n| n.to_str()).ok_or_else(|| VesselError {
-            file: path.display().to_string(),
-            line: 0,
-            message: "the vessel file needs a name in UTF-8".to_owned(),
-        })?;
         let mut csv = format!("omega,heading_deg,{}\n", rao_columns().join(","));
         let frequencies = self.table.frequencies();
         for (i, heading) in self.table.headings().iter().enumerate() {
@@ -147,6 +149,20 @@ impl Vessel {
                 csv.push('\n');
             }
         }
+        self.write_with_table(path, &csv)
+    }
+
+    /// Writes the vessel as `path` with `table`, the text its RAO table was read from, as its
+    /// table beside it: the table's numbers as they were given (headings in degrees as written,
+    /// not turned into radians and back). Each file through a temporary file renamed into place.
+    pub fn write_with_table(&self, path: &Path, table: &str) -> Result<(), VesselError> {
+        let failed = |path: &Path, e: std::io::Error| VesselError { file: path.display().to_string(), line: 0, message: e.to_string() };
+        let table_path = path.with_extension("csv");
+        let table_name = table_path.file_name().and_then(|n| n.to_str()).ok_or_else(|| VesselError {
+            file: path.display().to_string(),
+            line: 0,
+            message: "the vessel file needs a name in UTF-8".to_owned(),
+        })?;
         let depth = match self.water_depth {
             WaterDepth::Infinite => "\"infinite\"".to_owned(),
             WaterDepth::Finite(d) => format!("{d:?}"),
@@ -161,7 +177,7 @@ impl Vessel {
             quoted(&self.source),
             quoted(table_name)
         );
-        for (target, text) in [(&table_path, &csv), (&path.to_path_buf(), &description)] {
+        for (target, text) in [(&table_path, table), (&path.to_path_buf(), description.as_str())] {
             let temporary = target.with_extension("partial");
             std::fs::write(&temporary, text).map_err(|e| failed(&temporary, e))?;
             if let Err(e) = std::fs::rename(&temporary, target) {
