@@ -227,24 +227,15 @@ def natural_frequency(omegas, added, inertia, stiffness):
     return w_next
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--out-dir", type=Path,
-                        default=Path(__file__).resolve().parent.parent / "models" / "vessels")
-    args = parser.parse_args()
-    if cpt.__version__ != CAPYTAINE_VERSION:
-        sys.exit(f"capytaine {CAPYTAINE_VERSION} is required (found {cpt.__version__}): "
-                 "pip install -r scripts/requirements-vessel.txt")
-    cpt.set_logging("WARNING")
-    started = time.monotonic()
-
+def motion_raos(omegas, log=print):
+    """The barge's motion RAOs at O over `omegas` (rad/s), as Capytaine gives them (X, phase lag):
+    a DataArray over omega, wave_direction (rad) and radiating_dof, with what the vessel file's
+    header records about them. python/examples/capytaine_operability.py uses it too."""
     body = build_body()
-    omegas = frequencies()
-    print(f"{body.mesh.nb_faces} hull and {body.lid_mesh.nb_faces} lid panels, "
-          f"{len(omegas)} frequencies x ({len(DOFS)} radiation + {len(HEADINGS_DEG)} "
-          "diffraction) problems", flush=True)
+    log(f"{body.mesh.nb_faces} hull and {body.lid_mesh.nb_faces} lid panels, "
+        f"{len(omegas)} frequencies x ({len(DOFS)} radiation + {len(HEADINGS_DEG)} "
+        "diffraction) problems")
     ds = solve(body, omegas)
-    solved = time.monotonic()
 
     mass = RHO * LENGTH * BEAM * DRAFT
     assert abs(float(ds["disp_mass"].squeeze()) - mass) < 1e-6 * mass
@@ -278,6 +269,26 @@ def main():
 
     x = cpt.post_pro.rao(ds, dissipation=body.add_dofs_labels_to_matrix(dissipation))
     x = x.transpose("omega", "wave_direction", "radiating_dof").sel(radiating_dof=DOFS)
+    return x, {"mass": mass, "stiffness": c, "natural": natural, "radiation_ratio": radiation_ratio,
+               "dissipation": dissipation}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--out-dir", type=Path,
+                        default=Path(__file__).resolve().parent.parent / "models" / "vessels")
+    args = parser.parse_args()
+    if cpt.__version__ != CAPYTAINE_VERSION:
+        sys.exit(f"capytaine {CAPYTAINE_VERSION} is required (found {cpt.__version__}): "
+                 "pip install -r scripts/requirements-vessel.txt")
+    cpt.set_logging("WARNING")
+    started = time.monotonic()
+
+    omegas = frequencies()
+    x, facts = motion_raos(omegas, log=lambda line: print(line, flush=True))
+    solved = time.monotonic()
+    mass, c, natural = facts["mass"], facts["stiffness"], facts["natural"]
+    radiation_ratio, dissipation = facts["radiation_ratio"], facts["dissipation"]
     h = np.conj(x.values)  # the project's H (phase lead) from Capytaine's X (e^{-iwt})
     assert np.all(np.isfinite(h))
 

@@ -17,7 +17,8 @@ def columns_of(path):
 
 
 def bits(array):
-    return np.ascontiguousarray(array, dtype=np.float64).view(np.uint64)
+    """The values' bits; a CSV file writes a zero without its sign, so −0 is taken as 0."""
+    return (np.ascontiguousarray(array, dtype=np.float64) + 0.0).view(np.uint64)
 
 
 def states(rows, seed=7):

@@ -25,6 +25,7 @@ mod platform_energy;
 mod vessels;
 
 mod cli;
+mod columns;
 mod duty;
 mod gangway_dynamics;
 mod generated_is_fresh;

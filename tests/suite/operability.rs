@@ -307,3 +307,41 @@ fn a_resumed_study_takes_its_finished_cells_and_gives_the_same_files() {
     assert!(run(&second, &["--resume"]).contains("0 of 22 cells taken from"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn cells_evaluated_one_by_one_and_written_from_their_records_give_the_commands_files() {
+    // What a distributed study does: each cell evaluated on its own, its outcome carried as a
+    // record (every number as its bits) and written back by write_operability.
+    use gangway::operability::{cells, evaluate, outcome_from_record, outcome_record, write_operability, StudyResult};
+    let dir = scratch("records");
+    let file = study_in(&dir, SCATTER, &study_text(LIMITS));
+    let out = dir.join("out");
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["operability", file.to_str().unwrap(), "--out", out.to_str().unwrap()]).output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let study = Study::load(&file).unwrap();
+    // The files a study travels with: itself, its vessel and the vessel's table, its scatter.
+    let inputs: Vec<String> = study.input_files(&file).iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+    assert_eq!(inputs, ["study.toml", "hull.toml", "hull.csv", "scatter.csv"]);
+    let machine = gangway::Machine::new(study.parameters);
+    let (planned, skipped) = cells(&study);
+    let mut outcomes = Vec::new();
+    for cell in &planned {
+        let outcome = evaluate(&study, &machine, cell);
+        let record = outcome_record(&outcome).to_string();
+        let back = outcome_from_record(&serde_json::from_str(&record).unwrap()).unwrap();
+        assert_eq!(back, outcome);
+        outcomes.push(back);
+    }
+    assert!(outcomes.iter().any(|o| matches!(o, Outcome::Evaluated { duty: Some(_), .. })));
+    let result = StudyResult { cells: planned.into_iter().zip(outcomes).collect(), skipped_zero: skipped };
+    let written = dir.join("written");
+    write_operability(&study, &file, &written, &[(None, result)]).unwrap();
+    for entry in std::fs::read_dir(&out).unwrap() {
+        let name = entry.unwrap().file_name();
+        assert_eq!(std::fs::read(out.join(&name)).unwrap(), std::fs::read(written.join(&name)).unwrap(), "{name:?}");
+    }
+    assert_eq!(std::fs::read_dir(&out).unwrap().count(), std::fs::read_dir(&written).unwrap().count());
+    // A record that is not one is refused, not half read.
+    assert_eq!(outcome_from_record(&serde_json::json!({ "maxima": [1, 2] })), None);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
