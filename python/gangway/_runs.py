@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Dict, Mapping, Optional, Sequence, Union
 
 from . import _native
-from ._tables import read_numbers
+from ._tables import read_numbers, states_columns
 
 PathLike = Union[str, os.PathLike]
 
@@ -69,24 +68,26 @@ def run(scenario: Union[PathLike, Mapping[str, Any]], out: Optional[PathLike] = 
         return _read_run(directory, False, as_frame)
 
 
-def duty(series: PathLike, columns: Sequence[str], out: Optional[PathLike] = None, settings: Optional[PathLike] = None) -> dict:
-    """The duty of columns of a series file, as `gangway duty` computes it: rainflow cycles,
+def duty(series: Union[PathLike, Mapping[str, Any]], columns: Sequence[str], out: Optional[PathLike] = None, settings: Optional[PathLike] = None) -> dict:
+    """The duty of columns of a series, as `gangway duty` computes it: rainflow cycles,
     damage-equivalent loads, Miner damage with an S–N curve, power and hydraulic flow.
 
-    `series` is a CSV file with a time column `t` (a run's `timeseries.csv`, a measured log);
-    `columns` the forces, each `FORCE` or `FORCE:SPEED` (e.g. `"F4:l4_d"`); `settings` a duty
-    settings file. With `out`, `duty.json` and the range histograms are written there; without,
-    into a temporary directory. Returns `duty.json`. Bad input raises `DutyError`.
+    `series` is a CSV file with a time column `t` (a run's `timeseries.csv`, a measured log), or
+    the series itself: a mapping of column name to 1-D values, or a DataFrame (a run's
+    `timeseries`), with `t` (s) among them. `columns` are the forces, each `FORCE` or
+    `FORCE:SPEED` (e.g. `"F4:l4_d"`); `settings` a duty settings file. With `out`, `duty.json` and
+    the range histograms are written there. Returns `duty.json`'s contents. Bad input raises
+    `DutyError` (a file's row and line, or a column's row).
     """
     settings_path = os.fspath(settings) if settings is not None else None
-    if out is not None:
-        _native.duty_of_series(os.fspath(series), list(columns), os.fspath(out), settings_path)
-        return json.loads((Path(out) / "duty.json").read_text(encoding="utf-8"))
+    out_path = os.fspath(out) if out is not None else None
+    if hasattr(series, "items"):
+        names, buffers = states_columns(series)
+        return json.loads(_native.duty_of_columns(names, buffers, list(columns), out_path, settings_path))
+    if out_path is not None:
+        _native.duty_of_series(os.fspath(series), list(columns), out_path, settings_path)
+        return json.loads((Path(out_path) / "duty.json").read_text(encoding="utf-8"))
     with tempfile.TemporaryDirectory(prefix="gangway-duty-") as scratch:
         directory = Path(scratch) / "duty"
         _native.duty_of_series(os.fspath(series), list(columns), os.fspath(directory), settings_path)
         return json.loads((directory / "duty.json").read_text(encoding="utf-8"))
-
-
-def _remove(path: Path) -> None:
-    shutil.rmtree(path, ignore_errors=True)

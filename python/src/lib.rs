@@ -23,6 +23,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(columns::read_numeric_csv, module)?)?;
     module.add_function(wrap_pyfunction!(runs::run_scenario, module)?)?;
     module.add_function(wrap_pyfunction!(runs::duty_of_series, module)?)?;
+    module.add_function(wrap_pyfunction!(runs::duty_of_columns, module)?)?;
     module.add_function(wrap_pyfunction!(runs::import_wamit, module)?)?;
     module.add_function(wrap_pyfunction!(runs::vessel_from_table, module)?)?;
     module.add_function(wrap_pyfunction!(runs::show_vessel, module)?)?;

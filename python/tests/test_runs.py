@@ -61,6 +61,18 @@ def test_duty_writes_what_the_command_line_writes(tmp_path):
     result = gangway.duty(series, ["F4:l4_d", "T1"], out=tmp_path / "python")
     same_files(tmp_path / "cli", tmp_path / "python")
     assert result == json.loads((tmp_path / "cli" / "duty.json").read_text())
+    # The same series as columns (a run's own time series) gives the same duty.
+    timeseries = gangway.run(SCENARIO, as_frame=False).timeseries
+    assert gangway.duty(timeseries, ["F4:l4_d", "T1"], out=tmp_path / "columns") == result
+    same_files(tmp_path / "cli", tmp_path / "columns")
+    timeseries["T1"][7] = float("inf")
+    with pytest.raises(gangway.DutyError, match=r"^series: row 8: column `T1`: non-finite value `inf`$"):
+        gangway.duty(timeseries, ["T1"])
+    timeseries["t"][3] = timeseries["t"][2]
+    with pytest.raises(gangway.DutyError, match=r"^series: row 4: column `t`: time .* does not increase"):
+        gangway.duty(timeseries, ["F4"])
+    with pytest.raises(gangway.DutyError, match="no column `F9`"):
+        gangway.duty(timeseries, ["F9"])
     with pytest.raises(gangway.DutyError) as raised:
         gangway.duty(series, ["F9"])
     assert str(raised.value) == cli_error("duty", series, "--column", "F9", "--out", tmp_path / "never")

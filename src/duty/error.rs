@@ -16,6 +16,9 @@ pub enum DutyError {
     /// A value of a series file that cannot be used.
     #[error("{file}: line {line} (row {row}): column `{column}`: {message}")]
     Value { file: String, line: u64, row: u64, column: String, message: String },
+    /// A value of a series given as columns: its row (from 1) and column.
+    #[error("series: row {row}: column `{column}`: {message}")]
+    ColumnValue { row: u64, column: String, message: String },
     /// A series handed to the library that cannot be analysed: its column and sample.
     #[error("column `{column}`, sample {sample}: {message}")]
     Sample { column: String, sample: usize, message: String },

@@ -93,46 +93,72 @@ pub fn column_argument(argument: &str) -> Result<(String, Option<String>), DutyE
     Ok((force.to_owned(), speed.map(str::to_owned)))
 }
 
+/// What `gangway duty` is asked for: each force with its speed column when paired
+/// (`FORCE:SPEED`), the settings, and every column to read; checked before anything is read.
+struct DutyRequest {
+    pairs: Vec<(String, Option<String>)>,
+    settings: DutySettings,
+    wanted: Vec<String>,
+}
+
+impl DutyRequest {
+    /// The columns `columns` (each `FORCE` or `FORCE:SPEED`, as the command line takes them)
+    /// with the settings file `settings` (the defaults without one): a force asked twice and
+    /// hydraulics without a speed are refused.
+    fn new(columns: &[String], settings: Option<&Path>) -> Result<DutyRequest, DutyError> {
+        let pairs = columns.iter().map(|c| column_argument(c)).collect::<Result<Vec<_>, _>>()?;
+        let forces: Vec<&str> = pairs.iter().map(|(force, _)| force.as_str()).collect();
+        let mut stems = std::collections::BTreeSet::new();
+        if let Some(twice) = forces.iter().find(|f| !stems.insert(file_stem(f))) {
+            return Err(DutyError::DuplicateColumn((*twice).to_owned()));
+        }
+        let settings = match settings {
+            Some(path) => load_settings(path, &forces)?,
+            None => DutySettings::default(),
+        };
+        if let Some(without) = settings.hydraulics.keys().find(|name| pairs.iter().any(|(f, speed)| f == *name && speed.is_none())) {
+            return Err(DutyError::NoSpeed(without.clone()));
+        }
+        let mut wanted: Vec<String> = Vec::new();
+        for (force, speed) in &pairs {
+            for name in std::iter::once(force).chain(speed) {
+                if !wanted.contains(name) {
+                    wanted.push(name.clone());
+                }
+            }
+        }
+        Ok(DutyRequest { pairs, settings, wanted })
+    }
+
+    /// The duty of `table` (which holds every wanted column); a non-finite result is refused.
+    fn duty_of(&self, table: &SeriesTable) -> Result<(Duty, usize), DutyError> {
+        let actuators: Vec<ActuatorSeries> = self
+            .pairs
+            .iter()
+            .map(|(force, speed)| ActuatorSeries { name: force, unit: force_unit(force), force: table.column(force), speed: speed.as_deref().map(|s| (s, table.column(s))) })
+            .collect();
+        let result = duty(&table.time, &actuators, &self.settings)?;
+        if let Some(quantity) = result.first_non_finite() {
+            return Err(DutyError::NonFinite(quantity));
+        }
+        Ok((result, table.time.len()))
+    }
+}
+
 /// `gangway duty`'s work before anything is written: the duty of the columns `columns` of the
 /// series file `series` (each `FORCE` or `FORCE:SPEED`, as the command line takes them), with
 /// the settings file `settings` (the defaults without one). Every argument is checked first: a
 /// force asked twice, hydraulics without a speed, a column the file lacks, a non-finite result
 /// are refused with what and where. Returns the duty and the number of samples read.
 pub fn duty_of_series_file(series: &Path, columns: &[String], settings: Option<&Path>) -> Result<(Duty, usize), DutyError> {
-    let pairs = columns.iter().map(|c| column_argument(c)).collect::<Result<Vec<_>, _>>()?;
-    let forces: Vec<&str> = pairs.iter().map(|(force, _)| force.as_str()).collect();
-    let mut stems = std::collections::BTreeSet::new();
-    if let Some(twice) = forces.iter().find(|f| !stems.insert(file_stem(f))) {
-        return Err(DutyError::DuplicateColumn((*twice).to_owned()));
-    }
-    let settings = match settings {
-        Some(path) => load_settings(path, &forces)?,
-        None => DutySettings::default(),
-    };
-    if let Some(without) = settings.hydraulics.keys().find(|name| pairs.iter().any(|(f, speed)| f == *name && speed.is_none())) {
-        return Err(DutyError::NoSpeed(without.clone()));
-    }
-    let mut wanted: Vec<String> = Vec::new();
-    for (force, speed) in &pairs {
-        for name in std::iter::once(force).chain(speed) {
-            if !wanted.contains(name) {
-                wanted.push(name.clone());
-            }
-        }
-    }
-    let table = read_series(series, &wanted)?;
-    let actuators: Vec<ActuatorSeries> = pairs
-        .iter()
-        .map(|(force, speed)| ActuatorSeries {
-            name: force,
-            unit: force_unit(force),
-            force: table.column(force),
-            speed: speed.as_deref().map(|s| (s, table.column(s))),
-        })
-        .collect();
-    let result = duty(&table.time, &actuators, &settings)?;
-    if let Some(quantity) = result.first_non_finite() {
-        return Err(DutyError::NonFinite(quantity));
-    }
-    Ok((result, table.time.len()))
+    let request = DutyRequest::new(columns, settings)?;
+    request.duty_of(&read_series(series, &request.wanted)?)
+}
+
+/// [`duty_of_series_file`] of a series given as columns: `names[k]` holds `values[k]`, one value
+/// per sample, with the time `t` (s) among them; checked as a file's are (every value finite,
+/// the times increasing, at least two samples), errors naming the row (from 1) and column.
+pub fn duty_of_columns(names: &[String], values: &[&[f64]], columns: &[String], settings: Option<&Path>) -> Result<(Duty, usize), DutyError> {
+    let request = DutyRequest::new(columns, settings)?;
+    request.duty_of(&SeriesTable::of_columns(names, values, &request.wanted)?)
 }

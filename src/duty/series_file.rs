@@ -16,6 +16,43 @@ pub struct SeriesTable {
 }
 
 impl SeriesTable {
+    /// The time `t` and `wanted` of the series given as columns (`names[k]` holding
+    /// `values[k]`), checked as [`read_series`] checks a file's: every value finite, the times
+    /// strictly increasing, at least two samples.
+    pub fn of_columns(names: &[String], values: &[&[f64]], wanted: &[String]) -> Result<SeriesTable, DutyError> {
+        let series = |message: String| DutyError::Series { file: "series".to_owned(), message };
+        let column = |name: &str| -> Result<&[f64], DutyError> {
+            names.iter().position(|n| n == name).map(|k| values[k]).ok_or_else(|| series(format!("no column `{name}` (the series has {})", names.join(", "))))
+        };
+        let time = column("t")?;
+        let mut table = SeriesTable { time: time.to_vec(), columns: Vec::new() };
+        for name in wanted {
+            let values = column(name)?;
+            if values.len() != time.len() {
+                return Err(series(format!("column `{name}` has {} values where `t` has {}", values.len(), time.len())));
+            }
+            table.columns.push((name.clone(), values.to_vec()));
+        }
+        let bad = |row: usize, column: &str, message: String| DutyError::ColumnValue { row: row as u64 + 1, column: column.to_owned(), message };
+        for (k, t) in time.iter().enumerate() {
+            if !t.is_finite() {
+                return Err(bad(k, "t", format!("non-finite value `{t}`")));
+            }
+            if k > 0 && *t <= time[k - 1] {
+                return Err(bad(k, "t", format!("time {t} s does not increase (the row before is at {} s)", time[k - 1])));
+            }
+        }
+        for (name, values) in &table.columns {
+            if let Some(k) = values.iter().position(|x| !x.is_finite()) {
+                return Err(bad(k, name, format!("non-finite value `{}`", values[k])));
+            }
+        }
+        if table.time.len() < 2 {
+            return Err(DutyError::TooFewSamples { file: "series".to_owned(), samples: table.time.len() });
+        }
+        Ok(table)
+    }
+
     /// The values of `name` (asked for when read).
     pub fn column(&self, name: &str) -> &[f64] {
         &self.columns.iter().find(|(n, _)| n == name).expect("a column asked for").1

@@ -318,3 +318,37 @@ fn a_bad_duty_table_in_a_scenario_names_its_key_and_line() {
     let scenario = gangway::scenario::Scenario::from_toml("s.toml", &source).unwrap();
     assert_eq!(scenario.duty.sn_curves.keys().collect::<Vec<_>>(), ["F1", "F2", "F3"]);
 }
+
+#[test]
+fn a_series_given_as_columns_has_the_duty_of_the_same_series_as_a_file() {
+    use gangway::duty::{duty_of_columns, duty_of_series_file};
+    let dir = scratch("columns");
+    let series = dir.join("series.csv");
+    let force = random_series(11, 400);
+    let speed = random_series(12, 400);
+    let time: Vec<f64> = (0..400).map(|k| 0.05 * k as f64).collect();
+    let mut text = String::from("t,F4,l4_d\n");
+    for k in 0..400 {
+        text += &format!("{:?},{:?},{:?}\n", time[k], force[k], speed[k]);
+    }
+    std::fs::write(&series, text).unwrap();
+    let asked = ["F4:l4_d".to_owned()];
+    let (from_file, samples) = duty_of_series_file(&series, &asked, None).unwrap();
+    let names = ["t".to_owned(), "F4".to_owned(), "l4_d".to_owned()];
+    let (from_columns, same) = duty_of_columns(&names, &[&time, &force, &speed], &asked, None).unwrap();
+    assert_eq!((samples, from_file.json()), (same, from_columns.json()));
+    // The file's checks, naming the row and column.
+    let mut late = time.clone();
+    late[9] = late[8];
+    let error = duty_of_columns(&names, &[&late, &force, &speed], &asked, None).unwrap_err().to_string();
+    assert_eq!(error, format!("series: row 10: column `t`: time {} s does not increase (the row before is at {} s)", late[9], late[8]));
+    let mut broken = force.clone();
+    broken[3] = f64::NAN;
+    let error = duty_of_columns(&names, &[&time, &broken, &speed], &asked, None).unwrap_err().to_string();
+    assert_eq!(error, "series: row 4: column `F4`: non-finite value `NaN`");
+    let error = duty_of_columns(&names[..2], &[&time, &force], &asked, None).unwrap_err().to_string();
+    assert_eq!(error, "series: no column `l4_d` (the series has t, F4)");
+    let error = duty_of_columns(&names, &[&time[..1], &force[..1], &speed[..1]], &asked, None).unwrap_err().to_string();
+    assert!(error.contains("a duty analysis needs at least two"), "{error}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
