@@ -36,6 +36,14 @@ def cli_error(*arguments) -> str:
     return line[len("error: "):]
 
 
+def same_files(a, b):
+    """Both folders hold the same files, byte for byte."""
+    names = sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file())
+    assert names == sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
+    for name in names:
+        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+
+
 SCATTER = "# A small table for the tests (occurrences)\nhs,6.0,8.0\n0.3,5,10\n0.8,5,10\n2.5,1,2\n"
 
 STUDY = """description = "a small study for the Python tests"

@@ -7,7 +7,7 @@ import json
 import pytest
 
 import gangway
-from conftest import MODELS, cli, cli_error
+from conftest import MODELS, cli, cli_error, same_files
 
 distributed = pytest.importorskip("distributed")
 
@@ -22,13 +22,6 @@ def client():
     with distributed.Client(cluster) as client:
         yield client
     cluster.close()
-
-
-def same_files(a, b):
-    names = sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file())
-    assert names == sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
-    for name in names:
-        assert (a / name).read_bytes() == (b / name).read_bytes(), name
 
 
 def test_in_process_and_on_the_cluster_the_outputs_are_the_command_line_s(tmp_path, small_study, client):

@@ -1,7 +1,9 @@
 """Machine.solve and Parameters: the command line's numbers to the bit, its messages word for
 word, the GIL released, several threads at once."""
 
+import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -140,7 +142,7 @@ def test_parameters_from_a_dict_are_checked_as_a_file_is():
 
 def test_the_gil_is_released_while_rows_are_solved():
     machine = gangway.Machine()
-    table = states(400_000)
+    table = states(600_000)
     done = threading.Event()
     result = {}
 
@@ -148,15 +150,22 @@ def test_the_gil_is_released_while_rows_are_solved():
         result["forces"] = machine.solve(table, as_frame=False)
         done.set()
 
-    worker = threading.Thread(target=solve)
-    worker.start()
-    # While the other thread solves, this one runs Python: with the GIL held it would not.
-    turns = 0
-    while not done.is_set():
-        turns += 1
-    worker.join()
-    assert turns > 10_000, turns
-    assert len(result["forces"]["T1"]) == 400_000
+    # A thread that holds the GIL keeps it for the whole interval: then this thread could run
+    # again only once the solve is over. One that releases it lets this thread run meanwhile.
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(0.5)
+    try:
+        worker = threading.Thread(target=solve)
+        worker.start()
+        time.sleep(0.05)
+        turns = 0
+        while not done.is_set():
+            turns += 1
+        worker.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert turns > 1000, turns
+    assert len(result["forces"]["T1"]) == 600_000
 
 
 def test_several_threads_at_once_give_the_same_numbers():

@@ -8,16 +8,9 @@ import numpy as np
 import pytest
 
 import gangway
-from conftest import MODELS, cli, cli_error
+from conftest import MODELS, cli, cli_error, same_files
 
 SCENARIO = MODELS / "scenarios" / "transfer.toml"
-
-
-def same_files(a, b):
-    names = sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file())
-    assert names == sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
-    for name in names:
-        assert (a / name).read_bytes() == (b / name).read_bytes(), name
 
 
 def test_run_writes_what_the_command_line_writes(tmp_path):
