@@ -6,7 +6,8 @@
 Prints, for each way of running it, the wall time and cells per second, and checks that both
 wrote the same operability.csv. The overhead per task is measured twice: as the round trip of
 tasks that do nothing (submit, schedule, run, gather: what a cell costs beyond its own work), and
-as the cluster's wall time times its workers less the cells' own compute, per cell.
+as the cluster's wall time times its workers less the cells' own compute (Dask's task stream),
+per cell.
 """
 
 import argparse
@@ -25,19 +26,12 @@ def nothing(x):
     return x
 
 
-def timed_cell(bundle, method, machine, cell, expected):
-    """evaluate_cell with the time it took on the worker."""
-    started = time.perf_counter()
-    record = gangway.evaluate_cell(bundle, method, machine, cell, expected)
-    return record, time.perf_counter() - started
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--duration", type=float, default=10800.0, help="each cell's realisation (s)")
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
-    from distributed import Client, LocalCluster
+    from distributed import Client, LocalCluster, get_task_stream
 
     scratch = Path(tempfile.mkdtemp(prefix="gangway-bench-"))
     studies = REPOSITORY / "models" / "studies"
@@ -60,23 +54,18 @@ def main():
         started = time.perf_counter()
         client.gather(client.map(nothing, range(2000), pure=False))
         round_trip = (time.perf_counter() - started) / 2000
-        started = time.perf_counter()
-        spread = gangway.operability(study, out=scratch / "dask", client=client)
-        dask_time = time.perf_counter() - started
+        with get_task_stream(client) as stream:
+            started = time.perf_counter()
+            spread = gangway.operability(study, out=scratch / "dask", client=client)
+            dask_time = time.perf_counter() - started
         assert not spread.failed_cells
-        # The cells' own compute on the workers, for the overhead per cell.
-        plan_cells = gangway._native.StudyPlan(str(study), None).cells()
-        bundle = gangway._study.StudyBundle(study, gangway._native.StudyPlan(str(study), None).input_files())
-        [sent] = client.scatter([bundle], broadcast=True, hash=False)
-        futures = [client.submit(timed_cell, sent, None, m, k, (h, hs, p), pure=False) for (m, k, h, hs, p, _, _) in plan_cells]
-        started = time.perf_counter()
-        compute = sum(seconds for _, seconds in client.gather(futures))
-        timed_wall = time.perf_counter() - started
+        # The cells' own compute on the workers, from Dask's record of each task.
+        compute = sum(s["stop"] - s["start"] for task in stream.data if task["key"].startswith("gangway-cell") for s in task["startstops"] if s["action"] == "compute")
     cluster.close()
     same = filecmp.cmp(scratch / "alone" / "operability.csv", scratch / "dask" / "operability.csv", shallow=False)
     print(f"LocalCluster of {args.workers} worker processes: {dask_time:.1f} s, {cells / dask_time:.2f} cells/s; operability.csv identical: {same}")
     print(f"overhead per task: {1e3 * round_trip:.2f} ms round trip of an empty task; "
-          f"{1e3 * (timed_wall * args.workers - compute) / cells:.2f} ms per cell beyond its compute "
+          f"{1e3 * (dask_time * args.workers - compute) / cells:.2f} ms of each worker's time per cell beyond the cell's own compute "
           f"({compute / cells * 1e3:.1f} ms of compute a cell)")
     shutil.rmtree(scratch)
 
