@@ -86,6 +86,19 @@ impl<S: SimdRealField + Copy> DerivedParameters<S> {
         }
     }
 }
+impl<S: Copy> DerivedParameters<S> {
+    /// The same derived parameters in another scalar type: computed once in `f64` and
+    /// broadcast to every lane of a SIMD type, they are the scalar ones to the bit.
+    pub fn map<T>(&self, mut f: impl FnMut(S) -> T) -> DerivedParameters<T> {
+        DerivedParameters {
+            parameters: self.parameters.map(&mut f),
+            m_times_r_squared: f(self.m_times_r_squared),
+            g_times_m_times_r: f(self.g_times_m_times_r),
+            two_times_m_times_r_squared: f(self.two_times_m_times_r_squared),
+            half_times_m_times_r_squared: f(self.half_times_m_times_r_squared),
+        }
+    }
+}
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
 pub fn mass_matrix<S: SimdRealField + Copy>(
@@ -109,10 +122,21 @@ pub fn bias<S: SimdRealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
     qd: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
+    bias_with_sin_cos(d, _inputs, q, qd, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`bias`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn bias_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    _inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 2>,
+    qd: &nalgebra::SVector<S, 2>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 2> {
     let theta = q[0];
     let theta_d = qd[0];
     let phi_d = qd[1];
-    let (sin_theta, cos_theta) = theta.simd_sin_cos();
+    let (sin_theta, cos_theta) = sin_cos(theta);
     nalgebra::SVector::<
         S,
         2,
@@ -143,12 +167,31 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
     qd: &nalgebra::SVector<S, 2>,
     qdd: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
+    inverse_dynamics_with_sin_cos(
+        d,
+        _inputs,
+        q,
+        qd,
+        qdd,
+        <S as SimdComplexField>::simd_sin_cos,
+    )
+}
+/// [`inverse_dynamics`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn inverse_dynamics_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    _inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 2>,
+    qd: &nalgebra::SVector<S, 2>,
+    qdd: &nalgebra::SVector<S, 2>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 2> {
     let theta = q[0];
     let theta_d = qd[0];
     let theta_dd = qdd[0];
     let phi_d = qd[1];
     let phi_dd = qdd[1];
-    let (sin_theta, cos_theta) = theta.simd_sin_cos();
+    let (sin_theta, cos_theta) = sin_cos(theta);
     nalgebra::SVector::<
         S,
         2,

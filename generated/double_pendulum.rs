@@ -104,6 +104,22 @@ impl<S: SimdRealField + Copy> DerivedParameters<S> {
         }
     }
 }
+impl<S: Copy> DerivedParameters<S> {
+    /// The same derived parameters in another scalar type: computed once in `f64` and
+    /// broadcast to every lane of a SIMD type, they are the scalar ones to the bit.
+    pub fn map<T>(&self, mut f: impl FnMut(S) -> T) -> DerivedParameters<T> {
+        DerivedParameters {
+            parameters: self.parameters.map(&mut f),
+            l1_times_l1_times_m1_plus_m2: f(self.l1_times_l1_times_m1_plus_m2),
+            m2_times_l1_times_l2: f(self.m2_times_l1_times_l2),
+            m2_times_l2_squared: f(self.m2_times_l2_squared),
+            g_times_l1_times_m1_plus_m2: f(self.g_times_l1_times_m1_plus_m2),
+            g_times_m2_times_l2: f(self.g_times_m2_times_l2),
+            kinetic_energy_coefficient1: f(self.kinetic_energy_coefficient1),
+            half_times_m2_times_l2_squared: f(self.half_times_m2_times_l2_squared),
+        }
+    }
+}
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
 pub fn mass_matrix<S: SimdRealField + Copy>(
@@ -134,14 +150,26 @@ pub fn bias<S: SimdRealField + Copy>(
     q: &nalgebra::SVector<S, 2>,
     qd: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
+    bias_with_sin_cos(d, _inputs, q, qd, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`bias`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn bias_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    _inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 2>,
+    qd: &nalgebra::SVector<S, 2>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 2> {
     let theta1 = q[0];
     let theta1_d = qd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
-    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+    let (sin_theta1, cos_theta1) = sin_cos(theta1);
     let theta1_minus_theta2 = theta1 - theta2;
-    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .simd_sin_cos();
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = sin_cos(
+        theta1_minus_theta2,
+    );
     nalgebra::SVector::<
         S,
         2,
@@ -160,12 +188,23 @@ pub fn gravity<S: SimdRealField + Copy>(
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
+    gravity_with_sin_cos(d, _inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`gravity`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn gravity_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    _inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 2>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 2> {
     let theta1 = q[0];
     let theta2 = q[1];
-    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+    let (sin_theta1, cos_theta1) = sin_cos(theta1);
     let theta1_minus_theta2 = theta1 - theta2;
-    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .simd_sin_cos();
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = sin_cos(
+        theta1_minus_theta2,
+    );
     nalgebra::SVector::<
         S,
         2,
@@ -184,16 +223,36 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
     qd: &nalgebra::SVector<S, 2>,
     qdd: &nalgebra::SVector<S, 2>,
 ) -> nalgebra::SVector<S, 2> {
+    inverse_dynamics_with_sin_cos(
+        d,
+        _inputs,
+        q,
+        qd,
+        qdd,
+        <S as SimdComplexField>::simd_sin_cos,
+    )
+}
+/// [`inverse_dynamics`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn inverse_dynamics_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    _inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 2>,
+    qd: &nalgebra::SVector<S, 2>,
+    qdd: &nalgebra::SVector<S, 2>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 2> {
     let theta1 = q[0];
     let theta1_d = qd[0];
     let theta1_dd = qdd[0];
     let theta2 = q[1];
     let theta2_d = qd[1];
     let theta2_dd = qdd[1];
-    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+    let (sin_theta1, cos_theta1) = sin_cos(theta1);
     let theta1_minus_theta2 = theta1 - theta2;
-    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .simd_sin_cos();
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = sin_cos(
+        theta1_minus_theta2,
+    );
     nalgebra::SVector::<
         S,
         2,
@@ -234,12 +293,23 @@ pub fn potential_energy<S: SimdRealField + Copy>(
     _inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 2>,
 ) -> S {
+    potential_energy_with_sin_cos(d, _inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`potential_energy`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn potential_energy_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    _inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 2>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> S {
     let theta1 = q[0];
     let theta2 = q[1];
-    let (sin_theta1, cos_theta1) = theta1.simd_sin_cos();
+    let (sin_theta1, cos_theta1) = sin_cos(theta1);
     let theta1_minus_theta2 = theta1 - theta2;
-    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = theta1_minus_theta2
-        .simd_sin_cos();
+    let (sin_theta1_minus_theta2, cos_theta1_minus_theta2) = sin_cos(
+        theta1_minus_theta2,
+    );
     -(cos_theta1
         * (d.g_times_l1_times_m1_plus_m2
             + d.g_times_m2_times_l2 * cos_theta1_minus_theta2))

@@ -1644,12 +1644,459 @@ impl<S: SimdRealField + Copy> DerivedParameters<S> {
         }
     }
 }
+impl<S: Copy> DerivedParameters<S> {
+    /// The same derived parameters in another scalar type: computed once in `f64` and
+    /// broadcast to every lane of a SIMD type, they are the scalar ones to the bit.
+    pub fn map<T>(&self, mut f: impl FnMut(S) -> T) -> DerivedParameters<T> {
+        DerivedParameters {
+            parameters: self.parameters.map(&mut f),
+            cos_sigma_plus_psi_c: f(self.cos_sigma_plus_psi_c),
+            sin_sigma_plus_psi_c: f(self.sin_sigma_plus_psi_c),
+            l_b2_squared_times_m_cyl_rod: f(self.l_b2_squared_times_m_cyl_rod),
+            mass_gamma_gamma_coefficient1: f(self.mass_gamma_gamma_coefficient1),
+            mass_gamma_gamma_coefficient2: f(self.mass_gamma_gamma_coefficient2),
+            l_b1_times_l_b2_times_sin_psi_c: f(self.l_b1_times_l_b2_times_sin_psi_c),
+            l_b1_times_l_b2_times_cos_psi_c: f(self.l_b1_times_l_b2_times_cos_psi_c),
+            mass_gamma_gamma_coefficient3: f(self.mass_gamma_gamma_coefficient3),
+            mass_gamma_gamma_coefficient4: f(self.mass_gamma_gamma_coefficient4),
+            mass_gamma_gamma_coefficient5: f(self.mass_gamma_gamma_coefficient5),
+            minus_two_times_m_tele_times_l_m2: f(self.minus_two_times_m_tele_times_l_m2),
+            m_main_times_l_m1_squared: f(self.m_main_times_l_m1_squared),
+            m_tele_times_l_m2_squared: f(self.m_tele_times_l_m2_squared),
+            mass_gamma_gamma_coefficient6: f(self.mass_gamma_gamma_coefficient6),
+            mass_gamma_gamma_coefficient7: f(self.mass_gamma_gamma_coefficient7),
+            mass_gamma_gamma_coefficient8: f(self.mass_gamma_gamma_coefficient8),
+            m_main_times_l_m1: f(self.m_main_times_l_m1),
+            m_tele_times_l_m2: f(self.m_tele_times_l_m2),
+            l_b2_times_m_cyl_rod: f(self.l_b2_times_m_cyl_rod),
+            mass_gamma_base_x_coefficient1: f(self.mass_gamma_base_x_coefficient1),
+            mass_gamma_base_x_coefficient2: f(self.mass_gamma_base_x_coefficient2),
+            mass_gamma_base_x_coefficient3: f(self.mass_gamma_base_x_coefficient3),
+            h_b_times_l_b2_times_m_cyl_rod: f(self.h_b_times_l_b2_times_m_cyl_rod),
+            mass_gamma_base_rotation_x_coefficient1: f(
+                self.mass_gamma_base_rotation_x_coefficient1,
+            ),
+            mass_gamma_base_rotation_x_coefficient2: f(
+                self.mass_gamma_base_rotation_x_coefficient2,
+            ),
+            h_b_times_m_tele: f(self.h_b_times_m_tele),
+            mass_gamma_base_rotation_x_coefficient3: f(
+                self.mass_gamma_base_rotation_x_coefficient3,
+            ),
+            mass_gamma_base_rotation_x_coefficient4: f(
+                self.mass_gamma_base_rotation_x_coefficient4,
+            ),
+            mass_gamma_base_rotation_x_coefficient5: f(
+                self.mass_gamma_base_rotation_x_coefficient5,
+            ),
+            mass_gamma_base_rotation_x_coefficient6: f(
+                self.mass_gamma_base_rotation_x_coefficient6,
+            ),
+            mass_gamma_base_rotation_x_coefficient7: f(
+                self.mass_gamma_base_rotation_x_coefficient7,
+            ),
+            mass_gamma_base_rotation_x_coefficient8: f(
+                self.mass_gamma_base_rotation_x_coefficient8,
+            ),
+            mass_gamma_base_rotation_x_coefficient9: f(
+                self.mass_gamma_base_rotation_x_coefficient9,
+            ),
+            mass_alpha_alpha_coefficient1: f(self.mass_alpha_alpha_coefficient1),
+            mass_alpha_alpha_coefficient2: f(self.mass_alpha_alpha_coefficient2),
+            mass_alpha_alpha_coefficient3: f(self.mass_alpha_alpha_coefficient3),
+            mass_alpha_alpha_coefficient4: f(self.mass_alpha_alpha_coefficient4),
+            mass_alpha_alpha_coefficient5: f(self.mass_alpha_alpha_coefficient5),
+            mass_alpha_alpha_coefficient6: f(self.mass_alpha_alpha_coefficient6),
+            mass_alpha_alpha_coefficient7: f(self.mass_alpha_alpha_coefficient7),
+            mass_alpha_alpha_coefficient8: f(self.mass_alpha_alpha_coefficient8),
+            mass_alpha_alpha_coefficient9: f(self.mass_alpha_alpha_coefficient9),
+            mass_alpha_alpha_coefficient10: f(self.mass_alpha_alpha_coefficient10),
+            mass_alpha_alpha_coefficient11: f(self.mass_alpha_alpha_coefficient11),
+            mass_alpha_alpha_coefficient12: f(self.mass_alpha_alpha_coefficient12),
+            mass_alpha_alpha_coefficient13: f(self.mass_alpha_alpha_coefficient13),
+            mass_alpha_base_x_coefficient1: f(self.mass_alpha_base_x_coefficient1),
+            mass_alpha_base_x_coefficient2: f(self.mass_alpha_base_x_coefficient2),
+            mass_alpha_base_x_coefficient3: f(self.mass_alpha_base_x_coefficient3),
+            mass_alpha_base_x_coefficient4: f(self.mass_alpha_base_x_coefficient4),
+            mass_alpha_base_z_coefficient1: f(self.mass_alpha_base_z_coefficient1),
+            mass_alpha_base_z_coefficient2: f(self.mass_alpha_base_z_coefficient2),
+            mass_alpha_base_z_coefficient3: f(self.mass_alpha_base_z_coefficient3),
+            mass_alpha_base_rotation_x_coefficient1: f(
+                self.mass_alpha_base_rotation_x_coefficient1,
+            ),
+            mass_alpha_base_rotation_x_coefficient2: f(
+                self.mass_alpha_base_rotation_x_coefficient2,
+            ),
+            mass_alpha_base_rotation_x_coefficient3: f(
+                self.mass_alpha_base_rotation_x_coefficient3,
+            ),
+            mass_alpha_base_rotation_x_coefficient4: f(
+                self.mass_alpha_base_rotation_x_coefficient4,
+            ),
+            mass_alpha_base_rotation_x_coefficient5: f(
+                self.mass_alpha_base_rotation_x_coefficient5,
+            ),
+            mass_base_x_base_rotation_y_coefficient1: f(
+                self.mass_base_x_base_rotation_y_coefficient1,
+            ),
+            m_slew_times_z_slew: f(self.m_slew_times_z_slew),
+            mass_base_x_base_rotation_y_coefficient2: f(
+                self.mass_base_x_base_rotation_y_coefficient2,
+            ),
+            mass_base_x_base_rotation_y_coefficient3: f(
+                self.mass_base_x_base_rotation_y_coefficient3,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient1: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient1,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient2: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient2,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient3: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient3,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient4: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient4,
+            ),
+            two_times_m_tele_times_l_m2: f(self.two_times_m_tele_times_l_m2),
+            mass_base_rotation_x_base_rotation_x_coefficient5: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient5,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient6: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient6,
+            ),
+            two_times_h_b_times_m_tele: f(self.two_times_h_b_times_m_tele),
+            mass_base_rotation_x_base_rotation_x_coefficient7: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient7,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient8: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient8,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient9: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient9,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient10: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient10,
+            ),
+            m_slew_times_z_slew_squared: f(self.m_slew_times_z_slew_squared),
+            l_b1_squared_times_m_cyl_barrel: f(self.l_b1_squared_times_m_cyl_barrel),
+            mass_base_rotation_x_base_rotation_x_coefficient11: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient11,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient12: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient12,
+            ),
+            mass_base_rotation_x_base_rotation_x_coefficient13: f(
+                self.mass_base_rotation_x_base_rotation_x_coefficient13,
+            ),
+            two_times_h_b: f(self.two_times_h_b),
+            h_b_squared: f(self.h_b_squared),
+            mass_base_rotation_y_base_rotation_y_coefficient1: f(
+                self.mass_base_rotation_y_base_rotation_y_coefficient1,
+            ),
+            mass_base_rotation_y_base_rotation_y_coefficient2: f(
+                self.mass_base_rotation_y_base_rotation_y_coefficient2,
+            ),
+            mass_base_rotation_y_base_rotation_y_coefficient3: f(
+                self.mass_base_rotation_y_base_rotation_y_coefficient3,
+            ),
+            mass_base_rotation_y_base_rotation_y_coefficient4: f(
+                self.mass_base_rotation_y_base_rotation_y_coefficient4,
+            ),
+            minus_two_times_h_b: f(self.minus_two_times_h_b),
+            bias_gamma_coefficient1: f(self.bias_gamma_coefficient1),
+            bias_gamma_coefficient2: f(self.bias_gamma_coefficient2),
+            bias_gamma_coefficient3: f(self.bias_gamma_coefficient3),
+            bias_gamma_coefficient4: f(self.bias_gamma_coefficient4),
+            bias_gamma_coefficient5: f(self.bias_gamma_coefficient5),
+            bias_gamma_coefficient6: f(self.bias_gamma_coefficient6),
+            bias_gamma_coefficient7: f(self.bias_gamma_coefficient7),
+            bias_gamma_coefficient8: f(self.bias_gamma_coefficient8),
+            bias_gamma_coefficient9: f(self.bias_gamma_coefficient9),
+            bias_gamma_coefficient10: f(self.bias_gamma_coefficient10),
+            bias_gamma_coefficient11: f(self.bias_gamma_coefficient11),
+            bias_gamma_coefficient12: f(self.bias_gamma_coefficient12),
+            bias_gamma_coefficient13: f(self.bias_gamma_coefficient13),
+            bias_gamma_coefficient14: f(self.bias_gamma_coefficient14),
+            bias_gamma_coefficient15: f(self.bias_gamma_coefficient15),
+            bias_gamma_coefficient16: f(self.bias_gamma_coefficient16),
+            bias_gamma_coefficient17: f(self.bias_gamma_coefficient17),
+            bias_gamma_coefficient18: f(self.bias_gamma_coefficient18),
+            bias_gamma_coefficient19: f(self.bias_gamma_coefficient19),
+            minus_four_times_m_tele_times_l_m2: f(
+                self.minus_four_times_m_tele_times_l_m2,
+            ),
+            two_times_m_tele: f(self.two_times_m_tele),
+            bias_gamma_coefficient20: f(self.bias_gamma_coefficient20),
+            bias_gamma_coefficient21: f(self.bias_gamma_coefficient21),
+            bias_gamma_coefficient22: f(self.bias_gamma_coefficient22),
+            bias_gamma_coefficient23: f(self.bias_gamma_coefficient23),
+            bias_gamma_coefficient24: f(self.bias_gamma_coefficient24),
+            bias_gamma_coefficient25: f(self.bias_gamma_coefficient25),
+            bias_gamma_coefficient26: f(self.bias_gamma_coefficient26),
+            bias_gamma_coefficient27: f(self.bias_gamma_coefficient27),
+            bias_gamma_coefficient28: f(self.bias_gamma_coefficient28),
+            bias_gamma_coefficient29: f(self.bias_gamma_coefficient29),
+            bias_gamma_coefficient30: f(self.bias_gamma_coefficient30),
+            bias_alpha_coefficient1: f(self.bias_alpha_coefficient1),
+            bias_alpha_coefficient2: f(self.bias_alpha_coefficient2),
+            bias_alpha_coefficient3: f(self.bias_alpha_coefficient3),
+            bias_alpha_coefficient4: f(self.bias_alpha_coefficient4),
+            bias_alpha_coefficient5: f(self.bias_alpha_coefficient5),
+            bias_alpha_coefficient6: f(self.bias_alpha_coefficient6),
+            bias_alpha_coefficient7: f(self.bias_alpha_coefficient7),
+            bias_alpha_coefficient8: f(self.bias_alpha_coefficient8),
+            bias_alpha_coefficient9: f(self.bias_alpha_coefficient9),
+            bias_alpha_coefficient10: f(self.bias_alpha_coefficient10),
+            bias_alpha_coefficient11: f(self.bias_alpha_coefficient11),
+            bias_alpha_coefficient12: f(self.bias_alpha_coefficient12),
+            half_times_I_main_1: f(self.half_times_I_main_1),
+            half_times_I_tele_1: f(self.half_times_I_tele_1),
+            half_times_I_pp_1: f(self.half_times_I_pp_1),
+            half_times_I_main_0: f(self.half_times_I_main_0),
+            half_times_I_main_2: f(self.half_times_I_main_2),
+            half_times_I_tele_0: f(self.half_times_I_tele_0),
+            half_times_I_tele_2: f(self.half_times_I_tele_2),
+            half_times_I_pp_0: f(self.half_times_I_pp_0),
+            half_times_I_pp_2: f(self.half_times_I_pp_2),
+            bias_alpha_coefficient13: f(self.bias_alpha_coefficient13),
+            bias_alpha_coefficient14: f(self.bias_alpha_coefficient14),
+            bias_alpha_coefficient15: f(self.bias_alpha_coefficient15),
+            bias_alpha_coefficient16: f(self.bias_alpha_coefficient16),
+            bias_alpha_coefficient17: f(self.bias_alpha_coefficient17),
+            bias_alpha_coefficient18: f(self.bias_alpha_coefficient18),
+            bias_alpha_coefficient19: f(self.bias_alpha_coefficient19),
+            bias_alpha_coefficient20: f(self.bias_alpha_coefficient20),
+            bias_alpha_coefficient21: f(self.bias_alpha_coefficient21),
+            bias_alpha_coefficient22: f(self.bias_alpha_coefficient22),
+            bias_alpha_coefficient23: f(self.bias_alpha_coefficient23),
+            bias_alpha_coefficient24: f(self.bias_alpha_coefficient24),
+            half_times_bias_alpha_coefficient17: f(
+                self.half_times_bias_alpha_coefficient17,
+            ),
+            bias_alpha_coefficient25: f(self.bias_alpha_coefficient25),
+            bias_alpha_coefficient26: f(self.bias_alpha_coefficient26),
+            bias_alpha_coefficient27: f(self.bias_alpha_coefficient27),
+            bias_alpha_coefficient28: f(self.bias_alpha_coefficient28),
+            bias_alpha_coefficient29: f(self.bias_alpha_coefficient29),
+            bias_alpha_coefficient30: f(self.bias_alpha_coefficient30),
+            bias_alpha_coefficient31: f(self.bias_alpha_coefficient31),
+            bias_alpha_coefficient32: f(self.bias_alpha_coefficient32),
+            bias_alpha_coefficient33: f(self.bias_alpha_coefficient33),
+            bias_alpha_coefficient34: f(self.bias_alpha_coefficient34),
+            bias_alpha_coefficient35: f(self.bias_alpha_coefficient35),
+            bias_alpha_coefficient36: f(self.bias_alpha_coefficient36),
+            bias_alpha_coefficient37: f(self.bias_alpha_coefficient37),
+            bias_alpha_coefficient38: f(self.bias_alpha_coefficient38),
+            bias_alpha_coefficient39: f(self.bias_alpha_coefficient39),
+            bias_alpha_coefficient40: f(self.bias_alpha_coefficient40),
+            bias_alpha_coefficient41: f(self.bias_alpha_coefficient41),
+            bias_alpha_coefficient42: f(self.bias_alpha_coefficient42),
+            bias_alpha_coefficient43: f(self.bias_alpha_coefficient43),
+            bias_alpha_coefficient44: f(self.bias_alpha_coefficient44),
+            bias_alpha_coefficient45: f(self.bias_alpha_coefficient45),
+            bias_alpha_coefficient46: f(self.bias_alpha_coefficient46),
+            bias_alpha_coefficient47: f(self.bias_alpha_coefficient47),
+            bias_alpha_coefficient48: f(self.bias_alpha_coefficient48),
+            bias_alpha_coefficient49: f(self.bias_alpha_coefficient49),
+            bias_alpha_coefficient50: f(self.bias_alpha_coefficient50),
+            four_times_bias_alpha_coefficient17: f(
+                self.four_times_bias_alpha_coefficient17,
+            ),
+            bias_alpha_coefficient51: f(self.bias_alpha_coefficient51),
+            bias_alpha_coefficient52: f(self.bias_alpha_coefficient52),
+            bias_alpha_coefficient53: f(self.bias_alpha_coefficient53),
+            bias_alpha_coefficient54: f(self.bias_alpha_coefficient54),
+            bias_alpha_coefficient55: f(self.bias_alpha_coefficient55),
+            bias_alpha_coefficient56: f(self.bias_alpha_coefficient56),
+            bias_alpha_coefficient57: f(self.bias_alpha_coefficient57),
+            bias_alpha_coefficient58: f(self.bias_alpha_coefficient58),
+            bias_alpha_coefficient59: f(self.bias_alpha_coefficient59),
+            bias_alpha_coefficient60: f(self.bias_alpha_coefficient60),
+            bias_alpha_coefficient61: f(self.bias_alpha_coefficient61),
+            bias_alpha_coefficient62: f(self.bias_alpha_coefficient62),
+            bias_alpha_coefficient63: f(self.bias_alpha_coefficient63),
+            bias_alpha_coefficient64: f(self.bias_alpha_coefficient64),
+            bias_alpha_coefficient65: f(self.bias_alpha_coefficient65),
+            minus_two_times_m_tele: f(self.minus_two_times_m_tele),
+            bias_base_x_coefficient1: f(self.bias_base_x_coefficient1),
+            bias_base_x_coefficient2: f(self.bias_base_x_coefficient2),
+            bias_base_x_coefficient3: f(self.bias_base_x_coefficient3),
+            bias_base_x_coefficient4: f(self.bias_base_x_coefficient4),
+            bias_base_x_coefficient5: f(self.bias_base_x_coefficient5),
+            bias_base_x_coefficient6: f(self.bias_base_x_coefficient6),
+            bias_base_x_coefficient7: f(self.bias_base_x_coefficient7),
+            bias_base_x_coefficient8: f(self.bias_base_x_coefficient8),
+            bias_base_x_coefficient9: f(self.bias_base_x_coefficient9),
+            bias_base_x_coefficient10: f(self.bias_base_x_coefficient10),
+            bias_base_x_coefficient11: f(self.bias_base_x_coefficient11),
+            bias_base_z_coefficient1: f(self.bias_base_z_coefficient1),
+            bias_base_z_coefficient2: f(self.bias_base_z_coefficient2),
+            bias_base_z_coefficient3: f(self.bias_base_z_coefficient3),
+            bias_base_z_coefficient4: f(self.bias_base_z_coefficient4),
+            bias_base_z_coefficient5: f(self.bias_base_z_coefficient5),
+            bias_base_z_coefficient6: f(self.bias_base_z_coefficient6),
+            bias_base_rotation_x_coefficient1: f(self.bias_base_rotation_x_coefficient1),
+            bias_base_rotation_x_coefficient2: f(self.bias_base_rotation_x_coefficient2),
+            bias_base_rotation_x_coefficient3: f(self.bias_base_rotation_x_coefficient3),
+            four_times_bias_alpha_coefficient22: f(
+                self.four_times_bias_alpha_coefficient22,
+            ),
+            bias_base_rotation_x_coefficient4: f(self.bias_base_rotation_x_coefficient4),
+            four_times_m_tele_times_l_m2: f(self.four_times_m_tele_times_l_m2),
+            bias_base_rotation_x_coefficient5: f(self.bias_base_rotation_x_coefficient5),
+            bias_base_rotation_x_coefficient6: f(self.bias_base_rotation_x_coefficient6),
+            bias_base_rotation_x_coefficient7: f(self.bias_base_rotation_x_coefficient7),
+            bias_base_rotation_x_coefficient8: f(self.bias_base_rotation_x_coefficient8),
+            bias_base_rotation_x_coefficient9: f(self.bias_base_rotation_x_coefficient9),
+            bias_base_rotation_x_coefficient10: f(
+                self.bias_base_rotation_x_coefficient10,
+            ),
+            bias_base_rotation_x_coefficient11: f(
+                self.bias_base_rotation_x_coefficient11,
+            ),
+            bias_base_rotation_x_coefficient12: f(
+                self.bias_base_rotation_x_coefficient12,
+            ),
+            bias_base_rotation_x_coefficient13: f(
+                self.bias_base_rotation_x_coefficient13,
+            ),
+            bias_base_rotation_x_coefficient14: f(
+                self.bias_base_rotation_x_coefficient14,
+            ),
+            bias_base_rotation_x_coefficient15: f(
+                self.bias_base_rotation_x_coefficient15,
+            ),
+            bias_base_rotation_x_coefficient16: f(
+                self.bias_base_rotation_x_coefficient16,
+            ),
+            bias_base_rotation_x_coefficient17: f(
+                self.bias_base_rotation_x_coefficient17,
+            ),
+            bias_base_rotation_x_coefficient18: f(
+                self.bias_base_rotation_x_coefficient18,
+            ),
+            bias_base_rotation_x_coefficient19: f(
+                self.bias_base_rotation_x_coefficient19,
+            ),
+            bias_base_rotation_x_coefficient20: f(
+                self.bias_base_rotation_x_coefficient20,
+            ),
+            bias_base_rotation_x_coefficient21: f(
+                self.bias_base_rotation_x_coefficient21,
+            ),
+            bias_base_rotation_x_coefficient22: f(
+                self.bias_base_rotation_x_coefficient22,
+            ),
+            bias_base_rotation_x_coefficient23: f(
+                self.bias_base_rotation_x_coefficient23,
+            ),
+            bias_base_rotation_x_coefficient24: f(
+                self.bias_base_rotation_x_coefficient24,
+            ),
+            minus_four_times_h_b_times_m_tele: f(self.minus_four_times_h_b_times_m_tele),
+            bias_base_rotation_x_coefficient25: f(
+                self.bias_base_rotation_x_coefficient25,
+            ),
+            bias_base_rotation_x_coefficient26: f(
+                self.bias_base_rotation_x_coefficient26,
+            ),
+            bias_base_rotation_x_coefficient27: f(
+                self.bias_base_rotation_x_coefficient27,
+            ),
+            bias_base_rotation_x_coefficient28: f(
+                self.bias_base_rotation_x_coefficient28,
+            ),
+            bias_base_rotation_x_coefficient29: f(
+                self.bias_base_rotation_x_coefficient29,
+            ),
+            two_times_m_main_times_l_m1_squared: f(
+                self.two_times_m_main_times_l_m1_squared,
+            ),
+            two_times_m_tele_times_l_m2_squared: f(
+                self.two_times_m_tele_times_l_m2_squared,
+            ),
+            bias_base_rotation_x_coefficient30: f(
+                self.bias_base_rotation_x_coefficient30,
+            ),
+            bias_base_rotation_x_coefficient31: f(
+                self.bias_base_rotation_x_coefficient31,
+            ),
+            bias_base_rotation_x_coefficient32: f(
+                self.bias_base_rotation_x_coefficient32,
+            ),
+            bias_base_rotation_x_coefficient33: f(
+                self.bias_base_rotation_x_coefficient33,
+            ),
+            bias_base_rotation_y_coefficient1: f(self.bias_base_rotation_y_coefficient1),
+            bias_base_rotation_y_coefficient2: f(self.bias_base_rotation_y_coefficient2),
+            minus_two_times_h_b_times_m_tele: f(self.minus_two_times_h_b_times_m_tele),
+            bias_base_rotation_y_coefficient3: f(self.bias_base_rotation_y_coefficient3),
+            bias_base_rotation_y_coefficient4: f(self.bias_base_rotation_y_coefficient4),
+            bias_base_rotation_y_coefficient5: f(self.bias_base_rotation_y_coefficient5),
+            bias_base_rotation_y_coefficient6: f(self.bias_base_rotation_y_coefficient6),
+            bias_base_rotation_y_coefficient7: f(self.bias_base_rotation_y_coefficient7),
+            half_times_I_slew_0: f(self.half_times_I_slew_0),
+            half_times_I_slew_1: f(self.half_times_I_slew_1),
+            half_times_I_slew_2: f(self.half_times_I_slew_2),
+            bias_base_rotation_y_coefficient8: f(self.bias_base_rotation_y_coefficient8),
+            bias_base_rotation_y_coefficient9: f(self.bias_base_rotation_y_coefficient9),
+            bias_base_rotation_y_coefficient10: f(
+                self.bias_base_rotation_y_coefficient10,
+            ),
+            minus_I_slew_0_plus_I_slew_1: f(self.minus_I_slew_0_plus_I_slew_1),
+            euler_moment_main_arm_x_coefficient1: f(
+                self.euler_moment_main_arm_x_coefficient1,
+            ),
+            euler_moment_main_arm_x_coefficient2: f(
+                self.euler_moment_main_arm_x_coefficient2,
+            ),
+            l_b1_times_cos_psi_c: f(self.l_b1_times_cos_psi_c),
+            origin_acceleration_cylinder_y_coefficient1: f(
+                self.origin_acceleration_cylinder_y_coefficient1,
+            ),
+            l_b1_times_sin_psi_c: f(self.l_b1_times_sin_psi_c),
+            I_cyl_barrel_plus_I_cyl_rod: f(self.I_cyl_barrel_plus_I_cyl_rod),
+            euler_moment_main_arm_z_coefficient1: f(
+                self.euler_moment_main_arm_z_coefficient1,
+            ),
+            euler_moment_main_arm_z_coefficient2: f(
+                self.euler_moment_main_arm_z_coefficient2,
+            ),
+            euler_moment_main_arm_y_coefficient1: f(
+                self.euler_moment_main_arm_y_coefficient1,
+            ),
+            euler_moment_main_arm_y_coefficient2: f(
+                self.euler_moment_main_arm_y_coefficient2,
+            ),
+            minus_I_slew_1_plus_I_slew_2: f(self.minus_I_slew_1_plus_I_slew_2),
+            minus_h_b_minus_l_b1_times_sin_psi_c: f(
+                self.minus_h_b_minus_l_b1_times_sin_psi_c,
+            ),
+            I_slew_0_minus_I_slew_2: f(self.I_slew_0_minus_I_slew_2),
+            kinetic_energy_coefficient1: f(self.kinetic_energy_coefficient1),
+            kinetic_energy_coefficient2: f(self.kinetic_energy_coefficient2),
+            kinetic_energy_coefficient3: f(self.kinetic_energy_coefficient3),
+            half_times_m_tele: f(self.half_times_m_tele),
+        }
+    }
+}
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
 pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
+) -> nalgebra::SMatrix<S, 10, 10> {
+    mass_matrix_with_sin_cos(d, inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`mass_matrix`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn mass_matrix_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 10>,
+    sin_cos: impl Fn(S) -> (S, S),
 ) -> nalgebra::SMatrix<S, 10, 10> {
     let m_pp = inputs.m_pp;
     let gamma = q[0];
@@ -1660,7 +2107,7 @@ pub fn mass_matrix<S: SimdRealField + Copy>(
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let zero: S = nalgebra::convert::<f64, S>(0.0);
     let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let mass_gamma_gamma_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
     let mass_gamma_gamma_term2 = sin_alpha * d.cos_sigma_plus_psi_c
@@ -1700,7 +2147,7 @@ pub fn mass_matrix<S: SimdRealField + Copy>(
         + d.parameters.I_pp[0] + d.mass_gamma_gamma_coefficient6
         + mass_gamma_gamma_term12 + mass_gamma_gamma_term13
         + l_pp_squared * cos_alpha_squared * m_pp;
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
     let mass_gamma_base_x_term1 = m_tele_times_l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let mass_gamma_base_x_term2 = cos_alpha * mass_gamma_base_x_term1;
@@ -2060,6 +2507,17 @@ pub fn bias<S: SimdRealField + Copy>(
     q: &nalgebra::SVector<S, 10>,
     qd: &nalgebra::SVector<S, 10>,
 ) -> nalgebra::SVector<S, 10> {
+    bias_with_sin_cos(d, inputs, q, qd, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`bias`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn bias_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 10>,
+    qd: &nalgebra::SVector<S, 10>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 10> {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -2081,8 +2539,8 @@ pub fn bias<S: SimdRealField + Copy>(
     let minus_quarter: S = nalgebra::convert::<f64, S>(-0.25);
     let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
     let l_pp_squared = l_pp * l_pp;
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let cos_alpha_squared = cos_alpha * cos_alpha;
     let cos_gamma_squared = cos_gamma * cos_gamma;
     let l_pp_times_sin_alpha = l_pp * sin_alpha;
@@ -3035,6 +3493,16 @@ pub fn gravity<S: SimdRealField + Copy>(
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
 ) -> nalgebra::SVector<S, 10> {
+    gravity_with_sin_cos(d, inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`gravity`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn gravity_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 10>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 10> {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -3045,8 +3513,8 @@ pub fn gravity<S: SimdRealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let gravity_gamma_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let cos_alpha_times_gravity_gamma_term1 = cos_alpha * gravity_gamma_term1;
@@ -3146,6 +3614,25 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
     qd: &nalgebra::SVector<S, 10>,
     qdd: &nalgebra::SVector<S, 10>,
 ) -> nalgebra::SVector<S, 10> {
+    inverse_dynamics_with_sin_cos(
+        d,
+        inputs,
+        q,
+        qd,
+        qdd,
+        <S as SimdComplexField>::simd_sin_cos,
+    )
+}
+/// [`inverse_dynamics`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn inverse_dynamics_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 10>,
+    qd: &nalgebra::SVector<S, 10>,
+    qdd: &nalgebra::SVector<S, 10>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 10> {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -3174,7 +3661,7 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let two: S = nalgebra::convert::<f64, S>(2.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
     let cos_gamma_times_base_rotation_x_d = cos_gamma * base_rotation_x_d;
     let sin_gamma_times_base_rotation_y_d = sin_gamma * base_rotation_y_d;
     let angular_velocity_slewing_x = cos_gamma_times_base_rotation_x_d
@@ -3187,7 +3674,7 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
     let euler_moment_slewing_base_z = d.minus_I_slew_0_plus_I_slew_1
         * angular_velocity_slewing_x * angular_velocity_slewing_y
         + d.parameters.I_slew[2] * angular_acceleration_slewing_z;
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let angular_velocity_slewing_z = gamma_d + base_rotation_z_d;
     let angular_velocity_arm_z = -(sin_alpha * angular_velocity_slewing_x)
         + cos_alpha * angular_velocity_slewing_z;
@@ -3529,6 +4016,17 @@ pub fn kinetic_energy<S: SimdRealField + Copy>(
     q: &nalgebra::SVector<S, 10>,
     qd: &nalgebra::SVector<S, 10>,
 ) -> S {
+    kinetic_energy_with_sin_cos(d, inputs, q, qd, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`kinetic_energy`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn kinetic_energy_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 10>,
+    qd: &nalgebra::SVector<S, 10>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> S {
     let m_pp = inputs.m_pp;
     let gamma = q[0];
     let gamma_d = qd[0];
@@ -3548,8 +4046,8 @@ pub fn kinetic_energy<S: SimdRealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_one: S = nalgebra::convert::<f64, S>(-1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let l_pp_times_sin_alpha = l_pp * sin_alpha;
     let h_b_plus_l_pp_times_sin_alpha = d.parameters.h_b + l_pp_times_sin_alpha;
     let h_b_times_sin_alpha_plus_l_pp = d.parameters.h_b * sin_alpha + l_pp;
@@ -3858,6 +4356,16 @@ pub fn potential_energy<S: SimdRealField + Copy>(
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 10>,
 ) -> S {
+    potential_energy_with_sin_cos(d, inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`potential_energy`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn potential_energy_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 10>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> S {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -3868,8 +4376,8 @@ pub fn potential_energy<S: SimdRealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let potential_energy_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let potential_energy_term2 = cos_alpha * d.cos_sigma_plus_psi_c

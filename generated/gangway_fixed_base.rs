@@ -677,12 +677,142 @@ impl<S: SimdRealField + Copy> DerivedParameters<S> {
         }
     }
 }
+impl<S: Copy> DerivedParameters<S> {
+    /// The same derived parameters in another scalar type: computed once in `f64` and
+    /// broadcast to every lane of a SIMD type, they are the scalar ones to the bit.
+    pub fn map<T>(&self, mut f: impl FnMut(S) -> T) -> DerivedParameters<T> {
+        DerivedParameters {
+            parameters: self.parameters.map(&mut f),
+            cos_sigma_plus_psi_c: f(self.cos_sigma_plus_psi_c),
+            sin_sigma_plus_psi_c: f(self.sin_sigma_plus_psi_c),
+            l_b2_squared_times_m_cyl_rod: f(self.l_b2_squared_times_m_cyl_rod),
+            mass_gamma_gamma_coefficient1: f(self.mass_gamma_gamma_coefficient1),
+            mass_gamma_gamma_coefficient2: f(self.mass_gamma_gamma_coefficient2),
+            l_b1_times_l_b2_times_sin_psi_c: f(self.l_b1_times_l_b2_times_sin_psi_c),
+            l_b1_times_l_b2_times_cos_psi_c: f(self.l_b1_times_l_b2_times_cos_psi_c),
+            mass_gamma_gamma_coefficient3: f(self.mass_gamma_gamma_coefficient3),
+            mass_gamma_gamma_coefficient4: f(self.mass_gamma_gamma_coefficient4),
+            mass_gamma_gamma_coefficient5: f(self.mass_gamma_gamma_coefficient5),
+            minus_two_times_m_tele_times_l_m2: f(self.minus_two_times_m_tele_times_l_m2),
+            m_main_times_l_m1_squared: f(self.m_main_times_l_m1_squared),
+            m_tele_times_l_m2_squared: f(self.m_tele_times_l_m2_squared),
+            mass_gamma_gamma_coefficient6: f(self.mass_gamma_gamma_coefficient6),
+            mass_gamma_gamma_coefficient7: f(self.mass_gamma_gamma_coefficient7),
+            mass_gamma_gamma_coefficient8: f(self.mass_gamma_gamma_coefficient8),
+            mass_alpha_alpha_coefficient1: f(self.mass_alpha_alpha_coefficient1),
+            mass_alpha_alpha_coefficient2: f(self.mass_alpha_alpha_coefficient2),
+            mass_alpha_alpha_coefficient3: f(self.mass_alpha_alpha_coefficient3),
+            mass_alpha_alpha_coefficient4: f(self.mass_alpha_alpha_coefficient4),
+            mass_alpha_alpha_coefficient5: f(self.mass_alpha_alpha_coefficient5),
+            mass_alpha_alpha_coefficient6: f(self.mass_alpha_alpha_coefficient6),
+            mass_alpha_alpha_coefficient7: f(self.mass_alpha_alpha_coefficient7),
+            mass_alpha_alpha_coefficient8: f(self.mass_alpha_alpha_coefficient8),
+            mass_alpha_alpha_coefficient9: f(self.mass_alpha_alpha_coefficient9),
+            mass_alpha_alpha_coefficient10: f(self.mass_alpha_alpha_coefficient10),
+            mass_alpha_alpha_coefficient11: f(self.mass_alpha_alpha_coefficient11),
+            mass_alpha_alpha_coefficient12: f(self.mass_alpha_alpha_coefficient12),
+            mass_alpha_alpha_coefficient13: f(self.mass_alpha_alpha_coefficient13),
+            bias_gamma_coefficient1: f(self.bias_gamma_coefficient1),
+            bias_gamma_coefficient2: f(self.bias_gamma_coefficient2),
+            bias_gamma_coefficient3: f(self.bias_gamma_coefficient3),
+            bias_gamma_coefficient4: f(self.bias_gamma_coefficient4),
+            bias_gamma_coefficient5: f(self.bias_gamma_coefficient5),
+            bias_gamma_coefficient6: f(self.bias_gamma_coefficient6),
+            bias_gamma_coefficient7: f(self.bias_gamma_coefficient7),
+            bias_gamma_coefficient8: f(self.bias_gamma_coefficient8),
+            bias_gamma_coefficient9: f(self.bias_gamma_coefficient9),
+            bias_gamma_coefficient10: f(self.bias_gamma_coefficient10),
+            bias_gamma_coefficient11: f(self.bias_gamma_coefficient11),
+            bias_gamma_coefficient12: f(self.bias_gamma_coefficient12),
+            bias_gamma_coefficient13: f(self.bias_gamma_coefficient13),
+            m_tele_times_l_m2: f(self.m_tele_times_l_m2),
+            m_main_times_l_m1: f(self.m_main_times_l_m1),
+            l_b2_times_m_cyl_rod: f(self.l_b2_times_m_cyl_rod),
+            bias_gamma_coefficient14: f(self.bias_gamma_coefficient14),
+            bias_gamma_coefficient15: f(self.bias_gamma_coefficient15),
+            bias_gamma_coefficient16: f(self.bias_gamma_coefficient16),
+            bias_alpha_coefficient1: f(self.bias_alpha_coefficient1),
+            bias_alpha_coefficient2: f(self.bias_alpha_coefficient2),
+            bias_alpha_coefficient3: f(self.bias_alpha_coefficient3),
+            bias_alpha_coefficient4: f(self.bias_alpha_coefficient4),
+            bias_alpha_coefficient5: f(self.bias_alpha_coefficient5),
+            bias_alpha_coefficient6: f(self.bias_alpha_coefficient6),
+            bias_alpha_coefficient7: f(self.bias_alpha_coefficient7),
+            bias_alpha_coefficient8: f(self.bias_alpha_coefficient8),
+            bias_alpha_coefficient9: f(self.bias_alpha_coefficient9),
+            bias_alpha_coefficient10: f(self.bias_alpha_coefficient10),
+            bias_alpha_coefficient11: f(self.bias_alpha_coefficient11),
+            bias_alpha_coefficient12: f(self.bias_alpha_coefficient12),
+            bias_alpha_coefficient13: f(self.bias_alpha_coefficient13),
+            bias_alpha_coefficient14: f(self.bias_alpha_coefficient14),
+            bias_alpha_coefficient15: f(self.bias_alpha_coefficient15),
+            bias_alpha_coefficient16: f(self.bias_alpha_coefficient16),
+            bias_alpha_coefficient17: f(self.bias_alpha_coefficient17),
+            bias_alpha_coefficient18: f(self.bias_alpha_coefficient18),
+            bias_alpha_coefficient19: f(self.bias_alpha_coefficient19),
+            bias_alpha_coefficient20: f(self.bias_alpha_coefficient20),
+            bias_alpha_coefficient21: f(self.bias_alpha_coefficient21),
+            bias_alpha_coefficient22: f(self.bias_alpha_coefficient22),
+            bias_alpha_coefficient23: f(self.bias_alpha_coefficient23),
+            bias_alpha_coefficient24: f(self.bias_alpha_coefficient24),
+            bias_alpha_coefficient25: f(self.bias_alpha_coefficient25),
+            bias_alpha_coefficient26: f(self.bias_alpha_coefficient26),
+            bias_alpha_coefficient27: f(self.bias_alpha_coefficient27),
+            bias_alpha_coefficient28: f(self.bias_alpha_coefficient28),
+            bias_alpha_coefficient29: f(self.bias_alpha_coefficient29),
+            bias_alpha_coefficient30: f(self.bias_alpha_coefficient30),
+            bias_alpha_coefficient31: f(self.bias_alpha_coefficient31),
+            bias_alpha_coefficient32: f(self.bias_alpha_coefficient32),
+            bias_alpha_coefficient33: f(self.bias_alpha_coefficient33),
+            bias_alpha_coefficient34: f(self.bias_alpha_coefficient34),
+            bias_alpha_coefficient35: f(self.bias_alpha_coefficient35),
+            bias_alpha_coefficient36: f(self.bias_alpha_coefficient36),
+            bias_alpha_coefficient37: f(self.bias_alpha_coefficient37),
+            euler_moment_main_arm_x_coefficient1: f(
+                self.euler_moment_main_arm_x_coefficient1,
+            ),
+            euler_moment_main_arm_x_coefficient2: f(
+                self.euler_moment_main_arm_x_coefficient2,
+            ),
+            l_b1_times_cos_psi_c: f(self.l_b1_times_cos_psi_c),
+            l_b1_times_sin_psi_c: f(self.l_b1_times_sin_psi_c),
+            I_cyl_barrel_plus_I_cyl_rod: f(self.I_cyl_barrel_plus_I_cyl_rod),
+            euler_moment_main_arm_z_coefficient1: f(
+                self.euler_moment_main_arm_z_coefficient1,
+            ),
+            euler_moment_main_arm_z_coefficient2: f(
+                self.euler_moment_main_arm_z_coefficient2,
+            ),
+            euler_moment_main_arm_y_coefficient1: f(
+                self.euler_moment_main_arm_y_coefficient1,
+            ),
+            euler_moment_main_arm_y_coefficient2: f(
+                self.euler_moment_main_arm_y_coefficient2,
+            ),
+            half_times_m_tele: f(self.half_times_m_tele),
+            potential_energy_coefficient1: f(self.potential_energy_coefficient1),
+            m_slew_times_z_slew: f(self.m_slew_times_z_slew),
+            potential_energy_coefficient2: f(self.potential_energy_coefficient2),
+            potential_energy_coefficient3: f(self.potential_energy_coefficient3),
+        }
+    }
+}
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
 pub fn mass_matrix<S: SimdRealField + Copy>(
     d: &DerivedParameters<S>,
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
+) -> nalgebra::SMatrix<S, 4, 4> {
+    mass_matrix_with_sin_cos(d, inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`mass_matrix`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn mass_matrix_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 4>,
+    sin_cos: impl Fn(S) -> (S, S),
 ) -> nalgebra::SMatrix<S, 4, 4> {
     let m_pp = inputs.m_pp;
     let alpha = q[1];
@@ -691,7 +821,7 @@ pub fn mass_matrix<S: SimdRealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let zero: S = nalgebra::convert::<f64, S>(0.0);
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let mass_gamma_gamma_term1 = cos_alpha * d.cos_sigma_plus_psi_c
         - sin_alpha * d.sin_sigma_plus_psi_c;
     let mass_gamma_gamma_term2 = sin_alpha * d.cos_sigma_plus_psi_c
@@ -767,6 +897,17 @@ pub fn bias<S: SimdRealField + Copy>(
     q: &nalgebra::SVector<S, 4>,
     qd: &nalgebra::SVector<S, 4>,
 ) -> nalgebra::SVector<S, 4> {
+    bias_with_sin_cos(d, inputs, q, qd, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`bias`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn bias_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 4>,
+    qd: &nalgebra::SVector<S, 4>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 4> {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -784,9 +925,9 @@ pub fn bias<S: SimdRealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_quarter: S = nalgebra::convert::<f64, S>(-0.25);
     let l_pp_squared = l_pp * l_pp;
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let cos_alpha_squared = cos_alpha * cos_alpha;
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
     let bias_gamma_term1 = sin_alpha * d.cos_sigma_plus_psi_c
         + cos_alpha * d.sin_sigma_plus_psi_c;
     let bias_gamma_term2 = cos_alpha * d.cos_sigma_plus_psi_c
@@ -947,6 +1088,16 @@ pub fn gravity<S: SimdRealField + Copy>(
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
 ) -> nalgebra::SVector<S, 4> {
+    gravity_with_sin_cos(d, inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`gravity`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn gravity_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 4>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 4> {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -957,8 +1108,8 @@ pub fn gravity<S: SimdRealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let gravity_gamma_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let cos_alpha_times_gravity_gamma_term1 = cos_alpha * gravity_gamma_term1;
@@ -1027,6 +1178,25 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
     qd: &nalgebra::SVector<S, 4>,
     qdd: &nalgebra::SVector<S, 4>,
 ) -> nalgebra::SVector<S, 4> {
+    inverse_dynamics_with_sin_cos(
+        d,
+        inputs,
+        q,
+        qd,
+        qdd,
+        <S as SimdComplexField>::simd_sin_cos,
+    )
+}
+/// [`inverse_dynamics`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn inverse_dynamics_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 4>,
+    qd: &nalgebra::SVector<S, 4>,
+    qdd: &nalgebra::SVector<S, 4>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> nalgebra::SVector<S, 4> {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -1047,7 +1217,7 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
     let two: S = nalgebra::convert::<f64, S>(2.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let euler_moment_slewing_base_z = d.parameters.I_slew[2] * gamma_dd;
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let angular_acceleration_arm_x = cos_alpha * gamma_d * alpha_d
         + sin_alpha * gamma_dd;
     let angular_velocity_arm_y = -alpha_d;
@@ -1056,7 +1226,7 @@ pub fn inverse_dynamics<S: SimdRealField + Copy>(
         * angular_acceleration_arm_x
         + d.euler_moment_main_arm_x_coefficient2 * angular_velocity_arm_y
             * angular_velocity_arm_z;
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
     let origin_acceleration_slewing_y = sin_gamma * gravity_x - cos_gamma * gravity_y;
     let origin_acceleration_cylinder_y = origin_acceleration_slewing_y
         + d.l_b1_times_cos_psi_c * gamma_dd;
@@ -1252,6 +1422,17 @@ pub fn kinetic_energy<S: SimdRealField + Copy>(
     q: &nalgebra::SVector<S, 4>,
     qd: &nalgebra::SVector<S, 4>,
 ) -> S {
+    kinetic_energy_with_sin_cos(d, inputs, q, qd, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`kinetic_energy`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn kinetic_energy_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 4>,
+    qd: &nalgebra::SVector<S, 4>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> S {
     let m_pp = inputs.m_pp;
     let gamma_d = qd[0];
     let alpha = q[1];
@@ -1264,7 +1445,7 @@ pub fn kinetic_energy<S: SimdRealField + Copy>(
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
     let l_pp_squared = l_pp * l_pp;
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let gamma_d_squared = gamma_d * gamma_d;
     let alpha_d_squared = alpha_d * alpha_d;
     let kinetic_energy_term1 = cos_alpha * d.cos_sigma_plus_psi_c
@@ -1336,6 +1517,16 @@ pub fn potential_energy<S: SimdRealField + Copy>(
     inputs: &Inputs<S>,
     q: &nalgebra::SVector<S, 4>,
 ) -> S {
+    potential_energy_with_sin_cos(d, inputs, q, <S as SimdComplexField>::simd_sin_cos)
+}
+/// [`potential_energy`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): the same operations in the same order otherwise.
+#[inline]
+pub fn potential_energy_with_sin_cos<S: SimdRealField + Copy>(
+    d: &DerivedParameters<S>,
+    inputs: &Inputs<S>,
+    q: &nalgebra::SVector<S, 4>,
+    sin_cos: impl Fn(S) -> (S, S),
+) -> S {
     let gravity_x = inputs.gravity_x;
     let gravity_y = inputs.gravity_y;
     let gravity_z = inputs.gravity_z;
@@ -1346,8 +1537,8 @@ pub fn potential_energy<S: SimdRealField + Copy>(
     let l_pp = q[3];
     let one: S = nalgebra::convert::<f64, S>(1.0);
     let minus_two: S = nalgebra::convert::<f64, S>(-2.0);
-    let (sin_gamma, cos_gamma) = gamma.simd_sin_cos();
-    let (sin_alpha, cos_alpha) = alpha.simd_sin_cos();
+    let (sin_gamma, cos_gamma) = sin_cos(gamma);
+    let (sin_alpha, cos_alpha) = sin_cos(alpha);
     let potential_energy_term1 = d.parameters.m_tele * l5 + d.m_main_times_l_m1
         - d.m_tele_times_l_m2;
     let potential_energy_term2 = cos_alpha * d.cos_sigma_plus_psi_c

@@ -80,6 +80,18 @@ impl<S: SimdRealField + Copy> DerivedParameters<S> {
         }
     }
 }
+impl<S: Copy> DerivedParameters<S> {
+    /// The same derived parameters in another scalar type: computed once in `f64` and
+    /// broadcast to every lane of a SIMD type, they are the scalar ones to the bit.
+    pub fn map<T>(&self, mut f: impl FnMut(S) -> T) -> DerivedParameters<T> {
+        DerivedParameters {
+            parameters: self.parameters.map(&mut f),
+            m_times_l_squared: f(self.m_times_l_squared),
+            g_times_m_times_l: f(self.g_times_m_times_l),
+            half_times_m_times_l_squared: f(self.half_times_m_times_l_squared),
+        }
+    }
+}
 /// The mass matrix `M(q) = ∂Q/∂q̈`, symmetric; entry units follow the coordinates (kg, kg·m, kg·m²).
 #[inline]
 pub fn mass_matrix<S: SimdRealField + Copy>(

@@ -321,13 +321,17 @@ pub fn solve_stream_with(
         scope.spawn(move || read_batches(&mut reader, &layout, file, h0, &sender));
         let mut rows = NumberRows::new(columns.len());
         let mut solved = 0;
+        let mut states = Vec::with_capacity(BATCH_ROWS);
         for batch in receiver {
             match batch {
-                Batch::States(states) => {
-                    for (state, line, row) in states {
-                        let forces = machine
-                            .solve(&state, load)
-                            .map_err(|source| TableError::Unsolvable { file: file.to_owned(), line, row, source })?;
+                Batch::States(batch) => {
+                    // The rows are independent: solved together (the gangway's dynamics on SIMD
+                    // lanes), each row's result that of its own solve; written in order up to
+                    // the first that fails.
+                    states.clear();
+                    states.extend(batch.iter().map(|(state, _, _)| *state));
+                    for (result, &(_, line, row)) in machine.solve_batch(&states, load).into_iter().zip(&batch) {
+                        let forces = result.map_err(|source| TableError::Unsolvable { file: file.to_owned(), line, row, source })?;
                         write_forces(output, &forces, &mut rows).map_err(io)?;
                         solved = row;
                     }

@@ -7,7 +7,8 @@
 //! slewing and luffing torques, the luffing-cylinder and telescoping forces, the person's force
 //! and the gangway's wrench on the platform come out.
 
-use nalgebra::{SVector, Vector3};
+use nalgebra::{SVector, SimdComplexField, Vector3};
+use simba::simd::{SimdValue, WideF64x4};
 use thiserror::Error;
 
 use super::parameters::GangwayParameters;
@@ -88,15 +89,40 @@ fn inputs(state: &GangwayState, gravity: &Vector3<f64>) -> model::Inputs<f64> {
 /// (γ, α, l5, l_pp, then the base's three translations and three rotations).
 const FORCE_COLUMNS: [&str; model::COORDINATE_COUNT] = ["T1", "T2", "F5", "F_pp", "load_fx", "load_fy", "load_fz", "load_mx", "load_my", "load_mz"];
 
+/// States the generated dynamics evaluate in one call of [`GangwayDynamics::forces_on_lanes`]:
+/// one per lane of simba's `WideF64x4`.
+pub const LANES: usize = 4;
+
+/// One lane's gangway state, its top platform's motion (in T) and gravity in T (m/s²).
+pub type Lane<'a> = (&'a GangwayState, &'a FrameMotion, &'a Vector3<f64>);
+
+/// The sine and cosine of every lane, each by the scalar `f64` call the scalar path makes, so
+/// that a lane's result is the scalar result to the bit (a vectorised polynomial differs from
+/// the C library's in the last bit now and then).
+fn sin_cos_by_lane(angle: WideF64x4) -> (WideF64x4, WideF64x4) {
+    let mut sine = angle;
+    let mut cosine = angle;
+    for lane in 0..LANES {
+        let (s, c) = angle.extract(lane).simd_sin_cos();
+        sine.replace(lane, s);
+        cosine.replace(lane, c);
+    }
+    (sine, cosine)
+}
+
 /// The gangway's generated dynamics with one parameter set.
 pub struct GangwayDynamics {
     parameters: GangwayParameters,
     derived: model::DerivedParameters<f64>,
+    /// The same derived parameters broadcast to every lane (computed in `f64`, then splat, so
+    /// each lane holds the scalar numbers).
+    derived_on_lanes: model::DerivedParameters<WideF64x4>,
 }
 
 impl GangwayDynamics {
     pub fn new(parameters: GangwayParameters) -> GangwayDynamics {
-        GangwayDynamics { derived: model::DerivedParameters::new(&parameters), parameters }
+        let derived = model::DerivedParameters::new(&parameters);
+        GangwayDynamics { derived_on_lanes: derived.map(WideF64x4::splat), derived, parameters }
     }
 
     pub fn parameters(&self) -> &GangwayParameters {
@@ -131,12 +157,40 @@ impl GangwayDynamics {
     /// Joint forces and platform load for `state` on a base moving as `base`, with gravity
     /// `gravity` expressed in T (m/s²; (0, 0, −g) on a level platform).
     pub fn forces(&self, state: &GangwayState, base: &FrameMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {
-        let (base_rates, base_accelerations) = base_coordinate_rates(base);
-        let joints = state.joints();
-        let q = state.coordinates();
-        let qd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].rate } else { base_rates[i - 4] });
-        let qdd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].acceleration } else { base_accelerations[i - 4] });
+        let (q, qd, qdd) = generalized_state(state, base);
         let generalized = model::inverse_dynamics(&self.derived, &inputs(state, gravity), &q, &qd, &qdd);
+        self.forces_of(state, &generalized)
+    }
+
+    /// [`GangwayDynamics::forces`] of [`LANES`] states in one evaluation of the generated
+    /// dynamics, one state per lane: each lane's result (forces or error) is the scalar call's to
+    /// the bit. The sines and cosines are formed lane by lane by the scalar function; every other
+    /// operation runs on the lanes.
+    pub fn forces_on_lanes(&self, lanes: [Lane; LANES]) -> [Result<GangwayForces, GangwayError>; LANES] {
+        let states = lanes.map(|(state, base, gravity)| (generalized_state(state, base), inputs(state, gravity)));
+        let wide = |f: &dyn Fn(usize) -> f64| WideF64x4::from([f(0), f(1), f(2), f(3)]);
+        let vector = |part: usize| {
+            SVector::<WideF64x4, 10>::from_fn(|i, _| {
+                wide(&|lane| {
+                    let (q, qd, qdd) = &states[lane].0;
+                    [q, qd, qdd][part][i]
+                })
+            })
+        };
+        let (q, qd, qdd) = (vector(0), vector(1), vector(2));
+        let on_lanes = model::Inputs {
+            gravity_x: wide(&|lane| states[lane].1.gravity_x),
+            gravity_y: wide(&|lane| states[lane].1.gravity_y),
+            gravity_z: wide(&|lane| states[lane].1.gravity_z),
+            m_pp: wide(&|lane| states[lane].1.m_pp),
+        };
+        let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sin_cos_by_lane);
+        std::array::from_fn(|lane| self.forces_of(lanes[lane].0, &generalized.map(|x| x.extract(lane))))
+    }
+
+    /// The forces from the generated model's generalized forces of `state`: the output column of
+    /// the first that is not finite, or the luffing cylinder's dead point, refused.
+    fn forces_of(&self, state: &GangwayState, generalized: &SVector<f64, 10>) -> Result<GangwayForces, GangwayError> {
         if let Some(k) = generalized.iter().position(|x| !x.is_finite()) {
             return Err(GangwayError::NonFinite { quantity: FORCE_COLUMNS[k] });
         }
@@ -160,4 +214,15 @@ impl GangwayDynamics {
             ),
         })
     }
+}
+
+/// The generated model's coordinates, their rates and accelerations for `state` on a base moving
+/// as `base` (T's motion in T): the joints', then the six local base coordinates'.
+fn generalized_state(state: &GangwayState, base: &FrameMotion) -> (SVector<f64, 10>, SVector<f64, 10>, SVector<f64, 10>) {
+    let (base_rates, base_accelerations) = base_coordinate_rates(base);
+    let joints = state.joints();
+    let q = state.coordinates();
+    let qd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].rate } else { base_rates[i - 4] });
+    let qdd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].acceleration } else { base_accelerations[i - 4] });
+    (q, qd, qdd)
 }

@@ -45,7 +45,7 @@ mod platform_kind;
 mod solve;
 
 pub use deck::DeckMotion;
-pub use gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState};
+pub use gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState, Lane, LANES};
 pub use inverse_kinematics::{gangway_joints, tip_position, ReachError};
 pub use hexapod::{HexapodGeometry, HexapodLegs, HexapodPose};
 pub use hexapod_joints::{HexapodJoints, HexapodRestError};

@@ -1,11 +1,13 @@
 //! One state of the whole machine in, every actuator force out: levelling, the top platform's
 //! absolute motion, the gangway's dynamics on it, its load, and the platform's leg forces.
 
+use std::borrow::Cow;
+
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
 use super::deck::DeckMotion;
-use super::gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState};
+use super::gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState, LANES};
 use super::hexapod::{HexapodGeometry, HexapodPose};
 use super::holding::held_coordinates;
 use super::levelling::levelling_angles;
@@ -254,6 +256,28 @@ pub struct Formed<'a> {
     pub platform_pose: Option<&'a PlatformPose>,
 }
 
+/// A state's platform solved up to the gangway: what the gangway's dynamics take, and what the
+/// leg forces take after them.
+struct Stance<'f> {
+    platform: Platform<'f>,
+    /// The deck's own motion, in S.
+    deck: FrameMotion,
+    /// Gravity in S (m/s²).
+    gravity_in_deck: Vector3<f64>,
+    /// The top platform's motion, in T: the gangway's moving base.
+    base: FrameMotion,
+    /// Gravity in T (m/s²).
+    gravity: Vector3<f64>,
+}
+
+/// The platform's coordinates (time jets) and the pose they give, every leg within its stroke.
+enum Platform<'f> {
+    /// h (m), a, b (rad); the pose formed here or by the caller ([`Formed`]).
+    ThreeLegs { x: [Jet; 3], pose: Cow<'f, PlatformPose> },
+    /// tx, ty, h (m), a, b, c (rad).
+    Hexapod { x: [Jet; 6], pose: HexapodPose },
+}
+
 /// The whole machine with one parameter set: the stabilising platform and the gangway on it.
 ///
 /// ```
@@ -352,39 +376,118 @@ impl Machine {
     /// platform's pose) already, as a run's time loop has: the same forces, to the bit, when
     /// `formed` holds the numbers the solve would form itself.
     pub fn solve_formed(&self, state: &State, load: LoadModel, formed: Formed) -> Result<Forces, SolveError> {
+        let stance = self.stance(state, formed.deck_rotation, formed.platform_pose)?;
+        let gangway = self.dynamics.forces(&state.gangway, &stance.base, &stance.gravity);
+        self.finish(state, load, &stance, gangway)
+    }
+
+    /// Solves every state of `states` with load model `load`: the result of state `k` (its
+    /// forces, or the error that refuses it) is `Machine::solve(&states[k], load)`'s to the bit.
+    ///
+    /// The states are independent: a state that is refused (a leg out of its stroke, say) has its
+    /// own error at its own index, and every other state is still solved. Each state's platform
+    /// (levelling, pose, strokes, the deck's and the top platform's motion) is formed as the
+    /// scalar solve forms it; the gangway's generated dynamics then run on [`LANES`] states at
+    /// once, one per lane of a SIMD vector, over the states that reached them (a last group of
+    /// fewer is padded with a copy of its first state, whose extra results are dropped); the
+    /// load and the leg forces follow state by state.
+    ///
+    /// [`LANES`]: super::gangway_dynamics::LANES
+    pub fn solve_batch(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
+        let stances: Vec<Result<Stance, SolveError>> =
+            states.iter().map(|state| self.stance(state, &state.deck.rotation(), None)).collect();
+        let reached: Vec<usize> = (0..states.len()).filter(|&k| stances[k].is_ok()).collect();
+        let mut gangway: Vec<Option<Result<GangwayForces, GangwayError>>> = vec![None; states.len()];
+        for group in reached.chunks(LANES) {
+            let lane = |j: usize| {
+                let k = if j < group.len() { group[j] } else { group[0] };
+                let stance = stances[k].as_ref().expect("only states that reached the gangway are grouped");
+                (&states[k].gangway, &stance.base, &stance.gravity)
+            };
+            let results = self.dynamics.forces_on_lanes(std::array::from_fn(lane));
+            for (&k, result) in group.iter().zip(results) {
+                gangway[k] = Some(result);
+            }
+        }
+        stances
+            .into_iter()
+            .zip(gangway)
+            .zip(states)
+            .map(|((stance, gangway), state)| {
+                let stance = stance?;
+                self.finish(state, load, &stance, gangway.expect("every state that reached the gangway was evaluated"))
+            })
+            .collect()
+    }
+
+    /// The state's platform solved up to the gangway: ranges and coordinates checked, the pose
+    /// formed with every leg within its stroke, the deck's and the top platform's motion
+    /// (`deck_rotation` and `platform_pose` as in [`Formed`]).
+    fn stance<'f>(&self, state: &State, deck_rotation: &Matrix3<Jet>, platform_pose: Option<&'f PlatformPose>) -> Result<Stance<'f>, SolveError> {
         match self.parameters.platform_kind {
-            PlatformKind::ThreeUpuUp => self.solve_on_three_legs(state, load, formed),
-            PlatformKind::Hexapod => self.solve_on_hexapod(state, load, formed.deck_rotation),
+            PlatformKind::ThreeUpuUp => self.stance_on_three_legs(state, deck_rotation, platform_pose),
+            PlatformKind::Hexapod => self.stance_on_hexapod(state, deck_rotation),
         }
     }
 
-    /// The gangway's forces on its moving base `base` (T's motion in T) with gravity in T
-    /// (m/s²), and its load on the top platform under `load`.
-    fn gangway_and_load(
+    /// The forces of a state from its stance and its gangway's forces (or their error): the
+    /// load, the leg forces, every number checked finite.
+    fn finish(
         &self,
         state: &State,
-        base: &FrameMotion,
-        gravity: &Vector3<f64>,
         load: LoadModel,
-    ) -> Result<(GangwayForces, Wrench), SolveError> {
+        stance: &Stance,
+        gangway: Result<GangwayForces, GangwayError>,
+    ) -> Result<Forces, SolveError> {
+        let p = &self.parameters;
         let g = &state.gangway;
-        let extreme = |quantity: &'static str| {
-            let (largest, value) = state.largest_input();
-            SolveError::NonFiniteResult { quantity, largest, value }
-        };
-        let forces = self.dynamics.forces(g, base, gravity).map_err(|e| match e {
-            GangwayError::NonFinite { quantity } => extreme(quantity),
+        let forces = gangway.map_err(|e| match e {
+            GangwayError::NonFinite { quantity } => {
+                let (largest, value) = state.largest_input();
+                SolveError::NonFiniteResult { quantity, largest, value }
+            }
             e => SolveError::Gangway(e),
         })?;
         let wrench = match load {
             LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
-            LoadModel::EquivalentCog => self.dynamics.weight_load(g, gravity),
+            LoadModel::EquivalentCog => self.dynamics.weight_load(g, &stance.gravity),
             LoadModel::Static => {
                 let mass = self.dynamics.total_mass(g.m_pp);
-                Wrench { force: mass * (gravity - base.acceleration), moment: Vector3::zeros() }
+                Wrench { force: mass * (stance.gravity - stance.base.acceleration), moment: Vector3::zeros() }
             }
         };
-        Ok((forces, wrench))
+        let (legs, leg_lengths, leg_rates, platform_angles, platform_pose) = match &stance.platform {
+            Platform::ThreeLegs { x, pose } => {
+                let (leg_forces, legs) = self.geometry.leg_forces(p, &stance.deck, &stance.gravity_in_deck, pose, &wrench)?;
+                (
+                    PerLeg::three(leg_forces),
+                    PerLeg::three(legs.lengths),
+                    PerLeg::three(pose.lengths.map(rate)),
+                    [x[1].re, x[2].re],
+                    [0.0, 0.0, x[0].re, x[1].re, x[2].re, 0.0],
+                )
+            }
+            Platform::Hexapod { x, pose } => {
+                let (leg_forces, legs) = self.hexapod.leg_forces(p, &stance.deck, &stance.gravity_in_deck, x, pose, &wrench)?;
+                (PerLeg::six(leg_forces), PerLeg::six(legs.lengths), PerLeg::six(pose.lengths.map(rate)), [x[3].re, x[4].re], x.map(|j| j.re))
+            }
+        };
+        let result = Forces {
+            t: state.t,
+            T1: forces.slewing_torque,
+            T2: forces.luffing_torque,
+            F4: forces.cylinder_force,
+            F5: forces.telescoping_force,
+            F_pp: forces.person_force,
+            legs,
+            leg_lengths,
+            leg_rates,
+            cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
+            load: wrench,
+            platform_angles,
+            platform_pose,
+        };
+        Self::finite(state, result)
     }
 
     /// `result` when every number in it is finite, else the first that is not, with the state's
@@ -399,10 +502,9 @@ impl Machine {
         }
     }
 
-    /// Solves one state on the hexapod.
-    fn solve_on_hexapod(&self, state: &State, load: LoadModel, deck_rotation: &Matrix3<Jet>) -> Result<Forces, SolveError> {
+    /// The stance of one state on the hexapod.
+    fn stance_on_hexapod(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<Stance<'static>, SolveError> {
         let p = &self.parameters;
-        let g = &state.gangway;
         self.check_ranges(state)?;
         let (x, pose) = self.hexapod_pose_in_stroke(state, deck_rotation)?;
 
@@ -411,24 +513,7 @@ impl Machine {
         let gravity_in_deck = value_of(deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
         let base = top_platform_motion_at(&deck, &pose.rotation, &Vector3::new(x[0], x[1], x[2]));
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
-        let (forces, wrench) = self.gangway_and_load(state, &base, &gravity, load)?;
-        let (leg_forces, legs) = self.hexapod.leg_forces(p, &deck, &gravity_in_deck, &x, &pose, &wrench)?;
-        let result = Forces {
-            t: state.t,
-            T1: forces.slewing_torque,
-            T2: forces.luffing_torque,
-            F4: forces.cylinder_force,
-            F5: forces.telescoping_force,
-            F_pp: forces.person_force,
-            legs: PerLeg::six(leg_forces),
-            leg_lengths: PerLeg::six(legs.lengths),
-            leg_rates: PerLeg::six(pose.lengths.map(rate)),
-            cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
-            load: wrench,
-            platform_angles: [x[3].re, x[4].re],
-            platform_pose: x.map(|j| j.re),
-        };
-        Self::finite(state, result)
+        Ok(Stance { platform: Platform::Hexapod { x, pose }, deck, gravity_in_deck, base, gravity })
     }
 
     /// The hexapod's coordinates as time jets and the pose they give, with every leg within its
@@ -476,23 +561,19 @@ impl Machine {
         Ok(())
     }
 
-    /// Solves one state on the 3UPU/UP.
-    fn solve_on_three_legs(&self, state: &State, load: LoadModel, formed: Formed) -> Result<Forces, SolveError> {
+    /// The stance of one state on the 3UPU/UP (the pose borrowed when the caller formed one).
+    fn stance_on_three_legs<'f>(&self, state: &State, deck_rotation: &Matrix3<Jet>, platform_pose: Option<&'f PlatformPose>) -> Result<Stance<'f>, SolveError> {
         let p = &self.parameters;
-        let g = &state.gangway;
         self.check_ranges(state)?;
-        let deck_rotation = formed.deck_rotation;
-        let formed_here;
-        let (x, pose) = match formed.platform_pose {
+        let (x, pose) = match platform_pose {
             Some(pose) if matches!(state.platform, PlatformCommand::Commanded { .. }) => {
                 let x = self.coordinates_in_stroke(state, deck_rotation, pose)?;
                 debug_assert!(Self::formed_as_here(&self.geometry.poses(p, x), pose, &state.deck.rotation(), deck_rotation), "a formed pose or deck rotation that is not the state's");
-                (x, pose)
+                (x, Cow::Borrowed(pose))
             }
             _ => {
                 let (x, pose) = self.pose_in_stroke(state, deck_rotation)?;
-                formed_here = pose;
-                (x, &formed_here)
+                (x, Cow::Owned(pose))
             }
         };
 
@@ -501,24 +582,7 @@ impl Machine {
         let gravity_in_deck = value_of(deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
         let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
-        let (forces, wrench) = self.gangway_and_load(state, &base, &gravity, load)?;
-        let (legs_forces, legs) = self.geometry.leg_forces(p, &deck, &gravity_in_deck, pose, &wrench)?;
-        let result = Forces {
-            t: state.t,
-            T1: forces.slewing_torque,
-            T2: forces.luffing_torque,
-            F4: forces.cylinder_force,
-            F5: forces.telescoping_force,
-            F_pp: forces.person_force,
-            legs: PerLeg::three(legs_forces),
-            leg_lengths: PerLeg::three(legs.lengths),
-            leg_rates: PerLeg::three(pose.lengths.map(rate)),
-            cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
-            load: wrench,
-            platform_angles: [x[1].re, x[2].re],
-            platform_pose: [0.0, 0.0, x[0].re, x[1].re, x[2].re, 0.0],
-        };
-        Self::finite(state, result)
+        Ok(Stance { platform: Platform::ThreeLegs { x, pose }, deck, gravity_in_deck, base, gravity })
     }
 
     /// The state's numbers are finite, the telescope within its range and the person on the

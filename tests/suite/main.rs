@@ -24,6 +24,7 @@ mod platform_energy;
 #[path = "../common/vessels.rs"]
 mod vessels;
 
+mod batched_solve;
 mod cli;
 mod duty;
 mod gangway_dynamics;

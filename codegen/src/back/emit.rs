@@ -157,7 +157,7 @@ fn inputs_item(equations: &Equations) -> TokenStream {
 /// `DerivedParameters<S>`: the parameter-only operations, computed once per parameter set.
 fn derived_parameters_item(plan: &Plan) -> TokenStream {
     let derived = &plan.derived;
-    let writer = Writer { graph: &plan.graph, listing: &derived.listing, hoisted: None };
+    let writer = Writer { graph: &plan.graph, listing: &derived.listing, hoisted: None, sin_cos_argument: false };
     let fields = derived.fields.iter().map(|(id, name)| {
         let ident = format_ident!("{}", name);
         let doc = format!("`{}`", plan.graph.render(*id, &HashMap::default()));
@@ -168,6 +168,10 @@ fn derived_parameters_item(plan: &Plan) -> TokenStream {
         let ident = format_ident!("{}", name);
         let value = writer.expression(*id, Precedence::Additive).0;
         quote! { #ident: #value, }
+    });
+    let maps = derived.fields.iter().map(|(_, name)| {
+        let ident = format_ident!("{}", name);
+        quote! { #ident: f(self.#ident), }
     });
     quote! {
         /// The parameters with their parameter-only sub-expressions computed once.
@@ -185,13 +189,26 @@ fn derived_parameters_item(plan: &Plan) -> TokenStream {
                 DerivedParameters { parameters: *parameters, #(#inits)* }
             }
         }
+
+        impl<S: Copy> DerivedParameters<S> {
+            /// The same derived parameters in another scalar type: computed once in `f64` and
+            /// broadcast to every lane of a SIMD type, they are the scalar ones to the bit.
+            pub fn map<T>(&self, mut f: impl FnMut(S) -> T) -> DerivedParameters<T> {
+                DerivedParameters { parameters: self.parameters.map(&mut f), #(#maps)* }
+            }
+        }
     }
 }
 
-/// One generated function: its state reads, constants, bound values and result.
+/// One generated function: its state reads, constants, bound values and result. A function
+/// that takes sines and cosines is emitted twice: `NAME_with_sin_cos`, which forms each pair by
+/// the `sin_cos` it is given (a SIMD caller's lane-by-lane scalar one, say, so that every lane is
+/// the scalar call to the bit), and `NAME`, which passes the scalar type's own `simd_sin_cos`.
 fn function_item(plan: &Plan, function: &FunctionPlan) -> TokenStream {
     let count = Literal::usize_unsuffixed(plan.equations.coordinates.len());
-    let writer = Writer { graph: &plan.graph, listing: &function.listing, hoisted: Some(&plan.derived.by_operation) };
+    let takes_sin_cos = function.listing.statements.iter().any(|s| matches!(s, Statement::SinCos { .. }));
+    let writer =
+        Writer { graph: &plan.graph, listing: &function.listing, hoisted: Some(&plan.derived.by_operation), sin_cos_argument: takes_sin_cos };
     let (reads, read) = state_reads(plan, &function.listing);
     let statements = writer.statements();
     let (result_type, result) = result(&writer, function, plan.equations.coordinates.len());
@@ -202,18 +219,44 @@ fn function_item(plan: &Plan, function: &FunctionPlan) -> TokenStream {
     let qd = argument("qd", read.velocities);
     let qdd = argument("qdd", read.accelerations);
     let mut arguments = vec![quote! { #d: &DerivedParameters<S> }, quote! { #inputs: &Inputs<S> }, quote! { #q: &nalgebra::SVector<S, #count> }];
+    let mut passed = vec![quote! { #d }, quote! { #inputs }, quote! { #q }];
     if function.order >= Order::Velocities {
         arguments.push(quote! { #qd: &nalgebra::SVector<S, #count> });
+        passed.push(quote! { #qd });
     }
     if function.order >= Order::Accelerations {
         arguments.push(quote! { #qdd: &nalgebra::SVector<S, #count> });
+        passed.push(quote! { #qdd });
     }
     let name = format_ident!("{}", function.name);
     let doc = function.doc;
+    if !takes_sin_cos {
+        return quote! {
+            #[doc = #doc]
+            #[inline]
+            pub fn #name<S: SimdRealField + Copy>(#(#arguments),*) -> #result_type {
+                #(#reads)*
+                #(#statements)*
+                #result
+            }
+        };
+    }
+    let with = format_ident!("{}_with_sin_cos", function.name);
+    let with_doc = format!(
+        "[`{}`] with every sine and cosine formed by `sin_cos` (argument in rad; it returns the sine, then the cosine): \
+         the same operations in the same order otherwise.",
+        function.name
+    );
     quote! {
         #[doc = #doc]
         #[inline]
         pub fn #name<S: SimdRealField + Copy>(#(#arguments),*) -> #result_type {
+            #with(#(#passed,)* <S as SimdComplexField>::simd_sin_cos)
+        }
+
+        #[doc = #with_doc]
+        #[inline]
+        pub fn #with<S: SimdRealField + Copy>(#(#arguments,)* sin_cos: impl Fn(S) -> (S, S)) -> #result_type {
             #(#reads)*
             #(#statements)*
             #result
@@ -310,6 +353,9 @@ struct Writer<'w> {
     /// The derived parameters' fields (`None` inside their constructor, where parameters are
     /// read from `d` directly).
     hoisted: Option<&'w BTreeMap<OpId, String>>,
+    /// Whether sines and cosines come from the function's `sin_cos` argument (else from the
+    /// scalar type's `simd_sin_cos`).
+    sin_cos_argument: bool,
 }
 
 impl Writer<'_> {
@@ -336,7 +382,11 @@ impl Writer<'_> {
                 Statement::SinCos { argument, sine, cosine } => {
                     let (s, c) = (format_ident!("{}", sine.1), format_ident!("{}", cosine.1));
                     let argument = self.expression(*argument, Precedence::Atom).0;
-                    quote! { let (#s, #c) = #argument.simd_sin_cos(); }
+                    if self.sin_cos_argument {
+                        quote! { let (#s, #c) = sin_cos(#argument); }
+                    } else {
+                        quote! { let (#s, #c) = #argument.simd_sin_cos(); }
+                    }
                 }
             });
         }

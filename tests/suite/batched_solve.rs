@@ -1,0 +1,175 @@
+//! The batched solve against the scalar one: `Machine::solve_batch` gives, state by state, what
+//! `Machine::solve` gives, to the bit (forces) and exactly (errors), on both platform kinds,
+//! levelled, commanded and held, under every load model, for batches of any length (not only
+//! multiples of the lane count) in which some states are refused; and the generated dynamics on
+//! SIMD lanes with the scalar sine and cosine are the scalar calls to the bit.
+//!
+//! Bit for bit is checked through `{:?}`, which prints every f64 in its shortest round-trip form
+//! (two numbers print alike exactly when their bits are equal; none here is NaN), so that a
+//! force of −0 against +0 or one ulp apart is a failure.
+
+use crate::documented_ranges;
+
+use ::gangway::generated::gangway;
+use ::gangway::machine::{PlatformKind, LANES};
+use ::gangway::{DeckMotion, LoadModel, Machine, Parameters, PlatformCommand, SolveError, State, Trajectory};
+use nalgebra::{SVector, SimdComplexField};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use simba::simd::{SimdValue, WideF64x4};
+
+/// What the batch gave against what the scalar solve gives, for every state and load model, and
+/// what the batches held: (states solved, states refused, refused for a leg's stroke, batches
+/// with both, batches whose length is not a multiple of the lane count).
+fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize; 5]) -> Result<(), TestCaseError> {
+    for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
+        let batched = machine.solve_batch(states, load);
+        prop_assert_eq!(batched.len(), states.len());
+        let (mut solved, mut refused) = (0, 0);
+        for (k, (state, got)) in states.iter().zip(&batched).enumerate() {
+            let expected = machine.solve(state, load);
+            prop_assert_eq!(format!("{got:?}"), format!("{expected:?}"), "state {} of {} under {}", k, states.len(), load.name());
+            match got {
+                Ok(_) => solved += 1,
+                Err(e) => {
+                    refused += 1;
+                    tally[2] += usize::from(matches!(e, SolveError::LegOutOfStroke { .. }));
+                }
+            }
+        }
+        tally[0] += solved;
+        tally[1] += refused;
+        tally[3] += usize::from(solved > 0 && refused > 0);
+        tally[4] += usize::from(states.len() % LANES != 0);
+    }
+    Ok(())
+}
+
+/// States every solve refuses before the platform's legs or inside the gangway, one of each
+/// kind: an input that is not finite, the person off the gangway, a negative mass, a rate so
+/// large that the gangway's generalized forces overflow, and the luffing cylinder at its dead
+/// point (α = −σ).
+fn refused_states(machine: &Machine, good: &State) -> Vec<State> {
+    let mut states = Vec::new();
+    let mut s = *good;
+    s.deck.rate[2] = f64::NAN;
+    states.push(s);
+    let mut s = *good;
+    s.gangway.l_pp.value = s.gangway.l5.value + 0.5;
+    states.push(s);
+    let mut s = *good;
+    s.gangway.m_pp = -1.0;
+    states.push(s);
+    let mut s = *good;
+    s.gangway.gamma.rate = 1e200;
+    states.push(s);
+    let mut s = *good;
+    s.gangway.alpha = Trajectory::at_rest(-machine.parameters().gangway.sigma);
+    states.push(s);
+    states
+}
+
+/// Random batches of 1 to 23 states (`strategy`), with the refused states of
+/// [`refused_states`] put in at random places, solved batched and one by one.
+fn batches_agree(machine: &Machine, strategy: impl Strategy<Value = Vec<(State, Vec<usize>)>>, cases: u32) -> [usize; 5] {
+    let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
+    let tally = std::cell::RefCell::new([0; 5]);
+    runner
+        .run(&strategy, |batch| {
+            let mut states: Vec<State> = batch.iter().map(|(s, _)| *s).collect();
+            let refused = refused_states(machine, &states[0]);
+            for (k, (_, places)) in batch.iter().enumerate().take(2) {
+                // Two of the refused states at random places in this batch.
+                let extra = refused[(k + places.len()) % refused.len()];
+                let at = places.first().map_or(0, |&p| p % (states.len() + 1));
+                states.insert(at, extra);
+            }
+            agree_state_by_state(machine, &states, &mut tally.borrow_mut())
+        })
+        .expect("the batched solve is the scalar solve state by state");
+    tally.into_inner()
+}
+
+/// A state of `deck_and_platform` with a gangway in docs/model.md's ranges, and where to put
+/// refused states in its batch.
+fn state_in(deck_and_platform: impl Strategy<Value = (DeckMotion, PlatformCommand)>, p: &Parameters) -> impl Strategy<Value = (State, Vec<usize>)> {
+    (deck_and_platform, documented_ranges::gangway(p), any::<f64>(), proptest::collection::vec(0usize..64, 0..2))
+        .prop_map(|((deck, platform), gangway, t, places)| (State { t: t % 1e3, deck, platform, gangway }, places))
+}
+
+/// The tally's five counts each came often enough for the test to test each case.
+fn assert_every_case_came(tally: [usize; 5]) {
+    let [solved, refused, out_of_stroke, mixed, ragged] = tally;
+    assert!(solved > 200 && refused > 100 && out_of_stroke > 20 && mixed > 20 && ragged > 20, "solved {solved}, refused {refused} ({out_of_stroke} out of stroke), {mixed} mixed and {ragged} ragged batches: the test tests little");
+}
+
+#[test]
+fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_3upu_up() {
+    // Levelled and commanded at heights across the strokes on a deck at sea, under every load
+    // model: each state's forces to the bit, each refused state's error exactly (a leg out of
+    // its stroke names the same leg and length), the other states of its batch still solved.
+    let machine = Machine::new(Parameters::default());
+    let states = state_in(documented_ranges::three_legs_on_deck(documented_ranges::ACROSS_THE_3UPU_UP_STROKES), machine.parameters());
+    let tally = batches_agree(&machine, proptest::collection::vec(states, 1..24), 64);
+    assert_every_case_came(tally);
+}
+
+#[test]
+fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_hexapod() {
+    // The same on the hexapod: levelled, commanded in six coordinates, and holding T still in
+    // the world.
+    let machine = Machine::new(Parameters { platform_kind: PlatformKind::Hexapod, ..Parameters::default() });
+    let states = state_in(documented_ranges::hexapod_on_deck(documented_ranges::ACROSS_THE_HEXAPOD_STROKES, 0.05, 0.2), machine.parameters());
+    let tally = batches_agree(&machine, proptest::collection::vec(states, 1..24), 64);
+    assert_every_case_came(tally);
+}
+
+#[test]
+fn an_empty_batch_solves_to_nothing() {
+    // No state, no result (and no lane evaluated on padding alone).
+    assert!(Machine::new(Parameters::default()).solve_batch(&[], LoadModel::Full).is_empty());
+}
+
+#[test]
+fn generated_dynamics_on_lanes_with_the_scalar_sine_are_the_scalar_calls_to_the_bit() {
+    // inverse_dynamics_with_sin_cos on four WideF64x4 lanes, the sines and cosines lane by lane
+    // by f64's own, against the scalar inverse_dynamics of each lane's state: every generalized
+    // force equal in its bits, on random states far from the documented ranges too.
+    let p = gangway::Parameters::default();
+    let scalar_d = gangway::DerivedParameters::new(&p);
+    let d = scalar_d.map(WideF64x4::splat);
+    let mut runner = TestRunner::new(Config { cases: 256, failure_persistence: None, ..Config::default() });
+    let number = || -10.0..10.0f64;
+    let vectors = proptest::array::uniform4((proptest::array::uniform10(number()), proptest::array::uniform10(number()), proptest::array::uniform10(number()), proptest::array::uniform4(number())));
+    runner
+        .run(&vectors, |lanes| {
+            let wide = |f: &dyn Fn(usize) -> f64| WideF64x4::from([f(0), f(1), f(2), f(3)]);
+            let q = SVector::<WideF64x4, 10>::from_fn(|i, _| wide(&|k| lanes[k].0[i]));
+            let qd = SVector::<WideF64x4, 10>::from_fn(|i, _| wide(&|k| lanes[k].1[i]));
+            let qdd = SVector::<WideF64x4, 10>::from_fn(|i, _| wide(&|k| lanes[k].2[i]));
+            let inputs = gangway::Inputs {
+                gravity_x: wide(&|k| lanes[k].3[0]),
+                gravity_y: wide(&|k| lanes[k].3[1]),
+                gravity_z: wide(&|k| lanes[k].3[2]),
+                m_pp: wide(&|k| lanes[k].3[3].abs() * 20.0),
+            };
+            let by_lane = |x: WideF64x4| {
+                let (mut s, mut c) = (x, x);
+                for k in 0..4 {
+                    let (sk, ck) = x.extract(k).simd_sin_cos();
+                    s.replace(k, sk);
+                    c.replace(k, ck);
+                }
+                (s, c)
+            };
+            let batched = gangway::inverse_dynamics_with_sin_cos(&d, &inputs, &q, &qd, &qdd, by_lane);
+            for (k, lane) in lanes.iter().enumerate() {
+                let scalar = gangway::inverse_dynamics(&scalar_d, &inputs.map(|x| x.extract(k)), &lane.0.into(), &lane.1.into(), &lane.2.into());
+                for i in 0..10 {
+                    prop_assert_eq!(batched[i].extract(k).to_bits(), scalar[i].to_bits(), "lane {} force {}", k, i);
+                }
+            }
+            Ok(())
+        })
+        .expect("every lane is its scalar call to the bit");
+}
