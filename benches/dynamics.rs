@@ -39,5 +39,56 @@ fn four_lanes(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, moving_base, four_lanes);
+/// Four states in one call, with each lane's sine and cosine by f64's own (the batched solve's
+/// form: every lane the scalar call to the bit), beside the scalar call of the same four states
+/// in the same run. Criterion's throughput is four elements, so its `elem/s` is states per second.
+fn four_lanes_bit_identical(c: &mut Criterion) {
+    use criterion::Throughput;
+    use nalgebra::SimdComplexField;
+    use simba::simd::{SimdValue, WideF64x4};
+    let scalar_d = gangway::DerivedParameters::new(&gangway::Parameters::default());
+    let d = scalar_d.map(WideF64x4::splat);
+    let factors = [1.0, 1.01, 0.99, 1.02];
+    let lanes = |x: f64| WideF64x4::from(factors.map(|f| f * x));
+    let (q0, qd0, qdd0) = (
+        [0.3, 0.2, 2.1, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.1, -0.05, 0.2, 0.8, 0.3, -0.2, 0.5, 0.04, -0.03, 0.02],
+        [0.2, 0.1, -0.3, 0.1, 0.5, 0.2, -0.4, 0.1, 0.05, -0.02],
+    );
+    let inputs = gangway::Inputs { gravity_x: lanes(0.3), gravity_y: lanes(-0.2), gravity_z: lanes(-9.8), m_pp: lanes(80.0) };
+    let (q, qd, qdd) = (SVector::from(q0.map(lanes)), SVector::from(qd0.map(lanes)), SVector::from(qdd0.map(lanes)));
+    let by_lane = |x: WideF64x4| {
+        let (mut s, mut c) = (x, x);
+        for k in 0..4 {
+            let (sk, ck) = x.extract(k).simd_sin_cos();
+            s.replace(k, sk);
+            c.replace(k, ck);
+        }
+        (s, c)
+    };
+    let scalar: Vec<_> = (0..4)
+        .map(|k| {
+            let f = factors[k];
+            (inputs.map(|x| x.extract(k)), SVector::<f64, 10>::from(q0.map(|x| f * x)), SVector::<f64, 10>::from(qd0.map(|x| f * x)), SVector::<f64, 10>::from(qdd0.map(|x| f * x)))
+        })
+        .collect();
+    let mut group = c.benchmark_group("inverse_dynamics per state");
+    group.throughput(Throughput::Elements(4));
+    group.bench_function("scalar, four calls", |b| {
+        b.iter(|| {
+            for (inputs, q, qd, qdd) in black_box(&scalar) {
+                black_box(gangway::inverse_dynamics(black_box(&scalar_d), inputs, q, qd, qdd));
+            }
+        })
+    });
+    group.bench_function("four lanes, sine and cosine by lane (bit-identical)", |b| {
+        b.iter(|| gangway::inverse_dynamics_with_sin_cos(black_box(&d), black_box(&inputs), black_box(&q), black_box(&qd), black_box(&qdd), by_lane))
+    });
+    group.bench_function("four lanes, vectorised sine and cosine (not bit-identical)", |b| {
+        b.iter(|| gangway::inverse_dynamics(black_box(&d), black_box(&inputs), black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, moving_base, four_lanes, four_lanes_bit_identical);
 criterion_main!(benches);

@@ -69,5 +69,42 @@ fn solve(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, solve);
+/// 1024 different states (a sea state's slow sinusoids, the legs within their strokes) solved
+/// one by one and as one batch, in the same run: criterion's `elem/s` is states per second.
+fn batch(c: &mut Criterion) {
+    let states: Vec<State> = (0..1024)
+        .map(|k| {
+            let t = k as f64 * 0.05;
+            let mut s = state();
+            s.t = t;
+            s.deck.pose = [0.3 * t.sin(), 0.1 * t.cos(), 0.8 * (0.5 * t).sin(), 0.05 * (0.7 * t).sin(), 0.03 * (0.9 * t).cos(), 0.2];
+            s.gangway.gamma.value = 0.3 + 0.1 * t.sin();
+            s.gangway.l_pp.value = 1.0 + 0.5 * (0.3 * t).sin();
+            s
+        })
+        .collect();
+    let three = Machine::new(Parameters::default());
+    let hexapod = Machine::new(Parameters { platform_kind: PlatformKind::Hexapod, h0: 1.2, leg_min: 0.40, leg_max: 2.05, ..Parameters::default() });
+    // Holding T still, the hexapod follows half the sea's motion within its strokes.
+    let held: Vec<State> = states
+        .iter()
+        .map(|s| State { platform: PlatformCommand::Hold, deck: DeckMotion { pose: s.deck.pose.map(|x| 0.5 * x), ..s.deck }, ..*s })
+        .collect();
+    for (name, machine, states) in [("3UPU/UP levelled", &three, &states), ("hexapod held", &hexapod, &held)] {
+        assert!(machine.solve_batch(states, LoadModel::Full).iter().all(Result::is_ok), "every state solvable");
+        let mut group = c.benchmark_group(format!("solve per state, {name}"));
+        group.throughput(Throughput::Elements(states.len() as u64));
+        group.bench_function("scalar, one by one", |b| {
+            b.iter(|| {
+                for s in black_box(states) {
+                    black_box(machine.solve(s, LoadModel::Full).expect("solvable"));
+                }
+            })
+        });
+        group.bench_function("solve_batch of 1024", |b| b.iter(|| machine.solve_batch(black_box(states), LoadModel::Full)));
+        group.finish();
+    }
+}
+
+criterion_group!(benches, solve, batch);
 criterion_main!(benches);

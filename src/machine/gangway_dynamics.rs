@@ -167,23 +167,24 @@ impl GangwayDynamics {
     /// the bit. The sines and cosines are formed lane by lane by the scalar function; every other
     /// operation runs on the lanes.
     pub fn forces_on_lanes(&self, lanes: [Lane; LANES]) -> [Result<GangwayForces, GangwayError>; LANES] {
-        let states = lanes.map(|(state, base, gravity)| (generalized_state(state, base), inputs(state, gravity)));
-        let wide = |f: &dyn Fn(usize) -> f64| WideF64x4::from([f(0), f(1), f(2), f(3)]);
-        let vector = |part: usize| {
-            SVector::<WideF64x4, 10>::from_fn(|i, _| {
-                wide(&|lane| {
-                    let (q, qd, qdd) = &states[lane].0;
-                    [q, qd, qdd][part][i]
-                })
-            })
-        };
-        let (q, qd, qdd) = (vector(0), vector(1), vector(2));
-        let on_lanes = model::Inputs {
-            gravity_x: wide(&|lane| states[lane].1.gravity_x),
-            gravity_y: wide(&|lane| states[lane].1.gravity_y),
-            gravity_z: wide(&|lane| states[lane].1.gravity_z),
-            m_pp: wide(&|lane| states[lane].1.m_pp),
-        };
+        // Each coordinate's lanes side by side (structure of arrays), then as SIMD vectors.
+        let mut coordinates = [[[0.0; LANES]; 10]; 3];
+        let mut given = [[0.0; LANES]; 4];
+        for (lane, (state, base, gravity)) in lanes.iter().enumerate() {
+            let (q, qd, qdd) = generalized_state(state, base);
+            for (part, vector) in [q, qd, qdd].iter().enumerate() {
+                for (i, x) in vector.iter().enumerate() {
+                    coordinates[part][i][lane] = *x;
+                }
+            }
+            let g = inputs(state, gravity);
+            for (k, x) in [g.gravity_x, g.gravity_y, g.gravity_z, g.m_pp].into_iter().enumerate() {
+                given[k][lane] = x;
+            }
+        }
+        let [q, qd, qdd] = coordinates.map(|part| SVector::<WideF64x4, 10>::from(part.map(WideF64x4::from)));
+        let [gravity_x, gravity_y, gravity_z, m_pp] = given.map(WideF64x4::from);
+        let on_lanes = model::Inputs { gravity_x, gravity_y, gravity_z, m_pp };
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sin_cos_by_lane);
         std::array::from_fn(|lane| self.forces_of(lanes[lane].0, &generalized.map(|x| x.extract(lane))))
     }
