@@ -90,5 +90,41 @@ fn four_lanes_bit_identical(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, moving_base, four_lanes, four_lanes_bit_identical);
+/// The library's typed wrapper, as the solve calls it: GangwayDynamics::forces on four states
+/// against forces_on_lanes on the same four (gathering the lanes, the dynamics, the checks).
+fn typed_wrapper(c: &mut Criterion) {
+    use criterion::Throughput;
+    use ::gangway::machine::{GangwayDynamics, GangwayParameters, GangwayState};
+    use ::gangway::math::FrameMotion;
+    use nalgebra::Vector3;
+    let dynamics = GangwayDynamics::new(GangwayParameters::default());
+    let states: Vec<GangwayState> = (0..4)
+        .map(|k| {
+            let f = 1.0 + 0.01 * k as f64;
+            GangwayState { gamma: [0.3 * f, 0.1, 0.2].into(), alpha: [0.2 * f, -0.05, 0.1].into(), l5: [2.1, 0.2, -0.3].into(), l_pp: [1.0 * f, 0.8, 0.1].into(), m_pp: 80.0 }
+        })
+        .collect();
+    let base = FrameMotion {
+        velocity: Vector3::new(0.3, -0.2, 0.5),
+        angular_velocity: Vector3::new(0.04, -0.03, 0.02),
+        acceleration: Vector3::new(0.5, 0.2, -0.4),
+        angular_acceleration: Vector3::new(0.1, 0.05, -0.02),
+    };
+    let gravity = Vector3::new(0.3, -0.2, -9.8);
+    let mut group = c.benchmark_group("GangwayDynamics per state");
+    group.throughput(Throughput::Elements(4));
+    group.bench_function("forces, four calls", |b| {
+        b.iter(|| {
+            for s in black_box(&states) {
+                black_box(dynamics.forces(s, &base, &gravity).expect("finite"));
+            }
+        })
+    });
+    group.bench_function("forces_on_lanes, one call", |b| {
+        b.iter(|| dynamics.forces_on_lanes(std::array::from_fn(|k| (&black_box(&states)[k], &base, &gravity))))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, moving_base, four_lanes, four_lanes_bit_identical, typed_wrapper);
 criterion_main!(benches);

@@ -394,30 +394,41 @@ impl Machine {
     ///
     /// [`LANES`]: super::gangway_dynamics::LANES
     pub fn solve_batch(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
-        let stances: Vec<Result<Stance, SolveError>> =
-            states.iter().map(|state| self.stance(state, &state.deck.rotation(), None)).collect();
-        let reached: Vec<usize> = (0..states.len()).filter(|&k| stances[k].is_ok()).collect();
-        let mut gangway: Vec<Option<Result<GangwayForces, GangwayError>>> = vec![None; states.len()];
-        for group in reached.chunks(LANES) {
-            let lane = |j: usize| {
-                let k = if j < group.len() { group[j] } else { group[0] };
-                let stance = stances[k].as_ref().expect("only states that reached the gangway are grouped");
-                (&states[k].gangway, &stance.base, &stance.gravity)
-            };
-            let results = self.dynamics.forces_on_lanes(std::array::from_fn(lane));
-            for (&k, result) in group.iter().zip(results) {
-                gangway[k] = Some(result);
+        let mut results = Vec::with_capacity(states.len());
+        // Up to LANES states that reached the gangway, with their index: formed, evaluated and
+        // finished four at a time, so that their stances stay in the cache.
+        let mut pending: Vec<(usize, Stance)> = Vec::with_capacity(LANES);
+        for (k, state) in states.iter().enumerate() {
+            match self.stance(state, &state.deck.rotation(), None) {
+                Ok(stance) => {
+                    // A stand-in, replaced by the state's result when its group is finished.
+                    results.push(Err(SolveError::DeckInverted));
+                    pending.push((k, stance));
+                    if pending.len() == LANES {
+                        self.finish_on_lanes(states, load, &mut pending, &mut results);
+                    }
+                }
+                Err(e) => results.push(Err(e)),
             }
         }
-        stances
-            .into_iter()
-            .zip(gangway)
-            .zip(states)
-            .map(|((stance, gangway), state)| {
-                let stance = stance?;
-                self.finish(state, load, &stance, gangway.expect("every state that reached the gangway was evaluated"))
-            })
-            .collect()
+        if !pending.is_empty() {
+            self.finish_on_lanes(states, load, &mut pending, &mut results);
+        }
+        results
+    }
+
+    /// The gangway's dynamics of the `pending` states on lanes (a group of fewer than [`LANES`]
+    /// padded with its first state, whose extra results are dropped), then each state finished
+    /// into its place in `results`; `pending` is left empty.
+    fn finish_on_lanes(&self, states: &[State], load: LoadModel, pending: &mut Vec<(usize, Stance)>, results: &mut [Result<Forces, SolveError>]) {
+        let lane = |j: usize| {
+            let (k, stance) = &pending[if j < pending.len() { j } else { 0 }];
+            (&states[*k].gangway, &stance.base, &stance.gravity)
+        };
+        let gangway = self.dynamics.forces_on_lanes(std::array::from_fn(lane));
+        for ((k, stance), forces) in pending.drain(..).zip(gangway) {
+            results[k] = self.finish(&states[k], load, &stance, forces);
+        }
     }
 
     /// The state's platform solved up to the gangway: ranges and coordinates checked, the pose
