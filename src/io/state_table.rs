@@ -174,7 +174,7 @@ impl Layout {
         for (slot, position) in self.positions.iter().enumerate() {
             if let Some(k) = position {
                 let bytes = record.get(*k).unwrap_or(b"");
-                let field = std::str::from_utf8(bytes).map(str::trim).map_err(|_| bad(slot, "not UTF-8 text".to_owned()))?;
+                let field = field_text(bytes).ok_or_else(|| bad(slot, "not UTF-8 text".to_owned()))?;
                 let x: f64 = field.parse().map_err(|_| bad(slot, format!("malformed number `{field}`")))?;
                 if !x.is_finite() {
                     return Err(bad(slot, format!("non-finite value `{field}`")));
@@ -212,6 +212,22 @@ impl Layout {
     }
 }
 
+/// A field's text without the whitespace around it (`str::trim`), or `None` when it is not UTF-8.
+/// A number's text is ASCII: that case is trimmed on the bytes and needs no UTF-8 decoding (the
+/// two took a fifth of the reading thread's instructions in `gangway solve`); any other text
+/// goes through `str::from_utf8` and `str::trim`, so every field reads as before.
+fn field_text(bytes: &[u8]) -> Option<&str> {
+    if bytes.is_ascii() {
+        // `char::is_whitespace` of an ASCII byte is `str::trim`'s test for it.
+        let space = |b: &u8| (*b as char).is_whitespace();
+        let start = bytes.iter().position(|b| !space(b)).unwrap_or(bytes.len());
+        let end = bytes.iter().rposition(|b| !space(b)).map_or(start, |k| k + 1);
+        // SAFETY: ASCII bytes are UTF-8 text.
+        return Some(unsafe { std::str::from_utf8_unchecked(&bytes[start..end]) });
+    }
+    std::str::from_utf8(bytes).ok().map(str::trim)
+}
+
 /// Positions in the hexapod's [`input_columns_of`]: `t`, `m_pp`, then the ship's six coordinates
 /// and `h a b gamma alpha l5 l_pp`, then `tx ty c`, each with `_d` and `_dd`.
 const T: usize = 0;
@@ -239,10 +255,10 @@ const BATCH_ROWS: usize = 1024;
 /// Batches in flight between the two threads: memory stays flat in the row count.
 const BATCHES_IN_FLIGHT: usize = 4;
 
-/// What the reading thread hands over: parsed states with their line and row, or the error
-/// that stopped it.
+/// What the reading thread hands over: parsed states with the line and row of each, or the
+/// error that stopped it.
 enum Batch {
-    States(Vec<(State, u64, u64)>),
+    States { states: Vec<State>, places: Vec<(u64, u64)> },
     Failed(TableError),
 }
 
@@ -251,31 +267,38 @@ enum Batch {
 fn read_batches(reader: &mut csv::Reader<impl Read>, layout: &Layout, file: &str, h0: f64, sender: &SyncSender<Batch>) {
     let mut record = csv::ByteRecord::new();
     let mut rows = 0;
-    let mut batch = Vec::with_capacity(BATCH_ROWS);
+    let new_batch = || (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS));
+    let (mut states, mut places) = new_batch();
     loop {
         let parsed = match reader.read_byte_record(&mut record) {
             Ok(false) => break,
             Ok(true) => {
                 rows += 1;
                 let line = record.position().map_or(0, |p| p.line());
-                layout.state(file, &record, h0, rows).map(|state| (state, line, rows))
+                layout.state(file, &record, h0, rows).map(|state| (state, (line, rows)))
             }
             Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
         };
         match parsed {
-            Ok(item) => batch.push(item),
+            Ok((state, place)) => {
+                states.push(state);
+                places.push(place);
+            }
             Err(error) => {
                 // The rows before the bad one are solved first, so an earlier failure wins.
-                let _ = sender.send(Batch::States(std::mem::take(&mut batch)));
+                let _ = sender.send(Batch::States { states, places });
                 let _ = sender.send(Batch::Failed(error));
                 return;
             }
         }
-        if batch.len() == BATCH_ROWS && sender.send(Batch::States(std::mem::replace(&mut batch, Vec::with_capacity(BATCH_ROWS)))).is_err() {
-            return; // the solving side stopped
+        if states.len() == BATCH_ROWS {
+            let (full, full_places) = (std::mem::replace(&mut states, Vec::with_capacity(BATCH_ROWS)), std::mem::replace(&mut places, Vec::with_capacity(BATCH_ROWS)));
+            if sender.send(Batch::States { states: full, places: full_places }).is_err() {
+                return; // the solving side stopped
+            }
         }
     }
-    let _ = sender.send(Batch::States(batch));
+    let _ = sender.send(Batch::States { states, places });
 }
 
 /// Solves every row of `input` into `output`, streaming; returns the number of rows.
@@ -321,16 +344,13 @@ pub fn solve_stream_with(
         scope.spawn(move || read_batches(&mut reader, &layout, file, h0, &sender));
         let mut rows = NumberRows::new(columns.len());
         let mut solved = 0;
-        let mut states = Vec::with_capacity(BATCH_ROWS);
         for batch in receiver {
             match batch {
-                Batch::States(batch) => {
+                Batch::States { states, places } => {
                     // The rows are independent: solved together (the gangway's dynamics on SIMD
                     // lanes), each row's result that of its own solve; written in order up to
                     // the first that fails.
-                    states.clear();
-                    states.extend(batch.iter().map(|(state, _, _)| *state));
-                    for (result, &(_, line, row)) in machine.solve_batch(&states, load).into_iter().zip(&batch) {
+                    for (result, &(line, row)) in machine.solve_batch(&states, load).into_iter().zip(&places) {
                         let forces = result.map_err(|source| TableError::Unsolvable { file: file.to_owned(), line, row, source })?;
                         write_forces(output, &forces, &mut rows).map_err(io)?;
                         solved = row;
@@ -436,6 +456,16 @@ pub fn solve_file_with(machine: &Machine, load: LoadModel, platform: PlatformSou
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_fields_text_is_trimmed_as_str_trim_trims_it() {
+        // Every ASCII whitespace that `str::trim` removes (vertical tab and form feed too), and
+        // non-ASCII text through the same `str::trim` (a no-break space is whitespace there).
+        for text in ["1.5", " 1.5 ", "\t\x0b\x0c\r\n1e3\x0b", "   ", "", "\u{a0}2\u{a0}", "é", " -0 "] {
+            assert_eq!(field_text(text.as_bytes()), Some(text.trim()), "{text:?}");
+        }
+        assert_eq!(field_text(b"1\xff"), None);
+    }
 
     #[test]
     fn column_slots_follow_the_order_of_input_columns() {
