@@ -392,6 +392,22 @@ impl Machine {
     /// fewer is padded with a copy of its first state, whose extra results are dropped); the
     /// load and the leg forces follow state by state.
     ///
+    /// ```
+    /// use gangway::{GangwayState, LoadModel, Machine, Parameters, SolveError, State, Trajectory};
+    ///
+    /// let machine = Machine::new(Parameters::default());
+    /// let gangway = GangwayState { l5: Trajectory::at_rest(2.2), l_pp: Trajectory::at_rest(1.0), m_pp: 80.0, ..Default::default() };
+    /// // Seven states (not a multiple of the lane count); the third with the platform at 0.9 m,
+    /// // where its legs are beyond their strokes.
+    /// let mut states: Vec<State> = (0..7).map(|k| State::still(0.6 + 0.02 * k as f64, gangway)).collect();
+    /// states[2] = State::still(0.9, gangway);
+    /// let results = machine.solve_batch(&states, LoadModel::Full);
+    /// assert!(matches!(results[2], Err(SolveError::LegOutOfStroke { leg: 1, .. })));
+    /// for (state, result) in states.iter().zip(&results) {
+    ///     assert_eq!(*result, machine.solve(state, LoadModel::Full));
+    /// }
+    /// ```
+    ///
     /// [`LANES`]: super::gangway_dynamics::LANES
     pub fn solve_batch(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
         let mut results = Vec::with_capacity(states.len());
