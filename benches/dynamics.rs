@@ -39,5 +39,92 @@ fn four_lanes(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, moving_base, four_lanes);
+/// Four states in one call, with each lane's sine and cosine by f64's own (the batched solve's
+/// form: every lane the scalar call to the bit), beside the scalar call of the same four states
+/// in the same run. Criterion's throughput is four elements, so its `elem/s` is states per second.
+fn four_lanes_bit_identical(c: &mut Criterion) {
+    use criterion::Throughput;
+    use nalgebra::SimdComplexField;
+    use simba::simd::{SimdValue, WideF64x4};
+    let scalar_d = gangway::DerivedParameters::new(&gangway::Parameters::default());
+    let d = scalar_d.map(WideF64x4::splat);
+    let factors = [1.0, 1.01, 0.99, 1.02];
+    let lanes = |x: f64| WideF64x4::from(factors.map(|f| f * x));
+    let (q0, qd0, qdd0) = (
+        [0.3, 0.2, 2.1, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.1, -0.05, 0.2, 0.8, 0.3, -0.2, 0.5, 0.04, -0.03, 0.02],
+        [0.2, 0.1, -0.3, 0.1, 0.5, 0.2, -0.4, 0.1, 0.05, -0.02],
+    );
+    let inputs = gangway::Inputs { gravity_x: lanes(0.3), gravity_y: lanes(-0.2), gravity_z: lanes(-9.8), m_pp: lanes(80.0) };
+    let (q, qd, qdd) = (SVector::from(q0.map(lanes)), SVector::from(qd0.map(lanes)), SVector::from(qdd0.map(lanes)));
+    let by_lane = |x: WideF64x4| {
+        let (mut s, mut c) = (x, x);
+        for k in 0..4 {
+            let (sk, ck) = x.extract(k).simd_sin_cos();
+            s.replace(k, sk);
+            c.replace(k, ck);
+        }
+        (s, c)
+    };
+    let scalar: Vec<_> = (0..4)
+        .map(|k| {
+            let f = factors[k];
+            (inputs.map(|x| x.extract(k)), SVector::<f64, 10>::from(q0.map(|x| f * x)), SVector::<f64, 10>::from(qd0.map(|x| f * x)), SVector::<f64, 10>::from(qdd0.map(|x| f * x)))
+        })
+        .collect();
+    let mut group = c.benchmark_group("inverse_dynamics per state");
+    group.throughput(Throughput::Elements(4));
+    group.bench_function("scalar, four calls", |b| {
+        b.iter(|| {
+            for (inputs, q, qd, qdd) in black_box(&scalar) {
+                black_box(gangway::inverse_dynamics(black_box(&scalar_d), inputs, q, qd, qdd));
+            }
+        })
+    });
+    group.bench_function("four lanes, sine and cosine by lane (bit-identical)", |b| {
+        b.iter(|| gangway::inverse_dynamics_with_sin_cos(black_box(&d), black_box(&inputs), black_box(&q), black_box(&qd), black_box(&qdd), by_lane))
+    });
+    group.bench_function("four lanes, vectorised sine and cosine (not bit-identical)", |b| {
+        b.iter(|| gangway::inverse_dynamics(black_box(&d), black_box(&inputs), black_box(&q), black_box(&qd), black_box(&qdd)))
+    });
+    group.finish();
+}
+
+/// The library's typed wrapper, as the solve calls it: GangwayDynamics::forces on four states
+/// against forces_on_lanes on the same four (gathering the lanes, the dynamics, the checks).
+fn typed_wrapper(c: &mut Criterion) {
+    use criterion::Throughput;
+    use ::gangway::machine::{GangwayDynamics, GangwayParameters, GangwayState};
+    use ::gangway::math::FrameMotion;
+    use nalgebra::Vector3;
+    let dynamics = GangwayDynamics::new(GangwayParameters::default());
+    let states: Vec<GangwayState> = (0..4)
+        .map(|k| {
+            let f = 1.0 + 0.01 * k as f64;
+            GangwayState { gamma: [0.3 * f, 0.1, 0.2].into(), alpha: [0.2 * f, -0.05, 0.1].into(), l5: [2.1, 0.2, -0.3].into(), l_pp: [1.0 * f, 0.8, 0.1].into(), m_pp: 80.0 }
+        })
+        .collect();
+    let base = FrameMotion {
+        velocity: Vector3::new(0.3, -0.2, 0.5),
+        angular_velocity: Vector3::new(0.04, -0.03, 0.02),
+        acceleration: Vector3::new(0.5, 0.2, -0.4),
+        angular_acceleration: Vector3::new(0.1, 0.05, -0.02),
+    };
+    let gravity = Vector3::new(0.3, -0.2, -9.8);
+    let mut group = c.benchmark_group("GangwayDynamics per state");
+    group.throughput(Throughput::Elements(4));
+    group.bench_function("forces, four calls", |b| {
+        b.iter(|| {
+            for s in black_box(&states) {
+                black_box(dynamics.forces(s, &base, &gravity).expect("finite"));
+            }
+        })
+    });
+    group.bench_function("forces_on_lanes, one call", |b| {
+        b.iter(|| dynamics.forces_on_lanes(std::array::from_fn(|k| (&black_box(&states)[k], &base, &gravity))))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, moving_base, four_lanes, four_lanes_bit_identical, typed_wrapper);
 criterion_main!(benches);
