@@ -305,22 +305,37 @@ pub fn solve_columns(
     }
     let mut outputs = vec![Vec::with_capacity(rows); output_columns(kind).len()];
     let mut values = [0.0; INPUT_COUNT];
-    for row in 0..rows {
-        values.fill(0.0);
-        values[H] = machine.parameters().h0;
-        for (slot, position) in layout.positions.iter().enumerate() {
-            if let Some(k) = position {
-                let x = columns[*k][row];
-                if !x.is_finite() {
-                    return Err(ColumnsError::Value { row: row as u64 + 1, column: layout.names[slot].clone(), message: format!("non-finite value `{x}`") });
+    let mut batch = Vec::with_capacity(BATCH_ROWS);
+    // The rows in batches solved together (`Machine::solve_batch`), in order: the first row that
+    // cannot be read or solved stops it (a bad value after a row that cannot be solved is not
+    // the one reported).
+    for first in (0..rows).step_by(BATCH_ROWS) {
+        batch.clear();
+        let mut unreadable = None;
+        'rows: for row in first..rows.min(first + BATCH_ROWS) {
+            values.fill(0.0);
+            values[H] = machine.parameters().h0;
+            for (slot, position) in layout.positions.iter().enumerate() {
+                if let Some(k) = position {
+                    let x = columns[*k][row];
+                    if !x.is_finite() {
+                        unreadable = Some(ColumnsError::Value { row: row as u64 + 1, column: layout.names[slot].clone(), message: format!("non-finite value `{x}`") });
+                        break 'rows;
+                    }
+                    values[slot] = x;
                 }
-                values[slot] = x;
+            }
+            batch.push(layout.state_of(&values));
+        }
+        for (k, solved) in machine.solve_batch(&batch, load).into_iter().enumerate() {
+            let forces = solved.map_err(|source| ColumnsError::Unsolvable { row: (first + k) as u64 + 1, source })?;
+            let (row_values, width) = output_row(&forces);
+            for (output, value) in outputs.iter_mut().zip(&row_values[..width]) {
+                output.push(*value);
             }
         }
-        let forces = machine.solve(&layout.state_of(&values), load).map_err(|source| ColumnsError::Unsolvable { row: row as u64 + 1, source })?;
-        let (row_values, width) = output_row(&forces);
-        for (output, value) in outputs.iter_mut().zip(&row_values[..width]) {
-            output.push(*value);
+        if let Some(error) = unreadable {
+            return Err(error);
         }
     }
     Ok(outputs)

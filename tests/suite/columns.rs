@@ -57,7 +57,8 @@ fn columns_solve_to_the_bits_of_the_same_states_as_a_file() {
     let hexapod = Parameters::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/studies/machines/six-legs.toml")).unwrap();
     for parameters in [Parameters::default(), hexapod] {
         let machine = Machine::new(parameters);
-        let (names, columns) = table(300);
+        // More rows than a batch solved together holds, and not a whole number of batches.
+        let (names, columns) = table(2500);
         for load in [LoadModel::Full, LoadModel::Static] {
             let slices: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
             let solved = solve_columns(&machine, load, PlatformSource::Columns, &names, &slices).unwrap();
@@ -85,8 +86,12 @@ fn columns_follow_the_files_rules_and_name_the_row() {
     columns[8][3] = 9.0; // l5 beyond the telescope's stroke in row 4
     let refused = solve(&names, &columns);
     assert!(refused.starts_with("states: row 4: l5 = 9 m is outside"), "{refused}");
+    // A bad value after a row that cannot be solved: the earlier row is the one reported.
+    columns[8][4] = f64::NAN;
+    assert!(solve(&names, &columns).starts_with("states: row 4: l5 = 9 m"));
     columns[8][3] = f64::NAN;
     assert_eq!(solve(&names, &columns), "states: row 4: column `l5`: non-finite value `NaN`");
+    columns[8][4] = 2.2;
     columns[8][3] = 2.2;
     columns[6].pop();
     assert_eq!(solve(&names, &columns), "states: column `alpha` has 4 values where `t` has 5");
