@@ -198,7 +198,9 @@ struct ScenarioSpec {
     platform: Spanned<PlatformMode>,
     gangway: GangwayMode,
     #[serde(default)]
-    ship: Option<Spanned<ShipSpec>>,
+    // Not Spanned: toml cannot give the span of a table made only by its subtables' headers
+    // (`[[ship.heave]]` without `[ship]`), and refuses such a table when a span is asked for.
+    ship: Option<ShipSpec>,
     #[serde(default)]
     sea: Option<Spanned<SeaSpec>>,
     landing: LandingSpec,
@@ -499,7 +501,7 @@ impl Scenario {
         let load = text.load(&spec.load)?;
         let ship = match (&spec.ship, &spec.sea) {
             (Some(_), Some(sea)) => return Err(text.error(sea.span(), "give the deck's motion as `[ship]` sinusoids or as a `[sea]`, not both".to_owned())),
-            (Some(ship), None) => ShipMotion::Sinusoids(text.ship(ship.get_ref())?),
+            (Some(ship), None) => ShipMotion::Sinusoids(text.ship(ship)?),
             (None, Some(sea)) => ShipMotion::Sea(text.sea(sea.get_ref(), steps, time_step)?),
             (None, None) => ShipMotion::default(),
         };
@@ -615,6 +617,18 @@ m_pp = [10, 40, 70, 100]
 
     fn error(text: &str) -> String {
         Scenario::from_toml("s.toml", text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn sinusoids_written_as_tables_of_their_own_are_the_same_motion() {
+        let tables = GOOD.replace(
+            "[ship]\nheave = [{ amplitude = 0.8, period = 9.0 }]\nroll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 90.0 }]\n",
+            "[[ship.heave]]\namplitude = 0.8\nperiod = 9.0\n\n[[ship.roll]]\namplitude_deg = 3.0\nperiod = 8.0\nphase_deg = 90.0\n",
+        );
+        assert_ne!(tables, GOOD);
+        let (a, b) = (Scenario::from_toml("s.toml", GOOD).unwrap(), Scenario::from_toml("s.toml", &tables).unwrap());
+        let (ShipMotion::Sinusoids(a), ShipMotion::Sinusoids(b)) = (&a.ship, &b.ship) else { panic!("sinusoids") };
+        assert_eq!(a, b);
     }
 
     #[test]
