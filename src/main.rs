@@ -888,7 +888,7 @@ fn vessel_command(action: VesselAction, report: &Report) -> Result<(), Failure> 
                 Some(d) if d.is_finite() && d > 0.0 => WaterDepth::Finite(d),
                 Some(d) => return Err(format!("--water-depth {d}: a depth is positive (m); leave it out for deep water").into()),
             };
-            let text = gangway::machine::read_text_file(&file, gangway::vessel::MAX_VESSEL_BYTES)?;
+            let text = gangway::machine::read_text_file(&file, gangway::vessel::MAX_VESSEL_BYTES).map_err(|e| format!("{}: {e}", file.display()))?;
             let settings = WamitImport { name, ulen, port_starboard_symmetric, reference_point: [point[0], point[1], point[2]], water_depth };
             let (vessel, left_out) = import_wamit(&file.display().to_string(), &text, &settings)?;
             vessel.write(&out)?;

@@ -7,7 +7,7 @@ without any Python work per row, and long calls release the GIL.
 
     import gangway
     machine = gangway.Machine()                       # the default machine (docs/model.md)
-    forces = machine.solve({"gamma": [0.0, 0.1], "alpha": [0.0, 0.0], "l5": [20.0, 20.0]})
+    forces = machine.solve({"gamma": [0.0, 0.1], "alpha": [0.0, 0.0], "l5": [2.2, 2.2]})
     run = gangway.run("models/scenarios/transfer.toml")
     study = gangway.operability("models/studies/north-atlantic.toml", out="study")
     study = gangway.operability("models/studies/north-atlantic.toml", out="study", client=client)

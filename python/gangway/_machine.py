@@ -8,6 +8,7 @@ from typing import Any, Mapping, Optional, Union
 
 from . import _native
 from ._tables import arrays, as_table, states_columns
+from ._toml_text import toml_text
 
 PathLike = Union[str, os.PathLike]
 
@@ -25,9 +26,10 @@ class Parameters:
     def __init__(self, values: Optional[Mapping[str, Any]] = None) -> None:
         if values is None:
             self._native = _native.Parameters()
+        elif isinstance(values, Mapping):
+            self._native = _native.Parameters.from_toml(toml_text(values, _native.ParameterError, "parameters (dict)"), "parameters (dict)")
         else:
-            text = _native.json_to_toml(json.dumps(dict(values)))
-            self._native = _native.Parameters.from_toml(text, "parameters (dict)")
+            raise TypeError(f"Parameters takes a dict of parameter values (or nothing, for the defaults), not {type(values).__name__}; Parameters.load(path) reads a file")
 
     @classmethod
     def load(cls, path: PathLike) -> "Parameters":
@@ -71,11 +73,20 @@ class Machine:
     A `Machine` may be used from several threads at once.
     """
 
-    __slots__ = ("_native", "parameters")
+    __slots__ = ("_native", "_parameters")
 
     def __init__(self, parameters: Optional[Parameters] = None) -> None:
-        self.parameters = parameters if parameters is not None else Parameters()
-        self._native = _native.Machine(self.parameters._native)
+        if parameters is None:
+            parameters = Parameters()
+        if not isinstance(parameters, Parameters):
+            raise TypeError(f"Machine takes Parameters, not {type(parameters).__name__}: Machine(Parameters({{...}})) or Machine(Parameters.load(path))")
+        self._parameters = parameters
+        self._native = _native.Machine(parameters._native)
+
+    @property
+    def parameters(self) -> Parameters:
+        """The machine's parameters."""
+        return self._parameters
 
     @property
     def input_columns(self) -> list:

@@ -11,6 +11,7 @@ from typing import Any, Dict, Mapping, Optional, Sequence, Union
 
 from . import _native
 from ._tables import read_numbers, states_columns
+from ._toml_text import toml_text
 
 PathLike = Union[str, os.PathLike]
 
@@ -56,7 +57,7 @@ def run(scenario: Union[PathLike, Mapping[str, Any]], out: Optional[PathLike] = 
     The GIL is released while it runs.
     """
     if isinstance(scenario, Mapping):
-        arguments = {"text": _native.json_to_toml(json.dumps(dict(scenario))), "name": "scenario (dict)"}
+        arguments = {"text": toml_text(scenario, _native.ScenarioError, "scenario (dict)"), "name": "scenario (dict)"}
     else:
         arguments = {"path": os.fspath(scenario)}
     if out is not None:
@@ -68,7 +69,7 @@ def run(scenario: Union[PathLike, Mapping[str, Any]], out: Optional[PathLike] = 
         return _read_run(directory, False, as_frame)
 
 
-def duty(series: Union[PathLike, Mapping[str, Any]], columns: Sequence[str], out: Optional[PathLike] = None, settings: Optional[PathLike] = None) -> dict:
+def duty(series: Union[PathLike, Mapping[str, Any]], columns: Union[str, Sequence[str]], out: Optional[PathLike] = None, settings: Optional[PathLike] = None) -> dict:
     """The duty of columns of a series, as `gangway duty` computes it: rainflow cycles,
     damage-equivalent loads, Miner damage with an S–N curve, power and hydraulic flow.
 
@@ -79,10 +80,12 @@ def duty(series: Union[PathLike, Mapping[str, Any]], columns: Sequence[str], out
     the range histograms are written there. Returns `duty.json`'s contents. Bad input raises
     `DutyError` (a file's row and line, or a column's row).
     """
+    if isinstance(columns, str):
+        columns = [columns]
     settings_path = os.fspath(settings) if settings is not None else None
     out_path = os.fspath(out) if out is not None else None
     if hasattr(series, "items"):
-        names, buffers = states_columns(series)
+        names, buffers = states_columns(series, _native.DutyError, "series")
         return json.loads(_native.duty_of_columns(names, buffers, list(columns), out_path, settings_path))
     if out_path is not None:
         _native.duty_of_series(os.fspath(series), list(columns), out_path, settings_path)

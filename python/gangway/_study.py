@@ -10,7 +10,6 @@ to the byte.
 
 from __future__ import annotations
 
-import atexit
 import hashlib
 import json
 import os
@@ -18,6 +17,7 @@ import shutil
 import tempfile
 import threading
 import uuid
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Tuple, Union
@@ -31,7 +31,9 @@ PathLike = Union[str, os.PathLike]
 @dataclass(frozen=True)
 class FailedCell:
     """A cell that kept failing on the cluster after its retries: written as not evaluated with
-    this error, the other cells kept."""
+    this error, the other cells kept. `machine` is its machine's name (None for a study of one
+    machine), `heading_deg` the mean wave direction (degrees, towards), `hs` the significant
+    wave height (m), `period` the bin's period as the scatter table gives it (s: Tp or Tz)."""
 
     machine: Optional[str]
     heading_deg: float
@@ -62,55 +64,69 @@ def _read_output(directory: Path, machines: List[Optional[str]], keep: bool, fai
     return StudyOutput(summary, table, directory if keep else None, failed)
 
 
+def _absolute(path: PathLike) -> str:
+    """`path` made absolute as it is written: no link resolved and no `..` folded, so that a
+    worker's copies, at the same places under a folder of its own, are found by the same
+    relative paths (a link's target read for its contents only)."""
+    path = os.fspath(path)
+    return path if os.path.isabs(path) else os.path.join(os.getcwd(), path)
+
+
 class StudyBundle:
-    """The contents of every file a study was read from, keyed by each file's absolute path
-    with every link resolved, and a digest of them all. A worker writes them under a folder of
-    its own at the same places, so the study's relative paths find them there."""
+    """The contents of every file a study was read from, keyed by each file's absolute path as
+    the study names it, a digest of them all, and the version of gangway that planned it. A
+    worker writes them under a folder of its own at the same places, so that the study's relative
+    paths find them there."""
 
     def __init__(self, study: PathLike, files: List[str]) -> None:
-        self.study = os.path.realpath(study)
+        self.study = _absolute(study)
+        self.version = _native.__version__
         self.files: Dict[str, bytes] = {}
         for name in files:
-            real = os.path.realpath(name)
-            with open(real, "rb") as file:
-                self.files[real] = file.read()
-        digest = hashlib.sha256()
+            with open(name, "rb") as file:
+                self.files[_absolute(name)] = file.read()
+        digest = hashlib.sha256(self.version.encode())
         for name in sorted(self.files):
             digest.update(name.encode() + b"\0" + hashlib.sha256(self.files[name]).digest())
         self.digest = digest.hexdigest()
 
 
-_plans: Dict[Tuple[str, Optional[str]], "_native.StudyPlan"] = {}
+_plans: "OrderedDict[Tuple[str, Optional[str]], _native.StudyPlan]" = OrderedDict()
 _plans_lock = threading.Lock()
-
-
-def _remove_at_exit(folder: str) -> None:
-    atexit.register(shutil.rmtree, folder, True)
+#: Studies a process keeps read at once (each holds its vessel's RAO table).
+_PLANS_KEPT = 4
 
 
 def _plan_of(bundle: StudyBundle, method: Optional[str]) -> "_native.StudyPlan":
-    """The study of `bundle`, read once per process from its files written under a folder of
-    this process."""
+    """The study of `bundle`, read once per process from its files, written for the reading under
+    a folder of this process and removed once read (the study holds what it read)."""
     key = (bundle.digest, method)
     with _plans_lock:
         plan = _plans.get(key)
         if plan is not None:
+            _plans.move_to_end(key)
             return plan
+        if bundle.version != _native.__version__:
+            raise _native.OperabilityError(f"this worker has gangway {_native.__version__}, the client {bundle.version}: install the client's wheel on every worker")
         root = os.path.realpath(tempfile.mkdtemp(prefix="gangway-study-"))
-        _remove_at_exit(root)
-        for name, contents in bundle.files.items():
-            place = os.path.join(root, os.path.relpath(name, os.sep))
-            os.makedirs(os.path.dirname(place), exist_ok=True)
-            with open(place, "wb") as file:
-                file.write(contents)
-        plan = _native.StudyPlan(os.path.join(root, os.path.relpath(bundle.study, os.sep)), method)
-        outside = [f for f in plan.input_files() if not os.path.realpath(f).startswith(root + os.sep)]
+        try:
+            for name, contents in bundle.files.items():
+                place = root + name
+                os.makedirs(os.path.dirname(place), exist_ok=True)
+                with open(place, "wb") as file:
+                    file.write(contents)
+            plan = _native.StudyPlan(root + bundle.study, method)
+            outside = [f for f in plan.input_files() if not os.path.realpath(f).startswith(root + os.sep)]
+        finally:
+            shutil.rmtree(root, ignore_errors=True)
         if outside:
             raise _native.StudyError(
                 f"{bundle.study}: the study reads {outside[0]} from outside the files sent with it; "
                 "a study on a cluster names its vessel, scatter table and parameter files by paths relative to it"
             )
         _plans[key] = plan
+        while len(_plans) > _PLANS_KEPT:
+            _plans.popitem(last=False)
         return plan
 
 
@@ -151,6 +167,10 @@ def operability(
     log or time cells). Bad input raises `StudyError` or `OperabilityError` with the command
     line's text, and writes nothing.
     """
+    if threads is not None and (not isinstance(threads, int) or threads < 1):
+        raise _native.OperabilityError(f"threads {threads!r}: give at least one thread")
+    if resume and out is None:
+        raise _native.OperabilityError("resume keeps finished cells beside `out`: give out= (a study written to a temporary directory has nothing to resume)")
     if client is None or _spectral(study, method):
         if client is not None and resume:
             raise _native.OperabilityError("resume keeps the time domain's simulated cells: the spectral screening has none to keep")
@@ -195,22 +215,28 @@ def _distributed(study: PathLike, out: Path, keep: bool, client: Any, method: Op
     run = uuid.uuid4().hex[:8]
     cells = plan.cells()
     futures = [
-        client.submit(task, sent, method, m, k, (heading, hs, period), key=f"gangway-cell-{bundle.digest[:12]}-{run}-{m}-{k}", retries=retries, pure=False)
-        for (m, k, heading, hs, period, _tp, _p) in cells
+        client.submit(task, sent, method, machine, cell, (heading, hs, period), key=f"gangway-cell-{bundle.digest[:12]}-{run}-{machine}-{cell}", retries=retries, pure=False)
+        for (machine, cell, heading, hs, period, _tp, _probability) in cells
     ]
-    wait(futures)
-    machines = plan.machines
-    records: List[List[str]] = [[] for _ in machines]
-    failed: List[FailedCell] = []
-    for future, (m, k, heading, hs, period, _tp, _p) in zip(futures, cells):
-        if future.status == "finished":
-            records[m].append(future.result())
-            continue
-        error = future.exception()
-        message = f"{type(error).__name__}: {error}"
-        failed.append(FailedCell(machines[m], heading, hs, period, message))
-        reason = f"failed on the cluster after {retries + 1} attempts: {message}"
-        records[m].append(json.dumps({"not_evaluated": reason}))
-    client.cancel(futures)
-    plan.write(os.fspath(out), records)
+    try:
+        wait(futures)
+        machines = plan.machines
+        records: List[List[str]] = [[] for _ in machines]
+        failed: List[FailedCell] = []
+        finished = [f for f in futures if f.status == "finished"]
+        results = dict(zip((f.key for f in finished), client.gather(finished)))
+        for future, (machine, cell, heading, hs, period, _tp, _probability) in zip(futures, cells):
+            if future.key in results:
+                records[machine].append(results[future.key])
+                continue
+            if future.status == "error":
+                error = future.exception()
+                message = f"{type(error).__name__}: {error}"
+            else:
+                message = f"the task was {future.status}"
+            failed.append(FailedCell(machines[machine], heading, hs, period, message))
+            reason = f"failed on the cluster (retried up to {retries} times): {message}"
+            records[machine].append(json.dumps({"not_evaluated": reason}))
+    finally:
+        plan.write(os.fspath(out), records)
     return _read_output(out, machines, keep, failed, as_frame)

@@ -1,4 +1,5 @@
-"""Columns between numpy (or pandas) and the compiled module: native f64 bytes, one copy each way."""
+"""Columns between numpy (or pandas) and the compiled module: native f64 bytes (a copy or two in,
+one out), no Python work per row."""
 
 from __future__ import annotations
 
@@ -22,12 +23,18 @@ def pandas_or_none() -> Any:
     return pandas
 
 
-def column_bytes(name: str, values: Any) -> bytes:
-    """`values` as native f64 bytes; a column is one-dimensional."""
-    array = np.ascontiguousarray(values, dtype=np.float64)
+def column_bytes(name: str, values: Any, error: type = StatesError, label: str = "states") -> bytes:
+    """`values` as native f64 bytes: one-dimensional, of real numbers (integers or floats; not
+    booleans, dates, text or complex numbers, which would be read as something they are not)."""
+    try:
+        array = np.asarray(values)
+    except (TypeError, ValueError) as problem:
+        raise error(f"{label}: column `{name}`: {problem}") from None
     if array.ndim != 1:
-        raise StatesError(f"states: column `{name}` has shape {array.shape}: a column is one-dimensional (one value per row)")
-    return array.tobytes()
+        raise error(f"{label}: column `{name}` has shape {array.shape}: a column is one-dimensional (one value per row)")
+    if array.dtype.kind not in "fiu":
+        raise error(f"{label}: column `{name}` holds {array.dtype} values: a column holds real numbers (SI units, docs/model.md)")
+    return np.ascontiguousarray(array, dtype=np.float64).tobytes()
 
 
 def arrays(names: list, buffers: list) -> Columns:
@@ -56,7 +63,9 @@ def read_cells(path: Union[str, os.PathLike], as_frame: Optional[bool]) -> Any:
     """`operability.csv`: numbers as floats, `operable` as booleans, `binding` as text."""
     pandas = pandas_or_none() if as_frame is not False else None
     if pandas is not None:
-        return pandas.read_csv(path, keep_default_na=False, na_values={c: [""] for c in _utilisations(path)})
+        # pandas before 3 parses floats exactly only when asked to.
+        exact = {"float_precision": "round_trip"} if int(pandas.__version__.split(".")[0]) < 3 else {}
+        return pandas.read_csv(path, keep_default_na=False, na_values={c: [""] for c in _utilisations(path)}, **exact)
     with open(path, newline="") as file:
         rows = list(csv.DictReader(file))
     names = list(rows[0].keys()) if rows else _header(path)
@@ -81,14 +90,12 @@ def _utilisations(path: Union[str, os.PathLike]) -> list:
     return [name for name in _header(path) if name.startswith("utilisation_")]
 
 
-def states_columns(states: Union[Mapping[str, Any], Any]) -> tuple:
-    """The names and bytes of a states table: a mapping of column name to 1-D values, or a
-    DataFrame."""
-    items = states.items() if hasattr(states, "items") else None
-    if items is None:
-        raise StatesError("states: give a mapping of column name to values, or a pandas DataFrame")
+def states_columns(states: Union[Mapping[str, Any], Any], error: type = StatesError, label: str = "states") -> tuple:
+    """The names and bytes of a table: a mapping of column name to 1-D values, or a DataFrame."""
+    if not hasattr(states, "items"):
+        raise error(f"{label}: give a mapping of column name to values, or a pandas DataFrame (found {type(states).__name__})")
     names, buffers = [], []
-    for name, values in items:
+    for name, values in states.items():
         names.append(str(name))
-        buffers.append(column_bytes(str(name), values))
+        buffers.append(column_bytes(str(name), values, error, label))
     return names, buffers

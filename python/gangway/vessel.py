@@ -64,6 +64,8 @@ def from_arrays(
     sway, heave (m/m), roll, pitch, yaw (rad/m). `heading_symmetry="port-starboard"` for a hull
     symmetric about its centre plane given over 0°–180°. Returns `show(out)`.
     """
+    if os.path.splitext(os.fspath(out))[1].lower() == ".csv":
+        raise _native.VesselError(f"{os.fspath(out)}: the vessel file is the TOML file; its RAO table is written beside it with the extension .csv")
     omega = np.asarray(omega, dtype=np.float64)
     heading_deg = np.asarray(heading_deg, dtype=np.float64)
     raos = np.asarray(raos, dtype=np.complex128)
@@ -106,11 +108,11 @@ def from_capytaine(
     """
     if hasattr(rao, "data_vars") and "rao" in rao.data_vars:
         rao = rao["rao"]
-    dofs = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
-    missing = [d for d in dofs if d not in list(rao.coords["radiating_dof"].values)]
+    degrees_of_freedom = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
+    missing = [d for d in degrees_of_freedom if d not in list(rao.coords["radiating_dof"].values)]
     if missing:
         raise _native.VesselError(f"{name}: the Capytaine RAOs lack the degrees of freedom {', '.join(missing)}")
-    rao = rao.sortby("omega").sortby("wave_direction").transpose("omega", "wave_direction", "radiating_dof").sel(radiating_dof=dofs)
+    rao = rao.sortby("omega").sortby("wave_direction").transpose("omega", "wave_direction", "radiating_dof").sel(radiating_dof=degrees_of_freedom)
     omega = np.asarray(rao.coords["omega"].values, dtype=np.float64)
     heading_deg = np.round(np.degrees(np.asarray(rao.coords["wave_direction"].values, dtype=np.float64)), 9)
     raos = np.conj(np.asarray(rao.values, dtype=np.complex128))

@@ -10,7 +10,7 @@ create_exception!(gangway, ParameterError, GangwayError, "A parameter file or va
 create_exception!(gangway, StatesError, GangwayError, "States that cannot be solved: a column, a value or a row (gangway solve).");
 create_exception!(gangway, ScenarioError, GangwayError, "A scenario file that is not a scenario, or a run that cannot be done or written (gangway run).");
 create_exception!(gangway, StudyError, GangwayError, "A study file, its scatter table or its machines (gangway operability).");
-create_exception!(gangway, OperabilityError, GangwayError, "A study that cannot be run or written, or cells that failed on a cluster.");
+create_exception!(gangway, OperabilityError, GangwayError, "A study that cannot be run or written, or a distributed study's cells that cannot be gathered.");
 create_exception!(gangway, VesselError, GangwayError, "A vessel file, its RAO table, or a WAMIT or Capytaine import.");
 create_exception!(gangway, DutyError, GangwayError, "A series, its columns or duty settings that cannot be used (gangway duty).");
 

@@ -114,7 +114,7 @@ impl StudyPlan {
             return Err(raise::<OperabilityError>(format!("{} machines' records for a study of {}", records.len(), self.variants.len())));
         }
         let mut machines = Vec::new();
-        for ((name, _, cells, skipped), records) in self.variants.iter().zip(&records) {
+        for ((name, study, cells, skipped), records) in self.variants.iter().zip(&records) {
             if records.len() != cells.len() {
                 return Err(raise::<OperabilityError>(format!("{} records for {} cells", records.len(), cells.len())));
             }
@@ -127,8 +127,28 @@ impl StudyPlan {
                 })
                 .collect::<Result<Vec<_>, String>>()
                 .map_err(raise::<OperabilityError>)?;
+            for (k, outcome) in outcomes.iter().enumerate() {
+                check_shape(study, k, outcome).map_err(raise::<OperabilityError>)?;
+            }
             machines.push((name.clone(), StudyResult { cells: cells.iter().copied().zip(outcomes).collect(), skipped_zero: *skipped }));
         }
         py.detach(|| write_operability(&self.study, &self.study_file, &out, &machines)).map_err(operability_error)
     }
+}
+
+/// Refuses the record of cell `k` when it is not one of `study`'s: as many utilisations as the
+/// study checks limits, and a duty per actuator and slope.
+fn check_shape(study: &Study, k: usize, outcome: &gangway::operability::Outcome) -> Result<(), String> {
+    let gangway::operability::Outcome::Evaluated { utilisations, duty, .. } = outcome else { return Ok(()) };
+    if utilisations.len() != study.limits.len() {
+        return Err(format!("cell {k}: a record of {} utilisations for a study of {} limits (a worker with another study or version?)", utilisations.len(), study.limits.len()));
+    }
+    if let Some(duty) = duty {
+        let actuators = gangway::scenario::duty_actuators(study.parameters.platform_kind).len();
+        let slopes = study.duty.slopes.len();
+        if duty.range_sums.len() != actuators || duty.range_sums.iter().any(|r| r.len() != slopes) || duty.damage_rates.len() != actuators {
+            return Err(format!("cell {k}: a duty record that is not {actuators} actuators by {slopes} slopes"));
+        }
+    }
+    Ok(())
 }

@@ -32,8 +32,29 @@ def test_in_process_and_on_the_cluster_the_outputs_are_the_command_line_s(tmp_pa
     same_files(tmp_path / "cli", tmp_path / "dask")
     assert spread.failed_cells == []
     assert spread.summary == json.loads((tmp_path / "cli" / "summary.json").read_text())
-    # Both workers took cells.
-    assert len(client.scheduler_info()["workers"]) == 2
+    # Both workers took cells: each read the study once.
+    assert sorted(client.run(lambda: len(__import__("gangway")._study._plans)).values()) and all(
+        n >= 1 for n in client.run(lambda: len(__import__("gangway")._study._plans)).values()
+    )
+
+
+def test_a_study_reached_through_links_travels_with_its_files(tmp_path, small_study, client):
+    # The study file a link to it, its vessel a link to another folder: the command line reads
+    # them through the links, and so must the workers' copies.
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    vessels = small_study.parent / "vessels"
+    (elsewhere / "vessels").mkdir()
+    for name in ("barge-60m.toml", "barge-60m.csv"):
+        (vessels / name).rename(elsewhere / "vessels" / name)
+    (vessels / "barge-60m.toml").symlink_to(elsewhere / "vessels" / "barge-60m.toml")
+    (vessels / "barge-60m.csv").symlink_to(elsewhere / "vessels" / "barge-60m.csv")
+    # The study's folder reached through a link (its relative paths are followed from there).
+    linked = tmp_path / "linked"
+    linked.symlink_to(small_study.parent, target_is_directory=True)
+    cli("operability", linked / "study.toml", "--out", tmp_path / "cli")
+    gangway.operability(linked / "study.toml", out=tmp_path / "dask", client=client)
+    same_files(tmp_path / "cli", tmp_path / "dask")
 
 
 def test_several_machines_on_the_cluster(tmp_path, small_study, client):
@@ -68,7 +89,7 @@ def test_a_cell_that_keeps_failing_is_reported_and_the_others_kept(tmp_path, sma
     assert differing == [4]  # the header, then cell 3
     assert got[4][4:6] == ["false", "not_evaluated"]
     reasons = result.summary["cells"]["not_evaluated"]
-    assert any("failed on the cluster after 2 attempts: RuntimeError: a worker lost its disk" in r["reason"] for r in reasons)
+    assert any("failed on the cluster (retried up to 1 times): RuntimeError: a worker lost its disk" in r["reason"] for r in reasons)
 
 
 def test_a_cell_that_fails_once_is_retried_to_the_same_outputs(tmp_path, small_study, client):
@@ -96,7 +117,9 @@ def test_bad_studies_are_refused_before_any_task(tmp_path, small_study, client):
         gangway.operability(absolute, out=tmp_path / "out", client=client)
     assert not (tmp_path / "out").exists()
     with pytest.raises(gangway.OperabilityError, match="resume with a client"):
-        gangway.operability(small_study, client=client, resume=True)
+        gangway.operability(small_study, out=tmp_path / "never", client=client, resume=True)
+    with pytest.raises(gangway.OperabilityError, match="threads 0: give at least one thread"):
+        gangway.operability(small_study, threads=0)
 
 
 def test_the_screening_runs_here_even_with_a_client(tmp_path, small_study, client):

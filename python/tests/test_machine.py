@@ -132,12 +132,38 @@ def test_bad_columns_are_refused_with_what_and_where():
         machine.solve({"gamma": [0.0], "alpha": [0.0], "l5": [2.2]}, platform="hold")
 
 
+def test_columns_of_other_kinds_than_numbers_are_refused_with_their_name():
+    machine = gangway.Machine()
+    good = {"gamma": [0.0, 0.1], "alpha": [0.0, 0.0], "l5": [2.2, 2.2]}
+    for bad, kind in [([True, False], "bool"), (["a", "b"], "<U1"), (np.array(["2026-01-01", "2026-01-02"], dtype="datetime64[D]"), "datetime64"), ([1j, 2j], "complex")]:
+        with pytest.raises(gangway.StatesError, match=f"states: column `t` holds {kind}"):
+            machine.solve({**good, "t": bad})
+    with pytest.raises(gangway.StatesError, match=r"states: column `t` has shape \(\)"):
+        machine.solve({**good, "t": 1.0})
+    with pytest.raises(gangway.StatesError, match="states: column `t`: "):
+        machine.solve({**good, "t": [[0.0], [1.0, 2.0]]})
+    with pytest.raises(gangway.DutyError, match="series: column `t` holds bool"):
+        gangway.duty({"t": [True, False], "F4": [0.0, 1.0]}, "F4")
+    with pytest.raises(gangway.StatesError, match="give a mapping"):
+        machine.solve([1.0, 2.0])
+    with pytest.raises(TypeError, match="Machine takes Parameters"):
+        gangway.Machine({"h0": 1.8})
+
+
 def test_parameters_from_a_dict_are_checked_as_a_file_is():
     assert gangway.Parameters({"h0": 1.9})["h0"] == 1.9
     assert gangway.Parameters({"h0": 1.9}) != gangway.Parameters()
     with pytest.raises(gangway.ParameterError, match="unknown parameter `wheels`"):
         gangway.Parameters({"wheels": 4})
     assert gangway.Parameters().to_dict()["platform_kind"] == "3upu-up"
+    # numpy numbers are numbers; a value TOML cannot hold, or one that is not finite, names its key.
+    assert gangway.Parameters({"h0": np.float64(1.9)}) == gangway.Parameters({"h0": 1.9})
+    with pytest.raises(gangway.ParameterError, match="`h0`.*inf"):
+        gangway.Parameters({"h0": float("inf")})
+    with pytest.raises(gangway.ParameterError, match=r"^parameters \(dict\): `h0` is None"):
+        gangway.Parameters({"h0": None})
+    with pytest.raises(TypeError, match="Parameters takes a dict"):
+        gangway.Parameters("machine.toml")
 
 
 def test_the_gil_is_released_while_rows_are_solved():

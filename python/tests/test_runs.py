@@ -1,8 +1,9 @@
 """Scenario runs, duty and vessel files from Python: the command line's files byte for byte."""
 
 import json
-import shutil
 import sys
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,16 +21,20 @@ def test_run_writes_what_the_command_line_writes(tmp_path):
     assert result.summary == json.loads((tmp_path / "cli" / "summary.json").read_text())
     series = result.timeseries
     assert len(series["t"]) == int(round(result.summary["duration"] / result.summary["time_step"])) + 1
-    # The series read back to the bit: the peak in the summary is the series' own.
-    assert max(np.abs(series["F1"]).max(), 0) > 0
+    # The series read back to the bit: the summary's largest F1 is the series' own.
+    assert series["F1"].max() == result.summary["forces"]["F1"]["max"]
+    assert series["F1"].min() == result.summary["forces"]["F1"]["min"]
 
 
 def test_run_without_out_leaves_nothing_and_a_dict_runs_as_its_file(tmp_path, monkeypatch):
     if sys.version_info < (3, 11):
         pytest.skip("tomllib reads the scenario into a dict")
     import tomllib
+    scratch = lambda: {p.name for p in Path(tempfile.gettempdir()).glob("gangway-run-*")}
+    before = scratch()
     alone = gangway.run(SCENARIO, summary_only=True)
     assert alone.directory is None and alone.timeseries is None
+    assert scratch() == before
     monkeypatch.chdir(SCENARIO.parent)
     as_dict = gangway.run(tomllib.loads(SCENARIO.read_text()), summary_only=True)
     assert as_dict.summary == alone.summary
@@ -44,6 +49,8 @@ def test_a_bad_scenario_has_the_command_line_text(tmp_path):
     assert not (tmp_path / "out").exists()
     with pytest.raises(gangway.ScenarioError, match="unknown field `wheels`"):
         gangway.run({"wheels": 4})
+    with pytest.raises(gangway.ScenarioError, match=r"^scenario \(dict\): `duration` is None"):
+        gangway.run({"duration": None})
 
 
 def test_duty_writes_what_the_command_line_writes(tmp_path):
@@ -97,6 +104,9 @@ def test_a_vessel_from_arrays_reads_back_and_runs_as_the_shipped_one(tmp_path):
     with pytest.raises(gangway.VesselError):
         gangway.vessel.from_arrays(tmp_path / "v.toml", "v", omega[::-1], headings, raos)
     assert not (tmp_path / "v.toml").exists()
+    with pytest.raises(gangway.VesselError, match="the vessel file is the TOML file"):
+        gangway.vessel.from_arrays(tmp_path / "v.csv", "v", omega, headings, raos, heading_symmetry="port-starboard")
+    assert not (tmp_path / "v.csv").exists()
 
 
 def test_the_wamit_import_writes_what_the_command_line_writes(tmp_path):

@@ -177,11 +177,29 @@ impl Vessel {
             quoted(&self.source),
             quoted(table_name)
         );
-        for (target, text) in [(&table_path, table), (&path.to_path_buf(), description.as_str())] {
-            let temporary = target.with_extension("partial");
-            std::fs::write(&temporary, text).map_err(|e| failed(&temporary, e))?;
-            if let Err(e) = std::fs::rename(&temporary, target) {
-                let _ = std::fs::remove_file(&temporary);
+        if table_path == path {
+            return Err(VesselError { file: path.display().to_string(), line: 0, message: "the vessel file is the TOML file: its RAO table goes beside it with the extension .csv".to_owned() });
+        }
+        // Both written in full before either is moved into place; the table first, so that a
+        // vessel file never names a table that is not there.
+        let files = [(&table_path, table), (&path.to_path_buf(), description.as_str())];
+        let temporaries: Vec<PathBuf> = files
+            .iter()
+            .map(|(target, _)| {
+                let extension = target.extension().map_or(String::new(), |e| format!("{}.", e.to_string_lossy()));
+                target.with_extension(format!("{extension}partial"))
+            })
+            .collect();
+        let remove = || temporaries.iter().for_each(|t| drop(std::fs::remove_file(t)));
+        for ((_, text), temporary) in files.iter().zip(&temporaries) {
+            if let Err(e) = std::fs::write(temporary, text) {
+                remove();
+                return Err(failed(temporary, e));
+            }
+        }
+        for ((target, _), temporary) in files.iter().zip(&temporaries) {
+            if let Err(e) = std::fs::rename(temporary, target) {
+                remove();
                 return Err(failed(target, e));
             }
         }
