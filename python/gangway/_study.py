@@ -238,5 +238,7 @@ def _distributed(study: PathLike, out: Path, keep: bool, client: Any, method: Op
             reason = f"failed on the cluster (retried up to {retries} times): {message}"
             records[machine].append(json.dumps({"not_evaluated": reason}))
     finally:
-        plan.write(os.fspath(out), records)
+        # Nothing left running on the cluster, whether the cells came back or this was interrupted.
+        client.cancel(futures)
+    plan.write(os.fspath(out), records)
     return _read_output(out, machines, keep, failed, as_frame)
