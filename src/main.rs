@@ -28,7 +28,7 @@ use std::time::Instant;
 
 use clap::{CommandFactory, Parser, Subcommand, ValueEnum};
 use gangway::duty;
-use gangway::io::{solve_file_with, PlatformSource, Staging};
+use gangway::io::{solve_file_with, PlatformSource};
 use gangway::machine::PlatformKind;
 use gangway::scenario::{run_scenario_with, RunOptions, Scenario};
 use gangway::{LoadModel, Machine, Parameters};
@@ -819,12 +819,7 @@ fn run_line(scenario: &Scenario, out: &Path, summary_only: bool, took: &str) -> 
 fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, out: &Path, report: &Report) -> Result<(), Failure> {
     gangway::io::check_output_directory(out)?;
     let (result, samples) = duty::duty_of_series_file(series, columns, settings)?;
-    let staging = Staging::create(out)?;
-    if let Err(e) = duty::write_duty(staging.path(), &result) {
-        staging.discard();
-        return Err(e.into());
-    }
-    staging.move_into(out)?;
+    gangway::io::write_whole(out, |staging| duty::write_duty(staging, &result).map_err(Failure::from))?;
     let largest = result.actuators.iter().max_by(|a, b| a.largest_range.total_cmp(&b.largest_range));
     let largest = largest.map(|a| format!("; largest range {} {} ({})", significant(a.largest_range, 4), a.unit, a.name)).unwrap_or_default();
     report.line(&format!(

@@ -16,12 +16,7 @@ pub fn duty_of_series(py: Python<'_>, series: PathBuf, columns: Vec<String>, out
     py.detach(|| -> Result<(), String> {
         gangway::io::check_output_directory(&out).map_err(|e| e.to_string())?;
         let (result, _) = gangway::duty::duty_of_series_file(&series, &columns, settings.as_deref()).map_err(|e| e.to_string())?;
-        let staging = gangway::io::Staging::create(&out).map_err(|e| e.to_string())?;
-        if let Err(e) = gangway::duty::write_duty(staging.path(), &result) {
-            staging.discard();
-            return Err(e.to_string());
-        }
-        staging.move_into(&out).map_err(|e| e.to_string())
+        write_duty_whole(&out, &result)
     })
     .map_err(raise::<DutyError>)
 }
@@ -41,14 +36,23 @@ pub fn duty_of_columns(py: Python<'_>, names: Vec<String>, values: Vec<Bound<'_,
         let slices: Vec<&[f64]> = values.iter().map(Vec::as_slice).collect();
         let (result, _) = gangway::duty::duty_of_columns(&names, &slices, &columns, settings.as_deref()).map_err(|e| e.to_string())?;
         if let Some(out) = &out {
-            let staging = gangway::io::Staging::create(out).map_err(|e| e.to_string())?;
-            if let Err(e) = gangway::duty::write_duty(staging.path(), &result) {
-                staging.discard();
-                return Err(e.to_string());
-            }
-            staging.move_into(out).map_err(|e| e.to_string())?;
+            write_duty_whole(out, &result)?;
         }
         serde_json::to_string(&result.json()).map_err(|e| e.to_string())
     })
     .map_err(raise::<DutyError>)
+}
+
+/// What went wrong writing the duty's files, as its text.
+struct Failed(String);
+
+impl From<gangway::io::StagingError> for Failed {
+    fn from(error: gangway::io::StagingError) -> Failed {
+        Failed(error.to_string())
+    }
+}
+
+/// `duty.json` and the histograms written into `out` whole, as `gangway duty` writes them.
+fn write_duty_whole(out: &std::path::Path, result: &gangway::duty::Duty) -> Result<(), String> {
+    gangway::io::write_whole(out, |staging| gangway::duty::write_duty(staging, result).map_err(|e| Failed(e.to_string()))).map_err(|Failed(message)| message)
 }

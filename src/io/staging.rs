@@ -141,6 +141,18 @@ pub fn check_output_directory(out: &Path) -> Result<(), StagingError> {
     }
 }
 
+/// Writes the directory `out` whole or not at all: `write` fills a fresh staging directory
+/// beside it ([`Staging::create`], which checks `out` first), which replaces `out` only when
+/// `write` succeeded and is removed when it failed.
+pub fn write_whole<E: From<StagingError>>(out: &Path, write: impl FnOnce(&Path) -> Result<(), E>) -> Result<(), E> {
+    let staging = Staging::create(out)?;
+    if let Err(e) = write(staging.path()) {
+        staging.discard();
+        return Err(e);
+    }
+    Ok(staging.move_into(out)?)
+}
+
 /// A temporary directory beside the output directory, into which a run writes everything
 /// before it is moved into place.
 pub struct Staging {

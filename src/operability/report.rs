@@ -16,7 +16,7 @@ use super::scatter::ScatterPeriods;
 use super::linearisation::Linearisation;
 use super::spectral::SpectralModel;
 use super::study::{Method, Study, StudyError};
-use crate::io::{NumberRows, Staging, StagingError};
+use crate::io::{write_whole, NumberRows, StagingError};
 use crate::machine::{readable_number, Machine};
 use crate::scenario::{duty_actuators, line_colour, GangwayMode};
 
@@ -634,28 +634,22 @@ pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Op
 pub fn write_operability(study: &Study, study_file: &Path, out: &Path, machines: &[(Option<String>, StudyResult)]) -> Result<(), OperabilityError> {
     let variants = study.variants();
     assert_eq!(machines.len(), variants.len(), "a result for each machine of the study");
-    let staging = Staging::create(out)?;
-    let written = (|| {
+    write_whole(out, |staging: &Path| {
         if study.machines.is_empty() {
-            return write_results(study, study_file, &machines[0].1, staging.path());
+            return write_results(study, study_file, &machines[0].1, staging);
         }
         let mut named = Vec::new();
         for ((name, result), (_, variant)) in machines.iter().zip(&variants) {
             let name = name.as_deref().expect("a compared machine has a name");
-            let folder = staging.path().join(name);
+            let folder = staging.join(name);
             std::fs::create_dir(&folder).map_err(|e| output(&folder)(e.to_string()))?;
             write_results(variant, study_file, result, &folder)?;
             named.push((name, result));
         }
-        let summary_path = staging.path().join("summary.json");
+        let summary_path = staging.join("summary.json");
         let text = serde_json::to_string_pretty(&comparison_summary(study, study_file, &named)).map_err(|e| output(&summary_path)(e.to_string()))? + "\n";
         std::fs::write(&summary_path, text).map_err(|e| output(&summary_path)(e.to_string()))?;
-        write_comparison_table(study, &named, &staging.path().join("workability.csv"))?;
-        write_polar(study, &named, &staging.path().join("workability.svg"))
-    })();
-    if let Err(e) = written {
-        staging.discard();
-        return Err(e);
-    }
-    Ok(staging.move_into(out)?)
+        write_comparison_table(study, &named, &staging.join("workability.csv"))?;
+        write_polar(study, &named, &staging.join("workability.svg"))
+    })
 }

@@ -15,7 +15,7 @@ use super::schema::{duty_actuators, Scenario, SweepValueError};
 use super::simulation::{run_kinematics, run_with_forces, RunError, Sample, Scheme};
 use super::summary::{forces_of, summary_json, SchemeRecord, Statistics};
 use crate::duty::{duty, force_unit, write_histograms, ActuatorSeries, Duty, DutyError};
-use crate::io::{input_columns_of, output_columns, NumberRows, Staging, StagingError};
+use crate::io::{input_columns_of, output_columns, NumberRows, StagingError, write_whole};
 use crate::machine::{readable_number, Forces, Machine, PlatformCommand, PlatformKind};
 use crate::math::Trajectory;
 
@@ -398,12 +398,7 @@ fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Pa
 
 fn run_scenario_in(scenario: &Scenario, out: &Path, order: CaseOrder, options: RunOptions) -> Result<(), ReportError> {
     let cases = cases(scenario)?;
-    let staging = Staging::create(out)?;
-    if let Err(e) = run_cases(scenario, &cases, order, staging.path(), options) {
-        staging.discard();
-        return Err(e);
-    }
-    Ok(staging.move_into(out)?)
+    write_whole(out, |staging| run_cases(scenario, &cases, order, staging, options))
 }
 
 /// Runs `scenario` (and each value of its sweep) into `out`: everything is written into a
