@@ -7,14 +7,15 @@
 //! slewing and luffing torques, the luffing-cylinder and telescoping forces, the person's force
 //! and the gangway's wrench on the platform come out.
 
-use nalgebra::{SVector, SimdComplexField, Vector3};
-use simba::simd::{SimdValue, WideF64x4};
+use nalgebra::{SVector, Vector3};
+use num_traits::Zero;
+use simba::simd::SimdValue;
 use thiserror::Error;
 
 use super::parameters::GangwayParameters;
 use super::platform::Wrench;
 use crate::generated::gangway as model;
-use crate::math::{FrameMotion, Trajectory};
+use crate::math::{sin_cos_by_lane, FrameMotion, Lanes, Trajectory};
 
 use super::moving_base::base_coordinate_rates;
 
@@ -43,6 +44,9 @@ pub struct GangwayForces {
     pub luffing_torque: f64,
     /// Luffing-cylinder force F4, positive pushing (N).
     pub cylinder_force: f64,
+    /// The luffing cylinder's lever ∂l4/∂α (m/rad) the force was formed with, so that its
+    /// extension rate l̇4 = (∂l4/∂α)·α̇ needs no second evaluation.
+    pub cylinder_lever: f64,
     /// Telescoping force F5 along e_arm (N).
     pub telescoping_force: f64,
     /// Force on the person along +e_arm, towards the tip (N).
@@ -91,24 +95,10 @@ const FORCE_COLUMNS: [&str; model::COORDINATE_COUNT] = ["T1", "T2", "F5", "F_pp"
 
 /// States the generated dynamics evaluate in one call of [`GangwayDynamics::forces_on_lanes`]:
 /// one per lane of simba's `WideF64x4`.
-pub const LANES: usize = 4;
+pub use crate::math::LANES;
 
 /// One lane's gangway state, its top platform's motion (in T) and gravity in T (m/s²).
 pub type Lane<'a> = (&'a GangwayState, &'a FrameMotion, &'a Vector3<f64>);
-
-/// The sine and cosine of every lane, each by the scalar `f64` call the scalar path makes, so
-/// that a lane's result is the scalar result to the bit (a vectorised polynomial differs from
-/// the C library's in the last bit now and then).
-fn sin_cos_by_lane(angle: WideF64x4) -> (WideF64x4, WideF64x4) {
-    let mut sine = angle;
-    let mut cosine = angle;
-    for lane in 0..LANES {
-        let (s, c) = angle.extract(lane).simd_sin_cos();
-        sine.replace(lane, s);
-        cosine.replace(lane, c);
-    }
-    (sine, cosine)
-}
 
 /// The gangway's generated dynamics with one parameter set.
 pub struct GangwayDynamics {
@@ -116,13 +106,13 @@ pub struct GangwayDynamics {
     derived: model::DerivedParameters<f64>,
     /// The same derived parameters broadcast to every lane (computed in `f64`, then splat, so
     /// each lane holds the scalar numbers).
-    derived_on_lanes: model::DerivedParameters<WideF64x4>,
+    derived_on_lanes: model::DerivedParameters<Lanes>,
 }
 
 impl GangwayDynamics {
     pub fn new(parameters: GangwayParameters) -> GangwayDynamics {
         let derived = model::DerivedParameters::new(&parameters);
-        GangwayDynamics { derived_on_lanes: derived.map(WideF64x4::splat), derived, parameters }
+        GangwayDynamics { derived_on_lanes: derived.map(Lanes::splat), derived, parameters }
     }
 
     pub fn parameters(&self) -> &GangwayParameters {
@@ -167,26 +157,37 @@ impl GangwayDynamics {
     /// the bit. The sines and cosines are formed lane by lane by the scalar function; every other
     /// operation runs on the lanes.
     pub fn forces_on_lanes(&self, lanes: [Lane; LANES]) -> [Result<GangwayForces, GangwayError>; LANES] {
-        // Each coordinate's lanes side by side (structure of arrays), then as SIMD vectors.
-        let mut coordinates = [[[0.0; LANES]; 10]; 3];
-        let mut given = [[0.0; LANES]; 4];
-        for (lane, (state, base, gravity)) in lanes.iter().enumerate() {
-            let (q, qd, qdd) = generalized_state(state, base);
-            for (part, vector) in [q, qd, qdd].iter().enumerate() {
-                for (i, x) in vector.iter().enumerate() {
-                    coordinates[part][i][lane] = *x;
-                }
-            }
-            let g = inputs(state, gravity);
-            for (k, x) in [g.gravity_x, g.gravity_y, g.gravity_z, g.m_pp].into_iter().enumerate() {
-                given[k][lane] = x;
-            }
-        }
-        let [q, qd, qdd] = coordinates.map(|part| SVector::<WideF64x4, 10>::from(part.map(WideF64x4::from)));
-        let [gravity_x, gravity_y, gravity_z, m_pp] = given.map(WideF64x4::from);
-        let on_lanes = model::Inputs { gravity_x, gravity_y, gravity_z, m_pp };
+        // The motion and gravity of each lane side by side, as SIMD vectors.
+        let side_by_side = |vector: &dyn Fn(&Lane) -> Vector3<f64>| -> Vector3<Lanes> {
+            Vector3::from_fn(|i, _| Lanes::from(lanes.map(|lane| vector(&lane)[i])))
+        };
+        let base = FrameMotion {
+            velocity: side_by_side(&|lane| lane.1.velocity),
+            angular_velocity: side_by_side(&|lane| lane.1.angular_velocity),
+            acceleration: side_by_side(&|lane| lane.1.acceleration),
+            angular_acceleration: side_by_side(&|lane| lane.1.angular_acceleration),
+        };
+        let gravity = side_by_side(&|lane| *lane.2);
+        self.forces_on_moving_lanes(lanes.map(|lane| lane.0), &base, &gravity)
+    }
+
+    /// [`GangwayDynamics::forces_on_lanes`] with the top platform's motion `base` (in T) and
+    /// gravity in T (m/s²) already on lanes, lane k that of `states[k]`.
+    pub fn forces_on_moving_lanes(
+        &self,
+        states: [&GangwayState; LANES],
+        base: &FrameMotion<Lanes>,
+        gravity: &Vector3<Lanes>,
+    ) -> [Result<GangwayForces, GangwayError>; LANES] {
+        let (base_rates, base_accelerations) = base_coordinate_rates(base);
+        let joints = states.map(GangwayState::joints);
+        let joint = |i: usize, part: fn(&Trajectory) -> f64| Lanes::from(joints.map(|j| part(&j[i])));
+        let q = SVector::<Lanes, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.value) } else { Lanes::zero() });
+        let qd = SVector::<Lanes, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.rate) } else { base_rates[i - 4] });
+        let qdd = SVector::<Lanes, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.acceleration) } else { base_accelerations[i - 4] });
+        let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: Lanes::from(states.map(|s| s.m_pp)) };
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sin_cos_by_lane);
-        std::array::from_fn(|lane| self.forces_of(lanes[lane].0, &generalized.map(|x| x.extract(lane))))
+        std::array::from_fn(|lane| self.forces_of(states[lane], &generalized.map(|x| x.extract(lane))))
     }
 
     /// The forces from the generated model's generalized forces of `state`: the output column of
@@ -204,6 +205,7 @@ impl GangwayDynamics {
             slewing_torque: generalized[model::GAMMA],
             luffing_torque: generalized[model::ALPHA],
             cylinder_force: generalized[model::ALPHA] / lever,
+            cylinder_lever: lever,
             telescoping_force: generalized[model::L5],
             person_force: generalized[model::L_PP],
             // The base coordinates' forces are what the platform applies to the gangway.

@@ -10,12 +10,11 @@
 //! `δXᵀ·(J_qᵀ·F + Σ_k J_kᵀ·W_k) = 0` over all six coordinates, with the 6×6 `J_q = ∂l/∂X`.
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
-use num_dual::DualNum;
 
 use super::hexapod_joints::{virtual_motions, HexapodJoints};
-use super::jacobian_condition::checked_inverse_of_six;
+use super::jacobian_condition::{checked_inverse_of_six, refined_solution};
 use super::parameters::Parameters;
-use super::platform::{body_wrenches, BodyWrenches, LegMotion, Moving, PlatformError, Poses, Wrench};
+use super::platform::{body_wrenches, resultant, BodyWrenches, LegMotion, Moving, PlatformError, Poses, Wrench};
 use crate::math::{rotation_zxy, value_of, FrameMotion, Jet, Trajectory};
 
 /// The hexapod's pose on time jets: where its bodies are relative to the deck, with their rates
@@ -49,7 +48,7 @@ impl HexapodGeometry {
 
     /// Every body's place at coordinates `x = (tx, ty, h, a, b, c)` (m, rad): plain numbers, dual
     /// numbers, or time jets for their rates and accelerations.
-    pub fn poses<S: DualNum<Primitive = f64> + Copy>(&self, p: &Parameters, x: [S; 6]) -> Poses<S, 6> {
+    pub fn poses<S: crate::math::Number>(&self, p: &Parameters, x: [S; 6]) -> Poses<S, 6> {
         let [tx, ty, h, a, b, c] = x;
         let rotation = rotation_zxy(c, a, b);
         // `R·v` for a top joint v, as scalar multiples of R's columns (cheaper on dual numbers);
@@ -111,29 +110,15 @@ impl HexapodGeometry {
         let (jacobian, generalized) = self.virtual_work(p, &r, x[5].re, &lengths, &axes, &wrenches, load);
         let inverse = checked_inverse_of_six(&jacobian).map_err(|condition| PlatformError::SingularJacobian { condition })?;
         let legs = HexapodLegs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
-        // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
-        // iterative refinement (the residual's correction) for the accuracy of a factorisation.
-        let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
-        let right = -generalized;
-        let mut solution = inverse_transpose * right;
-        solution += inverse_transpose * (right - transpose * solution);
-        Ok((solution.into(), legs))
+        // J_qᵀ·F = −Σ J_kᵀ·W_k.
+        Ok((refined_solution(&jacobian, &inverse, &generalized).into(), legs))
     }
 
     /// The actuator Jacobian `J_q` and the generalized forces `Σ_k J_kᵀ·W_k` (N, N·m/rad) of the
     /// bodies' wrenches and the gangway's load over the virtual displacements of the six
     /// coordinates with the deck fixed, at orientation `r` (`R_ST`), angle `c` (rad), leg lengths
-    /// (m) and unit axes (in S).
-    ///
-    /// A virtual displacement of X moves T by a lift λ and a turn τ, and each top joint by
-    /// `δL_i = λ + τ × r_i` (`r_i = R_ST·T_i`). A leg's parts then move with it: the axis by
-    /// `δs = (I − s·sᵀ)·δL/l`, the lower centre by `d_leg_lower·δs`, the upper by
-    /// `δL − d_leg_upper·δs`, both turning by `s × δs`. So a leg's virtual work is `g_i·δL_i`
-    /// with `g_i = f_upper + (I − s·sᵀ)·w/l` and `w = d_leg_lower·f_lower − d_leg_upper·f_upper +
-    /// (m_lower + m_upper) × s`: a force `g_i` at the top joint, whose work over all six
-    /// coordinates is that of the wrench (Σ g_i, Σ r_i × g_i) over (λ, τ). The same for the
-    /// top platform (its force at its centre) and the load (at T's origin), then one projection
-    /// on each coordinate's lift and turn.
+    /// (m) and unit axes (in S): the work of the bodies' and the load's [`resultant`] over each
+    /// coordinate's lift and turn of T.
     #[allow(clippy::too_many_arguments)]
     fn virtual_work(
         &self,
@@ -146,20 +131,7 @@ impl HexapodGeometry {
         load: &Wrench,
     ) -> (Matrix6<f64>, Vector6<f64>) {
         let (turns, _) = virtual_motions(r, c);
-        let top_offset = r * Vector3::new(0.0, 0.0, p.top_cg_z);
-        let (top_force, top_moment) = wrenches.top;
-        // The resultant (force, and moment about T's origin, in S) whose work over T's lift and
-        // turn is the virtual work of every body and the load.
-        let mut force = top_force + r * load.force;
-        let mut moment = top_moment + top_offset.cross(&top_force) + r * load.moment;
-        for i in 0..6 {
-            let s = axes[i];
-            let [lower, upper] = wrenches.legs[i];
-            let w = lower.0 * p.d_leg_lower - upper.0 * p.d_leg_upper + (lower.1 + upper.1).cross(&s);
-            let g = upper.0 + (w - s * s.dot(&w)) * lengths[i].recip();
-            force += g;
-            moment += (r * self.joints.top_joints[i]).cross(&g);
-        }
+        let (force, moment) = resultant(p, r, &self.joints.top_joints, lengths, axes, wrenches, load);
         // The lifts are S's axes, so the first three are the force's components.
         let generalized = Vector6::new(force.x, force.y, force.z, moment.dot(&turns[3]), moment.dot(&turns[4]), moment.dot(&turns[5]));
         (self.joints.jacobian(r, c, axes), generalized)

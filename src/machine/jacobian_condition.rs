@@ -1,7 +1,9 @@
 //! How close a platform pose is to a singularity: the condition number of its actuator Jacobian
 //! J_q, the largest one accepted, and the inverse formed only for a pose that passes.
 
-use nalgebra::{Matrix3, Matrix6};
+use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, SimdValue};
+
+use crate::math::{Lanes, Value, LANES};
 
 /// Largest accepted condition number (2-norm) of the actuator Jacobian (docs/model.md), for
 /// either platform kind.
@@ -12,12 +14,69 @@ pub const MAX_CONDITION: f64 = 1e12;
 /// `‖J‖·‖J⁻¹‖` bounds the condition number from above within a factor of 3 and is cheap; the
 /// singular values are computed only when the estimate comes near the limit.
 pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, f64> {
-    let inverse = jacobian.try_inverse();
+    let (inverse, determinant) = inverse_of_three(jacobian);
+    let inverse = (determinant != 0.0).then_some(inverse);
     let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
     accepted(inverse, estimate, || {
         let singular = jacobian.singular_values();
         singular.max() / singular.min()
     })
+}
+
+/// [`checked_inverse`] of the Jacobians on the lanes of `jacobian`: the inverses (of every lane,
+/// accepted or not), and each lane's decision, which is the scalar call's for that lane's
+/// numbers (the exact condition number is computed only for a lane whose estimate is near the
+/// limit).
+pub fn checked_inverse_on_lanes(jacobian: &Matrix3<Lanes>) -> (Matrix3<Lanes>, [Result<(), f64>; LANES]) {
+    let (inverse, determinant) = inverse_of_three(jacobian);
+    let estimate = jacobian.norm() * inverse.norm();
+    let decisions = std::array::from_fn(|k| {
+        let estimate = estimate.extract(k);
+        if determinant.extract(k) != 0.0 && estimate.is_finite() && estimate <= MAX_CONDITION {
+            Ok(())
+        } else {
+            checked_inverse(&jacobian.map(|x| x.extract(k))).map(|_| ())
+        }
+    });
+    (inverse, decisions)
+}
+
+/// The inverse of a 3×3 matrix by its cofactors, and its determinant (the inverse is not finite
+/// where the determinant is zero): nalgebra's closed form for 3×3, term for term, written for
+/// plain numbers and numbers on lanes alike.
+pub fn inverse_of_three<V: Value>(m: &Matrix3<V>) -> (Matrix3<V>, V) {
+    let [[m11, m21, m31], [m12, m22, m32], [m13, m23, m33]] = m.data.0;
+    let minor_m12_m23 = m22 * m33 - m32 * m23;
+    let minor_m11_m23 = m21 * m33 - m31 * m23;
+    let minor_m11_m22 = m21 * m32 - m31 * m22;
+    let determinant = m11 * minor_m12_m23 - m12 * minor_m11_m23 + m13 * minor_m11_m22;
+    let inverse = Matrix3::new(
+        minor_m12_m23 / determinant,
+        (m13 * m32 - m33 * m12) / determinant,
+        (m12 * m23 - m22 * m13) / determinant,
+        -minor_m11_m23 / determinant,
+        (m11 * m33 - m31 * m13) / determinant,
+        (m13 * m21 - m23 * m11) / determinant,
+        minor_m11_m22 / determinant,
+        (m12 * m31 - m32 * m11) / determinant,
+        (m11 * m22 - m21 * m12) / determinant,
+    );
+    (inverse, determinant)
+}
+
+/// The leg forces F of `J_qᵀ·F = −generalized`, by the `inverse` of `jacobian` that the condition
+/// check formed, with one step of iterative refinement (the residual's correction) for the
+/// accuracy of a factorisation; plain numbers or lanes, 3 or 6 legs.
+pub fn refined_solution<V: Value, const N: usize>(
+    jacobian: &SMatrix<V, N, N>,
+    inverse: &SMatrix<V, N, N>,
+    generalized: &SVector<V, N>,
+) -> SVector<V, N> {
+    let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
+    let right = -generalized;
+    let mut solution = inverse_transpose * right;
+    solution += inverse_transpose * (right - transpose * solution);
+    solution
 }
 
 /// [`checked_inverse`] for the hexapod's 6×6 Jacobian (the Frobenius estimate bounds the

@@ -6,17 +6,29 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::math::Timed;
+use crate::math::{Number, Timed};
 
 /// The levelling angles `(a, b)` (rad, with their time derivatives on jets) for deck orientation
 /// `rotation` (S → W); `None` when the deck is tilted by a right angle or more.
 pub fn levelling_angles<S: Timed>(rotation: &Matrix3<S>) -> Option<(S, S)> {
-    let up = Vector3::new(S::from(0.0), S::from(0.0), S::from(1.0));
-    let v = rotation.transpose() * up;
+    let v = vertical_in_deck(rotation);
     if v.z.re() <= 0.0 {
         return None;
     }
-    Some(((-v.y).atan2(v.z), v.x.asin()))
+    Some(levelling_angles_of_vertical(&v))
+}
+
+/// The world's vertical `v = R_Sᵀ·(0, 0, 1)` in the deck frame S, for deck orientation
+/// `rotation` (S → W); the deck is tilted by a right angle or more where `v_z ≤ 0`.
+pub fn vertical_in_deck<S: Number>(rotation: &Matrix3<S>) -> Vector3<S> {
+    let up = Vector3::new(S::from(0.0), S::from(0.0), S::from(1.0));
+    rotation.transpose() * up
+}
+
+/// The levelling angles `(a, b)` (rad) that make z_T the vertical `v` (in S, `v_z > 0`):
+/// `a = atan2(−v_y, v_z)`, `b = asin(v_x)`.
+pub fn levelling_angles_of_vertical<S: Number>(v: &Vector3<S>) -> (S, S) {
+    ((-v.y).atan2(v.z), v.x.asin())
 }
 
 #[cfg(test)]

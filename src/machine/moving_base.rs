@@ -8,12 +8,14 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::math::{acceleration, acceleration_of, rate, rate_of, spin_in_fixed_frame, value_of, FrameMotion, Jet};
+use num_traits::Zero;
+
+use crate::math::{acceleration_of, constant, rate_of, spin_in_fixed_frame, value_of, FrameMotion, TimeJet, Value};
 
 /// First and second time derivatives of the generated model's local base coordinates
 /// `(δx, δy, δz, δφ, δθ, δψ)` (m/s, rad/s; m/s², rad/s²) that reproduce the motion `base` of the
 /// top platform T (expressed in T) at the instant, in the order of the generated model.
-pub fn base_coordinate_rates(base: &FrameMotion) -> ([f64; 6], [f64; 6]) {
+pub fn base_coordinate_rates<V: Value>(base: &FrameMotion<V>) -> ([V; 6], [V; 6]) {
     let (v, w, a, dw) = (base.velocity, base.angular_velocity, base.acceleration, base.angular_acceleration);
     let rates = [v.x, v.y, v.z, w.x, w.y, w.z];
     // ω = (φ̇, θ̇, ψ̇) at zero angles; ω̇ = (φ̈ − ψ̇·θ̇, θ̈ + ψ̇·φ̇, ψ̈ + φ̇·θ̇).
@@ -23,16 +25,18 @@ pub fn base_coordinate_rates(base: &FrameMotion) -> ([f64; 6], [f64; 6]) {
 
 /// The top platform T's motion in T, from the deck's in S (`deck`), the platform's orientation
 /// `R_ST` and height `h` (m) above the deck origin along z_S, relative to the deck (time jets).
-pub fn top_platform_motion(deck: &FrameMotion, rotation: &Matrix3<Jet>, height: &Jet) -> FrameMotion {
+pub fn top_platform_motion<J: TimeJet>(deck: &FrameMotion<J::Value>, rotation: &Matrix3<J>, height: &J) -> FrameMotion<J::Value> {
     let r = value_of(rotation);
     let (relative_omega, relative_alpha) = spin_in_fixed_frame(rotation);
     let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
-    let origin = Vector3::new(0.0, 0.0, height.re);
-    let origin_rate = Vector3::new(0.0, 0.0, rate(*height));
-    let origin_acceleration = Vector3::new(0.0, 0.0, acceleration(*height));
+    let on_z = |x: J::Value| Vector3::new(J::Value::zero(), J::Value::zero(), x);
+    let (origin, origin_rate, origin_acceleration) = (on_z(height.value()), on_z(height.rate()), on_z(height.acceleration()));
     let velocity = deck.velocity + w.cross(&origin) + origin_rate;
-    let acceleration =
-        deck.acceleration + dw.cross(&origin) + w.cross(&w.cross(&origin)) + 2.0 * w.cross(&origin_rate) + origin_acceleration;
+    let acceleration = deck.acceleration
+        + dw.cross(&origin)
+        + w.cross(&w.cross(&origin))
+        + w.cross(&origin_rate) * constant::<J::Value>(2.0)
+        + origin_acceleration;
     FrameMotion {
         velocity: r.transpose() * velocity,
         angular_velocity: r.transpose() * (w + relative_omega),
@@ -43,7 +47,7 @@ pub fn top_platform_motion(deck: &FrameMotion, rotation: &Matrix3<Jet>, height: 
 
 /// The top platform T's motion in T, as [`top_platform_motion`], for an origin anywhere relative
 /// to the deck: `origin` is T's origin in S (m, as time jets; the hexapod's (tx, ty, h)).
-pub fn top_platform_motion_at(deck: &FrameMotion, rotation: &Matrix3<Jet>, origin: &Vector3<Jet>) -> FrameMotion {
+pub fn top_platform_motion_at<J: TimeJet>(deck: &FrameMotion<J::Value>, rotation: &Matrix3<J>, origin: &Vector3<J>) -> FrameMotion<J::Value> {
     let r = value_of(rotation);
     let (relative_omega, relative_alpha) = spin_in_fixed_frame(rotation);
     let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
@@ -52,7 +56,7 @@ pub fn top_platform_motion_at(deck: &FrameMotion, rotation: &Matrix3<Jet>, origi
     let acceleration = deck.acceleration
         + dw.cross(&position)
         + w.cross(&w.cross(&position))
-        + 2.0 * w.cross(&origin_rate)
+        + w.cross(&origin_rate) * constant::<J::Value>(2.0)
         + origin_acceleration;
     FrameMotion {
         velocity: r.transpose() * velocity,

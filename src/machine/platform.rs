@@ -10,11 +10,12 @@
 //! deck's motion is in them) and `J_k` its Jacobian with respect to X at a fixed deck.
 
 use nalgebra::{Matrix3, Vector3};
-use num_dual::DualNum;
 use thiserror::Error;
 
-use crate::math::{acceleration_of, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, Trajectory};
-use super::jacobian_condition::checked_inverse;
+use nalgebra::SimdValue;
+
+use crate::math::{acceleration_of, constant, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, Number, TimeJet, Trajectory, Value, LANES};
+use super::jacobian_condition::{checked_inverse, checked_inverse_on_lanes, refined_solution};
 pub use super::jacobian_condition::MAX_CONDITION;
 use super::parameters::Parameters;
 
@@ -70,13 +71,14 @@ pub struct LegMotion {
     pub upper_centre: Moving,
 }
 
-/// The gangway's wrench on the top platform: force, and moment about the T origin, in T.
+/// The gangway's wrench on the top platform: force, and moment about the T origin, in T (one
+/// state's, or several states' on SIMD lanes).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Wrench {
+pub struct Wrench<V: Value = f64> {
     /// Force (N), in T.
-    pub force: Vector3<f64>,
+    pub force: Vector3<V>,
     /// Moment about the T origin (N·m), in T.
-    pub moment: Vector3<f64>,
+    pub moment: Vector3<V>,
 }
 
 /// A platform pose whose leg forces are not defined.
@@ -88,7 +90,7 @@ pub enum PlatformError {
 }
 
 /// Turns and lifts of the top platform (in S) for unit changes of h, a and b.
-fn virtual_motions(rotation: &Matrix3<f64>) -> ([Vector3<f64>; 3], [Vector3<f64>; 3]) {
+fn virtual_motions<V: Value>(rotation: &Matrix3<V>) -> ([Vector3<V>; 3], [Vector3<V>; 3]) {
     ([Vector3::zeros(), Vector3::x(), rotation * Vector3::y()], [Vector3::z(), Vector3::zeros(), Vector3::zeros()])
 }
 
@@ -118,7 +120,7 @@ impl<S: nalgebra::Scalar + Copy, const N: usize> Poses<S, N> {
     }
 }
 
-impl<S: DualNum<Primitive = f64> + Copy> Poses<S> {
+impl<S: Number> Poses<S> {
     /// Centre of mass of leg `i`'s lower part, `B_i + d_leg_lower·s_i` (m).
     pub fn lower_centre(&self, geometry: &PlatformGeometry, p: &Parameters, i: usize) -> Vector3<S> {
         geometry.base_joints[i].map(S::from) + self.axes[i].map(|c| c * p.d_leg_lower)
@@ -148,7 +150,7 @@ impl PlatformGeometry {
 
     /// Every body's place at platform coordinates `x = (h, a, b)`: plain numbers, or time jets
     /// for their rates and accelerations.
-    pub fn poses<S: DualNum<Primitive = f64> + Copy>(&self, p: &Parameters, x: [S; 3]) -> Poses<S> {
+    pub fn poses<S: Number>(&self, p: &Parameters, x: [S; 3]) -> Poses<S> {
         let [h, a, b] = x;
         let rotation = rotation_xy(a, b);
         // `R·v` for a constant v, as scalar multiples of R's columns (cheaper on dual numbers).
@@ -182,9 +184,9 @@ impl PlatformGeometry {
     /// The virtual displacements of X with the deck fixed, in closed form: δh lifts T along z_S,
     /// δa turns it about x_S, δb about y_T (the universal joint's axes). Returns, per coordinate,
     /// the lift and the turn of T, and the change of every leg vector `∂L_i/∂X_k` (in S).
-    fn virtual_leg_changes(&self, rotation: &Matrix3<f64>) -> [[Vector3<f64>; 3]; 3] {
+    fn virtual_leg_changes<V: Value>(&self, rotation: &Matrix3<V>) -> [[Vector3<V>; 3]; 3] {
         let (turns, lifts) = virtual_motions(rotation);
-        let top_joints = self.top_joints.map(|joint| rotation * joint);
+        let top_joints = self.top_joints.map(|joint| rotation * joint.map(constant::<V>));
         std::array::from_fn(|k| std::array::from_fn(|i| lifts[k] + turns[k].cross(&top_joints[i])))
     }
 
@@ -219,79 +221,119 @@ impl PlatformGeometry {
         let (jacobian, generalized) = self.virtual_work(p, &r, &lengths, &axes, &wrenches, load);
         let inverse = checked_inverse(&jacobian).map_err(|condition| PlatformError::SingularJacobian { condition })?;
         let legs = Legs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
-
-        // J_qᵀ·F = −Σ J_kᵀ·W_k, by the inverse the condition check formed, with one step of
-        // iterative refinement (the residual's correction) for the accuracy of a factorisation.
-        let (transpose, inverse_transpose) = (jacobian.transpose(), inverse.transpose());
-        let right = -generalized;
-        let mut solution = inverse_transpose * right;
-        solution += inverse_transpose * (right - transpose * solution);
+        let solution = refined_solution(&jacobian, &inverse, &generalized);
         Ok(([solution[0], solution[1], solution[2]], legs))
+    }
+
+    /// [`PlatformGeometry::leg_forces`] of the states on the lanes of `moving`, `deck`, `gravity`
+    /// and `load`, each lane to the bit as the scalar call gives it for that lane's numbers. A
+    /// lane whose Jacobian is refused has its error; the others have their forces (N).
+    pub fn leg_forces_on_lanes(
+        &self,
+        p: &Parameters,
+        deck: &FrameMotion<Lanes>,
+        gravity: &Vector3<Lanes>,
+        moving: &Poses<LaneJet>,
+        load: &Wrench<Lanes>,
+    ) -> [Result<[f64; 3], PlatformError>; LANES] {
+        let wrenches = body_wrenches(p, &self.base_joints, deck, gravity, moving);
+        let r = value_of(&moving.rotation);
+        let lengths = moving.lengths.map(TimeJet::value);
+        let axes: [Vector3<Lanes>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
+        let (jacobian, generalized) = self.virtual_work(p, &r, &lengths, &axes, &wrenches, load);
+        let (inverse, accepted) = checked_inverse_on_lanes(&jacobian);
+        let solution = refined_solution(&jacobian, &inverse, &generalized);
+        std::array::from_fn(|k| {
+            accepted[k].map_err(|condition| PlatformError::SingularJacobian { condition })?;
+            Ok(std::array::from_fn(|i| solution[i].extract(k)))
+        })
     }
 
     /// The actuator Jacobian `J_q` and the generalized forces `Σ_k J_kᵀ·W_k` (N, N·m/rad) of the
     /// bodies' wrenches and the gangway's load over the virtual displacements of X with the deck
     /// fixed, at orientation `r` (`R_ST`), leg lengths (m) and unit axes (in S).
-    fn virtual_work(
+    ///
+    /// Every virtual displacement moves T by a lift λ and a turn τ ([`virtual_motions`]: δh lifts
+    /// along z_S, δa turns about x_S, δb about y_T), so the work of all the bodies and the load is
+    /// that of their [`resultant`] (F, M) over (λ, τ): `F·λ + M·τ` for each coordinate.
+    fn virtual_work<V: Value>(
         &self,
         p: &Parameters,
-        r: &Matrix3<f64>,
-        lengths: &[f64; 3],
-        axes: &[Vector3<f64>; 3],
-        wrenches: &BodyWrenches,
-        load: &Wrench,
-    ) -> (Matrix3<f64>, Vector3<f64>) {
-        let load_force = r * load.force;
-        let load_moment = r * load.moment;
-        let top = wrenches.top;
+        r: &Matrix3<V>,
+        lengths: &[V; 3],
+        axes: &[Vector3<V>; 3],
+        wrenches: &BodyWrenches<3, V>,
+        load: &Wrench<V>,
+    ) -> (Matrix3<V>, Vector3<V>) {
+        let (force, moment) = resultant(p, r, &self.top_joints, lengths, axes, wrenches, load);
         let (turns, lifts) = virtual_motions(r);
         let changes = self.virtual_leg_changes(r);
-        let top_offset = r * Vector3::new(0.0, 0.0, p.top_cg_z);
-        let reciprocal_lengths = lengths.map(f64::recip);
-        let mut jacobian = Matrix3::zeros();
-        let mut generalized = Vector3::zeros();
-        for k in 0..3 {
-            let (turn, lift) = (turns[k], lifts[k]);
-            let mut work = top.0.dot(&(lift + turn.cross(&top_offset))) + top.1.dot(&turn);
-            for i in 0..3 {
-                let s = axes[i];
-                let leg_change = changes[k][i];
-                jacobian[(i, k)] = s.dot(&leg_change);
-                let axis_change = (leg_change - s * s.dot(&leg_change)) * reciprocal_lengths[i];
-                let leg_turn = s.cross(&axis_change);
-                let [lower, upper] = wrenches.legs[i];
-                work += lower.0.dot(&(axis_change * p.d_leg_lower)) + lower.1.dot(&leg_turn);
-                work += upper.0.dot(&(leg_change - axis_change * p.d_leg_upper)) + upper.1.dot(&leg_turn);
-            }
-            work += load_force.dot(&lift) + load_moment.dot(&turn);
-            generalized[k] = work;
-        }
+        let jacobian = Matrix3::from_fn(|i, k| axes[i].dot(&changes[k][i]));
+        let generalized = Vector3::from_fn(|k, _| force.dot(&lifts[k]) + moment.dot(&turns[k]));
         (jacobian, generalized)
     }
 }
 
+/// The resultant of the platform bodies' applied-plus-inertial wrenches and the gangway's load:
+/// the force (N) and the moment about T's origin (N·m), in S, whose work over any lift λ and turn
+/// τ of T with the deck fixed is the virtual work of them all; at orientation `r` (`R_ST`), for
+/// legs to the top joints `top_joints` (in T, m) with lengths (m) and unit axes (in S), either
+/// platform kind.
+///
+/// A lift and turn move each top joint by `δL_i = λ + τ × r_i` (`r_i = R_ST·T_i`), and a leg's
+/// parts with it: the axis by `δs = (I − s·sᵀ)·δL/l`, the lower centre by `d_leg_lower·δs`, the
+/// upper by `δL − d_leg_upper·δs`, both turning by `s × δs`. So a leg's virtual work is `g_i·δL_i`
+/// with `g_i = f_upper + (I − s·sᵀ)·w/l` and `w = d_leg_lower·f_lower − d_leg_upper·f_upper +
+/// (m_lower + m_upper) × s`: a force `g_i` at its top joint. The top platform's force acts at its
+/// centre, the load (given in T) at T's origin.
+pub(super) fn resultant<V: Value, const N: usize>(
+    p: &Parameters,
+    r: &Matrix3<V>,
+    top_joints: &[Vector3<f64>; N],
+    lengths: &[V; N],
+    axes: &[Vector3<V>; N],
+    wrenches: &BodyWrenches<N, V>,
+    load: &Wrench<V>,
+) -> (Vector3<V>, Vector3<V>) {
+    let c = constant::<V>;
+    let top_offset = r * Vector3::new(V::zero(), V::zero(), c(p.top_cg_z));
+    let (top_force, top_moment) = wrenches.top;
+    let mut force = top_force + r * load.force;
+    let mut moment = top_moment + top_offset.cross(&top_force) + r * load.moment;
+    for i in 0..N {
+        let s = axes[i];
+        let [lower, upper] = wrenches.legs[i];
+        let w = lower.0 * c(p.d_leg_lower) - upper.0 * c(p.d_leg_upper) + (lower.1 + upper.1).cross(&s);
+        let g = upper.0 + (w - s * s.dot(&w)) * (V::one() / lengths[i]);
+        force += g;
+        moment += (r * top_joints[i].map(c)).cross(&g);
+    }
+    (force, moment)
+}
+
 /// The applied-plus-inertial wrench of every platform body, in S: force (N), and moment about
-/// its centre of mass (N·m).
-pub(super) struct BodyWrenches<const N: usize = 3> {
+/// its centre of mass (N·m); one state's, or several states' on SIMD lanes.
+pub(super) struct BodyWrenches<const N: usize = 3, V: Value = f64> {
     /// The top platform.
-    pub top: (Vector3<f64>, Vector3<f64>),
+    pub top: (Vector3<V>, Vector3<V>),
     /// Each leg's lower and upper part.
-    pub legs: [[(Vector3<f64>, Vector3<f64>); 2]; N],
+    pub legs: [[(Vector3<V>, Vector3<V>); 2]; N],
 }
 
 /// The applied-plus-inertial wrench of the top platform and of every leg part, in S, from
 /// their absolute accelerations (the deck's motion `deck` included) and gravity in S (m/s²), for
 /// legs from the base joints `base_joints` (in S, m): the same bodies on either platform kind.
-pub(super) fn body_wrenches<const N: usize>(
+pub(super) fn body_wrenches<J: TimeJet, const N: usize>(
     p: &Parameters,
     base_joints: &[Vector3<f64>; N],
-    deck: &FrameMotion,
-    gravity: &Vector3<f64>,
-    moving: &Poses<Jet, N>,
-) -> BodyWrenches<N> {
+    deck: &FrameMotion<J::Value>,
+    gravity: &Vector3<J::Value>,
+    moving: &Poses<J, N>,
+) -> BodyWrenches<N, J::Value> {
+    let c = constant::<J::Value>;
     let (w, dw) = (deck.angular_velocity, deck.angular_acceleration);
     // Absolute acceleration (in S) of a point fixed on the deck at `r`.
-    let on_deck = |r: &Vector3<f64>| deck.acceleration + dw.cross(r) + w.cross(&w.cross(r));
+    let on_deck = |r: &Vector3<J::Value>| deck.acceleration + dw.cross(r) + w.cross(&w.cross(r));
 
     // The top platform: absolute angular velocity and acceleration in S.
     let r = value_of(&moving.rotation);
@@ -299,14 +341,14 @@ pub(super) fn body_wrenches<const N: usize>(
     let omega = w + relative_omega;
     let alpha = dw + relative_alpha + w.cross(&relative_omega);
     // Euler's equations in T, where the inertia is diagonal, turned back into S.
-    let inertia = Vector3::from(p.I_top);
+    let inertia = Vector3::from(p.I_top).map(c);
     let (omega_top, alpha_top) = (r.transpose() * omega, r.transpose() * alpha);
     let euler = inertia.component_mul(&alpha_top) + omega_top.cross(&inertia.component_mul(&omega_top));
     // Applied-plus-inertial wrench of every body in S: force, and moment about its centre.
     let centre = &moving.top_centre;
-    let (c, c_dot, c_ddot) = (value_of(centre), rate_of(centre), acceleration_of(centre));
-    let top_acceleration = on_deck(&c) + 2.0 * w.cross(&c_dot) + c_ddot;
-    let top = (p.m_top * (gravity - top_acceleration), -(r * euler));
+    let (centre, centre_rate, centre_acceleration) = (value_of(centre), rate_of(centre), acceleration_of(centre));
+    let top_acceleration = on_deck(&centre) + w.cross(&centre_rate) * c(2.0) + centre_acceleration;
+    let top = ((gravity - top_acceleration) * c(p.m_top), -(r * euler));
     let mut legs = [[(Vector3::zeros(), Vector3::zeros()); 2]; N];
     for (i, leg) in legs.iter_mut().enumerate() {
         // Both parts lie on the leg's axis: a part's centre is B_i + d·s_i with d = d_leg_lower
@@ -315,17 +357,18 @@ pub(super) fn body_wrenches<const N: usize>(
         let axis = &moving.axes[i];
         let (s, s_dot, s_ddot) = (value_of(axis), rate_of(axis), acceleration_of(axis));
         let s_dot_absolute = s_dot + w.cross(&s);
-        let s_ddot_absolute = s_ddot + 2.0 * w.cross(&s_dot) + dw.cross(&s) + w.cross(&w.cross(&s));
-        let base = on_deck(&base_joints[i]);
-        let Trajectory { value: l, rate: l_dot, acceleration: l_ddot } = Trajectory::from(moving.lengths[i]);
-        let upper = l - p.d_leg_upper;
-        let lower_acceleration = base + s_ddot_absolute * p.d_leg_lower;
-        let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (2.0 * l_dot) + s * l_ddot;
+        let s_ddot_absolute = s_ddot + w.cross(&s_dot) * c(2.0) + dw.cross(&s) + w.cross(&w.cross(&s));
+        let base = on_deck(&base_joints[i].map(c));
+        let length = moving.lengths[i];
+        let (l, l_dot, l_ddot) = (length.value(), length.rate(), length.acceleration());
+        let upper = l - c(p.d_leg_upper);
+        let lower_acceleration = base + s_ddot_absolute * c(p.d_leg_lower);
+        let upper_acceleration = base + s_ddot_absolute * upper + s_dot_absolute * (c(2.0) * l_dot) + s * l_ddot;
         // A slender part: dH/dt = I·(s × s̈) about its centre of mass.
         let turning = s.cross(&s_ddot_absolute);
         *leg = [
-            (p.m_leg_lower * (gravity - lower_acceleration), -p.I_leg_lower * turning),
-            (p.m_leg_upper * (gravity - upper_acceleration), -p.I_leg_upper * turning),
+            ((gravity - lower_acceleration) * c(p.m_leg_lower), turning * c(-p.I_leg_lower)),
+            ((gravity - upper_acceleration) * c(p.m_leg_upper), turning * c(-p.I_leg_upper)),
         ];
     }
     BodyWrenches { top, legs }

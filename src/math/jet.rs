@@ -8,6 +8,8 @@
 
 use num_dual::{Dual2_64, DualNum};
 
+use super::number::{Number, Value};
+
 /// A scalar with its first and second time derivatives, as a number one can compute with.
 pub type Jet = Dual2_64;
 
@@ -125,19 +127,48 @@ pub fn acceleration(x: Jet) -> f64 {
     x.v2
 }
 
-/// The values of a matrix or vector of jets.
-pub fn value_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
-    m.map(|x| x.re)
+/// The values of a matrix or vector of jets (plain numbers, or numbers on lanes).
+pub fn value_of<J: TimeJet, const R: usize, const C: usize>(m: &nalgebra::SMatrix<J, R, C>) -> nalgebra::SMatrix<J::Value, R, C> {
+    m.map(J::value)
 }
 
 /// The first time derivatives of a matrix or vector of jets.
-pub fn rate_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
-    m.map(|x| x.v1)
+pub fn rate_of<J: TimeJet, const R: usize, const C: usize>(m: &nalgebra::SMatrix<J, R, C>) -> nalgebra::SMatrix<J::Value, R, C> {
+    m.map(J::rate)
 }
 
 /// The second time derivatives of a matrix or vector of jets.
-pub fn acceleration_of<const R: usize, const C: usize>(m: &nalgebra::SMatrix<Jet, R, C>) -> nalgebra::SMatrix<f64, R, C> {
-    m.map(|x| x.v2)
+pub fn acceleration_of<J: TimeJet, const R: usize, const C: usize>(m: &nalgebra::SMatrix<J, R, C>) -> nalgebra::SMatrix<J::Value, R, C> {
+    m.map(J::acceleration)
+}
+
+/// A number with its first and second time derivatives, each a [`Value`]: one state's jet, or
+/// the jets of several states on SIMD lanes.
+pub trait TimeJet: Number {
+    /// The type of the value and of each derivative.
+    type Value: Value;
+    /// The value.
+    fn value(self) -> Self::Value;
+    /// The first time derivative.
+    fn rate(self) -> Self::Value;
+    /// The second time derivative.
+    fn acceleration(self) -> Self::Value;
+}
+
+impl TimeJet for Jet {
+    type Value = f64;
+
+    fn value(self) -> f64 {
+        self.re
+    }
+
+    fn rate(self) -> f64 {
+        self.v1
+    }
+
+    fn acceleration(self) -> f64 {
+        self.v2
+    }
 }
 
 #[cfg(test)]

@@ -1,13 +1,17 @@
 //! The mathematics the machine is written in: time jets (a scalar with its exact first and
-//! second time derivatives), rotations, and the motion of a moving frame. Depends on nothing
-//! else in the crate.
+//! second time derivatives), the same on SIMD lanes (several states at once), rotations, and the
+//! motion of a moving frame. Depends on nothing else in the crate.
 
 mod finite;
 mod frame_motion;
 mod jet;
+mod lanes;
+mod number;
 mod rotation;
 
 pub use finite::all_finite;
 pub use frame_motion::{spin_in_fixed_frame, twist_in_own_frame, FrameMotion};
-pub use jet::{acceleration, acceleration_of, jet, rate, rate_of, value_of, Jet, Timed, Trajectory};
+pub use lanes::{by_lane, sin_cos_by_lane, LaneJet, Lanes, LANES};
+pub use number::{constant, Number, Value};
+pub use jet::{acceleration, acceleration_of, jet, rate, rate_of, value_of, Jet, TimeJet, Timed, Trajectory};
 pub use rotation::{rotation_xy, rotation_zxy, rotation_zyx, rx, ry, rz, vee, vee_of_product_transposed, vee_of_transposed_product};

@@ -6,6 +6,8 @@ use std::borrow::Cow;
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
+mod on_lanes;
+
 use super::deck::DeckMotion;
 use super::gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState, LANES};
 use super::hexapod::{HexapodGeometry, HexapodPose};
@@ -36,6 +38,13 @@ pub enum PlatformCommand {
     /// compensation; the deck's pose is S's pose in W). The 3UPU/UP cannot move so.
     Hold,
 }
+
+/// The columns of the 3UPU/UP's coordinates h, a, b with their rates and accelerations.
+pub(super) const THREE_LEG_COORDINATES: [[&str; 3]; 3] = [["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]];
+
+/// The motions only the hexapod has, as [`SolveError::NotThisPlatform`] names them.
+const COMMANDED_POSE: &str = "a commanded tx, ty or c";
+const HOLD: &str = "holding the top platform still in the world (`hold`)";
 
 /// One state of the machine.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -270,6 +279,34 @@ struct Stance<'f> {
     gravity: Vector3<f64>,
 }
 
+/// The platform's part of a state's forces.
+struct PlatformForces {
+    /// Leg forces (N).
+    legs: PerLeg,
+    /// Leg lengths (m).
+    leg_lengths: PerLeg,
+    /// Leg extension rates (m/s).
+    leg_rates: PerLeg,
+    /// The platform angles a, b (rad).
+    platform_angles: [f64; 2],
+    /// tx, ty, h (m), a, b, c (rad).
+    platform_pose: [f64; 6],
+}
+
+impl PlatformForces {
+    /// The 3UPU/UP's numbers: leg forces (N), lengths (m) and rates (m/s), and its coordinates
+    /// `x` = (h (m), a, b (rad)).
+    fn three_legs(legs: [f64; 3], lengths: [f64; 3], rates: [f64; 3], x: [f64; 3]) -> PlatformForces {
+        PlatformForces {
+            legs: PerLeg::three(legs),
+            leg_lengths: PerLeg::three(lengths),
+            leg_rates: PerLeg::three(rates),
+            platform_angles: [x[1], x[2]],
+            platform_pose: [0.0, 0.0, x[0], x[1], x[2], 0.0],
+        }
+    }
+}
+
 /// The platform's coordinates (time jets) and the pose they give, every leg within its stroke.
 enum Platform<'f> {
     /// h (m), a, b (rad); the pose formed here or by the caller ([`Formed`]).
@@ -344,8 +381,8 @@ impl Machine {
                 Ok([h.jet(), a, b])
             }
             PlatformCommand::Commanded { h, a, b } => Ok([h.jet(), a.jet(), b.jet()]),
-            PlatformCommand::CommandedPose { .. } => Err(SolveError::NotThisPlatform { what: "a commanded tx, ty or c", kind: self.kind() }),
-            PlatformCommand::Hold => Err(SolveError::NotThisPlatform { what: "holding the top platform still in the world (`hold`)", kind: self.kind() }),
+            PlatformCommand::CommandedPose { .. } => Err(SolveError::NotThisPlatform { what: COMMANDED_POSE, kind: self.kind() }),
+            PlatformCommand::Hold => Err(SolveError::NotThisPlatform { what: HOLD, kind: self.kind() }),
         }
     }
 
@@ -410,6 +447,66 @@ impl Machine {
     ///
     /// [`LANES`]: super::gangway_dynamics::LANES
     pub fn solve_batch(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
+        match self.parameters.platform_kind {
+            PlatformKind::ThreeUpuUp => self.solve_batch_on_three_legs(states, load),
+            PlatformKind::Hexapod => self.solve_batch_on_hexapod(states, load),
+        }
+    }
+
+    /// [`Machine::solve_batch`] on the 3UPU/UP: the states that pass the checks of their own
+    /// numbers are solved [`LANES`] at a time wholly on lanes.
+    fn solve_batch_on_three_legs(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
+        let mut results = Vec::with_capacity(states.len());
+        let mut pending: Vec<usize> = Vec::with_capacity(LANES);
+        let solve_pending = |pending: &mut Vec<usize>, results: &mut Vec<Result<Forces, SolveError>>| {
+            let group = std::array::from_fn(|j| &states[pending[if j < pending.len() { j } else { 0 }]]);
+            let solved = self.solve_three_legs_on_lanes(group, load);
+            for (k, result) in pending.drain(..).zip(solved) {
+                results[k] = result;
+            }
+        };
+        for (k, state) in states.iter().enumerate() {
+            match self.admitted_on_three_legs(state) {
+                Ok(()) => {
+                    // A stand-in, replaced by the state's result when its group is solved.
+                    results.push(Err(SolveError::DeckInverted));
+                    pending.push(k);
+                    if pending.len() == LANES {
+                        solve_pending(&mut pending, &mut results);
+                    }
+                }
+                Err(e) => results.push(Err(e)),
+            }
+        }
+        if !pending.is_empty() {
+            solve_pending(&mut pending, &mut results);
+        }
+        results
+    }
+
+    /// The checks of a state's own numbers before its platform is solved on the 3UPU/UP: its
+    /// ranges, and a platform command the 3UPU/UP can follow.
+    fn admitted_on_three_legs(&self, state: &State) -> Result<(), SolveError> {
+        self.check_ranges(state)?;
+        match self.not_on_three_legs(&state.platform) {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+
+    /// The refusal of a platform command only the hexapod can follow, on the 3UPU/UP.
+    fn not_on_three_legs(&self, command: &PlatformCommand) -> Option<SolveError> {
+        let what = match command {
+            PlatformCommand::Level { .. } | PlatformCommand::Commanded { .. } => return None,
+            PlatformCommand::CommandedPose { .. } => COMMANDED_POSE,
+            PlatformCommand::Hold => HOLD,
+        };
+        Some(SolveError::NotThisPlatform { what, kind: self.kind() })
+    }
+
+    /// [`Machine::solve_batch`] on the hexapod: each state's platform formed as the scalar solve
+    /// forms it, the gangway's dynamics on lanes, the load and the leg forces state by state.
+    fn solve_batch_on_hexapod(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
         let mut results = Vec::with_capacity(states.len());
         // Up to LANES states that reached the gangway, with their index: formed, evaluated and
         // finished four at a time, so that their stances stay in the cache.
@@ -467,38 +564,57 @@ impl Machine {
         gangway: Result<GangwayForces, GangwayError>,
     ) -> Result<Forces, SolveError> {
         let p = &self.parameters;
-        let g = &state.gangway;
-        let forces = gangway.map_err(|e| match e {
+        let forces = Self::gangway_forces(state, gangway)?;
+        let wrench = self.load(state, load, &forces, &stance.gravity, &stance.base.acceleration);
+        let platform = match &stance.platform {
+            Platform::ThreeLegs { x, pose } => {
+                let (leg_forces, legs) = self.geometry.leg_forces(p, &stance.deck, &stance.gravity_in_deck, pose, &wrench)?;
+                PlatformForces::three_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re))
+            }
+            Platform::Hexapod { x, pose } => {
+                let (leg_forces, legs) = self.hexapod.leg_forces(p, &stance.deck, &stance.gravity_in_deck, x, pose, &wrench)?;
+                PlatformForces {
+                    legs: PerLeg::six(leg_forces),
+                    leg_lengths: PerLeg::six(legs.lengths),
+                    leg_rates: PerLeg::six(pose.lengths.map(rate)),
+                    platform_angles: [x[3].re, x[4].re],
+                    platform_pose: x.map(|j| j.re),
+                }
+            }
+        };
+        self.forces(state, &forces, wrench, platform)
+    }
+
+    /// The gangway's forces of a state, or the error that refuses it (a result that is not finite
+    /// named with the state's largest input).
+    fn gangway_forces(state: &State, gangway: Result<GangwayForces, GangwayError>) -> Result<GangwayForces, SolveError> {
+        gangway.map_err(|e| match e {
             GangwayError::NonFinite { quantity } => {
                 let (largest, value) = state.largest_input();
                 SolveError::NonFiniteResult { quantity, largest, value }
             }
             e => SolveError::Gangway(e),
-        })?;
-        let wrench = match load {
+        })
+    }
+
+    /// The gangway's wrench on the top platform under load model `load` (in T, about T's
+    /// origin), from its `forces`, gravity in T (m/s²) and T's acceleration in T (m/s²).
+    fn load(&self, state: &State, load: LoadModel, forces: &GangwayForces, gravity: &Vector3<f64>, base_acceleration: &Vector3<f64>) -> Wrench {
+        let g = &state.gangway;
+        match load {
             LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
-            LoadModel::EquivalentCog => self.dynamics.weight_load(g, &stance.gravity),
+            LoadModel::EquivalentCog => self.dynamics.weight_load(g, gravity),
             LoadModel::Static => {
                 let mass = self.dynamics.total_mass(g.m_pp);
-                Wrench { force: mass * (stance.gravity - stance.base.acceleration), moment: Vector3::zeros() }
+                Wrench { force: mass * (gravity - base_acceleration), moment: Vector3::zeros() }
             }
-        };
-        let (legs, leg_lengths, leg_rates, platform_angles, platform_pose) = match &stance.platform {
-            Platform::ThreeLegs { x, pose } => {
-                let (leg_forces, legs) = self.geometry.leg_forces(p, &stance.deck, &stance.gravity_in_deck, pose, &wrench)?;
-                (
-                    PerLeg::three(leg_forces),
-                    PerLeg::three(legs.lengths),
-                    PerLeg::three(pose.lengths.map(rate)),
-                    [x[1].re, x[2].re],
-                    [0.0, 0.0, x[0].re, x[1].re, x[2].re, 0.0],
-                )
-            }
-            Platform::Hexapod { x, pose } => {
-                let (leg_forces, legs) = self.hexapod.leg_forces(p, &stance.deck, &stance.gravity_in_deck, x, pose, &wrench)?;
-                (PerLeg::six(leg_forces), PerLeg::six(legs.lengths), PerLeg::six(pose.lengths.map(rate)), [x[3].re, x[4].re], x.map(|j| j.re))
-            }
-        };
+        }
+    }
+
+    /// Every force of a state from its gangway's forces, the load on the platform and the
+    /// platform's numbers, each checked finite.
+    fn forces(&self, state: &State, forces: &GangwayForces, load: Wrench, platform: PlatformForces) -> Result<Forces, SolveError> {
+        let g = &state.gangway;
         let result = Forces {
             t: state.t,
             T1: forces.slewing_torque,
@@ -506,13 +622,13 @@ impl Machine {
             F4: forces.cylinder_force,
             F5: forces.telescoping_force,
             F_pp: forces.person_force,
-            legs,
-            leg_lengths,
-            leg_rates,
-            cylinder_rate: self.dynamics.cylinder_length(g.alpha.value).1 * g.alpha.rate,
-            load: wrench,
-            platform_angles,
-            platform_pose,
+            legs: platform.legs,
+            leg_lengths: platform.leg_lengths,
+            leg_rates: platform.leg_rates,
+            cylinder_rate: forces.cylinder_lever * g.alpha.rate,
+            load,
+            platform_angles: platform.platform_angles,
+            platform_pose: platform.platform_pose,
         };
         Self::finite(state, result)
     }
@@ -653,7 +769,7 @@ impl Machine {
     /// The platform coordinates (h, a, b) as time jets, each finite.
     fn checked_coordinates(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<[Jet; 3], SolveError> {
         let x = self.coordinates(state, deck_rotation)?;
-        Self::check_coordinates(state, &x, &[["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]])?;
+        Self::check_coordinates(state, &x, &THREE_LEG_COORDINATES)?;
         Ok(x)
     }
 

@@ -1,0 +1,339 @@
+//! Several states at once: plain numbers and time jets on the lanes of a SIMD vector, one state
+//! per lane.
+//!
+//! [`Lanes`] is simba's portable four-lane `f64` vector (nalgebra's own SIMD scalar), whose
+//! additions, products, quotients and square roots are IEEE operations lane by lane. [`LaneJet`]
+//! is a time jet on such lanes, whose arithmetic is num-dual's `Dual2` chain rule written out
+//! operation for operation in the same order, and whose transcendental functions take each
+//! lane's value from `f64`'s own call: every lane of a result is, to the bit, what [`Jet`]
+//! gives for that lane's numbers (the tests below check each operation).
+
+use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+use nalgebra::{SimdComplexField, SimdValue};
+use num_traits::{One, Zero};
+use simba::simd::WideF64x4;
+
+use super::jet::{jet, Jet, TimeJet};
+use super::number::Number;
+
+/// How many states a batch evaluates at once.
+pub const LANES: usize = 4;
+
+/// Four `f64` lanes.
+pub type Lanes = WideF64x4;
+
+/// `f` of each lane's value, `f64`'s own function lane by lane.
+pub fn by_lane(x: Lanes, f: impl Fn(f64) -> f64) -> Lanes {
+    Lanes::from(std::array::from_fn::<f64, LANES, _>(|k| f(x.extract(k))))
+}
+
+/// The sine and cosine of every lane, each by `f64`'s own call, so that a lane's result is the
+/// scalar result to the bit (a vectorised polynomial differs from the C library's in the last
+/// bit now and then).
+pub fn sin_cos_by_lane(angle: Lanes) -> (Lanes, Lanes) {
+    let (mut sine, mut cosine) = (angle, angle);
+    for k in 0..LANES {
+        let (s, c) = angle.extract(k).sin_cos();
+        sine.replace(k, s);
+        cosine.replace(k, c);
+    }
+    (sine, cosine)
+}
+
+/// `f` of each lane's pair of values.
+fn by_lane_pair(y: Lanes, x: Lanes, f: impl Fn(f64, f64) -> f64) -> Lanes {
+    Lanes::from(std::array::from_fn::<f64, LANES, _>(|k| f(y.extract(k), x.extract(k))))
+}
+
+/// A time jet on every lane: each lane's value with its first and second time derivatives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LaneJet {
+    /// The values.
+    pub value: Lanes,
+    /// Their first time derivatives.
+    pub rate: Lanes,
+    /// Their second time derivatives.
+    pub acceleration: Lanes,
+}
+
+impl LaneJet {
+    pub fn new(value: Lanes, rate: Lanes, acceleration: Lanes) -> LaneJet {
+        LaneJet { value, rate, acceleration }
+    }
+
+    /// The jets of `jets` side by side, `jets[k]` on lane k.
+    pub fn from_jets(jets: [Jet; LANES]) -> LaneJet {
+        LaneJet {
+            value: Lanes::from(jets.map(|j| j.re)),
+            rate: Lanes::from(jets.map(|j| j.v1)),
+            acceleration: Lanes::from(jets.map(|j| j.v2)),
+        }
+    }
+
+    /// The jet on lane `k`.
+    pub fn lane(&self, k: usize) -> Jet {
+        jet(self.value.extract(k), self.rate.extract(k), self.acceleration.extract(k))
+    }
+
+    /// The chain rule of a function whose value and first two derivatives at `self.value` are
+    /// `f0`, `f1` and `f2`.
+    fn chain_rule(&self, f0: Lanes, f1: Lanes, f2: Lanes) -> LaneJet {
+        LaneJet::new(f0, self.rate * f1, self.acceleration * f1 + self.rate * self.rate * f2)
+    }
+
+    /// `atan(self)` (rad).
+    fn atan(&self) -> LaneJet {
+        let x = self.value;
+        let reciprocal = Lanes::one() / (Lanes::one() + x * x);
+        let f1 = reciprocal;
+        let two = Lanes::one() + Lanes::one();
+        let f2 = -x * f1 * reciprocal * two;
+        self.chain_rule(by_lane(x, f64::atan), f1, f2)
+    }
+}
+
+impl From<f64> for LaneJet {
+    fn from(x: f64) -> LaneJet {
+        LaneJet::new(Lanes::splat(x), Lanes::zero(), Lanes::zero())
+    }
+}
+
+impl Add for LaneJet {
+    type Output = LaneJet;
+    fn add(self, other: LaneJet) -> LaneJet {
+        LaneJet::new(self.value + other.value, self.rate + other.rate, self.acceleration + other.acceleration)
+    }
+}
+
+impl Sub for LaneJet {
+    type Output = LaneJet;
+    fn sub(self, other: LaneJet) -> LaneJet {
+        LaneJet::new(self.value - other.value, self.rate - other.rate, self.acceleration - other.acceleration)
+    }
+}
+
+impl Mul for LaneJet {
+    type Output = LaneJet;
+    /// The product rule, with num-dual's order of the second derivative's four terms.
+    fn mul(self, other: LaneJet) -> LaneJet {
+        LaneJet::new(
+            self.value * other.value,
+            other.rate * self.value + self.rate * other.value,
+            other.acceleration * self.value + self.rate * other.rate + other.rate * self.rate + self.acceleration * other.value,
+        )
+    }
+}
+
+impl std::ops::Div for LaneJet {
+    type Output = LaneJet;
+    /// The quotient rule, with num-dual's grouping.
+    fn div(self, other: LaneJet) -> LaneJet {
+        let inverse = Lanes::one() / other.value;
+        let inverse_squared = inverse * inverse;
+        let two = Lanes::one() + Lanes::one();
+        LaneJet::new(
+            self.value * inverse,
+            (self.rate * other.value - other.rate * self.value) * inverse_squared,
+            self.acceleration * inverse
+                - (other.acceleration * self.value + self.rate * other.rate + other.rate * self.rate) * inverse_squared
+                + other.rate * other.rate * (two * self.value * inverse_squared * inverse),
+        )
+    }
+}
+
+impl Neg for LaneJet {
+    type Output = LaneJet;
+    fn neg(self) -> LaneJet {
+        LaneJet::new(-self.value, -self.rate, -self.acceleration)
+    }
+}
+
+impl Add<f64> for LaneJet {
+    type Output = LaneJet;
+    fn add(mut self, other: f64) -> LaneJet {
+        self.value += Lanes::splat(other);
+        self
+    }
+}
+
+impl Sub<f64> for LaneJet {
+    type Output = LaneJet;
+    fn sub(mut self, other: f64) -> LaneJet {
+        self.value -= Lanes::splat(other);
+        self
+    }
+}
+
+impl Mul<f64> for LaneJet {
+    type Output = LaneJet;
+    fn mul(self, other: f64) -> LaneJet {
+        let other = Lanes::splat(other);
+        LaneJet::new(self.value * other, self.rate * other, self.acceleration * other)
+    }
+}
+
+impl AddAssign for LaneJet {
+    fn add_assign(&mut self, other: LaneJet) {
+        *self = *self + other;
+    }
+}
+
+impl SubAssign for LaneJet {
+    fn sub_assign(&mut self, other: LaneJet) {
+        *self = *self - other;
+    }
+}
+
+impl MulAssign for LaneJet {
+    fn mul_assign(&mut self, other: LaneJet) {
+        *self = *self * other;
+    }
+}
+
+impl Zero for LaneJet {
+    fn zero() -> LaneJet {
+        LaneJet::from(0.0)
+    }
+
+    /// Whether every lane's value is zero.
+    fn is_zero(&self) -> bool {
+        (0..LANES).all(|k| self.value.extract(k) == 0.0)
+    }
+}
+
+impl One for LaneJet {
+    fn one() -> LaneJet {
+        LaneJet::from(1.0)
+    }
+}
+
+impl TimeJet for LaneJet {
+    type Value = Lanes;
+
+    fn value(self) -> Lanes {
+        self.value
+    }
+
+    fn rate(self) -> Lanes {
+        self.rate
+    }
+
+    fn acceleration(self) -> Lanes {
+        self.acceleration
+    }
+}
+
+impl Number for LaneJet {
+    fn sin_cos(self) -> (LaneJet, LaneJet) {
+        let (s, c) = sin_cos_by_lane(self.value);
+        (self.chain_rule(s, c, -s), self.chain_rule(c, -s, -c))
+    }
+
+    fn sqrt(self) -> LaneJet {
+        let reciprocal = Lanes::one() / self.value;
+        let half = Lanes::splat(0.5);
+        let f0 = self.value.simd_sqrt();
+        let f1 = f0 * reciprocal * half;
+        let f2 = -f1 * reciprocal * half;
+        self.chain_rule(f0, f1, f2)
+    }
+
+    fn recip(self) -> LaneJet {
+        let reciprocal = Lanes::one() / self.value;
+        let f0 = reciprocal;
+        let f1 = -f0 * reciprocal;
+        let f2 = -f1 * reciprocal * Lanes::splat(2.0);
+        self.chain_rule(f0, f1, f2)
+    }
+
+    fn atan2(self, other: LaneJet) -> LaneJet {
+        let mut angle = (self / other).atan();
+        angle.value = by_lane_pair(self.value, other.value, f64::atan2);
+        angle
+    }
+
+    fn asin(self) -> LaneJet {
+        let x = self.value;
+        let reciprocal = Lanes::one() / (Lanes::one() - x * x);
+        let f1 = reciprocal.simd_sqrt();
+        let f2 = x * f1 * reciprocal;
+        self.chain_rule(by_lane(x, f64::asin), f1, f2)
+    }
+}
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Jets with values in (−1.5, 1.5) and mixed signs, from a fixed linear congruential sequence.
+    fn jets(seed: u64) -> impl Iterator<Item = Jet> {
+        let mut state = seed;
+        std::iter::repeat_with(move || {
+            let mut next = || {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 3.0
+            };
+            jet(next(), next(), next())
+        })
+    }
+
+    fn same(a: Jet, b: Jet) -> bool {
+        a.re.to_bits() == b.re.to_bits() && a.v1.to_bits() == b.v1.to_bits() && a.v2.to_bits() == b.v2.to_bits()
+    }
+
+    #[test]
+    fn every_operation_on_lanes_gives_each_lane_the_bits_of_num_duals_jet() {
+        // The chain rule on lanes is num-dual's Dual2 written out: each lane must equal the
+        // library's own jet of that lane's numbers, bit for bit, for every operation.
+        let mut x = jets(1);
+        let mut y = jets(2);
+        for _ in 0..500 {
+            let a: [Jet; LANES] = std::array::from_fn(|_| x.next().unwrap());
+            let b: [Jet; LANES] = std::array::from_fn(|_| y.next().unwrap());
+            let (la, lb) = (LaneJet::from_jets(a), LaneJet::from_jets(b));
+            let unary: [(fn(LaneJet) -> LaneJet, fn(Jet) -> Jet); 7] = [
+                (|j| j.sin_cos().0, |j| Number::sin_cos(j).0),
+                (|j| j.sin_cos().1, |j| Number::sin_cos(j).1),
+                (|j| Number::sqrt(j * j + 0.25), |j| Number::sqrt(j * j + 0.25)),
+                (|j| Number::recip(j), |j| Number::recip(j)),
+                (|j| Number::asin(j * 0.6), |j| Number::asin(j * 0.6)),
+                (|j| -j - 0.5, |j| -j - 0.5),
+                (|j| j * 1.7 + 0.3, |j| j * 1.7 + 0.3),
+            ];
+            for (on_lanes, scalar) in unary {
+                let result = on_lanes(la);
+                assert!((0..LANES).all(|k| same(result.lane(k), scalar(a[k]))));
+            }
+            let binary: [(fn(LaneJet, LaneJet) -> LaneJet, fn(Jet, Jet) -> Jet); 5] = [
+                (|p, q| p * q, |p, q| p * q),
+                (|p, q| p / q, |p, q| p / q),
+                (|p, q| p + q - p * q, |p, q| p + q - p * q),
+                (|p, q| Number::atan2(p, q), |p, q| Number::atan2(p, q)),
+                (|mut p, q| { p *= q; p += q; p -= q * q; p }, |mut p, q| { p *= q; p += q; p -= q * q; p }),
+            ];
+            for (on_lanes, scalar) in binary {
+                let result = on_lanes(la, lb);
+                assert!((0..LANES).all(|k| same(result.lane(k), scalar(a[k], b[k]))));
+            }
+        }
+    }
+
+    #[test]
+    fn a_matrix_of_jets_on_lanes_multiplies_as_each_lanes_own_matrix() {
+        // nalgebra's products and dot products run the same generic code on both scalars.
+        let mut x = jets(3);
+        let entries: [[Jet; LANES]; 12] = std::array::from_fn(|_| std::array::from_fn(|_| x.next().unwrap()));
+        let matrix = nalgebra::Matrix3::from_fn(|i, j| LaneJet::from_jets(entries[3 * i + j]));
+        let vector = nalgebra::Vector3::from_fn(|i, _| LaneJet::from_jets(entries[9 + i]));
+        let (product, dot) = (matrix.transpose() * vector, vector.dot(&vector));
+        for k in 0..LANES {
+            let m = nalgebra::Matrix3::from_fn(|i, j| entries[3 * i + j][k]);
+            let v = nalgebra::Vector3::from_fn(|i, _| entries[9 + i][k]);
+            let (p, d) = (m.transpose() * v, v.dot(&v));
+            assert!((0..3).all(|i| same(product[i].lane(k), p[i])));
+            assert!(same(dot.lane(k), d));
+        }
+    }
+}
