@@ -14,8 +14,10 @@ use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 use super::hexapod_joints::{virtual_motions, HexapodJoints};
 use super::jacobian_condition::{checked_inverse_of_six, refined_solution};
 use super::parameters::Parameters;
-use super::platform::{body_wrenches, resultant, BodyWrenches, LegMotion, Moving, PlatformError, Poses, Wrench};
-use crate::math::{rotation_zxy, value_of, FrameMotion, Jet, Trajectory};
+use super::platform::{body_wrenches, resultant, LegMotion, Moving, PlatformError, Poses, Wrench};
+use nalgebra::SimdValue;
+
+use crate::math::{rotation_zxy, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, Trajectory, LANES};
 
 /// The hexapod's pose on time jets: where its bodies are relative to the deck, with their rates
 /// and accelerations.
@@ -107,34 +109,54 @@ impl HexapodGeometry {
         let r = value_of(&moving.rotation);
         let lengths = moving.lengths.map(|l| l.re);
         let axes: [Vector3<f64>; 6] = std::array::from_fn(|i| value_of(&moving.axes[i]));
-        let (jacobian, generalized) = self.virtual_work(p, &r, x[5].re, &lengths, &axes, &wrenches, load);
-        let inverse = checked_inverse_of_six(&jacobian).map_err(|condition| PlatformError::SingularJacobian { condition })?;
-        let legs = HexapodLegs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
-        // J_qᵀ·F = −Σ J_kᵀ·W_k.
-        Ok((refined_solution(&jacobian, &inverse, &generalized).into(), legs))
+        let (force, moment) = resultant(p, &r, &self.joints.top_joints, &lengths, &axes, &wrenches, load);
+        self.leg_forces_of_resultant(&r, x[5].re, lengths, axes, &force, &moment)
     }
 
-    /// The actuator Jacobian `J_q` and the generalized forces `Σ_k J_kᵀ·W_k` (N, N·m/rad) of the
-    /// bodies' wrenches and the gangway's load over the virtual displacements of the six
-    /// coordinates with the deck fixed, at orientation `r` (`R_ST`), angle `c` (rad), leg lengths
-    /// (m) and unit axes (in S): the work of the bodies' and the load's [`resultant`] over each
-    /// coordinate's lift and turn of T.
-    #[allow(clippy::too_many_arguments)]
-    fn virtual_work(
+    /// [`HexapodGeometry::leg_forces`] of the states on the lanes of `moving`, `deck`, `gravity`
+    /// and `load` (coordinate c of each lane in `c`, rad), each lane to the bit as the scalar call
+    /// gives it: the bodies' wrenches and their resultant on lanes, the 6×6 solve lane by lane.
+    pub fn leg_forces_on_lanes(
         &self,
         p: &Parameters,
+        deck: &FrameMotion<Lanes>,
+        gravity: &Vector3<Lanes>,
+        c: &LaneJet,
+        moving: &Poses<LaneJet, 6>,
+        load: &Wrench<Lanes>,
+    ) -> [Result<([f64; 6], HexapodLegs), PlatformError>; LANES] {
+        let wrenches = body_wrenches(p, &self.joints.base_joints, deck, gravity, moving);
+        let r = value_of(&moving.rotation);
+        let lengths = moving.lengths.map(TimeJet::value);
+        let axes: [Vector3<Lanes>; 6] = std::array::from_fn(|i| value_of(&moving.axes[i]));
+        let (force, moment) = resultant(p, &r, &self.joints.top_joints, &lengths, &axes, &wrenches, load);
+        let lane = |v: &Vector3<Lanes>, k: usize| v.map(|x| x.extract(k));
+        std::array::from_fn(|k| {
+            let axes = axes.map(|axis| lane(&axis, k));
+            self.leg_forces_of_resultant(&r.map(|x| x.extract(k)), c.value.extract(k), lengths.map(|l| l.extract(k)), axes, &lane(&force, k), &lane(&moment, k))
+        })
+    }
+
+    /// The leg forces from the resultant `force` (N) and `moment` (N·m, about T's origin) of the
+    /// bodies and the load, in S, at orientation `r` (`R_ST`), angle `c` (rad), leg lengths (m) and
+    /// unit axes (in S): `J_qᵀ·F = −Σ_k J_kᵀ·W_k`, whose right side is the resultant's work over
+    /// each coordinate's lift and turn of T.
+    fn leg_forces_of_resultant(
+        &self,
         r: &Matrix3<f64>,
         c: f64,
-        lengths: &[f64; 6],
-        axes: &[Vector3<f64>; 6],
-        wrenches: &BodyWrenches<6>,
-        load: &Wrench,
-    ) -> (Matrix6<f64>, Vector6<f64>) {
+        lengths: [f64; 6],
+        axes: [Vector3<f64>; 6],
+        force: &Vector3<f64>,
+        moment: &Vector3<f64>,
+    ) -> Result<([f64; 6], HexapodLegs), PlatformError> {
         let (turns, _) = virtual_motions(r, c);
-        let (force, moment) = resultant(p, r, &self.joints.top_joints, lengths, axes, wrenches, load);
         // The lifts are S's axes, so the first three are the force's components.
         let generalized = Vector6::new(force.x, force.y, force.z, moment.dot(&turns[3]), moment.dot(&turns[4]), moment.dot(&turns[5]));
-        (self.joints.jacobian(r, c, axes), generalized)
+        let jacobian = self.joints.jacobian(r, c, &axes);
+        let inverse = checked_inverse_of_six(&jacobian).map_err(|condition| PlatformError::SingularJacobian { condition })?;
+        let legs = HexapodLegs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
+        Ok((refined_solution(&jacobian, &inverse, &generalized).into(), legs))
     }
 }
 

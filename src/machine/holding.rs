@@ -9,12 +9,12 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::math::Timed;
+use crate::math::Number;
 
 /// The hexapod's coordinates `(tx, ty, h, a, b, c)` (m, rad) that hold T at (0, 0, `h0`) in W
 /// (m) with W's axes, for the deck's origin `deck_position` (in W, m) and orientation
 /// `deck_rotation` (S → W).
-pub fn held_coordinates<S: Timed>(deck_position: &Vector3<S>, deck_rotation: &Matrix3<S>, h0: f64) -> [S; 6] {
+pub fn held_coordinates<S: Number>(deck_position: &Vector3<S>, deck_rotation: &Matrix3<S>, h0: f64) -> [S; 6] {
     let held = Vector3::new(S::from(0.0), S::from(0.0), S::from(h0));
     let origin = deck_rotation.transpose() * (held - deck_position);
     // R_ST = R_Sᵀ: its entries (i, j) are R_S's (j, i).

@@ -42,6 +42,17 @@ pub enum PlatformCommand {
 /// The columns of the 3UPU/UP's coordinates h, a, b with their rates and accelerations.
 pub(super) const THREE_LEG_COORDINATES: [[&str; 3]; 3] = [["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]];
 
+/// The columns of the hexapod's coordinates tx, ty, h, a, b, c with their rates and
+/// accelerations.
+const HEXAPOD_COORDINATES: [[&str; 3]; 6] = [
+    ["tx", "tx_d", "tx_dd"],
+    ["ty", "ty_d", "ty_dd"],
+    ["h", "h_d", "h_dd"],
+    ["a", "a_d", "a_dd"],
+    ["b", "b_d", "b_dd"],
+    ["c", "c_d", "c_dd"],
+];
+
 /// The motions only the hexapod has, as [`SolveError::NotThisPlatform`] names them.
 const COMMANDED_POSE: &str = "a commanded tx, ty or c";
 const HOLD: &str = "holding the top platform still in the world (`hold`)";
@@ -456,17 +467,33 @@ impl Machine {
     /// [`Machine::solve_batch`] on the 3UPU/UP: the states that pass the checks of their own
     /// numbers are solved [`LANES`] at a time wholly on lanes.
     fn solve_batch_on_three_legs(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
+        Self::solve_in_groups(states, |state| self.admitted_on_three_legs(state), |group| self.solve_three_legs_on_lanes(group, load))
+    }
+
+    /// [`Machine::solve_batch`] on the hexapod: the states whose own numbers pass their checks are
+    /// solved [`LANES`] at a time on lanes, up to each lane's 6×6 solve.
+    fn solve_batch_on_hexapod(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
+        Self::solve_in_groups(states, |state| self.check_ranges(state), |group| self.solve_hexapod_on_lanes(group, load))
+    }
+
+    /// Every state's result in its place: refused by `admitted`, or solved by `solve_group` with
+    /// [`LANES`] admitted states at a time (a last group of fewer repeats its first state, whose
+    /// extra results are dropped).
+    fn solve_in_groups<'s>(
+        states: &'s [State],
+        admitted: impl Fn(&State) -> Result<(), SolveError>,
+        solve_group: impl Fn([&'s State; LANES]) -> [Result<Forces, SolveError>; LANES],
+    ) -> Vec<Result<Forces, SolveError>> {
         let mut results = Vec::with_capacity(states.len());
         let mut pending: Vec<usize> = Vec::with_capacity(LANES);
         let solve_pending = |pending: &mut Vec<usize>, results: &mut Vec<Result<Forces, SolveError>>| {
             let group = std::array::from_fn(|j| &states[pending[if j < pending.len() { j } else { 0 }]]);
-            let solved = self.solve_three_legs_on_lanes(group, load);
-            for (k, result) in pending.drain(..).zip(solved) {
+            for (k, result) in pending.drain(..).zip(solve_group(group)) {
                 results[k] = result;
             }
         };
         for (k, state) in states.iter().enumerate() {
-            match self.admitted_on_three_legs(state) {
+            match admitted(state) {
                 Ok(()) => {
                     // A stand-in, replaced by the state's result when its group is solved.
                     results.push(Err(SolveError::DeckInverted));
@@ -502,46 +529,6 @@ impl Machine {
             PlatformCommand::Hold => HOLD,
         };
         Some(SolveError::NotThisPlatform { what, kind: self.kind() })
-    }
-
-    /// [`Machine::solve_batch`] on the hexapod: each state's platform formed as the scalar solve
-    /// forms it, the gangway's dynamics on lanes, the load and the leg forces state by state.
-    fn solve_batch_on_hexapod(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
-        let mut results = Vec::with_capacity(states.len());
-        // Up to LANES states that reached the gangway, with their index: formed, evaluated and
-        // finished four at a time, so that their stances stay in the cache.
-        let mut pending: Vec<(usize, Stance)> = Vec::with_capacity(LANES);
-        for (k, state) in states.iter().enumerate() {
-            match self.stance(state, &state.deck.rotation(), None) {
-                Ok(stance) => {
-                    // A stand-in, replaced by the state's result when its group is finished.
-                    results.push(Err(SolveError::DeckInverted));
-                    pending.push((k, stance));
-                    if pending.len() == LANES {
-                        self.finish_on_lanes(states, load, &mut pending, &mut results);
-                    }
-                }
-                Err(e) => results.push(Err(e)),
-            }
-        }
-        if !pending.is_empty() {
-            self.finish_on_lanes(states, load, &mut pending, &mut results);
-        }
-        results
-    }
-
-    /// The gangway's dynamics of the `pending` states on lanes (a group of fewer than [`LANES`]
-    /// padded with its first state, whose extra results are dropped), then each state finished
-    /// into its place in `results`; `pending` is left empty.
-    fn finish_on_lanes(&self, states: &[State], load: LoadModel, pending: &mut Vec<(usize, Stance)>, results: &mut [Result<Forces, SolveError>]) {
-        let lane = |j: usize| {
-            let (k, stance) = &pending[if j < pending.len() { j } else { 0 }];
-            (&states[*k].gangway, &stance.base, &stance.gravity)
-        };
-        let gangway = self.dynamics.forces_on_lanes(std::array::from_fn(lane));
-        for ((k, stance), forces) in pending.drain(..).zip(gangway) {
-            results[k] = self.finish(&states[k], load, &stance, forces);
-        }
     }
 
     /// The state's platform solved up to the gangway: ranges and coordinates checked, the pose
@@ -664,15 +651,7 @@ impl Machine {
     fn hexapod_pose_in_stroke(&self, state: &State, deck_rotation: &Matrix3<Jet>) -> Result<([Jet; 6], HexapodPose), SolveError> {
         let p = &self.parameters;
         let x = self.coordinates_of_six(state, deck_rotation)?;
-        let names = [
-            ["tx", "tx_d", "tx_dd"],
-            ["ty", "ty_d", "ty_dd"],
-            ["h", "h_d", "h_dd"],
-            ["a", "a_d", "a_dd"],
-            ["b", "b_d", "b_dd"],
-            ["c", "c_d", "c_dd"],
-        ];
-        Self::check_coordinates(state, &x, &names)?;
+        Self::check_coordinates(state, &x, &HEXAPOD_COORDINATES)?;
         let pose = self.hexapod.poses(p, x);
         Self::check_strokes(p, pose.lengths.iter().map(|l| l.re))?;
         Ok((x, pose))

@@ -1,19 +1,23 @@
-//! The 3UPU/UP's solve of [`LANES`] states at once, one state per lane of a SIMD vector: the
-//! deck's orientation, levelling, the platform's pose and motion, the gangway's dynamics, the
-//! load and the leg forces all run on lanes, through the same generic formulas as the scalar
+//! The solve of [`LANES`] states at once, one state per lane of a SIMD vector: the deck's
+//! orientation, levelling (or holding), the platform's pose and motion, the gangway's dynamics,
+//! the load and the leg forces run on lanes, through the same generic formulas as the scalar
 //! solve, so each lane's forces are the scalar solve's to the bit. Only the checks, the
-//! transcendental functions (each lane by `f64`'s own call) and the assembly of each state's
-//! [`Forces`] run lane by lane.
+//! transcendental functions (each lane by `f64`'s own call), the hexapod's 6×6 solve and the
+//! assembly of each state's [`Forces`] run lane by lane.
 
 use nalgebra::{Matrix3, SimdValue, Vector3};
 use num_traits::Zero;
 
-use super::{Forces, Machine, PlatformCommand, PlatformForces, SolveError, State, THREE_LEG_COORDINATES};
+use super::{Forces, Machine, PlatformCommand, PlatformForces, SolveError, State, HEXAPOD_COORDINATES, THREE_LEG_COORDINATES};
+use crate::machine::gangway_dynamics::GangwayForces;
+use crate::machine::holding::held_coordinates;
 use crate::machine::levelling::{levelling_angles_of_vertical, vertical_in_deck};
 use crate::machine::load_model::LoadModel;
-use crate::machine::moving_base::top_platform_motion;
+use crate::machine::moving_base::{top_platform_motion, top_platform_motion_at};
+use crate::machine::parameters::Parameters;
+use crate::machine::per_leg::PerLeg;
 use crate::machine::platform::Wrench;
-use crate::math::{constant, jet, rotation_zyx, twist_in_own_frame, value_of, Jet, LaneJet, Lanes, TimeJet, LANES};
+use crate::math::{constant, jet, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
 
 impl Machine {
     /// The results of `group`'s states on the 3UPU/UP, each [`Machine::solve`]'s to the bit; every
@@ -21,10 +25,7 @@ impl Machine {
     /// repeats one of them.
     pub(super) fn solve_three_legs_on_lanes(&self, group: [&State; LANES], load: LoadModel) -> [Result<Forces, SolveError>; LANES] {
         let p = &self.parameters;
-        // The deck: its pose on jets, lane k that of group[k].
-        let deck_coordinate = |i: usize| LaneJet::from_jets(group.map(|s| jet(s.deck.pose[i], s.deck.rate[i], s.deck.acceleration[i])));
-        let deck_rotation: Matrix3<LaneJet> = rotation_zyx(deck_coordinate(5), deck_coordinate(4), deck_coordinate(3));
-        let deck_position = Vector3::new(deck_coordinate(0), deck_coordinate(1), deck_coordinate(2));
+        let (deck_position, deck_rotation) = deck_on_lanes(group);
 
         // The platform's coordinates: levelled, or commanded lane by lane.
         let vertical = vertical_in_deck(&deck_rotation);
@@ -61,19 +62,10 @@ impl Machine {
 
         // The deck's own motion and gravity in S; the top platform's in T.
         let deck = twist_in_own_frame(&deck_position, &deck_rotation);
-        let gravity_in_deck = value_of(&deck_rotation).transpose() * Vector3::new(Lanes::zero(), Lanes::zero(), constant(-p.g));
+        let gravity_in_deck = gravity_in_deck(p, &deck_rotation);
         let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
-
-        let gangway = self.dynamics.forces_on_moving_lanes(group.map(|s| &s.gangway), &base, &gravity);
-        let gangway = std::array::from_fn::<_, LANES, _>(|k| Self::gangway_forces(group[k], gangway[k]));
-        let lane_of = |v: &Vector3<Lanes>, k: usize| v.map(|x| x.extract(k));
-        let loads: [Wrench; LANES] = std::array::from_fn(|k| match &gangway[k] {
-            Ok(forces) => self.load(group[k], load, forces, &lane_of(&gravity, k), &lane_of(&base.acceleration, k)),
-            Err(_) => Wrench::default(),
-        });
-        let side_by_side = |part: fn(&Wrench) -> Vector3<f64>| Vector3::from_fn(|i, _| Lanes::from(loads.map(|w| part(&w)[i])));
-        let load_on_lanes = Wrench { force: side_by_side(|w| w.force), moment: side_by_side(|w| w.moment) };
+        let (gangway, loads, load_on_lanes) = self.gangway_on_lanes(group, load, &base, &gravity);
         let legs = self.geometry.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &pose, &load_on_lanes);
 
         std::array::from_fn(|k| {
@@ -88,4 +80,102 @@ impl Machine {
             self.forces(group[k], &forces, loads[k], platform)
         })
     }
+}
+
+impl Machine {
+    /// The results of `group`'s states on the hexapod, each [`Machine::solve`]'s to the bit; every
+    /// state of the group has passed [`Machine::check_ranges`]. A group of fewer states repeats
+    /// one of them.
+    pub(super) fn solve_hexapod_on_lanes(&self, group: [&State; LANES], load: LoadModel) -> [Result<Forces, SolveError>; LANES] {
+        let p = &self.parameters;
+        let (deck_position, deck_rotation) = deck_on_lanes(group);
+
+        // The coordinates of each lane by its command: levelled (tx = ty = c = 0), commanded, or
+        // holding T still in the world; the levelling and the holding formed on lanes when a lane
+        // asks for them.
+        let vertical = vertical_in_deck(&deck_rotation);
+        let any = |f: fn(&PlatformCommand) -> bool| group.iter().any(|s| f(&s.platform));
+        let levelled = any(|c| matches!(c, PlatformCommand::Level { .. })).then(|| levelling_angles_of_vertical(&vertical));
+        let held = any(|c| matches!(c, PlatformCommand::Hold)).then(|| held_coordinates(&deck_position, &deck_rotation, p.h0));
+        let zero = Jet::from(0.0);
+        let of_lane: [[Jet; 6]; LANES] = std::array::from_fn(|k| match (group[k].platform, &levelled, &held) {
+            (PlatformCommand::Level { h }, Some((a, b)), _) => [zero, zero, h.jet(), a.lane(k), b.lane(k), zero],
+            (PlatformCommand::Commanded { h, a, b }, _, _) => [zero, zero, h.jet(), a.jet(), b.jet(), zero],
+            (PlatformCommand::CommandedPose { tx, ty, h, a, b, c }, _, _) => [tx.jet(), ty.jet(), h.jet(), a.jet(), b.jet(), c.jet()],
+            (PlatformCommand::Hold, _, Some(held)) => held.map(|x| x.lane(k)),
+            _ => unreachable!("levelled and held formed for every lane that asks"),
+        });
+        let x: [LaneJet; 6] = std::array::from_fn(|i| LaneJet::from_jets(of_lane.map(|lane| lane[i])));
+        let pose = self.hexapod.poses(p, x);
+
+        // Each lane's refusal so far, in the scalar solve's order.
+        let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
+            let state = group[k];
+            if matches!(state.platform, PlatformCommand::Level { .. }) && vertical.z.value.extract(k) <= 0.0 {
+                return Some(SolveError::DeckInverted);
+            }
+            Self::check_coordinates(state, &of_lane[k], &HEXAPOD_COORDINATES).err().or_else(|| {
+                Self::check_strokes(p, pose.lengths.iter().map(|l| l.value.extract(k))).err()
+            })
+        });
+
+        let deck = twist_in_own_frame(&deck_position, &deck_rotation);
+        let gravity_in_deck = gravity_in_deck(p, &deck_rotation);
+        let base = top_platform_motion_at(&deck, &pose.rotation, &Vector3::new(x[0], x[1], x[2]));
+        let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
+        let (gangway, loads, load_on_lanes) = self.gangway_on_lanes(group, load, &base, &gravity);
+        let legs = self.hexapod.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &x[5], &pose, &load_on_lanes);
+
+        std::array::from_fn(|k| {
+            if let Some(e) = refused[k] {
+                return Err(e);
+            }
+            let forces = gangway[k]?;
+            let (leg_forces, legs) = legs[k]?;
+            let coordinates = of_lane[k].map(|c| c.re);
+            let platform = PlatformForces {
+                legs: PerLeg::six(leg_forces),
+                leg_lengths: PerLeg::six(legs.lengths),
+                leg_rates: PerLeg::six(pose.lengths.map(|l| l.rate().extract(k))),
+                platform_angles: [coordinates[3], coordinates[4]],
+                platform_pose: coordinates,
+            };
+            self.forces(group[k], &forces, loads[k], platform)
+        })
+    }
+
+    /// The gangway's forces of each lane (or the error that refuses it), its load on the top
+    /// platform under `load` (in T, about T's origin) lane by lane, and the same loads on lanes,
+    /// for the top platform's motion `base` and gravity (m/s²), both in T.
+    #[allow(clippy::type_complexity)]
+    fn gangway_on_lanes(
+        &self,
+        group: [&State; LANES],
+        load: LoadModel,
+        base: &FrameMotion<Lanes>,
+        gravity: &Vector3<Lanes>,
+    ) -> ([Result<GangwayForces, SolveError>; LANES], [Wrench; LANES], Wrench<Lanes>) {
+        let gangway = self.dynamics.forces_on_moving_lanes(group.map(|s| &s.gangway), base, gravity);
+        let gangway = std::array::from_fn::<_, LANES, _>(|k| Self::gangway_forces(group[k], gangway[k]));
+        let lane_of = |v: &Vector3<Lanes>, k: usize| v.map(|x| x.extract(k));
+        let loads: [Wrench; LANES] = std::array::from_fn(|k| match &gangway[k] {
+            Ok(forces) => self.load(group[k], load, forces, &lane_of(gravity, k), &lane_of(&base.acceleration, k)),
+            Err(_) => Wrench::default(),
+        });
+        let side_by_side = |part: fn(&Wrench) -> Vector3<f64>| Vector3::from_fn(|i, _| Lanes::from(loads.map(|w| part(&w)[i])));
+        let on_lanes = Wrench { force: side_by_side(|w| w.force), moment: side_by_side(|w| w.moment) };
+        (gangway, loads, on_lanes)
+    }
+}
+
+/// The deck's position (in W, m) and orientation `R_S` (S → W) on jets, lane k that of
+/// `group[k]`'s deck, formed as [`DeckMotion`](crate::machine::DeckMotion) forms them.
+fn deck_on_lanes(group: [&State; LANES]) -> (Vector3<LaneJet>, Matrix3<LaneJet>) {
+    let coordinate = |i: usize| LaneJet::from_jets(group.map(|s| jet(s.deck.pose[i], s.deck.rate[i], s.deck.acceleration[i])));
+    (Vector3::new(coordinate(0), coordinate(1), coordinate(2)), rotation_zyx(coordinate(5), coordinate(4), coordinate(3)))
+}
+
+/// Gravity in the deck frame S (m/s²) on lanes, for the deck's orientation `R_S` on jets.
+fn gravity_in_deck(p: &Parameters, deck_rotation: &Matrix3<LaneJet>) -> Vector3<Lanes> {
+    value_of(deck_rotation).transpose() * Vector3::new(Lanes::zero(), Lanes::zero(), constant(-p.g))
 }
