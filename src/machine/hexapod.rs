@@ -110,7 +110,8 @@ impl HexapodGeometry {
         let lengths = moving.lengths.map(|l| l.re);
         let axes: [Vector3<f64>; 6] = std::array::from_fn(|i| value_of(&moving.axes[i]));
         let (force, moment) = resultant(p, &r, &self.joints.top_joints, &lengths, &axes, &wrenches, load);
-        self.leg_forces_of_resultant(&r, x[5].re, lengths, axes, &force, &moment)
+        let (forces, jacobian) = self.leg_forces_of_resultant(&r, x[5].re, &axes, &force, &moment)?;
+        Ok((forces, HexapodLegs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian }))
     }
 
     /// [`HexapodGeometry::leg_forces`] of the states on the lanes of `moving`, `deck`, `gravity`
@@ -124,7 +125,7 @@ impl HexapodGeometry {
         c: &LaneJet,
         moving: &Poses<LaneJet, 6>,
         load: &Wrench<Lanes>,
-    ) -> [Result<([f64; 6], HexapodLegs), PlatformError>; LANES] {
+    ) -> [Result<[f64; 6], PlatformError>; LANES] {
         let wrenches = body_wrenches(p, &self.joints.base_joints, deck, gravity, moving);
         let r = value_of(&moving.rotation);
         let lengths = moving.lengths.map(TimeJet::value);
@@ -133,30 +134,29 @@ impl HexapodGeometry {
         let lane = |v: &Vector3<Lanes>, k: usize| v.map(|x| x.extract(k));
         std::array::from_fn(|k| {
             let axes = axes.map(|axis| lane(&axis, k));
-            self.leg_forces_of_resultant(&r.map(|x| x.extract(k)), c.value.extract(k), lengths.map(|l| l.extract(k)), axes, &lane(&force, k), &lane(&moment, k))
+            let forces = self.leg_forces_of_resultant(&r.map(|x| x.extract(k)), c.value.extract(k), &axes, &lane(&force, k), &lane(&moment, k));
+            forces.map(|(forces, _)| forces)
         })
     }
 
-    /// The leg forces from the resultant `force` (N) and `moment` (N·m, about T's origin) of the
-    /// bodies and the load, in S, at orientation `r` (`R_ST`), angle `c` (rad), leg lengths (m) and
-    /// unit axes (in S): `J_qᵀ·F = −Σ_k J_kᵀ·W_k`, whose right side is the resultant's work over
-    /// each coordinate's lift and turn of T.
+    /// The leg forces (N) and the actuator Jacobian from the resultant `force` (N) and `moment`
+    /// (N·m, about T's origin) of the bodies and the load, in S, at orientation `r` (`R_ST`), angle
+    /// `c` (rad) and unit leg axes (in S): `J_qᵀ·F = −Σ_k J_kᵀ·W_k`, whose right side is the
+    /// resultant's work over each coordinate's lift and turn of T.
     fn leg_forces_of_resultant(
         &self,
         r: &Matrix3<f64>,
         c: f64,
-        lengths: [f64; 6],
-        axes: [Vector3<f64>; 6],
+        axes: &[Vector3<f64>; 6],
         force: &Vector3<f64>,
         moment: &Vector3<f64>,
-    ) -> Result<([f64; 6], HexapodLegs), PlatformError> {
+    ) -> Result<([f64; 6], Matrix6<f64>), PlatformError> {
         let (turns, _) = virtual_motions(r, c);
         // The lifts are S's axes, so the first three are the force's components.
         let generalized = Vector6::new(force.x, force.y, force.z, moment.dot(&turns[3]), moment.dot(&turns[4]), moment.dot(&turns[5]));
-        let jacobian = self.joints.jacobian(r, c, &axes);
+        let jacobian = self.joints.jacobian(r, c, axes);
         let inverse = checked_inverse_of_six(&jacobian).map_err(|condition| PlatformError::SingularJacobian { condition })?;
-        let legs = HexapodLegs { vectors: std::array::from_fn(|i| axes[i] * lengths[i]), lengths, axes, jacobian };
-        Ok((refined_solution(&jacobian, &inverse, &generalized).into(), legs))
+        Ok((refined_solution(&jacobian, &inverse, &generalized).into(), jacobian))
     }
 }
 

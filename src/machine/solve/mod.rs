@@ -467,30 +467,33 @@ impl Machine {
     /// [`Machine::solve_batch`] on the 3UPU/UP: the states that pass the checks of their own
     /// numbers are solved [`LANES`] at a time wholly on lanes.
     fn solve_batch_on_three_legs(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
-        Self::solve_in_groups(states, |state| self.admitted_on_three_legs(state), |group| self.solve_three_legs_on_lanes(group, load))
+        Self::solve_in_groups(states, |state| self.admitted_on_three_legs(state), |group, result| self.solve_three_legs_on_lanes(group, load, result))
     }
 
     /// [`Machine::solve_batch`] on the hexapod: the states whose own numbers pass their checks are
     /// solved [`LANES`] at a time on lanes, up to each lane's 6×6 solve.
     fn solve_batch_on_hexapod(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
-        Self::solve_in_groups(states, |state| self.check_ranges(state), |group| self.solve_hexapod_on_lanes(group, load))
+        Self::solve_in_groups(states, |state| self.check_ranges(state), |group, result| self.solve_hexapod_on_lanes(group, load, result))
     }
 
     /// Every state's result in its place: refused by `admitted`, or solved by `solve_group` with
-    /// [`LANES`] admitted states at a time (a last group of fewer repeats its first state, whose
-    /// extra results are dropped).
+    /// [`LANES`] admitted states at a time, which hands each lane's result over by its lane (a last
+    /// group of fewer repeats its first state, whose extra results are dropped).
     fn solve_in_groups<'s>(
         states: &'s [State],
         admitted: impl Fn(&State) -> Result<(), SolveError>,
-        solve_group: impl Fn([&'s State; LANES]) -> [Result<Forces, SolveError>; LANES],
+        solve_group: impl Fn([&'s State; LANES], &mut dyn FnMut(usize, Result<Forces, SolveError>)),
     ) -> Vec<Result<Forces, SolveError>> {
         let mut results = Vec::with_capacity(states.len());
         let mut pending: Vec<usize> = Vec::with_capacity(LANES);
         let solve_pending = |pending: &mut Vec<usize>, results: &mut Vec<Result<Forces, SolveError>>| {
             let group = std::array::from_fn(|j| &states[pending[if j < pending.len() { j } else { 0 }]]);
-            for (k, result) in pending.drain(..).zip(solve_group(group)) {
-                results[k] = result;
-            }
+            solve_group(group, &mut |lane, result| {
+                if let Some(&k) = pending.get(lane) {
+                    results[k] = result;
+                }
+            });
+            pending.clear();
         };
         for (k, state) in states.iter().enumerate() {
             match admitted(state) {

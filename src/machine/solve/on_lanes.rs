@@ -23,7 +23,7 @@ impl Machine {
     /// The results of `group`'s states on the 3UPU/UP, each [`Machine::solve`]'s to the bit; every
     /// state of the group has passed [`Machine::admitted_on_three_legs`]. A group of fewer states
     /// repeats one of them.
-    pub(super) fn solve_three_legs_on_lanes(&self, group: [&State; LANES], load: LoadModel) -> [Result<Forces, SolveError>; LANES] {
+    pub(super) fn solve_three_legs_on_lanes(&self, group: [&State; LANES], load: LoadModel, result: &mut dyn FnMut(usize, Result<Forces, SolveError>)) {
         let p = &self.parameters;
         let (deck_position, deck_rotation) = deck_on_lanes(group);
 
@@ -68,17 +68,20 @@ impl Machine {
         let (gangway, loads, load_on_lanes) = self.gangway_on_lanes(group, load, &base, &gravity);
         let legs = self.geometry.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &pose, &load_on_lanes);
 
-        std::array::from_fn(|k| {
-            if let Some(e) = refused[k] {
-                return Err(e);
-            }
-            let forces = gangway[k]?;
-            let leg_forces = legs[k]?;
-            let lengths = pose.lengths.map(|l| l.value.extract(k));
-            let rates = pose.lengths.map(|l| l.rate().extract(k));
-            let platform = PlatformForces::three_legs(leg_forces, lengths, rates, x.map(|c| c.value.extract(k)));
-            self.forces(group[k], &forces, loads[k], platform)
-        })
+        for k in 0..LANES {
+            let lane = || {
+                if let Some(e) = refused[k] {
+                    return Err(e);
+                }
+                let forces = gangway[k]?;
+                let leg_forces = legs[k]?;
+                let lengths = pose.lengths.map(|l| l.value.extract(k));
+                let rates = pose.lengths.map(|l| l.rate().extract(k));
+                let platform = PlatformForces::three_legs(leg_forces, lengths, rates, x.map(|c| c.value.extract(k)));
+                self.forces(group[k], &forces, loads[k], platform)
+            };
+            result(k, lane());
+        }
     }
 }
 
@@ -86,7 +89,7 @@ impl Machine {
     /// The results of `group`'s states on the hexapod, each [`Machine::solve`]'s to the bit; every
     /// state of the group has passed [`Machine::check_ranges`]. A group of fewer states repeats
     /// one of them.
-    pub(super) fn solve_hexapod_on_lanes(&self, group: [&State; LANES], load: LoadModel) -> [Result<Forces, SolveError>; LANES] {
+    pub(super) fn solve_hexapod_on_lanes(&self, group: [&State; LANES], load: LoadModel, result: &mut dyn FnMut(usize, Result<Forces, SolveError>)) {
         let p = &self.parameters;
         let (deck_position, deck_rotation) = deck_on_lanes(group);
 
@@ -126,22 +129,25 @@ impl Machine {
         let (gangway, loads, load_on_lanes) = self.gangway_on_lanes(group, load, &base, &gravity);
         let legs = self.hexapod.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &x[5], &pose, &load_on_lanes);
 
-        std::array::from_fn(|k| {
-            if let Some(e) = refused[k] {
-                return Err(e);
-            }
-            let forces = gangway[k]?;
-            let (leg_forces, legs) = legs[k]?;
-            let coordinates = of_lane[k].map(|c| c.re);
-            let platform = PlatformForces {
-                legs: PerLeg::six(leg_forces),
-                leg_lengths: PerLeg::six(legs.lengths),
-                leg_rates: PerLeg::six(pose.lengths.map(|l| l.rate().extract(k))),
-                platform_angles: [coordinates[3], coordinates[4]],
-                platform_pose: coordinates,
+        for k in 0..LANES {
+            let lane = || {
+                if let Some(e) = refused[k] {
+                    return Err(e);
+                }
+                let forces = gangway[k]?;
+                let leg_forces = legs[k]?;
+                let coordinates = of_lane[k].map(|c| c.re);
+                let platform = PlatformForces {
+                    legs: PerLeg::six(leg_forces),
+                    leg_lengths: PerLeg::six(pose.lengths.map(|l| l.value.extract(k))),
+                    leg_rates: PerLeg::six(pose.lengths.map(|l| l.rate().extract(k))),
+                    platform_angles: [coordinates[3], coordinates[4]],
+                    platform_pose: coordinates,
+                };
+                self.forces(group[k], &forces, loads[k], platform)
             };
-            self.forces(group[k], &forces, loads[k], platform)
-        })
+            result(k, lane());
+        }
     }
 
     /// The gangway's forces of each lane (or the error that refuses it), its load on the top
