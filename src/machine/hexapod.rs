@@ -143,6 +143,7 @@ impl HexapodGeometry {
     /// (N·m, about T's origin) of the bodies and the load, in S, at orientation `r` (`R_ST`), angle
     /// `c` (rad) and unit leg axes (in S): `J_qᵀ·F = −Σ_k J_kᵀ·W_k`, whose right side is the
     /// resultant's work over each coordinate's lift and turn of T.
+    #[inline]
     fn leg_forces_of_resultant(
         &self,
         r: &Matrix3<f64>,

@@ -67,6 +67,7 @@ pub fn inverse_of_three<V: Value>(m: &Matrix3<V>) -> (Matrix3<V>, V) {
 /// The leg forces F of `J_qᵀ·F = −generalized`, by the `inverse` of `jacobian` that the condition
 /// check formed, with one step of iterative refinement (the residual's correction) for the
 /// accuracy of a factorisation; plain numbers or lanes, 3 or 6 legs.
+#[inline]
 pub fn refined_solution<V: Value, const N: usize>(
     jacobian: &SMatrix<V, N, N>,
     inverse: &SMatrix<V, N, N>,
