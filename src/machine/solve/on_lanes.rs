@@ -16,7 +16,7 @@ use crate::machine::load_model::LoadModel;
 use crate::machine::moving_base::{top_platform_motion, top_platform_motion_at};
 use crate::machine::parameters::Parameters;
 use crate::machine::per_leg::PerLeg;
-use crate::machine::platform::Wrench;
+use crate::machine::platform::{PlatformError, Wrench};
 use crate::math::{constant, jet, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
 
 impl Machine {
@@ -49,16 +49,8 @@ impl Machine {
 
         // Each lane's refusal so far, in the scalar solve's order: the deck tilted too far to
         // level, a coordinate not finite, a leg outside its stroke.
-        let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
-            let state = group[k];
-            if matches!(state.platform, PlatformCommand::Level { .. }) && vertical.z.value.extract(k) <= 0.0 {
-                return Some(SolveError::DeckInverted);
-            }
-            let coordinates = x.map(|c| c.lane(k));
-            Self::check_coordinates(state, &coordinates, &THREE_LEG_COORDINATES).err().or_else(|| {
-                Self::check_strokes(p, pose.lengths.iter().map(|l| l.value.extract(k))).err()
-            })
-        });
+        let refused: [Option<SolveError>; LANES] =
+            std::array::from_fn(|k| self.refusal_before_gangway(group[k], &vertical, k, &x.map(|c| c.lane(k)), &THREE_LEG_COORDINATES, &pose.lengths));
 
         // The deck's own motion and gravity in S; the top platform's in T.
         let deck = twist_in_own_frame(&deck_position, &deck_rotation);
@@ -69,18 +61,11 @@ impl Machine {
         let legs = self.geometry.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &pose, &load_on_lanes);
 
         for k in 0..LANES {
-            let lane = || {
-                if let Some(e) = refused[k] {
-                    return Err(e);
-                }
-                let forces = gangway[k]?;
-                let leg_forces = legs[k]?;
+            result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
                 let lengths = pose.lengths.map(|l| l.value.extract(k));
                 let rates = pose.lengths.map(|l| l.rate().extract(k));
-                let platform = PlatformForces::three_legs(leg_forces, lengths, rates, x.map(|c| c.value.extract(k)));
-                self.forces(group[k], &forces, loads[k], platform)
-            };
-            result(k, lane());
+                PlatformForces::three_legs(leg_forces, lengths, rates, x.map(|c| c.value.extract(k)))
+            }));
         }
     }
 }
@@ -112,15 +97,8 @@ impl Machine {
         let pose = self.hexapod.poses(p, x);
 
         // Each lane's refusal so far, in the scalar solve's order.
-        let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
-            let state = group[k];
-            if matches!(state.platform, PlatformCommand::Level { .. }) && vertical.z.value.extract(k) <= 0.0 {
-                return Some(SolveError::DeckInverted);
-            }
-            Self::check_coordinates(state, &of_lane[k], &HEXAPOD_COORDINATES).err().or_else(|| {
-                Self::check_strokes(p, pose.lengths.iter().map(|l| l.value.extract(k))).err()
-            })
-        });
+        let refused: [Option<SolveError>; LANES] =
+            std::array::from_fn(|k| self.refusal_before_gangway(group[k], &vertical, k, &of_lane[k], &HEXAPOD_COORDINATES, &pose.lengths));
 
         let deck = twist_in_own_frame(&deck_position, &deck_rotation);
         let gravity_in_deck = gravity_in_deck(p, &deck_rotation);
@@ -130,24 +108,56 @@ impl Machine {
         let legs = self.hexapod.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &x[5], &pose, &load_on_lanes);
 
         for k in 0..LANES {
-            let lane = || {
-                if let Some(e) = refused[k] {
-                    return Err(e);
-                }
-                let forces = gangway[k]?;
-                let leg_forces = legs[k]?;
+            result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
                 let coordinates = of_lane[k].map(|c| c.re);
-                let platform = PlatformForces {
+                PlatformForces {
                     legs: PerLeg::six(leg_forces),
                     leg_lengths: PerLeg::six(pose.lengths.map(|l| l.value.extract(k))),
                     leg_rates: PerLeg::six(pose.lengths.map(|l| l.rate().extract(k))),
                     platform_angles: [coordinates[3], coordinates[4]],
                     platform_pose: coordinates,
-                };
-                self.forces(group[k], &forces, loads[k], platform)
-            };
-            result(k, lane());
+                }
+            }));
         }
+    }
+
+    /// Lane `k`'s refusal before its gangway, in the scalar solve's order: the deck tilted too far
+    /// to level (`vertical`, the world's vertical in S on lanes), a coordinate not finite (the
+    /// lane's `coordinates`, named by `names`), a leg outside its stroke (`lengths` on lanes, m).
+    fn refusal_before_gangway<const N: usize>(
+        &self,
+        state: &State,
+        vertical: &Vector3<LaneJet>,
+        k: usize,
+        coordinates: &[Jet],
+        names: &[[&'static str; 3]],
+        lengths: &[LaneJet; N],
+    ) -> Option<SolveError> {
+        if matches!(state.platform, PlatformCommand::Level { .. }) && vertical.z.value.extract(k) <= 0.0 {
+            return Some(SolveError::DeckInverted);
+        }
+        Self::check_coordinates(state, coordinates, names)
+            .err()
+            .or_else(|| Self::check_strokes(&self.parameters, lengths.iter().map(|l| l.value.extract(k))).err())
+    }
+
+    /// A lane's result: its refusal before the gangway, else its gangway's error, else its leg
+    /// forces' error, else its forces, the platform's part made by `platform` from the leg forces.
+    fn lane_result<L>(
+        &self,
+        state: &State,
+        refused: Option<SolveError>,
+        gangway: Result<GangwayForces, SolveError>,
+        legs: Result<L, PlatformError>,
+        load: Wrench,
+        platform: impl FnOnce(L) -> PlatformForces,
+    ) -> Result<Forces, SolveError> {
+        if let Some(e) = refused {
+            return Err(e);
+        }
+        let forces = gangway?;
+        let platform = platform(legs?);
+        self.forces(state, &forces, load, platform)
     }
 
     /// The gangway's forces of each lane (or the error that refuses it), its load on the top
