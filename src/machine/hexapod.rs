@@ -116,7 +116,10 @@ impl HexapodGeometry {
 
     /// [`HexapodGeometry::leg_forces`] of the states on the lanes of `moving`, `deck`, `gravity`
     /// and `load` (coordinate c of each lane in `c`, rad), each lane to the bit as the scalar call
-    /// gives it: the bodies' wrenches and their resultant on lanes, the 6×6 solve lane by lane.
+    /// gives it: the bodies' wrenches and their resultant on lanes, the 6×6 solve lane by lane. A
+    /// lane marked in `skipped` (a state refused already, whose numbers may not be finite) is not
+    /// solved: its result is a singular Jacobian, to be ignored.
+    #[allow(clippy::too_many_arguments)]
     pub fn leg_forces_on_lanes(
         &self,
         p: &Parameters,
@@ -125,6 +128,7 @@ impl HexapodGeometry {
         c: &LaneJet,
         moving: &Poses<LaneJet, 6>,
         load: &Wrench<Lanes>,
+        skipped: [bool; LANES],
     ) -> [Result<[f64; 6], PlatformError>; LANES] {
         let wrenches = body_wrenches(p, &self.joints.base_joints, deck, gravity, moving);
         let r = value_of(&moving.rotation);
@@ -133,6 +137,9 @@ impl HexapodGeometry {
         let (force, moment) = resultant(p, &r, &self.joints.top_joints, &lengths, &axes, &wrenches, load);
         let lane = |v: &Vector3<Lanes>, k: usize| v.map(|x| x.extract(k));
         std::array::from_fn(|k| {
+            if skipped[k] {
+                return Err(PlatformError::SingularJacobian { condition: f64::INFINITY });
+            }
             let axes = axes.map(|axis| lane(&axis, k));
             let forces = self.leg_forces_of_resultant(&r.map(|x| x.extract(k)), c.value.extract(k), &axes, &lane(&force, k), &lane(&moment, k));
             forces.map(|(forces, _)| forces)

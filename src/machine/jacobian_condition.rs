@@ -14,6 +14,9 @@ pub const MAX_CONDITION: f64 = 1e12;
 /// `‖J‖·‖J⁻¹‖` bounds the condition number from above within a factor of 3 and is cheap; the
 /// singular values are computed only when the estimate comes near the limit.
 pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, f64> {
+    if !jacobian.iter().all(|x| x.is_finite()) {
+        return Err(f64::INFINITY);
+    }
     let (inverse, determinant) = inverse_of_three(jacobian);
     let inverse = (determinant != 0.0).then_some(inverse);
     let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
@@ -26,13 +29,15 @@ pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, f64> {
 /// [`checked_inverse`] of the Jacobians on the lanes of `jacobian`: the inverses (of every lane,
 /// accepted or not), and each lane's decision, which is the scalar call's for that lane's
 /// numbers (the exact condition number is computed only for a lane whose estimate is near the
-/// limit).
-pub fn checked_inverse_on_lanes(jacobian: &Matrix3<Lanes>) -> (Matrix3<Lanes>, [Result<(), f64>; LANES]) {
+/// limit). A lane marked in `skipped` is refused as singular without a look at its numbers.
+pub fn checked_inverse_on_lanes(jacobian: &Matrix3<Lanes>, skipped: [bool; LANES]) -> (Matrix3<Lanes>, [Result<(), f64>; LANES]) {
     let (inverse, determinant) = inverse_of_three(jacobian);
     let estimate = jacobian.norm() * inverse.norm();
     let decisions = std::array::from_fn(|k| {
         let estimate = estimate.extract(k);
-        if determinant.extract(k) != 0.0 && estimate.is_finite() && estimate <= MAX_CONDITION {
+        if skipped[k] {
+            Err(f64::INFINITY)
+        } else if determinant.extract(k) != 0.0 && estimate.is_finite() && estimate <= MAX_CONDITION {
             Ok(())
         } else {
             checked_inverse(&jacobian.map(|x| x.extract(k))).map(|_| ())
@@ -83,6 +88,10 @@ pub fn refined_solution<V: Value, const N: usize>(
 /// [`checked_inverse`] for the hexapod's 6×6 Jacobian (the Frobenius estimate bounds the
 /// condition number within a factor of 6 there).
 pub fn checked_inverse_of_six(jacobian: &Matrix6<f64>) -> Result<Matrix6<f64>, f64> {
+    // Not finite, it has no condition number (and nalgebra's SVD would not converge).
+    if !jacobian.iter().all(|x| x.is_finite()) {
+        return Err(f64::INFINITY);
+    }
     let inverse = jacobian.try_inverse();
     let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
     accepted(inverse, estimate, || condition_of_six(jacobian))
@@ -107,8 +116,11 @@ fn accepted<M>(inverse: Option<M>, estimate: f64, condition: impl FnOnce() -> f6
 }
 
 /// The condition number (2-norm) of a 6×6 Jacobian, from its singular values (infinite when
-/// singular).
+/// singular, or when an entry is not finite: nalgebra's SVD would then not converge).
 pub fn condition_of_six(jacobian: &Matrix6<f64>) -> f64 {
+    if !jacobian.iter().all(|x| x.is_finite()) {
+        return f64::INFINITY;
+    }
     let singular = jacobian.singular_values();
     let condition = singular.max() / singular.min();
     if condition.is_nan() { f64::INFINITY } else { condition }
@@ -129,5 +141,14 @@ mod tests {
         assert!(checked_inverse_of_six(&singular).unwrap_err() > MAX_CONDITION);
         assert!(condition_of_six(&singular) > MAX_CONDITION);
         assert!((condition_of_six(&Matrix6::identity()) - 1.0).abs() < 1e-15);
+        // A Jacobian with an entry that is not finite is refused at once (nalgebra's SVD would
+        // loop on it for ever), on both sizes.
+        let mut not_finite = jacobian;
+        not_finite[(2, 3)] = f64::NAN;
+        assert_eq!(checked_inverse_of_six(&not_finite).unwrap_err(), f64::INFINITY);
+        assert_eq!(condition_of_six(&not_finite), f64::INFINITY);
+        let mut three = Matrix3::identity();
+        three[(1, 1)] = f64::INFINITY;
+        assert_eq!(checked_inverse(&three).unwrap_err(), f64::INFINITY);
     }
 }

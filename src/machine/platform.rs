@@ -227,7 +227,9 @@ impl PlatformGeometry {
 
     /// [`PlatformGeometry::leg_forces`] of the states on the lanes of `moving`, `deck`, `gravity`
     /// and `load`, each lane to the bit as the scalar call gives it for that lane's numbers. A
-    /// lane whose Jacobian is refused has its error; the others have their forces (N).
+    /// lane whose Jacobian is refused has its error; the others have their forces (N). A lane
+    /// marked in `skipped` (a state refused already, whose numbers may not be finite) is not
+    /// checked: its result is a singular Jacobian, to be ignored.
     pub fn leg_forces_on_lanes(
         &self,
         p: &Parameters,
@@ -235,13 +237,14 @@ impl PlatformGeometry {
         gravity: &Vector3<Lanes>,
         moving: &Poses<LaneJet>,
         load: &Wrench<Lanes>,
+        skipped: [bool; LANES],
     ) -> [Result<[f64; 3], PlatformError>; LANES] {
         let wrenches = body_wrenches(p, &self.base_joints, deck, gravity, moving);
         let r = value_of(&moving.rotation);
         let lengths = moving.lengths.map(TimeJet::value);
         let axes: [Vector3<Lanes>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
         let (jacobian, generalized) = self.virtual_work(p, &r, &lengths, &axes, &wrenches, load);
-        let (inverse, accepted) = checked_inverse_on_lanes(&jacobian);
+        let (inverse, accepted) = checked_inverse_on_lanes(&jacobian, skipped);
         let solution = refined_solution(&jacobian, &inverse, &generalized);
         std::array::from_fn(|k| {
             accepted[k].map_err(|condition| PlatformError::SingularJacobian { condition })?;

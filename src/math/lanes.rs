@@ -58,6 +58,8 @@ pub struct LaneJet {
 }
 
 impl LaneJet {
+    /// The jets whose values, rates and accelerations are the lanes of `value`, `rate` and
+    /// `acceleration`.
     pub fn new(value: Lanes, rate: Lanes, acceleration: Lanes) -> LaneJet {
         LaneJet { value, rate, acceleration }
     }
@@ -196,7 +198,10 @@ impl Zero for LaneJet {
         LaneJet::from(0.0)
     }
 
-    /// Whether every lane's value is zero.
+    /// Whether every lane's value is zero. A code that branched on it would take one branch for
+    /// all lanes, where num-dual's jets would each take their own: the generic formulas do not
+    /// branch on it; nalgebra asks it only of the constants it makes itself (which agree on every
+    /// lane).
     fn is_zero(&self) -> bool {
         (0..LANES).all(|k| self.value.extract(k) == 0.0)
     }

@@ -13,6 +13,8 @@ use crate::documented_ranges;
 use ::gangway::generated::gangway;
 use ::gangway::machine::{PlatformKind, LANES};
 use ::gangway::{DeckMotion, LoadModel, Machine, Parameters, PlatformCommand, SolveError, State, Trajectory};
+use std::collections::BTreeSet;
+
 use nalgebra::{SVector, SimdComplexField};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
@@ -21,7 +23,7 @@ use simba::simd::{SimdValue, WideF64x4};
 /// What the batch gave against what the scalar solve gives, for every state and load model, and
 /// what the batches held: (states solved, states refused, refused for a leg's stroke, batches
 /// with both, batches whose length is not a multiple of the lane count).
-fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize; 5]) -> Result<(), TestCaseError> {
+fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize; 5], kinds: &mut BTreeSet<String>) -> Result<(), TestCaseError> {
     for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
         let batched = machine.solve_batch(states, load);
         prop_assert_eq!(batched.len(), states.len());
@@ -34,6 +36,8 @@ fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize;
                 Err(e) => {
                     refused += 1;
                     tally[2] += usize::from(matches!(e, SolveError::LegOutOfStroke { .. }));
+                    let kind = format!("{e:?}");
+                    kinds.insert(kind[..kind.find([' ', '(', '{']).unwrap_or(kind.len())].to_string());
                 }
             }
         }
@@ -47,10 +51,33 @@ fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize;
 
 /// States every solve refuses before the platform's legs or inside the gangway, one of each
 /// kind: an input that is not finite, the person off the gangway, a negative mass, a rate so
-/// large that the gangway's generalized forces overflow, and the luffing cylinder at its dead
-/// point (α = −σ).
+/// large that the gangway's generalized forces overflow, the luffing cylinder at its dead point
+/// (α = −σ), the telescope beyond its range, a deck rolled past 90° under levelling, a deck's roll
+/// rate whose square overflows the levelled angles' accelerations (a coordinate not finite from
+/// finite inputs), and holding on a deck so far out that T's position overflows (refused as not
+/// the 3UPU/UP's motion on that kind, and as a coordinate not finite on the hexapod, whose
+/// Jacobian is then not finite either).
 fn refused_states(machine: &Machine, good: &State) -> Vec<State> {
+    let p = machine.parameters();
+    let level = PlatformCommand::Level { h: Trajectory::at_rest(p.h0) };
     let mut states = Vec::new();
+    let mut s = *good;
+    s.gangway.l5.value = p.l5_max + 0.5;
+    states.push(s);
+    let mut s = *good;
+    s.platform = level;
+    s.deck.pose[3] = 2.0;
+    states.push(s);
+    let mut s = *good;
+    s.platform = level;
+    s.deck.rate[3] = 1e200;
+    states.push(s);
+    let mut s = *good;
+    s.platform = PlatformCommand::Hold;
+    s.deck.pose[0] = 1.7e308;
+    s.deck.pose[1] = 1.7e308;
+    s.deck.pose[5] = std::f64::consts::FRAC_PI_4;
+    states.push(s);
     let mut s = *good;
     s.deck.rate[2] = f64::NAN;
     states.push(s);
@@ -71,34 +98,38 @@ fn refused_states(machine: &Machine, good: &State) -> Vec<State> {
 
 /// Random batches of 1 to 23 states (`strategy`), with the refused states of
 /// [`refused_states`] put in at random places, solved batched and one by one.
-fn batches_agree(machine: &Machine, strategy: impl Strategy<Value = Vec<(State, Vec<usize>)>>, cases: u32) -> [usize; 5] {
+fn batches_agree(machine: &Machine, strategy: impl Strategy<Value = Vec<(State, Vec<usize>)>>, cases: u32) -> ([usize; 5], BTreeSet<String>) {
     let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
     let tally = std::cell::RefCell::new([0; 5]);
+    let kinds = std::cell::RefCell::new(BTreeSet::new());
     runner
         .run(&strategy, |batch| {
             let mut states: Vec<State> = batch.iter().map(|(s, _)| *s).collect();
             let refused = refused_states(machine, &states[0]);
-            for (k, (_, places)) in batch.iter().enumerate().take(2) {
-                // Two of the refused states at random places in this batch.
-                let extra = refused[(k + places.len()) % refused.len()];
+            for (k, (_, places)) in batch.iter().enumerate().take(3) {
+                // Up to three of the refused states at random places in this batch.
+                let extra = refused[(k + places.last().copied().unwrap_or(0)) % refused.len()];
                 let at = places.first().map_or(0, |&p| p % (states.len() + 1));
                 states.insert(at, extra);
             }
-            agree_state_by_state(machine, &states, &mut tally.borrow_mut())
+            agree_state_by_state(machine, &states, &mut tally.borrow_mut(), &mut kinds.borrow_mut())
         })
         .expect("the batched solve is the scalar solve state by state");
-    tally.into_inner()
+    (tally.into_inner(), kinds.into_inner())
 }
 
 /// A state of `deck_and_platform` with a gangway in docs/model.md's ranges, and where to put
 /// refused states in its batch.
 fn state_in(deck_and_platform: impl Strategy<Value = (DeckMotion, PlatformCommand)>, p: &Parameters) -> impl Strategy<Value = (State, Vec<usize>)> {
-    (deck_and_platform, documented_ranges::gangway(p), any::<f64>(), proptest::collection::vec(0usize..64, 0..2))
+    (deck_and_platform, documented_ranges::gangway(p), any::<f64>(), proptest::collection::vec(0usize..64, 0..3))
         .prop_map(|((deck, platform), gangway, t, places)| (State { t: t % 1e3, deck, platform, gangway }, places))
 }
 
-/// The tally's five counts each came often enough for the test to test each case.
-fn assert_every_case_came(tally: [usize; 5]) {
+/// The tally's five counts each came often enough for the test to test each case, and every
+/// kind of refusal in `expected` came at least once.
+fn assert_every_case_came((tally, kinds): ([usize; 5], BTreeSet<String>), expected: &[&str]) {
+    let missing: Vec<&&str> = expected.iter().filter(|k| !kinds.contains(**k)).collect();
+    assert!(missing.is_empty(), "refusals {missing:?} never came (came: {kinds:?}): the test tests little");
     let [solved, refused, out_of_stroke, mixed, ragged] = tally;
     assert!(solved > 200 && refused > 100 && out_of_stroke > 20 && mixed > 20 && ragged > 20, "solved {solved}, refused {refused} ({out_of_stroke} out of stroke), {mixed} mixed and {ragged} ragged batches: the test tests little");
 }
@@ -111,8 +142,20 @@ fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_3upu_up() {
     let machine = Machine::new(Parameters::default());
     let states = state_in(documented_ranges::three_legs_on_deck(documented_ranges::ACROSS_THE_3UPU_UP_STROKES), machine.parameters());
     let tally = batches_agree(&machine, proptest::collection::vec(states, 1..24), 64);
-    assert_every_case_came(tally);
+    assert_every_case_came(tally, &[REFUSALS_OF_BOTH, &["NotThisPlatform"]].concat());
 }
+
+/// The refusals every platform kind's batches must meet.
+const REFUSALS_OF_BOTH: &[&str] = &[
+    "NonFinite",
+    "PersonOffGangway",
+    "NegativePersonMass",
+    "NonFiniteResult",
+    "Gangway",
+    "TelescopeOutOfRange",
+    "DeckInverted",
+    "LegOutOfStroke",
+];
 
 #[test]
 fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_hexapod() {
@@ -121,7 +164,7 @@ fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_hexapod() {
     let machine = Machine::new(Parameters { platform_kind: PlatformKind::Hexapod, ..Parameters::default() });
     let states = state_in(documented_ranges::hexapod_on_deck(documented_ranges::ACROSS_THE_HEXAPOD_STROKES, 0.05, 0.2), machine.parameters());
     let tally = batches_agree(&machine, proptest::collection::vec(states, 1..24), 64);
-    assert_every_case_came(tally);
+    assert_every_case_came(tally, REFUSALS_OF_BOTH);
 }
 
 #[test]

@@ -433,12 +433,14 @@ impl Machine {
     /// forces, or the error that refuses it) is `Machine::solve(&states[k], load)`'s to the bit.
     ///
     /// The states are independent: a state that is refused (a leg out of its stroke, say) has its
-    /// own error at its own index, and every other state is still solved. Each state's platform
-    /// (levelling, pose, strokes, the deck's and the top platform's motion) is formed as the
-    /// scalar solve forms it; the gangway's generated dynamics then run on [`LANES`] states at
-    /// once, one per lane of a SIMD vector, over the states that reached them (a last group of
-    /// fewer is padded with a copy of its first state, whose extra results are dropped); the
-    /// load and the leg forces follow state by state.
+    /// own error at its own index, and every other state is still solved. Each state's own
+    /// numbers are checked first (finite, the telescope's range, the person, a command the
+    /// platform can follow); the states that pass are solved [`LANES`] at a time, one per lane of
+    /// a SIMD vector, through the scalar solve's own generic formulas: the deck, the levelling or
+    /// holding, the pose, the motions, the gangway's dynamics, the bodies' wrenches and the leg
+    /// forces (on the hexapod its 6×6 solve lane by lane). The checks, the trigonometry, the load
+    /// models and each state's assembly run lane by lane. A last group of fewer is padded with a
+    /// copy of its first state, whose extra results are dropped.
     ///
     /// ```
     /// use gangway::{GangwayState, LoadModel, Machine, Parameters, SolveError, State, Trajectory};
@@ -488,11 +490,14 @@ impl Machine {
         let mut pending: Vec<usize> = Vec::with_capacity(LANES);
         let solve_pending = |pending: &mut Vec<usize>, results: &mut Vec<Result<Forces, SolveError>>| {
             let group = std::array::from_fn(|j| &states[pending[if j < pending.len() { j } else { 0 }]]);
+            let mut handed = [false; LANES];
             solve_group(group, &mut |lane, result| {
+                handed[lane] = true;
                 if let Some(&k) = pending.get(lane) {
                     results[k] = result;
                 }
             });
+            debug_assert!(handed.iter().all(|&h| h), "every lane's result handed over, none left as the stand-in");
             pending.clear();
         };
         for (k, state) in states.iter().enumerate() {

@@ -30,9 +30,11 @@ impl Machine {
         // The platform's coordinates: levelled, or commanded lane by lane.
         let vertical = vertical_in_deck(&deck_rotation);
         let (a_level, b_level) = levelling_angles_of_vertical(&vertical);
+        // A command of the hexapod's is refused below (and before the lanes, by the caller); its
+        // lane computes at the rest height meanwhile.
         let heights = LaneJet::from_jets(group.map(|s| match s.platform {
-            PlatformCommand::Level { h } | PlatformCommand::Commanded { h, .. } => h.jet(),
-            PlatformCommand::CommandedPose { .. } | PlatformCommand::Hold => unreachable!("refused before the lanes"),
+            PlatformCommand::Level { h } | PlatformCommand::Commanded { h, .. } | PlatformCommand::CommandedPose { h, .. } => h.jet(),
+            PlatformCommand::Hold => Jet::from(p.h0),
         }));
         let x = if group.iter().all(|s| matches!(s.platform, PlatformCommand::Level { .. })) {
             [heights, a_level, b_level]
@@ -49,8 +51,11 @@ impl Machine {
 
         // Each lane's refusal so far, in the scalar solve's order: the deck tilted too far to
         // level, a coordinate not finite, a leg outside its stroke.
-        let refused: [Option<SolveError>; LANES] =
-            std::array::from_fn(|k| self.refusal_before_gangway(group[k], &vertical, k, &x.map(|c| c.lane(k)), &THREE_LEG_COORDINATES, &pose.lengths));
+        let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
+            let state = group[k];
+            self.not_on_three_legs(&state.platform)
+                .or_else(|| self.refusal_before_gangway(state, &vertical, k, &x.map(|c| c.lane(k)), &THREE_LEG_COORDINATES, &pose.lengths))
+        });
 
         // The deck's own motion and gravity in S; the top platform's in T.
         let deck = twist_in_own_frame(&deck_position, &deck_rotation);
@@ -58,7 +63,8 @@ impl Machine {
         let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
         let (gangway, loads, load_on_lanes) = self.gangway_on_lanes(group, load, &base, &gravity);
-        let legs = self.geometry.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &pose, &load_on_lanes);
+        let skipped = std::array::from_fn(|k| refused[k].is_some() || gangway[k].is_err());
+        let legs = self.geometry.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &pose, &load_on_lanes, skipped);
 
         for k in 0..LANES {
             result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
@@ -105,7 +111,8 @@ impl Machine {
         let base = top_platform_motion_at(&deck, &pose.rotation, &Vector3::new(x[0], x[1], x[2]));
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
         let (gangway, loads, load_on_lanes) = self.gangway_on_lanes(group, load, &base, &gravity);
-        let legs = self.hexapod.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &x[5], &pose, &load_on_lanes);
+        let skipped = std::array::from_fn(|k| refused[k].is_some() || gangway[k].is_err());
+        let legs = self.hexapod.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &x[5], &pose, &load_on_lanes, skipped);
 
         for k in 0..LANES {
             result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
@@ -142,7 +149,8 @@ impl Machine {
     }
 
     /// A lane's result: its refusal before the gangway, else its gangway's error, else its leg
-    /// forces' error, else its forces, the platform's part made by `platform` from the leg forces.
+    /// forces' error, else its forces, the platform's part made by `platform` from the leg forces
+    /// (a lane refused before its leg forces has none: they were skipped).
     fn lane_result<L>(
         &self,
         state: &State,
@@ -161,7 +169,8 @@ impl Machine {
     }
 
     /// The gangway's forces of each lane (or the error that refuses it), its load on the top
-    /// platform under `load` (in T, about T's origin) lane by lane, and the same loads on lanes,
+    /// platform under `load` (in T, about T's origin) formed lane by lane by the scalar load
+    /// models, and the same loads side by side on lanes,
     /// for the top platform's motion `base` and gravity (m/s²), both in T.
     #[allow(clippy::type_complexity)]
     fn gangway_on_lanes(
