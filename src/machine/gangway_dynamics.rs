@@ -8,14 +8,13 @@
 //! and the gangway's wrench on the platform come out.
 
 use nalgebra::{SVector, Vector3};
-use num_traits::Zero;
 use simba::simd::SimdValue;
 use thiserror::Error;
 
 use super::parameters::GangwayParameters;
 use super::platform::Wrench;
 use crate::generated::gangway as model;
-use crate::math::{sin_cos_by_lane, FrameMotion, Lanes, Trajectory};
+use crate::math::{sin_cos_by_lane, FrameMotion, Lanes, Trajectory, Value};
 
 use super::moving_base::base_coordinate_rates;
 
@@ -147,7 +146,8 @@ impl GangwayDynamics {
     /// Joint forces and platform load for `state` on a base moving as `base`, with gravity
     /// `gravity` expressed in T (m/s²; (0, 0, −g) on a level platform).
     pub fn forces(&self, state: &GangwayState, base: &FrameMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {
-        let (q, qd, qdd) = generalized_state(state, base);
+        let joints = state.joints();
+        let (q, qd, qdd) = generalized_state(|i, part| part(&joints[i]), base);
         let generalized = model::inverse_dynamics(&self.derived, &inputs(state, gravity), &q, &qd, &qdd);
         self.forces_of(state, &generalized)
     }
@@ -179,12 +179,8 @@ impl GangwayDynamics {
         base: &FrameMotion<Lanes>,
         gravity: &Vector3<Lanes>,
     ) -> [Result<GangwayForces, GangwayError>; LANES] {
-        let (base_rates, base_accelerations) = base_coordinate_rates(base);
         let joints = states.map(GangwayState::joints);
-        let joint = |i: usize, part: fn(&Trajectory) -> f64| Lanes::from(joints.map(|j| part(&j[i])));
-        let q = SVector::<Lanes, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.value) } else { Lanes::zero() });
-        let qd = SVector::<Lanes, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.rate) } else { base_rates[i - 4] });
-        let qdd = SVector::<Lanes, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.acceleration) } else { base_accelerations[i - 4] });
+        let (q, qd, qdd) = generalized_state(|i, part| Lanes::from(joints.map(|j| part(&j[i]))), base);
         let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: Lanes::from(states.map(|s| s.m_pp)) };
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sin_cos_by_lane);
         std::array::from_fn(|lane| self.forces_of(states[lane], &generalized.map(|x| x.extract(lane))))
@@ -219,13 +215,14 @@ impl GangwayDynamics {
     }
 }
 
-/// The generated model's coordinates, their rates and accelerations for `state` on a base moving
-/// as `base` (T's motion in T): the joints', then the six local base coordinates'.
-fn generalized_state(state: &GangwayState, base: &FrameMotion) -> (SVector<f64, 10>, SVector<f64, 10>, SVector<f64, 10>) {
+/// The generated model's coordinates, their rates and accelerations, for joints whose part
+/// (value, rate or acceleration) `joint(i, part)` gives, one state's or several on lanes, on a
+/// base moving as `base` (T's motion in T): the joints', then the six local base coordinates'
+/// (zero, with the base's rates).
+fn generalized_state<V: Value>(joint: impl Fn(usize, fn(&Trajectory) -> f64) -> V, base: &FrameMotion<V>) -> (SVector<V, 10>, SVector<V, 10>, SVector<V, 10>) {
     let (base_rates, base_accelerations) = base_coordinate_rates(base);
-    let joints = state.joints();
-    let q = state.coordinates();
-    let qd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].rate } else { base_rates[i - 4] });
-    let qdd = SVector::<f64, 10>::from_fn(|i, _| if i < 4 { joints[i].acceleration } else { base_accelerations[i - 4] });
+    let q = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.value) } else { V::zero() });
+    let qd = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.rate) } else { base_rates[i - 4] });
+    let qdd = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.acceleration) } else { base_accelerations[i - 4] });
     (q, qd, qdd)
 }

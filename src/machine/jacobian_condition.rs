@@ -14,16 +14,22 @@ pub const MAX_CONDITION: f64 = 1e12;
 /// `‖J‖·‖J⁻¹‖` bounds the condition number from above within a factor of 3 and is cheap; the
 /// singular values are computed only when the estimate comes near the limit.
 pub fn checked_inverse(jacobian: &Matrix3<f64>) -> Result<Matrix3<f64>, f64> {
-    if !jacobian.iter().all(|x| x.is_finite()) {
-        return Err(f64::INFINITY);
-    }
     let (inverse, determinant) = inverse_of_three(jacobian);
     let inverse = (determinant != 0.0).then_some(inverse);
     let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
     accepted(inverse, estimate, || {
+        if !all_entries_finite(jacobian) {
+            return f64::INFINITY;
+        }
         let singular = jacobian.singular_values();
         singular.max() / singular.min()
     })
+}
+
+/// Whether every entry of `m` is finite: a Jacobian that is not has no condition number, and
+/// nalgebra's SVD would not converge on it (the check is made only where an SVD is about to be).
+fn all_entries_finite<const N: usize>(m: &nalgebra::SMatrix<f64, N, N>) -> bool {
+    m.iter().all(|x| x.is_finite())
 }
 
 /// [`checked_inverse`] of the Jacobians on the lanes of `jacobian`: the inverses (of every lane,
@@ -88,10 +94,6 @@ pub fn refined_solution<V: Value, const N: usize>(
 /// [`checked_inverse`] for the hexapod's 6×6 Jacobian (the Frobenius estimate bounds the
 /// condition number within a factor of 6 there).
 pub fn checked_inverse_of_six(jacobian: &Matrix6<f64>) -> Result<Matrix6<f64>, f64> {
-    // Not finite, it has no condition number (and nalgebra's SVD would not converge).
-    if !jacobian.iter().all(|x| x.is_finite()) {
-        return Err(f64::INFINITY);
-    }
     let inverse = jacobian.try_inverse();
     let estimate = inverse.map_or(f64::INFINITY, |inverse| jacobian.norm() * inverse.norm());
     accepted(inverse, estimate, || condition_of_six(jacobian))
@@ -118,7 +120,7 @@ fn accepted<M>(inverse: Option<M>, estimate: f64, condition: impl FnOnce() -> f6
 /// The condition number (2-norm) of a 6×6 Jacobian, from its singular values (infinite when
 /// singular, or when an entry is not finite: nalgebra's SVD would then not converge).
 pub fn condition_of_six(jacobian: &Matrix6<f64>) -> f64 {
-    if !jacobian.iter().all(|x| x.is_finite()) {
+    if !all_entries_finite(jacobian) {
         return f64::INFINITY;
     }
     let singular = jacobian.singular_values();

@@ -19,7 +19,9 @@ use super::parameters::Parameters;
 use super::per_leg::PerLeg;
 use super::platform::{PlatformError, PlatformGeometry, PlatformPose, Wrench};
 use super::platform_kind::PlatformKind;
-use crate::math::{all_finite, rate, twist_in_own_frame, value_of, FrameMotion, Jet, Trajectory};
+use num_traits::Zero;
+
+use crate::math::{all_finite, constant, rate, twist_in_own_frame, value_of, FrameMotion, Jet, TimeJet, Trajectory};
 
 /// The platform's coordinates: commanded, levelled from the deck attitude, or (on the hexapod)
 /// held still in the world.
@@ -40,7 +42,7 @@ pub enum PlatformCommand {
 }
 
 /// The columns of the 3UPU/UP's coordinates h, a, b with their rates and accelerations.
-pub(super) const THREE_LEG_COORDINATES: [[&str; 3]; 3] = [["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]];
+const THREE_LEG_COORDINATES: [[&str; 3]; 3] = [["h", "h_d", "h_dd"], ["a", "a_d", "a_dd"], ["b", "b_d", "b_dd"]];
 
 /// The columns of the hexapod's coordinates tx, ty, h, a, b, c with their rates and
 /// accelerations.
@@ -307,6 +309,7 @@ struct PlatformForces {
 impl PlatformForces {
     /// The 3UPU/UP's numbers: leg forces (N), lengths (m) and rates (m/s), and its coordinates
     /// `x` = (h (m), a, b (rad)).
+    #[inline]
     fn three_legs(legs: [f64; 3], lengths: [f64; 3], rates: [f64; 3], x: [f64; 3]) -> PlatformForces {
         PlatformForces {
             legs: PerLeg::three(legs),
@@ -316,6 +319,26 @@ impl PlatformForces {
             platform_pose: [0.0, 0.0, x[0], x[1], x[2], 0.0],
         }
     }
+
+    /// The hexapod's numbers: leg forces (N), lengths (m) and rates (m/s), and its coordinates
+    /// `x` = (tx, ty, h (m), a, b, c (rad)).
+    #[inline]
+    fn six_legs(legs: [f64; 6], lengths: [f64; 6], rates: [f64; 6], x: [f64; 6]) -> PlatformForces {
+        PlatformForces {
+            legs: PerLeg::six(legs),
+            leg_lengths: PerLeg::six(lengths),
+            leg_rates: PerLeg::six(rates),
+            platform_angles: [x[3], x[4]],
+            platform_pose: x,
+        }
+    }
+}
+
+/// Gravity in the deck frame S (m/s²), for the deck's orientation `R_S` (S → W) on jets: one
+/// state's, or several on lanes.
+#[inline]
+fn gravity_in_deck<J: TimeJet>(p: &Parameters, deck_rotation: &Matrix3<J>) -> Vector3<J::Value> {
+    value_of(deck_rotation).transpose() * Vector3::new(J::Value::zero(), J::Value::zero(), constant(-p.g))
 }
 
 /// The platform's coordinates (time jets) and the pose they give, every leg within its stroke.
@@ -568,13 +591,7 @@ impl Machine {
             }
             Platform::Hexapod { x, pose } => {
                 let (leg_forces, legs) = self.hexapod.leg_forces(p, &stance.deck, &stance.gravity_in_deck, x, pose, &wrench)?;
-                PlatformForces {
-                    legs: PerLeg::six(leg_forces),
-                    leg_lengths: PerLeg::six(legs.lengths),
-                    leg_rates: PerLeg::six(pose.lengths.map(rate)),
-                    platform_angles: [x[3].re, x[4].re],
-                    platform_pose: x.map(|j| j.re),
-                }
+                PlatformForces::six_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re))
             }
         };
         self.forces(state, &forces, wrench, platform)
@@ -648,7 +665,7 @@ impl Machine {
 
         // The deck's own motion and gravity in S; the top platform's in T.
         let deck = twist_in_own_frame(&state.deck.position(), deck_rotation);
-        let gravity_in_deck = value_of(deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let gravity_in_deck = gravity_in_deck(p, deck_rotation);
         let base = top_platform_motion_at(&deck, &pose.rotation, &Vector3::new(x[0], x[1], x[2]));
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
         Ok(Stance { platform: Platform::Hexapod { x, pose }, deck, gravity_in_deck, base, gravity })
@@ -709,7 +726,7 @@ impl Machine {
 
         // The deck's own motion and gravity in S; the top platform's in T.
         let deck = twist_in_own_frame(&state.deck.position(), deck_rotation);
-        let gravity_in_deck = value_of(deck_rotation).transpose() * Vector3::new(0.0, 0.0, -p.g);
+        let gravity_in_deck = gravity_in_deck(p, deck_rotation);
         let base = top_platform_motion(&deck, &pose.rotation, &x[0]);
         let gravity = value_of(&pose.rotation).transpose() * gravity_in_deck;
         Ok(Stance { platform: Platform::ThreeLegs { x, pose }, deck, gravity_in_deck, base, gravity })

@@ -6,18 +6,15 @@
 //! assembly of each state's [`Forces`] run lane by lane.
 
 use nalgebra::{Matrix3, SimdValue, Vector3};
-use num_traits::Zero;
 
-use super::{Forces, Machine, PlatformCommand, PlatformForces, SolveError, State, HEXAPOD_COORDINATES, THREE_LEG_COORDINATES};
+use super::{gravity_in_deck, Forces, Machine, PlatformCommand, PlatformForces, SolveError, State, HEXAPOD_COORDINATES, THREE_LEG_COORDINATES};
 use crate::machine::gangway_dynamics::GangwayForces;
 use crate::machine::holding::held_coordinates;
 use crate::machine::levelling::{levelling_angles_of_vertical, vertical_in_deck};
 use crate::machine::load_model::LoadModel;
 use crate::machine::moving_base::{top_platform_motion, top_platform_motion_at};
-use crate::machine::parameters::Parameters;
-use crate::machine::per_leg::PerLeg;
 use crate::machine::platform::{PlatformError, Wrench};
-use crate::math::{constant, jet, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
+use crate::math::{jet, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
 
 impl Machine {
     /// The results of `group`'s states on the 3UPU/UP, each [`Machine::solve`]'s to the bit; every
@@ -27,34 +24,25 @@ impl Machine {
         let p = &self.parameters;
         let (deck_position, deck_rotation) = deck_on_lanes(group);
 
-        // The platform's coordinates: levelled, or commanded lane by lane.
+        // The platform's coordinates (h, a, b) of each lane by its command: levelled or commanded.
+        // A command of the hexapod's is refused below (and before the lanes, by the caller); its
+        // lane computes at rest meanwhile.
         let vertical = vertical_in_deck(&deck_rotation);
         let (a_level, b_level) = levelling_angles_of_vertical(&vertical);
-        // A command of the hexapod's is refused below (and before the lanes, by the caller); its
-        // lane computes at the rest height meanwhile.
-        let heights = LaneJet::from_jets(group.map(|s| match s.platform {
-            PlatformCommand::Level { h } | PlatformCommand::Commanded { h, .. } | PlatformCommand::CommandedPose { h, .. } => h.jet(),
-            PlatformCommand::Hold => Jet::from(p.h0),
-        }));
-        let x = if group.iter().all(|s| matches!(s.platform, PlatformCommand::Level { .. })) {
-            [heights, a_level, b_level]
-        } else {
-            let angle = |k: usize, levelled: &LaneJet, commanded: fn(&PlatformCommand) -> Jet| match &group[k].platform {
-                PlatformCommand::Level { .. } => levelled.lane(k),
-                command => commanded(command),
-            };
-            let a = std::array::from_fn(|k| angle(k, &a_level, |c| if let PlatformCommand::Commanded { a, .. } = c { a.jet() } else { Jet::from(0.0) }));
-            let b = std::array::from_fn(|k| angle(k, &b_level, |c| if let PlatformCommand::Commanded { b, .. } = c { b.jet() } else { Jet::from(0.0) }));
-            [heights, LaneJet::from_jets(a), LaneJet::from_jets(b)]
-        };
+        let of_lane: [[Jet; 3]; LANES] = std::array::from_fn(|k| match group[k].platform {
+            PlatformCommand::Level { h } => [h.jet(), a_level.lane(k), b_level.lane(k)],
+            PlatformCommand::Commanded { h, a, b } => [h.jet(), a.jet(), b.jet()],
+            PlatformCommand::CommandedPose { .. } | PlatformCommand::Hold => [Jet::from(p.h0), Jet::from(0.0), Jet::from(0.0)],
+        });
+        let x: [LaneJet; 3] = std::array::from_fn(|i| LaneJet::from_jets(of_lane.map(|lane| lane[i])));
         let pose = self.geometry.poses(p, x);
 
-        // Each lane's refusal so far, in the scalar solve's order: the deck tilted too far to
-        // level, a coordinate not finite, a leg outside its stroke.
+        // Each lane's refusal so far, in the scalar solve's order: a command of the other kind,
+        // the deck tilted too far to level, a coordinate not finite, a leg outside its stroke.
         let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
             let state = group[k];
             self.not_on_three_legs(&state.platform)
-                .or_else(|| self.refusal_before_gangway(state, &vertical, k, &x.map(|c| c.lane(k)), &THREE_LEG_COORDINATES, &pose.lengths))
+                .or_else(|| self.refusal_before_gangway(state, &vertical, k, &of_lane[k], &THREE_LEG_COORDINATES, &pose.lengths))
         });
 
         // The deck's own motion and gravity in S; the top platform's in T.
@@ -70,13 +58,11 @@ impl Machine {
             result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
                 let lengths = pose.lengths.map(|l| l.value.extract(k));
                 let rates = pose.lengths.map(|l| l.rate().extract(k));
-                PlatformForces::three_legs(leg_forces, lengths, rates, x.map(|c| c.value.extract(k)))
+                PlatformForces::three_legs(leg_forces, lengths, rates, of_lane[k].map(|c| c.re))
             }));
         }
     }
-}
 
-impl Machine {
     /// The results of `group`'s states on the hexapod, each [`Machine::solve`]'s to the bit; every
     /// state of the group has passed [`Machine::check_ranges`]. A group of fewer states repeats
     /// one of them.
@@ -116,14 +102,9 @@ impl Machine {
 
         for k in 0..LANES {
             result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
-                let coordinates = of_lane[k].map(|c| c.re);
-                PlatformForces {
-                    legs: PerLeg::six(leg_forces),
-                    leg_lengths: PerLeg::six(pose.lengths.map(|l| l.value.extract(k))),
-                    leg_rates: PerLeg::six(pose.lengths.map(|l| l.rate().extract(k))),
-                    platform_angles: [coordinates[3], coordinates[4]],
-                    platform_pose: coordinates,
-                }
+                let lengths = pose.lengths.map(|l| l.value.extract(k));
+                let rates = pose.lengths.map(|l| l.rate().extract(k));
+                PlatformForces::six_legs(leg_forces, lengths, rates, of_lane[k].map(|c| c.re))
             }));
         }
     }
@@ -198,9 +179,4 @@ impl Machine {
 fn deck_on_lanes(group: [&State; LANES]) -> (Vector3<LaneJet>, Matrix3<LaneJet>) {
     let coordinate = |i: usize| LaneJet::from_jets(group.map(|s| jet(s.deck.pose[i], s.deck.rate[i], s.deck.acceleration[i])));
     (Vector3::new(coordinate(0), coordinate(1), coordinate(2)), rotation_zyx(coordinate(5), coordinate(4), coordinate(3)))
-}
-
-/// Gravity in the deck frame S (m/s²) on lanes, for the deck's orientation `R_S` on jets.
-fn gravity_in_deck(p: &Parameters, deck_rotation: &Matrix3<LaneJet>) -> Vector3<Lanes> {
-    value_of(deck_rotation).transpose() * Vector3::new(Lanes::zero(), Lanes::zero(), constant(-p.g))
 }
