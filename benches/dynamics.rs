@@ -39,12 +39,15 @@ fn four_lanes(c: &mut Criterion) {
     });
 }
 
-/// Four states in one call, with each lane's sine and cosine by f64's own (the batched solve's
-/// form: every lane the scalar call to the bit), beside the scalar call of the same four states
-/// in the same run. Criterion's throughput is four elements, so its `elem/s` is states per second.
+/// Four states in one call, beside the scalar call of the same four states in the same run.
+/// The solve's form is the project's `sine_cosine` on both (every lane the scalar call to the
+/// bit); the C library's sine and cosine, lane by lane (also bit-identical to the scalar call
+/// that uses them) and simba's vectorised one (not bit-identical) are there for comparison.
+/// Criterion's throughput is four elements, so its `elem/s` is states per second.
 fn four_lanes_bit_identical(c: &mut Criterion) {
     use criterion::Throughput;
     use nalgebra::SimdComplexField;
+    use ::gangway::math::sine_cosine;
     use simba::simd::{SimdValue, WideF64x4};
     let scalar_d = gangway::DerivedParameters::new(&gangway::Parameters::default());
     let d = scalar_d.map(WideF64x4::splat);
@@ -74,14 +77,24 @@ fn four_lanes_bit_identical(c: &mut Criterion) {
         .collect();
     let mut group = c.benchmark_group("inverse_dynamics per state");
     group.throughput(Throughput::Elements(4));
-    group.bench_function("scalar, four calls", |b| {
+    group.bench_function("scalar, four calls, sine_cosine", |b| {
+        b.iter(|| {
+            for (inputs, q, qd, qdd) in black_box(&scalar) {
+                black_box(gangway::inverse_dynamics_with_sin_cos(black_box(&scalar_d), inputs, q, qd, qdd, sine_cosine));
+            }
+        })
+    });
+    group.bench_function("four lanes, sine_cosine (bit-identical)", |b| {
+        b.iter(|| gangway::inverse_dynamics_with_sin_cos(black_box(&d), black_box(&inputs), black_box(&q), black_box(&qd), black_box(&qdd), sine_cosine))
+    });
+    group.bench_function("scalar, four calls, C library's sine and cosine", |b| {
         b.iter(|| {
             for (inputs, q, qd, qdd) in black_box(&scalar) {
                 black_box(gangway::inverse_dynamics(black_box(&scalar_d), inputs, q, qd, qdd));
             }
         })
     });
-    group.bench_function("four lanes, sine and cosine by lane (bit-identical)", |b| {
+    group.bench_function("four lanes, C library's sine and cosine by lane (bit-identical)", |b| {
         b.iter(|| gangway::inverse_dynamics_with_sin_cos(black_box(&d), black_box(&inputs), black_box(&q), black_box(&qd), black_box(&qdd), by_lane))
     });
     group.bench_function("four lanes, vectorised sine and cosine (not bit-identical)", |b| {
@@ -126,5 +139,24 @@ fn typed_wrapper(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, moving_base, four_lanes, four_lanes_bit_identical, typed_wrapper);
+/// The sine and cosine of one angle: the project's `sine_cosine` on one number and on four lanes,
+/// against the C library's `sin_cos`, over angles the solve meets (|x| < 2 rad). Throughput is
+/// angles, so `elem/s` is angles per second.
+fn sine_and_cosine(c: &mut Criterion) {
+    use criterion::Throughput;
+    use ::gangway::math::{sine_cosine, Lanes};
+    use simba::simd::SimdValue;
+    let angles: Vec<f64> = (0..256).map(|k| (k as f64 * 0.7548776662466927).fract() * 4.0 - 2.0).collect();
+    let lanes: Vec<Lanes> = angles.chunks_exact(4).map(|a| Lanes::from([a[0], a[1], a[2], a[3]])).collect();
+    let mut group = c.benchmark_group("sine and cosine per angle");
+    group.throughput(Throughput::Elements(angles.len() as u64));
+    group.bench_function("C library's sin_cos", |b| b.iter(|| black_box(&angles).iter().map(|x| x.sin_cos()).fold(0.0, |sum, (s, c)| sum + s * c)));
+    group.bench_function("sine_cosine, one angle a call", |b| b.iter(|| black_box(&angles).iter().map(|&x| sine_cosine(x)).fold(0.0, |sum, (s, c)| sum + s * c)));
+    group.bench_function("sine_cosine, four lanes a call", |b| {
+        b.iter(|| black_box(&lanes).iter().map(|&x| sine_cosine(x)).fold(Lanes::splat(0.0), |sum, (s, c)| sum + s * c))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, moving_base, four_lanes, four_lanes_bit_identical, typed_wrapper, sine_and_cosine);
 criterion_main!(benches);

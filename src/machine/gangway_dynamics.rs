@@ -14,7 +14,7 @@ use thiserror::Error;
 use super::parameters::GangwayParameters;
 use super::platform::Wrench;
 use crate::generated::gangway as model;
-use crate::math::{sin_cos_by_lane, FrameMotion, Lanes, Trajectory, Value};
+use crate::math::{sine_cosine, FrameMotion, Lanes, Trajectory, Value};
 
 use super::moving_base::base_coordinate_rates;
 
@@ -121,9 +121,9 @@ impl GangwayDynamics {
     /// Luffing-cylinder length l4 (m) and its derivative with respect to the luff angle ∂l4/∂α (m/rad).
     pub fn cylinder_length(&self, alpha: f64) -> (f64, f64) {
         let p = &self.parameters;
-        let angle = alpha + p.sigma;
-        let length = (p.l_b1 * p.l_b1 + p.l_b2 * p.l_b2 - 2.0 * p.l_b1 * p.l_b2 * angle.cos()).sqrt();
-        (length, p.l_b1 * p.l_b2 * angle.sin() / length)
+        let (sine, cosine) = sine_cosine(alpha + p.sigma);
+        let length = (p.l_b1 * p.l_b1 + p.l_b2 * p.l_b2 - 2.0 * p.l_b1 * p.l_b2 * cosine).sqrt();
+        (length, p.l_b1 * p.l_b2 * sine / length)
     }
 
     /// Total mass of the gangway's bodies and the person (kg).
@@ -148,14 +148,14 @@ impl GangwayDynamics {
     pub fn forces(&self, state: &GangwayState, base: &FrameMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {
         let joints = state.joints();
         let (q, qd, qdd) = generalized_state(|i, part| part(&joints[i]), base);
-        let generalized = model::inverse_dynamics(&self.derived, &inputs(state, gravity), &q, &qd, &qdd);
+        let generalized = model::inverse_dynamics_with_sin_cos(&self.derived, &inputs(state, gravity), &q, &qd, &qdd, sine_cosine);
         self.forces_of(state, &generalized)
     }
 
     /// [`GangwayDynamics::forces`] of [`LANES`] states in one evaluation of the generated
     /// dynamics, one state per lane: each lane's result (forces or error) is the scalar call's to
-    /// the bit. The sines and cosines are formed lane by lane by the scalar function; every other
-    /// operation runs on the lanes.
+    /// the bit. Every operation runs on the lanes, the sines and cosines included (by the scalar
+    /// call's own polynomial, [`sine_cosine`]).
     pub fn forces_on_lanes(&self, lanes: [Lane; LANES]) -> [Result<GangwayForces, GangwayError>; LANES] {
         // The motion and gravity of each lane side by side, as SIMD vectors.
         let side_by_side = |vector: &dyn Fn(&Lane) -> Vector3<f64>| -> Vector3<Lanes> {
@@ -182,7 +182,7 @@ impl GangwayDynamics {
         let joints = states.map(GangwayState::joints);
         let (q, qd, qdd) = generalized_state(|i, part| Lanes::from(joints.map(|j| part(&j[i]))), base);
         let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: Lanes::from(states.map(|s| s.m_pp)) };
-        let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sin_cos_by_lane);
+        let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sine_cosine);
         std::array::from_fn(|lane| self.forces_of(states[lane], &generalized.map(|x| x.extract(lane))))
     }
 

@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::jet::{acceleration_of, rate_of, value_of, TimeJet};
-use super::number::Value;
+use super::value::Value;
 use super::rotation::{vee_of_product_transposed, vee_of_transposed_product};
 
 /// The motion of a moving frame at one instant — the deck S (in the world W) or the top

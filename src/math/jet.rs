@@ -6,9 +6,10 @@
 //! levelling, rotations and positions come with their rates and accelerations for free.
 //! [`Trajectory`] is the same three numbers as plain data, for states going in and out.
 
-use num_dual::{Dual2_64, DualNum};
+use num_dual::Dual2_64;
 
-use super::number::{Number, Value};
+use super::number::{Differentiated, Number};
+use super::value::Value;
 
 /// A scalar with its first and second time derivatives, as a number one can compute with.
 pub type Jet = Dual2_64;
@@ -78,9 +79,7 @@ impl From<Jet> for Trajectory {
 
 /// A scalar the kinematics can run on: a time jet, or a plain number where only values are
 /// needed (its rate and acceleration are then not formed, and read as zero).
-pub trait Timed:
-    DualNum<Primitive = f64> + Copy + nalgebra::Scalar + nalgebra::ClosedAddAssign + nalgebra::ClosedSubAssign + nalgebra::ClosedMulAssign
-{
+pub trait Timed: Differentiated {
     /// `value` moving at `rate` with `acceleration` (a plain number keeps the value alone).
     fn timed(value: f64, rate: f64, acceleration: f64) -> Self;
     /// Value, first and second time derivative (zeros for a plain number's).

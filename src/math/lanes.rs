@@ -4,9 +4,10 @@
 //! [`Lanes`] is simba's portable four-lane `f64` vector (nalgebra's own SIMD scalar), whose
 //! additions, products, quotients and square roots are IEEE operations lane by lane. [`LaneJet`]
 //! is a time jet on such lanes, whose arithmetic is num-dual's `Dual2` chain rule written out
-//! operation for operation in the same order, and whose transcendental functions take each
-//! lane's value from `f64`'s own call: every lane of a result is, to the bit, what [`Jet`]
-//! gives for that lane's numbers (the tests below check each operation).
+//! operation for operation in the same order. Its sine and cosine are the project's own
+//! ([`sine_cosine`], one polynomial for all lanes, as for one number); its other transcendental
+//! functions take each lane's value from `f64`'s own call. Every lane of a result is, to the
+//! bit, what [`Jet`] gives for that lane's numbers (the tests below check each operation).
 
 use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -16,6 +17,7 @@ use simba::simd::WideF64x4;
 
 use super::jet::{jet, Jet, TimeJet};
 use super::number::Number;
+use super::sine_cosine::sine_cosine;
 
 /// How many states a batch evaluates at once.
 pub const LANES: usize = 4;
@@ -26,19 +28,6 @@ pub type Lanes = WideF64x4;
 /// `f` of each lane's value, `f64`'s own function lane by lane.
 pub fn by_lane(x: Lanes, f: impl Fn(f64) -> f64) -> Lanes {
     Lanes::from(std::array::from_fn::<f64, LANES, _>(|k| f(x.extract(k))))
-}
-
-/// The sine and cosine of every lane, each by `f64`'s own call, so that a lane's result is the
-/// scalar result to the bit (a vectorised polynomial differs from the C library's in the last
-/// bit now and then).
-pub fn sin_cos_by_lane(angle: Lanes) -> (Lanes, Lanes) {
-    let (mut sine, mut cosine) = (angle, angle);
-    for k in 0..LANES {
-        let (s, c) = angle.extract(k).sin_cos();
-        sine.replace(k, s);
-        cosine.replace(k, c);
-    }
-    (sine, cosine)
 }
 
 /// `f` of each lane's pair of values.
@@ -231,7 +220,7 @@ impl TimeJet for LaneJet {
 
 impl Number for LaneJet {
     fn sin_cos(self) -> (LaneJet, LaneJet) {
-        let (s, c) = sin_cos_by_lane(self.value);
+        let (s, c) = sine_cosine(self.value);
         (self.chain_rule(s, c, -s), self.chain_rule(c, -s, -c))
     }
 
@@ -339,6 +328,25 @@ mod tests {
             let (p, d) = (m.transpose() * v, v.dot(&v));
             assert!((0..3).all(|i| same(product[i].lane(k), p[i])));
             assert!(same(dot.lane(k), d));
+        }
+    }
+
+    #[test]
+    fn the_sine_and_cosine_of_each_lane_are_the_scalar_ones_to_the_bit() {
+        // Random angles in (−40, 40) rad, with special ones at changing places: zeros, not
+        // finite, beyond the reduced range (which goes to the C library), tiny.
+        let specials = [0.0, -0.0, f64::NAN, f64::INFINITY, -1e22, super::super::sine_cosine::LARGEST_REDUCED, 1e-300, std::f64::consts::FRAC_PI_4];
+        let mut random = jets(5).map(|j| j.re * 27.0);
+        let mut special = specials.iter().cycle();
+        for group in 0..20_000 {
+            let angles: [f64; LANES] = std::array::from_fn(|k| {
+                if (group + k) % 7 == 0 { *special.next().unwrap() } else { random.next().unwrap() }
+            });
+            let (sine, cosine) = sine_cosine(Lanes::from(angles));
+            for (k, &x) in angles.iter().enumerate() {
+                let (s, c) = sine_cosine(x);
+                assert_eq!((sine.extract(k).to_bits(), cosine.extract(k).to_bits()), (s.to_bits(), c.to_bits()), "{x:e}");
+            }
         }
     }
 }

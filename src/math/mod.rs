@@ -1,6 +1,6 @@
 //! The mathematics the machine is written in: time jets (a scalar with its exact first and
-//! second time derivatives), the same on SIMD lanes (several states at once), rotations, and the
-//! motion of a moving frame. Depends on nothing else in the crate.
+//! second time derivatives), the same on SIMD lanes (several states at once), rotations, the sine and
+//! cosine both share, and the motion of a moving frame. Depends on nothing else in the crate.
 
 mod finite;
 mod frame_motion;
@@ -8,10 +8,14 @@ mod jet;
 mod lanes;
 mod number;
 mod rotation;
+mod sine_cosine;
+mod value;
 
 pub use finite::all_finite;
 pub use frame_motion::{spin_in_fixed_frame, twist_in_own_frame, FrameMotion};
-pub use lanes::{by_lane, sin_cos_by_lane, LaneJet, Lanes, LANES};
-pub use number::{constant, Number, Value};
+pub use lanes::{by_lane, LaneJet, Lanes, LANES};
+pub use number::{Differentiated, Number};
+pub use value::{constant, Value};
 pub use jet::{acceleration, acceleration_of, jet, rate, rate_of, value_of, Jet, TimeJet, Timed, Trajectory};
+pub use sine_cosine::{sine_cosine, LARGEST_REDUCED};
 pub use rotation::{rotation_xy, rotation_zxy, rotation_zyx, rx, ry, rz, vee, vee_of_product_transposed, vee_of_transposed_product};

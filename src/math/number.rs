@@ -5,9 +5,11 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
-use nalgebra::{ClosedAddAssign, ClosedMulAssign, ClosedSubAssign, SimdRealField};
-use num_dual::DualNum;
+use nalgebra::{ClosedAddAssign, ClosedMulAssign, ClosedSubAssign};
+use num_dual::{Dual2_64, Dual64, DualNum};
 use num_traits::{One, Zero};
+
+use super::sine_cosine::sine_cosine;
 
 /// A number the kinematics can compute with: the field operations, products and sums with
 /// plain constants, and the functions rotations and levelling take.
@@ -25,7 +27,7 @@ pub trait Number:
     + Mul<f64, Output = Self>
     + From<f64>
 {
-    /// Sine and cosine of an angle (rad).
+    /// Sine and cosine of an angle (rad), by [`sine_cosine`] on every kind of number.
     fn sin_cos(self) -> (Self, Self);
     /// Square root.
     fn sqrt(self) -> Self;
@@ -37,12 +39,52 @@ pub trait Number:
     fn asin(self) -> Self;
 }
 
-impl<T> Number for T
-where
-    T: DualNum<Primitive = f64> + Copy + nalgebra::Scalar + ClosedAddAssign + ClosedSubAssign + ClosedMulAssign,
-{
+/// The numbers num-dual differentiates that the kinematics use: a plain number, a dual number
+/// (first derivatives, for Jacobians) and a time jet ([`Jet`](super::Jet)). Each applies a
+/// function through its own chain rule, as num-dual does, so that the sine and cosine can be the
+/// project's own ([`sine_cosine`]) on every one of them.
+pub trait Differentiated: DualNum<Primitive = f64> + Copy + nalgebra::Scalar + ClosedAddAssign + ClosedSubAssign + ClosedMulAssign {
+    /// The plain value.
+    fn value(&self) -> f64;
+    /// A function of the number, from its value `f0` and first two derivatives `f1`, `f2` at
+    /// [`Differentiated::value`]: num-dual's chain rule for the type, operation for operation.
+    fn chain_rule(&self, f0: f64, f1: f64, f2: f64) -> Self;
+}
+
+impl Differentiated for f64 {
+    fn value(&self) -> f64 {
+        *self
+    }
+
+    fn chain_rule(&self, f0: f64, _: f64, _: f64) -> f64 {
+        f0
+    }
+}
+
+impl Differentiated for Dual64 {
+    fn value(&self) -> f64 {
+        self.re
+    }
+
+    fn chain_rule(&self, f0: f64, f1: f64, _: f64) -> Dual64 {
+        Dual64::new(f0, self.eps * f1)
+    }
+}
+
+impl Differentiated for Dual2_64 {
+    fn value(&self) -> f64 {
+        self.re
+    }
+
+    fn chain_rule(&self, f0: f64, f1: f64, f2: f64) -> Dual2_64 {
+        Dual2_64::new(f0, self.v1 * f1, self.v2 * f1 + self.v1 * self.v1 * f2)
+    }
+}
+
+impl<T: Differentiated> Number for T {
     fn sin_cos(self) -> (T, T) {
-        DualNum::sin_cos(&self)
+        let (s, c) = sine_cosine(self.value());
+        (self.chain_rule(s, c, -s), self.chain_rule(c, -s, -c))
     }
 
     fn sqrt(self) -> T {
@@ -60,16 +102,4 @@ where
     fn asin(self) -> T {
         DualNum::asin(&self)
     }
-}
-
-/// Plain numbers the motion formulas compute with: one `f64`, or one per lane of a SIMD vector
-/// ([`Lanes`](super::Lanes)). nalgebra's vectors and matrices of either run the same generic
-/// code, so a lane's result is the `f64` result of that lane's numbers.
-pub trait Value: SimdRealField<Element = f64> + Copy {}
-
-impl<T: SimdRealField<Element = f64> + Copy> Value for T {}
-
-/// The constant `x` in every lane (itself for a plain number).
-pub fn constant<V: Value>(x: f64) -> V {
-    V::splat(x)
 }

@@ -3,7 +3,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::number::{Number, Value};
+use super::number::Number;
+use super::value::Value;
 
 /// Elementary rotation about x by `angle` (rad).
 pub fn rx<S: Number>(angle: S) -> Matrix3<S> {

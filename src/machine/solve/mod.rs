@@ -461,8 +461,9 @@ impl Machine {
     /// platform can follow); the states that pass are solved [`LANES`] at a time, one per lane of
     /// a SIMD vector, through the scalar solve's own generic formulas: the deck, the levelling or
     /// holding, the pose, the motions, the gangway's dynamics, the bodies' wrenches and the leg
-    /// forces (on the hexapod its 6×6 solve lane by lane). The checks, the trigonometry, the load
-    /// models and each state's assembly run lane by lane. A last group of fewer is padded with a
+    /// forces (on the hexapod its 6×6 solve lane by lane); the sines and cosines are the scalar
+    /// solve's own polynomial ([`crate::math::sine_cosine`]) on lanes. The checks, the arc
+    /// tangents and arc sines, the load models and each state's assembly run lane by lane. A last group of fewer is padded with a
     /// copy of its first state, whose extra results are dropped.
     ///
     /// ```

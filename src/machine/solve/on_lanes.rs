@@ -1,9 +1,10 @@
 //! The solve of [`LANES`] states at once, one state per lane of a SIMD vector: the deck's
 //! orientation, levelling (or holding), the platform's pose and motion, the gangway's dynamics,
 //! the load and the leg forces run on lanes, through the same generic formulas as the scalar
-//! solve, so each lane's forces are the scalar solve's to the bit. Only the checks, the
-//! transcendental functions (each lane by `f64`'s own call), the hexapod's 6×6 solve and the
-//! assembly of each state's [`Forces`] run lane by lane.
+//! solve, so each lane's forces are the scalar solve's to the bit; the sines and cosines too
+//! (one polynomial for both, [`crate::math::sine_cosine`]). Only the checks, the arc tangents
+//! and arc sines (each lane by `f64`'s own call), the hexapod's 6×6 solve and the assembly of
+//! each state's [`Forces`] run lane by lane.
 
 use nalgebra::{Matrix3, SimdValue, Vector3};
 

@@ -1,0 +1,227 @@
+//! The sine and cosine of an angle, written once for one number and for numbers on lanes.
+//!
+//! The solve's angles (deck attitude, levelling, slew and luff, the hexapod's joints) pass
+//! through [`sine_cosine`], in the scalar solve and in the batched one alike. Being the same
+//! sequence of IEEE additions and products on either, a lane's sine is the scalar sine to the
+//! bit, by construction; and on lanes it costs one polynomial for four angles instead of four
+//! calls of the C library.
+//!
+//! The method is the classical one:
+//! - **reduction**: `x = k·π/2 + r` with the integer `k` nearest to `x·2/π`, and `r` in about
+//!   [−π/4, π/4]. The product `k·π/2` is formed with π/2 split into three parts (Cody and Waite):
+//!   the first two have 33 significant bits, so `k` times either is exact for `|k| < 2^20`, and
+//!   `r` is kept as a head and a tail (`r ≈ head + tail`) so that an angle near a multiple of
+//!   π/2 keeps its small remainder accurately;
+//! - **polynomials**: Taylor series of sine to r¹⁷ and cosine to r¹⁶ about 0, whose first
+//!   omitted terms are below 10⁻¹⁷ for |r| ≤ π/4, a tenth of the last bit of the result,
+//!   evaluated by Estrin's scheme so that their operations overlap; the cosine's leading
+//!   `1 − r²/2` is formed with its rounding error kept;
+//! - **quadrant**: `k mod 4` picks the sine or the cosine of `r` and its sign.
+//!
+//! Angles beyond [`LARGEST_REDUCED`] (2¹⁸ rad), infinities included, are handed to the C
+//! library lane by lane (on either path, so the bits still agree): the solve never meets them
+//! in practice. The tests below measure the result against the C library's over millions of
+//! angles and near every multiple of π/2 up to 10⁴ rad: within one unit in the last place.
+
+use nalgebra::SimdBool;
+
+use super::value::Value;
+
+/// The largest |angle| (rad) reduced here; a larger one, or one not finite, goes to the C
+/// library. Then `|k| ≤ 2^18·2/π < 2^18`, well inside the exact range of the reduction.
+pub const LARGEST_REDUCED: f64 = 262_144.0;
+
+/// 2/π, rounded.
+const TWO_OVER_PI: f64 = 0.636_619_772_367_581_4;
+/// π/2 to 33 significant bits (its last 20 bits zero).
+const HALF_PI_FIRST: f64 = 1.570_796_326_734_125_6;
+/// π/2 − [`HALF_PI_FIRST`], to 33 significant bits.
+const HALF_PI_SECOND: f64 = 6.077_100_506_303_966e-11;
+/// π/2 − [`HALF_PI_FIRST`] − [`HALF_PI_SECOND`], rounded (what remains is about 10⁻³⁷).
+const HALF_PI_THIRD: f64 = 2.022_266_248_795_950_6e-21;
+/// 1.5·2⁵²: adding and subtracting it rounds a number below 2⁵¹ in magnitude to the nearest
+/// integer (ties to even), with two IEEE additions on any path.
+const ROUNDING_SHIFT: f64 = 6_755_399_441_055_744.0;
+
+/// Sine's Taylor coefficients after the first: `sin r = r + r·z·Σ SINE[i]·zⁱ`, z = r².
+const SINE: [f64; 8] = [
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5_040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+    1.0 / 355_687_428_096_000.0,
+];
+
+/// Cosine's Taylor coefficients after the first two: `cos r = 1 − z/2 + z²·Σ COSINE[i]·zⁱ`.
+const COSINE: [f64; 7] = [
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 20_922_789_888_000.0,
+];
+
+/// The nearest integer to `x` (|x| < 2⁵¹), ties to even.
+#[inline(always)]
+fn nearest_integer<V: Value>(x: V) -> V {
+    let shift = V::splat(ROUNDING_SHIFT);
+    (x + shift) - shift
+}
+
+/// `Σ SINE[i]·zⁱ` and `Σ COSINE[i]·zⁱ` by Estrin's scheme: neighbouring terms paired as
+/// `cᵢ + cᵢ₊₁·z`, then the pairs with z², then with z⁴. The chain of dependent operations is
+/// half as long as Horner's rule's, so the processor overlaps the rest.
+#[inline(always)]
+fn series<V: Value>(z: V) -> (V, V) {
+    let pair = |c: &[f64], i: usize| V::splat(c[i]) + V::splat(c[i + 1]) * z;
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let sine = (pair(&SINE, 0) + pair(&SINE, 2) * z2) + (pair(&SINE, 4) + pair(&SINE, 6) * z2) * z4;
+    let cosine = (pair(&COSINE, 0) + pair(&COSINE, 2) * z2) + (pair(&COSINE, 4) + V::splat(COSINE[6]) * z2) * z4;
+    (sine, cosine)
+}
+
+/// The sine and cosine of `angle` (rad), each lane's to the bit what a plain `f64` call gives
+/// for that lane's angle, and within one unit in the last place of the C library's.
+#[inline(always)]
+pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
+    let k = nearest_integer(angle * V::splat(TWO_OVER_PI));
+    // r = angle − k·π/2 as head + tail: the first two products and the first difference are
+    // exact, the second difference's rounding error is recovered exactly (two-sum).
+    let exact = angle - k * V::splat(HALF_PI_FIRST);
+    let second = k * V::splat(HALF_PI_SECOND);
+    let difference = exact - second;
+    let back = difference - exact;
+    let rounding = (exact - (difference - back)) + (-second - back);
+    // The remainder is head + tail, the tail below a few units in the head's last place.
+    let (head, tail) = (difference, rounding - k * V::splat(HALF_PI_THIRD));
+
+    let z = head * head;
+    let half = V::splat(0.5);
+    // sin(head + tail) ≈ head + head·z·S(z) + tail·(1 − z/2).
+    let (sine_series, cosine_series) = series(z);
+    let sine_of_reduced = head + (head * z * sine_series + tail * (V::one() - half * z));
+    // cos(head + tail) ≈ (1 − z/2) + z²·C(z) − tail·head, the first difference's rounding kept.
+    let half_z = half * z;
+    let leading = V::one() - half_z;
+    let leading_rounding = (V::one() - leading) - half_z;
+    let cosine_of_reduced = leading + (leading_rounding + (z * z * cosine_series - tail * head));
+
+    // The quadrant k mod 4, as an exact small integer in {−2, −1, 0, 1, 2}.
+    let quadrant = k - nearest_integer(k * V::splat(0.25)) * V::splat(4.0);
+    let (one, two) = (V::one(), V::splat(2.0));
+    let odd = quadrant.simd_eq(one) | quadrant.simd_eq(-one);
+    let sine = sine_of_reduced.select(!odd, cosine_of_reduced);
+    let cosine = cosine_of_reduced.select(!odd, sine_of_reduced);
+    // sin is negative in quadrants 2 and 3 (≡ −2 and −1), cos in 1 and 2.
+    let sine_negative = quadrant.simd_lt(V::zero()) | quadrant.simd_eq(two);
+    let cosine_negative = quadrant.simd_eq(one) | quadrant.simd_eq(two) | quadrant.simd_eq(-two);
+    let mut sine = (-sine).select(sine_negative, sine);
+    let mut cosine = (-cosine).select(cosine_negative, cosine);
+    // sin(±0) = ±0 (the sum above would give +0 for −0).
+    sine = angle.select(angle.simd_eq(V::zero()), sine);
+
+    // Beyond the reduced range, or infinite (a NaN is not: it has given NaN above).
+    let beyond = angle.simd_abs().simd_gt(V::splat(LARGEST_REDUCED));
+    if beyond.any() {
+        for lane in 0..V::LANES {
+            let x = angle.extract(lane);
+            if x.abs() > LARGEST_REDUCED {
+                let (s, c) = x.sin_cos();
+                sine.replace(lane, s);
+                cosine.replace(lane, c);
+            }
+        }
+    }
+    (sine, cosine)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// How many representable numbers lie between `a` and `b` (0 when equal; the two zeros
+    /// are one apart).
+    fn units_apart(a: f64, b: f64) -> u64 {
+        let ordered = |x: f64| {
+            let bits = x.to_bits() as i64;
+            if bits < 0 { i64::MIN - bits } else { bits }
+        };
+        ordered(a).abs_diff(ordered(b))
+    }
+
+    /// Angles from a fixed linear congruential sequence, uniform in (−limit, limit).
+    fn angles(seed: u64, limit: f64) -> impl Iterator<Item = f64> {
+        let mut state = seed;
+        std::iter::repeat_with(move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * limit
+        })
+    }
+
+    /// The largest distance in units in the last place from the C library's sine and cosine.
+    fn worst_against_the_c_library(angles: impl Iterator<Item = f64>) -> (u64, u64) {
+        angles.fold((0, 0), |(worst_sine, worst_cosine), x| {
+            let ((s, c), (ls, lc)) = (sine_cosine(x), x.sin_cos());
+            (worst_sine.max(units_apart(s, ls)), worst_cosine.max(units_apart(c, lc)))
+        })
+    }
+
+    #[test]
+    fn the_constants_are_what_they_say() {
+        // The first two parts of π/2 have their last 20 bits zero, so k times them is exact.
+        for part in [HALF_PI_FIRST, HALF_PI_SECOND] {
+            assert_eq!(part.to_bits() & ((1 << 20) - 1), 0, "{part:e}");
+        }
+        assert_eq!(HALF_PI_FIRST + HALF_PI_SECOND, std::f64::consts::FRAC_PI_2);
+        assert_eq!(TWO_OVER_PI, std::f64::consts::FRAC_2_PI);
+        assert_eq!(nearest_integer(2.5), 2.0);
+        assert_eq!(nearest_integer(-3.5), -4.0);
+        assert_eq!(nearest_integer(-0.4), 0.0);
+    }
+
+    #[test]
+    fn within_one_unit_in_the_last_place_of_the_c_library() {
+        // The angles the solve meets, then wider, then up to where the reduction hands over.
+        for (seed, limit, count) in [(1, 4.0, 2_000_000), (2, 100.0, 500_000), (3, LARGEST_REDUCED, 500_000)] {
+            let (sine, cosine) = worst_against_the_c_library(angles(seed, limit).take(count));
+            assert!(sine <= 1 && cosine <= 1, "|x| < {limit}: sine {sine} ulp, cosine {cosine} ulp apart");
+        }
+        // Near the multiples of π/2, where the remainder is small and a careless reduction
+        // loses its digits: the doubles nearest k·π/2 and a few of their neighbours.
+        let near = (1..=6_400).flat_map(|k| {
+            let x = k as f64 * std::f64::consts::FRAC_PI_2;
+            (-3..=3).map(move |step: i64| f64::from_bits((x.to_bits() as i64 + step) as u64)).flat_map(|x| [x, -x])
+        });
+        let (sine, cosine) = worst_against_the_c_library(near);
+        assert!(sine <= 1 && cosine <= 1, "near k·π/2: sine {sine} ulp, cosine {cosine} ulp apart");
+        // Tiny angles, exact: sin x = x and cos x = 1 below 2⁻²⁷.
+        for x in [1e-300, 5e-324, 1e-10, -2e-9] {
+            assert_eq!(sine_cosine(x), (x, 1.0));
+        }
+    }
+
+    #[test]
+    fn special_angles() {
+        assert_eq!(sine_cosine(0.0), (0.0, 1.0));
+        let (s, c) = sine_cosine(-0.0_f64);
+        assert!(s == 0.0 && s.is_sign_negative() && c == 1.0);
+        for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let (s, c) = sine_cosine(x);
+            assert!(s.is_nan() && c.is_nan(), "{x}");
+        }
+        // Beyond the reduced range the C library answers, exactly.
+        for x in [LARGEST_REDUCED * 1.000_001, -1e22, 1.7e308] {
+            assert_eq!(sine_cosine(x), x.sin_cos());
+        }
+        // Exact quarters of a turn away from the largest reduced angle still reduce.
+        let (s, c) = sine_cosine(LARGEST_REDUCED);
+        let (ls, lc) = LARGEST_REDUCED.sin_cos();
+        assert!(units_apart(s, ls) <= 1 && units_apart(c, lc) <= 1);
+    }
+}
