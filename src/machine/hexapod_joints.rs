@@ -12,6 +12,7 @@ use nalgebra::{Matrix3, Matrix6, Vector3};
 use thiserror::Error;
 
 use super::jacobian_condition::{condition_of_six, MAX_CONDITION};
+use crate::math::sine_cosine;
 
 /// The hexapod's joints: base joints on the deck, top joints on the top platform.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,7 +41,7 @@ pub enum HexapodRestError {
 /// (tx, ty, h, a, b, c) with the deck fixed: tx, ty and h lift T along x_S, y_S and z_S; a turns it
 /// about Rz(c)·x_S, b about its own y_T (`rotation`'s second column), c about z_S.
 pub fn virtual_motions(rotation: &Matrix3<f64>, c: f64) -> ([Vector3<f64>; 6], [Vector3<f64>; 6]) {
-    let (sin_c, cos_c) = c.sin_cos();
+    let (sin_c, cos_c) = sine_cosine(c);
     let zero = Vector3::zeros();
     (
         [zero, zero, zero, Vector3::new(cos_c, sin_c, 0.0), rotation.column(1).into_owned(), Vector3::z()],

@@ -103,3 +103,33 @@ impl<T: Differentiated> Number for T {
         DualNum::asin(&self)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_sine_and_cosine_of_dual_numbers_and_jets_follow_num_duals_chain_rule() {
+        // Wherever the project's sine and cosine equal the C library's, every kind of number
+        // must give num-dual's own result to the bit: the chain rule is num-dual's, per type.
+        let mut checked = 0;
+        for k in 0..4_000 {
+            let x = (k as f64 * 0.754_877_666_246_692_7).fract() * 8.0 - 4.0;
+            if sine_cosine(x) != x.sin_cos() {
+                continue;
+            }
+            let (rate, acceleration) = (0.3 + x * 0.1, -1.7 + x * x);
+            let dual = Dual64::new(x, rate);
+            let jet = Dual2_64::new(x, rate, acceleration);
+            let bits = |d: Dual64| (d.re.to_bits(), d.eps.to_bits());
+            let jet_bits = |j: Dual2_64| (j.re.to_bits(), j.v1.to_bits(), j.v2.to_bits());
+            let (ours, theirs) = (Number::sin_cos(dual), DualNum::sin_cos(&dual));
+            assert_eq!((bits(ours.0), bits(ours.1)), (bits(theirs.0), bits(theirs.1)), "{x}");
+            let (ours, theirs) = (Number::sin_cos(jet), DualNum::sin_cos(&jet));
+            assert_eq!((jet_bits(ours.0), jet_bits(ours.1)), (jet_bits(theirs.0), jet_bits(theirs.1)), "{x}");
+            assert_eq!(Number::sin_cos(x), x.sin_cos());
+            checked += 1;
+        }
+        assert!(checked > 3_000, "only {checked} angles where the two sines agree");
+    }
+}

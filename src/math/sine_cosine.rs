@@ -18,10 +18,11 @@
 //!   `1 − r²/2` is formed with its rounding error kept;
 //! - **quadrant**: `k mod 4` picks the sine or the cosine of `r` and its sign.
 //!
-//! Angles beyond [`LARGEST_REDUCED`] (2¹⁸ rad), infinities included, are handed to the C
+//! Angles beyond [`LARGEST_REDUCED`] (2¹⁸ rad), and angles not finite, are handed to the C
 //! library lane by lane (on either path, so the bits still agree): the solve never meets them
 //! in practice. The tests below measure the result against the C library's over millions of
-//! angles and near every multiple of π/2 up to 10⁴ rad: within one unit in the last place.
+//! angles and near multiples of π/2 up to 2¹⁸ rad: within one unit in the last place, and the
+//! same number for more than 95 % of sines and of cosines below 4 rad.
 
 use nalgebra::SimdBool;
 
@@ -98,8 +99,13 @@ pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
     let difference = exact - second;
     let back = difference - exact;
     let rounding = (exact - (difference - back)) + (-second - back);
-    // The remainder is head + tail, the tail below a few units in the head's last place.
-    let (head, tail) = (difference, rounding - k * V::splat(HALF_PI_THIRD));
+    // The remainder is difference + rest; renormalised by a second two-sum (the rest can
+    // exceed the difference near a multiple of π/2 at large k) into head + tail, the tail below
+    // half a unit in the head's last place.
+    let rest = rounding - k * V::splat(HALF_PI_THIRD);
+    let head = difference + rest;
+    let back = head - difference;
+    let tail = (difference - (head - back)) + (rest - back);
 
     let z = head * head;
     let half = V::splat(0.5);
@@ -126,12 +132,13 @@ pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
     // sin(±0) = ±0 (the sum above would give +0 for −0).
     sine = angle.select(angle.simd_eq(V::zero()), sine);
 
-    // Beyond the reduced range, or infinite (a NaN is not: it has given NaN above).
-    let beyond = angle.simd_abs().simd_gt(V::splat(LARGEST_REDUCED));
+    // Beyond the reduced range, or not finite: the C library's, whose NaN is the same on
+    // either path (the polynomial's NaN sign could depend on the order of operands).
+    let beyond = !angle.simd_abs().simd_le(V::splat(LARGEST_REDUCED));
     if beyond.any() {
         for lane in 0..V::LANES {
             let x = angle.extract(lane);
-            if x.abs() > LARGEST_REDUCED {
+            if !(x.abs() <= LARGEST_REDUCED) {
                 let (s, c) = x.sin_cos();
                 sine.replace(lane, s);
                 cosine.replace(lane, c);
@@ -145,8 +152,8 @@ pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
 mod tests {
     use super::*;
 
-    /// How many representable numbers lie between `a` and `b` (0 when equal; the two zeros
-    /// are one apart).
+    /// How many representable numbers lie between `a` and `b` (0 when equal, and between the
+    /// two zeros).
     fn units_apart(a: f64, b: f64) -> u64 {
         let ordered = |x: f64| {
             let bits = x.to_bits() as i64;
@@ -164,12 +171,17 @@ mod tests {
         })
     }
 
-    /// The largest distance in units in the last place from the C library's sine and cosine.
-    fn worst_against_the_c_library(angles: impl Iterator<Item = f64>) -> (u64, u64) {
-        angles.fold((0, 0), |(worst_sine, worst_cosine), x| {
+    /// The largest distance in units in the last place from the C library's sine and cosine,
+    /// and the share of sines and of cosines equal to the C library's.
+    fn worst_against_the_c_library(angles: impl Iterator<Item = f64>) -> (u64, u64, f64, f64) {
+        let (mut worst, mut same, mut count) = ((0, 0), (0, 0), 0);
+        for x in angles {
             let ((s, c), (ls, lc)) = (sine_cosine(x), x.sin_cos());
-            (worst_sine.max(units_apart(s, ls)), worst_cosine.max(units_apart(c, lc)))
-        })
+            worst = (worst.0.max(units_apart(s, ls)), worst.1.max(units_apart(c, lc)));
+            same = (same.0 + (s == ls) as u64, same.1 + (c == lc) as u64);
+            count += 1;
+        }
+        (worst.0, worst.1, same.0 as f64 / count as f64, same.1 as f64 / count as f64)
     }
 
     #[test]
@@ -188,17 +200,22 @@ mod tests {
     #[test]
     fn within_one_unit_in_the_last_place_of_the_c_library() {
         // The angles the solve meets, then wider, then up to where the reduction hands over.
-        for (seed, limit, count) in [(1, 4.0, 2_000_000), (2, 100.0, 500_000), (3, LARGEST_REDUCED, 500_000)] {
-            let (sine, cosine) = worst_against_the_c_library(angles(seed, limit).take(count));
+        // Nearly every result is the C library's own (which is correctly rounded nearly always):
+        // a reduction or a cosine that dropped its rounding errors would be right less often
+        // (about 85 %) while staying within 1 ulp.
+        for (seed, limit, count, share) in [(1, 4.0, 2_000_000, 0.95), (2, 100.0, 500_000, 0.95), (3, LARGEST_REDUCED, 500_000, 0.9)] {
+            let (sine, cosine, same_sine, same_cosine) = worst_against_the_c_library(angles(seed, limit).take(count));
             assert!(sine <= 1 && cosine <= 1, "|x| < {limit}: sine {sine} ulp, cosine {cosine} ulp apart");
+            assert!(same_sine >= share && same_cosine >= share, "|x| < {limit}: {same_sine} of sines, {same_cosine} of cosines the same");
         }
         // Near the multiples of π/2, where the remainder is small and a careless reduction
-        // loses its digits: the doubles nearest k·π/2 and a few of their neighbours.
-        let near = (1..=6_400).flat_map(|k| {
+        // loses its digits: the doubles nearest k·π/2 and a few of their neighbours, for every
+        // k to 6,400 and every 97th to the largest reduced angle.
+        let near = (1..=6_400).chain((6_400..=166_886).step_by(97)).flat_map(|k| {
             let x = k as f64 * std::f64::consts::FRAC_PI_2;
             (-3..=3).map(move |step: i64| f64::from_bits((x.to_bits() as i64 + step) as u64)).flat_map(|x| [x, -x])
         });
-        let (sine, cosine) = worst_against_the_c_library(near);
+        let (sine, cosine, _, _) = worst_against_the_c_library(near);
         assert!(sine <= 1 && cosine <= 1, "near k·π/2: sine {sine} ulp, cosine {cosine} ulp apart");
         // Tiny angles, exact: sin x = x and cos x = 1 below 2⁻²⁷.
         for x in [1e-300, 5e-324, 1e-10, -2e-9] {
@@ -219,9 +236,11 @@ mod tests {
         for x in [LARGEST_REDUCED * 1.000_001, -1e22, 1.7e308] {
             assert_eq!(sine_cosine(x), x.sin_cos());
         }
-        // Exact quarters of a turn away from the largest reduced angle still reduce.
-        let (s, c) = sine_cosine(LARGEST_REDUCED);
-        let (ls, lc) = LARGEST_REDUCED.sin_cos();
-        assert!(units_apart(s, ls) <= 1 && units_apart(c, lc) <= 1);
+        // The largest reduced angle and its neighbour below, reduced here: within 1 ulp.
+        for x in [LARGEST_REDUCED, f64::from_bits(LARGEST_REDUCED.to_bits() - 1)] {
+            let (s, c) = sine_cosine(x);
+            let (ls, lc) = x.sin_cos();
+            assert!(units_apart(s, ls) <= 1 && units_apart(c, lc) <= 1);
+        }
     }
 }
