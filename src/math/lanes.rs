@@ -335,10 +335,12 @@ mod tests {
     fn the_sine_and_cosine_of_each_lane_are_the_scalar_ones_to_the_bit() {
         // Random angles in (−40, 40) rad, with special ones at changing places: zeros, not
         // finite, beyond the reduced range (which goes to the C library), tiny.
-        let specials = [0.0, -0.0, f64::NAN, f64::INFINITY, -1e22, super::super::sine_cosine::LARGEST_REDUCED, 1e-300, std::f64::consts::FRAC_PI_4];
-        let mut random = jets(5).map(|j| j.re * 27.0);
+        // Then angles within (−0.9, 0.9) rad, so that some groups are all small enough for
+        // the short way without reduction, and others mix the two ways.
+        let specials = [0.0, -0.0, f64::NAN, f64::INFINITY, -1e22, super::super::sine_cosine::LARGEST_REDUCED, 1e-300, std::f64::consts::FRAC_PI_4, 0.78, -0.780_000_000_000_000_1];
+        let mut random = jets(5).take(40_000).map(|j| j.re * 27.0).chain(jets(6).map(|j| j.re * 0.6));
         let mut special = specials.iter().cycle();
-        for group in 0..20_000 {
+        for group in 0..40_000 {
             let angles: [f64; LANES] = std::array::from_fn(|k| {
                 if (group + k) % 7 == 0 { *special.next().unwrap() } else { random.next().unwrap() }
             });

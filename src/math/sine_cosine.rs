@@ -32,6 +32,11 @@ use super::value::Value;
 /// library. Then `|k| ≤ 2^18·2/π < 2^18`, well inside the exact range of the reduction.
 pub const LARGEST_REDUCED: f64 = 262_144.0;
 
+/// The largest |angle| (rad) taken as its own remainder, k = 0, without the reduction: below
+/// π/4 by enough that `angle·2/π` rounds to 0 in the reduction too, so either way gives the
+/// same bits, and on lanes the short way is taken when every lane's angle is this small.
+const UNREDUCED: f64 = 0.78;
+
 /// 2/π, rounded.
 const TWO_OVER_PI: f64 = 0.636_619_772_367_581_4;
 /// π/2 to 33 significant bits (its last 20 bits zero).
@@ -87,10 +92,39 @@ fn series<V: Value>(z: V) -> (V, V) {
     (sine, cosine)
 }
 
+/// The sine and cosine of a remainder `head + tail` (rad, |head| ≲ π/4, the tail below a unit in
+/// the head's last place).
+#[inline(always)]
+fn of_remainder<V: Value>(head: V, tail: V) -> (V, V) {
+    let z = head * head;
+    let half = V::splat(0.5);
+    // sin(head + tail) ≈ head + head·z·S(z) + tail·(1 − z/2).
+    let (sine_series, cosine_series) = series(z);
+    let sine = head + (head * z * sine_series + tail * (V::one() - half * z));
+    // cos(head + tail) ≈ (1 − z/2) + z²·C(z) − tail·head, the first difference's rounding kept.
+    let half_z = half * z;
+    let leading = V::one() - half_z;
+    let leading_rounding = (V::one() - leading) - half_z;
+    let cosine = leading + (leading_rounding + (z * z * cosine_series - tail * head));
+    (sine, cosine)
+}
+
+/// `sine`, with sin(±0) = ±0 (the sums give +0 for −0).
+#[inline(always)]
+fn with_signed_zero<V: Value>(angle: V, sine: V) -> V {
+    angle.select(angle.simd_eq(V::zero()), sine)
+}
+
 /// The sine and cosine of `angle` (rad), each lane's to the bit what a plain `f64` call gives
 /// for that lane's angle, and within one unit in the last place of the C library's.
 #[inline(always)]
 pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
+    if angle.simd_abs().simd_le(V::splat(UNREDUCED)).all() {
+        // k = 0 in every lane, where the reduction below gives head = angle and tail = +0 and
+        // the quadrant changes nothing: the same bits without their operations.
+        let (sine, cosine) = of_remainder(angle, V::zero());
+        return (with_signed_zero(angle, sine), cosine);
+    }
     let k = nearest_integer(angle * V::splat(TWO_OVER_PI));
     // r = angle − k·π/2 as head + tail: the first two products and the first difference are
     // exact, the second difference's rounding error is recovered exactly (two-sum).
@@ -107,16 +141,7 @@ pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
     let back = head - difference;
     let tail = (difference - (head - back)) + (rest - back);
 
-    let z = head * head;
-    let half = V::splat(0.5);
-    // sin(head + tail) ≈ head + head·z·S(z) + tail·(1 − z/2).
-    let (sine_series, cosine_series) = series(z);
-    let sine_of_reduced = head + (head * z * sine_series + tail * (V::one() - half * z));
-    // cos(head + tail) ≈ (1 − z/2) + z²·C(z) − tail·head, the first difference's rounding kept.
-    let half_z = half * z;
-    let leading = V::one() - half_z;
-    let leading_rounding = (V::one() - leading) - half_z;
-    let cosine_of_reduced = leading + (leading_rounding + (z * z * cosine_series - tail * head));
+    let (sine_of_reduced, cosine_of_reduced) = of_remainder(head, tail);
 
     // The quadrant k mod 4, as an exact small integer in {−2, −1, 0, 1, 2}.
     let quadrant = k - nearest_integer(k * V::splat(0.25)) * V::splat(4.0);
@@ -127,10 +152,9 @@ pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
     // sin is negative in quadrants 2 and 3 (≡ −2 and −1), cos in 1 and 2.
     let sine_negative = quadrant.simd_lt(V::zero()) | quadrant.simd_eq(two);
     let cosine_negative = quadrant.simd_eq(one) | quadrant.simd_eq(two) | quadrant.simd_eq(-two);
-    let mut sine = (-sine).select(sine_negative, sine);
+    let sine = (-sine).select(sine_negative, sine);
     let mut cosine = (-cosine).select(cosine_negative, cosine);
-    // sin(±0) = ±0 (the sum above would give +0 for −0).
-    sine = angle.select(angle.simd_eq(V::zero()), sine);
+    let mut sine = with_signed_zero(angle, sine);
 
     // Beyond the reduced range, or not finite: the C library's, whose NaN is the same on
     // either path (the polynomial's NaN sign could depend on the order of operands).
