@@ -463,8 +463,9 @@ impl Machine {
     /// holding, the pose, the motions, the gangway's dynamics, the bodies' wrenches and the leg
     /// forces (on the hexapod its 6×6 solve lane by lane); the sines and cosines are the scalar
     /// solve's own polynomial ([`crate::math::sine_cosine`]) on lanes. The checks, the arc
-    /// tangents and arc sines, the load models and each state's assembly run lane by lane. A last group of fewer is padded with a
-    /// copy of its first state, whose extra results are dropped.
+    /// tangents and arc sines, the load models and each state's assembly run lane by lane. A
+    /// last group of fewer is padded with a copy of its first state, whose extra results are
+    /// dropped.
     ///
     /// ```
     /// use gangway::{GangwayState, LoadModel, Machine, Parameters, SolveError, State, Trajectory};
