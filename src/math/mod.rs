@@ -1,6 +1,7 @@
 //! The mathematics the machine is written in: time jets (a scalar with its exact first and
-//! second time derivatives), the same on SIMD lanes (several states at once), rotations, the sine and
-//! cosine both share, and the motion of a moving frame. Depends on nothing else in the crate.
+//! second time derivatives), the same on SIMD lanes (several states at once), rotations, the
+//! sine and cosine both share, and the motion of a moving frame. Depends on nothing else in the
+//! crate.
 
 mod finite;
 mod frame_motion;
