@@ -101,7 +101,7 @@ fn of_remainder<V: Value>(head: V, tail: V) -> (V, V) {
     // sin(head + tail) ≈ head + head·z·S(z) + tail·(1 − z/2).
     let (sine_series, cosine_series) = series(z);
     let sine = head + (head * z * sine_series + tail * (V::one() - half * z));
-    // cos(head + tail) ≈ (1 − z/2) + z²·C(z) − tail·head, the first difference's rounding kept.
+    // cos(head + tail) ≈ (1 − z/2) + z²·C(z) − tail·head, with the rounding error of 1 − z/2 kept.
     let half_z = half * z;
     let leading = V::one() - half_z;
     let leading_rounding = (V::one() - leading) - half_z;
