@@ -7,12 +7,13 @@
 //! m_pp`. A missing column counts as 0, or `h0` for `h`. With [`PlatformSource::Hold`] (the
 //! hexapod's `--platform hold`) no platform column may be given.
 
-use std::io::{Read, Write};
+use std::io::{BufRead, Read, Write};
 use std::sync::mpsc::SyncSender;
 use std::path::Path;
 
 use thiserror::Error;
 
+use super::csv_records::CsvRecords;
 use super::number_rows::NumberRows;
 use crate::line_cap::LineCap;
 use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, PlatformKind, SolveError, State};
@@ -116,7 +117,7 @@ fn slot(name: &str) -> usize {
 }
 
 impl Layout {
-    fn new(file: &str, header: &csv::ByteRecord, kind: PlatformKind, platform: PlatformSource) -> Result<Layout, TableError> {
+    fn new(file: &str, header: &[Vec<u8>], kind: PlatformKind, platform: PlatformSource) -> Result<Layout, TableError> {
         let names: Vec<String> = header.iter().map(|name| String::from_utf8_lossy(name).trim().to_owned()).collect();
         Layout::of_names(&names, kind, platform).map_err(|message| TableError::Header { file: file.to_owned(), message })
     }
@@ -164,8 +165,8 @@ impl Layout {
         Ok(Layout { positions, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
     }
 
-    fn state(&self, file: &str, record: &csv::ByteRecord, h0: f64, row: u64) -> Result<State, TableError> {
-        let line = record.position().map_or(0, |p| p.line());
+    fn state(&self, file: &str, record: &CsvRecords<impl BufRead>, h0: f64, row: u64) -> Result<State, TableError> {
+        let line = record.line();
         let bad = |slot: usize, message: String| TableError::Value { file: file.to_owned(), line, row, column: self.names[slot].clone(), message };
         if record.len() != self.width {
             let message = format!("{} fields where the header has {}", record.len(), self.width);
@@ -356,18 +357,16 @@ enum Batch {
 
 /// Parses every row of `reader` into states, in batches sent to the solving thread; the first
 /// row that cannot be parsed is sent after the rows before it, and ends the reading.
-fn read_batches(reader: &mut csv::Reader<impl Read>, layout: &Layout, file: &str, h0: f64, sender: &SyncSender<Batch>) {
-    let mut record = csv::ByteRecord::new();
+fn read_batches(records: &mut CsvRecords<impl BufRead>, layout: &Layout, file: &str, h0: f64, sender: &SyncSender<Batch>) {
     let mut rows = 0;
     let new_batch = || (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS));
     let (mut states, mut places) = new_batch();
     loop {
-        let parsed = match reader.read_byte_record(&mut record) {
+        let parsed = match records.read() {
             Ok(false) => break,
             Ok(true) => {
                 rows += 1;
-                let line = record.position().map_or(0, |p| p.line());
-                layout.state(file, &record, h0, rows).map(|state| (state, (line, rows)))
+                layout.state(file, records, h0, rows).map(|state| (state, (records.line(), rows)))
             }
             Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
         };
@@ -422,9 +421,10 @@ pub fn solve_stream_with(
     if platform == PlatformSource::Hold && kind != PlatformKind::Hexapod {
         return Err(TableError::HoldNotThisPlatform { kind });
     }
-    let input = LineCap::new(input);
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(input);
-    let header = reader.byte_headers().map_err(|e| TableError::Unreadable { file: file.to_owned(), message: e.to_string() })?.clone();
+    let mut records = CsvRecords::new(std::io::BufReader::with_capacity(1 << 16, LineCap::new(input)));
+    let unreadable = |e: std::io::Error| TableError::Unreadable { file: file.to_owned(), message: e.to_string() };
+    // The first record names the columns; an empty text has none.
+    let header: Vec<Vec<u8>> = if records.read().map_err(unreadable)? { records.iter().map(<[u8]>::to_vec).collect() } else { Vec::new() };
     let layout = Layout::new(file, &header, kind, platform)?;
     let io = |e: std::io::Error| TableError::Output { file: file.to_owned(), message: e.to_string() };
     let columns = output_columns(kind);
@@ -433,7 +433,7 @@ pub fn solve_stream_with(
     let h0 = machine.parameters().h0;
     std::thread::scope(|scope| {
         let (sender, receiver) = std::sync::mpsc::sync_channel::<Batch>(BATCHES_IN_FLIGHT);
-        scope.spawn(move || read_batches(&mut reader, &layout, file, h0, &sender));
+        scope.spawn(move || read_batches(&mut records, &layout, file, h0, &sender));
         let mut rows = NumberRows::new(columns.len());
         let mut solved = 0;
         for batch in receiver {

@@ -130,6 +130,17 @@ fn a_leg_outside_its_stroke_names_the_row_and_the_leg() {
 }
 
 #[test]
+fn an_error_names_the_line_the_row_is_on_after_empty_lines_and_in_windows_line_ends() {
+    // Line 5 after two empty lines; line 4 of a file with \r\n line ends (each record's line,
+    // not the count of line ends read before it); line 5 after a quoted header field spanning
+    // two lines.
+    refused("after-empty-lines", "gamma,alpha,l5,roll\n0,0,2.2,0\n\n\n0,0,2.2,0.1x\n", None, &["line 5 (row 2)", "column `roll`"]);
+    refused("crlf", "gamma,alpha,l5,roll\r\n0,0,2.2,0\r\n0,0,2.2,0\r\n0,0,2.2,x\r\n", None, &["line 4 (row 3)", "malformed number `x`"]);
+    refused("quoted", "gamma,\"alpha\",l5,\"ro\nll\"\n0,0,2.2,0\n0,0,2.2,0\n0,0,2.2,1.6\n", None, &["unknown column `ro\nll`"]);
+    refused("quoted-rows", "gamma,alpha,l5,roll\n\"0\",0,2.2,0\n0,\"0\",2.2,\" 0.1 \"\n0,0,\"2.2\",y\n", None, &["line 4 (row 3)", "malformed number `y`"]);
+}
+
+#[test]
 fn l5_outside_its_range_is_refused() {
     refused("l5", "gamma,alpha,l5\n0,0,3.5\n", None, &["row 1", "l5 = 3.5 m is outside [1.6, 2.8]"]);
 }
