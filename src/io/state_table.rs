@@ -100,8 +100,9 @@ pub enum TableError {
 
 /// Where each input column is in a row, in the order of [`input_columns`].
 struct Layout {
-    /// Position in the row of every known column, when present.
-    positions: Vec<Option<usize>>,
+    /// The known columns present, as their slot in [`input_columns_of`] and their position in
+    /// the row, in the order of the slots.
+    present: Vec<(usize, usize)>,
     names: Vec<String>,
     commanded: bool,
     /// The platform held still in the world (`--platform hold`).
@@ -162,7 +163,8 @@ impl Layout {
                 return Err(format!("column `{orphan}` without `a`: give `a` to command the platform, or drop `{orphan}` to level it"));
             }
         }
-        Ok(Layout { positions, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
+        let present = positions.iter().enumerate().filter_map(|(slot, position)| position.map(|k| (slot, k))).collect();
+        Ok(Layout { present, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
     }
 
     fn state(&self, file: &str, record: &CsvRecords<impl BufRead>, h0: f64, row: u64) -> Result<State, TableError> {
@@ -175,16 +177,14 @@ impl Layout {
         // Every known column's value in the order of input_columns(); missing ones are 0 (h0 for h).
         let mut values = [0.0; INPUT_COUNT];
         values[H] = h0;
-        for (slot, position) in self.positions.iter().enumerate() {
-            if let Some(k) = position {
-                let bytes = record.get(*k).unwrap_or(b"");
-                let field = field_text(bytes).ok_or_else(|| bad(slot, "not UTF-8 text".to_owned()))?;
-                let x: f64 = field.parse().map_err(|_| bad(slot, format!("malformed number `{field}`")))?;
-                if !x.is_finite() {
-                    return Err(bad(slot, format!("non-finite value `{field}`")));
-                }
-                values[slot] = x;
+        for &(slot, k) in &self.present {
+            let bytes = record.get(k).unwrap_or(b"");
+            let field = field_text(bytes).ok_or_else(|| bad(slot, "not UTF-8 text".to_owned()))?;
+            let x: f64 = field.parse().map_err(|_| bad(slot, format!("malformed number `{field}`")))?;
+            if !x.is_finite() {
+                return Err(bad(slot, format!("non-finite value `{field}`")));
             }
+            values[slot] = x;
         }
         Ok(self.state_of(&values))
     }
@@ -316,15 +316,13 @@ pub fn solve_columns(
         'rows: for row in first..rows.min(first + BATCH_ROWS) {
             values.fill(0.0);
             values[H] = machine.parameters().h0;
-            for (slot, position) in layout.positions.iter().enumerate() {
-                if let Some(k) = position {
-                    let x = columns[*k][row];
-                    if !x.is_finite() {
-                        unreadable = Some(ColumnsError::Value { row: row as u64 + 1, column: layout.names[slot].clone(), message: format!("non-finite value `{x}`") });
-                        break 'rows;
-                    }
-                    values[slot] = x;
+            for &(slot, k) in &layout.present {
+                let x = columns[k][row];
+                if !x.is_finite() {
+                    unreadable = Some(ColumnsError::Value { row: row as u64 + 1, column: layout.names[slot].clone(), message: format!("non-finite value `{x}`") });
+                    break 'rows;
                 }
+                values[slot] = x;
             }
             batch.push(layout.state_of(&values));
         }
