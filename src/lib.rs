@@ -20,6 +20,7 @@
 #[path = "../generated/mod.rs"]
 pub mod generated;
 
+pub mod csv_records;
 pub mod duty;
 pub mod io;
 pub mod line_cap;

@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use super::error::DutyError;
+use crate::csv_records::CsvRecords;
 use crate::line_cap::LineCap;
 
 
@@ -65,10 +66,12 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
     let file = path.display().to_string();
     let unreadable = |message: String| DutyError::Series { file: file.clone(), message };
     let opened = std::fs::File::open(path).map_err(|e| unreadable(format!("opening the series: {e}")))?;
-    let capped = LineCap::new(std::io::BufReader::new(opened));
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(capped);
-    let header = reader.byte_headers().map_err(|e| unreadable(e.to_string()))?.clone();
-    let names: Vec<String> = header.iter().map(|h| String::from_utf8_lossy(h).trim().to_owned()).collect();
+    let mut records = CsvRecords::new(std::io::BufReader::new(LineCap::new(opened)));
+    let names: Vec<String> = match records.read() {
+        Ok(true) => records.iter().map(|h| String::from_utf8_lossy(h).trim().to_owned()).collect(),
+        Ok(false) => Vec::new(),
+        Err(e) => return Err(unreadable(e.to_string())),
+    };
     let position = |name: &str| -> Result<usize, DutyError> {
         names.iter().position(|n| n == name).ok_or_else(|| {
             DutyError::Series { file: file.clone(), message: format!("header: no column `{name}` (the header has {})", names.join(", ")) }
@@ -77,19 +80,22 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
     let time_position = position("t")?;
     let positions: Vec<usize> = columns.iter().map(|c| position(c)).collect::<Result<_, _>>()?;
     let mut table = SeriesTable { time: Vec::new(), columns: columns.iter().map(|c| (c.clone(), Vec::new())).collect() };
-    let mut record = csv::ByteRecord::new();
     let mut row = 0u64;
     loop {
-        match reader.read_byte_record(&mut record) {
+        match records.read() {
             Ok(false) => break,
             Ok(true) => {}
             Err(e) => return Err(unreadable(e.to_string())),
         }
         row += 1;
-        let line = record.position().map_or(0, |p| p.line());
+        let line = records.line();
+        if records.len() != names.len() {
+            let message = format!("{} fields where the header has {}", records.len(), names.len());
+            return Err(DutyError::Value { file: file.clone(), line, row, column: "*".to_owned(), message });
+        }
         let value = |k: usize, column: &str| -> Result<f64, DutyError> {
             let bad = |message: String| DutyError::Value { file: file.clone(), line, row, column: column.to_owned(), message };
-            let bytes = record.get(k).ok_or_else(|| bad("missing field".to_owned()))?;
+            let bytes = records.get(k).ok_or_else(|| bad("missing field".to_owned()))?;
             let field = std::str::from_utf8(bytes).map(str::trim).map_err(|_| bad("not UTF-8 text".to_owned()))?;
             let x: f64 = field.parse().map_err(|_| bad(format!("malformed number `{field}`")))?;
             if x.is_finite() {

@@ -2,7 +2,6 @@
 //! command-line contract), rows of numbers written as CSV text, and output directories that
 //! appear whole or not at all, also when the run is interrupted.
 
-mod csv_records;
 mod interrupt;
 mod number_rows;
 mod staging;

@@ -13,8 +13,8 @@ use std::path::Path;
 
 use thiserror::Error;
 
-use super::csv_records::CsvRecords;
 use super::number_rows::NumberRows;
+use crate::csv_records::CsvRecords;
 use crate::line_cap::LineCap;
 use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, PlatformKind, SolveError, State};
 use crate::math::Trajectory;
@@ -163,8 +163,8 @@ impl Layout {
                 return Err(format!("column `{orphan}` without `a`: give `a` to command the platform, or drop `{orphan}` to level it"));
             }
         }
-        let present = positions.iter().enumerate().filter_map(|(slot, position)| position.map(|k| (slot, k))).collect();
-        Ok(Layout { present, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
+        let columns_present = positions.iter().enumerate().filter_map(|(slot, position)| position.map(|k| (slot, k))).collect();
+        Ok(Layout { present: columns_present, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
     }
 
     fn state(&self, file: &str, record: &CsvRecords<impl BufRead>, h0: f64, row: u64) -> Result<State, TableError> {

@@ -9,6 +9,7 @@ use thiserror::Error;
 use toml::Spanned;
 
 use super::rao_table::{HeadingSymmetry, RaoTable, DEGREES_OF_FREEDOM};
+use crate::csv_records::CsvRecords;
 use crate::machine::read_text_file;
 
 /// The conventions every vessel file is written in (docs/vessels.md).
@@ -211,8 +212,14 @@ impl Vessel {
 /// blocks of rows per heading (headings increasing), each with the same increasing frequencies.
 pub fn read_rao_table(file: &str, text: &str, symmetry: HeadingSymmetry) -> Result<RaoTable, VesselError> {
     let error = |line: usize, message: String| VesselError { file: file.to_owned(), line, message };
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).trim(csv::Trim::All).from_reader(text.as_bytes());
-    let header: Vec<String> = reader.headers().map_err(|e| error(1, e.to_string()))?.iter().map(str::to_owned).collect();
+    let mut records = CsvRecords::new(text.as_bytes());
+    // Each field's text without the whitespace around it (every text here is UTF-8 already).
+    let field = |bytes: &[u8]| String::from_utf8_lossy(bytes).trim().to_owned();
+    let header: Vec<String> = match records.read() {
+        Ok(true) => records.iter().map(field).collect(),
+        Ok(false) => Vec::new(),
+        Err(e) => return Err(error(1, e.to_string())),
+    };
     let mut expected = vec!["omega".to_owned(), "heading_deg".to_owned()];
     expected.extend(rao_columns());
     let mut index = Vec::with_capacity(expected.len());
@@ -240,13 +247,20 @@ pub fn read_rao_table(file: &str, text: &str, symmetry: HeadingSymmetry) -> Resu
         Ok(())
     };
     let mut last_line = 1;
-    for record in reader.records() {
-        let record = record.map_err(|e| error(e.position().map_or(0, |p| p.line() as usize), e.to_string()))?;
-        let line = record.position().map_or(0, |p| p.line() as usize);
+    loop {
+        match records.read() {
+            Ok(true) => {}
+            Ok(false) => break,
+            Err(e) => return Err(error(records.line() as usize, e.to_string())),
+        }
+        let line = records.line() as usize;
         last_line = line;
+        if records.len() != header.len() {
+            return Err(error(line, format!("{} fields where the header has {}", records.len(), header.len())));
+        }
         let number = |column: usize| -> Result<f64, VesselError> {
             let name = &expected[column];
-            let text = record.get(index[column]).unwrap_or("");
+            let text = field(records.get(index[column]).unwrap_or(b""));
             match text.parse::<f64>() {
                 Ok(x) if x.is_finite() => Ok(x),
                 _ => Err(error(line, format!("column `{name}`: `{text}` is not a finite number"))),

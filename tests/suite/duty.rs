@@ -257,6 +257,9 @@ fn bad_duty_inputs_are_refused_with_their_place_and_leave_nothing() {
         (vec![path(&series("text.csv", "t,F\n0,1\n0.1,x\n")).into(), "--column".into(), "F".into()], "column `F`: malformed number `x`"),
         (vec![path(&series("one.csv", "t,F\n0,1\n")).into(), "--column".into(), "F".into()], "1 sample(s): a duty analysis needs at least two"),
         (vec![path(&series("back.csv", "t,F\n0,1\n0.2,2\n0.1,3\n")).into(), "--column".into(), "F".into()], "line 4 (row 3): column `t`: time 0.1 s does not increase"),
+        // The line a row is on, with \r\n line ends and after an empty line, as `gangway solve` says it.
+        (vec![path(&series("crlf.csv", "t,F\r\n0,1\r\n\r\n0.2,2\r\n0.1,3\r\n")).into(), "--column".into(), "F".into()], "line 5 (row 3): column `t`: time 0.1 s does not increase"),
+        (vec![path(&series("short.csv", "t,F,v\n0,1,0.1\n0.1,3\n")).into(), "--column".into(), "F".into()], "line 3 (row 2): column `*`: 2 fields where the header has 3"),
         (vec![path(&good).into(), "--column".into(), "G".into()], "no column `G`"),
         (vec![path(&good).into(), "--column".into(), "F:".into()], "`--column F:`"),
         (vec![path(&series("no-time.csv", "time,F\n0,1\n1,2\n")).into(), "--column".into(), "F".into()], "no column `t`"),

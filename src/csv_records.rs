@@ -5,10 +5,16 @@
 //!
 //! A line with no quote, and no carriage return but one before its line feed, is split at its
 //! commas (found many bytes a step); any other line, with the lines a quoted field runs on to,
-//! goes through csv_core's parser, whose state machine takes every byte in turn (about 13
-//! instructions a byte: 4,500 of the 12,800 instructions `gangway solve` spent reading a row).
-//! Each record knows the line it starts on: the csv crate's position is where the record
-//! before it ended, a line early after `\r\n` and short of any empty lines between.
+//! goes through csv_core's parser, whose state machine takes every byte in turn (when measured,
+//! on 12-22, about 13 instructions a byte: a third of `gangway solve`'s reading of a row). Each
+//! record knows the line it starts on: the csv crate's position is where the record before it
+//! ended, a line early after `\r\n` and short of any empty lines between. It depends on nothing
+//! else in the crate, so every layer reading CSV may use it (states, duty series).
+//!
+//! Where it differs from the csv crate, it is in the input's delivery, not its text: a byte
+//! order mark is dropped even when the first read brings only part of it, a read interrupted by
+//! a signal is retried, and after an input error there are no more records (the csv crate's
+//! reader ends there too).
 
 use std::io::{self, BufRead};
 
@@ -25,13 +31,19 @@ pub struct CsvRecords<R> {
     used: usize,
     /// The number of the line in `line` (1 first; 0 before the first is read).
     line_number: u64,
-    /// The current record: its fields' text, where each field is in it, and its first line.
-    text: Vec<u8>,
+    /// The current record: where each field is in the text of a plain line (`text`) or in the
+    /// parser's output (`parsed`), which one it is, and its first line.
     fields: Vec<(usize, usize)>,
+    from_parser: bool,
     record_line: u64,
-    /// csv_core's parser for the lines that are not plain, and where it writes field ends.
+    text: Vec<u8>,
+    /// csv_core's parser for the lines that are not plain, the room it writes fields into (its
+    /// length is the room: it only grows) and where it writes their ends.
     parser: csv_core::Reader,
+    parsed: Vec<u8>,
     parser_ends: Vec<usize>,
+    /// An input error ended the reading.
+    failed: bool,
 }
 
 impl<R: BufRead> CsvRecords<R> {
@@ -45,16 +57,30 @@ impl<R: BufRead> CsvRecords<R> {
             line: Vec::new(),
             used: 0,
             line_number: 0,
-            text: Vec::new(),
             fields: Vec::new(),
+            from_parser: false,
             record_line: 0,
+            text: Vec::new(),
             parser,
+            parsed: vec![0; 256],
             parser_ends: vec![0; 64],
+            failed: false,
         }
     }
 
-    /// Reads the next record: `false` at the end of the text, an input error as it came.
+    /// Reads the next record: `false` at the end of the text, an input error as it came (and
+    /// `false` from then on).
     pub fn read(&mut self) -> io::Result<bool> {
+        if self.failed {
+            return Ok(false);
+        }
+        let read = self.read_next();
+        self.failed = read.is_err();
+        read
+    }
+
+    /// [`CsvRecords::read`] before an error.
+    fn read_next(&mut self) -> io::Result<bool> {
         loop {
             if self.used == self.line.len() && !self.next_line()? {
                 return Ok(false);
@@ -74,6 +100,7 @@ impl<R: BufRead> CsvRecords<R> {
             }
             self.text.clear();
             self.text.extend_from_slice(body);
+            self.from_parser = false;
             self.fields.clear();
             let mut start = 0;
             for comma in memchr::memchr_iter(b',', body) {
@@ -93,12 +120,19 @@ impl<R: BufRead> CsvRecords<R> {
 
     /// Field `k` of the record read (from 0), or `None` beyond its last.
     pub fn get(&self, k: usize) -> Option<&[u8]> {
-        self.fields.get(k).map(|&(start, end)| &self.text[start..end])
+        let text = self.record_text();
+        self.fields.get(k).map(|&(start, end)| &text[start..end])
     }
 
     /// The fields of the record read, in order.
     pub fn iter(&self) -> impl Iterator<Item = &[u8]> {
-        self.fields.iter().map(|&(start, end)| &self.text[start..end])
+        let text = self.record_text();
+        self.fields.iter().map(move |&(start, end)| &text[start..end])
+    }
+
+    /// The text the fields of the record read are in.
+    fn record_text(&self) -> &[u8] {
+        if self.from_parser { &self.parsed } else { &self.text }
     }
 
     /// The line the record read starts on (1 first).
@@ -124,13 +158,12 @@ impl<R: BufRead> CsvRecords<R> {
     /// Reads the record that starts at `used` through csv_core's parser, with as many lines as
     /// it takes (a quoted field may hold line ends), up to the end of the text.
     fn read_by_parser(&mut self) -> io::Result<bool> {
-        self.text.resize(self.text.capacity().max(256), 0);
         let (mut written, mut ended) = (0, 0);
         loop {
             // An empty input is the end of the text to the parser: only given at the end.
             let input = &self.line[self.used..];
             let (result, read, more_written, more_ended) =
-                self.parser.read_record(input, &mut self.text[written..], &mut self.parser_ends[ended..]);
+                self.parser.read_record(input, &mut self.parsed[written..], &mut self.parser_ends[ended..]);
             self.used += read;
             written += more_written;
             ended += more_ended;
@@ -139,14 +172,15 @@ impl<R: BufRead> CsvRecords<R> {
                     self.next_line()?;
                 }
                 ReadRecordResult::OutputFull => {
-                    let longer = 2 * self.text.len();
-                    self.text.resize(longer, 0);
+                    let longer = 2 * self.parsed.len();
+                    self.parsed.resize(longer, 0);
                 }
                 ReadRecordResult::OutputEndsFull => {
                     let longer = 2 * self.parser_ends.len();
                     self.parser_ends.resize(longer, 0);
                 }
                 ReadRecordResult::Record => {
+                    self.from_parser = true;
                     self.fields.clear();
                     let mut start = 0;
                     for &end in &self.parser_ends[..ended] {
@@ -155,6 +189,8 @@ impl<R: BufRead> CsvRecords<R> {
                     }
                     return Ok(true);
                 }
+                // Not reached: the parser is given a record's first byte (no line end), so it
+                // ends a record before the end of the text.
                 ReadRecordResult::End => return Ok(false),
             }
         }
@@ -167,7 +203,7 @@ mod tests {
 
     /// Every record of `text` by [`CsvRecords`]: its fields and first line.
     fn records(text: &[u8]) -> Vec<(Vec<Vec<u8>>, u64)> {
-        // A small buffer, so lines and quoted fields cross its refills.
+        // A small buffer: lines are assembled from several of its reads.
         let mut records = CsvRecords::new(io::BufReader::with_capacity(7, text));
         let mut all = Vec::new();
         while records.read().unwrap() {
@@ -217,14 +253,46 @@ mod tests {
     }
 
     #[test]
-    fn an_input_error_is_handed_on() {
-        struct Failing;
-        impl io::Read for Failing {
-            fn read(&mut self, _: &mut [u8]) -> io::Result<usize> {
-                Err(io::Error::other("the disk is gone"))
+    fn long_quoted_records_grow_the_parsers_room() {
+        // Over 256 bytes and over 64 fields in quoted records, between plain lines.
+        let long_field = "x".repeat(700);
+        let many_fields: Vec<String> = (0..150).map(|k| format!("\"{k}\"")).collect();
+        let text = format!("a,b\n\"{long_field}\",\"{long_field}\n\"\n{}\n1,2\n", many_fields.join(","));
+        let ours: Vec<_> = records(text.as_bytes()).into_iter().map(|(fields, _)| fields).collect();
+        assert_eq!(ours, csv_crate_records(text.as_bytes()));
+        assert_eq!((ours[1][0].len(), ours[2].len()), (700, 150));
+    }
+
+    /// A reader that hands out `chunks` one per read, then fails with `error` if given.
+    struct Chunks(Vec<&'static [u8]>, Option<&'static str>);
+
+    impl io::Read for Chunks {
+        fn read(&mut self, buffer: &mut [u8]) -> io::Result<usize> {
+            if self.0.is_empty() {
+                return match self.1.take() {
+                    Some(message) => Err(io::Error::other(message)),
+                    None => Ok(0),
+                };
             }
+            let chunk = self.0.remove(0);
+            buffer[..chunk.len()].copy_from_slice(chunk);
+            Ok(chunk.len())
         }
-        let mut records = CsvRecords::new(io::BufReader::new(Failing));
+    }
+
+    #[test]
+    fn an_input_error_is_handed_on_and_ends_the_records() {
+        // An error in the middle of a line: the part read before it is no record.
+        let mut records = CsvRecords::new(io::BufReader::new(Chunks(vec![b"t,x\n1,2\n3,", b"4"], Some("the disk is gone"))));
+        assert!(records.read().unwrap() && records.read().unwrap());
         assert_eq!(records.read().unwrap_err().to_string(), "the disk is gone");
+        assert!(!records.read().unwrap());
+    }
+
+    #[test]
+    fn a_byte_order_mark_delivered_in_parts_is_dropped() {
+        let mut records = CsvRecords::new(io::BufReader::new(Chunks(vec![b"\xEF", b"\xBB\xBFt,x\n"], None)));
+        assert!(records.read().unwrap());
+        assert_eq!(records.iter().collect::<Vec<_>>(), [b"t", b"x"]);
     }
 }
