@@ -73,14 +73,15 @@ impl LaneJet {
         LaneJet::new(f0, self.rate * f1, self.acceleration * f1 + self.rate * self.rate * f2)
     }
 
-    /// `atan(self)` (rad).
-    fn atan(&self) -> LaneJet {
+    /// The arc tangent of `self` with its value given (rad): its rate and acceleration by
+    /// num-dual's formula for `atan`, operation for operation.
+    fn arc_tangent_with_value(&self, value: Lanes) -> LaneJet {
         let x = self.value;
         let reciprocal = Lanes::one() / (Lanes::one() + x * x);
         let f1 = reciprocal;
         let two = Lanes::one() + Lanes::one();
         let f2 = -x * f1 * reciprocal * two;
-        self.chain_rule(by_lane(x, f64::atan), f1, f2)
+        self.chain_rule(value, f1, f2)
     }
 }
 
@@ -242,9 +243,9 @@ impl Number for LaneJet {
     }
 
     fn atan2(self, other: LaneJet) -> LaneJet {
-        let mut angle = (self / other).atan();
-        angle.value = by_lane_pair(self.value, other.value, f64::atan2);
-        angle
+        // num-dual's: the quotient's arc tangent with its value `atan2` of the values (whose
+        // arc tangent, replaced, is not formed).
+        (self / other).arc_tangent_with_value(by_lane_pair(self.value, other.value, f64::atan2))
     }
 
     fn asin(self) -> LaneJet {

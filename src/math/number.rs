@@ -96,7 +96,13 @@ impl<T: Differentiated> Number for T {
     }
 
     fn atan2(self, other: T) -> T {
-        DualNum::atan2(&self, other)
+        // num-dual's: the arc tangent of the quotient, its value replaced by `atan2` of the
+        // values; here without the arc tangent whose value is replaced.
+        let quotient = self / other;
+        let q = quotient.value();
+        let reciprocal = (1.0 + q * q).recip();
+        let two = 1.0 + 1.0;
+        quotient.chain_rule(self.value().atan2(other.value()), reciprocal, -q * reciprocal * reciprocal * two)
     }
 
     fn asin(self) -> T {
@@ -131,5 +137,20 @@ mod tests {
             checked += 1;
         }
         assert!(checked > 3_000, "only {checked} angles where the two sines agree");
+    }
+
+    #[test]
+    fn the_arc_tangent_of_two_dual_numbers_or_jets_is_num_duals_to_the_bit() {
+        let jet_bits = |j: Dual2_64| (j.re.to_bits(), j.v1.to_bits(), j.v2.to_bits());
+        for k in 0..2_000 {
+            let y = (k as f64 * 0.754_877_666_246_692_7).fract() * 4.0 - 2.0;
+            let x = (k as f64 * 0.569_840_290_998_053_3).fract() * 4.0 - 2.0;
+            let (y_jet, x_jet) = (Dual2_64::new(y, 0.3 - y, 1.1 * x), Dual2_64::new(x, 0.7 + y * x, -0.4));
+            assert_eq!(jet_bits(Number::atan2(y_jet, x_jet)), jet_bits(DualNum::atan2(&y_jet, x_jet)), "({y}, {x})");
+            let (y_dual, x_dual) = (Dual64::new(y, 0.3 - y), Dual64::new(x, 0.7 + y * x));
+            let (ours, theirs) = (Number::atan2(y_dual, x_dual), DualNum::atan2(&y_dual, x_dual));
+            assert_eq!((ours.re.to_bits(), ours.eps.to_bits()), (theirs.re.to_bits(), theirs.eps.to_bits()), "({y}, {x})");
+            assert_eq!(Number::atan2(y, x).to_bits(), y.atan2(x).to_bits());
+        }
     }
 }
