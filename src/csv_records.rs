@@ -9,7 +9,7 @@
 //! on 12-22, about 13 instructions a byte: a third of `gangway solve`'s reading of a row). Each
 //! record knows the line it starts on: the csv crate's position is where the record before it
 //! ended, a line early after `\r\n` and short of any empty lines between. It depends on nothing
-//! else in the crate, so every layer reading CSV may use it (states, duty series).
+//! else in the crate, so every layer reading CSV may use it (states, duty series, RAO tables).
 //!
 //! Where it differs from the csv crate, it is in the input's delivery, not its text: a byte
 //! order mark is dropped even when the first read brings only part of it, a read interrupted by
@@ -69,13 +69,17 @@ impl<R: BufRead> CsvRecords<R> {
     }
 
     /// Reads the next record: `false` at the end of the text, an input error as it came (and
-    /// `false` from then on).
+    /// `false` from then on). Unless a record was read, the record has no fields.
     pub fn read(&mut self) -> io::Result<bool> {
         if self.failed {
+            self.fields.clear();
             return Ok(false);
         }
         let read = self.read_next();
         self.failed = read.is_err();
+        if !matches!(read, Ok(true)) {
+            self.fields.clear();
+        }
         read
     }
 
@@ -286,6 +290,7 @@ mod tests {
         let mut records = CsvRecords::new(io::BufReader::new(Chunks(vec![b"t,x\n1,2\n3,", b"4"], Some("the disk is gone"))));
         assert!(records.read().unwrap() && records.read().unwrap());
         assert_eq!(records.read().unwrap_err().to_string(), "the disk is gone");
+        assert_eq!(records.len(), 0, "no record is left to read after the error");
         assert!(!records.read().unwrap());
     }
 

@@ -342,5 +342,19 @@ mod tests {
         assert!(error(&[format!("0.2,200,{ZEROS}")]).starts_with("t.csv:2: column `heading_deg`: 200° is outside [0, 180]"));
         let no_yaw = read_rao_table("t.csv", "omega,heading_deg,surge_re\n", HeadingSymmetry::None).unwrap_err();
         assert!(no_yaw.to_string().starts_with("t.csv:1: column `surge_im` is missing"), "{no_yaw}");
+        let short = error(&[format!("0.2,0,{ZEROS}"), "0.4,0,0".to_owned()]);
+        assert!(short.starts_with("t.csv:3: 3 fields where the header has 14"), "{short}");
+    }
+
+    #[test]
+    fn spaces_around_fields_windows_line_ends_and_empty_lines_read_as_before() {
+        // Spaces around names and numbers are trimmed; a row's line is the one it is on.
+        let header = format!(" omega , heading_deg , {}\r\n", rao_columns().join(" , "));
+        let text = format!("{header}0.2, 0 ,{ZEROS}\r\n\r\n 0.4 ,0,{ZEROS}\r\n0.2,180 ,{ZEROS}\r\n0.4,180,{ZEROS} \r\n");
+        let t = read_rao_table("t.csv", &text, HeadingSymmetry::PortStarboard).unwrap();
+        assert_eq!(t.frequencies(), [0.2, 0.4]);
+        let bad = format!("{header}0.2,0,{ZEROS}\r\n\r\n0.1,0,{ZEROS}\r\n");
+        let error = read_rao_table("t.csv", &bad, HeadingSymmetry::PortStarboard).unwrap_err().to_string();
+        assert!(error.starts_with("t.csv:4: frequency 0.1 rad/s after 0.2 rad/s"), "{error}");
     }
 }
