@@ -31,12 +31,11 @@ pub struct CsvRecords<R> {
     used: usize,
     /// The number of the line in `line` (1 first; 0 before the first is read).
     line_number: u64,
-    /// The current record: where each field is in the text of a plain line (`text`) or in the
-    /// parser's output (`parsed`), which one it is, and its first line.
+    /// The current record: where each field is in `line` (a plain line's) or in the parser's
+    /// output (`parsed`), which one it is, and its first line.
     fields: Vec<(usize, usize)>,
     from_parser: bool,
     record_line: u64,
-    text: Vec<u8>,
     /// csv_core's parser for the lines that are not plain, the room it writes fields into (its
     /// length is the room: it only grows) and where it writes their ends.
     parser: csv_core::Reader,
@@ -60,7 +59,6 @@ impl<R: BufRead> CsvRecords<R> {
             fields: Vec::new(),
             from_parser: false,
             record_line: 0,
-            text: Vec::new(),
             parser,
             parsed: vec![0; 256],
             parser_ends: vec![0; 64],
@@ -102,16 +100,16 @@ impl<R: BufRead> CsvRecords<R> {
             if memchr::memchr2(b'"', b'\r', body).is_some() {
                 return self.read_by_parser();
             }
-            self.text.clear();
-            self.text.extend_from_slice(body);
+            // The fields stay in `line`, which the next read replaces.
+            let (first, end) = (self.used, self.used + body.len());
             self.from_parser = false;
             self.fields.clear();
-            let mut start = 0;
+            let mut start = first;
             for comma in memchr::memchr_iter(b',', body) {
-                self.fields.push((start, comma));
-                start = comma + 1;
+                self.fields.push((start, first + comma));
+                start = first + comma + 1;
             }
-            self.fields.push((start, body.len()));
+            self.fields.push((start, end));
             self.used = self.line.len();
             return Ok(true);
         }
@@ -136,7 +134,14 @@ impl<R: BufRead> CsvRecords<R> {
 
     /// The text the fields of the record read are in.
     fn record_text(&self) -> &[u8] {
-        if self.from_parser { &self.parsed } else { &self.text }
+        if self.from_parser { &self.parsed } else { &self.line }
+    }
+
+    /// Reads the first record as the column names, each without the whitespace around it (text
+    /// not UTF-8 shown with replacement characters): none when the text is empty.
+    pub fn read_header(&mut self) -> io::Result<Vec<String>> {
+        let named = self.read()?;
+        Ok(if named { self.iter().map(|name| String::from_utf8_lossy(name).trim().to_owned()).collect() } else { Vec::new() })
     }
 
     /// The line the record read starts on (1 first).

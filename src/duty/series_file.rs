@@ -67,11 +67,7 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
     let unreadable = |message: String| DutyError::Series { file: file.clone(), message };
     let opened = std::fs::File::open(path).map_err(|e| unreadable(format!("opening the series: {e}")))?;
     let mut records = CsvRecords::new(std::io::BufReader::new(LineCap::new(opened)));
-    let names: Vec<String> = match records.read() {
-        Ok(true) => records.iter().map(|h| String::from_utf8_lossy(h).trim().to_owned()).collect(),
-        Ok(false) => Vec::new(),
-        Err(e) => return Err(unreadable(e.to_string())),
-    };
+    let names = records.read_header().map_err(|e| unreadable(e.to_string()))?;
     let position = |name: &str| -> Result<usize, DutyError> {
         names.iter().position(|n| n == name).ok_or_else(|| {
             DutyError::Series { file: file.clone(), message: format!("header: no column `{name}` (the header has {})", names.join(", ")) }
@@ -95,7 +91,8 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
         }
         let value = |k: usize, column: &str| -> Result<f64, DutyError> {
             let bad = |message: String| DutyError::Value { file: file.clone(), line, row, column: column.to_owned(), message };
-            let bytes = records.get(k).ok_or_else(|| bad("missing field".to_owned()))?;
+            // Every field is there: the row's width is the header's.
+            let bytes = records.get(k).unwrap_or(b"");
             let field = std::str::from_utf8(bytes).map(str::trim).map_err(|_| bad("not UTF-8 text".to_owned()))?;
             let x: f64 = field.parse().map_err(|_| bad(format!("malformed number `{field}`")))?;
             if x.is_finite() {

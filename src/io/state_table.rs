@@ -118,9 +118,8 @@ fn slot(name: &str) -> usize {
 }
 
 impl Layout {
-    fn new(file: &str, header: &[Vec<u8>], kind: PlatformKind, platform: PlatformSource) -> Result<Layout, TableError> {
-        let names: Vec<String> = header.iter().map(|name| String::from_utf8_lossy(name).trim().to_owned()).collect();
-        Layout::of_names(&names, kind, platform).map_err(|message| TableError::Header { file: file.to_owned(), message })
+    fn new(file: &str, header: &[String], kind: PlatformKind, platform: PlatformSource) -> Result<Layout, TableError> {
+        Layout::of_names(header, kind, platform).map_err(|message| TableError::Header { file: file.to_owned(), message })
     }
 
     /// The layout of columns named `header` (in their order), checked by the rules of the
@@ -421,8 +420,7 @@ pub fn solve_stream_with(
     }
     let mut records = CsvRecords::new(std::io::BufReader::with_capacity(1 << 16, LineCap::new(input)));
     let unreadable = |e: std::io::Error| TableError::Unreadable { file: file.to_owned(), message: e.to_string() };
-    // The first record names the columns; an empty text has none.
-    let header: Vec<Vec<u8>> = if records.read().map_err(unreadable)? { records.iter().map(<[u8]>::to_vec).collect() } else { Vec::new() };
+    let header = records.read_header().map_err(unreadable)?;
     let layout = Layout::new(file, &header, kind, platform)?;
     let io = |e: std::io::Error| TableError::Output { file: file.to_owned(), message: e.to_string() };
     let columns = output_columns(kind);

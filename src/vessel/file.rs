@@ -213,13 +213,9 @@ impl Vessel {
 pub fn read_rao_table(file: &str, text: &str, symmetry: HeadingSymmetry) -> Result<RaoTable, VesselError> {
     let error = |line: usize, message: String| VesselError { file: file.to_owned(), line, message };
     let mut records = CsvRecords::new(text.as_bytes());
-    // Each field's text without the whitespace around it (every text here is UTF-8 already).
+    let header = records.read_header().map_err(|e| error(1, e.to_string()))?;
+    // A field's text without the whitespace around it (every text here is UTF-8 already).
     let field = |bytes: &[u8]| String::from_utf8_lossy(bytes).trim().to_owned();
-    let header: Vec<String> = match records.read() {
-        Ok(true) => records.iter().map(field).collect(),
-        Ok(false) => Vec::new(),
-        Err(e) => return Err(error(1, e.to_string())),
-    };
     let mut expected = vec!["omega".to_owned(), "heading_deg".to_owned()];
     expected.extend(rao_columns());
     let mut index = Vec::with_capacity(expected.len());
