@@ -7,16 +7,19 @@
 //! ```
 //!
 //! MODE is `solve` (Machine::solve state by state), `solve-batch` (Machine::solve_batch in
-//! batches of 1024), `dynamics` (GangwayDynamics::forces state by state) or `dynamics-lanes`
-//! (GangwayDynamics::forces_on_lanes, four states a call); `hexapod-` before `solve` or
+//! batches of 1024), `dynamics` (GangwayDynamics::forces state by state), `dynamics-lanes`
+//! (GangwayDynamics::forces_on_lanes, four states a call), `inverse-dynamics` (the generated
+//! moving-base `inverse_dynamics_with_sin_cos` with `sine_cosine`, state by state) or
+//! `inverse-dynamics-lanes` (the same on four lanes a call); `hexapod-` before `solve` or
 //! `solve-batch` solves on the hexapod holding its top platform still. The counts of N = 0
 //! subtracted from those of N, divided by N, are the instructions per state. It prints a sum of
 //! the results so that nothing is optimised away.
 
+use gangway::generated::gangway as generated;
 use gangway::machine::{GangwayDynamics, PlatformKind, LANES};
-use gangway::math::FrameMotion;
+use gangway::math::{sine_cosine, FrameMotion, Lanes};
 use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
-use nalgebra::Vector3;
+use nalgebra::{SVector, SimdValue, Vector3};
 
 /// State `k` of a sea state sampled every 0.05 s, its deck's pose scaled by `sea`: the deck and
 /// the gangway moving slowly, every leg within its stroke.
@@ -88,12 +91,54 @@ fn main() {
                 }
             }
         }
+        "inverse-dynamics" | "inverse-dynamics-lanes" => {
+            // The gangway's coordinates and their rates and accelerations of each state, with
+            // the base's six motions of the dynamics modes above.
+            let coordinates = |s: &State| {
+                let g = &s.gangway;
+                let q = [g.gamma.value, g.alpha.value, g.l5.value, g.l_pp.value, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+                let qd = [g.gamma.rate, g.alpha.rate, g.l5.rate, g.l_pp.rate, 0.2, 0.1, 0.5, 0.05, 0.04, 0.01];
+                let qdd = [g.gamma.acceleration, g.alpha.acceleration, g.l5.acceleration, g.l_pp.acceleration, 0.1, -0.2, 0.9, -0.1, 0.05, 0.0];
+                (SVector::from(q), SVector::from(qd), SVector::from(qdd))
+            };
+            let parameters = generated::Parameters::default();
+            // The distinct states' coordinates, formed whatever N is, then cycled: the count is
+            // of the generated function alone, not of gathering its arguments. The parameters
+            // pass through `black_box`, as they come from a machine at run time in the solve:
+            // the compiler folds none of them into the code.
+            if mode == "inverse-dynamics" {
+                let d = std::hint::black_box(generated::DerivedParameters::new(&parameters));
+                let inputs = std::hint::black_box(generated::Inputs { gravity_x: 0.3, gravity_y: -0.2, gravity_z: -9.8, m_pp: 80.0 });
+                let arguments: Vec<_> = distinct.iter().map(coordinates).collect();
+                for (q, qd, qdd) in arguments.iter().cycle().take(n) {
+                    sum += generated::inverse_dynamics_with_sin_cos(&d, &inputs, q, qd, qdd, sine_cosine)[1];
+                }
+            } else {
+                let d = std::hint::black_box(generated::DerivedParameters::new(&parameters.map(Lanes::splat)));
+                let inputs = generated::Inputs { gravity_x: Lanes::splat(0.3), gravity_y: Lanes::splat(-0.2), gravity_z: Lanes::splat(-9.8), m_pp: Lanes::splat(80.0) };
+                let inputs = std::hint::black_box(inputs);
+                let arguments: Vec<[SVector<Lanes, 10>; 3]> = distinct
+                    .chunks_exact(LANES)
+                    .map(|group| {
+                        let lanes: [_; LANES] = std::array::from_fn(|k| coordinates(&group[k]));
+                        let side_by_side = |part: fn(&(SVector<f64, 10>, SVector<f64, 10>, SVector<f64, 10>)) -> SVector<f64, 10>| {
+                            SVector::<Lanes, 10>::from_fn(|i, _| Lanes::from(std::array::from_fn::<f64, LANES, _>(|k| part(&lanes[k])[i])))
+                        };
+                        [side_by_side(|c| c.0), side_by_side(|c| c.1), side_by_side(|c| c.2)]
+                    })
+                    .collect();
+                for [q, qd, qdd] in arguments.iter().cycle().take(n / LANES) {
+                    let tau = generated::inverse_dynamics_with_sin_cos(&d, &inputs, q, qd, qdd, sine_cosine);
+                    sum += (0..LANES).map(|k| tau[1].extract(k)).sum::<f64>();
+                }
+            }
+        }
         _ => usage(),
     }
     println!("{sum}");
 }
 
 fn usage() -> ! {
-    eprintln!("usage: solve_instructions solve|solve-batch|hexapod-solve|hexapod-solve-batch|dynamics|dynamics-lanes N");
+    eprintln!("usage: solve_instructions solve|solve-batch|hexapod-solve|hexapod-solve-batch|dynamics|dynamics-lanes|inverse-dynamics|inverse-dynamics-lanes N");
     std::process::exit(2)
 }
