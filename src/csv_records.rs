@@ -16,7 +16,10 @@
 //! a signal is retried, and after an input error there are no more records (the csv crate's
 //! reader ends there too).
 
+mod line_scan;
+
 use std::io::{self, BufRead};
+use std::str::Utf8Error;
 
 use csv_core::ReadRecordResult;
 
@@ -36,6 +39,9 @@ pub struct CsvRecords<R> {
     fields: Vec<(usize, usize)>,
     from_parser: bool,
     record_line: u64,
+    /// Every byte of the record read is ASCII (known for a plain line, which is scanned whole;
+    /// not claimed for a parsed one).
+    ascii: bool,
     /// csv_core's parser for the lines that are not plain, the room it writes fields into (its
     /// length is the room: it only grows) and where it writes their ends.
     parser: csv_core::Reader,
@@ -59,6 +65,7 @@ impl<R: BufRead> CsvRecords<R> {
             fields: Vec::new(),
             from_parser: false,
             record_line: 0,
+            ascii: false,
             parser,
             parsed: vec![0; 256],
             parser_ends: vec![0; 64],
@@ -97,21 +104,17 @@ impl<R: BufRead> CsvRecords<R> {
             self.record_line = self.line_number;
             let rest = &self.line[self.used..];
             let body = rest.strip_suffix(b"\n").map_or(rest, |body| body.strip_suffix(b"\r").unwrap_or(body));
-            if memchr::memchr2(b'"', b'\r', body).is_some() {
-                return self.read_by_parser();
-            }
-            // The fields stay in `line`, which the next read replaces.
-            let (first, end) = (self.used, self.used + body.len());
-            self.from_parser = false;
+            // The fields of a plain line stay in `line`, which the next read replaces.
             self.fields.clear();
-            let mut start = first;
-            for comma in memchr::memchr_iter(b',', body) {
-                self.fields.push((start, first + comma));
-                start = first + comma + 1;
+            match line_scan::plain_fields(body, self.used, &mut self.fields) {
+                Some(ascii) => {
+                    self.from_parser = false;
+                    self.ascii = ascii;
+                    self.used = self.line.len();
+                    return Ok(true);
+                }
+                None => return self.read_by_parser(),
             }
-            self.fields.push((start, end));
-            self.used = self.line.len();
-            return Ok(true);
         }
     }
 
@@ -124,6 +127,18 @@ impl<R: BufRead> CsvRecords<R> {
     pub fn get(&self, k: usize) -> Option<&[u8]> {
         let text = self.record_text();
         self.fields.get(k).map(|&(start, end)| &text[start..end])
+    }
+
+    /// Field `k` of the record read as text, or `None` beyond its last: an error when it is not
+    /// UTF-8. The fields of a plain ASCII line are text without a check of each.
+    pub fn get_text(&self, k: usize) -> Option<Result<&str, Utf8Error>> {
+        let bytes = self.get(k)?;
+        if self.ascii {
+            // SAFETY: the scan of the record's line found every byte below 0x80, and ASCII is
+            // UTF-8.
+            return Some(Ok(unsafe { std::str::from_utf8_unchecked(bytes) }));
+        }
+        Some(std::str::from_utf8(bytes))
     }
 
     /// The fields of the record read, in order.
@@ -190,6 +205,7 @@ impl<R: BufRead> CsvRecords<R> {
                 }
                 ReadRecordResult::Record => {
                     self.from_parser = true;
+                    self.ascii = false;
                     self.fields.clear();
                     let mut start = 0;
                     for &end in &self.parser_ends[..ended] {
@@ -304,5 +320,31 @@ mod tests {
         let mut records = CsvRecords::new(io::BufReader::new(Chunks(vec![b"\xEF", b"\xBB\xBFt,x\n"], None)));
         assert!(records.read().unwrap());
         assert_eq!(records.iter().collect::<Vec<_>>(), [b"t", b"x"]);
+    }
+
+    #[test]
+    fn a_fields_text_is_its_bytes_when_they_are_utf8_on_a_plain_line_or_a_parsed_one() {
+        // Plain and ASCII; plain with UTF-8 beyond ASCII; plain with bytes that are not UTF-8;
+        // quoted (parsed), with and without such bytes; a line longer than one scan step.
+        let text = b"1.5,x\n\xc3\xa9,2\n\xff,3\n\"4\",\xfe\n\"a\xc3\xa9\",5\n0123456789abcdef0123,\xc3\xa9\n";
+        let mut records = CsvRecords::new(io::BufReader::new(&text[..]));
+        let mut read = Vec::new();
+        while records.read().unwrap() {
+            let fields: Vec<Option<String>> = (0..records.len()).map(|k| records.get_text(k).unwrap().ok().map(str::to_owned)).collect();
+            read.push(fields);
+            assert!(records.get_text(records.len()).is_none(), "nothing beyond the last field");
+        }
+        assert_eq!(
+            read,
+            [
+                [Some("1.5"), Some("x")],
+                [Some("é"), Some("2")],
+                [None, Some("3")],
+                [Some("4"), None],
+                [Some("aé"), Some("5")],
+                [Some("0123456789abcdef0123"), Some("é")],
+            ]
+            .map(|fields| fields.map(|text| text.map(str::to_owned)).to_vec())
+        );
     }
 }

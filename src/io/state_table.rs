@@ -177,8 +177,8 @@ impl Layout {
         let mut values = [0.0; INPUT_COUNT];
         values[H] = h0;
         for &(slot, k) in &self.present {
-            let bytes = record.get(k).unwrap_or(b"");
-            let field = field_text(bytes).ok_or_else(|| bad(slot, "not UTF-8 text".to_owned()))?;
+            let text = record.get_text(k).unwrap_or(Ok("")).map_err(|_| bad(slot, "not UTF-8 text".to_owned()))?;
+            let field = trimmed(text);
             let x: f64 = field.parse().map_err(|_| bad(slot, format!("malformed number `{field}`")))?;
             if !x.is_finite() {
                 return Err(bad(slot, format!("non-finite value `{field}`")));
@@ -221,20 +221,14 @@ impl Layout {
     }
 }
 
-/// A field's text without the whitespace around it (`str::trim`), or `None` when it is not UTF-8.
-/// A number's text is ASCII: that case is trimmed on the bytes and needs no UTF-8 decoding (the
-/// two took a fifth of the reading thread's instructions in `gangway solve`); any other text
-/// goes through `str::from_utf8` and `str::trim`, so every field reads as before.
-fn field_text(bytes: &[u8]) -> Option<&str> {
-    if bytes.is_ascii() {
-        // `char::is_whitespace` of an ASCII byte is `str::trim`'s test for it.
-        let space = |b: &u8| (*b as char).is_whitespace();
-        let start = bytes.iter().position(|b| !space(b)).unwrap_or(bytes.len());
-        let end = bytes.iter().rposition(|b| !space(b)).map_or(start, |k| k + 1);
-        // SAFETY: ASCII bytes are UTF-8 text.
-        return Some(unsafe { std::str::from_utf8_unchecked(&bytes[start..end]) });
+/// A field's text without the whitespace around it: `str::trim`'s result. A number's text
+/// begins and ends with a visible ASCII character, which is not whitespace, so it is itself
+/// without `str::trim`'s decoding of its first and last characters.
+fn trimmed(text: &str) -> &str {
+    match (text.as_bytes().first(), text.as_bytes().last()) {
+        (Some(first), Some(last)) if first.is_ascii_graphic() && last.is_ascii_graphic() => text,
+        _ => text.trim(),
     }
-    std::str::from_utf8(bytes).ok().map(str::trim)
 }
 
 /// Positions in the hexapod's [`input_columns_of`]: `t`, `m_pp`, then the ship's six coordinates
@@ -549,10 +543,9 @@ mod tests {
     fn a_fields_text_is_trimmed_as_str_trim_trims_it() {
         // Every ASCII whitespace that `str::trim` removes (vertical tab and form feed too), and
         // non-ASCII text through the same `str::trim` (a no-break space is whitespace there).
-        for text in ["1.5", " 1.5 ", "\t\x0b\x0c\r\n1e3\x0b", "   ", "", "\u{a0}2\u{a0}", "é", " -0 "] {
-            assert_eq!(field_text(text.as_bytes()), Some(text.trim()), "{text:?}");
+        for text in ["1.5", " 1.5 ", "\t\x0b\x0c\r\n1e3\x0b", "   ", "", "\u{a0}2\u{a0}", "é", " -0 ", "1\u{a0}", "\u{2003}1", "1 x", "~"] {
+            assert_eq!(trimmed(text), text.trim(), "{text:?}");
         }
-        assert_eq!(field_text(b"1\xff"), None);
     }
 
     #[test]
