@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! gangway params [--params FILE]
-//! gangway solve [--params FILE] [--load full|equivalent-cog|static] [--platform hold] --states IN.csv --out OUT.csv
+//! gangway solve [--params FILE] [--load full|equivalent-cog|static] [--platform hold] [--threads N] --states IN.csv --out OUT.csv
 //! gangway run SCENARIO.toml --out DIR [--summary-only]
 //! gangway duty SERIES.csv --column FORCE[:SPEED] … [--settings DUTY.toml] --out DIR
 //! gangway operability STUDY.toml --out DIR [--method time-domain|spectral] [--threads N] [--resume]
@@ -22,6 +22,7 @@
 //! column lists of `gangway::io` and `gangway::scenario`), so it names the same columns they do.
 
 use std::io::Write;
+use std::num::NonZeroUsize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -191,6 +192,10 @@ enum Action {
         /// SIGTERM), solve removes what it wrote and exits with 130 or 143.
         #[arg(long, value_name = "OUT.csv", verbatim_doc_comment)]
         out: PathBuf,
+        /// Threads to solve the rows on (all cores when absent; at least 1), beside one reading
+        /// them; the output is the same to the byte for any number.
+        #[arg(long, value_name = "N")]
+        threads: Option<NonZeroUsize>,
     },
     /// Print a completion script for SHELL on standard output.
     ///
@@ -683,11 +688,11 @@ fn run(command: Command) -> Result<(), Failure> {
             Ok(())
         }
         Action::Duty { series, column, settings, out } => duty_of_series(&series, &column, settings.as_deref(), &out, &report),
-        Action::Solve { params, load, platform, states, out } => {
+        Action::Solve { params, load, platform, states, out, threads } => {
             let machine = Machine::new(parameters(&params)?);
             let load: LoadModel = load.parse()?;
             let platform = if platform.is_some() { PlatformSource::Hold } else { PlatformSource::Columns };
-            let rows = solve_file_with(&machine, load, platform, &states, &out)?;
+            let rows = solve_file_with(&machine, load, platform, threads, &states, &out)?;
             let time = report.started.elapsed().as_secs_f64();
             let rate = if time > 0.0 { format!(" ({} rows/s)", significant(rows as f64 / time, 3)) } else { String::new() };
             let place = if out == Path::new("-") { "standard output".to_owned() } else { out.display().to_string() };

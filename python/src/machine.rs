@@ -74,6 +74,6 @@ impl Machine {
     fn solve_file(&self, py: Python<'_>, states: std::path::PathBuf, out: std::path::PathBuf, load: &str, platform: Option<&str>) -> PyResult<u64> {
         let load = load_model(load)?;
         let platform = platform_source(platform)?;
-        py.detach(|| solve_file_with(&self.inner, load, platform, &states, &out)).map_err(raise::<StatesError>)
+        py.detach(|| solve_file_with(&self.inner, load, platform, None, &states, &out)).map_err(raise::<StatesError>)
     }
 }

@@ -1,9 +1,10 @@
 //! Tables in and out: states read from CSV and solved into rows of forces (docs/model.md's
-//! command-line contract), rows of numbers written as CSV text, and output directories that
-//! appear whole or not at all, also when the run is interrupted.
+//! command-line contract) on every core, in order; rows of numbers written as CSV text; and
+//! output directories that appear whole or not at all, also when the run is interrupted.
 
 mod interrupt;
 mod number_rows;
+mod round_robin;
 mod staging;
 mod state_table;
 

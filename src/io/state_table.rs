@@ -8,12 +8,14 @@
 //! hexapod's `--platform hold`) no platform column may be given.
 
 use std::io::{BufRead, Read, Write};
-use std::sync::mpsc::SyncSender;
+use std::num::NonZeroUsize;
+use std::ops::ControlFlow;
 use std::path::Path;
 
 use thiserror::Error;
 
 use super::number_rows::NumberRows;
+use super::round_robin;
 use crate::csv_records::CsvRecords;
 use crate::line_cap::LineCap;
 use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, PlatformKind, SolveError, State};
@@ -334,24 +336,32 @@ pub fn solve_columns(
 }
 
 
-/// Rows parsed per batch handed from the reading thread to the solving one.
+/// Rows parsed per batch handed from the reading thread to a solving one.
 const BATCH_ROWS: usize = 1024;
-/// Batches in flight between the two threads: memory stays flat in the row count.
-const BATCHES_IN_FLIGHT: usize = 4;
 
-/// What the reading thread hands over: parsed states with the line and row of each, or the
-/// error that stopped it.
-enum Batch {
-    States { states: Vec<State>, places: Vec<(u64, u64)> },
-    Failed(TableError),
+/// What the reading thread hands over: parsed states with the line and row of each, and the
+/// error that stopped the reading after them, if one did.
+struct Batch {
+    states: Vec<State>,
+    places: Vec<(u64, u64)>,
+    failed: Option<TableError>,
 }
 
-/// Parses every row of `reader` into states, in batches sent to the solving thread; the first
-/// row that cannot be parsed is sent after the rows before it, and ends the reading.
-fn read_batches(records: &mut CsvRecords<impl BufRead>, layout: &Layout, file: &str, h0: f64, sender: &SyncSender<Batch>) {
+/// What a solving thread hands back: the CSV text of a batch's rows up to the first that
+/// failed, the last of those rows (0 for none), and the first failure of the batch, if any.
+struct Solved {
+    text: Vec<u8>,
+    last_row: u64,
+    failed: Option<TableError>,
+}
+
+/// Parses every row of `records` into states, in batches handed over by `hand` (which gives
+/// `false` when nothing takes them any more); the first row that cannot be parsed ends the
+/// reading and goes with the batch of the rows before it.
+fn read_batches(records: &mut CsvRecords<impl BufRead>, layout: &Layout, file: &str, h0: f64, hand: &mut dyn FnMut(Batch) -> bool) {
     let mut rows = 0;
-    let new_batch = || (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS));
-    let (mut states, mut places) = new_batch();
+    let new_batch = || Batch { states: Vec::with_capacity(BATCH_ROWS), places: Vec::with_capacity(BATCH_ROWS), failed: None };
+    let mut batch = new_batch();
     loop {
         let parsed = match records.read() {
             Ok(false) => break,
@@ -363,31 +373,52 @@ fn read_batches(records: &mut CsvRecords<impl BufRead>, layout: &Layout, file: &
         };
         match parsed {
             Ok((state, place)) => {
-                states.push(state);
-                places.push(place);
+                batch.states.push(state);
+                batch.places.push(place);
             }
             Err(error) => {
                 // The rows before the bad one are solved first, so an earlier failure wins.
-                let _ = sender.send(Batch::States { states, places });
-                let _ = sender.send(Batch::Failed(error));
+                batch.failed = Some(error);
+                hand(batch);
                 return;
             }
         }
-        if states.len() == BATCH_ROWS {
-            let (full, full_places) = (std::mem::replace(&mut states, Vec::with_capacity(BATCH_ROWS)), std::mem::replace(&mut places, Vec::with_capacity(BATCH_ROWS)));
-            if sender.send(Batch::States { states: full, places: full_places }).is_err() {
-                return; // the solving side stopped
+        if batch.states.len() == BATCH_ROWS && !hand(std::mem::replace(&mut batch, new_batch())) {
+            return; // the solving side stopped
+        }
+    }
+    hand(batch);
+}
+
+/// The rows of `batch` solved together (`Machine::solve_batch`: the gangway's dynamics on SIMD
+/// lanes, each row's result that of its own solve) and formatted, up to the first that fails.
+fn solve_batch(machine: &Machine, load: LoadModel, file: &str, batch: Batch) -> Solved {
+    let mut solved = Solved { text: Vec::with_capacity(batch.states.len() * 24 * output_columns(machine.kind()).len()), last_row: 0, failed: None };
+    let mut rows = NumberRows::new(output_columns(machine.kind()).len());
+    for (result, &(line, row)) in machine.solve_batch(&batch.states, load).into_iter().zip(&batch.places) {
+        match result {
+            Ok(forces) => {
+                write_forces(&mut solved.text, &forces, &mut rows).expect("writing to memory");
+                solved.last_row = row;
+            }
+            Err(source) => {
+                solved.failed = Some(TableError::Unsolvable { file: file.to_owned(), line, row, source });
+                return solved;
             }
         }
     }
-    let _ = sender.send(Batch::States { states, places });
+    solved.failed = batch.failed;
+    solved
 }
 
-/// Solves every row of `input` into `output`, streaming; returns the number of rows.
+/// Solves every row of `input` into `output`, streaming, on every core; returns the number of
+/// rows.
 ///
-/// Parsing runs on its own thread, a few batches ahead of solving and writing, so a long file
-/// costs the larger of the two rather than their sum; rows are solved and written in order, and
-/// the first failing row, whether it fails to parse or to solve, stops the run.
+/// Parsing runs on its own thread, a few batches ahead; the batches are solved and formatted on
+/// as many threads as the machine has cores ([`solve_stream_with`] takes a number) and written
+/// in order by this one, so a long file costs the slowest stage's time rather than the sum. The
+/// first failing row, whether it fails to parse or to solve, stops the run. The output is the
+/// same, to the byte, whatever the number of threads.
 pub fn solve_stream(
     machine: &Machine,
     load: LoadModel,
@@ -395,15 +426,22 @@ pub fn solve_stream(
     input: impl Read + Send,
     output: &mut impl Write,
 ) -> Result<u64, TableError> {
-    solve_stream_with(machine, load, PlatformSource::Columns, file, input, output)
+    solve_stream_with(machine, load, PlatformSource::Columns, None, file, input, output)
 }
 
-/// [`solve_stream`] with the platform's motion from `platform`: the columns, or held still in
-/// the world (the hexapod only; refused for the 3UPU/UP before anything is read).
+/// The threads [`solve_stream_with`] solves on when given none: one per core.
+fn default_threads() -> NonZeroUsize {
+    std::thread::available_parallelism().unwrap_or(NonZeroUsize::MIN)
+}
+
+/// [`solve_stream`] with the platform's motion from `platform` (the columns, or held still in
+/// the world: the hexapod only, refused for the 3UPU/UP before anything is read) and the
+/// batches solved on `threads` threads (one per core when `None`).
 pub fn solve_stream_with(
     machine: &Machine,
     load: LoadModel,
     platform: PlatformSource,
+    threads: Option<NonZeroUsize>,
     file: &str,
     input: impl Read + Send,
     output: &mut impl Write,
@@ -421,28 +459,21 @@ pub fn solve_stream_with(
     output.write_all(columns.join(",").as_bytes()).map_err(io)?;
     output.write_all(b"\n").map_err(io)?;
     let h0 = machine.parameters().h0;
-    std::thread::scope(|scope| {
-        let (sender, receiver) = std::sync::mpsc::sync_channel::<Batch>(BATCHES_IN_FLIGHT);
-        scope.spawn(move || read_batches(&mut records, &layout, file, h0, &sender));
-        let mut rows = NumberRows::new(columns.len());
-        let mut solved = 0;
-        for batch in receiver {
-            match batch {
-                Batch::States { states, places } => {
-                    // The rows are independent: solved together (the gangway's dynamics on SIMD
-                    // lanes), each row's result that of its own solve; written in order up to
-                    // the first that fails.
-                    for (result, &(line, row)) in machine.solve_batch(&states, load).into_iter().zip(&places) {
-                        let forces = result.map_err(|source| TableError::Unsolvable { file: file.to_owned(), line, row, source })?;
-                        write_forces(output, &forces, &mut rows).map_err(io)?;
-                        solved = row;
-                    }
-                }
-                Batch::Failed(error) => return Err(error),
+    let mut written = 0;
+    let stopped = round_robin::in_order(
+        threads.unwrap_or_else(default_threads),
+        |hand| read_batches(&mut records, &layout, file, h0, hand),
+        |batch| solve_batch(machine, load, file, batch),
+        |solved| {
+            // The rows in order, up to the first that failed.
+            if let Err(e) = output.write_all(&solved.text) {
+                return ControlFlow::Break(io(e));
             }
-        }
-        Ok(solved)
-    })
+            written = written.max(solved.last_row);
+            solved.failed.map_or(ControlFlow::Continue(()), ControlFlow::Break)
+        },
+    );
+    stopped.map_or(Ok(written), Err)
 }
 
 /// Refuses an `--out` that `solve` must not replace: the input itself (by any spelling, link
@@ -485,11 +516,19 @@ fn check_output_file(states: &Path, out: &Path, out_name: &str) -> Result<Option
 /// regular file; an existing output's permissions are kept. `-` writes to standard output
 /// (rows as they are solved: an error stops it part way).
 pub fn solve_file(machine: &Machine, load: LoadModel, states: &Path, out: &Path) -> Result<u64, TableError> {
-    solve_file_with(machine, load, PlatformSource::Columns, states, out)
+    solve_file_with(machine, load, PlatformSource::Columns, None, states, out)
 }
 
-/// [`solve_file`] with the platform's motion from `platform` ([`solve_stream_with`]).
-pub fn solve_file_with(machine: &Machine, load: LoadModel, platform: PlatformSource, states: &Path, out: &Path) -> Result<u64, TableError> {
+/// [`solve_file`] with the platform's motion from `platform` and the batches solved on `threads`
+/// threads (one per core when `None`), as [`solve_stream_with`] takes them.
+pub fn solve_file_with(
+    machine: &Machine,
+    load: LoadModel,
+    platform: PlatformSource,
+    threads: Option<NonZeroUsize>,
+    states: &Path,
+    out: &Path,
+) -> Result<u64, TableError> {
     let kind = machine.kind();
     if platform == PlatformSource::Hold && kind != PlatformKind::Hexapod {
         return Err(TableError::HoldNotThisPlatform { kind });
@@ -505,7 +544,7 @@ pub fn solve_file_with(machine: &Machine, load: LoadModel, platform: PlatformSou
     };
     if out == Path::new("-") {
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
-        let rows = solve_stream_with(machine, load, platform, &file, reader, &mut writer)?;
+        let rows = solve_stream_with(machine, load, platform, threads, &file, reader, &mut writer)?;
         writer.flush().map_err(failed("writing to standard output"))?;
         return Ok(rows);
     }
@@ -519,7 +558,7 @@ pub fn solve_file_with(machine: &Machine, load: LoadModel, platform: PlatformSou
             created.set_permissions(permissions).map_err(failed("keeping the output's permissions"))?;
         }
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, created);
-        let rows = solve_stream_with(machine, load, platform, &file, reader, &mut writer)?;
+        let rows = solve_stream_with(machine, load, platform, threads, &file, reader, &mut writer)?;
         let file = writer.into_inner().map_err(|e| failed("writing the output")(e.into_error()))?;
         file.sync_data().map_err(failed("writing the output"))?;
         let mut registry = super::staging::partials();

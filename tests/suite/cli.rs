@@ -690,3 +690,66 @@ fn completions_and_the_manual_page_come_from_the_command_line_itself() {
     let unknown = gangway(&["man", "sail"]);
     assert!(!unknown.status.success() && String::from_utf8_lossy(&unknown.stderr).contains("no command `sail`"));
 }
+
+/// `rows` states of a slowly rolling deck with the gangway slewing, one per line; row `k`'s line
+/// replaced by `bad(k)` where it gives one.
+fn many_states(rows: usize, bad: impl Fn(usize) -> Option<String>) -> String {
+    let mut text = String::from("t,gamma,alpha,l5,l_pp,m_pp,roll,roll_d,pitch,h\n");
+    for k in 1..=rows {
+        let t = k as f64 * 0.05;
+        let line = bad(k).unwrap_or_else(|| format!("{t},{},{},2.2,1.0,80,{},{},{},0.65", 0.3 * t.sin(), 0.1 * t.cos(), 0.05 * (0.7 * t).sin(), 0.035 * (0.7 * t).cos(), 0.02 * t.cos()));
+        text.push_str(&line);
+        text.push('\n');
+    }
+    text
+}
+
+#[test]
+fn any_number_of_threads_writes_the_same_output_and_stops_at_the_same_first_failing_row() {
+    let dir = scratch("threads");
+    let input = dir.join("in.csv");
+    // Five batches of 1024 rows and a part: each thread solves several.
+    std::fs::write(&input, many_states(5000, |_| None)).unwrap();
+    let solve = |threads: Option<&str>, out: &Path| {
+        let mut args = vec!["solve", "--states", path(&input), "--out", path(out)];
+        args.extend(threads.map(|n| ["--threads", n]).into_iter().flatten());
+        gangway(&args)
+    };
+    let reference = dir.join("default.csv");
+    assert!(solve(None, &reference).status.success());
+    let expected = std::fs::read(&reference).unwrap();
+    assert_eq!(expected.iter().filter(|&&b| b == b'\n').count(), 5001, "the header and every row");
+    for threads in ["1", "2", "3", "8"] {
+        let out = dir.join(format!("threads-{threads}.csv"));
+        let run = solve(Some(threads), &out);
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        assert!(std::fs::read(&out).unwrap() == expected, "--threads {threads}: the same bytes");
+    }
+
+    // The first failing row stops the run, whichever batch and thread it falls to: a leg out of
+    // its stroke (h = 0.9) or a malformed number, the earlier of the two in the file.
+    let stroke = |k: usize| format!("{},0.3,0.1,2.2,1.0,80,0,0,0,0.9", k as f64 * 0.05);
+    let malformed = |k: usize| format!("{},0.3,0.1,2.2,1.0,80,0,0,0x,0.65", k as f64 * 0.05);
+    let cases: [(usize, usize, &str); 4] = [
+        (3500, 4200, "line 3501 (row 3500): leg"),
+        (2600, 1500, "line 1501 (row 1500): column `pitch`: malformed number `0x`"),
+        (2050, 2060, "line 2051 (row 2050): leg"),
+        (2061, 2050, "line 2051 (row 2050): column `pitch`"),
+    ];
+    for (stroke_row, malformed_row, message) in cases {
+        std::fs::write(&input, many_states(5000, |k| (k == stroke_row).then(|| stroke(k)).or_else(|| (k == malformed_row).then(|| malformed(k))))).unwrap();
+        for threads in [None, Some("1"), Some("3")] {
+            let out = dir.join("failed.csv");
+            let run = solve(threads, &out);
+            let stderr = String::from_utf8_lossy(&run.stderr);
+            assert!(!run.status.success() && stderr.contains(message), "{threads:?}: `{message}` missing from: {stderr}");
+            assert!(!out.exists(), "no output file after a failure");
+        }
+    }
+
+    let run = solve(Some("0"), &dir.join("none.csv"));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!run.status.success() && stderr.contains("--threads") && stderr.contains("'0'"), "{stderr}");
+    assert!(!dir.join("none.csv").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -64,7 +64,7 @@ fn columns_solve_to_the_bits_of_the_same_states_as_a_file() {
             let solved = solve_columns(&machine, load, PlatformSource::Columns, &names, &slices).unwrap();
             assert_eq!(solved.len(), output_columns(machine.kind()).len());
             let mut out = Vec::new();
-            solve_stream_with(&machine, load, PlatformSource::Columns, "states.csv", csv_of(&names, &columns).as_bytes(), &mut out).unwrap();
+            solve_stream_with(&machine, load, PlatformSource::Columns, None, "states.csv", csv_of(&names, &columns).as_bytes(), &mut out).unwrap();
             let streamed = parsed(&out);
             for (k, (a, b)) in solved.iter().zip(&streamed).enumerate() {
                 // The file writes a zero without its sign: −0 is compared as 0.
