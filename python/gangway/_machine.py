@@ -116,10 +116,11 @@ class Machine:
         solved = self._native.solve_columns(names, buffers, load, platform)
         return as_table(arrays(self.output_columns, solved), as_frame)
 
-    def solve_file(self, states: PathLike, out: PathLike, load: str = "full", platform: Optional[str] = None) -> int:
+    def solve_file(self, states: PathLike, out: PathLike, load: str = "full", platform: Optional[str] = None, threads: Optional[int] = None) -> int:
         """Solves the states file `states` (CSV) into `out` exactly as `gangway solve` does: the
-        same checks and messages, the output written whole or not at all. Returns the rows."""
-        return self._native.solve_file(os.fspath(states), os.fspath(out), load, platform)
+        same checks and messages, the output written whole or not at all, on `threads` threads
+        (all cores when None; the same bytes for any number). Returns the rows."""
+        return self._native.solve_file(os.fspath(states), os.fspath(out), load, platform, threads)
 
     def __repr__(self) -> str:
         return f"Machine(platform_kind={self.parameters.platform_kind!r})"

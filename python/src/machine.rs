@@ -69,11 +69,25 @@ impl Machine {
     }
 
     /// Solves the states file `states` into `out` exactly as `gangway solve` does (the same
-    /// checks, messages and output file); returns the number of rows.
-    #[pyo3(signature = (states, out, load = "full", platform = None))]
-    fn solve_file(&self, py: Python<'_>, states: std::path::PathBuf, out: std::path::PathBuf, load: &str, platform: Option<&str>) -> PyResult<u64> {
+    /// checks, messages and output file), on `threads` threads (all cores when `None`); returns
+    /// the number of rows.
+    #[pyo3(signature = (states, out, load = "full", platform = None, threads = None))]
+    fn solve_file(
+        &self,
+        py: Python<'_>,
+        states: std::path::PathBuf,
+        out: std::path::PathBuf,
+        load: &str,
+        platform: Option<&str>,
+        threads: Option<usize>,
+    ) -> PyResult<u64> {
         let load = load_model(load)?;
         let platform = platform_source(platform)?;
-        py.detach(|| solve_file_with(&self.inner, load, platform, None, &states, &out)).map_err(raise::<StatesError>)
+        let threads = match threads.map(std::num::NonZeroUsize::new) {
+            None => None,
+            Some(Some(n)) => Some(n),
+            Some(None) => return Err(raise::<StatesError>("threads 0: give at least one thread (or None for all cores)".to_owned())),
+        };
+        py.detach(|| solve_file_with(&self.inner, load, platform, threads, &states, &out)).map_err(raise::<StatesError>)
     }
 }

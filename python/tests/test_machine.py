@@ -73,6 +73,13 @@ def test_solve_equals_the_command_line_to_the_bit(tmp_path, machine_file):
     again = tmp_path / "python.csv"
     assert machine.solve_file(path, again) == 500
     assert again.read_bytes() == out.read_bytes()
+    # On any number of threads.
+    for threads in (1, 3):
+        assert machine.solve_file(path, again, threads=threads) == 500
+        assert again.read_bytes() == out.read_bytes(), threads
+    with pytest.raises(gangway.StatesError, match="threads 0"):
+        machine.solve_file(path, tmp_path / "none.csv", threads=0)
+    assert not (tmp_path / "none.csv").exists()
 
 
 def test_a_dataframe_in_gives_a_dataframe_out():
