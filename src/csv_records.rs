@@ -19,7 +19,6 @@
 mod line_scan;
 
 use std::io::{self, BufRead};
-use std::str::Utf8Error;
 
 use csv_core::ReadRecordResult;
 
@@ -129,16 +128,16 @@ impl<R: BufRead> CsvRecords<R> {
         self.fields.get(k).map(|&(start, end)| &text[start..end])
     }
 
-    /// Field `k` of the record read as text, or `None` beyond its last: an error when it is not
-    /// UTF-8. The fields of a plain ASCII line are text without a check of each.
-    pub fn get_text(&self, k: usize) -> Option<Result<&str, Utf8Error>> {
-        let bytes = self.get(k)?;
-        if self.ascii {
-            // SAFETY: the scan of the record's line found every byte below 0x80, and ASCII is
-            // UTF-8.
-            return Some(Ok(unsafe { std::str::from_utf8_unchecked(bytes) }));
-        }
-        Some(std::str::from_utf8(bytes))
+    /// The text the fields of the record read are in, and each field's range in it: for a plain
+    /// line the line itself (commas between the fields), for another the parser's output.
+    pub fn fields_in(&self) -> (&[u8], &[(usize, usize)]) {
+        (self.record_text(), &self.fields)
+    }
+
+    /// Whether every byte of the record read is known to be ASCII: found so for a plain line,
+    /// which is scanned whole; never claimed for a record the parser read.
+    pub fn is_ascii(&self) -> bool {
+        self.ascii
     }
 
     /// The fields of the record read, in order.
@@ -323,28 +322,15 @@ mod tests {
     }
 
     #[test]
-    fn a_fields_text_is_its_bytes_when_they_are_utf8_on_a_plain_line_or_a_parsed_one() {
+    fn a_record_is_ascii_when_its_plain_line_is() {
         // Plain and ASCII; plain with UTF-8 beyond ASCII; plain with bytes that are not UTF-8;
-        // quoted (parsed), with and without such bytes; a line longer than one scan step.
-        let text = b"1.5,x\n\xc3\xa9,2\n\xff,3\n\"4\",\xfe\n\"a\xc3\xa9\",5\n0123456789abcdef0123,\xc3\xa9\n";
+        // quoted (parsed), with and without such bytes; ASCII beyond the scan's first step.
+        let text = b"1.5,x\n\xc3\xa9,2\n\xff,3\n\"4\",\xfe\n\"a\",5\n0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef,1\n";
         let mut records = CsvRecords::new(io::BufReader::new(&text[..]));
-        let mut read = Vec::new();
+        let mut ascii = Vec::new();
         while records.read().unwrap() {
-            let fields: Vec<Option<String>> = (0..records.len()).map(|k| records.get_text(k).unwrap().ok().map(str::to_owned)).collect();
-            read.push(fields);
-            assert!(records.get_text(records.len()).is_none(), "nothing beyond the last field");
+            ascii.push(records.is_ascii());
         }
-        assert_eq!(
-            read,
-            [
-                [Some("1.5"), Some("x")],
-                [Some("é"), Some("2")],
-                [None, Some("3")],
-                [Some("4"), None],
-                [Some("aé"), Some("5")],
-                [Some("0123456789abcdef0123"), Some("é")],
-            ]
-            .map(|fields| fields.map(|text| text.map(str::to_owned)).to_vec())
-        );
+        assert_eq!(ascii, [true, false, false, false, false, true]);
     }
 }

@@ -5,6 +5,8 @@
 mod interrupt;
 mod number_rows;
 mod round_robin;
+mod row_batch;
+mod spares;
 mod staging;
 mod state_table;
 

@@ -16,6 +16,8 @@ use thiserror::Error;
 
 use super::number_rows::NumberRows;
 use super::round_robin;
+use super::row_batch::{RowBatch, RowFields};
+use super::spares::Spares;
 use crate::csv_records::CsvRecords;
 use crate::line_cap::LineCap;
 use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, PlatformKind, SolveError, State};
@@ -168,8 +170,8 @@ impl Layout {
         Ok(Layout { present: columns_present, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
     }
 
-    fn state(&self, file: &str, record: &CsvRecords<impl BufRead>, h0: f64, row: u64) -> Result<State, TableError> {
-        let line = record.line();
+    fn state(&self, file: &str, record: &RowFields, h0: f64) -> Result<State, TableError> {
+        let (line, row) = (record.line, record.row);
         let bad = |slot: usize, message: String| TableError::Value { file: file.to_owned(), line, row, column: self.names[slot].clone(), message };
         if record.len() != self.width {
             let message = format!("{} fields where the header has {}", record.len(), self.width);
@@ -336,14 +338,13 @@ pub fn solve_columns(
 }
 
 
-/// Rows parsed per batch handed from the reading thread to a solving one.
+/// Rows per batch handed from the reading thread to a solving one.
 const BATCH_ROWS: usize = 1024;
 
-/// What the reading thread hands over: parsed states with the line and row of each, and the
-/// error that stopped the reading after them, if one did.
+/// What the reading thread hands over: rows as read, and the error that stopped the reading
+/// after them, if one did.
 struct Batch {
-    states: Vec<State>,
-    places: Vec<(u64, u64)>,
+    rows: RowBatch,
     failed: Option<TableError>,
 }
 
@@ -355,47 +356,73 @@ struct Solved {
     failed: Option<TableError>,
 }
 
-/// Parses every row of `records` into states, in batches handed over by `hand` (which gives
-/// `false` when nothing takes them any more); the first row that cannot be parsed ends the
-/// reading and goes with the batch of the rows before it.
-fn read_batches(records: &mut CsvRecords<impl BufRead>, layout: &Layout, file: &str, h0: f64, hand: &mut dyn FnMut(Batch) -> bool) {
+/// The buffers a stream's batches reuse: the rows read, the states parsed from them and the
+/// text formatted.
+struct StreamSpares {
+    rows: Spares<RowBatch>,
+    states: Spares<(Vec<State>, Vec<(u64, u64)>)>,
+    texts: Spares<Vec<u8>>,
+}
+
+/// Reads every row of `records` into batches handed over by `hand` (which gives `false` when
+/// nothing takes them any more); an input error ends the reading and goes with the batch of
+/// the rows before it. The rows are parsed where they are solved ([`solve_batch`]); their
+/// buffers come from `spares` when there are some.
+fn read_batches(records: &mut CsvRecords<impl BufRead>, file: &str, width: usize, spares: &Spares<RowBatch>, hand: &mut dyn FnMut(Batch) -> bool) {
     let mut rows = 0;
-    let new_batch = || Batch { states: Vec::with_capacity(BATCH_ROWS), places: Vec::with_capacity(BATCH_ROWS), failed: None };
+    let new_batch = || Batch { rows: spares.take(|| RowBatch::with_capacity(BATCH_ROWS, width)), failed: None };
     let mut batch = new_batch();
     loop {
-        let parsed = match records.read() {
+        match records.read() {
             Ok(false) => break,
             Ok(true) => {
                 rows += 1;
-                layout.state(file, records, h0, rows).map(|state| (state, (records.line(), rows)))
+                batch.rows.push(records, rows);
             }
-            Err(e) => Err(TableError::Unreadable { file: file.to_owned(), message: e.to_string() }),
-        };
-        match parsed {
-            Ok((state, place)) => {
-                batch.states.push(state);
-                batch.places.push(place);
-            }
-            Err(error) => {
-                // The rows before the bad one are solved first, so an earlier failure wins.
-                batch.failed = Some(error);
+            Err(e) => {
+                batch.failed = Some(TableError::Unreadable { file: file.to_owned(), message: e.to_string() });
                 hand(batch);
                 return;
             }
         }
-        if batch.states.len() == BATCH_ROWS && !hand(std::mem::replace(&mut batch, new_batch())) {
+        if batch.rows.len() == BATCH_ROWS && !hand(std::mem::replace(&mut batch, new_batch())) {
             return; // the solving side stopped
         }
     }
     hand(batch);
 }
 
-/// The rows of `batch` solved together (`Machine::solve_batch`: the gangway's dynamics on SIMD
-/// lanes, each row's result that of its own solve) and formatted, up to the first that fails.
-fn solve_batch(machine: &Machine, load: LoadModel, file: &str, batch: Batch) -> Solved {
-    let mut solved = Solved { text: Vec::with_capacity(batch.states.len() * 24 * output_columns(machine.kind()).len()), last_row: 0, failed: None };
-    let mut rows = NumberRows::new(output_columns(machine.kind()).len());
-    for (result, &(line, row)) in machine.solve_batch(&batch.states, load).into_iter().zip(&batch.places) {
+/// The rows of `batch` parsed, solved together (`Machine::solve_batch`: the gangway's dynamics
+/// on SIMD lanes, each row's result that of its own solve) and formatted, up to the first that
+/// fails: the first row that cannot be parsed ends the parsing, and a row before it that cannot
+/// be solved comes first. The batch's buffers go back to `spares`; the text's come from it.
+fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, batch: Batch, spares: &StreamSpares) -> Solved {
+    let h0 = machine.parameters().h0;
+    let (mut states, mut places) = spares.states.take(|| (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
+    states.clear();
+    places.clear();
+    let mut failed = batch.failed;
+    for row in batch.rows.rows() {
+        match layout.state(file, &row, h0) {
+            Ok(state) => {
+                states.push(state);
+                places.push((row.line, row.row));
+            }
+            Err(error) => {
+                failed = Some(error);
+                break;
+            }
+        }
+    }
+    let mut rows_read = batch.rows;
+    rows_read.clear();
+    spares.rows.give(rows_read);
+    let columns = output_columns(machine.kind()).len();
+    let mut text = spares.texts.take(|| Vec::with_capacity(BATCH_ROWS * 24 * columns));
+    text.clear();
+    let mut solved = Solved { text, last_row: 0, failed: None };
+    let mut rows = NumberRows::new(columns);
+    for (result, &(line, row)) in machine.solve_batch(&states, load).into_iter().zip(&places) {
         match result {
             Ok(forces) => {
                 write_forces(&mut solved.text, &forces, &mut rows).expect("writing to memory");
@@ -403,22 +430,25 @@ fn solve_batch(machine: &Machine, load: LoadModel, file: &str, batch: Batch) -> 
             }
             Err(source) => {
                 solved.failed = Some(TableError::Unsolvable { file: file.to_owned(), line, row, source });
-                return solved;
+                failed = None;
+                break;
             }
         }
     }
-    solved.failed = batch.failed;
+    spares.states.give((states, places));
+    solved.failed = solved.failed.or(failed);
     solved
 }
 
 /// Solves every row of `input` into `output`, streaming, on every core; returns the number of
 /// rows.
 ///
-/// Parsing runs on its own thread, a few batches ahead; the batches are solved and formatted on
-/// as many threads as the machine has cores ([`solve_stream_with`] takes a number) and written
-/// in order by this one, so a long file costs the slowest stage's time rather than the sum. The
-/// first failing row, whether it fails to parse or to solve, stops the run. The output is the
-/// same, to the byte, whatever the number of threads.
+/// Reading runs on its own thread, a few batches ahead, and finds each row's fields; the
+/// batches are parsed, solved and formatted on as many threads as the machine has cores
+/// ([`solve_stream_with`] takes a number) and written in order by this one, so the rate grows
+/// with the cores until the reading bounds it. The first failing row, whether it fails to parse
+/// or to solve, stops the run. The output is the same, to the byte, whatever the number of
+/// threads.
 pub fn solve_stream(
     machine: &Machine,
     load: LoadModel,
@@ -458,18 +488,20 @@ pub fn solve_stream_with(
     let columns = output_columns(kind);
     output.write_all(columns.join(",").as_bytes()).map_err(io)?;
     output.write_all(b"\n").map_err(io)?;
-    let h0 = machine.parameters().h0;
     let mut written = 0;
+    let width = layout.width;
+    let spares = StreamSpares { rows: Spares::new(), states: Spares::new(), texts: Spares::new() };
     let stopped = round_robin::in_order(
         threads.unwrap_or_else(default_threads),
-        |hand| read_batches(&mut records, &layout, file, h0, hand),
-        |batch| solve_batch(machine, load, file, batch),
+        |hand| read_batches(&mut records, file, width, &spares.rows, hand),
+        |batch| solve_batch(machine, load, &layout, file, batch, &spares),
         |solved| {
             // The rows in order, up to the first that failed.
             if let Err(e) = output.write_all(&solved.text) {
                 return ControlFlow::Break(io(e));
             }
             written = written.max(solved.last_row);
+            spares.texts.give(solved.text);
             solved.failed.map_or(ControlFlow::Continue(()), ControlFlow::Break)
         },
     );
