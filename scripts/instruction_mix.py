@@ -11,7 +11,8 @@ prints, per state, the difference of the two runs divided by N, grouped:
 
 - f64 arithmetic, packed (SSE2's `addpd`, AVX's `vaddpd` ...: two, four or eight lanes at a time)
   and scalar (`addsd` ...): add, subtract, multiply, divide, square root, minimum, maximum;
-- fused multiply-adds (none in the solve: Rust fuses nothing it is not asked to);
+- fused multiply-adds (none in the project's own code: Rust fuses nothing it is not asked to;
+  glibc's `atan2` and `asin` choose them at run time);
 - loads, stores and register copies of floating-point registers (`movapd`, `movups`, `movsd`
   ...), told apart by whether an operand is in memory and on which side;
 - other floating-point moves and shuffles, logic, compares and conversions; integer moves;

@@ -77,12 +77,14 @@ impl<R: BufRead> CsvRecords<R> {
     pub fn read(&mut self) -> io::Result<bool> {
         if self.failed {
             self.fields.clear();
+            self.ascii = false;
             return Ok(false);
         }
         let read = self.read_next();
         self.failed = read.is_err();
         if !matches!(read, Ok(true)) {
             self.fields.clear();
+            self.ascii = false;
         }
         read
     }

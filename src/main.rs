@@ -195,7 +195,7 @@ enum Action {
         /// Threads to solve the rows on (all cores when absent; at least 1), beside one reading
         /// them; the output is the same to the byte for any number.
         #[arg(long, value_name = "N")]
-        threads: Option<NonZeroUsize>,
+        threads: Option<usize>,
     },
     /// Print a completion script for SHELL on standard output.
     ///
@@ -692,6 +692,11 @@ fn run(command: Command) -> Result<(), Failure> {
             let machine = Machine::new(parameters(&params)?);
             let load: LoadModel = load.parse()?;
             let platform = if platform.is_some() { PlatformSource::Hold } else { PlatformSource::Columns };
+            let threads = match threads.map(NonZeroUsize::new) {
+                None => None,
+                Some(Some(n)) => Some(n),
+                Some(None) => return Err("--threads 0: give at least one thread".into()),
+            };
             let rows = solve_file_with(&machine, load, platform, threads, &states, &out)?;
             let time = report.started.elapsed().as_secs_f64();
             let rate = if time > 0.0 { format!(" ({} rows/s)", significant(rows as f64 / time, 3)) } else { String::new() };

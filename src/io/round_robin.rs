@@ -21,31 +21,33 @@ const WAITING: usize = 2;
 /// item's result was taken.
 ///
 /// When `take` breaks, the workers stop at their next result and `make` is told at its next
-/// item, and this returns when every thread has. A thread that panics panics this.
+/// item, and this returns when every thread has. A thread that panics panics this; a thread
+/// the system cannot start is an error, and nothing is made.
 pub fn in_order<I: Send, O: Send, B>(
     workers: NonZeroUsize,
     make: impl FnOnce(&mut dyn FnMut(I) -> bool) + Send,
     work: impl Fn(I) -> O + Sync,
     mut take: impl FnMut(O) -> ControlFlow<B>,
-) -> Option<B> {
+) -> std::io::Result<Option<B>> {
     let count = workers.get();
     std::thread::scope(|scope| {
         let work = &work;
-        let (to_workers, from_workers): (Vec<_>, Vec<_>) = (0..count)
-            .map(|_| {
-                let (to_worker, items) = sync_channel::<I>(WAITING);
-                let (result, from_worker) = sync_channel::<O>(WAITING);
-                scope.spawn(move || {
-                    for item in items {
-                        if result.send(work(item)).is_err() {
-                            return; // nothing takes results any more
-                        }
+        let (mut to_workers, mut from_workers) = (Vec::with_capacity(count), Vec::with_capacity(count));
+        for _ in 0..count {
+            let (to_worker, items) = sync_channel::<I>(WAITING);
+            let (result, from_worker) = sync_channel::<O>(WAITING);
+            // Started, the workers before a failed start end when their hand-overs close.
+            std::thread::Builder::new().spawn_scoped(scope, move || {
+                for item in items {
+                    if result.send(work(item)).is_err() {
+                        return; // nothing takes results any more
                     }
-                });
-                (to_worker, from_worker)
-            })
-            .unzip();
-        scope.spawn(move || {
+                }
+            })?;
+            to_workers.push(to_worker);
+            from_workers.push(from_worker);
+        }
+        std::thread::Builder::new().spawn_scoped(scope, move || {
             let mut next = 0;
             make(&mut |item| {
                 let taken = to_workers[next % count].send(item).is_ok();
@@ -53,12 +55,12 @@ pub fn in_order<I: Send, O: Send, B>(
                 taken
             });
             // The hand-overs close here: each worker ends after its last item.
-        });
+        })?;
         // A worker's results end when it has ended: after the last item made, in turn.
         for k in 0.. {
-            let Ok(result) = from_workers[k % count].recv() else { return None };
+            let Ok(result) = from_workers[k % count].recv() else { return Ok(None) };
             if let ControlFlow::Break(value) = take(result) {
-                return Some(value);
+                return Ok(Some(value));
             }
         }
         unreachable!("the loop over every count returns")
@@ -95,7 +97,8 @@ mod tests {
                     taken.push(result);
                     ControlFlow::<()>::Continue(())
                 },
-            );
+            )
+            .unwrap();
             assert_eq!(ended, None);
             assert_eq!(taken, (0..500u64).map(|k| k * k).collect::<Vec<_>>(), "{count} workers");
         }
@@ -118,7 +121,8 @@ mod tests {
                 },
                 |k| k,
                 |k| if k == 10 { ControlFlow::Break("ten") } else { ControlFlow::Continue(()) },
-            );
+            )
+            .unwrap();
             assert_eq!(ended, Some("ten"));
             // Made beyond the eleven taken by at most what each worker holds (its items waiting,
             // the one it works on, its results waiting and the one it hands back), and the one
@@ -130,7 +134,34 @@ mod tests {
 
     #[test]
     fn nothing_made_is_nothing_taken() {
-        let ended = in_order(workers(3), |_hand| {}, |k: u32| k, |_| ControlFlow::Break(()));
+        let ended = in_order(workers(3), |_hand| {}, |k: u32| k, |_| ControlFlow::Break(())).unwrap();
         assert_eq!(ended, None);
+    }
+
+    #[test]
+    fn a_worker_that_panics_panics_the_caller_rather_than_ending_the_results_early() {
+        let outcome = std::panic::catch_unwind(|| {
+            let mut taken = 0;
+            let _ = in_order(
+                workers(2),
+                |hand| {
+                    for k in 0..100u32 {
+                        if !hand(k) {
+                            return;
+                        }
+                    }
+                },
+                |k| {
+                    assert!(k != 37, "item 37 cannot be worked on");
+                    k
+                },
+                |_| {
+                    taken += 1;
+                    ControlFlow::<()>::Continue(())
+                },
+            );
+            taken
+        });
+        assert!(outcome.is_err(), "the panic reaches the caller: {outcome:?}");
     }
 }

@@ -43,9 +43,14 @@ pub(super) struct RowFields<'b> {
 }
 
 impl RowBatch {
-    /// An empty batch with room for `rows` rows of `fields` fields of about 24 bytes.
-    pub fn with_capacity(rows: usize, fields: usize) -> RowBatch {
-        RowBatch { text: Vec::with_capacity(rows * fields * 24), fields: Vec::with_capacity(rows * fields), rows: Vec::with_capacity(rows) }
+    /// An empty batch with room for `rows` rows of `fields` fields of `bytes` bytes each.
+    pub fn with_capacity(rows: usize, fields: usize, bytes: usize) -> RowBatch {
+        RowBatch { text: Vec::with_capacity(rows * fields * bytes), fields: Vec::with_capacity(rows * fields), rows: Vec::with_capacity(rows) }
+    }
+
+    /// The bytes of the rows' text.
+    pub fn text_len(&self) -> usize {
+        self.text.len()
     }
 
     /// The number of rows.
@@ -64,10 +69,11 @@ impl RowBatch {
     pub fn push(&mut self, records: &CsvRecords<impl BufRead>, row: u64) {
         let (text, fields) = records.fields_in();
         if let (Some(&(first, _)), Some(&(_, last))) = (fields.first(), fields.last()) {
-            // From the record's place in `text` to its place in the batch's.
-            let shift = self.text.len().wrapping_sub(first);
+            // From the record's place in `text` (its fields in order from `first`) to its place
+            // in the batch's.
+            let base = self.text.len();
             self.text.extend_from_slice(&text[first..last]);
-            self.fields.extend(fields.iter().map(|&(start, end)| (start.wrapping_add(shift), end.wrapping_add(shift))));
+            self.fields.extend(fields.iter().map(|&(start, end)| (base + (start - first), base + (end - first))));
         }
         self.rows.push(RowPlace { fields_end: self.fields.len(), line: records.line(), row, ascii: records.is_ascii() });
     }
@@ -113,7 +119,7 @@ mod tests {
         // its text is checked), bytes that are not UTF-8, and UTF-8 beyond ASCII.
         let text = b"a,b\n\n1,\n\"x\ny\",\xc3\xa9\n\xff,2\n";
         let mut records = CsvRecords::new(std::io::BufReader::new(&text[..]));
-        let mut batch = RowBatch::with_capacity(1, 2);
+        let mut batch = RowBatch::with_capacity(1, 2, 8);
         let mut row = 0;
         while records.read().unwrap() {
             row += 1;

@@ -97,6 +97,9 @@ pub enum TableError {
     Unsolvable { file: String, line: u64, row: u64, source: SolveError },
     #[error("{file}: {message}")]
     Output { file: String, message: String },
+    /// The solving threads could not be started.
+    #[error("--threads {count}: starting the threads that solve the rows: {message}")]
+    Threads { count: usize, message: String },
     /// `--platform hold` asked of the 3UPU/UP.
     #[error("--platform hold: holding the top platform still in the world is a motion of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so")]
     HoldNotThisPlatform { kind: PlatformKind },
@@ -170,13 +173,12 @@ impl Layout {
         Ok(Layout { present: columns_present, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
     }
 
+    /// The state of a row, which has the header's number of fields ([`read_batches`] refuses
+    /// any other).
     fn state(&self, file: &str, record: &RowFields, h0: f64) -> Result<State, TableError> {
         let (line, row) = (record.line, record.row);
         let bad = |slot: usize, message: String| TableError::Value { file: file.to_owned(), line, row, column: self.names[slot].clone(), message };
-        if record.len() != self.width {
-            let message = format!("{} fields where the header has {}", record.len(), self.width);
-            return Err(TableError::Value { file: file.to_owned(), line, row, column: "*".to_owned(), message });
-        }
+        debug_assert_eq!(record.len(), self.width, "a row of the header's width");
         // Every known column's value in the order of input_columns(); missing ones are 0 (h0 for h).
         let mut values = [0.0; INPUT_COUNT];
         values[H] = h0;
@@ -340,6 +342,11 @@ pub fn solve_columns(
 
 /// Rows per batch handed from the reading thread to a solving one.
 const BATCH_ROWS: usize = 1024;
+/// The text a batch is handed on with at most, beyond its last row's (bytes): with the line
+/// cap, what keeps a batch of long lines in memory bounded.
+const BATCH_TEXT_BYTES: usize = 1 << 20;
+/// Bytes to reserve for a number's text, read or written.
+const NUMBER_BYTES: usize = 24;
 
 /// What the reading thread hands over: rows as read, and the error that stopped the reading
 /// after them, if one did.
@@ -364,32 +371,52 @@ struct StreamSpares {
     texts: Spares<Vec<u8>>,
 }
 
+/// A row with `fields` fields where the header has `width`.
+fn wrong_width(file: &str, line: u64, row: u64, fields: usize, width: usize) -> TableError {
+    let message = format!("{fields} fields where the header has {width}");
+    TableError::Value { file: file.to_owned(), line, row, column: "*".to_owned(), message }
+}
+
 /// Reads every row of `records` into batches handed over by `hand` (which gives `false` when
-/// nothing takes them any more); an input error ends the reading and goes with the batch of
-/// the rows before it. The rows are parsed where they are solved ([`solve_batch`]); their
-/// buffers come from `spares` when there are some.
+/// nothing takes them any more), each of [`BATCH_ROWS`] rows or about [`BATCH_TEXT_BYTES`] of
+/// text; an input error, or a row with more or fewer fields than the header's `width`, ends
+/// the reading and goes with the batch of the rows before it. The rows are parsed where they
+/// are solved ([`solve_batch`]); their buffers come from `spares` when there are some.
 fn read_batches(records: &mut CsvRecords<impl BufRead>, file: &str, width: usize, spares: &Spares<RowBatch>, hand: &mut dyn FnMut(Batch) -> bool) {
     let mut rows = 0;
-    let new_batch = || Batch { rows: spares.take(|| RowBatch::with_capacity(BATCH_ROWS, width)), failed: None };
+    let new_batch = || {
+        let mut rows = spares.take(|| RowBatch::with_capacity(BATCH_ROWS, width, NUMBER_BYTES));
+        rows.clear();
+        Batch { rows, failed: None }
+    };
     let mut batch = new_batch();
     loop {
-        match records.read() {
+        let failed = match records.read() {
             Ok(false) => break,
-            Ok(true) => {
+            Ok(true) if records.len() == width => {
                 rows += 1;
                 batch.rows.push(records, rows);
+                None
             }
-            Err(e) => {
-                batch.failed = Some(TableError::Unreadable { file: file.to_owned(), message: e.to_string() });
-                hand(batch);
-                return;
-            }
+            Ok(true) => Some(wrong_width(file, records.line(), rows + 1, records.len(), width)),
+            Err(e) => Some(unreadable(file, e)),
+        };
+        if failed.is_some() {
+            batch.failed = failed;
+            hand(batch);
+            return;
         }
-        if batch.rows.len() == BATCH_ROWS && !hand(std::mem::replace(&mut batch, new_batch())) {
+        let full = batch.rows.len() == BATCH_ROWS || batch.rows.text_len() >= BATCH_TEXT_BYTES;
+        if full && !hand(std::mem::replace(&mut batch, new_batch())) {
             return; // the solving side stopped
         }
     }
     hand(batch);
+}
+
+/// The states file `file` could not be read: `error`.
+fn unreadable(file: &str, error: std::io::Error) -> TableError {
+    TableError::Unreadable { file: file.to_owned(), message: error.to_string() }
 }
 
 /// The rows of `batch` parsed, solved together (`Machine::solve_batch`: the gangway's dynamics
@@ -399,8 +426,7 @@ fn read_batches(records: &mut CsvRecords<impl BufRead>, file: &str, width: usize
 fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, batch: Batch, spares: &StreamSpares) -> Solved {
     let h0 = machine.parameters().h0;
     let (mut states, mut places) = spares.states.take(|| (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
-    states.clear();
-    places.clear();
+    (states.clear(), places.clear());
     let mut failed = batch.failed;
     for row in batch.rows.rows() {
         match layout.state(file, &row, h0) {
@@ -414,11 +440,9 @@ fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, 
             }
         }
     }
-    let mut rows_read = batch.rows;
-    rows_read.clear();
-    spares.rows.give(rows_read);
+    spares.rows.give(batch.rows);
     let columns = output_columns(machine.kind()).len();
-    let mut text = spares.texts.take(|| Vec::with_capacity(BATCH_ROWS * 24 * columns));
+    let mut text = spares.texts.take(|| Vec::with_capacity(BATCH_ROWS * NUMBER_BYTES * columns));
     text.clear();
     let mut solved = Solved { text, last_row: 0, failed: None };
     let mut rows = NumberRows::new(columns);
@@ -481,8 +505,7 @@ pub fn solve_stream_with(
         return Err(TableError::HoldNotThisPlatform { kind });
     }
     let mut records = CsvRecords::new(std::io::BufReader::with_capacity(1 << 16, LineCap::new(input)));
-    let unreadable = |e: std::io::Error| TableError::Unreadable { file: file.to_owned(), message: e.to_string() };
-    let header = records.read_header().map_err(unreadable)?;
+    let header = records.read_header().map_err(|e| unreadable(file, e))?;
     let layout = Layout::new(file, &header, kind, platform)?;
     let io = |e: std::io::Error| TableError::Output { file: file.to_owned(), message: e.to_string() };
     let columns = output_columns(kind);
@@ -491,8 +514,9 @@ pub fn solve_stream_with(
     let mut written = 0;
     let width = layout.width;
     let spares = StreamSpares { rows: Spares::new(), states: Spares::new(), texts: Spares::new() };
+    let threads = threads.unwrap_or_else(default_threads);
     let stopped = round_robin::in_order(
-        threads.unwrap_or_else(default_threads),
+        threads,
         |hand| read_batches(&mut records, file, width, &spares.rows, hand),
         |batch| solve_batch(machine, load, &layout, file, batch, &spares),
         |solved| {
@@ -505,7 +529,11 @@ pub fn solve_stream_with(
             solved.failed.map_or(ControlFlow::Continue(()), ControlFlow::Break)
         },
     );
-    stopped.map_or(Ok(written), Err)
+    match stopped {
+        Ok(None) => Ok(written),
+        Ok(Some(error)) => Err(error),
+        Err(e) => Err(TableError::Threads { count: threads.get(), message: e.to_string() }),
+    }
 }
 
 /// Refuses an `--out` that `solve` must not replace: the input itself (by any spelling, link
@@ -617,6 +645,34 @@ mod tests {
         for text in ["1.5", " 1.5 ", "\t\x0b\x0c\r\n1e3\x0b", "   ", "", "\u{a0}2\u{a0}", "é", " -0 ", "1\u{a0}", "\u{2003}1", "1 x", "~"] {
             assert_eq!(trimmed(text), text.trim(), "{text:?}");
         }
+    }
+
+    /// The batches `read_batches` hands on for `text` (a header, then rows of three fields):
+    /// each one's row count and failure.
+    fn batches_of(text: &[u8]) -> Vec<(usize, Option<String>)> {
+        let mut records = CsvRecords::new(std::io::BufReader::new(text));
+        assert!(records.read().unwrap(), "a header");
+        let mut handed = Vec::new();
+        read_batches(&mut records, "in.csv", 3, &Spares::new(), &mut |batch| {
+            handed.push((batch.rows.len(), batch.failed.map(|e| e.to_string())));
+            true
+        });
+        handed
+    }
+
+    #[test]
+    fn a_batch_is_handed_on_at_its_row_count_or_its_text_budget_whichever_comes_first() {
+        let short = "0.1,0.2,2.2\n".repeat(2 * BATCH_ROWS + 5);
+        assert_eq!(batches_of(format!("gamma,alpha,l5\n{short}").as_bytes()), [(BATCH_ROWS, None), (BATCH_ROWS, None), (5, None)]);
+        // Rows of 300 kB (a number padded with spaces): four pass the budget of 1 MiB.
+        let long = format!("0.1{},0.2,2.2\n", " ".repeat(300_000)).repeat(10);
+        assert_eq!(batches_of(format!("gamma,alpha,l5\n{long}").as_bytes()), [(4, None), (4, None), (2, None)]);
+    }
+
+    #[test]
+    fn a_row_of_another_width_ends_the_reading_after_the_rows_before_it() {
+        let text = "gamma,alpha,l5\n0,0,2.2\n\n0,0,2.2\n0,0,2.2,7\n0,0,2.2\n";
+        assert_eq!(batches_of(text.as_bytes()), [(2, Some("in.csv: line 5 (row 3): column `*`: 4 fields where the header has 3".to_owned()))]);
     }
 
     #[test]

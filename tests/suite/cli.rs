@@ -708,7 +708,7 @@ fn many_states(rows: usize, bad: impl Fn(usize) -> Option<String>) -> String {
 fn any_number_of_threads_writes_the_same_output_and_stops_at_the_same_first_failing_row() {
     let dir = scratch("threads");
     let input = dir.join("in.csv");
-    // Five batches of 1024 rows and a part: each thread solves several.
+    // Four batches of 1024 rows and a part: each thread solves several.
     std::fs::write(&input, many_states(5000, |_| None)).unwrap();
     let solve = |threads: Option<&str>, out: &Path| {
         let mut args = vec!["solve", "--states", path(&input), "--out", path(out)];
@@ -749,7 +749,33 @@ fn any_number_of_threads_writes_the_same_output_and_stops_at_the_same_first_fail
 
     let run = solve(Some("0"), &dir.join("none.csv"));
     let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(!run.status.success() && stderr.contains("--threads") && stderr.contains("'0'"), "{stderr}");
+    assert!(!run.status.success() && stderr.contains("--threads 0: give at least one thread"), "{stderr}");
     assert!(!dir.join("none.csv").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_bad_row_before_a_line_over_the_cap_is_the_one_reported_and_after_it_is_not() {
+    // The reading thread refuses the long line; the solving threads find the malformed number.
+    // Whichever comes first in the file is reported, in the same batch or an earlier one.
+    let dir = scratch("bad-row-and-long-line");
+    let input = dir.join("in.csv");
+    let long = |_: usize| format!("0.1,0.3,0.1,2.2,1.0,80,0,0,{},0.65", "1".repeat(1 << 20));
+    let malformed = |k: usize| format!("{},0.3,0.1,2.2,1.0,80,0,0,0x,0.65", k as f64 * 0.05);
+    let cases: [(usize, usize, &str); 3] = [
+        (5, 10, "line 6 (row 5): column `pitch`: malformed number `0x`"),
+        (5, 2000, "line 6 (row 5): column `pitch`: malformed number `0x`"),
+        (10, 5, "line 6 is longer than 1048576 bytes"),
+    ];
+    for (malformed_row, long_row, message) in cases {
+        std::fs::write(&input, many_states(2100, |k| (k == malformed_row).then(|| malformed(k)).or_else(|| (k == long_row).then(|| long(k))))).unwrap();
+        for threads in ["1", "3"] {
+            let out = dir.join("out.csv");
+            let run = gangway(&["solve", "--states", path(&input), "--out", path(&out), "--threads", threads]);
+            let stderr = String::from_utf8_lossy(&run.stderr);
+            assert!(!run.status.success() && stderr.contains(message), "--threads {threads}: `{message}` missing from: {stderr}");
+            assert!(!out.exists(), "no output file after a failure");
+        }
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
