@@ -426,7 +426,8 @@ fn unreadable(file: &str, error: std::io::Error) -> TableError {
 fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, batch: Batch, spares: &StreamSpares) -> Solved {
     let h0 = machine.parameters().h0;
     let (mut states, mut places) = spares.states.take(|| (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
-    (states.clear(), places.clear());
+    states.clear();
+    places.clear();
     let mut failed = batch.failed;
     for row in batch.rows.rows() {
         match layout.state(file, &row, h0) {
