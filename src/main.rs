@@ -22,7 +22,6 @@
 //! column lists of `gangway::io` and `gangway::scenario`), so it names the same columns they do.
 
 use std::io::Write;
-use std::num::NonZeroUsize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -692,11 +691,6 @@ fn run(command: Command) -> Result<(), Failure> {
             let machine = Machine::new(parameters(&params)?);
             let load: LoadModel = load.parse()?;
             let platform = if platform.is_some() { PlatformSource::Hold } else { PlatformSource::Columns };
-            let threads = match threads.map(NonZeroUsize::new) {
-                None => None,
-                Some(Some(n)) => Some(n),
-                Some(None) => return Err("--threads 0: give at least one thread".into()),
-            };
             let rows = solve_file_with(&machine, load, platform, threads, &states, &out)?;
             let time = report.started.elapsed().as_secs_f64();
             let rate = if time > 0.0 { format!(" ({} rows/s)", significant(rows as f64 / time, 3)) } else { String::new() };

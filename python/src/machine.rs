@@ -83,11 +83,6 @@ impl Machine {
     ) -> PyResult<u64> {
         let load = load_model(load)?;
         let platform = platform_source(platform)?;
-        let threads = match threads.map(std::num::NonZeroUsize::new) {
-            None => None,
-            Some(Some(n)) => Some(n),
-            Some(None) => return Err(raise::<StatesError>("threads 0: give at least one thread (or None for all cores)".to_owned())),
-        };
         py.detach(|| solve_file_with(&self.inner, load, platform, threads, &states, &out)).map_err(raise::<StatesError>)
     }
 }

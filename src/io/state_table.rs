@@ -97,8 +97,8 @@ pub enum TableError {
     Unsolvable { file: String, line: u64, row: u64, source: SolveError },
     #[error("{file}: {message}")]
     Output { file: String, message: String },
-    /// The solving threads could not be started.
-    #[error("--threads {count}: starting the threads that solve the rows: {message}")]
+    /// No solving thread asked for (`--threads 0`), or the solving threads could not be started.
+    #[error("--threads {count}: {message}")]
     Threads { count: usize, message: String },
     /// `--platform hold` asked of the 3UPU/UP.
     #[error("--platform hold: holding the top platform still in the world is a motion of the 6ups hexapod: the {kind} platform (platform_kind) cannot move so")]
@@ -455,12 +455,12 @@ fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, 
             }
             Err(source) => {
                 solved.failed = Some(TableError::Unsolvable { file: file.to_owned(), line, row, source });
-                failed = None;
                 break;
             }
         }
     }
     spares.states.give((states, places));
+    // A row that cannot be solved comes before the batch's parse or reading failure.
     solved.failed = solved.failed.or(failed);
     solved
 }
@@ -484,19 +484,24 @@ pub fn solve_stream(
     solve_stream_with(machine, load, PlatformSource::Columns, None, file, input, output)
 }
 
-/// The threads [`solve_stream_with`] solves on when given none: one per core.
-fn default_threads() -> NonZeroUsize {
-    std::thread::available_parallelism().unwrap_or(NonZeroUsize::MIN)
+/// The threads [`solve_stream_with`] solves on: `threads`, or one per core when `None`; none
+/// (`Some(0)`) is refused.
+fn solving_threads(threads: Option<usize>) -> Result<NonZeroUsize, TableError> {
+    match threads {
+        None => Ok(std::thread::available_parallelism().unwrap_or(NonZeroUsize::MIN)),
+        Some(count) => NonZeroUsize::new(count).ok_or(TableError::Threads { count, message: "give at least one thread".to_owned() }),
+    }
 }
 
 /// [`solve_stream`] with the platform's motion from `platform` (the columns, or held still in
 /// the world: the hexapod only, refused for the 3UPU/UP before anything is read) and the
-/// batches solved on `threads` threads (one per core when `None`).
+/// batches solved on `threads` threads (one per core when `None`; 0 is refused before anything
+/// is read).
 pub fn solve_stream_with(
     machine: &Machine,
     load: LoadModel,
     platform: PlatformSource,
-    threads: Option<NonZeroUsize>,
+    threads: Option<usize>,
     file: &str,
     input: impl Read + Send,
     output: &mut impl Write,
@@ -505,6 +510,7 @@ pub fn solve_stream_with(
     if platform == PlatformSource::Hold && kind != PlatformKind::Hexapod {
         return Err(TableError::HoldNotThisPlatform { kind });
     }
+    let threads = solving_threads(threads)?;
     let mut records = CsvRecords::new(std::io::BufReader::with_capacity(1 << 16, LineCap::new(input)));
     let header = records.read_header().map_err(|e| unreadable(file, e))?;
     let layout = Layout::new(file, &header, kind, platform)?;
@@ -515,7 +521,6 @@ pub fn solve_stream_with(
     let mut written = 0;
     let width = layout.width;
     let spares = StreamSpares { rows: Spares::new(), states: Spares::new(), texts: Spares::new() };
-    let threads = threads.unwrap_or_else(default_threads);
     let stopped = round_robin::in_order(
         threads,
         |hand| read_batches(&mut records, file, width, &spares.rows, hand),
@@ -533,7 +538,7 @@ pub fn solve_stream_with(
     match stopped {
         Ok(None) => Ok(written),
         Ok(Some(error)) => Err(error),
-        Err(e) => Err(TableError::Threads { count: threads.get(), message: e.to_string() }),
+        Err(e) => Err(TableError::Threads { count: threads.get(), message: format!("starting the threads that solve the rows: {e}") }),
     }
 }
 
@@ -586,7 +591,7 @@ pub fn solve_file_with(
     machine: &Machine,
     load: LoadModel,
     platform: PlatformSource,
-    threads: Option<NonZeroUsize>,
+    threads: Option<usize>,
     states: &Path,
     out: &Path,
 ) -> Result<u64, TableError> {
@@ -594,6 +599,8 @@ pub fn solve_file_with(
     if platform == PlatformSource::Hold && kind != PlatformKind::Hexapod {
         return Err(TableError::HoldNotThisPlatform { kind });
     }
+    // Refused before any file is opened or made.
+    solving_threads(threads)?;
     let file = states.display().to_string();
     let out_name = out.display().to_string();
     let input = std::fs::File::open(states).map_err(|e| TableError::Unreadable { file: file.clone(), message: format!("opening the states: {e}") })?;
