@@ -102,6 +102,14 @@ fn batch(c: &mut Criterion) {
             })
         });
         group.bench_function("solve_batch of 1024", |b| b.iter(|| machine.solve_batch(black_box(states), LoadModel::Full)));
+        // As `gangway solve` calls it: one buffer of results for batch after batch.
+        let mut results = Vec::new();
+        group.bench_function("solve_batch_into of 1024, the results' buffer reused", |b| {
+            b.iter(|| {
+                machine.solve_batch_into(black_box(states), LoadModel::Full, &mut results);
+                black_box(&results);
+            })
+        });
         group.finish();
     }
 }

@@ -6,11 +6,11 @@
 //! valgrind --tool=callgrind target/release/examples/solve_instructions MODE N
 //! ```
 //!
-//! MODE is `solve` (Machine::solve state by state), `solve-batch` (Machine::solve_batch in
-//! batches of 1024), `dynamics` (GangwayDynamics::forces state by state), `dynamics-lanes`
-//! (GangwayDynamics::forces_on_lanes, four states a call), `inverse-dynamics` (the generated
+//! MODE is `solve` (Machine::solve state by state), `solve-batch` (Machine::solve_batch_into in
+//! batches of 1024, one buffer of results reused), `dynamics` (GangwayDynamics::forces state by
+//! state), `dynamics-lanes` (GangwayDynamics::forces_on_lanes, `LANES` states a call), `inverse-dynamics` (the generated
 //! moving-base `inverse_dynamics_with_sin_cos` with `sine_cosine`, state by state) or
-//! `inverse-dynamics-lanes` (the same on four lanes a call); `hexapod-` before `solve` or
+//! `inverse-dynamics-lanes` (the same on `LANES` lanes a call); `hexapod-` before `solve` or
 //! `solve-batch` solves on the hexapod holding its top platform still. The counts of N = 0
 //! subtracted from those of N, divided by N, are the instructions per state. It prints a sum of
 //! the results so that nothing is optimised away.
@@ -67,8 +67,10 @@ fn main() {
             }
         }
         "solve-batch" => {
+            let mut results = Vec::new();
             for batch in states.chunks(1024) {
-                sum += machine.solve_batch(batch, LoadModel::Full).iter().map(|r| r.as_ref().expect("solvable").legs[0]).sum::<f64>();
+                machine.solve_batch_into(batch, LoadModel::Full, &mut results);
+                sum += results.iter().map(|r| r.as_ref().expect("solvable").legs[0]).sum::<f64>();
             }
         }
         "dynamics" | "dynamics-lanes" => {

@@ -363,11 +363,11 @@ struct Solved {
     failed: Option<TableError>,
 }
 
-/// The buffers a stream's batches reuse: the rows read, the states parsed from them and the
-/// text formatted.
+/// The buffers a stream's batches reuse: the rows read, the states parsed from them (with each
+/// one's line and row, and its result) and the text formatted.
 struct StreamSpares {
     rows: Spares<RowBatch>,
-    states: Spares<(Vec<State>, Vec<(u64, u64)>)>,
+    states: Spares<(Vec<State>, Vec<(u64, u64)>, Vec<Result<Forces, SolveError>>)>,
     texts: Spares<Vec<u8>>,
 }
 
@@ -425,7 +425,7 @@ fn unreadable(file: &str, error: std::io::Error) -> TableError {
 /// be solved comes first. The batch's buffers go back to `spares`; the text's come from it.
 fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, batch: Batch, spares: &StreamSpares) -> Solved {
     let h0 = machine.parameters().h0;
-    let (mut states, mut places) = spares.states.take(|| (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
+    let (mut states, mut places, mut results) = spares.states.take(|| (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
     states.clear();
     places.clear();
     let mut failed = batch.failed;
@@ -447,7 +447,8 @@ fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, 
     text.clear();
     let mut solved = Solved { text, last_row: 0, failed: None };
     let mut rows = NumberRows::new(columns);
-    for (result, &(line, row)) in machine.solve_batch(&states, load).into_iter().zip(&places) {
+    machine.solve_batch_into(&states, load, &mut results);
+    for (result, &(line, row)) in results.drain(..).zip(&places) {
         match result {
             Ok(forces) => {
                 write_forces(&mut solved.text, &forces, &mut rows).expect("writing to memory");
@@ -459,7 +460,7 @@ fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, 
             }
         }
     }
-    spares.states.give((states, places));
+    spares.states.give((states, places, results));
     // A row that cannot be solved comes before the batch's parse or reading failure.
     solved.failed = solved.failed.or(failed);
     solved

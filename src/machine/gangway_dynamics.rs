@@ -14,7 +14,7 @@ use thiserror::Error;
 use super::parameters::GangwayParameters;
 use super::platform::Wrench;
 use crate::generated::gangway as model;
-use crate::math::{sine_cosine, FrameMotion, Lanes, Trajectory, Value};
+use crate::math::{constant, sine_cosine, FrameMotion, Lanes, Trajectory, Value};
 
 use super::moving_base::base_coordinate_rates;
 
@@ -93,7 +93,8 @@ fn inputs(state: &GangwayState, gravity: &Vector3<f64>) -> model::Inputs<f64> {
 const FORCE_COLUMNS: [&str; model::COORDINATE_COUNT] = ["T1", "T2", "F5", "F_pp", "load_fx", "load_fy", "load_fz", "load_mx", "load_my", "load_mz"];
 
 /// States the generated dynamics evaluate in one call of [`GangwayDynamics::forces_on_lanes`]:
-/// one per lane of simba's `WideF64x4`.
+/// one per lane of [`Lanes`](crate::math::Lanes): four (simba's `WideF64x4`), or eight on a build
+/// for AVX-512 (the project's `EightLanes`).
 pub use crate::math::LANES;
 
 /// One lane's gangway state, its top platform's motion (in T) and gravity in T (m/s²).
@@ -120,10 +121,16 @@ impl GangwayDynamics {
 
     /// Luffing-cylinder length l4 (m) and its derivative with respect to the luff angle ∂l4/∂α (m/rad).
     pub fn cylinder_length(&self, alpha: f64) -> (f64, f64) {
+        self.cylinder_length_of(alpha)
+    }
+
+    /// [`GangwayDynamics::cylinder_length`] of one luff angle α (rad) or of one per lane: the same
+    /// operations in the same order, so a lane's is the scalar one's to the bit.
+    fn cylinder_length_of<V: Value>(&self, alpha: V) -> (V, V) {
         let p = &self.parameters;
-        let (sine, cosine) = sine_cosine(alpha + p.sigma);
-        let length = (p.l_b1 * p.l_b1 + p.l_b2 * p.l_b2 - 2.0 * p.l_b1 * p.l_b2 * cosine).sqrt();
-        (length, p.l_b1 * p.l_b2 * sine / length)
+        let (sine, cosine) = sine_cosine(alpha + constant(p.sigma));
+        let length = (constant::<V>(p.l_b1 * p.l_b1 + p.l_b2 * p.l_b2) - constant::<V>(2.0 * p.l_b1 * p.l_b2) * cosine).simd_sqrt();
+        (length, constant::<V>(p.l_b1 * p.l_b2) * sine / length)
     }
 
     /// Total mass of the gangway's bodies and the person (kg).
@@ -149,7 +156,7 @@ impl GangwayDynamics {
         let joints = state.joints();
         let (q, qd, qdd) = generalized_state(|i, part| part(&joints[i]), base);
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived, &inputs(state, gravity), &q, &qd, &qdd, sine_cosine);
-        self.forces_of(state, &generalized)
+        self.forces_of(state, &generalized, self.cylinder_length(state.alpha.value))
     }
 
     /// [`GangwayDynamics::forces`] of [`LANES`] states in one evaluation of the generated
@@ -183,16 +190,19 @@ impl GangwayDynamics {
         let (q, qd, qdd) = generalized_state(|i, part| Lanes::from(joints.map(|j| part(&j[i]))), base);
         let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: Lanes::from(states.map(|s| s.m_pp)) };
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sine_cosine);
-        std::array::from_fn(|lane| self.forces_of(states[lane], &generalized.map(|x| x.extract(lane))))
+        // The cylinder's length and lever of every lane at once (its sine and cosine, square root
+        // and quotient), not lane by lane.
+        let (length, lever) = self.cylinder_length_of(Lanes::from(states.map(|s| s.alpha.value)));
+        std::array::from_fn(|lane| self.forces_of(states[lane], &generalized.map(|x| x.extract(lane)), (length.extract(lane), lever.extract(lane))))
     }
 
-    /// The forces from the generated model's generalized forces of `state`: the output column of
+    /// The forces from the generated model's generalized forces of `state` and its luffing
+    /// cylinder's length and lever ([`GangwayDynamics::cylinder_length`]): the output column of
     /// the first that is not finite, or the luffing cylinder's dead point, refused.
-    fn forces_of(&self, state: &GangwayState, generalized: &SVector<f64, 10>) -> Result<GangwayForces, GangwayError> {
+    fn forces_of(&self, state: &GangwayState, generalized: &SVector<f64, 10>, (length, lever): (f64, f64)) -> Result<GangwayForces, GangwayError> {
         if let Some(k) = generalized.iter().position(|x| !x.is_finite()) {
             return Err(GangwayError::NonFinite { quantity: FORCE_COLUMNS[k] });
         }
-        let (length, lever) = self.cylinder_length(state.alpha.value);
         // A lever below a millionth of the cylinder length is a dead point in practice.
         if lever.abs() <= 1e-6 * length {
             return Err(GangwayError::CylinderDeadPoint { alpha: state.alpha.value, lever });

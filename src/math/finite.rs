@@ -2,10 +2,22 @@
 //! that every input and output of a solve is a number (the slow path names the first that is not).
 
 /// Whether every one of `values` is finite. `x·0` is ±0 for a finite x and NaN for an infinite
-/// or NaN one, so the sum of the products is zero exactly when all are finite; no comparison per
-/// value, and the compiler can vectorise it.
+/// or NaN one, so the sum of the products is zero exactly when all are finite, in whatever order
+/// they are added; no comparison per value.
+///
+/// The products are summed in four partial sums (the compiler vectorises them), not one chain:
+/// a floating-point sum is not reassociated by the compiler, so one chain of 36 dependent
+/// additions took some 30 ns, a tenth of a batched state's solve on an AVX-512 build.
 pub fn all_finite(values: &[f64]) -> bool {
-    values.iter().fold(0.0, |sum, x| sum + x * 0.0) == 0.0
+    let mut sums = [0.0; 4];
+    let mut quads = values.chunks_exact(4);
+    for quad in &mut quads {
+        for (sum, x) in sums.iter_mut().zip(quad) {
+            *sum += x * 0.0;
+        }
+    }
+    let rest = quads.remainder().iter().fold(0.0, |sum, x| sum + x * 0.0);
+    (sums[0] + sums[1]) + (sums[2] + sums[3]) + rest == 0.0
 }
 
 #[cfg(test)]

@@ -1,8 +1,11 @@
 //! Several states at once: plain numbers and time jets on the lanes of a SIMD vector, one state
 //! per lane.
 //!
-//! [`Lanes`] is simba's portable four-lane `f64` vector (nalgebra's own SIMD scalar), whose
-//! additions, products, quotients and square roots are IEEE operations lane by lane. [`LaneJet`]
+//! [`Lanes`] is simba's portable four-lane `f64` vector (nalgebra's own SIMD scalar) or, on a
+//! build for AVX-512 (`target_feature = "avx512f"`, for example `-C target-cpu=native` on such a
+//! processor) or with the `eight-lanes` feature, the project's eight-lane
+//! [`EightLanes`](super::eight_lanes::EightLanes), one 512-bit register there. Either way its additions,
+//! products, quotients and square roots are IEEE operations lane by lane. [`LaneJet`]
 //! is a time jet on such lanes, whose arithmetic is num-dual's `Dual2` chain rule written out
 //! operation for operation in the same order. Its sine and cosine are the project's own
 //! ([`sine_cosine`], one polynomial for all lanes, as for one number); its other transcendental
@@ -13,17 +16,27 @@ use std::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 use nalgebra::{SimdComplexField, SimdValue};
 use num_traits::{One, Zero};
+#[cfg(not(any(target_feature = "avx512f", feature = "eight-lanes")))]
 use simba::simd::WideF64x4;
 
 use super::jet::{jet, Jet, TimeJet};
 use super::number::Number;
 use super::sine_cosine::sine_cosine;
 
-/// How many states a batch evaluates at once.
+/// How many states a batch evaluates at once: four, or eight on a build for AVX-512.
+#[cfg(not(any(target_feature = "avx512f", feature = "eight-lanes")))]
 pub const LANES: usize = 4;
+/// How many states a batch evaluates at once: eight on this build for AVX-512 (or with the
+/// `eight-lanes` feature), four otherwise.
+#[cfg(any(target_feature = "avx512f", feature = "eight-lanes"))]
+pub const LANES: usize = 8;
 
-/// Four `f64` lanes.
+/// Four `f64` lanes (eight on a build for AVX-512).
+#[cfg(not(any(target_feature = "avx512f", feature = "eight-lanes")))]
 pub type Lanes = WideF64x4;
+/// Eight `f64` lanes, one AVX-512 register (four on a build without AVX-512).
+#[cfg(any(target_feature = "avx512f", feature = "eight-lanes"))]
+pub type Lanes = super::eight_lanes::EightLanes;
 
 /// `f` of each lane's value, `f64`'s own function lane by lane.
 pub fn by_lane(x: Lanes, f: impl Fn(f64) -> f64) -> Lanes {

@@ -3,6 +3,7 @@
 //! sine and cosine both share, and the motion of a moving frame. Depends on nothing else in the
 //! crate.
 
+mod eight_lanes;
 mod finite;
 mod frame_motion;
 mod jet;
@@ -12,6 +13,7 @@ mod rotation;
 mod sine_cosine;
 mod value;
 
+pub use eight_lanes::{EightLaneMask, EightLanes};
 pub use finite::all_finite;
 pub use frame_motion::{spin_in_fixed_frame, twist_in_own_frame, FrameMotion};
 pub use lanes::{by_lane, LaneJet, Lanes, LANES};

@@ -3,8 +3,8 @@
 //! The solve's angles (deck attitude, levelling, slew and luff, the hexapod's joints) pass
 //! through [`sine_cosine`], in the scalar solve and in the batched one alike. Being the same
 //! sequence of IEEE additions and products on either, a lane's sine is the scalar sine to the
-//! bit, by construction; and on lanes it costs one polynomial for four angles instead of four
-//! calls of the C library.
+//! bit, by construction; and on lanes it costs one polynomial for four (or eight) angles instead
+//! of a call of the C library for each.
 //!
 //! The method is the classical one:
 //! - **reduction**: `x = k·π/2 + r` with the integer `k` nearest to `x·2/π`, and `r` in about

@@ -12,6 +12,7 @@ use crate::documented_ranges;
 
 use ::gangway::generated::gangway;
 use ::gangway::machine::{PlatformKind, LANES};
+use ::gangway::math::EightLanes;
 use ::gangway::{DeckMotion, LoadModel, Machine, Parameters, PlatformCommand, SolveError, State, Trajectory};
 use std::collections::BTreeSet;
 
@@ -173,32 +174,35 @@ fn an_empty_batch_solves_to_nothing() {
     assert!(Machine::new(Parameters::default()).solve_batch(&[], LoadModel::Full).is_empty());
 }
 
-#[test]
-fn generated_dynamics_on_lanes_with_the_scalar_sine_are_the_scalar_calls_to_the_bit() {
-    // inverse_dynamics_with_sin_cos on four WideF64x4 lanes, the sines and cosines lane by lane
-    // by f64's own, against the scalar inverse_dynamics of each lane's state: every generalized
-    // force equal in its bits, on random states far from the documented ranges too.
+/// `inverse_dynamics_with_sin_cos` on `N` lanes of `L`, the sines and cosines lane by lane by
+/// f64's own, against the scalar `inverse_dynamics` of each lane's state: every generalized force
+/// equal in its bits, on random states far from the documented ranges too.
+fn generated_dynamics_on_lanes_are_the_scalar_calls<L, const N: usize>()
+where
+    L: nalgebra::SimdRealField<Element = f64> + Copy + From<[f64; N]>,
+{
     let p = gangway::Parameters::default();
     let scalar_d = gangway::DerivedParameters::new(&p);
-    let d = scalar_d.map(WideF64x4::splat);
+    let d = scalar_d.map(L::splat);
     let mut runner = TestRunner::new(Config { cases: 256, failure_persistence: None, ..Config::default() });
     let number = || -10.0..10.0f64;
-    let vectors = proptest::array::uniform4((proptest::array::uniform10(number()), proptest::array::uniform10(number()), proptest::array::uniform10(number()), proptest::array::uniform4(number())));
+    let state = (proptest::array::uniform10(number()), proptest::array::uniform10(number()), proptest::array::uniform10(number()), proptest::array::uniform4(number()));
+    let groups = proptest::collection::vec(state, N);
     runner
-        .run(&vectors, |lanes| {
-            let wide = |f: &dyn Fn(usize) -> f64| WideF64x4::from([f(0), f(1), f(2), f(3)]);
-            let q = SVector::<WideF64x4, 10>::from_fn(|i, _| wide(&|k| lanes[k].0[i]));
-            let qd = SVector::<WideF64x4, 10>::from_fn(|i, _| wide(&|k| lanes[k].1[i]));
-            let qdd = SVector::<WideF64x4, 10>::from_fn(|i, _| wide(&|k| lanes[k].2[i]));
+        .run(&groups, |lanes| {
+            let of_lanes = |f: &dyn Fn(usize) -> f64| L::from(std::array::from_fn(f));
+            let q = SVector::<L, 10>::from_fn(|i, _| of_lanes(&|k| lanes[k].0[i]));
+            let qd = SVector::<L, 10>::from_fn(|i, _| of_lanes(&|k| lanes[k].1[i]));
+            let qdd = SVector::<L, 10>::from_fn(|i, _| of_lanes(&|k| lanes[k].2[i]));
             let inputs = gangway::Inputs {
-                gravity_x: wide(&|k| lanes[k].3[0]),
-                gravity_y: wide(&|k| lanes[k].3[1]),
-                gravity_z: wide(&|k| lanes[k].3[2]),
-                m_pp: wide(&|k| lanes[k].3[3].abs() * 20.0),
+                gravity_x: of_lanes(&|k| lanes[k].3[0]),
+                gravity_y: of_lanes(&|k| lanes[k].3[1]),
+                gravity_z: of_lanes(&|k| lanes[k].3[2]),
+                m_pp: of_lanes(&|k| lanes[k].3[3].abs() * 20.0),
             };
-            let by_lane = |x: WideF64x4| {
+            let by_lane = |x: L| {
                 let (mut s, mut c) = (x, x);
-                for k in 0..4 {
+                for k in 0..N {
                     let (sk, ck) = x.extract(k).simd_sin_cos();
                     s.replace(k, sk);
                     c.replace(k, ck);
@@ -209,10 +213,22 @@ fn generated_dynamics_on_lanes_with_the_scalar_sine_are_the_scalar_calls_to_the_
             for (k, lane) in lanes.iter().enumerate() {
                 let scalar = gangway::inverse_dynamics(&scalar_d, &inputs.map(|x| x.extract(k)), &lane.0.into(), &lane.1.into(), &lane.2.into());
                 for i in 0..10 {
-                    prop_assert_eq!(batched[i].extract(k).to_bits(), scalar[i].to_bits(), "lane {} force {}", k, i);
+                    prop_assert_eq!(batched[i].extract(k).to_bits(), scalar[i].to_bits(), "lane {} of {} force {}", k, N, i);
                 }
             }
             Ok(())
         })
         .expect("every lane is its scalar call to the bit");
+}
+
+#[test]
+fn generated_dynamics_on_four_lanes_with_the_scalar_sine_are_the_scalar_calls_to_the_bit() {
+    generated_dynamics_on_lanes_are_the_scalar_calls::<WideF64x4, 4>();
+}
+
+#[test]
+fn generated_dynamics_on_eight_lanes_with_the_scalar_sine_are_the_scalar_calls_to_the_bit() {
+    // The project's eight-lane type, which the batch runs on in a build for AVX-512; on this
+    // build it is tested as two halves of four, on that one as one register.
+    generated_dynamics_on_lanes_are_the_scalar_calls::<EightLanes, 8>();
 }

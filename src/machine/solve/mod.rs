@@ -485,33 +485,46 @@ impl Machine {
     ///
     /// [`LANES`]: super::gangway_dynamics::LANES
     pub fn solve_batch(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
+        let mut results = Vec::with_capacity(states.len());
+        self.solve_batch_into(states, load, &mut results);
+        results
+    }
+
+    /// [`Machine::solve_batch`] into `results`, which is cleared first: for a caller that solves
+    /// batch after batch, so that one buffer holds each batch's results in turn instead of a new
+    /// one being allocated (and, at a batch of 1024, its pages taken from the system) each time.
+    /// `results[k]` is then `Machine::solve(&states[k], load)`'s result to the bit.
+    pub fn solve_batch_into(&self, states: &[State], load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
         match self.parameters.platform_kind {
-            PlatformKind::ThreeUpuUp => self.solve_batch_on_three_legs(states, load),
-            PlatformKind::Hexapod => self.solve_batch_on_hexapod(states, load),
+            PlatformKind::ThreeUpuUp => self.solve_batch_on_three_legs(states, load, results),
+            PlatformKind::Hexapod => self.solve_batch_on_hexapod(states, load, results),
         }
     }
 
-    /// [`Machine::solve_batch`] on the 3UPU/UP: the states that pass the checks of their own
+    /// [`Machine::solve_batch_into`] on the 3UPU/UP: the states that pass the checks of their own
     /// numbers are solved [`LANES`] at a time wholly on lanes.
-    fn solve_batch_on_three_legs(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
-        Self::solve_in_groups(states, |state| self.admitted_on_three_legs(state), |group, result| self.solve_three_legs_on_lanes(group, load, result))
+    fn solve_batch_on_three_legs(&self, states: &[State], load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
+        Self::solve_in_groups(states, |state| self.admitted_on_three_legs(state), |group, result| self.solve_three_legs_on_lanes(group, load, result), results)
     }
 
-    /// [`Machine::solve_batch`] on the hexapod: the states whose own numbers pass their checks are
-    /// solved [`LANES`] at a time on lanes, up to each lane's 6×6 solve.
-    fn solve_batch_on_hexapod(&self, states: &[State], load: LoadModel) -> Vec<Result<Forces, SolveError>> {
-        Self::solve_in_groups(states, |state| self.check_ranges(state), |group, result| self.solve_hexapod_on_lanes(group, load, result))
+    /// [`Machine::solve_batch_into`] on the hexapod: the states whose own numbers pass their
+    /// checks are solved [`LANES`] at a time on lanes, up to each lane's 6×6 solve.
+    fn solve_batch_on_hexapod(&self, states: &[State], load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
+        Self::solve_in_groups(states, |state| self.check_ranges(state), |group, result| self.solve_hexapod_on_lanes(group, load, result), results)
     }
 
-    /// Every state's result in its place: refused by `admitted`, or solved by `solve_group` with
-    /// [`LANES`] admitted states at a time, which hands each lane's result over by its lane (a last
-    /// group of fewer repeats its first state, whose extra results are dropped).
+    /// Every state's result in its place in `results` (cleared first): refused by `admitted`, or
+    /// solved by `solve_group` with [`LANES`] admitted states at a time, which hands each lane's
+    /// result over by its lane (a last group of fewer repeats its first state, whose extra
+    /// results are dropped).
     fn solve_in_groups<'s>(
         states: &'s [State],
         admitted: impl Fn(&State) -> Result<(), SolveError>,
         solve_group: impl Fn([&'s State; LANES], &mut dyn FnMut(usize, Result<Forces, SolveError>)),
-    ) -> Vec<Result<Forces, SolveError>> {
-        let mut results = Vec::with_capacity(states.len());
+        results: &mut Vec<Result<Forces, SolveError>>,
+    ) {
+        results.clear();
+        results.reserve(states.len());
         let mut pending: Vec<usize> = Vec::with_capacity(LANES);
         let solve_pending = |pending: &mut Vec<usize>, results: &mut Vec<Result<Forces, SolveError>>| {
             let group = std::array::from_fn(|j| &states[pending[if j < pending.len() { j } else { 0 }]]);
@@ -532,16 +545,15 @@ impl Machine {
                     results.push(Err(SolveError::DeckInverted));
                     pending.push(k);
                     if pending.len() == LANES {
-                        solve_pending(&mut pending, &mut results);
+                        solve_pending(&mut pending, results);
                     }
                 }
                 Err(e) => results.push(Err(e)),
             }
         }
         if !pending.is_empty() {
-            solve_pending(&mut pending, &mut results);
+            solve_pending(&mut pending, results);
         }
-        results
     }
 
     /// The checks of a state's own numbers before its platform is solved on the 3UPU/UP: its
