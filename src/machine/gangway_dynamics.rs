@@ -193,7 +193,10 @@ impl GangwayDynamics {
         // The cylinder's length and lever of every lane at once (its sine and cosine, square root
         // and quotient), not lane by lane.
         let (length, lever) = self.cylinder_length_of(Lanes::from(states.map(|s| s.alpha.value)));
-        std::array::from_fn(|lane| self.forces_of(states[lane], &generalized.map(|x| x.extract(lane)), (length.extract(lane), lever.extract(lane))))
+        // Each lane's numbers out of the vectors: every vector stored once as an array, then read
+        // lane by lane (not every vector stored once for each lane it gives).
+        let (generalized, length, lever): ([[f64; LANES]; 10], [f64; LANES], [f64; LANES]) = (generalized.data.0[0].map(<[f64; LANES]>::from), length.into(), lever.into());
+        std::array::from_fn(|lane| self.forces_of(states[lane], &SVector::from_fn(|i, _| generalized[i][lane]), (length[lane], lever[lane])))
     }
 
     /// The forces from the generated model's generalized forces of `state` and its luffing
