@@ -14,7 +14,7 @@ use thiserror::Error;
 use super::parameters::GangwayParameters;
 use super::platform::Wrench;
 use crate::generated::gangway as model;
-use crate::math::{constant, sine_cosine, FrameMotion, Lanes, Trajectory, Value};
+use crate::math::{constant, gathered, sine_cosine, FrameMotion, Lanes, Trajectory, Value};
 
 use super::moving_base::base_coordinate_rates;
 
@@ -166,7 +166,7 @@ impl GangwayDynamics {
     pub fn forces_on_lanes(&self, lanes: [Lane; LANES]) -> [Result<GangwayForces, GangwayError>; LANES] {
         // The motion and gravity of each lane side by side, as SIMD vectors.
         let side_by_side = |vector: &dyn Fn(&Lane) -> Vector3<f64>| -> Vector3<Lanes> {
-            Vector3::from_fn(|i, _| Lanes::from(lanes.map(|lane| vector(&lane)[i])))
+            Vector3::from_fn(|i, _| gathered(|k| vector(&lanes[k])[i]))
         };
         let base = FrameMotion {
             velocity: side_by_side(&|lane| lane.1.velocity),
@@ -187,12 +187,12 @@ impl GangwayDynamics {
         gravity: &Vector3<Lanes>,
     ) -> [Result<GangwayForces, GangwayError>; LANES] {
         let joints = states.map(GangwayState::joints);
-        let (q, qd, qdd) = generalized_state(|i, part| Lanes::from(joints.map(|j| part(&j[i]))), base);
-        let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: Lanes::from(states.map(|s| s.m_pp)) };
+        let (q, qd, qdd) = generalized_state(|i, part| gathered(|k| part(&joints[k][i])), base);
+        let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: gathered(|k| states[k].m_pp) };
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sine_cosine);
         // The cylinder's length and lever of every lane at once (its sine and cosine, square root
         // and quotient), not lane by lane.
-        let (length, lever) = self.cylinder_length_of(Lanes::from(states.map(|s| s.alpha.value)));
+        let (length, lever) = self.cylinder_length_of(gathered(|k| states[k].alpha.value));
         // Each lane's numbers out of the vectors: every vector stored once as an array, then read
         // lane by lane (not every vector stored once for each lane it gives).
         let (generalized, length, lever): ([[f64; LANES]; 10], [f64; LANES], [f64; LANES]) = (generalized.data.0[0].map(<[f64; LANES]>::from), length.into(), lever.into());

@@ -8,13 +8,18 @@
 //! vectors and matrices, the time jets on lanes and the generated dynamics take it as they take
 //! `WideF64x4`.
 //!
-//! Additions, subtractions, products, quotients and square roots are IEEE operations lane by
-//! lane, so a lane's result is to the bit the `f64` result for that lane's numbers. Every other
-//! function (the transcendental ones, `hypot`, `mul_add`, `max`, `min`, `signum`, `copysign`) is
-//! each lane's own `f64` call: the solve takes none of them on its hot path (its sines and
+//! Additions, subtractions, products, quotients, square roots, negation, absolute values and
+//! comparisons are IEEE operations lane by lane, so a lane's result is to the bit the `f64`
+//! result for that lane's numbers. Every other function (the transcendental ones, `hypot`,
+//! `mul_add`, `max`, `min`, `clamp`, the signs, `copysign`, `sinc` ...) applies the same trait's
+//! method for `f64` to each lane: the solve takes none of them on its hot path (its sines and
 //! cosines are [`sine_cosine`](super::sine_cosine), its arc tangents and arc sines lane by lane
 //! already), so they are there for completeness and exact, not fast. The tests below compare
 //! every operation with `f64`'s, lane by lane and bit for bit.
+//!
+//! On a build for AVX-512 `wide` holds the eight lanes in one register and its masks use
+//! AVX512DQ's instructions as well as AVX512F's: every processor with AVX-512 since Skylake-SP
+//! has both, and `-C target-cpu=x86-64-v4` asks for both.
 
 use std::fmt;
 use std::ops::{
@@ -452,31 +457,35 @@ impl SimdPartialOrd for EightLanes {
         EightLaneMask(f64x8::simd_ne(self.0, other.0))
     }
 
-    /// `f64::max` lane by lane (a NaN lane gives the other number).
+    /// `f64`'s `simd_max` lane by lane (`self` where `self >= other`, else `other`).
     #[inline(always)]
     fn simd_max(self, other: Self) -> Self {
-        self.by_lane_pair(other, f64::max)
+        self.by_lane_pair(other, <f64 as SimdPartialOrd>::simd_max)
     }
 
-    /// `f64::min` lane by lane (a NaN lane gives the other number).
+    /// `f64`'s `simd_min` lane by lane (`self` where `self <= other`, else `other`).
     #[inline(always)]
     fn simd_min(self, other: Self) -> Self {
-        self.by_lane_pair(other, f64::min)
+        self.by_lane_pair(other, <f64 as SimdPartialOrd>::simd_min)
     }
 
+    /// `f64`'s `simd_clamp` lane by lane.
     #[inline(always)]
     fn simd_clamp(self, min: Self, max: Self) -> Self {
-        self.simd_min(max).simd_max(min)
+        let (x, low, high) = (self.to_array(), min.to_array(), max.to_array());
+        Self::from(std::array::from_fn::<f64, WIDTH, _>(|k| x[k].simd_clamp(low[k], high[k])))
     }
 
+    /// The lanes' `simd_min`, from lane 0 on.
     #[inline(always)]
     fn simd_horizontal_min(self) -> f64 {
-        self.to_array().into_iter().fold(f64::INFINITY, f64::min)
+        self.to_array().into_iter().reduce(<f64 as SimdPartialOrd>::simd_min).expect("eight lanes")
     }
 
+    /// The lanes' `simd_max`, from lane 0 on.
     #[inline(always)]
     fn simd_horizontal_max(self) -> f64 {
-        self.to_array().into_iter().fold(f64::NEG_INFINITY, f64::max)
+        self.to_array().into_iter().reduce(<f64 as SimdPartialOrd>::simd_max).expect("eight lanes")
     }
 }
 
@@ -488,31 +497,33 @@ impl SimdSigned for EightLanes {
 
     #[inline(always)]
     fn simd_abs_sub(&self, other: &Self) -> Self {
-        self.by_lane_pair(*other, |a, b| if a <= b { 0.0 } else { a - b })
+        self.by_lane_pair(*other, |a, b| SimdSigned::simd_abs_sub(&a, &b))
     }
 
     #[inline(always)]
     fn simd_signum(&self) -> Self {
-        self.by_lane(f64::signum)
+        self.by_lane(|x| SimdSigned::simd_signum(&x))
     }
 
+    /// `f64`'s `is_simd_positive` lane by lane: true for +0 and +∞ too.
     #[inline(always)]
     fn is_simd_positive(&self) -> EightLaneMask {
-        self.simd_gt(Self::zero())
+        EightLaneMask::from(self.to_array().map(|x| x.is_simd_positive()))
     }
 
+    /// `f64`'s `is_simd_negative` lane by lane: true for −0 and −∞ too.
     #[inline(always)]
     fn is_simd_negative(&self) -> EightLaneMask {
-        self.simd_lt(Self::zero())
+        EightLaneMask::from(self.to_array().map(|x| x.is_simd_negative()))
     }
 }
 
-/// Functions of one lane's number, each `f64`'s own, lane by lane.
+/// Methods of one number that apply `f64`'s own to each lane.
 macro_rules! by_lane_functions {
-    ($($name:ident => $function:expr),* $(,)?) => {$(
+    ($($name:ident),* $(,)?) => {$(
         #[inline(always)]
         fn $name(self) -> Self {
-            self.by_lane($function)
+            self.by_lane(<f64 as SimdComplexField>::$name)
         }
     )*};
 }
@@ -530,12 +541,12 @@ macro_rules! lane_constants {
 impl SimdRealField for EightLanes {
     #[inline(always)]
     fn simd_copysign(self, sign: Self) -> Self {
-        self.by_lane_pair(sign, f64::copysign)
+        self.by_lane_pair(sign, <f64 as SimdRealField>::simd_copysign)
     }
 
     #[inline(always)]
     fn simd_atan2(self, other: Self) -> Self {
-        self.by_lane_pair(other, f64::atan2)
+        self.by_lane_pair(other, <f64 as SimdRealField>::simd_atan2)
     }
 
     lane_constants!(
@@ -587,10 +598,9 @@ impl SimdComplexField for EightLanes {
         self * self
     }
 
-    /// 0 for a lane not below zero, π for one below (as `f64`'s complex argument).
     #[inline(always)]
     fn simd_argument(self) -> Self {
-        self.by_lane(|x| if x >= 0.0 { 0.0 } else { std::f64::consts::PI })
+        self.by_lane(<f64 as SimdComplexField>::simd_argument)
     }
 
     #[inline(always)]
@@ -608,11 +618,11 @@ impl SimdComplexField for EightLanes {
         self / factor
     }
 
-    /// `f64::mul_add` lane by lane: `self·a + b` with one rounding.
+    /// `f64`'s `simd_mul_add` lane by lane: `self·a + b` with one rounding.
     #[inline(always)]
     fn simd_mul_add(self, a: Self, b: Self) -> Self {
         let (x, a, b) = (self.to_array(), a.to_array(), b.to_array());
-        Self::from(std::array::from_fn::<f64, WIDTH, _>(|k| x[k].mul_add(a[k], b[k])))
+        Self::from(std::array::from_fn::<f64, WIDTH, _>(|k| x[k].simd_mul_add(a[k], b[k])))
     }
 
     #[inline(always)]
@@ -622,7 +632,7 @@ impl SimdComplexField for EightLanes {
 
     #[inline(always)]
     fn simd_hypot(self, other: Self) -> Self {
-        self.by_lane_pair(other, f64::hypot)
+        self.by_lane_pair(other, <f64 as SimdComplexField>::simd_hypot)
     }
 
     #[inline(always)]
@@ -637,7 +647,20 @@ impl SimdComplexField for EightLanes {
 
     #[inline(always)]
     fn simd_sin_cos(self) -> (Self, Self) {
-        (self.simd_sin(), self.simd_cos())
+        let pairs = self.to_array().map(<f64 as SimdComplexField>::simd_sin_cos);
+        (Self::from(pairs.map(|pair| pair.0)), Self::from(pairs.map(|pair| pair.1)))
+    }
+
+    /// `f64`'s `simd_to_exp` lane by lane: each lane's modulus and its sign (1 for ±0).
+    #[inline(always)]
+    fn simd_to_exp(self) -> (Self, Self) {
+        let pairs = self.to_array().map(<f64 as SimdComplexField>::simd_to_exp);
+        (Self::from(pairs.map(|pair| pair.0)), Self::from(pairs.map(|pair| pair.1)))
+    }
+
+    #[inline(always)]
+    fn simd_to_polar(self) -> (Self, Self) {
+        (self.simd_modulus(), self.simd_argument())
     }
 
     /// The IEEE square root, lane by lane.
@@ -648,22 +671,22 @@ impl SimdComplexField for EightLanes {
 
     #[inline(always)]
     fn simd_log(self, base: Self) -> Self {
-        self.by_lane_pair(base, f64::log)
+        self.by_lane_pair(base, <f64 as SimdComplexField>::simd_log)
     }
 
     #[inline(always)]
     fn simd_powi(self, n: i32) -> Self {
-        self.by_lane(|x| x.powi(n))
+        self.by_lane(|x| x.simd_powi(n))
     }
 
     #[inline(always)]
     fn simd_powf(self, n: Self) -> Self {
-        self.by_lane_pair(n, f64::powf)
+        self.by_lane_pair(n, <f64 as SimdComplexField>::simd_powf)
     }
 
     #[inline(always)]
     fn simd_powc(self, n: Self) -> Self {
-        self.by_lane_pair(n, f64::powf)
+        self.by_lane_pair(n, <f64 as SimdComplexField>::simd_powc)
     }
 
     #[inline(always)]
@@ -677,31 +700,9 @@ impl SimdComplexField for EightLanes {
     }
 
     by_lane_functions!(
-        simd_floor => f64::floor,
-        simd_ceil => f64::ceil,
-        simd_round => f64::round,
-        simd_trunc => f64::trunc,
-        simd_fract => f64::fract,
-        simd_sin => f64::sin,
-        simd_cos => f64::cos,
-        simd_tan => f64::tan,
-        simd_asin => f64::asin,
-        simd_acos => f64::acos,
-        simd_atan => f64::atan,
-        simd_sinh => f64::sinh,
-        simd_cosh => f64::cosh,
-        simd_tanh => f64::tanh,
-        simd_asinh => f64::asinh,
-        simd_acosh => f64::acosh,
-        simd_atanh => f64::atanh,
-        simd_log2 => f64::log2,
-        simd_log10 => f64::log10,
-        simd_ln => f64::ln,
-        simd_ln_1p => f64::ln_1p,
-        simd_exp => f64::exp,
-        simd_exp2 => f64::exp2,
-        simd_exp_m1 => f64::exp_m1,
-        simd_cbrt => f64::cbrt,
+        simd_signum, simd_floor, simd_ceil, simd_round, simd_trunc, simd_fract, simd_sin, simd_cos, simd_tan, simd_asin, simd_acos,
+        simd_atan, simd_sinh, simd_cosh, simd_tanh, simd_asinh, simd_acosh, simd_atanh, simd_sinc, simd_sinhc, simd_cosc, simd_coshc,
+        simd_log2, simd_log10, simd_ln, simd_ln_1p, simd_exp, simd_exp2, simd_exp_m1, simd_cbrt,
     );
 }
 
@@ -754,17 +755,65 @@ mod tests {
             lanes_agree(x.simd_sqrt(), |k| a[k].sqrt());
             lanes_agree(SimdComplexField::simd_abs(x), |k| a[k].abs());
             lanes_agree(x.simd_recip(), |k| 1.0 / a[k]);
-            lanes_agree(x.simd_mul_add(y, x), |k| a[k].mul_add(b[k], a[k]));
-            lanes_agree(x.simd_atan2(y), |k| a[k].atan2(b[k]));
-            lanes_agree(x.simd_sin(), |k| a[k].sin());
-            lanes_agree(x.simd_max(y), |k| a[k].max(b[k]));
-            lanes_agree(x.simd_copysign(y), |k| a[k].copysign(b[k]));
             let mut z = x;
             z += y;
             z *= y;
             z -= x;
             z /= y;
             lanes_agree(z, |k| ((a[k] + b[k]) * b[k] - a[k]) / b[k]);
+        }
+    }
+
+    /// `(name, the method on eight lanes, the same method on f64)` for methods of one number.
+    macro_rules! unary {
+        ($trait:ident: $($method:ident),*) => {
+            vec![$((stringify!($method), <EightLanes as $trait>::$method as fn(EightLanes) -> EightLanes, <f64 as $trait>::$method as fn(f64) -> f64)),*]
+        };
+    }
+
+    /// The same for methods of two numbers.
+    macro_rules! binary {
+        ($trait:ident: $($method:ident),*) => {
+            vec![$((stringify!($method), <EightLanes as $trait>::$method as fn(EightLanes, EightLanes) -> EightLanes, <f64 as $trait>::$method as fn(f64, f64) -> f64)),*]
+        };
+    }
+
+    #[test]
+    fn every_other_function_is_the_f64_method_lane_by_lane_to_the_bit() {
+        let mut one = unary!(SimdComplexField: simd_signum, simd_floor, simd_ceil, simd_round, simd_trunc, simd_fract, simd_sin, simd_cos,
+            simd_tan, simd_asin, simd_acos, simd_atan, simd_sinh, simd_cosh, simd_tanh, simd_asinh, simd_acosh, simd_atanh, simd_sinc,
+            simd_sinhc, simd_cosc, simd_coshc, simd_log2, simd_log10, simd_ln, simd_ln_1p, simd_exp, simd_exp2, simd_exp_m1, simd_cbrt,
+            simd_sqrt, simd_recip, simd_abs, simd_modulus, simd_modulus_squared, simd_argument, simd_norm1, simd_conjugate, simd_real,
+            simd_imaginary);
+        one.push(("SimdSigned::simd_signum", |x| SimdSigned::simd_signum(&x), |x| SimdSigned::simd_signum(&x)));
+        one.push(("SimdSigned::simd_abs", |x| SimdSigned::simd_abs(&x), |x| SimdSigned::simd_abs(&x)));
+        one.push(("simd_powi", |x| x.simd_powi(3), |x| x.simd_powi(3)));
+        one.push(("simd_to_exp's modulus", |x| x.simd_to_exp().0, |x| x.simd_to_exp().0));
+        one.push(("simd_to_exp's sign", |x| x.simd_to_exp().1, |x| x.simd_to_exp().1));
+        one.push(("simd_sin_cos's sine", |x| x.simd_sin_cos().0, |x| x.simd_sin_cos().0));
+        one.push(("simd_sin_cos's cosine", |x| x.simd_sin_cos().1, |x| x.simd_sin_cos().1));
+        let mut two = binary!(SimdPartialOrd: simd_max, simd_min);
+        two.extend(binary!(SimdRealField: simd_atan2, simd_copysign));
+        two.extend(binary!(SimdComplexField: simd_hypot, simd_log, simd_powf, simd_powc, simd_scale, simd_unscale));
+        two.push(("simd_abs_sub", |x, y| x.simd_abs_sub(&y), |x, y| x.simd_abs_sub(&y)));
+        two.push(("simd_mul_add", |x, y| x.simd_mul_add(y, x), |x, y| x.simd_mul_add(y, x)));
+        two.push(("simd_clamp", |x, y| x.simd_clamp(y, y + EightLanes::one()), |x, y| x.simd_clamp(y, y + 1.0)));
+        for (a, b) in groups(0).into_iter().zip(groups(3)) {
+            let (x, y) = (EightLanes::from(a), EightLanes::from(b));
+            for (name, on_lanes, on_f64) in &one {
+                for (k, lane) in on_lanes(x).to_array().into_iter().enumerate() {
+                    assert!(same(lane, on_f64(a[k])), "{name} of {:e}: {lane:e} against {:e}", a[k], on_f64(a[k]));
+                }
+            }
+            for (name, on_lanes, on_f64) in &two {
+                for (k, lane) in on_lanes(x, y).to_array().into_iter().enumerate() {
+                    assert!(same(lane, on_f64(a[k], b[k])), "{name} of {:e}, {:e}: {lane:e} against {:e}", a[k], b[k], on_f64(a[k], b[k]));
+                }
+            }
+            let (positive, negative) = (x.is_simd_positive().to_array(), x.is_simd_negative().to_array());
+            for k in 0..WIDTH {
+                assert_eq!((positive[k], negative[k]), (a[k].is_simd_positive(), a[k].is_simd_negative()), "the signs of {:e}", a[k]);
+            }
         }
     }
 
@@ -800,8 +849,12 @@ mod tests {
         x.replace(5, -1.0);
         assert_eq!(x.to_array(), [0.0, 1.0, 2.0, 3.0, 4.0, -1.0, 6.0, 7.0]);
         assert_eq!(x.simd_horizontal_sum(), 22.0);
+        assert_eq!(x.simd_horizontal_product(), 0.0);
         assert_eq!(x.simd_horizontal_max(), 7.0);
         assert_eq!(x.simd_horizontal_min(), -1.0);
+        assert!(EightLanes::splat(f64::NAN).simd_horizontal_max().is_nan() && EightLanes::splat(f64::NAN).simd_horizontal_min().is_nan());
+        assert!(EightLanes::zero().is_zero() && EightLanes::splat(-0.0).is_zero() && !x.is_zero());
+        assert!(x == x && x != EightLanes::splat(f64::NAN) && EightLanes::splat(f64::NAN) != EightLanes::splat(f64::NAN));
         let mut mask = EightLaneMask::splat(false);
         mask.replace(2, true);
         assert_eq!(mask.bitmask(), 0b100);

@@ -6,8 +6,8 @@
 /// they are added; no comparison per value.
 ///
 /// The products are summed in four partial sums (the compiler vectorises them), not one chain:
-/// a floating-point sum is not reassociated by the compiler, so one chain of 36 dependent
-/// additions took some 30 ns, a tenth of a batched state's solve on an AVX-512 build.
+/// the compiler does not reassociate a floating-point sum, so one chain of a result's 36 numbers
+/// is 36 dependent additions, over 100 cycles of their latency, where four chains are a quarter.
 pub fn all_finite(values: &[f64]) -> bool {
     let mut sums = [0.0; 4];
     let mut quads = values.chunks_exact(4);

@@ -34,18 +34,33 @@ pub const LANES: usize = 8;
 /// Four `f64` lanes (eight on a build for AVX-512).
 #[cfg(not(any(target_feature = "avx512f", feature = "eight-lanes")))]
 pub type Lanes = WideF64x4;
-/// Eight `f64` lanes, one AVX-512 register (four on a build without AVX-512).
+/// Eight `f64` lanes: one AVX-512 register, or two halves of four on a build without AVX-512
+/// that asks for the `eight-lanes` feature.
 #[cfg(any(target_feature = "avx512f", feature = "eight-lanes"))]
 pub type Lanes = super::eight_lanes::EightLanes;
 
+/// The lanes whose lane k is `lane(k)`, each number formed on its own and put in its place in a
+/// register. Gathering them into an array in memory first and loading that as one vector (as
+/// `Lanes::from(array.map(...))` compiles) makes the wide load wait until the narrow stores
+/// before it have left the store buffer: measured on the AVX-512 build, that wait was the hot
+/// spot of gathering each state's numbers into lanes.
+#[inline(always)]
+pub fn gathered(lane: impl Fn(usize) -> f64) -> Lanes {
+    #[cfg(not(any(target_feature = "avx512f", feature = "eight-lanes")))]
+    let lanes = [lane(0), lane(1), lane(2), lane(3)];
+    #[cfg(any(target_feature = "avx512f", feature = "eight-lanes"))]
+    let lanes = [lane(0), lane(1), lane(2), lane(3), lane(4), lane(5), lane(6), lane(7)];
+    Lanes::from(lanes)
+}
+
 /// `f` of each lane's value, `f64`'s own function lane by lane.
 pub fn by_lane(x: Lanes, f: impl Fn(f64) -> f64) -> Lanes {
-    Lanes::from(std::array::from_fn::<f64, LANES, _>(|k| f(x.extract(k))))
+    gathered(|k| f(x.extract(k)))
 }
 
 /// `f` of each lane's pair of values.
 fn by_lane_pair(y: Lanes, x: Lanes, f: impl Fn(f64, f64) -> f64) -> Lanes {
-    Lanes::from(std::array::from_fn::<f64, LANES, _>(|k| f(y.extract(k), x.extract(k))))
+    gathered(|k| f(y.extract(k), x.extract(k)))
 }
 
 /// A time jet on every lane: each lane's value with its first and second time derivatives.
@@ -69,9 +84,9 @@ impl LaneJet {
     /// The jets of `jets` side by side, `jets[k]` on lane k.
     pub fn from_jets(jets: [Jet; LANES]) -> LaneJet {
         LaneJet {
-            value: Lanes::from(jets.map(|j| j.re)),
-            rate: Lanes::from(jets.map(|j| j.v1)),
-            acceleration: Lanes::from(jets.map(|j| j.v2)),
+            value: gathered(|k| jets[k].re),
+            rate: gathered(|k| jets[k].v1),
+            acceleration: gathered(|k| jets[k].v2),
         }
     }
 

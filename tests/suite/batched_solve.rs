@@ -25,9 +25,14 @@ use simba::simd::{SimdValue, WideF64x4};
 /// what the batches held: (states solved, states refused, refused for a leg's stroke, batches
 /// with both, batches whose length is not a multiple of the lane count).
 fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize; 5], kinds: &mut BTreeSet<String>) -> Result<(), TestCaseError> {
+    // A buffer of results reused as `gangway solve` reuses it, holding a longer batch's at first.
+    let mut reused = Vec::new();
+    machine.solve_batch_into(&[states, states].concat(), LoadModel::Static, &mut reused);
     for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
         let batched = machine.solve_batch(states, load);
         prop_assert_eq!(batched.len(), states.len());
+        machine.solve_batch_into(states, load, &mut reused);
+        prop_assert_eq!(format!("{reused:?}"), format!("{batched:?}"), "solve_batch_into into a used buffer under {}", load.name());
         let (mut solved, mut refused) = (0, 0);
         for (k, (state, got)) in states.iter().zip(&batched).enumerate() {
             let expected = machine.solve(state, load);

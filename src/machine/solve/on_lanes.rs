@@ -15,7 +15,7 @@ use crate::machine::levelling::{levelling_angles_of_vertical, vertical_in_deck};
 use crate::machine::load_model::LoadModel;
 use crate::machine::moving_base::{top_platform_motion, top_platform_motion_at};
 use crate::machine::platform::{PlatformError, Wrench};
-use crate::math::{jet, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
+use crate::math::{gathered, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
 
 impl Machine {
     /// The results of `group`'s states on the 3UPU/UP, each [`Machine::solve`]'s to the bit; every
@@ -169,7 +169,7 @@ impl Machine {
             Ok(forces) => self.load(group[k], load, forces, &lane_of(gravity, k), &lane_of(&base.acceleration, k)),
             Err(_) => Wrench::default(),
         });
-        let side_by_side = |part: fn(&Wrench) -> Vector3<f64>| Vector3::from_fn(|i, _| Lanes::from(loads.map(|w| part(&w)[i])));
+        let side_by_side = |part: fn(&Wrench) -> Vector3<f64>| Vector3::from_fn(|i, _| gathered(|k| part(&loads[k])[i]));
         let on_lanes = Wrench { force: side_by_side(|w| w.force), moment: side_by_side(|w| w.moment) };
         (gangway, loads, on_lanes)
     }
@@ -178,6 +178,9 @@ impl Machine {
 /// The deck's position (in W, m) and orientation `R_S` (S → W) on jets, lane k that of
 /// `group[k]`'s deck, formed as [`DeckMotion`](crate::machine::DeckMotion) forms them.
 fn deck_on_lanes(group: [&State; LANES]) -> (Vector3<LaneJet>, Matrix3<LaneJet>) {
-    let coordinate = |i: usize| LaneJet::from_jets(group.map(|s| jet(s.deck.pose[i], s.deck.rate[i], s.deck.acceleration[i])));
+    let coordinate = |i: usize| {
+        let deck = |k: usize| &group[k].deck;
+        LaneJet::new(gathered(|k| deck(k).pose[i]), gathered(|k| deck(k).rate[i]), gathered(|k| deck(k).acceleration[i]))
+    };
     (Vector3::new(coordinate(0), coordinate(1), coordinate(2)), rotation_zyx(coordinate(5), coordinate(4), coordinate(3)))
 }
