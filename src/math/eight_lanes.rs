@@ -426,36 +426,18 @@ macro_rules! subset_of_lanes {
 
 subset_of_lanes!(f32, f64, u8, u16, u32, u64, usize, i8, i16, i32, i64, isize);
 
+/// IEEE comparisons lane by lane, `wide`'s own of the same name.
+macro_rules! lane_comparisons {
+    ($($name:ident),*) => {$(
+        #[inline(always)]
+        fn $name(self, other: Self) -> EightLaneMask {
+            EightLaneMask(f64x8::$name(self.0, other.0))
+        }
+    )*};
+}
+
 impl SimdPartialOrd for EightLanes {
-    #[inline(always)]
-    fn simd_gt(self, other: Self) -> EightLaneMask {
-        EightLaneMask(f64x8::simd_gt(self.0, other.0))
-    }
-
-    #[inline(always)]
-    fn simd_lt(self, other: Self) -> EightLaneMask {
-        EightLaneMask(f64x8::simd_lt(self.0, other.0))
-    }
-
-    #[inline(always)]
-    fn simd_ge(self, other: Self) -> EightLaneMask {
-        EightLaneMask(f64x8::simd_ge(self.0, other.0))
-    }
-
-    #[inline(always)]
-    fn simd_le(self, other: Self) -> EightLaneMask {
-        EightLaneMask(f64x8::simd_le(self.0, other.0))
-    }
-
-    #[inline(always)]
-    fn simd_eq(self, other: Self) -> EightLaneMask {
-        EightLaneMask(f64x8::simd_eq(self.0, other.0))
-    }
-
-    #[inline(always)]
-    fn simd_ne(self, other: Self) -> EightLaneMask {
-        EightLaneMask(f64x8::simd_ne(self.0, other.0))
-    }
+    lane_comparisons!(simd_gt, simd_lt, simd_ge, simd_le, simd_eq, simd_ne);
 
     /// `f64`'s `simd_max` lane by lane (`self` where `self >= other`, else `other`).
     #[inline(always)]
