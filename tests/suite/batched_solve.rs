@@ -19,7 +19,7 @@ use std::collections::BTreeSet;
 use nalgebra::{SVector, SimdComplexField};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
-use simba::simd::{SimdValue, WideF64x4};
+use simba::simd::WideF64x4;
 
 /// What the batch gave against what the scalar solve gives, for every state and load model, and
 /// what the batches held: (states solved, states refused, refused for a leg's stroke, batches
