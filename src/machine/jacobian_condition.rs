@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, SimdValue};
 
-use crate::math::{Lanes, Value, LANES};
+use crate::math::{lane_values, Lanes, Value, LANES};
 
 /// Largest accepted condition number (2-norm) of the actuator Jacobian (docs/model.md), for
 /// either platform kind.
@@ -38,12 +38,12 @@ fn all_entries_finite<const N: usize>(m: &nalgebra::SMatrix<f64, N, N>) -> bool 
 /// limit). A lane marked in `skipped` is refused as singular without a look at its numbers.
 pub fn checked_inverse_on_lanes(jacobian: &Matrix3<Lanes>, skipped: [bool; LANES]) -> (Matrix3<Lanes>, [Result<(), f64>; LANES]) {
     let (inverse, determinant) = inverse_of_three(jacobian);
-    let estimate = jacobian.norm() * inverse.norm();
+    let (estimate, determinant) = (lane_values(jacobian.norm() * inverse.norm()), lane_values(determinant));
     let decisions = std::array::from_fn(|k| {
-        let estimate = estimate.extract(k);
+        let estimate = estimate[k];
         if skipped[k] {
             Err(f64::INFINITY)
-        } else if determinant.extract(k) != 0.0 && estimate.is_finite() && estimate <= MAX_CONDITION {
+        } else if determinant[k] != 0.0 && estimate.is_finite() && estimate <= MAX_CONDITION {
             Ok(())
         } else {
             checked_inverse(&jacobian.map(|x| x.extract(k))).map(|_| ())

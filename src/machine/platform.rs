@@ -12,9 +12,8 @@
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
-use nalgebra::SimdValue;
 
-use crate::math::{acceleration_of, constant, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, Number, TimeJet, Trajectory, Value, LANES};
+use crate::math::{acceleration_of, constant, lane_values, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, Number, TimeJet, Trajectory, Value, LANES};
 use super::jacobian_condition::{checked_inverse, checked_inverse_on_lanes, refined_solution};
 pub use super::jacobian_condition::MAX_CONDITION;
 use super::parameters::Parameters;
@@ -245,10 +244,10 @@ impl PlatformGeometry {
         let axes: [Vector3<Lanes>; 3] = std::array::from_fn(|i| value_of(&moving.axes[i]));
         let (jacobian, generalized) = self.virtual_work(p, &r, &lengths, &axes, &wrenches, load);
         let (inverse, accepted) = checked_inverse_on_lanes(&jacobian, skipped);
-        let solution = refined_solution(&jacobian, &inverse, &generalized);
+        let solution = refined_solution(&jacobian, &inverse, &generalized).map(lane_values);
         std::array::from_fn(|k| {
             accepted[k].map_err(|condition| PlatformError::SingularJacobian { condition })?;
-            Ok(std::array::from_fn(|i| solution[i].extract(k)))
+            Ok(std::array::from_fn(|i| solution[i][k]))
         })
     }
 

@@ -53,6 +53,23 @@ pub fn gathered(lane: impl Fn(usize) -> f64) -> Lanes {
     Lanes::from(lanes)
 }
 
+/// Each lane's number of `x`, stored once, to be indexed lane by lane. Extracting lane k on its
+/// own stores the whole vector again for each lane it gives (and an array of vectors mapped to
+/// one lane copies the whole array first): measured on the AVX-512 build, those copies of the
+/// legs' lengths were the hot spot of assembling each state's forces.
+#[inline(always)]
+pub fn lane_values(x: Lanes) -> [f64; LANES] {
+    x.into()
+}
+
+/// Lane `k` of each of `parts` (each part's numbers lane by lane, as [`lane_values`] or
+/// [`LaneJet::jets`] give them), read in place: `parts.map(|part| part[k])` would copy all of
+/// `parts` first, for every lane.
+#[inline(always)]
+pub fn on_lane<T: Copy, const N: usize>(parts: &[[T; LANES]; N], k: usize) -> [T; N] {
+    std::array::from_fn(|i| parts[i][k])
+}
+
 /// `f` of each lane's value, `f64`'s own function lane by lane.
 pub fn by_lane(x: Lanes, f: impl Fn(f64) -> f64) -> Lanes {
     gathered(|k| f(x.extract(k)))
@@ -93,6 +110,12 @@ impl LaneJet {
     /// The jet on lane `k`.
     pub fn lane(&self, k: usize) -> Jet {
         jet(self.value.extract(k), self.rate.extract(k), self.acceleration.extract(k))
+    }
+
+    /// The jet of every lane, lane k at k ([`lane_values`] of each part).
+    pub fn jets(&self) -> [Jet; LANES] {
+        let (value, rate, acceleration) = (lane_values(self.value), lane_values(self.rate), lane_values(self.acceleration));
+        std::array::from_fn(|k| jet(value[k], rate[k], acceleration[k]))
     }
 
     /// The chain rule of a function whose value and first two derivatives at `self.value` are

@@ -14,9 +14,9 @@ mod sine_cosine;
 mod value;
 
 pub use eight_lanes::{EightLaneMask, EightLanes};
-pub use finite::all_finite;
+pub use finite::{all_finite, finite_on_lanes, lanes_where};
 pub use frame_motion::{spin_in_fixed_frame, twist_in_own_frame, FrameMotion};
-pub use lanes::{by_lane, gathered, LaneJet, Lanes, LANES};
+pub use lanes::{by_lane, gathered, lane_values, on_lane, LaneJet, Lanes, LANES};
 pub use number::{Differentiated, Number};
 pub use value::{constant, Value};
 pub use jet::{acceleration, acceleration_of, jet, rate, rate_of, value_of, Jet, TimeJet, Timed, Trajectory};

@@ -6,7 +6,8 @@
 //! and arc sines (each lane by `f64`'s own call), the hexapod's 6×6 solve and the assembly of
 //! each state's [`Forces`] run lane by lane.
 
-use nalgebra::{Matrix3, SimdValue, Vector3};
+use nalgebra::{Matrix3, SimdPartialOrd, SimdValue, Vector3};
+use num_traits::Zero;
 
 use super::{gravity_in_deck, Forces, Machine, PlatformCommand, PlatformForces, SolveError, State, HEXAPOD_COORDINATES, THREE_LEG_COORDINATES};
 use crate::machine::gangway_dynamics::GangwayForces;
@@ -15,7 +16,7 @@ use crate::machine::levelling::{levelling_angles_of_vertical, vertical_in_deck};
 use crate::machine::load_model::LoadModel;
 use crate::machine::moving_base::{top_platform_motion, top_platform_motion_at};
 use crate::machine::platform::{PlatformError, Wrench};
-use crate::math::{gathered, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
+use crate::math::{finite_on_lanes, gathered, lane_values, lanes_where, on_lane, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
 
 impl Machine {
     /// The results of `group`'s states on the 3UPU/UP, each [`Machine::solve`]'s to the bit; every
@@ -30,20 +31,25 @@ impl Machine {
         // lane computes at rest meanwhile.
         let vertical = vertical_in_deck(&deck_rotation);
         let (a_level, b_level) = levelling_angles_of_vertical(&vertical);
+        let (a_level, b_level) = (a_level.jets(), b_level.jets());
         let of_lane: [[Jet; 3]; LANES] = std::array::from_fn(|k| match group[k].platform {
-            PlatformCommand::Level { h } => [h.jet(), a_level.lane(k), b_level.lane(k)],
+            PlatformCommand::Level { h } => [h.jet(), a_level[k], b_level[k]],
             PlatformCommand::Commanded { h, a, b } => [h.jet(), a.jet(), b.jet()],
             PlatformCommand::CommandedPose { .. } | PlatformCommand::Hold => [Jet::from(p.h0), Jet::from(0.0), Jet::from(0.0)],
         });
         let x: [LaneJet; 3] = std::array::from_fn(|i| LaneJet::from_jets(of_lane.map(|lane| lane[i])));
         let pose = self.geometry.poses(p, x);
+        let (upright, lengths, rates) = (lane_values(vertical.z.value), pose.lengths.map(|l| lane_values(l.value)), pose.lengths.map(|l| lane_values(l.rate())));
 
         // Each lane's refusal so far, in the scalar solve's order: a command of the other kind,
         // the deck tilted too far to level, a coordinate not finite, a leg outside its stroke.
+        let passed = self.passed_before_gangway(&vertical, &x, &pose.lengths);
         let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
             let state = group[k];
-            self.not_on_three_legs(&state.platform)
-                .or_else(|| self.refusal_before_gangway(state, &vertical, k, &of_lane[k], &THREE_LEG_COORDINATES, &pose.lengths))
+            self.not_on_three_legs(&state.platform).or_else(|| match passed[k] {
+                true => None,
+                false => self.refusal_before_gangway(state, upright[k], &of_lane[k], &THREE_LEG_COORDINATES, on_lane(&lengths, k)),
+            })
         });
 
         // The deck's own motion and gravity in S; the top platform's in T.
@@ -57,9 +63,7 @@ impl Machine {
 
         for k in 0..LANES {
             result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
-                let lengths = pose.lengths.map(|l| l.value.extract(k));
-                let rates = pose.lengths.map(|l| l.rate().extract(k));
-                PlatformForces::three_legs(leg_forces, lengths, rates, of_lane[k].map(|c| c.re))
+                PlatformForces::three_legs(leg_forces, on_lane(&lengths, k), on_lane(&rates, k), of_lane[k].map(|c| c.re))
             }));
         }
     }
@@ -76,22 +80,29 @@ impl Machine {
         // asks for them.
         let vertical = vertical_in_deck(&deck_rotation);
         let any = |f: fn(&PlatformCommand) -> bool| group.iter().any(|s| f(&s.platform));
-        let levelled = any(|c| matches!(c, PlatformCommand::Level { .. })).then(|| levelling_angles_of_vertical(&vertical));
-        let held = any(|c| matches!(c, PlatformCommand::Hold)).then(|| held_coordinates(&deck_position, &deck_rotation, p.h0));
+        let levelled = any(|c| matches!(c, PlatformCommand::Level { .. })).then(|| {
+            let (a, b) = levelling_angles_of_vertical(&vertical);
+            (a.jets(), b.jets())
+        });
+        let held = any(|c| matches!(c, PlatformCommand::Hold)).then(|| held_coordinates(&deck_position, &deck_rotation, p.h0).map(|x| x.jets()));
         let zero = Jet::from(0.0);
         let of_lane: [[Jet; 6]; LANES] = std::array::from_fn(|k| match (group[k].platform, &levelled, &held) {
-            (PlatformCommand::Level { h }, Some((a, b)), _) => [zero, zero, h.jet(), a.lane(k), b.lane(k), zero],
+            (PlatformCommand::Level { h }, Some((a, b)), _) => [zero, zero, h.jet(), a[k], b[k], zero],
             (PlatformCommand::Commanded { h, a, b }, _, _) => [zero, zero, h.jet(), a.jet(), b.jet(), zero],
             (PlatformCommand::CommandedPose { tx, ty, h, a, b, c }, _, _) => [tx.jet(), ty.jet(), h.jet(), a.jet(), b.jet(), c.jet()],
-            (PlatformCommand::Hold, _, Some(held)) => held.map(|x| x.lane(k)),
+            (PlatformCommand::Hold, _, Some(held)) => on_lane(held, k),
             _ => unreachable!("levelled and held formed for every lane that asks"),
         });
         let x: [LaneJet; 6] = std::array::from_fn(|i| LaneJet::from_jets(of_lane.map(|lane| lane[i])));
         let pose = self.hexapod.poses(p, x);
+        let (upright, lengths, rates) = (lane_values(vertical.z.value), pose.lengths.map(|l| lane_values(l.value)), pose.lengths.map(|l| lane_values(l.rate())));
 
         // Each lane's refusal so far, in the scalar solve's order.
-        let refused: [Option<SolveError>; LANES] =
-            std::array::from_fn(|k| self.refusal_before_gangway(group[k], &vertical, k, &of_lane[k], &HEXAPOD_COORDINATES, &pose.lengths));
+        let passed = self.passed_before_gangway(&vertical, &x, &pose.lengths);
+        let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| match passed[k] {
+            true => None,
+            false => self.refusal_before_gangway(group[k], upright[k], &of_lane[k], &HEXAPOD_COORDINATES, on_lane(&lengths, k)),
+        });
 
         let deck = twist_in_own_frame(&deck_position, &deck_rotation);
         let gravity_in_deck = gravity_in_deck(p, &deck_rotation);
@@ -103,31 +114,42 @@ impl Machine {
 
         for k in 0..LANES {
             result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
-                let lengths = pose.lengths.map(|l| l.value.extract(k));
-                let rates = pose.lengths.map(|l| l.rate().extract(k));
-                PlatformForces::six_legs(leg_forces, lengths, rates, of_lane[k].map(|c| c.re))
+                PlatformForces::six_legs(leg_forces, on_lane(&lengths, k), on_lane(&rates, k), of_lane[k].map(|c| c.re))
             }));
         }
     }
 
-    /// Lane `k`'s refusal before its gangway, in the scalar solve's order: the deck tilted too far
-    /// to level (`vertical`, the world's vertical in S on lanes), a coordinate not finite (the
-    /// lane's `coordinates`, named by `names`), a leg outside its stroke (`lengths` on lanes, m).
+    /// The lanes that pass every check of [`Machine::refusal_before_gangway`], found in a few
+    /// vector operations for the whole group: the world's vertical above the deck's plane
+    /// (`vertical` in S), every coordinate's value, rate and acceleration finite (`x`), every leg
+    /// within its stroke (`lengths`, m). A lane that does not pass them all is checked by
+    /// `refusal_before_gangway`, which names its refusal (or finds none: a commanded platform on
+    /// a deck rolled past levelling is not refused).
+    fn passed_before_gangway<const C: usize, const N: usize>(&self, vertical: &Vector3<LaneJet>, x: &[LaneJet; C], lengths: &[LaneJet; N]) -> [bool; LANES] {
+        let p = &self.parameters;
+        let finite = finite_on_lanes(x.map(|c| [c.value, c.rate, c.acceleration]).as_flattened());
+        let (min, max) = (Lanes::splat(p.leg_min), Lanes::splat(p.leg_max));
+        let within = lengths.iter().fold(vertical.z.value.simd_gt(Lanes::zero()), |within, l| within & l.value.simd_ge(min) & l.value.simd_le(max));
+        let within = lanes_where(within);
+        std::array::from_fn(|k| finite[k] && within[k])
+    }
+
+    /// A lane's refusal before its gangway, in the scalar solve's order: the deck tilted too far
+    /// to level (`upright`, the z component in S of the world's vertical), a coordinate not
+    /// finite (the lane's `coordinates`, named by `names`), a leg outside its stroke (the lane's
+    /// leg `lengths`, m).
     fn refusal_before_gangway<const N: usize>(
         &self,
         state: &State,
-        vertical: &Vector3<LaneJet>,
-        k: usize,
+        upright: f64,
         coordinates: &[Jet],
         names: &[[&'static str; 3]],
-        lengths: &[LaneJet; N],
+        lengths: [f64; N],
     ) -> Option<SolveError> {
-        if matches!(state.platform, PlatformCommand::Level { .. }) && vertical.z.value.extract(k) <= 0.0 {
+        if matches!(state.platform, PlatformCommand::Level { .. }) && upright <= 0.0 {
             return Some(SolveError::DeckInverted);
         }
-        Self::check_coordinates(state, coordinates, names)
-            .err()
-            .or_else(|| Self::check_strokes(&self.parameters, lengths.iter().map(|l| l.value.extract(k))).err())
+        Self::check_coordinates(state, coordinates, names).err().or_else(|| Self::check_strokes(&self.parameters, lengths.into_iter()).err())
     }
 
     /// A lane's result: its refusal before the gangway, else its gangway's error, else its leg
@@ -164,9 +186,10 @@ impl Machine {
     ) -> ([Result<GangwayForces, SolveError>; LANES], [Wrench; LANES], Wrench<Lanes>) {
         let gangway = self.dynamics.forces_on_moving_lanes(group.map(|s| &s.gangway), base, gravity);
         let gangway = std::array::from_fn::<_, LANES, _>(|k| Self::gangway_forces(group[k], gangway[k]));
-        let lane_of = |v: &Vector3<Lanes>, k: usize| v.map(|x| x.extract(k));
+        let (gravity, acceleration) = (gravity.map(lane_values), base.acceleration.map(lane_values));
+        let lane_of = |v: &Vector3<[f64; LANES]>, k: usize| v.map(|x| x[k]);
         let loads: [Wrench; LANES] = std::array::from_fn(|k| match &gangway[k] {
-            Ok(forces) => self.load(group[k], load, forces, &lane_of(gravity, k), &lane_of(&base.acceleration, k)),
+            Ok(forces) => self.load(group[k], load, forces, &lane_of(&gravity, k), &lane_of(&acceleration, k)),
             Err(_) => Wrench::default(),
         });
         let side_by_side = |part: fn(&Wrench) -> Vector3<f64>| Vector3::from_fn(|i, _| gathered(|k| part(&loads[k])[i]));
