@@ -22,6 +22,33 @@ use std::io::{self, BufRead};
 
 use csv_core::ReadRecordResult;
 
+/// Reads up to and including the next line feed (or to the end of the input) onto `line`:
+/// `BufRead::read_until(b'\n', line)`, with each buffer's line feed found by the memchr crate
+/// (many bytes a step, by the processor's widest vectors) where the standard library's searches
+/// a word at a time (470 instructions a row of `gangway solve`'s states, 2.5 % of its count). A
+/// read interrupted by a signal is retried; an error comes after the bytes read before it, which
+/// stay on `line`. The number of bytes read, 0 at the end of the input.
+fn read_line(input: &mut impl BufRead, line: &mut Vec<u8>) -> io::Result<usize> {
+    let mut read = 0;
+    loop {
+        let available = match input.fill_buf() {
+            Ok(available) => available,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e),
+        };
+        let (used, ended) = match memchr::memchr(b'\n', available) {
+            Some(end) => (end + 1, true),
+            None => (available.len(), available.is_empty()),
+        };
+        line.extend_from_slice(&available[..used]);
+        input.consume(used);
+        read += used;
+        if ended {
+            return Ok(read);
+        }
+    }
+}
+
 /// A UTF-8 byte order mark.
 const BYTE_ORDER_MARK: &[u8] = b"\xEF\xBB\xBF";
 
@@ -170,7 +197,7 @@ impl<R: BufRead> CsvRecords<R> {
     fn next_line(&mut self) -> io::Result<bool> {
         self.line.clear();
         self.used = 0;
-        if self.input.read_until(b'\n', &mut self.line)? == 0 {
+        if read_line(&mut self.input, &mut self.line)? == 0 {
             return Ok(false);
         }
         self.line_number += 1;
@@ -314,6 +341,64 @@ mod tests {
         assert_eq!(records.read().unwrap_err().to_string(), "the disk is gone");
         assert_eq!(records.len(), 0, "no record is left to read after the error");
         assert!(!records.read().unwrap());
+    }
+
+    /// A reader that hands out its text in pieces of the given lengths in turn, failing with
+    /// `Interrupted` before every third piece, then with an error of its own at the end when
+    /// `fails`.
+    struct Pieces {
+        text: Vec<u8>,
+        lengths: Vec<usize>,
+        reads: usize,
+        fails: bool,
+    }
+
+    impl io::Read for Pieces {
+        fn read(&mut self, buffer: &mut [u8]) -> io::Result<usize> {
+            self.reads += 1;
+            if self.reads % 3 == 0 {
+                return Err(io::ErrorKind::Interrupted.into());
+            }
+            if self.text.is_empty() {
+                return match std::mem::take(&mut self.fails) {
+                    true => Err(io::Error::other("the disk is gone")),
+                    false => Ok(0),
+                };
+            }
+            let length = self.lengths[self.reads % self.lengths.len()].min(self.text.len()).min(buffer.len());
+            buffer[..length].copy_from_slice(&self.text[..length]);
+            self.text.drain(..length);
+            Ok(length)
+        }
+    }
+
+    #[test]
+    fn lines_are_read_as_read_until_reads_them() {
+        // Lines with and without a last line feed, empty lines, lines longer than the buffer,
+        // delivered in pieces of every size with interruptions, with and without a final error:
+        // the same lines, counts and error as `BufRead::read_until`.
+        let texts: [&[u8]; 5] = [b"", b"\n", b"t,x\n1,2\n\n3,4", b"a\r\nbb\n\n\nccc\n", &[b'x'; 100]];
+        for text in texts {
+            for lengths in [vec![1], vec![2, 5], vec![7, 1, 3], vec![64]] {
+                for fails in [false, true] {
+                    for capacity in [1, 4, 1000] {
+                        let pieces = || Pieces { text: text.to_vec(), lengths: lengths.clone(), reads: 0, fails };
+                        let (mut ours, mut theirs) = (io::BufReader::with_capacity(capacity, pieces()), io::BufReader::with_capacity(capacity, pieces()));
+                        loop {
+                            let (mut our_line, mut their_line) = (Vec::new(), Vec::new());
+                            let (our_read, their_read) = (read_line(&mut ours, &mut our_line), theirs.read_until(b'\n', &mut their_line));
+                            assert_eq!(our_line, their_line);
+                            match (our_read, their_read) {
+                                (Ok(a), Ok(b)) if a == b && a > 0 => {}
+                                (Ok(0), Ok(0)) => break,
+                                (Err(a), Err(b)) if a.to_string() == b.to_string() => break,
+                                (a, b) => panic!("{a:?} against {b:?} on {text:?} in pieces of {lengths:?}"),
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
