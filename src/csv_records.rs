@@ -25,7 +25,8 @@ use csv_core::ReadRecordResult;
 /// Reads up to and including the next line feed (or to the end of the input) onto `line`:
 /// `BufRead::read_until(b'\n', line)`, with each buffer's line feed found by the memchr crate
 /// (many bytes a step, by the processor's widest vectors) where the standard library's searches
-/// a word at a time (470 instructions a row of `gangway solve`'s states, 2.5 % of its count). A
+/// a word at a time: that search was 470 instructions a row of `gangway solve`'s states, and
+/// the whole run is now about 300 a row (1.6 %) fewer. A
 /// read interrupted by a signal is retried; an error comes after the bytes read before it, which
 /// stay on `line`. The number of bytes read, 0 at the end of the input.
 fn read_line(input: &mut impl BufRead, line: &mut Vec<u8>) -> io::Result<usize> {

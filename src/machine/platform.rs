@@ -12,7 +12,6 @@
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
-
 use crate::math::{acceleration_of, constant, lane_values, rate_of, rotation_xy, spin_in_fixed_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, Number, TimeJet, Trajectory, Value, LANES};
 use super::jacobian_condition::{checked_inverse, checked_inverse_on_lanes, refined_solution};
 pub use super::jacobian_condition::MAX_CONDITION;

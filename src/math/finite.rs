@@ -35,11 +35,11 @@ pub fn finite_on_lanes(values: &[Lanes]) -> [bool; LANES] {
     for (k, x) in values.iter().enumerate() {
         sums[k % 4] += *x * zero;
     }
-    lanes_where(((sums[0] + sums[1]) + (sums[2] + sums[3])).simd_eq(zero))
+    lanes_of_mask(((sums[0] + sums[1]) + (sums[2] + sums[3])).simd_eq(zero))
 }
 
-/// Each lane's value of `mask`, lane k at k.
-pub fn lanes_where(mask: <Lanes as SimdValue>::SimdBool) -> [bool; LANES] {
+/// Each lane's truth value in `mask` as a `bool`, lane k at index k (bit k of its bitmask).
+pub fn lanes_of_mask(mask: <Lanes as SimdValue>::SimdBool) -> [bool; LANES] {
     let bits = mask.bitmask();
     std::array::from_fn(|k| (bits >> k) & 1 == 1)
 }
@@ -50,7 +50,6 @@ mod tests {
 
     #[test]
     fn a_lane_is_finite_when_every_value_on_it_is() {
-        use nalgebra::SimdValue;
         let finite = [0.0, -0.0, 1.0, -f64::MAX, f64::MAX, f64::MIN_POSITIVE, 5e-324];
         let lanes = |x: &[f64]| -> Vec<Lanes> { x.iter().map(|&x| Lanes::splat(x)).collect() };
         assert_eq!(finite_on_lanes(&lanes(&finite)), [true; LANES]);

@@ -53,7 +53,7 @@ pub fn gathered(lane: impl Fn(usize) -> f64) -> Lanes {
     Lanes::from(lanes)
 }
 
-/// Each lane's number of `x`, stored once, to be indexed lane by lane. Extracting lane k on its
+/// The lanes of `x` as an array, lane k at index k, stored once to be indexed lane by lane. Extracting lane k on its
 /// own stores the whole vector again for each lane it gives (and an array of vectors mapped to
 /// one lane copies the whole array first): measured on the AVX-512 build, those copies of the
 /// legs' lengths were the hot spot of assembling each state's forces.
@@ -105,11 +105,6 @@ impl LaneJet {
             rate: gathered(|k| jets[k].v1),
             acceleration: gathered(|k| jets[k].v2),
         }
-    }
-
-    /// The jet on lane `k`.
-    pub fn lane(&self, k: usize) -> Jet {
-        jet(self.value.extract(k), self.rate.extract(k), self.acceleration.extract(k))
     }
 
     /// The jet of every lane, lane k at k ([`lane_values`] of each part).
@@ -350,7 +345,7 @@ mod tests {
             ];
             for (on_lanes, scalar) in unary {
                 let result = on_lanes(la);
-                assert!((0..LANES).all(|k| same(result.lane(k), scalar(a[k]))));
+                assert!((0..LANES).all(|k| same(result.jets()[k], scalar(a[k]))));
             }
             let binary: [(fn(LaneJet, LaneJet) -> LaneJet, fn(Jet, Jet) -> Jet); 5] = [
                 (|p, q| p * q, |p, q| p * q),
@@ -361,7 +356,7 @@ mod tests {
             ];
             for (on_lanes, scalar) in binary {
                 let result = on_lanes(la, lb);
-                assert!((0..LANES).all(|k| same(result.lane(k), scalar(a[k], b[k]))));
+                assert!((0..LANES).all(|k| same(result.jets()[k], scalar(a[k], b[k]))));
             }
         }
     }
@@ -378,8 +373,8 @@ mod tests {
             let m = nalgebra::Matrix3::from_fn(|i, j| entries[3 * i + j][k]);
             let v = nalgebra::Vector3::from_fn(|i, _| entries[9 + i][k]);
             let (p, d) = (m.transpose() * v, v.dot(&v));
-            assert!((0..3).all(|i| same(product[i].lane(k), p[i])));
-            assert!(same(dot.lane(k), d));
+            assert!((0..3).all(|i| same(product[i].jets()[k], p[i])));
+            assert!(same(dot.jets()[k], d));
         }
     }
 

@@ -14,7 +14,7 @@ mod sine_cosine;
 mod value;
 
 pub use eight_lanes::{EightLaneMask, EightLanes};
-pub use finite::{all_finite, finite_on_lanes, lanes_where};
+pub use finite::{all_finite, finite_on_lanes, lanes_of_mask};
 pub use frame_motion::{spin_in_fixed_frame, twist_in_own_frame, FrameMotion};
 pub use lanes::{by_lane, gathered, lane_values, on_lane, LaneJet, Lanes, LANES};
 pub use number::{Differentiated, Number};

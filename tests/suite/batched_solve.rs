@@ -62,7 +62,9 @@ fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize;
 /// rate whose square overflows the levelled angles' accelerations (a coordinate not finite from
 /// finite inputs), and holding on a deck so far out that T's position overflows (refused as not
 /// the 3UPU/UP's motion on that kind, and as a coordinate not finite on the hexapod, whose
-/// Jacobian is then not finite either).
+/// Jacobian is then not finite either). And one that is not refused for its deck: a commanded
+/// platform on the deck rolled past 90°, which the batch's quick check before the gangway does
+/// not pass, so its lane takes the scalar checks, which do not refuse it.
 fn refused_states(machine: &Machine, good: &State) -> Vec<State> {
     let p = machine.parameters();
     let level = PlatformCommand::Level { h: Trajectory::at_rest(p.h0) };
@@ -72,6 +74,10 @@ fn refused_states(machine: &Machine, good: &State) -> Vec<State> {
     states.push(s);
     let mut s = *good;
     s.platform = level;
+    s.deck.pose[3] = 2.0;
+    states.push(s);
+    let mut s = *good;
+    s.platform = PlatformCommand::Commanded { h: Trajectory::at_rest(p.h0), a: Trajectory::at_rest(0.0), b: Trajectory::at_rest(0.0) };
     s.deck.pose[3] = 2.0;
     states.push(s);
     let mut s = *good;

@@ -665,6 +665,8 @@ impl Machine {
     /// `result` when every number in it is finite, else the first that is not, with the state's
     /// largest input.
     fn finite(state: &State, result: Forces) -> Result<Forces, SolveError> {
+        // The fast path inlined here, where the numbers are at hand (`first_non_finite` repeats
+        // it, out of line, for its other callers).
         if result.all_finite() {
             return Ok(result);
         }

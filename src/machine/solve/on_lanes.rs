@@ -16,7 +16,7 @@ use crate::machine::levelling::{levelling_angles_of_vertical, vertical_in_deck};
 use crate::machine::load_model::LoadModel;
 use crate::machine::moving_base::{top_platform_motion, top_platform_motion_at};
 use crate::machine::platform::{PlatformError, Wrench};
-use crate::math::{finite_on_lanes, gathered, lane_values, lanes_where, on_lane, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
+use crate::math::{finite_on_lanes, gathered, lane_values, lanes_of_mask, on_lane, rotation_zyx, twist_in_own_frame, value_of, FrameMotion, Jet, LaneJet, Lanes, TimeJet, LANES};
 
 impl Machine {
     /// The results of `group`'s states on the 3UPU/UP, each [`Machine::solve`]'s to the bit; every
@@ -43,6 +43,8 @@ impl Machine {
 
         // Each lane's refusal so far, in the scalar solve's order: a command of the other kind,
         // the deck tilted too far to level, a coordinate not finite, a leg outside its stroke.
+        // `passed` is stricter than those checks (a commanded lane on a deck rolled past
+        // levelling does not pass it, and is not refused): it only spares the lanes it passes.
         let passed = self.passed_before_gangway(&vertical, &x, &pose.lengths);
         let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
             let state = group[k];
@@ -97,7 +99,7 @@ impl Machine {
         let pose = self.hexapod.poses(p, x);
         let (upright, lengths, rates) = (lane_values(vertical.z.value), pose.lengths.map(|l| lane_values(l.value)), pose.lengths.map(|l| lane_values(l.rate())));
 
-        // Each lane's refusal so far, in the scalar solve's order.
+        // Each lane's refusal so far, in the scalar solve's order (`passed` as above).
         let passed = self.passed_before_gangway(&vertical, &x, &pose.lengths);
         let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| match passed[k] {
             true => None,
@@ -130,7 +132,7 @@ impl Machine {
         let finite = finite_on_lanes(x.map(|c| [c.value, c.rate, c.acceleration]).as_flattened());
         let (min, max) = (Lanes::splat(p.leg_min), Lanes::splat(p.leg_max));
         let within = lengths.iter().fold(vertical.z.value.simd_gt(Lanes::zero()), |within, l| within & l.value.simd_ge(min) & l.value.simd_le(max));
-        let within = lanes_where(within);
+        let within = lanes_of_mask(within);
         std::array::from_fn(|k| finite[k] && within[k])
     }
 
@@ -206,4 +208,65 @@ fn deck_on_lanes(group: [&State; LANES]) -> (Vector3<LaneJet>, Matrix3<LaneJet>)
         LaneJet::new(gathered(|k| deck(k).pose[i]), gathered(|k| deck(k).rate[i]), gathered(|k| deck(k).acceleration[i]))
     };
     (Vector3::new(coordinate(0), coordinate(1), coordinate(2)), rotation_zyx(coordinate(5), coordinate(4), coordinate(3)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::machine::Parameters;
+
+    /// One lane's numbers for [`Machine::passed_before_gangway`]: the z component of the world's
+    /// vertical in S, the coordinates' (value, rate, acceleration) and the legs' lengths (m).
+    #[derive(Clone, Copy)]
+    struct Lane {
+        upright: f64,
+        coordinates: [[f64; 3]; 3],
+        lengths: [f64; 3],
+    }
+
+    #[test]
+    fn a_lane_passes_exactly_when_every_check_before_the_gangway_would() {
+        let machine = Machine::new(Parameters::default());
+        let p = machine.parameters.clone();
+        let after = |x: f64| f64::from_bits(x.to_bits() + 1);
+        let before = |x: f64| f64::from_bits(x.to_bits() - 1);
+        let fine = Lane { upright: 0.99, coordinates: [[0.65, 0.1, -0.2], [0.02, 0.0, 0.0], [-0.01, 0.3, 1.0]], lengths: [0.6, 0.7, 0.75] };
+        let mut cases = vec![fine];
+        for length in [p.leg_min, p.leg_max, before(p.leg_min), after(p.leg_max), f64::NAN, f64::INFINITY, 0.0] {
+            for leg in 0..3 {
+                let mut lane = fine;
+                lane.lengths[leg] = length;
+                cases.push(lane);
+            }
+        }
+        for upright in [0.0, -0.0, -1e-300, 5e-324, f64::NAN, f64::INFINITY] {
+            cases.push(Lane { upright, ..fine });
+        }
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 5e-324, f64::MAX] {
+            for (coordinate, part) in [(0, 0), (1, 1), (2, 2), (0, 2)] {
+                let mut lane = fine;
+                lane.coordinates[coordinate][part] = bad;
+                cases.push(lane);
+            }
+        }
+        // Every case on every lane, the others fine.
+        let expected = |lane: &Lane| {
+            lane.upright > 0.0
+                && lane.coordinates.as_flattened().iter().all(|x| x.is_finite())
+                && lane.lengths.iter().all(|&l| p.leg_min <= l && l <= p.leg_max)
+        };
+        for case in &cases {
+            for k in 0..LANES {
+                let lanes: [Lane; LANES] = std::array::from_fn(|j| if j == k { *case } else { fine });
+                let on_lanes = |part: &dyn Fn(&Lane) -> f64| gathered(|j| part(&lanes[j]));
+                let vertical = Vector3::new(LaneJet::from(0.0), LaneJet::from(0.0), LaneJet::new(on_lanes(&|l| l.upright), Lanes::zero(), Lanes::zero()));
+                let x: [LaneJet; 3] = std::array::from_fn(|i| {
+                    LaneJet::new(on_lanes(&|l| l.coordinates[i][0]), on_lanes(&|l| l.coordinates[i][1]), on_lanes(&|l| l.coordinates[i][2]))
+                });
+                let lengths: [LaneJet; 3] = std::array::from_fn(|i| LaneJet::new(on_lanes(&|l| l.lengths[i]), Lanes::zero(), Lanes::zero()));
+                let passed = machine.passed_before_gangway(&vertical, &x, &lengths);
+                assert_eq!(passed, lanes.each_ref().map(expected), "case {:?} on lane {k}", (case.upright, case.coordinates, case.lengths));
+            }
+        }
+    }
 }
