@@ -2,9 +2,11 @@
 //! orientation, levelling (or holding), the platform's pose and motion, the gangway's dynamics,
 //! the load and the leg forces run on lanes, through the same generic formulas as the scalar
 //! solve, so each lane's forces are the scalar solve's to the bit; the sines and cosines too
-//! (one polynomial for both, [`crate::math::sine_cosine`]). Only the checks, the arc tangents
-//! and arc sines (each lane by `f64`'s own call), the hexapod's 6×6 solve and the assembly of
-//! each state's [`Forces`] run lane by lane.
+//! (one polynomial for both, [`crate::math::sine_cosine`]). The checks before the gangway are
+//! made for the whole group on lanes, and only a lane that fails them goes through the scalar
+//! checks, which name its refusal. The other checks, the arc tangents and arc sines (each lane
+//! by `f64`'s own call), the hexapod's 6×6 solve and the assembly of each state's [`Forces`]
+//! run lane by lane.
 
 use nalgebra::{Matrix3, SimdPartialOrd, SimdValue, Vector3};
 use num_traits::Zero;
