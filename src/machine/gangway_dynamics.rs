@@ -14,7 +14,7 @@ use thiserror::Error;
 use super::parameters::GangwayParameters;
 use super::platform::Wrench;
 use crate::generated::gangway as model;
-use crate::math::{constant, gathered, sine_cosine, FrameMotion, Lanes, Trajectory, Value};
+use crate::math::{constant, gathered, lane_values, sine_cosine, FrameMotion, Lanes, Trajectory, Value};
 
 use super::moving_base::base_coordinate_rates;
 
@@ -193,9 +193,8 @@ impl GangwayDynamics {
         // The cylinder's length and lever of every lane at once (its sine and cosine, square root
         // and quotient), not lane by lane.
         let (length, lever) = self.cylinder_length_of(gathered(|k| states[k].alpha.value));
-        // Each lane's numbers out of the vectors: every vector stored once as an array, then read
-        // lane by lane (not every vector stored once for each lane it gives).
-        let (generalized, length, lever): ([[f64; LANES]; 10], [f64; LANES], [f64; LANES]) = (generalized.data.0[0].map(<[f64; LANES]>::from), length.into(), lever.into());
+        // Each lane's numbers out of the vectors, every vector stored once as an array.
+        let (generalized, length, lever) = (generalized.data.0[0].map(lane_values), lane_values(length), lane_values(lever));
         std::array::from_fn(|lane| self.forces_of(states[lane], &SVector::from_fn(|i, _| generalized[i][lane]), (length[lane], lever[lane])))
     }
 
