@@ -8,14 +8,15 @@
 //! vectors and matrices, the time jets on lanes and the generated dynamics take it as they take
 //! `WideF64x4`.
 //!
-//! Additions, subtractions, products, quotients, square roots, negation, absolute values and
-//! comparisons are IEEE operations lane by lane, so a lane's result is to the bit the `f64`
-//! result for that lane's numbers. Every other function (the transcendental ones, `hypot`,
-//! `mul_add`, `max`, `min`, `clamp`, the signs, `copysign`, `sinc` ...) applies the same trait's
-//! method for `f64` to each lane: the solve takes none of them on its hot path (its sines and
-//! cosines are [`sine_cosine`](super::sine_cosine), its arc tangents and arc sines lane by lane
-//! already), so they are there for completeness and exact, not fast. The tests below compare
-//! every operation with `f64`'s, lane by lane and bit for bit.
+//! Additions, subtractions, products, quotients, square roots, negation, absolute values,
+//! `copysign`, comparisons and (on a build with them) fused multiply-adds are IEEE operations
+//! lane by lane, so a lane's result is to the bit the `f64` result for that lane's numbers.
+//! Every other function (the transcendental ones, `hypot`, `max`, `min`, `clamp`, the signs,
+//! `sinc` ...) applies the same trait's method for `f64` to each lane: the solve takes none of
+//! them on its hot path (its sines and cosines are [`sine_cosine`](super::sine_cosine), its arc
+//! tangents and arc sines [`arc_tangent`](super::arc_tangent) and
+//! [`arc_sine`](super::arc_sine)), so they are there for completeness and exact, not fast. The
+//! tests below compare every operation with `f64`'s, lane by lane and bit for bit.
 //!
 //! On a build for AVX-512 `wide` holds the eight lanes in one register and its masks use
 //! AVX512DQ's instructions as well as AVX512F's: every processor with AVX-512 since Skylake-SP
@@ -523,7 +524,9 @@ macro_rules! lane_constants {
 impl SimdRealField for EightLanes {
     #[inline(always)]
     fn simd_copysign(self, sign: Self) -> Self {
-        self.by_lane_pair(sign, <f64 as SimdRealField>::simd_copysign)
+        // `sign`'s sign bit with `self`'s other bits, as `f64::copysign` does.
+        let sign_bit = f64x8::splat(-0.0);
+        EightLanes((sign.0 & sign_bit) | (self.0 & !sign_bit))
     }
 
     #[inline(always)]
@@ -600,9 +603,13 @@ impl SimdComplexField for EightLanes {
         self / factor
     }
 
-    /// `f64`'s `simd_mul_add` lane by lane: `self·a + b` with one rounding.
+    /// `self·a + b` with one rounding, as `f64`'s `simd_mul_add`: `wide`'s fused multiply-add
+    /// on a build that has them (on others `wide` rounds twice), else `f64`'s lane by lane.
     #[inline(always)]
     fn simd_mul_add(self, a: Self, b: Self) -> Self {
+        if cfg!(target_feature = "fma") {
+            return EightLanes(self.0.mul_add(a.0, b.0));
+        }
         let (x, a, b) = (self.to_array(), a.to_array(), b.to_array());
         Self::from(std::array::from_fn::<f64, WIDTH, _>(|k| x[k].simd_mul_add(a[k], b[k])))
     }

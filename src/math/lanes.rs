@@ -21,6 +21,7 @@ use simba::simd::WideF64x4;
 
 use super::jet::{jet, Jet, TimeJet};
 use super::number::Number;
+use super::arc_tangent::{arc_sine, arc_tangent};
 use super::sine_cosine::sine_cosine;
 
 /// How many states a batch evaluates at once: four, or eight on a build for AVX-512.
@@ -68,16 +69,6 @@ pub fn lane_values(x: Lanes) -> [f64; LANES] {
 #[inline(always)]
 pub fn on_lane<T: Copy, const N: usize>(parts: &[[T; LANES]; N], k: usize) -> [T; N] {
     std::array::from_fn(|i| parts[i][k])
-}
-
-/// `f` of each lane's value, `f64`'s own function lane by lane.
-pub fn by_lane(x: Lanes, f: impl Fn(f64) -> f64) -> Lanes {
-    gathered(|k| f(x.extract(k)))
-}
-
-/// `f` of each lane's pair of values.
-fn by_lane_pair(y: Lanes, x: Lanes, f: impl Fn(f64, f64) -> f64) -> Lanes {
-    gathered(|k| f(y.extract(k), x.extract(k)))
 }
 
 /// A time jet on every lane: each lane's value with its first and second time derivatives.
@@ -291,7 +282,7 @@ impl Number for LaneJet {
     fn atan2(self, other: LaneJet) -> LaneJet {
         // num-dual's: the quotient's arc tangent with its value `atan2` of the values (whose
         // arc tangent, replaced, is not formed).
-        (self / other).arc_tangent_with_value(by_lane_pair(self.value, other.value, f64::atan2))
+        (self / other).arc_tangent_with_value(arc_tangent(self.value, other.value))
     }
 
     fn asin(self) -> LaneJet {
@@ -299,7 +290,7 @@ impl Number for LaneJet {
         let reciprocal = Lanes::one() / (Lanes::one() - x * x);
         let f1 = reciprocal.simd_sqrt();
         let f2 = x * f1 * reciprocal;
-        self.chain_rule(by_lane(x, f64::asin), f1, f2)
+        self.chain_rule(arc_sine(x), f1, f2)
     }
 }
 
@@ -395,6 +386,27 @@ mod tests {
             for (k, &x) in angles.iter().enumerate() {
                 let (s, c) = sine_cosine(x);
                 assert_eq!((sine.extract(k).to_bits(), cosine.extract(k).to_bits()), (s.to_bits(), c.to_bits()), "{x:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_arc_tangent_and_arc_sine_of_each_lane_are_the_scalar_ones_to_the_bit() {
+        // Random points and numbers in (−3, 3), with special ones at changing places: zeros,
+        // not finite, beyond and below the range handled (which go to the C library), the arc
+        // sine's ends and beyond. Then numbers within (−0.5, 0.5), so that some groups take the
+        // arc sine's series alone and others mix it with the arc tangent's way.
+        let specials = [0.0, -0.0, f64::NAN, f64::INFINITY, -1e200, 1e-200, 1.0, -1.0, 0.5, -0.500_000_000_000_000_1, 1.5];
+        let mut random = jets(7).take(40_000).map(|j| j.re * 2.0).chain(jets(8).map(|j| j.re * 0.33));
+        let mut special = specials.iter().cycle();
+        for group in 0..40_000 {
+            let mut number = |k: usize| if (group + k) % 7 == 0 { *special.next().unwrap() } else { random.next().unwrap() };
+            let y: [f64; LANES] = std::array::from_fn(&mut number);
+            let x: [f64; LANES] = std::array::from_fn(|k| number(k + 3));
+            let (angle, sine) = (arc_tangent(Lanes::from(y), Lanes::from(x)), arc_sine(Lanes::from(y)));
+            for k in 0..LANES {
+                assert_eq!(angle.extract(k).to_bits(), arc_tangent(y[k], x[k]).to_bits(), "({:e}, {:e})", y[k], x[k]);
+                assert_eq!(sine.extract(k).to_bits(), arc_sine(y[k]).to_bits(), "asin {:e}", y[k]);
             }
         }
     }

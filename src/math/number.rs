@@ -9,6 +9,7 @@ use nalgebra::{ClosedAddAssign, ClosedMulAssign, ClosedSubAssign};
 use num_dual::{Dual2_64, Dual64, DualNum};
 use num_traits::{One, Zero};
 
+use super::arc_tangent::{arc_sine, arc_tangent};
 use super::sine_cosine::sine_cosine;
 
 /// A number the kinematics can compute with: the field operations, products and sums with
@@ -33,9 +34,9 @@ pub trait Number:
     fn sqrt(self) -> Self;
     /// `1 / self`.
     fn recip(self) -> Self;
-    /// The angle (rad) of the point `(other, self)`: `atan2(self, other)`.
+    /// The angle (rad) of the point `(other, self)`: `atan2(self, other)`, by [`arc_tangent`].
     fn atan2(self, other: Self) -> Self;
-    /// Arcsine (rad).
+    /// Arcsine (rad), by [`arc_sine`].
     fn asin(self) -> Self;
 }
 
@@ -97,16 +98,20 @@ impl<T: Differentiated> Number for T {
 
     fn atan2(self, other: T) -> T {
         // num-dual's: the arc tangent of the quotient, its value replaced by `atan2` of the
-        // values; here without the arc tangent whose value is replaced.
+        // values (here the project's); without the arc tangent whose value is replaced.
         let quotient = self / other;
         let q = quotient.value();
         let reciprocal = (1.0 + q * q).recip();
         let two = 1.0 + 1.0;
-        quotient.chain_rule(self.value().atan2(other.value()), reciprocal, -q * reciprocal * reciprocal * two)
+        quotient.chain_rule(arc_tangent(self.value(), other.value()), reciprocal, -q * reciprocal * reciprocal * two)
     }
 
     fn asin(self) -> T {
-        DualNum::asin(&self)
+        // num-dual's derivatives, operation for operation, with the project's arc sine.
+        let x = self.value();
+        let reciprocal = (1.0 - x * x).recip();
+        let f1 = reciprocal.sqrt();
+        self.chain_rule(arc_sine(x), f1, x * f1 * reciprocal)
     }
 }
 
@@ -140,17 +145,33 @@ mod tests {
     }
 
     #[test]
-    fn the_arc_tangent_of_two_dual_numbers_or_jets_is_num_duals_to_the_bit() {
+    fn the_arc_tangent_and_arc_sine_of_dual_numbers_and_jets_are_num_duals_to_the_bit() {
+        // Wherever the project's arc tangent (arc sine) equals the C library's, num-dual's own
+        // result to the bit: the derivatives are num-dual's, operation for operation.
         let jet_bits = |j: Dual2_64| (j.re.to_bits(), j.v1.to_bits(), j.v2.to_bits());
+        let dual_bits = |d: Dual64| (d.re.to_bits(), d.eps.to_bits());
+        let (mut tangents, mut sines) = (0, 0);
         for k in 0..2_000 {
             let y = (k as f64 * 0.754_877_666_246_692_7).fract() * 4.0 - 2.0;
             let x = (k as f64 * 0.569_840_290_998_053_3).fract() * 4.0 - 2.0;
-            let (y_jet, x_jet) = (Dual2_64::new(y, 0.3 - y, 1.1 * x), Dual2_64::new(x, 0.7 + y * x, -0.4));
-            assert_eq!(jet_bits(Number::atan2(y_jet, x_jet)), jet_bits(DualNum::atan2(&y_jet, x_jet)), "({y}, {x})");
-            let (y_dual, x_dual) = (Dual64::new(y, 0.3 - y), Dual64::new(x, 0.7 + y * x));
-            let (ours, theirs) = (Number::atan2(y_dual, x_dual), DualNum::atan2(&y_dual, x_dual));
-            assert_eq!((ours.re.to_bits(), ours.eps.to_bits()), (theirs.re.to_bits(), theirs.eps.to_bits()), "({y}, {x})");
-            assert_eq!(Number::atan2(y, x).to_bits(), y.atan2(x).to_bits());
+            if arc_tangent(y, x) == y.atan2(x) {
+                let (y_jet, x_jet) = (Dual2_64::new(y, 0.3 - y, 1.1 * x), Dual2_64::new(x, 0.7 + y * x, -0.4));
+                assert_eq!(jet_bits(Number::atan2(y_jet, x_jet)), jet_bits(DualNum::atan2(&y_jet, x_jet)), "({y}, {x})");
+                let (y_dual, x_dual) = (Dual64::new(y, 0.3 - y), Dual64::new(x, 0.7 + y * x));
+                assert_eq!(dual_bits(Number::atan2(y_dual, x_dual)), dual_bits(DualNum::atan2(&y_dual, x_dual)), "({y}, {x})");
+                assert_eq!(Number::atan2(y, x).to_bits(), y.atan2(x).to_bits());
+                tangents += 1;
+            }
+            let s = 0.5 * y;
+            if arc_sine(s) == s.asin() {
+                let jet = Dual2_64::new(s, 0.3 - x, 1.1 * x);
+                assert_eq!(jet_bits(Number::asin(jet)), jet_bits(DualNum::asin(&jet)), "asin {s}");
+                let dual = Dual64::new(s, 0.7 + y * x);
+                assert_eq!(dual_bits(Number::asin(dual)), dual_bits(DualNum::asin(&dual)), "asin {s}");
+                assert_eq!(Number::asin(s).to_bits(), s.asin().to_bits());
+                sines += 1;
+            }
         }
+        assert!(tangents > 1_900 && sines > 1_900, "only {tangents} arc tangents and {sines} arc sines where the C library's agree");
     }
 }

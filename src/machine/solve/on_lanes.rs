@@ -1,12 +1,12 @@
 //! The solve of [`LANES`] states at once, one state per lane of a SIMD vector: the deck's
 //! orientation, levelling (or holding), the platform's pose and motion, the gangway's dynamics,
 //! the load and the leg forces run on lanes, through the same generic formulas as the scalar
-//! solve, so each lane's forces are the scalar solve's to the bit; the sines and cosines too
-//! (one polynomial for both, [`crate::math::sine_cosine`]). The checks before the gangway are
+//! solve, so each lane's forces are the scalar solve's to the bit; the sines and cosines, arc
+//! tangents and arc sines too (one method for both, [`crate::math::sine_cosine`],
+//! [`crate::math::arc_tangent`], [`crate::math::arc_sine`]). The checks before the gangway are
 //! made for the whole group on lanes, and only a lane that fails them goes through the scalar
-//! checks, which name its refusal. The other checks, the arc tangents and arc sines (each lane
-//! by `f64`'s own call), the hexapod's 6×6 solve and the assembly of each state's [`Forces`]
-//! run lane by lane.
+//! checks, which name its refusal. The other checks, the hexapod's 6×6 solve and the assembly
+//! of each state's [`Forces`] run lane by lane.
 
 use nalgebra::{Matrix3, SimdPartialOrd, SimdValue, Vector3};
 use num_traits::Zero;
