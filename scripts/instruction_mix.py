@@ -11,8 +11,9 @@ prints, per state, the difference of the two runs divided by N, grouped:
 
 - f64 arithmetic, packed (SSE2's `addpd`, AVX's `vaddpd` ...: two, four or eight lanes at a time)
   and scalar (`addsd` ...): add, subtract, multiply, divide, square root, minimum, maximum;
-- fused multiply-adds (none in the project's own code: Rust fuses nothing it is not asked to;
-  glibc's `atan2` and `asin` choose them at run time);
+- fused multiply-adds (Rust fuses nothing it is not asked to: the project asks only for the
+  exact error products of its arc tangent and arc sine, on a build with them, and the C
+  library chooses them at run time);
 - loads, stores and register copies of floating-point registers (`movapd`, `movups`, `movsd`
   ...), told apart by whether an operand is in memory and on which side;
 - other floating-point moves and shuffles, logic, compares and conversions; integer moves;

@@ -601,17 +601,16 @@ impl Machine {
         let p = &self.parameters;
         let forces = Self::gangway_forces(state, gangway)?;
         let wrench = self.load(state, load, &forces, &stance.gravity, &stance.base.acceleration);
-        let platform = match &stance.platform {
+        match &stance.platform {
             Platform::ThreeLegs { x, pose } => {
                 let (leg_forces, legs) = self.geometry.leg_forces(p, &stance.deck, &stance.gravity_in_deck, pose, &wrench)?;
-                PlatformForces::three_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re))
+                self.forces(state, &forces, wrench, || PlatformForces::three_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re)))
             }
             Platform::Hexapod { x, pose } => {
                 let (leg_forces, legs) = self.hexapod.leg_forces(p, &stance.deck, &stance.gravity_in_deck, x, pose, &wrench)?;
-                PlatformForces::six_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re))
+                self.forces(state, &forces, wrench, || PlatformForces::six_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re)))
             }
-        };
-        self.forces(state, &forces, wrench, platform)
+        }
     }
 
     /// The gangway's forces of a state, or the error that refuses it (a result that is not finite
@@ -641,8 +640,11 @@ impl Machine {
     }
 
     /// Every force of a state from its gangway's forces, the load on the platform and the
-    /// platform's numbers, each checked finite.
-    fn forces(&self, state: &State, forces: &GangwayForces, load: Wrench, platform: PlatformForces) -> Result<Forces, SolveError> {
+    /// platform's numbers (made by `platform` here, from numbers stored a while ago, rather
+    /// than handed in just written: on the batch the wide reads of numbers written narrow just
+    /// before waited for them), each checked finite.
+    fn forces(&self, state: &State, forces: &GangwayForces, load: Wrench, platform: impl FnOnce() -> PlatformForces) -> Result<Forces, SolveError> {
+        let platform = platform();
         let g = &state.gangway;
         let result = Forces {
             t: state.t,
@@ -664,6 +666,7 @@ impl Machine {
 
     /// `result` when every number in it is finite, else the first that is not, with the state's
     /// largest input.
+    #[inline(always)]
     fn finite(state: &State, result: Forces) -> Result<Forces, SolveError> {
         // The fast path inlined here, where the numbers are at hand (`first_non_finite` repeats
         // it, out of line, for its other callers).

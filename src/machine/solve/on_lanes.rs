@@ -171,9 +171,8 @@ impl Machine {
         if let Some(e) = refused {
             return Err(e);
         }
-        let forces = gangway?;
-        let platform = platform(legs?);
-        self.forces(state, &forces, load, platform)
+        let (forces, legs) = (gangway?, legs?);
+        self.forces(state, &forces, load, || platform(legs))
     }
 
     /// The gangway's forces of each lane (or the error that refuses it), its load on the top
