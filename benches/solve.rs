@@ -5,27 +5,10 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use gangway::machine::PlatformKind;
-use gangway::{DeckMotion, GangwayState, LoadModel, Machine, Parameters, PlatformCommand, State};
+use gangway::{LoadModel, Machine, Parameters, PlatformCommand, State};
 
-fn state() -> State {
-    State {
-        t: 0.0,
-        deck: DeckMotion {
-            pose: [0.3, -0.2, 0.8, 0.06, -0.03, 0.2],
-            rate: [0.2, 0.1, 0.5, 0.05, 0.04, 0.01],
-            acceleration: [0.1, -0.2, 0.9, -0.1, 0.05, 0.0],
-        },
-        platform: PlatformCommand::Level { h: [0.65, 0.0, 0.0].into() },
-        gangway: GangwayState {
-            gamma: [0.3, 0.05, -0.02].into(),
-            alpha: [0.1, -0.03, 0.04].into(),
-            l5: [2.2, 0.1, -0.05].into(),
-            l_pp: [1.1, 0.8, 0.0].into(),
-            m_pp: 80.0,
-        },
-    }
-}
+mod batch_states;
+use batch_states::{held, hexapod, sea_states, state};
 
 fn solve(c: &mut Criterion) {
     let machine = Machine::new(Parameters::default());
@@ -36,7 +19,7 @@ fn solve(c: &mut Criterion) {
         });
     }
     // The hexapod of models/scenarios/transfer-hexapod.toml on the same deck motion.
-    let hexapod = Machine::new(Parameters { platform_kind: PlatformKind::Hexapod, h0: 1.2, leg_min: 0.40, leg_max: 2.05, ..Parameters::default() });
+    let hexapod = hexapod();
     for (mode, platform) in [("level", PlatformCommand::Level { h: [1.2, 0.0, 0.0].into() }), ("hold", PlatformCommand::Hold)] {
         let state = State { platform, ..s };
         for load in [LoadModel::Full, LoadModel::EquivalentCog, LoadModel::Static] {
@@ -72,24 +55,10 @@ fn solve(c: &mut Criterion) {
 /// 1024 different states (a sea state's slow sinusoids, the legs within their strokes) solved
 /// one by one and as one batch, in the same run: criterion's `elem/s` is states per second.
 fn batch(c: &mut Criterion) {
-    let states: Vec<State> = (0..1024)
-        .map(|k| {
-            let t = k as f64 * 0.05;
-            let mut s = state();
-            s.t = t;
-            s.deck.pose = [0.3 * t.sin(), 0.1 * t.cos(), 0.8 * (0.5 * t).sin(), 0.05 * (0.7 * t).sin(), 0.03 * (0.9 * t).cos(), 0.2];
-            s.gangway.gamma.value = 0.3 + 0.1 * t.sin();
-            s.gangway.l_pp.value = 1.0 + 0.5 * (0.3 * t).sin();
-            s
-        })
-        .collect();
+    let states = sea_states();
     let three = Machine::new(Parameters::default());
-    let hexapod = Machine::new(Parameters { platform_kind: PlatformKind::Hexapod, h0: 1.2, leg_min: 0.40, leg_max: 2.05, ..Parameters::default() });
-    // Holding T still, the hexapod follows half the sea's motion within its strokes.
-    let held: Vec<State> = states
-        .iter()
-        .map(|s| State { platform: PlatformCommand::Hold, deck: DeckMotion { pose: s.deck.pose.map(|x| 0.5 * x), ..s.deck }, ..*s })
-        .collect();
+    let hexapod = hexapod();
+    let held = held(&states);
     for (name, machine, states) in [("3UPU/UP levelled", &three, &states), ("hexapod held", &hexapod, &held)] {
         assert!(machine.solve_batch(states, LoadModel::Full).iter().all(Result::is_ok), "every state solvable");
         let mut group = c.benchmark_group(format!("solve per state, {name}"));

@@ -1,0 +1,55 @@
+//! The fastest of many runs of the solve's batch benchmark (`benches/solve.rs`, "per state"):
+//! the same 1024 states of each platform, solved as one batch (`Machine::solve_batch_into`, its
+//! buffer of results reused) and one by one (`Machine::solve`), alternately, N times each
+//! (1000 unless given), printing the fastest run of each per state.
+//!
+//! ```text
+//! cargo run --release --example solve_fastest [N]
+//! RUSTFLAGS="-C target-cpu=native" cargo run --release --example solve_fastest [N]
+//! ```
+//!
+//! On a machine shared with other work criterion's estimates carry the neighbours' load (on
+//! the development machine they moved by 20 % from round to round); the fastest of many runs is
+//! what the code itself costs, within a percent or two from run to run. Both are reported.
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use gangway::{LoadModel, Machine, Parameters};
+
+#[path = "../benches/batch_states/mod.rs"]
+mod batch_states;
+
+fn main() {
+    let runs: usize = match std::env::args().nth(1) {
+        None => 1000,
+        Some(n) => match n.parse() {
+            Ok(n) if n > 0 => n,
+            _ => {
+                eprintln!("solve_fastest: N must be a whole number of runs above zero, not {n:?}");
+                std::process::exit(2);
+            }
+        },
+    };
+    let states = batch_states::sea_states();
+    let held = batch_states::held(&states);
+    let (three, hexapod) = (Machine::new(Parameters::default()), batch_states::hexapod());
+    for (name, machine, states) in [("3UPU/UP levelled", &three, &states), ("hexapod held", &hexapod, &held)] {
+        let mut results = Vec::new();
+        let (mut batched, mut one_by_one) = (Duration::MAX, Duration::MAX);
+        for _ in 0..runs {
+            let start = Instant::now();
+            machine.solve_batch_into(black_box(states), LoadModel::Full, &mut results);
+            black_box(&results);
+            batched = batched.min(start.elapsed());
+            let start = Instant::now();
+            for s in black_box(states) {
+                black_box(machine.solve(s, LoadModel::Full).expect("solvable"));
+            }
+            one_by_one = one_by_one.min(start.elapsed());
+        }
+        assert!(results.iter().all(Result::is_ok), "every state solvable");
+        let per_state = |d: Duration| d.as_secs_f64() / states.len() as f64 * 1e9;
+        println!("{name}: batched {:.1} ns a state, one by one {:.1} ns (fastest of {runs} runs)", per_state(batched), per_state(one_by_one));
+    }
+}
