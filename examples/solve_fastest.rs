@@ -1,7 +1,7 @@
 //! The fastest of many runs of the solve's batch benchmark (`benches/solve.rs`, "per state"):
 //! the same 1024 states of each platform, solved as one batch (`Machine::solve_batch_into`, its
 //! buffer of results reused) and one by one (`Machine::solve`), alternately, N times each
-//! (1000 unless given), printing the fastest run of each per state.
+//! (1000 unless given), printing the fastest run of each per state, and the median run.
 //!
 //! ```text
 //! cargo run --release --example solve_fastest [N]
@@ -36,20 +36,26 @@ fn main() {
     let (three, hexapod) = (Machine::new(Parameters::default()), batch_states::hexapod());
     for (name, machine, states) in [("3UPU/UP levelled", &three, &states), ("hexapod held", &hexapod, &held)] {
         let mut results = Vec::new();
-        let (mut batched, mut one_by_one) = (Duration::MAX, Duration::MAX);
+        let (mut batched, mut one_by_one) = (Vec::with_capacity(runs), Vec::with_capacity(runs));
         for _ in 0..runs {
             let start = Instant::now();
             machine.solve_batch_into(black_box(states), LoadModel::Full, &mut results);
             black_box(&results);
-            batched = batched.min(start.elapsed());
+            batched.push(start.elapsed());
             let start = Instant::now();
             for s in black_box(states) {
                 black_box(machine.solve(s, LoadModel::Full).expect("solvable"));
             }
-            one_by_one = one_by_one.min(start.elapsed());
+            one_by_one.push(start.elapsed());
         }
         assert!(results.iter().all(Result::is_ok), "every state solvable");
         let per_state = |d: Duration| d.as_secs_f64() / states.len() as f64 * 1e9;
-        println!("{name}: batched {:.1} ns a state, one by one {:.1} ns (fastest of {runs} runs)", per_state(batched), per_state(one_by_one));
+        // The fastest run and the median one, per state (ns).
+        let fastest_and_median = |runs: &mut Vec<Duration>| {
+            runs.sort_unstable();
+            (per_state(runs[0]), per_state(runs[runs.len() / 2]))
+        };
+        let ((batched, batched_median), (one_by_one, one_by_one_median)) = (fastest_and_median(&mut batched), fastest_and_median(&mut one_by_one));
+        println!("{name}: batched {batched:.1} ns a state (median {batched_median:.1}), one by one {one_by_one:.1} ns (median {one_by_one_median:.1}); fastest of {runs} runs");
     }
 }
