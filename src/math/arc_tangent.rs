@@ -250,17 +250,8 @@ pub fn arc_sine<V: Value>(x: V) -> V {
 
 #[cfg(test)]
 mod tests {
+    use super::super::last_place::units_apart;
     use super::*;
-
-    /// How many representable numbers lie between `a` and `b` (0 when equal, and between the
-    /// two zeros).
-    fn units_apart(a: f64, b: f64) -> u64 {
-        let ordered = |x: f64| {
-            let bits = x.to_bits() as i64;
-            if bits < 0 { i64::MIN - bits } else { bits }
-        };
-        ordered(a).abs_diff(ordered(b))
-    }
 
     /// Numbers from a fixed linear congruential sequence, uniform in (−1, 1).
     fn uniform(seed: u64) -> impl Iterator<Item = f64> {

@@ -9,6 +9,8 @@ mod finite;
 mod frame_motion;
 mod jet;
 mod lanes;
+#[cfg(test)]
+mod last_place;
 mod number;
 mod rotation;
 mod sine_cosine;

@@ -174,17 +174,8 @@ pub fn sine_cosine<V: Value>(angle: V) -> (V, V) {
 
 #[cfg(test)]
 mod tests {
+    use super::super::last_place::units_apart;
     use super::*;
-
-    /// How many representable numbers lie between `a` and `b` (0 when equal, and between the
-    /// two zeros).
-    fn units_apart(a: f64, b: f64) -> u64 {
-        let ordered = |x: f64| {
-            let bits = x.to_bits() as i64;
-            if bits < 0 { i64::MIN - bits } else { bits }
-        };
-        ordered(a).abs_diff(ordered(b))
-    }
 
     /// Angles from a fixed linear congruential sequence, uniform in (−limit, limit).
     fn angles(seed: u64, limit: f64) -> impl Iterator<Item = f64> {
