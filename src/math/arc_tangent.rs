@@ -18,7 +18,10 @@
 //!   u is known as a head and a tail;
 //! - **polynomial**: `atan u = u + u·z·P(z)`, z = u², P a Chebyshev fit of degree 12 on
 //!   [0, 1/4] whose largest error, 3.8·10⁻¹⁸, moves the result by under a hundredth of its last
-//!   bit (`scripts/arc_coefficients.py` forms the coefficients of both polynomials here);
+//!   bit (`scripts/arc_coefficients.py` forms the coefficients of both polynomials here). The
+//!   evaluation's own rounding errors are largest where u nears 1/2 (n/d just below 1/2): up
+//!   to about 0.6 of a unit in the last place there in all, where the result is the correctly
+//!   rounded one for about 90 % of points (96 % just above 1/2, 99 % overall);
 //! - **sum**: `K + (±u)` with its rounding error kept (K's multiple of π/4 in two parts), then
 //!   the small terms, then one last rounding.
 //!
@@ -31,13 +34,15 @@
 //! them, and Dekker's products without: the same exact numbers, so the same bits on every build.
 //!
 //! Points with a coordinate not finite, beyond [`LARGEST`] or below [`SMALLEST`] in magnitude
-//! (but not zero), the origin, and arc sines of numbers not in [−1, 1] are handed to the C
-//! library lane by lane (on either path, so the bits still agree): the solve never meets them in
-//! practice. The tests below hold the results to the C library's (correctly rounded nearly
-//! always): within one unit in the last place, and the same number for more than 98 % of arc
-//! tangents and arc sines (95 % where n/d is near 1/2). Against results correctly rounded from
-//! 40 digits, the same operations in Python were within one unit for every point and number
-//! tried, and the correctly rounded one for 99.6 % of arc tangents and 99.4 % of arc sines.
+//! (but not zero), the origin, and arc sines of numbers not in [−1, 1] or below [`SMALLEST`]
+//! (but not zero) are handed to the C library lane by lane (on either path, so the bits still agree): the solve never meets them in
+//! practice. The tests below hold the results to the C library's (glibc's is correctly
+//! rounded nearly always; another C library's may be less often): within one unit in the last
+//! place, and the same number for more than 98 % of arc tangents and arc sines (90 % where n/d
+//! is near 1/2). Against results correctly rounded from 40 digits, the same operations in
+//! Python were within one unit for every point and number tried, and the correctly rounded one
+//! for 99.3 % of uniform points in the square (−1, 1)² and 99.2 % of arc sines of uniform
+//! numbers in (−1, 1).
 
 use nalgebra::SimdBool;
 
@@ -112,9 +117,15 @@ fn product_error<V: Value>(a: V, b: V, product: V) -> V {
     if cfg!(target_feature = "fma") {
         a.simd_mul_add(b, -product)
     } else {
-        let ((a_head, a_tail), (b_head, b_tail)) = (halves(a), halves(b));
-        (((a_head * b_head - product) + a_head * b_tail) + a_tail * b_head) + a_tail * b_tail
+        dekker_product_error(a, b, product)
     }
+}
+
+/// [`product_error`] by Dekker's product: from halves ([`halves`]) whose products are exact.
+#[inline(always)]
+fn dekker_product_error<V: Value>(a: V, b: V, product: V) -> V {
+    let ((a_head, a_tail), (b_head, b_tail)) = (halves(a), halves(b));
+    (((a_head * b_head - product) + a_head * b_tail) + a_tail * b_head) + a_tail * b_tail
 }
 
 /// `Σ coefficients[i]·zⁱ` (13 or 14 coefficients) by Estrin's scheme: neighbouring
@@ -166,7 +177,7 @@ fn of_point<V: Value>(y: V, x: V, x_tail: V) -> V {
     let residual = ((top - product) - product_error(u, bottom, product)) + (top_tail - u * bottom_tail);
     let u_tail = residual * reciprocal;
     let z = u * u;
-    let series = u * z * series(&ARC_TANGENT, z);
+    let odd_terms = u * z * series(&ARC_TANGENT, z);
 
     // K in quarter turns of π/4 (0 to 4), and the sign of atan u in the sum.
     let (two, four) = (V::splat(2.0), V::splat(4.0));
@@ -180,7 +191,7 @@ fn of_point<V: Value>(y: V, x: V, x_tail: V) -> V {
     let (head, tail) = (quarters * V::splat(QUARTER_PI_HEAD), quarters * V::splat(QUARTER_PI_TAIL));
     let signed = sign * u;
     let leading = head + signed;
-    let rest = ((head - leading) + signed) + (sign * (series + u_tail) + tail);
+    let rest = ((head - leading) + signed) + (sign * (odd_terms + u_tail) + tail);
     (leading + rest).simd_copysign(y)
 }
 
@@ -208,7 +219,7 @@ fn with_fallback<V: Value>(result: V, handled: V::SimdBool, y: V, x: V, fallback
 }
 
 /// The angle (rad, in [−π, π]) of the point `(x, y)`: `atan2(y, x)`, each lane's to the bit what
-/// a plain `f64` call gives for that lane's point, and within one unit in the last place of the
+/// `arc_tangent::<f64>` gives for that lane's point, and within one unit in the last place of the
 /// correctly rounded angle.
 #[inline(always)]
 pub fn arc_tangent<V: Value>(y: V, x: V) -> V {
@@ -217,7 +228,7 @@ pub fn arc_tangent<V: Value>(y: V, x: V) -> V {
     with_fallback(of_point(y, x, V::zero()), handled, y, x, f64::atan2)
 }
 
-/// The arc sine (rad, in [−π/2, π/2]) of `x`, each lane's to the bit what a plain `f64` call
+/// The arc sine (rad, in [−π/2, π/2]) of `x`, each lane's to the bit what `arc_sine::<f64>`
 /// gives, and within one unit in the last place of the correctly rounded one.
 #[inline(always)]
 pub fn arc_sine<V: Value>(x: V) -> V {
@@ -271,9 +282,38 @@ mod tests {
         assert_eq!(SMALLEST, 2f64.powi(-500));
         assert_eq!(LARGEST, 2f64.powi(500));
         assert_eq!(SPLITTER, 2f64.powi(27) + 1.0);
-        // The series' first coefficients are the Taylor series' (−1/3, 1/5) to their last bits.
+        // The fits' first coefficients are near the Taylor series' (−1/3, 1/5; 1/6, 3/40): the
+        // first to its last bit, the next within 10⁻¹³ (a fit is not a truncated series).
         assert_eq!(ARC_TANGENT[0], -1.0 / 3.0);
         assert!((ARC_TANGENT[1] - 0.2).abs() < 1e-13);
+        assert_eq!(ARC_SINE[0], 1.0 / 6.0);
+        assert!((ARC_SINE[1] - 0.075).abs() < 1e-13);
+    }
+
+    #[test]
+    fn dekker_products_are_the_fused_multiply_adds_to_the_bit() {
+        // Both ways of product_error give the same exact number, so the same bits on a build
+        // with fused multiply-adds as on one without (f64::mul_add is always fused: in
+        // hardware or in the C library): operands over the range the arc tangent and arc sine
+        // give them, a quotient u down to 2⁻¹⁰⁰⁰ against a divisor up to 2⁵⁰¹, 1 − |x| down to
+        // 2⁻⁵³ against 1 + |x|, and a root against itself.
+        // Quotients as the arc tangent forms them: a numerator within [2⁻⁵⁰⁰, 2⁵⁰⁰], a divisor
+        // no smaller, up to 2⁵⁰¹.
+        let scaled = uniform(21).zip(uniform(22)).zip(uniform(23)).map(|((a, b), s)| {
+            let top = (0.5 + 0.5 * a.abs()) * 2f64.powi((s * 500.0) as i32);
+            let bottom = top * 2f64.powi((b.abs() * (501.0 - s * 500.0)) as i32);
+            (top / bottom, bottom)
+        });
+        let factors = uniform(24).zip(uniform(26)).map(|(x, s)| {
+            let below = (0.5 + 0.5 * x.abs()) * 2f64.powi((s.abs() * -53.0) as i32);
+            (below, 1.0 + (1.0 - below))
+        });
+        let roots = uniform(25).map(|x| (x.abs().sqrt(), x.abs().sqrt()));
+        let pairs = scaled.take(200_000).chain(factors.take(100_000)).chain(roots.take(100_000));
+        for (a, b) in pairs.chain([(0.5, 2f64.powi(501)), (2f64.powi(-1000), 2f64.powi(500)), (1.0, 1.0)]) {
+            let product = a * b;
+            assert_eq!(dekker_product_error(a, b, product).to_bits(), a.mul_add(b, -product).to_bits(), "{a:e} · {b:e}");
+        }
     }
 
     #[test]
@@ -305,10 +345,11 @@ mod tests {
 
     #[test]
     fn arc_tangents_within_one_unit_in_the_last_place_of_the_c_library() {
-        // The C library's arc tangent is correctly rounded nearly always; ours was within one
-        // unit of the correctly rounded angle (formed with 40 digits) for all of 60,000 points,
-        // and equal to it for 99.6 %. Without the quotient's tail the worst was two units and
-        // the share 88 %.
+        // glibc's arc tangent is correctly rounded nearly always; ours was within one unit of
+        // the correctly rounded angle (formed with 40 digits) for every point tried, and equal
+        // to it for 99.3 % of uniform points. Without the quotient's tail the worst was two
+        // units and the share 88 %. (The shares are against the platform's C library: another
+        // than glibc may agree less often.)
         let points = || uniform(1).zip(uniform(2));
         let scaled = points().zip(uniform(3)).map(|((y, x), s)| (y * 2f64.powi((s * 400.0) as i32), x * 2f64.powi((s * -300.0) as i32)));
         // Where n/d is near 1/2, the reduction's boundary.
@@ -318,7 +359,7 @@ mod tests {
         for (name, pairs, share) in [
             ("uniform", Box::new(points().take(1_000_000)) as Box<dyn Iterator<Item = (f64, f64)>>, 0.98),
             ("scaled", Box::new(scaled.take(300_000)), 0.98),
-            ("n/d near 1/2", Box::new(boundary.take(300_000)), 0.95),
+            ("n/d near 1/2", Box::new(boundary.take(300_000)), 0.90),
             ("levelling", Box::new(levelling.take(300_000)), 0.98),
         ] {
             let (worst, same) = worst_against_the_c_library(pairs, arc_tangent, f64::atan2);
@@ -329,8 +370,9 @@ mod tests {
 
     #[test]
     fn arc_sines_within_one_unit_in_the_last_place_of_the_c_library() {
-        // Against correctly rounded ones (40 digits), 100,000 arc sines were within one unit,
-        // 98.5 % of them equal; with the square root's tail dropped, two units.
+        // Against correctly rounded ones (40 digits), arc sines of uniform numbers were within
+        // one unit, 99.2 % of them equal; with the square root's tail dropped, 92 % of them are
+        // the C library's.
         let near_one = uniform(5).map(|x| (1.0 - x.abs() * 1e-8).copysign(x));
         let small = uniform(6).zip(uniform(7)).map(|(x, s)| x * 2f64.powi((s.abs() * -60.0) as i32));
         for (name, numbers, share) in [

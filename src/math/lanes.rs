@@ -19,9 +19,9 @@ use num_traits::{One, Zero};
 #[cfg(not(any(target_feature = "avx512f", feature = "eight-lanes")))]
 use simba::simd::WideF64x4;
 
+use super::arc_tangent::{arc_sine, arc_tangent};
 use super::jet::{jet, Jet, TimeJet};
 use super::number::Number;
-use super::arc_tangent::{arc_sine, arc_tangent};
 use super::sine_cosine::sine_cosine;
 
 /// How many states a batch evaluates at once: four, or eight on a build for AVX-512.

@@ -1,7 +1,7 @@
 //! The mathematics the machine is written in: time jets (a scalar with its exact first and
 //! second time derivatives), the same on SIMD lanes (several states at once), rotations, the
-//! sine and cosine, arc tangent and arc sine both share, and the motion of a moving frame. Depends on nothing else in the
-//! crate.
+//! sine and cosine and the arc tangent and arc sine that both paths share, and the motion of a
+//! moving frame. Depends on nothing else in the crate.
 
 mod arc_tangent;
 mod eight_lanes;
