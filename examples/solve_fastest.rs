@@ -10,7 +10,7 @@
 //!
 //! On a machine shared with other work criterion's estimates carry the neighbours' load (on
 //! the development machine they moved by 20 % from round to round); the fastest of many runs is
-//! what the code itself costs, within a percent or two from run to run. Both are reported.
+//! what the code itself costs, within a few percent from run to run. Both are reported.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
