@@ -8,7 +8,7 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use gangway::{LoadModel, Machine, Parameters, PlatformCommand, State};
 
 mod batch_states;
-use batch_states::{held, hexapod, sea_states, state};
+use batch_states::{columns, held, hexapod, sea_states, side_by_side, state};
 
 fn solve(c: &mut Criterion) {
     let machine = Machine::new(Parameters::default());
@@ -76,6 +76,15 @@ fn batch(c: &mut Criterion) {
         group.bench_function("solve_batch_into of 1024, the results' buffer reused", |b| {
             b.iter(|| {
                 machine.solve_batch_into(black_box(states), LoadModel::Full, &mut results);
+                black_box(&results);
+            })
+        });
+        // The same states side by side, as a table or arrays hold them.
+        let values = side_by_side(states);
+        let columns = columns(&values);
+        group.bench_function("solve_batch_columns_into of 1024, the results' buffer reused", |b| {
+            b.iter(|| {
+                machine.solve_batch_columns_into(black_box(&columns), LoadModel::Full, &mut results).expect("columns of one length");
                 black_box(&results);
             })
         });

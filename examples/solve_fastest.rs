@@ -1,6 +1,7 @@
 //! The fastest of many runs of the solve's batch benchmark (`benches/solve.rs`, "per state"):
 //! the same 1024 states of each platform, solved as one batch (`Machine::solve_batch_into`, its
-//! buffer of results reused) and one by one (`Machine::solve`), alternately, N times each
+//! buffer of results reused), as the same batch side by side (`Machine::solve_batch_columns_into`)
+//! and one by one (`Machine::solve`), in turn, N times each
 //! (1000 unless given), printing the fastest run of each per state, and the median run.
 //!
 //! ```text
@@ -36,12 +37,18 @@ fn main() {
     let (three, hexapod) = (Machine::new(Parameters::default()), batch_states::hexapod());
     for (name, machine, states) in [("3UPU/UP levelled", &three, &states), ("hexapod held", &hexapod, &held)] {
         let mut results = Vec::new();
-        let (mut batched, mut one_by_one) = (Vec::with_capacity(runs), Vec::with_capacity(runs));
+        let values = batch_states::side_by_side(states);
+        let columns = batch_states::columns(&values);
+        let (mut batched, mut by_columns, mut one_by_one) = (Vec::with_capacity(runs), Vec::with_capacity(runs), Vec::with_capacity(runs));
         for _ in 0..runs {
             let start = Instant::now();
             machine.solve_batch_into(black_box(states), LoadModel::Full, &mut results);
             black_box(&results);
             batched.push(start.elapsed());
+            let start = Instant::now();
+            machine.solve_batch_columns_into(black_box(&columns), LoadModel::Full, &mut results).expect("columns of one length");
+            black_box(&results);
+            by_columns.push(start.elapsed());
             let start = Instant::now();
             for s in black_box(states) {
                 black_box(machine.solve(s, LoadModel::Full).expect("solvable"));
@@ -55,7 +62,11 @@ fn main() {
             runs.sort_unstable();
             (per_state(runs[0]), per_state(runs[runs.len() / 2]))
         };
-        let ((batched, batched_median), (one_by_one, one_by_one_median)) = (fastest_and_median(&mut batched), fastest_and_median(&mut one_by_one));
-        println!("{name}: batched {batched:.1} ns a state (median {batched_median:.1}), one by one {one_by_one:.1} ns (median {one_by_one_median:.1}); fastest of {runs} runs");
+        let (batched, batched_median) = fastest_and_median(&mut batched);
+        let (by_columns, by_columns_median) = fastest_and_median(&mut by_columns);
+        let (one_by_one, one_by_one_median) = fastest_and_median(&mut one_by_one);
+        println!(
+            "{name}: batched {batched:.1} ns a state (median {batched_median:.1}), side by side {by_columns:.1} ns (median {by_columns_median:.1}), one by one {one_by_one:.1} ns (median {one_by_one_median:.1}); fastest of {runs} runs"
+        );
     }
 }

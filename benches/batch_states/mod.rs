@@ -1,7 +1,7 @@
 //! The states and machines the solve's benchmarks take: criterion's (`benches/solve.rs`) and the
 //! fastest-of-many timing (`examples/solve_fastest.rs`), so that both time the same work.
 
-use gangway::machine::PlatformKind;
+use gangway::machine::{Column, DeckColumns, GangwayColumns, PlatformColumns, PlatformKind, StateColumns, TrajectoryColumns};
 use gangway::{DeckMotion, GangwayState, Machine, Parameters, PlatformCommand, State};
 
 /// One state of the default machine: the deck moving in all six coordinates, the platform
@@ -50,4 +50,38 @@ pub fn hexapod() -> Machine {
 /// `states` with the hexapod holding T still, on half the sea's motion (within its strokes).
 pub fn held(states: &[State]) -> Vec<State> {
     states.iter().map(|s| State { platform: PlatformCommand::Hold, deck: DeckMotion { pose: s.deck.pose.map(|x| 0.5 * x), ..s.deck }, ..*s }).collect()
+}
+
+/// The numbers of `states` side by side, one column each, as a table of states holds them: `t`,
+/// the deck's pose, rates and accelerations, the platform's height h with its rate and
+/// acceleration (none for a held platform), the gangway's γ, α, l5, l_pp (each with both
+/// derivatives) and m_pp. [`columns`] is the batch they make.
+pub fn side_by_side(states: &[State]) -> Vec<Vec<f64>> {
+    let numbers = |s: &State| {
+        let d = &s.deck;
+        let mut row = vec![s.t];
+        row.extend(d.pose.iter().chain(&d.rate).chain(&d.acceleration));
+        if let PlatformCommand::Level { h } = s.platform {
+            row.extend(h.to_array());
+        }
+        let g = &s.gangway;
+        row.extend([g.gamma, g.alpha, g.l5, g.l_pp].iter().flat_map(|j| j.to_array()));
+        row.push(g.m_pp);
+        row
+    };
+    let rows: Vec<Vec<f64>> = states.iter().map(numbers).collect();
+    (0..rows[0].len()).map(|j| rows.iter().map(|row| row[j]).collect()).collect()
+}
+
+/// The batch of states [`side_by_side`] made `values` from: levelled when they hold h, else held.
+pub fn columns(values: &[Vec<f64>]) -> StateColumns<'_> {
+    let each = |j: usize| Column::Each(&values[j]);
+    let trajectory = |j: usize| TrajectoryColumns { value: each(j), rate: each(j + 1), acceleration: each(j + 2) };
+    let deck = DeckColumns { pose: std::array::from_fn(|k| each(1 + k)), rate: std::array::from_fn(|k| each(7 + k)), acceleration: std::array::from_fn(|k| each(13 + k)) };
+    let (platform, first) = match values.len() {
+        35 => (PlatformColumns::Level { h: trajectory(19) }, 22),
+        _ => (PlatformColumns::Hold, 19),
+    };
+    let gangway = GangwayColumns { gamma: trajectory(first), alpha: trajectory(first + 3), l5: trajectory(first + 6), l_pp: trajectory(first + 9), m_pp: each(first + 12) };
+    StateColumns { rows: values[0].len(), t: each(0), deck, platform, gangway }
 }

@@ -20,8 +20,7 @@ use super::row_batch::{RowBatch, RowFields};
 use super::spares::Spares;
 use crate::csv_records::CsvRecords;
 use crate::line_cap::LineCap;
-use crate::machine::{DeckMotion, Forces, GangwayState, LoadModel, Machine, PlatformCommand, PlatformKind, SolveError, State};
-use crate::math::Trajectory;
+use crate::machine::{Column, DeckColumns, Forces, GangwayColumns, LoadModel, Machine, PlatformColumns, PlatformKind, SolveError, StateColumns, TrajectoryColumns};
 
 /// Output columns of the 3UPU/UP, in order.
 pub const OUTPUT_COLUMNS: [&str; 18] = [
@@ -173,39 +172,41 @@ impl Layout {
         Ok(Layout { present: columns_present, names, commanded, held, hexapod: kind == PlatformKind::Hexapod, width: header.len() })
     }
 
-    /// The state of a row, which has the header's number of fields ([`read_batches`] refuses
-    /// any other).
-    fn state(&self, file: &str, record: &RowFields, h0: f64) -> Result<State, TableError> {
-        let (line, row) = (record.line, record.row);
-        let bad = |slot: usize, message: String| TableError::Value { file: file.to_owned(), line, row, column: self.names[slot].clone(), message };
+    /// Reads a row, which has the header's number of fields ([`read_batches`] refuses any
+    /// other), into `values`: the j-th present column's value at `values[j * stride + row]`.
+    fn read_row(&self, file: &str, record: &RowFields, values: &mut [f64], stride: usize, row: usize) -> Result<(), TableError> {
+        let bad = |slot: usize, message: String| TableError::Value { file: file.to_owned(), line: record.line, row: record.row, column: self.names[slot].clone(), message };
         debug_assert_eq!(record.len(), self.width, "a row of the header's width");
-        // Every known column's value in the order of input_columns(); missing ones are 0 (h0 for h).
-        let mut values = [0.0; INPUT_COUNT];
-        values[H] = h0;
-        for &(slot, k) in &self.present {
+        for (j, &(slot, k)) in self.present.iter().enumerate() {
             let text = record.get_text(k).unwrap_or(Ok("")).map_err(|_| bad(slot, "not UTF-8 text".to_owned()))?;
             let field = trimmed(text);
             let x: f64 = field.parse().map_err(|_| bad(slot, format!("malformed number `{field}`")))?;
             if !x.is_finite() {
                 return Err(bad(slot, format!("non-finite value `{field}`")));
             }
-            values[slot] = x;
+            values[j * stride + row] = x;
         }
-        Ok(self.state_of(&values))
+        Ok(())
     }
 
-    /// The state of one row given every known column's value in the order of
-    /// [`input_columns_of`] (missing ones 0, `h0` for `h`).
-    fn state_of(&self, values: &[f64; INPUT_COUNT]) -> State {
-        let triple = |first: usize| Trajectory::new(values[first], values[first + 1], values[first + 2]);
-        let mut deck = DeckMotion::still();
+    /// The states of `rows` rows side by side, the j-th present column's values `column(j)`
+    /// (`rows` of them); a missing column is 0 in every row, `h` is `h0` (m).
+    fn columns<'a>(&self, rows: usize, h0: f64, column: impl Fn(usize) -> &'a [f64]) -> StateColumns<'a> {
+        let mut slots = [Column::All(0.0); INPUT_COUNT];
+        slots[H] = Column::All(h0);
+        for (j, &(slot, _)) in self.present.iter().enumerate() {
+            slots[slot] = Column::Each(column(j));
+        }
+        let triple = |first: usize| TrajectoryColumns { value: slots[first], rate: slots[first + 1], acceleration: slots[first + 2] };
+        let mut deck = DeckColumns::still();
         for k in 0..6 {
-            [deck.pose[k], deck.rate[k], deck.acceleration[k]] = triple(SHIP_FIRST + 3 * k).to_array();
+            let ship = triple(SHIP_FIRST + 3 * k);
+            (deck.pose[k], deck.rate[k], deck.acceleration[k]) = (ship.value, ship.rate, ship.acceleration);
         }
         let h = triple(H);
         let platform = match (self.held, self.commanded, self.hexapod) {
-            (true, _, _) => PlatformCommand::Hold,
-            (false, true, true) => PlatformCommand::CommandedPose {
+            (true, _, _) => PlatformColumns::Hold,
+            (false, true, true) => PlatformColumns::CommandedPose {
                 tx: triple(TX),
                 ty: triple(TX + 3),
                 h,
@@ -213,17 +214,17 @@ impl Layout {
                 b: triple(H + 6),
                 c: triple(TX + 6),
             },
-            (false, true, false) => PlatformCommand::Commanded { h, a: triple(H + 3), b: triple(H + 6) },
-            (false, false, _) => PlatformCommand::Level { h },
+            (false, true, false) => PlatformColumns::Commanded { h, a: triple(H + 3), b: triple(H + 6) },
+            (false, false, _) => PlatformColumns::Level { h },
         };
-        let gangway = GangwayState {
+        let gangway = GangwayColumns {
             gamma: triple(H + 9),
             alpha: triple(H + 12),
             l5: triple(H + 15),
             l_pp: triple(H + 18),
-            m_pp: values[M_PP],
+            m_pp: slots[M_PP],
         };
-        State { t: values[T], deck, platform, gangway }
+        StateColumns { rows, t: slots[T], deck, platform, gangway }
     }
 }
 
@@ -304,37 +305,31 @@ pub fn solve_columns(
         return Err(ColumnsError::Columns(format!("column `{name}` has {} values where `{}` has {rows}", column.len(), names[0])));
     }
     let mut outputs = vec![Vec::with_capacity(rows); output_columns(kind).len()];
-    let mut values = [0.0; INPUT_COUNT];
-    let mut batch = Vec::with_capacity(BATCH_ROWS);
-    // The rows in batches solved together (`Machine::solve_batch`), in order: the first row that
-    // cannot be read or solved stops it (a bad value after a row that cannot be solved is not
-    // the one reported).
-    for first in (0..rows).step_by(BATCH_ROWS) {
-        batch.clear();
-        let mut unreadable = None;
-        'rows: for row in first..rows.min(first + BATCH_ROWS) {
-            values.fill(0.0);
-            values[H] = machine.parameters().h0;
-            for &(slot, k) in &layout.present {
-                let x = columns[k][row];
-                if !x.is_finite() {
-                    unreadable = Some(ColumnsError::Value { row: row as u64 + 1, column: layout.names[slot].clone(), message: format!("non-finite value `{x}`") });
-                    break 'rows;
-                }
-                values[slot] = x;
-            }
-            batch.push(layout.state_of(&values));
-        }
-        for (k, solved) in machine.solve_batch(&batch, load).into_iter().enumerate() {
+    // The first row with a value that is not finite, and its column (the first in the layout's
+    // order in that row): the rows before it are solved, and a row among them that cannot be
+    // solved is the one reported.
+    let unreadable = layout
+        .present
+        .iter()
+        .filter_map(|&(slot, k)| columns[k].iter().position(|x| !x.is_finite()).map(|row| (row, slot, columns[k][row])))
+        .min_by_key(|&(row, _, _)| row);
+    let solvable = unreadable.map_or(rows, |(row, _, _)| row);
+    let states = layout.columns(rows, machine.parameters().h0, |j| columns[layout.present[j].1]);
+    let mut results = Vec::with_capacity(BATCH_ROWS);
+    // The rows in batches solved together, in order: the first row that cannot be solved stops it.
+    for first in (0..solvable).step_by(BATCH_ROWS) {
+        let batch = states.rows(first..solvable.min(first + BATCH_ROWS));
+        machine.solve_batch_columns_into(&batch, load, &mut results).expect("every column has the table's rows");
+        for (k, solved) in results.drain(..).enumerate() {
             let forces = solved.map_err(|source| ColumnsError::Unsolvable { row: (first + k) as u64 + 1, source })?;
             let (row_values, width) = output_row(&forces);
             for (output, value) in outputs.iter_mut().zip(&row_values[..width]) {
                 output.push(*value);
             }
         }
-        if let Some(error) = unreadable {
-            return Err(error);
-        }
+    }
+    if let Some((row, slot, x)) = unreadable {
+        return Err(ColumnsError::Value { row: row as u64 + 1, column: layout.names[slot].clone(), message: format!("non-finite value `{x}`") });
     }
     Ok(outputs)
 }
@@ -363,11 +358,15 @@ struct Solved {
     failed: Option<TableError>,
 }
 
+/// A batch's rows parsed: the values (each present column's [`BATCH_ROWS`] in turn), each row's
+/// line and row, and room for the results.
+type ParsedRows = (Vec<f64>, Vec<(u64, u64)>, Vec<Result<Forces, SolveError>>);
+
 /// The buffers a stream's batches reuse: the rows read, the states parsed from them (with each
 /// one's line and row, and its result) and the text formatted.
 struct StreamSpares {
     rows: Spares<RowBatch>,
-    states: Spares<(Vec<State>, Vec<(u64, u64)>, Vec<Result<Forces, SolveError>>)>,
+    states: Spares<ParsedRows>,
     texts: Spares<Vec<u8>>,
 }
 
@@ -425,16 +424,12 @@ fn unreadable(file: &str, error: std::io::Error) -> TableError {
 /// be solved comes first. The batch's buffers go back to `spares`; the text's come from it.
 fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, batch: Batch, spares: &StreamSpares) -> Solved {
     let h0 = machine.parameters().h0;
-    let (mut states, mut places, mut results) = spares.states.take(|| (Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
-    states.clear();
+    let (mut values, mut places, mut results) = spares.states.take(|| (vec![0.0; layout.present.len() * BATCH_ROWS], Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
     places.clear();
     let mut failed = batch.failed;
     for row in batch.rows.rows() {
-        match layout.state(file, &row, h0) {
-            Ok(state) => {
-                states.push(state);
-                places.push((row.line, row.row));
-            }
+        match layout.read_row(file, &row, &mut values, BATCH_ROWS, places.len()) {
+            Ok(()) => places.push((row.line, row.row)),
             Err(error) => {
                 failed = Some(error);
                 break;
@@ -447,7 +442,9 @@ fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, 
     text.clear();
     let mut solved = Solved { text, last_row: 0, failed: None };
     let mut rows = NumberRows::new(columns);
-    machine.solve_batch_into(&states, load, &mut results);
+    let parsed = places.len();
+    let states = layout.columns(parsed, h0, |j| &values[j * BATCH_ROWS..j * BATCH_ROWS + parsed]);
+    machine.solve_batch_columns_into(&states, load, &mut results).expect("every column has the batch's rows");
     for (result, &(line, row)) in results.drain(..).zip(&places) {
         match result {
             Ok(forces) => {
@@ -460,7 +457,7 @@ fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, 
             }
         }
     }
-    spares.states.give((states, places, results));
+    spares.states.give((values, places, results));
     // A row that cannot be solved comes before the batch's parse or reading failure.
     solved.failed = solved.failed.or(failed);
     solved

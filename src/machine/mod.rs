@@ -3,7 +3,9 @@
 //! frames, names and signs).
 //!
 //! [`Machine::solve`] takes one [`State`] (the deck's motion, the platform's command, the
-//! gangway's joints and the person) to every actuator force ([`Forces`]). Inside: the
+//! gangway's joints and the person) to every actuator force ([`Forces`]);
+//! [`Machine::solve_batch`] takes a slice of them, and [`Machine::solve_batch_columns`] the same
+//! states side by side ([`StateColumns`]), eight or four at a time on SIMD lanes. Inside: the
 //! [`Parameters`] with docs/model.md's names, the deck's six degrees of freedom ([`DeckMotion`]), the
 //! platform's geometry, levelling and virtual-work leg forces ([`PlatformGeometry`], and the
 //! hexapod's [`HexapodGeometry`] with its full compensation [`held_coordinates`]), the
@@ -57,4 +59,7 @@ pub use parameters::{plausible_range, read_text_file, readable_number, GangwayPa
 pub use per_leg::PerLeg;
 pub use platform_kind::{PlatformKind, UnknownPlatformKind};
 pub use platform::{LegMotion, Legs, Moving, PlatformError, PlatformGeometry, PlatformPose, Poses, Wrench, MAX_CONDITION};
-pub use solve::{Forces, Formed, Machine, PlatformCommand, SolveError, State};
+pub use solve::{
+    Column, ColumnLengthError, DeckColumns, Forces, Formed, GangwayColumns, Machine, PlatformColumns, PlatformCommand, SolveError, State, StateColumns,
+    TrajectoryColumns,
+};

@@ -11,7 +11,7 @@
 use crate::documented_ranges;
 
 use ::gangway::generated::gangway;
-use ::gangway::machine::{PlatformKind, LANES};
+use ::gangway::machine::{Column, ColumnLengthError, DeckColumns, GangwayColumns, PlatformColumns, PlatformKind, StateColumns, TrajectoryColumns, LANES};
 use ::gangway::math::EightLanes;
 use ::gangway::{DeckMotion, LoadModel, Machine, Parameters, PlatformCommand, SolveError, State, Trajectory};
 use std::collections::BTreeSet;
@@ -47,10 +47,86 @@ fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize;
                 }
             }
         }
+        agree_side_by_side(machine, states, load, &batched)?;
         tally[0] += solved;
         tally[1] += refused;
         tally[3] += usize::from(solved > 0 && refused > 0);
         tally[4] += usize::from(states.len() % LANES != 0);
+    }
+    Ok(())
+}
+
+/// The kinds of platform command, as [`StateColumns`] holds one per batch.
+fn command_kind(command: &PlatformCommand) -> usize {
+    match command {
+        PlatformCommand::Level { .. } => 0,
+        PlatformCommand::Commanded { .. } => 1,
+        PlatformCommand::CommandedPose { .. } => 2,
+        PlatformCommand::Hold => 3,
+    }
+}
+
+/// Every number of `state` in a fixed order: `t`, the deck's pose, rates and accelerations, the
+/// platform's tx, ty, h, a, b, c with their rates (0 where the command has none), the gangway's
+/// γ, α, l5, l_pp with theirs, m_pp.
+fn numbers_of(state: &State) -> Vec<f64> {
+    let d = &state.deck;
+    let still = Trajectory::default();
+    let platform = match state.platform {
+        PlatformCommand::Level { h } => [still, still, h, still, still, still],
+        PlatformCommand::Commanded { h, a, b } => [still, still, h, a, b, still],
+        PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => [tx, ty, h, a, b, c],
+        PlatformCommand::Hold => [still; 6],
+    };
+    let g = &state.gangway;
+    let trajectories = platform.into_iter().chain([g.gamma, g.alpha, g.l5, g.l_pp]).flat_map(Trajectory::to_array);
+    [state.t].into_iter().chain(d.pose).chain(d.rate).chain(d.acceleration).chain(trajectories).chain([g.m_pp]).collect()
+}
+
+/// States of one kind of command side by side, from their numbers (`values[j]` the j-th number
+/// of [`numbers_of`] for every state): a number the same in every state as one value
+/// ([`Column::All`]), any other as a column of its own.
+fn columns_of<'a>(values: &'a [Vec<f64>], kind: usize) -> StateColumns<'a> {
+    let column = |j: usize| match values[j].windows(2).all(|w| w[0].to_bits() == w[1].to_bits()) {
+        true if !values[j].is_empty() => Column::All(values[j][0]),
+        _ => Column::Each(&values[j]),
+    };
+    let trajectory = |j: usize| TrajectoryColumns { value: column(j), rate: column(j + 1), acceleration: column(j + 2) };
+    let deck = DeckColumns { pose: std::array::from_fn(|i| column(1 + i)), rate: std::array::from_fn(|i| column(7 + i)), acceleration: std::array::from_fn(|i| column(13 + i)) };
+    let coordinate = |i: usize| trajectory(19 + 3 * i);
+    let platform = match kind {
+        0 => PlatformColumns::Level { h: coordinate(2) },
+        1 => PlatformColumns::Commanded { h: coordinate(2), a: coordinate(3), b: coordinate(4) },
+        2 => PlatformColumns::CommandedPose { tx: coordinate(0), ty: coordinate(1), h: coordinate(2), a: coordinate(3), b: coordinate(4), c: coordinate(5) },
+        _ => PlatformColumns::Hold,
+    };
+    let gangway = GangwayColumns { gamma: trajectory(37), alpha: trajectory(40), l5: trajectory(43), l_pp: trajectory(46), m_pp: column(49) };
+    StateColumns { rows: values[0].len(), t: column(0), deck, platform, gangway }
+}
+
+/// The states of each kind of command in `states`, side by side, solved by
+/// `Machine::solve_batch_columns`: state by state what `Machine::solve_batch` gave (`batched`,
+/// which is the scalar solve's), and the batch's states read back from the columns are the
+/// states themselves.
+fn agree_side_by_side(machine: &Machine, states: &[State], load: LoadModel, batched: &[Result<::gangway::Forces, SolveError>]) -> Result<(), TestCaseError> {
+    for kind in 0..4 {
+        let places: Vec<usize> = (0..states.len()).filter(|&k| command_kind(&states[k].platform) == kind).collect();
+        if places.is_empty() {
+            continue;
+        }
+        let rows: Vec<Vec<f64>> = places.iter().map(|&k| numbers_of(&states[k])).collect();
+        let values: Vec<Vec<f64>> = (0..rows[0].len()).map(|j| rows.iter().map(|row| row[j]).collect()).collect();
+        let columns = columns_of(&values, kind);
+        let solved = machine.solve_batch_columns(&columns, load).expect("columns of one length");
+        prop_assert_eq!(solved.len(), places.len());
+        for (j, &k) in places.iter().enumerate() {
+            prop_assert_eq!(format!("{:?}", columns.state(j)), format!("{:?}", states[k]), "state {} read back from its columns", k);
+            prop_assert_eq!(format!("{:?}", solved[j]), format!("{:?}", batched[k]), "state {} of {} side by side under {}", k, states.len(), load.name());
+        }
+        // The batch's second half on its own: its states' results.
+        let half = places.len() / 2;
+        let rest = machine.solve_batch_columns(&columns.rows(half..places.len()), load).expect("columns of one length");
+        prop_assert_eq!(format!("{rest:?}"), format!("{:?}", &solved[half..]), "the states after {} of the batch side by side", half);
     }
     Ok(())
 }
@@ -177,6 +253,29 @@ fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_hexapod() {
     let states = state_in(documented_ranges::hexapod_on_deck(documented_ranges::ACROSS_THE_HEXAPOD_STROKES, 0.05, 0.2), machine.parameters());
     let tally = batches_agree(&machine, proptest::collection::vec(states, 1..24), 64);
     assert_every_case_came(tally, REFUSALS_OF_BOTH);
+}
+
+#[test]
+fn a_column_of_another_length_is_refused_by_its_name_before_anything_is_solved() {
+    let machine = Machine::new(Parameters::default());
+    let state = State::still(0.65, ::gangway::GangwayState { l5: Trajectory::at_rest(2.2), l_pp: Trajectory::at_rest(1.0), m_pp: 80.0, ..Default::default() });
+    let values: Vec<Vec<f64>> = numbers_of(&state).into_iter().map(|x| vec![x; 3]).collect();
+    let mut columns = columns_of(&values, 0);
+    assert!(matches!(columns.deck.pose[3], Column::All(_)), "a number the states share is one value");
+    let (roll, short) = ([0.0, 0.01, 0.02], [0.3, 0.3]);
+    columns.deck.pose[3] = Column::Each(&roll);
+    assert_eq!(machine.solve_batch_columns(&columns, LoadModel::Full).map(|r| r.len()), Ok(3));
+    columns.gangway.alpha.rate = Column::Each(&short);
+    let mut results = vec![machine.solve(&state, LoadModel::Full)];
+    let refused = machine.solve_batch_columns_into(&columns, LoadModel::Full, &mut results);
+    assert_eq!(refused, Err(ColumnLengthError { column: "alpha_d", values: 2, rows: 3 }));
+    assert!(results.is_empty(), "no result left from before");
+    assert_eq!(refused.unwrap_err().to_string(), "column `alpha_d` has 2 values for 3 states");
+    // No state at all: nothing to solve, whatever the columns that hold one value.
+    columns.gangway.alpha.rate = Column::All(0.0);
+    let none = [0.0; 0];
+    columns.deck.pose[3] = Column::Each(&none);
+    assert_eq!(machine.solve_batch_columns(&columns.rows(0..0), LoadModel::Full).map(|r| r.len()), Ok(0));
 }
 
 #[test]

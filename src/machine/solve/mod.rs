@@ -1,12 +1,15 @@
 //! One state of the whole machine in, every actuator force out: levelling, the top platform's
 //! absolute motion, the gangway's dynamics on it, its load, and the platform's leg forces.
 
-use std::borrow::Cow;
+use std::borrow::{Borrow, Cow};
 
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
 mod on_lanes;
+mod state_columns;
+
+pub use state_columns::{Column, ColumnLengthError, DeckColumns, GangwayColumns, PlatformColumns, StateColumns, TrajectoryColumns};
 
 use super::deck::DeckMotion;
 use super::gangway_dynamics::{GangwayDynamics, GangwayError, GangwayForces, GangwayState, LANES};
@@ -54,6 +57,10 @@ const HEXAPOD_COORDINATES: [[&str; 3]; 6] = [
     ["b", "b_d", "b_dd"],
     ["c", "c_d", "c_dd"],
 ];
+
+/// The columns of the gangway's coordinates γ, α, l5 and the person's l_pp with their rates and
+/// accelerations.
+const GANGWAY_COORDINATES: [[&str; 3]; 4] = [["gamma", "gamma_d", "gamma_dd"], ["alpha", "alpha_d", "alpha_dd"], ["l5", "l5_d", "l5_dd"], ["l_pp", "l_pp_d", "l_pp_dd"]];
 
 /// The motions only the hexapod has, as [`SolveError::NotThisPlatform`] names them.
 const COMMANDED_POSE: &str = "a commanded tx, ty or c";
@@ -104,10 +111,7 @@ impl State {
             PlatformCommand::Hold => Vec::new(),
         };
         let g = &self.gangway;
-        let gangway = triple(["gamma", "gamma_d", "gamma_dd"], g.gamma)
-            .chain(triple(["alpha", "alpha_d", "alpha_dd"], g.alpha))
-            .chain(triple(["l5", "l5_d", "l5_dd"], g.l5))
-            .chain(triple(["l_pp", "l_pp_d", "l_pp_dd"], g.l_pp));
+        let gangway = GANGWAY_COORDINATES.into_iter().zip([g.gamma, g.alpha, g.l5, g.l_pp]).flat_map(move |(names, j)| triple(names, j));
         std::iter::once(("t", self.t)).chain(ship).chain(platform).chain(gangway).chain(std::iter::once(("m_pp", g.m_pp)))
     }
 
@@ -498,55 +502,86 @@ impl Machine {
     /// one being allocated (and, at a batch of 1024, its pages taken from the system) each time.
     /// `results[k]` is then `Machine::solve(&states[k], load)`'s result to the bit.
     pub fn solve_batch_into(&self, states: &[State], load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
+        self.solve_each(states.len(), |k| &states[k], load, results);
+    }
+
+    /// [`Machine::solve_batch`] over states given side by side (structure of arrays), as tables
+    /// and arrays hold them: the result of state `k` is `Machine::solve(&columns.state(k),
+    /// load)`'s to the bit, every state solved whatever the others' results. Refused, before
+    /// anything is solved, when a column's length is not the batch's.
+    ///
+    /// Each state is read out of the columns once, for the checks of its own numbers, into a
+    /// group of [`LANES`] on the stack that the lanes are gathered from, as from a slice.
+    ///
+    /// [`LANES`]: super::gangway_dynamics::LANES
+    pub fn solve_batch_columns(&self, columns: &StateColumns, load: LoadModel) -> Result<Vec<Result<Forces, SolveError>>, ColumnLengthError> {
+        let mut results = Vec::with_capacity(columns.rows);
+        self.solve_batch_columns_into(columns, load, &mut results)?;
+        Ok(results)
+    }
+
+    /// [`Machine::solve_batch_columns`] into `results`, which is cleared first (left empty when
+    /// a column's length is refused).
+    pub fn solve_batch_columns_into(&self, columns: &StateColumns, load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) -> Result<(), ColumnLengthError> {
+        results.clear();
+        columns.check_lengths()?;
+        self.solve_each(columns.rows, |k| columns.state(k), load, results);
+        Ok(())
+    }
+
+    /// The result of each of `count` states, `state(k)` the k-th, in its place in `results`
+    /// (cleared first), on the machine's platform kind: the states that pass the checks of their
+    /// own numbers are solved [`LANES`] at a time on lanes (on the hexapod up to each lane's 6×6
+    /// solve).
+    fn solve_each<S: Borrow<State>>(&self, count: usize, state: impl Fn(usize) -> S, load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
         match self.parameters.platform_kind {
-            PlatformKind::ThreeUpuUp => self.solve_batch_on_three_legs(states, load, results),
-            PlatformKind::Hexapod => self.solve_batch_on_hexapod(states, load, results),
+            PlatformKind::ThreeUpuUp => Self::solve_in_groups(
+                count,
+                state,
+                |state| self.admitted_on_three_legs(state),
+                |group, result| self.solve_three_legs_on_lanes(group, load, result),
+                results,
+            ),
+            PlatformKind::Hexapod => {
+                Self::solve_in_groups(count, state, |state| self.check_ranges(state), |group, result| self.solve_hexapod_on_lanes(group, load, result), results)
+            }
         }
-    }
-
-    /// [`Machine::solve_batch_into`] on the 3UPU/UP: the states that pass the checks of their own
-    /// numbers are solved [`LANES`] at a time wholly on lanes.
-    fn solve_batch_on_three_legs(&self, states: &[State], load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
-        Self::solve_in_groups(states, |state| self.admitted_on_three_legs(state), |group, result| self.solve_three_legs_on_lanes(group, load, result), results)
-    }
-
-    /// [`Machine::solve_batch_into`] on the hexapod: the states whose own numbers pass their
-    /// checks are solved [`LANES`] at a time on lanes, up to each lane's 6×6 solve.
-    fn solve_batch_on_hexapod(&self, states: &[State], load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
-        Self::solve_in_groups(states, |state| self.check_ranges(state), |group, result| self.solve_hexapod_on_lanes(group, load, result), results)
     }
 
     /// Every state's result in its place in `results` (cleared first): refused by `admitted`, or
     /// solved by `solve_group` with [`LANES`] admitted states at a time, which hands each lane's
     /// result over by its lane (a last group of fewer repeats its first state, whose extra
-    /// results are dropped).
-    fn solve_in_groups<'s>(
-        states: &'s [State],
+    /// results are dropped). The k-th of the `count` states is `state(k)`, taken once.
+    fn solve_in_groups<S: Borrow<State>>(
+        count: usize,
+        state: impl Fn(usize) -> S,
         admitted: impl Fn(&State) -> Result<(), SolveError>,
-        solve_group: impl Fn([&'s State; LANES], &mut dyn FnMut(usize, Result<Forces, SolveError>)),
+        solve_group: impl Fn([&State; LANES], &mut dyn FnMut(usize, Result<Forces, SolveError>)),
         results: &mut Vec<Result<Forces, SolveError>>,
     ) {
         results.clear();
-        results.reserve(states.len());
-        let mut pending: Vec<usize> = Vec::with_capacity(LANES);
-        let solve_pending = |pending: &mut Vec<usize>, results: &mut Vec<Result<Forces, SolveError>>| {
-            let group = std::array::from_fn(|j| &states[pending[if j < pending.len() { j } else { 0 }]]);
+        results.reserve(count);
+        // The admitted states waiting for their group, with their places.
+        let mut pending: Vec<(usize, S)> = Vec::with_capacity(LANES);
+        let solve_pending = |pending: &mut Vec<(usize, S)>, results: &mut Vec<Result<Forces, SolveError>>| {
+            let group = std::array::from_fn(|j| pending[if j < pending.len() { j } else { 0 }].1.borrow());
             let mut handed = [false; LANES];
             solve_group(group, &mut |lane, result| {
                 handed[lane] = true;
-                if let Some(&k) = pending.get(lane) {
+                if let Some(&(k, _)) = pending.get(lane) {
                     results[k] = result;
                 }
             });
             debug_assert!(handed.iter().all(|&h| h), "every lane's result handed over, none left as the stand-in");
             pending.clear();
         };
-        for (k, state) in states.iter().enumerate() {
-            match admitted(state) {
+        for k in 0..count {
+            let state = state(k);
+            match admitted(state.borrow()) {
                 Ok(()) => {
                     // A stand-in, replaced by the state's result when its group is solved.
                     results.push(Err(SolveError::DeckInverted));
-                    pending.push(k);
+                    pending.push((k, state));
                     if pending.len() == LANES {
                         solve_pending(&mut pending, results);
                     }
