@@ -154,9 +154,9 @@ impl GangwayDynamics {
     /// `gravity` expressed in T (m/s²; (0, 0, −g) on a level platform).
     pub fn forces(&self, state: &GangwayState, base: &FrameMotion, gravity: &Vector3<f64>) -> Result<GangwayForces, GangwayError> {
         let joints = state.joints();
-        let (q, qd, qdd) = generalized_state(|i, part| part(&joints[i]), base);
+        let (q, qd, qdd) = generalized_state(|i, order| joints[i].to_array()[order], base);
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived, &inputs(state, gravity), &q, &qd, &qdd, sine_cosine);
-        self.forces_of(state, &generalized, self.cylinder_length(state.alpha.value))
+        self.forces_of(state.alpha.value, &generalized, self.cylinder_length(state.alpha.value))
     }
 
     /// [`GangwayDynamics::forces`] of [`LANES`] states in one evaluation of the generated
@@ -187,27 +187,42 @@ impl GangwayDynamics {
         gravity: &Vector3<Lanes>,
     ) -> [Result<GangwayForces, GangwayError>; LANES] {
         let joints = states.map(GangwayState::joints);
-        let (q, qd, qdd) = generalized_state(|i, part| gathered(|k| part(&joints[k][i])), base);
-        let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp: gathered(|k| states[k].m_pp) };
+        let on_lanes = std::array::from_fn(|i| [0, 1, 2].map(|order| gathered(|k| joints[k][i].to_array()[order])));
+        self.forces_of_joints_on_lanes(&on_lanes, gathered(|k| states[k].m_pp), base, gravity)
+    }
+
+    /// [`GangwayDynamics::forces_on_moving_lanes`] of the states whose joints are already on
+    /// lanes: `joints[i]` the value, rate and acceleration of γ, α (rad, rad/s, rad/s²), l5 or
+    /// l_pp (m, m/s, m/s²) for i = 0 to 3, and `m_pp` the person's mass (kg).
+    pub fn forces_of_joints_on_lanes(
+        &self,
+        joints: &[[Lanes; 3]; 4],
+        m_pp: Lanes,
+        base: &FrameMotion<Lanes>,
+        gravity: &Vector3<Lanes>,
+    ) -> [Result<GangwayForces, GangwayError>; LANES] {
+        let (q, qd, qdd) = generalized_state(|i, order| joints[i][order], base);
+        let on_lanes = model::Inputs { gravity_x: gravity.x, gravity_y: gravity.y, gravity_z: gravity.z, m_pp };
         let generalized = model::inverse_dynamics_with_sin_cos(&self.derived_on_lanes, &on_lanes, &q, &qd, &qdd, sine_cosine);
         // The cylinder's length and lever of every lane at once (its sine and cosine, square root
         // and quotient), not lane by lane.
-        let (length, lever) = self.cylinder_length_of(gathered(|k| states[k].alpha.value));
+        let (length, lever) = self.cylinder_length_of(joints[1][0]);
         // Each lane's numbers out of the vectors, every vector stored once as an array.
-        let (generalized, length, lever) = (generalized.data.0[0].map(lane_values), lane_values(length), lane_values(lever));
-        std::array::from_fn(|lane| self.forces_of(states[lane], &SVector::from_fn(|i, _| generalized[i][lane]), (length[lane], lever[lane])))
+        let (generalized, length, lever, alpha) = (generalized.data.0[0].map(lane_values), lane_values(length), lane_values(lever), lane_values(joints[1][0]));
+        std::array::from_fn(|lane| self.forces_of(alpha[lane], &SVector::from_fn(|i, _| generalized[i][lane]), (length[lane], lever[lane])))
     }
 
-    /// The forces from the generated model's generalized forces of `state` and its luffing
-    /// cylinder's length and lever ([`GangwayDynamics::cylinder_length`]): the output column of
-    /// the first that is not finite, or the luffing cylinder's dead point, refused.
-    fn forces_of(&self, state: &GangwayState, generalized: &SVector<f64, 10>, (length, lever): (f64, f64)) -> Result<GangwayForces, GangwayError> {
+    /// The forces from the generated model's generalized forces of a state at luff angle `alpha`
+    /// (rad) and its luffing cylinder's length and lever ([`GangwayDynamics::cylinder_length`]):
+    /// the output column of the first that is not finite, or the luffing cylinder's dead point,
+    /// refused.
+    fn forces_of(&self, alpha: f64, generalized: &SVector<f64, 10>, (length, lever): (f64, f64)) -> Result<GangwayForces, GangwayError> {
         if let Some(k) = generalized.iter().position(|x| !x.is_finite()) {
             return Err(GangwayError::NonFinite { quantity: FORCE_COLUMNS[k] });
         }
         // A lever below a millionth of the cylinder length is a dead point in practice.
         if lever.abs() <= 1e-6 * length {
-            return Err(GangwayError::CylinderDeadPoint { alpha: state.alpha.value, lever });
+            return Err(GangwayError::CylinderDeadPoint { alpha, lever });
         }
         Ok(GangwayForces {
             slewing_torque: generalized[model::GAMMA],
@@ -227,14 +242,14 @@ impl GangwayDynamics {
     }
 }
 
-/// The generated model's coordinates, their rates and accelerations, for joints whose part
-/// (value, rate or acceleration) `joint(i, part)` gives, one state's or several on lanes, on a
-/// base moving as `base` (T's motion in T): the joints', then the six local base coordinates'
-/// (zero, with the base's rates).
-fn generalized_state<V: Value>(joint: impl Fn(usize, fn(&Trajectory) -> f64) -> V, base: &FrameMotion<V>) -> (SVector<V, 10>, SVector<V, 10>, SVector<V, 10>) {
+/// The generated model's coordinates, their rates and accelerations, for joints whose value,
+/// rate or acceleration (`order` 0, 1 or 2) `joint(i, order)` gives, one state's or several on
+/// lanes, on a base moving as `base` (T's motion in T): the joints', then the six local base
+/// coordinates' (zero, with the base's rates).
+fn generalized_state<V: Value>(joint: impl Fn(usize, usize) -> V, base: &FrameMotion<V>) -> (SVector<V, 10>, SVector<V, 10>, SVector<V, 10>) {
     let (base_rates, base_accelerations) = base_coordinate_rates(base);
-    let q = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.value) } else { V::zero() });
-    let qd = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.rate) } else { base_rates[i - 4] });
-    let qdd = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, |j| j.acceleration) } else { base_accelerations[i - 4] });
+    let q = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, 0) } else { V::zero() });
+    let qd = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, 1) } else { base_rates[i - 4] });
+    let qdd = SVector::<V, 10>::from_fn(|i, _| if i < 4 { joint(i, 2) } else { base_accelerations[i - 4] });
     (q, qd, qdd)
 }

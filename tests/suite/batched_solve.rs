@@ -23,8 +23,9 @@ use simba::simd::WideF64x4;
 
 /// What the batch gave against what the scalar solve gives, for every state and load model, and
 /// what the batches held: (states solved, states refused, refused for a leg's stroke, batches
-/// with both, batches whose length is not a multiple of the lane count).
-fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize; 5], kinds: &mut BTreeSet<String>) -> Result<(), TestCaseError> {
+/// with both, batches whose length is not a multiple of the lane count, groups of states side
+/// by side solved from their columns, those of them with a state refused).
+fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize; 7], kinds: &mut BTreeSet<String>) -> Result<(), TestCaseError> {
     // A buffer of results reused as `gangway solve` reuses it, holding a longer batch's at first.
     let mut reused = Vec::new();
     machine.solve_batch_into(&[states, states].concat(), LoadModel::Static, &mut reused);
@@ -47,7 +48,7 @@ fn agree_state_by_state(machine: &Machine, states: &[State], tally: &mut [usize;
                 }
             }
         }
-        agree_side_by_side(machine, states, load, &batched)?;
+        agree_side_by_side(machine, states, load, &batched, tally)?;
         tally[0] += solved;
         tally[1] += refused;
         tally[3] += usize::from(solved > 0 && refused > 0);
@@ -108,9 +109,15 @@ fn columns_of<'a>(values: &'a [Vec<f64>], kind: usize) -> StateColumns<'a> {
 /// `Machine::solve_batch_columns`: state by state what `Machine::solve_batch` gave (`batched`,
 /// which is the scalar solve's), and the batch's states read back from the columns are the
 /// states themselves.
-fn agree_side_by_side(machine: &Machine, states: &[State], load: LoadModel, batched: &[Result<::gangway::Forces, SolveError>]) -> Result<(), TestCaseError> {
-    for kind in 0..4 {
-        let places: Vec<usize> = (0..states.len()).filter(|&k| command_kind(&states[k].platform) == kind).collect();
+fn agree_side_by_side(machine: &Machine, states: &[State], load: LoadModel, batched: &[Result<::gangway::Forces, SolveError>], tally: &mut [usize; 7]) -> Result<(), TestCaseError> {
+    // Every state of each kind, and those of them the batch solved (whose groups are solved
+    // whole from their columns).
+    let subsets = (0..8).map(|subset| {
+        let (kind, only_solved) = (subset / 2, subset % 2 == 1);
+        let places: Vec<usize> = (0..states.len()).filter(|&k| command_kind(&states[k].platform) == kind && (!only_solved || batched[k].is_ok())).collect();
+        (kind, places)
+    });
+    for (kind, places) in subsets {
         if places.is_empty() {
             continue;
         }
@@ -122,6 +129,22 @@ fn agree_side_by_side(machine: &Machine, states: &[State], load: LoadModel, batc
         for (j, &k) in places.iter().enumerate() {
             prop_assert_eq!(format!("{:?}", columns.state(j)), format!("{:?}", states[k]), "state {} read back from its columns", k);
             prop_assert_eq!(format!("{:?}", solved[j]), format!("{:?}", batched[k]), "state {} of {} side by side under {}", k, states.len(), load.name());
+        }
+        // A group of consecutive states none of which the checks of its own numbers refuse is
+        // solved from its columns as they lie.
+        let own_numbers = |r: &&Result<::gangway::Forces, SolveError>| {
+            matches!(
+                r,
+                Err(SolveError::NonFinite { .. }
+                    | SolveError::TelescopeOutOfRange { .. }
+                    | SolveError::PersonOffGangway { .. }
+                    | SolveError::NegativePersonMass { .. }
+                    | SolveError::NotThisPlatform { .. })
+            )
+        };
+        for group in solved.chunks_exact(LANES).filter(|group| !group.iter().any(|r| own_numbers(&r))) {
+            tally[5] += 1;
+            tally[6] += usize::from(group.iter().any(Result::is_err));
         }
         // The batch's second half on its own: its states' results.
         let half = places.len() / 2;
@@ -184,11 +207,11 @@ fn refused_states(machine: &Machine, good: &State) -> Vec<State> {
     states
 }
 
-/// Random batches of 1 to 23 states (`strategy`), with the refused states of
+/// Random batches of 1 to 47 states (`strategy`), with the refused states of
 /// [`refused_states`] put in at random places, solved batched and one by one.
-fn batches_agree(machine: &Machine, strategy: impl Strategy<Value = Vec<(State, Vec<usize>)>>, cases: u32) -> ([usize; 5], BTreeSet<String>) {
+fn batches_agree(machine: &Machine, strategy: impl Strategy<Value = Vec<(State, Vec<usize>)>>, cases: u32) -> ([usize; 7], BTreeSet<String>) {
     let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
-    let tally = std::cell::RefCell::new([0; 5]);
+    let tally = std::cell::RefCell::new([0; 7]);
     let kinds = std::cell::RefCell::new(BTreeSet::new());
     runner
         .run(&strategy, |batch| {
@@ -215,11 +238,13 @@ fn state_in(deck_and_platform: impl Strategy<Value = (DeckMotion, PlatformComman
 
 /// The tally's five counts each came often enough for the test to test each case, and every
 /// kind of refusal in `expected` came at least once.
-fn assert_every_case_came((tally, kinds): ([usize; 5], BTreeSet<String>), expected: &[&str]) {
+fn assert_every_case_came((tally, kinds): ([usize; 7], BTreeSet<String>), expected: &[&str]) {
     let missing: Vec<&&str> = expected.iter().filter(|k| !kinds.contains(**k)).collect();
     assert!(missing.is_empty(), "refusals {missing:?} never came (came: {kinds:?}): the test tests little");
-    let [solved, refused, out_of_stroke, mixed, ragged] = tally;
+    let [solved, refused, out_of_stroke, mixed, ragged, from_columns, from_columns_refused] = tally;
     assert!(solved > 200 && refused > 100 && out_of_stroke > 20 && mixed > 20 && ragged > 20, "solved {solved}, refused {refused} ({out_of_stroke} out of stroke), {mixed} mixed and {ragged} ragged batches: the test tests little");
+    let whole = from_columns - from_columns_refused;
+    assert!(whole > 50 && from_columns_refused > 20, "{whole} groups solved whole from their columns, {from_columns_refused} with a state refused: the test tests little");
 }
 
 #[test]
@@ -229,7 +254,7 @@ fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_3upu_up() {
     // its stroke names the same leg and length), the other states of its batch still solved.
     let machine = Machine::new(Parameters::default());
     let states = state_in(documented_ranges::three_legs_on_deck(documented_ranges::ACROSS_THE_3UPU_UP_STROKES), machine.parameters());
-    let tally = batches_agree(&machine, proptest::collection::vec(states, 1..24), 64);
+    let tally = batches_agree(&machine, proptest::collection::vec(states, 1..48), 64);
     assert_every_case_came(tally, &[REFUSALS_OF_BOTH, &["NotThisPlatform"]].concat());
 }
 
@@ -251,7 +276,7 @@ fn the_batched_solve_is_the_scalar_solve_state_by_state_on_the_hexapod() {
     // the world.
     let machine = Machine::new(Parameters { platform_kind: PlatformKind::Hexapod, ..Parameters::default() });
     let states = state_in(documented_ranges::hexapod_on_deck(documented_ranges::ACROSS_THE_HEXAPOD_STROKES, 0.05, 0.2), machine.parameters());
-    let tally = batches_agree(&machine, proptest::collection::vec(states, 1..24), 64);
+    let tally = batches_agree(&machine, proptest::collection::vec(states, 1..48), 64);
     assert_every_case_came(tally, REFUSALS_OF_BOTH);
 }
 

@@ -6,8 +6,11 @@ use std::borrow::{Borrow, Cow};
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;
 
+mod lane_group;
 mod on_lanes;
 mod state_columns;
+
+use lane_group::{ColumnRows, LaneGroup};
 
 pub use state_columns::{Column, ColumnLengthError, DeckColumns, GangwayColumns, PlatformColumns, StateColumns, TrajectoryColumns};
 
@@ -61,6 +64,9 @@ const HEXAPOD_COORDINATES: [[&str; 3]; 6] = [
 /// The columns of the gangway's coordinates γ, α, l5 and the person's l_pp with their rates and
 /// accelerations.
 const GANGWAY_COORDINATES: [[&str; 3]; 4] = [["gamma", "gamma_d", "gamma_dd"], ["alpha", "alpha_d", "alpha_dd"], ["l5", "l5_d", "l5_dd"], ["l_pp", "l_pp_d", "l_pp_dd"]];
+
+/// A result's place before its state is solved (every place it takes is then filled).
+const STAND_IN: Result<Forces, SolveError> = Err(SolveError::DeckInverted);
 
 /// The motions only the hexapod has, as [`SolveError::NotThisPlatform`] names them.
 const COMMANDED_POSE: &str = "a commanded tx, ty or c";
@@ -502,7 +508,13 @@ impl Machine {
     /// one being allocated (and, at a batch of 1024, its pages taken from the system) each time.
     /// `results[k]` is then `Machine::solve(&states[k], load)`'s result to the bit.
     pub fn solve_batch_into(&self, states: &[State], load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
-        self.solve_each(states.len(), |k| &states[k], load, results);
+        results.clear();
+        results.reserve(states.len());
+        let mut pending = Vec::with_capacity(LANES);
+        for (k, state) in states.iter().enumerate() {
+            self.offer(k, state, load, &mut pending, results);
+        }
+        self.solve_pending(&mut pending, load, results);
     }
 
     /// [`Machine::solve_batch`] over states given side by side (structure of arrays), as tables
@@ -510,8 +522,10 @@ impl Machine {
     /// load)`'s to the bit, every state solved whatever the others' results. Refused, before
     /// anything is solved, when a column's length is not the batch's.
     ///
-    /// Each state is read out of the columns once, for the checks of its own numbers, into a
-    /// group of [`LANES`] on the stack that the lanes are gathered from, as from a slice.
+    /// Each group of [`LANES`] consecutive states is checked on lanes, and when all of them pass
+    /// the checks of their own numbers, solved with each number's lanes loaded from its column
+    /// as they lie there: no state is formed. A group with a state that does not pass, and the
+    /// last states short of a group, go state by state as [`Machine::solve_batch`]'s do.
     ///
     /// [`LANES`]: super::gangway_dynamics::LANES
     pub fn solve_batch_columns(&self, columns: &StateColumns, load: LoadModel) -> Result<Vec<Result<Forces, SolveError>>, ColumnLengthError> {
@@ -525,72 +539,91 @@ impl Machine {
     pub fn solve_batch_columns_into(&self, columns: &StateColumns, load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) -> Result<(), ColumnLengthError> {
         results.clear();
         columns.check_lengths()?;
-        self.solve_each(columns.rows, |k| columns.state(k), load, results);
+        results.reserve(columns.rows);
+        let numbers: Vec<Column> = columns.named().into_iter().map(|(_, column)| column).collect();
+        // A command the platform cannot follow refuses every state (each by its own first
+        // refusal, state by state).
+        let followed = match self.parameters.platform_kind {
+            PlatformKind::ThreeUpuUp => matches!(columns.platform, PlatformColumns::Level { .. } | PlatformColumns::Commanded { .. }),
+            PlatformKind::Hexapod => true,
+        };
+        let whole_groups = if followed { columns.rows - columns.rows % LANES } else { 0 };
+        let mut pending = Vec::with_capacity(LANES);
+        for first in (0..whole_groups).step_by(LANES) {
+            let group = ColumnRows { columns, first };
+            if group.all_in_range(&numbers, &self.parameters) {
+                results.extend([STAND_IN; LANES]);
+                let mut handed = [false; LANES];
+                self.solve_group(&group, load, &mut |lane, result| {
+                    handed[lane] = true;
+                    results[first + lane] = result;
+                });
+                debug_assert!(handed.iter().all(|&h| h), "every lane's result handed over, none left as the stand-in");
+            } else {
+                for k in first..first + LANES {
+                    self.offer(k, columns.state(k), load, &mut pending, results);
+                }
+            }
+        }
+        for k in whole_groups..columns.rows {
+            self.offer(k, columns.state(k), load, &mut pending, results);
+        }
+        self.solve_pending(&mut pending, load, results);
         Ok(())
     }
 
-    /// The result of each of `count` states, `state(k)` the k-th, in its place in `results`
-    /// (cleared first), on the machine's platform kind: the states that pass the checks of their
-    /// own numbers are solved [`LANES`] at a time on lanes (on the hexapod up to each lane's 6×6
-    /// solve).
-    fn solve_each<S: Borrow<State>>(&self, count: usize, state: impl Fn(usize) -> S, load: LoadModel, results: &mut Vec<Result<Forces, SolveError>>) {
-        match self.parameters.platform_kind {
-            PlatformKind::ThreeUpuUp => Self::solve_in_groups(
-                count,
-                state,
-                |state| self.admitted_on_three_legs(state),
-                |group, result| self.solve_three_legs_on_lanes(group, load, result),
-                results,
-            ),
-            PlatformKind::Hexapod => {
-                Self::solve_in_groups(count, state, |state| self.check_ranges(state), |group, result| self.solve_hexapod_on_lanes(group, load, result), results)
+    /// State `k`'s result put in its place in `results` (the next one): its refusal by the
+    /// checks of its own numbers, or a stand-in, and the state put with the others `pending`
+    /// their group, which is solved once it has [`LANES`].
+    fn offer<S: Borrow<State>>(&self, k: usize, state: S, load: LoadModel, pending: &mut Vec<(usize, S)>, results: &mut Vec<Result<Forces, SolveError>>) {
+        debug_assert_eq!(results.len(), k, "states offered in order");
+        match self.admitted(state.borrow()) {
+            Ok(()) => {
+                results.push(STAND_IN);
+                pending.push((k, state));
+                if pending.len() == LANES {
+                    self.solve_pending(pending, load, results);
+                }
             }
+            Err(e) => results.push(Err(e)),
         }
     }
 
-    /// Every state's result in its place in `results` (cleared first): refused by `admitted`, or
-    /// solved by `solve_group` with [`LANES`] admitted states at a time, which hands each lane's
-    /// result over by its lane (a last group of fewer repeats its first state, whose extra
-    /// results are dropped). The k-th of the `count` states is `state(k)`, taken once.
-    fn solve_in_groups<S: Borrow<State>>(
-        count: usize,
-        state: impl Fn(usize) -> S,
-        admitted: impl Fn(&State) -> Result<(), SolveError>,
-        solve_group: impl Fn([&State; LANES], &mut dyn FnMut(usize, Result<Forces, SolveError>)),
-        results: &mut Vec<Result<Forces, SolveError>>,
-    ) {
-        results.clear();
-        results.reserve(count);
-        // The admitted states waiting for their group, with their places.
-        let mut pending: Vec<(usize, S)> = Vec::with_capacity(LANES);
-        let solve_pending = |pending: &mut Vec<(usize, S)>, results: &mut Vec<Result<Forces, SolveError>>| {
-            let group = std::array::from_fn(|j| pending[if j < pending.len() { j } else { 0 }].1.borrow());
-            let mut handed = [false; LANES];
-            solve_group(group, &mut |lane, result| {
-                handed[lane] = true;
-                if let Some(&(k, _)) = pending.get(lane) {
-                    results[k] = result;
-                }
-            });
-            debug_assert!(handed.iter().all(|&h| h), "every lane's result handed over, none left as the stand-in");
-            pending.clear();
-        };
-        for k in 0..count {
-            let state = state(k);
-            match admitted(state.borrow()) {
-                Ok(()) => {
-                    // A stand-in, replaced by the state's result when its group is solved.
-                    results.push(Err(SolveError::DeckInverted));
-                    pending.push((k, state));
-                    if pending.len() == LANES {
-                        solve_pending(&mut pending, results);
-                    }
-                }
-                Err(e) => results.push(Err(e)),
-            }
+    /// The states `pending` (with their places in `results`) solved as one group, each lane's
+    /// result in its place (a group of fewer repeats its first state, whose extra results are
+    /// dropped); none left pending.
+    fn solve_pending<S: Borrow<State>>(&self, pending: &mut Vec<(usize, S)>, load: LoadModel, results: &mut [Result<Forces, SolveError>]) {
+        if pending.is_empty() {
+            return;
         }
-        if !pending.is_empty() {
-            solve_pending(&mut pending, results);
+        let group: [&State; LANES] = std::array::from_fn(|j| pending[if j < pending.len() { j } else { 0 }].1.borrow());
+        let mut handed = [false; LANES];
+        self.solve_group(&group, load, &mut |lane, result| {
+            handed[lane] = true;
+            if let Some(&(k, _)) = pending.get(lane) {
+                results[k] = result;
+            }
+        });
+        debug_assert!(handed.iter().all(|&h| h), "every lane's result handed over, none left as the stand-in");
+        pending.clear();
+    }
+
+    /// The checks of a state's own numbers before it is solved on lanes, on the machine's
+    /// platform kind.
+    fn admitted(&self, state: &State) -> Result<(), SolveError> {
+        match self.parameters.platform_kind {
+            PlatformKind::ThreeUpuUp => self.admitted_on_three_legs(state),
+            PlatformKind::Hexapod => self.check_ranges(state),
+        }
+    }
+
+    /// The results of a group of admitted states on lanes, on the machine's platform kind: on
+    /// the 3UPU/UP wholly on lanes, on the hexapod up to each lane's 6×6 solve. Each lane's
+    /// result is handed over by its lane.
+    fn solve_group(&self, group: &impl LaneGroup, load: LoadModel, result: &mut dyn FnMut(usize, Result<Forces, SolveError>)) {
+        match self.parameters.platform_kind {
+            PlatformKind::ThreeUpuUp => self.solve_three_legs_on_lanes(group, load, result),
+            PlatformKind::Hexapod => self.solve_hexapod_on_lanes(group, load, result),
         }
     }
 
@@ -634,26 +667,26 @@ impl Machine {
         gangway: Result<GangwayForces, GangwayError>,
     ) -> Result<Forces, SolveError> {
         let p = &self.parameters;
-        let forces = Self::gangway_forces(state, gangway)?;
-        let wrench = self.load(state, load, &forces, &stance.gravity, &stance.base.acceleration);
+        let forces = Self::gangway_forces(|| state.largest_input(), gangway)?;
+        let wrench = self.load(&state.gangway, load, &forces, &stance.gravity, &stance.base.acceleration);
         match &stance.platform {
             Platform::ThreeLegs { x, pose } => {
                 let (leg_forces, legs) = self.geometry.leg_forces(p, &stance.deck, &stance.gravity_in_deck, pose, &wrench)?;
-                self.forces(state, &forces, wrench, || PlatformForces::three_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re)))
+                self.forces((state.t, state.gangway.alpha.rate), || state.largest_input(), &forces, wrench, || PlatformForces::three_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re)))
             }
             Platform::Hexapod { x, pose } => {
                 let (leg_forces, legs) = self.hexapod.leg_forces(p, &stance.deck, &stance.gravity_in_deck, x, pose, &wrench)?;
-                self.forces(state, &forces, wrench, || PlatformForces::six_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re)))
+                self.forces((state.t, state.gangway.alpha.rate), || state.largest_input(), &forces, wrench, || PlatformForces::six_legs(leg_forces, legs.lengths, pose.lengths.map(rate), x.map(|j| j.re)))
             }
         }
     }
 
     /// The gangway's forces of a state, or the error that refuses it (a result that is not finite
-    /// named with the state's largest input).
-    fn gangway_forces(state: &State, gangway: Result<GangwayForces, GangwayError>) -> Result<GangwayForces, SolveError> {
+    /// named with the state's largest input, which `largest` names).
+    fn gangway_forces(largest: impl FnOnce() -> (&'static str, f64), gangway: Result<GangwayForces, GangwayError>) -> Result<GangwayForces, SolveError> {
         gangway.map_err(|e| match e {
             GangwayError::NonFinite { quantity } => {
-                let (largest, value) = state.largest_input();
+                let (largest, value) = largest();
                 SolveError::NonFiniteResult { quantity, largest, value }
             }
             e => SolveError::Gangway(e),
@@ -661,9 +694,9 @@ impl Machine {
     }
 
     /// The gangway's wrench on the top platform under load model `load` (in T, about T's
-    /// origin), from its `forces`, gravity in T (m/s²) and T's acceleration in T (m/s²).
-    fn load(&self, state: &State, load: LoadModel, forces: &GangwayForces, gravity: &Vector3<f64>, base_acceleration: &Vector3<f64>) -> Wrench {
-        let g = &state.gangway;
+    /// origin), from its state `g`, its `forces`, gravity in T (m/s²) and T's acceleration in T
+    /// (m/s²).
+    fn load(&self, g: &GangwayState, load: LoadModel, forces: &GangwayForces, gravity: &Vector3<f64>, base_acceleration: &Vector3<f64>) -> Wrench {
         match load {
             LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
             LoadModel::EquivalentCog => self.dynamics.weight_load(g, gravity),
@@ -677,12 +710,19 @@ impl Machine {
     /// Every force of a state from its gangway's forces, the load on the platform and the
     /// platform's numbers (made by `platform` here, from numbers stored a while ago, rather
     /// than handed in just written: on the batch the wide reads of numbers written narrow just
-    /// before waited for them), each checked finite.
-    fn forces(&self, state: &State, forces: &GangwayForces, load: Wrench, platform: impl FnOnce() -> PlatformForces) -> Result<Forces, SolveError> {
+    /// before waited for them), each checked finite: the state's time (s) and luff rate (rad/s)
+    /// `(t, luff_rate)`, and its largest input named by `largest` when a force is not finite.
+    fn forces(
+        &self,
+        (t, luff_rate): (f64, f64),
+        largest: impl FnOnce() -> (&'static str, f64),
+        forces: &GangwayForces,
+        load: Wrench,
+        platform: impl FnOnce() -> PlatformForces,
+    ) -> Result<Forces, SolveError> {
         let platform = platform();
-        let g = &state.gangway;
         let result = Forces {
-            t: state.t,
+            t,
             T1: forces.slewing_torque,
             T2: forces.luffing_torque,
             F4: forces.cylinder_force,
@@ -691,18 +731,18 @@ impl Machine {
             legs: platform.legs,
             leg_lengths: platform.leg_lengths,
             leg_rates: platform.leg_rates,
-            cylinder_rate: forces.cylinder_lever * g.alpha.rate,
+            cylinder_rate: forces.cylinder_lever * luff_rate,
             load,
             platform_angles: platform.platform_angles,
             platform_pose: platform.platform_pose,
         };
-        Self::finite(state, result)
+        Self::finite(largest, result)
     }
 
     /// `result` when every number in it is finite, else the first that is not, with the state's
-    /// largest input.
+    /// largest input (which `largest` names).
     #[inline(always)]
-    fn finite(state: &State, result: Forces) -> Result<Forces, SolveError> {
+    fn finite(largest: impl FnOnce() -> (&'static str, f64), result: Forces) -> Result<Forces, SolveError> {
         // The fast path inlined here, where the numbers are at hand (`first_non_finite` repeats
         // it, out of line, for its other callers).
         if result.all_finite() {
@@ -710,7 +750,7 @@ impl Machine {
         }
         match result.first_non_finite() {
             Some(quantity) => {
-                let (largest, value) = state.largest_input();
+                let (largest, value) = largest();
                 Err(SolveError::NonFiniteResult { quantity, largest, value })
             }
             None => Ok(result),

@@ -11,6 +11,7 @@
 use nalgebra::{Matrix3, SimdPartialOrd, SimdValue, Vector3};
 use num_traits::Zero;
 
+use super::lane_group::LaneGroup;
 use super::{gravity_in_deck, Forces, Machine, PlatformCommand, PlatformForces, SolveError, State, HEXAPOD_COORDINATES, THREE_LEG_COORDINATES};
 use crate::machine::gangway_dynamics::GangwayForces;
 use crate::machine::holding::held_coordinates;
@@ -24,9 +25,10 @@ impl Machine {
     /// The results of `group`'s states on the 3UPU/UP, each [`Machine::solve`]'s to the bit; every
     /// state of the group has passed [`Machine::admitted_on_three_legs`]. A group of fewer states
     /// repeats one of them.
-    pub(super) fn solve_three_legs_on_lanes(&self, group: [&State; LANES], load: LoadModel, result: &mut dyn FnMut(usize, Result<Forces, SolveError>)) {
+    pub(super) fn solve_three_legs_on_lanes(&self, group: &impl LaneGroup, load: LoadModel, result: &mut dyn FnMut(usize, Result<Forces, SolveError>)) {
         let p = &self.parameters;
         let (deck_position, deck_rotation) = deck_on_lanes(group);
+        let commands: [PlatformCommand; LANES] = std::array::from_fn(|k| group.command(k));
 
         // The platform's coordinates (h, a, b) of each lane by its command: levelled or commanded.
         // A command of the hexapod's is refused below (and before the lanes, by the caller); its
@@ -34,7 +36,7 @@ impl Machine {
         let vertical = vertical_in_deck(&deck_rotation);
         let (a_level, b_level) = levelling_angles_of_vertical(&vertical);
         let (a_level, b_level) = (a_level.jets(), b_level.jets());
-        let of_lane: [[Jet; 3]; LANES] = std::array::from_fn(|k| match group[k].platform {
+        let of_lane: [[Jet; 3]; LANES] = std::array::from_fn(|k| match commands[k] {
             PlatformCommand::Level { h } => [h.jet(), a_level[k], b_level[k]],
             PlatformCommand::Commanded { h, a, b } => [h.jet(), a.jet(), b.jet()],
             PlatformCommand::CommandedPose { .. } | PlatformCommand::Hold => [Jet::from(p.h0), Jet::from(0.0), Jet::from(0.0)],
@@ -49,10 +51,9 @@ impl Machine {
         // levelling does not pass it, and is not refused): it only spares the lanes it passes.
         let passed = self.passed_before_gangway(&vertical, &x, &pose.lengths);
         let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| {
-            let state = group[k];
-            self.not_on_three_legs(&state.platform).or_else(|| match passed[k] {
+            self.not_on_three_legs(&commands[k]).or_else(|| match passed[k] {
                 true => None,
-                false => self.refusal_before_gangway(state, upright[k], &of_lane[k], &THREE_LEG_COORDINATES, on_lane(&lengths, k)),
+                false => self.refusal_before_gangway(&group.state(k), upright[k], &of_lane[k], &THREE_LEG_COORDINATES, on_lane(&lengths, k)),
             })
         });
 
@@ -66,7 +67,7 @@ impl Machine {
         let legs = self.geometry.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &pose, &load_on_lanes, skipped);
 
         for k in 0..LANES {
-            result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
+            result(k, self.lane_result(group, k, refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
                 PlatformForces::three_legs(leg_forces, on_lane(&lengths, k), on_lane(&rates, k), of_lane[k].map(|c| c.re))
             }));
         }
@@ -75,22 +76,23 @@ impl Machine {
     /// The results of `group`'s states on the hexapod, each [`Machine::solve`]'s to the bit; every
     /// state of the group has passed [`Machine::check_ranges`]. A group of fewer states repeats
     /// one of them.
-    pub(super) fn solve_hexapod_on_lanes(&self, group: [&State; LANES], load: LoadModel, result: &mut dyn FnMut(usize, Result<Forces, SolveError>)) {
+    pub(super) fn solve_hexapod_on_lanes(&self, group: &impl LaneGroup, load: LoadModel, result: &mut dyn FnMut(usize, Result<Forces, SolveError>)) {
         let p = &self.parameters;
         let (deck_position, deck_rotation) = deck_on_lanes(group);
+        let commands: [PlatformCommand; LANES] = std::array::from_fn(|k| group.command(k));
 
         // The coordinates of each lane by its command: levelled (tx = ty = c = 0), commanded, or
         // holding T still in the world; the levelling and the holding formed on lanes when a lane
         // asks for them.
         let vertical = vertical_in_deck(&deck_rotation);
-        let any = |f: fn(&PlatformCommand) -> bool| group.iter().any(|s| f(&s.platform));
+        let any = |f: fn(&PlatformCommand) -> bool| commands.iter().any(f);
         let levelled = any(|c| matches!(c, PlatformCommand::Level { .. })).then(|| {
             let (a, b) = levelling_angles_of_vertical(&vertical);
             (a.jets(), b.jets())
         });
         let held = any(|c| matches!(c, PlatformCommand::Hold)).then(|| held_coordinates(&deck_position, &deck_rotation, p.h0).map(|x| x.jets()));
         let zero = Jet::from(0.0);
-        let of_lane: [[Jet; 6]; LANES] = std::array::from_fn(|k| match (group[k].platform, &levelled, &held) {
+        let of_lane: [[Jet; 6]; LANES] = std::array::from_fn(|k| match (commands[k], &levelled, &held) {
             (PlatformCommand::Level { h }, Some((a, b)), _) => [zero, zero, h.jet(), a[k], b[k], zero],
             (PlatformCommand::Commanded { h, a, b }, _, _) => [zero, zero, h.jet(), a.jet(), b.jet(), zero],
             (PlatformCommand::CommandedPose { tx, ty, h, a, b, c }, _, _) => [tx.jet(), ty.jet(), h.jet(), a.jet(), b.jet(), c.jet()],
@@ -105,7 +107,7 @@ impl Machine {
         let passed = self.passed_before_gangway(&vertical, &x, &pose.lengths);
         let refused: [Option<SolveError>; LANES] = std::array::from_fn(|k| match passed[k] {
             true => None,
-            false => self.refusal_before_gangway(group[k], upright[k], &of_lane[k], &HEXAPOD_COORDINATES, on_lane(&lengths, k)),
+            false => self.refusal_before_gangway(&group.state(k), upright[k], &of_lane[k], &HEXAPOD_COORDINATES, on_lane(&lengths, k)),
         });
 
         let deck = twist_in_own_frame(&deck_position, &deck_rotation);
@@ -117,7 +119,7 @@ impl Machine {
         let legs = self.hexapod.leg_forces_on_lanes(p, &deck, &gravity_in_deck, &x[5], &pose, &load_on_lanes, skipped);
 
         for k in 0..LANES {
-            result(k, self.lane_result(group[k], refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
+            result(k, self.lane_result(group, k, refused[k], gangway[k], legs[k], loads[k], |leg_forces| {
                 PlatformForces::six_legs(leg_forces, on_lane(&lengths, k), on_lane(&rates, k), of_lane[k].map(|c| c.re))
             }));
         }
@@ -156,12 +158,14 @@ impl Machine {
         Self::check_coordinates(state, coordinates, names).err().or_else(|| Self::check_strokes(&self.parameters, lengths.into_iter()).err())
     }
 
-    /// A lane's result: its refusal before the gangway, else its gangway's error, else its leg
+    /// Lane `k`'s result: its refusal before the gangway, else its gangway's error, else its leg
     /// forces' error, else its forces, the platform's part made by `platform` from the leg forces
     /// (a lane refused before its leg forces has none: they were skipped).
+    #[allow(clippy::too_many_arguments)]
     fn lane_result<L>(
         &self,
-        state: &State,
+        group: &impl LaneGroup,
+        k: usize,
         refused: Option<SolveError>,
         gangway: Result<GangwayForces, SolveError>,
         legs: Result<L, PlatformError>,
@@ -172,7 +176,7 @@ impl Machine {
             return Err(e);
         }
         let (forces, legs) = (gangway?, legs?);
-        self.forces(state, &forces, load, || platform(legs))
+        self.forces((group.time(k), group.luff_rate(k)), || group.state(k).largest_input(), &forces, load, || platform(legs))
     }
 
     /// The gangway's forces of each lane (or the error that refuses it), its load on the top
@@ -182,17 +186,19 @@ impl Machine {
     #[allow(clippy::type_complexity)]
     fn gangway_on_lanes(
         &self,
-        group: [&State; LANES],
+        group: &impl LaneGroup,
         load: LoadModel,
         base: &FrameMotion<Lanes>,
         gravity: &Vector3<Lanes>,
     ) -> ([Result<GangwayForces, SolveError>; LANES], [Wrench; LANES], Wrench<Lanes>) {
-        let gangway = self.dynamics.forces_on_moving_lanes(group.map(|s| &s.gangway), base, gravity);
-        let gangway = std::array::from_fn::<_, LANES, _>(|k| Self::gangway_forces(group[k], gangway[k]));
+        let joints = std::array::from_fn(|i| group.joint(i));
+        let gangway = self.dynamics.forces_of_joints_on_lanes(&joints, group.person_mass(), base, gravity);
+        let gangway = std::array::from_fn::<_, LANES, _>(|k| Self::gangway_forces(|| group.state(k).largest_input(), gangway[k]));
         let (gravity, acceleration) = (gravity.map(lane_values), base.acceleration.map(lane_values));
         let lane_of = |v: &Vector3<[f64; LANES]>, k: usize| v.map(|x| x[k]);
         let loads: [Wrench; LANES] = std::array::from_fn(|k| match &gangway[k] {
-            Ok(forces) => self.load(group[k], load, forces, &lane_of(&gravity, k), &lane_of(&acceleration, k)),
+            Ok(forces) if load == LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
+            Ok(forces) => self.load(&group.gangway(k), load, forces, &lane_of(&gravity, k), &lane_of(&acceleration, k)),
             Err(_) => Wrench::default(),
         });
         let side_by_side = |part: fn(&Wrench) -> Vector3<f64>| Vector3::from_fn(|i, _| gathered(|k| part(&loads[k])[i]));
@@ -203,11 +209,8 @@ impl Machine {
 
 /// The deck's position (in W, m) and orientation `R_S` (S → W) on jets, lane k that of
 /// `group[k]`'s deck, formed as [`DeckMotion`](crate::machine::DeckMotion) forms them.
-fn deck_on_lanes(group: [&State; LANES]) -> (Vector3<LaneJet>, Matrix3<LaneJet>) {
-    let coordinate = |i: usize| {
-        let deck = |k: usize| &group[k].deck;
-        LaneJet::new(gathered(|k| deck(k).pose[i]), gathered(|k| deck(k).rate[i]), gathered(|k| deck(k).acceleration[i]))
-    };
+fn deck_on_lanes(group: &impl LaneGroup) -> (Vector3<LaneJet>, Matrix3<LaneJet>) {
+    let coordinate = |i: usize| group.deck_coordinate(i);
     (Vector3::new(coordinate(0), coordinate(1), coordinate(2)), rotation_zyx(coordinate(5), coordinate(4), coordinate(3)))
 }
 

@@ -186,17 +186,27 @@ impl<'a> StateColumns<'a> {
             rate: d.rate.map(|c| c.at(k)),
             acceleration: d.acceleration.map(|c| c.at(k)),
         };
-        let platform = match &self.platform {
+        State { t: self.t.at(k), deck, platform: self.command(k), gangway: self.gangway_state(k) }
+    }
+
+    /// State `k`'s platform command.
+    #[inline]
+    pub fn command(&self, k: usize) -> PlatformCommand {
+        match &self.platform {
             PlatformColumns::Level { h } => PlatformCommand::Level { h: h.at(k) },
             PlatformColumns::Commanded { h, a, b } => PlatformCommand::Commanded { h: h.at(k), a: a.at(k), b: b.at(k) },
             PlatformColumns::CommandedPose { tx, ty, h, a, b, c } => {
                 PlatformCommand::CommandedPose { tx: tx.at(k), ty: ty.at(k), h: h.at(k), a: a.at(k), b: b.at(k), c: c.at(k) }
             }
             PlatformColumns::Hold => PlatformCommand::Hold,
-        };
+        }
+    }
+
+    /// State `k`'s gangway: its joints and the person.
+    #[inline]
+    pub fn gangway_state(&self, k: usize) -> GangwayState {
         let g = &self.gangway;
-        let gangway = GangwayState { gamma: g.gamma.at(k), alpha: g.alpha.at(k), l5: g.l5.at(k), l_pp: g.l_pp.at(k), m_pp: g.m_pp.at(k) };
-        State { t: self.t.at(k), deck, platform, gangway }
+        GangwayState { gamma: g.gamma.at(k), alpha: g.alpha.at(k), l5: g.l5.at(k), l_pp: g.l_pp.at(k), m_pp: g.m_pp.at(k) }
     }
 
     /// Every column by its name in a states file, in the order of [`State::inputs`]: `t`, the
