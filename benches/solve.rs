@@ -8,7 +8,7 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use gangway::{LoadModel, Machine, Parameters, PlatformCommand, State};
 
 mod batch_states;
-use batch_states::{columns, held, hexapod, sea_states, side_by_side, state};
+use batch_states::{held, hexapod, sea_states, side_by_side, state};
 
 fn solve(c: &mut Criterion) {
     let machine = Machine::new(Parameters::default());
@@ -49,6 +49,33 @@ fn solve(c: &mut Criterion) {
             gangway::io::solve_stream(&machine, LoadModel::Full, "bench", input.as_bytes(), &mut out).expect("solvable")
         })
     });
+    // The two conversions a row pays for each of its numbers, one number at a time: reading a
+    // field (`str::parse`, as `gangway solve` reads them) and writing a force (`NumberRows`, as
+    // it writes them): criterion's `elem/s` is numbers per second.
+    let fields: Vec<&str> = input.lines().skip(1).flat_map(|line| line.split(',')).collect();
+    group.throughput(Throughput::Elements(fields.len() as u64));
+    group.bench_function("parse one number", |b| b.iter(|| fields.iter().map(|f| black_box(f).parse::<f64>().expect("a number")).sum::<f64>()));
+    let forces: Vec<Vec<f64>> = machine
+        .solve_batch(&sea_states(), LoadModel::Full)
+        .into_iter()
+        .map(|f| {
+            let f = f.expect("solvable");
+            let load = [f.load.force.x, f.load.force.y, f.load.force.z, f.load.moment.x, f.load.moment.y, f.load.moment.z];
+            [f.t, f.T1, f.T2, f.F4, f.F5, f.F_pp].iter().chain(f.legs.iter()).chain(f.leg_lengths.iter()).chain(&load).copied().collect()
+        })
+        .collect();
+    group.throughput(Throughput::Elements((forces.len() * forces[0].len()) as u64));
+    group.bench_function("format one number", |b| {
+        let mut rows = gangway::io::NumberRows::new(forces[0].len());
+        let mut out = Vec::with_capacity(forces.len() * forces[0].len() * 24);
+        b.iter(|| {
+            out.clear();
+            for row in &forces {
+                rows.write(&mut out, black_box(row)).expect("writing to memory");
+            }
+            black_box(out.len())
+        })
+    });
     group.finish();
 }
 
@@ -81,7 +108,7 @@ fn batch(c: &mut Criterion) {
         });
         // The same states side by side, as a table or arrays hold them.
         let values = side_by_side(states);
-        let columns = columns(&values);
+        let columns = values.columns();
         group.bench_function("solve_batch_columns_into of 1024, the results' buffer reused", |b| {
             b.iter(|| {
                 machine.solve_batch_columns_into(black_box(&columns), LoadModel::Full, &mut results).expect("columns of one length");

@@ -11,7 +11,8 @@
 //!
 //! On a machine shared with other work criterion's estimates carry the neighbours' load (on
 //! the development machine they moved by 20 % from round to round); the fastest of many runs is
-//! what the code itself costs, within a few percent from run to run. Both are reported.
+//! what the code itself costs, within a few percent from run to run. Both are reported for
+//! each of the three.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -38,7 +39,7 @@ fn main() {
     for (name, machine, states) in [("3UPU/UP levelled", &three, &states), ("hexapod held", &hexapod, &held)] {
         let mut results = Vec::new();
         let values = batch_states::side_by_side(states);
-        let columns = batch_states::columns(&values);
+        let columns = values.columns();
         let (mut batched, mut by_columns, mut one_by_one) = (Vec::with_capacity(runs), Vec::with_capacity(runs), Vec::with_capacity(runs));
         for _ in 0..runs {
             let start = Instant::now();

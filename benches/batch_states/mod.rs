@@ -52,17 +52,26 @@ pub fn held(states: &[State]) -> Vec<State> {
     states.iter().map(|s| State { platform: PlatformCommand::Hold, deck: DeckMotion { pose: s.deck.pose.map(|x| 0.5 * x), ..s.deck }, ..*s }).collect()
 }
 
-/// The numbers of `states` side by side, one column each, as a table of states holds them: `t`,
-/// the deck's pose, rates and accelerations, the platform's height h with its rate and
-/// acceleration (none for a held platform), the gangway's γ, α, l5, l_pp (each with both
-/// derivatives) and m_pp. [`columns`] is the batch they make.
-pub fn side_by_side(states: &[State]) -> Vec<Vec<f64>> {
+/// States side by side, one column for each of their numbers, as a table of states holds them
+/// ([`side_by_side`]): `t`, the deck's pose, rates and accelerations, the platform's height h
+/// with its rate and acceleration when levelled (none for a held platform), the gangway's γ, α,
+/// l5, l_pp (each with both derivatives) and m_pp.
+pub struct SideBySide {
+    values: Vec<Vec<f64>>,
+    levelled: bool,
+}
+
+/// `states` side by side: every one of them levelled, or every one held.
+pub fn side_by_side(states: &[State]) -> SideBySide {
+    let levelled = matches!(states[0].platform, PlatformCommand::Level { .. });
     let numbers = |s: &State| {
         let d = &s.deck;
         let mut row = vec![s.t];
         row.extend(d.pose.iter().chain(&d.rate).chain(&d.acceleration));
-        if let PlatformCommand::Level { h } = s.platform {
-            row.extend(h.to_array());
+        match s.platform {
+            PlatformCommand::Level { h } if levelled => row.extend(h.to_array()),
+            PlatformCommand::Hold if !levelled => {}
+            _ => panic!("states levelled or held, all alike"),
         }
         let g = &s.gangway;
         row.extend([g.gamma, g.alpha, g.l5, g.l_pp].iter().flat_map(|j| j.to_array()));
@@ -70,18 +79,20 @@ pub fn side_by_side(states: &[State]) -> Vec<Vec<f64>> {
         row
     };
     let rows: Vec<Vec<f64>> = states.iter().map(numbers).collect();
-    (0..rows[0].len()).map(|j| rows.iter().map(|row| row[j]).collect()).collect()
+    SideBySide { values: (0..rows[0].len()).map(|j| rows.iter().map(|row| row[j]).collect()).collect(), levelled }
 }
 
-/// The batch of states [`side_by_side`] made `values` from: levelled when they hold h, else held.
-pub fn columns(values: &[Vec<f64>]) -> StateColumns<'_> {
-    let each = |j: usize| Column::Each(&values[j]);
-    let trajectory = |j: usize| TrajectoryColumns { value: each(j), rate: each(j + 1), acceleration: each(j + 2) };
-    let deck = DeckColumns { pose: std::array::from_fn(|k| each(1 + k)), rate: std::array::from_fn(|k| each(7 + k)), acceleration: std::array::from_fn(|k| each(13 + k)) };
-    let (platform, first) = match values.len() {
-        35 => (PlatformColumns::Level { h: trajectory(19) }, 22),
-        _ => (PlatformColumns::Hold, 19),
-    };
-    let gangway = GangwayColumns { gamma: trajectory(first), alpha: trajectory(first + 3), l5: trajectory(first + 6), l_pp: trajectory(first + 9), m_pp: each(first + 12) };
-    StateColumns { rows: values[0].len(), t: each(0), deck, platform, gangway }
+impl SideBySide {
+    /// The batch of the states.
+    pub fn columns(&self) -> StateColumns<'_> {
+        let each = |j: usize| Column::Each(&self.values[j]);
+        let trajectory = |j: usize| TrajectoryColumns { value: each(j), rate: each(j + 1), acceleration: each(j + 2) };
+        let deck = DeckColumns { pose: std::array::from_fn(|k| each(1 + k)), rate: std::array::from_fn(|k| each(7 + k)), acceleration: std::array::from_fn(|k| each(13 + k)) };
+        let (platform, first) = match self.levelled {
+            true => (PlatformColumns::Level { h: trajectory(19) }, 22),
+            false => (PlatformColumns::Hold, 19),
+        };
+        let gangway = GangwayColumns { gamma: trajectory(first), alpha: trajectory(first + 3), l5: trajectory(first + 6), l_pp: trajectory(first + 9), m_pp: each(first + 12) };
+        StateColumns { rows: self.values[0].len(), t: each(0), deck, platform, gangway }
+    }
 }

@@ -9,6 +9,7 @@ use std::io::Write;
 /// Formats rows of a fixed number of columns.
 pub struct NumberRows {
     buffer: zmij::Buffer,
+    /// Room for a row: [`ROOM`] bytes a column (its number and its comma or line feed).
     row: Vec<u8>,
     /// The row written before, whose text a repeated value copies.
     previous: Vec<u8>,
@@ -16,12 +17,15 @@ pub struct NumberRows {
     last: Vec<Option<(u64, usize, usize)>>,
 }
 
+/// The most bytes a number's text takes (`-1.7976931348623157e+308`, 24) and its comma.
+const ROOM: usize = 25;
+
 impl NumberRows {
     pub fn new(columns: usize) -> NumberRows {
         NumberRows {
             buffer: zmij::Buffer::new(),
-            row: Vec::with_capacity(columns * 24),
-            previous: Vec::with_capacity(columns * 24),
+            row: vec![0; columns * ROOM],
+            previous: vec![0; columns * ROOM],
             last: vec![None; columns],
         }
     }
@@ -29,26 +33,65 @@ impl NumberRows {
     /// Writes `values` as one line (comma-separated, newline-terminated).
     pub fn write(&mut self, out: &mut impl Write, values: &[f64]) -> std::io::Result<()> {
         assert_eq!(values.len(), self.last.len(), "a row has one value per column");
-        self.row.clear();
-        for (k, (value, last)) in values.iter().zip(self.last.iter_mut()).enumerate() {
+        let NumberRows { buffer, row, previous, last, .. } = self;
+        let mut at = 0;
+        for (k, (value, last)) in values.iter().zip(last.iter_mut()).enumerate() {
             if k > 0 {
-                self.row.push(b',');
+                if row.len() == at {
+                    row.push(0);
+                }
+                row[at] = b',';
+                at += 1;
             }
             let value = value + 0.0;
-            let start = self.row.len();
-            match *last {
-                Some((bits, from, length)) if bits == value.to_bits() => {
-                    self.row.extend_from_slice(&self.previous[from..from + length]);
-                }
-                _ => self.row.extend_from_slice(self.buffer.format(value).as_bytes()),
-            }
-            *last = Some((value.to_bits(), start, self.row.len() - start));
+            let text = match *last {
+                Some((bits, from, length)) if bits == value.to_bits() => &previous[from..from + length],
+                _ => buffer.format(value).as_bytes(),
+            };
+            *last = Some((value.to_bits(), at, text.len()));
+            at = put(row, at, text);
         }
-        self.row.push(b'\n');
+        if row.len() == at {
+            row.push(0);
+        }
+        row[at] = b'\n';
+        at += 1;
         // The row just formatted is the one the next row copies from, written or not.
         std::mem::swap(&mut self.row, &mut self.previous);
-        out.write_all(&self.previous)
+        out.write_all(&self.previous[..at])
     }
+}
+
+/// `text` copied into `row` at `at` (the row grown if it lacks the room), and where it ends: a
+/// number's few bytes by two fixed-size copies that overlap, not a call of the C library's
+/// `memcpy` for each (which was about half of the time a number took to write).
+#[inline(always)]
+fn put(row: &mut Vec<u8>, at: usize, text: &[u8]) -> usize {
+    let n = text.len();
+    if row.len() < at + n {
+        row.resize(at + n, 0);
+    }
+    let to = &mut row[at..at + n];
+    match n {
+        16..=32 => {
+            to[..16].copy_from_slice(&text[..16]);
+            to[n - 16..].copy_from_slice(&text[n - 16..]);
+        }
+        8..=15 => {
+            to[..8].copy_from_slice(&text[..8]);
+            to[n - 8..].copy_from_slice(&text[n - 8..]);
+        }
+        4..=7 => {
+            to[..4].copy_from_slice(&text[..4]);
+            to[n - 4..].copy_from_slice(&text[n - 4..]);
+        }
+        _ => {
+            for (to, from) in to.iter_mut().zip(text) {
+                *to = *from;
+            }
+        }
+    }
+    at + n
 }
 
 #[cfg(test)]
@@ -97,5 +140,50 @@ mod tests {
             let read: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
             assert_eq!(read, values.map(|v| v + 0.0));
         }
+    }
+
+    #[test]
+    fn rows_of_numbers_of_every_length_are_the_numbers_texts_joined() {
+        // Numbers whose texts take 3 to 24 bytes (every branch of the copy), repeated or not,
+        // in rows of 1 to 30 columns: each line is the texts of its numbers, comma-separated,
+        // as `format` gives them one by one.
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let shapes = [0.0, 1.0, -3.0, 0.5, 12.25, -0.001, 1e-7, 1e21, -1.7976931348623157e308, 2.2250738585072014e-308, 5e-324, f64::NAN, f64::INFINITY];
+        let mut lengths = std::collections::BTreeSet::new();
+        for columns in 1..=30 {
+            let mut rows = NumberRows::new(columns);
+            let mut out = Vec::new();
+            let mut expected = String::new();
+            let mut row: Vec<f64> = vec![0.0; columns];
+            for _ in 0..40 {
+                for value in row.iter_mut() {
+                    // Keep a column's value now and then (its text is then copied), else a
+                    // shape or any number at all.
+                    *value = match next() % 5 {
+                        0 => *value,
+                        1 => shapes[(next() % shapes.len() as u64) as usize],
+                        // A number of 1 to 15 digits.
+                        2 => {
+                            let digits = (next() % 15 + 1) as i32;
+                            (next() % 10u64.pow(digits as u32)) as f64 / 10f64.powi(digits / 2)
+                        }
+                        _ => f64::from_bits(next()),
+                    };
+                }
+                rows.write(&mut out, &row).unwrap();
+                let texts: Vec<String> = row.iter().map(|v| zmij::Buffer::new().format(v + 0.0).to_owned()).collect();
+                lengths.extend(texts.iter().map(String::len));
+                expected.push_str(&texts.join(","));
+                expected.push('\n');
+            }
+            assert_eq!(String::from_utf8(out).unwrap(), expected, "rows of {columns} columns");
+        }
+        assert!((3..=24).all(|n| lengths.contains(&n)), "texts of every length from 3 (`0.0`, `NaN`) to 24 bytes written: {lengths:?}");
     }
 }

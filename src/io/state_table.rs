@@ -318,7 +318,7 @@ pub fn solve_columns(
     let mut results = Vec::with_capacity(BATCH_ROWS);
     // The rows in batches solved together, in order: the first row that cannot be solved stops it.
     for first in (0..solvable).step_by(BATCH_ROWS) {
-        let batch = states.rows(first..solvable.min(first + BATCH_ROWS));
+        let batch = states.states_in(first..solvable.min(first + BATCH_ROWS));
         machine.solve_batch_columns_into(&batch, load, &mut results).expect("every column has the table's rows");
         for (k, solved) in results.drain(..).enumerate() {
             let forces = solved.map_err(|source| ColumnsError::Unsolvable { row: (first + k) as u64 + 1, source })?;
@@ -362,11 +362,11 @@ struct Solved {
 /// line and row, and room for the results.
 type ParsedRows = (Vec<f64>, Vec<(u64, u64)>, Vec<Result<Forces, SolveError>>);
 
-/// The buffers a stream's batches reuse: the rows read, the states parsed from them (with each
-/// one's line and row, and its result) and the text formatted.
+/// The buffers a stream's batches reuse: the rows read, their numbers parsed (with each row's
+/// line and row, and its result) and the text formatted.
 struct StreamSpares {
     rows: Spares<RowBatch>,
-    states: Spares<ParsedRows>,
+    parsed: Spares<ParsedRows>,
     texts: Spares<Vec<u8>>,
 }
 
@@ -418,13 +418,13 @@ fn unreadable(file: &str, error: std::io::Error) -> TableError {
     TableError::Unreadable { file: file.to_owned(), message: error.to_string() }
 }
 
-/// The rows of `batch` parsed, solved together (`Machine::solve_batch`: the gangway's dynamics
+/// The rows of `batch` parsed into columns, solved together (`Machine::solve_batch_columns`:
 /// on SIMD lanes, each row's result that of its own solve) and formatted, up to the first that
 /// fails: the first row that cannot be parsed ends the parsing, and a row before it that cannot
 /// be solved comes first. The batch's buffers go back to `spares`; the text's come from it.
 fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, batch: Batch, spares: &StreamSpares) -> Solved {
     let h0 = machine.parameters().h0;
-    let (mut values, mut places, mut results) = spares.states.take(|| (vec![0.0; layout.present.len() * BATCH_ROWS], Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
+    let (mut values, mut places, mut results) = spares.parsed.take(|| (vec![0.0; layout.present.len() * BATCH_ROWS], Vec::with_capacity(BATCH_ROWS), Vec::with_capacity(BATCH_ROWS)));
     places.clear();
     let mut failed = batch.failed;
     for row in batch.rows.rows() {
@@ -457,7 +457,7 @@ fn solve_batch(machine: &Machine, load: LoadModel, layout: &Layout, file: &str, 
             }
         }
     }
-    spares.states.give((values, places, results));
+    spares.parsed.give((values, places, results));
     // A row that cannot be solved comes before the batch's parse or reading failure.
     solved.failed = solved.failed.or(failed);
     solved
@@ -518,7 +518,7 @@ pub fn solve_stream_with(
     output.write_all(b"\n").map_err(io)?;
     let mut written = 0;
     let width = layout.width;
-    let spares = StreamSpares { rows: Spares::new(), states: Spares::new(), texts: Spares::new() };
+    let spares = StreamSpares { rows: Spares::new(), parsed: Spares::new(), texts: Spares::new() };
     let stopped = round_robin::in_order(
         threads,
         |hand| read_batches(&mut records, file, width, &spares.rows, hand),

@@ -194,7 +194,7 @@ impl GangwayDynamics {
     /// [`GangwayDynamics::forces_on_moving_lanes`] of the states whose joints are already on
     /// lanes: `joints[i]` the value, rate and acceleration of γ, α (rad, rad/s, rad/s²), l5 or
     /// l_pp (m, m/s, m/s²) for i = 0 to 3, and `m_pp` the person's mass (kg).
-    pub fn forces_of_joints_on_lanes(
+    pub(crate) fn forces_of_joints_on_lanes(
         &self,
         joints: &[[Lanes; 3]; 4],
         m_pp: Lanes,

@@ -148,7 +148,7 @@ fn agree_side_by_side(machine: &Machine, states: &[State], load: LoadModel, batc
         }
         // The batch's second half on its own: its states' results.
         let half = places.len() / 2;
-        let rest = machine.solve_batch_columns(&columns.rows(half..places.len()), load).expect("columns of one length");
+        let rest = machine.solve_batch_columns(&columns.states_in(half..places.len()), load).expect("columns of one length");
         prop_assert_eq!(format!("{rest:?}"), format!("{:?}", &solved[half..]), "the states after {} of the batch side by side", half);
     }
     Ok(())
@@ -236,7 +236,7 @@ fn state_in(deck_and_platform: impl Strategy<Value = (DeckMotion, PlatformComman
         .prop_map(|((deck, platform), gangway, t, places)| (State { t: t % 1e3, deck, platform, gangway }, places))
 }
 
-/// The tally's five counts each came often enough for the test to test each case, and every
+/// The tally's seven counts each came often enough for the test to test each case, and every
 /// kind of refusal in `expected` came at least once.
 fn assert_every_case_came((tally, kinds): ([usize; 7], BTreeSet<String>), expected: &[&str]) {
     let missing: Vec<&&str> = expected.iter().filter(|k| !kinds.contains(**k)).collect();
@@ -300,7 +300,7 @@ fn a_column_of_another_length_is_refused_by_its_name_before_anything_is_solved()
     columns.gangway.alpha.rate = Column::All(0.0);
     let none = [0.0; 0];
     columns.deck.pose[3] = Column::Each(&none);
-    assert_eq!(machine.solve_batch_columns(&columns.rows(0..0), LoadModel::Full).map(|r| r.len()), Ok(0));
+    assert_eq!(machine.solve_batch_columns(&columns.states_in(0..0), LoadModel::Full).map(|r| r.len()), Ok(0));
 }
 
 #[test]

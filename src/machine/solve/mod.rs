@@ -65,7 +65,8 @@ const HEXAPOD_COORDINATES: [[&str; 3]; 6] = [
 /// accelerations.
 const GANGWAY_COORDINATES: [[&str; 3]; 4] = [["gamma", "gamma_d", "gamma_dd"], ["alpha", "alpha_d", "alpha_dd"], ["l5", "l5_d", "l5_dd"], ["l_pp", "l_pp_d", "l_pp_dd"]];
 
-/// A result's place before its state is solved (every place it takes is then filled).
+/// What a batch's results hold in a state's place until its group is solved (every place it
+/// takes is then filled with the state's own result).
 const STAND_IN: Result<Forces, SolveError> = Err(SolveError::DeckInverted);
 
 /// The motions only the hexapod has, as [`SolveError::NotThisPlatform`] names them.
@@ -524,8 +525,12 @@ impl Machine {
     ///
     /// Each group of [`LANES`] consecutive states is checked on lanes, and when all of them pass
     /// the checks of their own numbers, solved with each number's lanes loaded from its column
-    /// as they lie there: no state is formed. A group with a state that does not pass, and the
-    /// last states short of a group, go state by state as [`Machine::solve_batch`]'s do.
+    /// as they lie there: no [`State`] is formed for a lane, unless it is refused later (a leg
+    /// out of its stroke, say: its refusal is named from its state), and under the load models
+    /// other than the full wrench only its gangway's numbers are. A group with a state that does
+    /// not pass, the last states short of a group, and every state of a command the platform
+    /// cannot follow (on the 3UPU/UP the hexapod's own) go state by state as
+    /// [`Machine::solve_batch`]'s do.
     ///
     /// [`LANES`]: super::gangway_dynamics::LANES
     pub fn solve_batch_columns(&self, columns: &StateColumns, load: LoadModel) -> Result<Vec<Result<Forces, SolveError>>, ColumnLengthError> {
@@ -540,7 +545,8 @@ impl Machine {
         results.clear();
         columns.check_lengths()?;
         results.reserve(columns.rows);
-        let numbers: Vec<Column> = columns.named().into_iter().map(|(_, column)| column).collect();
+        // Every number of the states, for the checks of each group on lanes.
+        let numbers: Vec<Column> = columns.columns_by_name().into_iter().map(|(_, column)| column).collect();
         // A command the platform cannot follow refuses every state (each by its own first
         // refusal, state by state).
         let followed = match self.parameters.platform_kind {
@@ -572,9 +578,9 @@ impl Machine {
         Ok(())
     }
 
-    /// State `k`'s result put in its place in `results` (the next one): its refusal by the
-    /// checks of its own numbers, or a stand-in, and the state put with the others `pending`
-    /// their group, which is solved once it has [`LANES`].
+    /// State `k` offered to the batch: its refusal by the checks of its own numbers put in its
+    /// place in `results` (the next one), or else a stand-in ([`STAND_IN`]) and the state put
+    /// with the others `pending` their group, which is solved once it has [`LANES`].
     fn offer<S: Borrow<State>>(&self, k: usize, state: S, load: LoadModel, pending: &mut Vec<(usize, S)>, results: &mut Vec<Result<Forces, SolveError>>) {
         debug_assert_eq!(results.len(), k, "states offered in order");
         match self.admitted(state.borrow()) {
@@ -668,7 +674,7 @@ impl Machine {
     ) -> Result<Forces, SolveError> {
         let p = &self.parameters;
         let forces = Self::gangway_forces(|| state.largest_input(), gangway)?;
-        let wrench = self.load(&state.gangway, load, &forces, &stance.gravity, &stance.base.acceleration);
+        let wrench = self.load(|| state.gangway, load, &forces, &stance.gravity, &stance.base.acceleration);
         match &stance.platform {
             Platform::ThreeLegs { x, pose } => {
                 let (leg_forces, legs) = self.geometry.leg_forces(p, &stance.deck, &stance.gravity_in_deck, pose, &wrench)?;
@@ -694,14 +700,15 @@ impl Machine {
     }
 
     /// The gangway's wrench on the top platform under load model `load` (in T, about T's
-    /// origin), from its state `g`, its `forces`, gravity in T (m/s²) and T's acceleration in T
-    /// (m/s²).
-    fn load(&self, g: &GangwayState, load: LoadModel, forces: &GangwayForces, gravity: &Vector3<f64>, base_acceleration: &Vector3<f64>) -> Wrench {
+    /// origin), from its `forces`, gravity in T (m/s²) and T's acceleration in T (m/s²), and
+    /// the gangway's state `gangway` gives (asked for only by the load models other than the
+    /// full wrench).
+    fn load(&self, gangway: impl FnOnce() -> GangwayState, load: LoadModel, forces: &GangwayForces, gravity: &Vector3<f64>, base_acceleration: &Vector3<f64>) -> Wrench {
         match load {
             LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
-            LoadModel::EquivalentCog => self.dynamics.weight_load(g, gravity),
+            LoadModel::EquivalentCog => self.dynamics.weight_load(&gangway(), gravity),
             LoadModel::Static => {
-                let mass = self.dynamics.total_mass(g.m_pp);
+                let mass = self.dynamics.total_mass(gangway().m_pp);
                 Wrench { force: mass * (gravity - base_acceleration), moment: Vector3::zeros() }
             }
         }

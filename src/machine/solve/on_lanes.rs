@@ -197,8 +197,7 @@ impl Machine {
         let (gravity, acceleration) = (gravity.map(lane_values), base.acceleration.map(lane_values));
         let lane_of = |v: &Vector3<[f64; LANES]>, k: usize| v.map(|x| x[k]);
         let loads: [Wrench; LANES] = std::array::from_fn(|k| match &gangway[k] {
-            Ok(forces) if load == LoadModel::Full => Wrench { force: forces.load_force, moment: forces.load_moment },
-            Ok(forces) => self.load(&group.gangway(k), load, forces, &lane_of(&gravity, k), &lane_of(&acceleration, k)),
+            Ok(forces) => self.load(|| group.gangway(k), load, forces, &lane_of(&gravity, k), &lane_of(&acceleration, k)),
             Err(_) => Wrench::default(),
         });
         let side_by_side = |part: fn(&Wrench) -> Vector3<f64>| Vector3::from_fn(|i, _| gathered(|k| part(&loads[k])[i]));
@@ -207,8 +206,8 @@ impl Machine {
     }
 }
 
-/// The deck's position (in W, m) and orientation `R_S` (S → W) on jets, lane k that of
-/// `group[k]`'s deck, formed as [`DeckMotion`](crate::machine::DeckMotion) forms them.
+/// The deck's position (in W, m) and orientation `R_S` (S → W) on jets, lane k that of the
+/// group's state k's deck, formed as [`DeckMotion`](crate::machine::DeckMotion) forms them.
 fn deck_on_lanes(group: &impl LaneGroup) -> (Vector3<LaneJet>, Matrix3<LaneJet>) {
     let coordinate = |i: usize| group.deck_coordinate(i);
     (Vector3::new(coordinate(0), coordinate(1), coordinate(2)), rotation_zyx(coordinate(5), coordinate(4), coordinate(3)))

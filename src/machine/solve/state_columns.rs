@@ -95,11 +95,14 @@ impl DeckColumns<'_> {
 /// (as a states file's header decides it), each coordinate a column ([`PlatformCommand`]'s).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PlatformColumns<'a> {
-    /// Level the top platform at height h above the deck (m, m/s, m/s²).
+    /// Level the top platform at height h above the deck (m, m/s, m/s²); on the hexapod tx = ty
+    /// = c = 0.
     Level { h: TrajectoryColumns<'a> },
-    /// Height h (m) and angles a and b (rad) commanded.
+    /// Height h (m, m/s, m/s²) and angles a and b (rad, rad/s, rad/s²) commanded; on the
+    /// hexapod tx = ty = c = 0.
     Commanded { h: TrajectoryColumns<'a>, a: TrajectoryColumns<'a>, b: TrajectoryColumns<'a> },
-    /// The hexapod's six coordinates commanded (m for tx, ty, h; rad for a, b, c).
+    /// The hexapod's six coordinates commanded: T's origin at (tx, ty, h) in S (m, m/s, m/s²)
+    /// and `R_ST = Rz(c)·Rx(a)·Ry(b)` (rad, rad/s, rad/s²), as [`PlatformCommand::CommandedPose`].
     CommandedPose {
         tx: TrajectoryColumns<'a>,
         ty: TrajectoryColumns<'a>,
@@ -108,7 +111,7 @@ pub enum PlatformColumns<'a> {
         b: TrajectoryColumns<'a>,
         c: TrajectoryColumns<'a>,
     },
-    /// The hexapod holds T still in the world.
+    /// The hexapod holds T still in the world at (0, 0, h0) with the world's axes.
     Hold,
 }
 
@@ -209,9 +212,9 @@ impl<'a> StateColumns<'a> {
         GangwayState { gamma: g.gamma.at(k), alpha: g.alpha.at(k), l5: g.l5.at(k), l_pp: g.l_pp.at(k), m_pp: g.m_pp.at(k) }
     }
 
-    /// Every column by its name in a states file, in the order of [`State::inputs`]: `t`, the
+    /// Every column with its name in a states file, in the order of [`State::inputs`]: `t`, the
     /// ship's, the platform's, the gangway's, `m_pp`.
-    pub fn named(&self) -> Vec<(&'static str, Column<'a>)> {
+    pub fn columns_by_name(&self) -> Vec<(&'static str, Column<'a>)> {
         let d = &self.deck;
         let mut named = vec![("t", self.t)];
         named.extend((0..6).flat_map(|k| [(SHIP_COLUMNS[0][k], d.pose[k]), (SHIP_COLUMNS[1][k], d.rate[k]), (SHIP_COLUMNS[2][k], d.acceleration[k])]));
@@ -236,7 +239,7 @@ impl<'a> StateColumns<'a> {
 
     /// Every [`Column::Each`] has [`StateColumns::rows`] values; the first that has not is named.
     pub fn check_lengths(&self) -> Result<(), ColumnLengthError> {
-        for (column, values) in self.named() {
+        for (column, values) in self.columns_by_name() {
             if let Column::Each(values) = values {
                 if values.len() != self.rows {
                     return Err(ColumnLengthError { column, values: values.len(), rows: self.rows });
@@ -246,9 +249,9 @@ impl<'a> StateColumns<'a> {
         Ok(())
     }
 
-    /// The states `rows` of the batch, as a batch of their own (in columns whose lengths are
-    /// checked; panics beyond the batch's end).
-    pub fn rows(&self, rows: Range<usize>) -> StateColumns<'a> {
+    /// The states `rows` of the batch (state `rows.start` first), as a batch of their own (in
+    /// columns whose lengths are checked; panics beyond the batch's end).
+    pub fn states_in(&self, rows: Range<usize>) -> StateColumns<'a> {
         assert!(rows.start <= rows.end && rows.end <= self.rows, "states {rows:?} of a batch of {}", self.rows);
         let d = &self.deck;
         let deck = DeckColumns {
