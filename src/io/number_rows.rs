@@ -8,7 +8,8 @@ use std::io::Write;
 
 /// Formats rows of a fixed number of columns.
 pub struct NumberRows {
-    buffer: zmij::Buffer,
+    /// One buffer for each number of a run of [`RUN`] formatted one after another.
+    buffers: [zmij::Buffer; RUN],
     /// Room for a row: [`ROOM`] bytes a column (its number and its comma or line feed).
     row: Vec<u8>,
     /// The row written before, whose text a repeated value copies.
@@ -20,10 +21,16 @@ pub struct NumberRows {
 /// The most bytes a number's text takes (`-1.7976931348623157e+308`, 24) and its comma.
 const ROOM: usize = 25;
 
+/// The numbers formatted before their texts are copied into the row. A text read right after
+/// it was written waits until its bytes, stored a few at a time, have left the store buffer
+/// (measured: over half the time of copying it); read after the next numbers' formatting,
+/// it does not.
+const RUN: usize = 8;
+
 impl NumberRows {
     pub fn new(columns: usize) -> NumberRows {
         NumberRows {
-            buffer: zmij::Buffer::new(),
+            buffers: std::array::from_fn(|_| zmij::Buffer::new()),
             row: vec![0; columns * ROOM],
             previous: vec![0; columns * ROOM],
             last: vec![None; columns],
@@ -33,23 +40,29 @@ impl NumberRows {
     /// Writes `values` as one line (comma-separated, newline-terminated).
     pub fn write(&mut self, out: &mut impl Write, values: &[f64]) -> std::io::Result<()> {
         assert_eq!(values.len(), self.last.len(), "a row has one value per column");
-        let NumberRows { buffer, row, previous, last, .. } = self;
+        let NumberRows { buffers, row, previous, last } = self;
         let mut at = 0;
-        for (k, (value, last)) in values.iter().zip(last.iter_mut()).enumerate() {
-            if k > 0 {
-                if row.len() == at {
-                    row.push(0);
-                }
-                row[at] = b',';
-                at += 1;
+        for (run, (values, last)) in values.chunks(RUN).zip(last.chunks_mut(RUN)).enumerate() {
+            // The run's texts: a repeated value's from the row before, any other formatted.
+            let mut texts: [&[u8]; RUN] = [&[]; RUN];
+            for ((text, buffer), (value, last)) in texts.iter_mut().zip(buffers.iter_mut()).zip(values.iter().zip(last.iter())) {
+                let value = value + 0.0;
+                *text = match *last {
+                    Some((bits, from, length)) if bits == value.to_bits() => &previous[from..from + length],
+                    _ => buffer.format(value).as_bytes(),
+                };
             }
-            let value = value + 0.0;
-            let text = match *last {
-                Some((bits, from, length)) if bits == value.to_bits() => &previous[from..from + length],
-                _ => buffer.format(value).as_bytes(),
-            };
-            *last = Some((value.to_bits(), at, text.len()));
-            at = put(row, at, text);
+            for (k, ((text, value), last)) in texts.iter().zip(values).zip(last.iter_mut()).enumerate() {
+                if run > 0 || k > 0 {
+                    if row.len() == at {
+                        row.push(0);
+                    }
+                    row[at] = b',';
+                    at += 1;
+                }
+                *last = Some(((value + 0.0).to_bits(), at, text.len()));
+                at = put(row, at, text);
+            }
         }
         if row.len() == at {
             row.push(0);
