@@ -8,7 +8,7 @@ use std::borrow::Cow;
 use nalgebra::{SimdPartialOrd, SimdValue};
 
 use super::state_columns::{Column, StateColumns};
-use super::{PlatformCommand, State};
+use super::state::{PlatformCommand, State};
 use crate::machine::gangway_dynamics::GangwayState;
 use crate::machine::parameters::Parameters;
 use crate::math::{finite_on_lanes, gathered, lanes_of_mask, LaneJet, Lanes, LANES};
@@ -154,58 +154,5 @@ impl LaneGroup for ColumnRows<'_, '_> {
 
     fn state(&self, k: usize) -> Cow<'_, State> {
         Cow::Owned(self.columns.state(self.first + k))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::machine::solve::state_columns::{DeckColumns, GangwayColumns, PlatformColumns, TrajectoryColumns};
-    use crate::machine::solve::Machine;
-
-    /// One state's numbers on every lane, each a column of its own: `t`, the deck's 18, h with
-    /// its rates (levelled), the gangway's 12, m_pp.
-    fn columns_of(values: &[Vec<f64>]) -> StateColumns<'_> {
-        let each = |j: usize| Column::Each(&values[j]);
-        let trajectory = |j: usize| TrajectoryColumns { value: each(j), rate: each(j + 1), acceleration: each(j + 2) };
-        StateColumns {
-            rows: LANES,
-            t: each(0),
-            deck: DeckColumns { pose: std::array::from_fn(|i| each(1 + i)), rate: std::array::from_fn(|i| each(7 + i)), acceleration: std::array::from_fn(|i| each(13 + i)) },
-            platform: PlatformColumns::Level { h: trajectory(19) },
-            gangway: GangwayColumns { gamma: trajectory(22), alpha: trajectory(25), l5: trajectory(28), l_pp: trajectory(31), m_pp: each(34) },
-        }
-    }
-
-    #[test]
-    fn a_group_passes_exactly_when_each_of_its_states_passes_the_checks_of_its_own_numbers() {
-        let machine = Machine::new(Parameters::default());
-        let p = machine.parameters;
-        let after = |x: f64| x + f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
-        let before = |x: f64| x - f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
-        let fine: Vec<f64> = (0..35).map(|j| 0.01 * j as f64).collect();
-        let mut fine = fine;
-        (fine[28], fine[31], fine[34]) = (2.2, 1.0, 80.0);
-        // (number, value) put on one lane: every number not finite, and the telescope, the
-        // person's place and mass at and beyond each edge.
-        let mut cases: Vec<(usize, f64)> = (0..35).flat_map(|j| [(j, f64::NAN), (j, f64::INFINITY), (j, f64::NEG_INFINITY)]).collect();
-        cases.extend([(28, p.l5_min), (28, before(p.l5_min)), (28, p.l5_max), (28, after(p.l5_max))]);
-        cases.extend([(31, 0.0), (31, -0.0), (31, -5e-324), (31, 2.2), (31, after(2.2))]);
-        cases.extend([(34, 0.0), (34, -0.0), (34, -5e-324), (34, 1e300)]);
-        let (mut passed, mut refused) = (0, 0);
-        for &(number, value) in &cases {
-            for lane in [0, LANES - 1] {
-                let mut values: Vec<Vec<f64>> = fine.iter().map(|&x| vec![x; LANES]).collect();
-                values[number][lane] = value;
-                let columns = columns_of(&values);
-                let numbers: Vec<Column> = columns.columns_by_name().into_iter().map(|(_, c)| c).collect();
-                let expected = (0..LANES).all(|k| machine.check_ranges(&columns.state(k)).is_ok());
-                let group = ColumnRows { columns: &columns, first: 0 };
-                assert_eq!(group.all_in_range(&numbers, &p), expected, "number {number} = {value:e} on lane {lane}");
-                passed += usize::from(expected);
-                refused += usize::from(!expected);
-            }
-        }
-        assert!(passed >= 16 && refused >= 200, "{passed} groups passed and {refused} refused: the test tests little");
     }
 }

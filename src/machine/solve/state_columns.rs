@@ -9,7 +9,7 @@ use std::ops::Range;
 
 use thiserror::Error;
 
-use super::{PlatformCommand, State, GANGWAY_COORDINATES, HEXAPOD_COORDINATES, SHIP_COLUMNS, THREE_LEG_COORDINATES};
+use super::state::{PlatformCommand, State, GANGWAY_COORDINATES, HEXAPOD_COORDINATES, SHIP_COLUMNS, THREE_LEG_COORDINATES};
 use crate::machine::deck::DeckMotion;
 use crate::machine::gangway_dynamics::GangwayState;
 use crate::math::Trajectory;
