@@ -54,7 +54,8 @@ pub struct State {
     pub gangway: GangwayState,
 }
 
-/// The state's inputs by their CSV column names (docs/model.md's command-line contract).
+/// The ship's (the deck's) coordinates by their CSV column names (docs/model.md's command-line
+/// contract): the pose, the rates, the accelerations.
 pub(super) const SHIP_COLUMNS: [[&str; 6]; 3] = [
     ["surge", "sway", "heave", "roll", "pitch", "yaw"],
     ["surge_d", "sway_d", "heave_d", "roll_d", "pitch_d", "yaw_d"],
@@ -70,18 +71,18 @@ impl State {
             [(SHIP_COLUMNS[0][k], d.pose[k]), (SHIP_COLUMNS[1][k], d.rate[k]), (SHIP_COLUMNS[2][k], d.acceleration[k])]
         });
         let triple = |names: [&'static str; 3], j: Trajectory| names.into_iter().zip(j.to_array());
+        // The platform's coordinates in the order h, a, b, then the hexapod's tx, ty, c.
+        let [h_names, a_names, b_names] = THREE_LEG_COORDINATES;
+        let [tx_names, ty_names, _, _, _, c_names] = HEXAPOD_COORDINATES;
         let platform: Vec<(&'static str, f64)> = match self.platform {
-            PlatformCommand::Level { h } => triple(["h", "h_d", "h_dd"], h).collect(),
-            PlatformCommand::Commanded { h, a, b } => triple(["h", "h_d", "h_dd"], h)
-                .chain(triple(["a", "a_d", "a_dd"], a))
-                .chain(triple(["b", "b_d", "b_dd"], b))
-                .collect(),
-            PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => triple(["h", "h_d", "h_dd"], h)
-                .chain(triple(["a", "a_d", "a_dd"], a))
-                .chain(triple(["b", "b_d", "b_dd"], b))
-                .chain(triple(["tx", "tx_d", "tx_dd"], tx))
-                .chain(triple(["ty", "ty_d", "ty_dd"], ty))
-                .chain(triple(["c", "c_d", "c_dd"], c))
+            PlatformCommand::Level { h } => triple(h_names, h).collect(),
+            PlatformCommand::Commanded { h, a, b } => triple(h_names, h).chain(triple(a_names, a)).chain(triple(b_names, b)).collect(),
+            PlatformCommand::CommandedPose { tx, ty, h, a, b, c } => triple(h_names, h)
+                .chain(triple(a_names, a))
+                .chain(triple(b_names, b))
+                .chain(triple(tx_names, tx))
+                .chain(triple(ty_names, ty))
+                .chain(triple(c_names, c))
                 .collect(),
             PlatformCommand::Hold => Vec::new(),
         };
