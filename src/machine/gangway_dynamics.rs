@@ -71,7 +71,7 @@ pub enum GangwayError {
 
 impl GangwayState {
     /// The four joints in the generated model's order: γ, α, l5, l_pp.
-    fn joints(&self) -> [Trajectory; 4] {
+    pub(crate) fn joints(&self) -> [Trajectory; 4] {
         [self.gamma, self.alpha, self.l5, self.l_pp]
     }
 

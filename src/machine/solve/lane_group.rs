@@ -44,7 +44,7 @@ impl LaneGroup for [&State; LANES] {
 
     #[inline(always)]
     fn joint(&self, i: usize) -> [Lanes; 3] {
-        let joints = self.map(|s| [s.gangway.gamma, s.gangway.alpha, s.gangway.l5, s.gangway.l_pp][i]);
+        let joints = self.map(|s| s.gangway.joints()[i]);
         [gathered(|k| joints[k].value), gathered(|k| joints[k].rate), gathered(|k| joints[k].acceleration)]
     }
 

@@ -36,7 +36,7 @@ impl<'a> Column<'a> {
     }
 
     /// The states `rows` of the batch.
-    fn rows(&self, rows: Range<usize>) -> Column<'a> {
+    fn states_in(&self, rows: Range<usize>) -> Column<'a> {
         match self {
             Column::Each(values) => Column::Each(&values[rows]),
             Column::All(value) => Column::All(*value),
@@ -65,8 +65,9 @@ impl<'a> TrajectoryColumns<'a> {
         Trajectory::new(self.value.at(k), self.rate.at(k), self.acceleration.at(k))
     }
 
-    fn rows(&self, rows: Range<usize>) -> TrajectoryColumns<'a> {
-        TrajectoryColumns { value: self.value.rows(rows.clone()), rate: self.rate.rows(rows.clone()), acceleration: self.acceleration.rows(rows) }
+    /// The states `rows` of the batch.
+    fn states_in(&self, rows: Range<usize>) -> TrajectoryColumns<'a> {
+        TrajectoryColumns { value: self.value.states_in(rows.clone()), rate: self.rate.states_in(rows.clone()), acceleration: self.acceleration.states_in(rows) }
     }
 
     /// The three columns named `names` (the coordinate's, its rate's and its acceleration's).
@@ -255,11 +256,11 @@ impl<'a> StateColumns<'a> {
         assert!(rows.start <= rows.end && rows.end <= self.rows, "states {rows:?} of a batch of {}", self.rows);
         let d = &self.deck;
         let deck = DeckColumns {
-            pose: d.pose.map(|c| c.rows(rows.clone())),
-            rate: d.rate.map(|c| c.rows(rows.clone())),
-            acceleration: d.acceleration.map(|c| c.rows(rows.clone())),
+            pose: d.pose.map(|c| c.states_in(rows.clone())),
+            rate: d.rate.map(|c| c.states_in(rows.clone())),
+            acceleration: d.acceleration.map(|c| c.states_in(rows.clone())),
         };
-        let r = |t: &TrajectoryColumns<'a>| t.rows(rows.clone());
+        let r = |t: &TrajectoryColumns<'a>| t.states_in(rows.clone());
         let platform = match &self.platform {
             PlatformColumns::Level { h } => PlatformColumns::Level { h: r(h) },
             PlatformColumns::Commanded { h, a, b } => PlatformColumns::Commanded { h: r(h), a: r(a), b: r(b) },
@@ -269,7 +270,7 @@ impl<'a> StateColumns<'a> {
             PlatformColumns::Hold => PlatformColumns::Hold,
         };
         let g = &self.gangway;
-        let gangway = GangwayColumns { gamma: r(&g.gamma), alpha: r(&g.alpha), l5: r(&g.l5), l_pp: r(&g.l_pp), m_pp: g.m_pp.rows(rows.clone()) };
-        StateColumns { rows: rows.len(), t: self.t.rows(rows), deck, platform, gangway }
+        let gangway = GangwayColumns { gamma: r(&g.gamma), alpha: r(&g.alpha), l5: r(&g.l5), l_pp: r(&g.l_pp), m_pp: g.m_pp.states_in(rows.clone()) };
+        StateColumns { rows: rows.len(), t: self.t.states_in(rows), deck, platform, gangway }
     }
 }
