@@ -326,9 +326,12 @@ Examples:
 /// `check_output_directory` and `Staging::move_into`, in words.
 const EXISTING_DIRECTORY: &str = "\
 An existing DIR:
-  DIR must be new, empty, or hold an earlier run: a summary.json or duty.json at its top or in
-  one of its folders (a sweep's cases). Anything else (a file, a symbolic link, a directory that
-  holds other files) is refused before the run starts, and nothing is written.
+  DIR must be new, empty, or an earlier output of this tool: every output directory holds a
+  .gangway-output file listing the files and folders its run wrote, and DIR is replaced only
+  while it holds that list, those files and nothing else. A directory that holds other files or
+  a symbolic link, a directory that holds (or lies above) one of the command's inputs, a file,
+  and a symbolic link are refused before the run starts, with the reason, and nothing is
+  touched.
   DIR is replaced whole: the run is written into a hidden .DIR.partial-PID beside it, which takes
   DIR's name by rename only when everything succeeded; the earlier DIR, with everything in it, is
   moved aside just before and removed just after, so no file of it survives and DIR never mixes
@@ -651,7 +654,7 @@ fn run(command: Command) -> Result<(), Failure> {
             print_on_stdout(&format!("{json}\n"))
         }
         Action::Run { scenario, out, summary_only } => {
-            gangway::io::check_output_directory(&out)?;
+            gangway::io::check_output_directory(&out, std::slice::from_ref(&scenario))?;
             let scenario = Scenario::load(&scenario)?;
             run_scenario_with(&scenario, &out, RunOptions { summary_only })?;
             let took = report.elapsed();
@@ -821,9 +824,10 @@ fn run_line(scenario: &Scenario, out: &Path, summary_only: bool, took: &str) -> 
 
 /// `gangway duty`: the series' columns read and checked, their duty written into `out` whole.
 fn duty_of_series(series: &Path, columns: &[String], settings: Option<&Path>, out: &Path, report: &Report) -> Result<(), Failure> {
-    gangway::io::check_output_directory(out)?;
+    let inputs: Vec<PathBuf> = std::iter::once(series).chain(settings).map(Path::to_path_buf).collect();
+    gangway::io::check_output_directory(out, &inputs)?;
     let (result, samples) = duty::duty_of_series_file(series, columns, settings)?;
-    gangway::io::write_whole(out, |staging| duty::write_duty(staging, &result).map_err(Failure::from))?;
+    gangway::io::write_whole(out, &inputs, |staging| duty::write_duty(staging, &result).map_err(Failure::from))?;
     let largest = result.actuators.iter().max_by(|a, b| a.largest_range.total_cmp(&b.largest_range));
     let largest = largest.map(|a| format!("; largest range {} {} ({})", significant(a.largest_range, 4), a.unit, a.name)).unwrap_or_default();
     report.line(&format!(

@@ -50,8 +50,8 @@ def run(scenario: Union[PathLike, Mapping[str, Any]], out: Optional[PathLike] = 
 
     `scenario` is a scenario file, or a dict of its keys (the TOML file's tables as nested
     dicts; relative paths in it are from the working directory). With `out`, the run's files
-    are written there as the command line writes them (a directory that exists must hold an
-    earlier run); without, into a temporary directory removed after it is read. A scenario that
+    are written there as the command line writes them (a directory that exists must be an
+    earlier output of this tool, marked by its `.gangway-output`); without, into a temporary directory removed after it is read. A scenario that
     cannot be run raises `ScenarioError` with the command line's text, and writes nothing.
 
     The GIL is released while it runs.

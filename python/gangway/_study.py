@@ -154,7 +154,8 @@ def operability(
     """Runs an operability study as `gangway operability` does.
 
     `study` is a study file; `method` (`time-domain` or `spectral`) overrides its own. With
-    `out` the outputs are written there (a directory that exists must hold an earlier run),
+    `out` the outputs are written there (a directory that exists must be an
+    earlier output, marked by its `.gangway-output`),
     without into a temporary directory read and removed.
 
     Without `client` the study runs in this process on `threads` threads (all cores when

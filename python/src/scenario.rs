@@ -15,7 +15,7 @@ use gangway::scenario::{run_scenario_with, RunOptions, Scenario};
 #[pyo3(signature = (out, path = None, text = None, name = "scenario", summary_only = false))]
 pub fn run_scenario(py: Python<'_>, out: PathBuf, path: Option<PathBuf>, text: Option<String>, name: &str, summary_only: bool) -> PyResult<()> {
     py.detach(|| -> Result<(), String> {
-        gangway::io::check_output_directory(&out).map_err(|e| e.to_string())?;
+        gangway::io::check_output_directory(&out, &path.iter().cloned().collect::<Vec<_>>()).map_err(|e| e.to_string())?;
         let scenario = match (&path, &text) {
             (Some(path), None) => Scenario::load(path).map_err(|e| e.to_string())?,
             (None, Some(text)) => Scenario::from_toml(name, text).map_err(|e| e.to_string())?,

@@ -92,7 +92,7 @@ impl StudyPlan {
     /// Refuses an output directory the study must not replace (as the command line does before
     /// it starts).
     fn check_output(&self, out: PathBuf) -> PyResult<()> {
-        gangway::io::check_output_directory(&out).map_err(raise::<OperabilityError>)
+        gangway::io::check_output_directory(&out, &self.study.input_files(&self.study_file)).map_err(raise::<OperabilityError>)
     }
 
     /// Simulates cell `cell` of machine `machine` in the time domain: its outcome as a record

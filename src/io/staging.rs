@@ -1,17 +1,24 @@
-//! Output that appears whole or not at all.
+//! Output that appears whole or not at all, and never at the cost of a user's files.
 //!
 //! A run writes into a temporary `.NAME.partial-PID` beside its output (a file for `solve`, a
-//! directory for `run` and `duty`), which takes the output's name by rename only when everything
-//! was written. Every partial is registered here while it exists, so that an interrupt
-//! ([`crate::io::remove_partials_on_interrupt`]) removes it, and a later run into the same place
-//! removes the partials of processes that died without cleaning up (SIGKILL, power loss).
+//! directory for `run`, `operability` and `duty`), which takes the output's name by rename only
+//! when everything was written. Every partial is registered here while it exists, so that an
+//! interrupt ([`crate::io::remove_partials_on_interrupt`]) removes it, and a later run into the
+//! same place removes the partials of processes that died without cleaning up (SIGKILL, power
+//! loss).
 //!
 //! An output directory is replaced whole: the earlier run's directory is moved aside to
 //! `.NAME.old-PID`, the new one renamed into place, the old one removed. No file of an earlier
 //! run survives beside the new one, and of two runs finishing at once each lands whole (the last
-//! one to land is the one left). A directory is only replaced when it is empty or holds an
-//! earlier run (a `summary.json` or `duty.json`, at its top or in a sweep case's folder): any
-//! other directory, and anything that is not a directory, is refused before the run starts.
+//! one to land is the one left).
+//!
+//! A directory is replaced only when it is provably this tool's own earlier output: every
+//! output directory holds a marker, [`OUTPUT_MARKER`], listing each file and folder the run
+//! wrote, and a directory is replaced only when it is empty, or holds that marker, the files it
+//! lists and nothing else (no other file, no symbolic link). A directory that holds one of the
+//! command's inputs, or lies above one, is never replaced, whatever it holds. Everything else,
+//! and anything that is not a directory, is refused before the run starts, with the reason, and
+//! nothing is touched.
 
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, MutexGuard};
@@ -117,40 +124,164 @@ pub(crate) fn remove_stale_partials(parent: &Path, name: &str) {
     }
 }
 
-/// Whether the directory `path` is empty or holds an earlier run: a `summary.json` or
-/// `duty.json` at its top or in one of its folders (a sweep's cases).
-fn holds_a_run_or_nothing(path: &Path) -> Result<bool, StagingError> {
-    let entries: Vec<_> = std::fs::read_dir(path).map_err(failed("reading the output directory", path))?.flatten().collect();
-    let run_at = |dir: &Path| dir.join("summary.json").is_file() || dir.join("duty.json").is_file();
-    Ok(entries.is_empty() || run_at(path) || entries.iter().any(|e| e.path().is_dir() && run_at(&e.path())))
+/// The file every output directory holds at its top: what wrote it, and each file and folder
+/// of the run (folders with a trailing `/`), one a line, relative to the directory.
+pub const OUTPUT_MARKER: &str = ".gangway-output";
+
+/// The marker's first line, which says that the rest is this tool's list.
+const MARKER_SIGNATURE: &str = "gangway output directory, version 1";
+
+/// The most entries an earlier output's check walks (a run writes a few dozen; a sweep a few
+/// per case): a directory with more is not this tool's.
+const MAX_OUTPUT_ENTRIES: usize = 100_000;
+
+/// The entries of `directory` below it, relative to `top` (folders with a trailing `/`), in
+/// name order; symbolic links are not followed but named in `links`.
+fn entries_below(top: &Path, directory: &Path, entries: &mut Vec<String>, links: &mut Vec<String>) -> std::io::Result<()> {
+    let mut children: Vec<_> = std::fs::read_dir(directory)?.collect::<Result<_, _>>()?;
+    children.sort_by_key(|e| e.file_name());
+    for child in children {
+        if entries.len() >= MAX_OUTPUT_ENTRIES {
+            return Ok(());
+        }
+        let path = child.path();
+        let relative = path.strip_prefix(top).unwrap_or(&path).to_string_lossy().into_owned();
+        let kind = child.file_type()?;
+        if kind.is_symlink() {
+            links.push(relative);
+        } else if kind.is_dir() {
+            entries.push(format!("{relative}/"));
+            entries_below(top, &path, entries, links)?;
+        } else {
+            entries.push(relative);
+        }
+    }
+    Ok(())
+}
+
+/// Writes [`OUTPUT_MARKER`] into the finished output `directory`, listing what is in it.
+fn write_marker(directory: &Path) -> Result<(), StagingError> {
+    let (mut entries, mut links) = (Vec::new(), Vec::new());
+    entries_below(directory, directory, &mut entries, &mut links).map_err(failed("listing the output directory", directory))?;
+    let mut text = format!(
+        "{MARKER_SIGNATURE}\n# Written by gangway {}: the files and folders of one run, listed so that a later run\n\
+         # replaces this directory only while it holds them and nothing else.\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    for entry in entries.iter().chain(&links).filter(|e| e.as_str() != OUTPUT_MARKER) {
+        text += entry;
+        text.push('\n');
+    }
+    let path = directory.join(OUTPUT_MARKER);
+    std::fs::write(&path, text).map_err(failed("writing", &path))
+}
+
+/// Why the existing directory `path` must not be replaced; `None` when it may be: it is empty,
+/// or it holds [`OUTPUT_MARKER`], the entries it lists and nothing else.
+fn foreign_content(path: &Path) -> Result<Option<String>, StagingError> {
+    let (mut entries, mut links) = (Vec::new(), Vec::new());
+    entries_below(path, path, &mut entries, &mut links).map_err(failed("reading the output directory", path))?;
+    if let Some(link) = links.first() {
+        return Ok(Some(format!("holds the symbolic link `{}`, which no run of this tool writes", link.escape_debug())));
+    }
+    if entries.is_empty() {
+        return Ok(None);
+    }
+    if entries.len() >= MAX_OUTPUT_ENTRIES {
+        return Ok(Some(format!("holds {MAX_OUTPUT_ENTRIES} or more files, more than any run of this tool writes")));
+    }
+    let marker = path.join(OUTPUT_MARKER);
+    let text = match std::fs::symlink_metadata(&marker) {
+        Ok(m) if m.is_file() && m.len() <= 64 << 20 => std::fs::read_to_string(&marker).ok(),
+        _ => None,
+    };
+    let Some(text) = text.filter(|t| t.lines().next() == Some(MARKER_SIGNATURE)) else {
+        return Ok(Some(format!("is a directory that holds files, and no `{OUTPUT_MARKER}` says they are an earlier output of this tool")));
+    };
+    let listed: std::collections::BTreeSet<&str> = text.lines().skip(1).filter(|l| !l.starts_with('#')).collect();
+    let foreign = entries.iter().find(|e| e.as_str() != OUTPUT_MARKER && !listed.contains(e.as_str()));
+    Ok(foreign.map(|entry| format!("holds `{}`, which the earlier output it holds did not write", entry.escape_debug())))
 }
 
 /// Refuses an output directory that a run must not replace: anything but a directory (a file,
-/// a symbolic link, a device) or a directory that holds something other than an earlier run.
-pub fn check_output_directory(out: &Path) -> Result<(), StagingError> {
-    let refused = |reason: &str| StagingError::Refused { path: out.to_path_buf(), reason: reason.to_owned() };
+/// a symbolic link, a device), a directory that holds anything but this tool's earlier output
+/// ([`OUTPUT_MARKER`]), and a directory that holds one of `inputs` (the files the command
+/// reads), however it is named (through links, `..`, or hard links, which count as the file).
+pub fn check_output_directory(out: &Path, inputs: &[PathBuf]) -> Result<(), StagingError> {
+    let refused = |reason: String| StagingError::Refused { path: out.to_path_buf(), reason };
+    if matches!(out.components().next_back(), Some(std::path::Component::CurDir | std::path::Component::ParentDir | std::path::Component::RootDir) | None) {
+        return Err(refused("names no directory of its own (give a new or earlier output directory by name)".to_owned()));
+    }
     match std::fs::symlink_metadata(out) {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
-        Err(e) => Err(failed("inspecting the output directory", out)(e)),
-        Ok(m) if m.file_type().is_symlink() => Err(refused("is a symbolic link (give the directory it points to)")),
-        Ok(m) if !m.is_dir() => Err(refused("exists and is not a directory")),
-        Ok(_) if !holds_a_run_or_nothing(out)? => {
-            Err(refused("is a directory that holds neither an earlier run (summary.json, duty.json) nor nothing"))
-        }
-        Ok(_) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(failed("inspecting the output directory", out)(e)),
+        Ok(m) if m.file_type().is_symlink() => return Err(refused("is a symbolic link (give the directory it points to)".to_owned())),
+        Ok(m) if !m.is_dir() => return Err(refused("exists and is not a directory".to_owned())),
+        Ok(_) => {}
+    }
+    if let Some(input) = input_inside(out, inputs) {
+        return Err(refused(format!("holds `{}`, an input of this command", input.display())));
+    }
+    match foreign_content(out)? {
+        Some(reason) => Err(refused(reason)),
+        None => Ok(()),
     }
 }
 
+/// The first of `inputs` that lies inside the directory `out`, by their canonical paths (so
+/// through links and `..`); hard links to a file count as the file.
+fn input_inside<'a>(out: &Path, inputs: &'a [PathBuf]) -> Option<&'a PathBuf> {
+    let out = std::fs::canonicalize(out).ok()?;
+    let out_identity = identity(&out);
+    inputs.iter().find(|input| {
+        let Ok(input_path) = std::fs::canonicalize(input) else { return false };
+        if input_path.starts_with(&out) {
+            return true;
+        }
+        // Any folder above the input, reached by another name (a bind mount, a hard-linked
+        // file inside), that is `out` itself.
+        input_path.ancestors().any(|a| out_identity.is_some() && identity(a) == out_identity)
+            || hard_link_inside(&out, &input_path)
+    })
+}
+
+/// The device and inode of `path`, which name it whatever path reaches it.
+fn identity(path: &Path) -> Option<(u64, u64)> {
+    use std::os::unix::fs::MetadataExt;
+    std::fs::metadata(path).ok().map(|m| (m.dev(), m.ino()))
+}
+
+/// Whether a hard link of the file `input` lies in `out`'s tree (only asked for a file with
+/// more than one link).
+fn hard_link_inside(out: &Path, input: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    let Ok(meta) = std::fs::metadata(input) else { return false };
+    if !meta.is_file() || meta.nlink() < 2 {
+        return false;
+    }
+    let wanted = (meta.dev(), meta.ino());
+    let (mut entries, mut links) = (Vec::new(), Vec::new());
+    if entries_below(out, out, &mut entries, &mut links).is_err() {
+        return false;
+    }
+    entries.iter().any(|e| identity(&out.join(e)) == Some(wanted))
+}
+
 /// Writes the directory `out` whole or not at all: `write` fills a fresh staging directory
-/// beside it ([`Staging::create`], which checks `out` first), which replaces `out` only when
-/// `write` succeeded and is removed when it failed.
-pub fn write_whole<E: From<StagingError>>(out: &Path, write: impl FnOnce(&Path) -> Result<(), E>) -> Result<(), E> {
-    let staging = Staging::create(out)?;
+/// beside it ([`Staging::create`], which checks `out` against `inputs` first), which replaces
+/// `out` only when `write` succeeded (with [`OUTPUT_MARKER`] added) and is removed when it
+/// failed.
+pub fn write_whole<E: From<StagingError>>(out: &Path, inputs: &[PathBuf], write: impl FnOnce(&Path) -> Result<(), E>) -> Result<(), E> {
+    let staging = Staging::create(out, inputs)?;
     if let Err(e) = write(staging.path()) {
         staging.discard();
         return Err(e);
     }
-    Ok(staging.move_into(out)?)
+    if let Err(e) = write_marker(staging.path()) {
+        staging.discard();
+        return Err(e.into());
+    }
+    Ok(staging.move_into(out, inputs)?)
 }
 
 /// A temporary directory beside the output directory, into which a run writes everything
@@ -166,9 +297,10 @@ impl Staging {
     }
 
     /// A fresh `.NAME.partial-PID` beside `out`, after checking that `out` may be replaced
-    /// ([`check_output_directory`]) and removing stale partials of dead processes.
-    pub fn create(out: &Path) -> Result<Staging, StagingError> {
-        check_output_directory(out)?;
+    /// ([`check_output_directory`] with the command's `inputs`) and removing stale partials of
+    /// dead processes.
+    pub fn create(out: &Path, inputs: &[PathBuf]) -> Result<Staging, StagingError> {
+        check_output_directory(out, inputs)?;
         let (parent, name) = place_of(out, "run");
         remove_stale_partials(&parent, &name);
         let path = parent.join(format!(".{name}.partial-{}", std::process::id()));
@@ -191,8 +323,13 @@ impl Staging {
     /// Replaces `out` by the staging directory whole: the earlier run (if any) moved aside, the
     /// new one renamed into place, the earlier one removed. A run that lands between the two
     /// renames (another process into the same `out`) is moved aside in turn: the last run to
-    /// land is the one left, whole.
-    pub fn move_into(self, out: &Path) -> Result<(), StagingError> {
+    /// land is the one left, whole. `out` is checked once more just before (another process
+    /// may have written into it since the run started).
+    pub fn move_into(self, out: &Path, inputs: &[PathBuf]) -> Result<(), StagingError> {
+        if let Err(e) = check_output_directory(out, inputs) {
+            self.discard();
+            return Err(e);
+        }
         let (parent, name) = place_of(out, "run");
         let mut registry = partials();
         let mut set_aside = Vec::new();

@@ -58,7 +58,7 @@ pub struct StudyOptions {
 /// checked, the options checked against it, then [`run_operability`]. Returns the study as run
 /// (with the method it ran) and what it gave.
 pub fn run_study_file(study_file: &Path, out: &Path, options: StudyOptions) -> Result<(Study, StudyRun), OperabilityError> {
-    crate::io::check_output_directory(out)?;
+    crate::io::check_output_directory(out, &[study_file.to_path_buf()])?;
     if options.threads == Some(0) {
         return Err(OperabilityError::Options("--threads 0: give at least one thread".to_owned()));
     }
@@ -634,7 +634,7 @@ pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Op
 pub fn write_operability(study: &Study, study_file: &Path, out: &Path, machines: &[(Option<String>, StudyResult)]) -> Result<(), OperabilityError> {
     let variants = study.variants();
     assert_eq!(machines.len(), variants.len(), "a result for each machine of the study");
-    write_whole(out, |staging: &Path| {
+    write_whole(out, &study.input_files(study_file), |staging: &Path| {
         if study.machines.is_empty() {
             return write_results(study, study_file, &machines[0].1, staging);
         }

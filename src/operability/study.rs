@@ -227,6 +227,7 @@ impl Study {
             sweep: None,
             duty: Default::default(),
             sensing: self.sensing,
+            inputs: Vec::new(),
         }
     }
 

@@ -398,7 +398,7 @@ fn run_cases(scenario: &Scenario, cases: &[Case], order: CaseOrder, staging: &Pa
 
 fn run_scenario_in(scenario: &Scenario, out: &Path, order: CaseOrder, options: RunOptions) -> Result<(), ReportError> {
     let cases = cases(scenario)?;
-    write_whole(out, |staging| run_cases(scenario, &cases, order, staging, options))
+    write_whole(out, &scenario.inputs, |staging| run_cases(scenario, &cases, order, staging, options))
 }
 
 /// Runs `scenario` (and each value of its sweep) into `out`: everything is written into a

@@ -273,6 +273,10 @@ pub struct Scenario {
     /// The motion reference unit the compensation acts through (`[sensing]`; without one, the
     /// true motion at every step).
     pub sensing: Sensing,
+    /// The files the scenario was read from: the scenario file (when read by
+    /// [`Scenario::load`]) and, with a `[sea]`, its vessel file and the vessel's RAO table. A
+    /// run never replaces an output directory that holds one of them.
+    pub inputs: Vec<std::path::PathBuf>,
 }
 
 /// What a motion in a scenario file moves: a length (m) takes no `_deg` keys.
@@ -535,7 +539,6 @@ impl Scenario {
             load,
             platform,
             gangway: spec.gangway,
-            ship,
             landing_frame: spec.landing.frame,
             landing_position: *spec.landing.position.get_ref(),
             landing_motion,
@@ -544,6 +547,14 @@ impl Scenario {
             sweep,
             duty,
             sensing,
+            inputs: match &ship {
+                ShipMotion::Sea(sea) => {
+                    let vessel = std::path::Path::new(file).parent().unwrap_or(std::path::Path::new("")).join(&sea.vessel_file);
+                    crate::vessel::rao_table_file(&vessel).into_iter().chain([vessel]).collect()
+                }
+                ShipMotion::Sinusoids(_) => Vec::new(),
+            },
+            ship,
         };
         // Each swept value goes through the checks now, not half way through a run.
         if let Some((name, values)) = &scenario.sweep {
@@ -576,7 +587,9 @@ impl Scenario {
         let file = path.display().to_string();
         let unreadable = |message: String| ScenarioError { file: file.clone(), line: 0, message };
         let source = crate::machine::read_text_file(path, MAX_FILE_BYTES).map_err(unreadable)?;
-        Scenario::from_toml(&file, &source)
+        let mut scenario = Scenario::from_toml(&file, &source)?;
+        scenario.inputs.insert(0, path.to_path_buf());
+        Ok(scenario)
     }
 
     /// The deck's motion at step `step` (t = step·time_step).

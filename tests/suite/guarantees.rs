@@ -488,7 +488,7 @@ fn a_run_refuses_an_output_that_is_not_a_run_directory_and_leaves_nothing() {
     std::fs::create_dir(dir.join("documents")).unwrap();
     std::fs::write(dir.join("documents").join("letter.txt"), "keep").unwrap();
     std::os::unix::fs::symlink(dir.join("documents"), dir.join("link")).unwrap();
-    for (out, reason) in [("file", "is not a directory"), ("link", "symbolic link"), ("documents", "holds neither an earlier run")] {
+    for (out, reason) in [("file", "is not a directory"), ("link", "symbolic link"), ("documents", "no `.gangway-output`")] {
         let run = gangway(&["run", path(&file), "--out", path(&dir.join(out))]);
         let stderr = String::from_utf8_lossy(&run.stderr);
         assert!(!run.status.success() && stderr.contains(reason) && stderr.contains("not replaced"), "{out}: {stderr}");

@@ -32,6 +32,7 @@ mod gangway_dynamics;
 mod generated_is_fresh;
 mod guarantees;
 mod hexapod;
+mod hostile;
 mod hexapod_cli;
 mod hexapod_run;
 mod operability;

@@ -146,14 +146,16 @@ fn refused(case: &str, text: &str, expected: &str) {
     std::fs::write(&file, text).unwrap();
     let out = dir.join("out");
     std::fs::create_dir_all(&out).unwrap();
-    // An earlier run's summary: a run may replace DIR only when it holds one (or nothing).
+    // An earlier run's summary, listed in the marker that makes DIR replaceable.
     std::fs::write(out.join("summary.json"), "earlier").unwrap();
+    std::fs::write(out.join(".gangway-output"), "gangway output directory, version 1\nsummary.json\n").unwrap();
     let run = gangway(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(!run.status.success(), "{case} ran");
     assert!(stderr.contains(expected), "{case}: `{expected}` not in {stderr}");
-    let left: Vec<_> = std::fs::read_dir(&out).unwrap().flatten().map(|e| e.file_name()).collect();
-    assert_eq!(left, vec![std::ffi::OsString::from("summary.json")], "{case} wrote into DIR");
+    let mut left: Vec<_> = std::fs::read_dir(&out).unwrap().flatten().map(|e| e.file_name()).collect();
+    left.sort();
+    assert_eq!(left, [".gangway-output", "summary.json"].map(std::ffi::OsString::from), "{case} wrote into DIR");
     assert_eq!(std::fs::read_to_string(out.join("summary.json")).unwrap(), "earlier", "{case} replaced the earlier run");
     let siblings: Vec<_> = std::fs::read_dir(&dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
     assert!(siblings.iter().all(|n| n == "scenario.toml" || n == "out"), "{case} left {siblings:?}");

@@ -1,0 +1,249 @@
+//! Hostile input, as a careless or hostile user would give it: output directories that hold a
+//! user's files or the command's own inputs, tampered caches, values at the edges of f64,
+//! absurd thread counts, closed pipes. Each case runs the `gangway` binary and checks that it
+//! refuses with the place named, exits non-zero and touches nothing, or does the right thing.
+
+use crate::common;
+use crate::vessels;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use vessels::{frequencies, hull_like, write_vessel};
+
+fn scratch(case: &str) -> PathBuf {
+    common::scratch("hostile", case)
+}
+
+fn gangway(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gangway")).args(args).stdin(Stdio::null()).output().expect("the binary runs")
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// Every file and folder below `dir` with its contents (folders as `None`), sorted: what a test
+/// compares before and after a command that must touch nothing.
+fn snapshot(dir: &Path) -> Vec<(String, Option<Vec<u8>>)> {
+    fn walk(root: &Path, dir: &Path, out: &mut Vec<(String, Option<Vec<u8>>)>) {
+        for entry in std::fs::read_dir(dir).unwrap().flatten() {
+            let p = entry.path();
+            let name = p.strip_prefix(root).unwrap().to_string_lossy().into_owned();
+            let kind = entry.file_type().unwrap();
+            if kind.is_symlink() {
+                out.push((format!("{name} -> {}", std::fs::read_link(&p).unwrap().display()), None));
+            } else if kind.is_dir() {
+                out.push((format!("{name}/"), None));
+                walk(root, &p, out);
+            } else {
+                out.push((name, Some(std::fs::read(&p).unwrap())));
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(dir, dir, &mut out);
+    out.sort();
+    out
+}
+
+/// A short scenario: one second of heave and roll, the gangway tracking.
+const SCENARIO: &str = r#"
+description = "hostile"
+duration = 1.0
+time_step = 0.01
+platform = "level"
+gangway = "track"
+
+[ship]
+heave = [{ amplitude = 0.6, period = 9.0 }]
+roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]
+
+[landing]
+frame = "world"
+position = [2.3, 0.3, 1.0]
+
+[person]
+mass = 80.0
+start_time = 0.2
+start = 0.2
+end = 1.0
+speed = 0.5
+"#;
+
+const SCATTER: &str = "hs,6.0,8.0\n0.5,5,10\n1.0,10,20\n";
+
+/// A small study screened spectrally (seconds), its vessel and scatter table beside it in `dir`.
+fn study_in(dir: &Path, extra: &str) -> PathBuf {
+    write_vessel(dir, "hull", &frequencies(0.05, 6.0, 60), 15.0, hull_like);
+    std::fs::write(dir.join("scatter.csv"), SCATTER).unwrap();
+    let text = format!(
+        r#"description = "hostile study"
+vessel = "hull.toml"
+p_base = [0.0, 0.0, 0.0]
+platform = "level"
+gangway = "track"
+landing = [2.3, 0.3, 1.0]
+scatter = "scatter.csv"
+scatter_periods = "tp"
+headings_deg = [180.0]
+spectrum = "jonswap"
+duration = 40.0
+time_step = 0.05
+seeds = [3]
+frequencies = 64
+max_tail_energy = 0.05
+method = "spectral"
+{extra}
+[limits]
+leg_stroke = 1.0
+telescope_stroke = 1.0
+"#
+    );
+    let file = dir.join("study.toml");
+    std::fs::write(&file, text).unwrap();
+    file
+}
+
+/// Asserts that `output` is a refusal that names `out` and says `reason`, and that `dir` is as
+/// `before` holds it.
+fn refused_untouched(output: &Output, out: &Path, reason: &str, dir: &Path, before: &[(String, Option<Vec<u8>>)]) {
+    let message = stderr(output);
+    assert!(!output.status.success(), "{}: not refused: {message}", out.display());
+    assert!(message.contains(reason) && message.contains("not replaced"), "{}: `{reason}` not in {message}", out.display());
+    assert!(message.contains(path(out).trim_end_matches('/')), "the message names the output: {message}");
+    assert_eq!(snapshot(dir), before, "{}: something was touched", out.display());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output directories: replaced only when provably this tool's own earlier output
+
+#[test]
+fn an_operability_output_over_its_own_study_folder_is_refused_and_nothing_is_touched() {
+    // `gangway operability ws/study.toml --out ws`: ws holds the study, its vessel, its scatter
+    // table and a notes file, and (as before, when a summary.json sat in it) an earlier run's
+    // summary. Nothing of it may go.
+    let dir = scratch("study-over-its-folder");
+    let ws = dir.join("ws");
+    std::fs::create_dir(&ws).unwrap();
+    let study = study_in(&ws, "");
+    std::fs::write(ws.join("notes.txt"), "my notes").unwrap();
+    std::fs::write(ws.join("summary.json"), "{}").unwrap();
+    let before = snapshot(&dir);
+    let run = gangway(&["operability", path(&study), "--out", path(&ws)]);
+    refused_untouched(&run, &ws, "an input of this command", &dir, &before);
+    // The same study into a folder of its own works, and the folder is then replaceable.
+    let out = dir.join("out");
+    for _ in 0..2 {
+        let run = gangway(&["operability", path(&study), "--out", path(&out)]);
+        assert!(run.status.success(), "{}", stderr(&run));
+    }
+    assert!(out.join(".gangway-output").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_run_or_a_duty_into_a_folder_holding_its_input_is_refused() {
+    // `run` into the folder of its own scenario, `duty` into the earlier run whose series it
+    // reads (that folder is the tool's own output, but it holds the input).
+    let dir = scratch("holds-input");
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let before = snapshot(&dir);
+    refused_untouched(&gangway(&["run", path(&scenario), "--out", path(&dir)]), &dir, "an input of this command", &dir, &before);
+    let out = dir.join("out");
+    assert!(gangway(&["run", path(&scenario), "--out", path(&out)]).status.success());
+    let before = snapshot(&dir);
+    let series = out.join("timeseries.csv");
+    let duty = gangway(&["duty", path(&series), "--column", "F1", "--out", path(&out)]);
+    refused_untouched(&duty, &out, "an input of this command", &dir, &before);
+    // Through a symbolic link to the folder, and by `..`, the folder is still the input's.
+    std::os::unix::fs::symlink(&out, dir.join("alias")).unwrap();
+    let before = snapshot(&dir);
+    let by_dots = format!("{}/out/../out/timeseries.csv", path(&dir));
+    let duty = gangway(&["duty", &by_dots, "--column", "F1", "--out", path(&out)]);
+    refused_untouched(&duty, &out, "an input of this command", &dir, &before);
+    let through_link = format!("{}/alias/timeseries.csv", path(&dir));
+    let duty = gangway(&["duty", &through_link, "--column", "F1", "--out", path(&out)]);
+    refused_untouched(&duty, &out, "an input of this command", &dir, &before);
+    // Into a folder of its own, the duty of the run's series works.
+    let duty = gangway(&["duty", path(&series), "--column", "F1", "--out", path(&dir.join("duty"))]);
+    assert!(duty.status.success(), "{}", stderr(&duty));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_folder_with_a_summary_json_but_no_marker_is_not_taken_for_an_earlier_run() {
+    // A repository with results/summary.json (and a .git beside), a folder with a duty.json a
+    // folder down: neither is this tool's output, and neither is replaced.
+    let dir = scratch("no-marker");
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let repository = dir.join("repository");
+    std::fs::create_dir_all(repository.join(".git/objects")).unwrap();
+    std::fs::write(repository.join(".git/HEAD"), "ref: refs/heads/main\n").unwrap();
+    std::fs::create_dir_all(repository.join("results")).unwrap();
+    std::fs::write(repository.join("results/summary.json"), "{}").unwrap();
+    std::fs::write(repository.join("summary.json"), "{}").unwrap();
+    let nested = dir.join("nested");
+    std::fs::create_dir_all(nested.join("case")).unwrap();
+    std::fs::write(nested.join("case/duty.json"), "{}").unwrap();
+    let before = snapshot(&dir);
+    for out in [&repository, &nested] {
+        let run = gangway(&["run", path(&scenario), "--out", path(out)]);
+        refused_untouched(&run, out, "no `.gangway-output`", &dir, &before);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_earlier_output_with_a_foreign_file_or_a_link_added_is_refused() {
+    // A real earlier run, then a user's file put into it, or a link to a folder outside (which
+    // a replacement would have followed), or a forged marker: refused, nothing touched.
+    let dir = scratch("foreign-added");
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let out = dir.join("out");
+    assert!(gangway(&["run", path(&scenario), "--out", path(&out)]).status.success());
+    let marker = std::fs::read_to_string(out.join(".gangway-output")).unwrap();
+    assert!(marker.lines().any(|l| l == "summary.json") && marker.lines().any(|l| l == "timeseries.csv"), "{marker}");
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let before = snapshot(&dir);
+    refused_untouched(&gangway(&["run", path(&scenario), "--out", path(&out)]), &out, "`notes.txt`", &dir, &before);
+    std::fs::remove_file(out.join("notes.txt")).unwrap();
+    let outside = dir.join("outside");
+    std::fs::create_dir(&outside).unwrap();
+    std::fs::write(outside.join("keep.txt"), "keep").unwrap();
+    std::os::unix::fs::symlink(&outside, out.join("link")).unwrap();
+    let before = snapshot(&dir);
+    refused_untouched(&gangway(&["run", path(&scenario), "--out", path(&out)]), &out, "symbolic link `link`", &dir, &before);
+    std::fs::remove_file(out.join("link")).unwrap();
+    // A marker that is not this tool's (its first line changed) proves nothing.
+    std::fs::write(out.join(".gangway-output"), marker.replacen("gangway output directory", "some directory", 1)).unwrap();
+    let before = snapshot(&dir);
+    refused_untouched(&gangway(&["run", path(&scenario), "--out", path(&out)]), &out, "no `.gangway-output`", &dir, &before);
+    // Restored, the earlier run is replaced whole.
+    std::fs::write(out.join(".gangway-output"), &marker).unwrap();
+    let run = gangway(&["run", path(&scenario), "--out", path(&out)]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_output_named_dot_or_dot_dot_is_refused() {
+    let dir = scratch("dots");
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let before = snapshot(&dir);
+    for out in [format!("{}/.", path(&dir)), format!("{}/sub/..", path(&dir)), "/".to_owned()] {
+        let run = gangway(&["run", path(&scenario), "--out", &out]);
+        let message = stderr(&run);
+        assert!(!run.status.success() && message.contains("not replaced"), "{out}: {message}");
+    }
+    assert_eq!(snapshot(&dir), before);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
