@@ -741,6 +741,10 @@ fn files_written(dir: &Path) -> String {
     entries.sort_by_key(|e| e.file_name());
     for entry in entries {
         let name = entry.file_name().to_string_lossy().into_owned();
+        if name == gangway::io::OUTPUT_MARKER {
+            // The marker that makes the directory replaceable is no result.
+            continue;
+        }
         if entry.path().is_dir() {
             folders += 1;
         } else if name.ends_with(".svg") {

@@ -12,7 +12,7 @@ mod state_table;
 
 pub use interrupt::remove_partials_on_interrupt;
 pub use number_rows::NumberRows;
-pub use staging::{check_output_directory, write_whole, Staging, StagingError};
+pub use staging::{check_output_directory, write_whole, Staging, StagingError, OUTPUT_MARKER};
 pub use crate::line_cap::MAX_LINE_BYTES;
 pub use state_table::{
     input_columns, input_columns_of, output_columns, solve_columns, solve_file, solve_file_with, solve_stream, solve_stream_with, ColumnsError, PlatformSource, TableError,

@@ -368,8 +368,8 @@ impl Study {
         let spectrum: SpectrumKind = spec.spectrum.get_ref().parse().map_err(|e: String| text.error(spec.spectrum.span(), e))?;
         let gamma = match &spec.gamma {
             Some(g) if spectrum == SpectrumKind::PiersonMoskowitz => return Err(text.error(g.span(), "`gamma` is JONSWAP's".to_owned())),
-            Some(g) if !(g.get_ref().is_finite() && *g.get_ref() >= 1.0) => return Err(text.error(g.span(), format!("`gamma` must be at least 1, found {}", g.get_ref()))),
-            g => g.as_ref().map(|g| *g.get_ref()),
+            Some(g) => Some(crate::sea::check_peak_enhancement(*g.get_ref()).map_err(|e| text.error(g.span(), e.to_string()))?),
+            None => None,
         };
         let exponent = spec.spreading.as_ref().map_or(0.0, |s| *s.get_ref());
         if !(exponent.is_finite() && exponent >= 0.0) {

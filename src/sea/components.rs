@@ -72,6 +72,9 @@ pub enum ComponentsError {
         "vessel `{vessel}`: the sea state needs frequencies {side} {omega:.4} rad/s (beyond it lies {share:.2} % of the spectrum's energy, half the allowed `max_tail_energy`), outside its RAO table's range [{low}, {high}] rad/s: allow a larger `max_tail_energy` or use a table that reaches further"
     )]
     OutsideTable { vessel: String, side: &'static str, omega: f64, share: f64, low: f64, high: f64 },
+    /// The spectrum's energy is not a positive finite number (Hs so small that Hs² underflows).
+    #[error("the spectrum's energy m₀ = {} m² is not a positive finite number: no sea to draw", crate::machine::readable_number(*m0))]
+    NoEnergy { m0: f64 },
 }
 
 /// One wave component of a drawn sea and the vessel's response to it.
@@ -170,8 +173,13 @@ impl Components {
             // The block of `directions` frequencies carries S·D over its width for each direction.
             let amplitude = (2.0 * sea.spectrum.density(omega) * weight * directions.len() as f64 * spacing).sqrt() * rayleigh;
             let wave = Complex64::from_polar(amplitude, random.next_angle());
-            // Inside the band, which lies inside the table.
-            let rao = vessel.table.at(omega, direction).expect("the band lies within the RAO table");
+            // Inside the band, which lies inside the table ([`Components::band`]); a frequency
+            // rounded out of it is refused, never extrapolated.
+            let Some(rao) = vessel.table.at(omega, direction) else {
+                let (table_low, table_high) = vessel.table.frequency_range();
+                let side = if omega < table_low { "down to" } else { "up to" };
+                return Err(ComponentsError::OutsideTable { vessel: vessel.name.clone(), side, omega, share: 0.0, low: table_low, high: table_high });
+            };
             let response = [wave * rao[0], wave * rao[1], wave * rao[2], wave * rao[3], wave * rao[4], wave * rao[5], wave];
             frequencies.push(FrequencyComponent { omega, grid_index, direction, response });
         }
@@ -191,6 +199,9 @@ impl Components {
     /// out half of `max_tail_energy` at either end; refused when it reaches beyond the vessel's
     /// RAO table.
     pub fn band(energy: &CumulativeEnergy, vessel: &Vessel, max_tail_energy: f64) -> Result<(f64, f64), ComponentsError> {
+        if !(energy.total.is_finite() && energy.total > 0.0) {
+            return Err(ComponentsError::NoEnergy { m0: energy.total });
+        }
         let half_tail = 0.5 * max_tail_energy;
         let (low, high) = (energy.quantile(half_tail), energy.quantile(1.0 - half_tail));
         let (table_low, table_high) = vessel.table.frequency_range();
@@ -202,10 +213,10 @@ impl Components {
             low: table_low,
             high: table_high,
         };
-        if low < table_low {
+        if !(low >= table_low) {
             return Err(outside("down to", low));
         }
-        if high > table_high {
+        if !(high <= table_high) {
             return Err(outside("up to", high));
         }
         Ok((low, high))

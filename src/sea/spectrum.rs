@@ -36,17 +36,58 @@ impl std::str::FromStr for SpectrumKind {
 /// A sea state that no spectrum describes.
 #[derive(Debug, Error, PartialEq)]
 pub enum SpectrumError {
-    #[error("`hs` must be positive and finite, found {0}")]
+    /// Hs outside [[`MIN_HS`], [`MAX_HS`]].
+    #[error("`hs` must be from 0.001 m to 30 m, found {}", crate::machine::readable_number(*.0))]
     Height(f64),
-    #[error("`tp` must be positive and finite, found {0}")]
+    #[error("`tp` must be positive and finite, found {}", crate::machine::readable_number(*.0))]
     Period(f64),
-    #[error("`gamma` must be finite and at least 1 (1 is Pierson–Moskowitz), found {0}")]
+    /// γ outside [1, [`MAX_PEAK_ENHANCEMENT`]].
+    #[error("`gamma` must be from 1 (Pierson–Moskowitz) to 7, found {}: DNV-RP-C205's JONSWAP holds there (beyond 7 its normalisation 1 − 0.287·ln γ no longer gives the spectrum its Hs, and its Tz/Tp no longer holds)", crate::machine::readable_number(*.0))]
     PeakEnhancement(f64),
     #[error("`gamma` is JONSWAP's: a Pierson–Moskowitz spectrum has γ = 1")]
     GammaForPiersonMoskowitz,
     /// Steeper than a wave can be: Hs above a seventh of the peak's deep-water wavelength.
-    #[error("hs = {hs} m at tp = {tp} s is steeper than waves break (hs / wavelength = {steepness:.3} at the peak, above 1/7): tp must be at least {min_tp:.2} s")]
+    #[error("hs = {} m at tp = {} s is steeper than waves break (hs / wavelength = {} at the peak, above 1/7): tp must be at least {} s", readable(*hs), readable(*tp), rounded(*steepness, 3), rounded(*min_tp, 2))]
     Breaking { hs: f64, tp: f64, steepness: f64, min_tp: f64 },
+}
+
+/// The largest JONSWAP peak enhancement γ taken: DNV-RP-C205 §3.5.5 gives JONSWAP for
+/// 1 ≤ γ ≤ 7. Its normalisation A_γ = 1 − 0.287·ln γ keeps m₀ within 1.8 % of Hs²/16 up to 7 and
+/// collapses beyond (at γ = 30 the spectrum's own Hs is 0.37 of the one asked), and its Tz/Tp
+/// polynomial ([`crate::operability::zero_crossing_over_peak`]) holds to 0.1 % up to 7 and is 30 %
+/// off at 15: beyond 7 a sea state is refused rather than given the wrong energy.
+pub const MAX_PEAK_ENHANCEMENT: f64 = 7.0;
+
+/// Checks a JONSWAP peak enhancement γ: finite, from 1 to [`MAX_PEAK_ENHANCEMENT`].
+pub fn check_peak_enhancement(gamma: f64) -> Result<f64, SpectrumError> {
+    if gamma.is_finite() && (1.0..=MAX_PEAK_ENHANCEMENT).contains(&gamma) {
+        Ok(gamma)
+    } else {
+        Err(SpectrumError::PeakEnhancement(gamma))
+    }
+}
+
+/// The smallest significant wave height taken (m): a millimetre, far below any sea a gangway
+/// feels, and far above the heights whose energy Hs²/16 underflows.
+pub const MIN_HS: f64 = 1e-3;
+
+/// The largest significant wave height taken (m): above the largest seas on record (an Hs of
+/// about 19 m), so a larger one is a typing error, not a sea.
+pub const MAX_HS: f64 = 30.0;
+
+/// `x` as [`crate::machine::readable_number`] writes it.
+fn readable(x: f64) -> String {
+    crate::machine::readable_number(x)
+}
+
+/// `x` to `decimals` decimals while that is short, else as [`readable`] writes it (1e160, not
+/// 160 digits).
+fn rounded(x: f64, decimals: usize) -> String {
+    if x.is_finite() && x.abs() < 1e15 {
+        format!("{x:.decimals$}")
+    } else {
+        readable(x)
+    }
 }
 
 /// Gravity used for wavelengths (m/s²).
@@ -127,7 +168,7 @@ impl Spectrum {
     /// The spectrum of `kind` for `hs` (m), `tp` (s) and, for JONSWAP, `gamma` (DNV's rule when
     /// absent).
     pub fn new(kind: SpectrumKind, hs: f64, tp: f64, gamma: Option<f64>) -> Result<Spectrum, SpectrumError> {
-        if !(hs.is_finite() && hs > 0.0) {
+        if !(MIN_HS..=MAX_HS).contains(&hs) {
             return Err(SpectrumError::Height(hs));
         }
         if !(tp.is_finite() && tp > 0.0) {
@@ -141,8 +182,7 @@ impl Spectrum {
         let gamma = match (kind, gamma) {
             (SpectrumKind::PiersonMoskowitz, Some(_)) => return Err(SpectrumError::GammaForPiersonMoskowitz),
             (SpectrumKind::PiersonMoskowitz, None) => 1.0,
-            (SpectrumKind::Jonswap, Some(g)) if !(g.is_finite() && g >= 1.0) => return Err(SpectrumError::PeakEnhancement(g)),
-            (SpectrumKind::Jonswap, Some(g)) => g,
+            (SpectrumKind::Jonswap, Some(g)) => check_peak_enhancement(g)?,
             (SpectrumKind::Jonswap, None) => dnv_gamma(hs, tp),
         };
         Ok(Spectrum { kind, hs, tp, gamma })
@@ -254,6 +294,20 @@ mod tests {
     }
 
     #[test]
+    fn the_spectrums_own_hs_is_the_one_asked_within_two_percent_over_the_whole_gamma_range() {
+        // m₀ by a plain trapezoid sum of the density on a fine grid (not the cumulative table),
+        // against Hs²/16, at γ up to the largest taken.
+        for gamma in [1.0, 2.0, 3.3, 5.0, 6.0, 7.0] {
+            let s = Spectrum::new(SpectrumKind::Jonswap, 2.5, 9.0, Some(gamma)).unwrap();
+            let (low, high, n) = (0.1, 40.0, 400_000);
+            let h = (high - low) / n as f64;
+            let m0: f64 = (0..=n).map(|i| s.density(low + i as f64 * h) * if i == 0 || i == n { 0.5 } else { 1.0 }).sum::<f64>() * h;
+            let hs = 4.0 * m0.sqrt();
+            assert!((hs / 2.5 - 1.0).abs() < 0.01, "γ = {gamma}: the spectrum's Hs is {hs} m");
+        }
+    }
+
+    #[test]
     fn gamma_follows_dnv_rule_when_absent() {
         assert_eq!(dnv_gamma(4.0, 7.0), 5.0); // Tp/√Hs = 3.5
         assert!((dnv_gamma(4.0, 8.0) - (5.75f64 - 1.15 * 4.0).exp()).abs() < 1e-15);
@@ -267,6 +321,12 @@ mod tests {
         assert_eq!(Spectrum::new(SpectrumKind::Jonswap, 2.0, -1.0, None), Err(SpectrumError::Period(-1.0)));
         assert!(matches!(Spectrum::new(SpectrumKind::Jonswap, 2.0, f64::NAN, None), Err(SpectrumError::Period(_))));
         assert_eq!(Spectrum::new(SpectrumKind::Jonswap, 2.0, 8.0, Some(0.5)), Err(SpectrumError::PeakEnhancement(0.5)));
+        // Beyond DNV's range the normalisation collapses: refused, not given the wrong Hs.
+        assert!(Spectrum::new(SpectrumKind::Jonswap, 2.0, 8.0, Some(7.0)).is_ok());
+        for gamma in [7.01, 15.0, 30.0, 1e308, f64::INFINITY] {
+            let refused = Spectrum::new(SpectrumKind::Jonswap, 2.0, 8.0, Some(gamma)).unwrap_err().to_string();
+            assert!(refused.contains("from 1 (Pierson–Moskowitz) to 7"), "{refused}");
+        }
         assert!(matches!(Spectrum::new(SpectrumKind::Jonswap, 10.0, 3.0, None), Err(SpectrumError::Breaking { .. })));
         assert!(Spectrum::new(SpectrumKind::Jonswap, 2.5, 7.0, None).unwrap().range_warning().is_none());
         assert!(Spectrum::new(SpectrumKind::Jonswap, 1.0, 12.0, Some(3.3)).unwrap().range_warning().unwrap().contains("outside 3.6 to 5"));

@@ -5,6 +5,8 @@ use std::f64::consts::{PI, TAU};
 
 use rustfft::num_complex::Complex64;
 
+use crate::machine::readable_number;
+
 /// The six degrees of freedom, in the order of every RAO array: translations of O (m per m of
 /// wave amplitude), then rotations (rad per m).
 pub const DEGREES_OF_FREEDOM: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
@@ -12,6 +14,10 @@ pub const DEGREES_OF_FREEDOM: [&str; 6] = ["surge", "sway", "heave", "roll", "pi
 /// The sign each RAO takes under the mirror y → −y (port and starboard exchanged): sway, roll and
 /// yaw reverse.
 const MIRROR_SIGNS: [f64; 6] = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+
+/// The widest gap between neighbouring headings a table may leave round the circle (degrees),
+/// its mirrored headings included: a table 90° apart still has head, beam and following seas.
+pub const MAX_HEADING_GAP_DEG: f64 = 90.0;
 
 /// How a table's headings cover the circle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -77,6 +83,23 @@ impl RaoTable {
         }
         if headings.len() < 2 {
             return fail("an RAO table needs at least two headings round the circle".to_owned());
+        }
+        // Round the circle (after the mirror), no two neighbouring headings may lie more than
+        // MAX_HEADING_GAP_DEG apart: across a wider gap the interpolation would invent the
+        // motion (a table of 0° to 180° without symmetry would make beam seas from starboard
+        // a blend of head and following seas).
+        let turn = std::f64::consts::TAU;
+        let mut gaps = headings.windows(2).map(|w| (w[0].0, w[1].0)).chain([(headings[headings.len() - 1].0, headings[0].0 + turn)]);
+        if let Some((from, to)) = gaps.find(|(from, to)| to - from > MAX_HEADING_GAP_DEG.to_radians() * (1.0 + 1e-12)) {
+            let declared = match symmetry {
+                HeadingSymmetry::None => "declare `heading_symmetry = \"port-starboard\"` if the hull is symmetric about its centre plane (then 0° to 180° suffice), or give headings round the whole circle",
+                HeadingSymmetry::PortStarboard => "give headings from 0° to 180° no further apart",
+            };
+            return fail(format!(
+                "no heading between {}° and {}°: headings must lie at most {MAX_HEADING_GAP_DEG}° apart round the circle ({declared})",
+                readable_number(from.to_degrees()),
+                readable_number((to % turn).to_degrees()),
+            ));
         }
         let headings_rad = headings.iter().map(|(h, _)| *h).collect();
         let values = headings.into_iter().flat_map(|(_, row)| row).collect();
@@ -170,6 +193,24 @@ mod tests {
         for k in 0..6 {
             assert!((starboard[k] - port[k] * MIRROR_SIGNS[k]).norm() < 1e-12, "{k}");
         }
+    }
+
+    #[test]
+    fn a_table_that_leaves_half_the_circle_without_headings_is_refused() {
+        // Headings 0° to 180° without symmetry: at 270° the motion would be a blend of 180° and
+        // 0°, not the beam sea's. Refused, as the WAMIT importer refuses it; declared
+        // symmetric, the same headings are the whole circle.
+        let half: Vec<f64> = (0..=12).map(|k| 15.0 * k as f64).collect();
+        let values = |n: usize| vec![[Complex64::new(1.0, 0.0); 6]; 4 * n];
+        let error = RaoTable::new(vec![0.2, 0.5, 1.0, 2.0], &half, values(half.len()), HeadingSymmetry::None).unwrap_err();
+        assert!(error.0.contains("no heading between 180° and 0°") && error.0.contains("port-starboard"), "{}", error.0);
+        assert!(RaoTable::new(vec![0.2, 0.5, 1.0, 2.0], &half, values(half.len()), HeadingSymmetry::PortStarboard).is_ok());
+        // A gap of exactly 90° is taken, a wider one anywhere refused.
+        assert!(RaoTable::new(vec![0.2, 0.5, 1.0, 2.0], &[0.0, 90.0, 180.0, 270.0], values(4), HeadingSymmetry::None).is_ok());
+        let error = RaoTable::new(vec![0.2, 0.5, 1.0, 2.0], &[0.0, 90.0, 180.0, 200.0], values(4), HeadingSymmetry::None).unwrap_err();
+        assert!(error.0.contains("no heading between 200° and 0°"), "{}", error.0);
+        let error = RaoTable::new(vec![0.2, 0.5, 1.0, 2.0], &[0.0, 45.0, 180.0], values(3), HeadingSymmetry::PortStarboard).unwrap_err();
+        assert!(error.0.contains("no heading between 45° and 180°"), "{}", error.0);
     }
 
     #[test]

@@ -38,14 +38,54 @@ pub struct WamitImport {
     pub water_depth: WaterDepth,
 }
 
+/// One RAO as a line of the file gave it.
+#[derive(Clone, Copy, Debug)]
+struct RaoLine {
+    /// In this project's units (rotations divided by ULEN).
+    rao: Complex64,
+    /// The heading as the line wrote it (degrees).
+    heading: f64,
+    /// The line's number in the file.
+    line: usize,
+}
+
+/// The relative precision a `.4` file's numbers carry at the least (WAMIT writes seven
+/// significant digits; a file rounded to four still passes).
+const WRITTEN_PRECISION: f64 = 1e-3;
+
+/// Checks a line's |ξ| and phase (degrees) against its Re and Im, which the import reads: a
+/// file whose four numbers disagree (a column shifted, a phase in radians) is not read as if it
+/// were right. The phase is checked where |ξ| is large enough for it to be written to a tenth
+/// of a degree.
+fn check_polar_against_cartesian(modulus: f64, phase_deg: f64, re: f64, im: f64) -> Result<(), String> {
+    let norm = re.hypot(im);
+    let scale = modulus.abs().max(norm);
+    if (modulus - norm).abs() > WRITTEN_PRECISION * scale + 1e-12 {
+        return Err(format!("|ξ| = {modulus} but Re and Im ({re}, {im}) give {norm}: the line's columns disagree"));
+    }
+    if norm > 1e-12 && scale > 0.0 {
+        let phase = im.atan2(re).to_degrees();
+        let difference = (phase_deg - phase + 180.0).rem_euclid(360.0) - 180.0;
+        // The angle a rounding of Re and Im can turn, plus the phase's own rounding.
+        let tolerance = (WRITTEN_PRECISION * scale / norm).min(1.0).asin().to_degrees() + 0.05;
+        if difference.abs() > tolerance {
+            return Err(format!(
+                "phase {phase_deg}° but Re and Im ({re}, {im}) give {phase:.3}°: the line's columns disagree (WAMIT writes the phase in degrees)"
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Reads WAMIT `.4` text (`file` names it in errors) into a vessel.
 pub fn import_wamit(file: &str, text: &str, settings: &WamitImport) -> Result<(Vessel, usize), VesselError> {
     let error = |line: usize, message: String| VesselError { file: file.to_owned(), line, message };
     if !(settings.ulen.is_finite() && settings.ulen > 0.0) {
         return Err(error(0, format!("ULEN must be a positive length in m, found {}", settings.ulen)));
     }
-    // (heading in millidegrees, frequency bits) → the six RAOs, each set once.
-    let mut nodes: BTreeMap<(i64, u64), [Option<Complex64>; 6]> = BTreeMap::new();
+    // (heading in millidegrees folded into [0, 360 000), frequency bits) → the six RAOs, each
+    // set once (or twice, agreeing, by two names of one heading).
+    let mut nodes: BTreeMap<(i64, u64), [Option<RaoLine>; 6]> = BTreeMap::new();
     let mut limits_left_out = 0;
     for (index, line) in text.lines().enumerate() {
         let number = index + 1;
@@ -68,20 +108,39 @@ pub fn import_wamit(file: &str, text: &str, settings: &WamitImport) -> Result<(V
         if !(1..=6).contains(&mode) {
             return Err(error(number, format!("mode I = {mode}: one body's six modes (1 to 6) are imported; a multi-body or generalised-mode file is not")));
         }
-        let (re, im) = (value(5, "Re")?, value(6, "Im")?);
+        let (modulus, phase_deg, re, im) = (value(3, "|ξ|")?, value(4, "phase")?, value(5, "Re")?, value(6, "Im")?);
+        check_polar_against_cartesian(modulus, phase_deg, re, im).map_err(|message| error(number, message))?;
         if period <= 0.0 {
             limits_left_out += 1;
             continue;
         }
         let scale = if mode >= 4 { 1.0 / settings.ulen } else { 1.0 };
         let omega = std::f64::consts::TAU / period;
-        let heading = heading.rem_euclid(360.0);
-        let key = ((heading * 1000.0).round() as i64, omega.to_bits());
+        // Headings folded into [0°, 360°): −180° and 180°, −90° and 270° are one heading each.
+        let folded = heading.rem_euclid(360.0);
+        let key = (((folded * 1000.0).round() as i64).rem_euclid(360_000), omega.to_bits());
         let slot = &mut nodes.entry(key).or_insert([None; 6])[mode - 1];
-        if slot.is_some() {
-            return Err(error(number, format!("period {period} s, heading {heading}°, mode {mode} appears twice")));
+        let rao = Complex64::new(re, im) * scale;
+        match slot {
+            None => *slot = Some(RaoLine { rao, heading, line: number }),
+            // The same heading written twice (−180° and 180°, a common WAMIT setup): the same
+            // wave, so the two lines must agree to the file's precision.
+            Some(first) if first.heading != heading => {
+                let tolerance = 1e-4 * first.rao.norm().max(rao.norm()) + 1e-9;
+                if (first.rao - rao).norm() > tolerance {
+                    return Err(error(
+                        number,
+                        format!(
+                            "period {period} s, mode {mode}: heading {heading}° is heading {}° of line {} (the same heading), and their RAOs differ ({} against {})",
+                            first.heading, first.line, rao, first.rao
+                        ),
+                    ));
+                }
+            }
+            Some(first) => {
+                return Err(error(number, format!("period {period} s, heading {heading}°, mode {mode} appears twice (first on line {})", first.line)));
+            }
         }
-        *slot = Some(Complex64::new(re, im) * scale);
     }
     let mut headings: Vec<i64> = nodes.keys().map(|(h, _)| *h).collect();
     headings.dedup();
@@ -106,7 +165,7 @@ pub fn import_wamit(file: &str, text: &str, settings: &WamitImport) -> Result<(V
             let node = nodes.get(&(heading, omega.to_bits()));
             let mut h = [Complex64::new(0.0, 0.0); 6];
             for (mode, value) in h.iter_mut().enumerate() {
-                *value = node.and_then(|n| n[mode]).ok_or_else(|| {
+                *value = node.and_then(|n| n[mode]).map(|line| line.rao).ok_or_else(|| {
                     error(0, format!("no line for period {} s, heading {}°, mode {}: the table must be complete", std::f64::consts::TAU / omega, heading as f64 / 1000.0, mode + 1))
                 })?;
             }

@@ -640,7 +640,7 @@ fn runs_help_names_its_files_and_the_fate_of_an_existing_directory_and_they_are_
     for name in ["timeseries.csv", "summary.json", "duty_<actuator>.svg", "sweep_<force>.svg"].iter().chain(&plots) {
         assert!(text.contains(name), "`{name}` missing from run --help");
     }
-    for promise in ["replaced whole", "refused before the run starts", "summary.json or duty.json", "no file of it survives", "130 or 143", "--summary-only"] {
+    for promise in ["replaced whole", "refused before the run starts", ".gangway-output", "holds (or lies above) one of the command's inputs", "no file of it survives", "130 or 143", "--summary-only"] {
         assert!(text.contains(promise), "`{promise}` missing from run --help:\n{text}");
     }
     // The files the help names are the files a run writes.

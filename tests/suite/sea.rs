@@ -285,13 +285,18 @@ fn bad_sea_and_vessel_input_is_refused_with_file_key_and_line() {
     let good = "p_base = [0.0, 0.0, 0.0]\nspectrum = \"jonswap\"\nhs = 2.0\ntp = 9.0\ndirection_deg = 150.0";
     let file = dir.join("scenario.toml").display().to_string();
     let bad = |sea: &str| error(&dir, &sea_scenario("hull.toml", 60.0, 0.1, sea));
-    assert!(bad(&good.replace("hs = 2.0", "hs = 0.0")).starts_with(&format!("{file}:11: [sea]: `hs` must be positive")));
-    assert!(bad(&good.replace("hs = 2.0", "hs = nan")).contains("`hs` must be positive and finite"));
+    assert!(bad(&good.replace("hs = 2.0", "hs = 0.0")).starts_with(&format!("{file}:11: [sea]: `hs` must be from 0.001 m to 30 m, found 0")));
+    assert!(bad(&good.replace("hs = 2.0", "hs = nan")).contains("`hs` must be from 0.001 m to 30 m, found NaN"));
+    // At the edges of f64: refused by the range, not a panic or a 309-digit number.
+    assert!(bad(&good.replace("hs = 2.0", "hs = 1e-200")).contains("found 1e-200"));
+    assert!(bad(&good.replace("hs = 2.0", "hs = 1e308")).contains("`hs` must be from 0.001 m to 30 m, found 1e308"));
+    assert!(bad(&format!("{good}\ngamma = 1e308")).contains("`gamma` must be from 1 (Pierson–Moskowitz) to 7, found 1e308"));
+    assert!(bad(&format!("{good}\ngamma = 15.0")).contains("`gamma` must be from 1 (Pierson–Moskowitz) to 7, found 15"));
     assert!(bad(&good.replace("tp = 9.0", "tp = 1.0")).starts_with(&format!("{file}:12: [sea]: hs = 2 m at tp = 1 s is steeper than waves break")));
     assert!(bad(&format!("{good}\nspreading = -1")).contains(":14: `sea.spreading` (the cos^n exponent) must be finite and at least 0"));
     assert!(bad(&good.replace("direction_deg = 150.0", "direction_deg = 360.0")).contains(":13: `sea.direction_deg` must be in [0, 360)"));
     assert!(bad(&good.replace("jonswap", "bretschneider")).contains("unknown spectrum `bretschneider`"));
-    assert!(bad(&format!("{good}\ngamma = 0.5")).contains(":14: [sea]: `gamma` must be finite and at least 1"));
+    assert!(bad(&format!("{good}\ngamma = 0.5")).contains(":14: [sea]: `gamma` must be from 1 (Pierson–Moskowitz) to 7, found 0.5"));
     assert!(bad(&format!("{good}\ncolour = 1")).contains("unknown field `colour`"));
     // A sea whose tail reaches beyond the table: the vessel, the frequency and the range.
     let short = bad(&good.replace("tp = 9.0", "tp = 3.0").replace("hs = 2.0", "hs = 0.5"));
@@ -346,7 +351,7 @@ fn a_summary_only_run_writes_the_summary_of_its_own_scheme_alone() {
         names.sort();
         names
     };
-    assert_eq!(files(&only), ["summary.json"]);
+    assert_eq!(files(&only), [".gangway-output", "summary.json"]);
     assert!(files(&full).len() > 5);
     let read = |dir: &Path| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap() };
     let (a, b) = (read(&full), read(&only));

@@ -46,6 +46,102 @@ fn wamit_text(ulen: f64, skip_mode: Option<usize>) -> String {
     text
 }
 
+/// A `.4` text of the closed-form hull round the whole circle at `headings` (degrees, as the
+/// file writes them), with `line` rewriting each line's seven fields before it is written.
+fn wamit_circle(headings: &[f64], line: impl Fn(f64, usize, [f64; 4]) -> [f64; 4]) -> String {
+    let mut text = String::new();
+    for omega in (0..30).map(|i| 0.05 + 0.07 * i as f64) {
+        let period = TAU / omega;
+        for &heading in headings {
+            for mode in 1..=6 {
+                // The closed form at the heading folded into [0°, 360°): the same numbers for
+                // two names of one heading.
+                let (re, im) = hull_like(omega, heading.rem_euclid(360.0).to_radians(), mode - 1);
+                let [modulus, phase, re, im] = line(heading, mode, [(re * re + im * im).sqrt(), im.atan2(re).to_degrees(), re, im]);
+                text.push_str(&format!("{period:?} {heading:?} {mode} {modulus:?} {phase:?} {re:?} {im:?}\n"));
+            }
+        }
+    }
+    text
+}
+
+#[test]
+fn equivalent_wamit_headings_import_equal_and_minus_180_and_180_must_agree() {
+    // −180° to 180° inclusive (a common WAMIT setup, 180° twice), and −90° for 270°: the same
+    // headings as 0° to 345°, so the same vessel, to the bit.
+    let dir = scratch("equivalent-headings");
+    let import = |name: &str, text: &str| {
+        let (file, out) = (dir.join(format!("{name}.4")), dir.join(format!("{name}.toml")));
+        std::fs::write(&file, text).unwrap();
+        let run = gangway(&["vessel", "import-wamit", file.to_str().unwrap(), "--ulen", "1", "--name", "hull", "--out", out.to_str().unwrap()]);
+        (run.status.success(), String::from_utf8_lossy(&run.stderr).into_owned(), out)
+    };
+    let same = |_: f64, _: usize, fields: [f64; 4]| fields;
+    let plain: Vec<f64> = (0..24).map(|k| 15.0 * k as f64).collect();
+    let signed: Vec<f64> = (-12..=12).map(|k| 15.0 * k as f64).collect();
+    let (ok, message, plain_out) = import("plain", &wamit_circle(&plain, same));
+    assert!(ok, "{message}");
+    let (ok, message, signed_out) = import("signed", &wamit_circle(&signed, same));
+    assert!(ok, "−180° and 180° refused: {message}");
+    let (a, b) = (Vessel::load(&plain_out).unwrap(), Vessel::load(&signed_out).unwrap());
+    assert!(a.table == b.table, "equivalent headings import to the same table");
+    for heading in [0.0, 90.0, 180.0, 270.0, 345.0] {
+        assert_eq!(a.table.at(0.6, f64::to_radians(heading)), b.table.at(0.6, f64::to_radians(heading)));
+    }
+    // −180° and 180° that disagree are refused, naming both lines.
+    let differ = |heading: f64, _: usize, [m, p, re, im]: [f64; 4]| if heading == 180.0 { [m * 2.0, p, re * 2.0, im * 2.0] } else { [m, p, re, im] };
+    let (ok, message, _) = import("differ", &wamit_circle(&signed, differ));
+    assert!(!ok && message.contains("heading 180° is heading -180° of line") && message.contains("their RAOs differ"), "{message}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_wamit_line_whose_modulus_or_phase_disagrees_with_re_and_im_is_refused() {
+    // WAMIT writes |ξ| and the phase (degrees) beside Re and Im: a line whose four disagree (a
+    // shifted column, NaN, a phase in radians) is refused with its line, not read half-right.
+    let dir = scratch("modulus-phase");
+    let file = dir.join("hull.4");
+    let out = dir.join("hull.toml");
+    let headings: Vec<f64> = (0..24).map(|k| 15.0 * k as f64).collect();
+    let refused = |text: String| {
+        std::fs::write(&file, text).unwrap();
+        let run = gangway(&["vessel", "import-wamit", file.to_str().unwrap(), "--ulen", "1", "--name", "hull", "--out", out.to_str().unwrap()]);
+        assert!(!run.status.success() && !out.exists());
+        String::from_utf8_lossy(&run.stderr).into_owned()
+    };
+    let at = |target: (f64, usize), change: fn([f64; 4]) -> [f64; 4]| {
+        wamit_circle(&headings, move |heading, mode, fields| if (heading, mode) == target { change(fields) } else { fields })
+    };
+    let modulus = refused(at((90.0, 3), |[_, p, re, im]| [123.0, p, re, im]));
+    assert!(modulus.contains("hull.4:") && modulus.contains("|ξ| = 123 but Re and Im"), "{modulus}");
+    let not_a_number = refused(at((90.0, 3), |[_, p, re, im]| [f64::NAN, p, re, im]));
+    assert!(not_a_number.contains("|ξ| `NaN` is not a finite number"), "{not_a_number}");
+    let radians = refused(at((90.0, 3), |[m, p, re, im]| [m, p.to_radians(), re, im]));
+    assert!(radians.contains("phase") && radians.contains("WAMIT writes the phase in degrees"), "{radians}");
+    // Rounded to the four significant digits some post-processors write, a file still passes.
+    let rounded = wamit_circle(&headings, |_, _, [m, p, re, im]| [format!("{m:.3e}").parse().unwrap(), format!("{p:.1}").parse().unwrap(), re, im]);
+    std::fs::write(&file, rounded).unwrap();
+    let run = gangway(&["vessel", "import-wamit", file.to_str().unwrap(), "--ulen", "1", "--name", "hull", "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_vessel_file_without_symmetry_whose_headings_stop_at_180_is_refused() {
+    // heading_symmetry = "none" with headings 0° to 180° only: refused as the importer refuses
+    // it, naming the gap, instead of making beam seas from starboard a blend of 0° and 180°.
+    let dir = scratch("half-circle");
+    vessels::write_vessel(&dir, "hull", &vessels::frequencies(0.05, 4.0, 20), 15.0, hull_like);
+    let (toml, csv) = (dir.join("hull.toml"), dir.join("hull.csv"));
+    assert!(Vessel::load(&toml).is_ok(), "the whole circle is taken");
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let half: Vec<&str> = table.lines().filter(|l| l.split(',').nth(1).and_then(|h| h.parse::<f64>().ok()).is_none_or(|h| h <= 180.0)).collect();
+    std::fs::write(&csv, half.join("\n") + "\n").unwrap();
+    let error = Vessel::load(&toml).unwrap_err().to_string();
+    assert!(error.contains("no heading between 180° and 0°") && error.contains("hull"), "{error}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn a_wamit_file_with_ulen_other_than_one_imports_into_a_vessel_that_passes_the_long_wave_checks() {
     let dir = scratch("import");
