@@ -668,6 +668,13 @@ fn run(command: Command) -> Result<(), Failure> {
             if resume {
                 let cells: usize = run.machines.iter().map(|(_, r)| r.cells.len()).sum();
                 report.line(&format!("{} of {cells} cells taken from {}", run.reused, gangway::operability::cache_directory(&out).display()));
+                if run.rejected > 0 {
+                    report.line(&format!(
+                        "{} cached cell{} not taken (not its cell's valid outcome: tampered with, swapped or truncated) and computed again",
+                        run.rejected,
+                        if run.rejected == 1 { " was" } else { "s were" }
+                    ));
+                }
             }
             for (machine, result) in &run.machines {
                 let prefix = machine.as_ref().map_or(String::new(), |name| format!("{name}: "));

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use pyo3::prelude::*;
 
 use crate::errors::{raise, OperabilityError, StudyError};
-use gangway::operability::{cells, evaluate, outcome_from_record, outcome_record, write_operability, Cell, Method, Study, StudyOptions, StudyResult};
+use gangway::operability::{cells, checked_outcome, evaluate, outcome_record, write_operability, Cell, Method, Study, StudyOptions, StudyResult};
 use gangway::Machine;
 
 fn method(name: Option<&str>) -> PyResult<Option<Method>> {
@@ -123,32 +123,12 @@ impl StudyPlan {
                 .enumerate()
                 .map(|(k, r)| {
                     let value: serde_json::Value = serde_json::from_str(r).map_err(|e| format!("cell {k}: {e}"))?;
-                    outcome_from_record(&value).ok_or_else(|| format!("cell {k}: not a cell's record"))
+                    checked_outcome(study, &value).map_err(|e| format!("cell {k}: {e} (a worker with another study or version?)"))
                 })
                 .collect::<Result<Vec<_>, String>>()
                 .map_err(raise::<OperabilityError>)?;
-            for (k, outcome) in outcomes.iter().enumerate() {
-                check_shape(study, k, outcome).map_err(raise::<OperabilityError>)?;
-            }
             machines.push((name.clone(), StudyResult { cells: cells.iter().copied().zip(outcomes).collect(), skipped_zero: *skipped }));
         }
         py.detach(|| write_operability(&self.study, &self.study_file, &out, &machines)).map_err(operability_error)
     }
-}
-
-/// Refuses the record of cell `k` when it is not one of `study`'s: as many utilisations as the
-/// study checks limits, and a duty per actuator and slope.
-fn check_shape(study: &Study, k: usize, outcome: &gangway::operability::Outcome) -> Result<(), String> {
-    let gangway::operability::Outcome::Evaluated { utilisations, duty, .. } = outcome else { return Ok(()) };
-    if utilisations.len() != study.limits.len() {
-        return Err(format!("cell {k}: a record of {} utilisations for a study of {} limits (a worker with another study or version?)", utilisations.len(), study.limits.len()));
-    }
-    if let Some(duty) = duty {
-        let actuators = gangway::scenario::duty_actuators(study.parameters.platform_kind).len();
-        let slopes = study.duty.slopes.len();
-        if duty.range_sums.len() != actuators || duty.range_sums.iter().any(|r| r.len() != slopes) || duty.damage_rates.len() != actuators {
-            return Err(format!("cell {k}: a duty record that is not {actuators} actuators by {slopes} slopes"));
-        }
-    }
-    Ok(())
 }

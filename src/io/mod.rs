@@ -11,6 +11,16 @@ mod staging;
 mod state_table;
 
 pub use interrupt::remove_partials_on_interrupt;
+
+/// Registers `path` as a partial output of this process, removed on an interrupt.
+pub(crate) fn register_partial(path: &std::path::Path) {
+    staging::register(path);
+}
+
+/// `path` is no partial output any more (moved into place or removed).
+pub(crate) fn unregister_partial(path: &std::path::Path) {
+    staging::unregister(&mut staging::partials(), path);
+}
 pub use number_rows::NumberRows;
 pub use staging::{check_output_directory, write_whole, Staging, StagingError, OUTPUT_MARKER};
 pub use crate::line_cap::MAX_LINE_BYTES;

@@ -1,10 +1,18 @@
 //! Finished cells kept between runs (`gangway operability --resume`): each cell's outcome in a
 //! file named by a hash of everything it was computed from, its numbers as their bits, so that a
 //! resumed study gives the same results to the bit.
+//!
+//! A cached file is trusted only as far as it proves itself: it carries its cell (heading, Hs,
+//! period, Tp, as bits) and the hash of the study's context, and its outcome must have the
+//! study's shape (a utilisation per limit, each the cell's maximum over its limit to the bit, a
+//! duty per actuator and slope), every number finite and not negative. A file that fails any of
+//! these (tampered with, swapped with another cell's, truncated) is counted and its cell
+//! computed again.
 
 use std::path::{Path, PathBuf};
 
 use serde_json::{json, Value};
+use thiserror::Error;
 
 use super::cells::{Cell, CellDuty, Outcome};
 use super::criteria::Maxima;
@@ -66,33 +74,138 @@ impl CellCache {
         Ok(CellCache { directory, context })
     }
 
+    /// The directory the cells are kept in.
+    pub fn directory(&self) -> &Path {
+        &self.directory
+    }
+
+    /// The hash of what every cell of the study shares.
+    fn context_hash(&self) -> String {
+        content_hash(self.context.as_bytes())
+    }
+
+    /// `cell`'s coordinates as the cache writes them: heading, Hs, period and Tp, as bits.
+    fn cell_key(cell: &Cell) -> Value {
+        json!([cell.heading_deg.to_bits(), cell.hs.to_bits(), cell.period.to_bits(), cell.tp.to_bits()])
+    }
+
     /// The file of `cell`'s outcome.
-    fn path(&self, cell: &Cell) -> PathBuf {
+    pub fn path(&self, cell: &Cell) -> PathBuf {
         let key = format!("{} {:?} {:?} {:?} {:?}", self.context, cell.heading_deg.to_bits(), cell.hs.to_bits(), cell.period.to_bits(), cell.tp.to_bits());
         self.directory.join(format!("{}.json", content_hash(key.as_bytes())))
     }
 
-    /// `cell`'s outcome from an earlier run, if one finished with the same inputs.
-    pub fn load(&self, cell: &Cell) -> Option<Outcome> {
-        let text = std::fs::read_to_string(self.path(cell)).ok()?;
-        outcome_from_record(&serde_json::from_str(&text).ok()?)
+    /// `cell`'s outcome from an earlier run of `study`, if one finished with the same inputs
+    /// and its file proves it ([`CachedCell`]).
+    pub fn load(&self, study: &Study, cell: &Cell) -> CachedCell {
+        let path = self.path(cell);
+        let text = match std::fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return CachedCell::Absent,
+            Err(e) => return CachedCell::Rejected { path, reason: RecordError::Unreadable(e.to_string()) },
+        };
+        let checked = serde_json::from_str::<Value>(&text).map_err(|e| RecordError::NotJson(e.to_string())).and_then(|value| {
+            if value.get("cell") != Some(&CellCache::cell_key(cell)) {
+                return Err(RecordError::OtherCell);
+            }
+            if value.get("context").and_then(Value::as_str) != Some(self.context_hash().as_str()) {
+                return Err(RecordError::OtherStudy);
+            }
+            checked_outcome(study, value.get("outcome").ok_or(RecordError::NotARecord)?)
+        });
+        match checked {
+            Ok(outcome) => CachedCell::Found(outcome),
+            Err(reason) => CachedCell::Rejected { path, reason },
+        }
     }
 
     /// Keeps `cell`'s outcome, written to a temporary file and renamed so that an interrupted
-    /// write leaves nothing a later run would read.
+    /// write leaves nothing a later run would read (the temporary is removed when either
+    /// fails, and on an interrupt).
     pub fn store(&self, cell: &Cell, outcome: &Outcome) -> std::io::Result<()> {
         // The time domain's cells, which are the ones kept, have their duty.
         if matches!(outcome, Outcome::Evaluated { duty: None, .. }) {
             return Ok(());
         }
-        let value = outcome_record(outcome);
+        let value = json!({ "cell": CellCache::cell_key(cell), "context": self.context_hash(), "outcome": outcome_record(outcome) });
         let path = self.path(cell);
         let partial = path.with_extension(format!("partial-{}", std::process::id()));
-        std::fs::write(&partial, value.to_string())?;
-        std::fs::rename(&partial, &path).inspect_err(|_| {
+        crate::io::register_partial(&partial);
+        let written = std::fs::write(&partial, value.to_string()).and_then(|()| std::fs::rename(&partial, &path));
+        if written.is_err() {
             let _ = std::fs::remove_file(&partial);
-        })
+        }
+        crate::io::unregister_partial(&partial);
+        written
     }
+}
+
+/// What the cache holds for a cell.
+#[derive(Debug)]
+pub enum CachedCell {
+    /// A finished outcome of this cell of this study, checked.
+    Found(Outcome),
+    /// Nothing kept for it.
+    Absent,
+    /// A file that is not this cell's valid outcome: the cell is computed again.
+    Rejected { path: PathBuf, reason: RecordError },
+}
+
+/// Why a cell's record (cached, or sent back by a worker) is not taken.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum RecordError {
+    #[error("unreadable: {0}")]
+    Unreadable(String),
+    #[error("not JSON: {0}")]
+    NotJson(String),
+    #[error("not a cell's record")]
+    NotARecord,
+    #[error("the record of another cell")]
+    OtherCell,
+    #[error("the record of another study, settings or version")]
+    OtherStudy,
+    #[error("{found} utilisations for a study of {limits} limits")]
+    Utilisations { found: usize, limits: usize },
+    #[error("the utilisation of `{criterion}` is {found}, not its maximum {maximum} over its limit {limit}")]
+    Utilisation { criterion: &'static str, found: f64, maximum: f64, limit: f64 },
+    #[error("a maximum that is not a finite number at least 0 ({0})")]
+    Maximum(f64),
+    #[error("a duty that is not {actuators} actuators by {slopes} slopes")]
+    DutyShape { actuators: usize, slopes: usize },
+    #[error("a duty value that is not a finite number at least 0 ({0})")]
+    DutyValue(f64),
+}
+
+/// The outcome in `value` (as [`outcome_record`] writes it), checked against `study`: a
+/// utilisation per limit, each the cell's maximum over the limit to the bit, every maximum and
+/// duty value finite and not negative, a duty per actuator and slope.
+pub fn checked_outcome(study: &Study, value: &Value) -> Result<Outcome, RecordError> {
+    let outcome = outcome_from_record(value).ok_or(RecordError::NotARecord)?;
+    let Outcome::Evaluated { maxima, utilisations, duty } = &outcome else { return Ok(outcome) };
+    if let Some(bad) = maxima.0.iter().find(|m| !(m.is_finite() && **m >= 0.0)) {
+        return Err(RecordError::Maximum(*bad));
+    }
+    if utilisations.len() != study.limits.len() {
+        return Err(RecordError::Utilisations { found: utilisations.len(), limits: study.limits.len() });
+    }
+    for ((criterion, limit), found) in study.limits.iter().zip(utilisations) {
+        let maximum = maxima.get(*criterion);
+        if found.to_bits() != (maximum / limit).to_bits() {
+            return Err(RecordError::Utilisation { criterion: criterion.name(), found: *found, maximum, limit: *limit });
+        }
+    }
+    if let Some(duty) = duty {
+        let actuators = crate::scenario::duty_actuators(study.parameters.platform_kind).len();
+        let slopes = study.duty.slopes.len();
+        if duty.range_sums.len() != actuators || duty.range_sums.iter().any(|r| r.len() != slopes) || duty.damage_rates.len() != actuators {
+            return Err(RecordError::DutyShape { actuators, slopes });
+        }
+        let values = duty.range_sums.iter().flatten().copied().chain(duty.damage_rates.iter().flatten().copied());
+        if let Some(bad) = values.into_iter().find(|v| !(v.is_finite() && *v >= 0.0)) {
+            return Err(RecordError::DutyValue(bad));
+        }
+    }
+    Ok(outcome)
 }
 
 /// `outcome` as JSON with every number as its bits, so that [`outcome_from_record`] gives it

@@ -14,12 +14,12 @@ mod scatter;
 mod spectral;
 mod study;
 
-pub use cell_cache::{cache_directory, outcome_from_record, outcome_record, CellCache};
+pub use cell_cache::{cache_directory, checked_outcome, outcome_from_record, outcome_record, CachedCell, CellCache, RecordError};
 pub use cells::{cells, evaluate, Cell, CellDuty, Outcome};
 pub use criteria::{Criterion, Maxima};
 pub use hashing::content_hash;
 pub use linearisation::{Channel, Linearisation};
-pub use report::{run_operability, run_study, run_study_file, summary, write_operability, write_results, OperabilityError, StudyOptions, StudyResult, StudyRun};
+pub use report::{run_operability, run_study, run_study_file, summary, write_operability, write_results, CacheUse, OperabilityError, StudyOptions, StudyResult, StudyRun};
 pub use spectral::{Moments, SpectralModel};
 pub use scatter::{peak_period, zero_crossing_over_peak, Scatter, ScatterPeriods};
 pub use study::{Method, Study, StudyError, StudyMachine};

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use serde_json::{json, Value};
 use thiserror::Error;
 
-use super::cell_cache::{cache_directory, CellCache};
+use super::cell_cache::{cache_directory, CachedCell, CellCache};
 use super::cells::{cells, evaluate, Cell, Outcome};
 use super::criteria::Criterion;
 use super::hashing::content_hash;
@@ -75,6 +75,17 @@ pub fn run_study_file(study_file: &Path, out: &Path, options: StudyOptions) -> R
     Ok((study, run))
 }
 
+/// Where a cell's outcome came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CacheUse {
+    /// Computed (no cache, or nothing kept for the cell).
+    Computed,
+    /// Taken from the cache.
+    Taken,
+    /// Computed again: the cache held a file for it that was not its valid outcome.
+    Rejected,
+}
+
 /// The study's results: each cell and what it gave, and the bins skipped.
 #[derive(Clone, Debug)]
 pub struct StudyResult {
@@ -94,7 +105,7 @@ impl StudyResult {
 /// order, the same whatever the number of threads. With a `cache`, a cell finished by an
 /// earlier run with the same inputs is taken from it, and each cell computed is kept in it.
 /// `done` is called after each cell, with whether it came from the cache.
-fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: &(dyn Fn(bool) + Sync)) -> Result<Vec<Outcome>, OperabilityError> {
+fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: &(dyn Fn(CacheUse) + Sync)) -> Result<Vec<Outcome>, OperabilityError> {
     let machine = Machine::new(study.parameters);
     if study.method == Method::Spectral {
         // One linearisation for every cell; each cell takes microseconds, so none is cached.
@@ -104,7 +115,7 @@ fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: 
             .par_iter()
             .map(|cell| {
                 let outcome = model.evaluate(study, cell);
-                done(false);
+                done(CacheUse::Computed);
                 outcome
             })
             .collect());
@@ -112,15 +123,23 @@ fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: 
     cells
         .par_iter()
         .map(|cell| {
-            if let Some(outcome) = cache.and_then(|c| c.load(cell)) {
-                done(true);
-                return Ok(outcome);
+            let mut from_cache = CacheUse::Computed;
+            if let Some(cache) = cache {
+                match cache.load(study, cell) {
+                    CachedCell::Found(outcome) => {
+                        done(CacheUse::Taken);
+                        return Ok(outcome);
+                    }
+                    CachedCell::Absent => {}
+                    CachedCell::Rejected { .. } => from_cache = CacheUse::Rejected,
+                }
             }
             let outcome = evaluate(study, &machine, cell);
             if let Some(cache) = cache {
-                cache.store(cell, &outcome).map_err(|e| OperabilityError::Cache(e.to_string()))?;
+                let path = cache.path(cell);
+                cache.store(cell, &outcome).map_err(|e| OperabilityError::Cache(format!("writing {}: {e}", path.display())))?;
             }
-            done(false);
+            done(from_cache);
             Ok(outcome)
         })
         .collect()
@@ -128,7 +147,7 @@ fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: 
 
 /// Simulates every cell of `study` on `threads` threads (all cores when `None`), reusing and
 /// filling `cache` when given.
-pub fn run_study(study: &Study, threads: Option<usize>, cache: Option<&CellCache>, done: &(dyn Fn(bool) + Sync)) -> Result<StudyResult, OperabilityError> {
+pub fn run_study(study: &Study, threads: Option<usize>, cache: Option<&CellCache>, done: &(dyn Fn(CacheUse) + Sync)) -> Result<StudyResult, OperabilityError> {
     let (cells, skipped_zero) = cells(study);
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
@@ -544,7 +563,11 @@ pub fn write_results(study: &Study, study_file: &Path, result: &StudyResult, dir
 #[derive(Clone, Debug)]
 pub struct StudyRun {
     pub machines: Vec<(Option<String>, StudyResult)>,
+    /// Cells taken from the cache.
     pub reused: u64,
+    /// Cells whose cached file was not their valid outcome ([`CachedCell::Rejected`]), computed
+    /// again.
+    pub rejected: u64,
 }
 
 /// `workability.csv` of a comparison: a row per heading, a column per machine, then `best`.
@@ -609,6 +632,7 @@ pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Op
     let total: usize = variants.iter().map(|(_, v)| cells(v).0.len()).sum();
     let progress = indicatif::ProgressBar::new(total as u64);
     let reused = std::sync::atomic::AtomicU64::new(0);
+    let rejected = std::sync::atomic::AtomicU64::new(0);
     let mut machines = Vec::new();
     for (name, variant) in &variants {
         let cache = match resume {
@@ -616,16 +640,18 @@ pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Op
             false => None,
         };
         let result = run_study(variant, threads, cache.as_ref(), &|from_cache| {
-            if from_cache {
-                reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            }
+            match from_cache {
+                CacheUse::Taken => reused.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+                CacheUse::Rejected => rejected.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+                CacheUse::Computed => 0,
+            };
             progress.inc(1)
         })?;
         machines.push((name.clone(), result));
     }
     progress.finish_and_clear();
     write_operability(study, study_file, out, &machines)?;
-    Ok(StudyRun { machines, reused: reused.into_inner() })
+    Ok(StudyRun { machines, reused: reused.into_inner(), rejected: rejected.into_inner() })
 }
 
 /// Writes the results of `study` (read from `study_file`) into `out`, whole or not at all:

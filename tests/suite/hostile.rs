@@ -97,7 +97,6 @@ time_step = 0.05
 seeds = [3]
 frequencies = 64
 max_tail_energy = 0.05
-method = "spectral"
 {extra}
 [limits]
 leg_stroke = 1.0
@@ -130,7 +129,7 @@ fn an_operability_output_over_its_own_study_folder_is_refused_and_nothing_is_tou
     let dir = scratch("study-over-its-folder");
     let ws = dir.join("ws");
     std::fs::create_dir(&ws).unwrap();
-    let study = study_in(&ws, "");
+    let study = study_in(&ws, "method = \"spectral\"");
     std::fs::write(ws.join("notes.txt"), "my notes").unwrap();
     std::fs::write(ws.join("summary.json"), "{}").unwrap();
     let before = snapshot(&dir);
@@ -245,5 +244,68 @@ fn an_output_named_dot_or_dot_dot_is_refused() {
         assert!(!run.status.success() && message.contains("not replaced"), "{out}: {message}");
     }
     assert_eq!(snapshot(&dir), before);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The `--resume` cache: a cached cell is taken only when it proves to be its cell's outcome
+
+/// The cache files of a resumed study's `out`, sorted.
+fn cache_files(out: &Path) -> Vec<PathBuf> {
+    let cache = out.with_file_name(format!("{}.cells", out.file_name().unwrap().to_string_lossy()));
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&cache).unwrap().flatten().map(|e| e.path()).collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn tampered_swapped_or_truncated_cache_cells_are_computed_again_and_the_results_are_unchanged() {
+    // A resumed study whose cache was tampered with: a cell's utilisations cut to 3, a NaN, a
+    // negative value, two cells' files swapped, one emptied. Each such cell is computed again
+    // (the closing lines say how many), and the study's files are those of a run without cache.
+    let dir = scratch("cache");
+    let study = study_in(&dir, "");
+    let plain = dir.join("plain");
+    let run = gangway(&["operability", path(&study), "--out", path(&plain)]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let files = |out: &Path| ["operability.csv", "duty_cells.csv", "summary.json"].map(|f| std::fs::read(out.join(f)).unwrap());
+    let out = dir.join("resumed");
+    let resumed = |expected: &str| {
+        let run = gangway(&["operability", path(&study), "--out", path(&out), "--resume"]);
+        let message = stderr(&run);
+        assert!(run.status.success(), "{message}");
+        assert!(message.contains(expected), "`{expected}` not in {message}");
+        assert_eq!(files(&out), files(&plain), "a tampered cache changed the results");
+        message
+    };
+    resumed("0 of 4 cells taken from");
+    let cells = cache_files(&out);
+    assert_eq!(cells.len(), 4, "{cells:?}");
+    let record = |file: &Path| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap() };
+    let write = |file: &Path, value: &serde_json::Value| std::fs::write(file, value.to_string()).unwrap();
+    // Utilisations cut to three, a NaN, a negative value (as bits, the cache's form).
+    let mut cut = record(&cells[0]);
+    let utilisations = cut["outcome"]["utilisations"].as_array_mut().expect("an evaluated cell");
+    utilisations.truncate(1);
+    write(&cells[0], &cut);
+    let mut not_a_number = record(&cells[1]);
+    not_a_number["outcome"]["utilisations"][0] = serde_json::json!(f64::NAN.to_bits());
+    write(&cells[1], &not_a_number);
+    let mut negative = record(&cells[2]);
+    negative["outcome"]["maxima"][0] = serde_json::json!((-1.0f64).to_bits());
+    write(&cells[2], &negative);
+    std::fs::write(&cells[3], "").unwrap();
+    resumed("4 cached cells were not taken");
+    resumed("4 of 4 cells taken from");
+    // Two cells' files swapped: each is another cell's.
+    let (a, b) = (std::fs::read(&cells[0]).unwrap(), std::fs::read(&cells[1]).unwrap());
+    std::fs::write(&cells[0], &b).unwrap();
+    std::fs::write(&cells[1], &a).unwrap();
+    resumed("2 cached cells were not taken");
+    // A cell whose utilisation no longer is its maximum over its limit.
+    let mut forged = record(&cells[0]);
+    forged["outcome"]["utilisations"][0] = serde_json::json!(0.5f64.to_bits());
+    write(&cells[0], &forged);
+    resumed("1 cached cell was not taken");
     std::fs::remove_dir_all(&dir).unwrap();
 }
