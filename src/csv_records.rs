@@ -183,9 +183,23 @@ impl<R: BufRead> CsvRecords<R> {
 
     /// Reads the first record as the column names, each without the whitespace around it (text
     /// not UTF-8 shown with replacement characters): none when the text is empty.
+    /// A header that is not text (bytes that are not UTF-8, control characters: a binary file
+    /// given as CSV) is refused, rather than quoted back as a column name.
     pub fn read_header(&mut self) -> io::Result<Vec<String>> {
         let named = self.read()?;
-        Ok(if named { self.iter().map(|name| String::from_utf8_lossy(name).trim().to_owned()).collect() } else { Vec::new() })
+        if !named {
+            return Ok(Vec::new());
+        }
+        let mut names = Vec::with_capacity(self.len());
+        for (k, name) in self.iter().enumerate() {
+            let text = std::str::from_utf8(name).ok().filter(|t| !t.chars().any(|c| c.is_control() && c != '\t'));
+            let Some(text) = text else {
+                let message = format!("line 1 is not a CSV header: column {} holds bytes that are not text (is this a CSV file?)", k + 1);
+                return Err(io::Error::new(io::ErrorKind::InvalidData, message));
+            };
+            names.push(text.trim().to_owned());
+        }
+        Ok(names)
     }
 
     /// The line the record read starts on (1 first).

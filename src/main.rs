@@ -733,8 +733,9 @@ fn run(command: Command) -> Result<(), Failure> {
 
 /// `text` on standard output; a closed pipe (`gangway params | head`) is not an error of ours.
 fn print_on_stdout(text: &str) -> Result<(), Failure> {
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(format!("writing to standard output: {e}").into()),
         _ => Ok(()),
     }
 }
@@ -885,10 +886,8 @@ fn vessel_command(action: VesselAction, report: &Report) -> Result<(), Failure> 
                     check.phase_error_deg()
                 );
             }
-            match write!(std::io::stdout(), "{out}") {
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
-                _ => Ok(()),
-            }
+            // The vessel's own texts may hold any character: none may drive the terminal.
+            print_on_stdout(&printable(&out))
         }
         VesselAction::ImportWamit { file, ulen, name, port_starboard_symmetric, water_depth, reference_point, out } => {
             let point: Vec<f64> = reference_point
@@ -925,10 +924,41 @@ fn printable(text: &str) -> String {
     text.chars().map(|c| if c.is_control() && c != '\n' && c != '\t' { c.escape_default().to_string() } else { c.to_string() }).collect()
 }
 
+/// The command line parsed; help and the version printed (exit 0, or 1 when standard output
+/// cannot take them), a usage error reported (exit 2).
+fn parsed() -> Result<Command, ExitCode> {
+    use clap::error::ErrorKind;
+    let error = match Command::try_parse() {
+        Ok(command) => return Ok(command),
+        Err(error) => error,
+    };
+    let printed = match error.kind() {
+        // Help and the version go to standard output, which must take them whole.
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            print_on_stdout(&error.render().to_string()).map_err(|e| e.to_string())
+        }
+        _ => error.print().map_err(|e| e.to_string()),
+    };
+    match printed {
+        Ok(()) => Err(ExitCode::from(error.exit_code().clamp(0, 255) as u8)),
+        Err(message) => {
+            eprintln!("error: {}", printable(&message));
+            Err(ExitCode::FAILURE)
+        }
+    }
+}
+
 fn main() -> ExitCode {
     gangway::io::remove_partials_on_interrupt();
-    match run(Command::parse()) {
+    let command = match parsed() {
+        Ok(command) => command,
+        Err(code) => return code,
+    };
+    match run(command) {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that closed standard output (`gangway solve --out - | head`) has what it
+        // wanted: no message, and success.
+        Err(failure) if matches!(failure.downcast_ref::<gangway::io::TableError>(), Some(gangway::io::TableError::ClosedOutput)) => ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("error: {}", printable(&message.to_string()));
             ExitCode::FAILURE

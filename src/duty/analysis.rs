@@ -82,6 +82,14 @@ fn check(time: &[f64], actuators: &[ActuatorSeries]) -> Result<(), DutyError> {
             if let Some(k) = values.iter().position(|x| !x.is_finite()) {
                 return Err(bad(column, k, format!("non-finite value {}", values[k])));
             }
+            // Every range and sum of cycles is at most the span from the least to the largest
+            // value: one that overflows f64 (values near ±1.8e308) has no range to count.
+            let (least, largest) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(*x), hi.max(*x)));
+            if !(largest - least).is_finite() {
+                let (at, _) = values.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).unwrap_or((0, &0.0));
+                let (least, largest) = (crate::machine::readable_number(least), crate::machine::readable_number(largest));
+                return Err(bad(column, at, format!("its values span {least} to {largest}, a range beyond the largest number (about 1.8e308)")));
+            }
         }
     }
     Ok(())

@@ -33,6 +33,10 @@ pub enum DutyError {
     DuplicateColumn(String),
     #[error("{file}: {samples} sample(s): a duty analysis needs at least two")]
     TooFewSamples { file: String, samples: usize },
+    /// A series longer than [`crate::duty::MAX_SERIES_SAMPLES`]: refused as it is read, before
+    /// its columns fill the memory.
+    #[error("{file}: more than {limit} samples, the most a duty series may hold (split it, or thin it to the rate its actuators need)")]
+    TooManySamples { file: String, limit: u64 },
     /// A `--column` argument that is not `FORCE` or `FORCE:SPEED`.
     #[error("`--column {0}`: give a force column, or FORCE:SPEED with its actuator's speed column")]
     ColumnArgument(String),

@@ -21,7 +21,10 @@ impl RangeHistogram {
         assert!(bins >= 1, "a histogram has at least one bin");
         let largest = cycles.iter().map(|c| c.range).fold(0.0, f64::max);
         let top = if largest > 0.0 { largest } else { 1.0 };
-        let mut edges: Vec<f64> = (0..=bins).map(|k| top * k as f64 / bins as f64).collect();
+        // top·k/bins while top·bins is finite; for ranges near the largest number, where the
+        // product would overflow, top/bins·k (never above top).
+        let overflows = !(top * bins as f64).is_finite();
+        let mut edges: Vec<f64> = (0..=bins).map(|k| if overflows { top / bins as f64 * k as f64 } else { top * k as f64 / bins as f64 }).collect();
         // top·bins/bins can round below top: the last edge is the largest range itself.
         edges[bins] = top;
         RangeHistogram::with_edges(cycles, edges)

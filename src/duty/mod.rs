@@ -22,7 +22,7 @@ pub use error::DutyError;
 pub use fatigue::{damage_equivalent_load, miner_damage, RangeHistogram, SnCurve};
 pub use power::{FlowStatistics, HydraulicActuator, PowerStatistics};
 pub use rainflow::{rainflow, Cycle, Rainflow};
-pub use series_file::{read_series, SeriesTable};
+pub use series_file::{read_series, SeriesTable, MAX_SERIES_SAMPLES};
 pub use settings::{DutySettings, DutySpec, Place, DEFAULT_BINS, DEFAULT_SLOPES};
 
 /// The unit of an actuator's force by its docs/model.md name: torques `T…` in N·m, forces in N;

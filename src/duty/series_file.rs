@@ -22,6 +22,9 @@ impl SeriesTable {
     /// strictly increasing, at least two samples.
     pub fn of_columns(names: &[String], values: &[&[f64]], wanted: &[String]) -> Result<SeriesTable, DutyError> {
         let series = |message: String| DutyError::Series { file: "series".to_owned(), message };
+        if let Some((name, first, second)) = repeated_name(names) {
+            return Err(series(format!("column `{}` appears twice (columns {first} and {second}): which one is the series?", name.escape_debug())));
+        }
         let column = |name: &str| -> Result<&[f64], DutyError> {
             names.iter().position(|n| n == name).map(|k| values[k]).ok_or_else(|| series(format!("no column `{name}` (the series has {})", names.join(", "))))
         };
@@ -60,14 +63,29 @@ impl SeriesTable {
     }
 }
 
+/// The most samples a duty series may hold: its time and each column are held in memory as
+/// 8 bytes a sample (a series of 20 million samples and one column takes 320 MB), so a longer
+/// one is refused as it is read rather than left to exhaust the memory. Twenty million samples
+/// are 11 days at 20 Hz, or 5.5 hours at 1 kHz.
+pub const MAX_SERIES_SAMPLES: u64 = 20_000_000;
+
+/// The first name of `names` that appears twice, with its two positions (from 1).
+pub(crate) fn repeated_name(names: &[String]) -> Option<(&str, usize, usize)> {
+    names.iter().enumerate().find_map(|(k, name)| names[..k].iter().position(|n| n == name).map(|first| (name.as_str(), first + 1, k + 1)))
+}
+
 /// Reads `t` and `columns` from the CSV file at `path`: every value finite, at least two rows,
-/// times strictly increasing; an error names the file, line, row and column.
+/// times strictly increasing, no column name twice in the header, at most
+/// [`MAX_SERIES_SAMPLES`] rows; an error names the file, line, row and column.
 pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyError> {
     let file = path.display().to_string();
     let unreadable = |message: String| DutyError::Series { file: file.clone(), message };
     let opened = std::fs::File::open(path).map_err(|e| unreadable(format!("opening the series: {e}")))?;
     let mut records = CsvRecords::new(std::io::BufReader::new(LineCap::new(opened)));
     let names = records.read_header().map_err(|e| unreadable(e.to_string()))?;
+    if let Some((name, first, second)) = repeated_name(&names) {
+        return Err(unreadable(format!("header: column `{}` appears twice (columns {first} and {second}): which one is the series?", name.escape_debug())));
+    }
     let position = |name: &str| -> Result<usize, DutyError> {
         names.iter().position(|n| n == name).ok_or_else(|| {
             DutyError::Series { file: file.clone(), message: format!("header: no column `{name}` (the header has {})", names.join(", ")) }
@@ -84,6 +102,9 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
             Err(e) => return Err(unreadable(e.to_string())),
         }
         row += 1;
+        if row > MAX_SERIES_SAMPLES {
+            return Err(DutyError::TooManySamples { file, limit: MAX_SERIES_SAMPLES });
+        }
         let line = records.line();
         if records.len() != names.len() {
             let message = format!("{} fields where the header has {}", records.len(), names.len());

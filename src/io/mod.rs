@@ -9,8 +9,10 @@ mod row_batch;
 mod spares;
 mod staging;
 mod state_table;
+mod threads;
 
 pub use interrupt::remove_partials_on_interrupt;
+pub use threads::MAX_THREADS;
 
 /// Registers `path` as a partial output of this process, removed on an interrupt.
 pub(crate) fn register_partial(path: &std::path::Path) {

@@ -96,6 +96,13 @@ pub enum TableError {
     Unsolvable { file: String, line: u64, row: u64, source: SolveError },
     #[error("{file}: {message}")]
     Output { file: String, message: String },
+    /// The output stream refused a write; [`solve_file_with`] names the output it was.
+    #[error("writing the output: {0}")]
+    Written(std::io::Error),
+    /// The reader of standard output closed it (`gangway solve --out - | head`): not a failure,
+    /// the command line stops quietly.
+    #[error("standard output was closed by its reader")]
+    ClosedOutput,
     /// No solving thread asked for (`--threads 0`), or the solving threads could not be started.
     #[error("--threads {count}: {message}")]
     Threads { count: usize, message: String },
@@ -487,6 +494,9 @@ pub fn solve_stream(
 fn solving_threads(threads: Option<usize>) -> Result<NonZeroUsize, TableError> {
     match threads {
         None => Ok(std::thread::available_parallelism().unwrap_or(NonZeroUsize::MIN)),
+        Some(count) if count > super::threads::MAX_THREADS => {
+            Err(TableError::Threads { count, message: format!("at most {} threads are taken (one per core is the fastest)", super::threads::MAX_THREADS) })
+        }
         Some(count) => NonZeroUsize::new(count).ok_or(TableError::Threads { count, message: "give at least one thread".to_owned() }),
     }
 }
@@ -512,7 +522,7 @@ pub fn solve_stream_with(
     let mut records = CsvRecords::new(std::io::BufReader::with_capacity(1 << 16, LineCap::new(input)));
     let header = records.read_header().map_err(|e| unreadable(file, e))?;
     let layout = Layout::new(file, &header, kind, platform)?;
-    let io = |e: std::io::Error| TableError::Output { file: file.to_owned(), message: e.to_string() };
+    let io = TableError::Written;
     let columns = output_columns(kind);
     output.write_all(columns.join(",").as_bytes()).map_err(io)?;
     output.write_all(b"\n").map_err(io)?;
@@ -609,9 +619,18 @@ pub fn solve_file_with(
         move |e: std::io::Error| TableError::Output { file: out_name, message: format!("{operation}: {e}") }
     };
     if out == Path::new("-") {
+        // A write error is standard output's, not the input's; a reader that closed it
+        // (`| head`) has all it wanted.
+        let standard_output = |e: std::io::Error| match e.kind() {
+            std::io::ErrorKind::BrokenPipe => TableError::ClosedOutput,
+            _ => TableError::Output { file: "standard output".to_owned(), message: format!("writing: {e}") },
+        };
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
-        let rows = solve_stream_with(machine, load, platform, threads, &file, reader, &mut writer)?;
-        writer.flush().map_err(failed("writing to standard output"))?;
+        let rows = solve_stream_with(machine, load, platform, threads, &file, reader, &mut writer).map_err(|e| match e {
+            TableError::Written(e) => standard_output(e),
+            other => other,
+        })?;
+        writer.flush().map_err(standard_output)?;
         return Ok(rows);
     }
     let permissions = check_output_file(states, out, &out_name)?;
@@ -624,7 +643,10 @@ pub fn solve_file_with(
             created.set_permissions(permissions).map_err(failed("keeping the output's permissions"))?;
         }
         let mut writer = std::io::BufWriter::with_capacity(1 << 16, created);
-        let rows = solve_stream_with(machine, load, platform, threads, &file, reader, &mut writer)?;
+        let rows = solve_stream_with(machine, load, platform, threads, &file, reader, &mut writer).map_err(|e| match e {
+            TableError::Written(e) => failed("writing the output")(e),
+            other => other,
+        })?;
         let file = writer.into_inner().map_err(|e| failed("writing the output")(e.into_error()))?;
         file.sync_data().map_err(failed("writing the output"))?;
         let mut registry = super::staging::partials();

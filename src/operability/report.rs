@@ -59,9 +59,7 @@ pub struct StudyOptions {
 /// (with the method it ran) and what it gave.
 pub fn run_study_file(study_file: &Path, out: &Path, options: StudyOptions) -> Result<(Study, StudyRun), OperabilityError> {
     crate::io::check_output_directory(out, &[study_file.to_path_buf()])?;
-    if options.threads == Some(0) {
-        return Err(OperabilityError::Options("--threads 0: give at least one thread".to_owned()));
-    }
+    check_threads(options.threads)?;
     let mut study = Study::load(study_file)?;
     if let Some(method) = options.method {
         study.method = method;
@@ -145,9 +143,21 @@ fn evaluate_all(study: &Study, cells: &[Cell], cache: Option<&CellCache>, done: 
         .collect()
 }
 
+/// Refuses a thread count of 0 or above [`crate::io::MAX_THREADS`].
+fn check_threads(threads: Option<usize>) -> Result<(), OperabilityError> {
+    match threads {
+        Some(0) => Err(OperabilityError::Options("--threads 0: give at least one thread".to_owned())),
+        Some(n) if n > crate::io::MAX_THREADS => {
+            Err(OperabilityError::Options(format!("--threads {n}: at most {} threads are taken (one per core is the fastest)", crate::io::MAX_THREADS)))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Simulates every cell of `study` on `threads` threads (all cores when `None`), reusing and
 /// filling `cache` when given.
 pub fn run_study(study: &Study, threads: Option<usize>, cache: Option<&CellCache>, done: &(dyn Fn(CacheUse) + Sync)) -> Result<StudyResult, OperabilityError> {
+    check_threads(threads)?;
     let (cells, skipped_zero) = cells(study);
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(n) = threads {
@@ -630,7 +640,12 @@ fn comparison_summary(study: &Study, study_file: &Path, results: &[(&str, &Study
 pub fn run_operability(study: &Study, study_file: &Path, out: &Path, threads: Option<usize>, resume: bool) -> Result<StudyRun, OperabilityError> {
     let variants = study.variants();
     let total: usize = variants.iter().map(|(_, v)| cells(v).0.len()).sum();
+    // On a terminal (stderr), the cells done of all and the time left at the rate so far.
     let progress = indicatif::ProgressBar::new(total as u64);
+    progress.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} cells, about {eta} left")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
     let reused = std::sync::atomic::AtomicU64::new(0);
     let rejected = std::sync::atomic::AtomicU64::new(0);
     let mut machines = Vec::new();

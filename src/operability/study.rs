@@ -371,16 +371,13 @@ impl Study {
             Some(g) => Some(crate::sea::check_peak_enhancement(*g.get_ref()).map_err(|e| text.error(g.span(), e.to_string()))?),
             None => None,
         };
-        let exponent = spec.spreading.as_ref().map_or(0.0, |s| *s.get_ref());
-        if !(exponent.is_finite() && exponent >= 0.0) {
-            return Err(text.error(spec.spreading.as_ref().unwrap().span(), format!("`spreading` must be at least 0, found {exponent}")));
-        }
-        let directions = match &spec.directions {
-            Some(d) if !(1..=360).contains(d.get_ref()) => return Err(text.error(d.span(), format!("`directions` must be from 1 to 360, found {}", d.get_ref()))),
-            Some(d) => *d.get_ref() as usize,
-            None if exponent > 0.0 => 9,
-            None => 1,
-        };
+        let spreading = Spreading::checked(spec.spreading.as_ref().map(|s| *s.get_ref()), spec.directions.as_ref().map(|d| *d.get_ref())).map_err(|e| {
+            let span = match e.key() {
+                "spreading" => spec.spreading.as_ref().map(Spanned::span),
+                _ => spec.directions.as_ref().map(Spanned::span),
+            };
+            text.error(span.unwrap_or(0..0), e.to_string())
+        })?;
         let duration = text.positive(&spec.duration, "duration")?;
         let time_step = text.positive(&spec.time_step, "time_step")?;
         let ratio = duration / time_step;
@@ -390,6 +387,11 @@ impl Study {
         let seeds = spec.seeds.get_ref();
         if seeds.is_empty() || seeds.iter().any(|s| *s < 0) {
             return Err(text.error(spec.seeds.span(), "`seeds` needs one or more seeds, none negative".to_owned()));
+        }
+        // A seed given twice draws the same realisation twice: the cell would count its
+        // duration twice over one sea.
+        if let Some(repeated) = seeds.iter().enumerate().find_map(|(k, s)| seeds[..k].contains(s).then_some(*s)) {
+            return Err(text.error(spec.seeds.span(), format!("`seeds` gives seed {repeated} twice: each realisation needs a seed of its own")));
         }
         let frequencies = match &spec.frequencies {
             Some(f) if !(16..=MAX_FREQUENCIES).contains(f.get_ref()) => return Err(text.error(f.span(), format!("`frequencies` must be from 16 to {MAX_FREQUENCIES}"))),
@@ -451,7 +453,7 @@ impl Study {
             headings_deg: headings,
             spectrum,
             gamma,
-            spreading: Spreading { exponent, directions },
+            spreading,
             duration,
             time_step,
             steps: ratio.round() as u64,

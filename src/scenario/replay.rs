@@ -448,6 +448,37 @@ mod tests {
         assert!((w.k[0].hypot(w.k[1]) - k).abs() < 1e-9 * k);
     }
 
+    /// A component travelling towards θ (from x_W towards y_W, as the scenario's
+    /// `direction_deg`): its crests lie across ê = (cos θ, sin θ) and move along ê at the phase
+    /// speed ω/k. The page's elevation at r + (ω/k)·τ·ê a time τ later is the one at r now, and
+    /// along a crest (r + s·ê⊥) it does not change.
+    #[test]
+    fn a_waves_crest_moves_in_the_direction_it_travels_towards() {
+        use rustfft::num_complex::Complex64;
+        let p_base = Vector3::new(20.0, -6.0, 4.0);
+        for direction in [0.0, 0.3, 1.2, 2.6, 4.0, 5.5] {
+            let mut response = [Complex64::new(0.0, 0.0); 7];
+            response[6] = Complex64::new(0.7, 0.2);
+            let component = FrequencyComponent { omega: 0.9, grid_index: 1, direction, response };
+            let (waves, _) = waves(&[component], &p_base, crate::vessel::WaterDepth::Infinite);
+            let w = &waves[0];
+            let elevation = |x: f64, y: f64, t: f64| w.amplitude * (w.omega * t + w.phase - w.k[0] * x - w.k[1] * y).cos();
+            let (along, across) = ([direction.cos(), direction.sin()], [-direction.sin(), direction.cos()]);
+            let speed = 9.81 / 0.9; // deep water: ω/k = g/ω
+            for (x, y, t) in [(0.0, 0.0, 0.0), (12.0, -7.0, 3.1), (-40.0, 25.0, 11.0)] {
+                let now = elevation(x, y, t);
+                for tau in [0.4, 1.7, 5.0] {
+                    let later = elevation(x + speed * tau * along[0], y + speed * tau * along[1], t + tau);
+                    assert!((later - now).abs() < 1e-9, "θ = {direction}: the crest does not move along (cos θ, sin θ): {later} against {now}");
+                }
+                for s in [3.0, -17.0] {
+                    let beside = elevation(x + s * across[0], y + s * across[1], t);
+                    assert!((beside - now).abs() < 1e-9, "θ = {direction}: the elevation changes along the crest");
+                }
+            }
+        }
+    }
+
     #[test]
     fn rounding_drops_negative_zero_and_trailing_digits() {
         assert_eq!(rounded(-0.00001, 4).to_string(), "0");

@@ -52,6 +52,7 @@ use thiserror::Error;
 use toml::Spanned;
 
 use crate::duty::{DutySettings, DutySpec};
+use crate::machine::readable_number;
 use super::sea_table::SeaSpec;
 use super::sensing::{Sensing, SensingSpec};
 use super::ship_motion::ShipMotion;
@@ -279,6 +280,32 @@ pub struct Scenario {
     pub inputs: Vec<std::path::PathBuf>,
 }
 
+/// The largest constant or amplitude of a length a motion takes (m): a kilometre, far beyond
+/// any ship's or landing's motion.
+pub const MAX_MOTION_LENGTH: f64 = 1000.0;
+
+/// The largest constant or amplitude of an angle a motion takes (degrees): a whole turn.
+pub const MAX_MOTION_ANGLE_DEG: f64 = 360.0;
+
+/// The shortest and longest period of a motion's sinusoid (s).
+pub const MIN_MOTION_PERIOD: f64 = 1e-3;
+pub const MAX_MOTION_PERIOD: f64 = 1e6;
+
+/// Refuses a `what` (constant or amplitude) of a motion beyond its quantity's largest.
+fn check_size(quantity: Quantity, what: &str, value: f64) -> Result<(), String> {
+    match quantity {
+        Quantity::Length if value.abs() > MAX_MOTION_LENGTH => {
+            Err(format!("`{what}` must be within ±{MAX_MOTION_LENGTH} m, found {}", readable_number(value)))
+        }
+        Quantity::Angle if value.abs() > MAX_MOTION_ANGLE_DEG.to_radians() * (1.0 + 1e-12) => Err(format!(
+            "`{what}` must be within ±{MAX_MOTION_ANGLE_DEG}° ({} rad), found {} rad",
+            readable_number(MAX_MOTION_ANGLE_DEG.to_radians()),
+            readable_number(value)
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// What a motion in a scenario file moves: a length (m) takes no `_deg` keys.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Quantity {
@@ -355,7 +382,10 @@ impl Source<'_> {
         }
     }
 
-    /// The motion under `key`: constants and sinusoids in SI units (`_deg` keys for angles only).
+    /// The motion under `key`: constants and sinusoids in SI units (`_deg` keys for angles only),
+    /// each within [`MAX_MOTION_LENGTH`] or [`MAX_MOTION_ANGLE_DEG`] and each period within
+    /// [[`MIN_MOTION_PERIOD`], [`MAX_MOTION_PERIOD`]], so that every motion and its first two
+    /// derivatives are finite (and an overflow is refused at its key, not at a step of the run).
     fn motion(&self, sinusoids: &Spanned<Vec<SinusoidSpec>>, key: &str, quantity: Quantity) -> Result<Motion, ScenarioError> {
         let mut out = Motion::default();
         for s in sinusoids.get_ref() {
@@ -374,6 +404,7 @@ impl Source<'_> {
                 if sinusoid || !c.is_finite() {
                     return Err(bad("a constant term is `{ constant = … }` alone, and finite".to_owned()));
                 }
+                check_size(quantity, "constant", c).map_err(bad)?;
                 out.constant += c;
                 continue;
             }
@@ -390,7 +421,11 @@ impl Source<'_> {
             };
             let period = s.period.unwrap_or(f64::NAN);
             if !(period.is_finite() && period > 0.0 && amplitude.is_finite() && phase.is_finite()) {
-                return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {period}")));
+                return Err(bad(format!("a sinusoid needs a positive `period` and finite values, found period {}", readable_number(period))));
+            }
+            check_size(quantity, "amplitude", amplitude).map_err(bad)?;
+            if !(MIN_MOTION_PERIOD..=MAX_MOTION_PERIOD).contains(&period) {
+                return Err(bad(format!("`period` must be from {MIN_MOTION_PERIOD} s to {MAX_MOTION_PERIOD} s, found {}", readable_number(period))));
             }
             out.sinusoids.push(Sinusoid { amplitude, period, phase });
         }

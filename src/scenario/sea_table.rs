@@ -33,11 +33,8 @@ use crate::vessel::Vessel;
 /// The most frequency components a sea is drawn into.
 pub const MAX_FREQUENCIES: i64 = 1 << 16;
 
-/// The most directions of a spread sea.
-pub const MAX_DIRECTIONS: i64 = 360;
-
-/// Directions of a spread sea when the file does not say.
-const DEFAULT_DIRECTIONS: usize = 9;
+/// The most directions of a spread sea (the rule of [`crate::sea::Spreading::checked`]).
+pub use crate::sea::MAX_DIRECTIONS;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -89,22 +86,14 @@ impl Source<'_> {
         if !direction.is_finite() || !(0.0..360.0).contains(&direction) {
             return Err(self.error(spec.direction_deg.span(), format!("`sea.direction_deg` must be in [0, 360), found {direction}")));
         }
-        let exponent = spec.spreading.as_ref().map_or(0.0, |s| *s.get_ref());
-        if !(exponent.is_finite() && exponent >= 0.0) {
-            let span = spec.spreading.as_ref().expect("a bad exponent was given").span();
-            return Err(self.error(span, format!("`sea.spreading` (the cos^n exponent) must be finite and at least 0, found {exponent}")));
-        }
-        let directions = match &spec.directions {
-            Some(d) if !(1..=MAX_DIRECTIONS).contains(d.get_ref()) => {
-                return Err(self.error(d.span(), format!("`sea.directions` must be from 1 to {MAX_DIRECTIONS}, found {}", d.get_ref())));
-            }
-            Some(_) if exponent == 0.0 => {
-                return Err(self.error(spec.directions.as_ref().unwrap().span(), "`sea.directions` needs a `spreading` exponent above 0: a long-crested sea has one direction".to_owned()));
-            }
-            Some(d) => *d.get_ref() as usize,
-            None if exponent == 0.0 => 1,
-            None => DEFAULT_DIRECTIONS,
-        };
+        let spreading = Spreading::checked(spec.spreading.as_ref().map(|s| *s.get_ref()), spec.directions.as_ref().map(|d| *d.get_ref())).map_err(|e| {
+            let span = match e.key() {
+                "spreading" => spec.spreading.as_ref().map(Spanned::span),
+                _ => spec.directions.as_ref().map(Spanned::span),
+            };
+            // The scenario's keys are those of its `[sea]` table.
+            self.error(span.unwrap_or(0..0), e.to_string().replacen(&format!("`{}`", e.key()), &format!("`sea.{}`", e.key()), 1))
+        })?;
         let seed = match &spec.seed {
             Some(s) if *s.get_ref() < 0 => return Err(self.error(s.span(), format!("`sea.seed` must not be negative, found {}", s.get_ref()))),
             Some(s) => *s.get_ref() as u64,
@@ -130,7 +119,7 @@ impl Source<'_> {
             None => SynthesisSettings::default().max_tail_energy,
         };
         let settings = SynthesisSettings { seed, frequencies, amplitudes, max_tail_energy };
-        let sea = SeaState { spectrum, direction: direction.to_radians(), spreading: Spreading { exponent, directions } };
+        let sea = SeaState { spectrum, direction: direction.to_radians(), spreading };
         let components = Components::draw(&sea, &vessel, &settings, steps, time_step).map_err(|e| self.error(spec.vessel.span(), format!("[sea]: {e}")))?;
         let vessel_file = spec.vessel.get_ref().clone();
         Ok(Arc::new(SeaMotion::new(vessel, vessel_file, Vector3::from(p_base), sea, settings, gamma.is_some(), components, steps)))

@@ -14,5 +14,5 @@ pub use components::{smooth_length, Amplitudes, Components, ComponentsError, Fre
 pub use random::SplitMix64;
 pub use record::{evaluate, Method, SeaRecord, VesselSample};
 pub use spectrum::{check_peak_enhancement, dnv_gamma, CumulativeEnergy, Spectrum, SpectrumError, SpectrumKind, MAX_HS, MAX_PEAK_ENHANCEMENT, MIN_HS};
-pub use spreading::{density as spreading_density, normalisation as spreading_normalisation, Spreading};
+pub use spreading::{density as spreading_density, normalisation as spreading_normalisation, Spreading, SpreadingError, MAX_DIRECTIONS};
 pub use transfer::{deck_motion, deck_motion_and_rotation};

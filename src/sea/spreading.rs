@@ -3,6 +3,40 @@
 
 use std::f64::consts::PI;
 
+use thiserror::Error;
+
+/// The most directions a spread sea may be built from.
+pub const MAX_DIRECTIONS: i64 = 360;
+
+/// The directions a spread sea is built from when a file does not say.
+pub const DEFAULT_DIRECTIONS: usize = 9;
+
+/// The largest cosⁿ exponent taken: at n = 100 the sea's energy lies within about ±10° of its
+/// mean direction, already a long-crested sea to any vessel (DNV-RP-C205 gives 2 to 4 for wind
+/// seas, 6 and more for swell).
+pub const MAX_EXPONENT: f64 = 100.0;
+
+/// A spreading a file gives that no sea has; the key it names is `spreading` or `directions`.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum SpreadingError {
+    #[error("`spreading` (the cos^n exponent) must be finite and from 0 to {MAX_EXPONENT}, found {}", crate::machine::readable_number(*.0))]
+    Exponent(f64),
+    #[error("`directions` must be from 1 to {MAX_DIRECTIONS}, found {0}")]
+    Directions(i64),
+    #[error("`directions` needs a `spreading` exponent above 0: a long-crested sea has one direction")]
+    DirectionsWithoutSpreading,
+}
+
+impl SpreadingError {
+    /// The key the error is about: `spreading` or `directions`.
+    pub fn key(&self) -> &'static str {
+        match self {
+            SpreadingError::Exponent(_) => "spreading",
+            SpreadingError::Directions(_) | SpreadingError::DirectionsWithoutSpreading => "directions",
+        }
+    }
+}
+
 /// How the sea's energy spreads over directions.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Spreading {
@@ -15,6 +49,25 @@ pub struct Spreading {
 impl Spreading {
     /// A long-crested sea: every wave travels in the mean direction.
     pub const LONG_CRESTED: Spreading = Spreading { exponent: 0.0, directions: 1 };
+
+    /// The spreading a scenario's `[sea]` or a study gives by its `spreading` exponent and
+    /// `directions` count, checked by the same rules for both: the exponent from 0 to
+    /// [`MAX_EXPONENT`] (0 when absent, a long-crested sea), the count from 1 to
+    /// [`MAX_DIRECTIONS`] and only with an exponent above 0 ([`DEFAULT_DIRECTIONS`] when absent).
+    pub fn checked(exponent: Option<f64>, directions: Option<i64>) -> Result<Spreading, SpreadingError> {
+        let exponent = exponent.unwrap_or(0.0);
+        if !(exponent.is_finite() && (0.0..=MAX_EXPONENT).contains(&exponent)) {
+            return Err(SpreadingError::Exponent(exponent));
+        }
+        let directions = match directions {
+            Some(d) if !(1..=MAX_DIRECTIONS).contains(&d) => return Err(SpreadingError::Directions(d)),
+            Some(_) if exponent == 0.0 => return Err(SpreadingError::DirectionsWithoutSpreading),
+            Some(d) => d as usize,
+            None if exponent == 0.0 => 1,
+            None => DEFAULT_DIRECTIONS,
+        };
+        Ok(Spreading { exponent, directions })
+    }
 
     /// The directions (rad) and their weights (summing to 1) about `mean` (rad): `directions`
     /// equal sectors of the half circle about the mean, each weighted by D at its centre times

@@ -325,7 +325,15 @@ mod tests {
 
     #[test]
     fn a_grid_reads_and_bad_rows_are_named() {
-        let good = [&format!("0.2,0,{ZEROS}"), &format!("0.4,0,{ZEROS}"), &format!("0.2,180,{ZEROS}"), &format!("0.4,180,{ZEROS}")];
+        // Headings at most 90° apart round the circle (mirrored ones included).
+        let good = [
+            &format!("0.2,0,{ZEROS}"),
+            &format!("0.4,0,{ZEROS}"),
+            &format!("0.2,90,{ZEROS}"),
+            &format!("0.4,90,{ZEROS}"),
+            &format!("0.2,180,{ZEROS}"),
+            &format!("0.4,180,{ZEROS}"),
+        ];
         let t = table(&good.map(String::as_str)).unwrap();
         assert_eq!(t.frequencies(), [0.2, 0.4]);
         let error = |rows: &[String]| table(&rows.iter().map(String::as_str).collect::<Vec<_>>()).unwrap_err().to_string();
@@ -346,7 +354,7 @@ mod tests {
     fn spaces_around_fields_windows_line_ends_and_empty_lines_read_as_before() {
         // Spaces around names and numbers are trimmed; a row's line is the one it is on.
         let header = format!(" omega , heading_deg , {}\r\n", rao_columns().join(" , "));
-        let text = format!("{header}0.2, 0 ,{ZEROS}\r\n\r\n 0.4 ,0,{ZEROS}\r\n0.2,180 ,{ZEROS}\r\n0.4,180,{ZEROS} \r\n");
+        let text = format!("{header}0.2, 0 ,{ZEROS}\r\n\r\n 0.4 ,0,{ZEROS}\r\n0.2,90,{ZEROS}\r\n0.4, 90,{ZEROS}\r\n0.2,180 ,{ZEROS}\r\n0.4,180,{ZEROS} \r\n");
         let t = read_rao_table("t.csv", &text, HeadingSymmetry::PortStarboard).unwrap();
         assert_eq!(t.frequencies(), [0.2, 0.4]);
         let bad = format!("{header}0.2,0,{ZEROS}\r\n\r\n0.1,0,{ZEROS}\r\n");

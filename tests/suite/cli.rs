@@ -136,7 +136,9 @@ fn an_error_names_the_line_the_row_is_on_after_empty_lines_and_in_windows_line_e
     // two lines.
     refused("after-empty-lines", "gamma,alpha,l5,roll\n0,0,2.2,0\n\n\n0,0,2.2,0.1x\n", None, &["line 5 (row 2)", "column `roll`"]);
     refused("crlf", "gamma,alpha,l5,roll\r\n0,0,2.2,0\r\n0,0,2.2,0\r\n0,0,2.2,x\r\n", None, &["line 4 (row 3)", "malformed number `x`"]);
-    refused("quoted", "gamma,\"alpha\",l5,\"ro\nll\"\n0,0,2.2,0\n0,0,2.2,0\n0,0,2.2,1.6\n", None, &["unknown column `ro\nll`"]);
+    // A quoted header field spanning two lines is no column name: refused, its column named.
+    refused("quoted", "gamma,\"alpha\",l5,\"ro\nll\"\n0,0,2.2,0\n0,0,2.2,0\n0,0,2.2,1.6\n", None, &["line 1 is not a CSV header: column 4"]);
+    refused("quoted-header", "gamma,\"alpha\",l5,\"roll\"\n0,0,2.2,0\n0,0,2.2,0\n0,0,2.2,1.6x\n", None, &["line 4 (row 3)", "column `roll`"]);
     refused("quoted-rows", "gamma,alpha,l5,roll\n\"0\",0,2.2,0\n0,\"0\",2.2,\" 0.1 \"\n0,0,\"2.2\",y\n", None, &["line 4 (row 3)", "malformed number `y`"]);
 }
 
@@ -369,9 +371,9 @@ fn a_platform_rate_without_its_angle_is_refused() {
 #[test]
 fn input_that_is_not_utf8_is_refused_with_the_place_named() {
     // A value with bytes that are not UTF-8 text names its row and column; a header with them
-    // is an unknown column.
+    // is no CSV header (a binary file given as CSV), its column named and its bytes not quoted.
     refused_bytes("not-utf8", b"gamma,alpha,l5\n0,0\xff\xfe,2.2\n", None, &["line 2 (row 1)", "column `alpha`", "not UTF-8 text"]);
-    refused_bytes("not-utf8-header", b"gamma,alpha,l5,\xffroll\n0,0,2.2,0\n", None, &["unknown column", "(column 4)"]);
+    refused_bytes("not-utf8-header", b"gamma,alpha,l5,\xffroll\n0,0,2.2,0\n", None, &["line 1 is not a CSV header: column 4 holds bytes that are not text"]);
 }
 
 #[test]

@@ -257,16 +257,23 @@ fn a_sweep_over_an_enormous_person_writes_finite_statistics_in_a_short_folder() 
 }
 
 #[test]
-fn a_scenario_whose_motion_overflows_stops_with_time_and_scheme() {
-    // A heave of 1e300 m every 1e-300 s: accelerations overflow at the first step.
+fn a_scenario_whose_motion_would_overflow_is_refused_at_its_key() {
+    // A heave of 1e300 m every 1e-300 s would overflow its accelerations at the first step: the
+    // motion's sizes are bounded, so the file's key and line are named instead of a step.
     let dir = scratch("overflowing-motion");
     let file = dir.join("s.toml");
-    std::fs::write(&file, SCENARIO.replace("heave = [{ amplitude = 0.6, period = 9.0 }]", "heave = [{ amplitude = 1e300, period = 1e-300 }]")).unwrap();
-    let run = gangway(&["run", path(&file), "--out", path(&dir.join("out"))]);
-    let stderr = String::from_utf8_lossy(&run.stderr);
-    assert!(!run.status.success(), "ran");
-    assert!(stderr.contains("at t = ") && stderr.contains("scheme `") && stderr.contains("not finite"), "{stderr}");
-    assert_eq!(names_in(&dir), ["s.toml"]);
+    for (motion, expected) in [
+        ("heave = [{ amplitude = 1e300, period = 9.0 }]", "`ship.heave`: `amplitude` must be within ±1000 m, found 1e300"),
+        ("heave = [{ amplitude = 0.6, period = 1e-300 }]", "`ship.heave`: `period` must be from 0.001 s to 1000000 s, found 1e-300"),
+        ("heave = [{ constant = -1e308 }]", "`ship.heave`: `constant` must be within ±1000 m, found -1e308"),
+    ] {
+        std::fs::write(&file, SCENARIO.replace("heave = [{ amplitude = 0.6, period = 9.0 }]", motion)).unwrap();
+        let run = gangway(&["run", path(&file), "--out", path(&dir.join("out"))]);
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success(), "ran");
+        assert!(stderr.contains(&format!("{}:", path(&file))) && stderr.contains(expected), "{stderr}");
+        assert_eq!(names_in(&dir), ["s.toml"]);
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

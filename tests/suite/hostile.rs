@@ -309,3 +309,181 @@ fn tampered_swapped_or_truncated_cache_cells_are_computed_again_and_the_results_
     resumed("1 cached cell was not taken");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+// ---------------------------------------------------------------------------------------------
+// Values at the edges of f64, repeated names, thread counts
+
+#[test]
+fn a_duty_series_with_a_column_twice_or_ranges_beyond_f64_is_refused_by_name() {
+    // Two `F1` columns: which one is the series? A range from −1e308 to 1e308 overflows f64.
+    let dir = scratch("duty-edges");
+    let series = dir.join("series.csv");
+    let out = dir.join("out");
+    let refused = |text: &str, expected: &str| {
+        std::fs::write(&series, text).unwrap();
+        let run = gangway(&["duty", path(&series), "--column", "F1", "--out", path(&out)]);
+        let message = stderr(&run);
+        assert!(!run.status.success() && message.contains(expected), "`{expected}` not in {message}");
+        assert!(!out.exists(), "nothing is written");
+    };
+    refused("t,F1,F1\n0,1,5\n1,2,6\n2,1,5\n", "column `F1` appears twice (columns 2 and 3)");
+    refused("t,F1\n0,0\n1,1e308\n2,-1e308\n3,0\n", "a range beyond the largest number");
+    refused("t,F1\n0,0\n1,1.7e308\n2,-1.7e308\n3,1.7e308\n", "F1");
+    // Near the edge but within it, the duty is written, every number finite.
+    std::fs::write(&series, "t,F1\n0,0\n1,8e307\n2,-8e307\n3,0\n").unwrap();
+    let run = gangway(&["duty", path(&series), "--column", "F1", "--out", path(&out)]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_study_refuses_repeated_seeds_directions_without_spreading_and_gamma_beyond_seven() {
+    let dir = scratch("study-edges");
+    let cases = [
+        ("seeds = [3]", "seeds = [1, 1]", "`seeds` gives seed 1 twice"),
+        ("seeds = [3]", "seeds = [3]\ndirections = 5", "`directions` needs a `spreading` exponent above 0"),
+        ("seeds = [3]", "seeds = [3]\nspreading = 1e308", "`spreading` (the cos^n exponent) must be finite and from 0 to 100, found 1e308"),
+        ("seeds = [3]", "seeds = [3]\ngamma = 15.0", "`gamma` must be from 1 (Pierson–Moskowitz) to 7, found 15"),
+    ];
+    for (from, to, expected) in cases {
+        let study = study_in(&dir, "method = \"spectral\"");
+        std::fs::write(&study, std::fs::read_to_string(&study).unwrap().replace(from, to)).unwrap();
+        let run = gangway(&["operability", path(&study), "--out", path(&dir.join("out"))]);
+        let message = stderr(&run);
+        assert!(!run.status.success() && message.contains(expected) && message.contains("study.toml:"), "`{expected}` not in {message}");
+        assert!(!dir.join("out").exists());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn scatter_tables_with_values_off_any_sea_are_refused_with_the_line_and_a_bom_is_read() {
+    // An Hs of 1e308 or a period of 1.7e308 (whose heat map never finished drawing), a table of
+    // a million bins; a byte order mark, as spreadsheets write, is not part of the header.
+    let dir = scratch("scatter-edges");
+    let study = study_in(&dir, "method = \"spectral\"");
+    let out = dir.join("out");
+    let run_with = |table: &str| {
+        std::fs::write(dir.join("scatter.csv"), table).unwrap();
+        gangway(&["operability", path(&study), "--out", path(&out)])
+    };
+    for (table, expected) in [
+        ("hs,6.0,8.0\n0.5,5,10\n1e308,10,20\n", "scatter.csv:3: hs = 1e308 m: a sea's Hs is from 0.001 m to 30 m"),
+        ("hs,6.0,1.7e308\n0.5,5,10\n", "scatter.csv:1: period 1.7e308 s is longer than 60 s"),
+        ("hs,6.0,8.0\n1e-200,5,10\n", "hs = 1e-200 m"),
+        ("hs,6.0\n0.5,1e308\n1.0,1e308\n", "the occurrences sum to inf"),
+    ] {
+        let run = run_with(table);
+        let message = stderr(&run);
+        assert!(!run.status.success() && message.contains(expected), "`{expected}` not in {message}");
+        assert!(!out.exists());
+    }
+    let mut large = String::from("hs");
+    for j in 0..200 {
+        large += &format!(",{}", 3.0 + 0.1 * j as f64);
+    }
+    large.push('\n');
+    for i in 0..100 {
+        large += &format!("{}{}\n", 0.1 + 0.1 * i as f64, ",1".repeat(200));
+    }
+    let run = run_with(&large);
+    assert!(!run.status.success() && stderr(&run).contains("100 Hs rows × 200 periods make 20000 bins, more than the 10000"), "{}", stderr(&run));
+    let run = run_with(&format!("\u{feff}{SCATTER}"));
+    assert!(run.status.success(), "a byte order mark: {}", stderr(&run));
+    let run = run_with(&SCATTER.replace("hs,", "height,"));
+    assert!(!run.status.success() && stderr(&run).contains("found `height`"), "{}", stderr(&run));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn thread_counts_of_zero_or_beyond_the_cap_are_refused_before_anything_starts() {
+    let dir = scratch("threads");
+    let states = dir.join("states.csv");
+    std::fs::write(&states, "gamma,alpha,l5\n0,0,2.2\n").unwrap();
+    let study = study_in(&dir, "method = \"spectral\"");
+    for threads in ["0", "257", "100000", "18446744073709551615"] {
+        let solve = gangway(&["solve", "--states", path(&states), "--out", path(&dir.join("forces.csv")), "--threads", threads]);
+        assert!(!solve.status.success() && stderr(&solve).contains(&format!("--threads {threads}")), "{}", stderr(&solve));
+        let study = gangway(&["operability", path(&study), "--out", path(&dir.join("out")), "--threads", threads]);
+        assert!(!study.status.success() && stderr(&study).contains(&format!("--threads {threads}")), "{}", stderr(&study));
+    }
+    assert!(!dir.join("forces.csv").exists() && !dir.join("out").exists());
+    let solve = gangway(&["solve", "--states", path(&states), "--out", path(&dir.join("forces.csv")), "--threads", "256"]);
+    assert!(solve.status.success(), "{}", stderr(&solve));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed pipes, full disks, binary input
+
+#[test]
+fn a_closed_pipe_ends_solve_quietly_and_a_full_standard_output_is_an_error() {
+    // `gangway solve --out - | head -1`: the reader has what it wanted; no message, success.
+    // Standard output on a full device (/dev/full): an error that names standard output, not
+    // the input, as `--help` and `params` do too.
+    let dir = scratch("pipes");
+    let states = dir.join("in.csv");
+    let mut text = String::from("gamma,alpha,l5\n");
+    for k in 0..50_000 {
+        text += &format!("{},0.1,2.2\n", 0.001 * (k % 100) as f64);
+    }
+    std::fs::write(&states, text).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gangway"))
+        .args(["solve", "--states", path(&states), "--out", "-"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::BufRead;
+        let mut first = String::new();
+        std::io::BufReader::new(child.stdout.take().unwrap()).read_line(&mut first).unwrap();
+        assert!(first.starts_with("t,"), "{first}");
+        // The reader closes its end here.
+    }
+    let ended = child.wait_with_output().unwrap();
+    assert!(ended.status.success(), "exit {:?}: {}", ended.status, stderr(&ended));
+    assert_eq!(stderr(&ended), "", "a closed pipe is no error");
+    if Path::new("/dev/full").exists() {
+        let full = || std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+        for args in [&["solve", "--states", path(&states), "--out", "-"][..], &["--help"], &["params"], &["solve", "--help"]] {
+            let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(args).stdout(full()).stderr(Stdio::piped()).output().unwrap();
+            let message = stderr(&run);
+            assert!(!run.status.success(), "{args:?} succeeded on a full device");
+            assert!(message.contains("standard output") && !message.contains("in.csv"), "{args:?}: {message}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_binary_file_given_as_csv_is_refused_without_its_bytes_in_the_message() {
+    let dir = scratch("binary");
+    let binary = dir.join("program.csv");
+    let bytes: Vec<u8> = std::fs::read(env!("CARGO_BIN_EXE_gangway")).unwrap().into_iter().take(4096).collect();
+    std::fs::write(&binary, &bytes).unwrap();
+    for args in [
+        vec!["solve", "--states", path(&binary), "--out", "-"],
+        vec!["duty", path(&binary), "--column", "F1", "--out", path(&dir.join("out"))],
+    ] {
+        let run = gangway(&args);
+        let message = stderr(&run);
+        assert!(!run.status.success() && message.contains("is not a CSV header") && message.len() < 300, "{message}");
+        assert!(!message.contains("ELF"), "{message}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_vessel_name_with_an_escape_byte_does_not_reach_the_terminal_raw() {
+    let dir = scratch("vessel-escape");
+    write_vessel(&dir, "hull", &frequencies(0.05, 4.0, 20), 15.0, hull_like);
+    let toml = dir.join("hull.toml");
+    let text = std::fs::read_to_string(&toml).unwrap().replace("name = \"hull\"", "name = \"hull\\u001b[2J\"");
+    std::fs::write(&toml, text).unwrap();
+    let shown = gangway(&["vessel", "show", path(&toml)]);
+    let out = String::from_utf8_lossy(&shown.stdout);
+    assert!(shown.status.success(), "{}", stderr(&shown));
+    assert!(!out.contains('\u{1b}') && out.contains("hull\\u{1b}[2J"), "{out}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

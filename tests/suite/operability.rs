@@ -345,3 +345,71 @@ fn cells_evaluated_one_by_one_and_written_from_their_records_give_the_commands_f
     assert_eq!(outcome_from_record(&serde_json::json!({ "maxima": [1, 2] })), None);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn workability_and_what_binds_recomputed_by_hand_from_the_table_and_the_cells() {
+    // From the scatter table's own text and the cells' utilisations in operability.csv alone:
+    // a cell is operable when every utilisation is at most 1, binds by its largest utilisation,
+    // and a heading's workability is the occurrence of its operable cells over the whole table's
+    // (zero bins and cells not evaluated included). summary.json must say the same, and the
+    // binding shares of the non-operable cells must be their probabilities' shares.
+    let dir = scratch("by-hand");
+    let limits = "[limits]\nleg_stroke = 0.5\nleg_force = 1200.0\ntelescope_stroke = 0.6\ntip_error = 0.02\n";
+    let file = study_in(&dir, SCATTER, &format!("method = \"spectral\"\n{}", study_text(limits)));
+    let out = dir.join("out");
+    let run = Command::new(env!("CARGO_BIN_EXE_gangway")).args(["operability", common::path(&file), "--out", common::path(&out)]).output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    // The table: occurrence by (hs, period) and its total, read from its text.
+    let mut lines = SCATTER.lines().filter(|l| !l.starts_with('#'));
+    let periods: Vec<f64> = lines.next().unwrap().split(',').skip(1).map(|p| p.parse().unwrap()).collect();
+    let mut occurrence = Vec::new();
+    for line in lines {
+        let fields: Vec<f64> = line.split(',').map(|f| f.parse().unwrap()).collect();
+        for (period, count) in periods.iter().zip(&fields[1..]) {
+            occurrence.push((fields[0], *period, *count));
+        }
+    }
+    let total: f64 = occurrence.iter().map(|(_, _, c)| c).sum();
+    // The cells.
+    let csv = std::fs::read_to_string(out.join("operability.csv")).unwrap();
+    let mut rows = csv.lines();
+    let header: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let criteria: Vec<(usize, &str)> = header.iter().enumerate().filter_map(|(k, h)| h.strip_prefix("utilisation_").map(|c| (k, c))).collect();
+    assert_eq!(criteria.len(), 4, "{header:?}");
+    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let mut by_heading: std::collections::BTreeMap<String, (f64, f64, std::collections::BTreeMap<String, f64>)> = Default::default();
+    let (mut failing, mut bindings) = (0, std::collections::BTreeSet::new());
+    for row in rows {
+        let fields: Vec<&str> = row.split(',').collect();
+        let (heading, hs, tp): (f64, f64, f64) = (fields[column("heading_deg")].parse().unwrap(), fields[column("hs")].parse().unwrap(), fields[column("tp")].parse().unwrap());
+        let count = occurrence.iter().find(|(h, p, _)| *h == hs && *p == tp).map(|(_, _, c)| *c).unwrap();
+        let probability: f64 = fields[column("probability")].parse().unwrap();
+        assert!((probability - count / total).abs() <= 1e-15, "probability of ({hs}, {tp}) over the whole table");
+        let utilisations: Vec<(f64, &str)> = criteria.iter().map(|(k, name)| (fields[*k].parse::<f64>().unwrap(), *name)).collect();
+        let (largest, binds) = utilisations.iter().copied().fold((f64::NEG_INFINITY, ""), |best, (u, name)| if u > best.0 { (u, name) } else { best });
+        assert_eq!(fields[column("binding")], binds, "({heading}, {hs}, {tp}): the largest utilisation binds: {utilisations:?}");
+        let operable = largest <= 1.0;
+        assert_eq!(fields[column("operable")], operable.to_string(), "({heading}, {hs}, {tp})");
+        bindings.insert(binds);
+        let entry = by_heading.entry(format!("{heading}")).or_default();
+        if operable {
+            entry.0 += count;
+        } else {
+            failing += 1;
+            entry.1 += count;
+            *entry.2.entry(binds.to_owned()).or_default() += count;
+        }
+    }
+    assert!(failing > 0 && bindings.len() > 1, "a meaningful study: {failing} failing cells, bindings {bindings:?}:\n{csv}");
+    for (heading, (operable, not_operable, shares)) in &by_heading {
+        let key = heading.trim_end_matches(".0").to_owned();
+        let written = summary["workability"][&key].as_f64().unwrap_or_else(|| panic!("{key}: {}", summary["workability"]));
+        assert!((written - operable / total).abs() < 1e-12, "heading {key}: workability {written} against {} by hand", operable / total);
+        for (name, count) in shares {
+            let share = summary["binding_share_of_non_operable"][&key][name].as_f64().unwrap();
+            assert!((share - count / not_operable).abs() < 1e-12, "heading {key}, {name}: {share} against {}", count / not_operable);
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

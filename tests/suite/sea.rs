@@ -293,7 +293,7 @@ fn bad_sea_and_vessel_input_is_refused_with_file_key_and_line() {
     assert!(bad(&format!("{good}\ngamma = 1e308")).contains("`gamma` must be from 1 (Pierson–Moskowitz) to 7, found 1e308"));
     assert!(bad(&format!("{good}\ngamma = 15.0")).contains("`gamma` must be from 1 (Pierson–Moskowitz) to 7, found 15"));
     assert!(bad(&good.replace("tp = 9.0", "tp = 1.0")).starts_with(&format!("{file}:12: [sea]: hs = 2 m at tp = 1 s is steeper than waves break")));
-    assert!(bad(&format!("{good}\nspreading = -1")).contains(":14: `sea.spreading` (the cos^n exponent) must be finite and at least 0"));
+    assert!(bad(&format!("{good}\nspreading = -1")).contains(":14: `sea.spreading` (the cos^n exponent) must be finite and from 0 to 100, found -1"));
     assert!(bad(&good.replace("direction_deg = 150.0", "direction_deg = 360.0")).contains(":13: `sea.direction_deg` must be in [0, 360)"));
     assert!(bad(&good.replace("jonswap", "bretschneider")).contains("unknown spectrum `bretschneider`"));
     assert!(bad(&format!("{good}\ngamma = 0.5")).contains(":14: [sea]: `gamma` must be from 1 (Pierson–Moskowitz) to 7, found 0.5"));

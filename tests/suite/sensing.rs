@@ -399,3 +399,33 @@ fn a_resumed_study_with_other_sensing_computes_its_cells_again() {
     assert!(exact < 1e-9 && late > 1e-3, "{exact} then {late}: the cell was computed again");
     assert_eq!(tip_error_of("[sensing]\nlatency = 0.2\n"), late, "and is taken from the cache unchanged");
 }
+
+#[test]
+fn the_noise_of_each_degree_of_freedom_is_independent_of_the_others() {
+    // A still deck reported with white noise of the same σ on surge, sway and heave: the tip
+    // error is the noise's negative along each axis, so any two of its components are
+    // uncorrelated. Over N = 10,001 independent reports their sample correlation has a
+    // standard error of 1/√N (0.01): below 0.05 it is independent, where one draw shared by
+    // the degrees of freedom would make it 1.
+    let sigma = 0.01;
+    let tables = format!("[sensing]\nnoise_position = {sigma}\nseed = 7\n");
+    let scenario = parse(&scenario_text("level", 100.0, 0.01, "", &tables));
+    let errors = &tip_errors(&scenario, &[Scheme::Full])[0];
+    let component = |k: usize| -> Vec<f64> { errors.iter().map(|e| e[k]).collect() };
+    let correlation = |a: &[f64], b: &[f64]| {
+        let n = a.len() as f64;
+        let (mean_a, mean_b) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+        let covariance: f64 = a.iter().zip(b).map(|(x, y)| (x - mean_a) * (y - mean_b)).sum();
+        let (var_a, var_b): (f64, f64) = (a.iter().map(|x| (x - mean_a).powi(2)).sum(), b.iter().map(|y| (y - mean_b).powi(2)).sum());
+        covariance / (var_a * var_b).sqrt()
+    };
+    let (x, y, z) = (component(0), component(1), component(2));
+    for (name, a, b) in [("x, y", &x, &y), ("y, z", &y, &z), ("x, z", &x, &z)] {
+        assert!(rms(a.iter().copied()) > 0.5 * sigma && rms(b.iter().copied()) > 0.5 * sigma, "{name}: noise on both");
+        let rho = correlation(a, b);
+        assert!(rho.abs() < 0.05, "components {name} correlate by {rho}: the noise is shared across degrees of freedom");
+    }
+    // Nor is a report's noise correlated with the next's (white): lag-one correlation of z.
+    let lagged = correlation(&z[..z.len() - 1], &z[1..]);
+    assert!(lagged.abs() < 0.05, "heave noise correlates with the next report's by {lagged}");
+}

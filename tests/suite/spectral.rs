@@ -307,3 +307,29 @@ fn the_command_screens_a_study_into_the_same_files_without_the_duty() {
     let named = study_in(&dir, LINEAR_RANGE, &study_text(165.0, 1800.0, "[1]", "method = \"spectral\"\n"));
     assert_eq!(Study::load(&named).unwrap().method, Method::Spectral);
 }
+
+#[test]
+fn the_second_moment_of_a_length_is_the_zeroth_moment_of_its_speed() {
+    // A leg's speed is its length's rate: its transfer function is iω times the length's, so
+    // ∫ ω²·|T_length|²·S dω, the length's m₂, is ∫ |T_speed|²·S dω, the speed's m₀. The two come
+    // from different gradients of the linearisation (motion against rate), so a wrong power of
+    // ω in m₂ cannot agree with m₀. And the mean zero-up-crossing period 2π·√(m₀/m₂) of a
+    // length lies inside the band the sea is drawn over.
+    let dir = scratch("second-moment");
+    let study = Study::load(&study_in(&dir, "# one cell\nhs,8.0\n0.5,1\n", &study_text(165.0, 3600.0, "[1]", ""))).unwrap();
+    let machine = Machine::new(study.parameters);
+    let model = SpectralModel::new(&study, Linearisation::new(&study, &machine).unwrap());
+    let l = model.linearisation();
+    for tp in [6.0, 8.0, 11.0] {
+        let cell = Cell { heading_deg: 165.0, hs: 0.5, period: tp, tp, probability: 1.0 };
+        let moments = model.moments(&study, &cell).unwrap();
+        for leg in 0..l.legs {
+            let (length, speed) = (moments[l.index(Channel::LegLength(leg))], moments[l.index(Channel::LegSpeed(leg))]);
+            assert!(length.m0 > 0.0, "leg {leg} moves");
+            assert!((length.m2 / speed.m0 - 1.0).abs() < 1e-6, "leg {leg} at Tp {tp} s: m₂ of the length {} against m₀ of the speed {}", length.m2, speed.m0);
+            let tz = length.zero_crossing_period();
+            assert!(tz > 0.3 * tp && tz < 1.2 * tp, "leg {leg}: Tz {tz} s at Tp {tp} s");
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
