@@ -904,6 +904,7 @@ fn vessel_command(action: VesselAction, report: &Report) -> Result<(), Failure> 
             let text = gangway::machine::read_text_file(&file, gangway::vessel::MAX_VESSEL_BYTES).map_err(|e| format!("{}: {e}", file.display()))?;
             let settings = WamitImport { name, ulen, port_starboard_symmetric, reference_point: [point[0], point[1], point[2]], water_depth };
             let (vessel, left_out) = import_wamit(&file.display().to_string(), &text, &settings)?;
+            gangway::vessel::check_vessel_output(&out, std::slice::from_ref(&file))?;
             vessel.write(&out)?;
             report.line(&format!(
                 "wrote {} and {} ({} frequencies, {} headings; {left_out} lines at zero or infinite frequency left out) in {}",

@@ -24,6 +24,7 @@ pub fn import_wamit(file: PathBuf, out: PathBuf, ulen: f64, name: String, refere
     let text = gangway::machine::read_text_file(&file, gangway::vessel::MAX_VESSEL_BYTES).map_err(|e| raise::<VesselError>(format!("{}: {e}", file.display())))?;
     let settings = WamitImport { name, ulen, port_starboard_symmetric, reference_point, water_depth: self::water_depth(water_depth)? };
     let (vessel, _) = import_wamit_text(&file.display().to_string(), &text, &settings).map_err(raise::<VesselError>)?;
+    gangway::vessel::check_vessel_output(&out, std::slice::from_ref(&file)).map_err(raise::<VesselError>)?;
     vessel.write(&out).map_err(raise::<VesselError>)
 }
 

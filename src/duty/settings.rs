@@ -145,7 +145,7 @@ impl<E> Checker<'_, E> {
         if value.is_finite() && value > 0.0 {
             Ok(value)
         } else {
-            Err(self.error(span, format!("`{}{key}` must be positive and finite, found {value}", self.prefix)))
+            Err(self.error(span, format!("`{}{key}` must be positive and finite, found {}", self.prefix, crate::machine::readable_number(value))))
         }
     }
 

@@ -201,7 +201,7 @@ impl Text<'_> {
         if v.is_finite() && v > 0.0 {
             Ok(v)
         } else {
-            Err(self.error(value.span(), format!("`{key}` must be positive and finite, found {v}")))
+            Err(self.error(value.span(), format!("`{key}` must be positive and finite, found {}", crate::machine::readable_number(v))))
         }
     }
 }

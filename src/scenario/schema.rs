@@ -341,7 +341,7 @@ impl Source<'_> {
         if value.get_ref().is_finite() && *value.get_ref() > 0.0 {
             Ok(*value.get_ref())
         } else {
-            Err(self.error(value.span(), format!("`{key}` must be positive, found {}", value.get_ref())))
+            Err(self.error(value.span(), format!("`{key}` must be positive, found {}", readable_number(*value.get_ref()))))
         }
     }
 
@@ -349,7 +349,7 @@ impl Source<'_> {
         if value.get_ref().is_finite() && *value.get_ref() >= 0.0 {
             Ok(*value.get_ref())
         } else {
-            Err(self.error(value.span(), format!("`{key}` must not be negative, found {}", value.get_ref())))
+            Err(self.error(value.span(), format!("`{key}` must not be negative, found {}", readable_number(*value.get_ref()))))
         }
     }
 

@@ -28,6 +28,7 @@ use toml::Spanned;
 use super::source::{ScenarioError, Source};
 use super::ship_motion::SeaMotion;
 use crate::sea::{Amplitudes, Components, SeaState, Spectrum, SpectrumKind, Spreading, SynthesisSettings};
+use crate::machine::readable_number;
 use crate::vessel::Vessel;
 
 /// The most frequency components a sea is drawn into.
@@ -84,7 +85,7 @@ impl Source<'_> {
         })?;
         let direction = *spec.direction_deg.get_ref();
         if !direction.is_finite() || !(0.0..360.0).contains(&direction) {
-            return Err(self.error(spec.direction_deg.span(), format!("`sea.direction_deg` must be in [0, 360), found {direction}")));
+            return Err(self.error(spec.direction_deg.span(), format!("`sea.direction_deg` must be in [0, 360), found {}", readable_number(direction))));
         }
         let spreading = Spreading::checked(spec.spreading.as_ref().map(|s| *s.get_ref()), spec.directions.as_ref().map(|d| *d.get_ref())).map_err(|e| {
             let span = match e.key() {
@@ -113,7 +114,7 @@ impl Source<'_> {
         };
         let max_tail_energy = match &spec.max_tail_energy {
             Some(m) if !(*m.get_ref() > 0.0 && *m.get_ref() < 0.5) => {
-                return Err(self.error(m.span(), format!("`sea.max_tail_energy` must be a fraction above 0 and below 0.5, found {}", m.get_ref())));
+                return Err(self.error(m.span(), format!("`sea.max_tail_energy` must be a fraction above 0 and below 0.5, found {}", readable_number(*m.get_ref()))));
             }
             Some(m) => *m.get_ref(),
             None => SynthesisSettings::default().max_tail_energy,

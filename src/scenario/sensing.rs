@@ -152,7 +152,7 @@ impl<E> Checker<'_, E> {
         let (hz, span) = (*rate.get_ref(), rate.span());
         let key = format!("{}sample_rate", self.prefix);
         if !(hz.is_finite() && hz > 0.0) {
-            return Err(self.error(span, format!("`{key}` must be positive and finite (Hz), found {hz}")));
+            return Err(self.error(span, format!("`{key}` must be positive and finite (Hz), found {}", crate::machine::readable_number(hz))));
         }
         if hz * self.time_step > 1.0 + WHOLE_STEPS_TOLERANCE {
             let message = format!("`{key}` = {hz} Hz is faster than the time steps ({} Hz): the controller acts at the steps only", 1.0 / self.time_step);
@@ -168,7 +168,7 @@ impl<E> Checker<'_, E> {
         let (seconds, span) = (*latency.get_ref(), latency.span());
         let key = format!("`{}latency`", self.prefix);
         if !(seconds.is_finite() && seconds >= 0.0) {
-            return Err(self.error(span, format!("{key} must be finite and not negative (s), found {seconds}")));
+            return Err(self.error(span, format!("{key} must be finite and not negative (s), found {}", crate::machine::readable_number(seconds))));
         }
         Ok((seconds, self.whole_steps(seconds, span, &key)?))
     }
@@ -180,7 +180,7 @@ impl<E> Checker<'_, E> {
             Deviations::Each(sigmas) => *sigmas,
         };
         if let Some(bad) = sigmas.iter().find(|s| !(s.is_finite() && **s >= 0.0)) {
-            return Err(self.error(value.span(), format!("`{}{key}`: a standard deviation must be finite and not negative, found {bad}", self.prefix)));
+            return Err(self.error(value.span(), format!("`{}{key}`: a standard deviation must be finite and not negative, found {}", self.prefix, crate::machine::readable_number(*bad))));
         }
         Ok(sigmas.map(|s| s * scale))
     }

@@ -12,6 +12,49 @@ use super::rao_table::{HeadingSymmetry, RaoTable, DEGREES_OF_FREEDOM};
 use crate::csv_records::CsvRecords;
 use crate::machine::read_text_file;
 
+/// The first line of every vessel file this tool writes: a later write replaces the file (and
+/// the table it names) only when it starts so.
+pub const WRITTEN_MARKER: &str = "# Written by gangway (a vessel import): a later import into this name replaces this file and its table.";
+
+/// Refuses to write the vessel file `path` (and its table beside it, `.csv`) over anything this
+/// tool did not write or over one of `inputs`: an existing vessel file must start with
+/// [`WRITTEN_MARKER`], an existing table must be the one it names, and neither may be an input
+/// (by any path, link or hard link to it).
+pub fn check_vessel_output(path: &Path, inputs: &[PathBuf]) -> Result<(), VesselError> {
+    let refused = |target: &Path, reason: &str| VesselError { file: target.display().to_string(), line: 0, message: format!("{reason}: not replaced") };
+    let table = path.with_extension("csv");
+    let identity = |p: &Path| {
+        use std::os::unix::fs::MetadataExt;
+        std::fs::metadata(p).ok().map(|m| (m.dev(), m.ino()))
+    };
+    for target in [path, table.as_path()] {
+        if let Some(id) = identity(target) {
+            if inputs.iter().any(|input| identity(input) == Some(id)) {
+                return Err(refused(target, "is an input of this command"));
+            }
+        }
+        match std::fs::symlink_metadata(target) {
+            Ok(m) if m.file_type().is_symlink() => return Err(refused(target, "is a symbolic link")),
+            Ok(m) if !m.is_file() => return Err(refused(target, "exists and is not a regular file")),
+            _ => {}
+        }
+    }
+    let ours = match std::fs::read_to_string(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
+        Err(_) => return Err(refused(path, "exists and cannot be read to tell whether this tool wrote it")),
+        Ok(text) if text.lines().next() == Some(WRITTEN_MARKER) => Some(text),
+        Ok(_) => return Err(refused(path, "exists and was not written by this tool (its first line is not the import's)")),
+    };
+    if table.exists() {
+        let named = ours.as_deref().and_then(|text| toml::from_str::<toml::Table>(text).ok()).and_then(|t| t.get("rao_table").and_then(|n| n.as_str()).map(str::to_owned));
+        let own = named.is_some_and(|name| path.parent().unwrap_or(Path::new(".")).join(name) == table);
+        if !own {
+            return Err(refused(&table, "exists and is not the table of a vessel file this tool wrote"));
+        }
+    }
+    Ok(())
+}
+
 /// The conventions every vessel file is written in (docs/vessels.md).
 pub const CONVENTIONS: &str = "gangway-1";
 
@@ -155,7 +198,8 @@ impl Vessel {
 
     /// Writes the vessel as `path` with `table`, the text its RAO table was read from, as its
     /// table beside it: the table's numbers as they were given (headings in degrees as written,
-    /// not turned into radians and back). Each file through a temporary file renamed into place.
+    /// not turned into radians and back). Each file through a temporary file renamed into place;
+    /// an existing file is replaced only when this tool wrote it ([`check_vessel_output`]).
     pub fn write_with_table(&self, path: &Path, table: &str) -> Result<(), VesselError> {
         let failed = |path: &Path, e: std::io::Error| VesselError { file: path.display().to_string(), line: 0, message: e.to_string() };
         let table_path = path.with_extension("csv");
@@ -171,8 +215,9 @@ impl Vessel {
         let symmetry = if self.symmetry == HeadingSymmetry::PortStarboard { "port-starboard" } else { "none" };
         let quoted = |text: &str| toml::Value::String(text.to_owned()).to_string();
         let [x, y, z] = self.reference_point;
+        check_vessel_output(path, &[])?;
         let description = format!(
-            "name = {}\ndescription = {}\nsource = {}\nconventions = \"{CONVENTIONS}\"\nreference_point = [{x:?}, {y:?}, {z:?}]\nwater_depth = {depth}\nheading_symmetry = \"{symmetry}\"\nrao_table = {}\n",
+            "{WRITTEN_MARKER}\nname = {}\ndescription = {}\nsource = {}\nconventions = \"{CONVENTIONS}\"\nreference_point = [{x:?}, {y:?}, {z:?}]\nwater_depth = {depth}\nheading_symmetry = \"{symmetry}\"\nrao_table = {}\n",
             quoted(&self.name),
             quoted(&self.description),
             quoted(&self.source),

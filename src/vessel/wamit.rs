@@ -81,7 +81,7 @@ fn check_polar_against_cartesian(modulus: f64, phase_deg: f64, re: f64, im: f64)
 pub fn import_wamit(file: &str, text: &str, settings: &WamitImport) -> Result<(Vessel, usize), VesselError> {
     let error = |line: usize, message: String| VesselError { file: file.to_owned(), line, message };
     if !(settings.ulen.is_finite() && settings.ulen > 0.0) {
-        return Err(error(0, format!("ULEN must be a positive length in m, found {}", settings.ulen)));
+        return Err(error(0, format!("ULEN must be a positive length in m, found {}", crate::machine::readable_number(settings.ulen))));
     }
     // (heading in millidegrees folded into [0, 360 000), frequency bits) → the six RAOs, each
     // set once (or twice, agreeing, by two names of one heading).

@@ -487,3 +487,44 @@ fn a_vessel_name_with_an_escape_byte_does_not_reach_the_terminal_raw() {
     assert!(!out.contains('\u{1b}') && out.contains("hull\\u{1b}[2J"), "{out}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_vessel_import_never_writes_over_its_input_or_a_file_it_did_not_write() {
+    // `vessel import-wamit hull.4 --out hull.4` (the table would go to hull.csv, the vessel over
+    // the input), over a hand-written vessel file or table: refused, nothing touched. Over its
+    // own earlier import: replaced.
+    let dir = scratch("vessel-import");
+    let mut text = String::new();
+    for period in [20.0, 10.0, 6.0, 4.0] {
+        for heading in [0.0, 90.0, 180.0, 270.0] {
+            for mode in 1..=6 {
+                let value = if mode == 3 { 1.0 } else { 0.0 };
+                text += &format!("{period} {heading} {mode} {value} 0.0 {value} 0.0\n");
+            }
+        }
+    }
+    let input = dir.join("hull.4");
+    std::fs::write(&input, &text).unwrap();
+    let import = |out: &Path| gangway(&["vessel", "import-wamit", path(&input), "--ulen", "1", "--name", "hull", "--out", path(out)]);
+    let before = snapshot(&dir);
+    let over_input = import(&input);
+    assert!(!over_input.status.success() && stderr(&over_input).contains("is an input of this command: not replaced"), "{}", stderr(&over_input));
+    assert_eq!(snapshot(&dir), before);
+    // A hand-written vessel file, and a table of someone else's beside a new name.
+    std::fs::write(dir.join("mine.toml"), "name = \"mine\"\n").unwrap();
+    std::fs::write(dir.join("other.csv"), "my table\n").unwrap();
+    let before = snapshot(&dir);
+    for (out, reason) in [("mine.toml", "was not written by this tool"), ("other.toml", "is not the table of a vessel file this tool wrote")] {
+        let run = import(&dir.join(out));
+        assert!(!run.status.success() && stderr(&run).contains(reason) && stderr(&run).contains("not replaced"), "{out}: {}", stderr(&run));
+        assert_eq!(snapshot(&dir), before, "{out}");
+    }
+    // Its own import, twice into one name: the second replaces the first.
+    let out = dir.join("hull.toml");
+    for _ in 0..2 {
+        let run = import(&out);
+        assert!(run.status.success(), "{}", stderr(&run));
+    }
+    assert!(std::fs::read_to_string(&out).unwrap().starts_with("# Written by gangway"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
