@@ -16,11 +16,13 @@ pub struct RangeHistogram {
 }
 
 impl RangeHistogram {
-    /// `bins` equal bins from 0 to the largest range (one bin of width 1 when every range is 0).
+    /// `bins` equal bins from 0 to the largest range (one bin of width 1 when every range is 0;
+    /// for a largest range so small that its bins' edges would underflow into each other, below
+    /// `bins` times the smallest normal number, about 1e-307, the bins span `bins` times it).
     pub fn equal_bins(cycles: &[Cycle], bins: usize) -> RangeHistogram {
         assert!(bins >= 1, "a histogram has at least one bin");
         let largest = cycles.iter().map(|c| c.range).fold(0.0, f64::max);
-        let top = if largest > 0.0 { largest } else { 1.0 };
+        let top = if largest > 0.0 { largest.max(bins as f64 * f64::MIN_POSITIVE) } else { 1.0 };
         // top·k/bins while top·bins is finite; for ranges near the largest number, where the
         // product would overflow, top/bins·k (never above top).
         let overflows = !(top * bins as f64).is_finite();
@@ -98,6 +100,21 @@ mod tests {
     }
 
     /// One range S repeated N_ref times is its own damage-equivalent load, for any slope.
+    #[test]
+    fn ranges_at_the_edges_of_f64_make_increasing_bins() {
+        // The smallest subnormal range and ranges near the largest number: the edges stay
+        // finite and increasing, and every cycle lands in a bin.
+        for range in [5e-324, 1e-310, 3e-308, 1.5e308, f64::MAX] {
+            let cycles = [Cycle { range, mean: 0.0, count: 1.0 }, Cycle { range: range * 0.5, mean: 0.0, count: 0.5 }];
+            for bins in [1, 7, 20, 1000] {
+                let histogram = RangeHistogram::equal_bins(&cycles, bins);
+                assert!(histogram.edges.iter().all(|e| e.is_finite()) && histogram.edges.windows(2).all(|w| w[0] < w[1]), "{range}, {bins}");
+                assert_eq!(histogram.outside, 0.0);
+                assert_eq!(histogram.cycles.iter().sum::<f64>(), 1.5);
+            }
+        }
+    }
+
     #[test]
     fn constant_amplitude_cycles_are_their_own_equivalent_load() {
         let cycles = vec![cycle(250.0, 1.0); 1000];

@@ -21,5 +21,5 @@ pub use hashing::content_hash;
 pub use linearisation::{Channel, Linearisation};
 pub use report::{run_operability, run_study, run_study_file, summary, write_operability, write_results, CacheUse, OperabilityError, StudyOptions, StudyResult, StudyRun};
 pub use spectral::{Moments, SpectralModel};
-pub use scatter::{peak_period, zero_crossing_over_peak, Scatter, ScatterPeriods};
+pub use scatter::{peak_period, zero_crossing_over_peak, Scatter, ScatterPeriods, MAX_BINS, MAX_PERIOD};
 pub use study::{Method, Study, StudyError, StudyMachine};

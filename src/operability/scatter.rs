@@ -65,8 +65,14 @@ impl Scatter {
     /// one row per Hs bin. Errors name the file, the line and the value.
     pub fn load(path: &Path, kind: ScatterPeriods) -> Result<Scatter, (usize, String)> {
         let text = read_text_file(path, 16 << 20).map_err(|e| (0, e))?;
+        Scatter::from_text(&text, kind)
+    }
+
+    /// The table in `text`, as [`Scatter::load`] reads a file's: errors give the line (0 for
+    /// the whole table) and the message.
+    pub fn from_text(text: &str, kind: ScatterPeriods) -> Result<Scatter, (usize, String)> {
         // A byte order mark, as spreadsheet programs write one, is not part of the header.
-        let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut citation = Vec::new();
         let mut rows = Vec::new();
         for (index, line) in text.lines().enumerate() {
