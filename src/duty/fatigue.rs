@@ -101,6 +101,15 @@ mod tests {
 
     /// One range S repeated N_ref times is its own damage-equivalent load, for any slope.
     #[test]
+    fn cycles_without_range_make_one_unit_of_bins() {
+        // Every range 0 (a constant series): the bins span 0 to 1, all cycles in the first.
+        let cycles = [Cycle { range: 0.0, mean: 3.0, count: 0.5 }, Cycle { range: 0.0, mean: 3.0, count: 0.5 }];
+        let histogram = RangeHistogram::equal_bins(&cycles, 4);
+        assert_eq!(histogram.edges, vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+        assert_eq!(histogram.cycles, vec![1.0, 0.0, 0.0, 0.0]);
+    }
+
+    #[test]
     fn ranges_at_the_edges_of_f64_make_increasing_bins() {
         // The smallest subnormal range and ranges near the largest number: the edges stay
         // finite and increasing, and every cycle lands in a bin.
@@ -109,6 +118,12 @@ mod tests {
             for bins in [1, 7, 20, 1000] {
                 let histogram = RangeHistogram::equal_bins(&cycles, bins);
                 assert!(histogram.edges.iter().all(|e| e.is_finite()) && histogram.edges.windows(2).all(|w| w[0] < w[1]), "{range}, {bins}");
+                // Equal bins: edge k at k/bins of the top, to round-off.
+                let top = histogram.edges[bins];
+                for (k, edge) in histogram.edges.iter().enumerate() {
+                    let expected = top * (k as f64 / bins as f64);
+                    assert!((edge - expected).abs() <= 4.0 * f64::EPSILON * top, "{range}, {bins}: edge {k} at {edge}, not {expected}");
+                }
                 assert_eq!(histogram.outside, 0.0);
                 assert_eq!(histogram.cycles.iter().sum::<f64>(), 1.5);
             }

@@ -78,6 +78,11 @@ pub(crate) fn repeated_name(names: &[String]) -> Option<(&str, usize, usize)> {
 /// times strictly increasing, no column name twice in the header, at most
 /// [`MAX_SERIES_SAMPLES`] rows; an error names the file, line, row and column.
 pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyError> {
+    read_series_at_most(path, columns, MAX_SERIES_SAMPLES)
+}
+
+/// [`read_series`] with at most `limit` rows.
+fn read_series_at_most(path: &Path, columns: &[String], limit: u64) -> Result<SeriesTable, DutyError> {
     let file = path.display().to_string();
     let unreadable = |message: String| DutyError::Series { file: file.clone(), message };
     let opened = std::fs::File::open(path).map_err(|e| unreadable(format!("opening the series: {e}")))?;
@@ -102,8 +107,8 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
             Err(e) => return Err(unreadable(e.to_string())),
         }
         row += 1;
-        if row > MAX_SERIES_SAMPLES {
-            return Err(DutyError::TooManySamples { file, limit: MAX_SERIES_SAMPLES });
+        if row > limit {
+            return Err(DutyError::TooManySamples { file, limit });
         }
         let line = records.line();
         if records.len() != names.len() {
@@ -138,4 +143,39 @@ pub fn read_series(path: &Path, columns: &[String]) -> Result<SeriesTable, DutyE
         return Err(DutyError::TooFewSamples { file, samples: table.time.len() });
     }
     Ok(table)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(case: &str, text: &str) -> std::path::PathBuf {
+        let path = std::env::temp_dir().join(format!("gangway-series-{}-{case}.csv", std::process::id()));
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    #[test]
+    fn two_samples_are_a_series_and_one_is_not() {
+        // The fewest a duty analysis takes is two samples, from a file or from columns.
+        let f = vec!["F".to_owned()];
+        let two = file("two", "t,F\n0,1\n1,2\n");
+        assert_eq!(read_series(&two, &f).unwrap().time, [0.0, 1.0]);
+        let one = file("one", "t,F\n0,1\n");
+        assert!(matches!(read_series(&one, &f), Err(DutyError::TooFewSamples { samples: 1, .. })));
+        let names = ["t".to_owned(), "F".to_owned()];
+        assert_eq!(SeriesTable::of_columns(&names, &[&[0.0, 1.0], &[1.0, 2.0]], &f).unwrap().time, [0.0, 1.0]);
+        assert!(matches!(SeriesTable::of_columns(&names, &[&[0.0], &[1.0]], &f), Err(DutyError::TooFewSamples { samples: 1, .. })));
+        std::fs::remove_file(two).unwrap();
+        std::fs::remove_file(one).unwrap();
+    }
+
+    #[test]
+    fn a_series_of_the_most_samples_is_read_and_one_more_is_refused() {
+        let f = vec!["F".to_owned()];
+        let path = file("cap", "t,F\n0,1\n1,2\n2,1\n");
+        assert_eq!(read_series_at_most(&path, &f, 3).unwrap().time.len(), 3);
+        assert!(matches!(read_series_at_most(&path, &f, 2), Err(DutyError::TooManySamples { limit: 2, .. })));
+        std::fs::remove_file(path).unwrap();
+    }
 }
