@@ -121,7 +121,8 @@ enum Action {
         /// Duty settings (TOML): Wöhler slopes, reference cycles, bins, S–N curves, hydraulics.
         #[arg(long, value_name = "DUTY.toml")]
         settings: Option<PathBuf>,
-        /// Output directory (new, empty, or an earlier run's; replaced whole).
+        /// Output directory (new, empty, or an earlier output of this tool, marked by its
+        /// .gangway-output; replaced whole).
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
     },
@@ -135,11 +136,12 @@ enum Action {
     Operability {
         /// The study (TOML).
         study: PathBuf,
-        /// Output directory (new, empty, or an earlier run's; replaced whole).
+        /// Output directory (new, empty, or an earlier output of this tool, marked by its
+        /// .gangway-output; replaced whole).
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
-        /// Threads to simulate cells on (all cores when absent); the results are the same for
-        /// any number.
+        /// Threads to simulate cells on (all cores when absent; 1 to 256); the results are the
+        /// same for any number.
         #[arg(long, value_name = "N")]
         threads: Option<usize>,
         /// Keep each finished cell in DIR.cells beside DIR, and take from it the cells an earlier
@@ -191,7 +193,7 @@ enum Action {
         /// SIGTERM), solve removes what it wrote and exits with 130 or 143.
         #[arg(long, value_name = "OUT.csv", verbatim_doc_comment)]
         out: PathBuf,
-        /// Threads to solve the rows on (all cores when absent; at least 1), beside one reading
+        /// Threads to solve the rows on (all cores when absent; 1 to 256), beside one reading
         /// them; the output is the same to the byte for any number.
         #[arg(long, value_name = "N")]
         threads: Option<usize>,
@@ -656,6 +658,8 @@ fn run(command: Command) -> Result<(), Failure> {
         Action::Run { scenario, out, summary_only } => {
             gangway::io::check_output_directory(&out, std::slice::from_ref(&scenario))?;
             let scenario = Scenario::load(&scenario)?;
+            // The vessel and its table too, before the run rather than after it.
+            gangway::io::check_output_directory(&out, &scenario.inputs)?;
             run_scenario_with(&scenario, &out, RunOptions { summary_only })?;
             let took = report.elapsed();
             report.line(&run_line(&scenario, &out, summary_only, &took));

@@ -39,7 +39,9 @@ def import_wamit(
 ) -> dict:
     """Imports a WAMIT `.4` file (motion RAOs) into the vessel file `out`, as
     `gangway vessel import-wamit` does; `ulen` is the run's length scale (m), `water_depth`
-    None for deep water. Returns `show(out)`."""
+    None for deep water. An existing `out` (and its `.csv` table) is replaced only when an
+    earlier import wrote it, and never the file read; otherwise `VesselError` says why and
+    nothing is written. Returns `show(out)`."""
     point = [float(x) for x in reference_point]
     _native.import_wamit(os.fspath(file), os.fspath(out), float(ulen), name, point, port_starboard_symmetric, water_depth)
     return show(out)
@@ -62,7 +64,8 @@ def from_arrays(
     `omega` (rad/s, increasing) and `heading_deg` (degrees, towards) are 1-D; `raos` is complex
     with shape (len(omega), len(heading_deg), 6), the degrees of freedom in the order surge,
     sway, heave (m/m), roll, pitch, yaw (rad/m). `heading_symmetry="port-starboard"` for a hull
-    symmetric about its centre plane given over 0°–180°. Returns `show(out)`.
+    symmetric about its centre plane given over 0°–180°. An existing `out` (and its `.csv`
+    table) is replaced only when this package or the command line wrote it. Returns `show(out)`.
     """
     if os.path.splitext(os.fspath(out))[1].lower() == ".csv":
         raise _native.VesselError(f"{os.fspath(out)}: the vessel file is the TOML file; its RAO table is written beside it with the extension .csv")

@@ -21,6 +21,7 @@ pub fn run_scenario(py: Python<'_>, out: PathBuf, path: Option<PathBuf>, text: O
             (None, Some(text)) => Scenario::from_toml(name, text).map_err(|e| e.to_string())?,
             _ => return Err("a scenario is run from a file or from its text, one of the two".to_owned()),
         };
+        gangway::io::check_output_directory(&out, &scenario.inputs).map_err(|e| e.to_string())?;
         run_scenario_with(&scenario, &out, RunOptions { summary_only }).map_err(|e| e.to_string())
     })
     .map_err(raise::<ScenarioError>)

@@ -162,3 +162,31 @@ pub fn duty_of_columns(names: &[String], values: &[&[f64]], columns: &[String], 
     let request = DutyRequest::new(columns, settings)?;
     request.duty_of(&SeriesTable::of_columns(names, values, &request.wanted)?)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn torques_are_in_newton_metres_forces_in_newtons_and_other_columns_have_no_unit() {
+        // docs/model.md's names: T1, T2 are torques (N·m); F1…F5, F_pp forces (N).
+        for (name, unit) in [("T1", "N·m"), ("T2", "N·m"), ("T12", "N·m"), ("F1", "N"), ("F_pp", "N"), ("F", "N")] {
+            assert_eq!(force_unit(name), unit, "{name}");
+        }
+        // Not a torque: `T` alone, `T` followed by other than digits; other columns.
+        for name in ["T", "Tx", "T1a", "t", "l5_d", "pressure", "1T"] {
+            assert_eq!(force_unit(name), "", "{name}");
+        }
+    }
+
+    #[test]
+    fn a_file_stem_keeps_letters_digits_underscores_and_hyphens() {
+        assert_eq!(file_stem("F_pp"), "F_pp");
+        assert_eq!(file_stem("leg-1"), "leg-1");
+        assert_eq!(file_stem("a/b c.d"), "a_b_c_d");
+        assert_eq!(file_stem("F°1"), "F_1");
+        // Two forces whose stems are the same would write one histogram: refused.
+        let twice = DutyRequest::new(&["a/b".to_owned(), "a.b".to_owned()], None).err().map(|e| e.to_string());
+        assert!(twice.is_some_and(|e| e.contains("a.b")), "a repeated stem is refused");
+    }
+}

@@ -114,10 +114,16 @@ pub(crate) fn remove_stale_partials(parent: &Path, name: &str) {
         let file = entry.file_name();
         let Some(file) = file.to_str() else { continue };
         let Some(rest) = file.strip_prefix('.').and_then(|f| f.strip_prefix(name)) else { continue };
-        let Some(pid) = rest.strip_prefix(".partial-").or_else(|| rest.strip_prefix(".old-")) else { continue };
+        let (pid, set_aside) = match (rest.strip_prefix(".partial-"), rest.strip_prefix(".old-")) {
+            (Some(pid), _) => (pid, false),
+            (None, Some(pid)) => (pid, true),
+            _ => continue,
+        };
         let pid = pid.split('-').next().unwrap_or("");
         if let Ok(pid) = pid.parse::<u32>() {
-            if !alive(pid) {
+            // An earlier output set aside is removed only while it still proves to be one.
+            let ours = !set_aside || matches!(foreign_content(&entry.path()), Ok(None));
+            if !alive(pid) && ours {
                 remove_entirely(&entry.path());
             }
         }
@@ -135,13 +141,14 @@ const MARKER_SIGNATURE: &str = "gangway output directory, version 1";
 /// per case): a directory with more is not this tool's.
 const MAX_OUTPUT_ENTRIES: usize = 100_000;
 
-/// The entries of `directory` below it, relative to `top` (folders with a trailing `/`), in
-/// name order; symbolic links are not followed but named in `links`.
-fn entries_below(top: &Path, directory: &Path, entries: &mut Vec<String>, links: &mut Vec<String>) -> std::io::Result<()> {
+/// The entries of `directory` below it, relative to `top`, in name order, as the marker lists
+/// them ([`entry_line`]); symbolic links are not followed but named in `links`. With a `cap`,
+/// the walk stops after that many entries.
+fn entries_below(top: &Path, directory: &Path, cap: Option<usize>, entries: &mut Vec<String>, links: &mut Vec<String>) -> std::io::Result<()> {
     let mut children: Vec<_> = std::fs::read_dir(directory)?.collect::<Result<_, _>>()?;
     children.sort_by_key(|e| e.file_name());
     for child in children {
-        if entries.len() >= MAX_OUTPUT_ENTRIES {
+        if cap.is_some_and(|cap| entries.len() >= cap) {
             return Ok(());
         }
         let path = child.path();
@@ -151,24 +158,32 @@ fn entries_below(top: &Path, directory: &Path, entries: &mut Vec<String>, links:
             links.push(relative);
         } else if kind.is_dir() {
             entries.push(format!("{relative}/"));
-            entries_below(top, &path, entries, links)?;
+            entries_below(top, &path, cap, entries, links)?;
         } else {
-            entries.push(relative);
+            entries.push(entry_line(&relative, &child.metadata()?));
         }
     }
     Ok(())
 }
 
+/// A file as the marker lists it: its path, its size (bytes) and its modification time (ns
+/// since the epoch), tab-separated, so that a file changed after the run wrote it (edited,
+/// replaced, appended to) no longer matches its line.
+fn entry_line(relative: &str, metadata: &std::fs::Metadata) -> String {
+    let modified = metadata.modified().ok().and_then(|m| m.duration_since(std::time::UNIX_EPOCH).ok()).map_or(0, |d| d.as_nanos());
+    format!("{relative}\t{}\t{modified}", metadata.len())
+}
+
 /// Writes [`OUTPUT_MARKER`] into the finished output `directory`, listing what is in it.
 fn write_marker(directory: &Path) -> Result<(), StagingError> {
     let (mut entries, mut links) = (Vec::new(), Vec::new());
-    entries_below(directory, directory, &mut entries, &mut links).map_err(failed("listing the output directory", directory))?;
+    entries_below(directory, directory, None, &mut entries, &mut links).map_err(failed("listing the output directory", directory))?;
     let mut text = format!(
         "{MARKER_SIGNATURE}\n# Written by gangway {}: the files and folders of one run, listed so that a later run\n\
          # replaces this directory only while it holds them and nothing else.\n",
         env!("CARGO_PKG_VERSION")
     );
-    for entry in entries.iter().chain(&links).filter(|e| e.as_str() != OUTPUT_MARKER) {
+    for entry in entries.iter().chain(&links) {
         text += entry;
         text.push('\n');
     }
@@ -180,7 +195,7 @@ fn write_marker(directory: &Path) -> Result<(), StagingError> {
 /// or it holds [`OUTPUT_MARKER`], the entries it lists and nothing else.
 fn foreign_content(path: &Path) -> Result<Option<String>, StagingError> {
     let (mut entries, mut links) = (Vec::new(), Vec::new());
-    entries_below(path, path, &mut entries, &mut links).map_err(failed("reading the output directory", path))?;
+    entries_below(path, path, Some(MAX_OUTPUT_ENTRIES), &mut entries, &mut links).map_err(failed("reading the output directory", path))?;
     if let Some(link) = links.first() {
         return Ok(Some(format!("holds the symbolic link `{}`, which no run of this tool writes", link.escape_debug())));
     }
@@ -188,7 +203,7 @@ fn foreign_content(path: &Path) -> Result<Option<String>, StagingError> {
         return Ok(None);
     }
     if entries.len() >= MAX_OUTPUT_ENTRIES {
-        return Ok(Some(format!("holds {MAX_OUTPUT_ENTRIES} or more files, more than any run of this tool writes")));
+        return Ok(Some(format!("holds {MAX_OUTPUT_ENTRIES} or more files, too many to check against an earlier output's list")));
     }
     let marker = path.join(OUTPUT_MARKER);
     let text = match std::fs::symlink_metadata(&marker) {
@@ -196,11 +211,22 @@ fn foreign_content(path: &Path) -> Result<Option<String>, StagingError> {
         _ => None,
     };
     let Some(text) = text.filter(|t| t.lines().next() == Some(MARKER_SIGNATURE)) else {
-        return Ok(Some(format!("is a directory that holds files, and no `{OUTPUT_MARKER}` says they are an earlier output of this tool")));
+        return Ok(Some(format!(
+            "is a directory that holds files, and no `{OUTPUT_MARKER}` says they are an earlier output of this tool (outputs of versions before the marker, too, are left to you to remove)"
+        )));
     };
     let listed: std::collections::BTreeSet<&str> = text.lines().skip(1).filter(|l| !l.starts_with('#')).collect();
-    let foreign = entries.iter().find(|e| e.as_str() != OUTPUT_MARKER && !listed.contains(e.as_str()));
-    Ok(foreign.map(|entry| format!("holds `{}`, which the earlier output it holds did not write", entry.escape_debug())))
+    let marker_line = |e: &str| e.split('\t').next() == Some(OUTPUT_MARKER);
+    let foreign = entries.iter().find(|e| !marker_line(e) && !listed.contains(e.as_str()));
+    Ok(foreign.map(|entry| {
+        let name = entry.split('\t').next().unwrap_or(entry);
+        let was_listed = listed.iter().any(|l| l.split('\t').next() == Some(name));
+        if was_listed {
+            format!("holds `{}`, changed since the earlier output wrote it (its size or time differs)", name.escape_debug())
+        } else {
+            format!("holds `{}`, which the earlier output it holds did not write", name.escape_debug())
+        }
+    }))
 }
 
 /// Refuses an output directory that a run must not replace: anything but a directory (a file,
@@ -209,9 +235,22 @@ fn foreign_content(path: &Path) -> Result<Option<String>, StagingError> {
 /// reads), however it is named (through links, `..`, or hard links, which count as the file).
 pub fn check_output_directory(out: &Path, inputs: &[PathBuf]) -> Result<(), StagingError> {
     let refused = |reason: String| StagingError::Refused { path: out.to_path_buf(), reason };
-    if matches!(out.components().next_back(), Some(std::path::Component::CurDir | std::path::Component::ParentDir | std::path::Component::RootDir) | None) {
+    // `dir/.`, `dir/..`, `.` and `/` name no directory of the output's own (Path's components
+    // drop a trailing `.`, so the text is read); `dir/` is `dir`, and checked as such (the
+    // metadata of `link/` would be its target's).
+    let text = out.as_os_str().as_encoded_bytes();
+    let slashes = text.iter().rev().take_while(|b| **b == b'/').count();
+    let stripped = &text[..text.len() - slashes];
+    let names_none = text.is_empty()
+        || text.iter().all(|b| *b == b'/')
+        || [&b"."[..], b".."].contains(&stripped)
+        || stripped.ends_with(b"/.")
+        || stripped.ends_with(b"/..");
+    if names_none || matches!(out.components().next_back(), Some(std::path::Component::ParentDir | std::path::Component::RootDir) | None) {
         return Err(refused("names no directory of its own (give a new or earlier output directory by name)".to_owned()));
     }
+    let trimmed = out.to_string_lossy().trim_end_matches('/').to_owned();
+    let out = Path::new(&trimmed);
     match std::fs::symlink_metadata(out) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
         Err(e) => return Err(failed("inspecting the output directory", out)(e)),
@@ -261,10 +300,10 @@ fn hard_link_inside(out: &Path, input: &Path) -> bool {
     }
     let wanted = (meta.dev(), meta.ino());
     let (mut entries, mut links) = (Vec::new(), Vec::new());
-    if entries_below(out, out, &mut entries, &mut links).is_err() {
+    if entries_below(out, out, Some(MAX_OUTPUT_ENTRIES), &mut entries, &mut links).is_err() {
         return false;
     }
-    entries.iter().any(|e| identity(&out.join(e)) == Some(wanted))
+    entries.iter().filter_map(|e| e.split('\t').next()).any(|name| identity(&out.join(name)) == Some(wanted))
 }
 
 /// Writes the directory `out` whole or not at all: `write` fills a fresh staging directory
@@ -337,7 +376,17 @@ impl Staging {
             for attempt in 0..64 {
                 let old = parent.join(format!(".{name}.old-{}-{attempt}", std::process::id()));
                 match std::fs::rename(out, &old) {
-                    Ok(()) => set_aside.push(old),
+                    Ok(()) => {
+                        // What was moved aside is removed below: it must still be this tool's
+                        // own earlier output (a user may have written into `out`, or made it,
+                        // since it was checked). If not, it goes back, or stays aside, whole.
+                        if let Some(reason) = foreign_content(&old).unwrap_or_else(|e| Some(e.to_string())) {
+                            let back = std::fs::rename(&old, out).is_ok();
+                            let kept = if back { String::new() } else { format!(" (kept whole as {})", old.display()) };
+                            return Err(StagingError::Refused { path: out.to_path_buf(), reason: format!("changed while the run was written: it {reason}{kept}") });
+                        }
+                        set_aside.push(old)
+                    }
                     Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
                     Err(e) => return Err(failed("moving the earlier run aside from", out)(e)),
                 }
@@ -371,5 +420,54 @@ impl Staging {
             unregister(&mut partials(), &old);
         }
         result
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(case: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("gangway-staging-{}-{case}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn a_directory_a_user_makes_while_the_run_is_written_is_never_removed() {
+        // The output did not exist when the run started; a user made it and put a file in it
+        // before the run landed. The run is refused and the user's directory is left whole.
+        let dir = scratch("race");
+        let out = dir.join("out");
+        let staging = Staging::create(&out, &[]).unwrap();
+        std::fs::write(staging.path().join("summary.json"), "{}").unwrap();
+        write_marker(staging.path()).unwrap();
+        std::fs::create_dir(&out).unwrap();
+        std::fs::write(out.join("letter.txt"), "keep").unwrap();
+        let refused = staging.move_into(&out, &[]).unwrap_err().to_string();
+        assert!(refused.contains("not replaced"), "{refused}");
+        assert_eq!(std::fs::read_to_string(out.join("letter.txt")).unwrap(), "keep");
+        let names: Vec<String> = std::fs::read_dir(&dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
+        assert_eq!(names, ["out"], "the staging directory is gone, the user's is there");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_set_aside_directory_that_is_not_an_earlier_output_is_not_removed_as_stale() {
+        // `.out.old-PID-0` of a dead process is removed only while it proves to be an earlier
+        // output (a marker and its files); a user's folder of that name stays.
+        let dir = scratch("stale");
+        let dead = 4_000_000_000u32;
+        let theirs = dir.join(format!(".out.old-{dead}-0"));
+        std::fs::create_dir(&theirs).unwrap();
+        std::fs::write(theirs.join("notes.txt"), "keep").unwrap();
+        let ours = dir.join(format!(".out.old-{dead}-1"));
+        std::fs::create_dir(&ours).unwrap();
+        std::fs::write(ours.join("summary.json"), "{}").unwrap();
+        write_marker(&ours).unwrap();
+        remove_stale_partials(&dir, "out");
+        assert!(theirs.join("notes.txt").exists() && !ours.exists());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

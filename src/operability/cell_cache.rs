@@ -19,6 +19,9 @@ use super::criteria::Maxima;
 use super::hashing::content_hash;
 use super::study::Study;
 
+/// The form of the cache's files (each carrying its cell and the context's hash since 2).
+const CACHE_FORMAT: &str = "cell-cache-2";
+
 /// A directory of finished cells.
 pub struct CellCache {
     directory: PathBuf,
@@ -46,8 +49,10 @@ impl CellCache {
         std::fs::create_dir_all(&directory)?;
         let read_hash = |path: &Path| std::fs::read(path).map(|bytes| content_hash(&bytes)).unwrap_or_default();
         let context = format!(
-            "{} {} {} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
+            "{} {} {} {} {} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
             env!("CARGO_PKG_VERSION"),
+            // The files' own form: those of an earlier form are other files, not rejected ones.
+            CACHE_FORMAT,
             read_hash(&study.vessel_file),
             read_hash(&crate::vessel::rao_table_file(&study.vessel_file).unwrap_or_else(|| study.vessel_file.with_extension("csv"))),
             study.p_base,

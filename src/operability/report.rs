@@ -61,6 +61,9 @@ pub fn run_study_file(study_file: &Path, out: &Path, options: StudyOptions) -> R
     crate::io::check_output_directory(out, &[study_file.to_path_buf()])?;
     check_threads(options.threads)?;
     let mut study = Study::load(study_file)?;
+    // Every input known now (the vessel, its table, the scatter table, the machines): none may
+    // lie in `out`, checked before hours of cells rather than after.
+    crate::io::check_output_directory(out, &study.input_files(study_file))?;
     if let Some(method) = options.method {
         study.method = method;
     }

@@ -72,6 +72,9 @@ pub enum ComponentsError {
         "vessel `{vessel}`: the sea state needs frequencies {side} {omega:.4} rad/s (beyond it lies {share:.2} % of the spectrum's energy, half the allowed `max_tail_energy`), outside its RAO table's range [{low}, {high}] rad/s: allow a larger `max_tail_energy` or use a table that reaches further"
     )]
     OutsideTable { vessel: String, side: &'static str, omega: f64, share: f64, low: f64, high: f64 },
+    /// A component's frequency rounded to the record's grid fell outside the RAO table.
+    #[error("vessel `{vessel}`: a wave component at {omega:.4} rad/s, rounded to the record's frequency grid, lies outside its RAO table's range [{low}, {high}] rad/s: use a table that reaches a little further")]
+    ComponentOutsideTable { vessel: String, omega: f64, low: f64, high: f64 },
     /// The spectrum's energy is not a positive finite number (Hs so small that Hs² underflows).
     #[error("the spectrum's energy m₀ = {} m² is not a positive finite number: no sea to draw", crate::machine::readable_number(*m0))]
     NoEnergy { m0: f64 },
@@ -176,9 +179,8 @@ impl Components {
             // Inside the band, which lies inside the table ([`Components::band`]); a frequency
             // rounded out of it is refused, never extrapolated.
             let Some(rao) = vessel.table.at(omega, direction) else {
-                let (table_low, table_high) = vessel.table.frequency_range();
-                let side = if omega < table_low { "down to" } else { "up to" };
-                return Err(ComponentsError::OutsideTable { vessel: vessel.name.clone(), side, omega, share: 0.0, low: table_low, high: table_high });
+                let (low, high) = vessel.table.frequency_range();
+                return Err(ComponentsError::ComponentOutsideTable { vessel: vessel.name.clone(), omega, low, high });
             };
             let response = [wave * rao[0], wave * rao[1], wave * rao[2], wave * rao[3], wave * rao[4], wave * rao[5], wave];
             frequencies.push(FrequencyComponent { omega, grid_index, direction, response });

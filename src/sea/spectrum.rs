@@ -54,7 +54,7 @@ pub enum SpectrumError {
 /// The largest JONSWAP peak enhancement γ taken: DNV-RP-C205 §3.5.5 gives JONSWAP for
 /// 1 ≤ γ ≤ 7. Its normalisation A_γ = 1 − 0.287·ln γ keeps m₀ within 1.8 % of Hs²/16 up to 7 and
 /// collapses beyond (at γ = 30 the spectrum's own Hs is 0.37 of the one asked), and its Tz/Tp
-/// polynomial ([`crate::operability::zero_crossing_over_peak`]) holds to 0.1 % up to 7 and is 30 %
+/// polynomial ([`crate::operability::zero_crossing_over_peak`]) holds to 0.2 % up to 7 and is 30 %
 /// off at 15: beyond 7 a sea state is refused rather than given the wrong energy.
 pub const MAX_PEAK_ENHANCEMENT: f64 = 7.0;
 
@@ -294,7 +294,7 @@ mod tests {
     }
 
     #[test]
-    fn the_spectrums_own_hs_is_the_one_asked_within_two_percent_over_the_whole_gamma_range() {
+    fn the_spectrums_own_hs_is_the_one_asked_within_one_percent_over_the_whole_gamma_range() {
         // m₀ by a plain trapezoid sum of the density on a fine grid (not the cumulative table),
         // against Hs²/16, at γ up to the largest taken.
         for gamma in [1.0, 2.0, 3.3, 5.0, 6.0, 7.0] {

@@ -39,11 +39,13 @@ pub fn check_vessel_output(path: &Path, inputs: &[PathBuf]) -> Result<(), Vessel
             _ => {}
         }
     }
-    let ours = match std::fs::read_to_string(path) {
+    let ours = match std::fs::symlink_metadata(path) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
-        Err(_) => return Err(refused(path, "exists and cannot be read to tell whether this tool wrote it")),
-        Ok(text) if text.lines().next() == Some(WRITTEN_MARKER) => Some(text),
-        Ok(_) => return Err(refused(path, "exists and was not written by this tool (its first line is not the import's)")),
+        _ => match read_text_file(path, MAX_VESSEL_BYTES) {
+            Err(_) => return Err(refused(path, "exists and cannot be read to tell whether this tool wrote it")),
+            Ok(text) if text.lines().next() == Some(WRITTEN_MARKER) => Some(text),
+            Ok(_) => return Err(refused(path, "exists and was not written by an import of this version (its first line is not the import's)")),
+        },
     };
     if table.exists() {
         let named = ours.as_deref().and_then(|text| toml::from_str::<toml::Table>(text).ok()).and_then(|t| t.get("rao_table").and_then(|n| n.as_str()).map(str::to_owned));
@@ -229,14 +231,21 @@ impl Vessel {
         // Both written in full before either is moved into place; the table first, so that a
         // vessel file never names a table that is not there.
         let files = [(&table_path, table), (&path.to_path_buf(), description.as_str())];
+        // Hidden temporaries of this process beside each file, removed on an interrupt.
         let temporaries: Vec<PathBuf> = files
             .iter()
             .map(|(target, _)| {
-                let extension = target.extension().map_or(String::new(), |e| format!("{}.", e.to_string_lossy()));
-                target.with_extension(format!("{extension}partial"))
+                let name = target.file_name().map_or_else(|| "vessel".into(), |n| n.to_string_lossy().into_owned());
+                target.with_file_name(format!(".{name}.partial-{}", std::process::id()))
             })
             .collect();
-        let remove = || temporaries.iter().for_each(|t| drop(std::fs::remove_file(t)));
+        temporaries.iter().for_each(|t| crate::io::register_partial(t));
+        let remove = || {
+            temporaries.iter().for_each(|t| {
+                let _ = std::fs::remove_file(t);
+                crate::io::unregister_partial(t);
+            })
+        };
         for ((_, text), temporary) in files.iter().zip(&temporaries) {
             if let Err(e) = std::fs::write(temporary, text) {
                 remove();
@@ -249,6 +258,7 @@ impl Vessel {
                 return Err(failed(target, e));
             }
         }
+        temporaries.iter().for_each(|t| crate::io::unregister_partial(t));
         Ok(())
     }
 }

@@ -50,30 +50,7 @@ fn tree(dir: &Path) -> Vec<String> {
     out
 }
 
-/// A short scenario: one second of heave, roll and sway, the gangway tracking.
-const SCENARIO: &str = r#"
-description = "guarantees"
-duration = 1.0
-time_step = 0.01
-platform = "level"
-gangway = "track"
-
-[ship]
-heave = [{ amplitude = 0.6, period = 9.0 }]
-sway = [{ amplitude = 0.2, period = 11.0, phase_deg = 70.0 }]
-roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]
-
-[landing]
-frame = "world"
-position = [2.3, 0.3, 1.0]
-
-[person]
-mass = 80.0
-start_time = 0.2
-start = 0.2
-end = 1.0
-speed = 0.5
-"#;
+use crate::common::SHORT_SCENARIO as SCENARIO;
 
 /// Runs `solve` on `states` and expects a refusal whose message holds every one of `expected`,
 /// with nothing written beside the input.

@@ -51,29 +51,7 @@ fn snapshot(dir: &Path) -> Vec<(String, Option<Vec<u8>>)> {
     out
 }
 
-/// A short scenario: one second of heave and roll, the gangway tracking.
-const SCENARIO: &str = r#"
-description = "hostile"
-duration = 1.0
-time_step = 0.01
-platform = "level"
-gangway = "track"
-
-[ship]
-heave = [{ amplitude = 0.6, period = 9.0 }]
-roll = [{ amplitude_deg = 3.0, period = 8.0, phase_deg = 30.0 }]
-
-[landing]
-frame = "world"
-position = [2.3, 0.3, 1.0]
-
-[person]
-mass = 80.0
-start_time = 0.2
-start = 0.2
-end = 1.0
-speed = 0.5
-"#;
+use common::SHORT_SCENARIO as SCENARIO;
 
 const SCATTER: &str = "hs,6.0,8.0\n0.5,5,10\n1.0,10,20\n";
 
@@ -209,7 +187,8 @@ fn an_earlier_output_with_a_foreign_file_or_a_link_added_is_refused() {
     let out = dir.join("out");
     assert!(gangway(&["run", path(&scenario), "--out", path(&out)]).status.success());
     let marker = std::fs::read_to_string(out.join(".gangway-output")).unwrap();
-    assert!(marker.lines().any(|l| l == "summary.json") && marker.lines().any(|l| l == "timeseries.csv"), "{marker}");
+    let listed = |name: &str| marker.lines().any(|l| l.split('\t').next() == Some(name) && l.split('\t').count() == 3);
+    assert!(listed("summary.json") && listed("timeseries.csv"), "each file with its size and time: {marker}");
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let before = snapshot(&dir);
     refused_untouched(&gangway(&["run", path(&scenario), "--out", path(&out)]), &out, "`notes.txt`", &dir, &before);
@@ -260,7 +239,7 @@ fn cache_files(out: &Path) -> Vec<PathBuf> {
 
 #[test]
 fn tampered_swapped_or_truncated_cache_cells_are_computed_again_and_the_results_are_unchanged() {
-    // A resumed study whose cache was tampered with: a cell's utilisations cut to 3, a NaN, a
+    // A resumed study whose cache was tampered with: a cell's utilisations cut to one, a NaN, a
     // negative value, two cells' files swapped, one emptied. Each such cell is computed again
     // (the closing lines say how many), and the study's files are those of a run without cache.
     let dir = scratch("cache");
@@ -283,7 +262,7 @@ fn tampered_swapped_or_truncated_cache_cells_are_computed_again_and_the_results_
     assert_eq!(cells.len(), 4, "{cells:?}");
     let record = |file: &Path| -> serde_json::Value { serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap() };
     let write = |file: &Path, value: &serde_json::Value| std::fs::write(file, value.to_string()).unwrap();
-    // Utilisations cut to three, a NaN, a negative value (as bits, the cache's form).
+    // Utilisations cut to one, a NaN, a negative maximum (as bits, the cache's form), an empty file.
     let mut cut = record(&cells[0]);
     let utilisations = cut["outcome"]["utilisations"].as_array_mut().expect("an evaluated cell");
     utilisations.truncate(1);
@@ -514,7 +493,7 @@ fn a_vessel_import_never_writes_over_its_input_or_a_file_it_did_not_write() {
     std::fs::write(dir.join("mine.toml"), "name = \"mine\"\n").unwrap();
     std::fs::write(dir.join("other.csv"), "my table\n").unwrap();
     let before = snapshot(&dir);
-    for (out, reason) in [("mine.toml", "was not written by this tool"), ("other.toml", "is not the table of a vessel file this tool wrote")] {
+    for (out, reason) in [("mine.toml", "was not written by an import"), ("other.toml", "is not the table of a vessel file this tool wrote")] {
         let run = import(&dir.join(out));
         assert!(!run.status.success() && stderr(&run).contains(reason) && stderr(&run).contains("not replaced"), "{out}: {}", stderr(&run));
         assert_eq!(snapshot(&dir), before, "{out}");
@@ -526,5 +505,38 @@ fn a_vessel_import_never_writes_over_its_input_or_a_file_it_did_not_write() {
         assert!(run.status.success(), "{}", stderr(&run));
     }
     assert!(std::fs::read_to_string(&out).unwrap().starts_with("# Written by gangway"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_earlier_output_whose_file_was_edited_or_named_with_a_slash_or_dot_is_handled() {
+    // A user's notes written into an earlier run's summary.json (its size and time no longer
+    // the ones the marker lists): refused, so the edit is not lost. `out/` is `out`; `out/.`
+    // names no directory of its own, even when empty.
+    let dir = scratch("edited");
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let out = dir.join("out");
+    assert!(gangway(&["run", path(&scenario), "--out", path(&out)]).status.success());
+    let with_slash = format!("{}/", path(&out));
+    let run = gangway(&["run", path(&scenario), "--out", &with_slash]);
+    assert!(run.status.success(), "`out/` replaces `out`: {}", stderr(&run));
+    let summary = out.join("summary.json");
+    let mut text = std::fs::read_to_string(&summary).unwrap();
+    text.push_str("\nmy notes on this run\n");
+    std::fs::write(&summary, text).unwrap();
+    let before = snapshot(&dir);
+    refused_untouched(&gangway(&["run", path(&scenario), "--out", path(&out)]), &out, "`summary.json`, changed since the earlier output wrote it", &dir, &before);
+    let empty = dir.join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    for named in [format!("{}/.", path(&empty)), format!("{}/./", path(&empty)), format!("{}/sub/..", path(&empty))] {
+        let run = gangway(&["run", path(&scenario), "--out", &named]);
+        assert!(!run.status.success() && stderr(&run).contains("names no directory of its own"), "{named}: {}", stderr(&run));
+    }
+    // A link given with a slash is still a link.
+    std::os::unix::fs::symlink(&empty, dir.join("link")).unwrap();
+    let run = gangway(&["run", path(&scenario), "--out", &format!("{}/", path(&dir.join("link")))]);
+    assert!(!run.status.success() && stderr(&run).contains("symbolic link"), "{}", stderr(&run));
+    assert!(std::fs::read_dir(&empty).unwrap().next().is_none(), "nothing written through the link");
     std::fs::remove_dir_all(&dir).unwrap();
 }

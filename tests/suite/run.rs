@@ -148,7 +148,9 @@ fn refused(case: &str, text: &str, expected: &str) {
     std::fs::create_dir_all(&out).unwrap();
     // An earlier run's summary, listed in the marker that makes DIR replaceable.
     std::fs::write(out.join("summary.json"), "earlier").unwrap();
-    std::fs::write(out.join(".gangway-output"), "gangway output directory, version 1\nsummary.json\n").unwrap();
+    let written = std::fs::metadata(out.join("summary.json")).unwrap();
+    let modified = written.modified().unwrap().duration_since(std::time::UNIX_EPOCH).unwrap().as_nanos();
+    std::fs::write(out.join(".gangway-output"), format!("gangway output directory, version 1\nsummary.json\t{}\t{modified}\n", written.len())).unwrap();
     let run = gangway(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(!run.status.success(), "{case} ran");
