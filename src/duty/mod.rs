@@ -180,6 +180,27 @@ mod tests {
     }
 
     #[test]
+    fn a_settings_file_of_one_mebibyte_is_read_and_one_byte_more_is_refused() {
+        let path = std::env::temp_dir().join(format!("gangway-duty-settings-{}.toml", std::process::id()));
+        let body = "slopes = [3.0]\n";
+        let padded = |size: usize| format!("{body}{}\n", "#".repeat(size - body.len() - 1));
+        std::fs::write(&path, padded(1 << 20)).unwrap();
+        assert_eq!(load_settings(&path, &["F1"]).unwrap().slopes, [3.0]);
+        std::fs::write(&path, padded((1 << 20) + 1)).unwrap();
+        assert!(load_settings(&path, &["F1"]).unwrap_err().to_string().contains("longer than 1048576 bytes"));
+        std::fs::remove_file(path).unwrap();
+    }
+
+    #[test]
+    fn a_series_duration_is_its_last_time_less_its_first() {
+        // From t = 100 s to 110 s: ten seconds, and one reference cycle per second of it.
+        let names = ["t".to_owned(), "F1".to_owned()];
+        let (time, force) = ([100.0, 104.0, 110.0], [0.0, 5.0, 0.0]);
+        let (duty, samples) = duty_of_columns(&names, &[&time, &force], &["F1".to_owned()], None).unwrap();
+        assert_eq!((duty.duration, duty.reference_cycles, samples), (10.0, 10.0, 3));
+    }
+
+    #[test]
     fn a_file_stem_keeps_letters_digits_underscores_and_hyphens() {
         assert_eq!(file_stem("F_pp"), "F_pp");
         assert_eq!(file_stem("leg-1"), "leg-1");
