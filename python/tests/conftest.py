@@ -36,12 +36,22 @@ def cli_error(*arguments) -> str:
     return line[len("error: "):]
 
 
+def without_times(marker):
+    """An output's `.gangway-output` without the files' modification times (its third field),
+    which differ between two runs of the same files."""
+    return [line.split("\t")[:2] for line in marker.read_text().splitlines()]
+
+
 def same_files(a, b):
-    """Both folders hold the same files, byte for byte."""
+    """Both folders hold the same files, byte for byte (their markers: the same files and
+    sizes)."""
     names = sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file())
     assert names == sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
     for name in names:
-        assert (a / name).read_bytes() == (b / name).read_bytes(), name
+        if name.name == ".gangway-output":
+            assert without_times(a / name) == without_times(b / name), name
+        else:
+            assert (a / name).read_bytes() == (b / name).read_bytes(), name
 
 
 SCATTER = "# A small table for the tests (occurrences)\nhs,6.0,8.0\n0.3,5,10\n0.8,5,10\n2.5,1,2\n"

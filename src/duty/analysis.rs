@@ -221,3 +221,25 @@ impl ActuatorDuty {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn series<'a>(force: &'a [f64]) -> [ActuatorSeries<'a>; 1] {
+        [ActuatorSeries { name: "F1", unit: "N", force, speed: None }]
+    }
+
+    #[test]
+    fn the_librarys_duty_takes_two_increasing_finite_times_and_names_the_first_that_is_not() {
+        let settings = DutySettings::default();
+        assert!(duty(&[0.0, 1.0], &series(&[0.0, 1.0]), &settings).is_ok(), "two samples are a series");
+        assert!(matches!(duty(&[0.0], &series(&[0.0]), &settings), Err(DutyError::TooFewSamples { samples: 1, .. })));
+        for (time, sample) in [([0.0, 1.0, 1.0], 2), ([0.0, 2.0, 1.0], 2), ([f64::NAN, 1.0, 2.0], 1), ([0.0, 1.0, f64::INFINITY], 2)] {
+            match duty(&time, &series(&[0.0, 1.0, 0.0]), &settings) {
+                Err(DutyError::Sample { column, sample: named, .. }) => assert_eq!((column.as_str(), named), ("t", sample), "{time:?}"),
+                other => panic!("{time:?}: {other:?}"),
+            }
+        }
+    }
+}

@@ -338,7 +338,14 @@ fn cells_evaluated_one_by_one_and_written_from_their_records_give_the_commands_f
     write_operability(&study, &file, &written, &[(None, result)]).unwrap();
     for entry in std::fs::read_dir(&out).unwrap() {
         let name = entry.unwrap().file_name();
-        assert_eq!(std::fs::read(out.join(&name)).unwrap(), std::fs::read(written.join(&name)).unwrap(), "{name:?}");
+        let read = |dir: &Path| std::fs::read(dir.join(&name)).unwrap();
+        if name == ".gangway-output" {
+            // The same files and sizes; their modification times are the runs' own.
+            let listed = |dir: &Path| -> Vec<String> { String::from_utf8(read(dir)).unwrap().lines().map(|l| l.rsplitn(2, '\t').last().unwrap().to_owned()).collect() };
+            assert_eq!(listed(&out), listed(&written));
+        } else {
+            assert_eq!(read(&out), read(&written), "{name:?}");
+        }
     }
     assert_eq!(std::fs::read_dir(&out).unwrap().count(), std::fs::read_dir(&written).unwrap().count());
     // A record that is not one is refused, not half read.
