@@ -249,8 +249,11 @@ pub fn check_output_directory(out: &Path, inputs: &[PathBuf]) -> Result<(), Stag
     if names_none || matches!(out.components().next_back(), Some(std::path::Component::ParentDir | std::path::Component::RootDir) | None) {
         return Err(refused("names no directory of its own (give a new or earlier output directory by name)".to_owned()));
     }
-    let trimmed = out.to_string_lossy().trim_end_matches('/').to_owned();
-    let out = Path::new(&trimmed);
+    // The path without its trailing slashes, byte for byte (a name need not be UTF-8).
+    let out = {
+        use std::os::unix::ffi::OsStrExt;
+        Path::new(std::ffi::OsStr::from_bytes(stripped))
+    };
     match std::fs::symlink_metadata(out) {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
         Err(e) => return Err(failed("inspecting the output directory", out)(e)),

@@ -540,3 +540,25 @@ fn an_earlier_output_whose_file_was_edited_or_named_with_a_slash_or_dot_is_handl
     assert!(std::fs::read_dir(&empty).unwrap().next().is_none(), "nothing written through the link");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_output_whose_name_is_not_utf8_is_checked_as_named() {
+    // A directory named with bytes that are not UTF-8, holding a user's file: refused, as any
+    // other name would be, with or without a trailing slash.
+    use std::os::unix::ffi::OsStrExt;
+    let dir = scratch("not-utf8-name");
+    let scenario = dir.join("s.toml");
+    std::fs::write(&scenario, SCENARIO).unwrap();
+    let name = std::ffi::OsStr::from_bytes(b"out\xff");
+    let out = dir.join(name);
+    std::fs::create_dir(&out).unwrap();
+    std::fs::write(out.join("letter.txt"), "keep").unwrap();
+    for slash in ["", "/"] {
+        let mut given = out.clone().into_os_string();
+        given.push(slash);
+        let run = Command::new(env!("CARGO_BIN_EXE_gangway")).arg("run").arg(&scenario).arg("--out").arg(&given).output().unwrap();
+        assert!(!run.status.success() && stderr(&run).contains("not replaced"), "{}", stderr(&run));
+        assert_eq!(std::fs::read_to_string(out.join("letter.txt")).unwrap(), "keep");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
