@@ -190,8 +190,12 @@ mod tests {
         let t = table(HeadingSymmetry::PortStarboard, &[0.0, 45.0, 90.0, 135.0, 180.0]);
         assert_eq!(t.headings().len(), 8);
         let (port, starboard) = (t.at(1.0, 60f64.to_radians()).unwrap(), t.at(1.0, 300f64.to_radians()).unwrap());
+        // The mirror y → −y: surge, heave and pitch keep their sign; sway, roll and yaw reverse
+        // (written out here, not read from the table's own constant).
+        let reversed = [false, true, false, true, false, true];
         for k in 0..6 {
-            assert!((starboard[k] - port[k] * MIRROR_SIGNS[k]).norm() < 1e-12, "{k}");
+            let expected = if reversed[k] { -port[k] } else { port[k] };
+            assert!(port[k].norm() > 0.0 && (starboard[k] - expected).norm() < 1e-12, "{k}");
         }
     }
 
