@@ -186,6 +186,21 @@ mod tests {
     }
 
     #[test]
+    fn a_heading_below_the_first_of_the_table_wraps_round_from_the_last() {
+        // Headings 30°, 120°, 210°, 300°: at 10° (and at 370°, −350°) the table lies between
+        // 300° and 30° + 360°, 70° of the 90° from 300°; at 345° halfway.
+        let t = table(HeadingSymmetry::None, &[30.0, 120.0, 210.0, 300.0]);
+        let value = |heading: f64| t.at(1.0, f64::to_radians(heading)).unwrap()[0].re;
+        let (at_300, at_30) = (300.0 + 10.0, 30.0 + 10.0);
+        for heading in [10.0, 370.0, -350.0] {
+            let expected = at_300 * (20.0 / 90.0) + at_30 * (70.0 / 90.0);
+            assert!((value(heading) - expected).abs() < 1e-9, "{heading}°: {} against {expected}", value(heading));
+        }
+        assert!((value(345.0) - 0.5 * (at_300 + at_30)).abs() < 1e-9);
+        assert!((value(30.0) - at_30).abs() < 1e-12 && (value(300.0) - at_300).abs() < 1e-12);
+    }
+
+    #[test]
     fn port_starboard_symmetry_mirrors_with_signs() {
         let t = table(HeadingSymmetry::PortStarboard, &[0.0, 45.0, 90.0, 135.0, 180.0]);
         assert_eq!(t.headings().len(), 8);
