@@ -185,3 +185,44 @@ pub fn import_wamit(file: &str, text: &str, settings: &WamitImport) -> Result<(V
     };
     Ok((vessel, limits_left_out))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_phase_off_by_more_than_its_rounding_is_refused_and_within_it_taken() {
+        // |ξ| = 1 at 40°: Re and Im rounded to 1e-3 of |ξ| turn it by at most 0.057°, and the
+        // phase's own rounding adds 0.05°. A phase 0.08° off is taken; 0.2° off, or one given
+        // in radians, is refused.
+        let theta: f64 = 40.0;
+        let (re, im) = (theta.to_radians().cos(), theta.to_radians().sin());
+        assert!(check_polar_against_cartesian(1.0, theta, re, im).is_ok());
+        assert!(check_polar_against_cartesian(1.0, theta + 0.08, re, im).is_ok());
+        assert!(check_polar_against_cartesian(1.0, theta - 0.08, re, im).is_ok());
+        assert!(check_polar_against_cartesian(1.0, theta + 0.2, re, im).unwrap_err().contains("phase"));
+        assert!(check_polar_against_cartesian(1.0, theta - 0.2, re, im).unwrap_err().contains("phase"));
+        assert!(check_polar_against_cartesian(1.0, theta.to_radians(), re, im).is_err());
+        // The same phase a turn away is the same phase.
+        assert!(check_polar_against_cartesian(1.0, theta - 360.0, re, im).is_ok());
+        // |ξ| within 1e-3 of √(Re² + Im²) is taken, beyond refused.
+        assert!(check_polar_against_cartesian(1.0009, theta, re, im).is_ok());
+        assert!(check_polar_against_cartesian(1.0011, theta, re, im).unwrap_err().contains("|ξ|"));
+        // A small RAO's numbers carry the same relative precision (WAMIT's E format): the same
+        // tolerance in degrees.
+        let (small_re, small_im) = (1e-4 * re, 1e-4 * im);
+        assert!(check_polar_against_cartesian(1e-4, theta + 0.08, small_re, small_im).is_ok());
+        assert!(check_polar_against_cartesian(1e-4, theta + 0.2, small_re, small_im).is_err());
+    }
+
+    #[test]
+    fn a_length_scale_that_is_not_a_positive_length_is_refused() {
+        let settings = |ulen: f64| WamitImport { name: "hull".to_owned(), ulen, port_starboard_symmetric: false, reference_point: [0.0; 3], water_depth: WaterDepth::Infinite };
+        for ulen in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let error = import_wamit("h.4", "", &settings(ulen)).unwrap_err().to_string();
+            assert!(error.contains("ULEN must be a positive length"), "{ulen}: {error}");
+        }
+        // A positive ULEN goes on to the file (which, empty, has no motion lines).
+        assert!(import_wamit("h.4", "", &settings(1.0)).unwrap_err().to_string().contains("no motion lines"));
+    }
+}
