@@ -216,6 +216,23 @@ mod tests {
     }
 
     #[test]
+    fn a_line_given_twice_under_one_heading_is_refused_and_under_its_other_name_must_agree() {
+        let settings = WamitImport { name: "hull".to_owned(), ulen: 1.0, port_starboard_symmetric: false, reference_point: [0.0; 3], water_depth: WaterDepth::Infinite };
+        let line = |heading: f64, re: f64| format!("10.0 {heading} 3 {re} 0.0 {re} 0.0\n");
+        let twice = line(90.0, 1.0) + &line(90.0, 1.0);
+        let error = import_wamit("h.4", &twice, &settings).unwrap_err().to_string();
+        assert!(error.contains("h.4:2") && error.contains("appears twice (first on line 1)"), "{error}");
+        // −180° and 180° agreeing are one heading (the rest of the table is missing here, which
+        // is refused for that reason, not for the repeat); disagreeing, refused for the repeat.
+        let agreeing = line(-180.0, 1.0) + &line(180.0, 1.0);
+        let error = import_wamit("h.4", &agreeing, &settings).unwrap_err().to_string();
+        assert!(!error.contains("twice") && !error.contains("differ"), "{error}");
+        let differing = line(-180.0, 1.0) + &line(180.0, 2.0);
+        let error = import_wamit("h.4", &differing, &settings).unwrap_err().to_string();
+        assert!(error.contains("h.4:2") && error.contains("their RAOs differ"), "{error}");
+    }
+
+    #[test]
     fn a_length_scale_that_is_not_a_positive_length_is_refused() {
         let settings = |ulen: f64| WamitImport { name: "hull".to_owned(), ulen, port_starboard_symmetric: false, reference_point: [0.0; 3], water_depth: WaterDepth::Infinite };
         for ulen in [0.0, -1.0, f64::NAN, f64::INFINITY] {
