@@ -238,3 +238,47 @@ fn the_shipped_vessel_neither_sways_rolls_nor_yaws_in_head_or_following_seas() {
         }
     }
 }
+
+#[test]
+fn water_depth_is_infinite_or_a_positive_depth_and_the_table_is_named_beside_the_file() {
+    // "infinite", 50.0 and 50 are depths; 0, −3, "deep" are not. The RAO table a vessel file
+    // names is found beside it (a run's and a study's inputs include it).
+    let dir = scratch("depth");
+    vessels::write_vessel(&dir, "hull", &vessels::frequencies(0.05, 4.0, 20), 15.0, hull_like);
+    let toml = dir.join("hull.toml");
+    let text = std::fs::read_to_string(&toml).unwrap();
+    let with_depth = |depth: &str| {
+        std::fs::write(&toml, text.replace("water_depth = \"infinite\"", &format!("water_depth = {depth}"))).unwrap();
+        Vessel::load(&toml)
+    };
+    assert_eq!(with_depth("\"infinite\"").unwrap().water_depth, gangway::vessel::WaterDepth::Infinite);
+    assert_eq!(with_depth("50.0").unwrap().water_depth, gangway::vessel::WaterDepth::Finite(50.0));
+    assert_eq!(with_depth("50").unwrap().water_depth, gangway::vessel::WaterDepth::Finite(50.0));
+    for bad in ["0", "0.0", "-3", "-3.5", "nan", "inf", "\"deep\""] {
+        let error = with_depth(bad).unwrap_err().to_string();
+        assert!(error.contains("`water_depth` must be \"infinite\" or a positive depth"), "{bad}: {error}");
+    }
+    assert_eq!(gangway::vessel::rao_table_file(&toml), Some(dir.join("hull.csv")));
+    assert_eq!(gangway::vessel::rao_table_file(&dir.join("absent.toml")), None);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_vessel_is_not_written_through_a_link_or_over_a_directory() {
+    // `--out` a symbolic link to a vessel file, or a directory named like the table: refused,
+    // the link and the directory left as they were.
+    let dir = scratch("vessel-links");
+    vessels::write_vessel(&dir, "hull", &vessels::frequencies(0.05, 4.0, 20), 15.0, hull_like);
+    let vessel = Vessel::load(&dir.join("hull.toml")).unwrap();
+    std::os::unix::fs::symlink(dir.join("hull.toml"), dir.join("link.toml")).unwrap();
+    let error = gangway::vessel::check_vessel_output(&dir.join("link.toml"), &[]).unwrap_err().to_string();
+    assert!(error.contains("is a symbolic link: not replaced"), "{error}");
+    std::fs::create_dir(dir.join("folder.csv")).unwrap();
+    let error = vessel.write(&dir.join("folder.toml")).unwrap_err().to_string();
+    assert!(error.contains("exists and is not a regular file: not replaced"), "{error}");
+    assert!(std::fs::symlink_metadata(dir.join("link.toml")).unwrap().file_type().is_symlink() && dir.join("folder.csv").is_dir());
+    // A new name is written.
+    vessel.write(&dir.join("new.toml")).unwrap();
+    assert!(Vessel::load(&dir.join("new.toml")).is_ok());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
