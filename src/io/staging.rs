@@ -338,21 +338,32 @@ impl Staging {
         &self.path
     }
 
-    /// A fresh `.NAME.partial-PID` beside `out`, after checking that `out` may be replaced
+    /// A fresh `.NAME.partial-PID` (or `-PID-k`, when that name is taken) beside `out`, after checking that `out` may be replaced
     /// ([`check_output_directory`] with the command's `inputs`) and removing stale partials of
     /// dead processes.
     pub fn create(out: &Path, inputs: &[PathBuf]) -> Result<Staging, StagingError> {
         check_output_directory(out, inputs)?;
         let (parent, name) = place_of(out, "run");
         remove_stale_partials(&parent, &name);
-        let path = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        remove_entirely(&path);
-        register(&path);
-        if let Err(source) = std::fs::create_dir_all(&path) {
-            unregister(&mut partials(), &path);
-            return Err(StagingError::Directory { path, source });
+        // A name that is free: whatever already bears one (another run of this process, or
+        // anything else) is left alone, never removed. The lock keeps an interrupt from seeing
+        // the directory before it is registered.
+        std::fs::create_dir_all(&parent).map_err(|source| StagingError::Directory { path: parent.clone(), source })?;
+        let mut registry = partials();
+        for attempt in 0..64u32 {
+            let suffix = if attempt == 0 { String::new() } else { format!("-{attempt}") };
+            let path = parent.join(format!(".{name}.partial-{}{suffix}", std::process::id()));
+            match std::fs::create_dir(&path) {
+                Ok(()) => {
+                    registry.push(path.clone());
+                    return Ok(Staging { path });
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(source) => return Err(StagingError::Directory { path, source }),
+            }
         }
-        Ok(Staging { path })
+        let path = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        Err(StagingError::Directory { path, source: std::io::Error::new(std::io::ErrorKind::AlreadyExists, "64 staging directories of this process already exist beside the output") })
     }
 
     /// Removes the staging directory and what is in it.
@@ -453,6 +464,21 @@ mod tests {
         assert_eq!(std::fs::read_to_string(out.join("letter.txt")).unwrap(), "keep");
         let names: Vec<String> = std::fs::read_dir(&dir).unwrap().flatten().map(|e| e.file_name().to_string_lossy().into_owned()).collect();
         assert_eq!(names, ["out"], "the staging directory is gone, the user's is there");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_staging_directory_never_takes_over_one_that_already_bears_its_name() {
+        // A folder already named `.out.partial-PID` (of this process) is left as it was; the run
+        // stages beside it under another name.
+        let dir = scratch("taken");
+        let taken = dir.join(format!(".out.partial-{}", std::process::id()));
+        std::fs::create_dir(&taken).unwrap();
+        std::fs::write(taken.join("keep.txt"), "keep").unwrap();
+        let staging = Staging::create(&dir.join("out"), &[]).unwrap();
+        assert_ne!(staging.path(), taken.as_path());
+        staging.discard();
+        assert_eq!(std::fs::read_to_string(taken.join("keep.txt")).unwrap(), "keep");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
